@@ -1,0 +1,170 @@
+"""The values the paper reports, loaded once from ``data/paper.json``.
+
+Every number the book compares with the paper is computed by the package;
+the paper's own values live only in ``data/paper.json`` and are read here,
+to be shown *beside* ours (see :func:`compare`).
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from ._data import data_path
+
+__all__ = ["PAPER", "Reported", "PaperValues", "Comparison", "ComparisonTable", "compare"]
+
+
+@dataclass(frozen=True)
+class Reported:
+    """One value reported by the paper.
+
+    Attributes
+    ----------
+    key : str
+        Dotted key in ``data/paper.json``, e.g. ``"sizing_output.torque"``.
+    value : Any
+        The value as printed in the paper (a number, list or mapping).
+    unit : str
+        Its unit, as we read it.
+    source : str
+        The table, figure, equation or section of the paper it comes from.
+    """
+
+    key: str
+    value: Any
+    unit: str
+    source: str
+
+
+class PaperValues(Mapping):
+    """Read-only mapping from dotted keys to :class:`Reported` values.
+
+    ``PAPER["identification.fit_percent"].value`` is 88.61; iterating gives
+    every key in the file's order.
+    """
+
+    def __init__(self, path: Path):
+        self.path = Path(path)
+        raw = json.loads(self.path.read_text(encoding="utf-8"))
+        self._items: dict[str, Reported] = {}
+        for section, entries in raw.items():
+            if section.startswith("_"):
+                continue
+            for name, entry in entries.items():
+                key = f"{section}.{name}"
+                self._items[key] = Reported(key, entry["value"], entry["unit"], entry["source"])
+
+    def __getitem__(self, key: str) -> Reported:
+        try:
+            return self._items[key]
+        except KeyError:
+            raise KeyError(f"{key!r} is not in {self.path.name}; known keys: {', '.join(self._items)}") from None
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._items)
+
+    def __len__(self) -> int:
+        return len(self._items)
+
+    def value(self, key: str) -> Any:
+        """The bare value of ``key`` (shorthand for ``PAPER[key].value``)."""
+        return self[key].value
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """A number of ours beside the paper's, with the difference.
+
+    Attributes
+    ----------
+    quantity : str
+        What is compared, in words.
+    paper : float
+        The paper's value.
+    ours : float
+        Our value, computed by the package.
+    unit : str
+        The unit both are given in.
+    source : str
+        Where the paper reports it.
+    chapter : str
+        The book's chapter that explains the comparison, e.g. ``"3.1"``.
+    """
+
+    quantity: str
+    paper: float
+    ours: float
+    unit: str
+    source: str
+    chapter: str = ""
+
+    @property
+    def difference(self) -> float:
+        """``ours - paper`` in ``unit``."""
+        return self.ours - self.paper
+
+    @property
+    def difference_percent(self) -> float:
+        """``100 (ours - paper) / |paper|``; NaN-free: ``inf`` if the paper's value is 0."""
+        if self.paper == 0:
+            return 0.0 if self.ours == 0 else float("inf")
+        return 100.0 * (self.ours - self.paper) / abs(self.paper)
+
+
+def compare(
+    key: str, ours: float, quantity: str | None = None, *, field: str | None = None, chapter: str = ""
+) -> Comparison:
+    """Put ``ours`` beside the paper's value stored at ``key``.
+
+    Parameters
+    ----------
+    key : str
+        Dotted key into :data:`PAPER`.
+    ours : float
+        Our value, in the unit of the stored entry.
+    quantity : str, optional
+        A label; defaults to ``key``.
+    field : str, optional
+        For entries whose value is a mapping (Table 4, Table 5), the field to
+        compare, e.g. ``"ITAE"``.
+    chapter : str
+        The chapter that explains the comparison.
+    """
+    rep = PAPER[key]
+    paper = rep.value[field] if field is not None else rep.value
+    label = quantity or (f"{key}.{field}" if field else key)
+    return Comparison(label, float(paper), float(ours), rep.unit, rep.source, chapter)
+
+
+class ComparisonTable(tuple):
+    """A tuple of :class:`Comparison` that renders as a table in notebooks."""
+
+    columns = ("Quantity", "Paper", "Ours", "Unit", "Difference", "Difference (%)", "Paper source", "Chapter")
+
+    def rows(self, digits: int = 4) -> list[tuple[str, ...]]:
+        """The table's cells as strings, numbers to ``digits`` significant figures."""
+        def fmt(v: float) -> str:
+            return f"{v:.{digits}g}"
+
+        return [
+            (c.quantity, fmt(c.paper), fmt(c.ours), c.unit, fmt(c.difference),
+             f"{c.difference_percent:+.1f}", c.source, c.chapter)
+            for c in self
+        ]
+
+    def _repr_markdown_(self) -> str:
+        lines = ["| " + " | ".join(self.columns) + " |", "|" + "---|" * len(self.columns)]
+        lines += ["| " + " | ".join(r) + " |" for r in self.rows()]
+        return "\n".join(lines)
+
+    def __str__(self) -> str:
+        cells = [self.columns, *self.rows()]
+        widths = [max(len(r[i]) for r in cells) for i in range(len(self.columns))]
+        return "\n".join("  ".join(v.ljust(w) for v, w in zip(r, widths, strict=True)) for r in cells)
+
+
+PAPER = PaperValues(data_path("paper.json"))

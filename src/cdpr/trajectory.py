@@ -1,0 +1,59 @@
+"""Fifth-order (quintic) point-to-point trajectories (paper §3.3.5, Fig. 16)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+__all__ = ["quintic", "quintic_peaks"]
+
+
+def quintic(q0, qf, duration: float, t):
+    """Rest-to-rest fifth-order polynomial from ``q0`` to ``qf``.
+
+    ``q(t) = q0 + Δq (10 s³ - 15 s⁴ + 6 s⁵)`` with ``s = t / T`` clipped to
+    [0, 1]: zero velocity and acceleration at both ends, held at ``qf``
+    after ``T`` and at ``q0`` before 0.
+
+    Parameters
+    ----------
+    q0, qf : array_like
+        Start and end (any unit: m, rad ...); broadcast against ``t``.
+    duration : float
+        T (s), > 0.
+    t : array_like
+        Times (s).
+
+    Returns
+    -------
+    pos, vel, acc : ndarray
+        Position (unit of q), velocity (unit/s), acceleration (unit/s²).
+    """
+    if not (math.isfinite(duration) and duration > 0):
+        raise ValueError(f"duration must be a finite number > 0 (s), got {duration!r}")
+    t = np.asarray(t, dtype=float)
+    dq = np.asarray(qf, dtype=float) - np.asarray(q0, dtype=float)
+    s = np.clip(t / duration, 0.0, 1.0)
+    inside = (t > 0) & (t < duration)
+    pos = q0 + dq * s**3 * (10 - 15 * s + 6 * s**2)
+    vel = np.where(inside, dq / duration * 30 * s**2 * (1 - s) ** 2, 0.0)
+    acc = np.where(inside, dq / duration**2 * 60 * s * (1 - s) * (1 - 2 * s), 0.0)
+    return pos, vel, acc
+
+
+def quintic_peaks(dq, duration: float):
+    """Peak |velocity| and |acceleration| of :func:`quintic` over a move ``dq``.
+
+    Found from the polynomial's own extrema: velocity at s = 1/2,
+    acceleration at s = 1/2 ± √3/6.
+
+    Returns
+    -------
+    v_peak, a_peak : float
+        In unit/s and unit/s².
+    """
+    s_acc = 0.5 - math.sqrt(3) / 6
+    _, v, _ = quintic(0.0, dq, duration, 0.5 * duration)
+    _, _, a = quintic(0.0, dq, duration, s_acc * duration)
+    return float(abs(v)), float(abs(a))

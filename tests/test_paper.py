@@ -1,0 +1,57 @@
+"""cdpr.PAPER holds the paper's reported values, pinned here to the printed numbers."""
+
+import pytest
+
+import cdpr
+
+PRINTED = {
+    "sizing_output.torque": 1.3741,
+    "sizing_output.speed_rpm": 16.7119,
+    "sizing_output.power_hp": 0.003224,
+    "identification.velocity_tf_gain": 17.18,
+    "identification.velocity_tf_pole": 1.933,
+    "identification.fit_percent": 88.61,
+    "identification.encoder_ppr": 4480,
+    "identification.sample_time": 0.01,
+    "synchronisation.max_step_gap": 0.2,
+    "trajectories.max_deviation_percent": 3.0,
+    "sizing_input.dimension_factor": 1.42,
+    "motor.stall_torque": 1.42,
+}
+
+REQUIRED_SECTIONS = ["sizing_input", "sizing_output", "motor", "identification", "controllers",
+                     "performance", "synchronisation", "trajectories"]
+
+
+@pytest.mark.parametrize("key,value", PRINTED.items())
+def test_printed_value(key, value):
+    assert cdpr.PAPER.value(key) == value
+
+
+def test_table4_and_table5():
+    assert cdpr.PAPER.value("controllers.PID") == {"P": 0.277, "I": 0.00598, "D": 0.146, "N": 285.02}
+    assert cdpr.PAPER.value("controllers.settling_times") == [1.5, 4.0]
+    assert cdpr.PAPER.value("performance.PD") == {"ITAE": 8.905, "relative_error": 12.501}
+    assert cdpr.PAPER.value("trajectories.diagonal") == {"dx": 0.1, "dy": 0.1}
+
+
+def test_every_entry_names_its_source():
+    sections = {k.split(".")[0] for k in cdpr.PAPER}
+    assert set(REQUIRED_SECTIONS) <= sections
+    for key in cdpr.PAPER:
+        rep = cdpr.PAPER[key]
+        assert rep.source.strip(), key
+        assert any(w in rep.source for w in ("Table", "Eq.", "Section", "Fig.")), (key, rep.source)
+
+
+def test_unknown_key_names_the_file():
+    with pytest.raises(KeyError, match="paper.json"):
+        cdpr.PAPER["nope.nothing"]
+
+
+def test_comparison_difference():
+    c = cdpr.compare("sizing_output.torque", 1.5, chapter="3.1")
+    assert c.difference == pytest.approx(1.5 - 1.3741)
+    assert c.difference_percent == pytest.approx(100 * (1.5 - 1.3741) / 1.3741)
+    table = cdpr.ComparisonTable([c])
+    assert "1.374" in table._repr_markdown_() and "3.1" in str(table)
