@@ -1,0 +1,50 @@
+# cdpr: the two commands are `make book` and `make test`; each sets up .venv first.
+PYTHON ?= python3.11
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+BOOK_HTML := book/_build/html/index.html
+JB_FLAGS  := --config book/_config.yml --toc book/_toc.yml --path-output book -W -n --keep-going
+APP_PORT ?= 8866
+LAB_PORT ?= 8888
+
+.PHONY: book test lab app clean lint venv
+.DEFAULT_GOAL := book
+
+# (Re)create the virtual environment when it is missing or older than requirements.txt.
+$(STAMP): requirements.txt pyproject.toml
+	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found (Python 3.11 is required)"; exit 1; }
+	rm -rf $(VENV)
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -r requirements.txt
+	touch $@
+
+venv: $(STAMP)
+
+book: $(STAMP)
+	rm -rf book/_build
+	$(BIN)/jupyter-book build . $(JB_FLAGS)
+	@test -f $(BOOK_HTML)
+	@echo "The book is at $(CURDIR)/$(BOOK_HTML)"
+
+# The whole suite: lint, the book (executes every notebook; the browser tests read its HTML), pytest.
+test: $(STAMP)
+	$(BIN)/ruff check .
+	$(MAKE) --no-print-directory book
+	$(BIN)/python -m pytest
+
+lab: $(STAMP)
+	$(BIN)/jupyter lab --allow-root --no-browser --ip=127.0.0.1 --port=$(LAB_PORT) notebooks
+
+app: $(STAMP)
+	@echo "The sizing app will be at http://127.0.0.1:$(APP_PORT)/"
+	$(BIN)/voila app/sizing_app.ipynb --no-browser --Voila.ip=127.0.0.1 --port=$(APP_PORT)
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+
+clean:
+	rm -rf book/_build .pytest_cache .ruff_cache .hypothesis
+	find . -name __pycache__ -not -path './$(VENV)/*' -prune -exec rm -rf {} +
+

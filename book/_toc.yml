@@ -1,0 +1,19 @@
+# Chapters in the paper's order; paths are relative to the repository root.
+format: jb-book
+root: book/intro
+parts:
+  - caption: The paper, chapter by chapter
+    chapters:
+      - file: notebooks/00_introduction
+      - file: notebooks/01_inverse_kinematics
+      - file: notebooks/02_statics_workspace
+      - file: notebooks/03_velocity_analysis
+      - file: notebooks/04_parametric_design
+      - file: notebooks/05_system_identification
+      - file: notebooks/06_controllers
+      - file: notebooks/07_synchronisation_trajectories
+      - file: notebooks/08_results
+      - file: notebooks/09_conclusions
+  - caption: Back matter
+    chapters:
+      - file: book/bibliography
