@@ -10,6 +10,7 @@ from __future__ import annotations
 import nbformat
 import pytest
 from nbclient import NotebookClient
+
 from conftest import NOTEBOOKS
 
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
