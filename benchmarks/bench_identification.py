@@ -1,0 +1,39 @@
+"""Timings of §3.3.1: loading the step data, generating it, and each identification (medians)."""
+
+from __future__ import annotations
+
+import statistics
+import time
+
+import cdpr
+
+
+def median_time(fn, repeat: int = 7) -> float:
+    """Median wall time (s) of ``fn()`` over ``repeat`` runs, after one warm-up."""
+    fn()
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def main() -> None:
+    est = cdpr.load_step_data().estimation()
+    args = (est.time, est.pwm_percent, est.speed_deg_s)
+    cases = {
+        "load_step_data (checksum + parse)": cdpr.load_step_data,
+        "make_step_data (simulate both experiments)": cdpr.make_step_data,
+        "identify_first_order (target <= 1 s)": lambda: cdpr.identify_first_order(*args),
+        "identify_first_order_dead_time": lambda: cdpr.identify_first_order_dead_time(*args),
+        "identify_second_order": lambda: cdpr.identify_second_order(*args),
+        "paper_comparisons": cdpr.identification.paper_comparisons,
+    }
+    print(f"{est.time.size} samples in the estimation experiment")
+    for name, fn in cases.items():
+        print(f"{name:45s} median {median_time(fn) * 1e3:8.1f} ms")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,75 @@
+"""Figures of §3.3.1: step data, fitted models, residuals, fit against encoder and noise.
+
+Every figure of the synthetic data says so in its title.
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+__all__ = ["plot_step_data", "plot_model_fit", "plot_fit_sensitivity"]
+
+
+def plot_step_data(data, title="Synthetic step experiment"):
+    """PWM input (top) and eq. 10 speed (bottom, °/s and rpm) of one experiment; returns the figure."""
+    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(7.0, 4.8), layout="constrained")
+    top.step(data.time, data.pwm_percent, where="post", color="C0")
+    top.set_ylabel("PWM (%)")
+    top.set_title(f"{title} (SYNTHETIC data, not measured)")
+    bottom.plot(data.time, data.speed_deg_s, lw=0.8, color="C1", label="from encoder counts (eq. 10)")
+    bottom.set_ylabel("speed (°/s)")
+    bottom.set_xlabel("time (s)")
+    rpm = bottom.secondary_yaxis("right", functions=(lambda d: d / 6.0, lambda r: r * 6.0))
+    rpm.set_ylabel("speed (rpm)")
+    bottom.legend(loc="lower left")
+    for ax in (top, bottom):
+        ax.grid(alpha=0.3)
+    return fig
+
+
+def plot_model_fit(data, models, title="Synthetic data"):
+    """Measured speed with each model's simulation (top) and the residuals (bottom).
+
+    Parameters
+    ----------
+    data : cdpr.StepData
+        One experiment.
+    models : dict
+        Label -> identified model (anything with ``simulate(u)``).
+    title : str
+        Figure title; "(SYNTHETIC data)" is appended.
+    """
+    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(7.0, 4.8), layout="constrained",
+                                      gridspec_kw={"height_ratios": [2, 1]})
+    y = data.speed_deg_s
+    top.plot(data.time, y, lw=0.8, color="0.6", label="measured (synthetic)")
+    for i, (label, model) in enumerate(models.items()):
+        y_hat = model.simulate(data.pwm_percent)
+        top.plot(data.time, y_hat, lw=1.2, color=f"C{i}", ls=("-", "--", ":")[i % 3], label=label)
+        bottom.plot(data.time, y - y_hat, lw=0.6, color=f"C{i}", alpha=0.8)
+    top.set_ylabel("speed (°/s)")
+    top.set_title(f"{title} (SYNTHETIC data)")
+    top.legend(loc="lower left", fontsize="small")
+    bottom.set_ylabel("residual (°/s)")
+    bottom.set_xlabel("time (s)")
+    for ax in (top, bottom):
+        ax.grid(alpha=0.3)
+    return fig
+
+
+def plot_fit_sensitivity(ppr_values, ppr_models, jitter_s, jitter_models, paper_fit=None):
+    """Fit (%) of the one-pole model against encoder resolution (left) and timing jitter (right)."""
+    fig, (left, right) = plt.subplots(1, 2, sharey=True, figsize=(7.5, 3.4), layout="constrained")
+    left.semilogx(ppr_values, [m.fit_percent for m in ppr_models], "o-")
+    left.set_xlabel("encoder resolution (counts per revolution)")
+    left.set_ylabel("fit (%)")
+    right.plot(np.asarray(jitter_s) * 1e3, [m.fit_percent for m in jitter_models], "o-", color="C1")
+    right.set_xlabel("sampling-time jitter (ms, standard deviation)")
+    for ax in (left, right):
+        if paper_fit is not None:
+            ax.axhline(paper_fit, color="k", ls=":", lw=1, label="paper's fit")
+        ax.grid(alpha=0.3)
+    left.legend(loc="lower right")
+    fig.suptitle("One-pole fit on regenerated SYNTHETIC data")
+    return fig
