@@ -1,3 +1,369 @@
-"""Placeholder: filled by the chapter that owns it."""
+"""A sampled DC-motor drive in closed loop with a discrete controller (paper §3.3.3).
 
-__all__: list[str] = []
+The drive is more than the linear plant of eq. 12: the controller runs every
+``dt`` seconds on a quantised encoder reading, its output is saturated,
+passes a dead band and is held constant over the sample (zero-order hold).
+Between samples the plant is linear, so it is stepped *exactly* with its ZOH
+discretisation; the only approximations are the ones the hardware makes.
+
+Units
+-----
+The controllers of Table 4 only reproduce the paper's settling times if the
+position plant ``17.18 / (s² + 1.933 s)`` (eq. 12) is read with the speed of
+eq. 11 in rpm and the position in **rpm·s**, i.e. 1/60 of a revolution of the
+output shaft (6°, π/30 rad); see :mod:`cdpr.controllers`. The drive model
+works in the plant's own units: position in ``units_per_rev``-ths of a
+revolution (60 for rpm·s), input in the plant's input unit (PWM percent in
+the paper). :data:`RAD_PER_RPM_S` converts to SI at the edges.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import control as ct
+import numpy as np
+
+from .paper import PAPER
+
+__all__ = [
+    "RAD_PER_RPM_S",
+    "Motor",
+    "DriveParams",
+    "DriveResult",
+    "paper_motor",
+    "free_speed_input",
+    "simulate_drive",
+    "simulate_linear",
+]
+
+RAD_PER_RPM_S = 2 * math.pi / 60
+"""One rpm·s (the position unit of eq. 12 read with eq. 11 in rpm) in radians."""
+
+
+@dataclass(frozen=True)
+class Motor:
+    """First-order velocity model ``gain / (s + pole)`` of a geared DC motor.
+
+    Attributes
+    ----------
+    gain : float
+        Velocity gain, rpm per (input unit · s); the paper's 17.18 (eq. 11).
+    pole : float
+        Velocity pole, 1/s, > 0; the paper's 1.933.
+    """
+
+    gain: float
+    pole: float
+
+    def __post_init__(self):
+        if not (math.isfinite(self.gain) and self.gain > 0):
+            raise ValueError(f"gain must be a finite number > 0 (rpm/(unit s)), got {self.gain!r}")
+        if not (math.isfinite(self.pole) and self.pole > 0):
+            raise ValueError(f"pole must be a finite number > 0 (1/s), got {self.pole!r}")
+
+    @property
+    def velocity_tf(self) -> ct.TransferFunction:
+        """Speed (rpm) per input: ``gain / (s + pole)`` (eq. 11)."""
+        return ct.tf([self.gain], [1.0, self.pole])
+
+    @property
+    def position_tf(self) -> ct.TransferFunction:
+        """Position (rpm·s = 1/60 rev) per input: ``gain / (s² + pole s)`` (eq. 12)."""
+        return ct.tf([self.gain], [1.0, self.pole, 0.0])
+
+    @property
+    def steady_speed_per_input(self) -> float:
+        """Steady-state speed per unit input, rpm/unit (``gain / pole``)."""
+        return self.gain / self.pole
+
+
+def paper_motor() -> Motor:
+    """The motor identified in the paper (eq. 11): 17.18 / (s + 1.933)."""
+    return Motor(PAPER.value("identification.velocity_tf_gain"), PAPER.value("identification.velocity_tf_pole"))
+
+
+def free_speed_input(motor: Motor | None = None, free_speed_rpm: float | None = None) -> float:
+    """Input at which the linear ``motor`` reaches the free speed: ``free_speed · pole / gain``.
+
+    With the paper's numbers (150 rpm, Table 3) this is ≈ 16.9 input units;
+    the linear model driven at 100 % PWM would spin at ≈ 889 rpm, six times
+    the motor's free speed, so a saturation at this input is the one that
+    keeps the model's speed physical (see the chapter's discussion of units).
+
+    Parameters
+    ----------
+    motor : Motor, optional
+        Defaults to :func:`paper_motor`.
+    free_speed_rpm : float, optional
+        Defaults to the paper's free speed (Table 3), rpm.
+    """
+    motor = paper_motor() if motor is None else motor
+    w = PAPER.value("motor.free_speed_rpm") if free_speed_rpm is None else free_speed_rpm
+    if not (math.isfinite(w) and w > 0):
+        raise ValueError(f"free_speed_rpm must be a finite number > 0, got {w!r}")
+    return w / motor.steady_speed_per_input
+
+
+@dataclass(frozen=True)
+class DriveParams:
+    """What the drive adds to the linear plant.
+
+    Attributes
+    ----------
+    dt : float
+        Sample time of the controller and the hold, s (> 0). Paper: 0.01.
+    u_limit : float or None
+        Saturation of the controller output, ± plant input units (PWM %);
+        None: no saturation. Default: 100 (the PWM's full scale).
+    encoder_ppr : int or None
+        Encoder pulses per output revolution (4480, eq. 10); the measured
+        position is ``floor(y / q) q`` with ``q = units_per_rev / ppr``, the
+        count of a quadrature counter. None: exact measurement.
+    units_per_rev : float
+        Plant output units per output-shaft revolution: 60 for rpm·s.
+    dead_band : float
+        Inputs with ``|u| <= dead_band`` do not move the motor, larger ones
+        are reduced by it (static model of stiction and Coulomb friction),
+        plant input units, ≥ 0.
+    anti_windup : bool
+        If True, the controller's difference equation is fed back its
+        *saturated* past outputs (the anti-windup of Åström & Wittenmark
+        with a dead-beat observer), so an integrator cannot wind up.
+    """
+
+    dt: float = 0.01
+    u_limit: float | None = 100.0
+    encoder_ppr: int | None = 4480
+    units_per_rev: float = 60.0
+    dead_band: float = 0.0
+    anti_windup: bool = False
+
+    def __post_init__(self):
+        if not (math.isfinite(self.dt) and self.dt > 0):
+            raise ValueError(f"dt must be a finite number > 0 (s), got {self.dt!r}")
+        if self.u_limit is not None and not (math.isfinite(self.u_limit) and self.u_limit > 0):
+            raise ValueError(f"u_limit must be None or a finite number > 0, got {self.u_limit!r}")
+        if self.encoder_ppr is not None and not (int(self.encoder_ppr) == self.encoder_ppr
+                                                 and self.encoder_ppr >= 1):
+            raise ValueError(f"encoder_ppr must be None or an integer >= 1, got {self.encoder_ppr!r}")
+        if not (math.isfinite(self.units_per_rev) and self.units_per_rev > 0):
+            raise ValueError(f"units_per_rev must be a finite number > 0, got {self.units_per_rev!r}")
+        if not (math.isfinite(self.dead_band) and self.dead_band >= 0):
+            raise ValueError(f"dead_band must be a finite number >= 0, got {self.dead_band!r}")
+
+    @classmethod
+    def linear(cls, dt: float = 0.01) -> DriveParams:
+        """A drive that adds nothing but the sample-and-hold: no saturation, quantisation or dead band."""
+        return cls(dt=dt, u_limit=None, encoder_ppr=None, dead_band=0.0)
+
+    @property
+    def quantum(self) -> float:
+        """One encoder count in plant output units (0 without an encoder)."""
+        return 0.0 if self.encoder_ppr is None else self.units_per_rev / self.encoder_ppr
+
+
+@dataclass(frozen=True)
+class DriveResult:
+    """Samples of a closed-loop drive simulation, all at the controller's instants.
+
+    Attributes
+    ----------
+    t : ndarray
+        Times, s.
+    reference : ndarray
+        Reference position, plant output units.
+    y : ndarray
+        True position, plant output units.
+    y_measured : ndarray
+        Position the controller saw (quantised), plant output units.
+    velocity : ndarray
+        Rate of the position, plant output units per s (rpm for rpm·s).
+    u_command : ndarray
+        Controller output before saturation, input units.
+    u : ndarray
+        Held, saturated input sent to the drive, input units.
+    drive : DriveParams
+        The drive that was simulated.
+    """
+
+    t: np.ndarray
+    reference: np.ndarray
+    y: np.ndarray
+    y_measured: np.ndarray
+    velocity: np.ndarray
+    u_command: np.ndarray
+    u: np.ndarray
+    drive: DriveParams = field(repr=False)
+
+    @property
+    def error(self) -> np.ndarray:
+        """``reference - y``, plant output units."""
+        return self.reference - self.y
+
+
+def _check_time(t, reference, dt):
+    t = np.asarray(t, dtype=float)
+    r = np.asarray(reference, dtype=float)
+    if t.ndim != 1 or t.size < 2:
+        raise ValueError(f"t must be a 1-D array of at least 2 times, got shape {t.shape}")
+    if r.shape != t.shape:
+        raise ValueError(f"reference must have the shape of t {t.shape}, got {r.shape}")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(r))):
+        raise ValueError("t and reference must be finite")
+    if not np.allclose(np.diff(t), dt, rtol=1e-9, atol=1e-12 * dt):
+        raise ValueError(f"t must be uniformly spaced at the drive's dt = {dt} s")
+    return t, r
+
+
+def _controller_coefficients(controller, dt):
+    if not isinstance(controller, ct.TransferFunction) or controller.ninputs != 1 or controller.noutputs != 1:
+        raise ValueError("controller must be a SISO discrete control.TransferFunction")
+    if not ct.isdtime(controller, strict=True) or not math.isclose(float(controller.dt), dt, rel_tol=1e-9):
+        raise ValueError(f"controller must be discrete with dt = {dt} s, got dt = {controller.dt!r}")
+    num = np.atleast_1d(np.asarray(controller.num[0][0], dtype=float))
+    den = np.atleast_1d(np.asarray(controller.den[0][0], dtype=float))
+    num = np.trim_zeros(num, "f") if np.any(num) else np.zeros(1)
+    den = np.trim_zeros(den, "f")
+    if num.size > den.size:
+        raise ValueError("controller must be causal (numerator degree <= denominator degree)")
+    b = np.concatenate([np.zeros(den.size - num.size), num]) / den[0]
+    return b.tolist(), (den[1:] / den[0]).tolist()
+
+
+def _plant_matrices(plant, dt):
+    if isinstance(plant, Motor):
+        plant = plant.position_tf
+    if not isinstance(plant, ct.LTI) or plant.ninputs != 1 or plant.noutputs != 1 or not ct.isctime(plant):
+        raise ValueError("plant must be a Motor or a continuous SISO control.TransferFunction/StateSpace")
+    sys = ct.ss(plant)
+    if np.any(sys.D != 0):
+        raise ValueError("plant must be strictly proper (no direct feed-through)")
+    sysd = ct.c2d(sys, dt, method="zoh")
+    return sys, np.asarray(sysd.A), np.asarray(sysd.B)[:, 0], np.asarray(sysd.C)[0]
+
+
+def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = None) -> DriveResult:
+    """Simulate a discrete ``controller`` driving a continuous ``plant`` through ``drive``.
+
+    At every sample ``k``: read the (quantised) position, compute the error
+    ``r_k - y_k``, run the controller's difference equation, saturate, apply
+    the dead band, hold the input over ``[t_k, t_k + dt)`` and step the
+    plant exactly (ZOH). The plant starts at rest at position 0.
+
+    Parameters
+    ----------
+    controller : control.TransferFunction
+        Discrete SISO controller, error → input, with ``dt == drive.dt``.
+    plant : Motor or control.TransferFunction or control.StateSpace
+        Continuous, strictly proper SISO plant, input → position.
+    t : array_like
+        Sample times, s, uniformly spaced at ``drive.dt``.
+    reference : array_like
+        Reference position at ``t``, plant output units.
+    drive : DriveParams, optional
+        Defaults to ``DriveParams()`` (100 % saturation, 4480 ppr, no dead band).
+
+    Returns
+    -------
+    DriveResult
+    """
+    drive = DriveParams() if drive is None else drive
+    t, r = _check_time(t, reference, drive.dt)
+    b, a = _controller_coefficients(controller, drive.dt)
+    sys, ad, bd, cd = _plant_matrices(plant, drive.dt)
+    x_hist, u_cmd, u_out = _loop(r.tolist(), b, a, ad.tolist(), bd.tolist(), cd.tolist(), drive)
+    x = np.asarray(x_hist)
+    u = np.asarray(u_out)
+    y = x @ cd
+    q = drive.quantum
+    y_meas = np.floor(y / q) * q if q else y.copy()
+    u_plant = np.where(np.abs(u) <= drive.dead_band, 0.0, u - np.sign(u) * drive.dead_band)
+    c = np.asarray(sys.C)[0]
+    vel = x @ (c @ np.asarray(sys.A)) + (c @ np.asarray(sys.B)[:, 0]) * u_plant
+    return DriveResult(t, r, y, y_meas, vel, np.asarray(u_cmd), u, drive)
+
+
+def _loop(r, b, a, ad, bd, cd, drive):
+    """The sample-by-sample recursion on plain floats (fast for small orders)."""
+    if len(bd) <= 2 and len(a) <= 2:
+        return _loop2(r, b, a, ad, bd, cd, drive)
+    n, m = len(bd), len(a)
+    lim = math.inf if drive.u_limit is None else drive.u_limit
+    q, db, aw = drive.quantum, drive.dead_band, drive.anti_windup
+    x = [0.0] * n
+    e_hist = [0.0] * m  # e_{k-1}, ..., e_{k-m}
+    u_hist = [0.0] * m  # past controller outputs fed back
+    b0, b_rest = b[0], b[1:]
+    x_hist, u_cmd, u_out = [], [], []
+    for rk in r:
+        x_hist.append(x)
+        y = sum(c * xi for c, xi in zip(cd, x, strict=True))
+        if q:
+            y = math.floor(y / q) * q
+        e = rk - y
+        v = b0 * e + sum(bi * ei for bi, ei in zip(b_rest, e_hist, strict=True)) \
+            - sum(ai * ui for ai, ui in zip(a, u_hist, strict=True))
+        us = min(max(v, -lim), lim)
+        if db:
+            ue = 0.0 if abs(us) <= db else us - math.copysign(db, us)
+        else:
+            ue = us
+        if m:
+            e_hist = [e, *e_hist[:-1]]
+            u_hist = [us if aw else v, *u_hist[:-1]]
+        u_cmd.append(v)
+        u_out.append(us)
+        x = [sum(aij * xj for aij, xj in zip(row, x, strict=True)) + bi * ue
+             for row, bi in zip(ad, bd, strict=True)]
+    return x_hist, u_cmd, u_out
+
+
+def _loop2(r, b, a, ad, bd, cd, drive):
+    """:func:`_loop` unrolled for plants and controllers of order <= 2 (zero-padded)."""
+    b = list(b) + [0.0] * (3 - len(b))  # b0 e_k + b1 e_{k-1} + b2 e_{k-2}
+    a = list(a) + [0.0] * (2 - len(a))
+    if len(bd) == 1:
+        ad, bd, cd = [[ad[0][0], 0.0], [0.0, 0.0]], [bd[0], 0.0], [cd[0], 0.0]
+    (a11, a12), (a21, a22) = ad
+    b1, b2 = bd
+    c1, c2 = cd
+    g0, g1, g2 = b
+    f1, f2 = a
+    lim = math.inf if drive.u_limit is None else drive.u_limit
+    q, db, aw = drive.quantum, drive.dead_band, drive.anti_windup
+    x1 = x2 = e1 = e2 = u1 = u2 = 0.0
+    x_hist, u_cmd, u_out = [], [], []
+    for rk in r:
+        x_hist.append((x1, x2))
+        y = c1 * x1 + c2 * x2
+        if q:
+            y = math.floor(y / q) * q
+        e = rk - y
+        v = g0 * e + g1 * e1 + g2 * e2 - f1 * u1 - f2 * u2
+        us = v if v <= lim else lim
+        if us < -lim:
+            us = -lim
+        ue = us
+        if db:
+            ue = 0.0 if abs(us) <= db else us - math.copysign(db, us)
+        e2, e1 = e1, e
+        u2, u1 = u1, (us if aw else v)
+        u_cmd.append(v)
+        u_out.append(us)
+        x1, x2 = a11 * x1 + a12 * x2 + b1 * ue, a21 * x1 + a22 * x2 + b2 * ue
+    return x_hist, u_cmd, u_out
+
+
+def simulate_linear(controller, plant, t, reference) -> np.ndarray:
+    """The same loop without any drive effect, by python-control (reference for tests).
+
+    ``forced_response(feedback(ss(C) · c2d(ss(G), dt, "zoh"), 1), t, r)``: position at ``t``. (Both
+    factors as state space: a transfer-function product loses ~1e-9 to rounding on 10 s loops.)
+    """
+    dt = float(controller.dt)
+    if isinstance(plant, Motor):
+        plant = plant.position_tf
+    loop = ct.feedback(ct.ss(controller) * ct.c2d(ct.ss(plant), dt, method="zoh"), 1)
+    return np.asarray(ct.forced_response(loop, T=np.asarray(t, dtype=float), U=reference).outputs)

@@ -1,3 +1,251 @@
-"""Placeholder: filled by the chapter that owns it."""
+"""Error metrics of eq. 13-14 and the pattern signal of Fig. 14 (paper §3.3.3, Table 5).
 
-__all__: list[str] = []
+The pattern signal
+------------------
+The paper shows its pattern (Fig. 14) without numbers. Ours, 30 s at the
+controller's rate, in the plant's position unit (rpm·s = 1/60 rev, so
+``amplitude = 30`` is half a revolution of the drum):
+
+======  ============  =====================================================
+from    to            segment
+======  ============  =====================================================
+0 s     2 s           rest at 0
+2 s     12 s          one period of ``A sin(2π (t - 2) / 10 s)``
+12 s    17 s          ramp 0 → A (constant speed A / 5 s)
+17 s    22 s          ramp A → 0
+22 s    26 s          step to A
+26 s    30 s          step back to 0
+======  ============  =====================================================
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = [
+    "PatternSignal",
+    "Performance",
+    "pattern_signal",
+    "itae",
+    "relative_error",
+    "evaluate_controllers",
+    "ranking",
+    "PATTERN_SEGMENTS",
+    "Table",
+]
+
+PATTERN_SEGMENTS = (
+    ("rest", 0.0, 2.0),
+    ("sine", 2.0, 12.0),
+    ("ramp up", 12.0, 17.0),
+    ("ramp down", 17.0, 22.0),
+    ("step up", 22.0, 26.0),
+    ("step down", 26.0, 30.0),
+)
+"""(kind, start s, end s) of each segment of :func:`pattern_signal` at ``duration_scale = 1``."""
+
+
+@dataclass(frozen=True)
+class PatternSignal:
+    """A sampled pattern reference.
+
+    Attributes
+    ----------
+    t : ndarray
+        Times, s, from 0 in steps of ``dt``.
+    r : ndarray
+        Reference, plant position units (rpm·s).
+    segments : tuple of (str, float, float)
+        (kind, start s, end s) of each segment.
+    amplitude : float
+        A, plant position units.
+    """
+
+    t: np.ndarray
+    r: np.ndarray
+    segments: tuple
+    amplitude: float
+
+    def step_times(self) -> tuple[tuple[float, float, float, float], ...]:
+        """(time s, level before, level after, end of segment s) of every step."""
+        out, level = [], 0.0
+        for kind, t0, t1 in self.segments:
+            end = self.amplitude * _END_LEVEL[kind]
+            if kind.startswith("step"):
+                out.append((t0, level, end, t1))
+            level = end
+        return tuple(out)
+
+
+_END_LEVEL = {"rest": 0.0, "sine": 0.0, "ramp up": 1.0, "ramp down": 0.0, "step up": 1.0, "step down": 0.0}
+
+
+def pattern_signal(dt: float = 0.01, amplitude: float = 30.0, duration_scale: float = 1.0) -> PatternSignal:
+    """The sine / ramp / step pattern of :data:`PATTERN_SEGMENTS` (counterpart of the paper's Fig. 14).
+
+    Parameters
+    ----------
+    dt : float
+        Sample time, s, > 0.
+    amplitude : float
+        A, plant position units (rpm·s), > 0.
+    duration_scale : float
+        Stretches every segment by this factor (> 0); 1 gives 30 s.
+    """
+    for name, v in (("dt", dt), ("amplitude", amplitude), ("duration_scale", duration_scale)):
+        if not (math.isfinite(v) and v > 0):
+            raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
+    segs = tuple((k, a * duration_scale, b * duration_scale) for k, a, b in PATTERN_SEGMENTS)
+    end = segs[-1][2]
+    t = np.arange(int(round(end / dt)) + 1) * dt
+    r = np.zeros_like(t)
+    for kind, t0, t1 in segs:
+        m = (t >= t0 - 1e-9 * dt) & (t < t1 - 1e-9 * dt)
+        s = (t[m] - t0) / (t1 - t0)
+        r[m] = {"rest": 0.0 * s, "sine": np.sin(2 * np.pi * s), "ramp up": s, "ramp down": 1 - s,
+                "step up": 1.0 + 0 * s, "step down": 0.0 * s}[kind]
+    r[-1] = r[-2]
+    return PatternSignal(t, amplitude * r, segs, float(amplitude))
+
+
+def _pair(y, r, name_y="y"):
+    y, r = np.asarray(y, dtype=float), np.asarray(r, dtype=float)
+    if y.shape != r.shape:
+        raise ValueError(f"{name_y} and r must have the same shape, got {y.shape} and {r.shape}")
+    if y.size == 0:
+        raise ValueError(f"{name_y} and r must not be empty")
+    return y, r
+
+
+def itae(t, y, r) -> float:
+    """Integral of time-weighted absolute error, eq. 13: ``∫ t |y - r| dt``.
+
+    Trapezoidal rule on the samples; ``t`` is absolute time (the weight is
+    ``t``, not ``t - t[0]``), as in the paper's equation.
+
+    Parameters
+    ----------
+    t : array_like
+        Times, s, increasing.
+    y, r : array_like
+        Output and reference, same unit (plant position units), same shape as ``t``.
+
+    Returns
+    -------
+    float
+        ITAE, position unit · s².
+    """
+    y, r = _pair(y, r)
+    t = np.asarray(t, dtype=float)
+    if t.shape != y.shape:
+        raise ValueError(f"t must have the shape of y and r {y.shape}, got {t.shape}")
+    if t.size < 2 or np.any(np.diff(t) <= 0):
+        raise ValueError("t must hold at least 2 strictly increasing times")
+    f = t * np.abs(y - r)
+    return float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(t)))
+
+
+def relative_error(y, r, floor: float = 0.01) -> float:
+    """Mean relative error of eq. 14, percent: ``100/N Σ |(y - r) / r|``.
+
+    The reference is zero (or crosses zero) on parts of any useful pattern,
+    where the ratio is undefined or huge. We leave those samples out: the
+    sum runs over the N samples with ``|r| > floor · max|r|`` only.
+    ``floor = 0`` keeps every sample with ``r != 0``.
+
+    Parameters
+    ----------
+    y, r : array_like
+        Output and reference, same shape and unit.
+    floor : float
+        Fraction of ``max|r|`` below which samples are left out, in [0, 1).
+
+    Raises
+    ------
+    ValueError
+        For mismatched shapes, a ``floor`` out of range, or if no sample is left.
+    """
+    y, r = _pair(y, r)
+    if not (math.isfinite(floor) and 0 <= floor < 1):
+        raise ValueError(f"floor must be in [0, 1), got {floor!r}")
+    keep = np.abs(r) > floor * np.max(np.abs(r))
+    if not np.any(keep):
+        raise ValueError("relative_error needs at least one sample with a non-zero reference r")
+    return float(100.0 * np.mean(np.abs((y[keep] - r[keep]) / r[keep])))
+
+
+@dataclass(frozen=True)
+class Performance:
+    """ITAE (rpm·s · s²) and relative error (%) of one controller on a pattern."""
+
+    itae: float
+    relative_error: float
+
+
+def evaluate_controllers(controllers: dict, plant, signal: PatternSignal | None = None,
+                         drive=None) -> dict[str, Performance]:
+    """Table 5's counterpart: each controller through the drive model on the pattern.
+
+    Parameters
+    ----------
+    controllers : dict of str → control.TransferFunction
+        Discrete controllers (e.g. :func:`cdpr.paper_controllers`).
+    plant : control.TransferFunction or cdpr.Motor
+        Continuous position plant.
+    signal : PatternSignal, optional
+        Defaults to :func:`pattern_signal` at the controllers' dt.
+    drive : cdpr.DriveParams, optional
+        Defaults to ``DriveParams(dt)``: 100 % PWM saturation, 4480 ppr encoder.
+    """
+    from .drive import DriveParams, simulate_drive
+
+    dt = float(next(iter(controllers.values())).dt)
+    signal = pattern_signal(dt) if signal is None else signal
+    drive = DriveParams(dt=dt) if drive is None else drive
+    out = {}
+    for name, c in controllers.items():
+        res = simulate_drive(c, plant, signal.t, signal.r, drive)
+        out[name] = Performance(itae(res.t, res.y, res.reference), relative_error(res.y, res.reference))
+    return out
+
+
+def ranking(performance: dict[str, Performance], metric: str = "itae") -> list[str]:
+    """Controller names from best (smallest ``metric``) to worst; metric 'itae' or 'relative_error'."""
+    if metric not in ("itae", "relative_error"):
+        raise ValueError(f"metric must be 'itae' or 'relative_error', got {metric!r}")
+    return sorted(performance, key=lambda k: getattr(performance[k], metric))
+
+
+class Table:
+    """A small table that renders as markdown in notebooks (numbers to ``digits`` significant figures).
+
+    Parameters
+    ----------
+    columns : sequence of str
+        Column headings (put units in them).
+    rows : sequence of sequences
+        Cells; floats are formatted, anything else is shown with ``str``.
+    """
+
+    def __init__(self, columns, rows, digits: int = 4):
+        self.columns = tuple(columns)
+        self.rows = [tuple(r) for r in rows]
+        if any(len(r) != len(self.columns) for r in self.rows):
+            raise ValueError("every row must have one cell per column")
+        self.digits = digits
+
+    def _cell(self, v) -> str:
+        if isinstance(v, float | np.floating):
+            return f"{v:.{self.digits}g}"
+        return str(v)
+
+    def _repr_markdown_(self) -> str:
+        lines = ["| " + " | ".join(self.columns) + " |", "|" + "---|" * len(self.columns)]
+        lines += ["| " + " | ".join(self._cell(v) for v in r) + " |" for r in self.rows]
+        return "\n".join(lines)
+
+    def __str__(self) -> str:
+        return self._repr_markdown_()

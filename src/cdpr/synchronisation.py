@@ -1,3 +1,167 @@
-"""Placeholder: filled by the chapter that owns it."""
+"""Two motors, one PD: how far apart in time do they move? (paper §3.3.4, Fig. 15)
 
-__all__: list[str] = []
+The paper runs its PD on both drives and reports the largest time mismatch
+on steps, 0.2 s. Two real motors differ; the paper does not say by how much,
+so we *assume* a spread (:func:`motor_pair`): the second motor has a 10 %
+lower gain, a 10 % faster pole and twice the dead band of the first
+(0.3 % and 0.6 % PWM).
+
+Time mismatch (our definition)
+------------------------------
+For a step from ``a`` to ``b`` at ``t0``, let ``t_i(f)`` be the first time
+motor ``i`` crosses ``a + f (b - a)``. The mismatch is
+``max_f |t_1(f) - t_2(f)|`` over ``f = 0.1, 0.2, ..., 0.9``: the largest
+gap between the two reaching the same fraction of the step.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .drive import DriveParams, Motor, paper_motor, simulate_drive
+from .evaluation import PatternSignal, pattern_signal
+
+__all__ = [
+    "FRACTIONS",
+    "SyncResult",
+    "motor_pair",
+    "crossing_times",
+    "step_time_mismatch",
+    "synchronisation_study",
+]
+
+FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
+"""Fractions of a step at which the two motors' crossing times are compared."""
+
+
+def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands=(0.3, 0.6)):
+    """The two drives of the experiment: the paper's motor and a second one off by the given ratios.
+
+    Parameters
+    ----------
+    gain_ratio, pole_ratio : float
+        Second motor's velocity gain and pole over the paper's (eq. 11), > 0.
+    dead_bands : (float, float)
+        Dead band of each drive, PWM %, ≥ 0.
+
+    Returns
+    -------
+    motors : (Motor, Motor)
+    drives : (DriveParams, DriveParams)
+        dt 0.01 s, 100 % saturation, 4480 ppr, the given dead bands.
+    """
+    for name, v in (("gain_ratio", gain_ratio), ("pole_ratio", pole_ratio)):
+        if not (math.isfinite(v) and v > 0):
+            raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
+    m1 = paper_motor()
+    m2 = Motor(m1.gain * gain_ratio, m1.pole * pole_ratio)
+    drives = tuple(DriveParams(dead_band=float(d)) for d in dead_bands)
+    return (m1, m2), drives
+
+
+def crossing_times(t, y, levels, start: float = 0.0, rising: bool = True) -> np.ndarray:
+    """First time after ``start`` at which ``y`` reaches each of ``levels`` (linear interpolation), s.
+
+    ``inf`` for a level never reached. ``rising=False`` looks for
+    downward crossings.
+    """
+    t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
+    if t.shape != y.shape or t.ndim != 1:
+        raise ValueError(f"t and y must be 1-D of the same shape, got {t.shape} and {y.shape}")
+    sign = 1.0 if rising else -1.0
+    m = t >= start
+    tt, yy = t[m], sign * y[m]
+    out = []
+    for lev in np.atleast_1d(np.asarray(levels, dtype=float)) * sign:
+        above = np.nonzero(yy >= lev)[0]
+        if above.size == 0:
+            out.append(math.inf)
+        elif above[0] == 0:
+            out.append(float(tt[0]))
+        else:
+            k = above[0]
+            out.append(float(tt[k - 1] + (lev - yy[k - 1]) / (yy[k] - yy[k - 1]) * (tt[k] - tt[k - 1])))
+    return np.asarray(out)
+
+
+def step_time_mismatch(t, y1, y2, t_step: float, before: float, after: float, fractions=FRACTIONS) -> float:
+    """Largest gap, s, between two responses reaching the same fractions of a step (module docstring).
+
+    ``inf`` if one of them never reaches a fraction the other reaches.
+    """
+    if after == before:
+        raise ValueError("after must differ from before (a step needs a height)")
+    levels = before + np.asarray(fractions, dtype=float) * (after - before)
+    rising = after > before
+    c1 = crossing_times(t, y1, levels, t_step, rising)
+    c2 = crossing_times(t, y2, levels, t_step, rising)
+    both = np.isfinite(c1) & np.isfinite(c2)
+    if np.any(np.isfinite(c1) != np.isfinite(c2)):
+        return math.inf
+    return float(np.max(np.abs(c1[both] - c2[both]))) if np.any(both) else math.inf
+
+
+@dataclass(frozen=True)
+class SyncResult:
+    """Both motors on a step and on the pattern.
+
+    Attributes
+    ----------
+    step_t, step_reference, step_y1, step_y2 : ndarray
+        The step experiment: s, rpm·s, rpm·s, rpm·s.
+    step_gap : float
+        Time mismatch on that step, s.
+    pattern : PatternSignal
+        The pattern used.
+    pattern_y1, pattern_y2 : ndarray
+        Both positions on the pattern, rpm·s.
+    pattern_step_gaps : tuple of float
+        Time mismatch on each step of the pattern, s.
+    max_position_gap : float
+        Largest ``|y1 - y2|`` over the pattern, rpm·s.
+    """
+
+    step_t: np.ndarray
+    step_reference: np.ndarray
+    step_y1: np.ndarray
+    step_y2: np.ndarray
+    step_gap: float
+    pattern: PatternSignal
+    pattern_y1: np.ndarray
+    pattern_y2: np.ndarray
+    pattern_step_gaps: tuple
+    max_position_gap: float
+
+
+def synchronisation_study(controller=None, motors=None, drives=None, amplitude: float = 30.0,
+                          step_duration: float = 5.0) -> SyncResult:
+    """Run the same controller on two drives for a step and for the pattern.
+
+    Parameters
+    ----------
+    controller : control.TransferFunction, optional
+        Discrete controller; defaults to Table 4's PD (backward Euler, 0.01 s).
+    motors, drives : pairs, optional
+        Defaults from :func:`motor_pair`.
+    amplitude : float
+        Step height and pattern amplitude, rpm·s, > 0.
+    step_duration : float
+        Length of the step experiment, s (the step is at 0.5 s).
+    """
+    from .controllers import paper_controllers
+
+    controller = paper_controllers()["PD"] if controller is None else controller
+    if motors is None or drives is None:
+        motors, drives = motor_pair()
+    dt = drives[0].dt
+    t = np.arange(int(round(step_duration / dt)) + 1) * dt
+    r = np.where(t >= 0.5 - 1e-9, amplitude, 0.0)
+    ys = [simulate_drive(controller, m, t, r, d).y for m, d in zip(motors, drives, strict=True)]
+    gap = step_time_mismatch(t, ys[0], ys[1], 0.5, 0.0, amplitude)
+    pat = pattern_signal(dt, amplitude)
+    ps = [simulate_drive(controller, m, pat.t, pat.r, d).y for m, d in zip(motors, drives, strict=True)]
+    gaps = tuple(step_time_mismatch(pat.t, ps[0], ps[1], t0, a, b) for t0, a, b, _ in pat.step_times())
+    return SyncResult(t, r, ys[0], ys[1], gap, pat, ps[0], ps[1], gaps, float(np.max(np.abs(ps[0] - ps[1]))))

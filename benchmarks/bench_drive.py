@@ -1,0 +1,28 @@
+"""30 s of closed loop at 100 Hz through the drive model, per controller (target <= 50 ms).
+
+Run: python benchmarks/bench_drive.py ; prints the median of 15 runs.
+"""
+
+import statistics
+import time
+
+import cdpr
+
+
+def main(repeats: int = 15) -> dict[str, float]:
+    plant = cdpr.paper_plant()
+    sig = cdpr.pattern_signal(0.01)
+    out = {}
+    for name, c in cdpr.paper_controllers().items():
+        times = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            cdpr.simulate_drive(c, plant, sig.t, sig.r, cdpr.DriveParams(dead_band=0.3, anti_windup=True))
+            times.append(time.perf_counter() - t0)
+        out[name] = statistics.median(times)
+        print(f"{name:4s} {sig.t.size} samples: median {1e3 * out[name]:.1f} ms (target <= 50 ms)")
+    return out
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,96 @@
+"""Figures of §3.3.2-3.3.5: loop steps, derivative-filter discretisations, pattern, synchronisation, quintics."""
+
+from __future__ import annotations
+
+import control as ct
+import matplotlib.pyplot as plt
+import numpy as np
+
+from ._common import new_axes
+
+__all__ = ["plot_loop_steps", "plot_filter_methods", "plot_pattern_tracking", "plot_synchronisation",
+           "plot_quintic"]
+
+
+def plot_loop_steps(controllers: dict, plant, horizon: float = 10.0, ax=None):
+    """Unit-step responses of the sampled loops ``controllers[name]`` with ``plant``; position (rpm·s) vs s."""
+    from ..controllers import closed_loop
+
+    ax = new_axes(ax)
+    for name, c in controllers.items():
+        t = np.arange(0.0, horizon, float(c.dt))
+        ax.plot(t, ct.step_response(closed_loop(c, plant), T=t).outputs, label=name)
+    ax.axhspan(0.98, 1.02, color="0.9", label="±2 % band")
+    ax.set(xlabel="time t (s)", ylabel="position y (rpm·s per rpm·s of step)")
+    ax.legend()
+    return ax
+
+
+def plot_filter_methods(gains, plant, dt: float = 0.01, horizon: float = 0.3):
+    """Controller output after a unit step of the reference for each discretisation of ``gains``.
+
+    Returns a figure with the command u (PWM % per rpm·s) for the stable
+    forms and, beside, the position of the forward-Euler loop (unstable when N dt > 2).
+    """
+    from ..controllers import PID_METHODS, closed_loop, pid_tf
+
+    fig, (ax_u, ax_y) = plt.subplots(1, 2, figsize=(9.6, 3.8), layout="constrained")
+    t = np.arange(0.0, horizon, dt)
+    for m in PID_METHODS:
+        c = pid_tf(gains, dt, m, allow_unstable=True)
+        loop = closed_loop(c, plant)
+        u_loop = ct.feedback(c, ct.c2d(plant, dt, method="zoh"))
+        if m == "forward_euler":
+            ax_y.semilogy(t, np.abs(ct.step_response(loop, T=t).outputs), "C3.-", label=m)
+            continue
+        ax_u.step(t, ct.step_response(u_loop, T=t).outputs, where="post", label=m)
+    ax_u.set(xlabel="time t (s)", ylabel="command u (PWM % per rpm·s of step)",
+             title="stable discretisations")
+    ax_u.legend()
+    ax_y.set(xlabel="time t (s)", ylabel="|position y| (rpm·s per rpm·s of step)",
+             title=f"forward Euler, N·dt = {gains.N * dt:.2f}")
+    ax_y.legend()
+    return fig
+
+
+def plot_pattern_tracking(signal, results: dict, ax=None):
+    """The pattern reference (counterpart of Fig. 14) and each controller's simulated position, rpm·s vs s."""
+    ax = new_axes(ax, figsize=(8.0, 4.0))
+    ax.plot(signal.t, signal.r, "k", lw=2.5, alpha=0.35, label="reference (pattern)")
+    for name, res in results.items():
+        ax.plot(res.t, res.y, lw=1.2, label=name)
+    for kind, t0, _ in signal.segments:
+        ax.axvline(t0, color="0.8", lw=0.8)
+        ax.text(t0 + 0.2, 1.12 * signal.amplitude, kind, fontsize=8)
+    ax.set(xlabel="time t (s)", ylabel="position (rpm·s = 1/60 rev)", ylim=(-1.3 * signal.amplitude,
+                                                                          1.3 * signal.amplitude))
+    ax.legend(loc="lower left", fontsize=8)
+    return ax
+
+
+def plot_synchronisation(sync, ax=None):
+    """Both motors' positions on the step experiment, with the mismatch (counterpart of Fig. 15)."""
+    ax = new_axes(ax)
+    ax.plot(sync.step_t, sync.step_reference, "k--", lw=1, label="reference")
+    ax.plot(sync.step_t, sync.step_y1, label="motor 1")
+    ax.plot(sync.step_t, sync.step_y2, label="motor 2")
+    ax.set(xlabel="time t (s)", ylabel="position (rpm·s = 1/60 rev)",
+           title=f"largest time mismatch {sync.step_gap:.2f} s")
+    ax.legend()
+    return ax
+
+
+def plot_quintic(dq: float = 1.0, duration: float = 1.0, n: int = 201):
+    """Position, velocity and acceleration of a rest-to-rest quintic (counterpart of Fig. 16)."""
+    from ..trajectory import quintic
+
+    t = np.linspace(0.0, duration, n)
+    pos, vel, acc = quintic(0.0, dq, duration, t)
+    fig, axs = plt.subplots(3, 1, figsize=(6.4, 6.0), sharex=True, layout="constrained")
+    for ax, v, lab in zip(axs, (pos, vel, acc), ("position q (rad)", "velocity q̇ (rad/s)",
+                                                  "acceleration q̈ (rad/s²)"), strict=True):
+        ax.plot(t, v)
+        ax.set_ylabel(lab)
+        ax.grid(alpha=0.3)
+    axs[-1].set_xlabel("time t (s)")
+    return fig

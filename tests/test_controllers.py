@@ -1,0 +1,109 @@
+"""Table 4's controllers, their discretisations, loop figures and the tuner."""
+
+import math
+
+import numpy as np
+import pytest
+
+import cdpr
+from cdpr.controllers import paper_comparisons
+
+PLANT = cdpr.paper_plant()
+
+
+@pytest.mark.parametrize("method", ["backward_euler", "tustin", "matched"])
+def test_paper_loops_are_stable_and_settle_as_reported(method):
+    for name, c in cdpr.paper_controllers(method=method).items():
+        m = cdpr.loop_metrics(c, PLANT)
+        assert m.stable and np.all(np.abs(m.poles) < 1), name
+        # the same number the notebook shows: our own settling_time on the same step
+        t = np.arange(0, 60, 0.01)
+        y = cdpr.simulate_linear(c, PLANT, t, np.ones_like(t))
+        assert abs(cdpr.settling_time(t, y) - m.settling_time) <= 0.011, name
+
+
+def test_backward_euler_reproduces_critically_damped_1p5_s():
+    m = {k: cdpr.loop_metrics(c, PLANT) for k, c in cdpr.paper_controllers().items()}
+    for name in ("PID", "PD"):
+        assert m[name].settling_time == pytest.approx(1.5, abs=0.03)
+        assert m[name].damping == pytest.approx(1.0, abs=1e-6)
+        assert m[name].overshoot < 1.0
+    assert m["PI"].damping == pytest.approx(1.0, abs=1e-6)
+
+
+def test_forward_euler_unstable_for_paper_N():
+    with pytest.raises(ValueError, match="N\\*dt"):
+        cdpr.paper_controllers(method="forward_euler")
+    g = cdpr.paper_gains()["PD"]
+    c = cdpr.pid_tf(g, 0.01, "forward_euler", allow_unstable=True)
+    assert np.max(np.abs(c.poles())) > 1
+    assert cdpr.filter_pole(g.N, 0.01, "forward_euler") == pytest.approx(1 - g.N * 0.01)
+    assert cdpr.pid_tf(g, 0.001, "forward_euler") is not None  # N dt < 2 is fine
+
+
+def test_pid_tf_low_frequency_matches_continuous():
+    g = cdpr.PIDGains(P=0.3, I=0.1, D=0.15, N=300.0)
+    for m in cdpr.PID_METHODS:
+        c = cdpr.pid_tf(g, 0.001, m)
+        w = 0.5
+        z = np.exp(1j * w * 0.001)
+        s = 1j * w
+        cont = g.P + g.I / s + g.D * g.N / (1 + g.N / s)
+        assert c(z) == pytest.approx(cont, rel=2e-2)
+
+
+@pytest.mark.parametrize("kwargs,name", [
+    (dict(P=-1.0), "P"), (dict(P=1.0, I=-0.1), "I"), (dict(P=1.0, D=-0.1, N=10.0), "D"),
+    (dict(P=1.0, D=0.1), "N"), (dict(P=1.0, D=0.1, N=-5.0), "N")])
+def test_bad_gains_name_the_parameter(kwargs, name):
+    with pytest.raises(ValueError, match=f"^{name} must"):
+        cdpr.PIDGains(**kwargs)
+
+
+@pytest.mark.parametrize("dt", [0.0, -0.01, math.nan])
+def test_bad_dt(dt):
+    with pytest.raises(ValueError, match="dt must"):
+        cdpr.paper_controllers(dt=dt)
+    with pytest.raises(ValueError, match="dt must"):
+        cdpr.tune_controller(PLANT, dt, "PD", 1.5)
+
+
+def test_bad_method():
+    with pytest.raises(ValueError, match="method must"):
+        cdpr.paper_controllers(method="euler")
+
+
+@pytest.mark.parametrize("structure,target", [("PD", 1.5), ("PID", 1.5), ("PI", 8.0)])
+def test_tuner_meets_target_critically_damped(structure, target):
+    res = cdpr.tune_controller(PLANT, 0.01, structure, target)
+    assert abs(res.metrics.settling_time / target - 1) <= 0.05
+    assert res.metrics.damping >= 0.99
+    assert res.gains.structure == structure
+
+
+def test_tuner_refuses_unreachable_pi():
+    with pytest.raises(ValueError, match="settling_time_target"):
+        cdpr.tune_controller(PLANT, 0.01, "PI", 4.0)
+
+
+def test_tuner_bad_structure_and_target():
+    with pytest.raises(ValueError, match="structure"):
+        cdpr.tune_controller(PLANT, 0.01, "PIDD", 1.5)
+    with pytest.raises(ValueError, match="settling_time_target"):
+        cdpr.tune_controller(PLANT, 0.01, "PD", 0.01)
+
+
+def test_settling_factor_and_settling_time():
+    x = cdpr.critically_damped_settling_factor()
+    assert (1 + x) * math.exp(-x) == pytest.approx(0.02)
+    t = np.linspace(0, 10, 10001)
+    y = 1 - np.exp(-t)
+    assert cdpr.settling_time(t, y) == pytest.approx(math.log(50), abs=2e-3)
+    assert cdpr.settling_time(t[:100], y[:100]) == math.inf
+
+
+def test_paper_comparisons_cover_the_chapter():
+    comps = paper_comparisons()
+    chapters = {c.chapter for c in comps}
+    assert chapters == {"3.3.2", "3.3.3", "3.3.4"}
+    assert all(math.isfinite(c.ours) for c in comps)

@@ -1,0 +1,34 @@
+"""Quintic rest-to-rest trajectories."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import cdpr
+
+
+@settings(max_examples=30, deadline=None)
+@given(q0=st.floats(-5, 5), dq=st.floats(-5, 5).filter(lambda v: abs(v) > 1e-3), T=st.floats(0.1, 10))
+def test_boundary_conditions_and_peaks(q0, dq, T):
+    pos, vel, acc = cdpr.quintic(q0, q0 + dq, T, np.array([0.0, T]))
+    assert pos[0] == pytest.approx(q0) and pos[1] == pytest.approx(q0 + dq)
+    assert np.all(vel == 0) and np.all(acc == 0)
+    v, a = cdpr.quintic_peaks(dq, T)
+    assert v == pytest.approx(1.875 * abs(dq) / T)
+    assert a == pytest.approx(10 * np.sqrt(3) / 3 * abs(dq) / T**2)
+    t = np.linspace(0, T, 2001)
+    _, vv, aa = cdpr.quintic(q0, q0 + dq, T, t)
+    assert np.max(np.abs(vv)) <= v * (1 + 1e-9) and np.max(np.abs(aa)) <= a * (1 + 1e-9)
+
+
+def test_velocity_is_derivative_of_position():
+    t = np.linspace(0, 2, 20001)
+    pos, vel, acc = cdpr.quintic(0.0, 1.0, 2.0, t)
+    assert np.allclose(np.gradient(pos, t)[1:-1], vel[1:-1], atol=1e-6)
+    assert np.allclose(np.gradient(vel, t)[1:-1], acc[1:-1], atol=1e-3)
+
+
+def test_bad_duration():
+    with pytest.raises(ValueError, match="duration"):
+        cdpr.quintic(0, 1, 0.0, [0.0])
