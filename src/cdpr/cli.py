@@ -1,0 +1,92 @@
+"""Command line: ``python -m cdpr size [--payload 2 --pulley-radius 0.03 ...] [--json]``.
+
+Prints the actuator sizing of :func:`cdpr.size_actuators` (paper §3.1) and its
+check against a motor's torque–speed line (default: the paper's Table 3
+motor). Bad arguments print one line to stderr and exit with code 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from dataclasses import fields
+
+from .sizing import RAD_S_PER_RPM, TIME_LAWS, MotorSpec, SizingInput, SizingResult, size_actuators
+
+__all__ = ["main", "build_parser", "format_result"]
+
+_UNITS = {"payload": "kg", "dimension_factor": "1", "min_tension_factor": "1", "move_time": "s"}
+
+
+class _OneLineParser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line and exit code 2."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``cdpr`` argument parser (sub-command ``size``)."""
+    parser = _OneLineParser(prog="cdpr", description="Models of the paper's parametric planar cable robot.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_OneLineParser)
+    size = sub.add_parser("size", help="size the actuators (paper §3.1, Tables 1-3)",
+                          description="Size the two motors; defaults are the paper's Table 1.")
+    defaults = SizingInput()
+    for f in fields(SizingInput):
+        unit = _UNITS.get(f.name, "m")
+        size.add_argument(f"--{f.name.replace('_', '-')}", type=float, default=getattr(defaults, f.name),
+                          metavar=unit.upper() if unit != "1" else "X",
+                          help=f"{f.name.replace('_', ' ')} ({unit}); default %(default)s")
+    motor = MotorSpec.from_paper()
+    size.add_argument("--time-law", choices=TIME_LAWS, default="constant", help="the move's time law")
+    size.add_argument("--stall-torque", type=float, default=motor.stall_torque,
+                      help="motor stall torque (N m); default Table 3's %(default)s")
+    size.add_argument("--free-speed-rpm", type=float, default=motor.free_speed / RAD_S_PER_RPM,
+                      help="motor free speed (rpm); default Table 3's %(default)s")
+    size.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    return parser
+
+
+def format_result(res: SizingResult, motor: MotorSpec) -> str:
+    """The result and the motor check as an aligned text table."""
+    chk = res.check_motor(motor)
+    rows = [
+        ("Minimum torque required", f"{res.torque:.6g}", "N m"),
+        ("Maximum velocity", f"{res.speed:.6g}", "rad/s"),
+        ("Maximum velocity", f"{res.speed_rpm:.6g}", "rpm"),
+        ("Power", f"{res.power:.6g}", "W"),
+        ("Power", f"{res.power_hp:.6g}", "HP"),
+        ("Frame (W x H)", f"{res.robot.frame_width:.6g} x {res.robot.frame_height:.6g}", "m"),
+        ("Torque peaks at", f"({res.peak_location[0]:.4g}, {res.peak_location[1]:.4g}), {res.peak_side}", "m"),
+        ("Lowest tension / required", f"{res.min_tension:.4g} / {res.min_tension_required:.4g}", "N"),
+        ("Motor line load", f"{chk.load:.4g} ({'OK' if chk.ok else 'OVER'})", "1"),
+        ("Motor torque margin", f"{100 * chk.torque_margin:+.2f}", "%"),
+        ("Motor speed margin", f"{100 * chk.speed_margin:+.2f}", "%"),
+    ]
+    width = max(len(r[0]) for r in rows)
+    vwidth = max(len(r[1]) for r in rows)
+    lines = [f"Actuator sizing ({res.time_law} time law)"]
+    lines += [f"  {q.ljust(width)}  {v.rjust(vwidth)}  {u}" for q, v, u in rows]
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line; returns the exit code (0, or 2 for bad arguments)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        inp = SizingInput(**{f.name: getattr(args, f.name) for f in fields(SizingInput)})
+        motor = MotorSpec(args.stall_torque, args.free_speed_rpm * RAD_S_PER_RPM, "command line")
+        res = size_actuators(inp, args.time_law)
+    except ValueError as err:
+        print(f"cdpr size: error: {err}", file=sys.stderr)
+        return 2
+    if args.json:
+        chk = res.check_motor(motor)
+        out = {**res.as_dict(), "motor_load": chk.load, "motor_ok": chk.ok,
+               "motor_torque_margin": chk.torque_margin, "motor_speed_margin": chk.speed_margin}
+        print(json.dumps(out, indent=2))
+    else:
+        print(format_result(res, motor))
+    return 0

@@ -1,0 +1,195 @@
+"""Figures for chapter 3.1: the sizing map, the move's speeds, static vs dynamic torque, the motor check."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.patches import Rectangle
+from matplotlib.ticker import MaxNLocator, NullFormatter, ScalarFormatter
+
+from ..sizing import MotorSpec, SizingInput, dynamic_sizing, move_profile, static_sizing_limit
+from ..statics import feasible_workspace
+from ._common import new_axes
+
+__all__ = ["SizingPlot", "sizing_figure", "plot_move_speeds", "plot_static_vs_dynamic", "plot_motor_check"]
+
+
+class SizingPlot:
+    """A two-panel sizing figure whose artists are updated in place (fast redraws).
+
+    Left: the frame and pulleys, the map of the larger per-side static
+    tension over the frame (blank where a side falls below ``f·m·g``), the
+    desired workspace, the move, and the effector and cables where the torque
+    peaks. Right: the motor's torque–speed line, the required corner point and
+    the (|speed|, |torque|) path of each drum along the move.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure, optional
+        Drawn on; a new pyplot figure when None.
+    grid : (int, int)
+        Tension-map points along x and y.
+    legend : bool
+        Draw the legends (text is most of a redraw's cost; the app explains
+        the colours in HTML instead).
+    """
+
+    def __init__(self, fig=None, grid: tuple[int, int] = (48, 24), legend: bool = True):
+        self.fig = fig if fig is not None else plt.figure(figsize=(9.0, 3.6), layout="constrained")
+        self.grid = grid
+        self.ax_frame, self.ax_motor = self.fig.subplots(1, 2, width_ratios=[2.0, 1.0])
+        ax = self.ax_frame
+        self.image = ax.imshow(np.zeros((2, 2)), origin="lower", extent=(0, 1, 0, 1), cmap="viridis",
+                               interpolation="nearest", aspect="equal")
+        cbar = self.fig.colorbar(self.image, ax=ax, label="larger side tension (N)", shrink=0.8)
+        cbar.locator = MaxNLocator(5)
+        (self.frame_line,) = ax.plot([], [], color="0.3", lw=1.5, label="frame and pulleys", marker="o",
+                                     markevery=[1, 2])
+        self.workspace = Rectangle((0, 0), 1, 1, fill=False, ec="white", ls="--", lw=1.5,
+                                   label="desired workspace")
+        ax.add_patch(self.workspace)
+        self.effector = Rectangle((0, 0), 0, 0, fc="tab:orange", ec="k", lw=0.8, label="effector at peak torque")
+        ax.add_patch(self.effector)
+        (self.cables,) = ax.plot([], [], color="tab:orange", lw=0.9)
+        (self.move_line,) = ax.plot([], [], color="tab:red", lw=2.0, marker="o", markevery=[0],
+                                    label="move (dot: start)")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        if legend:
+            ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.32), fontsize="x-small", ncols=2,
+                      facecolor="0.8")
+        am = self.ax_motor
+        (self.motor_line,) = am.plot([], [], color="k", label="motor line")
+        (self.path_left,) = am.plot([], [], color="tab:blue", label="left drum on the move")
+        (self.path_right,) = am.plot([], [], color="tab:green", ls="--", label="right drum on the move")
+        (self.corner,) = am.plot([], [], "rs", label="peak torque & peak speed")
+        am.set_xlabel("drum speed (rad/s)")
+        am.set_ylabel("drum torque (N m)")
+        if legend:
+            am.legend(loc="upper right", fontsize="x-small")
+        for a in (ax, am):
+            a.xaxis.set_major_locator(MaxNLocator(5))
+            a.yaxis.set_major_locator(MaxNLocator(5))
+
+    def update(self, result, motor: MotorSpec | None = None, profile=None) -> SizingPlot:
+        """Redraw for a :class:`cdpr.SizingResult`, a motor and a :class:`cdpr.MoveProfile`."""
+        inp, rob = result.input, result.robot
+        W, H, w, h = rob.frame_width, rob.frame_height, rob.effector_width, rob.effector_height
+        ws = feasible_workspace(rob, inp.payload, t_min=result.min_tension_required, n=self.grid)
+        tmax = np.where(ws.mask, np.maximum(ws.t_left, ws.t_right), np.nan)
+        dx, dy = ws.x[0, 1] - ws.x[0, 0], ws.y[1, 0] - ws.y[0, 0]
+        self.image.set_data(np.ma.masked_invalid(tmax))
+        self.image.set_extent((ws.x[0, 0] - dx / 2, ws.x[0, -1] + dx / 2, ws.y[0, 0] - dy / 2,
+                               ws.y[-1, 0] + dy / 2))
+        self.image.set_clim(0.0, 1.5 * result.peak_tension)
+        self.frame_line.set_data([0, 0, W, W], [0, H, H, 0])
+        x0, x1, y0, y1 = inp.bounds(rob)
+        self.workspace.set_bounds(x0, y0, x1 - x0, y1 - y0)
+        px, py = result.peak_location
+        self.effector.set_bounds(px - w / 2, py - h / 2, w, h)
+        self.cables.set_data([0, px - w / 2, np.nan, W, px + w / 2], [H, py + h / 2, np.nan, H, py + h / 2])
+        p0, p1 = inp.move(rob)
+        self.move_line.set_data([p0[0], p1[0]], [p0[1], p1[1]])
+        self.ax_frame.set_xlim(-0.03 * W, 1.03 * W)
+        self.ax_frame.set_ylim(-0.05 * H - h, 1.08 * H)
+        self.ax_frame.set_title(f"frame {W:.3g} m × {H:.3g} m, payload {inp.payload:.3g} kg", fontsize="small")
+        self._update_motor(result, motor, profile)
+        return self
+
+    def _update_motor(self, result, motor, profile):
+        tau_hi, om_hi = result.torque, result.speed
+        if motor is not None:
+            self.motor_line.set_data([0, motor.free_speed], [motor.stall_torque, 0])
+            tau_hi, om_hi = max(tau_hi, motor.stall_torque), max(om_hi, motor.free_speed)
+        if profile is not None:
+            self.path_left.set_data(np.abs(profile.speed[:, 0]), np.abs(profile.torque[:, 0]))
+            self.path_right.set_data(np.abs(profile.speed[:, 1]), np.abs(profile.torque[:, 1]))
+            tau_hi = max(tau_hi, float(np.abs(profile.torque).max()))
+            om_hi = max(om_hi, float(np.abs(profile.speed).max()))
+        self.corner.set_data([result.speed], [result.torque])
+        self.ax_motor.set_xlim(0, 1.05 * om_hi)
+        self.ax_motor.set_ylim(0, 1.15 * tau_hi)
+        self.ax_motor.set_title(f"{result.time_law} time law", fontsize="small")
+
+
+def sizing_figure(result, motor: MotorSpec | None = None, profile=None, grid=(96, 48)):
+    """A new :class:`SizingPlot` figure for ``result``; returns the figure."""
+    return SizingPlot(grid=grid).update(result, motor, profile).fig
+
+
+def plot_move_speeds(inp: SizingInput | None = None, ax=None):
+    """Drum speeds along the move under the constant and the fifth-order time law."""
+    ax = new_axes(ax)
+    for law, ls in (("constant", "-"), ("quintic", "--")):
+        prof = move_profile(inp, law)
+        for i, (side, colour) in enumerate((("left", "tab:blue"), ("right", "tab:green"))):
+            ax.plot(prof.t, prof.speed[:, i], ls=ls, color=colour, label=f"{side} drum, {law} law")
+    ax.axhline(0, color="0.6", lw=0.6)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("drum speed (rad/s), + pays out")
+    ax.legend(fontsize="small")
+    return ax
+
+
+def plot_static_vs_dynamic(moves: dict[str, SizingInput], move_times, rotor_inertia: float = 0.0, ax=None):
+    """Peak dynamic torque of fifth-order moves against move time, with the static sizing.
+
+    Parameters
+    ----------
+    moves : dict
+        Label → :class:`cdpr.SizingInput` (its move and workspace).
+    move_times : array_like
+        Move durations (s).
+    rotor_inertia : float
+        Per-drum inertia (kg·m²).
+    """
+    ax = new_axes(ax)
+    times = np.asarray(move_times, dtype=float)
+    static = None
+    for label, inp in moves.items():
+        sizings = [dynamic_sizing(inp, tm, rotor_inertia) for tm in times]
+        dyn = np.array([s.dynamic_torque for s in sizings])
+        line = ax.plot(times, dyn, label=f"{label}: dynamic peak")[0]
+        ax.plot(times, [s.move_static_torque for s in sizings], ls=":", color=line.get_color(),
+                label=f"{label}: static peak on the move")
+        t_ok = static_sizing_limit(inp, rotor_inertia)
+        ax.axvline(t_ok, color=line.get_color(), lw=0.8, ls="-.")
+        static = sizings[0].static_torque
+    ax.axhline(static, color="k", lw=1.2, label="static sizing (whole workspace)")
+    ax.set_xscale("log")
+    ticks = [t for t in (0.1, 0.2, 0.3, 0.5, 1, 2, 3, 5, 10, 20, 50) if times.min() <= t <= times.max()]
+    ax.set_xticks(ticks)
+    ax.xaxis.set_major_formatter(ScalarFormatter())
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.set_xlabel("move time (s)  (dash-dot: shortest time the static sizing covers)")
+    ax.set_ylabel("peak drum torque (N m)")
+    ax.legend(fontsize="x-small")
+    return ax
+
+
+def plot_motor_check(motor: MotorSpec, points: dict, paths: dict | None = None, ax=None):
+    """A motor's torque–speed line with required operating points and move paths.
+
+    Parameters
+    ----------
+    motor : MotorSpec
+    points : dict
+        Label → (torque N·m, speed rad/s).
+    paths : dict, optional
+        Label → :class:`cdpr.MoveProfile`; both drums' (|speed|, |torque|) drawn.
+    """
+    ax = new_axes(ax)
+    ax.plot([0, motor.free_speed], [motor.stall_torque, 0], color="k", label=motor.name or "motor line")
+    ax.fill_between([0, motor.free_speed], [motor.stall_torque, 0], color="0.9")
+    for label, prof in (paths or {}).items():
+        gap = np.full((1, 2), np.nan)  # lifts the pen between the two drums' paths
+        ax.plot(np.abs(np.vstack([prof.speed, gap])).ravel(order="F"),
+                np.abs(np.vstack([prof.torque, gap])).ravel(order="F"), lw=1, label=f"{label} (both drums)")
+    for (label, (tau, om)), marker in zip(points.items(), "sD^v", strict=False):
+        ax.plot([om], [tau], marker, ms=7, label=label)
+    ax.set_xlim(0, 1.05 * motor.free_speed)
+    ax.set_ylim(0, 1.15 * motor.stall_torque)
+    ax.set_xlabel("drum speed (rad/s)")
+    ax.set_ylabel("drum torque (N m)")
+    ax.legend(fontsize="x-small")
+    return ax

@@ -1,0 +1,76 @@
+"""``python -m cdpr size``: the same numbers as the API, one-line errors with exit code 2."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+import cdpr
+from cdpr.cli import main
+
+
+def _json(capsys, *args):
+    assert main(["size", *args, "--json"]) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+def test_table1_defaults_match_the_api(capsys):
+    out = _json(capsys)
+    res = cdpr.size_actuators()
+    assert out["torque_Nm"] == res.torque
+    assert out["speed_rad_s"] == res.speed
+    assert out["speed_rpm"] == res.speed_rpm
+    assert out["power_W"] == res.power
+    assert out["power_hp"] == res.power_hp
+    assert out["motor_ok"] is res.check_motor(cdpr.MotorSpec.from_paper()).ok
+
+
+def test_options_reach_the_model(capsys):
+    out = _json(capsys, "--payload", "2", "--pulley-radius", "0.03", "--time-law", "quintic")
+    res = cdpr.size_actuators(cdpr.SizingInput(payload=2.0, pulley_radius=0.03), "quintic")
+    assert out["torque_Nm"] == res.torque and out["speed_rad_s"] == res.speed
+
+
+def test_motor_options(capsys):
+    out = _json(capsys, "--stall-torque", "10", "--free-speed-rpm", "300")
+    chk = cdpr.size_actuators().check_motor(cdpr.MotorSpec(10.0, 300 * cdpr.RAD_S_PER_RPM))
+    assert out["motor_load"] == pytest.approx(chk.load) and out["motor_ok"]
+
+
+def test_table_output(capsys):
+    assert main(["size"]) == 0
+    text = capsys.readouterr().out
+    res = cdpr.size_actuators()
+    assert f"{res.torque:.6g}" in text and f"{res.speed_rpm:.6g}" in text and f"{res.power_hp:.6g}" in text
+    assert "Minimum torque required" in text
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["size", "--payload", "-1"], "payload"),
+    (["size", "--payload", "abc"], "--payload"),
+    (["size", "--min-tension-factor", "0.5"], "min_tension_factor"),
+    (["size", "--x-final", "2"], "x_final"),
+    (["size", "--time-law", "cubic"], "--time-law"),
+    (["size", "--stall-torque", "0"], "stall_torque"),
+    (["size", "--no-such-option"], "unrecognized"),
+    ([], "command"),
+])
+def test_bad_arguments_one_line_exit_2(capsys, args, needle):
+    with pytest.raises(SystemExit) as exc:
+        code = main(args)
+        raise SystemExit(code)
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and needle in err
+
+
+def test_python_dash_m_entry_point():
+    ok = subprocess.run([sys.executable, "-m", "cdpr", "size", "--json"], capture_output=True, text=True,
+                        timeout=60)
+    assert ok.returncode == 0 and json.loads(ok.stdout)["torque_Nm"] == cdpr.size_actuators().torque
+    bad = subprocess.run([sys.executable, "-m", "cdpr", "size", "--payload", "0"], capture_output=True,
+                         text=True, timeout=60)
+    assert bad.returncode == 2 and bad.stdout == "" and len(bad.stderr.splitlines()) == 1

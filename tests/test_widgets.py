@@ -1,0 +1,74 @@
+"""The ipywidgets sizing app: live numbers equal the API's; infeasible inputs give a message."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import fields
+
+import pytest
+
+import cdpr
+from cdpr.widgets import SizingApp, sizing_app
+
+
+@pytest.fixture(scope="module")
+def app():
+    return sizing_app()
+
+
+def _shown(app, css):
+    m = re.search(rf"class='{css}' data-value='([^']+)'>([^<]+)<", app.output.value)
+    assert m, f"{css} not in the output"
+    return float(m.group(1)), float(m.group(2))
+
+
+def test_a_control_for_every_table1_input(app):
+    assert isinstance(app, SizingApp)
+    assert set(app.controls) == {f.name for f in fields(cdpr.SizingInput)}
+    for name, w in app.controls.items():
+        assert w.value == pytest.approx(getattr(cdpr.SizingInput(), name))
+        assert f"cdpr-{name.replace('_', '-')}" in w._dom_classes
+
+
+def test_table1_numbers_equal_the_api(app):
+    res = cdpr.size_actuators()
+    for css, value in (("cdpr-torque", res.torque), ("cdpr-speed", res.speed),
+                       ("cdpr-speed-rpm", res.speed_rpm), ("cdpr-power", res.power),
+                       ("cdpr-power-hp", res.power_hp)):
+        exact, text = _shown(app, css)
+        assert exact == value
+        assert text == pytest.approx(value, rel=1e-5)
+    load, _ = _shown(app, "cdpr-motor-load")
+    assert load == res.check_motor(cdpr.MotorSpec.from_paper()).load
+    assert app.image.value[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_changing_payload_time_law_and_motor_updates(app):
+    app.controls["payload"].value = 2.0
+    app.time_law.value = "quintic"
+    app.stall_torque.value = 5.0
+    inp = cdpr.SizingInput(payload=2.0)
+    res = cdpr.size_actuators(inp, "quintic")
+    assert _shown(app, "cdpr-torque")[0] == res.torque
+    assert _shown(app, "cdpr-speed")[0] == res.speed
+    motor = cdpr.MotorSpec(5.0, app.free_speed_rpm.value * cdpr.RAD_S_PER_RPM)
+    assert _shown(app, "cdpr-motor-load")[0] == pytest.approx(res.check_motor(motor).load)
+    app.rotor_inertia.value = 0.01
+    prof = cdpr.move_profile(inp, "quintic", 0.01, n=161)
+    assert _shown(app, "cdpr-dynamic-torque")[0] == pytest.approx(abs(prof.torque).max())
+
+
+@pytest.mark.parametrize("name,value,needle", [
+    ("min_tension_factor", 0.6, "min_tension_factor"),
+    ("x_final", 2.5, "x_final"),
+    ("dimension_factor", 1.05, "dimension_factor"),
+])
+def test_infeasible_input_shows_a_message_then_recovers(name, value, needle):
+    app = sizing_app()
+    good = app.output.value
+    app.controls[name].value = value
+    assert app.result is None and needle in app.error
+    assert "cdpr-error" in app.output.value and needle in app.output.value
+    assert "Traceback" not in app.output.value
+    app.controls[name].value = getattr(cdpr.SizingInput(), name)
+    assert app.result is not None and app.output.value == good
