@@ -10,7 +10,9 @@ from __future__ import annotations
 import importlib
 
 from .controllers import *  # noqa: F403
+from .design import *  # noqa: F403
 from .drive import *  # noqa: F403
+from .elasticity import *  # noqa: F403
 from .evaluation import *  # noqa: F403
 from .identification import *  # noqa: F403
 from .kinematics import *  # noqa: F403

@@ -1,0 +1,48 @@
+"""Time one simulated Cartesian move (chapter 4): the target is <= 100 ms for a 2 s move.
+
+Run: ``python benchmarks/bench_simulation.py``; prints the median of repeated runs.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+
+import cdpr
+from cdpr import simulation as sim
+
+TARGET_S = 0.100
+
+
+def median_time(fn, repeat: int = 21) -> float:
+    """Median wall time of ``fn()`` over ``repeat`` runs (s), after one warm-up."""
+    fn()
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def main() -> None:
+    robot = cdpr.table1_robot()
+    move = sim.paper_moves(robot)["horizontal"]
+    cases = {
+        "2 s move, full drive, 3 s settling (501 samples)":
+            lambda: sim.simulate_move(robot, move.start, move.end, 2.0),
+        "2 s move, full drive, no settling (201 samples)":
+            lambda: sim.simulate_move(robot, move.start, move.end, 2.0, settle=0.0),
+        "2 s move, 0.2 s mismatch, 3 s settling":
+            lambda: sim.simulate_move(robot, move.start, move.end, 2.0, mismatch=0.2),
+        "2 s move, ideal motors":
+            lambda: sim.simulate_move(robot, move.start, move.end, 2.0, ideal=True),
+    }
+    for label, fn in cases.items():
+        t = median_time(fn)
+        print(f"{label:55s} median {1e3 * t:7.2f} ms  ({'ok' if t <= TARGET_S else 'SLOW'}, target "
+              f"{1e3 * TARGET_S:.0f} ms)")
+
+
+if __name__ == "__main__":
+    main()

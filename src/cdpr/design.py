@@ -1,0 +1,307 @@
+"""The design study of the paper's conclusions (§5), and the book's summary of comparisons.
+
+The paper's §5 asks how the dimension factor ``k`` (frame / desired
+workspace) and the minimum-tension factor ``f`` should be chosen. With the
+sizing of :func:`cdpr.size_actuators`:
+
+- the required torque (largest static tension over the desired workspace
+  times the drum radius) depends on ``k`` and scales with the payload, but
+  not on ``f``: ``f`` is a constraint, not a load;
+- the feasible share of the desired workspace (points where both sides keep
+  at least ``f·m·g``) depends on ``k`` and ``f`` but not on the payload,
+  since every tension scales with ``m``.
+
+The torque falls monotonically as the frame grows (the cables steepen
+towards ``m g / 2`` per side), so minimising the torque alone has no
+interior optimum: over ``k ∈ [k_f, k_max]`` it is the largest frame allowed
+(:func:`torque_minimising_dimension_factor` shows it numerically). The
+design question that has an answer is the *most compact frame* that keeps
+the whole desired workspace feasible and needs no more torque than a given
+motor delivers (:func:`optimal_dimension_factor`): ``k* = max(k_f, k_τ)``
+with ``k_f`` the feasibility boundary (smallest tension = ``f·m·g``) and
+``k_τ`` where the torque meets the limit, each found with
+:func:`scipy.optimize.brentq`.
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+import pkgutil
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq, minimize_scalar
+
+from .paper import PAPER, Comparison, compare
+from .sizing import SizingInput, size_actuators
+from .statics import G, cable_tensions
+
+__all__ = [
+    "DesignSweep",
+    "DesignOptimum",
+    "required_torque",
+    "min_side_tension",
+    "feasible_share",
+    "design_sweep",
+    "feasibility_boundary",
+    "torque_boundary",
+    "optimal_dimension_factor",
+    "torque_minimising_dimension_factor",
+    "paper_comparisons",
+    "comparison_modules",
+    "summary_comparisons",
+]
+
+_K_MAX = 5.0  # upper end of the dimension factors searched
+
+
+def _at(inp: SizingInput, k: float) -> SizingInput:
+    """``inp`` with dimension factor ``k`` and no minimum-tension constraint (for torque and tension)."""
+    return inp.replace(dimension_factor=float(k), min_tension_factor=0.0)
+
+
+def required_torque(inp: SizingInput, dimension_factor: float) -> float:
+    """Static drum torque for the desired workspace of ``inp`` at ``dimension_factor`` (N·m).
+
+    :func:`cdpr.size_actuators`'s torque, which does not depend on the
+    minimum-tension factor.
+    """
+    return size_actuators(_at(inp, dimension_factor)).torque
+
+
+def min_side_tension(inp: SizingInput, dimension_factor: float) -> float:
+    """Smallest per-side tension over the desired workspace at ``dimension_factor``, in units of ``m g``."""
+    res = size_actuators(_at(inp, dimension_factor))
+    return res.min_tension / (inp.payload * G)
+
+
+def feasible_share(inp: SizingInput, dimension_factor, min_tension_factor, n: int = 41):
+    """Fraction of the desired workspace where both sides keep at least ``f·m·g``.
+
+    Counted on an ``n × n`` grid of the desired workspace (edges included).
+
+    Parameters
+    ----------
+    inp : SizingInput
+        Workspace, effector and radius (payload irrelevant: tensions scale with it).
+    dimension_factor : float
+        k, > ``inp.min_dimension_factor``.
+    min_tension_factor : array_like
+        f ≥ 0; broadcasts.
+
+    Returns
+    -------
+    ndarray
+        Shares in [0, 1], shape of ``min_tension_factor``.
+    """
+    f = np.asarray(min_tension_factor, dtype=float)
+    if np.any(~np.isfinite(f) | (f < 0)):
+        raise ValueError(f"min_tension_factor must be finite and >= 0, got {min_tension_factor!r}")
+    sub = _at(inp, dimension_factor)
+    robot = sub.robot()
+    x_lo, x_hi, y_lo, y_hi = sub.bounds(robot)
+    x, y = np.meshgrid(np.linspace(x_lo, x_hi, n), np.linspace(y_lo, y_hi, n))
+    t_low = np.minimum(*cable_tensions(robot, x, y, 1.0)).ravel() / G  # in units of m g
+    return np.mean(t_low[:, None] >= f.ravel()[None, :], axis=0).reshape(f.shape)
+
+
+@dataclass(frozen=True)
+class DesignSweep:
+    """Required torque and feasible share over dimension and minimum-tension factors.
+
+    Attributes
+    ----------
+    dimension_factors : ndarray, shape (nk,)
+    min_tension_factors : ndarray, shape (nf,)
+    payloads : ndarray, shape (np,)
+        kg.
+    torque : ndarray, shape (np, nk)
+        Required torque (N·m); the same for every f.
+    feasible_share : ndarray, shape (nf, nk)
+        Fraction of the desired workspace feasible (0–1); the same for every payload.
+    """
+
+    dimension_factors: np.ndarray
+    min_tension_factors: np.ndarray
+    payloads: np.ndarray
+    torque: np.ndarray
+    feasible_share: np.ndarray
+
+
+def design_sweep(inp: SizingInput | None = None, dimension_factors=None, min_tension_factors=None,
+                 payloads=None, n: int = 41) -> DesignSweep:
+    """Brute-force sweep of the design space.
+
+    Defaults: Table 1 (``inp``), 60 dimension factors from just above the
+    geometric minimum to 3, f in {0, 0.05, …, 0.5}, payloads Table 1's and
+    twice it.
+    """
+    inp = inp or SizingInput()
+    ks = (np.linspace(inp.min_dimension_factor + 0.01, 3.0, 60) if dimension_factors is None
+          else np.asarray(dimension_factors, dtype=float))
+    fs = np.linspace(0.0, 0.5, 11) if min_tension_factors is None else np.asarray(min_tension_factors, dtype=float)
+    ms = np.array([inp.payload, 2 * inp.payload]) if payloads is None else np.asarray(payloads, dtype=float)
+    torque_per_kg = np.array([required_torque(inp, k) for k in ks]) / inp.payload
+    share = np.stack([feasible_share(inp, k, fs, n) for k in ks], axis=-1)
+    return DesignSweep(ks, fs, ms, ms[:, None] * torque_per_kg[None, :], share)
+
+
+def _root(fun, lo: float, hi: float, what: str) -> float:
+    f_lo, f_hi = fun(lo), fun(hi)
+    if f_lo >= 0:
+        return lo
+    if f_hi < 0:
+        raise ValueError(f"no dimension factor up to {hi} satisfies {what}")
+    return float(brentq(fun, lo, hi, xtol=1e-8))
+
+
+def feasibility_boundary(inp: SizingInput | None = None, k_max: float = _K_MAX) -> float:
+    """Smallest k at which the whole desired workspace keeps ``f·m·g`` on both sides.
+
+    Root of ``min tension(k)/(m g) - f`` (brentq); the geometric minimum
+    ``inp.min_dimension_factor`` if the constraint is slack there.
+    """
+    inp = inp or SizingInput()
+    lo = inp.min_dimension_factor * (1 + 1e-9)
+    return _root(lambda k: min_side_tension(inp, k) - inp.min_tension_factor, lo, k_max,
+                 f"min_tension_factor = {inp.min_tension_factor}")
+
+
+def torque_boundary(inp: SizingInput | None = None, torque_limit: float | None = None,
+                    k_max: float = _K_MAX) -> float:
+    """Smallest k whose required torque is at most ``torque_limit`` (N·m; default Table 3's stall torque)."""
+    inp = inp or SizingInput()
+    limit = PAPER.value("motor.stall_torque") if torque_limit is None else torque_limit
+    if not (math.isfinite(limit) and limit > 0):
+        raise ValueError(f"torque_limit must be a finite number > 0 (N·m), got {torque_limit!r}")
+    lo = inp.min_dimension_factor * (1 + 1e-6)
+    return _root(lambda k: limit - required_torque(inp, k), lo, k_max, f"torque <= {limit} N·m")
+
+
+@dataclass(frozen=True)
+class DesignOptimum:
+    """The most compact frame for a desired workspace, payload and motor.
+
+    Attributes
+    ----------
+    dimension_factor : float
+        k* = max(feasibility boundary, torque boundary).
+    torque : float
+        Required torque there (N·m).
+    feasibility_boundary : float
+        Smallest k keeping ``f·m·g`` everywhere in the desired workspace.
+    torque_boundary : float
+        Smallest k needing at most ``torque_limit``.
+    torque_limit : float
+        N·m.
+    binding : str
+        ``"torque"`` or ``"min_tension"``: the constraint that sets k*.
+    payload : float
+        kg.
+    """
+
+    dimension_factor: float
+    torque: float
+    feasibility_boundary: float
+    torque_boundary: float
+    torque_limit: float
+    binding: str
+    payload: float
+
+
+def optimal_dimension_factor(inp: SizingInput | None = None, torque_limit: float | None = None,
+                             k_max: float = _K_MAX) -> DesignOptimum:
+    """The smallest dimension factor with the desired workspace feasible and the torque within the limit.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        Table 1 by default (its payload and minimum-tension factor are used).
+    torque_limit : float, optional
+        Torque the motor gives (N·m); default Table 3's stall torque, 1.42 N·m.
+    k_max : float
+        Largest k searched.
+
+    Raises
+    ------
+    ValueError
+        If no k up to ``k_max`` meets both constraints.
+    """
+    inp = inp or SizingInput()
+    limit = PAPER.value("motor.stall_torque") if torque_limit is None else float(torque_limit)
+    k_f = feasibility_boundary(inp, k_max)
+    k_t = torque_boundary(inp, limit, k_max)
+    k = max(k_f, k_t)
+    return DesignOptimum(k, required_torque(inp, k), k_f, k_t, limit,
+                         "torque" if k_t >= k_f else "min_tension", float(inp.payload))
+
+
+def torque_minimising_dimension_factor(inp: SizingInput | None = None, k_max: float = 3.0) -> float:
+    """k minimising the required torque over ``[feasibility boundary, k_max]`` (bounded Brent search).
+
+    The torque falls monotonically with k, so this returns ``k_max`` (to the
+    search's tolerance): the torque alone does not pick a frame.
+    """
+    inp = inp or SizingInput()
+    k_f = feasibility_boundary(inp, k_max)
+    res = minimize_scalar(lambda k: required_torque(inp, k), bounds=(k_f, k_max), method="bounded",
+                          options={"xatol": 1e-6})
+    return float(res.x)
+
+
+def paper_comparisons() -> list[Comparison]:
+    """The paper's chosen k = 1.42 beside the most compact k for its 1 kg and Table 3's motor."""
+    opt = optimal_dimension_factor()
+    return [compare("sizing_input.dimension_factor", opt.dimension_factor,
+                    "Dimension factor: paper's choice vs smallest feasible within the motor's stall torque",
+                    chapter="5")]
+
+
+# Modules never scanned for comparisons: figures, widgets, the command line.
+_NOT_SCANNED = {"plots", "widgets", "cli", "design"}
+
+
+def _chapter_key(chapter: str):
+    parts = []
+    for p in chapter.split("."):
+        parts.append(int(p) if p.isdigit() else math.inf)
+    return parts or [math.inf]
+
+
+def comparison_modules() -> list[str]:
+    """Names of the package's modules that define ``paper_comparisons()`` (this one last).
+
+    Scans the public modules, skipping the figures, widgets and command line.
+    """
+    import cdpr
+
+    names = []
+    for info in pkgutil.iter_modules(cdpr.__path__):
+        if info.name.startswith("_") or info.name in _NOT_SCANNED:
+            continue
+        if callable(getattr(importlib.import_module(f"cdpr.{info.name}"), "paper_comparisons", None)):
+            names.append(info.name)
+    return [*names, "design"]
+
+
+def summary_comparisons(modules=None) -> list[Comparison]:
+    """Every comparison with the paper the book makes, sorted by chapter.
+
+    Calls ``paper_comparisons()`` of each module in ``modules`` (default:
+    :func:`comparison_modules`, i.e. every module that defines one) and
+    sorts the results by chapter, stable within a chapter.
+
+    Raises
+    ------
+    RuntimeError
+        Naming the module whose ``paper_comparisons()`` failed.
+    """
+    out: list[Comparison] = []
+    for name in comparison_modules() if modules is None else modules:
+        fn = importlib.import_module(f"cdpr.{name}").paper_comparisons
+        try:
+            out.extend(fn())
+        except Exception as err:
+            raise RuntimeError(f"cdpr.{name}.paper_comparisons() failed: {err}") from err
+    return sorted(out, key=lambda c: _chapter_key(c.chapter))

@@ -1,0 +1,165 @@
+"""Figures of chapters 4 and 5: moves, mismatch, cable stretch, design study.
+
+Lengths are drawn in millimetres (the package works in metres).
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from ._common import new_axes
+
+__all__ = ["plot_desired_move", "plot_simulated_move", "plot_mismatch_sweep", "plot_stretch_map",
+           "plot_design_study"]
+
+_MM = 1e3
+
+
+def _min_span(ax, x, y, span_mm: float):
+    """Axis limits around (x, y) (mm) at least ``span_mm`` wide on each axis, with a margin."""
+    for data, setter in ((x, ax.set_xlim), (y, ax.set_ylim)):
+        lo, hi = float(np.min(data)), float(np.max(data))
+        half = max(0.575 * (hi - lo), 0.5 * span_mm)
+        setter(0.5 * (lo + hi) - half, 0.5 * (lo + hi) + half)
+
+
+def plot_desired_move(result, bounds=None, title: str = ""):
+    """A move's desired path in the plane and its coordinates against time (one figure, two axes).
+
+    Parameters
+    ----------
+    result : cdpr.MoveResult
+        Dots on the path mark every 0.1 s.
+    bounds : (x_min, x_max, y_min, y_max), optional
+        The desired workspace (m), drawn dashed as the path's context.
+    title : str
+    """
+    fig, (ax_p, ax_t) = plt.subplots(1, 2, figsize=(10.0, 3.4), layout="constrained",
+                                     gridspec_kw={"width_ratios": [1.6, 1.0]})
+    x, y = result.desired * _MM
+    step = max(1, int(round(0.1 / (result.t[1] - result.t[0]))))
+    moving = result.t <= result.duration
+    ax_p.plot(x, y, color="C0", label="desired path")
+    ax_p.plot(x[moving][::step], y[moving][::step], "o", color="C0", ms=3, label="every 0.1 s")
+    ax_p.plot(*np.asarray(result.start) * _MM, "s", color="k", label="start")
+    if bounds is not None:
+        x0, x1, y0, y1 = (v * _MM for v in bounds)
+        ax_p.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], "--", color="0.5", label="desired workspace")
+    ax_p.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
+    ax_p.margins(0.05)
+    ax_p.legend(fontsize="small", loc="upper left", ncols=2)
+    ax_t.plot(result.t, x - x[0], label="x - x₀")
+    ax_t.plot(result.t, y - y[0], label="y - y₀")
+    ax_t.axvline(result.duration, color="0.6", lw=0.8, ls="--")
+    ax_t.set(xlabel="time (s)", ylabel="displacement (mm)")
+    ax_t.legend(fontsize="small")
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
+def plot_simulated_move(result, paper_percent: float | None = None, title: str = ""):
+    """Desired against simulated path, and the distance from the path against time (one figure).
+
+    The path's axes are not to scale: each spans at least 20 mm, so that
+    millimetre deviations from a straight path show.
+
+    Parameters
+    ----------
+    result : cdpr.MoveResult
+    paper_percent : float, optional
+        The paper's largest deviation (%), drawn as a level on the right axes.
+    title : str
+    """
+    fig, (ax_p, ax_d) = plt.subplots(1, 2, figsize=(9.0, 3.6), layout="constrained")
+    ax_p.plot(*(result.desired * _MM), color="C0", lw=2.5, label="desired")
+    ax_p.plot(*(result.simulated * _MM), color="C3", lw=1.2, label="simulated (encoders + FK)")
+    _min_span(ax_p, *(np.concatenate([result.desired, result.simulated], axis=1) * _MM), 20.0)
+    ax_p.set(xlabel="x (mm)", ylabel="y (mm)")
+    ax_p.legend(fontsize="small")
+    ax_d.plot(result.t, result.deviation * _MM, color="C3", label="distance from desired path")
+    ax_d.plot(result.t, result.tracking_error * _MM, color="0.5", lw=0.9, ls=":",
+              label="distance from desired point (same time)")
+    if paper_percent is not None:
+        ax_d.axhline(paper_percent / 100 * result.length * _MM, color="C4", ls="--",
+                     label=f"paper's {paper_percent:g} % of {result.length * _MM:.0f} mm")
+    ax_d.set(xlabel="time (s)", ylabel="distance (mm)")
+    ax_d.legend(fontsize="small")
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
+def plot_mismatch_sweep(sweep, paper_percent: float | None = None, ax=None):
+    """Largest deviation (% of the move) against the motors' time gap, one line per move."""
+    ax = new_axes(ax)
+    for name, pct in zip(sweep.names, sweep.max_deviation_percent, strict=True):
+        ax.plot(sweep.gaps, pct, "o-", ms=3, label=name)
+    if paper_percent is not None:
+        ax.axhline(paper_percent, color="C4", ls="--", label=f"paper: {paper_percent:g} % (prototype)")
+    ax.set(xlabel="time gap between the motors (s)", ylabel="largest deviation (% of move length)")
+    ax.legend(fontsize="small")
+    return ax
+
+
+def plot_stretch_map(smap, moves=None, ax=None):
+    """Magnitude of the stretch error over the workspace (colour, mm) and its direction (arrows).
+
+    ``moves`` (optional, dict of :class:`cdpr.Move`) are drawn on top.
+    """
+    ax = new_axes(ax, figsize=(7.0, 3.4))
+    cs = ax.contourf(smap.x * _MM, smap.y * _MM, smap.magnitude * _MM, levels=15, cmap="viridis")
+    ax.figure.colorbar(cs, ax=ax, label="static position error (mm)")
+    k = max(1, smap.x.shape[1] // 10)
+    xs, ys = smap.x[::k, ::k] * _MM, smap.y[::k, ::k] * _MM
+    spacing = min(np.diff(xs[0]).min(), np.diff(ys[:, 0]).min())
+    scale = smap.magnitude.max() / (0.9 * spacing) if smap.magnitude.max() > 0 else 1.0
+    ax.quiver(xs, ys, smap.dx[::k, ::k], smap.dy[::k, ::k], color="w", angles="xy", scale_units="xy",
+              scale=scale, pivot="tail", width=0.003)
+    for name, m in (moves or {}).items():
+        ax.plot([m.start[0] * _MM, m.end[0] * _MM], [m.start[1] * _MM, m.end[1] * _MM], lw=2, label=name)
+    ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
+    if moves:
+        ax.legend(fontsize="small", loc="lower right")
+    return ax
+
+
+def plot_design_study(sweep, optima=(), torque_limit: float | None = None, paper_factor: float | None = None,
+                      boundary=None):
+    """Required torque and feasible share against the dimension factor (one figure, two axes).
+
+    Parameters
+    ----------
+    sweep : cdpr.design.DesignSweep
+    optima : sequence of cdpr.design.DesignOptimum
+        Marked on the torque curves.
+    torque_limit : float, optional
+        Motor torque (N·m), drawn as a level.
+    paper_factor : float, optional
+        The paper's dimension factor, drawn as a vertical line.
+    boundary : (ndarray, ndarray), optional
+        Feasibility boundary ``(f, k_f)``: the smallest k keeping f·m·g, drawn on the right axes.
+    """
+    fig, (ax_t, ax_s) = plt.subplots(1, 2, figsize=(10.0, 3.8), layout="constrained")
+    ks = sweep.dimension_factors
+    for m, tq in zip(sweep.payloads, sweep.torque, strict=True):
+        ax_t.plot(ks, tq, label=f"payload {m:g} kg")
+    for opt in optima:
+        ax_t.plot(opt.dimension_factor, opt.torque, "k*", ms=10)
+        ax_t.annotate(f"k* = {opt.dimension_factor:.3f}", (opt.dimension_factor, opt.torque),
+                      textcoords="offset points", xytext=(6, 6), fontsize="small")
+    if torque_limit is not None:
+        ax_t.axhline(torque_limit, color="0.4", ls="--", label=f"motor limit {torque_limit:g} N·m")
+    ax_t.set(xlabel="dimension factor k", ylabel="required torque (N·m)", yscale="log")
+    mesh = ax_s.pcolormesh(ks, sweep.min_tension_factors, 100 * sweep.feasible_share, shading="nearest",
+                           cmap="cividis", vmin=np.floor(100 * sweep.feasible_share.min()), vmax=100)
+    fig.colorbar(mesh, ax=ax_s, label="feasible share of the desired workspace (%)")
+    if boundary is not None:
+        ax_s.plot(boundary[1], boundary[0], "w-", lw=1.5, label="feasibility boundary")
+    ax_s.set(xlabel="dimension factor k", ylabel="minimum-tension factor f")
+    for ax in (ax_t, ax_s):
+        if paper_factor is not None:
+            ax.axvline(paper_factor, color="C3", ls=":", label="paper's k")
+        ax.legend(fontsize="small", loc="upper right")
+    return fig

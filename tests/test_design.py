@@ -1,0 +1,109 @@
+"""The design study and the chapter-5 summary (cdpr.design)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import cdpr
+from cdpr import design
+
+
+@pytest.fixture(scope="module")
+def grid():
+    """Brute force: torque and smallest tension on a fine grid of dimension factors."""
+    inp = cdpr.SizingInput()
+    ks = np.linspace(inp.min_dimension_factor + 1e-3, 3.0, 1500)
+    res = [cdpr.size_actuators(inp.replace(dimension_factor=k, min_tension_factor=0.0)) for k in ks]
+    torque = np.array([r.torque for r in res])
+    t_low = np.array([r.min_tension for r in res]) / (inp.payload * 9.81)
+    return ks, torque, t_low
+
+
+@pytest.mark.parametrize("payload", [1.0, 2.0])
+def test_optimum_matches_brute_force(grid, payload):
+    ks, torque_1kg, t_low = grid
+    inp = cdpr.SizingInput(payload=payload)
+    opt = design.optimal_dimension_factor(inp)
+    ok = (torque_1kg * payload <= opt.torque_limit) & (t_low >= inp.min_tension_factor)
+    k_brute = ks[np.argmax(ok)]
+    step = ks[1] - ks[0]
+    assert ok.any()
+    assert k_brute - step <= opt.dimension_factor <= k_brute + 1e-9
+    assert opt.torque <= opt.torque_limit * (1 + 1e-9)
+
+
+def test_heavier_payload_needs_a_larger_frame():
+    light = design.optimal_dimension_factor(cdpr.SizingInput(payload=1.0))
+    heavy = design.optimal_dimension_factor(cdpr.SizingInput(payload=2.0))
+    assert heavy.dimension_factor > light.dimension_factor
+    assert heavy.feasibility_boundary == pytest.approx(light.feasibility_boundary)
+
+
+def test_min_tension_can_bind():
+    opt = design.optimal_dimension_factor(cdpr.SizingInput(min_tension_factor=0.45), torque_limit=10.0)
+    assert opt.binding == "min_tension"
+    assert opt.dimension_factor == pytest.approx(opt.feasibility_boundary)
+
+
+def test_feasibility_boundary_is_where_the_smallest_tension_meets_f():
+    inp = cdpr.SizingInput(min_tension_factor=0.2)
+    k = design.feasibility_boundary(inp)
+    assert design.min_side_tension(inp, k) == pytest.approx(0.2, abs=1e-6)
+    with pytest.raises(ValueError, match="min_tension_factor"):
+        cdpr.size_actuators(inp.replace(dimension_factor=k - 1e-3))
+
+
+def test_torque_falls_with_the_frame_so_the_torque_minimiser_is_the_bound(grid):
+    _, torque, _ = grid
+    assert np.all(np.diff(torque) < 0)
+    assert design.torque_minimising_dimension_factor(k_max=2.5) == pytest.approx(2.5, abs=1e-4)
+
+
+def test_feasible_share_against_the_boundary():
+    inp = cdpr.SizingInput()
+    k_f = design.feasibility_boundary(inp)
+    assert design.feasible_share(inp, k_f + 1e-3, 0.1) == 1.0
+    assert design.feasible_share(inp, k_f - 0.03, 0.1) < 1.0
+    assert design.feasible_share(inp, k_f - 0.03, 0.0) == 1.0
+    with pytest.raises(ValueError, match="min_tension_factor"):
+        design.feasible_share(inp, 1.42, -0.1)
+
+
+def test_sweep_shapes_and_scalings():
+    sw = design.design_sweep(dimension_factors=[1.3, 1.42, 2.0], min_tension_factors=[0.0, 0.3],
+                             payloads=[1.0, 3.0])
+    assert sw.torque.shape == (2, 3) and sw.feasible_share.shape == (2, 3)
+    np.testing.assert_allclose(sw.torque[1], 3 * sw.torque[0])
+    assert sw.torque[0, 1] == pytest.approx(cdpr.size_actuators().torque)
+    assert np.all(sw.feasible_share[0] == 1.0) and sw.feasible_share[1, 0] < 1.0
+
+
+def test_no_feasible_frame_raises():
+    with pytest.raises(ValueError, match="dimension factor"):
+        design.optimal_dimension_factor(torque_limit=0.1, k_max=3.0)
+    with pytest.raises(ValueError, match="torque_limit"):
+        design.torque_boundary(torque_limit=-1.0)
+
+
+def test_paper_comparisons():
+    (c,) = design.paper_comparisons()
+    assert c.chapter == "5" and c.paper == cdpr.PAPER.value("sizing_input.dimension_factor")
+
+
+def test_summary_collects_and_sorts():
+    names = design.comparison_modules()
+    assert {"simulation", "sizing", "design"} <= set(names) and names[-1] == "design"
+    comps = design.summary_comparisons(["simulation", "design", "sizing"])
+    assert len(comps) == len(cdpr.simulation.paper_comparisons()) + 1 + len(cdpr.sizing.paper_comparisons())
+    chapters = [c.chapter for c in comps]
+    assert chapters == sorted(chapters, key=design._chapter_key)
+
+
+def test_summary_names_the_failing_module(monkeypatch):
+    def boom():
+        raise ValueError("no data")
+
+    monkeypatch.setattr(cdpr.simulation, "paper_comparisons", boom)
+    with pytest.raises(RuntimeError, match="cdpr.simulation"):
+        design.summary_comparisons(["simulation"])

@@ -1,0 +1,88 @@
+"""Cable stretch (cdpr.elasticity)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import cdpr
+from cdpr import elasticity as el
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return cdpr.table1_robot()
+
+
+def test_nylon_line_stiffness():
+    assert el.NYLON_LINE.axial_stiffness == pytest.approx(2.5e9 * np.pi * 0.25e-3**2)
+    assert 1.5e9 <= el.NYLON_LINE.youngs_modulus <= 4e9
+
+
+@pytest.mark.parametrize("stiffer", [100.0, 1000.0])
+def test_jacobian_matches_the_exact_equilibrium_for_a_stiff_line(robot, stiffer):
+    """The first order's relative error falls like the compliance."""
+    stiff = el.CableStiffness(2.5e9 * stiffer, 0.5e-3)
+    x, y = np.meshgrid(np.linspace(0.2, 1.0, 9), np.linspace(0.0, 0.3, 7))
+    exact = np.hypot(*el.stretch_error(robot, x, y, 1.0, stiff))
+    lin = np.hypot(*el.stretch_error(robot, x, y, 1.0, stiff, method="jacobian"))
+    np.testing.assert_allclose(lin, exact, rtol=3.0 / stiffer)
+
+
+def test_exact_solution_is_an_equilibrium(robot):
+    x, y = 0.4, 0.2
+    dx, dy = el.stretch_error(robot, x, y, 1.0)
+    px, py = x + float(dx), y + float(dy)
+    tl, tr = el.cable_tensions(robot, px, py, 1.0)
+    ll, lr = el.inverse_kinematics(robot, px, py)
+    l0l, l0r = el.inverse_kinematics(robot, x, y)
+    ea, extra = el.NYLON_LINE.axial_stiffness, robot.frame_height
+    assert ll - l0l == pytest.approx(0.5 * tl * (ll + extra) / ea, rel=1e-8)
+    assert lr - l0r == pytest.approx(0.5 * tr * (lr + extra) / ea, rel=1e-8)
+
+
+def test_first_order_error_scales_with_compliance(robot):
+    soft = el.CableStiffness(1.25e9, 0.5e-3)
+    a = np.hypot(*el.stretch_error(robot, 0.5, 0.1, 1.0, method="jacobian"))
+    b = np.hypot(*el.stretch_error(robot, 0.5, 0.1, 1.0, soft, method="jacobian"))
+    assert b == pytest.approx(2 * a)
+
+
+def test_map_sags_and_is_mirror_symmetric(robot):
+    m = el.stretch_map(robot, 1.0, robot.desired_workspace(0.9, 0.3), n=21)
+    assert np.all(m.dy < 0)
+    np.testing.assert_allclose(m.dx, -m.dx[:, ::-1], atol=1e-12)
+    np.testing.assert_allclose(m.magnitude, np.hypot(m.dx, m.dy))
+    # the sag grows towards the pulley line, where cables are shallow
+    assert m.magnitude[-1].min() > m.magnitude[0].max()
+
+
+def test_no_mass_no_stretch(robot):
+    np.testing.assert_allclose(np.stack(el.stretch_error(robot, 0.6, 0.1, 0.0)), 0.0, atol=1e-12)
+
+
+def test_along_path_is_relative_to_the_start(robot):
+    x = np.linspace(0.5, 0.7, 11)
+    dx, dy = el.stretch_along_path(robot, x, np.full_like(x, 0.15), 1.0)
+    assert dx[0] == 0 and dy[0] == 0 and np.hypot(dx, dy).max() > 0
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"extra_length": -1.0}, "extra_length"),
+    ({"method": "guess"}, "method"),
+    ({"cable": el.CableStiffness(1e5, 0.1e-3)}, "converge"),
+])
+def test_bad_input_raises(robot, kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        el.stretch_error(robot, np.array([0.6]), np.array([0.25]), 1.0, **kwargs)
+
+
+@pytest.mark.parametrize("args", [(-1.0, 1e-3), (2e9, 0.0), (np.nan, 1e-3)])
+def test_bad_stiffness_raises(args):
+    with pytest.raises(ValueError):
+        el.CableStiffness(*args)
+
+
+def test_map_bounds_checked(robot):
+    with pytest.raises(ValueError, match="bounds"):
+        el.stretch_map(robot, 1.0, (0.0, 1.0, 0.0, 0.3))
