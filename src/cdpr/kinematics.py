@@ -6,15 +6,18 @@ centre of the rectangular effector of width w and height h. The left cables
 (1, 2) attach at the effector's top-left corner (x - w/2, y + h/2), the right
 cables (3, 4) at its top-right corner (x + w/2, y + h/2); L1 = L2 and
 L3 = L4, so one motor winds each pair. All lengths in metres, angles in
-radians.
+radians, speeds in m/s and rad/s.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
+
+from .paper import PAPER
+from .trajectory import quintic
 
 __all__ = [
     "Robot",
@@ -23,12 +26,22 @@ __all__ = [
     "forward_kinematics",
     "joint_angles",
     "inverse_jacobian",
+    "joint_speeds",
+    "straight_move",
+    "table1_robot",
+    "table1_move",
 ]
 
 
-def _check_positive(name: str, value: float) -> None:
-    if not (isinstance(value, (int, float, np.floating, np.integer)) and math.isfinite(value) and value > 0):
+def _is_real(value) -> bool:
+    return isinstance(value, (int, float, np.floating, np.integer)) and not isinstance(value, (bool, np.bool_))
+
+
+def _check_positive(name: str, value) -> float:
+    """``value`` as a float if it is a finite real number > 0, else ``ValueError``."""
+    if not (_is_real(value) and math.isfinite(value) and value > 0):
         raise ValueError(f"{name} must be a finite number > 0 (m), got {value!r}")
+    return float(value)
 
 
 @dataclass(frozen=True)
@@ -62,15 +75,17 @@ class Robot:
     pulley_radius: float
 
     def __post_init__(self):
-        for name in ("frame_width", "frame_height", "effector_width", "effector_height", "pulley_radius"):
-            _check_positive(name, getattr(self, name))
+        for f in fields(self):
+            object.__setattr__(self, f.name, _check_positive(f.name, getattr(self, f.name)))
         if self.effector_width >= self.frame_width:
             raise ValueError(
-                f"effector_width must be < frame_width = {self.frame_width} m, got {self.effector_width} m"
+                f"effector_width must be in (0, frame_width) = (0, {self.frame_width}) m, "
+                f"got {self.effector_width} m"
             )
         if self.effector_height >= self.frame_height:
             raise ValueError(
-                f"effector_height must be < frame_height = {self.frame_height} m, got {self.effector_height} m"
+                f"effector_height must be in (0, frame_height) = (0, {self.frame_height}) m, "
+                f"got {self.effector_height} m"
             )
 
     @classmethod
@@ -88,11 +103,21 @@ class Robot:
         The frame is the desired workspace scaled by ``dimension_factor``:
         W = k·length and H = k·height. The desired workspace is the set of
         effector *centres* ``[(W - length)/2, (W + length)/2] × [0, height]``
-        (see :meth:`desired_workspace`): centred horizontally, because the
-        robot is symmetric and tensions grow towards either side, and resting
-        on the floor, because a suspended robot's cables go slack nowhere
-        below the pulleys while tensions blow up as the effector rises
-        towards the pulley line, so the margin belongs at the top.
+        (see :meth:`desired_workspace`):
+
+        - centred horizontally, because the robot is mirror-symmetric about
+          x = W/2 and the tension of one side falls to zero as the effector
+          nears the other side's pulley;
+        - starting at the frame's floor line y = 0, because tensions blow up
+          as the effector rises towards the pulley line y = H - h/2, while
+          nothing in the statics limits how low it may hang: all the margin
+          (k - 1)·height goes to the top. At y = 0 the effector's lower half
+          (h/2) hangs below the floor line; the frame's floor is not part of
+          the model.
+
+        Coordinates in the desired workspace's own frame (origin at its
+        bottom-left corner, as in the paper's Table 1 X/Y inputs) map to the
+        robot's frame with :meth:`desired_to_frame`.
 
         Parameters
         ----------
@@ -104,10 +129,16 @@ class Robot:
             k > 1, how much larger the frame is than the desired workspace.
         pulley_radius : float
             Drum radius (m), > 0.
+
+        Raises
+        ------
+        ValueError
+            For a non-positive or non-finite input, k ≤ 1, or an effector
+            that does not fit in the frame.
         """
-        _check_positive("length", length)
-        _check_positive("height", height)
-        if not (math.isfinite(dimension_factor) and dimension_factor > 1):
+        length = _check_positive("length", length)
+        height = _check_positive("height", height)
+        if not (_is_real(dimension_factor) and math.isfinite(dimension_factor) and dimension_factor > 1):
             raise ValueError(f"dimension_factor must be a finite number > 1, got {dimension_factor!r}")
         return cls(dimension_factor * length, dimension_factor * height, effector_width,
                    effector_height, pulley_radius)
@@ -117,6 +148,13 @@ class Robot:
         of ``length × height`` placed as in :meth:`from_workspace`."""
         x0 = 0.5 * (self.frame_width - length)
         return x0, x0 + length, 0.0, height
+
+    def desired_to_frame(self, x, y, length: float, height: float):
+        """Robot-frame coordinates (m) of a point (x, y) given in the frame
+        of a desired workspace ``length × height`` placed as in
+        :meth:`from_workspace` (origin at that workspace's bottom-left)."""
+        x_min, _, y_min, _ = self.desired_workspace(length, height)
+        return np.asarray(x, dtype=float) + x_min, np.asarray(y, dtype=float) + y_min
 
     @property
     def span(self) -> float:
@@ -136,6 +174,9 @@ def cable_geometry(robot: Robot, x, y):
         Horizontal leg of the right cables, W - (x + w/2) (m) (eq. 1, L3x).
     d : ndarray
         Vertical leg of all cables, H - (y + h/2) (m) (eq. 1, L1y = L3y).
+
+    The three broadcast like ``x`` and ``y`` would but are not broadcast
+    against each other: ``a`` and ``b`` have x's shape, ``d`` y's.
     """
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
@@ -157,8 +198,8 @@ def inverse_kinematics(robot: Robot, x, y):
     Returns
     -------
     l_left, l_right : ndarray
-        L1 = L2 and L3 = L4 (m), from the pulley tangent points at (0, H) and
-        (W, H) to the effector's corners.
+        L1 = L2 and L3 = L4 (m), from the pulley points (0, H) and (W, H) to
+        the effector's top corners.
     """
     a, b, d = cable_geometry(robot, x, y)
     return np.hypot(a, d), np.hypot(b, d)
@@ -171,7 +212,8 @@ def forward_kinematics(robot: Robot, l_left, l_right):
     W - w; with a = x - w/2 and d = H - y - h/2, ``l_left² = a² + d²`` and
     ``l_right² = (W - w - a)² + d²`` give
     ``a = (l_left² - l_right² + (W - w)²) / (2 (W - w))`` and
-    ``d = +sqrt(l_left² - a²)`` (the effector hangs below the pulleys).
+    ``d = +sqrt((l_left - a)(l_left + a))`` (the effector hangs below the
+    pulleys).
 
     Parameters
     ----------
@@ -184,7 +226,8 @@ def forward_kinematics(robot: Robot, l_left, l_right):
     x, y : ndarray or float
         Effector centre (m). Inside arrays, lengths that cannot close the
         triangle (``|l_left - l_right| > W - w`` or
-        ``l_left + l_right < W - w``) or are not positive give NaN.
+        ``l_left + l_right < W - w``), are not positive or not finite give
+        NaN.
 
     Raises
     ------
@@ -194,16 +237,16 @@ def forward_kinematics(robot: Robot, l_left, l_right):
     ll = np.asarray(l_left, dtype=float)
     lr = np.asarray(l_right, dtype=float)
     s = robot.span
-    a = (ll**2 - lr**2 + s**2) / (2.0 * s)
-    d2 = ll**2 - a**2
-    ok = (ll > 0) & (lr > 0) & (d2 >= 0)
+    with np.errstate(invalid="ignore", over="ignore"):
+        a = (ll - lr) * (ll + lr) / (2.0 * s) + 0.5 * s
+        d2 = (ll - a) * (ll + a)
+        ok = (ll > 0) & (lr > 0) & np.isfinite(ll) & np.isfinite(lr) & (d2 >= 0)
     if np.ndim(ok) == 0 and not ok:
         raise ValueError(
-            f"cable lengths l_left={float(ll)!r} m, l_right={float(lr)!r} m are unreachable: they need "
-            f"l_left, l_right > 0 and |l_left - l_right| <= W - w = {s} m <= l_left + l_right"
+            f"cable lengths l_left={float(ll)!r} m, l_right={float(lr)!r} m are unreachable: they must be "
+            f"finite, > 0 and satisfy |l_left - l_right| <= W - w = {s} m <= l_left + l_right"
         )
-    with np.errstate(invalid="ignore"):
-        d = np.where(ok, np.sqrt(np.where(ok, d2, 0.0)), np.nan)
+    d = np.where(ok, np.sqrt(np.where(ok, d2, 0.0)), np.nan)
     a = np.where(ok, a, np.nan)
     x = a + 0.5 * robot.effector_width
     y = robot.frame_height - 0.5 * robot.effector_height - d
@@ -234,11 +277,13 @@ def inverse_jacobian(robot: Robot, x, y):
 
     ``J⁻¹ = 1/r [[a/L1, -d/L1], [-b/L3, -d/L3]]`` with a, b, d the cable legs
     of :func:`cable_geometry`: the paper's eq. 8 with its w and h read as
-    w/2 and h/2 and its second-row L2 read as L3 (the right cable).
+    w/2 and h/2 and its second-row L2 read as L3 (the right cable); see
+    :mod:`cdpr.symbolic` for the derivation.
 
     Returns
     -------
     ndarray, shape (..., 2, 2)
+        In rad/m. NaN where a cable has zero length.
     """
     a, b, d = cable_geometry(robot, x, y)
     a, b, d = np.broadcast_arrays(a, b, d)
@@ -246,8 +291,103 @@ def inverse_jacobian(robot: Robot, x, y):
     l3 = np.hypot(b, d)
     r = robot.pulley_radius
     jinv = np.empty(a.shape + (2, 2))
-    jinv[..., 0, 0] = a / (l1 * r)
-    jinv[..., 0, 1] = -d / (l1 * r)
-    jinv[..., 1, 0] = -b / (l3 * r)
-    jinv[..., 1, 1] = -d / (l3 * r)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        jinv[..., 0, 0] = a / (l1 * r)
+        jinv[..., 0, 1] = -d / (l1 * r)
+        jinv[..., 1, 0] = -b / (l3 * r)
+        jinv[..., 1, 1] = -d / (l3 * r)
     return jinv
+
+
+def joint_speeds(robot: Robot, x, y, vx, vy):
+    """Motor speeds for an effector moving at (vx, vy) through (x, y) (eq. 7).
+
+    Parameters
+    ----------
+    robot : Robot
+    x, y : array_like
+        Effector centre (m).
+    vx, vy : array_like
+        Effector velocity (m/s); all four broadcast together.
+
+    Returns
+    -------
+    qd1, qd2 : ndarray
+        Speeds of the left and right drums (rad/s); positive pays cable out.
+    """
+    jinv = inverse_jacobian(robot, x, y)
+    vx = np.asarray(vx, dtype=float)
+    vy = np.asarray(vy, dtype=float)
+    return jinv[..., 0, 0] * vx + jinv[..., 0, 1] * vy, jinv[..., 1, 0] * vx + jinv[..., 1, 1] * vy
+
+
+def straight_move(x0, y0, x1, y1, duration: float, t, time_law: str = "constant"):
+    """Effector position and velocity along a straight move from (x0, y0) to (x1, y1).
+
+    Parameters
+    ----------
+    x0, y0, x1, y1 : float
+        Start and end (m).
+    duration : float
+        Move time T (s), > 0.
+    t : array_like
+        Times (s); outside [0, T] the effector rests at an end.
+    time_law : {"constant", "quintic"}
+        ``"constant"``: constant speed, the distance over T (the paper's
+        Table 1 move, "20 cm/s"); ``"quintic"``: the rest-to-rest
+        fifth-order law of §3.3.5 (:func:`cdpr.trajectory.quintic`).
+
+    Returns
+    -------
+    x, y, vx, vy : ndarray
+        Position (m) and velocity (m/s) at ``t``.
+    """
+    if time_law not in ("constant", "quintic"):
+        raise ValueError(f"time_law must be 'constant' or 'quintic', got {time_law!r}")
+    if time_law == "quintic":
+        s, sd, _ = quintic(0.0, 1.0, duration, t)
+    else:
+        if not (math.isfinite(duration) and duration > 0):
+            raise ValueError(f"duration must be a finite number > 0 (s), got {duration!r}")
+        t = np.asarray(t, dtype=float)
+        s = np.clip(t / duration, 0.0, 1.0)
+        sd = np.where((t >= 0) & (t <= duration), 1.0 / duration, 0.0)
+    dx, dy = x1 - x0, y1 - y0
+    return x0 + dx * s, y0 + dy * s, dx * sd, dy * sd
+
+
+def table1_robot() -> Robot:
+    """The paper's robot, built from its Table 1 inputs (``cdpr.PAPER['sizing_input.*']``)
+    with :meth:`Robot.from_workspace`: W = 1.42 × 0.9 m, H = 1.42 × 0.3 m."""
+    v = PAPER.value
+    return Robot.from_workspace(v("sizing_input.workspace_length"), v("sizing_input.workspace_height"),
+                                v("sizing_input.effector_width"), v("sizing_input.effector_height"),
+                                v("sizing_input.dimension_factor"), v("sizing_input.pulley_radius"))
+
+
+def table1_move(robot: Robot, t, time_law: str = "constant"):
+    """The paper's Table 1 move (X 0.45 → 0.45 m, Y 0.3 → 0.1 m in 1 s) in ``robot``'s frame.
+
+    Reading: Table 1's X and Y are in the *desired workspace's* frame
+    (origin at its bottom-left corner; X = 0.45 m is the middle of the
+    0.9 m workspace), mapped with :meth:`Robot.desired_to_frame`. For the
+    Table 1 robot that is a vertical move down the centreline x = W/2.
+
+    Parameters
+    ----------
+    robot : Robot
+    t : array_like
+        Times (s).
+    time_law : {"constant", "quintic"}
+        See :func:`straight_move`.
+
+    Returns
+    -------
+    x, y, vx, vy : ndarray
+        Position (m) and velocity (m/s) at ``t``.
+    """
+    v = PAPER.value
+    size = v("sizing_input.workspace_length"), v("sizing_input.workspace_height")
+    x0, y0 = robot.desired_to_frame(v("sizing_input.x_initial"), v("sizing_input.y_initial"), *size)
+    x1, y1 = robot.desired_to_frame(v("sizing_input.x_final"), v("sizing_input.y_final"), *size)
+    return straight_move(float(x0), float(y0), float(x1), float(y1), v("sizing_input.move_time"), t, time_law)

@@ -11,20 +11,45 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .kinematics import Robot, cable_geometry
+from .kinematics import Robot, cable_geometry, inverse_jacobian
+from .paper import PAPER
 
-__all__ = ["G", "cable_tensions", "Workspace", "feasible_workspace"]
+__all__ = [
+    "G",
+    "cable_tensions",
+    "is_feasible",
+    "Workspace",
+    "feasible_workspace",
+    "paper_comparisons",
+]
 
 #: Standard gravity (m/s²).
 G = 9.81
 
 
+def _check_mass(mass) -> np.ndarray:
+    m = np.asarray(mass, dtype=float)
+    if not (np.all(np.isfinite(m)) and np.all(m >= 0)):
+        raise ValueError(f"mass must be finite and >= 0 (kg), got {mass!r}")
+    return m
+
+
+def _check_limits(t_min, t_max) -> tuple[float, float]:
+    """Validated ``(t_min, t_max)`` in N, ``t_max = inf`` when None."""
+    if not (isinstance(t_min, (int, float, np.floating, np.integer)) and math.isfinite(t_min) and t_min >= 0):
+        raise ValueError(f"t_min must be a finite number >= 0 (N), got {t_min!r}")
+    t_hi = math.inf if t_max is None else t_max
+    if not (isinstance(t_hi, (int, float, np.floating, np.integer)) and t_hi > t_min):
+        raise ValueError(f"t_max must be a number > t_min = {t_min} N (or None), got {t_max!r}")
+    return float(t_min), float(t_hi)
+
+
 def cable_tensions(robot: Robot, x, y, mass, g: float = G):
     """Per-side cable tensions holding the effector still at (x, y) (eq. 4–6).
 
-    Solves ``A T = [0, m g]`` with A's columns the unit vectors from the
-    effector's corners to the pulleys. In closed form, with a, b, d the
-    cable legs of :func:`cdpr.kinematics.cable_geometry`::
+    Solves ``A T = [0, m g]`` (eq. 5–6) with A's columns the unit vectors
+    from the effector's corners to the pulleys. In closed form, with a, b, d
+    the cable legs of :func:`cdpr.kinematics.cable_geometry`::
 
         t_left  = m g b L1 / (d (W - w))
         t_right = m g a L3 / (d (W - w))
@@ -45,16 +70,50 @@ def cable_tensions(robot: Robot, x, y, mass, g: float = G):
     Returns
     -------
     t_left, t_right : ndarray
-        Tensions (N). ``±inf`` where d = 0 (cables horizontal).
+        Tensions (N). ``±inf`` where d = 0 (cables horizontal), NaN where a
+        cable has zero length.
     """
-    if np.any(np.asarray(mass) < 0) or not np.all(np.isfinite(mass)):
-        raise ValueError(f"mass must be finite and >= 0 (kg), got {mass!r}")
+    k = _check_mass(mass) * (g / robot.span)
     a, b, d = cable_geometry(robot, x, y)
-    l1 = np.hypot(a, d)
-    l3 = np.hypot(b, d)
-    w = np.asarray(mass, dtype=float) * g / robot.span
+    d2 = d * d
+    l1 = np.sqrt(a * a + d2)
+    l3 = np.sqrt(b * b + d2)
     with np.errstate(divide="ignore", invalid="ignore"):
-        return w * b * l1 / d, w * a * l3 / d
+        kd = k / d
+        return (kd * b) * l1, (kd * a) * l3
+
+
+def _mask(t_left, t_right, t_min: float, t_max: float) -> np.ndarray:
+    lo = np.minimum(t_left, t_right)
+    hi = np.maximum(t_left, t_right)
+    upper = hi <= t_max if math.isfinite(t_max) else hi < math.inf
+    return (lo > t_min) & upper
+
+
+def is_feasible(robot: Robot, x, y, mass, t_min: float = 0.0, t_max: float | None = None, g: float = G):
+    """Whether the effector can hang still at (x, y): ``t_min < T ≤ t_max`` on both sides (eq. 3).
+
+    Parameters
+    ----------
+    robot : Robot
+    x, y : array_like
+        Effector centre (m); broadcast.
+    mass : array_like
+        Effector plus payload (kg), ≥ 0.
+    t_min : float
+        Minimum tension per side (N), ≥ 0; eq. 3 is ``t_min = 0``.
+    t_max : float, optional
+        Maximum tension per side (N), > t_min; no limit when None
+        (infinite tensions, on the pulley line, are never feasible).
+    g : float
+        Gravity (m/s²).
+
+    Returns
+    -------
+    ndarray of bool
+    """
+    lo, hi = _check_limits(t_min, t_max)
+    return _mask(*cable_tensions(robot, x, y, mass, g), lo, hi)
 
 
 @dataclass(frozen=True)
@@ -64,9 +123,10 @@ class Workspace:
     Attributes
     ----------
     x, y : ndarray, shape (ny, nx)
-        Grid of effector centres (m), ``numpy.meshgrid`` order.
+        Grid of effector centres (m), ``numpy.meshgrid`` order (read-only
+        broadcast views).
     mask : ndarray of bool, shape (ny, nx)
-        True where ``t_min < t_left, t_right`` (and ``<= t_max`` if given).
+        True where ``t_min < t_left, t_right <= t_max``.
     t_left, t_right : ndarray, shape (ny, nx)
         Per-side tensions (N).
     area : float
@@ -84,6 +144,64 @@ class Workspace:
     t_min: float
     t_max: float
 
+    @property
+    def cell_area(self) -> float:
+        """Area of one grid cell (m²)."""
+        return float((self.x[0, 1] - self.x[0, 0]) * (self.y[1, 0] - self.y[0, 0]))
+
+    @property
+    def extent(self) -> tuple[float, float, float, float]:
+        """``(x_left, x_right, y_bottom, y_top)`` of the cells (m), for ``imshow``."""
+        dx = 0.5 * (self.x[0, 1] - self.x[0, 0])
+        dy = 0.5 * (self.y[1, 0] - self.y[0, 0])
+        return (float(self.x[0, 0] - dx), float(self.x[0, -1] + dx),
+                float(self.y[0, 0] - dy), float(self.y[-1, 0] + dy))
+
+    def limited(self, t_min: float = 0.0, t_max: float | None = None) -> Workspace:
+        """The same grid and tensions with other tension limits (N)."""
+        lo, hi = _check_limits(t_min, t_max)
+        mask = _mask(self.t_left, self.t_right, lo, hi)
+        return Workspace(self.x, self.y, mask, self.t_left, self.t_right,
+                         float(mask.sum()) * self.cell_area, lo, hi)
+
+    def areas(self, t_min, t_max=None) -> np.ndarray:
+        """Feasible area (m²) for every pair of limits, broadcast over arrays.
+
+        Parameters
+        ----------
+        t_min : array_like
+            Minimum tensions (N), ≥ 0.
+        t_max : array_like, optional
+            Maximum tensions (N), > t_min; ``inf`` or None for no limit.
+
+        Returns
+        -------
+        ndarray
+            Shape of ``t_min`` and ``t_max`` broadcast together.
+        """
+        t_min = np.asarray(t_min, dtype=float)
+        t_max = np.asarray(np.inf if t_max is None else t_max, dtype=float)
+        if not (np.all(np.isfinite(t_min)) and np.all(t_min >= 0)):
+            raise ValueError(f"t_min must be finite numbers >= 0 (N), got {t_min!r}")
+        if not np.all(t_max > t_min):
+            raise ValueError("t_max must be > t_min (N) for every pair of limits")
+        lo = np.minimum(self.t_left, self.t_right).ravel()
+        hi = np.maximum(self.t_left, self.t_right).ravel()
+        keep = np.isfinite(hi) & (lo > 0)
+        lo, hi = lo[keep], hi[keep]
+        # Count points with lo > t_min and hi <= t_max: sort by lo, then for
+        # each distinct t_min count the his of the points above it.
+        order = np.argsort(lo)
+        lo, hi = lo[order], hi[order]
+        t_min_b, t_max_b = np.broadcast_arrays(t_min, t_max)
+        out = np.empty(t_min_b.shape)
+        for tm in np.unique(t_min_b):
+            start = np.searchsorted(lo, tm, side="right")
+            his = np.sort(hi[start:])
+            sel = t_min_b == tm
+            out[sel] = np.searchsorted(his, t_max_b[sel], side="right")
+        return out * self.cell_area
+
 
 def feasible_workspace(
     robot: Robot,
@@ -96,9 +214,11 @@ def feasible_workspace(
     """The effector centres where both tensions lie in ``(t_min, t_max]`` (eq. 3).
 
     The grid covers every centre that keeps the effector inside the frame,
-    ``[w/2, W - w/2] × [h/2, H - h/2]``, with ``n`` points per axis (or
-    ``(nx, ny)``). The area counts each feasible grid point as one cell of
-    ``(W - w)/(nx - 1) × (H - h)/(ny - 1)``.
+    ``[w/2, W - w/2] × [h/2, H - h/2]``, split into ``n`` cells per axis (or
+    ``(nx, ny)``) and sampled at the cells' centres, so the area (feasible
+    cells × cell area) is a midpoint rule: exact, (W - w)(H - h), for the
+    ideal workspace, and no grid point falls on the pulley line where the
+    tensions are infinite.
 
     Parameters
     ----------
@@ -110,22 +230,54 @@ def feasible_workspace(
     t_max : float, optional
         Maximum tension per side (N), > t_min; no limit when None.
     n : int or (int, int)
-        Grid points per axis, ≥ 2.
+        Grid cells per axis, ≥ 2.
     g : float
         Gravity (m/s²).
+
+    Returns
+    -------
+    Workspace
     """
-    if not (math.isfinite(t_min) and t_min >= 0):
-        raise ValueError(f"t_min must be a finite number >= 0 (N), got {t_min!r}")
-    t_hi = math.inf if t_max is None else t_max
-    if not (t_hi > t_min) or math.isnan(t_hi):
-        raise ValueError(f"t_max must be > t_min = {t_min} N, got {t_max!r}")
+    _check_mass(mass)
+    lo, hi = _check_limits(t_min, t_max)
     nx, ny = (n, n) if np.ndim(n) == 0 else n
-    if nx < 2 or ny < 2:
-        raise ValueError(f"n must be >= 2 grid points per axis, got {n!r}")
-    xs = np.linspace(0.5 * robot.effector_width, robot.frame_width - 0.5 * robot.effector_width, nx)
-    ys = np.linspace(0.5 * robot.effector_height, robot.frame_height - 0.5 * robot.effector_height, ny)
-    x, y = np.meshgrid(xs, ys)
-    tl, tr = cable_tensions(robot, x, y, mass, g)
-    mask = (tl > t_min) & (tr > t_min) & (tl <= t_hi) & (tr <= t_hi)
-    cell = (xs[1] - xs[0]) * (ys[1] - ys[0])
-    return Workspace(x, y, mask, tl, tr, float(mask.sum() * cell), float(t_min), float(t_hi))
+    if not all(isinstance(k, (int, np.integer)) and k >= 2 for k in (nx, ny)):
+        raise ValueError(f"n must be an integer >= 2 (grid cells per axis) or a pair of them, got {n!r}")
+    w2, h2 = 0.5 * robot.effector_width, 0.5 * robot.effector_height
+    dx, dy = robot.span / nx, (robot.frame_height - robot.effector_height) / ny
+    xs = w2 + dx * (np.arange(nx) + 0.5)
+    ys = h2 + dy * (np.arange(ny) + 0.5)
+    tl, tr = cable_tensions(robot, xs[np.newaxis, :], ys[:, np.newaxis], mass, g)
+    mask = _mask(tl, tr, lo, hi)
+    x, y = np.meshgrid(xs, ys, copy=False)
+    return Workspace(x, y, mask, tl, tr, float(mask.sum()) * dx * dy, lo, hi)
+
+
+def paper_comparisons() -> list:
+    """Every comparison chapters 2.1–2.3 make with the paper's numbers.
+
+    §2 of the paper reports figures (Figs 4–6) but no numbers. The one
+    number §2.3 can be held against is Table 2's "Maximum velocity": the
+    peak motor speed of the Table 1 move (read as in
+    :func:`cdpr.kinematics.table1_move`, at constant speed) through the
+    derived J⁻¹ and through eq. 8 as printed. Chapter 3.1 sizes the
+    actuators in full.
+
+    Returns
+    -------
+    list of cdpr.Comparison
+    """
+    from . import symbolic
+    from .kinematics import table1_move, table1_robot
+    from .paper import compare
+
+    robot = table1_robot()
+    x, y, vx, vy = table1_move(robot, np.linspace(0.0, PAPER.value("sizing_input.move_time"), 201))
+    rpm = 30.0 / math.pi
+    out = []
+    for label, jinv in (("derived J⁻¹ (eq. 8 corrected)", inverse_jacobian(robot, x, y)),
+                        ("eq. 8 as printed", symbolic.paper_eq8_symbolic(robot, x, y))):
+        qd = jinv @ np.stack([vx, vy], axis=-1)[..., np.newaxis]
+        out.append(compare("sizing_output.speed_rpm", float(np.abs(qd).max()) * rpm,
+                           f"Peak motor speed of the Table 1 move at constant speed, {label}", chapter="2.3"))
+    return out

@@ -5,3 +5,9 @@ matplotlib ``ax`` and return the axes (or figure) they drew on.
 """
 
 from ._common import *  # noqa: F403
+from ._control import *  # noqa: F403
+from ._identification import *  # noqa: F403
+from ._results import *  # noqa: F403
+from ._robot import *  # noqa: F403
+from ._sizing import *  # noqa: F403
+from ._workspace import *  # noqa: F403

@@ -1,0 +1,161 @@
+"""Figures of the feasible workspace and the cable tensions (chapter 2.2)."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.colors import LogNorm
+from matplotlib.patches import Patch
+
+from ..kinematics import Robot
+from ..statics import Workspace
+from ._robot import draw_frame
+
+__all__ = ["plot_workspace", "plot_workspace_family", "plot_tension_maps", "plot_area_curves"]
+
+
+def _fill(ax, ws: Workspace, color, alpha=1.0):
+    if ws.mask.any():
+        ax.contourf(ws.x, ws.y, ws.mask.astype(float), levels=[0.5, 1.5], colors=[color], alpha=alpha)
+
+
+def plot_workspace(ws: Workspace, robot: Robot, ax=None, desired=None, color="tab:blue", label=None):
+    """The feasible workspace of ``ws`` (effector centres, filled) inside the robot's frame.
+
+    Parameters
+    ----------
+    ws : Workspace
+    robot : Robot
+        For the frame and pulleys.
+    ax : matplotlib Axes, optional
+    desired : (x_min, x_max, y_min, y_max), optional
+        Desired workspace bounds (m), drawn dashed.
+    color : color
+    label : str, optional
+        Legend label; default states the area.
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    ax = draw_frame(robot, ax, desired)
+    _fill(ax, ws, color)
+    handles, _ = ax.get_legend_handles_labels()
+    label = label or f"feasible centres, {ws.area:.4f} m²"
+    ax.legend(handles=[Patch(color=color, label=label), *handles], loc="lower center",
+              bbox_to_anchor=(0.5, 1.0), ncol=3, fontsize="small", frameon=False)
+    return ax
+
+
+def plot_workspace_family(workspaces: dict, robot: Robot, ax=None, desired=None, cmap="viridis"):
+    """Nested feasible workspaces, e.g. for a family of tension limits (Figs 5 and 6).
+
+    Parameters
+    ----------
+    workspaces : dict
+        ``{label: Workspace}``; drawn largest area first so that every
+        region stays visible.
+    robot : Robot
+    ax : matplotlib Axes, optional
+    desired : (x_min, x_max, y_min, y_max), optional
+        Desired workspace bounds (m), drawn dashed.
+    cmap : str
+        Colormap giving one colour per workspace.
+
+    Returns
+    -------
+    matplotlib Axes
+    """
+    ax = draw_frame(robot, ax, desired)
+    colors = plt.get_cmap(cmap)(np.linspace(0.15, 0.9, len(workspaces)))
+    handles = []
+    for (label, ws), color in zip(workspaces.items(), colors, strict=True):
+        handles.append(Patch(color=color, label=f"{label}: {ws.area:.4f} m²"))
+    order = sorted(range(len(workspaces)), key=lambda k: -list(workspaces.values())[k].area)
+    for k in order:
+        _fill(ax, list(workspaces.values())[k], colors[k])
+    extra, _ = ax.get_legend_handles_labels()
+    ax.legend(handles=handles + extra, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2,
+              fontsize="small", frameon=False)
+    return ax
+
+
+def plot_tension_maps(ws: Workspace, robot: Robot, levels=None, vmax: float | None = None):
+    """Left and right per-side tensions over the grid, log colour scale with labelled contours.
+
+    Parameters
+    ----------
+    ws : Workspace
+    robot : Robot
+    levels : array_like, optional
+        Contour levels (N); default 1-2-5 steps across the data.
+    vmax : float, optional
+        Top of the colour scale (N); default the 99th percentile of the
+        finite tensions (they blow up at the pulley line).
+
+    Returns
+    -------
+    matplotlib Figure
+        Two stacked panels, left (cables 1+2) and right (cables 3+4).
+    """
+    fig, axes = plt.subplots(2, 1, figsize=(7.0, 6.0), layout="constrained", sharex=True)
+    both = np.concatenate([ws.t_left.ravel(), ws.t_right.ravel()])
+    both = both[np.isfinite(both) & (both > 0)]
+    vmin = float(both.min())
+    vmax = float(np.percentile(both, 99)) if vmax is None else vmax
+    if levels is None:
+        decades = 10.0 ** np.arange(np.floor(np.log10(vmin)), np.ceil(np.log10(vmax)) + 1)
+        levels = np.array([d * f for d in decades for f in (1, 2, 5)])
+        levels = levels[(levels > vmin) & (levels < vmax)]
+    norm = LogNorm(vmin=vmin, vmax=vmax)
+    for ax, tension, name in ((axes[0], ws.t_left, "left side, cables 1 + 2"),
+                              (axes[1], ws.t_right, "right side, cables 3 + 4")):
+        draw_frame(robot, ax)
+        data = np.ma.masked_where(~(np.isfinite(tension) & (tension > 0)), tension)
+        mesh = ax.pcolormesh(ws.x, ws.y, np.ma.clip(data, vmin, vmax), norm=norm, cmap="magma_r",
+                             shading="nearest")
+        cs = ax.contour(ws.x, ws.y, data, levels=levels, colors="k", linewidths=0.7)
+        ax.clabel(cs, fmt="%g N", fontsize="x-small")
+        ax.set_title(f"Tension, {name}", fontsize="medium")
+    fig.colorbar(mesh, ax=axes, label="tension per side (N)", shrink=0.8)
+    axes[0].set_xlabel("")
+    return fig
+
+
+def plot_area_curves(ws: Workspace, t_min, t_max, t_max_cases=(None,), t_min_cases=(0.0,)):
+    """Feasible area against the minimum and the maximum tension.
+
+    Parameters
+    ----------
+    ws : Workspace
+        Tensions on a grid (its own limits are ignored).
+    t_min : array_like
+        Minimum tensions for the left panel (N).
+    t_max : array_like
+        Maximum tensions for the right panel (N).
+    t_max_cases : sequence
+        One left-panel curve per maximum tension (N; None: no limit).
+    t_min_cases : sequence
+        One right-panel curve per minimum tension (N).
+
+    Returns
+    -------
+    matplotlib Figure
+    """
+    fig, (ax_lo, ax_hi) = plt.subplots(1, 2, figsize=(9.0, 3.6), layout="constrained", sharey=True)
+    t_min = np.asarray(t_min, dtype=float)
+    t_max = np.asarray(t_max, dtype=float)
+    for cap in t_max_cases:
+        cap_v = np.inf if cap is None else cap
+        ok = t_min < cap_v
+        ax_lo.plot(t_min[ok], ws.areas(t_min[ok], cap_v), label="no t_max" if cap is None else f"t_max = {cap:g} N")
+    for low in t_min_cases:
+        ok = t_max > low
+        ax_hi.plot(t_max[ok], ws.areas(low, t_max[ok]), label=f"t_min = {low:g} N")
+    ax_lo.set_xlabel("minimum tension t_min (N)")
+    ax_hi.set_xlabel("maximum tension t_max (N)")
+    ax_lo.set_ylabel("feasible area (m²)")
+    for ax in (ax_lo, ax_hi):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize="small")
+    return fig

@@ -1,0 +1,208 @@
+"""Kinematics (paper §2.1, §2.3): properties on random robots and poses, and input validation."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import cdpr
+
+SETTINGS = settings(max_examples=150, deadline=None)
+FIELDS = ("frame_width", "frame_height", "effector_width", "effector_height", "pulley_radius")
+VALID = dict(zip(FIELDS, (1.278, 0.426, 0.12, 0.04, 0.05), strict=True))
+
+
+@st.composite
+def robots(draw):
+    """A valid robot: frame 0.2-10 m, effector 1-90 % of it, drum 5-500 mm."""
+    W = draw(st.floats(0.2, 10.0))
+    H = draw(st.floats(0.2, 10.0))
+    return cdpr.Robot(W, H, draw(st.floats(0.01, 0.9)) * W, draw(st.floats(0.01, 0.9)) * H,
+                      draw(st.floats(0.005, 0.5)))
+
+
+@st.composite
+def robots_and_poses(draw):
+    """A robot and an effector centre between the pulleys and at least 1 % of H below the pulley line."""
+    robot = draw(robots())
+    fx = draw(st.floats(0.001, 0.999))
+    fy = draw(st.floats(0.01, 1.0))
+    x = 0.5 * robot.effector_width + fx * robot.span
+    y = robot.frame_height - 0.5 * robot.effector_height - fy * robot.frame_height
+    return robot, x, y
+
+
+@SETTINGS
+@given(robots_and_poses())
+def test_forward_of_inverse_is_identity(case):
+    robot, x, y = case
+    xf, yf = cdpr.forward_kinematics(robot, *cdpr.inverse_kinematics(robot, x, y))
+    assert abs(xf - x) <= 1e-9 and abs(yf - y) <= 1e-9
+
+
+@SETTINGS
+@given(robots_and_poses())
+def test_inverse_jacobian_equals_central_differences_of_joint_angles(case):
+    robot, x, y = case
+    step = 1e-6 * max(robot.frame_width, robot.frame_height)
+    x0, y0 = robot.frame_width / 2, robot.frame_height / 2
+    dqx = (np.array(cdpr.joint_angles(robot, x + step, y, x0, y0))
+           - np.array(cdpr.joint_angles(robot, x - step, y, x0, y0))) / (2 * step)
+    dqy = (np.array(cdpr.joint_angles(robot, x, y + step, x0, y0))
+           - np.array(cdpr.joint_angles(robot, x, y - step, x0, y0))) / (2 * step)
+    fd = np.column_stack([dqx, dqy])
+    np.testing.assert_allclose(cdpr.inverse_jacobian(robot, x, y), fd, rtol=1e-5, atol=1e-5 / robot.pulley_radius)
+
+
+@SETTINGS
+@given(robots_and_poses(), st.floats(-1.0, 1.0), st.floats(-1.0, 1.0))
+def test_joint_speeds_are_the_inverse_jacobian_times_the_velocity(case, vx, vy):
+    robot, x, y = case
+    qd = cdpr.joint_speeds(robot, x, y, vx, vy)
+    np.testing.assert_allclose(qd, cdpr.inverse_jacobian(robot, x, y) @ [vx, vy], rtol=1e-12, atol=1e-12)
+
+
+def test_table1_robot_dimensions():
+    robot = cdpr.table1_robot()
+    assert robot.frame_width == pytest.approx(1.42 * 0.9)
+    assert robot.frame_height == pytest.approx(1.42 * 0.3)
+    assert (robot.effector_width, robot.effector_height, robot.pulley_radius) == (0.12, 0.04, 0.05)
+
+
+def test_cable_lengths_by_hand_at_the_centre():
+    robot = cdpr.Robot(2.0, 1.0, 0.2, 0.1, 0.05)
+    l1, l3 = cdpr.inverse_kinematics(robot, 1.0, 0.45)  # a = b = 0.9, d = 0.5
+    assert l1 == pytest.approx(math.hypot(0.9, 0.5)) and l3 == pytest.approx(l1)
+
+
+def test_joint_angles_pay_out_when_going_down():
+    robot = cdpr.table1_robot()
+    q1, q2 = cdpr.joint_angles(robot, 0.639, 0.1, 0.639, 0.3)
+    l1a, _ = cdpr.inverse_kinematics(robot, 0.639, 0.3)
+    l1b, _ = cdpr.inverse_kinematics(robot, 0.639, 0.1)
+    assert q1 == pytest.approx((l1b - l1a) / 0.05) and q1 > 0 and q2 == pytest.approx(q1)
+
+
+def test_inverse_kinematics_broadcasts():
+    robot = cdpr.table1_robot()
+    l1, l3 = cdpr.inverse_kinematics(robot, np.linspace(0.2, 1.0, 5)[None, :], np.linspace(0.05, 0.3, 3)[:, None])
+    assert l1.shape == l3.shape == (3, 5)
+    assert cdpr.inverse_jacobian(robot, np.zeros((3, 5)) + 0.5, 0.2).shape == (3, 5, 2, 2)
+
+
+def test_forward_kinematics_gives_nan_inside_arrays_for_unreachable_lengths():
+    robot = cdpr.table1_robot()
+    s = robot.span
+    x, y = cdpr.forward_kinematics(robot, np.array([0.5, 0.1, 0.5, -1.0, np.nan]),
+                                   np.array([0.8, 0.1 + 1.01 * s, 0.2 * s - 0.5, 0.5, 0.5]))
+    assert np.isfinite(x[0]) and np.isfinite(y[0])
+    assert np.isnan(x[1:]).all() and np.isnan(y[1:]).all()
+
+
+@pytest.mark.parametrize("lengths", [(0.1, 1.5), (0.2, 0.2), (0.0, 1.0), (-0.5, 0.8), (math.nan, 0.5),
+                                     (math.inf, 0.5)], ids=["too-different", "too-short", "zero", "negative",
+                                                            "nan", "inf"])
+def test_forward_kinematics_raises_for_unreachable_scalar_lengths(lengths):
+    with pytest.raises(ValueError, match=r"unreachable.*\|l_left - l_right\| <= W - w"):
+        cdpr.forward_kinematics(cdpr.table1_robot(), *lengths)
+
+
+def test_table1_move_is_the_centreline_in_the_robot_frame():
+    robot = cdpr.table1_robot()
+    x, y, vx, vy = cdpr.table1_move(robot, np.array([0.0, 0.5, 1.0]))
+    np.testing.assert_allclose(x, robot.frame_width / 2)
+    np.testing.assert_allclose(y, [0.3, 0.2, 0.1])
+    np.testing.assert_allclose(vy, -0.2)
+    np.testing.assert_allclose(vx, 0.0)
+
+
+def test_quintic_straight_move_rests_at_both_ends():
+    x, y, vx, vy = cdpr.straight_move(0.0, 0.0, 0.3, 0.1, 2.0, np.array([0.0, 1.0, 2.0]), "quintic")
+    np.testing.assert_allclose([x[-1], y[-1]], [0.3, 0.1])
+    np.testing.assert_allclose([vx[0], vx[-1], vy[0], vy[-1]], 0.0)
+    assert vx[1] == pytest.approx(0.3 / 2.0 * 30 / 16)
+
+
+def test_straight_move_rejects_an_unknown_time_law():
+    with pytest.raises(ValueError, match="time_law must be 'constant' or 'quintic'"):
+        cdpr.straight_move(0, 0, 1, 1, 1.0, 0.5, "cubic")
+
+
+def test_straight_move_rejects_a_non_positive_duration():
+    with pytest.raises(ValueError, match=r"duration must be a finite number > 0 \(s\)"):
+        cdpr.straight_move(0, 0, 1, 1, 0.0, 0.5)
+
+
+# --- bad input: one test per case -------------------------------------------------------------
+
+@pytest.mark.parametrize("name", FIELDS)
+def test_robot_rejects_a_zero_dimension(name):
+    with pytest.raises(ValueError, match=rf"{name} must be a finite number > 0 \(m\)"):
+        cdpr.Robot(**{**VALID, name: 0.0})
+
+
+@pytest.mark.parametrize("name", FIELDS)
+def test_robot_rejects_a_negative_dimension(name):
+    with pytest.raises(ValueError, match=rf"{name} must be a finite number > 0 \(m\)"):
+        cdpr.Robot(**{**VALID, name: -0.1})
+
+
+@pytest.mark.parametrize("name", FIELDS)
+def test_robot_rejects_a_nan_dimension(name):
+    with pytest.raises(ValueError, match=rf"{name} must be a finite number > 0 \(m\)"):
+        cdpr.Robot(**{**VALID, name: math.nan})
+
+
+@pytest.mark.parametrize("name", FIELDS)
+def test_robot_rejects_an_infinite_dimension(name):
+    with pytest.raises(ValueError, match=rf"{name} must be a finite number > 0 \(m\)"):
+        cdpr.Robot(**{**VALID, name: math.inf})
+
+
+@pytest.mark.parametrize("name", FIELDS)
+def test_robot_rejects_a_non_number_dimension(name):
+    with pytest.raises(ValueError, match=rf"{name} must be a finite number > 0 \(m\)"):
+        cdpr.Robot(**{**VALID, name: "1.0"})
+
+
+def test_robot_rejects_an_effector_as_wide_as_the_frame():
+    with pytest.raises(ValueError, match=r"effector_width must be in \(0, frame_width\)"):
+        cdpr.Robot(**{**VALID, "effector_width": VALID["frame_width"]})
+
+
+def test_robot_rejects_an_effector_as_tall_as_the_frame():
+    with pytest.raises(ValueError, match=r"effector_height must be in \(0, frame_height\)"):
+        cdpr.Robot(**{**VALID, "effector_height": VALID["frame_height"]})
+
+
+@pytest.mark.parametrize("k", [1.0, 0.5, -2.0, math.nan, math.inf], ids=["one", "below-one", "negative", "nan", "inf"])
+def test_from_workspace_rejects_a_dimension_factor_not_above_one(k):
+    with pytest.raises(ValueError, match=r"dimension_factor must be a finite number > 1"):
+        cdpr.Robot.from_workspace(0.9, 0.3, 0.12, 0.04, k, 0.05)
+
+
+@pytest.mark.parametrize("name,index", [("length", 0), ("height", 1)])
+@pytest.mark.parametrize("bad", [0.0, -0.3, math.nan, math.inf], ids=["zero", "negative", "nan", "inf"])
+def test_from_workspace_rejects_a_bad_workspace_size(name, index, bad):
+    args = [0.9, 0.3, 0.12, 0.04, 1.42, 0.05]
+    args[index] = bad
+    with pytest.raises(ValueError, match=rf"{name} must be a finite number > 0 \(m\)"):
+        cdpr.Robot.from_workspace(*args)
+
+
+def test_from_workspace_rejects_an_effector_wider_than_the_frame_it_builds():
+    with pytest.raises(ValueError, match=r"effector_width must be in \(0, frame_width\)"):
+        cdpr.Robot.from_workspace(0.1, 0.3, 0.2, 0.04, 1.42, 0.05)
+
+
+def test_from_workspace_places_the_desired_workspace_centred_on_the_floor_line():
+    robot = cdpr.Robot.from_workspace(0.9, 0.3, 0.12, 0.04, 1.42, 0.05)
+    x0, x1, y0, y1 = robot.desired_workspace(0.9, 0.3)
+    assert (x0 + x1) / 2 == pytest.approx(robot.frame_width / 2) and x1 - x0 == pytest.approx(0.9)
+    assert (y0, y1) == (0.0, 0.3)
+    xs, ys = robot.desired_to_frame(0.45, 0.3, 0.9, 0.3)
+    assert float(xs) == pytest.approx(robot.frame_width / 2) and float(ys) == pytest.approx(0.3)

@@ -1,0 +1,167 @@
+"""Statics and feasible workspace (paper §2.2): equilibrium, workspace membership, areas, validation."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from test_kinematics import robots, robots_and_poses
+
+import cdpr
+
+SETTINGS = settings(max_examples=150, deadline=None)
+
+
+def _unit_vectors(robot, x, y):
+    """Unit vectors from the effector's top corners to the pulleys, built from the geometry."""
+    cl = np.array([x - robot.effector_width / 2, y + robot.effector_height / 2])
+    cr = np.array([x + robot.effector_width / 2, y + robot.effector_height / 2])
+    ul = np.array([0.0, robot.frame_height]) - cl
+    ur = np.array([robot.frame_width, robot.frame_height]) - cr
+    return ul / np.linalg.norm(ul), ur / np.linalg.norm(ur)
+
+
+@SETTINGS
+@given(robots_and_poses(), st.floats(0.0, 50.0))
+def test_tensions_satisfy_force_equilibrium(case, mass):
+    robot, x, y = case
+    tl, tr = cdpr.cable_tensions(robot, x, y, mass)
+    ul, ur = _unit_vectors(robot, x, y)
+    residual = tl * ul + tr * ur + np.array([0.0, -mass * cdpr.G])
+    assert np.abs(residual).max() <= 1e-9
+
+
+@SETTINGS
+@given(robots(), st.floats(-0.5, 1.5), st.floats(-0.5, 1.5), st.floats(0.01, 50.0))
+def test_a_point_is_in_the_positive_tension_workspace_exactly_when_both_tensions_are_positive(
+        robot, fx, fy, mass):
+    x, y = fx * robot.frame_width, fy * robot.frame_height
+    tl, tr = cdpr.cable_tensions(robot, x, y, mass)
+    a, b, d = cdpr.cable_geometry(robot, x, y)
+    inside = bool(cdpr.is_feasible(robot, x, y, mass))
+    assert inside == bool(tl > 0 and tr > 0 and math.isfinite(tl) and math.isfinite(tr))
+    assert inside == bool(a > 0 and b > 0 and d > 0)
+
+
+@settings(max_examples=40, deadline=None)
+@given(robots(), st.floats(0.1, 20.0), st.floats(0.0, 2.0), st.floats(2.5, 20.0))
+def test_workspace_mask_is_both_tensions_within_the_limits(robot, mass, k_lo, k_hi):
+    t_min, t_max = k_lo * mass * cdpr.G, k_hi * mass * cdpr.G
+    ws = cdpr.feasible_workspace(robot, mass, t_min, t_max, n=(23, 17))
+    expected = (ws.t_left > t_min) & (ws.t_right > t_min) & (ws.t_left <= t_max) & (ws.t_right <= t_max)
+    np.testing.assert_array_equal(ws.mask, expected)
+    assert ws.area == pytest.approx(expected.sum() * ws.cell_area)
+    assert ws.areas(t_min, t_max) == pytest.approx(ws.area)
+
+
+def test_tensions_match_a_linear_solve_of_eq_5_6():
+    robot = cdpr.table1_robot()
+    x, y, mass = 0.4, 0.2, 1.0
+    ul, ur = _unit_vectors(robot, x, y)
+    expected = np.linalg.solve(np.column_stack([ul, ur]), [0.0, mass * cdpr.G])
+    np.testing.assert_allclose(cdpr.cable_tensions(robot, x, y, mass), expected, rtol=1e-12)
+
+
+def test_tensions_are_equal_on_the_centreline_and_scale_with_mass():
+    robot = cdpr.table1_robot()
+    tl, tr = cdpr.cable_tensions(robot, robot.frame_width / 2, 0.2, [1.0, 2.0])
+    np.testing.assert_allclose(tl, tr)
+    assert tl[1] == pytest.approx(2 * tl[0])
+
+
+def test_ideal_workspace_area_is_exact_on_the_cell_centred_grid():
+    robot = cdpr.table1_robot()
+    ws = cdpr.feasible_workspace(robot, 1.0, n=(40, 30))
+    assert ws.mask.all()
+    assert ws.area == pytest.approx(robot.span * (robot.frame_height - robot.effector_height), rel=1e-12)
+    assert ws.x.shape == ws.y.shape == ws.t_left.shape == (30, 40)
+
+
+def test_raising_t_min_or_lowering_t_max_shrinks_the_workspace():
+    robot = cdpr.table1_robot()
+    ws = cdpr.feasible_workspace(robot, 1.0)
+    lows = [ws.limited(t).area for t in (0.0, 1.0, 2.0, 4.0)]
+    highs = [ws.limited(0.0, t).area for t in (100.0, 30.0, 15.0, 10.0)]
+    assert lows == sorted(lows, reverse=True) and lows[0] > lows[-1]
+    assert highs == sorted(highs, reverse=True) and highs[0] > highs[-1]
+
+
+def test_areas_broadcasts_and_agrees_with_limited():
+    ws = cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=60)
+    t_min = np.array([0.0, 0.5, 1.0])[:, None]
+    t_max = np.array([12.0, 20.0, np.inf])[None, :]
+    areas = ws.areas(t_min, t_max)
+    assert areas.shape == (3, 3)
+    for i in range(3):
+        for j in range(3):
+            cap = None if np.isinf(t_max[0, j]) else t_max[0, j]
+            assert areas[i, j] == pytest.approx(ws.limited(t_min[i, 0], cap).area)
+
+
+def test_the_pulley_line_is_never_feasible():
+    robot = cdpr.Robot(2.0, 1.0, 0.25, 0.5, 0.05)  # binary-exact: d = 0 at y = 0.75
+    tl, tr = cdpr.cable_tensions(robot, 1.0, 0.75, 1.0)
+    assert math.isinf(tl) and math.isinf(tr)
+    assert not cdpr.is_feasible(robot, 1.0, 0.75, 1.0)
+
+
+def test_extent_bounds_the_cells():
+    robot = cdpr.table1_robot()
+    ws = cdpr.feasible_workspace(robot, 1.0, n=10)
+    np.testing.assert_allclose(ws.extent, (robot.effector_width / 2, robot.frame_width - robot.effector_width / 2,
+                                           robot.effector_height / 2,
+                                           robot.frame_height - robot.effector_height / 2))
+
+
+def test_paper_comparisons_are_chapter_2_3_speeds():
+    rows = cdpr.statics.paper_comparisons()
+    assert [c.chapter for c in rows] == ["2.3", "2.3"]
+    assert all(c.unit == "rpm" and c.ours > 0 for c in rows)
+    assert rows[0].ours > rows[1].ours  # the derived J⁻¹ asks more of the motor than eq. 8 as printed
+
+
+# --- bad input: one test per case -------------------------------------------------------------
+
+@pytest.mark.parametrize("mass", [-1.0, math.nan, math.inf], ids=["negative", "nan", "inf"])
+def test_cable_tensions_rejects_a_bad_mass(mass):
+    with pytest.raises(ValueError, match=r"mass must be finite and >= 0 \(kg\)"):
+        cdpr.cable_tensions(cdpr.table1_robot(), 0.5, 0.2, mass)
+
+
+@pytest.mark.parametrize("mass", [-1.0, math.nan], ids=["negative", "nan"])
+def test_feasible_workspace_rejects_a_bad_mass(mass):
+    with pytest.raises(ValueError, match=r"mass must be finite and >= 0 \(kg\)"):
+        cdpr.feasible_workspace(cdpr.table1_robot(), mass)
+
+
+@pytest.mark.parametrize("t_min", [-0.1, math.nan, math.inf], ids=["negative", "nan", "inf"])
+def test_feasible_workspace_rejects_a_bad_t_min(t_min):
+    with pytest.raises(ValueError, match=r"t_min must be a finite number >= 0 \(N\)"):
+        cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, t_min=t_min)
+
+
+@pytest.mark.parametrize("t_max", [1.0, 0.5, math.nan], ids=["equal", "below", "nan"])
+def test_feasible_workspace_rejects_a_t_max_not_above_t_min(t_max):
+    with pytest.raises(ValueError, match=r"t_max must be a number > t_min = 1.0 N"):
+        cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, t_min=1.0, t_max=t_max)
+
+
+@pytest.mark.parametrize("n", [1, 0, (10, 1), 2.5], ids=["one", "zero", "pair-with-one", "float"])
+def test_feasible_workspace_rejects_a_bad_grid_size(n):
+    with pytest.raises(ValueError, match=r"n must be an integer >= 2"):
+        cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=n)
+
+
+def test_areas_rejects_a_negative_t_min():
+    ws = cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=10)
+    with pytest.raises(ValueError, match=r"t_min must be finite numbers >= 0 \(N\)"):
+        ws.areas([-1.0, 0.0])
+
+
+def test_areas_rejects_a_t_max_not_above_t_min():
+    ws = cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=10)
+    with pytest.raises(ValueError, match=r"t_max must be > t_min"):
+        ws.areas(2.0, [3.0, 1.0])

@@ -1,0 +1,88 @@
+"""The sympy derivation of §2.3 and the checks of the paper's printed eq. 4 and eq. 8."""
+
+from __future__ import annotations
+
+import numpy as np
+import sympy as sp
+from hypothesis import given, settings
+from test_kinematics import robots_and_poses
+
+import cdpr
+from cdpr import symbolic as S
+
+X, Y, W, H, w, h, r, L2, L3 = (S.SYMBOLS[k] for k in ("x", "y", "W", "H", "w", "h", "r", "L_2", "L_3"))
+
+
+@settings(max_examples=150, deadline=None)
+@given(robots_and_poses())
+def test_symbolic_and_numeric_inverse_jacobians_agree(case):
+    robot, x, y = case
+    np.testing.assert_allclose(S.inverse_jacobian_symbolic(robot, x, y), cdpr.inverse_jacobian(robot, x, y),
+                               rtol=1e-12, atol=1e-12)
+
+
+def test_symbolic_jacobian_broadcasts_like_the_numeric_one():
+    robot = cdpr.table1_robot()
+    x = np.linspace(0.2, 1.0, 4)[None, :]
+    y = np.linspace(0.05, 0.3, 3)[:, None]
+    np.testing.assert_allclose(S.inverse_jacobian_symbolic(robot, x, y), cdpr.inverse_jacobian(robot, x, y),
+                               rtol=1e-12, atol=1e-12)
+
+
+def test_time_derivative_and_matrix_jacobian_agree_identically():
+    diff = S.inverse_jacobian_by_differentiation() - S.inverse_jacobian_expr()
+    assert diff.applyfunc(sp.simplify) == sp.zeros(2, 2)
+
+
+def test_eq8_as_printed_differs_in_every_term_and_the_named_substitutions_fix_it():
+    rows = S.eq8_comparison()
+    assert [c.term for c in rows] == ["J^{-1}_{11}", "J^{-1}_{12}", "J^{-1}_{21}", "J^{-1}_{22}"]
+    assert not any(c.printed_equal for c in rows)
+    assert all(c.corrected_equal for c in rows)
+    assert [c.corrections for c in rows] == [{w: w / 2}, {h: h / 2}, {w: w / 2, L2: L3}, {h: h / 2, L2: L3}]
+
+
+def test_eq8_second_row_needs_both_substitutions():
+    """The L2 → L3 fix alone, or the w, h fix alone, leaves the second row wrong."""
+    printed = S.paper_eq8()
+    derived = S.inverse_jacobian_by_differentiation()
+    l1, l3 = S.cable_lengths()
+    for j, half in ((0, {w: w / 2}), (1, {h: h / 2})):
+        for partial in (half, {L2: L3}):
+            diff = printed[1, j].subs(partial, simultaneous=True) - derived[1, j]
+            value = diff.subs({S.SYMBOLS["L_1"]: l1, L2: l1, L3: l3}).subs(
+                {X: 0.37, Y: 0.11, W: 1.3, H: 0.45, w: 0.12, h: 0.04, r: 0.05})
+            assert abs(float(value)) > 1e-3
+
+
+def test_eq4_as_printed_is_wrong_and_w_over_2_fixes_angles_and_tensions():
+    rows = S.eq4_comparison()
+    assert [c.term for c in rows][-2:] == ["Tt_i", "Tt_d"]
+    assert not any(c.printed_equal for c in rows)
+    assert all(c.corrected_equal for c in rows)
+
+
+def test_symbolic_tensions_match_the_package():
+    tl, tr = S.tensions_expr()
+    robot = cdpr.table1_robot()
+    vals = {X: 0.4, Y: 0.2, W: robot.frame_width, H: robot.frame_height, w: robot.effector_width,
+            h: robot.effector_height, S.SYMBOLS["m"]: 1.0, S.SYMBOLS["g"]: cdpr.G}
+    ours = cdpr.cable_tensions(robot, 0.4, 0.2, 1.0)
+    np.testing.assert_allclose([float(tl.subs(vals)), float(tr.subs(vals))], ours, rtol=1e-12)
+
+
+def test_paper_eq8_evaluates_the_printed_terms():
+    robot = cdpr.table1_robot()
+    x, y = 0.4, 0.2
+    l1, _ = cdpr.inverse_kinematics(robot, x, y)
+    jp = S.paper_eq8_symbolic(robot, x, y)
+    assert np.isclose(jp[0, 0], (x - robot.effector_width) / (l1 * robot.pulley_radius), rtol=1e-12)
+    assert np.isclose(jp[1, 1], (y + robot.effector_height - robot.frame_height) / (l1 * robot.pulley_radius),
+                      rtol=1e-12)
+
+
+def test_latex_outputs_are_strings_naming_the_steps():
+    steps = S.derivation_latex()
+    assert [c for c, _ in steps][0].startswith("Eq. 1") and all(r"\frac" in t or "sqrt" in t for _, t in steps)
+    table = S.comparison_latex(S.eq8_comparison())
+    assert table.startswith(r"\begin{array}") and table.count(r"\\") >= 5
