@@ -3,10 +3,8 @@
 Run: python benchmarks/bench_drive.py ; prints the median of 15 runs.
 """
 
-import statistics
-import time
-
 import cdpr
+from _timing import median_time
 
 
 def main(repeats: int = 15) -> dict[str, float]:
@@ -14,12 +12,8 @@ def main(repeats: int = 15) -> dict[str, float]:
     sig = cdpr.pattern_signal(0.01)
     out = {}
     for name, c in cdpr.paper_controllers().items():
-        times = []
-        for _ in range(repeats):
-            t0 = time.perf_counter()
-            cdpr.simulate_drive(c, plant, sig.t, sig.r, cdpr.DriveParams(dead_band=0.3, anti_windup=True))
-            times.append(time.perf_counter() - t0)
-        out[name] = statistics.median(times)
+        drive = cdpr.DriveParams(dead_band=0.3, anti_windup=True)
+        out[name] = median_time(lambda c=c, d=drive: cdpr.simulate_drive(c, plant, sig.t, sig.r, d), repeats)
         print(f"{name:4s} {sig.t.size} samples: median {1e3 * out[name]:.1f} ms (target <= 50 ms)")
     return out
 

@@ -2,21 +2,8 @@
 
 from __future__ import annotations
 
-import statistics
-import time
-
 import cdpr
-
-
-def median_time(fn, repeat: int = 7) -> float:
-    """Median wall time (s) of ``fn()`` over ``repeat`` runs, after one warm-up."""
-    fn()
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+from _timing import median_time
 
 
 def main() -> None:
@@ -32,7 +19,7 @@ def main() -> None:
     }
     print(f"{est.time.size} samples in the estimation experiment")
     for name, fn in cases.items():
-        print(f"{name:45s} median {median_time(fn) * 1e3:8.1f} ms")
+        print(f"{name:45s} median {median_time(fn, repeat=7) * 1e3:8.1f} ms")
 
 
 if __name__ == "__main__":

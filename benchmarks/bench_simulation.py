@@ -5,24 +5,11 @@ Run: ``python benchmarks/bench_simulation.py``; prints the median of repeated ru
 
 from __future__ import annotations
 
-import statistics
-import time
-
 import cdpr
+from _timing import median_time
 from cdpr import simulation as sim
 
 TARGET_S = 0.100
-
-
-def median_time(fn, repeat: int = 21) -> float:
-    """Median wall time of ``fn()`` over ``repeat`` runs (s), after one warm-up."""
-    fn()
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
 
 
 def main() -> None:
@@ -39,7 +26,7 @@ def main() -> None:
             lambda: sim.simulate_move(robot, move.start, move.end, 2.0, ideal=True),
     }
     for label, fn in cases.items():
-        t = median_time(fn)
+        t = median_time(fn, repeat=21)
         print(f"{label:55s} median {1e3 * t:7.2f} ms  ({'ok' if t <= TARGET_S else 'SLOW'}, target "
               f"{1e3 * TARGET_S:.0f} ms)")
 

@@ -5,22 +5,19 @@ Run: ``python benchmarks/bench_sizing.py``. Prints medians in milliseconds.
 
 from __future__ import annotations
 
-import statistics
-import time
+import itertools
 
 import cdpr
+from _timing import median_time
 from cdpr.widgets import sizing_app
 
 REPEAT = 40
 
 
 def _median_ms(fn) -> float:
-    times = []
-    for i in range(REPEAT):
-        t0 = time.perf_counter()
-        fn(i)
-        times.append(time.perf_counter() - t0)
-    return 1e3 * statistics.median(times)
+    """Median time (ms) of ``fn(i)`` over REPEAT calls, ``i`` counting up from 0."""
+    calls = itertools.count()
+    return 1e3 * median_time(lambda: fn(next(calls) % REPEAT), REPEAT, warmup=False)
 
 
 def main() -> None:

@@ -11,26 +11,15 @@ Run: ``python benchmarks/bench_workspace.py``
 
 from __future__ import annotations
 
-import statistics
-import time
-
 import numpy as np
 
 import cdpr
+from _timing import median_time
 
 N = 1000
 REPEATS = 15
 SUBSAMPLE = 5000
 LOOP_REPEATS = 3
-
-
-def _median_time(fn, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
 
 
 def _solve_loop(robot, x, y, mass, t_min, t_max):
@@ -56,7 +45,7 @@ def main() -> None:
     t_max = 30.0
 
     ws = cdpr.feasible_workspace(robot, mass, t_min, t_max, n=N)  # warm-up, and the points to check
-    vec = _median_time(lambda: cdpr.feasible_workspace(robot, mass, t_min, t_max, n=N), REPEATS)
+    vec = median_time(lambda: cdpr.feasible_workspace(robot, mass, t_min, t_max, n=N), REPEATS, warmup=False)
 
     rng = np.random.default_rng(0)
     pick = rng.choice(ws.x.size, SUBSAMPLE, replace=False)
@@ -65,7 +54,8 @@ def main() -> None:
     np.testing.assert_allclose(tensions, np.column_stack([ws.t_left.ravel()[pick], ws.t_right.ravel()[pick]]),
                                rtol=1e-9)
     assert np.array_equal(ok, ws.mask.ravel()[pick]), "loop and vectorised masks disagree"
-    loop = _median_time(lambda: _solve_loop(robot, xs, ys, mass, t_min, t_max), LOOP_REPEATS) * (N * N / SUBSAMPLE)
+    loop_sub = median_time(lambda: _solve_loop(robot, xs, ys, mass, t_min, t_max), LOOP_REPEATS, warmup=False)
+    loop = loop_sub * (N * N / SUBSAMPLE)
 
     print(f"grid {N} x {N}, mass {mass} kg, t_min {t_min:.3f} N, t_max {t_max} N")
     print(f"feasible_workspace (vectorised) median: {vec * 1e3:8.2f} ms   (target <= 50 ms)")

@@ -165,3 +165,14 @@ def test_areas_rejects_a_t_max_not_above_t_min():
     ws = cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=10)
     with pytest.raises(ValueError, match=r"t_max must be > t_min"):
         ws.areas(2.0, [3.0, 1.0])
+
+
+@pytest.mark.parametrize("fx,fy", [(0.0, 9.81), (1.5, 9.81), (-2.0, 12.0), (0.3, 4.0)])
+def test_wrench_tensions_balance_any_force(fx, fy):
+    robot = cdpr.table1_robot()
+    x, y = np.meshgrid(np.linspace(0.2, 1.0, 7), np.linspace(0.05, 0.3, 5))
+    tl, tr = cdpr.wrench_tensions(robot, x, y, fx, fy)
+    a, b, d = cdpr.cable_geometry(robot, x, y)
+    l1, l3 = np.hypot(a, d), np.hypot(b, d)
+    np.testing.assert_allclose(tl * (-a / l1) + tr * (b / l3), fx, atol=1e-9)
+    np.testing.assert_allclose(tl * (d / l1) + tr * (d / l3), fy, atol=1e-9)

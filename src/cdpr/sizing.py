@@ -48,7 +48,7 @@ from scipy.optimize import brentq
 
 from .kinematics import Robot, cable_geometry, inverse_jacobian
 from .paper import PAPER, Comparison, compare
-from .statics import G, cable_tensions
+from .statics import G, cable_tensions, wrench_tensions
 from .trajectory import quintic
 
 __all__ = [
@@ -255,15 +255,9 @@ def _drum_rates(robot: Robot, pos, vel, acc):
 
 
 def _dynamic_tensions(robot: Robot, pos, acc, mass: float, g: float = G):
-    """Per-side tensions that give the effector acceleration ``acc`` (N), shape (n, 2).
-
-    ``T_l u_l + T_r u_r = m (acc + g ŷ)`` solved in closed form:
-    ``T_l = L1 (b F_y/d - F_x)/s``, ``T_r = L3 (a F_y/d + F_x)/s``.
-    """
-    a, b, d = cable_geometry(robot, pos[0], pos[1])
-    fx, fy = mass * acc[0], mass * (acc[1] + g)
-    s = robot.span
-    return np.stack([np.hypot(a, d) * (b * fy / d - fx) / s, np.hypot(b, d) * (a * fy / d + fx) / s], axis=-1)
+    """Per-side tensions that give the effector acceleration ``acc`` (N), shape (n, 2):
+    :func:`cdpr.statics.wrench_tensions` of the force ``m (acc + g ŷ)``."""
+    return np.stack(wrench_tensions(robot, pos[0], pos[1], mass * acc[0], mass * (acc[1] + g)), axis=-1)
 
 
 @dataclass(frozen=True)

@@ -17,6 +17,7 @@ from .paper import PAPER
 __all__ = [
     "G",
     "cable_tensions",
+    "wrench_tensions",
     "is_feasible",
     "Workspace",
     "feasible_workspace",
@@ -73,14 +74,43 @@ def cable_tensions(robot: Robot, x, y, mass, g: float = G):
         Tensions (N). ``±inf`` where d = 0 (cables horizontal), NaN where a
         cable has zero length.
     """
-    k = _check_mass(mass) * (g / robot.span)
+    return wrench_tensions(robot, x, y, 0.0, _check_mass(mass) * g)
+
+
+def wrench_tensions(robot: Robot, x, y, fx, fy):
+    """Per-side tensions whose pull on the effector at (x, y) is the force (fx, fy).
+
+    Solves ``t_left u_left + t_right u_right = (fx, fy)`` with u the unit
+    vectors from the effector's corners to the pulleys; in closed form::
+
+        t_left  = L1 (b fy / d - fx) / (W - w)
+        t_right = L3 (a fy / d + fx) / (W - w)
+
+    Statics (:func:`cable_tensions`) is ``(fx, fy) = (0, m g)``; an effector
+    accelerating at ``acc`` needs ``m (acc + g ŷ)``.
+
+    Parameters
+    ----------
+    robot : Robot
+    x, y : array_like
+        Effector centre (m); broadcast.
+    fx, fy : array_like
+        Force the cables must exert on the effector (N); broadcast.
+
+    Returns
+    -------
+    t_left, t_right : ndarray
+        Tensions (N). ``±inf`` where d = 0 (cables horizontal), NaN where a
+        cable has zero length.
+    """
     a, b, d = cable_geometry(robot, x, y)
     d2 = d * d
     l1 = np.sqrt(a * a + d2)
     l3 = np.sqrt(b * b + d2)
+    s = robot.span
     with np.errstate(divide="ignore", invalid="ignore"):
-        kd = k / d
-        return (kd * b) * l1, (kd * a) * l3
+        fyd = fy / d
+        return l1 * (b * fyd - fx) / s, l3 * (a * fyd + fx) / s
 
 
 def _mask(t_left, t_right, t_min: float, t_max: float) -> np.ndarray:
