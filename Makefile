@@ -8,11 +8,12 @@ JB_FLAGS  := --config book/_config.yml --toc book/_toc.yml --path-output book -W
 APP_PORT ?= 8866
 LAB_PORT ?= 8888
 
-.PHONY: book test lab app clean lint venv
+.PHONY: book test lab app clean lint venv vendor readme-figure
 .DEFAULT_GOAL := book
 
-# (Re)create the virtual environment when it is missing or older than requirements.txt.
-$(STAMP): requirements.txt pyproject.toml
+# (Re)create the virtual environment when it is missing or older than requirements.txt (which pins every
+# dependency and installs this package editable, so pyproject.toml edits need no new venv).
+$(STAMP): requirements.txt
 	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found (Python 3.11 is required)"; exit 1; }
 	rm -rf $(VENV)
 	$(PYTHON) -m venv $(VENV)
@@ -22,7 +23,13 @@ $(STAMP): requirements.txt pyproject.toml
 
 venv: $(STAMP)
 
-book: $(STAMP)
+# MathJax and the ipywidgets embed scripts, fetched once from the npm registry into book/_static/vendor/
+# (gitignored; versions pinned in the script). Without npm and without a filled folder this stops with
+# an explanation: the book never falls back to a CDN.
+vendor:
+	@scripts/vendor_book_assets.sh book/_static/vendor
+
+book: $(STAMP) vendor
 	rm -rf book/_build
 	$(BIN)/jupyter-book build . $(JB_FLAGS)
 	@test -f $(BOOK_HTML)
@@ -40,6 +47,10 @@ lab: $(STAMP)
 app: $(STAMP)
 	@echo "The sizing app will be at http://127.0.0.1:$(APP_PORT)/"
 	$(BIN)/voila app/sizing_app.ipynb --no-browser --Voila.ip=127.0.0.1 --port=$(APP_PORT)
+
+# The README's picture (committed): redraw it after changing the robot drawing.
+readme-figure: $(STAMP)
+	$(BIN)/python scripts/make_readme_figure.py book/images/robot.png
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

@@ -1,5 +1,20 @@
-# Jupyter Book 1.x configuration. Built from the repository root:
+# Jupyter Book 1.x configuration. Built from the repository root (see `make book`):
 #   jupyter-book build . --config book/_config.yml --toc book/_toc.yml --path-output book -W -n --keep-going
+#
+# Conventions for chapter notebooks (the book checks them: -W -n turns any broken reference into an error,
+# tests/test_book_browser.py checks the rendered pages in Chromium):
+# - Figures: the cell that draws ONE figure carries metadata
+#     {"mystnb": {"figure": {"caption": "... (counterpart of the paper's Fig. N)", "name": "fig-<ch>-<short>"}}}
+#   and is numbered "Fig. N" book-wide (numfig); refer to it with {numref}`fig-<ch>-<short>`.
+# - Equations: a display block labelled like the paper's numbering, unique across the book,
+#     $$ L = \sqrt{a^2 + d^2} $$ (eq-2-1)
+#   is numbered "(N)" book-wide (math_numfig); refer to it with {eq}`eq-2-1` (renders "Eq. N").
+# - Numbers in prose: glue("name", value, display=False) in a code cell, {glue:text}`name:.3f` in markdown.
+# - Citations: {cite}`castrillon2020` (keys in book/references.bib); book/bibliography.md lists them.
+#
+# Offline assets: MathJax and the ipywidgets embed scripts are served from book/_static/vendor/
+# (gitignored), filled from the npm registry by scripts/vendor_book_assets.sh (`make vendor`, run by
+# `make book`). No page loads math or widget code from a CDN.
 title: "A parametric cable-driven planar robot, reproduced"
 author: "The cdpr authors"
 copyright: "2026"
@@ -40,3 +55,19 @@ sphinx:
     nb_execution_raise_on_error: true
     bibtex_reference_style: author_year
     suppress_warnings: ["mystnb.unknown_mime_type"]
+    # MathJax typesets only inside these classes; adding cell_output makes $$...$$ in HTML/markdown outputs
+    # (e.g. python-control's TransferFunction) render as math, as in Jupyter.
+    nb_render_markdown_format: myst  # markdown outputs (cdpr.ComparisonTable) with tables and math; commonmark has neither
+    myst_mathjax_classes: "tex2jax_process|mathjax_process|math|output_area|cell_output"
+    # Local copies of the browser assets (relative paths are relative to the HTML's _static/).
+    html_static_path: ["book/_static"]
+    mathjax_path: "vendor/mathjax/tex-mml-chtml.js"
+    # Loaded only on pages whose notebook stored widget state (nbclient's store_widget_state, on by default);
+    # widgets-offline.js (committed, in book/_static/) points require.js at the vendored html-manager.
+    # data-jupyter-widgets-cdn points at a local folder that does not exist: a third-party widget module
+    # would then fail loudly in the browser test instead of being fetched from jsDelivr.
+    nb_ipywidgets_js:
+      "vendor/requirejs/require.js": {}
+      "widgets-offline.js": {}
+      "vendor/html-manager/embed-amd.js":
+        "data-jupyter-widgets-cdn": "_static/vendor/no-cdn/"

@@ -1,0 +1,248 @@
+"""The built book, opened page by page in Debian's Chromium through Playwright.
+
+`make test` builds the book (`make book`) before pytest runs; these tests read
+book/_build/html and fail if it is missing. The HTML is served over a local
+http.server (require.js cannot load modules from file:// URLs). Requests that
+would leave the machine are aborted, so the pages are checked as an offline
+reader sees them.
+
+For every page: no failed request to a local file, every image loaded, all math
+typeset by MathJax (no raw TeX delimiters left), every widget snapshot rendered
+(and the §3.1 page has one), no "Traceback", "Error" or "Warning" in any cell
+output, every internal link (and its #anchor) resolves.
+"""
+
+from __future__ import annotations
+
+import functools
+import http.server
+import json
+import re
+import threading
+from dataclasses import dataclass, field
+from pathlib import Path
+from urllib.parse import unquote, urlsplit
+
+import pytest
+from playwright.sync_api import TimeoutError as PlaywrightTimeout
+from playwright.sync_api import sync_playwright
+
+from conftest import ROOT
+
+pytestmark = [pytest.mark.browser, pytest.mark.timeout(180)]
+
+HTML = ROOT / "book" / "_build" / "html"
+WIDGET_PAGE = "notebooks/04_parametric_design.html"  # §3.1 displays cdpr.widgets.sizing_app()
+CHROMIUM = "/usr/bin/chromium"
+CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+SKIP_DIRS = {"_static", "_sources", "_images", "jupyter_execute"}
+OUTPUT_WORDS = re.compile(r"Traceback|Error|Warning")
+RAW_MATH = re.compile(r"\$\$|\\\[|\\\(|\\begin\{")
+RAW_TABLE = re.compile(r"\|\s*:?(-{3,}|[—–]+-?):?\s*\|")  # commonmark may turn --- into a dash
+_VIEW = 'script[type="application/vnd.jupyter.widget-view+json"]'
+
+# Text nodes outside code/scripts/typeset math, to look for TeX that MathJax left alone.
+_JS_RAW_TEXT = """() => {
+  const skip = 'pre, code, script, style, textarea, mjx-container, .highlight';
+  const out = [];
+  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+    if (!n.parentElement.closest(skip)) out.push(n.textContent);
+  }
+  return out.join(' ');
+}"""
+
+_JS_FACTS = """() => ({
+  images: Array.from(document.images).filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src),
+  math: document.querySelectorAll('.math').length,
+  untypeset: Array.from(document.querySelectorAll('.math')).filter(m => !m.querySelector('mjx-container'))
+                  .map(m => m.textContent.slice(0, 80)),
+  views: document.querySelectorAll(VIEW).length,
+  outputs: Array.from(document.querySelectorAll('.cell_output')).map(o => o.innerText),
+  links: Array.from(document.querySelectorAll('a[href]')).map(a => a.href),
+  ids: Array.from(document.querySelectorAll('[id], a[name]')).map(e => e.id || e.getAttribute('name')),
+})""".replace("VIEW", json.dumps(_VIEW))
+
+# Every widget-view script must have been replaced by a visible rendered widget just before it.
+_JS_WIDGETS = """() => Array.from(document.querySelectorAll(VIEW)).every(s => {
+  const area = s.previousElementSibling;
+  if (!area || !area.classList.contains('widget-subarea')) return false;
+  const w = area.querySelector('.jupyter-widgets');
+  return !!w && w.getBoundingClientRect().height > 0;
+})""".replace("VIEW", json.dumps(_VIEW))
+
+
+@dataclass
+class Page:
+    """What one page looked like in the browser."""
+
+    path: str
+    failed: list[str] = field(default_factory=list)
+    external: list[str] = field(default_factory=list)
+    facts: dict = field(default_factory=dict)
+    raw_text: str = ""
+    mathjax_loaded: bool = True
+    widgets_rendered: bool = True
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+def _pages() -> list[str]:
+    return sorted(p.relative_to(HTML).as_posix() for p in HTML.rglob("*.html")
+                  if not SKIP_DIRS & set(p.relative_to(HTML).parts[:-1]))
+
+
+def _visit(browser, base: str, path: str) -> Page:
+    page = Page(path)
+    tab = browser.new_page()
+
+    def route(r):
+        if r.request.url.startswith(base):
+            r.continue_()
+        else:
+            page.external.append(f"{r.request.resource_type} {r.request.url}")
+            r.abort()
+
+    tab.route("**/*", route)
+    tab.on("requestfailed", lambda r: r.url.startswith(base) and page.failed.append(f"{r.url} ({r.failure})"))
+    tab.on("response", lambda r: r.url.startswith(base) and r.status >= 400 and page.failed.append(
+        f"{r.url} (HTTP {r.status})"))
+    tab.goto(base + path, wait_until="load")
+    tab.wait_for_load_state("networkidle")
+    if tab.evaluate("() => document.querySelector('.math') !== null"):
+        try:
+            tab.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise",
+                                  timeout=10000)
+            tab.evaluate("() => MathJax.startup.promise")
+        except PlaywrightTimeout:
+            page.mathjax_loaded = False
+    if tab.evaluate(f"() => document.querySelector({json.dumps(_VIEW)}) !== null"):
+        try:
+            tab.wait_for_function(_JS_WIDGETS, timeout=15000)
+        except PlaywrightTimeout:
+            page.widgets_rendered = False
+    page.facts = tab.evaluate(_JS_FACTS)
+    page.raw_text = tab.evaluate(_JS_RAW_TEXT)
+    tab.close()
+    return page
+
+
+@pytest.fixture(scope="module")
+def site() -> dict[str, Page]:
+    """Every page of the built book, visited once in Chromium."""
+    if not (HTML / "index.html").is_file():
+        pytest.fail(f"the book is not built: {HTML / 'index.html'} is missing; run `make book` (make test does)")
+    if not Path(CHROMIUM).is_file():
+        pytest.fail(f"{CHROMIUM} is missing: install Debian's chromium (apt-get install chromium; .ci/run does)")
+    handler = functools.partial(_QuietHandler, directory=str(HTML))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    base = f"http://127.0.0.1:{server.server_address[1]}/"
+    try:
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+            try:
+                return {path: _visit(browser, base, path) for path in _pages()}
+            finally:
+                browser.close()
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
+def _local_target(url: str) -> tuple[str, str] | None:
+    """(path relative to the HTML root, fragment) for a link into the served book, else None."""
+    parts = urlsplit(url)
+    if parts.scheme != "http" or parts.hostname != "127.0.0.1":
+        return None
+    path = unquote(parts.path).lstrip("/")
+    if path == "" or path.endswith("/"):
+        path += "index.html"
+    return path, unquote(parts.fragment)
+
+
+def test_every_page_of_the_toc_was_visited(site):
+    expected = {"book/intro.html", "book/bibliography.html", WIDGET_PAGE}
+    expected |= {f"notebooks/{p.stem}.html" for p in (ROOT / "notebooks").glob("*.ipynb")}
+    missing = sorted(expected - set(site))
+    assert not missing, f"pages missing from the built book: {missing}"
+
+
+def test_no_failed_requests_to_local_files(site):
+    bad = {p.path: p.failed for p in site.values() if p.failed}
+    assert not bad, f"failed requests: {bad}"
+
+
+def test_no_script_or_stylesheet_from_the_internet(site):
+    bad = {p.path: p.external for p in site.values()
+           if any(e.split()[0] in {"script", "stylesheet"} for e in p.external)}
+    assert not bad, f"pages that need the internet: {bad}"
+
+
+def test_no_script_src_points_to_a_cdn():
+    pages = list(HTML.rglob("*.html"))
+    assert pages, f"no HTML under {HTML}; run `make book`"
+    bad = [p.relative_to(HTML).as_posix() for p in pages
+           if re.search(r"<script[^>]*\ssrc=\"(https?:)?//", p.read_text(encoding="utf-8"))]
+    assert not bad, f"<script src=\"http...\"> in {bad}"
+
+
+def test_every_image_loaded(site):
+    bad = {p.path: p.facts["images"] for p in site.values() if p.facts["images"]}
+    assert not bad, f"images that did not load (naturalWidth 0): {bad}"
+
+
+def test_math_is_typeset(site):
+    assert any(p.facts["math"] for p in site.values()), "no page has math: is MathJax wired up?"
+    no_mathjax = [p.path for p in site.values() if not p.mathjax_loaded]
+    assert not no_mathjax, f"pages with math where MathJax did not start within 10 s: {no_mathjax}"
+    untypeset = {p.path: p.facts["untypeset"] for p in site.values() if p.facts["untypeset"]}
+    assert not untypeset, f"math elements MathJax did not typeset: {untypeset}"
+    raw = {p.path: sorted(set(RAW_MATH.findall(p.raw_text))) for p in site.values() if RAW_MATH.search(p.raw_text)}
+    assert not raw, f"raw TeX delimiters left in the rendered text: {raw}"
+
+
+def test_widget_snapshots_render(site):
+    assert WIDGET_PAGE in site, f"{WIDGET_PAGE} (§3.1) is not in the built book"
+    assert site[WIDGET_PAGE].facts["views"] > 0, (
+        f"{WIDGET_PAGE} (§3.1) has no widget snapshot: the notebook must display cdpr.widgets.sizing_app() "
+        "and its widget state must be stored at execution")
+    bad = [p.path for p in site.values() if p.facts["views"] and not p.widgets_rendered]
+    assert not bad, f"widget snapshots that did not render within 15 s: {bad}"
+
+
+def test_no_traceback_error_or_warning_in_outputs(site):
+    bad = {}
+    for p in site.values():
+        hits = [m.group(0) + ": " + out[max(0, m.start() - 60):m.end() + 60].replace("\n", " ")
+                for out in p.facts["outputs"] for m in OUTPUT_WORDS.finditer(out)]
+        if hits:
+            bad[p.path] = hits
+    assert not bad, f"cell outputs with Traceback/Error/Warning: {bad}"
+
+
+def test_markdown_outputs_are_rendered(site):
+    bad = {p.path: [out[:120] for out in p.facts["outputs"] if RAW_TABLE.search(out)]
+           for p in site.values() if any(RAW_TABLE.search(out) for out in p.facts["outputs"])}
+    assert not bad, f"markdown tables shown as raw text (|---|) in cell outputs: {bad}"
+
+
+def test_every_internal_link_resolves(site):
+    ids = {path: set(p.facts["ids"]) for path, p in site.items()}
+    bad = []
+    for p in site.values():
+        for url in p.facts["links"]:
+            target = _local_target(url)
+            if target is None:
+                continue
+            path, fragment = target
+            if not (HTML / path).is_file():
+                bad.append(f"{p.path}: {url} (no file {path})")
+            elif fragment and path in ids and fragment not in ids[path]:
+                bad.append(f"{p.path}: {url} (no #{fragment} in {path})")
+    assert not bad, "broken internal links:\n" + "\n".join(sorted(set(bad)))
