@@ -46,6 +46,8 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  local_extensions:
+    cdpr_book: _ext   # (relative to this file) de-duplicates a script sphinx-thebe adds twice (see the module docstring)
   config:
     numfig: true
     math_numfig: true

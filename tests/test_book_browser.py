@@ -7,7 +7,7 @@ would leave the machine are aborted, so the pages are checked as an offline
 reader sees them.
 
 For every page: no failed request to a local file, every image loaded, all math
-typeset by MathJax (no raw TeX delimiters left), every widget snapshot rendered
+typeset by MathJax (no raw TeX delimiters left), no uncaught JavaScript error, every widget snapshot rendered
 (and the §3.1 page has one), no "Traceback", "Error" or "Warning" in any cell
 output, every internal link (and its #anchor) resolves.
 """
@@ -80,6 +80,7 @@ class Page:
     path: str
     failed: list[str] = field(default_factory=list)
     external: list[str] = field(default_factory=list)
+    js_errors: list[str] = field(default_factory=list)
     facts: dict = field(default_factory=dict)
     raw_text: str = ""
     mathjax_loaded: bool = True
@@ -108,6 +109,7 @@ def _visit(browser, base: str, path: str) -> Page:
             r.abort()
 
     tab.route("**/*", route)
+    tab.on("pageerror", lambda e: page.js_errors.append(str(e)))
     tab.on("requestfailed", lambda r: r.url.startswith(base) and page.failed.append(f"{r.url} ({r.failure})"))
     tab.on("response", lambda r: r.url.startswith(base) and r.status >= 400 and page.failed.append(
         f"{r.url} (HTTP {r.status})"))
@@ -176,6 +178,11 @@ def test_every_page_of_the_toc_was_visited(site):
 def test_no_failed_requests_to_local_files(site):
     bad = {p.path: p.failed for p in site.values() if p.failed}
     assert not bad, f"failed requests: {bad}"
+
+
+def test_no_javascript_errors(site):
+    bad = {p.path: sorted(set(p.js_errors)) for p in site.values() if p.js_errors}
+    assert not bad, f"uncaught JavaScript errors: {bad}"
 
 
 def test_no_script_or_stylesheet_from_the_internet(site):

@@ -52,8 +52,12 @@ _KEY = ("<p style='font-size:small'>Left: the frame (grey, pulleys as dots), the
         "dashes), the move (red, dot at its start) and the effector with its cables where the torque peaks "
         "(orange). Right: the motor's torque–speed line (black), the required peak torque at peak speed (red "
         "square) and each drum's (speed, torque) along the move (blue: left, green dashes: right).</p>")
-_STYLE = {"description_width": "11em"}
-_LAYOUT = {"width": "25em"}
+_STYLE = {"description_width": "13em"}
+_LAYOUT = {"width": "27em"}
+# Columns keep their width and wrap under each other in a narrow page (the book's text column).
+_COLUMN_LAYOUT = {"flex": "0 0 auto"}
+_WRAP_LAYOUT = {"flex_flow": "row wrap"}
+_IMAGE_LAYOUT = {"max_width": "100%", "height": "auto", "object_fit": "contain"}
 
 
 def _slider(label, lo, hi, step, value, css):
@@ -102,7 +106,7 @@ class SizingApp(widgets.VBox):
         self.rotor_inertia = _slider("Drum inertia (kg m²)", 0.0, 0.05, 0.0005, 0.0, "cdpr-rotor-inertia")
         self.output = widgets.HTML(layout={"min_width": "26em"})
         self.output.add_class("cdpr-output")
-        self.image = widgets.Image(format="png", layout={"max_width": "100%"})
+        self.image = widgets.Image(format="png", layout=_IMAGE_LAYOUT)
         self.dpi = dpi
         self.plot = SizingPlot(Figure(figsize=(9.0, 3.4), dpi=dpi, layout="constrained"), grid=grid, legend=False)
         self._canvas = FigureCanvasAgg(self.plot.fig)
@@ -110,15 +114,15 @@ class SizingApp(widgets.VBox):
         self.result: SizingResult | None = None
         self.error = ""
         names = list(self.controls)
-        left = widgets.VBox([self.controls[n] for n in names[:8]])
+        left = widgets.VBox([self.controls[n] for n in names[:8]], layout=_COLUMN_LAYOUT)
         right = widgets.VBox([self.controls[n] for n in names[8:]]
-                             + [self.stall_torque, self.free_speed_rpm, self.rotor_inertia])
+                             + [self.stall_torque, self.free_speed_rpm, self.rotor_inertia], layout=_COLUMN_LAYOUT)
         for w in (*self.controls.values(), self.time_law, self.stall_torque, self.free_speed_rpm,
                   self.rotor_inertia):
             w.observe(self._on_change, names="value")
         super().__init__([widgets.HTML("<h3>Actuator sizing of a suspended planar cable robot</h3>"),
-                          widgets.HBox([left, right]), self.time_law,
-                          widgets.HBox([self.output, self.image]), widgets.HTML(_KEY)])
+                          widgets.HBox([left, right], layout=_WRAP_LAYOUT), self.time_law,
+                          widgets.HBox([self.output, self.image], layout=_WRAP_LAYOUT), widgets.HTML(_KEY)])
         self.update()
 
     def _on_change(self, _change=None):
