@@ -55,3 +55,12 @@ def test_comparison_difference():
     assert c.difference_percent == pytest.approx(100 * (1.5 - 1.3741) / 1.3741)
     table = cdpr.ComparisonTable([c])
     assert "1.374" in table._repr_markdown_() and "3.1" in str(table)
+
+
+def test_comparison_table_html_escapes_and_lists_every_row():
+    rows = [cdpr.compare("sizing_output.torque", 1.5, "torque <max>", chapter="3.1"),
+            cdpr.compare("performance.PD", 9.0, field="ITAE", chapter="3.3.3")]
+    out = cdpr.ComparisonTable(rows)._repr_html_()
+    assert out.count("<tr>") == 3
+    assert "torque &lt;max&gt;" in out and "<max>" not in out
+    assert "+9.2" in out  # (1.5 - 1.3741) / 1.3741

@@ -7,6 +7,7 @@ to be shown *beside* ours (see :func:`compare`).
 
 from __future__ import annotations
 
+import html
 import json
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
@@ -155,6 +156,21 @@ class ComparisonTable(tuple):
              f"{c.difference_percent:+.1f}", c.source, c.chapter)
             for c in self
         ]
+
+    def _repr_html_(self) -> str:
+        """A compact HTML table (the book prefers it to markdown): numbers right-aligned, unit and source
+        in small type, scrolling sideways rather than overflowing a narrow page."""
+        small = {3, 6}
+        right = {1, 2, 4, 5}
+        head = "".join(f"<th>{html.escape(c)}</th>" for c in self.columns)
+        body = "".join(
+            "<tr>" + "".join(
+                f"<td style='{'text-align:right;white-space:nowrap;' if i in right else ''}"
+                f"{'font-size:0.85em;' if i in small else ''}'>{html.escape(v)}</td>"
+                for i, v in enumerate(row)) + "</tr>"
+            for row in self.rows())
+        return (f"<div class='cdpr-comparison' style='overflow-x:auto'><table style='font-size:0.9em'>"
+                f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table></div>")
 
     def _repr_markdown_(self) -> str:
         lines = ["| " + " | ".join(self.columns) + " |", "|" + "---|" * len(self.columns)]
