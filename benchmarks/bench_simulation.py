@@ -1,5 +1,7 @@
 """Time one simulated Cartesian move (chapter 4): the target is <= 100 ms for a 2 s move.
 
+Also times the chapter's ``paper_comparisons()`` (target < 2 s).
+
 Run: ``python benchmarks/bench_simulation.py``; prints the median of repeated runs.
 """
 
@@ -10,6 +12,7 @@ from _timing import median_time
 from cdpr import simulation as sim
 
 TARGET_S = 0.100
+COMPARISONS_TARGET_S = 2.0  # every chapter's paper_comparisons() (project rule)
 
 
 def main() -> None:
@@ -29,6 +32,9 @@ def main() -> None:
         t = median_time(fn, repeat=21)
         print(f"{label:55s} median {1e3 * t:7.2f} ms  ({'ok' if t <= TARGET_S else 'SLOW'}, target "
               f"{1e3 * TARGET_S:.0f} ms)")
+    t = median_time(sim.paper_comparisons, repeat=5)
+    print(f"{'chapter 4 paper_comparisons() (4 moves + stretch)':55s} median {1e3 * t:7.2f} ms  "
+          f"({'ok' if t <= COMPARISONS_TARGET_S else 'SLOW'}, target {COMPARISONS_TARGET_S:.0f} s)")
 
 
 if __name__ == "__main__":

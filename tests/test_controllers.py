@@ -107,3 +107,20 @@ def test_paper_comparisons_cover_the_chapter():
     chapters = {c.chapter for c in comps}
     assert chapters == {"3.3.2", "3.3.3", "3.3.4"}
     assert all(math.isfinite(c.ours) for c in comps)
+
+
+def test_unit_checks_only_the_degree_reading_passes_both():
+    literal, ours = cdpr.unit_system_checks()
+    # same loop numbers, so the settling time cannot tell the readings apart ...
+    assert literal.settling_times == ours.settling_times
+    assert ours.settling_times["PD"] == pytest.approx(1.5, abs=0.03)
+    # ... the free speed does: 889 rpm (5.9x Table 3) against 148 rpm
+    assert literal.free_speed_ratio == pytest.approx(5.93, abs=0.01)
+    assert ours.free_speed_ratio == pytest.approx(1.0, abs=0.02)
+
+
+def test_unit_reading_study_only_factor_one_gives_1p5_s():
+    rows = cdpr.unit_reading_study()
+    fast = {r[0] for r in rows if r[1] == "PD" and abs(r[2] - 1.5) < 0.05}
+    assert fast == {next(iter(cdpr.UNIT_READINGS))}
+    assert cdpr.UNIT_READINGS[next(iter(fast))] == 1.0

@@ -20,16 +20,21 @@ def grid():
     return ks, torque, t_low
 
 
-@pytest.mark.parametrize("payload", [1.0, 2.0])
-def test_optimum_matches_brute_force(grid, payload):
+@pytest.mark.parametrize("payload, f, limit, binding", [
+    (1.0, 0.1, None, "torque"),  # Table 1 and its motor
+    (2.0, 0.1, None, "torque"),  # the heavier payload of chapter 5
+    (1.0, 0.45, 10.0, "min_tension"),  # a strong motor: the minimum tension sets the frame
+])
+def test_optimum_matches_brute_force(grid, payload, f, limit, binding):
     ks, torque_1kg, t_low = grid
-    inp = cdpr.SizingInput(payload=payload)
-    opt = design.optimal_dimension_factor(inp)
-    ok = (torque_1kg * payload <= opt.torque_limit) & (t_low >= inp.min_tension_factor)
-    k_brute = ks[np.argmax(ok)]
+    inp = cdpr.SizingInput(payload=payload, min_tension_factor=f)
+    opt = design.optimal_dimension_factor(inp, torque_limit=limit)
+    ok = (torque_1kg * payload <= opt.torque_limit) & (t_low >= f)
+    assert ok.any() and not ok[0]
+    k_brute = ks[np.argmax(ok)]  # the smallest k of the grid meeting both constraints
     step = ks[1] - ks[0]
-    assert ok.any()
     assert k_brute - step <= opt.dimension_factor <= k_brute + 1e-9
+    assert opt.binding == binding
     assert opt.torque <= opt.torque_limit * (1 + 1e-9)
 
 
@@ -58,6 +63,20 @@ def test_torque_falls_with_the_frame_so_the_torque_minimiser_is_the_bound(grid):
     _, torque, _ = grid
     assert np.all(np.diff(torque) < 0)
     assert design.torque_minimising_dimension_factor(k_max=2.5) == pytest.approx(2.5, abs=1e-4)
+
+
+_TALL = cdpr.SizingInput(workspace_length=0.4, workspace_height=0.6, x_initial=0.2, x_final=0.2, payload=3.0,
+                         pulley_radius=0.02)
+
+
+@pytest.mark.parametrize("inp", [cdpr.SizingInput(), _TALL], ids=["table1", "tall"])
+def test_torque_falls_to_the_floor_of_fixed_cable_slopes(inp):
+    floor = design.torque_floor(inp)
+    ks = np.array([1.5, 3.0, 10.0, 100.0, 2000.0]) + inp.min_dimension_factor
+    torque = np.array([design.required_torque(inp, k) for k in ks])
+    assert np.all(np.diff(torque) < 0) and np.all(torque > floor)
+    assert torque[-1] == pytest.approx(floor, rel=2e-3)
+    assert floor > inp.payload * 9.81 * inp.pulley_radius / 2  # not vertical cables
 
 
 def test_feasible_share_against_the_boundary():
@@ -91,13 +110,45 @@ def test_paper_comparisons():
     assert c.chapter == "5" and c.paper == cdpr.PAPER.value("sizing_input.dimension_factor")
 
 
-def test_summary_collects_and_sorts():
+def test_summary_collects_sorts_and_adds_the_table2_readings():
     names = design.comparison_modules()
     assert {"simulation", "sizing", "design"} <= set(names) and names[-1] == "design"
     comps = design.summary_comparisons(["simulation", "design", "sizing"])
-    assert len(comps) == len(cdpr.simulation.paper_comparisons()) + 1 + len(cdpr.sizing.paper_comparisons())
+    n_readings = len(design.table2_reading_comparisons())
+    assert n_readings > 0
+    assert len(comps) == (len(cdpr.simulation.paper_comparisons()) + 1 + len(cdpr.sizing.paper_comparisons())
+                          + n_readings)
     chapters = [c.chapter for c in comps]
     assert chapters == sorted(chapters, key=design._chapter_key)
+
+
+def test_table2_readings_leave_out_what_repeats_ours():
+    ours = cdpr.size_actuators()
+    for c in design.table2_reading_comparisons():
+        assert c.chapter == "3.1" and "other reading" in c.quantity
+        value = {"N m": ours.torque, "rpm": ours.speed_rpm, "HP": ours.power_hp}[c.unit]
+        assert c.ours != pytest.approx(value, rel=1e-12)
+
+
+def test_label_repeats():
+    def row(q, paper, ours, chapter, source="Table 2"):
+        return cdpr.Comparison(q, paper, ours, "rpm", source, chapter)
+
+    rows = [row("a", 16.7, 17.8, "2.3"), row("b", 16.7, 15.7, "2.3"), row("c", 16.7, 17.8, "3.1"),
+            row("d", 16.7, 20.0, "3.1"), row("e", 1.0, 1.0, "3.3.2", "x"), row("f", 1.0, 1.0, "3.3.2", "x")]
+    q = [c.quantity for c in design.label_repeats(rows)]
+    assert q[0] == "a [paper value also compared in ch. 3.1]"
+    assert q[1] == "b [paper value also compared in ch. 3.1]"
+    assert q[2] == "c [repeats ch. 2.3: a]"
+    assert q[3] == "d [paper value also compared in ch. 2.3]"
+    assert q[4:] == ["e", "f"]  # one chapter's rows are told apart by its own labels
+
+
+def test_summary_labels_the_table2_speed_of_chapters_2_3_and_3_1():
+    comps = design.summary_comparisons(["statics", "sizing"])
+    speed = [c for c in comps if c.source == cdpr.PAPER["sizing_output.speed_rpm"].source]
+    assert {c.chapter for c in speed} == {"2.3", "3.1"}
+    assert all("[repeats ch." in c.quantity or "[paper value also compared in ch." in c.quantity for c in speed)
 
 
 def test_summary_names_the_failing_module(monkeypatch):

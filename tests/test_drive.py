@@ -35,11 +35,12 @@ def test_saturation_quantisation_dead_band():
     d = cdpr.DriveParams(u_limit=10.0, encoder_ppr=4480, dead_band=1.0)
     res = cdpr.simulate_drive(CTRLS["PD"], PLANT, t, r, d)
     assert np.max(np.abs(res.u)) <= 10.0 and np.max(np.abs(res.u_command)) > 10.0
-    q = 60 / 4480
+    q = 360 / 4480  # one count in degrees
     assert np.allclose(res.y_measured / q, np.round(res.y_measured / q))
     assert np.all(res.y - res.y_measured >= -1e-12) and np.all(res.y - res.y_measured < q + 1e-12)
-    # a PD with a dead band stops short: |P e| <= dead band at rest
-    assert abs(res.error[-1]) == pytest.approx(1.0 / 0.2964, rel=0.15)
+    # a PD with a dead band stops short, where its command |P e| is inside the dead band
+    assert abs(res.u[-1]) <= 1.0 and abs(res.velocity[-1]) < 0.05  # °/s, coasting to rest
+    assert 0.5 / 0.2964 < res.error[-1] <= 1.0 / 0.2964 + q
 
 
 def test_anti_windup_reduces_pid_overshoot_under_saturation():
@@ -78,7 +79,11 @@ def test_bad_simulation_inputs():
 
 
 def test_free_speed_input():
-    assert cdpr.free_speed_input() * cdpr.paper_motor().steady_speed_per_input == pytest.approx(150.0)
+    m = cdpr.paper_motor()
+    assert cdpr.free_speed_input() * m.steady_speed_rpm_per_input == pytest.approx(150.0)
+    assert m.steady_speed_rpm_per_input == pytest.approx(m.steady_speed_per_input / 6)
+    assert cdpr.free_speed_input() == pytest.approx(101.3, abs=0.1)  # degree reading: full PWM ≈ free speed
+    assert cdpr.DriveParams().quantum == pytest.approx(360 / 4480)
 
 
 def test_higher_order_plant_takes_the_general_path_exactly():

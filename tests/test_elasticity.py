@@ -16,7 +16,9 @@ def robot():
 
 def test_nylon_line_stiffness():
     assert el.NYLON_LINE.axial_stiffness == pytest.approx(2.5e9 * np.pi * 0.25e-3**2)
-    assert 1.5e9 <= el.NYLON_LINE.youngs_modulus <= 4e9
+    lo, hi = el.NYLON_66_MODULUS_RANGE
+    assert (lo, hi) == (1.59e9, 3.79e9)  # Callister & Rethwisch, Table B.2, nylon 6,6
+    assert lo <= el.NYLON_LINE.youngs_modulus <= hi
 
 
 @pytest.mark.parametrize("stiffer", [100.0, 1000.0])

@@ -115,7 +115,7 @@ def test_table1_move_is_the_centreline_in_the_robot_frame():
     robot = cdpr.table1_robot()
     x, y, vx, vy = cdpr.table1_move(robot, np.array([0.0, 0.5, 1.0]))
     np.testing.assert_allclose(x, robot.frame_width / 2)
-    np.testing.assert_allclose(y, [0.3, 0.2, 0.1])
+    np.testing.assert_allclose(y, np.array([0.3, 0.2, 0.1]) + robot.effector_height / 2)
     np.testing.assert_allclose(vy, -0.2)
     np.testing.assert_allclose(vx, 0.0)
 
@@ -199,10 +199,31 @@ def test_from_workspace_rejects_an_effector_wider_than_the_frame_it_builds():
         cdpr.Robot.from_workspace(0.1, 0.3, 0.2, 0.04, 1.42, 0.05)
 
 
-def test_from_workspace_places_the_desired_workspace_centred_on_the_floor_line():
+def test_from_workspace_rejects_a_dimension_factor_too_small_for_the_workspace():
+    # 1 < k <= 1 + h/height = 1.1333: the desired workspace's top corners would reach the pulley line.
+    with pytest.raises(ValueError, match=r"dimension_factor must be > 1\.13333 for this effector and workspace"):
+        cdpr.Robot.from_workspace(0.9, 0.3, 0.12, 0.04, 1.12, 0.05)
+
+
+def test_from_workspace_places_the_desired_workspace_centred_with_the_effector_on_the_floor():
     robot = cdpr.Robot.from_workspace(0.9, 0.3, 0.12, 0.04, 1.42, 0.05)
     x0, x1, y0, y1 = robot.desired_workspace(0.9, 0.3)
     assert (x0 + x1) / 2 == pytest.approx(robot.frame_width / 2) and x1 - x0 == pytest.approx(0.9)
-    assert (y0, y1) == (0.0, 0.3)
+    assert (y0, y1) == pytest.approx((0.02, 0.32))  # effector's bottom edge on the floor y = 0
     xs, ys = robot.desired_to_frame(0.45, 0.3, 0.9, 0.3)
-    assert float(xs) == pytest.approx(robot.frame_width / 2) and float(ys) == pytest.approx(0.3)
+    assert float(xs) == pytest.approx(robot.frame_width / 2) and float(ys) == pytest.approx(0.32)
+
+
+@SETTINGS
+@given(st.floats(0.05, 5.0), st.floats(0.05, 5.0), st.floats(0.01, 0.9), st.floats(0.01, 0.9),
+       st.floats(1e-6, 2.0))
+def test_desired_workspace_lies_inside_the_frame_and_below_the_pulleys(length, height, fw, fh, excess):
+    """For every k above min_dimension_factor the whole effector stays in the frame and below the pulleys."""
+    w, h = fw * length, fh * height
+    k = cdpr.min_dimension_factor(length, height, w, h) * (1 + excess)
+    robot = cdpr.Robot.from_workspace(length, height, w, h, k, 0.05)
+    x0, x1, y0, y1 = robot.desired_workspace(length, height)
+    bx0, bx1, by0, by1 = robot.centre_bounds
+    assert y0 == by0 and bx0 < x0 and x1 < bx1 and y1 < by1
+    a, b, d = cdpr.cable_geometry(robot, np.array([x0, x1]), y1)
+    assert (a > 0).all() and (b > 0).all() and d > 0

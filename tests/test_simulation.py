@@ -30,9 +30,18 @@ def test_paper_moves_have_the_papers_lengths_and_stay_feasible(robot, moves):
         assert move.end[0] - move.start[0] == pytest.approx(geom["dx"])
         assert move.end[1] - move.start[1] == pytest.approx(geom["dy"])
     x_lo, x_hi, y_lo, y_hi = robot.desired_workspace(0.9, 0.3)
+    centre = sim.workspace_centre(robot)
+    assert centre == pytest.approx((0.5 * robot.frame_width, 0.5 * (y_lo + y_hi)))
     for move in moves.values():
         for x, y in (move.start, move.end):
             assert x_lo <= x <= x_hi and y_lo <= y <= y_hi
+        np.testing.assert_allclose(0.5 * (np.add(move.start, move.end)), centre, atol=1e-12)
+
+
+def test_describe_move(moves):
+    assert sim.describe_move(moves["horizontal"]) == "Horizontal move of 200 mm"
+    assert sim.describe_move(moves["diagonal"]) == "Diagonal move of 100 mm + 100 mm"
+    assert sim.describe_move(sim.Move("still", (0.5, 0.1), (0.5, 0.1))) == "Still move of 0 mm"
 
 
 def test_paper_moves_refuse_an_infeasible_robot():
@@ -143,9 +152,13 @@ def test_stretch_share(robot, moves):
     assert sim.stretch_share(robot, vertical).stretch < 1e-12
 
 
-def test_paper_comparisons():
+def test_paper_comparisons(robot, moves):
     comps = sim.paper_comparisons()
-    assert len(comps) == 2
+    assert len(comps) == 4
     assert all(isinstance(c, cdpr.Comparison) and c.chapter == "4" for c in comps)
-    assert comps[0].paper == cdpr.PAPER.value("trajectories.max_deviation_percent")
-    assert comps[0].ours < comps[1].ours
+    assert all(c.paper == cdpr.PAPER.value("trajectories.max_deviation_percent") for c in comps)
+    matched, gap, pair, stretch = (c.ours for c in comps)
+    m = moves["horizontal"]
+    assert matched == pytest.approx(sim.simulate_move(robot, m.start, m.end).max_deviation_percent)
+    assert matched < pair and matched < gap
+    assert stretch > matched

@@ -40,9 +40,20 @@ def test_table1_result_matches_the_statics_at_the_top_of_the_workspace():
 def test_table1_speed_is_the_jacobian_at_the_bottom_of_the_vertical_drop():
     res = cdpr.size_actuators()
     rob = res.robot
-    jinv = cdpr.inverse_jacobian(rob, rob.frame_width / 2, 0.1)
+    bottom = 0.1 + rob.effector_height / 2  # Table 1's Y = 0.1 m in frame coordinates
+    jinv = cdpr.inverse_jacobian(rob, rob.frame_width / 2, bottom)
     assert res.speed == pytest.approx(np.abs(jinv @ [0.0, -0.2]).max(), rel=1e-12)
-    assert res.speed_location == pytest.approx((rob.frame_width / 2, 0.1))
+    assert res.speed_location == pytest.approx((rob.frame_width / 2, bottom))
+
+
+def test_desired_workspace_keeps_the_effector_in_the_frame():
+    rob = cdpr.size_actuators().robot
+    x0, x1, y0, y1 = DEFAULT.bounds(rob)
+    assert y0 == pytest.approx(rob.effector_height / 2)  # bottom edge of the effector on the floor
+    assert y1 - y0 == pytest.approx(DEFAULT.workspace_height) and x1 - x0 == pytest.approx(DEFAULT.workspace_length)
+    p0, p1 = DEFAULT.move(rob)
+    np.testing.assert_allclose(p0, [rob.frame_width / 2, y0 + DEFAULT.y_initial])
+    np.testing.assert_allclose(p1, [rob.frame_width / 2, y0 + DEFAULT.y_final])
 
 
 def test_units_at_the_edges():
@@ -52,12 +63,14 @@ def test_units_at_the_edges():
     assert res.power == pytest.approx(res.torque * res.speed)
 
 
-def test_paper_comparisons_within_ten_percent_and_labelled():
+def test_paper_comparisons_are_table2_against_size_actuators():
     comps = paper_comparisons()
+    res = cdpr.size_actuators()
     assert [c.quantity for c in comps] == ["Minimum torque required", "Maximum velocity", "Power"]
     assert all(c.chapter == "3.1" for c in comps)
-    assert all(abs(c.difference_percent) < 10 for c in comps)
-    assert comps[0].ours == cdpr.size_actuators().torque
+    assert [c.ours for c in comps] == [res.torque, res.speed_rpm, res.power_hp]
+    assert [c.paper for c in comps] == [cdpr.PAPER.value(f"sizing_output.{k}") for k in ("torque", "speed_rpm",
+                                                                                           "power_hp")]
 
 
 def test_paper_table2_itself_obeys_power_is_torque_times_speed():
@@ -138,7 +151,8 @@ def test_dimension_factor_too_small_for_the_effector():
 
 
 def test_min_tension_violation_says_by_how_much():
-    with pytest.raises(ValueError, match=r"min_tension_factor = 0\.5.*1\.927 N \(39\.3 %\) below"):
+    # Lowest tension at a bottom corner (0.189, 0.02) m: 3.111 N, against 0.5 · 1 kg · g = 4.905 N.
+    with pytest.raises(ValueError, match=r"min_tension_factor = 0\.5.*1\.794 N \(36\.6 %\) below"):
         cdpr.size_actuators(DEFAULT.replace(min_tension_factor=0.5))
 
 
@@ -158,6 +172,19 @@ def test_readings_ours_first_and_each_differs_where_it_should():
     assert r["frame-xy"].speed > res.speed
     assert r["start-point"].torque <= res.torque
     assert r["quintic"].speed == cdpr.size_actuators(time_law="quintic").speed
+
+
+def test_floor_line_reading_is_the_workspace_from_y_zero_in_our_frame():
+    """The reading computed in a frame h/2 taller equals a direct evaluation with centres in [0, height]."""
+    floor = {x.name: x for x in cdpr.table2_readings()}["floor-line"]
+    rob = DEFAULT.robot()
+    x0, x1, _, _ = DEFAULT.bounds(rob)
+    xs = np.linspace(x0, x1, 4001)
+    top = np.maximum(*cdpr.cable_tensions(rob, xs, DEFAULT.workspace_height, DEFAULT.payload)).max()
+    assert floor.torque == pytest.approx(top * DEFAULT.pulley_radius, rel=1e-6)
+    jinv = cdpr.inverse_jacobian(rob, rob.frame_width / 2, DEFAULT.y_final)
+    assert floor.speed == pytest.approx(np.abs(jinv @ [0.0, -0.2]).max(), rel=1e-12)
+    assert floor.torque < cdpr.size_actuators().torque
 
 
 # --- dynamics ----------------------------------------------------------------------------------------
@@ -242,10 +269,12 @@ def test_motor_line_margins():
 
 def test_paper_motor_against_our_sizing():
     m = cdpr.MotorSpec.from_paper()
-    corner = cdpr.size_actuators().check_motor(m)
-    assert not corner.ok  # peak torque and peak speed together lie just above the line
+    res = cdpr.size_actuators()
+    assert not res.check_motor(m).ok
+    assert res.torque > m.stall_torque  # Table 3's motor cannot hold 1 kg at the top of the desired workspace
     prof = cdpr.move_profile(time_law="quintic")
-    assert cdpr.check_motor(m, prof.torque, prof.speed).ok
+    path = cdpr.check_motor(m, prof.torque, prof.speed)
+    assert not path.ok and path.speed == 0.0  # already at the start of the drop, at rest at the top
 
 
 @pytest.mark.parametrize("kwargs,name", [({"stall_torque": 0.0, "free_speed": 1.0}, "stall_torque"),

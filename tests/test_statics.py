@@ -116,6 +116,14 @@ def test_extent_bounds_the_cells():
                                            robot.frame_height - robot.effector_height / 2))
 
 
+def test_feasible_workspace_grid_covers_the_desired_workspace():
+    robot = cdpr.table1_robot()
+    x_lo, x_hi, y_lo, y_hi = cdpr.feasible_workspace(robot, 1.0, n=10).extent
+    d = robot.desired_workspace(0.9, 0.3)
+    assert (x_lo, y_lo) == pytest.approx(robot.centre_bounds[::2])
+    assert x_lo < d[0] < d[1] < x_hi and y_lo == pytest.approx(d[2]) and d[3] < y_hi
+
+
 def test_paper_comparisons_are_chapter_2_3_speeds():
     rows = cdpr.statics.paper_comparisons()
     assert [c.chapter for c in rows] == ["2.3", "2.3"]

@@ -36,3 +36,26 @@ def test_identical_motors_have_no_mismatch_and_spread_gives_one():
 def test_bad_pair():
     with pytest.raises(ValueError, match="gain_ratio"):
         cdpr.motor_pair(gain_ratio=0)
+
+
+def test_spread_sweep_grows_from_zero_and_spread_for_gap_hits_target():
+    sw = cdpr.spread_sweep([0.0, 0.5, 1.0, 2.0])
+    gaps = sw.gaps[0]
+    assert gaps[0] == 0.0 and np.all(np.diff(gaps) > 0)
+    assert gaps[2] == pytest.approx(cdpr.synchronisation_study().step_gap)
+    s = cdpr.spread_for_gap(0.2)
+    assert 0 < s < 2
+    assert cdpr.step_gap(None, *cdpr.scaled_pair(s))[-1] == pytest.approx(0.2, abs=0.005)
+    with pytest.raises(ValueError, match="target"):
+        cdpr.spread_for_gap(50.0, max_scale=1.0)
+
+
+def test_scaled_pair_is_the_default_at_one():
+    (a1, a2), (d1, d2) = cdpr.scaled_pair(1.0)
+    (b1, b2), (e1, e2) = cdpr.motor_pair()
+    assert a2.gain == pytest.approx(b2.gain) and a2.pole == pytest.approx(b2.pole)
+    assert (d1.dead_band, d2.dead_band) == pytest.approx((e1.dead_band, e2.dead_band))
+    with pytest.raises(ValueError, match="scale"):
+        cdpr.scaled_pair(-0.1)
+    with pytest.raises(ValueError, match="dead_bands"):
+        cdpr.motor_pair(dead_bands=(0.3, -1.0))

@@ -19,20 +19,24 @@ every sample), backward Euler and matched are stable and smooth. Backward Euler
 is the default.
 
 Units: the plant is eq. 12, ``17.18 / (s² + 1.933 s)``, input in PWM %,
-position in rpm·s (1/60 rev): the only reading under which Table 4's gains
-give the paper's critically damped 1.5 s loops (see the chapter).
+position in **degrees** of the output shaft (eq. 11 read in °/s per PWM %, as
+in chapter 3.3.1); Table 4's gains are then in PWM % per degree. A loop's
+settling time only fixes the ratio between the unit in which the controller
+reads the position and eq. 12's output unit (it must be 1:
+:func:`unit_reading_study`); which unit that is comes from the free-speed
+check of chapter 3.3.1 (:func:`unit_system_checks`).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import control as ct
 import numpy as np
 from scipy import optimize, signal
 
-from .drive import paper_motor
+from .drive import RAD_PER_DEGREE, RAD_PER_RPM_S, paper_motor
 from .paper import PAPER, compare
 
 __all__ = [
@@ -53,6 +57,8 @@ __all__ = [
     "paper_comparisons",
     "UNIT_READINGS",
     "unit_reading_study",
+    "UnitSystemCheck",
+    "unit_system_checks",
     "method_study",
 ]
 
@@ -66,11 +72,11 @@ class PIDGains:
     Attributes
     ----------
     P : float
-        Proportional gain, input units per position unit (PWM % per rpm·s), ≥ 0.
+        Proportional gain, input units per position unit (PWM % per degree), ≥ 0.
     I : float
-        Integral gain, per s, ≥ 0 (0: no integral action).
+        Integral gain, PWM % per (degree · s), ≥ 0 (0: no integral action).
     D : float
-        Derivative gain, s, ≥ 0 (0: no derivative action).
+        Derivative gain, PWM % · s per degree, ≥ 0 (0: no derivative action).
     N : float or None
         Derivative filter coefficient, rad/s, > 0 when ``D > 0``.
     """
@@ -207,7 +213,7 @@ def paper_controllers(dt: float = 0.01, method: str = "backward_euler") -> dict[
 
 
 def paper_plant() -> ct.TransferFunction:
-    """The position plant of eq. 12, ``17.18 / (s² + 1.933 s)``: PWM % → rpm·s."""
+    """The position plant of eq. 12, ``17.18 / (s² + 1.933 s)``: PWM % → degrees (our reading)."""
     return paper_motor().position_tf
 
 
@@ -362,7 +368,7 @@ def _step_of(gains, gd_num, gd_den, dt, method, n):
 
 
 def _gains_from(names, theta, dt):
-    g = dict(zip(names, np.exp(np.clip(theta, -40.0, 15.0)), strict=True))
+    g = dict(zip(names, np.exp(np.clip(theta, -40.0, 15.0)).tolist(), strict=True))
     if "N" in g:
         g["N"] = min(g["N"], math.pi / dt)  # a filter beyond the Nyquist frequency filters nothing
     return PIDGains(**g)
@@ -449,17 +455,22 @@ def tune_controller(plant: ct.TransferFunction, dt: float, structure: str, settl
 
 
 UNIT_READINGS = {
-    "rpm·s (1/60 rev)": 1.0,
-    "rev": 1 / 60,
-    "rad": 2 * math.pi / 60,
-    "degree": 6.0,
-    "encoder count (4480 ppr)": 4480 / 60,
+    "degree (eq. 12's own unit in our reading)": 1.0,
+    "rpm·s = 6° (eq. 12's unit read literally)": RAD_PER_DEGREE / RAD_PER_RPM_S,
+    "rad": RAD_PER_DEGREE,
+    "rev": 1 / 360,
+    "encoder count (4480 ppr)": 4480 / 360,
 }
-"""Readings of the position output of eq. 12: factor from rpm·s to that unit."""
+"""Units in which Table 4's controllers might read the position: the number of
+that unit in one unit of eq. 12's output (a degree in our reading)."""
 
 
 def unit_reading_study(method: str = "backward_euler") -> list[tuple]:
-    """Table 4's loops with eq. 12 read in each unit of :data:`UNIT_READINGS`.
+    """Table 4's loops when the controller reads the position in each unit of :data:`UNIT_READINGS`.
+
+    The plant seen by the controller is eq. 12 times the factor (controller
+    units per eq. 12 unit); only the factor matters, so the row with factor 1
+    is the loop the paper designed, whatever eq. 12's unit is.
 
     Returns
     -------
@@ -477,6 +488,46 @@ def unit_reading_study(method: str = "backward_euler") -> list[tuple]:
             except ValueError:
                 rows.append((reading, name, math.inf, 0.0, 0.0))
     return rows
+
+
+@dataclass(frozen=True)
+class UnitSystemCheck:
+    """One consistent reading of eq. 11-12 and Table 4, against both checks the paper allows.
+
+    Attributes
+    ----------
+    reading : str
+        Speed unit of eq. 11 / position unit of eq. 12 and of Table 4's error.
+    full_pwm_rpm : float
+        Output-shaft speed of the linear model at 100 % PWM, rpm.
+    free_speed_ratio : float
+        ``full_pwm_rpm`` over Table 3's free speed (1 is consistent).
+    settling_times : dict of str → float
+        2 % settling time of each Table 4 loop, s (the paper: 1.5 s).
+    """
+
+    reading: str
+    full_pwm_rpm: float
+    free_speed_ratio: float
+    settling_times: dict
+
+
+def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemCheck, UnitSystemCheck]:
+    """The literal reading (rpm, rpm·s) and ours (°/s, degrees) against Table 3 and Table 4.
+
+    In both the controller reads position in eq. 12's own unit, so the loops
+    are the same numbers and settle identically; only the free speed tells
+    the readings apart (chapter 3.3.1's check).
+    """
+    motor = paper_motor()
+    free = PAPER.value("motor.free_speed_rpm")
+    settling = {k: loop_metrics(c, paper_plant()).settling_time for k, c in paper_controllers(method=method).items()}
+    out = []
+    for reading, rpm_per_unit in (("rpm per PWM % → rpm·s (literal)", 1.0),
+                                  ("°/s per PWM % → degrees (ours)", RAD_PER_DEGREE / RAD_PER_RPM_S)):
+        full = 100.0 * motor.steady_speed_per_input * rpm_per_unit
+        out.append(UnitSystemCheck(reading, full, full / free, dict(settling)))
+    return tuple(out)
 
 
 def method_study(dt: float = 0.01) -> list[tuple]:
@@ -502,7 +553,9 @@ def paper_comparisons() -> list:
     """Every comparison chapters 3.3.2–3.3.4 make with the paper, computed by the package.
 
     Settling times and damping of Table 4's loops (§3.3.2), the simulated
-    Table 5 (§3.3.3) and the two-motor step mismatch (§3.3.4).
+    Table 5 (§3.3.3: ITAE as a ratio to the PD's, since the paper's ITAE has
+    no stated unit, and the relative error in %) and the two-motor step
+    mismatch under our assumed spread (§3.3.4).
     """
     from .evaluation import evaluate_controllers
     from .synchronisation import synchronisation_study
@@ -518,15 +571,25 @@ def paper_comparisons() -> list:
         out.append(compare("controllers.damping_ratio", m.damping, f"{name} loop: smallest damping ratio",
                            chapter="3.3.2"))
     perf = evaluate_controllers(ctrls, plant)
+    out += [_itae_ratio_comparison(name, perf) for name in ("PID", "PI")]
     for name, p in perf.items():
-        out.append(compare(f"performance.{name}", p.itae, f"{name}: ITAE (simulated drive)",
-                           field="ITAE", chapter="3.3.3"))
-        out.append(compare(f"performance.{name}", p.relative_error, f"{name}: relative error (simulated drive)",
-                           field="relative_error", chapter="3.3.3"))
+        out.append(replace(compare(f"performance.{name}", p.relative_error,
+                                   f"{name}: relative error ê, eq. 14 (simulated drive)", field="relative_error",
+                                   chapter="3.3.3"), unit="%"))
     sync = synchronisation_study()
-    out.append(compare("synchronisation.max_step_gap", sync.step_gap, "largest step time mismatch of two motors",
-                       chapter="3.3.4"))
+    out.append(compare("synchronisation.max_step_gap", sync.step_gap,
+                       "largest step time mismatch of two motors (assumed spread, 180° step)", chapter="3.3.4"))
     return out
+
+
+def _itae_ratio_comparison(name, perf):
+    """ITAE of ``name`` over the PD's: the paper's ITAE has no stated unit, so only ratios compare."""
+    from .paper import Comparison
+
+    paper = {k: PAPER.value(f"performance.{k}")["ITAE"] for k in (name, "PD")}
+    return Comparison(f"{name}: ITAE / PD's ITAE (simulated drive)", paper[name] / paper["PD"],
+                      perf[name].itae / perf["PD"].itae, "1 (ratio; ITAE's unit cancels)",
+                      f"{PAPER['performance.PD'].source} (ratio of two entries)", "3.3.3")
 
 
 def _settling_comparison(name, ours, index):

@@ -11,9 +11,9 @@ sizing of :func:`cdpr.size_actuators`:
   at least ``f·m·g``) depends on ``k`` and ``f`` but not on the payload,
   since every tension scales with ``m``.
 
-The torque falls monotonically as the frame grows (the cables steepen
-towards ``m g / 2`` per side), so minimising the torque alone has no
-interior optimum: over ``k ∈ [k_f, k_max]`` it is the largest frame allowed
+The torque falls monotonically as the frame grows, towards a floor
+(:func:`torque_floor`), so minimising the torque alone has no interior
+optimum: over ``k ∈ [k_f, k_max]`` it is the largest frame allowed
 (:func:`torque_minimising_dimension_factor` shows it numerically). The
 design question that has an answer is the *most compact frame* that keeps
 the whole desired workspace feasible and needs no more torque than a given
@@ -28,19 +28,20 @@ from __future__ import annotations
 import importlib
 import math
 import pkgutil
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from .paper import PAPER, Comparison, compare
-from .sizing import SizingInput, size_actuators
+from .sizing import SizingInput, size_actuators, table2_readings
 from .statics import G, cable_tensions
 
 __all__ = [
     "DesignSweep",
     "DesignOptimum",
     "required_torque",
+    "torque_floor",
     "min_side_tension",
     "feasible_share",
     "design_sweep",
@@ -49,7 +50,9 @@ __all__ = [
     "optimal_dimension_factor",
     "torque_minimising_dimension_factor",
     "paper_comparisons",
+    "table2_reading_comparisons",
     "comparison_modules",
+    "label_repeats",
     "summary_comparisons",
 ]
 
@@ -68,6 +71,20 @@ def required_torque(inp: SizingInput, dimension_factor: float) -> float:
     minimum-tension factor.
     """
     return size_actuators(_at(inp, dimension_factor)).torque
+
+
+def torque_floor(inp: SizingInput) -> float:
+    """Limit of :func:`required_torque` as the dimension factor grows without bound (N·m).
+
+    Frame and desired workspace scale together (``W = k·length``,
+    ``H = k·height``), so relative to the frame the desired workspace shrinks
+    towards the middle of the floor, and every cable tends to the slope of
+    the line from a pulley to that point, ``tan θ = H/(W/2) = 2·height/length``.
+    Each side then holds ``m g / (2 sin θ)``, not the ``m g / 2`` of vertical
+    cables: the floor is ``m g r / (2 sin θ)``.
+    """
+    theta = math.atan2(2.0 * inp.workspace_height, inp.workspace_length)
+    return inp.payload * G * inp.pulley_radius / (2.0 * math.sin(theta))
 
 
 def min_side_tension(inp: SizingInput, dimension_factor: float) -> float:
@@ -258,8 +275,31 @@ def paper_comparisons() -> list[Comparison]:
                     chapter="5")]
 
 
+def table2_reading_comparisons(inp: SizingInput | None = None) -> list[Comparison]:
+    """Chapter 3.1's other readings of the paper's sizing program, beside Table 2.
+
+    For each reading of :func:`cdpr.table2_readings` except ours, the Table 2
+    outputs (torque, speed, power) it changes; an output equal to ours is
+    left out, being chapter 3.1's main comparison over again.
+    """
+    readings = {r.name: r for r in table2_readings(inp)}
+    ours = readings.pop("ours")
+    outputs = (("sizing_output.torque", "torque"), ("sizing_output.speed_rpm", "speed_rpm"),
+               ("sizing_output.power_hp", "power_hp"))
+    out = []
+    for r in readings.values():
+        for key, attr in outputs:
+            value = getattr(r, attr)
+            if not math.isclose(value, getattr(ours, attr), rel_tol=1e-12):
+                label = f"Table 2 {attr.split('_')[0]}, other reading '{r.name}' ({r.description})"
+                out.append(compare(key, value, label, chapter="3.1"))
+    return out
+
+
 # Modules never scanned for comparisons: figures, widgets, the command line.
 _NOT_SCANNED = {"plots", "widgets", "cli", "design"}
+# Comparisons a chapter shows beyond its module's paper_comparisons(), by module.
+_EXTRA = {"sizing": table2_reading_comparisons}
 
 
 def _chapter_key(chapter: str):
@@ -285,23 +325,57 @@ def comparison_modules() -> list[str]:
     return [*names, "design"]
 
 
+def _same(a: float, b: float) -> bool:
+    return math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12)
+
+
+def label_repeats(comparisons) -> list[Comparison]:
+    """Mark, in their ``quantity``, the rows whose paper value another chapter compares too.
+
+    Rows of *different* chapters with the same paper value and source are
+    repeats: a row whose value of ours also equals an earlier such row's gets
+    "[repeats ch. x: <earlier quantity>]"; any other gets "[paper value also
+    compared in ch. x, y]". Rows of one chapter are left alone: a chapter's
+    own labels tell its rows apart.
+    """
+    out: list[Comparison] = []
+    for i, c in enumerate(comparisons):
+        elsewhere = [d for d in comparisons
+                     if d.chapter != c.chapter and d.source == c.source and _same(d.paper, c.paper)]
+        first = next((d for d in comparisons[:i] if d in elsewhere and _same(d.ours, c.ours)), None)
+        if first is not None:
+            note = f"[repeats ch. {first.chapter}: {first.quantity}]"
+        elif elsewhere:
+            chapters = sorted({d.chapter for d in elsewhere}, key=_chapter_key)
+            note = f"[paper value also compared in ch. {', '.join(chapters)}]"
+        else:
+            note = ""
+        out.append(replace(c, quantity=f"{c.quantity} {note}") if note else c)
+    return out
+
+
 def summary_comparisons(modules=None) -> list[Comparison]:
-    """Every comparison with the paper the book makes, sorted by chapter.
+    """Every comparison with the paper the book makes, sorted by chapter, repeats labelled.
 
     Calls ``paper_comparisons()`` of each module in ``modules`` (default:
-    :func:`comparison_modules`, i.e. every module that defines one) and
-    sorts the results by chapter, stable within a chapter.
+    :func:`comparison_modules`, i.e. every module that defines one), adds
+    the comparisons a chapter shows beyond it (chapter 3.1's other readings
+    of Table 2, :func:`table2_reading_comparisons`), sorts the results by
+    chapter, stable within a chapter, and marks repeated rows
+    (:func:`label_repeats`).
 
     Raises
     ------
     RuntimeError
-        Naming the module whose ``paper_comparisons()`` failed.
+        Naming the module whose comparisons failed.
     """
     out: list[Comparison] = []
     for name in comparison_modules() if modules is None else modules:
-        fn = importlib.import_module(f"cdpr.{name}").paper_comparisons
-        try:
-            out.extend(fn())
-        except Exception as err:
-            raise RuntimeError(f"cdpr.{name}.paper_comparisons() failed: {err}") from err
-    return sorted(out, key=lambda c: _chapter_key(c.chapter))
+        fns = [importlib.import_module(f"cdpr.{name}").paper_comparisons]
+        fns += [_EXTRA[name]] if name in _EXTRA else []
+        for fn in fns:
+            try:
+                out.extend(fn())
+            except Exception as err:
+                raise RuntimeError(f"cdpr.{name}: {fn.__name__}() failed: {err}") from err
+    return label_repeats(sorted(out, key=lambda c: _chapter_key(c.chapter)))

@@ -8,13 +8,19 @@ discretisation; the only approximations are the ones the hardware makes.
 
 Units
 -----
-The controllers of Table 4 only reproduce the paper's settling times if the
-position plant ``17.18 / (s² + 1.933 s)`` (eq. 12) is read with the speed of
-eq. 11 in rpm and the position in **rpm·s**, i.e. 1/60 of a revolution of the
-output shaft (6°, π/30 rad); see :mod:`cdpr.controllers`. The drive model
-works in the plant's own units: position in ``units_per_rev``-ths of a
-revolution (60 for rpm·s), input in the plant's input unit (PWM percent in
-the paper). :data:`RAD_PER_RPM_S` converts to SI at the edges.
+The plant is eq. 12 as printed, ``17.18 / (s² + 1.933 s)``, read as chapter
+3.3.1 reads eq. 11: speed in **degrees per second** per PWM percent, so the
+position is in **degrees** of the output shaft per PWM percent. This is the
+only reading under which the linear model's speed at 100 % PWM (889 °/s =
+148 rpm) matches the motor's 150 rpm free speed (Table 3); Table 4's
+controllers then read the error in degrees too, which gives the paper's
+1.5 s loops (settling times depend only on the controller reading position
+in eq. 12's own unit; see :mod:`cdpr.controllers`). The drive model works in
+the plant's own units: position in ``units_per_rev``-ths of a revolution
+(360 for degrees), input in the plant's input unit (PWM percent).
+:data:`RAD_PER_DEGREE` converts to SI at the edges; :data:`RAD_PER_RPM_S`
+is the position unit of the literal reading (eq. 11 in rpm, eq. 12 in rpm·s),
+which chapter 3.3.2 shows to be six times off.
 """
 
 from __future__ import annotations
@@ -28,7 +34,9 @@ import numpy as np
 from .paper import PAPER
 
 __all__ = [
+    "RAD_PER_DEGREE",
     "RAD_PER_RPM_S",
+    "POSITION_UNITS_PER_REV",
     "Motor",
     "DriveParams",
     "DriveResult",
@@ -38,8 +46,14 @@ __all__ = [
     "simulate_linear",
 ]
 
+RAD_PER_DEGREE = math.pi / 180
+"""One degree (the position unit of eq. 12 in our reading, eq. 11 in °/s per PWM %) in radians."""
+
 RAD_PER_RPM_S = 2 * math.pi / 60
-"""One rpm·s (the position unit of eq. 12 read with eq. 11 in rpm) in radians."""
+"""One rpm·s = 6° (the position unit of eq. 12 read literally, eq. 11 in rpm per PWM %) in radians."""
+
+POSITION_UNITS_PER_REV = 360.0
+"""Plant position units (degrees) per output-shaft revolution."""
 
 
 @dataclass(frozen=True)
@@ -49,7 +63,7 @@ class Motor:
     Attributes
     ----------
     gain : float
-        Velocity gain, rpm per (input unit · s); the paper's 17.18 (eq. 11).
+        Velocity gain, °/s per (PWM % · s); the paper's 17.18 (eq. 11, our reading).
     pole : float
         Velocity pole, 1/s, > 0; the paper's 1.933.
     """
@@ -59,24 +73,29 @@ class Motor:
 
     def __post_init__(self):
         if not (math.isfinite(self.gain) and self.gain > 0):
-            raise ValueError(f"gain must be a finite number > 0 (rpm/(unit s)), got {self.gain!r}")
+            raise ValueError(f"gain must be a finite number > 0 (°/s per PWM % per s), got {self.gain!r}")
         if not (math.isfinite(self.pole) and self.pole > 0):
             raise ValueError(f"pole must be a finite number > 0 (1/s), got {self.pole!r}")
 
     @property
     def velocity_tf(self) -> ct.TransferFunction:
-        """Speed (rpm) per input: ``gain / (s + pole)`` (eq. 11)."""
+        """Speed (°/s) per input (PWM %): ``gain / (s + pole)`` (eq. 11)."""
         return ct.tf([self.gain], [1.0, self.pole])
 
     @property
     def position_tf(self) -> ct.TransferFunction:
-        """Position (rpm·s = 1/60 rev) per input: ``gain / (s² + pole s)`` (eq. 12)."""
+        """Position (degrees) per input (PWM %): ``gain / (s² + pole s)`` (eq. 12)."""
         return ct.tf([self.gain], [1.0, self.pole, 0.0])
 
     @property
     def steady_speed_per_input(self) -> float:
-        """Steady-state speed per unit input, rpm/unit (``gain / pole``)."""
+        """Steady-state speed per unit input, °/s per PWM % (``gain / pole``)."""
         return self.gain / self.pole
+
+    @property
+    def steady_speed_rpm_per_input(self) -> float:
+        """Steady-state output-shaft speed per unit input, rpm per PWM % (``gain / pole / 6``)."""
+        return self.steady_speed_per_input * RAD_PER_DEGREE / RAD_PER_RPM_S
 
 
 def paper_motor() -> Motor:
@@ -85,12 +104,12 @@ def paper_motor() -> Motor:
 
 
 def free_speed_input(motor: Motor | None = None, free_speed_rpm: float | None = None) -> float:
-    """Input at which the linear ``motor`` reaches the free speed: ``free_speed · pole / gain``.
+    """PWM (%) at which the linear ``motor`` reaches the free speed: ``free_speed · pole / gain``.
 
-    With the paper's numbers (150 rpm, Table 3) this is ≈ 16.9 input units;
-    the linear model driven at 100 % PWM would spin at ≈ 889 rpm, six times
-    the motor's free speed, so a saturation at this input is the one that
-    keeps the model's speed physical (see the chapter's discussion of units).
+    With the paper's numbers (150 rpm = 900 °/s, Table 3) this is ≈ 101 %:
+    under the degree reading the linear model and the datasheet agree that
+    full PWM is (almost exactly) free speed. (Read literally in rpm, the
+    model would reach the free speed at ≈ 17 % and spin at 889 rpm at 100 %.)
 
     Parameters
     ----------
@@ -103,7 +122,7 @@ def free_speed_input(motor: Motor | None = None, free_speed_rpm: float | None = 
     w = PAPER.value("motor.free_speed_rpm") if free_speed_rpm is None else free_speed_rpm
     if not (math.isfinite(w) and w > 0):
         raise ValueError(f"free_speed_rpm must be a finite number > 0, got {w!r}")
-    return w / motor.steady_speed_per_input
+    return w / motor.steady_speed_rpm_per_input
 
 
 @dataclass(frozen=True)
@@ -120,9 +139,10 @@ class DriveParams:
     encoder_ppr : int or None
         Encoder pulses per output revolution (4480, eq. 10); the measured
         position is ``floor(y / q) q`` with ``q = units_per_rev / ppr``, the
-        count of a quadrature counter. None: exact measurement.
+        count of a quadrature counter (0.080° at 4480). None: exact measurement.
     units_per_rev : float
-        Plant output units per output-shaft revolution: 60 for rpm·s.
+        Plant output units per output-shaft revolution: 360 for degrees
+        (:data:`POSITION_UNITS_PER_REV`); 60 would be the literal rpm·s reading.
     dead_band : float
         Inputs with ``|u| <= dead_band`` do not move the motor, larger ones
         are reduced by it (static model of stiction and Coulomb friction),
@@ -136,7 +156,7 @@ class DriveParams:
     dt: float = 0.01
     u_limit: float | None = 100.0
     encoder_ppr: int | None = 4480
-    units_per_rev: float = 60.0
+    units_per_rev: float = POSITION_UNITS_PER_REV
     dead_band: float = 0.0
     anti_windup: bool = False
 
@@ -179,7 +199,7 @@ class DriveResult:
     y_measured : ndarray
         Position the controller saw (quantised), plant output units.
     velocity : ndarray
-        Rate of the position, plant output units per s (rpm for rpm·s).
+        Rate of the position, plant output units per s (°/s).
     u_command : ndarray
         Controller output before saturation, input units.
     u : ndarray

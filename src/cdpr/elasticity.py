@@ -50,7 +50,8 @@ import numpy as np
 from .kinematics import Robot, forward_kinematics, inverse_jacobian, inverse_kinematics
 from .statics import G, cable_tensions
 
-__all__ = ["CableStiffness", "NYLON_LINE", "stretch_error", "StretchMap", "stretch_map", "stretch_along_path"]
+__all__ = ["CableStiffness", "NYLON_66_MODULUS_RANGE", "NYLON_LINE", "stretch_error", "StretchMap", "stretch_map",
+           "stretch_along_path"]
 
 
 @dataclass(frozen=True)
@@ -85,7 +86,11 @@ class CableStiffness:
         return self.youngs_modulus * self.area
 
 
-#: Nylon monofilament, E = 2.5 GPa (Callister, Table B.2: nylon 6,6, 1.59–3.79 GPa), 0.5 mm (assumed).
+#: Tensile modulus of nylon 6,6 (Pa), lowest and highest: Callister & Rethwisch, *Materials Science and
+#: Engineering: An Introduction*, Appendix B, Table B.2.
+NYLON_66_MODULUS_RANGE = (1.59e9, 3.79e9)
+
+#: Nylon monofilament, E = 2.5 GPa (inside :data:`NYLON_66_MODULUS_RANGE`), 0.5 mm (assumed).
 NYLON_LINE = CableStiffness(youngs_modulus=2.5e9, diameter=0.5e-3)
 
 

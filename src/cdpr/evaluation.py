@@ -3,8 +3,10 @@
 The pattern signal
 ------------------
 The paper shows its pattern (Fig. 14) without numbers. Ours, 30 s at the
-controller's rate, in the plant's position unit (rpm·s = 1/60 rev, so
-``amplitude = 30`` is half a revolution of the drum):
+controller's rate, in the plant's position unit (degrees of the output
+shaft, the reading of chapters 3.3.1-3.3.2); the default ``amplitude = 180``
+is half a revolution of the drum, 157 mm of cable on its 50 mm radius, the
+scale of the paper's 200 mm moves:
 
 ======  ============  =====================================================
 from    to            segment
@@ -34,6 +36,7 @@ __all__ = [
     "evaluate_controllers",
     "ranking",
     "PATTERN_SEGMENTS",
+    "PATTERN_AMPLITUDE",
     "Table",
 ]
 
@@ -57,7 +60,7 @@ class PatternSignal:
     t : ndarray
         Times, s, from 0 in steps of ``dt``.
     r : ndarray
-        Reference, plant position units (rpm·s).
+        Reference, plant position units (degrees).
     segments : tuple of (str, float, float)
         (kind, start s, end s) of each segment.
     amplitude : float
@@ -83,7 +86,12 @@ class PatternSignal:
 _END_LEVEL = {"rest": 0.0, "sine": 0.0, "ramp up": 1.0, "ramp down": 0.0, "step up": 1.0, "step down": 0.0}
 
 
-def pattern_signal(dt: float = 0.01, amplitude: float = 30.0, duration_scale: float = 1.0) -> PatternSignal:
+#: Default amplitude of the pattern and of the synchronisation step: half a revolution, degrees.
+PATTERN_AMPLITUDE = 180.0
+
+
+def pattern_signal(dt: float = 0.01, amplitude: float = PATTERN_AMPLITUDE,
+                   duration_scale: float = 1.0) -> PatternSignal:
     """The sine / ramp / step pattern of :data:`PATTERN_SEGMENTS` (counterpart of the paper's Fig. 14).
 
     Parameters
@@ -91,7 +99,7 @@ def pattern_signal(dt: float = 0.01, amplitude: float = 30.0, duration_scale: fl
     dt : float
         Sample time, s, > 0.
     amplitude : float
-        A, plant position units (rpm·s), > 0.
+        A, plant position units (degrees), > 0.
     duration_scale : float
         Stretches every segment by this factor (> 0); 1 gives 30 s.
     """
@@ -136,7 +144,7 @@ def itae(t, y, r) -> float:
     Returns
     -------
     float
-        ITAE, position unit · s².
+        ITAE, position unit · s² (degree·s² for the book's plant).
     """
     y, r = _pair(y, r)
     t = np.asarray(t, dtype=float)
@@ -179,7 +187,7 @@ def relative_error(y, r, floor: float = 0.01) -> float:
 
 @dataclass(frozen=True)
 class Performance:
-    """ITAE (rpm·s · s²) and relative error (%) of one controller on a pattern."""
+    """ITAE (degree·s², eq. 13 in the plant's position unit) and relative error (%, eq. 14) of one controller."""
 
     itae: float
     relative_error: float

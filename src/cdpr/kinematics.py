@@ -21,6 +21,7 @@ from .trajectory import quintic
 
 __all__ = [
     "Robot",
+    "min_dimension_factor",
     "cable_geometry",
     "inverse_kinematics",
     "forward_kinematics",
@@ -102,18 +103,18 @@ class Robot:
 
         The frame is the desired workspace scaled by ``dimension_factor``:
         W = k·length and H = k·height. The desired workspace is the set of
-        effector *centres* ``[(W - length)/2, (W + length)/2] × [0, height]``
+        effector *centres* ``[(W - length)/2, (W + length)/2] × [h/2, h/2 + height]``
         (see :meth:`desired_workspace`):
 
         - centred horizontally, because the robot is mirror-symmetric about
           x = W/2 and the tension of one side falls to zero as the effector
           nears the other side's pulley;
-        - starting at the frame's floor line y = 0, because tensions blow up
-          as the effector rises towards the pulley line y = H - h/2, while
-          nothing in the statics limits how low it may hang: all the margin
-          (k - 1)·height goes to the top. At y = 0 the effector's lower half
-          (h/2) hangs below the floor line; the frame's floor is not part of
-          the model.
+        - as low as the frame allows: its lowest centres, y = h/2, put the
+          effector's bottom edge on the frame's floor y = 0 (the effector
+          stays inside the frame, as on :func:`cdpr.feasible_workspace`'s
+          grid, :attr:`centre_bounds`). Tensions blow up as the effector
+          rises towards the pulley line y = H - h/2 and fall as it hangs
+          lower, so all the margin (k - 1)·height - h goes to the top.
 
         Coordinates in the desired workspace's own frame (origin at its
         bottom-left corner, as in the paper's Table 1 X/Y inputs) map to the
@@ -126,28 +127,47 @@ class Robot:
         effector_width, effector_height : float
             The effector (m), > 0.
         dimension_factor : float
-            k > 1, how much larger the frame is than the desired workspace.
+            k > :func:`min_dimension_factor` (> 1), how much larger the frame
+            is than the desired workspace.
         pulley_radius : float
             Drum radius (m), > 0.
 
         Raises
         ------
         ValueError
-            For a non-positive or non-finite input, k ≤ 1, or an effector
-            that does not fit in the frame.
+            For a non-positive or non-finite input, k ≤ 1, an effector that
+            does not fit in the frame, or a k too small for the desired
+            workspace to lie strictly between and below the pulleys.
         """
         length = _check_positive("length", length)
         height = _check_positive("height", height)
         if not (_is_real(dimension_factor) and math.isfinite(dimension_factor) and dimension_factor > 1):
             raise ValueError(f"dimension_factor must be a finite number > 1, got {dimension_factor!r}")
-        return cls(dimension_factor * length, dimension_factor * height, effector_width,
-                   effector_height, pulley_radius)
+        robot = cls(dimension_factor * length, dimension_factor * height, effector_width,
+                    effector_height, pulley_radius)
+        k_min = min_dimension_factor(length, height, robot.effector_width, robot.effector_height)
+        if dimension_factor <= k_min:
+            raise ValueError(
+                f"dimension_factor must be > {k_min:.6g} for this effector and workspace (the effector's "
+                f"corners must stay between and below the pulleys), got {dimension_factor!r}"
+            )
+        return robot
+
+    @property
+    def centre_bounds(self) -> tuple[float, float, float, float]:
+        """Bounds ``(x_min, x_max, y_min, y_max)`` (m) of the effector centres
+        that keep the whole effector inside the frame:
+        ``[w/2, W - w/2] × [h/2, H - h/2]``."""
+        w2, h2 = 0.5 * self.effector_width, 0.5 * self.effector_height
+        return w2, self.frame_width - w2, h2, self.frame_height - h2
 
     def desired_workspace(self, length: float, height: float) -> tuple[float, float, float, float]:
         """Bounds ``(x_min, x_max, y_min, y_max)`` (m) of a desired workspace
-        of ``length × height`` placed as in :meth:`from_workspace`."""
+        of effector centres ``length × height`` placed as in
+        :meth:`from_workspace`: centred horizontally, bottom at y = h/2."""
         x0 = 0.5 * (self.frame_width - length)
-        return x0, x0 + length, 0.0, height
+        y0 = 0.5 * self.effector_height
+        return x0, x0 + length, y0, y0 + height
 
     def desired_to_frame(self, x, y, length: float, height: float):
         """Robot-frame coordinates (m) of a point (x, y) given in the frame
@@ -161,6 +181,28 @@ class Robot:
         """W - w (m): horizontal distance between the pulleys left once the
         effector's width is taken out; appears in every closed form."""
         return self.frame_width - self.effector_width
+
+
+def min_dimension_factor(length: float, height: float, effector_width: float, effector_height: float) -> float:
+    """Smallest dimension factor k (exclusive) for which :meth:`Robot.from_workspace` can place
+    the desired workspace: its effector's corners strictly between and below the pulleys.
+
+    With the workspace centred horizontally and its bottom at y = h/2, the corners stay
+    inside when ``k > 1 + w/length`` (sides: x - w/2 > 0) and ``k > 1 + h/height``
+    (top: y + h/2 < H at y = h/2 + height).
+
+    Parameters
+    ----------
+    length, height : float
+        Desired workspace (m), > 0.
+    effector_width, effector_height : float
+        The effector (m).
+
+    Returns
+    -------
+    float
+    """
+    return max(1.0 + effector_width / length, 1.0 + effector_height / height)
 
 
 def cable_geometry(robot: Robot, x, y):

@@ -30,12 +30,14 @@ The paper's three moves
 -----------------------
 The paper gives their lengths (200 mm horizontal, 100 mm + 100 mm diagonal,
 200 mm vertical) but neither their start points nor their durations. We
-centre them on the Table 1 robot's axis of symmetry inside its desired
-workspace (:func:`paper_moves`): horizontal at mid height, y = 0.15 m, from
-x = W/2 - 0.1 m to W/2 + 0.1 m; diagonal from (W/2 - 0.05, 0.10) to
-(W/2 + 0.05, 0.20) m; vertical upwards from (W/2, 0.05) to (W/2, 0.25) m;
-each in :data:`MOVE_DURATION` = 2 s (peak speed 0.19 m/s, close to the
-paper's 20 cm/s design speed, §3.1) and followed by :data:`SETTLE_TIME`.
+place each so that its midpoint is the centre of the robot's desired
+workspace (Table 1's 0.9 m × 0.3 m of effector centres,
+:meth:`cdpr.Robot.desired_workspace`), which lies on the axis of symmetry
+x = W/2 (:func:`paper_moves`): the horizontal move at the workspace's mid
+height from x = W/2 - 0.1 m to W/2 + 0.1 m, the diagonal one up and to the
+right through the centre, the vertical one upwards through it. Each takes
+:data:`MOVE_DURATION` = 2 s (peak speed 0.19 m/s, close to the paper's
+20 cm/s design speed, §3.1) and is followed by :data:`SETTLE_TIME`.
 """
 
 from __future__ import annotations
@@ -51,7 +53,7 @@ from .drive import DriveParams, simulate_drive
 from .elasticity import NYLON_LINE, CableStiffness, stretch_along_path
 from .kinematics import Robot, forward_kinematics, inverse_kinematics, table1_robot
 from .paper import PAPER, Comparison, compare
-from .statics import cable_tensions
+from .statics import G, cable_tensions
 from .trajectory import quintic
 
 __all__ = [
@@ -61,7 +63,9 @@ __all__ = [
     "MoveResult",
     "MismatchSweep",
     "StretchShare",
+    "workspace_centre",
     "paper_moves",
+    "describe_move",
     "path_distance",
     "simulate_move",
     "simulate_paper_moves",
@@ -98,6 +102,13 @@ class Move:
         return math.dist(self.start, self.end)
 
 
+def workspace_centre(robot: Robot) -> tuple[float, float]:
+    """Centre (x, y) (m) of ``robot``'s desired workspace of Table 1's size (0.9 m × 0.3 m), the moves' midpoint."""
+    x_lo, x_hi, y_lo, y_hi = robot.desired_workspace(PAPER.value("sizing_input.workspace_length"),
+                                                     PAPER.value("sizing_input.workspace_height"))
+    return 0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi)
+
+
 def paper_moves(robot: Robot | None = None, mass: float | None = None,
                 min_tension_factor: float | None = None) -> dict[str, Move]:
     """The paper's three test moves placed in ``robot``'s frame (see the module's docstring).
@@ -123,23 +134,28 @@ def paper_moves(robot: Robot | None = None, mass: float | None = None,
     robot = robot or table1_robot()
     mass = PAPER.value("sizing_input.payload") if mass is None else mass
     f = PAPER.value("sizing_input.min_tension_factor") if min_tension_factor is None else min_tension_factor
-    c = 0.5 * robot.frame_width
-    geom = {name: PAPER.value(f"trajectories.{name}") for name in ("horizontal", "diagonal", "vertical")}
-    starts = {"horizontal": (c - 0.5 * geom["horizontal"]["dx"], 0.15),
-              "diagonal": (c - 0.5 * geom["diagonal"]["dx"], 0.10),
-              "vertical": (c, 0.05)}
+    cx, cy = workspace_centre(robot)
     moves = {}
-    for name, (x0, y0) in starts.items():
-        move = Move(name, (x0, y0), (x0 + geom[name]["dx"], y0 + geom[name]["dy"]))
+    for name in ("horizontal", "diagonal", "vertical"):
+        geom = PAPER.value(f"trajectories.{name}")
+        dx, dy = geom["dx"], geom["dy"]
+        move = Move(name, (cx - 0.5 * dx, cy - 0.5 * dy), (cx + 0.5 * dx, cy + 0.5 * dy))
         s = np.linspace(0.0, 1.0, 51)
         x = move.start[0] + s * (move.end[0] - move.start[0])
         y = move.start[1] + s * (move.end[1] - move.start[1])
         t_min = np.minimum(*cable_tensions(robot, x, y, mass)).min()
-        if not t_min >= f * mass * 9.81:
+        if not t_min >= f * mass * G:
             raise ValueError(f"the {name} move leaves the feasible workspace of {robot}: tension falls to "
-                             f"{t_min:.4g} N < f·m·g = {f * mass * 9.81:.4g} N")
+                             f"{t_min:.4g} N < f·m·g = {f * mass * G:.4g} N")
         moves[name] = move
     return moves
+
+
+def describe_move(move: Move) -> str:
+    """A title for ``move``: its name and its x and y travel in mm, e.g. "Diagonal move of 100 mm + 100 mm"."""
+    travel = [f"{round(1e3 * abs(e - s))} mm" for s, e in zip(move.start, move.end, strict=True)
+              if round(1e3 * abs(e - s))]
+    return f"{move.name.capitalize()} move of {' + '.join(travel) or '0 mm'}"
 
 
 def path_distance(x, y, start, end):
@@ -276,7 +292,8 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
         Discrete controller at ``drive.dt``; default Table 4's PD
         (:func:`cdpr.paper_controllers`).
     plants : (plant, plant), optional
-        Left and right motor plants (rpm·s per PWM %); default eq. 12 for
+        Left and right motor plants, position in ``drive.units_per_rev``-ths
+        of a revolution (degrees by default) per PWM %; default eq. 12 for
         both (:func:`cdpr.paper_plant`).
 
     Returns
@@ -464,14 +481,26 @@ def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
 
 
 def paper_comparisons() -> list[Comparison]:
-    """The horizontal move's largest deviation beside the paper's 3 %, with matched and with 0.2 s-apart motors."""
+    """The horizontal move's largest deviation beside the paper's 3 %, under four assumptions.
+
+    Matched motors; motors 0.2 s apart (§3.3.4's step gap as a time gap);
+    chapter 3.3.4's two different motors (:func:`cdpr.motor_pair`); matched
+    motors on the stretchy nylon line of :data:`cdpr.NYLON_LINE`.
+    """
+    from .synchronisation import motor_pair
+
     robot = table1_robot()
     move = paper_moves(robot)["horizontal"]
     gap = PAPER.value("synchronisation.max_step_gap")
+    motors, drives = motor_pair()
+    matched = simulate_move(robot, move.start, move.end)
+    runs = {"matched motors": matched,
+            f"motors {gap:g} s apart (§3.3.4's step gap)": simulate_move(robot, move.start, move.end, mismatch=gap),
+            "chapter 3.3.4's two different motors": simulate_move(robot, move.start, move.end, plants=motors,
+                                                                   drive=drives)}
+    ours = {label: res.max_deviation_percent for label, res in runs.items()}
+    ours["matched motors, stretch of the assumed nylon line"] = (100 * stretch_share(robot, matched).combined
+                                                                 / matched.length)
     key = "trajectories.max_deviation_percent"
-    out = []
-    for g, label in ((0.0, "matched motors"), (gap, f"motors {gap} s apart (§3.3.4)")):
-        res = simulate_move(robot, move.start, move.end, mismatch=g)
-        out.append(compare(key, res.max_deviation_percent,
-                           f"Largest deviation, 200 mm horizontal move, simulated, {label}", chapter="4"))
-    return out
+    what = f"Largest deviation, {1e3 * move.length:.0f} mm horizontal move, simulated"
+    return [compare(key, value, f"{what}, {label}", chapter="4") for label, value in ours.items()]

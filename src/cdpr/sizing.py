@@ -9,8 +9,10 @@ by :func:`size_actuators`:
 
 1. **Frame.** ``W = k·length`` and ``H = k·height`` with ``k`` the dimension
    factor (:meth:`cdpr.Robot.from_workspace`), the desired workspace of
-   effector centres centred horizontally and resting on the floor
-   (:meth:`cdpr.Robot.desired_workspace`).
+   effector centres centred horizontally and as low as the frame allows: its
+   bottom at y = h/2, where the effector's bottom edge touches the frame's
+   floor (:meth:`cdpr.Robot.desired_workspace`). The effector never leaves
+   the frame, the same domain as :func:`cdpr.feasible_workspace`'s grid.
 2. **Move coordinates.** Table 1's X and Y are measured in the *desired
    workspace* (origin at its bottom-left corner): X = 0.45 m is the centre of
    the 0.9 m workspace, so the move is a vertical drop along the robot's axis
@@ -41,12 +43,12 @@ g = 9.81 m/s².
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 from scipy.optimize import brentq
 
-from .kinematics import Robot, cable_geometry, inverse_jacobian
+from .kinematics import Robot, cable_geometry, inverse_jacobian, min_dimension_factor
 from .paper import PAPER, Comparison, compare
 from .statics import G, cable_tensions, wrench_tensions
 from .trajectory import quintic
@@ -152,20 +154,16 @@ class SizingInput:
             _finite(name, getattr(self, name), 0.0, self.workspace_length, lo_open=False, unit="m")
         for name in ("y_initial", "y_final"):
             _finite(name, getattr(self, name), 0.0, self.workspace_height, lo_open=False, unit="m")
-        k_min = self.min_dimension_factor
-        if self.dimension_factor <= k_min:
-            raise ValueError(
-                f"dimension_factor must be > {k_min:.6g} for this effector and workspace (the effector's "
-                f"corners must stay between and below the pulleys), got {self.dimension_factor!r}"
-            )
+        self.robot()  # the frame must hold the desired workspace: dimension_factor > min_dimension_factor
 
     @property
     def min_dimension_factor(self) -> float:
-        """Smallest k that keeps the effector's corners strictly between and
-        below the pulleys over the whole desired workspace:
-        ``k > 1 + w/length`` and ``k > 1 + h/(2·height)``."""
-        return max(1.0 + self.effector_width / self.workspace_length,
-                   1.0 + 0.5 * self.effector_height / self.workspace_height)
+        """Smallest k (exclusive) that keeps the effector's corners strictly
+        between and below the pulleys over the whole desired workspace:
+        ``k > 1 + w/length`` and ``k > 1 + h/height``
+        (:func:`cdpr.kinematics.min_dimension_factor`)."""
+        return min_dimension_factor(self.workspace_length, self.workspace_height, self.effector_width,
+                                    self.effector_height)
 
     def replace(self, **changes) -> SizingInput:
         """A copy with ``changes`` applied (validated again)."""
@@ -187,9 +185,10 @@ class SizingInput:
 
     def move(self, robot: Robot | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Move's start and end points ``(p0, p1)`` in frame coordinates (m), shape (2,) each."""
-        x0, _, y0, _ = self.bounds(robot)
-        return (np.array([self.x_initial + x0, self.y_initial + y0]),
-                np.array([self.x_final + x0, self.y_final + y0]))
+        robot = robot or self.robot()
+        size = self.workspace_length, self.workspace_height
+        return (np.array(robot.desired_to_frame(self.x_initial, self.y_initial, *size)),
+                np.array(robot.desired_to_frame(self.x_final, self.y_final, *size)))
 
 
 def _edge_tensions(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float):
@@ -368,7 +367,11 @@ def size_actuators(inp: SizingInput | None = None, time_law: str = "constant", g
         keeps less than ``f·m·g`` of tension on a side (says by how much).
     """
     inp = inp or SizingInput()
-    robot = inp.robot()
+    return _size_on(inp, inp.robot(), time_law, g)
+
+
+def _size_on(inp: SizingInput, robot: Robot, time_law: str, g: float) -> SizingResult:
+    """:func:`size_actuators` for ``inp`` in a given frame ``robot``."""
     x_lo, x_hi, y_lo, y_hi = inp.bounds(robot)
     t_peak, loc_peak, side = _edge_extreme(robot, x_lo, x_hi, y_hi, inp.payload, largest=True)
     t_low, loc_low, _ = _edge_extreme(robot, x_lo, x_hi, y_lo, inp.payload, largest=False)
@@ -692,7 +695,10 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
     ``ours``: this module's reading (:func:`size_actuators`, constant law).
     ``frame-xy``: Table 1's X, Y read in the frame's coordinates (the move at
     x = 0.45 m of a 1.278 m frame). ``tension-plus-min``: the minimum tension
-    ``f·m·g`` added to the peak tension. ``start-point``: torque from the
+    ``f·m·g`` added to the peak tension. ``floor-line``: the desired
+    workspace's centres from y = 0 instead of h/2, the effector's lower half
+    below the frame's floor (computed as ours in a frame h/2 taller, which
+    has the same cable geometry). ``start-point``: torque from the
     tension at the move's start only. ``quintic``: speed from the fifth-order
     law.
     """
@@ -704,6 +710,8 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
     _, pos, vel, _ = _move_samples(raw[0], raw[1], inp.move_time, "constant")
     frame_speed = float(np.abs(np.einsum("nij,jn->ni", inverse_jacobian(robot, pos[0], pos[1]), vel)).max())
     start = max(cable_tensions(robot, p0[0], p0[1], inp.payload)) * r
+    floor = _size_on(inp, replace(robot, frame_height=robot.frame_height + 0.5 * robot.effector_height),
+                     "constant", G)
     return [
         Reading("ours", "peak static tension over the desired workspace × r; peak J⁻¹v on the move",
                 ours.torque, ours.speed),
@@ -711,6 +719,8 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
         Reading("tension-plus-min", "as ours, with f·m·g added to the peak tension",
                 ours.torque + ours.min_tension_required * r, ours.speed),
         Reading("start-point", "torque from the tension at the move's start only", float(start), ours.speed),
+        Reading("floor-line", "as ours, desired workspace's centres from y = 0 (effector below the floor)",
+                floor.torque, floor.speed),
         Reading("quintic", "as ours, speed from the fifth-order law", ours.torque,
                 size_actuators(inp, "quintic").speed),
     ]

@@ -244,7 +244,8 @@ def feasible_workspace(
     """The effector centres where both tensions lie in ``(t_min, t_max]`` (eq. 3).
 
     The grid covers every centre that keeps the effector inside the frame,
-    ``[w/2, W - w/2] × [h/2, H - h/2]``, split into ``n`` cells per axis (or
+    ``[w/2, W - w/2] × [h/2, H - h/2]`` (:attr:`cdpr.Robot.centre_bounds`,
+    which contains :meth:`cdpr.Robot.desired_workspace`), split into ``n`` cells per axis (or
     ``(nx, ny)``) and sampled at the cells' centres, so the area (feasible
     cells × cell area) is a midpoint rule: exact, (W - w)(H - h), for the
     ideal workspace, and no grid point falls on the pulley line where the
@@ -273,10 +274,10 @@ def feasible_workspace(
     nx, ny = (n, n) if np.ndim(n) == 0 else n
     if not all(isinstance(k, (int, np.integer)) and k >= 2 for k in (nx, ny)):
         raise ValueError(f"n must be an integer >= 2 (grid cells per axis) or a pair of them, got {n!r}")
-    w2, h2 = 0.5 * robot.effector_width, 0.5 * robot.effector_height
-    dx, dy = robot.span / nx, (robot.frame_height - robot.effector_height) / ny
-    xs = w2 + dx * (np.arange(nx) + 0.5)
-    ys = h2 + dy * (np.arange(ny) + 0.5)
+    x_lo, x_hi, y_lo, y_hi = robot.centre_bounds
+    dx, dy = (x_hi - x_lo) / nx, (y_hi - y_lo) / ny
+    xs = x_lo + dx * (np.arange(nx) + 0.5)
+    ys = y_lo + dy * (np.arange(ny) + 0.5)
     tl, tr = cable_tensions(robot, xs[np.newaxis, :], ys[:, np.newaxis], mass, g)
     mask = _mask(tl, tr, lo, hi)
     x, y = np.meshgrid(xs, ys, copy=False)

@@ -4,7 +4,9 @@ The paper runs its PD on both drives and reports the largest time mismatch
 on steps, 0.2 s. Two real motors differ; the paper does not say by how much,
 so we *assume* a spread (:func:`motor_pair`): the second motor has a 10 %
 lower gain, a 10 % faster pole and twice the dead band of the first
-(0.3 % and 0.6 % PWM).
+(0.3 % and 0.6 % PWM). :func:`spread_sweep` scales that spread to show how
+the mismatch depends on it, and :func:`spread_for_gap` finds the scale that
+gives a chosen mismatch (e.g. the paper's 0.2 s).
 
 Time mismatch (our definition)
 ------------------------------
@@ -22,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .drive import DriveParams, Motor, paper_motor, simulate_drive
-from .evaluation import PatternSignal, pattern_signal
+from .evaluation import PATTERN_AMPLITUDE, PatternSignal, pattern_signal
 
 __all__ = [
     "FRACTIONS",
@@ -31,6 +33,11 @@ __all__ = [
     "crossing_times",
     "step_time_mismatch",
     "synchronisation_study",
+    "scaled_pair",
+    "step_gap",
+    "SpreadSweep",
+    "spread_sweep",
+    "spread_for_gap",
 ]
 
 FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
@@ -58,8 +65,22 @@ def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands=(0.3
             raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
     m1 = paper_motor()
     m2 = Motor(m1.gain * gain_ratio, m1.pole * pole_ratio)
+    if len(dead_bands) != 2 or not all(math.isfinite(d) and d >= 0 for d in dead_bands):
+        raise ValueError(f"dead_bands must be two finite numbers >= 0 (PWM %), got {dead_bands!r}")
     drives = tuple(DriveParams(dead_band=float(d)) for d in dead_bands)
     return (m1, m2), drives
+
+
+def scaled_pair(scale: float):
+    """:func:`motor_pair` with the default spread times ``scale`` (>= 0; 0: identical motors).
+
+    Second motor's gain ``1 - 0.1 scale`` and pole ``1 + 0.1 scale`` times
+    the first's; dead bands 0.3 % and ``0.3 (1 + scale)`` % PWM. ``scale``
+    must be below 10 (the gain must stay positive).
+    """
+    if not (math.isfinite(scale) and 0 <= scale < 10):
+        raise ValueError(f"scale must be a finite number in [0, 10), got {scale!r}")
+    return motor_pair(1 - 0.1 * scale, 1 + 0.1 * scale, (0.3, 0.3 * (1 + scale)))
 
 
 def crossing_times(t, y, levels, start: float = 0.0, rising: bool = True) -> np.ndarray:
@@ -111,17 +132,17 @@ class SyncResult:
     Attributes
     ----------
     step_t, step_reference, step_y1, step_y2 : ndarray
-        The step experiment: s, rpm·s, rpm·s, rpm·s.
+        The step experiment: s, degrees, degrees, degrees.
     step_gap : float
         Time mismatch on that step, s.
     pattern : PatternSignal
         The pattern used.
     pattern_y1, pattern_y2 : ndarray
-        Both positions on the pattern, rpm·s.
+        Both positions on the pattern, degrees.
     pattern_step_gaps : tuple of float
         Time mismatch on each step of the pattern, s.
     max_position_gap : float
-        Largest ``|y1 - y2|`` over the pattern, rpm·s.
+        Largest ``|y1 - y2|`` over the pattern, degrees.
     """
 
     step_t: np.ndarray
@@ -136,7 +157,38 @@ class SyncResult:
     max_position_gap: float
 
 
-def synchronisation_study(controller=None, motors=None, drives=None, amplitude: float = 30.0,
+def step_gap(controller=None, motors=None, drives=None, amplitude: float = PATTERN_AMPLITUDE,
+             step_duration: float = 5.0):
+    """Both positions after a step at 0.5 s and their time mismatch.
+
+    Parameters are those of :func:`synchronisation_study`.
+
+    Returns
+    -------
+    t : ndarray
+        Times, s.
+    r, y1, y2 : ndarray
+        Reference and the two positions, degrees.
+    gap : float
+        Time mismatch (module docstring), s.
+    """
+    from .controllers import paper_controllers
+
+    if not (math.isfinite(amplitude) and amplitude > 0):
+        raise ValueError(f"amplitude must be a finite number > 0 (degrees), got {amplitude!r}")
+    if not (math.isfinite(step_duration) and step_duration > 1.0):
+        raise ValueError(f"step_duration must be a finite number > 1 s, got {step_duration!r}")
+    controller = paper_controllers()["PD"] if controller is None else controller
+    if motors is None or drives is None:
+        motors, drives = motor_pair()
+    dt = drives[0].dt
+    t = np.arange(int(round(step_duration / dt)) + 1) * dt
+    r = np.where(t >= 0.5 - 1e-9, amplitude, 0.0)
+    y1, y2 = (simulate_drive(controller, m, t, r, d).y for m, d in zip(motors, drives, strict=True))
+    return t, r, y1, y2, step_time_mismatch(t, y1, y2, 0.5, 0.0, amplitude)
+
+
+def synchronisation_study(controller=None, motors=None, drives=None, amplitude: float = PATTERN_AMPLITUDE,
                           step_duration: float = 5.0) -> SyncResult:
     """Run the same controller on two drives for a step and for the pattern.
 
@@ -147,21 +199,79 @@ def synchronisation_study(controller=None, motors=None, drives=None, amplitude: 
     motors, drives : pairs, optional
         Defaults from :func:`motor_pair`.
     amplitude : float
-        Step height and pattern amplitude, rpm·s, > 0.
+        Step height and pattern amplitude, degrees, > 0.
     step_duration : float
-        Length of the step experiment, s (the step is at 0.5 s).
+        Length of the step experiment, s, > 1 (the step is at 0.5 s).
     """
     from .controllers import paper_controllers
 
     controller = paper_controllers()["PD"] if controller is None else controller
     if motors is None or drives is None:
         motors, drives = motor_pair()
-    dt = drives[0].dt
-    t = np.arange(int(round(step_duration / dt)) + 1) * dt
-    r = np.where(t >= 0.5 - 1e-9, amplitude, 0.0)
-    ys = [simulate_drive(controller, m, t, r, d).y for m, d in zip(motors, drives, strict=True)]
-    gap = step_time_mismatch(t, ys[0], ys[1], 0.5, 0.0, amplitude)
-    pat = pattern_signal(dt, amplitude)
+    t, r, y1, y2, gap = step_gap(controller, motors, drives, amplitude, step_duration)
+    pat = pattern_signal(drives[0].dt, amplitude)
     ps = [simulate_drive(controller, m, pat.t, pat.r, d).y for m, d in zip(motors, drives, strict=True)]
     gaps = tuple(step_time_mismatch(pat.t, ps[0], ps[1], t0, a, b) for t0, a, b, _ in pat.step_times())
-    return SyncResult(t, r, ys[0], ys[1], gap, pat, ps[0], ps[1], gaps, float(np.max(np.abs(ps[0] - ps[1]))))
+    return SyncResult(t, r, y1, y2, gap, pat, ps[0], ps[1], gaps, float(np.max(np.abs(ps[0] - ps[1]))))
+
+
+@dataclass(frozen=True)
+class SpreadSweep:
+    """Step time mismatch against the scale of the motors' spread (:func:`scaled_pair`).
+
+    Attributes
+    ----------
+    scales : ndarray, shape (k,)
+        Spread scales (1: the default assumption of :func:`motor_pair`).
+    amplitudes : ndarray, shape (m,)
+        Step heights, degrees.
+    gaps : ndarray, shape (m, k)
+        Time mismatch, s.
+    """
+
+    scales: np.ndarray
+    amplitudes: np.ndarray
+    gaps: np.ndarray
+
+
+def spread_sweep(scales=None, amplitudes=(PATTERN_AMPLITUDE,), controller=None) -> SpreadSweep:
+    """:func:`step_gap` of Table 4's PD (or ``controller``) for each spread scale and step height.
+
+    Parameters
+    ----------
+    scales : array_like, optional
+        Spread scales in [0, 10); default 0, 0.25, ..., 3.
+    amplitudes : sequence of float
+        Step heights, degrees, > 0.
+    controller : control.TransferFunction, optional
+        Defaults to Table 4's PD.
+    """
+    scales = np.linspace(0.0, 3.0, 13) if scales is None else np.asarray(scales, dtype=float)
+    amps = np.asarray(amplitudes, dtype=float)
+    gaps = np.array([[step_gap(controller, *scaled_pair(float(s)), amplitude=float(a))[-1] for s in scales]
+                     for a in amps])
+    return SpreadSweep(scales, amps, gaps)
+
+
+def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controller=None,
+                   max_scale: float = 5.0) -> float:
+    """Spread scale (:func:`scaled_pair`) at which the step mismatch equals ``target`` s.
+
+    Root of ``step_gap(scale) - target`` on [0, ``max_scale``] by Brent's method.
+
+    Raises
+    ------
+    ValueError
+        If ``target`` is not > 0 or is not reached within ``max_scale`` (< 10).
+    """
+    from scipy.optimize import brentq
+
+    if not (math.isfinite(target) and target > 0):
+        raise ValueError(f"target must be a finite number > 0 (s), got {target!r}")
+
+    def excess(s):
+        return step_gap(controller, *scaled_pair(s), amplitude=amplitude)[-1] - target
+
+    if not excess(max_scale) > 0:
+        raise ValueError(f"target = {target} s is not reached with a spread scale up to max_scale = {max_scale}")
+    return float(brentq(excess, 0.0, max_scale, xtol=1e-3))

@@ -52,8 +52,8 @@ _KEY = ("<p style='font-size:small'>Left: the frame (grey, pulleys as dots), the
         "dashes), the move (red, dot at its start) and the effector with its cables where the torque peaks "
         "(orange). Right: the motor's torque–speed line (black), the required peak torque at peak speed (red "
         "square) and each drum's (speed, torque) along the move (blue: left, green dashes: right).</p>")
-_STYLE = {"description_width": "13em"}
-_LAYOUT = {"width": "27em"}
+_STYLE = {"description_width": "15em"}  # room for the longest label with its unit
+_LAYOUT = {"width": "29em"}
 # Columns keep their width and wrap under each other in a narrow page (the book's text column).
 _COLUMN_LAYOUT = {"flex": "0 0 auto"}
 _WRAP_LAYOUT = {"flex_flow": "row wrap"}

@@ -9,11 +9,11 @@ import numpy as np
 from ._common import new_axes
 
 __all__ = ["plot_loop_steps", "plot_filter_methods", "plot_pattern_tracking", "plot_synchronisation",
-           "plot_quintic"]
+           "plot_spread_sweep", "plot_quintic"]
 
 
 def plot_loop_steps(controllers: dict, plant, horizon: float = 10.0, ax=None):
-    """Unit-step responses of the sampled loops ``controllers[name]`` with ``plant``; position (rpm·s) vs s."""
+    """Unit-step responses of the sampled loops ``controllers[name]`` with ``plant``; position (degrees) vs s."""
     from ..controllers import closed_loop
 
     ax = new_axes(ax)
@@ -21,7 +21,7 @@ def plot_loop_steps(controllers: dict, plant, horizon: float = 10.0, ax=None):
         t = np.arange(0.0, horizon, float(c.dt))
         ax.plot(t, ct.step_response(closed_loop(c, plant), T=t).outputs, label=name)
     ax.axhspan(0.98, 1.02, color="0.9", label="±2 % band")
-    ax.set(xlabel="time t (s)", ylabel="position y (rpm·s per rpm·s of step)")
+    ax.set(xlabel="time t (s)", ylabel="position y (° per ° of step)")
     ax.legend()
     return ax
 
@@ -29,7 +29,7 @@ def plot_loop_steps(controllers: dict, plant, horizon: float = 10.0, ax=None):
 def plot_filter_methods(gains, plant, dt: float = 0.01, horizon: float = 0.3):
     """Controller output after a unit step of the reference for each discretisation of ``gains``.
 
-    Returns a figure with the command u (PWM % per rpm·s) for the stable
+    Returns a figure with the command u (PWM % per degree of step) for the stable
     forms and, beside, the position of the forward-Euler loop (unstable when N dt > 2).
     """
     from ..controllers import PID_METHODS, closed_loop, pid_tf
@@ -44,17 +44,17 @@ def plot_filter_methods(gains, plant, dt: float = 0.01, horizon: float = 0.3):
             ax_y.semilogy(t, np.abs(ct.step_response(loop, T=t).outputs), "C3.-", label=m)
             continue
         ax_u.step(t, ct.step_response(u_loop, T=t).outputs, where="post", label=m)
-    ax_u.set(xlabel="time t (s)", ylabel="command u (PWM % per rpm·s of step)",
+    ax_u.set(xlabel="time t (s)", ylabel="command u (PWM % per ° of step)",
              title="stable discretisations")
     ax_u.legend()
-    ax_y.set(xlabel="time t (s)", ylabel="|position y| (rpm·s per rpm·s of step)",
+    ax_y.set(xlabel="time t (s)", ylabel="|position y| (° per ° of step)",
              title=f"forward Euler, N·dt = {gains.N * dt:.2f}")
     ax_y.legend()
     return fig
 
 
 def plot_pattern_tracking(signal, results: dict, ax=None):
-    """The pattern reference (counterpart of Fig. 14) and each controller's simulated position, rpm·s vs s."""
+    """The pattern reference (counterpart of Fig. 14) and each controller's simulated position, degrees vs s."""
     ax = new_axes(ax, figsize=(8.0, 4.0))
     ax.plot(signal.t, signal.r, "k", lw=2.5, alpha=0.35, label="reference (pattern)")
     for name, res in results.items():
@@ -62,7 +62,7 @@ def plot_pattern_tracking(signal, results: dict, ax=None):
     for kind, t0, _ in signal.segments:
         ax.axvline(t0, color="0.8", lw=0.8)
         ax.text(t0 + 0.2, 1.12 * signal.amplitude, kind, fontsize=8)
-    ax.set(xlabel="time t (s)", ylabel="position (rpm·s = 1/60 rev)", ylim=(-1.3 * signal.amplitude,
+    ax.set(xlabel="time t (s)", ylabel="output-shaft position (°)", ylim=(-1.3 * signal.amplitude,
                                                                           1.3 * signal.amplitude))
     ax.legend(loc="lower left", fontsize=8)
     return ax
@@ -74,8 +74,28 @@ def plot_synchronisation(sync, ax=None):
     ax.plot(sync.step_t, sync.step_reference, "k--", lw=1, label="reference")
     ax.plot(sync.step_t, sync.step_y1, label="motor 1")
     ax.plot(sync.step_t, sync.step_y2, label="motor 2")
-    ax.set(xlabel="time t (s)", ylabel="position (rpm·s = 1/60 rev)",
+    ax.set(xlabel="time t (s)", ylabel="output-shaft position (°)",
            title=f"largest time mismatch {sync.step_gap:.2f} s")
+    ax.legend()
+    return ax
+
+
+def plot_spread_sweep(sweep, paper_gap=None, assumed_scale: float = 1.0, ax=None):
+    """Step time mismatch (s) against the spread scale, one line per step height (``cdpr.spread_sweep``).
+
+    Non-finite gaps (a motor that never reaches a fraction of the step) are
+    left out. ``paper_gap`` draws a dotted horizontal line, ``assumed_scale``
+    a vertical one at the book's assumption.
+    """
+    ax = new_axes(ax)
+    for amp, gaps in zip(sweep.amplitudes, sweep.gaps, strict=True):
+        ok = np.isfinite(gaps)
+        ax.plot(sweep.scales[ok], gaps[ok], "o-", ms=3, label=f"{amp:g}° step")
+    if paper_gap is not None:
+        ax.axhline(paper_gap, color="k", ls=":", lw=1, label=f"paper ({paper_gap:g} s)")
+    ax.axvline(assumed_scale, color="0.6", ls="--", lw=1, label="our assumption")
+    ax.set(xlabel="spread scale (1: gain −10 %, pole +10 %, dead band 0.3 → 0.6 %)",
+           ylabel="largest time mismatch Δt (s)")
     ax.legend()
     return ax
 

@@ -10,7 +10,7 @@ import numpy as np
 
 from ._common import new_axes
 
-__all__ = ["plot_desired_move", "plot_simulated_move", "plot_mismatch_sweep", "plot_stretch_map",
+__all__ = ["plot_desired_moves", "plot_simulated_move", "plot_mismatch_sweep", "plot_stretch_map",
            "plot_design_study"]
 
 _MM = 1e3
@@ -24,35 +24,40 @@ def _min_span(ax, x, y, span_mm: float):
         setter(0.5 * (lo + hi) - half, 0.5 * (lo + hi) + half)
 
 
-def plot_desired_move(result, bounds=None, title: str = ""):
-    """A move's desired path in the plane and its coordinates against time (one figure, two axes).
+def plot_desired_moves(results, bounds=None, title: str = ""):
+    """Several moves' desired paths in the plane and their progress against time (one figure, two axes).
 
     Parameters
     ----------
-    result : cdpr.MoveResult
-        Dots on the path mark every 0.1 s.
+    results : dict of str to cdpr.MoveResult
+        One colour per move; dots on each path mark every 0.1 s of the move.
     bounds : (x_min, x_max, y_min, y_max), optional
-        The desired workspace (m), drawn dashed as the path's context.
+        The desired workspace (m), drawn dashed as the paths' context.
     title : str
     """
-    fig, (ax_p, ax_t) = plt.subplots(1, 2, figsize=(10.0, 3.4), layout="constrained",
+    fig, (ax_p, ax_t) = plt.subplots(1, 2, figsize=(10.0, 3.6), layout="constrained",
                                      gridspec_kw={"width_ratios": [1.6, 1.0]})
-    x, y = result.desired * _MM
-    step = max(1, int(round(0.1 / (result.t[1] - result.t[0]))))
-    moving = result.t <= result.duration
-    ax_p.plot(x, y, color="C0", label="desired path")
-    ax_p.plot(x[moving][::step], y[moving][::step], "o", color="C0", ms=3, label="every 0.1 s")
-    ax_p.plot(*np.asarray(result.start) * _MM, "s", color="k", label="start")
     if bounds is not None:
         x0, x1, y0, y1 = (v * _MM for v in bounds)
         ax_p.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], "--", color="0.5", label="desired workspace")
+    for i, (name, res) in enumerate(results.items()):
+        x, y = res.desired * _MM
+        step = max(1, int(round(0.1 / (res.t[1] - res.t[0]))))
+        moving = res.t <= res.duration
+        ax_p.plot(x, y, color=f"C{i}", label=name)
+        ax_p.plot(x[moving][::step], y[moving][::step], "o", color=f"C{i}", ms=3)
+        ax_p.plot(x[0], y[0], "s", color=f"C{i}", mec="k")
+        travelled = np.hypot(x - x[0], y - y[0])
+        ax_t.plot(res.t, travelled, color=f"C{i}", ls=("-", "--", ":")[i % 3], label=name)
+    ax_p.plot([], [], "o", color="0.3", ms=3, label="every 0.1 s")
+    ax_p.plot([], [], "s", color="0.3", mec="k", label="start")
     ax_p.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
     ax_p.margins(0.05)
-    ax_p.legend(fontsize="small", loc="upper left", ncols=2)
-    ax_t.plot(result.t, x - x[0], label="x - x₀")
-    ax_t.plot(result.t, y - y[0], label="y - y₀")
-    ax_t.axvline(result.duration, color="0.6", lw=0.8, ls="--")
-    ax_t.set(xlabel="time (s)", ylabel="displacement (mm)")
+    ax_p.legend(fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.25), ncols=3)
+    durations = {res.duration for res in results.values()}
+    for d in durations:
+        ax_t.axvline(d, color="0.6", lw=0.8, ls="--")
+    ax_t.set(xlabel="time (s)", ylabel="distance from the start (mm)")
     ax_t.legend(fontsize="small")
     if title:
         fig.suptitle(title)
@@ -62,6 +67,8 @@ def plot_desired_move(result, bounds=None, title: str = ""):
 def plot_simulated_move(result, paper_percent: float | None = None, title: str = ""):
     """Desired against simulated path, and the distance from the path against time (one figure).
 
+    The largest deviation is marked and given in mm and in % of the move's length.
+
     The path's axes are not to scale: each spans at least 20 mm, so that
     millimetre deviations from a straight path show.
 
@@ -69,7 +76,8 @@ def plot_simulated_move(result, paper_percent: float | None = None, title: str =
     ----------
     result : cdpr.MoveResult
     paper_percent : float, optional
-        The paper's largest deviation (%), drawn as a level on the right axes.
+        The paper's largest deviation (%), drawn on the right axes as that
+        share of this move's length (mm).
     title : str
     """
     fig, (ax_p, ax_d) = plt.subplots(1, 2, figsize=(9.0, 3.6), layout="constrained")
@@ -79,11 +87,14 @@ def plot_simulated_move(result, paper_percent: float | None = None, title: str =
     ax_p.set(xlabel="x (mm)", ylabel="y (mm)")
     ax_p.legend(fontsize="small")
     ax_d.plot(result.t, result.deviation * _MM, color="C3", label="distance from desired path")
+    i = int(np.argmax(result.deviation))
+    ax_d.plot(result.t[i], result.deviation[i] * _MM, "o", color="C3", ms=5,
+              label=f"largest: {result.max_deviation * _MM:.2f} mm = {result.max_deviation_percent:.2f} % of the move")
     ax_d.plot(result.t, result.tracking_error * _MM, color="0.5", lw=0.9, ls=":",
               label="distance from desired point (same time)")
     if paper_percent is not None:
         ax_d.axhline(paper_percent / 100 * result.length * _MM, color="C4", ls="--",
-                     label=f"paper's {paper_percent:g} % of {result.length * _MM:.0f} mm")
+                     label=f"paper's largest, {paper_percent:g} %, of this move's {result.length * _MM:.0f} mm")
     ax_d.set(xlabel="time (s)", ylabel="distance (mm)")
     ax_d.legend(fontsize="small")
     if title:
@@ -156,7 +167,7 @@ def plot_design_study(sweep, optima=(), torque_limit: float | None = None, paper
                            cmap="cividis", vmin=np.floor(100 * sweep.feasible_share.min()), vmax=100)
     fig.colorbar(mesh, ax=ax_s, label="feasible share of the desired workspace (%)")
     if boundary is not None:
-        ax_s.plot(boundary[1], boundary[0], "w-", lw=1.5, label="feasibility boundary")
+        ax_s.plot(boundary[1], boundary[0], "k-", lw=1.5, label="feasibility boundary")
     ax_s.set(xlabel="dimension factor k", ylabel="minimum-tension factor f")
     for ax in (ax_t, ax_s):
         if paper_factor is not None:

@@ -91,7 +91,7 @@ class SizingPlot:
         p0, p1 = inp.move(rob)
         self.move_line.set_data([p0[0], p1[0]], [p0[1], p1[1]])
         self.ax_frame.set_xlim(-0.03 * W, 1.03 * W)
-        self.ax_frame.set_ylim(-0.05 * H - h, 1.08 * H)
+        self.ax_frame.set_ylim(-0.05 * H, 1.08 * H)
         self.ax_frame.set_title(f"frame {W:.3g} m × {H:.3g} m, payload {inp.payload:.3g} kg", fontsize="small")
         self._update_motor(result, motor, profile)
         return self
