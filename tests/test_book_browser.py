@@ -199,6 +199,17 @@ def test_no_script_src_points_to_a_cdn():
     assert not bad, f"<script src=\"http...\"> in {bad}"
 
 
+def test_equations_are_numbered_like_the_paper():
+    """The paper's eq. 1-14 carry their own numbers, each once; the book's extra equations are tagged apart."""
+    numbered = []
+    for page in sorted((HTML / "notebooks").glob("*.html")):
+        numbered += [(int(n), int(label)) for n, label in re.findall(
+            r'<span class="eqno">\((\d+)\)<a class="headerlink" href="#equation-eq-(\d+)"', page.read_text("utf-8"))]
+    assert numbered, f"no numbered equations in {HTML / 'notebooks'}; run `make book`"
+    assert [n for n, _ in numbered] == list(range(1, 15)), numbered
+    assert all(n == label for n, label in numbered), numbered
+
+
 def test_every_image_loaded(site):
     bad = {p.path: p.facts["images"] for p in site.values() if p.facts["images"]}
     assert not bad, f"images that did not load (naturalWidth 0): {bad}"

@@ -287,3 +287,14 @@ def test_invalid_motor(kwargs, name):
 def test_check_motor_rejects_nan():
     with pytest.raises(ValueError, match="finite"):
         cdpr.check_motor(cdpr.MotorSpec(1.0, 1.0), math.nan, 0.0)
+
+
+def test_reading_comparisons_cover_every_reading_and_output():
+    rows = cdpr.reading_comparisons()
+    names = [r.name for r in cdpr.table2_readings()]
+    assert list(rows) == [(n, o) for n in names for o in ("torque", "speed", "power")]
+    res = cdpr.size_actuators(cdpr.SizingInput())
+    assert rows["ours", "torque"].ours == pytest.approx(res.torque)
+    assert rows["ours", "speed"].ours == pytest.approx(res.speed_rpm)
+    assert rows["ours", "power"].paper == cdpr.PAPER.value("sizing_output.power_hp")
+    assert all(c.chapter == "3.1" for c in rows.values())

@@ -21,6 +21,7 @@ from .simulation import *  # noqa: F403
 from .sizing import *  # noqa: F403
 from .statics import *  # noqa: F403
 from .synchronisation import *  # noqa: F403
+from .tables import *  # noqa: F403
 from .trajectory import *  # noqa: F403
 
 # Each chapter module has its own ``paper_comparisons()``: reach it as

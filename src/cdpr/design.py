@@ -34,7 +34,7 @@ import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from .paper import PAPER, Comparison, compare
-from .sizing import SizingInput, size_actuators, table2_readings
+from .sizing import SizingInput, reading_comparisons, size_actuators
 from .statics import G, cable_tensions
 
 __all__ = [
@@ -279,21 +279,13 @@ def table2_reading_comparisons(inp: SizingInput | None = None) -> list[Compariso
     """Chapter 3.1's other readings of the paper's sizing program, beside Table 2.
 
     For each reading of :func:`cdpr.table2_readings` except ours, the Table 2
-    outputs (torque, speed, power) it changes; an output equal to ours is
-    left out, being chapter 3.1's main comparison over again.
+    outputs (torque, speed, power) it changes (:func:`cdpr.reading_comparisons`);
+    an output equal to ours is left out, being chapter 3.1's main comparison
+    over again.
     """
-    readings = {r.name: r for r in table2_readings(inp)}
-    ours = readings.pop("ours")
-    outputs = (("sizing_output.torque", "torque"), ("sizing_output.speed_rpm", "speed_rpm"),
-               ("sizing_output.power_hp", "power_hp"))
-    out = []
-    for r in readings.values():
-        for key, attr in outputs:
-            value = getattr(r, attr)
-            if not math.isclose(value, getattr(ours, attr), rel_tol=1e-12):
-                label = f"Table 2 {attr.split('_')[0]}, other reading '{r.name}' ({r.description})"
-                out.append(compare(key, value, label, chapter="3.1"))
-    return out
+    rows = reading_comparisons(inp)
+    return [c for (name, output), c in rows.items()
+            if name != "ours" and not math.isclose(c.ours, rows["ours", output].ours, rel_tol=1e-12)]
 
 
 # Modules never scanned for comparisons: figures, widgets, the command line.

@@ -37,7 +37,6 @@ __all__ = [
     "ranking",
     "PATTERN_SEGMENTS",
     "PATTERN_AMPLITUDE",
-    "Table",
 ]
 
 PATTERN_SEGMENTS = (
@@ -225,35 +224,3 @@ def ranking(performance: dict[str, Performance], metric: str = "itae") -> list[s
     if metric not in ("itae", "relative_error"):
         raise ValueError(f"metric must be 'itae' or 'relative_error', got {metric!r}")
     return sorted(performance, key=lambda k: getattr(performance[k], metric))
-
-
-class Table:
-    """A small table that renders as markdown in notebooks (numbers to ``digits`` significant figures).
-
-    Parameters
-    ----------
-    columns : sequence of str
-        Column headings (put units in them).
-    rows : sequence of sequences
-        Cells; floats are formatted, anything else is shown with ``str``.
-    """
-
-    def __init__(self, columns, rows, digits: int = 4):
-        self.columns = tuple(columns)
-        self.rows = [tuple(r) for r in rows]
-        if any(len(r) != len(self.columns) for r in self.rows):
-            raise ValueError("every row must have one cell per column")
-        self.digits = digits
-
-    def _cell(self, v) -> str:
-        if isinstance(v, float | np.floating):
-            return f"{v:.{self.digits}g}"
-        return str(v)
-
-    def _repr_markdown_(self) -> str:
-        lines = ["| " + " | ".join(self.columns) + " |", "|" + "---|" * len(self.columns)]
-        lines += ["| " + " | ".join(self._cell(v) for v in r) + " |" for r in self.rows]
-        return "\n".join(lines)
-
-    def __str__(self) -> str:
-        return self._repr_markdown_()

@@ -7,7 +7,6 @@ to be shown *beside* ours (see :func:`compare`).
 
 from __future__ import annotations
 
-import html
 import json
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
@@ -15,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from ._data import data_path
+from .tables import Table
 
 __all__ = ["PAPER", "Reported", "PaperValues", "Comparison", "ComparisonTable", "compare"]
 
@@ -142,7 +142,7 @@ def compare(
 
 
 class ComparisonTable(tuple):
-    """A tuple of :class:`Comparison` that renders as a table in notebooks."""
+    """A tuple of :class:`Comparison` that renders as a :class:`cdpr.Table` in notebooks."""
 
     columns = ("Quantity", "Paper", "Ours", "Unit", "Difference", "Difference (%)", "Paper source", "Chapter")
 
@@ -157,30 +157,18 @@ class ComparisonTable(tuple):
             for c in self
         ]
 
+    def table(self) -> Table:
+        """The comparisons as a :class:`cdpr.Table` (unit and source in small type)."""
+        return Table(self.columns, self.rows(), small={3, 6})
+
     def _repr_html_(self) -> str:
-        """A compact HTML table (the book prefers it to markdown): numbers right-aligned, unit and source
-        in small type, scrolling sideways rather than overflowing a narrow page."""
-        small = {3, 6}
-        right = {1, 2, 4, 5}
-        head = "".join(f"<th>{html.escape(c)}</th>" for c in self.columns)
-        body = "".join(
-            "<tr>" + "".join(
-                f"<td style='{'text-align:right;white-space:nowrap;' if i in right else ''}"
-                f"{'font-size:0.85em;' if i in small else ''}'>{html.escape(v)}</td>"
-                for i, v in enumerate(row)) + "</tr>"
-            for row in self.rows())
-        return (f"<div class='cdpr-comparison' style='overflow-x:auto'><table style='font-size:0.9em'>"
-                f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table></div>")
+        return self.table()._repr_html_()
 
     def _repr_markdown_(self) -> str:
-        lines = ["| " + " | ".join(self.columns) + " |", "|" + "---|" * len(self.columns)]
-        lines += ["| " + " | ".join(r) + " |" for r in self.rows()]
-        return "\n".join(lines)
+        return self.table()._repr_markdown_()
 
     def __str__(self) -> str:
-        cells = [self.columns, *self.rows()]
-        widths = [max(len(r[i]) for r in cells) for i in range(len(self.columns))]
-        return "\n".join("  ".join(v.ljust(w) for v, w in zip(r, widths, strict=True)) for r in cells)
+        return str(self.table())
 
 
 PAPER = PaperValues(data_path("paper.json"))

@@ -70,6 +70,7 @@ __all__ = [
     "check_motor",
     "Reading",
     "table2_readings",
+    "reading_comparisons",
     "paper_comparisons",
 ]
 
@@ -724,6 +725,29 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
         Reading("quintic", "as ours, speed from the fifth-order law", ours.torque,
                 size_actuators(inp, "quintic").speed),
     ]
+
+
+#: Table 2's outputs: (key in cdpr.PAPER, attribute of Reading, name).
+_TABLE2_OUTPUTS = (("sizing_output.torque", "torque", "torque"), ("sizing_output.speed_rpm", "speed_rpm", "speed"),
+                   ("sizing_output.power_hp", "power_hp", "power"))
+
+
+def reading_comparisons(inp: SizingInput | None = None) -> dict[tuple[str, str], Comparison]:
+    """Table 2 under every reading of :func:`table2_readings`, beside the paper's values.
+
+    Returns
+    -------
+    dict
+        ``{(reading name, output): Comparison}`` with output ``"torque"``
+        (N·m), ``"speed"`` (rpm) or ``"power"`` (HP), in the readings' order.
+    """
+    out = {}
+    for r in table2_readings(inp):
+        kind = "our" if r.name == "ours" else "other"
+        for key, attr, name in _TABLE2_OUTPUTS:
+            label = f"Table 2 {name}, {kind} reading '{r.name}' ({r.description})"
+            out[r.name, name] = compare(key, getattr(r, attr), label, chapter="3.1")
+    return out
 
 
 def paper_comparisons() -> list[Comparison]:

@@ -1,0 +1,77 @@
+"""Small tables that render in notebooks and the book (HTML), in markdown and as plain text."""
+
+from __future__ import annotations
+
+import html
+
+import numpy as np
+
+__all__ = ["Table"]
+
+
+class Table:
+    """A small table (numbers to ``digits`` significant figures).
+
+    Renders as a compact HTML table in notebooks and the book (numbers
+    right-aligned, scrolling sideways rather than overflowing a narrow page),
+    as markdown (``_repr_markdown_``, ``|`` inside cells escaped) and as
+    aligned plain text (``str``).
+
+    Parameters
+    ----------
+    columns : sequence of str
+        Column headings (put units in them).
+    rows : sequence of sequences
+        Cells; floats are formatted, anything else is shown with ``str``.
+    digits : int
+        Significant figures for floats.
+    small : set of int
+        Indices of columns shown in small type (units, sources).
+
+    Raises
+    ------
+    ValueError
+        If a row does not have one cell per column.
+    """
+
+    def __init__(self, columns, rows, digits: int = 4, small=frozenset()):
+        self.columns = tuple(columns)
+        self.rows = [tuple(r) for r in rows]
+        if any(len(r) != len(self.columns) for r in self.rows):
+            raise ValueError(f"rows must have one cell per column ({len(self.columns)} columns)")
+        self.digits = digits
+        self.small = frozenset(small)
+
+    def _cell(self, v) -> str:
+        if isinstance(v, float | np.floating):
+            return f"{v:.{self.digits}g}"
+        return str(v)
+
+    def _numeric(self, i: int) -> bool:
+        return bool(self.rows) and all(isinstance(r[i], int | float | np.number) for r in self.rows)
+
+    def _repr_html_(self) -> str:
+        numeric = [self._numeric(i) for i in range(len(self.columns))]
+
+        def td(i, v):
+            style = ("text-align:right;white-space:nowrap;" if numeric[i] else "") + (
+                "font-size:0.85em;" if i in self.small else "")
+            return f"<td style='{style}'>{html.escape(self._cell(v))}</td>"
+
+        head = "".join(f"<th>{html.escape(c)}</th>" for c in self.columns)
+        body = "".join("<tr>" + "".join(td(i, v) for i, v in enumerate(r)) + "</tr>" for r in self.rows)
+        return (f"<div class='cdpr-table' style='overflow-x:auto'><table style='font-size:0.9em'>"
+                f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table></div>")
+
+    def _repr_markdown_(self) -> str:
+        def esc(s: str) -> str:
+            return s.replace("|", "\\|")
+
+        lines = ["| " + " | ".join(map(esc, self.columns)) + " |", "|" + "---|" * len(self.columns)]
+        lines += ["| " + " | ".join(esc(self._cell(v)) for v in r) + " |" for r in self.rows]
+        return "\n".join(lines)
+
+    def __str__(self) -> str:
+        cells = [self.columns, *[tuple(self._cell(v) for v in r) for r in self.rows]]
+        widths = [max(len(r[i]) for r in cells) for i in range(len(self.columns))]
+        return "\n".join("  ".join(v.ljust(w) for v, w in zip(r, widths, strict=True)).rstrip() for r in cells)
