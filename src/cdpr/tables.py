@@ -8,6 +8,8 @@ import numpy as np
 
 __all__ = ["Table"]
 
+_PAD = "padding:0.25em 0.6em;"  # cells of a notebook's HTML table have no padding of their own
+
 
 class Table:
     """A small table (numbers to ``digits`` significant figures).
@@ -54,11 +56,11 @@ class Table:
         numeric = [self._numeric(i) for i in range(len(self.columns))]
 
         def td(i, v):
-            style = ("text-align:right;white-space:nowrap;" if numeric[i] else "") + (
+            style = _PAD + ("text-align:right;white-space:nowrap;" if numeric[i] else "") + (
                 "font-size:0.85em;" if i in self.small else "")
             return f"<td style='{style}'>{html.escape(self._cell(v))}</td>"
 
-        head = "".join(f"<th>{html.escape(c)}</th>" for c in self.columns)
+        head = "".join(f"<th style='{_PAD}'>{html.escape(c)}</th>" for c in self.columns)
         body = "".join("<tr>" + "".join(td(i, v) for i, v in enumerate(r)) + "</tr>" for r in self.rows)
         return (f"<div class='cdpr-table' style='overflow-x:auto'><table style='font-size:0.9em'>"
                 f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table></div>")
