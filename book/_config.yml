@@ -47,7 +47,7 @@ launch_buttons:
 
 sphinx:
   local_extensions:
-    cdpr_book: _ext   # (relative to this file) de-duplicates a script sphinx-thebe adds twice (see the module docstring)
+    cdpr_book: _ext   # (relative to this file) script de-duplication and the bibliography's label style
   config:
     numfig: true
     math_numfig: true
@@ -56,6 +56,7 @@ sphinx:
     nb_merge_streams: true
     nb_execution_raise_on_error: true
     bibtex_reference_style: author_year
+    bibtex_default_style: authoryear   # list labels like the citations (style registered in _ext/cdpr_book.py)
     suppress_warnings: ["mystnb.unknown_mime_type"]
     # MathJax typesets only inside these classes; adding cell_output makes $$...$$ in HTML/markdown outputs
     # (e.g. python-control's TransferFunction) render as math, as in Jupyter.

@@ -106,8 +106,8 @@ def _payload_readout(pg) -> float:
 
 def test_app_shows_table1_torque(page):
     assert _torque(page) == pytest.approx(cdpr.size_actuators(cdpr.SizingInput()).torque, rel=1e-12)
-    shown = float(page.inner_text(".cdpr-torque"))
-    assert shown == pytest.approx(cdpr.size_actuators().torque, rel=1e-5)
+    # the readable number is the same value to the app's four significant figures
+    assert page.inner_text(".cdpr-torque") == f"{cdpr.size_actuators().torque:.4g}"
 
 
 def test_arrow_keys_on_payload_slider_update_torque(page):

@@ -59,6 +59,8 @@ _JS_FACTS = """() => ({
   untypeset: Array.from(document.querySelectorAll('.math')).filter(m => !m.querySelector('mjx-container'))
                   .map(m => m.textContent.slice(0, 80)),
   views: document.querySelectorAll(VIEW).length,
+  mathjax_errors: Array.from(document.querySelectorAll('mjx-merror'))
+                       .map(e => e.getAttribute('data-mjx-error') || e.textContent),
   outputs: Array.from(document.querySelectorAll('.cell_output')).map(o => o.innerText),
   links: Array.from(document.querySelectorAll('a[href]')).map(a => a.href),
   ids: Array.from(document.querySelectorAll('[id], a[name]')).map(e => e.id || e.getAttribute('name')),
@@ -223,6 +225,11 @@ def test_math_is_typeset(site):
     assert not untypeset, f"math elements MathJax did not typeset: {untypeset}"
     raw = {p.path: sorted(set(RAW_MATH.findall(p.raw_text))) for p in site.values() if RAW_MATH.search(p.raw_text)}
     assert not raw, f"raw TeX delimiters left in the rendered text: {raw}"
+
+
+def test_math_typesets_without_mathjax_errors(site):
+    bad = {p.path: p.facts["mathjax_errors"] for p in site.values() if p.facts["mathjax_errors"]}
+    assert not bad, f"MathJax could not typeset: {bad}"
 
 
 def test_widget_snapshots_render(site):

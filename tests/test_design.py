@@ -158,3 +158,23 @@ def test_summary_names_the_failing_module(monkeypatch):
     monkeypatch.setattr(cdpr.simulation, "paper_comparisons", boom)
     with pytest.raises(RuntimeError, match="cdpr.simulation"):
         design.summary_comparisons(["simulation"])
+
+
+def test_summary_lists_a_comparison_moved_between_modules_once(monkeypatch):
+    """While the §3.3.4 row moves from controllers to synchronisation, both may return it: listed once."""
+    sync = cdpr.Comparison("step gap", 0.2, 0.23, "s", "Section 3.3.4", "3.3.4")
+    other = cdpr.Comparison("other", 1.0, 2.0, "s", "Section 3.3.4", "3.3.4")
+    monkeypatch.setattr(cdpr.controllers, "paper_comparisons", lambda: [sync])
+    monkeypatch.setattr(cdpr.synchronisation, "paper_comparisons", lambda: [sync, other], raising=False)
+    assert "synchronisation" in design.comparison_modules()
+    comps = design.summary_comparisons()
+    assert [c.quantity for c in comps if c.source == "Section 3.3.4"] == ["step gap", "other"]
+    assert len(design.summary_comparisons(["controllers", "controllers"])) == 1
+
+
+def test_summary_lists_every_real_comparison_once():
+    comps = design.summary_comparisons()
+    keys = [(c.chapter, c.quantity, c.source) for c in comps]
+    assert len(keys) == len(set(keys))
+    gap = [c for c in comps if c.source == cdpr.PAPER["synchronisation.max_step_gap"].source]
+    assert len(gap) == 1

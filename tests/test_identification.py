@@ -191,7 +191,7 @@ def test_degree_reading_is_the_one_consistent_with_table_3():
 
 def test_paper_comparisons():
     rows = paper_comparisons()
-    assert len(rows) == 6
+    assert len(rows) == 4 and all("(synthetic data)" in r.quantity for r in rows)
     assert all(r.chapter == "3.3.1" and math.isfinite(r.ours) for r in rows)
     assert all(abs(r.difference_percent) < 3 for r in rows)
 

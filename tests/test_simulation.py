@@ -162,3 +162,14 @@ def test_paper_comparisons(robot, moves):
     assert matched == pytest.approx(sim.simulate_move(robot, m.start, m.end).max_deviation_percent)
     assert matched < pair and matched < gap
     assert stretch > matched
+
+
+def test_stretch_comparison_names_the_diagonal_contradiction(robot, moves):
+    """The stretch row's label says what the same line does to the diagonal move, computed, not typed."""
+    label = sim.paper_comparisons()[-1].quantity
+    d = moves["diagonal"]
+    res = sim.simulate_move(robot, d.start, d.end)
+    pct = 100 * sim.stretch_share(robot, res).combined / res.length
+    assert f"diagonal move at {pct:.1f} %" in label
+    assert pct > cdpr.PAPER.value("trajectories.max_deviation_percent")
+    assert "contradicts the paper" in label

@@ -86,3 +86,23 @@ def test_latex_outputs_are_strings_naming_the_steps():
     assert [c for c, _ in steps][0].startswith("Eq. 1") and all(r"\frac" in t or "sqrt" in t for _, t in steps)
     table = S.comparison_latex(S.eq8_comparison())
     assert table.startswith(r"\begin{array}") and table.count(r"\\") >= 5
+
+
+def test_comparison_markdown_is_a_four_column_table_with_one_row_per_term():
+    rows = S.eq8_comparison()
+    table = S.comparison_markdown(rows).splitlines()
+    assert len(table) == 2 + len(rows) and all(line.count("|") == 5 for line in table)
+    assert "L_{2} \\to L_{3}" in table[-1] and "equal after" in table[-1]
+
+
+def test_derivation_steps_put_each_cable_on_its_own_line():
+    steps = dict(S.derivation_latex())
+    for caption in ("Eq. 1, cable lengths", "Time derivative of eq. 2 (chain rule, by sympy)"):
+        assert steps[caption].startswith(r"\begin{aligned}") and steps[caption].count(r"\\ ") == 1
+
+
+def test_printed_eq4_makes_the_statics_singular_at_every_pose():
+    x, y, W, H, h = (S.SYMBOLS[k] for k in ("x", "y", "W", "H", "h"))
+    d = H - (y + h / 2)
+    t1, t3 = sp.pi - sp.atan(d / (x - W / 2)), sp.atan(d / (W - (x + W / 2)))
+    assert sp.simplify(sp.cos(t1) * sp.sin(t3) - sp.sin(t1) * sp.cos(t3)) == 0

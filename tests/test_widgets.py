@@ -37,7 +37,7 @@ def test_table1_numbers_equal_the_api(app):
                        ("cdpr-power-hp", res.power_hp)):
         exact, text = _shown(app, css)
         assert exact == value
-        assert text == pytest.approx(value, rel=1e-5)
+        assert text == pytest.approx(value, rel=5e-4) and float(f"{value:.4g}") == text  # four digits shown
     load, _ = _shown(app, "cdpr-motor-load")
     assert load == res.check_motor(cdpr.MotorSpec.from_paper()).load
     assert app.image.value[:8] == b"\x89PNG\r\n\x1a\n"

@@ -60,7 +60,13 @@ __all__ = [
     "UnitSystemCheck",
     "unit_system_checks",
     "method_study",
+    "settling_cell",
+    "overshoot_cell",
+    "LOOP_HORIZON",
 ]
+
+LOOP_HORIZON = 60.0
+"""Length of the simulated step of :func:`loop_metrics`, s (a loop not settled by then shows as such)."""
 
 PID_METHODS = ("forward_euler", "backward_euler", "tustin", "matched")
 
@@ -286,7 +292,7 @@ def _damping(poles_z, dt):
 
 
 def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
-                 horizon: float = 60.0) -> LoopMetrics:
+                 horizon: float = LOOP_HORIZON) -> LoopMetrics:
     """Settling time, overshoot and damping of ``closed_loop(controller, plant)``.
 
     Parameters
@@ -456,7 +462,7 @@ def tune_controller(plant: ct.TransferFunction, dt: float, structure: str, settl
 
 UNIT_READINGS = {
     "degree (eq. 12's own unit in our reading)": 1.0,
-    "rpm·s = 6° (eq. 12's unit read literally)": RAD_PER_DEGREE / RAD_PER_RPM_S,
+    "rpm·s = 6°, plant in degrees (mixed: controller literal, plant ours)": RAD_PER_DEGREE / RAD_PER_RPM_S,
     "rad": RAD_PER_DEGREE,
     "rev": 1 / 360,
     "encoder count (4480 ppr)": 4480 / 360,
@@ -474,20 +480,39 @@ def unit_reading_study(method: str = "backward_euler") -> list[tuple]:
 
     Returns
     -------
-    list of (reading, controller, settling time s, overshoot %, damping)
-        Settling time ``inf`` and the others 0 for an unstable loop.
+    list of (reading, controller, settling time, overshoot %, damping)
+        Table cells: the settling time (s) as :func:`settling_cell` shows it
+        (a float, "unstable" or "not settled within 60 s"), the overshoot as
+        :func:`overshoot_cell`, the damping "–" for an unstable loop.
     """
     rows = []
     motor = paper_motor()
     for reading, factor in UNIT_READINGS.items():
         plant = ct.tf([motor.gain * factor], [1.0, motor.pole, 0.0])
         for name, c in paper_controllers(method=method).items():
-            try:
-                m = loop_metrics(c, plant)
-                rows.append((reading, name, m.settling_time, m.overshoot, m.damping))
-            except ValueError:
-                rows.append((reading, name, math.inf, 0.0, 0.0))
+            rows.append((reading, name, *_loop_cells(c, plant)))
     return rows
+
+
+def _loop_cells(controller, plant) -> tuple:
+    """(settling cell, overshoot cell, damping cell) of one loop; see :func:`unit_reading_study`."""
+    try:
+        m = loop_metrics(controller, plant)
+    except ValueError:
+        return settling_cell(math.inf, stable=False), "–", "–"
+    return settling_cell(m.settling_time), overshoot_cell(m.overshoot), m.damping
+
+
+def settling_cell(settling_time: float, stable: bool = True, horizon: float = LOOP_HORIZON) -> float | str:
+    """A settling time (s) as a table shows it: the number, "unstable", or "not settled within ``horizon`` s"."""
+    if not stable:
+        return "unstable"
+    return float(settling_time) if math.isfinite(settling_time) else f"not settled within {horizon:g} s"
+
+
+def overshoot_cell(overshoot: float, resolution: float = 1e-6) -> float:
+    """An overshoot (%) for a table: values below ``resolution`` % (round-off of a monotone step) shown as 0."""
+    return 0.0 if abs(overshoot) < resolution else float(overshoot)
 
 
 @dataclass(frozen=True)
@@ -531,9 +556,10 @@ def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemCheck,
 
 
 def method_study(dt: float = 0.01) -> list[tuple]:
-    """Each discretisation of Table 4's PID and PD: (controller, method, filter pole, settling s, damping).
+    """Each discretisation of Table 4's PID and PD: (controller, method, filter pole, settling, damping).
 
-    Settling time ``inf`` and damping 0 for an unstable loop.
+    Table cells as in :func:`unit_reading_study`: the settling time (s) is
+    "unstable" and the damping "–" for an unstable loop.
     """
     rows = []
     plant = paper_plant()
@@ -541,24 +567,20 @@ def method_study(dt: float = 0.01) -> list[tuple]:
         g = paper_gains()[name]
         for m in PID_METHODS:
             c = pid_tf(g, dt, m, allow_unstable=True)
-            try:
-                lm = loop_metrics(c, plant)
-                rows.append((name, m, filter_pole(g.N, dt, m), lm.settling_time, lm.damping))
-            except ValueError:
-                rows.append((name, m, filter_pole(g.N, dt, m), math.inf, 0.0))
+            ts, _, damping = _loop_cells(c, plant)
+            rows.append((name, m, filter_pole(g.N, dt, m), ts, damping))
     return rows
 
 
 def paper_comparisons() -> list:
-    """Every comparison chapters 3.3.2–3.3.4 make with the paper, computed by the package.
+    """Every comparison chapters 3.3.2–3.3.3 make with the paper, computed by the package.
 
-    Settling times and damping of Table 4's loops (§3.3.2), the simulated
+    Settling times and damping of Table 4's loops (§3.3.2) and the simulated
     Table 5 (§3.3.3: ITAE as a ratio to the PD's, since the paper's ITAE has
-    no stated unit, and the relative error in %) and the two-motor step
-    mismatch under our assumed spread (§3.3.4).
+    no stated unit, and the relative error in %). The two-motor mismatch of
+    §3.3.4 is :func:`cdpr.synchronisation.paper_comparisons`.
     """
     from .evaluation import evaluate_controllers
-    from .synchronisation import synchronisation_study
 
     plant = paper_plant()
     ctrls = paper_controllers()
@@ -576,9 +598,6 @@ def paper_comparisons() -> list:
         out.append(replace(compare(f"performance.{name}", p.relative_error,
                                    f"{name}: relative error ê, eq. 14 (simulated drive)", field="relative_error",
                                    chapter="3.3.3"), unit="%"))
-    sync = synchronisation_study()
-    out.append(compare("synchronisation.max_step_gap", sync.step_gap,
-                       "largest step time mismatch of two motors (assumed spread, 180° step)", chapter="3.3.4"))
     return out
 
 

@@ -354,20 +354,29 @@ def summary_comparisons(modules=None) -> list[Comparison]:
     the comparisons a chapter shows beyond it (chapter 3.1's other readings
     of Table 2, :func:`table2_reading_comparisons`), sorts the results by
     chapter, stable within a chapter, and marks repeated rows
-    (:func:`label_repeats`).
+    (:func:`label_repeats`). A module listed twice is called once, and a row
+    that a second module returns again (same chapter, source, paper value
+    and value of ours: a comparison moving between modules) is kept once.
 
     Raises
     ------
     RuntimeError
         Naming the module whose comparisons failed.
     """
-    out: list[Comparison] = []
-    for name in comparison_modules() if modules is None else modules:
+    out: list[tuple[str, Comparison]] = []
+    for name in dict.fromkeys(comparison_modules() if modules is None else modules):
         fns = [importlib.import_module(f"cdpr.{name}").paper_comparisons]
         fns += [_EXTRA[name]] if name in _EXTRA else []
         for fn in fns:
             try:
-                out.extend(fn())
+                out.extend((name, c) for c in fn())
             except Exception as err:
                 raise RuntimeError(f"cdpr.{name}: {fn.__name__}() failed: {err}") from err
-    return label_repeats(sorted(out, key=lambda c: _chapter_key(c.chapter)))
+    unique = [c for i, (name, c) in enumerate(out)
+              if not any(other != name and _duplicate(c, d) for other, d in out[:i])]
+    return label_repeats(sorted(unique, key=lambda c: _chapter_key(c.chapter)))
+
+
+def _duplicate(a: Comparison, b: Comparison) -> bool:
+    """The same comparison: chapter, paper source, paper value and our value all equal."""
+    return a.chapter == b.chapter and a.source == b.source and _same(a.paper, b.paper) and _same(a.ours, b.ours)

@@ -80,12 +80,12 @@ class Motor:
     @property
     def velocity_tf(self) -> ct.TransferFunction:
         """Speed (°/s) per input (PWM %): ``gain / (s + pole)`` (eq. 11)."""
-        return ct.tf([self.gain], [1.0, self.pole])
+        return ct.tf([self.gain], [1.0, self.pole], inputs="PWM %", outputs="speed (°/s)", name="eq 11")
 
     @property
     def position_tf(self) -> ct.TransferFunction:
         """Position (degrees) per input (PWM %): ``gain / (s² + pole s)`` (eq. 12)."""
-        return ct.tf([self.gain], [1.0, self.pole, 0.0])
+        return ct.tf([self.gain], [1.0, self.pole, 0.0], inputs="PWM %", outputs="angle (°)", name="eq 12")
 
     @property
     def steady_speed_per_input(self) -> float:

@@ -33,6 +33,7 @@ __all__ = [
     "pattern_signal",
     "itae",
     "relative_error",
+    "relative_error_cell",
     "evaluate_controllers",
     "ranking",
     "PATTERN_SEGMENTS",
@@ -182,6 +183,17 @@ def relative_error(y, r, floor: float = 0.01) -> float:
     if not np.any(keep):
         raise ValueError("relative_error needs at least one sample with a non-zero reference r")
     return float(100.0 * np.mean(np.abs((y[keep] - r[keep]) / r[keep])))
+
+
+def relative_error_cell(value: float, limit: float = 1000.0) -> float | str:
+    """A relative error (%) for a table: the number, or "diverges (samples with r ≈ 0)" above ``limit`` %.
+
+    Past ``limit`` the mean of eq. 14 is set by a few samples whose reference
+    is a rounding error away from zero, not by the tracking.
+    """
+    if not (math.isfinite(limit) and limit > 0):
+        raise ValueError(f"limit must be a finite number > 0 (%), got {limit!r}")
+    return float(value) if value <= limit else "diverges (samples with r ≈ 0)"
 
 
 @dataclass(frozen=True)

@@ -509,8 +509,11 @@ class FirstOrderModel:
 
     @property
     def tf(self) -> control.TransferFunction:
-        """gain/(s + pole) as a python-control transfer function (the delay, if any, apart)."""
-        return control.tf([self.gain], [1.0, self.pole])
+        """gain/(s + pole) as a python-control transfer function (the delay, if any, apart).
+
+        Named like eq. 11: input "PWM %", output "speed (°/s)".
+        """
+        return control.tf([self.gain], [1.0, self.pole], inputs="PWM %", outputs="speed (°/s)", name="eq 11")
 
     @property
     def dc_gain(self) -> float:
@@ -669,10 +672,12 @@ def position_model(velocity) -> control.TransferFunction:
     Returns
     -------
     control.TransferFunction
-        Angle per input: degrees per PWM % when ``velocity`` is in °/s per %.
+        Angle per input: degrees per PWM % when ``velocity`` is in °/s per %
+        (named "eq 12", input "PWM %", output "angle (°)").
     """
     tf = velocity.tf if hasattr(velocity, "tf") else velocity
-    return tf * control.tf([1.0], [1.0, 0.0])
+    pos = tf * control.tf([1.0], [1.0, 0.0])
+    return control.tf(pos.num, pos.den, inputs="PWM %", outputs="angle (°)", name="eq 12")
 
 
 def full_pwm_speed_readings(gain: float, pole: float) -> dict[str, float]:
@@ -702,10 +707,13 @@ def identify_synthetic(noise: NoiseModel | None = None, seed: int = SEED,
 
 
 def paper_comparisons() -> list[Comparison]:
-    """Every comparison of §3.3.1 with the paper, computed from the shipped data."""
+    """Every comparison of §3.3.1 with the paper, computed from the shipped data.
+
+    Eq. 12's coefficients are eq. 11's gain and pole (the integrator adds no
+    parameter), so they are not compared a second time.
+    """
     est = load_step_data().estimation()
     model = identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)
-    pos = position_model(model)
     unit = "°/s per PWM % per s (our reading; the paper states none)"
     return [
         replace(compare("identification.velocity_tf_gain", model.gain, "Velocity gain, eq. 11 (synthetic data)",
@@ -714,12 +722,6 @@ def paper_comparisons() -> list[Comparison]:
                 chapter="3.3.1"),
         compare("identification.fit_percent", model.fit_percent, "Fit of the one-pole model (synthetic data)",
                 chapter="3.3.1"),
-        Comparison("Position numerator, eq. 12", PAPER.value("identification.position_tf_num")[0],
-                   float(pos.num[0][0][-1]), "° per PWM % per s² (our reading)",
-                   PAPER["identification.position_tf_num"].source, "3.3.1"),
-        Comparison("Position denominator s-coefficient, eq. 12", PAPER.value("identification.position_tf_den")[1],
-                   float(pos.den[0][0][1] / pos.den[0][0][0]), "1/s",
-                   PAPER["identification.position_tf_den"].source, "3.3.1"),
         compare("motor.free_speed_rpm", 100.0 * model.dc_gain / RPM_TO_DEG_PER_S,
-                "Speed at 100 % PWM of the identified model vs free speed", chapter="3.3.1"),
+                "Speed at 100 % PWM of the identified model vs free speed (synthetic data)", chapter="3.3.1"),
     ]

@@ -485,7 +485,9 @@ def paper_comparisons() -> list[Comparison]:
 
     Matched motors; motors 0.2 s apart (§3.3.4's step gap as a time gap);
     chapter 3.3.4's two different motors (:func:`cdpr.motor_pair`); matched
-    motors on the stretchy nylon line of :data:`cdpr.NYLON_LINE`.
+    motors on the stretchy nylon line of :data:`cdpr.NYLON_LINE`, whose label
+    gives what the same line does to the diagonal move (several times the
+    paper's largest deviation, which the paper's measurements rule out).
     """
     from .synchronisation import motor_pair
 
@@ -499,8 +501,13 @@ def paper_comparisons() -> list[Comparison]:
             "chapter 3.3.4's two different motors": simulate_move(robot, move.start, move.end, plants=motors,
                                                                    drive=drives)}
     ours = {label: res.max_deviation_percent for label, res in runs.items()}
-    ours["matched motors, stretch of the assumed nylon line"] = (100 * stretch_share(robot, matched).combined
-                                                                 / matched.length)
     key = "trajectories.max_deviation_percent"
+    diagonal = paper_moves(robot)["diagonal"]
+    on_diagonal = simulate_move(robot, diagonal.start, diagonal.end)
+    diagonal_pct = 100 * stretch_share(robot, on_diagonal).combined / on_diagonal.length
+    ratio = diagonal_pct / PAPER.value(key)
+    ours[f"matched motors, stretch of the assumed nylon line (which puts the diagonal move at {diagonal_pct:.1f} %, "
+         f"{ratio:.1f} × the paper's largest: this line contradicts the paper)"] = (
+        100 * stretch_share(robot, matched).combined / matched.length)
     what = f"Largest deviation, {1e3 * move.length:.0f} mm horizontal move, simulated"
     return [compare(key, value, f"{what}, {label}", chapter="4") for label, value in ours.items()]

@@ -38,6 +38,7 @@ __all__ = [
     "eq4_comparison",
     "derivation_latex",
     "comparison_latex",
+    "comparison_markdown",
 ]
 
 x, y, t = sp.symbols("x y t", real=True)
@@ -289,15 +290,20 @@ def derivation_latex() -> list[tuple[str, str]]:
     rates = []
     for i, length in ((0, L1), (1, L3)):
         num = sp.collect(sp.expand((jinv[i, 0] * xd + jinv[i, 1] * yd) * length * r), [xd, yd])
-        rates.append(rf"\dot q_{i + 1} = \frac{{\dot L_{2 * i + 1}}}{{r}} = "
+        rates.append(rf"\dot q_{i + 1} &= \frac{{\dot L_{2 * i + 1}}}{{r}} = "
                      rf"\frac{{{sp.latex(num)}}}{{{sp.latex(length * r)}}}")
     return [
-        ("Eq. 1, cable lengths", rf"L_1 = L_2 = {sp.latex(l1)}, \quad L_3 = L_4 = {sp.latex(l3)}"),
+        ("Eq. 1, cable lengths", _aligned([rf"L_1 = L_2 &= {sp.latex(l1)}", rf"L_3 = L_4 &= {sp.latex(l3)}"])),
         ("Eq. 2, motor angles", r"q_i(t) = \frac{L_i(x(t), y(t)) - L_i(x(0), y(0))}{r}"),
-        ("Time derivative of eq. 2 (chain rule, by sympy)", r", \qquad ".join(rates)),
+        ("Time derivative of eq. 2 (chain rule, by sympy)", _aligned(rates)),
         ("Inverse Jacobian, derived", rf"\mathbf{{J}}^{{-1}} = {sp.latex(jinv)}"),
         ("Eq. 8 as printed", rf"\mathbf{{J}}^{{-1}}_\text{{paper}} = {sp.latex(paper_eq8())}"),
     ]
+
+
+def _aligned(lines: list[str]) -> str:
+    """Display lines stacked in an ``aligned`` block (aligned at their first ``&``, if any)."""
+    return r"\begin{aligned}" + r" \\ ".join(lines) + r"\end{aligned}"
 
 
 def comparison_latex(rows: list[TermComparison]) -> str:
@@ -317,4 +323,32 @@ def comparison_latex(rows: list[TermComparison]) -> str:
         lines.append(rf"{c.term} & {printed} & {derived} & {fix(c.corrections)} & {yes(c.printed_equal)} & "
                      rf"{yes(c.corrected_equal)} \\")
     lines.append(r"\end{array}")
+    return "\n".join(lines)
+
+
+def _short_latex(expr: sp.Expr, max_ops: int = 30) -> str:
+    """Inline LaTeX of ``expr`` with cable lengths as L1/L3 symbols, or '(long)' when too long to show."""
+    expr = _with_length_symbols(expr)
+    return f"${sp.latex(expr)}$" if sp.count_ops(expr) < max_ops else "(long expression)"
+
+
+def comparison_markdown(rows: list[TermComparison]) -> str:
+    """A narrow markdown table of term comparisons: term, as printed, derived, verdict.
+
+    The verdict says whether the printed term equals the derived one and,
+    if not, which substitution makes it equal. Formulas are inline math with
+    the cable lengths written as L1, L3; those too long for a table column
+    are replaced by '(long expression)'.
+    """
+    def verdict(c: TermComparison) -> str:
+        fix = ", ".join(rf"${sp.latex(k)} \to {sp.latex(v)}$" for k, v in c.corrections.items())
+        if c.printed_equal:
+            return "equal as printed"
+        if not c.corrected_equal:
+            return "differs, and no substitution tried fixes it"
+        return f"differs; equal after {fix}"
+
+    lines = ["| Term | As printed | Derived | Verdict |", "|:--|:--|:--|:--|"]
+    lines += [f"| ${c.term}$ | {_short_latex(c.printed)} | {_short_latex(c.derived)} | {verdict(c)} |"
+              for c in rows]
     return "\n".join(lines)

@@ -25,6 +25,7 @@ import numpy as np
 
 from .drive import DriveParams, Motor, paper_motor, simulate_drive
 from .evaluation import PATTERN_AMPLITUDE, PatternSignal, pattern_signal
+from .paper import Comparison, compare
 
 __all__ = [
     "FRACTIONS",
@@ -38,6 +39,7 @@ __all__ = [
     "SpreadSweep",
     "spread_sweep",
     "spread_for_gap",
+    "paper_comparisons",
 ]
 
 FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
@@ -275,3 +277,9 @@ def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controll
     if not excess(max_scale) > 0:
         raise ValueError(f"target = {target} s is not reached with a spread scale up to max_scale = {max_scale}")
     return float(brentq(excess, 0.0, max_scale, xtol=1e-3))
+
+
+def paper_comparisons() -> list[Comparison]:
+    """The comparison §3.3.4 makes with the paper: the largest step mismatch of two motors (assumed spread)."""
+    return [compare("synchronisation.max_step_gap", step_gap()[-1],
+                    "largest step time mismatch of two motors (assumed spread, 180° step)", chapter="3.3.4")]

@@ -57,7 +57,8 @@ _LAYOUT = {"width": "29em"}
 # Columns keep their width and wrap under each other in a narrow page (the book's text column).
 _COLUMN_LAYOUT = {"flex": "0 0 auto"}
 _WRAP_LAYOUT = {"flex_flow": "row wrap"}
-_IMAGE_LAYOUT = {"max_width": "100%", "height": "auto", "object_fit": "contain"}
+# The figure gets a row of its own, as wide as the page allows (beside the table it shrank to a thumbnail).
+_IMAGE_LAYOUT = {"width": "100%", "max_width": "900px", "height": "auto", "object_fit": "contain"}
 
 
 def _slider(label, lo, hi, step, value, css):
@@ -67,7 +68,7 @@ def _slider(label, lo, hi, step, value, css):
     return s
 
 
-def _row(label, value, unit, css, digits=6):
+def _row(label, value, unit, css, digits=4):
     return (f"<tr><td>{label}</td><td style='text-align:right'><span class='{css}' data-value='{value!r}'>"
             f"{value:.{digits}g}</span></td><td>{unit}</td></tr>")
 
@@ -93,7 +94,7 @@ class SizingApp(widgets.VBox):
         The last message ('' when the inputs are fine).
     """
 
-    def __init__(self, grid: tuple[int, int] = (48, 24), dpi: int = 72):
+    def __init__(self, grid: tuple[int, int] = (96, 48), dpi: int = 100):
         defaults, motor = SizingInput(), MotorSpec.from_paper()
         self.controls = {name: _slider(*_CONTROLS[name], getattr(defaults, name), f"cdpr-{name.replace('_', '-')}")
                          for name in (f.name for f in fields(SizingInput))}
@@ -122,7 +123,7 @@ class SizingApp(widgets.VBox):
             w.observe(self._on_change, names="value")
         super().__init__([widgets.HTML("<h3>Actuator sizing of a suspended planar cable robot</h3>"),
                           widgets.HBox([left, right], layout=_WRAP_LAYOUT), self.time_law,
-                          widgets.HBox([self.output, self.image], layout=_WRAP_LAYOUT), widgets.HTML(_KEY)])
+                          self.output, self.image, widgets.HTML(_KEY)])
         self.update()
 
     def _on_change(self, _change=None):
@@ -189,10 +190,10 @@ class SizingApp(widgets.VBox):
             _row("Power", res.power_hp, "HP", "cdpr-power-hp"),
             _row("Peak torque on the move, with inertia", dyn, "N·m", "cdpr-dynamic-torque"),
             _row("Lowest tension (required)", res.min_tension, f"N ({res.min_tension_required:.4g})",
-                 "cdpr-min-tension", 4),
-            _row(f"Motor line load at the corner point ({verdict})", corner.load, "", "cdpr-motor-load", 4),
-            _row("Motor torque margin at peak speed", 100 * corner.torque_margin, "%", "cdpr-torque-margin", 4),
-            _row("Motor line load along the move", path.load, "", "cdpr-path-load", 4),
+                 "cdpr-min-tension"),
+            _row(f"Motor line load at the corner point ({verdict})", corner.load, "", "cdpr-motor-load"),
+            _row("Motor torque margin at peak speed", 100 * corner.torque_margin, "%", "cdpr-torque-margin"),
+            _row("Motor line load along the move", path.load, "", "cdpr-path-load"),
         ]
         frame = (f"Frame {res.robot.frame_width:.4g} m × {res.robot.frame_height:.4g} m; torque peaks on the "
                  f"{res.peak_side} drum at ({res.peak_location[0]:.3g}, {res.peak_location[1]:.3g}) m")

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import FuncFormatter, LogLocator
 
 from ._common import new_axes
 
@@ -35,8 +36,8 @@ def plot_desired_moves(results, bounds=None, title: str = ""):
         The desired workspace (m), drawn dashed as the paths' context.
     title : str
     """
-    fig, (ax_p, ax_t) = plt.subplots(1, 2, figsize=(10.0, 3.6), layout="constrained",
-                                     gridspec_kw={"width_ratios": [1.6, 1.0]})
+    fig, (ax_p, ax_t) = plt.subplots(1, 2, figsize=(10.0, 4.4), layout="constrained",
+                                     gridspec_kw={"width_ratios": [2.2, 1.0]})
     if bounds is not None:
         x0, x1, y0, y1 = (v * _MM for v in bounds)
         ax_p.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], "--", color="0.5", label="desired workspace")
@@ -53,7 +54,7 @@ def plot_desired_moves(results, bounds=None, title: str = ""):
     ax_p.plot([], [], "s", color="0.3", mec="k", label="start")
     ax_p.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
     ax_p.margins(0.05)
-    ax_p.legend(fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.25), ncols=3)
+    ax_p.legend(fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.18), ncols=5)
     durations = {res.duration for res in results.values()}
     for d in durations:
         ax_t.axvline(d, color="0.6", lw=0.8, ls="--")
@@ -65,9 +66,12 @@ def plot_desired_moves(results, bounds=None, title: str = ""):
 
 
 def plot_simulated_move(result, paper_percent: float | None = None, title: str = ""):
-    """Desired against simulated path, and the distance from the path against time (one figure).
+    """Desired against simulated path, the distance from the path and the lag against time (one figure).
 
-    The largest deviation is marked and given in mm and in % of the move's length.
+    Three axes: the paths; the distance from the desired path, with the
+    largest deviation marked in mm and in % of the move's length; the
+    distance from the desired point at the same time (the loop's lag, tens of
+    millimetres, on its own axes so that it does not squash the deviation).
 
     The path's axes are not to scale: each spans at least 20 mm, so that
     millimetre deviations from a straight path show.
@@ -76,27 +80,31 @@ def plot_simulated_move(result, paper_percent: float | None = None, title: str =
     ----------
     result : cdpr.MoveResult
     paper_percent : float, optional
-        The paper's largest deviation (%), drawn on the right axes as that
+        The paper's largest deviation (%), drawn on the deviation axes as that
         share of this move's length (mm).
     title : str
     """
-    fig, (ax_p, ax_d) = plt.subplots(1, 2, figsize=(9.0, 3.6), layout="constrained")
+    fig, (ax_p, ax_d, ax_l) = plt.subplots(1, 3, figsize=(12.0, 3.8), layout="constrained")
     ax_p.plot(*(result.desired * _MM), color="C0", lw=2.5, label="desired")
     ax_p.plot(*(result.simulated * _MM), color="C3", lw=1.2, label="simulated (encoders + FK)")
     _min_span(ax_p, *(np.concatenate([result.desired, result.simulated], axis=1) * _MM), 20.0)
-    ax_p.set(xlabel="x (mm)", ylabel="y (mm)")
-    ax_p.legend(fontsize="small")
+    ax_p.set(xlabel="x (mm)", ylabel="y (mm)", title="paths")
+    ax_p.legend(fontsize="small", loc="best")
     ax_d.plot(result.t, result.deviation * _MM, color="C3", label="distance from desired path")
     i = int(np.argmax(result.deviation))
     ax_d.plot(result.t[i], result.deviation[i] * _MM, "o", color="C3", ms=5,
-              label=f"largest: {result.max_deviation * _MM:.2f} mm = {result.max_deviation_percent:.2f} % of the move")
-    ax_d.plot(result.t, result.tracking_error * _MM, color="0.5", lw=0.9, ls=":",
-              label="distance from desired point (same time)")
+              label=f"largest: {result.max_deviation * _MM:.2f} mm = {result.max_deviation_percent:.2f} %")
     if paper_percent is not None:
         ax_d.axhline(paper_percent / 100 * result.length * _MM, color="C4", ls="--",
-                     label=f"paper's largest, {paper_percent:g} %, of this move's {result.length * _MM:.0f} mm")
-    ax_d.set(xlabel="time (s)", ylabel="distance (mm)")
-    ax_d.legend(fontsize="small")
+                     label=f"paper's largest, {paper_percent:g} % of {result.length * _MM:.0f} mm")
+    ax_d.set(xlabel="time (s)", ylabel="distance from the path (mm)", title="deviation")
+    ax_d.set_ylim(bottom=0)
+    ax_d.legend(fontsize="small", loc="best")
+    ax_l.plot(result.t, result.tracking_error * _MM, color="0.3", ls=":",
+              label="distance from desired point (same time)")
+    ax_l.set(xlabel="time (s)", ylabel="distance from the point (mm)", title="lag along the path")
+    ax_l.set_ylim(bottom=0)
+    ax_l.legend(fontsize="small", loc="best")
     if title:
         fig.suptitle(title)
     return fig
@@ -152,7 +160,7 @@ def plot_design_study(sweep, optima=(), torque_limit: float | None = None, paper
     boundary : (ndarray, ndarray), optional
         Feasibility boundary ``(f, k_f)``: the smallest k keeping f·m·g, drawn on the right axes.
     """
-    fig, (ax_t, ax_s) = plt.subplots(1, 2, figsize=(10.0, 3.8), layout="constrained")
+    fig, (ax_t, ax_s) = plt.subplots(1, 2, figsize=(11.0, 4.2), layout="constrained")
     ks = sweep.dimension_factors
     for m, tq in zip(sweep.payloads, sweep.torque, strict=True):
         ax_t.plot(ks, tq, label=f"payload {m:g} kg")
@@ -163,9 +171,18 @@ def plot_design_study(sweep, optima=(), torque_limit: float | None = None, paper
     if torque_limit is not None:
         ax_t.axhline(torque_limit, color="0.4", ls="--", label=f"motor limit {torque_limit:g} N·m")
     ax_t.set(xlabel="dimension factor k", ylabel="required torque (N·m)", yscale="log")
-    mesh = ax_s.pcolormesh(ks, sweep.min_tension_factors, 100 * sweep.feasible_share, shading="nearest",
-                           cmap="cividis", vmin=np.floor(100 * sweep.feasible_share.min()), vmax=100)
-    fig.colorbar(mesh, ax=ax_s, label="feasible share of the desired workspace (%)")
+    ax_t.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+    ax_t.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    ax_t.grid(True, which="major", color="0.9")
+    share = 100 * sweep.feasible_share
+    partial = np.flatnonzero((share < 100).any(axis=0))
+    cmap = plt.get_cmap("viridis").with_extremes(over="0.92")
+    mesh = ax_s.pcolormesh(ks, sweep.min_tension_factors, share, shading="nearest", cmap=cmap,
+                           vmin=np.floor(share.min()), vmax=100 - 1e-9)
+    fig.colorbar(mesh, ax=ax_s, extend="max",
+                 label="feasible share of the desired workspace (%)\n(grey: 100 %)")
+    if partial.size:  # zoom on the k where part of the workspace is infeasible
+        ax_s.set_xlim(ks[0], ks[min(ks.size - 1, 2 * partial[-1] + 2)])
     if boundary is not None:
         ax_s.plot(boundary[1], boundary[0], "k-", lw=1.5, label="feasibility boundary")
     ax_s.set(xlabel="dimension factor k", ylabel="minimum-tension factor f")

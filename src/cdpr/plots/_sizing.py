@@ -35,7 +35,7 @@ class SizingPlot:
     """
 
     def __init__(self, fig=None, grid: tuple[int, int] = (48, 24), legend: bool = True):
-        self.fig = fig if fig is not None else plt.figure(figsize=(9.0, 3.6), layout="constrained")
+        self.fig = fig if fig is not None else plt.figure(figsize=(10.0, 4.4), layout="constrained")
         self.grid = grid
         self.ax_frame, self.ax_motor = self.fig.subplots(1, 2, width_ratios=[2.0, 1.0])
         ax = self.ax_frame
@@ -56,7 +56,7 @@ class SizingPlot:
         ax.set_xlabel("x (m)")
         ax.set_ylabel("y (m)")
         if legend:
-            ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.32), fontsize="x-small", ncols=2,
+            ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), fontsize="small", ncols=2,
                       facecolor="0.8")
         am = self.ax_motor
         (self.motor_line,) = am.plot([], [], color="k", label="motor line")
@@ -66,7 +66,7 @@ class SizingPlot:
         am.set_xlabel("drum speed (rad/s)")
         am.set_ylabel("drum torque (N m)")
         if legend:
-            am.legend(loc="upper right", fontsize="x-small")
+            am.legend(loc="upper right", fontsize="small")
         for a in (ax, am):
             a.xaxis.set_major_locator(MaxNLocator(5))
             a.yaxis.set_major_locator(MaxNLocator(5))
@@ -112,7 +112,7 @@ class SizingPlot:
         self.ax_motor.set_title(f"{result.time_law} time law", fontsize="small")
 
 
-def sizing_figure(result, motor: MotorSpec | None = None, profile=None, grid=(96, 48)):
+def sizing_figure(result, motor: MotorSpec | None = None, profile=None, grid=(320, 160)):
     """A new :class:`SizingPlot` figure for ``result``; returns the figure."""
     return SizingPlot(grid=grid).update(result, motor, profile).fig
 
@@ -145,23 +145,27 @@ def plot_static_vs_dynamic(moves: dict[str, SizingInput], move_times, rotor_iner
     """
     ax = new_axes(ax)
     times = np.asarray(move_times, dtype=float)
-    static = None
+    static, lowest = None, np.inf
     for label, inp in moves.items():
         sizings = [dynamic_sizing(inp, tm, rotor_inertia) for tm in times]
         dyn = np.array([s.dynamic_torque for s in sizings])
         line = ax.plot(times, dyn, label=f"{label}: dynamic peak")[0]
-        ax.plot(times, [s.move_static_torque for s in sizings], ls=":", color=line.get_color(),
+        ax.plot(times, [s.move_static_torque for s in sizings], ls=":", lw=2.0, color=line.get_color(), zorder=3,
                 label=f"{label}: static peak on the move")
         t_ok = static_sizing_limit(inp, rotor_inertia)
         ax.axvline(t_ok, color=line.get_color(), lw=0.8, ls="-.")
         static = sizings[0].static_torque
-    ax.axhline(static, color="k", lw=1.2, label="static sizing (whole workspace)")
+        lowest = min(lowest, min(s.move_static_torque for s in sizings))
+    ax.axhline(static, color="k", lw=3.0, alpha=0.35, zorder=1, label="static sizing (whole workspace)")
+    ax.plot([], [], color="0.4", lw=0.8, ls="-.", label="shortest move time the static sizing covers")
+    top = ax.get_ylim()[1]
+    ax.set_ylim(lowest - 0.08 * (top - lowest), top)
     ax.set_xscale("log")
     ticks = [t for t in (0.1, 0.2, 0.3, 0.5, 1, 2, 3, 5, 10, 20, 50) if times.min() <= t <= times.max()]
     ax.set_xticks(ticks)
     ax.xaxis.set_major_formatter(ScalarFormatter())
     ax.xaxis.set_minor_formatter(NullFormatter())
-    ax.set_xlabel("move time (s)  (dash-dot: shortest time the static sizing covers)")
+    ax.set_xlabel("move time (s)")
     ax.set_ylabel("peak drum torque (N m)")
     ax.legend(fontsize="x-small")
     return ax
@@ -185,10 +189,15 @@ def plot_motor_check(motor: MotorSpec, points: dict, paths: dict | None = None, 
         gap = np.full((1, 2), np.nan)  # lifts the pen between the two drums' paths
         ax.plot(np.abs(np.vstack([prof.speed, gap])).ravel(order="F"),
                 np.abs(np.vstack([prof.torque, gap])).ravel(order="F"), lw=1, label=f"{label} (both drums)")
+    tau_hi, om_hi = motor.stall_torque, motor.free_speed
     for (label, (tau, om)), marker in zip(points.items(), "sD^v", strict=False):
         ax.plot([om], [tau], marker, ms=7, label=label)
-    ax.set_xlim(0, 1.05 * motor.free_speed)
-    ax.set_ylim(0, 1.15 * motor.stall_torque)
+        tau_hi, om_hi = max(tau_hi, tau), max(om_hi, om)
+    for prof in (paths or {}).values():
+        tau_hi = max(tau_hi, float(np.abs(prof.torque).max()))
+        om_hi = max(om_hi, float(np.abs(prof.speed).max()))
+    ax.set_xlim(0, 1.05 * om_hi)
+    ax.set_ylim(0, 1.15 * tau_hi)
     ax.set_xlabel("drum speed (rad/s)")
     ax.set_ylabel("drum torque (N m)")
     ax.legend(fontsize="x-small")

@@ -122,7 +122,7 @@ def plot_tension_maps(ws: Workspace, robot: Robot, levels=None, vmax: float | No
     return fig
 
 
-def plot_area_curves(ws: Workspace, t_min, t_max, t_max_cases=(None,), t_min_cases=(0.0,)):
+def plot_area_curves(ws: Workspace, t_min, t_max, t_max_cases=(None,), t_min_cases=(0.0,), weight=None):
     """Feasible area against the minimum and the maximum tension.
 
     Parameters
@@ -137,21 +137,27 @@ def plot_area_curves(ws: Workspace, t_min, t_max, t_max_cases=(None,), t_min_cas
         One left-panel curve per maximum tension (N; None: no limit).
     t_min_cases : sequence
         One right-panel curve per minimum tension (N).
+    weight : float, optional
+        The payload's weight m g (N). When given, the legends name each case
+        as a multiple of m g, as the workspace-family figures do.
 
     Returns
     -------
     matplotlib Figure
     """
+    def name(kind, value):
+        return f"{kind} = {value / weight:.3g} m g" if weight else f"{kind} = {value:.3g} N"
+
     fig, (ax_lo, ax_hi) = plt.subplots(1, 2, figsize=(9.0, 3.6), layout="constrained", sharey=True)
     t_min = np.asarray(t_min, dtype=float)
     t_max = np.asarray(t_max, dtype=float)
     for cap in t_max_cases:
         cap_v = np.inf if cap is None else cap
         ok = t_min < cap_v
-        ax_lo.plot(t_min[ok], ws.areas(t_min[ok], cap_v), label="no t_max" if cap is None else f"t_max = {cap:g} N")
+        ax_lo.plot(t_min[ok], ws.areas(t_min[ok], cap_v), label="no t_max" if cap is None else name("t_max", cap))
     for low in t_min_cases:
         ok = t_max > low
-        ax_hi.plot(t_max[ok], ws.areas(low, t_max[ok]), label=f"t_min = {low:g} N")
+        ax_hi.plot(t_max[ok], ws.areas(low, t_max[ok]), label=name("t_min", low))
     ax_lo.set_xlabel("minimum tension t_min (N)")
     ax_hi.set_xlabel("maximum tension t_max (N)")
     ax_lo.set_ylabel("feasible area (m²)")
