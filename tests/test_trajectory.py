@@ -32,3 +32,18 @@ def test_velocity_is_derivative_of_position():
 def test_bad_duration():
     with pytest.raises(ValueError, match="duration"):
         cdpr.quintic(0, 1, 0.0, [0.0])
+
+
+@pytest.mark.parametrize("law", cdpr.TIME_LAWS)
+def test_path_parameter_goes_from_rest_at_0_to_1_and_holds(law):
+    t = np.linspace(-0.5, 2.5, 301)
+    s, ds, dds = cdpr.path_parameter(2.0, t, law)
+    assert s[0] == 0.0 and s[-1] == 1.0 and np.all(np.diff(s) >= 0)
+    assert ds[0] == ds[-1] == 0.0 and dds[-1] == 0.0
+    inside = (t > 0.1) & (t < 1.9)
+    np.testing.assert_allclose(np.gradient(s, t)[inside], ds[inside], atol=2e-3)
+
+
+def test_path_parameter_rejects_an_unknown_law():
+    with pytest.raises(ValueError, match="time_law must be 'constant' or 'quintic'"):
+        cdpr.path_parameter(1.0, 0.5, "linear")

@@ -17,7 +17,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from .paper import PAPER
-from .trajectory import quintic
+from .trajectory import path_parameter
 
 __all__ = [
     "Robot",
@@ -384,16 +384,7 @@ def straight_move(x0, y0, x1, y1, duration: float, t, time_law: str = "constant"
     x, y, vx, vy : ndarray
         Position (m) and velocity (m/s) at ``t``.
     """
-    if time_law not in ("constant", "quintic"):
-        raise ValueError(f"time_law must be 'constant' or 'quintic', got {time_law!r}")
-    if time_law == "quintic":
-        s, sd, _ = quintic(0.0, 1.0, duration, t)
-    else:
-        if not (math.isfinite(duration) and duration > 0):
-            raise ValueError(f"duration must be a finite number > 0 (s), got {duration!r}")
-        t = np.asarray(t, dtype=float)
-        s = np.clip(t / duration, 0.0, 1.0)
-        sd = np.where((t >= 0) & (t <= duration), 1.0 / duration, 0.0)
+    s, sd, _ = path_parameter(duration, t, time_law)
     dx, dy = x1 - x0, y1 - y0
     return x0 + dx * s, y0 + dy * s, dx * sd, dy * sd
 

@@ -51,7 +51,7 @@ from scipy.optimize import brentq
 from .kinematics import Robot, cable_geometry, inverse_jacobian, min_dimension_factor
 from .paper import PAPER, Comparison, compare
 from .statics import G, cable_tensions, wrench_tensions
-from .trajectory import quintic
+from .trajectory import TIME_LAWS, path_parameter
 
 __all__ = [
     "WATTS_PER_HP",
@@ -78,8 +78,6 @@ __all__ = [
 WATTS_PER_HP = 745.6998715822702
 #: rad/s in one revolution per minute.
 RAD_S_PER_RPM = 2.0 * math.pi / 60.0
-#: The move's time laws :func:`size_actuators` accepts.
-TIME_LAWS = ("constant", "quintic")
 _N_MOVE = 401  # samples along a move
 
 
@@ -225,13 +223,8 @@ def _edge_extreme(robot: Robot, x_lo, x_hi, y, mass, largest: bool):
 
 def _move_samples(p0, p1, duration: float, time_law: str, n: int = _N_MOVE):
     """Times, positions, velocities and accelerations along a straight move."""
-    if time_law not in TIME_LAWS:
-        raise ValueError(f"time_law must be one of {TIME_LAWS}, got {time_law!r}")
     t = np.linspace(0.0, duration, n)
-    if time_law == "constant":
-        s, ds, dds = t / duration, np.full(n, 1.0 / duration), np.zeros(n)
-    else:
-        s, ds, dds = quintic(0.0, 1.0, duration, t)
+    s, ds, dds = path_parameter(duration, t, time_law)
     dp = (p1 - p0)[:, None]
     return t, p0[:, None] + dp * s, dp * ds, dp * dds
 

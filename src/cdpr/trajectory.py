@@ -6,7 +6,10 @@ import math
 
 import numpy as np
 
-__all__ = ["quintic", "quintic_peaks"]
+__all__ = ["TIME_LAWS", "quintic", "quintic_peaks", "path_parameter"]
+
+#: The time laws of a straight move: constant speed (the paper's "20 cm/s") or fifth order (§3.3.5).
+TIME_LAWS = ("constant", "quintic")
 
 
 def quintic(q0, qf, duration: float, t):
@@ -57,3 +60,32 @@ def quintic_peaks(dq, duration: float):
     _, v, _ = quintic(0.0, dq, duration, 0.5 * duration)
     _, _, a = quintic(0.0, dq, duration, s_acc * duration)
     return float(abs(v)), float(abs(a))
+
+
+def path_parameter(duration: float, t, time_law: str = "quintic"):
+    """Fraction ``s`` of a straight move done at ``t``, with its rates, under a time law.
+
+    Parameters
+    ----------
+    duration : float
+        Move time T (s), > 0.
+    t : array_like
+        Times (s); outside [0, T] the move rests at an end.
+    time_law : {"constant", "quintic"}
+        ``"constant"``: ``s = t/T``; ``"quintic"``: :func:`quintic` from 0 to 1.
+
+    Returns
+    -------
+    s, ds, dds : ndarray
+        ``s`` (1), ``ds/dt`` (1/s) and ``d²s/dt²`` (1/s²).
+    """
+    if time_law not in TIME_LAWS:
+        raise ValueError(f"time_law must be 'constant' or 'quintic', got {time_law!r}")
+    if time_law == "quintic":
+        return quintic(0.0, 1.0, duration, t)
+    if not (math.isfinite(duration) and duration > 0):
+        raise ValueError(f"duration must be a finite number > 0 (s), got {duration!r}")
+    t = np.asarray(t, dtype=float)
+    s = np.clip(t / duration, 0.0, 1.0)
+    ds = np.where((t >= 0) & (t <= duration), 1.0 / duration, 0.0)
+    return s, ds, np.zeros_like(s)
