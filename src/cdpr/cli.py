@@ -1,22 +1,27 @@
-"""Command line: ``python -m cdpr size [--payload 2 --pulley-radius 0.03 ...] [--json]``.
+"""Command line: ``python -m cdpr size [--payload 2 --pulley-radius 0.03 ...] [--reading corrected] [--json]``.
 
-Prints the actuator sizing of :func:`cdpr.size_actuators` (paper §3.1) and its
-check against a motor's torque–speed line (default: the paper's Table 3
-motor). Bad arguments print one line to stderr and exit with code 2.
+Prints the actuator sizing of :func:`cdpr.size_actuators` (paper §3.1) under
+the chosen reading of the paper's program (``--reading``, default
+``paper``; :data:`cdpr.SIZING_READINGS`) and its check against a motor's
+torque–speed line (default: the paper's Table 3 motor) in the move's
+quadrant. Bad arguments print one line to stderr and exit with code 2.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from dataclasses import fields
 
-from .sizing import RAD_S_PER_RPM, TIME_LAWS, MotorSpec, SizingInput, SizingResult, size_actuators
+from .sizing import RAD_S_PER_RPM, SIZING_READINGS, TIME_LAWS, MotorSpec, SizingInput, SizingResult, size_actuators
 
 __all__ = ["main", "build_parser", "format_result"]
 
 _UNITS = {"payload": "kg", "dimension_factor": "1", "min_tension_factor": "1", "move_time": "s"}
+# SizingInput's fields given as numbers (the rest, ``reading``, is a choice).
+_NUMBERS = tuple(f.name for f in fields(SizingInput) if f.name != "reading")
 
 
 class _OneLineParser(argparse.ArgumentParser):
@@ -33,12 +38,16 @@ def build_parser() -> argparse.ArgumentParser:
     size = sub.add_parser("size", help="size the actuators (paper §3.1, Tables 1-3)",
                           description="Size the two motors; defaults are the paper's Table 1.")
     defaults = SizingInput()
-    for f in fields(SizingInput):
-        unit = _UNITS.get(f.name, "m")
-        size.add_argument(f"--{f.name.replace('_', '-')}", type=float, default=getattr(defaults, f.name),
+    for name in _NUMBERS:
+        unit = _UNITS.get(name, "m")
+        size.add_argument(f"--{name.replace('_', '-')}", type=float, default=getattr(defaults, name),
                           metavar=unit.upper() if unit != "1" else "X",
-                          help=f"{f.name.replace('_', ' ')} ({unit}); default %(default)s")
+                          help=f"{name.replace('_', ' ')} ({unit}); default %(default)s")
     motor = MotorSpec.from_paper()
+    size.add_argument("--reading", choices=SIZING_READINGS, default=defaults.reading,
+                      help="reading of the paper's program: 'paper' (desired workspace from y = 0, eq. 8 as "
+                           "printed; reproduces Table 2) or 'corrected' (workspace inside the frame, eq. 8 "
+                           "derived); default %(default)s")
     size.add_argument("--time-law", choices=TIME_LAWS, default="constant", help="the move's time law")
     size.add_argument("--stall-torque", type=float, default=motor.stall_torque,
                       help="motor stall torque (N m); default Table 3's %(default)s")
@@ -60,13 +69,15 @@ def format_result(res: SizingResult, motor: MotorSpec) -> str:
         ("Frame (W x H)", f"{res.robot.frame_width:.6g} x {res.robot.frame_height:.6g}", "m"),
         ("Torque peaks at", f"({res.peak_location[0]:.4g}, {res.peak_location[1]:.4g}), {res.peak_side}", "m"),
         ("Lowest tension / required", f"{res.min_tension:.4g} / {res.min_tension_required:.4g}", "N"),
+        ("Motor quadrant", chk.quadrant, ""),
         ("Motor line load", f"{chk.load:.4g} ({'OK' if chk.ok else 'OVER'})", "1"),
         ("Motor torque margin", f"{100 * chk.torque_margin:+.2f}", "%"),
-        ("Motor speed margin", f"{100 * chk.speed_margin:+.2f}", "%"),
+        ("Motor speed margin", *((f"{100 * chk.speed_margin:+.2f}", "%") if chk.quadrant == "motoring"
+                                 else ("unbounded", "(braking)"))),
     ]
     width = max(len(r[0]) for r in rows)
     vwidth = max(len(r[1]) for r in rows)
-    lines = [f"Actuator sizing ({res.time_law} time law)"]
+    lines = [f"Actuator sizing ('{res.input.reading}' reading, {res.time_law} time law)"]
     lines += [f"  {q.ljust(width)}  {v.rjust(vwidth)}  {u}" for q, v, u in rows]
     return "\n".join(lines)
 
@@ -76,7 +87,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        inp = SizingInput(**{f.name: getattr(args, f.name) for f in fields(SizingInput)})
+        inp = SizingInput(**{name: getattr(args, name) for name in _NUMBERS}, reading=args.reading)
         motor = MotorSpec(args.stall_torque, args.free_speed_rpm * RAD_S_PER_RPM, "command line")
         res = size_actuators(inp, args.time_law)
     except ValueError as err:
@@ -84,8 +95,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     if args.json:
         chk = res.check_motor(motor)
-        out = {**res.as_dict(), "motor_load": chk.load, "motor_ok": chk.ok,
-               "motor_torque_margin": chk.torque_margin, "motor_speed_margin": chk.speed_margin}
+        out = {**res.as_dict(), "motor_quadrant": chk.quadrant, "motor_load": chk.load, "motor_ok": chk.ok,
+               "motor_torque_margin": chk.torque_margin,
+               "motor_speed_margin": chk.speed_margin if math.isfinite(chk.speed_margin) else None}
         print(json.dumps(out, indent=2))
     else:
         print(format_result(res, motor))

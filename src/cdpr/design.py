@@ -20,7 +20,19 @@ the whole desired workspace feasible and needs no more torque than a given
 motor delivers (:func:`optimal_dimension_factor`): ``k* = max(k_f, k_τ)``
 with ``k_f`` the feasibility boundary (smallest tension = ``f·m·g``) and
 ``k_τ`` where the torque meets the limit, each found with
-:func:`scipy.optimize.brentq`.
+:func:`scipy.optimize.brentq`. The paper never runs this optimisation: k*
+is ours, set beside the paper's chosen k = 1.42 for orientation only.
+
+The default torque limit is the motor's torque–speed line *at the required
+speed*, motoring: ``τ_s (1 - ω(k)/ω_0)`` with ω(k) the sizing's peak drum
+speed at that k, i.e. the corner point's load ``τ/τ_s + ω/ω_0 ≤ 1``. The
+stall torque is not usable torque (it is reached only at standstill), and
+the motoring line is the right one even though Table 1's move is a drop
+(braking, where the line allows more): the robot must also lift the payload
+back, the same move reversed. Table 3's other figure, 5 A, is the *stall*
+current, not a continuous rating, so it gives no other limit. Every
+function follows ``inp.reading`` (default the paper's,
+:data:`cdpr.SIZING_READINGS`).
 """
 
 from __future__ import annotations
@@ -33,8 +45,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
-from .paper import PAPER, Comparison, compare
-from .sizing import SizingInput, reading_comparisons, size_actuators
+from .paper import Comparison, compare
+from .sizing import MotorSpec, SizingInput, reading_comparisons, size_actuators
 from .statics import G, cable_tensions
 
 __all__ = [
@@ -185,15 +197,37 @@ def feasibility_boundary(inp: SizingInput | None = None, k_max: float = _K_MAX) 
                  f"min_tension_factor = {inp.min_tension_factor}")
 
 
+def _torque_excess(inp: SizingInput, torque_limit: float | None, motor: MotorSpec | None):
+    """``k ↦ limit(k) - required torque(k)`` (N·m) and a description of the limit.
+
+    ``torque_limit`` given: a fixed limit. Otherwise ``motor``'s (default
+    Table 3's) motoring line at the sizing's peak drum speed at k.
+    """
+    if torque_limit is not None:
+        if not (math.isfinite(torque_limit) and torque_limit > 0):
+            raise ValueError(f"torque_limit must be a finite number > 0 (N·m), got {torque_limit!r}")
+        return (lambda k: torque_limit - required_torque(inp, k)), f"torque <= {torque_limit} N·m"
+    motor = motor or MotorSpec.from_paper()
+
+    def excess(k: float) -> float:
+        res = size_actuators(_at(inp, k))
+        return float(motor.torque_at(res.speed)) - res.torque
+
+    return excess, f"torque under {motor.name or 'the motor'}'s line at the required speed"
+
+
 def torque_boundary(inp: SizingInput | None = None, torque_limit: float | None = None,
-                    k_max: float = _K_MAX) -> float:
-    """Smallest k whose required torque is at most ``torque_limit`` (N·m; default Table 3's stall torque)."""
+                    k_max: float = _K_MAX, motor: MotorSpec | None = None) -> float:
+    """Smallest k whose required torque is within the limit.
+
+    The limit is ``torque_limit`` (N·m) when given, else ``motor``'s (default
+    Table 3's) motoring torque–speed line at the required speed at that k
+    (module docstring).
+    """
     inp = inp or SizingInput()
-    limit = PAPER.value("motor.stall_torque") if torque_limit is None else torque_limit
-    if not (math.isfinite(limit) and limit > 0):
-        raise ValueError(f"torque_limit must be a finite number > 0 (N·m), got {torque_limit!r}")
+    excess, what = _torque_excess(inp, torque_limit, motor)
     lo = inp.min_dimension_factor * (1 + 1e-6)
-    return _root(lambda k: limit - required_torque(inp, k), lo, k_max, f"torque <= {limit} N·m")
+    return _root(excess, lo, k_max, what)
 
 
 @dataclass(frozen=True)
@@ -211,7 +245,8 @@ class DesignOptimum:
     torque_boundary : float
         Smallest k needing at most ``torque_limit``.
     torque_limit : float
-        N·m.
+        The torque allowed at k* (N·m): the fixed limit, or the motor's line at
+        the required speed there.
     binding : str
         ``"torque"`` or ``"min_tension"``: the constraint that sets k*.
     payload : float
@@ -228,7 +263,7 @@ class DesignOptimum:
 
 
 def optimal_dimension_factor(inp: SizingInput | None = None, torque_limit: float | None = None,
-                             k_max: float = _K_MAX) -> DesignOptimum:
+                             k_max: float = _K_MAX, motor: MotorSpec | None = None) -> DesignOptimum:
     """The smallest dimension factor with the desired workspace feasible and the torque within the limit.
 
     Parameters
@@ -236,9 +271,12 @@ def optimal_dimension_factor(inp: SizingInput | None = None, torque_limit: float
     inp : SizingInput, optional
         Table 1 by default (its payload and minimum-tension factor are used).
     torque_limit : float, optional
-        Torque the motor gives (N·m); default Table 3's stall torque, 1.42 N·m.
+        A fixed torque limit (N·m). Default: ``motor``'s motoring line at the
+        required speed at each k (module docstring), not the stall torque.
     k_max : float
         Largest k searched.
+    motor : MotorSpec, optional
+        Default Table 3's motor (:meth:`cdpr.MotorSpec.from_paper`).
 
     Raises
     ------
@@ -246,12 +284,14 @@ def optimal_dimension_factor(inp: SizingInput | None = None, torque_limit: float
         If no k up to ``k_max`` meets both constraints.
     """
     inp = inp or SizingInput()
-    limit = PAPER.value("motor.stall_torque") if torque_limit is None else float(torque_limit)
     k_f = feasibility_boundary(inp, k_max)
-    k_t = torque_boundary(inp, limit, k_max)
+    k_t = torque_boundary(inp, torque_limit, k_max, motor)
     k = max(k_f, k_t)
-    return DesignOptimum(k, required_torque(inp, k), k_f, k_t, limit,
-                         "torque" if k_t >= k_f else "min_tension", float(inp.payload))
+    res = size_actuators(_at(inp, k))
+    limit = float(torque_limit) if torque_limit is not None else float(
+        (motor or MotorSpec.from_paper()).torque_at(res.speed))
+    return DesignOptimum(k, res.torque, k_f, k_t, limit, "torque" if k_t >= k_f else "min_tension",
+                         float(inp.payload))
 
 
 def torque_minimising_dimension_factor(inp: SizingInput | None = None, k_max: float = 3.0) -> float:
@@ -268,24 +308,31 @@ def torque_minimising_dimension_factor(inp: SizingInput | None = None, k_max: fl
 
 
 def paper_comparisons() -> list[Comparison]:
-    """The paper's chosen k = 1.42 beside the most compact k for its 1 kg and Table 3's motor."""
+    """The paper's chosen k = 1.42 beside our most compact k* for its 1 kg and Table 3's motor.
+
+    Not a reproduction: the paper never runs this optimisation; the row sets
+    our k* (default reading, motor line at the required speed) beside the
+    paper's choice.
+    """
     opt = optimal_dimension_factor()
     return [compare("sizing_input.dimension_factor", opt.dimension_factor,
-                    "Dimension factor: paper's choice vs smallest feasible within the motor's stall torque",
+                    f"Dimension factor: the paper's choice beside our optimisation k* (not in the paper; "
+                    f"'{SizingInput().reading}' reading, Table 3's motor line at the required speed)",
                     chapter="5")]
 
 
 def table2_reading_comparisons(inp: SizingInput | None = None) -> list[Comparison]:
     """Chapter 3.1's other readings of the paper's sizing program, beside Table 2.
 
-    For each reading of :func:`cdpr.table2_readings` except ours, the Table 2
-    outputs (torque, speed, power) it changes (:func:`cdpr.reading_comparisons`);
-    an output equal to ours is left out, being chapter 3.1's main comparison
-    over again.
+    For each reading of :func:`cdpr.table2_readings` except the default
+    (``"paper"``), the Table 2 outputs (torque, speed, power) it changes
+    (:func:`cdpr.reading_comparisons`); an output equal to the default
+    reading's is left out, being chapter 3.1's main comparison over again.
     """
     rows = reading_comparisons(inp)
+    main = SizingInput().reading
     return [c for (name, output), c in rows.items()
-            if name != "ours" and not math.isclose(c.ours, rows["ours", output].ours, rel_tol=1e-12)]
+            if name != main and not math.isclose(c.ours, rows[main, output].ours, rel_tol=1e-12)]
 
 
 # Modules never scanned for comparisons: figures, widgets, the command line.

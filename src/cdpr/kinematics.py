@@ -27,11 +27,20 @@ __all__ = [
     "forward_kinematics",
     "joint_angles",
     "inverse_jacobian",
+    "printed_inverse_jacobian",
     "joint_speeds",
+    "PLACEMENTS",
     "straight_move",
     "table1_robot",
     "table1_move",
 ]
+
+
+#: Where a desired workspace of effector centres sits vertically in its frame
+#: (:meth:`Robot.desired_workspace`): ``"inside"``, lowest centres at y = h/2
+#: (the effector's bottom edge on the floor y = 0); ``"floor-line"``, lowest
+#: centres at y = 0 (Table 1's Y read in the paper's Fig. 1 coordinates).
+PLACEMENTS = ("inside", "floor-line")
 
 
 def _is_real(value) -> bool:
@@ -161,19 +170,34 @@ class Robot:
         w2, h2 = 0.5 * self.effector_width, 0.5 * self.effector_height
         return w2, self.frame_width - w2, h2, self.frame_height - h2
 
-    def desired_workspace(self, length: float, height: float) -> tuple[float, float, float, float]:
+    def desired_workspace(self, length: float, height: float,
+                          placement: str = "inside") -> tuple[float, float, float, float]:
         """Bounds ``(x_min, x_max, y_min, y_max)`` (m) of a desired workspace
-        of effector centres ``length × height`` placed as in
-        :meth:`from_workspace`: centred horizontally, bottom at y = h/2."""
+        of effector centres ``length × height``, centred horizontally.
+
+        Parameters
+        ----------
+        length, height : float
+            Desired workspace (m).
+        placement : {"inside", "floor-line"}
+            Its bottom: y = h/2 (``"inside"``, as in :meth:`from_workspace`:
+            the effector's bottom edge on the floor) or y = 0
+            (``"floor-line"``: Table 1's Y read as the paper's Fig. 1
+            ordinate, whose origin is the frame's bottom-left corner; y = 0 is
+            an origin, not a wall, so the lowest effectors reach h/2 below it).
+            See :data:`PLACEMENTS`.
+        """
+        if placement not in PLACEMENTS:
+            raise ValueError(f"placement must be one of {PLACEMENTS}, got {placement!r}")
         x0 = 0.5 * (self.frame_width - length)
-        y0 = 0.5 * self.effector_height
+        y0 = 0.5 * self.effector_height if placement == "inside" else 0.0
         return x0, x0 + length, y0, y0 + height
 
-    def desired_to_frame(self, x, y, length: float, height: float):
+    def desired_to_frame(self, x, y, length: float, height: float, placement: str = "inside"):
         """Robot-frame coordinates (m) of a point (x, y) given in the frame
         of a desired workspace ``length × height`` placed as in
-        :meth:`from_workspace` (origin at that workspace's bottom-left)."""
-        x_min, _, y_min, _ = self.desired_workspace(length, height)
+        :meth:`desired_workspace` (origin at that workspace's bottom-left)."""
+        x_min, _, y_min, _ = self.desired_workspace(length, height, placement)
         return np.asarray(x, dtype=float) + x_min, np.asarray(y, dtype=float) + y_min
 
     @property
@@ -218,13 +242,16 @@ def cable_geometry(robot: Robot, x, y):
         Vertical leg of all cables, H - (y + h/2) (m) (eq. 1, L1y = L3y).
 
     The three broadcast like ``x`` and ``y`` would but are not broadcast
-    against each other: ``a`` and ``b`` have x's shape, ``d`` y's.
+    against each other: ``a`` and ``b`` have x's shape, ``d`` y's. ``b`` and
+    ``d`` subtract the corner's coordinate in one step so that they are
+    exactly 0 on the edges of :attr:`Robot.centre_bounds` (``W - x - w/2``
+    would leave a rounding residue there).
     """
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
     a = x - 0.5 * robot.effector_width
-    b = robot.frame_width - x - 0.5 * robot.effector_width
-    d = robot.frame_height - y - 0.5 * robot.effector_height
+    b = robot.frame_width - (x + 0.5 * robot.effector_width)
+    d = robot.frame_height - (y + 0.5 * robot.effector_height)
     return a, b, d
 
 
@@ -303,6 +330,15 @@ def joint_angles(robot: Robot, x, y, x0, y0):
     ``q_i = ΔL_i / r`` with ``ΔL_i = L_i(x, y) - L_i(x0, y0)``: a positive
     angle pays cable out.
 
+    The sign is the opposite of the paper's: eq. 2 defines
+    ``ΔL = l_actual - l_desired``, the length still to be wound in to reach
+    the target, while here ``ΔL`` is the length paid out to reach it. We
+    keep it flipped because every rate of the package follows from it with
+    one convention: ``q̇ = J⁻¹ [ẋ, ẏ]`` (eq. 7) is the time derivative of this
+    ``q`` (the paper's sign would make eq. 7 carry a minus), and positive
+    drum speeds pay cable out throughout (:func:`joint_speeds`,
+    :class:`cdpr.MoveProfile`). The paper's angle is ``-q``.
+
     Returns
     -------
     q1, q2 : ndarray
@@ -338,6 +374,34 @@ def inverse_jacobian(robot: Robot, x, y):
         jinv[..., 0, 1] = -d / (l1 * r)
         jinv[..., 1, 0] = -b / (l3 * r)
         jinv[..., 1, 1] = -d / (l3 * r)
+    return jinv
+
+
+def printed_inverse_jacobian(robot: Robot, x, y):
+    """The paper's eq. 8 *as printed*, in rad/m (the ``"paper"`` sizing reading).
+
+    ``1/r [[(x - w)/L1, (y + h - H)/L1], [(x + w - W)/L2, (y + h - H)/L2]]``
+    with L1 = L2 the left cable's length (eq. 1). It differs from the
+    derived :func:`inverse_jacobian` by reading w and h where the corner's
+    offsets w/2 and h/2 belong, and L2 where L3 belongs; on the centreline
+    x = W/2 of a vertical move only the h → h/2 difference is left. The
+    sympy form is :func:`cdpr.symbolic.paper_eq8`.
+
+    Returns
+    -------
+    ndarray, shape (..., 2, 2)
+        In rad/m; NaN where the left cable has zero length.
+    """
+    x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+    a, _, d = np.broadcast_arrays(*cable_geometry(robot, x, y))
+    l1 = np.hypot(a, d) * robot.pulley_radius
+    dy = y + robot.effector_height - robot.frame_height
+    jinv = np.empty(x.shape + (2, 2))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        jinv[..., 0, 0] = (x - robot.effector_width) / l1
+        jinv[..., 0, 1] = dy / l1
+        jinv[..., 1, 0] = (x + robot.effector_width - robot.frame_width) / l1
+        jinv[..., 1, 1] = dy / l1
     return jinv
 
 

@@ -4,20 +4,34 @@ The paper's program takes Table 1 (a desired workspace, an effector, a
 payload, a dimension factor, a minimum-tension safety factor, a pulley
 radius and a move) and reports Table 2 (minimum torque, maximum speed,
 power). The program's code is unpublished and its equations carry typos, so
-no reading is known that gives Table 2 exactly. This module's reading, used
-by :func:`size_actuators`:
+how it gets Table 2 has to be reconstructed. :func:`size_actuators` offers
+two named readings (:data:`SIZING_READINGS`, the field
+:attr:`SizingInput.reading`), which differ in steps 1 and 5 only:
+
+- ``"paper"`` (the default): the desired workspace on the frame's floor
+  line, its lowest effector centres at y = 0, and eq. 8 *as printed*
+  (:func:`cdpr.printed_inverse_jacobian`). It gives all three Table 2
+  outputs within about 1 %, which no other reading does, so it is taken as
+  the likely reconstruction of the authors' program.
+- ``"corrected"``: the desired workspace inside the frame, its lowest
+  centres at y = h/2 (the effector's bottom edge on the floor), and eq. 8 as
+  derived (:func:`cdpr.inverse_jacobian`). Geometrically stricter, it needs
+  about 21 % more torque than Table 2.
+
+The steps:
 
 1. **Frame.** ``W = k·length`` and ``H = k·height`` with ``k`` the dimension
-   factor (:meth:`cdpr.Robot.from_workspace`), the desired workspace of
-   effector centres centred horizontally and as low as the frame allows: its
-   bottom at y = h/2, where the effector's bottom edge touches the frame's
-   floor (:meth:`cdpr.Robot.desired_workspace`). The effector never leaves
-   the frame, the same domain as :func:`cdpr.feasible_workspace`'s grid.
+   factor (:meth:`cdpr.Robot.from_workspace`), the same under both readings.
+   The desired workspace of effector centres is centred horizontally and its
+   bottom is at y = 0 (``"paper"``: Table 1's coordinates read in the
+   paper's Fig. 1, whose origin is the frame's bottom-left corner) or at
+   y = h/2 (``"corrected"``) (:meth:`cdpr.Robot.desired_workspace`).
 2. **Move coordinates.** Table 1's X and Y are measured in the *desired
    workspace* (origin at its bottom-left corner): X = 0.45 m is the centre of
    the 0.9 m workspace, so the move is a vertical drop along the robot's axis
-   of symmetry. They are shifted into the frame's coordinates (the paper's
-   Fig. 1) before any model is used.
+   of symmetry. They are shifted into the frame's coordinates before any
+   model is used. Under the ``"paper"`` reading the move's lowest point,
+   y = 0.1 m, keeps the effector's bottom edge 0.08 m above y = 0.
 3. **Minimum tension.** The safety factor ``f`` sets the smallest tension
    allowed per side, ``f·m·g``; it is a *constraint* the whole desired
    workspace must satisfy (the paper's Fig. 5), not a tension added to the
@@ -29,26 +43,31 @@ by :func:`size_actuators`:
    the torque is computed over the workspace and is static only). The peak
    lies on the workspace's top edge (tensions fall as the cables steepen); it
    is found in closed form.
-5. **Speed.** The largest drum speed ``|q̇_i| = |J⁻¹ [ẋ, ẏ]|`` (eq. 7–8) along
-   the straight move, sampled densely, for the chosen time law: constant
-   speed (the paper's "20 cm/s": Table 1's 0.2 m in 1 s) or the fifth-order
-   law of the paper's §3.3.5.
+5. **Speed.** The largest drum speed ``|q̇_i| = |J⁻¹ [ẋ, ẏ]|`` (eq. 7–8, J⁻¹
+   printed or derived as the reading says) along the straight move, sampled
+   densely, for the chosen time law: constant speed (the paper's "20 cm/s":
+   Table 1's 0.2 m in 1 s) or the fifth-order law of the paper's §3.3.5.
 6. **Power.** Torque times speed: Table 2's own numbers obey it
    (1.3741 N·m × 16.7119 rpm = 2.405 W = 0.003224 HP).
 
 The mass moved is the payload (Table 1 gives no separate effector mass).
 g = 9.81 m/s².
+
+Sign conventions: drum speeds are positive when the drum pays cable out
+(as :func:`cdpr.joint_speeds`); drum torques of :class:`MoveProfile` are
+positive when they pull cable in (what holds the payload up).
+:func:`check_motor` takes torque and speed in one common sense of rotation.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, fields
 
 import numpy as np
 from scipy.optimize import brentq
 
-from .kinematics import Robot, cable_geometry, inverse_jacobian, min_dimension_factor
+from .kinematics import Robot, cable_geometry, inverse_jacobian, min_dimension_factor, printed_inverse_jacobian
 from .paper import PAPER, Comparison, compare
 from .statics import G, cable_tensions, wrench_tensions
 from .trajectory import TIME_LAWS, path_parameter
@@ -57,6 +76,8 @@ __all__ = [
     "WATTS_PER_HP",
     "RAD_S_PER_RPM",
     "TIME_LAWS",
+    "SIZING_READINGS",
+    "QUADRANTS",
     "SizingInput",
     "SizingResult",
     "size_actuators",
@@ -79,6 +100,10 @@ WATTS_PER_HP = 745.6998715822702
 #: rad/s in one revolution per minute.
 RAD_S_PER_RPM = 2.0 * math.pi / 60.0
 _N_MOVE = 401  # samples along a move
+#: The named readings of the paper's sizing program (:attr:`SizingInput.reading`), the paper's first.
+SIZING_READINGS = ("paper", "corrected")
+# Per reading: placement of the desired workspace (cdpr.PLACEMENTS) and the J⁻¹ of eq. 8.
+_READING_MODEL = {"paper": ("floor-line", printed_inverse_jacobian), "corrected": ("inside", inverse_jacobian)}
 
 
 def _table1(name: str) -> float:
@@ -120,6 +145,11 @@ class SizingInput:
         The same, vertical (m), in ``[0, workspace_height]``.
     move_time : float
         Duration of the move (s), > 0.
+    reading : {"paper", "corrected"}
+        How the paper's program is read (module docstring): ``"paper"``
+        (default) puts the desired workspace's lowest centres at y = 0 and
+        uses eq. 8 as printed; ``"corrected"`` puts them at y = h/2 and uses
+        the derived eq. 8. The frame is the same under both.
 
     Raises
     ------
@@ -140,8 +170,11 @@ class SizingInput:
     y_initial: float = _table1("y_initial")
     y_final: float = _table1("y_final")
     move_time: float = _table1("move_time")
+    reading: str = "paper"
 
     def __post_init__(self):
+        if self.reading not in SIZING_READINGS:
+            raise ValueError(f"reading must be one of {SIZING_READINGS}, got {self.reading!r}")
         for name in ("workspace_length", "workspace_height", "effector_width", "effector_height",
                      "pulley_radius"):
             _finite(name, getattr(self, name), 0.0, unit="m")
@@ -160,7 +193,9 @@ class SizingInput:
         """Smallest k (exclusive) that keeps the effector's corners strictly
         between and below the pulleys over the whole desired workspace:
         ``k > 1 + w/length`` and ``k > 1 + h/height``
-        (:func:`cdpr.kinematics.min_dimension_factor`)."""
+        (:func:`cdpr.kinematics.min_dimension_factor`). The frame is the same
+        under both readings, so is this bound (for the ``"paper"`` placement
+        it is a little stricter than the geometry needs)."""
         return min_dimension_factor(self.workspace_length, self.workspace_height, self.effector_width,
                                     self.effector_height)
 
@@ -177,15 +212,24 @@ class SizingInput:
         return Robot.from_workspace(self.workspace_length, self.workspace_height, self.effector_width,
                                     self.effector_height, self.dimension_factor, self.pulley_radius)
 
+    @property
+    def placement(self) -> str:
+        """Where the desired workspace sits under :attr:`reading` (:data:`cdpr.PLACEMENTS`)."""
+        return _READING_MODEL[self.reading][0]
+
+    def speed_jacobian(self, robot: Robot, x, y) -> np.ndarray:
+        """The reading's J⁻¹ of eq. 8 at (x, y) (rad/m): printed (``"paper"``) or derived."""
+        return _READING_MODEL[self.reading][1](robot, x, y)
+
     def bounds(self, robot: Robot | None = None) -> tuple[float, float, float, float]:
-        """Desired workspace ``(x_min, x_max, y_min, y_max)`` in frame coordinates (m)."""
+        """Desired workspace ``(x_min, x_max, y_min, y_max)`` in frame coordinates (m), placed as the reading says."""
         robot = robot or self.robot()
-        return robot.desired_workspace(self.workspace_length, self.workspace_height)
+        return robot.desired_workspace(self.workspace_length, self.workspace_height, self.placement)
 
     def move(self, robot: Robot | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Move's start and end points ``(p0, p1)`` in frame coordinates (m), shape (2,) each."""
         robot = robot or self.robot()
-        size = self.workspace_length, self.workspace_height
+        size = self.workspace_length, self.workspace_height, self.placement
         return (np.array(robot.desired_to_frame(self.x_initial, self.y_initial, *size)),
                 np.array(robot.desired_to_frame(self.x_final, self.y_final, *size)))
 
@@ -205,7 +249,7 @@ def _edge_tensions(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float
         Left and right tensions there (N).
     """
     s = robot.span
-    d = robot.frame_height - y - 0.5 * robot.effector_height
+    d = robot.frame_height - (y + 0.5 * robot.effector_height)
     disc = s * s - 8.0 * d * d
     roots = [] if disc < 0 else [(s + sgn * math.sqrt(disc)) / 4.0 for sgn in (1.0, -1.0)]
     half_w = 0.5 * robot.effector_width
@@ -277,6 +321,9 @@ class SizingResult:
         ``"left"`` or ``"right"``: the motor that carries it.
     speed_location : tuple of float
         Effector centre where the drum speed peaks (m).
+    pays_out : bool
+        Whether the drum pays cable out at the speed peak (the move lowers
+        that side, as Table 1's drop does): its motor then brakes the load.
     min_tension : float
         Smallest per-side static tension in the desired workspace (N).
     min_tension_location : tuple of float
@@ -294,6 +341,7 @@ class SizingResult:
     peak_location: tuple[float, float]
     peak_side: str
     speed_location: tuple[float, float]
+    pays_out: bool
     min_tension: float
     min_tension_location: tuple[float, float]
     min_tension_required: float
@@ -318,9 +366,22 @@ class SizingResult:
         """``min_tension - min_tension_required`` (N), ≥ 0 for any result."""
         return self.min_tension - self.min_tension_required
 
-    def check_motor(self, motor: MotorSpec) -> MotorCheck:
-        """:func:`check_motor` at the conservative corner point (torque, speed)."""
-        return check_motor(motor, self.torque, self.speed)
+    def check_motor(self, motor: MotorSpec, quadrant: str | None = None) -> MotorCheck:
+        """:func:`check_motor` at the conservative corner point (peak torque, peak speed).
+
+        Parameters
+        ----------
+        motor : MotorSpec
+        quadrant : {"motoring", "braking"}, optional
+            The quadrant to check the corner point in. By default the move's:
+            ``"braking"`` when the drum pays cable out at the speed peak (the
+            holding torque pulls in while the drum turns out), else
+            ``"motoring"``. ``"motoring"`` also covers the reverse move.
+        """
+        quadrant = quadrant or ("braking" if self.pays_out else "motoring")
+        if quadrant not in QUADRANTS:
+            raise ValueError(f"quadrant must be one of {QUADRANTS}, got {quadrant!r}")
+        return check_motor(motor, self.torque, -self.speed if quadrant == "braking" else self.speed)
 
     def as_dict(self) -> dict:
         """Plain-number summary (SI plus rpm and HP), e.g. for JSON."""
@@ -330,6 +391,7 @@ class SizingResult:
             "frame_width_m": self.robot.frame_width, "frame_height_m": self.robot.frame_height,
             "peak_tension_N": self.peak_tension, "peak_location_m": list(self.peak_location),
             "peak_side": self.peak_side, "speed_location_m": list(self.speed_location),
+            "pays_out": self.pays_out, "reading": self.input.reading,
             "min_tension_N": self.min_tension, "min_tension_required_N": self.min_tension_required,
             "min_tension_location_m": list(self.min_tension_location),
         }
@@ -338,7 +400,9 @@ class SizingResult:
 def size_actuators(inp: SizingInput | None = None, time_law: str = "constant", g: float = G) -> SizingResult:
     """Size the two motors for a desired workspace and a move (paper §3.1).
 
-    The reading of the paper's program is the module's docstring's (steps 1–6).
+    The reading of the paper's program is ``inp.reading`` (module docstring,
+    steps 1–6): ``"paper"`` by default, ``"corrected"`` one argument away,
+    ``size_actuators(SizingInput(reading="corrected"))``.
 
     Parameters
     ----------
@@ -364,6 +428,13 @@ def size_actuators(inp: SizingInput | None = None, time_law: str = "constant", g
     return _size_on(inp, inp.robot(), time_law, g)
 
 
+def _move_speeds(robot: Robot, p0, p1, duration: float, time_law: str, jacobian):
+    """Positions (2, n) (m) and drum speeds (n, 2) (rad/s, + pays out) along a straight move,
+    through ``jacobian`` (:func:`cdpr.inverse_jacobian` or :func:`cdpr.printed_inverse_jacobian`)."""
+    _, pos, vel, _ = _move_samples(np.asarray(p0, float), np.asarray(p1, float), duration, time_law)
+    return pos, np.einsum("nij,jn->ni", jacobian(robot, pos[0], pos[1]), vel)
+
+
 def _size_on(inp: SizingInput, robot: Robot, time_law: str, g: float) -> SizingResult:
     """:func:`size_actuators` for ``inp`` in a given frame ``robot``."""
     x_lo, x_hi, y_lo, y_hi = inp.bounds(robot)
@@ -377,14 +448,12 @@ def _size_on(inp: SizingInput, robot: Robot, time_law: str, g: float) -> SizingR
             f"({100 * (1 - t_low / required):.3g} %) below the required {required:.4g} N; lower "
             f"min_tension_factor below {t_low / (inp.payload * g):.4g} or change dimension_factor"
         )
-    p0, p1 = inp.move(robot)
-    _, pos, vel, _ = _move_samples(p0, p1, inp.move_time, time_law)
-    qd = np.abs(np.einsum("nij,jn->ni", inverse_jacobian(robot, pos[0], pos[1]), vel))
-    k = int(np.argmax(qd.max(axis=1)))
+    pos, qd = _move_speeds(robot, *inp.move(robot), inp.move_time, time_law, _READING_MODEL[inp.reading][1])
+    k, i = np.unravel_index(int(np.argmax(np.abs(qd))), qd.shape)
     return SizingResult(
         input=inp, robot=robot, time_law=time_law, torque=t_peak * robot.pulley_radius,
-        speed=float(qd[k].max()), peak_tension=t_peak, peak_location=loc_peak, peak_side=side,
-        speed_location=(float(pos[0, k]), float(pos[1, k])), min_tension=t_low,
+        speed=float(abs(qd[k, i])), peak_tension=t_peak, peak_location=loc_peak, peak_side=side,
+        speed_location=(float(pos[0, k]), float(pos[1, k])), pays_out=bool(qd[k, i] > 0), min_tension=t_low,
         min_tension_location=loc_low, min_tension_required=required,
     )
 
@@ -561,6 +630,21 @@ class MotorSpec:
         Speed at zero torque (rad/s), > 0.
     name : str
         A label.
+
+    Notes
+    -----
+    The line is the steady state of a DC motor at its full voltage V:
+    ``V = R i + k ω`` and ``τ = k i`` give ``τ = (k V - k² ω)/R
+    = τ_s (1 - ω/ω_0)`` with ``τ_s = k V/R`` and ``ω_0 = V/k``, ω counted in
+    the sense of τ. In the *motoring* quadrant (τ·ω > 0) it bounds the torque
+    from above, falling to 0 at the free speed. In the *braking* quadrant
+    (τ·ω < 0: the load turns the shaft against the motor's torque, e.g. a
+    drum paying cable out under a hanging payload) the back-EMF adds to the
+    supply instead of opposing it, the current exceeds the stall current and
+    the same line, extended to ω < 0, gives ``τ_s (1 + |ω|/ω_0)``: more than
+    the stall torque. :meth:`available_torque` uses this extension; it
+    ignores the driver's current limit and the gearbox's efficiency, which
+    differ between driving and being back-driven.
     """
 
     stall_torque: float
@@ -580,17 +664,33 @@ class MotorSpec:
                    "(Table 3)")
 
     def torque_at(self, speed):
-        """Torque available at ``speed`` (rad/s): ``τ_s (1 - ω/ω_0)`` (N·m)."""
+        """Torque available at ``speed`` (rad/s) when motoring: ``τ_s (1 - ω/ω_0)`` (N·m)."""
         return self.stall_torque * (1.0 - np.asarray(speed, dtype=float) / self.free_speed)
 
     def speed_at(self, torque):
-        """Speed reached under ``torque`` (N·m): ``ω_0 (1 - τ/τ_s)`` (rad/s)."""
+        """Speed reached under ``torque`` (N·m) when motoring: ``ω_0 (1 - τ/τ_s)`` (rad/s)."""
         return self.free_speed * (1.0 - np.asarray(torque, dtype=float) / self.stall_torque)
+
+    def available_torque(self, speed, quadrant: str = "motoring"):
+        """Largest |torque| (N·m) at |speed| ``speed`` (rad/s) in ``quadrant``.
+
+        ``τ_s (1 - |ω|/ω_0)`` motoring (0 beyond the free speed),
+        ``τ_s (1 + |ω|/ω_0)`` braking (the line extended, see Notes).
+        """
+        if quadrant not in QUADRANTS:
+            raise ValueError(f"quadrant must be one of {QUADRANTS}, got {quadrant!r}")
+        sign = 1.0 if quadrant == "braking" else -1.0
+        return np.maximum(self.stall_torque * (1.0 + sign * np.abs(np.asarray(speed, float)) / self.free_speed),
+                          0.0)
 
     @property
     def max_power(self) -> float:
         """Peak mechanical power, at half the stall torque and half the free speed (W)."""
         return 0.25 * self.stall_torque * self.free_speed
+
+
+#: The quadrants of the torque–speed plane :func:`check_motor` tells apart.
+QUADRANTS = ("motoring", "braking")
 
 
 @dataclass(frozen=True)
@@ -601,18 +701,26 @@ class MotorCheck:
     ----------
     motor : MotorSpec
     torque, speed : float
-        The (worst) operating point checked (N·m, rad/s).
+        The (worst) operating point checked, signed as given (N·m, rad/s).
+    quadrant : str
+        ``"motoring"`` (τ·ω ≥ 0: the motor delivers power) or ``"braking"``
+        (τ·ω < 0: the load drives the motor, which absorbs power).
     load : float
-        ``τ/τ_s + ω/ω_0``: ≤ 1 on or under the line.
+        ``|τ|/τ_s + |ω|/ω_0`` motoring, ``|τ|/τ_s - |ω|/ω_0`` braking: ≤ 1 on
+        or under the line (extended into the braking quadrant).
     torque_available : float
-        Torque the motor gives at ``speed`` (N·m).
+        Largest |torque| at |speed| in the quadrant (N·m),
+        :meth:`MotorSpec.available_torque`.
     speed_available : float
-        Speed the motor reaches under ``torque`` (rad/s).
+        Motoring: the speed reached under |torque|, ``ω_0 (1 - |τ|/τ_s)``
+        (rad/s). Braking: ``inf``, the extended line sets no upper speed
+        (the torque it allows grows with speed).
     """
 
     motor: MotorSpec
     torque: float
     speed: float
+    quadrant: str
     load: float
     torque_available: float
     speed_available: float
@@ -624,33 +732,48 @@ class MotorCheck:
 
     @property
     def torque_margin(self) -> float:
-        """``torque_available / torque - 1``: the fraction of torque to spare (< 0: short)."""
-        return self.torque_available / self.torque - 1.0 if self.torque > 0 else math.inf
+        """``torque_available / |torque| - 1``: the fraction of torque to spare (< 0: short)."""
+        return self.torque_available / abs(self.torque) - 1.0 if self.torque != 0 else math.inf
 
     @property
     def speed_margin(self) -> float:
-        """``speed_available / speed - 1``: the fraction of speed to spare (< 0: short)."""
-        return self.speed_available / self.speed - 1.0 if self.speed > 0 else math.inf
+        """``speed_available / |speed| - 1``: the fraction of speed to spare (< 0: short; ``inf`` braking)."""
+        return self.speed_available / abs(self.speed) - 1.0 if self.speed != 0 else math.inf
 
 
 def check_motor(motor: MotorSpec, torque, speed) -> MotorCheck:
-    """Check operating points against ``motor``'s linear torque–speed line.
+    """Check operating points against ``motor``'s linear torque–speed line, quadrant by quadrant.
 
     Parameters
     ----------
     motor : MotorSpec
     torque, speed : array_like
-        Required |torque| (N·m) and |speed| (rad/s), broadcast; e.g. the
-        corner point of :class:`SizingResult` or every sample of a
-        :class:`MoveProfile`. The point with the largest load is reported.
+        Required torque (N·m) and speed (rad/s), *signed in one common sense
+        of rotation* (either, as long as both use it), broadcast. τ·ω > 0 is
+        motoring, τ·ω < 0 braking; τ·ω = 0 is checked as motoring (the
+        stricter line). E.g. for a drum whose torque pulls cable in and whose
+        speed is counted paying out (:class:`MoveProfile`), pass
+        ``(torque, -speed)``: lowering the payload is then braking. The point
+        with the largest load is reported.
+
+    Returns
+    -------
+    MotorCheck
+        ``load = |τ|/τ_s + s·|ω|/ω_0`` with s = +1 motoring, -1 braking:
+        ``load ≤ 1`` ⇔ ``|τ| ≤ τ_s (1 - s·|ω|/ω_0)``, the line (extended
+        into the braking quadrant, :class:`MotorSpec`'s Notes).
     """
-    tau, om = np.broadcast_arrays(np.abs(np.asarray(torque, float)), np.abs(np.asarray(speed, float)))
+    tau, om = np.broadcast_arrays(np.asarray(torque, float), np.asarray(speed, float))
     if not (np.all(np.isfinite(tau)) and np.all(np.isfinite(om))):
         raise ValueError("torque and speed must be finite (N m, rad/s)")
-    load = tau / motor.stall_torque + om / motor.free_speed
+    braking = tau * om < 0
+    load = np.abs(tau) / motor.stall_torque + np.where(braking, -1.0, 1.0) * np.abs(om) / motor.free_speed
     k = np.unravel_index(np.argmax(load), load.shape)
     t_k, w_k = float(tau[k]), float(om[k])
-    return MotorCheck(motor, t_k, w_k, float(load[k]), float(motor.torque_at(w_k)), float(motor.speed_at(t_k)))
+    quadrant = QUADRANTS[int(braking[k])]
+    w_avail = math.inf if quadrant == "braking" else float(motor.speed_at(abs(t_k)))
+    return MotorCheck(motor, t_k, w_k, quadrant, float(load[k]), float(motor.available_torque(w_k, quadrant)),
+                      w_avail)
 
 
 @dataclass(frozen=True)
@@ -684,39 +807,52 @@ class Reading:
 
 
 def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
-    """Candidate readings of the paper's program, ours first, each computed in full.
+    """Candidate readings of the paper's program, the paper's first, each computed in full.
 
-    ``ours``: this module's reading (:func:`size_actuators`, constant law).
-    ``frame-xy``: Table 1's X, Y read in the frame's coordinates (the move at
-    x = 0.45 m of a 1.278 m frame). ``tension-plus-min``: the minimum tension
-    ``f·m·g`` added to the peak tension. ``floor-line``: the desired
-    workspace's centres from y = 0 instead of h/2, the effector's lower half
-    below the frame's floor (computed as ours in a frame h/2 taller, which
-    has the same cable geometry). ``start-point``: torque from the
-    tension at the move's start only. ``quintic``: speed from the fifth-order
-    law.
+    ``inp``'s own :attr:`~SizingInput.reading` is ignored: every reading is
+    computed from its other fields.
+
+    ``paper``: the default reading (:func:`size_actuators`, constant law):
+    desired workspace on the floor line (lowest centres at y = 0), eq. 8 as
+    printed. ``corrected``: desired workspace inside the frame (lowest
+    centres at y = h/2), eq. 8 derived. ``floor-line``: the paper's
+    placement with the derived eq. 8; ``printed-inside``: the corrected
+    placement with the printed eq. 8 (the two halves of the paper reading
+    apart). The rest vary the corrected reading: ``frame-xy``: Table 1's
+    X, Y read in the frame's coordinates (the move at x = 0.45 m of a
+    1.278 m frame). ``tension-plus-min``: the minimum tension ``f·m·g``
+    added to the peak tension. ``start-point``: torque from the tension at
+    the move's start only. ``quintic``: speed from the fifth-order law.
     """
     inp = inp or SizingInput()
-    ours = size_actuators(inp)
-    robot, r = ours.robot, inp.pulley_radius
-    p0, _ = inp.move(robot)
+    paper = size_actuators(inp.replace(reading="paper"))
+    corr_inp = inp.replace(reading="corrected")
+    corr = size_actuators(corr_inp)
+    robot, r = corr.robot, inp.pulley_radius
+
+    def speed(p0, p1, jacobian) -> float:
+        return float(np.abs(_move_speeds(robot, p0, p1, inp.move_time, "constant", jacobian)[1]).max())
+
+    p0, p1 = corr_inp.move(robot)
     raw = np.array([[inp.x_initial, inp.y_initial], [inp.x_final, inp.y_final]])
-    _, pos, vel, _ = _move_samples(raw[0], raw[1], inp.move_time, "constant")
-    frame_speed = float(np.abs(np.einsum("nij,jn->ni", inverse_jacobian(robot, pos[0], pos[1]), vel)).max())
     start = max(cable_tensions(robot, p0[0], p0[1], inp.payload)) * r
-    floor = _size_on(inp, replace(robot, frame_height=robot.frame_height + 0.5 * robot.effector_height),
-                     "constant", G)
     return [
-        Reading("ours", "peak static tension over the desired workspace × r; peak J⁻¹v on the move",
-                ours.torque, ours.speed),
-        Reading("frame-xy", "as ours, but Table 1's X, Y in frame coordinates", ours.torque, frame_speed),
-        Reading("tension-plus-min", "as ours, with f·m·g added to the peak tension",
-                ours.torque + ours.min_tension_required * r, ours.speed),
-        Reading("start-point", "torque from the tension at the move's start only", float(start), ours.speed),
-        Reading("floor-line", "as ours, desired workspace's centres from y = 0 (effector below the floor)",
-                floor.torque, floor.speed),
-        Reading("quintic", "as ours, speed from the fifth-order law", ours.torque,
-                size_actuators(inp, "quintic").speed),
+        Reading("paper", "desired workspace on the floor line (lowest centres at y = 0), eq. 8 as printed",
+                paper.torque, paper.speed),
+        Reading("corrected", "desired workspace inside the frame (lowest centres at y = h/2), eq. 8 derived",
+                corr.torque, corr.speed),
+        Reading("floor-line", "as paper, but eq. 8 derived", paper.torque,
+                speed(*inp.replace(reading="paper").move(robot), inverse_jacobian)),
+        Reading("printed-inside", "as corrected, but eq. 8 as printed", corr.torque,
+                speed(p0, p1, printed_inverse_jacobian)),
+        Reading("frame-xy", "as corrected, but Table 1's X, Y in frame coordinates", corr.torque,
+                speed(raw[0], raw[1], inverse_jacobian)),
+        Reading("tension-plus-min", "as corrected, with f·m·g added to the peak tension",
+                corr.torque + corr.min_tension_required * r, corr.speed),
+        Reading("start-point", "as corrected, torque from the tension at the move's start only", float(start),
+                corr.speed),
+        Reading("quintic", "as corrected, speed from the fifth-order law", corr.torque,
+                size_actuators(corr_inp, "quintic").speed),
     ]
 
 
@@ -736,7 +872,7 @@ def reading_comparisons(inp: SizingInput | None = None) -> dict[tuple[str, str],
     """
     out = {}
     for r in table2_readings(inp):
-        kind = "our" if r.name == "ours" else "other"
+        kind = "default" if r.name == SizingInput().reading else "other"
         for key, attr, name in _TABLE2_OUTPUTS:
             label = f"Table 2 {name}, {kind} reading '{r.name}' ({r.description})"
             out[r.name, name] = compare(key, getattr(r, attr), label, chapter="3.1")
@@ -744,10 +880,12 @@ def reading_comparisons(inp: SizingInput | None = None) -> dict[tuple[str, str],
 
 
 def paper_comparisons() -> list[Comparison]:
-    """Table 2 against :func:`size_actuators` on Table 1 (constant-speed law), chapter 3.1."""
+    """Table 2 against :func:`size_actuators` on Table 1 (constant-speed law, default ``"paper"`` reading),
+    chapter 3.1."""
     res = size_actuators()
+    tag = f" ('{res.input.reading}' reading)"
     return [
-        compare("sizing_output.torque", res.torque, "Minimum torque required", chapter="3.1"),
-        compare("sizing_output.speed_rpm", res.speed_rpm, "Maximum velocity", chapter="3.1"),
-        compare("sizing_output.power_hp", res.power_hp, "Power", chapter="3.1"),
+        compare("sizing_output.torque", res.torque, "Minimum torque required" + tag, chapter="3.1"),
+        compare("sizing_output.speed_rpm", res.speed_rpm, "Maximum velocity" + tag, chapter="3.1"),
+        compare("sizing_output.power_hp", res.power_hp, "Power" + tag, chapter="3.1"),
     ]
