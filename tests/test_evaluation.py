@@ -35,7 +35,7 @@ def test_relative_error_leaves_out_zero_reference():
     assert cdpr.relative_error(y, r, floor=0.0) == pytest.approx(10.0)
     # floor: 1 is at half of max|r|; floor 0.6 keeps only r = 2
     assert cdpr.relative_error(np.array([0, 1.5, 2.2, 0]), r, floor=0.6) == pytest.approx(10.0)
-    with pytest.raises(ValueError, match="non-zero reference"):
+    with pytest.raises(ValueError, match="non-zero divisor"):
         cdpr.relative_error(y, np.zeros(4))
 
 

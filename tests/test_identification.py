@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.signal import lsim, lti
 
 import cdpr
 from cdpr._data import DATA_DIR
@@ -85,7 +86,7 @@ def test_mean_over_sample_is_the_differenced_position_model(staircase):
     angle = control.forced_response(control.c2d(tf * control.tf([1], [1, 0]), T, "zoh"), t, u).outputs
     ref = np.diff(angle, prepend=0.0) / T
     np.testing.assert_allclose(_first_order_response(17.18, 1.933, 0.0, u, T, True), ref, atol=1e-8)
-    np.testing.assert_allclose(cdpr.simulate_zoh(tf, u, T, mean=True), ref, atol=1e-8)
+    np.testing.assert_allclose(cdpr.simulate_zoh(tf, u, T, measurement="encoder"), ref, atol=1e-8)
 
 
 @pytest.mark.parametrize("mean", [False, True])
@@ -109,12 +110,51 @@ def test_second_order_simulation_matches_control(staircase):
 
 
 # ------------------------------------------------------------- identification
-def test_noise_free_first_order_is_recovered_exactly(staircase):
+def _scipy_samples(num, den, t, u, measurement):
+    """Samples of num/den under a held input from scipy.signal.lsim (not our simulator).
+
+    ``interp=False`` holds each input sample to the next (ZOH); the encoder's
+    sample is the angle (the model times 1/s) differenced over the period, / T.
+    """
+    if measurement == "instantaneous":
+        return lsim(lti(num, den), u, t, interp=False)[1]
+    angle = lsim(lti(num, np.r_[den, 0.0]), u, t, interp=False)[1]
+    return np.diff(angle, prepend=0.0) / T
+
+
+@pytest.mark.parametrize("measurement", cdpr.MEASUREMENTS)
+def test_noise_free_first_order_is_recovered_exactly(staircase, measurement):
     t, u = staircase
-    y = _first_order_response(12.0, 3.0, 0.0, u, T, True)
-    m = cdpr.identify_first_order(t, u, y)
+    y = _scipy_samples([12.0], [1.0, 3.0], t, u, measurement)
+    m = cdpr.identify_first_order(t, u, y, measurement=measurement)
     assert (m.gain, m.pole) == pytest.approx((12.0, 3.0), rel=1e-6)
     assert m.fit_percent == pytest.approx(100.0, abs=1e-4)
+    assert m.measurement == measurement
+
+
+def test_encoder_model_on_instantaneous_samples_biases_the_pole_by_pT_over_2():
+    # 30/(s + 4) sampled instantaneously every 10 ms, a step at sample 0 (from rest) and one at 3 s.
+    # The encoder model's sample is the mean over the last period, about the value T/2 earlier: a lag
+    # e^{-sT/2} ≈ 1/(1 + sT/2). Fitting K e^{-sT/2}/(s + p') to data of 30/(s + 4) matches the low-frequency
+    # terms of (s + p')(1 + sT/2) ≈ (1 + p'T/2) s + p' to those of the data's (s + 4)/(K/30):
+    # p'/K = 4/30 and (1 + p'T/2)/K = 1/30, so p' = 4/(1 - 4T/2) = 4/0.98 = 4.0816 (+2.04 %), K = 30/0.98.
+    t = np.arange(600) * T
+    u = np.where(t < 3.0, 50.0, 20.0)
+    y = _scipy_samples([30.0], [1.0, 4.0], t, u, "instantaneous")
+    enc = cdpr.identify_first_order(t, u, y, measurement="encoder")
+    assert enc.pole == pytest.approx(4.0 / 0.98, rel=2e-3)
+    assert enc.gain == pytest.approx(30.0 / 0.98, rel=2e-3)
+    inst = cdpr.identify_first_order(t, u, y, measurement="instantaneous")
+    assert (inst.gain, inst.pole) == pytest.approx((30.0, 4.0), rel=1e-6)
+
+
+def test_step_at_sample_0_is_a_step_from_rest():
+    t = np.arange(300) * T
+    u = np.full(t.size, 40.0)  # constant from the first sample: a step from the rest before it
+    y = _scipy_samples([12.0], [1.0, 3.0], t, u, "encoder")
+    for fit in (cdpr.identify_first_order, cdpr.identify_first_order_dead_time):
+        m = fit(t, u, y)
+        assert (m.gain, m.pole) == pytest.approx((12.0, 3.0), rel=1e-5)
 
 
 def test_shipped_data_gives_the_papers_model_within_2_percent(shipped_fit):
@@ -157,18 +197,19 @@ def test_richer_models_fit_at_least_as_well(shipped, shipped_fit):
 def test_instantaneous_reading_lowers_the_pole(shipped):
     est = shipped.estimation()
     mean = cdpr.identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)
-    inst = cdpr.identify_first_order(est.time, est.pwm_percent, est.speed_deg_s, mean_over_sample=False)
+    inst = cdpr.identify_first_order(est.time, est.pwm_percent, est.speed_deg_s, measurement="instantaneous")
     # averaging over a sample looks like a T/2 lag: p_inst ≈ p / (1 + p T / 2)
     assert inst.pole == pytest.approx(mean.pole / (1 + mean.pole * T / 2), rel=0.01)
 
 
 @pytest.mark.parametrize("bad,match", [
-    (dict(u=np.ones(50)), "step"),
+    (dict(u=np.zeros(50)), "step.*0 throughout"),
     (dict(t=np.r_[np.arange(49) * T, 1.0]), "uniformly"),
     (dict(y=np.r_[np.zeros(49), np.nan]), "finite"),
     (dict(y=np.zeros(10)), "same length"),
 ])
 def test_identify_rejects_bad_series(bad, match):
+    """Bad series; a constant non-zero u is a step at sample 0 and is accepted (test above)."""
     args = dict(t=np.arange(50) * T, u=np.r_[np.zeros(10), np.ones(40)], y=np.zeros(50)) | bad
     with pytest.raises(ValueError, match=match):
         cdpr.identify_first_order(**args)
@@ -191,9 +232,12 @@ def test_degree_reading_is_the_one_consistent_with_table_3():
 
 def test_paper_comparisons():
     rows = paper_comparisons()
-    assert len(rows) == 4 and all("(synthetic data)" in r.quantity for r in rows)
+    assert len(rows) == 4 and all("(synthetic data;" in r.quantity for r in rows)
     assert all(r.chapter == "3.3.1" and math.isfinite(r.ours) for r in rows)
-    assert all(abs(r.difference_percent) < 3 for r in rows)
+    # every row comes from a stand-in made to land on the paper: all are labelled, none is a result
+    assert all(r.calibrated for r in rows)
+    table = str(cdpr.ComparisonTable(rows))
+    assert table.count(cdpr.CALIBRATED_LABEL) == 4 and "88.61" in table
 
 
 # ------------------------------------------------------------ synthetic motor
@@ -321,3 +365,11 @@ def test_empty_file_is_rejected(tmp_path):
 def test_missing_file_is_rejected(tmp_path):
     with pytest.raises(ValueError, match="no such file"):
         cdpr.load_step_data(tmp_path / "nope.csv")
+
+
+@pytest.mark.parametrize("fit", [cdpr.identify_first_order, cdpr.identify_first_order_dead_time,
+                                 cdpr.identify_second_order])
+def test_measurement_must_be_named(fit):
+    t = np.arange(50) * T
+    with pytest.raises(ValueError, match="measurement must be one of .*'mean'"):
+        fit(t, np.r_[np.zeros(10), np.ones(40)], np.zeros(50), measurement="mean")

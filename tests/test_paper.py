@@ -64,3 +64,23 @@ def test_comparison_table_html_escapes_and_lists_every_row():
     assert out.count("<tr>") == 3
     assert "torque &lt;max&gt;" in out and "<max>" not in out
     assert "+9.2" in out  # (1.5 - 1.3741) / 1.3741
+
+
+def test_paper_values_are_shown_with_the_digits_the_paper_prints():
+    # typed in data/paper.json exactly as Table 2, §3.3.2 and Table 5 print them
+    assert cdpr.PAPER["sizing_output.speed_rpm"].text() == "16.7119"
+    assert cdpr.PAPER["controllers.settling_times"].printed == ["1.5", "4"]
+    assert cdpr.PAPER["performance.PID"].text("relative_error") == "32.8871"
+    rows = [cdpr.compare(k, v) for k, v in (("sizing_output.speed_rpm", 16.68), ("sizing_output.torque", 1.36),
+                                            ("sizing_output.power_hp", 0.003191))]
+    cells = [r[1] for r in cdpr.ComparisonTable(rows).rows()]
+    assert cells == ["16.7119", "1.3741", "0.003224"]
+
+
+def test_calibrated_rows_are_labelled():
+    rows = [cdpr.compare("identification.fit_percent", 88.76, "fit", calibrated=True),
+            cdpr.compare("sizing_output.torque", 1.36, "torque")]
+    assert rows[0].calibrated and not rows[1].calibrated
+    cells = [r[cdpr.ComparisonTable.columns.index("Ours is")] for r in cdpr.ComparisonTable(rows).rows()]
+    assert cells == [cdpr.CALIBRATED_LABEL, cdpr.COMPUTED_LABEL] == ["calibrated to the paper", "computed"]
+    assert "calibrated to the paper" in cdpr.ComparisonTable(rows)._repr_html_()

@@ -19,3 +19,8 @@ def test_cells_are_formatted_and_escaped():
 def test_rows_must_match_the_columns():
     with pytest.raises(ValueError, match="one cell per column"):
         cdpr.Table(["a", "b"], [(1,)])
+
+
+def test_right_aligns_text_columns_on_request():
+    page = cdpr.Table(["a", "b"], [("x", "1.5")], right={1})._repr_html_()
+    assert page.count("text-align:right") == 1 and page.index("text-align:right") > page.index(">x<")

@@ -616,4 +616,4 @@ def _settling_comparison(name, ours, index):
 
     rep = PAPER["controllers.settling_times"]
     return Comparison(f"{name} loop: 2 % settling time", float(rep.value[index]), float(ours), "s",
-                      rep.source, "3.3.2")
+                      rep.source, "3.3.2", paper_printed=rep.printed[index])

@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = [
+    "RELATIVE_ERROR_DIVISORS",
     "PatternSignal",
     "Performance",
     "pattern_signal",
@@ -119,6 +120,10 @@ def pattern_signal(dt: float = 0.01, amplitude: float = PATTERN_AMPLITUDE,
     return PatternSignal(t, amplitude * r, segs, float(amplitude))
 
 
+#: What eq. 14's error may be divided by (:func:`relative_error`): our reading first, the paper's printed form second.
+RELATIVE_ERROR_DIVISORS = ("reference", "output")
+
+
 def _pair(y, r, name_y="y"):
     y, r = np.asarray(y, dtype=float), np.asarray(r, dtype=float)
     if y.shape != r.shape:
@@ -156,33 +161,47 @@ def itae(t, y, r) -> float:
     return float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(t)))
 
 
-def relative_error(y, r, floor: float = 0.01) -> float:
-    """Mean relative error of eq. 14, percent: ``100/N Σ |(y - r) / r|``.
+def relative_error(y, r, floor: float = 0.01, divide_by: str = "reference") -> float:
+    """Mean relative error of eq. 14 as we read it, percent: ``100/N Σ |(y - r) / r|``.
 
-    The reference is zero (or crosses zero) on parts of any useful pattern,
-    where the ratio is undefined or huge. We leave those samples out: the
-    sum runs over the N samples with ``|r| > floor · max|r|`` only.
-    ``floor = 0`` keeps every sample with ``r != 0``.
+    Two choices here are ours, not the paper's (a reading of eq. 14):
+
+    * *The divisor.* The paper's eq. 14 divides the error by the output
+      y(k); we divide by the reference r(k) by default (the error relative to
+      what was asked for, which does not depend on the controller being
+      judged). ``divide_by="output"`` gives the paper's literal form,
+      ``100/N Σ |(y - r) / y|``.
+    * *Small divisors.* The divisor is zero (or crosses zero) on parts of any
+      useful pattern, where the ratio is undefined or huge, and the paper
+      does not say what it did there. We leave those samples out: the sum
+      runs over the N samples whose divisor exceeds ``floor`` times its
+      largest magnitude. ``floor = 0`` keeps every sample with a non-zero divisor.
 
     Parameters
     ----------
     y, r : array_like
         Output and reference, same shape and unit.
     floor : float
-        Fraction of ``max|r|`` below which samples are left out, in [0, 1).
+        Fraction of the divisor's largest magnitude below which samples are
+        left out, in [0, 1).
+    divide_by : {"reference", "output"}
+        The divisor: r(k) (our reading, default) or y(k) (the paper's eq. 14 as printed).
 
     Raises
     ------
     ValueError
-        For mismatched shapes, a ``floor`` out of range, or if no sample is left.
+        For mismatched shapes, a ``floor`` or ``divide_by`` out of range, or if no sample is left.
     """
     y, r = _pair(y, r)
     if not (math.isfinite(floor) and 0 <= floor < 1):
         raise ValueError(f"floor must be in [0, 1), got {floor!r}")
-    keep = np.abs(r) > floor * np.max(np.abs(r))
+    if divide_by not in RELATIVE_ERROR_DIVISORS:
+        raise ValueError(f"divide_by must be one of {RELATIVE_ERROR_DIVISORS}, got {divide_by!r}")
+    d = r if divide_by == "reference" else y
+    keep = np.abs(d) > floor * np.max(np.abs(d))
     if not np.any(keep):
-        raise ValueError("relative_error needs at least one sample with a non-zero reference r")
-    return float(100.0 * np.mean(np.abs((y[keep] - r[keep]) / r[keep])))
+        raise ValueError(f"relative_error needs at least one sample with a non-zero divisor ({divide_by})")
+    return float(100.0 * np.mean(np.abs((y[keep] - r[keep]) / d[keep])))
 
 
 def relative_error_cell(value: float, limit: float = 1000.0) -> float | str:

@@ -21,6 +21,24 @@ numbers are shown; it is a reading, not something the paper states.
 
 The fitting functions themselves are unit-agnostic: the gain comes out in
 the unit of ``y`` per unit of ``u`` per second.
+
+What a sample is (the measurement model)
+----------------------------------------
+Each fitting function takes ``measurement``, one of :data:`MEASUREMENTS`:
+
+* ``"encoder"`` (default): each sample is the *mean* speed over the sample
+  period ending at it, which is what eq. 10's counts per period are; the
+  model is simulated as eq. 12's angle, differenced over each period.
+* ``"instantaneous"``: each sample is the speed at that instant, as a
+  general-purpose tool (MATLAB's, presumably the paper's) assumes.
+
+Fitting one model to the other's data behaves like a half-sample lag: the
+pole comes out biased by about ``pole·T/2`` (the encoder model on
+instantaneous samples of 30/(s + 4) at 10 ms gives a pole 2 % high).
+
+The input is held from each sample to the next and the system is at rest
+before the first sample, so a step at sample 0 (``u`` non-zero from the
+start) is a step like any other.
 """
 
 from __future__ import annotations
@@ -71,7 +89,11 @@ __all__ = [
     "paper_comparisons",
     "MotorParameters",
     "NoiseModel",
+    "MEASUREMENTS",
 ]
+
+#: The measurement models the fitting functions accept (see the module docstring).
+MEASUREMENTS = ("encoder", "instantaneous")
 
 #: Name of the shipped step-response file in ``data/``.
 STEP_DATA_FILE = "step_response.csv"
@@ -380,6 +402,13 @@ def save_step_data(data: StepData, path: str | Path) -> str:
 
 
 # ------------------------------------------------------------------- models
+def _check_measurement(measurement) -> bool:
+    """True for the encoder model (mean over the sample period), False for instantaneous samples."""
+    if measurement not in MEASUREMENTS:
+        raise ValueError(f"measurement must be one of {MEASUREMENTS}, got {measurement!r}")
+    return measurement == "encoder"
+
+
 def _check_series(t, u, y):
     t, u, y = (np.asarray(a, dtype=float) for a in (t, u, y))
     if not (t.ndim == 1 and t.shape == u.shape == y.shape and t.size >= 10):
@@ -390,12 +419,13 @@ def _check_series(t, u, y):
     dt = np.diff(t)
     if not (dt[0] > 0 and np.allclose(dt, dt[0], rtol=1e-6, atol=1e-12)):
         raise ValueError("t must increase uniformly (a constant sample time > 0 s)")
-    if np.all(u == u[0]):
-        raise ValueError("u must contain at least one step (it is constant)")
+    if np.all(u == 0):
+        raise ValueError("u must contain at least one step: it is 0 throughout (the system starts at rest, so a "
+                         "constant non-zero u is a step at sample 0 and is accepted)")
     return float(dt[0]), u, y
 
 
-def simulate_zoh(tf, u, sample_time: float, mean: bool = False) -> np.ndarray:
+def simulate_zoh(tf, u, sample_time: float, measurement: str = "instantaneous") -> np.ndarray:
     """Response of a continuous ``tf`` to samples of ``u`` held between samples, from rest.
 
     Discretises with ``control.c2d(tf, sample_time, 'zoh')`` and filters;
@@ -409,13 +439,14 @@ def simulate_zoh(tf, u, sample_time: float, mean: bool = False) -> np.ndarray:
         Input samples, each held for ``sample_time`` (s).
     sample_time : float
         Sample period (s), > 0.
-    mean : bool
-        If True, return the output's mean over the sample period ending at
-        each sample (what counting encoder pulses measures, eq. 10): the
-        difference of the sampled integral (eq. 12's model), divided by T.
+    measurement : {"instantaneous", "encoder"}
+        ``"instantaneous"`` (default): the output at each sample;
+        ``"encoder"``: its mean over the sample period ending at each sample
+        (what counting encoder pulses measures, eq. 10), the difference of the
+        sampled integral (eq. 12's model) divided by T.
     """
     _check_encoder(1, sample_time)
-    if mean:
+    if _check_measurement(measurement):
         angle = simulate_zoh(position_model(tf), u, sample_time)
         return np.diff(angle, prepend=angle[0]) / sample_time
     sysd = control.c2d(tf, sample_time, "zoh")
@@ -448,10 +479,13 @@ def _first_order_response(gain: float, pole: float, delay: float, u: np.ndarray,
 
 
 def _initial_guess(t, u, y) -> tuple[float, float]:
-    """Steady gain from the last quarter of each level; pole from the 63 % time of the biggest step."""
-    edges = np.r_[0, np.flatnonzero(np.diff(u)) + 1, u.size]
-    levels, finals = [], []
-    for a, b in zip(edges[:-1], edges[1:], strict=True):
+    """Steady gain from the last quarter of each level; pole from the 63 % time of the biggest step.
+
+    The rest before the first sample counts as a level (input 0, output 0).
+    """
+    edges = np.r_[0, 0, np.flatnonzero(np.diff(u)) + 1, u.size]
+    levels, finals = [0.0], [0.0]
+    for a, b in zip(edges[1:-1], edges[2:], strict=True):
         levels.append(u[a])
         finals.append(y[a + 3 * (b - a) // 4: b].mean())
     levels, finals = np.array(levels), np.array(finals)
@@ -492,9 +526,9 @@ class FirstOrderModel:
         residuals are correlated (they are, with a load disturbance).
     sample_time : float
         Sample period of the data (s).
-    mean_over_sample : bool
-        Whether each sample was modelled as the mean over its period (encoder
-        counts) rather than an instantaneous value.
+    measurement : str
+        The measurement model it was fitted with, one of :data:`MEASUREMENTS`
+        (``"encoder"``: each sample the mean over its period).
     """
 
     gain: float
@@ -505,7 +539,7 @@ class FirstOrderModel:
     pole_std: float
     delay_std: float
     sample_time: float
-    mean_over_sample: bool = True
+    measurement: str = "encoder"
 
     @property
     def tf(self) -> control.TransferFunction:
@@ -528,7 +562,7 @@ class FirstOrderModel:
     def simulate(self, u) -> np.ndarray:
         """Sampled response to the held input samples ``u``, from rest."""
         return _first_order_response(self.gain, self.pole, self.delay, np.asarray(u, float), self.sample_time,
-                                     self.mean_over_sample)
+                                     _check_measurement(self.measurement))
 
     def fit_on(self, u, y) -> float:
         """Fit (%) of this model on other data, e.g. the validation experiment."""
@@ -551,7 +585,7 @@ class SecondOrderModel:
         Standard errors from the Jacobian.
     sample_time : float
         Sample period (s).
-    mean_over_sample : bool
+    measurement : str
         As in :class:`FirstOrderModel`.
     """
 
@@ -563,7 +597,7 @@ class SecondOrderModel:
     pole_std: float
     second_pole_std: float
     sample_time: float
-    mean_over_sample: bool = True
+    measurement: str = "encoder"
 
     @property
     def tf(self) -> control.TransferFunction:
@@ -573,27 +607,21 @@ class SecondOrderModel:
 
     def simulate(self, u) -> np.ndarray:
         """Sampled response to the held input samples ``u``, from rest."""
-        return simulate_zoh(self.tf, u, self.sample_time, self.mean_over_sample)
+        return simulate_zoh(self.tf, u, self.sample_time, self.measurement)
 
     def fit_on(self, u, y) -> float:
         """Fit (%) of this model on other data."""
         return fit_percent(y, self.simulate(u))
 
 
-_MEAN_DOC = """mean_over_sample : bool
-        True (default): each ``y`` is the mean over the sample period ending
-        at it, as eq. 10 gives from counted pulses; False: an instantaneous
-        sample, as a general-purpose tool (the paper's MATLAB) assumes."""
-
-
-def identify_first_order(t, u, y, mean_over_sample: bool = True) -> FirstOrderModel:
+def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderModel:
     """Fit gain/(s + pole) to a step experiment, as the paper's eq. 11.
 
     Each candidate is simulated from rest with the input held between samples
     inside ``scipy.optimize.least_squares``, starting from the steady gain and
     63 % time read off the data. The simulation is the exact zero-order-hold
     solution, equal (the tests check it) to ``control.forced_response`` of
-    ``control.c2d(tf, T)``, or, with ``mean_over_sample``, of the c2d position
+    ``control.c2d(tf, T)``, or, for the encoder model, of the c2d position
     model differenced over each sample.
 
     Parameters
@@ -601,64 +629,73 @@ def identify_first_order(t, u, y, mean_over_sample: bool = True) -> FirstOrderMo
     t : array_like
         Uniform sample times (s).
     u : array_like
-        Input held from each sample to the next (e.g. PWM %), with at least one step.
+        Input held from each sample to the next (e.g. PWM %), not 0 throughout;
+        the system is at rest before ``t[0]``, so ``u`` may step at sample 0.
     y : array_like
         Measured output at each sample (e.g. speed in °/s).
-    {mean}
+    measurement : {"encoder", "instantaneous"}
+        ``"encoder"`` (default): each ``y`` is the mean over the sample period
+        ending at it, as eq. 10 gives from counted pulses; ``"instantaneous"``:
+        the value at that instant, as a general-purpose tool assumes. Fitting
+        with the wrong one biases the pole by about pole·T/2.
+
+    Raises
+    ------
+    ValueError
+        If ``measurement`` is not one of :data:`MEASUREMENTS`, the series are
+        not 1-D, finite, of one length >= 10 and uniformly sampled, or ``u`` is 0 throughout.
     """
+    mean = _check_measurement(measurement)
     T, u, y = _check_series(t, u, y)
     x0 = _initial_guess(np.asarray(t, float), u, y)
 
     def simulate(x):
-        return _first_order_response(x[0], x[1], 0.0, u, T, mean_over_sample)
+        return _first_order_response(x[0], x[1], 0.0, u, T, mean)
 
     (gain, pole), std = _fit(lambda x: simulate(x) - y, x0, [-np.inf, 1e-6], [np.inf, 10.0 / T], y)
     fit = fit_percent(y, simulate([gain, pole]))
-    return FirstOrderModel(float(gain), float(pole), 0.0, fit, float(std[0]), float(std[1]), 0.0, T,
-                           mean_over_sample)
+    return FirstOrderModel(float(gain), float(pole), 0.0, fit, float(std[0]), float(std[1]), 0.0, T, measurement)
 
 
-def identify_first_order_dead_time(t, u, y, mean_over_sample: bool = True,
+def identify_first_order_dead_time(t, u, y, measurement: str = "encoder",
                                    max_delay: float = 0.5) -> FirstOrderModel:
     """Fit gain·e^{-delay s}/(s + pole), the dead time bounded by ``max_delay`` (s).
 
-    Parameters are those of :func:`identify_first_order`.
+    Parameters and errors are those of :func:`identify_first_order`.
     """
+    base = identify_first_order(t, u, y, measurement)
     T, u, y = _check_series(t, u, y)
-    base = identify_first_order(t, u, y, mean_over_sample)
+    mean = _check_measurement(measurement)
 
     def simulate(x):
-        return _first_order_response(x[0], x[1], x[2], u, T, mean_over_sample)
+        return _first_order_response(x[0], x[1], x[2], u, T, mean)
 
     x, std = _fit(lambda x: simulate(x) - y, [base.gain, base.pole, 0.25 * T],
                   [-np.inf, 1e-6, 0.0], [np.inf, 10.0 / T, max_delay], y)
     fit = fit_percent(y, simulate(x))
     x, std = x.tolist(), std.tolist()
-    return FirstOrderModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, mean_over_sample)
+    return FirstOrderModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement)
 
 
-def identify_second_order(t, u, y, mean_over_sample: bool = True) -> SecondOrderModel:
+def identify_second_order(t, u, y, measurement: str = "encoder") -> SecondOrderModel:
     """Fit two real poles and no zero (the paper's procedure with 2 poles instead of 1).
 
-    Parameters are those of :func:`identify_first_order`; the fast pole is
-    searched as a time constant, so it may run off to "invisible" (> 10⁴/T).
+    Parameters and errors are those of :func:`identify_first_order`; the fast
+    pole is searched as a time constant, so it may run off to "invisible" (> 10⁴/T).
     """
+    base = identify_first_order(t, u, y, measurement)
     T, u, y = _check_series(t, u, y)
-    base = identify_first_order(t, u, y, mean_over_sample)
 
     def simulate(x):
         k, p1, tau2 = x
-        return simulate_zoh(control.tf([k * p1], [tau2, 1.0 + tau2 * p1, p1]), u, T, mean_over_sample)
+        return simulate_zoh(control.tf([k * p1], [tau2, 1.0 + tau2 * p1, p1]), u, T, measurement)
 
     x, std = _fit(lambda x: simulate(x) - y, [base.dc_gain, base.pole, 0.1 * T],
                   [-np.inf, 1e-6, 1e-4 * T], [np.inf, 10.0 / T, 10.0], y)
     k, p1, tau2 = x.tolist()
     fit = fit_percent(y, simulate(x))
     return SecondOrderModel(k, p1, 1.0 / tau2, fit, float(std[0]), float(std[1]), float(std[2]) / tau2**2, T,
-                            mean_over_sample)
-
-
-identify_first_order.__doc__ = identify_first_order.__doc__.format(mean=_MEAN_DOC)
+                            measurement)
 
 
 def position_model(velocity) -> control.TransferFunction:
@@ -707,21 +744,30 @@ def identify_synthetic(noise: NoiseModel | None = None, seed: int = SEED,
 
 
 def paper_comparisons() -> list[Comparison]:
-    """Every comparison of §3.3.1 with the paper, computed from the shipped data.
+    """Every comparison of §3.3.1 with the paper, computed from the shipped data; all are calibrations.
 
-    Eq. 12's coefficients are eq. 11's gain and pole (the integrator adds no
-    parameter), so they are not compared a second time.
+    The stand-in motor (:mod:`cdpr.synthetic`) was made to land on the paper:
+    its mechanical time constant sets the pole, its jitter and load
+    disturbance set the fit, and its back-EMF constant is built from Table 3's
+    150 rpm free speed, which sets the steady gain (so the gain, pole × steady
+    gain, and the speed at 100 % PWM return inputs). Every row is therefore
+    labelled calibrated; none is evidence about the paper's motor or about the
+    units of eq. 11 (that check is :func:`full_pwm_speed_readings`, the paper's
+    eq. 11 against its own Table 3). Eq. 12's coefficients are eq. 11's gain
+    and pole, so they are not compared a second time.
     """
     est = load_step_data().estimation()
     model = identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)
     unit = "°/s per PWM % per s (our reading; the paper states none)"
-    return [
-        replace(compare("identification.velocity_tf_gain", model.gain, "Velocity gain, eq. 11 (synthetic data)",
-                        chapter="3.3.1"), unit=unit),
-        compare("identification.velocity_tf_pole", model.pole, "Velocity pole, eq. 11 (synthetic data)",
-                chapter="3.3.1"),
-        compare("identification.fit_percent", model.fit_percent, "Fit of the one-pole model (synthetic data)",
-                chapter="3.3.1"),
-        compare("motor.free_speed_rpm", 100.0 * model.dc_gain / RPM_TO_DEG_PER_S,
-                "Speed at 100 % PWM of the identified model vs free speed (synthetic data)", chapter="3.3.1"),
+    rows = [
+        ("identification.velocity_tf_gain", model.gain, "Velocity gain, eq. 11 (synthetic data; steady gain from "
+         "Table 3's free speed, pole set by the assumed inertia)"),
+        ("identification.velocity_tf_pole", model.pole, "Velocity pole, eq. 11 (synthetic data; set by the assumed "
+         "mechanical time constant)"),
+        ("identification.fit_percent", model.fit_percent, "Fit of the one-pole model (synthetic data; set by the "
+         "assumed jitter and load disturbance)"),
+        ("motor.free_speed_rpm", 100.0 * model.dc_gain / RPM_TO_DEG_PER_S,
+         "Speed at 100 % PWM of the identified model vs free speed (synthetic data; the stand-in is built from it)"),
     ]
+    out = [compare(key, ours, label, chapter="3.3.1", calibrated=True) for key, ours, label in rows]
+    return [replace(out[0], unit=unit), *out[1:]]

@@ -16,7 +16,8 @@ from typing import Any
 from ._data import data_path
 from .tables import Table
 
-__all__ = ["PAPER", "Reported", "PaperValues", "Comparison", "ComparisonTable", "compare"]
+__all__ = ["PAPER", "Reported", "PaperValues", "Comparison", "ComparisonTable", "compare", "CALIBRATED_LABEL",
+           "COMPUTED_LABEL"]
 
 
 @dataclass(frozen=True)
@@ -33,12 +34,22 @@ class Reported:
         Its unit, as we read it.
     source : str
         The table, figure, equation or section of the paper it comes from.
+    printed : Any
+        The value with the digits the paper prints: the same structure as
+        ``value`` with every number replaced by its literal text in
+        ``data/paper.json`` (typed as printed), e.g. ``"16.7119"``.
     """
 
     key: str
     value: Any
     unit: str
     source: str
+    printed: Any = None
+
+    def text(self, field: str | None = None) -> str:
+        """The printed text of the value, or of one ``field`` of a mapping value (Tables 4 and 5)."""
+        printed = self.printed if field is None else self.printed[field]
+        return printed if isinstance(printed, str) else str(printed)
 
 
 class PaperValues(Mapping):
@@ -50,14 +61,17 @@ class PaperValues(Mapping):
 
     def __init__(self, path: Path):
         self.path = Path(path)
-        raw = json.loads(self.path.read_text(encoding="utf-8"))
+        text = self.path.read_text(encoding="utf-8")
+        raw = json.loads(text)
+        literal = json.loads(text, parse_float=str, parse_int=str)  # the numbers as typed, i.e. as printed
         self._items: dict[str, Reported] = {}
         for section, entries in raw.items():
             if section.startswith("_"):
                 continue
             for name, entry in entries.items():
                 key = f"{section}.{name}"
-                self._items[key] = Reported(key, entry["value"], entry["unit"], entry["source"])
+                printed = literal[section][name]["value"]
+                self._items[key] = Reported(key, entry["value"], entry["unit"], entry["source"], printed)
 
     def __getitem__(self, key: str) -> Reported:
         try:
@@ -94,6 +108,13 @@ class Comparison:
         Where the paper reports it.
     chapter : str
         The book's chapter that explains the comparison, e.g. ``"3.1"``.
+    calibrated : bool
+        True when ours comes from a stand-in parameter that was chosen so that
+        the paper's value comes out: a calibration, not a result (every table
+        labels it "calibrated to the paper").
+    paper_printed : str
+        The paper's value with the digits it prints (e.g. ``"16.7119"``);
+        empty for values derived from several entries (then ``paper`` is shown).
     """
 
     quantity: str
@@ -102,6 +123,8 @@ class Comparison:
     unit: str
     source: str
     chapter: str = ""
+    calibrated: bool = False
+    paper_printed: str = ""
 
     @property
     def difference(self) -> float:
@@ -117,7 +140,8 @@ class Comparison:
 
 
 def compare(
-    key: str, ours: float, quantity: str | None = None, *, field: str | None = None, chapter: str = ""
+    key: str, ours: float, quantity: str | None = None, *, field: str | None = None, chapter: str = "",
+    calibrated: bool = False,
 ) -> Comparison:
     """Put ``ours`` beside the paper's value stored at ``key``.
 
@@ -134,17 +158,31 @@ def compare(
         compare, e.g. ``"ITAE"``.
     chapter : str
         The chapter that explains the comparison.
+    calibrated : bool
+        Whether ours was calibrated to this very value (a stand-in parameter
+        chosen so that it comes out); see :class:`Comparison`.
     """
     rep = PAPER[key]
     paper = rep.value[field] if field is not None else rep.value
     label = quantity or (f"{key}.{field}" if field else key)
-    return Comparison(label, float(paper), float(ours), rep.unit, rep.source, chapter)
+    return Comparison(label, float(paper), float(ours), rep.unit, rep.source, chapter, calibrated, rep.text(field))
+
+
+#: What the "Ours is" column of a :class:`ComparisonTable` says of a calibrated row, and of any other.
+CALIBRATED_LABEL, COMPUTED_LABEL = "calibrated to the paper", "computed"
 
 
 class ComparisonTable(tuple):
-    """A tuple of :class:`Comparison` that renders as a :class:`cdpr.Table` in notebooks."""
+    """A tuple of :class:`Comparison` that renders as a :class:`cdpr.Table` in notebooks.
 
-    columns = ("Quantity", "Paper", "Ours", "Unit", "Difference", "Difference (%)", "Paper source", "Chapter")
+    The paper's value is shown with the digits the paper prints; ours and the
+    difference to ``digits`` significant figures. The "Ours is" column says
+    "calibrated to the paper" for calibrated rows (:attr:`Comparison.calibrated`)
+    and "computed" for the others.
+    """
+
+    columns = ("Quantity", "Paper", "Ours", "Unit", "Difference", "Difference (%)", "Ours is", "Paper source",
+               "Chapter")
 
     def rows(self, digits: int = 4) -> list[tuple[str, ...]]:
         """The table's cells as strings, numbers to ``digits`` significant figures."""
@@ -152,14 +190,15 @@ class ComparisonTable(tuple):
             return f"{v:.{digits}g}"
 
         return [
-            (c.quantity, fmt(c.paper), fmt(c.ours), c.unit, fmt(c.difference),
-             f"{c.difference_percent:+.1f}", c.source, c.chapter)
+            (c.quantity, c.paper_printed or fmt(c.paper), fmt(c.ours), c.unit, fmt(c.difference),
+             f"{c.difference_percent:+.1f}", CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source,
+             c.chapter)
             for c in self
         ]
 
     def table(self) -> Table:
-        """The comparisons as a :class:`cdpr.Table` (unit and source in small type)."""
-        return Table(self.columns, self.rows(), small={3, 6})
+        """The comparisons as a :class:`cdpr.Table` (unit and source in small type, numbers right-aligned)."""
+        return Table(self.columns, self.rows(), small={3, 7}, right={1, 2, 4, 5})
 
     def _repr_html_(self) -> str:
         return self.table()._repr_html_()

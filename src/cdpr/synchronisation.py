@@ -280,6 +280,12 @@ def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controll
 
 
 def paper_comparisons() -> list[Comparison]:
-    """The comparison §3.3.4 makes with the paper: the largest step mismatch of two motors (assumed spread)."""
+    """The comparison §3.3.4 makes with the paper: the largest step mismatch of two motors.
+
+    The motors' spread (:func:`motor_pair`) is an assumption picked to give a
+    gap of the paper's size, so the row is labelled calibrated: it shows the
+    mechanism, not the paper's motors.
+    """
     return [compare("synchronisation.max_step_gap", step_gap()[-1],
-                    "largest step time mismatch of two motors (assumed spread, 180° step)", chapter="3.3.4")]
+                    "largest step time mismatch of two motors (assumed spread, 180° step)", chapter="3.3.4",
+                    calibrated=True)]

@@ -29,6 +29,10 @@ class Table:
         Significant figures for floats.
     small : set of int
         Indices of columns shown in small type (units, sources).
+    right : set of int
+        Indices of columns right-aligned in HTML although their cells are
+        text (numbers already formatted, e.g. printed as the paper prints
+        them); columns of numbers are right-aligned anyway.
 
     Raises
     ------
@@ -36,13 +40,14 @@ class Table:
         If a row does not have one cell per column.
     """
 
-    def __init__(self, columns, rows, digits: int = 4, small=frozenset()):
+    def __init__(self, columns, rows, digits: int = 4, small=frozenset(), right=frozenset()):
         self.columns = tuple(columns)
         self.rows = [tuple(r) for r in rows]
         if any(len(r) != len(self.columns) for r in self.rows):
             raise ValueError(f"rows must have one cell per column ({len(self.columns)} columns)")
         self.digits = digits
         self.small = frozenset(small)
+        self.right = frozenset(right)
 
     def _cell(self, v) -> str:
         if isinstance(v, float | np.floating):
@@ -53,7 +58,7 @@ class Table:
         return bool(self.rows) and all(isinstance(r[i], int | float | np.number) for r in self.rows)
 
     def _repr_html_(self) -> str:
-        numeric = [self._numeric(i) for i in range(len(self.columns))]
+        numeric = [i in self.right or self._numeric(i) for i in range(len(self.columns))]
 
         def td(i, v):
             style = _PAD + ("text-align:right;white-space:nowrap;" if numeric[i] else "") + (
