@@ -34,6 +34,20 @@ def test_options_reach_the_model(capsys):
     assert out["torque_Nm"] == res.torque and out["speed_rad_s"] == res.speed
 
 
+def test_reading_flag(capsys):
+    """Default 'paper' (Table 2 within 1 %); 'corrected' is the hand closed form of test_sizing."""
+    paper = _json(capsys)
+    assert paper["reading"] == "paper" and paper["motor_quadrant"] == "braking" and paper["motor_ok"]
+    assert paper["torque_Nm"] == pytest.approx(1.3741, rel=0.01) and paper["speed_rpm"] == pytest.approx(16.7119,
+                                                                                                       rel=0.01)
+    corr = _json(capsys, "--reading", "corrected")
+    assert corr["reading"] == "corrected" and not corr["motor_ok"]
+    assert corr["torque_Nm"] == pytest.approx(1.66948, rel=2e-5) and corr["speed_rpm"] == pytest.approx(16.9165,
+                                                                                                       rel=2e-5)
+    assert main(["size", "--reading", "corrected"]) == 0
+    assert "'corrected' reading" in capsys.readouterr().out
+
+
 def test_motor_options(capsys):
     out = _json(capsys, "--stall-torque", "10", "--free-speed-rpm", "300")
     chk = cdpr.size_actuators().check_motor(cdpr.MotorSpec(10.0, 300 * cdpr.RAD_S_PER_RPM))
@@ -54,6 +68,7 @@ def test_table_output(capsys):
     (["size", "--min-tension-factor", "0.5"], "min_tension_factor"),
     (["size", "--x-final", "2"], "x_final"),
     (["size", "--time-law", "cubic"], "--time-law"),
+    (["size", "--reading", "ours"], "--reading"),
     (["size", "--stall-torque", "0"], "stall_torque"),
     (["size", "--no-such-option"], "unrecognized"),
     ([], "command"),

@@ -38,6 +38,23 @@ def test_optimum_matches_brute_force(grid, payload, f, limit, binding):
     assert opt.torque <= opt.torque_limit * (1 + 1e-9)
 
 
+@pytest.mark.parametrize("reading", cdpr.SIZING_READINGS)
+def test_default_limit_is_the_motor_line_at_the_required_speed(reading):
+    """Brute force over k: the corner point's motoring load τ/τ_s + ω/ω_0 (Table 3: 1.42 N·m, 150 rpm) ≤ 1."""
+    inp = cdpr.SizingInput(reading=reading)
+    opt = design.optimal_dimension_factor(inp)
+    ks = np.linspace(inp.min_dimension_factor + 1e-3, 2.0, 800)
+    res = [cdpr.size_actuators(inp.replace(dimension_factor=k, min_tension_factor=0.0)) for k in ks]
+    load = np.array([x.torque / 1.42 + x.speed_rpm / 150 for x in res])
+    k_brute = ks[np.argmax(load <= 1)]
+    assert k_brute - (ks[1] - ks[0]) <= opt.dimension_factor <= k_brute + 1e-9
+    at = cdpr.size_actuators(inp.replace(dimension_factor=opt.dimension_factor))
+    assert at.torque / 1.42 + at.speed_rpm / 150 == pytest.approx(1.0, abs=1e-6)
+    assert opt.torque_limit == pytest.approx(1.42 * (1 - at.speed_rpm / 150), rel=1e-6)
+    # Stricter than the stall torque: the old default gives a smaller frame.
+    assert design.optimal_dimension_factor(inp, torque_limit=1.42).dimension_factor < opt.dimension_factor
+
+
 def test_heavier_payload_needs_a_larger_frame():
     light = design.optimal_dimension_factor(cdpr.SizingInput(payload=1.0))
     heavy = design.optimal_dimension_factor(cdpr.SizingInput(payload=2.0))
@@ -108,6 +125,8 @@ def test_no_feasible_frame_raises():
 def test_paper_comparisons():
     (c,) = design.paper_comparisons()
     assert c.chapter == "5" and c.paper == cdpr.PAPER.value("sizing_input.dimension_factor")
+    assert "our optimisation" in c.quantity and "not in the paper" in c.quantity
+    assert c.ours == pytest.approx(design.optimal_dimension_factor().dimension_factor)
 
 
 def test_summary_collects_sorts_and_adds_the_table2_readings():

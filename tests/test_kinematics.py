@@ -79,6 +79,15 @@ def test_cable_lengths_by_hand_at_the_centre():
     assert l1 == pytest.approx(math.hypot(0.9, 0.5)) and l3 == pytest.approx(l1)
 
 
+def test_joint_angles_are_minus_the_papers_eq2():
+    """Paper: ΔL = l_actual - l_desired; ours q = (L(target) - L(start)) / r, the opposite sign (documented)."""
+    robot = cdpr.Robot(2.0, 1.0, 0.2, 0.1, 0.05)
+    # start (1, 0.45): a = 0.9, d = 0.5; target (1, 0.25): d = 0.7.
+    q1, _ = cdpr.joint_angles(robot, 1.0, 0.25, 1.0, 0.45)
+    paper_dl = math.hypot(0.9, 0.5) - math.hypot(0.9, 0.7)  # l_actual - l_desired
+    assert q1 == pytest.approx(-paper_dl / 0.05)
+
+
 def test_joint_angles_pay_out_when_going_down():
     robot = cdpr.table1_robot()
     q1, q2 = cdpr.joint_angles(robot, 0.639, 0.1, 0.639, 0.3)
@@ -212,6 +221,22 @@ def test_from_workspace_places_the_desired_workspace_centred_with_the_effector_o
     assert (y0, y1) == pytest.approx((0.02, 0.32))  # effector's bottom edge on the floor y = 0
     xs, ys = robot.desired_to_frame(0.45, 0.3, 0.9, 0.3)
     assert float(xs) == pytest.approx(robot.frame_width / 2) and float(ys) == pytest.approx(0.32)
+
+
+def test_floor_line_placement_puts_the_lowest_centres_at_y_zero():
+    robot = cdpr.Robot.from_workspace(0.9, 0.3, 0.12, 0.04, 1.42, 0.05)
+    assert robot.desired_workspace(0.9, 0.3, "floor-line") == pytest.approx((0.189, 1.089, 0.0, 0.3))
+    xs, ys = robot.desired_to_frame(0.45, 0.1, 0.9, 0.3, "floor-line")
+    assert (float(xs), float(ys)) == pytest.approx((0.639, 0.1))
+    with pytest.raises(ValueError, match="placement must be one of"):
+        robot.desired_workspace(0.9, 0.3, "below")
+
+
+def test_printed_eq8_by_hand_at_a_pose():
+    robot = cdpr.Robot(2.0, 1.0, 0.2, 0.1, 0.05)
+    jp = cdpr.printed_inverse_jacobian(robot, 0.7, 0.45)  # L1 = hypot(0.6, 0.5), y + h - H = -0.45
+    l1r = math.hypot(0.6, 0.5) * 0.05
+    np.testing.assert_allclose(jp, [[0.5 / l1r, -0.45 / l1r], [-1.1 / l1r, -0.45 / l1r]], rtol=1e-12)
 
 
 @SETTINGS

@@ -13,6 +13,85 @@ import cdpr
 from cdpr.sizing import paper_comparisons
 
 DEFAULT = cdpr.SizingInput()
+CORRECTED = DEFAULT.replace(reading="corrected")
+
+# --- closed forms, derived by hand (independent of the package) ---------------------------------------
+# Table 1: W = 1.42·0.9 = 1.278 m, H = 1.42·0.3 = 0.426 m, w = 0.12 m, h = 0.04 m, r = 0.05 m, m = 1 kg.
+# Desired workspace centred: x in [0.189, 1.089] m; its bottom y0 = 0 ("paper") or h/2 = 0.02 m ("corrected").
+# Move: x = W/2, y from y0 + 0.3 down to y0 + 0.1 at 0.2 m/s.
+W, H, w, h, r, m, g = 1.278, 0.426, 0.12, 0.04, 0.05, 1.0, 9.81
+
+
+def _peak_torque(y0: float) -> float:
+    """Largest per-side static tension over the desired workspace × r (N·m).
+
+    Left cable legs a = x - w/2, d = H - y - h/2; right b = W - w - a = s - a. Horizontal balance
+    T1 a/L1 = T3 b/L3 = c, vertical (T1/L1 + T3/L3) d = m g  ⇒  c = m g a b / (d s),
+    T1 = c L1 / a = m g (s - a) sqrt(a² + d²) / (d s). It grows as d shrinks, so it peaks on the
+    top edge y = y0 + 0.3; along it dT1/da = 0 ⇔ 2a² - s a + d² = 0, the larger root
+    a* = (s + sqrt(s² - 8 d²)) / 4 being the maximum (the right side mirrors it).
+    """
+    s, d = W - w, H - (y0 + 0.3) - h / 2
+    a = (s + math.sqrt(s * s - 8 * d * d)) / 4
+    assert 0.189 - w / 2 <= a <= 1.089 - w / 2  # inside the desired workspace
+    return m * g * (s - a) * math.hypot(a, d) / (d * s) * r
+
+
+def _peak_speed_rpm(y0: float, printed: bool) -> float:
+    """Peak drum speed of the drop (rpm): at its lowest point y = y0 + 0.1, ẏ = -0.2 m/s, ẋ = 0.
+
+    Derived eq. 8: q̇ = -d ẏ / (L1 r) with d = H - y - h/2, L1 = sqrt((W/2 - w/2)² + d²).
+    Printed eq. 8: q̇ = (y + h - H) ẏ / (L1 r), the same L1. Both grow as the effector
+    descends (numerator c, denominator sqrt(A² + (c + const)²) with c growing), hence the bottom.
+    """
+    y = y0 + 0.1
+    d = H - y - h / 2
+    num = (H - y - h) if printed else d
+    return num * 0.2 / (math.hypot(W / 2 - w / 2, d) * r) * 60 / (2 * math.pi)
+
+
+PAPER_TAU, PAPER_RPM = _peak_torque(0.0), _peak_speed_rpm(0.0, printed=True)
+CORR_TAU, CORR_RPM = _peak_torque(h / 2), _peak_speed_rpm(h / 2, printed=False)
+HP = 745.6998715822702  # W per mechanical horsepower: 550 ft·lbf/s = 550 · 0.3048 · 4.4482216152605 W
+
+
+def _hp(tau, rpm):
+    return tau * rpm * 2 * math.pi / 60 / HP
+
+
+def test_table2_reproduced_under_the_default_reading():
+    """The issue's acceptance: torque and speed within 1 %, power within 1.5 % of Table 2."""
+    res = cdpr.size_actuators()
+    assert DEFAULT.reading == "paper"
+    tab = {k: cdpr.PAPER.value(f"sizing_output.{k}") for k in ("torque", "speed_rpm", "power_hp")}
+    assert res.torque == pytest.approx(tab["torque"], rel=0.01)
+    assert res.speed_rpm == pytest.approx(tab["speed_rpm"], rel=0.01)
+    assert res.power_hp == pytest.approx(tab["power_hp"], rel=0.015)
+
+
+@pytest.mark.parametrize("inp,tau,rpm", [(DEFAULT, PAPER_TAU, PAPER_RPM), (CORRECTED, CORR_TAU, CORR_RPM)],
+                         ids=["paper", "corrected"])
+def test_both_readings_match_the_hand_closed_forms(inp, tau, rpm):
+    res = cdpr.size_actuators(inp)
+    assert res.torque == pytest.approx(tau, rel=1e-9)
+    assert res.speed_rpm == pytest.approx(rpm, rel=1e-9)
+    assert res.power_hp == pytest.approx(_hp(tau, rpm), rel=1e-9)
+    assert res.pays_out  # the drop lowers both sides: the drums pay cable out
+
+
+def test_the_readings_numbers():
+    # The values the book quotes (chapter 3.1): paper 1.3623 N·m, 16.681 rpm, 0.003191 HP.
+    assert (PAPER_TAU, PAPER_RPM, _hp(PAPER_TAU, PAPER_RPM)) == pytest.approx((1.36226, 16.6813, 0.0031912),
+                                                                             rel=2e-5)
+    assert (CORR_TAU, CORR_RPM) == pytest.approx((1.66948, 16.9165), rel=2e-5)
+
+
+def test_reading_is_validated_and_one_argument_away():
+    assert cdpr.SIZING_READINGS == ("paper", "corrected")
+    assert DEFAULT.replace(reading="corrected") == cdpr.SizingInput(reading="corrected")
+    with pytest.raises(ValueError, match=r"reading must be one of \('paper', 'corrected'\), got 'ours'"):
+        cdpr.SizingInput(reading="ours")
+    assert DEFAULT.robot() == CORRECTED.robot()  # the frame is the same under both
 
 
 def test_defaults_are_table1():
@@ -37,23 +116,22 @@ def test_table1_result_matches_the_statics_at_the_top_of_the_workspace():
     assert res.min_tension == pytest.approx(low, rel=1e-9)
 
 
-def test_table1_speed_is_the_jacobian_at_the_bottom_of_the_vertical_drop():
-    res = cdpr.size_actuators()
-    rob = res.robot
-    bottom = 0.1 + rob.effector_height / 2  # Table 1's Y = 0.1 m in frame coordinates
-    jinv = cdpr.inverse_jacobian(rob, rob.frame_width / 2, bottom)
-    assert res.speed == pytest.approx(np.abs(jinv @ [0.0, -0.2]).max(), rel=1e-12)
-    assert res.speed_location == pytest.approx((rob.frame_width / 2, bottom))
+@pytest.mark.parametrize("inp,bottom", [(DEFAULT, 0.1), (CORRECTED, 0.1 + h / 2)], ids=["paper", "corrected"])
+def test_speed_peaks_at_the_bottom_of_the_vertical_drop(inp, bottom):
+    res = cdpr.size_actuators(inp)
+    assert res.speed_location == pytest.approx((W / 2, bottom))
 
 
-def test_desired_workspace_keeps_the_effector_in_the_frame():
-    rob = cdpr.size_actuators().robot
-    x0, x1, y0, y1 = DEFAULT.bounds(rob)
-    assert y0 == pytest.approx(rob.effector_height / 2)  # bottom edge of the effector on the floor
-    assert y1 - y0 == pytest.approx(DEFAULT.workspace_height) and x1 - x0 == pytest.approx(DEFAULT.workspace_length)
-    p0, p1 = DEFAULT.move(rob)
-    np.testing.assert_allclose(p0, [rob.frame_width / 2, y0 + DEFAULT.y_initial])
-    np.testing.assert_allclose(p1, [rob.frame_width / 2, y0 + DEFAULT.y_final])
+@pytest.mark.parametrize("inp,y0", [(DEFAULT, 0.0), (CORRECTED, h / 2)], ids=["paper", "corrected"])
+def test_desired_workspace_placement(inp, y0):
+    rob = inp.robot()
+    x0, x1, lo, hi = inp.bounds(rob)
+    assert (x0, x1, lo, hi) == pytest.approx((0.189, 1.089, y0, y0 + 0.3))
+    p0, p1 = inp.move(rob)
+    np.testing.assert_allclose(p0, [W / 2, y0 + 0.3])
+    np.testing.assert_allclose(p1, [W / 2, y0 + 0.1])
+    # Under the paper's reading the move's lowest effector keeps its bottom edge 0.08 m above y = 0.
+    assert p1[1] - h / 2 == pytest.approx(0.08 + y0)
 
 
 def test_units_at_the_edges():
@@ -63,12 +141,11 @@ def test_units_at_the_edges():
     assert res.power == pytest.approx(res.torque * res.speed)
 
 
-def test_paper_comparisons_are_table2_against_size_actuators():
+def test_paper_comparisons_are_table2_against_the_paper_reading_closed_form():
     comps = paper_comparisons()
-    res = cdpr.size_actuators()
-    assert [c.quantity for c in comps] == ["Minimum torque required", "Maximum velocity", "Power"]
-    assert all(c.chapter == "3.1" for c in comps)
-    assert [c.ours for c in comps] == [res.torque, res.speed_rpm, res.power_hp]
+    assert [c.quantity.split(" (")[0] for c in comps] == ["Minimum torque required", "Maximum velocity", "Power"]
+    assert all("'paper' reading" in c.quantity and c.chapter == "3.1" for c in comps)
+    assert [c.ours for c in comps] == pytest.approx([PAPER_TAU, PAPER_RPM, _hp(PAPER_TAU, PAPER_RPM)], rel=1e-9)
     assert [c.paper for c in comps] == [cdpr.PAPER.value(f"sizing_output.{k}") for k in ("torque", "speed_rpm",
                                                                                            "power_hp")]
 
@@ -111,10 +188,14 @@ def test_quintic_is_faster_than_constant_and_at_most_15_8():
     assert const.speed < quint.speed <= 15 / 8 * const.speed * (1 + 1e-9)
 
 
-def test_mirror_symmetric_move_gives_the_same_speed():
-    a = cdpr.size_actuators(DEFAULT.replace(x_initial=0.2, x_final=0.2))
-    b = cdpr.size_actuators(DEFAULT.replace(x_initial=0.7, x_final=0.7))
+def test_mirror_symmetric_move_gives_the_same_speed_only_with_the_derived_eq8():
+    a = cdpr.size_actuators(CORRECTED.replace(x_initial=0.2, x_final=0.2))
+    b = cdpr.size_actuators(CORRECTED.replace(x_initial=0.7, x_final=0.7))
     assert a.speed == pytest.approx(b.speed, rel=1e-12)
+    # The printed eq. 8 divides the right row by the left cable's length (L2 for L3): not symmetric.
+    pa = cdpr.size_actuators(DEFAULT.replace(x_initial=0.2, x_final=0.2))
+    pb = cdpr.size_actuators(DEFAULT.replace(x_initial=0.7, x_final=0.7))
+    assert abs(pa.speed / pb.speed - 1) > 0.1
 
 
 def test_result_as_dict_has_si_and_edge_units():
@@ -151,9 +232,9 @@ def test_dimension_factor_too_small_for_the_effector():
 
 
 def test_min_tension_violation_says_by_how_much():
-    # Lowest tension at a bottom corner (0.189, 0.02) m: 3.111 N, against 0.5 · 1 kg · g = 4.905 N.
+    # Corrected: lowest tension at a bottom corner (0.189, 0.02) m: 3.111 N, against 0.5 · 1 kg · g = 4.905 N.
     with pytest.raises(ValueError, match=r"min_tension_factor = 0\.5.*1\.794 N \(36\.6 %\) below"):
-        cdpr.size_actuators(DEFAULT.replace(min_tension_factor=0.5))
+        cdpr.size_actuators(CORRECTED.replace(min_tension_factor=0.5))
 
 
 def test_unknown_time_law_and_field():
@@ -164,27 +245,31 @@ def test_unknown_time_law_and_field():
 
 
 # --- readings ----------------------------------------------------------------------------------------
-def test_readings_ours_first_and_each_differs_where_it_should():
-    r = {x.name: x for x in cdpr.table2_readings()}
-    res = cdpr.size_actuators()
-    assert list(r)[0] == "ours" and r["ours"].torque == res.torque and r["ours"].speed == res.speed
-    assert r["tension-plus-min"].torque == pytest.approx(res.torque + 0.1 * 9.81 * 0.05)
-    assert r["frame-xy"].speed > res.speed
-    assert r["start-point"].torque <= res.torque
-    assert r["quintic"].speed == cdpr.size_actuators(time_law="quintic").speed
+def test_readings_paper_first_and_each_matches_its_closed_form():
+    rd = {x.name: x for x in cdpr.table2_readings()}
+    assert list(rd)[:2] == ["paper", "corrected"]
+    assert (rd["paper"].torque, rd["paper"].speed_rpm) == pytest.approx((PAPER_TAU, PAPER_RPM), rel=1e-9)
+    assert (rd["corrected"].torque, rd["corrected"].speed_rpm) == pytest.approx((CORR_TAU, CORR_RPM), rel=1e-9)
+    # The paper reading's two halves apart: placement and eq. 8 swapped.
+    assert rd["floor-line"].speed_rpm == pytest.approx(_peak_speed_rpm(0.0, printed=False), rel=1e-9)
+    assert rd["printed-inside"].speed_rpm == pytest.approx(_peak_speed_rpm(h / 2, printed=True), rel=1e-9)
+    assert rd["floor-line"].torque == rd["paper"].torque and rd["printed-inside"].torque == rd["corrected"].torque
+    assert rd["tension-plus-min"].torque == pytest.approx(CORR_TAU + 0.1 * m * g * r, rel=1e-9)
+    assert rd["frame-xy"].speed > rd["corrected"].speed
+    assert rd["start-point"].torque <= rd["corrected"].torque
+    assert rd["quintic"].speed == cdpr.size_actuators(CORRECTED, "quintic").speed
 
 
-def test_floor_line_reading_is_the_workspace_from_y_zero_in_our_frame():
-    """The reading computed in a frame h/2 taller equals a direct evaluation with centres in [0, height]."""
-    floor = {x.name: x for x in cdpr.table2_readings()}["floor-line"]
-    rob = DEFAULT.robot()
-    x0, x1, _, _ = DEFAULT.bounds(rob)
-    xs = np.linspace(x0, x1, 4001)
-    top = np.maximum(*cdpr.cable_tensions(rob, xs, DEFAULT.workspace_height, DEFAULT.payload)).max()
-    assert floor.torque == pytest.approx(top * DEFAULT.pulley_radius, rel=1e-6)
-    jinv = cdpr.inverse_jacobian(rob, rob.frame_width / 2, DEFAULT.y_final)
-    assert floor.speed == pytest.approx(np.abs(jinv @ [0.0, -0.2]).max(), rel=1e-12)
-    assert floor.torque < cdpr.size_actuators().torque
+def test_only_the_paper_reading_gets_all_three_outputs_within_1_5_percent():
+    rows = cdpr.reading_comparisons()
+    close = {name for (name, _), c in rows.items()
+             if all(abs(rows[name, o].ours / rows[name, o].paper - 1) < 0.015 for o in ("torque", "speed", "power"))}
+    assert close == {"paper"}
+
+
+def test_the_readings_ignore_the_inputs_own_reading():
+    a = [(x.name, x.torque, x.speed) for x in cdpr.table2_readings(DEFAULT)]
+    assert a == [(x.name, x.torque, x.speed) for x in cdpr.table2_readings(CORRECTED)]
 
 
 # --- dynamics ----------------------------------------------------------------------------------------
@@ -257,24 +342,65 @@ def test_paper_motor_from_table3():
     assert m.max_power == pytest.approx(m.stall_torque * m.free_speed / 4)
 
 
-def test_motor_line_margins():
+def test_motor_line_margins_motoring():
     m = cdpr.MotorSpec(2.0, 10.0)
-    chk = cdpr.check_motor(m, 1.0, 2.0)
-    assert chk.ok and chk.load == pytest.approx(0.7)
+    chk = cdpr.check_motor(m, 1.0, 2.0)  # τ·ω > 0: 1/2 + 2/10 = 0.7
+    assert chk.quadrant == "motoring" and chk.ok and chk.load == pytest.approx(0.7)
     assert chk.torque_available == pytest.approx(1.6) and chk.torque_margin == pytest.approx(0.6)
     assert chk.speed_available == pytest.approx(5.0) and chk.speed_margin == pytest.approx(1.5)
     over = cdpr.check_motor(m, [0.5, 1.9], [1.0, 1.0])
     assert not over.ok and over.torque == 1.9 and over.torque_margin < 0
+    assert cdpr.check_motor(m, -1.0, -2.0).load == pytest.approx(0.7)  # the other motoring quadrant
 
 
-def test_paper_motor_against_our_sizing():
+def test_motor_line_margins_braking():
+    m = cdpr.MotorSpec(2.0, 10.0)
+    chk = cdpr.check_motor(m, 1.0, -2.0)  # τ·ω < 0: 1/2 - 2/10 = 0.3, available 2 (1 + 2/10) = 2.4
+    assert chk.quadrant == "braking" and chk.ok and chk.load == pytest.approx(0.3)
+    assert chk.torque_available == pytest.approx(2.4) and chk.torque_margin == pytest.approx(1.4)
+    assert chk.speed_available == math.inf
+    # Above stall: held while braking fast enough, not at rest nor while motoring.
+    assert cdpr.check_motor(m, 2.3, -2.0).ok  # 1.15 - 0.2 = 0.95
+    assert not cdpr.check_motor(m, 2.3, -1.0).ok  # 1.15 - 0.1 = 1.05
+    assert not cdpr.check_motor(m, 2.3, 0.0).ok and cdpr.check_motor(m, 2.3, 0.0).quadrant == "motoring"
+    worst = cdpr.check_motor(m, [1.0, 1.0], [-2.0, 2.0])
+    assert worst.quadrant == "motoring" and worst.speed == 2.0
+
+
+def test_braking_line_is_the_dc_motor_back_driven():
+    """First principles: V = R i + k ω, τ = k i. Back-driven (ω < 0 against τ) the back-EMF adds to V."""
+    volts, ohms, k = 12.0, 2.4, 0.5  # τ_s = k V / R = 2.5 N·m, ω_0 = V / k = 24 rad/s
+    m = cdpr.MotorSpec(k * volts / ohms, volts / k)
+    for om in (0.0, 3.0, 12.0, 30.0):
+        assert m.available_torque(om, "braking") == pytest.approx(k * (volts + k * om) / ohms)
+        assert m.available_torque(om, "motoring") == pytest.approx(max(k * (volts - k * om) / ohms, 0.0))
+    with pytest.raises(ValueError, match="quadrant"):
+        m.available_torque(1.0, "regenerating")
+
+
+def test_table3_verdicts_under_both_readings():
+    """Hand values: τ_s = 1.42 N·m, ω_0 = 150 rpm; load = τ/τ_s ± ω/ω_0 (braking −, motoring +)."""
+    motor = cdpr.MotorSpec.from_paper()
+    for inp, tau, rpm, braking_ok in ((DEFAULT, PAPER_TAU, PAPER_RPM, True), (CORRECTED, CORR_TAU, CORR_RPM, False)):
+        res = cdpr.size_actuators(inp)
+        brake, motor_q = res.check_motor(motor), res.check_motor(motor, "motoring")
+        assert brake.quadrant == "braking"  # the drop pays cable out under the holding torque
+        assert brake.load == pytest.approx(tau / 1.42 - rpm / 150, rel=1e-9) and brake.ok is braking_ok
+        assert motor_q.load == pytest.approx(tau / 1.42 + rpm / 150, rel=1e-9) and not motor_q.ok
+    assert PAPER_TAU / 1.42 - 1 == pytest.approx(-0.0407, abs=1e-4)  # paper reading: 4.1 % below stall
+    assert CORR_TAU / 1.42 - 1 == pytest.approx(0.1757, abs=1e-4)  # corrected: 17.6 % above stall
+    assert 1 - 1.42 / CORR_TAU == pytest.approx(0.1494, abs=1e-4)  # i.e. stall 14.9 % below it
+    with pytest.raises(ValueError, match="quadrant"):
+        cdpr.size_actuators().check_motor(motor, "idle")
+
+
+def test_paper_motor_along_the_move():
     m = cdpr.MotorSpec.from_paper()
-    res = cdpr.size_actuators()
-    assert not res.check_motor(m).ok
-    assert res.torque > m.stall_torque  # Table 3's motor cannot hold 1 kg at the top of the desired workspace
-    prof = cdpr.move_profile(time_law="quintic")
-    path = cdpr.check_motor(m, prof.torque, prof.speed)
-    assert not path.ok and path.speed == 0.0  # already at the start of the drop, at rest at the top
+    prof = cdpr.move_profile(CORRECTED, time_law="quintic")
+    # Drum torque pulls in, speed counts paying out: pass -speed for one common sense of rotation.
+    path = cdpr.check_motor(m, prof.torque, -prof.speed)
+    assert not path.ok and path.speed == 0.0  # at rest at the start of the drop, at the top: 1.669 > 1.42
+    assert path.load == pytest.approx(np.abs(prof.torque[0]).max() / 1.42, rel=1e-12)
 
 
 @pytest.mark.parametrize("kwargs,name", [({"stall_torque": 0.0, "free_speed": 1.0}, "stall_torque"),
@@ -293,8 +419,8 @@ def test_reading_comparisons_cover_every_reading_and_output():
     rows = cdpr.reading_comparisons()
     names = [r.name for r in cdpr.table2_readings()]
     assert list(rows) == [(n, o) for n in names for o in ("torque", "speed", "power")]
-    res = cdpr.size_actuators(cdpr.SizingInput())
-    assert rows["ours", "torque"].ours == pytest.approx(res.torque)
-    assert rows["ours", "speed"].ours == pytest.approx(res.speed_rpm)
-    assert rows["ours", "power"].paper == cdpr.PAPER.value("sizing_output.power_hp")
+    assert rows["paper", "torque"].ours == pytest.approx(PAPER_TAU, rel=1e-9)
+    assert rows["corrected", "speed"].ours == pytest.approx(CORR_RPM, rel=1e-9)
+    assert rows["paper", "power"].paper == cdpr.PAPER.value("sizing_output.power_hp")
+    assert "default reading 'paper'" in rows["paper", "torque"].quantity
     assert all(c.chapter == "3.1" for c in rows.values())

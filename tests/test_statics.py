@@ -108,6 +108,26 @@ def test_the_pulley_line_is_never_feasible():
     assert not cdpr.is_feasible(robot, 1.0, 0.75, 1.0)
 
 
+@pytest.mark.parametrize("robot", [cdpr.table1_robot(), cdpr.Robot(1.3, 0.7, 0.3, 0.1, 0.02)],
+                         ids=["table1", "other"])
+def test_the_four_edges_of_the_centre_bounds(robot):
+    """Top (pulley line): tensions +inf, not feasible. Sides (a cable vertical under its pulley): that cable
+    holds m g alone, the other 0, not feasible (t > 0 fails). Bottom: finite and feasible."""
+    x_lo, x_hi, y_lo, y_hi = robot.centre_bounds
+    xm, ym = 0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi)
+    a, b, d = cdpr.cable_geometry(robot, np.array([x_lo, x_hi]), y_hi)
+    assert d == 0.0 and a[0] == 0.0 and b[1] == 0.0  # exact, no rounding residue
+    tl, tr = cdpr.cable_tensions(robot, xm, y_hi, 1.0)
+    assert tl == math.inf and tr == math.inf
+    assert not cdpr.is_feasible(robot, xm, y_hi, 1.0)
+    for x, vertical in ((x_lo, 0), (x_hi, 1)):
+        t = cdpr.cable_tensions(robot, x, ym, 1.0)
+        assert t[vertical] == pytest.approx(cdpr.G, rel=1e-12) and t[1 - vertical] == 0.0
+        assert not cdpr.is_feasible(robot, x, ym, 1.0)
+    assert np.all(np.isfinite(cdpr.cable_tensions(robot, xm, y_lo, 1.0)))
+    assert cdpr.is_feasible(robot, xm, y_lo, 1.0)
+
+
 def test_extent_bounds_the_cells():
     robot = cdpr.table1_robot()
     ws = cdpr.feasible_workspace(robot, 1.0, n=10)

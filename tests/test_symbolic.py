@@ -81,6 +81,15 @@ def test_paper_eq8_evaluates_the_printed_terms():
                       rtol=1e-12)
 
 
+@settings(max_examples=100, deadline=None)
+@given(robots_and_poses())
+def test_numeric_printed_eq8_equals_the_sympy_printed_eq8(case):
+    """cdpr.printed_inverse_jacobian (numpy, the 'paper' sizing reading) against sympy's lambdified print."""
+    robot, x, y = case
+    np.testing.assert_allclose(cdpr.printed_inverse_jacobian(robot, x, y), S.paper_eq8_symbolic(robot, x, y),
+                               rtol=1e-10, atol=1e-12)
+
+
 def test_latex_outputs_are_strings_naming_the_steps():
     steps = S.derivation_latex()
     assert [c for c, _ in steps][0].startswith("Eq. 1") and all(r"\frac" in t or "sqrt" in t for _, t in steps)
