@@ -2,6 +2,7 @@
 
 import math
 
+import control
 import numpy as np
 import pytest
 
@@ -11,15 +12,57 @@ from cdpr.controllers import paper_comparisons
 PLANT = cdpr.paper_plant()
 
 
+def _python_control_loop(name, dt=0.01):
+    """Table 4's loop built from python-control alone: backward Euler (1/s → dt z/(z - 1)), ZOH plant of eq. 12."""
+    g = cdpr.PAPER.value(f"controllers.{name}")
+    integ = dt * control.tf([1, 0], [1, -1], dt)
+    c = g["P"] + g.get("I", 0.0) * integ
+    if "D" in g:
+        c = c + g["D"] * g["N"] / (1 + g["N"] * integ)
+    plant = control.c2d(control.tf([17.18], [1, 1.933, 0]), dt, "zoh")  # eq. 12 as printed
+    return control.feedback(c * plant, 1)
+
+
+# python-control's step_info (2 % band) on those loops; the paper's §3.3.2 targets are 1.5 s (PID, PD) and 4 s (PI)
+INDEPENDENT = {"PID": (1.50, 0.824), "PD": (1.49, 0.0), "PI": (6.44, 1.576)}
+
+
+@pytest.mark.parametrize("name", ["PID", "PI", "PD"])
+def test_paper_loops_against_python_control_and_the_paper(name):
+    info = control.step_info(_python_control_loop(name), T=np.arange(0, 60, 0.01), SettlingTimeThreshold=0.02)
+    m = cdpr.loop_metrics(cdpr.paper_controllers()[name], PLANT)
+    assert m.stable and np.all(np.abs(m.poles) < 1)
+    assert m.settling_time == pytest.approx(info["SettlingTime"], abs=1e-9)
+    assert m.overshoot == pytest.approx(info["Overshoot"], abs=1e-4)
+    assert (info["SettlingTime"], info["Overshoot"]) == pytest.approx(INDEPENDENT[name], abs=2e-3)
+    target = {"PID": 1.5, "PD": 1.5, "PI": 4.0}[name]
+    assert target in cdpr.PAPER.value("controllers.settling_times")
+    if name == "PI":  # the paper's 4 s is not met: 5.834/(a/2) = 6.04 s is the no-overshoot bound (see below)
+        assert info["SettlingTime"] > 1.5 * target
+    else:
+        assert info["SettlingTime"] == pytest.approx(target, abs=0.011)
+
+
+def test_critically_damped_pi_bound():
+    # with C = P + I/s on K/(s^2 + a s) the poles sum to -a; the best no-overshoot real-pole loop is a double pole
+    # at -a/2 (third pole cancelled by the zero), whose 2 % settling is x/(a/2), (1 + x) e^{-x} = 0.02, x = 5.834
+    a = 1.933
+    assert cdpr.critically_damped_settling_factor() == pytest.approx(5.8339, abs=1e-4)
+    assert cdpr.critically_damped_settling_factor() / (a / 2) == pytest.approx(6.036, abs=1e-3)
+    # Table 4's PI is 0.4 s slower than that bound; a real-pole PI that overshoots inside the band is faster still
+    fast = control.step_info(control.feedback(
+        (0.0545 + 0.00055 * 0.01 * control.tf([1, 0], [1, -1], 0.01))
+        * control.c2d(control.tf([17.18], [1, a, 0]), 0.01, "zoh"), 1), T=np.arange(0, 60, 0.01))
+    assert fast["SettlingTime"] == pytest.approx(5.25, abs=0.011) and fast["Overshoot"] < 2.0
+
+
 @pytest.mark.parametrize("method", ["backward_euler", "tustin", "matched"])
-def test_paper_loops_are_stable_and_settle_as_reported(method):
+def test_stable_discretisations_give_the_same_settling(method):
+    # the filter is ten times faster than the loop: every stable discretisation settles like backward Euler
+    base = {k: cdpr.loop_metrics(c, PLANT).settling_time for k, c in cdpr.paper_controllers().items()}
     for name, c in cdpr.paper_controllers(method=method).items():
         m = cdpr.loop_metrics(c, PLANT)
-        assert m.stable and np.all(np.abs(m.poles) < 1), name
-        # the same number the notebook shows: our own settling_time on the same step
-        t = np.arange(0, 60, 0.01)
-        y = cdpr.simulate_linear(c, PLANT, t, np.ones_like(t))
-        assert abs(cdpr.settling_time(t, y) - m.settling_time) <= 0.011, name
+        assert m.stable and m.settling_time == pytest.approx(base[name], abs=0.03), name
 
 
 def test_backward_euler_reproduces_critically_damped_1p5_s():
