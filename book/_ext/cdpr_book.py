@@ -7,6 +7,12 @@ throws in the browser. Drop repeated script entries from every page.
 It also registers the pybtex style ``authoryear`` (pybtex's ``plain`` with labels such as
 "Castrillón-Restrepo et al., 2020") so the bibliography's labels match the author-year citations
 in the text (``bibtex_default_style: authoryear``).
+
+Finally it starts the notebooks' kernels with CurveZMQ transport encryption: ipykernel logs "Kernel is running over
+TCP without encryption" for every kernel that talks plain TCP. The setting is jupyter_client's
+``KernelManager.transport_encryption`` ("auto": provision Curve keys when the kernelspec declares
+``supported_encryption: curve``, as ipykernel's does); myst-nb (through jupyter-cache and nbclient) creates its kernel
+managers without any traitlets configuration, so the setting is given as the trait's default.
 """
 
 from __future__ import annotations
@@ -53,7 +59,16 @@ class AuthorYearStyle(PlainStyle):
     default_label_style = "authoryear"
 
 
+def _encrypt_kernel_transport() -> None:
+    import zmq
+    from jupyter_client.manager import KernelManager
+
+    if zmq.has("curve"):  # pyzmq's wheels bundle libsodium; without it the kernels keep plain TCP (and the warning)
+        KernelManager.transport_encryption.default_value = "auto"
+
+
 def setup(app):
+    _encrypt_kernel_transport()
     register_plugin("pybtex.style.labels", "authoryear", AuthorYearLabels)
     register_plugin("pybtex.style.formatting", "authoryear", AuthorYearStyle)
     app.connect("html-page-context", _drop_repeated_scripts, priority=900)
