@@ -18,7 +18,13 @@ chapter fits, so that the fit has something to miss:
 Everything is referred to the gearbox's output shaft. The datasheet values of
 the paper's Table 3 give R, k_t, k_e and T_c (:meth:`MotorParameters.from_datasheet`);
 the inertia, the inductance and the disturbance are not in the paper and are
-documented assumptions (see the chapter's notebook).
+documented assumptions (see the chapter's notebook). Three of them are
+calibrations, chosen so that the paper's values come out: the mechanical time
+constant (→ eq. 11's pole), the sampling jitter and the load disturbance
+(→ the 88.61 % fit). The back-EMF constant is built from Table 3's 150 rpm
+free speed, so the identified model's speed at 100 % PWM returns that input;
+it is no check of eq. 11's units. Every comparison resting on these is
+labelled "calibrated to the paper".
 
 Units: SI (V, Ω, H, N·m, kg·m², rad, rad/s, s); PWM in percent of the supply.
 """
