@@ -70,7 +70,7 @@ def test_ideal_round_trip_anywhere_in_the_desired_workspace(x0, y0, x1, y1, dura
 
 def test_linear_drive_without_mismatch_reaches_the_end(robot, moves):
     m = moves["horizontal"]
-    res = sim.simulate_move(robot, m.start, m.end, drive=cdpr.DriveParams.linear())
+    res = sim.simulate_move(robot, m.start, m.end, drive=cdpr.DriveParams.linear(), load=False)
     assert res.final_error < 1e-4
     # the PD lags along the path by centimetres but stays close to it
     assert res.max_tracking_error > 0.01
@@ -79,7 +79,7 @@ def test_linear_drive_without_mismatch_reaches_the_end(robot, moves):
 
 @pytest.mark.parametrize("name", ["horizontal", "diagonal", "vertical"])
 def test_deviation_grows_with_the_mismatch(robot, moves, name):
-    sweep = sim.mismatch_sweep(robot, [0.0, 0.05, 0.1, 0.15, 0.2], {name: moves[name]})
+    sweep = sim.mismatch_sweep(robot, [0.0, 0.05, 0.1, 0.15, 0.2], {name: moves[name]}, load=False)
     dev = sweep.of(name)
     assert np.all(np.diff(dev) > 0), dev
     assert dev[-1] > 3 * dev[0]
@@ -96,7 +96,7 @@ def test_negative_mismatch_delays_the_left_motor(robot, moves):
 
 
 def test_horizontal_errs_more_than_vertical_with_mismatch(robot):
-    sweep = sim.mismatch_sweep(robot, [0.2])
+    sweep = sim.mismatch_sweep(robot, [0.2], load=False)
     pct = dict(zip(sweep.names, sweep.max_deviation_percent[:, 0], strict=True))
     assert pct["horizontal"] > pct["vertical"]
 

@@ -21,6 +21,24 @@ the plant's own units: position in ``units_per_rev``-ths of a revolution
 :data:`RAD_PER_DEGREE` converts to SI at the edges; :data:`RAD_PER_RPM_S`
 is the position unit of the literal reading (eq. 11 in rpm, eq. 12 in rpm·s),
 which chapter 3.3.2 shows to be six times off.
+
+Load torque
+-----------
+Eq. 11 was identified on a motor turning freely. A torque ``τ_L`` at the
+drum (N·m, opposing positive rotation) enters where a DC motor feels it,
+through Table 3's PWM-to-torque relation: the plant is driven by
+``u - 100 τ_L / τ_stall`` (:func:`load_input`). Derivation: a DC motor fed
+``u`` % of the supply voltage gives the torque ``τ_m = τ_stall (u/100 - ω/ω_free)``
+(the linear torque–speed line, stall torque at rest and full PWM, free speed
+without load), so its output shaft of inertia ``J`` obeys
+``J ω̇ = τ_m - τ_L = (τ_stall/100) (u - 100 τ_L/τ_stall) - (τ_stall/ω_free) ω``.
+That is eq. 11, ``ω̇ = K u - p ω``, with ``K = τ_stall / (100 J)``,
+``p = τ_stall / (J ω_free)`` and the input ``u - 100 τ_L/τ_stall``; its
+steady state ``ω = (K/p)(u - 100 τ_L/τ_stall)`` is the torque–speed line
+again because ``100 K/p`` (889 °/s in our reading) is the free speed (900 °/s,
+1.2 % apart). At rest, 100 % PWM balances ``τ_stall`` = 1.42 N·m under any
+reading of the units. The same relation gives the inertia the identified
+model implies, ``J = τ_stall / (100 K)`` (:func:`model_inertia`).
 """
 
 from __future__ import annotations
@@ -42,6 +60,8 @@ __all__ = [
     "DriveResult",
     "paper_motor",
     "free_speed_input",
+    "load_input",
+    "model_inertia",
     "simulate_drive",
     "simulate_linear",
 ]
@@ -125,6 +145,41 @@ def free_speed_input(motor: Motor | None = None, free_speed_rpm: float | None = 
     return w / motor.steady_speed_rpm_per_input
 
 
+def load_input(torque, stall_torque: float | None = None):
+    """A load torque at the output shaft as plant input, PWM %: ``100 τ / τ_stall``.
+
+    The relation of Table 3 at zero speed (100 % PWM holds the stall torque);
+    see the module's docstring for its derivation from eq. 11.
+
+    Parameters
+    ----------
+    torque : array_like
+        Load torque at the drum (N·m).
+    stall_torque : float, optional
+        τ_stall (N·m), > 0; defaults to Table 3's 1.42 N·m.
+
+    Returns
+    -------
+    ndarray
+        PWM % (the input that holds ``torque`` at rest).
+    """
+    tau_s = PAPER.value("motor.stall_torque") if stall_torque is None else stall_torque
+    if not (math.isfinite(tau_s) and tau_s > 0):
+        raise ValueError(f"stall_torque must be a finite number > 0 (N·m), got {stall_torque!r}")
+    return 100.0 * np.asarray(torque, dtype=float) / tau_s
+
+
+def model_inertia(motor: Motor | None = None, stall_torque: float | None = None) -> float:
+    """Inertia at the output shaft (kg·m²) that eq. 11 implies with Table 3's stall torque: ``τ_stall / (100 K)``.
+
+    ``K`` is the motor's gain converted to rad/s² per PWM % (our degree
+    reading): 0.047 kg·m² for the paper's motor, everything the identified
+    motor accelerated (rotor through the 70:1 gearbox, gears, drum).
+    """
+    motor = paper_motor() if motor is None else motor
+    return 1.0 / (float(load_input(1.0, stall_torque)) * motor.gain * RAD_PER_DEGREE)
+
+
 @dataclass(frozen=True)
 class DriveParams:
     """What the drive adds to the linear plant.
@@ -144,8 +199,10 @@ class DriveParams:
         Plant output units per output-shaft revolution: 360 for degrees
         (:data:`POSITION_UNITS_PER_REV`); 60 would be the literal rpm·s reading.
     dead_band : float
-        Inputs with ``|u| <= dead_band`` do not move the motor, larger ones
-        are reduced by it (static model of stiction and Coulomb friction),
+        Net inputs (the held input minus the load, see :func:`simulate_drive`)
+        with ``|u| <= dead_band`` do not move the motor, larger ones are
+        reduced by it (static model of stiction and Coulomb friction at the
+        shaft: ``dead_band`` % ↔ a friction torque ``dead_band · τ_stall / 100``),
         plant input units, ≥ 0.
     anti_windup : bool
         If True, the controller's difference equation is fed back its
@@ -206,6 +263,9 @@ class DriveResult:
         Held, saturated input sent to the drive, input units.
     drive : DriveParams
         The drive that was simulated.
+    load : ndarray
+        Load at each sample, input units (:func:`load_input` of the torque
+        opposing positive motion); zeros without a load.
     """
 
     t: np.ndarray
@@ -216,6 +276,7 @@ class DriveResult:
     u_command: np.ndarray
     u: np.ndarray
     drive: DriveParams = field(repr=False)
+    load: np.ndarray | None = field(default=None, repr=False)
 
     @property
     def error(self) -> np.ndarray:
@@ -264,13 +325,15 @@ def _plant_matrices(plant, dt):
     return sys, np.asarray(sysd.A), np.asarray(sysd.B)[:, 0], np.asarray(sysd.C)[0]
 
 
-def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = None) -> DriveResult:
+def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = None, load=None,
+                   initial_load: float | None = None) -> DriveResult:
     """Simulate a discrete ``controller`` driving a continuous ``plant`` through ``drive``.
 
     At every sample ``k``: read the (quantised) position, compute the error
-    ``r_k - y_k``, run the controller's difference equation, saturate, apply
-    the dead band, hold the input over ``[t_k, t_k + dt)`` and step the
-    plant exactly (ZOH). The plant starts at rest at position 0.
+    ``r_k - y_k``, run the controller's difference equation, saturate,
+    subtract the load, apply the dead band to the net input, hold it over
+    ``[t_k, t_k + dt)`` and step the plant exactly (ZOH). The plant starts
+    at rest at position 0, or holding ``reference[0]`` under ``initial_load``.
 
     Parameters
     ----------
@@ -284,6 +347,20 @@ def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = 
         Reference position at ``t``, plant output units.
     drive : DriveParams, optional
         Defaults to ``DriveParams()`` (100 % saturation, 4480 ppr, no dead band).
+    load : array_like or callable, optional
+        Load torque opposing positive motion, in plant input units
+        (``100 τ_L / τ_stall`` PWM %, :func:`load_input`): one value per
+        sample, held like the input, or a function ``load(t_k, y_k)`` of the
+        time and the true position (plant output units) at each sample. The
+        plant is driven by ``u - load``. None: no load (the results are
+        exactly those of a zero load).
+    initial_load : float, optional
+        Start in the loop's steady state holding ``reference[0]`` against
+        this constant load (input units): at rest, the input equal to the
+        load and the error ``load / C(1)`` (zero for a controller with an
+        integrator), so the plant starts at ``reference[0] - load / C(1)``.
+        Needs a plant with an integrator (a type-1 plant such as eq. 12).
+        None: at rest at position 0, controller at zero.
 
     Returns
     -------
@@ -291,61 +368,134 @@ def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = 
     """
     drive = DriveParams() if drive is None else drive
     t, r = _check_time(t, reference, drive.dt)
-    b, a = _controller_coefficients(controller, drive.dt)
-    sys, ad, bd, cd = _plant_matrices(plant, drive.dt)
-    x_hist, u_cmd, u_out = _loop(r.tolist(), b, a, ad.tolist(), bd.tolist(), cd.tolist(), drive)
-    x = np.asarray(x_hist)
-    u = np.asarray(u_out)
-    y = x @ cd
-    q = drive.quantum
-    y_meas = np.floor(y / q) * q if q else y.copy()
-    u_plant = np.where(np.abs(u) <= drive.dead_band, 0.0, u - np.sign(u) * drive.dead_band)
-    c = np.asarray(sys.C)[0]
-    vel = x @ (c @ np.asarray(sys.A)) + (c @ np.asarray(sys.B)[:, 0]) * u_plant
-    return DriveResult(t, r, y, y_meas, vel, np.asarray(u_cmd), u, drive)
+    if load is not None and not callable(load):
+        load = np.asarray(load, dtype=float)
+        if load.shape != t.shape or not np.all(np.isfinite(load)):
+            raise ValueError(f"load must be None, a callable or finite values of the shape of t {t.shape}, "
+                             f"got shape {load.shape}")
+    return _Prepared.of(controller, plant, drive).run(t, r, load, initial_load)
 
 
-def _loop(r, b, a, ad, bd, cd, drive):
-    """The sample-by-sample recursion on plain floats (fast for small orders)."""
-    if len(bd) <= 2 and len(a) <= 2:
-        return _loop2(r, b, a, ad, bd, cd, drive)
+@dataclass(frozen=True)
+class _Prepared:
+    """A controller and a plant discretised for one drive, ready to run many references."""
+
+    b: list
+    a: list
+    ad: list
+    bd: list
+    cd: list
+    sys: ct.StateSpace
+    drive: DriveParams
+
+    @classmethod
+    def of(cls, controller, plant, drive: DriveParams) -> _Prepared:
+        b, a = _controller_coefficients(controller, drive.dt)
+        sys, ad, bd, cd = _plant_matrices(plant, drive.dt)
+        return cls(b, a, ad.tolist(), bd.tolist(), cd.tolist(), sys, drive)
+
+    def hold(self, reference: float, load: float) -> tuple[list, float, float]:
+        """Steady state holding ``reference`` against ``load``: plant state, error and input."""
+        lim = math.inf if self.drive.u_limit is None else self.drive.u_limit
+        if not (math.isfinite(load) and abs(load) <= lim):
+            raise ValueError(f"initial_load must be a finite number within the saturation ±{lim}, got {load!r}")
+        den = 1.0 + sum(self.a)
+        e0 = 0.0 if abs(den) < 1e-12 else load * den / sum(self.b)
+        a_c, c_c = np.asarray(self.sys.A), np.asarray(self.sys.C)[0]
+        _, sv, vt = np.linalg.svd(a_c)
+        v = vt[-1]
+        if sv[-1] > 1e-9 * max(sv[0], 1.0) or abs(c_c @ v) < 1e-12:
+            raise ValueError("initial_load needs a plant with an integrator (it must rest with zero input)")
+        return (v * (reference - e0) / (c_c @ v)).tolist(), e0, load
+
+    def steps(self, r: list, initial_load: float | None = None):
+        """The loop as a generator: yields the true position at each sample, receives that sample's load.
+
+        Yields ``len(r) + 1`` positions (the last after the final step) and
+        returns the records ``(states, u_command, u, loads)``.
+        """
+        start = None if initial_load is None else self.hold(float(r[0]), float(initial_load))
+        small = len(self.bd) <= 2 and len(self.a) <= 2
+        steps = _steps2 if small else _steps
+        return steps(r, self.b, self.a, self.ad, self.bd, self.cd, self.drive, start)
+
+    def run(self, t: np.ndarray, r: np.ndarray, load=None, initial_load: float | None = None) -> DriveResult:
+        """The loop on checked ``t``, ``r``; ``load`` None, an array of the shape of t, or ``f(t_k, y_k)``."""
+        gen = self.steps(r.tolist(), initial_load)
+        y = next(gen)
+        try:
+            if callable(load):
+                for tk in t.tolist():
+                    y = gen.send(float(load(tk, y)))
+            else:
+                for dk in ([0.0] * t.size if load is None else load.tolist()):
+                    y = gen.send(dk)
+            next(gen)
+        except StopIteration as stop:
+            return self.result(t, r, *stop.value)
+        raise AssertionError("the drive loop ran past its samples")  # pragma: no cover
+
+    def result(self, t, r, x_hist, u_cmd, u_out, d_out) -> DriveResult:
+        """A :class:`DriveResult` from the loop's records."""
+        drive = self.drive
+        x = np.asarray(x_hist)
+        u = np.asarray(u_out)
+        d = np.asarray(d_out)
+        y = x @ np.asarray(self.cd)
+        q = drive.quantum
+        y_meas = np.floor(y / q) * q if q else y.copy()
+        net = u - d
+        u_plant = np.where(np.abs(net) <= drive.dead_band, 0.0, net - np.sign(net) * drive.dead_band)
+        c = np.asarray(self.sys.C)[0]
+        vel = x @ (c @ np.asarray(self.sys.A)) + (c @ np.asarray(self.sys.B)[:, 0]) * u_plant
+        return DriveResult(t, r, y, y_meas, vel, np.asarray(u_cmd), u, drive, d)
+
+
+def _steps(r, b, a, ad, bd, cd, drive, start=None):
+    """The sample-by-sample recursion on plain floats (any order), as a generator (see :meth:`_Prepared.steps`).
+
+    ``start``: None (rest at 0) or ``(plant state, error, input)`` held before the first sample.
+    """
     n, m = len(bd), len(a)
     lim = math.inf if drive.u_limit is None else drive.u_limit
     q, db, aw = drive.quantum, drive.dead_band, drive.anti_windup
-    x = [0.0] * n
-    e_hist = [0.0] * m  # e_{k-1}, ..., e_{k-m}
-    u_hist = [0.0] * m  # past controller outputs fed back
+    x0, e0, u0 = ([0.0] * n, 0.0, 0.0) if start is None else start
+    x = list(x0)
+    e_hist = [e0] * m  # e_{k-1}, ..., e_{k-m}
+    u_hist = [u0] * m  # past controller outputs fed back
     b0, b_rest = b[0], b[1:]
-    x_hist, u_cmd, u_out = [], [], []
+    x_hist, u_cmd, u_out, d_out = [], [], [], []
     for rk in r:
         x_hist.append(x)
-        y = sum(c * xi for c, xi in zip(cd, x, strict=True))
-        if q:
-            y = math.floor(y / q) * q
+        yt = sum(c * xi for c, xi in zip(cd, x, strict=True))
+        dk = yield yt
+        y = math.floor(yt / q) * q if q else yt
         e = rk - y
         v = b0 * e + sum(bi * ei for bi, ei in zip(b_rest, e_hist, strict=True)) \
             - sum(ai * ui for ai, ui in zip(a, u_hist, strict=True))
         us = min(max(v, -lim), lim)
+        ue = us - dk
         if db:
-            ue = 0.0 if abs(us) <= db else us - math.copysign(db, us)
-        else:
-            ue = us
+            ue = 0.0 if abs(ue) <= db else ue - math.copysign(db, ue)
         if m:
             e_hist = [e, *e_hist[:-1]]
             u_hist = [us if aw else v, *u_hist[:-1]]
         u_cmd.append(v)
         u_out.append(us)
+        d_out.append(dk)
         x = [sum(aij * xj for aij, xj in zip(row, x, strict=True)) + bi * ue
              for row, bi in zip(ad, bd, strict=True)]
-    return x_hist, u_cmd, u_out
+    yield sum(c * xi for c, xi in zip(cd, x, strict=True))
+    return x_hist, u_cmd, u_out, d_out
 
 
-def _loop2(r, b, a, ad, bd, cd, drive):
-    """:func:`_loop` unrolled for plants and controllers of order <= 2 (zero-padded)."""
+def _steps2(r, b, a, ad, bd, cd, drive, start=None):
+    """:func:`_steps` unrolled for plants and controllers of order <= 2 (zero-padded)."""
     b = list(b) + [0.0] * (3 - len(b))  # b0 e_k + b1 e_{k-1} + b2 e_{k-2}
     a = list(a) + [0.0] * (2 - len(a))
+    x0, e0, u0 = ([0.0] * len(bd), 0.0, 0.0) if start is None else start
     if len(bd) == 1:
-        ad, bd, cd = [[ad[0][0], 0.0], [0.0, 0.0]], [bd[0], 0.0], [cd[0], 0.0]
+        ad, bd, cd, x0 = [[ad[0][0], 0.0], [0.0, 0.0]], [bd[0], 0.0], [cd[0], 0.0], [x0[0], 0.0]
     (a11, a12), (a21, a22) = ad
     b1, b2 = bd
     c1, c2 = cd
@@ -353,27 +503,31 @@ def _loop2(r, b, a, ad, bd, cd, drive):
     f1, f2 = a
     lim = math.inf if drive.u_limit is None else drive.u_limit
     q, db, aw = drive.quantum, drive.dead_band, drive.anti_windup
-    x1 = x2 = e1 = e2 = u1 = u2 = 0.0
-    x_hist, u_cmd, u_out = [], [], []
+    x1, x2 = x0
+    e1 = e2 = e0
+    u1 = u2 = u0
+    x_hist, u_cmd, u_out, d_out = [], [], [], []
     for rk in r:
         x_hist.append((x1, x2))
-        y = c1 * x1 + c2 * x2
-        if q:
-            y = math.floor(y / q) * q
+        yt = c1 * x1 + c2 * x2
+        dk = yield yt
+        y = math.floor(yt / q) * q if q else yt
         e = rk - y
         v = g0 * e + g1 * e1 + g2 * e2 - f1 * u1 - f2 * u2
         us = v if v <= lim else lim
         if us < -lim:
             us = -lim
-        ue = us
+        ue = us - dk
         if db:
-            ue = 0.0 if abs(us) <= db else us - math.copysign(db, us)
+            ue = 0.0 if abs(ue) <= db else ue - math.copysign(db, ue)
         e2, e1 = e1, e
         u2, u1 = u1, (us if aw else v)
         u_cmd.append(v)
         u_out.append(us)
+        d_out.append(dk)
         x1, x2 = a11 * x1 + a12 * x2 + b1 * ue, a21 * x1 + a22 * x2 + b2 * ue
-    return x_hist, u_cmd, u_out
+    yield c1 * x1 + c2 * x2
+    return x_hist, u_cmd, u_out, d_out
 
 
 def simulate_linear(controller, plant, t, reference) -> np.ndarray:

@@ -8,6 +8,27 @@ drive of :func:`cdpr.simulate_drive` (eq. 12 plant, Table 4's PD, PWM
 saturation, encoder quantisation, sample and hold) → the encoder angles →
 forward kinematics → the simulated effector path.
 
+Payload
+-------
+The drums carry the payload: each side's tension times the drum radius
+(:func:`cdpr.drum_load_torques`, the statics of eq. 4–6 plus ``m a``) loads
+its motor, entering each drive through Table 3's PWM-to-torque relation
+(:func:`cdpr.load_input`; see :mod:`cdpr.drive`). The move starts from
+rest with the drives holding the start against its load — a PD with the
+steady error ``load / P`` of drum angle, a controller with an integrator
+with none — and the encoders, hence eq. 2's cable lengths, are zeroed
+there with the effector at ``start``: only the *change* of the load along
+the move shows, as in the paper's encoder-based paths. The load at each sample
+is taken at the effector's *true* pose then (the forward kinematics of the
+true drum angles, not of the encoder counts), with the desired path's
+acceleration for the ``m a`` term (3 % of the weight on a 2 s move), and
+held over the sample like the input. The two drives are coupled through
+that pose, which is known at the start of each sample (the load is
+causal), so :func:`simulate_move` steps them together (the loads by
+:func:`cdpr.statics.load_torques_at_lengths`, the same tensions on plain
+floats). ``load=False`` drops the load and gives
+exactly the load-free drives.
+
 Motor mismatch
 --------------
 The paper measured up to 0.2 s between the two motors' responses to the same
@@ -19,12 +40,12 @@ system.
 Deviation
 ---------
 The *deviation* of a sample is its distance from the desired path, the
-straight segment from ``start`` to ``end`` (m), whatever the time; the
-paper's percentage is the largest deviation over the move and the settling
-that follows, divided by the move's length (3 % on the 200 mm horizontal
-move). The *tracking error* is the distance to the desired point at the
-same instant; with a PD on a type-1 plant it is dominated by the loop's
-lag along the path, which the paper's path plots do not show.
+straight segment from ``start`` to ``end`` (m), whatever the time. The
+paper reports a largest deviation of 3 % on the 200 mm horizontal move but
+does not define it; the definition here is ours: the largest deviation over
+the move and the settling that follows, divided by the move's length. The
+*tracking error* is the distance to the desired point at the same instant;
+with a PD on a type-1 plant it is dominated by the loop's lag along the path, which the paper's path plots do not show.
 
 The paper's three moves
 -----------------------
@@ -49,11 +70,11 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .controllers import paper_controllers, paper_plant
-from .drive import DriveParams, simulate_drive
+from .drive import DriveParams, _Prepared, load_input
 from .elasticity import NYLON_LINE, CableStiffness, stretch_along_path
 from .kinematics import Robot, forward_kinematics, inverse_kinematics, table1_robot
 from .paper import PAPER, Comparison, compare
-from .statics import G, cable_tensions
+from .statics import G, cable_tensions, load_torques_at_lengths
 from .trajectory import quintic
 
 __all__ = [
@@ -194,6 +215,12 @@ class MoveResult:
         Time gap of the right motor behind the left (s).
     drive : DriveParams or pair or None
         The drive(s) simulated; None for ideal motors.
+    load_torque : ndarray, shape (2, n)
+        Load torque applied to the (left, right) drums (N·m,
+        :func:`cdpr.drum_load_torques` at the effector's true pose, positive
+        pulling cable off); zeros when the load is switched off.
+    mass : float
+        Effector plus payload (kg) the load was computed for (0 without load).
     """
 
     t: np.ndarray
@@ -207,6 +234,8 @@ class MoveResult:
     duration: float
     mismatch: float
     drive: DriveParams | tuple[DriveParams, DriveParams] | None = field(default=None, repr=False)
+    load_torque: np.ndarray | None = field(default=None, repr=False)
+    mass: float = 0.0
 
     @property
     def length(self) -> float:
@@ -263,9 +292,51 @@ def _angles(robot, start, end, duration, t):
     return x, y, (l_left - l0[0]) / r, (l_right - l0[1]) / r
 
 
+def _pose(robot, start, q):
+    """Effector centre (m) from drum angles ``q`` (rad, shape (2, n)) measured from ``start``."""
+    l0 = inverse_kinematics(robot, *start)
+    r = robot.pulley_radius
+    return np.stack(forward_kinematics(robot, l0[0] + r * q[0], l0[1] + r * q[1]))
+
+
+def _drum_angles(runs, per_rad, measured=False):
+    """Drum angles (rad, shape (2, n)) of two drive runs from their first sample (the encoders zeroed there)."""
+    ys = [run.y_measured if measured else run.y for run in runs]
+    return np.stack([(y - y[0]) / u for y, u in zip(ys, per_rad, strict=True)])
+
+
+def _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, g, stall_torque):
+    """Both drives stepped together, each sample's drum loads taken at the true pose of that sample.
+
+    Each drive starts holding its first reference against the load at ``start``;
+    returns the two :class:`cdpr.DriveResult` and the load torques (N·m, shape (2, n)).
+    """
+    per_torque = float(load_input(1.0, stall_torque))  # PWM % per N·m
+    l0 = inverse_kinematics(robot, *start)
+    fx, fy = (mass * acc[0]).tolist(), (mass * (acc[1] + g)).tolist()
+    holds = [-per_torque * tq for tq in load_torques_at_lengths(robot, l0[0], l0[1], fx[0], fy[0])]
+    gens = [p.steps(ref.tolist(), h) for p, ref, h in zip(preps, refs, holds, strict=True)]
+    gl, gr = gens
+    y_left, y_right = next(gl), next(gr)
+    y0_left, y0_right = y_left, y_right
+    k_left, k_right = (robot.pulley_radius / u for u in per_rad)  # m of cable per plant unit
+    for fxk, fyk in zip(fx, fy, strict=True):
+        tl, tr = load_torques_at_lengths(robot, l0[0] + k_left * (y_left - y0_left),
+                                         l0[1] + k_right * (y_right - y0_right), fxk, fyk)
+        y_left, y_right = gl.send(-per_torque * tl), gr.send(-per_torque * tr)
+    runs = []
+    for p, gen, ref in zip(preps, gens, refs, strict=True):
+        try:
+            next(gen)
+        except StopIteration as stop:
+            runs.append(p.result(t, ref, *stop.value))
+    return runs, -np.stack([run.load for run in runs]) / per_torque
+
+
 def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, mismatch: float = 0.0,
                   drive: DriveParams | tuple[DriveParams, DriveParams] | None = None, ideal: bool = False,
-                  settle: float = SETTLE_TIME, controller=None, plants=None) -> MoveResult:
+                  settle: float = SETTLE_TIME, controller=None, plants=None, mass: float | None = None,
+                  load: bool = True, stall_torque: float | None = None) -> MoveResult:
     """Simulate a straight fifth-order move of the effector through the two motor drives.
 
     Parameters
@@ -285,7 +356,7 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
         4480-count encoder).
     ideal : bool
         If True the motors follow their references exactly (no loop, no
-        quantisation): only the kinematic chain and the mismatch remain.
+        quantisation, no load): only the kinematic chain and the mismatch remain.
     settle : float
         Time simulated after the move (plus the mismatch) ends (s), ≥ 0.
     controller : control.TransferFunction, optional
@@ -295,6 +366,13 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
         Left and right motor plants, position in ``drive.units_per_rev``-ths
         of a revolution (degrees by default) per PWM %; default eq. 12 for
         both (:func:`cdpr.paper_plant`).
+    mass : float, optional
+        Effector plus payload (kg), ≥ 0; defaults to Table 1's payload.
+    load : bool
+        If True (default) the cables' tensions load the drums (see the
+        module's docstring); False: load-free motors, as identified.
+    stall_torque : float, optional
+        τ_stall of the PWM-to-torque relation (N·m); Table 3's by default.
 
     Returns
     -------
@@ -303,8 +381,8 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
     Raises
     ------
     ValueError
-        For a bad duration, settle time or mismatch, or an end point outside
-        the frame.
+        For a bad duration, settle time, mismatch or mass, an end point
+        outside the frame, or a load the drives cannot hold.
     """
     if not (math.isfinite(duration) and duration > 0):
         raise ValueError(f"duration must be a finite number > 0 (s), got {duration!r}")
@@ -313,6 +391,9 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
     if not (math.isfinite(mismatch) and abs(mismatch) <= duration):
         raise ValueError(f"mismatch must be a finite number in [-duration, duration] = "
                          f"[{-duration}, {duration}] s, got {mismatch!r}")
+    mass = PAPER.value("sizing_input.payload") if mass is None else mass
+    if not (math.isfinite(mass) and mass >= 0):
+        raise ValueError(f"mass must be a finite number >= 0 (kg), got {mass!r}")
     start, end = _check_point("start", start, robot), _check_point("end", end, robot)
     drive = DriveParams() if drive is None else drive
     drives = (drive, drive) if isinstance(drive, DriveParams) else tuple(drive)
@@ -325,21 +406,25 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
     late_left, late_right = max(-mismatch, 0.0), max(mismatch, 0.0)
     q_ref = np.stack([_angles(robot, start, end, duration, t - late_left)[2],
                       _angles(robot, start, end, duration, t - late_right)[3]])
+    tau = np.zeros((2, n))
     if ideal:
         q_motor = q_meas = q_ref
     else:
         controller = paper_controllers(dt)["PD"] if controller is None else controller
         plants = (paper_plant(), paper_plant()) if plants is None else plants
-        runs = [simulate_drive(controller, plant, t, q * d.units_per_rev / (2 * math.pi), d)
-                for plant, q, d in zip(plants, q_ref, drives, strict=True)]
+        preps = [_Prepared.of(controller, plant, d) for plant, d in zip(plants, drives, strict=True)]
         per_rad = [d.units_per_rev / (2 * math.pi) for d in drives]  # plant units per rad
-        q_motor = np.stack([run.y / u for run, u in zip(runs, per_rad, strict=True)])
-        q_meas = np.stack([run.y_measured / u for run, u in zip(runs, per_rad, strict=True)])
-    l0 = inverse_kinematics(robot, *start)
-    r = robot.pulley_radius
-    xs, ys = forward_kinematics(robot, l0[0] + r * q_meas[0], l0[1] + r * q_meas[1])
-    return MoveResult(t, np.stack([x, y]), np.stack([xs, ys]), q_ref, q_motor, q_meas, start, end,
-                      float(duration), float(mismatch), None if ideal else drive)
+        refs = [q * u for q, u in zip(q_ref, per_rad, strict=True)]
+        if load:
+            acc = (quintic(start[0], end[0], duration, t)[2], quintic(start[1], end[1], duration, t)[2])
+            runs, tau = _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, G, stall_torque)
+        else:
+            runs = [p.run(t, r) for p, r in zip(preps, refs, strict=True)]
+        q_motor, q_meas = _drum_angles(runs, per_rad), _drum_angles(runs, per_rad, measured=True)
+    simulated = _pose(robot, start, q_meas)
+    return MoveResult(t, np.stack([x, y]), simulated, q_ref, q_motor, q_meas, start, end,
+                      float(duration), float(mismatch), None if ideal else drive, tau,
+                      float(mass) if load and not ideal else 0.0)
 
 
 def simulate_paper_moves(robot: Robot | None = None, **kwargs) -> dict[str, MoveResult]:

@@ -18,6 +18,7 @@ __all__ = [
     "G",
     "cable_tensions",
     "wrench_tensions",
+    "drum_load_torques",
     "is_feasible",
     "Workspace",
     "feasible_workspace",
@@ -105,12 +106,76 @@ def wrench_tensions(robot: Robot, x, y, fx, fy):
     """
     a, b, d = cable_geometry(robot, x, y)
     d2 = d * d
-    l1 = np.sqrt(a * a + d2)
-    l3 = np.sqrt(b * b + d2)
-    s = robot.span
     with np.errstate(divide="ignore", invalid="ignore"):
-        fyd = fy / d
-        return l1 * (b * fyd - fx) / s, l3 * (a * fyd + fx) / s
+        return _side_tensions(robot.span, a, b, d, np.sqrt(a * a + d2), np.sqrt(b * b + d2), fx, fy)
+
+
+def _side_tensions(s, a, b, d, l_left, l_right, fx, fy):
+    """The closed form of :func:`wrench_tensions` from the cable legs and lengths (floats or arrays)."""
+    fyd = fy / d
+    return l_left * (b * fyd - fx) / s, l_right * (a * fyd + fx) / s
+
+
+def drum_load_torques(robot: Robot, x, y, mass, ax=0.0, ay=0.0, g: float = G):
+    """Torque each side's cables apply to their drum with the effector at (x, y) (N·m): ``T r``.
+
+    The one load model of the package: chapter 3.1's dynamic sizing
+    (:func:`cdpr.move_profile`) and chapter 4's moves (:func:`cdpr.simulate_move`)
+    both take the drums' load from here. The tensions are those of
+    :func:`wrench_tensions` for the force ``m (a + g ŷ)`` — the statics of
+    eq. 4–6 when the acceleration ``(ax, ay)`` is zero, plus the effector's
+    inertia ``m a`` otherwise — and each acts on its drum at the pulley
+    radius ``r``. A positive torque pulls cable off the drum (the direction
+    in which the drum angle of eq. 2 grows); the motor must supply it,
+    winding, to hold the effector.
+
+    Parameters
+    ----------
+    robot : Robot
+    x, y : array_like
+        Effector centre (m); broadcast.
+    mass : array_like
+        Effector plus payload (kg), ≥ 0.
+    ax, ay : array_like
+        Effector acceleration (m/s²); broadcast. Zero: statics.
+    g : float
+        Gravity (m/s²).
+
+    Returns
+    -------
+    tau_left, tau_right : ndarray
+        Load torques at the left and right drums (N·m).
+    """
+    m = _check_mass(mass)
+    t_left, t_right = wrench_tensions(robot, x, y, m * np.asarray(ax, dtype=float),
+                                      m * (np.asarray(ay, dtype=float) + g))
+    r = robot.pulley_radius
+    return t_left * r, t_right * r
+
+
+def load_torques_at_lengths(robot: Robot, l_left: float, l_right: float, fx: float, fy: float):
+    """:func:`drum_load_torques` for one pose given by its cable lengths, on plain floats (N·m).
+
+    For a simulation's inner loop (a few µs per call): the pose is the
+    triangle of :func:`cdpr.forward_kinematics` (legs ``a = (l_left² -
+    l_right² + s²)/(2 s)``, ``d = √(l_left² - a²)``, ``b = s - a``), the
+    force ``(fx, fy)`` (N) is what the cables exert on the effector
+    (``m (a + g ŷ)``) and the tensions those of :func:`wrench_tensions`.
+
+    Raises
+    ------
+    ValueError
+        If the lengths close no pose below the pulleys.
+    """
+    s = robot.span
+    a = (l_left - l_right) * (l_left + l_right) / (2.0 * s) + 0.5 * s
+    d2 = (l_left - a) * (l_left + a)
+    if not (l_left > 0 and l_right > 0 and d2 > 0):
+        raise ValueError(f"cable lengths l_left={l_left!r} m, l_right={l_right!r} m close no pose below the "
+                         f"pulleys (|l_left - l_right| < W - w = {s} m < l_left + l_right needed)")
+    t_left, t_right = _side_tensions(s, a, s - a, math.sqrt(d2), l_left, l_right, fx, fy)
+    r = robot.pulley_radius
+    return t_left * r, t_right * r
 
 
 def _mask(t_left, t_right, t_min: float, t_max: float) -> np.ndarray:
