@@ -69,7 +69,7 @@ from scipy.optimize import brentq
 
 from .kinematics import Robot, cable_geometry, inverse_jacobian, min_dimension_factor, printed_inverse_jacobian
 from .paper import PAPER, Comparison, compare
-from .statics import G, cable_tensions, wrench_tensions
+from .statics import G, cable_tensions, drum_load_torques
 from .trajectory import TIME_LAWS, path_parameter
 
 __all__ = [
@@ -292,9 +292,10 @@ def _drum_rates(robot: Robot, pos, vel, acc):
 
 
 def _dynamic_tensions(robot: Robot, pos, acc, mass: float, g: float = G):
-    """Per-side tensions that give the effector acceleration ``acc`` (N), shape (n, 2):
-    :func:`cdpr.statics.wrench_tensions` of the force ``m (acc + g ŷ)``."""
-    return np.stack(wrench_tensions(robot, pos[0], pos[1], mass * acc[0], mass * (acc[1] + g)), axis=-1)
+    """Per-side tensions that give the effector acceleration ``acc`` (N), shape (n, 2): the drum load
+    torques of :func:`cdpr.statics.drum_load_torques` (the package's one load model) over the drum radius."""
+    load = drum_load_torques(robot, pos[0], pos[1], mass, acc[0], acc[1], g)
+    return np.stack(load, axis=-1) / robot.pulley_radius
 
 
 @dataclass(frozen=True)
