@@ -1,4 +1,4 @@
-"""The ipywidgets sizing app: live numbers equal the API's; infeasible inputs give a message."""
+"""The sizing explorer (``cdpr.widgets.sizing_app``): live numbers equal the API's; infeasible inputs give a message."""
 
 from __future__ import annotations
 
@@ -24,7 +24,9 @@ def _shown(app, css):
 
 def test_a_control_for_every_table1_input(app):
     assert isinstance(app, SizingApp)
-    assert set(app.controls) == {f.name for f in fields(cdpr.SizingInput)}
+    assert SizingApp is cdpr.explorers.SizingApp
+    assert set(app.controls) | {"reading"} == {f.name for f in fields(cdpr.SizingInput)}
+    assert app.reading.options == cdpr.SIZING_READINGS and app.reading.value == cdpr.SizingInput().reading
     for name, w in app.controls.items():
         assert w.value == pytest.approx(getattr(cdpr.SizingInput(), name))
         assert f"cdpr-{name.replace('_', '-')}" in w._dom_classes
@@ -41,6 +43,29 @@ def test_table1_numbers_equal_the_api(app):
     load, _ = _shown(app, "cdpr-motor-load")
     assert load == res.check_motor(cdpr.MotorSpec.from_paper()).load
     assert app.image.value[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_reading_switch_gives_the_api_numbers_of_that_reading():
+    app = sizing_app()
+    app.reading.value = "corrected"
+    res = cdpr.size_actuators(cdpr.SizingInput(reading="corrected"))
+    assert _shown(app, "cdpr-torque")[0] == res.torque
+    assert _shown(app, "cdpr-speed")[0] == res.speed
+    assert res.torque != cdpr.size_actuators(cdpr.SizingInput(reading="paper")).torque  # the switch matters
+
+
+def test_typed_value_box_follows_the_slider_and_rejects_out_of_range():
+    app = sizing_app()
+    box = app.controls["payload"]
+    box.text.value = 2.5  # typed in range: taken
+    assert box.value == box.slider.value == 2.5
+    assert _shown(app, "cdpr-torque")[0] == cdpr.size_actuators(cdpr.SizingInput(payload=2.5)).torque
+    box.text.value = 25.0  # typed out of range: kept as it was, with a message
+    assert box.value == 2.5 and app.result is not None
+    assert "between 0.1 and 20" in box.message.value and box.message.layout.display == "block"
+    assert "Traceback" not in app.output.value
+    box.slider.value = 3.0  # the slider moves the box and clears the message
+    assert box.text.value == 3.0 and box.message.layout.display == "none"
 
 
 def test_changing_payload_time_law_and_motor_updates(app):

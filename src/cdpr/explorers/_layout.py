@@ -1,0 +1,256 @@
+"""The explorers' shared layout: number inputs, headed input groups, a results table and a fast figure.
+
+Every explorer looks the same: a title; on the left the inputs, grouped
+under headings, each number a long slider paired with a typed-in value
+box; then the results table and the figure side by side. The three columns
+fit a 1280 × 800 window and wrap under each other in a narrower page (the
+book's text column). An input typed out of its range leaves the value as it
+was and says so under the box; a ValueError from the package shows as a
+message in place of the results, never as a traceback.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import html
+import io
+import math
+
+import ipywidgets as widgets
+import traitlets
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from PIL import Image
+
+_LABEL_WIDTH = "11em"  # room for the longest label with its unit
+_SLIDER_WIDTH = "25em"  # label + a 14em track: long enough to aim with
+_TEXT_WIDTH = "6.5em"
+_INPUT_COLUMN = {"flex": "0 0 auto", "width": "35em", "margin": "0 1em 0 0"}
+_TABLE_COLUMN = {"flex": "0 0 auto", "width": "22em", "margin": "0 1em 0 0"}
+_FIGURE_COLUMN = {"flex": "1 1 30em", "min_width": "24em", "max_width": "640px"}
+_IMAGE_LAYOUT = {"width": "100%", "height": "auto", "object_fit": "contain"}
+_CSS = """<style>
+.cdpr-explorer .cdpr-heading {font-weight: bold; margin: 0.5em 0 0.1em 0; border-bottom: 1px solid #ccc;}
+.cdpr-explorer .cdpr-input-message {color: #a00; font-size: small; margin: 0 0 0 11em;}
+.cdpr-explorer table.cdpr-results td {padding: 0.1em 0.5em 0.1em 0;}
+.cdpr-explorer .cdpr-error {color: #a00;}
+.cdpr-explorer .cdpr-warning {color: #a00; font-weight: bold;}
+</style>"""
+
+
+def css_class(name: str) -> str:
+    """The CSS class of a control or number: ``cdpr-`` + ``name`` with dashes for underscores."""
+    return "cdpr-" + name.replace("_", "-")
+
+
+class NumberInput(widgets.VBox):
+    """A labelled slider and a typed-in value box showing one number.
+
+    :attr:`value` follows both. A typed value outside ``[lo, hi]`` is not
+    taken: the value stays, the box shows what was typed and a message says
+    the allowed range.
+
+    Parameters
+    ----------
+    label : str
+        With its unit, e.g. "Payload (kg)".
+    lo, hi, step : float
+        Range and slider step.
+    value : float
+    name : str
+        Gives the CSS class (:func:`css_class`) tests find the input by.
+    """
+
+    value = traitlets.Float()
+
+    def __init__(self, label: str, lo: float, hi: float, step: float, value: float, name: str):
+        self.label = label
+        self.slider = widgets.FloatSlider(value=value, min=lo, max=hi, step=step, description=label,
+                                          readout=False, continuous_update=False,
+                                          style={"description_width": _LABEL_WIDTH},
+                                          layout={"width": _SLIDER_WIDTH})
+        self.text = widgets.FloatText(value=value, step=step, layout={"width": _TEXT_WIDTH})
+        self.text.add_class("cdpr-value")
+        self.message = widgets.HTML(layout={"display": "none"})
+        self.message.add_class("cdpr-input-message")
+        super().__init__([widgets.HBox([self.slider, self.text]), self.message])
+        self.add_class(css_class(name))
+        self.value = self.slider.value
+        traitlets.link((self.slider, "value"), (self, "value"))
+        self.observe(self._show_value, names="value")
+        self.text.observe(self._typed, names="value")
+
+    @property
+    def bounds(self) -> tuple[float, float]:
+        """The allowed range ``(lo, hi)``."""
+        return self.slider.min, self.slider.max
+
+    def _show_value(self, change) -> None:
+        self._say("")
+        if self.text.value != change["new"]:
+            self.text.value = change["new"]
+
+    def _typed(self, change) -> None:
+        v, (lo, hi) = change["new"], self.bounds
+        if v == self.value:
+            return
+        if not (math.isfinite(v) and lo <= v <= hi):
+            self._say(f"{html.escape(self.label)} must be between {lo:g} and {hi:g}; {v:g} was not taken "
+                      f"(still {self.value:g})")
+            return
+        self.value = v
+
+    def _say(self, text: str) -> None:
+        self.message.value = text
+        self.message.layout.display = "block" if text else "none"
+
+
+def heading(text: str) -> widgets.HTML:
+    """The heading of a group of inputs."""
+    return widgets.HTML(f"<div class='cdpr-heading'>{html.escape(text)}</div>")
+
+
+def choice(kind, options, value, description: str, name: str, **kwargs):
+    """A ToggleButtons or Dropdown (``kind``) with the inputs' label width and a CSS class."""
+    style = {"description_width": _LABEL_WIDTH}
+    if kind is widgets.ToggleButtons:
+        style["button_width"] = "auto"
+    w = kind(options=options, value=value, description=description, style=style, **kwargs)
+    w.add_class(css_class(name))
+    return w
+
+
+def number_row(label: str, value: float, unit: str, name: str, digits: int = 4) -> str:
+    """One results-table row; the number in ``<span class="cdpr-<name>" data-value="<repr>">``."""
+    return (f"<tr><td>{label}</td><td style='text-align:right'><span class='{css_class(name)}' "
+            f"data-value='{float(value)!r}'>{float(value):.{digits}g}</span></td><td>{unit}</td></tr>")
+
+
+def text_row(label: str, text: str, name: str) -> str:
+    """A results-table row holding text (e.g. a verdict) in ``<span class="cdpr-<name>">``."""
+    return f"<tr><td>{label}</td><td colspan='2'><span class='{css_class(name)}'>{text}</span></td></tr>"
+
+
+def error_box(what: str, err: Exception) -> str:
+    """A package's ValueError as the message shown in place of the results."""
+    return f"<div class='cdpr-error'><b>{html.escape(what)}:</b> {html.escape(str(err))}</div>"
+
+
+class FigureView:
+    """A matplotlib figure rendered into an ``ipywidgets.Image`` (PNG) quickly.
+
+    The constrained layout is solved on the first render only, then frozen
+    (re-solving it costs more than the drawing); the Agg buffer goes to PNG
+    through Pillow at low compression (cheaper than ``savefig``).
+    """
+
+    def __init__(self, figsize: tuple[float, float], dpi: int = 100):
+        self.fig = Figure(figsize=figsize, dpi=dpi, layout="constrained")
+        self._canvas = FigureCanvasAgg(self.fig)
+        self._frozen = False
+        self.image = widgets.Image(format="png", layout=_IMAGE_LAYOUT)
+        self.image.add_class("cdpr-figure")
+
+    def render(self) -> None:
+        """Draw the figure and show it."""
+        if not self._frozen:
+            self.fig.draw_without_rendering()
+            self.fig.set_layout_engine("none")
+            self._frozen = True
+        self._canvas.draw()
+        rgba = Image.frombuffer("RGBA", self._canvas.get_width_height(), self._canvas.buffer_rgba(),
+                                "raw", "RGBA", 0, 1)
+        buf = io.BytesIO()
+        rgba.save(buf, format="png", compress_level=1)
+        self.image.value = buf.getvalue()
+
+
+class Explorer(widgets.VBox):
+    """Base of the explorers: inputs, results and figure in three columns; compute, then redraw.
+
+    A subclass builds its inputs, calls :meth:`_build`, and implements
+    :meth:`compute` (the package's numbers for the current inputs; may raise
+    ValueError), :meth:`rows` (the results table of a computed result) and
+    :meth:`redraw` (the figure of a computed result).
+
+    Attributes
+    ----------
+    output : ipywidgets.HTML
+        The results table, or a ``<div class="cdpr-error">`` message.
+    result : object or None
+        The last computed result; None while the inputs give an error.
+    error : str
+        The last error message ('' when the inputs are fine).
+    numbers : dict
+        Name → the number shown in the table (its CSS class is ``cdpr-<name>``).
+    """
+
+    what_fails = "Cannot compute this"
+
+    def _build(self, title: str, groups: list, figure: FigureView, key: str) -> None:
+        """Lay out the title, the input ``groups`` ([(heading, [widgets])]), the results and the figure."""
+        self.figure = figure
+        self.output = widgets.HTML()
+        self.output.add_class("cdpr-output")
+        self.result = None
+        self.error = ""
+        self.numbers: dict[str, float] = {}
+        self._holding = False
+        inputs = [w for head, items in groups for w in (heading(head), *items)]
+        columns = widgets.HBox([
+            widgets.VBox(inputs, layout=_INPUT_COLUMN),
+            widgets.VBox([self.output], layout=_TABLE_COLUMN),
+            widgets.VBox([figure.image, widgets.HTML(f"<p style='font-size:small'>{key}</p>")],
+                         layout=_FIGURE_COLUMN),
+        ], layout={"flex_flow": "row wrap", "align_items": "flex-start"})
+        super().__init__([widgets.HTML(f"{_CSS}<h3 style='margin:0.2em 0'>{html.escape(title)}</h3>"), columns])
+        self.add_class("cdpr-explorer")
+
+    def watch(self, *controls) -> None:
+        """Recompute whenever one of ``controls`` changes value."""
+        for w in controls:
+            w.observe(self._on_change, names="value")
+
+    def _on_change(self, _change=None) -> None:
+        if not self._holding:
+            self.update()
+
+    @contextlib.contextmanager
+    def hold_updates(self):
+        """A context in which control changes do not recompute (to set several controls at once)."""
+        self._holding = True
+        try:
+            yield
+        finally:
+            self._holding = False
+
+    def compute(self):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def rows(self, result) -> list[tuple[str, float, str, str]]:  # pragma: no cover - abstract
+        """(label, value, unit, name) of each number shown."""
+        raise NotImplementedError
+
+    def redraw(self, result) -> None:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def notes(self, result) -> str:
+        """HTML under the table (verdicts, context); none by default."""
+        return ""
+
+    def update(self, draw: bool = True) -> None:
+        """Recompute and show the numbers (and redraw the figure when ``draw``)."""
+        try:
+            result = self.compute()
+        except ValueError as err:
+            self.result, self.error, self.numbers = None, str(err), {}
+            self.output.value = error_box(self.what_fails, err)
+            return
+        rows = self.rows(result)
+        self.result, self.error = result, ""
+        self.numbers = {name: float(value) for _, value, _, name in rows}
+        table = "".join(number_row(*row) for row in rows)
+        self.output.value = f"<table class='cdpr-results'>{table}</table>{self.notes(result)}"
+        if draw:
+            self.redraw(result)
+            self.figure.render()

@@ -1,0 +1,209 @@
+"""The moves explorer (chapter 4): a straight move of the Table 1 robot through the two motor drives.
+
+Start and end points, duration, the motors' time gap (mismatch), payload and
+whether its weight loads the drums go to :func:`cdpr.simulate_move` (the
+fifth-order time law of §3.3.5, the only one it simulates); the cable
+stiffness to :func:`cdpr.stretch_along_path` and :func:`cdpr.stretch_share`.
+Shown: the desired against the simulated path (with and without the
+cables' stretch), the deviation from the path over time, and each drum's
+commanded and actual angle.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import ipywidgets as widgets
+import numpy as np
+
+import cdpr
+
+from ._layout import Explorer, FigureView, NumberInput
+
+__all__ = ["MovesApp", "MoveView", "moves_app"]
+
+_KEY = ("Top: the effector centre's path in the frame (mm), desired (black dashes), simulated through the drives "
+        "(blue) and that path displaced by the cables' stretch (orange; axes not to scale, so the deviation shows). "
+        "Middle: distance from the desired path over time. Bottom: each drum's commanded angle (thin) and actual "
+        "angle (thick). Run it live with <code>make app</code> (Voilà) or <code>make lab</code>.")
+
+
+@dataclass(frozen=True)
+class MoveView:
+    """What the moves explorer shows.
+
+    Attributes
+    ----------
+    robot : cdpr.Robot
+    mass : float
+        Payload (kg).
+    move : cdpr.MoveResult
+        The simulated move (rigid cables).
+    cable : cdpr.CableStiffness or None
+        None for rigid cables.
+    stretched : ndarray, shape (2, n) or None
+        The simulated path displaced by the cables' stretch (m).
+    share : cdpr.StretchShare or None
+    feasible : (bool, bool)
+        Whether the start and the end keep both tensions > 0 (:func:`cdpr.is_feasible`).
+    """
+
+    robot: cdpr.Robot
+    mass: float
+    move: cdpr.MoveResult
+    cable: cdpr.CableStiffness | None
+    stretched: np.ndarray | None
+    share: cdpr.StretchShare | None
+    feasible: tuple[bool, bool]
+
+    @property
+    def stretched_deviation(self) -> np.ndarray | None:
+        """Per-sample distance of :attr:`stretched` from the desired path (m)."""
+        if self.stretched is None:
+            return None
+        return cdpr.path_distance(*self.stretched, self.move.start, self.move.end)
+
+
+class MovesApp(Explorer):
+    """The moves explorer.
+
+    Attributes
+    ----------
+    controls : dict
+        Name → :class:`NumberInput`: ``x_start``, ``y_start``, ``x_end``, ``y_end`` (m), ``duration``,
+        ``mismatch`` (s), ``youngs_modulus`` (GPa), ``diameter`` (mm), ``payload`` (kg).
+    elastic, load : ipywidgets.Checkbox
+        Stretchy cables; the payload's weight loads the drums.
+    numbers : dict
+        ``max_deviation`` (mm), ``max_deviation_percent`` (%), ``final_error`` (mm), ``max_tracking_error`` (mm),
+        ``peak_command_left``, ``peak_command_right`` (°), ``peak_load_torque`` (N·m) and, with elastic cables,
+        ``stretch_deviation`` and ``combined_deviation`` (mm).
+    """
+
+    what_fails = "Cannot simulate this move"
+
+    def __init__(self, dpi: int = 100):
+        self.robot = cdpr.table1_robot()
+        move = cdpr.paper_moves(self.robot)["horizontal"]
+        x_lo, x_hi, y_lo, y_hi = self.robot.centre_bounds
+        line = cdpr.NYLON_LINE
+        groups = {
+            "Move (effector centre)": {
+                "x_start": ("Start x (m)", x_lo, x_hi, 0.001, move.start[0]),
+                "y_start": ("Start y (m)", y_lo, y_hi, 0.001, move.start[1]),
+                "x_end": ("End x (m)", x_lo, x_hi, 0.001, move.end[0]),
+                "y_end": ("End y (m)", y_lo, y_hi, 0.001, move.end[1]),
+                "duration": ("Duration (s)", 0.2, 10.0, 0.05, cdpr.MOVE_DURATION)},
+            "Motors": {"mismatch": ("Right motor late by (s)", -1.0, 1.0, 0.005, 0.0)},
+            "Cables": {"youngs_modulus": ("Young's modulus (GPa)", 0.1, 10.0, 0.05, line.youngs_modulus / 1e9),
+                       "diameter": ("Diameter (mm)", 0.1, 3.0, 0.05, line.diameter * 1e3)},
+            "Payload": {"payload": ("Payload (kg)", 0.0, 5.0, 0.05, cdpr.SizingInput().payload)},
+        }
+        self.controls = {name: NumberInput(*spec, name) for g in groups.values() for name, spec in g.items()}
+        self.elastic = widgets.Checkbox(value=True, description="Elastic cables (stretch)", indent=False)
+        self.elastic.add_class("cdpr-elastic")
+        self.load = widgets.Checkbox(value=True, description="The payload's weight loads the drums", indent=False)
+        self.load.add_class("cdpr-load")
+        view = FigureView((6.0, 6.4), dpi)
+        self._init_plot(view.fig)
+        layout = [(title, [self.controls[n] for n in names]) for title, names in groups.items()]
+        layout[2][1].insert(0, self.elastic)
+        layout[3][1].append(self.load)
+        self._build("A straight move of the Table 1 robot", layout, view, _KEY)
+        self.watch(*self.controls.values(), self.elastic, self.load)
+        self.update()
+
+    def value(self, name: str) -> float:
+        """The current value of control ``name``."""
+        return float(self.controls[name].value)
+
+    def cable(self) -> cdpr.CableStiffness | None:
+        """The cable the controls describe; None for rigid cables."""
+        if not self.elastic.value:
+            return None
+        return cdpr.CableStiffness(self.value("youngs_modulus") * 1e9, self.value("diameter") * 1e-3)
+
+    def compute(self) -> MoveView:
+        """Simulate the move and the cables' stretch (raises ValueError for invalid inputs)."""
+        v, rob, mass = self.value, self.robot, self.value("payload")
+        start, end = (v("x_start"), v("y_start")), (v("x_end"), v("y_end"))
+        if math.dist(start, end) == 0:
+            raise ValueError(f"the end point must differ from the start point, both are {start} m")
+        res = cdpr.simulate_move(rob, start, end, v("duration"), mismatch=v("mismatch"), mass=mass,
+                                 load=bool(self.load.value))
+        feasible = tuple(bool(cdpr.is_feasible(rob, *p, mass)) for p in (start, end))
+        cable = self.cable()
+        if cable is None:
+            return MoveView(rob, mass, res, None, None, None, feasible)
+        sag = np.stack(cdpr.stretch_along_path(rob, *res.simulated, mass, cable))
+        share = cdpr.stretch_share(rob, res, mass, cable)
+        return MoveView(rob, mass, res, cable, res.simulated + sag, share, feasible)
+
+    def rows(self, result: MoveView) -> list[tuple[str, float, str, str]]:
+        m = result.move
+        peak = np.degrees(np.abs(m.q_reference).max(axis=1))
+        rows = [("Largest deviation from the path", 1e3 * m.max_deviation, "mm", "max_deviation"),
+                ("… in % of the move's length", m.max_deviation_percent, "%", "max_deviation_percent"),
+                ("End-point error", 1e3 * m.final_error, "mm", "final_error"),
+                ("Largest tracking error", 1e3 * m.max_tracking_error, "mm", "max_tracking_error"),
+                ("Peak command, left drum", peak[0], "°", "peak_command_left"),
+                ("Peak command, right drum", peak[1], "°", "peak_command_right"),
+                ("Peak load torque on a drum", float(np.abs(m.load_torque).max()), "N·m", "peak_load_torque")]
+        if result.share is not None:
+            rows += [("Deviation from the stretch alone", 1e3 * result.share.stretch, "mm", "stretch_deviation"),
+                     ("Deviation, drives + stretch", 1e3 * result.share.combined, "mm", "combined_deviation")]
+        return rows
+
+    def notes(self, result: MoveView) -> str:
+        m = result.move
+        bad = [name for name, ok in zip(("start", "end"), result.feasible, strict=True) if not ok]
+        warn = (f"<p class='cdpr-warning'>The {' and '.join(bad)} point is outside the feasible workspace "
+                f"(a cable would go slack with {result.mass:g} kg).</p>" if bad else "")
+        return (f"{warn}<p style='font-size:small'>{1e3 * m.length:.4g} mm from ({m.start[0]:.3f}, "
+                f"{m.start[1]:.3f}) m to ({m.end[0]:.3f}, {m.end[1]:.3f}) m in {m.duration:g} s, fifth-order time "
+                f"law, Table 4's PD on eq. 12 for each drum.</p>")
+
+    # ----------------------------------------------------------- figure
+    def _init_plot(self, fig) -> None:
+        self._ax_path, self._ax_dev, self._ax_drum = fig.subplots(3, 1, height_ratios=[1.3, 0.8, 1.0])
+        ax = self._ax_path
+        (self._desired,) = ax.plot([], [], "k--", lw=1.0)
+        (self._simulated,) = ax.plot([], [], color="tab:blue", lw=1.4)
+        (self._stretched,) = ax.plot([], [], color="tab:orange", lw=1.0)
+        ax.set_xlabel("x (mm)")
+        ax.set_ylabel("y (mm)")
+        (self._dev,) = self._ax_dev.plot([], [], color="tab:blue", lw=1.2)
+        (self._dev_stretch,) = self._ax_dev.plot([], [], color="tab:orange", lw=1.0)
+        self._ax_dev.set_ylabel("deviation (mm)")
+        self._drums = []
+        for color in ("tab:blue", "tab:green"):
+            ref, = self._ax_drum.plot([], [], color=color, lw=0.8)
+            act, = self._ax_drum.plot([], [], color=color, lw=2.0, alpha=0.6)
+            self._drums.append((ref, act))
+        self._ax_drum.set_ylabel("drum angle (°)\nblue left, green right")
+        self._ax_drum.set_xlabel("time (s)")
+
+    def redraw(self, result: MoveView) -> None:
+        """Update the path, deviation and drum plots for ``result`` (rendered by :meth:`update`)."""
+        m = result.move
+        self._desired.set_data(*(1e3 * m.desired))
+        self._simulated.set_data(*(1e3 * m.simulated))
+        self._dev.set_data(m.t, 1e3 * m.deviation)
+        if result.stretched is None:
+            self._stretched.set_data([], [])
+            self._dev_stretch.set_data([], [])
+        else:
+            self._stretched.set_data(*(1e3 * result.stretched))
+            self._dev_stretch.set_data(m.t, 1e3 * result.stretched_deviation)
+        for (ref, act), q_ref, q in zip(self._drums, m.q_reference, m.q_motor, strict=True):
+            ref.set_data(m.t, np.degrees(q_ref))
+            act.set_data(m.t, np.degrees(q))
+        for ax in (self._ax_path, self._ax_dev, self._ax_drum):
+            ax.relim()
+            ax.autoscale_view()
+
+
+def moves_app(**kwargs) -> MovesApp:
+    """The moves explorer (see :class:`MovesApp`)."""
+    return MovesApp(**kwargs)

@@ -1,0 +1,197 @@
+"""The workspace explorer (chapter 2.2): the feasible workspace and the two tension maps of a robot.
+
+Frame and effector dimensions, payload and the tension limits ``t_min`` and
+``t_max`` give :func:`cdpr.feasible_workspace`'s map and area; a picked
+point (two sliders) gives the per-side tensions there
+(:func:`cdpr.cable_tensions`) and whether it is feasible
+(:func:`cdpr.is_feasible`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import ipywidgets as widgets
+import numpy as np
+from matplotlib.patches import Rectangle
+
+import cdpr
+
+from ._layout import Explorer, FigureView, NumberInput
+
+__all__ = ["WorkspaceApp", "WorkspaceView", "workspace_app"]
+
+_GRID = (160, 80)
+_KEY = ("Each panel: one side's tension (colour) over the effector centres that keep the effector inside the frame; "
+        "grey where the effector cannot hang with both tensions in (t_min, t_max], so the coloured region is the "
+        "feasible workspace. Black: the frame and its top pulleys; red cross: the picked point. Run it live with "
+        "<code>make app</code> (Voilà) or <code>make lab</code>.")
+
+
+@dataclass(frozen=True)
+class WorkspaceView:
+    """What the workspace explorer shows.
+
+    Attributes
+    ----------
+    robot : cdpr.Robot
+    mass : float
+        Effector plus payload (kg).
+    workspace : cdpr.Workspace
+        The feasible-workspace map.
+    point : (float, float)
+        The picked effector centre (m).
+    point_tensions : (float, float)
+        Left and right tension there (N); NaN when the point is outside the frame.
+    point_feasible : bool
+    """
+
+    robot: cdpr.Robot
+    mass: float
+    workspace: cdpr.Workspace
+    point: tuple[float, float]
+    point_tensions: tuple[float, float]
+    point_feasible: bool
+
+    @property
+    def inside(self) -> bool:
+        """Whether the picked point keeps the effector inside the frame."""
+        x_lo, x_hi, y_lo, y_hi = self.robot.centre_bounds
+        return x_lo <= self.point[0] <= x_hi and y_lo <= self.point[1] <= y_hi
+
+    @property
+    def area_share(self) -> float:
+        """Feasible area over the area of all centres inside the frame, (W - w)(H - h), in %."""
+        x_lo, x_hi, y_lo, y_hi = self.robot.centre_bounds
+        return 100.0 * self.workspace.area / ((x_hi - x_lo) * (y_hi - y_lo))
+
+
+class WorkspaceApp(Explorer):
+    """The workspace explorer.
+
+    Attributes
+    ----------
+    controls : dict
+        Name → :class:`NumberInput`: ``frame_width``, ``frame_height``, ``effector_width``,
+        ``effector_height``, ``payload``, ``t_min``, ``t_max``, ``x``, ``y``.
+    limit_t_max : ipywidgets.Checkbox
+        Whether ``t_max`` applies (no upper limit otherwise).
+    numbers : dict
+        ``area`` (m²), ``area_share`` (%), ``t_left``, ``t_right`` (N, at the point).
+    """
+
+    what_fails = "Cannot map this workspace"
+
+    def __init__(self, dpi: int = 100):
+        rob = cdpr.table1_robot()
+        payload = cdpr.SizingInput().payload
+        self.pulley_radius = rob.pulley_radius
+        groups = {
+            "Frame": {"frame_width": ("Frame width W (m)", 0.2, 3.0, 0.002, rob.frame_width),
+                      "frame_height": ("Frame height H (m)", 0.1, 2.0, 0.002, rob.frame_height)},
+            "Effector and payload": {"effector_width": ("Effector width (m)", 0.01, 0.5, 0.005, rob.effector_width),
+                                     "effector_height": ("Effector height (m)", 0.01, 0.3, 0.005,
+                                                         rob.effector_height),
+                                     "payload": ("Payload (kg)", 0.0, 20.0, 0.1, payload)},
+            "Tension limits (per side)": {"t_min": ("t_min (N)", 0.0, 100.0, 0.1, 0.0),
+                                          "t_max": ("t_max (N)", 0.5, 500.0, 0.5, 30.0)},
+            "Picked point (effector centre)": {"x": ("x (m)", 0.0, 3.0, 0.002, 0.5 * rob.frame_width),
+                                               "y": ("y (m)", 0.0, 2.0, 0.002, 0.5 * rob.frame_height)},
+        }
+        self.controls = {name: NumberInput(*spec, name) for g in groups.values() for name, spec in g.items()}
+        self.limit_t_max = widgets.Checkbox(value=True, description="Limit the maximum tension (t_max)",
+                                            indent=False)
+        self.limit_t_max.add_class("cdpr-limit-t-max")
+        view = FigureView((6.0, 4.4), dpi)
+        self._init_plot(view.fig)
+        layout = [(title, [self.controls[n] for n in names]) for title, names in groups.items()]
+        layout[2][1].insert(0, self.limit_t_max)
+        self._build("Feasible workspace and cable tensions", layout, view, _KEY)
+        self.watch(*self.controls.values(), self.limit_t_max)
+        self.update()
+
+    def value(self, name: str) -> float:
+        """The current value of control ``name``."""
+        return float(self.controls[name].value)
+
+    def robot(self) -> cdpr.Robot:
+        """The robot the controls describe (raises ValueError if invalid)."""
+        v = self.value
+        return cdpr.Robot(v("frame_width"), v("frame_height"), v("effector_width"), v("effector_height"),
+                          self.pulley_radius)
+
+    def compute(self) -> WorkspaceView:
+        """Map, area and the picked point's tensions (raises ValueError for invalid inputs)."""
+        rob, mass = self.robot(), self.value("payload")
+        t_min, t_max = self.value("t_min"), (self.value("t_max") if self.limit_t_max.value else None)
+        ws = cdpr.feasible_workspace(rob, mass, t_min=t_min, t_max=t_max, n=_GRID)
+        x, y = self.value("x"), self.value("y")
+        x_lo, x_hi, y_lo, y_hi = rob.centre_bounds
+        if not (x_lo <= x <= x_hi and y_lo <= y <= y_hi):
+            return WorkspaceView(rob, mass, ws, (x, y), (math.nan, math.nan), False)
+        tl, tr = (float(t) for t in cdpr.cable_tensions(rob, x, y, mass))
+        return WorkspaceView(rob, mass, ws, (x, y), (tl, tr), bool(cdpr.is_feasible(rob, x, y, mass, t_min, t_max)))
+
+    def rows(self, result: WorkspaceView) -> list[tuple[str, float, str, str]]:
+        tl, tr = result.point_tensions
+        return [
+            ("Feasible area", result.workspace.area, "m²", "area"),
+            ("Share of the frame's centres", result.area_share, "%", "area_share"),
+            ("Tension at the point, left (cables 1 + 2)", tl, "N", "t_left"),
+            ("Tension at the point, right (cables 3 + 4)", tr, "N", "t_right"),
+        ]
+
+    def notes(self, result: WorkspaceView) -> str:
+        x, y = result.point
+        if not result.inside:
+            text = ("<span class='cdpr-warning'>the picked point is outside the frame (the effector must stay "
+                    f"inside x ∈ [{result.robot.centre_bounds[0]:.3g}, {result.robot.centre_bounds[1]:.3g}] m, "
+                    f"y ∈ [{result.robot.centre_bounds[2]:.3g}, {result.robot.centre_bounds[3]:.3g}] m)</span>")
+        elif result.point_feasible:
+            text = "<span style='color:#070'>the picked point is feasible</span>"
+        else:
+            text = "<span class='cdpr-warning'>the picked point is not feasible</span>"
+        rob = result.robot
+        return (f"<p class='cdpr-point-verdict' style='font-size:small'>({x:.3g}, {y:.3g}) m: {text}. Frame "
+                f"{rob.frame_width:.4g} m × {rob.frame_height:.4g} m, {result.mass:.3g} kg.</p>")
+
+    # ----------------------------------------------------------- figure
+    def _init_plot(self, fig) -> None:
+        self._axes = fig.subplots(2, 1, sharex=True)
+        self._images, self._frames, self._points = [], [], []
+        for ax, side in zip(self._axes, ("left side, cables 1 + 2", "right side, cables 3 + 4"), strict=True):
+            ax.set_facecolor("0.85")
+            self._images.append(ax.imshow(np.zeros((2, 2)), origin="lower", extent=(0, 1, 0, 1), cmap="viridis",
+                                          interpolation="nearest", aspect="equal"))
+            frame = Rectangle((0, 0), 1, 1, fill=False, ec="k", lw=1.5)
+            ax.add_patch(frame)
+            self._frames.append((frame, ax.plot([], [], "ko", ms=4)[0]))
+            self._points.append(ax.plot([], [], "rx", ms=9, mew=2)[0])
+            ax.set_title(f"Tension, {side}", fontsize="small")
+            ax.set_ylabel("y (m)")
+        self._axes[1].set_xlabel("x (m)")
+        fig.colorbar(self._images[0], ax=self._axes, label="tension per side (N)", shrink=0.8)
+
+    def redraw(self, result: WorkspaceView) -> None:
+        """Update the two tension maps for ``result`` (rendered by :meth:`update`)."""
+        ws, rob = result.workspace, result.robot
+        W, H = rob.frame_width, rob.frame_height
+        maps = [np.ma.masked_where(~ws.mask, t) for t in (ws.t_left, ws.t_right)]
+        finite = np.concatenate([m.compressed() for m in maps])
+        top = float(np.percentile(finite, 99)) if finite.size else 1.0
+        for ax, img, data, (frame, pulleys), point in zip(self._axes, self._images, maps, self._frames,
+                                                          self._points, strict=True):
+            img.set_data(data)
+            img.set_extent(ws.extent)
+            img.set_clim(0.0, max(top, 1e-9))
+            frame.set_bounds(0, 0, W, H)
+            pulleys.set_data([0, W], [H, H])
+            point.set_data([result.point[0]], [result.point[1]])
+            ax.set_xlim(-0.03 * W, 1.03 * W)
+            ax.set_ylim(-0.05 * H, 1.08 * H)
+
+
+def workspace_app(**kwargs) -> WorkspaceApp:
+    """The workspace explorer (see :class:`WorkspaceApp`)."""
+    return WorkspaceApp(**kwargs)
