@@ -172,33 +172,45 @@ def plot_static_vs_dynamic(moves: dict[str, SizingInput], move_times, rotor_iner
 
 
 def plot_motor_check(motor: MotorSpec, points: dict, paths: dict | None = None, ax=None):
-    """A motor's torque–speed line with required operating points and move paths.
+    """A motor's torque–speed line in both quadrants, with required operating points and move paths.
+
+    The horizontal axis is the speed counted in the torque's sense: > 0
+    motoring, < 0 braking (the load drives the shaft), where the line
+    ``τ_s (1 - ω/ω_0)`` extended gives more than the stall torque
+    (:class:`cdpr.MotorSpec`'s Notes). The vertical axis is |torque|.
 
     Parameters
     ----------
     motor : MotorSpec
     points : dict
-        Label → (torque N·m, speed rad/s).
+        Label → (torque N·m, speed rad/s), signed in one common sense of
+        rotation (as :func:`cdpr.check_motor` takes them).
     paths : dict, optional
-        Label → :class:`cdpr.MoveProfile`; both drums' (|speed|, |torque|) drawn.
+        Label → :class:`cdpr.MoveProfile`; both drums drawn (its torque pulls
+        cable in, its speed counts paying out).
     """
     ax = new_axes(ax)
-    ax.plot([0, motor.free_speed], [motor.stall_torque, 0], color="k", label=motor.name or "motor line")
-    ax.fill_between([0, motor.free_speed], [motor.stall_torque, 0], color="0.9")
-    for label, prof in (paths or {}).items():
+    pts = {label: (abs(tau), om * np.sign(tau) if tau else om) for label, (tau, om) in points.items()}
+    curves = {label: (np.abs(prof.torque), -prof.speed * np.sign(prof.torque)) for label, prof in (paths or {}).items()}
+    om_lo = min([0.0] + [om for _, om in pts.values()] + [float(np.min(c[1])) for c in curves.values()])
+    om_line = np.array([1.1 * om_lo - 0.05 * motor.free_speed, motor.free_speed])
+    tau_line = motor.stall_torque * (1 - om_line / motor.free_speed)
+    ax.plot(om_line, tau_line, color="k", label=(motor.name or "motor line") + ", extended into braking")
+    ax.fill_between(om_line, tau_line, color="0.9")
+    ax.axvline(0.0, color="0.5", lw=0.8)
+    for label, (tau, om) in curves.items():
         gap = np.full((1, 2), np.nan)  # lifts the pen between the two drums' paths
-        ax.plot(np.abs(np.vstack([prof.speed, gap])).ravel(order="F"),
-                np.abs(np.vstack([prof.torque, gap])).ravel(order="F"), lw=1, label=f"{label} (both drums)")
-    tau_hi, om_hi = motor.stall_torque, motor.free_speed
-    for (label, (tau, om)), marker in zip(points.items(), "sD^v", strict=False):
+        ax.plot(np.vstack([om, gap]).ravel(order="F"), np.vstack([tau, gap]).ravel(order="F"), lw=1,
+                label=f"{label} (both drums)")
+    for (label, (tau, om)), marker in zip(pts.items(), "sD^v", strict=False):
         ax.plot([om], [tau], marker, ms=7, label=label)
-        tau_hi, om_hi = max(tau_hi, tau), max(om_hi, om)
-    for prof in (paths or {}).values():
-        tau_hi = max(tau_hi, float(np.abs(prof.torque).max()))
-        om_hi = max(om_hi, float(np.abs(prof.speed).max()))
-    ax.set_xlim(0, 1.05 * om_hi)
-    ax.set_ylim(0, 1.15 * tau_hi)
-    ax.set_xlabel("drum speed (rad/s)")
-    ax.set_ylabel("drum torque (N m)")
+    tau_hi = max([motor.stall_torque, float(tau_line.max())] + [t for t, _ in pts.values()]
+                 + [float(np.max(c[0])) for c in curves.values()])
+    ax.set_xlim(om_line[0], 1.05 * motor.free_speed)
+    ax.set_ylim(0, 1.1 * tau_hi)
+    ax.text(0.02, 0.03, "braking", transform=ax.transAxes, fontsize="small")
+    ax.text(0.98, 0.03, "motoring", transform=ax.transAxes, fontsize="small", ha="right")
+    ax.set_xlabel("drum speed in the torque's sense (rad/s)")
+    ax.set_ylabel("|drum torque| (N m)")
     ax.legend(fontsize="x-small")
     return ax
