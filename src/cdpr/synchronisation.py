@@ -4,8 +4,10 @@ The paper runs its PD on both drives and reports the largest time mismatch
 on steps, 0.2 s. Two real motors differ; the paper does not say by how much,
 so we *assume* a spread (:func:`motor_pair`): the second motor has a 10 %
 lower gain, a 10 % faster pole and twice the dead band of the first
-(0.3 % and 0.6 % PWM). :func:`spread_sweep` scales that spread to show how
-the mismatch depends on it, and :func:`spread_for_gap` finds the scale that
+(0.3 % and 0.6 % PWM), picked to give a mismatch of the paper's size: the
+comparison is labelled "calibrated to the paper" and says nothing about the
+paper's motors. :func:`spread_sweep` scales that spread to show how the
+mismatch depends on it, and :func:`spread_for_gap` finds the scale that
 gives a chosen mismatch (e.g. the paper's 0.2 s).
 
 Time mismatch (our definition)
