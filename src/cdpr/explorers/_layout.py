@@ -133,7 +133,7 @@ def text_row(label: str, text: str, name: str) -> str:
 
 def error_box(what: str, err: Exception) -> str:
     """A package's ValueError as the message shown in place of the results."""
-    return f"<div class='cdpr-error'><b>{html.escape(what)}:</b> {html.escape(str(err))}</div>"
+    return f"<div class='cdpr-error'><b>{html.escape(what)}:</b> {html.escape(str(err), quote=False)}</div>"
 
 
 class FigureView:

@@ -211,18 +211,24 @@ def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind:
 
 
 def guess_columns(names) -> tuple[str, str, str, str]:
-    """Likely (time, PWM, output, output kind) columns from their names (the first three columns otherwise)."""
+    """Likely (time, PWM, output, output kind) columns, by name, else the first unused columns in order.
+
+    Raises
+    ------
+    ValueError
+        If there are fewer than three columns (a time, a PWM and an output are needed).
+    """
     names = list(names)
-
-    def find(keys, default):
-        return next((n for n in names if any(k in n.lower() for k in keys)), default)
-
-    time = find(("time", "t_s"), names[0])
-    pwm = find(("pwm", "duty", "input"), names[min(1, len(names) - 1)])
-    output = find(("count", "speed", "rpm", "deg", "omega"), names[min(2, len(names) - 1)])
-    low = output.lower()
-    kind = ("encoder counts per sample" if "count" in low else "speed (rpm)" if "rpm" in low else "speed (°/s)")
-    return time, pwm, output, kind
+    if len(names) < 3:
+        raise ValueError(f"missing column: the file has the columns {names}; a step experiment needs three, "
+                         "time (s), PWM (%) and encoder counts per sample or speed")
+    chosen: list[str] = []
+    for keys in (("time", "t_s"), ("pwm", "duty", "input"), ("count", "speed", "rpm", "deg", "omega")):
+        free = [n for n in names if n not in chosen]
+        chosen.append(next((n for n in free if any(k in n.lower() for k in keys)), free[0]))
+    low = chosen[2].lower()
+    kind = "encoder counts per sample" if "count" in low else "speed (rpm)" if "rpm" in low else "speed (°/s)"
+    return chosen[0], chosen[1], chosen[2], kind
 
 
 def shipped_series() -> StepSeries:

@@ -1,0 +1,84 @@
+"""The identification explorer's CSV reader and step-series check, on small hand-made files."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from cdpr.explorers.identification import guess_columns, read_step_csv, step_series
+
+# 12 samples at 0.01 s, a PWM step from 0 to 50 % at row 3, the encoder counting 0, then 7 per sample.
+GOOD = "# a comment\n\ntime,pwm,counts\n" + "\n".join(
+    f"{0.01 * i:.2f},{0 if i < 2 else 50},{0 if i < 3 else 7}" for i in range(12)) + "\n"
+
+
+def _with_row(text: str, row: int, replacement: str) -> str:
+    """``text`` with data row ``row`` replaced (1-based; row r is on line r + 3 and has time 0.01 (r - 1) s)."""
+    lines = text.splitlines()
+    lines[2 + row] = replacement
+    return "\n".join(lines)
+
+
+def test_good_file_reads_and_converts_counts_by_eq_10():
+    table = read_step_csv(GOOD)
+    assert table.names == ("time", "pwm", "counts") and table.rows == 12
+    assert table.lines[0] == 4  # comment and blank line skipped; header on line 3
+    s = step_series(table, "time", "pwm", "counts", "encoder counts per sample", ppr=4480)
+    assert s.sample_time == pytest.approx(0.01)
+    # 7 counts in 0.01 s with 4480 counts per rev: 7/4480 rev / 0.01 s = 0.15625 rev/s = 9.375 rpm = 56.25 °/s
+    np.testing.assert_allclose(s.y[3:], 56.25, rtol=1e-12)
+    assert np.all(s.y[:3] == 0) and s.u[2] == 50
+
+
+def test_speed_columns_in_rpm_and_deg_per_s():
+    table = read_step_csv(GOOD.replace("counts", "speed_rpm"))
+    rpm = step_series(table, "time", "pwm", "speed_rpm", "speed (rpm)")
+    deg = step_series(table, "time", "pwm", "speed_rpm", "speed (°/s)")
+    np.testing.assert_allclose(rpm.y, 6 * deg.y)  # 1 rpm = 360°/60 s = 6 °/s
+
+
+@pytest.mark.parametrize("text,needle", [
+    ("", "no header line"),
+    ("# only a comment\n", "no header line"),
+    ("time,,counts\n1,2,3", "empty or repeated column name"),
+    ("t,t,y\n1,2,3", "empty or repeated column name"),
+    (_with_row(GOOD, 5, "0.05,50"), "row 5 (line 8) has 2 fields, the header has 3"),
+    (_with_row(GOOD, 4, "0.04,fifty,7"), "column 'pwm', row 4 (line 7): 'fifty' is not a number"),
+    (_with_row(GOOD, 7, "0.07,50,NaN"), "column 'counts' is NaN at row 7 (line 10)"),
+    (_with_row(GOOD, 7, "0.07,inf,7"), "column 'pwm' is infinite at row 7 (line 10)"),
+    ("t,u,y\n" + "\n".join(f"{i},1,1" for i in range(9)), "9 data rows; a step experiment needs at least 10"),
+])
+def test_broken_files_are_named_precisely(text, needle):
+    with pytest.raises(ValueError) as err:
+        read_step_csv(text)
+    assert needle in str(err.value)
+
+
+@pytest.mark.parametrize("edit,columns,needle", [
+    (lambda t: t, ("time", "pwm", "speed"), "missing column 'speed' (encoder counts per sample): the file has the "
+                                           "columns ['time', 'pwm', 'counts']"),
+    (lambda t: _with_row(t, 6, "0.055,50,7"), ("time", "pwm", "counts"),
+     "non-uniform sampling in column 'time': from row 5 to row 6 the time steps by 0.015 s"),
+    (lambda t: _with_row(t, 2, "0.00,0,0"), ("time", "pwm", "counts"), "time must increase"),
+    (lambda t: t.replace(",50,", ",0,"), ("time", "pwm", "counts"),
+     "no step: the PWM column 'pwm' is 0 % on every row"),
+])
+def test_step_series_rejects_what_is_not_a_step_experiment(edit, columns, needle):
+    table = read_step_csv(edit(GOOD))
+    with pytest.raises(ValueError) as err:
+        step_series(table, *columns)
+    assert needle in str(err.value)
+
+
+def test_unknown_output_kind_is_refused():
+    with pytest.raises(ValueError, match="output_kind must be one of"):
+        step_series(read_step_csv(GOOD), "time", "pwm", "counts", "volts")
+
+
+def test_guess_columns_by_name_or_order():
+    assert guess_columns(["experiment", "time_s", "pwm_percent", "encoder_counts"]) == (
+        "time_s", "pwm_percent", "encoder_counts", "encoder counts per sample")
+    assert guess_columns(["a", "b", "speed_rpm"]) == ("a", "b", "speed_rpm", "speed (rpm)")
+    assert guess_columns(["x", "y", "z"]) == ("x", "y", "z", "speed (°/s)")
+    with pytest.raises(ValueError, match="missing column: the file has the columns"):
+        guess_columns(["time", "pwm"])
