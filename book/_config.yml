@@ -47,8 +47,26 @@ launch_buttons:
 
 sphinx:
   local_extensions:
-    cdpr_book: _ext   # (relative to this file) script de-duplication and the bibliography's label style
+    cdpr_book: _ext   # (relative to this file) script de-duplication, the bibliography's label style, kernel transport
+    cdpr_api: _ext    # the API chapter's ``cdpr-api`` directive (book/api/), and its completeness check
+  # The API chapter: autodoc + autosummary, numpydoc sections rendered by napoleon (it ships with Sphinx).
+  extra_extensions: [sphinx.ext.autodoc, sphinx.ext.autosummary, sphinx.ext.napoleon]
   config:
+    # Types are read in the numpydoc sections, rendered as text: the signatures show none (their annotations name
+    # numpy and typing aliases that no page documents, and -n would flag each), and napoleon links no type.
+    autodoc_typehints: none
+    autodoc_member_order: bysource
+    autosummary_generate: false       # the tables link to the entries on the same page; no stub files
+    napoleon_google_docstring: false
+    napoleon_numpy_docstring: true
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    napoleon_use_ivar: false          # Attributes as attribute entries: targets for :attr: references
+    # Offline, hence no intersphinx: references to other libraries stay text, and so do the types of the numpydoc
+    # Attributes sections ("(n,) ndarray"); every reference to a cdpr name must resolve (book/_ext/cdpr_api.py).
+    nitpick_ignore_regex:
+      - ["py:.*", "(numpy|np|scipy|control|ct|matplotlib|sympy|ipywidgets|pathlib|collections|typing)(\\..*)?"]
+      - ["py:class", "(?!cdpr\\.).*"]
     numfig: true
     math_numfig: true
     math_eqref_format: "Eq. {number}"

@@ -14,6 +14,17 @@ parts:
       - file: notebooks/07_synchronisation_trajectories
       - file: notebooks/08_results
       - file: notebooks/09_conclusions
+  - caption: Reference
+    chapters:
+      - file: book/api/index
+        sections:
+          - file: book/api/paper
+          - file: book/api/geometry
+          - file: book/api/sizing
+          - file: book/api/identification
+          - file: book/api/control
+          - file: book/api/moves
+          - file: book/api/interactive
   - caption: Back matter
     chapters:
       - file: book/bibliography

@@ -1,0 +1,184 @@
+"""The API chapter's directive: ``.. cdpr-api:: <module>`` documents every public name of ``cdpr.<module>``.
+
+A name the package re-exports at the top level is documented as ``cdpr.<name>`` (how the chapters call it; the
+module layout may change, the top-level names do not); any other public name of the module (the lazily loaded
+``cdpr.widgets``, ``cdpr.plots``, ``cdpr.symbolic``, ... and per-module helpers) as ``cdpr.<module>.<name>``.
+The directive writes an autosummary table, then an autodoc entry per name (numpydoc sections rendered by
+``sphinx.ext.napoleon``). A module constant is shown with its value and its ``#:`` comment.
+
+Cross-references written with a module path (``cdpr.kinematics.cable_geometry``) or relative to a module
+(``:func:`tune_controller``` in a submodule's docstring) are resolved to the top-level name when the module path
+itself is not documented. Numpydoc writes absolute values as ``|x|``, which reStructuredText would read as a
+substitution: outside inline literals and roles they are rendered as they are written.
+
+When the build ends, every public name of the package must have been documented by some ``cdpr-api`` directive:
+a missing one is a warning, hence an error under ``-W`` (add its module to a page of book/api/).
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+import re
+from types import ModuleType
+
+from docutils import nodes
+from docutils.parsers.rst import directives
+from docutils.statemachine import StringList
+from sphinx.pycode import ModuleAnalyzer
+from sphinx.util import logging
+from sphinx.util.docutils import SphinxDirective
+from sphinx.util.nodes import nested_parse_with_titles
+
+logger = logging.getLogger(__name__)
+
+#: Submodules loaded on first use (``cdpr._LAZY``) or not imported by ``cdpr`` at all, whose names are public.
+LAZY_MODULES = ("widgets", "explorers", "plots", "symbolic", "cli")
+_SHORT_VALUE = 70  # characters: longer reprs (tuples of records, mappings) are not shown
+_LITERALS = re.compile(r"(``.+?``|`[^`]*`)")
+_BARS = re.compile(r"(?<![\\|])\|(?=[^\s|])([^|]*?[^\s|\\])\|(?![_|])")
+
+
+def _module_names(module: ModuleType) -> list[str]:
+    """The public names of ``module``: its ``__all__``, or (a package without one) what its star-imports bring."""
+    if hasattr(module, "__all__"):
+        return list(module.__all__)
+    return [n for n, obj in vars(module).items() if not n.startswith("_") and not inspect.ismodule(obj)
+            and getattr(obj, "__module__", "").startswith(module.__name__)]
+
+
+def public_names() -> set[str]:
+    """Every public name of the package, fully qualified as the API chapter documents it."""
+    import cdpr
+
+    top = {f"cdpr.{n}" for n, obj in vars(cdpr).items()
+           if not n.startswith("_") and not inspect.ismodule(obj) and type(obj).__module__ != "__future__"}
+    lazy = set()
+    for mod in LAZY_MODULES:
+        try:
+            module = importlib.import_module(f"cdpr.{mod}")
+        except ModuleNotFoundError:
+            continue
+        lazy |= {f"cdpr.{mod}.{n}" for n in _module_names(module)}
+    return top | lazy
+
+
+def _qualified(module: ModuleType, name: str) -> str:
+    import cdpr
+
+    short = module.__name__.removeprefix("cdpr.")
+    same = short not in LAZY_MODULES and getattr(cdpr, name, None) is getattr(module, name)
+    return f"cdpr.{name}" if same else f"{module.__name__}.{name}"
+
+
+def _data_entry(module: ModuleType, qualname: str, value) -> list[str]:
+    modname, _, name = qualname.rpartition(".")
+    comments = ModuleAnalyzer.for_module(module.__name__).find_attr_docs()
+    text = repr(value)
+    lines = [f".. py:data:: {name}", f"   :module: {modname}"]
+    if len(text) <= _SHORT_VALUE and "\n" not in text:
+        lines.append(f"   :value: {text}")
+    lines.append("")
+    lines += [f"   {line}" for line in comments.get(("", name), [])]
+    return [*lines, ""]
+
+
+def _inherited_option(cls: type) -> list[str]:
+    """The members ``cls`` inherits from the package's own (private) bases, not those of other libraries' bases."""
+    own = [base for base in cls.__mro__[1:] if base.__module__.startswith("cdpr")]
+    if not own:
+        return []
+    others = [base.__name__ for base in cls.__mro__[1:] if not base.__module__.startswith("cdpr")]
+    return [f"   :inherited-members: {', '.join(others)}"]
+
+
+def _alias_entry(qualname: str, documented_as: str, kind: str) -> list[str]:
+    modname, _, name = qualname.rpartition(".")
+    role = "class" if kind == "class" else "func"
+    return [f".. py:{kind}:: {name}", f"   :module: {modname}", "", f"   The same as :{role}:`{documented_as}`.", ""]
+
+
+class CdprApi(SphinxDirective):
+    """``.. cdpr-api:: kinematics`` (option ``:exclude: NAME ...`` for a name another section documents)."""
+
+    required_arguments = 1
+    option_spec = {"exclude": directives.unchanged}
+
+    def run(self) -> list[nodes.Node]:
+        module = importlib.import_module(f"cdpr.{self.arguments[0]}")
+        exclude = set(self.options.get("exclude", "").split())
+        names = [n for n in _module_names(module) if n not in exclude]
+        qualified = [_qualified(module, n) for n in names]
+        current = module.__name__ if module.__name__.removeprefix("cdpr.") in LAZY_MODULES else "cdpr"
+        lines = [f".. py:module:: {module.__name__}", "", f".. currentmodule:: {current}", "", ".. autosummary::", ""]
+        # Constants are left out of the table: autosummary would summarise their type's docstring (dict, float).
+        lines += [f"   {q.removeprefix(current + '.')}" for n, q in zip(names, qualified, strict=True)
+                  if callable(getattr(module, n))] + [""]
+        seen = self.env.temp_data.setdefault("cdpr_api_objects", {})  # id(object) -> the name it is documented as
+        for name, qual in zip(names, qualified, strict=True):
+            obj = getattr(module, name)
+            if (inspect.isclass(obj) or callable(obj)) and id(obj) in seen:
+                lines += _alias_entry(qual, seen[id(obj)], "class" if inspect.isclass(obj) else "function")
+            elif inspect.isclass(obj):
+                lines += [f".. autoclass:: {qual}", "   :members:", *_inherited_option(obj), ""]
+            elif callable(obj):
+                lines += [f".. autofunction:: {qual}", ""]
+            else:
+                lines += _data_entry(module, qual, obj)
+            if inspect.isclass(obj) or callable(obj):
+                seen.setdefault(id(obj), qual)
+        documented = getattr(self.env, "cdpr_api_documented", set())
+        self.env.cdpr_api_documented = documented | set(qualified)
+        node = nodes.section()
+        node.document = self.state.document
+        nested_parse_with_titles(self.state, StringList(lines, source=f"cdpr-api {module.__name__}"), node)
+        return node.children
+
+
+def _escape_bars(app, what, name, obj, options, lines) -> None:
+    """``|x|`` (an absolute value) as written, outside inline literals and roles."""
+    for i, line in enumerate(lines):
+        if "|" in line:
+            parts = _LITERALS.split(line)
+            lines[i] = "".join(p if k % 2 else _BARS.sub(r"\\|\1\\|", p) for k, p in enumerate(parts))
+
+
+def _candidates(target: str, module: str | None) -> list[str]:
+    """Top-level spellings of a Python cross-reference target."""
+    parts = target.split(".")
+    if parts[0] == "cdpr":
+        return [".".join(["cdpr", *parts[k:]]) for k in range(2, len(parts))]
+    return [f"cdpr.{target}"] + ([f"{module}.{target}"] if module and module != "cdpr" else [])
+
+
+def _resolve_top_level(app, env, node, contnode):
+    if node.get("refdomain") != "py":
+        return None
+    py = env.get_domain("py")
+    for candidate in _candidates(node["reftarget"], node.get("py:module")):
+        if candidate in py.objects:
+            return py.resolve_xref(env, node["refdoc"], app.builder, node["reftype"], candidate, node, contnode)
+    return None
+
+
+def _check_complete(app, env) -> None:
+    missing = sorted(public_names() - getattr(env, "cdpr_api_documented", set()))
+    if missing:
+        logger.warning("the API chapter does not document %s: add their modules to a page of book/api/",
+                       ", ".join(missing))
+
+
+def _merge(app, env, docnames, other) -> None:
+    env.cdpr_api_documented = getattr(env, "cdpr_api_documented", set()) | getattr(other, "cdpr_api_documented",
+                                                                                 set())
+
+
+def setup(app):
+    for extension in ("sphinx.ext.autodoc", "sphinx.ext.autosummary", "sphinx.ext.napoleon"):
+        app.setup_extension(extension)
+    app.add_directive("cdpr-api", CdprApi)
+    app.connect("autodoc-process-docstring", _escape_bars)
+    app.connect("missing-reference", _resolve_top_level)
+    app.connect("env-merge-info", _merge)
+    app.connect("env-check-consistency", _check_complete)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
