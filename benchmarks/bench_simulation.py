@@ -1,4 +1,4 @@
-"""Time one simulated Cartesian move (chapter 4): the target is <= 100 ms for a 2 s move.
+"""Time one simulated Cartesian move (chapter 4): the target is <= 10 ms for a 2 s move with the payload's load.
 
 Also times the chapter's ``paper_comparisons()`` (target < 2 s).
 
@@ -11,7 +11,7 @@ import cdpr
 from _timing import median_time
 from cdpr import simulation as sim
 
-TARGET_S = 0.100
+TARGET_S = 0.010
 COMPARISONS_TARGET_S = 2.0  # every chapter's paper_comparisons() (project rule)
 
 
@@ -19,8 +19,10 @@ def main() -> None:
     robot = cdpr.table1_robot()
     move = sim.paper_moves(robot)["horizontal"]
     cases = {
-        "2 s move, full drive, 3 s settling (501 samples)":
+        "2 s move with load, full drive, 3 s settling (501 samples)":
             lambda: sim.simulate_move(robot, move.start, move.end, 2.0),
+        "2 s move without load, full drive, 3 s settling":
+            lambda: sim.simulate_move(robot, move.start, move.end, 2.0, load=False),
         "2 s move, full drive, no settling (201 samples)":
             lambda: sim.simulate_move(robot, move.start, move.end, 2.0, settle=0.0),
         "2 s move, 0.2 s mismatch, 3 s settling":
@@ -33,7 +35,7 @@ def main() -> None:
         print(f"{label:55s} median {1e3 * t:7.2f} ms  ({'ok' if t <= TARGET_S else 'SLOW'}, target "
               f"{1e3 * TARGET_S:.0f} ms)")
     t = median_time(sim.paper_comparisons, repeat=5)
-    print(f"{'chapter 4 paper_comparisons() (4 moves + stretch)':55s} median {1e3 * t:7.2f} ms  "
+    print(f"{'chapter 4 paper_comparisons() (6 moves + stretch)':55s} median {1e3 * t:7.2f} ms  "
           f"({'ok' if t <= COMPARISONS_TARGET_S else 'SLOW'}, target {COMPARISONS_TARGET_S:.0f} s)")
 
 

@@ -152,23 +152,39 @@ def test_stretch_share(robot, moves):
     assert sim.stretch_share(robot, vertical).stretch < 1e-12
 
 
+def _linear_deviation_percent(robot, move):
+    """Independent reference: each drum's loop by python-control (cdpr.simulate_linear, forced_response of the
+    sampled linear loop), then forward kinematics and the distance to the segment."""
+    t = 0.01 * np.arange(501)
+    x, _, _ = cdpr.quintic(move.start[0], move.end[0], 2.0, t)
+    y, _, _ = cdpr.quintic(move.start[1], move.end[1], 2.0, t)
+    l0 = np.array(cdpr.inverse_kinematics(robot, *move.start))[:, None]
+    q = (np.array(cdpr.inverse_kinematics(robot, x, y)) - l0) / robot.pulley_radius
+    pd, plant = cdpr.paper_controllers()["PD"], cdpr.paper_plant()
+    q_sim = np.stack([cdpr.simulate_linear(pd, plant, t, np.degrees(qi)) for qi in q])
+    xs, ys = cdpr.forward_kinematics(robot, *(l0 + robot.pulley_radius * np.radians(q_sim)))
+    return 100 * sim.path_distance(xs, ys, move.start, move.end).max() / move.length
+
+
 def test_paper_comparisons(robot, moves):
     comps = sim.paper_comparisons()
-    assert len(comps) == 4
+    assert len(comps) == 5
     assert all(isinstance(c, cdpr.Comparison) and c.chapter == "4" for c in comps)
     assert all(c.paper == cdpr.PAPER.value("trajectories.max_deviation_percent") for c in comps)
-    matched, gap, pair, stretch = (c.ours for c in comps)
-    m = moves["horizontal"]
-    assert matched == pytest.approx(sim.simulate_move(robot, m.start, m.end).max_deviation_percent)
+    matched, gap, pair, stretch, loaded = (c.ours for c in comps)
+    # the full drive differs from the linear loop by its encoder counts: 1 count = 0.080° of drum, 70 µm of
+    # cable, ~0.1 mm of effector at most, 0.05 % of the 200 mm move
+    assert matched == pytest.approx(_linear_deviation_percent(robot, moves["horizontal"]), abs=0.05)
     assert matched < pair and matched < gap
     assert stretch > matched
+    assert loaded > matched
 
 
 def test_stretch_comparison_names_the_diagonal_contradiction(robot, moves):
     """The stretch row's label says what the same line does to the diagonal move, computed, not typed."""
-    label = sim.paper_comparisons()[-1].quantity
+    label = sim.paper_comparisons()[-2].quantity
     d = moves["diagonal"]
-    res = sim.simulate_move(robot, d.start, d.end)
+    res = sim.simulate_move(robot, d.start, d.end, load=False)
     pct = 100 * sim.stretch_share(robot, res).combined / res.length
     assert f"diagonal move at {pct:.1f} %" in label
     assert pct > cdpr.PAPER.value("trajectories.max_deviation_percent")

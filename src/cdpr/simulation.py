@@ -566,13 +566,16 @@ def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
 
 
 def paper_comparisons() -> list[Comparison]:
-    """The horizontal move's largest deviation beside the paper's 3 %, under four assumptions.
+    """The horizontal move's largest deviation beside the paper's 3 %, under five assumptions.
 
-    Matched motors; motors 0.2 s apart (§3.3.4's step gap as a time gap);
+    Load-free drives (the motors as identified, as in the paper's
+    simulations): matched motors; motors 0.2 s apart (§3.3.4's step gap as a time gap);
     chapter 3.3.4's two different motors (:func:`cdpr.motor_pair`); matched
     motors on the stretchy nylon line of :data:`cdpr.NYLON_LINE`, whose label
     gives what the same line does to the diagonal move (several times the
     paper's largest deviation, which the paper's measurements rule out).
+    Last, matched motors carrying the payload (:func:`cdpr.drum_load_torques`),
+    with the diagonal move's deviation in the label.
     """
     from .synchronisation import motor_pair
 
@@ -580,19 +583,23 @@ def paper_comparisons() -> list[Comparison]:
     move = paper_moves(robot)["horizontal"]
     gap = PAPER.value("synchronisation.max_step_gap")
     motors, drives = motor_pair()
-    matched = simulate_move(robot, move.start, move.end)
-    runs = {"matched motors": matched,
-            f"motors {gap:g} s apart (§3.3.4's step gap)": simulate_move(robot, move.start, move.end, mismatch=gap),
-            "chapter 3.3.4's two different motors": simulate_move(robot, move.start, move.end, plants=motors,
-                                                                   drive=drives)}
+    matched = simulate_move(robot, move.start, move.end, load=False)
+    runs = {"matched load-free motors": matched,
+            f"load-free motors {gap:g} s apart (§3.3.4's step gap)": simulate_move(robot, move.start, move.end,
+                                                                                   mismatch=gap, load=False),
+            "chapter 3.3.4's two different load-free motors": simulate_move(robot, move.start, move.end,
+                                                                             plants=motors, drive=drives, load=False)}
     ours = {label: res.max_deviation_percent for label, res in runs.items()}
     key = "trajectories.max_deviation_percent"
     diagonal = paper_moves(robot)["diagonal"]
-    on_diagonal = simulate_move(robot, diagonal.start, diagonal.end)
+    on_diagonal = simulate_move(robot, diagonal.start, diagonal.end, load=False)
     diagonal_pct = 100 * stretch_share(robot, on_diagonal).combined / on_diagonal.length
     ratio = diagonal_pct / PAPER.value(key)
     ours[f"matched motors, stretch of the assumed nylon line (which puts the diagonal move at {diagonal_pct:.1f} %, "
          f"{ratio:.1f} × the paper's largest: this line contradicts the paper)"] = (
         100 * stretch_share(robot, matched).combined / matched.length)
+    loaded_diagonal = simulate_move(robot, diagonal.start, diagonal.end).max_deviation_percent
+    ours[f"matched motors carrying the payload on their drums (Table 4's PD; the diagonal move: "
+         f"{loaded_diagonal:.1f} %)"] = simulate_move(robot, move.start, move.end).max_deviation_percent
     what = f"Largest deviation, {1e3 * move.length:.0f} mm horizontal move, simulated"
     return [compare(key, value, f"{what}, {label}", chapter="4") for label, value in ours.items()]

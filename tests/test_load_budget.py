@@ -1,0 +1,61 @@
+"""The sag study, the mechanisms and the error budget (cdpr.budget, chapters 4–5)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import cdpr
+from cdpr import budget
+
+
+def test_thread_friction_by_hand():
+    """μ T r_t / cos β >= T r: μ = cos 30° · 50 mm / 3 mm = 14.43."""
+    assert budget.thread_friction_needed(0.05, 0.003) == pytest.approx(math.cos(math.pi / 6) * 50 / 3)
+    assert budget.thread_friction_needed(0.05, 0.05, 0.0) == pytest.approx(1.0)
+    with pytest.raises(ValueError, match="thread_radius"):
+        budget.thread_friction_needed(0.05, 0.0)
+
+
+def test_pd_offsets_are_load_over_p_in_each_unit():
+    """Issue 12: 116–255° of drum under the degree reading (load 0.49–1.07 N·m, P = 0.2964 %/°)."""
+    deg = budget.pd_offsets(reading="degrees")
+    lo, hi = np.degrees(deg["vertical"])
+    assert lo == pytest.approx(100 * 0.489 / 1.42 / 0.2964, rel=2e-3) and hi == pytest.approx(255, abs=1)
+    rpm = budget.pd_offsets(reading="rpm")
+    counts = budget.pd_offsets(reading="encoder counts")
+    for name, (a, b) in deg.items():
+        assert rpm[name][1] == pytest.approx(6 * b) and counts[name][1] == pytest.approx(360 / 4480 * b)
+        assert 0 < a <= b
+
+
+def test_mechanisms():
+    mech = budget.mechanism_study(n=3)
+    assert mech.peak_load == pytest.approx(1.0725, abs=1e-3)
+    assert mech.self_holding_friction == mech.peak_load
+    assert mech.winding_torque == pytest.approx(2 * mech.peak_load) and mech.winding_torque > mech.stall_torque
+    assert mech.thread_mu_largest_thread == pytest.approx(math.cos(math.pi / 6))
+    assert mech.friction.shape == mech.friction_worst.shape == (3,)
+    assert mech.table4_integral_gains == (0.00034, 0.00598)
+
+
+def test_budget_terms():
+    terms = budget.error_budget()
+    assert len(terms) == 6
+    stretch = terms[3]
+    # on the axis of symmetry the sag stays on the path: no deviation, only an end-point error
+    assert stretch.errors["vertical"].deviation < 1e-9 and stretch.errors["vertical"].end > 0
+    for term in terms:
+        assert set(term.errors) == {"horizontal", "diagonal", "vertical"}
+        assert all(e.deviation >= 0 and e.end >= 0 for e in term.errors.values())
+
+
+def test_effects_list():
+    effects = budget.load_effects()
+    names = [e.name for e in effects]
+    assert names[0].startswith("gravity") and any("inertia" in n for n in names)
+    # m a / m g: the quintic's peak acceleration 10/√3 · L / T² against g
+    peak = 10 / math.sqrt(3) * 0.2 / 4
+    assert effects[1].sizes["horizontal"] == pytest.approx(100 * peak / cdpr.G)
