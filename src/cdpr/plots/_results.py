@@ -12,7 +12,7 @@ from matplotlib.ticker import FuncFormatter, LogLocator
 from ._common import new_axes
 
 __all__ = ["plot_desired_moves", "plot_simulated_move", "plot_mismatch_sweep", "plot_stretch_map",
-           "plot_design_study"]
+           "plot_design_study", "plot_loaded_moves"]
 
 _MM = 1e3
 
@@ -190,4 +190,29 @@ def plot_design_study(sweep, optima=(), torque_limit: float | None = None, paper
         if paper_factor is not None:
             ax.axvline(paper_factor, color="C3", ls=":", label="paper's k")
         ax.legend(fontsize="small", loc="upper right")
+    return fig
+
+
+def plot_loaded_moves(free, loaded, title: str = ""):
+    """Each move's desired path, its load-free and its loaded simulated path (one axis per move, mm).
+
+    Parameters
+    ----------
+    free, loaded : dict of str to cdpr.MoveResult
+        The same moves simulated without and with the payload's load on the drums.
+    title : str
+    """
+    fig, axes = plt.subplots(1, len(free), figsize=(10.0, 4.0), layout="constrained")
+    for ax, (name, res) in zip(np.atleast_1d(axes), free.items(), strict=True):
+        x, y = res.desired * _MM
+        ax.plot(x, y, color="C0", label="desired")
+        ax.plot(*(res.simulated * _MM), color="C1", ls="--", label="simulated, load-free")
+        ax.plot(*(loaded[name].simulated * _MM), color="C3", label="simulated, payload on the drums")
+        ax.plot(*(loaded[name].simulated[:, -1] * _MM), "o", color="C3", ms=4)
+        ax.set(title=name, xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
+        ax.margins(0.15)
+    handles, labels = np.atleast_1d(axes)[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=3, fontsize="small")
+    if title:
+        fig.suptitle(title)
     return fig
