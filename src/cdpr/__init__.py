@@ -12,11 +12,14 @@ import importlib
 from .controllers import *  # noqa: F403
 from .design import *  # noqa: F403
 from .drive import *  # noqa: F403
+from .dynamics import *  # noqa: F403
 from .elasticity import *  # noqa: F403
 from .evaluation import *  # noqa: F403
 from .identification import *  # noqa: F403
 from .kinematics import *  # noqa: F403
+from .motor import *  # noqa: F403
 from .paper import *  # noqa: F403
+from .readings import *  # noqa: F403
 from .simulation import *  # noqa: F403
 from .sizing import *  # noqa: F403
 from .statics import *  # noqa: F403

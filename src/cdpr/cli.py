@@ -15,7 +15,9 @@ import math
 import sys
 from dataclasses import fields
 
-from .sizing import RAD_S_PER_RPM, SIZING_READINGS, TIME_LAWS, MotorSpec, SizingInput, SizingResult, size_actuators
+from .motor import MotorSpec
+from .sizing import SIZING_READINGS, TIME_LAWS, SizingInput, SizingResult, size_actuators
+from .units import rad_s_to_rpm, rpm_to_rad_s
 
 __all__ = ["main", "build_parser", "format_result"]
 
@@ -51,7 +53,7 @@ def build_parser() -> argparse.ArgumentParser:
     size.add_argument("--time-law", choices=TIME_LAWS, default="constant", help="the move's time law")
     size.add_argument("--stall-torque", type=float, default=motor.stall_torque,
                       help="motor stall torque (N m); default Table 3's %(default)s")
-    size.add_argument("--free-speed-rpm", type=float, default=motor.free_speed / RAD_S_PER_RPM,
+    size.add_argument("--free-speed-rpm", type=float, default=rad_s_to_rpm(motor.free_speed),
                       help="motor free speed (rpm); default Table 3's %(default)s")
     size.add_argument("--json", action="store_true", help="print JSON instead of a table")
     return parser
@@ -88,7 +90,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         inp = SizingInput(**{name: getattr(args, name) for name in _NUMBERS}, reading=args.reading)
-        motor = MotorSpec(args.stall_torque, args.free_speed_rpm * RAD_S_PER_RPM, "command line")
+        motor = MotorSpec(args.stall_torque, rpm_to_rad_s(args.free_speed_rpm), "command line")
         res = size_actuators(inp, args.time_law)
     except ValueError as err:
         print(f"cdpr size: error: {err}", file=sys.stderr)

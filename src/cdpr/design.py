@@ -45,8 +45,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
+from .motor import MotorSpec
 from .paper import Comparison, compare
-from .sizing import MotorSpec, SizingInput, reading_comparisons, size_actuators
+from .readings import reading_comparisons
+from .sizing import SizingInput, size_actuators
 from .statics import G, cable_tensions
 
 __all__ = [

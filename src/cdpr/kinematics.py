@@ -17,12 +17,13 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from .paper import PAPER
-from .trajectory import path_parameter
+from .trajectory import straight_path
 
 __all__ = [
     "Robot",
     "min_dimension_factor",
     "cable_geometry",
+    "cable_angles",
     "inverse_kinematics",
     "forward_kinematics",
     "joint_angles",
@@ -170,6 +171,32 @@ class Robot:
         w2, h2 = 0.5 * self.effector_width, 0.5 * self.effector_height
         return w2, self.frame_width - w2, h2, self.frame_height - h2
 
+    def contains(self, x, y):
+        """Whether the effector centred at (x, y) lies strictly inside :attr:`centre_bounds`.
+
+        Parameters
+        ----------
+        x, y : array_like
+            Effector centre (m); broadcast against each other.
+
+        Returns
+        -------
+        bool or ndarray of bool
+            True where ``w/2 < x < W - w/2`` and ``h/2 < y < H - h/2``: the whole effector inside the frame, off
+            its edges (NaN gives False).
+
+        Examples
+        --------
+        >>> import cdpr
+        >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+        >>> robot.contains([0.7, 0.1, 1.35], 0.5).tolist()  # x = w/2 = 0.1 is on the edge
+        [True, False, False]
+        """
+        x_lo, x_hi, y_lo, y_hi = self.centre_bounds
+        x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+        inside = (x_lo < x) & (x < x_hi) & (y_lo < y) & (y < y_hi)
+        return bool(inside) if inside.ndim == 0 else inside
+
     def desired_workspace(self, length: float, height: float,
                           placement: str = "inside") -> tuple[float, float, float, float]:
         """Bounds ``(x_min, x_max, y_min, y_max)`` (m) of a desired workspace
@@ -246,6 +273,15 @@ def cable_geometry(robot: Robot, x, y):
     ``d`` subtract the corner's coordinate in one step so that they are
     exactly 0 on the edges of :attr:`Robot.centre_bounds` (``W - x - w/2``
     would leave a rounding residue there).
+
+    Examples
+    --------
+    At (0.7, 0.1): a = 0.7 - 0.1, b = 1.4 - 0.8 and d = 1 - 0.1 - 0.1 (m):
+
+    >>> import cdpr
+    >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+    >>> [float(v) for v in cdpr.cable_geometry(robot, 0.7, 0.1)]
+    [0.6, 0.6, 0.8]
     """
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
@@ -253,6 +289,43 @@ def cable_geometry(robot: Robot, x, y):
     b = robot.frame_width - (x + 0.5 * robot.effector_width)
     d = robot.frame_height - (y + 0.5 * robot.effector_height)
     return a, b, d
+
+
+def cable_angles(robot: Robot, x, y):
+    """Angles of the left and right cables from the horizontal (eq. 4), in rad.
+
+    Measured at the effector's corner, anticlockwise from the +x axis, to the
+    cable's pulley: ``θ1 = atan2(d, -a)`` (the left pair, towards (0, H)) and
+    ``θ3 = atan2(d, b)`` (the right pair, towards (W, H)), with a, b, d the
+    legs of :func:`cable_geometry`. Between and below the pulleys
+    (a, b, d > 0) that is eq. 4 with its ``W/2`` read as ``w/2``:
+    ``θ1 = π - atan(d/a)``, ``θ3 = atan(d/b)`` (:func:`cdpr.symbolic.eq4_comparison`).
+    The cables' unit vectors are ``(cos θ, sin θ)``, those of eq. 5.
+
+    Parameters
+    ----------
+    robot : Robot
+    x, y : array_like
+        Effector centre (m); broadcast against each other.
+
+    Returns
+    -------
+    theta1, theta3 : ndarray
+        θ1 = θ2 of the left cables, in (π/2, π) between and below the pulleys, and θ3 = θ4 of the right
+        cables, in (0, π/2) (rad).
+
+    Examples
+    --------
+    At (0.7, 0.1) both cables run along a 3-4-5 triangle (a = b = 0.6 m, d = 0.8 m):
+    θ3 = atan(4/3) = 0.9273 rad and θ1 = π - θ3 = 2.2143 rad:
+
+    >>> import cdpr
+    >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+    >>> [round(float(v), 4) for v in cdpr.cable_angles(robot, 0.7, 0.1)]
+    [2.2143, 0.9273]
+    """
+    a, b, d = cable_geometry(robot, x, y)
+    return np.arctan2(d, -a), np.arctan2(d, b)
 
 
 def inverse_kinematics(robot: Robot, x, y):
@@ -269,6 +342,16 @@ def inverse_kinematics(robot: Robot, x, y):
     l_left, l_right : ndarray
         L1 = L2 and L3 = L4 (m), from the pulley points (0, H) and (W, H) to
         the effector's top corners.
+
+    Examples
+    --------
+    At the centre (0.7, 0.65) each cable's legs are a = 0.7 - 0.1 = 0.6 m and d = 1 - 0.65 - 0.1 = 0.25 m,
+    so L = sqrt(0.6² + 0.25²) = 0.65 m (the 5-12-13 triangle):
+
+    >>> import cdpr
+    >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+    >>> [float(v) for v in cdpr.inverse_kinematics(robot, 0.7, 0.65)]
+    [0.65, 0.65]
     """
     a, b, d = cable_geometry(robot, x, y)
     return np.hypot(a, d), np.hypot(b, d)
@@ -302,6 +385,15 @@ def forward_kinematics(robot: Robot, l_left, l_right):
     ------
     ValueError
         For scalar lengths that no pose can produce.
+
+    Examples
+    --------
+    Two 1 m cables over legs a = b = 0.6 m close the 3-4-5 triangle with d = 0.8 m, i.e. y = 1 - 0.8 - 0.1:
+
+    >>> import cdpr
+    >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+    >>> [round(float(v), 12) for v in cdpr.forward_kinematics(robot, 1.0, 1.0)]
+    [0.7, 0.1]
     """
     ll = np.asarray(l_left, dtype=float)
     lr = np.asarray(l_right, dtype=float)
@@ -343,6 +435,16 @@ def joint_angles(robot: Robot, x, y, x0, y0):
     -------
     q1, q2 : ndarray
         Angle of the left and the right drum (rad).
+
+    Examples
+    --------
+    Lowering the effector from (0.7, 0.65) to (0.7, 0.1) pays out 1.0 - 0.65 = 0.35 m of each cable
+    (see :func:`inverse_kinematics`), 0.35 / 0.05 = 7 rad of each drum:
+
+    >>> import cdpr
+    >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+    >>> [round(float(v), 12) for v in cdpr.joint_angles(robot, 0.7, 0.1, 0.7, 0.65)]
+    [7.0, 7.0]
     """
     l1, l3 = inverse_kinematics(robot, x, y)
     l10, l30 = inverse_kinematics(robot, x0, y0)
@@ -362,6 +464,16 @@ def inverse_jacobian(robot: Robot, x, y):
     -------
     ndarray, shape (..., 2, 2)
         In rad/m. NaN where a cable has zero length.
+
+    Examples
+    --------
+    At (0.7, 0.1) the legs are a = b = 0.6 m, d = 0.8 m and L1 = L3 = 1 m, so J⁻¹ = 20 [[0.6, -0.8], [-0.6, -0.8]]:
+
+    >>> import cdpr
+    >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+    >>> cdpr.inverse_jacobian(robot, 0.7, 0.1)
+    array([[ 12., -16.],
+           [-12., -16.]])
     """
     a, b, d = cable_geometry(robot, x, y)
     a, b, d = np.broadcast_arrays(a, b, d)
@@ -405,8 +517,8 @@ def printed_inverse_jacobian(robot: Robot, x, y):
     return jinv
 
 
-def joint_speeds(robot: Robot, x, y, vx, vy):
-    """Motor speeds for an effector moving at (vx, vy) through (x, y) (eq. 7).
+def joint_speeds(robot: Robot, x, y, vx, vy, jacobian=None):
+    """Motor speeds for an effector moving at (vx, vy) through (x, y) (eq. 7): ``q̇ = J⁻¹ [ẋ, ẏ]``.
 
     Parameters
     ----------
@@ -415,13 +527,26 @@ def joint_speeds(robot: Robot, x, y, vx, vy):
         Effector centre (m).
     vx, vy : array_like
         Effector velocity (m/s); all four broadcast together.
+    jacobian : callable, optional
+        ``jacobian(robot, x, y)`` giving J⁻¹ (rad/m, shape (..., 2, 2)): :func:`inverse_jacobian` (the default,
+        eq. 8 derived) or :func:`printed_inverse_jacobian` (eq. 8 as printed, the ``"paper"`` sizing reading).
 
     Returns
     -------
     qd1, qd2 : ndarray
         Speeds of the left and right drums (rad/s); positive pays cable out.
+
+    Examples
+    --------
+    Rising at 0.2 m/s through (0.7, 0.1), where J⁻¹'s second column is [-16, -16] rad/m (see
+    :func:`inverse_jacobian`), winds both drums in at 16 · 0.2 = 3.2 rad/s:
+
+    >>> import cdpr
+    >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+    >>> [float(v) for v in cdpr.joint_speeds(robot, 0.7, 0.1, 0.0, 0.2)]
+    [-3.2, -3.2]
     """
-    jinv = inverse_jacobian(robot, x, y)
+    jinv = (jacobian or inverse_jacobian)(robot, x, y)
     vx = np.asarray(vx, dtype=float)
     vy = np.asarray(vy, dtype=float)
     return jinv[..., 0, 0] * vx + jinv[..., 0, 1] * vy, jinv[..., 1, 0] * vx + jinv[..., 1, 1] * vy
@@ -448,9 +573,8 @@ def straight_move(x0, y0, x1, y1, duration: float, t, time_law: str = "constant"
     x, y, vx, vy : ndarray
         Position (m) and velocity (m/s) at ``t``.
     """
-    s, sd, _ = path_parameter(duration, t, time_law)
-    dx, dy = x1 - x0, y1 - y0
-    return x0 + dx * s, y0 + dy * s, dx * sd, dy * sd
+    pos, vel, _ = straight_path((x0, y0), (x1, y1), duration, t, time_law)
+    return pos[0], pos[1], vel[0], vel[1]
 
 
 def table1_robot() -> Robot:

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-__all__ = ["TIME_LAWS", "quintic", "quintic_peaks", "path_parameter"]
+__all__ = ["TIME_LAWS", "quintic", "quintic_peaks", "path_parameter", "straight_path"]
 
 #: The time laws of a straight move: constant speed (the paper's "20 cm/s") or fifth order (§3.3.5).
 TIME_LAWS = ("constant", "quintic")
@@ -89,3 +89,43 @@ def path_parameter(duration: float, t, time_law: str = "quintic"):
     s = np.clip(t / duration, 0.0, 1.0)
     ds = np.where((t >= 0) & (t <= duration), 1.0 / duration, 0.0)
     return s, ds, np.zeros_like(s)
+
+
+def straight_path(start, end, duration: float, t, time_law: str = "constant"):
+    """Position, velocity and acceleration along a straight move from ``start`` to ``end`` (the package's one
+    straight-move sampler: :func:`cdpr.straight_move`, the sizing and its move profile use it).
+
+    ``p(t) = start + (end - start) s(t)`` with ``s`` the :func:`path_parameter` of ``time_law``.
+
+    Parameters
+    ----------
+    start, end : array_like, shape (2,)
+        Start and end points (m).
+    duration : float
+        Move time T (s), > 0.
+    t : array_like
+        Times (s); outside [0, T] the move rests at an end.
+    time_law : {"constant", "quintic"}
+        See :func:`path_parameter`.
+
+    Returns
+    -------
+    pos, vel, acc : ndarray, shape (2, *t.shape)
+        Position (m), velocity (m/s) and acceleration (m/s²); row 0 is x, row 1 is y.
+
+    Examples
+    --------
+    Half-way through a 2 s fifth-order move from (0, 0) to (0.4, -0.2), at 15/8 of the mean speed:
+
+    >>> import cdpr
+    >>> pos, vel, acc = cdpr.straight_path((0.0, 0.0), (0.4, -0.2), 2.0, 1.0, "quintic")
+    >>> [float(v) for v in pos], [float(v) for v in vel], [float(v) for v in acc]
+    ([0.2, -0.1], [0.375, -0.1875], [0.0, 0.0])
+    """
+    p0, p1 = (np.asarray(p, dtype=float) for p in (start, end))
+    if p0.shape != (2,) or p1.shape != (2,):
+        raise ValueError(f"start and end must be points (x, y) in m, got {start!r} and {end!r}")
+    s, ds, dds = path_parameter(duration, t, time_law)
+    shape = (2,) + (1,) * np.ndim(s)
+    dp = (p1 - p0).reshape(shape)
+    return p0.reshape(shape) + dp * s, dp * ds, dp * dds

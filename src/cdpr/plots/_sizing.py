@@ -7,11 +7,11 @@ import numpy as np
 from matplotlib.patches import Rectangle
 from matplotlib.ticker import MaxNLocator, NullFormatter, ScalarFormatter
 
-from ..sizing import MotorSpec, SizingInput, dynamic_sizing, move_profile, static_sizing_limit
+from ..motor import MotorSpec
 from ..statics import feasible_workspace
 from ._common import new_axes
 
-__all__ = ["SizingPlot", "sizing_figure", "plot_move_speeds", "plot_static_vs_dynamic", "plot_motor_check"]
+__all__ = ["SizingPlot", "sizing_figure", "plot_static_vs_dynamic", "plot_motor_check"]
 
 
 class SizingPlot:
@@ -117,45 +117,25 @@ def sizing_figure(result, motor: MotorSpec | None = None, profile=None, grid=(32
     return SizingPlot(grid=grid).update(result, motor, profile).fig
 
 
-def plot_move_speeds(inp: SizingInput | None = None, ax=None):
-    """Drum speeds along the move under the constant and the fifth-order time law."""
-    ax = new_axes(ax)
-    for law, ls in (("constant", "-"), ("quintic", "--")):
-        prof = move_profile(inp, law)
-        for i, (side, colour) in enumerate((("left", "tab:blue"), ("right", "tab:green"))):
-            ax.plot(prof.t, prof.speed[:, i], ls=ls, color=colour, label=f"{side} drum, {law} law")
-    ax.axhline(0, color="0.6", lw=0.6)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("drum speed (rad/s), + pays out")
-    ax.legend(fontsize="small")
-    return ax
-
-
-def plot_static_vs_dynamic(moves: dict[str, SizingInput], move_times, rotor_inertia: float = 0.0, ax=None):
+def plot_static_vs_dynamic(sweeps: dict, ax=None):
     """Peak dynamic torque of fifth-order moves against move time, with the static sizing.
 
     Parameters
     ----------
-    moves : dict
-        Label → :class:`cdpr.SizingInput` (its move and workspace).
-    move_times : array_like
-        Move durations (s).
-    rotor_inertia : float
-        Per-drum inertia (kg·m²).
+    sweeps : dict
+        Label → :class:`cdpr.DynamicSweep` (:func:`cdpr.dynamic_sweep` of a move), all of one desired workspace.
+    ax : matplotlib.axes.Axes, optional
+        Drawn on; new axes when None.
     """
     ax = new_axes(ax)
-    times = np.asarray(move_times, dtype=float)
-    static, lowest = None, np.inf
-    for label, inp in moves.items():
-        sizings = [dynamic_sizing(inp, tm, rotor_inertia) for tm in times]
-        dyn = np.array([s.dynamic_torque for s in sizings])
-        line = ax.plot(times, dyn, label=f"{label}: dynamic peak")[0]
-        ax.plot(times, [s.move_static_torque for s in sizings], ls=":", lw=2.0, color=line.get_color(), zorder=3,
+    for label, sw in sweeps.items():
+        line = ax.plot(sw.move_times, sw.dynamic_torque, label=f"{label}: dynamic peak")[0]
+        ax.plot(sw.move_times, sw.move_static_torque, ls=":", lw=2.0, color=line.get_color(), zorder=3,
                 label=f"{label}: static peak on the move")
-        t_ok = static_sizing_limit(inp, rotor_inertia)
-        ax.axvline(t_ok, color=line.get_color(), lw=0.8, ls="-.")
-        static = sizings[0].static_torque
-        lowest = min(lowest, min(s.move_static_torque for s in sizings))
+        ax.axvline(sw.limit, color=line.get_color(), lw=0.8, ls="-.")
+    static = max(sw.static_torque for sw in sweeps.values())
+    lowest = min(float(sw.move_static_torque.min()) for sw in sweeps.values())
+    times = np.concatenate([sw.move_times for sw in sweeps.values()])
     ax.axhline(static, color="k", lw=3.0, alpha=0.35, zorder=1, label="static sizing (whole workspace)")
     ax.plot([], [], color="0.4", lw=0.8, ls="-.", label="shortest move time the static sizing covers")
     top = ax.get_ylim()[1]
