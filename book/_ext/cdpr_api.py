@@ -32,8 +32,9 @@ from sphinx.util.nodes import nested_parse_with_titles
 
 logger = logging.getLogger(__name__)
 
-#: Submodules loaded on first use (``cdpr._LAZY``) or not imported by ``cdpr`` at all, whose names are public.
-LAZY_MODULES = ("widgets", "explorers", "plots", "symbolic", "cli")
+#: Submodules whose names are public under the module's path: ``cdpr.units`` and those loaded on first use
+#: (``cdpr._LAZY``) or imported by nobody but their users (``cdpr.explorers``).
+LAZY_MODULES = ("units", "widgets", "explorers", "plots", "symbolic", "cli")
 _SHORT_VALUE = 70  # characters: longer reprs (tuples of records, mappings) are not shown
 _LITERALS = re.compile(r"(``.+?``|`[^`]*`)")
 _BARS = re.compile(r"(?<![\\|])\|(?=[^\s|])([^|]*?[^\s|\\])\|(?![_|])")

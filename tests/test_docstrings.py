@@ -1,0 +1,213 @@
+"""Every public function and class has a numpydoc docstring that documents each of its arguments.
+
+In the spirit of python-control's ``control/tests/docstrings_test.py``. The public names are those of the book's
+API chapter (``public_names`` in book/_ext/cdpr_api.py: the top-level ``cdpr.<name>`` and the lazily loaded
+submodules' names). For a function, each parameter of its signature (``*args`` and ``**kwargs`` included) must
+be listed in its Parameters section (``name : type``; ``x, y : float`` documents both). A class's constructor
+parameters (a dataclass's fields) may be listed under Parameters or Attributes; a public method defined in the
+package needs a docstring, and one that takes arguments besides ``self`` a Parameters section for them.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+import re
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "book" / "_ext"))
+from cdpr_api import public_names  # noqa: E402
+
+#: Names whose docstrings still miss something, with what: this list only shrinks (remove a name once fixed;
+#: the test fails for a listed name that has become complete, so the list cannot go stale).
+ALLOWED_GAPS: dict[str, str] = {
+    "cdpr.ComparisonTable": "rows undocumented: digits",
+    "cdpr.DriveParams": "linear undocumented: dt",
+    "cdpr.FirstOrderModel": "simulate undocumented: u; fit_on undocumented: u, y",
+    "cdpr.MismatchSweep": "of undocumented: name",
+    "cdpr.MotorSpec":
+        "torque_at undocumented: speed; speed_at undocumented: torque; available_torque undocumented: speed, quadrant",
+    "cdpr.PaperValues": "undocumented: path; value undocumented: key",
+    "cdpr.Performance": "undocumented: itae, relative_error",
+    "cdpr.Reported": "text undocumented: field",
+    "cdpr.Robot": "desired_to_frame undocumented: x, y, length, height, placement",
+    "cdpr.SecondOrderModel": "simulate undocumented: u; fit_on undocumented: u, y",
+    "cdpr.SizingInput":
+        "replace undocumented: changes; speed_jacobian undocumented: robot, x, y; bounds undocumented: robot;...",
+    "cdpr.Workspace": "limited undocumented: t_min, t_max",
+    "cdpr.cli.format_result": "undocumented: res, motor",
+    "cdpr.cli.main": "undocumented: argv",
+    "cdpr.closed_loop": "undocumented: controller, plant",
+    "cdpr.critically_damped_settling_factor": "undocumented: threshold",
+    "cdpr.describe_move": "undocumented: move",
+    "cdpr.design_sweep": "undocumented: inp, dimension_factors, min_tension_factors, payloads, n",
+    "cdpr.explorers.IdentificationApp":
+        "undocumented: dpi; load_csv undocumented: text, name; rows undocumented: result; notes undocumented:...",
+    "cdpr.explorers.MovesApp":
+        "undocumented: dpi; value undocumented: name; rows undocumented: result; notes undocumented: result; ...",
+    "cdpr.explorers.SizingApp":
+        "undocumented: grid, dpi; rows undocumented: result; notes undocumented: result; redraw undocumented: result",
+    "cdpr.explorers.TuningApp":
+        "undocumented: dpi; set_gains undocumented: gains; use_model undocumented: model_json; rows undocumen...",
+    "cdpr.explorers.WorkspaceApp":
+        "undocumented: dpi; value undocumented: name; rows undocumented: result; notes undocumented: result; ...",
+    "cdpr.explorers.identification_app": "undocumented: kwargs",
+    "cdpr.explorers.moves_app": "undocumented: kwargs",
+    "cdpr.explorers.sizing_app": "undocumented: kwargs",
+    "cdpr.explorers.tuning_app": "undocumented: kwargs",
+    "cdpr.explorers.workspace_app": "undocumented: kwargs",
+    "cdpr.feasibility_boundary": "undocumented: inp, k_max",
+    "cdpr.feasible_share": "undocumented: n",
+    "cdpr.identify_first_order_dead_time": "undocumented: t, u, y, measurement, max_delay",
+    "cdpr.identify_second_order": "undocumented: t, u, y, measurement",
+    "cdpr.identify_synthetic": "undocumented: noise, seed, motor",
+    "cdpr.label_repeats": "undocumented: comparisons",
+    "cdpr.min_side_tension": "undocumented: inp, dimension_factor",
+    "cdpr.mismatch_for_deviation": "undocumented: percent, move, robot, kwargs",
+    "cdpr.model_inertia": "undocumented: motor, stall_torque",
+    "cdpr.overshoot_cell": "undocumented: overshoot, resolution",
+    "cdpr.path_distance": "undocumented: x, y, start, end",
+    "cdpr.plots.SizingPlot": "update undocumented: result, motor, profile",
+    "cdpr.plots.new_axes": "undocumented: ax, figsize",
+    "cdpr.plots.plot_filter_methods": "undocumented: gains, plant, dt, horizon",
+    "cdpr.plots.plot_fit_sensitivity": "undocumented: ppr_values, ppr_models, jitter_s, jitter_models, paper_fit",
+    "cdpr.plots.plot_loop_steps": "undocumented: controllers, plant, horizon, ax",
+    "cdpr.plots.plot_mismatch_sweep": "undocumented: sweep, paper_percent, ax",
+    "cdpr.plots.plot_motor_check": "undocumented: ax",
+    "cdpr.plots.plot_pattern_tracking": "undocumented: signal, results, ax",
+    "cdpr.plots.plot_quintic": "undocumented: dq, duration, n",
+    "cdpr.plots.plot_spread_sweep": "undocumented: sweep, paper_gap, assumed_scale, ax",
+    "cdpr.plots.plot_step_data": "undocumented: data, title",
+    "cdpr.plots.plot_stretch_map": "undocumented: smap, moves, ax",
+    "cdpr.plots.plot_synchronisation": "undocumented: sync, ax",
+    "cdpr.plots.sizing_figure": "undocumented: result, motor, profile, grid",
+    "cdpr.ranking": "undocumented: performance, metric",
+    "cdpr.reading_comparisons": "undocumented: inp",
+    "cdpr.relative_error_cell": "undocumented: value, limit",
+    "cdpr.required_torque": "undocumented: inp, dimension_factor",
+    "cdpr.settling_cell": "undocumented: settling_time, stable, horizon",
+    "cdpr.settling_time": "undocumented: t, y, y_final, threshold",
+    "cdpr.simulate_linear": "undocumented: controller, plant, t, reference",
+    "cdpr.simulate_paper_moves": "undocumented: robot, kwargs",
+    "cdpr.static_sizing_limit": "undocumented: inp, rotor_inertia, t_lo, t_hi",
+    "cdpr.stretch_along_path": "undocumented: robot, x, y, mass, cable, extra_length, method",
+    "cdpr.stretch_map": "undocumented: robot, mass, bounds, n, cable, extra_length, method",
+    "cdpr.stretch_share": "undocumented: robot, result, mass, cable",
+    "cdpr.summary_comparisons": "undocumented: modules",
+    "cdpr.symbolic.comparison_latex": "undocumented: rows",
+    "cdpr.symbolic.comparison_markdown": "undocumented: rows",
+    "cdpr.symbolic.inverse_jacobian_symbolic": "undocumented: robot, x, y",
+    "cdpr.symbolic.paper_eq8_symbolic": "undocumented: robot, x, y",
+    "cdpr.symbolic.tensions_expr": "undocumented: theta1, theta3",
+    "cdpr.table2_reading_comparisons": "undocumented: inp",
+    "cdpr.table2_readings": "undocumented: inp",
+    "cdpr.torque_boundary": "undocumented: inp, torque_limit, k_max, motor",
+    "cdpr.torque_floor": "undocumented: inp",
+    "cdpr.torque_minimising_dimension_factor": "undocumented: inp, k_max",
+    "cdpr.widgets.SizingApp":
+        "undocumented: grid, dpi; rows undocumented: result; notes undocumented: result; redraw undocumented: result",
+    "cdpr.widgets.sizing_app": "undocumented: kwargs",
+    "cdpr.workspace_centre": "undocumented: robot",
+}
+
+_SECTION = re.compile(r"^(\S[^\n]*)\n-{3,}\s*$", re.M)
+_ENTRY = re.compile(r"^(\*{0,2}\w+(?:\s*,\s*\*{0,2}\w+)*)\s*(?::.*)?$")
+
+
+def _resolve(qualname: str):
+    module, _, name = qualname.rpartition(".")
+    return getattr(importlib.import_module(module), name)
+
+
+def _sections(doc: str) -> dict[str, set[str]]:
+    """The names each numpydoc section documents (entries at the section's left margin)."""
+    heads = list(_SECTION.finditer(doc))
+    out = {}
+    for k, head in enumerate(heads):
+        body = doc[head.end():heads[k + 1].start() if k + 1 < len(heads) else len(doc)]
+        names = set()
+        for line in body.splitlines():
+            match = _ENTRY.match(line) if line and not line[0].isspace() else None
+            if match:
+                names |= {n.strip().lstrip("*") for n in match.group(1).split(",")}
+        out[head.group(1).strip()] = names
+    return out
+
+
+def _parameters(func, skip_first: bool) -> list[str]:
+    try:
+        params = list(inspect.signature(func).parameters.values())
+    except (TypeError, ValueError):
+        return []
+    return [p.name for p in params[int(skip_first):]]
+
+
+def _gaps(doc: str | None, params: list[str], sections: tuple[str, ...], where: str) -> list[str]:
+    if not doc:
+        return [f"{where}: no docstring"]
+    documented = set().union(*(_sections(doc).get(s, set()) for s in sections))
+    missing = [p for p in params if p not in documented]
+    if missing:
+        return [f"{where}: {' or '.join(sections)} section does not document {', '.join(missing)}"]
+    return []
+
+
+def _constructor_parameters(cls: type) -> list[str]:
+    """The constructor's parameters, when the package defines the constructor (not for a plain tuple subclass)."""
+    maker = next((c for c in cls.__mro__ if "__init__" in vars(c) or "__new__" in vars(c)), object)
+    return _parameters(cls, False) if maker.__module__.startswith("cdpr") else []
+
+
+def _own_methods(cls: type):
+    for name, member in vars(cls).items():
+        if name.startswith("_") or not (inspect.isfunction(member) or isinstance(member, classmethod | staticmethod
+                                                                                 | property)):
+            continue
+        yield name, member
+
+
+def docstring_gaps(qualname: str) -> list[str]:
+    """What the docstring of ``qualname`` (and of its class's own public methods) is missing."""
+    obj = _resolve(qualname)
+    if not (inspect.isclass(obj) or callable(obj)):
+        return []  # constants: their ``#:`` comment is optional
+    if not inspect.isclass(obj):
+        return _gaps(inspect.getdoc(obj), _parameters(obj, False), ("Parameters",), qualname)
+    gaps = _gaps(obj.__doc__ and inspect.getdoc(obj), _constructor_parameters(obj), ("Parameters", "Attributes"),
+                 qualname)
+    for name, member in _own_methods(obj):
+        where = f"{qualname}.{name}"
+        if isinstance(member, property):
+            gaps += [] if member.__doc__ else [f"{where}: no docstring"]
+            continue
+        func = member.__func__ if isinstance(member, classmethod | staticmethod) else member
+        skip = not isinstance(member, staticmethod)
+        gaps += _gaps(inspect.getdoc(func), _parameters(func, skip), ("Parameters",), where)
+    return gaps
+
+
+PUBLIC = sorted(public_names())
+
+
+@pytest.mark.parametrize("qualname", PUBLIC)
+def test_docstring_documents_every_argument(qualname):
+    gaps = docstring_gaps(qualname)
+    if qualname in ALLOWED_GAPS:
+        assert gaps, f"{qualname} is complete now: remove it from ALLOWED_GAPS"
+        return
+    assert not gaps, "\n".join(gaps)
+
+
+def test_allowlist_names_are_public():
+    assert set(ALLOWED_GAPS) <= set(PUBLIC)
+
+
+def test_the_checker_reads_numpydoc():
+    """The parser against a hand-written docstring: two names on one line, ``**kwargs``, a second section."""
+    doc = "Summary.\n\nParameters\n----------\nx, y : float\n    Position.\n**kwargs\n    Passed on.\n\n" \
+          "Returns\n-------\nfloat\n    Something.\n"
+    assert _sections(doc) == {"Parameters": {"x", "y", "kwargs"}, "Returns": {"float"}}
