@@ -164,16 +164,18 @@ def test_unit_checks_only_the_degree_reading_passes_both():
 
 def test_unit_reading_study_only_factor_one_gives_1p5_s():
     rows = cdpr.unit_reading_study()
-    fast = {r[0] for r in rows if r[1] == "PD" and isinstance(r[2], float) and abs(r[2] - 1.5) < 0.05}
+    fast = {r.reading for r in rows if r.controller == "PD" and abs(r.settling_time - 1.5) < 0.05}
     assert fast == {next(iter(cdpr.UNIT_READINGS))}
     assert cdpr.UNIT_READINGS[next(iter(fast))] == 1.0
+    assert [r.factor for r in rows if r.controller == "PD"] == list(cdpr.UNIT_READINGS.values())
 
 
 def test_study_tables_say_unstable_or_not_settled_instead_of_inf():
-    cells = [r[2] for r in cdpr.unit_reading_study()] + [r[3] for r in cdpr.method_study()]
+    cells = [r.cells()[0] for r in cdpr.unit_reading_study()] + [r.cells()[0] for r in cdpr.method_study()]
     assert not any(isinstance(c, float) and not math.isfinite(c) for c in cells)
     assert "unstable" in cells  # forward Euler
     assert cdpr.settling_cell(math.inf) == "not settled within 60 s"
     assert cdpr.settling_cell(1.5) == 1.5 and cdpr.settling_cell(1.5, stable=False) == "unstable"
     assert cdpr.overshoot_cell(6e-12) == 0.0 and cdpr.overshoot_cell(1.2) == 1.2
-    assert all(r[3] == 0.0 or r[3] == "–" or r[3] > 1e-6 for r in cdpr.unit_reading_study())
+    overshoots = [r.cells()[1] for r in cdpr.unit_reading_study()]
+    assert all(c == 0.0 or c == "–" or c > 1e-6 for c in overshoots)

@@ -14,7 +14,8 @@ from scipy.signal import lsim, lti
 
 import cdpr
 from cdpr._data import DATA_DIR
-from cdpr.identification import _first_order_response, paper_comparisons
+from cdpr.identification import paper_comparisons
+from cdpr.measurement import _first_order_response
 from cdpr.synthetic import SEED, MotorParameters, NoiseModel, encoder_counts, step_schedule
 
 T = 0.01
@@ -43,9 +44,9 @@ def test_rpm_to_counts_inverts_eq_10(rpm, ppr, dt):
     assert cdpr.counts_to_rpm(cdpr.rpm_to_counts(rpm, ppr, dt), ppr, dt) == pytest.approx(rpm, abs=1e-9)
 
 
-@pytest.mark.parametrize("kw", [{"ppr": 0}, {"ppr": -3}, {"sample_time": 0.0}, {"sample_time": np.nan}])
+@pytest.mark.parametrize("kw", [{"encoder_ppr": 0}, {"encoder_ppr": -3}, {"dt": 0.0}, {"dt": np.nan}])
 def test_eq_10_rejects_bad_encoder(kw):
-    with pytest.raises(ValueError, match="ppr|sample_time"):
+    with pytest.raises(ValueError, match=f"^{next(iter(kw))} must be"):
         cdpr.counts_to_rpm(10, **kw)
 
 
@@ -69,7 +70,7 @@ def test_fit_percent_rejects_constant_or_nan():
 # ------------------------------------------------------ simulation vs control
 @pytest.fixture(scope="module")
 def staircase():
-    return step_schedule((0.0, 30.0, -50.0, 80.0, 10.0), hold_time=0.73, sample_time=T)
+    return step_schedule((0.0, 30.0, -50.0, 80.0, 10.0), hold_time=0.73, dt=T)
 
 
 def test_first_order_recursion_matches_control_forced_response(staircase):
@@ -266,8 +267,8 @@ def test_motor_rejects_bad_parameters(kw):
 
 
 def test_noise_model_rejects_bad_ppr():
-    with pytest.raises(ValueError, match="ppr"):
-        NoiseModel(ppr=0)
+    with pytest.raises(ValueError, match="encoder_ppr"):
+        NoiseModel(encoder_ppr=0)
 
 
 @settings(max_examples=30, deadline=None)
@@ -322,7 +323,7 @@ def test_good_small_file_loads(tmp_path):
 
 def test_shipped_file_loads(shipped):
     assert shipped.experiments == (1, 2) and shipped.validation_experiment == 2
-    assert shipped.ppr == 4480 and shipped.sample_time == 0.01
+    assert shipped.encoder_ppr == 4480 and shipped.dt == 0.01
     assert shipped.metadata["synthetic"] == "true"
     assert (DATA_DIR / "step_response.csv").stat().st_size < 300_000
 

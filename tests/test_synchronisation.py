@@ -20,9 +20,10 @@ def test_mismatch_of_shifted_responses_is_the_shift():
     t = np.arange(0, 10, 0.001)
     y1 = np.clip(t - 1, 0, 1)
     y2 = np.clip(t - 1.3, 0, 1)
-    assert cdpr.step_time_mismatch(t, y1, y2, 0.0, 0.0, 1.0) == pytest.approx(0.3, abs=1e-6)
+    assert cdpr.step_time_gap(t, y1, y2, 0.0, 0.0, 1.0) == pytest.approx(0.3, abs=1e-6)
+    assert cdpr.step_time_mismatch is cdpr.step_time_gap  # the old name
     with pytest.raises(ValueError, match="after"):
-        cdpr.step_time_mismatch(t, y1, y2, 0.0, 1.0, 1.0)
+        cdpr.step_time_gap(t, y1, y2, 0.0, 1.0, 1.0)
 
 
 def test_identical_motors_have_no_mismatch_and_spread_gives_one():
@@ -56,7 +57,7 @@ def _python_control_gap(m1, m2, amplitude=180.0, dt=0.01):
 def test_linear_step_gap_matches_python_control():
     motors, _ = cdpr.motor_pair()
     linear = (cdpr.DriveParams.linear(), cdpr.DriveParams.linear())
-    gap = cdpr.step_gap(None, motors, linear)[-1]
+    gap = cdpr.step_gap(None, motors, linear).gap
     assert gap == pytest.approx(_python_control_gap(*motors), abs=1e-9)
     assert 0.15 < gap < 0.3  # python-control's own number is 0.214 s
 
@@ -75,7 +76,7 @@ def test_spread_sweep_grows_from_zero_and_spread_for_gap_hits_target():
     assert linear <= gaps[2] <= linear + 0.03
     s = cdpr.spread_for_gap(0.2)
     assert gaps[1] < 0.2 < gaps[2] and 0.5 < s < 1.0  # the gap grows with the scale, so the root is between
-    assert cdpr.step_gap(None, *cdpr.scaled_pair(s))[-1] == pytest.approx(0.2, abs=0.005)
+    assert cdpr.step_gap(None, *cdpr.scaled_pair(s)).gap == pytest.approx(0.2, abs=0.005)
     with pytest.raises(ValueError, match="target"):
         cdpr.spread_for_gap(50.0, max_scale=1.0)
 
@@ -93,8 +94,8 @@ def test_scaled_pair_is_the_default_at_one():
 
 def test_paper_comparisons_is_the_step_gap_of_chapter_3_3_4():
     (c,) = cdpr.synchronisation.paper_comparisons()
-    assert c.chapter == "3.3.4" and c.ours == pytest.approx(cdpr.step_gap()[-1])
+    assert c.chapter == "3.3.4" and c.ours == pytest.approx(cdpr.step_gap().gap)
     assert c.paper == cdpr.PAPER.value("synchronisation.max_step_gap")
     assert c.calibrated and c.paper_printed == "0.2"  # the spread is an assumption picked to give a gap this size
     summary = cdpr.design.summary_comparisons(["controllers", "synchronisation"])
-    assert sum("mismatch of two motors" in s.quantity for s in summary) == 1
+    assert sum("gap of two motors" in s.quantity for s in summary) == 1

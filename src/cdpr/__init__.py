@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import importlib
 
+from . import units as units  # cdpr.units: conversions and the paper's constants
 from .controllers import *  # noqa: F403
 from .design import *  # noqa: F403
 from .drive import *  # noqa: F403
@@ -53,7 +54,6 @@ from .synthetic import MotorParameters as MotorParameters
 from .synthetic import NoiseModel as NoiseModel
 from .tables import *  # noqa: F403
 from .trajectory import *  # noqa: F403
-from . import units as units  # cdpr.units: conversions and the paper's constants
 from .tuning import *  # noqa: F403
 from .unitreadings import *  # noqa: F403
 

@@ -1,4 +1,4 @@
-"""The PID, PI and PD position controllers of the paper (§3.3.2, Table 4) and a tuner.
+"""The PID, PI and PD position controllers of the paper (§3.3.2, Table 4) and their loops with eq. 12.
 
 Controllers are in the paper's parallel form ``P + I/s + D N / (1 + N/s)``
 (Table 4) and are discretised at ``dt`` by replacing each ``1/s`` (of the
@@ -23,8 +23,9 @@ position in **degrees** of the output shaft (eq. 11 read in °/s per PWM %, as
 in chapter 3.3.1); Table 4's gains are then in PWM % per degree. A loop's
 settling time only fixes the ratio between the unit in which the controller
 reads the position and eq. 12's output unit (it must be 1:
-:func:`unit_reading_study`); which unit that is comes from the free-speed
-check of chapter 3.3.1 (:func:`unit_system_checks`).
+:func:`cdpr.unit_reading_study`); which unit that is comes from the free-speed
+check of chapter 3.3.1 (:func:`cdpr.unit_system_checks`). The tuner is in
+:mod:`cdpr.tuning`, the studies of the readings in :mod:`cdpr.unitreadings`.
 """
 
 from __future__ import annotations
@@ -34,16 +35,16 @@ from dataclasses import dataclass, replace
 
 import control as ct
 import numpy as np
-from scipy import optimize, signal
+from scipy import optimize
 
-from .drive import RAD_PER_DEGREE, RAD_PER_RPM_S, paper_motor
+from .drive import paper_motor
 from .paper import PAPER, compare
+from .units import PAPER_DT
 
 __all__ = [
     "PID_METHODS",
     "PIDGains",
     "LoopMetrics",
-    "TunedController",
     "pid_tf",
     "filter_pole",
     "paper_gains",
@@ -53,13 +54,7 @@ __all__ = [
     "loop_metrics",
     "settling_time",
     "critically_damped_settling_factor",
-    "tune_controller",
     "paper_comparisons",
-    "UNIT_READINGS",
-    "unit_reading_study",
-    "UnitSystemCheck",
-    "unit_system_checks",
-    "method_study",
     "settling_cell",
     "overshoot_cell",
     "LOOP_HORIZON",
@@ -165,7 +160,7 @@ def _pid_polys(gains: PIDGains, dt, method):
     return num / den[0], den / den[0]
 
 
-def pid_tf(gains: PIDGains, dt: float = 0.01, method: str = "backward_euler", *,
+def pid_tf(gains: PIDGains, dt: float = PAPER_DT, method: str = "backward_euler", *,
            allow_unstable: bool = False) -> ct.TransferFunction:
     """Discretise the parallel-form controller ``gains`` at ``dt``.
 
@@ -213,8 +208,16 @@ def paper_gains() -> dict[str, PIDGains]:
     return out
 
 
-def paper_controllers(dt: float = 0.01, method: str = "backward_euler") -> dict[str, ct.TransferFunction]:
-    """The PID, PI and PD of Table 4 as discrete transfer functions at ``dt`` (s)."""
+def paper_controllers(dt: float = PAPER_DT, method: str = "backward_euler") -> dict[str, ct.TransferFunction]:
+    """The PID, PI and PD of Table 4 as discrete transfer functions.
+
+    Parameters
+    ----------
+    dt : float
+        Sample time, s, > 0; the paper's 0.01 (:data:`cdpr.units.PAPER_DT`).
+    method : str
+        How ``1/s`` is discretised, one of :data:`PID_METHODS`.
+    """
     return {name: pid_tf(g, dt, method) for name, g in paper_gains().items()}
 
 
@@ -328,180 +331,6 @@ def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
     return LoopMetrics(ts, float(info["RiseTime"]), float(info["Overshoot"]), zmin, zdom, poles, stable)
 
 
-@dataclass(frozen=True)
-class TunedController:
-    """Result of :func:`tune_controller`.
-
-    Attributes
-    ----------
-    gains : PIDGains
-        The tuned gains.
-    controller : control.TransferFunction
-        Their discretisation.
-    target : float
-        Requested 2 % settling time, s.
-    metrics : LoopMetrics
-        The achieved loop (its ``settling_time`` is within 5 % of ``target``).
-    """
-
-    gains: PIDGains
-    controller: ct.TransferFunction
-    target: float
-    metrics: LoopMetrics
-
-
-_MIN_DAMPING = 0.99  # "critically damped": every closed-loop pole (nearly) real
-_PARAMS = {"PI": ("P", "I"), "PD": ("P", "D", "N"), "PID": ("P", "I", "D", "N")}
-
-
-def _initial_gains(structure, plant, w):
-    """Gains that put the loop's crossover near ``w`` rad/s (starting point of the search)."""
-    mag = float(np.abs(plant(1j * w)))
-    p = 1.0 / mag
-    g = {"P": p, "I": p * w / 20, "D": p / w, "N": 8 * w}
-    return np.log([g[k] for k in _PARAMS[structure]])
-
-
-def _step_of(gains, gd_num, gd_den, dt, method, n):
-    """Step response of the sampled loop and the smallest damping ratio of its poles (None if unstable)."""
-    cn, cd = _pid_polys(gains, dt, method)
-    on, od = np.polymul(cn, gd_num), np.polymul(cd, gd_den)
-    den = np.polyadd(od, on)
-    poles = np.roots(den)
-    if np.any(np.abs(poles) >= 1 - 1e-9):
-        return None, 0.0
-    return signal.lfilter(on, den, np.ones(n)), _damping(poles, dt)[0]
-
-
-def _gains_from(names, theta, dt):
-    g = dict(zip(names, np.exp(np.clip(theta, -40.0, 15.0)).tolist(), strict=True))
-    if "N" in g:
-        g["N"] = min(g["N"], math.pi / dt)  # a filter beyond the Nyquist frequency filters nothing
-    return PIDGains(**g)
-
-
-def tune_controller(plant: ct.TransferFunction, dt: float, structure: str, settling_time_target: float,
-                    method: str = "backward_euler") -> TunedController:
-    """Gains of ``structure`` whose loop with ``plant`` settles, critically damped, in a given time.
-
-    The step response of the sampled loop is fitted (least squares over
-    three settling times) to that of a critically damped second-order system
-    ``1 - (1 + ω t) e^{-ω t}``, with every closed-loop pole kept at a
-    damping ratio >= 0.99 (critically damped, no oscillatory pair); ``ω``
-    starts at ``5.834 / T_s`` and is rescaled until the loop's own 2 %
-    settling time is ``T_s`` (within 1 %). The filter coefficient N is kept
-    below the Nyquist frequency ``π / dt``.
-
-    Parameters
-    ----------
-    plant : control.TransferFunction
-        Continuous SISO plant (e.g. :func:`paper_plant`).
-    dt : float
-        Sample time, s, > 0.
-    structure : {'PI', 'PD', 'PID'}
-        Controller terms.
-    settling_time_target : float
-        2 % settling time, s, > 5 dt.
-    method : str
-        Discretisation of ``1/s`` (:data:`PID_METHODS`).
-
-    Raises
-    ------
-    ValueError
-        For bad arguments, or if no critically damped response of that
-        structure reaches the target within 5 % (e.g. a PI on a plant with a
-        pure integrator cannot settle faster than about ``11.7 / pole``).
-    """
-    _check_dt(dt)
-    _check_method(method)
-    if structure not in _PARAMS:
-        raise ValueError(f"structure must be one of {tuple(_PARAMS)}, got {structure!r}")
-    if not (math.isfinite(settling_time_target) and settling_time_target > 5 * dt):
-        raise ValueError(f"settling_time_target must be a finite number > 5 dt = {5 * dt} s, "
-                         f"got {settling_time_target!r}")
-    gd = ct.c2d(plant, dt, method="zoh")
-    gd_num, gd_den = np.asarray(gd.num[0][0], float), np.asarray(gd.den[0][0], float)
-    names = _PARAMS[structure]
-    n = int(round(3 * settling_time_target / dt))
-    t = np.arange(n) * dt
-    x_ts = critically_damped_settling_factor()
-    w = x_ts / settling_time_target
-    theta = _initial_gains(structure, plant, w)
-    best = None
-    for _ in range(8):
-        y_ref = 1 - (1 + w * t) * np.exp(-w * t)
-
-        def cost(th, y_ref=y_ref):
-            y, zeta = _step_of(_gains_from(names, th, dt), gd_num, gd_den, dt, method, n)
-            if y is None:
-                return 1e6
-            return float(np.sum((y - y_ref) ** 2) * dt) + max(0.0, _MIN_DAMPING - zeta)
-
-        theta = optimize.minimize(cost, theta, method="Nelder-Mead",
-                                  options={"xatol": 1e-4, "fatol": 1e-10, "maxiter": 1500}).x
-        gains = _gains_from(names, theta, dt)
-        y2, zeta = _step_of(gains, gd_num, gd_den, dt, method, 2 * n)
-        ok = y2 is not None and zeta >= _MIN_DAMPING
-        ts = settling_time(np.arange(2 * n) * dt, y2) if ok else math.inf
-        err = ts / settling_time_target - 1 if math.isfinite(ts) else math.inf
-        if best is None or abs(err) < abs(best[1]):
-            best = (gains, err)
-        if abs(err) < 0.01:
-            break
-        w *= min(max(1 + err, 0.5), 2.0)
-    gains, err = best
-    ctrl = pid_tf(gains, dt, method)
-    metrics = loop_metrics(ctrl, plant, horizon=max(20 * settling_time_target, 10.0))
-    reached = math.isfinite(metrics.settling_time) and metrics.damping >= _MIN_DAMPING
-    if not (reached and abs(metrics.settling_time / settling_time_target - 1) <= 0.05):
-        raise ValueError(
-            f"settling_time_target = {settling_time_target} s is out of reach of a critically damped "
-            f"{structure} on this plant (closest found: {metrics.settling_time:.3g} s)")
-    return TunedController(gains, ctrl, float(settling_time_target), metrics)
-
-
-UNIT_READINGS = {
-    "degree (eq. 12's own unit in our reading)": 1.0,
-    "rpm·s = 6°, plant in degrees (mixed: controller literal, plant ours)": RAD_PER_DEGREE / RAD_PER_RPM_S,
-    "rad": RAD_PER_DEGREE,
-    "rev": 1 / 360,
-    "encoder count (4480 ppr)": 4480 / 360,
-}
-"""Units in which Table 4's controllers might read the position: the number of
-that unit in one unit of eq. 12's output (a degree in our reading)."""
-
-
-def unit_reading_study(method: str = "backward_euler") -> list[tuple]:
-    """Table 4's loops when the controller reads the position in each unit of :data:`UNIT_READINGS`.
-
-    The plant seen by the controller is eq. 12 times the factor (controller
-    units per eq. 12 unit); only the factor matters, so the row with factor 1
-    is the loop the paper designed, whatever eq. 12's unit is.
-
-    Returns
-    -------
-    list of (reading, controller, settling time, overshoot %, damping)
-        Table cells: the settling time (s) as :func:`settling_cell` shows it
-        (a float, "unstable" or "not settled within 60 s"), the overshoot as
-        :func:`overshoot_cell`, the damping "–" for an unstable loop.
-    """
-    rows = []
-    motor = paper_motor()
-    for reading, factor in UNIT_READINGS.items():
-        plant = ct.tf([motor.gain * factor], [1.0, motor.pole, 0.0])
-        for name, c in paper_controllers(method=method).items():
-            rows.append((reading, name, *_loop_cells(c, plant)))
-    return rows
-
-
-def _loop_cells(controller, plant) -> tuple:
-    """(settling cell, overshoot cell, damping cell) of one loop; see :func:`unit_reading_study`."""
-    try:
-        m = loop_metrics(controller, plant)
-    except ValueError:
-        return settling_cell(math.inf, stable=False), "–", "–"
-    return settling_cell(m.settling_time), overshoot_cell(m.overshoot), m.damping
-
 
 def settling_cell(settling_time: float, stable: bool = True, horizon: float = LOOP_HORIZON) -> float | str:
     """A settling time (s) as a table shows it: the number, "unstable", or "not settled within ``horizon`` s"."""
@@ -514,62 +343,6 @@ def overshoot_cell(overshoot: float, resolution: float = 1e-6) -> float:
     """An overshoot (%) for a table: values below ``resolution`` % (round-off of a monotone step) shown as 0."""
     return 0.0 if abs(overshoot) < resolution else float(overshoot)
 
-
-@dataclass(frozen=True)
-class UnitSystemCheck:
-    """One consistent reading of eq. 11-12 and Table 4, against both checks the paper allows.
-
-    Attributes
-    ----------
-    reading : str
-        Speed unit of eq. 11 / position unit of eq. 12 and of Table 4's error.
-    full_pwm_rpm : float
-        Output-shaft speed of the linear model at 100 % PWM, rpm.
-    free_speed_ratio : float
-        ``full_pwm_rpm`` over Table 3's free speed (1 is consistent).
-    settling_times : dict of str → float
-        2 % settling time of each Table 4 loop, s (the paper: 1.5 s).
-    """
-
-    reading: str
-    full_pwm_rpm: float
-    free_speed_ratio: float
-    settling_times: dict
-
-
-def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemCheck, UnitSystemCheck]:
-    """The literal reading (rpm, rpm·s) and ours (°/s, degrees) against Table 3 and Table 4.
-
-    In both the controller reads position in eq. 12's own unit, so the loops
-    are the same numbers and settle identically; only the free speed tells
-    the readings apart (chapter 3.3.1's check).
-    """
-    motor = paper_motor()
-    free = PAPER.value("motor.free_speed_rpm")
-    settling = {k: loop_metrics(c, paper_plant()).settling_time for k, c in paper_controllers(method=method).items()}
-    out = []
-    for reading, rpm_per_unit in (("rpm per PWM % → rpm·s (literal)", 1.0),
-                                  ("°/s per PWM % → degrees (ours)", RAD_PER_DEGREE / RAD_PER_RPM_S)):
-        full = 100.0 * motor.steady_speed_per_input * rpm_per_unit
-        out.append(UnitSystemCheck(reading, full, full / free, dict(settling)))
-    return tuple(out)
-
-
-def method_study(dt: float = 0.01) -> list[tuple]:
-    """Each discretisation of Table 4's PID and PD: (controller, method, filter pole, settling, damping).
-
-    Table cells as in :func:`unit_reading_study`: the settling time (s) is
-    "unstable" and the damping "–" for an unstable loop.
-    """
-    rows = []
-    plant = paper_plant()
-    for name in ("PID", "PD"):
-        g = paper_gains()[name]
-        for m in PID_METHODS:
-            c = pid_tf(g, dt, m, allow_unstable=True)
-            ts, _, damping = _loop_cells(c, plant)
-            rows.append((name, m, filter_pole(g.N, dt, m), ts, damping))
-    return rows
 
 
 def paper_comparisons() -> list:

@@ -150,6 +150,14 @@ def itae(t, y, r) -> float:
     -------
     float
         ITAE, position unit · s² (degree·s² for the book's plant).
+
+    Examples
+    --------
+    A constant error of 1 over 0 ≤ t ≤ 2 s gives ∫ t dt = 2 (the trapezoidal rule is exact on a linear integrand):
+
+    >>> import cdpr
+    >>> cdpr.itae([0.0, 1.0, 2.0], [1.0, 1.0, 1.0], [0.0, 0.0, 0.0])
+    2.0
     """
     y, r = _pair(y, r)
     t = np.asarray(t, dtype=float)
@@ -191,6 +199,16 @@ def relative_error(y, r, floor: float = 0.01, divide_by: str = "reference") -> f
     ------
     ValueError
         For mismatched shapes, a ``floor`` or ``divide_by`` out of range, or if no sample is left.
+
+    Examples
+    --------
+    Outputs 10 % above their references: 10 % relative to r, 0.1 / 1.1 = 9.09 % relative to y:
+
+    >>> import cdpr
+    >>> round(cdpr.relative_error([1.1, 2.2], [1.0, 2.0]), 6)
+    10.0
+    >>> round(cdpr.relative_error([1.1, 2.2], [1.0, 2.0], divide_by="output"), 4)
+    9.0909
     """
     y, r = _pair(y, r)
     if not (math.isfinite(floor) and 0 <= floor < 1):

@@ -1,11 +1,12 @@
-"""DC-motor identification from PWM step data (paper §3.3.1, eq. 9-12).
+"""DC-motor identification from PWM step data (paper §3.3.1, eq. 9, 11, 12).
 
 The paper steps the motor's PWM, turns quadrature-encoder counts per sample
 into a speed (eq. 10), fits one pole and no zero with MATLAB's identification
 toolbox, 17.18/(s + 1.933) with an 88.61 % fit (eq. 11), and multiplies by an
 integrator to get the position model (eq. 12). This module does the same with
 python-control and scipy.optimize, on a synthetic stand-in for the paper's
-unpublished data (:mod:`cdpr.synthetic`, ``data/step_response.csv``).
+unpublished data (:mod:`cdpr.synthetic`, ``data/step_response.csv``, read
+by :mod:`cdpr.stepdata`, which also holds eq. 10).
 
 Units of eq. 11 (our reading)
 -----------------------------
@@ -15,125 +16,45 @@ motor to 889 rpm at 100 % PWM, six times its 150 rpm free speed (Table 3).
 Read as **degrees per second per PWM percent**, 100 % PWM gives 889 °/s =
 148 rpm, 1 % under the free speed. Other readings (PWM as a 0-1 fraction,
 rad/s, the motor side of the gearbox) miss by a factor 8 to 17
-(:func:`full_pwm_speed_readings`). We therefore fit the speed in °/s
+(:func:`cdpr.unitreadings.full_pwm_speed_readings`). We therefore fit the speed in °/s
 (eq. 10's rpm times 6) against PWM in percent, and say so wherever the
 numbers are shown; it is a reading, not something the paper states.
 
 The fitting functions themselves are unit-agnostic: the gain comes out in
 the unit of ``y`` per unit of ``u`` per second.
 
-What a sample is (the measurement model)
-----------------------------------------
-Each fitting function takes ``measurement``, one of :data:`MEASUREMENTS`:
-
-* ``"encoder"`` (default): each sample is the *mean* speed over the sample
-  period ending at it, which is what eq. 10's counts per period are; the
-  model is simulated as eq. 12's angle, differenced over each period.
-* ``"instantaneous"``: each sample is the speed at that instant, as a
-  general-purpose tool (MATLAB's, presumably the paper's) assumes.
-
-Fitting one model to the other's data behaves like a half-sample lag: the
-pole comes out biased by about ``pole·T/2`` (the encoder model on
-instantaneous samples of 30/(s + 4) at 10 ms gives a pole 2 % high).
-
-The input is held from each sample to the next and the system is at rest
-before the first sample, so a step at sample 0 (``u`` non-zero from the
-start) is a step like any other.
+What a sample is
+----------------
+Each fitting function takes ``measurement``, one of :data:`MEASUREMENTS`
+(``"encoder"``: each sample the mean over its period, as eq. 10 gives;
+``"instantaneous"``): see :mod:`cdpr.measurement`.
 """
 
 from __future__ import annotations
 
-import csv
-import hashlib
-import math
-from dataclasses import dataclass, field, replace
-from pathlib import Path
+from dataclasses import dataclass, replace
 
 import control
 import numpy as np
 from scipy.optimize import least_squares
-from scipy.signal import lfilter
 
-from ._data import data_path
-from .paper import PAPER, Comparison, compare
-from .synthetic import (
-    ESTIMATION_LEVELS,
-    SEED,
-    VALIDATION_LEVELS,
-    MotorParameters,
-    NoiseModel,
-    step_schedule,
-    synthetic_counts,
-)
+from .measurement import _check_measurement, _first_order_response, _integrated, simulate_zoh
+from .paper import Comparison, compare
+from .stepdata import load_step_data, make_step_data
+from .synthetic import SEED, MotorParameters, NoiseModel
+from .units import deg_s_to_rpm
 
 __all__ = [
-    "STEP_DATA_FILE",
-    "STEP_DATA_COLUMNS",
-    "StepData",
-    "load_step_data",
-    "make_step_data",
-    "save_step_data",
-    "counts_to_rpm",
-    "rpm_to_counts",
-    "RPM_TO_DEG_PER_S",
     "fit_percent",
-    "simulate_zoh",
     "FirstOrderModel",
     "SecondOrderModel",
     "identify_first_order",
     "identify_first_order_dead_time",
     "identify_second_order",
     "position_model",
-    "full_pwm_speed_readings",
     "identify_synthetic",
     "paper_comparisons",
-    "MotorParameters",
-    "NoiseModel",
-    "MEASUREMENTS",
 ]
-
-#: The measurement models the fitting functions accept (see the module docstring).
-MEASUREMENTS = ("encoder", "instantaneous")
-
-#: Name of the shipped step-response file in ``data/``.
-STEP_DATA_FILE = "step_response.csv"
-#: Its columns, units in the names.
-STEP_DATA_COLUMNS = ("experiment", "time_s", "pwm_percent", "encoder_counts")
-#: Degrees per second in one rpm.
-RPM_TO_DEG_PER_S = 6.0
-_REQUIRED_META = ("ppr", "sample_time_s", "validation_experiment")
-
-
-# --------------------------------------------------------------------- eq. 10
-def _check_encoder(ppr, sample_time) -> None:
-    if not (np.all(np.isfinite(ppr)) and np.all(np.asarray(ppr) > 0)):
-        raise ValueError(f"ppr must be > 0 counts per revolution, got {ppr!r}")
-    if not (np.all(np.isfinite(sample_time)) and np.all(np.asarray(sample_time) > 0)):
-        raise ValueError(f"sample_time must be > 0 s, got {sample_time!r}")
-
-
-def counts_to_rpm(counts, ppr=4480, sample_time=0.01):
-    """Eq. 10: encoder counts per sample to output speed (rpm).
-
-    ω = counts / ppr · 60 / T.
-
-    Parameters
-    ----------
-    counts : array_like
-        Counts registered during one sample period.
-    ppr : float
-        Counts per revolution, > 0 (the paper's 4480).
-    sample_time : float
-        T, the sample period (s), > 0 (the paper's 0.01).
-    """
-    _check_encoder(ppr, sample_time)
-    return np.asarray(counts, dtype=float) / ppr * 60.0 / sample_time
-
-
-def rpm_to_counts(rpm, ppr=4480, sample_time=0.01):
-    """Inverse of eq. 10: the (real-valued) counts per sample of a speed in rpm."""
-    _check_encoder(ppr, sample_time)
-    return np.asarray(rpm, dtype=float) * ppr * sample_time / 60.0
 
 
 def fit_percent(y, y_hat):
@@ -150,6 +71,14 @@ def fit_percent(y, y_hat):
     -------
     float or ndarray
         The fit in percent (100 is perfect; it can be negative).
+
+    Examples
+    --------
+    Around the mean 2 of y = [1, 3], the estimate [1.5, 2.5] leaves half the deviation's norm, a fit of 50 %:
+
+    >>> import cdpr
+    >>> float(cdpr.fit_percent([1.0, 3.0], [1.5, 2.5]))
+    50.0
     """
     y, y_hat = np.broadcast_arrays(np.asarray(y, float), np.asarray(y_hat, float))
     if not (np.all(np.isfinite(y)) and np.all(np.isfinite(y_hat))):
@@ -159,254 +88,6 @@ def fit_percent(y, y_hat):
         raise ValueError("y must not be constant along its last axis (the fit is undefined)")
     fit = 100.0 * (1.0 - np.linalg.norm(y - y_hat, axis=-1) / spread)
     return float(fit) if np.ndim(fit) == 0 else fit
-
-
-# ---------------------------------------------------------------------- data
-@dataclass(frozen=True, eq=False)
-class StepData:
-    """PWM step experiments with raw encoder counts (one row per sample).
-
-    Attributes
-    ----------
-    experiment : ndarray of int
-        Experiment number of each row.
-    time : ndarray
-        Time (s) since the start of the row's experiment, uniform step ``sample_time``.
-    pwm_percent : ndarray
-        PWM command (percent of the supply) held from the row's time to the next.
-    counts : ndarray of int
-        Encoder counts registered during the sample period ending at the row's time.
-    ppr : int
-        Encoder counts per output revolution.
-    sample_time : float
-        Sample period (s).
-    validation_experiment : int
-        The experiment kept out of the fit, for validation only.
-    source : str
-        Where the data comes from (a file path, or how it was generated).
-    metadata : dict
-        Every ``# key: value`` line of the file's preamble.
-    """
-
-    experiment: np.ndarray
-    time: np.ndarray
-    pwm_percent: np.ndarray
-    counts: np.ndarray
-    ppr: int
-    sample_time: float
-    validation_experiment: int
-    source: str = ""
-    metadata: dict = field(default_factory=dict)
-
-    @property
-    def experiments(self) -> tuple[int, ...]:
-        """The experiment numbers, in order."""
-        return tuple(int(e) for e in np.unique(self.experiment))
-
-    @property
-    def speed_rpm(self) -> np.ndarray:
-        """Output speed from eq. 10 (rpm)."""
-        return counts_to_rpm(self.counts, self.ppr, self.sample_time)
-
-    @property
-    def speed_deg_s(self) -> np.ndarray:
-        """Output speed (°/s): eq. 10 times 6, the unit in which we read eq. 11."""
-        return self.speed_rpm * RPM_TO_DEG_PER_S
-
-    def select(self, experiment: int) -> StepData:
-        """The rows of one experiment."""
-        if experiment not in self.experiments:
-            raise ValueError(f"experiment must be one of {self.experiments}, got {experiment!r}")
-        rows = self.experiment == experiment
-        return replace(self, experiment=self.experiment[rows], time=self.time[rows],
-                       pwm_percent=self.pwm_percent[rows], counts=self.counts[rows])
-
-    def estimation(self) -> StepData:
-        """The first experiment that is not the validation one (the one we fit)."""
-        return self.select(next(e for e in self.experiments if e != self.validation_experiment))
-
-    def validation(self) -> StepData:
-        """The held-out experiment."""
-        return self.select(self.validation_experiment)
-
-
-def _sidecar(path: Path) -> Path:
-    return path.with_name(path.name + ".sha256")
-
-
-def _sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
-
-
-def _verify_checksum(path: Path) -> None:
-    side = _sidecar(path)
-    if not side.is_file():
-        raise ValueError(f"{path}: no checksum file {side.name} next to it")
-    text = side.read_text(encoding="utf-8").split()
-    expected = text[0].lower() if text else ""
-    actual = _sha256(path)
-    if actual != expected:
-        raise ValueError(f"{path}: SHA-256 {actual} does not match {expected or '(empty)'} in {side.name}; "
-                         "the file was changed or corrupted (regenerate it with scripts/generate_step_data.py)")
-
-
-def _parse_meta(path: Path, lines: list[str]) -> tuple[dict, int]:
-    meta, n = {}, 0
-    while n < len(lines) and lines[n].startswith("#"):
-        key, sep, value = lines[n][1:].partition(":")
-        if sep:
-            meta[key.strip()] = value.strip()
-        n += 1
-    for key in _REQUIRED_META:
-        if key not in meta:
-            raise ValueError(f"{path}: preamble lacks the line '# {key}: ...'")
-    return meta, n
-
-
-def _parse_rows(path: Path, lines: list[str], start: int) -> dict[str, np.ndarray]:
-    if start >= len(lines):
-        raise ValueError(f"{path}: no header line after the preamble (expected {','.join(STEP_DATA_COLUMNS)})")
-    header = [h.strip() for h in lines[start].split(",")]
-    for name in STEP_DATA_COLUMNS:
-        if name not in header:
-            raise ValueError(f"{path}, line {start + 1}: missing column '{name}' in the header {header}")
-    index = [header.index(name) for name in STEP_DATA_COLUMNS]
-    rows = []
-    for n, row in enumerate(csv.reader(lines[start + 1:]), start=start + 2):
-        if not row:
-            continue
-        if len(row) != len(header):
-            raise ValueError(f"{path}, line {n}: {len(row)} fields, the header has {len(header)}")
-        values = []
-        for name, i in zip(STEP_DATA_COLUMNS, index, strict=True):
-            try:
-                v = float(row[i])
-            except ValueError:
-                raise ValueError(f"{path}, line {n}, column '{name}': {row[i]!r} is not a number") from None
-            if not math.isfinite(v):
-                raise ValueError(f"{path}, line {n}, column '{name}': {row[i]!r} is not finite (NaN or inf)")
-            if name in ("experiment", "encoder_counts") and v != int(v):
-                raise ValueError(f"{path}, line {n}, column '{name}': {row[i]!r} is not an integer")
-            values.append(v)
-        rows.append((n, *values))
-    if not rows:
-        raise ValueError(f"{path}: the file has a header but no data rows")
-    table = np.array(rows)
-    return {"line": table[:, 0].astype(int), **{c: table[:, i + 1] for i, c in enumerate(STEP_DATA_COLUMNS)}}
-
-
-def _check_time(path: Path, cols: dict, sample_time: float) -> None:
-    exp, t, line = cols["experiment"], cols["time_s"], cols["line"]
-    same = exp[1:] == exp[:-1]
-    dt = np.diff(t)
-    bad = np.flatnonzero(same & (dt <= 0))
-    if bad.size:
-        k = bad[0] + 1
-        raise ValueError(f"{path}, line {line[k]}, column 'time_s': {t[k]} s does not increase from {t[k - 1]} s "
-                         f"(experiment {int(exp[k])})")
-    bad = np.flatnonzero(same & ~np.isclose(dt, sample_time, rtol=1e-6, atol=1e-9))
-    if bad.size:
-        k = bad[0] + 1
-        raise ValueError(f"{path}, line {line[k]}, column 'time_s': step {dt[k - 1]:.6g} s from the previous row "
-                         f"is not the sample time {sample_time} s (non-uniform time)")
-    starts = np.flatnonzero(np.r_[True, ~same])
-    if np.unique(exp[starts]).size != starts.size:
-        raise ValueError(f"{path}, column 'experiment': an experiment's rows are not contiguous")
-
-
-def load_step_data(path: str | Path | None = None) -> StepData:
-    """Read a step-response CSV, verifying its checksum and contents.
-
-    The file starts with ``# key: value`` lines (``ppr``, ``sample_time_s``,
-    ``validation_experiment`` required), then a header naming the columns
-    :data:`STEP_DATA_COLUMNS` (units in the names), then one row per sample.
-    Its SHA-256 must match the first word of ``<file>.sha256`` next to it.
-
-    Parameters
-    ----------
-    path : str or Path, optional
-        The file; defaults to the shipped ``data/step_response.csv``.
-
-    Raises
-    ------
-    ValueError
-        Naming the file, the line or column and what is wrong: an empty file,
-        a wrong or missing checksum, a missing column, a non-number, NaN,
-        non-increasing or non-uniform time.
-    """
-    path = Path(path) if path is not None else data_path(STEP_DATA_FILE)
-    if not path.is_file():
-        raise ValueError(f"{path}: no such file")
-    if path.stat().st_size == 0:
-        raise ValueError(f"{path}: the file is empty")
-    _verify_checksum(path)
-    lines = path.read_text(encoding="utf-8").splitlines()
-    meta, start = _parse_meta(path, lines)
-    try:
-        ppr, sample_time = int(meta["ppr"]), float(meta["sample_time_s"])
-        validation = int(meta["validation_experiment"])
-    except ValueError as err:
-        raise ValueError(f"{path}: preamble value is not a number ({err})") from None
-    _check_encoder(ppr, sample_time)
-    cols = _parse_rows(path, lines, start)
-    _check_time(path, cols, sample_time)
-    exp = cols["experiment"].astype(int)
-    if validation not in exp:
-        raise ValueError(f"{path}: validation_experiment {validation} is not among the experiments")
-    return StepData(exp, cols["time_s"], cols["pwm_percent"], cols["encoder_counts"].astype(np.int64),
-                    ppr, sample_time, validation, str(path), meta)
-
-
-def make_step_data(seed: int = SEED, motor: MotorParameters | None = None,
-                   noise: NoiseModel | None = None) -> StepData:
-    """Generate the synthetic step experiments (estimation, then validation).
-
-    Parameters
-    ----------
-    seed : int
-        Seed of every random draw (:data:`cdpr.synthetic.SEED` for the shipped file).
-    motor : MotorParameters, optional
-        The "true" motor; defaults to ``MotorParameters.from_datasheet()``.
-    noise : NoiseModel, optional
-        Disturbance, jitter and encoder; defaults to ``NoiseModel()``.
-    """
-    motor = MotorParameters.from_datasheet() if motor is None else motor
-    noise = NoiseModel() if noise is None else noise
-    parts = []
-    for number, levels in enumerate((ESTIMATION_LEVELS, VALIDATION_LEVELS), start=1):
-        t, u = step_schedule(levels)
-        counts = synthetic_counts(motor, t, u, noise, seed=seed * 10 + number)
-        parts.append((np.full(t.size, number), t, u, counts))
-    exp, t, u, counts = (np.concatenate(c) for c in zip(*parts, strict=True))
-    meta = {"synthetic": "true", "seed": str(seed), "ppr": str(noise.ppr), "sample_time_s": "0.01",
-            "validation_experiment": "2"}
-    return StepData(exp.astype(int), t, u, counts, noise.ppr, 0.01, 2,
-                    f"cdpr.make_step_data(seed={seed})", meta)
-
-
-def save_step_data(data: StepData, path: str | Path) -> str:
-    """Write ``data`` as CSV plus its ``.sha256`` file; return the SHA-256 (hex)."""
-    path = Path(path)
-    preamble = [
-        "# SYNTHETIC DATA - PWM step experiments of a simulated DC gear-motor standing in for the paper's",
-        "# unpublished Fig. 13 data; not measured on hardware. Made by scripts/generate_step_data.py.",
-        *(f"# {k}: {v}" for k, v in data.metadata.items()),
-        ",".join(STEP_DATA_COLUMNS),
-    ]
-    rows = [f"{e},{t:.2f},{u:g},{c}" for e, t, u, c in
-            zip(data.experiment, data.time, data.pwm_percent, data.counts, strict=True)]
-    path.write_text("\n".join(preamble + rows) + "\n", encoding="utf-8")
-    digest = _sha256(path)
-    _sidecar(path).write_text(f"{digest}  {path.name}\n", encoding="utf-8")
-    return digest
-
-
-# ------------------------------------------------------------------- models
-def _check_measurement(measurement) -> bool:
-    """True for the encoder model (mean over the sample period), False for instantaneous samples."""
-    if measurement not in MEASUREMENTS:
-        raise ValueError(f"measurement must be one of {MEASUREMENTS}, got {measurement!r}")
-    return measurement == "encoder"
 
 
 def _check_series(t, u, y):
@@ -423,59 +104,6 @@ def _check_series(t, u, y):
         raise ValueError("u must contain at least one step: it is 0 throughout (the system starts at rest, so a "
                          "constant non-zero u is a step at sample 0 and is accepted)")
     return float(dt[0]), u, y
-
-
-def simulate_zoh(tf, u, sample_time: float, measurement: str = "instantaneous") -> np.ndarray:
-    """Response of a continuous ``tf`` to samples of ``u`` held between samples, from rest.
-
-    Discretises with ``control.c2d(tf, sample_time, 'zoh')`` and filters;
-    equal to ``control.forced_response`` of that discrete system.
-
-    Parameters
-    ----------
-    tf : control.TransferFunction
-        Continuous-time, single input and output.
-    u : array_like
-        Input samples, each held for ``sample_time`` (s).
-    sample_time : float
-        Sample period (s), > 0.
-    measurement : {"instantaneous", "encoder"}
-        ``"instantaneous"`` (default): the output at each sample;
-        ``"encoder"``: its mean over the sample period ending at each sample
-        (what counting encoder pulses measures, eq. 10), the difference of the
-        sampled integral (eq. 12's model) divided by T.
-    """
-    _check_encoder(1, sample_time)
-    if _check_measurement(measurement):
-        angle = simulate_zoh(position_model(tf), u, sample_time)
-        return np.diff(angle, prepend=angle[0]) / sample_time
-    sysd = control.c2d(tf, sample_time, "zoh")
-    num, den = sysd.num[0][0], sysd.den[0][0]
-    num = np.concatenate([np.zeros(den.size - num.size), num])
-    return lfilter(num / den[0], den / den[0], np.asarray(u, float))
-
-
-def _first_order_response(gain: float, pole: float, delay: float, u: np.ndarray, sample_time: float,
-                          mean: bool) -> np.ndarray:
-    """Exact sampled response of gain·e^{-delay s}/(s + pole) to a held input, from rest.
-
-    The delayed input changes once inside each period, a fraction ``frac``
-    into it; the sub-interval solutions of the first-order ODE are exact.
-    With ``mean`` the output is averaged over the period ending at each sample.
-    """
-    T = sample_time
-    a, dc = math.exp(-pole * T), gain / pole
-    n, frac = divmod(delay / T, 1.0)
-    early, late = math.exp(-pole * frac * T), math.exp(-pole * (1.0 - frac) * T)
-    padded = np.concatenate([np.zeros(int(n) + 1), u])[: u.size + 1]
-    old, new = padded[:-1], padded[1:]
-    start = lfilter([0.0, 1.0], [1.0, -a], dc * ((late - a) * old + (1.0 - late) * new))
-    if not mean:
-        return start
-    mid = dc * old + (start - dc * old) * early
-    area = (dc * old * frac * T + (start - dc * old) * (1.0 - early) / pole
-            + dc * new * (1.0 - frac) * T + (mid - dc * new) * (1.0 - late) / pole)
-    return np.concatenate([[0.0], area[:-1] / T])
 
 
 def _initial_guess(t, u, y) -> tuple[float, float]:
@@ -524,7 +152,7 @@ class FirstOrderModel:
     gain_std, pole_std, delay_std : float
         Standard errors from the Jacobian at the optimum; optimistic when the
         residuals are correlated (they are, with a load disturbance).
-    sample_time : float
+    dt : float
         Sample period of the data (s).
     measurement : str
         The measurement model it was fitted with, one of :data:`MEASUREMENTS`
@@ -538,7 +166,7 @@ class FirstOrderModel:
     gain_std: float
     pole_std: float
     delay_std: float
-    sample_time: float
+    dt: float
     measurement: str = "encoder"
 
     @property
@@ -559,9 +187,14 @@ class FirstOrderModel:
         """1/pole (s)."""
         return 1.0 / self.pole
 
+    @property
+    def full_pwm_speed_rpm(self) -> float:
+        """Steady output speed at 100 % PWM (rpm), the model read in °/s per PWM % (chapter 3.3.1's reading)."""
+        return deg_s_to_rpm(100.0 * self.dc_gain)
+
     def simulate(self, u) -> np.ndarray:
         """Sampled response to the held input samples ``u``, from rest."""
-        return _first_order_response(self.gain, self.pole, self.delay, np.asarray(u, float), self.sample_time,
+        return _first_order_response(self.gain, self.pole, self.delay, np.asarray(u, float), self.dt,
                                      _check_measurement(self.measurement))
 
     def fit_on(self, u, y) -> float:
@@ -583,7 +216,7 @@ class SecondOrderModel:
         Fit on the identification data (%).
     dc_gain_std, pole_std, second_pole_std : float
         Standard errors from the Jacobian.
-    sample_time : float
+    dt : float
         Sample period (s).
     measurement : str
         As in :class:`FirstOrderModel`.
@@ -596,7 +229,7 @@ class SecondOrderModel:
     dc_gain_std: float
     pole_std: float
     second_pole_std: float
-    sample_time: float
+    dt: float
     measurement: str = "encoder"
 
     @property
@@ -607,7 +240,7 @@ class SecondOrderModel:
 
     def simulate(self, u) -> np.ndarray:
         """Sampled response to the held input samples ``u``, from rest."""
-        return simulate_zoh(self.tf, u, self.sample_time, self.measurement)
+        return simulate_zoh(self.tf, u, self.dt, self.measurement)
 
     def fit_on(self, u, y) -> float:
         """Fit (%) of this model on other data."""
@@ -713,24 +346,9 @@ def position_model(velocity) -> control.TransferFunction:
         (named "eq 12", input "PWM %", output "angle (°)").
     """
     tf = velocity.tf if hasattr(velocity, "tf") else velocity
-    pos = tf * control.tf([1.0], [1.0, 0.0])
+    pos = _integrated(tf)
     return control.tf(pos.num, pos.den, inputs="PWM %", outputs="angle (°)", name="eq 12")
 
-
-def full_pwm_speed_readings(gain: float, pole: float) -> dict[str, float]:
-    """Output-shaft speed (rpm) at 100 % PWM that eq. 11 implies under each unit reading.
-
-    Compare with the free speed of Table 3 (150 rpm at 12 V).
-    """
-    dc = gain / pole
-    ratio = PAPER.value("motor.gear_ratio")
-    return {
-        "rpm per PWM % (eq. 10 literally)": 100.0 * dc,
-        "°/s per PWM % (our reading)": 100.0 * dc / RPM_TO_DEG_PER_S,
-        "rpm per PWM fraction (0-1)": dc,
-        "rad/s per PWM %": 100.0 * dc * 60.0 / (2 * math.pi),
-        f"motor-side rpm per PWM % (before the {ratio}:1 gearbox)": 100.0 * dc / ratio,
-    }
 
 
 def identify_synthetic(noise: NoiseModel | None = None, seed: int = SEED,
@@ -752,7 +370,7 @@ def paper_comparisons() -> list[Comparison]:
     150 rpm free speed, which sets the steady gain (so the gain, pole × steady
     gain, and the speed at 100 % PWM return inputs). Every row is therefore
     labelled calibrated; none is evidence about the paper's motor or about the
-    units of eq. 11 (that check is :func:`full_pwm_speed_readings`, the paper's
+    units of eq. 11 (that check is :func:`cdpr.full_pwm_speed_readings`, the paper's
     eq. 11 against its own Table 3). Eq. 12's coefficients are eq. 11's gain
     and pole, so they are not compared a second time.
     """
@@ -766,7 +384,7 @@ def paper_comparisons() -> list[Comparison]:
          "mechanical time constant)"),
         ("identification.fit_percent", model.fit_percent, "Fit of the one-pole model (synthetic data; set by the "
          "assumed jitter and load disturbance)"),
-        ("motor.free_speed_rpm", 100.0 * model.dc_gain / RPM_TO_DEG_PER_S,
+        ("motor.free_speed_rpm", model.full_pwm_speed_rpm,
          "Speed at 100 % PWM of the identified model vs free speed (synthetic data; the stand-in is built from it)"),
     ]
     out = [compare(key, ours, label, chapter="3.3.1", calibrated=True) for key, ours, label in rows]

@@ -1,19 +1,19 @@
 """Two motors, one PD: how far apart in time do they move? (paper §3.3.4, Fig. 15)
 
-The paper runs its PD on both drives and reports the largest time mismatch
+The paper runs its PD on both drives and reports the largest time gap
 on steps, 0.2 s. Two real motors differ; the paper does not say by how much,
 so we *assume* a spread (:func:`motor_pair`): the second motor has a 10 %
 lower gain, a 10 % faster pole and twice the dead band of the first
-(0.3 % and 0.6 % PWM), picked to give a mismatch of the paper's size: the
+(0.3 % and 0.6 % PWM), picked to give a gap of the paper's size: the
 comparison is labelled "calibrated to the paper" and says nothing about the
 paper's motors. :func:`spread_sweep` scales that spread to show how the
-mismatch depends on it, and :func:`spread_for_gap` finds the scale that
-gives a chosen mismatch (e.g. the paper's 0.2 s).
+gap depends on it, and :func:`spread_for_gap` finds the scale that
+gives a chosen gap (e.g. the paper's 0.2 s).
 
-Time mismatch (our definition)
-------------------------------
+Time gap (our definition)
+-------------------------
 For a step from ``a`` to ``b`` at ``t0``, let ``t_i(f)`` be the first time
-motor ``i`` crosses ``a + f (b - a)``. The mismatch is
+motor ``i`` crosses ``a + f (b - a)``. The gap is
 ``max_f |t_1(f) - t_2(f)|`` over ``f = 0.1, 0.2, ..., 0.9``: the largest
 gap between the two reaching the same fraction of the step.
 """
@@ -34,9 +34,11 @@ __all__ = [
     "SyncResult",
     "motor_pair",
     "crossing_times",
+    "step_time_gap",
     "step_time_mismatch",
     "synchronisation_study",
     "scaled_pair",
+    "StepGap",
     "step_gap",
     "SpreadSweep",
     "spread_sweep",
@@ -62,7 +64,8 @@ def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands=(0.3
     -------
     motors : (Motor, Motor)
     drives : (DriveParams, DriveParams)
-        dt 0.01 s, 100 % saturation, 4480 ppr, the given dead bands.
+        ``DriveParams``' defaults (the paper's 0.01 s and 4480-ppr encoder, 100 % saturation) with the given
+        dead bands.
     """
     for name, v in (("gain_ratio", gain_ratio), ("pole_ratio", pole_ratio)):
         if not (math.isfinite(v) and v > 0):
@@ -79,8 +82,12 @@ def scaled_pair(scale: float):
     """:func:`motor_pair` with the default spread times ``scale`` (>= 0; 0: identical motors).
 
     Second motor's gain ``1 - 0.1 scale`` and pole ``1 + 0.1 scale`` times
-    the first's; dead bands 0.3 % and ``0.3 (1 + scale)`` % PWM. ``scale``
-    must be below 10 (the gain must stay positive).
+    the first's; dead bands 0.3 % and ``0.3 (1 + scale)`` % PWM.
+
+    Parameters
+    ----------
+    scale : float
+        Spread scale in [0, 10) (below 10 the second gain stays positive).
     """
     if not (math.isfinite(scale) and 0 <= scale < 10):
         raise ValueError(f"scale must be a finite number in [0, 10), got {scale!r}")
@@ -90,8 +97,21 @@ def scaled_pair(scale: float):
 def crossing_times(t, y, levels, start: float = 0.0, rising: bool = True) -> np.ndarray:
     """First time after ``start`` at which ``y`` reaches each of ``levels`` (linear interpolation), s.
 
-    ``inf`` for a level never reached. ``rising=False`` looks for
-    downward crossings.
+    Parameters
+    ----------
+    t, y : array_like
+        Times (s) and signal, 1-D, same shape.
+    levels : float or array_like
+        Levels to reach, unit of ``y``.
+    start : float
+        Only crossings at or after this time (s) count.
+    rising : bool
+        True: upward crossings; False: downward.
+
+    Returns
+    -------
+    ndarray
+        One time per level, s; ``inf`` for a level never reached.
     """
     t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
     if t.shape != y.shape or t.ndim != 1:
@@ -112,10 +132,31 @@ def crossing_times(t, y, levels, start: float = 0.0, rising: bool = True) -> np.
     return np.asarray(out)
 
 
-def step_time_mismatch(t, y1, y2, t_step: float, before: float, after: float, fractions=FRACTIONS) -> float:
+def step_time_gap(t, y1, y2, t_step: float, before: float, after: float, fractions=FRACTIONS) -> float:
     """Largest gap, s, between two responses reaching the same fractions of a step (module docstring).
 
     ``inf`` if one of them never reaches a fraction the other reaches.
+
+    Parameters
+    ----------
+    t : array_like
+        Times, s, 1-D.
+    y1, y2 : array_like
+        The two responses, shape of ``t``.
+    t_step : float
+        Time of the step, s.
+    before, after : float
+        Levels before and after the step (different).
+    fractions : sequence of float
+        Fractions of the step compared; :data:`FRACTIONS` by default.
+
+    Examples
+    --------
+    Two ramps 0.3 s apart reach every fraction 0.3 s apart:
+
+    >>> t = np.linspace(0.0, 3.0, 301)
+    >>> round(step_time_gap(t, np.clip(t, 0, 1), np.clip(t - 0.3, 0, 1), 0.0, 0.0, 1.0), 6)
+    0.3
     """
     if after == before:
         raise ValueError("after must differ from before (a step needs a height)")
@@ -129,6 +170,10 @@ def step_time_mismatch(t, y1, y2, t_step: float, before: float, after: float, fr
     return float(np.max(np.abs(c1[both] - c2[both]))) if np.any(both) else math.inf
 
 
+step_time_mismatch = step_time_gap
+"""Old name of :func:`step_time_gap`."""
+
+
 @dataclass(frozen=True)
 class SyncResult:
     """Both motors on a step and on the pattern.
@@ -138,13 +183,13 @@ class SyncResult:
     step_t, step_reference, step_y1, step_y2 : ndarray
         The step experiment: s, degrees, degrees, degrees.
     step_gap : float
-        Time mismatch on that step, s.
+        Time gap on that step, s.
     pattern : PatternSignal
         The pattern used.
     pattern_y1, pattern_y2 : ndarray
         Both positions on the pattern, degrees.
     pattern_step_gaps : tuple of float
-        Time mismatch on each step of the pattern, s.
+        Time gap on each step of the pattern, s.
     max_position_gap : float
         Largest ``|y1 - y2|`` over the pattern, degrees.
     """
@@ -161,20 +206,48 @@ class SyncResult:
     max_position_gap: float
 
 
-def step_gap(controller=None, motors=None, drives=None, amplitude: float = PATTERN_AMPLITUDE,
-             step_duration: float = 5.0):
-    """Both positions after a step at 0.5 s and their time mismatch.
+@dataclass(frozen=True)
+class StepGap:
+    """Both motors on one step, and the time gap between them (:func:`step_gap`).
 
-    Parameters are those of :func:`synchronisation_study`.
+    Attributes
+    ----------
+    t : ndarray
+        Times, s.
+    reference : ndarray
+        The step (at 0.5 s), degrees.
+    y1, y2 : ndarray
+        The two positions, degrees.
+    gap : float
+        Time gap between the two (module docstring), s.
+    """
+
+    t: np.ndarray
+    reference: np.ndarray
+    y1: np.ndarray
+    y2: np.ndarray
+    gap: float
+
+
+def step_gap(controller=None, motors=None, drives=None, amplitude: float = PATTERN_AMPLITUDE,
+             step_duration: float = 5.0) -> StepGap:
+    """Both positions after a step at 0.5 s and their time gap.
+
+    Parameters
+    ----------
+    controller : control.TransferFunction, optional
+        Discrete controller; defaults to Table 4's PD (backward Euler, 0.01 s).
+    motors, drives : pairs, optional
+        Defaults from :func:`motor_pair`.
+    amplitude : float
+        Step height, degrees, > 0.
+    step_duration : float
+        Length of the experiment, s, > 1 (the step is at 0.5 s).
 
     Returns
     -------
-    t : ndarray
-        Times, s.
-    r, y1, y2 : ndarray
-        Reference and the two positions, degrees.
-    gap : float
-        Time mismatch (module docstring), s.
+    StepGap
+        The responses and their gap (s).
     """
     from .controllers import paper_controllers
 
@@ -189,7 +262,7 @@ def step_gap(controller=None, motors=None, drives=None, amplitude: float = PATTE
     t = np.arange(int(round(step_duration / dt)) + 1) * dt
     r = np.where(t >= 0.5 - 1e-9, amplitude, 0.0)
     y1, y2 = (simulate_drive(controller, m, t, r, d).y for m, d in zip(motors, drives, strict=True))
-    return t, r, y1, y2, step_time_mismatch(t, y1, y2, 0.5, 0.0, amplitude)
+    return StepGap(t, r, y1, y2, step_time_gap(t, y1, y2, 0.5, 0.0, amplitude))
 
 
 def synchronisation_study(controller=None, motors=None, drives=None, amplitude: float = PATTERN_AMPLITUDE,
@@ -212,16 +285,17 @@ def synchronisation_study(controller=None, motors=None, drives=None, amplitude: 
     controller = paper_controllers()["PD"] if controller is None else controller
     if motors is None or drives is None:
         motors, drives = motor_pair()
-    t, r, y1, y2, gap = step_gap(controller, motors, drives, amplitude, step_duration)
+    step = step_gap(controller, motors, drives, amplitude, step_duration)
     pat = pattern_signal(drives[0].dt, amplitude)
     ps = [simulate_drive(controller, m, pat.t, pat.r, d).y for m, d in zip(motors, drives, strict=True)]
-    gaps = tuple(step_time_mismatch(pat.t, ps[0], ps[1], t0, a, b) for t0, a, b, _ in pat.step_times())
-    return SyncResult(t, r, y1, y2, gap, pat, ps[0], ps[1], gaps, float(np.max(np.abs(ps[0] - ps[1]))))
+    gaps = tuple(step_time_gap(pat.t, ps[0], ps[1], t0, a, b) for t0, a, b, _ in pat.step_times())
+    return SyncResult(step.t, step.reference, step.y1, step.y2, step.gap, pat, ps[0], ps[1], gaps,
+                      float(np.max(np.abs(ps[0] - ps[1]))))
 
 
 @dataclass(frozen=True)
 class SpreadSweep:
-    """Step time mismatch against the scale of the motors' spread (:func:`scaled_pair`).
+    """Step time gap against the scale of the motors' spread (:func:`scaled_pair`).
 
     Attributes
     ----------
@@ -230,7 +304,7 @@ class SpreadSweep:
     amplitudes : ndarray, shape (m,)
         Step heights, degrees.
     gaps : ndarray, shape (m, k)
-        Time mismatch, s.
+        Time gap, s.
     """
 
     scales: np.ndarray
@@ -252,16 +326,27 @@ def spread_sweep(scales=None, amplitudes=(PATTERN_AMPLITUDE,), controller=None) 
     """
     scales = np.linspace(0.0, 3.0, 13) if scales is None else np.asarray(scales, dtype=float)
     amps = np.asarray(amplitudes, dtype=float)
-    gaps = np.array([[step_gap(controller, *scaled_pair(float(s)), amplitude=float(a))[-1] for s in scales]
+    gaps = np.array([[step_gap(controller, *scaled_pair(float(s)), amplitude=float(a)).gap for s in scales]
                      for a in amps])
     return SpreadSweep(scales, amps, gaps)
 
 
 def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controller=None,
                    max_scale: float = 5.0) -> float:
-    """Spread scale (:func:`scaled_pair`) at which the step mismatch equals ``target`` s.
+    """Spread scale (:func:`scaled_pair`) at which the step gap equals ``target`` s.
 
     Root of ``step_gap(scale) - target`` on [0, ``max_scale``] by Brent's method.
+
+    Parameters
+    ----------
+    target : float
+        Gap to reach, s, > 0.
+    amplitude : float
+        Step height, degrees.
+    controller : control.TransferFunction, optional
+        Defaults to Table 4's PD.
+    max_scale : float
+        Largest scale searched, < 10.
 
     Raises
     ------
@@ -274,7 +359,7 @@ def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controll
         raise ValueError(f"target must be a finite number > 0 (s), got {target!r}")
 
     def excess(s):
-        return step_gap(controller, *scaled_pair(s), amplitude=amplitude)[-1] - target
+        return step_gap(controller, *scaled_pair(s), amplitude=amplitude).gap - target
 
     if not excess(max_scale) > 0:
         raise ValueError(f"target = {target} s is not reached with a spread scale up to max_scale = {max_scale}")
@@ -282,12 +367,12 @@ def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controll
 
 
 def paper_comparisons() -> list[Comparison]:
-    """The comparison §3.3.4 makes with the paper: the largest step mismatch of two motors.
+    """The comparison §3.3.4 makes with the paper: the largest step gap of two motors.
 
     The motors' spread (:func:`motor_pair`) is an assumption picked to give a
     gap of the paper's size, so the row is labelled calibrated: it shows the
     mechanism, not the paper's motors.
     """
-    return [compare("synchronisation.max_step_gap", step_gap()[-1],
-                    "largest step time mismatch of two motors (assumed spread, 180° step)", chapter="3.3.4",
+    return [compare("synchronisation.max_step_gap", step_gap().gap,
+                    "largest step time gap of two motors (assumed spread, 180° step)", chapter="3.3.4",
                     calibrated=True)]

@@ -11,7 +11,7 @@ chapter fits, so that the fit has something to miss:
 * a slowly varying load disturbance (gearbox and drum friction), an
   Ornstein-Uhlenbeck process given as the PWM percentage that would produce
   the same torque at stall,
-* a quadrature encoder of ``ppr`` counts per output revolution with a random
+* a quadrature encoder of ``encoder_ppr`` counts per output revolution with a random
   phase, read every sample by a loop whose instants jitter a little: the file
   holds the counts per sample (the raw input of eq. 10).
 
@@ -39,6 +39,7 @@ from scipy.linalg import expm
 from scipy.signal import lfilter
 
 from .paper import PAPER
+from .units import PAPER_DT, PAPER_ENCODER_PPR, rpm_to_rad_s
 
 __all__ = [
     "MotorParameters",
@@ -126,7 +127,7 @@ class MotorParameters:
             raise ValueError(f"coulomb_share must be in [0, 1], got {coulomb_share!r}")
         volts = PAPER.value("motor.voltage")
         i_stall, i_free = PAPER.value("motor.stall_current"), PAPER.value("motor.free_current")
-        free_speed = PAPER.value("motor.free_speed_rpm") * 2 * math.pi / 60
+        free_speed = rpm_to_rad_s(PAPER.value("motor.free_speed_rpm"))
         resistance = volts / i_stall
         k_t = PAPER.value("motor.stall_torque") / i_stall
         k_e = (volts - resistance * i_free) / free_speed
@@ -187,21 +188,20 @@ class NoiseModel:
         Standard deviation (s) of the instants at which the acquisition loop
         reads the counter around the nominal ones, >= 0; eq. 10 divides by
         the nominal sample time regardless.
-    ppr : int
-        Encoder counts per output revolution, >= 1 (the paper's 4480).
+    encoder_ppr : int
+        Encoder counts per output revolution, >= 1 (the paper's 4480, :data:`cdpr.units.PAPER_ENCODER_PPR`).
     """
 
     disturbance_percent: float = 0.5
     disturbance_time: float = 0.2
     timing_jitter: float = 0.75e-3
-    ppr: int = 4480
+    encoder_ppr: int = PAPER_ENCODER_PPR
 
     def __post_init__(self):
         _check("disturbance_percent", self.disturbance_percent, strict=False)
         _check("disturbance_time", self.disturbance_time, strict=True)
         _check("timing_jitter", self.timing_jitter, strict=False)
-        if not (isinstance(self.ppr, (int, np.integer)) and self.ppr >= 1):
-            raise ValueError(f"ppr must be an integer >= 1 (counts per revolution), got {self.ppr!r}")
+        _check_ppr(self.encoder_ppr)
 
 
 def _check(name: str, value: float, *, strict: bool) -> None:
@@ -211,8 +211,13 @@ def _check(name: str, value: float, *, strict: bool) -> None:
         raise ValueError(f"{name} must be a finite number {bound}, got {value!r}")
 
 
-def step_schedule(levels, hold_time: float = 3.0, sample_time: float = 0.01):
-    """A staircase of PWM steps sampled every ``sample_time``.
+def _check_ppr(encoder_ppr) -> None:
+    if not (isinstance(encoder_ppr, int | np.integer) and encoder_ppr >= 1):
+        raise ValueError(f"encoder_ppr must be an integer >= 1 (counts per revolution), got {encoder_ppr!r}")
+
+
+def step_schedule(levels, hold_time: float = 3.0, dt: float = PAPER_DT):
+    """A staircase of PWM steps sampled every ``dt``.
 
     Parameters
     ----------
@@ -220,8 +225,8 @@ def step_schedule(levels, hold_time: float = 3.0, sample_time: float = 0.01):
         PWM (percent) of each stair, in order.
     hold_time : float
         How long each level is held (s), > 0.
-    sample_time : float
-        Sampling period (s), > 0.
+    dt : float
+        Sampling period (s), > 0; the paper's 0.01 (:data:`cdpr.units.PAPER_DT`).
 
     Returns
     -------
@@ -231,10 +236,10 @@ def step_schedule(levels, hold_time: float = 3.0, sample_time: float = 0.01):
         PWM (percent) applied from each sample to the next.
     """
     _check("hold_time", hold_time, strict=True)
-    _check("sample_time", sample_time, strict=True)
-    per = int(round(hold_time / sample_time))
+    _check("dt", dt, strict=True)
+    per = int(round(hold_time / dt))
     pwm = np.repeat(np.asarray(levels, dtype=float), per)
-    return np.arange(pwm.size) * sample_time, pwm
+    return np.arange(pwm.size) * dt, pwm
 
 
 def _disturbance(n: int, noise: NoiseModel, step: float, rng) -> np.ndarray:
@@ -334,7 +339,7 @@ def synthetic_counts(motor: MotorParameters, t, pwm_percent, noise: NoiseModel |
 
     Simulates ``motor`` (:func:`simulate_motor`), reads the angle at
     instants jittered by ``noise.timing_jitter`` and quantises it with a
-    ``noise.ppr`` encoder of random phase (:func:`encoder_counts`).
+    ``noise.encoder_ppr`` encoder of random phase (:func:`encoder_counts`).
 
     Parameters
     ----------
@@ -357,18 +362,18 @@ def synthetic_counts(motor: MotorParameters, t, pwm_percent, noise: NoiseModel |
     rng = np.random.default_rng([seed, 1])
     read = angle + speed * rng.normal(0.0, noise.timing_jitter, angle.size)
     read[0] = 0.0
-    return encoder_counts(read, noise.ppr, float(rng.uniform()))
+    return encoder_counts(read, noise.encoder_ppr, float(rng.uniform()))
 
 
-def encoder_counts(angle_rad, ppr: int = 4480, phase: float = 0.0) -> np.ndarray:
+def encoder_counts(angle_rad, encoder_ppr: int = PAPER_ENCODER_PPR, phase: float = 0.0) -> np.ndarray:
     """Counts per sample of an ideal quadrature encoder (the raw input of eq. 10).
 
     Parameters
     ----------
     angle_rad : array_like
         Shaft angle (rad) at each sample.
-    ppr : int
-        Counts per revolution, >= 1.
+    encoder_ppr : int
+        Counts per revolution, >= 1 (the paper's 4480).
     phase : float
         Encoder phase at angle 0, in counts, in [0, 1).
 
@@ -377,9 +382,8 @@ def encoder_counts(angle_rad, ppr: int = 4480, phase: float = 0.0) -> np.ndarray
     ndarray of int
         Counts registered between consecutive samples; 0 for the first sample.
     """
-    if not (isinstance(ppr, (int, np.integer)) and ppr >= 1):
-        raise ValueError(f"ppr must be an integer >= 1 (counts per revolution), got {ppr!r}")
+    _check_ppr(encoder_ppr)
     if not 0.0 <= phase < 1.0:
         raise ValueError(f"phase must be in [0, 1) counts, got {phase!r}")
-    total = np.floor(np.asarray(angle_rad, float) * ppr / (2 * np.pi) + phase).astype(np.int64)
+    total = np.floor(np.asarray(angle_rad, float) * encoder_ppr / (2 * np.pi) + phase).astype(np.int64)
     return np.diff(total, prepend=total[0])

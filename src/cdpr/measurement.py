@@ -1,0 +1,117 @@
+"""What a sample of the step data is, and the sampled response of a model to a held input (§3.3.1).
+
+The measurement model
+---------------------
+Each fitting function takes ``measurement``, one of :data:`MEASUREMENTS`:
+
+* ``"encoder"`` (default): each sample is the *mean* speed over the sample
+  period ending at it, which is what eq. 10's counts per period are; the
+  model is simulated as eq. 12's angle, differenced over each period.
+* ``"instantaneous"``: each sample is the speed at that instant, as a
+  general-purpose tool (MATLAB's, presumably the paper's) assumes.
+
+Fitting one model to the other's data behaves like a half-sample lag: the
+pole comes out biased by about ``pole·T/2`` (the encoder model on
+instantaneous samples of 30/(s + 4) at 10 ms gives a pole 2 % high).
+
+The input is held from each sample to the next and the system is at rest
+before the first sample, so a step at sample 0 (``u`` non-zero from the
+start) is a step like any other.
+
+Both are simulated exactly: the input is held between samples (a
+zero-order hold), and python-control's ``c2d`` / ``forced_response`` give the
+same numbers (the tests check it).
+"""
+
+from __future__ import annotations
+
+import math
+
+import control
+import numpy as np
+from scipy.signal import lfilter
+
+from .stepdata import _check_encoder
+
+__all__ = ["MEASUREMENTS", "simulate_zoh"]
+
+#: The measurement models the fitting functions accept (see the module docstring).
+MEASUREMENTS = ("encoder", "instantaneous")
+
+
+def _check_measurement(measurement) -> bool:
+    """True for the encoder model (mean over the sample period), False for instantaneous samples."""
+    if measurement not in MEASUREMENTS:
+        raise ValueError(f"measurement must be one of {MEASUREMENTS}, got {measurement!r}")
+    return measurement == "encoder"
+
+
+def _integrated(tf) -> control.TransferFunction:
+    """``tf`` times an integrator ``1/s`` (the speed model to the angle model, eq. 9)."""
+    return tf * control.tf([1.0], [1.0, 0.0])
+
+
+def simulate_zoh(tf, u, dt: float, measurement: str = "instantaneous") -> np.ndarray:
+    """Response of a continuous ``tf`` to samples of ``u`` held between samples, from rest.
+
+    Discretises with ``control.c2d(tf, dt, 'zoh')`` and filters;
+    equal to ``control.forced_response`` of that discrete system.
+
+    Parameters
+    ----------
+    tf : control.TransferFunction
+        Continuous-time, single input and output.
+    u : array_like
+        Input samples, each held for ``dt`` (s).
+    dt : float
+        Sample period (s), > 0.
+    measurement : {"instantaneous", "encoder"}
+        ``"instantaneous"`` (default): the output at each sample;
+        ``"encoder"``: its mean over the sample period ending at each sample
+        (what counting encoder pulses measures, eq. 10), the difference of the
+        sampled integral (eq. 12's model) divided by T.
+
+    Returns
+    -------
+    ndarray
+        The sampled output, one per sample of ``u``.
+
+    Examples
+    --------
+    A unit step into 1/(s + 1) sampled every 0.5 s: 1 - e^{-t}, i.e. 0,
+    1 - e^{-0.5} = 0.393, 1 - e^{-1} = 0.632:
+
+    >>> simulate_zoh(control.tf([1.0], [1.0, 1.0]), [1.0, 1.0, 1.0], 0.5)
+    array([0.        , 0.39346934, 0.63212056])
+    """
+    _check_encoder(1, dt)
+    if _check_measurement(measurement):
+        angle = simulate_zoh(_integrated(tf), u, dt)
+        return np.diff(angle, prepend=angle[0]) / dt
+    sysd = control.c2d(tf, dt, "zoh")
+    num, den = sysd.num[0][0], sysd.den[0][0]
+    num = np.concatenate([np.zeros(den.size - num.size), num])
+    return lfilter(num / den[0], den / den[0], np.asarray(u, float))
+
+
+def _first_order_response(gain: float, pole: float, delay: float, u: np.ndarray, dt: float,
+                          mean: bool) -> np.ndarray:
+    """Exact sampled response of gain·e^{-delay s}/(s + pole) to a held input, from rest.
+
+    The delayed input changes once inside each period, a fraction ``frac``
+    into it; the sub-interval solutions of the first-order ODE are exact.
+    With ``mean`` the output is averaged over the period ending at each sample.
+    """
+    T = dt
+    a, dc = math.exp(-pole * T), gain / pole
+    n, frac = divmod(delay / T, 1.0)
+    early, late = math.exp(-pole * frac * T), math.exp(-pole * (1.0 - frac) * T)
+    padded = np.concatenate([np.zeros(int(n) + 1), u])[: u.size + 1]
+    old, new = padded[:-1], padded[1:]
+    start = lfilter([0.0, 1.0], [1.0, -a], dc * ((late - a) * old + (1.0 - late) * new))
+    if not mean:
+        return start
+    mid = dc * old + (start - dc * old) * early
+    area = (dc * old * frac * T + (start - dc * old) * (1.0 - early) / pole
+            + dc * new * (1.0 - frac) * T + (mid - dc * new) * (1.0 - late) / pole)
+    return np.concatenate([[0.0], area[:-1] / T])

@@ -1,0 +1,165 @@
+"""A tuner for the paper's controller structures: critically damped loops of a given settling time (§3.3.2).
+
+The paper tunes Table 4 with MATLAB's PID tuner to critically damped loops
+settling in 1.5 s (PID, PD) and 4 s (PI). :func:`tune_controller` does the
+same job with scipy: it fits the sampled loop's step response to a critically
+damped second-order one and rescales its speed until the 2 % settling time is
+the requested one. Units as in :mod:`cdpr.controllers` (plant input PWM %,
+position degrees, gains PWM % per degree).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import control as ct
+import numpy as np
+from scipy import optimize, signal
+
+from .controllers import (
+    LoopMetrics,
+    PIDGains,
+    _check_dt,
+    _check_method,
+    _damping,
+    _pid_polys,
+    critically_damped_settling_factor,
+    loop_metrics,
+    pid_tf,
+    settling_time,
+)
+
+__all__ = ["TunedController", "tune_controller"]
+
+
+@dataclass(frozen=True)
+class TunedController:
+    """Result of :func:`tune_controller`.
+
+    Attributes
+    ----------
+    gains : PIDGains
+        The tuned gains.
+    controller : control.TransferFunction
+        Their discretisation.
+    target : float
+        Requested 2 % settling time, s.
+    metrics : LoopMetrics
+        The achieved loop (its ``settling_time`` is within 5 % of ``target``).
+    """
+
+    gains: PIDGains
+    controller: ct.TransferFunction
+    target: float
+    metrics: LoopMetrics
+
+
+_MIN_DAMPING = 0.99  # "critically damped": every closed-loop pole (nearly) real
+_PARAMS = {"PI": ("P", "I"), "PD": ("P", "D", "N"), "PID": ("P", "I", "D", "N")}
+
+
+def _initial_gains(structure, plant, w):
+    """Gains that put the loop's crossover near ``w`` rad/s (starting point of the search)."""
+    mag = float(np.abs(plant(1j * w)))
+    p = 1.0 / mag
+    g = {"P": p, "I": p * w / 20, "D": p / w, "N": 8 * w}
+    return np.log([g[k] for k in _PARAMS[structure]])
+
+
+def _step_of(gains, gd_num, gd_den, dt, method, n):
+    """Step response of the sampled loop and the smallest damping ratio of its poles (None if unstable)."""
+    cn, cd = _pid_polys(gains, dt, method)
+    on, od = np.polymul(cn, gd_num), np.polymul(cd, gd_den)
+    den = np.polyadd(od, on)
+    poles = np.roots(den)
+    if np.any(np.abs(poles) >= 1 - 1e-9):
+        return None, 0.0
+    return signal.lfilter(on, den, np.ones(n)), _damping(poles, dt)[0]
+
+
+def _gains_from(names, theta, dt):
+    g = dict(zip(names, np.exp(np.clip(theta, -40.0, 15.0)).tolist(), strict=True))
+    if "N" in g:
+        g["N"] = min(g["N"], math.pi / dt)  # a filter beyond the Nyquist frequency filters nothing
+    return PIDGains(**g)
+
+
+def tune_controller(plant: ct.TransferFunction, dt: float, structure: str, settling_time_target: float,
+                    method: str = "backward_euler") -> TunedController:
+    """Gains of ``structure`` whose loop with ``plant`` settles, critically damped, in a given time.
+
+    The step response of the sampled loop is fitted (least squares over
+    three settling times) to that of a critically damped second-order system
+    ``1 - (1 + ω t) e^{-ω t}``, with every closed-loop pole kept at a
+    damping ratio >= 0.99 (critically damped, no oscillatory pair); ``ω``
+    starts at ``5.834 / T_s`` and is rescaled until the loop's own 2 %
+    settling time is ``T_s`` (within 1 %). The filter coefficient N is kept
+    below the Nyquist frequency ``π / dt``.
+
+    Parameters
+    ----------
+    plant : control.TransferFunction
+        Continuous SISO plant (e.g. :func:`paper_plant`).
+    dt : float
+        Sample time, s, > 0.
+    structure : {'PI', 'PD', 'PID'}
+        Controller terms.
+    settling_time_target : float
+        2 % settling time, s, > 5 dt.
+    method : str
+        Discretisation of ``1/s`` (:data:`PID_METHODS`).
+
+    Raises
+    ------
+    ValueError
+        For bad arguments, or if no critically damped response of that
+        structure reaches the target within 5 % (e.g. a PI on a plant with a
+        pure integrator cannot settle faster than about ``11.7 / pole``).
+    """
+    _check_dt(dt)
+    _check_method(method)
+    if structure not in _PARAMS:
+        raise ValueError(f"structure must be one of {tuple(_PARAMS)}, got {structure!r}")
+    if not (math.isfinite(settling_time_target) and settling_time_target > 5 * dt):
+        raise ValueError(f"settling_time_target must be a finite number > 5 dt = {5 * dt} s, "
+                         f"got {settling_time_target!r}")
+    gd = ct.c2d(plant, dt, method="zoh")
+    gd_num, gd_den = np.asarray(gd.num[0][0], float), np.asarray(gd.den[0][0], float)
+    names = _PARAMS[structure]
+    n = int(round(3 * settling_time_target / dt))
+    t = np.arange(n) * dt
+    x_ts = critically_damped_settling_factor()
+    w = x_ts / settling_time_target
+    theta = _initial_gains(structure, plant, w)
+    best = None
+    for _ in range(8):
+        y_ref = 1 - (1 + w * t) * np.exp(-w * t)
+
+        def cost(th, y_ref=y_ref):
+            y, zeta = _step_of(_gains_from(names, th, dt), gd_num, gd_den, dt, method, n)
+            if y is None:
+                return 1e6
+            return float(np.sum((y - y_ref) ** 2) * dt) + max(0.0, _MIN_DAMPING - zeta)
+
+        theta = optimize.minimize(cost, theta, method="Nelder-Mead",
+                                  options={"xatol": 1e-4, "fatol": 1e-10, "maxiter": 1500}).x
+        gains = _gains_from(names, theta, dt)
+        y2, zeta = _step_of(gains, gd_num, gd_den, dt, method, 2 * n)
+        ok = y2 is not None and zeta >= _MIN_DAMPING
+        ts = settling_time(np.arange(2 * n) * dt, y2) if ok else math.inf
+        err = ts / settling_time_target - 1 if math.isfinite(ts) else math.inf
+        if best is None or abs(err) < abs(best[1]):
+            best = (gains, err)
+        if abs(err) < 0.01:
+            break
+        w *= min(max(1 + err, 0.5), 2.0)
+    gains, err = best
+    ctrl = pid_tf(gains, dt, method)
+    metrics = loop_metrics(ctrl, plant, horizon=max(20 * settling_time_target, 10.0))
+    reached = math.isfinite(metrics.settling_time) and metrics.damping >= _MIN_DAMPING
+    if not (reached and abs(metrics.settling_time / settling_time_target - 1) <= 0.05):
+        raise ValueError(
+            f"settling_time_target = {settling_time_target} s is out of reach of a critically damped "
+            f"{structure} on this plant (closest found: {metrics.settling_time:.3g} s)")
+    return TunedController(gains, ctrl, float(settling_time_target), metrics)
