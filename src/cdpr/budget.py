@@ -166,7 +166,7 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> list[
         Effect("effector mass at the drums m r²", "m r² / J, %", {n: 100 * mass * r * r / j for n in moves},
                "yes: through the load's m a", "no"),
         Effect("cable stretch (assumed nylon line)", "change of sag across the path, mm",
-               {n: 1e3 * stretch_share(robot, res, mass, NYLON_LINE).stretch for n, res in free.items()},
+               {n: round(1e3 * stretch_share(robot, res, mass, NYLON_LINE).stretch, 9) for n, res in free.items()},
                "separately (cdpr.stretch_share), rigid cables in the drives", "§4 (elongation)"),
         Effect("friction, dead band", "unknown", dict.fromkeys(moves, "—"),
                "no (zero dead band); see the mechanism study", "§5 (mechanical components, backlash)"),

@@ -45,7 +45,8 @@ paper reports a largest deviation of 3 % on the 200 mm horizontal move but
 does not define it; the definition here is ours: the largest deviation over
 the move and the settling that follows, divided by the move's length. The
 *tracking error* is the distance to the desired point at the same instant;
-with a PD on a type-1 plant it is dominated by the loop's lag along the path, which the paper's path plots do not show.
+with a PD on a type-1 plant it is dominated by the loop's lag along the
+path, which the paper's path plots do not show.
 
 The paper's three moves
 -----------------------
@@ -595,8 +596,8 @@ def paper_comparisons() -> list[Comparison]:
     on_diagonal = simulate_move(robot, diagonal.start, diagonal.end, load=False)
     diagonal_pct = 100 * stretch_share(robot, on_diagonal).combined / on_diagonal.length
     ratio = diagonal_pct / PAPER.value(key)
-    ours[f"matched motors, stretch of the assumed nylon line (which puts the diagonal move at {diagonal_pct:.1f} %, "
-         f"{ratio:.1f} × the paper's largest: this line contradicts the paper)"] = (
+    ours[f"matched load-free motors, stretch of the assumed nylon line (which puts the diagonal move at "
+         f"{diagonal_pct:.1f} %, {ratio:.1f} × the paper's largest: this line contradicts the paper)"] = (
         100 * stretch_share(robot, matched).combined / matched.length)
     loaded_diagonal = simulate_move(robot, diagonal.start, diagonal.end).max_deviation_percent
     ours[f"matched motors carrying the payload on their drums (Table 4's PD; the diagonal move: "
