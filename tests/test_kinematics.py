@@ -252,3 +252,61 @@ def test_desired_workspace_lies_inside_the_frame_and_below_the_pulleys(length, h
     assert y0 == by0 and bx0 < x0 and x1 < bx1 and y1 < by1
     a, b, d = cdpr.cable_geometry(robot, np.array([x0, x1]), y1)
     assert (a > 0).all() and (b > 0).all() and d > 0
+
+
+def test_cable_angles_by_hand_at_a_pose():
+    """Table 1 robot (W = 1.278, H = 0.426, w = 0.12, h = 0.04 m) at (0.4, 0.2): the left corner (0.34, 0.22)
+    sees its pulley (0, 0.426) along (-0.34, 0.206), the right corner (0.46, 0.22) sees (1.278, 0.426) along
+    (0.818, 0.206)."""
+    robot = cdpr.table1_robot()
+    t1, t3 = cdpr.cable_angles(robot, 0.4, 0.2)
+    assert float(t1) == pytest.approx(math.pi - math.atan(0.206 / 0.34), rel=1e-12)
+    assert float(t3) == pytest.approx(math.atan(0.206 / 0.818), rel=1e-12)
+
+
+@SETTINGS
+@given(robots_and_poses(), st.floats(0.1, 10.0))
+def test_cable_angles_balance_the_weight_with_the_statics_tensions(case, mass):
+    """Eq. 5 with eq. 4's angles: t_left (cos θ1, sin θ1) + t_right (cos θ3, sin θ3) = (0, m g), with the
+    tensions of the statics' closed form (cdpr.cable_tensions)."""
+    robot, x, y = case
+    t1, t3 = cdpr.cable_angles(robot, x, y)
+    tl, tr = cdpr.cable_tensions(robot, x, y, mass)
+    weight = mass * cdpr.G
+    assert tl * np.cos(t1) + tr * np.cos(t3) == pytest.approx(0.0, abs=1e-9 * (tl + tr))
+    assert tl * np.sin(t1) + tr * np.sin(t3) == pytest.approx(weight, rel=1e-9)
+    assert math.pi / 2 < t1 < math.pi and 0 < t3 < math.pi / 2
+
+
+def test_cable_angles_broadcast():
+    robot = cdpr.table1_robot()
+    t1, t3 = cdpr.cable_angles(robot, np.linspace(0.2, 1.0, 5)[None, :], np.array([[0.1], [0.2], [0.3]]))
+    assert t1.shape == t3.shape == (3, 5)
+
+
+def test_contains_is_strict_on_the_four_edges_and_broadcasts():
+    robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # centres in (0.1, 1.3) × (0.1, 0.9)
+    assert robot.contains(0.7, 0.5) is True
+    for x, y in ((0.1, 0.5), (1.3, 0.5), (0.7, 0.1), (0.7, 0.9), (math.nan, 0.5)):
+        assert robot.contains(x, y) is False
+    got = robot.contains(np.array([0.05, 0.7, 1.35])[:, None], np.array([0.05, 0.5]))
+    assert got.shape == (3, 2) and got.tolist() == [[False, False], [False, True], [False, False]]
+
+
+def test_straight_path_is_the_line_under_the_time_law():
+    """Constant law: p = p0 + (p1 - p0) t/T, v = (p1 - p0)/T, a = 0; quintic: the fifth-order polynomial of
+    cdpr.quintic on each coordinate, which ends at rest."""
+    t = np.array([0.0, 0.5, 2.0])
+    pos, vel, acc = cdpr.straight_path((0.1, 0.3), (0.5, 0.1), 2.0, t)
+    np.testing.assert_allclose(pos, [[0.1, 0.2, 0.5], [0.3, 0.25, 0.1]], rtol=1e-12)
+    np.testing.assert_allclose(vel, [[0.2] * 3, [-0.1] * 3], rtol=1e-12)
+    assert not acc.any()
+    pos, vel, acc = cdpr.straight_path((0.1, 0.3), (0.5, 0.1), 2.0, t, "quintic")
+    for row, (q0, q1) in enumerate(((0.1, 0.5), (0.3, 0.1))):
+        for got, want in zip((pos, vel, acc), cdpr.quintic(q0, q1, 2.0, t), strict=True):
+            np.testing.assert_allclose(got[row], want, rtol=1e-12, atol=1e-15)
+
+
+def test_straight_path_rejects_a_point_that_is_not_2d():
+    with pytest.raises(ValueError, match="start and end"):
+        cdpr.straight_path((0.0, 0.0, 0.0), (1.0, 1.0), 1.0, 0.5)

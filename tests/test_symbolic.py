@@ -30,7 +30,10 @@ def test_symbolic_jacobian_broadcasts_like_the_numeric_one():
 
 
 def test_time_derivative_and_matrix_jacobian_agree_identically():
-    diff = S.inverse_jacobian_by_differentiation() - S.inverse_jacobian_expr()
+    """The derivation through d/dt of eq. 2 against sympy's Matrix.jacobian of eq. 1 typed here, over r."""
+    d = H - (Y + h / 2)
+    lengths = sp.Matrix([sp.sqrt((X - w / 2) ** 2 + d**2), sp.sqrt((W - (X + w / 2)) ** 2 + d**2)])
+    diff = S.inverse_jacobian_by_differentiation() - lengths.jacobian([X, Y]) / r
     assert diff.applyfunc(sp.simplify) == sp.zeros(2, 2)
 
 
@@ -46,7 +49,7 @@ def test_eq8_second_row_needs_both_substitutions():
     """The L2 → L3 fix alone, or the w, h fix alone, leaves the second row wrong."""
     printed = S.paper_eq8()
     derived = S.inverse_jacobian_by_differentiation()
-    l1, l3 = S.cable_lengths()
+    l1, l3 = S._cable_lengths()
     for j, half in ((0, {w: w / 2}), (1, {h: h / 2})):
         for partial in (half, {L2: L3}):
             diff = printed[1, j].subs(partial, simultaneous=True) - derived[1, j]
@@ -63,7 +66,7 @@ def test_eq4_as_printed_is_wrong_and_w_over_2_fixes_angles_and_tensions():
 
 
 def test_symbolic_tensions_match_the_package():
-    tl, tr = S.tensions_expr()
+    tl, tr = S._tensions_expr()
     robot = cdpr.table1_robot()
     vals = {X: 0.4, Y: 0.2, W: robot.frame_width, H: robot.frame_height, w: robot.effector_width,
             h: robot.effector_height, S.SYMBOLS["m"]: 1.0, S.SYMBOLS["g"]: cdpr.G}
@@ -93,8 +96,6 @@ def test_numeric_printed_eq8_equals_the_sympy_printed_eq8(case):
 def test_latex_outputs_are_strings_naming_the_steps():
     steps = S.derivation_latex()
     assert [c for c, _ in steps][0].startswith("Eq. 1") and all(r"\frac" in t or "sqrt" in t for _, t in steps)
-    table = S.comparison_latex(S.eq8_comparison())
-    assert table.startswith(r"\begin{array}") and table.count(r"\\") >= 5
 
 
 def test_comparison_markdown_is_a_four_column_table_with_one_row_per_term():

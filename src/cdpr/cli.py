@@ -60,7 +60,15 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def format_result(res: SizingResult, motor: MotorSpec) -> str:
-    """The result and the motor check as an aligned text table."""
+    """The result and the motor check as an aligned text table.
+
+    Parameters
+    ----------
+    res : SizingResult
+        The sizing printed.
+    motor : MotorSpec
+        The motor it is checked against.
+    """
     chk = res.check_motor(motor)
     rows = [
         ("Minimum torque required", f"{res.torque:.6g}", "N m"),
@@ -85,7 +93,13 @@ def format_result(res: SizingResult, motor: MotorSpec) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; returns the exit code (0, or 2 for bad arguments)."""
+    """Run the command line; returns the exit code (0, or 2 for bad arguments).
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        Arguments after the program name; default ``sys.argv[1:]``.
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

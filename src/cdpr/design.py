@@ -83,6 +83,13 @@ def required_torque(inp: SizingInput, dimension_factor: float) -> float:
 
     :func:`cdpr.size_actuators`'s torque, which does not depend on the
     minimum-tension factor.
+
+    Parameters
+    ----------
+    inp : SizingInput
+        The desired workspace, effector, payload and move.
+    dimension_factor : float
+        k, > ``inp.min_dimension_factor``.
     """
     return size_actuators(_at(inp, dimension_factor)).torque
 
@@ -96,13 +103,26 @@ def torque_floor(inp: SizingInput) -> float:
     the line from a pulley to that point, ``tan θ = H/(W/2) = 2·height/length``.
     Each side then holds ``m g / (2 sin θ)``, not the ``m g / 2`` of vertical
     cables: the floor is ``m g r / (2 sin θ)``.
+
+    Parameters
+    ----------
+    inp : SizingInput
+        The desired workspace, effector, payload and move.
     """
     theta = math.atan2(2.0 * inp.workspace_height, inp.workspace_length)
     return inp.payload * G * inp.pulley_radius / (2.0 * math.sin(theta))
 
 
 def min_side_tension(inp: SizingInput, dimension_factor: float) -> float:
-    """Smallest per-side tension over the desired workspace at ``dimension_factor``, in units of ``m g``."""
+    """Smallest per-side tension over the desired workspace at ``dimension_factor``, in units of ``m g``.
+
+    Parameters
+    ----------
+    inp : SizingInput
+        The desired workspace, effector, payload and move.
+    dimension_factor : float
+        k, > ``inp.min_dimension_factor``.
+    """
     res = size_actuators(_at(inp, dimension_factor))
     return res.min_tension / (inp.payload * G)
 
@@ -120,6 +140,8 @@ def feasible_share(inp: SizingInput, dimension_factor, min_tension_factor, n: in
         k, > ``inp.min_dimension_factor``.
     min_tension_factor : array_like
         f ≥ 0; broadcasts.
+    n : int
+        Grid points per side of the desired workspace.
 
     Returns
     -------
@@ -167,6 +189,15 @@ def design_sweep(inp: SizingInput | None = None, dimension_factors=None, min_ten
     Defaults: Table 1 (``inp``), 60 dimension factors from just above the
     geometric minimum to 3, f in {0, 0.05, …, 0.5}, payloads Table 1's and
     twice it.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        The desired workspace, effector, payload and move (Table 1 by default).
+    dimension_factors, min_tension_factors, payloads : array_like, optional
+        k values, f values and payloads (kg) swept (defaults above).
+    n : int
+        Grid points per side of the desired workspace for :func:`feasible_share`.
     """
     inp = inp or SizingInput()
     ks = (np.linspace(inp.min_dimension_factor + 0.01, 3.0, 60) if dimension_factors is None
@@ -192,6 +223,13 @@ def feasibility_boundary(inp: SizingInput | None = None, k_max: float = _K_MAX) 
 
     Root of ``min tension(k)/(m g) - f`` (brentq); the geometric minimum
     ``inp.min_dimension_factor`` if the constraint is slack there.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        The desired workspace, effector, payload and move (Table 1 by default).
+    k_max : float
+        Largest k searched.
     """
     inp = inp or SizingInput()
     lo = inp.min_dimension_factor * (1 + 1e-9)
@@ -225,6 +263,17 @@ def torque_boundary(inp: SizingInput | None = None, torque_limit: float | None =
     The limit is ``torque_limit`` (N·m) when given, else ``motor``'s (default
     Table 3's) motoring torque–speed line at the required speed at that k
     (module docstring).
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        The desired workspace, effector, payload and move (Table 1 by default).
+    torque_limit : float, optional
+        A fixed torque limit (N·m); default ``motor``'s motoring line at the required speed.
+    k_max : float
+        Largest k searched.
+    motor : MotorSpec, optional
+        Default Table 3's motor (:meth:`cdpr.MotorSpec.from_paper`).
     """
     inp = inp or SizingInput()
     excess, what = _torque_excess(inp, torque_limit, motor)
@@ -301,6 +350,13 @@ def torque_minimising_dimension_factor(inp: SizingInput | None = None, k_max: fl
 
     The torque falls monotonically with k, so this returns ``k_max`` (to the
     search's tolerance): the torque alone does not pick a frame.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        The desired workspace, effector, payload and move (Table 1 by default).
+    k_max : float
+        Upper end of the search.
     """
     inp = inp or SizingInput()
     k_f = feasibility_boundary(inp, k_max)
@@ -330,6 +386,11 @@ def table2_reading_comparisons(inp: SizingInput | None = None) -> list[Compariso
     (``"paper"``), the Table 2 outputs (torque, speed, power) it changes
     (:func:`cdpr.reading_comparisons`); an output equal to the default
     reading's is left out, being chapter 3.1's main comparison over again.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        The desired workspace, effector, payload and move (Table 1 by default).
     """
     rows = reading_comparisons(inp)
     main = SizingInput().reading
@@ -378,6 +439,11 @@ def label_repeats(comparisons) -> list[Comparison]:
     "[repeats ch. x: <earlier quantity>]"; any other gets "[paper value also
     compared in ch. x, y]". Rows of one chapter are left alone: a chapter's
     own labels tell its rows apart.
+
+    Parameters
+    ----------
+    comparisons : sequence of Comparison
+        The rows, in the order shown.
     """
     out: list[Comparison] = []
     for i, c in enumerate(comparisons):
@@ -407,6 +473,11 @@ def summary_comparisons(modules=None) -> list[Comparison]:
     that a second module returns again (same chapter, source, paper value
     and value of ours: a comparison moving between modules) is kept once.
 
+
+    Parameters
+    ----------
+    modules : iterable of str, optional
+        Module names (``"sizing"``, ...); default :func:`comparison_modules`.
     Raises
     ------
     RuntimeError

@@ -204,6 +204,15 @@ def static_sizing_limit(inp: SizingInput | None = None, rotor_inertia: float = 0
     with :func:`scipy.optimize.brentq`. Returns ``t_lo`` if the static sizing
     is enough over the whole range.
 
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        Table 1 by default.
+    rotor_inertia : float
+        Per-drum inertia (kg·m²), see :func:`move_profile`.
+    t_lo, t_hi : float
+        Range of move times searched (s).
     Raises
     ------
     ValueError

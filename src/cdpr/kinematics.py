@@ -223,7 +223,17 @@ class Robot:
     def desired_to_frame(self, x, y, length: float, height: float, placement: str = "inside"):
         """Robot-frame coordinates (m) of a point (x, y) given in the frame
         of a desired workspace ``length × height`` placed as in
-        :meth:`desired_workspace` (origin at that workspace's bottom-left)."""
+        :meth:`desired_workspace` (origin at that workspace's bottom-left).
+
+        Parameters
+        ----------
+        x, y : array_like
+            Point in the desired workspace's frame (m).
+        length, height : float
+            Desired workspace (m).
+        placement : {"inside", "floor-line"}
+            See :meth:`desired_workspace`.
+        """
         x_min, _, y_min, _ = self.desired_workspace(length, height, placement)
         return np.asarray(x, dtype=float) + x_min, np.asarray(y, dtype=float) + y_min
 
@@ -258,6 +268,12 @@ def min_dimension_factor(length: float, height: float, effector_width: float, ef
 
 def cable_geometry(robot: Robot, x, y):
     """Horizontal and vertical legs of the cables at effector centre (x, y).
+
+    Parameters
+    ----------
+    robot : Robot
+    x, y : array_like
+        Effector centre (m); broadcast.
 
     Returns
     -------
@@ -431,6 +447,14 @@ def joint_angles(robot: Robot, x, y, x0, y0):
     drum speeds pay cable out throughout (:func:`joint_speeds`,
     :class:`cdpr.MoveProfile`). The paper's angle is ``-q``.
 
+    Parameters
+    ----------
+    robot : Robot
+    x, y : array_like
+        Target effector centre (m).
+    x0, y0 : array_like
+        Start effector centre (m), where both angles are zero; all four broadcast.
+
     Returns
     -------
     q1, q2 : ndarray
@@ -459,6 +483,12 @@ def inverse_jacobian(robot: Robot, x, y):
     of :func:`cable_geometry`: the paper's eq. 8 with its w and h read as
     w/2 and h/2 and its second-row L2 read as L3 (the right cable); see
     :mod:`cdpr.symbolic` for the derivation.
+
+    Parameters
+    ----------
+    robot : Robot
+    x, y : array_like
+        Effector centre (m); broadcast.
 
     Returns
     -------
@@ -498,6 +528,12 @@ def printed_inverse_jacobian(robot: Robot, x, y):
     offsets w/2 and h/2 belong, and L2 where L3 belongs; on the centreline
     x = W/2 of a vertical move only the h → h/2 difference is left. The
     sympy form is :func:`cdpr.symbolic.paper_eq8`.
+
+    Parameters
+    ----------
+    robot : Robot
+    x, y : array_like
+        Effector centre (m); broadcast.
 
     Returns
     -------

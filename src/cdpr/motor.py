@@ -72,11 +72,23 @@ class MotorSpec:
                    "(Table 3)")
 
     def torque_at(self, speed):
-        """Torque available at ``speed`` (rad/s) when motoring: ``τ_s (1 - ω/ω_0)`` (N·m)."""
+        """Torque available at ``speed`` (rad/s) when motoring: ``τ_s (1 - ω/ω_0)`` (N·m).
+
+        Parameters
+        ----------
+        speed : array_like
+            Speed (rad/s).
+        """
         return self.stall_torque * (1.0 - np.asarray(speed, dtype=float) / self.free_speed)
 
     def speed_at(self, torque):
-        """Speed reached under ``torque`` (N·m) when motoring: ``ω_0 (1 - τ/τ_s)`` (rad/s)."""
+        """Speed reached under ``torque`` (N·m) when motoring: ``ω_0 (1 - τ/τ_s)`` (rad/s).
+
+        Parameters
+        ----------
+        torque : array_like
+            Torque (N·m).
+        """
         return self.free_speed * (1.0 - np.asarray(torque, dtype=float) / self.stall_torque)
 
     def available_torque(self, speed, quadrant: str = "motoring"):
@@ -84,6 +96,13 @@ class MotorSpec:
 
         ``τ_s (1 - |ω|/ω_0)`` motoring (0 beyond the free speed),
         ``τ_s (1 + |ω|/ω_0)`` braking (the line extended, see Notes).
+
+        Parameters
+        ----------
+        speed : array_like
+            Speed (rad/s); its magnitude is used.
+        quadrant : {"motoring", "braking"}
+            See :data:`QUADRANTS`.
         """
         if quadrant not in QUADRANTS:
             raise ValueError(f"quadrant must be one of {QUADRANTS}, got {quadrant!r}")

@@ -68,6 +68,11 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
     1.278 m frame). ``tension-plus-min``: the minimum tension ``f·m·g``
     added to the peak tension. ``start-point``: torque from the tension at
     the move's start only. ``quintic``: speed from the fifth-order law.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        Table 1 by default.
     """
     inp = inp or SizingInput()
     paper = size_actuators(inp.replace(reading="paper"))
@@ -110,6 +115,11 @@ _TABLE2_OUTPUTS = (("sizing_output.torque", "torque", "torque"), ("sizing_output
 def reading_comparisons(inp: SizingInput | None = None) -> dict[tuple[str, str], Comparison]:
     """Table 2 under every reading of :func:`table2_readings`, beside the paper's values.
 
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        Table 1 by default.
     Returns
     -------
     dict

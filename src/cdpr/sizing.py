@@ -183,7 +183,13 @@ class SizingInput:
                                     self.effector_height)
 
     def replace(self, **changes) -> SizingInput:
-        """A copy with ``changes`` applied (validated again)."""
+        """A copy with ``changes`` applied (validated again).
+
+        Parameters
+        ----------
+        **changes
+            New values of :class:`SizingInput` fields, by name.
+        """
         values = {f.name: getattr(self, f.name) for f in fields(self)}
         unknown = set(changes) - set(values)
         if unknown:
@@ -201,16 +207,36 @@ class SizingInput:
         return _READING_MODEL[self.reading][0]
 
     def speed_jacobian(self, robot: Robot, x, y) -> np.ndarray:
-        """The reading's J⁻¹ of eq. 8 at (x, y) (rad/m): printed (``"paper"``) or derived."""
+        """The reading's J⁻¹ of eq. 8 at (x, y) (rad/m): printed (``"paper"``) or derived.
+
+        Parameters
+        ----------
+        robot : Robot
+            The frame (:meth:`robot`).
+        x, y : array_like
+            Effector centre (m), frame coordinates.
+        """
         return _READING_MODEL[self.reading][1](robot, x, y)
 
     def bounds(self, robot: Robot | None = None) -> tuple[float, float, float, float]:
-        """Desired workspace ``(x_min, x_max, y_min, y_max)`` in frame coordinates (m), placed as the reading says."""
+        """Desired workspace ``(x_min, x_max, y_min, y_max)`` in frame coordinates (m), placed as the reading says.
+
+        Parameters
+        ----------
+        robot : Robot, optional
+            The frame; default :meth:`robot`.
+        """
         robot = robot or self.robot()
         return robot.desired_workspace(self.workspace_length, self.workspace_height, self.placement)
 
     def move(self, robot: Robot | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """Move's start and end points ``(p0, p1)`` in frame coordinates (m), shape (2,) each."""
+        """Move's start and end points ``(p0, p1)`` in frame coordinates (m), shape (2,) each.
+
+        Parameters
+        ----------
+        robot : Robot, optional
+            The frame; default :meth:`robot`.
+        """
         robot = robot or self.robot()
         size = self.workspace_length, self.workspace_height, self.placement
         return (np.array(robot.desired_to_frame(self.x_initial, self.y_initial, *size)),

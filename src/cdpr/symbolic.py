@@ -27,17 +27,13 @@ from .kinematics import Robot
 __all__ = [
     "SYMBOLS",
     "TermComparison",
-    "cable_lengths",
-    "inverse_jacobian_expr",
     "inverse_jacobian_by_differentiation",
     "inverse_jacobian_symbolic",
     "paper_eq8",
     "paper_eq8_symbolic",
-    "tensions_expr",
     "eq8_comparison",
     "eq4_comparison",
     "derivation_latex",
-    "comparison_latex",
     "comparison_markdown",
 ]
 
@@ -50,7 +46,7 @@ SYMBOLS = {s.name: s for s in (x, y, t, W, H, w, h, r, m, g, L1, L2, L3)}
 _ARGS = (x, y, W, H, w, h, r)
 
 
-def cable_lengths() -> tuple[sp.Expr, sp.Expr]:
+def _cable_lengths() -> tuple[sp.Expr, sp.Expr]:
     """Eq. 1: the left (L1 = L2) and right (L3 = L4) cable lengths in x, y, W, H, w, h."""
     d = H - (y + h / 2)
     return sp.sqrt((x - w / 2) ** 2 + d**2), sp.sqrt((W - (x + w / 2)) ** 2 + d**2)
@@ -58,13 +54,13 @@ def cable_lengths() -> tuple[sp.Expr, sp.Expr]:
 
 def _with_length_symbols(expr: sp.Expr) -> sp.Expr:
     """Write the square roots of eq. 1 in ``expr`` as the symbols L1 and L3."""
-    l1, l3 = cable_lengths()
+    l1, l3 = _cable_lengths()
     return sp.factor_terms(expr.subs({l1: L1, l3: L3}))
 
 
 def _lengths_substituted(expr: sp.Expr) -> sp.Expr:
     """Replace L1, L2 (= L1 by eq. 1) and L3 by their eq. 1 expressions."""
-    l1, l3 = cable_lengths()
+    l1, l3 = _cable_lengths()
     return expr.subs({L1: l1, L2: l1, L3: l3})
 
 
@@ -78,16 +74,11 @@ def inverse_jacobian_by_differentiation() -> sp.Matrix:
     xt, yt = sp.Function("x")(t), sp.Function("y")(t)
     xd, yd = sp.symbols("xdot ydot", real=True)
     rows = []
-    for length in cable_lengths():
+    for length in _cable_lengths():
         q = (length.subs({x: xt, y: yt}) - length.subs({x: xt.subs(t, 0), y: yt.subs(t, 0)})) / r
         qdot = sp.diff(q, t).subs({sp.Derivative(xt, t): xd, sp.Derivative(yt, t): yd}).subs({xt: x, yt: y})
         rows.append([sp.diff(qdot, xd), sp.diff(qdot, yd)])
     return sp.Matrix(rows)
-
-
-def inverse_jacobian_expr() -> sp.Matrix:
-    """J⁻¹ = (1/r) ∂(L1, L3)/∂(x, y) (rad/m), by ``Matrix.jacobian`` of eq. 1."""
-    return sp.Matrix(cable_lengths()).jacobian([x, y]) / r
 
 
 @functools.cache
@@ -98,6 +89,12 @@ def _jinv_numpy():
 def inverse_jacobian_symbolic(robot: Robot, x, y) -> np.ndarray:
     """The sympy-derived J⁻¹, lambdified, at effector centres (x, y) (m).
 
+
+    Parameters
+    ----------
+    robot : Robot
+    x, y : array_like
+        Effector centres (m); broadcast.
     Returns
     -------
     ndarray, shape (..., 2, 2)
@@ -127,6 +124,12 @@ def paper_eq8_symbolic(robot: Robot, x, y) -> np.ndarray:
     Only for showing what the printed equation gives; the model is
     :func:`cdpr.kinematics.inverse_jacobian`.
 
+
+    Parameters
+    ----------
+    robot : Robot
+    x, y : array_like
+        Effector centres (m); broadcast.
     Returns
     -------
     ndarray, shape (..., 2, 2)
@@ -137,7 +140,7 @@ def paper_eq8_symbolic(robot: Robot, x, y) -> np.ndarray:
     return np.stack([np.stack([np.broadcast_to(e, x.shape) for e in row], axis=-1) for row in rows], axis=-2)
 
 
-def tensions_expr(theta1: sp.Expr | None = None, theta3: sp.Expr | None = None) -> tuple[sp.Expr, sp.Expr]:
+def _tensions_expr(theta1: sp.Expr | None = None, theta3: sp.Expr | None = None) -> tuple[sp.Expr, sp.Expr]:
     """Eq. 5–6 solved: per-side tensions (N) ``(Tt_i, Tt_d) = A⁻¹ [0, m g]``.
 
     ``theta1``, ``theta3`` default to the cable angles of eq. 4 with w/2 (the
@@ -258,14 +261,14 @@ def eq4_comparison() -> list[TermComparison]:
     def angles(p):
         return sp.pi - sp.atan((H - (y + h / 2)) / (x - p)), sp.atan((H - (y + h / 2)) / (W - (x + p)))
 
-    l1, l3 = cable_lengths()
+    l1, l3 = _cable_lengths()
     a, b, d = x - w / 2, W - (x + w / 2), H - (y + h / 2)
     derived = [-a / l1, d / l1, b / l3, d / l3, m * g * b * l1 / (d * (W - w)), m * g * a * l3 / (d * (W - w))]
     names = [r"\cos\theta_1", r"\sin\theta_1", r"\cos\theta_3", r"\sin\theta_3", "Tt_i", "Tt_d"]
 
     def terms(p):
         t1, t3 = angles(p)
-        return [sp.cos(t1), sp.sin(t1), sp.cos(t3), sp.sin(t3), *tensions_expr(t1, t3)]
+        return [sp.cos(t1), sp.sin(t1), sp.cos(t3), sp.sin(t3), *_tensions_expr(t1, t3)]
 
     pa, pb, pd = sp.symbols("a b d", positive=True)
     to_legs = {x: pa + w / 2, W: pa + pb + w, y: H - h / 2 - pd}
@@ -284,7 +287,7 @@ def derivation_latex() -> list[tuple[str, str]]:
     Steps: eq. 1 (lengths), eq. 2 (angles), the time derivative, the
     resulting J⁻¹ with L1 and L3 written as symbols, and eq. 8 as printed.
     """
-    l1, l3 = cable_lengths()
+    l1, l3 = _cable_lengths()
     jinv = inverse_jacobian_by_differentiation().applyfunc(_with_length_symbols)
     xd, yd = sp.symbols(r"\dot{x} \dot{y}")
     rates = []
@@ -306,26 +309,6 @@ def _aligned(lines: list[str]) -> str:
     return r"\begin{aligned}" + r" \\ ".join(lines) + r"\end{aligned}"
 
 
-def comparison_latex(rows: list[TermComparison]) -> str:
-    """A LaTeX ``array`` of term comparisons: term, printed, derived, corrections, verdicts."""
-    def fix(c: dict) -> str:
-        return ", ".join(rf"{sp.latex(k)} \to {sp.latex(v)}" for k, v in c.items()) or r"\text{none}"
-
-    def yes(b: bool) -> str:
-        return r"\text{yes}" if b else r"\text{no}"
-
-    lines = [r"\begin{array}{llllcc}",
-             r"\text{term} & \text{as printed} & \text{derived} & \text{substitution} & "
-             r"\text{printed = derived} & \text{corrected = derived} \\ \hline"]
-    for c in rows:
-        printed = sp.latex(c.printed) if sp.count_ops(c.printed) < 40 else r"\text{(long)}"
-        derived = sp.latex(c.derived) if sp.count_ops(c.derived) < 40 else r"\text{(long)}"
-        lines.append(rf"{c.term} & {printed} & {derived} & {fix(c.corrections)} & {yes(c.printed_equal)} & "
-                     rf"{yes(c.corrected_equal)} \\")
-    lines.append(r"\end{array}")
-    return "\n".join(lines)
-
-
 def _short_latex(expr: sp.Expr, max_ops: int = 30) -> str:
     """Inline LaTeX of ``expr`` with cable lengths as L1/L3 symbols, or '(long)' when too long to show."""
     expr = _with_length_symbols(expr)
@@ -339,6 +322,11 @@ def comparison_markdown(rows: list[TermComparison]) -> str:
     if not, which substitution makes it equal. Formulas are inline math with
     the cable lengths written as L1, L3; those too long for a table column
     are replaced by '(long expression)'.
+
+    Parameters
+    ----------
+    rows : list of TermComparison
+        From :func:`eq8_comparison` or :func:`eq4_comparison`.
     """
     def verdict(c: TermComparison) -> str:
         fix = ", ".join(rf"${sp.latex(k)} \to {sp.latex(v)}$" for k, v in c.corrections.items())

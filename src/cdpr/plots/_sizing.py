@@ -72,7 +72,17 @@ class SizingPlot:
             a.yaxis.set_major_locator(MaxNLocator(5))
 
     def update(self, result, motor: MotorSpec | None = None, profile=None) -> SizingPlot:
-        """Redraw for a :class:`cdpr.SizingResult`, a motor and a :class:`cdpr.MoveProfile`."""
+        """Redraw for a :class:`cdpr.SizingResult`, a motor and a :class:`cdpr.MoveProfile`.
+
+        Parameters
+        ----------
+        result : SizingResult
+            The sizing drawn.
+        motor : MotorSpec, optional
+            Its torque–speed line is drawn.
+        profile : MoveProfile, optional
+            The drums' (|speed|, |torque|) paths along the move.
+        """
         inp, rob = result.input, result.robot
         W, H, w, h = rob.frame_width, rob.frame_height, rob.effector_width, rob.effector_height
         ws = feasible_workspace(rob, inp.payload, t_min=result.min_tension_required, n=self.grid)
@@ -113,7 +123,19 @@ class SizingPlot:
 
 
 def sizing_figure(result, motor: MotorSpec | None = None, profile=None, grid=(320, 160)):
-    """A new :class:`SizingPlot` figure for ``result``; returns the figure."""
+    """A new :class:`SizingPlot` figure for ``result``; returns the figure.
+
+    Parameters
+    ----------
+    result : SizingResult
+        The sizing drawn.
+    motor : MotorSpec, optional
+        Its torque–speed line is drawn.
+    profile : MoveProfile, optional
+        The drums' paths along the move.
+    grid : (int, int)
+        Tension-map points along x and y.
+    """
     return SizingPlot(grid=grid).update(result, motor, profile).fig
 
 
@@ -168,6 +190,8 @@ def plot_motor_check(motor: MotorSpec, points: dict, paths: dict | None = None, 
     paths : dict, optional
         Label → :class:`cdpr.MoveProfile`; both drums drawn (its torque pulls
         cable in, its speed counts paying out).
+    ax : matplotlib.axes.Axes, optional
+        Drawn on; new axes when None.
     """
     ax = new_axes(ax)
     pts = {label: (abs(tau), om * np.sign(tau) if tau else om) for label, (tau, om) in points.items()}
