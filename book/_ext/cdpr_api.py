@@ -153,13 +153,32 @@ def _candidates(target: str, module: str | None) -> list[str]:
 
 
 def _resolve_top_level(app, env, node, contnode):
+    """A reference by module path or relative name to its top-level entry; a class's field to the class."""
     if node.get("refdomain") != "py":
         return None
     py = env.get_domain("py")
-    for candidate in _candidates(node["reftarget"], node.get("py:module")):
+    target = node["reftarget"]
+    candidates = _candidates(target, node.get("py:module"))
+    if node.get("py:class") and "." not in target:
+        candidates += _candidates(f"{node['py:class']}.{target}", node.get("py:module"))
+    for candidate in candidates:
         if candidate in py.objects:
             return py.resolve_xref(env, node["refdoc"], app.builder, node["reftype"], candidate, node, contnode)
+    if node["reftype"] == "attr":  # a dataclass field, documented in its class's Parameters section
+        for candidate in candidates:
+            owner, _, field = candidate.rpartition(".")
+            entry = py.objects.get(owner)
+            if entry and entry.objtype == "class" and field in getattr(_resolve(owner), "__dataclass_fields__", {}):
+                return py.resolve_xref(env, node["refdoc"], app.builder, "class", owner, node, contnode)
     return None
+
+
+def _resolve(qualname: str):
+    module, _, name = qualname.rpartition(".")
+    try:
+        return getattr(importlib.import_module(module), name)
+    except (ImportError, AttributeError):
+        return None
 
 
 def _check_complete(app, env) -> None:
