@@ -227,12 +227,31 @@ def paper_plant() -> ct.TransferFunction:
 
 
 def closed_loop(controller: ct.TransferFunction, plant: ct.TransferFunction) -> ct.TransferFunction:
-    """Unity-feedback loop ``C G_d / (1 + C G_d)`` with the plant held by a ZOH at the controller's dt."""
+    """Unity-feedback loop ``C G_d / (1 + C G_d)`` with the plant held by a ZOH at the controller's dt.
+
+    Parameters
+    ----------
+    controller : control.TransferFunction
+        Discrete controller (its ``dt`` sets the sampling).
+    plant : control.TransferFunction
+        Continuous plant, discretised with ``control.c2d(plant, dt, "zoh")``.
+    """
     return ct.feedback(controller * ct.c2d(plant, controller.dt, method="zoh"), 1)
 
 
 def critically_damped_settling_factor(threshold: float = 0.02) -> float:
-    """``ω_n T_s`` of a critically damped 2nd-order step: root of ``(1 + x) e^{-x} = threshold`` (5.834 at 2 %)."""
+    """``ω_n T_s`` of a critically damped 2nd-order step: root of ``(1 + x) e^{-x} = threshold`` (5.834 at 2 %).
+
+    Parameters
+    ----------
+    threshold : float
+        Settling band as a fraction of the step, in (0, 1).
+
+    Examples
+    --------
+    >>> round(critically_damped_settling_factor(), 4)
+    5.8339
+    """
     if not 0 < threshold < 1:
         raise ValueError(f"threshold must be in (0, 1), got {threshold!r}")
     return optimize.brentq(lambda x: (1 + x) * math.exp(-x) - threshold, 1e-9, 100.0)
@@ -243,6 +262,23 @@ def settling_time(t, y, y_final: float = 1.0, threshold: float = 0.02) -> float:
 
     ``t[0]`` if ``y`` is always inside the band; ``inf`` if it is outside at
     the last sample (not settled within ``t``).
+
+    Parameters
+    ----------
+    t, y : array_like
+        Times (s) and response, same shape.
+    y_final : float
+        The value ``y`` settles to.
+    threshold : float
+        Half-width of the band as a fraction of ``|y_final|``.
+
+    Examples
+    --------
+    ``1 - e^{-t}`` enters the 2 % band for good at ``t = ln 50 = 3.91`` s (to the grid's 0.01 s):
+
+    >>> t = np.arange(0.0, 10.0, 0.01)
+    >>> round(settling_time(t, 1 - np.exp(-t)), 2)
+    3.92
     """
     t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
     if t.shape != y.shape:
@@ -333,14 +369,32 @@ def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
 
 
 def settling_cell(settling_time: float, stable: bool = True, horizon: float = LOOP_HORIZON) -> float | str:
-    """A settling time (s) as a table shows it: the number, "unstable", or "not settled within ``horizon`` s"."""
+    """A settling time (s) as a table shows it: the number, "unstable", or "not settled within ``horizon`` s".
+
+    Parameters
+    ----------
+    settling_time : float
+        Settling time, s (``inf``: not settled).
+    stable : bool
+        Whether the loop is stable.
+    horizon : float
+        Simulated length, s, quoted for a loop not settled.
+    """
     if not stable:
         return "unstable"
     return float(settling_time) if math.isfinite(settling_time) else f"not settled within {horizon:g} s"
 
 
 def overshoot_cell(overshoot: float, resolution: float = 1e-6) -> float:
-    """An overshoot (%) for a table: values below ``resolution`` % (round-off of a monotone step) shown as 0."""
+    """An overshoot (%) for a table: values below ``resolution`` % (round-off of a monotone step) shown as 0.
+
+    Parameters
+    ----------
+    overshoot : float
+        Percent overshoot, %.
+    resolution : float
+        Smallest overshoot shown, %.
+    """
     return 0.0 if abs(overshoot) < resolution else float(overshoot)
 
 

@@ -27,6 +27,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .units import PAPER_DT
+
 __all__ = [
     "RELATIVE_ERROR_DIVISORS",
     "PatternSignal",
@@ -91,14 +93,14 @@ _END_LEVEL = {"rest": 0.0, "sine": 0.0, "ramp up": 1.0, "ramp down": 0.0, "step 
 PATTERN_AMPLITUDE = 180.0
 
 
-def pattern_signal(dt: float = 0.01, amplitude: float = PATTERN_AMPLITUDE,
+def pattern_signal(dt: float = PAPER_DT, amplitude: float = PATTERN_AMPLITUDE,
                    duration_scale: float = 1.0) -> PatternSignal:
     """The sine / ramp / step pattern of :data:`PATTERN_SEGMENTS` (counterpart of the paper's Fig. 14).
 
     Parameters
     ----------
     dt : float
-        Sample time, s, > 0.
+        Sample time, s, > 0; the paper's 0.01 (:data:`cdpr.units.PAPER_DT`).
     amplitude : float
         A, plant position units (degrees), > 0.
     duration_scale : float
@@ -227,6 +229,13 @@ def relative_error_cell(value: float, limit: float = 1000.0) -> float | str:
 
     Past ``limit`` the mean of eq. 14 is set by a few samples whose reference
     is a rounding error away from zero, not by the tracking.
+
+    Parameters
+    ----------
+    value : float
+        Relative error, %.
+    limit : float
+        Largest value shown as a number, %, > 0.
     """
     if not (math.isfinite(limit) and limit > 0):
         raise ValueError(f"limit must be a finite number > 0 (%), got {limit!r}")
@@ -235,7 +244,15 @@ def relative_error_cell(value: float, limit: float = 1000.0) -> float | str:
 
 @dataclass(frozen=True)
 class Performance:
-    """ITAE (degree·s², eq. 13 in the plant's position unit) and relative error (%, eq. 14) of one controller."""
+    """Eq. 13 and eq. 14 for one controller on the pattern.
+
+    Attributes
+    ----------
+    itae : float
+        ITAE, eq. 13, in the plant's position unit times s² (degree·s²).
+    relative_error : float
+        Relative error ê, eq. 14 (:func:`relative_error`), %.
+    """
 
     itae: float
     relative_error: float
@@ -254,7 +271,7 @@ def evaluate_controllers(controllers: dict, plant, signal: PatternSignal | None 
     signal : PatternSignal, optional
         Defaults to :func:`pattern_signal` at the controllers' dt.
     drive : cdpr.DriveParams, optional
-        Defaults to ``DriveParams(dt)``: 100 % PWM saturation, 4480 ppr encoder.
+        Defaults to ``DriveParams(dt)``: 100 % PWM saturation, the paper's 4480-ppr encoder.
     """
     from .drive import DriveParams, simulate_drive
 
@@ -269,7 +286,15 @@ def evaluate_controllers(controllers: dict, plant, signal: PatternSignal | None 
 
 
 def ranking(performance: dict[str, Performance], metric: str = "itae") -> list[str]:
-    """Controller names from best (smallest ``metric``) to worst; metric 'itae' or 'relative_error'."""
+    """Controller names from best (smallest ``metric``) to worst.
+
+    Parameters
+    ----------
+    performance : dict of str → Performance
+        As :func:`evaluate_controllers` returns.
+    metric : {"itae", "relative_error"}
+        The figure to rank by.
+    """
     if metric not in ("itae", "relative_error"):
         raise ValueError(f"metric must be 'itae' or 'relative_error', got {metric!r}")
     return sorted(performance, key=lambda k: getattr(performance[k], metric))

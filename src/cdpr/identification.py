@@ -157,6 +157,16 @@ class FirstOrderModel:
     measurement : str
         The measurement model it was fitted with, one of :data:`MEASUREMENTS`
         (``"encoder"``: each sample the mean over its period).
+
+    Examples
+    --------
+    Eq. 11 as printed, 17.18/(s + 1.933): steady gain 17.18 / 1.933 = 8.888,
+    so 100 % PWM gives 888.8 °/s = 148.1 rpm in our reading (÷ 6):
+
+    >>> m = FirstOrderModel(gain=17.18, pole=1.933, delay=0.0, fit_percent=88.61, gain_std=0.0, pole_std=0.0,
+    ...                     delay_std=0.0, dt=0.01)
+    >>> round(m.dc_gain, 3), round(m.time_constant, 3), round(m.full_pwm_speed_rpm, 1)
+    (8.888, 0.517, 148.1)
     """
 
     gain: float
@@ -193,12 +203,24 @@ class FirstOrderModel:
         return deg_s_to_rpm(100.0 * self.dc_gain)
 
     def simulate(self, u) -> np.ndarray:
-        """Sampled response to the held input samples ``u``, from rest."""
+        """Sampled response to the held input samples ``u``, from rest.
+
+        Parameters
+        ----------
+        u : array_like
+            Input samples (unit of the data it was fitted on, e.g. PWM %), each held for :attr:`dt`.
+        """
         return _first_order_response(self.gain, self.pole, self.delay, np.asarray(u, float), self.dt,
                                      _check_measurement(self.measurement))
 
     def fit_on(self, u, y) -> float:
-        """Fit (%) of this model on other data, e.g. the validation experiment."""
+        """Fit (%) of this model on other data, e.g. the validation experiment.
+
+        Parameters
+        ----------
+        u, y : array_like
+            Input and measured output samples of that data, at :attr:`dt`.
+        """
         return fit_percent(y, self.simulate(u))
 
 
@@ -239,11 +261,23 @@ class SecondOrderModel:
         return control.tf([self.dc_gain * p1 * p2], [1.0, p1 + p2, p1 * p2])
 
     def simulate(self, u) -> np.ndarray:
-        """Sampled response to the held input samples ``u``, from rest."""
+        """Sampled response to the held input samples ``u``, from rest.
+
+        Parameters
+        ----------
+        u : array_like
+            Input samples (unit of the data it was fitted on, e.g. PWM %), each held for :attr:`dt`.
+        """
         return simulate_zoh(self.tf, u, self.dt, self.measurement)
 
     def fit_on(self, u, y) -> float:
-        """Fit (%) of this model on other data."""
+        """Fit (%) of this model on other data, e.g. the validation experiment.
+
+        Parameters
+        ----------
+        u, y : array_like
+            Input and measured output samples of that data, at :attr:`dt`.
+        """
         return fit_percent(y, self.simulate(u))
 
 
@@ -272,11 +306,28 @@ def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderMod
         the value at that instant, as a general-purpose tool assumes. Fitting
         with the wrong one biases the pole by about pole·T/2.
 
+    Returns
+    -------
+    FirstOrderModel
+        The fitted gain and pole (``delay`` 0), their standard errors and the fit.
+
     Raises
     ------
     ValueError
         If ``measurement`` is not one of :data:`MEASUREMENTS`, the series are
         not 1-D, finite, of one length >= 10 and uniformly sampled, or ``u`` is 0 throughout.
+
+    Examples
+    --------
+    Instantaneous samples of 12/(s + 3), computed by python-control, give back
+    the gain and pole:
+
+    >>> t = np.arange(300) * 0.01
+    >>> u = np.where(t < 1.5, 50.0, 20.0)
+    >>> y = control.forced_response(control.c2d(control.tf([12.0], [1.0, 3.0]), 0.01), t, u).outputs
+    >>> m = identify_first_order(t, u, y, measurement="instantaneous")
+    >>> round(m.gain, 6), round(m.pole, 6), round(m.fit_percent, 3)
+    (12.0, 3.0, 100.0)
     """
     mean = _check_measurement(measurement)
     T, u, y = _check_series(t, u, y)
@@ -294,7 +345,14 @@ def identify_first_order_dead_time(t, u, y, measurement: str = "encoder",
                                    max_delay: float = 0.5) -> FirstOrderModel:
     """Fit gain·e^{-delay s}/(s + pole), the dead time bounded by ``max_delay`` (s).
 
-    Parameters and errors are those of :func:`identify_first_order`.
+    Errors are those of :func:`identify_first_order`.
+
+    Parameters
+    ----------
+    t, u, y, measurement
+        As in :func:`identify_first_order`.
+    max_delay : float
+        Largest dead time searched, s.
     """
     base = identify_first_order(t, u, y, measurement)
     T, u, y = _check_series(t, u, y)
@@ -313,8 +371,13 @@ def identify_first_order_dead_time(t, u, y, measurement: str = "encoder",
 def identify_second_order(t, u, y, measurement: str = "encoder") -> SecondOrderModel:
     """Fit two real poles and no zero (the paper's procedure with 2 poles instead of 1).
 
-    Parameters and errors are those of :func:`identify_first_order`; the fast
-    pole is searched as a time constant, so it may run off to "invisible" (> 10⁴/T).
+    Errors are those of :func:`identify_first_order`; the fast pole is
+    searched as a time constant, so it may run off to "invisible" (> 10⁴/T).
+
+    Parameters
+    ----------
+    t, u, y, measurement
+        As in :func:`identify_first_order`.
     """
     base = identify_first_order(t, u, y, measurement)
     T, u, y = _check_series(t, u, y)
@@ -344,6 +407,14 @@ def position_model(velocity) -> control.TransferFunction:
     control.TransferFunction
         Angle per input: degrees per PWM % when ``velocity`` is in °/s per %
         (named "eq 12", input "PWM %", output "angle (°)").
+
+    Examples
+    --------
+    Eq. 11 as printed gives eq. 12 as printed, 17.18/(s² + 1.933 s):
+
+    >>> g = position_model(control.tf([17.18], [1.0, 1.933]))
+    >>> g.num[0][0].tolist(), g.den[0][0].tolist()
+    ([17.18], [1.0, 1.933, 0.0])
     """
     tf = velocity.tf if hasattr(velocity, "tf") else velocity
     pos = _integrated(tf)
@@ -356,6 +427,15 @@ def identify_synthetic(noise: NoiseModel | None = None, seed: int = SEED,
     """Regenerate the estimation experiment with ``noise`` and fit one pole to it (°/s per %).
 
     For studies of how the fit depends on the encoder and the noise.
+
+    Parameters
+    ----------
+    noise : NoiseModel, optional
+        Disturbance, jitter and encoder; defaults to ``NoiseModel()``.
+    seed : int
+        Seed of every random draw.
+    motor : MotorParameters, optional
+        The "true" motor; defaults to ``MotorParameters.from_datasheet()``.
     """
     est = make_step_data(seed, motor, noise).estimation()
     return identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)

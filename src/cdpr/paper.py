@@ -47,7 +47,13 @@ class Reported:
     printed: Any = None
 
     def text(self, field: str | None = None) -> str:
-        """The printed text of the value, or of one ``field`` of a mapping value (Tables 4 and 5)."""
+        """The printed text of the value, or of one ``field`` of a mapping value (Tables 4 and 5).
+
+        Parameters
+        ----------
+        field : str, optional
+            A key of the mapping value, e.g. ``"ITAE"``; None for the whole value.
+        """
         printed = self.printed if field is None else self.printed[field]
         return printed if isinstance(printed, str) else str(printed)
 
@@ -57,6 +63,16 @@ class PaperValues(Mapping):
 
     ``PAPER["identification.fit_percent"].value`` is 88.61; iterating gives
     every key in the file's order.
+
+    Parameters
+    ----------
+    path : Path
+        The JSON file (``data/paper.json``): sections of entries with ``value``, ``unit`` and ``source``.
+
+    Examples
+    --------
+    >>> PAPER.value("identification.encoder_ppr"), PAPER["identification.sample_time"].unit
+    (4480, 's')
     """
 
     def __init__(self, path: Path):
@@ -86,7 +102,13 @@ class PaperValues(Mapping):
         return len(self._items)
 
     def value(self, key: str) -> Any:
-        """The bare value of ``key`` (shorthand for ``PAPER[key].value``)."""
+        """The bare value of ``key`` (shorthand for ``PAPER[key].value``).
+
+        Parameters
+        ----------
+        key : str
+            Dotted key, e.g. ``"motor.gear_ratio"``.
+        """
         return self[key].value
 
 
@@ -185,7 +207,13 @@ class ComparisonTable(tuple):
                "Chapter")
 
     def rows(self, digits: int = 4) -> list[tuple[str, ...]]:
-        """The table's cells as strings, numbers to ``digits`` significant figures."""
+        """The table's cells as strings, numbers to ``digits`` significant figures.
+
+        Parameters
+        ----------
+        digits : int
+            Significant figures of ours and of the difference.
+        """
         def fmt(v: float) -> str:
             return f"{v:.{digits}g}"
 

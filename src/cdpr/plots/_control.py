@@ -6,6 +6,7 @@ import control as ct
 import matplotlib.pyplot as plt
 import numpy as np
 
+from ..units import PAPER_DT
 from ._common import new_axes
 
 __all__ = ["plot_loop_steps", "plot_filter_methods", "plot_pattern_tracking", "plot_synchronisation",
@@ -13,7 +14,19 @@ __all__ = ["plot_loop_steps", "plot_filter_methods", "plot_pattern_tracking", "p
 
 
 def plot_loop_steps(controllers: dict, plant, horizon: float = 10.0, ax=None):
-    """Unit-step responses of the sampled loops ``controllers[name]`` with ``plant``; position (degrees) vs s."""
+    """Unit-step responses of the sampled loops ``controllers[name]`` with ``plant``; position (degrees) vs s.
+
+    Parameters
+    ----------
+    controllers : dict of str → control.TransferFunction
+        Discrete controllers, by label.
+    plant : control.TransferFunction
+        Continuous plant.
+    horizon : float
+        Length of the plotted step, s.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new figure if None.
+    """
     from ..controllers import closed_loop
 
     ax = new_axes(ax)
@@ -26,11 +39,22 @@ def plot_loop_steps(controllers: dict, plant, horizon: float = 10.0, ax=None):
     return ax
 
 
-def plot_filter_methods(gains, plant, dt: float = 0.01, horizon: float = 0.3):
+def plot_filter_methods(gains, plant, dt: float = PAPER_DT, horizon: float = 0.3):
     """Controller output after a unit step of the reference for each discretisation of ``gains``.
 
     Returns a figure with the command u (PWM % per degree of step) for the stable
     forms and, beside, the position of the forward-Euler loop (unstable when N dt > 2).
+
+    Parameters
+    ----------
+    gains : cdpr.PIDGains
+        The controller.
+    plant : control.TransferFunction
+        Continuous plant.
+    dt : float
+        Sample time, s; the paper's 0.01.
+    horizon : float
+        Length of the plotted step, s.
     """
     from ..controllers import PID_METHODS, closed_loop, pid_tf
 
@@ -54,7 +78,17 @@ def plot_filter_methods(gains, plant, dt: float = 0.01, horizon: float = 0.3):
 
 
 def plot_pattern_tracking(signal, results: dict, ax=None):
-    """The pattern reference (counterpart of Fig. 14) and each controller's simulated position, degrees vs s."""
+    """The pattern reference (counterpart of Fig. 14) and each controller's simulated position, degrees vs s.
+
+    Parameters
+    ----------
+    signal : cdpr.PatternSignal
+        The pattern.
+    results : dict of str → cdpr.DriveResult
+        Simulated runs, by label.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new figure if None.
+    """
     ax = new_axes(ax, figsize=(8.0, 4.0))
     ax.plot(signal.t, signal.r, "k", lw=2.5, alpha=0.35, label="reference (pattern)")
     for name, res in results.items():
@@ -69,23 +103,40 @@ def plot_pattern_tracking(signal, results: dict, ax=None):
 
 
 def plot_synchronisation(sync, ax=None):
-    """Both motors' positions on the step experiment, with the mismatch (counterpart of Fig. 15)."""
+    """Both motors' positions on the step experiment, with their time gap (counterpart of Fig. 15).
+
+    Parameters
+    ----------
+    sync : cdpr.SyncResult
+        As :func:`cdpr.synchronisation_study` returns.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new figure if None.
+    """
     ax = new_axes(ax)
     ax.plot(sync.step_t, sync.step_reference, "k--", lw=1, label="reference")
     ax.plot(sync.step_t, sync.step_y1, label="motor 1")
     ax.plot(sync.step_t, sync.step_y2, label="motor 2")
     ax.set(xlabel="time t (s)", ylabel="output-shaft position (°)",
-           title=f"largest time mismatch {sync.step_gap:.2f} s")
+           title=f"largest time gap {sync.step_gap:.2f} s")
     ax.legend()
     return ax
 
 
 def plot_spread_sweep(sweep, paper_gap=None, assumed_scale: float = 1.0, ax=None):
-    """Step time mismatch (s) against the spread scale, one line per step height (``cdpr.spread_sweep``).
+    """Step time gap (s) against the spread scale, one line per step height (``cdpr.spread_sweep``).
 
-    Non-finite gaps (a motor that never reaches a fraction of the step) are
-    left out. ``paper_gap`` draws a dotted horizontal line, ``assumed_scale``
-    a vertical one at the book's assumption.
+    Non-finite gaps (a motor that never reaches a fraction of the step) are left out.
+
+    Parameters
+    ----------
+    sweep : cdpr.SpreadSweep
+        As :func:`cdpr.spread_sweep` returns.
+    paper_gap : float, optional
+        The paper's gap (s), drawn as a dotted horizontal line.
+    assumed_scale : float
+        The book's assumed spread, drawn as a dashed vertical line.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new figure if None.
     """
     ax = new_axes(ax)
     for amp, gaps in zip(sweep.amplitudes, sweep.gaps, strict=True):
@@ -95,13 +146,23 @@ def plot_spread_sweep(sweep, paper_gap=None, assumed_scale: float = 1.0, ax=None
         ax.axhline(paper_gap, color="k", ls=":", lw=1, label=f"paper ({paper_gap:g} s)")
     ax.axvline(assumed_scale, color="0.6", ls="--", lw=1, label="our assumption")
     ax.set(xlabel="spread scale (1: gain −10 %, pole +10 %, dead band 0.3 → 0.6 %)",
-           ylabel="largest time mismatch Δt (s)")
+           ylabel="largest time gap Δt (s)")
     ax.legend()
     return ax
 
 
 def plot_quintic(dq: float = 1.0, duration: float = 1.0, n: int = 201):
-    """Position, velocity and acceleration of a rest-to-rest quintic (counterpart of Fig. 16)."""
+    """Position, velocity and acceleration of a rest-to-rest quintic (counterpart of Fig. 16).
+
+    Parameters
+    ----------
+    dq : float
+        Travel, rad.
+    duration : float
+        Move time, s.
+    n : int
+        Number of plotted samples.
+    """
     from ..trajectory import quintic
 
     t = np.linspace(0.0, duration, n)

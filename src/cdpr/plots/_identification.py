@@ -8,11 +8,21 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
+from ..units import deg_s_to_rpm, rpm_to_deg_s
+
 __all__ = ["plot_step_data", "plot_model_fit", "plot_fit_sensitivity"]
 
 
 def plot_step_data(data, title="Synthetic step experiment"):
-    """PWM input (top) and eq. 10 speed (bottom, °/s and rpm) of one experiment; returns the figure."""
+    """PWM input (top) and eq. 10 speed (bottom, °/s and rpm) of one experiment; returns the figure.
+
+    Parameters
+    ----------
+    data : cdpr.StepData
+        One experiment.
+    title : str
+        Figure title; "(SYNTHETIC data, not measured)" is appended.
+    """
     fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(7.0, 4.8), layout="constrained")
     top.step(data.time, data.pwm_percent, where="post", color="C0")
     top.set_ylabel("PWM (%)")
@@ -20,7 +30,7 @@ def plot_step_data(data, title="Synthetic step experiment"):
     bottom.plot(data.time, data.speed_deg_s, lw=0.8, color="C1", label="from encoder counts (eq. 10)")
     bottom.set_ylabel("speed (°/s)")
     bottom.set_xlabel("time (s)")
-    rpm = bottom.secondary_yaxis("right", functions=(lambda d: d / 6.0, lambda r: r * 6.0))
+    rpm = bottom.secondary_yaxis("right", functions=(deg_s_to_rpm, rpm_to_deg_s))
     rpm.set_ylabel("speed (rpm)")
     bottom.legend(loc="lower left")
     for ax in (top, bottom):
@@ -58,10 +68,24 @@ def plot_model_fit(data, models, title="Synthetic data"):
     return fig
 
 
-def plot_fit_sensitivity(ppr_values, ppr_models, jitter_s, jitter_models, paper_fit=None):
-    """Fit (%) of the one-pole model against encoder resolution (left) and timing jitter (right)."""
+def plot_fit_sensitivity(encoder_ppr_values, encoder_ppr_models, jitter_s, jitter_models, paper_fit=None):
+    """Fit (%) of the one-pole model against encoder resolution (left) and timing jitter (right).
+
+    Parameters
+    ----------
+    encoder_ppr_values : sequence of int
+        Encoder resolutions, counts per revolution.
+    encoder_ppr_models : sequence of FirstOrderModel
+        The model identified at each resolution.
+    jitter_s : sequence of float
+        Sampling-time jitters (standard deviation), s.
+    jitter_models : sequence of FirstOrderModel
+        The model identified at each jitter.
+    paper_fit : float, optional
+        The paper's fit (%), drawn as a dotted line.
+    """
     fig, (left, right) = plt.subplots(1, 2, sharey=True, figsize=(7.5, 3.4), layout="constrained")
-    left.semilogx(ppr_values, [m.fit_percent for m in ppr_models], "o-")
+    left.semilogx(encoder_ppr_values, [m.fit_percent for m in encoder_ppr_models], "o-")
     left.set_xlabel("encoder resolution (counts per revolution)")
     left.set_ylabel("fit (%)")
     right.plot(np.asarray(jitter_s) * 1e3, [m.fit_percent for m in jitter_models], "o-", color="C1")
