@@ -39,7 +39,7 @@ from scipy.linalg import expm
 from scipy.signal import lfilter
 
 from .paper import PAPER
-from .units import PAPER_DT, PAPER_ENCODER_PPR, rpm_to_rad_s
+from .units import PAPER_DT, PAPER_ENCODER_PPR, rad_to_counts, rpm_to_rad_s
 
 __all__ = [
     "MotorParameters",
@@ -385,5 +385,5 @@ def encoder_counts(angle_rad, encoder_ppr: int = PAPER_ENCODER_PPR, phase: float
     _check_ppr(encoder_ppr)
     if not 0.0 <= phase < 1.0:
         raise ValueError(f"phase must be in [0, 1) counts, got {phase!r}")
-    total = np.floor(np.asarray(angle_rad, float) * encoder_ppr / (2 * np.pi) + phase).astype(np.int64)
+    total = np.floor(rad_to_counts(angle_rad, encoder_ppr) + phase).astype(np.int64)
     return np.diff(total, prepend=total[0])
