@@ -310,3 +310,8 @@ def test_straight_path_is_the_line_under_the_time_law():
 def test_straight_path_rejects_a_point_that_is_not_2d():
     with pytest.raises(ValueError, match="start and end"):
         cdpr.straight_path((0.0, 0.0, 0.0), (1.0, 1.0), 1.0, 0.5)
+
+
+def test_centre_area_by_hand():
+    """W = 1.4, H = 1.0, w = h = 0.2: centres in (0.1, 1.3) × (0.1, 0.9), 1.2 × 0.8 = 0.96 m²."""
+    assert cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05).centre_area == pytest.approx(0.96, rel=1e-12)

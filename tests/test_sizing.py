@@ -424,3 +424,28 @@ def test_reading_comparisons_cover_every_reading_and_output():
     assert rows["paper", "power"].paper == cdpr.PAPER.value("sizing_output.power_hp")
     assert "default reading 'paper'" in rows["paper", "torque"].quantity
     assert all(c.chapter == "3.1" for c in rows.values())
+
+
+def test_move_clearance_of_table1_under_both_readings():
+    """Table 1's drop ends at Y = 0.1 m; the 0.04 m effector's bottom edge is 0.02 m below its centre.
+    Paper reading: lowest centres at y = 0, so 0.1 - 0.02 = 0.08 m; corrected: at y = h/2, so 0.1 m."""
+    assert cdpr.SizingInput().move_clearance() == pytest.approx(0.08, rel=1e-12)
+    assert cdpr.SizingInput(reading="corrected").move_clearance() == pytest.approx(0.10, rel=1e-12)
+
+
+def test_stall_share_and_dynamic_excess_by_hand():
+    motor = cdpr.MotorSpec(2.0, 10.0)
+    assert motor.stall_share(-0.5) == 0.25
+    np.testing.assert_allclose(motor.stall_share([1.0, 3.0]), [0.5, 1.5])
+    ds = cdpr.DynamicSizing(1.0, 2.0, 1.5, 2.5, 3.0, 1.0, 0.0)
+    assert ds.dynamic_excess == pytest.approx(0.25)
+
+
+def test_dynamic_sweep_collects_dynamic_sizing_and_the_limit():
+    inp = cdpr.SizingInput()
+    sweep = cdpr.dynamic_sweep(inp, [0.5, 2.0], 1e-3)
+    for k, tm in enumerate((0.5, 2.0)):
+        ds = cdpr.dynamic_sizing(inp, tm, 1e-3)
+        assert sweep.dynamic_torque[k] == ds.dynamic_torque and sweep.move_static_torque[k] == ds.move_static_torque
+    assert sweep.static_torque == cdpr.size_actuators(inp).torque
+    assert sweep.limit == cdpr.static_sizing_limit(inp, 1e-3)

@@ -238,6 +238,13 @@ class Robot:
         return np.asarray(x, dtype=float) + x_min, np.asarray(y, dtype=float) + y_min
 
     @property
+    def centre_area(self) -> float:
+        """Area of :attr:`centre_bounds`, ``(W - w)(H - h)`` (m²): every centre that keeps the effector inside the
+        frame, the largest a workspace can be."""
+        x_lo, x_hi, y_lo, y_hi = self.centre_bounds
+        return (x_hi - x_lo) * (y_hi - y_lo)
+
+    @property
     def span(self) -> float:
         """W - w (m): horizontal distance between the pulleys left once the
         effector's width is taken out; appears in every closed form."""

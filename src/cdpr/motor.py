@@ -110,6 +110,17 @@ class MotorSpec:
         return np.maximum(self.stall_torque * (1.0 + sign * np.abs(np.asarray(speed, float)) / self.free_speed),
                           0.0)
 
+    def stall_share(self, torque) -> float | np.ndarray:
+        """``|torque| / τ_s``: a torque as a share of the stall torque (1).
+
+        Parameters
+        ----------
+        torque : array_like
+            Torque (N·m).
+        """
+        share = np.abs(np.asarray(torque, dtype=float)) / self.stall_torque
+        return float(share) if share.ndim == 0 else share
+
     @property
     def max_power(self) -> float:
         """Peak mechanical power, at half the stall torque and half the free speed (W)."""

@@ -242,6 +242,19 @@ class SizingInput:
         return (np.array(robot.desired_to_frame(self.x_initial, self.y_initial, *size)),
                 np.array(robot.desired_to_frame(self.x_final, self.y_final, *size)))
 
+    def move_clearance(self, robot: Robot | None = None) -> float:
+        """Height of the effector's bottom edge above the frame's floor y = 0 at the move's lowest point (m).
+
+        ``min(y0, y1) - h/2`` in frame coordinates: > 0 when the move keeps the effector off the floor line.
+
+        Parameters
+        ----------
+        robot : Robot, optional
+            The frame; default :meth:`robot`.
+        """
+        p0, p1 = self.move(robot)
+        return float(min(p0[1], p1[1]) - 0.5 * self.effector_height)
+
 
 def _edge_tensions(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float):
     """Per-side tensions at the candidate extremes of a horizontal edge.
