@@ -45,6 +45,7 @@ from .measurement import *  # noqa: F403
 from .motor import *  # noqa: F403
 from .paper import *  # noqa: F403
 from .readings import *  # noqa: F403
+from .robot import *  # noqa: F403
 from .simulation import *  # noqa: F403
 from .sizing import *  # noqa: F403
 from .statics import *  # noqa: F403
