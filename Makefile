@@ -44,9 +44,11 @@ test: $(STAMP)
 lab: $(STAMP)
 	$(BIN)/jupyter lab --allow-root --no-browser --ip=127.0.0.1 --port=$(LAB_PORT) notebooks
 
+# The explorers (app/*.ipynb) with Voilà on the loopback interface: / lists them, each has its own URL.
 app: $(STAMP)
-	@echo "The sizing app will be at http://127.0.0.1:$(APP_PORT)/"
-	$(BIN)/voila app/sizing_app.ipynb --no-browser --Voila.ip=127.0.0.1 --port=$(APP_PORT)
+	@echo "The explorers: index at http://127.0.0.1:$(APP_PORT)/"
+	@for nb in app/*.ipynb; do echo "  http://127.0.0.1:$(APP_PORT)/voila/render/$${nb#app/}"; done
+	$(BIN)/voila app --no-browser --Voila.ip=127.0.0.1 --port=$(APP_PORT)
 
 # The README's picture (committed): redraw it after changing the robot drawing.
 readme-figure: $(STAMP)

@@ -1,7 +1,14 @@
-"""The Voilà app in a real browser: change the payload, read the torque, compare with the API.
+"""The explorers served by Voilà (as ``make app`` does), in a real browser.
 
-Starts Voilà on a free loopback port as a subprocess and drives Debian's
-Chromium through Playwright (never ``playwright install``: no downloads here).
+Starts Voilà on the ``app/`` folder on a free loopback port as a subprocess
+and drives Debian's Chromium through Playwright (never ``playwright
+install``: no downloads here). For each explorer a control is changed and a
+shown number compared with the package's own computation; the
+identification app gets a good and a broken CSV; a value typed out of range
+gives a message, never a traceback; no page raises a JavaScript error; each
+fits 1280 × 800. A load test opens 10 sessions of the sizing and 10 of the
+moves app at once, changes an input in each and checks every session gets
+its own answer within 1 s.
 """
 
 from __future__ import annotations
@@ -20,11 +27,16 @@ import cdpr
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(300)]
 
 ROOT = Path(__file__).resolve().parents[1]
-APP = ROOT / "app" / "sizing_app.ipynb"
+APPS = ("sizing_app", "workspace", "identification", "tuning", "moves")
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
-TIMEOUT_MS = 120_000
+TIMEOUT_MS = 120_000  # a page's first render (its kernel starts)
+ACTION_TIMEOUT_MS = 30_000
+VIEWPORT = {"width": 1280, "height": 800}
+SESSIONS = 10
+UPDATE_BUDGET_MS = 1000.0
+FONT_AWESOME_CDN = "https://cdn.jsdelivr.net/npm/@fortawesome/"
 
 
 def _free_port() -> int:
@@ -49,11 +61,12 @@ def _wait_listening(port: int, proc: subprocess.Popen, log: Path, timeout: float
 
 @pytest.fixture(scope="module")
 def app_url(tmp_path_factory):
+    """Voilà serving app/ as ``make app`` does; yields the index URL."""
     port = _free_port()
     log_path = tmp_path_factory.mktemp("voila") / "voila.log"
     log = log_path.open("w")
     proc = subprocess.Popen(
-        [sys.executable, "-m", "voila", str(APP), "--no-browser", "--Voila.ip=127.0.0.1", f"--port={port}"],
+        [sys.executable, "-m", "voila", "app", "--no-browser", "--Voila.ip=127.0.0.1", f"--port={port}"],
         cwd=ROOT, stdout=log, stderr=subprocess.STDOUT,
     )
     try:
@@ -70,66 +83,222 @@ def app_url(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def page(app_url):
+def browser():
     if not CHROMIUM.exists():
         pytest.fail(f"{CHROMIUM} is missing: install Debian's chromium (apt-get install -y chromium); "
                     "never `playwright install`")
     with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
-        pg = browser.new_page()
-        pg.set_default_timeout(TIMEOUT_MS)
-        pg.goto(app_url)
-        pg.wait_for_selector(".cdpr-torque", timeout=TIMEOUT_MS)
-        yield pg
-        browser.close()
+        b = p.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+        yield b
+        b.close()
 
 
-def _torque(pg) -> float:
-    return float(pg.get_attribute(".cdpr-torque", "data-value"))
+class _Page:
+    """A page of one explorer, with the JavaScript errors it raised.
+
+    Opening does not wait for the kernel: open several, then :meth:`wait` on each (their kernels start in
+    parallel).
+    """
+
+    def __init__(self, browser, url: str):
+        self.page = browser.new_page(viewport=VIEWPORT)
+        self.page.set_default_timeout(ACTION_TIMEOUT_MS)
+        self.errors: list[str] = []
+        self.failed: list[str] = []
+        self.page.on("pageerror", lambda e: self.errors.append(str(e)))
+        self.page.on("requestfailed", lambda r: self.failed.append(r.url))
+        self.page.on("console", lambda m: self.errors.append(m.text) if m.type == "error" else None)
+        self.page.goto(url, wait_until="commit")
+
+    def wait(self) -> _Page:
+        self.page.wait_for_selector(".cdpr-output table", timeout=TIMEOUT_MS)
+        return self
+
+    def number(self, name: str) -> float:
+        return float(self.page.get_attribute(f".cdpr-{name}", "data-value"))
+
+    def settled(self, name: str, expected: float, rel: float = 1e-9) -> float:
+        """The number shown once it equals ``expected`` (or after a timeout, for the assertion to report)."""
+        try:
+            self.page.wait_for_function(
+                "([n, x, r]) => { const e = document.querySelector('.cdpr-' + n);"
+                " return e && Math.abs(parseFloat(e.dataset.value) - x) <= r * Math.abs(x); }",
+                arg=[name, expected, rel], timeout=30_000)
+        except TimeoutError:
+            pass
+        return self.number(name)
+
+    def type_value(self, control: str, value: float) -> None:
+        box = self.page.locator(f".cdpr-{control} .cdpr-value input")
+        box.fill(str(value))
+        box.press("Enter")
+
+    def check_clean(self) -> None:
+        """No traceback shown, no JavaScript error, and the explorer fits 1280 × 800.
+
+        Voilà's page template asks a CDN for Font Awesome's CSS, which fails offline; that failed load (and
+        only that) is not held against the explorer.
+        """
+        assert "Traceback" not in self.page.inner_text("body")
+        others = [u for u in self.failed if not u.startswith(FONT_AWESOME_CDN)]
+        assert not others, f"failed requests: {others}"
+        errors = [e for e in self.errors if not (self.failed and e.startswith("Failed to load resource"))]
+        assert not errors, f"JavaScript errors: {errors}"
+        right, bottom = self.page.evaluate(
+            "() => { window.scrollTo(0, 0); const r = document.querySelector('.cdpr-explorer')"
+            ".getBoundingClientRect(); return [r.right, r.bottom]; }")
+        assert right <= VIEWPORT["width"] and bottom <= VIEWPORT["height"], \
+            f"the explorer reaches ({right}, {bottom}) px, beyond 1280 × 800"
 
 
-def _settled_torque(pg, expected: float) -> float:
-    """The torque shown once the kernel has caught up with the last input (or after the timeout)."""
-    try:
-        pg.wait_for_function(
-            "x => { const e = document.querySelector('.cdpr-torque');"
-            " return e && Math.abs(parseFloat(e.dataset.value) - x) <= 1e-9 * Math.abs(x); }",
-            arg=expected, timeout=60_000)
-    except TimeoutError:
-        pass  # the assertion below reports the mismatch
-    return _torque(pg)
+@pytest.fixture(scope="module")
+def pages(app_url, browser):
+    """One page per explorer, opened together."""
+    opened = {name: _Page(browser, f"{app_url}voila/render/{name}.ipynb") for name in APPS}
+    return {name: p.wait() for name, p in opened.items()}
 
 
-def _payload_readout(pg) -> float:
-    return float(pg.inner_text(".cdpr-payload .widget-readout"))
+def test_index_lists_every_explorer(app_url, browser):
+    pg = browser.new_page()
+    pg.goto(app_url)
+    pg.wait_for_selector(".jp-DirListing-itemText", timeout=60_000)  # Voilà's file list (open: double-click)
+    listed = pg.eval_on_selector_all(".jp-DirListing-itemText", "els => els.map(e => e.textContent.trim())")
+    assert set(listed) >= {f"{name}.ipynb" for name in APPS}, listed
+    pg.close()
 
 
-def test_app_shows_table1_torque(page):
-    assert _torque(page) == pytest.approx(cdpr.size_actuators(cdpr.SizingInput()).torque, rel=1e-12)
-    # the readable number is the same value to the app's four significant figures
-    assert page.inner_text(".cdpr-torque") == f"{cdpr.size_actuators().torque:.4g}"
-
-
-def test_arrow_keys_on_payload_slider_update_torque(page):
-    before = _torque(page)
-    page.focus(".cdpr-payload .noUi-handle")
-    for _ in range(3):
-        page.keyboard.press("ArrowRight")
-    payload = _payload_readout(page)
-    assert payload > 1.0
-    expected = cdpr.size_actuators(cdpr.SizingInput(payload=payload)).torque
-    assert expected != before
-    assert _settled_torque(page, expected) == pytest.approx(expected, rel=1e-9)
-
-
-def test_typed_payload_updates_torque(page):
-    before = _torque(page)
-    readout = page.locator(".cdpr-payload .widget-readout")
-    readout.click()
-    page.keyboard.press("Control+A")
-    page.keyboard.type("2.5")
-    page.keyboard.press("Enter")
+def test_sizing_typed_payload_and_arrow_keys(pages):
+    p = pages["sizing_app"]
+    assert p.number("torque") == pytest.approx(cdpr.size_actuators(cdpr.SizingInput()).torque, rel=1e-12)
+    assert p.page.inner_text(".cdpr-torque") == f"{cdpr.size_actuators().torque:.4g}"
+    p.type_value("payload", 2.5)
     expected = cdpr.size_actuators(cdpr.SizingInput(payload=2.5)).torque
-    assert expected != before
-    assert _settled_torque(page, expected) == pytest.approx(expected, rel=1e-9)
-    assert _payload_readout(page) == 2.5
+    assert p.settled("torque", expected) == pytest.approx(expected, rel=1e-9)
+    p.page.focus(".cdpr-payload .noUi-handle")
+    for _ in range(3):
+        p.page.keyboard.press("ArrowRight")
+    p.page.wait_for_function("() => Math.abs(parseFloat(document.querySelector("
+                             "'.cdpr-payload .cdpr-value input').value) - 2.8) < 1e-9")  # three 0.1 steps
+    payload = float(p.page.input_value(".cdpr-payload .cdpr-value input"))
+    expected = cdpr.size_actuators(cdpr.SizingInput(payload=payload)).torque
+    assert p.settled("torque", expected) == pytest.approx(expected, rel=1e-9)
+
+
+def test_sizing_out_of_range_value_shows_a_message(pages):
+    p = pages["sizing_app"]
+    before = p.number("torque")
+    p.type_value("payload", 25)
+    p.page.wait_for_selector(".cdpr-payload .cdpr-input-message:visible")
+    assert "between 0.1 and 20" in p.page.inner_text(".cdpr-payload .cdpr-input-message")
+    assert p.number("torque") == before
+    p.check_clean()
+
+
+def test_workspace_area_follows_t_min(pages):
+    p = pages["workspace"]
+    p.type_value("t-min", 5)
+    rob = cdpr.table1_robot()
+    expected = cdpr.feasible_workspace(rob, cdpr.SizingInput().payload, t_min=5.0, t_max=30.0, n=(160, 80)).area
+    assert p.settled("area", expected) == pytest.approx(expected, rel=1e-12)
+    p.check_clean()
+
+
+def _csv(tmp_path, broken: bool) -> Path:
+    d = cdpr.load_step_data().estimation()
+    rows = [f"{t:.2f},{u:g},{c}" for t, u, c in zip(d.time, d.pwm_percent, d.counts, strict=True)]
+    if broken:
+        rows[41] = rows[41].rsplit(",", 1)[0] + ",NaN"
+    path = tmp_path / ("broken.csv" if broken else "good.csv")
+    path.write_text("time_s,pwm_percent,encoder_counts\n" + "\n".join(rows) + "\n")
+    return path
+
+
+def test_identification_upload_good_then_broken_csv(pages, tmp_path):
+    p = pages["identification"]
+    d = cdpr.load_step_data().estimation()
+    shipped = cdpr.identify_first_order(d.time, d.pwm_percent, d.speed_deg_s)
+    assert p.number("fit") == pytest.approx(shipped.fit_percent, rel=1e-12)
+    p.page.locator(".cdpr-measurement button", has_text="instantaneous").click()
+    inst = cdpr.identify_first_order(d.time, d.pwm_percent, d.speed_deg_s, measurement="instantaneous")
+    assert p.settled("gain", inst.gain) == pytest.approx(inst.gain, rel=1e-9)
+    p.page.set_input_files(".cdpr-upload input[type=file]", str(_csv(tmp_path, broken=False)))
+    p.page.wait_for_selector(".cdpr-upload-ok")
+    y = d.counts / 4480 * 60 / 0.01 * 6  # eq. 10, in °/s
+    ref = cdpr.identify_first_order(d.time, d.pwm_percent, y, measurement="instantaneous")
+    assert p.settled("gain", ref.gain) == pytest.approx(ref.gain, rel=1e-9)
+    p.page.set_input_files(".cdpr-upload input[type=file]", str(_csv(tmp_path, broken=True)))
+    p.page.wait_for_selector(".cdpr-upload-message .cdpr-error")
+    assert "is NaN at row 42 (line 43)" in p.page.inner_text(".cdpr-upload-message")
+    assert p.number("gain") == pytest.approx(ref.gain, rel=1e-9)  # nothing else changed
+    p.check_clean()
+
+
+def test_tuning_pd_preset_and_out_of_range_gain(pages):
+    p = pages["tuning"]
+    p.page.locator(".cdpr-structure button", has_text="PD").click()
+    p.page.locator(".cdpr-preset").click()
+    ref = cdpr.loop_metrics(cdpr.paper_controllers()["PD"], cdpr.paper_plant(), horizon=8.0)
+    assert p.settled("overshoot", ref.overshoot) == pytest.approx(ref.overshoot, rel=1e-9)
+    assert p.number("settling_time") == ref.settling_time
+    p.type_value("gain-P", 50)
+    p.page.wait_for_selector(".cdpr-gain-P .cdpr-input-message:visible")
+    assert p.number("overshoot") == pytest.approx(ref.overshoot, rel=1e-9)
+    p.check_clean()
+
+
+def test_moves_payload_changes_the_deviation(pages):
+    p = pages["moves"]
+    p.type_value("payload", 0.5)
+    rob = cdpr.table1_robot()
+    m = cdpr.paper_moves(rob)["horizontal"]
+    ref = cdpr.simulate_move(rob, m.start, m.end, cdpr.MOVE_DURATION, mass=0.5)
+    assert p.settled("max-deviation", 1e3 * ref.max_deviation) == pytest.approx(1e3 * ref.max_deviation, rel=1e-9)
+    p.check_clean()
+
+
+# ------------------------------------------------------------------ load
+# In each page: type a value into a control's box, note the time, and record when the shown number equals
+# the expected one (a MutationObserver on the results), so each session's latency is its own.
+_CHANGE_AND_TIME = """([control, value, name, expected]) => {
+  window.__cdpr = {t0: null, t1: null};
+  const target = document.querySelector('.cdpr-output');
+  const seen = () => { const e = document.querySelector('.cdpr-' + name);
+    return e && Math.abs(parseFloat(e.dataset.value) - expected) <= 1e-9 * Math.abs(expected); };
+  new MutationObserver((_, obs) => { if (seen()) { window.__cdpr.t1 = performance.now(); obs.disconnect(); } })
+    .observe(target, {subtree: true, childList: true, characterData: true, attributes: true});
+  const box = document.querySelector('.cdpr-' + control + ' .cdpr-value input');
+  box.value = String(value);
+  window.__cdpr.t0 = performance.now();
+  box.dispatchEvent(new Event('change', {bubbles: true}));
+}"""
+
+
+def test_load_ten_sessions_each_of_sizing_and_moves(app_url, browser):
+    rob = cdpr.table1_robot()
+    m = cdpr.paper_moves(rob)["horizontal"]
+    jobs = []
+    for i in range(SESSIONS):
+        payload = round(0.5 + 0.1 * i, 2)
+        jobs.append(("sizing_app", "payload", payload, "torque",
+                     cdpr.size_actuators(cdpr.SizingInput(payload=payload)).torque))
+        jobs.append(("moves", "payload", payload, "max-deviation",
+                     1e3 * cdpr.simulate_move(rob, m.start, m.end, cdpr.MOVE_DURATION, mass=payload).max_deviation))
+    sessions = []
+    for app, *_ in jobs:
+        pg = browser.new_page(viewport=VIEWPORT)
+        pg.set_default_timeout(TIMEOUT_MS)
+        pg.goto(f"{app_url}voila/render/{app}.ipynb", wait_until="commit")
+        sessions.append(pg)
+    for pg in sessions:
+        pg.wait_for_selector(".cdpr-output table", timeout=TIMEOUT_MS)
+    for pg, (_, control, value, name, expected) in zip(sessions, jobs, strict=True):
+        pg.evaluate(_CHANGE_AND_TIME, [control, value, name, expected])
+    latencies = []
+    for pg, (app, _, value, name, expected) in zip(sessions, jobs, strict=True):
+        pg.wait_for_function("() => window.__cdpr.t1 !== null", timeout=30_000)
+        latencies.append(pg.evaluate("() => window.__cdpr.t1 - window.__cdpr.t0"))
+        shown = float(pg.get_attribute(f".cdpr-{name}", "data-value"))
+        assert shown == pytest.approx(expected, rel=1e-9), f"{app} session with payload {value} shows {shown}"
+    for pg in sessions:
+        pg.close()
+    assert max(latencies) <= UPDATE_BUDGET_MS, f"update latencies (ms): {sorted(latencies)}"

@@ -22,17 +22,24 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from PIL import Image
 
-_LABEL_WIDTH = "11em"  # room for the longest label with its unit
-_SLIDER_WIDTH = "25em"  # label + a 14em track: long enough to aim with
-_TEXT_WIDTH = "6.5em"
-_INPUT_COLUMN = {"flex": "0 0 auto", "width": "35em", "margin": "0 1em 0 0"}
-_TABLE_COLUMN = {"flex": "0 0 auto", "width": "22em", "margin": "0 1em 0 0"}
-_FIGURE_COLUMN = {"flex": "1 1 30em", "min_width": "24em", "max_width": "640px"}
+_LABEL_WIDTH = "150px"  # room for the longest label with its unit
+_SLIDER_WIDTH = "330px"  # the label + a 180 px track: long enough to aim with
+_TEXT_WIDTH = "72px"
+_INPUT_COLUMN = {"flex": "0 0 auto", "width": "410px", "margin": "0 12px 0 0"}
+_TABLE_COLUMN = {"flex": "0 0 auto", "width": "280px", "margin": "0 12px 0 0"}
+_FIGURE_COLUMN = {"flex": "1 1 480px", "min_width": "320px", "max_width": "640px"}
 _IMAGE_LAYOUT = {"width": "100%", "height": "auto", "object_fit": "contain"}
+# Compact rows (ipywidgets' own size variables, scoped to the explorers) so that the inputs fit 800 px.
 _CSS = """<style>
-.cdpr-explorer .cdpr-heading {font-weight: bold; margin: 0.5em 0 0.1em 0; border-bottom: 1px solid #ccc;}
-.cdpr-explorer .cdpr-input-message {color: #a00; font-size: small; margin: 0 0 0 11em;}
-.cdpr-explorer table.cdpr-results td {padding: 0.1em 0.5em 0.1em 0;}
+.cdpr-explorer {--jp-widgets-inline-height: 24px; --jp-widgets-inline-margin: 2px; --jp-widgets-margin: 1px;
+                --jp-widgets-font-size: 12px; font-size: 12px; line-height: 1.3;}
+.cdpr-explorer h3 {font-size: 16px; margin: 0 0 2px 0;}
+.cdpr-explorer .cdpr-heading {font-weight: bold; margin: 6px 0 1px 0; border-bottom: 1px solid #ccc;
+                              line-height: 1.4;}
+.cdpr-explorer .cdpr-input-message {color: #a00; margin: 0 0 2px 150px; line-height: 1.2;}
+.cdpr-explorer table.cdpr-results {border-collapse: collapse;}
+.cdpr-explorer table.cdpr-results td {padding: 1px 6px 1px 0; line-height: 1.25; vertical-align: top;}
+.cdpr-explorer .cdpr-output p, .cdpr-explorer .cdpr-key {margin: 4px 0; line-height: 1.3; font-size: 11px;}
 .cdpr-explorer .cdpr-error {color: #a00;}
 .cdpr-explorer .cdpr-warning {color: #a00; font-weight: bold;}
 </style>"""
@@ -115,7 +122,8 @@ def choice(kind, options, value, description: str, name: str, **kwargs):
     style = {"description_width": _LABEL_WIDTH}
     if kind is widgets.ToggleButtons:
         style["button_width"] = "auto"
-    w = kind(options=options, value=value, description=description, style=style, **kwargs)
+    w = kind(options=options, value=value, description=description, style=style,
+             layout={"width": _INPUT_COLUMN["width"]}, **kwargs)
     w.add_class(css_class(name))
     return w
 
@@ -200,10 +208,10 @@ class Explorer(widgets.VBox):
         columns = widgets.HBox([
             widgets.VBox(inputs, layout=_INPUT_COLUMN),
             widgets.VBox([self.output], layout=_TABLE_COLUMN),
-            widgets.VBox([figure.image, widgets.HTML(f"<p style='font-size:small'>{key}</p>")],
+            widgets.VBox([figure.image, widgets.HTML(f"<p class='cdpr-key'>{key}</p>")],
                          layout=_FIGURE_COLUMN),
         ], layout={"flex_flow": "row wrap", "align_items": "flex-start"})
-        super().__init__([widgets.HTML(f"{_CSS}<h3 style='margin:0.2em 0'>{html.escape(title)}</h3>"), columns])
+        super().__init__([widgets.HTML(f"{_CSS}<h3>{html.escape(title)}</h3>"), columns])
         self.add_class("cdpr-explorer")
 
     def watch(self, *controls) -> None:

@@ -362,7 +362,7 @@ class IdentificationApp(Explorer):
         self.output_column = choice(widgets.Dropdown, ("—",), "—", "Output column", "output_column")
         self.output_kind = choice(widgets.Dropdown, tuple(OUTPUT_KINDS), "encoder counts per sample",
                                   "Output is", "output_kind")
-        self.ppr = NumberInput("Encoder (counts/rev)", 1.0, 100000.0, 1.0, float(cdpr.load_step_data().ppr), "ppr")
+        self.ppr = NumberInput("Encoder (counts/rev)", 1.0, 20000.0, 1.0, float(cdpr.load_step_data().ppr), "ppr")
         self.model = choice(widgets.Dropdown, tuple(MODELS), "first order", "Model", "model")
         self.measurement = choice(widgets.ToggleButtons, MEASUREMENTS, "encoder", "Measurement", "measurement")
         view = FigureView((6.0, 5.2), dpi)
@@ -442,7 +442,7 @@ class IdentificationApp(Explorer):
     def notes(self, result: IdentificationView) -> str:
         s = result.series
         payload = base64.b64encode(model_json(result).encode("utf-8")).decode("ascii")
-        return (f"<p style='font-size:small'>{html.escape(s.source)}: {s.t.size} samples at {s.sample_time:g} s. "
+        return (f"<p>{html.escape(s.source)}: {s.t.size} samples at {s.sample_time:g} s. "
                 "Standard errors from the least-squares Jacobian (optimistic when the residuals are "
                 "correlated).</p><p><a download='cdpr_motor_model.json' class='cdpr-download' "
                 f"href='data:application/json;base64,{payload}'>Download the model (JSON) for the tuner</a></p>")

@@ -160,7 +160,7 @@ class MovesApp(Explorer):
         bad = [name for name, ok in zip(("start", "end"), result.feasible, strict=True) if not ok]
         warn = (f"<p class='cdpr-warning'>The {' and '.join(bad)} point is outside the feasible workspace "
                 f"(a cable would go slack with {result.mass:g} kg).</p>" if bad else "")
-        return (f"{warn}<p style='font-size:small'>{1e3 * m.length:.4g} mm from ({m.start[0]:.3f}, "
+        return (f"{warn}<p>{1e3 * m.length:.4g} mm from ({m.start[0]:.3f}, "
                 f"{m.start[1]:.3f}) m to ({m.end[0]:.3f}, {m.end[1]:.3f}) m in {m.duration:g} s, fifth-order time "
                 f"law, Table 4's PD on eq. 12 for each drum.</p>")
 

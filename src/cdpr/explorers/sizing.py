@@ -165,7 +165,7 @@ class SizingApp(Explorer):
         ok = res.check_motor(motor).ok
         verdict = ("<span style='color:#070'>the motor clears the corner point</span>" if ok else
                    "<span class='cdpr-warning'>the motor is short of the corner point (load > 1)</span>")
-        return (f"<p style='font-size:small'>{verdict}. Frame {res.robot.frame_width:.4g} m × "
+        return (f"<p>{verdict}. Frame {res.robot.frame_width:.4g} m × "
                 f"{res.robot.frame_height:.4g} m; torque peaks on the {res.peak_side} drum at "
                 f"({res.peak_location[0]:.3g}, {res.peak_location[1]:.3g}) m.</p>")
 

@@ -239,7 +239,7 @@ class TuningApp(Explorer):
                 "the position runs away (no settling time, overshoot, ITAE or ê exist).</p>")
         settled = ("" if result.metrics is None or math.isfinite(result.metrics.settling_time) else
                    "<p class='cdpr-warning'>Not settled within the step shown: lengthen it.</p>")
-        return (f"{warn}{settled}<p style='font-size:small'>{result.gains.structure} gains P = {result.gains.P:.4g}, "
+        return (f"{warn}{settled}<p>{result.gains.structure} gains P = {result.gains.P:.4g}, "
                 f"I = {result.gains.I:.4g}, D = {result.gains.D:.4g}, N = {result.gains.N or 0:.4g}; closed-loop "
                 f"poles (z): <span class='cdpr-poles'>{poles}</span></p>")
 

@@ -153,7 +153,7 @@ class WorkspaceApp(Explorer):
         else:
             text = "<span class='cdpr-warning'>the picked point is not feasible</span>"
         rob = result.robot
-        return (f"<p class='cdpr-point-verdict' style='font-size:small'>({x:.3g}, {y:.3g}) m: {text}. Frame "
+        return (f"<p class='cdpr-point-verdict'>({x:.3g}, {y:.3g}) m: {text}. Frame "
                 f"{rob.frame_width:.4g} m × {rob.frame_height:.4g} m, {result.mass:.3g} kg.</p>")
 
     # ----------------------------------------------------------- figure
