@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import cdpr
 from _timing import median_time
-from cdpr import simulation as sim
 
 TARGET_S = 0.010
 COMPARISONS_TARGET_S = 2.0  # every chapter's paper_comparisons() (project rule)
@@ -17,24 +16,24 @@ COMPARISONS_TARGET_S = 2.0  # every chapter's paper_comparisons() (project rule)
 
 def main() -> None:
     robot = cdpr.table1_robot()
-    move = sim.paper_moves(robot)["horizontal"]
+    move = cdpr.paper_moves(robot)["horizontal"]
     cases = {
         "2 s move with load, full drive, 3 s settling (501 samples)":
-            lambda: sim.simulate_move(robot, move.start, move.end, 2.0),
+            lambda: cdpr.simulate_move(robot, move.start, move.end, 2.0),
         "2 s move without load, full drive, 3 s settling":
-            lambda: sim.simulate_move(robot, move.start, move.end, 2.0, load=False),
+            lambda: cdpr.simulate_move(robot, move.start, move.end, 2.0, load=False),
         "2 s move, full drive, no settling (201 samples)":
-            lambda: sim.simulate_move(robot, move.start, move.end, 2.0, settle=0.0),
-        "2 s move, 0.2 s mismatch, 3 s settling":
-            lambda: sim.simulate_move(robot, move.start, move.end, 2.0, mismatch=0.2),
+            lambda: cdpr.simulate_move(robot, move.start, move.end, 2.0, settle=0.0),
+        "2 s move, 0.2 s motor gap, 3 s settling":
+            lambda: cdpr.simulate_move(robot, move.start, move.end, 2.0, gap=0.2),
         "2 s move, ideal motors":
-            lambda: sim.simulate_move(robot, move.start, move.end, 2.0, ideal=True),
+            lambda: cdpr.simulate_move(robot, move.start, move.end, 2.0, ideal=True),
     }
     for label, fn in cases.items():
         t = median_time(fn, repeat=21)
         print(f"{label:55s} median {1e3 * t:7.2f} ms  ({'ok' if t <= TARGET_S else 'SLOW'}, target "
               f"{1e3 * TARGET_S:.0f} ms)")
-    t = median_time(sim.paper_comparisons, repeat=5)
+    t = median_time(cdpr.simulation.paper_comparisons, repeat=5)
     print(f"{'chapter 4 paper_comparisons() (6 moves + stretch)':55s} median {1e3 * t:7.2f} ms  "
           f"({'ok' if t <= COMPARISONS_TARGET_S else 'SLOW'}, target {COMPARISONS_TARGET_S:.0f} s)")
 

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from linear_reference import simulate_linear
 
 import cdpr
 
@@ -15,7 +16,7 @@ def test_linear_drive_agrees_with_forced_response(name, kind):
     t = np.arange(0, 10.0, 0.01)
     r = np.ones_like(t) if kind == "step" else np.sin(t)
     res = cdpr.simulate_drive(CTRLS[name], PLANT, t, r, cdpr.DriveParams.linear())
-    ref = cdpr.simulate_linear(CTRLS[name], PLANT, t, r)
+    ref = simulate_linear(CTRLS[name], PLANT, t, r)
     assert np.max(np.abs(res.y - ref)) <= 1e-9
 
 
@@ -93,4 +94,37 @@ def test_higher_order_plant_takes_the_general_path_exactly():
     t = np.arange(0, 5.0, 0.01)
     r = np.sin(t)
     res = cdpr.simulate_drive(CTRLS["PID"], plant3, t, r, cdpr.DriveParams.linear())
-    assert np.max(np.abs(res.y - cdpr.simulate_linear(CTRLS["PID"], plant3, t, r))) <= 1e-9
+    assert np.max(np.abs(res.y - simulate_linear(CTRLS["PID"], plant3, t, r))) <= 1e-9
+
+
+def test_the_drive_takes_any_model_with_gain_and_pole():
+    """A fitted model (anything with gain and pole) stands for its eq. 12, exactly as the Motor does."""
+    from types import SimpleNamespace
+
+    t = np.arange(0, 3.0, 0.01)
+    r = np.full_like(t, 20.0)
+    m = cdpr.paper_motor()
+    fitted = SimpleNamespace(gain=m.gain, pole=m.pole, delay=0.0)
+    a = cdpr.simulate_drive(CTRLS["PD"], fitted, t, r)
+    b = cdpr.simulate_drive(CTRLS["PD"], m, t, r)
+    np.testing.assert_array_equal(a.y, b.y)
+    assert cdpr.as_motor(fitted) == m and cdpr.as_motor(m) is m
+    with pytest.raises(ValueError, match="model must"):
+        cdpr.as_motor(object())
+
+
+def test_one_motor_model_for_eq_11_and_12():
+    """Eq. 12 is eq. 11 times an integrator (python-control's own product), and the old names still work."""
+    import control as ct
+
+    m = cdpr.paper_motor()
+    ref = ct.tf([1.0], [1.0, 0.0]) * ct.tf([m.gain], [1.0, m.pole])
+    np.testing.assert_allclose(m.position_tf.num[0][0], ref.num[0][0])
+    np.testing.assert_allclose(m.position_tf.den[0][0], ref.den[0][0])
+    assert m.velocity_tf.den[0][0].tolist() == m.tf.den[0][0].tolist()
+    assert m.steady_speed_per_input == m.dc_gain == pytest.approx(17.18 / 1.933)
+    assert m.time_constant == pytest.approx(1 / 1.933)
+    assert m.full_pwm_speed == pytest.approx(100 * 17.18 / 1.933)
+    from cdpr import drive
+    assert drive.Motor is cdpr.Motor and drive.paper_motor is cdpr.paper_motor
+    assert drive.RAD_PER_DEGREE == pytest.approx(np.pi / 180) and drive.RAD_PER_RPM_S == pytest.approx(np.pi / 30)

@@ -12,10 +12,10 @@ import math
 import control as ct
 import numpy as np
 import pytest
+from linear_reference import simulate_linear
 from scipy.optimize import fsolve
 
 import cdpr
-from cdpr import simulation as sim
 from cdpr.statics import load_torques_at_lengths
 
 ROBOT = cdpr.table1_robot()
@@ -47,7 +47,7 @@ def test_drum_load_at_the_axis_of_symmetry_by_hand():
 
 def test_the_papers_moves_load_the_drums_as_the_issue_states():
     """Issue 12: 0.49–1.07 N·m per drum along the three moves at their desired poses (1 kg, Table 1 robot)."""
-    moves = sim.paper_moves(ROBOT)
+    moves = cdpr.paper_moves(ROBOT)
     s = np.linspace(0.0, 1.0, 201)
     tau = np.concatenate([np.ravel(cdpr.drum_load_torques(ROBOT, m.start[0] + s * (m.end[0] - m.start[0]),
                                                           m.start[1] + s * (m.end[1] - m.start[1]), 1.0))
@@ -128,7 +128,7 @@ def test_no_load_is_exactly_a_zero_load_and_the_old_drive():
     for a, b in ((base.y, zero.y), (base.u, zero.u), (base.velocity, zero.velocity)):
         np.testing.assert_array_equal(a, b)
     lin = cdpr.simulate_drive(CTRLS["PD"], PLANT, t, r, cdpr.DriveParams.linear())
-    assert np.max(np.abs(lin.y - cdpr.simulate_linear(CTRLS["PD"], PLANT, t, r))) <= 1e-9
+    assert np.max(np.abs(lin.y - simulate_linear(CTRLS["PD"], PLANT, t, r))) <= 1e-9
 
 
 def test_pd_holds_a_load_with_the_offset_load_over_p():
@@ -177,18 +177,18 @@ def test_bad_load_raises():
 
 @pytest.fixture(scope="module")
 def moves():
-    return sim.paper_moves(ROBOT)
+    return cdpr.paper_moves(ROBOT)
 
 
 def test_load_false_recovers_the_load_free_drives(moves):
     m = moves["diagonal"]
-    res = sim.simulate_move(ROBOT, m.start, m.end, load=False)
+    res = cdpr.simulate_move(ROBOT, m.start, m.end, load=False)
     assert not np.any(res.load_torque) and res.mass == 0.0
     deg = 180 / math.pi
     for q_ref, q in zip(res.q_reference, res.q_motor, strict=True):
         run = cdpr.simulate_drive(CTRLS["PD"], PLANT, res.t, q_ref * deg)
         np.testing.assert_array_equal(q, run.y / deg)
-    weightless = sim.simulate_move(ROBOT, m.start, m.end, mass=0.0)
+    weightless = cdpr.simulate_move(ROBOT, m.start, m.end, mass=0.0)
     np.testing.assert_array_equal(weightless.simulated, res.simulated)
 
 
@@ -196,10 +196,10 @@ def test_loaded_vertical_move_against_one_drive_with_the_vectorised_load(moves):
     """On the axis of symmetry both drums see the same load: one drive with a callable load built from
     forward kinematics and drum_load_torques (not the inner loop's float model) gives the same drum angles."""
     m = moves["vertical"]
-    res = sim.simulate_move(ROBOT, m.start, m.end)
+    res = cdpr.simulate_move(ROBOT, m.start, m.end)
     deg = 180 / math.pi
     l0 = cdpr.inverse_kinematics(ROBOT, *m.start)
-    _, _, ay = cdpr.quintic(m.start[1], m.end[1], sim.MOVE_DURATION, res.t)
+    _, _, ay = cdpr.quintic(m.start[1], m.end[1], cdpr.MOVE_DURATION, res.t)
     ay_at = dict(zip(res.t.tolist(), ay.tolist(), strict=True))
     y_start = []
 
@@ -230,7 +230,7 @@ def _static_sag_pose(end_lengths, hold_offset, p_guess, gain):
 @pytest.mark.parametrize("name", ["horizontal", "diagonal", "vertical"])
 def test_loaded_move_ends_at_the_closed_form_pd_sag(moves, name):
     m = moves[name]
-    res = sim.simulate_move(ROBOT, m.start, m.end, drive=cdpr.DriveParams.linear(), settle=12.0)
+    res = cdpr.simulate_move(ROBOT, m.start, m.end, drive=cdpr.DriveParams.linear(), settle=12.0)
     tau0 = np.array(cdpr.drum_load_torques(ROBOT, *m.start, 1.0))
     e0 = np.radians(100 * tau0 / (TAU_STALL * 0.2964))
     pose = _static_sag_pose(np.array(cdpr.inverse_kinematics(ROBOT, *m.end)), e0, np.array(m.end), 0.2964)
@@ -240,8 +240,8 @@ def test_loaded_move_ends_at_the_closed_form_pd_sag(moves, name):
 
 def test_loaded_move_with_an_integrator_ends_on_the_end_point(moves):
     m = moves["vertical"]
-    pd = sim.simulate_move(ROBOT, m.start, m.end, drive=cdpr.DriveParams.linear())
-    res = sim.simulate_move(ROBOT, m.start, m.end, drive=cdpr.DriveParams.linear(), settle=1500.0,
+    pd = cdpr.simulate_move(ROBOT, m.start, m.end, drive=cdpr.DriveParams.linear())
+    res = cdpr.simulate_move(ROBOT, m.start, m.end, drive=cdpr.DriveParams.linear(), settle=1500.0,
                             controller=CTRLS["PID"])
     err = np.hypot(*(res.simulated - np.array(m.end)[:, None]))
     # no offset at rest: the error keeps shrinking (the load-stiffened integrator's time constant is minutes)
@@ -252,9 +252,9 @@ def test_loaded_move_with_an_integrator_ends_on_the_end_point(moves):
 def test_mass_and_load_arguments(moves):
     m = moves["horizontal"]
     with pytest.raises(ValueError, match="mass"):
-        sim.simulate_move(ROBOT, m.start, m.end, mass=-1.0)
-    heavy = sim.simulate_move(ROBOT, m.start, m.end, mass=1.5)
-    light = sim.simulate_move(ROBOT, m.start, m.end)
+        cdpr.simulate_move(ROBOT, m.start, m.end, mass=-1.0)
+    heavy = cdpr.simulate_move(ROBOT, m.start, m.end, mass=1.5)
+    light = cdpr.simulate_move(ROBOT, m.start, m.end)
     assert heavy.mass == 1.5 and light.mass == 1.0
     assert heavy.final_error > light.final_error
     assert heavy.load_torque.shape == (2, heavy.t.size)

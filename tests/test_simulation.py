@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from linear_reference import simulate_linear
 
 import cdpr
-from cdpr import simulation as sim
 
 
 @pytest.fixture(scope="module")
@@ -20,7 +20,7 @@ def robot():
 
 @pytest.fixture(scope="module")
 def moves(robot):
-    return sim.paper_moves(robot)
+    return cdpr.paper_moves(robot)
 
 
 def test_paper_moves_have_the_papers_lengths_and_stay_feasible(robot, moves):
@@ -30,7 +30,7 @@ def test_paper_moves_have_the_papers_lengths_and_stay_feasible(robot, moves):
         assert move.end[0] - move.start[0] == pytest.approx(geom["dx"])
         assert move.end[1] - move.start[1] == pytest.approx(geom["dy"])
     x_lo, x_hi, y_lo, y_hi = robot.desired_workspace(0.9, 0.3)
-    centre = sim.workspace_centre(robot)
+    centre = cdpr.workspace_centre(robot)
     assert centre == pytest.approx((0.5 * robot.frame_width, 0.5 * (y_lo + y_hi)))
     for move in moves.values():
         for x, y in (move.start, move.end):
@@ -39,21 +39,21 @@ def test_paper_moves_have_the_papers_lengths_and_stay_feasible(robot, moves):
 
 
 def test_describe_move(moves):
-    assert sim.describe_move(moves["horizontal"]) == "Horizontal move of 200 mm"
-    assert sim.describe_move(moves["diagonal"]) == "Diagonal move of 100 mm + 100 mm"
-    assert sim.describe_move(sim.Move("still", (0.5, 0.1), (0.5, 0.1))) == "Still move of 0 mm"
+    assert cdpr.describe_move(moves["horizontal"]) == "Horizontal move of 200 mm"
+    assert cdpr.describe_move(moves["diagonal"]) == "Diagonal move of 100 mm + 100 mm"
+    assert cdpr.describe_move(cdpr.Move("still", (0.5, 0.1), (0.5, 0.1))) == "Still move of 0 mm"
 
 
 def test_paper_moves_refuse_an_infeasible_robot():
     narrow = cdpr.Robot(0.35, 0.6, 0.12, 0.04, 0.05)  # the horizontal move ends 15 mm from a pulley
     with pytest.raises(ValueError, match="horizontal move leaves the feasible workspace"):
-        sim.paper_moves(narrow)
+        cdpr.paper_moves(narrow)
 
 
 @pytest.mark.parametrize("name", ["horizontal", "diagonal", "vertical"])
 def test_ideal_motors_round_trip_follows_the_desired_path(robot, moves, name):
     m = moves[name]
-    res = sim.simulate_move(robot, m.start, m.end, ideal=True)
+    res = cdpr.simulate_move(robot, m.start, m.end, ideal=True)
     assert res.max_tracking_error <= 1e-6
     assert res.max_deviation <= 1e-6
     np.testing.assert_allclose(res.desired[:, -1], m.end, atol=1e-12)
@@ -64,13 +64,13 @@ def test_ideal_motors_round_trip_follows_the_desired_path(robot, moves, name):
        st.floats(0.5, 4.0))
 def test_ideal_round_trip_anywhere_in_the_desired_workspace(x0, y0, x1, y1, duration):
     robot = cdpr.table1_robot()
-    res = sim.simulate_move(robot, (x0, y0), (x1, y1), duration, ideal=True, settle=0.0)
+    res = cdpr.simulate_move(robot, (x0, y0), (x1, y1), duration, ideal=True, settle=0.0)
     assert res.max_tracking_error <= 1e-6
 
 
-def test_linear_drive_without_mismatch_reaches_the_end(robot, moves):
+def test_linear_drive_without_gap_reaches_the_end(robot, moves):
     m = moves["horizontal"]
-    res = sim.simulate_move(robot, m.start, m.end, drive=cdpr.DriveParams.linear(), load=False)
+    res = cdpr.simulate_move(robot, m.start, m.end, drive=cdpr.DriveParams.linear(), load=False)
     assert res.final_error < 1e-4
     # the PD lags along the path by centimetres but stays close to it
     assert res.max_tracking_error > 0.01
@@ -78,37 +78,37 @@ def test_linear_drive_without_mismatch_reaches_the_end(robot, moves):
 
 
 @pytest.mark.parametrize("name", ["horizontal", "diagonal", "vertical"])
-def test_deviation_grows_with_the_mismatch(robot, moves, name):
-    sweep = sim.mismatch_sweep(robot, [0.0, 0.05, 0.1, 0.15, 0.2], {name: moves[name]}, load=False)
+def test_deviation_grows_with_the_gap(robot, moves, name):
+    sweep = cdpr.gap_sweep(robot, [0.0, 0.05, 0.1, 0.15, 0.2], {name: moves[name]}, load=False)
     dev = sweep.of(name)
     assert np.all(np.diff(dev) > 0), dev
     assert dev[-1] > 3 * dev[0]
 
 
-def test_negative_mismatch_delays_the_left_motor(robot, moves):
+def test_negative_gap_delays_the_left_motor(robot, moves):
     m = moves["vertical"]
-    late_right = sim.simulate_move(robot, m.start, m.end, mismatch=0.1, ideal=True)
-    late_left = sim.simulate_move(robot, m.start, m.end, mismatch=-0.1, ideal=True)
+    late_right = cdpr.simulate_move(robot, m.start, m.end, gap=0.1, ideal=True)
+    late_left = cdpr.simulate_move(robot, m.start, m.end, gap=-0.1, ideal=True)
     # mirror images about the vertical axis of symmetry
     assert late_left.max_deviation == pytest.approx(late_right.max_deviation, rel=1e-9)
     i = np.argmax(late_right.deviation)
     assert np.sign(late_right.simulated[0, i] - m.start[0]) == -np.sign(late_left.simulated[0, i] - m.start[0])
 
 
-def test_horizontal_errs_more_than_vertical_with_mismatch(robot):
-    sweep = sim.mismatch_sweep(robot, [0.2], load=False)
+def test_horizontal_errs_more_than_vertical_with_a_gap(robot):
+    sweep = cdpr.gap_sweep(robot, [0.2], load=False)
     pct = dict(zip(sweep.names, sweep.max_deviation_percent[:, 0], strict=True))
     assert pct["horizontal"] > pct["vertical"]
 
 
 def test_path_distance_of_known_points():
-    d = sim.path_distance([0.5, 0.5, -1.0, 3.0], [1.0, 0.0, 0.0, 4.0], (0.0, 0.0), (1.0, 0.0))
+    d = cdpr.path_distance([0.5, 0.5, -1.0, 3.0], [1.0, 0.0, 0.0, 4.0], (0.0, 0.0), (1.0, 0.0))
     np.testing.assert_allclose(d, [1.0, 0.0, 1.0, math.hypot(2.0, 4.0)])
 
 
 def test_result_metrics_definition(robot, moves):
     m = moves["diagonal"]
-    res = sim.simulate_move(robot, m.start, m.end, mismatch=0.1)
+    res = cdpr.simulate_move(robot, m.start, m.end, gap=0.1)
     assert res.length == pytest.approx(math.hypot(0.1, 0.1))
     assert res.max_deviation_percent == pytest.approx(100 * res.max_deviation / res.length)
     assert res.q_reference.shape == res.q_motor.shape == res.q_measured.shape == (2, res.t.size)
@@ -119,41 +119,42 @@ def test_result_metrics_definition(robot, moves):
 
 @pytest.mark.parametrize("kwargs, match", [
     ({"duration": 0.0}, "duration"),
+    ({"duration": 2.0, "gap": 3.0}, "gap"),
     ({"duration": 2.0, "mismatch": 3.0}, "mismatch"),
     ({"duration": 2.0, "settle": -1.0}, "settle"),
 ])
 def test_bad_arguments_raise(robot, moves, kwargs, match):
     m = moves["vertical"]
     with pytest.raises(ValueError, match=match):
-        sim.simulate_move(robot, m.start, m.end, **kwargs)
+        cdpr.simulate_move(robot, m.start, m.end, **kwargs)
 
 
 def test_point_outside_the_frame_raises(robot):
     with pytest.raises(ValueError, match="end"):
-        sim.simulate_move(robot, (0.6, 0.1), (0.6, 0.5))
+        cdpr.simulate_move(robot, (0.6, 0.1), (0.6, 0.5))
 
 
-def test_mismatch_for_deviation_inverts_the_sweep(robot, moves):
-    gap = sim.mismatch_for_deviation(3.0)
+def test_gap_for_deviation_inverts_the_sweep(robot, moves):
+    gap = cdpr.gap_for_deviation(3.0)
     m = moves["horizontal"]
-    assert sim.simulate_move(robot, m.start, m.end, mismatch=gap).max_deviation_percent == pytest.approx(3.0, abs=0.02)
+    assert cdpr.simulate_move(robot, m.start, m.end, gap=gap).max_deviation_percent == pytest.approx(3.0, abs=0.02)
     with pytest.raises(ValueError, match="percent"):
-        sim.mismatch_for_deviation(1e6)
+        cdpr.gap_for_deviation(1e6)
 
 
 def test_stretch_share(robot, moves):
-    res = sim.simulate_move(robot, *(moves["horizontal"].start, moves["horizontal"].end))
-    share = sim.stretch_share(robot, res)
+    res = cdpr.simulate_move(robot, *(moves["horizontal"].start, moves["horizontal"].end))
+    share = cdpr.stretch_share(robot, res)
     assert share.drive == pytest.approx(res.max_deviation)
     assert share.stretch > 0 and 0 < share.share < 1
     assert share.displacement >= share.stretch
-    vertical = sim.simulate_move(robot, moves["vertical"].start, moves["vertical"].end, ideal=True)
+    vertical = cdpr.simulate_move(robot, moves["vertical"].start, moves["vertical"].end, ideal=True)
     # along the axis of symmetry the sag stays on the path
-    assert sim.stretch_share(robot, vertical).stretch < 1e-12
+    assert cdpr.stretch_share(robot, vertical).stretch < 1e-12
 
 
 def _linear_deviation_percent(robot, move):
-    """Independent reference: each drum's loop by python-control (cdpr.simulate_linear, forced_response of the
+    """Independent reference: each drum's loop by python-control (tests/linear_reference.py: forced_response of the
     sampled linear loop), then forward kinematics and the distance to the segment."""
     t = 0.01 * np.arange(501)
     x, _, _ = cdpr.quintic(move.start[0], move.end[0], 2.0, t)
@@ -161,13 +162,13 @@ def _linear_deviation_percent(robot, move):
     l0 = np.array(cdpr.inverse_kinematics(robot, *move.start))[:, None]
     q = (np.array(cdpr.inverse_kinematics(robot, x, y)) - l0) / robot.pulley_radius
     pd, plant = cdpr.paper_controllers()["PD"], cdpr.paper_plant()
-    q_sim = np.stack([cdpr.simulate_linear(pd, plant, t, np.degrees(qi)) for qi in q])
+    q_sim = np.stack([simulate_linear(pd, plant, t, np.degrees(qi)) for qi in q])
     xs, ys = cdpr.forward_kinematics(robot, *(l0 + robot.pulley_radius * np.radians(q_sim)))
-    return 100 * sim.path_distance(xs, ys, move.start, move.end).max() / move.length
+    return 100 * cdpr.path_distance(xs, ys, move.start, move.end).max() / move.length
 
 
 def test_paper_comparisons(robot, moves):
-    comps = sim.paper_comparisons()
+    comps = cdpr.simulation.paper_comparisons()
     assert len(comps) == 5
     assert all(isinstance(c, cdpr.Comparison) and c.chapter == "4" for c in comps)
     assert all(c.paper == cdpr.PAPER.value("trajectories.max_deviation_percent") for c in comps)
@@ -182,10 +183,60 @@ def test_paper_comparisons(robot, moves):
 
 def test_stretch_comparison_names_the_diagonal_contradiction(robot, moves):
     """The stretch row's label says what the same line does to the diagonal move, computed, not typed."""
-    label = sim.paper_comparisons()[-2].quantity
+    label = cdpr.simulation.paper_comparisons()[-2].quantity
     d = moves["diagonal"]
-    res = sim.simulate_move(robot, d.start, d.end, load=False)
-    pct = 100 * sim.stretch_share(robot, res).combined / res.length
+    res = cdpr.simulate_move(robot, d.start, d.end, load=False)
+    pct = 100 * cdpr.stretch_share(robot, res).combined / res.length
     assert f"diagonal move at {pct:.1f} %" in label
     assert pct > cdpr.PAPER.value("trajectories.max_deviation_percent")
     assert "contradicts the paper" in label
+
+
+def test_only_the_motor_pair_row_is_calibrated():
+    """The pair's spread is calibrated to §3.3.4's 0.2 s gap (cdpr.motor_pair), so that row says so."""
+    comps = cdpr.simulation.paper_comparisons()
+    assert [c.calibrated for c in comps] == [False, False, True, False, False]
+    assert "calibrated" in comps[2].quantity
+
+
+def test_former_gap_names_still_work(robot, moves):
+    m = moves["horizontal"]
+    new = cdpr.simulate_move(robot, m.start, m.end, gap=0.05, ideal=True)
+    old = cdpr.simulate_move(robot, m.start, m.end, mismatch=0.05, ideal=True)
+    np.testing.assert_array_equal(new.simulated, old.simulated)
+    assert old.gap == old.mismatch == 0.05
+    assert cdpr.mismatch_sweep is cdpr.gap_sweep and cdpr.MismatchSweep is cdpr.GapSweep
+    assert cdpr.mismatch_for_deviation is cdpr.gap_for_deviation
+
+
+def test_move_result_percentages_and_drum_travel(robot, moves):
+    """End-point error in % of the length, and each drum's travel: |ΔL| / r between the ends (eq. 2)."""
+    m = moves["diagonal"]
+    res = cdpr.simulate_move(robot, m.start, m.end, load=False)
+    assert res.final_error_percent == pytest.approx(100 * res.final_error / math.dist(m.start, m.end))
+    l0, l1 = (np.array(cdpr.inverse_kinematics(robot, *p)) for p in (m.start, m.end))
+    # the diagonal move winds the right cable in and the left one out, both monotonically: travel = |ΔL| / r
+    np.testing.assert_allclose(res.drum_travel, np.abs(l1 - l0) / robot.pulley_radius, rtol=1e-12)
+
+
+def test_gap_sweep_straight_line_against_scipy():
+    """Slope and residual of the least-squares line, against scipy.stats.linregress on hand-made deviations."""
+    from scipy.stats import linregress
+
+    gaps = np.array([0.0, 0.1, 0.2, 0.3])
+    dev = np.array([[0.001, 0.003, 0.0052, 0.0069], [0.0, 0.0, 0.0, 0.0]])
+    sweep = cdpr.GapSweep(gaps, ("a", "b"), np.array([0.2, 0.2]), dev)
+    ref = linregress(gaps, dev[0])
+    np.testing.assert_allclose(sweep.slopes, [ref.slope, 0.0], atol=1e-12)
+    resid = np.abs(dev[0] - (ref.intercept + ref.slope * gaps)).max()
+    np.testing.assert_allclose(sweep.linear_residual, [resid, 0.0], atol=1e-12)
+    with pytest.raises(ValueError, match="at least 2 gaps"):
+        _ = cdpr.GapSweep(gaps[:1], ("a",), np.array([0.2]), dev[:1, :1]).slopes
+
+
+def test_stretch_share_percentages(robot, moves):
+    m = moves["horizontal"]
+    s = cdpr.stretch_share(robot, cdpr.simulate_move(robot, m.start, m.end, load=False))
+    assert s.length == pytest.approx(0.2)
+    assert s.combined_percent == pytest.approx(100 * s.combined / 0.2)
+    assert s.share_percent == pytest.approx(100 * s.stretch / (s.stretch + s.drive))

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import importlib
 
+from . import budget as budget  # cdpr.budget: the payload's effects, the sag study, the error budget (ch. 4-5)
 from . import units as units  # cdpr.units: conversions and the paper's constants
 from .controllers import *  # noqa: F403
 from .design import *  # noqa: F403
@@ -43,6 +44,9 @@ from .identification import *  # noqa: F403
 from .kinematics import *  # noqa: F403
 from .measurement import *  # noqa: F403
 from .motor import *  # noqa: F403
+from .motor_model import *  # noqa: F403
+from .move_studies import *  # noqa: F403
+from .moves import *  # noqa: F403
 from .paper import *  # noqa: F403
 from .readings import *  # noqa: F403
 from .robot import *  # noqa: F403

@@ -29,13 +29,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from .controllers import PIDGains, paper_controllers, paper_gains, pid_tf
-from .drive import DriveParams, load_input, model_inertia
+from .drive import DriveParams
 from .elasticity import NYLON_LINE, stretch_along_path
 from .kinematics import Robot, table1_robot
+from .motor_model import load_input, model_inertia
+from .move_studies import stretch_share
+from .moves import MOVE_DURATION, paper_moves, path_distance
 from .paper import PAPER
-from .simulation import MOVE_DURATION, MoveResult, paper_moves, path_distance, simulate_move, stretch_share
+from .simulation import MoveResult, simulate_move
 from .statics import G, drum_load_torques
-from .trajectory import quintic_peaks
+from .trajectory import quintic_peaks, straight_path
 
 __all__ = [
     "UNIT_READINGS",
@@ -79,7 +82,14 @@ class MoveError:
 
     @classmethod
     def of(cls, result: MoveResult) -> MoveError:
-        return cls(result.max_deviation_percent, 100.0 * result.final_error / result.length)
+        """The two errors of a simulated move.
+
+        Parameters
+        ----------
+        result : cdpr.MoveResult
+            The move.
+        """
+        return cls(result.max_deviation_percent, result.final_error_percent)
 
     @property
     def worst(self) -> float:
@@ -95,8 +105,8 @@ def move_errors(robot: Robot | None = None, **kwargs) -> dict[str, MoveError]:
 
 
 def _path(move, n: int = 201):
-    s = np.linspace(0.0, 1.0, n)
-    return (move.start[0] + s * (move.end[0] - move.start[0]), move.start[1] + s * (move.end[1] - move.start[1]))
+    """``n`` points (x, y) evenly along ``move``'s segment (m)."""
+    return straight_path(move.start, move.end, 1.0, np.linspace(0.0, 1.0, n))[0]
 
 
 def _load_range(robot, mass) -> dict[str, tuple[float, float]]:
@@ -369,14 +379,14 @@ def error_budget(robot: Robot | None = None) -> list[BudgetTerm]:
     free = {n: simulate_move(robot, m.start, m.end, load=False) for n, m in moves.items()}
     fine = move_errors(robot, load=False, drive=DriveParams.linear(0.001), controller=paper_controllers(0.001)["PD"])
 
-    together = {n: _stretched(robot, simulate_move(robot, m.start, m.end, mismatch=gap), m)
+    together = {n: _stretched(robot, simulate_move(robot, m.start, m.end, gap=gap), m)
                 for n, m in moves.items()}
     return [
         BudgetTerm("matched load-free drives (loop lag on curved drum paths)",
                    {n: MoveError.of(r) for n, r in free.items()}, "no"),
         BudgetTerm("payload load on the drums (Table 4's PD, degree reading)", move_errors(robot),
                    "no (§4: gravity 'causes undesired behaviours in the cables')"),
-        BudgetTerm(f"motor time gap of {gap:g} s", move_errors(robot, load=False, mismatch=gap), "§3.3.4, §4"),
+        BudgetTerm(f"motor time gap of {gap:g} s", move_errors(robot, load=False, gap=gap), "§3.3.4, §4"),
         BudgetTerm("cable stretch (assumed 0.5 mm nylon line)",
                    {n: _stretched(robot, None, m) for n, m in moves.items()}, "§4 (elongation)"),
         BudgetTerm("discretisation (encoder counts, 10 ms sampling)",

@@ -8,37 +8,13 @@ discretisation; the only approximations are the ones the hardware makes.
 
 Units
 -----
-The plant is eq. 12 as printed, ``17.18 / (s² + 1.933 s)``, read as chapter
-3.3.1 reads eq. 11: speed in **degrees per second** per PWM percent, so the
-position is in **degrees** of the output shaft per PWM percent. This is the
-only reading under which the linear model's speed at 100 % PWM (889 °/s =
-148 rpm) matches the motor's 150 rpm free speed (Table 3); Table 4's
-controllers then read the error in degrees too, which gives the paper's
-1.5 s loops (settling times depend only on the controller reading position
-in eq. 12's own unit; see :mod:`cdpr.controllers`). The drive model works in
-the plant's own units: position in ``units_per_rev``-ths of a revolution
-(360 for degrees), input in the plant's input unit (PWM percent).
-:data:`RAD_PER_DEGREE` converts to SI at the edges; :data:`RAD_PER_RPM_S`
-is the position unit of the literal reading (eq. 11 in rpm, eq. 12 in rpm·s),
-which chapter 3.3.2 shows to be six times off.
-
-Load torque
------------
-Eq. 11 was identified on a motor turning freely. A torque ``τ_L`` at the
-drum (N·m, opposing positive rotation) enters where a DC motor feels it,
-through Table 3's PWM-to-torque relation: the plant is driven by
-``u - 100 τ_L / τ_stall`` (:func:`load_input`). Derivation: a DC motor fed
-``u`` % of the supply voltage gives the torque ``τ_m = τ_stall (u/100 - ω/ω_free)``
-(the linear torque–speed line, stall torque at rest and full PWM, free speed
-without load), so its output shaft of inertia ``J`` obeys
-``J ω̇ = τ_m - τ_L = (τ_stall/100) (u - 100 τ_L/τ_stall) - (τ_stall/ω_free) ω``.
-That is eq. 11, ``ω̇ = K u - p ω``, with ``K = τ_stall / (100 J)``,
-``p = τ_stall / (J ω_free)`` and the input ``u - 100 τ_L/τ_stall``; its
-steady state ``ω = (K/p)(u - 100 τ_L/τ_stall)`` is the torque–speed line
-again because ``100 K/p`` (889 °/s in our reading) is the free speed (900 °/s,
-1.2 % apart). At rest, 100 % PWM balances ``τ_stall`` = 1.42 N·m under any
-reading of the units. The same relation gives the inertia the identified
-model implies, ``J = τ_stall / (100 K)`` (:func:`model_inertia`).
+The drive works in the plant's own units (:mod:`cdpr.motor_model`): position
+in ``units_per_rev``-ths of a revolution (360: degrees, our reading of eq. 12),
+input in the plant's input unit (PWM percent). A load torque enters as the
+input :func:`cdpr.load_input` gives it (Table 3's PWM-to-torque relation,
+derived in :mod:`cdpr.motor_model`). :data:`RAD_PER_DEGREE` and
+:data:`RAD_PER_RPM_S` are re-exported here for the callers that read them from
+this module.
 """
 
 from __future__ import annotations
@@ -49,136 +25,21 @@ from dataclasses import dataclass, field
 import control as ct
 import numpy as np
 
-from .paper import PAPER
+from .motor_model import (  # noqa: F401 (RAD_PER_DEGREE, RAD_PER_RPM_S, Motor, paper_motor: re-exported)
+    POSITION_UNITS_PER_REV,
+    RAD_PER_DEGREE,
+    RAD_PER_RPM_S,
+    Motor,
+    as_motor,
+    paper_motor,
+)
+from .units import PAPER_DT, PAPER_ENCODER_PPR
 
 __all__ = [
-    "RAD_PER_DEGREE",
-    "RAD_PER_RPM_S",
-    "POSITION_UNITS_PER_REV",
-    "Motor",
     "DriveParams",
     "DriveResult",
-    "paper_motor",
-    "free_speed_input",
-    "load_input",
-    "model_inertia",
     "simulate_drive",
-    "simulate_linear",
 ]
-
-RAD_PER_DEGREE = math.pi / 180
-"""One degree (the position unit of eq. 12 in our reading, eq. 11 in °/s per PWM %) in radians."""
-
-RAD_PER_RPM_S = 2 * math.pi / 60
-"""One rpm·s = 6° (the position unit of eq. 12 read literally, eq. 11 in rpm per PWM %) in radians."""
-
-POSITION_UNITS_PER_REV = 360.0
-"""Plant position units (degrees) per output-shaft revolution."""
-
-
-@dataclass(frozen=True)
-class Motor:
-    """First-order velocity model ``gain / (s + pole)`` of a geared DC motor.
-
-    Attributes
-    ----------
-    gain : float
-        Velocity gain, °/s per (PWM % · s); the paper's 17.18 (eq. 11, our reading).
-    pole : float
-        Velocity pole, 1/s, > 0; the paper's 1.933.
-    """
-
-    gain: float
-    pole: float
-
-    def __post_init__(self):
-        if not (math.isfinite(self.gain) and self.gain > 0):
-            raise ValueError(f"gain must be a finite number > 0 (°/s per PWM % per s), got {self.gain!r}")
-        if not (math.isfinite(self.pole) and self.pole > 0):
-            raise ValueError(f"pole must be a finite number > 0 (1/s), got {self.pole!r}")
-
-    @property
-    def velocity_tf(self) -> ct.TransferFunction:
-        """Speed (°/s) per input (PWM %): ``gain / (s + pole)`` (eq. 11)."""
-        return ct.tf([self.gain], [1.0, self.pole], inputs="PWM %", outputs="speed (°/s)", name="eq 11")
-
-    @property
-    def position_tf(self) -> ct.TransferFunction:
-        """Position (degrees) per input (PWM %): ``gain / (s² + pole s)`` (eq. 12)."""
-        return ct.tf([self.gain], [1.0, self.pole, 0.0], inputs="PWM %", outputs="angle (°)", name="eq 12")
-
-    @property
-    def steady_speed_per_input(self) -> float:
-        """Steady-state speed per unit input, °/s per PWM % (``gain / pole``)."""
-        return self.gain / self.pole
-
-    @property
-    def steady_speed_rpm_per_input(self) -> float:
-        """Steady-state output-shaft speed per unit input, rpm per PWM % (``gain / pole / 6``)."""
-        return self.steady_speed_per_input * RAD_PER_DEGREE / RAD_PER_RPM_S
-
-
-def paper_motor() -> Motor:
-    """The motor identified in the paper (eq. 11): 17.18 / (s + 1.933)."""
-    return Motor(PAPER.value("identification.velocity_tf_gain"), PAPER.value("identification.velocity_tf_pole"))
-
-
-def free_speed_input(motor: Motor | None = None, free_speed_rpm: float | None = None) -> float:
-    """PWM (%) at which the linear ``motor`` reaches the free speed: ``free_speed · pole / gain``.
-
-    With the paper's numbers (150 rpm = 900 °/s, Table 3) this is ≈ 101 %:
-    under the degree reading the linear model and the datasheet agree that
-    full PWM is (almost exactly) free speed. (Read literally in rpm, the
-    model would reach the free speed at ≈ 17 % and spin at 889 rpm at 100 %.)
-
-    Parameters
-    ----------
-    motor : Motor, optional
-        Defaults to :func:`paper_motor`.
-    free_speed_rpm : float, optional
-        Defaults to the paper's free speed (Table 3), rpm.
-    """
-    motor = paper_motor() if motor is None else motor
-    w = PAPER.value("motor.free_speed_rpm") if free_speed_rpm is None else free_speed_rpm
-    if not (math.isfinite(w) and w > 0):
-        raise ValueError(f"free_speed_rpm must be a finite number > 0, got {w!r}")
-    return w / motor.steady_speed_rpm_per_input
-
-
-def load_input(torque, stall_torque: float | None = None):
-    """A load torque at the output shaft as plant input, PWM %: ``100 τ / τ_stall``.
-
-    The relation of Table 3 at zero speed (100 % PWM holds the stall torque);
-    see the module's docstring for its derivation from eq. 11.
-
-    Parameters
-    ----------
-    torque : array_like
-        Load torque at the drum (N·m).
-    stall_torque : float, optional
-        τ_stall (N·m), > 0; defaults to Table 3's 1.42 N·m.
-
-    Returns
-    -------
-    ndarray
-        PWM % (the input that holds ``torque`` at rest).
-    """
-    tau_s = PAPER.value("motor.stall_torque") if stall_torque is None else stall_torque
-    if not (math.isfinite(tau_s) and tau_s > 0):
-        raise ValueError(f"stall_torque must be a finite number > 0 (N·m), got {stall_torque!r}")
-    return 100.0 * np.asarray(torque, dtype=float) / tau_s
-
-
-def model_inertia(motor: Motor | None = None, stall_torque: float | None = None) -> float:
-    """Inertia at the output shaft (kg·m²) that eq. 11 implies with Table 3's stall torque: ``τ_stall / (100 K)``.
-
-    ``K`` is the motor's gain converted to rad/s² per PWM % (our degree
-    reading): 0.047 kg·m² for the paper's motor, everything the identified
-    motor accelerated (rotor through the 70:1 gearbox, gears, drum).
-    """
-    motor = paper_motor() if motor is None else motor
-    return 1.0 / (float(load_input(1.0, stall_torque)) * motor.gain * RAD_PER_DEGREE)
-
 
 @dataclass(frozen=True)
 class DriveParams:
@@ -210,9 +71,9 @@ class DriveParams:
         with a dead-beat observer), so an integrator cannot wind up.
     """
 
-    dt: float = 0.01
+    dt: float = PAPER_DT
     u_limit: float | None = 100.0
-    encoder_ppr: int | None = 4480
+    encoder_ppr: int | None = PAPER_ENCODER_PPR
     units_per_rev: float = POSITION_UNITS_PER_REV
     dead_band: float = 0.0
     anti_windup: bool = False
@@ -231,8 +92,14 @@ class DriveParams:
             raise ValueError(f"dead_band must be a finite number >= 0, got {self.dead_band!r}")
 
     @classmethod
-    def linear(cls, dt: float = 0.01) -> DriveParams:
-        """A drive that adds nothing but the sample-and-hold: no saturation, quantisation or dead band."""
+    def linear(cls, dt: float = PAPER_DT) -> DriveParams:
+        """A drive that adds nothing but the sample-and-hold: no saturation, quantisation or dead band.
+
+        Parameters
+        ----------
+        dt : float
+            Sample time (s), > 0; the paper's 0.01 s by default.
+        """
         return cls(dt=dt, u_limit=None, encoder_ppr=None, dead_band=0.0)
 
     @property
@@ -314,10 +181,11 @@ def _controller_coefficients(controller, dt):
 
 
 def _plant_matrices(plant, dt):
-    if isinstance(plant, Motor):
-        plant = plant.position_tf
+    if not isinstance(plant, ct.LTI) and hasattr(plant, "gain") and hasattr(plant, "pole"):
+        plant = as_motor(plant).position_tf  # a Motor or a fitted model: eq. 12 from its gain and pole
     if not isinstance(plant, ct.LTI) or plant.ninputs != 1 or plant.noutputs != 1 or not ct.isctime(plant):
-        raise ValueError("plant must be a Motor or a continuous SISO control.TransferFunction/StateSpace")
+        raise ValueError("plant must be a Motor (or a model with gain and pole) or a continuous SISO "
+                         "control.TransferFunction/StateSpace")
     sys = ct.ss(plant)
     if np.any(sys.D != 0):
         raise ValueError("plant must be strictly proper (no direct feed-through)")
@@ -340,7 +208,9 @@ def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = 
     controller : control.TransferFunction
         Discrete SISO controller, error → input, with ``dt == drive.dt``.
     plant : Motor or control.TransferFunction or control.StateSpace
-        Continuous, strictly proper SISO plant, input → position.
+        Continuous, strictly proper SISO plant, input → position; a
+        :class:`cdpr.Motor` or any model with ``gain`` and ``pole`` (e.g. a
+        fitted :class:`cdpr.FirstOrderModel`) stands for its eq. 12.
     t : array_like
         Sample times, s, uniformly spaced at ``drive.dt``.
     reference : array_like
@@ -528,16 +398,3 @@ def _steps2(r, b, a, ad, bd, cd, drive, start=None):
         x1, x2 = a11 * x1 + a12 * x2 + b1 * ue, a21 * x1 + a22 * x2 + b2 * ue
     yield c1 * x1 + c2 * x2
     return x_hist, u_cmd, u_out, d_out
-
-
-def simulate_linear(controller, plant, t, reference) -> np.ndarray:
-    """The same loop without any drive effect, by python-control (reference for tests).
-
-    ``forced_response(feedback(ss(C) · c2d(ss(G), dt, "zoh"), 1), t, r)``: position at ``t``. (Both
-    factors as state space: a transfer-function product loses ~1e-9 to rounding on 10 s loops.)
-    """
-    dt = float(controller.dt)
-    if isinstance(plant, Motor):
-        plant = plant.position_tf
-    loop = ct.feedback(ct.ss(controller) * ct.c2d(ct.ss(plant), dt, method="zoh"), 1)
-    return np.asarray(ct.forced_response(loop, T=np.asarray(t, dtype=float), U=reference).outputs)

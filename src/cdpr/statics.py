@@ -74,6 +74,16 @@ def cable_tensions(robot: Robot, x, y, mass, g: float = G):
     t_left, t_right : ndarray
         Tensions (N). ``±inf`` where d = 0 (cables horizontal), NaN where a
         cable has zero length.
+
+    Examples
+    --------
+    Centred at (0.7, 0.1), each side pulls along a 3-4-5 triangle (vertical share d / L = 0.8), so the two
+    sides carry 1 kg · 10 m/s² as 2 · 0.8 · T = 10 N, T = 6.25 N:
+
+    >>> import cdpr
+    >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+    >>> [float(v) for v in cdpr.cable_tensions(robot, 0.7, 0.1, 1.0, g=10.0)]
+    [6.25, 6.25]
     """
     return wrench_tensions(robot, x, y, 0.0, _check_mass(mass) * g)
 
@@ -103,6 +113,16 @@ def wrench_tensions(robot: Robot, x, y, fx, fy):
     t_left, t_right : ndarray
         Tensions (N). ``±inf`` where d = 0 (cables horizontal), NaN where a
         cable has zero length.
+
+    Examples
+    --------
+    A 6 N sideways pull at (0.7, 0.1), where u_left = (-0.6, 0.8) and u_right = (0.6, 0.8): -5 u_left + 5 u_right
+    = (6, 0), so the left side would have to push (negative tension):
+
+    >>> import cdpr
+    >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+    >>> [float(v) for v in cdpr.wrench_tensions(robot, 0.7, 0.1, 6.0, 0.0)]
+    [-5.0, 5.0]
     """
     a, b, d = cable_geometry(robot, x, y)
     d2 = d * d
@@ -145,6 +165,15 @@ def drum_load_torques(robot: Robot, x, y, mass, ax=0.0, ay=0.0, g: float = G):
     -------
     tau_left, tau_right : ndarray
         Load torques at the left and right drums (N·m).
+
+    Examples
+    --------
+    The 6.25 N per side of :func:`cable_tensions`'s example at the 0.05 m drum radius: 0.3125 N·m:
+
+    >>> import cdpr
+    >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+    >>> [float(v) for v in cdpr.drum_load_torques(robot, 0.7, 0.1, 1.0, g=10.0)]
+    [0.3125, 0.3125]
     """
     m = _check_mass(mass)
     t_left, t_right = wrench_tensions(robot, x, y, m * np.asarray(ax, dtype=float),
@@ -206,6 +235,17 @@ def is_feasible(robot: Robot, x, y, mass, t_min: float = 0.0, t_max: float | Non
     Returns
     -------
     ndarray of bool
+
+    Examples
+    --------
+    Centred at (0.7, 0.1), 1 kg hangs on 6.25 N per side (see :func:`cable_tensions`):
+
+    >>> import cdpr
+    >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+    >>> bool(cdpr.is_feasible(robot, 0.7, 0.1, 1.0, t_min=5.0, t_max=10.0, g=10.0))
+    True
+    >>> bool(cdpr.is_feasible(robot, 0.7, 0.1, 1.0, t_min=5.0, t_max=6.0, g=10.0))
+    False
     """
     lo, hi = _check_limits(t_min, t_max)
     return _mask(*cable_tensions(robot, x, y, mass, g), lo, hi)

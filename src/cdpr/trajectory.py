@@ -32,6 +32,15 @@ def quintic(q0, qf, duration: float, t):
     -------
     pos, vel, acc : ndarray
         Position (unit of q), velocity (unit/s), acceleration (unit/s²).
+
+    Examples
+    --------
+    Half-way through (s = 1/2) the polynomial is at 10/8 - 15/16 + 6/32 = 1/2 of the move, at its peak
+    speed 15/8 · Δq / T and with zero acceleration:
+
+    >>> import cdpr
+    >>> [float(v) for v in cdpr.quintic(0.0, 1.0, 2.0, 1.0)]
+    [0.5, 0.9375, 0.0]
     """
     if not (math.isfinite(duration) and duration > 0):
         raise ValueError(f"duration must be a finite number > 0 (s), got {duration!r}")
@@ -51,10 +60,25 @@ def quintic_peaks(dq, duration: float):
     Found from the polynomial's own extrema: velocity at s = 1/2,
     acceleration at s = 1/2 ± √3/6.
 
+    Parameters
+    ----------
+    dq : array_like
+        The move, q_f - q_0 (any unit).
+    duration : float
+        T (s), > 0.
+
     Returns
     -------
     v_peak, a_peak : float
         In unit/s and unit/s².
+
+    Examples
+    --------
+    For Δq = 1 over T = 2 s: 15/8 · 1/2 = 0.9375 unit/s and 10√3/3 · 1/4 = 1.4434 unit/s²:
+
+    >>> import cdpr
+    >>> [round(v, 4) for v in cdpr.quintic_peaks(1.0, 2.0)]
+    [0.9375, 1.4434]
     """
     s_acc = 0.5 - math.sqrt(3) / 6
     _, v, _ = quintic(0.0, dq, duration, 0.5 * duration)
