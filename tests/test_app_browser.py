@@ -237,7 +237,7 @@ def test_tuning_pd_preset_and_out_of_range_gain(pages):
     p = pages["tuning"]
     p.page.locator(".cdpr-structure button", has_text="PD").click()
     p.page.locator(".cdpr-preset").click()
-    ref = cdpr.loop_metrics(cdpr.paper_controllers()["PD"], cdpr.paper_plant(), horizon=8.0)
+    ref = cdpr.loop_metrics(cdpr.paper_controllers()["PD"], cdpr.paper_plant(), horizon=6.0)
     assert p.settled("overshoot", ref.overshoot) == pytest.approx(ref.overshoot, rel=1e-9)
     assert p.number("settling_time") == ref.settling_time
     p.type_value("gain-P", 50)

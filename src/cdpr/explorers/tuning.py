@@ -119,7 +119,7 @@ class TuningApp(Explorer):
         self.tune_message.add_class("cdpr-tune-message")
         self.method = choice(widgets.Dropdown, cdpr.PID_METHODS, "backward_euler", "Discretisation", "method")
         self.dt = NumberInput("Sample time (s)", 0.001, 0.1, 0.001, 0.01, "dt")
-        self.horizon = NumberInput("Step shown (s)", 1.0, 60.0, 0.5, 8.0, "horizon")
+        self.horizon = NumberInput("Step shown (s)", 1.0, 60.0, 0.5, 6.0, "horizon")
         self.plant_choice = choice(widgets.ToggleButtons, (_PAPER_PLANT,), _PAPER_PLANT, "Plant", "plant")
         self.model_upload = widgets.FileUpload(accept=".json", multiple=False, description="Identified model",
                                                layout={"width": "auto"})
