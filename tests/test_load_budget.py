@@ -36,6 +36,7 @@ def test_mechanisms():
     assert mech.peak_load == pytest.approx(1.0725, abs=1e-3)
     assert mech.self_holding_friction == mech.peak_load
     assert mech.winding_torque == pytest.approx(2 * mech.peak_load) and mech.winding_torque > mech.stall_torque
+    assert mech.peak_load_percent == pytest.approx(100 * 1.0725 / 1.42, abs=0.1)  # Table 3's 1.42 N·m stall torque
     assert mech.thread_mu_largest_thread == pytest.approx(math.cos(math.pi / 6))
     assert mech.friction.shape == mech.friction_worst.shape == (3,)
     assert mech.table4_integral_gains == (0.00034, 0.00598)

@@ -240,3 +240,12 @@ def test_stretch_share_percentages(robot, moves):
     assert s.length == pytest.approx(0.2)
     assert s.combined_percent == pytest.approx(100 * s.combined / 0.2)
     assert s.share_percent == pytest.approx(100 * s.stretch / (s.stretch + s.drive))
+
+
+def test_cross_track_is_the_sideways_distance(robot, moves):
+    """On the vertical move (x = const) the distance from the line is |x - x_start|; on a horizontal one |y - y0|."""
+    for name, axis in (("vertical", 0), ("horizontal", 1)):
+        m = moves[name]
+        res = cdpr.simulate_move(robot, m.start, m.end, load=False)
+        np.testing.assert_allclose(res.cross_track, np.abs(res.simulated[axis] - m.start[axis]), atol=1e-15)
+        assert res.max_cross_track <= res.max_deviation + 1e-15

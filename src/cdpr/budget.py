@@ -39,6 +39,7 @@ from .paper import PAPER
 from .simulation import MoveResult, simulate_move
 from .statics import G, drum_load_torques
 from .trajectory import quintic_peaks, straight_path
+from .units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR, RAD_PER_REV
 
 __all__ = [
     "UNIT_READINGS",
@@ -58,7 +59,7 @@ __all__ = [
 
 #: Readings of eqs. 11–12: the plant's position unit as units per drum revolution. "rpm": eq. 11 in rpm, eq. 12
 #: in rpm·s (6°); "degrees": °/s and degrees (the book's reading); "encoder counts": counts/s and counts.
-UNIT_READINGS = {"rpm": 60.0, "degrees": 360.0, "encoder counts": 4480.0}
+UNIT_READINGS = {"rpm": 60.0, "degrees": DEGREES_PER_REV, "encoder counts": float(PAPER_ENCODER_PPR)}
 
 
 def _percent() -> float:
@@ -98,7 +99,15 @@ class MoveError:
 
 
 def move_errors(robot: Robot | None = None, **kwargs) -> dict[str, MoveError]:
-    """:class:`MoveError` of each of :func:`cdpr.paper_moves`; ``kwargs`` go to :func:`cdpr.simulate_move`."""
+    """:class:`MoveError` of each of :func:`cdpr.paper_moves`.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    **kwargs
+        Passed to :func:`cdpr.simulate_move`.
+    """
     robot = robot or table1_robot()
     return {name: MoveError.of(simulate_move(robot, m.start, m.end, **kwargs))
             for name, m in paper_moves(robot).items()}
@@ -150,6 +159,13 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> list[
     ``J q̈`` and the effector's ``m r²`` against ``J``; the change of the
     cable stretch across each move; one encoder count and one 10 ms sample
     as effector deviation (differences of simulated moves without load).
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    mass : float, optional
+        Effector plus payload (kg); defaults to Table 1's payload.
     """
     robot = robot or table1_robot()
     mass = PAPER.value("sizing_input.payload") if mass is None else mass
@@ -190,6 +206,15 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> list[
 def pd_offsets(robot: Robot | None = None, mass: float | None = None, reading: str = "degrees"):
     """Closed-form PD offset ``load / P`` along each move's desired path: drum angle (rad) and cable (m).
 
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    mass : float, optional
+        Effector plus payload (kg); defaults to Table 1's payload.
+    reading : str
+        Key of :data:`UNIT_READINGS`: the unit Table 4's P acts on.
+
     Returns
     -------
     dict
@@ -198,7 +223,7 @@ def pd_offsets(robot: Robot | None = None, mass: float | None = None, reading: s
     """
     robot = robot or table1_robot()
     mass = PAPER.value("sizing_input.payload") if mass is None else mass
-    per_unit = 2 * math.pi / UNIT_READINGS[reading]
+    per_unit = RAD_PER_REV / UNIT_READINGS[reading]
     p = paper_gains()["PD"].P
     return {n: (float(load_input(lo)) / p * per_unit, float(load_input(hi)) / p * per_unit)
             for n, (lo, hi) in _load_range(robot, mass).items()}
@@ -229,7 +254,13 @@ class SagCase:
 
 
 def sag_study(robot: Robot | None = None) -> list[SagCase]:
-    """Every reading of :data:`UNIT_READINGS` × every Table 4 controller, the moves loaded."""
+    """Every reading of :data:`UNIT_READINGS` × every Table 4 controller, the moves loaded.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    """
     robot = robot or table1_robot()
     ctrls = paper_controllers()
     return [SagCase(reading, name, move_errors(robot, drive=DriveParams(units_per_rev=units), controller=c))
@@ -244,6 +275,23 @@ def thread_friction_needed(drum_radius: float, thread_radius: float, flank_half_
     carry it with normal force ``T / cos β`` (flank half-angle β, 30° for a
     metric thread) at the thread radius ``r_t``, so friction can resist at
     most ``μ T r_t / cos β`` against the load ``T r``. Independent of T.
+
+    Parameters
+    ----------
+    drum_radius : float
+        r (m), > 0.
+    thread_radius : float
+        r_t (m), > 0.
+    flank_half_angle : float
+        β (rad), in [0, π/2); 30° by default.
+
+    Examples
+    --------
+    A thread as large as the drum with flat flanks needs μ = 1; 30° flanks, cos 30° = 0.866:
+
+    >>> from cdpr.budget import thread_friction_needed
+    >>> thread_friction_needed(0.02, 0.02, 0.0), round(thread_friction_needed(0.02, 0.02), 3)
+    (1.0, 0.866)
     """
     if not (drum_radius > 0 and thread_radius > 0 and 0 <= flank_half_angle < math.pi / 2):
         raise ValueError(f"drum_radius and thread_radius must be > 0 (m) and flank_half_angle in [0, π/2), got "
@@ -289,6 +337,11 @@ class Mechanisms:
     table4_integral_gains: tuple[float, float]
 
     @property
+    def peak_load_percent(self) -> float:
+        """:attr:`peak_load` in % of :attr:`stall_torque`."""
+        return 100.0 * self.peak_load / self.stall_torque
+
+    @property
     def self_holding_friction(self) -> float:
         """Friction torque that holds the largest load with no motor torque (N·m): the load itself."""
         return self.peak_load
@@ -320,6 +373,13 @@ def mechanism_study(robot: Robot | None = None, n: int = 9) -> Mechanisms:
     Scans ``n`` friction torques from 0 to the largest load and ``n``
     integral gains from 1e-3 to 3 PWM %/(°·s) (logarithmic), each on the
     three loaded moves.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    n : int
+        Friction torques and integral gains scanned, each.
     """
     robot = robot or table1_robot()
     peak = max(hi for _, hi in _load_range(robot, PAPER.value("sizing_input.payload")).values())
@@ -328,7 +388,7 @@ def mechanism_study(robot: Robot | None = None, n: int = 9) -> Mechanisms:
     pd = paper_gains()["PD"]
     gains = np.geomspace(1e-3, 3.0, n)
     f_worst = [_worst(robot, drive=DriveParams(dead_band=per_torque * f)) for f in friction]
-    i_worst = [_worst(robot, controller=pid_tf(PIDGains(P=pd.P, I=gain, D=pd.D, N=pd.N), 0.01)) for gain in gains]
+    i_worst = [_worst(robot, controller=pid_tf(PIDGains(P=pd.P, I=gain, D=pd.D, N=pd.N), PAPER_DT)) for gain in gains]
     shaft_radius = 0.5 * PAPER.value("motor.shaft_diameter")
     table4 = paper_gains()
     return Mechanisms(peak, PAPER.value("motor.stall_torque"), friction, np.array(f_worst), gains,
@@ -372,6 +432,11 @@ def error_budget(robot: Robot | None = None) -> list[BudgetTerm]:
     the load-free path); discretisation (4480-count encoder and 10 ms
     sampling: the full drive against a linear one sampled at 1 ms); all four
     together.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
     """
     robot = robot or table1_robot()
     moves = paper_moves(robot)

@@ -109,6 +109,7 @@ def stretch_error(robot: Robot, x, y, mass: float, cable: CableStiffness = NYLON
     Parameters
     ----------
     robot : Robot
+        The robot's geometry.
     x, y : array_like
         Commanded effector centre (m); broadcast.
     mass : float
@@ -200,6 +201,23 @@ def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, fl
 
     Use the desired workspace, e.g. ``robot.desired_workspace(0.9, 0.3)``;
     the bounds must keep the effector's corners between and below the pulleys.
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot's geometry.
+    mass : float
+        Effector plus payload (kg), ≥ 0.
+    bounds : (float, float, float, float)
+        ``(x_min, x_max, y_min, y_max)`` of the grid of effector centres (m).
+    n : int
+        Grid points per axis, ≥ 2.
+    cable, extra_length, method
+        As in :func:`stretch_error`.
+
+    Returns
+    -------
+    StretchMap
     """
     x_min, x_max, y_min, y_max = bounds
     w2, h2 = 0.5 * robot.effector_width, 0.5 * robot.effector_height
@@ -220,6 +238,17 @@ def stretch_along_path(robot: Robot, x, y, mass: float, cable: CableStiffness = 
     The encoders are zeroed with the effector at rest at the path's start, so
     only the *change* of the sag along the path shows as an error:
     ``δp(x_k, y_k) - δp(x_0, y_0)``.
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot's geometry.
+    x, y : array_like, shape (n,)
+        Effector centres along the path (m), the first one where the encoders were zeroed.
+    mass : float
+        Effector plus payload (kg), ≥ 0.
+    cable, extra_length, method
+        As in :func:`stretch_error`.
 
     Returns
     -------

@@ -60,6 +60,7 @@ from .moves import MOVE_DURATION, SETTLE_TIME, paper_moves, path_distance
 from .paper import PAPER, Comparison, compare
 from .statics import G, load_torques_at_lengths
 from .trajectory import straight_path
+from .units import RAD_PER_REV
 
 __all__ = [
     "MoveResult",
@@ -141,6 +142,19 @@ class MoveResult:
     def max_deviation_percent(self) -> float:
         """:attr:`max_deviation` in % of the move's length."""
         return 100.0 * self.max_deviation / self.length
+
+    @property
+    def cross_track(self) -> np.ndarray:
+        """Per-sample distance of the simulated point from the straight line through start and end (m): sideways
+        to the move only, what the deviation is without the overshoot past an end."""
+        d = np.asarray(self.end) - np.asarray(self.start)
+        rel = self.simulated - np.asarray(self.start)[:, None]
+        return np.abs(d[0] * rel[1] - d[1] * rel[0]) / np.hypot(*d)
+
+    @property
+    def max_cross_track(self) -> float:
+        """Largest :attr:`cross_track` (m)."""
+        return float(self.cross_track.max())
 
     @property
     def max_tracking_error(self) -> float:
@@ -310,7 +324,7 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
         controller = paper_controllers(dt)["PD"] if controller is None else controller
         plants = (paper_plant(), paper_plant()) if plants is None else plants
         preps = [_Prepared.of(controller, plant, d) for plant, d in zip(plants, drives, strict=True)]
-        per_rad = [d.units_per_rev / (2 * math.pi) for d in drives]  # plant units per rad
+        per_rad = [d.units_per_rev / RAD_PER_REV for d in drives]  # plant units per rad
         refs = [q * u for q, u in zip(q_ref, per_rad, strict=True)]
         if load:
             runs, tau = _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, G, stall_torque)

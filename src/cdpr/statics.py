@@ -406,14 +406,14 @@ def paper_comparisons() -> list:
     from . import symbolic
     from .kinematics import table1_move, table1_robot
     from .paper import compare
+    from .units import rad_s_to_rpm
 
     robot = table1_robot()
     x, y, vx, vy = table1_move(robot, np.linspace(0.0, PAPER.value("sizing_input.move_time"), 201))
-    rpm = 30.0 / math.pi
     out = []
     for label, jinv in (("derived J⁻¹ (eq. 8 corrected)", inverse_jacobian(robot, x, y)),
                         ("eq. 8 as printed", symbolic.paper_eq8_symbolic(robot, x, y))):
         qd = jinv @ np.stack([vx, vy], axis=-1)[..., np.newaxis]
-        out.append(compare("sizing_output.speed_rpm", float(np.abs(qd).max()) * rpm,
+        out.append(compare("sizing_output.speed_rpm", rad_s_to_rpm(float(np.abs(qd).max())),
                            f"Peak motor speed of the Table 1 move at constant speed, {label}", chapter="2.3"))
     return out

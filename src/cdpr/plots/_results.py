@@ -1,4 +1,4 @@
-"""Figures of chapters 4 and 5: moves, mismatch, cable stretch, design study.
+"""Figures of chapters 4 and 5: moves, the motors' time gap, cable stretch, design study.
 
 Lengths are drawn in millimetres (the package works in metres).
 """
@@ -11,7 +11,7 @@ from matplotlib.ticker import FuncFormatter, LogLocator
 
 from ._common import new_axes
 
-__all__ = ["plot_desired_moves", "plot_simulated_move", "plot_mismatch_sweep", "plot_stretch_map",
+__all__ = ["plot_desired_moves", "plot_simulated_move", "plot_gap_sweep", "plot_stretch_map",
            "plot_design_study", "plot_loaded_moves"]
 
 _MM = 1e3
@@ -35,6 +35,7 @@ def plot_desired_moves(results, bounds=None, title: str = ""):
     bounds : (x_min, x_max, y_min, y_max), optional
         The desired workspace (m), drawn dashed as the paths' context.
     title : str
+        Figure title ("" for none).
     """
     fig, (ax_p, ax_t) = plt.subplots(1, 2, figsize=(10.0, 4.4), layout="constrained",
                                      gridspec_kw={"width_ratios": [2.2, 1.0]})
@@ -79,10 +80,12 @@ def plot_simulated_move(result, paper_percent: float | None = None, title: str =
     Parameters
     ----------
     result : cdpr.MoveResult
+        The simulated move.
     paper_percent : float, optional
         The paper's largest deviation (%), drawn on the deviation axes as that
         share of this move's length (mm).
     title : str
+        Figure title ("" for none).
     """
     fig, (ax_p, ax_d, ax_l) = plt.subplots(1, 3, figsize=(12.0, 3.8), layout="constrained")
     ax_p.plot(*(result.desired * _MM), color="C0", lw=2.5, label="desired")
@@ -110,8 +113,18 @@ def plot_simulated_move(result, paper_percent: float | None = None, title: str =
     return fig
 
 
-def plot_mismatch_sweep(sweep, paper_percent: float | None = None, ax=None):
-    """Largest deviation (% of the move) against the motors' time gap, one line per move."""
+def plot_gap_sweep(sweep, paper_percent: float | None = None, ax=None):
+    """Largest deviation (% of the move) against the motors' time gap, one line per move.
+
+    Parameters
+    ----------
+    sweep : cdpr.GapSweep
+        From :func:`cdpr.gap_sweep`.
+    paper_percent : float, optional
+        The paper's largest deviation (%), drawn as a level.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new figure if None.
+    """
     ax = new_axes(ax)
     for name, pct in zip(sweep.names, sweep.max_deviation_percent, strict=True):
         ax.plot(sweep.gaps, pct, "o-", ms=3, label=name)
@@ -125,7 +138,14 @@ def plot_mismatch_sweep(sweep, paper_percent: float | None = None, ax=None):
 def plot_stretch_map(smap, moves=None, ax=None):
     """Magnitude of the stretch error over the workspace (colour, mm) and its direction (arrows).
 
-    ``moves`` (optional, dict of :class:`cdpr.Move`) are drawn on top.
+    Parameters
+    ----------
+    smap : cdpr.StretchMap
+        From :func:`cdpr.stretch_map`.
+    moves : dict of str to cdpr.Move, optional
+        Drawn on top.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new figure if None.
     """
     ax = new_axes(ax, figsize=(7.0, 3.4))
     cs = ax.contourf(smap.x * _MM, smap.y * _MM, smap.magnitude * _MM, levels=15, cmap="viridis")
@@ -151,6 +171,7 @@ def plot_design_study(sweep, optima=(), torque_limit: float | None = None, paper
     Parameters
     ----------
     sweep : cdpr.design.DesignSweep
+        From :func:`cdpr.design_sweep`.
     optima : sequence of cdpr.design.DesignOptimum
         Marked on the torque curves.
     torque_limit : float, optional
@@ -201,6 +222,7 @@ def plot_loaded_moves(free, loaded, title: str = ""):
     free, loaded : dict of str to cdpr.MoveResult
         The same moves simulated without and with the payload's load on the drums.
     title : str
+        Figure title ("" for none).
     """
     fig, axes = plt.subplots(1, len(free), figsize=(10.0, 4.0), layout="constrained")
     for ax, (name, res) in zip(np.atleast_1d(axes), free.items(), strict=True):
