@@ -7,7 +7,6 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.controllers import paper_comparisons
 
 PLANT = cdpr.paper_plant()
 
@@ -143,13 +142,6 @@ def test_settling_factor_and_settling_time():
     y = 1 - np.exp(-t)
     assert cdpr.settling_time(t, y) == pytest.approx(math.log(50), abs=2e-3)
     assert cdpr.settling_time(t[:100], y[:100]) == math.inf
-
-
-def test_paper_comparisons_cover_the_chapter():
-    comps = paper_comparisons()
-    chapters = {c.chapter for c in comps}
-    assert chapters == {"3.3.2", "3.3.3"}
-    assert all(math.isfinite(c.ours) for c in comps)
 
 
 def test_unit_checks_only_the_degree_reading_passes_both():

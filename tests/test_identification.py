@@ -14,7 +14,6 @@ from scipy.signal import lsim, lti
 
 import cdpr
 from cdpr._data import DATA_DIR
-from cdpr.identification import paper_comparisons
 from cdpr.measurement import _first_order_response
 from cdpr.synthetic import SEED, MotorParameters, NoiseModel, encoder_counts, step_schedule
 
@@ -229,16 +228,6 @@ def test_degree_reading_is_the_one_consistent_with_table_3():
     free = cdpr.PAPER.value("motor.free_speed_rpm")
     close = [k for k, v in readings.items() if abs(v / free - 1) < 0.05]
     assert close == ["°/s per PWM % (our reading)"]
-
-
-def test_paper_comparisons():
-    rows = paper_comparisons()
-    assert len(rows) == 4 and all("(synthetic data;" in r.quantity for r in rows)
-    assert all(r.chapter == "3.3.1" and math.isfinite(r.ours) for r in rows)
-    # every row comes from a stand-in made to land on the paper: all are labelled, none is a result
-    assert all(r.calibrated for r in rows)
-    table = str(cdpr.ComparisonTable(rows))
-    assert table.count(cdpr.CALIBRATED_LABEL) == 4 and "88.61" in table
 
 
 # ------------------------------------------------------------ synthetic motor

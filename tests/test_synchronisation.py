@@ -90,12 +90,3 @@ def test_scaled_pair_is_the_default_at_one():
         cdpr.scaled_pair(-0.1)
     with pytest.raises(ValueError, match="dead_bands"):
         cdpr.motor_pair(dead_bands=(0.3, -1.0))
-
-
-def test_paper_comparisons_is_the_step_gap_of_chapter_3_3_4():
-    (c,) = cdpr.synchronisation.paper_comparisons()
-    assert c.chapter == "3.3.4" and c.ours == pytest.approx(cdpr.step_gap().gap)
-    assert c.paper == cdpr.PAPER.value("synchronisation.max_step_gap")
-    assert c.calibrated and c.paper_printed == "0.2"  # the spread is an assumption picked to give a gap this size
-    summary = cdpr.design.summary_comparisons(["controllers", "synchronisation"])
-    assert sum("gap of two motors" in s.quantity for s in summary) == 1

@@ -32,8 +32,11 @@ from __future__ import annotations
 
 import importlib
 
-from . import budget as budget  # cdpr.budget: the payload's effects, the sag study, the error budget (ch. 4-5)
+from . import budget as budget  # cdpr.budget: the payload's effects and the error budget (ch. 4-5)
+from . import comparisons as comparisons  # cdpr.comparisons: every comparison with the paper, chapter by chapter
+from . import sag as sag  # cdpr.sag: the payload's sag under each unit reading, what could hold it (ch. 4-5)
 from . import units as units  # cdpr.units: conversions and the paper's constants
+from .comparisons import summary_comparisons as summary_comparisons
 from .controllers import *  # noqa: F403
 from .design import *  # noqa: F403
 from .drive import *  # noqa: F403

@@ -31,14 +31,14 @@ check of chapter 3.3.1 (:func:`cdpr.unit_system_checks`). The tuner is in
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import control as ct
 import numpy as np
 from scipy import optimize
 
 from .drive import paper_motor
-from .paper import PAPER, compare
+from .paper import PAPER
 from .units import PAPER_DT
 
 __all__ = [
@@ -54,7 +54,6 @@ __all__ = [
     "loop_metrics",
     "settling_time",
     "critically_damped_settling_factor",
-    "paper_comparisons",
     "settling_cell",
     "overshoot_cell",
     "LOOP_HORIZON",
@@ -396,51 +395,3 @@ def overshoot_cell(overshoot: float, resolution: float = 1e-6) -> float:
         Smallest overshoot shown, %.
     """
     return 0.0 if abs(overshoot) < resolution else float(overshoot)
-
-
-
-def paper_comparisons() -> list:
-    """Every comparison chapters 3.3.2–3.3.3 make with the paper, computed by the package.
-
-    Settling times and damping of Table 4's loops (§3.3.2) and the simulated
-    Table 5 (§3.3.3: ITAE as a ratio to the PD's, since the paper's ITAE has
-    no stated unit, and the relative error in %). The two-motor mismatch of
-    §3.3.4 is :func:`cdpr.synchronisation.paper_comparisons`.
-    """
-    from .evaluation import evaluate_controllers
-
-    plant = paper_plant()
-    ctrls = paper_controllers()
-    targets = dict(zip(("PID", "PI", "PD"), (1.5, 4.0, 1.5), strict=True))
-    out = []
-    for name, c in ctrls.items():
-        m = loop_metrics(c, plant)
-        i = PAPER.value("controllers.settling_times").index(targets[name])
-        out.append(_settling_comparison(name, m.settling_time, i))
-        out.append(compare("controllers.damping_ratio", m.damping, f"{name} loop: smallest damping ratio",
-                           chapter="3.3.2"))
-    perf = evaluate_controllers(ctrls, plant)
-    out += [_itae_ratio_comparison(name, perf) for name in ("PID", "PI")]
-    for name, p in perf.items():
-        out.append(replace(compare(f"performance.{name}", p.relative_error,
-                                   f"{name}: relative error ê, eq. 14 (simulated drive)", field="relative_error",
-                                   chapter="3.3.3"), unit="%"))
-    return out
-
-
-def _itae_ratio_comparison(name, perf):
-    """ITAE of ``name`` over the PD's: the paper's ITAE has no stated unit, so only ratios compare."""
-    from .paper import Comparison
-
-    paper = {k: PAPER.value(f"performance.{k}")["ITAE"] for k in (name, "PD")}
-    return Comparison(f"{name}: ITAE / PD's ITAE (simulated drive)", paper[name] / paper["PD"],
-                      perf[name].itae / perf["PD"].itae, "1 (ratio; ITAE's unit cancels)",
-                      f"{PAPER['performance.PD'].source} (ratio of two entries)", "3.3.3")
-
-
-def _settling_comparison(name, ours, index):
-    from .paper import Comparison
-
-    rep = PAPER["controllers.settling_times"]
-    return Comparison(f"{name} loop: 2 % settling time", float(rep.value[index]), float(ours), "s",
-                      rep.source, "3.3.2", paper_printed=rep.printed[index])

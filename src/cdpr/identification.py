@@ -32,15 +32,14 @@ Each fitting function takes ``measurement``, one of :data:`MEASUREMENTS`
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import control
 import numpy as np
 from scipy.optimize import least_squares
 
 from .measurement import _check_measurement, _first_order_response, _integrated, simulate_zoh
-from .paper import Comparison, compare
-from .stepdata import load_step_data, make_step_data
+from .stepdata import make_step_data
 from .synthetic import SEED, MotorParameters, NoiseModel
 from .units import deg_s_to_rpm
 
@@ -53,7 +52,6 @@ __all__ = [
     "identify_second_order",
     "position_model",
     "identify_synthetic",
-    "paper_comparisons",
 ]
 
 
@@ -439,33 +437,3 @@ def identify_synthetic(noise: NoiseModel | None = None, seed: int = SEED,
     """
     est = make_step_data(seed, motor, noise).estimation()
     return identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)
-
-
-def paper_comparisons() -> list[Comparison]:
-    """Every comparison of §3.3.1 with the paper, computed from the shipped data; all are calibrations.
-
-    The stand-in motor (:mod:`cdpr.synthetic`) was made to land on the paper:
-    its mechanical time constant sets the pole, its jitter and load
-    disturbance set the fit, and its back-EMF constant is built from Table 3's
-    150 rpm free speed, which sets the steady gain (so the gain, pole × steady
-    gain, and the speed at 100 % PWM return inputs). Every row is therefore
-    labelled calibrated; none is evidence about the paper's motor or about the
-    units of eq. 11 (that check is :func:`cdpr.full_pwm_speed_readings`, the paper's
-    eq. 11 against its own Table 3). Eq. 12's coefficients are eq. 11's gain
-    and pole, so they are not compared a second time.
-    """
-    est = load_step_data().estimation()
-    model = identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)
-    unit = "°/s per PWM % per s (our reading; the paper states none)"
-    rows = [
-        ("identification.velocity_tf_gain", model.gain, "Velocity gain, eq. 11 (synthetic data; steady gain from "
-         "Table 3's free speed, pole set by the assumed inertia)"),
-        ("identification.velocity_tf_pole", model.pole, "Velocity pole, eq. 11 (synthetic data; set by the assumed "
-         "mechanical time constant)"),
-        ("identification.fit_percent", model.fit_percent, "Fit of the one-pole model (synthetic data; set by the "
-         "assumed jitter and load disturbance)"),
-        ("motor.free_speed_rpm", model.full_pwm_speed_rpm,
-         "Speed at 100 % PWM of the identified model vs free speed (synthetic data; the stand-in is built from it)"),
-    ]
-    out = [compare(key, ours, label, chapter="3.3.1", calibrated=True) for key, ours, label in rows]
-    return [replace(out[0], unit=unit), *out[1:]]

@@ -2,7 +2,9 @@
 
 Every number the book compares with the paper is computed by the package;
 the paper's own values live only in ``data/paper.json`` and are read here,
-to be shown *beside* ours (see :func:`compare`).
+to be shown *beside* ours (see :func:`compare`). The comparisons the book
+makes are listed in :mod:`cdpr.comparisons`, and shown by
+:class:`cdpr.ComparisonTable` (:mod:`cdpr.tables`).
 """
 
 from __future__ import annotations
@@ -14,10 +16,8 @@ from pathlib import Path
 from typing import Any
 
 from ._data import data_path
-from .tables import Table
 
-__all__ = ["PAPER", "Reported", "PaperValues", "Comparison", "ComparisonTable", "compare", "CALIBRATED_LABEL",
-           "COMPUTED_LABEL"]
+__all__ = ["PAPER", "Reported", "PaperValues", "Comparison", "compare"]
 
 
 @dataclass(frozen=True)
@@ -188,54 +188,6 @@ def compare(
     paper = rep.value[field] if field is not None else rep.value
     label = quantity or (f"{key}.{field}" if field else key)
     return Comparison(label, float(paper), float(ours), rep.unit, rep.source, chapter, calibrated, rep.text(field))
-
-
-#: What the "Ours is" column of a :class:`ComparisonTable` says of a calibrated row, and of any other.
-CALIBRATED_LABEL, COMPUTED_LABEL = "calibrated to the paper", "computed"
-
-
-class ComparisonTable(tuple):
-    """A tuple of :class:`Comparison` that renders as a :class:`cdpr.Table` in notebooks.
-
-    The paper's value is shown with the digits the paper prints; ours and the
-    difference to ``digits`` significant figures. The "Ours is" column says
-    "calibrated to the paper" for calibrated rows (:attr:`Comparison.calibrated`)
-    and "computed" for the others.
-    """
-
-    columns = ("Quantity", "Paper", "Ours", "Unit", "Difference", "Difference (%)", "Ours is", "Paper source",
-               "Chapter")
-
-    def rows(self, digits: int = 4) -> list[tuple[str, ...]]:
-        """The table's cells as strings, numbers to ``digits`` significant figures.
-
-        Parameters
-        ----------
-        digits : int
-            Significant figures of ours and of the difference.
-        """
-        def fmt(v: float) -> str:
-            return f"{v:.{digits}g}"
-
-        return [
-            (c.quantity, c.paper_printed or fmt(c.paper), fmt(c.ours), c.unit, fmt(c.difference),
-             f"{c.difference_percent:+.1f}", CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source,
-             c.chapter)
-            for c in self
-        ]
-
-    def table(self) -> Table:
-        """The comparisons as a :class:`cdpr.Table` (unit and source in small type, numbers right-aligned)."""
-        return Table(self.columns, self.rows(), small={3, 7}, right={1, 2, 4, 5})
-
-    def _repr_html_(self) -> str:
-        return self.table()._repr_html_()
-
-    def _repr_markdown_(self) -> str:
-        return self.table()._repr_markdown_()
-
-    def __str__(self) -> str:
-        return str(self.table())
 
 
 PAPER = PaperValues(data_path("paper.json"))

@@ -27,7 +27,6 @@ import numpy as np
 
 from .drive import DriveParams, Motor, paper_motor, simulate_drive
 from .evaluation import PATTERN_AMPLITUDE, PatternSignal, pattern_signal
-from .paper import Comparison, compare
 
 __all__ = [
     "FRACTIONS",
@@ -43,7 +42,6 @@ __all__ = [
     "SpreadSweep",
     "spread_sweep",
     "spread_for_gap",
-    "paper_comparisons",
 ]
 
 FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
@@ -364,15 +362,3 @@ def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controll
     if not excess(max_scale) > 0:
         raise ValueError(f"target = {target} s is not reached with a spread scale up to max_scale = {max_scale}")
     return float(brentq(excess, 0.0, max_scale, xtol=1e-3))
-
-
-def paper_comparisons() -> list[Comparison]:
-    """The comparison §3.3.4 makes with the paper: the largest step gap of two motors.
-
-    The motors' spread (:func:`motor_pair`) is an assumption picked to give a
-    gap of the paper's size, so the row is labelled calibrated: it shows the
-    mechanism, not the paper's motors.
-    """
-    return [compare("synchronisation.max_step_gap", step_gap().gap,
-                    "largest step time gap of two motors (assumed spread, 180° step)", chapter="3.3.4",
-                    calibrated=True)]

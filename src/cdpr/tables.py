@@ -1,4 +1,8 @@
-"""Small tables that render in notebooks and the book (HTML), in markdown and as plain text."""
+"""Small tables that render in notebooks and the book (HTML), in markdown and as plain text.
+
+:class:`Table` formats any cells; :class:`ComparisonTable` formats rows of :class:`cdpr.Comparison`
+(ours beside the paper's, :mod:`cdpr.comparisons`).
+"""
 
 from __future__ import annotations
 
@@ -6,7 +10,7 @@ import html
 
 import numpy as np
 
-__all__ = ["Table"]
+__all__ = ["Table", "ComparisonTable", "CALIBRATED_LABEL", "COMPUTED_LABEL"]
 
 _PAD = "padding:0.25em 0.6em;"  # cells of a notebook's HTML table have no padding of their own
 
@@ -82,3 +86,51 @@ class Table:
         cells = [self.columns, *[tuple(self._cell(v) for v in r) for r in self.rows]]
         widths = [max(len(r[i]) for r in cells) for i in range(len(self.columns))]
         return "\n".join("  ".join(v.ljust(w) for v, w in zip(r, widths, strict=True)).rstrip() for r in cells)
+
+
+#: What the "Ours is" column of a :class:`ComparisonTable` says of a calibrated row, and of any other.
+CALIBRATED_LABEL, COMPUTED_LABEL = "calibrated to the paper", "computed"
+
+
+class ComparisonTable(tuple):
+    """A tuple of :class:`cdpr.Comparison` that renders as a :class:`Table` in notebooks.
+
+    The paper's value is shown with the digits the paper prints; ours and the
+    difference to ``digits`` significant figures. The "Ours is" column says
+    "calibrated to the paper" for calibrated rows (:attr:`cdpr.Comparison.calibrated`)
+    and "computed" for the others.
+    """
+
+    columns = ("Quantity", "Paper", "Ours", "Unit", "Difference", "Difference (%)", "Ours is", "Paper source",
+               "Chapter")
+
+    def rows(self, digits: int = 4) -> list[tuple[str, ...]]:
+        """The table's cells as strings, numbers to ``digits`` significant figures.
+
+        Parameters
+        ----------
+        digits : int
+            Significant figures of ours and of the difference.
+        """
+        def fmt(v: float) -> str:
+            return f"{v:.{digits}g}"
+
+        return [
+            (c.quantity, c.paper_printed or fmt(c.paper), fmt(c.ours), c.unit, fmt(c.difference),
+             f"{c.difference_percent:+.1f}", CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source,
+             c.chapter)
+            for c in self
+        ]
+
+    def table(self) -> Table:
+        """The comparisons as a :class:`cdpr.Table` (unit and source in small type, numbers right-aligned)."""
+        return Table(self.columns, self.rows(), small={3, 7}, right={1, 2, 4, 5})
+
+    def _repr_html_(self) -> str:
+        return self.table()._repr_html_()
+
+    def _repr_markdown_(self) -> str:
+        return self.table()._repr_markdown_()
+
+    def __str__(self) -> str:
+        return str(self.table())
