@@ -8,31 +8,34 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr import budget
+from cdpr import budget, sag
 
 
 def test_thread_friction_by_hand():
     """μ T r_t / cos β >= T r: μ = cos 30° · 50 mm / 3 mm = 14.43."""
-    assert budget.thread_friction_needed(0.05, 0.003) == pytest.approx(math.cos(math.pi / 6) * 50 / 3)
-    assert budget.thread_friction_needed(0.05, 0.05, 0.0) == pytest.approx(1.0)
+    assert sag.thread_friction_needed(0.05, 0.003) == pytest.approx(math.cos(math.pi / 6) * 50 / 3)
+    assert sag.thread_friction_needed(0.05, 0.05, 0.0) == pytest.approx(1.0)
     with pytest.raises(ValueError, match="thread_radius"):
-        budget.thread_friction_needed(0.05, 0.0)
+        sag.thread_friction_needed(0.05, 0.0)
 
 
 def test_pd_offsets_are_load_over_p_in_each_unit():
     """Issue 12: 116–255° of drum under the degree reading (load 0.49–1.07 N·m, P = 0.2964 %/°)."""
-    deg = budget.pd_offsets(reading="degrees")
+    deg = sag.pd_offsets(reading="degrees")
     lo, hi = np.degrees(deg["vertical"])
     assert lo == pytest.approx(100 * 0.489 / 1.42 / 0.2964, rel=2e-3) and hi == pytest.approx(255, abs=1)
-    rpm = budget.pd_offsets(reading="rpm")
-    counts = budget.pd_offsets(reading="encoder counts")
+    rpm = sag.pd_offsets(reading="rpm")
+    counts = sag.pd_offsets(reading="encoder counts")
     for name, (a, b) in deg.items():
         assert rpm[name][1] == pytest.approx(6 * b) and counts[name][1] == pytest.approx(360 / 4480 * b)
         assert 0 < a <= b
+    r = cdpr.table1_robot().pulley_radius  # eq. 2: cable = r × drum angle
+    for name, (a, b) in sag.pd_offsets(cable=True).items():
+        assert (a, b) == pytest.approx((r * deg[name][0], r * deg[name][1]))
 
 
 def test_mechanisms():
-    mech = budget.mechanism_study(n=3)
+    mech = sag.mechanism_study(n=3)
     assert mech.peak_load == pytest.approx(1.0725, abs=1e-3)
     assert mech.self_holding_friction == mech.peak_load
     assert mech.winding_torque == pytest.approx(2 * mech.peak_load) and mech.winding_torque > mech.stall_torque
