@@ -1,4 +1,4 @@
-"""The design study and the chapter-5 summary (cdpr.design)."""
+"""The design study of the paper's conclusions (cdpr.design); the chapter-5 summary is tested in test_comparisons."""
 
 from __future__ import annotations
 
@@ -120,80 +120,3 @@ def test_no_feasible_frame_raises():
         design.optimal_dimension_factor(torque_limit=0.1, k_max=3.0)
     with pytest.raises(ValueError, match="torque_limit"):
         design.torque_boundary(torque_limit=-1.0)
-
-
-def test_paper_comparisons():
-    (c,) = design.paper_comparisons()
-    assert c.chapter == "5" and c.paper == cdpr.PAPER.value("sizing_input.dimension_factor")
-    assert "our optimisation" in c.quantity and "not in the paper" in c.quantity
-    assert c.ours == pytest.approx(design.optimal_dimension_factor().dimension_factor)
-
-
-def test_summary_collects_sorts_and_adds_the_table2_readings():
-    names = design.comparison_modules()
-    assert {"simulation", "sizing", "design"} <= set(names) and names[-1] == "design"
-    comps = design.summary_comparisons(["simulation", "design", "sizing"])
-    n_readings = len(design.table2_reading_comparisons())
-    assert n_readings > 0
-    assert len(comps) == (len(cdpr.simulation.paper_comparisons()) + 1 + len(cdpr.sizing.paper_comparisons())
-                          + n_readings)
-    chapters = [c.chapter for c in comps]
-    assert chapters == sorted(chapters, key=design._chapter_key)
-
-
-def test_table2_readings_leave_out_what_repeats_ours():
-    ours = cdpr.size_actuators()
-    for c in design.table2_reading_comparisons():
-        assert c.chapter == "3.1" and "other reading" in c.quantity
-        value = {"N m": ours.torque, "rpm": ours.speed_rpm, "HP": ours.power_hp}[c.unit]
-        assert c.ours != pytest.approx(value, rel=1e-12)
-
-
-def test_label_repeats():
-    def row(q, paper, ours, chapter, source="Table 2"):
-        return cdpr.Comparison(q, paper, ours, "rpm", source, chapter)
-
-    rows = [row("a", 16.7, 17.8, "2.3"), row("b", 16.7, 15.7, "2.3"), row("c", 16.7, 17.8, "3.1"),
-            row("d", 16.7, 20.0, "3.1"), row("e", 1.0, 1.0, "3.3.2", "x"), row("f", 1.0, 1.0, "3.3.2", "x")]
-    q = [c.quantity for c in design.label_repeats(rows)]
-    assert q[0] == "a [paper value also compared in ch. 3.1]"
-    assert q[1] == "b [paper value also compared in ch. 3.1]"
-    assert q[2] == "c [repeats ch. 2.3: a]"
-    assert q[3] == "d [paper value also compared in ch. 2.3]"
-    assert q[4:] == ["e", "f"]  # one chapter's rows are told apart by its own labels
-
-
-def test_summary_labels_the_table2_speed_of_chapters_2_3_and_3_1():
-    comps = design.summary_comparisons(["statics", "sizing"])
-    speed = [c for c in comps if c.source == cdpr.PAPER["sizing_output.speed_rpm"].source]
-    assert {c.chapter for c in speed} == {"2.3", "3.1"}
-    assert all("[repeats ch." in c.quantity or "[paper value also compared in ch." in c.quantity for c in speed)
-
-
-def test_summary_names_the_failing_module(monkeypatch):
-    def boom():
-        raise ValueError("no data")
-
-    monkeypatch.setattr(cdpr.simulation, "paper_comparisons", boom)
-    with pytest.raises(RuntimeError, match="cdpr.simulation"):
-        design.summary_comparisons(["simulation"])
-
-
-def test_summary_lists_a_comparison_moved_between_modules_once(monkeypatch):
-    """While the §3.3.4 row moves from controllers to synchronisation, both may return it: listed once."""
-    sync = cdpr.Comparison("step gap", 0.2, 0.23, "s", "Section 3.3.4", "3.3.4")
-    other = cdpr.Comparison("other", 1.0, 2.0, "s", "Section 3.3.4", "3.3.4")
-    monkeypatch.setattr(cdpr.controllers, "paper_comparisons", lambda: [sync])
-    monkeypatch.setattr(cdpr.synchronisation, "paper_comparisons", lambda: [sync, other], raising=False)
-    assert "synchronisation" in design.comparison_modules()
-    comps = design.summary_comparisons()
-    assert [c.quantity for c in comps if c.source == "Section 3.3.4"] == ["step gap", "other"]
-    assert len(design.summary_comparisons(["controllers", "controllers"])) == 1
-
-
-def test_summary_lists_every_real_comparison_once():
-    comps = design.summary_comparisons()
-    keys = [(c.chapter, c.quantity, c.source) for c in comps]
-    assert len(keys) == len(set(keys))
-    gap = [c for c in comps if c.source == cdpr.PAPER["synchronisation.max_step_gap"].source]
-    assert len(gap) == 1

@@ -10,7 +10,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import cdpr
-from cdpr.sizing import paper_comparisons
 
 DEFAULT = cdpr.SizingInput()
 CORRECTED = DEFAULT.replace(reading="corrected")
@@ -139,15 +138,6 @@ def test_units_at_the_edges():
     assert res.speed_rpm == pytest.approx(res.speed * 60 / (2 * math.pi))
     assert res.power_hp == pytest.approx(res.power / 745.6998715822702)
     assert res.power == pytest.approx(res.torque * res.speed)
-
-
-def test_paper_comparisons_are_table2_against_the_paper_reading_closed_form():
-    comps = paper_comparisons()
-    assert [c.quantity.split(" (")[0] for c in comps] == ["Minimum torque required", "Maximum velocity", "Power"]
-    assert all("'paper' reading" in c.quantity and c.chapter == "3.1" for c in comps)
-    assert [c.ours for c in comps] == pytest.approx([PAPER_TAU, PAPER_RPM, _hp(PAPER_TAU, PAPER_RPM)], rel=1e-9)
-    assert [c.paper for c in comps] == [cdpr.PAPER.value(f"sizing_output.{k}") for k in ("torque", "speed_rpm",
-                                                                                           "power_hp")]
 
 
 def test_paper_table2_itself_obeys_power_is_torque_times_speed():

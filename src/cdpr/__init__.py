@@ -36,6 +36,7 @@ from . import budget as budget  # cdpr.budget: the payload's effects and the err
 from . import comparisons as comparisons  # cdpr.comparisons: every comparison with the paper, chapter by chapter
 from . import sag as sag  # cdpr.sag: the payload's sag under each unit reading, what could hold it (ch. 4-5)
 from . import units as units  # cdpr.units: conversions and the paper's constants
+from .comparisons import reading_comparisons as reading_comparisons
 from .comparisons import summary_comparisons as summary_comparisons
 from .controllers import *  # noqa: F403
 from .design import *  # noqa: F403

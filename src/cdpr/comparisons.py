@@ -29,14 +29,15 @@ from .evaluation import evaluate_controllers
 from .identification import identify_first_order
 from .kinematics import joint_speeds, printed_inverse_jacobian, table1_move, table1_robot
 from .paper import PAPER, Comparison, compare
-from .readings import reading_comparisons
+from .readings import table2_readings
 from .sizing import SizingInput, size_actuators
 from .stepdata import load_step_data
 from .synchronisation import step_gap
 from .tables import ComparisonTable
 from .units import rad_s_to_rpm
 
-__all__ = ["CHAPTERS", "chapter", "summary", "summary_comparisons", "label_repeats", "table2_reading_comparisons"]
+__all__ = ["CHAPTERS", "chapter", "summary", "summary_comparisons", "label_repeats", "reading_comparisons",
+           "table2_reading_comparisons"]
 
 
 # --------------------------------------------------------------------------- chapter 2.3
@@ -69,12 +70,40 @@ def _table2() -> list[Comparison]:
     ]
 
 
+#: Table 2's outputs: (key in cdpr.PAPER, attribute of Reading, name).
+_TABLE2_OUTPUTS = (("sizing_output.torque", "torque", "torque"), ("sizing_output.speed_rpm", "speed_rpm", "speed"),
+                   ("sizing_output.power_hp", "power_hp", "power"))
+
+
+def reading_comparisons(inp: SizingInput | None = None) -> dict[tuple[str, str], Comparison]:
+    """Table 2 under every reading of :func:`cdpr.table2_readings`, beside the paper's values.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        Table 1 by default.
+
+    Returns
+    -------
+    dict
+        ``{(reading name, output): Comparison}`` with output ``"torque"``
+        (N·m), ``"speed"`` (rpm) or ``"power"`` (HP), in the readings' order.
+    """
+    out = {}
+    for r in table2_readings(inp):
+        kind = "default" if r.name == SizingInput().reading else "other"
+        for key, attr, name in _TABLE2_OUTPUTS:
+            label = f"Table 2 {name}, {kind} reading '{r.name}' ({r.description})"
+            out[r.name, name] = compare(key, getattr(r, attr), label, chapter="3.1")
+    return out
+
+
 def table2_reading_comparisons(inp: SizingInput | None = None) -> list[Comparison]:
     """Chapter 3.1's other readings of the paper's sizing program, beside Table 2.
 
     For each reading of :func:`cdpr.table2_readings` except the default
     (``"paper"``), the Table 2 outputs (torque, speed, power) it changes
-    (:func:`cdpr.reading_comparisons`); an output equal to the default
+    (:func:`reading_comparisons`); an output equal to the default
     reading's is left out, being chapter 3.1's main comparison over again.
 
     Parameters

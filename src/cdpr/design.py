@@ -1,4 +1,4 @@
-"""The design study of the paper's conclusions (§5), and the book's summary of comparisons.
+"""The design study of the paper's conclusions (§5).
 
 The paper's §5 asks how the dimension factor ``k`` (frame / desired
 workspace) and the minimum-tension factor ``f`` should be chosen. With the
@@ -37,17 +37,13 @@ function follows ``inp.reading`` (default the paper's,
 
 from __future__ import annotations
 
-import importlib
 import math
-import pkgutil
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from .motor import MotorSpec
-from .paper import Comparison, compare
-from .readings import reading_comparisons
 from .sizing import SizingInput, size_actuators
 from .statics import G, cable_tensions
 
@@ -63,11 +59,6 @@ __all__ = [
     "torque_boundary",
     "optimal_dimension_factor",
     "torque_minimising_dimension_factor",
-    "paper_comparisons",
-    "table2_reading_comparisons",
-    "comparison_modules",
-    "label_repeats",
-    "summary_comparisons",
 ]
 
 _K_MAX = 5.0  # upper end of the dimension factors searched
@@ -365,138 +356,20 @@ def torque_minimising_dimension_factor(inp: SizingInput | None = None, k_max: fl
     return float(res.x)
 
 
-def paper_comparisons() -> list[Comparison]:
-    """The paper's chosen k = 1.42 beside our most compact k* for its 1 kg and Table 3's motor.
+# Transitional, until chapter 5's notebook calls cdpr.comparisons (its owner is still editing it): not exported.
+def summary_comparisons():
+    from .comparisons import summary
 
-    Not a reproduction: the paper never runs this optimisation; the row sets
-    our k* (default reading, motor line at the required speed) beside the
-    paper's choice.
-    """
-    opt = optimal_dimension_factor()
-    return [compare("sizing_input.dimension_factor", opt.dimension_factor,
-                    f"Dimension factor: the paper's choice beside our optimisation k* (not in the paper; "
-                    f"'{SizingInput().reading}' reading, Table 3's motor line at the required speed)",
-                    chapter="5")]
+    return summary()
 
 
-def table2_reading_comparisons(inp: SizingInput | None = None) -> list[Comparison]:
-    """Chapter 3.1's other readings of the paper's sizing program, beside Table 2.
+def comparison_modules():
+    from .comparisons import CHAPTERS
 
-    For each reading of :func:`cdpr.table2_readings` except the default
-    (``"paper"``), the Table 2 outputs (torque, speed, power) it changes
-    (:func:`cdpr.reading_comparisons`); an output equal to the default
-    reading's is left out, being chapter 3.1's main comparison over again.
-
-    Parameters
-    ----------
-    inp : SizingInput, optional
-        The desired workspace, effector, payload and move (Table 1 by default).
-    """
-    rows = reading_comparisons(inp)
-    main = SizingInput().reading
-    return [c for (name, output), c in rows.items()
-            if name != main and not math.isclose(c.ours, rows[main, output].ours, rel_tol=1e-12)]
+    return list(CHAPTERS)
 
 
-# Modules never scanned for comparisons: figures, widgets, the command line.
-_NOT_SCANNED = {"plots", "widgets", "cli", "design"}
-# Comparisons a chapter shows beyond its module's paper_comparisons(), by module.
-_EXTRA = {"sizing": table2_reading_comparisons}
+def table2_reading_comparisons():
+    from .comparisons import table2_reading_comparisons
 
-
-def _chapter_key(chapter: str):
-    parts = []
-    for p in chapter.split("."):
-        parts.append(int(p) if p.isdigit() else math.inf)
-    return parts or [math.inf]
-
-
-def comparison_modules() -> list[str]:
-    """Names of the package's modules that define ``paper_comparisons()`` (this one last).
-
-    Scans the public modules, skipping the figures, widgets and command line.
-    """
-    import cdpr
-
-    names = []
-    for info in pkgutil.iter_modules(cdpr.__path__):
-        if info.name.startswith("_") or info.name in _NOT_SCANNED:
-            continue
-        if callable(getattr(importlib.import_module(f"cdpr.{info.name}"), "paper_comparisons", None)):
-            names.append(info.name)
-    return [*names, "design"]
-
-
-def _same(a: float, b: float) -> bool:
-    return math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12)
-
-
-def label_repeats(comparisons) -> list[Comparison]:
-    """Mark, in their ``quantity``, the rows whose paper value another chapter compares too.
-
-    Rows of *different* chapters with the same paper value and source are
-    repeats: a row whose value of ours also equals an earlier such row's gets
-    "[repeats ch. x: <earlier quantity>]"; any other gets "[paper value also
-    compared in ch. x, y]". Rows of one chapter are left alone: a chapter's
-    own labels tell its rows apart.
-
-    Parameters
-    ----------
-    comparisons : sequence of Comparison
-        The rows, in the order shown.
-    """
-    out: list[Comparison] = []
-    for i, c in enumerate(comparisons):
-        elsewhere = [d for d in comparisons
-                     if d.chapter != c.chapter and d.source == c.source and _same(d.paper, c.paper)]
-        first = next((d for d in comparisons[:i] if d in elsewhere and _same(d.ours, c.ours)), None)
-        if first is not None:
-            note = f"[repeats ch. {first.chapter}: {first.quantity}]"
-        elif elsewhere:
-            chapters = sorted({d.chapter for d in elsewhere}, key=_chapter_key)
-            note = f"[paper value also compared in ch. {', '.join(chapters)}]"
-        else:
-            note = ""
-        out.append(replace(c, quantity=f"{c.quantity} {note}") if note else c)
-    return out
-
-
-def summary_comparisons(modules=None) -> list[Comparison]:
-    """Every comparison with the paper the book makes, sorted by chapter, repeats labelled.
-
-    Calls ``paper_comparisons()`` of each module in ``modules`` (default:
-    :func:`comparison_modules`, i.e. every module that defines one), adds
-    the comparisons a chapter shows beyond it (chapter 3.1's other readings
-    of Table 2, :func:`table2_reading_comparisons`), sorts the results by
-    chapter, stable within a chapter, and marks repeated rows
-    (:func:`label_repeats`). A module listed twice is called once, and a row
-    that a second module returns again (same chapter, source, paper value
-    and value of ours: a comparison moving between modules) is kept once.
-
-
-    Parameters
-    ----------
-    modules : iterable of str, optional
-        Module names (``"sizing"``, ...); default :func:`comparison_modules`.
-    Raises
-    ------
-    RuntimeError
-        Naming the module whose comparisons failed.
-    """
-    out: list[tuple[str, Comparison]] = []
-    for name in dict.fromkeys(comparison_modules() if modules is None else modules):
-        fns = [importlib.import_module(f"cdpr.{name}").paper_comparisons]
-        fns += [_EXTRA[name]] if name in _EXTRA else []
-        for fn in fns:
-            try:
-                out.extend((name, c) for c in fn())
-            except Exception as err:
-                raise RuntimeError(f"cdpr.{name}: {fn.__name__}() failed: {err}") from err
-    unique = [c for i, (name, c) in enumerate(out)
-              if not any(other != name and _duplicate(c, d) for other, d in out[:i])]
-    return label_repeats(sorted(unique, key=lambda c: _chapter_key(c.chapter)))
-
-
-def _duplicate(a: Comparison, b: Comparison) -> bool:
-    """The same comparison: chapter, paper source, paper value and our value all equal."""
-    return a.chapter == b.chapter and a.source == b.source and _same(a.paper, b.paper) and _same(a.ours, b.ours)
+    return table2_reading_comparisons()

@@ -2,8 +2,8 @@
 
 :func:`cdpr.size_actuators` offers two named readings
 (:data:`cdpr.SIZING_READINGS`); :func:`table2_readings` computes those and
-the variants between and around them in full, :func:`reading_comparisons`
-sets each beside Table 2.
+the variants between and around them in full; :func:`cdpr.reading_comparisons`
+sets each beside Table 2 (:mod:`cdpr.comparisons`).
 """
 
 from __future__ import annotations
@@ -13,12 +13,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from .kinematics import inverse_jacobian, printed_inverse_jacobian
-from .paper import Comparison, compare
 from .sizing import SizingInput, _drum_speeds_on_move, size_actuators
 from .statics import cable_tensions
 from .units import rad_s_to_rpm, w_to_hp
 
-__all__ = ["Reading", "table2_readings", "reading_comparisons"]
+__all__ = ["Reading", "table2_readings"]
 
 
 @dataclass(frozen=True)
@@ -105,31 +104,3 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
         Reading("quintic", "as corrected, speed from the fifth-order law", corr.torque,
                 size_actuators(corr_inp, "quintic").speed),
     ]
-
-
-#: Table 2's outputs: (key in cdpr.PAPER, attribute of Reading, name).
-_TABLE2_OUTPUTS = (("sizing_output.torque", "torque", "torque"), ("sizing_output.speed_rpm", "speed_rpm", "speed"),
-                   ("sizing_output.power_hp", "power_hp", "power"))
-
-
-def reading_comparisons(inp: SizingInput | None = None) -> dict[tuple[str, str], Comparison]:
-    """Table 2 under every reading of :func:`table2_readings`, beside the paper's values.
-
-
-    Parameters
-    ----------
-    inp : SizingInput, optional
-        Table 1 by default.
-    Returns
-    -------
-    dict
-        ``{(reading name, output): Comparison}`` with output ``"torque"``
-        (N·m), ``"speed"`` (rpm) or ``"power"`` (HP), in the readings' order.
-    """
-    out = {}
-    for r in table2_readings(inp):
-        kind = "default" if r.name == SizingInput().reading else "other"
-        for key, attr, name in _TABLE2_OUTPUTS:
-            label = f"Table 2 {name}, {kind} reading '{r.name}' ({r.description})"
-            out[r.name, name] = compare(key, getattr(r, attr), label, chapter="3.1")
-    return out

@@ -70,7 +70,7 @@ import numpy as np
 from ._checks import check_finite
 from .kinematics import Robot, inverse_jacobian, joint_speeds, min_dimension_factor, printed_inverse_jacobian
 from .motor import QUADRANTS, MotorCheck, MotorSpec, check_motor
-from .paper import PAPER, Comparison, compare
+from .paper import PAPER
 from .statics import G, cable_tensions
 from .trajectory import TIME_LAWS, straight_path
 from .units import RAD_PER_S_PER_RPM, W_PER_HP, rad_s_to_rpm, w_to_hp
@@ -83,7 +83,6 @@ __all__ = [
     "SizingInput",
     "SizingResult",
     "size_actuators",
-    "paper_comparisons",
 ]
 
 #: Watts in one mechanical horsepower (550 ft·lbf/s): :data:`cdpr.units.W_PER_HP` under its older name.
@@ -448,15 +447,3 @@ def _size_on(inp: SizingInput, robot: Robot, time_law: str, g: float) -> SizingR
         speed_location=(float(pos[0, k]), float(pos[1, k])), pays_out=bool(qd[k, i] > 0), min_tension=t_low,
         min_tension_location=loc_low, min_tension_required=required,
     )
-
-
-def paper_comparisons() -> list[Comparison]:
-    """Table 2 against :func:`size_actuators` on Table 1 (constant-speed law, default ``"paper"`` reading),
-    chapter 3.1."""
-    res = size_actuators()
-    tag = f" ('{res.input.reading}' reading)"
-    return [
-        compare("sizing_output.torque", res.torque, "Minimum torque required" + tag, chapter="3.1"),
-        compare("sizing_output.speed_rpm", res.speed_rpm, "Maximum velocity" + tag, chapter="3.1"),
-        compare("sizing_output.power_hp", res.power_hp, "Power" + tag, chapter="3.1"),
-    ]
