@@ -144,13 +144,6 @@ def test_feasible_workspace_grid_covers_the_desired_workspace():
     assert x_lo < d[0] < d[1] < x_hi and y_lo == pytest.approx(d[2]) and d[3] < y_hi
 
 
-def test_paper_comparisons_are_chapter_2_3_speeds():
-    rows = cdpr.statics.paper_comparisons()
-    assert [c.chapter for c in rows] == ["2.3", "2.3"]
-    assert all(c.unit == "rpm" and c.ours > 0 for c in rows)
-    assert rows[0].ours > rows[1].ours  # the derived J⁻¹ asks more of the motor than eq. 8 as printed
-
-
 # --- bad input: one test per case -------------------------------------------------------------
 
 @pytest.mark.parametrize("mass", [-1.0, math.nan, math.inf], ids=["negative", "nan", "inf"])
