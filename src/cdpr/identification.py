@@ -39,9 +39,9 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from .measurement import _check_measurement, _first_order_response, _integrated, simulate_zoh
+from .motor_model import Motor
 from .stepdata import make_step_data
 from .synthetic import SEED, MotorParameters, NoiseModel
-from .units import deg_s_to_rpm
 
 __all__ = [
     "fit_percent",
@@ -134,8 +134,12 @@ def _fit(residual, x0, lower, upper, y):
 
 
 @dataclass(frozen=True)
-class FirstOrderModel:
+class FirstOrderModel(Motor):
     """gain·e^{-delay s}/(s + pole), identified from sampled step data.
+
+    A :class:`cdpr.Motor` (eq. 11, with its ``tf``, eq. 12's ``position_tf``,
+    ``dc_gain``, ``time_constant``, ``full_pwm_speed_rpm``) that also records
+    the fit; the drive (:func:`cdpr.simulate_drive`) takes it as a plant.
 
     Attributes
     ----------
@@ -167,8 +171,6 @@ class FirstOrderModel:
     (8.888, 0.517, 148.1)
     """
 
-    gain: float
-    pole: float
     delay: float
     fit_percent: float
     gain_std: float
@@ -176,29 +178,6 @@ class FirstOrderModel:
     delay_std: float
     dt: float
     measurement: str = "encoder"
-
-    @property
-    def tf(self) -> control.TransferFunction:
-        """gain/(s + pole) as a python-control transfer function (the delay, if any, apart).
-
-        Named like eq. 11: input "PWM %", output "speed (°/s)".
-        """
-        return control.tf([self.gain], [1.0, self.pole], inputs="PWM %", outputs="speed (°/s)", name="eq 11")
-
-    @property
-    def dc_gain(self) -> float:
-        """Steady output per unit input, gain/pole."""
-        return self.gain / self.pole
-
-    @property
-    def time_constant(self) -> float:
-        """1/pole (s)."""
-        return 1.0 / self.pole
-
-    @property
-    def full_pwm_speed_rpm(self) -> float:
-        """Steady output speed at 100 % PWM (rpm), the model read in °/s per PWM % (chapter 3.3.1's reading)."""
-        return deg_s_to_rpm(100.0 * self.dc_gain)
 
     def simulate(self, u) -> np.ndarray:
         """Sampled response to the held input samples ``u``, from rest.
@@ -414,6 +393,8 @@ def position_model(velocity) -> control.TransferFunction:
     >>> g.num[0][0].tolist(), g.den[0][0].tolist()
     ([17.18], [1.0, 1.933, 0.0])
     """
+    if isinstance(velocity, Motor):
+        return velocity.position_tf
     tf = velocity.tf if hasattr(velocity, "tf") else velocity
     pos = _integrated(tf)
     return control.tf(pos.num, pos.den, inputs="PWM %", outputs="angle (°)", name="eq 12")
