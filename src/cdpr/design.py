@@ -354,22 +354,3 @@ def torque_minimising_dimension_factor(inp: SizingInput | None = None, k_max: fl
     res = minimize_scalar(lambda k: required_torque(inp, k), bounds=(k_f, k_max), method="bounded",
                           options={"xatol": 1e-6})
     return float(res.x)
-
-
-# Transitional, until chapter 5's notebook calls cdpr.comparisons (its owner is still editing it): not exported.
-def summary_comparisons():
-    from .comparisons import summary
-
-    return summary()
-
-
-def comparison_modules():
-    from .comparisons import CHAPTERS
-
-    return list(CHAPTERS)
-
-
-def table2_reading_comparisons():
-    from .comparisons import table2_reading_comparisons
-
-    return table2_reading_comparisons()
