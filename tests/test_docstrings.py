@@ -25,10 +25,7 @@ from cdpr_api import public_names  # noqa: E402
 #: Names whose docstrings still miss something, with what: this list only shrinks (remove a name once fixed;
 #: the test fails for a listed name that has become complete, so the list cannot go stale).
 ALLOWED_GAPS: dict[str, str] = {
-    "cdpr.DriveParams": "linear undocumented: dt",
-    "cdpr.MismatchSweep": "of undocumented: name",
     "cdpr.Workspace": "limited undocumented: t_min, t_max",
-    "cdpr.describe_move": "undocumented: move",
     "cdpr.explorers.IdentificationApp":
         "undocumented: dpi; load_csv undocumented: text, name; rows undocumented: result; notes undocumented:...",
     "cdpr.explorers.MovesApp":
@@ -44,21 +41,10 @@ ALLOWED_GAPS: dict[str, str] = {
     "cdpr.explorers.sizing_app": "undocumented: kwargs",
     "cdpr.explorers.tuning_app": "undocumented: kwargs",
     "cdpr.explorers.workspace_app": "undocumented: kwargs",
-    "cdpr.mismatch_for_deviation": "undocumented: percent, move, robot, kwargs",
-    "cdpr.model_inertia": "undocumented: motor, stall_torque",
-    "cdpr.path_distance": "undocumented: x, y, start, end",
     "cdpr.plots.new_axes": "undocumented: ax, figsize",
-    "cdpr.plots.plot_mismatch_sweep": "undocumented: sweep, paper_percent, ax",
-    "cdpr.plots.plot_stretch_map": "undocumented: smap, moves, ax",
-    "cdpr.simulate_linear": "undocumented: controller, plant, t, reference",
-    "cdpr.simulate_paper_moves": "undocumented: robot, kwargs",
-    "cdpr.stretch_along_path": "undocumented: robot, x, y, mass, cable, extra_length, method",
-    "cdpr.stretch_map": "undocumented: robot, mass, bounds, n, cable, extra_length, method",
-    "cdpr.stretch_share": "undocumented: robot, result, mass, cable",
     "cdpr.widgets.SizingApp":
         "undocumented: grid, dpi; rows undocumented: result; notes undocumented: result; redraw undocumented: result",
     "cdpr.widgets.sizing_app": "undocumented: kwargs",
-    "cdpr.workspace_centre": "undocumented: robot",
 }
 
 _SECTION = re.compile(r"^(\S[^\n]*)\n-{3,}\s*$", re.M)

@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from linear_reference import simulate_linear
 
 import cdpr
 
@@ -151,52 +150,6 @@ def test_stretch_share(robot, moves):
     vertical = cdpr.simulate_move(robot, moves["vertical"].start, moves["vertical"].end, ideal=True)
     # along the axis of symmetry the sag stays on the path
     assert cdpr.stretch_share(robot, vertical).stretch < 1e-12
-
-
-def _linear_deviation_percent(robot, move):
-    """Independent reference: each drum's loop by python-control (tests/linear_reference.py: forced_response of the
-    sampled linear loop), then forward kinematics and the distance to the segment."""
-    t = 0.01 * np.arange(501)
-    x, _, _ = cdpr.quintic(move.start[0], move.end[0], 2.0, t)
-    y, _, _ = cdpr.quintic(move.start[1], move.end[1], 2.0, t)
-    l0 = np.array(cdpr.inverse_kinematics(robot, *move.start))[:, None]
-    q = (np.array(cdpr.inverse_kinematics(robot, x, y)) - l0) / robot.pulley_radius
-    pd, plant = cdpr.paper_controllers()["PD"], cdpr.paper_plant()
-    q_sim = np.stack([simulate_linear(pd, plant, t, np.degrees(qi)) for qi in q])
-    xs, ys = cdpr.forward_kinematics(robot, *(l0 + robot.pulley_radius * np.radians(q_sim)))
-    return 100 * cdpr.path_distance(xs, ys, move.start, move.end).max() / move.length
-
-
-def test_paper_comparisons(robot, moves):
-    comps = cdpr.simulation.paper_comparisons()
-    assert len(comps) == 5
-    assert all(isinstance(c, cdpr.Comparison) and c.chapter == "4" for c in comps)
-    assert all(c.paper == cdpr.PAPER.value("trajectories.max_deviation_percent") for c in comps)
-    matched, gap, pair, stretch, loaded = (c.ours for c in comps)
-    # the full drive differs from the linear loop by its encoder counts: 1 count = 0.080° of drum, 70 µm of
-    # cable, ~0.1 mm of effector at most, 0.05 % of the 200 mm move
-    assert matched == pytest.approx(_linear_deviation_percent(robot, moves["horizontal"]), abs=0.05)
-    assert matched < pair and matched < gap
-    assert stretch > matched
-    assert loaded > matched
-
-
-def test_stretch_comparison_names_the_diagonal_contradiction(robot, moves):
-    """The stretch row's label says what the same line does to the diagonal move, computed, not typed."""
-    label = cdpr.simulation.paper_comparisons()[-2].quantity
-    d = moves["diagonal"]
-    res = cdpr.simulate_move(robot, d.start, d.end, load=False)
-    pct = 100 * cdpr.stretch_share(robot, res).combined / res.length
-    assert f"diagonal move at {pct:.1f} %" in label
-    assert pct > cdpr.PAPER.value("trajectories.max_deviation_percent")
-    assert "contradicts the paper" in label
-
-
-def test_only_the_motor_pair_row_is_calibrated():
-    """The pair's spread is calibrated to §3.3.4's 0.2 s gap (cdpr.motor_pair), so that row says so."""
-    comps = cdpr.simulation.paper_comparisons()
-    assert [c.calibrated for c in comps] == [False, False, True, False, False]
-    assert "calibrated" in comps[2].quantity
 
 
 def test_former_gap_names_still_work(robot, moves):

@@ -66,11 +66,6 @@ from .trajectory import *  # noqa: F403
 from .tuning import *  # noqa: F403
 from .unitreadings import *  # noqa: F403
 
-# Each chapter module has its own ``paper_comparisons()``: reach it as
-# ``cdpr.<module>.paper_comparisons()``; the star-imports above would
-# otherwise leave whichever came last under the ambiguous top-level name.
-del paper_comparisons  # noqa: F821
-
 __version__ = "0.1.0"
 
 # Submodules that pull in heavier libraries (sympy, ipywidgets, matplotlib)

@@ -57,7 +57,7 @@ from .drive import DriveParams, _Prepared
 from .kinematics import Robot, forward_kinematics, inverse_kinematics, table1_robot
 from .motor_model import load_input
 from .moves import MOVE_DURATION, SETTLE_TIME, paper_moves, path_distance
-from .paper import PAPER, Comparison, compare
+from .paper import PAPER
 from .statics import G, load_torques_at_lengths
 from .trajectory import straight_path
 from .units import RAD_PER_REV
@@ -66,7 +66,6 @@ __all__ = [
     "MoveResult",
     "simulate_move",
     "simulate_paper_moves",
-    "paper_comparisons",
 ]
 
 @dataclass(frozen=True)
@@ -354,52 +353,3 @@ def simulate_paper_moves(robot: Robot | None = None, **kwargs) -> dict[str, Move
     """
     robot = robot or table1_robot()
     return {name: simulate_move(robot, m.start, m.end, **kwargs) for name, m in paper_moves(robot).items()}
-
-
-def paper_comparisons() -> list[Comparison]:
-    """The horizontal move's largest deviation beside the paper's 3 %, under five assumptions.
-
-    Load-free drives (the motors as identified, as in the paper's
-    simulations): matched motors; motors 0.2 s apart (§3.3.4's step gap as a time gap);
-    chapter 3.3.4's two different motors (:func:`cdpr.motor_pair`, whose spread is
-    calibrated to §3.3.4's 0.2 s step gap: that row is labelled calibrated); matched
-    motors on the stretchy nylon line of :data:`cdpr.NYLON_LINE`, whose label
-    gives what the same line does to the diagonal move (several times the
-    paper's largest deviation, which the paper's measurements rule out).
-    Last, matched motors carrying the payload (:func:`cdpr.drum_load_torques`),
-    with the diagonal move's deviation in the label.
-
-    Returns
-    -------
-    list of cdpr.Comparison
-    """
-    from .move_studies import stretch_share
-    from .synchronisation import motor_pair
-
-    robot = table1_robot()
-    moves = paper_moves(robot)
-    move, diagonal = moves["horizontal"], moves["diagonal"]
-    gap = PAPER.value("synchronisation.max_step_gap")
-    key = "trajectories.max_deviation_percent"
-    motors, drives = motor_pair()
-    matched = simulate_move(robot, move.start, move.end, load=False)
-    on_diagonal = stretch_share(robot, simulate_move(robot, diagonal.start, diagonal.end, load=False))
-    ratio = on_diagonal.combined_percent / PAPER.value(key)
-    loaded_diagonal = simulate_move(robot, diagonal.start, diagonal.end).max_deviation_percent
-    rows = [  # (label, ours, calibrated)
-        ("matched load-free motors", matched.max_deviation_percent, False),
-        (f"load-free motors {gap:g} s apart (§3.3.4's step gap)",
-         simulate_move(robot, move.start, move.end, gap=gap, load=False).max_deviation_percent, False),
-        ("chapter 3.3.4's two different load-free motors (their spread calibrated to §3.3.4's "
-         f"{gap:g} s step gap)",
-         simulate_move(robot, move.start, move.end, plants=motors, drive=drives, load=False).max_deviation_percent,
-         True),
-        (f"matched load-free motors, stretch of the assumed nylon line (which puts the diagonal move at "
-         f"{on_diagonal.combined_percent:.1f} %, {ratio:.1f} × the paper's largest: this line contradicts the paper)",
-         stretch_share(robot, matched).combined_percent, False),
-        (f"matched motors carrying the payload on their drums (Table 4's PD; the diagonal move: "
-         f"{loaded_diagonal:.1f} %)", simulate_move(robot, move.start, move.end).max_deviation_percent, False),
-    ]
-    what = f"Largest deviation, {1e3 * move.length:.0f} mm horizontal move, simulated"
-    return [compare(key, value, f"{what}, {label}", chapter="4", calibrated=calibrated)
-            for label, value, calibrated in rows]

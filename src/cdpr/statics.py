@@ -11,8 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .kinematics import Robot, cable_geometry, inverse_jacobian
-from .paper import PAPER
+from .kinematics import Robot, cable_geometry
 
 __all__ = [
     "G",
@@ -22,7 +21,6 @@ __all__ = [
     "is_feasible",
     "Workspace",
     "feasible_workspace",
-    "paper_comparisons",
 ]
 
 #: Standard gravity (m/s²).
@@ -387,33 +385,3 @@ def feasible_workspace(
     mask = _mask(tl, tr, lo, hi)
     x, y = np.meshgrid(xs, ys, copy=False)
     return Workspace(x, y, mask, tl, tr, float(mask.sum()) * dx * dy, lo, hi)
-
-
-def paper_comparisons() -> list:
-    """Every comparison chapters 2.1–2.3 make with the paper's numbers.
-
-    §2 of the paper reports figures (Figs 4–6) but no numbers. The one
-    number §2.3 can be held against is Table 2's "Maximum velocity": the
-    peak motor speed of the Table 1 move (read as in
-    :func:`cdpr.kinematics.table1_move`, at constant speed) through the
-    derived J⁻¹ and through eq. 8 as printed. Chapter 3.1 sizes the
-    actuators in full.
-
-    Returns
-    -------
-    list of cdpr.Comparison
-    """
-    from . import symbolic
-    from .kinematics import table1_move, table1_robot
-    from .paper import compare
-    from .units import rad_s_to_rpm
-
-    robot = table1_robot()
-    x, y, vx, vy = table1_move(robot, np.linspace(0.0, PAPER.value("sizing_input.move_time"), 201))
-    out = []
-    for label, jinv in (("derived J⁻¹ (eq. 8 corrected)", inverse_jacobian(robot, x, y)),
-                        ("eq. 8 as printed", symbolic.paper_eq8_symbolic(robot, x, y))):
-        qd = jinv @ np.stack([vx, vy], axis=-1)[..., np.newaxis]
-        out.append(compare("sizing_output.speed_rpm", rad_s_to_rpm(float(np.abs(qd).max())),
-                           f"Peak motor speed of the Table 1 move at constant speed, {label}", chapter="2.3"))
-    return out

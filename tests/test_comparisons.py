@@ -1,0 +1,272 @@
+"""The registry of comparisons with the paper (cdpr.comparisons): its order, its chapters, and the rows they make.
+
+The models behind each row are tested against independent references in their own test files; the values of ours
+are checked here against those references where they exist (hand closed forms of test_sizing, python-control's
+step_info of test_controllers), otherwise against the model the row names.
+"""
+
+from __future__ import annotations
+
+import ast
+import math
+import re
+from types import MappingProxyType
+
+import nbformat
+import numpy as np
+import pytest
+from linear_reference import simulate_linear
+from test_controllers import INDEPENDENT
+from test_sizing import PAPER_RPM, PAPER_TAU, _hp, _peak_speed_rpm, h
+
+import cdpr
+from cdpr import comparisons
+from conftest import NOTEBOOKS, ROOT
+
+SRC = ROOT / "src" / "cdpr"
+
+
+def _title_chapters(nb) -> list[str]:
+    """The chapters a notebook's title names: "# 3.3.2–3.3.3 Controller design" gives ["3.3.2", "3.3.3"]."""
+    match = re.match(r"# ([\d.]+)(?:–([\d.]+))?\s", nb.cells[0].source)
+    return [c for c in match.groups() if c] if match else []
+
+
+def _code(nb) -> str:
+    return "\n".join(c.source for c in nb.cells if c.cell_type == "code")
+
+
+NOTEBOOK_CHAPTERS = {path.stem: _title_chapters(nbformat.read(path, as_version=4)) for path in NOTEBOOKS}
+
+
+@pytest.fixture(scope="module")
+def rows() -> dict[str, cdpr.ComparisonTable]:
+    return {name: comparisons.chapter(name) for name in comparisons.CHAPTERS}
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return cdpr.table1_robot()
+
+
+@pytest.fixture(scope="module")
+def moves(robot):
+    return cdpr.paper_moves(robot)
+
+
+# --- the registry ----------------------------------------------------------------------------------------------
+
+def test_registry_follows_the_chapters_of_the_notebooks():
+    book_order = [c for chapters in NOTEBOOK_CHAPTERS.values() for c in chapters]
+    assert book_order[:3] == ["2.1", "2.2", "2.3"]  # the titles are read
+    assert [c for c in book_order if c in comparisons.CHAPTERS] == list(comparisons.CHAPTERS)
+
+
+def test_each_notebook_shows_the_registry_rows_of_its_own_chapters():
+    shown = set()
+    for path in NOTEBOOKS:
+        code = _code(nbformat.read(path, as_version=4))
+        assert "paper_comparisons" not in code, path.name
+        for call in re.findall(r"comparisons\.chapter\(([^)]*)\)", code):
+            names = re.findall(r"\"([^\"]+)\"", call)
+            assert names and set(names) <= set(NOTEBOOK_CHAPTERS[path.stem]), (path.name, call)
+            shown |= set(names)
+        if "comparisons.summary()" in code:
+            shown |= set(NOTEBOOK_CHAPTERS[path.stem])
+    assert shown == set(comparisons.CHAPTERS)
+
+
+def test_every_chapter_makes_rows_of_its_own(rows):
+    assert isinstance(comparisons.CHAPTERS, MappingProxyType)
+    for name, table in rows.items():
+        assert len(table) > 0, name
+        assert all(isinstance(c, cdpr.Comparison) and c.chapter == name and math.isfinite(c.ours) for c in table)
+
+
+def test_labels_are_unique(rows):
+    labels = [c.quantity for table in rows.values() for c in table]
+    assert len(labels) == len(set(labels))
+
+
+def test_summary_is_the_chapters_concatenated_with_repeats_labelled(rows):
+    concatenated = [c for table in rows.values() for c in table]
+    summary = comparisons.summary()
+    assert isinstance(summary, cdpr.ComparisonTable)
+    assert list(summary) == comparisons.label_repeats(concatenated)
+    assert len(summary) == len(concatenated)
+    for s, c in zip(summary, concatenated, strict=True):
+        assert s.quantity.startswith(c.quantity) and (s.chapter, s.paper, s.ours) == (c.chapter, c.paper, c.ours)
+    assert cdpr.summary_comparisons is comparisons.summary
+
+
+def test_several_chapters_in_one_table(rows):
+    assert list(comparisons.chapter("3.3.2", "3.3.3")) == [*rows["3.3.2"], *rows["3.3.3"]]
+
+
+def test_no_model_module_defines_paper_comparisons():
+    defined = [path.relative_to(SRC).as_posix() for path in SRC.rglob("*.py")
+               if any(isinstance(node, ast.FunctionDef) and node.name == "paper_comparisons"
+                      for node in ast.parse(path.read_text(encoding="utf-8")).body)]
+    assert defined == []
+
+
+def test_no_module_scans_the_package():
+    for path in SRC.rglob("*.py"):
+        text = path.read_text(encoding="utf-8")
+        assert "pkgutil" not in text, path.name
+        if path.name != "__init__.py":  # the lazy import of cdpr.symbolic, cdpr.plots, ...
+            assert "import_module" not in text, path.name
+
+
+def test_an_unknown_chapter_is_named():
+    with pytest.raises(ValueError, match=r"chapter must be one of 2\.3, 3\.1, .*; got '2\.1'"):
+        comparisons.chapter("2.1")
+    with pytest.raises(ValueError, match="at least one"):
+        comparisons.chapter()
+
+
+def test_a_failing_chapter_names_its_function(monkeypatch):
+    def boom():
+        raise ValueError("no data")
+
+    monkeypatch.setattr(comparisons, "CHAPTERS", MappingProxyType({"4": (boom,)}))
+    with pytest.raises(RuntimeError, match=r"chapter 4: cdpr\.comparisons\.boom\(\) failed: no data"):
+        comparisons.summary()
+
+
+def test_label_repeats():
+    def row(q, paper, ours, chapter, source="Table 2"):
+        return cdpr.Comparison(q, paper, ours, "rpm", source, chapter)
+
+    rows = [row("a", 16.7, 17.8, "2.3"), row("b", 16.7, 15.7, "2.3"), row("c", 16.7, 17.8, "3.1"),
+            row("d", 16.7, 20.0, "3.1"), row("e", 1.0, 1.0, "3.3.2", "x"), row("f", 1.0, 1.0, "3.3.2", "x")]
+    q = [c.quantity for c in comparisons.label_repeats(rows)]
+    assert q[0] == "a [paper value also compared in ch. 3.1]"
+    assert q[1] == "b [paper value also compared in ch. 3.1]"
+    assert q[2] == "c [repeats ch. 2.3: a]"
+    assert q[3] == "d [paper value also compared in ch. 2.3]"
+    assert q[4:] == ["e", "f"]  # one chapter's rows are told apart by its own labels
+
+
+def test_summary_labels_the_table2_speed_of_chapters_2_3_and_3_1():
+    speed = [c for c in comparisons.summary() if c.source == cdpr.PAPER["sizing_output.speed_rpm"].source]
+    assert {c.chapter for c in speed} == {"2.3", "3.1"}
+    assert all("[repeats ch." in c.quantity or "[paper value also compared in ch." in c.quantity for c in speed)
+
+
+# --- the rows of each chapter ----------------------------------------------------------------------------------
+
+def test_chapter_2_3_is_the_peak_motor_speed_by_hand(rows):
+    """Table 1's move inside the frame (lowest centres at y = h/2): test_sizing's closed forms, both eq. 8s."""
+    derived, printed = rows["2.3"]
+    assert all(c.unit == "rpm" and c.paper == cdpr.PAPER.value("sizing_output.speed_rpm") for c in rows["2.3"])
+    assert derived.ours == pytest.approx(_peak_speed_rpm(h / 2, printed=False), rel=1e-9)
+    assert printed.ours == pytest.approx(_peak_speed_rpm(h / 2, printed=True), rel=1e-9)
+    assert derived.ours > printed.ours  # the derived J⁻¹ asks more of the motor than eq. 8 as printed
+
+
+def test_chapter_3_1_is_table2_against_the_paper_reading_closed_form(rows):
+    main = rows["3.1"][:3]
+    assert [c.quantity.split(" (")[0] for c in main] == ["Minimum torque required", "Maximum velocity", "Power"]
+    assert all("'paper' reading" in c.quantity for c in main)
+    assert [c.ours for c in main] == pytest.approx([PAPER_TAU, PAPER_RPM, _hp(PAPER_TAU, PAPER_RPM)], rel=1e-9)
+    assert [c.paper for c in main] == [cdpr.PAPER.value(f"sizing_output.{k}") for k in ("torque", "speed_rpm",
+                                                                                          "power_hp")]
+    assert list(rows["3.1"][3:]) == comparisons.table2_reading_comparisons()
+
+
+def test_table2_readings_leave_out_what_repeats_ours():
+    ours = cdpr.size_actuators()
+    others = comparisons.table2_reading_comparisons()
+    assert others
+    for c in others:
+        assert c.chapter == "3.1" and "other reading" in c.quantity
+        value = {"N m": ours.torque, "rpm": ours.speed_rpm, "HP": ours.power_hp}[c.unit]
+        assert c.ours != pytest.approx(value, rel=1e-12)
+
+
+def test_chapter_3_3_1_rows_are_all_calibrations(rows):
+    table = rows["3.3.1"]
+    assert len(table) == 4 and all("(synthetic data;" in r.quantity for r in table)
+    # every row comes from a stand-in made to land on the paper: all are labelled, none is a result
+    assert all(r.calibrated for r in table)
+    assert str(table).count(cdpr.CALIBRATED_LABEL) == 4 and "88.61" in str(table)
+
+
+def test_chapter_3_3_2_settling_times_are_python_controls(rows):
+    settling = [c for c in rows["3.3.2"] if "settling time" in c.quantity]
+    assert [c.quantity.split()[0] for c in settling] == ["PID", "PI", "PD"]
+    for c in settling:
+        name = c.quantity.split()[0]
+        assert c.ours == pytest.approx(INDEPENDENT[name][0], abs=2e-3)
+        assert c.paper == {"PID": 1.5, "PI": 4.0, "PD": 1.5}[name]
+    assert sum("damping ratio" in c.quantity for c in rows["3.3.2"]) == 3
+
+
+def test_chapter_3_3_3_is_table5_simulated(rows):
+    perf = cdpr.evaluate_controllers(cdpr.paper_controllers(), cdpr.paper_plant())
+    ratios, errors = rows["3.3.3"][:2], rows["3.3.3"][2:]
+    # Table 5's ITAE: PID 21.68, PI 16.44 over PD 8.905
+    assert [c.paper for c in ratios] == pytest.approx([21.68 / 8.905, 16.44 / 8.905])
+    assert [c.ours for c in ratios] == pytest.approx([perf[n].itae / perf["PD"].itae for n in ("PID", "PI")])
+    assert [c.ours for c in errors] == pytest.approx([p.relative_error for p in perf.values()])
+    assert all(c.unit == "%" for c in errors)
+
+
+def test_chapter_3_3_4_is_the_step_gap(rows):
+    (c,) = rows["3.3.4"]
+    assert c.ours == pytest.approx(cdpr.step_gap().gap) and c.paper == cdpr.PAPER.value("synchronisation.max_step_gap")
+    assert c.calibrated and c.paper_printed == "0.2"  # the spread is an assumption picked to give a gap this size
+    assert sum("gap of two motors" in s.quantity for s in comparisons.summary()) == 1
+
+
+def _linear_deviation_percent(robot, move):
+    """Independent reference: each drum's loop by python-control (tests/linear_reference.py: forced_response of the
+    sampled linear loop), then forward kinematics and the distance to the segment."""
+    t = 0.01 * np.arange(501)
+    x, _, _ = cdpr.quintic(move.start[0], move.end[0], 2.0, t)
+    y, _, _ = cdpr.quintic(move.start[1], move.end[1], 2.0, t)
+    l0 = np.array(cdpr.inverse_kinematics(robot, *move.start))[:, None]
+    q = (np.array(cdpr.inverse_kinematics(robot, x, y)) - l0) / robot.pulley_radius
+    pd, plant = cdpr.paper_controllers()["PD"], cdpr.paper_plant()
+    q_sim = np.stack([simulate_linear(pd, plant, t, np.degrees(qi)) for qi in q])
+    xs, ys = cdpr.forward_kinematics(robot, *(l0 + robot.pulley_radius * np.radians(q_sim)))
+    return 100 * cdpr.path_distance(xs, ys, move.start, move.end).max() / move.length
+
+
+def test_chapter_4_is_the_horizontal_moves_deviation_under_five_assumptions(rows, robot, moves):
+    comps = rows["4"]
+    assert len(comps) == 5
+    assert all(c.paper == cdpr.PAPER.value("trajectories.max_deviation_percent") for c in comps)
+    matched, gap, pair, stretch, loaded = (c.ours for c in comps)
+    # the full drive differs from the linear loop by its encoder counts: 1 count = 0.080° of drum, 70 µm of
+    # cable, ~0.1 mm of effector at most, 0.05 % of the 200 mm move
+    assert matched == pytest.approx(_linear_deviation_percent(robot, moves["horizontal"]), abs=0.05)
+    assert matched < pair and matched < gap
+    assert stretch > matched
+    assert loaded > matched
+
+
+def test_chapter_4_stretch_row_names_the_diagonal_contradiction(rows, robot, moves):
+    """The stretch row's label says what the same line does to the diagonal move, computed, not typed."""
+    label = rows["4"][-2].quantity
+    d = moves["diagonal"]
+    res = cdpr.simulate_move(robot, d.start, d.end, load=False)
+    pct = 100 * cdpr.stretch_share(robot, res).combined / res.length
+    assert f"diagonal move at {pct:.1f} %" in label
+    assert pct > cdpr.PAPER.value("trajectories.max_deviation_percent")
+    assert "contradicts the paper" in label
+
+
+def test_chapter_4_only_the_motor_pair_row_is_calibrated(rows):
+    """The pair's spread is calibrated to §3.3.4's 0.2 s gap (cdpr.motor_pair), so that row says so."""
+    comps = rows["4"]
+    assert [c.calibrated for c in comps] == [False, False, True, False, False]
+    assert "calibrated" in comps[2].quantity
+
+
+def test_chapter_5_is_our_optimisation_beside_the_papers_k(rows):
+    (c,) = rows["5"]
+    assert c.paper == cdpr.PAPER.value("sizing_input.dimension_factor")
+    assert "our optimisation" in c.quantity and "not in the paper" in c.quantity
+    assert c.ours == pytest.approx(cdpr.design.optimal_dimension_factor().dimension_factor)
