@@ -245,7 +245,8 @@ class SecondOrderModel:
         u : array_like
             Input samples (unit of the data it was fitted on, e.g. PWM %), each held for :attr:`dt`.
         """
-        return simulate_zoh(self.tf, u, self.dt, self.measurement)
+        return _two_pole_response(self.dc_gain, self.pole, self.second_pole, np.asarray(u, float), self.dt,
+                                  self.measurement)
 
     def fit_on(self, u, y) -> float:
         """Fit (%) of this model on other data, e.g. the validation experiment.
@@ -256,6 +257,22 @@ class SecondOrderModel:
             Input and measured output samples of that data, at :attr:`dt`.
         """
         return fit_percent(y, self.simulate(u))
+
+
+def _two_pole_response(dc_gain: float, pole: float, second_pole: float, u: np.ndarray, dt: float,
+                       measurement: str) -> np.ndarray:
+    """Exact sampled response of dc_gain·p1·p2/((s + p1)(s + p2)) to a held input, from rest.
+
+    By partial fractions, c/(s + p1) - c/(s + p2) with c = dc_gain·p1·p2/(p2 - p1): two exact first-order
+    responses (a few array operations, no ``c2d``). Poles closer than 10⁻⁶ relative (where the difference
+    would cancel) go through :func:`cdpr.simulate_zoh`.
+    """
+    mean = _check_measurement(measurement)
+    p1, p2 = pole, second_pole
+    if abs(p2 - p1) <= 1e-6 * max(p1, p2):
+        return simulate_zoh(control.tf([dc_gain * p1 * p2], [1.0, p1 + p2, p1 * p2]), u, dt, measurement)
+    c = dc_gain * p1 * p2 / (p2 - p1)
+    return _first_order_response(c, p1, 0.0, u, dt, mean) - _first_order_response(c, p2, 0.0, u, dt, mean)
 
 
 def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderModel:
@@ -361,7 +378,7 @@ def identify_second_order(t, u, y, measurement: str = "encoder") -> SecondOrderM
 
     def simulate(x):
         k, p1, tau2 = x
-        return simulate_zoh(control.tf([k * p1], [tau2, 1.0 + tau2 * p1, p1]), u, T, measurement)
+        return _two_pole_response(k, p1, 1.0 / tau2, u, T, measurement)
 
     x, std = _fit(lambda x: simulate(x) - y, [base.dc_gain, base.pole, 0.1 * T],
                   [-np.inf, 1e-6, 1e-4 * T], [np.inf, 10.0 / T, 10.0], y)
