@@ -171,3 +171,17 @@ def test_study_tables_say_unstable_or_not_settled_instead_of_inf():
     assert cdpr.overshoot_cell(6e-12) == 0.0 and cdpr.overshoot_cell(1.2) == 1.2
     overshoots = [r.cells()[1] for r in cdpr.unit_reading_study()]
     assert all(c == 0.0 or c == "–" or c > 1e-6 for c in overshoots)
+
+
+def test_method_steps_first_command_is_the_controllers_feedthrough():
+    # A unit step at k = 0 meets y = 0 (the ZOH plant has no feedthrough), so u[0] = C(z → ∞). For the PD
+    # P + D N s/(s + N): backward Euler s = (z-1)/(dt z) gives P + D N/(1 + N dt); Tustin s = 2(z-1)/(dt(z+1))
+    # gives P + 2 D N/(2 + N dt). Forward Euler's filter pole 1 - N dt lies outside the unit circle for N dt > 2.
+    g = cdpr.paper_gains()["PD"]
+    dt = 0.01
+    steps = cdpr.method_steps(g, cdpr.paper_plant(), dt=dt)
+    assert steps.commands["backward_euler"][0] == pytest.approx(g.P + g.D * g.N / (1 + g.N * dt))
+    assert steps.commands["tustin"][0] == pytest.approx(g.P + 2 * g.D * g.N / (2 + g.N * dt))
+    assert steps.filter_product == pytest.approx(g.N * dt) and g.N * dt > 2
+    assert steps.stable == {m: m != "forward_euler" for m in cdpr.PID_METHODS}
+    assert np.abs(steps.positions["forward_euler"][-1]) > 1e3

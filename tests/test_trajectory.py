@@ -47,3 +47,16 @@ def test_path_parameter_goes_from_rest_at_0_to_1_and_holds(law):
 def test_path_parameter_rejects_an_unknown_law():
     with pytest.raises(ValueError, match="time_law must be 'constant' or 'quintic'"):
         cdpr.path_parameter(1.0, 0.5, "linear")
+
+
+def test_quintic_profile_samples_the_move_and_its_rates_integrate_to_it():
+    from scipy.integrate import cumulative_trapezoid
+
+    p = cdpr.quintic_profile(2.0, 1.5, n=301)
+    assert p.t[0] == 0.0 and p.t[-1] == 1.5 and p.t.size == 301
+    # 10/8 - 15/16 + 6/32 = 1/2 of the move half-way, peak speed 15/8 · Δq / T there
+    assert p.position[150] == pytest.approx(1.0) and p.velocity[150] == pytest.approx(15 / 8 * 2.0 / 1.5)
+    np.testing.assert_allclose(cumulative_trapezoid(p.velocity, p.t, initial=0.0), p.position, atol=1e-4)
+    np.testing.assert_allclose(cumulative_trapezoid(p.acceleration, p.t, initial=0.0), p.velocity, atol=2e-3)
+    with pytest.raises(ValueError, match="n must be"):
+        cdpr.quintic_profile(1.0, 1.0, n=1)

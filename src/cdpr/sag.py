@@ -7,7 +7,7 @@ mechanism:
 
 - :func:`pd_offsets`: the closed-form offset ``load / P`` along each move;
 - :func:`sag_study`: the three moves with the load under each reading of
-  eqs. 11–12 (:data:`UNIT_READINGS`) and each Table 4 controller;
+  eqs. 11–12 (:data:`UNITS_PER_REV`) and each Table 4 controller;
 - :func:`mechanism_study`: what each mechanism the paper mentions would need
   to keep the moves within its 3 % — friction in the 70:1 gearbox, the
   threaded drum on its fixed threaded shaft (:func:`thread_friction_needed`),
@@ -32,7 +32,7 @@ from .paper import PAPER
 from .units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR, RAD_PER_REV
 
 __all__ = [
-    "UNIT_READINGS",
+    "UNITS_PER_REV",
     "pd_offsets",
     "SagCase",
     "sag_study",
@@ -43,7 +43,7 @@ __all__ = [
 
 #: Readings of eqs. 11–12: the plant's position unit as units per drum revolution. "rpm": eq. 11 in rpm, eq. 12
 #: in rpm·s (6°); "degrees": °/s and degrees (the book's reading); "encoder counts": counts/s and counts.
-UNIT_READINGS = {"rpm": 60.0, "degrees": DEGREES_PER_REV, "encoder counts": float(PAPER_ENCODER_PPR)}
+UNITS_PER_REV = {"rpm": 60.0, "degrees": DEGREES_PER_REV, "encoder counts": float(PAPER_ENCODER_PPR)}
 
 
 def _percent() -> float:
@@ -63,7 +63,7 @@ def pd_offsets(robot: Robot | None = None, mass: float | None = None, reading: s
     mass : float, optional
         Effector plus payload (kg); defaults to Table 1's payload.
     reading : str
-        Key of :data:`UNIT_READINGS`: the unit Table 4's P acts on.
+        Key of :data:`UNITS_PER_REV`: the unit Table 4's P acts on.
     cable : bool
         If True, the offsets as cable paid out, ``r`` times the drum angle (m, eq. 2).
 
@@ -75,7 +75,7 @@ def pd_offsets(robot: Robot | None = None, mass: float | None = None, reading: s
     """
     robot = robot or table1_robot()
     mass = PAPER.value("sizing_input.payload") if mass is None else mass
-    per_unit = RAD_PER_REV / UNIT_READINGS[reading] * (robot.pulley_radius if cable else 1.0)
+    per_unit = RAD_PER_REV / UNITS_PER_REV[reading] * (robot.pulley_radius if cable else 1.0)
     p = paper_gains()["PD"].P
     return {n: (float(load_input(lo)) / p * per_unit, float(load_input(hi)) / p * per_unit)
             for n, (lo, hi) in _load_range(robot, mass).items()}
@@ -88,7 +88,7 @@ class SagCase:
     Attributes
     ----------
     reading : str
-        Key of :data:`UNIT_READINGS`.
+        Key of :data:`UNITS_PER_REV`.
     controller : str
         "PD", "PI" or "PID" (Table 4).
     errors : dict
@@ -106,7 +106,7 @@ class SagCase:
 
 
 def sag_study(robot: Robot | None = None) -> list[SagCase]:
-    """Every reading of :data:`UNIT_READINGS` × every Table 4 controller, the moves loaded.
+    """Every reading of :data:`UNITS_PER_REV` × every Table 4 controller, the moves loaded.
 
     Parameters
     ----------
@@ -116,7 +116,7 @@ def sag_study(robot: Robot | None = None) -> list[SagCase]:
     robot = robot or table1_robot()
     ctrls = paper_controllers()
     return [SagCase(reading, name, move_errors(robot, drive=DriveParams(units_per_rev=units), controller=c))
-            for reading, units in UNIT_READINGS.items() for name, c in ctrls.items()]
+            for reading, units in UNITS_PER_REV.items() for name, c in ctrls.items()]
 
 
 def thread_friction_needed(drum_radius: float, thread_radius: float, flank_half_angle: float = math.radians(30)):

@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["TIME_LAWS", "quintic", "quintic_peaks", "path_parameter", "straight_path"]
+__all__ = ["TIME_LAWS", "quintic", "quintic_peaks", "QuinticProfile", "quintic_profile", "path_parameter",
+           "straight_path"]
 
 #: The time laws of a straight move: constant speed (the paper's "20 cm/s") or fifth order (§3.3.5).
 TIME_LAWS = ("constant", "quintic")
@@ -84,6 +86,42 @@ def quintic_peaks(dq, duration: float):
     _, v, _ = quintic(0.0, dq, duration, 0.5 * duration)
     _, _, a = quintic(0.0, dq, duration, s_acc * duration)
     return float(abs(v)), float(abs(a))
+
+
+@dataclass(frozen=True)
+class QuinticProfile:
+    """A rest-to-rest quintic sampled over its move (:func:`quintic_profile`).
+
+    Attributes
+    ----------
+    t : ndarray
+        Times (s).
+    position, velocity, acceleration : ndarray
+        q (unit of the move), q̇ (unit/s), q̈ (unit/s²) at ``t``.
+    """
+
+    t: np.ndarray
+    position: np.ndarray
+    velocity: np.ndarray
+    acceleration: np.ndarray
+
+
+def quintic_profile(dq: float, duration: float, n: int = 201) -> QuinticProfile:
+    """:func:`quintic` from 0 to ``dq`` sampled at ``n`` evenly spaced times over ``[0, duration]``.
+
+    Parameters
+    ----------
+    dq : float
+        The move (any unit: m, rad ...).
+    duration : float
+        T (s), > 0.
+    n : int
+        Number of samples, ≥ 2.
+    """
+    if n < 2:
+        raise ValueError(f"n must be an integer >= 2 (samples), got {n!r}")
+    t = np.linspace(0.0, duration, n)
+    return QuinticProfile(t, *quintic(0.0, dq, duration, t))
 
 
 def path_parameter(duration: float, t, time_law: str = "quintic"):

@@ -11,7 +11,9 @@ assume it:
   position in each unit of :data:`UNIT_READINGS` (chapter 3.3.2);
 * :func:`unit_system_checks`: the literal reading and ours against both checks;
 * :func:`method_study`: Table 4's PID and PD under each discretisation of
-  :data:`cdpr.PID_METHODS` (chapter 3.3.2).
+  :data:`cdpr.PID_METHODS` (chapter 3.3.2);
+* :func:`method_steps`: the command and position after a unit step under each
+  discretisation (the chapter's figure).
 
 Each study returns frozen records with named fields; their ``cells()`` give
 the cells a table shows (a settling time, "unstable" or "not settled within
@@ -24,9 +26,12 @@ import math
 from dataclasses import dataclass
 
 import control as ct
+import numpy as np
 
 from .controllers import (
     PID_METHODS,
+    PIDGains,
+    closed_loop,
     filter_pole,
     loop_metrics,
     overshoot_cell,
@@ -58,6 +63,8 @@ __all__ = [
     "unit_system_checks",
     "MethodLoop",
     "method_study",
+    "MethodSteps",
+    "method_steps",
 ]
 
 _UNSTABLE = "–"  # what a table shows for a figure an unstable loop does not have
@@ -290,3 +297,57 @@ def method_study(dt: float = PAPER_DT) -> list[MethodLoop]:
             stable, ts, _, damping = _loop_figures(pid_tf(g, dt, m, allow_unstable=True), plant)
             rows.append(MethodLoop(name, m, filter_pole(g.N, dt, m), stable, ts, damping))
     return rows
+
+
+@dataclass(frozen=True)
+class MethodSteps:
+    """A controller's unit-step responses under each discretisation of ``1/s`` (:func:`method_steps`).
+
+    Attributes
+    ----------
+    t : ndarray
+        Sample times, s.
+    commands : dict of str → ndarray
+        Per method of :data:`cdpr.PID_METHODS`: the command u (PWM % per degree of step).
+    positions : dict of str → ndarray
+        Per method: the position y (degree per degree of step).
+    stable : dict of str → bool
+        Per method: whether the loop is stable (every closed-loop pole inside the unit circle).
+    filter_product : float
+        ``N·dt`` of the derivative filter (forward Euler is unstable beyond 2).
+    """
+
+    t: np.ndarray
+    commands: dict
+    positions: dict
+    stable: dict
+    filter_product: float
+
+
+def method_steps(gains: PIDGains, plant, dt: float = PAPER_DT, horizon: float = 0.3) -> MethodSteps:
+    """Command and position after a unit step of the reference, for each discretisation of ``gains``.
+
+    Parameters
+    ----------
+    gains : cdpr.PIDGains
+        The controller.
+    plant : control.TransferFunction
+        Continuous plant (held by a ZOH at ``dt``).
+    dt : float
+        Sample time, s; the paper's 0.01 (:data:`cdpr.units.PAPER_DT`).
+    horizon : float
+        Length of the step, s.
+
+    Returns
+    -------
+    MethodSteps
+    """
+    t = np.arange(0.0, horizon, dt)
+    commands, positions, stable = {}, {}, {}
+    for m in PID_METHODS:
+        c = pid_tf(gains, dt, m, allow_unstable=True)
+        loop = closed_loop(c, plant)
+        positions[m] = ct.step_response(loop, T=t).outputs
+        commands[m] = ct.step_response(ct.feedback(c, ct.c2d(plant, dt, method="zoh")), T=t).outputs
+        stable[m] = bool(np.all(np.abs(loop.poles()) < 1.0))
+    return MethodSteps(t, commands, positions, stable, gains.N * dt)

@@ -6,7 +6,6 @@ import control as ct
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..units import PAPER_DT
 from ._common import new_axes
 
 __all__ = ["plot_loop_steps", "plot_filter_methods", "plot_pattern_tracking", "plot_synchronisation",
@@ -39,42 +38,33 @@ def plot_loop_steps(controllers: dict, plant, horizon: float = 10.0, ax=None):
     return ax
 
 
-def plot_filter_methods(gains, plant, dt: float = PAPER_DT, horizon: float = 0.3):
-    """Controller output after a unit step of the reference for each discretisation of ``gains``.
+def plot_filter_methods(steps, axs=None):
+    """Controller output after a unit step of the reference for each discretisation (a :class:`cdpr.MethodSteps`).
 
-    Returns a figure with the command u (PWM % per degree of step) for the stable
-    forms and, beside, the position of the forward-Euler loop (unstable when N dt > 2).
+    Draws the command u (PWM % per degree of step) of the stable forms and, beside, the position of the unstable
+    ones (forward Euler when N dt > 2) on a log scale.
 
     Parameters
     ----------
-    gains : cdpr.PIDGains
-        The controller.
-    plant : control.TransferFunction
-        Continuous plant.
-    dt : float
-        Sample time, s; the paper's 0.01.
-    horizon : float
-        Length of the plotted step, s.
+    steps : cdpr.MethodSteps
+        From :func:`cdpr.method_steps`.
+    axs : pair of matplotlib.axes.Axes, optional
+        Where to draw (command, position); a new figure if None.
     """
-    from ..controllers import PID_METHODS, closed_loop, pid_tf
-
-    fig, (ax_u, ax_y) = plt.subplots(1, 2, figsize=(9.6, 3.8), layout="constrained")
-    t = np.arange(0.0, horizon, dt)
-    for m in PID_METHODS:
-        c = pid_tf(gains, dt, m, allow_unstable=True)
-        loop = closed_loop(c, plant)
-        u_loop = ct.feedback(c, ct.c2d(plant, dt, method="zoh"))
-        if m == "forward_euler":
-            ax_y.semilogy(t, np.abs(ct.step_response(loop, T=t).outputs), "C3.-", label=m)
-            continue
-        ax_u.step(t, ct.step_response(u_loop, T=t).outputs, where="post", label=m)
-    ax_u.set(xlabel="time t (s)", ylabel="command u (PWM % per ° of step)",
-             title="stable discretisations")
+    if axs is None:
+        _, axs = plt.subplots(1, 2, figsize=(9.6, 3.8), layout="constrained")
+    ax_u, ax_y = axs
+    for m, stable in steps.stable.items():
+        if stable:
+            ax_u.step(steps.t, steps.commands[m], where="post", label=m)
+        else:
+            ax_y.semilogy(steps.t, np.abs(steps.positions[m]), "C3.-", label=m)
+    ax_u.set(xlabel="time t (s)", ylabel="command u (PWM % per ° of step)", title="stable discretisations")
     ax_u.legend()
     ax_y.set(xlabel="time t (s)", ylabel="|position y| (° per ° of step)",
-             title=f"forward Euler, N·dt = {gains.N * dt:.2f}")
+             title=f"unstable discretisations, N·dt = {steps.filter_product:.2f}")
     ax_y.legend()
-    return fig
+    return ax_u.figure
 
 
 def plot_pattern_tracking(signal, results: dict, ax=None):
@@ -151,27 +141,23 @@ def plot_spread_sweep(sweep, paper_gap=None, assumed_scale: float = 1.0, ax=None
     return ax
 
 
-def plot_quintic(dq: float = 1.0, duration: float = 1.0, n: int = 201):
+def plot_quintic(profile, axs=None):
     """Position, velocity and acceleration of a rest-to-rest quintic (counterpart of Fig. 16).
 
     Parameters
     ----------
-    dq : float
-        Travel, rad.
-    duration : float
-        Move time, s.
-    n : int
-        Number of plotted samples.
+    profile : cdpr.QuinticProfile
+        From :func:`cdpr.quintic_profile`.
+    axs : three matplotlib.axes.Axes, optional
+        Where to draw (position, velocity, acceleration); a new figure if None.
     """
-    from ..trajectory import quintic
-
-    t = np.linspace(0.0, duration, n)
-    pos, vel, acc = quintic(0.0, dq, duration, t)
-    fig, axs = plt.subplots(3, 1, figsize=(6.4, 6.0), sharex=True, layout="constrained")
-    for ax, v, lab in zip(axs, (pos, vel, acc), ("position q (rad)", "velocity q̇ (rad/s)",
-                                                  "acceleration q̈ (rad/s²)"), strict=True):
-        ax.plot(t, v)
+    if axs is None:
+        _, axs = plt.subplots(3, 1, figsize=(6.4, 6.0), sharex=True, layout="constrained")
+    rows = (profile.position, profile.velocity, profile.acceleration)
+    for ax, v, lab in zip(axs, rows, ("position q (rad)", "velocity q̇ (rad/s)", "acceleration q̈ (rad/s²)"),
+                          strict=True):
+        ax.plot(profile.t, v)
         ax.set_ylabel(lab)
         ax.grid(alpha=0.3)
     axs[-1].set_xlabel("time t (s)")
-    return fig
+    return axs[-1].figure
