@@ -67,6 +67,33 @@ def test_ideal_round_trip_anywhere_in_the_desired_workspace(x0, y0, x1, y1, dura
     assert res.max_tracking_error <= 1e-6
 
 
+def test_constant_time_law_moves_along_the_line_at_constant_speed(robot, moves):
+    """Ideal motors, constant law: p(t) = start + (end - start) t / T, written out here (not the package's law)."""
+    m = moves["diagonal"]
+    res = cdpr.simulate_move(robot, m.start, m.end, 2.0, ideal=True, time_law="constant")
+    frac = np.clip(res.t / 2.0, 0.0, 1.0)
+    line = np.asarray(m.start)[:, None] + (np.asarray(m.end) - np.asarray(m.start))[:, None] * frac
+    np.testing.assert_allclose(res.desired, line, atol=1e-12)
+    np.testing.assert_allclose(res.simulated, line, atol=1e-9)
+    inside = (res.t > 0.05) & (res.t < 1.95)
+    speed = np.hypot(*np.diff(res.simulated, axis=1))[inside[1:]] / np.diff(res.t)[inside[1:]]
+    np.testing.assert_allclose(speed, math.dist(m.start, m.end) / 2.0, rtol=1e-6)
+
+
+def test_time_law_defaults_to_quintic(robot, moves):
+    m = moves["vertical"]
+    default = cdpr.simulate_move(robot, m.start, m.end, ideal=True)
+    quintic = cdpr.simulate_move(robot, m.start, m.end, ideal=True, time_law="quintic")
+    constant = cdpr.simulate_move(robot, m.start, m.end, ideal=True, time_law="constant")
+    np.testing.assert_array_equal(default.desired, quintic.desired)
+    # half-way in time both laws are half-way in space; a quarter in, the quintic has done 10.35 % (hand value:
+    # 10 s³ - 15 s⁴ + 6 s⁵ at s = 1/4 is 0.15625 - 0.05859 + 0.00586 = 0.10352), the constant law 25 %
+    k = np.searchsorted(default.t, 0.25 * default.duration)
+    y0, y1 = m.start[1], m.end[1]
+    assert (quintic.desired[1, k] - y0) / (y1 - y0) == pytest.approx(0.103515625, abs=1e-9)
+    assert (constant.desired[1, k] - y0) / (y1 - y0) == pytest.approx(0.25, abs=1e-9)
+
+
 def test_linear_drive_without_gap_reaches_the_end(robot, moves):
     m = moves["horizontal"]
     res = cdpr.simulate_move(robot, m.start, m.end, drive=cdpr.DriveParams.linear(), load=False)
@@ -121,6 +148,7 @@ def test_result_metrics_definition(robot, moves):
     ({"duration": 2.0, "gap": 3.0}, "gap"),
     ({"duration": 2.0, "mismatch": 3.0}, "mismatch"),
     ({"duration": 2.0, "settle": -1.0}, "settle"),
+    ({"time_law": "cubic"}, "time_law must be one of"),
 ])
 def test_bad_arguments_raise(robot, moves, kwargs, match):
     m = moves["vertical"]

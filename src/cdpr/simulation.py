@@ -59,7 +59,7 @@ from .motor_model import load_input
 from .moves import MOVE_DURATION, SETTLE_TIME, paper_moves, path_distance
 from .paper import PAPER
 from .statics import G, load_torques_at_lengths
-from .trajectory import straight_path
+from .trajectory import TIME_LAWS, straight_path
 from .units import RAD_PER_REV
 
 __all__ = [
@@ -190,10 +190,10 @@ def _check_point(name, p, robot):
     return x, y
 
 
-def _angles(robot, start, end, duration, t):
-    """The fifth-order path at ``t`` (m, shape (2, n)), its acceleration (m/s²) and the drum angles it needs
-    (rad, shape (2, n), eq. 2 from ``start``)."""
-    pos, _, acc = straight_path(start, end, duration, t, "quintic")
+def _angles(robot, start, end, duration, t, time_law="quintic"):
+    """The straight path under ``time_law`` at ``t`` (m, shape (2, n)), its acceleration (m/s²) and the drum
+    angles it needs (rad, shape (2, n), eq. 2 from ``start``)."""
+    pos, _, acc = straight_path(start, end, duration, t, time_law)
     l0 = np.asarray(inverse_kinematics(robot, *start))[:, None]
     return pos, acc, (np.stack(inverse_kinematics(robot, *pos)) - l0) / robot.pulley_radius
 
@@ -242,8 +242,9 @@ def _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, g, stall_to
 def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, gap: float = 0.0,
                   drive: DriveParams | tuple[DriveParams, DriveParams] | None = None, ideal: bool = False,
                   settle: float = SETTLE_TIME, controller=None, plants=None, mass: float | None = None,
-                  load: bool = True, stall_torque: float | None = None, mismatch: float | None = None) -> MoveResult:
-    """Simulate a straight fifth-order move of the effector through the two motor drives.
+                  load: bool = True, stall_torque: float | None = None, mismatch: float | None = None,
+                  time_law: str = "quintic") -> MoveResult:
+    """Simulate a straight move of the effector (fifth-order time law by default) through the two motor drives.
 
     Parameters
     ----------
@@ -282,6 +283,10 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
         τ_stall of the PWM-to-torque relation (N·m); Table 3's by default.
     mismatch : float, optional
         The former name of ``gap``; when given, it is the gap (and errors name it).
+    time_law : {"quintic", "constant"}
+        How the effector moves along the straight line (:data:`cdpr.TIME_LAWS`,
+        :func:`cdpr.path_parameter`): ``"quintic"`` (default, the paper's fifth-order law, at rest at both
+        ends) or ``"constant"`` (constant speed, the speed jumping at both ends).
 
     Returns
     -------
@@ -305,6 +310,8 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
     if not (math.isfinite(mass) and mass >= 0):
         raise ValueError(f"mass must be a finite number >= 0 (kg), got {mass!r}")
     start, end = _check_point("start", start, robot), _check_point("end", end, robot)
+    if time_law not in TIME_LAWS:
+        raise ValueError(f"time_law must be one of {TIME_LAWS}, got {time_law!r}")
     drive = DriveParams() if drive is None else drive
     drives = (drive, drive) if isinstance(drive, DriveParams) else tuple(drive)
     if len(drives) != 2 or drives[0].dt != drives[1].dt:
@@ -312,9 +319,9 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
     dt = drives[0].dt
     n = int(math.ceil((duration + abs(gap) + settle) / dt - 1e-9)) + 1
     t = dt * np.arange(n)
-    desired, acc, q_ref = _angles(robot, start, end, duration, t)
+    desired, acc, q_ref = _angles(robot, start, end, duration, t, time_law)
     if gap:
-        late = _angles(robot, start, end, duration, t - abs(gap))[2]
+        late = _angles(robot, start, end, duration, t - abs(gap), time_law)[2]
         q_ref = np.stack([late[0], q_ref[1]] if gap < 0 else [q_ref[0], late[1]])
     tau = np.zeros((2, n))
     if ideal:
