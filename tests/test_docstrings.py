@@ -1,11 +1,12 @@
 """Every public function and class has a numpydoc docstring that documents each of its arguments.
 
 In the spirit of python-control's ``control/tests/docstrings_test.py``. The public names are those of the book's
-API chapter (``public_names`` in book/_ext/cdpr_api.py: the top-level ``cdpr.<name>`` and the lazily loaded
-submodules' names). For a function, each parameter of its signature (``*args`` and ``**kwargs`` included) must
-be listed in its Parameters section (``name : type``; ``x, y : float`` documents both). A class's constructor
-parameters (a dataclass's fields) may be listed under Parameters or Attributes; a public method defined in the
-package needs a docstring, and one that takes arguments besides ``self`` a Parameters section for them.
+API chapter (``public_names`` in book/_ext/cdpr_api.py: the top-level ``cdpr.<name>``, the lazily loaded
+submodules' names and those of ``cdpr.comparisons``, ``cdpr.budget`` and ``cdpr.sag``). For a function, each
+parameter of its signature (``*args`` and ``**kwargs`` included) must be listed in its Parameters section
+(``name : type``; ``x, y : float`` documents both). A class's constructor parameters (a dataclass's fields) may
+be listed under Parameters or Attributes; a public method defined in the package needs a docstring, and one that
+takes arguments besides ``self`` a Parameters section for them.
 """
 
 from __future__ import annotations
@@ -21,31 +22,6 @@ from conftest import ROOT
 
 sys.path.insert(0, str(ROOT / "book" / "_ext"))
 from cdpr_api import public_names  # noqa: E402
-
-#: Names whose docstrings still miss something, with what: this list only shrinks (remove a name once fixed;
-#: the test fails for a listed name that has become complete, so the list cannot go stale).
-ALLOWED_GAPS: dict[str, str] = {
-    "cdpr.Workspace": "limited undocumented: t_min, t_max",
-    "cdpr.explorers.IdentificationApp":
-        "undocumented: dpi; load_csv undocumented: text, name; rows undocumented: result; notes undocumented:...",
-    "cdpr.explorers.MovesApp":
-        "undocumented: dpi; value undocumented: name; rows undocumented: result; notes undocumented: result; ...",
-    "cdpr.explorers.SizingApp":
-        "undocumented: grid, dpi; rows undocumented: result; notes undocumented: result; redraw undocumented: result",
-    "cdpr.explorers.TuningApp":
-        "undocumented: dpi; set_gains undocumented: gains; use_model undocumented: model_json; rows undocumen...",
-    "cdpr.explorers.WorkspaceApp":
-        "undocumented: dpi; value undocumented: name; rows undocumented: result; notes undocumented: result; ...",
-    "cdpr.explorers.identification_app": "undocumented: kwargs",
-    "cdpr.explorers.moves_app": "undocumented: kwargs",
-    "cdpr.explorers.sizing_app": "undocumented: kwargs",
-    "cdpr.explorers.tuning_app": "undocumented: kwargs",
-    "cdpr.explorers.workspace_app": "undocumented: kwargs",
-    "cdpr.plots.new_axes": "undocumented: ax, figsize",
-    "cdpr.widgets.SizingApp":
-        "undocumented: grid, dpi; rows undocumented: result; notes undocumented: result; redraw undocumented: result",
-    "cdpr.widgets.sizing_app": "undocumented: kwargs",
-}
 
 _SECTION = re.compile(r"^(\S[^\n]*)\n-{3,}\s*$", re.M)
 _ENTRY = re.compile(r"^(\*{0,2}\w+(?:\s*,\s*\*{0,2}\w+)*)\s*(?::.*)?$")
@@ -129,14 +105,7 @@ PUBLIC = sorted(public_names())
 @pytest.mark.parametrize("qualname", PUBLIC)
 def test_docstring_documents_every_argument(qualname):
     gaps = docstring_gaps(qualname)
-    if qualname in ALLOWED_GAPS:
-        assert gaps, f"{qualname} is complete now: remove it from ALLOWED_GAPS"
-        return
     assert not gaps, "\n".join(gaps)
-
-
-def test_allowlist_names_are_public():
-    assert set(ALLOWED_GAPS) <= set(PUBLIC)
 
 
 def test_the_checker_reads_numpydoc():

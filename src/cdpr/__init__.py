@@ -69,8 +69,8 @@ from .unitreadings import *  # noqa: F403
 __version__ = "0.1.0"
 
 # Submodules that pull in heavier libraries (sympy, ipywidgets, matplotlib)
-# load on first use: ``cdpr.symbolic``, ``cdpr.widgets``, ``cdpr.plots``, ``cdpr.cli``.
-_LAZY = {"symbolic", "widgets", "plots", "cli"}
+# load on first use: ``cdpr.symbolic``, ``cdpr.widgets``, ``cdpr.explorers``, ``cdpr.plots``, ``cdpr.cli``.
+_LAZY = {"symbolic", "widgets", "explorers", "plots", "cli"}
 
 
 def __getattr__(name: str):

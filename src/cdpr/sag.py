@@ -164,7 +164,7 @@ class Mechanisms:
     friction : ndarray
         Coulomb friction torques at the drum scanned (N·m), the drive's dead band.
     friction_worst : ndarray
-        Worst :attr:`MoveError.worst` over the three moves at each (%).
+        Worst :attr:`cdpr.budget.MoveError.worst` over the three moves at each (%).
     integral_gains : ndarray
         Integral gains added to Table 4's PD (PWM % per degree·s), scanned.
     integral_worst : ndarray

@@ -291,7 +291,15 @@ class Workspace:
                 float(self.y[0, 0] - dy), float(self.y[-1, 0] + dy))
 
     def limited(self, t_min: float = 0.0, t_max: float | None = None) -> Workspace:
-        """The same grid and tensions with other tension limits (N)."""
+        """The same grid and tensions with other tension limits (N).
+
+        Parameters
+        ----------
+        t_min : float
+            Minimum tension (N), ≥ 0.
+        t_max : float, optional
+            Maximum tension (N), > t_min; None for no limit.
+        """
         lo, hi = _check_limits(t_min, t_max)
         mask = _mask(self.t_left, self.t_right, lo, hi)
         return Workspace(self.x, self.y, mask, self.t_left, self.t_right,

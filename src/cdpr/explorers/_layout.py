@@ -236,14 +236,26 @@ class Explorer(widgets.VBox):
         raise NotImplementedError
 
     def rows(self, result) -> list[tuple[str, float, str, str]]:  # pragma: no cover - abstract
-        """(label, value, unit, name) of each number shown."""
+        """(label, value, unit, name) of each number shown.
+
+        Parameters
+        ----------
+        result : object
+            What :meth:`compute` returned.
+        """
         raise NotImplementedError
 
     def redraw(self, result) -> None:  # pragma: no cover - abstract
         raise NotImplementedError
 
     def notes(self, result) -> str:
-        """HTML under the table (verdicts, context); none by default."""
+        """HTML under the table (verdicts, context); none by default.
+
+        Parameters
+        ----------
+        result : object
+            What :meth:`compute` returned.
+        """
         return ""
 
     def update(self, draw: bool = True) -> None:

@@ -327,17 +327,23 @@ def plant_from_json(text: str) -> tuple[ct.TransferFunction, str]:
 class IdentificationApp(Explorer):
     """The identification explorer.
 
+    Parameters
+    ----------
+    dpi : int
+        Resolution of the figure (dots per inch).
+
     Attributes
     ----------
     source : ipywidgets.ToggleButtons
         The shipped data or the uploaded file (once one is loaded).
     upload : ipywidgets.FileUpload
-        A CSV (see :func:`read_step_csv`); :meth:`load_csv` does the same from text.
+        A CSV (checked by ``cdpr.explorers.identification.read_step_csv``); :meth:`load_csv` does the same
+        from text.
     time_column, pwm_column, output_column, output_kind : ipywidgets.Dropdown
     ppr : NumberInput
         Encoder counts per revolution.
     model, measurement : ipywidgets widgets
-        A key of :data:`MODELS`; 'encoder' or 'instantaneous'.
+        'first order', 'first order with dead time' or 'second order'; 'encoder' or 'instantaneous'.
     upload_message : ipywidgets.HTML
         What happened to the last upload (``cdpr-error`` when it was rejected).
     numbers : dict
@@ -379,6 +385,14 @@ class IdentificationApp(Explorer):
     # ---------------------------------------------------------- the data
     def load_csv(self, text: str, name: str = "uploaded file") -> bool:
         """Take a CSV's text as the data; a broken file leaves everything as it was and says why.
+
+        Parameters
+        ----------
+        text : str
+            The file's content: a header line, then one row per sample (time in s, PWM in %, counts per
+            sample or a speed in °/s or rpm).
+        name : str
+            The file's name, in the messages and as the data's source.
 
         Returns
         -------
@@ -448,7 +462,13 @@ class IdentificationApp(Explorer):
                 f"href='data:application/json;base64,{payload}'>Download the model (JSON) for the tuner</a></p>")
 
     def redraw(self, result: IdentificationView) -> None:
-        """Update the fit and residual plots (rendered by :meth:`update`)."""
+        """Update the fit and residual plots (rendered by :meth:`update`).
+
+        Parameters
+        ----------
+        result : IdentificationView
+            What :meth:`compute` returned.
+        """
         s = result.series
         self._measured.set_data(s.t, s.y)
         self._fitted.set_data(s.t, result.simulated)
@@ -471,5 +491,11 @@ class IdentificationApp(Explorer):
 
 
 def identification_app(**kwargs) -> IdentificationApp:
-    """The identification explorer (see :class:`IdentificationApp`)."""
+    """The identification explorer (see :class:`IdentificationApp`).
+
+    Parameters
+    ----------
+    **kwargs
+        Passed on to :class:`IdentificationApp` (``dpi``).
+    """
     return IdentificationApp(**kwargs)

@@ -68,6 +68,11 @@ class MoveView:
 class MovesApp(Explorer):
     """The moves explorer.
 
+    Parameters
+    ----------
+    dpi : int
+        Resolution of the figure (dots per inch).
+
     Attributes
     ----------
     controls : dict
@@ -115,7 +120,13 @@ class MovesApp(Explorer):
         self.update()
 
     def value(self, name: str) -> float:
-        """The current value of control ``name``."""
+        """The current value of control ``name``.
+
+        Parameters
+        ----------
+        name : str
+            A key of :attr:`controls`.
+        """
         return float(self.controls[name].value)
 
     def cable(self) -> cdpr.CableStiffness | None:
@@ -185,7 +196,13 @@ class MovesApp(Explorer):
         self._ax_drum.set_xlabel("time (s)")
 
     def redraw(self, result: MoveView) -> None:
-        """Update the path, deviation and drum plots for ``result`` (rendered by :meth:`update`)."""
+        """Update the path, deviation and drum plots for ``result`` (rendered by :meth:`update`).
+
+        Parameters
+        ----------
+        result : MoveView
+            What :meth:`compute` returned.
+        """
         m = result.move
         self._desired.set_data(*(1e3 * m.desired))
         self._simulated.set_data(*(1e3 * m.simulated))
@@ -205,5 +222,11 @@ class MovesApp(Explorer):
 
 
 def moves_app(**kwargs) -> MovesApp:
-    """The moves explorer (see :class:`MovesApp`)."""
+    """The moves explorer (see :class:`MovesApp`).
+
+    Parameters
+    ----------
+    **kwargs
+        Passed on to :class:`MovesApp` (``dpi``).
+    """
     return MovesApp(**kwargs)

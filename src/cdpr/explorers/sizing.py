@@ -73,6 +73,13 @@ class SizingComputation:
 class SizingApp(Explorer):
     """The sizing explorer: inputs grouped under headings, the results table and the figure side by side.
 
+    Parameters
+    ----------
+    grid : (int, int)
+        Tension-map points along x and y.
+    dpi : int
+        Resolution of the figure (dots per inch).
+
     Attributes
     ----------
     controls : dict
@@ -89,8 +96,6 @@ class SizingApp(Explorer):
         The figure as PNG.
     result : SizingComputation or None
         The last successful computation; None while the inputs are infeasible.
-    sizing : cdpr.SizingResult or None
-        ``result.sizing``.
     error : str
         The last message ('' when the inputs are fine).
     """
@@ -170,10 +175,22 @@ class SizingApp(Explorer):
                 f"({res.peak_location[0]:.3g}, {res.peak_location[1]:.3g}) m.</p>")
 
     def redraw(self, result: SizingComputation) -> None:
-        """Update the figure's artists for ``result`` (rendered by :meth:`update`)."""
+        """Update the figure's artists for ``result`` (rendered by :meth:`update`).
+
+        Parameters
+        ----------
+        result : SizingComputation
+            What :meth:`compute` returned.
+        """
         self.plot.update(*result)
 
 
 def sizing_app(**kwargs) -> SizingApp:
-    """The sizing explorer (see :class:`SizingApp`); display it in a notebook or serve it with Voilà."""
+    """The sizing explorer (see :class:`SizingApp`); display it in a notebook or serve it with Voilà.
+
+    Parameters
+    ----------
+    **kwargs
+        Passed on to :class:`SizingApp` (``grid``, ``dpi``).
+    """
     return SizingApp(**kwargs)

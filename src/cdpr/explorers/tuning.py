@@ -83,6 +83,11 @@ class LoopView:
 class TuningApp(Explorer):
     """The tuning explorer.
 
+    Parameters
+    ----------
+    dpi : int
+        Resolution of the figure (dots per inch).
+
     Attributes
     ----------
     structure : ipywidgets.ToggleButtons
@@ -154,7 +159,13 @@ class TuningApp(Explorer):
         return self.identified if self.plant_choice.value == _IDENTIFIED else cdpr.paper_plant()
 
     def set_gains(self, gains: cdpr.PIDGains) -> None:
-        """Show ``gains`` on the sliders (one recomputation)."""
+        """Show ``gains`` on the sliders (one recomputation).
+
+        Parameters
+        ----------
+        gains : cdpr.PIDGains
+            P, I and D (PWM % per degree, per degree·s and per °/s) and, unless None, N (rad/s).
+        """
         with self.hold_updates():
             for k in ("P", "I", "D"):
                 self.gains[k].value = getattr(gains, k)
@@ -179,7 +190,14 @@ class TuningApp(Explorer):
         self.set_gains(tuned.gains)
 
     def use_model(self, model_json: str) -> None:
-        """Take an identified model (the identification explorer's JSON) as the plant (ValueError if unreadable)."""
+        """Take an identified model (the identification explorer's JSON) as the plant (ValueError if unreadable).
+
+        Parameters
+        ----------
+        model_json : str
+            The JSON document the identification explorer offers for download
+            (``cdpr.explorers.identification.model_json``).
+        """
         self.identified, description = plant_from_json(model_json)
         self.model_message.value = f"<span style='font-size:small'>{html.escape(description)}</span>"
         with self.hold_updates():
@@ -263,7 +281,13 @@ class TuningApp(Explorer):
         ax.set_ylim(-1.1, 1.1)
 
     def redraw(self, result: LoopView) -> None:
-        """Update the step response and the pole map for ``result`` (rendered by :meth:`update`)."""
+        """Update the step response and the pole map for ``result`` (rendered by :meth:`update`).
+
+        Parameters
+        ----------
+        result : LoopView
+            What :meth:`compute` returned.
+        """
         t, y = result.t, result.y
         self._ref.set_data([0.0, t[-1]], [1.0, 1.0])
         self._step.set_data(t, y)
@@ -279,5 +303,11 @@ class TuningApp(Explorer):
 
 
 def tuning_app(**kwargs) -> TuningApp:
-    """The tuning explorer (see :class:`TuningApp`)."""
+    """The tuning explorer (see :class:`TuningApp`).
+
+    Parameters
+    ----------
+    **kwargs
+        Passed on to :class:`TuningApp` (``dpi``).
+    """
     return TuningApp(**kwargs)

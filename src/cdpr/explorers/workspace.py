@@ -70,6 +70,11 @@ class WorkspaceView:
 class WorkspaceApp(Explorer):
     """The workspace explorer.
 
+    Parameters
+    ----------
+    dpi : int
+        Resolution of the figure (dots per inch).
+
     Attributes
     ----------
     controls : dict
@@ -112,7 +117,13 @@ class WorkspaceApp(Explorer):
         self.update()
 
     def value(self, name: str) -> float:
-        """The current value of control ``name``."""
+        """The current value of control ``name``.
+
+        Parameters
+        ----------
+        name : str
+            A key of :attr:`controls`.
+        """
         return float(self.controls[name].value)
 
     def robot(self) -> cdpr.Robot:
@@ -174,7 +185,13 @@ class WorkspaceApp(Explorer):
         fig.colorbar(self._images[0], ax=self._axes, label="tension per side (N)", shrink=0.8)
 
     def redraw(self, result: WorkspaceView) -> None:
-        """Update the two tension maps for ``result`` (rendered by :meth:`update`)."""
+        """Update the two tension maps for ``result`` (rendered by :meth:`update`).
+
+        Parameters
+        ----------
+        result : WorkspaceView
+            What :meth:`compute` returned.
+        """
         ws, rob = result.workspace, result.robot
         W, H = rob.frame_width, rob.frame_height
         maps = [np.ma.masked_where(~ws.mask, t) for t in (ws.t_left, ws.t_right)]
@@ -193,5 +210,11 @@ class WorkspaceApp(Explorer):
 
 
 def workspace_app(**kwargs) -> WorkspaceApp:
-    """The workspace explorer (see :class:`WorkspaceApp`)."""
+    """The workspace explorer (see :class:`WorkspaceApp`).
+
+    Parameters
+    ----------
+    **kwargs
+        Passed on to :class:`WorkspaceApp` (``dpi``).
+    """
     return WorkspaceApp(**kwargs)
