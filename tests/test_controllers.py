@@ -123,6 +123,27 @@ def test_tuner_meets_target_critically_damped(structure, target):
     assert res.gains.structure == structure
 
 
+@pytest.mark.parametrize("structure", ["PD", "PID"])
+def test_tuner_damping_target_gives_the_second_order_overshoot(structure):
+    """ζ = 0.5: python-control's closed loop (feedback of C·c2d(G)) has no pole less damped than 0.99 ζ and
+    overshoots like a dominant pair, exp(-πζ/√(1-ζ²)) = 16.3 % (closed form), within 5 %."""
+    zeta, target = 0.5, 1.5
+    res = cdpr.tune_controller(PLANT, 0.01, structure, target, damping=zeta)
+    loop = control.feedback(res.controller * control.c2d(PLANT, 0.01, "zoh"), 1)
+    _, damping, _ = control.damp(loop, doprint=False)
+    assert 0.99 * zeta <= damping.min() <= 1.05 * zeta
+    info = control.step_info(loop, T=np.arange(0.0, 20.0, 0.01), SettlingTimeThreshold=0.02)
+    assert info["Overshoot"] == pytest.approx(100 * math.exp(-math.pi * zeta / math.sqrt(1 - zeta**2)), rel=0.05)
+    assert abs(info["SettlingTime"] / target - 1) <= 0.05
+    assert res.damping_target == zeta
+
+
+@pytest.mark.parametrize("damping", [0.1, 1.2, math.nan])
+def test_tuner_bad_damping(damping):
+    with pytest.raises(ValueError, match=r"^damping must be a finite number in \[0.2, 1\]"):
+        cdpr.tune_controller(PLANT, 0.01, "PD", 1.5, damping=damping)
+
+
 def test_tuner_refuses_unreachable_pi():
     with pytest.raises(ValueError, match="settling_time_target"):
         cdpr.tune_controller(PLANT, 0.01, "PI", 4.0)

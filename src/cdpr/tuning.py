@@ -47,15 +47,18 @@ class TunedController:
         Requested 2 % settling time, s.
     metrics : LoopMetrics
         The achieved loop (its ``settling_time`` is within 5 % of ``target``).
+    damping_target : float
+        Requested damping ratio ζ (1: critically damped).
     """
 
     gains: PIDGains
     controller: ct.TransferFunction
     target: float
     metrics: LoopMetrics
+    damping_target: float = 1.0
 
 
-_MIN_DAMPING = 0.99  # "critically damped": every closed-loop pole (nearly) real
+_DAMPING_SLACK = 0.99  # every closed-loop pole at damping >= 0.99 ζ ("critically damped" for ζ = 1: nearly real)
 _PARAMS = {"PI": ("P", "I"), "PD": ("P", "D", "N"), "PID": ("P", "I", "D", "N")}
 
 
@@ -78,6 +81,22 @@ def _step_of(gains, gd_num, gd_den, dt, method, n):
     return signal.lfilter(on, den, np.ones(n)), _damping(poles, dt)[0]
 
 
+def _reference_step(t, w, zeta):
+    """Unit step response of ω²/(s² + 2ζω s + ω²), 0 < ζ <= 1 (1: ``1 - (1 + ω t) e^{-ω t}``)."""
+    if zeta == 1.0:
+        return 1 - (1 + w * t) * np.exp(-w * t)
+    wd = w * math.sqrt(1 - zeta**2)
+    return 1 - np.exp(-zeta * w * t) * (np.cos(wd * t) + zeta * w / wd * np.sin(wd * t))
+
+
+def _settling_factor(zeta):
+    """``ω T_s`` of :func:`_reference_step` (2 %): 5.834 for ζ = 1, else read off a fine grid."""
+    if zeta == 1.0:
+        return critically_damped_settling_factor()
+    x = np.linspace(0.0, 12.0 / zeta, 200001)
+    return settling_time(x, _reference_step(x, 1.0, zeta))
+
+
 def _gains_from(names, theta, dt):
     g = dict(zip(names, np.exp(np.clip(theta, -40.0, 15.0)).tolist(), strict=True))
     if "N" in g:
@@ -86,16 +105,19 @@ def _gains_from(names, theta, dt):
 
 
 def tune_controller(plant: ct.TransferFunction, dt: float, structure: str, settling_time_target: float,
-                    method: str = "backward_euler") -> TunedController:
-    """Gains of ``structure`` whose loop with ``plant`` settles, critically damped, in a given time.
+                    method: str = "backward_euler", damping: float = 1.0) -> TunedController:
+    """Gains of ``structure`` whose loop with ``plant`` settles in a given time at a given damping.
 
     The step response of the sampled loop is fitted (least squares over
-    three settling times) to that of a critically damped second-order system
-    ``1 - (1 + ω t) e^{-ω t}``, with every closed-loop pole kept at a
-    damping ratio >= 0.99 (critically damped, no oscillatory pair); ``ω``
-    starts at ``5.834 / T_s`` and is rescaled until the loop's own 2 %
+    three settling times) to that of a second-order system ω²/(s² + 2ζω s + ω²)
+    (for ζ = 1, critically damped, ``1 - (1 + ω t) e^{-ω t}``), with every
+    closed-loop pole kept at a damping ratio >= 0.99 ζ (for ζ = 1: critically
+    damped, no oscillatory pair); ``ω`` starts at the reference's own
+    ``ω T_s`` over ``T_s`` (5.834 / T_s for ζ = 1) and is rescaled until the loop's 2 %
     settling time is ``T_s`` (within 1 %). The filter coefficient N is kept
-    below the Nyquist frequency ``π / dt``.
+    below the Nyquist frequency ``π / dt``. Below ζ = 1 the fit follows the
+    reference's overshoot, ``exp(-πζ/√(1-ζ²))``, as closely as the structure allows (a controller zero
+    adds some: the PD on eq. 12 at ζ = 0.7 overshoots 7 %, not 4.6 %).
 
     Parameters
     ----------
@@ -109,18 +131,23 @@ def tune_controller(plant: ct.TransferFunction, dt: float, structure: str, settl
         2 % settling time, s, > 5 dt.
     method : str
         Discretisation of ``1/s`` (:data:`PID_METHODS`).
+    damping : float
+        Target damping ratio ζ of the loop's dominant pair, 0.2 <= ζ <= 1; 1 (default) is critically damped,
+        the paper's specification.
 
     Raises
     ------
     ValueError
-        For bad arguments, or if no critically damped response of that
-        structure reaches the target within 5 % (e.g. a PI on a plant with a
+        For bad arguments, or if no response of that structure and damping
+        reaches the target within 5 % (e.g. a critically damped PI on a plant with a
         pure integrator cannot settle faster than about ``11.7 / pole``).
     """
     _check_dt(dt)
     _check_method(method)
     if structure not in _PARAMS:
         raise ValueError(f"structure must be one of {tuple(_PARAMS)}, got {structure!r}")
+    if not (math.isfinite(damping) and 0.2 <= damping <= 1.0):
+        raise ValueError(f"damping must be a finite number in [0.2, 1], got {damping!r}")
     if not (math.isfinite(settling_time_target) and settling_time_target > 5 * dt):
         raise ValueError(f"settling_time_target must be a finite number > 5 dt = {5 * dt} s, "
                          f"got {settling_time_target!r}")
@@ -129,24 +156,24 @@ def tune_controller(plant: ct.TransferFunction, dt: float, structure: str, settl
     names = _PARAMS[structure]
     n = int(round(3 * settling_time_target / dt))
     t = np.arange(n) * dt
-    x_ts = critically_damped_settling_factor()
-    w = x_ts / settling_time_target
+    w = _settling_factor(damping) / settling_time_target
     theta = _initial_gains(structure, plant, w)
+    min_damping = _DAMPING_SLACK * damping
     best = None
     for _ in range(8):
-        y_ref = 1 - (1 + w * t) * np.exp(-w * t)
+        y_ref = _reference_step(t, w, damping)
 
         def cost(th, y_ref=y_ref):
             y, zeta = _step_of(_gains_from(names, th, dt), gd_num, gd_den, dt, method, n)
             if y is None:
                 return 1e6
-            return float(np.sum((y - y_ref) ** 2) * dt) + max(0.0, _MIN_DAMPING - zeta)
+            return float(np.sum((y - y_ref) ** 2) * dt) + max(0.0, min_damping - zeta)
 
         theta = optimize.minimize(cost, theta, method="Nelder-Mead",
                                   options={"xatol": 1e-4, "fatol": 1e-10, "maxiter": 1500}).x
         gains = _gains_from(names, theta, dt)
         y2, zeta = _step_of(gains, gd_num, gd_den, dt, method, 2 * n)
-        ok = y2 is not None and zeta >= _MIN_DAMPING
+        ok = y2 is not None and zeta >= min_damping
         ts = settling_time(np.arange(2 * n) * dt, y2) if ok else math.inf
         err = ts / settling_time_target - 1 if math.isfinite(ts) else math.inf
         if best is None or abs(err) < abs(best[1]):
@@ -157,9 +184,10 @@ def tune_controller(plant: ct.TransferFunction, dt: float, structure: str, settl
     gains, err = best
     ctrl = pid_tf(gains, dt, method)
     metrics = loop_metrics(ctrl, plant, horizon=max(20 * settling_time_target, 10.0))
-    reached = math.isfinite(metrics.settling_time) and metrics.damping >= _MIN_DAMPING
+    reached = math.isfinite(metrics.settling_time) and metrics.damping >= min_damping
     if not (reached and abs(metrics.settling_time / settling_time_target - 1) <= 0.05):
+        kind = "critically damped" if damping == 1.0 else f"damping {damping:g}"
         raise ValueError(
-            f"settling_time_target = {settling_time_target} s is out of reach of a critically damped "
+            f"settling_time_target = {settling_time_target} s is out of reach of a {kind} "
             f"{structure} on this plant (closest found: {metrics.settling_time:.3g} s)")
-    return TunedController(gains, ctrl, float(settling_time_target), metrics)
+    return TunedController(gains, ctrl, float(settling_time_target), metrics, float(damping))
