@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -120,3 +122,12 @@ def test_no_feasible_frame_raises():
         design.optimal_dimension_factor(torque_limit=0.1, k_max=3.0)
     with pytest.raises(ValueError, match="torque_limit"):
         design.torque_boundary(torque_limit=-1.0)
+
+
+def test_floor_angle_and_vertical_torque_by_hand():
+    # Table 1: a 0.9 m × 0.3 m workspace, so tan θ = 2·0.3/0.9 = 2/3 and sin θ = 2/√13; 1 kg on a 5 cm drum:
+    # vertical cables hold 9.81/2 N each, 0.245 25 N·m, and the floor is that over sin θ.
+    inp = cdpr.SizingInput()
+    assert design.floor_cable_angle(inp) == pytest.approx(math.atan(2 / 3))
+    assert design.vertical_cable_torque(inp) == pytest.approx(0.24525)
+    assert design.torque_floor(inp) == pytest.approx(0.24525 * 13**0.5 / 2)

@@ -439,3 +439,17 @@ def test_dynamic_sweep_collects_dynamic_sizing_and_the_limit():
         assert sweep.dynamic_torque[k] == ds.dynamic_torque and sweep.move_static_torque[k] == ds.move_static_torque
     assert sweep.static_torque == cdpr.size_actuators(inp).torque
     assert sweep.limit == cdpr.static_sizing_limit(inp, 1e-3)
+
+
+def test_move_speed_is_table1s_20_cm_per_s():
+    # Table 1's drop: (0.45, 0.3) → (0.45, 0.1) in 1 s; a 3-4-5 diagonal of 0.24 × 0.18 m is 0.3 m long
+    assert DEFAULT.move_speed == pytest.approx(0.2)
+    diagonal = DEFAULT.replace(x_initial=0.0, x_final=0.24, y_initial=0.0, y_final=0.18, move_time=2.0)
+    assert diagonal.move_speed == pytest.approx(0.15)
+
+
+def test_stall_shortfall_percent_by_hand():
+    motor = cdpr.MotorSpec.from_paper()
+    stall = motor.stall_torque
+    assert motor.stall_shortfall_percent(1.25 * stall) == pytest.approx(20.0)  # 1 - 1/1.25
+    assert motor.stall_shortfall_percent(-0.5 * stall) == pytest.approx(-100.0)

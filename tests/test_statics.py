@@ -197,3 +197,17 @@ def test_wrench_tensions_balance_any_force(fx, fy):
     l1, l3 = np.hypot(a, d), np.hypot(b, d)
     np.testing.assert_allclose(tl * (-a / l1) + tr * (b / l3), fx, atol=1e-9)
     np.testing.assert_allclose(tl * (d / l1) + tr * (d / l3), fy, atol=1e-9)
+
+
+def test_lowest_peak_is_on_the_axis_at_the_bottom_row_in_closed_form():
+    # Centred (x = W/2) each cable's horizontal run is a = (W - w)/2 and its drop d = H - (y + h/2), so by symmetry
+    # each side holds m g sqrt(a² + d²) / (2 d): least where d is largest, at the grid's bottom row; off the axis the
+    # farther pulley's side holds more. An odd nx puts a column of cell centres on the axis.
+    robot = cdpr.table1_robot()
+    mass = 2.0
+    ws = cdpr.feasible_workspace(robot, mass, n=(41, 30))
+    tension, (x, y) = ws.lowest_peak
+    a = 0.5 * (robot.frame_width - robot.effector_width)
+    d = robot.frame_height - (ws.y[0, 0] + 0.5 * robot.effector_height)
+    assert x == pytest.approx(0.5 * robot.frame_width) and y == pytest.approx(ws.y[0, 0])
+    assert tension == pytest.approx(mass * 9.81 * math.hypot(a, d) / (2 * d))

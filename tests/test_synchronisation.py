@@ -90,3 +90,11 @@ def test_scaled_pair_is_the_default_at_one():
         cdpr.scaled_pair(-0.1)
     with pytest.raises(ValueError, match="dead_bands"):
         cdpr.motor_pair(dead_bands=(0.3, -1.0))
+
+
+def test_pair_spread_by_hand():
+    # gain 0.8 of the first's is 20 % below; pole 1.25 of it is 25 % above; dead bands 0.2 and 0.5: ratio 2.5
+    spread = cdpr.pair_spread(*cdpr.motor_pair(gain_ratio=0.8, pole_ratio=1.25, dead_bands=(0.2, 0.5)))
+    assert spread.gain_percent == pytest.approx(20.0)
+    assert spread.pole_percent == pytest.approx(25.0)
+    assert spread.dead_band_ratio == pytest.approx(2.5)

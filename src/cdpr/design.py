@@ -52,6 +52,8 @@ __all__ = [
     "DesignOptimum",
     "required_torque",
     "torque_floor",
+    "floor_cable_angle",
+    "vertical_cable_torque",
     "min_side_tension",
     "feasible_share",
     "design_sweep",
@@ -100,8 +102,33 @@ def torque_floor(inp: SizingInput) -> float:
     inp : SizingInput
         The desired workspace, effector, payload and move.
     """
-    theta = math.atan2(2.0 * inp.workspace_height, inp.workspace_length)
-    return inp.payload * G * inp.pulley_radius / (2.0 * math.sin(theta))
+    return vertical_cable_torque(inp) / math.sin(floor_cable_angle(inp))
+
+
+def floor_cable_angle(inp: SizingInput) -> float:
+    """Slope of the cables as the dimension factor grows without bound (rad above the horizontal).
+
+    The desired workspace shrinks towards the middle of the floor relative to the frame, so each cable tends to
+    the line from a pulley to that point: ``θ = atan(H / (W/2)) = atan(2·height / length)``
+    (:func:`torque_floor`).
+
+    Parameters
+    ----------
+    inp : SizingInput
+        The desired workspace (its length and height).
+    """
+    return math.atan2(2.0 * inp.workspace_height, inp.workspace_length)
+
+
+def vertical_cable_torque(inp: SizingInput) -> float:
+    """Drum torque with vertical cables, ``m g r / 2`` (N·m): each side holds half the weight.
+
+    Parameters
+    ----------
+    inp : SizingInput
+        The payload and the pulley radius.
+    """
+    return inp.payload * G * inp.pulley_radius / 2.0
 
 
 def min_side_tension(inp: SizingInput, dimension_factor: float) -> float:

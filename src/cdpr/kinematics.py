@@ -270,18 +270,17 @@ def inverse_jacobian(robot: Robot, x, y):
     array([[ 12., -16.],
            [-12., -16.]])
     """
-    a, b, d = cable_geometry(robot, x, y)
-    a, b, d = np.broadcast_arrays(a, b, d)
-    l1 = np.hypot(a, d)
-    l3 = np.hypot(b, d)
-    r = robot.pulley_radius
-    jinv = np.empty(a.shape + (2, 2))
+    a, b, d = np.broadcast_arrays(*cable_geometry(robot, x, y))
+    l1 = np.hypot(a, d) * robot.pulley_radius
+    l3 = np.hypot(b, d) * robot.pulley_radius
     with np.errstate(divide="ignore", invalid="ignore"):
-        jinv[..., 0, 0] = a / (l1 * r)
-        jinv[..., 0, 1] = -d / (l1 * r)
-        jinv[..., 1, 0] = -b / (l3 * r)
-        jinv[..., 1, 1] = -d / (l3 * r)
-    return jinv
+        return _matrices(a / l1, -d / l1, -b / l3, -d / l3)
+
+
+def _matrices(m00, m01, m10, m11) -> np.ndarray:
+    """2×2 matrices of shape (..., 2, 2) from their four entries, broadcast together."""
+    m00, m01, m10, m11 = np.broadcast_arrays(m00, m01, m10, m11)
+    return np.stack([np.stack([m00, m01], axis=-1), np.stack([m10, m11], axis=-1)], axis=-2)
 
 
 def printed_inverse_jacobian(robot: Robot, x, y):
@@ -305,17 +304,13 @@ def printed_inverse_jacobian(robot: Robot, x, y):
     ndarray, shape (..., 2, 2)
         In rad/m; NaN where the left cable has zero length.
     """
-    x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
-    a, _, d = np.broadcast_arrays(*cable_geometry(robot, x, y))
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    a, _, d = cable_geometry(robot, x, y)
     l1 = np.hypot(a, d) * robot.pulley_radius
     dy = y + robot.effector_height - robot.frame_height
-    jinv = np.empty(x.shape + (2, 2))
     with np.errstate(divide="ignore", invalid="ignore"):
-        jinv[..., 0, 0] = (x - robot.effector_width) / l1
-        jinv[..., 0, 1] = dy / l1
-        jinv[..., 1, 0] = (x + robot.effector_width - robot.frame_width) / l1
-        jinv[..., 1, 1] = dy / l1
-    return jinv
+        return _matrices((x - robot.effector_width) / l1, dy / l1,
+                         (x + robot.effector_width - robot.frame_width) / l1, dy / l1)
 
 
 def joint_speeds(robot: Robot, x, y, vx, vy, jacobian=None):

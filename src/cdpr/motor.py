@@ -121,6 +121,17 @@ class MotorSpec:
         share = np.abs(np.asarray(torque, dtype=float)) / self.stall_torque
         return float(share) if share.ndim == 0 else share
 
+    def stall_shortfall_percent(self, torque) -> float | np.ndarray:
+        """How far the stall torque falls short of ``torque``, in % of the torque: ``100 (1 - τ_s / |torque|)``
+        (< 0 when the stall torque suffices).
+
+        Parameters
+        ----------
+        torque : array_like
+            Torque (N·m), ≠ 0.
+        """
+        return 100.0 * (1.0 - 1.0 / self.stall_share(torque))
+
     @property
     def max_power(self) -> float:
         """Peak mechanical power, at half the stall torque and half the free speed (W)."""

@@ -6,6 +6,7 @@ docstring describes the two named readings, :data:`SIZING_READINGS`, of the pape
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -106,6 +107,12 @@ class SizingInput:
         it is a little stricter than the geometry needs)."""
         return min_dimension_factor(self.workspace_length, self.workspace_height, self.effector_width,
                                     self.effector_height)
+
+    @property
+    def move_speed(self) -> float:
+        """Mean effector speed of the move, its straight length over :attr:`move_time` (m/s): Table 1's
+        "20 cm/s"."""
+        return math.hypot(self.x_final - self.x_initial, self.y_final - self.y_initial) / self.move_time
 
     def replace(self, **changes) -> SizingInput:
         """A copy with ``changes`` applied (validated again).

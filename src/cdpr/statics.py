@@ -290,6 +290,14 @@ class Workspace:
         return (float(self.x[0, 0] - dx), float(self.x[0, -1] + dx),
                 float(self.y[0, 0] - dy), float(self.y[-1, 0] + dy))
 
+    @property
+    def lowest_peak(self) -> tuple[float, tuple[float, float]]:
+        """Smallest over the grid of the larger per-side tension ``max(t_left, t_right)`` (N), and the effector
+        centre ``(x, y)`` where it occurs (m): the least the busier motor can be asked to hold."""
+        peaks = np.maximum(self.t_left, self.t_right)
+        i = np.unravel_index(int(np.argmin(peaks)), peaks.shape)
+        return float(peaks[i]), (float(self.x[i]), float(self.y[i]))
+
     def limited(self, t_min: float = 0.0, t_max: float | None = None) -> Workspace:
         """The same grid and tensions with other tension limits (N).
 

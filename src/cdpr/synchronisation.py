@@ -32,6 +32,8 @@ __all__ = [
     "FRACTIONS",
     "SyncResult",
     "motor_pair",
+    "PairSpread",
+    "pair_spread",
     "crossing_times",
     "step_time_gap",
     "step_time_mismatch",
@@ -74,6 +76,40 @@ def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands=(0.3
         raise ValueError(f"dead_bands must be two finite numbers >= 0 (PWM %), got {dead_bands!r}")
     drives = tuple(DriveParams(dead_band=float(d)) for d in dead_bands)
     return (m1, m2), drives
+
+
+@dataclass(frozen=True)
+class PairSpread:
+    """How far the second drive of a pair is off the first (:func:`pair_spread`).
+
+    Attributes
+    ----------
+    gain_percent : float
+        Second motor's velocity gain below the first's, % of the first's.
+    pole_percent : float
+        Second motor's pole above the first's, % of the first's.
+    dead_band_ratio : float
+        Second drive's dead band over the first's.
+    """
+
+    gain_percent: float
+    pole_percent: float
+    dead_band_ratio: float
+
+
+def pair_spread(motors, drives) -> PairSpread:
+    """The spread of a pair of drives, as :func:`motor_pair` returns them.
+
+    Parameters
+    ----------
+    motors : (Motor, Motor)
+        The two eq. 11 motors.
+    drives : (DriveParams, DriveParams)
+        Their drives; the first's dead band > 0.
+    """
+    (m1, m2), (d1, d2) = motors, drives
+    return PairSpread(100.0 * (1.0 - m2.gain / m1.gain), 100.0 * (m2.pole / m1.pole - 1.0),
+                      d2.dead_band / d1.dead_band)
 
 
 def scaled_pair(scale: float):
@@ -227,6 +263,16 @@ class StepGap:
     gap: float
 
 
+def _experiment(controller, motors, drives):
+    """``(controller, motors, drives)`` with Table 4's PD and :func:`motor_pair` for those not given."""
+    from .controllers import paper_controllers
+
+    controller = paper_controllers()["PD"] if controller is None else controller
+    if motors is None or drives is None:
+        motors, drives = motor_pair()
+    return controller, motors, drives
+
+
 def step_gap(controller=None, motors=None, drives=None, amplitude: float = PATTERN_AMPLITUDE,
              step_duration: float = 5.0) -> StepGap:
     """Both positions after a step at 0.5 s and their time gap.
@@ -247,15 +293,11 @@ def step_gap(controller=None, motors=None, drives=None, amplitude: float = PATTE
     StepGap
         The responses and their gap (s).
     """
-    from .controllers import paper_controllers
-
     if not (math.isfinite(amplitude) and amplitude > 0):
         raise ValueError(f"amplitude must be a finite number > 0 (degrees), got {amplitude!r}")
     if not (math.isfinite(step_duration) and step_duration > 1.0):
         raise ValueError(f"step_duration must be a finite number > 1 s, got {step_duration!r}")
-    controller = paper_controllers()["PD"] if controller is None else controller
-    if motors is None or drives is None:
-        motors, drives = motor_pair()
+    controller, motors, drives = _experiment(controller, motors, drives)
     dt = drives[0].dt
     t = np.arange(int(round(step_duration / dt)) + 1) * dt
     r = np.where(t >= 0.5 - 1e-9, amplitude, 0.0)
@@ -278,11 +320,7 @@ def synchronisation_study(controller=None, motors=None, drives=None, amplitude: 
     step_duration : float
         Length of the step experiment, s, > 1 (the step is at 0.5 s).
     """
-    from .controllers import paper_controllers
-
-    controller = paper_controllers()["PD"] if controller is None else controller
-    if motors is None or drives is None:
-        motors, drives = motor_pair()
+    controller, motors, drives = _experiment(controller, motors, drives)
     step = step_gap(controller, motors, drives, amplitude, step_duration)
     pat = pattern_signal(drives[0].dt, amplitude)
     ps = [simulate_drive(controller, m, pat.t, pat.r, d).y for m, d in zip(motors, drives, strict=True)]

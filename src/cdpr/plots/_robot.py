@@ -7,6 +7,7 @@ import numpy as np
 from matplotlib.patches import Circle, Rectangle
 
 from ..kinematics import Robot, inverse_kinematics, joint_angles
+from ..units import rad_s_to_rpm, rpm_to_rad_s
 from ._common import new_axes
 
 __all__ = ["draw_frame", "draw_robot", "plot_joint_path", "plot_joint_speeds"]
@@ -151,8 +152,7 @@ def plot_joint_speeds(t, speeds: dict, ax=None):
                 label=f"motor 2, {label}")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("motor speed (rad/s)")
-    rpm = 30.0 / np.pi
-    sec = ax.secondary_yaxis("right", functions=(lambda v: v * rpm, lambda v: v / rpm))
+    sec = ax.secondary_yaxis("right", functions=(rad_s_to_rpm, rpm_to_rad_s))
     sec.set_ylabel("motor speed (rpm)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize="small")

@@ -87,10 +87,8 @@ class SizingPlot:
         W, H, w, h = rob.frame_width, rob.frame_height, rob.effector_width, rob.effector_height
         ws = feasible_workspace(rob, inp.payload, t_min=result.min_tension_required, n=self.grid)
         tmax = np.where(ws.mask, np.maximum(ws.t_left, ws.t_right), np.nan)
-        dx, dy = ws.x[0, 1] - ws.x[0, 0], ws.y[1, 0] - ws.y[0, 0]
         self.image.set_data(np.ma.masked_invalid(tmax))
-        self.image.set_extent((ws.x[0, 0] - dx / 2, ws.x[0, -1] + dx / 2, ws.y[0, 0] - dy / 2,
-                               ws.y[-1, 0] + dy / 2))
+        self.image.set_extent(ws.extent)
         self.image.set_clim(0.0, 1.5 * result.peak_tension)
         self.frame_line.set_data([0, 0, W, W], [0, H, H, 0])
         x0, x1, y0, y1 = inp.bounds(rob)
