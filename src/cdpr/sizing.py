@@ -58,7 +58,7 @@ Sign convention: drum speeds are positive when the drum pays cable out
 readings of Table 2 side by side in :mod:`cdpr.readings`, the motor's
 torque–speed line (§3.2) in :mod:`cdpr.motor`, the torques of the move with
 inertia in :mod:`cdpr.dynamics`; Table 1's inputs and their checks (:class:`SizingInput`) in
-``cdpr.sizing_input``.
+:mod:`cdpr.sizing_input`.
 """
 
 from __future__ import annotations
