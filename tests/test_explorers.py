@@ -217,6 +217,17 @@ def test_tuning_by_specification_uses_the_tuner():
     assert "out of reach" in app.tune_message.value and app.gains["P"].value == before
 
 
+def test_tuning_by_damping_specification():
+    """ζ = 0.5 in the explorer: the tuner's gains, and an overshoot near the closed form exp(-πζ/√(1-ζ²)) = 16.3 %."""
+    app = TuningApp()
+    app.structure.value = "PD"
+    app.damping_target.value = 0.5
+    app.tune.click()
+    tuned = cdpr.tune_controller(cdpr.paper_plant(), cdpr.units.PAPER_DT, "PD", 1.5, damping=0.5)
+    assert app.gains["P"].value == pytest.approx(tuned.gains.P, rel=1e-12)
+    assert app.numbers["overshoot"] == pytest.approx(100 * math.exp(-math.pi * 0.5 / math.sqrt(0.75)), rel=0.05)
+
+
 def test_unstable_loop_warns_and_bad_discretisation_shows_the_package_message():
     app = TuningApp()
     app.structure.value, app.dt.value = "PI", 0.1
@@ -240,12 +251,12 @@ def moves():
 
 def test_moves_numbers_equal_the_api(moves):
     c = moves.controls
-    c["duration"].value, c["mismatch"].value, c["payload"].value = 1.5, 0.1, 0.8
+    c["duration"].value, c["gap"].value, c["payload"].value = 1.5, 0.1, 0.8
     rob = cdpr.table1_robot()
     start, end = (c["x_start"].value, c["y_start"].value), (c["x_end"].value, c["y_end"].value)
     for load in (True, False):
         moves.load.value = load
-        ref = cdpr.simulate_move(rob, start, end, 1.5, mismatch=0.1, mass=0.8, load=load)
+        ref = cdpr.simulate_move(rob, start, end, 1.5, gap=0.1, mass=0.8, load=load)
         assert moves.numbers["max_deviation"] == 1e3 * ref.max_deviation
         assert moves.numbers["final_error"] == 1e3 * ref.final_error
         assert moves.numbers["max_deviation_percent"] == ref.max_deviation_percent
@@ -258,13 +269,26 @@ def test_moves_numbers_equal_the_api(moves):
     assert "combined_deviation" not in moves.numbers and moves.result.stretched is None
 
 
+def test_moves_time_law_is_the_packages(moves):
+    moves.elastic.value, moves.load.value = False, True
+    moves.time_law.value = "constant"
+    c = moves.controls
+    start, end = (c["x_start"].value, c["y_start"].value), (c["x_end"].value, c["y_end"].value)
+    ref = cdpr.simulate_move(cdpr.table1_robot(), start, end, c["duration"].value, gap=c["gap"].value,
+                             mass=c["payload"].value, time_law="constant")
+    assert moves.numbers["max_deviation"] == 1e3 * ref.max_deviation
+    assert "constant speed" in moves.output.value
+    moves.time_law.value = "quintic"
+    assert moves.numbers["max_deviation"] != 1e3 * ref.max_deviation
+
+
 def test_moves_errors_show_as_messages():
     app = MovesApp()
     app.controls["duration"].value = 0.5
-    app.controls["mismatch"].value = 0.8  # |mismatch| > duration: the package refuses
-    assert app.result is None and "mismatch" in app.error
+    app.controls["gap"].value = 0.8  # |gap| > duration: the package refuses
+    assert app.result is None and "gap must" in app.error
     _no_traceback(app)
-    app.controls["mismatch"].value = 0.0
+    app.controls["gap"].value = 0.0
     app.controls["x_end"].value = app.controls["x_start"].value
     app.controls["y_end"].value = app.controls["y_start"].value
     assert app.result is None and "end point must differ" in app.error

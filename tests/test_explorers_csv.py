@@ -23,8 +23,8 @@ def test_good_file_reads_and_converts_counts_by_eq_10():
     table = read_step_csv(GOOD)
     assert table.names == ("time", "pwm", "counts") and table.rows == 12
     assert table.lines[0] == 4  # comment and blank line skipped; header on line 3
-    s = step_series(table, "time", "pwm", "counts", "encoder counts per sample", ppr=4480)
-    assert s.sample_time == pytest.approx(0.01)
+    s = step_series(table, "time", "pwm", "counts", "encoder counts per sample", encoder_ppr=4480)
+    assert s.dt == pytest.approx(0.01)
     # 7 counts in 0.01 s with 4480 counts per rev: 7/4480 rev / 0.01 s = 0.15625 rev/s = 9.375 rpm = 56.25 °/s
     np.testing.assert_allclose(s.y[3:], 56.25, rtol=1e-12)
     assert np.all(s.y[:3] == 0) and s.u[2] == 50

@@ -97,3 +97,15 @@ def test_infeasible_input_shows_a_message_then_recovers(name, value, needle):
     assert "Traceback" not in app.output.value
     app.controls[name].value = getattr(cdpr.SizingInput(), name)
     assert app.result is not None and app.output.value == good
+
+
+def test_table1_drop_is_checked_braking():
+    """The profile's torque pulls cable in and its speed counts paying out: the drop lowers the payload, so the
+    motor brakes (τ·ω < 0 once the speed is signed as the torque); the load shown is the package's for that sign."""
+    app = sizing_app()
+    m = re.search(r"class='cdpr-path-quadrant'>(\w+)<", app.output.value)
+    assert m and m.group(1) == "braking"
+    prof = cdpr.move_profile(cdpr.SizingInput(), app.time_law.value, float(app.rotor_inertia.value), n=161)
+    expected = cdpr.check_motor(cdpr.MotorSpec.from_paper(), prof.torque, -prof.speed)
+    assert expected.quadrant == "braking"
+    assert _shown(app, "cdpr-path-load")[0] == expected.load

@@ -172,16 +172,6 @@ class StepData:
         """Output speed (°/s): eq. 10 times 6, the unit in which we read eq. 11."""
         return rpm_to_deg_s(self.speed_rpm)
 
-    @property
-    def ppr(self) -> int:
-        """Old name of :attr:`encoder_ppr`, kept for callers not yet moved to it."""
-        return self.encoder_ppr
-
-    @property
-    def sample_time(self) -> float:
-        """Old name of :attr:`dt`, kept for callers not yet moved to it."""
-        return self.dt
-
     def select(self, experiment: int) -> StepData:
         """The rows of one experiment.
 

@@ -15,17 +15,15 @@ to download; :class:`cdpr.explorers.TuningApp` takes that JSON as its plant
 
 A broken file (missing column, a non-number, NaN, non-uniform or decreasing
 time, no step in the PWM) is rejected with a message naming the problem
-and the row; the data in use do not change. :func:`read_step_csv` and
-:func:`step_series` do that checking, and are plain functions.
+and the row; the data in use do not change. The reading and checking are
+plain functions in :mod:`cdpr.explorers.stepfile`.
 """
 
 from __future__ import annotations
 
 import base64
-import csv
 import html
 import json
-import math
 from dataclasses import dataclass
 
 import control as ct
@@ -33,209 +31,33 @@ import ipywidgets as widgets
 import numpy as np
 
 import cdpr
+from cdpr.units import PAPER_ENCODER_PPR
 
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box
+from .stepfile import (
+    OUTPUT_KINDS,
+    StepSeries,
+    StepTable,
+    guess_columns,
+    read_step_csv,
+    shipped_series,
+    step_series,
+)
 
 __all__ = ["IdentificationApp", "IdentificationView", "StepTable", "StepSeries", "OUTPUT_KINDS", "MODELS",
            "read_step_csv", "step_series", "guess_columns", "shipped_series", "model_json", "plant_from_json",
            "identification_app"]
 
-#: What the output column holds → its unit as shown.
-OUTPUT_KINDS = {"encoder counts per sample": "counts", "speed (°/s)": "°/s", "speed (rpm)": "rpm"}
 #: Model name → the package's identification function.
 MODELS = {"first order": "identify_first_order", "first order with dead time": "identify_first_order_dead_time",
           "second order": "identify_second_order"}
 MEASUREMENTS = ("encoder", "instantaneous")
-_MIN_ROWS = 10
 _SHIPPED = "shipped synthetic data"
 _UPLOADED = "uploaded file"
 _GAIN_UNIT = "°/s per % per s"
 _KEY = ("Top: the measured speed (grey) and the identified model's simulated speed (blue) for the same PWM "
         "input. Bottom: the residuals, measured minus simulated. Run it live with <code>make app</code> (Voilà) "
         "or <code>make lab</code>.")
-
-
-# ---------------------------------------------------------------- the CSV
-@dataclass(frozen=True)
-class StepTable:
-    """The numeric columns of a CSV file.
-
-    Attributes
-    ----------
-    columns : dict
-        Header name → column (ndarray of float), in the file's order.
-    lines : ndarray of int
-        File line number (1-based) of each row.
-    """
-
-    columns: dict
-    lines: np.ndarray
-
-    @property
-    def names(self) -> tuple[str, ...]:
-        """The column names, in the file's order."""
-        return tuple(self.columns)
-
-    @property
-    def rows(self) -> int:
-        """Number of data rows."""
-        return int(self.lines.size)
-
-
-def _number(text: str, name: str, row: int, line: int) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise ValueError(f"column '{name}', row {row} (line {line}): {text.strip()!r} is not a number") from None
-    if math.isnan(v):
-        raise ValueError(f"column '{name}' is NaN at row {row} (line {line})")
-    if not math.isfinite(v):
-        raise ValueError(f"column '{name}' is infinite at row {row} (line {line})")
-    return v
-
-
-def read_step_csv(text: str) -> StepTable:
-    """Read a comma-separated table: optional ``#`` comment lines, a header line, then numeric rows.
-
-    Parameters
-    ----------
-    text : str
-        The file's contents.
-
-    Returns
-    -------
-    StepTable
-
-    Raises
-    ------
-    ValueError
-        Naming the problem and where: no header, an empty or repeated column
-        name, a row with the wrong number of fields, a value that is not a
-        number, NaN or infinite (row number counted from the first data row,
-        and the file's line), fewer than 10 rows.
-    """
-    numbered = [(i, line) for i, line in enumerate(text.splitlines(), start=1)
-                if line.strip() and not line.lstrip().startswith("#")]
-    if not numbered:
-        raise ValueError("the file holds no header line and no data (expected e.g. 'time_s,pwm_percent,"
-                         "encoder_counts' and one row per sample)")
-    header_line, header = numbered[0][0], [h.strip() for h in next(csv.reader([numbered[0][1]]))]
-    if any(not h for h in header) or len(set(header)) != len(header):
-        raise ValueError(f"line {header_line}: the header {header} has an empty or repeated column name")
-    rows, lines = [], []
-    for row, (line, fields) in enumerate(zip((n for n, _ in numbered[1:]),
-                                             csv.reader(t for _, t in numbered[1:]), strict=True), start=1):
-        if len(fields) != len(header):
-            raise ValueError(f"row {row} (line {line}) has {len(fields)} fields, the header has {len(header)}")
-        rows.append([_number(v, name, row, line) for v, name in zip(fields, header, strict=True)])
-        lines.append(line)
-    if len(rows) < _MIN_ROWS:
-        raise ValueError(f"the file has {len(rows)} data rows; a step experiment needs at least {_MIN_ROWS}")
-    data = np.array(rows, dtype=float)
-    return StepTable({name: data[:, i] for i, name in enumerate(header)}, np.array(lines))
-
-
-@dataclass(frozen=True)
-class StepSeries:
-    """One step experiment ready to fit: time (s), PWM (%) and speed (°/s).
-
-    Attributes
-    ----------
-    t, u, y : ndarray
-        Uniform sample times (s), PWM held from each sample to the next (%), speed (°/s).
-    sample_time : float
-        s.
-    source : str
-        Where the data come from.
-    """
-
-    t: np.ndarray
-    u: np.ndarray
-    y: np.ndarray
-    sample_time: float
-    source: str
-
-
-def _column(table: StepTable, name: str, role: str) -> np.ndarray:
-    if name not in table.columns:
-        raise ValueError(f"missing column '{name}' ({role}): the file has the columns {list(table.names)}")
-    return table.columns[name]
-
-
-def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind: str = "encoder counts per sample",
-                ppr: float = 4480, source: str = "uploaded file") -> StepSeries:
-    """Pick the time, PWM and output columns of ``table`` and check they form a step experiment.
-
-    Parameters
-    ----------
-    table : StepTable
-    time, pwm, output : str
-        Column names: time (s), PWM (%), and the output, read as ``output_kind``.
-    output_kind : str
-        One of :data:`OUTPUT_KINDS`: encoder counts per sample (turned into
-        °/s by eq. 10 at the file's sample time and ``ppr``), a speed in
-        °/s or in rpm.
-    ppr : float
-        Encoder counts per output revolution, > 0 (the paper's 4480).
-    source : str
-        A name for the data.
-
-    Raises
-    ------
-    ValueError
-        For a missing column, time that does not increase uniformly
-        (non-uniform sampling, naming the row), a PWM with no step, or an
-        unknown ``output_kind``.
-    """
-    if output_kind not in OUTPUT_KINDS:
-        raise ValueError(f"output_kind must be one of {tuple(OUTPUT_KINDS)}, got {output_kind!r}")
-    t, u = _column(table, time, "time, s"), _column(table, pwm, "PWM, %")
-    y = _column(table, output, output_kind)
-    dt = np.diff(t)
-    if not dt[0] > 0:
-        raise ValueError(f"column '{time}': time must increase, but row 2 ({t[1]:g} s) is not after row 1 "
-                         f"({t[0]:g} s)")
-    bad = np.flatnonzero(~np.isclose(dt, dt[0], rtol=1e-6, atol=1e-12))
-    if bad.size:
-        k = int(bad[0])
-        raise ValueError(f"non-uniform sampling in column '{time}': from row {k + 1} to row {k + 2} the time "
-                         f"steps by {dt[k]:.6g} s, the first step is {dt[0]:.6g} s")
-    if np.all(u == u[0]):
-        raise ValueError(f"no step: the PWM column '{pwm}' is {u[0]:g} % on every row")
-    sample_time = float(dt[0])
-    if output_kind == "encoder counts per sample":
-        y = cdpr.counts_to_rpm(y, ppr, sample_time) * cdpr.RPM_TO_DEG_PER_S
-    elif output_kind == "speed (rpm)":
-        y = y * cdpr.RPM_TO_DEG_PER_S
-    return StepSeries(t, u, np.asarray(y, dtype=float), sample_time, source)
-
-
-def guess_columns(names) -> tuple[str, str, str, str]:
-    """Likely (time, PWM, output, output kind) columns, by name, else the first unused columns in order.
-
-    Raises
-    ------
-    ValueError
-        If there are fewer than three columns (a time, a PWM and an output are needed).
-    """
-    names = list(names)
-    if len(names) < 3:
-        raise ValueError(f"missing column: the file has the columns {names}; a step experiment needs three, "
-                         "time (s), PWM (%) and encoder counts per sample or speed")
-    chosen: list[str] = []
-    for keys in (("time", "t_s"), ("pwm", "duty", "input"), ("count", "speed", "rpm", "deg", "omega")):
-        free = [n for n in names if n not in chosen]
-        chosen.append(next((n for n in free if any(k in n.lower() for k in keys)), free[0]))
-    low = chosen[2].lower()
-    kind = "encoder counts per sample" if "count" in low else "speed (rpm)" if "rpm" in low else "speed (°/s)"
-    return chosen[0], chosen[1], chosen[2], kind
-
-
-def shipped_series() -> StepSeries:
-    """The shipped synthetic estimation experiment (:func:`cdpr.load_step_data`), speed in °/s."""
-    est = cdpr.load_step_data().estimation()
-    return StepSeries(est.time, est.pwm_percent, est.speed_deg_s, est.sample_time,
-                      "shipped synthetic data (data/step_response.csv, estimation experiment; not measured)")
 
 
 # ------------------------------------------------------------- the model
@@ -290,7 +112,7 @@ def model_json(view: IdentificationView) -> str:
                            "den": [float(c) for c in np.ravel(tf.den[0][0])],
                            "input": "PWM %", "output": "speed (°/s)"},
            "parameters": params, "fit_percent": float(view.model.fit_percent),
-           "sample_time_s": view.series.sample_time, "data": view.series.source}
+           "sample_time_s": view.series.dt, "data": view.series.source}
     return json.dumps(doc, indent=1, ensure_ascii=False)
 
 
@@ -340,7 +162,7 @@ class IdentificationApp(Explorer):
         A CSV (checked by ``cdpr.explorers.identification.read_step_csv``); :meth:`load_csv` does the same
         from text.
     time_column, pwm_column, output_column, output_kind : ipywidgets.Dropdown
-    ppr : NumberInput
+    encoder_ppr : NumberInput
         Encoder counts per revolution.
     model, measurement : ipywidgets widgets
         'first order', 'first order with dead time' or 'second order'; 'encoder' or 'instantaneous'.
@@ -368,12 +190,13 @@ class IdentificationApp(Explorer):
         self.output_column = choice(widgets.Dropdown, ("—",), "—", "Output column", "output_column")
         self.output_kind = choice(widgets.Dropdown, tuple(OUTPUT_KINDS), "encoder counts per sample",
                                   "Output is", "output_kind")
-        self.ppr = NumberInput("Encoder (counts/rev)", 1.0, 20000.0, 1.0, float(cdpr.load_step_data().ppr), "ppr")
+        self.encoder_ppr = NumberInput("Encoder (counts/rev)", 1.0, 20000.0, 1.0, float(PAPER_ENCODER_PPR),
+                                       "encoder_ppr")
         self.model = choice(widgets.Dropdown, tuple(MODELS), "first order", "Model", "model")
         self.measurement = choice(widgets.ToggleButtons, MEASUREMENTS, "encoder", "Measurement", "measurement")
         view = FigureView((6.0, 5.2), dpi)
         self._init_plot(view.fig)
-        self._columns = (self.time_column, self.pwm_column, self.output_column, self.output_kind, self.ppr)
+        self._columns = (self.time_column, self.pwm_column, self.output_column, self.output_kind, self.encoder_ppr)
         groups = [("Data", [self.source, self.upload, self.upload_message]),
                   ("Columns of the uploaded file", list(self._columns)),
                   ("Model", [self.model, self.measurement])]
@@ -402,7 +225,7 @@ class IdentificationApp(Explorer):
         try:
             table = read_step_csv(text)
             columns = guess_columns(table.names)
-            series = step_series(table, *columns, ppr=float(self.ppr.value), source=name)
+            series = step_series(table, *columns, encoder_ppr=float(self.encoder_ppr.value), source=name)
         except ValueError as err:
             self.upload_message.value = error_box(f"{name} was not loaded", err)
             return False
@@ -415,7 +238,7 @@ class IdentificationApp(Explorer):
             self.source.options = (_SHIPPED, _UPLOADED)
             self.source.value = _UPLOADED
         self.upload_message.value = (f"<span class='cdpr-upload-ok' style='font-size:small'>{html.escape(name)}: "
-                                     f"{table.rows} rows at {series.sample_time:g} s taken.</span>")
+                                     f"{table.rows} rows at {series.dt:g} s taken.</span>")
         self.update()
         return True
 
@@ -436,7 +259,7 @@ class IdentificationApp(Explorer):
         if self.source.value == _SHIPPED or self.table is None:
             return self.shipped
         return step_series(self.table, self.time_column.value, self.pwm_column.value, self.output_column.value,
-                           self.output_kind.value, float(self.ppr.value), self.table_name)
+                           self.output_kind.value, float(self.encoder_ppr.value), self.table_name)
 
     # ----------------------------------------------------------- numbers
     def compute(self) -> IdentificationView:
@@ -456,7 +279,7 @@ class IdentificationApp(Explorer):
     def notes(self, result: IdentificationView) -> str:
         s = result.series
         payload = base64.b64encode(model_json(result).encode("utf-8")).decode("ascii")
-        return (f"<p>{html.escape(s.source)}: {s.t.size} samples at {s.sample_time:g} s. "
+        return (f"<p>{html.escape(s.source)}: {s.t.size} samples at {s.dt:g} s. "
                 "Standard errors from the least-squares Jacobian (optimistic when the residuals are "
                 "correlated).</p><p><a download='cdpr_motor_model.json' class='cdpr-download' "
                 f"href='data:application/json;base64,{payload}'>Download the model (JSON) for the tuner</a></p>")

@@ -1,8 +1,8 @@
 """The moves explorer (chapter 4): a straight move of the Table 1 robot through the two motor drives.
 
-Start and end points, duration, the motors' time gap (mismatch), payload and
-whether its weight loads the drums go to :func:`cdpr.simulate_move` (the
-fifth-order time law of §3.3.5, the only one it simulates); the cable
+Start and end points, duration and time law (the fifth-order law of §3.3.5
+or constant speed, :data:`cdpr.TIME_LAWS`), the motors' time gap, payload and
+whether its weight loads the drums go to :func:`cdpr.simulate_move`; the cable
 stiffness to :func:`cdpr.stretch_along_path` and :func:`cdpr.stretch_share`.
 Shown: the desired against the simulated path (with and without the
 cables' stretch), the deviation from the path over time, and each drum's
@@ -19,9 +19,12 @@ import numpy as np
 
 import cdpr
 
-from ._layout import Explorer, FigureView, NumberInput
+from ._layout import Explorer, FigureView, NumberInput, choice
 
 __all__ = ["MovesApp", "MoveView", "moves_app"]
+
+#: Time law (:data:`cdpr.TIME_LAWS`, the paper's first) → how the notes name it.
+_LAW_TEXT = {"quintic": "fifth-order time law", "constant": "constant speed"}
 
 _KEY = ("Top: the effector centre's path in the frame (mm), desired (black dashes), simulated through the drives "
         "(blue) and that path displaced by the cables' stretch (orange; axes not to scale, so the deviation shows). "
@@ -77,7 +80,9 @@ class MovesApp(Explorer):
     ----------
     controls : dict
         Name → :class:`NumberInput`: ``x_start``, ``y_start``, ``x_end``, ``y_end`` (m), ``duration``,
-        ``mismatch`` (s), ``youngs_modulus`` (GPa), ``diameter`` (mm), ``payload`` (kg).
+        ``gap`` (s), ``youngs_modulus`` (GPa), ``diameter`` (mm), ``payload`` (kg).
+    time_law : ipywidgets.ToggleButtons
+        ``"quintic"`` (the paper's) or ``"constant"`` (speed).
     elastic, load : ipywidgets.Checkbox
         Stretchy cables; the payload's weight loads the drums.
     numbers : dict
@@ -100,12 +105,13 @@ class MovesApp(Explorer):
                 "x_end": ("End x (m)", x_lo, x_hi, 0.001, move.end[0]),
                 "y_end": ("End y (m)", y_lo, y_hi, 0.001, move.end[1]),
                 "duration": ("Duration (s)", 0.2, 10.0, 0.05, cdpr.MOVE_DURATION)},
-            "Motors": {"mismatch": ("Right motor late by (s)", -1.0, 1.0, 0.005, 0.0)},
+            "Motors": {"gap": ("Right motor late by (s)", -1.0, 1.0, 0.005, 0.0)},
             "Cables": {"youngs_modulus": ("Young's modulus (GPa)", 0.1, 10.0, 0.05, line.youngs_modulus / 1e9),
                        "diameter": ("Diameter (mm)", 0.1, 3.0, 0.05, line.diameter * 1e3)},
             "Payload": {"payload": ("Payload (kg)", 0.0, 5.0, 0.05, cdpr.SizingInput().payload)},
         }
         self.controls = {name: NumberInput(*spec, name) for g in groups.values() for name, spec in g.items()}
+        self.time_law = choice(widgets.ToggleButtons, tuple(_LAW_TEXT), "quintic", "Time law", "time_law")
         self.elastic = widgets.Checkbox(value=True, description="Elastic cables (stretch)", indent=False)
         self.elastic.add_class("cdpr-elastic")
         self.load = widgets.Checkbox(value=True, description="The payload's weight loads the drums", indent=False)
@@ -113,10 +119,11 @@ class MovesApp(Explorer):
         view = FigureView((6.0, 6.4), dpi)
         self._init_plot(view.fig)
         layout = [(title, [self.controls[n] for n in names]) for title, names in groups.items()]
+        layout[0][1].append(self.time_law)
         layout[2][1].insert(0, self.elastic)
         layout[3][1].append(self.load)
         self._build("A straight move of the Table 1 robot", layout, view, _KEY)
-        self.watch(*self.controls.values(), self.elastic, self.load)
+        self.watch(*self.controls.values(), self.time_law, self.elastic, self.load)
         self.update()
 
     def value(self, name: str) -> float:
@@ -141,8 +148,8 @@ class MovesApp(Explorer):
         start, end = (v("x_start"), v("y_start")), (v("x_end"), v("y_end"))
         if math.dist(start, end) == 0:
             raise ValueError(f"the end point must differ from the start point, both are {start} m")
-        res = cdpr.simulate_move(rob, start, end, v("duration"), mismatch=v("mismatch"), mass=mass,
-                                 load=bool(self.load.value))
+        res = cdpr.simulate_move(rob, start, end, v("duration"), gap=v("gap"), mass=mass,
+                                 load=bool(self.load.value), time_law=self.time_law.value)
         feasible = tuple(bool(cdpr.is_feasible(rob, *p, mass)) for p in (start, end))
         cable = self.cable()
         if cable is None:
@@ -172,8 +179,8 @@ class MovesApp(Explorer):
         warn = (f"<p class='cdpr-warning'>The {' and '.join(bad)} point is outside the feasible workspace "
                 f"(a cable would go slack with {result.mass:g} kg).</p>" if bad else "")
         return (f"{warn}<p>{1e3 * m.length:.4g} mm from ({m.start[0]:.3f}, "
-                f"{m.start[1]:.3f}) m to ({m.end[0]:.3f}, {m.end[1]:.3f}) m in {m.duration:g} s, fifth-order time "
-                f"law, Table 4's PD on eq. 12 for each drum.</p>")
+                f"{m.start[1]:.3f}) m to ({m.end[0]:.3f}, {m.end[1]:.3f}) m in {m.duration:g} s, "
+                f"{_LAW_TEXT[self.time_law.value]}, Table 4's PD on eq. 12 for each drum.</p>")
 
     # ----------------------------------------------------------- figure
     def _init_plot(self, fig) -> None:

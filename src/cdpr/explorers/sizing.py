@@ -70,6 +70,12 @@ class SizingComputation:
         return iter((self.sizing, self.motor, self.profile))
 
 
+def _path_check(result: SizingComputation) -> cdpr.MotorCheck:
+    """The motor checked along the move: the profile's torque pulls cable in, its speed counts paying out, so
+    the speed enters with its sign flipped (:func:`cdpr.check_motor`; the drop is then braking)."""
+    return cdpr.check_motor(result.motor, result.profile.torque, -result.profile.speed)
+
+
 class SizingApp(Explorer):
     """The sizing explorer: inputs grouped under headings, the results table and the figure side by side.
 
@@ -151,7 +157,7 @@ class SizingApp(Explorer):
     def rows(self, result: SizingComputation) -> list[tuple[str, float, str, str]]:
         res, motor, prof = result
         corner = res.check_motor(motor)
-        path = cdpr.check_motor(motor, prof.torque, prof.speed)
+        path = _path_check(result)
         return [
             ("Minimum torque required", res.torque, "N·m", "torque"),
             ("Maximum velocity", res.speed, "rad/s", "speed"),
@@ -170,9 +176,11 @@ class SizingApp(Explorer):
         ok = res.check_motor(motor).ok
         verdict = ("<span style='color:#070'>the motor clears the corner point</span>" if ok else
                    "<span class='cdpr-warning'>the motor is short of the corner point (load > 1)</span>")
+        quadrant = _path_check(result).quadrant
         return (f"<p>{verdict}. Frame {res.robot.frame_width:.4g} m × "
                 f"{res.robot.frame_height:.4g} m; torque peaks on the {res.peak_side} drum at "
-                f"({res.peak_location[0]:.3g}, {res.peak_location[1]:.3g}) m.</p>")
+                f"({res.peak_location[0]:.3g}, {res.peak_location[1]:.3g}) m. Along the move the motor is most "
+                f"loaded <span class='cdpr-path-quadrant'>{quadrant}</span>.</p>")
 
     def redraw(self, result: SizingComputation) -> None:
         """Update the figure's artists for ``result`` (rendered by :meth:`update`).

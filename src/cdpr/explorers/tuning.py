@@ -1,7 +1,7 @@
 """The tuning explorer (chapter 3.3.2): a PID, PI or PD on the motor, its discrete closed-loop step.
 
 Gains come from sliders, from Table 4 (:func:`cdpr.paper_gains`) or from a
-settling-time specification through :func:`cdpr.tune_controller`; the
+settling-time and damping specification through :func:`cdpr.tune_controller`; the
 controller is discretised by :func:`cdpr.pid_tf` and closed around the plant
 (eq. 12, :func:`cdpr.paper_plant`, or a model identified in the
 identification explorer) by :func:`cdpr.closed_loop`. Shown: the step
@@ -22,6 +22,7 @@ import numpy as np
 from scipy.signal import lfilter
 
 import cdpr
+from cdpr.units import PAPER_DT
 
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box
 from .identification import plant_from_json
@@ -94,8 +95,9 @@ class TuningApp(Explorer):
         'PID', 'PI' or 'PD' (the gains a structure lacks are not used).
     gains : dict
         'P', 'I', 'D', 'N' → :class:`NumberInput`.
-    dt, horizon, settling_target : NumberInput
-        Sample time (s), length of the simulated step (s), the specification's settling time (s).
+    dt, horizon, settling_target, damping_target : NumberInput
+        Sample time (s), length of the simulated step (s), the specification's settling time (s) and damping
+        ratio ζ (1: critically damped, the paper's).
     method : ipywidgets.Dropdown
         Discretisation (:data:`cdpr.PID_METHODS`).
     plant_choice : ipywidgets.ToggleButtons
@@ -116,14 +118,16 @@ class TuningApp(Explorer):
         self.preset = widgets.Button(description="Table 4 gains", tooltip="Set the gains of Table 4's controller")
         self.preset.add_class("cdpr-preset")
         self.settling_target = NumberInput("Settling time (s)", 0.1, 20.0, 0.01, 1.5, "settling_target")
-        self.tune = widgets.Button(description="Tune (critically damped)",
-                                   tooltip="cdpr.tune_controller: every closed-loop pole at damping >= 0.99",
+        self.damping_target = NumberInput("Damping ratio ζ", 0.2, 1.0, 0.01, 1.0, "damping_target")
+        self.tune = widgets.Button(description="Tune to the specification",
+                                   tooltip="cdpr.tune_controller: the step of a damping-ζ second-order loop, every "
+                                           "closed-loop pole at damping >= 0.99 ζ (ζ = 1: critically damped)",
                                    layout={"width": "auto"})
         self.tune.add_class("cdpr-tune")
         self.tune_message = widgets.HTML()
         self.tune_message.add_class("cdpr-tune-message")
         self.method = choice(widgets.Dropdown, cdpr.PID_METHODS, "backward_euler", "Discretisation", "method")
-        self.dt = NumberInput("Sample time (s)", 0.001, 0.1, 0.001, 0.01, "dt")
+        self.dt = NumberInput("Sample time (s)", 0.001, 0.1, 0.001, PAPER_DT, "dt")
         self.horizon = NumberInput("Step shown (s)", 1.0, 60.0, 0.5, 6.0, "horizon")
         self.plant_choice = choice(widgets.ToggleButtons, (_PAPER_PLANT,), _PAPER_PLANT, "Plant", "plant")
         self.model_upload = widgets.FileUpload(accept=".json", multiple=False, description="Identified model",
@@ -136,7 +140,8 @@ class TuningApp(Explorer):
         self._init_plot(view.fig)
         groups = [("Controller", [self.structure, self.preset]),
                   ("Gains (parallel form P + I/s + D N/(1 + N/s))", list(self.gains.values())),
-                  ("Gains by specification", [self.settling_target, self.tune, self.tune_message]),
+                  ("Gains by specification", [self.settling_target, self.damping_target, self.tune,
+                                              self.tune_message]),
                   ("Discretisation and plant", [self.method, self.dt, self.horizon, self.plant_choice,
                                                 self.model_upload, self.model_message])]
         self._build("Position controller of one drum", groups, view, _KEY)
@@ -178,10 +183,12 @@ class TuningApp(Explorer):
         self.set_gains(cdpr.paper_gains()[self.structure.value])
 
     def tune_to_spec(self) -> None:
-        """Gains from :func:`cdpr.tune_controller` for the settling-time specification (a message if out of reach)."""
+        """Gains from :func:`cdpr.tune_controller` for the settling-time and damping specification (a message if
+        out of reach)."""
         try:
             tuned = cdpr.tune_controller(self.plant(), float(self.dt.value), self.structure.value,
-                                         float(self.settling_target.value), self.method.value)
+                                         float(self.settling_target.value), self.method.value,
+                                         damping=float(self.damping_target.value))
         except ValueError as err:
             self.tune_message.value = error_box("No such controller", err)
             return

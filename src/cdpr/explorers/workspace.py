@@ -56,15 +56,13 @@ class WorkspaceView:
 
     @property
     def inside(self) -> bool:
-        """Whether the picked point keeps the effector inside the frame."""
-        x_lo, x_hi, y_lo, y_hi = self.robot.centre_bounds
-        return x_lo <= self.point[0] <= x_hi and y_lo <= self.point[1] <= y_hi
+        """Whether the picked point keeps the effector inside the frame (:meth:`cdpr.Robot.contains`)."""
+        return self.robot.contains(*self.point)
 
     @property
     def area_share(self) -> float:
         """Feasible area over the area of all centres inside the frame, (W - w)(H - h), in %."""
-        x_lo, x_hi, y_lo, y_hi = self.robot.centre_bounds
-        return 100.0 * self.workspace.area / ((x_hi - x_lo) * (y_hi - y_lo))
+        return 100.0 * self.workspace.area / self.robot.centre_area
 
 
 class WorkspaceApp(Explorer):
@@ -138,8 +136,7 @@ class WorkspaceApp(Explorer):
         t_min, t_max = self.value("t_min"), (self.value("t_max") if self.limit_t_max.value else None)
         ws = cdpr.feasible_workspace(rob, mass, t_min=t_min, t_max=t_max, n=_GRID)
         x, y = self.value("x"), self.value("y")
-        x_lo, x_hi, y_lo, y_hi = rob.centre_bounds
-        if not (x_lo <= x <= x_hi and y_lo <= y <= y_hi):
+        if not rob.contains(x, y):
             return WorkspaceView(rob, mass, ws, (x, y), (math.nan, math.nan), False)
         tl, tr = (float(t) for t in cdpr.cable_tensions(rob, x, y, mass))
         return WorkspaceView(rob, mass, ws, (x, y), (tl, tr), bool(cdpr.is_feasible(rob, x, y, mass, t_min, t_max)))
