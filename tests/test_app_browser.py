@@ -6,9 +6,10 @@ install``: no downloads here). For each explorer a control is changed and a
 shown number compared with the package's own computation; the
 identification app gets a good and a broken CSV; a value typed out of range
 gives a message, never a traceback; no page raises a JavaScript error; each
-fits 1280 × 800. A load test opens 10 sessions at once, five of the sizing
-and five of the moves app, changes an input in each (100 ms apart) and checks
-every session gets its own answer within 1 s.
+fits 1280 × 800. A load test (run first, on an otherwise idle server) holds 10
+sessions open at once, five of the sizing and five of the moves app (their
+kernels started in two waves of five), changes an input in each (100 ms
+apart) and checks every session gets its own answer within 1 s.
 """
 
 from __future__ import annotations
@@ -35,6 +36,7 @@ TIMEOUT_MS = 120_000  # a page's first render (its kernel starts)
 ACTION_TIMEOUT_MS = 30_000
 VIEWPORT = {"width": 1280, "height": 800}
 SESSIONS = 10
+OPEN_WAVE = 5  # sessions whose kernels start together
 STAGGER_MS = 100
 UPDATE_BUDGET_MS = 1000.0
 FONT_AWESOME_CDN = "https://cdn.jsdelivr.net/npm/@fortawesome/"
@@ -168,6 +170,71 @@ def test_index_lists_every_explorer(app_url, browser):
     pg.close()
 
 
+# ------------------------------------------------------------------ load
+# Runs before the per-explorer tests, so their five kernels are not yet running beside the ten sessions.
+# In each page: after ``delay`` ms type a value into a control's box, note the time, and record when the shown
+# number equals the expected one (a MutationObserver on the results), so each session's latency is its own.
+# The sessions change their inputs STAGGER_MS apart, like users working at the same time.
+_CHANGE_AND_TIME = """([control, value, name, expected, delay]) => {
+  window.__cdpr = {t0: null, t1: null};
+  const target = document.querySelector('.cdpr-output');
+  const seen = () => { const e = document.querySelector('.cdpr-' + name);
+    return e && Math.abs(parseFloat(e.dataset.value) - expected) <= 1e-9 * Math.abs(expected); };
+  new MutationObserver((_, obs) => { if (seen()) { window.__cdpr.t1 = performance.now(); obs.disconnect(); } })
+    .observe(target, {subtree: true, childList: true, characterData: true, attributes: true});
+  const box = document.querySelector('.cdpr-' + control + ' .cdpr-value input');
+  setTimeout(() => {
+    box.value = String(value);
+    window.__cdpr.t0 = performance.now();
+    box.dispatchEvent(new Event('change', {bubbles: true}));
+  }, delay);
+}"""
+
+
+def test_load_ten_sessions_of_sizing_and_moves(app_url, browser):
+    rob = cdpr.table1_robot()
+    m = cdpr.paper_moves(rob)["horizontal"]
+    jobs = []
+    for i in range(SESSIONS):  # alternately the sizing and the moves app, each its own payload
+        payload = round(0.55 + 0.1 * i, 2)  # never the default 1 kg: every session changes its input
+        if i % 2 == 0:
+            jobs.append(("sizing_app", "payload", payload, "torque",
+                         cdpr.size_actuators(cdpr.SizingInput(payload=payload)).torque))
+        else:
+            move = cdpr.simulate_move(rob, m.start, m.end, cdpr.MOVE_DURATION, mass=payload)
+            jobs.append(("moves", "payload", payload, "max-deviation", 1e3 * move.max_deviation))
+    sessions = []
+    t0 = time.monotonic()
+    # Each session in its own browser context (own connection pool: Chromium allows 6 connections per host
+    # and context), navigating without waiting, since Voilà answers once the kernel has run the notebook.
+    # They open in waves of OPEN_WAVE (each wave's kernels start together, each page with its own
+    # TIMEOUT_MS), so two cores never start ten kernels at once; all ten are open when the inputs change.
+    for wave in range(0, SESSIONS, OPEN_WAVE):
+        opened = []
+        for app, *_ in jobs[wave:wave + OPEN_WAVE]:
+            pg = browser.new_context(viewport=VIEWPORT).new_page()
+            pg.set_default_timeout(TIMEOUT_MS)
+            pg.evaluate("url => { window.location.href = url; }", f"{app_url}voila/render/{app}.ipynb")
+            opened.append(pg)
+        for pg in opened:
+            pg.wait_for_selector(".cdpr-output table", timeout=TIMEOUT_MS)
+        sessions += opened
+    print(f"{len(sessions)} sessions rendered in {time.monotonic() - t0:.1f} s")
+    for k, (pg, (_, control, value, name, expected)) in enumerate(zip(sessions, jobs, strict=True)):
+        pg.evaluate(_CHANGE_AND_TIME, [control, value, name, expected, STAGGER_MS * k])
+    latencies = []
+    for pg, (app, _, value, name, expected) in zip(sessions, jobs, strict=True):
+        pg.wait_for_function("() => window.__cdpr.t1 !== null", timeout=30_000)
+        latencies.append(pg.evaluate("() => window.__cdpr.t1 - window.__cdpr.t0"))
+        shown = float(pg.get_attribute(f".cdpr-{name}", "data-value"))
+        assert shown == pytest.approx(expected, rel=1e-9), f"{app} session with payload {value} shows {shown}"
+    for pg in sessions:
+        pg.context.close()
+    print(f"update latencies (ms): {sorted(round(x) for x in latencies)}")
+    assert max(latencies) <= UPDATE_BUDGET_MS, f"update latencies (ms): {sorted(latencies)}"
+
+
+# ------------------------------------------------------------ explorers
 def test_sizing_typed_payload_and_arrow_keys(pages):
     p = pages["sizing_app"]
     assert p.number("torque") == pytest.approx(cdpr.size_actuators(cdpr.SizingInput()).torque, rel=1e-12)
@@ -264,61 +331,3 @@ def test_moves_payload_changes_the_deviation(pages):
     ref = cdpr.simulate_move(rob, m.start, m.end, cdpr.MOVE_DURATION, mass=0.5)
     assert p.settled("max-deviation", 1e3 * ref.max_deviation) == pytest.approx(1e3 * ref.max_deviation, rel=1e-9)
     p.check_clean()
-
-
-# ------------------------------------------------------------------ load
-# In each page: after ``delay`` ms type a value into a control's box, note the time, and record when the shown
-# number equals the expected one (a MutationObserver on the results), so each session's latency is its own.
-# The sessions change their inputs STAGGER_MS apart, like users working at the same time.
-_CHANGE_AND_TIME = """([control, value, name, expected, delay]) => {
-  window.__cdpr = {t0: null, t1: null};
-  const target = document.querySelector('.cdpr-output');
-  const seen = () => { const e = document.querySelector('.cdpr-' + name);
-    return e && Math.abs(parseFloat(e.dataset.value) - expected) <= 1e-9 * Math.abs(expected); };
-  new MutationObserver((_, obs) => { if (seen()) { window.__cdpr.t1 = performance.now(); obs.disconnect(); } })
-    .observe(target, {subtree: true, childList: true, characterData: true, attributes: true});
-  const box = document.querySelector('.cdpr-' + control + ' .cdpr-value input');
-  setTimeout(() => {
-    box.value = String(value);
-    window.__cdpr.t0 = performance.now();
-    box.dispatchEvent(new Event('change', {bubbles: true}));
-  }, delay);
-}"""
-
-
-def test_load_ten_sessions_of_sizing_and_moves(app_url, browser):
-    rob = cdpr.table1_robot()
-    m = cdpr.paper_moves(rob)["horizontal"]
-    jobs = []
-    for i in range(SESSIONS):  # alternately the sizing and the moves app, each its own payload
-        payload = round(0.55 + 0.1 * i, 2)  # never the default 1 kg: every session changes its input
-        if i % 2 == 0:
-            jobs.append(("sizing_app", "payload", payload, "torque",
-                         cdpr.size_actuators(cdpr.SizingInput(payload=payload)).torque))
-        else:
-            move = cdpr.simulate_move(rob, m.start, m.end, cdpr.MOVE_DURATION, mass=payload)
-            jobs.append(("moves", "payload", payload, "max-deviation", 1e3 * move.max_deviation))
-    sessions = []
-    # Each session in its own browser context (own connection pool: Chromium allows 6 connections per host
-    # and context), navigating without waiting, since Voilà answers once the kernel has run the notebook.
-    for app, *_ in jobs:
-        pg = browser.new_context(viewport=VIEWPORT).new_page()
-        pg.set_default_timeout(TIMEOUT_MS)
-        pg.evaluate("url => { window.location.href = url; }", f"{app_url}voila/render/{app}.ipynb")
-        sessions.append(pg)
-    t0 = time.monotonic()
-    for pg in sessions:
-        pg.wait_for_selector(".cdpr-output table", timeout=TIMEOUT_MS)
-    print(f"{len(sessions)} sessions rendered in {time.monotonic() - t0:.1f} s")
-    for k, (pg, (_, control, value, name, expected)) in enumerate(zip(sessions, jobs, strict=True)):
-        pg.evaluate(_CHANGE_AND_TIME, [control, value, name, expected, STAGGER_MS * k])
-    latencies = []
-    for pg, (app, _, value, name, expected) in zip(sessions, jobs, strict=True):
-        pg.wait_for_function("() => window.__cdpr.t1 !== null", timeout=30_000)
-        latencies.append(pg.evaluate("() => window.__cdpr.t1 - window.__cdpr.t0"))
-        shown = float(pg.get_attribute(f".cdpr-{name}", "data-value"))
-        assert shown == pytest.approx(expected, rel=1e-9), f"{app} session with payload {value} shows {shown}"
-    for pg in sessions:
-        pg.context.close()
-    print(f"update latencies (ms): {sorted(round(x) for x in latencies)}")
-    assert max(latencies) <= UPDATE_BUDGET_MS, f"update latencies (ms): {sorted(latencies)}"
