@@ -208,7 +208,7 @@ def test_tuning_by_specification_uses_the_tuner():
     app.structure.value = "PD"
     app.settling_target.value = 1.5
     app.tune.click()
-    tuned = cdpr.tune_controller(cdpr.paper_plant(), 0.01, "PD", 1.5)
+    tuned = cdpr.tune_controller(cdpr.paper_plant(), "PD", 1.5, dt=0.01)
     assert app.gains["P"].value == pytest.approx(tuned.gains.P, rel=1e-12)
     assert app.numbers["settling_time"] == pytest.approx(tuned.metrics.settling_time, abs=0.011)
     app.structure.value = "PI"  # a PI on this plant cannot settle in 1.5 s: a message, gains unchanged
@@ -223,7 +223,7 @@ def test_tuning_by_damping_specification():
     app.structure.value = "PD"
     app.damping_target.value = 0.5
     app.tune.click()
-    tuned = cdpr.tune_controller(cdpr.paper_plant(), cdpr.units.PAPER_DT, "PD", 1.5, damping=0.5)
+    tuned = cdpr.tune_controller(cdpr.paper_plant(), "PD", 1.5, damping=0.5, dt=cdpr.units.PAPER_DT)
     assert app.gains["P"].value == pytest.approx(tuned.gains.P, rel=1e-12)
     assert app.numbers["overshoot"] == pytest.approx(100 * math.exp(-math.pi * 0.5 / math.sqrt(0.75)), rel=0.05)
 

@@ -47,6 +47,7 @@ from .evaluation import *  # noqa: F403
 from .identification import *  # noqa: F403
 from .kinematics import *  # noqa: F403
 from .measurement import *  # noqa: F403
+from .model_structures import *  # noqa: F403
 from .motor import *  # noqa: F403
 from .motor_model import *  # noqa: F403
 from .move_studies import *  # noqa: F403

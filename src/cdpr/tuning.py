@@ -29,8 +29,9 @@ from .controllers import (
     pid_tf,
     settling_time,
 )
+from .units import PAPER_DT
 
-__all__ = ["TunedController", "tune_controller"]
+__all__ = ["TunedController", "tune_controller", "pi_settling_bound"]
 
 
 @dataclass(frozen=True)
@@ -104,8 +105,8 @@ def _gains_from(names, theta, dt):
     return PIDGains(**g)
 
 
-def tune_controller(plant: ct.TransferFunction, dt: float, structure: str, settling_time_target: float,
-                    method: str = "backward_euler", damping: float = 1.0) -> TunedController:
+def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_target: float,
+                    method: str = "backward_euler", damping: float = 1.0, *, dt: float = PAPER_DT) -> TunedController:
     """Gains of ``structure`` whose loop with ``plant`` settles in a given time at a given damping.
 
     The step response of the sampled loop is fitted (least squares over
@@ -123,8 +124,6 @@ def tune_controller(plant: ct.TransferFunction, dt: float, structure: str, settl
     ----------
     plant : control.TransferFunction
         Continuous SISO plant (e.g. :func:`paper_plant`).
-    dt : float
-        Sample time, s, > 0.
     structure : {'PI', 'PD', 'PID'}
         Controller terms.
     settling_time_target : float
@@ -134,13 +133,15 @@ def tune_controller(plant: ct.TransferFunction, dt: float, structure: str, settl
     damping : float
         Target damping ratio ζ of the loop's dominant pair, 0.2 <= ζ <= 1; 1 (default) is critically damped,
         the paper's specification.
+    dt : float
+        Sample time, s, > 0 (keyword only); the paper's 0.01 s (:data:`cdpr.units.PAPER_DT`) by default.
 
     Raises
     ------
     ValueError
         For bad arguments, or if no response of that structure and damping
         reaches the target within 5 % (e.g. a critically damped PI on a plant with a
-        pure integrator cannot settle faster than about ``11.7 / pole``).
+        pure integrator cannot settle faster than :func:`pi_settling_bound`, about ``11.7 / pole``).
     """
     _check_dt(dt)
     _check_method(method)
@@ -191,3 +192,31 @@ def tune_controller(plant: ct.TransferFunction, dt: float, structure: str, settl
             f"settling_time_target = {settling_time_target} s is out of reach of a {kind} "
             f"{structure} on this plant (closest found: {metrics.settling_time:.3g} s)")
     return TunedController(gains, ctrl, float(settling_time_target), metrics, float(damping))
+
+
+def pi_settling_bound(pole: float, threshold: float = 0.02) -> float:
+    """Fastest settling time (s) of a PI loop without an oscillatory pole on ``gain/(s (s + pole))`` (eq. 12).
+
+    With ``C = P + I/s`` the closed loop's characteristic polynomial is ``s³ + pole·s² + gain·P·s + gain·I``,
+    whose roots sum to ``-pole`` whatever the gains. With every root real, the fastest loop leaves a double
+    root at ``-pole/2`` and cancels the third with the controller's zero: a critically damped pair of natural
+    frequency ``pole/2``, which settles in ``x / (pole/2)`` with ``(1 + x) e^{-x} = threshold``
+    (:func:`critically_damped_settling_factor`). The plant's gain does not enter.
+
+    Parameters
+    ----------
+    pole : float
+        The velocity model's pole (1/s), > 0 (the paper's 1.933, eq. 11).
+    threshold : float
+        Settling band as a fraction of the step, in (0, 1) (2 % by default).
+
+    Examples
+    --------
+    Eq. 11's pole: 5.834 / (1.933 / 2) = 6.036 s, against the paper's 4 s target for its PI:
+
+    >>> round(pi_settling_bound(1.933), 3)
+    6.036
+    """
+    if not (math.isfinite(pole) and pole > 0):
+        raise ValueError(f"pole must be a finite number > 0 (1/s), got {pole!r}")
+    return critically_damped_settling_factor(threshold) / (pole / 2.0)

@@ -160,7 +160,7 @@ class MovesApp(Explorer):
 
     def rows(self, result: MoveView) -> list[tuple[str, float, str, str]]:
         m = result.move
-        peak = np.degrees(np.abs(m.q_reference).max(axis=1))
+        peak = cdpr.units.rad_to_deg(np.abs(m.q_reference).max(axis=1))
         rows = [("Largest deviation from the path", 1e3 * m.max_deviation, "mm", "max_deviation"),
                 ("… in % of the move's length", m.max_deviation_percent, "%", "max_deviation_percent"),
                 ("End-point error", 1e3 * m.final_error, "mm", "final_error"),
@@ -221,8 +221,8 @@ class MovesApp(Explorer):
             self._stretched.set_data(*(1e3 * result.stretched))
             self._dev_stretch.set_data(m.t, 1e3 * result.stretched_deviation)
         for (ref, act), q_ref, q in zip(self._drums, m.q_reference, m.q_motor, strict=True):
-            ref.set_data(m.t, np.degrees(q_ref))
-            act.set_data(m.t, np.degrees(q))
+            ref.set_data(m.t, cdpr.units.rad_to_deg(q_ref))
+            act.set_data(m.t, cdpr.units.rad_to_deg(q))
         for ax in (self._ax_path, self._ax_dev, self._ax_drum):
             ax.relim()
             ax.autoscale_view()

@@ -186,9 +186,9 @@ class TuningApp(Explorer):
         """Gains from :func:`cdpr.tune_controller` for the settling-time and damping specification (a message if
         out of reach)."""
         try:
-            tuned = cdpr.tune_controller(self.plant(), float(self.dt.value), self.structure.value,
-                                         float(self.settling_target.value), self.method.value,
-                                         damping=float(self.damping_target.value))
+            tuned = cdpr.tune_controller(self.plant(), self.structure.value, float(self.settling_target.value),
+                                         self.method.value, damping=float(self.damping_target.value),
+                                         dt=float(self.dt.value))
         except ValueError as err:
             self.tune_message.value = error_box("No such controller", err)
             return
