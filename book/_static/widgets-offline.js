@@ -7,7 +7,10 @@
 //    which has no Hub. Give it one that forwards to MathJax 3's typesetPromise.
 (function () {
   var staticDir = document.currentScript.src.replace(/[^/]*$/, "");
-  window.requirejs.config({ paths: { "@jupyter-widgets/html-manager/dist": staticDir + "vendor/html-manager" } });
+  // Every bundled @jupyter-widgets module (controls, base, ...) computes its public path from its own
+  // module URL too: map the whole scope there, so icon fonts (FileUpload, buttons) load from the vendored copy.
+  window.requirejs.config({ paths: { "@jupyter-widgets/html-manager/dist": staticDir + "vendor/html-manager",
+                                     "@jupyter-widgets": staticDir + "vendor/html-manager" } });
 
   var hub = {
     Queue: function (job) {
