@@ -21,13 +21,11 @@ DEFAULT_OUT = Path(__file__).resolve().parents[1] / "book" / "images" / "robot.p
 
 def main(out: Path = DEFAULT_OUT) -> Path:
     """Draw the robot and write it to ``out`` (PNG, about 40 kB); return the path."""
-    robot = cdpr.table1_robot()
-    v = cdpr.PAPER.value
-    length, height = v("sizing_input.workspace_length"), v("sizing_input.workspace_height")
-    x0, y0 = robot.desired_to_frame(v("sizing_input.x_initial"), v("sizing_input.y_initial"), length, height)
-    x1, y1 = robot.desired_to_frame(v("sizing_input.x_final"), v("sizing_input.y_final"), length, height)
-    ax = cdpr.plots.draw_robot(robot, float(x0), float(y0), desired=robot.desired_workspace(length, height),
-                               path=([float(x0), float(x1)], [float(y0), float(y1)]))
+    inp = cdpr.SizingInput()  # Table 1, the default ("paper") reading of the sizing program
+    robot = inp.robot()
+    p0, p1 = inp.move(robot)
+    ax = cdpr.plots.draw_robot(robot, float(p0[0]), float(p0[1]), desired=inp.bounds(robot),
+                               path=([float(p0[0]), float(p1[0])], [float(p0[1]), float(p1[1])]))
     out.parent.mkdir(parents=True, exist_ok=True)
     ax.figure.savefig(out, dpi=110, bbox_inches="tight")
     return out
