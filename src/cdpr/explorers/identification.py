@@ -178,7 +178,7 @@ class IdentificationApp(Explorer):
         self.shipped = shipped_series()
         self.table: StepTable | None = None
         self.table_name = ""
-        self.source = choice(widgets.ToggleButtons, (_SHIPPED,), _SHIPPED, "Data", "source")
+        self.source = choice(widgets.ToggleButtons, (_SHIPPED,), _SHIPPED, "Source", "source")
         self.upload = widgets.FileUpload(accept=".csv", multiple=False, description="Upload CSV",
                                          layout={"width": "auto"})
         self.upload.add_class("cdpr-upload")

@@ -113,7 +113,7 @@ class TuningApp(Explorer):
 
     def __init__(self, dpi: int = 100):
         paper = cdpr.paper_gains()["PID"]
-        self.structure = choice(widgets.ToggleButtons, ("PID", "PI", "PD"), "PID", "Controller", "structure")
+        self.structure = choice(widgets.ToggleButtons, ("PID", "PI", "PD"), "PID", "Structure", "structure")
         self.gains = {k: NumberInput(*spec, getattr(paper, k), f"gain_{k}") for k, spec in _GAINS.items()}
         self.preset = widgets.Button(description="Table 4 gains", tooltip="Set the gains of Table 4's controller")
         self.preset.add_class("cdpr-preset")
