@@ -44,16 +44,6 @@ def rows() -> dict[str, cdpr.ComparisonTable]:
     return {name: comparisons.chapter(name) for name in comparisons.CHAPTERS}
 
 
-@pytest.fixture(scope="module")
-def robot():
-    return cdpr.table1_robot()
-
-
-@pytest.fixture(scope="module")
-def moves(robot):
-    return cdpr.paper_moves(robot)
-
-
 # --- the registry ----------------------------------------------------------------------------------------------
 
 def test_registry_follows_the_chapters_of_the_notebooks():

@@ -12,16 +12,6 @@ from hypothesis import strategies as st
 import cdpr
 
 
-@pytest.fixture(scope="module")
-def robot():
-    return cdpr.table1_robot()
-
-
-@pytest.fixture(scope="module")
-def moves(robot):
-    return cdpr.paper_moves(robot)
-
-
 def test_paper_moves_have_the_papers_lengths_and_stay_feasible(robot, moves):
     assert set(moves) == {"horizontal", "diagonal", "vertical"}
     for name, move in moves.items():

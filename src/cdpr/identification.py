@@ -130,8 +130,22 @@ def _fit(residual, x0, lower, upper, y):
     return sol.x, np.sqrt(np.diag(cov))
 
 
+class _FitsData:
+    """What every identified model offers beside its ``simulate(u)``: its fit on other data."""
+
+    def fit_on(self, u, y) -> float:
+        """Fit (%) of this model on other data, e.g. the validation experiment.
+
+        Parameters
+        ----------
+        u, y : array_like
+            Input and measured output samples of that data, at :attr:`dt`.
+        """
+        return fit_percent(y, self.simulate(u))
+
+
 @dataclass(frozen=True)
-class FirstOrderModel(Motor):
+class FirstOrderModel(_FitsData, Motor):
     """gain·e^{-delay s}/(s + pole), identified from sampled step data.
 
     A :class:`cdpr.Motor` (eq. 11, with its ``tf``, eq. 12's ``position_tf``,
@@ -187,15 +201,6 @@ class FirstOrderModel(Motor):
         return _first_order_response(self.gain, self.pole, self.delay, np.asarray(u, float), self.dt,
                                      _check_measurement(self.measurement))
 
-    def fit_on(self, u, y) -> float:
-        """Fit (%) of this model on other data, e.g. the validation experiment.
-
-        Parameters
-        ----------
-        u, y : array_like
-            Input and measured output samples of that data, at :attr:`dt`.
-        """
-        return fit_percent(y, self.simulate(u))
 
 
 def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderModel:

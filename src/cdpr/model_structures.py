@@ -12,14 +12,14 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
-from .identification import FirstOrderModel, _check_series, _fit, fit_percent, identify_first_order
+from .identification import FirstOrderModel, _check_series, _fit, _FitsData, fit_percent, identify_first_order
 from .measurement import _check_measurement, _first_order_response, simulate_zoh
 
 __all__ = ["SecondOrderModel", "identify_first_order_dead_time", "identify_second_order"]
 
 
 @dataclass(frozen=True)
-class SecondOrderModel:
+class SecondOrderModel(_FitsData):
     """dc_gain·p1·p2/((s + p1)(s + p2)): two real poles, no zero.
 
     Attributes
@@ -65,15 +65,6 @@ class SecondOrderModel:
         return _two_pole_response(self.dc_gain, self.pole, self.second_pole, np.asarray(u, float), self.dt,
                                   self.measurement)
 
-    def fit_on(self, u, y) -> float:
-        """Fit (%) of this model on other data, e.g. the validation experiment.
-
-        Parameters
-        ----------
-        u, y : array_like
-            Input and measured output samples of that data, at :attr:`dt`.
-        """
-        return fit_percent(y, self.simulate(u))
 
 
 def _two_pole_response(dc_gain: float, pole: float, second_pole: float, u: np.ndarray, dt: float,
