@@ -7,7 +7,7 @@ shown number compared with the package's own computation; the
 identification app gets a good and a broken CSV; a value typed out of range
 gives a message, never a traceback; no page raises a JavaScript error; each
 fits 1280 × 800. A load test (run first, on an otherwise idle server) holds 10
-sessions open at once, five of the sizing and five of the moves app (their
+sessions of the sizing app open at once, then 10 of the moves app (their
 kernels started in two waves of five), changes an input in each (100 ms
 apart) and checks every session gets its own answer within 1 s.
 """
@@ -191,18 +191,25 @@ _CHANGE_AND_TIME = """([control, value, name, expected, delay]) => {
 }"""
 
 
-def test_load_ten_sessions_of_sizing_and_moves(app_url, browser):
+def _load_jobs(app: str) -> list[tuple]:
+    """SESSIONS sessions of ``app``, each with its own payload (never the default 1 kg) and expected number."""
     rob = cdpr.table1_robot()
     m = cdpr.paper_moves(rob)["horizontal"]
     jobs = []
-    for i in range(SESSIONS):  # alternately the sizing and the moves app, each its own payload
-        payload = round(0.55 + 0.1 * i, 2)  # never the default 1 kg: every session changes its input
-        if i % 2 == 0:
-            jobs.append(("sizing_app", "payload", payload, "torque",
+    for i in range(SESSIONS):
+        payload = round(0.55 + 0.1 * i, 2)
+        if app == "sizing_app":
+            jobs.append((app, "payload", payload, "torque",
                          cdpr.size_actuators(cdpr.SizingInput(payload=payload)).torque))
         else:
             move = cdpr.simulate_move(rob, m.start, m.end, cdpr.MOVE_DURATION, mass=payload)
-            jobs.append(("moves", "payload", payload, "max-deviation", 1e3 * move.max_deviation))
+            jobs.append((app, "payload", payload, "max-deviation", 1e3 * move.max_deviation))
+    return jobs
+
+
+@pytest.mark.parametrize("app", ["sizing_app", "moves"])
+def test_load_ten_sessions(app_url, browser, app):
+    jobs = _load_jobs(app)
     sessions = []
     t0 = time.monotonic()
     # Each session in its own browser context (own connection pool: Chromium allows 6 connections per host
