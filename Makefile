@@ -45,10 +45,13 @@ lab: $(STAMP)
 	$(BIN)/jupyter lab --allow-root --no-browser --ip=127.0.0.1 --port=$(LAB_PORT) notebooks
 
 # The explorers (app/*.ipynb) with Voilà on the loopback interface: / lists them, each has its own URL.
+# The page template is the project's (app/.jupyter/share/voila/templates/cdpr): Voilà's lab template without its
+# Font Awesome links to a CDN, so the apps ask nothing of the internet.
 app: $(STAMP)
 	@echo "The explorers: index at http://127.0.0.1:$(APP_PORT)/"
 	@for nb in app/*.ipynb; do echo "  http://127.0.0.1:$(APP_PORT)/voila/render/$${nb#app/}"; done
-	$(BIN)/voila app --no-browser --Voila.ip=127.0.0.1 --port=$(APP_PORT)
+	JUPYTER_PATH=$(CURDIR)/app/.jupyter/share $(BIN)/voila app --template=cdpr --no-browser \
+	  --Voila.ip=127.0.0.1 --port=$(APP_PORT)
 
 # The README's picture (committed): redraw it after changing the robot drawing.
 readme-figure: $(STAMP)

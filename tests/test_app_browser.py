@@ -5,8 +5,10 @@ and drives Debian's Chromium through Playwright (never ``playwright
 install``: no downloads here). For each explorer a control is changed and a
 shown number compared with the package's own computation; the
 identification app gets a good and a broken CSV; a value typed out of range
-gives a message, never a traceback; no page raises a JavaScript error; each
-fits 1280 × 800. A load test (run first, on an otherwise idle server) holds 10
+gives a message, never a traceback; no page raises a JavaScript error or asks
+anything of a host other than the server (Voilà's own template would ask a CDN
+for Font Awesome: ``make app`` serves the project's offline template, app/.jupyter);
+each fits 1280 × 800. A load test (run first, on an otherwise idle server) holds 10
 sessions of the sizing app open at once, then 10 of the moves app (their
 kernels started in two waves of five), changes an input in each (100 ms
 apart) and checks every session gets its own answer within 1 s.
@@ -14,6 +16,7 @@ apart) and checks every session gets its own answer within 1 s.
 
 from __future__ import annotations
 
+import os
 import socket
 import subprocess
 import sys
@@ -39,7 +42,8 @@ SESSIONS = 10
 OPEN_WAVE = 5  # sessions whose kernels start together
 STAGGER_MS = 100
 UPDATE_BUDGET_MS = 1000.0
-FONT_AWESOME_CDN = "https://cdn.jsdelivr.net/npm/@fortawesome/"
+#: The project's Voilà template (as `make app` serves it): lab's, without links to a CDN.
+TEMPLATE_PATH = ROOT / "app" / ".jupyter" / "share"
 
 
 def _free_port() -> int:
@@ -69,8 +73,9 @@ def app_url(tmp_path_factory):
     log_path = tmp_path_factory.mktemp("voila") / "voila.log"
     log = log_path.open("w")
     proc = subprocess.Popen(
-        [sys.executable, "-m", "voila", "app", "--no-browser", "--Voila.ip=127.0.0.1", f"--port={port}"],
-        cwd=ROOT, stdout=log, stderr=subprocess.STDOUT,
+        [sys.executable, "-m", "voila", "app", "--template=cdpr", "--no-browser", "--Voila.ip=127.0.0.1",
+         f"--port={port}"],
+        cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, env={**os.environ, "JUPYTER_PATH": str(TEMPLATE_PATH)},
     )
     try:
         _wait_listening(port, proc, log_path)
@@ -110,6 +115,8 @@ class _Page:
         self.failed: list[str] = []
         self.page.on("pageerror", lambda e: self.errors.append(str(e)))
         self.page.on("requestfailed", lambda r: self.failed.append(r.url))
+        self.page.on("request", lambda r: self.failed.append(f"not the server: {r.url}")
+                     if not r.url.startswith(("http://127.0.0.1:", "data:", "blob:")) else None)
         self.page.on("console", lambda m: self.errors.append(m.text) if m.type == "error" else None)
         self.page.goto(url, wait_until="commit")
 
@@ -139,14 +146,11 @@ class _Page:
     def check_clean(self) -> None:
         """No traceback shown, no JavaScript error, and the explorer fits 1280 × 800.
 
-        Voilà's page template asks a CDN for Font Awesome's CSS, which fails offline; that failed load (and
-        only that) is not held against the explorer.
+        Every request went to the server and succeeded.
         """
         assert "Traceback" not in self.page.inner_text("body")
-        others = [u for u in self.failed if not u.startswith(FONT_AWESOME_CDN)]
-        assert not others, f"failed requests: {others}"
-        errors = [e for e in self.errors if not (self.failed and e.startswith("Failed to load resource"))]
-        assert not errors, f"JavaScript errors: {errors}"
+        assert not self.failed, f"failed or external requests: {self.failed}"
+        assert not self.errors, f"JavaScript errors: {self.errors}"
         right, bottom = self.page.evaluate(
             "() => { window.scrollTo(0, 0); const r = document.querySelector('.cdpr-explorer')"
             ".getBoundingClientRect(); return [r.right, r.bottom]; }")
