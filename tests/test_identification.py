@@ -382,3 +382,13 @@ def test_measurement_must_be_named(fit):
     t = np.arange(50) * T
     with pytest.raises(ValueError, match="measurement must be one of .*'mean'"):
         fit(t, np.r_[np.zeros(10), np.ones(40)], np.zeros(50), measurement="mean")
+
+
+def test_a_falling_response_is_refused_with_its_meaning():
+    # -12/(s + 3) by python-control: the fit finds gain -12, which no motor model (gain > 0) can hold
+    t = np.arange(400) * 0.01
+    u = np.where(t > 0.5, 50.0, 0.0)
+    y = -control.forced_response(control.c2d(control.tf([12.0], [1.0, 3.0]), 0.01), t, u).outputs
+    with pytest.raises(ValueError, match=r"fitted gain is -12 .*encoder's counting direction"):
+        cdpr.identify_first_order(t, u, y, measurement="instantaneous")
+

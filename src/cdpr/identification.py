@@ -203,6 +203,13 @@ class FirstOrderModel(_FitsData, Motor):
 
 
 
+def _check_fitted_gain(gain: float) -> None:
+    """A motor model's gain is > 0 (:class:`cdpr.Motor`); say what a negative fit means instead of failing there."""
+    if not gain > 0:
+        raise ValueError(f"the fitted gain is {gain:.4g} (it must be > 0): the output falls when the input rises; "
+                         "check the encoder's counting direction or the sign of y, or of u")
+
+
 def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderModel:
     """Fit gain/(s + pole) to a step experiment, as the paper's eq. 11.
 
@@ -259,6 +266,7 @@ def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderMod
         return _first_order_response(x[0], x[1], 0.0, u, T, mean)
 
     (gain, pole), std = _fit(lambda x: simulate(x) - y, x0, [-np.inf, 1e-6], [np.inf, 10.0 / T], y)
+    _check_fitted_gain(gain)
     fit = fit_percent(y, simulate([gain, pole]))
     return FirstOrderModel(float(gain), float(pole), 0.0, fit, float(std[0]), float(std[1]), 0.0, T, measurement)
 

@@ -12,7 +12,15 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
-from .identification import FirstOrderModel, _check_series, _fit, _FitsData, fit_percent, identify_first_order
+from .identification import (
+    FirstOrderModel,
+    _check_fitted_gain,
+    _check_series,
+    _fit,
+    _FitsData,
+    fit_percent,
+    identify_first_order,
+)
 from .measurement import _check_measurement, _first_order_response, simulate_zoh
 
 __all__ = ["SecondOrderModel", "identify_first_order_dead_time", "identify_second_order"]
@@ -105,6 +113,7 @@ def identify_first_order_dead_time(t, u, y, measurement: str = "encoder",
 
     x, std = _fit(lambda x: simulate(x) - y, [base.gain, base.pole, 0.25 * T],
                   [-np.inf, 1e-6, 0.0], [np.inf, 10.0 / T, max_delay], y)
+    _check_fitted_gain(x[0])
     fit = fit_percent(y, simulate(x))
     x, std = x.tolist(), std.tolist()
     return FirstOrderModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement)
