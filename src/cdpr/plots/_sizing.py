@@ -196,7 +196,7 @@ def plot_motor_check(motor: MotorSpec, points: dict, paths: dict | None = None, 
     curves = {label: (np.abs(prof.torque), -prof.speed * np.sign(prof.torque)) for label, prof in (paths or {}).items()}
     om_lo = min([0.0] + [om for _, om in pts.values()] + [float(np.min(c[1])) for c in curves.values()])
     om_line = np.array([1.1 * om_lo - 0.05 * motor.free_speed, motor.free_speed])
-    tau_line = motor.stall_torque * (1 - om_line / motor.free_speed)
+    tau_line = motor.torque_at(om_line)
     ax.plot(om_line, tau_line, color="k", label=(motor.name or "motor line") + ", extended into braking")
     ax.fill_between(om_line, tau_line, color="0.9")
     ax.axvline(0.0, color="0.5", lw=0.8)
