@@ -7,6 +7,7 @@ import subprocess
 import sys
 
 import pytest
+from test_sizing import CORR_RPM, CORR_TAU, PAPER_RPM, PAPER_TAU
 
 import cdpr
 from cdpr.cli import main
@@ -35,15 +36,17 @@ def test_options_reach_the_model(capsys):
 
 
 def test_reading_flag(capsys):
-    """Default 'paper' (Table 2 within 1 %); 'corrected' is the hand closed form of test_sizing."""
+    """Default 'paper' (Table 2 within 1 %); both readings are the hand closed forms of test_sizing."""
     paper = _json(capsys)
     assert paper["reading"] == "paper" and paper["motor_quadrant"] == "braking" and paper["motor_ok"]
     assert paper["torque_Nm"] == pytest.approx(1.3741, rel=0.01) and paper["speed_rpm"] == pytest.approx(16.7119,
                                                                                                        rel=0.01)
     corr = _json(capsys, "--reading", "corrected")
     assert corr["reading"] == "corrected" and not corr["motor_ok"]
-    assert corr["torque_Nm"] == pytest.approx(1.66948, rel=2e-5) and corr["speed_rpm"] == pytest.approx(16.9165,
-                                                                                                       rel=2e-5)
+    assert corr["torque_Nm"] == pytest.approx(CORR_TAU, rel=1e-9) and corr["speed_rpm"] == pytest.approx(CORR_RPM,
+                                                                                                        rel=1e-9)
+    assert paper["torque_Nm"] == pytest.approx(PAPER_TAU, rel=1e-9) and paper["speed_rpm"] == pytest.approx(PAPER_RPM,
+                                                                                                          rel=1e-9)
     assert main(["size", "--reading", "corrected"]) == 0
     assert "'corrected' reading" in capsys.readouterr().out
 

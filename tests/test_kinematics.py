@@ -271,8 +271,18 @@ def test_cable_angles_balance_the_weight_with_the_statics_tensions(case, mass):
     tensions of the statics' closed form (cdpr.cable_tensions)."""
     robot, x, y = case
     t1, t3 = cdpr.cable_angles(robot, x, y)
-    tl, tr = cdpr.cable_tensions(robot, x, y, mass)
-    weight = mass * cdpr.G
+    # Eq. 1's legs by hand: left a = x - w/2, right b = W - x - w/2, drop d = H - y - h/2; the left cable points
+    # up-left to its pulley, the right one up-right.
+    a = x - robot.effector_width / 2
+    b = robot.frame_width - x - robot.effector_width / 2
+    d = robot.frame_height - y - robot.effector_height / 2
+    assert float(t1) == pytest.approx(math.atan2(d, -a), rel=1e-12)
+    assert float(t3) == pytest.approx(math.atan2(d, b), rel=1e-12)
+    # Eq. 5 solved by hand (Cramer): horizontal T1 a/L1 = T3 b/L3 = c, vertical c d (1/a + 1/b) = m g.
+    weight = mass * 9.81
+    c = weight * a * b / (d * (a + b))
+    tl, tr = c * math.hypot(a, d) / a, c * math.hypot(b, d) / b
+    np.testing.assert_allclose(cdpr.cable_tensions(robot, x, y, mass), (tl, tr), rtol=1e-9)
     assert tl * np.cos(t1) + tr * np.cos(t3) == pytest.approx(0.0, abs=1e-9 * (tl + tr))
     assert tl * np.sin(t1) + tr * np.sin(t3) == pytest.approx(weight, rel=1e-9)
     assert math.pi / 2 < t1 < math.pi and 0 < t3 < math.pi / 2
@@ -280,8 +290,13 @@ def test_cable_angles_balance_the_weight_with_the_statics_tensions(case, mass):
 
 def test_cable_angles_broadcast():
     robot = cdpr.table1_robot()
-    t1, t3 = cdpr.cable_angles(robot, np.linspace(0.2, 1.0, 5)[None, :], np.array([[0.1], [0.2], [0.3]]))
+    xs, ys = np.linspace(0.2, 1.0, 5)[None, :], np.array([[0.1], [0.2], [0.3]])
+    t1, t3 = cdpr.cable_angles(robot, xs, ys)
     assert t1.shape == t3.shape == (3, 5)
+    # Table 1 by hand: W = 1.278, H = 0.426, w = 0.12, h = 0.04 m
+    d = 0.426 - ys - 0.02
+    np.testing.assert_allclose(t1, np.arctan2(d, -(xs - 0.06)), rtol=1e-12)
+    np.testing.assert_allclose(t3, np.arctan2(d, 1.278 - xs - 0.06), rtol=1e-12)
 
 
 def test_contains_is_strict_on_the_four_edges_and_broadcasts():
@@ -294,17 +309,22 @@ def test_contains_is_strict_on_the_four_edges_and_broadcasts():
 
 
 def test_straight_path_is_the_line_under_the_time_law():
-    """Constant law: p = p0 + (p1 - p0) t/T, v = (p1 - p0)/T, a = 0; quintic: the fifth-order polynomial of
-    cdpr.quintic on each coordinate, which ends at rest."""
+    """Constant law: p = p0 + (p1 - p0) t/T, v = (p1 - p0)/T, a = 0; quintic, s = t/T, the rest-to-rest
+    polynomial p0 + Δ (10 s³ - 15 s⁴ + 6 s⁵), v = Δ/T (30 s² - 60 s³ + 30 s⁴), a = Δ/T² (60 s - 180 s² + 120 s³)."""
     t = np.array([0.0, 0.5, 2.0])
     pos, vel, acc = cdpr.straight_path((0.1, 0.3), (0.5, 0.1), 2.0, t)
     np.testing.assert_allclose(pos, [[0.1, 0.2, 0.5], [0.3, 0.25, 0.1]], rtol=1e-12)
     np.testing.assert_allclose(vel, [[0.2] * 3, [-0.1] * 3], rtol=1e-12)
     assert not acc.any()
     pos, vel, acc = cdpr.straight_path((0.1, 0.3), (0.5, 0.1), 2.0, t, "quintic")
+    s = t / 2.0
     for row, (q0, q1) in enumerate(((0.1, 0.5), (0.3, 0.1))):
-        for got, want in zip((pos, vel, acc), cdpr.quintic(q0, q1, 2.0, t), strict=True):
-            np.testing.assert_allclose(got[row], want, rtol=1e-12, atol=1e-15)
+        dq = q1 - q0
+        want = (q0 + dq * (10 * s**3 - 15 * s**4 + 6 * s**5), dq / 2.0 * (30 * s**2 - 60 * s**3 + 30 * s**4),
+                dq / 4.0 * (60 * s - 180 * s**2 + 120 * s**3))
+        for got, w in zip((pos, vel, acc), want, strict=True):
+            np.testing.assert_allclose(got[row], w, rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(pos[:, 1], [0.1 + 0.4 * 0.103515625, 0.3 - 0.2 * 0.103515625])  # s = 1/4 by hand
 
 
 def test_straight_path_rejects_a_point_that_is_not_2d():

@@ -183,9 +183,12 @@ def test_mirror_symmetric_move_gives_the_same_speed_only_with_the_derived_eq8():
     b = cdpr.size_actuators(CORRECTED.replace(x_initial=0.7, x_final=0.7))
     assert a.speed == pytest.approx(b.speed, rel=1e-12)
     # The printed eq. 8 divides the right row by the left cable's length (L2 for L3): not symmetric.
-    pa = cdpr.size_actuators(DEFAULT.replace(x_initial=0.2, x_final=0.2))
-    pb = cdpr.size_actuators(DEFAULT.replace(x_initial=0.7, x_final=0.7))
-    assert abs(pa.speed / pb.speed - 1) > 0.1
+    # By hand at the drop's bottom (y = 0.1 m, paper placement, desired workspace from x = 0.189 m): both rows are
+    # (H - y - h) ẏ / (L1 r), L1 = hypot(x - w/2, H - y - h/2) the left cable, so the left drop asks more.
+    for xd in (0.2, 0.7):
+        x, dy = 0.189 + xd, H - 0.1 - h / 2
+        got = cdpr.size_actuators(DEFAULT.replace(x_initial=xd, x_final=xd)).speed
+        assert got == pytest.approx((H - 0.1 - h) * 0.2 / (math.hypot(x - w / 2, dy) * r), rel=1e-9)
 
 
 def test_result_as_dict_has_si_and_edge_units():
@@ -247,7 +250,11 @@ def test_readings_paper_first_and_each_matches_its_closed_form():
     assert rd["tension-plus-min"].torque == pytest.approx(CORR_TAU + 0.1 * m * g * r, rel=1e-9)
     assert rd["frame-xy"].speed > rd["corrected"].speed
     assert rd["start-point"].torque <= rd["corrected"].torque
-    assert rd["quintic"].speed == cdpr.size_actuators(CORRECTED, "quintic").speed
+    # Quintic drop (T = 1 s, σ = 10 s³ - 15 s⁴ + 6 s⁵): derived eq. 8 at x = W/2 on a dense grid of the law by hand
+    s = np.linspace(0.0, 1.0, 200_001)
+    d = H - (h / 2 + 0.3 - 0.2 * (10 * s**3 - 15 * s**4 + 6 * s**5)) - h / 2
+    rate = d * 0.2 * (30 * s**2 - 60 * s**3 + 30 * s**4) / (np.hypot(W / 2 - w / 2, d) * r)
+    assert rd["quintic"].speed == pytest.approx(rate.max(), rel=1e-4)  # the package samples the move coarser
 
 
 def test_only_the_paper_reading_gets_all_three_outputs_within_1_5_percent():
@@ -390,7 +397,12 @@ def test_paper_motor_along_the_move():
     # Drum torque pulls in, speed counts paying out: pass -speed for one common sense of rotation.
     path = cdpr.check_motor(m, prof.torque, -prof.speed)
     assert not path.ok and path.speed == 0.0  # at rest at the start of the drop, at the top: 1.669 > 1.42
-    assert path.load == pytest.approx(np.abs(prof.torque[0]).max() / 1.42, rel=1e-12)
+    # At rest at (W/2, h/2 + 0.3) the quintic has no acceleration: static, each side m g sqrt(a² + d²) / (2 d) · r
+    # with a = (W - w)/2, d = H - 0.32 - h/2 (the symmetric case of _peak_torque's balance).
+    a, d = (W - w) / 2, H - 0.32 - h / 2
+    at_rest = 1.0 * g * math.hypot(a, d) / (2 * d) * r  # 1 kg
+    np.testing.assert_allclose(prof.torque[0], at_rest, rtol=1e-9)
+    assert path.load == pytest.approx(at_rest / 1.42, rel=1e-9)
 
 
 @pytest.mark.parametrize("kwargs,name", [({"stall_torque": 0.0, "free_speed": 1.0}, "stall_torque"),
