@@ -61,13 +61,49 @@ def test_critically_damped_pi_bound():
     assert fast["SettlingTime"] == pytest.approx(5.25, abs=0.011) and fast["Overshoot"] < 2.0
 
 
+def _python_control_discretised(name, method, dt=0.01):
+    """Table 4's controller discretised by python-control or by the hand formulas of the method (not cdpr).
+
+    Tustin: python-control's bilinear c2d of P + I/s + D N s/(s + N). Matched: the pole-zero map z = e^{s dt}
+    per term; I/s keeps its pole at z = 1 as dt/(z - 1); D N s/(s + N) has its zero at z = 1 and its pole at
+    p = e^{-N dt}, K (z - 1)/(z - p), with K set by the low-frequency gain D s: near z = 1, z - 1 ≈ s dt, so
+    K dt/(1 - p) = D, K = D (1 - p)/dt. Backward Euler: 1/s → dt z/(z - 1) (as in _python_control_loop).
+    """
+    g = cdpr.PAPER.value(f"controllers.{name}")
+    if method == "tustin":
+        s = control.tf("s")
+        c = g["P"] + g.get("I", 0.0) / s
+        if "D" in g:
+            c = c + g["D"] * g["N"] * s / (s + g["N"])
+        return control.c2d(c, dt, "tustin")
+    z = control.tf([1, 0], [1], dt)
+    if method == "backward_euler":
+        integ = dt * z / (z - 1)
+    else:
+        integ = dt / (z - 1)
+    c = g["P"] + g.get("I", 0.0) * integ
+    if "D" in g:
+        if method == "matched":
+            p = math.exp(-g["N"] * dt)
+            c = c + g["D"] * (1 - p) / dt * (z - 1) / (z - p)
+        else:
+            c = c + g["D"] * g["N"] / (1 + g["N"] * integ)
+    return c
+
+
 @pytest.mark.parametrize("method", ["backward_euler", "tustin", "matched"])
 def test_stable_discretisations_give_the_same_settling(method):
-    # the filter is ten times faster than the loop: every stable discretisation settles like backward Euler
-    base = {k: cdpr.loop_metrics(c, PLANT).settling_time for k, c in cdpr.paper_controllers().items()}
+    # the filter is ten times faster than the loop: every stable discretisation settles like backward Euler.
+    # Reference: python-control's step_info of feedback(C · c2d(G, zoh), 1) with C built above, not by cdpr.
+    plant = control.c2d(control.tf([17.18], [1, 1.933, 0]), 0.01, "zoh")  # eq. 12 as printed
+    t = np.arange(0, 60, 0.01)
     for name, c in cdpr.paper_controllers(method=method).items():
+        loop = control.feedback(_python_control_discretised(name, method) * plant, 1)
+        assert np.all(np.abs(control.poles(loop)) < 1), name
+        info = control.step_info(loop, T=t, SettlingTimeThreshold=0.02)
         m = cdpr.loop_metrics(c, PLANT)
-        assert m.stable and m.settling_time == pytest.approx(base[name], abs=0.03), name
+        assert m.stable and m.settling_time == pytest.approx(info["SettlingTime"], abs=0.011), name
+        assert info["SettlingTime"] == pytest.approx(INDEPENDENT[name][0], abs=0.03), name
 
 
 def test_backward_euler_reproduces_critically_damped_1p5_s():

@@ -213,12 +213,20 @@ def test_richer_models_fit_at_least_as_well(shipped, shipped_fit):
     assert second.tf.dcgain() == pytest.approx(second.dc_gain)
 
 
-def test_instantaneous_reading_lowers_the_pole(shipped):
-    est = shipped.estimation()
-    mean = cdpr.identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)
-    inst = cdpr.identify_first_order(est.time, est.pwm_percent, est.speed_deg_s, measurement="instantaneous")
-    # averaging over a sample looks like a T/2 lag: p_inst ≈ p / (1 + p T / 2)
-    assert inst.pole == pytest.approx(mean.pole / (1 + mean.pole * T / 2), rel=0.01)
+def test_instantaneous_reading_lowers_the_pole():
+    # Encoder samples of 17.18/(s + 1.933) by scipy (not our simulator). The encoder's mean over a period is a
+    # T/2 lag, e^{-sT/2} ≈ 1/(1 + sT/2): K/((s + p)(1 + sT/2)) ≈ K/((1 + pT/2) s + p) at low frequency, so the
+    # instantaneous model finds p_inst ≈ p / (1 + p T / 2) = 1.9145 and K_inst ≈ K / (1 + p T / 2) = 17.016.
+    # Long holds (5 s, ~10 time constants), as in the shipped experiment: the low-frequency terms dominate.
+    t = np.arange(1000) * T
+    u = np.where(t < 5.0, 50.0, 20.0)
+    p, k = 1.933, 17.18
+    y = _scipy_samples([k], [1.0, p], t, u, "encoder")
+    mean = cdpr.identify_first_order(t, u, y)
+    inst = cdpr.identify_first_order(t, u, y, measurement="instantaneous")
+    assert (mean.gain, mean.pole) == pytest.approx((k, p), rel=1e-6)
+    assert inst.pole == pytest.approx(p / (1 + p * T / 2), rel=2e-3) and inst.pole < mean.pole
+    assert inst.gain == pytest.approx(k / (1 + p * T / 2), rel=2e-3)
 
 
 @pytest.mark.parametrize("bad,match", [

@@ -55,21 +55,37 @@ def test_the_papers_moves_load_the_drums_as_the_issue_states():
     assert tau.min() == pytest.approx(0.49, abs=0.005) and tau.max() == pytest.approx(1.07, abs=0.005)
 
 
-def test_the_float_load_of_the_inner_loop_is_the_array_model():
+def _hand_drum_torques(x, y, mass, ax=0.0, ay=0.0, g=9.81):
+    """Two-cable statics solved by numpy, geometry of eq. 1 written out here (not cdpr's kinematics).
+
+    The left cables run from the effector's top-left corner (x - w/2, y + h/2) to the pulley (0, H), the right
+    ones from (x + w/2, y + h/2) to (W, H): unit vectors (-a, d)/L_l and (b, d)/L_r with a = x - w/2,
+    b = W - x - w/2, d = H - y - h/2. T_l u_l + T_r u_r = m (ax, ay + g); each side's torque is T r.
+    """
+    w_, h_, big_w, big_h = ROBOT.effector_width, ROBOT.effector_height, ROBOT.frame_width, ROBOT.frame_height
+    a, b, d = x - w_ / 2, big_w - x - w_ / 2, big_h - y - h_ / 2
+    ll, lr = math.hypot(a, d), math.hypot(b, d)
+    tl, tr = np.linalg.solve([[-a / ll, b / lr], [d / ll, d / lr]], [mass * ax, mass * (ay + g)])
+    return np.array([tl, tr]) * ROBOT.pulley_radius
+
+
+def test_the_float_load_of_the_inner_loop_is_the_hand_statics():
     rng = np.random.default_rng(1)
     x, y = rng.uniform(0.2, 1.05, 20), rng.uniform(0.0, 0.3, 20)
+    ref = np.array([_hand_drum_torques(a, b, 1.0, 0.3, -0.2) for a, b in zip(x, y, strict=True)])
     ll, lr = cdpr.inverse_kinematics(ROBOT, x, y)
-    ref = cdpr.drum_load_torques(ROBOT, x, y, 1.0, 0.3, -0.2)
     got = np.array([load_torques_at_lengths(ROBOT, a, b, 0.3, 9.81 - 0.2) for a, b in zip(ll, lr, strict=True)])
-    np.testing.assert_allclose(got.T, ref, rtol=1e-10)
+    np.testing.assert_allclose(got, ref, rtol=1e-9)
+    np.testing.assert_allclose(np.transpose(cdpr.drum_load_torques(ROBOT, x, y, 1.0, 0.3, -0.2)), ref, rtol=1e-10)
     with pytest.raises(ValueError, match="close no pose"):
         load_torques_at_lengths(ROBOT, 0.01, 1.2, 0.0, 9.81)
 
 
-def test_sizing_and_simulation_share_the_load_model():
+def test_sizing_load_is_the_hand_statics_of_its_path():
     prof = cdpr.move_profile(cdpr.SizingInput(), "quintic", n=51)
     acc = np.gradient(np.gradient(np.stack([prof.x, prof.y]), prof.t, axis=1), prof.t, axis=1)
-    tau = np.stack(cdpr.drum_load_torques(ROBOT, prof.x, prof.y, 1.0, *acc), axis=-1)
+    tau = np.array([_hand_drum_torques(x, y, 1.0, ax, ay)
+                    for x, y, ax, ay in zip(prof.x, prof.y, *acc, strict=True)])
     # move_profile's tension is the exact quintic acceleration; the finite differences are close to it
     np.testing.assert_allclose((prof.tension * ROBOT.pulley_radius)[2:-2], tau[2:-2], rtol=2e-3)
 

@@ -185,7 +185,12 @@ def test_move_result_percentages_and_drum_travel(robot, moves):
     m = moves["diagonal"]
     res = cdpr.simulate_move(robot, m.start, m.end, load=False)
     assert res.final_error_percent == pytest.approx(100 * res.final_error / math.dist(m.start, m.end))
-    l0, l1 = (np.array(cdpr.inverse_kinematics(robot, *p)) for p in (m.start, m.end))
+    def lengths(x, y):  # eq. 1 by hand: pulleys (0, H), (W, H) to the effector's top corners (x ∓ w/2, y + h/2)
+        d = robot.frame_height - y - robot.effector_height / 2
+        return np.array([math.hypot(x - robot.effector_width / 2, d),
+                         math.hypot(robot.frame_width - x - robot.effector_width / 2, d)])
+
+    l0, l1 = lengths(*m.start), lengths(*m.end)
     # the diagonal move winds the right cable in and the left one out, both monotonically: travel = |ΔL| / r
     np.testing.assert_allclose(res.drum_travel, np.abs(l1 - l0) / robot.pulley_radius, rtol=1e-12)
 
