@@ -10,7 +10,15 @@ from test_kinematics import robots_and_poses
 import cdpr
 from cdpr import symbolic as S
 
-X, Y, W, H, w, h, r, L2, L3 = (S.SYMBOLS[k] for k in ("x", "y", "W", "H", "w", "h", "r", "L_2", "L_3"))
+X, Y, W, H, w, h, r, L1, L2, L3 = (S.SYMBOLS[k] for k in ("x", "y", "W", "H", "w", "h", "r", "L_1", "L_2", "L_3"))
+
+# Typed here, independent of cdpr.symbolic: eq. 1's cable lengths (centre (x, y), corners at ±w/2, ±h/2), their
+# Jacobian over r by sympy's Matrix.jacobian, and eq. 8 exactly as the paper prints it.
+_D = H - (Y + h / 2)
+LENGTHS = sp.Matrix([sp.sqrt((X - w / 2) ** 2 + _D**2), sp.sqrt((W - (X + w / 2)) ** 2 + _D**2)])
+JACOBIAN = LENGTHS.jacobian([X, Y]) / r
+PRINTED_EQ8 = sp.Matrix([[(X - w) / (L1 * r), (Y + h - H) / (L1 * r)],
+                         [(X + w - W) / (L2 * r), (Y + h - H) / (L2 * r)]])
 
 
 @settings(max_examples=150, deadline=None)
@@ -31,9 +39,7 @@ def test_symbolic_jacobian_broadcasts_like_the_numeric_one():
 
 def test_time_derivative_and_matrix_jacobian_agree_identically():
     """The derivation through d/dt of eq. 2 against sympy's Matrix.jacobian of eq. 1 typed here, over r."""
-    d = H - (Y + h / 2)
-    lengths = sp.Matrix([sp.sqrt((X - w / 2) ** 2 + d**2), sp.sqrt((W - (X + w / 2)) ** 2 + d**2)])
-    diff = S.inverse_jacobian_by_differentiation() - lengths.jacobian([X, Y]) / r
+    diff = S.inverse_jacobian_by_differentiation() - JACOBIAN
     assert diff.applyfunc(sp.simplify) == sp.zeros(2, 2)
 
 
@@ -46,16 +52,20 @@ def test_eq8_as_printed_differs_in_every_term_and_the_named_substitutions_fix_it
 
 
 def test_eq8_second_row_needs_both_substitutions():
-    """The L2 → L3 fix alone, or the w, h fix alone, leaves the second row wrong."""
-    printed = S.paper_eq8()
-    derived = S.inverse_jacobian_by_differentiation()
-    l1, l3 = S._cable_lengths()
+    """The L2 → L3 fix alone, or the w, h fix alone, leaves the second row wrong; both together fix it.
+
+    Printed eq. 8 and the Jacobian of eq. 1 are typed in this file (PRINTED_EQ8, JACOBIAN)."""
+    assert S.paper_eq8() == PRINTED_EQ8  # the package's transcription is the paper's print
+    l1, l3 = LENGTHS
+    pose = {X: 0.37, Y: 0.11, W: 1.3, H: 0.45, w: 0.12, h: 0.04, r: 0.05}
     for j, half in ((0, {w: w / 2}), (1, {h: h / 2})):
-        for partial in (half, {L2: L3}):
-            diff = printed[1, j].subs(partial, simultaneous=True) - derived[1, j]
-            value = diff.subs({S.SYMBOLS["L_1"]: l1, L2: l1, L3: l3}).subs(
-                {X: 0.37, Y: 0.11, W: 1.3, H: 0.45, w: 0.12, h: 0.04, r: 0.05})
-            assert abs(float(value)) > 1e-3
+        for partial in (half, {L2: L3}, {**half, L2: L3}):
+            diff = PRINTED_EQ8[1, j].subs(partial, simultaneous=True) - JACOBIAN[1, j]
+            value = float(diff.subs({L1: l1, L2: l1, L3: l3}).subs(pose))
+            if len(partial) == 2:
+                assert abs(value) < 1e-12
+            else:
+                assert abs(value) > 1e-3
 
 
 def test_eq4_as_printed_is_wrong_and_w_over_2_fixes_angles_and_tensions():
@@ -87,8 +97,14 @@ def test_paper_eq8_evaluates_the_printed_terms():
 @settings(max_examples=100, deadline=None)
 @given(robots_and_poses())
 def test_numeric_printed_eq8_equals_the_sympy_printed_eq8(case):
-    """cdpr.printed_inverse_jacobian (numpy, the 'paper' sizing reading) against sympy's lambdified print."""
+    """cdpr.printed_inverse_jacobian (numpy, the 'paper' sizing reading) against sympy's lambdified print, and
+    both against eq. 8 as printed, typed in this file, with L1 = L2 the left cable's length of eq. 1."""
     robot, x, y = case
+    vals = {X: x, Y: y, W: robot.frame_width, H: robot.frame_height, w: robot.effector_width,
+            h: robot.effector_height, r: robot.pulley_radius}
+    left = LENGTHS[0].subs(vals)
+    want = np.array(PRINTED_EQ8.subs({L1: left, L2: left}).subs(vals).evalf(), dtype=float)
+    np.testing.assert_allclose(cdpr.printed_inverse_jacobian(robot, x, y), want, rtol=1e-10, atol=1e-12)
     np.testing.assert_allclose(cdpr.printed_inverse_jacobian(robot, x, y), S.paper_eq8_symbolic(robot, x, y),
                                rtol=1e-10, atol=1e-12)
 
