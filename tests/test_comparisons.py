@@ -16,6 +16,7 @@ import nbformat
 import numpy as np
 import pytest
 from linear_reference import simulate_linear
+from scipy.optimize import brentq
 from test_controllers import INDEPENDENT
 from test_sizing import PAPER_RPM, PAPER_TAU, _hp, _peak_speed_rpm, h
 
@@ -260,3 +261,18 @@ def test_chapter_5_is_our_optimisation_beside_the_papers_k(rows):
     assert c.paper == cdpr.PAPER.value("sizing_input.dimension_factor")
     assert "our optimisation" in c.quantity and "not in the paper" in c.quantity
     assert c.ours == pytest.approx(cdpr.design.optimal_dimension_factor().dimension_factor)
+
+    def motor_line(k):
+        """Table 3's motor line τ/1.42 + n/150 - 1 at frame factor k, paper reading, by test_sizing's closed forms
+        with W = 0.9 k, H = 0.3 k: peak torque on the top edge at a* = (s + sqrt(s² - 8 d²))/4, peak speed of
+        the printed eq. 8 at the drop's bottom y = 0.1 m."""
+        width, height = 0.9 * k, 0.3 * k
+        s, d = width - 0.12, height - 0.3 - 0.02
+        a = (s + math.sqrt(s * s - 8 * d * d)) / 4
+        assert (width - 0.9) / 2 - 0.06 <= a <= (width + 0.9) / 2 - 0.06
+        tau = 9.81 * (s - a) * math.hypot(a, d) / (d * s) * 0.05
+        d2 = height - 0.1 - 0.02
+        rpm = (height - 0.14) * 0.2 / (math.hypot(width / 2 - 0.06, d2) * 0.05) * 60 / (2 * math.pi)
+        return tau / 1.42 + rpm / 150 - 1
+
+    assert c.ours == pytest.approx(brentq(motor_line, 1.2, 2.0, xtol=1e-14), rel=1e-9)
