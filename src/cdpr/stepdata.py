@@ -38,7 +38,7 @@ from .synthetic import (
     step_schedule,
     synthetic_counts,
 )
-from .units import DEG_PER_S_PER_RPM, PAPER_DT, PAPER_ENCODER_PPR, rpm_to_deg_s
+from .units import DEG_PER_S_PER_RPM, PAPER_DT, PAPER_ENCODER_PPR, _check_ppr, rpm_to_deg_s
 
 __all__ = [
     "STEP_DATA_FILE",
@@ -62,8 +62,7 @@ _REQUIRED_META = ("ppr", "sample_time_s", "validation_experiment")
 
 # --------------------------------------------------------------------- eq. 10
 def _check_encoder(encoder_ppr, dt) -> None:
-    if not (np.all(np.isfinite(encoder_ppr)) and np.all(np.asarray(encoder_ppr) > 0)):
-        raise ValueError(f"encoder_ppr must be > 0 counts per revolution, got {encoder_ppr!r}")
+    _check_ppr(encoder_ppr)
     if not (np.all(np.isfinite(dt)) and np.all(np.asarray(dt) > 0)):
         raise ValueError(f"dt must be > 0 s, got {dt!r}")
 
