@@ -167,8 +167,9 @@ def pages(app_url, browser):
 
 def test_index_lists_every_explorer(app_url, browser):
     pg = browser.new_page()
-    pg.goto(app_url)
-    pg.wait_for_selector(".jp-DirListing-itemText", timeout=60_000)  # Voilà's file list (open: double-click)
+    pg.goto(app_url, timeout=TIMEOUT_MS)
+    # Voilà's file list (open: double-click); the first page a fresh server renders, so the page timeout
+    pg.wait_for_selector(".jp-DirListing-itemText", timeout=TIMEOUT_MS)
     listed = pg.eval_on_selector_all(".jp-DirListing-itemText", "els => els.map(e => e.textContent.trim())")
     assert set(listed) >= {f"{name}.ipynb" for name in APPS}, listed
     pg.close()
