@@ -15,7 +15,7 @@ def main() -> None:
         "identify_first_order (target <= 1 s)": lambda: cdpr.identify_first_order(*args),
         "identify_first_order_dead_time": lambda: cdpr.identify_first_order_dead_time(*args),
         "identify_second_order": lambda: cdpr.identify_second_order(*args),
-        "chapter 3.3.1 comparisons": lambda: cdpr.comparisons.chapter("3.3.1"),
+        "chapter 3.3.1 comparisons": lambda: cdpr.report.comparisons.chapter("3.3.1"),
     }
     print(f"{est.time.size} samples in the estimation experiment")
     for name, fn in cases.items():

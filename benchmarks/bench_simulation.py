@@ -1,6 +1,6 @@
 """Time one simulated Cartesian move (chapter 4): the target is <= 10 ms for a 2 s move with the payload's load.
 
-Also times the chapter's comparisons, ``cdpr.comparisons.chapter("4")`` (target < 2 s).
+Also times the chapter's comparisons, ``cdpr.report.comparisons.chapter("4")`` (target < 2 s).
 
 Run: ``python benchmarks/bench_simulation.py``; prints the median of repeated runs.
 """
@@ -33,7 +33,7 @@ def main() -> None:
         t = median_time(fn, repeat=21)
         print(f"{label:55s} median {1e3 * t:7.2f} ms  ({'ok' if t <= TARGET_S else 'SLOW'}, target "
               f"{1e3 * TARGET_S:.0f} ms)")
-    t = median_time(lambda: cdpr.comparisons.chapter("4"), repeat=5)
+    t = median_time(lambda: cdpr.report.comparisons.chapter("4"), repeat=5)
     print(f"{'chapter 4 comparisons (6 moves + stretch)':55s} median {1e3 * t:7.2f} ms  "
           f"({'ok' if t <= COMPARISONS_TARGET_S else 'SLOW'}, target {COMPARISONS_TARGET_S:.0f} s)")
 

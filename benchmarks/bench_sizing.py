@@ -9,7 +9,7 @@ import itertools
 
 import cdpr
 from _timing import median_time
-from cdpr.widgets import sizing_app
+from cdpr.explorers import sizing_app
 
 REPEAT = 40
 

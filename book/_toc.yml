@@ -18,12 +18,13 @@ parts:
     chapters:
       - file: book/api/index
         sections:
-          - file: book/api/paper
-          - file: book/api/geometry
+          - file: book/api/model
           - file: book/api/sizing
           - file: book/api/identification
           - file: book/api/control
-          - file: book/api/moves
+          - file: book/api/motion
+          - file: book/api/report
+          - file: book/api/paper
           - file: book/api/interactive
   - caption: Back matter
     chapters:

@@ -1,7 +1,7 @@
 """Regenerate data/step_response.csv (SYNTHETIC) and its checksum file.
 
-The "true" motor and noise are cdpr.synthetic's defaults (Table 3 of the paper
-plus documented assumptions); the seed is cdpr.synthetic.SEED. Run from the
+The "true" motor and noise are cdpr.identification.synthetic's defaults (Table 3 of the paper
+plus documented assumptions); the seed is cdpr.identification.synthetic.SEED. Run from the
 repository root:  python scripts/generate_step_data.py
 """
 
@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import cdpr
 from cdpr._data import data_path
-from cdpr.synthetic import SEED
+from cdpr.identification.synthetic import SEED
 
 
 def main() -> None:

@@ -32,7 +32,7 @@ from conftest import ROOT
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(180)]
 
 HTML = ROOT / "book" / "_build" / "html"
-WIDGET_PAGE = "notebooks/04_parametric_design.html"  # §3.1 displays cdpr.widgets.sizing_app()
+WIDGET_PAGE = "notebooks/04_parametric_design.html"  # §3.1 displays cdpr.explorers.sizing_app()
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
@@ -235,7 +235,7 @@ def test_math_typesets_without_mathjax_errors(site):
 def test_widget_snapshots_render(site):
     assert WIDGET_PAGE in site, f"{WIDGET_PAGE} (§3.1) is not in the built book"
     assert site[WIDGET_PAGE].facts["views"] > 0, (
-        f"{WIDGET_PAGE} (§3.1) has no widget snapshot: the notebook must display cdpr.widgets.sizing_app() "
+        f"{WIDGET_PAGE} (§3.1) has no widget snapshot: the notebook must display cdpr.explorers.sizing_app() "
         "and its widget state must be stored at execution")
     bad = [p.path for p in site.values() if p.facts["views"] and not p.widgets_rendered]
     assert not bad, f"widget snapshots that did not render within 15 s: {bad}"

@@ -53,7 +53,7 @@ def test_reading_flag(capsys):
 
 def test_motor_options(capsys):
     out = _json(capsys, "--stall-torque", "10", "--free-speed-rpm", "300")
-    chk = cdpr.size_actuators().check_motor(cdpr.MotorSpec(10.0, 300 * cdpr.RAD_S_PER_RPM))
+    chk = cdpr.size_actuators().check_motor(cdpr.MotorSpec(10.0, 300 * cdpr.units.RAD_PER_S_PER_RPM))
     assert out["motor_load"] == pytest.approx(chk.load) and out["motor_ok"]
 
 

@@ -1,4 +1,4 @@
-"""The registry of comparisons with the paper (cdpr.comparisons): its order, its chapters, and the rows they make.
+"""The registry of comparisons with the paper (cdpr.report.comparisons): its order, its chapters, its rows.
 
 The models behind each row are tested against independent references in their own test files; the values of ours
 are checked here against those references where they exist (hand closed forms of test_sizing, python-control's
@@ -21,7 +21,7 @@ from test_controllers import INDEPENDENT
 from test_sizing import PAPER_RPM, PAPER_TAU, _hp, _peak_speed_rpm, h
 
 import cdpr
-from cdpr import comparisons
+from cdpr.report import comparisons
 from conftest import NOTEBOOKS, ROOT
 
 SRC = ROOT / "src" / "cdpr"
@@ -87,7 +87,7 @@ def test_summary_is_the_chapters_concatenated_with_repeats_labelled(rows):
     assert len(summary) == len(concatenated)
     for s, c in zip(summary, concatenated, strict=True):
         assert s.quantity.startswith(c.quantity) and (s.chapter, s.paper, s.ours) == (c.chapter, c.paper, c.ours)
-    assert cdpr.summary_comparisons is comparisons.summary
+    assert cdpr.summary is comparisons.summary
 
 
 def test_several_chapters_in_one_table(rows):
@@ -105,7 +105,7 @@ def test_no_module_scans_the_package():
     for path in SRC.rglob("*.py"):
         text = path.read_text(encoding="utf-8")
         assert "pkgutil" not in text, path.name
-        if path.name != "__init__.py":  # the lazy import of cdpr.symbolic, cdpr.plots, ...
+        if path.name != "__init__.py":  # the lazy import of cdpr.model.symbolic, cdpr.plots, ...
             assert "import_module" not in text, path.name
 
 
@@ -260,7 +260,7 @@ def test_chapter_5_is_our_optimisation_beside_the_papers_k(rows):
     (c,) = rows["5"]
     assert c.paper == cdpr.PAPER.value("sizing_input.dimension_factor")
     assert "our optimisation" in c.quantity and "not in the paper" in c.quantity
-    assert c.ours == pytest.approx(cdpr.design.optimal_dimension_factor().dimension_factor)
+    assert c.ours == pytest.approx(cdpr.sizing.design.optimal_dimension_factor().dimension_factor)
 
     def motor_line(k):
         """Table 3's motor line τ/1.42 + n/150 - 1 at frame factor k, paper reading, by test_sizing's closed forms

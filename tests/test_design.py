@@ -1,4 +1,4 @@
-"""The design study of the paper's conclusions (cdpr.design); the chapter-5 summary is tested in test_comparisons."""
+"""The design study of the paper's conclusions (cdpr.sizing.design); chapter 5's summary: test_comparisons."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr import design
+from cdpr.sizing import design
 
 
 @pytest.fixture(scope="module")

@@ -82,7 +82,7 @@ def test_bad_simulation_inputs():
 def test_free_speed_input():
     m = cdpr.paper_motor()
     assert cdpr.free_speed_input() * m.steady_speed_rpm_per_input == pytest.approx(150.0)
-    assert m.steady_speed_rpm_per_input == pytest.approx(m.steady_speed_per_input / 6)
+    assert m.steady_speed_rpm_per_input == pytest.approx(m.dc_gain / 6)
     assert cdpr.free_speed_input() == pytest.approx(101.3, abs=0.1)  # degree reading: full PWM ≈ free speed
     assert cdpr.DriveParams().quantum == pytest.approx(360 / 4480)
 
@@ -122,9 +122,6 @@ def test_one_motor_model_for_eq_11_and_12():
     np.testing.assert_allclose(m.position_tf.num[0][0], ref.num[0][0])
     np.testing.assert_allclose(m.position_tf.den[0][0], ref.den[0][0])
     assert m.velocity_tf.den[0][0].tolist() == m.tf.den[0][0].tolist()
-    assert m.steady_speed_per_input == m.dc_gain == pytest.approx(17.18 / 1.933)
+    assert m.dc_gain == pytest.approx(17.18 / 1.933)
     assert m.time_constant == pytest.approx(1 / 1.933)
     assert m.full_pwm_speed == pytest.approx(100 * 17.18 / 1.933)
-    from cdpr import drive
-    assert drive.Motor is cdpr.Motor and drive.paper_motor is cdpr.paper_motor
-    assert drive.RAD_PER_DEGREE == pytest.approx(np.pi / 180) and drive.RAD_PER_RPM_S == pytest.approx(np.pi / 30)

@@ -1,4 +1,4 @@
-"""Cable stretch (cdpr.elasticity)."""
+"""Cable stretch (cdpr.model.elasticity)."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr import elasticity as el
+from cdpr.model import elasticity as el
 
 
 @pytest.fixture(scope="module")

@@ -14,8 +14,8 @@ from scipy.signal import lsim, lti
 
 import cdpr
 from cdpr._data import DATA_DIR
-from cdpr.measurement import _first_order_response
-from cdpr.synthetic import SEED, MotorParameters, NoiseModel, encoder_counts, step_schedule
+from cdpr.identification.measurement import _first_order_response
+from cdpr.identification.synthetic import SEED, MotorParameters, NoiseModel, encoder_counts, step_schedule
 
 T = 0.01
 
@@ -298,7 +298,7 @@ def test_encoder_counts_sum_to_the_total_angle(steps, ppr, phase):
 def test_stiction_holds_the_motor_inside_the_dead_band():
     m = MotorParameters.from_datasheet()
     t, u = step_schedule((0.0, 0.5 * m.dead_band_percent), hold_time=1.0)
-    angle, _ = cdpr.synthetic.simulate_motor(m, t, u, NoiseModel(disturbance_percent=0.0))
+    angle, _ = cdpr.identification.synthetic.simulate_motor(m, t, u, NoiseModel(disturbance_percent=0.0))
     assert np.all(angle == 0.0)
 
 

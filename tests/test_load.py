@@ -16,7 +16,7 @@ from linear_reference import simulate_linear
 from scipy.optimize import fsolve
 
 import cdpr
-from cdpr.statics import load_torques_at_lengths
+from cdpr.model.statics import load_torques_at_lengths
 
 ROBOT = cdpr.table1_robot()
 PLANT = cdpr.paper_plant()

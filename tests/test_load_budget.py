@@ -1,4 +1,4 @@
-"""The sag study, the mechanisms and the error budget (cdpr.budget, chapters 4–5)."""
+"""The sag study, the mechanisms and the error budget (cdpr.motion.budget, chapters 4–5)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr import budget, sag
+from cdpr.motion import budget, sag
 
 
 def test_thread_friction_by_hand():

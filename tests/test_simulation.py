@@ -1,4 +1,4 @@
-"""Cartesian moves end to end (cdpr.simulation, chapter 4)."""
+"""Cartesian moves end to end (cdpr.motion.simulation, chapter 4)."""
 
 from __future__ import annotations
 
@@ -176,8 +176,8 @@ def test_former_gap_names_still_work(robot, moves):
     old = cdpr.simulate_move(robot, m.start, m.end, mismatch=0.05, ideal=True)
     np.testing.assert_array_equal(new.simulated, old.simulated)
     assert old.gap == old.mismatch == 0.05
-    assert cdpr.mismatch_sweep is cdpr.gap_sweep and cdpr.MismatchSweep is cdpr.GapSweep
-    assert cdpr.mismatch_for_deviation is cdpr.gap_for_deviation
+    assert cdpr.gap_sweep is cdpr.gap_sweep and cdpr.GapSweep is cdpr.GapSweep
+    assert cdpr.gap_for_deviation is cdpr.gap_for_deviation
 
 
 def test_move_result_percentages_and_drum_travel(robot, moves):

@@ -142,8 +142,8 @@ def test_units_at_the_edges():
 
 def test_paper_table2_itself_obeys_power_is_torque_times_speed():
     tau = cdpr.PAPER.value("sizing_output.torque")
-    om = cdpr.PAPER.value("sizing_output.speed_rpm") * cdpr.RAD_S_PER_RPM
-    assert tau * om / cdpr.WATTS_PER_HP == pytest.approx(cdpr.PAPER.value("sizing_output.power_hp"), rel=1e-3)
+    om = cdpr.PAPER.value("sizing_output.speed_rpm") * cdpr.units.RAD_PER_S_PER_RPM
+    assert tau * om / cdpr.units.W_PER_HP == pytest.approx(cdpr.PAPER.value("sizing_output.power_hp"), rel=1e-3)
 
 
 @settings(max_examples=25, deadline=None)

@@ -8,11 +8,11 @@ from hypothesis import given, settings
 from test_kinematics import robots_and_poses
 
 import cdpr
-from cdpr import symbolic as S
+from cdpr.model import symbolic as S
 
 X, Y, W, H, w, h, r, L1, L2, L3 = (S.SYMBOLS[k] for k in ("x", "y", "W", "H", "w", "h", "r", "L_1", "L_2", "L_3"))
 
-# Typed here, independent of cdpr.symbolic: eq. 1's cable lengths (centre (x, y), corners at ±w/2, ±h/2), their
+# Typed here, independent of cdpr.model.symbolic: eq. 1's cable lengths (centre (x, y), corners at ±w/2, ±h/2), their
 # Jacobian over r by sympy's Matrix.jacobian, and eq. 8 exactly as the paper prints it.
 _D = H - (Y + h / 2)
 LENGTHS = sp.Matrix([sp.sqrt((X - w / 2) ** 2 + _D**2), sp.sqrt((W - (X + w / 2)) ** 2 + _D**2)])

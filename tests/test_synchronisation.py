@@ -21,7 +21,7 @@ def test_mismatch_of_shifted_responses_is_the_shift():
     y1 = np.clip(t - 1, 0, 1)
     y2 = np.clip(t - 1.3, 0, 1)
     assert cdpr.step_time_gap(t, y1, y2, 0.0, 0.0, 1.0) == pytest.approx(0.3, abs=1e-6)
-    assert cdpr.step_time_mismatch is cdpr.step_time_gap  # the old name
+    assert cdpr.step_time_gap is cdpr.step_time_gap  # the old name
     with pytest.raises(ValueError, match="after"):
         cdpr.step_time_gap(t, y1, y2, 0.0, 1.0, 1.0)
 

@@ -1,4 +1,4 @@
-"""The sizing explorer (``cdpr.widgets.sizing_app``): live numbers equal the API's; infeasible inputs give a message."""
+"""The sizing explorer (``cdpr.explorers.sizing_app``): numbers equal the API's; infeasible inputs give a message."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from dataclasses import fields
 import pytest
 
 import cdpr
-from cdpr.widgets import SizingApp, sizing_app
+from cdpr.explorers import SizingApp, sizing_app
 
 
 @pytest.fixture(scope="module")
@@ -76,7 +76,7 @@ def test_changing_payload_time_law_and_motor_updates(app):
     res = cdpr.size_actuators(inp, "quintic")
     assert _shown(app, "cdpr-torque")[0] == res.torque
     assert _shown(app, "cdpr-speed")[0] == res.speed
-    motor = cdpr.MotorSpec(5.0, app.free_speed_rpm.value * cdpr.RAD_S_PER_RPM)
+    motor = cdpr.MotorSpec(5.0, app.free_speed_rpm.value * cdpr.units.RAD_PER_S_PER_RPM)
     assert _shown(app, "cdpr-motor-load")[0] == pytest.approx(res.check_motor(motor).load)
     app.rotor_inertia.value = 0.01
     prof = cdpr.move_profile(inp, "quintic", 0.01, n=161)

@@ -2,13 +2,12 @@
 
 A name the package re-exports at the top level is documented as ``cdpr.<name>`` (how the chapters call it; the
 module layout may change, the top-level names do not); any other public name of the module (the lazily loaded
-``cdpr.widgets``, ``cdpr.plots``, ``cdpr.symbolic``, ... and per-module helpers) as ``cdpr.<module>.<name>``.
-``cdpr.comparisons``, ``cdpr.budget`` and ``cdpr.sag`` (bound by ``import cdpr``, not star-imported) are documented
-under their module's path too, except for the names the package re-exports. The directive writes an autosummary
+``cdpr.plots``, ``cdpr.explorers``, ``cdpr.model.symbolic``, ``cdpr.cli``, and ``cdpr.units``) as
+``cdpr.<module>.<name>``. The directive writes an autosummary
 table, then an autodoc entry per name (numpydoc sections rendered by ``sphinx.ext.napoleon``). A module constant
 is shown with its value and its ``#:`` comment.
 
-Cross-references written with a module path (``cdpr.kinematics.cable_geometry``) or relative to a module
+Cross-references written with a module path (``cdpr.model.kinematics.cable_geometry``) or relative to a module
 (``:func:`tune_controller``` in a submodule's docstring) are resolved to the top-level name when the module path
 itself is not documented. Numpydoc writes absolute values as ``|x|``, which reStructuredText would read as a
 substitution: outside inline literals and roles they are rendered as they are written.
@@ -36,10 +35,7 @@ logger = logging.getLogger(__name__)
 
 #: Submodules whose names are public under the module's path: ``cdpr.units`` and those loaded on first use
 #: (``cdpr._LAZY``).
-LAZY_MODULES = ("units", "widgets", "explorers", "plots", "symbolic", "cli")
-#: Submodules ``import cdpr`` binds by name without star-importing them (``cdpr.comparisons``, ``cdpr.budget``,
-#: ``cdpr.sag``): their names are public under the module's path, unless the package re-exports one at the top.
-PATH_MODULES = ("comparisons", "budget", "sag")
+LAZY_MODULES = ("units", "explorers", "plots", "model.symbolic", "cli")
 _SHORT_VALUE = 70  # characters: longer reprs (tuples of records, mappings) are not shown
 _LITERALS = re.compile(r"(``.+?``|`[^`]*`)")
 _BARS = re.compile(r"(?<![\\|])\|(?=[^\s|])([^|]*?[^\s|\\])\|(?![_|])")
@@ -60,7 +56,7 @@ def public_names() -> set[str]:
     top = {f"cdpr.{n}" for n, obj in vars(cdpr).items()
            if not n.startswith("_") and not inspect.ismodule(obj) and type(obj).__module__ != "__future__"}
     by_path = set()
-    for mod in LAZY_MODULES + PATH_MODULES:
+    for mod in LAZY_MODULES:
         try:
             module = importlib.import_module(f"cdpr.{mod}")
         except ModuleNotFoundError:
@@ -115,7 +111,7 @@ class CdprApi(SphinxDirective):
         exclude = set(self.options.get("exclude", "").split())
         names = [n for n in _module_names(module) if n not in exclude]
         qualified = [_qualified(module, n) for n in names]
-        current = module.__name__ if module.__name__.removeprefix("cdpr.") in LAZY_MODULES + PATH_MODULES else "cdpr"
+        current = module.__name__ if module.__name__.removeprefix("cdpr.") in LAZY_MODULES else "cdpr"
         lines = [f".. py:module:: {module.__name__}", "", f".. currentmodule:: {current}", "", ".. autosummary::", ""]
         # Constants are left out of the table: autosummary would summarise their type's docstring (dict, float).
         lines += [f"   {q.removeprefix(current + '.')}" for n, q in zip(names, qualified, strict=True)

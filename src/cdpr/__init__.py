@@ -2,79 +2,75 @@
 
 A reproducible companion to Castrillón-Restrepo, Jiménez-Gómez and
 Saldarriaga-Ángel, "Development of a parametric cable driven planar robot".
-One module per concept of the paper.
+One subpackage per part of the paper, one module per concept:
+
+* :mod:`cdpr.model` (§2): the robot, kinematics, statics and workspace,
+  trajectories, cable stretch; ``cdpr.model.symbolic`` (sympy) on first use.
+* :mod:`cdpr.sizing` (§3.1–3.2, §5): Table 1's inputs, the sizing program,
+  the motor's torque–speed line, the move's dynamics, Table 2's readings,
+  the design study.
+* :mod:`cdpr.identification` (§3.3.1): step data, measurement, fits, the
+  identified motor (eqs. 11–12), the synthetic motor.
+* :mod:`cdpr.control` (§3.3.2–3.3.4): PID, tuning, the drive, eqs. 13–14,
+  synchronisation, the paper's unit readings.
+* :mod:`cdpr.motion` (§4): the test moves, their simulation, studies, the
+  payload's budget and sag.
+* :mod:`cdpr.report`: the comparisons with the paper and their tables.
+* :mod:`cdpr.paper` (the paper's values), :mod:`cdpr.units` (conversions
+  and the paper's constants); :mod:`cdpr.plots`, :mod:`cdpr.explorers` and
+  :mod:`cdpr.cli` load on first use.
+
+Every public name of the subpackages is also ``cdpr.<name>``.
 
 Units
 -----
 SI (m, s, kg, N, N·m, rad, rad/s, W) except in the paper's motor and
 control chain, which keeps the units the paper's models were made in:
 
-* :mod:`cdpr.stepdata`, :mod:`cdpr.measurement`, :mod:`cdpr.identification`:
-  PWM in percent of the supply, speeds in rpm (eq. 10) and °/s; eq. 11 is
-  fitted in °/s per PWM %, the reading under which it agrees with Table 3's
-  free speed (chapter 3.3.1; :func:`cdpr.full_pwm_speed_readings`).
-* :mod:`cdpr.drive`, :mod:`cdpr.controllers`, :mod:`cdpr.tuning`,
-  :mod:`cdpr.unitreadings`, :mod:`cdpr.evaluation`, :mod:`cdpr.synchronisation`:
-  plant input in PWM %, output-shaft position in degrees (eq. 12 in that
-  reading), because Table 4's gains only make the paper's 1.5 s loops in
-  eq. 12's own position unit (PWM % per degree) and eqs. 13-14 measure the
-  same signals (ITAE in degree·s²; chapter 3.3.2).
-* :mod:`cdpr.synthetic`: SI inside, its PWM input in percent.
+* :mod:`cdpr.identification`: PWM in percent of the supply, speeds in rpm
+  (eq. 10) and °/s; eq. 11 is fitted in °/s per PWM %, the reading under
+  which it agrees with Table 3's free speed (chapter 3.3.1;
+  :func:`cdpr.full_pwm_speed_readings`); the synthetic motor is SI inside,
+  its PWM input in percent.
+* :mod:`cdpr.control`: plant input in PWM %, output-shaft position in
+  degrees (eq. 12 in that reading), because Table 4's gains only make the
+  paper's 1.5 s loops in eq. 12's own position unit (PWM % per degree) and
+  eqs. 13-14 measure the same signals (ITAE in degree·s²; chapter 3.3.2).
 
 Names carry their unit where it is not SI (``speed_rpm``, ``power_hp``,
 ``pwm_percent``, ``speed_deg_s``). :mod:`cdpr.units` holds every conversion
 and the paper's sampling time, encoder resolution and gear ratio, read once
-from ``data/paper.json``; :mod:`cdpr.simulation` converts the drives'
+from ``data/paper.json``; :mod:`cdpr.motion.simulation` converts the drives'
 degrees to the cables' metres at its edges.
 """
 
-from __future__ import annotations
+import importlib as _importlib
 
-import importlib
-
-from . import budget as budget  # cdpr.budget: the payload's effects and the error budget (ch. 4-5)
-from . import comparisons as comparisons  # cdpr.comparisons: every comparison with the paper, chapter by chapter
-from . import sag as sag  # cdpr.sag: the payload's sag under each unit reading, what could hold it (ch. 4-5)
-from . import units as units  # cdpr.units: conversions and the paper's constants
-from .comparisons import reading_comparisons as reading_comparisons
-from .comparisons import summary_comparisons as summary_comparisons
-from .controllers import *  # noqa: F403
-from .design import *  # noqa: F403
-from .drive import *  # noqa: F403
-from .dynamics import *  # noqa: F403
-from .elasticity import *  # noqa: F403
-from .evaluation import *  # noqa: F403
+from . import control, identification, model, motion, paper, report, sizing, units  # noqa: F401
+from .control import *  # noqa: F403
 from .identification import *  # noqa: F403
-from .kinematics import *  # noqa: F403
-from .measurement import *  # noqa: F403
-from .model_structures import *  # noqa: F403
-from .motor import *  # noqa: F403
-from .motor_model import *  # noqa: F403
-from .move_studies import *  # noqa: F403
-from .moves import *  # noqa: F403
+from .model import *  # noqa: F403
+from .motion import *  # noqa: F403
 from .paper import *  # noqa: F403
-from .readings import *  # noqa: F403
-from .robot import *  # noqa: F403
-from .simulation import *  # noqa: F403
+from .report import *  # noqa: F403
 from .sizing import *  # noqa: F403
-from .statics import *  # noqa: F403
-from .stepdata import *  # noqa: F403
-from .synchronisation import *  # noqa: F403
-from .synthetic import MotorParameters as MotorParameters
-from .synthetic import NoiseModel as NoiseModel
-from .tables import *  # noqa: F403
-from .trajectory import *  # noqa: F403
-from .tuning import *  # noqa: F403
-from .unitreadings import *  # noqa: F403
 
 __version__ = "0.1.0"
 
-# Submodules that pull in heavier libraries (sympy, ipywidgets, matplotlib)
-# load on first use: ``cdpr.symbolic``, ``cdpr.widgets``, ``cdpr.explorers``, ``cdpr.plots``, ``cdpr.cli``.
-_LAZY = {"symbolic", "widgets", "explorers", "plots", "cli"}
+# Subpackages and modules: the first eight load with ``import cdpr``; ``plots``, ``explorers`` and ``cli`` (matplotlib,
+# ipywidgets) on first use.
+_SUBMODULES = ("model", "sizing", "identification", "control", "motion", "report", "paper", "units")
+_LAZY = ("plots", "explorers", "cli")
+
+__all__ = [*model.__all__, *sizing.__all__, *identification.__all__, *control.__all__, *motion.__all__,
+           *report.__all__, *paper.__all__]
 
 
 def __getattr__(name: str):
     if name in _LAZY:
-        return importlib.import_module(f"{__name__}.{name}")
+        return _importlib.import_module(f"{__name__}.{name}")
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted([*__all__, *_SUBMODULES, *_LAZY, "__version__"])

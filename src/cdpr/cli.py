@@ -15,8 +15,10 @@ import math
 import sys
 from dataclasses import fields
 
-from .motor import MotorSpec
-from .sizing import SIZING_READINGS, TIME_LAWS, SizingInput, SizingResult, size_actuators
+from .model.trajectory import TIME_LAWS
+from .sizing.actuators import SizingResult, size_actuators
+from .sizing.inputs import SIZING_READINGS, SizingInput
+from .sizing.torque_speed import MotorSpec
 from .units import rad_s_to_rpm, rpm_to_rad_s
 
 __all__ = ["main", "build_parser", "format_result"]

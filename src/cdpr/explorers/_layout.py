@@ -22,6 +22,10 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from PIL import Image
 
+__all__ = [
+    "css_class", "NumberInput", "heading", "choice", "number_row", "text_row", "error_box", "FigureView", "Explorer"
+]
+
 _LABEL_WIDTH = "150px"  # room for the longest label with its unit
 _SLIDER_WIDTH = "330px"  # the label + a 180 px track: long enough to aim with
 _TEXT_WIDTH = "72px"

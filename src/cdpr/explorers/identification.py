@@ -33,8 +33,7 @@ import numpy as np
 import cdpr
 from cdpr.units import PAPER_ENCODER_PPR
 
-from ._layout import Explorer, FigureView, NumberInput, choice, error_box
-from .stepfile import (
+from ..identification.datafile import (
     OUTPUT_KINDS,
     StepSeries,
     StepTable,
@@ -43,15 +42,20 @@ from .stepfile import (
     shipped_series,
     step_series,
 )
+from ._layout import Explorer, FigureView, NumberInput, choice, error_box
 
-__all__ = ["IdentificationApp", "IdentificationView", "StepTable", "StepSeries", "OUTPUT_KINDS", "MODELS",
-           "read_step_csv", "step_series", "guess_columns", "shipped_series", "model_json", "plant_from_json",
-           "identification_app"]
+__all__ = [
+    "IdentificationApp",
+    "IdentificationView",
+    "MODELS",
+    "model_json",
+    "plant_from_json",
+    "identification_app",
+]
 
 #: Model name → the package's identification function.
 MODELS = {"first order": "identify_first_order", "first order with dead time": "identify_first_order_dead_time",
           "second order": "identify_second_order"}
-MEASUREMENTS = ("encoder", "instantaneous")
 _SHIPPED = "shipped synthetic data"
 _UPLOADED = "uploaded file"
 _GAIN_UNIT = "°/s per % per s"
@@ -193,7 +197,7 @@ class IdentificationApp(Explorer):
         self.encoder_ppr = NumberInput("Encoder (counts/rev)", 1.0, 20000.0, 1.0, float(PAPER_ENCODER_PPR),
                                        "encoder_ppr")
         self.model = choice(widgets.Dropdown, tuple(MODELS), "first order", "Model", "model")
-        self.measurement = choice(widgets.ToggleButtons, MEASUREMENTS, "encoder", "Measurement", "measurement")
+        self.measurement = choice(widgets.ToggleButtons, cdpr.MEASUREMENTS, "encoder", "Measurement", "measurement")
         view = FigureView((6.0, 5.2), dpi)
         self._init_plot(view.fig)
         self._columns = (self.time_column, self.pwm_column, self.output_column, self.output_kind, self.encoder_ppr)

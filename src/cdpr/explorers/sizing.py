@@ -118,7 +118,7 @@ class SizingApp(Explorer):
         self.stall_torque = NumberInput("Stall torque (N m)", 0.05, 20.0, 0.01, motor.stall_torque,
                                         "stall_torque")
         self.free_speed_rpm = NumberInput("Free speed (rpm)", 5.0, 2000.0, 1.0,
-                                          motor.free_speed / cdpr.RAD_S_PER_RPM, "free_speed")
+                                          motor.free_speed / cdpr.units.RAD_PER_S_PER_RPM, "free_speed")
         self.rotor_inertia = NumberInput("Drum inertia (kg m²)", 0.0, 0.05, 0.0005, 0.0, "rotor_inertia")
         view = FigureView((6.4, 3.0), dpi)
         self.plot = SizingPlot(view.fig, grid=grid, legend=False)
@@ -144,7 +144,7 @@ class SizingApp(Explorer):
 
     def motor(self) -> cdpr.MotorSpec:
         """The motor the controls describe."""
-        return cdpr.MotorSpec(float(self.stall_torque.value), float(self.free_speed_rpm.value) * cdpr.RAD_S_PER_RPM,
+        return cdpr.MotorSpec(float(self.stall_torque.value), cdpr.units.rpm_to_rad_s(float(self.free_speed_rpm.value)),
                               "chosen motor")
 
     def compute(self) -> SizingComputation:

@@ -26,7 +26,7 @@ def plot_loop_steps(controllers: dict, plant, horizon: float = 10.0, ax=None):
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure if None.
     """
-    from ..controllers import closed_loop
+    from ..control.pid import closed_loop
 
     ax = new_axes(ax)
     for name, c in controllers.items():

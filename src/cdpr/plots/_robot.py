@@ -6,7 +6,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import Circle, Rectangle
 
-from ..kinematics import Robot, inverse_kinematics, joint_angles
+from ..model.kinematics import inverse_kinematics, joint_angles
+from ..model.robot import Robot
 from ..units import rad_s_to_rpm, rpm_to_rad_s
 from ._common import new_axes
 

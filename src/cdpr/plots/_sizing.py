@@ -7,8 +7,8 @@ import numpy as np
 from matplotlib.patches import Rectangle
 from matplotlib.ticker import MaxNLocator, NullFormatter, ScalarFormatter
 
-from ..motor import MotorSpec
-from ..statics import feasible_workspace
+from ..model.statics import feasible_workspace
+from ..sizing.torque_speed import MotorSpec
 from ._common import new_axes
 
 __all__ = ["SizingPlot", "sizing_figure", "plot_static_vs_dynamic", "plot_motor_check"]

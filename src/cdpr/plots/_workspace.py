@@ -7,8 +7,8 @@ import numpy as np
 from matplotlib.colors import LogNorm
 from matplotlib.patches import Patch
 
-from ..kinematics import Robot
-from ..statics import Workspace
+from ..model.robot import Robot
+from ..model.statics import Workspace
 from ._robot import draw_frame
 
 __all__ = ["plot_workspace", "plot_workspace_family", "plot_tension_maps", "plot_area_curves"]

@@ -1,0 +1,393 @@
+"""A sampled DC-motor drive in closed loop with a discrete controller (paper §3.3.3).
+
+The drive is more than the linear plant of eq. 12: the controller runs every
+``dt`` seconds on a quantised encoder reading, its output is saturated,
+passes a dead band and is held constant over the sample (zero-order hold).
+Between samples the plant is linear, so it is stepped *exactly* with its ZOH
+discretisation; the only approximations are the ones the hardware makes.
+
+Units
+-----
+The drive works in the plant's own units (:mod:`cdpr.motor_model`): position
+in ``units_per_rev``-ths of a revolution (360: degrees, our reading of eq. 12),
+input in the plant's input unit (PWM percent). A load torque enters as the
+input :func:`cdpr.load_input` gives it (Table 3's PWM-to-torque relation,
+derived in :mod:`cdpr.motor_model`). :data:`RAD_PER_DEGREE` and
+:data:`RAD_PER_S_PER_RPM` are re-exported here for the callers that read them from
+this module.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import control as ct
+import numpy as np
+
+from ..identification.dc_motor import as_motor
+from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR
+
+__all__ = [
+    "DriveParams",
+    "DriveResult",
+    "simulate_drive",
+]
+
+@dataclass(frozen=True)
+class DriveParams:
+    """What the drive adds to the linear plant.
+
+    Attributes
+    ----------
+    dt : float
+        Sample time of the controller and the hold, s (> 0). Paper: 0.01.
+    u_limit : float or None
+        Saturation of the controller output, ± plant input units (PWM %);
+        None: no saturation. Default: 100 (the PWM's full scale).
+    encoder_ppr : int or None
+        Encoder pulses per output revolution (4480, eq. 10); the measured
+        position is ``floor(y / q) q`` with ``q = units_per_rev / ppr``, the
+        count of a quadrature counter (0.080° at 4480). None: exact measurement.
+    units_per_rev : float
+        Plant output units per output-shaft revolution: 360 for degrees
+        (:data:`DEGREES_PER_REV`); 60 would be the literal rpm·s reading.
+    dead_band : float
+        Net inputs (the held input minus the load, see :func:`simulate_drive`)
+        with ``|u| <= dead_band`` do not move the motor, larger ones are
+        reduced by it (static model of stiction and Coulomb friction at the
+        shaft: ``dead_band`` % ↔ a friction torque ``dead_band · τ_stall / 100``),
+        plant input units, ≥ 0.
+    anti_windup : bool
+        If True, the controller's difference equation is fed back its
+        *saturated* past outputs (the anti-windup of Åström & Wittenmark
+        with a dead-beat observer), so an integrator cannot wind up.
+    """
+
+    dt: float = PAPER_DT
+    u_limit: float | None = 100.0
+    encoder_ppr: int | None = PAPER_ENCODER_PPR
+    units_per_rev: float = DEGREES_PER_REV
+    dead_band: float = 0.0
+    anti_windup: bool = False
+
+    def __post_init__(self):
+        if not (math.isfinite(self.dt) and self.dt > 0):
+            raise ValueError(f"dt must be a finite number > 0 (s), got {self.dt!r}")
+        if self.u_limit is not None and not (math.isfinite(self.u_limit) and self.u_limit > 0):
+            raise ValueError(f"u_limit must be None or a finite number > 0, got {self.u_limit!r}")
+        if self.encoder_ppr is not None and not (int(self.encoder_ppr) == self.encoder_ppr
+                                                 and self.encoder_ppr >= 1):
+            raise ValueError(f"encoder_ppr must be None or an integer >= 1, got {self.encoder_ppr!r}")
+        if not (math.isfinite(self.units_per_rev) and self.units_per_rev > 0):
+            raise ValueError(f"units_per_rev must be a finite number > 0, got {self.units_per_rev!r}")
+        if not (math.isfinite(self.dead_band) and self.dead_band >= 0):
+            raise ValueError(f"dead_band must be a finite number >= 0, got {self.dead_band!r}")
+
+    @classmethod
+    def linear(cls, dt: float = PAPER_DT) -> DriveParams:
+        """A drive that adds nothing but the sample-and-hold: no saturation, quantisation or dead band.
+
+        Parameters
+        ----------
+        dt : float
+            Sample time (s), > 0; the paper's 0.01 s by default.
+        """
+        return cls(dt=dt, u_limit=None, encoder_ppr=None, dead_band=0.0)
+
+    @property
+    def quantum(self) -> float:
+        """One encoder count in plant output units (0 without an encoder)."""
+        return 0.0 if self.encoder_ppr is None else self.units_per_rev / self.encoder_ppr
+
+
+@dataclass(frozen=True)
+class DriveResult:
+    """Samples of a closed-loop drive simulation, all at the controller's instants.
+
+    Attributes
+    ----------
+    t : ndarray
+        Times, s.
+    reference : ndarray
+        Reference position, plant output units.
+    y : ndarray
+        True position, plant output units.
+    y_measured : ndarray
+        Position the controller saw (quantised), plant output units.
+    velocity : ndarray
+        Rate of the position, plant output units per s (°/s).
+    u_command : ndarray
+        Controller output before saturation, input units.
+    u : ndarray
+        Held, saturated input sent to the drive, input units.
+    drive : DriveParams
+        The drive that was simulated.
+    load : ndarray
+        Load at each sample, input units (:func:`load_input` of the torque
+        opposing positive motion); zeros without a load.
+    """
+
+    t: np.ndarray
+    reference: np.ndarray
+    y: np.ndarray
+    y_measured: np.ndarray
+    velocity: np.ndarray
+    u_command: np.ndarray
+    u: np.ndarray
+    drive: DriveParams = field(repr=False)
+    load: np.ndarray | None = field(default=None, repr=False)
+
+    @property
+    def error(self) -> np.ndarray:
+        """``reference - y``, plant output units."""
+        return self.reference - self.y
+
+
+def _check_time(t, reference, dt):
+    t = np.asarray(t, dtype=float)
+    r = np.asarray(reference, dtype=float)
+    if t.ndim != 1 or t.size < 2:
+        raise ValueError(f"t must be a 1-D array of at least 2 times, got shape {t.shape}")
+    if r.shape != t.shape:
+        raise ValueError(f"reference must have the shape of t {t.shape}, got {r.shape}")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(r))):
+        raise ValueError("t and reference must be finite")
+    if not np.allclose(np.diff(t), dt, rtol=1e-9, atol=1e-12 * dt):
+        raise ValueError(f"t must be uniformly spaced at the drive's dt = {dt} s")
+    return t, r
+
+
+def _controller_coefficients(controller, dt):
+    if not isinstance(controller, ct.TransferFunction) or controller.ninputs != 1 or controller.noutputs != 1:
+        raise ValueError("controller must be a SISO discrete control.TransferFunction")
+    if not ct.isdtime(controller, strict=True) or not math.isclose(float(controller.dt), dt, rel_tol=1e-9):
+        raise ValueError(f"controller must be discrete with dt = {dt} s, got dt = {controller.dt!r}")
+    num = np.atleast_1d(np.asarray(controller.num[0][0], dtype=float))
+    den = np.atleast_1d(np.asarray(controller.den[0][0], dtype=float))
+    num = np.trim_zeros(num, "f") if np.any(num) else np.zeros(1)
+    den = np.trim_zeros(den, "f")
+    if num.size > den.size:
+        raise ValueError("controller must be causal (numerator degree <= denominator degree)")
+    b = np.concatenate([np.zeros(den.size - num.size), num]) / den[0]
+    return b.tolist(), (den[1:] / den[0]).tolist()
+
+
+def _plant_matrices(plant, dt):
+    if not isinstance(plant, ct.LTI) and hasattr(plant, "gain") and hasattr(plant, "pole"):
+        plant = as_motor(plant).position_tf  # a Motor or a fitted model: eq. 12 from its gain and pole
+    if not isinstance(plant, ct.LTI) or plant.ninputs != 1 or plant.noutputs != 1 or not ct.isctime(plant):
+        raise ValueError("plant must be a Motor (or a model with gain and pole) or a continuous SISO "
+                         "control.TransferFunction/StateSpace")
+    sys = ct.ss(plant)
+    if np.any(sys.D != 0):
+        raise ValueError("plant must be strictly proper (no direct feed-through)")
+    sysd = ct.c2d(sys, dt, method="zoh")
+    return sys, np.asarray(sysd.A), np.asarray(sysd.B)[:, 0], np.asarray(sysd.C)[0]
+
+
+def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = None, load=None,
+                   initial_load: float | None = None) -> DriveResult:
+    """Simulate a discrete ``controller`` driving a continuous ``plant`` through ``drive``.
+
+    At every sample ``k``: read the (quantised) position, compute the error
+    ``r_k - y_k``, run the controller's difference equation, saturate,
+    subtract the load, apply the dead band to the net input, hold it over
+    ``[t_k, t_k + dt)`` and step the plant exactly (ZOH). The plant starts
+    at rest at position 0, or holding ``reference[0]`` under ``initial_load``.
+
+    Parameters
+    ----------
+    controller : control.TransferFunction
+        Discrete SISO controller, error → input, with ``dt == drive.dt``.
+    plant : Motor or control.TransferFunction or control.StateSpace
+        Continuous, strictly proper SISO plant, input → position; a
+        :class:`cdpr.Motor` or any model with ``gain`` and ``pole`` (e.g. a
+        fitted :class:`cdpr.FirstOrderModel`) stands for its eq. 12.
+    t : array_like
+        Sample times, s, uniformly spaced at ``drive.dt``.
+    reference : array_like
+        Reference position at ``t``, plant output units.
+    drive : DriveParams, optional
+        Defaults to ``DriveParams()`` (100 % saturation, 4480 ppr, no dead band).
+    load : array_like or callable, optional
+        Load torque opposing positive motion, in plant input units
+        (``100 τ_L / τ_stall`` PWM %, :func:`load_input`): one value per
+        sample, held like the input, or a function ``load(t_k, y_k)`` of the
+        time and the true position (plant output units) at each sample. The
+        plant is driven by ``u - load``. None: no load (the results are
+        exactly those of a zero load).
+    initial_load : float, optional
+        Start in the loop's steady state holding ``reference[0]`` against
+        this constant load (input units): at rest, the input equal to the
+        load and the error ``load / C(1)`` (zero for a controller with an
+        integrator), so the plant starts at ``reference[0] - load / C(1)``.
+        Needs a plant with an integrator (a type-1 plant such as eq. 12).
+        None: at rest at position 0, controller at zero.
+
+    Returns
+    -------
+    DriveResult
+    """
+    drive = DriveParams() if drive is None else drive
+    t, r = _check_time(t, reference, drive.dt)
+    if load is not None and not callable(load):
+        load = np.asarray(load, dtype=float)
+        if load.shape != t.shape or not np.all(np.isfinite(load)):
+            raise ValueError(f"load must be None, a callable or finite values of the shape of t {t.shape}, "
+                             f"got shape {load.shape}")
+    return _Prepared.of(controller, plant, drive).run(t, r, load, initial_load)
+
+
+@dataclass(frozen=True)
+class _Prepared:
+    """A controller and a plant discretised for one drive, ready to run many references."""
+
+    b: list
+    a: list
+    ad: list
+    bd: list
+    cd: list
+    sys: ct.StateSpace
+    drive: DriveParams
+
+    @classmethod
+    def of(cls, controller, plant, drive: DriveParams) -> _Prepared:
+        b, a = _controller_coefficients(controller, drive.dt)
+        sys, ad, bd, cd = _plant_matrices(plant, drive.dt)
+        return cls(b, a, ad.tolist(), bd.tolist(), cd.tolist(), sys, drive)
+
+    def hold(self, reference: float, load: float) -> tuple[list, float, float]:
+        """Steady state holding ``reference`` against ``load``: plant state, error and input."""
+        lim = math.inf if self.drive.u_limit is None else self.drive.u_limit
+        if not (math.isfinite(load) and abs(load) <= lim):
+            raise ValueError(f"initial_load must be a finite number within the saturation ±{lim}, got {load!r}")
+        den = 1.0 + sum(self.a)
+        e0 = 0.0 if abs(den) < 1e-12 else load * den / sum(self.b)
+        a_c, c_c = np.asarray(self.sys.A), np.asarray(self.sys.C)[0]
+        _, sv, vt = np.linalg.svd(a_c)
+        v = vt[-1]
+        if sv[-1] > 1e-9 * max(sv[0], 1.0) or abs(c_c @ v) < 1e-12:
+            raise ValueError("initial_load needs a plant with an integrator (it must rest with zero input)")
+        return (v * (reference - e0) / (c_c @ v)).tolist(), e0, load
+
+    def steps(self, r: list, initial_load: float | None = None):
+        """The loop as a generator: yields the true position at each sample, receives that sample's load.
+
+        Yields ``len(r) + 1`` positions (the last after the final step) and
+        returns the records ``(states, u_command, u, loads)``.
+        """
+        start = None if initial_load is None else self.hold(float(r[0]), float(initial_load))
+        small = len(self.bd) <= 2 and len(self.a) <= 2
+        steps = _steps2 if small else _steps
+        return steps(r, self.b, self.a, self.ad, self.bd, self.cd, self.drive, start)
+
+    def run(self, t: np.ndarray, r: np.ndarray, load=None, initial_load: float | None = None) -> DriveResult:
+        """The loop on checked ``t``, ``r``; ``load`` None, an array of the shape of t, or ``f(t_k, y_k)``."""
+        gen = self.steps(r.tolist(), initial_load)
+        y = next(gen)
+        try:
+            if callable(load):
+                for tk in t.tolist():
+                    y = gen.send(float(load(tk, y)))
+            else:
+                for dk in ([0.0] * t.size if load is None else load.tolist()):
+                    y = gen.send(dk)
+            next(gen)
+        except StopIteration as stop:
+            return self.result(t, r, *stop.value)
+        raise AssertionError("the drive loop ran past its samples")  # pragma: no cover
+
+    def result(self, t, r, x_hist, u_cmd, u_out, d_out) -> DriveResult:
+        """A :class:`DriveResult` from the loop's records."""
+        drive = self.drive
+        x = np.asarray(x_hist)
+        u = np.asarray(u_out)
+        d = np.asarray(d_out)
+        y = x @ np.asarray(self.cd)
+        q = drive.quantum
+        y_meas = np.floor(y / q) * q if q else y.copy()
+        net = u - d
+        u_plant = np.where(np.abs(net) <= drive.dead_band, 0.0, net - np.sign(net) * drive.dead_band)
+        c = np.asarray(self.sys.C)[0]
+        vel = x @ (c @ np.asarray(self.sys.A)) + (c @ np.asarray(self.sys.B)[:, 0]) * u_plant
+        return DriveResult(t, r, y, y_meas, vel, np.asarray(u_cmd), u, drive, d)
+
+
+def _steps(r, b, a, ad, bd, cd, drive, start=None):
+    """The sample-by-sample recursion on plain floats (any order), as a generator (see :meth:`_Prepared.steps`).
+
+    ``start``: None (rest at 0) or ``(plant state, error, input)`` held before the first sample.
+    """
+    n, m = len(bd), len(a)
+    lim = math.inf if drive.u_limit is None else drive.u_limit
+    q, db, aw = drive.quantum, drive.dead_band, drive.anti_windup
+    x0, e0, u0 = ([0.0] * n, 0.0, 0.0) if start is None else start
+    x = list(x0)
+    e_hist = [e0] * m  # e_{k-1}, ..., e_{k-m}
+    u_hist = [u0] * m  # past controller outputs fed back
+    b0, b_rest = b[0], b[1:]
+    x_hist, u_cmd, u_out, d_out = [], [], [], []
+    for rk in r:
+        x_hist.append(x)
+        yt = sum(c * xi for c, xi in zip(cd, x, strict=True))
+        dk = yield yt
+        y = math.floor(yt / q) * q if q else yt
+        e = rk - y
+        v = b0 * e + sum(bi * ei for bi, ei in zip(b_rest, e_hist, strict=True)) \
+            - sum(ai * ui for ai, ui in zip(a, u_hist, strict=True))
+        us = min(max(v, -lim), lim)
+        ue = us - dk
+        if db:
+            ue = 0.0 if abs(ue) <= db else ue - math.copysign(db, ue)
+        if m:
+            e_hist = [e, *e_hist[:-1]]
+            u_hist = [us if aw else v, *u_hist[:-1]]
+        u_cmd.append(v)
+        u_out.append(us)
+        d_out.append(dk)
+        x = [sum(aij * xj for aij, xj in zip(row, x, strict=True)) + bi * ue
+             for row, bi in zip(ad, bd, strict=True)]
+    yield sum(c * xi for c, xi in zip(cd, x, strict=True))
+    return x_hist, u_cmd, u_out, d_out
+
+
+def _steps2(r, b, a, ad, bd, cd, drive, start=None):
+    """:func:`_steps` unrolled for plants and controllers of order <= 2 (zero-padded)."""
+    b = list(b) + [0.0] * (3 - len(b))  # b0 e_k + b1 e_{k-1} + b2 e_{k-2}
+    a = list(a) + [0.0] * (2 - len(a))
+    x0, e0, u0 = ([0.0] * len(bd), 0.0, 0.0) if start is None else start
+    if len(bd) == 1:
+        ad, bd, cd, x0 = [[ad[0][0], 0.0], [0.0, 0.0]], [bd[0], 0.0], [cd[0], 0.0], [x0[0], 0.0]
+    (a11, a12), (a21, a22) = ad
+    b1, b2 = bd
+    c1, c2 = cd
+    g0, g1, g2 = b
+    f1, f2 = a
+    lim = math.inf if drive.u_limit is None else drive.u_limit
+    q, db, aw = drive.quantum, drive.dead_band, drive.anti_windup
+    x1, x2 = x0
+    e1 = e2 = e0
+    u1 = u2 = u0
+    x_hist, u_cmd, u_out, d_out = [], [], [], []
+    for rk in r:
+        x_hist.append((x1, x2))
+        yt = c1 * x1 + c2 * x2
+        dk = yield yt
+        y = math.floor(yt / q) * q if q else yt
+        e = rk - y
+        v = g0 * e + g1 * e1 + g2 * e2 - f1 * u1 - f2 * u2
+        us = v if v <= lim else lim
+        if us < -lim:
+            us = -lim
+        ue = us - dk
+        if db:
+            ue = 0.0 if abs(ue) <= db else ue - math.copysign(db, ue)
+        e2, e1 = e1, e
+        u2, u1 = u1, (us if aw else v)
+        u_cmd.append(v)
+        u_out.append(us)
+        d_out.append(dk)
+        x1, x2 = a11 * x1 + a12 * x2 + b1 * ue, a21 * x1 + a22 * x2 + b2 * ue
+    yield c1 * x1 + c2 * x2
+    return x_hist, u_cmd, u_out, d_out

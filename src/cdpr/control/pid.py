@@ -1,0 +1,397 @@
+"""The PID, PI and PD position controllers of the paper (§3.3.2, Table 4) and their loops with eq. 12.
+
+Controllers are in the paper's parallel form ``P + I/s + D N / (1 + N/s)``
+(Table 4) and are discretised at ``dt`` by replacing each ``1/s`` (of the
+integrator and of the derivative filter) with a discrete integrator:
+
+=================  ====================  ==============================
+method             ``1/s`` becomes        derivative-filter pole
+=================  ====================  ==============================
+forward_euler      dt / (z - 1)           1 - N dt (unstable if N dt > 2)
+backward_euler     dt z / (z - 1)         1 / (1 + N dt)
+tustin             dt/2 (z + 1)/(z - 1)   (1 - N dt/2) / (1 + N dt/2)
+matched            dt / (z - 1)           exp(-N dt) (pole-zero matched)
+=================  ====================  ==============================
+
+With Table 4's N ≈ 300 rad/s and dt = 0.01 s, N dt ≈ 3: forward Euler is
+unstable, Tustin's filter pole is negative (the derivative alternates sign
+every sample), backward Euler and matched are stable and smooth. Backward Euler
+is the default.
+
+Units: the plant is eq. 12, ``17.18 / (s² + 1.933 s)``, input in PWM %,
+position in **degrees** of the output shaft (eq. 11 read in °/s per PWM %, as
+in chapter 3.3.1); Table 4's gains are then in PWM % per degree. A loop's
+settling time only fixes the ratio between the unit in which the controller
+reads the position and eq. 12's output unit (it must be 1:
+:func:`cdpr.unit_reading_study`); which unit that is comes from the free-speed
+check of chapter 3.3.1 (:func:`cdpr.unit_system_checks`). The tuner is in
+:mod:`cdpr.tuning`, the studies of the readings in :mod:`cdpr.unitreadings`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import control as ct
+import numpy as np
+from scipy import optimize
+
+from ..identification.dc_motor import paper_motor
+from ..paper import PAPER
+from ..units import PAPER_DT
+
+__all__ = [
+    "PID_METHODS",
+    "PIDGains",
+    "LoopMetrics",
+    "pid_tf",
+    "filter_pole",
+    "paper_gains",
+    "paper_controllers",
+    "paper_plant",
+    "closed_loop",
+    "loop_metrics",
+    "settling_time",
+    "critically_damped_settling_factor",
+    "settling_cell",
+    "overshoot_cell",
+    "LOOP_HORIZON",
+]
+
+LOOP_HORIZON = 60.0
+"""Length of the simulated step of :func:`loop_metrics`, s (a loop not settled by then shows as such)."""
+
+PID_METHODS = ("forward_euler", "backward_euler", "tustin", "matched")
+
+
+@dataclass(frozen=True)
+class PIDGains:
+    """Gains of the parallel form ``P + I/s + D N/(1 + N/s)``.
+
+    Attributes
+    ----------
+    P : float
+        Proportional gain, input units per position unit (PWM % per degree), ≥ 0.
+    I : float
+        Integral gain, PWM % per (degree · s), ≥ 0 (0: no integral action).
+    D : float
+        Derivative gain, PWM % · s per degree, ≥ 0 (0: no derivative action).
+    N : float or None
+        Derivative filter coefficient, rad/s, > 0 when ``D > 0``.
+    """
+
+    P: float
+    I: float = 0.0  # noqa: E741 (the paper's name)
+    D: float = 0.0
+    N: float | None = None
+
+    def __post_init__(self):
+        for name in ("P", "I", "D"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v >= 0):
+                raise ValueError(f"{name} must be a finite gain >= 0, got {v!r}")
+        if self.D > 0 and (self.N is None or not (math.isfinite(self.N) and self.N > 0)):
+            raise ValueError(f"N must be a finite number > 0 (rad/s) when D > 0, got {self.N!r}")
+
+    @property
+    def structure(self) -> str:
+        """'PID', 'PI', 'PD' or 'P'."""
+        return "P" + ("I" if self.I > 0 else "") + ("D" if self.D > 0 else "")
+
+
+def filter_pole(N: float, dt: float, method: str = "backward_euler") -> float:
+    """The z-plane pole of the discretised derivative filter ``D N / (1 + N/s)``.
+
+    Parameters
+    ----------
+    N : float
+        Filter coefficient, rad/s, > 0.
+    dt : float
+        Sample time, s, > 0.
+    method : str
+        One of :data:`PID_METHODS`.
+    """
+    _check_dt(dt)
+    _check_method(method)
+    x = N * dt
+    return {"forward_euler": 1 - x, "backward_euler": 1 / (1 + x),
+            "tustin": (1 - x / 2) / (1 + x / 2), "matched": math.exp(-x)}[method]
+
+
+def _check_dt(dt):
+    if not (isinstance(dt, int | float) and math.isfinite(dt) and dt > 0):
+        raise ValueError(f"dt must be a finite number > 0 (s), got {dt!r}")
+
+
+def _check_method(method):
+    if method not in PID_METHODS:
+        raise ValueError(f"method must be one of {PID_METHODS}, got {method!r}")
+
+
+def _integrator(dt, method):
+    """(num, den) in z of the discrete ``1/s``."""
+    if method == "backward_euler":
+        return np.array([dt, 0.0]), np.array([1.0, -1.0])
+    if method == "tustin":
+        return np.array([dt / 2, dt / 2]), np.array([1.0, -1.0])
+    return np.array([dt]), np.array([1.0, -1.0])
+
+
+def _add(n1, d1, n2, d2):
+    return np.polyadd(np.polymul(n1, d2), np.polymul(n2, d1)), np.polymul(d1, d2)
+
+
+def _pid_polys(gains: PIDGains, dt, method):
+    """Numerator and denominator (descending powers of z) of the discrete controller."""
+    num, den = np.array([gains.P]), np.array([1.0])
+    if gains.I > 0:
+        fn, fd = _integrator(dt, method)
+        num, den = _add(num, den, gains.I * fn, fd)
+    if gains.D > 0:
+        if method == "matched":  # pole at exp(-N dt), zero at 1, low-frequency gain D s
+            p = math.exp(-gains.N * dt)
+            dn, dd = gains.D * (1 - p) / dt * np.array([1.0, -1.0]), np.array([1.0, -p])
+        else:
+            fn, fd = _integrator(dt, method)
+            dn, dd = gains.D * gains.N * fd, np.polyadd(fd, gains.N * fn)
+        num, den = _add(num, den, dn, dd)
+    return num / den[0], den / den[0]
+
+
+def pid_tf(gains: PIDGains, dt: float = PAPER_DT, method: str = "backward_euler", *,
+           allow_unstable: bool = False) -> ct.TransferFunction:
+    """Discretise the parallel-form controller ``gains`` at ``dt``.
+
+    Parameters
+    ----------
+    gains : PIDGains
+        P, I, D, N of ``P + I/s + D N/(1 + N/s)``.
+    dt : float
+        Sample time, s, > 0.
+    method : str
+        How ``1/s`` is discretised, one of :data:`PID_METHODS`.
+    allow_unstable : bool
+        Return the controller even if its derivative filter is unstable
+        (only to show what goes wrong); otherwise that raises.
+
+    Returns
+    -------
+    control.TransferFunction
+        Discrete, error (position units) → input (PWM %).
+
+    Raises
+    ------
+    ValueError
+        For ``dt <= 0``, an unknown ``method`` or, unless ``allow_unstable``,
+        an ``N dt`` that puts the filter pole outside the unit circle
+        (forward Euler with ``N dt >= 2``).
+    """
+    _check_dt(dt)
+    _check_method(method)
+    if gains.D > 0 and not allow_unstable and abs(filter_pole(gains.N, dt, method)) >= 1:
+        raise ValueError(
+            f"N*dt = {gains.N * dt:.3g} makes the {method} derivative filter unstable "
+            f"(pole {filter_pole(gains.N, dt, method):.3g}); N*dt must be < 2 for {method}, "
+            "or use backward_euler, tustin or matched")
+    num, den = _pid_polys(gains, dt, method)
+    return ct.tf(num, den, dt)
+
+
+def paper_gains() -> dict[str, PIDGains]:
+    """Table 4's gains: {'PID', 'PI', 'PD'} → :class:`PIDGains`."""
+    out = {}
+    for name in ("PID", "PI", "PD"):
+        g = PAPER.value(f"controllers.{name}")
+        out[name] = PIDGains(P=g["P"], I=g.get("I", 0.0), D=g.get("D", 0.0), N=g.get("N"))
+    return out
+
+
+def paper_controllers(dt: float = PAPER_DT, method: str = "backward_euler") -> dict[str, ct.TransferFunction]:
+    """The PID, PI and PD of Table 4 as discrete transfer functions.
+
+    Parameters
+    ----------
+    dt : float
+        Sample time, s, > 0; the paper's 0.01 (:data:`cdpr.units.PAPER_DT`).
+    method : str
+        How ``1/s`` is discretised, one of :data:`PID_METHODS`.
+    """
+    return {name: pid_tf(g, dt, method) for name, g in paper_gains().items()}
+
+
+def paper_plant() -> ct.TransferFunction:
+    """The position plant of eq. 12, ``17.18 / (s² + 1.933 s)``: PWM % → degrees (our reading)."""
+    return paper_motor().position_tf
+
+
+def closed_loop(controller: ct.TransferFunction, plant: ct.TransferFunction) -> ct.TransferFunction:
+    """Unity-feedback loop ``C G_d / (1 + C G_d)`` with the plant held by a ZOH at the controller's dt.
+
+    Parameters
+    ----------
+    controller : control.TransferFunction
+        Discrete controller (its ``dt`` sets the sampling).
+    plant : control.TransferFunction
+        Continuous plant, discretised with ``control.c2d(plant, dt, "zoh")``.
+    """
+    return ct.feedback(controller * ct.c2d(plant, controller.dt, method="zoh"), 1)
+
+
+def critically_damped_settling_factor(threshold: float = 0.02) -> float:
+    """``ω_n T_s`` of a critically damped 2nd-order step: root of ``(1 + x) e^{-x} = threshold`` (5.834 at 2 %).
+
+    Parameters
+    ----------
+    threshold : float
+        Settling band as a fraction of the step, in (0, 1).
+
+    Examples
+    --------
+    >>> round(critically_damped_settling_factor(), 4)
+    5.8339
+    """
+    if not 0 < threshold < 1:
+        raise ValueError(f"threshold must be in (0, 1), got {threshold!r}")
+    return optimize.brentq(lambda x: (1 + x) * math.exp(-x) - threshold, 1e-9, 100.0)
+
+
+def settling_time(t, y, y_final: float = 1.0, threshold: float = 0.02) -> float:
+    """First time after which ``|y - y_final| <= threshold |y_final|`` for good, s.
+
+    ``t[0]`` if ``y`` is always inside the band; ``inf`` if it is outside at
+    the last sample (not settled within ``t``).
+
+    Parameters
+    ----------
+    t, y : array_like
+        Times (s) and response, same shape.
+    y_final : float
+        The value ``y`` settles to.
+    threshold : float
+        Half-width of the band as a fraction of ``|y_final|``.
+
+    Examples
+    --------
+    ``1 - e^{-t}`` enters the 2 % band for good at ``t = ln 50 = 3.91`` s (to the grid's 0.01 s):
+
+    >>> t = np.arange(0.0, 10.0, 0.01)
+    >>> round(settling_time(t, 1 - np.exp(-t)), 2)
+    3.92
+    """
+    t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
+    if t.shape != y.shape:
+        raise ValueError(f"t and y must have the same shape, got {t.shape} and {y.shape}")
+    outside = np.nonzero(np.abs(y - y_final) > threshold * abs(y_final))[0]
+    if outside.size == 0:
+        return float(t[0])
+    if outside[-1] == t.size - 1:
+        return math.inf
+    return float(t[outside[-1] + 1])
+
+
+@dataclass(frozen=True)
+class LoopMetrics:
+    """Step-response figures of a sampled unity-feedback loop.
+
+    Attributes
+    ----------
+    settling_time : float
+        2 % settling time (python-control ``step_info``), s; ``inf`` if not
+        settled within the simulated horizon.
+    rise_time : float
+        10–90 % rise time, s.
+    overshoot : float
+        Percent overshoot, %.
+    damping : float
+        Smallest damping ratio of the closed-loop poles mapped to the s-plane
+        (``s = ln z / dt``); 1 for real poles.
+    dominant_damping : float
+        Damping ratio of the slowest pole.
+    poles : ndarray
+        Closed-loop z-plane poles.
+    stable : bool
+        All poles strictly inside the unit circle.
+    """
+
+    settling_time: float
+    rise_time: float
+    overshoot: float
+    damping: float
+    dominant_damping: float
+    poles: np.ndarray
+    stable: bool
+
+
+def _damping(poles_z, dt):
+    s = np.log(np.asarray(poles_z, dtype=complex)) / dt
+    zeta = np.where(np.abs(s) > 0, -s.real / np.maximum(np.abs(s), 1e-300), 1.0)
+    return float(np.min(zeta)), float(zeta[np.argmax(s.real)])
+
+
+def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
+                 horizon: float = LOOP_HORIZON) -> LoopMetrics:
+    """Settling time, overshoot and damping of ``closed_loop(controller, plant)``.
+
+    Parameters
+    ----------
+    controller : control.TransferFunction
+        Discrete controller.
+    plant : control.TransferFunction
+        Continuous plant.
+    horizon : float
+        Length of the simulated step, s.
+
+    Raises
+    ------
+    ValueError
+        If the loop is unstable (no step figures exist).
+    """
+    loop = closed_loop(controller, plant)
+    poles = ct.poles(loop)
+    stable = bool(np.all(np.abs(poles) < 1))
+    if not stable:
+        raise ValueError(f"the closed loop is unstable: largest |pole| = {np.max(np.abs(poles)):.4g}")
+    dt = float(controller.dt)
+    t = np.arange(0.0, horizon, dt)
+    y = ct.step_response(loop, T=t).outputs
+    y_final = float(np.real(ct.dcgain(loop)))
+    if np.max(y) < 0.9 * y_final:  # step_info fails before the 90 % rise; nothing has settled
+        info = {"SettlingTime": math.inf, "RiseTime": math.inf, "Overshoot": 0.0}
+    else:
+        info = ct.step_info(y, t, yfinal=y_final)
+    zmin, zdom = _damping(poles, dt)
+    ts = float(info["SettlingTime"])
+    ts = ts if math.isfinite(ts) and ts < t[-1] else math.inf  # not settled within the horizon
+    return LoopMetrics(ts, float(info["RiseTime"]), float(info["Overshoot"]), zmin, zdom, poles, stable)
+
+
+
+def settling_cell(settling_time: float, stable: bool = True, horizon: float = LOOP_HORIZON) -> float | str:
+    """A settling time (s) as a table shows it: the number, "unstable", or "not settled within ``horizon`` s".
+
+    Parameters
+    ----------
+    settling_time : float
+        Settling time, s (``inf``: not settled).
+    stable : bool
+        Whether the loop is stable.
+    horizon : float
+        Simulated length, s, quoted for a loop not settled.
+    """
+    if not stable:
+        return "unstable"
+    return float(settling_time) if math.isfinite(settling_time) else f"not settled within {horizon:g} s"
+
+
+def overshoot_cell(overshoot: float, resolution: float = 1e-6) -> float:
+    """An overshoot (%) for a table: values below ``resolution`` % (round-off of a monotone step) shown as 0.
+
+    Parameters
+    ----------
+    overshoot : float
+        Percent overshoot, %.
+    resolution : float
+        Smallest overshoot shown, %.
+    """
+    return 0.0 if abs(overshoot) < resolution else float(overshoot)

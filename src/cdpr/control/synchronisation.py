@@ -1,0 +1,400 @@
+"""Two motors, one PD: how far apart in time do they move? (paper §3.3.4, Fig. 15)
+
+The paper runs its PD on both drives and reports the largest time gap
+on steps, 0.2 s. Two real motors differ; the paper does not say by how much,
+so we *assume* a spread (:func:`motor_pair`): the second motor has a 10 %
+lower gain, a 10 % faster pole and twice the dead band of the first
+(0.3 % and 0.6 % PWM), picked to give a gap of the paper's size: the
+comparison is labelled "calibrated to the paper" and says nothing about the
+paper's motors. :func:`spread_sweep` scales that spread to show how the
+gap depends on it, and :func:`spread_for_gap` finds the scale that
+gives a chosen gap (e.g. the paper's 0.2 s).
+
+Time gap (our definition)
+-------------------------
+For a step from ``a`` to ``b`` at ``t0``, let ``t_i(f)`` be the first time
+motor ``i`` crosses ``a + f (b - a)``. The gap is
+``max_f |t_1(f) - t_2(f)|`` over ``f = 0.1, 0.2, ..., 0.9``: the largest
+gap between the two reaching the same fraction of the step.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..identification.dc_motor import Motor, paper_motor
+from .drive import DriveParams, simulate_drive
+from .evaluation import PATTERN_AMPLITUDE, PatternSignal, pattern_signal
+
+__all__ = [
+    "FRACTIONS",
+    "SyncResult",
+    "motor_pair",
+    "PairSpread",
+    "pair_spread",
+    "crossing_times",
+    "step_time_gap",
+    "synchronisation_study",
+    "scaled_pair",
+    "StepGap",
+    "step_gap",
+    "SpreadSweep",
+    "spread_sweep",
+    "spread_for_gap",
+]
+
+FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
+"""Fractions of a step at which the two motors' crossing times are compared."""
+
+
+def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands=(0.3, 0.6)):
+    """The two drives of the experiment: the paper's motor and a second one off by the given ratios.
+
+    Parameters
+    ----------
+    gain_ratio, pole_ratio : float
+        Second motor's velocity gain and pole over the paper's (eq. 11), > 0.
+    dead_bands : (float, float)
+        Dead band of each drive, PWM %, ≥ 0.
+
+    Returns
+    -------
+    motors : (Motor, Motor)
+    drives : (DriveParams, DriveParams)
+        ``DriveParams``' defaults (the paper's 0.01 s and 4480-ppr encoder, 100 % saturation) with the given
+        dead bands.
+    """
+    for name, v in (("gain_ratio", gain_ratio), ("pole_ratio", pole_ratio)):
+        if not (math.isfinite(v) and v > 0):
+            raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
+    m1 = paper_motor()
+    m2 = Motor(m1.gain * gain_ratio, m1.pole * pole_ratio)
+    if len(dead_bands) != 2 or not all(math.isfinite(d) and d >= 0 for d in dead_bands):
+        raise ValueError(f"dead_bands must be two finite numbers >= 0 (PWM %), got {dead_bands!r}")
+    drives = tuple(DriveParams(dead_band=float(d)) for d in dead_bands)
+    return (m1, m2), drives
+
+
+@dataclass(frozen=True)
+class PairSpread:
+    """How far the second drive of a pair is off the first (:func:`pair_spread`).
+
+    Attributes
+    ----------
+    gain_percent : float
+        Second motor's velocity gain below the first's, % of the first's.
+    pole_percent : float
+        Second motor's pole above the first's, % of the first's.
+    dead_band_ratio : float
+        Second drive's dead band over the first's.
+    """
+
+    gain_percent: float
+    pole_percent: float
+    dead_band_ratio: float
+
+
+def pair_spread(motors, drives) -> PairSpread:
+    """The spread of a pair of drives, as :func:`motor_pair` returns them.
+
+    Parameters
+    ----------
+    motors : (Motor, Motor)
+        The two eq. 11 motors.
+    drives : (DriveParams, DriveParams)
+        Their drives; the first's dead band > 0.
+    """
+    (m1, m2), (d1, d2) = motors, drives
+    return PairSpread(100.0 * (1.0 - m2.gain / m1.gain), 100.0 * (m2.pole / m1.pole - 1.0),
+                      d2.dead_band / d1.dead_band)
+
+
+def scaled_pair(scale: float):
+    """:func:`motor_pair` with the default spread times ``scale`` (>= 0; 0: identical motors).
+
+    Second motor's gain ``1 - 0.1 scale`` and pole ``1 + 0.1 scale`` times
+    the first's; dead bands 0.3 % and ``0.3 (1 + scale)`` % PWM.
+
+    Parameters
+    ----------
+    scale : float
+        Spread scale in [0, 10) (below 10 the second gain stays positive).
+    """
+    if not (math.isfinite(scale) and 0 <= scale < 10):
+        raise ValueError(f"scale must be a finite number in [0, 10), got {scale!r}")
+    return motor_pair(1 - 0.1 * scale, 1 + 0.1 * scale, (0.3, 0.3 * (1 + scale)))
+
+
+def crossing_times(t, y, levels, start: float = 0.0, rising: bool = True) -> np.ndarray:
+    """First time after ``start`` at which ``y`` reaches each of ``levels`` (linear interpolation), s.
+
+    Parameters
+    ----------
+    t, y : array_like
+        Times (s) and signal, 1-D, same shape.
+    levels : float or array_like
+        Levels to reach, unit of ``y``.
+    start : float
+        Only crossings at or after this time (s) count.
+    rising : bool
+        True: upward crossings; False: downward.
+
+    Returns
+    -------
+    ndarray
+        One time per level, s; ``inf`` for a level never reached.
+    """
+    t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
+    if t.shape != y.shape or t.ndim != 1:
+        raise ValueError(f"t and y must be 1-D of the same shape, got {t.shape} and {y.shape}")
+    sign = 1.0 if rising else -1.0
+    m = t >= start
+    tt, yy = t[m], sign * y[m]
+    out = []
+    for lev in np.atleast_1d(np.asarray(levels, dtype=float)) * sign:
+        above = np.nonzero(yy >= lev)[0]
+        if above.size == 0:
+            out.append(math.inf)
+        elif above[0] == 0:
+            out.append(float(tt[0]))
+        else:
+            k = above[0]
+            out.append(float(tt[k - 1] + (lev - yy[k - 1]) / (yy[k] - yy[k - 1]) * (tt[k] - tt[k - 1])))
+    return np.asarray(out)
+
+
+def step_time_gap(t, y1, y2, t_step: float, before: float, after: float, fractions=FRACTIONS) -> float:
+    """Largest gap, s, between two responses reaching the same fractions of a step (module docstring).
+
+    ``inf`` if one of them never reaches a fraction the other reaches.
+
+    Parameters
+    ----------
+    t : array_like
+        Times, s, 1-D.
+    y1, y2 : array_like
+        The two responses, shape of ``t``.
+    t_step : float
+        Time of the step, s.
+    before, after : float
+        Levels before and after the step (different).
+    fractions : sequence of float
+        Fractions of the step compared; :data:`FRACTIONS` by default.
+
+    Examples
+    --------
+    Two ramps 0.3 s apart reach every fraction 0.3 s apart:
+
+    >>> t = np.linspace(0.0, 3.0, 301)
+    >>> round(step_time_gap(t, np.clip(t, 0, 1), np.clip(t - 0.3, 0, 1), 0.0, 0.0, 1.0), 6)
+    0.3
+    """
+    if after == before:
+        raise ValueError("after must differ from before (a step needs a height)")
+    levels = before + np.asarray(fractions, dtype=float) * (after - before)
+    rising = after > before
+    c1 = crossing_times(t, y1, levels, t_step, rising)
+    c2 = crossing_times(t, y2, levels, t_step, rising)
+    both = np.isfinite(c1) & np.isfinite(c2)
+    if np.any(np.isfinite(c1) != np.isfinite(c2)):
+        return math.inf
+    return float(np.max(np.abs(c1[both] - c2[both]))) if np.any(both) else math.inf
+
+
+
+
+@dataclass(frozen=True)
+class SyncResult:
+    """Both motors on a step and on the pattern.
+
+    Attributes
+    ----------
+    step_t, step_reference, step_y1, step_y2 : ndarray
+        The step experiment: s, degrees, degrees, degrees.
+    step_gap : float
+        Time gap on that step, s.
+    pattern : PatternSignal
+        The pattern used.
+    pattern_y1, pattern_y2 : ndarray
+        Both positions on the pattern, degrees.
+    pattern_step_gaps : tuple of float
+        Time gap on each step of the pattern, s.
+    max_position_gap : float
+        Largest ``|y1 - y2|`` over the pattern, degrees.
+    """
+
+    step_t: np.ndarray
+    step_reference: np.ndarray
+    step_y1: np.ndarray
+    step_y2: np.ndarray
+    step_gap: float
+    pattern: PatternSignal
+    pattern_y1: np.ndarray
+    pattern_y2: np.ndarray
+    pattern_step_gaps: tuple
+    max_position_gap: float
+
+
+@dataclass(frozen=True)
+class StepGap:
+    """Both motors on one step, and the time gap between them (:func:`step_gap`).
+
+    Attributes
+    ----------
+    t : ndarray
+        Times, s.
+    reference : ndarray
+        The step (at 0.5 s), degrees.
+    y1, y2 : ndarray
+        The two positions, degrees.
+    gap : float
+        Time gap between the two (module docstring), s.
+    """
+
+    t: np.ndarray
+    reference: np.ndarray
+    y1: np.ndarray
+    y2: np.ndarray
+    gap: float
+
+
+def _experiment(controller, motors, drives):
+    """``(controller, motors, drives)`` with Table 4's PD and :func:`motor_pair` for those not given."""
+    from .pid import paper_controllers
+
+    controller = paper_controllers()["PD"] if controller is None else controller
+    if motors is None or drives is None:
+        motors, drives = motor_pair()
+    return controller, motors, drives
+
+
+def step_gap(controller=None, motors=None, drives=None, amplitude: float = PATTERN_AMPLITUDE,
+             step_duration: float = 5.0) -> StepGap:
+    """Both positions after a step at 0.5 s and their time gap.
+
+    Parameters
+    ----------
+    controller : control.TransferFunction, optional
+        Discrete controller; defaults to Table 4's PD (backward Euler, 0.01 s).
+    motors, drives : pairs, optional
+        Defaults from :func:`motor_pair`.
+    amplitude : float
+        Step height, degrees, > 0.
+    step_duration : float
+        Length of the experiment, s, > 1 (the step is at 0.5 s).
+
+    Returns
+    -------
+    StepGap
+        The responses and their gap (s).
+    """
+    if not (math.isfinite(amplitude) and amplitude > 0):
+        raise ValueError(f"amplitude must be a finite number > 0 (degrees), got {amplitude!r}")
+    if not (math.isfinite(step_duration) and step_duration > 1.0):
+        raise ValueError(f"step_duration must be a finite number > 1 s, got {step_duration!r}")
+    controller, motors, drives = _experiment(controller, motors, drives)
+    dt = drives[0].dt
+    t = np.arange(int(round(step_duration / dt)) + 1) * dt
+    r = np.where(t >= 0.5 - 1e-9, amplitude, 0.0)
+    y1, y2 = (simulate_drive(controller, m, t, r, d).y for m, d in zip(motors, drives, strict=True))
+    return StepGap(t, r, y1, y2, step_time_gap(t, y1, y2, 0.5, 0.0, amplitude))
+
+
+def synchronisation_study(controller=None, motors=None, drives=None, amplitude: float = PATTERN_AMPLITUDE,
+                          step_duration: float = 5.0) -> SyncResult:
+    """Run the same controller on two drives for a step and for the pattern.
+
+    Parameters
+    ----------
+    controller : control.TransferFunction, optional
+        Discrete controller; defaults to Table 4's PD (backward Euler, 0.01 s).
+    motors, drives : pairs, optional
+        Defaults from :func:`motor_pair`.
+    amplitude : float
+        Step height and pattern amplitude, degrees, > 0.
+    step_duration : float
+        Length of the step experiment, s, > 1 (the step is at 0.5 s).
+    """
+    controller, motors, drives = _experiment(controller, motors, drives)
+    step = step_gap(controller, motors, drives, amplitude, step_duration)
+    pat = pattern_signal(drives[0].dt, amplitude)
+    ps = [simulate_drive(controller, m, pat.t, pat.r, d).y for m, d in zip(motors, drives, strict=True)]
+    gaps = tuple(step_time_gap(pat.t, ps[0], ps[1], t0, a, b) for t0, a, b, _ in pat.step_times())
+    return SyncResult(step.t, step.reference, step.y1, step.y2, step.gap, pat, ps[0], ps[1], gaps,
+                      float(np.max(np.abs(ps[0] - ps[1]))))
+
+
+@dataclass(frozen=True)
+class SpreadSweep:
+    """Step time gap against the scale of the motors' spread (:func:`scaled_pair`).
+
+    Attributes
+    ----------
+    scales : ndarray, shape (k,)
+        Spread scales (1: the default assumption of :func:`motor_pair`).
+    amplitudes : ndarray, shape (m,)
+        Step heights, degrees.
+    gaps : ndarray, shape (m, k)
+        Time gap, s.
+    """
+
+    scales: np.ndarray
+    amplitudes: np.ndarray
+    gaps: np.ndarray
+
+
+def spread_sweep(scales=None, amplitudes=(PATTERN_AMPLITUDE,), controller=None) -> SpreadSweep:
+    """:func:`step_gap` of Table 4's PD (or ``controller``) for each spread scale and step height.
+
+    Parameters
+    ----------
+    scales : array_like, optional
+        Spread scales in [0, 10); default 0, 0.25, ..., 3.
+    amplitudes : sequence of float
+        Step heights, degrees, > 0.
+    controller : control.TransferFunction, optional
+        Defaults to Table 4's PD.
+    """
+    scales = np.linspace(0.0, 3.0, 13) if scales is None else np.asarray(scales, dtype=float)
+    amps = np.asarray(amplitudes, dtype=float)
+    gaps = np.array([[step_gap(controller, *scaled_pair(float(s)), amplitude=float(a)).gap for s in scales]
+                     for a in amps])
+    return SpreadSweep(scales, amps, gaps)
+
+
+def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controller=None,
+                   max_scale: float = 5.0) -> float:
+    """Spread scale (:func:`scaled_pair`) at which the step gap equals ``target`` s.
+
+    Root of ``step_gap(scale) - target`` on [0, ``max_scale``] by Brent's method.
+
+    Parameters
+    ----------
+    target : float
+        Gap to reach, s, > 0.
+    amplitude : float
+        Step height, degrees.
+    controller : control.TransferFunction, optional
+        Defaults to Table 4's PD.
+    max_scale : float
+        Largest scale searched, < 10.
+
+    Raises
+    ------
+    ValueError
+        If ``target`` is not > 0 or is not reached within ``max_scale`` (< 10).
+    """
+    from scipy.optimize import brentq
+
+    if not (math.isfinite(target) and target > 0):
+        raise ValueError(f"target must be a finite number > 0 (s), got {target!r}")
+
+    def excess(s):
+        return step_gap(controller, *scaled_pair(s), amplitude=amplitude).gap - target
+
+    if not excess(max_scale) > 0:
+        raise ValueError(f"target = {target} s is not reached with a spread scale up to max_scale = {max_scale}")
+    return float(brentq(excess, 0.0, max_scale, xtol=1e-3))

@@ -1,0 +1,222 @@
+"""A tuner for the paper's controller structures: critically damped loops of a given settling time (§3.3.2).
+
+The paper tunes Table 4 with MATLAB's PID tuner to critically damped loops
+settling in 1.5 s (PID, PD) and 4 s (PI). :func:`tune_controller` does the
+same job with scipy: it fits the sampled loop's step response to a critically
+damped second-order one and rescales its speed until the 2 % settling time is
+the requested one. Units as in :mod:`cdpr.controllers` (plant input PWM %,
+position degrees, gains PWM % per degree).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import control as ct
+import numpy as np
+from scipy import optimize, signal
+
+from ..units import PAPER_DT
+from .pid import (
+    LoopMetrics,
+    PIDGains,
+    _check_dt,
+    _check_method,
+    _damping,
+    _pid_polys,
+    critically_damped_settling_factor,
+    loop_metrics,
+    pid_tf,
+    settling_time,
+)
+
+__all__ = ["TunedController", "tune_controller", "pi_settling_bound"]
+
+
+@dataclass(frozen=True)
+class TunedController:
+    """Result of :func:`tune_controller`.
+
+    Attributes
+    ----------
+    gains : PIDGains
+        The tuned gains.
+    controller : control.TransferFunction
+        Their discretisation.
+    target : float
+        Requested 2 % settling time, s.
+    metrics : LoopMetrics
+        The achieved loop (its ``settling_time`` is within 5 % of ``target``).
+    damping_target : float
+        Requested damping ratio ζ (1: critically damped).
+    """
+
+    gains: PIDGains
+    controller: ct.TransferFunction
+    target: float
+    metrics: LoopMetrics
+    damping_target: float = 1.0
+
+
+_DAMPING_SLACK = 0.99  # every closed-loop pole at damping >= 0.99 ζ ("critically damped" for ζ = 1: nearly real)
+_PARAMS = {"PI": ("P", "I"), "PD": ("P", "D", "N"), "PID": ("P", "I", "D", "N")}
+
+
+def _initial_gains(structure, plant, w):
+    """Gains that put the loop's crossover near ``w`` rad/s (starting point of the search)."""
+    mag = float(np.abs(plant(1j * w)))
+    p = 1.0 / mag
+    g = {"P": p, "I": p * w / 20, "D": p / w, "N": 8 * w}
+    return np.log([g[k] for k in _PARAMS[structure]])
+
+
+def _step_of(gains, gd_num, gd_den, dt, method, n):
+    """Step response of the sampled loop and the smallest damping ratio of its poles (None if unstable)."""
+    cn, cd = _pid_polys(gains, dt, method)
+    on, od = np.polymul(cn, gd_num), np.polymul(cd, gd_den)
+    den = np.polyadd(od, on)
+    poles = np.roots(den)
+    if np.any(np.abs(poles) >= 1 - 1e-9):
+        return None, 0.0
+    return signal.lfilter(on, den, np.ones(n)), _damping(poles, dt)[0]
+
+
+def _reference_step(t, w, zeta):
+    """Unit step response of ω²/(s² + 2ζω s + ω²), 0 < ζ <= 1 (1: ``1 - (1 + ω t) e^{-ω t}``)."""
+    if zeta == 1.0:
+        return 1 - (1 + w * t) * np.exp(-w * t)
+    wd = w * math.sqrt(1 - zeta**2)
+    return 1 - np.exp(-zeta * w * t) * (np.cos(wd * t) + zeta * w / wd * np.sin(wd * t))
+
+
+def _settling_factor(zeta):
+    """``ω T_s`` of :func:`_reference_step` (2 %): 5.834 for ζ = 1, else read off a fine grid."""
+    if zeta == 1.0:
+        return critically_damped_settling_factor()
+    x = np.linspace(0.0, 12.0 / zeta, 200001)
+    return settling_time(x, _reference_step(x, 1.0, zeta))
+
+
+def _gains_from(names, theta, dt):
+    g = dict(zip(names, np.exp(np.clip(theta, -40.0, 15.0)).tolist(), strict=True))
+    if "N" in g:
+        g["N"] = min(g["N"], math.pi / dt)  # a filter beyond the Nyquist frequency filters nothing
+    return PIDGains(**g)
+
+
+def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_target: float,
+                    method: str = "backward_euler", damping: float = 1.0, *, dt: float = PAPER_DT) -> TunedController:
+    """Gains of ``structure`` whose loop with ``plant`` settles in a given time at a given damping.
+
+    The step response of the sampled loop is fitted (least squares over
+    three settling times) to that of a second-order system ω²/(s² + 2ζω s + ω²)
+    (for ζ = 1, critically damped, ``1 - (1 + ω t) e^{-ω t}``), with every
+    closed-loop pole kept at a damping ratio >= 0.99 ζ (for ζ = 1: critically
+    damped, no oscillatory pair); ``ω`` starts at the reference's own
+    ``ω T_s`` over ``T_s`` (5.834 / T_s for ζ = 1) and is rescaled until the loop's 2 %
+    settling time is ``T_s`` (within 1 %). The filter coefficient N is kept
+    below the Nyquist frequency ``π / dt``. Below ζ = 1 the fit follows the
+    reference's overshoot, ``exp(-πζ/√(1-ζ²))``, as closely as the structure allows (a controller zero
+    adds some: the PD on eq. 12 at ζ = 0.7 overshoots 7 %, not 4.6 %).
+
+    Parameters
+    ----------
+    plant : control.TransferFunction
+        Continuous SISO plant (e.g. :func:`paper_plant`).
+    structure : {'PI', 'PD', 'PID'}
+        Controller terms.
+    settling_time_target : float
+        2 % settling time, s, > 5 dt.
+    method : str
+        Discretisation of ``1/s`` (:data:`PID_METHODS`).
+    damping : float
+        Target damping ratio ζ of the loop's dominant pair, 0.2 <= ζ <= 1; 1 (default) is critically damped,
+        the paper's specification.
+    dt : float
+        Sample time, s, > 0 (keyword only); the paper's 0.01 s (:data:`cdpr.units.PAPER_DT`) by default.
+
+    Raises
+    ------
+    ValueError
+        For bad arguments, or if no response of that structure and damping
+        reaches the target within 5 % (e.g. a critically damped PI on a plant with a
+        pure integrator cannot settle faster than :func:`pi_settling_bound`, about ``11.7 / pole``).
+    """
+    _check_dt(dt)
+    _check_method(method)
+    if structure not in _PARAMS:
+        raise ValueError(f"structure must be one of {tuple(_PARAMS)}, got {structure!r}")
+    if not (math.isfinite(damping) and 0.2 <= damping <= 1.0):
+        raise ValueError(f"damping must be a finite number in [0.2, 1], got {damping!r}")
+    if not (math.isfinite(settling_time_target) and settling_time_target > 5 * dt):
+        raise ValueError(f"settling_time_target must be a finite number > 5 dt = {5 * dt} s, "
+                         f"got {settling_time_target!r}")
+    gd = ct.c2d(plant, dt, method="zoh")
+    gd_num, gd_den = np.asarray(gd.num[0][0], float), np.asarray(gd.den[0][0], float)
+    names = _PARAMS[structure]
+    n = int(round(3 * settling_time_target / dt))
+    t = np.arange(n) * dt
+    w = _settling_factor(damping) / settling_time_target
+    theta = _initial_gains(structure, plant, w)
+    min_damping = _DAMPING_SLACK * damping
+    best = None
+    for _ in range(8):
+        y_ref = _reference_step(t, w, damping)
+
+        def cost(th, y_ref=y_ref):
+            y, zeta = _step_of(_gains_from(names, th, dt), gd_num, gd_den, dt, method, n)
+            if y is None:
+                return 1e6
+            return float(np.sum((y - y_ref) ** 2) * dt) + max(0.0, min_damping - zeta)
+
+        theta = optimize.minimize(cost, theta, method="Nelder-Mead",
+                                  options={"xatol": 1e-4, "fatol": 1e-10, "maxiter": 1500}).x
+        gains = _gains_from(names, theta, dt)
+        y2, zeta = _step_of(gains, gd_num, gd_den, dt, method, 2 * n)
+        ok = y2 is not None and zeta >= min_damping
+        ts = settling_time(np.arange(2 * n) * dt, y2) if ok else math.inf
+        err = ts / settling_time_target - 1 if math.isfinite(ts) else math.inf
+        if best is None or abs(err) < abs(best[1]):
+            best = (gains, err)
+        if abs(err) < 0.01:
+            break
+        w *= min(max(1 + err, 0.5), 2.0)
+    gains, err = best
+    ctrl = pid_tf(gains, dt, method)
+    metrics = loop_metrics(ctrl, plant, horizon=max(20 * settling_time_target, 10.0))
+    reached = math.isfinite(metrics.settling_time) and metrics.damping >= min_damping
+    if not (reached and abs(metrics.settling_time / settling_time_target - 1) <= 0.05):
+        kind = "critically damped" if damping == 1.0 else f"damping {damping:g}"
+        raise ValueError(
+            f"settling_time_target = {settling_time_target} s is out of reach of a {kind} "
+            f"{structure} on this plant (closest found: {metrics.settling_time:.3g} s)")
+    return TunedController(gains, ctrl, float(settling_time_target), metrics, float(damping))
+
+
+def pi_settling_bound(pole: float, threshold: float = 0.02) -> float:
+    """Fastest settling time (s) of a PI loop without an oscillatory pole on ``gain/(s (s + pole))`` (eq. 12).
+
+    With ``C = P + I/s`` the closed loop's characteristic polynomial is ``s³ + pole·s² + gain·P·s + gain·I``,
+    whose roots sum to ``-pole`` whatever the gains. With every root real, the fastest loop leaves a double
+    root at ``-pole/2`` and cancels the third with the controller's zero: a critically damped pair of natural
+    frequency ``pole/2``, which settles in ``x / (pole/2)`` with ``(1 + x) e^{-x} = threshold``
+    (:func:`critically_damped_settling_factor`). The plant's gain does not enter.
+
+    Parameters
+    ----------
+    pole : float
+        The velocity model's pole (1/s), > 0 (the paper's 1.933, eq. 11).
+    threshold : float
+        Settling band as a fraction of the step, in (0, 1) (2 % by default).
+
+    Examples
+    --------
+    Eq. 11's pole: 5.834 / (1.933 / 2) = 6.036 s, against the paper's 4 s target for its PI:
+
+    >>> round(pi_settling_bound(1.933), 3)
+    6.036
+    """
+    if not (math.isfinite(pole) and pole > 0):
+        raise ValueError(f"pole must be a finite number > 0 (1/s), got {pole!r}")
+    return critically_damped_settling_factor(threshold) / (pole / 2.0)

@@ -1,0 +1,17 @@
+"""DC-motor identification (paper §3.3.1): step data and its files, the measurement, the fits, the identified
+motor of eqs. 11–12 and the synthetic motor that stands in for the hardware.
+"""
+
+from . import datafile, dc_motor, fitting, measurement, stepdata, structures, synthetic
+from .datafile import *  # noqa: F403
+from .dc_motor import *  # noqa: F403
+from .fitting import *  # noqa: F403
+from .measurement import *  # noqa: F403
+from .stepdata import *  # noqa: F403
+from .structures import *  # noqa: F403
+from .synthetic import *  # noqa: F403
+
+__all__ = [
+    *stepdata.__all__, *datafile.__all__, *measurement.__all__, *fitting.__all__, *structures.__all__,
+    *dc_motor.__all__, *synthetic.__all__
+]

@@ -1,0 +1,220 @@
+"""Step experiments from a CSV file, for the identification explorer (chapter 3.3.1): read, pick, check.
+
+:func:`read_step_csv` reads the numeric table (naming the row and line of a
+bad value), :func:`step_series` picks the time (s), PWM (%) and output
+columns and checks they form a step experiment (uniform sampling, a step in
+the PWM), turning encoder counts per sample into °/s by eq. 10
+(:func:`cdpr.counts_to_rpm`, :func:`cdpr.units.rpm_to_deg_s`), the unit in which the book reads eq. 11;
+:func:`guess_columns` proposes the columns by name, :func:`shipped_series`
+gives the shipped synthetic data in the same form. Each raises ValueError
+with a message naming the problem.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+import cdpr
+from cdpr.units import PAPER_ENCODER_PPR, rpm_to_deg_s
+
+__all__ = ["StepTable", "StepSeries", "OUTPUT_KINDS", "read_step_csv", "step_series", "guess_columns",
+           "shipped_series"]
+
+#: What the output column holds → its unit as shown.
+OUTPUT_KINDS = {"encoder counts per sample": "counts", "speed (°/s)": "°/s", "speed (rpm)": "rpm"}
+_MIN_ROWS = 10
+
+
+@dataclass(frozen=True)
+class StepTable:
+    """The numeric columns of a CSV file.
+
+    Attributes
+    ----------
+    columns : dict
+        Header name → column (ndarray of float), in the file's order.
+    lines : ndarray of int
+        File line number (1-based) of each row.
+    """
+
+    columns: dict
+    lines: np.ndarray
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """The column names, in the file's order."""
+        return tuple(self.columns)
+
+    @property
+    def rows(self) -> int:
+        """Number of data rows."""
+        return int(self.lines.size)
+
+
+def _number(text: str, name: str, row: int, line: int) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise ValueError(f"column '{name}', row {row} (line {line}): {text.strip()!r} is not a number") from None
+    if math.isnan(v):
+        raise ValueError(f"column '{name}' is NaN at row {row} (line {line})")
+    if not math.isfinite(v):
+        raise ValueError(f"column '{name}' is infinite at row {row} (line {line})")
+    return v
+
+
+def read_step_csv(text: str) -> StepTable:
+    """Read a comma-separated table: optional ``#`` comment lines, a header line, then numeric rows.
+
+    Parameters
+    ----------
+    text : str
+        The file's contents.
+
+    Returns
+    -------
+    StepTable
+
+    Raises
+    ------
+    ValueError
+        Naming the problem and where: no header, an empty or repeated column
+        name, a row with the wrong number of fields, a value that is not a
+        number, NaN or infinite (row number counted from the first data row,
+        and the file's line), fewer than 10 rows.
+    """
+    numbered = [(i, line) for i, line in enumerate(text.splitlines(), start=1)
+                if line.strip() and not line.lstrip().startswith("#")]
+    if not numbered:
+        raise ValueError("the file holds no header line and no data (expected e.g. 'time_s,pwm_percent,"
+                         "encoder_counts' and one row per sample)")
+    header_line, header = numbered[0][0], [h.strip() for h in next(csv.reader([numbered[0][1]]))]
+    if any(not h for h in header) or len(set(header)) != len(header):
+        raise ValueError(f"line {header_line}: the header {header} has an empty or repeated column name")
+    rows, lines = [], []
+    for row, (line, fields) in enumerate(zip((n for n, _ in numbered[1:]),
+                                             csv.reader(t for _, t in numbered[1:]), strict=True), start=1):
+        if len(fields) != len(header):
+            raise ValueError(f"row {row} (line {line}) has {len(fields)} fields, the header has {len(header)}")
+        rows.append([_number(v, name, row, line) for v, name in zip(fields, header, strict=True)])
+        lines.append(line)
+    if len(rows) < _MIN_ROWS:
+        raise ValueError(f"the file has {len(rows)} data rows; a step experiment needs at least {_MIN_ROWS}")
+    data = np.array(rows, dtype=float)
+    return StepTable({name: data[:, i] for i, name in enumerate(header)}, np.array(lines))
+
+
+@dataclass(frozen=True)
+class StepSeries:
+    """One step experiment ready to fit: time (s), PWM (%) and speed (°/s).
+
+    Attributes
+    ----------
+    t, u, y : ndarray
+        Uniform sample times (s), PWM held from each sample to the next (%), speed (°/s).
+    dt : float
+        Sample period (s).
+    source : str
+        Where the data come from.
+    """
+
+    t: np.ndarray
+    u: np.ndarray
+    y: np.ndarray
+    dt: float
+    source: str
+
+
+def _column(table: StepTable, name: str, role: str) -> np.ndarray:
+    if name not in table.columns:
+        raise ValueError(f"missing column '{name}' ({role}): the file has the columns {list(table.names)}")
+    return table.columns[name]
+
+
+def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind: str = "encoder counts per sample",
+                encoder_ppr: float = PAPER_ENCODER_PPR, source: str = "uploaded file") -> StepSeries:
+    """Pick the time, PWM and output columns of ``table`` and check they form a step experiment.
+
+    Parameters
+    ----------
+    table : StepTable
+    time, pwm, output : str
+        Column names: time (s), PWM (%), and the output, read as ``output_kind``.
+    output_kind : str
+        One of :data:`OUTPUT_KINDS`: encoder counts per sample (turned into
+        °/s by eq. 10 at the file's sample time and ``encoder_ppr``), a speed in
+        °/s or in rpm.
+    encoder_ppr : float
+        Encoder counts per output revolution, > 0 (the paper's 4480, :data:`cdpr.units.PAPER_ENCODER_PPR`).
+    source : str
+        A name for the data.
+
+    Raises
+    ------
+    ValueError
+        For a missing column, time that does not increase uniformly
+        (non-uniform sampling, naming the row), a PWM with no step, or an
+        unknown ``output_kind``.
+    """
+    if output_kind not in OUTPUT_KINDS:
+        raise ValueError(f"output_kind must be one of {tuple(OUTPUT_KINDS)}, got {output_kind!r}")
+    t, u = _column(table, time, "time, s"), _column(table, pwm, "PWM, %")
+    y = _column(table, output, output_kind)
+    dt = np.diff(t)
+    if not dt[0] > 0:
+        raise ValueError(f"column '{time}': time must increase, but row 2 ({t[1]:g} s) is not after row 1 "
+                         f"({t[0]:g} s)")
+    bad = np.flatnonzero(~np.isclose(dt, dt[0], rtol=1e-6, atol=1e-12))
+    if bad.size:
+        k = int(bad[0])
+        raise ValueError(f"non-uniform sampling in column '{time}': from row {k + 1} to row {k + 2} the time "
+                         f"steps by {dt[k]:.6g} s, the first step is {dt[0]:.6g} s")
+    if np.all(u == u[0]):
+        raise ValueError(f"no step: the PWM column '{pwm}' is {u[0]:g} % on every row")
+    if output_kind == "encoder counts per sample":
+        y = rpm_to_deg_s(cdpr.counts_to_rpm(y, encoder_ppr, float(dt[0])))
+    elif output_kind == "speed (rpm)":
+        y = rpm_to_deg_s(y)
+    return StepSeries(t, u, np.asarray(y, dtype=float), float(dt[0]), source)
+
+
+def guess_columns(names) -> tuple[str, str, str, str]:
+    """Likely (time, PWM, output, output kind) columns, by name, else the first unused columns in order.
+
+    Parameters
+    ----------
+    names : iterable of str
+        The file's column names.
+
+    Returns
+    -------
+    tuple of str
+        The time, PWM and output columns, and the output's kind (one of :data:`OUTPUT_KINDS`).
+
+    Raises
+    ------
+    ValueError
+        If there are fewer than three columns (a time, a PWM and an output are needed).
+    """
+    names = list(names)
+    if len(names) < 3:
+        raise ValueError(f"missing column: the file has the columns {names}; a step experiment needs three, "
+                         "time (s), PWM (%) and encoder counts per sample or speed")
+    chosen: list[str] = []
+    for keys in (("time", "t_s"), ("pwm", "duty", "input"), ("count", "speed", "rpm", "deg", "omega")):
+        free = [n for n in names if n not in chosen]
+        chosen.append(next((n for n in free if any(k in n.lower() for k in keys)), free[0]))
+    low = chosen[2].lower()
+    kind = "encoder counts per sample" if "count" in low else "speed (rpm)" if "rpm" in low else "speed (°/s)"
+    return chosen[0], chosen[1], chosen[2], kind
+
+
+def shipped_series() -> StepSeries:
+    """The shipped synthetic estimation experiment (:func:`cdpr.load_step_data`), speed in °/s."""
+    est = cdpr.load_step_data().estimation()
+    return StepSeries(est.time, est.pwm_percent, est.speed_deg_s, est.dt,
+                      "shipped synthetic data (data/step_response.csv, estimation experiment; not measured)")

@@ -1,0 +1,320 @@
+"""DC-motor identification from PWM step data (paper §3.3.1, eq. 9, 11, 12).
+
+The paper steps the motor's PWM, turns quadrature-encoder counts per sample
+into a speed (eq. 10), fits one pole and no zero with MATLAB's identification
+toolbox, 17.18/(s + 1.933) with an 88.61 % fit (eq. 11), and multiplies by an
+integrator to get the position model (eq. 12). This module does the same with
+python-control and scipy.optimize, on a synthetic stand-in for the paper's
+unpublished data (:mod:`cdpr.synthetic`, ``data/step_response.csv``, read
+by :mod:`cdpr.stepdata`, which also holds eq. 10).
+
+Units of eq. 11 (our reading)
+-----------------------------
+The paper gives eq. 11 no units. Read literally (rpm per PWM percent, as
+eq. 10 suggests), its steady gain 17.18/1.933 = 8.89 would drive the 70:1
+motor to 889 rpm at 100 % PWM, six times its 150 rpm free speed (Table 3).
+Read as **degrees per second per PWM percent**, 100 % PWM gives 889 °/s =
+148 rpm, 1 % under the free speed. Other readings (PWM as a 0-1 fraction,
+rad/s, the motor side of the gearbox) miss by a factor 8 to 17
+(:func:`cdpr.unitreadings.full_pwm_speed_readings`). We therefore fit the speed in °/s
+(eq. 10's rpm times 6) against PWM in percent, and say so wherever the
+numbers are shown; it is a reading, not something the paper states.
+
+The fitting functions themselves are unit-agnostic: the gain comes out in
+the unit of ``y`` per unit of ``u`` per second.
+
+What a sample is
+----------------
+Each fitting function takes ``measurement``, one of :data:`MEASUREMENTS`
+(``"encoder"``: each sample the mean over its period, as eq. 10 gives;
+``"instantaneous"``): see :mod:`cdpr.measurement`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control
+import numpy as np
+from scipy.optimize import least_squares
+
+from .dc_motor import Motor
+from .measurement import _check_measurement, _first_order_response, _integrated
+from .stepdata import make_step_data
+from .synthetic import SEED, MotorParameters, NoiseModel
+
+__all__ = [
+    "fit_percent",
+    "FirstOrderModel",
+    "identify_first_order",
+    "position_model",
+    "identify_synthetic",
+]
+
+
+def fit_percent(y, y_hat):
+    """MATLAB ``compare``'s fit: 100 (1 - ‖y - ŷ‖ / ‖y - mean(y)‖), over the last axis.
+
+    Parameters
+    ----------
+    y : array_like
+        Measured output, not constant along the last axis.
+    y_hat : array_like
+        Simulated output, broadcastable to ``y``.
+
+    Returns
+    -------
+    float or ndarray
+        The fit in percent (100 is perfect; it can be negative).
+
+    Examples
+    --------
+    Around the mean 2 of y = [1, 3], the estimate [1.5, 2.5] leaves half the deviation's norm, a fit of 50 %:
+
+    >>> import cdpr
+    >>> float(cdpr.fit_percent([1.0, 3.0], [1.5, 2.5]))
+    50.0
+    """
+    y, y_hat = np.broadcast_arrays(np.asarray(y, float), np.asarray(y_hat, float))
+    if not (np.all(np.isfinite(y)) and np.all(np.isfinite(y_hat))):
+        raise ValueError("y and y_hat must be finite")
+    spread = np.linalg.norm(y - y.mean(axis=-1, keepdims=True), axis=-1)
+    if np.any(spread == 0):
+        raise ValueError("y must not be constant along its last axis (the fit is undefined)")
+    fit = 100.0 * (1.0 - np.linalg.norm(y - y_hat, axis=-1) / spread)
+    return float(fit) if np.ndim(fit) == 0 else fit
+
+
+def _check_series(t, u, y):
+    t, u, y = (np.asarray(a, dtype=float) for a in (t, u, y))
+    if not (t.ndim == 1 and t.shape == u.shape == y.shape and t.size >= 10):
+        raise ValueError(f"t, u and y must be 1-D of the same length >= 10, got shapes {t.shape}, {u.shape}, "
+                         f"{y.shape}")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(u)) and np.all(np.isfinite(y))):
+        raise ValueError("t, u and y must be finite (no NaN or inf)")
+    dt = np.diff(t)
+    if not (dt[0] > 0 and np.allclose(dt, dt[0], rtol=1e-6, atol=1e-12)):
+        raise ValueError("t must increase uniformly (a constant sample time > 0 s)")
+    if np.all(u == 0):
+        raise ValueError("u must contain at least one step: it is 0 throughout (the system starts at rest, so a "
+                         "constant non-zero u is a step at sample 0 and is accepted)")
+    return float(dt[0]), u, y
+
+
+def _initial_guess(t, u, y) -> tuple[float, float]:
+    """Steady gain from the last quarter of each level; pole from the 63 % time of the biggest step.
+
+    The rest before the first sample counts as a level (input 0, output 0).
+    """
+    edges = np.r_[0, 0, np.flatnonzero(np.diff(u)) + 1, u.size]
+    levels, finals = [0.0], [0.0]
+    for a, b in zip(edges[1:-1], edges[2:], strict=True):
+        levels.append(u[a])
+        finals.append(y[a + 3 * (b - a) // 4: b].mean())
+    levels, finals = np.array(levels), np.array(finals)
+    dc = float(levels @ finals / (levels @ levels))
+    k = int(np.argmax(np.abs(np.diff(levels)))) + 1
+    start, stop = edges[k], edges[k + 1]
+    target = finals[k - 1] + 0.632 * (finals[k] - finals[k - 1])
+    past = (y[start:stop] - target) * np.sign(finals[k] - finals[k - 1]) >= 0
+    t63 = (np.argmax(past) + 1) * (t[1] - t[0]) if past.any() else t[stop - 1] - t[start]
+    pole = 1.0 / max(t63, t[1] - t[0])
+    return dc * pole, pole
+
+
+def _fit(residual, x0, lower, upper, y):
+    """least_squares around ``residual``; the solution and its standard errors."""
+    sol = least_squares(residual, x0, bounds=(lower, upper), x_scale="jac")
+    dof = max(y.size - sol.x.size, 1)
+    cov = np.linalg.pinv(sol.jac.T @ sol.jac) * (2 * sol.cost / dof)
+    return sol.x, np.sqrt(np.diag(cov))
+
+
+class _FitsData:
+    """What every identified model offers beside its ``simulate(u)``: its fit on other data."""
+
+    def fit_on(self, u, y) -> float:
+        """Fit (%) of this model on other data, e.g. the validation experiment.
+
+        Parameters
+        ----------
+        u, y : array_like
+            Input and measured output samples of that data, at :attr:`dt`.
+        """
+        return fit_percent(y, self.simulate(u))
+
+
+@dataclass(frozen=True)
+class FirstOrderModel(_FitsData, Motor):
+    """gain·e^{-delay s}/(s + pole), identified from sampled step data.
+
+    A :class:`cdpr.Motor` (eq. 11, with its ``tf``, eq. 12's ``position_tf``,
+    ``dc_gain``, ``time_constant``, ``full_pwm_speed_rpm``) that also records
+    the fit; the drive (:func:`cdpr.simulate_drive`) takes it as a plant.
+
+    Attributes
+    ----------
+    gain : float
+        Numerator (unit of y per unit of u per second).
+    pole : float
+        Pole (1/s).
+    delay : float
+        Dead time (s); 0 for :func:`identify_first_order`.
+    fit_percent : float
+        MATLAB-style fit on the data it was identified from (%).
+    gain_std, pole_std, delay_std : float
+        Standard errors from the Jacobian at the optimum; optimistic when the
+        residuals are correlated (they are, with a load disturbance).
+    dt : float
+        Sample period of the data (s).
+    measurement : str
+        The measurement model it was fitted with, one of :data:`MEASUREMENTS`
+        (``"encoder"``: each sample the mean over its period).
+
+    Examples
+    --------
+    Eq. 11 as printed, 17.18/(s + 1.933): steady gain 17.18 / 1.933 = 8.888,
+    so 100 % PWM gives 888.8 °/s = 148.1 rpm in our reading (÷ 6):
+
+    >>> m = FirstOrderModel(gain=17.18, pole=1.933, delay=0.0, fit_percent=88.61, gain_std=0.0, pole_std=0.0,
+    ...                     delay_std=0.0, dt=0.01)
+    >>> round(m.dc_gain, 3), round(m.time_constant, 3), round(m.full_pwm_speed_rpm, 1)
+    (8.888, 0.517, 148.1)
+    """
+
+    delay: float
+    fit_percent: float
+    gain_std: float
+    pole_std: float
+    delay_std: float
+    dt: float
+    measurement: str = "encoder"
+
+    def simulate(self, u) -> np.ndarray:
+        """Sampled response to the held input samples ``u``, from rest.
+
+        Parameters
+        ----------
+        u : array_like
+            Input samples (unit of the data it was fitted on, e.g. PWM %), each held for :attr:`dt`.
+        """
+        return _first_order_response(self.gain, self.pole, self.delay, np.asarray(u, float), self.dt,
+                                     _check_measurement(self.measurement))
+
+
+
+def _check_fitted_gain(gain: float) -> None:
+    """A motor model's gain is > 0 (:class:`cdpr.Motor`); say what a negative fit means instead of failing there."""
+    if not gain > 0:
+        raise ValueError(f"the fitted gain is {gain:.4g} (it must be > 0): the output falls when the input rises; "
+                         "check the encoder's counting direction or the sign of y, or of u")
+
+
+def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderModel:
+    """Fit gain/(s + pole) to a step experiment, as the paper's eq. 11.
+
+    Each candidate is simulated from rest with the input held between samples
+    inside ``scipy.optimize.least_squares``, starting from the steady gain and
+    63 % time read off the data. The simulation is the exact zero-order-hold
+    solution, equal (the tests check it) to ``control.forced_response`` of
+    ``control.c2d(tf, T)``, or, for the encoder model, of the c2d position
+    model differenced over each sample.
+
+    Parameters
+    ----------
+    t : array_like
+        Uniform sample times (s).
+    u : array_like
+        Input held from each sample to the next (e.g. PWM %), not 0 throughout;
+        the system is at rest before ``t[0]``, so ``u`` may step at sample 0.
+    y : array_like
+        Measured output at each sample (e.g. speed in °/s).
+    measurement : {"encoder", "instantaneous"}
+        ``"encoder"`` (default): each ``y`` is the mean over the sample period
+        ending at it, as eq. 10 gives from counted pulses; ``"instantaneous"``:
+        the value at that instant, as a general-purpose tool assumes. Fitting
+        with the wrong one biases the pole by about pole·T/2.
+
+    Returns
+    -------
+    FirstOrderModel
+        The fitted gain and pole (``delay`` 0), their standard errors and the fit.
+
+    Raises
+    ------
+    ValueError
+        If ``measurement`` is not one of :data:`MEASUREMENTS`, the series are
+        not 1-D, finite, of one length >= 10 and uniformly sampled, or ``u`` is 0 throughout.
+
+    Examples
+    --------
+    Instantaneous samples of 12/(s + 3), computed by python-control, give back
+    the gain and pole:
+
+    >>> t = np.arange(300) * 0.01
+    >>> u = np.where(t < 1.5, 50.0, 20.0)
+    >>> y = control.forced_response(control.c2d(control.tf([12.0], [1.0, 3.0]), 0.01), t, u).outputs
+    >>> m = identify_first_order(t, u, y, measurement="instantaneous")
+    >>> round(m.gain, 6), round(m.pole, 6), round(m.fit_percent, 3)
+    (12.0, 3.0, 100.0)
+    """
+    mean = _check_measurement(measurement)
+    T, u, y = _check_series(t, u, y)
+    x0 = _initial_guess(np.asarray(t, float), u, y)
+
+    def simulate(x):
+        return _first_order_response(x[0], x[1], 0.0, u, T, mean)
+
+    (gain, pole), std = _fit(lambda x: simulate(x) - y, x0, [-np.inf, 1e-6], [np.inf, 10.0 / T], y)
+    _check_fitted_gain(gain)
+    fit = fit_percent(y, simulate([gain, pole]))
+    return FirstOrderModel(float(gain), float(pole), 0.0, fit, float(std[0]), float(std[1]), 0.0, T, measurement)
+
+
+def position_model(velocity) -> control.TransferFunction:
+    """Eq. 12: the position model, the velocity model times an integrator (eq. 9).
+
+    Parameters
+    ----------
+    velocity : control.TransferFunction or FirstOrderModel
+        Speed per input, e.g. °/s per PWM % (our reading of eq. 11).
+
+    Returns
+    -------
+    control.TransferFunction
+        Angle per input: degrees per PWM % when ``velocity`` is in °/s per %
+        (named "eq 12", input "PWM %", output "angle (°)").
+
+    Examples
+    --------
+    Eq. 11 as printed gives eq. 12 as printed, 17.18/(s² + 1.933 s):
+
+    >>> g = position_model(control.tf([17.18], [1.0, 1.933]))
+    >>> g.num[0][0].tolist(), g.den[0][0].tolist()
+    ([17.18], [1.0, 1.933, 0.0])
+    """
+    if isinstance(velocity, Motor):
+        return velocity.position_tf
+    tf = velocity.tf if hasattr(velocity, "tf") else velocity
+    pos = _integrated(tf)
+    return control.tf(pos.num, pos.den, inputs="PWM %", outputs="angle (°)", name="eq 12")
+
+
+
+def identify_synthetic(noise: NoiseModel | None = None, seed: int = SEED,
+                       motor: MotorParameters | None = None) -> FirstOrderModel:
+    """Regenerate the estimation experiment with ``noise`` and fit one pole to it (°/s per %).
+
+    For studies of how the fit depends on the encoder and the noise.
+
+    Parameters
+    ----------
+    noise : NoiseModel, optional
+        Disturbance, jitter and encoder; defaults to ``NoiseModel()``.
+    seed : int
+        Seed of every random draw.
+    motor : MotorParameters, optional
+        The "true" motor; defaults to ``MotorParameters.from_datasheet()``.
+    """
+    est = make_step_data(seed, motor, noise).estimation()
+    return identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)

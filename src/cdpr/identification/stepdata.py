@@ -1,0 +1,371 @@
+"""Step-response data of §3.3.1: the file format, its checksum, and eq. 10.
+
+The paper steps the motor's PWM and turns the quadrature-encoder counts of
+each sample period into a speed (eq. 10). Its data is not published, so the
+repository ships a synthetic stand-in, ``data/step_response.csv`` (made by
+:func:`make_step_data` from :mod:`cdpr.synthetic`), with a SHA-256 sidecar
+``step_response.csv.sha256``. The fits are in :mod:`cdpr.identification`.
+
+File format
+-----------
+``# key: value`` lines (``ppr``, ``sample_time_s`` and
+``validation_experiment`` required; the names are the file's and do not
+change), a header naming :data:`STEP_DATA_COLUMNS` (units in the names), then
+one row per sample. :class:`StepData` calls the same quantities
+``encoder_ppr`` and ``dt``, the package's names.
+
+Units: time in s, PWM in percent of the supply, raw encoder counts; speeds
+in rpm (eq. 10) and °/s (eq. 10 times 6, the unit in which we read eq. 11).
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import math
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+
+from .._data import data_path
+from ..units import PAPER_DT, PAPER_ENCODER_PPR, _check_ppr, rpm_to_deg_s
+from .synthetic import (
+    ESTIMATION_LEVELS,
+    SEED,
+    VALIDATION_LEVELS,
+    MotorParameters,
+    NoiseModel,
+    step_schedule,
+    synthetic_counts,
+)
+
+__all__ = [
+    "STEP_DATA_FILE",
+    "STEP_DATA_COLUMNS",
+    "StepData",
+    "load_step_data",
+    "make_step_data",
+    "save_step_data",
+    "counts_to_rpm",
+    "rpm_to_counts",
+]
+
+#: Name of the shipped step-response file in ``data/``.
+STEP_DATA_FILE = "step_response.csv"
+#: Its columns, units in the names.
+STEP_DATA_COLUMNS = ("experiment", "time_s", "pwm_percent", "encoder_counts")
+_REQUIRED_META = ("ppr", "sample_time_s", "validation_experiment")
+
+# --------------------------------------------------------------------- eq. 10
+def _check_encoder(encoder_ppr, dt) -> None:
+    _check_ppr(encoder_ppr)
+    if not (np.all(np.isfinite(dt)) and np.all(np.asarray(dt) > 0)):
+        raise ValueError(f"dt must be > 0 s, got {dt!r}")
+
+
+def counts_to_rpm(counts, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
+    """Eq. 10: encoder counts per sample to output speed (rpm).
+
+    ω = counts / ppr · 60 / T.
+
+    Parameters
+    ----------
+    counts : array_like
+        Counts registered during one sample period.
+    encoder_ppr : float
+        Counts per output revolution, > 0; the paper's 4480
+        (:data:`cdpr.units.PAPER_ENCODER_PPR`).
+    dt : float
+        T, the sample period (s), > 0; the paper's 0.01 (:data:`cdpr.units.PAPER_DT`).
+
+    Returns
+    -------
+    ndarray
+        Speed (rpm), the shape of ``counts``.
+
+    Examples
+    --------
+    One revolution (4480 counts) in 10 ms is 100 rev/s, 6000 rpm; one count
+    is 60 / (4480 · 0.01) = 1.339 rpm:
+
+    >>> float(counts_to_rpm(4480))
+    6000.0
+    >>> counts_to_rpm([1, 2])
+    array([1.33928571, 2.67857143])
+    """
+    _check_encoder(encoder_ppr, dt)
+    return np.asarray(counts, dtype=float) / encoder_ppr * 60.0 / dt
+
+
+def rpm_to_counts(rpm, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
+    """Inverse of eq. 10: the (real-valued) counts per sample of a speed in rpm.
+
+    Parameters
+    ----------
+    rpm : array_like
+        Output speed (rpm).
+    encoder_ppr, dt : float
+        As in :func:`counts_to_rpm`.
+
+    Examples
+    --------
+    >>> float(rpm_to_counts(150.0))  # Table 3's free speed: 112 counts per 10 ms
+    112.0
+    """
+    _check_encoder(encoder_ppr, dt)
+    return np.asarray(rpm, dtype=float) * encoder_ppr * dt / 60.0
+
+
+@dataclass(frozen=True, eq=False)
+class StepData:
+    """PWM step experiments with raw encoder counts (one row per sample).
+
+    Attributes
+    ----------
+    experiment : ndarray of int
+        Experiment number of each row.
+    time : ndarray
+        Time (s) since the start of the row's experiment, uniform step ``dt``.
+    pwm_percent : ndarray
+        PWM command (percent of the supply) held from the row's time to the next.
+    counts : ndarray of int
+        Encoder counts registered during the sample period ending at the row's time.
+    encoder_ppr : int
+        Encoder counts per output revolution (the file's ``ppr``).
+    dt : float
+        Sample period (s) (the file's ``sample_time_s``).
+    validation_experiment : int
+        The experiment kept out of the fit, for validation only.
+    source : str
+        Where the data comes from (a file path, or how it was generated).
+    metadata : dict
+        Every ``# key: value`` line of the file's preamble.
+    """
+
+    experiment: np.ndarray
+    time: np.ndarray
+    pwm_percent: np.ndarray
+    counts: np.ndarray
+    encoder_ppr: int
+    dt: float
+    validation_experiment: int
+    source: str = ""
+    metadata: dict = field(default_factory=dict)
+
+    @property
+    def experiments(self) -> tuple[int, ...]:
+        """The experiment numbers, in order."""
+        return tuple(int(e) for e in np.unique(self.experiment))
+
+    @property
+    def speed_rpm(self) -> np.ndarray:
+        """Output speed from eq. 10 (rpm)."""
+        return counts_to_rpm(self.counts, self.encoder_ppr, self.dt)
+
+    @property
+    def speed_deg_s(self) -> np.ndarray:
+        """Output speed (°/s): eq. 10 times 6, the unit in which we read eq. 11."""
+        return rpm_to_deg_s(self.speed_rpm)
+
+    def select(self, experiment: int) -> StepData:
+        """The rows of one experiment.
+
+        Parameters
+        ----------
+        experiment : int
+            One of :attr:`experiments`.
+        """
+        if experiment not in self.experiments:
+            raise ValueError(f"experiment must be one of {self.experiments}, got {experiment!r}")
+        rows = self.experiment == experiment
+        return replace(self, experiment=self.experiment[rows], time=self.time[rows],
+                       pwm_percent=self.pwm_percent[rows], counts=self.counts[rows])
+
+    def estimation(self) -> StepData:
+        """The first experiment that is not the validation one (the one we fit)."""
+        return self.select(next(e for e in self.experiments if e != self.validation_experiment))
+
+    def validation(self) -> StepData:
+        """The held-out experiment."""
+        return self.select(self.validation_experiment)
+
+
+def _sidecar(path: Path) -> Path:
+    return path.with_name(path.name + ".sha256")
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _verify_checksum(path: Path) -> None:
+    side = _sidecar(path)
+    if not side.is_file():
+        raise ValueError(f"{path}: no checksum file {side.name} next to it")
+    text = side.read_text(encoding="utf-8").split()
+    expected = text[0].lower() if text else ""
+    actual = _sha256(path)
+    if actual != expected:
+        raise ValueError(f"{path}: SHA-256 {actual} does not match {expected or '(empty)'} in {side.name}; "
+                         "the file was changed or corrupted (regenerate it with scripts/generate_step_data.py)")
+
+
+def _parse_meta(path: Path, lines: list[str]) -> tuple[dict, int]:
+    meta, n = {}, 0
+    while n < len(lines) and lines[n].startswith("#"):
+        key, sep, value = lines[n][1:].partition(":")
+        if sep:
+            meta[key.strip()] = value.strip()
+        n += 1
+    for key in _REQUIRED_META:
+        if key not in meta:
+            raise ValueError(f"{path}: preamble lacks the line '# {key}: ...'")
+    return meta, n
+
+
+def _parse_rows(path: Path, lines: list[str], start: int) -> dict[str, np.ndarray]:
+    if start >= len(lines):
+        raise ValueError(f"{path}: no header line after the preamble (expected {','.join(STEP_DATA_COLUMNS)})")
+    header = [h.strip() for h in lines[start].split(",")]
+    for name in STEP_DATA_COLUMNS:
+        if name not in header:
+            raise ValueError(f"{path}, line {start + 1}: missing column '{name}' in the header {header}")
+    index = [header.index(name) for name in STEP_DATA_COLUMNS]
+    rows = []
+    for n, row in enumerate(csv.reader(lines[start + 1:]), start=start + 2):
+        if not row:
+            continue
+        if len(row) != len(header):
+            raise ValueError(f"{path}, line {n}: {len(row)} fields, the header has {len(header)}")
+        values = []
+        for name, i in zip(STEP_DATA_COLUMNS, index, strict=True):
+            try:
+                v = float(row[i])
+            except ValueError:
+                raise ValueError(f"{path}, line {n}, column '{name}': {row[i]!r} is not a number") from None
+            if not math.isfinite(v):
+                raise ValueError(f"{path}, line {n}, column '{name}': {row[i]!r} is not finite (NaN or inf)")
+            if name in ("experiment", "encoder_counts") and v != int(v):
+                raise ValueError(f"{path}, line {n}, column '{name}': {row[i]!r} is not an integer")
+            values.append(v)
+        rows.append((n, *values))
+    if not rows:
+        raise ValueError(f"{path}: the file has a header but no data rows")
+    table = np.array(rows)
+    return {"line": table[:, 0].astype(int), **{c: table[:, i + 1] for i, c in enumerate(STEP_DATA_COLUMNS)}}
+
+
+def _check_time(path: Path, cols: dict, dt: float) -> None:
+    exp, t, line = cols["experiment"], cols["time_s"], cols["line"]
+    same = exp[1:] == exp[:-1]
+    steps = np.diff(t)
+    bad = np.flatnonzero(same & (steps <= 0))
+    if bad.size:
+        k = bad[0] + 1
+        raise ValueError(f"{path}, line {line[k]}, column 'time_s': {t[k]} s does not increase from {t[k - 1]} s "
+                         f"(experiment {int(exp[k])})")
+    bad = np.flatnonzero(same & ~np.isclose(steps, dt, rtol=1e-6, atol=1e-9))
+    if bad.size:
+        k = bad[0] + 1
+        raise ValueError(f"{path}, line {line[k]}, column 'time_s': step {steps[k - 1]:.6g} s from the previous row "
+                         f"is not the sample time {dt} s (non-uniform time)")
+    starts = np.flatnonzero(np.r_[True, ~same])
+    if np.unique(exp[starts]).size != starts.size:
+        raise ValueError(f"{path}, column 'experiment': an experiment's rows are not contiguous")
+
+
+def load_step_data(path: str | Path | None = None) -> StepData:
+    """Read a step-response CSV, verifying its checksum and contents.
+
+    The file starts with ``# key: value`` lines (``ppr``, ``sample_time_s``,
+    ``validation_experiment`` required), then a header naming the columns
+    :data:`STEP_DATA_COLUMNS` (units in the names), then one row per sample.
+    Its SHA-256 must match the first word of ``<file>.sha256`` next to it.
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        The file; defaults to the shipped ``data/step_response.csv``.
+
+    Raises
+    ------
+    ValueError
+        Naming the file, the line or column and what is wrong: an empty file,
+        a wrong or missing checksum, a missing column, a non-number, NaN,
+        non-increasing or non-uniform time.
+    """
+    path = Path(path) if path is not None else data_path(STEP_DATA_FILE)
+    if not path.is_file():
+        raise ValueError(f"{path}: no such file")
+    if path.stat().st_size == 0:
+        raise ValueError(f"{path}: the file is empty")
+    _verify_checksum(path)
+    lines = path.read_text(encoding="utf-8").splitlines()
+    meta, start = _parse_meta(path, lines)
+    try:
+        encoder_ppr, dt = int(meta["ppr"]), float(meta["sample_time_s"])
+        validation = int(meta["validation_experiment"])
+    except ValueError as err:
+        raise ValueError(f"{path}: preamble value is not a number ({err})") from None
+    _check_encoder(encoder_ppr, dt)
+    cols = _parse_rows(path, lines, start)
+    _check_time(path, cols, dt)
+    exp = cols["experiment"].astype(int)
+    if validation not in exp:
+        raise ValueError(f"{path}: validation_experiment {validation} is not among the experiments")
+    return StepData(exp, cols["time_s"], cols["pwm_percent"], cols["encoder_counts"].astype(np.int64),
+                    encoder_ppr, dt, validation, str(path), meta)
+
+
+def make_step_data(seed: int = SEED, motor: MotorParameters | None = None,
+                   noise: NoiseModel | None = None) -> StepData:
+    """Generate the synthetic step experiments (estimation, then validation), sampled at :data:`~cdpr.units.PAPER_DT`.
+
+    Parameters
+    ----------
+    seed : int
+        Seed of every random draw (:data:`cdpr.synthetic.SEED` for the shipped file).
+    motor : MotorParameters, optional
+        The "true" motor; defaults to ``MotorParameters.from_datasheet()``.
+    noise : NoiseModel, optional
+        Disturbance, jitter and encoder; defaults to ``NoiseModel()``.
+    """
+    motor = MotorParameters.from_datasheet() if motor is None else motor
+    noise = NoiseModel() if noise is None else noise
+    parts = []
+    for number, levels in enumerate((ESTIMATION_LEVELS, VALIDATION_LEVELS), start=1):
+        t, u = step_schedule(levels, dt=PAPER_DT)
+        counts = synthetic_counts(motor, t, u, noise, seed=seed * 10 + number)
+        parts.append((np.full(t.size, number), t, u, counts))
+    exp, t, u, counts = (np.concatenate(c) for c in zip(*parts, strict=True))
+    meta = {"synthetic": "true", "seed": str(seed), "ppr": str(noise.encoder_ppr), "sample_time_s": str(PAPER_DT),
+            "validation_experiment": "2"}
+    return StepData(exp.astype(int), t, u, counts, noise.encoder_ppr, PAPER_DT, 2,
+                    f"cdpr.make_step_data(seed={seed})", meta)
+
+
+def save_step_data(data: StepData, path: str | Path) -> str:
+    """Write ``data`` as CSV plus its ``.sha256`` file; return the SHA-256 (hex).
+
+    Parameters
+    ----------
+    data : StepData
+        The experiments; its ``metadata`` becomes the ``# key: value`` preamble.
+    path : str or Path
+        The CSV file to write; the checksum goes to ``<path>.sha256``.
+    """
+    path = Path(path)
+    preamble = [
+        "# SYNTHETIC DATA - PWM step experiments of a simulated DC gear-motor standing in for the paper's",
+        "# unpublished Fig. 13 data; not measured on hardware. Made by scripts/generate_step_data.py.",
+        *(f"# {k}: {v}" for k, v in data.metadata.items()),
+        ",".join(STEP_DATA_COLUMNS),
+    ]
+    rows = [f"{e},{t:.2f},{u:g},{c}" for e, t, u, c in
+            zip(data.experiment, data.time, data.pwm_percent, data.counts, strict=True)]
+    path.write_text("\n".join(preamble + rows) + "\n", encoding="utf-8")
+    digest = _sha256(path)
+    _sidecar(path).write_text(f"{digest}  {path.name}\n", encoding="utf-8")
+    return digest
+

@@ -1,0 +1,145 @@
+"""Model structures beyond the paper's one pole and no zero (chapter 3.3.1's "What does one pole cost?").
+
+The paper fits one pole, no zero (eq. 11). To see what that choice costs, the same data are fitted with a dead
+time added (gain·e^{-delay s}/(s + pole)) and with two real poles, by the same least squares and the same
+measurement models as :func:`cdpr.identify_first_order` (:mod:`cdpr.identification`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control
+import numpy as np
+
+from .fitting import (
+    FirstOrderModel,
+    _check_fitted_gain,
+    _check_series,
+    _fit,
+    _FitsData,
+    fit_percent,
+    identify_first_order,
+)
+from .measurement import _check_measurement, _first_order_response, simulate_zoh
+
+__all__ = ["SecondOrderModel", "identify_first_order_dead_time", "identify_second_order"]
+
+
+@dataclass(frozen=True)
+class SecondOrderModel(_FitsData):
+    """dc_gain·p1·p2/((s + p1)(s + p2)): two real poles, no zero.
+
+    Attributes
+    ----------
+    dc_gain : float
+        Steady output per unit input.
+    pole, second_pole : float
+        The slow (mechanical) and fast poles (1/s).
+    fit_percent : float
+        Fit on the identification data (%).
+    dc_gain_std, pole_std, second_pole_std : float
+        Standard errors from the Jacobian.
+    dt : float
+        Sample period (s).
+    measurement : str
+        As in :class:`FirstOrderModel`.
+    """
+
+    dc_gain: float
+    pole: float
+    second_pole: float
+    fit_percent: float
+    dc_gain_std: float
+    pole_std: float
+    second_pole_std: float
+    dt: float
+    measurement: str = "encoder"
+
+    @property
+    def tf(self) -> control.TransferFunction:
+        """The model as a python-control transfer function."""
+        p1, p2 = self.pole, self.second_pole
+        return control.tf([self.dc_gain * p1 * p2], [1.0, p1 + p2, p1 * p2])
+
+    def simulate(self, u) -> np.ndarray:
+        """Sampled response to the held input samples ``u``, from rest.
+
+        Parameters
+        ----------
+        u : array_like
+            Input samples (unit of the data it was fitted on, e.g. PWM %), each held for :attr:`dt`.
+        """
+        return _two_pole_response(self.dc_gain, self.pole, self.second_pole, np.asarray(u, float), self.dt,
+                                  self.measurement)
+
+
+
+def _two_pole_response(dc_gain: float, pole: float, second_pole: float, u: np.ndarray, dt: float,
+                       measurement: str) -> np.ndarray:
+    """Exact sampled response of dc_gain·p1·p2/((s + p1)(s + p2)) to a held input, from rest.
+
+    By partial fractions, c/(s + p1) - c/(s + p2) with c = dc_gain·p1·p2/(p2 - p1): two exact first-order
+    responses (a few array operations, no ``c2d``). Poles closer than 10⁻⁶ relative (where the difference
+    would cancel) go through :func:`cdpr.simulate_zoh`.
+    """
+    mean = _check_measurement(measurement)
+    p1, p2 = pole, second_pole
+    if abs(p2 - p1) <= 1e-6 * max(p1, p2):
+        return simulate_zoh(control.tf([dc_gain * p1 * p2], [1.0, p1 + p2, p1 * p2]), u, dt, measurement)
+    c = dc_gain * p1 * p2 / (p2 - p1)
+    return _first_order_response(c, p1, 0.0, u, dt, mean) - _first_order_response(c, p2, 0.0, u, dt, mean)
+
+
+def identify_first_order_dead_time(t, u, y, measurement: str = "encoder",
+                                   max_delay: float = 0.5) -> FirstOrderModel:
+    """Fit gain·e^{-delay s}/(s + pole), the dead time bounded by ``max_delay`` (s).
+
+    Errors are those of :func:`identify_first_order`.
+
+    Parameters
+    ----------
+    t, u, y, measurement
+        As in :func:`identify_first_order`.
+    max_delay : float
+        Largest dead time searched, s.
+    """
+    base = identify_first_order(t, u, y, measurement)
+    T, u, y = _check_series(t, u, y)
+    mean = _check_measurement(measurement)
+
+    def simulate(x):
+        return _first_order_response(x[0], x[1], x[2], u, T, mean)
+
+    x, std = _fit(lambda x: simulate(x) - y, [base.gain, base.pole, 0.25 * T],
+                  [-np.inf, 1e-6, 0.0], [np.inf, 10.0 / T, max_delay], y)
+    _check_fitted_gain(x[0])
+    fit = fit_percent(y, simulate(x))
+    x, std = x.tolist(), std.tolist()
+    return FirstOrderModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement)
+
+
+def identify_second_order(t, u, y, measurement: str = "encoder") -> SecondOrderModel:
+    """Fit two real poles and no zero (the paper's procedure with 2 poles instead of 1).
+
+    Errors are those of :func:`identify_first_order`; the fast pole is
+    searched as a time constant, so it may run off to "invisible" (> 10⁴/T).
+
+    Parameters
+    ----------
+    t, u, y, measurement
+        As in :func:`identify_first_order`.
+    """
+    base = identify_first_order(t, u, y, measurement)
+    T, u, y = _check_series(t, u, y)
+
+    def simulate(x):
+        k, p1, tau2 = x
+        return _two_pole_response(k, p1, 1.0 / tau2, u, T, measurement)
+
+    x, std = _fit(lambda x: simulate(x) - y, [base.dc_gain, base.pole, 0.1 * T],
+                  [-np.inf, 1e-6, 1e-4 * T], [np.inf, 10.0 / T, 10.0], y)
+    k, p1, tau2 = x.tolist()
+    fit = fit_percent(y, simulate(x))
+    return SecondOrderModel(k, p1, 1.0 / tau2, fit, float(std[0]), float(std[1]), float(std[2]) / tau2**2, T,
+                            measurement)

@@ -1,0 +1,21 @@
+"""The robot's model (paper §2): its geometry, kinematics, statics and workspace, trajectories and cable stretch.
+
+``cdpr.model.symbolic`` (sympy) loads on first use.
+"""
+
+from . import elasticity, kinematics, robot, statics, trajectory
+from .elasticity import *  # noqa: F403
+from .kinematics import *  # noqa: F403
+from .robot import *  # noqa: F403
+from .statics import *  # noqa: F403
+from .trajectory import *  # noqa: F403
+
+__all__ = [*robot.__all__, *kinematics.__all__, *statics.__all__, *trajectory.__all__, *elasticity.__all__]
+
+
+def __getattr__(name: str):
+    if name == "symbolic":  # sympy is slow to import: loaded on first use
+        import importlib
+
+        return importlib.import_module(f"{__name__}.symbolic")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

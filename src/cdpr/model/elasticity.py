@@ -1,0 +1,261 @@
+"""Cable stretch: the effector's static position error from elastic nylon lines (paper §4).
+
+The paper names the cables' elongation as one source of its measured error
+but gives neither the line's material data nor its diameter. This module
+models each cable as a linear spring of axial stiffness ``EA`` (N) over its
+free length and asks how far the effector sags from where the kinematics
+put it.
+
+Stiffness used
+--------------
+``E = 2.5 GPa`` and a ``0.5 mm`` line, so ``EA ≈ 491 N`` (:data:`NYLON_LINE`).
+Nylon 6,6's tensile modulus is listed as 1.59–3.79 GPa in Callister &
+Rethwisch, *Materials Science and Engineering: An Introduction*, Appendix B,
+Table B.2; 2.5 GPa is inside that range and is typical of drawn nylon
+monofilament (fishing line). The 0.5 mm diameter is our assumption: the
+paper says only "a nylon cable" (§3.2). Both are parameters, and the error
+scales as ``1/EA``.
+
+Model
+-----
+Each side's tension ``T`` (the sum over its two cables, eq. 6) is shared by
+two equal lines, so a side's line stretches by
+``δL = (T/2)·(L + L_extra)/EA`` with ``L`` the free length from the top
+pulley to the effector (eq. 1) and ``L_extra`` the run from the top pulley
+down to the drum (the motors stand at floor level, §3.2; default: the frame
+height). Two ways to turn stretch into position error:
+
+- ``method="jacobian"`` (first order): tensions and lengths at the commanded
+  point, ``δp = J·δq`` with ``δq = δL/r`` and ``J = (J⁻¹)⁻¹`` from
+  :func:`cdpr.inverse_jacobian`.
+- ``method="exact"`` (default): the elastostatic equilibrium. The effector
+  settles at the point ``p`` whose cable lengths equal the commanded ones
+  plus the stretch under the tensions *at p*; found by the fixed-point
+  iteration ``p ← FK(L_cmd + δL(p))``, which converges in ~20 steps.
+
+Near the top of the workspace the cables are shallow, tensions are large and
+a millimetre of stretch moves the effector by centimetres: there the first
+order overestimates the sag (the effector drops to where tensions are
+smaller), so maps use the exact equilibrium and the Jacobian serves as the
+small-stretch check. The effector is a point mass (no tilt).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .kinematics import forward_kinematics, inverse_jacobian, inverse_kinematics
+from .robot import Robot
+from .statics import G, cable_tensions
+
+__all__ = ["CableStiffness", "NYLON_66_MODULUS_RANGE", "NYLON_LINE", "stretch_error", "StretchMap", "stretch_map",
+           "stretch_along_path"]
+
+
+@dataclass(frozen=True)
+class CableStiffness:
+    """Axial stiffness of one cable.
+
+    Attributes
+    ----------
+    youngs_modulus : float
+        E (Pa), > 0.
+    diameter : float
+        Line diameter (m), > 0.
+    """
+
+    youngs_modulus: float
+    diameter: float
+
+    def __post_init__(self):
+        if not (math.isfinite(self.youngs_modulus) and self.youngs_modulus > 0):
+            raise ValueError(f"youngs_modulus must be a finite number > 0 (Pa), got {self.youngs_modulus!r}")
+        if not (math.isfinite(self.diameter) and self.diameter > 0):
+            raise ValueError(f"diameter must be a finite number > 0 (m), got {self.diameter!r}")
+
+    @property
+    def area(self) -> float:
+        """Cross-section π d²/4 (m²)."""
+        return 0.25 * math.pi * self.diameter**2
+
+    @property
+    def axial_stiffness(self) -> float:
+        """EA (N): the force that would double a line's length."""
+        return self.youngs_modulus * self.area
+
+
+#: Tensile modulus of nylon 6,6 (Pa), lowest and highest: Callister & Rethwisch, *Materials Science and
+#: Engineering: An Introduction*, Appendix B, Table B.2.
+NYLON_66_MODULUS_RANGE = (1.59e9, 3.79e9)
+
+#: Nylon monofilament, E = 2.5 GPa (inside :data:`NYLON_66_MODULUS_RANGE`), 0.5 mm (assumed).
+NYLON_LINE = CableStiffness(youngs_modulus=2.5e9, diameter=0.5e-3)
+
+
+def _stretch(robot, x, y, mass, ea, extra, g):
+    """Per-side line stretch (m) at effector centre (x, y) and the tensions there."""
+    t_left, t_right = cable_tensions(robot, x, y, mass, g)
+    l_left, l_right = inverse_kinematics(robot, x, y)
+    return 0.5 * t_left * (l_left + extra) / ea, 0.5 * t_right * (l_right + extra) / ea
+
+
+def stretch_error(robot: Robot, x, y, mass: float, cable: CableStiffness = NYLON_LINE,
+                  extra_length: float | None = None, g: float = G, method: str = "exact",
+                  tol: float = 1e-10, max_iter: int = 200):
+    """Static displacement of the effector caused by the cables' stretch.
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot's geometry.
+    x, y : array_like
+        Commanded effector centre (m); broadcast.
+    mass : float
+        Effector plus payload (kg), ≥ 0.
+    cable : CableStiffness
+        The line (default :data:`NYLON_LINE`).
+    extra_length : float, optional
+        Loaded cable between the top pulley and the drum (m), ≥ 0; default
+        ``robot.frame_height`` (drums at floor level).
+    g : float
+        Gravity (m/s²).
+    method : {"exact", "jacobian"}
+        Elastostatic equilibrium, or its first-order (Jacobian) estimate.
+    tol : float
+        Convergence of the exact iteration: largest step (m).
+    max_iter : int
+        Iterations allowed.
+
+    Returns
+    -------
+    dx, dy : ndarray
+        Displacement of the effector from the commanded point (m); ``dy < 0``
+        is a sag.
+
+    Raises
+    ------
+    ValueError
+        For a bad ``extra_length`` or ``method``, or if the exact iteration
+        does not converge (a line so soft that the effector would fall out of
+        the workspace).
+    """
+    extra = robot.frame_height if extra_length is None else extra_length
+    if not (math.isfinite(extra) and extra >= 0):
+        raise ValueError(f"extra_length must be a finite number >= 0 (m), got {extra_length!r}")
+    if method not in ("exact", "jacobian"):
+        raise ValueError(f"method must be 'exact' or 'jacobian', got {method!r}")
+    x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+    ea = cable.axial_stiffness
+    if method == "jacobian":
+        dq = np.stack(_stretch(robot, x, y, mass, ea, extra, g), axis=-1) / robot.pulley_radius
+        dp = np.einsum("...ij,...j->...i", np.linalg.inv(inverse_jacobian(robot, x, y)), dq)
+        return dp[..., 0], dp[..., 1]
+    l_left, l_right = inverse_kinematics(robot, x, y)
+    px, py = x, y
+    for _ in range(max_iter):
+        s_left, s_right = _stretch(robot, px, py, mass, ea, extra, g)
+        nx, ny = forward_kinematics(robot, l_left + s_left, l_right + s_right)
+        step = np.hypot(nx - px, ny - py)
+        px, py = nx, ny
+        if np.all(step < tol):
+            return np.asarray(px - x), np.asarray(py - y)
+    raise ValueError(f"the stretch equilibrium did not converge in {max_iter} iterations: the line "
+                     f"(EA = {ea:.4g} N) is too soft for mass = {mass} kg here; use a stiffer cable")
+
+
+@dataclass(frozen=True)
+class StretchMap:
+    """The stretch error over a grid of effector centres.
+
+    Attributes
+    ----------
+    x, y : ndarray, shape (ny, nx)
+        Grid (m), ``numpy.meshgrid`` order.
+    dx, dy : ndarray, shape (ny, nx)
+        Displacement (m).
+    magnitude : ndarray, shape (ny, nx)
+        ``hypot(dx, dy)`` (m).
+    cable : CableStiffness
+    mass : float
+        kg.
+    method : str
+        ``"exact"`` or ``"jacobian"`` (see :func:`stretch_error`).
+    """
+
+    x: np.ndarray
+    y: np.ndarray
+    dx: np.ndarray
+    dy: np.ndarray
+    magnitude: np.ndarray
+    cable: CableStiffness
+    mass: float
+    method: str
+
+
+def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, float], n: int = 61,
+                cable: CableStiffness = NYLON_LINE, extra_length: float | None = None,
+                method: str = "exact") -> StretchMap:
+    """:func:`stretch_error` on an ``n × n`` grid over ``bounds = (x_min, x_max, y_min, y_max)`` (m).
+
+    Use the desired workspace, e.g. ``robot.desired_workspace(0.9, 0.3)``;
+    the bounds must keep the effector's corners between and below the pulleys.
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot's geometry.
+    mass : float
+        Effector plus payload (kg), ≥ 0.
+    bounds : (float, float, float, float)
+        ``(x_min, x_max, y_min, y_max)`` of the grid of effector centres (m).
+    n : int
+        Grid points per axis, ≥ 2.
+    cable, extra_length, method
+        As in :func:`stretch_error`.
+
+    Returns
+    -------
+    StretchMap
+    """
+    x_min, x_max, y_min, y_max = bounds
+    w2, h2 = 0.5 * robot.effector_width, 0.5 * robot.effector_height
+    if not (w2 < x_min < x_max < robot.frame_width - w2 and y_min < y_max < robot.frame_height - h2):
+        raise ValueError(f"bounds must satisfy {w2} < x_min < x_max < {robot.frame_width - w2} and "
+                         f"y_min < y_max < {robot.frame_height - h2} (m), got {bounds!r}")
+    if n < 2:
+        raise ValueError(f"n must be >= 2, got {n!r}")
+    x, y = np.meshgrid(np.linspace(x_min, x_max, n), np.linspace(y_min, y_max, n))
+    dx, dy = stretch_error(robot, x, y, mass, cable, extra_length, method=method)
+    return StretchMap(x, y, dx, dy, np.hypot(dx, dy), cable, float(mass), method)
+
+
+def stretch_along_path(robot: Robot, x, y, mass: float, cable: CableStiffness = NYLON_LINE,
+                       extra_length: float | None = None, method: str = "exact"):
+    """Stretch displacement along a path, relative to its first point (m).
+
+    The encoders are zeroed with the effector at rest at the path's start, so
+    only the *change* of the sag along the path shows as an error:
+    ``δp(x_k, y_k) - δp(x_0, y_0)``.
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot's geometry.
+    x, y : array_like, shape (n,)
+        Effector centres along the path (m), the first one where the encoders were zeroed.
+    mass : float
+        Effector plus payload (kg), ≥ 0.
+    cable, extra_length, method
+        As in :func:`stretch_error`.
+
+    Returns
+    -------
+    dx, dy : ndarray
+        Shape of ``x`` (1-D), metres.
+    """
+    dx, dy = stretch_error(robot, np.asarray(x, dtype=float), np.asarray(y, dtype=float), mass, cable,
+                           extra_length, method=method)
+    return dx - dx[0], dy - dy[0]

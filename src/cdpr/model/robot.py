@@ -1,0 +1,264 @@
+"""The robot: a suspended planar CDPR's frame, effector and drums (paper §2.1, Fig. 1; Table 1's instance).
+
+Coordinates follow the paper's Fig. 1: origin at the frame's bottom-left
+corner, y up; the two top pulleys at (0, H) and (W, H); (x, y) is the
+centre of the rectangular effector of width w and height h. All lengths in
+metres. The equations on a robot (eqs. 1–2, 4, 7–8) are in
+:mod:`cdpr.kinematics`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from ..paper import PAPER
+
+__all__ = ["Robot", "min_dimension_factor", "PLACEMENTS", "table1_robot"]
+
+
+#: Where a desired workspace of effector centres sits vertically in its frame
+#: (:meth:`Robot.desired_workspace`): ``"inside"``, lowest centres at y = h/2
+#: (the effector's bottom edge on the floor y = 0); ``"floor-line"``, lowest
+#: centres at y = 0 (Table 1's Y read in the paper's Fig. 1 coordinates).
+PLACEMENTS = ("inside", "floor-line")
+
+
+def _is_real(value) -> bool:
+    return isinstance(value, (int, float, np.floating, np.integer)) and not isinstance(value, (bool, np.bool_))
+
+
+def _check_positive(name: str, value) -> float:
+    """``value`` as a float if it is a finite real number > 0, else ``ValueError``."""
+    if not (_is_real(value) and math.isfinite(value) and value > 0):
+        raise ValueError(f"{name} must be a finite number > 0 (m), got {value!r}")
+    return float(value)
+
+
+@dataclass(frozen=True)
+class Robot:
+    """A suspended planar CDPR with two motors and four cables.
+
+    Parameters
+    ----------
+    frame_width : float
+        W, horizontal distance between the two top pulleys (m), > 0.
+    frame_height : float
+        H, height of the pulleys above the frame's floor (m), > 0.
+    effector_width : float
+        w, width of the effector (m), 0 < w < W.
+    effector_height : float
+        h, height of the effector (m), 0 < h < H.
+    pulley_radius : float
+        r, radius of the drum that winds each cable pair (m), > 0.
+
+    Raises
+    ------
+    ValueError
+        If a dimension is not a finite positive number, or the effector does
+        not fit inside the frame.
+    """
+
+    frame_width: float
+    frame_height: float
+    effector_width: float
+    effector_height: float
+    pulley_radius: float
+
+    def __post_init__(self):
+        for f in fields(self):
+            object.__setattr__(self, f.name, _check_positive(f.name, getattr(self, f.name)))
+        if self.effector_width >= self.frame_width:
+            raise ValueError(
+                f"effector_width must be in (0, frame_width) = (0, {self.frame_width}) m, "
+                f"got {self.effector_width} m"
+            )
+        if self.effector_height >= self.frame_height:
+            raise ValueError(
+                f"effector_height must be in (0, frame_height) = (0, {self.frame_height}) m, "
+                f"got {self.effector_height} m"
+            )
+
+    @classmethod
+    def from_workspace(
+        cls,
+        length: float,
+        height: float,
+        effector_width: float,
+        effector_height: float,
+        dimension_factor: float,
+        pulley_radius: float,
+    ) -> Robot:
+        """Size the frame from a desired workspace (paper §3.1).
+
+        The frame is the desired workspace scaled by ``dimension_factor``:
+        W = k·length and H = k·height. The desired workspace is the set of
+        effector *centres* ``[(W - length)/2, (W + length)/2] × [h/2, h/2 + height]``
+        (see :meth:`desired_workspace`):
+
+        - centred horizontally, because the robot is mirror-symmetric about
+          x = W/2 and the tension of one side falls to zero as the effector
+          nears the other side's pulley;
+        - as low as the frame allows: its lowest centres, y = h/2, put the
+          effector's bottom edge on the frame's floor y = 0 (the effector
+          stays inside the frame, as on :func:`cdpr.feasible_workspace`'s
+          grid, :attr:`centre_bounds`). Tensions blow up as the effector
+          rises towards the pulley line y = H - h/2 and fall as it hangs
+          lower, so all the margin (k - 1)·height - h goes to the top.
+
+        Coordinates in the desired workspace's own frame (origin at its
+        bottom-left corner, as in the paper's Table 1 X/Y inputs) map to the
+        robot's frame with :meth:`desired_to_frame`.
+
+        Parameters
+        ----------
+        length, height : float
+            Desired workspace, horizontal and vertical (m), > 0.
+        effector_width, effector_height : float
+            The effector (m), > 0.
+        dimension_factor : float
+            k > :func:`min_dimension_factor` (> 1), how much larger the frame
+            is than the desired workspace.
+        pulley_radius : float
+            Drum radius (m), > 0.
+
+        Raises
+        ------
+        ValueError
+            For a non-positive or non-finite input, k ≤ 1, an effector that
+            does not fit in the frame, or a k too small for the desired
+            workspace to lie strictly between and below the pulleys.
+        """
+        length = _check_positive("length", length)
+        height = _check_positive("height", height)
+        if not (_is_real(dimension_factor) and math.isfinite(dimension_factor) and dimension_factor > 1):
+            raise ValueError(f"dimension_factor must be a finite number > 1, got {dimension_factor!r}")
+        robot = cls(dimension_factor * length, dimension_factor * height, effector_width,
+                    effector_height, pulley_radius)
+        k_min = min_dimension_factor(length, height, robot.effector_width, robot.effector_height)
+        if dimension_factor <= k_min:
+            raise ValueError(
+                f"dimension_factor must be > {k_min:.6g} for this effector and workspace (the effector's "
+                f"corners must stay between and below the pulleys), got {dimension_factor!r}"
+            )
+        return robot
+
+    @property
+    def centre_bounds(self) -> tuple[float, float, float, float]:
+        """Bounds ``(x_min, x_max, y_min, y_max)`` (m) of the effector centres
+        that keep the whole effector inside the frame:
+        ``[w/2, W - w/2] × [h/2, H - h/2]``."""
+        w2, h2 = 0.5 * self.effector_width, 0.5 * self.effector_height
+        return w2, self.frame_width - w2, h2, self.frame_height - h2
+
+    def contains(self, x, y):
+        """Whether the effector centred at (x, y) lies strictly inside :attr:`centre_bounds`.
+
+        Parameters
+        ----------
+        x, y : array_like
+            Effector centre (m); broadcast against each other.
+
+        Returns
+        -------
+        bool or ndarray of bool
+            True where ``w/2 < x < W - w/2`` and ``h/2 < y < H - h/2``: the whole effector inside the frame, off
+            its edges (NaN gives False).
+
+        Examples
+        --------
+        >>> import cdpr
+        >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+        >>> robot.contains([0.7, 0.1, 1.35], 0.5).tolist()  # x = w/2 = 0.1 is on the edge
+        [True, False, False]
+        """
+        x_lo, x_hi, y_lo, y_hi = self.centre_bounds
+        x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+        inside = (x_lo < x) & (x < x_hi) & (y_lo < y) & (y < y_hi)
+        return bool(inside) if inside.ndim == 0 else inside
+
+    def desired_workspace(self, length: float, height: float,
+                          placement: str = "inside") -> tuple[float, float, float, float]:
+        """Bounds ``(x_min, x_max, y_min, y_max)`` (m) of a desired workspace
+        of effector centres ``length × height``, centred horizontally.
+
+        Parameters
+        ----------
+        length, height : float
+            Desired workspace (m).
+        placement : {"inside", "floor-line"}
+            Its bottom: y = h/2 (``"inside"``, as in :meth:`from_workspace`:
+            the effector's bottom edge on the floor) or y = 0
+            (``"floor-line"``: Table 1's Y read as the paper's Fig. 1
+            ordinate, whose origin is the frame's bottom-left corner; y = 0 is
+            an origin, not a wall, so the lowest effectors reach h/2 below it).
+            See :data:`PLACEMENTS`.
+        """
+        if placement not in PLACEMENTS:
+            raise ValueError(f"placement must be one of {PLACEMENTS}, got {placement!r}")
+        x0 = 0.5 * (self.frame_width - length)
+        y0 = 0.5 * self.effector_height if placement == "inside" else 0.0
+        return x0, x0 + length, y0, y0 + height
+
+    def desired_to_frame(self, x, y, length: float, height: float, placement: str = "inside"):
+        """Robot-frame coordinates (m) of a point (x, y) given in the frame
+        of a desired workspace ``length × height`` placed as in
+        :meth:`desired_workspace` (origin at that workspace's bottom-left).
+
+        Parameters
+        ----------
+        x, y : array_like
+            Point in the desired workspace's frame (m).
+        length, height : float
+            Desired workspace (m).
+        placement : {"inside", "floor-line"}
+            See :meth:`desired_workspace`.
+        """
+        x_min, _, y_min, _ = self.desired_workspace(length, height, placement)
+        return np.asarray(x, dtype=float) + x_min, np.asarray(y, dtype=float) + y_min
+
+    @property
+    def centre_area(self) -> float:
+        """Area of :attr:`centre_bounds`, ``(W - w)(H - h)`` (m²): every centre that keeps the effector inside the
+        frame, the largest a workspace can be."""
+        x_lo, x_hi, y_lo, y_hi = self.centre_bounds
+        return (x_hi - x_lo) * (y_hi - y_lo)
+
+    @property
+    def span(self) -> float:
+        """W - w (m): horizontal distance between the pulleys left once the
+        effector's width is taken out; appears in every closed form."""
+        return self.frame_width - self.effector_width
+
+
+def min_dimension_factor(length: float, height: float, effector_width: float, effector_height: float) -> float:
+    """Smallest dimension factor k (exclusive) for which :meth:`Robot.from_workspace` can place
+    the desired workspace: its effector's corners strictly between and below the pulleys.
+
+    With the workspace centred horizontally and its bottom at y = h/2, the corners stay
+    inside when ``k > 1 + w/length`` (sides: x - w/2 > 0) and ``k > 1 + h/height``
+    (top: y + h/2 < H at y = h/2 + height).
+
+    Parameters
+    ----------
+    length, height : float
+        Desired workspace (m), > 0.
+    effector_width, effector_height : float
+        The effector (m).
+
+    Returns
+    -------
+    float
+    """
+    return max(1.0 + effector_width / length, 1.0 + effector_height / height)
+
+
+def table1_robot() -> Robot:
+    """The paper's robot, built from its Table 1 inputs (``cdpr.PAPER['sizing_input.*']``)
+    with :meth:`Robot.from_workspace`: W = 1.42 × 0.9 m, H = 1.42 × 0.3 m."""
+    v = PAPER.value
+    return Robot.from_workspace(v("sizing_input.workspace_length"), v("sizing_input.workspace_height"),
+                                v("sizing_input.effector_width"), v("sizing_input.effector_height"),
+                                v("sizing_input.dimension_factor"), v("sizing_input.pulley_radius"))

@@ -1,0 +1,247 @@
+"""What the payload does to the paper's moves: every effect on the drums sized, and the error budget (ch. 4–5).
+
+The payload's weight reaches each motor as its side's tension times the drum
+radius (:func:`cdpr.drum_load_torques`). This module computes, for chapters 4 and 5:
+
+- :func:`load_effects`: every force and effect on the drums and the
+  effector, sized on the paper's three moves;
+- :func:`error_budget`: every error term we model, each on each move;
+- :func:`move_errors`: the two errors (:class:`MoveError`) of each move, which
+  both use, and so does :mod:`cdpr.sag` (the load under each unit reading and
+  controller, and what could hold it).
+
+"Within 3 %" is our reading of the paper's percentage (which it does not
+define): the path deviation *and* the end-point error of each move at most
+3 % of its length. Every result here is a property of the model: a
+quantified hypothesis about the prototype, not a measurement of it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..control.drive import DriveParams
+from ..control.pid import paper_controllers
+from ..identification.dc_motor import load_input, model_inertia
+from ..model.elasticity import NYLON_LINE, stretch_along_path
+from ..model.robot import Robot, table1_robot
+from ..model.statics import G, drum_load_torques
+from ..model.trajectory import quintic_peaks, straight_path
+from ..paper import PAPER
+from .moves import MOVE_DURATION, paper_moves, path_distance
+from .simulation import MoveResult, simulate_move
+from .studies import stretch_share
+
+__all__ = [
+    "MoveError",
+    "move_errors",
+    "Effect",
+    "load_effects",
+    "BudgetTerm",
+    "error_budget",
+]
+
+@dataclass(frozen=True)
+class MoveError:
+    """One move's two errors, in % of its length.
+
+    Attributes
+    ----------
+    deviation : float
+        Largest distance from the desired path (:attr:`cdpr.MoveResult.max_deviation_percent`).
+    end : float
+        Distance from the end point at the last sample (:attr:`cdpr.MoveResult.final_error`).
+    """
+
+    deviation: float
+    end: float
+
+    @classmethod
+    def of(cls, result: MoveResult) -> MoveError:
+        """The two errors of a simulated move.
+
+        Parameters
+        ----------
+        result : cdpr.MoveResult
+            The move.
+        """
+        return cls(result.max_deviation_percent, result.final_error_percent)
+
+    @property
+    def worst(self) -> float:
+        """The larger of the two (%)."""
+        return max(self.deviation, self.end)
+
+
+def move_errors(robot: Robot | None = None, **kwargs) -> dict[str, MoveError]:
+    """:class:`MoveError` of each of :func:`cdpr.paper_moves`.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    **kwargs
+        Passed to :func:`cdpr.simulate_move`.
+    """
+    robot = robot or table1_robot()
+    return {name: MoveError.of(simulate_move(robot, m.start, m.end, **kwargs))
+            for name, m in paper_moves(robot).items()}
+
+
+def _path(move, n: int = 201):
+    """``n`` points (x, y) evenly along ``move``'s segment (m)."""
+    return straight_path(move.start, move.end, 1.0, np.linspace(0.0, 1.0, n))[0]
+
+
+def _load_range(robot, mass) -> dict[str, tuple[float, float]]:
+    """Smallest and largest static drum load along each move's desired path (N·m)."""
+    out = {}
+    for name, m in paper_moves(robot).items():
+        tau = np.stack(drum_load_torques(robot, *_path(m), mass))
+        out[name] = (float(tau.min()), float(tau.max()))
+    return out
+
+
+@dataclass(frozen=True)
+class Effect:
+    """One force or effect on the drums or the effector, sized on each move.
+
+    Attributes
+    ----------
+    name : str
+    measure : str
+        What the sizes are, with their unit.
+    sizes : dict
+        Move name → size.
+    modelled : str
+        How (or whether) chapter 4's simulation includes it.
+    paper : str
+        Where the paper names it ("no" if nowhere).
+    """
+
+    name: str
+    measure: str
+    sizes: dict
+    modelled: str
+    paper: str
+
+
+def load_effects(robot: Robot | None = None, mass: float | None = None) -> list[Effect]:
+    """Every force and effect on the drums and the effector, sized on the paper's three moves (2 s, quintic).
+
+    Sizes: the drum load from gravity (tension × radius, N·m, and as PWM %);
+    the effector's ``m a`` against its weight; the identified drive inertia
+    ``J q̈`` and the effector's ``m r²`` against ``J``; the change of the
+    cable stretch across each move; one encoder count and one 10 ms sample
+    as effector deviation (differences of simulated moves without load).
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    mass : float, optional
+        Effector plus payload (kg); defaults to Table 1's payload.
+    """
+    robot = robot or table1_robot()
+    mass = PAPER.value("sizing_input.payload") if mass is None else mass
+    moves = paper_moves(robot)
+    load = _load_range(robot, mass)
+    j = model_inertia()
+    r = robot.pulley_radius
+    accel = {n: quintic_peaks(m.length, MOVE_DURATION)[1] for n, m in moves.items()}
+    free = {n: simulate_move(robot, m.start, m.end, load=False) for n, m in moves.items()}
+    exact = move_errors(robot, load=False, drive=DriveParams(encoder_ppr=None))
+    fine = move_errors(robot, load=False, drive=DriveParams.linear(0.001), controller=paper_controllers(0.001)["PD"])
+    sampled = move_errors(robot, load=False, drive=DriveParams.linear())
+    peak_qdd = {n: float(np.abs(np.diff(res.q_reference, 2, axis=1)).max()) / res.t[1] ** 2 for n, res in free.items()}
+    return [
+        Effect("gravity: tension × drum radius", "drum load, N·m (PWM %)",
+               {n: f"{lo:.2f}–{hi:.2f} ({float(load_input(lo)):.0f}–{float(load_input(hi)):.0f} %)"
+                for n, (lo, hi) in load.items()},
+               "yes: the load of cdpr.simulate_move", "no torque on the drums; §4: gravity 'orthogonal' "
+               "to horizontal moves"),
+        Effect("effector inertia m·a", "peak m a / m g, %", {n: 100 * a / G for n, a in accel.items()},
+               "yes: m a of the desired path in the load", "§5 (dynamic effects, for the sizing)"),
+        Effect("drive inertia J q̈ (rotor, gears, drum)", f"peak J q̈, N·m (J = {j:.3f} kg·m² from eq. 11)",
+               {n: j * q for n, q in peak_qdd.items()}, "yes: inside eq. 11's identified dynamics", "no"),
+        Effect("effector mass at the drums m r²", "m r² / J, %", {n: 100 * mass * r * r / j for n in moves},
+               "yes: through the load's m a", "no"),
+        Effect("cable stretch (assumed nylon line)", "change of sag across the path, mm",
+               {n: round(1e3 * stretch_share(robot, res, mass, NYLON_LINE).stretch, 9) for n, res in free.items()},
+               "separately (cdpr.stretch_share), rigid cables in the drives", "§4 (elongation)"),
+        Effect("friction, dead band", "unknown", dict.fromkeys(moves, "—"),
+               "no (zero dead band); see the mechanism study", "§5 (mechanical components, backlash)"),
+        Effect("encoder quantisation (0.080°)", "deviation change, % of length",
+               {n: free[n].max_deviation_percent - exact[n].deviation for n in moves}, "yes", "§3.3.3"),
+        Effect("sampling and hold (10 ms)", "deviation change, % of length",
+               {n: sampled[n].deviation - fine[n].deviation for n in moves}, "yes", "no"),
+    ]
+
+
+@dataclass(frozen=True)
+class BudgetTerm:
+    """One error term of chapters 4–5, sized on each move.
+
+    Attributes
+    ----------
+    term : str
+    errors : dict
+        Move name → :class:`MoveError` (% of length) of the term alone (or of all of them together).
+    paper : str
+        Where the paper names the term ("no" if nowhere).
+    """
+
+    term: str
+    errors: dict
+    paper: str
+
+
+def _stretched(robot, result, move) -> MoveError:
+    """Errors of ``result``'s simulated path (the desired path if None) displaced by the line's stretch."""
+    if result is None:
+        result = simulate_move(robot, move.start, move.end, ideal=True, settle=0.0)
+    p = result.simulated + np.stack(stretch_along_path(robot, *result.simulated, PAPER.value("sizing_input.payload")))
+    return MoveError(100 * float(path_distance(*p, move.start, move.end).max()) / move.length,
+                     100 * math.dist(p[:, -1], move.end) / move.length)
+
+
+def error_budget(robot: Robot | None = None) -> list[BudgetTerm]:
+    """Every error term we model, each alone on each move, then all together.
+
+    Terms: matched load-free drives (loop lag and the curved drum paths);
+    the payload's load on the drums (PD, degree reading); the paper's 0.2 s
+    motor time gap (load-free); the stretch of the assumed nylon line (along
+    the load-free path); discretisation (4480-count encoder and 10 ms
+    sampling: the full drive against a linear one sampled at 1 ms); all four
+    together.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    """
+    robot = robot or table1_robot()
+    moves = paper_moves(robot)
+    gap = PAPER.value("synchronisation.max_step_gap")
+    free = {n: simulate_move(robot, m.start, m.end, load=False) for n, m in moves.items()}
+    fine = move_errors(robot, load=False, drive=DriveParams.linear(0.001), controller=paper_controllers(0.001)["PD"])
+
+    together = {n: _stretched(robot, simulate_move(robot, m.start, m.end, gap=gap), m)
+                for n, m in moves.items()}
+    return [
+        BudgetTerm("matched load-free drives (loop lag on curved drum paths)",
+                   {n: MoveError.of(r) for n, r in free.items()}, "no"),
+        BudgetTerm("payload load on the drums (Table 4's PD, degree reading)", move_errors(robot),
+                   "no (§4: gravity 'causes undesired behaviours in the cables')"),
+        BudgetTerm(f"motor time gap of {gap:g} s", move_errors(robot, load=False, gap=gap), "§3.3.4, §4"),
+        BudgetTerm("cable stretch (assumed 0.5 mm nylon line)",
+                   {n: _stretched(robot, None, m) for n, m in moves.items()}, "§4 (elongation)"),
+        BudgetTerm("discretisation (encoder counts, 10 ms sampling)",
+                   {n: MoveError(abs(free[n].max_deviation_percent - fine[n].deviation),
+                                 abs(100 * free[n].final_error / free[n].length - fine[n].end)) for n in moves},
+                   "§3.3.3 (encoder resolution)"),
+        BudgetTerm(f"all together (load, {gap:g} s gap, stretch, discretisation)", together, "—"),
+    ]

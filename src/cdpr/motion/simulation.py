@@ -1,0 +1,363 @@
+"""Cartesian moves end to end: desired path → motors → encoders → simulated path (paper §4).
+
+:func:`simulate_move` chains the book's models the way the paper's
+"simulated" trajectories (red in its Figs 22–24) were made: a fifth-order
+straight-line path of the effector (§3.3.5) → inverse kinematics (eq. 1–2)
+→ one motor-angle reference per drum → two closed-loop motors, each the
+drive of :func:`cdpr.simulate_drive` (eq. 12 plant, Table 4's PD, PWM
+saturation, encoder quantisation, sample and hold) → the encoder angles →
+forward kinematics → the simulated effector path.
+
+Payload
+-------
+The drums carry the payload: each side's tension times the drum radius
+(:func:`cdpr.drum_load_torques`, the statics of eq. 4–6 plus ``m a``) loads
+its motor, entering each drive through Table 3's PWM-to-torque relation
+(:func:`cdpr.load_input`; see :mod:`cdpr.drive`). The move starts from
+rest with the drives holding the start against its load — a PD with the
+steady error ``load / P`` of drum angle, a controller with an integrator
+with none — and the encoders, hence eq. 2's cable lengths, are zeroed
+there with the effector at ``start``: only the *change* of the load along
+the move shows, as in the paper's encoder-based paths. The load at each sample
+is taken at the effector's *true* pose then (the forward kinematics of the
+true drum angles, not of the encoder counts), with the desired path's
+acceleration for the ``m a`` term (3 % of the weight on a 2 s move), and
+held over the sample like the input. The two drives are coupled through
+that pose, which is known at the start of each sample (the load is
+causal), so :func:`simulate_move` steps them together (the loads by
+:func:`cdpr.statics.load_torques_at_lengths`, the same tensions on plain
+floats). ``load=False`` drops the load and gives
+exactly the load-free drives.
+
+Motor time gap
+--------------
+The paper measured up to 0.2 s between the two motors' responses to the same
+step (§3.3.4). We model that as a time gap ``gap`` (s): the right motor runs
+its reference ``gap`` seconds late (``gap < 0``: the left motor does). With
+``gap = 0`` and identical plants the two drives are the same system.
+
+Deviation and tracking error
+----------------------------
+The *deviation* is the distance from the desired path (:func:`cdpr.path_distance`;
+the definition is ours, see :mod:`cdpr.moves`, which also places the paper's
+three moves). The *tracking error* is the distance to the desired point at
+the same instant; with a PD on a type-1 plant it is dominated by the loop's
+lag along the path, which the paper's path plots do not show.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..control.drive import DriveParams, _Prepared
+from ..control.pid import paper_controllers, paper_plant
+from ..identification.dc_motor import load_input
+from ..model.kinematics import forward_kinematics, inverse_kinematics
+from ..model.robot import Robot, table1_robot
+from ..model.statics import G, load_torques_at_lengths
+from ..model.trajectory import TIME_LAWS, straight_path
+from ..paper import PAPER
+from ..units import RAD_PER_REV
+from .moves import MOVE_DURATION, SETTLE_TIME, paper_moves, path_distance
+
+__all__ = [
+    "MoveResult",
+    "simulate_move",
+    "simulate_paper_moves",
+]
+
+@dataclass(frozen=True)
+class MoveResult:
+    """One simulated move, sampled at the drive's instants.
+
+    Attributes
+    ----------
+    t : ndarray, shape (n,)
+        Times (s).
+    desired : ndarray, shape (2, n)
+        Desired effector centre (x, y) (m).
+    simulated : ndarray, shape (2, n)
+        Effector centre from the encoder angles through forward kinematics (m).
+    q_reference : ndarray, shape (2, n)
+        Drum-angle references (left, right) (rad), the right one delayed by
+        the gap (the left if it is negative).
+    q_motor : ndarray, shape (2, n)
+        True drum angles (rad).
+    q_measured : ndarray, shape (2, n)
+        Encoder readings (rad).
+    start, end : tuple of float
+        The move (m).
+    duration : float
+        Of the move (s).
+    gap : float
+        Time gap of the right motor behind the left (s).
+    drive : DriveParams or pair or None
+        The drive(s) simulated; None for ideal motors.
+    load_torque : ndarray, shape (2, n)
+        Load torque applied to the (left, right) drums (N·m,
+        :func:`cdpr.drum_load_torques` at the effector's true pose, positive
+        pulling cable off); zeros when the load is switched off.
+    mass : float
+        Effector plus payload (kg) the load was computed for (0 without load).
+    """
+
+    t: np.ndarray
+    desired: np.ndarray
+    simulated: np.ndarray
+    q_reference: np.ndarray
+    q_motor: np.ndarray
+    q_measured: np.ndarray
+    start: tuple[float, float]
+    end: tuple[float, float]
+    duration: float
+    gap: float
+    drive: DriveParams | tuple[DriveParams, DriveParams] | None = field(default=None, repr=False)
+    load_torque: np.ndarray | None = field(default=None, repr=False)
+    mass: float = 0.0
+
+    @property
+    def length(self) -> float:
+        """Length of the move (m)."""
+        return math.dist(self.start, self.end)
+
+    @property
+    def deviation(self) -> np.ndarray:
+        """Per-sample distance of the simulated point from the desired path (m)."""
+        return path_distance(self.simulated[0], self.simulated[1], self.start, self.end)
+
+    @property
+    def tracking_error(self) -> np.ndarray:
+        """Per-sample distance between the simulated and the desired point at the same time (m)."""
+        return np.hypot(*(self.simulated - self.desired))
+
+    @property
+    def max_deviation(self) -> float:
+        """Largest distance from the desired path (m)."""
+        return float(self.deviation.max())
+
+    @property
+    def max_deviation_percent(self) -> float:
+        """:attr:`max_deviation` in % of the move's length."""
+        return 100.0 * self.max_deviation / self.length
+
+    @property
+    def cross_track(self) -> np.ndarray:
+        """Per-sample distance of the simulated point from the straight line through start and end (m): sideways
+        to the move only, what the deviation is without the overshoot past an end."""
+        d = np.asarray(self.end) - np.asarray(self.start)
+        rel = self.simulated - np.asarray(self.start)[:, None]
+        return np.abs(d[0] * rel[1] - d[1] * rel[0]) / np.hypot(*d)
+
+    @property
+    def max_cross_track(self) -> float:
+        """Largest :attr:`cross_track` (m)."""
+        return float(self.cross_track.max())
+
+    @property
+    def max_tracking_error(self) -> float:
+        """Largest :attr:`tracking_error` (m)."""
+        return float(self.tracking_error.max())
+
+    @property
+    def final_error(self) -> float:
+        """Distance from the end point at the last sample (m)."""
+        return float(np.hypot(*(self.simulated[:, -1] - np.asarray(self.end))))
+
+    @property
+    def final_error_percent(self) -> float:
+        """:attr:`final_error` in % of the move's length."""
+        return 100.0 * self.final_error / self.length
+
+    @property
+    def drum_travel(self) -> np.ndarray:
+        """How far each drum's reference turns over the move, (left, right) (rad, ≥ 0)."""
+        return np.ptp(self.q_reference, axis=1)
+
+    @property
+    def mismatch(self) -> float:
+        """:attr:`gap`, under its former name."""
+        return self.gap
+
+
+def _check_point(name, p, robot):
+    x, y = (float(v) for v in p)
+    w2, h2 = 0.5 * robot.effector_width, 0.5 * robot.effector_height
+    if not (w2 < x < robot.frame_width - w2 and y < robot.frame_height - h2):
+        raise ValueError(f"{name} must lie in ({w2}, {robot.frame_width - w2}) × (-inf, "
+                         f"{robot.frame_height - h2}) m (corners between and below the pulleys), got {p!r}")
+    return x, y
+
+
+def _angles(robot, start, end, duration, t, time_law="quintic"):
+    """The straight path under ``time_law`` at ``t`` (m, shape (2, n)), its acceleration (m/s²) and the drum
+    angles it needs (rad, shape (2, n), eq. 2 from ``start``)."""
+    pos, _, acc = straight_path(start, end, duration, t, time_law)
+    l0 = np.asarray(inverse_kinematics(robot, *start))[:, None]
+    return pos, acc, (np.stack(inverse_kinematics(robot, *pos)) - l0) / robot.pulley_radius
+
+
+def _pose(robot, start, q):
+    """Effector centre (m) from drum angles ``q`` (rad, shape (2, n)) measured from ``start``."""
+    l0 = inverse_kinematics(robot, *start)
+    r = robot.pulley_radius
+    return np.stack(forward_kinematics(robot, l0[0] + r * q[0], l0[1] + r * q[1]))
+
+
+def _drum_angles(runs, per_rad, measured=False):
+    """Drum angles (rad, shape (2, n)) of two drive runs from their first sample (the encoders zeroed there)."""
+    ys = [run.y_measured if measured else run.y for run in runs]
+    return np.stack([(y - y[0]) / u for y, u in zip(ys, per_rad, strict=True)])
+
+
+def _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, g, stall_torque):
+    """Both drives stepped together, each sample's drum loads taken at the true pose of that sample.
+
+    Each drive starts holding its first reference against the load at ``start``;
+    returns the two :class:`cdpr.DriveResult` and the load torques (N·m, shape (2, n)).
+    """
+    per_torque = float(load_input(1.0, stall_torque))  # PWM % per N·m
+    l0 = inverse_kinematics(robot, *start)
+    fx, fy = (mass * acc[0]).tolist(), (mass * (acc[1] + g)).tolist()
+    holds = [-per_torque * tq for tq in load_torques_at_lengths(robot, l0[0], l0[1], fx[0], fy[0])]
+    gens = [p.steps(ref.tolist(), h) for p, ref, h in zip(preps, refs, holds, strict=True)]
+    gl, gr = gens
+    y_left, y_right = next(gl), next(gr)
+    y0_left, y0_right = y_left, y_right
+    k_left, k_right = (robot.pulley_radius / u for u in per_rad)  # m of cable per plant unit
+    for fxk, fyk in zip(fx, fy, strict=True):
+        tl, tr = load_torques_at_lengths(robot, l0[0] + k_left * (y_left - y0_left),
+                                         l0[1] + k_right * (y_right - y0_right), fxk, fyk)
+        y_left, y_right = gl.send(-per_torque * tl), gr.send(-per_torque * tr)
+    runs = []
+    for p, gen, ref in zip(preps, gens, refs, strict=True):
+        try:
+            next(gen)
+        except StopIteration as stop:
+            runs.append(p.result(t, ref, *stop.value))
+    return runs, -np.stack([run.load for run in runs]) / per_torque
+
+
+def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, gap: float = 0.0,
+                  drive: DriveParams | tuple[DriveParams, DriveParams] | None = None, ideal: bool = False,
+                  settle: float = SETTLE_TIME, controller=None, plants=None, mass: float | None = None,
+                  load: bool = True, stall_torque: float | None = None, mismatch: float | None = None,
+                  time_law: str = "quintic") -> MoveResult:
+    """Simulate a straight move of the effector (fifth-order time law by default) through the two motor drives.
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot's geometry.
+    start, end : (float, float)
+        Effector centre at the start and the end (m), with the effector's
+        corners between and below the pulleys.
+    duration : float
+        Move time (s), > 0.
+    gap : float
+        Time gap (s) by which the right motor follows its reference late
+        (negative: the left motor), ``|gap| <= duration``.
+    drive : DriveParams or (DriveParams, DriveParams), optional
+        The drive of both motors, or of the left and the right one (same
+        ``dt``, the sample time); default ``DriveParams()`` (PWM saturation,
+        4480-count encoder).
+    ideal : bool
+        If True the motors follow their references exactly (no loop, no
+        quantisation, no load): only the kinematic chain and the gap remain.
+    settle : float
+        Time simulated after the move (plus the gap) ends (s), ≥ 0.
+    controller : control.TransferFunction, optional
+        Discrete controller at ``drive.dt``; default Table 4's PD
+        (:func:`cdpr.paper_controllers`).
+    plants : (plant, plant), optional
+        Left and right motor plants, position in ``drive.units_per_rev``-ths
+        of a revolution (degrees by default) per PWM %; default eq. 12 for
+        both (:func:`cdpr.paper_plant`).
+    mass : float, optional
+        Effector plus payload (kg), ≥ 0; defaults to Table 1's payload.
+    load : bool
+        If True (default) the cables' tensions load the drums (see the
+        module's docstring); False: load-free motors, as identified.
+    stall_torque : float, optional
+        τ_stall of the PWM-to-torque relation (N·m); Table 3's by default.
+    mismatch : float, optional
+        The former name of ``gap``; when given, it is the gap (and errors name it).
+    time_law : {"quintic", "constant"}
+        How the effector moves along the straight line (:data:`cdpr.TIME_LAWS`,
+        :func:`cdpr.path_parameter`): ``"quintic"`` (default, the paper's fifth-order law, at rest at both
+        ends) or ``"constant"`` (constant speed, the speed jumping at both ends).
+
+    Returns
+    -------
+    MoveResult
+
+    Raises
+    ------
+    ValueError
+        For a bad duration, settle time, gap or mass, an end point
+        outside the frame, or a load the drives cannot hold.
+    """
+    if not (math.isfinite(duration) and duration > 0):
+        raise ValueError(f"duration must be a finite number > 0 (s), got {duration!r}")
+    if not (math.isfinite(settle) and settle >= 0):
+        raise ValueError(f"settle must be a finite number >= 0 (s), got {settle!r}")
+    gap_name, gap = ("gap", gap) if mismatch is None else ("mismatch", mismatch)
+    if not (math.isfinite(gap) and abs(gap) <= duration):
+        raise ValueError(f"{gap_name} must be a finite number in [-duration, duration] = "
+                         f"[{-duration}, {duration}] s, got {gap!r}")
+    mass = PAPER.value("sizing_input.payload") if mass is None else mass
+    if not (math.isfinite(mass) and mass >= 0):
+        raise ValueError(f"mass must be a finite number >= 0 (kg), got {mass!r}")
+    start, end = _check_point("start", start, robot), _check_point("end", end, robot)
+    if time_law not in TIME_LAWS:
+        raise ValueError(f"time_law must be one of {TIME_LAWS}, got {time_law!r}")
+    drive = DriveParams() if drive is None else drive
+    drives = (drive, drive) if isinstance(drive, DriveParams) else tuple(drive)
+    if len(drives) != 2 or drives[0].dt != drives[1].dt:
+        raise ValueError(f"drive must be one DriveParams or a pair with the same dt, got {drive!r}")
+    dt = drives[0].dt
+    n = int(math.ceil((duration + abs(gap) + settle) / dt - 1e-9)) + 1
+    t = dt * np.arange(n)
+    desired, acc, q_ref = _angles(robot, start, end, duration, t, time_law)
+    if gap:
+        late = _angles(robot, start, end, duration, t - abs(gap), time_law)[2]
+        q_ref = np.stack([late[0], q_ref[1]] if gap < 0 else [q_ref[0], late[1]])
+    tau = np.zeros((2, n))
+    if ideal:
+        q_motor = q_meas = q_ref
+    else:
+        controller = paper_controllers(dt)["PD"] if controller is None else controller
+        plants = (paper_plant(), paper_plant()) if plants is None else plants
+        preps = [_Prepared.of(controller, plant, d) for plant, d in zip(plants, drives, strict=True)]
+        per_rad = [d.units_per_rev / RAD_PER_REV for d in drives]  # plant units per rad
+        refs = [q * u for q, u in zip(q_ref, per_rad, strict=True)]
+        if load:
+            runs, tau = _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, G, stall_torque)
+        else:
+            runs = [p.run(t, r) for p, r in zip(preps, refs, strict=True)]
+        q_motor, q_meas = _drum_angles(runs, per_rad), _drum_angles(runs, per_rad, measured=True)
+    simulated = _pose(robot, start, q_meas)
+    return MoveResult(t, desired, simulated, q_ref, q_motor, q_meas, start, end,
+                      float(duration), float(gap), None if ideal else drive, tau,
+                      float(mass) if load and not ideal else 0.0)
+
+
+def simulate_paper_moves(robot: Robot | None = None, **kwargs) -> dict[str, MoveResult]:
+    """:func:`simulate_move` for each of :func:`cdpr.paper_moves`.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    **kwargs
+        Passed to :func:`simulate_move`.
+
+    Returns
+    -------
+    dict
+        Move name → :class:`MoveResult`.
+    """
+    robot = robot or table1_robot()
+    return {name: simulate_move(robot, m.start, m.end, **kwargs) for name, m in paper_moves(robot).items()}

@@ -1,0 +1,377 @@
+"""Every comparison of ours with the paper's numbers, in an explicit registry ordered by the book's chapters.
+
+The models hold their topic only; this module calls them and sets each
+result beside the value the paper prints (:func:`cdpr.compare`), chapter by
+chapter. :data:`CHAPTERS` maps a chapter of the book to the functions that
+make its rows, in the order the chapter shows them; :func:`chapter` gives one
+chapter's table and :func:`summary` the book's summary (chapter 5): every
+chapter's rows in this order, a paper value compared in several chapters
+labelled (:func:`label_repeats`). :class:`cdpr.ComparisonTable` formats them.
+
+§2.1–2.2 of the paper report figures (Figs 4–6) but no numbers, so the
+registry starts at chapter 2.3. A row whose value of ours comes from a
+stand-in parameter chosen so that the paper's value comes out says so
+(``calibrated=True``, "calibrated to the paper" in every table).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import replace
+from types import MappingProxyType
+
+import numpy as np
+
+from ..control.evaluation import evaluate_controllers
+from ..control.pid import loop_metrics, paper_controllers, paper_plant
+from ..control.synchronisation import motor_pair, step_gap
+from ..identification.fitting import identify_first_order
+from ..identification.stepdata import load_step_data
+from ..model.kinematics import joint_speeds, printed_inverse_jacobian, table1_move
+from ..model.robot import table1_robot
+from ..motion.moves import paper_moves
+from ..motion.simulation import simulate_move
+from ..motion.studies import stretch_share
+from ..paper import PAPER, Comparison, compare
+from ..sizing.actuators import size_actuators
+from ..sizing.design import optimal_dimension_factor
+from ..sizing.inputs import SizingInput
+from ..sizing.readings import table2_readings
+from ..units import rad_s_to_rpm
+from .tables import ComparisonTable
+
+__all__ = [
+    "CHAPTERS",
+    "chapter",
+    "summary",
+    "label_repeats",
+    "reading_comparisons",
+    "table2_reading_comparisons",
+]
+
+
+# --------------------------------------------------------------------------- chapter 2.3
+def _velocity_analysis() -> list[Comparison]:
+    """Table 2's "Maximum velocity" against the Table 1 move's peak motor speed through J⁻¹ (eq. 7–8).
+
+    The move read as in :func:`cdpr.table1_move`, at constant speed, through
+    the derived J⁻¹ and through eq. 8 as printed; chapter 3.1 sizes the
+    actuators in full.
+    """
+    robot = table1_robot()
+    x, y, vx, vy = table1_move(robot, np.linspace(0.0, PAPER.value("sizing_input.move_time"), 201))
+    out = []
+    for label, jacobian in (("derived J⁻¹ (eq. 8 corrected)", None), ("eq. 8 as printed", printed_inverse_jacobian)):
+        peak = float(np.max(np.abs(joint_speeds(robot, x, y, vx, vy, jacobian))))
+        out.append(compare("sizing_output.speed_rpm", rad_s_to_rpm(peak),
+                           f"Peak motor speed of the Table 1 move at constant speed, {label}", chapter="2.3"))
+    return out
+
+
+# --------------------------------------------------------------------------- chapter 3.1
+def _table2() -> list[Comparison]:
+    """Table 2 against :func:`cdpr.size_actuators` on Table 1 (constant-speed law, the default reading)."""
+    res = size_actuators()
+    tag = f" ('{res.input.reading}' reading)"
+    return [
+        compare("sizing_output.torque", res.torque, "Minimum torque required" + tag, chapter="3.1"),
+        compare("sizing_output.speed_rpm", res.speed_rpm, "Maximum velocity" + tag, chapter="3.1"),
+        compare("sizing_output.power_hp", res.power_hp, "Power" + tag, chapter="3.1"),
+    ]
+
+
+#: Table 2's outputs: (key in cdpr.PAPER, attribute of Reading, name).
+_TABLE2_OUTPUTS = (("sizing_output.torque", "torque", "torque"), ("sizing_output.speed_rpm", "speed_rpm", "speed"),
+                   ("sizing_output.power_hp", "power_hp", "power"))
+
+
+def reading_comparisons(inp: SizingInput | None = None) -> dict[tuple[str, str], Comparison]:
+    """Table 2 under every reading of :func:`cdpr.table2_readings`, beside the paper's values.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        Table 1 by default.
+
+    Returns
+    -------
+    dict
+        ``{(reading name, output): Comparison}`` with output ``"torque"``
+        (N·m), ``"speed"`` (rpm) or ``"power"`` (HP), in the readings' order.
+    """
+    out = {}
+    for r in table2_readings(inp):
+        kind = "default" if r.name == SizingInput().reading else "other"
+        for key, attr, name in _TABLE2_OUTPUTS:
+            label = f"Table 2 {name}, {kind} reading '{r.name}' ({r.description})"
+            out[r.name, name] = compare(key, getattr(r, attr), label, chapter="3.1")
+    return out
+
+
+def table2_reading_comparisons(inp: SizingInput | None = None) -> list[Comparison]:
+    """Chapter 3.1's other readings of the paper's sizing program, beside Table 2.
+
+    For each reading of :func:`cdpr.table2_readings` except the default
+    (``"paper"``), the Table 2 outputs (torque, speed, power) it changes
+    (:func:`reading_comparisons`); an output equal to the default
+    reading's is left out, being chapter 3.1's main comparison over again.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        The desired workspace, effector, payload and move (Table 1 by default).
+    """
+    rows = reading_comparisons(inp)
+    main = SizingInput().reading
+    return [c for (name, output), c in rows.items()
+            if name != main and not math.isclose(c.ours, rows[main, output].ours, rel_tol=1e-12)]
+
+
+# --------------------------------------------------------------------------- chapter 3.3.1
+def _identification() -> list[Comparison]:
+    """Eq. 11 and its fit identified from the shipped data; every row is a calibration.
+
+    The stand-in motor (:mod:`cdpr.synthetic`) was made to land on the paper:
+    its mechanical time constant sets the pole, its jitter and load
+    disturbance set the fit, and its back-EMF constant is built from Table 3's
+    150 rpm free speed, which sets the steady gain (so the gain, pole × steady
+    gain, and the speed at 100 % PWM return inputs). None is evidence about the
+    paper's motor or about the units of eq. 11 (that check is
+    :func:`cdpr.full_pwm_speed_readings`, the paper's eq. 11 against its own
+    Table 3). Eq. 12's coefficients are eq. 11's gain and pole, so they are not
+    compared a second time.
+    """
+    est = load_step_data().estimation()
+    model = identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)
+    unit = "°/s per PWM % per s (our reading; the paper states none)"
+    rows = [
+        ("identification.velocity_tf_gain", model.gain, "Velocity gain, eq. 11 (synthetic data; steady gain from "
+         "Table 3's free speed, pole set by the assumed inertia)"),
+        ("identification.velocity_tf_pole", model.pole, "Velocity pole, eq. 11 (synthetic data; set by the assumed "
+         "mechanical time constant)"),
+        ("identification.fit_percent", model.fit_percent, "Fit of the one-pole model (synthetic data; set by the "
+         "assumed jitter and load disturbance)"),
+        ("motor.free_speed_rpm", model.full_pwm_speed_rpm,
+         "Speed at 100 % PWM of the identified model vs free speed (synthetic data; the stand-in is built from it)"),
+    ]
+    out = [compare(key, ours, label, chapter="3.3.1", calibrated=True) for key, ours, label in rows]
+    return [replace(out[0], unit=unit), *out[1:]]
+
+
+# --------------------------------------------------------------------------- chapter 3.3.2
+def _loops() -> list[Comparison]:
+    """Settling time and smallest damping ratio of Table 4's loops with eq. 12, against §3.3.2."""
+    plant = paper_plant()
+    rep = PAPER["controllers.settling_times"]
+    targets = {"PID": 1.5, "PI": 4.0, "PD": 1.5}  # which of §3.3.2's two settling times each loop claims
+    out = []
+    for name, c in paper_controllers().items():
+        m = loop_metrics(c, plant)
+        i = rep.value.index(targets[name])
+        out.append(Comparison(f"{name} loop: 2 % settling time", float(rep.value[i]), float(m.settling_time), "s",
+                              rep.source, "3.3.2", paper_printed=rep.printed[i]))
+        out.append(compare("controllers.damping_ratio", m.damping, f"{name} loop: smallest damping ratio",
+                           chapter="3.3.2"))
+    return out
+
+
+# --------------------------------------------------------------------------- chapter 3.3.3
+def _table5() -> list[Comparison]:
+    """The simulated Table 5: ITAE as a ratio to the PD's (the paper's ITAE has no stated unit), ê in %."""
+    perf = evaluate_controllers(paper_controllers(), paper_plant())
+    itae = {k: PAPER.value(f"performance.{k}")["ITAE"] for k in perf}
+    out = [Comparison(f"{name}: ITAE / PD's ITAE (simulated drive)", itae[name] / itae["PD"],
+                      perf[name].itae / perf["PD"].itae, "1 (ratio; ITAE's unit cancels)",
+                      f"{PAPER['performance.PD'].source} (ratio of two entries)", "3.3.3")
+           for name in ("PID", "PI")]
+    out += [replace(compare(f"performance.{name}", p.relative_error, f"{name}: relative error ê, eq. 14 (simulated "
+                            "drive)", field="relative_error", chapter="3.3.3"), unit="%")
+            for name, p in perf.items()]
+    return out
+
+
+# --------------------------------------------------------------------------- chapter 3.3.4
+def _step_gap() -> list[Comparison]:
+    """The largest step gap of two motors (:func:`cdpr.step_gap`).
+
+    The motors' spread (:func:`cdpr.motor_pair`) is an assumption picked to
+    give a gap of the paper's size, so the row is labelled calibrated: it
+    shows the mechanism, not the paper's motors.
+    """
+    return [compare("synchronisation.max_step_gap", step_gap().gap,
+                    "largest step time gap of two motors (assumed spread, 180° step)", chapter="3.3.4",
+                    calibrated=True)]
+
+
+# --------------------------------------------------------------------------- chapter 4
+def _moves() -> list[Comparison]:
+    """The horizontal move's largest deviation beside the paper's 3 %, under five assumptions.
+
+    Load-free drives (the motors as identified, as in the paper's
+    simulations): matched motors; motors 0.2 s apart (§3.3.4's step gap as a
+    time gap); chapter 3.3.4's two different motors (:func:`cdpr.motor_pair`,
+    whose spread is calibrated to §3.3.4's 0.2 s step gap: that row is
+    labelled calibrated); matched motors on the stretchy nylon line of
+    :data:`cdpr.NYLON_LINE`, whose label gives what the same line does to the
+    diagonal move (several times the paper's largest deviation, which the
+    paper's measurements rule out). Last, matched motors carrying the payload
+    (:func:`cdpr.drum_load_torques`), with the diagonal move's deviation in
+    the label.
+    """
+    robot = table1_robot()
+    moves = paper_moves(robot)
+    move, diagonal = moves["horizontal"], moves["diagonal"]
+    gap = PAPER.value("synchronisation.max_step_gap")
+    key = "trajectories.max_deviation_percent"
+    motors, drives = motor_pair()
+    matched = simulate_move(robot, move.start, move.end, load=False)
+    on_diagonal = stretch_share(robot, simulate_move(robot, diagonal.start, diagonal.end, load=False))
+    ratio = on_diagonal.combined_percent / PAPER.value(key)
+    loaded_diagonal = simulate_move(robot, diagonal.start, diagonal.end).max_deviation_percent
+    rows = [  # (label, ours, calibrated)
+        ("matched load-free motors", matched.max_deviation_percent, False),
+        (f"load-free motors {gap:g} s apart (§3.3.4's step gap)",
+         simulate_move(robot, move.start, move.end, gap=gap, load=False).max_deviation_percent, False),
+        ("chapter 3.3.4's two different load-free motors (their spread calibrated to §3.3.4's "
+         f"{gap:g} s step gap)",
+         simulate_move(robot, move.start, move.end, plants=motors, drive=drives, load=False).max_deviation_percent,
+         True),
+        (f"matched load-free motors, stretch of the assumed nylon line (which puts the diagonal move at "
+         f"{on_diagonal.combined_percent:.1f} %, {ratio:.1f} × the paper's largest: this line contradicts the paper)",
+         stretch_share(robot, matched).combined_percent, False),
+        (f"matched motors carrying the payload on their drums (Table 4's PD; the diagonal move: "
+         f"{loaded_diagonal:.1f} %)", simulate_move(robot, move.start, move.end).max_deviation_percent, False),
+    ]
+    what = f"Largest deviation, {1e3 * move.length:.0f} mm horizontal move, simulated"
+    return [compare(key, value, f"{what}, {label}", chapter="4", calibrated=calibrated)
+            for label, value, calibrated in rows]
+
+
+# --------------------------------------------------------------------------- chapter 5
+def _design() -> list[Comparison]:
+    """The paper's chosen k = 1.42 beside our most compact k* for its 1 kg and Table 3's motor.
+
+    Not a reproduction: the paper never runs this optimisation; the row sets
+    our k* (:func:`cdpr.design.optimal_dimension_factor`: default reading,
+    motor line at the required speed) beside the paper's choice.
+    """
+    opt = optimal_dimension_factor()
+    return [compare("sizing_input.dimension_factor", opt.dimension_factor,
+                    f"Dimension factor: the paper's choice beside our optimisation k* (not in the paper; "
+                    f"'{SizingInput().reading}' reading, Table 3's motor line at the required speed)",
+                    chapter="5")]
+
+
+#: The book's chapters that compare numbers with the paper, in the book's order, each with the functions making
+#: its rows (in the order the chapter shows them).
+CHAPTERS: MappingProxyType[str, tuple[Callable[[], list[Comparison]], ...]] = MappingProxyType({
+    "2.3": (_velocity_analysis,),
+    "3.1": (_table2, table2_reading_comparisons),
+    "3.3.1": (_identification,),
+    "3.3.2": (_loops,),
+    "3.3.3": (_table5,),
+    "3.3.4": (_step_gap,),
+    "4": (_moves,),
+    "5": (_design,),
+})
+
+
+def _rows(name: str) -> list[Comparison]:
+    if name not in CHAPTERS:
+        raise ValueError(f"chapter must be one of {', '.join(CHAPTERS)} (the chapters that compare with the "
+                         f"paper); got {name!r}")
+    out = []
+    for fn in CHAPTERS[name]:
+        try:
+            out += fn()
+        except Exception as err:
+            raise RuntimeError(f"chapter {name}: cdpr.comparisons.{fn.__name__}() failed: {err}") from err
+    return out
+
+
+def chapter(*names: str) -> ComparisonTable:
+    """The comparisons of one or more chapters of the book, in the registry's order.
+
+    Parameters
+    ----------
+    *names : str
+        Chapters, keys of :data:`CHAPTERS` (``"3.1"``, ``"3.3.2"``, ...); a
+        table of several chapters lists them in the order given.
+
+    Returns
+    -------
+    ComparisonTable
+        The rows, ours computed now beside the paper's.
+
+    Raises
+    ------
+    ValueError
+        For a chapter that is not in the registry (or none given).
+    RuntimeError
+        Naming the chapter and function whose comparisons failed.
+
+    Examples
+    --------
+    >>> from cdpr.report import comparisons
+    >>> [c.quantity for c in comparisons.chapter("3.3.4")]
+    ['largest step time gap of two motors (assumed spread, 180° step)']
+    """
+    if not names:
+        raise ValueError(f"chapter needs at least one of {', '.join(CHAPTERS)}")
+    return ComparisonTable(c for name in names for c in _rows(name))
+
+
+def summary() -> ComparisonTable:
+    """Every comparison with the paper the book makes: the chapters of :data:`CHAPTERS` in order, repeats labelled.
+
+    Each chapter's rows as :func:`chapter` gives them, concatenated in the
+    book's order, a paper value compared in several chapters marked in the
+    quantity (:func:`label_repeats`).
+
+    Raises
+    ------
+    RuntimeError
+        Naming the chapter and function whose comparisons failed.
+    """
+    return ComparisonTable(label_repeats(chapter(*CHAPTERS)))
+
+
+
+def _chapter_key(name: str) -> list[float]:
+    """``"3.3.2"`` as [3, 3, 2], for sorting chapter names in the book's order."""
+    return [int(p) if p.isdigit() else math.inf for p in name.split(".")]
+
+
+def _same(a: float, b: float) -> bool:
+    return math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12)
+
+
+def label_repeats(comparisons) -> list[Comparison]:
+    """Mark, in their ``quantity``, the rows whose paper value another chapter compares too.
+
+    Rows of *different* chapters with the same paper value and source are
+    repeats: a row whose value of ours also equals an earlier such row's gets
+    "[repeats ch. x: <earlier quantity>]"; any other gets "[paper value also
+    compared in ch. x, y]". Rows of one chapter are left alone: a chapter's
+    own labels tell its rows apart.
+
+    Parameters
+    ----------
+    comparisons : sequence of Comparison
+        The rows, in the order shown.
+    """
+    out: list[Comparison] = []
+    for i, c in enumerate(comparisons):
+        elsewhere = [d for d in comparisons
+                     if d.chapter != c.chapter and d.source == c.source and _same(d.paper, c.paper)]
+        first = next((d for d in comparisons[:i] if d in elsewhere and _same(d.ours, c.ours)), None)
+        if first is not None:
+            note = f"[repeats ch. {first.chapter}: {first.quantity}]"
+        elif elsewhere:
+            chapters = sorted({d.chapter for d in elsewhere}, key=_chapter_key)
+            note = f"[paper value also compared in ch. {', '.join(chapters)}]"
+        else:
+            note = ""
+        out.append(replace(c, quantity=f"{c.quantity} {note}") if note else c)
+    return out

@@ -1,0 +1,384 @@
+"""The design study of the paper's conclusions (§5).
+
+The paper's §5 asks how the dimension factor ``k`` (frame / desired
+workspace) and the minimum-tension factor ``f`` should be chosen. With the
+sizing of :func:`cdpr.size_actuators`:
+
+- the required torque (largest static tension over the desired workspace
+  times the drum radius) depends on ``k`` and scales with the payload, but
+  not on ``f``: ``f`` is a constraint, not a load;
+- the feasible share of the desired workspace (points where both sides keep
+  at least ``f·m·g``) depends on ``k`` and ``f`` but not on the payload,
+  since every tension scales with ``m``.
+
+The torque falls monotonically as the frame grows, towards a floor
+(:func:`torque_floor`), so minimising the torque alone has no interior
+optimum: over ``k ∈ [k_f, k_max]`` it is the largest frame allowed
+(:func:`torque_minimising_dimension_factor` shows it numerically). The
+design question that has an answer is the *most compact frame* that keeps
+the whole desired workspace feasible and needs no more torque than a given
+motor delivers (:func:`optimal_dimension_factor`): ``k* = max(k_f, k_τ)``
+with ``k_f`` the feasibility boundary (smallest tension = ``f·m·g``) and
+``k_τ`` where the torque meets the limit, each found with
+:func:`scipy.optimize.brentq`. The paper never runs this optimisation: k*
+is ours, set beside the paper's chosen k = 1.42 for orientation only.
+
+The default torque limit is the motor's torque–speed line *at the required
+speed*, motoring: ``τ_s (1 - ω(k)/ω_0)`` with ω(k) the sizing's peak drum
+speed at that k, i.e. the corner point's load ``τ/τ_s + ω/ω_0 ≤ 1``. The
+stall torque is not usable torque (it is reached only at standstill), and
+the motoring line is the right one even though Table 1's move is a drop
+(braking, where the line allows more): the robot must also lift the payload
+back, the same move reversed. Table 3's other figure, 5 A, is the *stall*
+current, not a continuous rating, so it gives no other limit. Every
+function follows ``inp.reading`` (default the paper's,
+:data:`cdpr.SIZING_READINGS`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq, minimize_scalar
+
+from ..model.statics import G, cable_tensions
+from .actuators import size_actuators
+from .inputs import SizingInput
+from .torque_speed import MotorSpec
+
+__all__ = [
+    "DesignSweep",
+    "DesignOptimum",
+    "required_torque",
+    "torque_floor",
+    "floor_cable_angle",
+    "vertical_cable_torque",
+    "min_side_tension",
+    "feasible_share",
+    "design_sweep",
+    "feasibility_boundary",
+    "torque_boundary",
+    "optimal_dimension_factor",
+    "torque_minimising_dimension_factor",
+]
+
+_K_MAX = 5.0  # upper end of the dimension factors searched
+
+
+def _at(inp: SizingInput, k: float) -> SizingInput:
+    """``inp`` with dimension factor ``k`` and no minimum-tension constraint (for torque and tension)."""
+    return inp.replace(dimension_factor=float(k), min_tension_factor=0.0)
+
+
+def required_torque(inp: SizingInput, dimension_factor: float) -> float:
+    """Static drum torque for the desired workspace of ``inp`` at ``dimension_factor`` (N·m).
+
+    :func:`cdpr.size_actuators`'s torque, which does not depend on the
+    minimum-tension factor.
+
+    Parameters
+    ----------
+    inp : SizingInput
+        The desired workspace, effector, payload and move.
+    dimension_factor : float
+        k, > ``inp.min_dimension_factor``.
+    """
+    return size_actuators(_at(inp, dimension_factor)).torque
+
+
+def torque_floor(inp: SizingInput) -> float:
+    """Limit of :func:`required_torque` as the dimension factor grows without bound (N·m).
+
+    Frame and desired workspace scale together (``W = k·length``,
+    ``H = k·height``), so relative to the frame the desired workspace shrinks
+    towards the middle of the floor, and every cable tends to the slope of
+    the line from a pulley to that point, ``tan θ = H/(W/2) = 2·height/length``.
+    Each side then holds ``m g / (2 sin θ)``, not the ``m g / 2`` of vertical
+    cables: the floor is ``m g r / (2 sin θ)``.
+
+    Parameters
+    ----------
+    inp : SizingInput
+        The desired workspace, effector, payload and move.
+    """
+    return vertical_cable_torque(inp) / math.sin(floor_cable_angle(inp))
+
+
+def floor_cable_angle(inp: SizingInput) -> float:
+    """Slope of the cables as the dimension factor grows without bound (rad above the horizontal).
+
+    The desired workspace shrinks towards the middle of the floor relative to the frame, so each cable tends to
+    the line from a pulley to that point: ``θ = atan(H / (W/2)) = atan(2·height / length)``
+    (:func:`torque_floor`).
+
+    Parameters
+    ----------
+    inp : SizingInput
+        The desired workspace (its length and height).
+    """
+    return math.atan2(2.0 * inp.workspace_height, inp.workspace_length)
+
+
+def vertical_cable_torque(inp: SizingInput) -> float:
+    """Drum torque with vertical cables, ``m g r / 2`` (N·m): each side holds half the weight.
+
+    Parameters
+    ----------
+    inp : SizingInput
+        The payload and the pulley radius.
+    """
+    return inp.payload * G * inp.pulley_radius / 2.0
+
+
+def min_side_tension(inp: SizingInput, dimension_factor: float) -> float:
+    """Smallest per-side tension over the desired workspace at ``dimension_factor``, in units of ``m g``.
+
+    Parameters
+    ----------
+    inp : SizingInput
+        The desired workspace, effector, payload and move.
+    dimension_factor : float
+        k, > ``inp.min_dimension_factor``.
+    """
+    res = size_actuators(_at(inp, dimension_factor))
+    return res.min_tension / (inp.payload * G)
+
+
+def feasible_share(inp: SizingInput, dimension_factor, min_tension_factor, n: int = 41):
+    """Fraction of the desired workspace where both sides keep at least ``f·m·g``.
+
+    Counted on an ``n × n`` grid of the desired workspace (edges included).
+
+    Parameters
+    ----------
+    inp : SizingInput
+        Workspace, effector and radius (payload irrelevant: tensions scale with it).
+    dimension_factor : float
+        k, > ``inp.min_dimension_factor``.
+    min_tension_factor : array_like
+        f ≥ 0; broadcasts.
+    n : int
+        Grid points per side of the desired workspace.
+
+    Returns
+    -------
+    ndarray
+        Shares in [0, 1], shape of ``min_tension_factor``.
+    """
+    f = np.asarray(min_tension_factor, dtype=float)
+    if np.any(~np.isfinite(f) | (f < 0)):
+        raise ValueError(f"min_tension_factor must be finite and >= 0, got {min_tension_factor!r}")
+    sub = _at(inp, dimension_factor)
+    robot = sub.robot()
+    x_lo, x_hi, y_lo, y_hi = sub.bounds(robot)
+    x, y = np.meshgrid(np.linspace(x_lo, x_hi, n), np.linspace(y_lo, y_hi, n))
+    t_low = np.minimum(*cable_tensions(robot, x, y, 1.0)).ravel() / G  # in units of m g
+    return np.mean(t_low[:, None] >= f.ravel()[None, :], axis=0).reshape(f.shape)
+
+
+@dataclass(frozen=True)
+class DesignSweep:
+    """Required torque and feasible share over dimension and minimum-tension factors.
+
+    Attributes
+    ----------
+    dimension_factors : ndarray, shape (nk,)
+    min_tension_factors : ndarray, shape (nf,)
+    payloads : ndarray, shape (np,)
+        kg.
+    torque : ndarray, shape (np, nk)
+        Required torque (N·m); the same for every f.
+    feasible_share : ndarray, shape (nf, nk)
+        Fraction of the desired workspace feasible (0–1); the same for every payload.
+    """
+
+    dimension_factors: np.ndarray
+    min_tension_factors: np.ndarray
+    payloads: np.ndarray
+    torque: np.ndarray
+    feasible_share: np.ndarray
+
+
+def design_sweep(inp: SizingInput | None = None, dimension_factors=None, min_tension_factors=None,
+                 payloads=None, n: int = 41) -> DesignSweep:
+    """Brute-force sweep of the design space.
+
+    Defaults: Table 1 (``inp``), 60 dimension factors from just above the
+    geometric minimum to 3, f in {0, 0.05, …, 0.5}, payloads Table 1's and
+    twice it.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        The desired workspace, effector, payload and move (Table 1 by default).
+    dimension_factors, min_tension_factors, payloads : array_like, optional
+        k values, f values and payloads (kg) swept (defaults above).
+    n : int
+        Grid points per side of the desired workspace for :func:`feasible_share`.
+    """
+    inp = inp or SizingInput()
+    ks = (np.linspace(inp.min_dimension_factor + 0.01, 3.0, 60) if dimension_factors is None
+          else np.asarray(dimension_factors, dtype=float))
+    fs = np.linspace(0.0, 0.5, 11) if min_tension_factors is None else np.asarray(min_tension_factors, dtype=float)
+    ms = np.array([inp.payload, 2 * inp.payload]) if payloads is None else np.asarray(payloads, dtype=float)
+    torque_per_kg = np.array([required_torque(inp, k) for k in ks]) / inp.payload
+    share = np.stack([feasible_share(inp, k, fs, n) for k in ks], axis=-1)
+    return DesignSweep(ks, fs, ms, ms[:, None] * torque_per_kg[None, :], share)
+
+
+def _root(fun, lo: float, hi: float, what: str) -> float:
+    f_lo, f_hi = fun(lo), fun(hi)
+    if f_lo >= 0:
+        return lo
+    if f_hi < 0:
+        raise ValueError(f"no dimension factor up to {hi} satisfies {what}")
+    return float(brentq(fun, lo, hi, xtol=1e-8))
+
+
+def feasibility_boundary(inp: SizingInput | None = None, k_max: float = _K_MAX) -> float:
+    """Smallest k at which the whole desired workspace keeps ``f·m·g`` on both sides.
+
+    Root of ``min tension(k)/(m g) - f`` (brentq); the geometric minimum
+    ``inp.min_dimension_factor`` if the constraint is slack there.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        The desired workspace, effector, payload and move (Table 1 by default).
+    k_max : float
+        Largest k searched.
+    """
+    inp = inp or SizingInput()
+    lo = inp.min_dimension_factor * (1 + 1e-9)
+    return _root(lambda k: min_side_tension(inp, k) - inp.min_tension_factor, lo, k_max,
+                 f"min_tension_factor = {inp.min_tension_factor}")
+
+
+def _torque_excess(inp: SizingInput, torque_limit: float | None, motor: MotorSpec | None):
+    """``k ↦ limit(k) - required torque(k)`` (N·m) and a description of the limit.
+
+    ``torque_limit`` given: a fixed limit. Otherwise ``motor``'s (default
+    Table 3's) motoring line at the sizing's peak drum speed at k.
+    """
+    if torque_limit is not None:
+        if not (math.isfinite(torque_limit) and torque_limit > 0):
+            raise ValueError(f"torque_limit must be a finite number > 0 (N·m), got {torque_limit!r}")
+        return (lambda k: torque_limit - required_torque(inp, k)), f"torque <= {torque_limit} N·m"
+    motor = motor or MotorSpec.from_paper()
+
+    def excess(k: float) -> float:
+        res = size_actuators(_at(inp, k))
+        return float(motor.torque_at(res.speed)) - res.torque
+
+    return excess, f"torque under {motor.name or 'the motor'}'s line at the required speed"
+
+
+def torque_boundary(inp: SizingInput | None = None, torque_limit: float | None = None,
+                    k_max: float = _K_MAX, motor: MotorSpec | None = None) -> float:
+    """Smallest k whose required torque is within the limit.
+
+    The limit is ``torque_limit`` (N·m) when given, else ``motor``'s (default
+    Table 3's) motoring torque–speed line at the required speed at that k
+    (module docstring).
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        The desired workspace, effector, payload and move (Table 1 by default).
+    torque_limit : float, optional
+        A fixed torque limit (N·m); default ``motor``'s motoring line at the required speed.
+    k_max : float
+        Largest k searched.
+    motor : MotorSpec, optional
+        Default Table 3's motor (:meth:`cdpr.MotorSpec.from_paper`).
+    """
+    inp = inp or SizingInput()
+    excess, what = _torque_excess(inp, torque_limit, motor)
+    lo = inp.min_dimension_factor * (1 + 1e-6)
+    return _root(excess, lo, k_max, what)
+
+
+@dataclass(frozen=True)
+class DesignOptimum:
+    """The most compact frame for a desired workspace, payload and motor.
+
+    Attributes
+    ----------
+    dimension_factor : float
+        k* = max(feasibility boundary, torque boundary).
+    torque : float
+        Required torque there (N·m).
+    feasibility_boundary : float
+        Smallest k keeping ``f·m·g`` everywhere in the desired workspace.
+    torque_boundary : float
+        Smallest k needing at most ``torque_limit``.
+    torque_limit : float
+        The torque allowed at k* (N·m): the fixed limit, or the motor's line at
+        the required speed there.
+    binding : str
+        ``"torque"`` or ``"min_tension"``: the constraint that sets k*.
+    payload : float
+        kg.
+    """
+
+    dimension_factor: float
+    torque: float
+    feasibility_boundary: float
+    torque_boundary: float
+    torque_limit: float
+    binding: str
+    payload: float
+
+
+def optimal_dimension_factor(inp: SizingInput | None = None, torque_limit: float | None = None,
+                             k_max: float = _K_MAX, motor: MotorSpec | None = None) -> DesignOptimum:
+    """The smallest dimension factor with the desired workspace feasible and the torque within the limit.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        Table 1 by default (its payload and minimum-tension factor are used).
+    torque_limit : float, optional
+        A fixed torque limit (N·m). Default: ``motor``'s motoring line at the
+        required speed at each k (module docstring), not the stall torque.
+    k_max : float
+        Largest k searched.
+    motor : MotorSpec, optional
+        Default Table 3's motor (:meth:`cdpr.MotorSpec.from_paper`).
+
+    Raises
+    ------
+    ValueError
+        If no k up to ``k_max`` meets both constraints.
+    """
+    inp = inp or SizingInput()
+    k_f = feasibility_boundary(inp, k_max)
+    k_t = torque_boundary(inp, torque_limit, k_max, motor)
+    k = max(k_f, k_t)
+    res = size_actuators(_at(inp, k))
+    limit = float(torque_limit) if torque_limit is not None else float(
+        (motor or MotorSpec.from_paper()).torque_at(res.speed))
+    return DesignOptimum(k, res.torque, k_f, k_t, limit, "torque" if k_t >= k_f else "min_tension",
+                         float(inp.payload))
+
+
+def torque_minimising_dimension_factor(inp: SizingInput | None = None, k_max: float = 3.0) -> float:
+    """k minimising the required torque over ``[feasibility boundary, k_max]`` (bounded Brent search).
+
+    The torque falls monotonically with k, so this returns ``k_max`` (to the
+    search's tolerance): the torque alone does not pick a frame.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        The desired workspace, effector, payload and move (Table 1 by default).
+    k_max : float
+        Upper end of the search.
+    """
+    inp = inp or SizingInput()
+    k_f = feasibility_boundary(inp, k_max)
+    res = minimize_scalar(lambda k: required_torque(inp, k), bounds=(k_f, k_max), method="bounded",
+                          options={"xatol": 1e-6})
+    return float(res.x)

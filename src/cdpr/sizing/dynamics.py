@@ -1,0 +1,284 @@
+"""The move's torques with the payload's inertia: is the paper's static sizing enough? (beyond §3.1)
+
+The paper sizes the motors statically (§5: torque over the workspace, no
+inertia). :func:`move_profile` follows the effector along the move with its
+accelerations, taking the per-side tensions from
+:func:`cdpr.drum_load_torques` (the package's one load model, the one the
+move simulation uses); :func:`dynamic_sizing` sets the peak beside the
+static sizing and :func:`static_sizing_limit` finds the shortest move time
+the static sizing covers.
+
+Sign conventions: drum speeds and accelerations are positive when the drum
+pays cable out (as :func:`cdpr.joint_speeds`); drum torques are positive
+when they pull cable in (what holds the payload up).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from .._validate import check_finite
+from ..model.kinematics import cable_geometry, joint_speeds
+from ..model.robot import Robot
+from ..model.statics import G, cable_tensions, drum_load_torques
+from ..model.trajectory import straight_path
+from .actuators import _N_MOVE, size_actuators
+from .inputs import SizingInput
+
+__all__ = [
+    "MoveProfile",
+    "move_profile",
+    "DynamicSizing",
+    "dynamic_sizing",
+    "static_sizing_limit",
+    "DynamicSweep",
+    "dynamic_sweep",
+]
+
+
+def _drum_rates(robot: Robot, pos, vel, acc):
+    """Drum speeds (eq. 7–8, :func:`cdpr.joint_speeds`) and accelerations (rad/s, rad/s²).
+
+    Accelerations differentiate ``L = sqrt(a² + d²)`` twice:
+    ``L̈ = (ȧ² + a ä + ḋ² + d d̈ - L̇²) / L`` and ``q̈ = L̈ / r``.
+    """
+    qd = np.stack(joint_speeds(robot, pos[0], pos[1], vel[0], vel[1]), axis=-1)
+    a, b, d = cable_geometry(robot, pos[0], pos[1])
+    r = robot.pulley_radius
+    qdd = np.empty_like(qd)
+    for i, (h, hd, hdd) in enumerate(((a, vel[0], acc[0]), (b, -vel[0], -acc[0]))):
+        length = np.hypot(h, d)
+        ld = (h * hd - d * vel[1]) / length
+        qdd[:, i] = (hd**2 + h * hdd + vel[1] ** 2 - d * acc[1] - ld**2) / (length * r)
+    return qd, qdd
+
+
+def _dynamic_tensions(robot: Robot, pos, acc, mass: float, g: float = G):
+    """Per-side tensions that give the effector acceleration ``acc`` (N), shape (n, 2): the drum load
+    torques of :func:`cdpr.statics.drum_load_torques` (the package's one load model) over the drum radius."""
+    load = drum_load_torques(robot, pos[0], pos[1], mass, acc[0], acc[1], g)
+    return np.stack(load, axis=-1) / robot.pulley_radius
+
+
+@dataclass(frozen=True)
+class MoveProfile:
+    """Drum speeds, tensions and torques along the move, per motor (left, right).
+
+    Attributes
+    ----------
+    t : ndarray, shape (n,)
+        Time (s).
+    x, y : ndarray, shape (n,)
+        Effector centre (m), frame coordinates.
+    speed, acceleration : ndarray, shape (n, 2)
+        Drum speed (rad/s) and acceleration (rad/s²); positive pays cable out.
+    static_tension, tension : ndarray, shape (n, 2)
+        Per-side tension holding the effector still there, and the one that
+        also accelerates it (N).
+    torque : ndarray, shape (n, 2)
+        Motor torque at the drum (N·m): ``tension·r - J q̈``.
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    speed: np.ndarray
+    acceleration: np.ndarray
+    static_tension: np.ndarray
+    tension: np.ndarray
+    torque: np.ndarray
+
+
+def move_profile(inp: SizingInput | None = None, time_law: str = "quintic", rotor_inertia: float = 0.0,
+                 n: int = _N_MOVE, g: float = G) -> MoveProfile:
+    """Speeds, tensions and torques along the move of ``inp`` (beyond the paper's static sizing).
+
+    The effector (mass = payload) is a point mass pulled by the two sides'
+    tensions and gravity; each drum adds its inertia ``rotor_inertia``
+    (drum plus the motor's rotor reflected through the gearbox, kg·m²):
+    the motor torque is ``T·r - J q̈`` (q positive pays cable out). With the
+    constant-speed law the start and stop are velocity steps whose impulses
+    are not represented: only the geometric accelerations in between are.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+    time_law : {"constant", "quintic"}
+    rotor_inertia : float
+        J ≥ 0 (kg·m²) at the drum shaft.
+    n : int
+        Samples along the move, ≥ 2.
+    g : float
+        Gravity (m/s²).
+    """
+    inp = inp or SizingInput()
+    check_finite("rotor_inertia", rotor_inertia, 0.0, lo_open=False, unit="kg m^2")
+    if n < 2:
+        raise ValueError(f"n must be >= 2 samples, got {n!r}")
+    robot = inp.robot()
+    p0, p1 = inp.move(robot)
+    t = np.linspace(0.0, inp.move_time, n)
+    pos, vel, acc = straight_path(p0, p1, inp.move_time, t, time_law)
+    qd, qdd = _drum_rates(robot, pos, vel, acc)
+    static = np.stack(cable_tensions(robot, pos[0], pos[1], inp.payload, g), axis=-1)
+    tension = _dynamic_tensions(robot, pos, acc, inp.payload, g)
+    torque = tension * robot.pulley_radius - rotor_inertia * qdd
+    return MoveProfile(t, pos[0], pos[1], qd, qdd, static, tension, torque)
+
+
+@dataclass(frozen=True)
+class DynamicSizing:
+    """Static against dynamic torque for the fifth-order move.
+
+    Attributes
+    ----------
+    move_time : float
+        (s).
+    static_torque : float
+        The static sizing over the whole desired workspace (N·m), as
+        :attr:`SizingResult.torque`.
+    move_static_torque : float
+        Peak static torque along the move only (N·m).
+    dynamic_torque : float
+        Peak ``|motor torque|`` along the fifth-order move, inertia included (N·m).
+    min_tension : float
+        Smallest per-side tension along the move, inertia included (N).
+    min_tension_required : float
+        ``f·m·g`` (N).
+    rotor_inertia : float
+        (kg·m²).
+    """
+
+    move_time: float
+    static_torque: float
+    move_static_torque: float
+    dynamic_torque: float
+    min_tension: float
+    min_tension_required: float
+    rotor_inertia: float
+
+    @property
+    def dynamic_excess(self) -> float:
+        """``dynamic_torque / static_torque - 1``: how much more the move needs than the static sizing (< 0: less)."""
+        return self.dynamic_torque / self.static_torque - 1.0
+
+    @property
+    def static_enough(self) -> bool:
+        """True when the static sizing covers the move: the dynamic peak does
+        not exceed the static torque and no cable falls below ``f·m·g``."""
+        return self.dynamic_torque <= self.static_torque and self.min_tension >= self.min_tension_required
+
+
+def dynamic_sizing(inp: SizingInput | None = None, move_time: float | None = None,
+                   rotor_inertia: float = 0.0, g: float = G) -> DynamicSizing:
+    """Compare the static sizing with the torque the fifth-order move really needs.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+    move_time : float, optional
+        Overrides ``inp.move_time`` (s).
+    rotor_inertia : float
+        Per-drum inertia (kg·m²), see :func:`move_profile`.
+    g : float
+        Gravity (m/s²).
+    """
+    inp = inp or SizingInput()
+    if move_time is not None:
+        inp = inp.replace(move_time=move_time)
+    res = size_actuators(inp, "quintic", g)
+    prof = move_profile(inp, "quintic", rotor_inertia, g=g)
+    r = res.robot.pulley_radius
+    return DynamicSizing(inp.move_time, res.torque, float(prof.static_tension.max() * r),
+                         float(np.abs(prof.torque).max()), float(prof.tension.min()),
+                         res.min_tension_required, rotor_inertia)
+
+
+def static_sizing_limit(inp: SizingInput | None = None, rotor_inertia: float = 0.0,
+                        t_lo: float = 0.02, t_hi: float = 100.0) -> float:
+    """Shortest fifth-order move time (s) from which the static sizing is enough.
+
+    The root of ``max(dynamic - static torque (N·m), f·m·g - min tension (N)·r)``
+    in move time, found from a geometric scan of ``[t_lo, t_hi]`` and refined
+    with :func:`scipy.optimize.brentq`. Returns ``t_lo`` if the static sizing
+    is enough over the whole range.
+
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        Table 1 by default.
+    rotor_inertia : float
+        Per-drum inertia (kg·m²), see :func:`move_profile`.
+    t_lo, t_hi : float
+        Range of move times searched (s).
+    Raises
+    ------
+    ValueError
+        If the static sizing is not enough even for a move of ``t_hi``.
+    """
+    inp = inp or SizingInput()
+
+    def excess(tm: float) -> float:
+        ds = dynamic_sizing(inp, tm, rotor_inertia)
+        r = inp.pulley_radius
+        return max(ds.dynamic_torque - ds.static_torque, (ds.min_tension_required - ds.min_tension) * r)
+
+    times = np.geomspace(t_lo, t_hi, 25)
+    bad = [tm for tm in times if excess(tm) > 0]
+    if not bad:
+        return float(t_lo)
+    last = max(bad)
+    if last >= t_hi:
+        raise ValueError(f"the static sizing is not enough even for a move of t_hi = {t_hi} s")
+    nxt = float(times[np.searchsorted(times, last) + 1])
+    return float(brentq(excess, last, nxt, xtol=1e-6))
+
+
+@dataclass(frozen=True)
+class DynamicSweep:
+    """:func:`dynamic_sizing` over a range of move times, with the static sizing's limit.
+
+    Attributes
+    ----------
+    move_times : ndarray, shape (n,)
+        Fifth-order move durations (s).
+    dynamic_torque, move_static_torque : ndarray, shape (n,)
+        :attr:`DynamicSizing.dynamic_torque` and :attr:`DynamicSizing.move_static_torque` at each (N·m).
+    static_torque : float
+        The static sizing over the whole desired workspace (N·m).
+    limit : float
+        :func:`static_sizing_limit`: the shortest move time the static sizing covers (s).
+    rotor_inertia : float
+        (kg·m²).
+    """
+
+    move_times: np.ndarray
+    dynamic_torque: np.ndarray
+    move_static_torque: np.ndarray
+    static_torque: float
+    limit: float
+    rotor_inertia: float
+
+
+def dynamic_sweep(inp: SizingInput | None, move_times, rotor_inertia: float = 0.0) -> DynamicSweep:
+    """Static against dynamic torque of the move of ``inp`` for each of ``move_times``.
+
+    Parameters
+    ----------
+    inp : SizingInput or None
+        The move and workspace (None: Table 1).
+    move_times : array_like
+        Move durations (s), each > 0.
+    rotor_inertia : float
+        Per-drum inertia (kg·m²), see :func:`move_profile`.
+    """
+    inp = inp or SizingInput()
+    times = np.asarray(move_times, dtype=float).ravel()
+    sizings = [dynamic_sizing(inp, float(tm), rotor_inertia) for tm in times]
+    return DynamicSweep(times, np.array([s.dynamic_torque for s in sizings]),
+                        np.array([s.move_static_torque for s in sizings]), size_actuators(inp, "quintic").torque,
+                        static_sizing_limit(inp, rotor_inertia), rotor_inertia)

@@ -1,0 +1,189 @@
+"""The inputs of the paper's sizing program (Table 1) and their validation: :class:`SizingInput`.
+
+The computation that turns them into Table 2 is :func:`cdpr.size_actuators` (:mod:`cdpr.sizing`, whose
+docstring describes the two named readings, :data:`SIZING_READINGS`, of the paper's program).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from .._validate import check_finite
+from ..model.kinematics import inverse_jacobian, printed_inverse_jacobian
+from ..model.robot import Robot, min_dimension_factor
+from ..paper import PAPER
+
+__all__ = ["SIZING_READINGS", "SizingInput"]
+
+#: The named readings of the paper's sizing program (:attr:`SizingInput.reading`), the paper's first.
+SIZING_READINGS = ("paper", "corrected")
+# Per reading: placement of the desired workspace (cdpr.PLACEMENTS) and the J⁻¹ of eq. 8.
+_READING_MODEL = {"paper": ("floor-line", printed_inverse_jacobian), "corrected": ("inside", inverse_jacobian)}
+
+
+def _table1(name: str) -> float:
+    return float(PAPER.value(f"sizing_input.{name}"))
+
+
+@dataclass(frozen=True)
+class SizingInput:
+    """The inputs of the paper's sizing program (Table 1), in SI units.
+
+    Defaults are Table 1's values (read from :data:`cdpr.PAPER`).
+
+    Parameters
+    ----------
+    workspace_length, workspace_height : float
+        Desired workspace of effector centres, horizontal and vertical (m), > 0.
+    effector_width, effector_height : float
+        The effector (m), > 0.
+    payload : float
+        Mass moved (kg), > 0.
+    dimension_factor : float
+        k > 1: the frame is k times the desired workspace.
+    min_tension_factor : float
+        f ≥ 0: each side must keep at least ``f·payload·g`` of tension (N).
+    pulley_radius : float
+        Drum radius r (m), > 0.
+    x_initial, x_final : float
+        Move's start and end, horizontal, in desired-workspace coordinates
+        (m), in ``[0, workspace_length]``.
+    y_initial, y_final : float
+        The same, vertical (m), in ``[0, workspace_height]``.
+    move_time : float
+        Duration of the move (s), > 0.
+    reading : {"paper", "corrected"}
+        How the paper's program is read (:mod:`cdpr.sizing`'s docstring): ``"paper"``
+        (default) puts the desired workspace's lowest centres at y = 0 and
+        uses eq. 8 as printed; ``"corrected"`` puts them at y = h/2 and uses
+        the derived eq. 8. The frame is the same under both.
+
+    Raises
+    ------
+    ValueError
+        Naming the first parameter outside its range.
+    """
+
+    workspace_length: float = _table1("workspace_length")
+    workspace_height: float = _table1("workspace_height")
+    effector_width: float = _table1("effector_width")
+    effector_height: float = _table1("effector_height")
+    payload: float = _table1("payload")
+    dimension_factor: float = _table1("dimension_factor")
+    min_tension_factor: float = _table1("min_tension_factor")
+    pulley_radius: float = _table1("pulley_radius")
+    x_initial: float = _table1("x_initial")
+    x_final: float = _table1("x_final")
+    y_initial: float = _table1("y_initial")
+    y_final: float = _table1("y_final")
+    move_time: float = _table1("move_time")
+    reading: str = "paper"
+
+    def __post_init__(self):
+        if self.reading not in SIZING_READINGS:
+            raise ValueError(f"reading must be one of {SIZING_READINGS}, got {self.reading!r}")
+        for name in ("workspace_length", "workspace_height", "effector_width", "effector_height",
+                     "pulley_radius"):
+            check_finite(name, getattr(self, name), 0.0, unit="m")
+        check_finite("payload", self.payload, 0.0, unit="kg")
+        check_finite("dimension_factor", self.dimension_factor, 1.0)
+        check_finite("min_tension_factor", self.min_tension_factor, 0.0, lo_open=False)
+        check_finite("move_time", self.move_time, 0.0, unit="s")
+        for name in ("x_initial", "x_final"):
+            check_finite(name, getattr(self, name), 0.0, self.workspace_length, lo_open=False, unit="m")
+        for name in ("y_initial", "y_final"):
+            check_finite(name, getattr(self, name), 0.0, self.workspace_height, lo_open=False, unit="m")
+        self.robot()  # the frame must hold the desired workspace: dimension_factor > min_dimension_factor
+
+    @property
+    def min_dimension_factor(self) -> float:
+        """Smallest k (exclusive) that keeps the effector's corners strictly
+        between and below the pulleys over the whole desired workspace:
+        ``k > 1 + w/length`` and ``k > 1 + h/height``
+        (:func:`cdpr.kinematics.min_dimension_factor`). The frame is the same
+        under both readings, so is this bound (for the ``"paper"`` placement
+        it is a little stricter than the geometry needs)."""
+        return min_dimension_factor(self.workspace_length, self.workspace_height, self.effector_width,
+                                    self.effector_height)
+
+    @property
+    def move_speed(self) -> float:
+        """Mean effector speed of the move, its straight length over :attr:`move_time` (m/s): Table 1's
+        "20 cm/s"."""
+        return math.hypot(self.x_final - self.x_initial, self.y_final - self.y_initial) / self.move_time
+
+    def replace(self, **changes) -> SizingInput:
+        """A copy with ``changes`` applied (validated again).
+
+        Parameters
+        ----------
+        **changes
+            New values of :class:`SizingInput` fields, by name.
+        """
+        values = {f.name: getattr(self, f.name) for f in fields(self)}
+        unknown = set(changes) - set(values)
+        if unknown:
+            raise ValueError(f"unknown SizingInput fields {sorted(unknown)}; known: {sorted(values)}")
+        return SizingInput(**{**values, **changes})
+
+    def robot(self) -> Robot:
+        """The frame the program chooses (:meth:`cdpr.Robot.from_workspace`)."""
+        return Robot.from_workspace(self.workspace_length, self.workspace_height, self.effector_width,
+                                    self.effector_height, self.dimension_factor, self.pulley_radius)
+
+    @property
+    def placement(self) -> str:
+        """Where the desired workspace sits under :attr:`reading` (:data:`cdpr.PLACEMENTS`)."""
+        return _READING_MODEL[self.reading][0]
+
+    def speed_jacobian(self, robot: Robot, x, y) -> np.ndarray:
+        """The reading's J⁻¹ of eq. 8 at (x, y) (rad/m): printed (``"paper"``) or derived.
+
+        Parameters
+        ----------
+        robot : Robot
+            The frame (:meth:`robot`).
+        x, y : array_like
+            Effector centre (m), frame coordinates.
+        """
+        return _READING_MODEL[self.reading][1](robot, x, y)
+
+    def bounds(self, robot: Robot | None = None) -> tuple[float, float, float, float]:
+        """Desired workspace ``(x_min, x_max, y_min, y_max)`` in frame coordinates (m), placed as the reading says.
+
+        Parameters
+        ----------
+        robot : Robot, optional
+            The frame; default :meth:`robot`.
+        """
+        robot = robot or self.robot()
+        return robot.desired_workspace(self.workspace_length, self.workspace_height, self.placement)
+
+    def move(self, robot: Robot | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Move's start and end points ``(p0, p1)`` in frame coordinates (m), shape (2,) each.
+
+        Parameters
+        ----------
+        robot : Robot, optional
+            The frame; default :meth:`robot`.
+        """
+        robot = robot or self.robot()
+        size = self.workspace_length, self.workspace_height, self.placement
+        return (np.array(robot.desired_to_frame(self.x_initial, self.y_initial, *size)),
+                np.array(robot.desired_to_frame(self.x_final, self.y_final, *size)))
+
+    def move_clearance(self, robot: Robot | None = None) -> float:
+        """Height of the effector's bottom edge above the frame's floor y = 0 at the move's lowest point (m).
+
+        ``min(y0, y1) - h/2`` in frame coordinates: > 0 when the move keeps the effector off the floor line.
+
+        Parameters
+        ----------
+        robot : Robot, optional
+            The frame; default :meth:`robot`.
+        """
+        p0, p1 = self.move(robot)
+        return float(min(p0[1], p1[1]) - 0.5 * self.effector_height)
