@@ -121,7 +121,7 @@ def test_a_failing_chapter_names_its_function(monkeypatch):
         raise ValueError("no data")
 
     monkeypatch.setattr(comparisons, "CHAPTERS", MappingProxyType({"4": (boom,)}))
-    with pytest.raises(RuntimeError, match=r"chapter 4: cdpr\.comparisons\.boom\(\) failed: no data"):
+    with pytest.raises(RuntimeError, match=r"chapter 4: cdpr\.report\.comparisons\.boom\(\) failed: no data"):
         comparisons.summary()
 
 

@@ -213,9 +213,9 @@ def test_invalid_input_names_the_parameter(name, value):
 
 
 def test_non_number_and_bool_rejected():
-    with pytest.raises(ValueError, match="payload"):
+    with pytest.raises(TypeError, match="payload"):
         cdpr.SizingInput(payload="1")
-    with pytest.raises(ValueError, match="payload"):
+    with pytest.raises(TypeError, match="payload"):
         cdpr.SizingInput(payload=True)
 
 

@@ -8,11 +8,11 @@ discretisation; the only approximations are the ones the hardware makes.
 
 Units
 -----
-The drive works in the plant's own units (:mod:`cdpr.motor_model`): position
+The drive works in the plant's own units (:mod:`cdpr.identification.dc_motor`): position
 in ``units_per_rev``-ths of a revolution (360: degrees, our reading of eq. 12),
 input in the plant's input unit (PWM percent). A load torque enters as the
 input :func:`cdpr.load_input` gives it (Table 3's PWM-to-torque relation,
-derived in :mod:`cdpr.motor_model`). :data:`RAD_PER_DEGREE` and
+derived in :mod:`cdpr.identification.dc_motor`). :data:`RAD_PER_DEGREE` and
 :data:`RAD_PER_S_PER_RPM` are re-exported here for the callers that read them from
 this module.
 """
@@ -51,7 +51,7 @@ class DriveParams:
         count of a quadrature counter (0.080° at 4480). None: exact measurement.
     units_per_rev : float
         Plant output units per output-shaft revolution: 360 for degrees
-        (:data:`DEGREES_PER_REV`); 60 would be the literal rpm·s reading.
+        (:data:`cdpr.units.DEGREES_PER_REV`); 60 would be the literal rpm·s reading.
     dead_band : float
         Net inputs (the held input minus the load, see :func:`simulate_drive`)
         with ``|u| <= dead_band`` do not move the motor, larger ones are

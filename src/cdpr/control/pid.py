@@ -25,7 +25,7 @@ settling time only fixes the ratio between the unit in which the controller
 reads the position and eq. 12's output unit (it must be 1:
 :func:`cdpr.unit_reading_study`); which unit that is comes from the free-speed
 check of chapter 3.3.1 (:func:`cdpr.unit_system_checks`). The tuner is in
-:mod:`cdpr.tuning`, the studies of the readings in :mod:`cdpr.unitreadings`.
+:mod:`cdpr.control.tuning`, the studies of the readings in :mod:`cdpr.control.unit_readings`.
 """
 
 from __future__ import annotations

@@ -4,7 +4,7 @@ The paper tunes Table 4 with MATLAB's PID tuner to critically damped loops
 settling in 1.5 s (PID, PD) and 4 s (PI). :func:`tune_controller` does the
 same job with scipy: it fits the sampled loop's step response to a critically
 damped second-order one and rescales its speed until the 2 % settling time is
-the requested one. Units as in :mod:`cdpr.controllers` (plant input PWM %,
+the requested one. Units as in :mod:`cdpr.control.pid` (plant input PWM %,
 position degrees, gains PWM % per degree).
 """
 

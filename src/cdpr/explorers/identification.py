@@ -16,7 +16,7 @@ to download; :class:`cdpr.explorers.TuningApp` takes that JSON as its plant
 A broken file (missing column, a non-number, NaN, non-uniform or decreasing
 time, no step in the PWM) is rejected with a message naming the problem
 and the row; the data in use do not change. The reading and checking are
-plain functions in :mod:`cdpr.explorers.stepfile`.
+plain functions in :mod:`cdpr.identification.datafile`.
 """
 
 from __future__ import annotations

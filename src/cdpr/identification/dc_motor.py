@@ -15,7 +15,7 @@ only reading under which the linear model's speed at 100 % PWM (889 °/s =
 148 rpm) matches the motor's 150 rpm free speed (Table 3); Table 4's
 controllers then read the error in degrees too, which gives the paper's
 1.5 s loops (settling times depend only on the controller reading position
-in eq. 12's own unit; see :mod:`cdpr.controllers`). :data:`RAD_PER_DEGREE`
+in eq. 12's own unit; see :mod:`cdpr.control.pid`). :data:`RAD_PER_DEGREE`
 converts to SI at the edges; :data:`RAD_PER_S_PER_RPM` is the position unit of
 the literal reading (eq. 11 in rpm, eq. 12 in rpm·s), which chapter 3.3.2
 shows to be six times off. Both come from :mod:`cdpr.units`.

@@ -5,8 +5,8 @@ into a speed (eq. 10), fits one pole and no zero with MATLAB's identification
 toolbox, 17.18/(s + 1.933) with an 88.61 % fit (eq. 11), and multiplies by an
 integrator to get the position model (eq. 12). This module does the same with
 python-control and scipy.optimize, on a synthetic stand-in for the paper's
-unpublished data (:mod:`cdpr.synthetic`, ``data/step_response.csv``, read
-by :mod:`cdpr.stepdata`, which also holds eq. 10).
+unpublished data (:mod:`cdpr.identification.synthetic`, ``data/step_response.csv``, read
+by :mod:`cdpr.identification.stepdata`, which also holds eq. 10).
 
 Units of eq. 11 (our reading)
 -----------------------------
@@ -16,7 +16,7 @@ motor to 889 rpm at 100 % PWM, six times its 150 rpm free speed (Table 3).
 Read as **degrees per second per PWM percent**, 100 % PWM gives 889 °/s =
 148 rpm, 1 % under the free speed. Other readings (PWM as a 0-1 fraction,
 rad/s, the motor side of the gearbox) miss by a factor 8 to 17
-(:func:`cdpr.unitreadings.full_pwm_speed_readings`). We therefore fit the speed in °/s
+(:func:`cdpr.control.unit_readings.full_pwm_speed_readings`). We therefore fit the speed in °/s
 (eq. 10's rpm times 6) against PWM in percent, and say so wherever the
 numbers are shown; it is a reading, not something the paper states.
 
@@ -27,7 +27,7 @@ What a sample is
 ----------------
 Each fitting function takes ``measurement``, one of :data:`MEASUREMENTS`
 (``"encoder"``: each sample the mean over its period, as eq. 10 gives;
-``"instantaneous"``): see :mod:`cdpr.measurement`.
+``"instantaneous"``): see :mod:`cdpr.identification.measurement`.
 """
 
 from __future__ import annotations

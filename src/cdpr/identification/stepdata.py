@@ -3,7 +3,7 @@
 The paper steps the motor's PWM and turns the quadrature-encoder counts of
 each sample period into a speed (eq. 10). Its data is not published, so the
 repository ships a synthetic stand-in, ``data/step_response.csv`` (made by
-:func:`make_step_data` from :mod:`cdpr.synthetic`), with a SHA-256 sidecar
+:func:`make_step_data` from :mod:`cdpr.identification.synthetic`), with a SHA-256 sidecar
 ``step_response.csv.sha256``. The fits are in :mod:`cdpr.identification`.
 
 File format
@@ -325,7 +325,7 @@ def make_step_data(seed: int = SEED, motor: MotorParameters | None = None,
     Parameters
     ----------
     seed : int
-        Seed of every random draw (:data:`cdpr.synthetic.SEED` for the shipped file).
+        Seed of every random draw (:data:`cdpr.identification.synthetic.SEED` for the shipped file).
     motor : MotorParameters, optional
         The "true" motor; defaults to ``MotorParameters.from_datasheet()``.
     noise : NoiseModel, optional

@@ -80,7 +80,7 @@ def cable_angles(robot: Robot, x, y):
     ``θ3 = atan2(d, b)`` (the right pair, towards (W, H)), with a, b, d the
     legs of :func:`cable_geometry`. Between and below the pulleys
     (a, b, d > 0) that is eq. 4 with its ``W/2`` read as ``w/2``:
-    ``θ1 = π - atan(d/a)``, ``θ3 = atan(d/b)`` (:func:`cdpr.symbolic.eq4_comparison`).
+    ``θ1 = π - atan(d/a)``, ``θ3 = atan(d/b)`` (:func:`cdpr.model.symbolic.eq4_comparison`).
     The cables' unit vectors are ``(cos θ, sin θ)``, those of eq. 5.
 
     Parameters
@@ -247,7 +247,7 @@ def inverse_jacobian(robot: Robot, x, y):
     ``J⁻¹ = 1/r [[a/L1, -d/L1], [-b/L3, -d/L3]]`` with a, b, d the cable legs
     of :func:`cable_geometry`: the paper's eq. 8 with its w and h read as
     w/2 and h/2 and its second-row L2 read as L3 (the right cable); see
-    :mod:`cdpr.symbolic` for the derivation.
+    :mod:`cdpr.model.symbolic` for the derivation.
 
     Parameters
     ----------
@@ -291,7 +291,7 @@ def printed_inverse_jacobian(robot: Robot, x, y):
     derived :func:`inverse_jacobian` by reading w and h where the corner's
     offsets w/2 and h/2 belong, and L2 where L3 belongs; on the centreline
     x = W/2 of a vertical move only the h → h/2 difference is left. The
-    sympy form is :func:`cdpr.symbolic.paper_eq8`.
+    sympy form is :func:`cdpr.model.symbolic.paper_eq8`.
 
     Parameters
     ----------
@@ -362,7 +362,7 @@ def straight_move(x0, y0, x1, y1, duration: float, t, time_law: str = "constant"
     time_law : {"constant", "quintic"}
         ``"constant"``: constant speed, the distance over T (the paper's
         Table 1 move, "20 cm/s"); ``"quintic"``: the rest-to-rest
-        fifth-order law of §3.3.5 (:func:`cdpr.trajectory.quintic`).
+        fifth-order law of §3.3.5 (:func:`cdpr.model.trajectory.quintic`).
 
     Returns
     -------

@@ -4,7 +4,7 @@ Coordinates follow the paper's Fig. 1: origin at the frame's bottom-left
 corner, y up; the two top pulleys at (0, H) and (W, H); (x, y) is the
 centre of the rectangular effector of width w and height h. All lengths in
 metres. The equations on a robot (eqs. 1–2, 4, 7–8) are in
-:mod:`cdpr.kinematics`.
+:mod:`cdpr.model.kinematics`.
 """
 
 from __future__ import annotations

@@ -51,7 +51,7 @@ def cable_tensions(robot: Robot, x, y, mass, g: float = G):
 
     Solves ``A T = [0, m g]`` (eq. 5–6) with A's columns the unit vectors
     from the effector's corners to the pulleys. In closed form, with a, b, d
-    the cable legs of :func:`cdpr.kinematics.cable_geometry`::
+    the cable legs of :func:`cdpr.model.kinematics.cable_geometry`::
 
         t_left  = m g b L1 / (d (W - w))
         t_right = m g a L3 / (d (W - w))

@@ -98,7 +98,7 @@ def inverse_jacobian_symbolic(robot: Robot, x, y) -> np.ndarray:
     Returns
     -------
     ndarray, shape (..., 2, 2)
-        In rad/m; same layout as :func:`cdpr.kinematics.inverse_jacobian`.
+        In rad/m; same layout as :func:`cdpr.model.kinematics.inverse_jacobian`.
     """
     x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -122,7 +122,7 @@ def paper_eq8_symbolic(robot: Robot, x, y) -> np.ndarray:
     """The paper's eq. 8 *as printed*, evaluated (rad/m), L1 = L2 from eq. 1.
 
     Only for showing what the printed equation gives; the model is
-    :func:`cdpr.kinematics.inverse_jacobian`.
+    :func:`cdpr.model.kinematics.inverse_jacobian`.
 
 
     Parameters

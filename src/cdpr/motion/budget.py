@@ -7,7 +7,7 @@ radius (:func:`cdpr.drum_load_torques`). This module computes, for chapters 4 an
   effector, sized on the paper's three moves;
 - :func:`error_budget`: every error term we model, each on each move;
 - :func:`move_errors`: the two errors (:class:`MoveError`) of each move, which
-  both use, and so does :mod:`cdpr.sag` (the load under each unit reading and
+  both use, and so does :mod:`cdpr.motion.sag` (the load under each unit reading and
   controller, and what could hold it).
 
 "Within 3 %" is our reading of the paper's percentage (which it does not

@@ -13,7 +13,7 @@ mechanism:
   threaded drum on its fixed threaded shaft (:func:`thread_friction_needed`),
   an integrator.
 
-"Within 3 %" is our reading of the paper's percentage, as in :mod:`cdpr.budget`.
+"Within 3 %" is our reading of the paper's percentage, as in :mod:`cdpr.motion.budget`.
 """
 
 from __future__ import annotations
@@ -164,7 +164,7 @@ class Mechanisms:
     friction : ndarray
         Coulomb friction torques at the drum scanned (N·m), the drive's dead band.
     friction_worst : ndarray
-        Worst :attr:`cdpr.budget.MoveError.worst` over the three moves at each (%).
+        Worst :attr:`cdpr.motion.budget.MoveError.worst` over the three moves at each (%).
     integral_gains : ndarray
         Integral gains added to Table 4's PD (PWM % per degree·s), scanned.
     integral_worst : ndarray

@@ -13,7 +13,7 @@ Payload
 The drums carry the payload: each side's tension times the drum radius
 (:func:`cdpr.drum_load_torques`, the statics of eq. 4–6 plus ``m a``) loads
 its motor, entering each drive through Table 3's PWM-to-torque relation
-(:func:`cdpr.load_input`; see :mod:`cdpr.drive`). The move starts from
+(:func:`cdpr.load_input`; see :mod:`cdpr.control.drive`). The move starts from
 rest with the drives holding the start against its load — a PD with the
 steady error ``load / P`` of drum angle, a controller with an integrator
 with none — and the encoders, hence eq. 2's cable lengths, are zeroed
@@ -25,7 +25,7 @@ acceleration for the ``m a`` term (3 % of the weight on a 2 s move), and
 held over the sample like the input. The two drives are coupled through
 that pose, which is known at the start of each sample (the load is
 causal), so :func:`simulate_move` steps them together (the loads by
-:func:`cdpr.statics.load_torques_at_lengths`, the same tensions on plain
+:func:`cdpr.model.statics.load_torques_at_lengths`, the same tensions on plain
 floats). ``load=False`` drops the load and gives
 exactly the load-free drives.
 
@@ -39,7 +39,7 @@ its reference ``gap`` seconds late (``gap < 0``: the left motor does). With
 Deviation and tracking error
 ----------------------------
 The *deviation* is the distance from the desired path (:func:`cdpr.path_distance`;
-the definition is ours, see :mod:`cdpr.moves`, which also places the paper's
+the definition is ours, see :mod:`cdpr.motion.moves`, which also places the paper's
 three moves). The *tracking error* is the distance to the desired point at
 the same instant; with a PD on a type-1 plant it is dominated by the loop's
 lag along the path, which the paper's path plots do not show.

@@ -1,10 +1,10 @@
 """Studies on the simulated moves: the motors' time gap and the cables' stretch (paper §4).
 
 :func:`gap_sweep` simulates every move at a range of time gaps between the
-two motors (§3.3.4's step gap as a time gap, see :mod:`cdpr.simulation`),
+two motors (§3.3.4's step gap as a time gap, see :mod:`cdpr.motion.simulation`),
 :func:`gap_for_deviation` finds the gap that gives a deviation, and
 :func:`stretch_share` sets the deviation the cables' stretch adds beside the
-drives' own (:mod:`cdpr.elasticity`).
+drives' own (:mod:`cdpr.model.elasticity`).
 """
 
 from __future__ import annotations

@@ -170,9 +170,9 @@ def plot_design_study(sweep, optima=(), torque_limit: float | None = None, paper
 
     Parameters
     ----------
-    sweep : cdpr.design.DesignSweep
+    sweep : cdpr.sizing.design.DesignSweep
         From :func:`cdpr.design_sweep`.
-    optima : sequence of cdpr.design.DesignOptimum
+    optima : sequence of cdpr.sizing.design.DesignOptimum
         Marked on the torque curves.
     torque_limit : float, optional
         Motor torque (N·m), drawn as a level.

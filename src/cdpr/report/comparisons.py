@@ -132,7 +132,7 @@ def table2_reading_comparisons(inp: SizingInput | None = None) -> list[Compariso
 def _identification() -> list[Comparison]:
     """Eq. 11 and its fit identified from the shipped data; every row is a calibration.
 
-    The stand-in motor (:mod:`cdpr.synthetic`) was made to land on the paper:
+    The stand-in motor (:mod:`cdpr.identification.synthetic`) was made to land on the paper:
     its mechanical time constant sets the pole, its jitter and load
     disturbance set the fit, and its back-EMF constant is built from Table 3's
     150 rpm free speed, which sets the steady gain (so the gain, pole × steady
@@ -253,7 +253,7 @@ def _design() -> list[Comparison]:
     """The paper's chosen k = 1.42 beside our most compact k* for its 1 kg and Table 3's motor.
 
     Not a reproduction: the paper never runs this optimisation; the row sets
-    our k* (:func:`cdpr.design.optimal_dimension_factor`: default reading,
+    our k* (:func:`cdpr.sizing.design.optimal_dimension_factor`: default reading,
     motor line at the required speed) beside the paper's choice.
     """
     opt = optimal_dimension_factor()
@@ -286,7 +286,7 @@ def _rows(name: str) -> list[Comparison]:
         try:
             out += fn()
         except Exception as err:
-            raise RuntimeError(f"chapter {name}: cdpr.comparisons.{fn.__name__}() failed: {err}") from err
+            raise RuntimeError(f"chapter {name}: cdpr.report.comparisons.{fn.__name__}() failed: {err}") from err
     return out
 
 

@@ -1,7 +1,7 @@
 """Small tables that render in notebooks and the book (HTML), in markdown and as plain text.
 
 :class:`Table` formats any cells; :class:`ComparisonTable` formats rows of :class:`cdpr.Comparison`
-(ours beside the paper's, :mod:`cdpr.comparisons`).
+(ours beside the paper's, :mod:`cdpr.report.comparisons`).
 """
 
 from __future__ import annotations

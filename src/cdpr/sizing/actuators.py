@@ -55,10 +55,10 @@ g = 9.81 m/s².
 
 Sign convention: drum speeds are positive when the drum pays cable out
 (as :func:`cdpr.joint_speeds`). The neighbouring modules: the candidate
-readings of Table 2 side by side in :mod:`cdpr.readings`, the motor's
-torque–speed line (§3.2) in :mod:`cdpr.motor`, the torques of the move with
-inertia in :mod:`cdpr.dynamics`; Table 1's inputs and their checks (:class:`SizingInput`) in
-:mod:`cdpr.sizing_input`.
+readings of Table 2 side by side in :mod:`cdpr.sizing.readings`, the motor's
+torque–speed line (§3.2) in :mod:`cdpr.sizing.torque_speed`, the torques of the move with
+inertia in :mod:`cdpr.sizing.dynamics`; Table 1's inputs and their checks (:class:`SizingInput`) in
+:mod:`cdpr.sizing.inputs`.
 """
 
 from __future__ import annotations

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from .._validate import check_finite
+from .._validate import real
 from ..model.kinematics import cable_geometry, joint_speeds
 from ..model.robot import Robot
 from ..model.statics import G, cable_tensions, drum_load_torques
@@ -58,7 +58,7 @@ def _drum_rates(robot: Robot, pos, vel, acc):
 
 def _dynamic_tensions(robot: Robot, pos, acc, mass: float, g: float = G):
     """Per-side tensions that give the effector acceleration ``acc`` (N), shape (n, 2): the drum load
-    torques of :func:`cdpr.statics.drum_load_torques` (the package's one load model) over the drum radius."""
+    torques of :func:`cdpr.model.statics.drum_load_torques` (the package's one load model) over the drum radius."""
     load = drum_load_torques(robot, pos[0], pos[1], mass, acc[0], acc[1], g)
     return np.stack(load, axis=-1) / robot.pulley_radius
 
@@ -115,7 +115,7 @@ def move_profile(inp: SizingInput | None = None, time_law: str = "quintic", roto
         Gravity (m/s²).
     """
     inp = inp or SizingInput()
-    check_finite("rotor_inertia", rotor_inertia, 0.0, lo_open=False, unit="kg m^2")
+    real("rotor_inertia", rotor_inertia, lo=0.0, unit="kg m^2")
     if n < 2:
         raise ValueError(f"n must be >= 2 samples, got {n!r}")
     robot = inp.robot()

@@ -11,7 +11,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from .._validate import check_finite
+from .._validate import real
 from ..model.kinematics import inverse_jacobian, printed_inverse_jacobian
 from ..model.robot import Robot, min_dimension_factor
 from ..paper import PAPER
@@ -87,15 +87,15 @@ class SizingInput:
             raise ValueError(f"reading must be one of {SIZING_READINGS}, got {self.reading!r}")
         for name in ("workspace_length", "workspace_height", "effector_width", "effector_height",
                      "pulley_radius"):
-            check_finite(name, getattr(self, name), 0.0, unit="m")
-        check_finite("payload", self.payload, 0.0, unit="kg")
-        check_finite("dimension_factor", self.dimension_factor, 1.0)
-        check_finite("min_tension_factor", self.min_tension_factor, 0.0, lo_open=False)
-        check_finite("move_time", self.move_time, 0.0, unit="s")
+            real(name, getattr(self, name), lo=0.0, lo_open=True, unit="m")
+        real("payload", self.payload, lo=0.0, lo_open=True, unit="kg")
+        real("dimension_factor", self.dimension_factor, lo=1.0, lo_open=True)
+        real("min_tension_factor", self.min_tension_factor, lo=0.0)
+        real("move_time", self.move_time, lo=0.0, lo_open=True, unit="s")
         for name in ("x_initial", "x_final"):
-            check_finite(name, getattr(self, name), 0.0, self.workspace_length, lo_open=False, unit="m")
+            real(name, getattr(self, name), lo=0.0, hi=self.workspace_length, unit="m")
         for name in ("y_initial", "y_final"):
-            check_finite(name, getattr(self, name), 0.0, self.workspace_height, lo_open=False, unit="m")
+            real(name, getattr(self, name), lo=0.0, hi=self.workspace_height, unit="m")
         self.robot()  # the frame must hold the desired workspace: dimension_factor > min_dimension_factor
 
     @property
@@ -103,7 +103,7 @@ class SizingInput:
         """Smallest k (exclusive) that keeps the effector's corners strictly
         between and below the pulleys over the whole desired workspace:
         ``k > 1 + w/length`` and ``k > 1 + h/height``
-        (:func:`cdpr.kinematics.min_dimension_factor`). The frame is the same
+        (:func:`cdpr.model.kinematics.min_dimension_factor`). The frame is the same
         under both readings, so is this bound (for the ``"paper"`` placement
         it is a little stricter than the geometry needs)."""
         return min_dimension_factor(self.workspace_length, self.workspace_height, self.effector_width,

@@ -3,7 +3,7 @@
 :func:`cdpr.size_actuators` offers two named readings
 (:data:`cdpr.SIZING_READINGS`); :func:`table2_readings` computes those and
 the variants between and around them in full; :func:`cdpr.reading_comparisons`
-sets each beside Table 2 (:mod:`cdpr.comparisons`).
+sets each beside Table 2 (:mod:`cdpr.report.comparisons`).
 """
 
 from __future__ import annotations

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import check_finite
+from .._validate import real
 from ..paper import PAPER
 from ..units import RAD_PER_S_PER_RPM
 
@@ -60,8 +60,8 @@ class MotorSpec:
     name: str = ""
 
     def __post_init__(self):
-        check_finite("stall_torque", self.stall_torque, 0.0, unit="N m")
-        check_finite("free_speed", self.free_speed, 0.0, unit="rad/s")
+        real("stall_torque", self.stall_torque, lo=0.0, lo_open=True, unit="N m")
+        real("free_speed", self.free_speed, lo=0.0, lo_open=True, unit="rad/s")
 
     @classmethod
     def from_paper(cls) -> MotorSpec:
