@@ -16,7 +16,7 @@ import nbformat
 import numpy as np
 import pytest
 from linear_reference import simulate_linear
-from scipy.optimize import brentq
+from scipy.optimize import brentq, minimize_scalar
 from test_controllers import INDEPENDENT
 from test_sizing import PAPER_RPM, PAPER_TAU, _hp, _peak_speed_rpm, h
 
@@ -159,7 +159,7 @@ def test_chapter_2_3_is_the_peak_motor_speed_by_hand(rows):
 def test_chapter_3_1_is_table2_against_the_paper_reading_closed_form(rows):
     main = rows["3.1"][:3]
     assert [c.quantity.split(" (")[0] for c in main] == ["Minimum torque required", "Maximum velocity", "Power"]
-    assert all("'paper' reading" in c.quantity for c in main)
+    assert all("'paper' reading, selected to match Table 2" in c.quantity and c.calibrated for c in main)
     assert [c.ours for c in main] == pytest.approx([PAPER_TAU, PAPER_RPM, _hp(PAPER_TAU, PAPER_RPM)], rel=1e-9)
     assert [c.paper for c in main] == [cdpr.PAPER.value(f"sizing_output.{k}") for k in ("torque", "speed_rpm",
                                                                                           "power_hp")]
@@ -259,20 +259,23 @@ def test_chapter_4_only_the_motor_pair_row_is_calibrated(rows):
 def test_chapter_5_is_our_optimisation_beside_the_papers_k(rows):
     (c,) = rows["5"]
     assert c.paper == cdpr.PAPER.value("sizing_input.dimension_factor")
-    assert "our optimisation" in c.quantity and "not in the paper" in c.quantity
+    assert "our optimisation" in c.quantity and "not in the paper" in c.quantity and "along-path" in c.quantity
     assert c.ours == pytest.approx(cdpr.sizing.design.optimal_dimension_factor().dimension_factor)
 
-    def motor_line(k):
-        """Table 3's motor line τ/1.42 + n/150 - 1 at frame factor k, paper reading, by test_sizing's closed forms
-        with W = 0.9 k, H = 0.3 k: peak torque on the top edge at a* = (s + sqrt(s² - 8 d²))/4, peak speed of
-        the printed eq. 8 at the drop's bottom y = 0.1 m."""
+    def lift_load(k):
+        """Worst motoring load τ/1.42 + n/150 - 1 of Table 3's motor on the drop run upwards at frame factor k,
+        paper reading, by hand: on the centreline, a = (0.9 k - 0.12)/2, d = 0.3 k - y - 0.02 for y in
+        [0.1, 0.3] m; each side holds 9.81 L/(2 d) N on the 5 cm drum, the printed eq. 8 turns it at
+        (d - 0.02)·0.2/(L·0.05) rad/s; the worst y by scipy's bounded search (and the ends)."""
         width, height = 0.9 * k, 0.3 * k
-        s, d = width - 0.12, height - 0.3 - 0.02
-        a = (s + math.sqrt(s * s - 8 * d * d)) / 4
-        assert (width - 0.9) / 2 - 0.06 <= a <= (width + 0.9) / 2 - 0.06
-        tau = 9.81 * (s - a) * math.hypot(a, d) / (d * s) * 0.05
-        d2 = height - 0.1 - 0.02
-        rpm = (height - 0.14) * 0.2 / (math.hypot(width / 2 - 0.06, d2) * 0.05) * 60 / (2 * math.pi)
-        return tau / 1.42 + rpm / 150 - 1
 
-    assert c.ours == pytest.approx(brentq(motor_line, 1.2, 2.0, xtol=1e-14), rel=1e-9)
+        def load(y):
+            a, d = (width - 0.12) / 2, height - y - 0.02
+            length = math.hypot(a, d)
+            rpm = (d - 0.02) * 0.2 / (length * 0.05) * 60 / (2 * math.pi)
+            return 9.81 * length / (2 * d) * 0.05 / 1.42 + rpm / 150
+
+        inner = minimize_scalar(lambda y: -load(y), bounds=(0.1, 0.3), method="bounded", options={"xatol": 1e-12})
+        return max(load(0.1), load(0.3), -inner.fun) - 1
+
+    assert c.ours == pytest.approx(brentq(lift_load, 1.2, 2.0, xtol=1e-14), rel=1e-7)

@@ -23,8 +23,8 @@ def grid():
 
 
 @pytest.mark.parametrize("payload, f, limit, binding", [
-    (1.0, 0.1, None, "torque"),  # Table 1 and its motor
-    (2.0, 0.1, None, "torque"),  # the heavier payload of chapter 5
+    (1.0, 0.1, 1.3, "torque"),  # Table 1 with a fixed torque limit
+    (2.0, 0.1, 2.6, "torque"),  # the heavier payload of chapter 5
     (1.0, 0.45, 10.0, "min_tension"),  # a strong motor: the minimum tension sets the frame
 ])
 def test_optimum_matches_brute_force(grid, payload, f, limit, binding):
@@ -36,15 +36,17 @@ def test_optimum_matches_brute_force(grid, payload, f, limit, binding):
     k_brute = ks[np.argmax(ok)]  # the smallest k of the grid meeting both constraints
     step = ks[1] - ks[0]
     assert k_brute - step <= opt.dimension_factor <= k_brute + 1e-9
-    assert opt.binding == binding
+    assert opt.binding == binding and opt.convention == "fixed"
     assert opt.torque <= opt.torque_limit * (1 + 1e-9)
 
 
 @pytest.mark.parametrize("reading", cdpr.SIZING_READINGS)
-def test_default_limit_is_the_motor_line_at_the_required_speed(reading):
-    """Brute force over k: the corner point's motoring load τ/τ_s + ω/ω_0 (Table 3: 1.42 N·m, 150 rpm) ≤ 1."""
+def test_corner_limit_is_the_motor_line_at_the_peak_speed(reading):
+    """Brute force over k: the corner point's motoring load τ/τ_s + ω/ω_0 (Table 3: 1.42 N·m, 150 rpm) ≤ 1.
+
+    The default, along-path convention is tested against a closed form in test_sizing."""
     inp = cdpr.SizingInput(reading=reading)
-    opt = design.optimal_dimension_factor(inp)
+    opt = design.optimal_dimension_factor(inp, convention="corner")
     ks = np.linspace(inp.min_dimension_factor + 1e-3, 2.0, 800)
     res = [cdpr.size_actuators(inp.replace(dimension_factor=k, min_tension_factor=0.0)) for k in ks]
     load = np.array([x.torque / 1.42 + x.speed_rpm / 150 for x in res])
@@ -53,8 +55,10 @@ def test_default_limit_is_the_motor_line_at_the_required_speed(reading):
     at = cdpr.size_actuators(inp.replace(dimension_factor=opt.dimension_factor))
     assert at.torque / 1.42 + at.speed_rpm / 150 == pytest.approx(1.0, abs=1e-6)
     assert opt.torque_limit == pytest.approx(1.42 * (1 - at.speed_rpm / 150), rel=1e-6)
-    # Stricter than the stall torque: the old default gives a smaller frame.
+    # Stricter than the stall torque, which gives a smaller frame.
     assert design.optimal_dimension_factor(inp, torque_limit=1.42).dimension_factor < opt.dimension_factor
+    with pytest.raises(ValueError, match="convention"):
+        design.optimal_dimension_factor(inp, convention="peak")
 
 
 def test_heavier_payload_needs_a_larger_frame():

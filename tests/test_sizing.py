@@ -271,7 +271,8 @@ def test_the_readings_ignore_the_inputs_own_reading():
 
 # --- dynamics ----------------------------------------------------------------------------------------
 def test_profile_rates_match_finite_differences_of_the_kinematics():
-    inp = DEFAULT.replace(x_final=0.2)
+    """Corrected reading (derived eq. 8): the drum speeds are the time derivative of the cable lengths / r."""
+    inp = CORRECTED.replace(x_final=0.2)
     prof = cdpr.move_profile(inp, n=4001)
     rob = inp.robot()
     q1, q2 = cdpr.joint_angles(rob, prof.x, prof.y, prof.x[0], prof.y[0])
@@ -280,6 +281,99 @@ def test_profile_rates_match_finite_differences_of_the_kinematics():
         assert np.abs(qd - prof.speed[:, i]).max() < 1e-4 * np.abs(prof.speed).max()
         qdd = np.gradient(prof.speed[:, i], prof.t)
         assert np.abs(qdd[3:-3] - prof.acceleration[3:-3, i]).max() < 1e-3 * np.abs(prof.acceleration).max()
+
+
+@pytest.mark.parametrize("law", ["constant", "quintic"])
+def test_paper_reading_profile_goes_through_the_printed_eq8(law):
+    """Paper reading: q̇ = 1/(r L1) [[x - w, y + h - H], [x + w - W, y + h - H]] [ẋ, ẏ] (eq. 8 as printed, by hand),
+    L1 = sqrt((x - w/2)² + (H - y - h/2)²); q̈ is its time derivative (finite differences)."""
+    inp = DEFAULT.replace(x_final=0.2)
+    prof = cdpr.move_profile(inp, law, n=4001)
+    vx, vy = np.gradient(prof.x, prof.t), np.gradient(prof.y, prof.t)
+    l1 = np.hypot(prof.x - w / 2, H - prof.y - h / 2) * r
+    qd = np.stack([((prof.x - w) * vx + (prof.y + h - H) * vy) / l1,
+                   ((prof.x + w - W) * vx + (prof.y + h - H) * vy) / l1], axis=-1)
+    assert np.abs(qd - prof.speed)[2:-2].max() < 1e-5 * np.abs(prof.speed).max()
+    qdd = np.gradient(prof.speed, prof.t, axis=0)
+    assert np.abs(qdd - prof.acceleration)[3:-3].max() < 1e-3 * np.abs(prof.acceleration).max()
+    assert np.abs(prof.speed).max() == pytest.approx(cdpr.size_actuators(inp, law).speed, rel=1e-3)
+
+
+def _drop_loads(y0: float, printed: bool, k: float = 1.42, mass: float = 1.0):
+    """Motoring and braking load of Table 3's motor (1.42 N·m, 150 rpm) at height y of the drop, by hand.
+
+    On the centreline x = W/2: a = (W - w)/2, d = H - y - h/2, L = sqrt(a² + d²); each side holds
+    T = m g L / (2 d) (vertical balance 2 T d/L = m g), τ = T r; at 0.2 m/s the drum turns at
+    |q̇| = n 0.2 / (L r) with n = d (derived eq. 8) or d - h/2 (printed). Load τ/τ_s ± |q̇|/ω_0.
+    """
+    width, height = k * 0.9, k * 0.3
+
+    def loads(y):
+        a, d = (width - w) / 2, height - y - h / 2
+        length = math.hypot(a, d)
+        tau = mass * g * length / (2 * d) * r
+        speed = (d - h / 2 if printed else d) * 0.2 / (length * r)
+        return tau / 1.42 + speed / (150 * math.pi / 30), tau / 1.42 - speed / (150 * math.pi / 30)
+
+    return loads, (y0 + 0.1, y0 + 0.3)
+
+
+def _worst_drop_load(y0, printed, k=1.42, mass=1.0, which=0):
+    """Brute force (scipy's bounded Brent search and the ends) of the worst load over the drop."""
+    from scipy.optimize import minimize_scalar
+
+    loads, (lo, hi) = _drop_loads(y0, printed, k, mass)
+    inner = minimize_scalar(lambda y: -loads(y)[which], bounds=(lo, hi), method="bounded", options={"xatol": 1e-10})
+    return max(loads(lo)[which], loads(hi)[which], -inner.fun)
+
+
+@pytest.mark.parametrize("inp, y0, printed", [(DEFAULT, 0.0, True), (CORRECTED, h / 2, False)],
+                         ids=["paper", "corrected"])
+def test_along_path_load_against_the_closed_form(inp, y0, printed):
+    motor = cdpr.MotorSpec.from_paper()
+    lift, drop = (cdpr.along_path_check(inp, motor, direction=d) for d in ("reverse", "forward"))
+    assert lift.quadrant == "motoring" and drop.quadrant == "braking"
+    assert lift.load == pytest.approx(_worst_drop_load(y0, printed, which=0), rel=1e-5)
+    assert drop.load == pytest.approx(_worst_drop_load(y0, printed, which=1), rel=1e-5)
+    assert cdpr.along_path_check(inp, motor).load == lift.load  # "both": the worse of the two
+    # The corner (workspace peak torque with the move's peak speed) bounds the lift from above.
+    assert cdpr.size_actuators(inp).check_motor(motor, "motoring").load > lift.load
+
+
+def test_along_path_referee_values():
+    """The referee's numbers at k = 1.42 (paper placement): 0.996 with the printed eq. 8 (the paper reading)."""
+    assert _worst_drop_load(0.0, True) == pytest.approx(0.996, abs=5e-4)
+    assert _worst_drop_load(0.0, False) == pytest.approx(1.005, abs=5e-4)
+    assert cdpr.along_path_check().load == pytest.approx(0.996, abs=5e-4)
+
+
+@pytest.mark.parametrize("inp, y0, printed, mass", [(DEFAULT, 0.0, True, 1.0), (CORRECTED, h / 2, False, 1.0),
+                                                     (DEFAULT.replace(payload=2.0), 0.0, True, 2.0)],
+                         ids=["paper", "corrected", "paper-2kg"])
+def test_along_path_k_star_against_the_closed_form(inp, y0, printed, mass):
+    """k* (along the path, Table 1's f = 0.1 not binding) is where the hand worst load of the drop run both ways
+    reaches 1 (brentq on the closed form); the corner convention gives a larger k."""
+    from scipy.optimize import brentq
+
+    k_hand = brentq(lambda k: _worst_drop_load(y0, printed, k, mass) - 1.0, 1.3, 3.0, xtol=1e-10)
+    opt = cdpr.sizing.design.optimal_dimension_factor(inp)
+    assert opt.convention == "along-path" and opt.binding == "torque"
+    assert opt.dimension_factor == pytest.approx(k_hand, abs=1e-6)
+    corner = cdpr.sizing.design.optimal_dimension_factor(inp, convention="corner")
+    assert corner.convention == "corner" and corner.dimension_factor > opt.dimension_factor
+
+
+def test_along_path_k_star_referee_value():
+    assert cdpr.sizing.design.optimal_dimension_factor().dimension_factor == pytest.approx(1.418, abs=5e-4)
+
+
+def test_along_path_direction_is_validated():
+    with pytest.raises(ValueError, match="direction"):
+        cdpr.along_path_check(direction="sideways")
+
+
+def test_g_enters_the_torque():
+    assert cdpr.size_actuators(g=2 * 9.81).torque == pytest.approx(2 * cdpr.size_actuators().torque, rel=1e-12)
 
 
 def test_dynamic_tension_is_newton():
@@ -465,3 +559,22 @@ def test_stall_shortfall_percent_by_hand():
     stall = motor.stall_torque
     assert motor.stall_shortfall_percent(1.25 * stall) == pytest.approx(20.0)  # 1 - 1/1.25
     assert motor.stall_shortfall_percent(-0.5 * stall) == pytest.approx(-100.0)
+
+
+def test_residual_closers_against_the_proportionalities():
+    """Torque ∝ m g r and speed ∝ 1/(r T) (test_sizing's closed forms): each closing value by hand."""
+    tau_p, rpm_p = cdpr.PAPER.value("sizing_output.torque"), cdpr.PAPER.value("sizing_output.speed_rpm")
+    ratio_t, ratio_w = tau_p / PAPER_TAU, PAPER_RPM / rpm_p
+    expected = {("effector mass added to the payload", "torque"): m * (ratio_t - 1),
+                ("gravity g", "torque"): g * ratio_t, ("pulley radius", "torque"): r * ratio_t,
+                ("pulley radius", "speed"): r * ratio_w, ("move time", "speed"): 1.0 * ratio_w}
+    closers = cdpr.table2_residual_closers()
+    assert {(c.name, c.closes): c.value for c in closers} == pytest.approx(expected, rel=1e-7)
+    assert 0.008 < expected["effector mass added to the payload", "torque"] < 0.010  # about 9 g
+    for c in closers:
+        assert getattr(c.reading, "speed_rpm" if c.closes == "speed" else "torque") == pytest.approx(
+            rpm_p if c.closes == "speed" else tau_p, rel=1e-9)
+    # No single change closes both: the radius trades one residual for the other.
+    by = {(c.name, c.closes): c.reading for c in closers}
+    assert by["pulley radius", "torque"].speed_rpm / rpm_p - 1 < -0.01
+    assert by["effector mass added to the payload", "torque"].speed_rpm == pytest.approx(PAPER_RPM, rel=1e-9)

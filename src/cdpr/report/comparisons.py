@@ -71,13 +71,19 @@ def _velocity_analysis() -> list[Comparison]:
 
 # --------------------------------------------------------------------------- chapter 3.1
 def _table2() -> list[Comparison]:
-    """Table 2 against :func:`cdpr.size_actuators` on Table 1 (constant-speed law, the default reading)."""
+    """Table 2 against :func:`cdpr.size_actuators` on Table 1 (constant-speed law, the default reading).
+
+    The default (``"paper"``) reading was selected, among those of
+    :func:`cdpr.table2_readings`, as the one that lands on Table 2: a reading
+    chosen to fit is a calibration of the reading, so the rows are labelled
+    calibrated (they show the reading holds; they are no independent check).
+    """
     res = size_actuators()
-    tag = f" ('{res.input.reading}' reading)"
+    tag = f" ('{res.input.reading}' reading, selected to match Table 2)"
     return [
-        compare("sizing_output.torque", res.torque, "Minimum torque required" + tag, chapter="3.1"),
-        compare("sizing_output.speed_rpm", res.speed_rpm, "Maximum velocity" + tag, chapter="3.1"),
-        compare("sizing_output.power_hp", res.power_hp, "Power" + tag, chapter="3.1"),
+        compare("sizing_output.torque", res.torque, "Minimum torque required" + tag, chapter="3.1", calibrated=True),
+        compare("sizing_output.speed_rpm", res.speed_rpm, "Maximum velocity" + tag, chapter="3.1", calibrated=True),
+        compare("sizing_output.power_hp", res.power_hp, "Power" + tag, chapter="3.1", calibrated=True),
     ]
 
 
@@ -254,13 +260,14 @@ def _design() -> list[Comparison]:
 
     Not a reproduction: the paper never runs this optimisation; the row sets
     our k* (:func:`cdpr.sizing.design.optimal_dimension_factor`: default reading,
-    motor line at the required speed) beside the paper's choice.
+    the motor's line along the path, torque and speed of the same instant) beside
+    the paper's choice.
     """
     opt = optimal_dimension_factor()
     return [compare("sizing_input.dimension_factor", opt.dimension_factor,
                     f"Dimension factor: the paper's choice beside our optimisation k* (not in the paper; "
-                    f"'{SizingInput().reading}' reading, Table 3's motor line at the required speed)",
-                    chapter="5")]
+                    f"'{SizingInput().reading}' reading, Table 3's motor line {opt.convention}: the move's torque "
+                    "and speed at the same instant)", chapter="5")]
 
 
 #: The book's chapters that compare numbers with the paper, in the book's order, each with the functions making

@@ -82,7 +82,7 @@ __all__ = [
 ]
 
 _N_MOVE = 401  # samples along a move
-def _edge_tensions(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float):
+def _edge_tensions(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float, g: float):
     """Per-side tensions at the candidate extremes of a horizontal edge.
 
     Along a horizontal line the left tension is ``∝ (s - a)·sqrt(a² + d²)``
@@ -103,11 +103,11 @@ def _edge_tensions(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float
     half_w = 0.5 * robot.effector_width
     cands = [x_lo, x_hi] + [a + half_w for a in roots] + [robot.frame_width - half_w - a for a in roots]
     x = np.clip(np.array(cands), x_lo, x_hi)
-    return x, np.array(cable_tensions(robot, x, y, mass))
+    return x, np.array(cable_tensions(robot, x, y, mass, g))
 
 
-def _edge_extreme(robot: Robot, x_lo, x_hi, y, mass, largest: bool):
-    x, t = _edge_tensions(robot, x_lo, x_hi, y, mass)
+def _edge_extreme(robot: Robot, x_lo, x_hi, y, mass, g, largest: bool):
+    x, t = _edge_tensions(robot, x_lo, x_hi, y, mass, g)
     flat = int(np.argmax(t) if largest else np.argmin(t))
     side, i = divmod(flat, x.size)
     return float(t[side, i]), (float(x[i]), float(y)), ("left", "right")[side]
@@ -183,7 +183,15 @@ class SizingResult:
         return self.min_tension - self.min_tension_required
 
     def check_motor(self, motor: MotorSpec, quadrant: str | None = None) -> MotorCheck:
-        """:func:`check_motor` at the conservative corner point (peak torque, peak speed).
+        """:func:`check_motor` at the *corner*: the workspace's peak static torque with the move's peak speed.
+
+        The two need not happen together (on Table 1's drop the torque peaks
+        at the top, the speed at the bottom), so in the motoring quadrant the
+        corner's load ``τ/τ_s + ω/ω_0`` is a conservative bound of the load
+        the move meets (:func:`cdpr.along_path_check`, the along-path
+        convention). In the braking quadrant, where speed *relieves* the
+        motor (``τ/τ_s - ω/ω_0``), the corner is no bound: the peak torque at
+        rest, :meth:`MotorSpec.stall_share`, is.
 
         Parameters
         ----------
@@ -256,8 +264,8 @@ def _drum_speeds_on_move(robot: Robot, p0, p1, duration: float, time_law: str, j
 def _size_on(inp: SizingInput, robot: Robot, time_law: str, g: float) -> SizingResult:
     """:func:`size_actuators` for ``inp`` in a given frame ``robot``."""
     x_lo, x_hi, y_lo, y_hi = inp.bounds(robot)
-    t_peak, loc_peak, side = _edge_extreme(robot, x_lo, x_hi, y_hi, inp.payload, largest=True)
-    t_low, loc_low, _ = _edge_extreme(robot, x_lo, x_hi, y_lo, inp.payload, largest=False)
+    t_peak, loc_peak, side = _edge_extreme(robot, x_lo, x_hi, y_hi, inp.payload, g, largest=True)
+    t_low, loc_low, _ = _edge_extreme(robot, x_lo, x_hi, y_lo, inp.payload, g, largest=False)
     required = inp.min_tension_factor * inp.payload * g
     if t_low < required:
         raise ValueError(

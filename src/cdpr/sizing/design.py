@@ -23,16 +23,21 @@ with ``k_f`` the feasibility boundary (smallest tension = ``f·m·g``) and
 :func:`scipy.optimize.brentq`. The paper never runs this optimisation: k*
 is ours, set beside the paper's chosen k = 1.42 for orientation only.
 
-The default torque limit is the motor's torque–speed line *at the required
-speed*, motoring: ``τ_s (1 - ω(k)/ω_0)`` with ω(k) the sizing's peak drum
-speed at that k, i.e. the corner point's load ``τ/τ_s + ω/ω_0 ≤ 1``. The
-stall torque is not usable torque (it is reached only at standstill), and
-the motoring line is the right one even though Table 1's move is a drop
-(braking, where the line allows more): the robot must also lift the payload
-back, the same move reversed. Table 3's other figure, 5 A, is the *stall*
-current, not a continuous rating, so it gives no other limit. Every
-function follows ``inp.reading`` (default the paper's,
-:data:`cdpr.SIZING_READINGS`).
+By default the torque limit is the motor's torque–speed line along the
+move, in the *along-path* convention (:data:`MOTOR_CONVENTIONS`): at every
+instant of Table 1's move, run both ways, the torque and speed of that
+instant must satisfy ``τ/τ_s ± ω/ω_0 ≤ 1`` (:func:`cdpr.along_path_check`),
+and the torque boundary is where the worst instant's load reaches 1. The
+``"corner"`` convention pairs the workspace's peak torque with the move's
+peak speed, ``τ ≤ τ_s (1 - ω(k)/ω_0)``: a conservative bound (the two peaks
+do not happen together), which gives a larger k. Either way the motoring
+line binds even though Table 1's move is a drop (braking, where the line
+allows more): the robot must also lift the payload back, the same move
+reversed. The stall torque alone is not usable torque (it is reached only at
+standstill). Table 3's other figure, 5 A, is the *stall* current, not a
+continuous rating, so it gives no other limit. Every function follows
+``inp.reading`` (default the paper's, :data:`cdpr.SIZING_READINGS`),
+including the eq. 8 the speeds go through.
 """
 
 from __future__ import annotations
@@ -45,10 +50,12 @@ from scipy.optimize import brentq, minimize_scalar
 
 from ..model.statics import G, cable_tensions
 from .actuators import size_actuators
+from .dynamics import along_path_check
 from .inputs import SizingInput
 from .torque_speed import MotorSpec
 
 __all__ = [
+    "MOTOR_CONVENTIONS",
     "DesignSweep",
     "DesignOptimum",
     "required_torque",
@@ -65,6 +72,8 @@ __all__ = [
 ]
 
 _K_MAX = 5.0  # upper end of the dimension factors searched
+#: How a motor's line limits the torque (:func:`torque_boundary`): the move's own instants, or the corner bound.
+MOTOR_CONVENTIONS = ("along-path", "corner")
 
 
 def _at(inp: SizingInput, k: float) -> SizingInput:
@@ -256,46 +265,56 @@ def feasibility_boundary(inp: SizingInput | None = None, k_max: float = _K_MAX) 
                  f"min_tension_factor = {inp.min_tension_factor}")
 
 
-def _torque_excess(inp: SizingInput, torque_limit: float | None, motor: MotorSpec | None):
+def _torque_excess(inp: SizingInput, torque_limit: float | None, motor: MotorSpec | None, convention: str):
     """``k ↦ limit(k) - required torque(k)`` (N·m) and a description of the limit.
 
     ``torque_limit`` given: a fixed limit. Otherwise ``motor``'s (default
-    Table 3's) motoring line at the sizing's peak drum speed at k.
+    Table 3's) line: along the path, ``τ_s (1 - load)`` at the worst instant
+    of the move run both ways; at the corner, the motoring line at the
+    sizing's peak drum speed at k minus the peak torque.
     """
     if torque_limit is not None:
         if not (math.isfinite(torque_limit) and torque_limit > 0):
             raise ValueError(f"torque_limit must be a finite number > 0 (N·m), got {torque_limit!r}")
         return (lambda k: torque_limit - required_torque(inp, k)), f"torque <= {torque_limit} N·m"
+    if convention not in MOTOR_CONVENTIONS:
+        raise ValueError(f"convention must be one of {MOTOR_CONVENTIONS}, got {convention!r}")
     motor = motor or MotorSpec.from_paper()
 
-    def excess(k: float) -> float:
+    def along_path(k: float) -> float:
+        return motor.stall_torque * (1.0 - along_path_check(_at(inp, k), motor).load)
+
+    def corner(k: float) -> float:
         res = size_actuators(_at(inp, k))
         return float(motor.torque_at(res.speed)) - res.torque
 
-    return excess, f"torque under {motor.name or 'the motor'}'s line at the required speed"
+    fun = along_path if convention == "along-path" else corner
+    return fun, f"the {convention} load on {motor.name or 'the motor'}'s line <= 1"
 
 
 def torque_boundary(inp: SizingInput | None = None, torque_limit: float | None = None,
-                    k_max: float = _K_MAX, motor: MotorSpec | None = None) -> float:
+                    k_max: float = _K_MAX, motor: MotorSpec | None = None, convention: str = "along-path") -> float:
     """Smallest k whose required torque is within the limit.
 
     The limit is ``torque_limit`` (N·m) when given, else ``motor``'s (default
-    Table 3's) motoring torque–speed line at the required speed at that k
-    (module docstring).
+    Table 3's) torque–speed line in ``convention`` (module docstring).
 
     Parameters
     ----------
     inp : SizingInput, optional
         The desired workspace, effector, payload and move (Table 1 by default).
     torque_limit : float, optional
-        A fixed torque limit (N·m); default ``motor``'s motoring line at the required speed.
+        A fixed torque limit (N·m); default ``motor``'s line in ``convention``.
     k_max : float
         Largest k searched.
     motor : MotorSpec, optional
         Default Table 3's motor (:meth:`cdpr.MotorSpec.from_paper`).
+    convention : {"along-path", "corner"}
+        How the motor's line limits the torque when ``torque_limit`` is not
+        given (:data:`MOTOR_CONVENTIONS`).
     """
     inp = inp or SizingInput()
-    excess, what = _torque_excess(inp, torque_limit, motor)
+    excess, what = _torque_excess(inp, torque_limit, motor, convention)
     lo = inp.min_dimension_factor * (1 + 1e-6)
     return _root(excess, lo, k_max, what)
 
@@ -316,11 +335,14 @@ class DesignOptimum:
         Smallest k needing at most ``torque_limit``.
     torque_limit : float
         The torque allowed at k* (N·m): the fixed limit, or the motor's line at
-        the required speed there.
+        the speed of the convention's point there (along the path: the worst
+        instant; at the corner: the peak speed).
     binding : str
         ``"torque"`` or ``"min_tension"``: the constraint that sets k*.
     payload : float
         kg.
+    convention : str
+        ``"fixed"`` (a given torque limit), ``"along-path"`` or ``"corner"`` (:data:`MOTOR_CONVENTIONS`).
     """
 
     dimension_factor: float
@@ -330,10 +352,12 @@ class DesignOptimum:
     torque_limit: float
     binding: str
     payload: float
+    convention: str
 
 
 def optimal_dimension_factor(inp: SizingInput | None = None, torque_limit: float | None = None,
-                             k_max: float = _K_MAX, motor: MotorSpec | None = None) -> DesignOptimum:
+                             k_max: float = _K_MAX, motor: MotorSpec | None = None,
+                             convention: str = "along-path") -> DesignOptimum:
     """The smallest dimension factor with the desired workspace feasible and the torque within the limit.
 
     Parameters
@@ -341,12 +365,15 @@ def optimal_dimension_factor(inp: SizingInput | None = None, torque_limit: float
     inp : SizingInput, optional
         Table 1 by default (its payload and minimum-tension factor are used).
     torque_limit : float, optional
-        A fixed torque limit (N·m). Default: ``motor``'s motoring line at the
-        required speed at each k (module docstring), not the stall torque.
+        A fixed torque limit (N·m). Default: ``motor``'s line in
+        ``convention`` at each k (module docstring), not the stall torque.
     k_max : float
         Largest k searched.
     motor : MotorSpec, optional
         Default Table 3's motor (:meth:`cdpr.MotorSpec.from_paper`).
+    convention : {"along-path", "corner"}
+        How the motor's line limits the torque when ``torque_limit`` is not
+        given (:data:`MOTOR_CONVENTIONS`).
 
     Raises
     ------
@@ -355,13 +382,18 @@ def optimal_dimension_factor(inp: SizingInput | None = None, torque_limit: float
     """
     inp = inp or SizingInput()
     k_f = feasibility_boundary(inp, k_max)
-    k_t = torque_boundary(inp, torque_limit, k_max, motor)
+    k_t = torque_boundary(inp, torque_limit, k_max, motor, convention)
     k = max(k_f, k_t)
     res = size_actuators(_at(inp, k))
-    limit = float(torque_limit) if torque_limit is not None else float(
-        (motor or MotorSpec.from_paper()).torque_at(res.speed))
+    motor = motor or MotorSpec.from_paper()
+    if torque_limit is not None:
+        limit, convention = float(torque_limit), "fixed"
+    elif convention == "along-path":
+        limit = along_path_check(_at(inp, k), motor).torque_available
+    else:
+        limit = float(motor.torque_at(res.speed))
     return DesignOptimum(k, res.torque, k_f, k_t, limit, "torque" if k_t >= k_f else "min_tension",
-                         float(inp.payload))
+                         float(inp.payload), convention)
 
 
 def torque_minimising_dimension_factor(inp: SizingInput | None = None, k_max: float = 3.0) -> float:

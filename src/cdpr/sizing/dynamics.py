@@ -6,7 +6,10 @@ accelerations, taking the per-side tensions from
 :func:`cdpr.drum_load_torques` (the package's one load model, the one the
 move simulation uses); :func:`dynamic_sizing` sets the peak beside the
 static sizing and :func:`static_sizing_limit` finds the shortest move time
-the static sizing covers.
+the static sizing covers. :func:`along_path_check` sets the move's own
+torques and speeds, instant by instant, against a motor's torque–speed line
+(the *along-path* convention, beside the *corner* of
+:meth:`cdpr.SizingResult.check_motor`).
 
 Sign conventions: drum speeds and accelerations are positive when the drum
 pays cable out (as :func:`cdpr.joint_speeds`); drum torques are positive
@@ -21,16 +24,19 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .._validate import real
-from ..model.kinematics import cable_geometry, joint_speeds
+from ..model.kinematics import joint_speeds
 from ..model.robot import Robot
 from ..model.statics import G, cable_tensions, drum_load_torques
 from ..model.trajectory import straight_path
 from .actuators import _N_MOVE, size_actuators
 from .inputs import SizingInput
+from .torque_speed import MotorCheck, MotorSpec, check_motor
 
 __all__ = [
     "MoveProfile",
     "move_profile",
+    "PATH_DIRECTIONS",
+    "along_path_check",
     "DynamicSizing",
     "dynamic_sizing",
     "static_sizing_limit",
@@ -39,22 +45,23 @@ __all__ = [
 ]
 
 
-def _drum_rates(robot: Robot, pos, vel, acc):
-    """Drum speeds (eq. 7–8, :func:`cdpr.joint_speeds`) and accelerations (rad/s, rad/s²).
+_DT = 1e-6  # s of travel for the derivative of J⁻¹ along the path (central difference)
+#: How :func:`along_path_check` runs a move: as given, backwards (the same points, speeds reversed), or both.
+PATH_DIRECTIONS = ("forward", "reverse", "both")
 
-    Accelerations differentiate ``L = sqrt(a² + d²)`` twice:
-    ``L̈ = (ȧ² + a ä + ḋ² + d d̈ - L̇²) / L`` and ``q̈ = L̈ / r``.
+
+def _drum_rates(robot: Robot, pos, vel, acc, jacobian):
+    """Drum speeds (eq. 7–8 through ``jacobian``, :func:`cdpr.joint_speeds`) and accelerations (rad/s, rad/s²).
+
+    ``q̇ = J⁻¹(p) ṗ``, so ``q̈ = J⁻¹(p) p̈ + (dJ⁻¹/dt) ṗ`` with ``dJ⁻¹/dt`` the derivative of J⁻¹ along ``ṗ``,
+    taken by a central difference over ±``_DT`` s of travel: the time derivative of the very speeds the reading
+    gives, for the derived eq. 8 or the printed one alike.
     """
-    qd = np.stack(joint_speeds(robot, pos[0], pos[1], vel[0], vel[1]), axis=-1)
-    a, b, d = cable_geometry(robot, pos[0], pos[1])
-    r = robot.pulley_radius
-    qdd = np.empty_like(qd)
-    for i, (h, hd, hdd) in enumerate(((a, vel[0], acc[0]), (b, -vel[0], -acc[0]))):
-        length = np.hypot(h, d)
-        ld = (h * hd - d * vel[1]) / length
-        qdd[:, i] = (hd**2 + h * hdd + vel[1] ** 2 - d * acc[1] - ld**2) / (length * r)
-    return qd, qdd
-
+    qd = np.stack(joint_speeds(robot, pos[0], pos[1], vel[0], vel[1], jacobian=jacobian), axis=-1)
+    ahead, behind = (jacobian(robot, pos[0] + s * _DT * vel[0], pos[1] + s * _DT * vel[1]) for s in (1.0, -1.0))
+    jinv_dot = (ahead - behind) / (2.0 * _DT)
+    qdd = np.einsum("...ij,j...->...i", jacobian(robot, pos[0], pos[1]), acc)
+    return qd, qdd + np.einsum("...ij,j...->...i", jinv_dot, vel)
 
 def _dynamic_tensions(robot: Robot, pos, acc, mass: float, g: float = G):
     """Per-side tensions that give the effector acceleration ``acc`` (N), shape (n, 2): the drum load
@@ -99,7 +106,10 @@ def move_profile(inp: SizingInput | None = None, time_law: str = "quintic", roto
     The effector (mass = payload) is a point mass pulled by the two sides'
     tensions and gravity; each drum adds its inertia ``rotor_inertia``
     (drum plus the motor's rotor reflected through the gearbox, kg·m²):
-    the motor torque is ``T·r - J q̈`` (q positive pays cable out). With the
+    the motor torque is ``T·r - J q̈`` (q positive pays cable out). Drum
+    speeds go through the reading's eq. 8 (:meth:`SizingInput.speed_jacobian`:
+    printed under ``"paper"``, derived under ``"corrected"``), the one
+    :func:`cdpr.size_actuators` takes its peak speed from. With the
     constant-speed law the start and stop are velocity steps whose impulses
     are not represented: only the geometric accelerations in between are.
 
@@ -122,11 +132,55 @@ def move_profile(inp: SizingInput | None = None, time_law: str = "quintic", roto
     p0, p1 = inp.move(robot)
     t = np.linspace(0.0, inp.move_time, n)
     pos, vel, acc = straight_path(p0, p1, inp.move_time, t, time_law)
-    qd, qdd = _drum_rates(robot, pos, vel, acc)
+    qd, qdd = _drum_rates(robot, pos, vel, acc, inp.speed_jacobian)
     static = np.stack(cable_tensions(robot, pos[0], pos[1], inp.payload, g), axis=-1)
     tension = _dynamic_tensions(robot, pos, acc, inp.payload, g)
     torque = tension * robot.pulley_radius - rotor_inertia * qdd
     return MoveProfile(t, pos[0], pos[1], qd, qdd, static, tension, torque)
+
+
+def along_path_check(inp: SizingInput | None = None, motor: MotorSpec | None = None, time_law: str = "constant",
+                     direction: str = "both", rotor_inertia: float = 0.0) -> MotorCheck:
+    """The motor's load along the move itself: each instant's torque with the same instant's speed.
+
+    The *along-path* convention: :func:`check_motor` over the drums' (torque,
+    speed) pairs of :func:`move_profile`, both drums, the worst instant
+    reported. It is what the motor meets on the move. The *corner*
+    (:meth:`SizingResult.check_motor`: the workspace's peak torque with the
+    move's peak speed, which need not occur together) bounds it from above in
+    the motoring quadrant.
+
+    Run backwards, a move passes the same points with the same accelerations
+    and opposite velocities, so its tensions and torques are the same and
+    every drum speed changes sign: a drop (braking: the drums pay out under
+    the holding torque) becomes a lift (motoring).
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        The move, workspace and reading (Table 1 by default).
+    motor : MotorSpec, optional
+        Default Table 3's (:meth:`cdpr.MotorSpec.from_paper`).
+    time_law : {"constant", "quintic"}
+        How the move is timed.
+    direction : {"forward", "reverse", "both"}
+        The move as given, run backwards, or the worse of the two.
+    rotor_inertia : float
+        J ≥ 0 (kg·m²) per drum, see :func:`move_profile`.
+
+    Returns
+    -------
+    MotorCheck
+        At the worst instant; its torque is signed to pull cable in and its
+        speed to wind cable in in the direction run (τ·ω < 0: braking).
+    """
+    if direction not in PATH_DIRECTIONS:
+        raise ValueError(f"direction must be one of {PATH_DIRECTIONS}, got {direction!r}")
+    prof = move_profile(inp, time_law, rotor_inertia)
+    senses = {"forward": (-1.0,), "reverse": (1.0,), "both": (-1.0, 1.0)}[direction]
+    # The profile's torque pulls cable in and its speed counts paying out: -speed winds in on the move as run.
+    return check_motor(motor or MotorSpec.from_paper(), np.concatenate([prof.torque] * len(senses)),
+                       np.concatenate([s * prof.speed for s in senses]))
 
 
 @dataclass(frozen=True)

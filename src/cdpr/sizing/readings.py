@@ -4,6 +4,10 @@
 (:data:`cdpr.SIZING_READINGS`); :func:`table2_readings` computes those and
 the variants between and around them in full; :func:`cdpr.reading_comparisons`
 sets each beside Table 2 (:mod:`cdpr.report.comparisons`).
+:func:`table2_residual_closers` asks what single change of an input the
+default reading would need to land exactly on one of Table 2's outputs (an
+effector mass, g, the pulley radius, the move time), and what that change
+does to the other output.
 """
 
 from __future__ import annotations
@@ -11,14 +15,16 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import brentq
 
 from ..model.kinematics import inverse_jacobian, printed_inverse_jacobian
-from ..model.statics import cable_tensions
-from ..units import rad_s_to_rpm, w_to_hp
+from ..model.statics import G, cable_tensions
+from ..paper import PAPER
+from ..units import rad_s_to_rpm, rpm_to_rad_s, w_to_hp
 from .actuators import _drum_speeds_on_move, size_actuators
 from .inputs import SizingInput
 
-__all__ = ["Reading", "table2_readings"]
+__all__ = ["Reading", "table2_readings", "ResidualCloser", "table2_residual_closers"]
 
 
 @dataclass(frozen=True)
@@ -105,3 +111,65 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
         Reading("quintic", "as corrected, speed from the fifth-order law", corr.torque,
                 size_actuators(corr_inp, "quintic").speed),
     ]
+
+
+@dataclass(frozen=True)
+class ResidualCloser:
+    """One input change that puts one output of the default reading exactly on Table 2.
+
+    Attributes
+    ----------
+    name : str
+        What is changed.
+    closes : str
+        ``"torque"`` or ``"speed"``: the Table 2 output it lands on.
+    value : float
+        The input's value that does it, in ``unit``.
+    unit : str
+    reading : Reading
+        Both outputs with the change (the other output shows what it costs).
+    """
+
+    name: str
+    closes: str
+    value: float
+    unit: str
+    reading: Reading
+
+
+def table2_residual_closers(inp: SizingInput | None = None) -> list[ResidualCloser]:
+    """What single input change the default reading would need to land on Table 2's torque or speed.
+
+    Each value is a root (:func:`scipy.optimize.brentq`) of
+    :func:`cdpr.size_actuators` under the ``"paper"`` reading minus
+    Table 2's value: an effector mass added to the payload, g, and the pulley
+    radius for the torque; the pulley radius and the move time for the
+    speed (the mass and g do not enter the speed).
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        Table 1 by default; its :attr:`~SizingInput.reading` is ignored.
+    """
+    inp = (inp or SizingInput()).replace(reading="paper")
+    target = {"torque": float(PAPER.value("sizing_output.torque")),
+              "speed": rpm_to_rad_s(float(PAPER.value("sizing_output.speed_rpm")))}
+    cases = [  # (name, closes, unit, bracket, sizing at a value)
+        ("effector mass added to the payload", "torque", "kg", (0.0, inp.payload),
+         lambda v: size_actuators(inp.replace(payload=inp.payload + v))),
+        ("gravity g", "torque", "m/s²", (0.9 * G, 1.1 * G), lambda v: size_actuators(inp, g=v)),
+        ("pulley radius", "torque", "m", (0.9 * inp.pulley_radius, 1.1 * inp.pulley_radius),
+         lambda v: size_actuators(inp.replace(pulley_radius=v))),
+        ("pulley radius", "speed", "m", (0.9 * inp.pulley_radius, 1.1 * inp.pulley_radius),
+         lambda v: size_actuators(inp.replace(pulley_radius=v))),
+        ("move time", "speed", "s", (0.9 * inp.move_time, 1.1 * inp.move_time),
+         lambda v: size_actuators(inp.replace(move_time=v))),
+    ]
+    out = []
+    for name, closes, unit, (lo, hi), sized in cases:
+        value = float(brentq(lambda v, sized=sized, closes=closes: getattr(sized(v), closes) - target[closes],
+                             lo, hi, xtol=1e-12))
+        res = sized(value)
+        out.append(ResidualCloser(name, closes, value, unit,
+                                  Reading(name, f"{name} = {value:.6g} {unit}", res.torque, res.speed)))
+    return out
