@@ -578,3 +578,16 @@ def test_residual_closers_against_the_proportionalities():
     by = {(c.name, c.closes): c.reading for c in closers}
     assert by["pulley radius", "torque"].speed_rpm / rpm_p - 1 < -0.01
     assert by["effector mass added to the payload", "torque"].speed_rpm == pytest.approx(PAPER_RPM, rel=1e-9)
+
+
+def test_table3_verdicts_along_the_path_and_at_the_corner():
+    """Chapter 3.1's verdicts: along the path the paper reading's move passes both ways, under either time law,
+    while its corner bound fails when lifting; the corrected reading fails both ways; Table 2's own point fails
+    at the corner when lifting (hand: 1.3741/1.42 + 16.7119/150 > 1)."""
+    motor = cdpr.MotorSpec.from_paper()
+    for law in ("constant", "quintic"):
+        for direction in ("forward", "reverse"):
+            assert cdpr.along_path_check(DEFAULT, motor, law, direction).ok
+            assert not cdpr.along_path_check(CORRECTED, motor, law, direction).ok
+    assert not cdpr.size_actuators(DEFAULT).check_motor(motor, "motoring").ok
+    assert 1.3741 / 1.42 + 16.7119 / 150 > 1 > 1.3741 / 1.42 - 16.7119 / 150

@@ -62,11 +62,11 @@ class SizingPlot:
         (self.motor_line,) = am.plot([], [], color="k", label="motor line")
         (self.path_left,) = am.plot([], [], color="tab:blue", label="left drum on the move")
         (self.path_right,) = am.plot([], [], color="tab:green", ls="--", label="right drum on the move")
-        (self.corner,) = am.plot([], [], "rs", label="peak torque & peak speed")
+        (self.corner,) = am.plot([], [], "rs", label="corner: peak torque with peak speed")
         am.set_xlabel("drum speed (rad/s)")
         am.set_ylabel("drum torque (N m)")
         if legend:
-            am.legend(loc="upper right", fontsize="small")
+            am.legend(loc="center right", fontsize="small")
         for a in (ax, am):
             a.xaxis.set_major_locator(MaxNLocator(5))
             a.yaxis.set_major_locator(MaxNLocator(5))
