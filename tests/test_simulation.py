@@ -136,7 +136,6 @@ def test_result_metrics_definition(robot, moves):
 @pytest.mark.parametrize("kwargs, match", [
     ({"duration": 0.0}, "duration"),
     ({"duration": 2.0, "gap": 3.0}, "gap"),
-    ({"duration": 2.0, "mismatch": 3.0}, "mismatch"),
     ({"duration": 2.0, "settle": -1.0}, "settle"),
     ({"time_law": "cubic"}, "time_law must be one of"),
 ])
@@ -168,16 +167,6 @@ def test_stretch_share(robot, moves):
     vertical = cdpr.simulate_move(robot, moves["vertical"].start, moves["vertical"].end, ideal=True)
     # along the axis of symmetry the sag stays on the path
     assert cdpr.stretch_share(robot, vertical).stretch < 1e-12
-
-
-def test_former_gap_names_still_work(robot, moves):
-    m = moves["horizontal"]
-    new = cdpr.simulate_move(robot, m.start, m.end, gap=0.05, ideal=True)
-    old = cdpr.simulate_move(robot, m.start, m.end, mismatch=0.05, ideal=True)
-    np.testing.assert_array_equal(new.simulated, old.simulated)
-    assert old.gap == old.mismatch == 0.05
-    assert cdpr.gap_sweep is cdpr.gap_sweep and cdpr.GapSweep is cdpr.GapSweep
-    assert cdpr.gap_for_deviation is cdpr.gap_for_deviation
 
 
 def test_move_result_percentages_and_drum_travel(robot, moves):

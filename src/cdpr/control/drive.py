@@ -32,6 +32,7 @@ __all__ = [
     "DriveParams",
     "DriveResult",
     "simulate_drive",
+    "DriveLoop",
 ]
 
 @dataclass(frozen=True)
@@ -236,12 +237,28 @@ def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = 
         if load.shape != t.shape or not np.all(np.isfinite(load)):
             raise ValueError(f"load must be None, a callable or finite values of the shape of t {t.shape}, "
                              f"got shape {load.shape}")
-    return _Prepared.of(controller, plant, drive).run(t, r, load, initial_load)
+    return DriveLoop.of(controller, plant, drive).run(t, r, load, initial_load)
 
 
 @dataclass(frozen=True)
-class _Prepared:
-    """A controller and a plant discretised for one drive, ready to run many references."""
+class DriveLoop:
+    """A controller and a plant discretised for one drive, ready to run many references.
+
+    :func:`simulate_drive` builds one per call; a simulation that couples several drives sample by sample
+    (:func:`cdpr.simulate_move` with the payload) builds one per drive with :meth:`of` and steps them together
+    through :meth:`steps`.
+
+    Attributes
+    ----------
+    b, a : list of float
+        The controller's difference equation: numerator and denominator coefficients after the leading 1.
+    ad, bd, cd : list
+        The plant's zero-order-hold state-space matrices at the drive's dt, as nested lists (plain floats).
+    sys : control.StateSpace
+        The continuous plant.
+    drive : DriveParams
+        What the drive adds to the linear plant.
+    """
 
     b: list
     a: list
@@ -252,13 +269,41 @@ class _Prepared:
     drive: DriveParams
 
     @classmethod
-    def of(cls, controller, plant, drive: DriveParams) -> _Prepared:
+    def of(cls, controller, plant, drive: DriveParams) -> DriveLoop:
+        """The loop of ``controller`` and ``plant`` discretised for ``drive``.
+
+        Parameters
+        ----------
+        controller : control.TransferFunction
+            Discrete controller (its dt is the drive's).
+        plant : control.TransferFunction
+            Continuous plant (PWM % → degrees for eq. 12).
+        drive : DriveParams
+            What the drive adds to the linear plant.
+
+        Returns
+        -------
+        DriveLoop
+        """
         b, a = _controller_coefficients(controller, drive.dt)
         sys, ad, bd, cd = _plant_matrices(plant, drive.dt)
         return cls(b, a, ad.tolist(), bd.tolist(), cd.tolist(), sys, drive)
 
     def hold(self, reference: float, load: float) -> tuple[list, float, float]:
-        """Steady state holding ``reference`` against ``load``: plant state, error and input."""
+        """Steady state holding ``reference`` against ``load``: plant state, error and input.
+
+        Parameters
+        ----------
+        reference : float
+            Position held (plant units).
+        load : float
+            Load input held (PWM %).
+
+        Returns
+        -------
+        tuple
+            The plant state (list), the error and the controller output.
+        """
         lim = math.inf if self.drive.u_limit is None else self.drive.u_limit
         if not (math.isfinite(load) and abs(load) <= lim):
             raise ValueError(f"initial_load must be a finite number within the saturation ±{lim}, got {load!r}")
@@ -276,6 +321,17 @@ class _Prepared:
 
         Yields ``len(r) + 1`` positions (the last after the final step) and
         returns the records ``(states, u_command, u, loads)``.
+
+        Parameters
+        ----------
+        r : list of float
+            Reference at each sample (plant units).
+        initial_load : float, optional
+            Load held before the first sample (see :meth:`hold`); None: at rest at 0.
+
+        Returns
+        -------
+        generator
         """
         start = None if initial_load is None else self.hold(float(r[0]), float(initial_load))
         small = len(self.bd) <= 2 and len(self.a) <= 2
@@ -283,7 +339,23 @@ class _Prepared:
         return steps(r, self.b, self.a, self.ad, self.bd, self.cd, self.drive, start)
 
     def run(self, t: np.ndarray, r: np.ndarray, load=None, initial_load: float | None = None) -> DriveResult:
-        """The loop on checked ``t``, ``r``; ``load`` None, an array of the shape of t, or ``f(t_k, y_k)``."""
+        """The loop on checked ``t``, ``r``; ``load`` None, an array of the shape of t, or ``f(t_k, y_k)``.
+
+        Parameters
+        ----------
+        t : numpy.ndarray
+            Sample times (s), uniform at the drive's dt.
+        r : numpy.ndarray
+            Reference at each sample (plant units).
+        load : None, numpy.ndarray or callable
+            Load input (PWM %) per sample, or a function of the time and the true position.
+        initial_load : float, optional
+            Load held before the first sample.
+
+        Returns
+        -------
+        DriveResult
+        """
         gen = self.steps(r.tolist(), initial_load)
         y = next(gen)
         try:
@@ -299,7 +371,19 @@ class _Prepared:
         raise AssertionError("the drive loop ran past its samples")  # pragma: no cover
 
     def result(self, t, r, x_hist, u_cmd, u_out, d_out) -> DriveResult:
-        """A :class:`DriveResult` from the loop's records."""
+        """A :class:`DriveResult` from the loop's records.
+
+        Parameters
+        ----------
+        t, r : numpy.ndarray
+            Sample times (s) and reference.
+        x_hist, u_cmd, u_out, d_out : list
+            The records :meth:`steps` returns: plant states, commanded and applied inputs, loads.
+
+        Returns
+        -------
+        DriveResult
+        """
         drive = self.drive
         x = np.asarray(x_hist)
         u = np.asarray(u_out)
@@ -315,7 +399,7 @@ class _Prepared:
 
 
 def _steps(r, b, a, ad, bd, cd, drive, start=None):
-    """The sample-by-sample recursion on plain floats (any order), as a generator (see :meth:`_Prepared.steps`).
+    """The sample-by-sample recursion on plain floats (any order), as a generator (see :meth:`DriveLoop.steps`).
 
     ``start``: None (rest at 0) or ``(plant state, error, input)`` held before the first sample.
     """

@@ -52,7 +52,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..control.drive import DriveParams, _Prepared
+from ..control.drive import DriveLoop, DriveParams
 from ..control.pid import paper_controllers, paper_plant
 from ..identification.dc_motor import load_input
 from ..model.kinematics import forward_kinematics, inverse_kinematics
@@ -176,11 +176,6 @@ class MoveResult:
         """How far each drum's reference turns over the move, (left, right) (rad, ≥ 0)."""
         return np.ptp(self.q_reference, axis=1)
 
-    @property
-    def mismatch(self) -> float:
-        """:attr:`gap`, under its former name."""
-        return self.gap
-
 
 def _check_point(name, p, robot):
     x, y = (float(v) for v in p)
@@ -243,8 +238,7 @@ def _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, g, stall_to
 def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, gap: float = 0.0,
                   drive: DriveParams | tuple[DriveParams, DriveParams] | None = None, ideal: bool = False,
                   settle: float = SETTLE_TIME, controller=None, plants=None, mass: float | None = None,
-                  load: bool = True, stall_torque: float | None = None, mismatch: float | None = None,
-                  time_law: str = "quintic") -> MoveResult:
+                  load: bool = True, stall_torque: float | None = None, time_law: str = "quintic") -> MoveResult:
     """Simulate a straight move of the effector (fifth-order time law by default) through the two motor drives.
 
     Parameters
@@ -282,8 +276,6 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
         module's docstring); False: load-free motors, as identified.
     stall_torque : float, optional
         τ_stall of the PWM-to-torque relation (N·m); Table 3's by default.
-    mismatch : float, optional
-        The former name of ``gap``; when given, it is the gap (and errors name it).
     time_law : {"quintic", "constant"}
         How the effector moves along the straight line (:data:`cdpr.TIME_LAWS`,
         :func:`cdpr.path_parameter`): ``"quintic"`` (default, the paper's fifth-order law, at rest at both
@@ -303,9 +295,8 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
         raise ValueError(f"duration must be a finite number > 0 (s), got {duration!r}")
     if not (math.isfinite(settle) and settle >= 0):
         raise ValueError(f"settle must be a finite number >= 0 (s), got {settle!r}")
-    gap_name, gap = ("gap", gap) if mismatch is None else ("mismatch", mismatch)
     if not (math.isfinite(gap) and abs(gap) <= duration):
-        raise ValueError(f"{gap_name} must be a finite number in [-duration, duration] = "
+        raise ValueError(f"gap must be a finite number in [-duration, duration] = "
                          f"[{-duration}, {duration}] s, got {gap!r}")
     mass = PAPER.value("sizing_input.payload") if mass is None else mass
     if not (math.isfinite(mass) and mass >= 0):
@@ -330,7 +321,7 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
     else:
         controller = paper_controllers(dt)["PD"] if controller is None else controller
         plants = (paper_plant(), paper_plant()) if plants is None else plants
-        preps = [_Prepared.of(controller, plant, d) for plant, d in zip(plants, drives, strict=True)]
+        preps = [DriveLoop.of(controller, plant, d) for plant, d in zip(plants, drives, strict=True)]
         per_rad = [d.units_per_rev / RAD_PER_REV for d in drives]  # plant units per rad
         refs = [q * u for q, u in zip(q_ref, per_rad, strict=True)]
         if load:
