@@ -1,16 +1,18 @@
-"""Position control (paper §3.3.2–3.3.4): the discrete PID family, its tuning, the sampled drive, the
-evaluation of eqs. 13–14, two-motor synchronisation and the readings of the paper's units.
+"""Position control (paper §3.3.2–3.3.4): the discrete PID family, its tuning, the sampled drive, the gear
+between motor and drum, the evaluation of eqs. 13–14, two-motor synchronisation and the readings of the paper's
+units.
 """
 
-from . import drive, evaluation, pid, synchronisation, tuning, unit_readings
+from . import drive, evaluation, pid, synchronisation, transmission, tuning, unit_readings
 from .drive import *  # noqa: F403
 from .evaluation import *  # noqa: F403
 from .pid import *  # noqa: F403
 from .synchronisation import *  # noqa: F403
+from .transmission import *  # noqa: F403
 from .tuning import *  # noqa: F403
 from .unit_readings import *  # noqa: F403
 
 __all__ = [
-    *pid.__all__, *tuning.__all__, *drive.__all__, *evaluation.__all__, *synchronisation.__all__,
+    *pid.__all__, *tuning.__all__, *transmission.__all__, *drive.__all__, *evaluation.__all__, *synchronisation.__all__,
     *unit_readings.__all__
 ]

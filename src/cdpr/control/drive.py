@@ -10,11 +10,21 @@ Units
 -----
 The drive works in the plant's own units (:mod:`cdpr.identification.dc_motor`): position
 in ``units_per_rev``-ths of a revolution (360: degrees, our reading of eq. 12),
-input in the plant's input unit (PWM percent). A load torque enters as the
-input :func:`cdpr.load_input` gives it (Table 3's PWM-to-torque relation,
-derived in :mod:`cdpr.identification.dc_motor`). :data:`RAD_PER_DEGREE` and
-:data:`RAD_PER_S_PER_RPM` are re-exported here for the callers that read them from
-this module.
+input in the plant's input unit (PWM percent).
+
+Load
+----
+A load torque enters as the input :func:`cdpr.load_input` gives it (Table 3's
+PWM-to-torque relation, derived in :mod:`cdpr.identification.dc_motor`), and
+reaches the motor through the drive's :class:`cdpr.Transmission`: undiminished
+while the motor turns the gear against it, times the back-driving factor
+``λ = η_d η_b`` while the load turns the gear, held by the gear between those
+two edges (:meth:`cdpr.Transmission.net_input`). The default transmission is
+lossless both ways (``λ = 1``): the plant is driven by ``u - load``, which
+assumes that the gear passes the load back to the motor as well as it passes
+the motor's torque forward — with Table 3's stall torque net of the gear's
+losses, the most back-drivable gear possible. A dead band, if any, acts on
+that net input.
 """
 
 from __future__ import annotations
@@ -27,6 +37,7 @@ import numpy as np
 
 from ..identification.dc_motor import as_motor
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR
+from .transmission import Transmission, _net_input
 
 __all__ = [
     "DriveParams",
@@ -53,7 +64,7 @@ class DriveParams:
         Plant output units per output-shaft revolution: 360 for degrees
         (:data:`cdpr.units.DEGREES_PER_REV`); 60 would be the literal rpm·s reading.
     dead_band : float
-        Net inputs (the held input minus the load, see :func:`simulate_drive`)
+        Net inputs (the held input less the load the transmission passes on, see :func:`simulate_drive`)
         with ``|u| <= dead_band`` do not move the motor, larger ones are
         reduced by it (static model of stiction and Coulomb friction at the
         shaft: ``dead_band`` % ↔ a friction torque ``dead_band · τ_stall / 100``),
@@ -62,6 +73,9 @@ class DriveParams:
         If True, the controller's difference equation is fed back its
         *saturated* past outputs (the anti-windup of Åström & Wittenmark
         with a dead-beat observer), so an integrator cannot wind up.
+    transmission : Transmission
+        How the load reaches the motor (:class:`cdpr.Transmission`); default lossless both ways, the
+        plant driven by ``u - load``.
     """
 
     dt: float = PAPER_DT
@@ -70,6 +84,7 @@ class DriveParams:
     units_per_rev: float = DEGREES_PER_REV
     dead_band: float = 0.0
     anti_windup: bool = False
+    transmission: Transmission = Transmission()
 
     def __post_init__(self):
         if not (math.isfinite(self.dt) and self.dt > 0):
@@ -83,6 +98,8 @@ class DriveParams:
             raise ValueError(f"units_per_rev must be a finite number > 0, got {self.units_per_rev!r}")
         if not (math.isfinite(self.dead_band) and self.dead_band >= 0):
             raise ValueError(f"dead_band must be a finite number >= 0, got {self.dead_band!r}")
+        if not isinstance(self.transmission, Transmission):
+            raise TypeError(f"transmission must be a cdpr.Transmission, got {type(self.transmission).__name__}")
 
     @classmethod
     def linear(cls, dt: float = PAPER_DT) -> DriveParams:
@@ -192,7 +209,8 @@ def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = 
 
     At every sample ``k``: read the (quantised) position, compute the error
     ``r_k - y_k``, run the controller's difference equation, saturate,
-    subtract the load, apply the dead band to the net input, hold it over
+    subtract the load the transmission passes on (all of it with the default
+    lossless gear), apply the dead band to the net input, hold it over
     ``[t_k, t_k + dt)`` and step the plant exactly (ZOH). The plant starts
     at rest at position 0, or holding ``reference[0]`` under ``initial_load``.
 
@@ -215,13 +233,15 @@ def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = 
         (``100 τ_L / τ_stall`` PWM %, :func:`load_input`): one value per
         sample, held like the input, or a function ``load(t_k, y_k)`` of the
         time and the true position (plant output units) at each sample. The
-        plant is driven by ``u - load``. None: no load (the results are
+        plant is driven by ``drive.transmission.net_input(u, load)`` (``u - load``
+        for the default lossless gear). None: no load (the results are
         exactly those of a zero load).
     initial_load : float, optional
         Start in the loop's steady state holding ``reference[0]`` against
         this constant load (input units): at rest, the input equal to the
         load and the error ``load / C(1)`` (zero for a controller with an
-        integrator), so the plant starts at ``reference[0] - load / C(1)``.
+        integrator), so the plant starts at ``reference[0] - load / C(1)``:
+        the gear's driving edge, a hold for every transmission.
         Needs a plant with an integrator (a type-1 plant such as eq. 12).
         None: at rest at position 0, controller at zero.
 
@@ -275,12 +295,28 @@ class _Prepared:
         """The loop as a generator: yields the true position at each sample, receives that sample's load.
 
         Yields ``len(r) + 1`` positions (the last after the final step) and
-        returns the records ``(states, u_command, u, loads)``.
+        returns the records ``(states, u_command, u, loads, net inputs)``.
         """
         start = None if initial_load is None else self.hold(float(r[0]), float(initial_load))
         small = len(self.bd) <= 2 and len(self.a) <= 2
+        if self.drive.transmission.backdrive_factor != 1.0:
+            return _steps2(r, self.b, self.a, self.ad, self.bd, self.cd, self.drive, start, self.gear())
         steps = _steps2 if small else _steps
         return steps(r, self.b, self.a, self.ad, self.bd, self.cd, self.drive, start)
+
+    def gear(self) -> tuple[float, float, float, np.ndarray]:
+        """What the loop needs to follow the gear's regime: ``(λ, velocity weights, stop matrix)``.
+
+        The velocity is ``C A x`` (a plant of relative degree 2); the stop matrix maps ``(y, 0)`` to the
+        state at rest at ``y``.
+        """
+        a_c, b_c, c_c = (np.asarray(m) for m in (self.sys.A, self.sys.B[:, 0], self.sys.C[0]))
+        if a_c.shape != (2, 2) or abs(c_c @ b_c) > 1e-12 * max(1.0, float(np.abs(c_c).max() * np.abs(b_c).max())):
+            raise ValueError("a transmission other than the lossless one needs a second-order plant whose velocity "
+                             "is a state (relative degree 2), such as eq. 12")
+        vel = c_c @ a_c
+        return self.drive.transmission.backdrive_factor, float(vel[0]), float(vel[1]), \
+            np.linalg.inv(np.stack([c_c, vel]))
 
     def run(self, t: np.ndarray, r: np.ndarray, load=None, initial_load: float | None = None) -> DriveResult:
         """The loop on checked ``t``, ``r``; ``load`` None, an array of the shape of t, or ``f(t_k, y_k)``."""
@@ -298,7 +334,7 @@ class _Prepared:
             return self.result(t, r, *stop.value)
         raise AssertionError("the drive loop ran past its samples")  # pragma: no cover
 
-    def result(self, t, r, x_hist, u_cmd, u_out, d_out) -> DriveResult:
+    def result(self, t, r, x_hist, u_cmd, u_out, d_out, net_out) -> DriveResult:
         """A :class:`DriveResult` from the loop's records."""
         drive = self.drive
         x = np.asarray(x_hist)
@@ -307,8 +343,7 @@ class _Prepared:
         y = x @ np.asarray(self.cd)
         q = drive.quantum
         y_meas = np.floor(y / q) * q if q else y.copy()
-        net = u - d
-        u_plant = np.where(np.abs(net) <= drive.dead_band, 0.0, net - np.sign(net) * drive.dead_band)
+        u_plant = np.asarray(net_out)
         c = np.asarray(self.sys.C)[0]
         vel = x @ (c @ np.asarray(self.sys.A)) + (c @ np.asarray(self.sys.B)[:, 0]) * u_plant
         return DriveResult(t, r, y, y_meas, vel, np.asarray(u_cmd), u, drive, d)
@@ -327,7 +362,7 @@ def _steps(r, b, a, ad, bd, cd, drive, start=None):
     e_hist = [e0] * m  # e_{k-1}, ..., e_{k-m}
     u_hist = [u0] * m  # past controller outputs fed back
     b0, b_rest = b[0], b[1:]
-    x_hist, u_cmd, u_out, d_out = [], [], [], []
+    x_hist, u_cmd, u_out, d_out, net_out = [], [], [], [], []
     for rk in r:
         x_hist.append(x)
         yt = sum(c * xi for c, xi in zip(cd, x, strict=True))
@@ -346,14 +381,22 @@ def _steps(r, b, a, ad, bd, cd, drive, start=None):
         u_cmd.append(v)
         u_out.append(us)
         d_out.append(dk)
+        net_out.append(ue)
         x = [sum(aij * xj for aij, xj in zip(row, x, strict=True)) + bi * ue
              for row, bi in zip(ad, bd, strict=True)]
     yield sum(c * xi for c, xi in zip(cd, x, strict=True))
-    return x_hist, u_cmd, u_out, d_out
+    return x_hist, u_cmd, u_out, d_out, net_out
 
 
-def _steps2(r, b, a, ad, bd, cd, drive, start=None):
-    """:func:`_steps` unrolled for plants and controllers of order <= 2 (zero-padded)."""
+def _steps2(r, b, a, ad, bd, cd, drive, start=None, gear=None):
+    """:func:`_steps` unrolled for plants and controllers of order <= 2 (zero-padded).
+
+    ``gear``: None (lossless gear, the plant driven by ``u - load``) or :meth:`_Prepared.gear`'s
+    ``(λ, v1, v2, stop)``. Then the load the motor feels follows the gear's regime at the start of each
+    sample: the whole load while the drum turns against it, ``λ`` times it while the drum turns with it, and
+    at rest the band of :meth:`cdpr.Transmission.net_input` (the gear holds inside it). A step that would
+    reverse the drum's motion stops it at rest instead (the gear's friction cannot push it back).
+    """
     b = list(b) + [0.0] * (3 - len(b))  # b0 e_k + b1 e_{k-1} + b2 e_{k-2}
     a = list(a) + [0.0] * (2 - len(a))
     x0, e0, u0 = ([0.0] * len(bd), 0.0, 0.0) if start is None else start
@@ -369,7 +412,7 @@ def _steps2(r, b, a, ad, bd, cd, drive, start=None):
     x1, x2 = x0
     e1 = e2 = e0
     u1 = u2 = u0
-    x_hist, u_cmd, u_out, d_out = [], [], [], []
+    x_hist, u_cmd, u_out, d_out, net_out = [], [], [], [], []
     for rk in r:
         x_hist.append((x1, x2))
         yt = c1 * x1 + c2 * x2
@@ -380,7 +423,13 @@ def _steps2(r, b, a, ad, bd, cd, drive, start=None):
         us = v if v <= lim else lim
         if us < -lim:
             us = -lim
-        ue = us - dk
+        if gear is None:
+            ue = us - dk
+        else:
+            lam, v1, v2, stop = gear
+            w = v1 * x1 + v2 * x2
+            moving = abs(w) > 1e-9
+            ue = _net_input(us, dk, lam) if not moving else us - (dk if w * dk > 0 else lam * dk)
         if db:
             ue = 0.0 if abs(ue) <= db else ue - math.copysign(db, ue)
         e2, e1 = e1, e
@@ -388,6 +437,10 @@ def _steps2(r, b, a, ad, bd, cd, drive, start=None):
         u_cmd.append(v)
         u_out.append(us)
         d_out.append(dk)
+        net_out.append(ue)
         x1, x2 = a11 * x1 + a12 * x2 + b1 * ue, a21 * x1 + a22 * x2 + b2 * ue
+        if gear is not None and (v1 * x1 + v2 * x2) * (w if moving else ue) < 0:
+            yr = c1 * x1 + c2 * x2
+            x1, x2 = float(stop[0, 0] * yr), float(stop[1, 0] * yr)
     yield c1 * x1 + c2 * x2
-    return x_hist, u_cmd, u_out, d_out
+    return x_hist, u_cmd, u_out, d_out, net_out

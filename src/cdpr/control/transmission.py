@@ -1,0 +1,210 @@
+"""The 70:1 gear between motor and drum: its two efficiencies, and what eq. 11 implies through it (Table 3).
+
+:class:`Transmission` is where the drum's load torque enters the drive
+(:func:`cdpr.simulate_drive`): how much of it reaches the motor depends on
+which side turns the gear. :func:`reflected_dynamics` reads eq. 11's time
+constant through the gear as an inertia and a damping, and sets them beside
+a rotor of Table 3's size.
+
+Two efficiencies
+----------------
+Let ``τ_g`` be the rotor's torque carried losslessly to the drum (``N τ_rotor``)
+and ``τ_L`` the load at the drum. A gear loses power to friction in both
+directions, but not equally:
+
+- **driving** (the motor turns the gear, lifting): the drum gets
+  ``η_d τ_g``; Table 3's stall torque and eq. 11 were measured at the output
+  shaft, so they are already net of ``η_d``: with ``τ_m = η_d τ_g`` (the
+  torque of the torque–speed line, :mod:`cdpr.identification.dc_motor`),
+  ``J ω̇ = τ_m - τ_L``;
+- **back-driving** (the load turns the gear, lowering): the rotor gets
+  ``η_b τ_L``, so ``τ_g = η_b τ_L`` holds it and, on the same scale,
+  ``J ω̇ = τ_m - η_d η_b τ_L``.
+
+In the drive's input unit (PWM %, ``d = 100 τ_L / τ_stall``, :func:`cdpr.load_input`)
+the motor feels the load ``d`` while it lifts and ``λ d`` while it lowers,
+with the *back-driving factor* ``λ = η_d η_b``. At standstill every input
+between ``λ d`` and ``d`` is held by the gear's friction. :meth:`Transmission.net_input`
+is that static band: the net input is ``u - d`` beyond the driving edge,
+``u - λ d`` beyond the back-driving edge and 0 between them. For ``η_b <= 0``
+(a self-locking gear, ``λ <= 0``) the load alone cannot turn the gear: the
+motor must push it down with ``|λ| d``.
+
+The lossless gear, ``η_d = η_b = 1`` (``λ = 1``), is the drive's default and
+the assumption of every chapter before the mechanism study of chapter 4: the
+load reaches the motor undiminished in both directions. With Table 3's
+torque net of the gear's losses that is the most back-drivable gear there
+is; ``λ`` of any real gear is ``η_d η_b < η_d``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..identification.dc_motor import Motor, model_inertia, paper_motor
+from ..paper import PAPER
+from ..units import RAD_PER_S_PER_RPM
+
+__all__ = [
+    "Transmission",
+    "ReflectedDynamics",
+    "reflected_dynamics",
+]
+
+
+@dataclass(frozen=True)
+class Transmission:
+    """A gear with a driving and a separate back-driving efficiency (see the module's docstring).
+
+    Attributes
+    ----------
+    driving_efficiency : float
+        η_d, in (0, 1]: the share of the motor's power that reaches the drum when the motor lifts.
+    backdriving_efficiency : float
+        η_b, at most 1: the share of the load's power that reaches the motor when the load lowers;
+        ``<= 0``: the gear is self-locking.
+
+    Examples
+    --------
+    A spur gear 40 % efficient both ways feels 16 % of the load while lowering; a worm gear with η_b = -0.5
+    must be driven down:
+
+    >>> from cdpr.control.transmission import Transmission
+    >>> round(Transmission(0.4, 0.4).backdrive_factor, 2), Transmission(0.4, -0.5).self_locking
+    (0.16, True)
+    """
+
+    driving_efficiency: float = 1.0
+    backdriving_efficiency: float = 1.0
+
+    def __post_init__(self):
+        if not (math.isfinite(self.driving_efficiency) and 0 < self.driving_efficiency <= 1):
+            raise ValueError(f"driving_efficiency must be a number in (0, 1], got {self.driving_efficiency!r}")
+        if not (math.isfinite(self.backdriving_efficiency) and self.backdriving_efficiency <= 1):
+            raise ValueError("backdriving_efficiency must be a finite number <= 1 (<= 0: self-locking), "
+                             f"got {self.backdriving_efficiency!r}")
+
+    @property
+    def backdrive_factor(self) -> float:
+        """λ = η_d η_b: the share of the load the motor feels while the load back-drives the gear."""
+        return self.driving_efficiency * self.backdriving_efficiency
+
+    @property
+    def self_locking(self) -> bool:
+        """Whether the load cannot turn the gear by itself (η_b <= 0)."""
+        return self.backdriving_efficiency <= 0
+
+    def net_input(self, u, load):
+        """The input that accelerates the motor, PWM %: ``u`` less the load the gear passes on.
+
+        Parameters
+        ----------
+        u : array_like
+            The motor's input (PWM %).
+        load : array_like
+            The load opposing positive motion, in input units (``100 τ_L / τ_stall``), broadcast with ``u``.
+
+        Returns
+        -------
+        ndarray
+            ``u - e`` outside the band between the edges ``load`` and ``λ load``, ``e`` the nearer edge;
+            0 inside it (the gear holds).
+        """
+        u, d = np.broadcast_arrays(np.asarray(u, dtype=float), np.asarray(load, dtype=float))
+        back = self.backdrive_factor * d
+        lo, hi = np.minimum(d, back), np.maximum(d, back)
+        return np.where(u > hi, u - hi, np.where(u < lo, u - lo, 0.0))
+
+
+def _net_input(u: float, d: float, factor: float) -> float:
+    """:meth:`Transmission.net_input` on plain floats (the drive's inner loop)."""
+    back = factor * d
+    lo, hi = (d, back) if d <= back else (back, d)
+    if u > hi:
+        return u - hi
+    if u < lo:
+        return u - lo
+    return 0.0
+
+
+@dataclass(frozen=True)
+class ReflectedDynamics:
+    """Eq. 11's first-order dynamics read as an inertia and a damping, at the drum and at the rotor.
+
+    Attributes
+    ----------
+    time_constant : float
+        1 / pole (s).
+    inertia : float
+        J at the drum (kg·m²): ``τ_stall / (100 K)``, K the gain in rad/s² per PWM %.
+    damping : float
+        b at the drum (N·m·s/rad): ``pole · J``, the slope of the model's torque–speed line.
+    electrical_damping : float
+        ``τ_stall / ω_free`` from Table 3 (N·m·s/rad): the damping a DC motor's back-EMF gives at the drum.
+    gear_ratio : float
+        N (70).
+    rotor_inertia : float
+        ``J / N²`` (kg·m²): the rotor inertia J needs.
+    solid_motor_inertia : float
+        ``m D² / 8`` (kg·m²): Table 3's whole motor mass as a solid cylinder of its diameter spinning with
+        the rotor, a bound no rotor reaches.
+    """
+
+    time_constant: float
+    inertia: float
+    damping: float
+    electrical_damping: float
+    gear_ratio: float
+    rotor_inertia: float
+    solid_motor_inertia: float
+
+    @property
+    def rotor_share(self) -> float:
+        """:attr:`rotor_inertia` / :attr:`solid_motor_inertia` (0–1 for a physical rotor)."""
+        return self.rotor_inertia / self.solid_motor_inertia
+
+    @property
+    def bound_time_constant(self) -> float:
+        """The time constant (s) with the bound's inertia at the rotor and the electrical damping."""
+        return self.solid_motor_inertia * self.gear_ratio ** 2 / self.electrical_damping
+
+
+def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = None,
+                       free_speed_rpm: float | None = None, gear_ratio: float | None = None,
+                       motor_mass: float | None = None, motor_diameter: float | None = None) -> ReflectedDynamics:
+    """Eq. 11's ``K / (s + p)`` as ``J ω̇ = τ_m - b ω`` through the gear (degree reading, Table 3's motor).
+
+    With ``τ_m = τ_stall u / 100`` (:mod:`cdpr.identification.dc_motor`), eq. 11 is
+    ``J ω̇ = (τ_stall / 100) u - p J ω``: ``J = τ_stall / (100 K)`` (:func:`cdpr.model_inertia`) and ``b = p J``.
+    A DC motor's own damping at the drum is its torque–speed slope ``τ_stall / ω_free``; the rotor inertia
+    seen at the drum is ``N² J_rotor``.
+
+    Parameters
+    ----------
+    motor : Motor, optional
+        Defaults to eq. 11 (:func:`cdpr.paper_motor`).
+    stall_torque, free_speed_rpm, gear_ratio, motor_mass, motor_diameter : float, optional
+        Table 3's 1.42 N·m, 150 rpm, 70, 0.22 kg and 0.037 m by default; each > 0.
+
+    Returns
+    -------
+    ReflectedDynamics
+    """
+    motor = paper_motor() if motor is None else motor
+    v = PAPER.value
+    values = {"stall_torque": v("motor.stall_torque") if stall_torque is None else stall_torque,
+              "free_speed_rpm": v("motor.free_speed_rpm") if free_speed_rpm is None else free_speed_rpm,
+              "gear_ratio": v("motor.gear_ratio") if gear_ratio is None else gear_ratio,
+              "motor_mass": v("motor.mass") if motor_mass is None else motor_mass,
+              "motor_diameter": v("motor.diameter") if motor_diameter is None else motor_diameter}
+    for name, value in values.items():
+        if not (math.isfinite(value) and value > 0):
+            raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+    tau_s, n = values["stall_torque"], values["gear_ratio"]
+    inertia = model_inertia(motor, tau_s)
+    return ReflectedDynamics(1.0 / motor.pole, inertia, motor.pole * inertia,
+                             tau_s / (values["free_speed_rpm"] * RAD_PER_S_PER_RPM), float(n), inertia / n ** 2,
+                             values["motor_mass"] * values["motor_diameter"] ** 2 / 8.0)

@@ -1,0 +1,114 @@
+"""The gear between motor and drum (cdpr.control.transmission) against hand closed forms and python-control."""
+
+import math
+
+import control as ct
+import numpy as np
+import pytest
+
+import cdpr
+from cdpr.control.transmission import Transmission, reflected_dynamics
+
+P_SLOW = 0.04  # a P loop on eq. 12 with K P < p² / 4: overdamped, the position approaches its rest monotonically
+
+
+def test_backdrive_factor_and_self_locking():
+    assert Transmission().backdrive_factor == 1.0 and not Transmission().self_locking
+    assert Transmission(0.5, 0.6).backdrive_factor == pytest.approx(0.3)
+    assert Transmission(0.5, 0.0).self_locking and Transmission(0.5, -1.0).backdrive_factor == -0.5
+
+
+def test_net_input_is_the_hand_band():
+    # load d = 10 % opposing positive motion, λ = 0.3: lifting edge 10, lowering edge 3, held between
+    gear = Transmission(0.5, 0.6)
+    u = np.array([15.0, 10.0, 6.0, 3.0, -2.0])
+    assert gear.net_input(u, 10.0) == pytest.approx([5.0, 0.0, 0.0, 0.0, -5.0])
+    # a load of the other sign mirrors the band: edges -10 and -3
+    assert gear.net_input(-u, -10.0) == pytest.approx([-5.0, 0.0, 0.0, 0.0, 5.0])
+    # the lossless gear is u - d
+    assert Transmission().net_input(u, 10.0) == pytest.approx(u - 10.0)
+
+
+@pytest.mark.parametrize(("driving", "backdriving"), [(1.0, 1.0), (0.4, 0.4), (0.4, 0.0), (0.4, -0.5)])
+@pytest.mark.parametrize("step", [600.0, -600.0])
+def test_p_loop_rests_where_the_gear_edge_balances_the_input(driving, backdriving, step):
+    """Hand closed form: a P loop at rest has P e on the edge of the regime it arrived in.
+
+    The load d = -10 % assists positive motion, so a positive step lowers (the gear back-driven: e = λ d / P)
+    and a negative one lifts (the motor turns the gear: e = d / P).
+    """
+    gear = Transmission(driving, backdriving)
+    drive = cdpr.DriveParams(u_limit=None, encoder_ppr=None, transmission=gear)
+    t = 0.01 * np.arange(6000)
+    r = np.full(t.size, step)
+    r[0] = 0.0
+    load = -10.0
+    res = cdpr.simulate_drive(ct.tf([P_SLOW], [1], 0.01), cdpr.paper_plant(), t, r, drive,
+                              load=np.full(t.size, load), initial_load=load)
+    edge = gear.backdrive_factor * load if step > 0 else load
+    assert res.error[-1] == pytest.approx(edge / P_SLOW, abs=1e-6)
+    assert np.all(np.sign(step) * np.diff(res.y) >= -1e-12)  # monotone: the regime never flips
+
+
+def test_self_locking_gear_holds_a_heavier_load_a_lossless_one_gives_way_to():
+    t = 0.01 * np.arange(400)
+    load = np.where(t < 1.0, -10.0, -20.0)  # the load doubles, pulling the drum the positive way
+    ctrl = ct.tf([P_SLOW], [1], 0.01)
+    runs = {}
+    for name, gear in {"locking": Transmission(0.4, 0.0), "lossless": Transmission()}.items():
+        drive = cdpr.DriveParams(u_limit=None, encoder_ppr=None, transmission=gear)
+        runs[name] = cdpr.simulate_drive(ctrl, cdpr.paper_plant(), t, np.zeros(t.size), drive, load=load,
+                                         initial_load=-10.0)
+    assert np.ptp(runs["locking"].y) == pytest.approx(0.0, abs=1e-9)  # input -10 % lies in the band [-20, 0]
+    assert np.ptp(runs["lossless"].y) > 1.0
+
+
+def test_lossless_gear_is_the_plain_drive():
+    t = 0.01 * np.arange(300)
+    r = 50 * np.sin(t)
+    ctrl = cdpr.paper_controllers()["PD"]
+    plain = cdpr.simulate_drive(ctrl, cdpr.paper_plant(), t, r, load=np.full(t.size, 5.0))
+    via = cdpr.simulate_drive(ctrl, cdpr.paper_plant(), t, r, cdpr.DriveParams(transmission=Transmission(1.0, 1.0)),
+                              load=np.full(t.size, 5.0))
+    assert np.array_equal(plain.y, via.y)
+
+
+def test_transmission_checks():
+    with pytest.raises(ValueError, match="driving_efficiency must be a number in \\(0, 1\\]"):
+        Transmission(0.0, 0.5)
+    with pytest.raises(ValueError, match="backdriving_efficiency must be a finite number <= 1"):
+        Transmission(0.5, 1.5)
+    with pytest.raises(TypeError, match="transmission must be a cdpr.Transmission"):
+        cdpr.DriveParams(transmission=0.5)
+    third = ct.tf([1.0], [1.0, 3.0, 2.0, 0.0])
+    t = 0.01 * np.arange(10)
+    with pytest.raises(ValueError, match="needs a second-order plant"):
+        cdpr.simulate_drive(ct.tf([0.1], [1], 0.01), third, t, np.ones(10),
+                            cdpr.DriveParams(transmission=Transmission(0.5, 0.5)))
+
+
+def test_reflected_dynamics_hand_values():
+    dyn = reflected_dynamics()
+    j = 1.42 / (100 * 17.18 * math.pi / 180)  # τ_stall / (100 K), K in rad/s² per PWM %
+    assert dyn.time_constant == pytest.approx(1 / 1.933)
+    assert dyn.inertia == pytest.approx(j)
+    assert dyn.damping == pytest.approx(1.933 * j)
+    assert dyn.electrical_damping == pytest.approx(1.42 / (150 * 2 * math.pi / 60))
+    assert dyn.rotor_inertia == pytest.approx(j / 70 ** 2)
+    assert dyn.solid_motor_inertia == pytest.approx(0.5 * 0.22 * 0.0185 ** 2)
+    assert dyn.rotor_share == pytest.approx(j / 4900 / (0.5 * 0.22 * 0.0185 ** 2))
+    assert dyn.bound_time_constant == pytest.approx(0.5 * 0.22 * 0.0185 ** 2 * 4900 / dyn.electrical_damping)
+
+
+def test_reflected_dynamics_time_constant_by_python_control():
+    """J ω̇ = τ - b ω with the J and b found reaches 1 - 1/e of its final speed at t = 1/pole."""
+    dyn = reflected_dynamics()
+    plant = ct.tf([1 / dyn.inertia], [1, dyn.damping / dyn.inertia])
+    t = np.linspace(0, 5 * dyn.time_constant, 5001)
+    _, w = ct.step_response(plant, t)
+    assert np.interp(1 - math.exp(-1), w / ct.dcgain(plant), t) == pytest.approx(1 / 1.933, rel=2e-3)
+
+
+def test_reflected_dynamics_checks():
+    with pytest.raises(ValueError, match="gear_ratio must be a finite number > 0"):
+        reflected_dynamics(gear_ratio=0.0)
