@@ -8,10 +8,17 @@ mechanism:
 - :func:`pd_offsets`: the closed-form offset ``load / P`` along each move;
 - :func:`sag_study`: the three moves with the load under each reading of
   eqs. 11–12 (:data:`UNITS_PER_REV`) and each Table 4 controller;
-- :func:`mechanism_study`: what each mechanism the paper mentions would need
-  to keep the moves within its 3 % — friction in the 70:1 gearbox, the
-  threaded drum on its fixed threaded shaft (:func:`thread_friction_needed`),
-  an integrator.
+- :func:`mechanism_study`: what other mechanisms would need to keep the moves
+  within the paper's 3 % — load-independent friction at the drum (a dead
+  band), the threaded drum on its fixed threaded shaft (:func:`thread_friction_needed`),
+  an integrator;
+- :func:`transmission_study`: the moves lifting and lowering through gears
+  that back-drive well, poorly or not at all (:class:`cdpr.Transmission`);
+- :func:`paper_hypotheses`: what the prototype would have had to differ in
+  for the loaded model to give the paper's 3 %, each with the number needed.
+
+The paper names backlash between the threaded shaft and the drum (§5) and
+gear backlash (§3.3.3), not friction; the frictions here are ours.
 
 "Within 3 %" is our reading of the paper's percentage, as in :mod:`cdpr.motion.budget`.
 """
@@ -22,14 +29,19 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import brentq
 
 from ..control.drive import DriveParams
 from ..control.pid import PIDGains, paper_controllers, paper_gains, pid_tf
+from ..control.transmission import Transmission
 from ..identification.dc_motor import load_input
+from ..identification.synthetic import MotorParameters
 from ..model.robot import Robot, table1_robot
 from ..paper import PAPER
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR, RAD_PER_REV
-from .budget import _load_range, move_errors
+from .budget import MoveError, _load_range, move_errors
+from .moves import Move, paper_moves
+from .simulation import simulate_move
 
 __all__ = [
     "UNITS_PER_REV",
@@ -39,6 +51,12 @@ __all__ = [
     "thread_friction_needed",
     "Mechanisms",
     "mechanism_study",
+    "reversed_moves",
+    "TransmissionCase",
+    "study_transmissions",
+    "transmission_study",
+    "Hypothesis",
+    "paper_hypotheses",
 ]
 
 #: Readings of eqs. 11–12: the plant's position unit as units per drum revolution. "rpm": eq. 11 in rpm, eq. 12
@@ -160,9 +178,9 @@ class Mechanisms:
     peak_load : float
         Largest drum load over the three moves (N·m).
     stall_torque : float
-        Table 3's (N·m).
+        Table 3's (N·m), the torque at the output shaft, net of the gear's losses.
     friction : ndarray
-        Coulomb friction torques at the drum scanned (N·m), the drive's dead band.
+        Load-independent Coulomb friction torques at the drum scanned (N·m), the drive's dead band.
     friction_worst : ndarray
         Worst :attr:`cdpr.motion.budget.MoveError.worst` over the three moves at each (%).
     integral_gains : ndarray
@@ -192,16 +210,6 @@ class Mechanisms:
     def peak_load_percent(self) -> float:
         """:attr:`peak_load` in % of :attr:`stall_torque`."""
         return 100.0 * self.peak_load / self.stall_torque
-
-    @property
-    def self_holding_friction(self) -> float:
-        """Friction torque that holds the largest load with no motor torque (N·m): the load itself."""
-        return self.peak_load
-
-    @property
-    def winding_torque(self) -> float:
-        """Motor torque to wind in against the largest load through self-holding friction (N·m): twice the load."""
-        return self.peak_load + self.self_holding_friction
 
     @property
     def best_integral_gain(self) -> float:
@@ -246,3 +254,158 @@ def mechanism_study(robot: Robot | None = None, n: int = 9) -> Mechanisms:
     return Mechanisms(peak, PAPER.value("motor.stall_torque"), friction, np.array(f_worst), gains,
                       np.array(i_worst), thread_friction_needed(robot.pulley_radius, robot.pulley_radius),
                       thread_friction_needed(robot.pulley_radius, shaft_radius), (table4["PI"].I, table4["PID"].I))
+
+
+def reversed_moves(robot: Robot | None = None) -> dict[str, Move]:
+    """The paper's three moves (lifting or level) and the same three run backwards (lowering or level).
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+
+    Returns
+    -------
+    dict
+        ``"horizontal"``, ``"diagonal"``, ``"vertical"`` (as :func:`cdpr.paper_moves`) and the same names with
+        ``" back"`` → :class:`cdpr.Move`.
+    """
+    moves = paper_moves(robot)
+    return {**moves, **{f"{n} back": Move(f"{n} back", m.end, m.start) for n, m in moves.items()}}
+
+
+@dataclass(frozen=True)
+class TransmissionCase:
+    """The six moves of :func:`reversed_moves`, loaded, through one gear (PD, degree reading).
+
+    Attributes
+    ----------
+    name : str
+        What the gear is.
+    transmission : cdpr.Transmission
+    errors : dict
+        Move name → :class:`cdpr.motion.budget.MoveError`.
+    """
+
+    name: str
+    transmission: Transmission
+    errors: dict
+
+    @property
+    def worst(self) -> float:
+        """The largest error over the moves (%)."""
+        return max(e.worst for e in self.errors.values())
+
+
+def study_transmissions() -> dict[str, Transmission]:
+    """The gears of :func:`transmission_study`, by name.
+
+    η_d is chapter 3.3.1's efficiency ``k_t / k_e`` of the datasheet motor
+    (:meth:`cdpr.MotorParameters.from_datasheet`); the back-driving efficiencies are
+    assumptions: as efficient as driving, at the self-locking limit, and self-locking.
+    """
+    m = MotorParameters.from_datasheet()
+    eta = m.torque_constant / m.back_emf_constant
+    return {"lossless both ways (the default)": Transmission(),
+            f"spur gear, η_d = η_b = {eta:.2f}": Transmission(eta, eta),
+            f"self-locking limit, η_d = {eta:.2f}, η_b = 0": Transmission(eta, 0.0),
+            f"self-locking, η_d = {eta:.2f}, η_b = -0.5": Transmission(eta, -0.5)}
+
+
+def transmission_study(robot: Robot | None = None,
+                       transmissions: dict[str, Transmission] | None = None) -> list[TransmissionCase]:
+    """Every move of :func:`reversed_moves` loaded through each gear (Table 4's PD, degree reading).
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    transmissions : dict, optional
+        Name → :class:`cdpr.Transmission`; default :func:`study_transmissions`.
+    """
+    robot = robot or table1_robot()
+    transmissions = study_transmissions() if transmissions is None else transmissions
+    moves = reversed_moves(robot)
+    return [TransmissionCase(name, gear, {n: MoveError.of(simulate_move(robot, m.start, m.end,
+                                                                          drive=DriveParams(transmission=gear)))
+                                          for n, m in moves.items()})
+            for name, gear in transmissions.items()]
+
+
+@dataclass(frozen=True)
+class Hypothesis:
+    """One way the prototype could have differed from the loaded model, and what it needs for the paper's 3 %.
+
+    Attributes
+    ----------
+    name : str
+    needed : float or None
+        The value the model needs for every move within the paper's 3 % (deviation and end point);
+        None if no value in the range tried does it.
+    unit : str
+        Of :attr:`needed` and :attr:`model`.
+    model : float
+        The model's value (the paper's or ours).
+    best : float
+        The smallest worst error (%) over the range tried.
+    """
+
+    name: str
+    needed: float | None
+    unit: str
+    model: float
+    best: float
+
+
+def _threshold(worst, values) -> tuple[float | None, float]:
+    """Where ``worst`` first falls to the paper's 3 % along ``values`` (scanned in that order, then brentq).
+
+    Returns the value at the boundary (None if no value is within, the first value if it already is) and the
+    smallest worst error of the scan (%).
+    """
+    pct = _percent()
+    errors = np.array([worst(v) for v in values])
+    within = np.flatnonzero(errors <= pct)
+    if within.size == 0 or within[0] == 0:
+        return (None if within.size == 0 else float(values[0])), float(errors.min())
+    a, b = sorted((float(values[within[0] - 1]), float(values[within[0]])))
+    return float(brentq(lambda v: worst(v) - pct, a, b, xtol=1e-3 * max(abs(a), abs(b)))), float(errors.min())
+
+
+def paper_hypotheses(robot: Robot | None = None, mechanisms: Mechanisms | None = None) -> list[Hypothesis]:
+    """What the prototype would have had to differ in for the three loaded moves to stay within 3 %.
+
+    Each hypothesis changes one thing of the loaded model (Table 4's PD, degree reading, Table 3's motor):
+    the payload (or, equivalently, a motor that many times stronger: the load enters as ``m / τ_stall``),
+    scanned from Table 1's down to a thousandth; Table 4's P (D and N kept), from 1 to 1000 times; a gear's
+    back-driving factor λ, chapter 3.3.1's η_d, 0 and -1 (self-locking); an integrator added to the PD
+    (:func:`mechanism_study`'s scan); and what the paper's 3 % measures (the path deviation alone).
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    mechanisms : Mechanisms, optional
+        :func:`mechanism_study`'s result, if already computed.
+    """
+    robot = robot or table1_robot()
+    mechanisms = mechanism_study(robot, n=5) if mechanisms is None else mechanisms
+    pct = _percent()
+    mass = PAPER.value("sizing_input.payload")
+    pd = paper_gains()["PD"]
+    m_needed, m_best = _threshold(lambda m: _worst(robot, mass=m), np.geomspace(mass, 1e-3 * mass, 4))
+    p_needed, p_best = _threshold(lambda f: _worst(robot, controller=pid_tf(
+        PIDGains(P=f * pd.P, I=0.0, D=pd.D, N=pd.N), PAPER_DT)), np.geomspace(1.0, 1e3, 4))
+    motor = MotorParameters.from_datasheet()
+    eta = motor.torque_constant / motor.back_emf_constant
+    lam_needed, lam_best = _threshold(lambda lam: _worst(robot, drive=DriveParams(
+        transmission=Transmission(eta, lam / eta))), np.array([eta, 0.0, -1.0]))
+    deviation = max(e.deviation for e in move_errors(robot).values())
+    i_best = float(mechanisms.integral_worst.min())
+    return [Hypothesis("a lighter payload (or a motor 1/m times stronger)", m_needed, "kg", mass, m_best),
+            Hypothesis("a stiffer PD: P times Table 4's", p_needed, "× Table 4's P", 1.0, p_best),
+            Hypothesis("a gear that back-drives less: back-driving factor λ", lam_needed, "λ", 1.0, lam_best),
+            Hypothesis("an integrator added to Table 4's PD", mechanisms.best_integral_gain if i_best <= pct else None,
+                       "PWM %/(°·s)", 0.0, i_best),
+            Hypothesis("the paper's 3 % as path deviation only", None if deviation > pct else deviation,
+                       "%", deviation, deviation)]

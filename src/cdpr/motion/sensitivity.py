@@ -1,0 +1,210 @@
+"""How the loaded moves' errors depend on the move and the robot: placement, direction, duration, payload, P (ch. 4).
+
+Chapter 4's loaded errors are those of three moves at one placement. Here
+every move is one of :data:`DIRECTIONS` — the paper's horizontal and
+vertical 200 mm moves and its 100 mm + 100 mm diagonal, each way — with its
+midpoint on a grid over the desired workspace (:func:`placement_sensitivity`),
+or at the workspace's centre with one parameter changed
+(:func:`parameter_sensitivity`: the duration, the payload or Table 4's P).
+Every move is loaded (Table 4's PD, degree reading) and measured as in
+:class:`cdpr.motion.budget.MoveError`.
+
+:meth:`Sensitivity.horizontal_above_vertical` answers, case by case, whether
+the paper's "horizontal movements present more errors than vertical" holds
+on both measures: both horizontal moves' deviation and end error above both
+vertical moves'.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..control.pid import PIDGains, paper_gains, pid_tf
+from ..model.robot import Robot, table1_robot
+from ..paper import PAPER
+from ..units import PAPER_DT
+from .budget import MoveError
+from .moves import Move, workspace_centre
+from .simulation import simulate_move
+
+__all__ = [
+    "DIRECTIONS",
+    "move_through",
+    "Sensitivity",
+    "placement_sensitivity",
+    "PARAMETERS",
+    "parameter_sensitivity",
+]
+
+#: Direction name → (dx, dy) travel (m): the paper's 200 mm horizontal and vertical moves and its
+#: 100 mm + 100 mm diagonal, each way.
+DIRECTIONS = {"right": (0.2, 0.0), "left": (-0.2, 0.0), "up": (0.0, 0.2), "down": (0.0, -0.2),
+              "up-right": (0.1, 0.1), "down-left": (-0.1, -0.1), "up-left": (-0.1, 0.1), "down-right": (0.1, -0.1)}
+
+_HORIZONTAL, _VERTICAL = ("right", "left"), ("up", "down")
+
+
+def move_through(midpoint, direction: str) -> Move:
+    """The move of :data:`DIRECTIONS` ``direction`` whose midpoint is ``midpoint``.
+
+    Parameters
+    ----------
+    midpoint : (float, float)
+        (x, y) (m).
+    direction : str
+        A key of :data:`DIRECTIONS`.
+    """
+    if direction not in DIRECTIONS:
+        raise ValueError(f"direction must be one of {tuple(DIRECTIONS)}, got {direction!r}")
+    (x, y), (dx, dy) = midpoint, DIRECTIONS[direction]
+    return Move(direction, (x - 0.5 * dx, y - 0.5 * dy), (x + 0.5 * dx, y + 0.5 * dy))
+
+
+@dataclass(frozen=True)
+class Sensitivity:
+    """Loaded errors of every direction over a set of cases (placements or parameter values).
+
+    Attributes
+    ----------
+    directions : tuple of str
+        Keys of :data:`DIRECTIONS`.
+    deviation, end : ndarray, shape (n_directions, ...)
+        :class:`cdpr.motion.budget.MoveError`'s two errors (% of the move's length) per direction and case;
+        NaN where the load at the start exceeds what the motor holds at full PWM (Table 3's stall torque).
+    """
+
+    directions: tuple[str, ...]
+    deviation: np.ndarray
+    end: np.ndarray
+
+    def of(self, direction: str) -> MoveError:
+        """The two errors (arrays over the cases) of one direction.
+
+        Parameters
+        ----------
+        direction : str
+            One of :attr:`directions`.
+        """
+        k = self.directions.index(direction)
+        return MoveError(self.deviation[k], self.end[k])
+
+    def _group(self, names, reduce):
+        rows = [self.directions.index(n) for n in names]
+        return reduce(self.deviation[rows], axis=0), reduce(self.end[rows], axis=0)
+
+    @property
+    def horizontal_above_vertical(self) -> np.ndarray:
+        """Per case: both horizontal moves err more than both vertical ones, in deviation *and* end error
+        (False where a move could not start)."""
+        h_dev, h_end = self._group(_HORIZONTAL, np.min)
+        v_dev, v_end = self._group(_VERTICAL, np.max)
+        return (h_dev > v_dev) & (h_end > v_end)
+
+    @property
+    def worst(self) -> np.ndarray:
+        """Per case: the largest error of any direction and either measure (%), NaN where a move could not start."""
+        return np.maximum(self.deviation, self.end).max(axis=0)
+
+
+def _errors(robot, moves, **kwargs):
+    """Deviation and end error (%) of each move, loaded; NaN where the motors cannot hold the start."""
+    dev, end = [], []
+    for m in moves:
+        try:
+            e = MoveError.of(simulate_move(robot, m.start, m.end, **kwargs))
+        except ValueError as err:
+            if "initial_load" not in str(err):
+                raise
+            e = MoveError(math.nan, math.nan)
+        dev.append(e.deviation)
+        end.append(e.end)
+    return dev, end
+
+
+def placement_sensitivity(robot: Robot | None = None, nx: int = 5, ny: int = 3,
+                          directions=tuple(DIRECTIONS)) -> tuple[np.ndarray, np.ndarray, Sensitivity]:
+    """Every direction with its midpoint on an ``nx`` × ``ny`` grid over the desired workspace, loaded.
+
+    The grid keeps every move inside the desired workspace (Table 1's 0.9 m × 0.3 m, placed as
+    :func:`cdpr.workspace_centre` places it): midpoints 0.1 m in from each edge.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    nx, ny : int
+        Grid points across and up, each >= 1 (1: the centre line).
+    directions : tuple of str
+        Keys of :data:`DIRECTIONS`.
+
+    Returns
+    -------
+    x, y : ndarray, shape (nx,), (ny,)
+        The midpoints' coordinates (m).
+    sensitivity : Sensitivity
+        Errors of shape (n_directions, ny, nx).
+    """
+    robot = robot or table1_robot()
+    for name, n in (("nx", nx), ("ny", ny)):
+        if not (isinstance(n, int) and n >= 1):
+            raise ValueError(f"{name} must be an integer >= 1, got {n!r}")
+    x0, x1, y0, y1 = robot.desired_workspace(PAPER.value("sizing_input.workspace_length"),
+                                             PAPER.value("sizing_input.workspace_height"))
+    cx, cy = workspace_centre(robot)
+    margin = max(max(abs(dx), abs(dy)) for dx, dy in DIRECTIONS.values()) / 2
+    xs = np.linspace(x0 + margin, x1 - margin, nx) if nx > 1 else np.array([cx])
+    ys = np.linspace(y0 + margin, y1 - margin, ny) if ny > 1 else np.array([cy])
+    dev, end = np.empty((len(directions), ny, nx)), np.empty((len(directions), ny, nx))
+    for i, y in enumerate(ys):
+        for j, x in enumerate(xs):
+            dev[:, i, j], end[:, i, j] = _errors(robot, [move_through((x, y), d) for d in directions])
+    return xs, ys, Sensitivity(tuple(directions), dev, end)
+
+
+#: Parameters :func:`parameter_sensitivity` varies: name → unit.
+PARAMETERS = {"duration": "s", "mass": "kg", "P": "× Table 4's P"}
+
+
+def parameter_sensitivity(parameter: str, values, robot: Robot | None = None,
+                          directions=tuple(DIRECTIONS)) -> Sensitivity:
+    """Every direction through the desired workspace's centre, loaded, with one parameter at each value.
+
+    Parameters
+    ----------
+    parameter : str
+        A key of :data:`PARAMETERS`: the move's ``"duration"`` (s), the effector's ``"mass"`` with its payload
+        (kg), or Table 4's ``"P"`` as a multiple (D and N kept).
+    values : array_like
+        The values, each > 0.
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    directions : tuple of str
+        Keys of :data:`DIRECTIONS`.
+
+    Returns
+    -------
+    Sensitivity
+        Errors of shape (n_directions, n_values).
+    """
+    if parameter not in PARAMETERS:
+        raise ValueError(f"parameter must be one of {tuple(PARAMETERS)}, got {parameter!r}")
+    values = np.atleast_1d(np.asarray(values, dtype=float))
+    if not np.all(np.isfinite(values) & (values > 0)):
+        raise ValueError(f"values must be finite numbers > 0, got {values!r}")
+    robot = robot or table1_robot()
+    moves = [move_through(workspace_centre(robot), d) for d in directions]
+    dev, end = np.empty((len(directions), values.size)), np.empty((len(directions), values.size))
+    for k, v in enumerate(values.tolist()):
+        dev[:, k], end[:, k] = _errors(robot, moves, **_setting(parameter, v))
+    return Sensitivity(tuple(directions), dev, end)
+
+
+def _setting(parameter: str, value: float) -> dict:
+    """:func:`cdpr.simulate_move`'s keyword arguments for one value of one of :data:`PARAMETERS`."""
+    if parameter == "P":
+        pd = paper_gains()["PD"]
+        return {"controller": pid_tf(PIDGains(P=value * pd.P, I=0.0, D=pd.D, N=pd.N), PAPER_DT)}
+    return {parameter: value}
