@@ -161,8 +161,8 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> list[
         Effect("gravity: tension × drum radius", "drum load, N·m (PWM %)",
                {n: f"{lo:.2f}–{hi:.2f} ({float(load_input(lo)):.0f}–{float(load_input(hi)):.0f} %)"
                 for n, (lo, hi) in load.items()},
-               "yes: the load of cdpr.simulate_move", "no torque on the drums; §4: gravity 'orthogonal' "
-               "to horizontal moves"),
+               "yes: the load of cdpr.simulate_move", "Table 2's 1.3741 N·m is this torque (for the sizing); its "
+               "effect on tracking is not discussed"),
         Effect("effector inertia m·a", "peak m a / m g, %", {n: 100 * a / G for n, a in accel.items()},
                "yes: m a of the desired path in the load", "§5 (dynamic effects, for the sizing)"),
         Effect("drive inertia J q̈ (rotor, gears, drum)", f"peak J q̈, N·m (J = {j:.3f} kg·m² from eq. 11)",
@@ -172,8 +172,9 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> list[
         Effect("cable stretch (assumed nylon line)", "change of sag across the path, mm",
                {n: round(1e3 * stretch_share(robot, res, mass, NYLON_LINE).stretch, 9) for n, res in free.items()},
                "separately (cdpr.stretch_share), rigid cables in the drives", "§4 (elongation)"),
-        Effect("friction, dead band", "unknown", dict.fromkeys(moves, "—"),
-               "no (zero dead band); see the mechanism study", "§5 (mechanical components, backlash)"),
+        Effect("gear losses, friction, dead band", "unknown", dict.fromkeys(moves, "—"),
+               "no (lossless gear, zero dead band); see the mechanism study",
+               "no friction; §3.3.3 gear backlash, §5 drum-thread backlash"),
         Effect("encoder quantisation (0.080°)", "deviation change, % of length",
                {n: free[n].max_deviation_percent - exact[n].deviation for n in moves}, "yes", "§3.3.3"),
         Effect("sampling and hold (10 ms)", "deviation change, % of length",
@@ -211,12 +212,13 @@ def _stretched(robot, result, move) -> MoveError:
 def error_budget(robot: Robot | None = None) -> list[BudgetTerm]:
     """Every error term we model, each alone on each move, then all together.
 
-    Terms: matched load-free drives (loop lag and the curved drum paths);
-    the payload's load on the drums (PD, degree reading); the paper's 0.2 s
-    motor time gap (load-free); the stretch of the assumed nylon line (along
-    the load-free path); discretisation (4480-count encoder and 10 ms
-    sampling: the full drive against a linear one sampled at 1 ms); all four
-    together.
+    Terms alone: matched load-free drives (loop lag and the curved drum
+    paths); the payload's load on the drums (PD, degree reading); the paper's
+    0.2 s motor time gap (load-free); the stretch of the assumed nylon line
+    (along the load-free path); discretisation (4480-count encoder and 10 ms
+    sampling: the full drive against a linear one sampled at 1 ms). Then
+    combined, each in one simulation: the load with the gap, the load with
+    the stretch (along the loaded path), and all of them together.
 
     Parameters
     ----------
@@ -229,13 +231,15 @@ def error_budget(robot: Robot | None = None) -> list[BudgetTerm]:
     free = {n: simulate_move(robot, m.start, m.end, load=False) for n, m in moves.items()}
     fine = move_errors(robot, load=False, drive=DriveParams.linear(0.001), controller=paper_controllers(0.001)["PD"])
 
+    loaded = {n: simulate_move(robot, m.start, m.end) for n, m in moves.items()}
     together = {n: _stretched(robot, simulate_move(robot, m.start, m.end, gap=gap), m)
                 for n, m in moves.items()}
     return [
         BudgetTerm("matched load-free drives (loop lag on curved drum paths)",
                    {n: MoveError.of(r) for n, r in free.items()}, "no"),
-        BudgetTerm("payload load on the drums (Table 4's PD, degree reading)", move_errors(robot),
-                   "no (§4: gravity 'causes undesired behaviours in the cables')"),
+        BudgetTerm("payload load on the drums (Table 4's PD, degree reading)",
+                   {n: MoveError.of(r) for n, r in loaded.items()},
+                   "its torque in Table 2, not its effect on tracking"),
         BudgetTerm(f"motor time gap of {gap:g} s", move_errors(robot, load=False, gap=gap), "§3.3.4, §4"),
         BudgetTerm("cable stretch (assumed 0.5 mm nylon line)",
                    {n: _stretched(robot, None, m) for n, m in moves.items()}, "§4 (elongation)"),
@@ -243,5 +247,8 @@ def error_budget(robot: Robot | None = None) -> list[BudgetTerm]:
                    {n: MoveError(abs(free[n].max_deviation_percent - fine[n].deviation),
                                  abs(100 * free[n].final_error / free[n].length - fine[n].end)) for n in moves},
                    "§3.3.3 (encoder resolution)"),
+        BudgetTerm(f"load and the {gap:g} s gap", move_errors(robot, gap=gap), "—"),
+        BudgetTerm("load and the stretch (along the loaded path)",
+                   {n: _stretched(robot, loaded[n], m) for n, m in moves.items()}, "—"),
         BudgetTerm(f"all together (load, {gap:g} s gap, stretch, discretisation)", together, "—"),
     ]

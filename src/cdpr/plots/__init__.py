@@ -9,5 +9,6 @@ from ._control import *  # noqa: F403
 from ._identification import *  # noqa: F403
 from ._results import *  # noqa: F403
 from ._robot import *  # noqa: F403
+from ._sensitivity import *  # noqa: F403
 from ._sizing import *  # noqa: F403
 from ._workspace import *  # noqa: F403

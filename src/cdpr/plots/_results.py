@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.ticker import FuncFormatter, LogLocator
+from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator
 
 from ._common import new_axes
 
@@ -215,7 +215,10 @@ def plot_design_study(sweep, optima=(), torque_limit: float | None = None, paper
 
 
 def plot_loaded_moves(free, loaded, title: str = ""):
-    """Each move's desired path, its load-free and its loaded simulated path (one axis per move, mm).
+    """Each move's desired path, its load-free and its loaded simulated path (one square axis per move, mm).
+
+    Every axis spans the same length on x and y (the larger of the move's extents plus a margin), so that a
+    horizontal move's panel is as tall as it is wide.
 
     Parameters
     ----------
@@ -227,14 +230,20 @@ def plot_loaded_moves(free, loaded, title: str = ""):
     fig, axes = plt.subplots(1, len(free), figsize=(10.0, 4.0), layout="constrained")
     for ax, (name, res) in zip(np.atleast_1d(axes), free.items(), strict=True):
         x, y = res.desired * _MM
+        paths = np.hstack([res.desired, res.simulated, loaded[name].simulated]) * _MM
         ax.plot(x, y, color="C0", label="desired")
-        ax.plot(*(res.simulated * _MM), color="C1", ls="--", label="simulated, load-free")
+        ax.plot(*(res.simulated * _MM), color="C1", ls="--", label="simulated, load-free drives")
         ax.plot(*(loaded[name].simulated * _MM), color="C3", label="simulated, payload on the drums")
-        ax.plot(*(loaded[name].simulated[:, -1] * _MM), "o", color="C3", ms=4)
+        ax.plot(*(loaded[name].simulated[:, -1] * _MM), "o", color="C3", ms=4, label="loaded end point")
+        half = 0.575 * float(np.ptp(paths, axis=1).max())
+        for centre, setter in zip(0.5 * (paths.min(axis=1) + paths.max(axis=1)), (ax.set_xlim, ax.set_ylim),
+                                  strict=True):
+            setter(centre - half, centre + half)
         ax.set(title=name, xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
-        ax.margins(0.15)
+        ax.xaxis.set_major_locator(MaxNLocator(4))
+        ax.yaxis.set_major_locator(MaxNLocator(5))
     handles, labels = np.atleast_1d(axes)[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncols=3, fontsize="small")
+    fig.legend(handles, labels, loc="outside lower center", ncols=4, fontsize="small")
     if title:
         fig.suptitle(title)
     return fig

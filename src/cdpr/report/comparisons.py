@@ -208,8 +208,11 @@ def _step_gap() -> list[Comparison]:
 def _moves() -> list[Comparison]:
     """The horizontal move's largest deviation beside the paper's 3 %, under five assumptions.
 
-    Load-free drives (the motors as identified, as in the paper's
-    simulations): matched motors; motors 0.2 s apart (§3.3.4's step gap as a
+    The paper's 3 % is the largest deviation of its filmed (violet) paths,
+    which carried the payload; its encoder (red) paths ran the motors with
+    the robot not assembled, without load, and it gives no number for them.
+    The load-free rows are the red paths' counterparts, the loaded row the
+    violet paths'. Load-free drives: matched motors; motors 0.2 s apart (§3.3.4's step gap as a
     time gap); chapter 3.3.4's two different motors (:func:`cdpr.motor_pair`,
     whose spread is calibrated to §3.3.4's 0.2 s step gap: that row is
     labelled calibrated); matched motors on the stretchy nylon line of
@@ -230,7 +233,8 @@ def _moves() -> list[Comparison]:
     ratio = on_diagonal.combined_percent / PAPER.value(key)
     loaded_diagonal = simulate_move(robot, diagonal.start, diagonal.end).max_deviation_percent
     rows = [  # (label, ours, calibrated)
-        ("matched load-free motors", matched.max_deviation_percent, False),
+        ("matched load-free motors (the red, encoder paths' counterpart; the paper gives no number for those)",
+         matched.max_deviation_percent, False),
         (f"load-free motors {gap:g} s apart (§3.3.4's step gap)",
          simulate_move(robot, move.start, move.end, gap=gap, load=False).max_deviation_percent, False),
         ("chapter 3.3.4's two different load-free motors (their spread calibrated to §3.3.4's "
@@ -240,8 +244,9 @@ def _moves() -> list[Comparison]:
         (f"matched load-free motors, stretch of the assumed nylon line (which puts the diagonal move at "
          f"{on_diagonal.combined_percent:.1f} %, {ratio:.1f} × the paper's largest: this line contradicts the paper)",
          stretch_share(robot, matched).combined_percent, False),
-        (f"matched motors carrying the payload on their drums (Table 4's PD; the diagonal move: "
-         f"{loaded_diagonal:.1f} %)", simulate_move(robot, move.start, move.end).max_deviation_percent, False),
+        (f"matched motors carrying the payload on their drums, the filmed (violet) paths' counterpart (Table 4's "
+         f"PD; the diagonal move: {loaded_diagonal:.1f} %)",
+         simulate_move(robot, move.start, move.end).max_deviation_percent, False),
     ]
     what = f"Largest deviation, {1e3 * move.length:.0f} mm horizontal move, simulated"
     return [compare(key, value, f"{what}, {label}", chapter="4", calibrated=calibrated)

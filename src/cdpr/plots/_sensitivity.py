@@ -1,0 +1,71 @@
+"""Figures of chapter 4's sensitivity study: the loaded errors over the workspace and against one parameter.
+
+Errors are in % of each move's length (:class:`cdpr.motion.sensitivity.Sensitivity`).
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+__all__ = ["plot_placement_sensitivity", "plot_parameter_sensitivity"]
+
+_MEASURES = (("deviation", "largest deviation (%)"), ("end", "end-point error (%)"))
+
+
+def plot_placement_sensitivity(x, y, sensitivity, title: str = ""):
+    """One map per direction and measure: the loaded error against the move's midpoint (mm).
+
+    Parameters
+    ----------
+    x, y : array_like
+        Midpoints' coordinates (m), as :func:`cdpr.motion.sensitivity.placement_sensitivity` returns them.
+    sensitivity : cdpr.motion.sensitivity.Sensitivity
+        Errors of shape (n_directions, len(y), len(x)); NaN (a move the motors cannot start) drawn blank.
+    title : str
+        Figure title ("" for none).
+    """
+    n = len(sensitivity.directions)
+    fig, axes = plt.subplots(2, n, figsize=(1.45 * n + 1.2, 3.6), layout="constrained", sharex=True, sharey=True,
+                             squeeze=False)
+    x_mm, y_mm = 1e3 * np.asarray(x), 1e3 * np.asarray(y)
+    for row, (field, label) in zip(axes, _MEASURES, strict=True):
+        data = getattr(sensitivity, field)
+        vmax = float(np.nanmax(data))
+        for ax, name, values in zip(row, sensitivity.directions, data, strict=True):
+            image = ax.pcolormesh(x_mm, y_mm, values, vmin=0.0, vmax=vmax, cmap="viridis", shading="nearest")
+            ax.set_title(name, fontsize="small")
+            ax.tick_params(labelsize="x-small")
+        fig.colorbar(image, ax=row, label=label, shrink=0.9)
+        row[0].set_ylabel("midpoint y (mm)", fontsize="small")
+    for ax in axes[-1]:
+        ax.set_xlabel("midpoint x (mm)", fontsize="small")
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
+def plot_parameter_sensitivity(sweeps: dict, title: str = ""):
+    """The loaded errors of every direction against each parameter (one column per parameter).
+
+    Parameters
+    ----------
+    sweeps : dict
+        Parameter label (with its unit) → ``(values, Sensitivity)`` of shape (n_directions, len(values)),
+        as :func:`cdpr.motion.sensitivity.parameter_sensitivity` returns it.
+    title : str
+        Figure title ("" for none).
+    """
+    fig, axes = plt.subplots(2, len(sweeps), figsize=(3.3 * len(sweeps), 5.2), layout="constrained", squeeze=False)
+    for col, (label, (values, sens)) in enumerate(sweeps.items()):
+        for row, (field, measure) in enumerate(_MEASURES):
+            ax = axes[row, col]
+            for k, name in enumerate(sens.directions):
+                ax.plot(values, getattr(sens, field)[k], marker="o", ms=3, color=f"C{k}",
+                        ls="-" if name in ("right", "left", "up", "down") else "--", label=name)
+            ax.set(xlabel=label, ylabel=measure)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=len(labels), fontsize="small")
+    if title:
+        fig.suptitle(title)
+    return fig
