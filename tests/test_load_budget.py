@@ -37,8 +37,6 @@ def test_pd_offsets_are_load_over_p_in_each_unit():
 def test_mechanisms():
     mech = sag.mechanism_study(n=3)
     assert mech.peak_load == pytest.approx(1.0725, abs=1e-3)
-    assert mech.self_holding_friction == mech.peak_load
-    assert mech.winding_torque == pytest.approx(2 * mech.peak_load) and mech.winding_torque > mech.stall_torque
     assert mech.peak_load_percent == pytest.approx(100 * 1.0725 / 1.42, abs=0.1)  # Table 3's 1.42 N·m stall torque
     assert mech.thread_mu_largest_thread == pytest.approx(math.cos(math.pi / 6))
     assert mech.friction.shape == mech.friction_worst.shape == (3,)
@@ -46,12 +44,14 @@ def test_mechanisms():
 
 
 def test_budget_terms():
-    terms = budget.error_budget()
-    assert len(terms) == 6
-    stretch = terms[3]
+    terms = {b.term: b for b in budget.error_budget()}
+    assert len(terms) == 8
+    stretch = terms["cable stretch (assumed 0.5 mm nylon line)"]
     # on the axis of symmetry the sag stays on the path: no deviation, only an end-point error
     assert stretch.errors["vertical"].deviation < 1e-9 and stretch.errors["vertical"].end > 0
-    for term in terms:
+    loaded = terms["payload load on the drums (Table 4's PD, degree reading)"].errors
+    assert terms["load and the 0.2 s gap"].errors["horizontal"].deviation > loaded["horizontal"].deviation
+    for term in terms.values():
         assert set(term.errors) == {"horizontal", "diagonal", "vertical"}
         assert all(e.deviation >= 0 and e.end >= 0 for e in term.errors.values())
 

@@ -22,7 +22,8 @@ shows to be six times off. Both come from :mod:`cdpr.units`.
 
 Load torque
 -----------
-Eq. 11 was identified on a motor turning freely. A torque ``τ_L`` at the
+We read eq. 11 as identified on a motor turning freely (our inference: the paper
+does not say what the drum carried during the identification). A torque ``τ_L`` at the
 drum (N·m, opposing positive rotation) enters where a DC motor feels it,
 through Table 3's PWM-to-torque relation: the plant is driven by
 ``u - 100 τ_L / τ_stall`` (:func:`load_input`). Derivation: a DC motor fed
@@ -36,7 +37,8 @@ steady state ``ω = (K/p)(u - 100 τ_L/τ_stall)`` is the torque–speed line
 again because ``100 K/p`` (889 °/s in our reading) is the free speed (900 °/s,
 1.2 % apart). At rest, 100 % PWM balances ``τ_stall`` = 1.42 N·m under any
 reading of the units. The same relation gives the inertia the identified
-model implies, ``J = τ_stall / (100 K)`` (:func:`model_inertia`).
+model implies, ``J = τ_stall / (100 K)`` (:func:`model_inertia`). How the load
+reaches the motor through the gear is :class:`cdpr.Transmission`'s.
 """
 
 from __future__ import annotations
