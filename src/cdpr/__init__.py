@@ -16,6 +16,8 @@ One subpackage per part of the paper, one module per concept:
 * :mod:`cdpr.motion` (§4): the test moves, their simulation, studies, the
   payload's budget and sag.
 * :mod:`cdpr.report`: the comparisons with the paper and their tables.
+* :mod:`cdpr.video` (§4): the effector's path measured from a video
+  (OpenCV): calibration, synthetic videos, tracking, accuracy.
 * :mod:`cdpr.paper` (the paper's values), :mod:`cdpr.units` (conversions
   and the paper's constants); :mod:`cdpr.plots`, :mod:`cdpr.explorers` and
   :mod:`cdpr.cli` load on first use.
@@ -46,7 +48,7 @@ degrees to the cables' metres at its edges.
 
 import importlib as _importlib
 
-from . import control, identification, model, motion, paper, report, sizing, units  # noqa: F401
+from . import control, identification, model, motion, paper, report, sizing, units, video  # noqa: F401
 from .control import *  # noqa: F403
 from .identification import *  # noqa: F403
 from .model import *  # noqa: F403
@@ -54,16 +56,17 @@ from .motion import *  # noqa: F403
 from .paper import *  # noqa: F403
 from .report import *  # noqa: F403
 from .sizing import *  # noqa: F403
+from .video import *  # noqa: F403
 
 __version__ = "0.1.0"
 
-# Subpackages and modules: the first eight load with ``import cdpr``; ``plots``, ``explorers`` and ``cli`` (matplotlib,
+# Subpackages and modules: the first nine load with ``import cdpr``; ``plots``, ``explorers`` and ``cli`` (matplotlib,
 # ipywidgets) on first use.
-_SUBMODULES = ("model", "sizing", "identification", "control", "motion", "report", "paper", "units")
+_SUBMODULES = ("model", "sizing", "identification", "control", "motion", "report", "paper", "units", "video")
 _LAZY = ("plots", "explorers", "cli")
 
 __all__ = [*model.__all__, *sizing.__all__, *identification.__all__, *control.__all__, *motion.__all__,
-           *report.__all__, *paper.__all__]
+           *report.__all__, *paper.__all__, *video.__all__]
 
 
 def __getattr__(name: str):

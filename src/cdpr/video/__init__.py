@@ -1,0 +1,15 @@
+"""The paper's second measurement (§4): the effector's path from a video of the robot (OpenCV).
+
+* :mod:`cdpr.video.calibration`: the homography from image pixels to frame metres, and the lens.
+* :mod:`cdpr.video.rendering`: synthetic camera videos of a simulated move, with their truth.
+* :mod:`cdpr.video.tracking`: the streamed reader, the marker's sub-pixel centre, the tracked path.
+* :mod:`cdpr.video.accuracy`: tracked against true paths, and the method's own error budget.
+"""
+
+from . import accuracy, calibration, rendering, tracking
+from .accuracy import *  # noqa: F403
+from .calibration import *  # noqa: F403
+from .rendering import *  # noqa: F403
+from .tracking import *  # noqa: F403
+
+__all__ = [*calibration.__all__, *rendering.__all__, *tracking.__all__, *accuracy.__all__]

@@ -1,0 +1,433 @@
+"""Synthetic camera videos of a simulated move, with the truth they were rendered from (labelled synthetic).
+
+:func:`render_move` films a :class:`cdpr.MoveResult` the way a phone on a
+tripod would (the paper's set-up, Fig. 21: 1080p at 60 fps): the robot's
+plane seen by a pinhole camera that looks at the frame's centre from
+:attr:`Camera.distance`, tilted and panned about it (perspective), through
+a lens with mild barrel distortion; the effector's motion smeared over the
+exposure (the frame averages :attr:`Camera.blur_samples` poses spread over
+it); uneven lighting (a vignette and a light from one side); sensor noise
+(one seeded draw, shifted from frame to frame); a dark line crossing the marker on some frames (as a cable does when it
+swings in front of it); and mp4v compression (``cv2.VideoWriter``). The
+scene is the robot's geometry of the paper's Fig. 1: the frame's bars, the
+two pulleys at its top corners, the four cables from the pulleys to the
+effector's top corners, the effector's plate and a coloured disc, the
+marker, at its centre.
+
+The truth is the effector's *true* pose of the simulation (the forward
+kinematics of the true drum angles, ``MoveResult.q_motor``, not of the
+encoder readings), linearly interpolated between the drive's samples and
+averaged over each frame's exposure, exactly the poses drawn. Everything
+random (noise, the crossing lines) comes from ``seed``; every frame carries
+a "SYNTHETIC" label.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from .._validate import integer, non_negative, positive, real
+from ..model.kinematics import forward_kinematics, inverse_kinematics
+from ..model.robot import Robot
+from ..motion.simulation import MoveResult
+from .calibration import Lens, PlaneCalibration, calibrate, frame_corners
+
+__all__ = ["Camera", "SyntheticVideo", "true_path", "render_move", "hex_to_bgr"]
+
+_WALL = np.array([178, 190, 200], np.float32)  # BGR, a pale wall
+_BAR = (150, 150, 156)
+_PULLEY = (70, 70, 70)
+_CABLE = (35, 35, 35)
+_PLATE = (60, 55, 50)
+_BAR_WIDTH = 0.03  # m, the frame's aluminium profile
+_CABLE_PAIR = 0.004  # m between a side's front and back cable in the picture
+_CROSS_SHARE = 0.2  # of the frames a line crosses the marker
+_SEGMENTS = 24  # per straight edge, so that the lens bends it
+_NOISE_MARGIN = 64  # px of noise beyond the image, for the frames' random offsets
+
+
+@dataclass(frozen=True)
+class Camera:
+    """The synthetic camera: image, timing, pose, lens, lighting and noise.
+
+    Parameters
+    ----------
+    width, height : int
+        Image size (px), ≥ 16.
+    fps : float
+        Frame rate (1/s), > 0.
+    exposure : float
+        Shutter time (s), ≥ 0 and at most one frame (1/fps).
+    tilt, pan : float
+        The camera's angle about the frame's horizontal and vertical axes through its centre (degrees, |·| < 60):
+        tilt > 0 looks up at the frame from below, pan > 0 from its right.
+    distance : float
+        From the camera to the frame's centre (m), > 0.
+    k1 : float
+        Radial distortion coefficient of :class:`cdpr.video.Lens` (1), in [-0.5, 0.5]; < 0 barrel.
+    noise : float
+        Standard deviation of the sensor noise (digital numbers of 255), ≥ 0.
+    lighting : float
+        Depth of the uneven lighting (1), in [0, 0.8]: the corners are that much darker than the centre and
+        the left edge half of it darker than the right.
+    blur_samples : int
+        Poses averaged over the exposure (motion blur), ≥ 1.
+    fill : float
+        Share of the image's width or height (whichever binds) the frame's bars span, in (0, 1].
+    """
+
+    width: int = 1920
+    height: int = 1080
+    fps: float = 60.0
+    exposure: float = 1.0 / 120.0
+    tilt: float = 12.0
+    pan: float = 8.0
+    distance: float = 2.0
+    k1: float = -0.04
+    noise: float = 2.0
+    lighting: float = 0.35
+    blur_samples: int = 5
+    fill: float = 0.92
+
+    def __post_init__(self):
+        for name in ("width", "height"):
+            object.__setattr__(self, name, integer(name, getattr(self, name), lo=16))
+        object.__setattr__(self, "fps", positive("fps", self.fps, "1/s"))
+        object.__setattr__(self, "exposure", real("exposure", self.exposure, lo=0.0, hi=1.0 / self.fps, unit="s"))
+        for name in ("tilt", "pan"):
+            object.__setattr__(self, name, real(name, getattr(self, name), lo=-60.0, hi=60.0,
+                                                lo_open=True, hi_open=True, unit="degrees"))
+        object.__setattr__(self, "distance", positive("distance", self.distance, "m"))
+        object.__setattr__(self, "k1", real("k1", self.k1, lo=-0.5, hi=0.5))
+        object.__setattr__(self, "noise", non_negative("noise", self.noise, "DN"))
+        object.__setattr__(self, "lighting", real("lighting", self.lighting, lo=0.0, hi=0.8))
+        object.__setattr__(self, "blur_samples", integer("blur_samples", self.blur_samples, lo=1))
+        object.__setattr__(self, "fill", real("fill", self.fill, lo=0.0, hi=1.0, lo_open=True))
+
+    def plane_homography(self, robot: Robot) -> tuple[np.ndarray, float]:
+        """The pinhole camera on ``robot``'s plane: the homography frame metres → ideal pixels, and the focal
+        length (px) that makes the frame fill :attr:`fill` of the image.
+
+        Parameters
+        ----------
+        robot : Robot
+            The frame filmed.
+        """
+        a, b = math.radians(self.tilt), math.radians(self.pan)
+        rx = np.array([[1, 0, 0], [0, math.cos(a), -math.sin(a)], [0, math.sin(a), math.cos(a)]])
+        ry = np.array([[math.cos(b), 0, math.sin(b)], [0, 1, 0], [-math.sin(b), 0, math.cos(b)]])
+        rot = np.diag([1.0, -1.0, -1.0]) @ rx @ ry  # world (x right, y up, z to the camera) → camera
+        w, h = robot.frame_width, robot.frame_height
+        centring = np.array([[1.0, 0, -w / 2], [0, 1.0, -h / 2], [0, 0, 1.0]])
+        plane = np.c_[rot[:, :2], [0.0, 0.0, self.distance]] @ centring  # (x, y, 1) → camera coordinates
+        m = _BAR_WIDTH
+        outer = np.array([[-m, -m, 1], [w + m, -m, 1], [w + m, h + m, 1], [-m, h + m, 1]]) @ plane.T
+        xn, yn = outer[:, 0] / outer[:, 2], outer[:, 1] / outer[:, 2]
+        f = self.fill * min(self.width / (2 * np.abs(xn).max()), self.height / (2 * np.abs(yn).max()))
+        k = np.array([[f, 0, self.width / 2], [0, f, self.height / 2], [0, 0, 1.0]])
+        return k @ plane, float(f)
+
+    def lens(self, robot: Robot) -> Lens:
+        """The lens filming ``robot`` (its focal length depends on the frame's size, :meth:`plane_homography`).
+
+        Parameters
+        ----------
+        robot : Robot
+            The frame filmed.
+        """
+        return Lens(self.plane_homography(robot)[1], (self.width / 2, self.height / 2), self.k1)
+
+
+@dataclass(frozen=True)
+class SyntheticVideo:
+    """A rendered synthetic video and the truth it was rendered from.
+
+    Attributes
+    ----------
+    path : pathlib.Path
+        The mp4 file.
+    t : ndarray, shape (n,)
+        Frame times (s), frame k at k / fps.
+    x, y : ndarray, shape (n,)
+        The marker's (= effector centre's) true position, averaged over each frame's exposure (m).
+    camera : Camera
+    robot : Robot
+    pixels : ndarray, shape (4, 2)
+        Where :func:`cdpr.video.frame_corners` show in the image (px): the calibration points.
+    colour : str
+        The marker's colour ("#rrggbb").
+    marker_diameter : float
+        Of the marker disc (m).
+    seed : int
+        Of the noise and the crossing lines.
+    label : str
+        The text on every frame (it says the video is synthetic).
+    """
+
+    path: Path
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    camera: Camera
+    robot: Robot
+    pixels: np.ndarray
+    colour: str
+    marker_diameter: float
+    seed: int
+    label: str = field(default="SYNTHETIC")
+
+    @property
+    def calibration(self) -> PlaneCalibration:
+        """The camera calibrated from :attr:`pixels` with the lens it was rendered through."""
+        return calibrate(self.pixels, frame_corners(self.robot), (self.camera.width, self.camera.height),
+                         self.camera.lens(self.robot))
+
+
+def hex_to_bgr(colour: str) -> tuple[int, int, int]:
+    """An "#rrggbb" colour as OpenCV's (blue, green, red).
+
+    Parameters
+    ----------
+    colour : str
+        "#rrggbb" (hex digits, case ignored).
+    """
+    if not (isinstance(colour, str) and len(colour) == 7 and colour[0] == "#"):
+        raise ValueError(f"colour must be '#rrggbb' (hex), got {colour!r}")
+    try:
+        r, g, b = (int(colour[i:i + 2], 16) for i in (1, 3, 5))
+    except ValueError:
+        raise ValueError(f"colour must be '#rrggbb' (hex), got {colour!r}") from None
+    return b, g, r
+
+
+def true_path(robot: Robot, move: MoveResult, times) -> tuple[np.ndarray, np.ndarray]:
+    """The effector centre's true position (m) at ``times``: forward kinematics of the true drum angles,
+    linearly interpolated between the drive's samples (held at the ends).
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot simulated.
+    move : MoveResult
+        The simulated move.
+    times : array_like
+        Times (s).
+    """
+    l0 = inverse_kinematics(robot, *move.start)
+    r = robot.pulley_radius
+    x, y = forward_kinematics(robot, l0[0] + r * move.q_motor[0], l0[1] + r * move.q_motor[1])
+    times = np.asarray(times, float)
+    return np.interp(times, move.t, x), np.interp(times, move.t, y)
+
+
+class _Projector:
+    """Frame metres → image pixels through the camera (homography, then the lens)."""
+
+    def __init__(self, camera: Camera, robot: Robot):
+        self.h, _ = camera.plane_homography(robot)
+        self.lens = camera.lens(robot)
+
+    def __call__(self, pts: np.ndarray) -> np.ndarray:
+        pts = np.asarray(pts, float)
+        w = pts @ self.h[:, :2].T + self.h[:, 2]
+        u, v = self.lens.distort(w[..., 0] / w[..., 2], w[..., 1] / w[..., 2])
+        return np.stack([u, v], axis=-1)
+
+
+def _fixed(pts: np.ndarray, shift: int = 4) -> np.ndarray:
+    """Pixel coordinates as OpenCV's fixed point with ``shift`` fractional bits."""
+    return np.round(pts * (1 << shift)).astype(np.int32)
+
+
+def _polygon(corners: np.ndarray) -> np.ndarray:
+    """A closed polygon through ``corners`` (m) with each edge cut into :data:`_SEGMENTS` pieces."""
+    nxt = np.roll(corners, -1, axis=0)
+    s = np.linspace(0.0, 1.0, _SEGMENTS, endpoint=False)[:, None, None]
+    return (corners + s * (nxt - corners)).transpose(1, 0, 2).reshape(-1, 2)
+
+
+def _disc(cx: float, cy: float, radius: float, n: int = 96) -> np.ndarray:
+    a = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
+    return np.stack([cx + radius * np.cos(a), cy + radius * np.sin(a)], axis=-1)
+
+
+def _fill(img: np.ndarray, proj: _Projector, pts: np.ndarray, colour, offset=(0, 0)) -> None:
+    px = proj(pts) - np.asarray(offset, float)
+    cv2.fillPoly(img, [_fixed(px)], colour, cv2.LINE_AA, 4)
+
+
+def _gain(camera: Camera) -> np.ndarray:
+    """The uneven lighting: a gain per pixel (h, w, 1)."""
+    v, u = np.mgrid[0:camera.height, 0:camera.width].astype(np.float32)
+    ru, rv = (u - camera.width / 2) / (camera.width / 2), (v - camera.height / 2) / (camera.height / 2)
+    g = 1.0 - camera.lighting * (0.5 * (ru * ru + rv * rv)) - 0.25 * camera.lighting * (1.0 - u / camera.width)
+    return g[..., None].astype(np.float32)
+
+
+def _albedo(camera: Camera, robot: Robot, proj: _Projector) -> np.ndarray:
+    """The still scene before lighting: the wall, the frame's bars and the pulleys (uint8 BGR)."""
+    img = np.empty((camera.height, camera.width, 3), np.uint8)
+    img[:] = _WALL.astype(np.uint8)
+    w, h, m = robot.frame_width, robot.frame_height, _BAR_WIDTH
+    bars = [[(-m, -m), (w + m, -m), (w + m, 0), (-m, 0)], [(-m, h), (w + m, h), (w + m, h + m), (-m, h + m)],
+            [(-m, 0), (0, 0), (0, h), (-m, h)], [(w, 0), (w + m, 0), (w + m, h), (w, h)]]
+    for bar in bars:
+        _fill(img, proj, _polygon(np.array(bar, float)), _BAR)
+    for px in (0.0, w):
+        _fill(img, proj, _disc(px, h, robot.pulley_radius), _PULLEY)
+    return img
+
+
+def _lit(img: np.ndarray, gain: np.ndarray) -> np.ndarray:
+    return (img.astype(np.float32) * gain).clip(0, 255).astype(np.uint8)
+
+
+def _effector_patch(albedo, gain, proj, robot, poses, marker_radius, colour):
+    """The effector and its marker drawn (anti-aliased) at each of ``poses`` (m, shape (k, 2)), averaged (the
+    motion blur) and lit. Returns the patch (uint8) and its top-left pixel."""
+    w2, h2 = robot.effector_width / 2, robot.effector_height / 2
+    plates = [_polygon(np.array([(x - w2, y - h2), (x + w2, y - h2), (x + w2, y + h2), (x - w2, y + h2)]))
+              for x, y in poses]
+    px = proj(np.concatenate(plates))
+    (u0, v0), (u1, v1) = np.floor(px.min(axis=0)) - 3, np.ceil(px.max(axis=0)) + 3
+    u0, v0 = int(max(u0, 0)), int(max(v0, 0))
+    u1, v1 = int(min(u1, albedo.shape[1])), int(min(v1, albedo.shape[0]))
+    acc = np.zeros((v1 - v0, u1 - u0, 3), np.float32)
+    for plate, (x, y) in zip(plates, poses, strict=True):
+        patch = albedo[v0:v1, u0:u1].copy()
+        _fill(patch, proj, plate, _PLATE, (u0, v0))
+        _fill(patch, proj, _disc(x, y, marker_radius), colour, (u0, v0))
+        acc += patch
+    return _lit(acc / len(poses), gain[v0:v1, u0:u1]), (u0, v0)
+
+
+def _cables(img, proj, robot, x, y):
+    w, h = robot.frame_width, robot.frame_height
+    w2, h2 = robot.effector_width / 2, robot.effector_height / 2
+    s = np.linspace(0.0, 1.0, 16)[:, None]
+    for pulley, corner in (((0.0, h), (x - w2, y + h2)), ((w, h), (x + w2, y + h2))):
+        for dy in (0.0, _CABLE_PAIR):
+            a, b = np.array(pulley), np.array(corner) + (0.0, dy)
+            cv2.polylines(img, [_fixed(proj(a + s * (b - a)))], False, _CABLE, 2, cv2.LINE_AA, 4)
+
+
+def _crossing(img, proj, x, y, marker_radius, rng):
+    """A dark line across the marker, at a random angle and offset."""
+    a, d = rng.uniform(0.0, np.pi), rng.uniform(-0.7, 0.7) * marker_radius
+    n = np.array([np.cos(a), np.sin(a)])
+    c = np.array([x, y]) + d * np.array([-n[1], n[0]])
+    ends = np.stack([c - 3 * marker_radius * n, c + 3 * marker_radius * n])
+    cv2.polylines(img, [_fixed(proj(ends))], False, _CABLE, 2, cv2.LINE_AA, 4)
+
+
+def _frame_times(camera: Camera, duration: float) -> np.ndarray:
+    return np.arange(int(math.floor(duration * camera.fps + 1e-9)) + 1) / camera.fps
+
+
+def render_move(path, robot: Robot, move: MoveResult, camera: Camera | None = None, *, seed: int = 0,
+                colour: str = "#1ec83c", marker_diameter: float = 0.03, duration: float | None = None
+                ) -> SyntheticVideo:
+    """Render ``move`` to an mp4 video as :class:`Camera` films it, and return the truth (labelled synthetic).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The .mp4 file to write (replaced whole once complete: nothing half-written is left under this name).
+    robot : Robot
+        The robot simulated.
+    move : MoveResult
+        The simulated move (:func:`cdpr.simulate_move`).
+    camera : Camera, optional
+        The camera; :class:`Camera`'s defaults (1920 × 1080 at 60 fps, tilted and panned) if not given.
+    seed : int
+        Seed of the noise and of the lines crossing the marker, ≥ 0.
+    colour : str
+        The marker's colour, "#rrggbb".
+    marker_diameter : float
+        Of the marker disc (m), > 0 and at most the effector's height.
+    duration : float, optional
+        Length of the video (s), ≥ 0; the whole simulation (``move.t[-1]``) by default.
+
+    Returns
+    -------
+    SyntheticVideo
+
+    Raises
+    ------
+    ValueError
+        For a bad argument, or when OpenCV cannot write ``path``.
+    """
+    camera = camera or Camera()
+    seed = integer("seed", seed, lo=0)
+    bgr = hex_to_bgr(colour)
+    marker_diameter = real("marker_diameter", marker_diameter, lo=0.0, hi=robot.effector_height, lo_open=True,
+                           unit="m")
+    duration = float(move.t[-1]) if duration is None else non_negative("duration", duration, "s")
+    path = Path(path)
+    if path.suffix.lower() != ".mp4":
+        raise ValueError(f"path must end in .mp4 (an mp4v video), got {str(path)!r}")
+    times = _frame_times(camera, duration)
+    k = camera.blur_samples
+    offsets = (np.arange(k) + 0.5) / k - 0.5 if k > 1 else np.zeros(1)
+    sub_x, sub_y = true_path(robot, move, times[:, None] + camera.exposure * offsets[None, :])
+    proj = _Projector(camera, robot)
+    gain = _gain(camera)
+    albedo = _albedo(camera, robot, proj)
+    background = _lit(albedo, gain)
+    rng = np.random.default_rng(seed)
+    crossing = rng.random(times.size) < _CROSS_SHARE
+    noise = _noise_bank(camera, rng)
+    label = f"SYNTHETIC video (cdpr, seed {seed})"
+    partial = path.with_name(f".{path.stem}.partial.mp4")
+    writer = cv2.VideoWriter(str(partial), cv2.VideoWriter_fourcc(*"mp4v"), camera.fps,
+                             (camera.width, camera.height))
+    if not writer.isOpened():
+        raise ValueError(f"cannot write the video {str(path)!r}: check that its folder exists and is writable")
+    try:
+        for i in range(times.size):
+            poses = np.stack([sub_x[i], sub_y[i]], axis=-1)
+            writer.write(_frame(robot, proj, (albedo, background), gain, poses, marker_diameter / 2, bgr,
+                                crossing[i], rng, label, noise))
+    except BaseException:
+        writer.release()
+        partial.unlink(missing_ok=True)
+        raise
+    writer.release()
+    os.replace(partial, path)
+    pixels = proj(frame_corners(robot))
+    return SyntheticVideo(path, times, sub_x.mean(axis=1), sub_y.mean(axis=1), camera, robot, pixels, colour,
+                          marker_diameter, seed, label)
+
+
+def _frame(robot, proj, scene, gain, poses, marker_radius, bgr, crossing, rng, label, noise):
+    albedo, background = scene
+    img = background.copy()
+    patch, (u0, v0) = _effector_patch(albedo, gain, proj, robot, poses, marker_radius, bgr)
+    img[v0:v0 + patch.shape[0], u0:u0 + patch.shape[1]] = patch
+    x, y = poses.mean(axis=0)
+    _cables(img, proj, robot, x, y)
+    if crossing:
+        _crossing(img, proj, x, y, marker_radius, rng)
+    scale = img.shape[0] / 1080
+    cv2.putText(img, label, (int(10 * scale), int(30 * scale)), cv2.FONT_HERSHEY_SIMPLEX, 0.8 * scale,
+                (255, 255, 255), max(1, int(2 * scale)), cv2.LINE_AA)
+    if noise is not None:
+        du, dv = rng.integers(0, _NOISE_MARGIN, 2)
+        img = cv2.add(img, noise[dv:dv + img.shape[0], du:du + img.shape[1]], dtype=cv2.CV_8U)
+    return img
+
+
+def _noise_bank(camera: Camera, rng: np.random.Generator) -> np.ndarray | None:
+    """Gaussian sensor noise (int16 DN) a little larger than the image; each frame takes a window of it at a
+    random offset (one draw of noise per video instead of one per frame: the frames' noise is shifted, not
+    new, which a tracker cannot tell)."""
+    if camera.noise == 0:
+        return None
+    shape = (camera.height + _NOISE_MARGIN, camera.width + _NOISE_MARGIN, 3)
+    return np.round(camera.noise * rng.standard_normal(shape, dtype=np.float32)).astype(np.int16)
