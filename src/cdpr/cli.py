@@ -1,10 +1,20 @@
-"""Command line: ``python -m cdpr size [--payload 2 --pulley-radius 0.03 ...] [--reading corrected] [--json]``.
+"""Command line: ``python -m cdpr size ...`` (the actuators) and ``python -m cdpr track VIDEO ...`` (a path).
 
-Prints the actuator sizing of :func:`cdpr.size_actuators` (paper §3.1) under
+``size [--payload 2 --pulley-radius 0.03 ...] [--reading corrected] [--json]``
+prints the actuator sizing of :func:`cdpr.size_actuators` (paper §3.1) under
 the chosen reading of the paper's program (``--reading``, default
 ``paper``; :data:`cdpr.SIZING_READINGS`) and its check against a motor's
 torque–speed line (default: the paper's Table 3 motor) in the move's
-quadrant. Bad arguments print one line to stderr and exit with code 2.
+quadrant.
+
+``track VIDEO --points U1 V1 U2 V2 U3 V3 U4 V4 --out path.csv [--frame-size W H]
+[--colour '#1ec83c']`` measures the effector's path from a video
+(:func:`cdpr.video.track`, paper §4): the points are where the frame's
+corners show in the video's first frame (px), bottom-left, bottom-right,
+then the right and the left pulley (:func:`cdpr.video.frame_corners`; the
+frame is the Table 1 robot's unless ``--frame-size`` says otherwise). It
+writes the CSV atomically, prints progress on stderr and a summary on
+stdout. Bad arguments or input print one line to stderr and exit with code 2.
 """
 
 from __future__ import annotations
@@ -14,12 +24,17 @@ import json
 import math
 import sys
 from dataclasses import fields
+from pathlib import Path
 
+from ._validate import positive
+from .model.robot import table1_robot
 from .model.trajectory import TIME_LAWS
 from .sizing.actuators import SizingResult, size_actuators
 from .sizing.inputs import SIZING_READINGS, SizingInput
 from .sizing.torque_speed import MotorSpec
 from .units import rad_s_to_rpm, rpm_to_rad_s
+from .video.calibration import calibrate
+from .video.tracking import VideoReader, track, write_csv
 
 __all__ = ["main", "build_parser", "format_result"]
 
@@ -36,7 +51,7 @@ class _OneLineParser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The ``cdpr`` argument parser (sub-command ``size``)."""
+    """The ``cdpr`` argument parser (sub-commands ``size`` and ``track``)."""
     parser = _OneLineParser(prog="cdpr", description="Models of the paper's parametric planar cable robot.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_OneLineParser)
     size = sub.add_parser("size", help="size the actuators (paper §3.1, Tables 1-3)",
@@ -58,7 +73,22 @@ def build_parser() -> argparse.ArgumentParser:
     size.add_argument("--free-speed-rpm", type=float, default=rad_s_to_rpm(motor.free_speed),
                       help="motor free speed (rpm); default Table 3's %(default)s")
     size.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    _track_parser(sub)
     return parser
+
+
+def _track_parser(sub) -> None:
+    rob = table1_robot()
+    trk = sub.add_parser("track", help="measure the effector's path from a video (paper §4)",
+                         description="Track the effector's marker through a video and write its path as CSV.")
+    trk.add_argument("video", metavar="VIDEO", help="the video file (mp4 or avi)")
+    trk.add_argument("--points", type=float, nargs=8, required=True, metavar="PX",
+                     help="u v of the frame's bottom-left, bottom-right, right-pulley and left-pulley corners in "
+                          "the first frame (px)")
+    trk.add_argument("--out", required=True, metavar="CSV", help="the CSV file to write")
+    trk.add_argument("--frame-size", type=float, nargs=2, default=(rob.frame_width, rob.frame_height),
+                     metavar="M", help="the frame's width W and height H (m); default the Table 1 robot's")
+    trk.add_argument("--colour", default="#1ec83c", help="the marker's colour, '#rrggbb'; default %(default)s")
 
 
 def format_result(res: SizingResult, motor: MotorSpec) -> str:
@@ -104,6 +134,8 @@ def main(argv: list[str] | None = None) -> int:
     """
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.command == "track":
+        return _track(args)
     try:
         inp = SizingInput(**{name: getattr(args, name) for name in _NUMBERS}, reading=args.reading)
         motor = MotorSpec(args.stall_torque, rpm_to_rad_s(args.free_speed_rpm), "command line")
@@ -119,4 +151,28 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(out, indent=2))
     else:
         print(format_result(res, motor))
+    return 0
+
+
+def _track(args) -> int:
+    """``cdpr track``: the path from a video, as CSV; 0, or 2 with one line on stderr."""
+    def progress(done: int, total: int) -> None:
+        print(f"cdpr track: {done}/{total or '?'} frames", file=sys.stderr, flush=True)
+
+    try:
+        w, h = (positive(f"--frame-size {n}", v, "m") for n, v in zip("WH", args.frame_size, strict=True))
+        corners = [(0.0, 0.0), (w, 0.0), (w, h), (0.0, h)]
+        if not Path(args.out).resolve().parent.is_dir():
+            raise ValueError(f"--out: the folder of {args.out!r} does not exist; create it or give another path")
+        with VideoReader(args.video) as reader:
+            size = reader.size
+        cal = calibrate([args.points[i:i + 2] for i in range(0, 8, 2)], corners, size)
+        path = track(args.video, cal, args.colour, progress=progress)
+        write_csv(path, args.out)
+    except ValueError as err:
+        print(f"cdpr track: error: {err}", file=sys.stderr)
+        return 2
+    print(f"{path.source}: {path.n_frames} frames at {path.fps:g} fps, {path.n_lost} lost; largest deviation "
+          f"from the straight line between its ends {1e3 * path.max_deviation:.3f} mm "
+          f"({path.max_deviation_percent:.3g} % of {1e3 * path.length:.1f} mm); written to {args.out}")
     return 0

@@ -3,7 +3,9 @@
 :class:`VideoReader` reads a file frame by frame (OpenCV's FFmpeg backend:
 mp4, avi, H.264, MPEG-4, MJPG; one frame in memory at a time) and refuses,
 in one line naming the file and what to do, a file that is not a video, a
-codec it cannot decode, zero frames or no frame rate. :func:`track` finds
+codec it cannot decode, zero frames or no frame rate (when OpenCV cannot
+open a file, the ffmpeg of ``imageio-ffmpeg`` reads its container to say
+which). :func:`track` finds
 the marker, a disc of one colour, in each frame:
 
 1. **Colour score.** Each pixel's colour is projected on the marker's
@@ -34,12 +36,15 @@ import csv
 import io
 import math
 import os
+import re
+import subprocess
 import tempfile
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
 import cv2
+import imageio_ffmpeg
 import numpy as np
 
 from ..motion.moves import path_distance
@@ -56,6 +61,31 @@ MIN_SCORE = 0.25
 PARTIAL_AREA = 0.6
 _MIN_AREA = 6  # px: smaller blobs are noise
 _CLOSE = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (5, 5))
+
+
+_NOT_VIDEO = "{name} is not a video; give an mp4 or avi file (H.264, MPEG-4 or MJPG)"
+_ZERO = "{name} has zero frames; record or export the video again"
+_CODEC = ("{name}: its video codec {codec!r} cannot be decoded here; re-encode it as H.264 or MPEG-4, "
+          "e.g. ffmpeg -i IN -c:v libx264 OUT.mp4")
+_STREAM = re.compile(r"Stream #\S+: Video: (\S+)(?: \((\w+) /)?")
+
+
+def _diagnosis(path: Path) -> str:
+    """Why OpenCV cannot open ``path``, from what ffmpeg (imageio-ffmpeg's) reads of its container."""
+    name = str(path)
+    try:
+        out = subprocess.run([imageio_ffmpeg.get_ffmpeg_exe(), "-hide_banner", "-i", name], capture_output=True,
+                             text=True, timeout=60, check=False).stderr
+    except (OSError, RuntimeError, subprocess.TimeoutExpired):
+        return _NOT_VIDEO.format(name=name)
+    stream = _STREAM.search(out)
+    if stream and stream.group(1) == "none":
+        return _CODEC.format(name=name, codec=stream.group(2) or "unknown")
+    if stream is None and "Duration:" in out:
+        return _ZERO.format(name=name)
+    if stream is not None:
+        return _CODEC.format(name=name, codec=stream.group(1))
+    return _NOT_VIDEO.format(name=name)
 
 
 class VideoReader:
@@ -89,11 +119,15 @@ class VideoReader:
         name = str(self.path)
         if not self.path.is_file():
             raise ValueError(f"{name}: no such file; give the path of an mp4 or avi video")
-        self._cap = cv2.VideoCapture(name, cv2.CAP_FFMPEG)
+        level = cv2.utils.logging.getLogLevel()
+        cv2.utils.logging.setLogLevel(cv2.utils.logging.LOG_LEVEL_SILENT)  # the errors below say it in one line
+        try:
+            self._cap = cv2.VideoCapture(name, cv2.CAP_FFMPEG)
+        finally:
+            cv2.utils.logging.setLogLevel(level)
         if not self._cap.isOpened():
             self._cap.release()
-            raise ValueError(f"{name} is not a video OpenCV can read; give an mp4 or avi file "
-                             "(H.264, MPEG-4 or MJPG)")
+            raise ValueError(_diagnosis(self.path))
         self.frame_count = max(int(self._cap.get(cv2.CAP_PROP_FRAME_COUNT)), 0)
         fourcc = int(self._cap.get(cv2.CAP_PROP_FOURCC))
         self.codec = "".join(chr((fourcc >> 8 * k) & 0xFF) for k in range(4)).strip("\0") or "unknown"
@@ -103,9 +137,8 @@ class VideoReader:
         if not ok:
             self._cap.release()
             if self.frame_count == 0:
-                raise ValueError(f"{name} has zero frames; record or export the video again")
-            raise ValueError(f"{name}: its video codec {self.codec!r} cannot be decoded here; re-encode it as "
-                             "H.264 or MPEG-4, e.g. ffmpeg -i IN -c:v libx264 OUT.mp4")
+                raise ValueError(_ZERO.format(name=name))
+            raise ValueError(_CODEC.format(name=name, codec=self.codec))
         if not (math.isfinite(self.fps) and self.fps > 0):
             self._cap.release()
             raise ValueError(f"{name} has no frame rate; re-export it with one (e.g. ffmpeg -i IN -r 60 OUT.mp4)")
