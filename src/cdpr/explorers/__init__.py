@@ -5,6 +5,7 @@
 - :class:`IdentificationApp` (chapter 3.3.1): a motor model from the shipped or your own step data.
 - :class:`TuningApp` (chapter 3.3.2): PID / PI / PD on the motor, discrete closed-loop step.
 - :class:`MovesApp` (chapter 4): a straight move through the two drives.
+- :class:`VideoApp` (chapter 4): the effector's path measured from your own video.
 
 Each separates ``compute()`` (the package's numbers) from ``redraw()`` (the
 figure), shows its numbers in ``numbers`` and a ValueError as a message.
@@ -14,7 +15,8 @@ from .identification import IdentificationApp, identification_app
 from .moves import MovesApp, moves_app
 from .sizing import SizingApp, sizing_app
 from .tuning import TuningApp, tuning_app
+from .video import VideoApp, video_app
 from .workspace import WorkspaceApp, workspace_app
 
 __all__ = ["SizingApp", "sizing_app", "WorkspaceApp", "workspace_app", "IdentificationApp", "identification_app",
-           "TuningApp", "tuning_app", "MovesApp", "moves_app"]
+           "TuningApp", "tuning_app", "MovesApp", "moves_app", "VideoApp", "video_app"]

@@ -51,7 +51,8 @@ from ..motion.moves import path_distance
 from .calibration import PlaneCalibration
 from .rendering import hex_to_bgr
 
-__all__ = ["QUALITY", "MIN_SCORE", "PARTIAL_AREA", "VideoReader", "TrackedPath", "track", "write_csv"]
+__all__ = ["QUALITY", "MIN_SCORE", "PARTIAL_AREA", "VideoReader", "TrackedPath", "track", "csv_text",
+           "write_csv"]
 
 #: The per-frame quality flags.
 QUALITY = ("ok", "partial", "lost")
@@ -406,7 +407,15 @@ def track(path, calibration: PlaneCalibration, colour: str = "#1ec83c", *,
                        reader.path.name)
 
 
-def _csv_text(path: TrackedPath) -> str:
+def csv_text(path: TrackedPath) -> str:
+    """``path`` as CSV text: a header, then one row a frame (time, x, y, u, v, quality, reason; lost frames with
+    empty positions).
+
+    Parameters
+    ----------
+    path : TrackedPath
+        The tracked path.
+    """
     buf = io.StringIO()
     out = csv.writer(buf, lineterminator="\n")
     out.writerow(["time_s", "x_m", "y_m", "u_px", "v_px", "quality", "reason"])
@@ -441,7 +450,7 @@ def write_csv(path: TrackedPath, out) -> Path:
     out = Path(out)
     if not out.parent.is_dir():
         raise ValueError(f"out: the folder {str(out.parent)!r} does not exist; create it or give another path")
-    text = _csv_text(path)
+    text = csv_text(path)
     fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".partial", dir=out.parent)
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
