@@ -10,4 +10,5 @@ from ._identification import *  # noqa: F403
 from ._results import *  # noqa: F403
 from ._robot import *  # noqa: F403
 from ._sizing import *  # noqa: F403
+from ._video import *  # noqa: F403
 from ._workspace import *  # noqa: F403

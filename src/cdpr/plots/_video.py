@@ -1,0 +1,41 @@
+"""Chapter 4's video measurement: each move desired, through the load-free drives, and measured from its video."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+__all__ = ["plot_video_moves"]
+
+_MM = 1e3
+
+
+def plot_video_moves(free, measured, title: str = ""):
+    """Each move's desired path, the load-free drives' path through the direct kinematics (red) and the loaded
+    move as measured from its synthetic video (violet); one axis per move (mm, axes not to scale).
+
+    Parameters
+    ----------
+    free : dict of str to cdpr.MoveResult
+        The moves simulated without the payload's load on the drums (``simulated``: the encoders through the
+        direct kinematics).
+    measured : dict of str to cdpr.video.VideoMeasurement
+        The same moves with the load, rendered to video and tracked.
+    title : str
+        Figure title ("" for none).
+    """
+    fig, axes = plt.subplots(1, len(free), figsize=(10.0, 3.8), layout="constrained")
+    for ax, (name, res) in zip(np.atleast_1d(axes), free.items(), strict=True):
+        tracked = measured[name].tracked
+        ok = tracked.found
+        ax.plot(*(res.desired * _MM), color="black", lw=1.0, label="desired")
+        ax.plot(*(res.simulated * _MM), color="tab:red", lw=1.4, label="load-free drives, direct kinematics")
+        ax.plot(tracked.x[ok] * _MM, tracked.y[ok] * _MM, ".-", color="darkviolet", lw=0.8, ms=2.5,
+                label="loaded, measured from its synthetic video")
+        ax.set(title=name, xlabel="x (mm)", ylabel="y (mm)")
+        ax.margins(0.1)
+    handles, labels = np.atleast_1d(axes)[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=3, fontsize="small")
+    if title:
+        fig.suptitle(title)
+    return fig
