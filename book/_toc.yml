@@ -24,6 +24,7 @@ parts:
           - file: book/api/control
           - file: book/api/motion
           - file: book/api/report
+          - file: book/api/video
           - file: book/api/paper
           - file: book/api/interactive
   - caption: Back matter
