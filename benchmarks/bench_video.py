@@ -1,0 +1,92 @@
+"""The video measurement (chapter 4, ``cdpr.video``) at the paper's full size: 1920 × 1080 at 60 fps.
+
+1. Rendering a 2 s synthetic move (121 frames): target < 10 s.
+2. Tracking that video with the region of interest that follows the marker: target ≥ 60 frames/s (real time).
+3. Accuracy at full size: the paper's three loaded moves, 5 s each at 60 fps, tracked against the truth they were
+   rendered from (the tests check the same at 8 fps): target ≤ 0.5 mm RMS, ≤ 1.5 mm worst.
+4. Memory: tracking a long video (``--minutes``, default 5; a 10 s video looped by imageio-ffmpeg's ffmpeg, no
+   re-encoding) in a fresh process, against a 10 s one: peak resident memory flat in the length, target < 500 MB.
+
+Run: ``python benchmarks/bench_video.py [--minutes 5]``. Each time is printed as wall-clock and as the process's
+CPU time (all threads), which is what the target means on a machine shared with other work.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import imageio_ffmpeg
+
+import cdpr
+from cdpr.video import Camera, measure_move, render_move, track
+
+RENDER_TARGET_S = 10.0
+TRACK_TARGET_FPS = 60.0
+RMS_TARGET, WORST_TARGET = 0.5e-3, 1.5e-3  # m
+MEMORY_TARGET_MB = 500.0
+
+_CHILD = """
+import json, resource, sys, time
+import numpy as np
+import cdpr
+from cdpr.video import calibrate, frame_corners, track
+pixels = np.array(json.loads(sys.argv[2]))
+cal = calibrate(pixels, frame_corners(cdpr.table1_robot()), (1920, 1080), cdpr.video.Camera().lens(cdpr.table1_robot()))
+t0 = time.perf_counter()
+path = track(sys.argv[1], cal)
+print(json.dumps({"frames": path.n_frames, "seconds": time.perf_counter() - t0,
+                  "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
+"""
+
+
+def _tracked_in_child(video: Path, pixels) -> dict:
+    out = subprocess.run([sys.executable, "-c", _CHILD, str(video), json.dumps(pixels.tolist())],
+                         capture_output=True, text=True, check=True)
+    return json.loads(out.stdout)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--minutes", type=float, default=5.0, help="length of the long video (min)")
+    args = parser.parse_args()
+    robot = cdpr.table1_robot()
+    loaded = cdpr.simulate_paper_moves(robot)
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        t0, c0 = time.perf_counter(), time.process_time()
+        video = render_move(tmp / "two_seconds.mp4", robot, loaded["horizontal"], Camera(), duration=2.0)
+        t_render, c_render = time.perf_counter() - t0, time.process_time() - c0
+        print(f"render a 2 s move at 1080p60 ({video.t.size} frames): {t_render:6.2f} s wall, {c_render:6.2f} s CPU  "
+              f"({'ok' if min(t_render, c_render) < RENDER_TARGET_S else 'SLOW'}, target < {RENDER_TARGET_S:g} s)")
+        cal = video.calibration
+        t0, c0 = time.perf_counter(), time.process_time()
+        track(video.path, cal, video.colour)
+        fps, cpu_fps = (video.t.size / (time.perf_counter() - t0), video.t.size / (time.process_time() - c0))
+        print(f"track 1080p60 with the region of interest: {fps:6.1f} frames/s wall, {cpu_fps:6.1f} per CPU s  "
+              f"({'ok' if max(fps, cpu_fps) >= TRACK_TARGET_FPS else 'SLOW'}, target >= {TRACK_TARGET_FPS:g})")
+        for name, res in loaded.items():
+            m = measure_move(tmp / f"{name}.mp4", robot, res, Camera(), seed=1)
+            ok = m.error.rms <= RMS_TARGET and m.error.worst <= WORST_TARGET
+            print(f"accuracy, {name:10s} ({m.tracked.n_frames} frames, {m.tracked.n_lost} lost): "
+                  f"RMS {1e3 * m.error.rms:.3f} mm, worst {1e3 * m.error.worst:.3f} mm  ({'ok' if ok else 'OVER'})")
+        ten = render_move(tmp / "ten_seconds.mp4", robot, loaded["vertical"], Camera(), duration=10.0)
+        loops = max(int(round(60 * args.minutes / 10.0)) - 1, 0)
+        long = tmp / "long.mp4"
+        subprocess.run([imageio_ffmpeg.get_ffmpeg_exe(), "-y", "-loglevel", "error", "-stream_loop", str(loops),
+                        "-i", str(ten.path), "-c", "copy", str(long)], check=True)
+        short, full = _tracked_in_child(ten.path, ten.pixels), _tracked_in_child(long, ten.pixels)
+        for label, r in (("10 s", short), (f"{args.minutes:g} min", full)):
+            print(f"memory, tracking a {label:>6s} video ({r['frames']} frames, {r['frames'] / r['seconds']:.0f} "
+                  f"frames/s): peak {r['peak_mb']:6.1f} MB")
+        print(f"memory growth {full['peak_mb'] - short['peak_mb']:+.1f} MB  "
+              f"({'ok' if full['peak_mb'] < MEMORY_TARGET_MB else 'OVER'}, target < {MEMORY_TARGET_MB:g} MB)")
+
+
+if __name__ == "__main__":
+    main()
