@@ -128,15 +128,17 @@ def test_calibration_maps_the_corners_and_back():
 
 
 # ------------------------------------------------------------- a drawn video
-def _drawn_video(path, centres, size=(320, 240), fps=25.0):
+def _drawn_video(path, centres, size=(320, 240), fps=25.0, hide=None):
     """An MJPG avi (quality 100) of a green disc (radius 9 px) drawn anti-aliased at ``centres`` (px; None: no
-    disc)."""
+    disc); in frame ``hide`` a grey card covers the disc's left half."""
     w = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"MJPG"), fps, size)
     w.set(cv2.VIDEOWRITER_PROP_QUALITY, 100)
     for c in centres:
         img = np.full((size[1], size[0], 3), 128, np.uint8)
         if c is not None:
             cv2.circle(img, tuple(int(round(v * 16)) for v in c), 9 * 16, (60, 200, 30), -1, cv2.LINE_AA, 4)
+        if hide is not None and len(centres) > hide and c is centres[hide]:
+            cv2.rectangle(img, (int(c[0]) - 12, int(c[1]) - 12), (int(c[0]), int(c[1]) + 12), (110, 110, 110), -1)
         w.write(img)
     w.release()
     return path
@@ -157,6 +159,16 @@ def test_sub_pixel_centres_and_lost_frames_never_interpolated(tmp_path):
     assert {path.quality[k] for k in ok} == {"ok"}
     err = np.hypot(path.u[ok] - [centres[k][0] for k in ok], path.v[ok] - [centres[k][1] for k in ok])
     assert err.max() < 0.1  # px
+
+
+def test_a_half_hidden_marker_is_flagged_partial(tmp_path):
+    centres = [(100.0 + 2 * k, 120.0) for k in range(8)]
+    video = _drawn_video(tmp_path / "hidden.avi", centres, hide=7)
+    cal = calibrate([[0, 239], [319, 239], [319, 0], [0, 0]], frame_corners(ROBOT), (320, 240))
+    path = track(video, cal)
+    assert path.quality == ("ok",) * 7 + ("partial",) and path.n_lost == 0
+    assert "of its usual" in path.reasons[7] and "occluded" in path.reasons[7]
+    assert np.isfinite(path.x[7])
 
 
 def test_deviation_from_the_line_between_the_ends(tmp_path):
