@@ -14,7 +14,7 @@ import cdpr
 from conftest import ROOT
 
 SRC = ROOT / "src" / "cdpr"
-SUBPACKAGES = ("model", "sizing", "identification", "control", "motion", "report")
+SUBPACKAGES = ("model", "sizing", "identification", "control", "motion", "report", "video")
 MODULES = sorted(p for p in SRC.rglob("*.py") if p.name != "__main__.py")
 
 

@@ -4,7 +4,7 @@ Every figure has labelled axes with units; functions take an optional
 matplotlib ``ax`` and return the axes (or figure) they drew on.
 """
 
-from . import _common, _control, _identification, _results, _robot, _sizing, _workspace
+from . import _common, _control, _identification, _results, _robot, _sizing, _video, _workspace
 from ._common import *  # noqa: F403
 from ._control import *  # noqa: F403
 from ._identification import *  # noqa: F403
@@ -15,4 +15,4 @@ from ._video import *  # noqa: F403
 from ._workspace import *  # noqa: F403
 
 __all__ = [*_common.__all__, *_control.__all__, *_identification.__all__, *_results.__all__, *_robot.__all__,
-           *_sizing.__all__, *_workspace.__all__]
+           *_sizing.__all__, *_video.__all__, *_workspace.__all__]
