@@ -14,7 +14,7 @@ import cdpr
 from conftest import ROOT
 
 SRC = ROOT / "src" / "cdpr"
-SUBPACKAGES = ("model", "sizing", "identification", "control", "motion", "report")
+SUBPACKAGES = ("model", "sizing", "identification", "control", "motion", "report")  # + cdpr.video, loaded lazily
 MODULES = sorted(p for p in SRC.rglob("*.py") if p.name != "__main__.py")
 
 
@@ -79,6 +79,6 @@ def test_nothing_else_leaks_from_cdpr():
 
 
 def test_lazy_modules_load_on_first_use():
-    for name in ("plots", "explorers", "cli"):
+    for name in ("video", "plots", "explorers", "cli"):
         assert inspect.ismodule(getattr(cdpr, name))
     assert inspect.ismodule(cdpr.model.symbolic)
