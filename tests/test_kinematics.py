@@ -137,7 +137,7 @@ def test_quintic_straight_move_rests_at_both_ends():
 
 
 def test_straight_move_rejects_an_unknown_time_law():
-    with pytest.raises(ValueError, match="time_law must be 'constant' or 'quintic'"):
+    with pytest.raises(ValueError, match="time_law must be one of 'constant', 'quintic'"):
         cdpr.straight_move(0, 0, 1, 1, 1.0, 0.5, "cubic")
 
 
@@ -174,7 +174,7 @@ def test_robot_rejects_an_infinite_dimension(name):
 
 @pytest.mark.parametrize("name", FIELDS)
 def test_robot_rejects_a_non_number_dimension(name):
-    with pytest.raises(ValueError, match=rf"{name} must be a finite number > 0 \(m\)"):
+    with pytest.raises(TypeError, match=rf"{name} must be a real number"):
         cdpr.Robot(**{**VALID, name: "1.0"})
 
 

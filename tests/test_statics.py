@@ -148,13 +148,13 @@ def test_feasible_workspace_grid_covers_the_desired_workspace():
 
 @pytest.mark.parametrize("mass", [-1.0, math.nan, math.inf], ids=["negative", "nan", "inf"])
 def test_cable_tensions_rejects_a_bad_mass(mass):
-    with pytest.raises(ValueError, match=r"mass must be finite and >= 0 \(kg\)"):
+    with pytest.raises(ValueError, match=r"mass must be a finite number >= 0 \(kg\)"):
         cdpr.cable_tensions(cdpr.table1_robot(), 0.5, 0.2, mass)
 
 
 @pytest.mark.parametrize("mass", [-1.0, math.nan], ids=["negative", "nan"])
 def test_feasible_workspace_rejects_a_bad_mass(mass):
-    with pytest.raises(ValueError, match=r"mass must be finite and >= 0 \(kg\)"):
+    with pytest.raises(ValueError, match=r"mass must be a finite number >= 0 \(kg\)"):
         cdpr.feasible_workspace(cdpr.table1_robot(), mass)
 
 
@@ -166,14 +166,19 @@ def test_feasible_workspace_rejects_a_bad_t_min(t_min):
 
 @pytest.mark.parametrize("t_max", [1.0, 0.5, math.nan], ids=["equal", "below", "nan"])
 def test_feasible_workspace_rejects_a_t_max_not_above_t_min(t_max):
-    with pytest.raises(ValueError, match=r"t_max must be a number > t_min = 1.0 N"):
+    with pytest.raises(ValueError, match=r"t_max must be a finite number > 1 \(N\)"):
         cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, t_min=1.0, t_max=t_max)
 
 
-@pytest.mark.parametrize("n", [1, 0, (10, 1), 2.5], ids=["one", "zero", "pair-with-one", "float"])
+@pytest.mark.parametrize("n", [1, 0, (10, 1)], ids=["one", "zero", "pair-with-one"])
 def test_feasible_workspace_rejects_a_bad_grid_size(n):
     with pytest.raises(ValueError, match=r"n must be an integer >= 2"):
         cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=n)
+
+
+def test_feasible_workspace_rejects_a_float_grid_size():
+    with pytest.raises(TypeError, match=r"n must be an integer"):
+        cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=2.5)
 
 
 def test_areas_rejects_a_negative_t_min():

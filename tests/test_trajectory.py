@@ -45,7 +45,7 @@ def test_path_parameter_goes_from_rest_at_0_to_1_and_holds(law):
 
 
 def test_path_parameter_rejects_an_unknown_law():
-    with pytest.raises(ValueError, match="time_law must be 'constant' or 'quintic'"):
+    with pytest.raises(ValueError, match="time_law must be one of 'constant', 'quintic'"):
         cdpr.path_parameter(1.0, 0.5, "linear")
 
 

@@ -10,7 +10,7 @@ errors; NaN and infinities are value errors.
 >>> real("mass", -1.0, lo=0.0, lo_open=True, unit="kg")
 Traceback (most recent call last):
 ...
-ValueError: mass must be > 0 (kg), got -1.0
+ValueError: mass must be a finite number > 0 (kg), got -1.0
 >>> real("mass", "a")
 Traceback (most recent call last):
 ...
@@ -29,7 +29,9 @@ __all__ = ["real", "positive", "non_negative", "integer", "one_of", "real_array"
 
 
 def _is_real(value: object) -> bool:
-    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+    # The exact-type test first: it is ten times faster than the ABC check, and load_torques_at_lengths
+    # runs in a simulation's inner loop.
+    return type(value) in (float, int) or (isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)))
 
 
 def range_text(lo: float = -math.inf, hi: float = math.inf, *, lo_open: bool = False, hi_open: bool = False,
@@ -43,6 +45,12 @@ def range_text(lo: float = -math.inf, hi: float = math.inf, *, lo_open: bool = F
     if math.isfinite(hi):
         return f"{'<' if hi_open else '<='} {hi:g}{unit_text}"
     return f"finite{unit_text}"
+
+
+def _must_be(noun: str, lo: float, hi: float, lo_open: bool, hi_open: bool, unit: str) -> str:
+    """``noun`` and the allowed range: ``"a finite number > 0 (m)"``, ``"a finite number (m)"``."""
+    allowed = range_text(lo, hi, lo_open=lo_open, hi_open=hi_open, unit=unit)
+    return noun + allowed.removeprefix("finite") if allowed.startswith("finite") else f"{noun} {allowed}"
 
 
 def real(name: str, value: object, *, lo: float = -math.inf, hi: float = math.inf, lo_open: bool = False,
@@ -78,8 +86,8 @@ def real(name: str, value: object, *, lo: float = -math.inf, hi: float = math.in
     x = float(value)  # type: ignore[arg-type]
     inside = math.isfinite(x) and (x > lo if lo_open else x >= lo) and (x < hi if hi_open else x <= hi)
     if not inside:
-        allowed = range_text(lo, hi, lo_open=lo_open, hi_open=hi_open, unit=unit)
-        raise ValueError(f"{name} must be {allowed}, got {value!r}")
+        raise ValueError(f"{name} must be {_must_be('a finite number', lo, hi, lo_open, hi_open, unit)}, "
+                         f"got {value!r}")
     return x
 
 
@@ -221,6 +229,6 @@ def real_array(name: str, value: object, *, lo: float = -math.inf, hi: float = m
     bad = ~np.isfinite(arr) | ((arr <= lo) if lo_open else (arr < lo)) | (arr > hi)
     if bad.any():
         first = arr.flat[int(np.flatnonzero(bad)[0])]
-        allowed = range_text(lo, hi, lo_open=lo_open, unit=unit)
-        raise ValueError(f"{name} must be {allowed} everywhere, got {first!r}")
+        noun = "finite numbers" if arr.ndim else "a finite number"
+        raise ValueError(f"{name} must be {_must_be(noun, lo, hi, lo_open, False, unit)}, got {float(first)!r}")
     return arr

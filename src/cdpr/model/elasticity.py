@@ -47,6 +47,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import integer, non_negative, one_of, positive
 from .kinematics import forward_kinematics, inverse_jacobian, inverse_kinematics
 from .robot import Robot
 from .statics import G, cable_tensions
@@ -71,10 +72,8 @@ class CableStiffness:
     diameter: float
 
     def __post_init__(self):
-        if not (math.isfinite(self.youngs_modulus) and self.youngs_modulus > 0):
-            raise ValueError(f"youngs_modulus must be a finite number > 0 (Pa), got {self.youngs_modulus!r}")
-        if not (math.isfinite(self.diameter) and self.diameter > 0):
-            raise ValueError(f"diameter must be a finite number > 0 (m), got {self.diameter!r}")
+        object.__setattr__(self, "youngs_modulus", positive("youngs_modulus", self.youngs_modulus, "Pa"))
+        object.__setattr__(self, "diameter", positive("diameter", self.diameter, "m"))
 
     @property
     def area(self) -> float:
@@ -137,16 +136,16 @@ def stretch_error(robot: Robot, x, y, mass: float, cable: CableStiffness = NYLON
 
     Raises
     ------
+    TypeError
+        For an argument of the wrong type.
     ValueError
         For a bad ``extra_length`` or ``method``, or if the exact iteration
         does not converge (a line so soft that the effector would fall out of
         the workspace).
     """
-    extra = robot.frame_height if extra_length is None else extra_length
-    if not (math.isfinite(extra) and extra >= 0):
-        raise ValueError(f"extra_length must be a finite number >= 0 (m), got {extra_length!r}")
-    if method not in ("exact", "jacobian"):
-        raise ValueError(f"method must be 'exact' or 'jacobian', got {method!r}")
+    extra = robot.frame_height if extra_length is None else non_negative("extra_length", extra_length, "m")
+    one_of("method", method, ("exact", "jacobian"))
+    tol, max_iter = positive("tol", tol, "m"), integer("max_iter", max_iter, lo=1)
     x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
     ea = cable.axial_stiffness
     if method == "jacobian":
@@ -225,8 +224,7 @@ def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, fl
     if not (w2 < x_min < x_max < robot.frame_width - w2 and y_min < y_max < robot.frame_height - h2):
         raise ValueError(f"bounds must satisfy {w2} < x_min < x_max < {robot.frame_width - w2} and "
                          f"y_min < y_max < {robot.frame_height - h2} (m), got {bounds!r}")
-    if n < 2:
-        raise ValueError(f"n must be >= 2, got {n!r}")
+    n = integer("n", n, lo=2)
     x, y = np.meshgrid(np.linspace(x_min, x_max, n), np.linspace(y_min, y_max, n))
     dx, dy = stretch_error(robot, x, y, mass, cable, extra_length, method=method)
     return StretchMap(x, y, dx, dy, np.hypot(dx, dy), cable, float(mass), method)

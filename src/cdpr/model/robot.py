@@ -9,11 +9,11 @@ metres. The equations on a robot (eqs. 1–2, 4, 7–8) are in
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, fields
 
 import numpy as np
 
+from .._validate import one_of, positive, real
 from ..paper import PAPER
 
 __all__ = ["Robot", "min_dimension_factor", "PLACEMENTS", "table1_robot"]
@@ -24,17 +24,6 @@ __all__ = ["Robot", "min_dimension_factor", "PLACEMENTS", "table1_robot"]
 #: (the effector's bottom edge on the floor y = 0); ``"floor-line"``, lowest
 #: centres at y = 0 (Table 1's Y read in the paper's Fig. 1 coordinates).
 PLACEMENTS = ("inside", "floor-line")
-
-
-def _is_real(value) -> bool:
-    return isinstance(value, (int, float, np.floating, np.integer)) and not isinstance(value, (bool, np.bool_))
-
-
-def _check_positive(name: str, value) -> float:
-    """``value`` as a float if it is a finite real number > 0, else ``ValueError``."""
-    if not (_is_real(value) and math.isfinite(value) and value > 0):
-        raise ValueError(f"{name} must be a finite number > 0 (m), got {value!r}")
-    return float(value)
 
 
 @dataclass(frozen=True)
@@ -56,6 +45,8 @@ class Robot:
 
     Raises
     ------
+    TypeError
+        If a dimension is not a real number.
     ValueError
         If a dimension is not a finite positive number, or the effector does
         not fit inside the frame.
@@ -69,7 +60,7 @@ class Robot:
 
     def __post_init__(self):
         for f in fields(self):
-            object.__setattr__(self, f.name, _check_positive(f.name, getattr(self, f.name)))
+            object.__setattr__(self, f.name, positive(f.name, getattr(self, f.name), "m"))
         if self.effector_width >= self.frame_width:
             raise ValueError(
                 f"effector_width must be in (0, frame_width) = (0, {self.frame_width}) m, "
@@ -126,15 +117,16 @@ class Robot:
 
         Raises
         ------
+        TypeError
+            For an input that is not a real number.
         ValueError
             For a non-positive or non-finite input, k ≤ 1, an effector that
             does not fit in the frame, or a k too small for the desired
             workspace to lie strictly between and below the pulleys.
         """
-        length = _check_positive("length", length)
-        height = _check_positive("height", height)
-        if not (_is_real(dimension_factor) and math.isfinite(dimension_factor) and dimension_factor > 1):
-            raise ValueError(f"dimension_factor must be a finite number > 1, got {dimension_factor!r}")
+        length = positive("length", length, "m")
+        height = positive("height", height, "m")
+        dimension_factor = real("dimension_factor", dimension_factor, lo=1.0, lo_open=True)
         robot = cls(dimension_factor * length, dimension_factor * height, effector_width,
                     effector_height, pulley_radius)
         k_min = min_dimension_factor(length, height, robot.effector_width, robot.effector_height)
@@ -196,8 +188,7 @@ class Robot:
             an origin, not a wall, so the lowest effectors reach h/2 below it).
             See :data:`PLACEMENTS`.
         """
-        if placement not in PLACEMENTS:
-            raise ValueError(f"placement must be one of {PLACEMENTS}, got {placement!r}")
+        one_of("placement", placement, PLACEMENTS)
         x0 = 0.5 * (self.frame_width - length)
         y0 = 0.5 * self.effector_height if placement == "inside" else 0.0
         return x0, x0 + length, y0, y0 + height
@@ -252,6 +243,9 @@ def min_dimension_factor(length: float, height: float, effector_width: float, ef
     -------
     float
     """
+    length, height = positive("length", length, "m"), positive("height", height, "m")
+    effector_width = positive("effector_width", effector_width, "m")
+    effector_height = positive("effector_height", effector_height, "m")
     return max(1.0 + effector_width / length, 1.0 + effector_height / height)
 
 

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import integer, non_negative, positive, real, real_array
 from .kinematics import cable_geometry
 from .robot import Robot
 
@@ -29,21 +30,10 @@ __all__ = [
 G = 9.81
 
 
-def _check_mass(mass) -> np.ndarray:
-    m = np.asarray(mass, dtype=float)
-    if not (np.all(np.isfinite(m)) and np.all(m >= 0)):
-        raise ValueError(f"mass must be finite and >= 0 (kg), got {mass!r}")
-    return m
-
-
-def _check_limits(t_min, t_max) -> tuple[float, float]:
+def _limits(t_min, t_max) -> tuple[float, float]:
     """Validated ``(t_min, t_max)`` in N, ``t_max = inf`` when None."""
-    if not (isinstance(t_min, (int, float, np.floating, np.integer)) and math.isfinite(t_min) and t_min >= 0):
-        raise ValueError(f"t_min must be a finite number >= 0 (N), got {t_min!r}")
-    t_hi = math.inf if t_max is None else t_max
-    if not (isinstance(t_hi, (int, float, np.floating, np.integer)) and t_hi > t_min):
-        raise ValueError(f"t_max must be a number > t_min = {t_min} N (or None), got {t_max!r}")
-    return float(t_min), float(t_hi)
+    lo = non_negative("t_min", t_min, "N")
+    return lo, math.inf if t_max is None else real("t_max", t_max, lo=lo, lo_open=True, unit="N")
 
 
 def cable_tensions(robot: Robot, x, y, mass, g: float = G):
@@ -85,7 +75,7 @@ def cable_tensions(robot: Robot, x, y, mass, g: float = G):
     >>> [float(v) for v in cdpr.cable_tensions(robot, 0.7, 0.1, 1.0, g=10.0)]
     [6.25, 6.25]
     """
-    return wrench_tensions(robot, x, y, 0.0, _check_mass(mass) * g)
+    return wrench_tensions(robot, x, y, 0.0, real_array("mass", mass, lo=0.0, unit="kg") * positive("g", g, "m/s²"))
 
 
 def wrench_tensions(robot: Robot, x, y, fx, fy):
@@ -175,9 +165,9 @@ def drum_load_torques(robot: Robot, x, y, mass, ax=0.0, ay=0.0, g: float = G):
     >>> [float(v) for v in cdpr.drum_load_torques(robot, 0.7, 0.1, 1.0, g=10.0)]
     [0.3125, 0.3125]
     """
-    m = _check_mass(mass)
-    t_left, t_right = wrench_tensions(robot, x, y, m * np.asarray(ax, dtype=float),
-                                      m * (np.asarray(ay, dtype=float) + g))
+    m, g = real_array("mass", mass, lo=0.0, unit="kg"), positive("g", g, "m/s²")
+    t_left, t_right = wrench_tensions(robot, x, y, m * real_array("ax", ax, unit="m/s²"),
+                                      m * (real_array("ay", ay, unit="m/s²") + g))
     r = robot.pulley_radius
     return t_left * r, t_right * r
 
@@ -210,6 +200,8 @@ def load_torques_at_lengths(robot: Robot, l_left: float, l_right: float, fx: flo
     ValueError
         If the lengths close no pose below the pulleys.
     """
+    l_left, l_right = real("l_left", l_left, unit="m"), real("l_right", l_right, unit="m")
+    fx, fy = real("fx", fx, unit="N"), real("fy", fy, unit="N")
     s = robot.span
     a = (l_left - l_right) * (l_left + l_right) / (2.0 * s) + 0.5 * s
     d2 = (l_left - a) * (l_left + a)
@@ -261,7 +253,7 @@ def is_feasible(robot: Robot, x, y, mass, t_min: float = 0.0, t_max: float | Non
     >>> bool(cdpr.is_feasible(robot, 0.7, 0.1, 1.0, t_min=5.0, t_max=6.0, g=10.0))
     False
     """
-    lo, hi = _check_limits(t_min, t_max)
+    lo, hi = _limits(t_min, t_max)
     return _mask(*cable_tensions(robot, x, y, mass, g), lo, hi)
 
 
@@ -324,7 +316,7 @@ class Workspace:
         t_max : float, optional
             Maximum tension (N), > t_min; None for no limit.
         """
-        lo, hi = _check_limits(t_min, t_max)
+        lo, hi = _limits(t_min, t_max)
         mask = _mask(self.t_left, self.t_right, lo, hi)
         return Workspace(self.x, self.y, mask, self.t_left, self.t_right,
                          float(mask.sum()) * self.cell_area, lo, hi)
@@ -344,10 +336,8 @@ class Workspace:
         ndarray
             Shape of ``t_min`` and ``t_max`` broadcast together.
         """
-        t_min = np.asarray(t_min, dtype=float)
+        t_min = real_array("t_min", t_min, lo=0.0, unit="N")
         t_max = np.asarray(np.inf if t_max is None else t_max, dtype=float)
-        if not (np.all(np.isfinite(t_min)) and np.all(t_min >= 0)):
-            raise ValueError(f"t_min must be finite numbers >= 0 (N), got {t_min!r}")
         if not np.all(t_max > t_min):
             raise ValueError("t_max must be > t_min (N) for every pair of limits")
         lo = np.minimum(self.t_left, self.t_right).ravel()
@@ -404,11 +394,9 @@ def feasible_workspace(
     -------
     Workspace
     """
-    _check_mass(mass)
-    lo, hi = _check_limits(t_min, t_max)
-    nx, ny = (n, n) if np.ndim(n) == 0 else n
-    if not all(isinstance(k, (int, np.integer)) and k >= 2 for k in (nx, ny)):
-        raise ValueError(f"n must be an integer >= 2 (grid cells per axis) or a pair of them, got {n!r}")
+    real_array("mass", mass, lo=0.0, unit="kg")
+    lo, hi = _limits(t_min, t_max)
+    nx, ny = (integer("n", k, lo=2) for k in ((n, n) if np.ndim(n) == 0 else n))
     x_lo, x_hi, y_lo, y_hi = robot.centre_bounds
     dx, dy = (x_hi - x_lo) / nx, (y_hi - y_lo) / ny
     xs = x_lo + dx * (np.arange(nx) + 0.5)

@@ -7,6 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import integer, one_of, positive, real
+
 __all__ = ["TIME_LAWS", "quintic", "quintic_peaks", "QuinticProfile", "quintic_profile", "path_parameter",
            "straight_path"]
 
@@ -44,8 +46,7 @@ def quintic(q0, qf, duration: float, t):
     >>> [float(v) for v in cdpr.quintic(0.0, 1.0, 2.0, 1.0)]
     [0.5, 0.9375, 0.0]
     """
-    if not (math.isfinite(duration) and duration > 0):
-        raise ValueError(f"duration must be a finite number > 0 (s), got {duration!r}")
+    duration = positive("duration", duration, "s")
     t = np.asarray(t, dtype=float)
     dq = np.asarray(qf, dtype=float) - np.asarray(q0, dtype=float)
     s = np.clip(t / duration, 0.0, 1.0)
@@ -82,6 +83,7 @@ def quintic_peaks(dq, duration: float):
     >>> [round(v, 4) for v in cdpr.quintic_peaks(1.0, 2.0)]
     [0.9375, 1.4434]
     """
+    duration = positive("duration", duration, "s")
     s_acc = 0.5 - math.sqrt(3) / 6
     _, v, _ = quintic(0.0, dq, duration, 0.5 * duration)
     _, _, a = quintic(0.0, dq, duration, s_acc * duration)
@@ -118,8 +120,7 @@ def quintic_profile(dq: float, duration: float, n: int = 201) -> QuinticProfile:
     n : int
         Number of samples, ≥ 2.
     """
-    if n < 2:
-        raise ValueError(f"n must be an integer >= 2 (samples), got {n!r}")
+    dq, duration, n = real("dq", dq), positive("duration", duration, "s"), integer("n", n, lo=2)
     t = np.linspace(0.0, duration, n)
     return QuinticProfile(t, *quintic(0.0, dq, duration, t))
 
@@ -141,12 +142,10 @@ def path_parameter(duration: float, t, time_law: str = "quintic"):
     s, ds, dds : ndarray
         ``s`` (1), ``ds/dt`` (1/s) and ``d²s/dt²`` (1/s²).
     """
-    if time_law not in TIME_LAWS:
-        raise ValueError(f"time_law must be 'constant' or 'quintic', got {time_law!r}")
+    one_of("time_law", time_law, TIME_LAWS)
     if time_law == "quintic":
         return quintic(0.0, 1.0, duration, t)
-    if not (math.isfinite(duration) and duration > 0):
-        raise ValueError(f"duration must be a finite number > 0 (s), got {duration!r}")
+    duration = positive("duration", duration, "s")
     t = np.asarray(t, dtype=float)
     s = np.clip(t / duration, 0.0, 1.0)
     ds = np.where((t >= 0) & (t <= duration), 1.0 / duration, 0.0)
