@@ -88,7 +88,7 @@ def test_the_readings_numbers():
 def test_reading_is_validated_and_one_argument_away():
     assert cdpr.SIZING_READINGS == ("paper", "corrected")
     assert DEFAULT.replace(reading="corrected") == cdpr.SizingInput(reading="corrected")
-    with pytest.raises(ValueError, match=r"reading must be one of \('paper', 'corrected'\), got 'ours'"):
+    with pytest.raises(ValueError, match=r"reading must be one of 'paper', 'corrected', got 'ours'"):
         cdpr.SizingInput(reading="ours")
     assert DEFAULT.robot() == CORRECTED.robot()  # the frame is the same under both
 

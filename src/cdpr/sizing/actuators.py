@@ -68,10 +68,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import one_of, positive
 from ..model.kinematics import inverse_jacobian, joint_speeds
 from ..model.robot import Robot
 from ..model.statics import G, cable_tensions
-from ..model.trajectory import straight_path
+from ..model.trajectory import TIME_LAWS, straight_path
 from ..units import rad_s_to_rpm, w_to_hp
 from .inputs import _READING_MODEL, SizingInput
 from .torque_speed import QUADRANTS, MotorCheck, MotorSpec, check_motor
@@ -194,9 +195,7 @@ class SizingResult:
             holding torque pulls in while the drum turns out), else
             ``"motoring"``. ``"motoring"`` also covers the reverse move.
         """
-        quadrant = quadrant or ("braking" if self.pays_out else "motoring")
-        if quadrant not in QUADRANTS:
-            raise ValueError(f"quadrant must be one of {QUADRANTS}, got {quadrant!r}")
+        quadrant = one_of("quadrant", quadrant or ("braking" if self.pays_out else "motoring"), QUADRANTS)
         return check_motor(motor, self.torque, -self.speed if quadrant == "braking" else self.speed)
 
     def as_dict(self) -> dict:
@@ -241,7 +240,8 @@ def size_actuators(inp: SizingInput | None = None, time_law: str = "constant", g
         keeps less than ``f·m·g`` of tension on a side (says by how much).
     """
     inp = inp or SizingInput()
-    return _size_on(inp, inp.robot(), time_law, g)
+    one_of("time_law", time_law, TIME_LAWS)
+    return _size_on(inp, inp.robot(), time_law, positive("g", g, "m/s²"))
 
 
 def _drum_speeds_on_move(robot: Robot, p0, p1, duration: float, time_law: str, jacobian=inverse_jacobian):

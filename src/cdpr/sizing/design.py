@@ -43,6 +43,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
+from .._validate import integer, positive, real, real_array
 from ..model.statics import G, cable_tensions
 from .actuators import size_actuators
 from .inputs import SizingInput
@@ -69,7 +70,7 @@ _K_MAX = 5.0  # upper end of the dimension factors searched
 
 def _at(inp: SizingInput, k: float) -> SizingInput:
     """``inp`` with dimension factor ``k`` and no minimum-tension constraint (for torque and tension)."""
-    return inp.replace(dimension_factor=float(k), min_tension_factor=0.0)
+    return inp.replace(dimension_factor=real("dimension_factor", k), min_tension_factor=0.0)
 
 
 def required_torque(inp: SizingInput, dimension_factor: float) -> float:
@@ -167,9 +168,8 @@ def feasible_share(inp: SizingInput, dimension_factor, min_tension_factor, n: in
     ndarray
         Shares in [0, 1], shape of ``min_tension_factor``.
     """
-    f = np.asarray(min_tension_factor, dtype=float)
-    if np.any(~np.isfinite(f) | (f < 0)):
-        raise ValueError(f"min_tension_factor must be finite and >= 0, got {min_tension_factor!r}")
+    f = real_array("min_tension_factor", min_tension_factor, lo=0.0)
+    n = integer("n", n, lo=2)
     sub = _at(inp, dimension_factor)
     robot = sub.robot()
     x_lo, x_hi, y_lo, y_hi = sub.bounds(robot)
@@ -219,6 +219,7 @@ def design_sweep(inp: SizingInput | None = None, dimension_factors=None, min_ten
         Grid points per side of the desired workspace for :func:`feasible_share`.
     """
     inp = inp or SizingInput()
+    n = integer("n", n, lo=2)
     ks = (np.linspace(inp.min_dimension_factor + 0.01, 3.0, 60) if dimension_factors is None
           else np.asarray(dimension_factors, dtype=float))
     fs = np.linspace(0.0, 0.5, 11) if min_tension_factors is None else np.asarray(min_tension_factors, dtype=float)
@@ -252,6 +253,7 @@ def feasibility_boundary(inp: SizingInput | None = None, k_max: float = _K_MAX) 
     """
     inp = inp or SizingInput()
     lo = inp.min_dimension_factor * (1 + 1e-9)
+    k_max = real("k_max", k_max, lo=1.0, lo_open=True)
     return _root(lambda k: min_side_tension(inp, k) - inp.min_tension_factor, lo, k_max,
                  f"min_tension_factor = {inp.min_tension_factor}")
 
@@ -263,8 +265,7 @@ def _torque_excess(inp: SizingInput, torque_limit: float | None, motor: MotorSpe
     Table 3's) motoring line at the sizing's peak drum speed at k.
     """
     if torque_limit is not None:
-        if not (math.isfinite(torque_limit) and torque_limit > 0):
-            raise ValueError(f"torque_limit must be a finite number > 0 (N·m), got {torque_limit!r}")
+        torque_limit = positive("torque_limit", torque_limit, "N·m")
         return (lambda k: torque_limit - required_torque(inp, k)), f"torque <= {torque_limit} N·m"
     motor = motor or MotorSpec.from_paper()
 
@@ -297,7 +298,7 @@ def torque_boundary(inp: SizingInput | None = None, torque_limit: float | None =
     inp = inp or SizingInput()
     excess, what = _torque_excess(inp, torque_limit, motor)
     lo = inp.min_dimension_factor * (1 + 1e-6)
-    return _root(excess, lo, k_max, what)
+    return _root(excess, lo, real("k_max", k_max, lo=1.0, lo_open=True), what)
 
 
 @dataclass(frozen=True)
@@ -354,6 +355,8 @@ def optimal_dimension_factor(inp: SizingInput | None = None, torque_limit: float
         If no k up to ``k_max`` meets both constraints.
     """
     inp = inp or SizingInput()
+    if torque_limit is not None:
+        positive("torque_limit", torque_limit, "N·m")
     k_f = feasibility_boundary(inp, k_max)
     k_t = torque_boundary(inp, torque_limit, k_max, motor)
     k = max(k_f, k_t)
@@ -378,6 +381,7 @@ def torque_minimising_dimension_factor(inp: SizingInput | None = None, k_max: fl
         Upper end of the search.
     """
     inp = inp or SizingInput()
+    k_max = real("k_max", k_max, lo=1.0, lo_open=True)
     k_f = feasibility_boundary(inp, k_max)
     res = minimize_scalar(lambda k: required_torque(inp, k), bounds=(k_f, k_max), method="bounded",
                           options={"xatol": 1e-6})

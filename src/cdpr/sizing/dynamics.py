@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from .._validate import real
+from .._validate import integer, non_negative, positive, real, real_array
 from ..model.kinematics import cable_geometry, joint_speeds
 from ..model.robot import Robot
 from ..model.statics import G, cable_tensions, drum_load_torques
@@ -115,9 +115,8 @@ def move_profile(inp: SizingInput | None = None, time_law: str = "quintic", roto
         Gravity (m/s²).
     """
     inp = inp or SizingInput()
-    real("rotor_inertia", rotor_inertia, lo=0.0, unit="kg m^2")
-    if n < 2:
-        raise ValueError(f"n must be >= 2 samples, got {n!r}")
+    rotor_inertia = non_negative("rotor_inertia", rotor_inertia, "kg m^2")
+    n = integer("n", n, lo=2)
     robot = inp.robot()
     p0, p1 = inp.move(robot)
     t = np.linspace(0.0, inp.move_time, n)
@@ -187,6 +186,7 @@ def dynamic_sizing(inp: SizingInput | None = None, move_time: float | None = Non
         Gravity (m/s²).
     """
     inp = inp or SizingInput()
+    rotor_inertia = non_negative("rotor_inertia", rotor_inertia, "kg m^2")
     if move_time is not None:
         inp = inp.replace(move_time=move_time)
     res = size_actuators(inp, "quintic", g)
@@ -221,6 +221,9 @@ def static_sizing_limit(inp: SizingInput | None = None, rotor_inertia: float = 0
         If the static sizing is not enough even for a move of ``t_hi``.
     """
     inp = inp or SizingInput()
+    rotor_inertia = non_negative("rotor_inertia", rotor_inertia, "kg m^2")
+    t_lo = positive("t_lo", t_lo, "s")
+    t_hi = real("t_hi", t_hi, lo=t_lo, lo_open=True, unit="s")
 
     def excess(tm: float) -> float:
         ds = dynamic_sizing(inp, tm, rotor_inertia)
@@ -277,7 +280,8 @@ def dynamic_sweep(inp: SizingInput | None, move_times, rotor_inertia: float = 0.
         Per-drum inertia (kg·m²), see :func:`move_profile`.
     """
     inp = inp or SizingInput()
-    times = np.asarray(move_times, dtype=float).ravel()
+    times = real_array("move_times", move_times, lo=0.0, lo_open=True, unit="s").ravel()
+    rotor_inertia = non_negative("rotor_inertia", rotor_inertia, "kg m^2")
     sizings = [dynamic_sizing(inp, float(tm), rotor_inertia) for tm in times]
     return DynamicSweep(times, np.array([s.dynamic_torque for s in sizings]),
                         np.array([s.move_static_torque for s in sizings]), size_actuators(inp, "quintic").torque,

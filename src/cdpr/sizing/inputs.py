@@ -11,7 +11,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from .._validate import real
+from .._validate import one_of, real
 from ..model.kinematics import inverse_jacobian, printed_inverse_jacobian
 from ..model.robot import Robot, min_dimension_factor
 from ..paper import PAPER
@@ -63,6 +63,8 @@ class SizingInput:
 
     Raises
     ------
+    TypeError
+        Naming the first parameter that is not a real number (or, for ``reading``, a string).
     ValueError
         Naming the first parameter outside its range.
     """
@@ -83,8 +85,7 @@ class SizingInput:
     reading: str = "paper"
 
     def __post_init__(self):
-        if self.reading not in SIZING_READINGS:
-            raise ValueError(f"reading must be one of {SIZING_READINGS}, got {self.reading!r}")
+        one_of("reading", self.reading, SIZING_READINGS)
         for name in ("workspace_length", "workspace_height", "effector_width", "effector_height",
                      "pulley_radius"):
             real(name, getattr(self, name), lo=0.0, lo_open=True, unit="m")

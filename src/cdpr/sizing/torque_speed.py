@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import real
+from .._validate import one_of, real, real_array
 from ..paper import PAPER
 from ..units import RAD_PER_S_PER_RPM
 
@@ -104,8 +104,7 @@ class MotorSpec:
         quadrant : {"motoring", "braking"}
             See :data:`QUADRANTS`.
         """
-        if quadrant not in QUADRANTS:
-            raise ValueError(f"quadrant must be one of {QUADRANTS}, got {quadrant!r}")
+        one_of("quadrant", quadrant, QUADRANTS)
         sign = 1.0 if quadrant == "braking" else -1.0
         return np.maximum(self.stall_torque * (1.0 + sign * np.abs(np.asarray(speed, float)) / self.free_speed),
                           0.0)
@@ -208,9 +207,7 @@ def check_motor(motor: MotorSpec, torque, speed) -> MotorCheck:
         ``load ≤ 1`` ⇔ ``|τ| ≤ τ_s (1 - s·|ω|/ω_0)``, the line (extended
         into the braking quadrant, :class:`MotorSpec`'s Notes).
     """
-    tau, om = np.broadcast_arrays(np.asarray(torque, float), np.asarray(speed, float))
-    if not (np.all(np.isfinite(tau)) and np.all(np.isfinite(om))):
-        raise ValueError("torque and speed must be finite (N m, rad/s)")
+    tau, om = np.broadcast_arrays(real_array("torque", torque, unit="N m"), real_array("speed", speed, unit="rad/s"))
     braking = tau * om < 0
     load = np.abs(tau) / motor.stall_torque + np.where(braking, -1.0, 1.0) * np.abs(om) / motor.free_speed
     k = np.unravel_index(np.argmax(load), load.shape)
