@@ -109,7 +109,7 @@ def test_the_drive_takes_any_model_with_gain_and_pole():
     b = cdpr.simulate_drive(CTRLS["PD"], m, t, r)
     np.testing.assert_array_equal(a.y, b.y)
     assert cdpr.as_motor(fitted) == m and cdpr.as_motor(m) is m
-    with pytest.raises(ValueError, match="model must"):
+    with pytest.raises(TypeError, match="model must"):
         cdpr.as_motor(object())
 
 

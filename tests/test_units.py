@@ -56,7 +56,7 @@ def test_one_revolution_of_the_paper_encoder_is_two_pi():
 
 @pytest.mark.parametrize("bad", [0, -1, math.nan])
 def test_counts_reject_a_bad_resolution(bad):
-    with pytest.raises(ValueError, match="encoder_ppr must be > 0"):
+    with pytest.raises(ValueError, match=r"encoder_ppr must be a finite number > 0"):
         units.counts_to_rad(1, bad)
 
 

@@ -230,5 +230,6 @@ def real_array(name: str, value: object, *, lo: float = -math.inf, hi: float = m
     if bad.any():
         first = arr.flat[int(np.flatnonzero(bad)[0])]
         noun = "finite numbers" if arr.ndim else "a finite number"
-        raise ValueError(f"{name} must be {_must_be(noun, lo, hi, lo_open, False, unit)}, got {float(first)!r}")
+        shown = value if type(value) in (int, float) else float(first)
+        raise ValueError(f"{name} must be {_must_be(noun, lo, hi, lo_open, False, unit)}, got {shown!r}")
     return arr

@@ -23,6 +23,7 @@ import math
 
 import numpy as np
 
+from ._validate import real_array
 from .paper import PAPER
 
 __all__ = [
@@ -202,11 +203,6 @@ def w_to_hp(w):
     return _times(w, 1.0 / W_PER_HP)
 
 
-def _check_ppr(encoder_ppr) -> None:
-    if not (np.all(np.isfinite(encoder_ppr)) and np.all(np.asarray(encoder_ppr) > 0)):
-        raise ValueError(f"encoder_ppr must be > 0 counts per revolution, got {encoder_ppr!r}")
-
-
 def counts_to_rad(counts, encoder_ppr=PAPER_ENCODER_PPR):
     """Encoder counts to the output-shaft angle they measure (rad).
 
@@ -222,7 +218,7 @@ def counts_to_rad(counts, encoder_ppr=PAPER_ENCODER_PPR):
     >>> counts_to_rad(1120)  # a quarter of the paper's 4480
     1.5707963267948966
     """
-    _check_ppr(encoder_ppr)
+    real_array("encoder_ppr", encoder_ppr, lo=0.0, lo_open=True, unit="counts per revolution")
     return _times(counts, RAD_PER_REV / encoder_ppr)
 
 
@@ -241,5 +237,5 @@ def rad_to_counts(rad, encoder_ppr=PAPER_ENCODER_PPR):
     >>> rad_to_counts(math.pi, encoder_ppr=4480)
     2240.0
     """
-    _check_ppr(encoder_ppr)
+    real_array("encoder_ppr", encoder_ppr, lo=0.0, lo_open=True, unit="counts per revolution")
     return _times(rad, encoder_ppr / RAD_PER_REV)

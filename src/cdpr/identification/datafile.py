@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 import cdpr
+from cdpr._validate import one_of, positive
 from cdpr.units import PAPER_ENCODER_PPR, rpm_to_deg_s
 
 __all__ = ["StepTable", "StepSeries", "OUTPUT_KINDS", "read_step_csv", "step_series", "guess_columns",
@@ -160,8 +161,8 @@ def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind:
         (non-uniform sampling, naming the row), a PWM with no step, or an
         unknown ``output_kind``.
     """
-    if output_kind not in OUTPUT_KINDS:
-        raise ValueError(f"output_kind must be one of {tuple(OUTPUT_KINDS)}, got {output_kind!r}")
+    one_of("output_kind", output_kind, tuple(OUTPUT_KINDS))
+    positive("encoder_ppr", encoder_ppr, "counts per revolution")
     t, u = _column(table, time, "time, s"), _column(table, pwm, "PWM, %")
     y = _column(table, output, output_kind)
     dt = np.diff(t)

@@ -41,12 +41,11 @@ model implies, ``J = τ_stall / (100 K)`` (:func:`model_inertia`).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import control as ct
-import numpy as np
 
+from .._validate import positive, real_array
 from ..paper import PAPER
 from ..units import RAD_PER_DEGREE, deg_s_to_rpm
 
@@ -87,10 +86,8 @@ class Motor:
     pole: float
 
     def __post_init__(self):
-        if not (math.isfinite(self.gain) and self.gain > 0):
-            raise ValueError(f"gain must be a finite number > 0 (°/s per PWM % per s), got {self.gain!r}")
-        if not (math.isfinite(self.pole) and self.pole > 0):
-            raise ValueError(f"pole must be a finite number > 0 (1/s), got {self.pole!r}")
+        object.__setattr__(self, "gain", positive("gain", self.gain, "°/s per PWM % per s"))
+        object.__setattr__(self, "pole", positive("pole", self.pole, "1/s"))
 
     @property
     def tf(self) -> ct.TransferFunction:
@@ -147,8 +144,8 @@ def as_motor(model) -> Motor:
     if isinstance(model, Motor):
         return model
     if not (hasattr(model, "gain") and hasattr(model, "pole")):
-        raise ValueError(f"model must be a Motor or have a gain and a pole (eq. 11), got {model!r}")
-    return Motor(float(model.gain), float(model.pole))
+        raise TypeError(f"model must be a Motor or have a gain and a pole (eq. 11), got {model!r}")
+    return Motor(model.gain, model.pole)
 
 
 def free_speed_input(motor: Motor | None = None, free_speed_rpm: float | None = None) -> float:
@@ -168,9 +165,7 @@ def free_speed_input(motor: Motor | None = None, free_speed_rpm: float | None = 
     """
     motor = paper_motor() if motor is None else as_motor(motor)
     w = PAPER.value("motor.free_speed_rpm") if free_speed_rpm is None else free_speed_rpm
-    if not (math.isfinite(w) and w > 0):
-        raise ValueError(f"free_speed_rpm must be a finite number > 0, got {w!r}")
-    return w / motor.steady_speed_rpm_per_input
+    return positive("free_speed_rpm", w, "rpm") / motor.steady_speed_rpm_per_input
 
 
 def load_input(torque, stall_torque: float | None = None):
@@ -200,9 +195,7 @@ def load_input(torque, stall_torque: float | None = None):
     50.0
     """
     tau_s = PAPER.value("motor.stall_torque") if stall_torque is None else stall_torque
-    if not (math.isfinite(tau_s) and tau_s > 0):
-        raise ValueError(f"stall_torque must be a finite number > 0 (N·m), got {stall_torque!r}")
-    return 100.0 * np.asarray(torque, dtype=float) / tau_s
+    return 100.0 * real_array("torque", torque, unit="N·m") / positive("stall_torque", tau_s, "N·m")
 
 
 def model_inertia(motor: Motor | None = None, stall_torque: float | None = None) -> float:

@@ -38,8 +38,9 @@ import control
 import numpy as np
 from scipy.optimize import least_squares
 
+from .._validate import real_array
 from .dc_motor import Motor
-from .measurement import _check_measurement, _first_order_response, _integrated
+from .measurement import _first_order_response, _integrated, _is_encoder
 from .stepdata import make_step_data
 from .synthetic import SEED, MotorParameters, NoiseModel
 
@@ -75,9 +76,7 @@ def fit_percent(y, y_hat):
     >>> float(cdpr.fit_percent([1.0, 3.0], [1.5, 2.5]))
     50.0
     """
-    y, y_hat = np.broadcast_arrays(np.asarray(y, float), np.asarray(y_hat, float))
-    if not (np.all(np.isfinite(y)) and np.all(np.isfinite(y_hat))):
-        raise ValueError("y and y_hat must be finite")
+    y, y_hat = np.broadcast_arrays(real_array("y", y), real_array("y_hat", y_hat))
     spread = np.linalg.norm(y - y.mean(axis=-1, keepdims=True), axis=-1)
     if np.any(spread == 0):
         raise ValueError("y must not be constant along its last axis (the fit is undefined)")
@@ -85,13 +84,12 @@ def fit_percent(y, y_hat):
     return float(fit) if np.ndim(fit) == 0 else fit
 
 
-def _check_series(t, u, y):
-    t, u, y = (np.asarray(a, dtype=float) for a in (t, u, y))
+def _series(t, u, y):
+    """``t, u, y`` as float arrays, checked to be one uniformly sampled step experiment."""
+    t, u, y = real_array("t", t), real_array("u", u), real_array("y", y)
     if not (t.ndim == 1 and t.shape == u.shape == y.shape and t.size >= 10):
         raise ValueError(f"t, u and y must be 1-D of the same length >= 10, got shapes {t.shape}, {u.shape}, "
                          f"{y.shape}")
-    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(u)) and np.all(np.isfinite(y))):
-        raise ValueError("t, u and y must be finite (no NaN or inf)")
     dt = np.diff(t)
     if not (dt[0] > 0 and np.allclose(dt, dt[0], rtol=1e-6, atol=1e-12)):
         raise ValueError("t must increase uniformly (a constant sample time > 0 s)")
@@ -199,7 +197,7 @@ class FirstOrderModel(_FitsData, Motor):
             Input samples (unit of the data it was fitted on, e.g. PWM %), each held for :attr:`dt`.
         """
         return _first_order_response(self.gain, self.pole, self.delay, np.asarray(u, float), self.dt,
-                                     _check_measurement(self.measurement))
+                                     _is_encoder(self.measurement))
 
 
 
@@ -258,8 +256,8 @@ def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderMod
     >>> round(m.gain, 6), round(m.pole, 6), round(m.fit_percent, 3)
     (12.0, 3.0, 100.0)
     """
-    mean = _check_measurement(measurement)
-    T, u, y = _check_series(t, u, y)
+    mean = _is_encoder(measurement)
+    T, u, y = _series(t, u, y)
     x0 = _initial_guess(np.asarray(t, float), u, y)
 
     def simulate(x):

@@ -31,7 +31,7 @@ import control
 import numpy as np
 from scipy.signal import lfilter
 
-from .stepdata import _check_encoder
+from .._validate import one_of, positive
 
 __all__ = ["MEASUREMENTS", "simulate_zoh"]
 
@@ -39,11 +39,10 @@ __all__ = ["MEASUREMENTS", "simulate_zoh"]
 MEASUREMENTS = ("encoder", "instantaneous")
 
 
-def _check_measurement(measurement) -> bool:
-    """True for the encoder model (mean over the sample period), False for instantaneous samples."""
-    if measurement not in MEASUREMENTS:
-        raise ValueError(f"measurement must be one of {MEASUREMENTS}, got {measurement!r}")
-    return measurement == "encoder"
+def _is_encoder(measurement) -> bool:
+    """True for the encoder model (mean over the sample period), False for instantaneous samples; a
+    ``measurement`` not in :data:`MEASUREMENTS` is refused."""
+    return one_of("measurement", measurement, MEASUREMENTS) == "encoder"
 
 
 def _integrated(tf) -> control.TransferFunction:
@@ -84,8 +83,8 @@ def simulate_zoh(tf, u, dt: float, measurement: str = "instantaneous") -> np.nda
     >>> simulate_zoh(control.tf([1.0], [1.0, 1.0]), [1.0, 1.0, 1.0], 0.5)
     array([0.        , 0.39346934, 0.63212056])
     """
-    _check_encoder(1, dt)
-    if _check_measurement(measurement):
+    dt = positive("dt", dt, "s")
+    if _is_encoder(measurement):
         angle = simulate_zoh(_integrated(tf), u, dt)
         return np.diff(angle, prepend=angle[0]) / dt
     sysd = control.c2d(tf, dt, "zoh")

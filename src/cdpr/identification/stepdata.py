@@ -29,7 +29,8 @@ from pathlib import Path
 import numpy as np
 
 from .._data import data_path
-from ..units import PAPER_DT, PAPER_ENCODER_PPR, _check_ppr, rpm_to_deg_s
+from .._validate import integer, positive, real_array
+from ..units import PAPER_DT, PAPER_ENCODER_PPR, rpm_to_deg_s
 from .synthetic import (
     ESTIMATION_LEVELS,
     SEED,
@@ -58,10 +59,10 @@ STEP_DATA_COLUMNS = ("experiment", "time_s", "pwm_percent", "encoder_counts")
 _REQUIRED_META = ("ppr", "sample_time_s", "validation_experiment")
 
 # --------------------------------------------------------------------- eq. 10
-def _check_encoder(encoder_ppr, dt) -> None:
-    _check_ppr(encoder_ppr)
-    if not (np.all(np.isfinite(dt)) and np.all(np.asarray(dt) > 0)):
-        raise ValueError(f"dt must be > 0 s, got {dt!r}")
+def _encoder(encoder_ppr, dt) -> None:
+    """Checks eq. 10's ``encoder_ppr`` (counts per revolution) and ``dt`` (s): both > 0, numbers or arrays."""
+    real_array("encoder_ppr", encoder_ppr, lo=0.0, lo_open=True, unit="counts per revolution")
+    real_array("dt", dt, lo=0.0, lo_open=True, unit="s")
 
 
 def counts_to_rpm(counts, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
@@ -94,7 +95,7 @@ def counts_to_rpm(counts, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
     >>> counts_to_rpm([1, 2])
     array([1.33928571, 2.67857143])
     """
-    _check_encoder(encoder_ppr, dt)
+    _encoder(encoder_ppr, dt)
     return np.asarray(counts, dtype=float) / encoder_ppr * 60.0 / dt
 
 
@@ -113,7 +114,7 @@ def rpm_to_counts(rpm, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
     >>> float(rpm_to_counts(150.0))  # Table 3's free speed: 112 counts per 10 ms
     112.0
     """
-    _check_encoder(encoder_ppr, dt)
+    _encoder(encoder_ppr, dt)
     return np.asarray(rpm, dtype=float) * encoder_ppr * dt / 60.0
 
 
@@ -152,6 +153,11 @@ class StepData:
     validation_experiment: int
     source: str = ""
     metadata: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        integer("encoder_ppr", self.encoder_ppr, lo=1)
+        positive("dt", self.dt, "s")
+        integer("validation_experiment", self.validation_experiment)
 
     @property
     def experiments(self) -> tuple[int, ...]:
@@ -308,7 +314,7 @@ def load_step_data(path: str | Path | None = None) -> StepData:
         validation = int(meta["validation_experiment"])
     except ValueError as err:
         raise ValueError(f"{path}: preamble value is not a number ({err})") from None
-    _check_encoder(encoder_ppr, dt)
+    _encoder(encoder_ppr, dt)
     cols = _parse_rows(path, lines, start)
     _check_time(path, cols, dt)
     exp = cols["experiment"].astype(int)
@@ -331,6 +337,7 @@ def make_step_data(seed: int = SEED, motor: MotorParameters | None = None,
     noise : NoiseModel, optional
         Disturbance, jitter and encoder; defaults to ``NoiseModel()``.
     """
+    seed = integer("seed", seed, lo=0)
     motor = MotorParameters.from_datasheet() if motor is None else motor
     noise = NoiseModel() if noise is None else noise
     parts = []

@@ -12,16 +12,17 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
+from .._validate import positive
 from .fitting import (
     FirstOrderModel,
     _check_fitted_gain,
-    _check_series,
     _fit,
     _FitsData,
+    _series,
     fit_percent,
     identify_first_order,
 )
-from .measurement import _check_measurement, _first_order_response, simulate_zoh
+from .measurement import _first_order_response, _is_encoder, simulate_zoh
 
 __all__ = ["SecondOrderModel", "identify_first_order_dead_time", "identify_second_order"]
 
@@ -83,7 +84,7 @@ def _two_pole_response(dc_gain: float, pole: float, second_pole: float, u: np.nd
     responses (a few array operations, no ``c2d``). Poles closer than 10⁻⁶ relative (where the difference
     would cancel) go through :func:`cdpr.simulate_zoh`.
     """
-    mean = _check_measurement(measurement)
+    mean = _is_encoder(measurement)
     p1, p2 = pole, second_pole
     if abs(p2 - p1) <= 1e-6 * max(p1, p2):
         return simulate_zoh(control.tf([dc_gain * p1 * p2], [1.0, p1 + p2, p1 * p2]), u, dt, measurement)
@@ -104,9 +105,10 @@ def identify_first_order_dead_time(t, u, y, measurement: str = "encoder",
     max_delay : float
         Largest dead time searched, s.
     """
+    max_delay = positive("max_delay", max_delay, "s")
     base = identify_first_order(t, u, y, measurement)
-    T, u, y = _check_series(t, u, y)
-    mean = _check_measurement(measurement)
+    T, u, y = _series(t, u, y)
+    mean = _is_encoder(measurement)
 
     def simulate(x):
         return _first_order_response(x[0], x[1], x[2], u, T, mean)
@@ -131,7 +133,7 @@ def identify_second_order(t, u, y, measurement: str = "encoder") -> SecondOrderM
         As in :func:`identify_first_order`.
     """
     base = identify_first_order(t, u, y, measurement)
-    T, u, y = _check_series(t, u, y)
+    T, u, y = _series(t, u, y)
 
     def simulate(x):
         k, p1, tau2 = x

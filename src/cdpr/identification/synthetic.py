@@ -38,6 +38,7 @@ import numpy as np
 from scipy.linalg import expm
 from scipy.signal import lfilter
 
+from .._validate import integer, non_negative, positive, real
 from ..paper import PAPER
 from ..units import PAPER_DT, PAPER_ENCODER_PPR, rad_to_counts, rpm_to_rad_s
 
@@ -98,9 +99,9 @@ class MotorParameters:
 
     def __post_init__(self):
         for name in ("supply_voltage", "resistance", "torque_constant", "back_emf_constant", "inertia"):
-            _check(name, getattr(self, name), strict=True)
+            positive(name, getattr(self, name))
         for name in ("inductance", "coulomb_torque", "viscous_friction"):
-            _check(name, getattr(self, name), strict=False)
+            non_negative(name, getattr(self, name))
 
     @classmethod
     def from_datasheet(cls, mechanical_time_constant: float = 0.53, coulomb_share: float = 0.2,
@@ -122,9 +123,8 @@ class MotorParameters:
         inductance : float
             L (H), >= 0.
         """
-        _check("mechanical_time_constant", mechanical_time_constant, strict=True)
-        if not 0.0 <= coulomb_share <= 1.0:
-            raise ValueError(f"coulomb_share must be in [0, 1], got {coulomb_share!r}")
+        mechanical_time_constant = positive("mechanical_time_constant", mechanical_time_constant, "s")
+        coulomb_share = real("coulomb_share", coulomb_share, lo=0.0, hi=1.0)
         volts = PAPER.value("motor.voltage")
         i_stall, i_free = PAPER.value("motor.stall_current"), PAPER.value("motor.free_current")
         free_speed = rpm_to_rad_s(PAPER.value("motor.free_speed_rpm"))
@@ -148,8 +148,7 @@ class MotorParameters:
         pole : float
             Mechanical pole (1/s), > 0.
         """
-        _check("gain", gain, strict=True)
-        _check("pole", pole, strict=True)
+        gain, pole = positive("gain", gain), positive("pole", pole, "1/s")
         base = cls.from_datasheet()
         # dc gain (rad/s per %) = V_s / (100 k_e); pole = k_t k_e / (J R)
         k_e = base.supply_voltage * pole / (100.0 * math.radians(gain))
@@ -198,22 +197,10 @@ class NoiseModel:
     encoder_ppr: int = PAPER_ENCODER_PPR
 
     def __post_init__(self):
-        _check("disturbance_percent", self.disturbance_percent, strict=False)
-        _check("disturbance_time", self.disturbance_time, strict=True)
-        _check("timing_jitter", self.timing_jitter, strict=False)
-        _check_ppr(self.encoder_ppr)
-
-
-def _check(name: str, value: float, *, strict: bool) -> None:
-    ok = isinstance(value, (int, float, np.integer, np.floating)) and math.isfinite(value)
-    if not ok or value < 0 or (strict and value == 0):
-        bound = "> 0" if strict else ">= 0"
-        raise ValueError(f"{name} must be a finite number {bound}, got {value!r}")
-
-
-def _check_ppr(encoder_ppr) -> None:
-    if not (isinstance(encoder_ppr, int | np.integer) and encoder_ppr >= 1):
-        raise ValueError(f"encoder_ppr must be an integer >= 1 (counts per revolution), got {encoder_ppr!r}")
+        non_negative("disturbance_percent", self.disturbance_percent, "PWM %")
+        positive("disturbance_time", self.disturbance_time, "s")
+        non_negative("timing_jitter", self.timing_jitter, "s")
+        integer("encoder_ppr", self.encoder_ppr, lo=1)
 
 
 def step_schedule(levels, hold_time: float = 3.0, dt: float = PAPER_DT):
@@ -235,8 +222,7 @@ def step_schedule(levels, hold_time: float = 3.0, dt: float = PAPER_DT):
     pwm : ndarray
         PWM (percent) applied from each sample to the next.
     """
-    _check("hold_time", hold_time, strict=True)
-    _check("dt", dt, strict=True)
+    hold_time, dt = positive("hold_time", hold_time, "s"), positive("dt", dt, "s")
     per = int(round(hold_time / dt))
     pwm = np.repeat(np.asarray(levels, dtype=float), per)
     return np.arange(pwm.size) * dt, pwm
@@ -298,7 +284,7 @@ def simulate_motor(motor: MotorParameters, t, pwm_percent, noise: NoiseModel | N
     t, u = np.asarray(t, float), np.clip(np.asarray(pwm_percent, float), -100.0, 100.0)
     step = (t[1] - t[0]) / _SUBSTEPS
     volts = np.repeat(u[:-1], _SUBSTEPS) * motor.supply_voltage / 100.0
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(integer("seed", seed, lo=0))
     dist = _disturbance(volts.size, noise, step, rng) * (motor.torque_constant * motor.supply_voltage
                                                          / (100.0 * motor.resistance))
     phi = _moving_update(motor, step).tolist()
@@ -382,8 +368,7 @@ def encoder_counts(angle_rad, encoder_ppr: int = PAPER_ENCODER_PPR, phase: float
     ndarray of int
         Counts registered between consecutive samples; 0 for the first sample.
     """
-    _check_ppr(encoder_ppr)
-    if not 0.0 <= phase < 1.0:
-        raise ValueError(f"phase must be in [0, 1) counts, got {phase!r}")
+    integer("encoder_ppr", encoder_ppr, lo=1)
+    real("phase", phase, lo=0.0, hi=1.0, hi_open=True, unit="counts")
     total = np.floor(rad_to_counts(angle_rad, encoder_ppr) + phase).astype(np.int64)
     return np.diff(total, prepend=total[0])
