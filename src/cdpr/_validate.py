@@ -54,7 +54,7 @@ def _must_be(noun: str, lo: float, hi: float, lo_open: bool, hi_open: bool, unit
 
 
 def real(name: str, value: object, *, lo: float = -math.inf, hi: float = math.inf, lo_open: bool = False,
-         hi_open: bool = False, unit: str = "") -> float:
+         hi_open: bool = False, unit: str = "", allow_inf: bool = False) -> float:
     """``value`` as a float, checked to be a finite real number in the range.
 
     Parameters
@@ -69,6 +69,8 @@ def real(name: str, value: object, *, lo: float = -math.inf, hi: float = math.in
         Whether each bound is excluded.
     unit : str
         The unit, quoted in the message.
+    allow_inf : bool
+        Accept the infinities the range allows (a quantity whose ``inf`` means something: "not settled").
 
     Returns
     -------
@@ -84,10 +86,11 @@ def real(name: str, value: object, *, lo: float = -math.inf, hi: float = math.in
     if not _is_real(value):
         raise TypeError(f"{name} must be a real number, got {value!r} ({type(value).__name__})")
     x = float(value)  # type: ignore[arg-type]
-    inside = math.isfinite(x) and (x > lo if lo_open else x >= lo) and (x < hi if hi_open else x <= hi)
+    inside = ((allow_inf and not math.isnan(x)) or math.isfinite(x)) and (x > lo if lo_open else x >= lo) and (
+        x < hi if hi_open else x <= hi)
     if not inside:
-        raise ValueError(f"{name} must be {_must_be('a finite number', lo, hi, lo_open, hi_open, unit)}, "
-                         f"got {value!r}")
+        noun = "a number (inf allowed)" if allow_inf else "a finite number"
+        raise ValueError(f"{name} must be {_must_be(noun, lo, hi, lo_open, hi_open, unit)}, got {value!r}")
     return x
 
 

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 import control as ct
 import numpy as np
 
+from .._validate import integer, non_negative, positive, real, real_array
 from ..identification.dc_motor import as_motor
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR
 
@@ -72,17 +73,14 @@ class DriveParams:
     anti_windup: bool = False
 
     def __post_init__(self):
-        if not (math.isfinite(self.dt) and self.dt > 0):
-            raise ValueError(f"dt must be a finite number > 0 (s), got {self.dt!r}")
-        if self.u_limit is not None and not (math.isfinite(self.u_limit) and self.u_limit > 0):
-            raise ValueError(f"u_limit must be None or a finite number > 0, got {self.u_limit!r}")
-        if self.encoder_ppr is not None and not (int(self.encoder_ppr) == self.encoder_ppr
-                                                 and self.encoder_ppr >= 1):
-            raise ValueError(f"encoder_ppr must be None or an integer >= 1, got {self.encoder_ppr!r}")
-        if not (math.isfinite(self.units_per_rev) and self.units_per_rev > 0):
-            raise ValueError(f"units_per_rev must be a finite number > 0, got {self.units_per_rev!r}")
-        if not (math.isfinite(self.dead_band) and self.dead_band >= 0):
-            raise ValueError(f"dead_band must be a finite number >= 0, got {self.dead_band!r}")
+        checked = {"dt": positive("dt", self.dt, "s"), "units_per_rev": positive("units_per_rev", self.units_per_rev),
+                   "dead_band": non_negative("dead_band", self.dead_band, "PWM %")}
+        if self.u_limit is not None:
+            checked["u_limit"] = positive("u_limit", self.u_limit, "PWM %")
+        if self.encoder_ppr is not None:
+            checked["encoder_ppr"] = integer("encoder_ppr", self.encoder_ppr, lo=1)
+        for name, value in checked.items():
+            object.__setattr__(self, name, value)
 
     @classmethod
     def linear(cls, dt: float = PAPER_DT) -> DriveParams:
@@ -144,15 +142,13 @@ class DriveResult:
         return self.reference - self.y
 
 
-def _check_time(t, reference, dt):
-    t = np.asarray(t, dtype=float)
-    r = np.asarray(reference, dtype=float)
+def _times(t, reference, dt):
+    """``t`` (s) and ``reference`` as float arrays, checked to be one uniformly sampled signal at ``dt``."""
+    t, r = real_array("t", t, unit="s"), real_array("reference", reference)
     if t.ndim != 1 or t.size < 2:
         raise ValueError(f"t must be a 1-D array of at least 2 times, got shape {t.shape}")
     if r.shape != t.shape:
         raise ValueError(f"reference must have the shape of t {t.shape}, got {r.shape}")
-    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(r))):
-        raise ValueError("t and reference must be finite")
     if not np.allclose(np.diff(t), dt, rtol=1e-9, atol=1e-12 * dt):
         raise ValueError(f"t must be uniformly spaced at the drive's dt = {dt} s")
     return t, r
@@ -230,7 +226,7 @@ def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = 
     DriveResult
     """
     drive = DriveParams() if drive is None else drive
-    t, r = _check_time(t, reference, drive.dt)
+    t, r = _times(t, reference, drive.dt)
     if load is not None and not callable(load):
         load = np.asarray(load, dtype=float)
         if load.shape != t.shape or not np.all(np.isfinite(load)):
@@ -260,8 +256,7 @@ class _Prepared:
     def hold(self, reference: float, load: float) -> tuple[list, float, float]:
         """Steady state holding ``reference`` against ``load``: plant state, error and input."""
         lim = math.inf if self.drive.u_limit is None else self.drive.u_limit
-        if not (math.isfinite(load) and abs(load) <= lim):
-            raise ValueError(f"initial_load must be a finite number within the saturation ±{lim}, got {load!r}")
+        load = real("initial_load", load, lo=-lim, hi=lim, unit="PWM %, within the saturation")
         den = 1.0 + sum(self.a)
         e0 = 0.0 if abs(den) < 1e-12 else load * den / sum(self.b)
         a_c, c_c = np.asarray(self.sys.A), np.asarray(self.sys.C)[0]

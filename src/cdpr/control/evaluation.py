@@ -22,11 +22,11 @@ from    to            segment
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import one_of, positive, real, real_array
 from ..units import PAPER_DT
 
 __all__ = [
@@ -106,9 +106,8 @@ def pattern_signal(dt: float = PAPER_DT, amplitude: float = PATTERN_AMPLITUDE,
     duration_scale : float
         Stretches every segment by this factor (> 0); 1 gives 30 s.
     """
-    for name, v in (("dt", dt), ("amplitude", amplitude), ("duration_scale", duration_scale)):
-        if not (math.isfinite(v) and v > 0):
-            raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
+    dt, amplitude = positive("dt", dt, "s"), positive("amplitude", amplitude, "degrees")
+    duration_scale = positive("duration_scale", duration_scale)
     segs = tuple((k, a * duration_scale, b * duration_scale) for k, a, b in PATTERN_SEGMENTS)
     end = segs[-1][2]
     t = np.arange(int(round(end / dt)) + 1) * dt
@@ -127,7 +126,7 @@ RELATIVE_ERROR_DIVISORS = ("reference", "output")
 
 
 def _pair(y, r, name_y="y"):
-    y, r = np.asarray(y, dtype=float), np.asarray(r, dtype=float)
+    y, r = real_array(name_y, y), real_array("r", r)
     if y.shape != r.shape:
         raise ValueError(f"{name_y} and r must have the same shape, got {y.shape} and {r.shape}")
     if y.size == 0:
@@ -162,7 +161,7 @@ def itae(t, y, r) -> float:
     2.0
     """
     y, r = _pair(y, r)
-    t = np.asarray(t, dtype=float)
+    t = real_array("t", t, unit="s")
     if t.shape != y.shape:
         raise ValueError(f"t must have the shape of y and r {y.shape}, got {t.shape}")
     if t.size < 2 or np.any(np.diff(t) <= 0):
@@ -213,10 +212,8 @@ def relative_error(y, r, floor: float = 0.01, divide_by: str = "reference") -> f
     9.0909
     """
     y, r = _pair(y, r)
-    if not (math.isfinite(floor) and 0 <= floor < 1):
-        raise ValueError(f"floor must be in [0, 1), got {floor!r}")
-    if divide_by not in RELATIVE_ERROR_DIVISORS:
-        raise ValueError(f"divide_by must be one of {RELATIVE_ERROR_DIVISORS}, got {divide_by!r}")
+    floor = real("floor", floor, lo=0.0, hi=1.0, hi_open=True)
+    one_of("divide_by", divide_by, RELATIVE_ERROR_DIVISORS)
     d = r if divide_by == "reference" else y
     keep = np.abs(d) > floor * np.max(np.abs(d))
     if not np.any(keep):
@@ -237,9 +234,9 @@ def relative_error_cell(value: float, limit: float = 1000.0) -> float | str:
     limit : float
         Largest value shown as a number, %, > 0.
     """
-    if not (math.isfinite(limit) and limit > 0):
-        raise ValueError(f"limit must be a finite number > 0 (%), got {limit!r}")
-    return float(value) if value <= limit else "diverges (samples with r ≈ 0)"
+    value = real("value", value, lo=0.0, unit="%", allow_inf=True)
+    limit = positive("limit", limit, "%")
+    return value if value <= limit else "diverges (samples with r ≈ 0)"
 
 
 @dataclass(frozen=True)
@@ -295,6 +292,5 @@ def ranking(performance: dict[str, Performance], metric: str = "itae") -> list[s
     metric : {"itae", "relative_error"}
         The figure to rank by.
     """
-    if metric not in ("itae", "relative_error"):
-        raise ValueError(f"metric must be 'itae' or 'relative_error', got {metric!r}")
+    one_of("metric", metric, ("itae", "relative_error"))
     return sorted(performance, key=lambda k: getattr(performance[k], metric))

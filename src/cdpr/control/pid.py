@@ -37,6 +37,7 @@ import control as ct
 import numpy as np
 from scipy import optimize
 
+from .._validate import non_negative, one_of, positive, real, real_array
 from ..identification.dc_motor import paper_motor
 from ..paper import PAPER
 from ..units import PAPER_DT
@@ -88,11 +89,11 @@ class PIDGains:
 
     def __post_init__(self):
         for name in ("P", "I", "D"):
-            v = getattr(self, name)
-            if not (math.isfinite(v) and v >= 0):
-                raise ValueError(f"{name} must be a finite gain >= 0, got {v!r}")
-        if self.D > 0 and (self.N is None or not (math.isfinite(self.N) and self.N > 0)):
-            raise ValueError(f"N must be a finite number > 0 (rad/s) when D > 0, got {self.N!r}")
+            object.__setattr__(self, name, non_negative(name, getattr(self, name)))
+        if self.N is not None:
+            object.__setattr__(self, "N", positive("N", self.N, "rad/s"))
+        elif self.D > 0:
+            raise ValueError("N must be a finite number > 0 (rad/s) when D > 0, got None")
 
     @property
     def structure(self) -> str:
@@ -112,21 +113,20 @@ def filter_pole(N: float, dt: float, method: str = "backward_euler") -> float:
     method : str
         One of :data:`PID_METHODS`.
     """
-    _check_dt(dt)
-    _check_method(method)
-    x = N * dt
+    x = positive("N", N, "rad/s") * _dt(dt)
+    _method(method)
     return {"forward_euler": 1 - x, "backward_euler": 1 / (1 + x),
             "tustin": (1 - x / 2) / (1 + x / 2), "matched": math.exp(-x)}[method]
 
 
-def _check_dt(dt):
-    if not (isinstance(dt, int | float) and math.isfinite(dt) and dt > 0):
-        raise ValueError(f"dt must be a finite number > 0 (s), got {dt!r}")
+def _dt(dt) -> float:
+    """The sample time ``dt`` (s), checked > 0."""
+    return positive("dt", dt, "s")
 
 
-def _check_method(method):
-    if method not in PID_METHODS:
-        raise ValueError(f"method must be one of {PID_METHODS}, got {method!r}")
+def _method(method) -> str:
+    """The discretisation ``method``, checked to be one of :data:`PID_METHODS`."""
+    return one_of("method", method, PID_METHODS)
 
 
 def _integrator(dt, method):
@@ -187,8 +187,7 @@ def pid_tf(gains: PIDGains, dt: float = PAPER_DT, method: str = "backward_euler"
         an ``N dt`` that puts the filter pole outside the unit circle
         (forward Euler with ``N dt >= 2``).
     """
-    _check_dt(dt)
-    _check_method(method)
+    dt, method = _dt(dt), _method(method)
     if gains.D > 0 and not allow_unstable and abs(filter_pole(gains.N, dt, method)) >= 1:
         raise ValueError(
             f"N*dt = {gains.N * dt:.3g} makes the {method} derivative filter unstable "
@@ -251,8 +250,7 @@ def critically_damped_settling_factor(threshold: float = 0.02) -> float:
     >>> round(critically_damped_settling_factor(), 4)
     5.8339
     """
-    if not 0 < threshold < 1:
-        raise ValueError(f"threshold must be in (0, 1), got {threshold!r}")
+    threshold = real("threshold", threshold, lo=0.0, hi=1.0, lo_open=True, hi_open=True)
     return optimize.brentq(lambda x: (1 + x) * math.exp(-x) - threshold, 1e-9, 100.0)
 
 
@@ -279,7 +277,9 @@ def settling_time(t, y, y_final: float = 1.0, threshold: float = 0.02) -> float:
     >>> round(settling_time(t, 1 - np.exp(-t)), 2)
     3.92
     """
-    t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
+    t, y = real_array("t", t, unit="s"), real_array("y", y)
+    y_final = real("y_final", y_final)
+    threshold = real("threshold", threshold, lo=0.0, hi=1.0, lo_open=True, hi_open=True)
     if t.shape != y.shape:
         raise ValueError(f"t and y must have the same shape, got {t.shape} and {y.shape}")
     outside = np.nonzero(np.abs(y - y_final) > threshold * abs(y_final))[0]
@@ -347,6 +347,7 @@ def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
     ValueError
         If the loop is unstable (no step figures exist).
     """
+    horizon = positive("horizon", horizon, "s")
     loop = closed_loop(controller, plant)
     poles = ct.poles(loop)
     stable = bool(np.all(np.abs(poles) < 1))
@@ -379,9 +380,11 @@ def settling_cell(settling_time: float, stable: bool = True, horizon: float = LO
     horizon : float
         Simulated length, s, quoted for a loop not settled.
     """
+    settling_time = real("settling_time", settling_time, lo=0.0, unit="s", allow_inf=True)
+    horizon = positive("horizon", horizon, "s")
     if not stable:
         return "unstable"
-    return float(settling_time) if math.isfinite(settling_time) else f"not settled within {horizon:g} s"
+    return settling_time if math.isfinite(settling_time) else f"not settled within {horizon:g} s"
 
 
 def overshoot_cell(overshoot: float, resolution: float = 1e-6) -> float:
@@ -394,4 +397,5 @@ def overshoot_cell(overshoot: float, resolution: float = 1e-6) -> float:
     resolution : float
         Smallest overshoot shown, %.
     """
-    return 0.0 if abs(overshoot) < resolution else float(overshoot)
+    overshoot, resolution = real("overshoot", overshoot, unit="%"), non_negative("resolution", resolution, "%")
+    return 0.0 if abs(overshoot) < resolution else overshoot

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import positive, real, real_array
 from ..identification.dc_motor import Motor, paper_motor
 from .drive import DriveParams, simulate_drive
 from .evaluation import PATTERN_AMPLITUDE, PatternSignal, pattern_signal
@@ -67,14 +68,13 @@ def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands=(0.3
         ``DriveParams``' defaults (the paper's 0.01 s and 4480-ppr encoder, 100 % saturation) with the given
         dead bands.
     """
-    for name, v in (("gain_ratio", gain_ratio), ("pole_ratio", pole_ratio)):
-        if not (math.isfinite(v) and v > 0):
-            raise ValueError(f"{name} must be a finite number > 0, got {v!r}")
+    gain_ratio, pole_ratio = positive("gain_ratio", gain_ratio), positive("pole_ratio", pole_ratio)
+    bands = real_array("dead_bands", dead_bands, lo=0.0, unit="PWM %")
+    if bands.shape != (2,):
+        raise ValueError(f"dead_bands must be two finite numbers >= 0 (PWM %), got {dead_bands!r}")
     m1 = paper_motor()
     m2 = Motor(m1.gain * gain_ratio, m1.pole * pole_ratio)
-    if len(dead_bands) != 2 or not all(math.isfinite(d) and d >= 0 for d in dead_bands):
-        raise ValueError(f"dead_bands must be two finite numbers >= 0 (PWM %), got {dead_bands!r}")
-    drives = tuple(DriveParams(dead_band=float(d)) for d in dead_bands)
+    drives = tuple(DriveParams(dead_band=float(d)) for d in bands)
     return (m1, m2), drives
 
 
@@ -123,8 +123,7 @@ def scaled_pair(scale: float):
     scale : float
         Spread scale in [0, 10) (below 10 the second gain stays positive).
     """
-    if not (math.isfinite(scale) and 0 <= scale < 10):
-        raise ValueError(f"scale must be a finite number in [0, 10), got {scale!r}")
+    scale = real("scale", scale, lo=0.0, hi=10.0, hi_open=True)
     return motor_pair(1 - 0.1 * scale, 1 + 0.1 * scale, (0.3, 0.3 * (1 + scale)))
 
 
@@ -147,7 +146,8 @@ def crossing_times(t, y, levels, start: float = 0.0, rising: bool = True) -> np.
     ndarray
         One time per level, s; ``inf`` for a level never reached.
     """
-    t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
+    t, y = real_array("t", t, unit="s"), real_array("y", y)
+    start = real("start", start, unit="s")
     if t.shape != y.shape or t.ndim != 1:
         raise ValueError(f"t and y must be 1-D of the same shape, got {t.shape} and {y.shape}")
     sign = 1.0 if rising else -1.0
@@ -192,6 +192,7 @@ def step_time_gap(t, y1, y2, t_step: float, before: float, after: float, fractio
     >>> round(step_time_gap(t, np.clip(t, 0, 1), np.clip(t - 0.3, 0, 1), 0.0, 0.0, 1.0), 6)
     0.3
     """
+    t_step, before, after = real("t_step", t_step, unit="s"), real("before", before), real("after", after)
     if after == before:
         raise ValueError("after must differ from before (a step needs a height)")
     levels = before + np.asarray(fractions, dtype=float) * (after - before)
@@ -291,10 +292,8 @@ def step_gap(controller=None, motors=None, drives=None, amplitude: float = PATTE
     StepGap
         The responses and their gap (s).
     """
-    if not (math.isfinite(amplitude) and amplitude > 0):
-        raise ValueError(f"amplitude must be a finite number > 0 (degrees), got {amplitude!r}")
-    if not (math.isfinite(step_duration) and step_duration > 1.0):
-        raise ValueError(f"step_duration must be a finite number > 1 s, got {step_duration!r}")
+    amplitude = positive("amplitude", amplitude, "degrees")
+    step_duration = real("step_duration", step_duration, lo=1.0, lo_open=True, unit="s")
     controller, motors, drives = _experiment(controller, motors, drives)
     dt = drives[0].dt
     t = np.arange(int(round(step_duration / dt)) + 1) * dt
@@ -358,8 +357,8 @@ def spread_sweep(scales=None, amplitudes=(PATTERN_AMPLITUDE,), controller=None) 
     controller : control.TransferFunction, optional
         Defaults to Table 4's PD.
     """
-    scales = np.linspace(0.0, 3.0, 13) if scales is None else np.asarray(scales, dtype=float)
-    amps = np.asarray(amplitudes, dtype=float)
+    scales = np.linspace(0.0, 3.0, 13) if scales is None else real_array("scales", scales, lo=0.0)
+    amps = real_array("amplitudes", amplitudes, lo=0.0, lo_open=True, unit="degrees")
     gaps = np.array([[step_gap(controller, *scaled_pair(float(s)), amplitude=float(a)).gap for s in scales]
                      for a in amps])
     return SpreadSweep(scales, amps, gaps)
@@ -389,8 +388,8 @@ def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controll
     """
     from scipy.optimize import brentq
 
-    if not (math.isfinite(target) and target > 0):
-        raise ValueError(f"target must be a finite number > 0 (s), got {target!r}")
+    target, amplitude = positive("target", target, "s"), positive("amplitude", amplitude, "degrees")
+    max_scale = real("max_scale", max_scale, lo=0.0, hi=10.0, lo_open=True, hi_open=True)
 
     def excess(s):
         return step_gap(controller, *scaled_pair(s), amplitude=amplitude).gap - target

@@ -17,13 +17,14 @@ import control as ct
 import numpy as np
 from scipy import optimize, signal
 
+from .._validate import one_of, positive, real
 from ..units import PAPER_DT
 from .pid import (
     LoopMetrics,
     PIDGains,
-    _check_dt,
-    _check_method,
     _damping,
+    _dt,
+    _method,
     _pid_polys,
     critically_damped_settling_factor,
     loop_metrics,
@@ -143,15 +144,10 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
         reaches the target within 5 % (e.g. a critically damped PI on a plant with a
         pure integrator cannot settle faster than :func:`pi_settling_bound`, about ``11.7 / pole``).
     """
-    _check_dt(dt)
-    _check_method(method)
-    if structure not in _PARAMS:
-        raise ValueError(f"structure must be one of {tuple(_PARAMS)}, got {structure!r}")
-    if not (math.isfinite(damping) and 0.2 <= damping <= 1.0):
-        raise ValueError(f"damping must be a finite number in [0.2, 1], got {damping!r}")
-    if not (math.isfinite(settling_time_target) and settling_time_target > 5 * dt):
-        raise ValueError(f"settling_time_target must be a finite number > 5 dt = {5 * dt} s, "
-                         f"got {settling_time_target!r}")
+    dt, method = _dt(dt), _method(method)
+    one_of("structure", structure, tuple(_PARAMS))
+    damping = real("damping", damping, lo=0.2, hi=1.0)
+    settling_time_target = real("settling_time_target", settling_time_target, lo=5 * dt, lo_open=True, unit="s")
     gd = ct.c2d(plant, dt, method="zoh")
     gd_num, gd_den = np.asarray(gd.num[0][0], float), np.asarray(gd.den[0][0], float)
     names = _PARAMS[structure]
@@ -217,6 +213,5 @@ def pi_settling_bound(pole: float, threshold: float = 0.02) -> float:
     >>> round(pi_settling_bound(1.933), 3)
     6.036
     """
-    if not (math.isfinite(pole) and pole > 0):
-        raise ValueError(f"pole must be a finite number > 0 (1/s), got {pole!r}")
+    pole = positive("pole", pole, "1/s")
     return critically_damped_settling_factor(threshold) / (pole / 2.0)

@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import control as ct
 import numpy as np
 
+from .._validate import positive
 from ..identification.dc_motor import paper_motor
 from ..paper import PAPER
 from ..units import (
@@ -98,7 +99,7 @@ def full_pwm_speed_readings(gain: float, pole: float) -> dict[str, float]:
     >>> round(speeds["rpm per PWM % (eq. 10 literally)"], 1)
     888.8
     """
-    full = 100.0 * gain / pole
+    full = 100.0 * positive("gain", gain) / positive("pole", pole, "1/s")
     return {
         "rpm per PWM % (eq. 10 literally)": full,
         "°/s per PWM % (our reading)": deg_s_to_rpm(full),
@@ -289,6 +290,7 @@ def method_study(dt: float = PAPER_DT) -> list[MethodLoop]:
     list of MethodLoop
         PID then PD, each in the order of :data:`cdpr.PID_METHODS`.
     """
+    dt = positive("dt", dt, "s")
     rows = []
     plant = paper_plant()
     for name in ("PID", "PD"):
@@ -342,6 +344,7 @@ def method_steps(gains: PIDGains, plant, dt: float = PAPER_DT, horizon: float = 
     -------
     MethodSteps
     """
+    dt, horizon = positive("dt", dt, "s"), positive("horizon", horizon, "s")
     t = np.arange(0.0, horizon, dt)
     commands, positions, stable = {}, {}, {}
     for m in PID_METHODS:
