@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from ._data import data_path
+from ._validate import real
 
 __all__ = ["PAPER", "Reported", "PaperValues", "Comparison", "compare"]
 
@@ -187,7 +188,8 @@ def compare(
     rep = PAPER[key]
     paper = rep.value[field] if field is not None else rep.value
     label = quantity or (f"{key}.{field}" if field else key)
-    return Comparison(label, float(paper), float(ours), rep.unit, rep.source, chapter, calibrated, rep.text(field))
+    ours = real("ours", ours, unit=rep.unit)
+    return Comparison(label, float(paper), ours, rep.unit, rep.source, chapter, calibrated, rep.text(field))
 
 
 PAPER = PaperValues(data_path("paper.json"))

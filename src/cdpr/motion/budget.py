@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import non_negative
 from ..control.drive import DriveParams
 from ..control.pid import paper_controllers
 from ..identification.dc_motor import load_input, model_inertia
@@ -146,7 +147,7 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> list[
         Effector plus payload (kg); defaults to Table 1's payload.
     """
     robot = robot or table1_robot()
-    mass = PAPER.value("sizing_input.payload") if mass is None else mass
+    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
     moves = paper_moves(robot)
     load = _load_range(robot, mass)
     j = model_inertia()

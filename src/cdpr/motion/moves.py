@@ -28,6 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import non_negative
 from ..model.robot import Robot, table1_robot
 from ..model.statics import G, cable_tensions
 from ..model.trajectory import straight_path
@@ -107,8 +108,9 @@ def paper_moves(robot: Robot | None = None, mass: float | None = None,
         If a move leaves the feasible workspace of ``robot``.
     """
     robot = robot or table1_robot()
-    mass = PAPER.value("sizing_input.payload") if mass is None else mass
-    f = PAPER.value("sizing_input.min_tension_factor") if min_tension_factor is None else min_tension_factor
+    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
+    f = non_negative("min_tension_factor", PAPER.value("sizing_input.min_tension_factor")
+                     if min_tension_factor is None else min_tension_factor)
     cx, cy = workspace_centre(robot)
     moves = {}
     for name in ("horizontal", "diagonal", "vertical"):

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import integer, non_negative, one_of, positive, real
 from ..control.drive import DriveParams
 from ..control.pid import PIDGains, paper_controllers, paper_gains, pid_tf
 from ..identification.dc_motor import load_input
@@ -74,7 +75,8 @@ def pd_offsets(robot: Robot | None = None, mass: float | None = None, reading: s
         desired poses: drum angle (rad), or cable (m) if ``cable``.
     """
     robot = robot or table1_robot()
-    mass = PAPER.value("sizing_input.payload") if mass is None else mass
+    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
+    one_of("reading", reading, tuple(UNITS_PER_REV))
     per_unit = RAD_PER_REV / UNITS_PER_REV[reading] * (robot.pulley_radius if cable else 1.0)
     p = paper_gains()["PD"].P
     return {n: (float(load_input(lo)) / p * per_unit, float(load_input(hi)) / p * per_unit)
@@ -145,9 +147,9 @@ def thread_friction_needed(drum_radius: float, thread_radius: float, flank_half_
     >>> thread_friction_needed(0.02, 0.02, 0.0), round(thread_friction_needed(0.02, 0.02), 3)
     (1.0, 0.866)
     """
-    if not (drum_radius > 0 and thread_radius > 0 and 0 <= flank_half_angle < math.pi / 2):
-        raise ValueError(f"drum_radius and thread_radius must be > 0 (m) and flank_half_angle in [0, π/2), got "
-                         f"{drum_radius!r}, {thread_radius!r}, {flank_half_angle!r}")
+    drum_radius = positive("drum_radius", drum_radius, "m")
+    thread_radius = positive("thread_radius", thread_radius, "m")
+    flank_half_angle = real("flank_half_angle", flank_half_angle, lo=0.0, hi=math.pi / 2, hi_open=True, unit="rad")
     return math.cos(flank_half_angle) * drum_radius / thread_radius
 
 
@@ -233,6 +235,7 @@ def mechanism_study(robot: Robot | None = None, n: int = 9) -> Mechanisms:
     n : int
         Friction torques and integral gains scanned, each.
     """
+    n = integer("n", n, lo=2)
     robot = robot or table1_robot()
     peak = max(hi for _, hi in _load_range(robot, PAPER.value("sizing_input.payload")).values())
     per_torque = float(load_input(1.0))

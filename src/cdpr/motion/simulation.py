@@ -52,6 +52,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .._validate import non_negative, one_of, positive, real, real_array
 from ..control.drive import DriveParams, _Prepared
 from ..control.pid import paper_controllers, paper_plant
 from ..identification.dc_motor import load_input
@@ -182,8 +183,9 @@ class MoveResult:
         return self.gap
 
 
-def _check_point(name, p, robot):
-    x, y = (float(v) for v in p)
+def _point(name, p, robot):
+    """``p`` as ``(x, y)`` (m), checked to keep the effector's corners between and below the pulleys."""
+    x, y = (float(v) for v in real_array(name, p, unit="m"))
     w2, h2 = 0.5 * robot.effector_width, 0.5 * robot.effector_height
     if not (w2 < x < robot.frame_width - w2 and y < robot.frame_height - h2):
         raise ValueError(f"{name} must lie in ({w2}, {robot.frame_width - w2}) × (-inf, "
@@ -299,20 +301,14 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
         For a bad duration, settle time, gap or mass, an end point
         outside the frame, or a load the drives cannot hold.
     """
-    if not (math.isfinite(duration) and duration > 0):
-        raise ValueError(f"duration must be a finite number > 0 (s), got {duration!r}")
-    if not (math.isfinite(settle) and settle >= 0):
-        raise ValueError(f"settle must be a finite number >= 0 (s), got {settle!r}")
+    duration, settle = positive("duration", duration, "s"), non_negative("settle", settle, "s")
     gap_name, gap = ("gap", gap) if mismatch is None else ("mismatch", mismatch)
-    if not (math.isfinite(gap) and abs(gap) <= duration):
-        raise ValueError(f"{gap_name} must be a finite number in [-duration, duration] = "
-                         f"[{-duration}, {duration}] s, got {gap!r}")
-    mass = PAPER.value("sizing_input.payload") if mass is None else mass
-    if not (math.isfinite(mass) and mass >= 0):
-        raise ValueError(f"mass must be a finite number >= 0 (kg), got {mass!r}")
-    start, end = _check_point("start", start, robot), _check_point("end", end, robot)
-    if time_law not in TIME_LAWS:
-        raise ValueError(f"time_law must be one of {TIME_LAWS}, got {time_law!r}")
+    gap = real(gap_name, gap, lo=-duration, hi=duration, unit="s, within ±duration")
+    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
+    if stall_torque is not None:
+        positive("stall_torque", stall_torque, "N·m")
+    start, end = _point("start", start, robot), _point("end", end, robot)
+    one_of("time_law", time_law, TIME_LAWS)
     drive = DriveParams() if drive is None else drive
     drives = (drive, drive) if isinstance(drive, DriveParams) else tuple(drive)
     if len(drives) != 2 or drives[0].dt != drives[1].dt:

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
+from .._validate import non_negative, positive
 from ..model.elasticity import NYLON_LINE, CableStiffness, stretch_along_path
 from ..model.robot import Robot, table1_robot
 from ..paper import PAPER
@@ -132,6 +133,7 @@ def gap_for_deviation(percent: float, move: Move | None = None, robot: Robot | N
     ValueError
         If ``percent`` is not reached by any gap in that range.
     """
+    percent = positive("percent", percent, "%")
     robot = robot or table1_robot()
     move = move or paper_moves(robot)["horizontal"]
     duration = kwargs.pop("duration", MOVE_DURATION)
@@ -212,7 +214,7 @@ def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
     -------
     StretchShare
     """
-    mass = PAPER.value("sizing_input.payload") if mass is None else mass
+    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
 
     def dev(p):
         return float(path_distance(p[0], p[1], result.start, result.end).max())

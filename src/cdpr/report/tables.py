@@ -10,6 +10,8 @@ import html
 
 import numpy as np
 
+from .._validate import integer
+
 __all__ = ["Table", "ComparisonTable", "CALIBRATED_LABEL", "COMPUTED_LABEL"]
 
 _PAD = "padding:0.25em 0.6em;"  # cells of a notebook's HTML table have no padding of their own
@@ -49,7 +51,7 @@ class Table:
         self.rows = [tuple(r) for r in rows]
         if any(len(r) != len(self.columns) for r in self.rows):
             raise ValueError(f"rows must have one cell per column ({len(self.columns)} columns)")
-        self.digits = digits
+        self.digits = integer("digits", digits, lo=1)
         self.small = frozenset(small)
         self.right = frozenset(right)
 
