@@ -108,7 +108,7 @@ def main(argv: list[str] | None = None) -> int:
         inp = SizingInput(**{name: getattr(args, name) for name in _NUMBERS}, reading=args.reading)
         motor = MotorSpec(args.stall_torque, rpm_to_rad_s(args.free_speed_rpm), "command line")
         res = size_actuators(inp, args.time_law)
-    except ValueError as err:
+    except (ValueError, TypeError) as err:
         print(f"cdpr size: error: {err}", file=sys.stderr)
         return 2
     if args.json:

@@ -7,7 +7,7 @@
 - :class:`MovesApp` (chapter 4): a straight move through the two drives.
 
 Each separates ``compute()`` (the package's numbers) from ``redraw()`` (the
-figure), shows its numbers in ``numbers`` and a ValueError as a message.
+figure), shows its numbers in ``numbers`` and a ValueError or TypeError as a message.
 """
 
 from .identification import IdentificationApp, identification_app

@@ -266,7 +266,7 @@ class Explorer(widgets.VBox):
         """Recompute and show the numbers (and redraw the figure when ``draw``)."""
         try:
             result = self.compute()
-        except ValueError as err:
+        except (ValueError, TypeError) as err:  # a bad input is a message, never a traceback
             self.result, self.error, self.numbers = None, str(err), {}
             self.output.value = error_box(self.what_fails, err)
             return

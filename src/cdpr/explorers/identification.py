@@ -230,7 +230,7 @@ class IdentificationApp(Explorer):
             table = read_step_csv(text)
             columns = guess_columns(table.names)
             series = step_series(table, *columns, encoder_ppr=float(self.encoder_ppr.value), source=name)
-        except ValueError as err:
+        except (ValueError, TypeError) as err:
             self.upload_message.value = error_box(f"{name} was not loaded", err)
             return False
         with self.hold_updates():

@@ -189,7 +189,7 @@ class TuningApp(Explorer):
             tuned = cdpr.tune_controller(self.plant(), self.structure.value, float(self.settling_target.value),
                                          self.method.value, damping=float(self.damping_target.value),
                                          dt=float(self.dt.value))
-        except ValueError as err:
+        except (ValueError, TypeError) as err:
             self.tune_message.value = error_box("No such controller", err)
             return
         self.tune_message.value = (f"<span style='font-size:small'>tuned: settles in "
@@ -218,7 +218,7 @@ class TuningApp(Explorer):
         item = change["new"][0]
         try:
             self.use_model(bytes(item["content"]).decode("utf-8"))
-        except (ValueError, UnicodeDecodeError) as err:
+        except (ValueError, TypeError, UnicodeDecodeError) as err:
             self.model_message.value = error_box(f"{item['name']} is not a model", err)
 
     # ----------------------------------------------------------- numbers
