@@ -272,7 +272,7 @@ class _Prepared:
         Yields ``len(r) + 1`` positions (the last after the final step) and
         returns the records ``(states, u_command, u, loads)``.
         """
-        start = None if initial_load is None else self.hold(float(r[0]), float(initial_load))
+        start = None if initial_load is None else self.hold(float(r[0]), initial_load)
         small = len(self.bd) <= 2 and len(self.a) <= 2
         steps = _steps2 if small else _steps
         return steps(r, self.b, self.a, self.ad, self.bd, self.cd, self.drive, start)
