@@ -118,7 +118,7 @@ RECORDS = {
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate
 #: before computing); their callees' acceptance of numpy scalars is checked here.
-SLOW = {"tune_controller", "method_study", "load_effects", "mechanism_study", "gap_for_deviation"}
+SLOW = {"tune_controller", "method_study", "load_effects", "mechanism_study", "gap_for_deviation", "spread_for_gap"}
 
 _CSV = "time_s,pwm_percent,encoder_counts\n" + "".join(f"{0.01 * k:.2f},{50 if k else 0},{2 * k}\n"
                                                         for k in range(12))

@@ -228,8 +228,8 @@ def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = 
     drive = DriveParams() if drive is None else drive
     t, r = _times(t, reference, drive.dt)
     if load is not None and not callable(load):
-        load = np.asarray(load, dtype=float)
-        if load.shape != t.shape or not np.all(np.isfinite(load)):
+        load = real_array("load", load, unit="PWM %")
+        if load.shape != t.shape:
             raise ValueError(f"load must be None, a callable or finite values of the shape of t {t.shape}, "
                              f"got shape {load.shape}")
     return _Prepared.of(controller, plant, drive).run(t, r, load, initial_load)

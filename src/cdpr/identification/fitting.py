@@ -201,7 +201,7 @@ class FirstOrderModel(_FitsData, Motor):
 
 
 
-def _check_fitted_gain(gain: float) -> None:
+def _refuse_falling_gain(gain: float) -> None:
     """A motor model's gain is > 0 (:class:`cdpr.Motor`); say what a negative fit means instead of failing there."""
     if not gain > 0:
         raise ValueError(f"the fitted gain is {gain:.4g} (it must be > 0): the output falls when the input rises; "
@@ -264,7 +264,7 @@ def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderMod
         return _first_order_response(x[0], x[1], 0.0, u, T, mean)
 
     (gain, pole), std = _fit(lambda x: simulate(x) - y, x0, [-np.inf, 1e-6], [np.inf, 10.0 / T], y)
-    _check_fitted_gain(gain)
+    _refuse_falling_gain(gain)
     fit = fit_percent(y, simulate([gain, pole]))
     return FirstOrderModel(float(gain), float(pole), 0.0, fit, float(std[0]), float(std[1]), 0.0, T, measurement)
 

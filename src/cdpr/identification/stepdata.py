@@ -262,7 +262,7 @@ def _parse_rows(path: Path, lines: list[str], start: int) -> dict[str, np.ndarra
     return {"line": table[:, 0].astype(int), **{c: table[:, i + 1] for i, c in enumerate(STEP_DATA_COLUMNS)}}
 
 
-def _check_time(path: Path, cols: dict, dt: float) -> None:
+def _verify_times(path: Path, cols: dict, dt: float) -> None:
     exp, t, line = cols["experiment"], cols["time_s"], cols["line"]
     same = exp[1:] == exp[:-1]
     steps = np.diff(t)
@@ -316,7 +316,7 @@ def load_step_data(path: str | Path | None = None) -> StepData:
         raise ValueError(f"{path}: preamble value is not a number ({err})") from None
     _encoder(encoder_ppr, dt)
     cols = _parse_rows(path, lines, start)
-    _check_time(path, cols, dt)
+    _verify_times(path, cols, dt)
     exp = cols["experiment"].astype(int)
     if validation not in exp:
         raise ValueError(f"{path}: validation_experiment {validation} is not among the experiments")

@@ -15,9 +15,9 @@ import numpy as np
 from .._validate import positive
 from .fitting import (
     FirstOrderModel,
-    _check_fitted_gain,
     _fit,
     _FitsData,
+    _refuse_falling_gain,
     _series,
     fit_percent,
     identify_first_order,
@@ -115,7 +115,7 @@ def identify_first_order_dead_time(t, u, y, measurement: str = "encoder",
 
     x, std = _fit(lambda x: simulate(x) - y, [base.gain, base.pole, 0.25 * T],
                   [-np.inf, 1e-6, 0.0], [np.inf, 10.0 / T, max_delay], y)
-    _check_fitted_gain(x[0])
+    _refuse_falling_gain(x[0])
     fit = fit_percent(y, simulate(x))
     x, std = x.tolist(), std.tolist()
     return FirstOrderModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement)
