@@ -114,6 +114,7 @@ RECORDS = {
     "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopMetrics", "TunedController",
     "PatternSignal", "Performance", "SyncResult", "PairSpread", "StepGap", "UnitReadingLoop", "UnitSystemCheck",
     "MethodLoop", "MethodSteps", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
+    "ResidualCloser",
 }
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate
@@ -241,10 +242,6 @@ VALID = {
     "compare": lambda: {"key": "motor.stall_torque", "ours": 1.4},
 }
 
-#: A valid value of an optional numeric parameter that cannot be among the valid arguments of the other cases
-#: (``mismatch`` would replace ``gap``).
-ALONE = {("simulate_move", "mismatch"): 0.05}
-
 #: A value outside the allowed range, where -1 is not one (None: every finite value is allowed).
 OUT_OF_RANGE = {
     ("drum_load_torques", "ax"): None, ("drum_load_torques", "ay"): None,
@@ -303,13 +300,13 @@ def test_every_numeric_public_name_is_covered():
         required = [p.name for p in sig.parameters.values() if p.default is inspect.Parameter.empty
                     and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
         optional_numbers = [k for k in params if sig.parameters[k].default is None]
-        lacking = [k for k in required + optional_numbers if k not in given and (name, k) not in ALONE]
+        lacking = [k for k in required + optional_numbers if k not in given]
         if lacking:
             missing.append(f"{name}: VALID lacks {', '.join(lacking)}")
     assert not missing, "\n".join(missing)
     assert not set(VALID) - set(CHECKED), f"VALID names no numeric public callable: {set(VALID) - set(CHECKED)}"
     assert RECORDS <= set(NUMERIC) and SLOW <= set(CHECKED)
-    stale = {key for key in [*OUT_OF_RANGE, *INF_ALLOWED, *ALONE] if key[1] not in CHECKED.get(key[0], {})}
+    stale = {key for key in [*OUT_OF_RANGE, *INF_ALLOWED] if key[1] not in CHECKED.get(key[0], {})}
     assert not stale, f"entries for no numeric parameter: {stale}"
 
 
@@ -350,9 +347,7 @@ def test_a_wrong_argument_is_refused_naming_the_parameter(name, param, value, er
 
 def _valid_value(name: str, param: str):
     given = VALID.get(name, dict)()
-    if param in given:
-        return given[param]
-    return ALONE.get((name, param), inspect.signature(getattr(cdpr, name)).parameters[param].default)
+    return given[param] if param in given else inspect.signature(getattr(cdpr, name)).parameters[param].default
 
 
 def _scalar_cases():
