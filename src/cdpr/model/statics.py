@@ -200,8 +200,12 @@ def load_torques_at_lengths(robot: Robot, l_left: float, l_right: float, fx: flo
     ValueError
         If the lengths close no pose below the pulleys.
     """
-    l_left, l_right = real("l_left", l_left, unit="m"), real("l_right", l_right, unit="m")
-    fx, fy = real("fx", fx, unit="N"), real("fy", fy, unit="N")
+    # A simulation's inner loop calls this with floats: one finiteness test of their sum passes them all (an
+    # overflow to inf only sends finite floats through the full checks).
+    floats = all(isinstance(v, float) for v in (l_left, l_right, fx, fy))
+    if not (floats and math.isfinite(l_left + l_right + fx + fy)):
+        l_left, l_right = real("l_left", l_left, unit="m"), real("l_right", l_right, unit="m")
+        fx, fy = real("fx", fx, unit="N"), real("fy", fy, unit="N")
     s = robot.span
     a = (l_left - l_right) * (l_left + l_right) / (2.0 * s) + 0.5 * s
     d2 = (l_left - a) * (l_left + a)
