@@ -114,7 +114,7 @@ RECORDS = {
     "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopMetrics", "TunedController",
     "PatternSignal", "Performance", "SyncResult", "PairSpread", "StepGap", "UnitReadingLoop", "UnitSystemCheck",
     "MethodLoop", "MethodSteps", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
-    "ResidualCloser",
+    "ResidualCloser", "ReflectedDynamics", "Hypothesis",
 }
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate
@@ -214,6 +214,8 @@ VALID = {
     "tune_controller": lambda: {"plant": cdpr.paper_plant(), "structure": "PD", "settling_time_target": 1.5},
     "pi_settling_bound": lambda: {"pole": 1.933},
     "DriveParams": lambda: {},
+    "reflected_dynamics": lambda: {"stall_torque": 1.42, "free_speed_rpm": 150.0, "gear_ratio": 70.0,
+                                   "motor_mass": 0.22, "motor_diameter": 0.037},
     "simulate_drive": lambda: {"controller": cdpr.pid_tf(cdpr.PIDGains(0.05)), "plant": cdpr.paper_plant(),
                                "t": _t(), "reference": np.zeros(5), "initial_load": 10.0},
     "pattern_signal": lambda: {"duration_scale": 0.1},
@@ -236,6 +238,7 @@ VALID = {
     "stretch_share": lambda: {"robot": cdpr.table1_robot(), "result": _move_result(), "mass": 1.0},
     "load_effects": lambda: {"mass": 1.0},
     "pd_offsets": lambda: {"mass": 1.0},
+    "placement_sensitivity": lambda: {"nx": 1, "ny": 1, "directions": ("right",)},
     "thread_friction_needed": lambda: {"drum_radius": 0.02, "thread_radius": 0.01},
     "mechanism_study": lambda: {"n": 2},
     "Table": lambda: {"columns": ["a"], "rows": [[1.0]]},
@@ -253,6 +256,7 @@ OUT_OF_RANGE = {
     ("settling_time", "y_final"): None, ("overshoot_cell", "overshoot"): None,
     ("tune_controller", "damping"): 1.5,
     ("simulate_drive", "initial_load"): 1000.0,  # beyond the 100 % saturation
+    ("Transmission", "backdriving_efficiency"): 1.5,  # at most 1; <= 0 is a self-locking gear
     ("crossing_times", "start"): None,
     ("step_time_gap", "t_step"): None, ("step_time_gap", "before"): None, ("step_time_gap", "after"): None,
     ("compare", "ours"): None,
