@@ -74,7 +74,7 @@ def test_lossless_gear_is_the_plain_drive():
 
 
 def test_transmission_checks():
-    with pytest.raises(ValueError, match="driving_efficiency must be a number in \\(0, 1\\]"):
+    with pytest.raises(ValueError, match="driving_efficiency must be a finite number in \\(0, 1\\]"):
         Transmission(0.0, 0.5)
     with pytest.raises(ValueError, match="backdriving_efficiency must be a finite number <= 1"):
         Transmission(0.5, 1.5)

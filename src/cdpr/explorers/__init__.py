@@ -8,7 +8,7 @@
 - :class:`VideoApp` (chapter 4): the effector's path measured from your own video.
 
 Each separates ``compute()`` (the package's numbers) from ``redraw()`` (the
-figure), shows its numbers in ``numbers`` and a ValueError as a message.
+figure), shows its numbers in ``numbers`` and a ValueError or TypeError as a message.
 """
 
 from .identification import IdentificationApp, identification_app
