@@ -26,7 +26,8 @@ def test_table1_defaults_match_the_api(capsys):
     assert out["speed_rpm"] == res.speed_rpm
     assert out["power_W"] == res.power
     assert out["power_hp"] == res.power_hp
-    assert out["motor_ok"] is res.check_motor(cdpr.MotorSpec.from_paper()).ok
+    assert out["motor_path_ok"] is cdpr.along_path_check(res.input, cdpr.MotorSpec.from_paper(), res.time_law,
+                                                         "forward").ok
 
 
 def test_options_reach_the_model(capsys):
@@ -38,11 +39,12 @@ def test_options_reach_the_model(capsys):
 def test_reading_flag(capsys):
     """Default 'paper' (Table 2 within 1 %); both readings are the hand closed forms of test_sizing."""
     paper = _json(capsys)
-    assert paper["reading"] == "paper" and paper["motor_quadrant"] == "braking" and paper["motor_ok"]
+    assert paper["reading"] == "paper" and paper["motor_path_quadrant"] == "braking" and paper["motor_path_ok"]
+    assert paper["motor_reverse_quadrant"] == "motoring" and paper["motor_reverse_ok"] and not paper["motor_corner_ok"]
     assert paper["torque_Nm"] == pytest.approx(1.3741, rel=0.01) and paper["speed_rpm"] == pytest.approx(16.7119,
                                                                                                        rel=0.01)
     corr = _json(capsys, "--reading", "corrected")
-    assert corr["reading"] == "corrected" and not corr["motor_ok"]
+    assert corr["reading"] == "corrected" and not corr["motor_path_ok"] and not corr["motor_rest_ok"]
     assert corr["torque_Nm"] == pytest.approx(CORR_TAU, rel=1e-9) and corr["speed_rpm"] == pytest.approx(CORR_RPM,
                                                                                                         rel=1e-9)
     assert paper["torque_Nm"] == pytest.approx(PAPER_TAU, rel=1e-9) and paper["speed_rpm"] == pytest.approx(PAPER_RPM,
@@ -53,8 +55,33 @@ def test_reading_flag(capsys):
 
 def test_motor_options(capsys):
     out = _json(capsys, "--stall-torque", "10", "--free-speed-rpm", "300")
-    chk = cdpr.size_actuators().check_motor(cdpr.MotorSpec(10.0, 300 * cdpr.units.RAD_PER_S_PER_RPM))
-    assert out["motor_load"] == pytest.approx(chk.load) and out["motor_ok"]
+    motor = cdpr.MotorSpec(10.0, 300 * cdpr.units.RAD_PER_S_PER_RPM)
+    assert out["motor_corner_load"] == pytest.approx(cdpr.size_actuators().check_motor(motor, "motoring").load)
+    assert out["motor_path_load"] == pytest.approx(cdpr.along_path_check(None, motor, "constant", "forward").load)
+    assert out["motor_path_ok"] and out["motor_corner_ok"] and out["motor_rest_load"] == pytest.approx(
+        cdpr.size_actuators().torque / 10.0)
+
+
+def test_motor_verdict_leads_along_the_path(capsys):
+    """The along-path loads by hand from the move's own (torque, speed) pairs: the drop pays cable out while the
+    torque pulls it in (braking, |τ|/τ_s - |ω|/ω_0), the lift winds it in (motoring, |τ|/τ_s + |ω|/ω_0); the corner
+    (peak torque with peak speed, lifting) bounds the lift from above."""
+    out = _json(capsys)
+    motor = cdpr.MotorSpec.from_paper()
+    prof = cdpr.move_profile(cdpr.SizingInput(), "constant")
+    tau, om = abs(prof.torque) / motor.stall_torque, abs(prof.speed) / motor.free_speed
+    assert prof.torque.min() > 0 and prof.speed.min() >= 0  # pulls in throughout, pays out throughout: a drop
+    assert out["motor_path_load"] == pytest.approx((tau - om).max(), rel=1e-12)
+    assert out["motor_reverse_load"] == pytest.approx((tau + om).max(), rel=1e-12)
+    res = cdpr.size_actuators()
+    corner = res.torque / motor.stall_torque + res.speed / motor.free_speed
+    assert out["motor_corner_load"] == pytest.approx(corner, rel=1e-12)
+    assert corner >= out["motor_reverse_load"]
+    assert main(["size"]) == 0
+    lines = [ln for ln in capsys.readouterr().out.splitlines() if "Motor" in ln or "bound" in ln]
+    assert "along the path, as set" in lines[0] and "braking" in lines[0] and "(OK" in lines[0]
+    assert "Corner bound, lifting" in lines[-2] and "(OVER)" in lines[-2] and "at rest" in lines[-1]
+    assert all("along the path" in ln or "bound" in ln for ln in lines)
 
 
 def test_table_output(capsys):

@@ -40,8 +40,9 @@ def test_table1_numbers_equal_the_api(app):
         exact, text = _shown(app, css)
         assert exact == value
         assert text == pytest.approx(value, rel=5e-4) and float(f"{value:.4g}") == text  # four digits shown
-    load, _ = _shown(app, "cdpr-motor-load")
-    assert load == res.check_motor(cdpr.MotorSpec.from_paper()).load
+    motor = cdpr.MotorSpec.from_paper()
+    assert _shown(app, "cdpr-corner-load")[0] == res.check_motor(motor, "motoring").load
+    assert _shown(app, "cdpr-rest-load")[0] == res.torque / motor.stall_torque
     assert app.image.value[:8] == b"\x89PNG\r\n\x1a\n"
 
 
@@ -77,7 +78,9 @@ def test_changing_payload_time_law_and_motor_updates(app):
     assert _shown(app, "cdpr-torque")[0] == res.torque
     assert _shown(app, "cdpr-speed")[0] == res.speed
     motor = cdpr.MotorSpec(5.0, app.free_speed_rpm.value * cdpr.units.RAD_PER_S_PER_RPM)
-    assert _shown(app, "cdpr-motor-load")[0] == pytest.approx(res.check_motor(motor).load)
+    assert _shown(app, "cdpr-corner-load")[0] == pytest.approx(res.check_motor(motor, "motoring").load)
+    path = cdpr.along_path_check(inp, motor, "quintic", "forward")
+    assert _shown(app, "cdpr-path-load")[0] == pytest.approx(path.load)
     app.rotor_inertia.value = 0.01
     prof = cdpr.move_profile(inp, "quintic", 0.01, n=161)
     assert _shown(app, "cdpr-dynamic-torque")[0] == pytest.approx(abs(prof.torque).max())
@@ -99,13 +102,21 @@ def test_infeasible_input_shows_a_message_then_recovers(name, value, needle):
     assert app.result is not None and app.output.value == good
 
 
-def test_table1_drop_is_checked_braking():
-    """The profile's torque pulls cable in and its speed counts paying out: the drop lowers the payload, so the
-    motor brakes (τ·ω < 0 once the speed is signed as the torque); the load shown is the package's for that sign."""
+def test_verdict_leads_along_the_path_and_names_each_convention():
+    """The profile's torque pulls cable in and its speed counts paying out: the drop lowers the payload, so along
+    the path the motor brakes (|τ|/τ_s - |ω|/ω_0, by hand here) and run backwards it motors (|τ|/τ_s + |ω|/ω_0);
+    the corner (peak torque with peak speed) is shown as the lifting bound, named, after the along-path verdict."""
     app = sizing_app()
     m = re.search(r"class='cdpr-path-quadrant'>(\w+)<", app.output.value)
     assert m and m.group(1) == "braking"
-    prof = cdpr.move_profile(cdpr.SizingInput(), app.time_law.value, float(app.rotor_inertia.value), n=161)
-    expected = cdpr.check_motor(cdpr.MotorSpec.from_paper(), prof.torque, -prof.speed)
-    assert expected.quadrant == "braking"
-    assert _shown(app, "cdpr-path-load")[0] == expected.load
+    motor = cdpr.MotorSpec.from_paper()
+    prof = cdpr.move_profile(cdpr.SizingInput(), app.time_law.value)
+    tau, om = abs(prof.torque) / motor.stall_torque, abs(prof.speed) / motor.free_speed
+    assert _shown(app, "cdpr-path-load")[0] == pytest.approx((tau - om).max(), rel=1e-12)
+    assert _shown(app, "cdpr-reverse-load")[0] == pytest.approx((tau + om).max(), rel=1e-12)
+    note = app.output.value[app.output.value.index("<p>"):]
+    assert note.index("Along the path the motor carries the move") < note.index("Corner bound") < note.index(
+        "at rest")
+    app.stall_torque.value = 1.2  # below the peak static torque: short along the path and at rest
+    note = app.output.value[app.output.value.index("<p>"):]
+    assert "Along the path the motor is short" in note and "Traceback" not in note

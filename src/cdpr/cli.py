@@ -4,8 +4,11 @@
 prints the actuator sizing of :func:`cdpr.size_actuators` (paper §3.1) under
 the chosen reading of the paper's program (``--reading``, default
 ``paper``; :data:`cdpr.SIZING_READINGS`) and its check against a motor's
-torque–speed line (default: the paper's Table 3 motor) in the move's
-quadrant.
+torque–speed line (default: the paper's Table 3 motor): first along the
+path (:func:`cdpr.along_path_check`, each instant's torque with its speed,
+the move as set and run backwards), then the corner, peak torque with peak
+speed while lifting, a conservative bound, and holding the peak torque at
+rest, the bound while braking. Every motor line names its convention.
 
 ``track VIDEO --points U1 V1 U2 V2 U3 V3 U4 V4 --out path.csv [--frame-size W H]
 [--colour '#1ec83c']`` measures the effector's path from a video
@@ -30,6 +33,7 @@ from ._validate import positive
 from .model.robot import table1_robot
 from .model.trajectory import TIME_LAWS
 from .sizing.actuators import SizingResult, size_actuators
+from .sizing.dynamics import along_path_check
 from .sizing.inputs import SIZING_READINGS, SizingInput
 from .sizing.torque_speed import MotorSpec
 from .units import rad_s_to_rpm, rpm_to_rad_s
@@ -91,8 +95,15 @@ def _track_parser(sub) -> None:
     trk.add_argument("--colour", default="#1ec83c", help="the marker's colour, '#rrggbb'; default %(default)s")
 
 
+def _checks(res: SizingResult, motor: MotorSpec) -> dict:
+    """The motor checks, by convention: along the path (as set, run backwards), the corner (lifting), at rest."""
+    return {"path": along_path_check(res.input, motor, res.time_law, "forward"),
+            "reverse": along_path_check(res.input, motor, res.time_law, "reverse"),
+            "corner": res.check_motor(motor, "motoring"), "rest": motor.stall_share(res.torque)}
+
+
 def format_result(res: SizingResult, motor: MotorSpec) -> str:
-    """The result and the motor check as an aligned text table.
+    """The result and the motor checks as an aligned text table, the along-path check first.
 
     Parameters
     ----------
@@ -101,7 +112,12 @@ def format_result(res: SizingResult, motor: MotorSpec) -> str:
     motor : MotorSpec
         The motor it is checked against.
     """
-    chk = res.check_motor(motor)
+    chk = _checks(res, motor)
+    path, reverse, corner = chk["path"], chk["reverse"], chk["corner"]
+
+    def verdict(load: float) -> str:
+        return "OK" if load <= 1.0 else "OVER"
+
     rows = [
         ("Minimum torque required", f"{res.torque:.6g}", "N m"),
         ("Maximum velocity", f"{res.speed:.6g}", "rad/s"),
@@ -111,17 +127,33 @@ def format_result(res: SizingResult, motor: MotorSpec) -> str:
         ("Frame (W x H)", f"{res.robot.frame_width:.6g} x {res.robot.frame_height:.6g}", "m"),
         ("Torque peaks at", f"({res.peak_location[0]:.4g}, {res.peak_location[1]:.4g}), {res.peak_side}", "m"),
         ("Lowest tension / required", f"{res.min_tension:.4g} / {res.min_tension_required:.4g}", "N"),
-        ("Motor quadrant", chk.quadrant, ""),
-        ("Motor line load", f"{chk.load:.4g} ({'OK' if chk.ok else 'OVER'})", "1"),
-        ("Motor torque margin", f"{100 * chk.torque_margin:+.2f}", "%"),
-        ("Motor speed margin", *((f"{100 * chk.speed_margin:+.2f}", "%") if chk.quadrant == "motoring"
-                                 else ("unbounded", "(braking)"))),
+        ("Motor load along the path, as set", f"{path.load:.4g} ({verdict(path.load)}, {path.quadrant})", "1"),
+        ("Motor load along the path, run backwards",
+         f"{reverse.load:.4g} ({verdict(reverse.load)}, {reverse.quadrant})", "1"),
+        ("Motor torque margin along the path", f"{100 * path.torque_margin:+.2f}", "%"),
+        ("Motor speed margin along the path", *((f"{100 * path.speed_margin:+.2f}", "%")
+                                                if path.quadrant == "motoring" else ("unbounded", "(braking)"))),
+        ("Corner bound, lifting (peak torque, peak speed)", f"{corner.load:.4g} ({verdict(corner.load)})", "1"),
+        ("Holding bound, at rest (peak torque / stall)", f"{chk['rest']:.4g} ({verdict(chk['rest'])})", "1"),
     ]
     width = max(len(r[0]) for r in rows)
     vwidth = max(len(r[1]) for r in rows)
     lines = [f"Actuator sizing ('{res.input.reading}' reading, {res.time_law} time law)"]
     lines += [f"  {q.ljust(width)}  {v.rjust(vwidth)}  {u}" for q, v, u in rows]
     return "\n".join(lines)
+
+
+def _json_checks(res: SizingResult, motor: MotorSpec) -> dict:
+    """The motor checks for ``--json``, each key naming its convention (``path``, ``reverse``, ``corner``, ``rest``)."""
+    chk = _checks(res, motor)
+    out = {}
+    for name in ("path", "reverse"):
+        c = chk[name]
+        out |= {f"motor_{name}_load": c.load, f"motor_{name}_ok": c.ok, f"motor_{name}_quadrant": c.quadrant,
+                f"motor_{name}_torque_margin": c.torque_margin,
+                f"motor_{name}_speed_margin": c.speed_margin if math.isfinite(c.speed_margin) else None}
+    return {**out, "motor_corner_load": chk["corner"].load, "motor_corner_ok": chk["corner"].ok,
+            "motor_rest_load": chk["rest"], "motor_rest_ok": chk["rest"] <= 1.0}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -144,11 +176,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"cdpr size: error: {err}", file=sys.stderr)
         return 2
     if args.json:
-        chk = res.check_motor(motor)
-        out = {**res.as_dict(), "motor_quadrant": chk.quadrant, "motor_load": chk.load, "motor_ok": chk.ok,
-               "motor_torque_margin": chk.torque_margin,
-               "motor_speed_margin": chk.speed_margin if math.isfinite(chk.speed_margin) else None}
-        print(json.dumps(out, indent=2))
+        print(json.dumps({**res.as_dict(), **_json_checks(res, motor)}, indent=2))
     else:
         print(format_result(res, motor))
     return 0

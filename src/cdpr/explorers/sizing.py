@@ -45,14 +45,15 @@ _GROUPS = {
 _KEY = ("Left: the frame (grey, pulleys as dots), the larger per-side static tension (colour; blank where a side "
         "would hold less than the minimum tension), the desired workspace (white dashes), the move (red, dot at its "
         "start) and the effector with its cables where the torque peaks (orange). Right: the motor's torque–speed "
-        "line (black), the required peak torque at peak speed (red square) and each drum's (speed, torque) along "
-        "the move (blue: left, green dashes: right). Run it live with <code>make app</code> (Voilà) or "
+        "line (black), each drum's (speed, torque) along the move (blue: left, green dashes: right), which the verdict "
+        "checks, and the corner, peak torque with peak speed (red square), a conservative bound while lifting. "
+        "Run it live with <code>make app</code> (Voilà) or "
         "<code>make lab</code>.")
 
 
 @dataclass(frozen=True)
 class SizingComputation:
-    """What the sizing explorer shows: the sizing, the motor checked and the move's profile.
+    """What the sizing explorer shows: the sizing, the motor checked, the move's profile and the motor checks.
 
     Attributes
     ----------
@@ -60,20 +61,32 @@ class SizingComputation:
     motor : cdpr.MotorSpec
     profile : cdpr.MoveProfile
         Torque and speed of each drum along the move, with the drum inertia.
+    path, path_reverse : cdpr.MotorCheck
+        The motor along the move as set and run backwards (:func:`cdpr.along_path_check`, the along-path
+        convention the verdict leads with).
     """
 
     sizing: cdpr.SizingResult
     motor: cdpr.MotorSpec
     profile: cdpr.MoveProfile
+    path: cdpr.MotorCheck
+    path_reverse: cdpr.MotorCheck
 
     def __iter__(self):
         return iter((self.sizing, self.motor, self.profile))
 
 
-def _path_check(result: SizingComputation) -> cdpr.MotorCheck:
-    """The motor checked along the move: the profile's torque pulls cable in, its speed counts paying out, so
-    the speed enters with its sign flipped (:func:`cdpr.check_motor`; the drop is then braking)."""
-    return cdpr.check_motor(result.motor, result.profile.torque, -result.profile.speed)
+def _verdict(result: SizingComputation) -> str:
+    """The along-path verdict (the move as set), then the corner bound (lifting) and the holding bound, each named."""
+    res, motor, _ = result
+    path, corner = result.path, res.check_motor(motor, "motoring")
+    state = (("<span style='color:#070'>Along the path the motor carries the move</span>", "≤") if path.ok else
+             ("<span class='cdpr-warning'>Along the path the motor is short</span>", ">"))
+    bound = "within the line" if corner.ok else "over the line, as a bound that pairs two peaks may be"
+    return (f"{state[0]} (move as set, worst instant "
+            f"<span class='cdpr-path-quadrant'>{path.quadrant}</span>: load {path.load:.3f} {state[1]} 1). Corner "
+            f"bound, peak torque with peak speed while lifting: {corner.load:.3f}, {bound}; holding the peak "
+            f"torque at rest, the bound while braking: {motor.stall_share(res.torque):.3f} of the stall torque")
 
 
 class SizingApp(Explorer):
@@ -96,8 +109,9 @@ class SizingApp(Explorer):
     output : ipywidgets.HTML
         Each number in a ``<span class="cdpr-…" data-value="…">`` (``cdpr-torque``,
         ``cdpr-speed``, ``cdpr-speed-rpm``, ``cdpr-power``, ``cdpr-power-hp``,
-        ``cdpr-dynamic-torque``, ``cdpr-min-tension``, ``cdpr-motor-load``, ``cdpr-torque-margin``,
-        ``cdpr-path-load``), or a ``<div class="cdpr-error">`` message.
+        ``cdpr-dynamic-torque``, ``cdpr-min-tension``, ``cdpr-path-load``, ``cdpr-path-torque-margin``,
+        ``cdpr-reverse-load``, ``cdpr-corner-load``, ``cdpr-rest-load``), or a ``<div class="cdpr-error">``
+        message.
     image : ipywidgets.Image
         The figure as PNG.
     result : SizingComputation or None
@@ -151,13 +165,14 @@ class SizingApp(Explorer):
         """Sizing, motor and move profile for the current controls (raises ValueError)."""
         inp = self.inputs()
         res = cdpr.size_actuators(inp, self.time_law.value)
-        prof = cdpr.move_profile(inp, self.time_law.value, float(self.rotor_inertia.value), n=161)
-        return SizingComputation(res, self.motor(), prof)
+        law, inertia, motor = self.time_law.value, float(self.rotor_inertia.value), self.motor()
+        prof = cdpr.move_profile(inp, law, inertia, n=161)
+        return SizingComputation(res, motor, prof, *(cdpr.along_path_check(inp, motor, law, way, inertia)
+                                                     for way in ("forward", "reverse")))
 
     def rows(self, result: SizingComputation) -> list[tuple[str, float, str, str]]:
         res, motor, prof = result
-        corner = res.check_motor(motor)
-        path = _path_check(result)
+        path, corner = result.path, res.check_motor(motor, "motoring")
         return [
             ("Minimum torque required", res.torque, "N·m", "torque"),
             ("Maximum velocity", res.speed, "rad/s", "speed"),
@@ -166,21 +181,19 @@ class SizingApp(Explorer):
             ("Power", res.power_hp, "HP", "power_hp"),
             ("Peak torque on the move, with inertia", float(abs(prof.torque).max()), "N·m", "dynamic_torque"),
             ("Lowest tension", res.min_tension, f"N (required {res.min_tension_required:.4g})", "min_tension"),
-            ("Motor line load, corner point", corner.load, "", "motor_load"),
-            ("Motor torque margin at peak speed", 100 * corner.torque_margin, "%", "torque_margin"),
-            ("Motor line load along the move", path.load, "", "path_load"),
+            ("Motor load along the path, move as set", path.load, f"({path.quadrant})", "path_load"),
+            ("Motor torque margin along the path", 100 * path.torque_margin, "%", "path_torque_margin"),
+            ("Motor load along the path, run backwards", result.path_reverse.load,
+             f"({result.path_reverse.quadrant})", "reverse_load"),
+            ("Corner bound, lifting (peak torque, peak speed)", corner.load, "", "corner_load"),
+            ("Holding bound (peak torque at rest)", motor.stall_share(res.torque), "", "rest_load"),
         ]
 
     def notes(self, result: SizingComputation) -> str:
-        res, motor, _ = result
-        ok = res.check_motor(motor).ok
-        verdict = ("<span style='color:#070'>the motor clears the corner point</span>" if ok else
-                   "<span class='cdpr-warning'>the motor is short of the corner point (load > 1)</span>")
-        quadrant = _path_check(result).quadrant
-        return (f"<p>{verdict}. Frame {res.robot.frame_width:.4g} m × "
+        res = result.sizing
+        return (f"<p>{_verdict(result)}. Frame {res.robot.frame_width:.4g} m × "
                 f"{res.robot.frame_height:.4g} m; torque peaks on the {res.peak_side} drum at "
-                f"({res.peak_location[0]:.3g}, {res.peak_location[1]:.3g}) m. Along the move the motor is most "
-                f"loaded <span class='cdpr-path-quadrant'>{quadrant}</span>.</p>")
+                f"({res.peak_location[0]:.3g}, {res.peak_location[1]:.3g}) m.</p>")
 
     def redraw(self, result: SizingComputation) -> None:
         """Update the figure's artists for ``result`` (rendered by :meth:`update`).
