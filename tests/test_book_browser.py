@@ -9,7 +9,8 @@ reader sees them.
 For every page: no failed request to a local file, every image loaded, all math
 typeset by MathJax (no raw TeX delimiters left), no uncaught JavaScript error, every widget snapshot rendered
 (and the §3.1 page has one), no "Traceback", "Error" or "Warning" in any cell
-output, every internal link (and its #anchor) resolves.
+output, every internal link (and its #anchor) resolves; at 1280 px no table, code
+cell or image is wider than its box (book/_static/cdpr.css).
 """
 
 from __future__ import annotations
@@ -75,6 +76,36 @@ _JS_WIDGETS = """() => Array.from(document.querySelectorAll(VIEW)).every(s => {
 })""".replace("VIEW", json.dumps(_VIEW))
 
 
+# At the book's 1280 px, every shown table, code block and image that is wider than the box that scrolls it
+# (scrollWidth > clientWidth of its nearest overflow container, itself included) or than the article's column.
+# Collapsed content (hide-input toggles) has no box and is not measured.
+VIEWPORT = {"width": 1280, "height": 900}
+_JS_TOO_WIDE = """() => {
+  const art = document.querySelector('article.bd-article');
+  if (!art) return [];
+  const a = art.getBoundingClientRect(), pad = getComputedStyle(art);
+  const left = a.left + parseFloat(pad.paddingLeft), right = a.right - parseFloat(pad.paddingRight);
+  const scroller = e => {
+    for (let n = e; n && n !== art; n = n.parentElement)
+      if (/auto|scroll|hidden/.test(getComputedStyle(n).overflowX)) return n;
+    return null;
+  };
+  const name = e => e.tagName.toLowerCase() + (e.id ? '#' + e.id : '') +
+    ' "' + (e.innerText || e.getAttribute('alt') || e.getAttribute('src') || '').trim().slice(0, 50) + '"';
+  const out = [];
+  art.querySelectorAll('table, div.cell pre, div.highlight pre, img').forEach(e => {
+    const r = e.getBoundingClientRect();
+    if (r.width === 0) return;
+    const box = scroller(e);
+    if (box && box.scrollWidth > box.clientWidth + 1)
+      out.push(`${name(e)}: ${box.scrollWidth} px in a ${box.clientWidth} px scroll box`);
+    else if (r.left < left - 1 || r.right > right + 1)
+      out.push(`${name(e)}: ${Math.round(r.width)} px, out of the ${Math.round(right - left)} px column`);
+  });
+  return out;
+}"""
+
+
 @dataclass
 class Page:
     """What one page looked like in the browser."""
@@ -87,6 +118,7 @@ class Page:
     raw_text: str = ""
     mathjax_loaded: bool = True
     widgets_rendered: bool = True
+    too_wide: list[str] = field(default_factory=list)
 
 
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
@@ -101,7 +133,7 @@ def _pages() -> list[str]:
 
 def _visit(browser, base: str, path: str) -> Page:
     page = Page(path)
-    tab = browser.new_page()
+    tab = browser.new_page(viewport=VIEWPORT)
 
     def route(r):
         if r.request.url.startswith(base):
@@ -131,6 +163,7 @@ def _visit(browser, base: str, path: str) -> Page:
             page.widgets_rendered = False
     page.facts = tab.evaluate(_JS_FACTS)
     page.raw_text = tab.evaluate(_JS_RAW_TEXT)
+    page.too_wide = tab.evaluate(_JS_TOO_WIDE)
     tab.close()
     return page
 
@@ -271,3 +304,11 @@ def test_every_internal_link_resolves(site):
             elif fragment and path in ids and fragment not in ids[path]:
                 bad.append(f"{p.path}: {url} (no #{fragment} in {path})")
     assert not bad, "broken internal links:\n" + "\n".join(sorted(set(bad)))
+
+
+def test_nothing_is_wider_than_its_box(site):
+    """At 1280 px no page needs a sideways scroll: tables fit their column, code cells are formatted to its
+    width (85 characters, book/_static/cdpr.css), images stay in their box."""
+    bad = {p.path: p.too_wide for p in site.values() if p.too_wide}
+    assert not bad, "wider than their box at 1280 px:\n" + "\n".join(
+        f"{path}: {item}" for path, items in sorted(bad.items()) for item in items)

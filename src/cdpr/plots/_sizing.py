@@ -32,12 +32,17 @@ class SizingPlot:
     legend : bool
         Draw the legends (text is most of a redraw's cost; the app explains
         the colours in HTML instead).
+    stacked : bool
+        The motor panel under the frame, each the figure's full width (the
+        book's column), instead of beside it.
     """
 
-    def __init__(self, fig=None, grid: tuple[int, int] = (48, 24), legend: bool = True):
-        self.fig = fig if fig is not None else plt.figure(figsize=(10.0, 4.4), layout="constrained")
+    def __init__(self, fig=None, grid: tuple[int, int] = (48, 24), legend: bool = True, stacked: bool = False):
+        size = (7.0, 7.4) if stacked else (10.0, 4.4)
+        self.fig = fig if fig is not None else plt.figure(figsize=size, layout="constrained")
         self.grid = grid
-        self.ax_frame, self.ax_motor = self.fig.subplots(1, 2, width_ratios=[2.0, 1.0])
+        self.ax_frame, self.ax_motor = (self.fig.subplots(2, 1, height_ratios=[1.0, 1.3]) if stacked else
+                                        self.fig.subplots(1, 2, width_ratios=[2.0, 1.0]))
         ax = self.ax_frame
         self.image = ax.imshow(np.zeros((2, 2)), origin="lower", extent=(0, 1, 0, 1), cmap="viridis",
                                interpolation="nearest", aspect="equal")
@@ -121,7 +126,7 @@ class SizingPlot:
 
 
 def sizing_figure(result, motor: MotorSpec | None = None, profile=None, grid=(320, 160)):
-    """A new :class:`SizingPlot` figure for ``result``; returns the figure.
+    """A new :class:`SizingPlot` figure for ``result``, its panels stacked (a page's width each); returns it.
 
     Parameters
     ----------
@@ -134,7 +139,7 @@ def sizing_figure(result, motor: MotorSpec | None = None, profile=None, grid=(32
     grid : (int, int)
         Tension-map points along x and y.
     """
-    return SizingPlot(grid=grid).update(result, motor, profile).fig
+    return SizingPlot(grid=grid, stacked=True).update(result, motor, profile).fig
 
 
 def plot_static_vs_dynamic(sweeps: dict, ax=None):
