@@ -72,7 +72,8 @@ class PaperValues(Mapping):
 
     Examples
     --------
-    >>> PAPER.value("identification.encoder_ppr"), PAPER["identification.sample_time"].unit
+    >>> dt = PAPER["identification.sample_time"]
+    >>> PAPER.value("identification.encoder_ppr"), dt.unit
     (4480, 's')
     """
 

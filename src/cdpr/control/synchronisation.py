@@ -189,7 +189,8 @@ def step_time_gap(t, y1, y2, t_step: float, before: float, after: float, fractio
     Two ramps 0.3 s apart reach every fraction 0.3 s apart:
 
     >>> t = np.linspace(0.0, 3.0, 301)
-    >>> round(step_time_gap(t, np.clip(t, 0, 1), np.clip(t - 0.3, 0, 1), 0.0, 0.0, 1.0), 6)
+    >>> early, late = np.clip(t, 0, 1), np.clip(t - 0.3, 0, 1)
+    >>> round(step_time_gap(t, early, late, 0.0, 0.0, 1.0), 6)
     0.3
     """
     t_step, before, after = real("t_step", t_step, unit="s"), real("before", before), real("after", after)

@@ -73,7 +73,8 @@ class Transmission:
     must be driven down:
 
     >>> from cdpr.control.transmission import Transmission
-    >>> round(Transmission(0.4, 0.4).backdrive_factor, 2), Transmission(0.4, -0.5).self_locking
+    >>> worm = Transmission(0.4, -0.5)
+    >>> round(Transmission(0.4, 0.4).backdrive_factor, 2), worm.self_locking
     (0.16, True)
     """
 

@@ -80,7 +80,8 @@ class Motor:
 
     >>> import cdpr
     >>> m = cdpr.Motor(17.18, 1.933)
-    >>> round(m.dc_gain, 3), round(m.full_pwm_speed_rpm, 1), m.position_tf.den[0][0].tolist()
+    >>> den = m.position_tf.den[0][0].tolist()
+    >>> round(m.dc_gain, 3), round(m.full_pwm_speed_rpm, 1), den
     (8.888, 148.1, [1.0, 1.933, 0.0])
     """
 

@@ -174,9 +174,10 @@ class FirstOrderModel(_FitsData, Motor):
     Eq. 11 as printed, 17.18/(s + 1.933): steady gain 17.18 / 1.933 = 8.888,
     so 100 % PWM gives 888.8 °/s = 148.1 rpm in our reading (÷ 6):
 
-    >>> m = FirstOrderModel(gain=17.18, pole=1.933, delay=0.0, fit_percent=88.61, gain_std=0.0, pole_std=0.0,
-    ...                     delay_std=0.0, dt=0.01)
-    >>> round(m.dc_gain, 3), round(m.time_constant, 3), round(m.full_pwm_speed_rpm, 1)
+    >>> m = FirstOrderModel(gain=17.18, pole=1.933, delay=0.0, fit_percent=88.61,
+    ...                     gain_std=0.0, pole_std=0.0, delay_std=0.0, dt=0.01)
+    >>> rpm = m.full_pwm_speed_rpm
+    >>> round(m.dc_gain, 3), round(m.time_constant, 3), round(rpm, 1)
     (8.888, 0.517, 148.1)
     """
 
@@ -251,7 +252,8 @@ def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderMod
 
     >>> t = np.arange(300) * 0.01
     >>> u = np.where(t < 1.5, 50.0, 20.0)
-    >>> y = control.forced_response(control.c2d(control.tf([12.0], [1.0, 3.0]), 0.01), t, u).outputs
+    >>> plant = control.c2d(control.tf([12.0], [1.0, 3.0]), 0.01)
+    >>> y = control.forced_response(plant, t, u).outputs
     >>> m = identify_first_order(t, u, y, measurement="instantaneous")
     >>> round(m.gain, 6), round(m.pole, 6), round(m.fit_percent, 3)
     (12.0, 3.0, 100.0)

@@ -163,7 +163,8 @@ class Robot:
         --------
         >>> import cdpr
         >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
-        >>> robot.contains([0.7, 0.1, 1.35], 0.5).tolist()  # x = w/2 = 0.1 is on the edge
+        >>> # x = w/2 = 0.1 is on the edge
+        >>> robot.contains([0.7, 0.1, 1.35], 0.5).tolist()
         [True, False, False]
         """
         x_lo, x_hi, y_lo, y_hi = self.centre_bounds

@@ -179,7 +179,8 @@ def straight_path(start, end, duration: float, t, time_law: str = "constant"):
     Half-way through a 2 s fifth-order move from (0, 0) to (0.4, -0.2), at 15/8 of the mean speed:
 
     >>> import cdpr
-    >>> pos, vel, acc = cdpr.straight_path((0.0, 0.0), (0.4, -0.2), 2.0, 1.0, "quintic")
+    >>> pos, vel, acc = cdpr.straight_path((0.0, 0.0), (0.4, -0.2), 2.0, 1.0,
+    ...                                    "quintic")
     >>> [float(v) for v in pos], [float(v) for v in vel], [float(v) for v in acc]
     ([0.2, -0.1], [0.375, -0.1875], [0.0, 0.0])
     """

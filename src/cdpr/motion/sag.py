@@ -162,7 +162,8 @@ def thread_friction_needed(drum_radius: float, thread_radius: float, flank_half_
     A thread as large as the drum with flat flanks needs μ = 1; 30° flanks, cos 30° = 0.866:
 
     >>> from cdpr.motion.sag import thread_friction_needed
-    >>> thread_friction_needed(0.02, 0.02, 0.0), round(thread_friction_needed(0.02, 0.02), 3)
+    >>> nominal = thread_friction_needed(0.02, 0.02)
+    >>> thread_friction_needed(0.02, 0.02, 0.0), round(nominal, 3)
     (1.0, 0.866)
     """
     drum_radius = positive("drum_radius", drum_radius, "m")
