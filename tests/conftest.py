@@ -7,6 +7,8 @@ from pathlib import Path
 import pytest
 
 import cdpr
+from cdpr.identification.synthetic import step_schedule
+from references import T
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
@@ -22,3 +24,19 @@ def robot():
 def moves(robot):
     """The paper's three test moves in ``robot``'s frame."""
     return cdpr.paper_moves(robot)
+
+
+@pytest.fixture(scope="module")
+def shipped():
+    return cdpr.load_step_data()
+
+
+@pytest.fixture(scope="module")
+def shipped_fit(shipped):
+    est = shipped.estimation()
+    return cdpr.identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)
+
+
+@pytest.fixture(scope="module")
+def staircase():
+    return step_schedule((0.0, 30.0, -50.0, 80.0, 10.0), hold_time=0.73, dt=T)

@@ -7,10 +7,10 @@ import subprocess
 import sys
 
 import pytest
-from test_sizing import CORR_RPM, CORR_TAU, PAPER_RPM, PAPER_TAU
 
 import cdpr
 from cdpr.cli import main
+from references import CORR_RPM, CORR_TAU, PAPER_RPM, PAPER_TAU
 
 
 def _json(capsys, *args):

@@ -15,14 +15,12 @@ from types import MappingProxyType
 import nbformat
 import numpy as np
 import pytest
-from linear_reference import simulate_linear
 from scipy.optimize import brentq, minimize_scalar
-from test_controllers import INDEPENDENT
-from test_sizing import PAPER_RPM, PAPER_TAU, _hp, _peak_speed_rpm, h
 
 import cdpr
 from cdpr.report import comparisons
 from conftest import NOTEBOOKS, ROOT
+from references import CORR_RPM, INDEPENDENT, PAPER_RPM, PAPER_TAU, _hp, _peak_speed_rpm, h, simulate_linear
 
 SRC = ROOT / "src" / "cdpr"
 
@@ -279,3 +277,21 @@ def test_chapter_5_is_our_optimisation_beside_the_papers_k(rows):
         return max(load(0.1), load(0.3), -inner.fun) - 1
 
     assert c.ours == pytest.approx(brentq(lift_load, 1.2, 2.0, xtol=1e-14), rel=1e-7)
+
+
+def test_only_the_paper_reading_gets_all_three_outputs_within_1_5_percent():
+    rows = cdpr.reading_comparisons()
+    close = {name for (name, _), c in rows.items()
+             if all(abs(rows[name, o].ours / rows[name, o].paper - 1) < 0.015 for o in ("torque", "speed", "power"))}
+    assert close == {"paper"}
+
+
+def test_reading_comparisons_cover_every_reading_and_output():
+    rows = cdpr.reading_comparisons()
+    names = [r.name for r in cdpr.table2_readings()]
+    assert list(rows) == [(n, o) for n in names for o in ("torque", "speed", "power")]
+    assert rows["paper", "torque"].ours == pytest.approx(PAPER_TAU, rel=1e-9)
+    assert rows["corrected", "speed"].ours == pytest.approx(CORR_RPM, rel=1e-9)
+    assert rows["paper", "power"].paper == cdpr.PAPER.value("sizing_output.power_hp")
+    assert "default reading 'paper'" in rows["paper", "torque"].quantity
+    assert all(c.chapter == "3.1" for c in rows.values())

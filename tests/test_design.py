@@ -9,6 +9,7 @@ import pytest
 
 import cdpr
 from cdpr.sizing import design
+from references import CORRECTED, DEFAULT, _worst_drop_load, h
 
 
 @pytest.fixture(scope="module")
@@ -135,3 +136,23 @@ def test_floor_angle_and_vertical_torque_by_hand():
     assert design.floor_cable_angle(inp) == pytest.approx(math.atan(2 / 3))
     assert design.vertical_cable_torque(inp) == pytest.approx(0.24525)
     assert design.torque_floor(inp) == pytest.approx(0.24525 * 13**0.5 / 2)
+
+
+@pytest.mark.parametrize("inp, y0, printed, mass", [(DEFAULT, 0.0, True, 1.0), (CORRECTED, h / 2, False, 1.0),
+                                                     (DEFAULT.replace(payload=2.0), 0.0, True, 2.0)],
+                         ids=["paper", "corrected", "paper-2kg"])
+def test_along_path_k_star_against_the_closed_form(inp, y0, printed, mass):
+    """k* (along the path, Table 1's f = 0.1 not binding) is where the hand worst load of the drop run both ways
+    reaches 1 (brentq on the closed form); the corner convention gives a larger k."""
+    from scipy.optimize import brentq
+
+    k_hand = brentq(lambda k: _worst_drop_load(y0, printed, k, mass) - 1.0, 1.3, 3.0, xtol=1e-10)
+    opt = cdpr.sizing.design.optimal_dimension_factor(inp)
+    assert opt.convention == "along-path" and opt.binding == "torque"
+    assert opt.dimension_factor == pytest.approx(k_hand, abs=1e-6)
+    corner = cdpr.sizing.design.optimal_dimension_factor(inp, convention="corner")
+    assert corner.convention == "corner" and corner.dimension_factor > opt.dimension_factor
+
+
+def test_along_path_k_star_referee_value():
+    assert cdpr.sizing.design.optimal_dimension_factor().dimension_factor == pytest.approx(1.418, abs=5e-4)

@@ -12,11 +12,11 @@ import math
 import control as ct
 import numpy as np
 import pytest
-from linear_reference import simulate_linear
 from scipy.optimize import fsolve
 
 import cdpr
 from cdpr.model.statics import load_torques_at_lengths
+from references import simulate_linear
 
 ROBOT = cdpr.table1_robot()
 PLANT = cdpr.paper_plant()

@@ -1,4 +1,6 @@
-"""cdpr.PAPER holds the paper's reported values, pinned here to the printed numbers."""
+"""Tests of ``cdpr.paper``: the values the paper reports, loaded once from ``data/paper.json``."""
+
+from __future__ import annotations
 
 import pytest
 
@@ -18,6 +20,7 @@ PRINTED = {
     "sizing_input.dimension_factor": 1.42,
     "motor.stall_torque": 1.42,
 }
+
 
 REQUIRED_SECTIONS = ["sizing_input", "sizing_output", "motor", "identification", "controllers",
                      "performance", "synchronisation", "trajectories"]
@@ -84,3 +87,9 @@ def test_calibrated_rows_are_labelled():
     cells = [r[cdpr.ComparisonTable.columns.index("Ours is")] for r in cdpr.ComparisonTable(rows).rows()]
     assert cells == [cdpr.CALIBRATED_LABEL, cdpr.COMPUTED_LABEL] == ["calibrated to the paper", "computed"]
     assert "calibrated to the paper" in cdpr.ComparisonTable(rows)._repr_html_()
+
+
+def test_paper_table2_itself_obeys_power_is_torque_times_speed():
+    tau = cdpr.PAPER.value("sizing_output.torque")
+    om = cdpr.PAPER.value("sizing_output.speed_rpm") * cdpr.units.RAD_PER_S_PER_RPM
+    assert tau * om / cdpr.units.W_PER_HP == pytest.approx(cdpr.PAPER.value("sizing_output.power_hp"), rel=1e-3)

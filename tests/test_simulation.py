@@ -1,4 +1,5 @@
-"""Cartesian moves end to end (cdpr.motion.simulation, chapter 4)."""
+"""Tests of ``cdpr.motion.simulation``: cartesian moves end to end: desired path → motors → encoders → simulated path
+(paper §4)."""
 
 from __future__ import annotations
 
@@ -10,33 +11,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import cdpr
-
-
-def test_paper_moves_have_the_papers_lengths_and_stay_feasible(robot, moves):
-    assert set(moves) == {"horizontal", "diagonal", "vertical"}
-    for name, move in moves.items():
-        geom = cdpr.PAPER.value(f"trajectories.{name}")
-        assert move.end[0] - move.start[0] == pytest.approx(geom["dx"])
-        assert move.end[1] - move.start[1] == pytest.approx(geom["dy"])
-    x_lo, x_hi, y_lo, y_hi = robot.desired_workspace(0.9, 0.3)
-    centre = cdpr.workspace_centre(robot)
-    assert centre == pytest.approx((0.5 * robot.frame_width, 0.5 * (y_lo + y_hi)))
-    for move in moves.values():
-        for x, y in (move.start, move.end):
-            assert x_lo <= x <= x_hi and y_lo <= y <= y_hi
-        np.testing.assert_allclose(0.5 * (np.add(move.start, move.end)), centre, atol=1e-12)
-
-
-def test_describe_move(moves):
-    assert cdpr.describe_move(moves["horizontal"]) == "Horizontal move of 200 mm"
-    assert cdpr.describe_move(moves["diagonal"]) == "Diagonal move of 100 mm + 100 mm"
-    assert cdpr.describe_move(cdpr.Move("still", (0.5, 0.1), (0.5, 0.1))) == "Still move of 0 mm"
-
-
-def test_paper_moves_refuse_an_infeasible_robot():
-    narrow = cdpr.Robot(0.35, 0.6, 0.12, 0.04, 0.05)  # the horizontal move ends 15 mm from a pulley
-    with pytest.raises(ValueError, match="horizontal move leaves the feasible workspace"):
-        cdpr.paper_moves(narrow)
 
 
 @pytest.mark.parametrize("name", ["horizontal", "diagonal", "vertical"])
@@ -93,14 +67,6 @@ def test_linear_drive_without_gap_reaches_the_end(robot, moves):
     assert res.max_deviation < 0.01 * res.length
 
 
-@pytest.mark.parametrize("name", ["horizontal", "diagonal", "vertical"])
-def test_deviation_grows_with_the_gap(robot, moves, name):
-    sweep = cdpr.gap_sweep(robot, [0.0, 0.05, 0.1, 0.15, 0.2], {name: moves[name]}, load=False)
-    dev = sweep.of(name)
-    assert np.all(np.diff(dev) > 0), dev
-    assert dev[-1] > 3 * dev[0]
-
-
 def test_negative_gap_delays_the_left_motor(robot, moves):
     m = moves["vertical"]
     late_right = cdpr.simulate_move(robot, m.start, m.end, gap=0.1, ideal=True)
@@ -109,17 +75,6 @@ def test_negative_gap_delays_the_left_motor(robot, moves):
     assert late_left.max_deviation == pytest.approx(late_right.max_deviation, rel=1e-9)
     i = np.argmax(late_right.deviation)
     assert np.sign(late_right.simulated[0, i] - m.start[0]) == -np.sign(late_left.simulated[0, i] - m.start[0])
-
-
-def test_horizontal_errs_more_than_vertical_with_a_gap(robot):
-    sweep = cdpr.gap_sweep(robot, [0.2], load=False)
-    pct = dict(zip(sweep.names, sweep.max_deviation_percent[:, 0], strict=True))
-    assert pct["horizontal"] > pct["vertical"]
-
-
-def test_path_distance_of_known_points():
-    d = cdpr.path_distance([0.5, 0.5, -1.0, 3.0], [1.0, 0.0, 0.0, 4.0], (0.0, 0.0), (1.0, 0.0))
-    np.testing.assert_allclose(d, [1.0, 0.0, 1.0, math.hypot(2.0, 4.0)])
 
 
 def test_result_metrics_definition(robot, moves):
@@ -150,14 +105,6 @@ def test_point_outside_the_frame_raises(robot):
         cdpr.simulate_move(robot, (0.6, 0.1), (0.6, 0.5))
 
 
-def test_gap_for_deviation_inverts_the_sweep(robot, moves):
-    gap = cdpr.gap_for_deviation(3.0)
-    m = moves["horizontal"]
-    assert cdpr.simulate_move(robot, m.start, m.end, gap=gap).max_deviation_percent == pytest.approx(3.0, abs=0.02)
-    with pytest.raises(ValueError, match="percent"):
-        cdpr.gap_for_deviation(1e6)
-
-
 def test_stretch_share(robot, moves):
     res = cdpr.simulate_move(robot, *(moves["horizontal"].start, moves["horizontal"].end))
     share = cdpr.stretch_share(robot, res)
@@ -182,29 +129,6 @@ def test_move_result_percentages_and_drum_travel(robot, moves):
     l0, l1 = lengths(*m.start), lengths(*m.end)
     # the diagonal move winds the right cable in and the left one out, both monotonically: travel = |ΔL| / r
     np.testing.assert_allclose(res.drum_travel, np.abs(l1 - l0) / robot.pulley_radius, rtol=1e-12)
-
-
-def test_gap_sweep_straight_line_against_scipy():
-    """Slope and residual of the least-squares line, against scipy.stats.linregress on hand-made deviations."""
-    from scipy.stats import linregress
-
-    gaps = np.array([0.0, 0.1, 0.2, 0.3])
-    dev = np.array([[0.001, 0.003, 0.0052, 0.0069], [0.0, 0.0, 0.0, 0.0]])
-    sweep = cdpr.GapSweep(gaps, ("a", "b"), np.array([0.2, 0.2]), dev)
-    ref = linregress(gaps, dev[0])
-    np.testing.assert_allclose(sweep.slopes, [ref.slope, 0.0], atol=1e-12)
-    resid = np.abs(dev[0] - (ref.intercept + ref.slope * gaps)).max()
-    np.testing.assert_allclose(sweep.linear_residual, [resid, 0.0], atol=1e-12)
-    with pytest.raises(ValueError, match="at least 2 gaps"):
-        _ = cdpr.GapSweep(gaps[:1], ("a",), np.array([0.2]), dev[:1, :1]).slopes
-
-
-def test_stretch_share_percentages(robot, moves):
-    m = moves["horizontal"]
-    s = cdpr.stretch_share(robot, cdpr.simulate_move(robot, m.start, m.end, load=False))
-    assert s.length == pytest.approx(0.2)
-    assert s.combined_percent == pytest.approx(100 * s.combined / 0.2)
-    assert s.share_percent == pytest.approx(100 * s.stretch / (s.stretch + s.drive))
 
 
 def test_cross_track_is_the_sideways_distance(robot, moves):

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from test_kinematics import robots, robots_and_poses
 
 import cdpr
+from references import robots, robots_and_poses
 
 SETTINGS = settings(max_examples=150, deadline=None)
 

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 from hypothesis import given, settings
-from test_kinematics import robots_and_poses
 
 import cdpr
 from cdpr.model import symbolic as S
+from references import robots_and_poses
 
 X, Y, W, H, w, h, r, L1, L2, L3 = (S.SYMBOLS[k] for k in ("x", "y", "W", "H", "w", "h", "r", "L_1", "L_2", "L_3"))
 

@@ -1,5 +1,7 @@
 """Quintic rest-to-rest trajectories."""
 
+from __future__ import annotations
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -60,3 +62,27 @@ def test_quintic_profile_samples_the_move_and_its_rates_integrate_to_it():
     np.testing.assert_allclose(cumulative_trapezoid(p.acceleration, p.t, initial=0.0), p.velocity, atol=2e-3)
     with pytest.raises(ValueError, match="n must be"):
         cdpr.quintic_profile(1.0, 1.0, n=1)
+
+
+def test_straight_path_is_the_line_under_the_time_law():
+    """Constant law: p = p0 + (p1 - p0) t/T, v = (p1 - p0)/T, a = 0; quintic, s = t/T, the rest-to-rest
+    polynomial p0 + Δ (10 s³ - 15 s⁴ + 6 s⁵), v = Δ/T (30 s² - 60 s³ + 30 s⁴), a = Δ/T² (60 s - 180 s² + 120 s³)."""
+    t = np.array([0.0, 0.5, 2.0])
+    pos, vel, acc = cdpr.straight_path((0.1, 0.3), (0.5, 0.1), 2.0, t)
+    np.testing.assert_allclose(pos, [[0.1, 0.2, 0.5], [0.3, 0.25, 0.1]], rtol=1e-12)
+    np.testing.assert_allclose(vel, [[0.2] * 3, [-0.1] * 3], rtol=1e-12)
+    assert not acc.any()
+    pos, vel, acc = cdpr.straight_path((0.1, 0.3), (0.5, 0.1), 2.0, t, "quintic")
+    s = t / 2.0
+    for row, (q0, q1) in enumerate(((0.1, 0.5), (0.3, 0.1))):
+        dq = q1 - q0
+        want = (q0 + dq * (10 * s**3 - 15 * s**4 + 6 * s**5), dq / 2.0 * (30 * s**2 - 60 * s**3 + 30 * s**4),
+                dq / 4.0 * (60 * s - 180 * s**2 + 120 * s**3))
+        for got, w in zip((pos, vel, acc), want, strict=True):
+            np.testing.assert_allclose(got[row], w, rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(pos[:, 1], [0.1 + 0.4 * 0.103515625, 0.3 - 0.2 * 0.103515625])  # s = 1/4 by hand
+
+
+def test_straight_path_rejects_a_point_that_is_not_2d():
+    with pytest.raises(ValueError, match="start and end"):
+        cdpr.straight_path((0.0, 0.0, 0.0), (1.0, 1.0), 1.0, 0.5)

@@ -1,4 +1,5 @@
-"""The sag study, the mechanisms and the error budget (cdpr.motion.budget, chapters 4–5)."""
+"""Tests of ``cdpr.motion.sag``: the payload's sag as a test of the unit reading and the mechanism, and what could hold
+it (ch. 4–5)."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.motion import budget, sag
+from cdpr.motion import sag
 
 
 def test_thread_friction_by_hand():
@@ -41,25 +42,3 @@ def test_mechanisms():
     assert mech.thread_mu_largest_thread == pytest.approx(math.cos(math.pi / 6))
     assert mech.friction.shape == mech.friction_worst.shape == (3,)
     assert mech.table4_integral_gains == (0.00034, 0.00598)
-
-
-def test_budget_terms():
-    terms = {b.term: b for b in budget.error_budget()}
-    assert len(terms) == 8
-    stretch = terms["cable stretch (assumed 0.5 mm nylon line)"]
-    # on the axis of symmetry the sag stays on the path: no deviation, only an end-point error
-    assert stretch.errors["vertical"].deviation < 1e-9 and stretch.errors["vertical"].end > 0
-    loaded = terms["payload load on the drums (Table 4's PD, degree reading)"].errors
-    assert terms["load and the 0.2 s gap"].errors["horizontal"].deviation > loaded["horizontal"].deviation
-    for term in terms.values():
-        assert set(term.errors) == {"horizontal", "diagonal", "vertical"}
-        assert all(e.deviation >= 0 and e.end >= 0 for e in term.errors.values())
-
-
-def test_effects_list():
-    effects = budget.load_effects()
-    names = [e.name for e in effects]
-    assert names[0].startswith("gravity") and any("inertia" in n for n in names)
-    # m a / m g: the quintic's peak acceleration 10/√3 · L / T² against g
-    peak = 10 / math.sqrt(3) * 0.2 / 4
-    assert effects[1].sizes["horizontal"] == pytest.approx(100 * peak / cdpr.G)

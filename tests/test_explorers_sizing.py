@@ -1,4 +1,5 @@
-"""The sizing explorer (``cdpr.explorers.sizing_app``): numbers equal the API's; infeasible inputs give a message."""
+"""Tests of ``cdpr.explorers.sizing``: the sizing explorer: the paper's §3.1 program (Fig. 7) as an ipywidgets app, also
+served by Voilà."""
 
 from __future__ import annotations
 

@@ -1,4 +1,5 @@
-"""The identification explorer's CSV reader and step-series check, on small hand-made files."""
+"""Tests of ``cdpr.identification.datafile``: step experiments from a CSV file, for the identification explorer (chapter
+3.3.1): read, pick, check."""
 
 from __future__ import annotations
 

@@ -1,0 +1,33 @@
+"""Tests of ``cdpr.motion.budget``: what the payload does to the paper's moves: every effect on the drums sized, and the
+error budget (ch. 4–5)."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+import cdpr
+from cdpr.motion import budget
+
+
+def test_budget_terms():
+    terms = {b.term: b for b in budget.error_budget()}
+    assert len(terms) == 8
+    stretch = terms["cable stretch (assumed 0.5 mm nylon line)"]
+    # on the axis of symmetry the sag stays on the path: no deviation, only an end-point error
+    assert stretch.errors["vertical"].deviation < 1e-9 and stretch.errors["vertical"].end > 0
+    loaded = terms["payload load on the drums (Table 4's PD, degree reading)"].errors
+    assert terms["load and the 0.2 s gap"].errors["horizontal"].deviation > loaded["horizontal"].deviation
+    for term in terms.values():
+        assert set(term.errors) == {"horizontal", "diagonal", "vertical"}
+        assert all(e.deviation >= 0 and e.end >= 0 for e in term.errors.values())
+
+
+def test_effects_list():
+    effects = budget.load_effects()
+    names = [e.name for e in effects]
+    assert names[0].startswith("gravity") and any("inertia" in n for n in names)
+    # m a / m g: the quintic's peak acceleration 10/√3 · L / T² against g
+    peak = 10 / math.sqrt(3) * 0.2 / 4
+    assert effects[1].sizes["horizontal"] == pytest.approx(100 * peak / cdpr.G)

@@ -1,0 +1,46 @@
+"""Tests of ``cdpr.identification.dc_motor``: eq. 11–12: the identified motor as a model, and the load torque as its
+input (paper §3.3.1)."""
+
+import numpy as np
+import pytest
+
+import cdpr
+from references import CTRLS
+
+
+def test_free_speed_input():
+    m = cdpr.paper_motor()
+    assert cdpr.free_speed_input() * m.steady_speed_rpm_per_input == pytest.approx(150.0)
+    assert m.steady_speed_rpm_per_input == pytest.approx(m.dc_gain / 6)
+    assert cdpr.free_speed_input() == pytest.approx(101.3, abs=0.1)  # degree reading: full PWM ≈ free speed
+    assert cdpr.DriveParams().quantum == pytest.approx(360 / 4480)
+
+
+def test_the_drive_takes_any_model_with_gain_and_pole():
+    """A fitted model (anything with gain and pole) stands for its eq. 12, exactly as the Motor does."""
+    from types import SimpleNamespace
+
+    t = np.arange(0, 3.0, 0.01)
+    r = np.full_like(t, 20.0)
+    m = cdpr.paper_motor()
+    fitted = SimpleNamespace(gain=m.gain, pole=m.pole, delay=0.0)
+    a = cdpr.simulate_drive(CTRLS["PD"], fitted, t, r)
+    b = cdpr.simulate_drive(CTRLS["PD"], m, t, r)
+    np.testing.assert_array_equal(a.y, b.y)
+    assert cdpr.as_motor(fitted) == m and cdpr.as_motor(m) is m
+    with pytest.raises(ValueError, match="model must"):
+        cdpr.as_motor(object())
+
+
+def test_one_motor_model_for_eq_11_and_12():
+    """Eq. 12 is eq. 11 times an integrator (python-control's own product), and the old names still work."""
+    import control as ct
+
+    m = cdpr.paper_motor()
+    ref = ct.tf([1.0], [1.0, 0.0]) * ct.tf([m.gain], [1.0, m.pole])
+    np.testing.assert_allclose(m.position_tf.num[0][0], ref.num[0][0])
+    np.testing.assert_allclose(m.position_tf.den[0][0], ref.den[0][0])
+    assert m.velocity_tf.den[0][0].tolist() == m.tf.den[0][0].tolist()
+    assert m.dc_gain == pytest.approx(17.18 / 1.933)
+    assert m.time_constant == pytest.approx(1 / 1.933)
+    assert m.full_pwm_speed == pytest.approx(100 * 17.18 / 1.933)

@@ -1,0 +1,110 @@
+"""Tests of ``cdpr.explorers.identification``: the identification explorer (chapter 3.3.1): fit a motor model to the
+shipped data or to your own CSV."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import cdpr
+from cdpr.explorers import IdentificationApp, TuningApp
+from cdpr.explorers.identification import model_json, plant_from_json
+
+
+@pytest.fixture(scope="module")
+def shipped():
+    return cdpr.load_step_data().estimation()
+
+
+def test_identification_numbers_equal_the_api_for_each_model(shipped):
+    app = IdentificationApp()
+    d = shipped
+    for model, fn in (("first order", cdpr.identify_first_order),
+                      ("first order with dead time", cdpr.identify_first_order_dead_time),
+                      ("second order", cdpr.identify_second_order)):
+        for measurement in ("encoder", "instantaneous"):
+            app.model.value, app.measurement.value = model, measurement
+            ref = fn(d.time, d.pwm_percent, d.speed_deg_s, measurement=measurement)
+            assert app.numbers["fit"] == ref.fit_percent
+            if model == "second order":
+                assert app.numbers["dc_gain"] == ref.dc_gain and app.numbers["pole_std"] == ref.pole_std
+            else:
+                assert app.numbers["gain"] == ref.gain and app.numbers["gain_std"] == ref.gain_std
+                assert app.numbers["pole"] == ref.pole
+            residual = d.speed_deg_s - ref.simulate(d.pwm_percent)
+            assert app.numbers["rms_residual"] == pytest.approx(np.sqrt(np.mean(residual ** 2)), rel=1e-12)
+    assert "delay" not in app.numbers  # the last model shown has no dead time
+
+
+def _csv(d, speed: str = "counts") -> str:
+    out = "# my motor, 12 V supply\ntime_s,pwm_percent," + ("encoder_counts" if speed == "counts" else "speed_rpm")
+    values = d.counts if speed == "counts" else d.speed_rpm
+    return out + "\n" + "\n".join(f"{t:.2f},{u:g},{float(v)!r}" for t, u, v in zip(d.time, d.pwm_percent, values,
+                                                                             strict=True)) + "\n"
+
+
+@pytest.mark.parametrize("speed", ["counts", "rpm"])
+def test_uploaded_csv_gives_the_fit_of_the_same_data(shipped, speed):
+    app = IdentificationApp()
+    assert app.load_csv(_csv(shipped, speed), "mine.csv")
+    assert app.source.value == "uploaded file" and "cdpr-upload-ok" in app.upload_message.value
+    assert app.output_column.value == ("encoder_counts" if speed == "counts" else "speed_rpm")
+    # eq. 10 by hand: counts / 4480 rev · 60 / 0.01 s = rpm, times 6 = °/s
+    y = shipped.counts / 4480 * 60 / 0.01 * 6 if speed == "counts" else shipped.speed_rpm * 6
+    ref = cdpr.identify_first_order(shipped.time, shipped.pwm_percent, y)
+    assert app.numbers["gain"] == pytest.approx(ref.gain, rel=1e-9)
+    assert app.numbers["fit"] == pytest.approx(ref.fit_percent, rel=1e-9)
+
+
+@pytest.mark.parametrize("edit,needle", [
+    (lambda t: "\n".join(r.split(",")[0] + "," + r.split(",")[-1] if "," in r else r for r in t.splitlines()),
+     "missing column: the file has the columns ['time_s', 'encoder_counts']"),
+    (lambda t: t.replace("\n0.05,", "\n0.055,", 1), "non-uniform sampling"),
+    (lambda t: "\n".join(r if i < 12 else r.rsplit(",", 1)[0] + ",nan" for i, r in enumerate(t.splitlines())),
+     "NaN at row 11 (line 13)"),
+])
+def test_broken_csv_changes_nothing_but_the_message(shipped, edit, needle):
+    app = IdentificationApp()
+    assert app.load_csv(_csv(shipped), "good.csv")
+    before = dict(app.numbers)
+    assert not app.load_csv(edit(_csv(shipped)), "bad.csv")
+    assert needle in app.upload_message.value
+    assert "cdpr-error" in app.upload_message.value and "Traceback" not in app.upload_message.value
+    assert app.numbers == before and app.table_name == "good.csv" and app.source.value == "uploaded file"
+
+
+def test_a_wrong_column_choice_or_a_file_without_a_step_shows_a_message_and_recovers(shipped):
+    app = IdentificationApp()
+    app.load_csv(_csv(shipped), "good.csv")
+    good = dict(app.numbers)
+    app.time_column.value = "pwm_percent"  # not a clock: the app says so in place of the results
+    assert app.result is None and "time must increase" in app.error and "cdpr-error" in app.output.value
+    app.time_column.value = "time_s"
+    assert app.numbers == good
+    text = "t,u,y\n" + "\n".join(f"{0.01 * i:.2f},50,{i}" for i in range(20))
+    assert not app.load_csv(text, "flat.csv")
+    assert "no step: the PWM column 'u' is 50 % on every row" in app.upload_message.value
+    assert app.numbers == good
+
+
+def test_model_json_feeds_the_tuner(shipped):
+    ident = IdentificationApp()
+    text = model_json(ident.result)
+    model = cdpr.identify_first_order(shipped.time, shipped.pwm_percent, shipped.speed_deg_s)
+    plant, description = plant_from_json(text)
+    expected = cdpr.position_model(model)
+    np.testing.assert_allclose(plant.num[0][0], expected.num[0][0], rtol=1e-12)
+    np.testing.assert_allclose(plant.den[0][0], expected.den[0][0], rtol=1e-12)
+    assert "first order" in description
+    assert "cdpr-download" in ident.output.value and "data:application/json;base64," in ident.output.value
+    tuner = TuningApp()
+    tuner.use_model(text)
+    assert tuner.plant_choice.value == "identified model"
+    gains = cdpr.paper_gains()["PID"]
+    ref = cdpr.loop_metrics(cdpr.pid_tf(gains), expected, horizon=tuner.horizon.value)
+    assert tuner.numbers["settling_time"] == ref.settling_time
+    assert tuner.numbers["overshoot"] == ref.overshoot
+    with pytest.raises(ValueError, match="not a model"):
+        plant_from_json('{"kind": "something else"}')
+    with pytest.raises(ValueError, match="not a model"):
+        plant_from_json("not json")
