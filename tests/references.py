@@ -15,48 +15,86 @@ from scipy.signal import lsim, lti
 
 import cdpr
 
+# --- Table 1 by hand: the sizing closed forms (chapter 3.1) ----------------------------------------------------------
+DEFAULT = cdpr.SizingInput()
+CORRECTED = DEFAULT.replace(reading="corrected")
 
-def simulate_linear(controller, plant, t, reference) -> np.ndarray:
-    """Position at ``t`` of ``feedback(ss(C) · c2d(ss(G), dt, "zoh"), 1)`` driven by ``reference``.
 
-    Both factors as state space: a transfer-function product loses ~1e-9 to rounding on 10 s loops.
-    ``plant`` is a continuous transfer function (or anything with ``position_tf``, e.g. ``cdpr.Motor``).
+# Table 1: W = 1.42·0.9 = 1.278 m, H = 1.42·0.3 = 0.426 m, w = 0.12 m, h = 0.04 m, r = 0.05 m, m = 1 kg.
+# Desired workspace centred: x in [0.189, 1.089] m; its bottom y0 = 0 ("paper") or h/2 = 0.02 m ("corrected").
+# Move: x = W/2, y from y0 + 0.3 down to y0 + 0.1 at 0.2 m/s.
+W, H, w, h, r, m, g = 1.278, 0.426, 0.12, 0.04, 0.05, 1.0, 9.81
+
+
+def peak_torque(y0: float) -> float:
+    """Largest per-side static tension over the desired workspace × r (N·m).
+
+    Left cable legs a = x - w/2, d = H - y - h/2; right b = W - w - a = s - a. Horizontal balance
+    T1 a/L1 = T3 b/L3 = c, vertical (T1/L1 + T3/L3) d = m g  ⇒  c = m g a b / (d s),
+    T1 = c L1 / a = m g (s - a) sqrt(a² + d²) / (d s). It grows as d shrinks, so it peaks on the
+    top edge y = y0 + 0.3; along it dT1/da = 0 ⇔ 2a² - s a + d² = 0, the larger root
+    a* = (s + sqrt(s² - 8 d²)) / 4 being the maximum (the right side mirrors it).
     """
-    dt = float(controller.dt)
-    plant = getattr(plant, "position_tf", plant)
-    loop = ct.feedback(ct.ss(controller) * ct.c2d(ct.ss(plant), dt, method="zoh"), 1)
-    return np.asarray(ct.forced_response(loop, T=np.asarray(t, dtype=float), U=reference).outputs)
+    s, d = W - w, H - (y0 + 0.3) - h / 2
+    a = (s + math.sqrt(s * s - 8 * d * d)) / 4
+    assert 0.189 - w / 2 <= a <= 1.089 - w / 2  # inside the desired workspace
+    return m * g * (s - a) * math.hypot(a, d) / (d * s) * r
 
 
-PLANT = cdpr.paper_plant()
+def peak_speed_rpm(y0: float, printed: bool) -> float:
+    """Peak drum speed of the drop (rpm): at its lowest point y = y0 + 0.1, ẏ = -0.2 m/s, ẋ = 0.
 
-
-# python-control's step_info (2 % band) on those loops; the paper's §3.3.2 targets are 1.5 s (PID, PD) and 4 s (PI)
-INDEPENDENT = {"PID": (1.50, 0.824), "PD": (1.49, 0.0), "PI": (6.44, 1.576)}
-
-
-CTRLS = cdpr.paper_controllers()
-
-
-def _no_traceback(app):
-    assert "Traceback" not in app.output.value
-
-
-T = 0.01
-
-
-def _scipy_samples(num, den, t, u, measurement):
-    """Samples of num/den under a held input from scipy.signal.lsim (not our simulator).
-
-    ``interp=False`` holds each input sample to the next (ZOH); the encoder's
-    sample is the angle (the model times 1/s) differenced over the period, / T.
+    Derived eq. 8: q̇ = -d ẏ / (L1 r) with d = H - y - h/2, L1 = sqrt((W/2 - w/2)² + d²).
+    Printed eq. 8: q̇ = (y + h - H) ẏ / (L1 r), the same L1. Both grow as the effector
+    descends (numerator c, denominator sqrt(A² + (c + const)²) with c growing), hence the bottom.
     """
-    if measurement == "instantaneous":
-        return lsim(lti(num, den), u, t, interp=False)[1]
-    angle = lsim(lti(num, np.r_[den, 0.0]), u, t, interp=False)[1]
-    return np.diff(angle, prepend=0.0) / T
+    y = y0 + 0.1
+    d = H - y - h / 2
+    num = (H - y - h) if printed else d
+    return num * 0.2 / (math.hypot(W / 2 - w / 2, d) * r) * 60 / (2 * math.pi)
 
 
+PAPER_TAU, PAPER_RPM = peak_torque(0.0), peak_speed_rpm(0.0, printed=True)
+CORR_TAU, CORR_RPM = peak_torque(h / 2), peak_speed_rpm(h / 2, printed=False)
+
+
+HP = 745.6998715822702  # W per mechanical horsepower: 550 ft·lbf/s = 550 · 0.3048 · 4.4482216152605 W
+
+
+def horsepower(tau, rpm):
+    """Power of ``tau`` N·m at ``rpm`` in mechanical horsepower (HP above)."""
+    return tau * rpm * 2 * math.pi / 60 / HP
+
+
+def drop_loads(y0: float, printed: bool, k: float = 1.42, mass: float = 1.0):
+    """Motoring and braking load of Table 3's motor (1.42 N·m, 150 rpm) at height y of the drop, by hand.
+
+    On the centreline x = W/2: a = (W - w)/2, d = H - y - h/2, L = sqrt(a² + d²); each side holds
+    T = m g L / (2 d) (vertical balance 2 T d/L = m g), τ = T r; at 0.2 m/s the drum turns at
+    |q̇| = n 0.2 / (L r) with n = d (derived eq. 8) or d - h/2 (printed). Load τ/τ_s ± |q̇|/ω_0.
+    """
+    width, height = k * 0.9, k * 0.3
+
+    def loads(y):
+        a, d = (width - w) / 2, height - y - h / 2
+        length = math.hypot(a, d)
+        tau = mass * g * length / (2 * d) * r
+        speed = (d - h / 2 if printed else d) * 0.2 / (length * r)
+        return tau / 1.42 + speed / (150 * math.pi / 30), tau / 1.42 - speed / (150 * math.pi / 30)
+
+    return loads, (y0 + 0.1, y0 + 0.3)
+
+
+def worst_drop_load(y0, printed, k=1.42, mass=1.0, which=0):
+    """Brute force (scipy's bounded Brent search and the ends) of the worst load over the drop."""
+    from scipy.optimize import minimize_scalar
+
+    loads, (lo, hi) = drop_loads(y0, printed, k, mass)
+    inner = minimize_scalar(lambda y: -loads(y)[which], bounds=(lo, hi), method="bounded", options={"xatol": 1e-10})
+    return max(loads(lo)[which], loads(hi)[which], -inner.fun)
+
+
+# --- Robots and poses (hypothesis strategies for the kinematics and statics) -----------------------------------------
 SETTINGS = settings(max_examples=150, deadline=None)
 
 
@@ -80,82 +118,46 @@ def robots_and_poses(draw):
     return robot, x, y
 
 
-DEFAULT = cdpr.SizingInput()
+# --- Identification (§3.3.1): scipy's sampled responses --------------------------------------------------------------
+T = 0.01
 
 
-CORRECTED = DEFAULT.replace(reading="corrected")
+def scipy_samples(num, den, t, u, measurement):
+    """Samples of num/den under a held input from scipy.signal.lsim (not our simulator).
 
-
-# Table 1: W = 1.42·0.9 = 1.278 m, H = 1.42·0.3 = 0.426 m, w = 0.12 m, h = 0.04 m, r = 0.05 m, m = 1 kg.
-# Desired workspace centred: x in [0.189, 1.089] m; its bottom y0 = 0 ("paper") or h/2 = 0.02 m ("corrected").
-# Move: x = W/2, y from y0 + 0.3 down to y0 + 0.1 at 0.2 m/s.
-W, H, w, h, r, m, g = 1.278, 0.426, 0.12, 0.04, 0.05, 1.0, 9.81
-
-
-def _peak_torque(y0: float) -> float:
-    """Largest per-side static tension over the desired workspace × r (N·m).
-
-    Left cable legs a = x - w/2, d = H - y - h/2; right b = W - w - a = s - a. Horizontal balance
-    T1 a/L1 = T3 b/L3 = c, vertical (T1/L1 + T3/L3) d = m g  ⇒  c = m g a b / (d s),
-    T1 = c L1 / a = m g (s - a) sqrt(a² + d²) / (d s). It grows as d shrinks, so it peaks on the
-    top edge y = y0 + 0.3; along it dT1/da = 0 ⇔ 2a² - s a + d² = 0, the larger root
-    a* = (s + sqrt(s² - 8 d²)) / 4 being the maximum (the right side mirrors it).
+    ``interp=False`` holds each input sample to the next (ZOH); the encoder's
+    sample is the angle (the model times 1/s) differenced over the period, / T.
     """
-    s, d = W - w, H - (y0 + 0.3) - h / 2
-    a = (s + math.sqrt(s * s - 8 * d * d)) / 4
-    assert 0.189 - w / 2 <= a <= 1.089 - w / 2  # inside the desired workspace
-    return m * g * (s - a) * math.hypot(a, d) / (d * s) * r
+    if measurement == "instantaneous":
+        return lsim(lti(num, den), u, t, interp=False)[1]
+    angle = lsim(lti(num, np.r_[den, 0.0]), u, t, interp=False)[1]
+    return np.diff(angle, prepend=0.0) / T
 
 
-def _peak_speed_rpm(y0: float, printed: bool) -> float:
-    """Peak drum speed of the drop (rpm): at its lowest point y = y0 + 0.1, ẏ = -0.2 m/s, ẋ = 0.
+# --- Control (§3.3.2-3.3.3): python-control's loops ------------------------------------------------------------------
+def simulate_linear(controller, plant, t, reference) -> np.ndarray:
+    """Position at ``t`` of ``feedback(ss(C) · c2d(ss(G), dt, "zoh"), 1)`` driven by ``reference``.
 
-    Derived eq. 8: q̇ = -d ẏ / (L1 r) with d = H - y - h/2, L1 = sqrt((W/2 - w/2)² + d²).
-    Printed eq. 8: q̇ = (y + h - H) ẏ / (L1 r), the same L1. Both grow as the effector
-    descends (numerator c, denominator sqrt(A² + (c + const)²) with c growing), hence the bottom.
+    Both factors as state space: a transfer-function product loses ~1e-9 to rounding on 10 s loops.
+    ``plant`` is a continuous transfer function (or anything with ``position_tf``, e.g. ``cdpr.Motor``).
     """
-    y = y0 + 0.1
-    d = H - y - h / 2
-    num = (H - y - h) if printed else d
-    return num * 0.2 / (math.hypot(W / 2 - w / 2, d) * r) * 60 / (2 * math.pi)
+    dt = float(controller.dt)
+    plant = getattr(plant, "position_tf", plant)
+    loop = ct.feedback(ct.ss(controller) * ct.c2d(ct.ss(plant), dt, method="zoh"), 1)
+    return np.asarray(ct.forced_response(loop, T=np.asarray(t, dtype=float), U=reference).outputs)
 
 
-PAPER_TAU, PAPER_RPM = _peak_torque(0.0), _peak_speed_rpm(0.0, printed=True)
+PLANT = cdpr.paper_plant()
 
 
-CORR_TAU, CORR_RPM = _peak_torque(h / 2), _peak_speed_rpm(h / 2, printed=False)
+# python-control's step_info (2 % band) on those loops; the paper's §3.3.2 targets are 1.5 s (PID, PD) and 4 s (PI)
+INDEPENDENT = {"PID": (1.50, 0.824), "PD": (1.49, 0.0), "PI": (6.44, 1.576)}
 
 
-HP = 745.6998715822702  # W per mechanical horsepower: 550 ft·lbf/s = 550 · 0.3048 · 4.4482216152605 W
+CTRLS = cdpr.paper_controllers()
 
 
-def _hp(tau, rpm):
-    return tau * rpm * 2 * math.pi / 60 / HP
-
-
-def _drop_loads(y0: float, printed: bool, k: float = 1.42, mass: float = 1.0):
-    """Motoring and braking load of Table 3's motor (1.42 N·m, 150 rpm) at height y of the drop, by hand.
-
-    On the centreline x = W/2: a = (W - w)/2, d = H - y - h/2, L = sqrt(a² + d²); each side holds
-    T = m g L / (2 d) (vertical balance 2 T d/L = m g), τ = T r; at 0.2 m/s the drum turns at
-    |q̇| = n 0.2 / (L r) with n = d (derived eq. 8) or d - h/2 (printed). Load τ/τ_s ± |q̇|/ω_0.
-    """
-    width, height = k * 0.9, k * 0.3
-
-    def loads(y):
-        a, d = (width - w) / 2, height - y - h / 2
-        length = math.hypot(a, d)
-        tau = mass * g * length / (2 * d) * r
-        speed = (d - h / 2 if printed else d) * 0.2 / (length * r)
-        return tau / 1.42 + speed / (150 * math.pi / 30), tau / 1.42 - speed / (150 * math.pi / 30)
-
-    return loads, (y0 + 0.1, y0 + 0.3)
-
-
-def _worst_drop_load(y0, printed, k=1.42, mass=1.0, which=0):
-    """Brute force (scipy's bounded Brent search and the ends) of the worst load over the drop."""
-    from scipy.optimize import minimize_scalar
-
-    loads, (lo, hi) = _drop_loads(y0, printed, k, mass)
-    inner = minimize_scalar(lambda y: -loads(y)[which], bounds=(lo, hi), method="bounded", options={"xatol": 1e-10})
-    return max(loads(lo)[which], loads(hi)[which], -inner.fun)
+# --- Explorers -------------------------------------------------------------------------------------------------------
+def assert_no_traceback(app):
+    """An explorer shows messages, never a traceback."""
+    assert "Traceback" not in app.output.value

@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import cdpr
-from references import CORR_RPM, CORR_TAU, CORRECTED, DEFAULT, PAPER_RPM, PAPER_TAU, H, W, _hp, h, r, w
+from references import CORR_RPM, CORR_TAU, CORRECTED, DEFAULT, PAPER_RPM, PAPER_TAU, H, W, h, horsepower, r, w
 
 
 def test_table2_reproduced_under_the_default_reading():
@@ -29,13 +29,13 @@ def test_both_readings_match_the_hand_closed_forms(inp, tau, rpm):
     res = cdpr.size_actuators(inp)
     assert res.torque == pytest.approx(tau, rel=1e-9)
     assert res.speed_rpm == pytest.approx(rpm, rel=1e-9)
-    assert res.power_hp == pytest.approx(_hp(tau, rpm), rel=1e-9)
+    assert res.power_hp == pytest.approx(horsepower(tau, rpm), rel=1e-9)
     assert res.pays_out  # the drop lowers both sides: the drums pay cable out
 
 
 def test_the_readings_numbers():
     # The values the book quotes (chapter 3.1): paper 1.3623 N·m, 16.681 rpm, 0.003191 HP.
-    assert (PAPER_TAU, PAPER_RPM, _hp(PAPER_TAU, PAPER_RPM)) == pytest.approx((1.36226, 16.6813, 0.0031912),
+    assert (PAPER_TAU, PAPER_RPM, horsepower(PAPER_TAU, PAPER_RPM)) == pytest.approx((1.36226, 16.6813, 0.0031912),
                                                                              rel=2e-5)
     assert (CORR_TAU, CORR_RPM) == pytest.approx((1.66948, 16.9165), rel=2e-5)
 

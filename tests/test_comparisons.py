@@ -20,7 +20,7 @@ from scipy.optimize import brentq, minimize_scalar
 import cdpr
 from cdpr.report import comparisons
 from conftest import NOTEBOOKS, ROOT
-from references import CORR_RPM, INDEPENDENT, PAPER_RPM, PAPER_TAU, _hp, _peak_speed_rpm, h, simulate_linear
+from references import CORR_RPM, INDEPENDENT, PAPER_RPM, PAPER_TAU, h, horsepower, peak_speed_rpm, simulate_linear
 
 SRC = ROOT / "src" / "cdpr"
 
@@ -149,8 +149,8 @@ def test_chapter_2_3_is_the_peak_motor_speed_by_hand(rows):
     """Table 1's move inside the frame (lowest centres at y = h/2): test_sizing's closed forms, both eq. 8s."""
     derived, printed = rows["2.3"]
     assert all(c.unit == "rpm" and c.paper == cdpr.PAPER.value("sizing_output.speed_rpm") for c in rows["2.3"])
-    assert derived.ours == pytest.approx(_peak_speed_rpm(h / 2, printed=False), rel=1e-9)
-    assert printed.ours == pytest.approx(_peak_speed_rpm(h / 2, printed=True), rel=1e-9)
+    assert derived.ours == pytest.approx(peak_speed_rpm(h / 2, printed=False), rel=1e-9)
+    assert printed.ours == pytest.approx(peak_speed_rpm(h / 2, printed=True), rel=1e-9)
     assert derived.ours > printed.ours  # the derived J⁻¹ asks more of the motor than eq. 8 as printed
 
 
@@ -158,7 +158,7 @@ def test_chapter_3_1_is_table2_against_the_paper_reading_closed_form(rows):
     main = rows["3.1"][:3]
     assert [c.quantity.split(" (")[0] for c in main] == ["Minimum torque required", "Maximum velocity", "Power"]
     assert all("'paper' reading, selected to match Table 2" in c.quantity and c.calibrated for c in main)
-    assert [c.ours for c in main] == pytest.approx([PAPER_TAU, PAPER_RPM, _hp(PAPER_TAU, PAPER_RPM)], rel=1e-9)
+    assert [c.ours for c in main] == pytest.approx([PAPER_TAU, PAPER_RPM, horsepower(PAPER_TAU, PAPER_RPM)], rel=1e-9)
     assert [c.paper for c in main] == [cdpr.PAPER.value(f"sizing_output.{k}") for k in ("torque", "speed_rpm",
                                                                                           "power_hp")]
     assert list(rows["3.1"][3:]) == comparisons.table2_reading_comparisons()

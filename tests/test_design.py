@@ -9,7 +9,7 @@ import pytest
 
 import cdpr
 from cdpr.sizing import design
-from references import CORRECTED, DEFAULT, _worst_drop_load, h
+from references import CORRECTED, DEFAULT, h, worst_drop_load
 
 
 @pytest.fixture(scope="module")
@@ -146,7 +146,7 @@ def test_along_path_k_star_against_the_closed_form(inp, y0, printed, mass):
     reaches 1 (brentq on the closed form); the corner convention gives a larger k."""
     from scipy.optimize import brentq
 
-    k_hand = brentq(lambda k: _worst_drop_load(y0, printed, k, mass) - 1.0, 1.3, 3.0, xtol=1e-10)
+    k_hand = brentq(lambda k: worst_drop_load(y0, printed, k, mass) - 1.0, 1.3, 3.0, xtol=1e-10)
     opt = cdpr.sizing.design.optimal_dimension_factor(inp)
     assert opt.convention == "along-path" and opt.binding == "torque"
     assert opt.dimension_factor == pytest.approx(k_hand, abs=1e-6)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from references import CORRECTED, DEFAULT, H, W, _worst_drop_load, h, r, w
+from references import CORRECTED, DEFAULT, H, W, h, r, w, worst_drop_load
 
 
 def test_profile_rates_match_finite_differences_of_the_kinematics():
@@ -45,8 +45,8 @@ def test_along_path_load_against_the_closed_form(inp, y0, printed):
     motor = cdpr.MotorSpec.from_paper()
     lift, drop = (cdpr.along_path_check(inp, motor, direction=d) for d in ("reverse", "forward"))
     assert lift.quadrant == "motoring" and drop.quadrant == "braking"
-    assert lift.load == pytest.approx(_worst_drop_load(y0, printed, which=0), rel=1e-5)
-    assert drop.load == pytest.approx(_worst_drop_load(y0, printed, which=1), rel=1e-5)
+    assert lift.load == pytest.approx(worst_drop_load(y0, printed, which=0), rel=1e-5)
+    assert drop.load == pytest.approx(worst_drop_load(y0, printed, which=1), rel=1e-5)
     assert cdpr.along_path_check(inp, motor).load == lift.load  # "both": the worse of the two
     # The corner (workspace peak torque with the move's peak speed) bounds the lift from above.
     assert cdpr.size_actuators(inp).check_motor(motor, "motoring").load > lift.load
@@ -54,8 +54,8 @@ def test_along_path_load_against_the_closed_form(inp, y0, printed):
 
 def test_along_path_referee_values():
     """The referee's numbers at k = 1.42 (paper placement): 0.996 with the printed eq. 8 (the paper reading)."""
-    assert _worst_drop_load(0.0, True) == pytest.approx(0.996, abs=5e-4)
-    assert _worst_drop_load(0.0, False) == pytest.approx(1.005, abs=5e-4)
+    assert worst_drop_load(0.0, True) == pytest.approx(0.996, abs=5e-4)
+    assert worst_drop_load(0.0, False) == pytest.approx(1.005, abs=5e-4)
     assert cdpr.along_path_check().load == pytest.approx(0.996, abs=5e-4)
 
 

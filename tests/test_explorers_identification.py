@@ -12,13 +12,14 @@ from cdpr.explorers.identification import model_json, plant_from_json
 
 
 @pytest.fixture(scope="module")
-def shipped():
+def estimation():
+    """The shipped data's estimation experiment."""
     return cdpr.load_step_data().estimation()
 
 
-def test_identification_numbers_equal_the_api_for_each_model(shipped):
+def test_identification_numbers_equal_the_api_for_each_model(estimation):
     app = IdentificationApp()
-    d = shipped
+    d = estimation
     for model, fn in (("first order", cdpr.identify_first_order),
                       ("first order with dead time", cdpr.identify_first_order_dead_time),
                       ("second order", cdpr.identify_second_order)):
@@ -44,14 +45,14 @@ def _csv(d, speed: str = "counts") -> str:
 
 
 @pytest.mark.parametrize("speed", ["counts", "rpm"])
-def test_uploaded_csv_gives_the_fit_of_the_same_data(shipped, speed):
+def test_uploaded_csv_gives_the_fit_of_the_same_data(estimation, speed):
     app = IdentificationApp()
-    assert app.load_csv(_csv(shipped, speed), "mine.csv")
+    assert app.load_csv(_csv(estimation, speed), "mine.csv")
     assert app.source.value == "uploaded file" and "cdpr-upload-ok" in app.upload_message.value
     assert app.output_column.value == ("encoder_counts" if speed == "counts" else "speed_rpm")
     # eq. 10 by hand: counts / 4480 rev · 60 / 0.01 s = rpm, times 6 = °/s
-    y = shipped.counts / 4480 * 60 / 0.01 * 6 if speed == "counts" else shipped.speed_rpm * 6
-    ref = cdpr.identify_first_order(shipped.time, shipped.pwm_percent, y)
+    y = estimation.counts / 4480 * 60 / 0.01 * 6 if speed == "counts" else estimation.speed_rpm * 6
+    ref = cdpr.identify_first_order(estimation.time, estimation.pwm_percent, y)
     assert app.numbers["gain"] == pytest.approx(ref.gain, rel=1e-9)
     assert app.numbers["fit"] == pytest.approx(ref.fit_percent, rel=1e-9)
 
@@ -63,19 +64,19 @@ def test_uploaded_csv_gives_the_fit_of_the_same_data(shipped, speed):
     (lambda t: "\n".join(r if i < 12 else r.rsplit(",", 1)[0] + ",nan" for i, r in enumerate(t.splitlines())),
      "NaN at row 11 (line 13)"),
 ])
-def test_broken_csv_changes_nothing_but_the_message(shipped, edit, needle):
+def test_broken_csv_changes_nothing_but_the_message(estimation, edit, needle):
     app = IdentificationApp()
-    assert app.load_csv(_csv(shipped), "good.csv")
+    assert app.load_csv(_csv(estimation), "good.csv")
     before = dict(app.numbers)
-    assert not app.load_csv(edit(_csv(shipped)), "bad.csv")
+    assert not app.load_csv(edit(_csv(estimation)), "bad.csv")
     assert needle in app.upload_message.value
     assert "cdpr-error" in app.upload_message.value and "Traceback" not in app.upload_message.value
     assert app.numbers == before and app.table_name == "good.csv" and app.source.value == "uploaded file"
 
 
-def test_a_wrong_column_choice_or_a_file_without_a_step_shows_a_message_and_recovers(shipped):
+def test_a_wrong_column_choice_or_a_file_without_a_step_shows_a_message_and_recovers(estimation):
     app = IdentificationApp()
-    app.load_csv(_csv(shipped), "good.csv")
+    app.load_csv(_csv(estimation), "good.csv")
     good = dict(app.numbers)
     app.time_column.value = "pwm_percent"  # not a clock: the app says so in place of the results
     assert app.result is None and "time must increase" in app.error and "cdpr-error" in app.output.value
@@ -87,10 +88,10 @@ def test_a_wrong_column_choice_or_a_file_without_a_step_shows_a_message_and_reco
     assert app.numbers == good
 
 
-def test_model_json_feeds_the_tuner(shipped):
+def test_model_json_feeds_the_tuner(estimation):
     ident = IdentificationApp()
     text = model_json(ident.result)
-    model = cdpr.identify_first_order(shipped.time, shipped.pwm_percent, shipped.speed_deg_s)
+    model = cdpr.identify_first_order(estimation.time, estimation.pwm_percent, estimation.speed_deg_s)
     plant, description = plant_from_json(text)
     expected = cdpr.position_model(model)
     np.testing.assert_allclose(plant.num[0][0], expected.num[0][0], rtol=1e-12)

@@ -8,7 +8,7 @@ import pytest
 
 import cdpr
 from cdpr.explorers import MovesApp
-from references import _no_traceback
+from references import assert_no_traceback
 
 
 @pytest.fixture(scope="module")
@@ -54,7 +54,7 @@ def test_moves_errors_show_as_messages():
     app.controls["duration"].value = 0.5
     app.controls["gap"].value = 0.8  # |gap| > duration: the package refuses
     assert app.result is None and "gap must" in app.error
-    _no_traceback(app)
+    assert_no_traceback(app)
     app.controls["gap"].value = 0.0
     app.controls["x_end"].value = app.controls["x_start"].value
     app.controls["y_end"].value = app.controls["y_start"].value

@@ -11,7 +11,7 @@ import pytest
 
 import cdpr
 from cdpr.explorers import TuningApp
-from references import _no_traceback
+from references import assert_no_traceback
 
 
 def _step(controller, plant, horizon):
@@ -78,7 +78,7 @@ def test_unstable_loop_warns_and_bad_discretisation_shows_the_package_message():
     loop = cdpr.closed_loop(cdpr.pid_tf(app.controller_gains(), 0.1), cdpr.paper_plant())
     assert app.numbers["pole_radius"] == pytest.approx(np.max(np.abs(ct.poles(loop))), rel=1e-12)
     assert app.numbers["pole_radius"] > 1
-    _no_traceback(app)
+    assert_no_traceback(app)
     app.structure.value, app.dt.value, app.method.value = "PID", 0.01, "forward_euler"
     assert app.result is None and "forward_euler derivative filter unstable" in app.error
-    _no_traceback(app)
+    assert_no_traceback(app)

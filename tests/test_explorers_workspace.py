@@ -9,7 +9,7 @@ import pytest
 
 import cdpr
 from cdpr.explorers import WorkspaceApp
-from references import _no_traceback
+from references import assert_no_traceback
 
 
 @pytest.fixture(scope="module")
@@ -53,9 +53,9 @@ def test_workspace_point_outside_the_frame_and_bad_inputs_give_messages():
     assert "outside the frame" in app.output.value
     app.controls["t_min"].value = 40.0  # above t_max = 30 N: the package refuses
     assert app.result is None and "t_max" in app.error and "cdpr-error" in app.output.value
-    _no_traceback(app)
+    assert_no_traceback(app)
     app.controls["t_min"].value = 0.0
     app.controls["effector_width"].value = 0.5
     app.controls["frame_width"].value = 0.4
     assert app.result is None and "effector_width" in app.error
-    _no_traceback(app)
+    assert_no_traceback(app)

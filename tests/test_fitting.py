@@ -9,7 +9,7 @@ import pytest
 
 import cdpr
 from cdpr.identification.synthetic import MotorParameters
-from references import T, _scipy_samples
+from references import T, scipy_samples
 
 
 def test_fit_percent_matches_matlab_definition():
@@ -32,7 +32,7 @@ def test_fit_percent_rejects_constant_or_nan():
 @pytest.mark.parametrize("measurement", cdpr.MEASUREMENTS)
 def test_noise_free_first_order_is_recovered_exactly(staircase, measurement):
     t, u = staircase
-    y = _scipy_samples([12.0], [1.0, 3.0], t, u, measurement)
+    y = scipy_samples([12.0], [1.0, 3.0], t, u, measurement)
     m = cdpr.identify_first_order(t, u, y, measurement=measurement)
     assert (m.gain, m.pole) == pytest.approx((12.0, 3.0), rel=1e-6)
     assert m.fit_percent == pytest.approx(100.0, abs=1e-4)
@@ -47,7 +47,7 @@ def test_encoder_model_on_instantaneous_samples_biases_the_pole_by_pT_over_2():
     # p'/K = 4/30 and (1 + p'T/2)/K = 1/30, so p' = 4/(1 - 4T/2) = 4/0.98 = 4.0816 (+2.04 %), K = 30/0.98.
     t = np.arange(600) * T
     u = np.where(t < 3.0, 50.0, 20.0)
-    y = _scipy_samples([30.0], [1.0, 4.0], t, u, "instantaneous")
+    y = scipy_samples([30.0], [1.0, 4.0], t, u, "instantaneous")
     enc = cdpr.identify_first_order(t, u, y, measurement="encoder")
     assert enc.pole == pytest.approx(4.0 / 0.98, rel=2e-3)
     assert enc.gain == pytest.approx(30.0 / 0.98, rel=2e-3)
@@ -58,7 +58,7 @@ def test_encoder_model_on_instantaneous_samples_biases_the_pole_by_pT_over_2():
 def test_step_at_sample_0_is_a_step_from_rest():
     t = np.arange(300) * T
     u = np.full(t.size, 40.0)  # constant from the first sample: a step from the rest before it
-    y = _scipy_samples([12.0], [1.0, 3.0], t, u, "encoder")
+    y = scipy_samples([12.0], [1.0, 3.0], t, u, "encoder")
     for fit in (cdpr.identify_first_order, cdpr.identify_first_order_dead_time):
         m = fit(t, u, y)
         assert (m.gain, m.pole) == pytest.approx((12.0, 3.0), rel=1e-5)
@@ -97,7 +97,7 @@ def test_instantaneous_reading_lowers_the_pole():
     t = np.arange(1000) * T
     u = np.where(t < 5.0, 50.0, 20.0)
     p, k = 1.933, 17.18
-    y = _scipy_samples([k], [1.0, p], t, u, "encoder")
+    y = scipy_samples([k], [1.0, p], t, u, "encoder")
     mean = cdpr.identify_first_order(t, u, y)
     inst = cdpr.identify_first_order(t, u, y, measurement="instantaneous")
     assert (mean.gain, mean.pole) == pytest.approx((k, p), rel=1e-6)

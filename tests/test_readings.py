@@ -16,10 +16,10 @@ from references import (
     PAPER_TAU,
     H,
     W,
-    _peak_speed_rpm,
     g,
     h,
     m,
+    peak_speed_rpm,
     r,
     w,
 )
@@ -31,8 +31,8 @@ def test_readings_paper_first_and_each_matches_its_closed_form():
     assert (rd["paper"].torque, rd["paper"].speed_rpm) == pytest.approx((PAPER_TAU, PAPER_RPM), rel=1e-9)
     assert (rd["corrected"].torque, rd["corrected"].speed_rpm) == pytest.approx((CORR_TAU, CORR_RPM), rel=1e-9)
     # The paper reading's two halves apart: placement and eq. 8 swapped.
-    assert rd["floor-line"].speed_rpm == pytest.approx(_peak_speed_rpm(0.0, printed=False), rel=1e-9)
-    assert rd["printed-inside"].speed_rpm == pytest.approx(_peak_speed_rpm(h / 2, printed=True), rel=1e-9)
+    assert rd["floor-line"].speed_rpm == pytest.approx(peak_speed_rpm(0.0, printed=False), rel=1e-9)
+    assert rd["printed-inside"].speed_rpm == pytest.approx(peak_speed_rpm(h / 2, printed=True), rel=1e-9)
     assert rd["floor-line"].torque == rd["paper"].torque and rd["printed-inside"].torque == rd["corrected"].torque
     assert rd["tension-plus-min"].torque == pytest.approx(CORR_TAU + 0.1 * m * g * r, rel=1e-9)
     assert rd["frame-xy"].speed > rd["corrected"].speed

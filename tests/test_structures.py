@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from references import T, _scipy_samples
+from references import T, scipy_samples
 
 
 @pytest.mark.parametrize("measurement", cdpr.MEASUREMENTS)
@@ -16,14 +16,14 @@ def test_second_order_model_simulates_as_scipy(staircase, measurement, p2):
     """The partial-fraction response (and its near-double-pole fallback) against scipy's lsim."""
     t, u = staircase
     m = cdpr.SecondOrderModel(8.9, 2.0, p2, 0.0, 0.0, 0.0, 0.0, T, measurement)
-    ref = _scipy_samples([8.9 * 2.0 * p2], [1.0, 2.0 + p2, 2.0 * p2], t, u, measurement)
+    ref = scipy_samples([8.9 * 2.0 * p2], [1.0, 2.0 + p2, 2.0 * p2], t, u, measurement)
     np.testing.assert_allclose(m.simulate(u), ref, atol=1e-7 * np.abs(ref).max())
 
 
 @pytest.mark.parametrize("measurement", cdpr.MEASUREMENTS)
 def test_noise_free_second_order_is_recovered(staircase, measurement):
     t, u = staircase
-    y = _scipy_samples([7.0 * 2.0 * 25.0], [1.0, 27.0, 50.0], t, u, measurement)
+    y = scipy_samples([7.0 * 2.0 * 25.0], [1.0, 27.0, 50.0], t, u, measurement)
     m = cdpr.identify_second_order(t, u, y, measurement=measurement)
     assert (m.dc_gain, m.pole, m.second_pole) == pytest.approx((7.0, 2.0, 25.0), rel=1e-5)
     assert m.fit_percent == pytest.approx(100.0, abs=1e-4)

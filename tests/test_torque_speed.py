@@ -78,7 +78,7 @@ def test_paper_motor_along_the_move():
     path = cdpr.check_motor(m, prof.torque, -prof.speed)
     assert not path.ok and path.speed == 0.0  # at rest at the start of the drop, at the top: 1.669 > 1.42
     # At rest at (W/2, h/2 + 0.3) the quintic has no acceleration: static, each side m g sqrt(a² + d²) / (2 d) · r
-    # with a = (W - w)/2, d = H - 0.32 - h/2 (the symmetric case of _peak_torque's balance).
+    # with a = (W - w)/2, d = H - 0.32 - h/2 (the symmetric case of peak_torque's balance).
     a, d = (W - w) / 2, H - 0.32 - h / 2
     at_rest = 1.0 * g * math.hypot(a, d) / (2 * d) * r  # 1 kg
     np.testing.assert_allclose(prof.torque[0], at_rest, rtol=1e-9)
