@@ -157,6 +157,50 @@ INDEPENDENT = {"PID": (1.50, 0.824), "PD": (1.49, 0.0), "PI": (6.44, 1.576)}
 CTRLS = cdpr.paper_controllers()
 
 
+def saturated_drive(controller, plant, t, reference, u_limit=100.0, ppr=4480, units_per_rev=360.0):
+    """Position of the sampled loop with a saturated input and a quantised encoder, sample by sample.
+
+    An explicit loop over python-control's pieces, written apart from :func:`cdpr.simulate_drive`: the encoder
+    reads ``floor(y / q) q`` (``q = units_per_rev / ppr``), the controller's difference equation
+    ``Σ a_i u_{k-i} = Σ b_i e_{k-i}`` runs on the unsaturated command, the input clipped to ``±u_limit`` is held
+    over the sample and the plant (``plant.position_tf`` or a transfer function) stepped by ``c2d(ss, "zoh")``.
+    """
+    plant = getattr(plant, "position_tf", plant)
+    dt = float(controller.dt)
+    sys = ct.c2d(ct.ss(plant), dt, method="zoh")
+    a_d, b_d, c_d = np.asarray(sys.A), np.asarray(sys.B)[:, 0], np.asarray(sys.C)[0]
+    num, den = (np.atleast_1d(np.squeeze(v)) for v in ct.tfdata(controller))
+    num = np.r_[np.zeros(den.size - num.size), num] / den[0]
+    den = den / den[0]
+    q = units_per_rev / ppr
+    x = np.zeros(a_d.shape[0])
+    errors, commands, out = [0.0] * den.size, [0.0] * den.size, []
+    for r_k in np.asarray(reference, dtype=float):
+        y = float(c_d @ x)
+        out.append(y)
+        errors = [r_k - math.floor(y / q) * q, *errors[:-1]]
+        command = float(np.dot(num, errors) - np.dot(den[1:], commands[:-1]))
+        commands = [command, *commands[:-1]]
+        x = a_d @ x + b_d * min(max(command, -u_limit), u_limit)
+    return np.array(out)
+
+
+def python_control_gap(m1, m2, amplitude=180.0, dt=0.01):
+    """The 3.3.4a mismatch of two linear loops (Table 4's PD, backward Euler), from python-control alone."""
+    pd = cdpr.PAPER.value("controllers.PD")
+    z = ct.tf([1, 0], [1, -1], dt)
+    controller = pd["P"] + pd["D"] * pd["N"] / (1 + pd["N"] * dt * z)
+    t = np.arange(0, 4.5 + 1e-9, dt)
+    levels = amplitude * np.arange(1, 10) / 10
+    crossings = []
+    for m in (m1, m2):
+        plant = ct.c2d(ct.tf([m.gain], [1, m.pole, 0]), dt, "zoh")
+        y = ct.step_response(amplitude * ct.feedback(controller * plant, 1), t).outputs
+        k = np.array([np.argmax(y >= v) for v in levels])
+        crossings.append(t[k - 1] + (levels - y[k - 1]) / (y[k] - y[k - 1]) * dt)
+    return float(np.max(np.abs(crossings[0] - crossings[1])))
+
+
 # --- Explorers -------------------------------------------------------------------------------------------------------
 def assert_no_traceback(app):
     """An explorer shows messages, never a traceback."""

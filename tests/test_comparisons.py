@@ -1,8 +1,8 @@
 """The registry of comparisons with the paper (cdpr.report.comparisons): its order, its chapters, its rows.
 
 The models behind each row are tested against independent references in their own test files; the values of ours
-are checked here against those references where they exist (hand closed forms of test_sizing, python-control's
-step_info of test_controllers), otherwise against the model the row names.
+are checked here against the independent references of tests/references.py (hand closed forms, python-control, an
+explicit saturated loop), never against the function the row calls.
 """
 
 from __future__ import annotations
@@ -20,7 +20,22 @@ from scipy.optimize import brentq, minimize_scalar
 import cdpr
 from cdpr.report import comparisons
 from conftest import NOTEBOOKS, ROOT
-from references import CORR_RPM, INDEPENDENT, PAPER_RPM, PAPER_TAU, h, horsepower, peak_speed_rpm, simulate_linear
+from references import (
+    CORR_RPM,
+    CORR_TAU,
+    INDEPENDENT,
+    PAPER_RPM,
+    PAPER_TAU,
+    g,
+    h,
+    horsepower,
+    m,
+    peak_speed_rpm,
+    python_control_gap,
+    r,
+    saturated_drive,
+    simulate_linear,
+)
 
 SRC = ROOT / "src" / "cdpr"
 
@@ -78,14 +93,30 @@ def test_labels_are_unique(rows):
 
 
 def test_summary_is_the_chapters_concatenated_with_repeats_labelled(rows):
+    """Only Table 2's speed is compared in two chapters (2.3 and 3.1). By hand, from the closed forms: chapter 2.3's
+    rows are the derived and the printed eq. 8 with the lowest centres at y = h/2; a 3.1 speed row of the same value
+    repeats the first, any other is labelled as compared in 2.3 too; every other row is the chapter's own."""
     concatenated = [c for table in rows.values() for c in table]
     summary = comparisons.summary()
-    assert isinstance(summary, cdpr.ComparisonTable)
-    assert list(summary) == comparisons.label_repeats(concatenated)
-    assert len(summary) == len(concatenated)
+    assert isinstance(summary, cdpr.ComparisonTable) and cdpr.summary is comparisons.summary
+    derived, printed = rows["2.3"]
+    by_hand = {peak_speed_rpm(h / 2, printed=False): derived.quantity, peak_speed_rpm(h / 2, printed=True):
+               printed.quantity}
+    repeated = set()
     for s, c in zip(summary, concatenated, strict=True):
-        assert s.quantity.startswith(c.quantity) and (s.chapter, s.paper, s.ours) == (c.chapter, c.paper, c.ours)
-    assert cdpr.summary is comparisons.summary
+        assert (s.chapter, s.paper, s.ours, s.unit) == (c.chapter, c.paper, c.ours, c.unit)
+        if c.chapter == "2.3":
+            expected = f"{c.quantity} [paper value also compared in ch. 3.1]"
+        elif c.chapter == "3.1" and c.unit == "rpm":
+            earlier = next((q for v, q in by_hand.items() if c.ours == pytest.approx(v, rel=1e-9)), None)
+            repeated |= {re.search(r"other reading '([^']+)'", c.quantity)[1]} if earlier else set()
+            expected = (f"{c.quantity} [repeats ch. 2.3: {earlier}]" if earlier
+                        else f"{c.quantity} [paper value also compared in ch. 2.3]")
+        else:
+            expected = c.quantity
+        assert s.quantity == expected
+    # the readings with the derived eq. 8 inside the frame, and the printed one inside it
+    assert repeated == {"corrected", "tension-plus-min", "start-point", "printed-inside"}
 
 
 def test_several_chapters_in_one_table(rows):
@@ -161,7 +192,21 @@ def test_chapter_3_1_is_table2_against_the_paper_reading_closed_form(rows):
     assert [c.ours for c in main] == pytest.approx([PAPER_TAU, PAPER_RPM, horsepower(PAPER_TAU, PAPER_RPM)], rel=1e-9)
     assert [c.paper for c in main] == [cdpr.PAPER.value(f"sizing_output.{k}") for k in ("torque", "speed_rpm",
                                                                                           "power_hp")]
-    assert list(rows["3.1"][3:]) == comparisons.table2_reading_comparisons()
+    # The other readings, by hand where a closed form exists; an output equal to the paper reading's is left out:
+    # only 'floor-line' keeps the paper's placement, hence its torque (the paper reading's peak tension).
+    others = {(re.search(r"other reading '([^']+)'", c.quantity)[1], c.quantity.split()[2].rstrip(",")): c.ours
+              for c in rows["3.1"][3:]}
+    readings = [x.name for x in cdpr.table2_readings()][1:]
+    assert list(others) == [(n, o) for n in readings for o in ("torque", "speed", "power")
+                            if (n, o) != ("floor-line", "torque")]
+    floor_rpm, inside_printed_rpm = peak_speed_rpm(0.0, printed=False), peak_speed_rpm(h / 2, printed=True)
+    by_hand = {("corrected", "torque"): CORR_TAU, ("corrected", "speed"): CORR_RPM,
+               ("corrected", "power"): horsepower(CORR_TAU, CORR_RPM),
+               ("floor-line", "speed"): floor_rpm, ("floor-line", "power"): horsepower(PAPER_TAU, floor_rpm),
+               ("printed-inside", "torque"): CORR_TAU, ("printed-inside", "speed"): inside_printed_rpm,
+               ("printed-inside", "power"): horsepower(CORR_TAU, inside_printed_rpm),
+               ("tension-plus-min", "torque"): CORR_TAU + 0.1 * m * g * r, ("tension-plus-min", "speed"): CORR_RPM}
+    assert {k: others[k] for k in by_hand} == pytest.approx(by_hand, rel=1e-9)
 
 
 def test_table2_readings_leave_out_what_repeats_ours():
@@ -193,24 +238,36 @@ def test_chapter_3_3_2_settling_times_are_python_controls(rows):
 
 
 def test_chapter_3_3_3_is_table5_simulated(rows):
-    perf = cdpr.evaluate_controllers(cdpr.paper_controllers(), cdpr.paper_plant())
+    """Each loop on the pattern by an explicit saturated, quantised loop (references.saturated_drive), then eq. 13
+    (∫ t |e| dt, trapezoids) and eq. 14 (100/N Σ |e / r| over the samples with |r| above 1 % of its largest) by
+    hand."""
+    sig = cdpr.pattern_signal(0.01)
+    itae, rel = {}, {}
+    for name, c in cdpr.paper_controllers().items():
+        e = saturated_drive(c, cdpr.paper_plant(), sig.t, sig.r) - sig.r
+        weighted = sig.t * np.abs(e)
+        itae[name] = float(np.sum((weighted[1:] + weighted[:-1]) / 2 * np.diff(sig.t)))
+        keep = np.abs(sig.r) > 0.01 * np.abs(sig.r).max()
+        rel[name] = 100 * float(np.mean(np.abs(e[keep] / sig.r[keep])))
     ratios, errors = rows["3.3.3"][:2], rows["3.3.3"][2:]
     # Table 5's ITAE: PID 21.68, PI 16.44 over PD 8.905
     assert [c.paper for c in ratios] == pytest.approx([21.68 / 8.905, 16.44 / 8.905])
-    assert [c.ours for c in ratios] == pytest.approx([perf[n].itae / perf["PD"].itae for n in ("PID", "PI")])
-    assert [c.ours for c in errors] == pytest.approx([p.relative_error for p in perf.values()])
+    assert [c.ours for c in ratios] == pytest.approx([itae[n] / itae["PD"] for n in ("PID", "PI")], rel=1e-9)
+    assert [c.ours for c in errors] == pytest.approx([rel[n] for n in ("PID", "PI", "PD")], rel=1e-9)
     assert all(c.unit == "%" for c in errors)
 
 
 def test_chapter_3_3_4_is_the_step_gap(rows):
     (c,) = rows["3.3.4"]
-    assert c.ours == pytest.approx(cdpr.step_gap().gap) and c.paper == cdpr.PAPER.value("synchronisation.max_step_gap")
+    # the motors' linear loops by python-control; quantisation and saturation add a creep of a few samples
+    linear = python_control_gap(*cdpr.motor_pair()[0])
+    assert linear <= c.ours <= linear + 0.03 and c.paper == cdpr.PAPER.value("synchronisation.max_step_gap")
     assert c.calibrated and c.paper_printed == "0.2"  # the spread is an assumption picked to give a gap this size
     assert sum("gap of two motors" in s.quantity for s in comparisons.summary()) == 1
 
 
 def _linear_deviation_percent(robot, move):
-    """Independent reference: each drum's loop by python-control (tests/linear_reference.py: forced_response of the
+    """Independent reference: each drum's loop by python-control (references.simulate_linear: forced_response of the
     sampled linear loop), then forward kinematics and the distance to the segment."""
     t = 0.01 * np.arange(501)
     x, _, _ = cdpr.quintic(move.start[0], move.end[0], 2.0, t)
@@ -258,8 +315,6 @@ def test_chapter_5_is_our_optimisation_beside_the_papers_k(rows):
     (c,) = rows["5"]
     assert c.paper == cdpr.PAPER.value("sizing_input.dimension_factor")
     assert "our optimisation" in c.quantity and "not in the paper" in c.quantity and "along-path" in c.quantity
-    assert c.ours == pytest.approx(cdpr.sizing.design.optimal_dimension_factor().dimension_factor)
-
     def lift_load(k):
         """Worst motoring load τ/1.42 + n/150 - 1 of Table 3's motor on the drop run upwards at frame factor k,
         paper reading, by hand: on the centreline, a = (0.9 k - 0.12)/2, d = 0.3 k - y - 0.02 for y in

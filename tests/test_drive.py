@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from references import CTRLS, simulate_linear
+from references import CTRLS, saturated_drive, simulate_linear
 
 PLANT = cdpr.paper_plant()
 
@@ -87,3 +87,12 @@ def test_higher_order_plant_takes_the_general_path_exactly():
     r = np.sin(t)
     res = cdpr.simulate_drive(CTRLS["PID"], plant3, t, r, cdpr.DriveParams.linear())
     assert np.max(np.abs(res.y - simulate_linear(CTRLS["PID"], plant3, t, r))) <= 1e-9
+
+
+@pytest.mark.parametrize("name", ["PID", "PI", "PD"])
+def test_saturated_quantised_drive_agrees_with_an_explicit_loop(name):
+    """The default drive (100 % saturation, 4480-ppr encoder) on the pattern, against references.saturated_drive."""
+    sig = cdpr.pattern_signal(0.01)
+    res = cdpr.simulate_drive(CTRLS[name], PLANT, sig.t, sig.r)
+    assert (np.abs(res.u_command).max() > 100.0) is (name != "PI")  # the pattern saturates the PID's and PD's input
+    np.testing.assert_allclose(res.y, saturated_drive(CTRLS[name], PLANT, sig.t, sig.r), atol=1e-8)

@@ -2,11 +2,11 @@
 
 import math
 
-import control
 import numpy as np
 import pytest
 
 import cdpr
+from references import python_control_gap
 
 
 def test_crossing_times_of_a_ramp():
@@ -34,31 +34,15 @@ def test_identical_motors_have_no_mismatch_and_spread_gives_one():
     assert len(spread.pattern_step_gaps) == 2
     # saturation (same for both), quantisation and the 0.3/0.6 % dead bands act at the start and in the last
     # percent of the step; the largest gap (at 90 %) is the linear loops' gap plus a creep of a few samples
-    linear = _python_control_gap(*cdpr.motor_pair()[0])
+    linear = python_control_gap(*cdpr.motor_pair()[0])
     assert linear <= spread.step_gap <= linear + 0.03
-
-
-def _python_control_gap(m1, m2, amplitude=180.0, dt=0.01):
-    """The 3.3.4a mismatch of two linear loops (Table 4's PD, backward Euler), from python-control alone."""
-    pd = cdpr.PAPER.value("controllers.PD")
-    z = control.tf([1, 0], [1, -1], dt)
-    controller = pd["P"] + pd["D"] * pd["N"] / (1 + pd["N"] * dt * z)
-    t = np.arange(0, 4.5 + 1e-9, dt)
-    levels = amplitude * np.arange(1, 10) / 10
-    crossings = []
-    for m in (m1, m2):
-        plant = control.c2d(control.tf([m.gain], [1, m.pole, 0]), dt, "zoh")
-        y = control.step_response(amplitude * control.feedback(controller * plant, 1), t).outputs
-        k = np.array([np.argmax(y >= v) for v in levels])
-        crossings.append(t[k - 1] + (levels - y[k - 1]) / (y[k] - y[k - 1]) * dt)
-    return float(np.max(np.abs(crossings[0] - crossings[1])))
 
 
 def test_linear_step_gap_matches_python_control():
     motors, _ = cdpr.motor_pair()
     linear = (cdpr.DriveParams.linear(), cdpr.DriveParams.linear())
     gap = cdpr.step_gap(None, motors, linear).gap
-    assert gap == pytest.approx(_python_control_gap(*motors), abs=1e-9)
+    assert gap == pytest.approx(python_control_gap(*motors), abs=1e-9)
     assert 0.15 < gap < 0.3  # python-control's own number is 0.214 s
 
 
@@ -72,7 +56,7 @@ def test_spread_sweep_grows_from_zero_and_spread_for_gap_hits_target():
     gaps = sw.gaps[0]
     assert gaps[0] == 0.0 and np.all(np.diff(gaps) > 0)
     # the sweep's own spread of 1 is motor_pair's default, whose linear part python-control gives
-    linear = _python_control_gap(*cdpr.motor_pair()[0])
+    linear = python_control_gap(*cdpr.motor_pair()[0])
     assert linear <= gaps[2] <= linear + 0.03
     s = cdpr.spread_for_gap(0.2)
     assert gaps[1] < 0.2 < gaps[2] and 0.5 < s < 1.0  # the gap grows with the scale, so the root is between
