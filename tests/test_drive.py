@@ -94,5 +94,5 @@ def test_saturated_quantised_drive_agrees_with_an_explicit_loop(name):
     """The default drive (100 % saturation, 4480-ppr encoder) on the pattern, against references.saturated_drive."""
     sig = cdpr.pattern_signal(0.01)
     res = cdpr.simulate_drive(CTRLS[name], PLANT, sig.t, sig.r)
-    assert (np.abs(res.u_command).max() > 100.0) is (name != "PI")  # the pattern saturates the PID's and PD's input
+    assert bool(np.abs(res.u_command).max() > 100.0) is (name != "PI")  # the pattern saturates the PID's and PD's input
     np.testing.assert_allclose(res.y, saturated_drive(CTRLS[name], PLANT, sig.t, sig.r), atol=1e-8)
