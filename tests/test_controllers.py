@@ -186,11 +186,6 @@ def test_tuner_bad_damping(damping):
         cdpr.tune_controller(PLANT, "PD", 1.5, damping=damping, dt=0.01)
 
 
-def test_tuner_refuses_unreachable_pi():
-    with pytest.raises(ValueError, match="settling_time_target"):
-        cdpr.tune_controller(PLANT, "PI", 4.0, dt=0.01)
-
-
 def test_tuner_bad_structure_and_target():
     with pytest.raises(ValueError, match="structure"):
         cdpr.tune_controller(PLANT, "PIDD", 1.5, dt=0.01)

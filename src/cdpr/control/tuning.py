@@ -4,7 +4,9 @@ The paper tunes Table 4 with MATLAB's PID tuner to critically damped loops
 settling in 1.5 s (PID, PD) and 4 s (PI). :func:`tune_controller` does the
 same job with scipy: it fits the sampled loop's step response to a critically
 damped second-order one and rescales its speed until the 2 % settling time is
-the requested one. Units as in :mod:`cdpr.control.pid` (plant input PWM %,
+the requested one; where no such fit exists, a global search finds any loop that settles
+in time, and :func:`fastest_controller` the fastest there is (a critically damped PI on
+eq. 12 cannot settle in 4 s: :func:`pi_settling_bound`). Units as in :mod:`cdpr.control.pid` (plant input PWM %,
 position degrees, gains PWM % per degree).
 """
 
@@ -31,7 +33,7 @@ from .pid import (
     settling_time,
 )
 
-__all__ = ["TunedController", "tune_controller", "pi_settling_bound"]
+__all__ = ["TunedController", "tune_controller", "fastest_controller", "pi_settling_bound"]
 
 
 @dataclass(frozen=True)
@@ -45,7 +47,7 @@ class TunedController:
     controller : control.TransferFunction
         Their discretisation.
     target : float
-        Requested 2 % settling time, s.
+        Requested 2 % settling time, s (from :func:`fastest_controller`: the one found).
     metrics : LoopMetrics
         The achieved loop (its ``settling_time`` is within 5 % of ``target``).
     damping_target : float
@@ -74,8 +76,9 @@ def _initial_gains(structure, plant, w):
 def _step_of(gains, gd_num, gd_den, dt, method, n):
     """Step response of the sampled loop and the smallest damping ratio of its poles (None if unstable)."""
     cn, cd = _pid_polys(gains, dt, method)
-    on, od = np.polymul(cn, gd_num), np.polymul(cd, gd_den)
-    den = np.polyadd(od, on)
+    on, od = np.convolve(cn, gd_num), np.convolve(cd, gd_den)
+    size = max(on.size, od.size)
+    den = np.pad(od, (size - od.size, 0)) + np.pad(on, (size - on.size, 0))
     poles = np.roots(den)
     if np.any(np.abs(poles) >= 1 - 1e-9):
         return None, 0.0
@@ -105,6 +108,66 @@ def _gains_from(names, theta, dt):
     return PIDGains(**g)
 
 
+def _sampled_plant(plant, dt):
+    gd = ct.c2d(plant, dt, method="zoh")
+    return np.asarray(gd.num[0][0], float), np.asarray(gd.den[0][0], float)
+
+
+_SEARCH_BAND = 0.0199  # the searches' band: a hair inside 2 %, so that an optimum on its edge stays inside
+
+
+def _band_exit(y, dt, threshold=_SEARCH_BAND):
+    """Last exit (s) of a unit step from its band, interpolated between samples (``inf``: still out).
+
+    Unlike the sampled settling time it varies continuously with the gains between two exits, which the
+    searches below need."""
+    e = np.abs(y - 1.0) - threshold
+    out = np.nonzero(e > 0)[0]
+    if out.size == 0:
+        return 0.0
+    k = int(out[-1])
+    if k == y.size - 1:
+        return math.inf
+    return dt * (k + e[k] / (e[k] - e[k + 1]))
+
+
+def _penalised_settling(theta, loop, min_damping, target=None):
+    """Interpolated settling time (s) of the loop with gains ``exp(theta)`` (with a target: ``|T_s/target - 1|``);
+    an inadmissible loop (unstable, not settled, or a pole damped below ``min_damping``) scores above any
+    admissible one."""
+    names, gd_num, gd_den, dt, method, n = loop
+    y, zeta = _step_of(_gains_from(names, theta, dt), gd_num, gd_den, dt, method, n)
+    if y is None or zeta < min_damping:
+        return 2e3 - zeta
+    ts = _band_exit(y, dt)
+    if not math.isfinite(ts):
+        return 1e3
+    return ts if target is None else abs(ts / target - 1)
+
+
+_SCAN_HORIZON = 60.0  # s, the slowest settling time fastest_controller's scan looks for
+_SPAN = math.log(1e3)  # the global search spans three decades of every gain either side of its start
+
+
+def _global_search(objective, theta0):
+    """Minimum of ``objective`` over log-gains: differential evolution over ±3 decades, then Nelder-Mead."""
+    bounds = [(th - _SPAN, th + _SPAN) for th in theta0]
+    scan = optimize.differential_evolution(objective, bounds, rng=0, polish=False, popsize=10, maxiter=40,
+                                           tol=1e-8, init="sobol")
+    refined = optimize.minimize(objective, scan.x, method="Nelder-Mead",
+                                options={"xatol": 1e-6, "fatol": 1e-9, "maxiter": 2000})
+    return refined.x if refined.fun <= scan.fun else scan.x
+
+
+def _check_structure_and_damping(structure, damping, dt, method):
+    _check_dt(dt)
+    _check_method(method)
+    if structure not in _PARAMS:
+        raise ValueError(f"structure must be one of {tuple(_PARAMS)}, got {structure!r}")
+    if not (math.isfinite(damping) and 0.2 <= damping <= 1.0):
+        raise ValueError(f"damping must be a finite number in [0.2, 1], got {damping!r}")
+
+
 def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_target: float,
                     method: str = "backward_euler", damping: float = 1.0, *, dt: float = PAPER_DT) -> TunedController:
     """Gains of ``structure`` whose loop with ``plant`` settles in a given time at a given damping.
@@ -119,6 +182,11 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
     below the Nyquist frequency ``π / dt``. Below ζ = 1 the fit follows the
     reference's overshoot, ``exp(-πζ/√(1-ζ²))``, as closely as the structure allows (a controller zero
     adds some: the PD on eq. 12 at ζ = 0.7 overshoots 7 %, not 4.6 %).
+
+    When no fit lands within 5 % (a structure that cannot take that shape at that speed, as a PI on eq. 12),
+    :func:`fastest_controller` bounds what exists, and for a reachable target a global search
+    (differential evolution over three decades of every gain either side of the fit's starting gains, then
+    Nelder-Mead) looks for any admissible loop settling in ``T_s``.
 
     Parameters
     ----------
@@ -139,26 +207,21 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
     Raises
     ------
     ValueError
-        For bad arguments, or if no response of that structure and damping
-        reaches the target within 5 % (e.g. a critically damped PI on a plant with a
-        pure integrator cannot settle faster than :func:`pi_settling_bound`, about ``11.7 / pole``).
+        For bad arguments, or if no loop of that structure and damping settles within 5 % of the target. The
+        message gives the closest settling time that exists (for a target faster than every such loop,
+        :func:`fastest_controller`'s) and, for a PI on ``K/(s (s + a))``, why: its poles sum to ``-a``
+        (:func:`pi_settling_bound`).
     """
-    _check_dt(dt)
-    _check_method(method)
-    if structure not in _PARAMS:
-        raise ValueError(f"structure must be one of {tuple(_PARAMS)}, got {structure!r}")
-    if not (math.isfinite(damping) and 0.2 <= damping <= 1.0):
-        raise ValueError(f"damping must be a finite number in [0.2, 1], got {damping!r}")
+    _check_structure_and_damping(structure, damping, dt, method)
     if not (math.isfinite(settling_time_target) and settling_time_target > 5 * dt):
         raise ValueError(f"settling_time_target must be a finite number > 5 dt = {5 * dt} s, "
                          f"got {settling_time_target!r}")
-    gd = ct.c2d(plant, dt, method="zoh")
-    gd_num, gd_den = np.asarray(gd.num[0][0], float), np.asarray(gd.den[0][0], float)
+    gd_num, gd_den = _sampled_plant(plant, dt)
     names = _PARAMS[structure]
     n = int(round(3 * settling_time_target / dt))
     t = np.arange(n) * dt
     w = _settling_factor(damping) / settling_time_target
-    theta = _initial_gains(structure, plant, w)
+    theta0 = theta = _initial_gains(structure, plant, w)
     min_damping = _DAMPING_SLACK * damping
     best = None
     for _ in range(8):
@@ -183,15 +246,113 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
             break
         w *= min(max(1 + err, 0.5), 2.0)
     gains, err = best
+    if abs(err) > 0.05:
+        gains = _search_target(plant, structure, settling_time_target, method, damping, dt, theta0)
     ctrl = pid_tf(gains, dt, method)
     metrics = loop_metrics(ctrl, plant, horizon=max(20 * settling_time_target, 10.0))
     reached = math.isfinite(metrics.settling_time) and metrics.damping >= min_damping
     if not (reached and abs(metrics.settling_time / settling_time_target - 1) <= 0.05):
         kind = "critically damped" if damping == 1.0 else f"damping {damping:g}"
-        raise ValueError(
-            f"settling_time_target = {settling_time_target} s is out of reach of a {kind} "
-            f"{structure} on this plant (closest found: {metrics.settling_time:.3g} s)")
+        raise ValueError(f"settling_time_target = {settling_time_target} s was not reached by a {kind} "
+                         f"{structure} on this plant (closest found: "
+                         f"{metrics.settling_time if reached else math.inf:.3g} s)")
     return TunedController(gains, ctrl, float(settling_time_target), metrics, float(damping))
+
+
+def _search_target(plant, structure, target, method, damping, dt, theta0):
+    """Gains of the global search for ``target``; ValueError (the fastest loop that exists, and why) if too fast."""
+    fastest = fastest_controller(plant, structure, method, damping, dt=dt).metrics.settling_time
+    if target < (1 - 0.05) * fastest:
+        raise ValueError(_too_fast(plant, structure, target, damping, fastest))
+    names = _PARAMS[structure]
+    loop = (names, *_sampled_plant(plant, dt), dt, method, int(round(max(10 * target, 10.0) / dt)))
+    theta = _global_search(lambda th: _penalised_settling(th, loop, _DAMPING_SLACK * damping, target), theta0)
+    return _gains_from(names, theta, dt)
+
+
+def _too_fast(plant, structure, target, damping, fastest):
+    """The message for a target faster than every admissible loop: the fastest one, and for a PI why."""
+    kind = "critically damped" if damping == 1.0 else f"damping {damping:g}"
+    text = (f"settling_time_target = {target} s is out of reach of a {kind} {structure} on this plant: "
+            f"the fastest such loop settles in {fastest:.3g} s (fastest_controller)")
+    a = _integrator_pole(plant)
+    if structure == "PI" and a is not None:
+        text += (f"; a PI's three closed-loop poles on K/(s (s + a)) sum to -a = {-a:.4g} 1/s whatever its gains, "
+                 f"so without overshoot it cannot settle in less than {pi_settling_bound(a):.3g} s "
+                 f"(pi_settling_bound){', and a damping below 1 allows faster loops' if damping == 1.0 else ''}")
+    return text
+
+
+def _integrator_pole(plant):
+    """``a`` if ``plant`` is ``K / (s (s + a))`` with ``a > 0`` (eq. 12's form), else None."""
+    num = np.trim_zeros(np.asarray(plant.num[0][0], float), "f")
+    den = np.asarray(plant.den[0][0], float)
+    if num.size != 1 or den.size != 3 or den[2] != 0 or not den[1] / den[0] > 0:
+        return None
+    return float(den[1] / den[0])
+
+
+def fastest_controller(plant: ct.TransferFunction, structure: str, method: str = "backward_euler",
+                       damping: float = 1.0, *, dt: float = PAPER_DT) -> TunedController:
+    """The admissible loop of ``structure`` on ``plant`` that settles soonest: what bounds :func:`tune_controller`.
+
+    Admissible means every closed-loop pole at a damping ratio >= 0.99 ζ, as in :func:`tune_controller`
+    (for ζ = 1: real poles; overshoot inside the 2 % band is allowed). The search is a bracketed scan then a
+    refinement: the tuner's starting gains for 40 crossover frequencies from 0.01 rad/s to a tenth of the
+    Nyquist frequency ``π / dt`` (log-spaced) bracket the fastest loop; differential evolution over three
+    decades of every gain either side of the best of them, then Nelder-Mead, minimise the settling time
+    (interpolated between samples, so that it varies continuously with the gains).
+
+    Parameters
+    ----------
+    plant : control.TransferFunction
+        Continuous SISO plant (e.g. :func:`paper_plant`).
+    structure : {'PI', 'PD', 'PID'}
+        Controller terms.
+    method : str
+        Discretisation of ``1/s`` (:data:`PID_METHODS`).
+    damping : float
+        Smallest damping ratio ζ allowed (with the tuner's 1 % slack), 0.2 <= ζ <= 1; 1 (default): critically
+        damped.
+    dt : float
+        Sample time, s, > 0 (keyword only); the paper's 0.01 s by default.
+
+    Returns
+    -------
+    TunedController
+        Its ``target`` is the settling time found (s), its ``metrics`` those of its loop.
+
+    Raises
+    ------
+    ValueError
+        For bad arguments, or if no admissible loop of the scan settles within 60 s.
+
+    Examples
+    --------
+    A critically damped PI on eq. 12 beats the no-overshoot bound of :func:`pi_settling_bound` (6.04 s)
+    by overshooting inside the band:
+
+    >>> from cdpr import paper_plant
+    >>> fast = fastest_controller(paper_plant(), "PI")
+    >>> bool(fast.metrics.settling_time < pi_settling_bound(1.933)), bool(fast.metrics.overshoot <= 2.0)
+    (True, True)
+    """
+    _check_structure_and_damping(structure, damping, dt, method)
+    gd_num, gd_den = _sampled_plant(plant, dt)
+    names, min_damping = _PARAMS[structure], _DAMPING_SLACK * damping
+    scan = (names, gd_num, gd_den, dt, method, int(round(_SCAN_HORIZON / dt)))
+    starts = [_initial_gains(structure, plant, w) for w in np.geomspace(0.01, 0.1 * math.pi / dt, 40)]
+    slowness = [_penalised_settling(th, scan, min_damping) for th in starts]
+    if min(slowness) >= 1e3:
+        raise ValueError(f"no {structure} with every closed-loop pole at damping >= {min_damping:.3g} settles "
+                         f"within {_SCAN_HORIZON:g} s on this plant")
+    horizon = max(3 * min(slowness), 100 * dt)
+    loop = (names, gd_num, gd_den, dt, method, int(round(horizon / dt)))
+    theta = _global_search(lambda th: _penalised_settling(th, loop, min_damping), starts[int(np.argmin(slowness))])
+    gains = _gains_from(names, theta, dt)
+    ctrl = pid_tf(gains, dt, method)
+    metrics = loop_metrics(ctrl, plant, horizon=horizon)
+    return TunedController(gains, ctrl, metrics.settling_time, metrics, float(damping))
 
 
 def pi_settling_bound(pole: float, threshold: float = 0.02) -> float:
@@ -201,7 +362,9 @@ def pi_settling_bound(pole: float, threshold: float = 0.02) -> float:
     whose roots sum to ``-pole`` whatever the gains. With every root real, the fastest loop leaves a double
     root at ``-pole/2`` and cancels the third with the controller's zero: a critically damped pair of natural
     frequency ``pole/2``, which settles in ``x / (pole/2)`` with ``(1 + x) e^{-x} = threshold``
-    (:func:`critically_damped_settling_factor`). The plant's gain does not enter.
+    (:func:`critically_damped_settling_factor`). The plant's gain does not enter. A loop that may overshoot
+    inside the band is faster still (:func:`fastest_controller` finds the fastest), and one with oscillatory
+    poles faster again.
 
     Parameters
     ----------

@@ -1,0 +1,129 @@
+"""The tuner's searches (cdpr.control.tuning) against brute-force grids of PI loops simulated here without cdpr.
+
+The grids close eq. 12 as printed, 17.18/(s² + 1.933 s), discretised by scipy's zero-order hold, with a PI
+discretised by backward Euler by hand (1/s → dt z/(z - 1)); a loop is admissible when every closed-loop pole,
+mapped to s = ln z / dt, has a damping ratio -Re s/|s| >= 0.99 ζ (the tuner's rule).
+"""
+
+import functools
+import math
+import re
+
+import control
+import numpy as np
+import pytest
+from scipy import signal
+
+import cdpr
+
+DT = 0.01
+PLANT = cdpr.paper_plant()
+_GN, _GD, _ = signal.cont2discrete(([17.18], [1.0, 1.933, 0.0]), DT, method="zoh")
+GN, GD = np.ravel(_GN), np.ravel(_GD)
+N_SAMPLES = 3000  # 30 s, well past every settling time the grids meet
+
+
+def _grid_pi(p, i):
+    """2 % settling time (s) and smallest pole damping of the PI loop, from scipy's lfilter on 30 s."""
+    cn, cd = [p + i * DT, -p], [1.0, -1.0]  # P + I dt z/(z - 1)
+    on, od = np.convolve(cn, GN), np.convolve(cd, GD)
+    den = od + np.pad(on, (od.size - on.size, 0))
+    z = np.roots(den).astype(complex)
+    if np.max(np.abs(z)) >= 1:
+        return math.inf, 0.0
+    s = np.log(z) / DT
+    y = signal.lfilter(on, den, np.ones(N_SAMPLES))
+    out = np.nonzero(np.abs(y - 1) > 0.02)[0]
+    ts = 0.0 if out.size == 0 else (math.inf if out[-1] == N_SAMPLES - 1 else (out[-1] + 1) * DT)
+    return ts, float(np.min(-s.real / np.abs(s)))
+
+
+def _grid_fastest(ps, is_, zeta):
+    """The fastest admissible loop of the grid ``ps`` × ``is_``: (settling time, P, I)."""
+    best = (math.inf, None, None)
+    for p in ps:
+        for i in is_:
+            ts, damping = _grid_pi(p, i)
+            if damping >= 0.99 * zeta and ts < best[0]:
+                best = (ts, p, i)
+    return best
+
+
+@functools.cache
+def _fastest(zeta):
+    """The tuner's fastest PI and the brute-force grid's (P from 0.01 to 0.3, I from 1e-6 to 1e-2)."""
+    grid = _grid_fastest(np.geomspace(0.01, 0.3, 45), np.geomspace(1e-6, 1e-2, 45), zeta)
+    return zeta, cdpr.fastest_controller(PLANT, "PI", damping=zeta, dt=DT), grid
+
+
+@pytest.fixture(params=[1.0, 0.7], ids=["critically damped", "damping 0.7"])
+def fastest(request):
+    return _fastest(request.param)
+
+
+def test_fastest_pi_is_at_least_as_fast_as_a_brute_force_grid(fastest):
+    _, fast, (grid_ts, _, _) = fastest
+    assert math.isfinite(grid_ts)
+    assert fast.metrics.settling_time <= grid_ts + DT
+    assert fast.target == fast.metrics.settling_time and fast.gains.structure == "PI"
+
+
+def test_fastest_pi_is_a_minimum_of_a_fine_grid_around_it(fastest):
+    """No loop on a ±10 % grid around the tuner's gains settles a sample sooner (the search ends at a minimum)."""
+    zeta, fast, _ = fastest
+    g = fast.gains
+    local = _grid_fastest(g.P * np.linspace(0.9, 1.1, 21), g.I * np.linspace(0.9, 1.1, 21), zeta)
+    assert local[0] >= fast.metrics.settling_time - DT - 1e-9
+
+
+def test_fastest_pi_against_python_control(fastest):
+    """The tuner's gains, closed by python-control alone: same settling time, every pole admissible."""
+    zeta, fast, _ = fastest
+    c = fast.gains.P + fast.gains.I * DT * control.tf([1, 0], [1, -1], DT)
+    loop = control.feedback(c * control.c2d(control.tf([17.18], [1, 1.933, 0]), DT, "zoh"), 1)
+    info = control.step_info(loop, T=np.arange(0, 30, DT), SettlingTimeThreshold=0.02)
+    assert info["SettlingTime"] == pytest.approx(fast.metrics.settling_time, abs=DT + 1e-9)
+    assert info["Overshoot"] <= 2.0 + 1e-6  # overshoot inside the band is what beats the no-overshoot bound
+    _, damping, _ = control.damp(loop, doprint=False)
+    assert damping.min() >= 0.99 * zeta - 1e-9
+
+
+def test_fastest_critically_damped_pi_between_the_known_loops(fastest):
+    """Faster than the no-overshoot bound 5.834/(1.933/2) = 6.036 s, Table 4's PI (6.44 s, python-control) and
+    P = 0.0545, I = 0.00055 (5.25 s); the paper's 4 s stays out of reach."""
+    zeta, fast, _ = fastest
+    if zeta == 1.0:
+        assert 4.0 * 1.05 < fast.metrics.settling_time < 5.25 - DT
+        assert fast.metrics.settling_time < 5.834 / (1.933 / 2)
+    else:  # an oscillatory pair at ζ >= 0.69 settles a PI in under 4 s
+        assert fast.metrics.settling_time < 4.0
+
+
+def test_unreachable_pi_says_the_closest_and_why():
+    _, fast, (grid_ts, _, _) = _fastest(1.0)
+    with pytest.raises(ValueError, match="settling_time_target") as err:
+        cdpr.tune_controller(PLANT, "PI", 4.0, dt=DT)
+    message = str(err.value)
+    closest = float(re.search(r"fastest such loop settles in ([0-9.]+) s", message).group(1))
+    assert closest == pytest.approx(fast.metrics.settling_time, abs=0.006)
+    assert closest <= grid_ts + DT  # not the 40.1 s the old local search reported
+    assert "-1.933" in message and "6.04 s" in message and "pi_settling_bound" in message
+
+
+@pytest.mark.parametrize("target,zeta", [(5.2, 1.0), (4.0, 0.7)])
+def test_tuner_reaches_pi_targets_only_the_global_search_finds(target, zeta):
+    """5.2 s lies between the fastest critically damped PI and the no-overshoot bound, 4 s at ζ = 0.7 below it;
+    python-control's loop of the tuned gains settles within 5 % with every pole admissible."""
+    res = cdpr.tune_controller(PLANT, "PI", target, damping=zeta, dt=DT)
+    ts, damping = _grid_pi(res.gains.P, res.gains.I)
+    assert abs(ts / target - 1) <= 0.05
+    assert damping >= 0.99 * zeta - 1e-9
+
+
+def test_fastest_controller_bad_arguments():
+    with pytest.raises(ValueError, match="structure"):
+        cdpr.fastest_controller(PLANT, "PDD")
+    with pytest.raises(ValueError, match="damping"):
+        cdpr.fastest_controller(PLANT, "PI", damping=1.5)
+    with pytest.raises(ValueError, match="dt must"):
+        cdpr.fastest_controller(PLANT, "PI", dt=0.0)
