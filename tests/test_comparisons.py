@@ -178,10 +178,17 @@ def test_table2_readings_leave_out_what_repeats_ours():
 
 def test_chapter_3_3_1_rows_are_all_calibrations(rows):
     table = rows["3.3.1"]
-    assert len(table) == 4 and all("(synthetic data;" in r.quantity for r in table)
+    assert len(table) == 8 and all("(synthetic data;" in r.quantity for r in table)
+    # each quantity twice, the MATLAB-like (instantaneous) fit first: it measures what MATLAB's tfest measured
+    assert [("MATLAB-like" in r.quantity, "encoder-model" in r.quantity) for r in table] == [(True, False),
+                                                                                             (False, True)] * 4
+    assert [r.paper for r in table[::2]] == [r.paper for r in table[1::2]] == [17.18, 1.933, 88.61, 150.0]
+    # the encoder model reads each sample half a period late, so its pole is p·T/2 higher (T = 0.01 s)
+    inst_pole, enc_pole = table[2].ours, table[3].ours
+    assert enc_pole / inst_pole == pytest.approx(1 + 1.933 * 0.01 / 2, rel=1e-3)
     # every row comes from a stand-in made to land on the paper: all are labelled, none is a result
     assert all(r.calibrated for r in table)
-    assert str(table).count(cdpr.CALIBRATED_LABEL) == 4 and "88.61" in str(table)
+    assert str(table).count(cdpr.CALIBRATED_LABEL) == 8 and "88.61" in str(table)
 
 
 def test_chapter_3_3_2_settling_times_are_python_controls(rows):

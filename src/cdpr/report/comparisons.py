@@ -130,7 +130,12 @@ def table2_reading_comparisons(inp: SizingInput | None = None) -> list[Compariso
 
 # --------------------------------------------------------------------------- chapter 3.3.1
 def _identification() -> list[Comparison]:
-    """Eq. 11 and its fit identified from the shipped data; every row is a calibration.
+    """Eq. 11 and its fit identified from the shipped data, under both measurement models; every row is a calibration.
+
+    Each quantity comes twice: first with the samples taken as instantaneous speeds, as MATLAB's ``tfest``
+    (the paper's tool) takes them, which is the like-for-like comparison with eq. 11; then with eq. 10's
+    counts read as means over each period (``measurement="encoder"``, the book's model from chapter 3.3.1 on),
+    whose pole sits about p·T/2 higher.
 
     The stand-in motor (:mod:`cdpr.identification.synthetic`) was made to land on the paper:
     its mechanical time constant sets the pole, its jitter and load
@@ -143,20 +148,28 @@ def _identification() -> list[Comparison]:
     compared a second time.
     """
     est = load_step_data().estimation()
-    model = identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)
+    models = {m: identify_first_order(est.time, est.pwm_percent, est.speed_deg_s, measurement=m)
+              for m in ("instantaneous", "encoder")}
+    how = {"instantaneous": "MATLAB-like fit (samples read as instantaneous)",
+           "encoder": "encoder-model fit (samples read as period means)"}
     unit = "°/s per PWM % per s (our reading; the paper states none)"
-    rows = [
-        ("identification.velocity_tf_gain", model.gain, "Velocity gain, eq. 11 (synthetic data; steady gain from "
-         "Table 3's free speed, pole set by the assumed inertia)"),
-        ("identification.velocity_tf_pole", model.pole, "Velocity pole, eq. 11 (synthetic data; set by the assumed "
-         "mechanical time constant)"),
-        ("identification.fit_percent", model.fit_percent, "Fit of the one-pole model (synthetic data; set by the "
-         "assumed jitter and load disturbance)"),
-        ("motor.free_speed_rpm", model.full_pwm_speed_rpm,
-         "Speed at 100 % PWM of the identified model vs free speed (synthetic data; the stand-in is built from it)"),
+    quantities = [
+        ("identification.velocity_tf_gain", "gain", "Velocity gain, eq. 11", "steady gain from Table 3's free "
+         "speed, pole set by the assumed inertia"),
+        ("identification.velocity_tf_pole", "pole", "Velocity pole, eq. 11", "set by the assumed mechanical "
+         "time constant"),
+        ("identification.fit_percent", "fit_percent", "Fit of the one-pole model", "set by the assumed jitter and "
+         "load disturbance"),
+        ("motor.free_speed_rpm", "full_pwm_speed_rpm", "Speed at 100 % PWM of the identified model vs free speed",
+         "the stand-in is built from it"),
     ]
-    out = [compare(key, ours, label, chapter="3.3.1", calibrated=True) for key, ours, label in rows]
-    return [replace(out[0], unit=unit), *out[1:]]
+    out = []
+    for key, attr, name, why in quantities:
+        for m, model in models.items():
+            row = compare(key, getattr(model, attr), f"{name}, {how[m]} (synthetic data; {why})", chapter="3.3.1",
+                          calibrated=True)
+            out.append(replace(row, unit=unit) if attr == "gain" else row)
+    return out
 
 
 # --------------------------------------------------------------------------- chapter 3.3.2
