@@ -187,6 +187,10 @@ class Explorer(widgets.VBox):
 
     Attributes
     ----------
+    title : str
+        The explorer's heading.
+    key : str
+        The figure's legend (HTML).
     output : ipywidgets.HTML
         The results table, or a ``<div class="cdpr-error">`` message.
     result : object or None
@@ -201,6 +205,7 @@ class Explorer(widgets.VBox):
 
     def _build(self, title: str, groups: list, figure: FigureView, key: str) -> None:
         """Lay out the title, the input ``groups`` ([(heading, [widgets])]), the results and the figure."""
+        self.title, self.key = title, key
         self.figure = figure
         self.output = widgets.HTML()
         self.output.add_class("cdpr-output")

@@ -1,0 +1,492 @@
+"""The explorers in the rendered book: a few live knobs over states precomputed at build time, no kernel.
+
+A chapter's explorer needs a kernel to recompute. In the book, :func:`book_view`
+runs the explorer itself (its ``compute``, ``rows``, ``notes`` and ``redraw``)
+for every combination of one or two knobs' values and writes one
+self-contained HTML block: an ``<input type=range>`` (or a ``<select>``) per
+knob, each state's results table and figure (WebP) as JSON, and a few lines of
+JavaScript that swap them when a knob moves. Nothing is interpolated in the
+page and nothing is requested from anywhere: the page works from ``file://``.
+
+The figures of a view share their axes' limits and colour scales (the union
+over its states), so that one state compares with the next; the background
+(axes, ticks, labels) is drawn once and each state's artists are blitted onto
+it, which keeps the precomputation to a fraction of a full draw per state.
+
+The explorers' widgets are built with comms that reach no frontend, so a
+notebook that shows a view stores no widget state and its page loads no
+widget code.
+"""
+
+from __future__ import annotations
+
+import base64
+import contextlib
+import gzip
+import html
+import io
+import itertools
+import json
+import time
+import uuid
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import comm
+import numpy as np
+from PIL import Image
+
+import cdpr
+
+from ._layout import _CSS, Explorer
+
+__all__ = ["Knob", "StaticState", "StaticView", "static_view", "BOOK_VIEWS", "book_view"]
+
+_WEBP_QUALITY = 70
+_DPI = 80
+_MOVES_DPI = 68  # the tallest figure: three panels
+
+
+@dataclass(frozen=True)
+class Knob:
+    """One control made live in the book, over a fixed list of values.
+
+    Parameters
+    ----------
+    name : str
+        Identifies the knob in the page (``data-knob="<name>"``).
+    label : str
+        With its unit, e.g. "Payload (kg)".
+    values : sequence of float or str
+        The values the page offers, in order; a float knob becomes a range slider, a str knob a list.
+    apply : callable
+        ``apply(explorer, value)`` sets the explorer's controls for ``value``.
+    """
+
+    name: str
+    label: str
+    values: tuple
+    apply: Callable[[Explorer, object], None]
+
+    @property
+    def continuous(self) -> bool:
+        """Whether the knob is a number (a slider); otherwise a choice."""
+        return not isinstance(self.values[0], str)
+
+    def text(self, value) -> str:
+        """How the page shows ``value``.
+
+        Parameters
+        ----------
+        value : float or str
+            One of :attr:`values`.
+        """
+        return f"{value:.4g}" if self.continuous else str(value)
+
+
+@dataclass(frozen=True)
+class StaticState:
+    """One precomputed state of a view.
+
+    Attributes
+    ----------
+    values : tuple
+        Each knob's value.
+    numbers : dict
+        The explorer's :attr:`~cdpr.explorers.Explorer.numbers` for those values (empty on an error).
+    error : str
+        The explorer's message when the package rejected the values ('' otherwise).
+    table : str
+        The results table and notes (HTML), as the explorer shows them.
+    image : int or None
+        Index of the state's figure in :attr:`StaticView.images` (None on an error).
+    """
+
+    values: tuple
+    numbers: dict
+    error: str
+    table: str
+    image: int | None
+
+
+@dataclass(frozen=True)
+class StaticView:
+    """An explorer's live knobs with every state precomputed; displays as a self-contained HTML block.
+
+    Attributes
+    ----------
+    title : str
+    knobs : tuple of Knob
+    states : tuple of StaticState
+        One per combination of the knobs' values, the last knob varying fastest.
+    images : tuple of bytes
+        The distinct figures (WebP).
+    start : tuple of int
+        Each knob's index of the state shown first.
+    key : str
+        The figure's legend (HTML).
+    fixed : str
+        What the other inputs are held at (HTML).
+    seconds : float
+        The precomputation's wall time (s).
+    """
+
+    title: str
+    knobs: tuple
+    states: tuple
+    images: tuple
+    start: tuple
+    key: str
+    fixed: str
+    seconds: float
+
+    def state(self, *values) -> StaticState:
+        """The state of the knobs' ``values`` (each one of its knob's values).
+
+        Parameters
+        ----------
+        *values : float or str
+            One per knob, in order.
+        """
+        if len(values) != len(self.knobs):
+            raise TypeError(f"state() takes one value per knob ({len(self.knobs)}), got {len(values)}")
+        index = [_index(k, v) for k, v in zip(self.knobs, values, strict=True)]
+        return self.states[_flat(index, self.knobs)]
+
+    @property
+    def nbytes(self) -> int:
+        """Size of the HTML block (bytes, UTF-8)."""
+        return len(self.html().encode("utf-8"))
+
+    def html(self) -> str:
+        """The block: knobs, results, figure, the states as JSON and the script that swaps them."""
+        uid = f"cdpr-static-{uuid.uuid4().hex[:12]}"
+        first = self.states[_flat(self.start, self.knobs)]
+        knobs = "".join(_knob_html(k, i) for k, i in zip(self.knobs, self.start, strict=True))
+        live = ", ".join(html.escape(k.label) for k in self.knobs)
+        images = ["data:image/webp;base64," + base64.b64encode(b).decode("ascii") for b in self.images]
+        tables = json.dumps({"knobs": [[k.text(v) for v in k.values] for k in self.knobs],
+                             "values": [list(k.values) for k in self.knobs],
+                             "states": [[s.table, s.image] for s in self.states]},
+                            ensure_ascii=False, separators=(",", ":"))
+        packed = base64.b64encode(gzip.compress(tables.encode("utf-8"), mtime=0)).decode("ascii")
+        src = "" if first.image is None else f" src='{images[first.image]}'"
+        return (f"{_CSS}{_STATIC_CSS}<div id='{uid}' class='cdpr-explorer cdpr-static'>"
+                f"<h3>{html.escape(self.title)}</h3>"
+                f"<p class='cdpr-static-note'><b>Live on this page: {live}</b> ({len(self.states)} states "
+                f"computed by the package when the book was built). {self.fixed} <code>make app</code> serves "
+                "this explorer with all its inputs.</p>"
+                f"<div class='cdpr-static-columns'><div class='cdpr-static-knobs'>{knobs}</div>"
+                f"<div class='cdpr-static-results cdpr-output'>{first.table}</div>"
+                f"<div class='cdpr-static-figure'><img class='cdpr-figure' alt='figure of the state shown'{src}>"
+                f"<p class='cdpr-key'>{self.key}</p></div></div>"
+                f"<script type='application/json' class='cdpr-static-images'>{json.dumps(images)}</script>"
+                f"<script type='application/octet-stream' class='cdpr-static-states'>{packed}</script>"
+                f"<script>{_SCRIPT.replace('ROOT_ID', uid)}</script></div>")
+
+    def _repr_html_(self) -> str:
+        return self.html()
+
+
+_STATIC_CSS = """<style>
+.cdpr-static .cdpr-static-note {font-size: 12px; margin: 2px 0 6px 0;}
+.cdpr-static .cdpr-static-columns {display: flex; flex-flow: row wrap; align-items: flex-start; gap: 12px;}
+.cdpr-static .cdpr-static-knobs {flex: 0 0 auto; width: 250px;}
+.cdpr-static .cdpr-static-knobs label {display: block; margin: 0 0 8px 0; font-weight: bold;}
+.cdpr-static .cdpr-static-knobs input[type=range] {width: 190px; vertical-align: middle;}
+.cdpr-static .cdpr-static-knobs output {display: inline-block; min-width: 48px; font-weight: normal;}
+.cdpr-static .cdpr-static-results {flex: 0 0 auto; width: 280px;}
+.cdpr-static .cdpr-static-figure {flex: 1 1 420px; min-width: 300px; max-width: 640px;}
+.cdpr-static img.cdpr-figure {width: 100%; height: auto;}
+</style>"""
+
+# Swaps the results and the figure when a knob moves: the state's index is the knobs' indices, last fastest. The
+# tables come gzipped (DecompressionStream); until they are read the first state, written in the HTML, stays.
+_SCRIPT = """(function () {
+  var root = document.getElementById("ROOT_ID");
+  var images = JSON.parse(root.querySelector("script.cdpr-static-images").textContent);
+  var packed = atob(root.querySelector("script.cdpr-static-states").textContent.trim());
+  var bytes = new Uint8Array(packed.length);
+  for (var b = 0; b < packed.length; b++) bytes[b] = packed.charCodeAt(b);
+  var inputs = Array.prototype.slice.call(root.querySelectorAll("[data-knob]"));
+  var table = root.querySelector(".cdpr-static-results"), img = root.querySelector("img.cdpr-figure");
+  var data = null;
+  function show() {
+    if (data === null) return;
+    var flat = 0;
+    inputs.forEach(function (input, k) {
+      var i = Number(input.value);
+      flat = flat * data.knobs[k].length + i;
+      var out = root.querySelector("output[data-knob-value='" + input.dataset.knob + "']");
+      if (out) { out.textContent = data.knobs[k][i]; out.dataset.value = JSON.stringify(data.values[k][i]); }
+    });
+    var state = data.states[flat];
+    table.innerHTML = state[0];
+    if (state[1] === null) { img.removeAttribute("src"); img.style.visibility = "hidden"; }
+    else { img.src = images[state[1]]; img.style.visibility = "visible"; }
+    root.dataset.state = String(flat);
+  }
+  inputs.forEach(function (input) { input.addEventListener("input", show); });
+  var stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("gzip"));
+  new Response(stream).text().then(function (text) {
+    data = JSON.parse(text);
+    show();
+    root.dataset.ready = "true";
+  });
+})();"""
+
+
+def _knob_html(knob: Knob, start: int) -> str:
+    label = html.escape(knob.label)
+    if knob.continuous:
+        control = (f"<input type='range' data-knob='{knob.name}' min='0' max='{len(knob.values) - 1}' step='1' "
+                   f"value='{start}' aria-label='{label}'>")
+    else:
+        options = "".join(f"<option value='{i}'{' selected' if i == start else ''}>{html.escape(v)}</option>"
+                          for i, v in enumerate(knob.values))
+        control = f"<select data-knob='{knob.name}' aria-label='{label}'>{options}</select>"
+    return (f"<label>{label}<br>{control} <output data-knob-value='{knob.name}' "
+            f"data-value='{html.escape(json.dumps(knob.values[start]))}'>"
+            f"{html.escape(knob.text(knob.values[start]))}</output></label>")
+
+
+def _index(knob: Knob, value) -> int:
+    for i, v in enumerate(knob.values):
+        if v == value:
+            return i
+    raise ValueError(f"{knob.name} must be one of {list(knob.values)}, got {value!r}")
+
+
+def _flat(index: Sequence[int], knobs: Sequence[Knob]) -> int:
+    flat = 0
+    for i, k in zip(index, knobs, strict=True):
+        flat = flat * len(k.values) + i
+    return flat
+
+
+@contextlib.contextmanager
+def _no_frontend():
+    """Widgets built inside get comms that send nothing (no widget state reaches the notebook)."""
+    create = comm.create_comm
+    comm.create_comm = comm.DummyComm
+    try:
+        yield
+    finally:
+        comm.create_comm = create
+
+
+# ------------------------------------------------------------- figures
+def _data_artists(ax) -> list:
+    """What changes between states in one axes: its lines, images, collections, patches, texts and title."""
+    artists = [*ax.lines, *ax.images, *ax.collections, *ax.patches, *ax.texts, ax.title]
+    return sorted(artists, key=lambda a: a.get_zorder())
+
+
+def _colorbar_axes(fig) -> list:
+    return [m.colorbar.ax for ax in fig.axes for m in (*ax.images, *ax.collections)
+            if getattr(m, "colorbar", None) is not None]
+
+
+class _Blitter:
+    """Each state's figure on a common background.
+
+    The axes keep the union of the states' limits; a colour bar follows its state (as in the explorer) and is
+    drawn whole with each state, the rest of the background (axes, ticks, labels) once.
+    """
+
+    def __init__(self, explorer: Explorer, results: list):
+        self.explorer, self.view = explorer, explorer.figure
+        fig = self.view.fig
+        self.bars = _colorbar_axes(fig)
+        self.limits = {ax: [np.inf, -np.inf, np.inf, -np.inf] for ax in fig.axes if ax not in self.bars}
+        for r in results:
+            explorer.redraw(r)
+            for ax, lim in self.limits.items():
+                (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+                lim[:] = [min(lim[0], x0), max(lim[1], x1), min(lim[2], y0), max(lim[3], y1)]
+        self._fix()
+        fig.set_layout_engine("constrained")  # solved anew for these limits' tick labels, then frozen
+        fig.draw_without_rendering()
+        fig.set_layout_engine("none")
+        # The background: no data artist, no colour bar, empty titles (hidden ones would be placed elsewhere).
+        artists = [a for ax in self.limits for a in _data_artists(ax) if a is not ax.title] + self.bars
+        shown = [a.get_visible() for a in artists]
+        titles = [ax.title.get_text() for ax in self.limits]
+        for a in artists:
+            a.set_visible(False)
+        for ax in self.limits:
+            ax.title.set_text("")
+        self.view._canvas.draw()
+        self.background = self.view._canvas.copy_from_bbox(fig.bbox)
+        for a, v in zip(artists, shown, strict=True):
+            a.set_visible(v)
+        for ax, text in zip(self.limits, titles, strict=True):
+            ax.title.set_text(text)
+
+    def _fix(self) -> None:
+        for ax, (x0, x1, y0, y1) in self.limits.items():
+            ax.set_xlim(x0, x1)
+            ax.set_ylim(y0, y1)
+
+    def frame(self, result) -> bytes:
+        """The figure of ``result`` (WebP)."""
+        self.explorer.redraw(result)
+        self._fix()
+        canvas, fig = self.view._canvas, self.view.fig
+        canvas.restore_region(self.background)
+        for ax in self.limits:
+            for a in _data_artists(ax):
+                ax.draw_artist(a)
+        for ax in self.bars:
+            fig.draw_artist(ax)
+        rgba = Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+        buf = io.BytesIO()
+        rgba.convert("RGB").save(buf, format="webp", quality=_WEBP_QUALITY, method=4)
+        return buf.getvalue()
+
+
+def static_view(make: Callable[..., Explorer], knobs: Sequence[Knob], start: Sequence, fixed: str = "",
+                dpi: int = _DPI) -> StaticView:
+    """Precompute an explorer's states over the knobs' values.
+
+    Parameters
+    ----------
+    make : callable
+        Builds the explorer: ``make(dpi=dpi)`` (e.g. :class:`cdpr.explorers.SizingApp`).
+    knobs : sequence of Knob
+        One or two; the view has one state per combination of their values.
+    start : sequence
+        Each knob's value shown first (one of its values).
+    fixed : str
+        What the other inputs are held at (HTML, shown above the knobs).
+    dpi : int
+        Resolution of the figures (dots per inch).
+
+    Returns
+    -------
+    StaticView
+    """
+    knobs = tuple(knobs)
+    if not knobs:
+        raise ValueError("static_view needs at least one knob, got none")
+    began = time.perf_counter()
+    with _no_frontend():
+        explorer = make(dpi=dpi)
+    combos = list(itertools.product(*(k.values for k in knobs)))
+    computed = []
+    for values in combos:
+        with explorer.hold_updates():
+            for knob, v in zip(knobs, values, strict=True):
+                knob.apply(explorer, v)
+        explorer.update(draw=False)
+        computed.append((values, explorer.result, dict(explorer.numbers), explorer.error, explorer.output.value))
+    results = [r for _, r, *_ in computed if r is not None]
+    blit = _Blitter(explorer, results) if results else None
+    images, seen, states = [], {}, []
+    for values, result, numbers, error, table in computed:
+        index = None
+        if result is not None:
+            webp = blit.frame(result)
+            index = seen.setdefault(webp, len(images))
+            if index == len(images):
+                images.append(webp)
+        states.append(StaticState(tuple(values), numbers, error, table, index))
+    return StaticView(explorer.title, knobs, tuple(states), tuple(images),
+                      tuple(_index(k, v) for k, v in zip(knobs, start, strict=True)), explorer.key, fixed,
+                      time.perf_counter() - began)
+
+
+# ------------------------------------------------------------- the book's five views
+def _set(name: str) -> Callable[[Explorer, object], None]:
+    def apply(explorer, value):
+        explorer.controls[name].value = value
+    return apply
+
+
+def _set_attr(name: str) -> Callable[[Explorer, object], None]:
+    def apply(explorer, value):
+        getattr(explorer, name).value = value
+    return apply
+
+
+def _grid(lo: float, hi: float, n: int, *extra: float) -> tuple:
+    """``n`` evenly spaced values from ``lo`` to ``hi`` (rounded to 6 digits) and the ``extra`` ones, sorted."""
+    return tuple(sorted({round(float(v), 6) for v in (*np.linspace(lo, hi, n), *extra)}))
+
+
+def _sizing() -> StaticView:
+    from .sizing import SizingApp
+    d = cdpr.SizingInput()
+    knobs = (Knob("payload", "Payload (kg)", _grid(0.5, 4.0, 15, d.payload), _set("payload")),
+             Knob("dimension_factor", "Dimension factor", _grid(1.12, 2.52, 15, d.dimension_factor),
+                  _set("dimension_factor")))
+    return static_view(SizingApp, knobs, (d.payload, d.dimension_factor),
+                       "The other inputs hold Table 1's values and Table 3's motor, with the paper's reading and "
+                       "a constant-speed move.")
+
+
+def _workspace() -> StaticView:
+    from .workspace import WorkspaceApp
+    mass = cdpr.SizingInput().payload
+    weight = mass * cdpr.G
+
+    def apply(explorer, k):
+        explorer.controls["t_min"].value = k * weight
+
+    factors = _grid(0.0, 0.7, 15, cdpr.SizingInput().min_tension_factor)
+    knobs = (Knob("min_tension_factor", "Min. tension factor (t_min = factor · m g)", factors, apply),)
+    return static_view(WorkspaceApp, knobs, (cdpr.SizingInput().min_tension_factor,),
+                       f"Table 1's frame and effector, {mass:g} kg, t_max = 30 N, the picked point at the frame's "
+                       "centre.")
+
+
+def _identification() -> StaticView:
+    from .identification import MODELS, IdentificationApp
+    knobs = (Knob("measurement", "Measurement model", tuple(cdpr.MEASUREMENTS), _set_attr("measurement")),
+             Knob("model", "Model structure", tuple(MODELS), _set_attr("model")))
+    return static_view(IdentificationApp, knobs, ("encoder", "first order"),
+                       "On the shipped synthetic step data.")
+
+
+def _tuning() -> StaticView:
+    from .tuning import TuningApp
+    paper = cdpr.paper_gains()["PID"]
+
+    def apply(explorer, p):
+        explorer.gains["P"].value = p
+
+    knobs = (Knob("gain_P", "P (PWM % per °)", _grid(0.05, 1.0, 20, paper.P), apply),)
+    return static_view(TuningApp, knobs, (paper.P,),
+                       f"Table 4's PID otherwise (I = {paper.I:g}, D = {paper.D:g}, N = {paper.N:g}), backward "
+                       "Euler at the paper's sample time, on eq. 12.")
+
+
+def _moves() -> StaticView:
+    from .moves import MovesApp
+    payload = cdpr.SizingInput().payload
+    knobs = (Knob("gap", "Right motor late by (s)", _grid(-0.28, 0.28, 15, 0.0), _set("gap")),
+             Knob("payload", "Payload (kg)", _grid(0.25, 2.0, 15, payload), _set("payload")))
+    fixed = (f"Table 1's horizontal move in {cdpr.MOVE_DURATION:g} s under the fifth-order law, elastic nylon "
+             "cables, the payload's weight on the drums.")
+    return static_view(MovesApp, knobs, (0.0, payload), fixed, dpi=_MOVES_DPI)
+
+
+#: The book's views by explorer name → the function that precomputes it.
+BOOK_VIEWS: dict[str, Callable[[], StaticView]] = {
+    "sizing": _sizing, "workspace": _workspace, "identification": _identification, "tuning": _tuning,
+    "moves": _moves}
+
+
+def book_view(name: str) -> StaticView:
+    """The view a chapter shows: ``"sizing"``, ``"workspace"``, ``"identification"``, ``"tuning"`` or ``"moves"``.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`BOOK_VIEWS`.
+    """
+    if not isinstance(name, str):
+        raise TypeError(f"name must be a str, got {type(name).__name__}")
+    if name not in BOOK_VIEWS:
+        raise ValueError(f"name must be one of {sorted(BOOK_VIEWS)}, got {name!r}")
+    return BOOK_VIEWS[name]()
