@@ -7,8 +7,8 @@ would leave the machine are aborted, so the pages are checked as an offline
 reader sees them.
 
 For every page: no failed request to a local file, every image loaded, all math
-typeset by MathJax (no raw TeX delimiters left), no uncaught JavaScript error, every widget snapshot rendered
-(and the §3.1 page has one), no "Traceback", "Error" or "Warning" in any cell
+typeset by MathJax (no raw TeX delimiters left), no uncaught JavaScript error, every widget snapshot rendered,
+no "Traceback", "Error" or "Warning" in any cell
 output, every internal link (and its #anchor) resolves.
 """
 
@@ -32,7 +32,7 @@ from conftest import ROOT
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(180)]
 
 HTML = ROOT / "book" / "_build" / "html"
-WIDGET_PAGE = "notebooks/04_parametric_design.html"  # §3.1 displays cdpr.explorers.sizing_app()
+WIDGET_PAGE = "notebooks/04_parametric_design.html"  # §3.1 displays the sizing explorer
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
@@ -233,10 +233,7 @@ def test_math_typesets_without_mathjax_errors(site):
 
 
 def test_widget_snapshots_render(site):
-    assert WIDGET_PAGE in site, f"{WIDGET_PAGE} (§3.1) is not in the built book"
-    assert site[WIDGET_PAGE].facts["views"] > 0, (
-        f"{WIDGET_PAGE} (§3.1) has no widget snapshot: the notebook must display cdpr.explorers.sizing_app() "
-        "and its widget state must be stored at execution")
+    """Any ipywidgets snapshot renders (the chapters' explorers are live blocks instead: test_book_sliders.py)."""
     bad = [p.path for p in site.values() if p.facts["views"] and not p.widgets_rendered]
     assert not bad, f"widget snapshots that did not render within 15 s: {bad}"
 

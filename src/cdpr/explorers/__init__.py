@@ -8,13 +8,18 @@
 
 Each separates ``compute()`` (the package's numbers) from ``redraw()`` (the
 figure), shows its numbers in ``numbers`` and a ValueError as a message.
+
+- :func:`book_view` (``cdpr.explorers.static``): what the rendered book shows of each, one or two knobs live
+  over states the explorer itself computed at build time, with no kernel.
 """
 
 from .identification import IdentificationApp, identification_app
 from .moves import MovesApp, moves_app
 from .sizing import SizingApp, sizing_app
+from .static import BOOK_VIEWS, Knob, StaticState, StaticView, book_view, static_view
 from .tuning import TuningApp, tuning_app
 from .workspace import WorkspaceApp, workspace_app
 
 __all__ = ["SizingApp", "sizing_app", "WorkspaceApp", "workspace_app", "IdentificationApp", "identification_app",
-           "TuningApp", "tuning_app", "MovesApp", "moves_app"]
+           "TuningApp", "tuning_app", "MovesApp", "moves_app", "book_view", "BOOK_VIEWS", "static_view", "Knob",
+           "StaticView", "StaticState"]

@@ -79,7 +79,7 @@ class Knob:
         Parameters
         ----------
         value : float or str
-            One of :attr:`values`.
+            One of the knob's ``values``.
         """
         return f"{value:.4g}" if self.continuous else str(value)
 
@@ -93,13 +93,13 @@ class StaticState:
     values : tuple
         Each knob's value.
     numbers : dict
-        The explorer's :attr:`~cdpr.explorers.Explorer.numbers` for those values (empty on an error).
+        The explorer's ``numbers`` for those values (empty on an error).
     error : str
         The explorer's message when the package rejected the values ('' otherwise).
     table : str
         The results table and notes (HTML), as the explorer shows them.
     image : int or None
-        Index of the state's figure in :attr:`StaticView.images` (None on an error).
+        Index of the state's figure in the view's ``images`` (None on an error).
     """
 
     values: tuple
