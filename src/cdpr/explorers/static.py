@@ -171,7 +171,8 @@ class StaticView:
                             ensure_ascii=False, separators=(",", ":"))
         packed = base64.b64encode(gzip.compress(tables.encode("utf-8"), mtime=0)).decode("ascii")
         src = "" if first.image is None else f" src='{images[first.image]}'"
-        return (f"{_CSS}{_STATIC_CSS}<div id='{uid}' class='cdpr-explorer cdpr-static'>"
+        return (f"{_CSS}{_STATIC_CSS}<div id='{uid}' class='cdpr-explorer cdpr-static' "
+                f"data-seconds='{self.seconds:.2f}' data-states='{len(self.states)}'>"
                 f"<h3>{html.escape(self.title)}</h3>"
                 f"<p class='cdpr-static-note'><b>Live on this page: {live}</b> ({len(self.states)} states "
                 f"computed by the package when the book was built). {self.fixed} <code>make app</code> serves "
