@@ -109,7 +109,7 @@ class StaticState:
     image: int | None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class StaticView:
     """An explorer's live knobs with every state precomputed; displays as a self-contained HTML block.
 
@@ -187,6 +187,11 @@ class StaticView:
 
     def _repr_html_(self) -> str:
         return self.html()
+
+    def __repr__(self) -> str:
+        knobs = ", ".join(f"{k.name} ({len(k.values)} values)" for k in self.knobs)
+        return (f"<StaticView {self.title!r}: {knobs}; {len(self.states)} states, {len(self.images)} figures, "
+                f"precomputed in {self.seconds:.1f} s>")
 
 
 _STATIC_CSS = """<style>
