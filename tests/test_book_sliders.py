@@ -32,6 +32,8 @@ PAGES = {"workspace": "notebooks/02_statics_workspace.html", "sizing": "notebook
          "moves": "notebooks/08_results.html"}
 _WIDGET_VIEW = 'script[type="application/vnd.jupyter.widget-view+json"]'
 _READY_MS = 30000
+# pydata-sphinx-theme's notice on a first visit (no colour mode stored yet), not an error of the page.
+_THEME_NOTICE = "Got invalid theme mode: . Resetting to auto."
 
 # The block's state: knob values as shown, the numbers (span class → data-value), the figure, any error.
 _JS_STATE = """root => ({
@@ -144,7 +146,7 @@ def _open(browser, path: str):
             r.abort()
 
     tab.route("**/*", route)
-    tab.on("console", lambda m: m.type == "error" and log["errors"].append(m.text))
+    tab.on("console", lambda m: m.type == "error" and m.text != _THEME_NOTICE and log["errors"].append(m.text))
     tab.on("pageerror", lambda e: log["errors"].append(str(e)))
     tab.goto((HTML / path).resolve().as_uri(), wait_until="load")
     tab.wait_for_function("() => { const r = document.querySelector('.cdpr-static');"
