@@ -7,8 +7,11 @@ BOOK_HTML := book/_build/html/index.html
 JB_FLAGS  := --config book/_config.yml --toc book/_toc.yml --path-output book -W -n --keep-going
 APP_PORT ?= 8866
 LAB_PORT ?= 8888
+# The browser the tests launch (exported: tests/browser_support.py reads it); `make test` checks for it first.
+CHROMIUM ?= /usr/bin/chromium
+export CHROMIUM
 
-.PHONY: book test lab app clean lint venv vendor readme-figure
+.PHONY: book test prerequisites lab app clean lint venv vendor readme-figure
 .DEFAULT_GOAL := book
 
 # (Re)create the virtual environment when it is missing or older than requirements.txt (which pins every
@@ -29,14 +32,22 @@ venv: $(STAMP)
 vendor:
 	@scripts/vendor_book_assets.sh book/_static/vendor
 
-book: $(STAMP) vendor
+book: vendor $(STAMP)
 	rm -rf book/_build
 	$(BIN)/jupyter-book build . $(JB_FLAGS)
 	@test -f $(BOOK_HTML)
 	@echo "The book is at $(CURDIR)/$(BOOK_HTML)"
 
+# What `make test` needs besides Python 3.11 and make (Chromium; npm while book/_static/vendor/ is empty),
+# checked before anything else: a missing one stops the run at once with the line that installs it.
+prerequisites:
+	@scripts/check_prerequisites.sh
+
 # The whole suite: lint, the book (executes every notebook; the browser tests read its HTML), pytest.
-test: $(STAMP)
+# Waits in the tests scale with CDPR_TEST_TIMEOUT_SCALE (tests/conftest.py): on a slow machine, e.g.
+# `CDPR_TEST_TIMEOUT_SCALE=5 make test`.
+test: prerequisites
+	@$(MAKE) --no-print-directory venv
 	$(BIN)/ruff check .
 	$(MAKE) --no-print-directory book
 	$(BIN)/python -m pytest

@@ -8,8 +8,12 @@
 #
 # Runs npm only when the folder is missing or was filled with other versions. Without npm it
 # stops with an error rather than falling back to a CDN: a book that silently needs the internet
-# is what this script exists to prevent. Usage: scripts/vendor_book_assets.sh [DEST]
+# is what this script exists to prevent. Usage: scripts/vendor_book_assets.sh [--check] [DEST]
+# (--check: fetch nothing, exit 0 when DEST already holds the wanted versions, 1 otherwise).
 set -euo pipefail
+
+CHECK=0
+if [ "${1:-}" = --check ]; then CHECK=1; shift; fi
 
 MATHJAX=mathjax@3.2.2
 HTML_MANAGER=@jupyter-widgets/html-manager@1.0.15
@@ -22,6 +26,7 @@ STAMP="$DEST/VERSIONS"
 if [ -f "$STAMP" ] && [ "$(cat "$STAMP")" = "$WANTED" ]; then
   exit 0
 fi
+[ "$CHECK" -eq 0 ] || exit 1
 
 if ! command -v npm >/dev/null 2>&1; then
   cat >&2 <<EOF

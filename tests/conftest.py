@@ -1,15 +1,69 @@
-"""Shared pytest fixtures and paths."""
+"""Shared pytest fixtures, paths and the suite's one time knob.
+
+No test asserts how long something takes (latency budgets live in ``benchmarks/``). The waits that remain
+(a page's first render, a subprocess, a notebook's execution, pytest-timeout marks) only catch a hang; each is
+written for this project's reference machine (2 shared cores) with room to spare and multiplied by
+``CDPR_TEST_TIMEOUT_SCALE`` (default 1): on a machine five times slower run
+``CDPR_TEST_TIMEOUT_SCALE=5 make test``. Use :func:`timeout_s` / :func:`timeout_ms` for every wait;
+``pytest.mark.timeout(seconds)`` marks are scaled here, by :func:`pytest_collection_modifyitems`.
+Hypothesis' per-example deadline (an absolute time) is off for the whole suite.
+"""
 
 from __future__ import annotations
 
+import math
+import os
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
 
 import cdpr
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+SCALE_VARIABLE = "CDPR_TEST_TIMEOUT_SCALE"
+
+
+def _timeout_scale() -> float:
+    """The factor every timeout of the suite is multiplied by, read from ``CDPR_TEST_TIMEOUT_SCALE``."""
+    text = os.environ.get(SCALE_VARIABLE, "1")
+    try:
+        scale = float(text)
+    except ValueError:
+        raise ValueError(f"{SCALE_VARIABLE} must be a number >= 1, got {text!r}") from None
+    if not (math.isfinite(scale) and scale >= 1.0):
+        raise ValueError(f"{SCALE_VARIABLE} must be a number >= 1, got {text!r}")
+    return scale
+
+
+TIMEOUT_SCALE = _timeout_scale()
+settings.register_profile("cdpr", deadline=None)
+settings.load_profile("cdpr")
+
+
+def timeout_s(seconds: float) -> float:
+    """``seconds`` (a wait written for the reference machine) times the suite's time scale, in s."""
+    return seconds * TIMEOUT_SCALE
+
+
+def timeout_ms(milliseconds: float) -> float:
+    """``milliseconds`` (a wait written for the reference machine) times the suite's time scale, in ms."""
+    return milliseconds * TIMEOUT_SCALE
+
+
+def pytest_collection_modifyitems(items):
+    """Scale every ``pytest.mark.timeout(seconds)`` (pytest-timeout reads the closest mark: put it first)."""
+    for item in items:
+        mark = item.get_closest_marker("timeout")
+        if mark is None:
+            continue
+        args, kwargs = list(mark.args), dict(mark.kwargs)
+        if args:
+            args[0] = timeout_s(args[0])
+        elif "timeout" in kwargs:
+            kwargs["timeout"] = timeout_s(kwargs["timeout"])
+        item.add_marker(pytest.mark.timeout(*args, **kwargs), append=False)
 
 
 @pytest.fixture(scope="module")
