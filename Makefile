@@ -57,11 +57,13 @@ lab: $(STAMP)
 
 # The explorers (app/*.ipynb) with Voilà on the loopback interface: / lists them, each has its own URL.
 # The page template is the project's (app/.jupyter/share/voila/templates/cdpr): Voilà's lab template without its
-# Font Awesome links to a CDN, so the apps ask nothing of the internet.
+# Font Awesome links to a CDN, so the apps ask nothing of the internet. app/.jupyter/voila.json gives a busy or
+# slow machine time: a kernel may take 300 s to start, and its outputs 120 s to arrive after a cell (Voilà's 4 s
+# default drops a late explorer, and the page shows nothing).
 app: $(STAMP)
 	@echo "The explorers: index at http://127.0.0.1:$(APP_PORT)/"
 	@for nb in app/*.ipynb; do echo "  http://127.0.0.1:$(APP_PORT)/voila/render/$${nb#app/}"; done
-	JUPYTER_PATH=$(CURDIR)/app/.jupyter/share $(BIN)/voila app --template=cdpr --no-browser \
+	JUPYTER_PATH=$(CURDIR)/app/.jupyter/share JUPYTER_CONFIG_PATH=$(CURDIR)/app/.jupyter $(BIN)/voila app --template=cdpr --no-browser \
 	  --Voila.ip=127.0.0.1 --port=$(APP_PORT)
 
 # The README's picture (committed): redraw it after changing the robot drawing.

@@ -1,9 +1,9 @@
 """The explorers served by Voilà (as ``make app`` does), in a real browser.
 
 Starts Voilà on the ``app/`` folder on a free loopback port as a subprocess
-and drives Debian's Chromium through Playwright (never ``playwright
-install``: no downloads here). For each explorer a control is changed and a
-shown number compared with the package's own computation; the
+and drives Debian's Chromium through Playwright (tests/browser_support.py;
+never ``playwright install``: no downloads here). For each explorer a control
+is changed and a shown number compared with the package's own computation; the
 identification app gets a good and a broken CSV; a value typed out of range
 gives a message, never a traceback; no page raises a JavaScript error or asks
 anything of a host other than the server (Voilà's own template would ask a CDN
@@ -11,92 +11,48 @@ for Font Awesome: ``make app`` serves the project's offline template, app/.jupyt
 each fits 1280 × 800. A load test (run first, on an otherwise idle server) holds 10
 sessions of the sizing app open at once, then 10 of the moves app (their
 kernels started in two waves of five), changes an input in each (100 ms
-apart) and checks every session gets its own answer within 1 s.
+apart) and checks every session shows its own answer, and still does once all
+have changed (no session's answer leaks into another). How fast they answer is
+benchmarks/bench_sessions.py's question, not a test's; every wait here is a
+timeout scaled by ``CDPR_TEST_TIMEOUT_SCALE`` (tests/conftest.py).
 """
 
 from __future__ import annotations
 
-import os
-import socket
-import subprocess
-import sys
-import time
 from pathlib import Path
 
 import pytest
+from browser_support import VIEWPORT, change_each, launch_chromium, open_sessions, payload_jobs, settled, shown, voila
 from playwright.sync_api import TimeoutError, sync_playwright
 
 import cdpr
+from conftest import timeout_ms, timeout_s
 
-pytestmark = [pytest.mark.browser, pytest.mark.timeout(300)]
+pytestmark = [pytest.mark.browser, pytest.mark.timeout(600)]
 
-ROOT = Path(__file__).resolve().parents[1]
 APPS = ("sizing_app", "workspace", "identification", "tuning", "moves")
-CHROMIUM = Path("/usr/bin/chromium")
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
-TIMEOUT_MS = 120_000  # a page's first render (its kernel starts)
-ACTION_TIMEOUT_MS = 30_000
-VIEWPORT = {"width": 1280, "height": 800}
+RENDER_TIMEOUT_MS = timeout_ms(180_000)  # a page's first render (its kernel starts)
+ACTION_TIMEOUT_MS = timeout_ms(60_000)  # a click, a typed value, a number that should change
+LISTEN_TIMEOUT_S = timeout_s(90)
 SESSIONS = 10
 OPEN_WAVE = 5  # sessions whose kernels start together
 STAGGER_MS = 100
-UPDATE_BUDGET_MS = 1000.0
-#: The project's Voilà template (as `make app` serves it): lab's, without links to a CDN.
-TEMPLATE_PATH = ROOT / "app" / ".jupyter" / "share"
-
-
-def _free_port() -> int:
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def _wait_listening(port: int, proc: subprocess.Popen, log: Path, timeout: float = 90.0) -> None:
-    """Wait until Voilà accepts connections on ``port`` (without requesting a page: that starts a kernel)."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if proc.poll() is not None:
-            pytest.fail(f"Voilà exited with code {proc.returncode}:\n{log.read_text()[-2000:]}")
-        try:
-            with socket.create_connection(("127.0.0.1", port), timeout=1):
-                return
-        except OSError:
-            time.sleep(0.3)
-    pytest.fail(f"Voilà did not listen on port {port} within {timeout} s:\n{log.read_text()[-2000:]}")
 
 
 @pytest.fixture(scope="module")
 def app_url(tmp_path_factory):
     """Voilà serving app/ as ``make app`` does; yields the index URL."""
-    port = _free_port()
-    log_path = tmp_path_factory.mktemp("voila") / "voila.log"
-    log = log_path.open("w")
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "voila", "app", "--template=cdpr", "--no-browser", "--Voila.ip=127.0.0.1",
-         f"--port={port}"],
-        cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, env={**os.environ, "JUPYTER_PATH": str(TEMPLATE_PATH)},
-    )
-    try:
-        _wait_listening(port, proc, log_path)
-        yield f"http://127.0.0.1:{port}/"
-    finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
-        log.close()
+    with voila(tmp_path_factory.mktemp("voila") / "voila.log", LISTEN_TIMEOUT_S) as url:
+        yield url
 
 
 @pytest.fixture(scope="module")
 def browser():
-    if not CHROMIUM.exists():
-        pytest.fail(f"{CHROMIUM} is missing: install Debian's chromium (apt-get install -y chromium); "
-                    "never `playwright install`")
     with sync_playwright() as p:
-        b = p.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+        try:
+            b = launch_chromium(p)
+        except FileNotFoundError as e:
+            pytest.fail(str(e))
         yield b
         b.close()
 
@@ -121,7 +77,7 @@ class _Page:
         self.page.goto(url, wait_until="commit")
 
     def wait(self) -> _Page:
-        self.page.wait_for_selector(".cdpr-output table", timeout=TIMEOUT_MS)
+        self.page.wait_for_selector(".cdpr-output table", timeout=RENDER_TIMEOUT_MS)
         return self
 
     def number(self, name: str) -> float:
@@ -133,7 +89,7 @@ class _Page:
             self.page.wait_for_function(
                 "([n, x, r]) => { const e = document.querySelector('.cdpr-' + n);"
                 " return e && Math.abs(parseFloat(e.dataset.value) - x) <= r * Math.abs(x); }",
-                arg=[name, expected, rel], timeout=30_000)
+                arg=[name, expected, rel], timeout=ACTION_TIMEOUT_MS)
         except TimeoutError:
             pass
         return self.number(name)
@@ -167,9 +123,9 @@ def pages(app_url, browser):
 
 def test_index_lists_every_explorer(app_url, browser):
     pg = browser.new_page()
-    pg.goto(app_url, timeout=TIMEOUT_MS)
+    pg.goto(app_url, timeout=RENDER_TIMEOUT_MS)
     # Voilà's file list (open: double-click); the first page a fresh server renders, so the page timeout
-    pg.wait_for_selector(".jp-DirListing-itemText", timeout=TIMEOUT_MS)
+    pg.wait_for_selector(".jp-DirListing-itemText", timeout=RENDER_TIMEOUT_MS)
     listed = pg.eval_on_selector_all(".jp-DirListing-itemText", "els => els.map(e => e.textContent.trim())")
     assert set(listed) >= {f"{name}.ipynb" for name in APPS}, listed
     pg.close()
@@ -177,73 +133,19 @@ def test_index_lists_every_explorer(app_url, browser):
 
 # ------------------------------------------------------------------ load
 # Runs before the per-explorer tests, so their five kernels are not yet running beside the ten sessions.
-# In each page: after ``delay`` ms type a value into a control's box, note the time, and record when the shown
-# number equals the expected one (a MutationObserver on the results), so each session's latency is its own.
-# The sessions change their inputs STAGGER_MS apart, like users working at the same time.
-_CHANGE_AND_TIME = """([control, value, name, expected, delay]) => {
-  window.__cdpr = {t0: null, t1: null};
-  const target = document.querySelector('.cdpr-output');
-  const seen = () => { const e = document.querySelector('.cdpr-' + name);
-    return e && Math.abs(parseFloat(e.dataset.value) - expected) <= 1e-9 * Math.abs(expected); };
-  new MutationObserver((_, obs) => { if (seen()) { window.__cdpr.t1 = performance.now(); obs.disconnect(); } })
-    .observe(target, {subtree: true, childList: true, characterData: true, attributes: true});
-  const box = document.querySelector('.cdpr-' + control + ' .cdpr-value input');
-  setTimeout(() => {
-    box.value = String(value);
-    window.__cdpr.t0 = performance.now();
-    box.dispatchEvent(new Event('change', {bubbles: true}));
-  }, delay);
-}"""
-
-
-def _load_jobs(app: str) -> list[tuple]:
-    """SESSIONS sessions of ``app``, each with its own payload (never the default 1 kg) and expected number."""
-    rob = cdpr.table1_robot()
-    m = cdpr.paper_moves(rob)["horizontal"]
-    jobs = []
-    for i in range(SESSIONS):
-        payload = round(0.55 + 0.1 * i, 2)
-        if app == "sizing_app":
-            jobs.append((app, "payload", payload, "torque",
-                         cdpr.size_actuators(cdpr.SizingInput(payload=payload)).torque))
-        else:
-            move = cdpr.simulate_move(rob, m.start, m.end, cdpr.MOVE_DURATION, mass=payload)
-            jobs.append((app, "payload", payload, "max-deviation", 1e3 * move.max_deviation))
-    return jobs
-
-
 @pytest.mark.parametrize("app", ["sizing_app", "moves"])
 def test_load_ten_sessions(app_url, browser, app):
-    jobs = _load_jobs(app)
-    sessions = []
-    t0 = time.monotonic()
-    # Each session in its own browser context (own connection pool: Chromium allows 6 connections per host
-    # and context), navigating without waiting, since Voilà answers once the kernel has run the notebook.
-    # They open in waves of OPEN_WAVE (each wave's kernels start together, each page with its own
-    # TIMEOUT_MS), so two cores never start ten kernels at once; all ten are open when the inputs change.
-    for wave in range(0, SESSIONS, OPEN_WAVE):
-        opened = []
-        for app, *_ in jobs[wave:wave + OPEN_WAVE]:
-            pg = browser.new_context(viewport=VIEWPORT).new_page()
-            pg.set_default_timeout(TIMEOUT_MS)
-            pg.evaluate("url => { window.location.href = url; }", f"{app_url}voila/render/{app}.ipynb")
-            opened.append(pg)
-        for pg in opened:
-            pg.wait_for_selector(".cdpr-output table", timeout=TIMEOUT_MS)
-        sessions += opened
-    print(f"{len(sessions)} sessions rendered in {time.monotonic() - t0:.1f} s")
-    for k, (pg, (_, control, value, name, expected)) in enumerate(zip(sessions, jobs, strict=True)):
-        pg.evaluate(_CHANGE_AND_TIME, [control, value, name, expected, STAGGER_MS * k])
-    latencies = []
-    for pg, (app, _, value, name, expected) in zip(sessions, jobs, strict=True):
-        pg.wait_for_function("() => window.__cdpr.t1 !== null", timeout=30_000)
-        latencies.append(pg.evaluate("() => window.__cdpr.t1 - window.__cdpr.t0"))
-        shown = float(pg.get_attribute(f".cdpr-{name}", "data-value"))
-        assert shown == pytest.approx(expected, rel=1e-9), f"{app} session with payload {value} shows {shown}"
+    """Ten sessions open at once, each changing its payload: each shows its own answer, and keeps it."""
+    jobs = payload_jobs(app, SESSIONS)
+    assert len({job.expected for job in jobs}) == SESSIONS  # a leaked answer would show as a wrong one
+    sessions = open_sessions(browser, app_url, jobs, OPEN_WAVE, RENDER_TIMEOUT_MS)
+    change_each(sessions, jobs, STAGGER_MS)
+    for (value, _), job in zip(settled(sessions, jobs, ACTION_TIMEOUT_MS), jobs, strict=True):
+        assert value == pytest.approx(job.expected, rel=1e-9), f"{app} session with payload {job.value} shows {value}"
+    for pg, job in zip(sessions, jobs, strict=True):  # once every session has changed, none shows another's
+        assert shown(pg, job) == pytest.approx(job.expected, rel=1e-9), f"{app} session {job.value} changed"
     for pg in sessions:
         pg.context.close()
-    print(f"update latencies (ms): {sorted(round(x) for x in latencies)}")
-    assert max(latencies) <= UPDATE_BUDGET_MS, f"update latencies (ms): {sorted(latencies)}"
 
 
 # ------------------------------------------------------------ explorers

@@ -24,18 +24,18 @@ from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
 import pytest
+from browser_support import CHROMIUM, CHROMIUM_ARGS, INSTALL_LINE
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 from playwright.sync_api import sync_playwright
 
-from conftest import ROOT
+from conftest import ROOT, timeout_ms
 
-pytestmark = [pytest.mark.browser, pytest.mark.timeout(180)]
+pytestmark = [pytest.mark.browser, pytest.mark.timeout(300)]
 
 HTML = ROOT / "book" / "_build" / "html"
 WIDGET_PAGE = "notebooks/04_parametric_design.html"  # §3.1 displays cdpr.explorers.sizing_app()
-CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+#: Waits (timeouts, scaled by CDPR_TEST_TIMEOUT_SCALE): a page load, MathJax typesetting, widget snapshots.
+PAGE_TIMEOUT_MS, MATHJAX_TIMEOUT_MS, WIDGETS_TIMEOUT_MS = timeout_ms(60_000), timeout_ms(20_000), timeout_ms(30_000)
 SKIP_DIRS = {"_static", "_sources", "_images", "jupyter_execute"}
 OUTPUT_WORDS = re.compile(r"Traceback|Error|Warning")
 RAW_MATH = re.compile(r"\$\$|\\\[|\\\(|\\begin\{")
@@ -102,6 +102,7 @@ def _pages() -> list[str]:
 def _visit(browser, base: str, path: str) -> Page:
     page = Page(path)
     tab = browser.new_page()
+    tab.set_default_timeout(PAGE_TIMEOUT_MS)
 
     def route(r):
         if r.request.url.startswith(base):
@@ -120,13 +121,13 @@ def _visit(browser, base: str, path: str) -> Page:
     if tab.evaluate("() => document.querySelector('.math') !== null"):
         try:
             tab.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise",
-                                  timeout=10000)
+                                  timeout=MATHJAX_TIMEOUT_MS)
             tab.evaluate("() => MathJax.startup.promise")
         except PlaywrightTimeout:
             page.mathjax_loaded = False
     if tab.evaluate(f"() => document.querySelector({json.dumps(_VIEW)}) !== null"):
         try:
-            tab.wait_for_function(_JS_WIDGETS, timeout=15000)
+            tab.wait_for_function(_JS_WIDGETS, timeout=WIDGETS_TIMEOUT_MS)
         except PlaywrightTimeout:
             page.widgets_rendered = False
     page.facts = tab.evaluate(_JS_FACTS)
@@ -141,7 +142,7 @@ def site() -> dict[str, Page]:
     if not (HTML / "index.html").is_file():
         pytest.fail(f"the book is not built: {HTML / 'index.html'} is missing; run `make book` (make test does)")
     if not Path(CHROMIUM).is_file():
-        pytest.fail(f"{CHROMIUM} is missing: install Debian's chromium (apt-get install chromium; .ci/run does)")
+        pytest.fail(f"{CHROMIUM} is missing: {INSTALL_LINE} (.ci/run does)")
     handler = functools.partial(_QuietHandler, directory=str(HTML))
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
     thread = threading.Thread(target=server.serve_forever, daemon=True)

@@ -11,7 +11,7 @@ import nbformat
 import pytest
 from nbclient import NotebookClient
 
-from conftest import NOTEBOOKS
+from conftest import NOTEBOOKS, timeout_s
 
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
 
@@ -38,7 +38,7 @@ def test_notebook_is_stored_without_outputs(path):
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=_ids(NOTEBOOKS))
 def test_notebook_executes_without_errors_or_stderr(path):
     nb = nbformat.read(path, as_version=4)
-    client = NotebookClient(nb, timeout=240, kernel_name="python3",
+    client = NotebookClient(nb, timeout=round(timeout_s(240)), kernel_name="python3",
                             resources={"metadata": {"path": str(path.parent)}})
     client.execute()
     stderr = [

@@ -21,7 +21,7 @@ import zipfile
 import pytest
 
 import cdpr
-from conftest import ROOT
+from conftest import ROOT, timeout_s
 
 _BUILD_INPUTS = ("pyproject.toml", "README.md", "src", "data")
 
@@ -34,7 +34,7 @@ print(json.dumps({"file": cdpr.__file__, "paper_file": str(cdpr.PAPER.path),
 
 
 def _run(args, cwd, env):
-    done = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=120)
+    done = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout_s(120))
     assert done.returncode == 0, f"{' '.join(map(str, args))} failed:\n{done.stdout}\n{done.stderr}"
     return done.stdout
 
