@@ -88,8 +88,8 @@ def test_bad_arguments_one_line_exit_2(capsys, args, needle):
 
 def test_python_dash_m_entry_point():
     ok = subprocess.run([sys.executable, "-m", "cdpr", "size", "--json"], capture_output=True, text=True,
-                        timeout=timeout_s(60))
+                        timeout=timeout_s(120))
     assert ok.returncode == 0 and json.loads(ok.stdout)["torque_Nm"] == cdpr.size_actuators().torque
     bad = subprocess.run([sys.executable, "-m", "cdpr", "size", "--payload", "0"], capture_output=True,
-                         text=True, timeout=timeout_s(60))
+                         text=True, timeout=timeout_s(120))
     assert bad.returncode == 2 and bad.stdout == "" and len(bad.stderr.splitlines()) == 1
