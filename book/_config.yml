@@ -25,7 +25,7 @@ exclude_patterns: [".venv", "_build", "**/_build", "**.ipynb_checkpoints", ".pyt
 
 execute:
   execute_notebooks: force      # always re-run: every number in the book is computed at build time
-  timeout: 180                  # seconds per cell
+  timeout: 900                  # seconds per cell: only catches a hang (a slow machine needs several times 180)
   allow_errors: false           # a failing cell fails the build
   stderr_output: severe         # any stderr in a cell is a severe warning, hence an error under -W
   run_in_temp: false

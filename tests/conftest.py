@@ -3,8 +3,9 @@
 No test asserts how long something takes (latency budgets live in ``benchmarks/``). The waits that remain
 (a page's first render, a subprocess, a notebook's execution, pytest-timeout marks) only catch a hang; each is
 written for this project's reference machine (2 shared cores) with room to spare and multiplied by
-``CDPR_TEST_TIMEOUT_SCALE`` (default 1): on a machine five times slower run
-``CDPR_TEST_TIMEOUT_SCALE=5 make test``. Use :func:`timeout_s` / :func:`timeout_ms` for every wait;
+``CDPR_TEST_TIMEOUT_SCALE``: a number >= 1, or ``auto`` (the default), which measures the machine once per session —
+the best of three pure-Python loops of 10⁶ additions against the reference machine's 0.1 s, never below 1 — so that
+a machine five times slower, or one whose cores are busy, gets waits five times longer without being told. Use :func:`timeout_s` / :func:`timeout_ms` for every wait;
 ``pytest.mark.timeout(seconds)`` marks are scaled here, by :func:`pytest_collection_modifyitems`.
 Hypothesis' per-example deadline (an absolute time) is off for the whole suite.
 """
@@ -13,6 +14,7 @@ from __future__ import annotations
 
 import math
 import os
+import time
 from pathlib import Path
 
 import pytest
@@ -25,15 +27,30 @@ NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 SCALE_VARIABLE = "CDPR_TEST_TIMEOUT_SCALE"
 
 
+REFERENCE_LOOP_S = 0.1  # s: 10⁶ pure-Python additions on the reference machine (both cores busy)
+
+
+def _machine_slowness() -> float:
+    """How many times slower than the reference machine this one runs plain Python (never below 1)."""
+    def loop() -> float:
+        start, total = time.perf_counter(), 0
+        for i in range(1_000_000):
+            total += i
+        return time.perf_counter() - start
+    return max(1.0, min(loop() for _ in range(3)) / REFERENCE_LOOP_S)
+
+
 def _timeout_scale() -> float:
     """The factor every timeout of the suite is multiplied by, read from ``CDPR_TEST_TIMEOUT_SCALE``."""
-    text = os.environ.get(SCALE_VARIABLE, "1")
+    text = os.environ.get(SCALE_VARIABLE, "auto")
+    if text == "auto":
+        return _machine_slowness()
     try:
         scale = float(text)
     except ValueError:
-        raise ValueError(f"{SCALE_VARIABLE} must be a number >= 1, got {text!r}") from None
+        raise ValueError(f"{SCALE_VARIABLE} must be auto or a number >= 1, got {text!r}") from None
     if not (math.isfinite(scale) and scale >= 1.0):
-        raise ValueError(f"{SCALE_VARIABLE} must be a number >= 1, got {text!r}")
+        raise ValueError(f"{SCALE_VARIABLE} must be auto or a number >= 1, got {text!r}")
     return scale
 
 
