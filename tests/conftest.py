@@ -6,7 +6,8 @@ written for this project's reference machine (2 shared cores) with room to spare
 ``CDPR_TEST_TIMEOUT_SCALE``: a number >= 1, or ``auto`` (the default), which measures the machine once per session —
 the best of three pure-Python loops of 10⁶ additions against the reference machine's 0.1 s, never below 1 — so that
 a machine five times slower, or one whose cores are busy, gets waits five times longer without being told.
-Use :func:`timeout_s` / :func:`timeout_ms` for every wait; ``pytest.mark.timeout(seconds)`` marks are scaled here, by :func:`pytest_collection_modifyitems`.
+Use :func:`timeout_s` / :func:`timeout_ms` for every wait; ``pytest.mark.timeout(seconds)`` marks are scaled here,
+by :func:`pytest_collection_modifyitems`.
 Hypothesis' per-example deadline (an absolute time) is off for the whole suite.
 """
 
