@@ -10,6 +10,7 @@ import pytest
 
 import cdpr
 from cdpr.cli import main
+from conftest import timeout_s
 from references import CORR_RPM, CORR_TAU, PAPER_RPM, PAPER_TAU
 
 
@@ -36,7 +37,7 @@ def test_options_reach_the_model(capsys):
 
 
 def test_reading_flag(capsys):
-    """Default 'paper' (Table 2 within 1 %); both readings are the hand closed forms of test_sizing."""
+    """Default 'paper' (Table 2 within 1 %); both readings are the hand closed forms of references.py."""
     paper = _json(capsys)
     assert paper["reading"] == "paper" and paper["motor_quadrant"] == "braking" and paper["motor_ok"]
     assert paper["torque_Nm"] == pytest.approx(1.3741, rel=0.01) and paper["speed_rpm"] == pytest.approx(16.7119,
@@ -87,8 +88,8 @@ def test_bad_arguments_one_line_exit_2(capsys, args, needle):
 
 def test_python_dash_m_entry_point():
     ok = subprocess.run([sys.executable, "-m", "cdpr", "size", "--json"], capture_output=True, text=True,
-                        timeout=60)
+                        timeout=timeout_s(120))
     assert ok.returncode == 0 and json.loads(ok.stdout)["torque_Nm"] == cdpr.size_actuators().torque
     bad = subprocess.run([sys.executable, "-m", "cdpr", "size", "--payload", "0"], capture_output=True,
-                         text=True, timeout=60)
+                         text=True, timeout=timeout_s(120))
     assert bad.returncode == 2 and bad.stdout == "" and len(bad.stderr.splitlines()) == 1

@@ -45,7 +45,7 @@ def test_optimum_matches_brute_force(grid, payload, f, limit, binding):
 def test_corner_limit_is_the_motor_line_at_the_peak_speed(reading):
     """Brute force over k: the corner point's motoring load τ/τ_s + ω/ω_0 (Table 3: 1.42 N·m, 150 rpm) ≤ 1.
 
-    The default, along-path convention is tested against a closed form in test_sizing."""
+    The default, along-path convention is tested against a closed form in test_dynamics."""
     inp = cdpr.SizingInput(reading=reading)
     opt = design.optimal_dimension_factor(inp, convention="corner")
     ks = np.linspace(inp.min_dimension_factor + 1e-3, 2.0, 800)

@@ -107,7 +107,7 @@ def test_quintic_straight_move_rests_at_both_ends():
 
 
 def test_straight_move_rejects_an_unknown_time_law():
-    with pytest.raises(ValueError, match="time_law must be 'constant' or 'quintic'"):
+    with pytest.raises(ValueError, match="time_law must be one of 'constant', 'quintic'"):
         cdpr.straight_move(0, 0, 1, 1, 1.0, 0.5, "cubic")
 
 

@@ -50,7 +50,7 @@ def test_the_readings_ignore_the_inputs_own_reading():
 
 
 def test_residual_closers_against_the_proportionalities():
-    """Torque ∝ m g r and speed ∝ 1/(r T) (test_sizing's closed forms): each closing value by hand."""
+    """Torque ∝ m g r and speed ∝ 1/(r T) (the closed forms of references.py): each closing value by hand."""
     tau_p, rpm_p = cdpr.PAPER.value("sizing_output.torque"), cdpr.PAPER.value("sizing_output.speed_rpm")
     ratio_t, ratio_w = tau_p / PAPER_TAU, PAPER_RPM / rpm_p
     expected = {("effector mass added to the payload", "torque"): m * (ratio_t - 1),

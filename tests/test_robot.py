@@ -52,7 +52,7 @@ def test_robot_rejects_an_infinite_dimension(name):
 
 @pytest.mark.parametrize("name", FIELDS)
 def test_robot_rejects_a_non_number_dimension(name):
-    with pytest.raises(ValueError, match=rf"{name} must be a finite number > 0 \(m\)"):
+    with pytest.raises(TypeError, match=rf"{name} must be a real number"):
         cdpr.Robot(**{**VALID, name: "1.0"})
 
 

@@ -16,6 +16,9 @@ One subpackage per part of the paper, one module per concept:
 * :mod:`cdpr.motion` (§4): the test moves, their simulation, studies, the
   payload's budget and sag.
 * :mod:`cdpr.report`: the comparisons with the paper and their tables.
+* :mod:`cdpr.video` (§4): the effector's path measured from a video
+  (OpenCV): calibration, synthetic videos, tracking, accuracy; its names
+  are ``cdpr.video.<name>`` (OpenCV loads on first use).
 * :mod:`cdpr.paper` (the paper's values), :mod:`cdpr.units` (conversions
   and the paper's constants); :mod:`cdpr.plots`, :mod:`cdpr.explorers` and
   :mod:`cdpr.cli` load on first use.
@@ -57,10 +60,10 @@ from .sizing import *  # noqa: F403
 
 __version__ = "0.1.0"
 
-# Subpackages and modules: the first eight load with ``import cdpr``; ``plots``, ``explorers`` and ``cli`` (matplotlib,
-# ipywidgets) on first use.
+# Subpackages and modules: the first eight load with ``import cdpr``; ``video``, ``plots``, ``explorers`` and ``cli``
+# (OpenCV, matplotlib, ipywidgets) on first use.
 _SUBMODULES = ("model", "sizing", "identification", "control", "motion", "report", "paper", "units")
-_LAZY = ("plots", "explorers", "cli")
+_LAZY = ("video", "plots", "explorers", "cli")
 
 __all__ = [*model.__all__, *sizing.__all__, *identification.__all__, *control.__all__, *motion.__all__,
            *report.__all__, *paper.__all__]

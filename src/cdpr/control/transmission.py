@@ -39,11 +39,11 @@ is; ``λ`` of any real gear is ``η_d η_b < η_d``.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import positive, real
 from ..identification.dc_motor import Motor, model_inertia, paper_motor
 from ..paper import PAPER
 from ..units import RAD_PER_S_PER_RPM
@@ -81,11 +81,10 @@ class Transmission:
     backdriving_efficiency: float = 1.0
 
     def __post_init__(self):
-        if not (math.isfinite(self.driving_efficiency) and 0 < self.driving_efficiency <= 1):
-            raise ValueError(f"driving_efficiency must be a number in (0, 1], got {self.driving_efficiency!r}")
-        if not (math.isfinite(self.backdriving_efficiency) and self.backdriving_efficiency <= 1):
-            raise ValueError("backdriving_efficiency must be a finite number <= 1 (<= 0: self-locking), "
-                             f"got {self.backdriving_efficiency!r}")
+        object.__setattr__(self, "driving_efficiency",
+                           real("driving_efficiency", self.driving_efficiency, lo=0.0, lo_open=True, hi=1.0))
+        eta_b = real("backdriving_efficiency", self.backdriving_efficiency, hi=1.0, unit="<= 0: self-locking")
+        object.__setattr__(self, "backdriving_efficiency", eta_b)
 
     @property
     def backdrive_factor(self) -> float:
@@ -200,9 +199,7 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
               "gear_ratio": v("motor.gear_ratio") if gear_ratio is None else gear_ratio,
               "motor_mass": v("motor.mass") if motor_mass is None else motor_mass,
               "motor_diameter": v("motor.diameter") if motor_diameter is None else motor_diameter}
-    for name, value in values.items():
-        if not (math.isfinite(value) and value > 0):
-            raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+    values = {name: positive(name, value) for name, value in values.items()}
     tau_s, n = values["stall_torque"], values["gear_ratio"]
     inertia = model_inertia(motor, tau_s)
     return ReflectedDynamics(1.0 / motor.pole, inertia, motor.pole * inertia,

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import integer, one_of, real_array
 from ..control.pid import PIDGains, paper_gains, pid_tf
 from ..model.robot import Robot, table1_robot
 from ..paper import PAPER
@@ -57,8 +58,7 @@ def move_through(midpoint, direction: str) -> Move:
     direction : str
         A key of :data:`DIRECTIONS`.
     """
-    if direction not in DIRECTIONS:
-        raise ValueError(f"direction must be one of {tuple(DIRECTIONS)}, got {direction!r}")
+    one_of("direction", direction, tuple(DIRECTIONS))
     (x, y), (dx, dy) = midpoint, DIRECTIONS[direction]
     return Move(direction, (x - 0.5 * dx, y - 0.5 * dy), (x + 0.5 * dx, y + 0.5 * dy))
 
@@ -148,9 +148,7 @@ def placement_sensitivity(robot: Robot | None = None, nx: int = 5, ny: int = 3,
         Errors of shape (n_directions, ny, nx).
     """
     robot = robot or table1_robot()
-    for name, n in (("nx", nx), ("ny", ny)):
-        if not (isinstance(n, int) and n >= 1):
-            raise ValueError(f"{name} must be an integer >= 1, got {n!r}")
+    nx, ny = integer("nx", nx, lo=1), integer("ny", ny, lo=1)
     x0, x1, y0, y1 = robot.desired_workspace(PAPER.value("sizing_input.workspace_length"),
                                              PAPER.value("sizing_input.workspace_height"))
     cx, cy = workspace_centre(robot)
@@ -189,11 +187,8 @@ def parameter_sensitivity(parameter: str, values, robot: Robot | None = None,
     Sensitivity
         Errors of shape (n_directions, n_values).
     """
-    if parameter not in PARAMETERS:
-        raise ValueError(f"parameter must be one of {tuple(PARAMETERS)}, got {parameter!r}")
-    values = np.atleast_1d(np.asarray(values, dtype=float))
-    if not np.all(np.isfinite(values) & (values > 0)):
-        raise ValueError(f"values must be finite numbers > 0, got {values!r}")
+    one_of("parameter", parameter, tuple(PARAMETERS))
+    values = np.atleast_1d(real_array("values", values, lo=0.0, lo_open=True))
     robot = robot or table1_robot()
     moves = [move_through(workspace_centre(robot), d) for d in directions]
     dev, end = np.empty((len(directions), values.size)), np.empty((len(directions), values.size))
