@@ -18,12 +18,15 @@ import os
 import time
 from pathlib import Path
 
+import matplotlib
 import pytest
 from hypothesis import settings
 
 import cdpr
 from cdpr.identification.synthetic import step_schedule
 from references import T
+
+matplotlib.use("Agg")  # the figure tests draw off screen
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
@@ -115,3 +118,12 @@ def shipped_fit(shipped):
 def staircase():
     """A held-input staircase (t, u) of five levels, 0.73 s each, sampled every T."""
     return step_schedule((0.0, 30.0, -50.0, 80.0, 10.0), hold_time=0.73, dt=T)
+
+
+@pytest.fixture
+def close_figures():
+    """Close every figure a figure test opened."""
+    import matplotlib.pyplot as plt
+
+    yield
+    plt.close("all")

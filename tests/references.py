@@ -205,3 +205,9 @@ def python_control_gap(m1, m2, amplitude=180.0, dt=0.01):
 def assert_no_traceback(app):
     """An explorer shows messages, never a traceback."""
     assert "Traceback" not in app.output.value
+
+
+# --- Figures ---------------------------------------------------------------------------------------------------------
+def assert_units(label: str, unit: str):
+    """An axis label names its unit in parentheses, e.g. ``"time (s)"``."""
+    assert f"({unit})" in label or f"({unit}," in label, (label, unit)
