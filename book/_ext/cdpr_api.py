@@ -163,6 +163,11 @@ def _resolve_top_level(app, env, node, contnode):
     candidates = _candidates(target, node.get("py:module"))
     if node.get("py:class") and "." not in target:
         candidates += _candidates(f"{node['py:class']}.{target}", node.get("py:module"))
+    # Last, a name documented under one module only (``cdpr.video.Lens`` is ``cdpr.video.calibration.Lens``).
+    short = target.rsplit(".", 1)[-1]
+    within = target.rsplit(".", 1)[0] + "." if "." in target else "cdpr."
+    matches = [k for k in py.objects if k.startswith(within) and k.endswith(f".{short}")]
+    candidates += matches if len(matches) == 1 else []
     for candidate in candidates:
         if candidate in py.objects:
             return py.resolve_xref(env, node["refdoc"], app.builder, node["reftype"], candidate, node, contnode)
