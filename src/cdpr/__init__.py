@@ -45,6 +45,7 @@ degrees to the cables' metres at its edges.
 """
 
 import importlib as _importlib
+import types as _types
 
 from . import control, identification, model, motion, paper, report, sizing, units  # noqa: F401
 from .control import *  # noqa: F403
@@ -66,7 +67,7 @@ __all__ = [*model.__all__, *sizing.__all__, *identification.__all__, *control.__
            *report.__all__, *paper.__all__]
 
 
-def __getattr__(name: str):
+def __getattr__(name: str) -> _types.ModuleType:
     if name in _LAZY:
         return _importlib.import_module(f"{__name__}.{name}")
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

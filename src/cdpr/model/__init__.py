@@ -3,6 +3,8 @@
 ``cdpr.model.symbolic`` (sympy) loads on first use.
 """
 
+import types as _types
+
 from . import elasticity, kinematics, robot, statics, trajectory
 from .elasticity import *  # noqa: F403
 from .kinematics import *  # noqa: F403
@@ -13,7 +15,7 @@ from .trajectory import *  # noqa: F403
 __all__ = [*robot.__all__, *kinematics.__all__, *statics.__all__, *trajectory.__all__, *elasticity.__all__]
 
 
-def __getattr__(name: str):
+def __getattr__(name: str) -> _types.ModuleType:
     if name == "symbolic":  # sympy is slow to import: loaded on first use
         import importlib
 

@@ -46,6 +46,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .kinematics import forward_kinematics, inverse_jacobian, inverse_kinematics
 from .robot import Robot
@@ -70,7 +71,7 @@ class CableStiffness:
     youngs_modulus: float
     diameter: float
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if not (math.isfinite(self.youngs_modulus) and self.youngs_modulus > 0):
             raise ValueError(f"youngs_modulus must be a finite number > 0 (Pa), got {self.youngs_modulus!r}")
         if not (math.isfinite(self.diameter) and self.diameter > 0):
@@ -95,16 +96,17 @@ NYLON_66_MODULUS_RANGE = (1.59e9, 3.79e9)
 NYLON_LINE = CableStiffness(youngs_modulus=2.5e9, diameter=0.5e-3)
 
 
-def _stretch(robot, x, y, mass, ea, extra, g):
+def _stretch(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, ea: float, extra: float,
+             g: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Per-side line stretch (m) at effector centre (x, y) and the tensions there."""
     t_left, t_right = cable_tensions(robot, x, y, mass, g)
     l_left, l_right = inverse_kinematics(robot, x, y)
     return 0.5 * t_left * (l_left + extra) / ea, 0.5 * t_right * (l_right + extra) / ea
 
 
-def stretch_error(robot: Robot, x, y, mass: float, cable: CableStiffness = NYLON_LINE,
+def stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: CableStiffness = NYLON_LINE,
                   extra_length: float | None = None, g: float = G, method: str = "exact",
-                  tol: float = 1e-10, max_iter: int = 200):
+                  tol: float = 1e-10, max_iter: int = 200) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Static displacement of the effector caused by the cables' stretch.
 
     Parameters
@@ -154,7 +156,8 @@ def stretch_error(robot: Robot, x, y, mass: float, cable: CableStiffness = NYLON
         dp = np.einsum("...ij,...j->...i", np.linalg.inv(inverse_jacobian(robot, x, y)), dq)
         return dp[..., 0], dp[..., 1]
     l_left, l_right = inverse_kinematics(robot, x, y)
-    px, py = x, y
+    px: float | NDArray[np.float64] = x
+    py: float | NDArray[np.float64] = y
     for _ in range(max_iter):
         s_left, s_right = _stretch(robot, px, py, mass, ea, extra, g)
         nx, ny = forward_kinematics(robot, l_left + s_left, l_right + s_right)
@@ -232,8 +235,9 @@ def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, fl
     return StretchMap(x, y, dx, dy, np.hypot(dx, dy), cable, float(mass), method)
 
 
-def stretch_along_path(robot: Robot, x, y, mass: float, cable: CableStiffness = NYLON_LINE,
-                       extra_length: float | None = None, method: str = "exact"):
+def stretch_along_path(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: CableStiffness = NYLON_LINE,
+                       extra_length: float | None = None,
+                       method: str = "exact") -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Stretch displacement along a path, relative to its first point (m).
 
     The encoders are zeroed with the effector at rest at the path's start, so

@@ -11,7 +11,10 @@ radians, speeds in m/s and rad/s.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ..paper import PAPER
 from .robot import Robot
@@ -31,7 +34,8 @@ __all__ = [
 ]
 
 
-def cable_geometry(robot: Robot, x, y):
+def cable_geometry(robot: Robot, x: ArrayLike,
+                   y: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """Horizontal and vertical legs of the cables at effector centre (x, y).
 
     Parameters
@@ -72,7 +76,7 @@ def cable_geometry(robot: Robot, x, y):
     return a, b, d
 
 
-def cable_angles(robot: Robot, x, y):
+def cable_angles(robot: Robot, x: ArrayLike, y: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Angles of the left and right cables from the horizontal (eq. 4), in rad.
 
     Measured at the effector's corner, anticlockwise from the +x axis, to the
@@ -109,7 +113,7 @@ def cable_angles(robot: Robot, x, y):
     return np.arctan2(d, -a), np.arctan2(d, b)
 
 
-def inverse_kinematics(robot: Robot, x, y):
+def inverse_kinematics(robot: Robot, x: ArrayLike, y: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Cable lengths for an effector centre (x, y) (eq. 1).
 
     Parameters
@@ -138,7 +142,8 @@ def inverse_kinematics(robot: Robot, x, y):
     return np.hypot(a, d), np.hypot(b, d)
 
 
-def forward_kinematics(robot: Robot, l_left, l_right):
+def forward_kinematics(robot: Robot, l_left: ArrayLike,
+                       l_right: ArrayLike) -> tuple[float, float] | tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Effector centre from the two cable lengths (closed form).
 
     The two cables and the effector's top edge form a triangle with base
@@ -197,7 +202,8 @@ def forward_kinematics(robot: Robot, l_left, l_right):
     return x, y
 
 
-def joint_angles(robot: Robot, x, y, x0, y0):
+def joint_angles(robot: Robot, x: ArrayLike, y: ArrayLike, x0: ArrayLike,
+                 y0: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Motor angles that take the effector from (x0, y0) to (x, y) (eq. 2).
 
     ``q_i = ΔL_i / r`` with ``ΔL_i = L_i(x, y) - L_i(x0, y0)``: a positive
@@ -241,7 +247,7 @@ def joint_angles(robot: Robot, x, y, x0, y0):
     return (l1 - l10) / r, (l3 - l30) / r
 
 
-def inverse_jacobian(robot: Robot, x, y):
+def inverse_jacobian(robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
     """Inverse Jacobian J⁻¹ mapping [ẋ, ẏ] (m/s) to [q̇1, q̇2] (rad/s) (eq. 7–8).
 
     ``J⁻¹ = 1/r [[a/L1, -d/L1], [-b/L3, -d/L3]]`` with a, b, d the cable legs
@@ -277,13 +283,14 @@ def inverse_jacobian(robot: Robot, x, y):
         return _matrices(a / l1, -d / l1, -b / l3, -d / l3)
 
 
-def _matrices(m00, m01, m10, m11) -> np.ndarray:
+def _matrices(m00: NDArray[np.float64], m01: NDArray[np.float64], m10: NDArray[np.float64],
+              m11: NDArray[np.float64]) -> NDArray[np.float64]:
     """2×2 matrices of shape (..., 2, 2) from their four entries, broadcast together."""
     m00, m01, m10, m11 = np.broadcast_arrays(m00, m01, m10, m11)
     return np.stack([np.stack([m00, m01], axis=-1), np.stack([m10, m11], axis=-1)], axis=-2)
 
 
-def printed_inverse_jacobian(robot: Robot, x, y):
+def printed_inverse_jacobian(robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
     """The paper's eq. 8 *as printed*, in rad/m (the ``"paper"`` sizing reading).
 
     ``1/r [[(x - w)/L1, (y + h - H)/L1], [(x + w - W)/L2, (y + h - H)/L2]]``
@@ -313,7 +320,9 @@ def printed_inverse_jacobian(robot: Robot, x, y):
                          (x + robot.effector_width - robot.frame_width) / l1, dy / l1)
 
 
-def joint_speeds(robot: Robot, x, y, vx, vy, jacobian=None):
+def joint_speeds(robot: Robot, x: ArrayLike, y: ArrayLike, vx: ArrayLike, vy: ArrayLike,
+                 jacobian: Callable[[Robot, ArrayLike, ArrayLike], NDArray[np.float64]] | None = None,
+                 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Motor speeds for an effector moving at (vx, vy) through (x, y) (eq. 7): ``q̇ = J⁻¹ [ẋ, ẏ]``.
 
     Parameters
@@ -348,7 +357,9 @@ def joint_speeds(robot: Robot, x, y, vx, vy, jacobian=None):
     return jinv[..., 0, 0] * vx + jinv[..., 0, 1] * vy, jinv[..., 1, 0] * vx + jinv[..., 1, 1] * vy
 
 
-def straight_move(x0, y0, x1, y1, duration: float, t, time_law: str = "constant"):
+def straight_move(x0: float, y0: float, x1: float, y1: float, duration: float, t: ArrayLike,
+                  time_law: str = "constant",
+                  ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """Effector position and velocity along a straight move from (x0, y0) to (x1, y1).
 
     Parameters
@@ -373,7 +384,8 @@ def straight_move(x0, y0, x1, y1, duration: float, t, time_law: str = "constant"
     return pos[0], pos[1], vel[0], vel[1]
 
 
-def table1_move(robot: Robot, t, time_law: str = "constant"):
+def table1_move(robot: Robot, t: ArrayLike, time_law: str = "constant",
+                ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """The paper's Table 1 move (X 0.45 → 0.45 m, Y 0.3 → 0.1 m in 1 s) in ``robot``'s frame.
 
     Reading: Table 1's X and Y are in the *desired workspace's* frame

@@ -11,8 +11,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
+from typing import Any, TypeGuard
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ..paper import PAPER
 
@@ -26,11 +28,11 @@ __all__ = ["Robot", "min_dimension_factor", "PLACEMENTS", "table1_robot"]
 PLACEMENTS = ("inside", "floor-line")
 
 
-def _is_real(value) -> bool:
+def _is_real(value: object) -> TypeGuard[float | np.floating[Any] | np.integer[Any]]:
     return isinstance(value, (int, float, np.floating, np.integer)) and not isinstance(value, (bool, np.bool_))
 
 
-def _check_positive(name: str, value) -> float:
+def _check_positive(name: str, value: object) -> float:
     """``value`` as a float if it is a finite real number > 0, else ``ValueError``."""
     if not (_is_real(value) and math.isfinite(value) and value > 0):
         raise ValueError(f"{name} must be a finite number > 0 (m), got {value!r}")
@@ -67,7 +69,7 @@ class Robot:
     effector_height: float
     pulley_radius: float
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for f in fields(self):
             object.__setattr__(self, f.name, _check_positive(f.name, getattr(self, f.name)))
         if self.effector_width >= self.frame_width:
@@ -153,7 +155,7 @@ class Robot:
         w2, h2 = 0.5 * self.effector_width, 0.5 * self.effector_height
         return w2, self.frame_width - w2, h2, self.frame_height - h2
 
-    def contains(self, x, y):
+    def contains(self, x: ArrayLike, y: ArrayLike) -> bool | NDArray[np.bool_]:
         """Whether the effector centred at (x, y) lies strictly inside :attr:`centre_bounds`.
 
         Parameters
@@ -202,7 +204,8 @@ class Robot:
         y0 = 0.5 * self.effector_height if placement == "inside" else 0.0
         return x0, x0 + length, y0, y0 + height
 
-    def desired_to_frame(self, x, y, length: float, height: float, placement: str = "inside"):
+    def desired_to_frame(self, x: ArrayLike, y: ArrayLike, length: float, height: float,
+                         placement: str = "inside") -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Robot-frame coordinates (m) of a point (x, y) given in the frame
         of a desired workspace ``length × height`` placed as in
         :meth:`desired_workspace` (origin at that workspace's bottom-left).

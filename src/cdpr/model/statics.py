@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TypeVar, cast
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .kinematics import cable_geometry
 from .robot import Robot
@@ -28,15 +30,17 @@ __all__ = [
 #: Standard gravity (m/s²).
 G = 9.81
 
+_Real = TypeVar("_Real", float, NDArray[np.float64])
 
-def _check_mass(mass) -> np.ndarray:
+
+def _check_mass(mass: ArrayLike) -> NDArray[np.float64]:
     m = np.asarray(mass, dtype=float)
     if not (np.all(np.isfinite(m)) and np.all(m >= 0)):
         raise ValueError(f"mass must be finite and >= 0 (kg), got {mass!r}")
     return m
 
 
-def _check_limits(t_min, t_max) -> tuple[float, float]:
+def _check_limits(t_min: float, t_max: float | None) -> tuple[float, float]:
     """Validated ``(t_min, t_max)`` in N, ``t_max = inf`` when None."""
     if not (isinstance(t_min, (int, float, np.floating, np.integer)) and math.isfinite(t_min) and t_min >= 0):
         raise ValueError(f"t_min must be a finite number >= 0 (N), got {t_min!r}")
@@ -46,7 +50,8 @@ def _check_limits(t_min, t_max) -> tuple[float, float]:
     return float(t_min), float(t_hi)
 
 
-def cable_tensions(robot: Robot, x, y, mass, g: float = G):
+def cable_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
+                   g: float = G) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Per-side cable tensions holding the effector still at (x, y) (eq. 4–6).
 
     Solves ``A T = [0, m g]`` (eq. 5–6) with A's columns the unit vectors
@@ -88,7 +93,8 @@ def cable_tensions(robot: Robot, x, y, mass, g: float = G):
     return wrench_tensions(robot, x, y, 0.0, _check_mass(mass) * g)
 
 
-def wrench_tensions(robot: Robot, x, y, fx, fy):
+def wrench_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, fx: ArrayLike,
+                    fy: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Per-side tensions whose pull on the effector at (x, y) is the force (fx, fy).
 
     Solves ``t_left u_left + t_right u_right = (fx, fy)`` with u the unit
@@ -127,16 +133,19 @@ def wrench_tensions(robot: Robot, x, y, fx, fy):
     a, b, d = cable_geometry(robot, x, y)
     d2 = d * d
     with np.errstate(divide="ignore", invalid="ignore"):
-        return _side_tensions(robot.span, a, b, d, np.sqrt(a * a + d2), np.sqrt(b * b + d2), fx, fy)
+        return _side_tensions(robot.span, a, b, d, np.sqrt(a * a + d2), np.sqrt(b * b + d2),
+                              np.asarray(fx, dtype=float), np.asarray(fy, dtype=float))
 
 
-def _side_tensions(s, a, b, d, l_left, l_right, fx, fy):
+def _side_tensions(s: float, a: _Real, b: _Real, d: _Real, l_left: _Real, l_right: _Real, fx: _Real | float,
+                   fy: _Real | float) -> tuple[_Real, _Real]:
     """The closed form of :func:`wrench_tensions` from the cable legs and lengths (floats or arrays)."""
     fyd = fy / d
     return l_left * (b * fyd - fx) / s, l_right * (a * fyd + fx) / s
 
 
-def drum_load_torques(robot: Robot, x, y, mass, ax=0.0, ay=0.0, g: float = G):
+def drum_load_torques(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike, ax: ArrayLike = 0.0,
+                      ay: ArrayLike = 0.0, g: float = G) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Torque each side's cables apply to their drum with the effector at (x, y) (N·m): ``T r``.
 
     The one load model of the package: chapter 3.1's dynamic sizing
@@ -182,7 +191,8 @@ def drum_load_torques(robot: Robot, x, y, mass, ax=0.0, ay=0.0, g: float = G):
     return t_left * r, t_right * r
 
 
-def load_torques_at_lengths(robot: Robot, l_left: float, l_right: float, fx: float, fy: float):
+def load_torques_at_lengths(robot: Robot, l_left: float, l_right: float, fx: float,
+                            fy: float) -> tuple[float, float]:
     """:func:`drum_load_torques` for one pose given by its cable lengths, on plain floats (N·m).
 
     For a simulation's inner loop (a few µs per call): the pose is the
@@ -221,14 +231,16 @@ def load_torques_at_lengths(robot: Robot, l_left: float, l_right: float, fx: flo
     return t_left * r, t_right * r
 
 
-def _mask(t_left, t_right, t_min: float, t_max: float) -> np.ndarray:
+def _mask(t_left: NDArray[np.float64], t_right: NDArray[np.float64], t_min: float,
+          t_max: float) -> NDArray[np.bool_]:
     lo = np.minimum(t_left, t_right)
     hi = np.maximum(t_left, t_right)
     upper = hi <= t_max if math.isfinite(t_max) else hi < math.inf
     return (lo > t_min) & upper
 
 
-def is_feasible(robot: Robot, x, y, mass, t_min: float = 0.0, t_max: float | None = None, g: float = G):
+def is_feasible(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike, t_min: float = 0.0,
+                t_max: float | None = None, g: float = G) -> NDArray[np.bool_]:
     """Whether the effector can hang still at (x, y): ``t_min < T ≤ t_max`` on both sides (eq. 3).
 
     Parameters
@@ -329,7 +341,7 @@ class Workspace:
         return Workspace(self.x, self.y, mask, self.t_left, self.t_right,
                          float(mask.sum()) * self.cell_area, lo, hi)
 
-    def areas(self, t_min, t_max=None) -> np.ndarray:
+    def areas(self, t_min: ArrayLike, t_max: ArrayLike | None = None) -> NDArray[np.float64]:
         """Feasible area (m²) for every pair of limits, broadcast over arrays.
 
         Parameters
@@ -406,7 +418,7 @@ def feasible_workspace(
     """
     _check_mass(mass)
     lo, hi = _check_limits(t_min, t_max)
-    nx, ny = (n, n) if np.ndim(n) == 0 else n
+    nx, ny = cast("tuple[int, int]", (n, n) if np.ndim(n) == 0 else n)
     if not all(isinstance(k, (int, np.integer)) and k >= 2 for k in (nx, ny)):
         raise ValueError(f"n must be an integer >= 2 (grid cells per axis) or a pair of them, got {n!r}")
     x_lo, x_hi, y_lo, y_hi = robot.centre_bounds

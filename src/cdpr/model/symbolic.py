@@ -17,10 +17,13 @@ from __future__ import annotations
 
 import functools
 import itertools
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import sympy as sp
+from numpy.typing import ArrayLike, NDArray
 
 from .robot import Robot
 
@@ -82,11 +85,11 @@ def inverse_jacobian_by_differentiation() -> sp.Matrix:
 
 
 @functools.cache
-def _jinv_numpy():
+def _jinv_numpy() -> Callable[..., Any]:
     return sp.lambdify(_ARGS, inverse_jacobian_by_differentiation(), modules="numpy")
 
 
-def inverse_jacobian_symbolic(robot: Robot, x, y) -> np.ndarray:
+def inverse_jacobian_symbolic(robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
     """The sympy-derived J⁻¹, lambdified, at effector centres (x, y) (m).
 
 
@@ -114,11 +117,11 @@ def paper_eq8() -> sp.Matrix:
 
 
 @functools.cache
-def _eq8_numpy():
+def _eq8_numpy() -> Callable[..., Any]:
     return sp.lambdify(_ARGS, _lengths_substituted(paper_eq8()), modules="numpy")
 
 
-def paper_eq8_symbolic(robot: Robot, x, y) -> np.ndarray:
+def paper_eq8_symbolic(robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
     """The paper's eq. 8 *as printed*, evaluated (rad/m), L1 = L2 from eq. 1.
 
     Only for showing what the printed equation gives; the model is
@@ -202,7 +205,7 @@ _GENERIC = {x: sp.Rational(37, 100), y: sp.Rational(11, 100), W: sp.Rational(13,
             w: sp.Rational(3, 25), h: sp.Rational(1, 25), r: sp.Rational(1, 20), m: 1, g: sp.Rational(981, 100)}
 
 
-def _same(e1: sp.Expr, e2: sp.Expr, prepare) -> tuple[bool, bool]:
+def _same(e1: sp.Expr, e2: sp.Expr, prepare: Callable[[sp.Expr], sp.Expr]) -> tuple[bool, bool]:
     """(numerically equal at the generic pose, identically equal)."""
     diff = prepare(e1) - prepare(e2)
     numeric = abs(complex(sp.N(diff.subs(_GENERIC), 30))) < 1e-12
@@ -258,7 +261,7 @@ def eq4_comparison() -> list[TermComparison]:
     W - x - w/2 > 0, H - y - h/2 > 0), where eq. 4's ``atan`` is the
     geometric angle.
     """
-    def angles(p):
+    def angles(p: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
         return sp.pi - sp.atan((H - (y + h / 2)) / (x - p)), sp.atan((H - (y + h / 2)) / (W - (x + p)))
 
     l1, l3 = _cable_lengths()
@@ -266,7 +269,7 @@ def eq4_comparison() -> list[TermComparison]:
     derived = [-a / l1, d / l1, b / l3, d / l3, m * g * b * l1 / (d * (W - w)), m * g * a * l3 / (d * (W - w))]
     names = [r"\cos\theta_1", r"\sin\theta_1", r"\cos\theta_3", r"\sin\theta_3", "Tt_i", "Tt_d"]
 
-    def terms(p):
+    def terms(p: sp.Expr) -> list[sp.Expr]:
         t1, t3 = angles(p)
         return [sp.cos(t1), sp.sin(t1), sp.cos(t3), sp.sin(t3), *_tensions_expr(t1, t3)]
 

@@ -6,6 +6,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 __all__ = ["TIME_LAWS", "quintic", "quintic_peaks", "QuinticProfile", "quintic_profile", "path_parameter",
            "straight_path"]
@@ -14,7 +15,8 @@ __all__ = ["TIME_LAWS", "quintic", "quintic_peaks", "QuinticProfile", "quintic_p
 TIME_LAWS = ("constant", "quintic")
 
 
-def quintic(q0, qf, duration: float, t):
+def quintic(q0: ArrayLike, qf: ArrayLike, duration: float,
+            t: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """Rest-to-rest fifth-order polynomial from ``q0`` to ``qf``.
 
     ``q(t) = q0 + Δq (10 s³ - 15 s⁴ + 6 s⁵)`` with ``s = t / T`` clipped to
@@ -56,7 +58,7 @@ def quintic(q0, qf, duration: float, t):
     return pos, vel, acc
 
 
-def quintic_peaks(dq, duration: float):
+def quintic_peaks(dq: float, duration: float) -> tuple[float, float]:
     """Peak |velocity| and |acceleration| of :func:`quintic` over a move ``dq``.
 
     Found from the polynomial's own extrema: velocity at s = 1/2,
@@ -124,7 +126,8 @@ def quintic_profile(dq: float, duration: float, n: int = 201) -> QuinticProfile:
     return QuinticProfile(t, *quintic(0.0, dq, duration, t))
 
 
-def path_parameter(duration: float, t, time_law: str = "quintic"):
+def path_parameter(duration: float, t: ArrayLike,
+                   time_law: str = "quintic") -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """Fraction ``s`` of a straight move done at ``t``, with its rates, under a time law.
 
     Parameters
@@ -153,7 +156,8 @@ def path_parameter(duration: float, t, time_law: str = "quintic"):
     return s, ds, np.zeros_like(s)
 
 
-def straight_path(start, end, duration: float, t, time_law: str = "constant"):
+def straight_path(start: ArrayLike, end: ArrayLike, duration: float, t: ArrayLike, time_law: str = "constant",
+                  ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """Position, velocity and acceleration along a straight move from ``start`` to ``end`` (the package's one
     straight-move sampler: :func:`cdpr.straight_move`, the sizing and its move profile use it).
 
