@@ -35,9 +35,10 @@ book: $(STAMP) vendor
 	@test -f $(BOOK_HTML)
 	@echo "The book is at $(CURDIR)/$(BOOK_HTML)"
 
-# The whole suite: lint, the book (executes every notebook; the browser tests read its HTML), pytest.
+# The whole suite: lint, types, the book (executes every notebook; the browser tests read its HTML), pytest.
 test: $(STAMP)
 	$(BIN)/ruff check .
+	$(BIN)/mypy
 	$(MAKE) --no-print-directory book
 	$(BIN)/python -m pytest
 
