@@ -46,6 +46,7 @@ degrees to the cables' metres at its edges.
 
 import importlib as _importlib
 import types as _types
+import typing as _typing
 
 from . import control, identification, model, motion, paper, report, sizing, units  # noqa: F401
 from .control import *  # noqa: F403
@@ -63,8 +64,11 @@ __version__ = "0.1.0"
 _SUBMODULES = ("model", "sizing", "identification", "control", "motion", "report", "paper", "units")
 _LAZY = ("plots", "explorers", "cli")
 
-__all__ = [*model.__all__, *sizing.__all__, *identification.__all__, *control.__all__, *motion.__all__,
-           *report.__all__, *paper.__all__]
+# mypy reads an __all__ of literal strings only, so it is hidden from it: mypy then takes every public name
+# of the star imports above (each module's own __all__), the same names this list holds at run time.
+if not _typing.TYPE_CHECKING:
+    __all__ = [*model.__all__, *sizing.__all__, *identification.__all__, *control.__all__, *motion.__all__,
+               *report.__all__, *paper.__all__]
 
 
 def __getattr__(name: str) -> _types.ModuleType:
@@ -74,4 +78,4 @@ def __getattr__(name: str) -> _types.ModuleType:
 
 
 def __dir__() -> list[str]:
-    return sorted([*__all__, *_SUBMODULES, *_LAZY, "__version__"])
+    return sorted([*globals()["__all__"], *_SUBMODULES, *_LAZY, "__version__"])  # __all__: hidden from mypy

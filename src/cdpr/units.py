@@ -20,8 +20,10 @@ and an encoder count.
 from __future__ import annotations
 
 import math
+from typing import overload
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .paper import PAPER
 
@@ -68,13 +70,17 @@ PAPER_ENCODER_PPR: int = int(PAPER.value("identification.encoder_ppr"))
 PAPER_GEAR_RATIO: int = int(PAPER.value("motor.gear_ratio"))
 
 
-def _times(x, factor: float):
+def _times(x: ArrayLike, factor: float) -> float | NDArray[np.float64]:
     """``x * factor`` as float (scalar ``x``) or ndarray."""
     y = np.asarray(x, dtype=float) * factor
     return float(y) if y.ndim == 0 else y
 
 
-def rpm_to_rad_s(rpm):
+@overload
+def rpm_to_rad_s(rpm: float) -> float: ...
+@overload
+def rpm_to_rad_s(rpm: ArrayLike) -> float | NDArray[np.float64]: ...
+def rpm_to_rad_s(rpm: ArrayLike) -> float | NDArray[np.float64]:
     """Revolutions per minute to rad/s.
 
     Parameters
@@ -90,7 +96,11 @@ def rpm_to_rad_s(rpm):
     return _times(rpm, RAD_PER_S_PER_RPM)
 
 
-def rad_s_to_rpm(rad_s):
+@overload
+def rad_s_to_rpm(rad_s: float) -> float: ...
+@overload
+def rad_s_to_rpm(rad_s: ArrayLike) -> float | NDArray[np.float64]: ...
+def rad_s_to_rpm(rad_s: ArrayLike) -> float | NDArray[np.float64]:
     """rad/s to revolutions per minute.
 
     Parameters
@@ -106,7 +116,11 @@ def rad_s_to_rpm(rad_s):
     return _times(rad_s, 1.0 / RAD_PER_S_PER_RPM)
 
 
-def rpm_to_deg_s(rpm):
+@overload
+def rpm_to_deg_s(rpm: float) -> float: ...
+@overload
+def rpm_to_deg_s(rpm: ArrayLike) -> float | NDArray[np.float64]: ...
+def rpm_to_deg_s(rpm: ArrayLike) -> float | NDArray[np.float64]:
     """Revolutions per minute to °/s (times 6).
 
     Parameters
@@ -122,7 +136,11 @@ def rpm_to_deg_s(rpm):
     return _times(rpm, DEG_PER_S_PER_RPM)
 
 
-def deg_s_to_rpm(deg_s):
+@overload
+def deg_s_to_rpm(deg_s: float) -> float: ...
+@overload
+def deg_s_to_rpm(deg_s: ArrayLike) -> float | NDArray[np.float64]: ...
+def deg_s_to_rpm(deg_s: ArrayLike) -> float | NDArray[np.float64]:
     """°/s to revolutions per minute (divided by 6).
 
     Parameters
@@ -138,7 +156,11 @@ def deg_s_to_rpm(deg_s):
     return _times(deg_s, 1.0 / DEG_PER_S_PER_RPM)
 
 
-def deg_to_rad(degrees):
+@overload
+def deg_to_rad(degrees: float) -> float: ...
+@overload
+def deg_to_rad(degrees: ArrayLike) -> float | NDArray[np.float64]: ...
+def deg_to_rad(degrees: ArrayLike) -> float | NDArray[np.float64]:
     """Degrees to radians.
 
     Parameters
@@ -154,7 +176,11 @@ def deg_to_rad(degrees):
     return _times(degrees, RAD_PER_DEGREE)
 
 
-def rad_to_deg(rad):
+@overload
+def rad_to_deg(rad: float) -> float: ...
+@overload
+def rad_to_deg(rad: ArrayLike) -> float | NDArray[np.float64]: ...
+def rad_to_deg(rad: ArrayLike) -> float | NDArray[np.float64]:
     """Radians to degrees.
 
     Parameters
@@ -170,7 +196,11 @@ def rad_to_deg(rad):
     return _times(rad, 1.0 / RAD_PER_DEGREE)
 
 
-def hp_to_w(hp):
+@overload
+def hp_to_w(hp: float) -> float: ...
+@overload
+def hp_to_w(hp: ArrayLike) -> float | NDArray[np.float64]: ...
+def hp_to_w(hp: ArrayLike) -> float | NDArray[np.float64]:
     """Mechanical horsepower to watts.
 
     Parameters
@@ -186,7 +216,11 @@ def hp_to_w(hp):
     return _times(hp, W_PER_HP)
 
 
-def w_to_hp(w):
+@overload
+def w_to_hp(w: float) -> float: ...
+@overload
+def w_to_hp(w: ArrayLike) -> float | NDArray[np.float64]: ...
+def w_to_hp(w: ArrayLike) -> float | NDArray[np.float64]:
     """Watts to mechanical horsepower.
 
     Parameters
@@ -202,12 +236,16 @@ def w_to_hp(w):
     return _times(w, 1.0 / W_PER_HP)
 
 
-def _check_ppr(encoder_ppr) -> None:
+def _check_ppr(encoder_ppr: float) -> None:
     if not (np.all(np.isfinite(encoder_ppr)) and np.all(np.asarray(encoder_ppr) > 0)):
         raise ValueError(f"encoder_ppr must be > 0 counts per revolution, got {encoder_ppr!r}")
 
 
-def counts_to_rad(counts, encoder_ppr=PAPER_ENCODER_PPR):
+@overload
+def counts_to_rad(counts: float, encoder_ppr: float = ...) -> float: ...
+@overload
+def counts_to_rad(counts: ArrayLike, encoder_ppr: float = ...) -> float | NDArray[np.float64]: ...
+def counts_to_rad(counts: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR) -> float | NDArray[np.float64]:
     """Encoder counts to the output-shaft angle they measure (rad).
 
     Parameters
@@ -226,7 +264,11 @@ def counts_to_rad(counts, encoder_ppr=PAPER_ENCODER_PPR):
     return _times(counts, RAD_PER_REV / encoder_ppr)
 
 
-def rad_to_counts(rad, encoder_ppr=PAPER_ENCODER_PPR):
+@overload
+def rad_to_counts(rad: float, encoder_ppr: float = ...) -> float: ...
+@overload
+def rad_to_counts(rad: ArrayLike, encoder_ppr: float = ...) -> float | NDArray[np.float64]: ...
+def rad_to_counts(rad: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR) -> float | NDArray[np.float64]:
     """Output-shaft angle (rad) to encoder counts (real-valued, not rounded).
 
     Parameters

@@ -2,6 +2,8 @@
 motor of eqs. 11–12 and the synthetic motor that stands in for the hardware.
 """
 
+import typing as _typing
+
 from . import datafile, dc_motor, fitting, measurement, stepdata, structures, synthetic
 from .datafile import *  # noqa: F403
 from .dc_motor import *  # noqa: F403
@@ -11,7 +13,10 @@ from .stepdata import *  # noqa: F403
 from .structures import *  # noqa: F403
 from .synthetic import *  # noqa: F403
 
-__all__ = [
-    *stepdata.__all__, *datafile.__all__, *measurement.__all__, *fitting.__all__, *structures.__all__,
-    *dc_motor.__all__, *synthetic.__all__
-]
+# mypy reads an __all__ of literal strings only, so it is hidden from it: mypy then takes every public name
+# of the star imports above (each module's own __all__), the same names this list holds at run time.
+if not _typing.TYPE_CHECKING:
+    __all__ = [
+        *stepdata.__all__, *datafile.__all__, *measurement.__all__, *fitting.__all__, *structures.__all__,
+        *dc_motor.__all__, *synthetic.__all__
+    ]

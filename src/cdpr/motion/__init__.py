@@ -2,6 +2,8 @@
 and stretch, the payload's effects, the error budget and the sag.
 """
 
+import typing as _typing
+
 from . import budget, moves, sag, simulation, studies
 from .budget import *  # noqa: F403
 from .moves import *  # noqa: F403
@@ -9,4 +11,7 @@ from .sag import *  # noqa: F403
 from .simulation import *  # noqa: F403
 from .studies import *  # noqa: F403
 
-__all__ = [*moves.__all__, *simulation.__all__, *studies.__all__, *budget.__all__, *sag.__all__]
+# mypy reads an __all__ of literal strings only, so it is hidden from it: mypy then takes every public name
+# of the star imports above (each module's own __all__), the same names this list holds at run time.
+if not _typing.TYPE_CHECKING:
+    __all__ = [*moves.__all__, *simulation.__all__, *studies.__all__, *budget.__all__, *sag.__all__]

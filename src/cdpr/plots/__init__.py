@@ -4,6 +4,8 @@ Every figure has labelled axes with units; functions take an optional
 matplotlib ``ax`` and return the axes (or figure) they drew on.
 """
 
+import typing as _typing
+
 from . import _common, _control, _identification, _results, _robot, _sizing, _workspace
 from ._common import *  # noqa: F403
 from ._control import *  # noqa: F403
@@ -13,5 +15,8 @@ from ._robot import *  # noqa: F403
 from ._sizing import *  # noqa: F403
 from ._workspace import *  # noqa: F403
 
-__all__ = [*_common.__all__, *_control.__all__, *_identification.__all__, *_results.__all__, *_robot.__all__,
-           *_sizing.__all__, *_workspace.__all__]
+# mypy reads an __all__ of literal strings only, so it is hidden from it: mypy then takes every public name
+# of the star imports above (each module's own __all__), the same names this list holds at run time.
+if not _typing.TYPE_CHECKING:
+    __all__ = [*_common.__all__, *_control.__all__, *_identification.__all__, *_results.__all__, *_robot.__all__,
+               *_sizing.__all__, *_workspace.__all__]

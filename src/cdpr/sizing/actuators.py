@@ -64,9 +64,11 @@ inertia in :mod:`cdpr.sizing.dynamics`; Table 1's inputs and their checks (:clas
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ..model.kinematics import inverse_jacobian, joint_speeds
 from ..model.robot import Robot
@@ -82,7 +84,8 @@ __all__ = [
 ]
 
 _N_MOVE = 401  # samples along a move
-def _edge_tensions(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float, g: float):
+def _edge_tensions(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float,
+                   g: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Per-side tensions at the candidate extremes of a horizontal edge.
 
     Along a horizontal line the left tension is ``∝ (s - a)·sqrt(a² + d²)``
@@ -106,7 +109,8 @@ def _edge_tensions(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float
     return x, np.array(cable_tensions(robot, x, y, mass, g))
 
 
-def _edge_extreme(robot: Robot, x_lo, x_hi, y, mass, g, largest: bool):
+def _edge_extreme(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float, g: float,
+                  largest: bool) -> tuple[float, tuple[float, float], str]:
     x, t = _edge_tensions(robot, x_lo, x_hi, y, mass, g)
     flat = int(np.argmax(t) if largest else np.argmin(t))
     side, i = divmod(flat, x.size)
@@ -252,7 +256,9 @@ def size_actuators(inp: SizingInput | None = None, time_law: str = "constant", g
     return _size_on(inp, inp.robot(), time_law, g)
 
 
-def _drum_speeds_on_move(robot: Robot, p0, p1, duration: float, time_law: str, jacobian=inverse_jacobian):
+def _drum_speeds_on_move(robot: Robot, p0: ArrayLike, p1: ArrayLike, duration: float, time_law: str,
+                         jacobian: Callable[[Robot, ArrayLike, ArrayLike], NDArray[np.float64]] = inverse_jacobian,
+                         ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Positions (2, n) (m) and drum speeds (n, 2) (rad/s, + pays out) along a straight move sampled densely
     (:func:`cdpr.straight_path`, :func:`cdpr.joint_speeds` through ``jacobian``: :func:`cdpr.inverse_jacobian`
     or :func:`cdpr.printed_inverse_jacobian`)."""

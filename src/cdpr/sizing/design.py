@@ -43,9 +43,11 @@ including the eq. 8 the speeds go through.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq, minimize_scalar
 
 from ..model.statics import G, cable_tensions
@@ -155,7 +157,8 @@ def min_side_tension(inp: SizingInput, dimension_factor: float) -> float:
     return res.min_tension / (inp.payload * G)
 
 
-def feasible_share(inp: SizingInput, dimension_factor, min_tension_factor, n: int = 41):
+def feasible_share(inp: SizingInput, dimension_factor: float, min_tension_factor: ArrayLike,
+                   n: int = 41) -> NDArray[np.float64]:
     """Fraction of the desired workspace where both sides keep at least ``f·m·g``.
 
     Counted on an ``n × n`` grid of the desired workspace (edges included).
@@ -210,8 +213,9 @@ class DesignSweep:
     feasible_share: np.ndarray
 
 
-def design_sweep(inp: SizingInput | None = None, dimension_factors=None, min_tension_factors=None,
-                 payloads=None, n: int = 41) -> DesignSweep:
+def design_sweep(inp: SizingInput | None = None, dimension_factors: ArrayLike | None = None,
+                 min_tension_factors: ArrayLike | None = None, payloads: ArrayLike | None = None,
+                 n: int = 41) -> DesignSweep:
     """Brute-force sweep of the design space.
 
     Defaults: Table 1 (``inp``), 60 dimension factors from just above the
@@ -237,7 +241,7 @@ def design_sweep(inp: SizingInput | None = None, dimension_factors=None, min_ten
     return DesignSweep(ks, fs, ms, ms[:, None] * torque_per_kg[None, :], share)
 
 
-def _root(fun, lo: float, hi: float, what: str) -> float:
+def _root(fun: Callable[[float], float], lo: float, hi: float, what: str) -> float:
     f_lo, f_hi = fun(lo), fun(hi)
     if f_lo >= 0:
         return lo
@@ -265,7 +269,8 @@ def feasibility_boundary(inp: SizingInput | None = None, k_max: float = _K_MAX) 
                  f"min_tension_factor = {inp.min_tension_factor}")
 
 
-def _torque_excess(inp: SizingInput, torque_limit: float | None, motor: MotorSpec | None, convention: str):
+def _torque_excess(inp: SizingInput, torque_limit: float | None, motor: MotorSpec | None,
+                   convention: str) -> tuple[Callable[[float], float], str]:
     """``k ↦ limit(k) - required torque(k)`` (N·m) and a description of the limit.
 
     ``torque_limit`` given: a fixed limit. Otherwise ``motor``'s (default

@@ -18,9 +18,11 @@ when they pull cable in (what holds the payload up).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 from .._validate import real
@@ -50,7 +52,9 @@ _DT = 1e-6  # s of travel for the derivative of J⁻¹ along the path (central d
 PATH_DIRECTIONS = ("forward", "reverse", "both")
 
 
-def _drum_rates(robot: Robot, pos, vel, acc, jacobian):
+def _drum_rates(robot: Robot, pos: NDArray[np.float64], vel: NDArray[np.float64], acc: NDArray[np.float64],
+                jacobian: Callable[[Robot, ArrayLike, ArrayLike], NDArray[np.float64]],
+                ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Drum speeds (eq. 7–8 through ``jacobian``, :func:`cdpr.joint_speeds`) and accelerations (rad/s, rad/s²).
 
     ``q̇ = J⁻¹(p) ṗ``, so ``q̈ = J⁻¹(p) p̈ + (dJ⁻¹/dt) ṗ`` with ``dJ⁻¹/dt`` the derivative of J⁻¹ along ``ṗ``,
@@ -63,7 +67,8 @@ def _drum_rates(robot: Robot, pos, vel, acc, jacobian):
     qdd = np.einsum("...ij,j...->...i", jacobian(robot, pos[0], pos[1]), acc)
     return qd, qdd + np.einsum("...ij,j...->...i", jinv_dot, vel)
 
-def _dynamic_tensions(robot: Robot, pos, acc, mass: float, g: float = G):
+def _dynamic_tensions(robot: Robot, pos: NDArray[np.float64], acc: NDArray[np.float64], mass: float,
+                      g: float = G) -> NDArray[np.float64]:
     """Per-side tensions that give the effector acceleration ``acc`` (N), shape (n, 2): the drum load
     torques of :func:`cdpr.model.statics.drum_load_torques` (the package's one load model) over the drum radius."""
     load = drum_load_torques(robot, pos[0], pos[1], mass, acc[0], acc[1], g)
@@ -318,7 +323,7 @@ class DynamicSweep:
     rotor_inertia: float
 
 
-def dynamic_sweep(inp: SizingInput | None, move_times, rotor_inertia: float = 0.0) -> DynamicSweep:
+def dynamic_sweep(inp: SizingInput | None, move_times: ArrayLike, rotor_inertia: float = 0.0) -> DynamicSweep:
     """Static against dynamic torque of the move of ``inp`` for each of ``move_times``.
 
     Parameters

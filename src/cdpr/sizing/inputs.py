@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .._validate import real
 from ..model.kinematics import inverse_jacobian, printed_inverse_jacobian
@@ -82,7 +84,7 @@ class SizingInput:
     move_time: float = _table1("move_time")
     reading: str = "paper"
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.reading not in SIZING_READINGS:
             raise ValueError(f"reading must be one of {SIZING_READINGS}, got {self.reading!r}")
         for name in ("workspace_length", "workspace_height", "effector_width", "effector_height",
@@ -115,7 +117,7 @@ class SizingInput:
         "20 cm/s"."""
         return math.hypot(self.x_final - self.x_initial, self.y_final - self.y_initial) / self.move_time
 
-    def replace(self, **changes) -> SizingInput:
+    def replace(self, **changes: Any) -> SizingInput:
         """A copy with ``changes`` applied (validated again).
 
         Parameters
@@ -139,7 +141,7 @@ class SizingInput:
         """Where the desired workspace sits under :attr:`reading` (:data:`cdpr.PLACEMENTS`)."""
         return _READING_MODEL[self.reading][0]
 
-    def speed_jacobian(self, robot: Robot, x, y) -> np.ndarray:
+    def speed_jacobian(self, robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
         """The reading's J⁻¹ of eq. 8 at (x, y) (rad/m): printed (``"paper"``) or derived.
 
         Parameters

@@ -12,12 +12,15 @@ does to the other output.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 from ..model.kinematics import inverse_jacobian, printed_inverse_jacobian
+from ..model.robot import Robot
 from ..model.statics import G, cable_tensions
 from ..paper import PAPER
 from ..units import rad_s_to_rpm, rpm_to_rad_s, w_to_hp
@@ -86,7 +89,8 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
     corr = size_actuators(corr_inp)
     robot, r = corr.robot, inp.pulley_radius
 
-    def speed(p0, p1, jacobian) -> float:
+    def speed(p0: NDArray[np.float64], p1: NDArray[np.float64],
+              jacobian: Callable[[Robot, ArrayLike, ArrayLike], NDArray[np.float64]]) -> float:
         _, qd = _drum_speeds_on_move(robot, p0, p1, inp.move_time, "constant", jacobian)
         return float(np.abs(qd).max())
 

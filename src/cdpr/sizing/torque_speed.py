@@ -15,6 +15,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .._validate import real
 from ..paper import PAPER
@@ -59,7 +60,7 @@ class MotorSpec:
     free_speed: float
     name: str = ""
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         real("stall_torque", self.stall_torque, lo=0.0, lo_open=True, unit="N m")
         real("free_speed", self.free_speed, lo=0.0, lo_open=True, unit="rad/s")
 
@@ -71,7 +72,7 @@ class MotorSpec:
                    f"{PAPER.value('motor.gear_ratio')}:1 gearmotor at {PAPER.value('motor.voltage'):g} V "
                    "(Table 3)")
 
-    def torque_at(self, speed):
+    def torque_at(self, speed: ArrayLike) -> NDArray[np.float64]:
         """Torque available at ``speed`` (rad/s) when motoring: ``τ_s (1 - ω/ω_0)`` (N·m).
 
         Parameters
@@ -81,7 +82,7 @@ class MotorSpec:
         """
         return self.stall_torque * (1.0 - np.asarray(speed, dtype=float) / self.free_speed)
 
-    def speed_at(self, torque):
+    def speed_at(self, torque: ArrayLike) -> NDArray[np.float64]:
         """Speed reached under ``torque`` (N·m) when motoring: ``ω_0 (1 - τ/τ_s)`` (rad/s).
 
         Parameters
@@ -91,7 +92,7 @@ class MotorSpec:
         """
         return self.free_speed * (1.0 - np.asarray(torque, dtype=float) / self.stall_torque)
 
-    def available_torque(self, speed, quadrant: str = "motoring"):
+    def available_torque(self, speed: ArrayLike, quadrant: str = "motoring") -> NDArray[np.float64]:
         """Largest |torque| (N·m) at |speed| ``speed`` (rad/s) in ``quadrant``.
 
         ``τ_s (1 - |ω|/ω_0)`` motoring (0 beyond the free speed),
@@ -110,7 +111,7 @@ class MotorSpec:
         return np.maximum(self.stall_torque * (1.0 + sign * np.abs(np.asarray(speed, float)) / self.free_speed),
                           0.0)
 
-    def stall_share(self, torque) -> float | np.ndarray:
+    def stall_share(self, torque: ArrayLike) -> float | NDArray[np.float64]:
         """``|torque| / τ_s``: a torque as a share of the stall torque (1).
 
         Parameters
@@ -121,7 +122,7 @@ class MotorSpec:
         share = np.abs(np.asarray(torque, dtype=float)) / self.stall_torque
         return float(share) if share.ndim == 0 else share
 
-    def stall_shortfall_percent(self, torque) -> float | np.ndarray:
+    def stall_shortfall_percent(self, torque: ArrayLike) -> float | NDArray[np.float64]:
         """How far the stall torque falls short of ``torque``, in % of the torque: ``100 (1 - τ_s / |torque|)``
         (< 0 when the stall torque suffices).
 
@@ -186,7 +187,7 @@ class MotorCheck:
         return self.speed_available / abs(self.speed) - 1.0 if self.speed != 0 else math.inf
 
 
-def check_motor(motor: MotorSpec, torque, speed) -> MotorCheck:
+def check_motor(motor: MotorSpec, torque: ArrayLike, speed: ArrayLike) -> MotorCheck:
     """Check operating points against ``motor``'s linear torque–speed line, quadrant by quadrant.
 
     Parameters
