@@ -14,9 +14,11 @@ from __future__ import annotations
 
 import csv
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 import cdpr
 from cdpr.units import PAPER_ENCODER_PPR, rpm_to_deg_s
@@ -163,7 +165,7 @@ def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind:
     if output_kind not in OUTPUT_KINDS:
         raise ValueError(f"output_kind must be one of {tuple(OUTPUT_KINDS)}, got {output_kind!r}")
     t, u = _column(table, time, "time, s"), _column(table, pwm, "PWM, %")
-    y = _column(table, output, output_kind)
+    y: float | NDArray[np.float64] = _column(table, output, output_kind)
     dt = np.diff(t)
     if not dt[0] > 0:
         raise ValueError(f"column '{time}': time must increase, but row 2 ({t[1]:g} s) is not after row 1 "
@@ -182,7 +184,7 @@ def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind:
     return StepSeries(t, u, np.asarray(y, dtype=float), float(dt[0]), source)
 
 
-def guess_columns(names) -> tuple[str, str, str, str]:
+def guess_columns(names: Iterable[str]) -> tuple[str, str, str, str]:
     """Likely (time, PWM, output, output kind) columns, by name, else the first unused columns in order.
 
     Parameters

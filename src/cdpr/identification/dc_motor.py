@@ -46,6 +46,7 @@ from dataclasses import dataclass
 
 import control as ct
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ..paper import PAPER
 from ..units import RAD_PER_DEGREE, deg_s_to_rpm
@@ -86,7 +87,7 @@ class Motor:
     gain: float
     pole: float
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if not (math.isfinite(self.gain) and self.gain > 0):
             raise ValueError(f"gain must be a finite number > 0 (°/s per PWM % per s), got {self.gain!r}")
         if not (math.isfinite(self.pole) and self.pole > 0):
@@ -136,7 +137,7 @@ def paper_motor() -> Motor:
     return Motor(PAPER.value("identification.velocity_tf_gain"), PAPER.value("identification.velocity_tf_pole"))
 
 
-def as_motor(model) -> Motor:
+def as_motor(model: object) -> Motor:
     """``model`` as a :class:`Motor`: itself if it is one, else ``Motor(model.gain, model.pole)``.
 
     Parameters
@@ -173,7 +174,7 @@ def free_speed_input(motor: Motor | None = None, free_speed_rpm: float | None = 
     return w / motor.steady_speed_rpm_per_input
 
 
-def load_input(torque, stall_torque: float | None = None):
+def load_input(torque: ArrayLike, stall_torque: float | None = None) -> NDArray[np.float64]:
     """A load torque at the output shaft as plant input, PWM %: ``100 τ / τ_stall``.
 
     The relation of Table 3 at zero speed (100 % PWM holds the stall torque);

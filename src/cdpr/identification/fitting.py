@@ -32,10 +32,13 @@ Each fitting function takes ``measurement``, one of :data:`MEASUREMENTS`
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Protocol, cast
 
 import control
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import least_squares
 
 from .dc_motor import Motor
@@ -52,7 +55,7 @@ __all__ = [
 ]
 
 
-def fit_percent(y, y_hat):
+def fit_percent(y: ArrayLike, y_hat: ArrayLike) -> float | NDArray[np.float64]:
     """MATLAB ``compare``'s fit: 100 (1 - ‖y - ŷ‖ / ‖y - mean(y)‖), over the last axis.
 
     Parameters
@@ -85,7 +88,7 @@ def fit_percent(y, y_hat):
     return float(fit) if np.ndim(fit) == 0 else fit
 
 
-def _check_series(t, u, y):
+def _check_series(t: ArrayLike, u: ArrayLike, y: ArrayLike) -> tuple[float, NDArray[np.float64], NDArray[np.float64]]:
     t, u, y = (np.asarray(a, dtype=float) for a in (t, u, y))
     if not (t.ndim == 1 and t.shape == u.shape == y.shape and t.size >= 10):
         raise ValueError(f"t, u and y must be 1-D of the same length >= 10, got shapes {t.shape}, {u.shape}, "
@@ -101,17 +104,17 @@ def _check_series(t, u, y):
     return float(dt[0]), u, y
 
 
-def _initial_guess(t, u, y) -> tuple[float, float]:
+def _initial_guess(t: NDArray[np.float64], u: NDArray[np.float64], y: NDArray[np.float64]) -> tuple[float, float]:
     """Steady gain from the last quarter of each level; pole from the 63 % time of the biggest step.
 
     The rest before the first sample counts as a level (input 0, output 0).
     """
     edges = np.r_[0, 0, np.flatnonzero(np.diff(u)) + 1, u.size]
-    levels, finals = [0.0], [0.0]
+    level_list, final_list = [0.0], [0.0]
     for a, b in zip(edges[1:-1], edges[2:], strict=True):
-        levels.append(u[a])
-        finals.append(y[a + 3 * (b - a) // 4: b].mean())
-    levels, finals = np.array(levels), np.array(finals)
+        level_list.append(u[a])
+        final_list.append(y[a + 3 * (b - a) // 4: b].mean())
+    levels, finals = np.array(level_list), np.array(final_list)
     dc = float(levels @ finals / (levels @ levels))
     k = int(np.argmax(np.abs(np.diff(levels)))) + 1
     start, stop = edges[k], edges[k + 1]
@@ -122,18 +125,24 @@ def _initial_guess(t, u, y) -> tuple[float, float]:
     return dc * pole, pole
 
 
-def _fit(residual, x0, lower, upper, y):
+def _fit(residual: Callable[[NDArray[np.float64]], NDArray[np.float64]], x0: Sequence[float], lower: Sequence[float],
+         upper: Sequence[float], y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """least_squares around ``residual``; the solution and its standard errors."""
     sol = least_squares(residual, x0, bounds=(lower, upper), x_scale="jac")
     dof = max(y.size - sol.x.size, 1)
-    cov = np.linalg.pinv(sol.jac.T @ sol.jac) * (2 * sol.cost / dof)
+    jac = cast("NDArray[np.float64]", sol.jac)  # dense: no jac_sparsity and the default "2-point" jacobian
+    cov = np.linalg.pinv(jac.T @ jac) * (2 * sol.cost / dof)
     return sol.x, np.sqrt(np.diag(cov))
+
+
+class _Simulates(Protocol):
+    def simulate(self, u: ArrayLike) -> NDArray[np.float64]: ...
 
 
 class _FitsData:
     """What every identified model offers beside its ``simulate(u)``: its fit on other data."""
 
-    def fit_on(self, u, y) -> float:
+    def fit_on(self: _Simulates, u: ArrayLike, y: ArrayLike) -> float:
         """Fit (%) of this model on other data, e.g. the validation experiment.
 
         Parameters
@@ -141,7 +150,7 @@ class _FitsData:
         u, y : array_like
             Input and measured output samples of that data, at :attr:`dt`.
         """
-        return fit_percent(y, self.simulate(u))
+        return float(fit_percent(y, self.simulate(u)))
 
 
 @dataclass(frozen=True)
@@ -190,7 +199,7 @@ class FirstOrderModel(_FitsData, Motor):
     dt: float
     measurement: str = "encoder"
 
-    def simulate(self, u) -> np.ndarray:
+    def simulate(self, u: ArrayLike) -> NDArray[np.float64]:
         """Sampled response to the held input samples ``u``, from rest.
 
         Parameters
@@ -210,7 +219,7 @@ def _check_fitted_gain(gain: float) -> None:
                          "check the encoder's counting direction or the sign of y, or of u")
 
 
-def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderModel:
+def identify_first_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str = "encoder") -> FirstOrderModel:
     """Fit gain/(s + pole) to a step experiment, as the paper's eq. 11.
 
     Each candidate is simulated from rest with the input held between samples
@@ -262,16 +271,16 @@ def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderMod
     T, u, y = _check_series(t, u, y)
     x0 = _initial_guess(np.asarray(t, float), u, y)
 
-    def simulate(x):
+    def simulate(x: Sequence[float] | NDArray[np.float64]) -> NDArray[np.float64]:
         return _first_order_response(x[0], x[1], 0.0, u, T, mean)
 
     (gain, pole), std = _fit(lambda x: simulate(x) - y, x0, [-np.inf, 1e-6], [np.inf, 10.0 / T], y)
     _check_fitted_gain(gain)
-    fit = fit_percent(y, simulate([gain, pole]))
+    fit = float(fit_percent(y, simulate([gain, pole])))
     return FirstOrderModel(float(gain), float(pole), 0.0, fit, float(std[0]), float(std[1]), 0.0, T, measurement)
 
 
-def position_model(velocity) -> control.TransferFunction:
+def position_model(velocity: control.TransferFunction | Motor) -> control.TransferFunction:
     """Eq. 12: the position model, the velocity model times an integrator (eq. 9).
 
     Parameters

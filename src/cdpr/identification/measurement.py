@@ -29,6 +29,7 @@ import math
 
 import control
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.signal import lfilter
 
 from .stepdata import _check_encoder
@@ -39,19 +40,20 @@ __all__ = ["MEASUREMENTS", "simulate_zoh"]
 MEASUREMENTS = ("encoder", "instantaneous")
 
 
-def _check_measurement(measurement) -> bool:
+def _check_measurement(measurement: str) -> bool:
     """True for the encoder model (mean over the sample period), False for instantaneous samples."""
     if measurement not in MEASUREMENTS:
         raise ValueError(f"measurement must be one of {MEASUREMENTS}, got {measurement!r}")
     return measurement == "encoder"
 
 
-def _integrated(tf) -> control.TransferFunction:
+def _integrated(tf: control.TransferFunction) -> control.TransferFunction:
     """``tf`` times an integrator ``1/s`` (the speed model to the angle model, eq. 9)."""
     return tf * control.tf([1.0], [1.0, 0.0])
 
 
-def simulate_zoh(tf, u, dt: float, measurement: str = "instantaneous") -> np.ndarray:
+def simulate_zoh(tf: control.TransferFunction, u: ArrayLike, dt: float,
+                 measurement: str = "instantaneous") -> NDArray[np.float64]:
     """Response of a continuous ``tf`` to samples of ``u`` held between samples, from rest.
 
     Discretises with ``control.c2d(tf, dt, 'zoh')`` and filters;
@@ -94,8 +96,8 @@ def simulate_zoh(tf, u, dt: float, measurement: str = "instantaneous") -> np.nda
     return lfilter(num / den[0], den / den[0], np.asarray(u, float))
 
 
-def _first_order_response(gain: float, pole: float, delay: float, u: np.ndarray, dt: float,
-                          mean: bool) -> np.ndarray:
+def _first_order_response(gain: float, pole: float, delay: float, u: NDArray[np.float64], dt: float,
+                          mean: bool) -> NDArray[np.float64]:
     """Exact sampled response of gain·e^{-delay s}/(s + pole) to a held input, from rest.
 
     The delayed input changes once inside each period, a fraction ``frac``

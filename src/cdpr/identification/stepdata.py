@@ -27,6 +27,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .._data import data_path
 from ..units import PAPER_DT, PAPER_ENCODER_PPR, _check_ppr, rpm_to_deg_s
@@ -58,13 +59,14 @@ STEP_DATA_COLUMNS = ("experiment", "time_s", "pwm_percent", "encoder_counts")
 _REQUIRED_META = ("ppr", "sample_time_s", "validation_experiment")
 
 # --------------------------------------------------------------------- eq. 10
-def _check_encoder(encoder_ppr, dt) -> None:
+def _check_encoder(encoder_ppr: float, dt: float) -> None:
     _check_ppr(encoder_ppr)
     if not (np.all(np.isfinite(dt)) and np.all(np.asarray(dt) > 0)):
         raise ValueError(f"dt must be > 0 s, got {dt!r}")
 
 
-def counts_to_rpm(counts, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
+def counts_to_rpm(counts: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR,
+                  dt: float = PAPER_DT) -> NDArray[np.float64]:
     """Eq. 10: encoder counts per sample to output speed (rpm).
 
     ω = counts / ppr · 60 / T.
@@ -98,7 +100,7 @@ def counts_to_rpm(counts, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
     return np.asarray(counts, dtype=float) / encoder_ppr * 60.0 / dt
 
 
-def rpm_to_counts(rpm, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
+def rpm_to_counts(rpm: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR, dt: float = PAPER_DT) -> NDArray[np.float64]:
     """Inverse of eq. 10: the (real-valued) counts per sample of a speed in rpm.
 
     Parameters
@@ -166,7 +168,7 @@ class StepData:
     @property
     def speed_deg_s(self) -> np.ndarray:
         """Output speed (°/s): eq. 10 times 6, the unit in which we read eq. 11."""
-        return rpm_to_deg_s(self.speed_rpm)
+        return np.asarray(rpm_to_deg_s(self.speed_rpm))
 
     def select(self, experiment: int) -> StepData:
         """The rows of one experiment.

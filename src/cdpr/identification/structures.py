@@ -7,10 +7,12 @@ measurement models as :func:`cdpr.identify_first_order` (:mod:`cdpr.identificati
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import control
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .fitting import (
     FirstOrderModel,
@@ -62,7 +64,7 @@ class SecondOrderModel(_FitsData):
         p1, p2 = self.pole, self.second_pole
         return control.tf([self.dc_gain * p1 * p2], [1.0, p1 + p2, p1 * p2])
 
-    def simulate(self, u) -> np.ndarray:
+    def simulate(self, u: ArrayLike) -> NDArray[np.float64]:
         """Sampled response to the held input samples ``u``, from rest.
 
         Parameters
@@ -75,8 +77,8 @@ class SecondOrderModel(_FitsData):
 
 
 
-def _two_pole_response(dc_gain: float, pole: float, second_pole: float, u: np.ndarray, dt: float,
-                       measurement: str) -> np.ndarray:
+def _two_pole_response(dc_gain: float, pole: float, second_pole: float, u: NDArray[np.float64], dt: float,
+                       measurement: str) -> NDArray[np.float64]:
     """Exact sampled response of dc_gain·p1·p2/((s + p1)(s + p2)) to a held input, from rest.
 
     By partial fractions, c/(s + p1) - c/(s + p2) with c = dc_gain·p1·p2/(p2 - p1): two exact first-order
@@ -91,7 +93,7 @@ def _two_pole_response(dc_gain: float, pole: float, second_pole: float, u: np.nd
     return _first_order_response(c, p1, 0.0, u, dt, mean) - _first_order_response(c, p2, 0.0, u, dt, mean)
 
 
-def identify_first_order_dead_time(t, u, y, measurement: str = "encoder",
+def identify_first_order_dead_time(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str = "encoder",
                                    max_delay: float = 0.5) -> FirstOrderModel:
     """Fit gain·e^{-delay s}/(s + pole), the dead time bounded by ``max_delay`` (s).
 
@@ -108,18 +110,18 @@ def identify_first_order_dead_time(t, u, y, measurement: str = "encoder",
     T, u, y = _check_series(t, u, y)
     mean = _check_measurement(measurement)
 
-    def simulate(x):
+    def simulate(x: Sequence[float] | NDArray[np.float64]) -> NDArray[np.float64]:
         return _first_order_response(x[0], x[1], x[2], u, T, mean)
 
     x, std = _fit(lambda x: simulate(x) - y, [base.gain, base.pole, 0.25 * T],
                   [-np.inf, 1e-6, 0.0], [np.inf, 10.0 / T, max_delay], y)
     _check_fitted_gain(x[0])
-    fit = fit_percent(y, simulate(x))
+    fit = float(fit_percent(y, simulate(x)))
     x, std = x.tolist(), std.tolist()
     return FirstOrderModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement)
 
 
-def identify_second_order(t, u, y, measurement: str = "encoder") -> SecondOrderModel:
+def identify_second_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str = "encoder") -> SecondOrderModel:
     """Fit two real poles and no zero (the paper's procedure with 2 poles instead of 1).
 
     Errors are those of :func:`identify_first_order`; the fast pole is
@@ -133,13 +135,13 @@ def identify_second_order(t, u, y, measurement: str = "encoder") -> SecondOrderM
     base = identify_first_order(t, u, y, measurement)
     T, u, y = _check_series(t, u, y)
 
-    def simulate(x):
+    def simulate(x: Sequence[float] | NDArray[np.float64]) -> NDArray[np.float64]:
         k, p1, tau2 = x
         return _two_pole_response(k, p1, 1.0 / tau2, u, T, measurement)
 
     x, std = _fit(lambda x: simulate(x) - y, [base.dc_gain, base.pole, 0.1 * T],
                   [-np.inf, 1e-6, 1e-4 * T], [np.inf, 10.0 / T, 10.0], y)
     k, p1, tau2 = x.tolist()
-    fit = fit_percent(y, simulate(x))
+    fit = float(fit_percent(y, simulate(x)))
     return SecondOrderModel(k, p1, 1.0 / tau2, fit, float(std[0]), float(std[1]), float(std[2]) / tau2**2, T,
                             measurement)

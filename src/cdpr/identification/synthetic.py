@@ -35,6 +35,7 @@ import math
 from dataclasses import dataclass, replace
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import expm
 from scipy.signal import lfilter
 
@@ -96,7 +97,7 @@ class MotorParameters:
     viscous_friction: float
     inertia: float
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for name in ("supply_voltage", "resistance", "torque_constant", "back_emf_constant", "inertia"):
             _check(name, getattr(self, name), strict=True)
         for name in ("inductance", "coulomb_torque", "viscous_friction"):
@@ -197,7 +198,7 @@ class NoiseModel:
     timing_jitter: float = 0.75e-3
     encoder_ppr: int = PAPER_ENCODER_PPR
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         _check("disturbance_percent", self.disturbance_percent, strict=False)
         _check("disturbance_time", self.disturbance_time, strict=True)
         _check("timing_jitter", self.timing_jitter, strict=False)
@@ -211,12 +212,13 @@ def _check(name: str, value: float, *, strict: bool) -> None:
         raise ValueError(f"{name} must be a finite number {bound}, got {value!r}")
 
 
-def _check_ppr(encoder_ppr) -> None:
+def _check_ppr(encoder_ppr: object) -> None:
     if not (isinstance(encoder_ppr, int | np.integer) and encoder_ppr >= 1):
         raise ValueError(f"encoder_ppr must be an integer >= 1 (counts per revolution), got {encoder_ppr!r}")
 
 
-def step_schedule(levels, hold_time: float = 3.0, dt: float = PAPER_DT):
+def step_schedule(levels: ArrayLike, hold_time: float = 3.0,
+                  dt: float = PAPER_DT) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """A staircase of PWM steps sampled every ``dt``.
 
     Parameters
@@ -239,10 +241,10 @@ def step_schedule(levels, hold_time: float = 3.0, dt: float = PAPER_DT):
     _check("dt", dt, strict=True)
     per = int(round(hold_time / dt))
     pwm = np.repeat(np.asarray(levels, dtype=float), per)
-    return np.arange(pwm.size) * dt, pwm
+    return np.arange(pwm.size, dtype=float) * dt, pwm
 
 
-def _disturbance(n: int, noise: NoiseModel, step: float, rng) -> np.ndarray:
+def _disturbance(n: int, noise: NoiseModel, step: float, rng: np.random.Generator) -> NDArray[np.float64]:
     phi = math.exp(-step / noise.disturbance_time)
     white = rng.standard_normal(n) * noise.disturbance_percent * math.sqrt(1 - phi**2)
     white[0] = rng.standard_normal() * noise.disturbance_percent
@@ -265,8 +267,8 @@ def _moving_update(m: MotorParameters, step: float) -> np.ndarray:
     return expm(big * step)[:n]
 
 
-def simulate_motor(motor: MotorParameters, t, pwm_percent, noise: NoiseModel | None = None,
-                   seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+def simulate_motor(motor: MotorParameters, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
+                   seed: int = 0) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Output-shaft angle (rad) and speed (rad/s) at each sample of a PWM experiment.
 
     The PWM is held between samples; each sample period is integrated in
@@ -333,8 +335,8 @@ def simulate_motor(motor: MotorParameters, t, pwm_percent, noise: NoiseModel | N
     return angle, speed
 
 
-def synthetic_counts(motor: MotorParameters, t, pwm_percent, noise: NoiseModel | None = None,
-                     seed: int = 0) -> np.ndarray:
+def synthetic_counts(motor: MotorParameters, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
+                     seed: int = 0) -> NDArray[np.int64]:
     """Encoder counts per sample, as the acquisition board would log them.
 
     Simulates ``motor`` (:func:`simulate_motor`), reads the angle at
@@ -365,7 +367,7 @@ def synthetic_counts(motor: MotorParameters, t, pwm_percent, noise: NoiseModel |
     return encoder_counts(read, noise.encoder_ppr, float(rng.uniform()))
 
 
-def encoder_counts(angle_rad, encoder_ppr: int = PAPER_ENCODER_PPR, phase: float = 0.0) -> np.ndarray:
+def encoder_counts(angle_rad: ArrayLike, encoder_ppr: int = PAPER_ENCODER_PPR, phase: float = 0.0) -> NDArray[np.int64]:
     """Counts per sample of an ideal quadrature encoder (the raw input of eq. 10).
 
     Parameters
