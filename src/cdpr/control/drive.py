@@ -20,12 +20,14 @@ this module.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Generator, Sequence
 from dataclasses import dataclass, field
 
 import control as ct
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
-from ..identification.dc_motor import as_motor
+from ..identification.dc_motor import Motor, as_motor
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR
 
 __all__ = [
@@ -72,7 +74,7 @@ class DriveParams:
     dead_band: float = 0.0
     anti_windup: bool = False
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if not (math.isfinite(self.dt) and self.dt > 0):
             raise ValueError(f"dt must be a finite number > 0 (s), got {self.dt!r}")
         if self.u_limit is not None and not (math.isfinite(self.u_limit) and self.u_limit > 0):
@@ -145,7 +147,15 @@ class DriveResult:
         return self.reference - self.y
 
 
-def _check_time(t, reference, dt):
+#: The records of a run of the loop (:meth:`DriveLoop.steps`): plant states, commanded and applied inputs, loads.
+_Records = tuple[Sequence[Sequence[float]], list[float], list[float], list[float]]
+#: The loop as a generator: yields the true position, receives the sample's load, returns the records.
+_Loop = Generator[float, float, _Records]
+#: A load input per sample (PWM %), or a function of the time (s) and the true position (plant units).
+_Load = NDArray[np.float64] | Callable[[float, float], float] | None
+
+
+def _check_time(t: ArrayLike, reference: ArrayLike, dt: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     t = np.asarray(t, dtype=float)
     r = np.asarray(reference, dtype=float)
     if t.ndim != 1 or t.size < 2:
@@ -159,7 +169,7 @@ def _check_time(t, reference, dt):
     return t, r
 
 
-def _controller_coefficients(controller, dt):
+def _controller_coefficients(controller: ct.TransferFunction, dt: float) -> tuple[list[float], list[float]]:
     if not isinstance(controller, ct.TransferFunction) or controller.ninputs != 1 or controller.noutputs != 1:
         raise ValueError("controller must be a SISO discrete control.TransferFunction")
     if not ct.isdtime(controller, strict=True) or not math.isclose(float(controller.dt), dt, rel_tol=1e-9):
@@ -174,7 +184,8 @@ def _controller_coefficients(controller, dt):
     return b.tolist(), (den[1:] / den[0]).tolist()
 
 
-def _plant_matrices(plant, dt):
+def _plant_matrices(plant: ct.LTI | Motor,
+                    dt: float) -> tuple[ct.StateSpace, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     if not isinstance(plant, ct.LTI) and hasattr(plant, "gain") and hasattr(plant, "pole"):
         plant = as_motor(plant).position_tf  # a Motor or a fitted model: eq. 12 from its gain and pole
     if not isinstance(plant, ct.LTI) or plant.ninputs != 1 or plant.noutputs != 1 or not ct.isctime(plant):
@@ -187,7 +198,9 @@ def _plant_matrices(plant, dt):
     return sys, np.asarray(sysd.A), np.asarray(sysd.B)[:, 0], np.asarray(sysd.C)[0]
 
 
-def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = None, load=None,
+def simulate_drive(controller: ct.TransferFunction, plant: ct.LTI | Motor, t: ArrayLike, reference: ArrayLike,
+                   drive: DriveParams | None = None,
+                   load: ArrayLike | Callable[[float, float], float] | None = None,
                    initial_load: float | None = None) -> DriveResult:
     """Simulate a discrete ``controller`` driving a continuous ``plant`` through ``drive``.
 
@@ -269,7 +282,7 @@ class DriveLoop:
     drive: DriveParams
 
     @classmethod
-    def of(cls, controller, plant, drive: DriveParams) -> DriveLoop:
+    def of(cls, controller: ct.TransferFunction, plant: ct.LTI | Motor, drive: DriveParams) -> DriveLoop:
         """The loop of ``controller`` and ``plant`` discretised for ``drive``.
 
         Parameters
@@ -316,7 +329,7 @@ class DriveLoop:
             raise ValueError("initial_load needs a plant with an integrator (it must rest with zero input)")
         return (v * (reference - e0) / (c_c @ v)).tolist(), e0, load
 
-    def steps(self, r: list, initial_load: float | None = None):
+    def steps(self, r: list[float], initial_load: float | None = None) -> _Loop:
         """The loop as a generator: yields the true position at each sample, receives that sample's load.
 
         Yields ``len(r) + 1`` positions (the last after the final step) and
@@ -338,7 +351,8 @@ class DriveLoop:
         steps = _steps2 if small else _steps
         return steps(r, self.b, self.a, self.ad, self.bd, self.cd, self.drive, start)
 
-    def run(self, t: np.ndarray, r: np.ndarray, load=None, initial_load: float | None = None) -> DriveResult:
+    def run(self, t: NDArray[np.float64], r: NDArray[np.float64], load: _Load = None,
+            initial_load: float | None = None) -> DriveResult:
         """The loop on checked ``t``, ``r``; ``load`` None, an array of the shape of t, or ``f(t_k, y_k)``.
 
         Parameters
@@ -370,7 +384,8 @@ class DriveLoop:
             return self.result(t, r, *stop.value)
         raise AssertionError("the drive loop ran past its samples")  # pragma: no cover
 
-    def result(self, t, r, x_hist, u_cmd, u_out, d_out) -> DriveResult:
+    def result(self, t: NDArray[np.float64], r: NDArray[np.float64], x_hist: Sequence[Sequence[float]],
+               u_cmd: Sequence[float], u_out: Sequence[float], d_out: Sequence[float]) -> DriveResult:
         """A :class:`DriveResult` from the loop's records.
 
         Parameters
@@ -398,7 +413,9 @@ class DriveLoop:
         return DriveResult(t, r, y, y_meas, vel, np.asarray(u_cmd), u, drive, d)
 
 
-def _steps(r, b, a, ad, bd, cd, drive, start=None):
+def _steps(r: Sequence[float], b: Sequence[float], a: Sequence[float], ad: Sequence[Sequence[float]],
+           bd: Sequence[float], cd: Sequence[float], drive: DriveParams,
+           start: tuple[list[float], float, float] | None = None) -> _Loop:
     """The sample-by-sample recursion on plain floats (any order), as a generator (see :meth:`DriveLoop.steps`).
 
     ``start``: None (rest at 0) or ``(plant state, error, input)`` held before the first sample.
@@ -436,7 +453,9 @@ def _steps(r, b, a, ad, bd, cd, drive, start=None):
     return x_hist, u_cmd, u_out, d_out
 
 
-def _steps2(r, b, a, ad, bd, cd, drive, start=None):
+def _steps2(r: Sequence[float], b: Sequence[float], a: Sequence[float], ad: Sequence[Sequence[float]],
+            bd: Sequence[float], cd: Sequence[float], drive: DriveParams,
+            start: tuple[list[float], float, float] | None = None) -> _Loop:
     """:func:`_steps` unrolled for plants and controllers of order <= 2 (zero-padded)."""
     b = list(b) + [0.0] * (3 - len(b))  # b0 e_k + b1 e_{k-1} + b2 e_{k-2}
     a = list(a) + [0.0] * (2 - len(a))

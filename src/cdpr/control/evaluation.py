@@ -24,10 +24,18 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ..units import PAPER_DT
+
+if TYPE_CHECKING:  # drive imports this module
+    import control as ct
+
+    from ..identification.dc_motor import Motor
+    from .drive import DriveParams
 
 __all__ = [
     "RELATIVE_ERROR_DIVISORS",
@@ -126,7 +134,7 @@ def pattern_signal(dt: float = PAPER_DT, amplitude: float = PATTERN_AMPLITUDE,
 RELATIVE_ERROR_DIVISORS = ("reference", "output")
 
 
-def _pair(y, r, name_y="y"):
+def _pair(y: ArrayLike, r: ArrayLike, name_y: str = "y") -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     y, r = np.asarray(y, dtype=float), np.asarray(r, dtype=float)
     if y.shape != r.shape:
         raise ValueError(f"{name_y} and r must have the same shape, got {y.shape} and {r.shape}")
@@ -135,7 +143,7 @@ def _pair(y, r, name_y="y"):
     return y, r
 
 
-def itae(t, y, r) -> float:
+def itae(t: ArrayLike, y: ArrayLike, r: ArrayLike) -> float:
     """Integral of time-weighted absolute error, eq. 13: ``∫ t |y - r| dt``.
 
     Trapezoidal rule on the samples; ``t`` is absolute time (the weight is
@@ -171,7 +179,7 @@ def itae(t, y, r) -> float:
     return float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(t)))
 
 
-def relative_error(y, r, floor: float = 0.01, divide_by: str = "reference") -> float:
+def relative_error(y: ArrayLike, r: ArrayLike, floor: float = 0.01, divide_by: str = "reference") -> float:
     """Mean relative error of eq. 14 as we read it, percent: ``100/N Σ |(y - r) / r|``.
 
     Two choices here are ours, not the paper's (a reading of eq. 14):
@@ -258,8 +266,9 @@ class Performance:
     relative_error: float
 
 
-def evaluate_controllers(controllers: dict, plant, signal: PatternSignal | None = None,
-                         drive=None) -> dict[str, Performance]:
+def evaluate_controllers(controllers: dict[str, ct.TransferFunction], plant: ct.LTI | Motor,
+                         signal: PatternSignal | None = None,
+                         drive: DriveParams | None = None) -> dict[str, Performance]:
     """Table 5's counterpart: each controller through the drive model on the pattern.
 
     Parameters

@@ -32,9 +32,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import control as ct
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy import optimize
 
 from ..identification.dc_motor import paper_motor
@@ -86,7 +88,7 @@ class PIDGains:
     D: float = 0.0
     N: float | None = None
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for name in ("P", "I", "D"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v >= 0):
@@ -119,17 +121,24 @@ def filter_pole(N: float, dt: float, method: str = "backward_euler") -> float:
             "tustin": (1 - x / 2) / (1 + x / 2), "matched": math.exp(-x)}[method]
 
 
-def _check_dt(dt):
+def _filter_coefficient(gains: PIDGains) -> float:
+    """``gains.N``, which :class:`PIDGains` requires whenever ``D > 0``; a ValueError for gains without one."""
+    if gains.N is None:
+        raise ValueError(f"gains must have a derivative filter coefficient N (rad/s), got {gains!r}")
+    return gains.N
+
+
+def _check_dt(dt: float) -> None:
     if not (isinstance(dt, int | float) and math.isfinite(dt) and dt > 0):
         raise ValueError(f"dt must be a finite number > 0 (s), got {dt!r}")
 
 
-def _check_method(method):
+def _check_method(method: str) -> None:
     if method not in PID_METHODS:
         raise ValueError(f"method must be one of {PID_METHODS}, got {method!r}")
 
 
-def _integrator(dt, method):
+def _integrator(dt: float, method: str) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """(num, den) in z of the discrete ``1/s``."""
     if method == "backward_euler":
         return np.array([dt, 0.0]), np.array([1.0, -1.0])
@@ -138,11 +147,13 @@ def _integrator(dt, method):
     return np.array([dt]), np.array([1.0, -1.0])
 
 
-def _add(n1, d1, n2, d2):
+def _add(n1: NDArray[Any], d1: NDArray[Any], n2: NDArray[Any],
+         d2: NDArray[Any]) -> tuple[NDArray[Any], NDArray[Any]]:
     return np.polyadd(np.polymul(n1, d2), np.polymul(n2, d1)), np.polymul(d1, d2)
 
 
-def _pid_polys(gains: PIDGains, dt, method):
+def _pid_polys(gains: PIDGains, dt: float,
+               method: str) -> tuple[NDArray[Any], NDArray[Any]]:
     """Numerator and denominator (descending powers of z) of the discrete controller."""
     num, den = np.array([gains.P]), np.array([1.0])
     if gains.I > 0:
@@ -150,11 +161,12 @@ def _pid_polys(gains: PIDGains, dt, method):
         num, den = _add(num, den, gains.I * fn, fd)
     if gains.D > 0:
         if method == "matched":  # pole at exp(-N dt), zero at 1, low-frequency gain D s
-            p = math.exp(-gains.N * dt)
+            p = math.exp(-_filter_coefficient(gains) * dt)
             dn, dd = gains.D * (1 - p) / dt * np.array([1.0, -1.0]), np.array([1.0, -p])
         else:
             fn, fd = _integrator(dt, method)
-            dn, dd = gains.D * gains.N * fd, np.polyadd(fd, gains.N * fn)
+            n = _filter_coefficient(gains)
+            dn, dd = gains.D * n * fd, np.polyadd(fd, n * fn)
         num, den = _add(num, den, dn, dd)
     return num / den[0], den / den[0]
 
@@ -189,10 +201,11 @@ def pid_tf(gains: PIDGains, dt: float = PAPER_DT, method: str = "backward_euler"
     """
     _check_dt(dt)
     _check_method(method)
-    if gains.D > 0 and not allow_unstable and abs(filter_pole(gains.N, dt, method)) >= 1:
+    if gains.D > 0 and not allow_unstable and abs(filter_pole(_filter_coefficient(gains), dt, method)) >= 1:
+        n = _filter_coefficient(gains)
         raise ValueError(
-            f"N*dt = {gains.N * dt:.3g} makes the {method} derivative filter unstable "
-            f"(pole {filter_pole(gains.N, dt, method):.3g}); N*dt must be < 2 for {method}, "
+            f"N*dt = {n * dt:.3g} makes the {method} derivative filter unstable "
+            f"(pole {filter_pole(n, dt, method):.3g}); N*dt must be < 2 for {method}, "
             "or use backward_euler, tustin or matched")
     num, den = _pid_polys(gains, dt, method)
     return ct.tf(num, den, dt)
@@ -256,7 +269,7 @@ def critically_damped_settling_factor(threshold: float = 0.02) -> float:
     return optimize.brentq(lambda x: (1 + x) * math.exp(-x) - threshold, 1e-9, 100.0)
 
 
-def settling_time(t, y, y_final: float = 1.0, threshold: float = 0.02) -> float:
+def settling_time(t: ArrayLike, y: ArrayLike, y_final: float = 1.0, threshold: float = 0.02) -> float:
     """First time after which ``|y - y_final| <= threshold |y_final|`` for good, s.
 
     ``t[0]`` if ``y`` is always inside the band; ``inf`` if it is outside at
@@ -323,7 +336,7 @@ class LoopMetrics:
     stable: bool
 
 
-def _damping(poles_z, dt):
+def _damping(poles_z: ArrayLike, dt: float) -> tuple[float, float]:
     s = np.log(np.asarray(poles_z, dtype=complex)) / dt
     zeta = np.where(np.abs(s) > 0, -s.real / np.maximum(np.abs(s), 1e-300), 1.0)
     return float(np.min(zeta)), float(zeta[np.argmax(s.real)])

@@ -21,9 +21,12 @@ gap between the two reaching the same fraction of the step.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
+import control as ct
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ..identification.dc_motor import Motor, paper_motor
 from .drive import DriveParams, simulate_drive
@@ -50,7 +53,8 @@ FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
 """Fractions of a step at which the two motors' crossing times are compared."""
 
 
-def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands=(0.3, 0.6)):
+def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands: Sequence[float] = (0.3, 0.6),
+               ) -> tuple[tuple[Motor, Motor], tuple[DriveParams, ...]]:
     """The two drives of the experiment: the paper's motor and a second one off by the given ratios.
 
     Parameters
@@ -97,7 +101,7 @@ class PairSpread:
     dead_band_ratio: float
 
 
-def pair_spread(motors, drives) -> PairSpread:
+def pair_spread(motors: Sequence[Motor], drives: Sequence[DriveParams]) -> PairSpread:
     """The spread of a pair of drives, as :func:`motor_pair` returns them.
 
     Parameters
@@ -112,7 +116,7 @@ def pair_spread(motors, drives) -> PairSpread:
                       d2.dead_band / d1.dead_band)
 
 
-def scaled_pair(scale: float):
+def scaled_pair(scale: float) -> tuple[tuple[Motor, Motor], tuple[DriveParams, ...]]:
     """:func:`motor_pair` with the default spread times ``scale`` (>= 0; 0: identical motors).
 
     Second motor's gain ``1 - 0.1 scale`` and pole ``1 + 0.1 scale`` times
@@ -128,7 +132,8 @@ def scaled_pair(scale: float):
     return motor_pair(1 - 0.1 * scale, 1 + 0.1 * scale, (0.3, 0.3 * (1 + scale)))
 
 
-def crossing_times(t, y, levels, start: float = 0.0, rising: bool = True) -> np.ndarray:
+def crossing_times(t: ArrayLike, y: ArrayLike, levels: ArrayLike, start: float = 0.0,
+                   rising: bool = True) -> NDArray[np.float64]:
     """First time after ``start`` at which ``y`` reaches each of ``levels`` (linear interpolation), s.
 
     Parameters
@@ -166,7 +171,8 @@ def crossing_times(t, y, levels, start: float = 0.0, rising: bool = True) -> np.
     return np.asarray(out)
 
 
-def step_time_gap(t, y1, y2, t_step: float, before: float, after: float, fractions=FRACTIONS) -> float:
+def step_time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before: float, after: float,
+                  fractions: Sequence[float] = FRACTIONS) -> float:
     """Largest gap, s, between two responses reaching the same fractions of a step (module docstring).
 
     ``inf`` if one of them never reaches a fraction the other reaches.
@@ -261,7 +267,9 @@ class StepGap:
     gap: float
 
 
-def _experiment(controller, motors, drives):
+def _experiment(controller: ct.TransferFunction | None, motors: Sequence[Motor] | None,
+                drives: Sequence[DriveParams] | None,
+                ) -> tuple[ct.TransferFunction, Sequence[Motor], Sequence[DriveParams]]:
     """``(controller, motors, drives)`` with Table 4's PD and :func:`motor_pair` for those not given."""
     from .pid import paper_controllers
 
@@ -271,7 +279,8 @@ def _experiment(controller, motors, drives):
     return controller, motors, drives
 
 
-def step_gap(controller=None, motors=None, drives=None, amplitude: float = PATTERN_AMPLITUDE,
+def step_gap(controller: ct.TransferFunction | None = None, motors: Sequence[Motor] | None = None,
+             drives: Sequence[DriveParams] | None = None, amplitude: float = PATTERN_AMPLITUDE,
              step_duration: float = 5.0) -> StepGap:
     """Both positions after a step at 0.5 s and their time gap.
 
@@ -303,7 +312,8 @@ def step_gap(controller=None, motors=None, drives=None, amplitude: float = PATTE
     return StepGap(t, r, y1, y2, step_time_gap(t, y1, y2, 0.5, 0.0, amplitude))
 
 
-def synchronisation_study(controller=None, motors=None, drives=None, amplitude: float = PATTERN_AMPLITUDE,
+def synchronisation_study(controller: ct.TransferFunction | None = None, motors: Sequence[Motor] | None = None,
+                          drives: Sequence[DriveParams] | None = None, amplitude: float = PATTERN_AMPLITUDE,
                           step_duration: float = 5.0) -> SyncResult:
     """Run the same controller on two drives for a step and for the pattern.
 
@@ -346,7 +356,8 @@ class SpreadSweep:
     gaps: np.ndarray
 
 
-def spread_sweep(scales=None, amplitudes=(PATTERN_AMPLITUDE,), controller=None) -> SpreadSweep:
+def spread_sweep(scales: ArrayLike | None = None, amplitudes: Sequence[float] = (PATTERN_AMPLITUDE,),
+                 controller: ct.TransferFunction | None = None) -> SpreadSweep:
     """:func:`step_gap` of Table 4's PD (or ``controller``) for each spread scale and step height.
 
     Parameters
@@ -365,7 +376,7 @@ def spread_sweep(scales=None, amplitudes=(PATTERN_AMPLITUDE,), controller=None) 
     return SpreadSweep(scales, amps, gaps)
 
 
-def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controller=None,
+def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controller: ct.TransferFunction | None = None,
                    max_scale: float = 5.0) -> float:
     """Spread scale (:func:`scaled_pair`) at which the step gap equals ``target`` s.
 
@@ -392,7 +403,7 @@ def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controll
     if not (math.isfinite(target) and target > 0):
         raise ValueError(f"target must be a finite number > 0 (s), got {target!r}")
 
-    def excess(s):
+    def excess(s: float) -> float:
         return step_gap(controller, *scaled_pair(s), amplitude=amplitude).gap - target
 
     if not excess(max_scale) > 0:

@@ -11,10 +11,13 @@ position degrees, gains PWM % per degree).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import control as ct
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy import optimize, signal
 
 from ..units import PAPER_DT
@@ -63,7 +66,7 @@ _DAMPING_SLACK = 0.99  # every closed-loop pole at damping >= 0.99 ζ ("critical
 _PARAMS = {"PI": ("P", "I"), "PD": ("P", "D", "N"), "PID": ("P", "I", "D", "N")}
 
 
-def _initial_gains(structure, plant, w):
+def _initial_gains(structure: str, plant: ct.TransferFunction, w: float) -> NDArray[np.float64]:
     """Gains that put the loop's crossover near ``w`` rad/s (starting point of the search)."""
     mag = float(np.abs(plant(1j * w)))
     p = 1.0 / mag
@@ -71,7 +74,8 @@ def _initial_gains(structure, plant, w):
     return np.log([g[k] for k in _PARAMS[structure]])
 
 
-def _step_of(gains, gd_num, gd_den, dt, method, n):
+def _step_of(gains: PIDGains, gd_num: NDArray[np.float64], gd_den: NDArray[np.float64], dt: float, method: str,
+             n: int) -> tuple[NDArray[Any] | None, float]:
     """Step response of the sampled loop and the smallest damping ratio of its poles (None if unstable)."""
     cn, cd = _pid_polys(gains, dt, method)
     on, od = np.polymul(cn, gd_num), np.polymul(cd, gd_den)
@@ -82,7 +86,7 @@ def _step_of(gains, gd_num, gd_den, dt, method, n):
     return signal.lfilter(on, den, np.ones(n)), _damping(poles, dt)[0]
 
 
-def _reference_step(t, w, zeta):
+def _reference_step(t: NDArray[np.floating[Any]], w: float, zeta: float) -> NDArray[np.floating[Any]]:
     """Unit step response of ω²/(s² + 2ζω s + ω²), 0 < ζ <= 1 (1: ``1 - (1 + ω t) e^{-ω t}``)."""
     if zeta == 1.0:
         return 1 - (1 + w * t) * np.exp(-w * t)
@@ -90,7 +94,7 @@ def _reference_step(t, w, zeta):
     return 1 - np.exp(-zeta * w * t) * (np.cos(wd * t) + zeta * w / wd * np.sin(wd * t))
 
 
-def _settling_factor(zeta):
+def _settling_factor(zeta: float) -> float:
     """``ω T_s`` of :func:`_reference_step` (2 %): 5.834 for ζ = 1, else read off a fine grid."""
     if zeta == 1.0:
         return critically_damped_settling_factor()
@@ -98,7 +102,7 @@ def _settling_factor(zeta):
     return settling_time(x, _reference_step(x, 1.0, zeta))
 
 
-def _gains_from(names, theta, dt):
+def _gains_from(names: Sequence[str], theta: ArrayLike, dt: float) -> PIDGains:
     g = dict(zip(names, np.exp(np.clip(theta, -40.0, 15.0)).tolist(), strict=True))
     if "N" in g:
         g["N"] = min(g["N"], math.pi / dt)  # a filter beyond the Nyquist frequency filters nothing
@@ -160,11 +164,11 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
     w = _settling_factor(damping) / settling_time_target
     theta = _initial_gains(structure, plant, w)
     min_damping = _DAMPING_SLACK * damping
-    best = None
+    best: tuple[PIDGains, float] | None = None
     for _ in range(8):
         y_ref = _reference_step(t, w, damping)
 
-        def cost(th, y_ref=y_ref):
+        def cost(th: NDArray[np.float64], y_ref: NDArray[np.floating[Any]] = y_ref) -> float:
             y, zeta = _step_of(_gains_from(names, th, dt), gd_num, gd_den, dt, method, n)
             if y is None:
                 return 1e6
@@ -175,13 +179,14 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
         gains = _gains_from(names, theta, dt)
         y2, zeta = _step_of(gains, gd_num, gd_den, dt, method, 2 * n)
         ok = y2 is not None and zeta >= min_damping
-        ts = settling_time(np.arange(2 * n) * dt, y2) if ok else math.inf
+        ts = settling_time(np.arange(2 * n) * dt, y2) if ok and y2 is not None else math.inf
         err = ts / settling_time_target - 1 if math.isfinite(ts) else math.inf
         if best is None or abs(err) < abs(best[1]):
             best = (gains, err)
         if abs(err) < 0.01:
             break
         w *= min(max(1 + err, 0.5), 2.0)
+    assert best is not None  # set on the first pass of the loop
     gains, err = best
     ctrl = pid_tf(gains, dt, method)
     metrics = loop_metrics(ctrl, plant, horizon=max(20 * settling_time_target, 10.0))

@@ -43,6 +43,7 @@ from ..units import (
 from .pid import (
     PID_METHODS,
     PIDGains,
+    _filter_coefficient,
     closed_loop,
     filter_pole,
     loop_metrics,
@@ -119,7 +120,8 @@ UNIT_READINGS = {
 that unit in one unit of eq. 12's output (a degree in our reading)."""
 
 
-def _loop_figures(controller, plant) -> tuple[bool, float, float | None, float | None]:
+def _loop_figures(controller: ct.TransferFunction,
+                  plant: ct.TransferFunction) -> tuple[bool, float, float | None, float | None]:
     """(stable, settling time s, overshoot %, smallest damping) of one loop; inf, None, None if unstable."""
     try:
         m = loop_metrics(controller, plant)
@@ -160,7 +162,7 @@ class UnitReadingLoop:
 
     def cells(self) -> tuple:
         """(settling time, overshoot, damping) as a table shows them (see the module docstring)."""
-        if not self.stable:
+        if not self.stable or self.overshoot is None:  # a stable loop has an overshoot
             return settling_cell(math.inf, stable=False), _UNSTABLE, _UNSTABLE
         return settling_cell(self.settling_time), overshoot_cell(self.overshoot), self.damping
 
@@ -239,7 +241,7 @@ def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemCheck,
                                   ("°/s per PWM % → degrees (ours)", 1.0 / DEG_PER_S_PER_RPM)):
         full = 100.0 * motor.dc_gain * rpm_per_unit
         out.append(UnitSystemCheck(reading, full, full / free, dict(settling)))
-    return tuple(out)
+    return out[0], out[1]
 
 
 @dataclass(frozen=True)
@@ -295,7 +297,7 @@ def method_study(dt: float = PAPER_DT) -> list[MethodLoop]:
         g = paper_gains()[name]
         for m in PID_METHODS:
             stable, ts, _, damping = _loop_figures(pid_tf(g, dt, m, allow_unstable=True), plant)
-            rows.append(MethodLoop(name, m, filter_pole(g.N, dt, m), stable, ts, damping))
+            rows.append(MethodLoop(name, m, filter_pole(_filter_coefficient(g), dt, m), stable, ts, damping))
     return rows
 
 
@@ -324,7 +326,8 @@ class MethodSteps:
     filter_product: float
 
 
-def method_steps(gains: PIDGains, plant, dt: float = PAPER_DT, horizon: float = 0.3) -> MethodSteps:
+def method_steps(gains: PIDGains, plant: ct.TransferFunction, dt: float = PAPER_DT,
+                 horizon: float = 0.3) -> MethodSteps:
     """Command and position after a unit step of the reference, for each discretisation of ``gains``.
 
     Parameters
@@ -350,4 +353,4 @@ def method_steps(gains: PIDGains, plant, dt: float = PAPER_DT, horizon: float = 
         positions[m] = ct.step_response(loop, T=t).outputs
         commands[m] = ct.step_response(ct.feedback(c, ct.c2d(plant, dt, method="zoh")), T=t).outputs
         stable[m] = bool(np.all(np.abs(loop.poles()) < 1.0))
-    return MethodSteps(t, commands, positions, stable, gains.N * dt)
+    return MethodSteps(t, commands, positions, stable, _filter_coefficient(gains) * dt)
