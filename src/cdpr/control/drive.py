@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Generator, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import control as ct
 import numpy as np
@@ -351,7 +352,7 @@ class DriveLoop:
         steps = _steps2 if small else _steps
         return steps(r, self.b, self.a, self.ad, self.bd, self.cd, self.drive, start)
 
-    def run(self, t: NDArray[np.float64], r: NDArray[np.float64], load: _Load = None,
+    def run(self, t: NDArray[np.floating[Any]], r: NDArray[np.floating[Any]], load: _Load = None,
             initial_load: float | None = None) -> DriveResult:
         """The loop on checked ``t``, ``r``; ``load`` None, an array of the shape of t, or ``f(t_k, y_k)``.
 
@@ -384,7 +385,7 @@ class DriveLoop:
             return self.result(t, r, *stop.value)
         raise AssertionError("the drive loop ran past its samples")  # pragma: no cover
 
-    def result(self, t: NDArray[np.float64], r: NDArray[np.float64], x_hist: Sequence[Sequence[float]],
+    def result(self, t: NDArray[np.floating[Any]], r: NDArray[np.floating[Any]], x_hist: Sequence[Sequence[float]],
                u_cmd: Sequence[float], u_out: Sequence[float], d_out: Sequence[float]) -> DriveResult:
         """A :class:`DriveResult` from the loop's records.
 

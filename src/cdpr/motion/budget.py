@@ -20,8 +20,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ..control.drive import DriveParams
 from ..control.pid import paper_controllers
@@ -31,7 +33,7 @@ from ..model.robot import Robot, table1_robot
 from ..model.statics import G, drum_load_torques
 from ..model.trajectory import quintic_peaks, straight_path
 from ..paper import PAPER
-from .moves import MOVE_DURATION, paper_moves, path_distance
+from .moves import MOVE_DURATION, Move, paper_moves, path_distance
 from .simulation import MoveResult, simulate_move
 from .studies import stretch_share
 
@@ -76,7 +78,7 @@ class MoveError:
         return max(self.deviation, self.end)
 
 
-def move_errors(robot: Robot | None = None, **kwargs) -> dict[str, MoveError]:
+def move_errors(robot: Robot | None = None, **kwargs: Any) -> dict[str, MoveError]:
     """:class:`MoveError` of each of :func:`cdpr.paper_moves`.
 
     Parameters
@@ -91,16 +93,17 @@ def move_errors(robot: Robot | None = None, **kwargs) -> dict[str, MoveError]:
             for name, m in paper_moves(robot).items()}
 
 
-def _path(move, n: int = 201):
+def _path(move: Move, n: int = 201) -> NDArray[np.float64]:
     """``n`` points (x, y) evenly along ``move``'s segment (m)."""
     return straight_path(move.start, move.end, 1.0, np.linspace(0.0, 1.0, n))[0]
 
 
-def _load_range(robot, mass) -> dict[str, tuple[float, float]]:
+def _load_range(robot: Robot, mass: float) -> dict[str, tuple[float, float]]:
     """Smallest and largest static drum load along each move's desired path (N·m)."""
     out = {}
     for name, m in paper_moves(robot).items():
-        tau = np.stack(drum_load_torques(robot, *_path(m), mass))
+        x, y = _path(m)
+        tau = np.stack(drum_load_torques(robot, x, y, mass))
         out[name] = (float(tau.min()), float(tau.max()))
     return out
 
@@ -199,12 +202,13 @@ class BudgetTerm:
     paper: str
 
 
-def _stretched(robot, result, move) -> MoveError:
+def _stretched(robot: Robot, result: MoveResult | None, move: Move) -> MoveError:
     """Errors of ``result``'s simulated path (the desired path if None) displaced by the line's stretch."""
     if result is None:
         result = simulate_move(robot, move.start, move.end, ideal=True, settle=0.0)
-    p = result.simulated + np.stack(stretch_along_path(robot, *result.simulated, PAPER.value("sizing_input.payload")))
-    return MoveError(100 * float(path_distance(*p, move.start, move.end).max()) / move.length,
+    x, y = result.simulated
+    p = result.simulated + np.stack(stretch_along_path(robot, x, y, PAPER.value("sizing_input.payload")))
+    return MoveError(100 * float(path_distance(p[0], p[1], move.start, move.end).max()) / move.length,
                      100 * math.dist(p[:, -1], move.end) / move.length)
 
 

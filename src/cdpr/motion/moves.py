@@ -27,6 +27,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ..model.robot import Robot, table1_robot
 from ..model.statics import G, cable_tensions
@@ -137,7 +138,7 @@ def describe_move(move: Move) -> str:
     return f"{move.name.capitalize()} move of {' + '.join(travel) or '0 mm'}"
 
 
-def path_distance(x, y, start, end):
+def path_distance(x: ArrayLike, y: ArrayLike, start: ArrayLike, end: ArrayLike) -> NDArray[np.float64]:
     """Distance (m) of points (x, y) from the segment ``start``–``end``: the deviation from a straight path.
 
     Parameters

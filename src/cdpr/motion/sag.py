@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -53,7 +54,7 @@ def _percent() -> float:
 
 
 def pd_offsets(robot: Robot | None = None, mass: float | None = None, reading: str = "degrees",
-               cable: bool = False):
+               cable: bool = False) -> dict[str, tuple[float, float]]:
     """Closed-form PD offset ``load / P`` along each move's desired path: drum angle (rad) or cable (m).
 
     Parameters
@@ -119,7 +120,8 @@ def sag_study(robot: Robot | None = None) -> list[SagCase]:
             for reading, units in UNITS_PER_REV.items() for name, c in ctrls.items()]
 
 
-def thread_friction_needed(drum_radius: float, thread_radius: float, flank_half_angle: float = math.radians(30)):
+def thread_friction_needed(drum_radius: float, thread_radius: float,
+                           flank_half_angle: float = math.radians(30)) -> float:
     """Friction coefficient that makes a drum self-holding on a fixed threaded shaft: ``cos β · r / r_t``.
 
     The cable pulls the drum sideways with its tension T (at right angles to
@@ -215,7 +217,7 @@ class Mechanisms:
         return bool(np.any(self.friction_worst <= pct) or np.any(self.integral_worst <= pct))
 
 
-def _worst(robot, **kwargs) -> float:
+def _worst(robot: Robot, **kwargs: Any) -> float:
     return max(e.worst for e in move_errors(robot, **kwargs).values())
 
 

@@ -48,13 +48,17 @@ lag along the path, which the paper's path plots do not show.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
+import control as ct
 import numpy as np
+from numpy.typing import NDArray
 
-from ..control.drive import DriveLoop, DriveParams
+from ..control.drive import DriveLoop, DriveParams, DriveResult
 from ..control.pid import paper_controllers, paper_plant
-from ..identification.dc_motor import load_input
+from ..identification.dc_motor import Motor, load_input
 from ..model.kinematics import forward_kinematics, inverse_kinematics
 from ..model.robot import Robot, table1_robot
 from ..model.statics import G, load_torques_at_lengths
@@ -114,7 +118,7 @@ class MoveResult:
     end: tuple[float, float]
     duration: float
     gap: float
-    drive: DriveParams | tuple[DriveParams, DriveParams] | None = field(default=None, repr=False)
+    drive: DriveParams | tuple[DriveParams, ...] | None = field(default=None, repr=False)
     load_torque: np.ndarray | None = field(default=None, repr=False)
     mass: float = 0.0
 
@@ -177,7 +181,7 @@ class MoveResult:
         return np.ptp(self.q_reference, axis=1)
 
 
-def _check_point(name, p, robot):
+def _check_point(name: str, p: Iterable[float], robot: Robot) -> tuple[float, float]:
     x, y = (float(v) for v in p)
     w2, h2 = 0.5 * robot.effector_width, 0.5 * robot.effector_height
     if not (w2 < x < robot.frame_width - w2 and y < robot.frame_height - h2):
@@ -186,7 +190,9 @@ def _check_point(name, p, robot):
     return x, y
 
 
-def _angles(robot, start, end, duration, t, time_law="quintic"):
+def _angles(robot: Robot, start: tuple[float, float], end: tuple[float, float], duration: float,
+            t: NDArray[np.floating[Any]],
+            time_law: str = "quintic") -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """The straight path under ``time_law`` at ``t`` (m, shape (2, n)), its acceleration (m/s²) and the drum
     angles it needs (rad, shape (2, n), eq. 2 from ``start``)."""
     pos, _, acc = straight_path(start, end, duration, t, time_law)
@@ -194,27 +200,30 @@ def _angles(robot, start, end, duration, t, time_law="quintic"):
     return pos, acc, (np.stack(inverse_kinematics(robot, *pos)) - l0) / robot.pulley_radius
 
 
-def _pose(robot, start, q):
+def _pose(robot: Robot, start: tuple[float, float], q: NDArray[np.float64]) -> NDArray[np.float64]:
     """Effector centre (m) from drum angles ``q`` (rad, shape (2, n)) measured from ``start``."""
     l0 = inverse_kinematics(robot, *start)
     r = robot.pulley_radius
     return np.stack(forward_kinematics(robot, l0[0] + r * q[0], l0[1] + r * q[1]))
 
 
-def _drum_angles(runs, per_rad, measured=False):
+def _drum_angles(runs: Sequence[DriveResult], per_rad: Sequence[float], measured: bool = False) -> NDArray[np.float64]:
     """Drum angles (rad, shape (2, n)) of two drive runs from their first sample (the encoders zeroed there)."""
     ys = [run.y_measured if measured else run.y for run in runs]
     return np.stack([(y - y[0]) / u for y, u in zip(ys, per_rad, strict=True)])
 
 
-def _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, g, stall_torque):
+def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.floating[Any]],
+                   refs: Sequence[NDArray[np.float64]], preps: Sequence[DriveLoop], per_rad: Sequence[float],
+                   mass: float, acc: NDArray[np.float64], g: float,
+                   stall_torque: float | None) -> tuple[list[DriveResult], NDArray[np.float64]]:
     """Both drives stepped together, each sample's drum loads taken at the true pose of that sample.
 
     Each drive starts holding its first reference against the load at ``start``;
     returns the two :class:`cdpr.DriveResult` and the load torques (N·m, shape (2, n)).
     """
     per_torque = float(load_input(1.0, stall_torque))  # PWM % per N·m
-    l0 = inverse_kinematics(robot, *start)
+    l0 = [float(v) for v in inverse_kinematics(robot, *start)]
     fx, fy = (mass * acc[0]).tolist(), (mass * (acc[1] + g)).tolist()
     holds = [-per_torque * tq for tq in load_torques_at_lengths(robot, l0[0], l0[1], fx[0], fy[0])]
     gens = [p.steps(ref.tolist(), h) for p, ref, h in zip(preps, refs, holds, strict=True)]
@@ -232,12 +241,13 @@ def _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, g, stall_to
             next(gen)
         except StopIteration as stop:
             runs.append(p.result(t, ref, *stop.value))
-    return runs, -np.stack([run.load for run in runs]) / per_torque
+    return runs, -np.stack([np.asarray(run.load) for run in runs]) / per_torque
 
 
-def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, gap: float = 0.0,
-                  drive: DriveParams | tuple[DriveParams, DriveParams] | None = None, ideal: bool = False,
-                  settle: float = SETTLE_TIME, controller=None, plants=None, mass: float | None = None,
+def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], duration: float = MOVE_DURATION, *,
+                  gap: float = 0.0, drive: DriveParams | tuple[DriveParams, ...] | None = None, ideal: bool = False,
+                  settle: float = SETTLE_TIME, controller: ct.TransferFunction | None = None,
+                  plants: Sequence[ct.LTI | Motor] | None = None, mass: float | None = None,
                   load: bool = True, stall_torque: float | None = None, time_law: str = "quintic") -> MoveResult:
     """Simulate a straight move of the effector (fifth-order time law by default) through the two motor drives.
 
@@ -335,7 +345,7 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
                       float(mass) if load and not ideal else 0.0)
 
 
-def simulate_paper_moves(robot: Robot | None = None, **kwargs) -> dict[str, MoveResult]:
+def simulate_paper_moves(robot: Robot | None = None, **kwargs: Any) -> dict[str, MoveResult]:
     """:func:`simulate_move` for each of :func:`cdpr.paper_moves`.
 
     Parameters

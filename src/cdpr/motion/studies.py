@@ -10,8 +10,10 @@ drives' own (:mod:`cdpr.model.elasticity`).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 from ..model.elasticity import NYLON_LINE, CableStiffness, stretch_along_path
@@ -83,8 +85,8 @@ class GapSweep:
         return np.abs(self.max_deviation - (slope[:, None] * self.gaps + intercept[:, None])).max(axis=1)
 
 
-def gap_sweep(robot: Robot | None = None, gaps=None, moves: dict[str, Move] | None = None,
-              **kwargs) -> GapSweep:
+def gap_sweep(robot: Robot | None = None, gaps: ArrayLike | None = None, moves: dict[str, Move] | None = None,
+              **kwargs: Any) -> GapSweep:
     """Simulate every move at every time gap between the motors.
 
     Parameters
@@ -111,7 +113,8 @@ def gap_sweep(robot: Robot | None = None, gaps=None, moves: dict[str, Move] | No
     return GapSweep(gaps, tuple(moves), np.array([m.length for m in moves.values()]), dev)
 
 
-def gap_for_deviation(percent: float, move: Move | None = None, robot: Robot | None = None, **kwargs) -> float:
+def gap_for_deviation(percent: float, move: Move | None = None, robot: Robot | None = None,
+                      **kwargs: Any) -> float:
     """The motors' time gap (s) at which ``move`` deviates by ``percent`` % of its length.
 
     Solved with :func:`scipy.optimize.brentq` between 0 and the move's duration.
@@ -136,7 +139,7 @@ def gap_for_deviation(percent: float, move: Move | None = None, robot: Robot | N
     move = move or paper_moves(robot)["horizontal"]
     duration = kwargs.pop("duration", MOVE_DURATION)
 
-    def excess(gap):
+    def excess(gap: float) -> float:
         res = simulate_move(robot, move.start, move.end, duration, gap=gap, **kwargs)
         return res.max_deviation_percent - percent
 
@@ -214,10 +217,11 @@ def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
     """
     mass = PAPER.value("sizing_input.payload") if mass is None else mass
 
-    def dev(p):
+    def dev(p: NDArray[np.float64]) -> float:
         return float(path_distance(p[0], p[1], result.start, result.end).max())
 
-    sag = np.stack(stretch_along_path(robot, *result.desired, mass, cable))
-    combined = np.stack(stretch_along_path(robot, *result.simulated, mass, cable)) + result.simulated
+    sag = np.stack(stretch_along_path(robot, result.desired[0], result.desired[1], mass, cable))
+    combined = np.stack(stretch_along_path(robot, result.simulated[0], result.simulated[1], mass, cable)
+                        ) + result.simulated
     return StretchShare(result.max_deviation, dev(result.desired + sag), dev(combined),
                         float(np.hypot(*sag).max()), result.length)
