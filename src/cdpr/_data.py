@@ -14,7 +14,7 @@ from pathlib import Path
 __all__ = ["DATA_DIR", "data_path"]
 
 #: The data folder: the package ``cdpr.data``, unless the environment variable ``CDPR_DATA`` names another.
-DATA_DIR = Path(os.environ.get("CDPR_DATA") or files("cdpr.data"))
+DATA_DIR = Path(os.environ.get("CDPR_DATA") or str(files("cdpr.data")))
 
 
 def data_path(name: str) -> Path:

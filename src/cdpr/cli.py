@@ -14,6 +14,7 @@ import json
 import math
 import sys
 from dataclasses import fields
+from typing import NoReturn
 
 from .model.trajectory import TIME_LAWS
 from .sizing.actuators import SizingResult, size_actuators
@@ -31,7 +32,7 @@ _NUMBERS = tuple(f.name for f in fields(SizingInput) if f.name != "reading")
 class _OneLineParser(argparse.ArgumentParser):
     """An ArgumentParser whose errors are one line and exit code 2."""
 
-    def error(self, message: str):
+    def error(self, message: str) -> NoReturn:
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 

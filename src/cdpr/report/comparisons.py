@@ -17,7 +17,7 @@ stand-in parameter chosen so that the paper's value comes out says so
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import replace
 from types import MappingProxyType
 
@@ -354,7 +354,7 @@ def _same(a: float, b: float) -> bool:
     return math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12)
 
 
-def label_repeats(comparisons) -> list[Comparison]:
+def label_repeats(comparisons: Sequence[Comparison]) -> list[Comparison]:
     """Mark, in their ``quantity``, the rows whose paper value another chapter compares too.
 
     Rows of *different* chapters with the same paper value and source are

@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 import html
+from collections.abc import Iterable
 
 import numpy as np
 
@@ -44,7 +45,8 @@ class Table:
         If a row does not have one cell per column.
     """
 
-    def __init__(self, columns, rows, digits: int = 4, small=frozenset(), right=frozenset()):
+    def __init__(self, columns: Iterable[str], rows: Iterable[Iterable[object]], digits: int = 4,
+                 small: Iterable[int] = frozenset(), right: Iterable[int] = frozenset()) -> None:
         self.columns = tuple(columns)
         self.rows = [tuple(r) for r in rows]
         if any(len(r) != len(self.columns) for r in self.rows):
@@ -53,7 +55,7 @@ class Table:
         self.small = frozenset(small)
         self.right = frozenset(right)
 
-    def _cell(self, v) -> str:
+    def _cell(self, v: object) -> str:
         if isinstance(v, float | np.floating):
             return f"{v:.{self.digits}g}"
         return str(v)
@@ -64,7 +66,7 @@ class Table:
     def _repr_html_(self) -> str:
         numeric = [i in self.right or self._numeric(i) for i in range(len(self.columns))]
 
-        def td(i, v):
+        def td(i: int, v: object) -> str:
             style = _PAD + ("text-align:right;white-space:nowrap;" if numeric[i] else "") + (
                 "font-size:0.85em;" if i in self.small else "")
             return f"<td style='{style}'>{html.escape(self._cell(v))}</td>"
