@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
+from matplotlib.axes import Axes
 
 __all__ = ["new_axes"]
 
 
-def new_axes(ax=None, figsize=(6.4, 4.0)):
+def new_axes(ax: Axes | None = None, figsize: tuple[float, float] = (6.4, 4.0)) -> Axes:
     """Return ``ax`` or a fresh axes on a new figure of ``figsize`` (inches).
 
     Parameters

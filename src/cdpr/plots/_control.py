@@ -2,9 +2,21 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING
+
 import control as ct
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure, SubFigure
+
+if TYPE_CHECKING:
+    from ..control.drive import DriveResult
+    from ..control.evaluation import PatternSignal
+    from ..control.synchronisation import SpreadSweep, SyncResult
+    from ..control.unit_readings import MethodSteps
+    from ..model.trajectory import QuinticProfile
 
 from ._common import new_axes
 
@@ -12,7 +24,8 @@ __all__ = ["plot_loop_steps", "plot_filter_methods", "plot_pattern_tracking", "p
            "plot_spread_sweep", "plot_quintic"]
 
 
-def plot_loop_steps(controllers: dict, plant, horizon: float = 10.0, ax=None):
+def plot_loop_steps(controllers: Mapping[str, ct.TransferFunction], plant: ct.TransferFunction,
+                    horizon: float = 10.0, ax: Axes | None = None) -> Axes:
     """Unit-step responses of the sampled loops ``controllers[name]`` with ``plant``; position (degrees) vs s.
 
     Parameters
@@ -38,7 +51,7 @@ def plot_loop_steps(controllers: dict, plant, horizon: float = 10.0, ax=None):
     return ax
 
 
-def plot_filter_methods(steps, axs=None):
+def plot_filter_methods(steps: MethodSteps, axs: Sequence[Axes] | None = None) -> Figure | SubFigure:
     """Controller output after a unit step of the reference for each discretisation (a :class:`cdpr.MethodSteps`).
 
     Draws the command u (PWM % per degree of step) of the stable forms and, beside, the position of the unstable
@@ -67,7 +80,7 @@ def plot_filter_methods(steps, axs=None):
     return ax_u.figure
 
 
-def plot_pattern_tracking(signal, results: dict, ax=None):
+def plot_pattern_tracking(signal: PatternSignal, results: Mapping[str, DriveResult], ax: Axes | None = None) -> Axes:
     """The pattern reference (counterpart of Fig. 14) and each controller's simulated position, degrees vs s.
 
     Parameters
@@ -92,7 +105,7 @@ def plot_pattern_tracking(signal, results: dict, ax=None):
     return ax
 
 
-def plot_synchronisation(sync, ax=None):
+def plot_synchronisation(sync: SyncResult, ax: Axes | None = None) -> Axes:
     """Both motors' positions on the step experiment, with their time gap (counterpart of Fig. 15).
 
     Parameters
@@ -112,7 +125,8 @@ def plot_synchronisation(sync, ax=None):
     return ax
 
 
-def plot_spread_sweep(sweep, paper_gap=None, assumed_scale: float = 1.0, ax=None):
+def plot_spread_sweep(sweep: SpreadSweep, paper_gap: float | None = None, assumed_scale: float = 1.0,
+                      ax: Axes | None = None) -> Axes:
     """Step time gap (s) against the spread scale, one line per step height (``cdpr.spread_sweep``).
 
     Non-finite gaps (a motor that never reaches a fraction of the step) are left out.
@@ -141,7 +155,7 @@ def plot_spread_sweep(sweep, paper_gap=None, assumed_scale: float = 1.0, ax=None
     return ax
 
 
-def plot_quintic(profile, axs=None):
+def plot_quintic(profile: QuinticProfile, axs: Sequence[Axes] | None = None) -> Figure | SubFigure:
     """Position, velocity and acceleration of a rest-to-rest quintic (counterpart of Fig. 16).
 
     Parameters

@@ -5,15 +5,24 @@ Every figure of the synthetic data says so in its title.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING
+
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.figure import Figure
+
+if TYPE_CHECKING:
+    from ..identification.fitting import FirstOrderModel
+    from ..identification.stepdata import StepData
+    from ..identification.structures import SecondOrderModel
 
 from ..units import deg_s_to_rpm, rpm_to_deg_s
 
 __all__ = ["plot_step_data", "plot_model_fit", "plot_fit_sensitivity"]
 
 
-def plot_step_data(data, title="Synthetic step experiment"):
+def plot_step_data(data: StepData, title: str = "Synthetic step experiment") -> Figure:
     """PWM input (top) and eq. 10 speed (bottom, °/s and rpm) of one experiment; returns the figure.
 
     Parameters
@@ -38,7 +47,8 @@ def plot_step_data(data, title="Synthetic step experiment"):
     return fig
 
 
-def plot_model_fit(data, models, title="Synthetic data"):
+def plot_model_fit(data: StepData, models: Mapping[str, FirstOrderModel | SecondOrderModel],
+                   title: str = "Synthetic data") -> Figure:
     """Measured speed with each model's simulation (top) and the residuals (bottom).
 
     Parameters
@@ -68,7 +78,9 @@ def plot_model_fit(data, models, title="Synthetic data"):
     return fig
 
 
-def plot_fit_sensitivity(encoder_ppr_values, encoder_ppr_models, jitter_s, jitter_models, paper_fit=None):
+def plot_fit_sensitivity(encoder_ppr_values: Sequence[int], encoder_ppr_models: Sequence[FirstOrderModel],
+                         jitter_s: Sequence[float], jitter_models: Sequence[FirstOrderModel],
+                         paper_fit: float | None = None) -> Figure:
     """Fit (%) of the one-pole model against encoder resolution (left) and timing jitter (right).
 
     Parameters

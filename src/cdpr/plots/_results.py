@@ -5,11 +5,24 @@ Lengths are drawn in millimetres (the package works in metres).
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING
+
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, LogLocator
+from numpy.typing import ArrayLike, NDArray
 
 from ._common import new_axes
+
+if TYPE_CHECKING:
+    from ..model.elasticity import StretchMap
+    from ..motion.moves import Move
+    from ..motion.simulation import MoveResult
+    from ..motion.studies import GapSweep
+    from ..sizing.design import DesignOptimum, DesignSweep
 
 __all__ = ["plot_desired_moves", "plot_simulated_move", "plot_gap_sweep", "plot_stretch_map",
            "plot_design_study", "plot_loaded_moves"]
@@ -17,7 +30,7 @@ __all__ = ["plot_desired_moves", "plot_simulated_move", "plot_gap_sweep", "plot_
 _MM = 1e3
 
 
-def _min_span(ax, x, y, span_mm: float):
+def _min_span(ax: Axes, x: ArrayLike, y: ArrayLike, span_mm: float) -> None:
     """Axis limits around (x, y) (mm) at least ``span_mm`` wide on each axis, with a margin."""
     for data, setter in ((x, ax.set_xlim), (y, ax.set_ylim)):
         lo, hi = float(np.min(data)), float(np.max(data))
@@ -25,7 +38,8 @@ def _min_span(ax, x, y, span_mm: float):
         setter(0.5 * (lo + hi) - half, 0.5 * (lo + hi) + half)
 
 
-def plot_desired_moves(results, bounds=None, title: str = ""):
+def plot_desired_moves(results: Mapping[str, MoveResult], bounds: tuple[float, float, float, float] | None = None,
+                       title: str = "") -> Figure:
     """Several moves' desired paths in the plane and their progress against time (one figure, two axes).
 
     Parameters
@@ -66,7 +80,7 @@ def plot_desired_moves(results, bounds=None, title: str = ""):
     return fig
 
 
-def plot_simulated_move(result, paper_percent: float | None = None, title: str = ""):
+def plot_simulated_move(result: MoveResult, paper_percent: float | None = None, title: str = "") -> Figure:
     """Desired against simulated path, the distance from the path and the lag against time (one figure).
 
     Three axes: the paths; the distance from the desired path, with the
@@ -90,7 +104,8 @@ def plot_simulated_move(result, paper_percent: float | None = None, title: str =
     fig, (ax_p, ax_d, ax_l) = plt.subplots(1, 3, figsize=(12.0, 3.8), layout="constrained")
     ax_p.plot(*(result.desired * _MM), color="C0", lw=2.5, label="desired")
     ax_p.plot(*(result.simulated * _MM), color="C3", lw=1.2, label="simulated (encoders + FK)")
-    _min_span(ax_p, *(np.concatenate([result.desired, result.simulated], axis=1) * _MM), 20.0)
+    both = np.concatenate([result.desired, result.simulated], axis=1) * _MM
+    _min_span(ax_p, both[0], both[1], 20.0)
     ax_p.set(xlabel="x (mm)", ylabel="y (mm)", title="paths")
     ax_p.legend(fontsize="small", loc="best")
     ax_d.plot(result.t, result.deviation * _MM, color="C3", label="distance from desired path")
@@ -113,7 +128,7 @@ def plot_simulated_move(result, paper_percent: float | None = None, title: str =
     return fig
 
 
-def plot_gap_sweep(sweep, paper_percent: float | None = None, ax=None):
+def plot_gap_sweep(sweep: GapSweep, paper_percent: float | None = None, ax: Axes | None = None) -> Axes:
     """Largest deviation (% of the move) against the motors' time gap, one line per move.
 
     Parameters
@@ -135,7 +150,7 @@ def plot_gap_sweep(sweep, paper_percent: float | None = None, ax=None):
     return ax
 
 
-def plot_stretch_map(smap, moves=None, ax=None):
+def plot_stretch_map(smap: StretchMap, moves: Mapping[str, Move] | None = None, ax: Axes | None = None) -> Axes:
     """Magnitude of the stretch error over the workspace (colour, mm) and its direction (arrows).
 
     Parameters
@@ -164,8 +179,9 @@ def plot_stretch_map(smap, moves=None, ax=None):
     return ax
 
 
-def plot_design_study(sweep, optima=(), torque_limit: float | None = None, paper_factor: float | None = None,
-                      boundary=None):
+def plot_design_study(sweep: DesignSweep, optima: Sequence[DesignOptimum] = (), torque_limit: float | None = None,
+                      paper_factor: float | None = None,
+                      boundary: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None) -> Figure:
     """Required torque and feasible share against the dimension factor (one figure, two axes).
 
     Parameters
@@ -214,7 +230,7 @@ def plot_design_study(sweep, optima=(), torque_limit: float | None = None, paper
     return fig
 
 
-def plot_loaded_moves(free, loaded, title: str = ""):
+def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveResult], title: str = "") -> Figure:
     """Each move's desired path, its load-free and its loaded simulated path (one axis per move, mm).
 
     Parameters

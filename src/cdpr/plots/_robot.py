@@ -2,9 +2,14 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Rectangle
+from numpy.typing import ArrayLike
 
 from ..model.kinematics import inverse_kinematics, joint_angles
 from ..model.robot import Robot
@@ -16,7 +21,7 @@ __all__ = ["draw_frame", "draw_robot", "plot_joint_path", "plot_joint_speeds"]
 _LEFT, _RIGHT = "tab:blue", "tab:orange"
 
 
-def draw_frame(robot: Robot, ax=None, desired: tuple[float, float, float, float] | None = None):
+def draw_frame(robot: Robot, ax: Axes | None = None, desired: tuple[float, float, float, float] | None = None) -> Axes:
     """Draw the frame (W × H) and its two top pulleys (radius r), optionally a desired workspace.
 
     Parameters
@@ -50,7 +55,9 @@ def draw_frame(robot: Robot, ax=None, desired: tuple[float, float, float, float]
     return ax
 
 
-def draw_robot(robot: Robot, x: float, y: float, ax=None, desired=None, path=None, pair_gap: float | None = None):
+def draw_robot(robot: Robot, x: float, y: float, ax: Axes | None = None,
+               desired: tuple[float, float, float, float] | None = None,
+               path: tuple[ArrayLike, ArrayLike] | None = None, pair_gap: float | None = None) -> Axes:
     """Draw the robot at effector centre (x, y): frame, pulleys, effector and the four cables.
 
     The model puts cables 1 and 2 (and 3 and 4) on one line, from the pulley
@@ -95,7 +102,7 @@ def draw_robot(robot: Robot, x: float, y: float, ax=None, desired=None, path=Non
     return ax
 
 
-def plot_joint_path(robot: Robot, t, x, y):
+def plot_joint_path(robot: Robot, t: ArrayLike, x: ArrayLike, y: ArrayLike) -> Figure:
     """Cable lengths and motor angles (from the first pose) along a path of effector centres.
 
     Parameters
@@ -127,7 +134,7 @@ def plot_joint_path(robot: Robot, t, x, y):
     return fig
 
 
-def plot_joint_speeds(t, speeds: dict, ax=None):
+def plot_joint_speeds(t: ArrayLike, speeds: Mapping[str, tuple[ArrayLike, ArrayLike]], ax: Axes | None = None) -> Axes:
     """Motor speeds over time for one or more cases.
 
     Parameters

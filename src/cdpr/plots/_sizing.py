@@ -2,14 +2,23 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import TYPE_CHECKING
+
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 from matplotlib.ticker import MaxNLocator, NullFormatter, ScalarFormatter
 
 from ..model.statics import feasible_workspace
 from ..sizing.torque_speed import MotorSpec
 from ._common import new_axes
+
+if TYPE_CHECKING:
+    from ..sizing.actuators import SizingResult
+    from ..sizing.dynamics import DynamicSweep, MoveProfile
 
 __all__ = ["SizingPlot", "sizing_figure", "plot_static_vs_dynamic", "plot_motor_check"]
 
@@ -34,7 +43,7 @@ class SizingPlot:
         the colours in HTML instead).
     """
 
-    def __init__(self, fig=None, grid: tuple[int, int] = (48, 24), legend: bool = True):
+    def __init__(self, fig: Figure | None = None, grid: tuple[int, int] = (48, 24), legend: bool = True) -> None:
         self.fig = fig if fig is not None else plt.figure(figsize=(10.0, 4.4), layout="constrained")
         self.grid = grid
         self.ax_frame, self.ax_motor = self.fig.subplots(1, 2, width_ratios=[2.0, 1.0])
@@ -71,7 +80,8 @@ class SizingPlot:
             a.xaxis.set_major_locator(MaxNLocator(5))
             a.yaxis.set_major_locator(MaxNLocator(5))
 
-    def update(self, result, motor: MotorSpec | None = None, profile=None) -> SizingPlot:
+    def update(self, result: SizingResult, motor: MotorSpec | None = None,
+               profile: MoveProfile | None = None) -> SizingPlot:
         """Redraw for a :class:`cdpr.SizingResult`, a motor and a :class:`cdpr.MoveProfile`.
 
         Parameters
@@ -104,7 +114,7 @@ class SizingPlot:
         self._update_motor(result, motor, profile)
         return self
 
-    def _update_motor(self, result, motor, profile):
+    def _update_motor(self, result: SizingResult, motor: MotorSpec | None, profile: MoveProfile | None) -> None:
         tau_hi, om_hi = result.torque, result.speed
         if motor is not None:
             self.motor_line.set_data([0, motor.free_speed], [motor.stall_torque, 0])
@@ -120,7 +130,8 @@ class SizingPlot:
         self.ax_motor.set_title(f"{result.time_law} time law", fontsize="small")
 
 
-def sizing_figure(result, motor: MotorSpec | None = None, profile=None, grid=(320, 160)):
+def sizing_figure(result: SizingResult, motor: MotorSpec | None = None, profile: MoveProfile | None = None,
+                  grid: tuple[int, int] = (320, 160)) -> Figure:
     """A new :class:`SizingPlot` figure for ``result``; returns the figure.
 
     Parameters
@@ -137,7 +148,7 @@ def sizing_figure(result, motor: MotorSpec | None = None, profile=None, grid=(32
     return SizingPlot(grid=grid).update(result, motor, profile).fig
 
 
-def plot_static_vs_dynamic(sweeps: dict, ax=None):
+def plot_static_vs_dynamic(sweeps: Mapping[str, DynamicSweep], ax: Axes | None = None) -> Axes:
     """Peak dynamic torque of fifth-order moves against move time, with the static sizing.
 
     Parameters
@@ -171,7 +182,8 @@ def plot_static_vs_dynamic(sweeps: dict, ax=None):
     return ax
 
 
-def plot_motor_check(motor: MotorSpec, points: dict, paths: dict | None = None, ax=None):
+def plot_motor_check(motor: MotorSpec, points: Mapping[str, tuple[float, float]],
+                     paths: Mapping[str, MoveProfile] | None = None, ax: Axes | None = None) -> Axes:
     """A motor's torque–speed line in both quadrants, with required operating points and move paths.
 
     The horizontal axis is the speed counted in the torque's sense: > 0

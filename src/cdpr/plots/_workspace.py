@@ -2,10 +2,15 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
 from matplotlib.colors import LogNorm
+from matplotlib.figure import Figure
 from matplotlib.patches import Patch
+from numpy.typing import ArrayLike
 
 from ..model.robot import Robot
 from ..model.statics import Workspace
@@ -14,12 +19,14 @@ from ._robot import draw_frame
 __all__ = ["plot_workspace", "plot_workspace_family", "plot_tension_maps", "plot_area_curves"]
 
 
-def _fill(ax, ws: Workspace, color, alpha=1.0):
+def _fill(ax: Axes, ws: Workspace, color: str, alpha: float = 1.0) -> None:
     if ws.mask.any():
         ax.contourf(ws.x, ws.y, ws.mask.astype(float), levels=[0.5, 1.5], colors=[color], alpha=alpha)
 
 
-def plot_workspace(ws: Workspace, robot: Robot, ax=None, desired=None, color="tab:blue", label=None):
+def plot_workspace(ws: Workspace, robot: Robot, ax: Axes | None = None,
+                   desired: tuple[float, float, float, float] | None = None, color: str = "tab:blue",
+                   label: str | None = None) -> Axes:
     """The feasible workspace of ``ws`` (effector centres, filled) inside the robot's frame.
 
     Parameters
@@ -47,7 +54,8 @@ def plot_workspace(ws: Workspace, robot: Robot, ax=None, desired=None, color="ta
     return ax
 
 
-def plot_workspace_family(workspaces: dict, robot: Robot, ax=None, desired=None, cmap="viridis"):
+def plot_workspace_family(workspaces: Mapping[str, Workspace], robot: Robot, ax: Axes | None = None,
+                          desired: tuple[float, float, float, float] | None = None, cmap: str = "viridis") -> Axes:
     """Nested feasible workspaces, e.g. for a family of tension limits (Figs 5 and 6).
 
     Parameters
@@ -80,7 +88,8 @@ def plot_workspace_family(workspaces: dict, robot: Robot, ax=None, desired=None,
     return ax
 
 
-def plot_tension_maps(ws: Workspace, robot: Robot, levels=None, vmax: float | None = None):
+def plot_tension_maps(ws: Workspace, robot: Robot, levels: ArrayLike | None = None,
+                      vmax: float | None = None) -> Figure:
     """Left and right per-side tensions over the grid, log colour scale with labelled contours.
 
     Parameters
@@ -122,7 +131,8 @@ def plot_tension_maps(ws: Workspace, robot: Robot, levels=None, vmax: float | No
     return fig
 
 
-def plot_area_curves(ws: Workspace, t_min, t_max, t_max_cases=(None,), t_min_cases=(0.0,), weight=None):
+def plot_area_curves(ws: Workspace, t_min: ArrayLike, t_max: ArrayLike, t_max_cases: Sequence[float | None] = (None,),
+                     t_min_cases: Sequence[float] = (0.0,), weight: float | None = None) -> Figure:
     """Feasible area against the minimum and the maximum tension.
 
     Parameters
@@ -145,7 +155,7 @@ def plot_area_curves(ws: Workspace, t_min, t_max, t_max_cases=(None,), t_min_cas
     -------
     matplotlib Figure
     """
-    def name(kind, value):
+    def name(kind: str, value: float) -> str:
         return f"{kind} = {value / weight:.3g} m g" if weight else f"{kind} = {value:.3g} N"
 
     fig, (ax_lo, ax_hi) = plt.subplots(1, 2, figsize=(9.0, 3.6), layout="constrained", sharey=True)
