@@ -15,6 +15,8 @@ import contextlib
 import html
 import io
 import math
+from collections.abc import Iterator
+from typing import Any
 
 import ipywidgets as widgets
 import traitlets
@@ -96,12 +98,12 @@ class NumberInput(widgets.VBox):
         """The allowed range ``(lo, hi)``."""
         return self.slider.min, self.slider.max
 
-    def _show_value(self, change) -> None:
+    def _show_value(self, change: dict[str, Any]) -> None:
         self._say("")
         if self.text.value != change["new"]:
             self.text.value = change["new"]
 
-    def _typed(self, change) -> None:
+    def _typed(self, change: dict[str, Any]) -> None:
         v, (lo, hi) = change["new"], self.bounds
         if v == self.value:
             return
@@ -121,7 +123,8 @@ def heading(text: str) -> widgets.HTML:
     return widgets.HTML(f"<div class='cdpr-heading'>{html.escape(text)}</div>")
 
 
-def choice(kind, options, value, description: str, name: str, **kwargs):
+def choice(kind: type[widgets.ToggleButtons] | type[widgets.Dropdown], options: Any, value: object, description: str,
+           name: str, **kwargs: Any) -> widgets.ToggleButtons | widgets.Dropdown:
     """A ToggleButtons or Dropdown (``kind``) with the inputs' label width and a CSS class."""
     style = {"description_width": _LABEL_WIDTH}
     if kind is widgets.ToggleButtons:
@@ -156,7 +159,7 @@ class FigureView:
     through Pillow at low compression (cheaper than ``savefig``).
     """
 
-    def __init__(self, figsize: tuple[float, float], dpi: int = 100):
+    def __init__(self, figsize: tuple[float, float], dpi: int = 100) -> None:
         self.fig = Figure(figsize=figsize, dpi=dpi, layout="constrained")
         self._canvas = FigureCanvasAgg(self.fig)
         self._frozen = False
@@ -218,17 +221,17 @@ class Explorer(widgets.VBox):
         super().__init__([widgets.HTML(f"{_CSS}<h3>{html.escape(title)}</h3>"), columns])
         self.add_class("cdpr-explorer")
 
-    def watch(self, *controls) -> None:
+    def watch(self, *controls: widgets.Widget) -> None:
         """Recompute whenever one of ``controls`` changes value."""
         for w in controls:
             w.observe(self._on_change, names="value")
 
-    def _on_change(self, _change=None) -> None:
+    def _on_change(self, _change: dict[str, Any] | None = None) -> None:
         if not self._holding:
             self.update()
 
     @contextlib.contextmanager
-    def hold_updates(self):
+    def hold_updates(self) -> Iterator[None]:
         """A context in which control changes do not recompute (to set several controls at once)."""
         self._holding = True
         try:
@@ -236,10 +239,10 @@ class Explorer(widgets.VBox):
         finally:
             self._holding = False
 
-    def compute(self):  # pragma: no cover - abstract
+    def compute(self) -> Any:  # pragma: no cover - abstract
         raise NotImplementedError
 
-    def rows(self, result) -> list[tuple[str, float, str, str]]:  # pragma: no cover - abstract
+    def rows(self, result: Any) -> list[tuple[str, float, str, str]]:  # pragma: no cover - abstract
         """(label, value, unit, name) of each number shown.
 
         Parameters
@@ -249,10 +252,10 @@ class Explorer(widgets.VBox):
         """
         raise NotImplementedError
 
-    def redraw(self, result) -> None:  # pragma: no cover - abstract
+    def redraw(self, result: Any) -> None:  # pragma: no cover - abstract
         raise NotImplementedError
 
-    def notes(self, result) -> str:
+    def notes(self, result: Any) -> str:
         """HTML under the table (verdicts, context); none by default.
 
         Parameters

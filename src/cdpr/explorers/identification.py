@@ -25,10 +25,12 @@ import base64
 import html
 import json
 from dataclasses import dataclass
+from typing import Any
 
 import control as ct
 import ipywidgets as widgets
 import numpy as np
+from matplotlib.figure import Figure
 
 import cdpr
 from cdpr.units import PAPER_ENCODER_PPR
@@ -42,6 +44,8 @@ from ..identification.datafile import (
     shipped_series,
     step_series,
 )
+from ..identification.fitting import FirstOrderModel
+from ..identification.structures import SecondOrderModel
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box
 
 __all__ = [
@@ -84,7 +88,7 @@ class IdentificationView:
     series: StepSeries
     model_name: str
     measurement: str
-    model: object
+    model: FirstOrderModel | SecondOrderModel
     simulated: np.ndarray
 
     @property
@@ -95,7 +99,7 @@ class IdentificationView:
     def parameters(self) -> list[tuple[str, str, float, float, str]]:
         """(name, label, value, standard error, unit) of each identified parameter."""
         m = self.model
-        if self.model_name == "second order":
+        if isinstance(m, SecondOrderModel):  # model_name "second order"
             return [("dc_gain", "Steady gain", m.dc_gain, m.dc_gain_std, "°/s per %"),
                     ("pole", "Slow pole", m.pole, m.pole_std, "1/s"),
                     ("second_pole", "Fast pole", m.second_pole, m.second_pole_std, "1/s")]
@@ -246,7 +250,7 @@ class IdentificationApp(Explorer):
         self.update()
         return True
 
-    def _on_upload(self, change) -> None:
+    def _on_upload(self, change: dict[str, Any]) -> None:
         if not change["new"]:
             return
         item = change["new"][0]
@@ -306,7 +310,7 @@ class IdentificationApp(Explorer):
         self._ax_fit.set_title(f"{result.model_name}, {result.measurement}: fit {result.model.fit_percent:.2f} %",
                                fontsize="small")
 
-    def _init_plot(self, fig) -> None:
+    def _init_plot(self, fig: Figure) -> None:
         self._ax_fit, self._ax_res = fig.subplots(2, 1, sharex=True, height_ratios=[1.6, 1.0])
         (self._measured,) = self._ax_fit.plot([], [], color="0.55", lw=0.8, label="measured")
         (self._fitted,) = self._ax_fit.plot([], [], color="tab:blue", lw=1.4, label="model")
@@ -317,7 +321,7 @@ class IdentificationApp(Explorer):
         self._ax_res.set_xlabel("time (s)")
 
 
-def identification_app(**kwargs) -> IdentificationApp:
+def identification_app(**kwargs: Any) -> IdentificationApp:
     """The identification explorer (see :class:`IdentificationApp`).
 
     Parameters

@@ -13,9 +13,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import ipywidgets as widgets
 import numpy as np
+from matplotlib.figure import Figure
 
 import cdpr
 
@@ -58,14 +60,14 @@ class MoveView:
     cable: cdpr.CableStiffness | None
     stretched: np.ndarray | None
     share: cdpr.StretchShare | None
-    feasible: tuple[bool, bool]
+    feasible: tuple[bool, ...]
 
     @property
     def stretched_deviation(self) -> np.ndarray | None:
         """Per-sample distance of :attr:`stretched` from the desired path (m)."""
         if self.stretched is None:
             return None
-        return cdpr.path_distance(*self.stretched, self.move.start, self.move.end)
+        return cdpr.path_distance(self.stretched[0], self.stretched[1], self.move.start, self.move.end)
 
 
 class MovesApp(Explorer):
@@ -154,7 +156,7 @@ class MovesApp(Explorer):
         cable = self.cable()
         if cable is None:
             return MoveView(rob, mass, res, None, None, None, feasible)
-        sag = np.stack(cdpr.stretch_along_path(rob, *res.simulated, mass, cable))
+        sag = np.stack(cdpr.stretch_along_path(rob, res.simulated[0], res.simulated[1], mass, cable))
         share = cdpr.stretch_share(rob, res, mass, cable)
         return MoveView(rob, mass, res, cable, res.simulated + sag, share, feasible)
 
@@ -167,7 +169,8 @@ class MovesApp(Explorer):
                 ("Largest tracking error", 1e3 * m.max_tracking_error, "mm", "max_tracking_error"),
                 ("Peak command, left drum", peak[0], "°", "peak_command_left"),
                 ("Peak command, right drum", peak[1], "°", "peak_command_right"),
-                ("Peak load torque on a drum", float(np.abs(m.load_torque).max()), "N·m", "peak_load_torque")]
+                ("Peak load torque on a drum", 0.0 if m.load_torque is None else float(np.abs(m.load_torque).max()),
+                 "N·m", "peak_load_torque")]
         if result.share is not None:
             rows += [("Deviation from the stretch alone", 1e3 * result.share.stretch, "mm", "stretch_deviation"),
                      ("Deviation, drives + stretch", 1e3 * result.share.combined, "mm", "combined_deviation")]
@@ -183,7 +186,7 @@ class MovesApp(Explorer):
                 f"{_LAW_TEXT[self.time_law.value]}, Table 4's PD on eq. 12 for each drum.</p>")
 
     # ----------------------------------------------------------- figure
-    def _init_plot(self, fig) -> None:
+    def _init_plot(self, fig: Figure) -> None:
         self._ax_path, self._ax_dev, self._ax_drum = fig.subplots(3, 1, height_ratios=[1.3, 0.8, 1.0])
         ax = self._ax_path
         (self._desired,) = ax.plot([], [], "k--", lw=1.0)
@@ -214,12 +217,13 @@ class MovesApp(Explorer):
         self._desired.set_data(*(1e3 * m.desired))
         self._simulated.set_data(*(1e3 * m.simulated))
         self._dev.set_data(m.t, 1e3 * m.deviation)
-        if result.stretched is None:
+        deviation = result.stretched_deviation
+        if result.stretched is None or deviation is None:
             self._stretched.set_data([], [])
             self._dev_stretch.set_data([], [])
         else:
             self._stretched.set_data(*(1e3 * result.stretched))
-            self._dev_stretch.set_data(m.t, 1e3 * result.stretched_deviation)
+            self._dev_stretch.set_data(m.t, 1e3 * deviation)
         for (ref, act), q_ref, q in zip(self._drums, m.q_reference, m.q_motor, strict=True):
             ref.set_data(m.t, cdpr.units.rad_to_deg(q_ref))
             act.set_data(m.t, cdpr.units.rad_to_deg(q))
@@ -228,7 +232,7 @@ class MovesApp(Explorer):
             ax.autoscale_view()
 
 
-def moves_app(**kwargs) -> MovesApp:
+def moves_app(**kwargs: Any) -> MovesApp:
     """The moves explorer (see :class:`MovesApp`).
 
     Parameters

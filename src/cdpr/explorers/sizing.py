@@ -9,7 +9,9 @@ infeasible inputs show a readable message, never a traceback.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
+from typing import Any
 
 import ipywidgets as widgets
 
@@ -66,7 +68,7 @@ class SizingComputation:
     motor: cdpr.MotorSpec
     profile: cdpr.MoveProfile
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[cdpr.SizingResult | cdpr.MotorSpec | cdpr.MoveProfile]:
         return iter((self.sizing, self.motor, self.profile))
 
 
@@ -155,7 +157,7 @@ class SizingApp(Explorer):
         return SizingComputation(res, self.motor(), prof)
 
     def rows(self, result: SizingComputation) -> list[tuple[str, float, str, str]]:
-        res, motor, prof = result
+        res, motor, prof = result.sizing, result.motor, result.profile
         corner = res.check_motor(motor)
         path = _path_check(result)
         return [
@@ -172,7 +174,7 @@ class SizingApp(Explorer):
         ]
 
     def notes(self, result: SizingComputation) -> str:
-        res, motor, _ = result
+        res, motor = result.sizing, result.motor
         ok = res.check_motor(motor).ok
         verdict = ("<span style='color:#070'>the motor clears the corner point</span>" if ok else
                    "<span class='cdpr-warning'>the motor is short of the corner point (load > 1)</span>")
@@ -190,10 +192,10 @@ class SizingApp(Explorer):
         result : SizingComputation
             What :meth:`compute` returned.
         """
-        self.plot.update(*result)
+        self.plot.update(result.sizing, result.motor, result.profile)
 
 
-def sizing_app(**kwargs) -> SizingApp:
+def sizing_app(**kwargs: Any) -> SizingApp:
     """The sizing explorer (see :class:`SizingApp`); display it in a notebook or serve it with Voilà.
 
     Parameters

@@ -15,10 +15,12 @@ from __future__ import annotations
 import html
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import control as ct
 import ipywidgets as widgets
 import numpy as np
+from matplotlib.figure import Figure
 from scipy.signal import lfilter
 
 import cdpr
@@ -212,7 +214,7 @@ class TuningApp(Explorer):
             self.plant_choice.value = _IDENTIFIED
         self.update()
 
-    def _on_model_upload(self, change) -> None:
+    def _on_model_upload(self, change: dict[str, Any]) -> None:
         if not change["new"]:
             return
         item = change["new"][0]
@@ -269,7 +271,7 @@ class TuningApp(Explorer):
                 f"poles (z): <span class='cdpr-poles'>{poles}</span></p>")
 
     # ----------------------------------------------------------- figure
-    def _init_plot(self, fig) -> None:
+    def _init_plot(self, fig: Figure) -> None:
         self._ax_step, self._ax_poles = fig.subplots(2, 1, height_ratios=[1.0, 1.0])
         ax = self._ax_step
         (self._ref,) = ax.plot([], [], color="0.5", lw=1.0, label="reference")
@@ -309,7 +311,7 @@ class TuningApp(Explorer):
         self._ax_poles.set_ylim(-reach, reach)
 
 
-def tuning_app(**kwargs) -> TuningApp:
+def tuning_app(**kwargs: Any) -> TuningApp:
     """The tuning explorer (see :class:`TuningApp`).
 
     Parameters

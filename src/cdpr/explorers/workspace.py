@@ -11,9 +11,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import ipywidgets as widgets
 import numpy as np
+from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
 import cdpr
@@ -57,7 +59,7 @@ class WorkspaceView:
     @property
     def inside(self) -> bool:
         """Whether the picked point keeps the effector inside the frame (:meth:`cdpr.Robot.contains`)."""
-        return self.robot.contains(*self.point)
+        return bool(self.robot.contains(*self.point))
 
     @property
     def area_share(self) -> float:
@@ -165,7 +167,7 @@ class WorkspaceApp(Explorer):
                 f"{rob.frame_width:.4g} m × {rob.frame_height:.4g} m, {result.mass:.3g} kg.</p>")
 
     # ----------------------------------------------------------- figure
-    def _init_plot(self, fig) -> None:
+    def _init_plot(self, fig: Figure) -> None:
         self._axes = fig.subplots(2, 1, sharex=True)
         self._images, self._frames, self._points = [], [], []
         for ax, side in zip(self._axes, ("left side, cables 1 + 2", "right side, cables 3 + 4"), strict=True):
@@ -206,7 +208,7 @@ class WorkspaceApp(Explorer):
             ax.set_ylim(-0.05 * H, 1.08 * H)
 
 
-def workspace_app(**kwargs) -> WorkspaceApp:
+def workspace_app(**kwargs: Any) -> WorkspaceApp:
     """The workspace explorer (see :class:`WorkspaceApp`).
 
     Parameters
