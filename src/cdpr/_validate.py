@@ -10,7 +10,7 @@ errors; NaN and infinities are value errors.
 >>> real("mass", -1.0, lo=0.0, lo_open=True, unit="kg")
 Traceback (most recent call last):
 ...
-ValueError: mass must be > 0 (kg), got -1.0
+ValueError: mass must be a finite number > 0 (kg), got -1.0
 >>> real("mass", "a")
 Traceback (most recent call last):
 ...
@@ -22,14 +22,18 @@ from __future__ import annotations
 import math
 import numbers
 from collections.abc import Collection
+from typing import TypeGuard
 
 import numpy as np
+from numpy.typing import NDArray
 
 __all__ = ["real", "positive", "non_negative", "integer", "one_of", "real_array", "range_text"]
 
 
-def _is_real(value: object) -> bool:
-    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+def _is_real(value: object) -> TypeGuard[numbers.Real]:
+    # The exact-type test first: it is ten times faster than the ABC check, and load_torques_at_lengths
+    # runs in a simulation's inner loop.
+    return type(value) in (float, int) or (isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)))
 
 
 def range_text(lo: float = -math.inf, hi: float = math.inf, *, lo_open: bool = False, hi_open: bool = False,
@@ -45,8 +49,14 @@ def range_text(lo: float = -math.inf, hi: float = math.inf, *, lo_open: bool = F
     return f"finite{unit_text}"
 
 
+def _must_be(noun: str, lo: float, hi: float, lo_open: bool, hi_open: bool, unit: str) -> str:
+    """``noun`` and the allowed range: ``"a finite number > 0 (m)"``, ``"a finite number (m)"``."""
+    allowed = range_text(lo, hi, lo_open=lo_open, hi_open=hi_open, unit=unit)
+    return noun + allowed.removeprefix("finite") if allowed.startswith("finite") else f"{noun} {allowed}"
+
+
 def real(name: str, value: object, *, lo: float = -math.inf, hi: float = math.inf, lo_open: bool = False,
-         hi_open: bool = False, unit: str = "") -> float:
+         hi_open: bool = False, unit: str = "", allow_inf: bool = False) -> float:
     """``value`` as a float, checked to be a finite real number in the range.
 
     Parameters
@@ -61,6 +71,8 @@ def real(name: str, value: object, *, lo: float = -math.inf, hi: float = math.in
         Whether each bound is excluded.
     unit : str
         The unit, quoted in the message.
+    allow_inf : bool
+        Accept the infinities the range allows (a quantity whose ``inf`` means something: "not settled").
 
     Returns
     -------
@@ -75,11 +87,12 @@ def real(name: str, value: object, *, lo: float = -math.inf, hi: float = math.in
     """
     if not _is_real(value):
         raise TypeError(f"{name} must be a real number, got {value!r} ({type(value).__name__})")
-    x = float(value)  # type: ignore[arg-type]
-    inside = math.isfinite(x) and (x > lo if lo_open else x >= lo) and (x < hi if hi_open else x <= hi)
+    x = float(value)
+    inside = ((allow_inf and not math.isnan(x)) or math.isfinite(x)) and (x > lo if lo_open else x >= lo) and (
+        x < hi if hi_open else x <= hi)
     if not inside:
-        allowed = range_text(lo, hi, lo_open=lo_open, hi_open=hi_open, unit=unit)
-        raise ValueError(f"{name} must be {allowed}, got {value!r}")
+        noun = "a number (inf allowed)" if allow_inf else "a finite number"
+        raise ValueError(f"{name} must be {_must_be(noun, lo, hi, lo_open, hi_open, unit)}, got {value!r}")
     return x
 
 
@@ -187,7 +200,7 @@ def one_of(name: str, value: object, choices: Collection[object]) -> object:
 
 
 def real_array(name: str, value: object, *, lo: float = -math.inf, hi: float = math.inf, lo_open: bool = False,
-               unit: str = "") -> np.ndarray:
+               unit: str = "") -> NDArray[np.float64]:
     """``value`` as a float array, every element checked as :func:`real` checks a number.
 
     Parameters
@@ -221,6 +234,7 @@ def real_array(name: str, value: object, *, lo: float = -math.inf, hi: float = m
     bad = ~np.isfinite(arr) | ((arr <= lo) if lo_open else (arr < lo)) | (arr > hi)
     if bad.any():
         first = arr.flat[int(np.flatnonzero(bad)[0])]
-        allowed = range_text(lo, hi, lo_open=lo_open, unit=unit)
-        raise ValueError(f"{name} must be {allowed} everywhere, got {first!r}")
+        noun = "finite numbers" if arr.ndim else "a finite number"
+        shown = value if type(value) in (int, float) else float(first)
+        raise ValueError(f"{name} must be {_must_be(noun, lo, hi, lo_open, False, unit)}, got {shown!r}")
     return arr

@@ -25,6 +25,7 @@ from typing import overload
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ._validate import real_array
 from .paper import PAPER
 
 __all__ = [
@@ -236,11 +237,6 @@ def w_to_hp(w: ArrayLike) -> float | NDArray[np.float64]:
     return _times(w, 1.0 / W_PER_HP)
 
 
-def _check_ppr(encoder_ppr: float) -> None:
-    if not (np.all(np.isfinite(encoder_ppr)) and np.all(np.asarray(encoder_ppr) > 0)):
-        raise ValueError(f"encoder_ppr must be > 0 counts per revolution, got {encoder_ppr!r}")
-
-
 @overload
 def counts_to_rad(counts: float, encoder_ppr: float = ...) -> float: ...
 @overload
@@ -260,7 +256,7 @@ def counts_to_rad(counts: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR) -> 
     >>> counts_to_rad(1120)  # a quarter of the paper's 4480
     1.5707963267948966
     """
-    _check_ppr(encoder_ppr)
+    real_array("encoder_ppr", encoder_ppr, lo=0.0, lo_open=True, unit="counts per revolution")
     return _times(counts, RAD_PER_REV / encoder_ppr)
 
 
@@ -283,5 +279,5 @@ def rad_to_counts(rad: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR) -> flo
     >>> rad_to_counts(math.pi, encoder_ppr=4480)
     2240.0
     """
-    _check_ppr(encoder_ppr)
+    real_array("encoder_ppr", encoder_ppr, lo=0.0, lo_open=True, unit="counts per revolution")
     return _times(rad, encoder_ppr / RAD_PER_REV)

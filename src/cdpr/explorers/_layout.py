@@ -190,6 +190,10 @@ class Explorer(widgets.VBox):
 
     Attributes
     ----------
+    title : str
+        The explorer's heading.
+    key : str
+        The figure's legend (HTML).
     output : ipywidgets.HTML
         The results table, or a ``<div class="cdpr-error">`` message.
     result : object or None
@@ -204,6 +208,7 @@ class Explorer(widgets.VBox):
 
     def _build(self, title: str, groups: list, figure: FigureView, key: str) -> None:
         """Lay out the title, the input ``groups`` ([(heading, [widgets])]), the results and the figure."""
+        self.title, self.key = title, key
         self.figure = figure
         self.output = widgets.HTML()
         self.output.add_class("cdpr-output")
@@ -269,7 +274,7 @@ class Explorer(widgets.VBox):
         """Recompute and show the numbers (and redraw the figure when ``draw``)."""
         try:
             result = self.compute()
-        except ValueError as err:
+        except (ValueError, TypeError) as err:  # a bad input is a message, never a traceback
             self.result, self.error, self.numbers = None, str(err), {}
             self.output.value = error_box(self.what_fails, err)
             return

@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 import cdpr
+from cdpr._validate import one_of, positive
 from cdpr.units import PAPER_ENCODER_PPR, rpm_to_deg_s
 
 __all__ = ["StepTable", "StepSeries", "OUTPUT_KINDS", "read_step_csv", "step_series", "guess_columns",
@@ -162,8 +163,8 @@ def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind:
         (non-uniform sampling, naming the row), a PWM with no step, or an
         unknown ``output_kind``.
     """
-    if output_kind not in OUTPUT_KINDS:
-        raise ValueError(f"output_kind must be one of {tuple(OUTPUT_KINDS)}, got {output_kind!r}")
+    one_of("output_kind", output_kind, tuple(OUTPUT_KINDS))
+    positive("encoder_ppr", encoder_ppr, "counts per revolution")
     t, u = _column(table, time, "time, s"), _column(table, pwm, "PWM, %")
     y: float | NDArray[np.float64] = _column(table, output, output_kind)
     dt = np.diff(t)

@@ -22,7 +22,8 @@ shows to be six times off. Both come from :mod:`cdpr.units`.
 
 Load torque
 -----------
-Eq. 11 was identified on a motor turning freely. A torque ``τ_L`` at the
+We read eq. 11 as identified on a motor turning freely (our inference: the paper
+does not say what the drum carried during the identification). A torque ``τ_L`` at the
 drum (N·m, opposing positive rotation) enters where a DC motor feels it,
 through Table 3's PWM-to-torque relation: the plant is driven by
 ``u - 100 τ_L / τ_stall`` (:func:`load_input`). Derivation: a DC motor fed
@@ -36,18 +37,19 @@ steady state ``ω = (K/p)(u - 100 τ_L/τ_stall)`` is the torque–speed line
 again because ``100 K/p`` (889 °/s in our reading) is the free speed (900 °/s,
 1.2 % apart). At rest, 100 % PWM balances ``τ_stall`` = 1.42 N·m under any
 reading of the units. The same relation gives the inertia the identified
-model implies, ``J = τ_stall / (100 K)`` (:func:`model_inertia`).
+model implies, ``J = τ_stall / (100 K)`` (:func:`model_inertia`). How the load
+reaches the motor through the gear is :class:`cdpr.Transmission`'s.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import control as ct
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import positive, real_array
 from ..paper import PAPER
 from ..units import RAD_PER_DEGREE, deg_s_to_rpm
 
@@ -88,10 +90,8 @@ class Motor:
     pole: float
 
     def __post_init__(self) -> None:
-        if not (math.isfinite(self.gain) and self.gain > 0):
-            raise ValueError(f"gain must be a finite number > 0 (°/s per PWM % per s), got {self.gain!r}")
-        if not (math.isfinite(self.pole) and self.pole > 0):
-            raise ValueError(f"pole must be a finite number > 0 (1/s), got {self.pole!r}")
+        object.__setattr__(self, "gain", positive("gain", self.gain, "°/s per PWM % per s"))
+        object.__setattr__(self, "pole", positive("pole", self.pole, "1/s"))
 
     @property
     def tf(self) -> ct.TransferFunction:
@@ -148,8 +148,8 @@ def as_motor(model: object) -> Motor:
     if isinstance(model, Motor):
         return model
     if not (hasattr(model, "gain") and hasattr(model, "pole")):
-        raise ValueError(f"model must be a Motor or have a gain and a pole (eq. 11), got {model!r}")
-    return Motor(float(model.gain), float(model.pole))
+        raise TypeError(f"model must be a Motor or have a gain and a pole (eq. 11), got {model!r}")
+    return Motor(model.gain, model.pole)
 
 
 def free_speed_input(motor: Motor | None = None, free_speed_rpm: float | None = None) -> float:
@@ -169,9 +169,7 @@ def free_speed_input(motor: Motor | None = None, free_speed_rpm: float | None = 
     """
     motor = paper_motor() if motor is None else as_motor(motor)
     w = PAPER.value("motor.free_speed_rpm") if free_speed_rpm is None else free_speed_rpm
-    if not (math.isfinite(w) and w > 0):
-        raise ValueError(f"free_speed_rpm must be a finite number > 0, got {w!r}")
-    return w / motor.steady_speed_rpm_per_input
+    return positive("free_speed_rpm", w, "rpm") / motor.steady_speed_rpm_per_input
 
 
 def load_input(torque: ArrayLike, stall_torque: float | None = None) -> NDArray[np.float64]:
@@ -201,9 +199,7 @@ def load_input(torque: ArrayLike, stall_torque: float | None = None) -> NDArray[
     50.0
     """
     tau_s = PAPER.value("motor.stall_torque") if stall_torque is None else stall_torque
-    if not (math.isfinite(tau_s) and tau_s > 0):
-        raise ValueError(f"stall_torque must be a finite number > 0 (N·m), got {stall_torque!r}")
-    return 100.0 * np.asarray(torque, dtype=float) / tau_s
+    return 100.0 * real_array("torque", torque, unit="N·m") / positive("stall_torque", tau_s, "N·m")
 
 
 def model_inertia(motor: Motor | None = None, stall_torque: float | None = None) -> float:

@@ -13,6 +13,7 @@ from typing import TypeVar, cast
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import integer, non_negative, positive, real, real_array
 from .kinematics import cable_geometry
 from .robot import Robot
 
@@ -32,22 +33,10 @@ G = 9.81
 
 _Real = TypeVar("_Real", float, NDArray[np.float64])
 
-
-def _check_mass(mass: ArrayLike) -> NDArray[np.float64]:
-    m = np.asarray(mass, dtype=float)
-    if not (np.all(np.isfinite(m)) and np.all(m >= 0)):
-        raise ValueError(f"mass must be finite and >= 0 (kg), got {mass!r}")
-    return m
-
-
-def _check_limits(t_min: float, t_max: float | None) -> tuple[float, float]:
+def _limits(t_min: float, t_max: float | None) -> tuple[float, float]:
     """Validated ``(t_min, t_max)`` in N, ``t_max = inf`` when None."""
-    if not (isinstance(t_min, (int, float, np.floating, np.integer)) and math.isfinite(t_min) and t_min >= 0):
-        raise ValueError(f"t_min must be a finite number >= 0 (N), got {t_min!r}")
-    t_hi = math.inf if t_max is None else t_max
-    if not (isinstance(t_hi, (int, float, np.floating, np.integer)) and t_hi > t_min):
-        raise ValueError(f"t_max must be a number > t_min = {t_min} N (or None), got {t_max!r}")
-    return float(t_min), float(t_hi)
+    lo = non_negative("t_min", t_min, "N")
+    return lo, math.inf if t_max is None else real("t_max", t_max, lo=lo, lo_open=True, unit="N")
 
 
 def cable_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
@@ -90,7 +79,7 @@ def cable_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
     >>> [float(v) for v in cdpr.cable_tensions(robot, 0.7, 0.1, 1.0, g=10.0)]
     [6.25, 6.25]
     """
-    return wrench_tensions(robot, x, y, 0.0, _check_mass(mass) * g)
+    return wrench_tensions(robot, x, y, 0.0, real_array("mass", mass, lo=0.0, unit="kg") * positive("g", g, "m/s²"))
 
 
 def wrench_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, fx: ArrayLike,
@@ -184,9 +173,9 @@ def drum_load_torques(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
     >>> [float(v) for v in cdpr.drum_load_torques(robot, 0.7, 0.1, 1.0, g=10.0)]
     [0.3125, 0.3125]
     """
-    m = _check_mass(mass)
-    t_left, t_right = wrench_tensions(robot, x, y, m * np.asarray(ax, dtype=float),
-                                      m * (np.asarray(ay, dtype=float) + g))
+    m, g = real_array("mass", mass, lo=0.0, unit="kg"), positive("g", g, "m/s²")
+    t_left, t_right = wrench_tensions(robot, x, y, m * real_array("ax", ax, unit="m/s²"),
+                                      m * (real_array("ay", ay, unit="m/s²") + g))
     r = robot.pulley_radius
     return t_left * r, t_right * r
 
@@ -220,6 +209,12 @@ def load_torques_at_lengths(robot: Robot, l_left: float, l_right: float, fx: flo
     ValueError
         If the lengths close no pose below the pulleys.
     """
+    # A simulation's inner loop calls this with floats: one finiteness test of their sum passes them all (an
+    # overflow to inf only sends finite floats through the full checks).
+    floats = all(isinstance(v, float) for v in (l_left, l_right, fx, fy))
+    if not (floats and math.isfinite(l_left + l_right + fx + fy)):
+        l_left, l_right = real("l_left", l_left, unit="m"), real("l_right", l_right, unit="m")
+        fx, fy = real("fx", fx, unit="N"), real("fy", fy, unit="N")
     s = robot.span
     a = (l_left - l_right) * (l_left + l_right) / (2.0 * s) + 0.5 * s
     d2 = (l_left - a) * (l_left + a)
@@ -273,7 +268,7 @@ def is_feasible(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike, t_min
     >>> bool(cdpr.is_feasible(robot, 0.7, 0.1, 1.0, t_min=5.0, t_max=6.0, g=10.0))
     False
     """
-    lo, hi = _check_limits(t_min, t_max)
+    lo, hi = _limits(t_min, t_max)
     return _mask(*cable_tensions(robot, x, y, mass, g), lo, hi)
 
 
@@ -336,7 +331,7 @@ class Workspace:
         t_max : float, optional
             Maximum tension (N), > t_min; None for no limit.
         """
-        lo, hi = _check_limits(t_min, t_max)
+        lo, hi = _limits(t_min, t_max)
         mask = _mask(self.t_left, self.t_right, lo, hi)
         return Workspace(self.x, self.y, mask, self.t_left, self.t_right,
                          float(mask.sum()) * self.cell_area, lo, hi)
@@ -356,10 +351,8 @@ class Workspace:
         ndarray
             Shape of ``t_min`` and ``t_max`` broadcast together.
         """
-        t_min = np.asarray(t_min, dtype=float)
+        t_min = real_array("t_min", t_min, lo=0.0, unit="N")
         t_max = np.asarray(np.inf if t_max is None else t_max, dtype=float)
-        if not (np.all(np.isfinite(t_min)) and np.all(t_min >= 0)):
-            raise ValueError(f"t_min must be finite numbers >= 0 (N), got {t_min!r}")
         if not np.all(t_max > t_min):
             raise ValueError("t_max must be > t_min (N) for every pair of limits")
         lo = np.minimum(self.t_left, self.t_right).ravel()
@@ -416,11 +409,9 @@ def feasible_workspace(
     -------
     Workspace
     """
-    _check_mass(mass)
-    lo, hi = _check_limits(t_min, t_max)
-    nx, ny = cast("tuple[int, int]", (n, n) if np.ndim(n) == 0 else n)
-    if not all(isinstance(k, (int, np.integer)) and k >= 2 for k in (nx, ny)):
-        raise ValueError(f"n must be an integer >= 2 (grid cells per axis) or a pair of them, got {n!r}")
+    real_array("mass", mass, lo=0.0, unit="kg")
+    lo, hi = _limits(t_min, t_max)
+    nx, ny = (integer("n", k, lo=2) for k in cast("tuple[int, int]", (n, n) if np.ndim(n) == 0 else n))
     x_lo, x_hi, y_lo, y_hi = robot.centre_bounds
     dx, dy = (x_hi - x_lo) / nx, (y_hi - y_lo) / ny
     xs = x_lo + dx * (np.arange(nx) + 0.5)

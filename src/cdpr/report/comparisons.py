@@ -136,7 +136,12 @@ def table2_reading_comparisons(inp: SizingInput | None = None) -> list[Compariso
 
 # --------------------------------------------------------------------------- chapter 3.3.1
 def _identification() -> list[Comparison]:
-    """Eq. 11 and its fit identified from the shipped data; every row is a calibration.
+    """Eq. 11 and its fit identified from the shipped data, under both measurement models; every row is a calibration.
+
+    Each quantity comes twice: first with the samples taken as instantaneous speeds, as MATLAB's ``tfest``
+    (the paper's tool) takes them, which is the like-for-like comparison with eq. 11; then with eq. 10's
+    counts read as means over each period (``measurement="encoder"``, the book's model from chapter 3.3.1 on),
+    whose pole sits about p·T/2 higher.
 
     The stand-in motor (:mod:`cdpr.identification.synthetic`) was made to land on the paper:
     its mechanical time constant sets the pole, its jitter and load
@@ -149,20 +154,28 @@ def _identification() -> list[Comparison]:
     compared a second time.
     """
     est = load_step_data().estimation()
-    model = identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)
+    models = {m: identify_first_order(est.time, est.pwm_percent, est.speed_deg_s, measurement=m)
+              for m in ("instantaneous", "encoder")}
+    how = {"instantaneous": "MATLAB-like fit (samples read as instantaneous)",
+           "encoder": "encoder-model fit (samples read as period means)"}
     unit = "°/s per PWM % per s (our reading; the paper states none)"
-    rows = [
-        ("identification.velocity_tf_gain", model.gain, "Velocity gain, eq. 11 (synthetic data; steady gain from "
-         "Table 3's free speed, pole set by the assumed inertia)"),
-        ("identification.velocity_tf_pole", model.pole, "Velocity pole, eq. 11 (synthetic data; set by the assumed "
-         "mechanical time constant)"),
-        ("identification.fit_percent", model.fit_percent, "Fit of the one-pole model (synthetic data; set by the "
-         "assumed jitter and load disturbance)"),
-        ("motor.free_speed_rpm", model.full_pwm_speed_rpm,
-         "Speed at 100 % PWM of the identified model vs free speed (synthetic data; the stand-in is built from it)"),
+    quantities = [
+        ("identification.velocity_tf_gain", "gain", "Velocity gain, eq. 11", "steady gain from Table 3's free "
+         "speed, pole set by the assumed inertia"),
+        ("identification.velocity_tf_pole", "pole", "Velocity pole, eq. 11", "set by the assumed mechanical "
+         "time constant"),
+        ("identification.fit_percent", "fit_percent", "Fit of the one-pole model", "set by the assumed jitter and "
+         "load disturbance"),
+        ("motor.free_speed_rpm", "full_pwm_speed_rpm", "Speed at 100 % PWM of the identified model vs free speed",
+         "the stand-in is built from it"),
     ]
-    out = [compare(key, ours, label, chapter="3.3.1", calibrated=True) for key, ours, label in rows]
-    return [replace(out[0], unit=unit), *out[1:]]
+    out = []
+    for key, attr, name, why in quantities:
+        for m, model in models.items():
+            row = compare(key, getattr(model, attr), f"{name}, {how[m]} (synthetic data; {why})", chapter="3.3.1",
+                          calibrated=True)
+            out.append(replace(row, unit=unit) if attr == "gain" else row)
+    return out
 
 
 # --------------------------------------------------------------------------- chapter 3.3.2
@@ -214,8 +227,11 @@ def _step_gap() -> list[Comparison]:
 def _moves() -> list[Comparison]:
     """The horizontal move's largest deviation beside the paper's 3 %, under five assumptions.
 
-    Load-free drives (the motors as identified, as in the paper's
-    simulations): matched motors; motors 0.2 s apart (§3.3.4's step gap as a
+    The paper's 3 % is the largest deviation of its filmed (violet) paths,
+    which carried the payload; its encoder (red) paths ran the motors with
+    the robot not assembled, without load, and it gives no number for them.
+    The load-free rows are the red paths' counterparts, the loaded row the
+    violet paths'. Load-free drives: matched motors; motors 0.2 s apart (§3.3.4's step gap as a
     time gap); chapter 3.3.4's two different motors (:func:`cdpr.motor_pair`,
     whose spread is calibrated to §3.3.4's 0.2 s step gap: that row is
     labelled calibrated); matched motors on the stretchy nylon line of
@@ -236,7 +252,8 @@ def _moves() -> list[Comparison]:
     ratio = on_diagonal.combined_percent / PAPER.value(key)
     loaded_diagonal = simulate_move(robot, diagonal.start, diagonal.end).max_deviation_percent
     rows = [  # (label, ours, calibrated)
-        ("matched load-free motors", matched.max_deviation_percent, False),
+        ("matched load-free motors (the red, encoder paths' counterpart; the paper gives no number for those)",
+         matched.max_deviation_percent, False),
         (f"load-free motors {gap:g} s apart (§3.3.4's step gap)",
          simulate_move(robot, move.start, move.end, gap=gap, load=False).max_deviation_percent, False),
         ("chapter 3.3.4's two different load-free motors (their spread calibrated to §3.3.4's "
@@ -246,8 +263,9 @@ def _moves() -> list[Comparison]:
         (f"matched load-free motors, stretch of the assumed nylon line (which puts the diagonal move at "
          f"{on_diagonal.combined_percent:.1f} %, {ratio:.1f} × the paper's largest: this line contradicts the paper)",
          stretch_share(robot, matched).combined_percent, False),
-        (f"matched motors carrying the payload on their drums (Table 4's PD; the diagonal move: "
-         f"{loaded_diagonal:.1f} %)", simulate_move(robot, move.start, move.end).max_deviation_percent, False),
+        (f"matched motors carrying the payload on their drums, the filmed (violet) paths' counterpart (Table 4's "
+         f"PD; the diagonal move: {loaded_diagonal:.1f} %)",
+         simulate_move(robot, move.start, move.end).max_deviation_percent, False),
     ]
     what = f"Largest deviation, {1e3 * move.length:.0f} mm horizontal move, simulated"
     return [compare(key, value, f"{what}, {label}", chapter="4", calibrated=calibrated)
