@@ -29,11 +29,14 @@ import itertools
 import json
 import time
 import uuid
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import comm
 import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 from PIL import Image
 
 import cdpr
@@ -73,7 +76,7 @@ class Knob:
         """Whether the knob is a number (a slider); otherwise a choice."""
         return not isinstance(self.values[0], str)
 
-    def text(self, value) -> str:
+    def text(self, value: object) -> str:
         """How the page shows ``value``.
 
         Parameters
@@ -140,7 +143,7 @@ class StaticView:
     fixed: str
     seconds: float
 
-    def state(self, *values) -> StaticState:
+    def state(self, *values: object) -> StaticState:
         """The state of the knobs' ``values`` (each one of its knob's values).
 
         Parameters
@@ -256,7 +259,7 @@ def _knob_html(knob: Knob, start: int) -> str:
             f"{html.escape(knob.text(knob.values[start]))}</output></label>")
 
 
-def _index(knob: Knob, value) -> int:
+def _index(knob: Knob, value: object) -> int:
     for i, v in enumerate(knob.values):
         if v == value:
             return i
@@ -271,7 +274,7 @@ def _flat(index: Sequence[int], knobs: Sequence[Knob]) -> int:
 
 
 @contextlib.contextmanager
-def _no_frontend():
+def _no_frontend() -> Iterator[None]:
     """Widgets built inside get comms that send nothing (no widget state reaches the notebook)."""
     create = comm.create_comm
     comm.create_comm = comm.DummyComm
@@ -282,15 +285,15 @@ def _no_frontend():
 
 
 # ------------------------------------------------------------- figures
-def _data_artists(ax) -> list:
+def _data_artists(ax: Axes) -> list:
     """What changes between states in one axes: its lines, images, collections, patches, texts and title."""
     artists = [*ax.lines, *ax.images, *ax.collections, *ax.patches, *ax.texts, ax.title]
     return sorted(artists, key=lambda a: a.get_zorder())
 
 
-def _colorbar_axes(fig) -> list:
-    return [m.colorbar.ax for ax in fig.axes for m in (*ax.images, *ax.collections)
-            if getattr(m, "colorbar", None) is not None]
+def _colorbar_axes(fig: Figure) -> list:
+    return [bar.ax for ax in fig.axes for m in (*ax.images, *ax.collections)
+            if (bar := getattr(m, "colorbar", None)) is not None]
 
 
 class _Blitter:
@@ -334,7 +337,7 @@ class _Blitter:
             ax.set_xlim(x0, x1)
             ax.set_ylim(y0, y1)
 
-    def frame(self, result) -> bytes:
+    def frame(self, result: Any) -> bytes:
         """The figure of ``result`` (WebP)."""
         self.explorer.redraw(result)
         self._fix()
@@ -388,7 +391,9 @@ def static_view(make: Callable[..., Explorer], knobs: Sequence[Knob], start: Seq
         computed.append((values, explorer.result, dict(explorer.numbers), explorer.error, explorer.output.value))
     results = [r for _, r, *_ in computed if r is not None]
     blit = _Blitter(explorer, results) if results else None
-    images, seen, states = [], {}, []
+    images: list[bytes] = []
+    seen: dict[bytes, int] = {}
+    states = []
     for values, result, numbers, error, table in computed:
         index = None
         if result is not None:
@@ -404,13 +409,13 @@ def static_view(make: Callable[..., Explorer], knobs: Sequence[Knob], start: Seq
 
 # ------------------------------------------------------------- the book's five views
 def _set(name: str) -> Callable[[Explorer, object], None]:
-    def apply(explorer, value):
+    def apply(explorer: Explorer, value: object) -> None:
         explorer.controls[name].value = value
     return apply
 
 
 def _set_attr(name: str) -> Callable[[Explorer, object], None]:
-    def apply(explorer, value):
+    def apply(explorer: Explorer, value: object) -> None:
         getattr(explorer, name).value = value
     return apply
 
@@ -436,7 +441,7 @@ def _workspace() -> StaticView:
     mass = cdpr.SizingInput().payload
     weight = mass * cdpr.G
 
-    def apply(explorer, k):
+    def apply(explorer: Explorer, k: Any) -> None:
         explorer.controls["t_min"].value = k * weight
 
     factors = _grid(0.0, 0.7, 15, cdpr.SizingInput().min_tension_factor)
@@ -458,7 +463,7 @@ def _tuning() -> StaticView:
     from .tuning import TuningApp
     paper = cdpr.paper_gains()["PID"]
 
-    def apply(explorer, p):
+    def apply(explorer: Explorer, p: Any) -> None:
         explorer.gains["P"].value = p
 
     knobs = (Knob("gain_P", "P (PWM % per °)", _grid(0.05, 1.0, 20, paper.P), apply),)

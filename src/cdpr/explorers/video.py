@@ -19,10 +19,12 @@ import html
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import cv2
 import ipywidgets as widgets
 import numpy as np
+from matplotlib.figure import Figure
 
 import cdpr
 from cdpr.video import Camera, TrackedPath, VideoReader, calibrate, csv_text, render_move, track
@@ -171,7 +173,7 @@ class VideoApp(Explorer):
         self.update()
         return True
 
-    def _on_upload(self, change) -> None:
+    def _on_upload(self, change: dict[str, Any]) -> None:
         if change["new"]:
             item = change["new"][0]
             self.load_video(bytes(item["content"]), item["name"])
@@ -215,7 +217,7 @@ class VideoApp(Explorer):
                 f"href='data:text/csv;base64,{payload}'>Download the path (CSV)</a></p>")
 
     # ----------------------------------------------------------- figure
-    def _init_plot(self, fig) -> None:
+    def _init_plot(self, fig: Figure) -> None:
         self._ax_frame, self._ax_path, self._ax_dev = fig.subplots(3, 1, height_ratios=[1.2, 1.0, 0.8])
         self._ax_frame.set_axis_off()
         self._image = None
@@ -261,7 +263,7 @@ class VideoApp(Explorer):
             ax.autoscale_view()
 
 
-def video_app(**kwargs) -> VideoApp:
+def video_app(**kwargs: Any) -> VideoApp:
     """The video explorer (see :class:`VideoApp`).
 
     Parameters

@@ -14,11 +14,14 @@ the usual 180° shutter, so slower video blurs more), the exposure alone
 from __future__ import annotations
 
 import dataclasses
+import os
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import one_of
 from ..model.robot import Robot
@@ -98,7 +101,7 @@ class ErrorStudy:
     pixel: np.ndarray
 
 
-def path_error(tracked: TrackedPath, t, x, y) -> PathError:
+def path_error(tracked: TrackedPath, t: ArrayLike, x: ArrayLike, y: ArrayLike) -> PathError:
     """The distance between ``tracked`` and the true positions (x, y) at the same frame times ``t``.
 
     Parameters
@@ -125,7 +128,8 @@ def path_error(tracked: TrackedPath, t, x, y) -> PathError:
     return PathError(float(np.sqrt(np.mean(d * d))), float(d.max()), int(ok.sum()), tracked.n_lost)
 
 
-def measure_move(path, robot: Robot, move: MoveResult, camera: Camera | None = None, **kwargs
+def measure_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, camera: Camera | None = None,
+                 **kwargs: Any
                  ) -> VideoMeasurement:
     """Render ``move`` to ``path``, track it with the video's own calibration, and compare with its truth.
 
@@ -156,11 +160,13 @@ def _setting(camera: Camera, parameter: str, value: float) -> tuple[Camera, dict
         return dataclasses.replace(camera, height=h, width=int(round(h * camera.width / camera.height))), {}
     if parameter == "fps":
         return dataclasses.replace(camera, fps=float(value), exposure=0.5 / float(value)), {}
-    return dataclasses.replace(camera, **{parameter: float(value)}), {}
+    changes: dict[str, Any] = {parameter: float(value)}
+    return dataclasses.replace(camera, **changes), {}
 
 
-def error_study(parameter: str, values, robot: Robot, move: MoveResult, camera: Camera | None = None, *,
-                duration: float | None = None, seed: int = 0, workdir=None) -> ErrorStudy:
+def error_study(parameter: str, values: ArrayLike, robot: Robot, move: MoveResult, camera: Camera | None = None, *,
+                duration: float | None = None, seed: int = 0,
+                workdir: str | os.PathLike[str] | None = None) -> ErrorStudy:
     """The tracking error of ``move``'s synthetic video as ``parameter`` takes each of ``values``.
 
     Parameters

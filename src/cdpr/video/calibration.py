@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import positive, real, real_array
 from ..model.robot import Robot
@@ -74,7 +75,7 @@ class Lens:
         """OpenCV's distortion coefficients (k1, k2, p1, p2)."""
         return np.array([self.k1, 0.0, 0.0, 0.0])
 
-    def distort(self, u, v) -> tuple[np.ndarray, np.ndarray]:
+    def distort(self, u: ArrayLike, v: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Where the lens images the ideal pixel (u, v).
 
         Parameters
@@ -87,7 +88,7 @@ class Lens:
         gain = 1.0 + self.k1 * (xn * xn + yn * yn)
         return self.centre[0] + self.focal * xn * gain, self.centre[1] + self.focal * yn * gain
 
-    def undistort(self, u, v) -> tuple[np.ndarray, np.ndarray]:
+    def undistort(self, u: ArrayLike, v: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """The ideal pixel that the lens imaged at (u, v) (``cv2.undistortPointsIter``).
 
         Parameters
@@ -99,12 +100,13 @@ class Lens:
         if self.k1 == 0.0:
             return u.copy(), v.copy()
         pts = np.stack([u.ravel(), v.ravel()], axis=-1).reshape(-1, 1, 2)
-        out = cv2.undistortPointsIter(pts, self.matrix, self.coefficients, None, self.matrix,
+        # R = None (no rectification), which OpenCV takes and its stubs omit
+        out = cv2.undistortPointsIter(pts, self.matrix, self.coefficients, None, self.matrix,  # type: ignore[call-overload]
                                       (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 50, 1e-12))
         return out[:, 0, 0].reshape(u.shape), out[:, 0, 1].reshape(u.shape)
 
 
-def _points(name: str, value, n: int | None = None) -> np.ndarray:
+def _points(name: str, value: ArrayLike, n: int | None = None) -> np.ndarray:
     arr = real_array(name, value)
     if arr.ndim != 2 or arr.shape[1] != 2 or arr.shape[0] < 4 or (n is not None and arr.shape[0] != n):
         want = f"{n}" if n is not None else "at least 4"
@@ -136,7 +138,7 @@ def _normaliser(pts: np.ndarray) -> np.ndarray:
     return np.array([[s, 0.0, -s * c[0]], [0.0, s, -s * c[1]], [0.0, 0.0, 1.0]])
 
 
-def homography(pixels, points) -> np.ndarray:
+def homography(pixels: ArrayLike, points: ArrayLike) -> np.ndarray:
     """The homography H (3 × 3, last entry 1) taking ``pixels`` to ``points`` (normalised DLT).
 
     Parameters
@@ -197,7 +199,7 @@ class PlaneCalibration:
     image_size: tuple[int, int]
     lens: Lens | None = None
 
-    def to_frame(self, u, v) -> tuple[np.ndarray, np.ndarray]:
+    def to_frame(self, u: ArrayLike, v: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Frame coordinates (x, y) (m) of image pixels (u, v).
 
         Parameters
@@ -209,7 +211,7 @@ class PlaneCalibration:
             u, v = self.lens.undistort(u, v)
         return _apply(self.matrix, u, v)
 
-    def to_pixels(self, x, y) -> tuple[np.ndarray, np.ndarray]:
+    def to_pixels(self, x: ArrayLike, y: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Image pixels (u, v) of frame points (x, y) (m).
 
         Parameters
@@ -235,13 +237,14 @@ class PlaneCalibration:
         return float(np.sqrt(abs(ax * by - ay * bx)))
 
 
-def _apply(h: np.ndarray, u, v) -> tuple[np.ndarray, np.ndarray]:
+def _apply(h: np.ndarray, u: ArrayLike, v: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     u, v = np.broadcast_arrays(np.asarray(u, float), np.asarray(v, float))
     w = h[2, 0] * u + h[2, 1] * v + h[2, 2]
     return (h[0, 0] * u + h[0, 1] * v + h[0, 2]) / w, (h[1, 0] * u + h[1, 1] * v + h[1, 2]) / w
 
 
-def calibrate(pixels, points, image_size, lens: Lens | None = None) -> PlaneCalibration:
+def calibrate(pixels: ArrayLike, points: ArrayLike, image_size: tuple[int, int],
+              lens: Lens | None = None) -> PlaneCalibration:
     """Calibrate the camera on the robot's plane from ≥ 4 points seen in the image.
 
     Parameters

@@ -31,6 +31,7 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._validate import integer, non_negative, positive, real
 from ..model.kinematics import forward_kinematics, inverse_kinematics
@@ -206,7 +207,7 @@ def hex_to_bgr(colour: str) -> tuple[int, int, int]:
     return b, g, r
 
 
-def true_path(robot: Robot, move: MoveResult, times) -> tuple[np.ndarray, np.ndarray]:
+def true_path(robot: Robot, move: MoveResult, times: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """The effector centre's true position (m) at ``times``: forward kinematics of the true drum angles,
     linearly interpolated between the drive's samples (held at the ends).
 
@@ -257,7 +258,8 @@ def _disc(cx: float, cy: float, radius: float, n: int = 96) -> np.ndarray:
     return np.stack([cx + radius * np.cos(a), cy + radius * np.sin(a)], axis=-1)
 
 
-def _fill(img: np.ndarray, proj: _Projector, pts: np.ndarray, colour, offset=(0, 0)) -> None:
+def _fill(img: np.ndarray, proj: _Projector, pts: np.ndarray, colour: tuple[int, int, int],
+          offset: tuple[int, int] = (0, 0)) -> None:
     px = proj(pts) - np.asarray(offset, float)
     cv2.fillPoly(img, [_fixed(px)], colour, cv2.LINE_AA, 4)
 
@@ -288,7 +290,8 @@ def _lit(img: np.ndarray, gain: np.ndarray) -> np.ndarray:
     return (img.astype(np.float32) * gain).clip(0, 255).astype(np.uint8)
 
 
-def _effector_patch(albedo, gain, proj, robot, poses, marker_radius, colour):
+def _effector_patch(albedo: np.ndarray, gain: np.ndarray, proj: _Projector, robot: Robot, poses: np.ndarray,
+                    marker_radius: float, colour: tuple[int, int, int]) -> tuple[np.ndarray, tuple[int, int]]:
     """The effector and its marker drawn (anti-aliased) at each of ``poses`` (m, shape (k, 2)), averaged (the
     motion blur) and lit. Returns the patch (uint8) and its top-left pixel."""
     w2, h2 = robot.effector_width / 2, robot.effector_height / 2
@@ -307,7 +310,7 @@ def _effector_patch(albedo, gain, proj, robot, poses, marker_radius, colour):
     return _lit(acc / len(poses), gain[v0:v1, u0:u1]), (u0, v0)
 
 
-def _cables(img, proj, robot, x, y):
+def _cables(img: np.ndarray, proj: _Projector, robot: Robot, x: float, y: float) -> None:
     w, h = robot.frame_width, robot.frame_height
     w2, h2 = robot.effector_width / 2, robot.effector_height / 2
     s = np.linspace(0.0, 1.0, 16)[:, None]
@@ -317,7 +320,8 @@ def _cables(img, proj, robot, x, y):
             cv2.polylines(img, [_fixed(proj(a + s * (b - a)))], False, _CABLE, 2, cv2.LINE_AA, 4)
 
 
-def _crossing(img, proj, x, y, marker_radius, rng):
+def _crossing(img: np.ndarray, proj: _Projector, x: float, y: float, marker_radius: float,
+              rng: np.random.Generator) -> None:
     """A dark line across the marker, at a random angle and offset."""
     a, d = rng.uniform(0.0, np.pi), rng.uniform(-0.7, 0.7) * marker_radius
     n = np.array([np.cos(a), np.sin(a)])
@@ -330,9 +334,9 @@ def _frame_times(camera: Camera, duration: float) -> np.ndarray:
     return np.arange(int(math.floor(duration * camera.fps + 1e-9)) + 1) / camera.fps
 
 
-def render_move(path, robot: Robot, move: MoveResult, camera: Camera | None = None, *, seed: int = 0,
-                colour: str = "#1ec83c", marker_diameter: float = 0.03, duration: float | None = None
-                ) -> SyntheticVideo:
+def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, camera: Camera | None = None, *,
+                seed: int = 0, colour: str = "#1ec83c", marker_diameter: float = 0.03,
+                duration: float | None = None) -> SyntheticVideo:
     """Render ``move`` to an mp4 video as :class:`Camera` films it, and return the truth (labelled synthetic).
 
     Parameters
@@ -385,7 +389,7 @@ def render_move(path, robot: Robot, move: MoveResult, camera: Camera | None = No
     noise = _noise_bank(camera, rng)
     label = f"SYNTHETIC video (cdpr, seed {seed})"
     partial = path.with_name(f".{path.stem}.partial.mp4")
-    writer = cv2.VideoWriter(str(partial), cv2.VideoWriter_fourcc(*"mp4v"), camera.fps,
+    writer = cv2.VideoWriter(str(partial), cv2.VideoWriter.fourcc(*"mp4v"), camera.fps,
                              (camera.width, camera.height))
     if not writer.isOpened():
         raise ValueError(f"cannot write the video {str(path)!r}: check that its folder exists and is writable")
@@ -405,7 +409,9 @@ def render_move(path, robot: Robot, move: MoveResult, camera: Camera | None = No
                           marker_diameter, seed, label)
 
 
-def _frame(robot, proj, scene, gain, poses, marker_radius, bgr, crossing, rng, label, noise):
+def _frame(robot: Robot, proj: _Projector, scene: tuple[np.ndarray, np.ndarray], gain: np.ndarray, poses: np.ndarray,
+           marker_radius: float, bgr: tuple[int, int, int], crossing: bool, rng: np.random.Generator, label: str,
+           noise: np.ndarray | None) -> np.ndarray:
     albedo, background = scene
     img = background.copy()
     patch, (u0, v0) = _effector_patch(albedo, gain, proj, robot, poses, marker_radius, bgr)

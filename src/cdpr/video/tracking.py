@@ -115,7 +115,7 @@ class VideoReader:
         decoded here or no frame rate. The message names the file and says what to do.
     """
 
-    def __init__(self, path):
+    def __init__(self, path: str | os.PathLike[str]) -> None:
         self.path = Path(path)
         name = str(self.path)
         if not self.path.is_file():
@@ -151,7 +151,7 @@ class VideoReader:
         return self._first
 
     def __iter__(self) -> Iterator[np.ndarray]:
-        frame = self._first
+        frame: np.ndarray | None = self._first
         while frame is not None:
             yield frame
             ok, frame = self._cap.read()
@@ -166,7 +166,7 @@ class VideoReader:
     def __enter__(self) -> VideoReader:
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
 
@@ -300,7 +300,7 @@ class _Follower:
     def __init__(self, size: tuple[int, int]):
         self.size = size
         self.last: list[tuple[float, float]] = []
-        self.radius = None
+        self.radius: float | None = None
 
     def window(self) -> tuple[int, int, int, int] | None:
         if not self.last or self.radius is None:
@@ -320,7 +320,8 @@ class _Follower:
         self.last = [*self.last[-1:], (blob.u, blob.v)]
 
 
-def _locate(frame, weights, follower, typical_area):
+def _locate(frame: np.ndarray, weights: np.ndarray, follower: _Follower,
+            typical_area: float | None) -> tuple[_Blob | None, str, str]:
     """(blob or None, quality, reason) for one frame."""
     win = follower.window()
     blob = None
@@ -341,12 +342,12 @@ def _locate(frame, weights, follower, typical_area):
     return blob, "ok", ""
 
 
-def _touches_image(blob: _Blob, size, radius) -> bool:
+def _touches_image(blob: _Blob, size: tuple[int, int], radius: float | None) -> bool:
     r = radius or 0.0
     return blob.u < r + 1 or blob.v < r + 1 or blob.u > size[0] - r - 2 or blob.v > size[1] - r - 2
 
 
-def track(path, calibration: PlaneCalibration, colour: str = "#1ec83c", *,
+def track(path: str | os.PathLike[str], calibration: PlaneCalibration, colour: str = "#1ec83c", *,
           progress: Callable[[int, int], None] | None = None) -> TrackedPath:
     """Track the marker of ``colour`` through the video at ``path`` (streamed: one frame in memory at a time).
 
@@ -379,7 +380,11 @@ def track(path, calibration: PlaneCalibration, colour: str = "#1ec83c", *,
                          f"image but {reader.path.name} is {reader.size[0]} × {reader.size[1]} px: calibrate "
                          "with points from this video")
     follower = _Follower(reader.size)
-    us, vs, quality, reasons, areas = [], [], [], [], []
+    us: list[float] = []
+    vs: list[float] = []
+    quality: list[str] = []
+    reasons: list[str] = []
+    areas: list[float] = []
     for i, frame in enumerate(reader):
         typical = float(np.median(areas[-60:])) if areas else None
         blob, q, why = _locate(frame, weights, follower, typical)
@@ -426,7 +431,7 @@ def csv_text(path: TrackedPath) -> str:
     return buf.getvalue()
 
 
-def write_csv(path: TrackedPath, out) -> Path:
+def write_csv(path: TrackedPath, out: str | os.PathLike[str]) -> Path:
     """Write ``path`` as CSV (one row a frame; lost frames with empty positions) atomically: to a temporary
     file beside ``out``, then renamed, so that ``out`` is either the old file or the whole new one.
 
