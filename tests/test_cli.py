@@ -7,11 +7,11 @@ import subprocess
 import sys
 
 import pytest
-from test_sizing import CORR_RPM, CORR_TAU, PAPER_RPM, PAPER_TAU
 
 import cdpr
 from cdpr.cli import main
 from conftest import timeout_s
+from references import CORR_RPM, CORR_TAU, PAPER_RPM, PAPER_TAU
 
 
 def _json(capsys, *args):
@@ -37,7 +37,7 @@ def test_options_reach_the_model(capsys):
 
 
 def test_reading_flag(capsys):
-    """Default 'paper' (Table 2 within 1 %); both readings are the hand closed forms of test_sizing."""
+    """Default 'paper' (Table 2 within 1 %); both readings are the hand closed forms of references.py."""
     paper = _json(capsys)
     assert paper["reading"] == "paper" and paper["motor_quadrant"] == "braking" and paper["motor_ok"]
     assert paper["torque_Nm"] == pytest.approx(1.3741, rel=0.01) and paper["speed_rpm"] == pytest.approx(16.7119,

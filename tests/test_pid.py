@@ -1,4 +1,5 @@
-"""Table 4's controllers, their discretisations, loop figures and the tuner."""
+"""Tests of ``cdpr.control.pid``: the PID, PI and PD position controllers of the paper (§3.3.2, Table 4) and their loops
+with eq. 12."""
 
 import math
 
@@ -7,8 +8,7 @@ import numpy as np
 import pytest
 
 import cdpr
-
-PLANT = cdpr.paper_plant()
+from references import INDEPENDENT, PLANT
 
 
 def _python_control_loop(name, dt=0.01):
@@ -20,10 +20,6 @@ def _python_control_loop(name, dt=0.01):
         c = c + g["D"] * g["N"] / (1 + g["N"] * integ)
     plant = control.c2d(control.tf([17.18], [1, 1.933, 0]), dt, "zoh")  # eq. 12 as printed
     return control.feedback(c * plant, 1)
-
-
-# python-control's step_info (2 % band) on those loops; the paper's §3.3.2 targets are 1.5 s (PID, PD) and 4 s (PI)
-INDEPENDENT = {"PID": (1.50, 0.824), "PD": (1.49, 0.0), "PI": (6.44, 1.576)}
 
 
 @pytest.mark.parametrize("name", ["PID", "PI", "PD"])
@@ -40,25 +36,6 @@ def test_paper_loops_against_python_control_and_the_paper(name):
         assert info["SettlingTime"] > 1.5 * target
     else:
         assert info["SettlingTime"] == pytest.approx(target, abs=0.011)
-
-
-def test_critically_damped_pi_bound():
-    # with C = P + I/s on K/(s^2 + a s) the poles sum to -a; the best no-overshoot real-pole loop is a double pole
-    # at -a/2 (third pole cancelled by the zero), whose 2 % settling is x/(a/2), (1 + x) e^{-x} = 0.02, x = 5.834
-    a = 1.933
-    assert cdpr.critically_damped_settling_factor() == pytest.approx(5.8339, abs=1e-4)
-    assert cdpr.critically_damped_settling_factor() / (a / 2) == pytest.approx(6.036, abs=1e-3)
-    assert cdpr.pi_settling_bound(a) == pytest.approx(6.036, abs=1e-3)
-    # python-control: the P-only loop with that double pole (K P = a²/4) settles in the bound
-    double = control.step_info(control.feedback(control.tf([a * a / 4], [1, a, 0]), 1), T=np.arange(0, 20, 1e-3))
-    assert double["SettlingTime"] == pytest.approx(6.036, abs=2e-3)
-    with pytest.raises(ValueError, match="pole"):
-        cdpr.pi_settling_bound(0.0)
-    # Table 4's PI is 0.4 s slower than that bound; a real-pole PI that overshoots inside the band is faster still
-    fast = control.step_info(control.feedback(
-        (0.0545 + 0.00055 * 0.01 * control.tf([1, 0], [1, -1], 0.01))
-        * control.c2d(control.tf([17.18], [1, a, 0]), 0.01, "zoh"), 1), T=np.arange(0, 60, 0.01))
-    assert fast["SettlingTime"] == pytest.approx(5.25, abs=0.011) and fast["Overshoot"] < 2.0
 
 
 def _python_control_discretised(name, method, dt=0.01):
@@ -157,42 +134,6 @@ def test_bad_method():
         cdpr.paper_controllers(method="euler")
 
 
-@pytest.mark.parametrize("structure,target", [("PD", 1.5), ("PID", 1.5), ("PI", 8.0)])
-def test_tuner_meets_target_critically_damped(structure, target):
-    res = cdpr.tune_controller(PLANT, structure, target, dt=0.01)
-    assert abs(res.metrics.settling_time / target - 1) <= 0.05
-    assert res.metrics.damping >= 0.99
-    assert res.gains.structure == structure
-
-
-@pytest.mark.parametrize("structure", ["PD", "PID"])
-def test_tuner_damping_target_gives_the_second_order_overshoot(structure):
-    """ζ = 0.5: python-control's closed loop (feedback of C·c2d(G)) has no pole less damped than 0.99 ζ and
-    overshoots like a dominant pair, exp(-πζ/√(1-ζ²)) = 16.3 % (closed form), within 5 %."""
-    zeta, target = 0.5, 1.5
-    res = cdpr.tune_controller(PLANT, structure, target, damping=zeta, dt=0.01)
-    loop = control.feedback(res.controller * control.c2d(PLANT, 0.01, "zoh"), 1)
-    _, damping, _ = control.damp(loop, doprint=False)
-    assert 0.99 * zeta <= damping.min() <= 1.05 * zeta
-    info = control.step_info(loop, T=np.arange(0.0, 20.0, 0.01), SettlingTimeThreshold=0.02)
-    assert info["Overshoot"] == pytest.approx(100 * math.exp(-math.pi * zeta / math.sqrt(1 - zeta**2)), rel=0.05)
-    assert abs(info["SettlingTime"] / target - 1) <= 0.05
-    assert res.damping_target == zeta
-
-
-@pytest.mark.parametrize("damping", [0.1, 1.2, math.nan])
-def test_tuner_bad_damping(damping):
-    with pytest.raises(ValueError, match=r"^damping must be a finite number in \[0.2, 1\]"):
-        cdpr.tune_controller(PLANT, "PD", 1.5, damping=damping, dt=0.01)
-
-
-def test_tuner_bad_structure_and_target():
-    with pytest.raises(ValueError, match="structure"):
-        cdpr.tune_controller(PLANT, "PIDD", 1.5, dt=0.01)
-    with pytest.raises(ValueError, match="settling_time_target"):
-        cdpr.tune_controller(PLANT, "PD", 0.01, dt=0.01)
-
-
 def test_settling_factor_and_settling_time():
     x = cdpr.critically_damped_settling_factor()
     assert (1 + x) * math.exp(-x) == pytest.approx(0.02)
@@ -200,46 +141,3 @@ def test_settling_factor_and_settling_time():
     y = 1 - np.exp(-t)
     assert cdpr.settling_time(t, y) == pytest.approx(math.log(50), abs=2e-3)
     assert cdpr.settling_time(t[:100], y[:100]) == math.inf
-
-
-def test_unit_checks_only_the_degree_reading_passes_both():
-    literal, ours = cdpr.unit_system_checks()
-    # same loop numbers, so the settling time cannot tell the readings apart ...
-    assert literal.settling_times == ours.settling_times
-    assert ours.settling_times["PD"] == pytest.approx(1.5, abs=0.03)
-    # ... the free speed does: 889 rpm (5.9x Table 3) against 148 rpm
-    assert literal.free_speed_ratio == pytest.approx(5.93, abs=0.01)
-    assert ours.free_speed_ratio == pytest.approx(1.0, abs=0.02)
-
-
-def test_unit_reading_study_only_factor_one_gives_1p5_s():
-    rows = cdpr.unit_reading_study()
-    fast = {r.reading for r in rows if r.controller == "PD" and abs(r.settling_time - 1.5) < 0.05}
-    assert fast == {next(iter(cdpr.UNIT_READINGS))}
-    assert cdpr.UNIT_READINGS[next(iter(fast))] == 1.0
-    assert [r.factor for r in rows if r.controller == "PD"] == list(cdpr.UNIT_READINGS.values())
-
-
-def test_study_tables_say_unstable_or_not_settled_instead_of_inf():
-    cells = [r.cells()[0] for r in cdpr.unit_reading_study()] + [r.cells()[0] for r in cdpr.method_study()]
-    assert not any(isinstance(c, float) and not math.isfinite(c) for c in cells)
-    assert "unstable" in cells  # forward Euler
-    assert cdpr.settling_cell(math.inf) == "not settled within 60 s"
-    assert cdpr.settling_cell(1.5) == 1.5 and cdpr.settling_cell(1.5, stable=False) == "unstable"
-    assert cdpr.overshoot_cell(6e-12) == 0.0 and cdpr.overshoot_cell(1.2) == 1.2
-    overshoots = [r.cells()[1] for r in cdpr.unit_reading_study()]
-    assert all(c == 0.0 or c == "–" or c > 1e-6 for c in overshoots)
-
-
-def test_method_steps_first_command_is_the_controllers_feedthrough():
-    # A unit step at k = 0 meets y = 0 (the ZOH plant has no feedthrough), so u[0] = C(z → ∞). For the PD
-    # P + D N s/(s + N): backward Euler s = (z-1)/(dt z) gives P + D N/(1 + N dt); Tustin s = 2(z-1)/(dt(z+1))
-    # gives P + 2 D N/(2 + N dt). Forward Euler's filter pole 1 - N dt lies outside the unit circle for N dt > 2.
-    g = cdpr.paper_gains()["PD"]
-    dt = 0.01
-    steps = cdpr.method_steps(g, cdpr.paper_plant(), dt=dt)
-    assert steps.commands["backward_euler"][0] == pytest.approx(g.P + g.D * g.N / (1 + g.N * dt))
-    assert steps.commands["tustin"][0] == pytest.approx(g.P + 2 * g.D * g.N / (2 + g.N * dt))
-    assert steps.filter_product == pytest.approx(g.N * dt) and g.N * dt > 2
-    assert steps.stable == {m: m != "forward_euler" for m in cdpr.PID_METHODS}
-    assert np.abs(steps.positions["forward_euler"][-1]) > 1e3
