@@ -252,6 +252,8 @@ OUT_OF_RANGE = {
     ("drum_load_torques", "ax"): None, ("drum_load_torques", "ay"): None,
     ("load_torques_at_lengths", "fx"): None, ("load_torques_at_lengths", "fy"): None,
     ("quintic_profile", "dq"): None,
+    ("straight_move", "x0"): None, ("straight_move", "y0"): None,
+    ("straight_move", "x1"): None, ("straight_move", "y1"): None,
     ("SizingInput", "x_initial"): 1.0, ("SizingInput", "x_final"): 1.0,  # beyond workspace_length = 0.9 m
     ("StepData", "validation_experiment"): None,
     ("simulate_motor", "seed"): -1, ("synthetic_counts", "seed"): -1,
@@ -270,8 +272,9 @@ INF_ALLOWED = {("settling_cell", "settling_time"), ("relative_error_cell", "valu
 
 
 def _kind(p: inspect.Parameter) -> str | None:
-    """"int" or "real" for a numeric parameter (from its annotation, else its default), else None."""
-    if p.annotation is not inspect.Parameter.empty:
+    """"int" or "real" for a numeric parameter (from its annotation, else its default), else None; an
+    ``ArrayLike`` parameter (a number or an array) counts as numeric when its default is a number."""
+    if p.annotation is not inspect.Parameter.empty and "ArrayLike" not in str(p.annotation):
         parts = {s.strip() for s in str(p.annotation).split("|")}
         if not (parts & {"float", "int"}) or not parts <= {"float", "int", "None"}:
             return None

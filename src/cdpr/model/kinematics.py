@@ -16,6 +16,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import real
 from ..paper import PAPER
 from .robot import Robot
 from .trajectory import straight_path
@@ -380,6 +381,7 @@ def straight_move(x0: float, y0: float, x1: float, y1: float, duration: float, t
     x, y, vx, vy : ndarray
         Position (m) and velocity (m/s) at ``t``.
     """
+    x0, y0, x1, y1 = (real(name, v, unit="m") for name, v in (("x0", x0), ("y0", y0), ("x1", x1), ("y1", y1)))
     pos, vel, _ = straight_path((x0, y0), (x1, y1), duration, t, time_law)
     return pos[0], pos[1], vel[0], vel[1]
 

@@ -59,7 +59,7 @@ def quintic(q0: ArrayLike, qf: ArrayLike, duration: float,
     return pos, vel, acc
 
 
-def quintic_peaks(dq: float, duration: float) -> tuple[float, float]:
+def quintic_peaks(dq: ArrayLike, duration: float) -> tuple[float, float]:
     """Peak |velocity| and |acceleration| of :func:`quintic` over a move ``dq``.
 
     Found from the polynomial's own extrema: velocity at s = 1/2,
