@@ -42,6 +42,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .._validate import positive, real
 from ..identification.dc_motor import Motor, model_inertia, paper_motor
@@ -80,7 +81,7 @@ class Transmission:
     driving_efficiency: float = 1.0
     backdriving_efficiency: float = 1.0
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         object.__setattr__(self, "driving_efficiency",
                            real("driving_efficiency", self.driving_efficiency, lo=0.0, lo_open=True, hi=1.0))
         eta_b = real("backdriving_efficiency", self.backdriving_efficiency, hi=1.0, unit="<= 0: self-locking")
@@ -96,7 +97,7 @@ class Transmission:
         """Whether the load cannot turn the gear by itself (η_b <= 0)."""
         return self.backdriving_efficiency <= 0
 
-    def net_input(self, u, load):
+    def net_input(self, u: ArrayLike, load: ArrayLike) -> NDArray[np.float64]:
         """The input that accelerates the motor, PWM %: ``u`` less the load the gear passes on.
 
         Parameters

@@ -13,10 +13,13 @@ position degrees, gains PWM % per degree).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import control as ct
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy import optimize, signal
 
 from .._validate import one_of, positive, real
@@ -66,7 +69,7 @@ _DAMPING_SLACK = 0.99  # every closed-loop pole at damping >= 0.99 ζ ("critical
 _PARAMS = {"PI": ("P", "I"), "PD": ("P", "D", "N"), "PID": ("P", "I", "D", "N")}
 
 
-def _initial_gains(structure, plant, w):
+def _initial_gains(structure: str, plant: ct.TransferFunction, w: float) -> NDArray[np.float64]:
     """Gains that put the loop's crossover near ``w`` rad/s (starting point of the search)."""
     mag = float(np.abs(plant(1j * w)))
     p = 1.0 / mag
@@ -74,7 +77,8 @@ def _initial_gains(structure, plant, w):
     return np.log([g[k] for k in _PARAMS[structure]])
 
 
-def _step_of(gains, gd_num, gd_den, dt, method, n):
+def _step_of(gains: PIDGains, gd_num: NDArray[np.float64], gd_den: NDArray[np.float64], dt: float, method: str,
+             n: int) -> tuple[NDArray[Any] | None, float]:
     """Step response of the sampled loop and the smallest damping ratio of its poles (None if unstable)."""
     cn, cd = _pid_polys(gains, dt, method)
     on, od = np.convolve(cn, gd_num), np.convolve(cd, gd_den)
@@ -86,7 +90,7 @@ def _step_of(gains, gd_num, gd_den, dt, method, n):
     return signal.lfilter(on, den, np.ones(n)), _damping(poles, dt)[0]
 
 
-def _reference_step(t, w, zeta):
+def _reference_step(t: NDArray[np.floating[Any]], w: float, zeta: float) -> NDArray[np.floating[Any]]:
     """Unit step response of ω²/(s² + 2ζω s + ω²), 0 < ζ <= 1 (1: ``1 - (1 + ω t) e^{-ω t}``)."""
     if zeta == 1.0:
         return 1 - (1 + w * t) * np.exp(-w * t)
@@ -94,7 +98,7 @@ def _reference_step(t, w, zeta):
     return 1 - np.exp(-zeta * w * t) * (np.cos(wd * t) + zeta * w / wd * np.sin(wd * t))
 
 
-def _settling_factor(zeta):
+def _settling_factor(zeta: float) -> float:
     """``ω T_s`` of :func:`_reference_step` (2 %): 5.834 for ζ = 1, else read off a fine grid."""
     if zeta == 1.0:
         return critically_damped_settling_factor()
@@ -102,14 +106,19 @@ def _settling_factor(zeta):
     return settling_time(x, _reference_step(x, 1.0, zeta))
 
 
-def _gains_from(names, theta, dt):
+def _gains_from(names: Sequence[str], theta: ArrayLike, dt: float) -> PIDGains:
     g = dict(zip(names, np.exp(np.clip(theta, -40.0, 15.0)).tolist(), strict=True))
     if "N" in g:
         g["N"] = min(g["N"], math.pi / dt)  # a filter beyond the Nyquist frequency filters nothing
     return PIDGains(**g)
 
 
-def _sampled_plant(plant, dt):
+#: What :func:`_penalised_settling` simulates: parameter names, the sampled plant's numerator and denominator, dt
+#: (s), the discretisation and the number of samples.
+_Loop = tuple[Sequence[str], NDArray[np.float64], NDArray[np.float64], float, str, int]
+
+
+def _sampled_plant(plant: ct.TransferFunction, dt: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     gd = ct.c2d(plant, dt, method="zoh")
     return np.asarray(gd.num[0][0], float), np.asarray(gd.den[0][0], float)
 
@@ -117,7 +126,7 @@ def _sampled_plant(plant, dt):
 _SEARCH_BAND = 0.0199  # the searches' band: a hair inside 2 %, so that an optimum on its edge stays inside
 
 
-def _band_exit(y, dt, threshold=_SEARCH_BAND):
+def _band_exit(y: NDArray[Any], dt: float, threshold: float = _SEARCH_BAND) -> float:
     """Last exit (s) of a unit step from its band, interpolated between samples (``inf``: still out).
 
     Unlike the sampled settling time it varies continuously with the gains between two exits, which the
@@ -132,7 +141,8 @@ def _band_exit(y, dt, threshold=_SEARCH_BAND):
     return dt * (k + e[k] / (e[k] - e[k + 1]))
 
 
-def _penalised_settling(theta, loop, min_damping, target=None):
+def _penalised_settling(theta: NDArray[np.float64], loop: _Loop, min_damping: float,
+                        target: float | None = None) -> float:
     """Interpolated settling time (s) of the loop with gains ``exp(theta)`` (with a target: ``|T_s/target - 1|``);
     an inadmissible loop (unstable, not settled, or a pole damped below ``min_damping``) scores above any
     admissible one."""
@@ -150,17 +160,19 @@ _SCAN_HORIZON = 60.0  # s, the slowest settling time fastest_controller's scan l
 _SPAN = math.log(1e3)  # the global search spans three decades of every gain either side of its start
 
 
-def _global_search(objective, theta0):
+def _global_search(objective: Callable[[NDArray[np.float64]], float],
+                   theta0: NDArray[np.float64]) -> NDArray[np.float64]:
     """Minimum of ``objective`` over log-gains: differential evolution over ±3 decades, then Nelder-Mead."""
     bounds = [(th - _SPAN, th + _SPAN) for th in theta0]
-    scan = optimize.differential_evolution(objective, bounds, rng=0, polish=False, popsize=10, maxiter=40,
-                                           tol=1e-8, init="sobol")
+    # scipy-stubs take bounds as a Bounds or one (lb, ub) pair; scipy also takes this documented list of pairs
+    scan = optimize.differential_evolution(objective, bounds, rng=0, polish=False, popsize=10,  # type: ignore[arg-type]
+                                           maxiter=40, tol=1e-8, init="sobol")
     refined = optimize.minimize(objective, scan.x, method="Nelder-Mead",
                                 options={"xatol": 1e-6, "fatol": 1e-9, "maxiter": 2000})
     return refined.x if refined.fun <= scan.fun else scan.x
 
 
-def _checked(structure, damping, dt, method) -> tuple[float, str, float]:
+def _checked(structure: object, damping: object, dt: object, method: object) -> tuple[float, str, float]:
     """The checked ``dt`` (s), ``method`` and ``damping`` (``structure`` checked too)."""
     one_of("structure", structure, tuple(_PARAMS))
     return _dt(dt), _method(method), real("damping", damping, lo=0.2, hi=1.0)
@@ -219,11 +231,11 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
     w = _settling_factor(damping) / settling_time_target
     theta0 = theta = _initial_gains(structure, plant, w)
     min_damping = _DAMPING_SLACK * damping
-    best = None
+    best: tuple[PIDGains, float] | None = None
     for _ in range(8):
         y_ref = _reference_step(t, w, damping)
 
-        def cost(th, y_ref=y_ref):
+        def cost(th: NDArray[np.float64], y_ref: NDArray[np.floating[Any]] = y_ref) -> float:
             y, zeta = _step_of(_gains_from(names, th, dt), gd_num, gd_den, dt, method, n)
             if y is None:
                 return 1e6
@@ -234,13 +246,14 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
         gains = _gains_from(names, theta, dt)
         y2, zeta = _step_of(gains, gd_num, gd_den, dt, method, 2 * n)
         ok = y2 is not None and zeta >= min_damping
-        ts = settling_time(np.arange(2 * n) * dt, y2) if ok else math.inf
+        ts = settling_time(np.arange(2 * n) * dt, y2) if ok and y2 is not None else math.inf
         err = ts / settling_time_target - 1 if math.isfinite(ts) else math.inf
         if best is None or abs(err) < abs(best[1]):
             best = (gains, err)
         if abs(err) < 0.01:
             break
         w *= min(max(1 + err, 0.5), 2.0)
+    assert best is not None  # set on the first pass of the loop
     gains, err = best
     if abs(err) > 0.05:
         gains = _search_target(plant, structure, settling_time_target, method, damping, dt, theta0)
@@ -255,7 +268,8 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
     return TunedController(gains, ctrl, float(settling_time_target), metrics, float(damping))
 
 
-def _search_target(plant, structure, target, method, damping, dt, theta0):
+def _search_target(plant: ct.TransferFunction, structure: str, target: float, method: str, damping: float,
+                   dt: float, theta0: NDArray[np.float64]) -> PIDGains:
     """Gains of the global search for ``target``; ValueError (the fastest loop that exists, and why) if too fast."""
     fastest = fastest_controller(plant, structure, method, damping, dt=dt).metrics.settling_time
     if target < (1 - 0.05) * fastest:
@@ -266,7 +280,7 @@ def _search_target(plant, structure, target, method, damping, dt, theta0):
     return _gains_from(names, theta, dt)
 
 
-def _too_fast(plant, structure, target, damping, fastest):
+def _too_fast(plant: ct.TransferFunction, structure: str, target: float, damping: float, fastest: float) -> str:
     """The message for a target faster than every admissible loop: the fastest one, and for a PI why."""
     kind = "critically damped" if damping == 1.0 else f"damping {damping:g}"
     text = (f"settling_time_target = {target} s is out of reach of a {kind} {structure} on this plant: "
@@ -279,7 +293,7 @@ def _too_fast(plant, structure, target, damping, fastest):
     return text
 
 
-def _integrator_pole(plant):
+def _integrator_pole(plant: ct.TransferFunction) -> float | None:
     """``a`` if ``plant`` is ``K / (s (s + a))`` with ``a > 0`` (eq. 12's form), else None."""
     num = np.trim_zeros(np.asarray(plant.num[0][0], float), "f")
     den = np.asarray(plant.den[0][0], float)

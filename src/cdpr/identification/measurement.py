@@ -29,6 +29,7 @@ import math
 
 import control
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.signal import lfilter
 
 from .._validate import one_of, positive
@@ -39,18 +40,19 @@ __all__ = ["MEASUREMENTS", "simulate_zoh"]
 MEASUREMENTS = ("encoder", "instantaneous")
 
 
-def _is_encoder(measurement) -> bool:
+def _is_encoder(measurement: object) -> bool:
     """True for the encoder model (mean over the sample period), False for instantaneous samples; a
     ``measurement`` not in :data:`MEASUREMENTS` is refused."""
     return one_of("measurement", measurement, MEASUREMENTS) == "encoder"
 
 
-def _integrated(tf) -> control.TransferFunction:
+def _integrated(tf: control.TransferFunction) -> control.TransferFunction:
     """``tf`` times an integrator ``1/s`` (the speed model to the angle model, eq. 9)."""
     return tf * control.tf([1.0], [1.0, 0.0])
 
 
-def simulate_zoh(tf, u, dt: float, measurement: str = "instantaneous") -> np.ndarray:
+def simulate_zoh(tf: control.TransferFunction, u: ArrayLike, dt: float,
+                 measurement: str = "instantaneous") -> NDArray[np.float64]:
     """Response of a continuous ``tf`` to samples of ``u`` held between samples, from rest.
 
     Discretises with ``control.c2d(tf, dt, 'zoh')`` and filters;
@@ -93,8 +95,8 @@ def simulate_zoh(tf, u, dt: float, measurement: str = "instantaneous") -> np.nda
     return lfilter(num / den[0], den / den[0], np.asarray(u, float))
 
 
-def _first_order_response(gain: float, pole: float, delay: float, u: np.ndarray, dt: float,
-                          mean: bool) -> np.ndarray:
+def _first_order_response(gain: float, pole: float, delay: float, u: NDArray[np.float64], dt: float,
+                          mean: bool) -> NDArray[np.float64]:
     """Exact sampled response of gain·e^{-delay s}/(s + pole) to a held input, from rest.
 
     The delayed input changes once inside each period, a fraction ``frac``

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .._data import data_path
 from .._validate import integer, positive, real_array
@@ -59,13 +60,14 @@ STEP_DATA_COLUMNS = ("experiment", "time_s", "pwm_percent", "encoder_counts")
 _REQUIRED_META = ("ppr", "sample_time_s", "validation_experiment")
 
 # --------------------------------------------------------------------- eq. 10
-def _encoder(encoder_ppr, dt) -> None:
+def _encoder(encoder_ppr: ArrayLike, dt: ArrayLike) -> None:
     """Checks eq. 10's ``encoder_ppr`` (counts per revolution) and ``dt`` (s): both > 0, numbers or arrays."""
     real_array("encoder_ppr", encoder_ppr, lo=0.0, lo_open=True, unit="counts per revolution")
     real_array("dt", dt, lo=0.0, lo_open=True, unit="s")
 
 
-def counts_to_rpm(counts, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
+def counts_to_rpm(counts: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR,
+                  dt: float = PAPER_DT) -> NDArray[np.float64]:
     """Eq. 10: encoder counts per sample to output speed (rpm).
 
     ω = counts / ppr · 60 / T.
@@ -99,7 +101,7 @@ def counts_to_rpm(counts, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
     return np.asarray(counts, dtype=float) / encoder_ppr * 60.0 / dt
 
 
-def rpm_to_counts(rpm, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
+def rpm_to_counts(rpm: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR, dt: float = PAPER_DT) -> NDArray[np.float64]:
     """Inverse of eq. 10: the (real-valued) counts per sample of a speed in rpm.
 
     Parameters
@@ -154,7 +156,7 @@ class StepData:
     source: str = ""
     metadata: dict = field(default_factory=dict)
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         integer("encoder_ppr", self.encoder_ppr, lo=1)
         positive("dt", self.dt, "s")
         integer("validation_experiment", self.validation_experiment)
@@ -172,7 +174,7 @@ class StepData:
     @property
     def speed_deg_s(self) -> np.ndarray:
         """Output speed (°/s): eq. 10 times 6, the unit in which we read eq. 11."""
-        return rpm_to_deg_s(self.speed_rpm)
+        return np.asarray(rpm_to_deg_s(self.speed_rpm))
 
     def select(self, experiment: int) -> StepData:
         """The rows of one experiment.

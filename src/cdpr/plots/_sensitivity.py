@@ -5,15 +5,23 @@ Errors are in % of each move's length (:class:`cdpr.motion.sensitivity.Sensitivi
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import TYPE_CHECKING
+
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.figure import Figure
+from numpy.typing import ArrayLike
+
+if TYPE_CHECKING:
+    from ..motion.sensitivity import Sensitivity
 
 __all__ = ["plot_placement_sensitivity", "plot_parameter_sensitivity"]
 
 _MEASURES = (("deviation", "largest deviation (%)"), ("end", "end-point error (%)"))
 
 
-def plot_placement_sensitivity(x, y, sensitivity, title: str = ""):
+def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitivity, title: str = "") -> Figure:
     """One map per direction and measure: the loaded error against the move's midpoint (mm).
 
     Parameters
@@ -45,7 +53,7 @@ def plot_placement_sensitivity(x, y, sensitivity, title: str = ""):
     return fig
 
 
-def plot_parameter_sensitivity(sweeps: dict, title: str = ""):
+def plot_parameter_sensitivity(sweeps: Mapping[str, tuple[ArrayLike, Sensitivity]], title: str = "") -> Figure:
     """The loaded errors of every direction against each parameter (one column per parameter).
 
     Parameters
