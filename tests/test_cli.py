@@ -7,10 +7,11 @@ import subprocess
 import sys
 
 import pytest
-from test_sizing import CORR_RPM, CORR_TAU, PAPER_RPM, PAPER_TAU
 
 import cdpr
 from cdpr.cli import main
+from conftest import timeout_s
+from references import CORR_RPM, CORR_TAU, PAPER_RPM, PAPER_TAU
 
 
 def _json(capsys, *args):
@@ -37,7 +38,7 @@ def test_options_reach_the_model(capsys):
 
 
 def test_reading_flag(capsys):
-    """Default 'paper' (Table 2 within 1 %); both readings are the hand closed forms of test_sizing."""
+    """Default 'paper' (Table 2 within 1 %); both readings are the hand closed forms of references.py."""
     paper = _json(capsys)
     assert paper["reading"] == "paper" and paper["motor_path_quadrant"] == "braking" and paper["motor_path_ok"]
     assert paper["motor_reverse_quadrant"] == "motoring" and paper["motor_reverse_ok"] and not paper["motor_corner_ok"]
@@ -114,8 +115,8 @@ def test_bad_arguments_one_line_exit_2(capsys, args, needle):
 
 def test_python_dash_m_entry_point():
     ok = subprocess.run([sys.executable, "-m", "cdpr", "size", "--json"], capture_output=True, text=True,
-                        timeout=60)
+                        timeout=timeout_s(120))
     assert ok.returncode == 0 and json.loads(ok.stdout)["torque_Nm"] == cdpr.size_actuators().torque
     bad = subprocess.run([sys.executable, "-m", "cdpr", "size", "--payload", "0"], capture_output=True,
-                         text=True, timeout=60)
+                         text=True, timeout=timeout_s(120))
     assert bad.returncode == 2 and bad.stdout == "" and len(bad.stderr.splitlines()) == 1

@@ -119,7 +119,8 @@ RECORDS = {
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate
 #: before computing); their callees' acceptance of numpy scalars is checked here.
-SLOW = {"tune_controller", "method_study", "load_effects", "mechanism_study", "gap_for_deviation", "spread_for_gap"}
+SLOW = {"tune_controller", "fastest_controller",
+        "method_study", "load_effects", "mechanism_study", "gap_for_deviation", "spread_for_gap"}
 
 _CSV = "time_s,pwm_percent,encoder_counts\n" + "".join(f"{0.01 * k:.2f},{50 if k else 0},{2 * k}\n"
                                                         for k in range(12))
@@ -212,6 +213,7 @@ VALID = {
     "settling_cell": lambda: {"settling_time": 1.5},
     "overshoot_cell": lambda: {"overshoot": 2.0},
     "tune_controller": lambda: {"plant": cdpr.paper_plant(), "structure": "PD", "settling_time_target": 1.5},
+    "fastest_controller": lambda: {"plant": cdpr.paper_plant(), "structure": "PI"},
     "pi_settling_bound": lambda: {"pole": 1.933},
     "DriveParams": lambda: {},
     "reflected_dynamics": lambda: {"stall_torque": 1.42, "free_speed_rpm": 150.0, "gear_ratio": 70.0,
@@ -250,11 +252,14 @@ OUT_OF_RANGE = {
     ("drum_load_torques", "ax"): None, ("drum_load_torques", "ay"): None,
     ("load_torques_at_lengths", "fx"): None, ("load_torques_at_lengths", "fy"): None,
     ("quintic_profile", "dq"): None,
+    ("straight_move", "x0"): None, ("straight_move", "y0"): None,
+    ("straight_move", "x1"): None, ("straight_move", "y1"): None,
     ("SizingInput", "x_initial"): 1.0, ("SizingInput", "x_final"): 1.0,  # beyond workspace_length = 0.9 m
     ("StepData", "validation_experiment"): None,
     ("simulate_motor", "seed"): -1, ("synthetic_counts", "seed"): -1,
     ("settling_time", "y_final"): None, ("overshoot_cell", "overshoot"): None,
     ("tune_controller", "damping"): 1.5,
+    ("fastest_controller", "damping"): 1.5,
     ("simulate_drive", "initial_load"): 1000.0,  # beyond the 100 % saturation
     ("Transmission", "backdriving_efficiency"): 1.5,  # at most 1; <= 0 is a self-locking gear
     ("crossing_times", "start"): None,
@@ -267,8 +272,9 @@ INF_ALLOWED = {("settling_cell", "settling_time"), ("relative_error_cell", "valu
 
 
 def _kind(p: inspect.Parameter) -> str | None:
-    """"int" or "real" for a numeric parameter (from its annotation, else its default), else None."""
-    if p.annotation is not inspect.Parameter.empty:
+    """"int" or "real" for a numeric parameter (from its annotation, else its default), else None; an
+    ``ArrayLike`` parameter (a number or an array) counts as numeric when its default is a number."""
+    if p.annotation is not inspect.Parameter.empty and "ArrayLike" not in str(p.annotation):
         parts = {s.strip() for s in str(p.annotation).split("|")}
         if not (parts & {"float", "int"}) or not parts <= {"float", "int", "None"}:
             return None

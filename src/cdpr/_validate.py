@@ -22,13 +22,15 @@ from __future__ import annotations
 import math
 import numbers
 from collections.abc import Collection
+from typing import TypeGuard
 
 import numpy as np
+from numpy.typing import NDArray
 
 __all__ = ["real", "positive", "non_negative", "integer", "one_of", "real_array", "range_text"]
 
 
-def _is_real(value: object) -> bool:
+def _is_real(value: object) -> TypeGuard[numbers.Real]:
     # The exact-type test first: it is ten times faster than the ABC check, and load_torques_at_lengths
     # runs in a simulation's inner loop.
     return type(value) in (float, int) or (isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)))
@@ -85,7 +87,7 @@ def real(name: str, value: object, *, lo: float = -math.inf, hi: float = math.in
     """
     if not _is_real(value):
         raise TypeError(f"{name} must be a real number, got {value!r} ({type(value).__name__})")
-    x = float(value)  # type: ignore[arg-type]
+    x = float(value)
     inside = ((allow_inf and not math.isnan(x)) or math.isfinite(x)) and (x > lo if lo_open else x >= lo) and (
         x < hi if hi_open else x <= hi)
     if not inside:
@@ -198,7 +200,7 @@ def one_of(name: str, value: object, choices: Collection[object]) -> object:
 
 
 def real_array(name: str, value: object, *, lo: float = -math.inf, hi: float = math.inf, lo_open: bool = False,
-               unit: str = "") -> np.ndarray:
+               unit: str = "") -> NDArray[np.float64]:
     """``value`` as a float array, every element checked as :func:`real` checks a number.
 
     Parameters

@@ -28,6 +28,7 @@ import math
 import sys
 from dataclasses import fields
 from pathlib import Path
+from typing import NoReturn
 
 from ._validate import positive
 from .model.robot import table1_robot
@@ -50,7 +51,7 @@ _NUMBERS = tuple(f.name for f in fields(SizingInput) if f.name != "reading")
 class _OneLineParser(argparse.ArgumentParser):
     """An ArgumentParser whose errors are one line and exit code 2."""
 
-    def error(self, message: str):
+    def error(self, message: str) -> NoReturn:
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
@@ -81,7 +82,7 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _track_parser(sub) -> None:
+def _track_parser(sub: argparse._SubParsersAction[_OneLineParser]) -> None:
     rob = table1_robot()
     trk = sub.add_parser("track", help="measure the effector's path from a video (paper §4)",
                          description="Track the effector's marker through a video and write its path as CSV.")
@@ -182,7 +183,7 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _track(args) -> int:
+def _track(args: argparse.Namespace) -> int:
     """``cdpr track``: the path from a video, as CSV; 0, or 2 with one line on stderr."""
     def progress(done: int, total: int) -> None:
         print(f"cdpr track: {done}/{total or '?'} frames", file=sys.stderr, flush=True)

@@ -30,13 +30,16 @@ that net input.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Generator, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import control as ct
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .._validate import integer, non_negative, positive, real, real_array
-from ..identification.dc_motor import as_motor
+from ..identification.dc_motor import Motor, as_motor
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR
 from .transmission import Transmission, _net_input
 
@@ -88,7 +91,7 @@ class DriveParams:
     anti_windup: bool = False
     transmission: Transmission = Transmission()
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         checked = {"dt": positive("dt", self.dt, "s"), "units_per_rev": positive("units_per_rev", self.units_per_rev),
                    "dead_band": non_negative("dead_band", self.dead_band, "PWM %")}
         if self.u_limit is not None:
@@ -160,7 +163,18 @@ class DriveResult:
         return self.reference - self.y
 
 
-def _times(t, reference, dt):
+#: The records of a run of the loop (:meth:`DriveLoop.steps`): plant states, commanded and applied inputs, loads
+#: and net inputs.
+_Records = tuple[Sequence[Sequence[float]], list[float], list[float], list[float], list[float]]
+#: The loop as a generator: yields the true position, receives the sample's load, returns the records.
+_Loop = Generator[float, float, _Records]
+#: A load input per sample (PWM %), or a function of the time (s) and the true position (plant units).
+_Load = NDArray[np.float64] | Callable[[float, float], float] | None
+#: :meth:`DriveLoop.gear`: the backdrive factor λ, the velocity weights and the stop matrix.
+_Gear = tuple[float, float, float, NDArray[np.float64]]
+
+
+def _times(t: ArrayLike, reference: ArrayLike, dt: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """``t`` (s) and ``reference`` as float arrays, checked to be one uniformly sampled signal at ``dt``."""
     t, r = real_array("t", t, unit="s"), real_array("reference", reference)
     if t.ndim != 1 or t.size < 2:
@@ -172,7 +186,7 @@ def _times(t, reference, dt):
     return t, r
 
 
-def _controller_coefficients(controller, dt):
+def _controller_coefficients(controller: ct.TransferFunction, dt: float) -> tuple[list[float], list[float]]:
     if not isinstance(controller, ct.TransferFunction) or controller.ninputs != 1 or controller.noutputs != 1:
         raise ValueError("controller must be a SISO discrete control.TransferFunction")
     if not ct.isdtime(controller, strict=True) or not math.isclose(float(controller.dt), dt, rel_tol=1e-9):
@@ -187,7 +201,8 @@ def _controller_coefficients(controller, dt):
     return b.tolist(), (den[1:] / den[0]).tolist()
 
 
-def _plant_matrices(plant, dt):
+def _plant_matrices(plant: ct.LTI | Motor,
+                    dt: float) -> tuple[ct.StateSpace, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     if not isinstance(plant, ct.LTI) and hasattr(plant, "gain") and hasattr(plant, "pole"):
         plant = as_motor(plant).position_tf  # a Motor or a fitted model: eq. 12 from its gain and pole
     if not isinstance(plant, ct.LTI) or plant.ninputs != 1 or plant.noutputs != 1 or not ct.isctime(plant):
@@ -200,7 +215,9 @@ def _plant_matrices(plant, dt):
     return sys, np.asarray(sysd.A), np.asarray(sysd.B)[:, 0], np.asarray(sysd.C)[0]
 
 
-def simulate_drive(controller, plant, t, reference, drive: DriveParams | None = None, load=None,
+def simulate_drive(controller: ct.TransferFunction, plant: ct.LTI | Motor, t: ArrayLike, reference: ArrayLike,
+                   drive: DriveParams | None = None,
+                   load: ArrayLike | Callable[[float, float], float] | None = None,
                    initial_load: float | None = None) -> DriveResult:
     """Simulate a discrete ``controller`` driving a continuous ``plant`` through ``drive``.
 
@@ -285,7 +302,7 @@ class DriveLoop:
     drive: DriveParams
 
     @classmethod
-    def of(cls, controller, plant, drive: DriveParams) -> DriveLoop:
+    def of(cls, controller: ct.TransferFunction, plant: ct.LTI | Motor, drive: DriveParams) -> DriveLoop:
         """The loop of ``controller`` and ``plant`` discretised for ``drive``.
 
         Parameters
@@ -331,7 +348,7 @@ class DriveLoop:
             raise ValueError("initial_load needs a plant with an integrator (it must rest with zero input)")
         return (v * (reference - e0) / (c_c @ v)).tolist(), e0, load
 
-    def steps(self, r: list, initial_load: float | None = None):
+    def steps(self, r: list[float], initial_load: float | None = None) -> _Loop:
         """The loop as a generator: yields the true position at each sample, receives that sample's load.
 
         Yields ``len(r) + 1`` positions (the last after the final step) and
@@ -355,7 +372,7 @@ class DriveLoop:
         steps = _steps2 if small else _steps
         return steps(r, self.b, self.a, self.ad, self.bd, self.cd, self.drive, start)
 
-    def gear(self) -> tuple[float, float, float, np.ndarray]:
+    def gear(self) -> _Gear:
         """What the loop needs to follow the gear's regime: ``(λ, velocity weights, stop matrix)``.
 
         The velocity is ``C A x`` (a plant of relative degree 2); the stop matrix maps ``(y, 0)`` to the
@@ -369,7 +386,8 @@ class DriveLoop:
         return self.drive.transmission.backdrive_factor, float(vel[0]), float(vel[1]), \
             np.linalg.inv(np.stack([c_c, vel]))
 
-    def run(self, t: np.ndarray, r: np.ndarray, load=None, initial_load: float | None = None) -> DriveResult:
+    def run(self, t: NDArray[np.floating[Any]], r: NDArray[np.floating[Any]], load: _Load = None,
+            initial_load: float | None = None) -> DriveResult:
         """The loop on checked ``t``, ``r``; ``load`` None, an array of the shape of t, or ``f(t_k, y_k)``.
 
         Parameters
@@ -401,7 +419,9 @@ class DriveLoop:
             return self.result(t, r, *stop.value)
         raise AssertionError("the drive loop ran past its samples")  # pragma: no cover
 
-    def result(self, t, r, x_hist, u_cmd, u_out, d_out, net_out) -> DriveResult:
+    def result(self, t: NDArray[np.floating[Any]], r: NDArray[np.floating[Any]], x_hist: Sequence[Sequence[float]],
+               u_cmd: Sequence[float], u_out: Sequence[float], d_out: Sequence[float],
+               net_out: Sequence[float]) -> DriveResult:
         """A :class:`DriveResult` from the loop's records.
 
         Parameters
@@ -429,7 +449,9 @@ class DriveLoop:
         return DriveResult(t, r, y, y_meas, vel, np.asarray(u_cmd), u, drive, d)
 
 
-def _steps(r, b, a, ad, bd, cd, drive, start=None):
+def _steps(r: Sequence[float], b: Sequence[float], a: Sequence[float], ad: Sequence[Sequence[float]],
+           bd: Sequence[float], cd: Sequence[float], drive: DriveParams,
+           start: tuple[list[float], float, float] | None = None) -> _Loop:
     """The sample-by-sample recursion on plain floats (any order), as a generator (see :meth:`DriveLoop.steps`).
 
     ``start``: None (rest at 0) or ``(plant state, error, input)`` held before the first sample.
@@ -468,7 +490,9 @@ def _steps(r, b, a, ad, bd, cd, drive, start=None):
     return x_hist, u_cmd, u_out, d_out, net_out
 
 
-def _steps2(r, b, a, ad, bd, cd, drive, start=None, gear=None):
+def _steps2(r: Sequence[float], b: Sequence[float], a: Sequence[float], ad: Sequence[Sequence[float]],
+            bd: Sequence[float], cd: Sequence[float], drive: DriveParams,
+            start: tuple[list[float], float, float] | None = None, gear: _Gear | None = None) -> _Loop:
     """:func:`_steps` unrolled for plants and controllers of order <= 2 (zero-padded).
 
     ``gear``: None (lossless gear, the plant driven by ``u - load``) or :meth:`DriveLoop.gear`'s

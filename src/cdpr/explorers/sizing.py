@@ -9,7 +9,9 @@ infeasible inputs show a readable message, never a traceback.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
+from typing import Any
 
 import ipywidgets as widgets
 
@@ -72,13 +74,13 @@ class SizingComputation:
     path: cdpr.MotorCheck
     path_reverse: cdpr.MotorCheck
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[cdpr.SizingResult | cdpr.MotorSpec | cdpr.MoveProfile]:
         return iter((self.sizing, self.motor, self.profile))
 
 
 def _verdict(result: SizingComputation) -> str:
     """The along-path verdict (the move as set), then the corner bound (lifting) and the holding bound, each named."""
-    res, motor, _ = result
+    res, motor = result.sizing, result.motor
     path, corner = result.path, res.check_motor(motor, "motoring")
     state = (("<span style='color:#070'>Along the path the motor carries the move</span>", "≤") if path.ok else
              ("<span class='cdpr-warning'>Along the path the motor is short</span>", ">"))
@@ -171,7 +173,7 @@ class SizingApp(Explorer):
                                                      for way in ("forward", "reverse")))
 
     def rows(self, result: SizingComputation) -> list[tuple[str, float, str, str]]:
-        res, motor, prof = result
+        res, motor, prof = result.sizing, result.motor, result.profile
         path, corner = result.path, res.check_motor(motor, "motoring")
         return [
             ("Minimum torque required", res.torque, "N·m", "torque"),
@@ -203,10 +205,10 @@ class SizingApp(Explorer):
         result : SizingComputation
             What :meth:`compute` returned.
         """
-        self.plot.update(*result)
+        self.plot.update(result.sizing, result.motor, result.profile)
 
 
-def sizing_app(**kwargs) -> SizingApp:
+def sizing_app(**kwargs: Any) -> SizingApp:
     """The sizing explorer (see :class:`SizingApp`); display it in a notebook or serve it with Voilà.
 
     Parameters

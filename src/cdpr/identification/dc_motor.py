@@ -46,6 +46,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import control as ct
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .._validate import positive, real_array
 from ..paper import PAPER
@@ -88,7 +90,7 @@ class Motor:
     gain: float
     pole: float
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         object.__setattr__(self, "gain", positive("gain", self.gain, "°/s per PWM % per s"))
         object.__setattr__(self, "pole", positive("pole", self.pole, "1/s"))
 
@@ -136,7 +138,7 @@ def paper_motor() -> Motor:
     return Motor(PAPER.value("identification.velocity_tf_gain"), PAPER.value("identification.velocity_tf_pole"))
 
 
-def as_motor(model) -> Motor:
+def as_motor(model: object) -> Motor:
     """``model`` as a :class:`Motor`: itself if it is one, else ``Motor(model.gain, model.pole)``.
 
     Parameters
@@ -171,7 +173,7 @@ def free_speed_input(motor: Motor | None = None, free_speed_rpm: float | None = 
     return positive("free_speed_rpm", w, "rpm") / motor.steady_speed_rpm_per_input
 
 
-def load_input(torque, stall_torque: float | None = None):
+def load_input(torque: ArrayLike, stall_torque: float | None = None) -> NDArray[np.float64]:
     """A load torque at the output shaft as plant input, PWM %: ``100 τ / τ_stall``.
 
     The relation of Table 3 at zero speed (100 % PWM holds the stall torque);

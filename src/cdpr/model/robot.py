@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .._validate import one_of, positive, real
 from ..paper import PAPER
@@ -58,7 +59,7 @@ class Robot:
     effector_height: float
     pulley_radius: float
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for f in fields(self):
             object.__setattr__(self, f.name, positive(f.name, getattr(self, f.name), "m"))
         if self.effector_width >= self.frame_width:
@@ -145,7 +146,7 @@ class Robot:
         w2, h2 = 0.5 * self.effector_width, 0.5 * self.effector_height
         return w2, self.frame_width - w2, h2, self.frame_height - h2
 
-    def contains(self, x, y):
+    def contains(self, x: ArrayLike, y: ArrayLike) -> bool | NDArray[np.bool_]:
         """Whether the effector centred at (x, y) lies strictly inside :attr:`centre_bounds`.
 
         Parameters
@@ -194,7 +195,8 @@ class Robot:
         y0 = 0.5 * self.effector_height if placement == "inside" else 0.0
         return x0, x0 + length, y0, y0 + height
 
-    def desired_to_frame(self, x, y, length: float, height: float, placement: str = "inside"):
+    def desired_to_frame(self, x: ArrayLike, y: ArrayLike, length: float, height: float,
+                         placement: str = "inside") -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Robot-frame coordinates (m) of a point (x, y) given in the frame
         of a desired workspace ``length × height`` placed as in
         :meth:`desired_workspace` (origin at that workspace's bottom-left).

@@ -26,9 +26,12 @@ gear backlash (§3.3.3), not friction; the frictions here are ours.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 from scipy.optimize import brentq
 
 from .._validate import integer, non_negative, one_of, positive, real
@@ -72,7 +75,7 @@ def _percent() -> float:
 
 
 def pd_offsets(robot: Robot | None = None, mass: float | None = None, reading: str = "degrees",
-               cable: bool = False):
+               cable: bool = False) -> dict[str, tuple[float, float]]:
     """Closed-form PD offset ``load / P`` along each move's desired path: drum angle (rad) or cable (m).
 
     Parameters
@@ -139,7 +142,8 @@ def sag_study(robot: Robot | None = None) -> list[SagCase]:
             for reading, units in UNITS_PER_REV.items() for name, c in ctrls.items()]
 
 
-def thread_friction_needed(drum_radius: float, thread_radius: float, flank_half_angle: float = math.radians(30)):
+def thread_friction_needed(drum_radius: float, thread_radius: float,
+                           flank_half_angle: float = math.radians(30)) -> float:
     """Friction coefficient that makes a drum self-holding on a fixed threaded shaft: ``cos β · r / r_t``.
 
     The cable pulls the drum sideways with its tension T (at right angles to
@@ -226,7 +230,7 @@ class Mechanisms:
         return bool(np.any(self.friction_worst <= pct) or np.any(self.integral_worst <= pct))
 
 
-def _worst(robot, **kwargs) -> float:
+def _worst(robot: Robot, **kwargs: Any) -> float:
     return max(e.worst for e in move_errors(robot, **kwargs).values())
 
 
@@ -361,7 +365,7 @@ class Hypothesis:
     best: float
 
 
-def _threshold(worst, values) -> tuple[float | None, float]:
+def _threshold(worst: Callable[[float], float], values: NDArray[np.float64]) -> tuple[float | None, float]:
     """Where ``worst`` first falls to the paper's 3 % along ``values`` (scanned in that order, then brentq).
 
     Returns the value at the boundary (None if no value is within, the first value if it already is) and the

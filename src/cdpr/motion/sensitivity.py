@@ -18,9 +18,12 @@ vertical moves'.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .._validate import integer, one_of, real_array
 from ..control.pid import PIDGains, paper_gains, pid_tf
@@ -48,7 +51,7 @@ DIRECTIONS = {"right": (0.2, 0.0), "left": (-0.2, 0.0), "up": (0.0, 0.2), "down"
 _HORIZONTAL, _VERTICAL = ("right", "left"), ("up", "down")
 
 
-def move_through(midpoint, direction: str) -> Move:
+def move_through(midpoint: Sequence[float], direction: str) -> Move:
     """The move of :data:`DIRECTIONS` ``direction`` whose midpoint is ``midpoint``.
 
     Parameters
@@ -91,7 +94,8 @@ class Sensitivity:
         k = self.directions.index(direction)
         return MoveError(self.deviation[k], self.end[k])
 
-    def _group(self, names, reduce):
+    def _group(self, names: Iterable[str],
+               reduce: Callable[..., NDArray[np.float64]]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         rows = [self.directions.index(n) for n in names]
         return reduce(self.deviation[rows], axis=0), reduce(self.end[rows], axis=0)
 
@@ -109,7 +113,7 @@ class Sensitivity:
         return np.maximum(self.deviation, self.end).max(axis=0)
 
 
-def _errors(robot, moves, **kwargs):
+def _errors(robot: Robot, moves: Iterable[Move], **kwargs: Any) -> tuple[list[float], list[float]]:
     """Deviation and end error (%) of each move, loaded; NaN where the motors cannot hold the start."""
     dev, end = [], []
     for m in moves:
@@ -125,7 +129,8 @@ def _errors(robot, moves, **kwargs):
 
 
 def placement_sensitivity(robot: Robot | None = None, nx: int = 5, ny: int = 3,
-                          directions=tuple(DIRECTIONS)) -> tuple[np.ndarray, np.ndarray, Sensitivity]:
+                          directions: Sequence[str] = tuple(DIRECTIONS),
+                          ) -> tuple[np.ndarray, np.ndarray, Sensitivity]:
     """Every direction with its midpoint on an ``nx`` × ``ny`` grid over the desired workspace, loaded.
 
     The grid keeps every move inside the desired workspace (Table 1's 0.9 m × 0.3 m, placed as
@@ -166,8 +171,8 @@ def placement_sensitivity(robot: Robot | None = None, nx: int = 5, ny: int = 3,
 PARAMETERS = {"duration": "s", "mass": "kg", "P": "× Table 4's P"}
 
 
-def parameter_sensitivity(parameter: str, values, robot: Robot | None = None,
-                          directions=tuple(DIRECTIONS)) -> Sensitivity:
+def parameter_sensitivity(parameter: str, values: ArrayLike, robot: Robot | None = None,
+                          directions: Sequence[str] = tuple(DIRECTIONS)) -> Sensitivity:
     """Every direction through the desired workspace's centre, loaded, with one parameter at each value.
 
     Parameters

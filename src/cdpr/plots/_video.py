@@ -2,15 +2,24 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import TYPE_CHECKING
+
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.figure import Figure
+
+if TYPE_CHECKING:
+    from ..motion.simulation import MoveResult
+    from ..video.accuracy import VideoMeasurement
 
 __all__ = ["plot_video_moves"]
 
 _MM = 1e3
 
 
-def plot_video_moves(free, measured, title: str = ""):
+def plot_video_moves(free: Mapping[str, MoveResult], measured: Mapping[str, VideoMeasurement],
+                     title: str = "") -> Figure:
     """Each move's desired path, the load-free drives' path through the direct kinematics (red) and the loaded
     move as measured from its synthetic video (violet); one axis per move (mm, axes not to scale).
 

@@ -64,9 +64,11 @@ inertia in :mod:`cdpr.sizing.dynamics`; Table 1's inputs and their checks (:clas
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .._validate import one_of, positive
 from ..model.kinematics import inverse_jacobian, joint_speeds
@@ -83,7 +85,8 @@ __all__ = [
 ]
 
 _N_MOVE = 401  # samples along a move
-def _edge_tensions(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float, g: float):
+def _edge_tensions(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float,
+                   g: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Per-side tensions at the candidate extremes of a horizontal edge.
 
     Along a horizontal line the left tension is ``∝ (s - a)·sqrt(a² + d²)``
@@ -107,7 +110,8 @@ def _edge_tensions(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float
     return x, np.array(cable_tensions(robot, x, y, mass, g))
 
 
-def _edge_extreme(robot: Robot, x_lo, x_hi, y, mass, g, largest: bool):
+def _edge_extreme(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float, g: float,
+                  largest: bool) -> tuple[float, tuple[float, float], str]:
     x, t = _edge_tensions(robot, x_lo, x_hi, y, mass, g)
     flat = int(np.argmax(t) if largest else np.argmin(t))
     side, i = divmod(flat, x.size)
@@ -203,7 +207,7 @@ class SizingResult:
             holding torque pulls in while the drum turns out), else
             ``"motoring"``. ``"motoring"`` also covers the reverse move.
         """
-        quadrant = one_of("quadrant", quadrant or ("braking" if self.pays_out else "motoring"), QUADRANTS)
+        quadrant = str(one_of("quadrant", quadrant or ("braking" if self.pays_out else "motoring"), QUADRANTS))
         return check_motor(motor, self.torque, -self.speed if quadrant == "braking" else self.speed)
 
     def as_dict(self) -> dict:
@@ -252,7 +256,9 @@ def size_actuators(inp: SizingInput | None = None, time_law: str = "constant", g
     return _size_on(inp, inp.robot(), time_law, positive("g", g, "m/s²"))
 
 
-def _drum_speeds_on_move(robot: Robot, p0, p1, duration: float, time_law: str, jacobian=inverse_jacobian):
+def _drum_speeds_on_move(robot: Robot, p0: ArrayLike, p1: ArrayLike, duration: float, time_law: str,
+                         jacobian: Callable[[Robot, ArrayLike, ArrayLike], NDArray[np.float64]] = inverse_jacobian,
+                         ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Positions (2, n) (m) and drum speeds (n, 2) (rad/s, + pays out) along a straight move sampled densely
     (:func:`cdpr.straight_path`, :func:`cdpr.joint_speeds` through ``jacobian``: :func:`cdpr.inverse_jacobian`
     or :func:`cdpr.printed_inverse_jacobian`)."""

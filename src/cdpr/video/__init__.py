@@ -6,10 +6,15 @@
 * :mod:`cdpr.video.accuracy`: tracked against true paths, and the method's own error budget.
 """
 
+import typing as _typing
+
 from . import accuracy, calibration, rendering, tracking
 from .accuracy import *  # noqa: F403
 from .calibration import *  # noqa: F403
 from .rendering import *  # noqa: F403
 from .tracking import *  # noqa: F403
 
-__all__ = [*calibration.__all__, *rendering.__all__, *tracking.__all__, *accuracy.__all__]
+# mypy reads an __all__ of literal strings only, so it is hidden from it: mypy then takes every public name
+# of the star imports above (each module's own __all__), the same names this list holds at run time.
+if not _typing.TYPE_CHECKING:
+    __all__ = [*calibration.__all__, *rendering.__all__, *tracking.__all__, *accuracy.__all__]
