@@ -324,7 +324,7 @@ def test_tuning_pd_preset_and_out_of_range_gain(pages):
     p = pages["tuning"]
     p.page.locator(".cdpr-structure button", has_text="PD").click()
     p.page.locator(".cdpr-preset").click()
-    ref = cdpr.loop_metrics(cdpr.paper_controllers()["PD"], cdpr.paper_plant(), horizon=6.0)
+    ref = cdpr.loop_metrics(cdpr.paper_controllers()["PD"], cdpr.paper_motor().position_tf, horizon=6.0)
     assert p.settled("settling-time", ref.settling_time) == ref.settling_time
     p.page.wait_for_function("g => document.querySelector('.cdpr-output').textContent.includes('P = ' + g)",
                              arg=f"{cdpr.paper_gains()['PD'].P:.4g}")

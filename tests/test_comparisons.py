@@ -195,7 +195,7 @@ def test_chapter_3_3_2_settling_times_are_python_controls(rows):
 
 
 def test_chapter_3_3_3_is_table5_simulated(rows):
-    perf = cdpr.evaluate_controllers(cdpr.paper_controllers(), cdpr.paper_plant())
+    perf = cdpr.evaluate_controllers(cdpr.paper_controllers(), cdpr.paper_motor().position_tf)
     ratios, errors = rows["3.3.3"][:2], rows["3.3.3"][2:]
     # Table 5's ITAE: PID 21.68, PI 16.44 over PD 8.905
     assert [c.paper for c in ratios] == pytest.approx([21.68 / 8.905, 16.44 / 8.905])
@@ -219,7 +219,7 @@ def _linear_deviation_percent(robot, move):
     y, _, _ = cdpr.quintic(move.start[1], move.end[1], 2.0, t)
     l0 = np.array(cdpr.inverse_kinematics(robot, *move.start))[:, None]
     q = (np.array(cdpr.inverse_kinematics(robot, x, y)) - l0) / robot.pulley_radius
-    pd, plant = cdpr.paper_controllers()["PD"], cdpr.paper_plant()
+    pd, plant = cdpr.paper_controllers()["PD"], cdpr.paper_motor().position_tf
     q_sim = np.stack([simulate_linear(pd, plant, t, np.degrees(qi)) for qi in q])
     xs, ys = cdpr.forward_kinematics(robot, *(l0 + robot.pulley_radius * np.radians(q_sim)))
     return 100 * cdpr.path_distance(xs, ys, move.start, move.end).max() / move.length

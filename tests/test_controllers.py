@@ -8,7 +8,7 @@ import pytest
 
 import cdpr
 
-PLANT = cdpr.paper_plant()
+PLANT = cdpr.paper_motor().position_tf
 
 
 def _python_control_loop(name, dt=0.01):
@@ -242,7 +242,7 @@ def test_method_steps_first_command_is_the_controllers_feedthrough():
     # gives P + 2 D N/(2 + N dt). Forward Euler's filter pole 1 - N dt lies outside the unit circle for N dt > 2.
     g = cdpr.paper_gains()["PD"]
     dt = 0.01
-    steps = cdpr.method_steps(g, cdpr.paper_plant(), dt=dt)
+    steps = cdpr.method_steps(g, cdpr.paper_motor().position_tf, dt=dt)
     assert steps.commands["backward_euler"][0] == pytest.approx(g.P + g.D * g.N / (1 + g.N * dt))
     assert steps.commands["tustin"][0] == pytest.approx(g.P + 2 * g.D * g.N / (2 + g.N * dt))
     assert steps.filter_product == pytest.approx(g.N * dt) and g.N * dt > 2

@@ -6,7 +6,7 @@ from linear_reference import simulate_linear
 
 import cdpr
 
-PLANT = cdpr.paper_plant()
+PLANT = cdpr.paper_motor().position_tf
 CTRLS = cdpr.paper_controllers()
 
 
@@ -114,14 +114,13 @@ def test_the_drive_takes_any_model_with_gain_and_pole():
 
 
 def test_one_motor_model_for_eq_11_and_12():
-    """Eq. 12 is eq. 11 times an integrator (python-control's own product), and the old names still work."""
+    """Eq. 12 is eq. 11 times an integrator (python-control's own product), (:attr:`cdpr.Motor.position_tf`)."""
     import control as ct
 
     m = cdpr.paper_motor()
     ref = ct.tf([1.0], [1.0, 0.0]) * ct.tf([m.gain], [1.0, m.pole])
     np.testing.assert_allclose(m.position_tf.num[0][0], ref.num[0][0])
     np.testing.assert_allclose(m.position_tf.den[0][0], ref.den[0][0])
-    assert m.velocity_tf.den[0][0].tolist() == m.tf.den[0][0].tolist()
     assert m.dc_gain == pytest.approx(17.18 / 1.933)
     assert m.time_constant == pytest.approx(1 / 1.933)
     assert m.full_pwm_speed == pytest.approx(100 * 17.18 / 1.933)

@@ -66,7 +66,7 @@ def test_pattern_signal_segments():
 
 
 def test_simulated_table5_ranks_pd_first():
-    perf = cdpr.evaluate_controllers(cdpr.paper_controllers(), cdpr.paper_plant())
+    perf = cdpr.evaluate_controllers(cdpr.paper_controllers(), cdpr.paper_motor().position_tf)
     assert cdpr.ranking(perf)[0] == "PD"
     assert cdpr.ranking(perf, "relative_error")[0] == "PD"
     with pytest.raises(ValueError, match="metric"):

@@ -154,7 +154,7 @@ def test_model_json_feeds_the_tuner(shipped):
     text = model_json(ident.result)
     model = cdpr.identify_first_order(shipped.time, shipped.pwm_percent, shipped.speed_deg_s)
     plant, description = plant_from_json(text)
-    expected = cdpr.position_model(model)
+    expected = model.position_tf
     np.testing.assert_allclose(plant.num[0][0], expected.num[0][0], rtol=1e-12)
     np.testing.assert_allclose(plant.den[0][0], expected.den[0][0], rtol=1e-12)
     assert "first order" in description
@@ -185,10 +185,10 @@ def test_tuning_table4_preset_equals_the_api(structure):
     app.preset.click()
     gains = cdpr.paper_gains()[structure]
     ctrl = cdpr.pid_tf(gains)
-    ref = cdpr.loop_metrics(ctrl, cdpr.paper_plant(), horizon=app.horizon.value)
+    ref = cdpr.loop_metrics(ctrl, cdpr.paper_motor().position_tf, horizon=app.horizon.value)
     for name in ("settling_time", "overshoot", "rise_time", "damping"):
         assert app.numbers[name] == getattr(ref, name)
-    t, y = _step(ctrl, cdpr.paper_plant(), app.horizon.value)  # python-control's own step response
+    t, y = _step(ctrl, cdpr.paper_motor().position_tf, app.horizon.value)  # python-control's own step response
     ones = np.ones_like(t)
     assert app.numbers["itae"] == pytest.approx(cdpr.itae(t, y, ones), rel=1e-7)
     assert app.numbers["relative_error"] == pytest.approx(cdpr.relative_error(y, ones), rel=1e-7)
@@ -198,7 +198,7 @@ def test_tuning_table4_preset_equals_the_api(structure):
 def test_tuning_method_and_sample_time_change_the_loop():
     app = TuningApp()
     app.method.value, app.dt.value = "tustin", 0.02
-    ref = cdpr.loop_metrics(cdpr.pid_tf(cdpr.paper_gains()["PID"], 0.02, "tustin"), cdpr.paper_plant(),
+    ref = cdpr.loop_metrics(cdpr.pid_tf(cdpr.paper_gains()["PID"], 0.02, "tustin"), cdpr.paper_motor().position_tf,
                             horizon=app.horizon.value)
     assert app.numbers["settling_time"] == ref.settling_time and app.numbers["damping"] == ref.damping
 
@@ -208,7 +208,7 @@ def test_tuning_by_specification_uses_the_tuner():
     app.structure.value = "PD"
     app.settling_target.value = 1.5
     app.tune.click()
-    tuned = cdpr.tune_controller(cdpr.paper_plant(), "PD", 1.5, dt=0.01)
+    tuned = cdpr.tune_controller(cdpr.paper_motor().position_tf, "PD", 1.5, dt=0.01)
     assert app.gains["P"].value == pytest.approx(tuned.gains.P, rel=1e-12)
     assert app.numbers["settling_time"] == pytest.approx(tuned.metrics.settling_time, abs=0.011)
     app.structure.value = "PI"  # a PI on this plant cannot settle in 1.5 s: a message, gains unchanged
@@ -223,7 +223,7 @@ def test_tuning_by_damping_specification():
     app.structure.value = "PD"
     app.damping_target.value = 0.5
     app.tune.click()
-    tuned = cdpr.tune_controller(cdpr.paper_plant(), "PD", 1.5, damping=0.5, dt=cdpr.units.PAPER_DT)
+    tuned = cdpr.tune_controller(cdpr.paper_motor().position_tf, "PD", 1.5, damping=0.5, dt=cdpr.units.PAPER_DT)
     assert app.gains["P"].value == pytest.approx(tuned.gains.P, rel=1e-12)
     assert app.numbers["overshoot"] == pytest.approx(100 * math.exp(-math.pi * 0.5 / math.sqrt(0.75)), rel=0.05)
 
@@ -234,7 +234,7 @@ def test_unstable_loop_warns_and_bad_discretisation_shows_the_package_message():
     app.gains["P"].value = 3.0
     assert app.result is not None and not app.result.stable
     assert "Unstable" in app.output.value and "settling_time" not in app.numbers
-    loop = cdpr.closed_loop(cdpr.pid_tf(app.controller_gains(), 0.1), cdpr.paper_plant())
+    loop = cdpr.closed_loop(cdpr.pid_tf(app.controller_gains(), 0.1), cdpr.paper_motor().position_tf)
     assert app.numbers["pole_radius"] == pytest.approx(np.max(np.abs(ct.poles(loop))), rel=1e-12)
     assert app.numbers["pole_radius"] > 1
     _no_traceback(app)

@@ -242,11 +242,11 @@ def test_identify_rejects_bad_series(bad, match):
         cdpr.identify_first_order(**args)
 
 
-def test_position_model_is_velocity_times_integrator(shipped_fit):
-    pos = cdpr.position_model(shipped_fit)
-    assert pos.num[0][0][-1] == pytest.approx(shipped_fit.gain)
-    assert pos.den[0][0].tolist() == pytest.approx([1.0, shipped_fit.pole, 0.0])
-    assert cdpr.position_model(shipped_fit.tf).den[0][0].tolist() == pytest.approx([1.0, shipped_fit.pole, 0.0])
+def test_position_tf_is_velocity_times_integrator(shipped_fit):
+    ref = control.tf([1.0], [1.0, 0.0]) * control.tf([shipped_fit.gain], [1.0, shipped_fit.pole])  # python-control
+    pos = shipped_fit.position_tf
+    np.testing.assert_allclose(pos.num[0][0], ref.num[0][0])
+    np.testing.assert_allclose(pos.den[0][0], ref.den[0][0])
 
 
 def test_degree_reading_is_the_one_consistent_with_table_3():

@@ -129,21 +129,21 @@ def test_table1_move_is_the_centreline_in_the_robot_frame():
     np.testing.assert_allclose(vx, 0.0)
 
 
-def test_quintic_straight_move_rests_at_both_ends():
-    x, y, vx, vy = cdpr.straight_move(0.0, 0.0, 0.3, 0.1, 2.0, np.array([0.0, 1.0, 2.0]), "quintic")
+def test_quintic_straight_path_rests_at_both_ends():
+    (x, y), (vx, vy), _ = cdpr.straight_path((0.0, 0.0), (0.3, 0.1), 2.0, np.array([0.0, 1.0, 2.0]), "quintic")
     np.testing.assert_allclose([x[-1], y[-1]], [0.3, 0.1])
     np.testing.assert_allclose([vx[0], vx[-1], vy[0], vy[-1]], 0.0)
     assert vx[1] == pytest.approx(0.3 / 2.0 * 30 / 16)
 
 
-def test_straight_move_rejects_an_unknown_time_law():
+def test_straight_path_rejects_an_unknown_time_law():
     with pytest.raises(ValueError, match="time_law must be 'constant' or 'quintic'"):
-        cdpr.straight_move(0, 0, 1, 1, 1.0, 0.5, "cubic")
+        cdpr.straight_path((0, 0), (1, 1), 1.0, 0.5, "cubic")
 
 
-def test_straight_move_rejects_a_non_positive_duration():
+def test_straight_path_rejects_a_non_positive_duration():
     with pytest.raises(ValueError, match=r"duration must be a finite number > 0 \(s\)"):
-        cdpr.straight_move(0, 0, 1, 1, 0.0, 0.5)
+        cdpr.straight_path((0, 0), (1, 1), 0.0, 0.5)
 
 
 # --- bad input: one test per case -------------------------------------------------------------

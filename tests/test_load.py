@@ -19,7 +19,7 @@ import cdpr
 from cdpr.model.statics import load_torques_at_lengths
 
 ROBOT = cdpr.table1_robot()
-PLANT = cdpr.paper_plant()
+PLANT = cdpr.paper_motor().position_tf
 CTRLS = cdpr.paper_controllers()
 TAU_STALL = 1.42  # N·m, Table 3
 K, POLE = 17.18, 1.933  # eq. 11
@@ -107,7 +107,7 @@ def test_load_line_is_the_torque_speed_line():
     """
     t = np.arange(0.0, 8.0, 0.01)
     for u, tau in ((100.0, 0.0), (100.0, 0.71), (60.0, 0.3)):
-        y = ct.forced_response(ct.ss(cdpr.paper_motor().velocity_tf), t, u - cdpr.load_input(tau)).outputs
+        y = ct.forced_response(ct.ss(cdpr.paper_motor().tf), t, u - cdpr.load_input(tau)).outputs
         line = 900.0 * (u / 100 - tau / TAU_STALL)
         assert y[-1] == pytest.approx(line, rel=0.013)
         assert y[-1] == pytest.approx(K / POLE * (u - 100 * tau / TAU_STALL), rel=1e-5)

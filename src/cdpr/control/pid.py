@@ -37,7 +37,6 @@ import control as ct
 import numpy as np
 from scipy import optimize
 
-from ..identification.dc_motor import paper_motor
 from ..paper import PAPER
 from ..units import PAPER_DT
 
@@ -49,7 +48,6 @@ __all__ = [
     "filter_pole",
     "paper_gains",
     "paper_controllers",
-    "paper_plant",
     "closed_loop",
     "loop_metrics",
     "settling_time",
@@ -218,11 +216,6 @@ def paper_controllers(dt: float = PAPER_DT, method: str = "backward_euler") -> d
         How ``1/s`` is discretised, one of :data:`PID_METHODS`.
     """
     return {name: pid_tf(g, dt, method) for name, g in paper_gains().items()}
-
-
-def paper_plant() -> ct.TransferFunction:
-    """The position plant of eq. 12, ``17.18 / (s² + 1.933 s)``: PWM % → degrees (our reading)."""
-    return paper_motor().position_tf
 
 
 def closed_loop(controller: ct.TransferFunction, plant: ct.TransferFunction) -> ct.TransferFunction:

@@ -123,7 +123,7 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
     Parameters
     ----------
     plant : control.TransferFunction
-        Continuous SISO plant (e.g. :func:`paper_plant`).
+        Continuous SISO plant (e.g. ``cdpr.paper_motor().position_tf``, eq. 12).
     structure : {'PI', 'PD', 'PID'}
         Controller terms.
     settling_time_target : float

@@ -49,7 +49,6 @@ from .pid import (
     overshoot_cell,
     paper_controllers,
     paper_gains,
-    paper_plant,
     pid_tf,
     settling_cell,
 )
@@ -233,7 +232,8 @@ def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemCheck,
     """
     motor = paper_motor()
     free = PAPER.value("motor.free_speed_rpm")
-    settling = {k: loop_metrics(c, paper_plant()).settling_time for k, c in paper_controllers(method=method).items()}
+    plant = motor.position_tf
+    settling = {k: loop_metrics(c, plant).settling_time for k, c in paper_controllers(method=method).items()}
     out = []
     for reading, rpm_per_unit in (("rpm per PWM % → rpm·s (literal)", 1.0),
                                   ("°/s per PWM % → degrees (ours)", 1.0 / DEG_PER_S_PER_RPM)):
@@ -290,7 +290,7 @@ def method_study(dt: float = PAPER_DT) -> list[MethodLoop]:
         PID then PD, each in the order of :data:`cdpr.PID_METHODS`.
     """
     rows = []
-    plant = paper_plant()
+    plant = paper_motor().position_tf
     for name in ("PID", "PD"):
         g = paper_gains()[name]
         for m in PID_METHODS:

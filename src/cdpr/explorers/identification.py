@@ -121,7 +121,7 @@ def model_json(view: IdentificationView) -> str:
 
 
 def plant_from_json(text: str) -> tuple[ct.TransferFunction, str]:
-    """The position plant (eq. 12's form, :func:`cdpr.position_model`) of a :func:`model_json` document.
+    """The position plant (eq. 12's form: the velocity model times an integrator) of a :func:`model_json` document.
 
     Returns
     -------
@@ -143,7 +143,7 @@ def plant_from_json(text: str) -> tuple[ct.TransferFunction, str]:
             from None
     if not (doc.get("kind") == "cdpr identified motor model" and np.all(np.isfinite(coeffs)) and den and den[0]):
         raise ValueError("not a model of the identification explorer (kind, finite num/den with den[0] != 0)")
-    plant = cdpr.position_model(ct.tf(num, den))
+    plant = ct.tf(num, [*den, 0.0], inputs="PWM %", outputs="angle (°)", name="eq 12")  # velocity × 1/s
     delay = doc.get("parameters", {}).get("delay", {}).get("value", 0.0)
     note = f", dead time {delay:.3g} s left out" if delay else ""
     name, measurement = doc.get("model", "model"), doc.get("measurement", "?")

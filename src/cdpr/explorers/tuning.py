@@ -3,7 +3,7 @@
 Gains come from sliders, from Table 4 (:func:`cdpr.paper_gains`) or from a
 settling-time and damping specification through :func:`cdpr.tune_controller`; the
 controller is discretised by :func:`cdpr.pid_tf` and closed around the plant
-(eq. 12, :func:`cdpr.paper_plant`, or a model identified in the
+(eq. 12, ``cdpr.paper_motor().position_tf``, or a model identified in the
 identification explorer) by :func:`cdpr.closed_loop`. Shown: the step
 response, settling time and overshoot (:func:`cdpr.loop_metrics`), ITAE and
 ê of the step (:func:`cdpr.itae`, :func:`cdpr.relative_error`), the
@@ -161,7 +161,7 @@ class TuningApp(Explorer):
 
     def plant(self) -> ct.TransferFunction:
         """The position plant chosen (continuous, PWM % → degrees)."""
-        return self.identified if self.plant_choice.value == _IDENTIFIED else cdpr.paper_plant()
+        return self.identified if self.plant_choice.value == _IDENTIFIED else cdpr.paper_motor().position_tf
 
     def set_gains(self, gains: cdpr.PIDGains) -> None:
         """Show ``gains`` on the sliders (one recomputation).

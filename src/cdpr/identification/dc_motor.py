@@ -97,9 +97,6 @@ class Motor:
         """Speed (°/s) per input (PWM %): ``gain / (s + pole)`` (eq. 11)."""
         return ct.tf([self.gain], [1.0, self.pole], inputs="PWM %", outputs="speed (°/s)", name="eq 11")
 
-    #: The same as :attr:`tf` (the drive's name for it).
-    velocity_tf = tf
-
     @property
     def position_tf(self) -> ct.TransferFunction:
         """Position (degrees) per input (PWM %): ``gain / (s² + pole s)`` (eq. 12, eq. 11 times an integrator)."""

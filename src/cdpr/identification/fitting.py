@@ -34,12 +34,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import control
 import numpy as np
 from scipy.optimize import least_squares
 
 from .dc_motor import Motor
-from .measurement import _check_measurement, _first_order_response, _integrated
+from .measurement import _check_measurement, _first_order_response
 from .stepdata import make_step_data
 from .synthetic import SEED, MotorParameters, NoiseModel
 
@@ -47,7 +46,6 @@ __all__ = [
     "fit_percent",
     "FirstOrderModel",
     "identify_first_order",
-    "position_model",
     "identify_synthetic",
 ]
 
@@ -251,6 +249,7 @@ def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderMod
     Instantaneous samples of 12/(s + 3), computed by python-control, give back
     the gain and pole:
 
+    >>> import control
     >>> t = np.arange(300) * 0.01
     >>> u = np.where(t < 1.5, 50.0, 20.0)
     >>> y = control.forced_response(control.c2d(control.tf([12.0], [1.0, 3.0]), 0.01), t, u).outputs
@@ -269,36 +268,6 @@ def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderMod
     _check_fitted_gain(gain)
     fit = fit_percent(y, simulate([gain, pole]))
     return FirstOrderModel(float(gain), float(pole), 0.0, fit, float(std[0]), float(std[1]), 0.0, T, measurement)
-
-
-def position_model(velocity) -> control.TransferFunction:
-    """Eq. 12: the position model, the velocity model times an integrator (eq. 9).
-
-    Parameters
-    ----------
-    velocity : control.TransferFunction or FirstOrderModel
-        Speed per input, e.g. °/s per PWM % (our reading of eq. 11).
-
-    Returns
-    -------
-    control.TransferFunction
-        Angle per input: degrees per PWM % when ``velocity`` is in °/s per %
-        (named "eq 12", input "PWM %", output "angle (°)").
-
-    Examples
-    --------
-    Eq. 11 as printed gives eq. 12 as printed, 17.18/(s² + 1.933 s):
-
-    >>> g = position_model(control.tf([17.18], [1.0, 1.933]))
-    >>> g.num[0][0].tolist(), g.den[0][0].tolist()
-    ([17.18], [1.0, 1.933, 0.0])
-    """
-    if isinstance(velocity, Motor):
-        return velocity.position_tf
-    tf = velocity.tf if hasattr(velocity, "tf") else velocity
-    pos = _integrated(tf)
-    return control.tf(pos.num, pos.den, inputs="PWM %", outputs="angle (°)", name="eq 12")
-
 
 
 def identify_synthetic(noise: NoiseModel | None = None, seed: int = SEED,

@@ -26,7 +26,6 @@ __all__ = [
     "inverse_jacobian",
     "printed_inverse_jacobian",
     "joint_speeds",
-    "straight_move",
     "table1_move",
 ]
 
@@ -348,31 +347,6 @@ def joint_speeds(robot: Robot, x, y, vx, vy, jacobian=None):
     return jinv[..., 0, 0] * vx + jinv[..., 0, 1] * vy, jinv[..., 1, 0] * vx + jinv[..., 1, 1] * vy
 
 
-def straight_move(x0, y0, x1, y1, duration: float, t, time_law: str = "constant"):
-    """Effector position and velocity along a straight move from (x0, y0) to (x1, y1).
-
-    Parameters
-    ----------
-    x0, y0, x1, y1 : float
-        Start and end (m).
-    duration : float
-        Move time T (s), > 0.
-    t : array_like
-        Times (s); outside [0, T] the effector rests at an end.
-    time_law : {"constant", "quintic"}
-        ``"constant"``: constant speed, the distance over T (the paper's
-        Table 1 move, "20 cm/s"); ``"quintic"``: the rest-to-rest
-        fifth-order law of §3.3.5 (:func:`cdpr.model.trajectory.quintic`).
-
-    Returns
-    -------
-    x, y, vx, vy : ndarray
-        Position (m) and velocity (m/s) at ``t``.
-    """
-    pos, vel, _ = straight_path((x0, y0), (x1, y1), duration, t, time_law)
-    return pos[0], pos[1], vel[0], vel[1]
-
-
 def table1_move(robot: Robot, t, time_law: str = "constant"):
     """The paper's Table 1 move (X 0.45 → 0.45 m, Y 0.3 → 0.1 m in 1 s) in ``robot``'s frame.
 
@@ -387,7 +361,7 @@ def table1_move(robot: Robot, t, time_law: str = "constant"):
     t : array_like
         Times (s).
     time_law : {"constant", "quintic"}
-        See :func:`straight_move`.
+        See :func:`cdpr.model.trajectory.path_parameter`.
 
     Returns
     -------
@@ -398,4 +372,6 @@ def table1_move(robot: Robot, t, time_law: str = "constant"):
     size = v("sizing_input.workspace_length"), v("sizing_input.workspace_height")
     x0, y0 = robot.desired_to_frame(v("sizing_input.x_initial"), v("sizing_input.y_initial"), *size)
     x1, y1 = robot.desired_to_frame(v("sizing_input.x_final"), v("sizing_input.y_final"), *size)
-    return straight_move(float(x0), float(y0), float(x1), float(y1), v("sizing_input.move_time"), t, time_law)
+    pos, vel, _ = straight_path((float(x0), float(y0)), (float(x1), float(y1)), v("sizing_input.move_time"), t,
+                                time_law)
+    return pos[0], pos[1], vel[0], vel[1]

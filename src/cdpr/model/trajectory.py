@@ -155,7 +155,7 @@ def path_parameter(duration: float, t, time_law: str = "quintic"):
 
 def straight_path(start, end, duration: float, t, time_law: str = "constant"):
     """Position, velocity and acceleration along a straight move from ``start`` to ``end`` (the package's one
-    straight-move sampler: :func:`cdpr.straight_move`, the sizing and its move profile use it).
+    straight-move sampler: :func:`cdpr.table1_move`, the sizing and its move profile use it).
 
     ``p(t) = start + (end - start) s(t)`` with ``s`` the :func:`path_parameter` of ``time_law``.
 

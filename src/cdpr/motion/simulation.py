@@ -53,8 +53,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..control.drive import DriveParams, _Prepared
-from ..control.pid import paper_controllers, paper_plant
-from ..identification.dc_motor import load_input
+from ..control.pid import paper_controllers
+from ..identification.dc_motor import load_input, paper_motor
 from ..model.kinematics import forward_kinematics, inverse_kinematics
 from ..model.robot import Robot, table1_robot
 from ..model.statics import G, load_torques_at_lengths
@@ -274,7 +274,7 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
     plants : (plant, plant), optional
         Left and right motor plants, position in ``drive.units_per_rev``-ths
         of a revolution (degrees by default) per PWM %; default eq. 12 for
-        both (:func:`cdpr.paper_plant`).
+        both (``cdpr.paper_motor().position_tf``).
     mass : float, optional
         Effector plus payload (kg), ≥ 0; defaults to Table 1's payload.
     load : bool
@@ -329,7 +329,7 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
         q_motor = q_meas = q_ref
     else:
         controller = paper_controllers(dt)["PD"] if controller is None else controller
-        plants = (paper_plant(), paper_plant()) if plants is None else plants
+        plants = (paper_motor().position_tf,) * 2 if plants is None else plants
         preps = [_Prepared.of(controller, plant, d) for plant, d in zip(plants, drives, strict=True)]
         per_rad = [d.units_per_rev / RAD_PER_REV for d in drives]  # plant units per rad
         refs = [q * u for q, u in zip(q_ref, per_rad, strict=True)]

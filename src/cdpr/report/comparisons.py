@@ -24,8 +24,9 @@ from types import MappingProxyType
 import numpy as np
 
 from ..control.evaluation import evaluate_controllers
-from ..control.pid import loop_metrics, paper_controllers, paper_plant
+from ..control.pid import loop_metrics, paper_controllers
 from ..control.synchronisation import motor_pair, step_gap
+from ..identification.dc_motor import paper_motor
 from ..identification.fitting import identify_first_order
 from ..identification.stepdata import load_step_data
 from ..model.kinematics import joint_speeds, printed_inverse_jacobian, table1_move
@@ -162,7 +163,7 @@ def _identification() -> list[Comparison]:
 # --------------------------------------------------------------------------- chapter 3.3.2
 def _loops() -> list[Comparison]:
     """Settling time and smallest damping ratio of Table 4's loops with eq. 12, against §3.3.2."""
-    plant = paper_plant()
+    plant = paper_motor().position_tf
     rep = PAPER["controllers.settling_times"]
     targets = {"PID": 1.5, "PI": 4.0, "PD": 1.5}  # which of §3.3.2's two settling times each loop claims
     out = []
@@ -179,7 +180,7 @@ def _loops() -> list[Comparison]:
 # --------------------------------------------------------------------------- chapter 3.3.3
 def _table5() -> list[Comparison]:
     """The simulated Table 5: ITAE as a ratio to the PD's (the paper's ITAE has no stated unit), ê in %."""
-    perf = evaluate_controllers(paper_controllers(), paper_plant())
+    perf = evaluate_controllers(paper_controllers(), paper_motor().position_tf)
     itae = {k: PAPER.value(f"performance.{k}")["ITAE"] for k in perf}
     out = [Comparison(f"{name}: ITAE / PD's ITAE (simulated drive)", itae[name] / itae["PD"],
                       perf[name].itae / perf["PD"].itae, "1 (ratio; ITAE's unit cancels)",
