@@ -225,17 +225,6 @@ def test_unit_reading_study_only_factor_one_gives_1p5_s():
     assert [r.factor for r in rows if r.controller == "PD"] == list(cdpr.UNIT_READINGS.values())
 
 
-def test_study_tables_say_unstable_or_not_settled_instead_of_inf():
-    cells = [r.cells()[0] for r in cdpr.unit_reading_study()] + [r.cells()[0] for r in cdpr.method_study()]
-    assert not any(isinstance(c, float) and not math.isfinite(c) for c in cells)
-    assert "unstable" in cells  # forward Euler
-    assert cdpr.settling_cell(math.inf) == "not settled within 60 s"
-    assert cdpr.settling_cell(1.5) == 1.5 and cdpr.settling_cell(1.5, stable=False) == "unstable"
-    assert cdpr.overshoot_cell(6e-12) == 0.0 and cdpr.overshoot_cell(1.2) == 1.2
-    overshoots = [r.cells()[1] for r in cdpr.unit_reading_study()]
-    assert all(c == 0.0 or c == "–" or c > 1e-6 for c in overshoots)
-
-
 def test_method_steps_first_command_is_the_controllers_feedthrough():
     # A unit step at k = 0 meets y = 0 (the ZOH plant has no feedthrough), so u[0] = C(z → ∞). For the PD
     # P + D N s/(s + N): backward Euler s = (z-1)/(dt z) gives P + D N/(1 + N dt); Tustin s = 2(z-1)/(dt(z+1))

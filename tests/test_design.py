@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -16,7 +17,7 @@ def grid():
     """Brute force: torque and smallest tension on a fine grid of dimension factors."""
     inp = cdpr.SizingInput()
     ks = np.linspace(inp.min_dimension_factor + 1e-3, 3.0, 1500)
-    res = [cdpr.size_actuators(inp.replace(dimension_factor=k, min_tension_factor=0.0)) for k in ks]
+    res = [cdpr.size_actuators(replace(inp, dimension_factor=k, min_tension_factor=0.0)) for k in ks]
     torque = np.array([r.torque for r in res])
     t_low = np.array([r.min_tension for r in res]) / (inp.payload * 9.81)
     return ks, torque, t_low
@@ -46,11 +47,11 @@ def test_default_limit_is_the_motor_line_at_the_required_speed(reading):
     inp = cdpr.SizingInput(reading=reading)
     opt = design.optimal_dimension_factor(inp)
     ks = np.linspace(inp.min_dimension_factor + 1e-3, 2.0, 800)
-    res = [cdpr.size_actuators(inp.replace(dimension_factor=k, min_tension_factor=0.0)) for k in ks]
+    res = [cdpr.size_actuators(replace(inp, dimension_factor=k, min_tension_factor=0.0)) for k in ks]
     load = np.array([x.torque / 1.42 + x.speed_rpm / 150 for x in res])
     k_brute = ks[np.argmax(load <= 1)]
     assert k_brute - (ks[1] - ks[0]) <= opt.dimension_factor <= k_brute + 1e-9
-    at = cdpr.size_actuators(inp.replace(dimension_factor=opt.dimension_factor))
+    at = cdpr.size_actuators(replace(inp, dimension_factor=opt.dimension_factor))
     assert at.torque / 1.42 + at.speed_rpm / 150 == pytest.approx(1.0, abs=1e-6)
     assert opt.torque_limit == pytest.approx(1.42 * (1 - at.speed_rpm / 150), rel=1e-6)
     # Stricter than the stall torque: the old default gives a smaller frame.
@@ -75,7 +76,7 @@ def test_feasibility_boundary_is_where_the_smallest_tension_meets_f():
     k = design.feasibility_boundary(inp)
     assert design.min_side_tension(inp, k) == pytest.approx(0.2, abs=1e-6)
     with pytest.raises(ValueError, match="min_tension_factor"):
-        cdpr.size_actuators(inp.replace(dimension_factor=k - 1e-3))
+        cdpr.size_actuators(replace(inp, dimension_factor=k - 1e-3))
 
 
 def test_torque_falls_with_the_frame_so_the_torque_minimiser_is_the_bound(grid):

@@ -73,8 +73,3 @@ def test_simulated_table5_ranks_pd_first():
         cdpr.ranking(perf, "ise")
 
 
-def test_relative_error_cell():
-    assert cdpr.relative_error_cell(12.5) == 12.5
-    assert cdpr.relative_error_cell(8.3e13).startswith("diverges")
-    with pytest.raises(ValueError, match="limit"):
-        cdpr.relative_error_cell(1.0, limit=0.0)

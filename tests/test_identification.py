@@ -39,8 +39,9 @@ def test_counts_to_rpm_is_eq_10():
 
 
 @given(st.floats(-1e4, 1e4), st.integers(1, 100000), st.floats(1e-4, 1.0))
-def test_rpm_to_counts_inverts_eq_10(rpm, ppr, dt):
-    assert cdpr.counts_to_rpm(cdpr.rpm_to_counts(rpm, ppr, dt), ppr, dt) == pytest.approx(rpm, abs=1e-9)
+def test_counts_to_rpm_over_any_encoder_and_period(rpm, ppr, dt):
+    counts = rpm / 60 * ppr * dt  # revolutions per second, times counts per revolution, times seconds per sample
+    assert cdpr.counts_to_rpm(counts, ppr, dt) == pytest.approx(rpm, rel=1e-12, abs=1e-9)
 
 
 @pytest.mark.parametrize("kw", [{"encoder_ppr": 0}, {"encoder_ppr": -3}, {"dt": 0.0}, {"dt": np.nan}])

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -12,7 +13,7 @@ from hypothesis import strategies as st
 import cdpr
 
 DEFAULT = cdpr.SizingInput()
-CORRECTED = DEFAULT.replace(reading="corrected")
+CORRECTED = replace(DEFAULT, reading="corrected")
 
 # --- closed forms, derived by hand (independent of the package) ---------------------------------------
 # Table 1: W = 1.42·0.9 = 1.278 m, H = 1.42·0.3 = 0.426 m, w = 0.12 m, h = 0.04 m, r = 0.05 m, m = 1 kg.
@@ -87,7 +88,7 @@ def test_the_readings_numbers():
 
 def test_reading_is_validated_and_one_argument_away():
     assert cdpr.SIZING_READINGS == ("paper", "corrected")
-    assert DEFAULT.replace(reading="corrected") == cdpr.SizingInput(reading="corrected")
+    assert replace(DEFAULT, reading="corrected") == cdpr.SizingInput(reading="corrected")
     with pytest.raises(ValueError, match=r"reading must be one of \('paper', 'corrected'\), got 'ours'"):
         cdpr.SizingInput(reading="ours")
     assert DEFAULT.robot() == CORRECTED.robot()  # the frame is the same under both
@@ -150,7 +151,7 @@ def test_paper_table2_itself_obeys_power_is_torque_times_speed():
 @given(st.floats(0.1, 50.0))
 def test_torque_and_power_proportional_to_payload(payload):
     base = cdpr.size_actuators()
-    res = cdpr.size_actuators(DEFAULT.replace(payload=payload))
+    res = cdpr.size_actuators(replace(DEFAULT, payload=payload))
     assert res.torque == pytest.approx(base.torque * payload, rel=1e-9)
     assert res.speed == pytest.approx(base.speed, rel=1e-12)
 
@@ -159,7 +160,7 @@ def test_torque_and_power_proportional_to_payload(payload):
 @pytest.mark.parametrize("radius", [0.01, 0.03, 0.1])
 def test_speed_inversely_proportional_to_pulley_radius(law, radius):
     base = cdpr.size_actuators(time_law=law)
-    res = cdpr.size_actuators(DEFAULT.replace(pulley_radius=radius), law)
+    res = cdpr.size_actuators(replace(DEFAULT, pulley_radius=radius), law)
     assert res.speed * radius == pytest.approx(base.speed * DEFAULT.pulley_radius, rel=1e-9)
     assert res.torque / radius == pytest.approx(base.torque / DEFAULT.pulley_radius, rel=1e-9)
 
@@ -168,7 +169,7 @@ def test_speed_inversely_proportional_to_pulley_radius(law, radius):
 @pytest.mark.parametrize("move_time", [0.25, 2.0, 7.0])
 def test_speed_inversely_proportional_to_move_time(law, move_time):
     base = cdpr.size_actuators(time_law=law)
-    res = cdpr.size_actuators(DEFAULT.replace(move_time=move_time), law)
+    res = cdpr.size_actuators(replace(DEFAULT, move_time=move_time), law)
     assert res.speed * move_time == pytest.approx(base.speed, rel=1e-9)
     assert res.torque == base.torque
 
@@ -179,15 +180,15 @@ def test_quintic_is_faster_than_constant_and_at_most_15_8():
 
 
 def test_mirror_symmetric_move_gives_the_same_speed_only_with_the_derived_eq8():
-    a = cdpr.size_actuators(CORRECTED.replace(x_initial=0.2, x_final=0.2))
-    b = cdpr.size_actuators(CORRECTED.replace(x_initial=0.7, x_final=0.7))
+    a = cdpr.size_actuators(replace(CORRECTED, x_initial=0.2, x_final=0.2))
+    b = cdpr.size_actuators(replace(CORRECTED, x_initial=0.7, x_final=0.7))
     assert a.speed == pytest.approx(b.speed, rel=1e-12)
     # The printed eq. 8 divides the right row by the left cable's length (L2 for L3): not symmetric.
     # By hand at the drop's bottom (y = 0.1 m, paper placement, desired workspace from x = 0.189 m): both rows are
     # (H - y - h) ẏ / (L1 r), L1 = hypot(x - w/2, H - y - h/2) the left cable, so the left drop asks more.
     for xd in (0.2, 0.7):
         x, dy = 0.189 + xd, H - 0.1 - h / 2
-        got = cdpr.size_actuators(DEFAULT.replace(x_initial=xd, x_final=xd)).speed
+        got = cdpr.size_actuators(replace(DEFAULT, x_initial=xd, x_final=xd)).speed
         assert got == pytest.approx((H - 0.1 - h) * 0.2 / (math.hypot(x - w / 2, dy) * r), rel=1e-9)
 
 
@@ -209,7 +210,7 @@ BAD = [
 @pytest.mark.parametrize("name,value", BAD, ids=[b[0] for b in BAD])
 def test_invalid_input_names_the_parameter(name, value):
     with pytest.raises(ValueError, match=name):
-        DEFAULT.replace(**{name: value})
+        replace(DEFAULT, **{name: value})
 
 
 def test_non_number_and_bool_rejected():
@@ -221,20 +222,18 @@ def test_non_number_and_bool_rejected():
 
 def test_dimension_factor_too_small_for_the_effector():
     with pytest.raises(ValueError, match=r"dimension_factor must be > 1\.13"):
-        DEFAULT.replace(dimension_factor=1.1)
+        replace(DEFAULT, dimension_factor=1.1)
 
 
 def test_min_tension_violation_says_by_how_much():
     # Corrected: lowest tension at a bottom corner (0.189, 0.02) m: 3.111 N, against 0.5 · 1 kg · g = 4.905 N.
     with pytest.raises(ValueError, match=r"min_tension_factor = 0\.5.*1\.794 N \(36\.6 %\) below"):
-        cdpr.size_actuators(CORRECTED.replace(min_tension_factor=0.5))
+        cdpr.size_actuators(replace(CORRECTED, min_tension_factor=0.5))
 
 
-def test_unknown_time_law_and_field():
+def test_unknown_time_law():
     with pytest.raises(ValueError, match="time_law"):
         cdpr.size_actuators(time_law="cubic")
-    with pytest.raises(ValueError, match="unknown SizingInput fields"):
-        DEFAULT.replace(mass=1.0)
 
 
 # --- readings ----------------------------------------------------------------------------------------
@@ -271,7 +270,7 @@ def test_the_readings_ignore_the_inputs_own_reading():
 
 # --- dynamics ----------------------------------------------------------------------------------------
 def test_profile_rates_match_finite_differences_of_the_kinematics():
-    inp = DEFAULT.replace(x_final=0.2)
+    inp = replace(DEFAULT, x_final=0.2)
     prof = cdpr.move_profile(inp, n=4001)
     rob = inp.robot()
     q1, q2 = cdpr.joint_angles(rob, prof.x, prof.y, prof.x[0], prof.y[0])
@@ -283,7 +282,7 @@ def test_profile_rates_match_finite_differences_of_the_kinematics():
 
 
 def test_dynamic_tension_is_newton():
-    inp = DEFAULT.replace(x_final=0.1, y_final=0.25, move_time=0.6)
+    inp = replace(DEFAULT, x_final=0.1, y_final=0.25, move_time=0.6)
     prof = cdpr.move_profile(inp, "quintic", n=301)
     rob = inp.robot()
     a, b, d = cdpr.cable_geometry(rob, prof.x, prof.y)
@@ -319,7 +318,7 @@ def test_static_sizing_limit_is_the_slack_time_of_the_vertical_drop():
 
 
 def test_horizontal_move_at_the_top_needs_more_than_static_when_fast():
-    top = DEFAULT.replace(x_initial=0.35, x_final=0.55, y_initial=0.3, y_final=0.3)
+    top = replace(DEFAULT, x_initial=0.35, x_final=0.55, y_initial=0.3, y_final=0.3)
     fast = cdpr.dynamic_sizing(top, move_time=0.5)
     assert fast.dynamic_torque > fast.static_torque
     t_ok = cdpr.static_sizing_limit(top)
@@ -456,7 +455,7 @@ def test_dynamic_sweep_collects_dynamic_sizing_and_the_limit():
 def test_move_speed_is_table1s_20_cm_per_s():
     # Table 1's drop: (0.45, 0.3) → (0.45, 0.1) in 1 s; a 3-4-5 diagonal of 0.24 × 0.18 m is 0.3 m long
     assert DEFAULT.move_speed == pytest.approx(0.2)
-    diagonal = DEFAULT.replace(x_initial=0.0, x_final=0.24, y_initial=0.0, y_final=0.18, move_time=2.0)
+    diagonal = replace(DEFAULT, x_initial=0.0, x_final=0.24, y_initial=0.0, y_final=0.18, move_time=2.0)
     assert diagonal.move_speed == pytest.approx(0.15)
 
 

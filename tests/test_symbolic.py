@@ -10,7 +10,10 @@ from test_kinematics import robots_and_poses
 import cdpr
 from cdpr.model import symbolic as S
 
-X, Y, W, H, w, h, r, L1, L2, L3 = (S.SYMBOLS[k] for k in ("x", "y", "W", "H", "w", "h", "r", "L_1", "L_2", "L_3"))
+# The names and assumptions cdpr.model.symbolic states in its docstring (sympy symbols are equal by both).
+X, Y = sp.symbols("x y", real=True)
+W, H, w, h, r, M, G = sp.symbols("W H w h r m g", positive=True)
+L1, L2, L3 = sp.symbols("L_1 L_2 L_3", positive=True)
 
 # Typed here, independent of cdpr.model.symbolic: eq. 1's cable lengths (centre (x, y), corners at ±w/2, ±h/2), their
 # Jacobian over r by sympy's Matrix.jacobian, and eq. 8 exactly as the paper prints it.
@@ -79,34 +82,22 @@ def test_symbolic_tensions_match_the_package():
     tl, tr = S._tensions_expr()
     robot = cdpr.table1_robot()
     vals = {X: 0.4, Y: 0.2, W: robot.frame_width, H: robot.frame_height, w: robot.effector_width,
-            h: robot.effector_height, S.SYMBOLS["m"]: 1.0, S.SYMBOLS["g"]: cdpr.G}
+            h: robot.effector_height, M: 1.0, G: cdpr.G}
     ours = cdpr.cable_tensions(robot, 0.4, 0.2, 1.0)
     np.testing.assert_allclose([float(tl.subs(vals)), float(tr.subs(vals))], ours, rtol=1e-12)
-
-
-def test_paper_eq8_evaluates_the_printed_terms():
-    robot = cdpr.table1_robot()
-    x, y = 0.4, 0.2
-    l1, _ = cdpr.inverse_kinematics(robot, x, y)
-    jp = S.paper_eq8_symbolic(robot, x, y)
-    assert np.isclose(jp[0, 0], (x - robot.effector_width) / (l1 * robot.pulley_radius), rtol=1e-12)
-    assert np.isclose(jp[1, 1], (y + robot.effector_height - robot.frame_height) / (l1 * robot.pulley_radius),
-                      rtol=1e-12)
 
 
 @settings(max_examples=100, deadline=None)
 @given(robots_and_poses())
 def test_numeric_printed_eq8_equals_the_sympy_printed_eq8(case):
-    """cdpr.printed_inverse_jacobian (numpy, the 'paper' sizing reading) against sympy's lambdified print, and
-    both against eq. 8 as printed, typed in this file, with L1 = L2 the left cable's length of eq. 1."""
+    """cdpr.printed_inverse_jacobian (numpy, the 'paper' sizing reading) against eq. 8 as printed, typed in this
+    file, with L1 = L2 the left cable's length of eq. 1."""
     robot, x, y = case
     vals = {X: x, Y: y, W: robot.frame_width, H: robot.frame_height, w: robot.effector_width,
             h: robot.effector_height, r: robot.pulley_radius}
     left = LENGTHS[0].subs(vals)
     want = np.array(PRINTED_EQ8.subs({L1: left, L2: left}).subs(vals).evalf(), dtype=float)
     np.testing.assert_allclose(cdpr.printed_inverse_jacobian(robot, x, y), want, rtol=1e-10, atol=1e-12)
-    np.testing.assert_allclose(cdpr.printed_inverse_jacobian(robot, x, y), S.paper_eq8_symbolic(robot, x, y),
-                               rtol=1e-10, atol=1e-12)
 
 
 def test_latex_outputs_are_strings_naming_the_steps():
@@ -128,7 +119,6 @@ def test_derivation_steps_put_each_cable_on_its_own_line():
 
 
 def test_printed_eq4_makes_the_statics_singular_at_every_pose():
-    x, y, W, H, h = (S.SYMBOLS[k] for k in ("x", "y", "W", "H", "h"))
-    d = H - (y + h / 2)
-    t1, t3 = sp.pi - sp.atan(d / (x - W / 2)), sp.atan(d / (W - (x + W / 2)))
+    d = H - (Y + h / 2)
+    t1, t3 = sp.pi - sp.atan(d / (X - W / 2)), sp.atan(d / (W - (X + W / 2)))
     assert sp.simplify(sp.cos(t1) * sp.sin(t3) - sp.sin(t1) * sp.cos(t3)) == 0

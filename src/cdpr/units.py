@@ -39,9 +39,7 @@ __all__ = [
     "rad_s_to_rpm",
     "rpm_to_deg_s",
     "deg_s_to_rpm",
-    "deg_to_rad",
     "rad_to_deg",
-    "hp_to_w",
     "w_to_hp",
     "counts_to_rad",
     "rad_to_counts",
@@ -138,22 +136,6 @@ def deg_s_to_rpm(deg_s):
     return _times(deg_s, 1.0 / DEG_PER_S_PER_RPM)
 
 
-def deg_to_rad(degrees):
-    """Degrees to radians.
-
-    Parameters
-    ----------
-    degrees : float or array_like
-        Angle (°).
-
-    Examples
-    --------
-    >>> deg_to_rad(180.0)
-    3.141592653589793
-    """
-    return _times(degrees, RAD_PER_DEGREE)
-
-
 def rad_to_deg(rad):
     """Radians to degrees.
 
@@ -168,22 +150,6 @@ def rad_to_deg(rad):
     90.0
     """
     return _times(rad, 1.0 / RAD_PER_DEGREE)
-
-
-def hp_to_w(hp):
-    """Mechanical horsepower to watts.
-
-    Parameters
-    ----------
-    hp : float or array_like
-        Power (HP).
-
-    Examples
-    --------
-    >>> hp_to_w(1.0)
-    745.6998715822702
-    """
-    return _times(hp, W_PER_HP)
 
 
 def w_to_hp(w):

@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..units import PAPER_DT
+from .drive import DriveParams, simulate_drive
 
 __all__ = [
     "RELATIVE_ERROR_DIVISORS",
@@ -36,7 +37,6 @@ __all__ = [
     "pattern_signal",
     "itae",
     "relative_error",
-    "relative_error_cell",
     "evaluate_controllers",
     "ranking",
     "PATTERN_SEGMENTS",
@@ -224,24 +224,6 @@ def relative_error(y, r, floor: float = 0.01, divide_by: str = "reference") -> f
     return float(100.0 * np.mean(np.abs((y[keep] - r[keep]) / d[keep])))
 
 
-def relative_error_cell(value: float, limit: float = 1000.0) -> float | str:
-    """A relative error (%) for a table: the number, or "diverges (samples with r ≈ 0)" above ``limit`` %.
-
-    Past ``limit`` the mean of eq. 14 is set by a few samples whose reference
-    is a rounding error away from zero, not by the tracking.
-
-    Parameters
-    ----------
-    value : float
-        Relative error, %.
-    limit : float
-        Largest value shown as a number, %, > 0.
-    """
-    if not (math.isfinite(limit) and limit > 0):
-        raise ValueError(f"limit must be a finite number > 0 (%), got {limit!r}")
-    return float(value) if value <= limit else "diverges (samples with r ≈ 0)"
-
-
 @dataclass(frozen=True)
 class Performance:
     """Eq. 13 and eq. 14 for one controller on the pattern.
@@ -273,8 +255,6 @@ def evaluate_controllers(controllers: dict, plant, signal: PatternSignal | None 
     drive : cdpr.DriveParams, optional
         Defaults to ``DriveParams(dt)``: 100 % PWM saturation, the paper's 4480-ppr encoder.
     """
-    from .drive import DriveParams, simulate_drive
-
     dt = float(next(iter(controllers.values())).dt)
     signal = pattern_signal(dt) if signal is None else signal
     drive = DriveParams(dt=dt) if drive is None else drive

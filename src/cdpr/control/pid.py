@@ -52,8 +52,6 @@ __all__ = [
     "loop_metrics",
     "settling_time",
     "critically_damped_settling_factor",
-    "settling_cell",
-    "overshoot_cell",
     "LOOP_HORIZON",
 ]
 
@@ -360,31 +358,3 @@ def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
 
 
 
-def settling_cell(settling_time: float, stable: bool = True, horizon: float = LOOP_HORIZON) -> float | str:
-    """A settling time (s) as a table shows it: the number, "unstable", or "not settled within ``horizon`` s".
-
-    Parameters
-    ----------
-    settling_time : float
-        Settling time, s (``inf``: not settled).
-    stable : bool
-        Whether the loop is stable.
-    horizon : float
-        Simulated length, s, quoted for a loop not settled.
-    """
-    if not stable:
-        return "unstable"
-    return float(settling_time) if math.isfinite(settling_time) else f"not settled within {horizon:g} s"
-
-
-def overshoot_cell(overshoot: float, resolution: float = 1e-6) -> float:
-    """An overshoot (%) for a table: values below ``resolution`` % (round-off of a monotone step) shown as 0.
-
-    Parameters
-    ----------
-    overshoot : float
-        Percent overshoot, %.
-    resolution : float
-        Smallest overshoot shown, %.
-    """
-    return 0.0 if abs(overshoot) < resolution else float(overshoot)

@@ -24,10 +24,12 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import brentq
 
 from ..identification.dc_motor import Motor, paper_motor
 from .drive import DriveParams, simulate_drive
 from .evaluation import PATTERN_AMPLITUDE, PatternSignal, pattern_signal
+from .pid import paper_controllers
 
 __all__ = [
     "FRACTIONS",
@@ -263,8 +265,6 @@ class StepGap:
 
 def _experiment(controller, motors, drives):
     """``(controller, motors, drives)`` with Table 4's PD and :func:`motor_pair` for those not given."""
-    from .pid import paper_controllers
-
     controller = paper_controllers()["PD"] if controller is None else controller
     if motors is None or drives is None:
         motors, drives = motor_pair()
@@ -387,8 +387,6 @@ def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controll
     ValueError
         If ``target`` is not > 0 or is not reached within ``max_scale`` (< 10).
     """
-    from scipy.optimize import brentq
-
     if not (math.isfinite(target) and target > 0):
         raise ValueError(f"target must be a finite number > 0 (s), got {target!r}")
 

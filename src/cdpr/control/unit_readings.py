@@ -15,9 +15,8 @@ assume it:
 * :func:`method_steps`: the command and position after a unit step under each
   discretisation (the chapter's figure).
 
-Each study returns frozen records with named fields; their ``cells()`` give
-the cells a table shows (a settling time, "unstable" or "not settled within
-60 s"; "–" for figures an unstable loop does not have).
+Each study returns frozen records with named fields;
+:func:`cdpr.report.tables.loop_cells` gives the cells a table shows of them.
 """
 
 from __future__ import annotations
@@ -46,11 +45,9 @@ from .pid import (
     closed_loop,
     filter_pole,
     loop_metrics,
-    overshoot_cell,
     paper_controllers,
     paper_gains,
     pid_tf,
-    settling_cell,
 )
 
 __all__ = [
@@ -66,7 +63,6 @@ __all__ = [
     "method_steps",
 ]
 
-_UNSTABLE = "–"  # what a table shows for a figure an unstable loop does not have
 
 
 def full_pwm_speed_readings(gain: float, pole: float) -> dict[str, float]:
@@ -156,12 +152,6 @@ class UnitReadingLoop:
     settling_time: float
     overshoot: float | None
     damping: float | None
-
-    def cells(self) -> tuple:
-        """(settling time, overshoot, damping) as a table shows them (see the module docstring)."""
-        if not self.stable:
-            return settling_cell(math.inf, stable=False), _UNSTABLE, _UNSTABLE
-        return settling_cell(self.settling_time), overshoot_cell(self.overshoot), self.damping
 
 
 def unit_reading_study(method: str = "backward_euler") -> list[UnitReadingLoop]:
@@ -268,12 +258,6 @@ class MethodLoop:
     stable: bool
     settling_time: float
     damping: float | None
-
-    def cells(self) -> tuple:
-        """(settling time, damping) as a table shows them (see the module docstring)."""
-        if not self.stable:
-            return settling_cell(math.inf, stable=False), _UNSTABLE
-        return settling_cell(self.settling_time), self.damping
 
 
 def method_study(dt: float = PAPER_DT) -> list[MethodLoop]:

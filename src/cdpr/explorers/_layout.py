@@ -23,7 +23,7 @@ from matplotlib.figure import Figure
 from PIL import Image
 
 __all__ = [
-    "css_class", "NumberInput", "heading", "choice", "number_row", "text_row", "error_box", "FigureView", "Explorer"
+    "css_class", "NumberInput", "heading", "choice", "number_row", "error_box", "FigureView", "Explorer"
 ]
 
 _LABEL_WIDTH = "150px"  # room for the longest label with its unit
@@ -136,11 +136,6 @@ def number_row(label: str, value: float, unit: str, name: str, digits: int = 4) 
     """One results-table row; the number in ``<span class="cdpr-<name>" data-value="<repr>">``."""
     return (f"<tr><td>{label}</td><td style='text-align:right'><span class='{css_class(name)}' "
             f"data-value='{float(value)!r}'>{float(value):.{digits}g}</span></td><td>{unit}</td></tr>")
-
-
-def text_row(label: str, text: str, name: str) -> str:
-    """A results-table row holding text (e.g. a verdict) in ``<span class="cdpr-<name>">``."""
-    return f"<tr><td>{label}</td><td colspan='2'><span class='{css_class(name)}'>{text}</span></td></tr>"
 
 
 def error_box(what: str, err: Exception) -> str:

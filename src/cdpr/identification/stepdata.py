@@ -48,7 +48,6 @@ __all__ = [
     "make_step_data",
     "save_step_data",
     "counts_to_rpm",
-    "rpm_to_counts",
 ]
 
 #: Name of the shipped step-response file in ``data/``.
@@ -96,25 +95,6 @@ def counts_to_rpm(counts, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
     """
     _check_encoder(encoder_ppr, dt)
     return np.asarray(counts, dtype=float) / encoder_ppr * 60.0 / dt
-
-
-def rpm_to_counts(rpm, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
-    """Inverse of eq. 10: the (real-valued) counts per sample of a speed in rpm.
-
-    Parameters
-    ----------
-    rpm : array_like
-        Output speed (rpm).
-    encoder_ppr, dt : float
-        As in :func:`counts_to_rpm`.
-
-    Examples
-    --------
-    >>> float(rpm_to_counts(150.0))  # Table 3's free speed: 112 counts per 10 ms
-    112.0
-    """
-    _check_encoder(encoder_ppr, dt)
-    return np.asarray(rpm, dtype=float) * encoder_ppr * dt / 60.0
 
 
 @dataclass(frozen=True, eq=False)

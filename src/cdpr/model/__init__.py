@@ -3,6 +3,8 @@
 ``cdpr.model.symbolic`` (sympy) loads on first use.
 """
 
+import importlib
+
 from . import elasticity, kinematics, robot, statics, trajectory
 from .elasticity import *  # noqa: F403
 from .kinematics import *  # noqa: F403
@@ -15,7 +17,5 @@ __all__ = [*robot.__all__, *kinematics.__all__, *statics.__all__, *trajectory.__
 
 def __getattr__(name: str):
     if name == "symbolic":  # sympy is slow to import: loaded on first use
-        import importlib
-
         return importlib.import_module(f"{__name__}.symbolic")
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

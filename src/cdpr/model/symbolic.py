@@ -25,12 +25,10 @@ import sympy as sp
 from .robot import Robot
 
 __all__ = [
-    "SYMBOLS",
     "TermComparison",
     "inverse_jacobian_by_differentiation",
     "inverse_jacobian_symbolic",
     "paper_eq8",
-    "paper_eq8_symbolic",
     "eq8_comparison",
     "eq4_comparison",
     "derivation_latex",
@@ -40,8 +38,6 @@ __all__ = [
 x, y, t = sp.symbols("x y t", real=True)
 W, H, w, h, r, m, g = sp.symbols("W H w h r m g", positive=True)
 L1, L2, L3 = sp.symbols("L_1 L_2 L_3", positive=True)
-#: The symbols used throughout, by name.
-SYMBOLS = {s.name: s for s in (x, y, t, W, H, w, h, r, m, g, L1, L2, L3)}
 
 _ARGS = (x, y, W, H, w, h, r)
 
@@ -111,33 +107,6 @@ def paper_eq8() -> sp.Matrix:
     """The paper's eq. 8 exactly as printed, in x, y, W, H, w, h, r, L1, L2 (rad/m)."""
     return sp.Matrix([[(x - w) / (L1 * r), (y + h - H) / (L1 * r)],
                       [(x + w - W) / (L2 * r), (y + h - H) / (L2 * r)]])
-
-
-@functools.cache
-def _eq8_numpy():
-    return sp.lambdify(_ARGS, _lengths_substituted(paper_eq8()), modules="numpy")
-
-
-def paper_eq8_symbolic(robot: Robot, x, y) -> np.ndarray:
-    """The paper's eq. 8 *as printed*, evaluated (rad/m), L1 = L2 from eq. 1.
-
-    Only for showing what the printed equation gives; the model is
-    :func:`cdpr.model.kinematics.inverse_jacobian`.
-
-
-    Parameters
-    ----------
-    robot : Robot
-    x, y : array_like
-        Effector centres (m); broadcast.
-    Returns
-    -------
-    ndarray, shape (..., 2, 2)
-    """
-    x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
-    rows = _eq8_numpy()(x, y, robot.frame_width, robot.frame_height, robot.effector_width,
-                        robot.effector_height, robot.pulley_radius)
-    return np.stack([np.stack([np.broadcast_to(e, x.shape) for e in row], axis=-1) for row in rows], axis=-2)
 
 
 def _tensions_expr(theta1: sp.Expr | None = None, theta3: sp.Expr | None = None) -> tuple[sp.Expr, sp.Expr]:

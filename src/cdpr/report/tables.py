@@ -1,16 +1,33 @@
-"""Small tables that render in notebooks and the book (HTML), in markdown and as plain text.
+"""Small tables that render in notebooks and the book (HTML), in markdown and as plain text, and their cells.
 
 :class:`Table` formats any cells; :class:`ComparisonTable` formats rows of :class:`cdpr.Comparison`
-(ours beside the paper's, :mod:`cdpr.report.comparisons`).
+(ours beside the paper's, :mod:`cdpr.report.comparisons`). :func:`settling_cell`, :func:`overshoot_cell`,
+:func:`relative_error_cell` and :func:`loop_cells` turn the control chapter's figures into what a table shows
+(a number, "unstable", "not settled within 60 s", "–" for a figure an unstable loop does not have).
 """
 
 from __future__ import annotations
 
 import html
+import math
 
 import numpy as np
 
-__all__ = ["Table", "ComparisonTable", "CALIBRATED_LABEL", "COMPUTED_LABEL"]
+from ..control.pid import LOOP_HORIZON
+from ..control.unit_readings import MethodLoop, UnitReadingLoop
+
+__all__ = [
+    "Table",
+    "ComparisonTable",
+    "CALIBRATED_LABEL",
+    "COMPUTED_LABEL",
+    "settling_cell",
+    "overshoot_cell",
+    "relative_error_cell",
+    "loop_cells",
+]
+
+_UNSTABLE = "–"  # what a table shows for a figure an unstable loop does not have
 
 _PAD = "padding:0.25em 0.6em;"  # cells of a notebook's HTML table have no padding of their own
 
@@ -134,3 +151,72 @@ class ComparisonTable(tuple):
 
     def __str__(self) -> str:
         return str(self.table())
+
+
+def settling_cell(settling_time: float, stable: bool = True, horizon: float = LOOP_HORIZON) -> float | str:
+    """A settling time (s) as a table shows it: the number, "unstable", or "not settled within ``horizon`` s".
+
+    Parameters
+    ----------
+    settling_time : float
+        Settling time, s (``inf``: not settled).
+    stable : bool
+        Whether the loop is stable.
+    horizon : float
+        Simulated length, s, quoted for a loop not settled.
+    """
+    if not stable:
+        return "unstable"
+    return float(settling_time) if math.isfinite(settling_time) else f"not settled within {horizon:g} s"
+
+
+def overshoot_cell(overshoot: float, resolution: float = 1e-6) -> float:
+    """An overshoot (%) for a table: values below ``resolution`` % (round-off of a monotone step) shown as 0.
+
+    Parameters
+    ----------
+    overshoot : float
+        Percent overshoot, %.
+    resolution : float
+        Smallest overshoot shown, %.
+    """
+    return 0.0 if abs(overshoot) < resolution else float(overshoot)
+
+
+def relative_error_cell(value: float, limit: float = 1000.0) -> float | str:
+    """A relative error (%) for a table: the number, or "diverges (samples with r ≈ 0)" above ``limit`` %.
+
+    Past ``limit`` the mean of eq. 14 is set by a few samples whose reference
+    is a rounding error away from zero, not by the tracking.
+
+    Parameters
+    ----------
+    value : float
+        Relative error, %.
+    limit : float
+        Largest value shown as a number, %, > 0.
+    """
+    if not (math.isfinite(limit) and limit > 0):
+        raise ValueError(f"limit must be a finite number > 0 (%), got {limit!r}")
+    return float(value) if value <= limit else "diverges (samples with r ≈ 0)"
+
+
+def loop_cells(loop: UnitReadingLoop | MethodLoop) -> tuple:
+    """A study's loop as a table shows it: (settling time, overshoot, damping) of a
+    :class:`cdpr.UnitReadingLoop`, (settling time, damping) of a :class:`cdpr.MethodLoop`.
+
+    An unstable loop shows "unstable" and "–" for the figures it does not have.
+
+    Parameters
+    ----------
+    loop : UnitReadingLoop or MethodLoop
+        A row of :func:`cdpr.unit_reading_study` or :func:`cdpr.method_study`.
+    """
+    if not isinstance(loop, UnitReadingLoop | MethodLoop):
+        raise TypeError(f"loop must be a UnitReadingLoop or a MethodLoop, got {type(loop).__name__}")
+    figures = 2 if isinstance(loop, UnitReadingLoop) else 1
+    if not loop.stable:
+        return (settling_cell(math.inf, stable=False), *([_UNSTABLE] * figures))
+    if isinstance(loop, UnitReadingLoop):
+        return settling_cell(loop.settling_time), overshoot_cell(loop.overshoot), loop.damping
+    return settling_cell(loop.settling_time), loop.damping

@@ -38,7 +38,7 @@ function follows ``inp.reading`` (default the paper's,
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
@@ -69,7 +69,7 @@ _K_MAX = 5.0  # upper end of the dimension factors searched
 
 def _at(inp: SizingInput, k: float) -> SizingInput:
     """``inp`` with dimension factor ``k`` and no minimum-tension constraint (for torque and tension)."""
-    return inp.replace(dimension_factor=float(k), min_tension_factor=0.0)
+    return replace(inp, dimension_factor=float(k), min_tension_factor=0.0)
 
 
 def required_torque(inp: SizingInput, dimension_factor: float) -> float:

@@ -15,7 +15,7 @@ when they pull cable in (what holds the payload up).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import brentq
@@ -188,7 +188,7 @@ def dynamic_sizing(inp: SizingInput | None = None, move_time: float | None = Non
     """
     inp = inp or SizingInput()
     if move_time is not None:
-        inp = inp.replace(move_time=move_time)
+        inp = replace(inp, move_time=move_time)
     res = size_actuators(inp, "quintic", g)
     prof = move_profile(inp, "quintic", rotor_inertia, g=g)
     r = res.robot.pulley_radius

@@ -7,7 +7,7 @@ docstring describes the two named readings, :data:`SIZING_READINGS`, of the pape
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -114,20 +114,6 @@ class SizingInput:
         """Mean effector speed of the move, its straight length over :attr:`move_time` (m/s): Table 1's
         "20 cm/s"."""
         return math.hypot(self.x_final - self.x_initial, self.y_final - self.y_initial) / self.move_time
-
-    def replace(self, **changes) -> SizingInput:
-        """A copy with ``changes`` applied (validated again).
-
-        Parameters
-        ----------
-        **changes
-            New values of :class:`SizingInput` fields, by name.
-        """
-        values = {f.name: getattr(self, f.name) for f in fields(self)}
-        unknown = set(changes) - set(values)
-        if unknown:
-            raise ValueError(f"unknown SizingInput fields {sorted(unknown)}; known: {sorted(values)}")
-        return SizingInput(**{**values, **changes})
 
     def robot(self) -> Robot:
         """The frame the program chooses (:meth:`cdpr.Robot.from_workspace`)."""

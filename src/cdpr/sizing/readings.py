@@ -8,7 +8,7 @@ sets each beside Table 2 (:mod:`cdpr.report.comparisons`).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -75,8 +75,8 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
         Table 1 by default.
     """
     inp = inp or SizingInput()
-    paper = size_actuators(inp.replace(reading="paper"))
-    corr_inp = inp.replace(reading="corrected")
+    paper = size_actuators(replace(inp, reading="paper"))
+    corr_inp = replace(inp, reading="corrected")
     corr = size_actuators(corr_inp)
     robot, r = corr.robot, inp.pulley_radius
 
@@ -93,7 +93,7 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
         Reading("corrected", "desired workspace inside the frame (lowest centres at y = h/2), eq. 8 derived",
                 corr.torque, corr.speed),
         Reading("floor-line", "as paper, but eq. 8 derived", paper.torque,
-                speed(*inp.replace(reading="paper").move(robot), inverse_jacobian)),
+                speed(*replace(inp, reading="paper").move(robot), inverse_jacobian)),
         Reading("printed-inside", "as corrected, but eq. 8 as printed", corr.torque,
                 speed(p0, p1, printed_inverse_jacobian)),
         Reading("frame-xy", "as corrected, but Table 1's X, Y in frame coordinates", corr.torque,
