@@ -48,6 +48,7 @@ __all__ = [
     "filter_pole",
     "paper_gains",
     "paper_controllers",
+    "paper_settling_targets",
     "closed_loop",
     "loop_metrics",
     "settling_time",
@@ -216,6 +217,16 @@ def paper_controllers(dt: float = PAPER_DT, method: str = "backward_euler") -> d
     return {name: pid_tf(g, dt, method) for name, g in paper_gains().items()}
 
 
+def paper_settling_targets() -> dict[str, float]:
+    """§3.3.2's settling-time target of each of Table 4's loops, s, from ``data/paper.json``.
+
+    The paper gives two, 1.5 s and 4 s (``controllers.settling_times``): the first for the PID and the PD, the
+    second for the PI.
+    """
+    fast, slow = PAPER.value("controllers.settling_times")
+    return {"PID": float(fast), "PI": float(slow), "PD": float(fast)}
+
+
 def closed_loop(controller: ct.TransferFunction, plant: ct.TransferFunction) -> ct.TransferFunction:
     """Unity-feedback loop ``C G_d / (1 + C G_d)`` with the plant held by a ZOH at the controller's dt.
 
@@ -303,6 +314,10 @@ class LoopMetrics:
         Closed-loop z-plane poles.
     stable : bool
         All poles strictly inside the unit circle.
+    t : ndarray
+        Times of the simulated unit step, s (0 to the horizon, at the controller's dt).
+    y : ndarray
+        The loop's output at ``t`` (plant output units per unit of step), the step the figures are read from.
     """
 
     settling_time: float
@@ -312,6 +327,8 @@ class LoopMetrics:
     dominant_damping: float
     poles: np.ndarray
     stable: bool
+    t: np.ndarray
+    y: np.ndarray
 
 
 def _damping(poles_z, dt):
@@ -322,7 +339,7 @@ def _damping(poles_z, dt):
 
 def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
                  horizon: float = LOOP_HORIZON) -> LoopMetrics:
-    """Settling time, overshoot and damping of ``closed_loop(controller, plant)``.
+    """Settling time, overshoot and damping of ``closed_loop(controller, plant)``, with the step they come from.
 
     Parameters
     ----------
@@ -354,7 +371,7 @@ def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
     zmin, zdom = _damping(poles, dt)
     ts = float(info["SettlingTime"])
     ts = ts if math.isfinite(ts) and ts < t[-1] else math.inf  # not settled within the horizon
-    return LoopMetrics(ts, float(info["RiseTime"]), float(info["Overshoot"]), zmin, zdom, poles, stable)
+    return LoopMetrics(ts, float(info["RiseTime"]), float(info["Overshoot"]), zmin, zdom, poles, stable, t, y)
 
 
 

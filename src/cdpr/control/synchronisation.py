@@ -34,6 +34,7 @@ from .pid import paper_controllers
 __all__ = [
     "FRACTIONS",
     "SyncResult",
+    "DrivePair",
     "motor_pair",
     "PairSpread",
     "pair_spread",
@@ -52,7 +53,30 @@ FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
 """Fractions of a step at which the two motors' crossing times are compared."""
 
 
-def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands=(0.3, 0.6)):
+@dataclass(frozen=True)
+class DrivePair:
+    """The two drives of the synchronisation experiment: motor 1 (left drum) and motor 2 (right drum).
+
+    Attributes
+    ----------
+    motors : (Motor, Motor)
+        The two eq. 11 motors.
+    drives : (DriveParams, DriveParams)
+        Their drives (sampling, saturation, encoder, dead band), at one sample time.
+    """
+
+    motors: tuple[Motor, Motor]
+    drives: tuple[DriveParams, DriveParams]
+
+    def __post_init__(self):
+        if len(self.motors) != 2 or len(self.drives) != 2:
+            raise ValueError(f"a DrivePair has two motors and two drives, got {len(self.motors)} and "
+                             f"{len(self.drives)}")
+        if self.drives[0].dt != self.drives[1].dt:
+            raise ValueError(f"both drives must sample at one dt, got {self.drives[0].dt} and {self.drives[1].dt} s")
+
+
+def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands=(0.3, 0.6)) -> DrivePair:
     """The two drives of the experiment: the paper's motor and a second one off by the given ratios.
 
     Parameters
@@ -64,10 +88,9 @@ def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands=(0.3
 
     Returns
     -------
-    motors : (Motor, Motor)
-    drives : (DriveParams, DriveParams)
-        ``DriveParams``' defaults (the paper's 0.01 s and 4480-ppr encoder, 100 % saturation) with the given
-        dead bands.
+    DrivePair
+        The paper's motor and the second; ``DriveParams``' defaults (the paper's 0.01 s and 4480-ppr encoder,
+        100 % saturation) with the given dead bands.
     """
     for name, v in (("gain_ratio", gain_ratio), ("pole_ratio", pole_ratio)):
         if not (math.isfinite(v) and v > 0):
@@ -76,8 +99,8 @@ def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands=(0.3
     m2 = Motor(m1.gain * gain_ratio, m1.pole * pole_ratio)
     if len(dead_bands) != 2 or not all(math.isfinite(d) and d >= 0 for d in dead_bands):
         raise ValueError(f"dead_bands must be two finite numbers >= 0 (PWM %), got {dead_bands!r}")
-    drives = tuple(DriveParams(dead_band=float(d)) for d in dead_bands)
-    return (m1, m2), drives
+    d1, d2 = (DriveParams(dead_band=float(d)) for d in dead_bands)
+    return DrivePair((m1, m2), (d1, d2))
 
 
 @dataclass(frozen=True)
@@ -99,22 +122,20 @@ class PairSpread:
     dead_band_ratio: float
 
 
-def pair_spread(motors, drives) -> PairSpread:
-    """The spread of a pair of drives, as :func:`motor_pair` returns them.
+def pair_spread(pair: DrivePair) -> PairSpread:
+    """How far the second drive of ``pair`` is off the first.
 
     Parameters
     ----------
-    motors : (Motor, Motor)
-        The two eq. 11 motors.
-    drives : (DriveParams, DriveParams)
-        Their drives; the first's dead band > 0.
+    pair : DrivePair
+        E.g. :func:`motor_pair`'s; the first drive's dead band > 0.
     """
-    (m1, m2), (d1, d2) = motors, drives
+    (m1, m2), (d1, d2) = pair.motors, pair.drives
     return PairSpread(100.0 * (1.0 - m2.gain / m1.gain), 100.0 * (m2.pole / m1.pole - 1.0),
                       d2.dead_band / d1.dead_band)
 
 
-def scaled_pair(scale: float):
+def scaled_pair(scale: float) -> DrivePair:
     """:func:`motor_pair` with the default spread times ``scale`` (>= 0; 0: identical motors).
 
     Second motor's gain ``1 - 0.1 scale`` and pole ``1 + 0.1 scale`` times
@@ -263,15 +284,13 @@ class StepGap:
     gap: float
 
 
-def _experiment(controller, motors, drives):
-    """``(controller, motors, drives)`` with Table 4's PD and :func:`motor_pair` for those not given."""
+def _experiment(controller, pair: DrivePair | None):
+    """``(controller, pair)`` with Table 4's PD and :func:`motor_pair` for those not given."""
     controller = paper_controllers()["PD"] if controller is None else controller
-    if motors is None or drives is None:
-        motors, drives = motor_pair()
-    return controller, motors, drives
+    return controller, motor_pair() if pair is None else pair
 
 
-def step_gap(controller=None, motors=None, drives=None, amplitude: float = PATTERN_AMPLITUDE,
+def step_gap(controller=None, pair: DrivePair | None = None, amplitude: float = PATTERN_AMPLITUDE,
              step_duration: float = 5.0) -> StepGap:
     """Both positions after a step at 0.5 s and their time gap.
 
@@ -279,8 +298,8 @@ def step_gap(controller=None, motors=None, drives=None, amplitude: float = PATTE
     ----------
     controller : control.TransferFunction, optional
         Discrete controller; defaults to Table 4's PD (backward Euler, 0.01 s).
-    motors, drives : pairs, optional
-        Defaults from :func:`motor_pair`.
+    pair : DrivePair, optional
+        The two drives; defaults to :func:`motor_pair`'s.
     amplitude : float
         Step height, degrees, > 0.
     step_duration : float
@@ -295,15 +314,15 @@ def step_gap(controller=None, motors=None, drives=None, amplitude: float = PATTE
         raise ValueError(f"amplitude must be a finite number > 0 (degrees), got {amplitude!r}")
     if not (math.isfinite(step_duration) and step_duration > 1.0):
         raise ValueError(f"step_duration must be a finite number > 1 s, got {step_duration!r}")
-    controller, motors, drives = _experiment(controller, motors, drives)
-    dt = drives[0].dt
+    controller, pair = _experiment(controller, pair)
+    dt = pair.drives[0].dt
     t = np.arange(int(round(step_duration / dt)) + 1) * dt
     r = np.where(t >= 0.5 - 1e-9, amplitude, 0.0)
-    y1, y2 = (simulate_drive(controller, m, t, r, d).y for m, d in zip(motors, drives, strict=True))
+    y1, y2 = (simulate_drive(controller, m, t, r, d).y for m, d in zip(pair.motors, pair.drives, strict=True))
     return StepGap(t, r, y1, y2, step_time_gap(t, y1, y2, 0.5, 0.0, amplitude))
 
 
-def synchronisation_study(controller=None, motors=None, drives=None, amplitude: float = PATTERN_AMPLITUDE,
+def synchronisation_study(controller=None, pair: DrivePair | None = None, amplitude: float = PATTERN_AMPLITUDE,
                           step_duration: float = 5.0) -> SyncResult:
     """Run the same controller on two drives for a step and for the pattern.
 
@@ -311,17 +330,17 @@ def synchronisation_study(controller=None, motors=None, drives=None, amplitude: 
     ----------
     controller : control.TransferFunction, optional
         Discrete controller; defaults to Table 4's PD (backward Euler, 0.01 s).
-    motors, drives : pairs, optional
-        Defaults from :func:`motor_pair`.
+    pair : DrivePair, optional
+        The two drives; defaults to :func:`motor_pair`'s.
     amplitude : float
         Step height and pattern amplitude, degrees, > 0.
     step_duration : float
         Length of the step experiment, s, > 1 (the step is at 0.5 s).
     """
-    controller, motors, drives = _experiment(controller, motors, drives)
-    step = step_gap(controller, motors, drives, amplitude, step_duration)
-    pat = pattern_signal(drives[0].dt, amplitude)
-    ps = [simulate_drive(controller, m, pat.t, pat.r, d).y for m, d in zip(motors, drives, strict=True)]
+    controller, pair = _experiment(controller, pair)
+    step = step_gap(controller, pair, amplitude, step_duration)
+    pat = pattern_signal(pair.drives[0].dt, amplitude)
+    ps = [simulate_drive(controller, m, pat.t, pat.r, d).y for m, d in zip(pair.motors, pair.drives, strict=True)]
     gaps = tuple(step_time_gap(pat.t, ps[0], ps[1], t0, a, b) for t0, a, b, _ in pat.step_times())
     return SyncResult(step.t, step.reference, step.y1, step.y2, step.gap, pat, ps[0], ps[1], gaps,
                       float(np.max(np.abs(ps[0] - ps[1]))))
@@ -360,7 +379,7 @@ def spread_sweep(scales=None, amplitudes=(PATTERN_AMPLITUDE,), controller=None) 
     """
     scales = np.linspace(0.0, 3.0, 13) if scales is None else np.asarray(scales, dtype=float)
     amps = np.asarray(amplitudes, dtype=float)
-    gaps = np.array([[step_gap(controller, *scaled_pair(float(s)), amplitude=float(a)).gap for s in scales]
+    gaps = np.array([[step_gap(controller, scaled_pair(float(s)), amplitude=float(a)).gap for s in scales]
                      for a in amps])
     return SpreadSweep(scales, amps, gaps)
 
@@ -391,7 +410,7 @@ def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controll
         raise ValueError(f"target must be a finite number > 0 (s), got {target!r}")
 
     def excess(s):
-        return step_gap(controller, *scaled_pair(s), amplitude=amplitude).gap - target
+        return step_gap(controller, scaled_pair(s), amplitude=amplitude).gap - target
 
     if not excess(max_scale) > 0:
         raise ValueError(f"target = {target} s is not reached with a spread scale up to max_scale = {max_scale}")

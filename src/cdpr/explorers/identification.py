@@ -58,7 +58,6 @@ MODELS = {"first order": "identify_first_order", "first order with dead time": "
           "second order": "identify_second_order"}
 _SHIPPED = "shipped synthetic data"
 _UPLOADED = "uploaded file"
-_GAIN_UNIT = "°/s per % per s"
 _KEY = ("Top: the measured speed (grey) and the identified model's simulated speed (blue) for the same PWM "
         "input. Bottom: the residuals, measured minus simulated. Run it live with <code>make app</code> (Voilà) "
         "or <code>make lab</code>.")
@@ -77,6 +76,7 @@ class IdentificationView:
     measurement : str
         'encoder' or 'instantaneous'.
     model : cdpr.FirstOrderModel or cdpr.SecondOrderModel
+        The fit; its ``parameters()`` and ``str()`` are what the explorer shows.
     simulated : ndarray
         The model's speed for the data's PWM (°/s).
     """
@@ -92,26 +92,14 @@ class IdentificationView:
         """Measured minus simulated speed (°/s)."""
         return self.series.y - self.simulated
 
-    def parameters(self) -> list[tuple[str, str, float, float, str]]:
-        """(name, label, value, standard error, unit) of each identified parameter."""
-        m = self.model
-        if self.model_name == "second order":
-            return [("dc_gain", "Steady gain", m.dc_gain, m.dc_gain_std, "°/s per %"),
-                    ("pole", "Slow pole", m.pole, m.pole_std, "1/s"),
-                    ("second_pole", "Fast pole", m.second_pole, m.second_pole_std, "1/s")]
-        out = [("gain", "Gain (eq. 11 numerator)", m.gain, m.gain_std, _GAIN_UNIT),
-               ("pole", "Pole", m.pole, m.pole_std, "1/s")]
-        if self.model_name == "first order with dead time":
-            out.append(("delay", "Dead time", m.delay, m.delay_std, "s"))
-        return out
-
 
 def model_json(view: IdentificationView) -> str:
     """The identified model as JSON: velocity transfer function (°/s per PWM %), parameters, fit and provenance."""
     tf = view.model.tf
-    params = {name: {"value": float(v), "standard_error": float(s), "unit": unit}
-              for name, _, v, s, unit in view.parameters()}
-    doc = {"kind": "cdpr identified motor model", "model": view.model_name, "measurement": view.measurement,
+    params = {name: {"value": float(p.value), "standard_error": float(p.standard_error), "unit": p.unit}
+              for name, p in view.model.parameters().items()}
+    doc = {"kind": "cdpr identified motor model", "model": view.model_name, "description": str(view.model),
+           "measurement": view.measurement,
            "velocity_tf": {"num": [float(c) for c in np.ravel(tf.num[0][0])],
                            "den": [float(c) for c in np.ravel(tf.den[0][0])],
                            "input": "PWM %", "output": "speed (°/s)"},
@@ -275,15 +263,16 @@ class IdentificationApp(Explorer):
 
     def rows(self, result: IdentificationView) -> list[tuple[str, float, str, str]]:
         rows = [("Fit (MATLAB compare)", result.model.fit_percent, "%", "fit")]
-        for name, label, value, std, unit in result.parameters():
-            rows += [(label, value, unit, name), ("± standard error", std, unit, f"{name}_std")]
+        for name, p in result.model.parameters().items():
+            rows += [(p.label, p.value, p.unit, name), ("± standard error", p.standard_error, p.unit, f"{name}_std")]
         rms = float(np.sqrt(np.mean(result.residuals ** 2)))
         return rows + [("RMS residual", rms, "°/s", "rms_residual")]
 
     def notes(self, result: IdentificationView) -> str:
         s = result.series
         payload = base64.b64encode(model_json(result).encode("utf-8")).decode("ascii")
-        return (f"<p>{html.escape(s.source)}: {s.t.size} samples at {s.dt:g} s. "
+        return (f"<p class='cdpr-model'>{html.escape(result.model_name)}: {html.escape(str(result.model))}</p>"
+                f"<p>{html.escape(s.source)}: {s.t.size} samples at {s.dt:g} s. "
                 "Standard errors from the least-squares Jacobian (optimistic when the residuals are "
                 "correlated).</p><p><a download='cdpr_motor_model.json' class='cdpr-download' "
                 f"href='data:application/json;base64,{payload}'>Download the model (JSON) for the tuner</a></p>")

@@ -223,25 +223,24 @@ class TuningApp(Explorer):
 
     # ----------------------------------------------------------- numbers
     def compute(self) -> LoopView:
-        """Discrete loop, its step response, metrics and poles (raises ValueError for invalid inputs)."""
+        """Discrete loop, its step response, metrics and poles (raises ValueError for invalid inputs).
+
+        A stable loop's step is the one :func:`cdpr.loop_metrics` measured (its ``t`` and ``y``); an unstable
+        loop has no metrics, so its step is simulated here, only until it diverges.
+        """
         gains, dt = self.controller_gains(), float(self.dt.value)
         controller = cdpr.pid_tf(gains, dt, self.method.value)
         plant = self.plant()
         loop = cdpr.closed_loop(controller, plant)
         poles = ct.poles(loop)
-        n = int(round(float(self.horizon.value) / dt))
         radius = float(np.max(np.abs(poles)))
-        if radius >= 1:  # unstable: draw only until the response diverges
-            n = min(n, max(2, int(math.log(_DIVERGED) / max(math.log(radius), 1e-6))))
-        t = dt * np.arange(n)
-        num, den = np.asarray(loop.num[0][0], float), np.asarray(loop.den[0][0], float)
-        y = lfilter(np.r_[np.zeros(den.size - num.size), num], den, np.ones(n))
         if radius >= 1:
+            t, y = _diverging_step(loop, float(self.horizon.value), radius)
             return LoopView(gains, controller, plant, t, y, poles, None, math.nan, math.nan)
         metrics = cdpr.loop_metrics(controller, plant, horizon=float(self.horizon.value))
-        ones = np.ones(n)
-        return LoopView(gains, controller, plant, t, y, poles, metrics, cdpr.itae(t, y, ones),
-                        cdpr.relative_error(y, ones))
+        ones = np.ones_like(metrics.t)
+        return LoopView(gains, controller, plant, metrics.t, metrics.y, poles, metrics,
+                        cdpr.itae(metrics.t, metrics.y, ones), cdpr.relative_error(metrics.y, ones))
 
     def rows(self, result: LoopView) -> list[tuple[str, float, str, str]]:
         rows = [("Largest |pole|", float(np.max(np.abs(result.poles))), "", "pole_radius")]
@@ -307,6 +306,14 @@ class TuningApp(Explorer):
         reach = max(1.1, 1.1 * float(np.max(np.abs(result.poles))))
         self._ax_poles.set_xlim(-reach - 0.2, reach + 0.2)
         self._ax_poles.set_ylim(-reach, reach)
+
+
+def _diverging_step(loop: ct.TransferFunction, horizon: float, radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """Unit step of an unstable discrete ``loop`` (largest pole ``radius`` >= 1) until it diverges or ``horizon`` s."""
+    dt = float(loop.dt)
+    n = min(int(round(horizon / dt)), max(2, int(math.log(_DIVERGED) / max(math.log(radius), 1e-6))))
+    num, den = np.asarray(loop.num[0][0], float), np.asarray(loop.den[0][0], float)
+    return dt * np.arange(n), lfilter(np.r_[np.zeros(den.size - num.size), num], den, np.ones(n))
 
 
 def tuning_app(**kwargs) -> TuningApp:

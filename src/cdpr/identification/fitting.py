@@ -44,6 +44,7 @@ from .synthetic import SEED, MotorParameters, NoiseModel
 
 __all__ = [
     "fit_percent",
+    "Parameter",
     "FirstOrderModel",
     "identify_first_order",
     "identify_synthetic",
@@ -128,6 +129,34 @@ def _fit(residual, x0, lower, upper, y):
     return sol.x, np.sqrt(np.diag(cov))
 
 
+#: Units of the identified parameters when ``y`` is a speed in °/s and ``u`` a PWM in %, as in the whole book.
+_GAIN_UNIT, _DC_GAIN_UNIT = "°/s per PWM % per s", "°/s per PWM %"
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One identified parameter, as :meth:`FirstOrderModel.parameters` and :meth:`cdpr.SecondOrderModel.parameters`
+    give it.
+
+    Attributes
+    ----------
+    label : str
+        What it is, for a table ("Pole", "Dead time", ...).
+    value : float
+        The fitted value, in ``unit``.
+    standard_error : float
+        Its standard error from the Jacobian at the optimum, in ``unit``.
+    unit : str
+        Its unit when the model was fitted to a speed in °/s against a PWM in % (the book's data); "1/s" and "s"
+        whatever the data.
+    """
+
+    label: str
+    value: float
+    standard_error: float
+    unit: str
+
+
 class _FitsData:
     """What every identified model offers beside its ``simulate(u)``: its fit on other data."""
 
@@ -187,6 +216,17 @@ class FirstOrderModel(_FitsData, Motor):
     delay_std: float
     dt: float
     measurement: str = "encoder"
+
+    def parameters(self) -> dict[str, Parameter]:
+        """The identified parameters by name: ``"gain"`` (eq. 11's numerator K) and ``"pole"`` (p, 1/s); a
+        :class:`cdpr.DeadTimeModel` adds ``"delay"`` (s)."""
+        return {"gain": Parameter("Gain (eq. 11 numerator)", self.gain, self.gain_std, _GAIN_UNIT),
+                "pole": Parameter("Pole", self.pole, self.pole_std, "1/s")}
+
+    def __str__(self) -> str:
+        """The model in one line: ``K = 17.18, p = 1.933 1/s`` (and the dead time, if any, in ms)."""
+        text = f"K = {self.gain:.2f}, p = {self.pole:.3f} 1/s"
+        return text + (f", delay {self.delay * 1e3:.1f} ms" if self.delay else "")
 
     def simulate(self, u) -> np.ndarray:
         """Sampled response to the held input samples ``u``, from rest.

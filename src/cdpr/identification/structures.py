@@ -13,7 +13,9 @@ import control
 import numpy as np
 
 from .fitting import (
+    _DC_GAIN_UNIT,
     FirstOrderModel,
+    Parameter,
     _check_fitted_gain,
     _check_series,
     _fit,
@@ -23,7 +25,19 @@ from .fitting import (
 )
 from .measurement import _check_measurement, _first_order_response, simulate_zoh
 
-__all__ = ["SecondOrderModel", "identify_first_order_dead_time", "identify_second_order"]
+__all__ = ["DeadTimeModel", "SecondOrderModel", "identify_first_order_dead_time", "identify_second_order"]
+
+
+@dataclass(frozen=True)
+class DeadTimeModel(FirstOrderModel):
+    """gain·e^{-delay s}/(s + pole) with the dead time fitted (:func:`identify_first_order_dead_time`).
+
+    A :class:`cdpr.FirstOrderModel` whose :meth:`parameters` include the dead time.
+    """
+
+    def parameters(self) -> dict[str, Parameter]:
+        """``"gain"`` and ``"pole"`` as in :meth:`cdpr.FirstOrderModel.parameters`, and ``"delay"`` (s)."""
+        return {**super().parameters(), "delay": Parameter("Dead time", self.delay, self.delay_std, "s")}
 
 
 @dataclass(frozen=True)
@@ -62,6 +76,16 @@ class SecondOrderModel(_FitsData):
         p1, p2 = self.pole, self.second_pole
         return control.tf([self.dc_gain * p1 * p2], [1.0, p1 + p2, p1 * p2])
 
+    def parameters(self) -> dict[str, Parameter]:
+        """The identified parameters by name: ``"dc_gain"``, ``"pole"`` (slow, 1/s), ``"second_pole"`` (fast, 1/s)."""
+        return {"dc_gain": Parameter("Steady gain", self.dc_gain, self.dc_gain_std, _DC_GAIN_UNIT),
+                "pole": Parameter("Slow pole", self.pole, self.pole_std, "1/s"),
+                "second_pole": Parameter("Fast pole", self.second_pole, self.second_pole_std, "1/s")}
+
+    def __str__(self) -> str:
+        """The model in one line: its poles (1/s) and steady gain."""
+        return f"poles {self.pole:.3f} and {self.second_pole:.0f} 1/s, steady gain {self.dc_gain:.3f}"
+
     def simulate(self, u) -> np.ndarray:
         """Sampled response to the held input samples ``u``, from rest.
 
@@ -92,7 +116,7 @@ def _two_pole_response(dc_gain: float, pole: float, second_pole: float, u: np.nd
 
 
 def identify_first_order_dead_time(t, u, y, measurement: str = "encoder",
-                                   max_delay: float = 0.5) -> FirstOrderModel:
+                                   max_delay: float = 0.5) -> DeadTimeModel:
     """Fit gain·e^{-delay s}/(s + pole), the dead time bounded by ``max_delay`` (s).
 
     Errors are those of :func:`identify_first_order`.
@@ -116,7 +140,7 @@ def identify_first_order_dead_time(t, u, y, measurement: str = "encoder",
     _check_fitted_gain(x[0])
     fit = fit_percent(y, simulate(x))
     x, std = x.tolist(), std.tolist()
-    return FirstOrderModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement)
+    return DeadTimeModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement)
 
 
 def identify_second_order(t, u, y, measurement: str = "encoder") -> SecondOrderModel:

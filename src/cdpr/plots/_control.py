@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import control as ct
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -12,26 +11,23 @@ __all__ = ["plot_loop_steps", "plot_filter_methods", "plot_pattern_tracking", "p
            "plot_spread_sweep", "plot_quintic"]
 
 
-def plot_loop_steps(controllers: dict, plant, horizon: float = 10.0, ax=None):
-    """Unit-step responses of the sampled loops ``controllers[name]`` with ``plant``; position (degrees) vs s.
+def plot_loop_steps(metrics: dict, t_max: float | None = None, ax=None):
+    """The unit steps the loop figures were read from (:attr:`cdpr.LoopMetrics.t`, ``y``); position (degrees) vs s.
 
     Parameters
     ----------
-    controllers : dict of str → control.TransferFunction
-        Discrete controllers, by label.
-    plant : control.TransferFunction
-        Continuous plant.
-    horizon : float
-        Length of the plotted step, s.
+    metrics : dict of str → cdpr.LoopMetrics
+        What :func:`cdpr.loop_metrics` returned for each loop, by label.
+    t_max : float, optional
+        Last time shown, s; the whole of the simulated steps if None.
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure if None.
     """
-    from ..control.pid import closed_loop
-
     ax = new_axes(ax)
-    for name, c in controllers.items():
-        t = np.arange(0.0, horizon, float(c.dt))
-        ax.plot(t, ct.step_response(closed_loop(c, plant), T=t).outputs, label=name)
+    for name, m in metrics.items():
+        ax.plot(m.t, m.y, label=name)
+    if t_max is not None:
+        ax.set_xlim(0.0, t_max)
     ax.axhspan(0.98, 1.02, color="0.9", label="±2 % band")
     ax.set(xlabel="time t (s)", ylabel="position y (° per ° of step)")
     ax.legend()

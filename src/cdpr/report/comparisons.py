@@ -24,7 +24,7 @@ from types import MappingProxyType
 import numpy as np
 
 from ..control.evaluation import evaluate_controllers
-from ..control.pid import loop_metrics, paper_controllers
+from ..control.pid import loop_metrics, paper_controllers, paper_settling_targets
 from ..control.synchronisation import motor_pair, step_gap
 from ..identification.dc_motor import paper_motor
 from ..identification.fitting import identify_first_order
@@ -165,7 +165,7 @@ def _loops() -> list[Comparison]:
     """Settling time and smallest damping ratio of Table 4's loops with eq. 12, against §3.3.2."""
     plant = paper_motor().position_tf
     rep = PAPER["controllers.settling_times"]
-    targets = {"PID": 1.5, "PI": 4.0, "PD": 1.5}  # which of §3.3.2's two settling times each loop claims
+    targets = paper_settling_targets()  # which of §3.3.2's two settling times each loop claims
     out = []
     for name, c in paper_controllers().items():
         m = loop_metrics(c, plant)
@@ -225,7 +225,7 @@ def _moves() -> list[Comparison]:
     move, diagonal = moves["horizontal"], moves["diagonal"]
     gap = PAPER.value("synchronisation.max_step_gap")
     key = "trajectories.max_deviation_percent"
-    motors, drives = motor_pair()
+    two = motor_pair()
     matched = simulate_move(robot, move.start, move.end, load=False)
     on_diagonal = stretch_share(robot, simulate_move(robot, diagonal.start, diagonal.end, load=False))
     ratio = on_diagonal.combined_percent / PAPER.value(key)
@@ -236,7 +236,8 @@ def _moves() -> list[Comparison]:
          simulate_move(robot, move.start, move.end, gap=gap, load=False).max_deviation_percent, False),
         ("chapter 3.3.4's two different load-free motors (their spread calibrated to §3.3.4's "
          f"{gap:g} s step gap)",
-         simulate_move(robot, move.start, move.end, plants=motors, drive=drives, load=False).max_deviation_percent,
+         simulate_move(robot, move.start, move.end, plants=two.motors, drive=two.drives,
+                       load=False).max_deviation_percent,
          True),
         (f"matched load-free motors, stretch of the assumed nylon line (which puts the diagonal move at "
          f"{on_diagonal.combined_percent:.1f} %, {ratio:.1f} × the paper's largest: this line contradicts the paper)",
