@@ -237,3 +237,18 @@ def test_method_steps_first_command_is_the_controllers_feedthrough():
     assert steps.filter_product == pytest.approx(g.N * dt) and g.N * dt > 2
     assert steps.stable == {m: m != "forward_euler" for m in cdpr.PID_METHODS}
     assert np.abs(steps.positions["forward_euler"][-1]) > 1e3
+
+
+@pytest.mark.parametrize("name", ["PID", "PI", "PD"])
+def test_loop_metrics_carry_the_step_python_control_gives(name):
+    """LoopMetrics.t and .y are the unit step of the loop built from python-control alone."""
+    m = cdpr.loop_metrics(cdpr.paper_controllers()[name], PLANT, horizon=8.0)
+    t = np.arange(0.0, 8.0, 0.01)
+    np.testing.assert_allclose(m.t, t, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(m.y, control.step_response(_python_control_loop(name), T=t).outputs, atol=1e-9)
+    ref = control.forced_response(_python_control_loop(name), T=t, U=np.ones_like(t)).outputs
+    np.testing.assert_allclose(m.y, ref, atol=1e-9)
+
+
+def test_paper_settling_targets_are_section_3_3_2s():
+    assert cdpr.paper_settling_targets() == {"PID": 1.5, "PI": 4.0, "PD": 1.5}  # §3.3.2, read by hand

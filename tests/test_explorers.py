@@ -7,6 +7,8 @@ closed form or python-control). Errors from the package show as messages.
 
 from __future__ import annotations
 
+import html
+import json
 import math
 
 import control as ct
@@ -292,3 +294,17 @@ def test_moves_errors_show_as_messages():
     app.controls["x_end"].value = app.controls["x_start"].value
     app.controls["y_end"].value = app.controls["y_start"].value
     assert app.result is None and "end point must differ" in app.error
+
+
+def test_identification_shows_the_models_own_description():
+    app = IdentificationApp()
+    assert html.escape(str(app.result.model)) in app.output.value
+    assert json.loads(model_json(app.result))["description"] == str(app.result.model)
+
+
+def test_tuning_draws_the_step_loop_metrics_measured():
+    app = TuningApp()
+    m = app.result.metrics
+    assert app.result.t is m.t and app.result.y is m.y
+    np.testing.assert_array_equal(app._step.get_xdata(), m.t)
+    np.testing.assert_array_equal(app._step.get_ydata(), m.y)

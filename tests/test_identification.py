@@ -401,3 +401,44 @@ def test_a_falling_response_is_refused_with_its_meaning():
     with pytest.raises(ValueError, match=r"fitted gain is -12 .*encoder's counting direction"):
         cdpr.identify_first_order(t, u, y, measurement="instantaneous")
 
+
+
+def _known_first_order(delay_samples=0):
+    """Instantaneous samples of 12 e^{-delay s}/(s + 3) by python-control (the delay as whole samples)."""
+    t = np.arange(400) * 0.01
+    u = np.where(t < 2.0, 50.0, 20.0)
+    y = control.forced_response(control.c2d(control.tf([12.0], [1.0, 3.0]), 0.01), t, u).outputs
+    return t, u, np.r_[np.zeros(delay_samples), y[:t.size - delay_samples]]
+
+
+def test_first_order_parameters_are_the_fitted_gain_and_pole():
+    m = cdpr.identify_first_order(*_known_first_order(), measurement="instantaneous")
+    p = m.parameters()
+    assert list(p) == ["gain", "pole"]
+    assert p["gain"].value == pytest.approx(12.0, rel=1e-6) and p["pole"].value == pytest.approx(3.0, rel=1e-6)
+    assert (p["gain"].standard_error, p["pole"].standard_error) == (m.gain_std, m.pole_std)
+    assert p["pole"].unit == "1/s" and "PWM %" in p["gain"].unit
+    assert str(m) == "K = 12.00, p = 3.000 1/s"
+
+
+def test_dead_time_parameters_include_the_delay():
+    m = cdpr.identify_first_order_dead_time(*_known_first_order(5), measurement="instantaneous")
+    assert isinstance(m, cdpr.DeadTimeModel) and isinstance(m, cdpr.FirstOrderModel)
+    p = m.parameters()
+    assert list(p) == ["gain", "pole", "delay"] and p["delay"].unit == "s"
+    assert p["delay"].value == pytest.approx(0.05, abs=1e-4)  # five samples of 0.01 s
+    assert p["gain"].value == pytest.approx(12.0, rel=1e-3) and p["pole"].value == pytest.approx(3.0, rel=1e-3)
+    assert str(m) == f"K = {m.gain:.2f}, p = {m.pole:.3f} 1/s, delay {m.delay * 1e3:.1f} ms"
+    assert str(m).endswith("delay 50.0 ms")
+
+
+def test_second_order_parameters_are_the_fitted_poles_and_gain():
+    t = np.arange(400) * 0.01
+    u = np.where(t < 2.0, 50.0, 20.0)
+    known = control.tf([2.0 * 3.0 * 40.0], [1.0, 43.0, 120.0])  # steady gain 2, poles 3 and 40 1/s
+    y = control.forced_response(control.c2d(known, 0.01), t, u).outputs
+    m = cdpr.identify_second_order(t, u, y, measurement="instantaneous")
+    p = m.parameters()
+    assert list(p) == ["dc_gain", "pole", "second_pole"]
+    assert [p[k].value for k in p] == pytest.approx([2.0, 3.0, 40.0], rel=1e-4)
+    assert str(m) == "poles 3.000 and 40 1/s, steady gain 2.000"

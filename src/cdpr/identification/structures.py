@@ -33,6 +33,19 @@ class DeadTimeModel(FirstOrderModel):
     """gain·e^{-delay s}/(s + pole) with the dead time fitted (:func:`identify_first_order_dead_time`).
 
     A :class:`cdpr.FirstOrderModel` whose :meth:`parameters` include the dead time.
+
+    Attributes
+    ----------
+    gain, pole, delay : float
+        Numerator (unit of y per unit of u per second), pole (1/s) and dead time (s).
+    fit_percent : float
+        Fit on the identification data (%).
+    gain_std, pole_std, delay_std : float
+        Standard errors from the Jacobian.
+    dt : float
+        Sample period (s).
+    measurement : str
+        As in :class:`cdpr.FirstOrderModel`.
     """
 
     def parameters(self) -> dict[str, Parameter]:
