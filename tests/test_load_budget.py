@@ -58,8 +58,9 @@ def test_budget_terms():
 
 def test_effects_list():
     effects = budget.load_effects()
-    names = [e.name for e in effects]
-    assert names[0].startswith("gravity") and any("inertia" in n for n in names)
+    assert list(effects) == ["gravity", "effector_inertia", "drive_inertia", "effector_mass_at_drums",
+                             "cable_stretch", "friction", "encoder_quantisation", "sampling"]
+    assert effects["gravity"].name.startswith("gravity") and "m·a" in effects["effector_inertia"].name
     # m a / m g: the quintic's peak acceleration 10/√3 · L / T² against g
     peak = 10 / math.sqrt(3) * 0.2 / 4
-    assert effects[1].sizes["horizontal"] == pytest.approx(100 * peak / cdpr.G)
+    assert effects["effector_inertia"].sizes["horizontal"] == pytest.approx(100 * peak / cdpr.G)

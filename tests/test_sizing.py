@@ -395,6 +395,7 @@ def test_paper_motor_along_the_move():
     prof = cdpr.move_profile(CORRECTED, time_law="quintic")
     # Drum torque pulls in, speed counts paying out: pass -speed for one common sense of rotation.
     path = cdpr.check_motor(m, prof.torque, -prof.speed)
+    np.testing.assert_array_equal(prof.winding_speed, -prof.speed)  # + reels in: the sense the torque pulls
     assert not path.ok and path.speed == 0.0  # at rest at the start of the drop, at the top: 1.669 > 1.42
     # At rest at (W/2, h/2 + 0.3) the quintic has no acceleration: static, each side m g sqrt(a² + d²) / (2 d) · r
     # with a = (W - w)/2, d = H - 0.32 - h/2 (the symmetric case of _peak_torque's balance).

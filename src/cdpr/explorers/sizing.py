@@ -71,9 +71,9 @@ class SizingComputation:
 
 
 def _path_check(result: SizingComputation) -> cdpr.MotorCheck:
-    """The motor checked along the move: the profile's torque pulls cable in, its speed counts paying out, so
-    the speed enters with its sign flipped (:func:`cdpr.check_motor`; the drop is then braking)."""
-    return cdpr.check_motor(result.motor, result.profile.torque, -result.profile.speed)
+    """The motor checked along the move (:func:`cdpr.check_motor` at the profile's torque and winding speed; the
+    drop is then braking)."""
+    return cdpr.check_motor(result.motor, result.profile.torque, result.profile.winding_speed)
 
 
 class SizingApp(Explorer):

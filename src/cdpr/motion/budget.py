@@ -129,7 +129,7 @@ class Effect:
     paper: str
 
 
-def load_effects(robot: Robot | None = None, mass: float | None = None) -> list[Effect]:
+def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[str, Effect]:
     """Every force and effect on the drums and the effector, sized on the paper's three moves (2 s, quintic).
 
     Sizes: the drum load from gravity (tension × radius, N·m, and as PWM %);
@@ -144,6 +144,13 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> list[
         Defaults to :func:`cdpr.table1_robot`.
     mass : float, optional
         Effector plus payload (kg); defaults to Table 1's payload.
+
+    Returns
+    -------
+    dict of str → Effect
+        In table order, by key: ``"gravity"``, ``"effector_inertia"`` (m a), ``"drive_inertia"`` (J q̈),
+        ``"effector_mass_at_drums"`` (m r²), ``"cable_stretch"``, ``"friction"``, ``"encoder_quantisation"``,
+        ``"sampling"``.
     """
     robot = robot or table1_robot()
     mass = PAPER.value("sizing_input.payload") if mass is None else mass
@@ -157,28 +164,34 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> list[
     fine = move_errors(robot, load=False, drive=DriveParams.linear(0.001), controller=paper_controllers(0.001)["PD"])
     sampled = move_errors(robot, load=False, drive=DriveParams.linear())
     peak_qdd = {n: float(np.abs(np.diff(res.q_reference, 2, axis=1)).max()) / res.t[1] ** 2 for n, res in free.items()}
-    return [
-        Effect("gravity: tension × drum radius", "drum load, N·m (PWM %)",
-               {n: f"{lo:.2f}–{hi:.2f} ({float(load_input(lo)):.0f}–{float(load_input(hi)):.0f} %)"
-                for n, (lo, hi) in load.items()},
-               "yes: the load of cdpr.simulate_move", "no torque on the drums; §4: gravity 'orthogonal' "
-               "to horizontal moves"),
-        Effect("effector inertia m·a", "peak m a / m g, %", {n: 100 * a / G for n, a in accel.items()},
-               "yes: m a of the desired path in the load", "§5 (dynamic effects, for the sizing)"),
-        Effect("drive inertia J q̈ (rotor, gears, drum)", f"peak J q̈, N·m (J = {j:.3f} kg·m² from eq. 11)",
-               {n: j * q for n, q in peak_qdd.items()}, "yes: inside eq. 11's identified dynamics", "no"),
-        Effect("effector mass at the drums m r²", "m r² / J, %", {n: 100 * mass * r * r / j for n in moves},
-               "yes: through the load's m a", "no"),
-        Effect("cable stretch (assumed nylon line)", "change of sag across the path, mm",
-               {n: round(1e3 * stretch_share(robot, res, mass, NYLON_LINE).stretch, 9) for n, res in free.items()},
-               "separately (cdpr.stretch_share), rigid cables in the drives", "§4 (elongation)"),
-        Effect("friction, dead band", "unknown", dict.fromkeys(moves, "—"),
-               "no (zero dead band); see the mechanism study", "§5 (mechanical components, backlash)"),
-        Effect("encoder quantisation (0.080°)", "deviation change, % of length",
-               {n: free[n].max_deviation_percent - exact[n].deviation for n in moves}, "yes", "§3.3.3"),
-        Effect("sampling and hold (10 ms)", "deviation change, % of length",
-               {n: sampled[n].deviation - fine[n].deviation for n in moves}, "yes", "no"),
-    ]
+    gravity = {n: f"{lo:.2f}–{hi:.2f} ({float(load_input(lo)):.0f}–{float(load_input(hi)):.0f} %)"
+               for n, (lo, hi) in load.items()}
+    return {
+        "gravity": Effect("gravity: tension × drum radius", "drum load, N·m (PWM %)", gravity,
+                          "yes: the load of cdpr.simulate_move", "no torque on the drums; §4: gravity 'orthogonal' "
+                          "to horizontal moves"),
+        "effector_inertia": Effect("effector inertia m·a", "peak m a / m g, %",
+                                   {n: 100 * a / G for n, a in accel.items()},
+                                   "yes: m a of the desired path in the load", "§5 (dynamic effects, for the sizing)"),
+        "drive_inertia": Effect("drive inertia J q̈ (rotor, gears, drum)",
+                                f"peak J q̈, N·m (J = {j:.3f} kg·m² from eq. 11)",
+                                {n: j * q for n, q in peak_qdd.items()}, "yes: inside eq. 11's identified dynamics",
+                                "no"),
+        "effector_mass_at_drums": Effect("effector mass at the drums m r²", "m r² / J, %",
+                                         {n: 100 * mass * r * r / j for n in moves}, "yes: through the load's m a",
+                                         "no"),
+        "cable_stretch": Effect("cable stretch (assumed nylon line)", "change of sag across the path, mm",
+                                {n: round(1e3 * stretch_share(robot, res, mass, NYLON_LINE).stretch, 9)
+                                 for n, res in free.items()},
+                                "separately (cdpr.stretch_share), rigid cables in the drives", "§4 (elongation)"),
+        "friction": Effect("friction, dead band", "unknown", dict.fromkeys(moves, "—"),
+                           "no (zero dead band); see the mechanism study", "§5 (mechanical components, backlash)"),
+        "encoder_quantisation": Effect("encoder quantisation (0.080°)", "deviation change, % of length",
+                                       {n: free[n].max_deviation_percent - exact[n].deviation for n in moves},
+                                       "yes", "§3.3.3"),
+        "sampling": Effect("sampling and hold (10 ms)", "deviation change, % of length",
+                           {n: sampled[n].deviation - fine[n].deviation for n in moves}, "yes", "no"),
+    }
 
 
 @dataclass(frozen=True)

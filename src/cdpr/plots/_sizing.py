@@ -193,7 +193,8 @@ def plot_motor_check(motor: MotorSpec, points: dict, paths: dict | None = None, 
     """
     ax = new_axes(ax)
     pts = {label: (abs(tau), om * np.sign(tau) if tau else om) for label, (tau, om) in points.items()}
-    curves = {label: (np.abs(prof.torque), -prof.speed * np.sign(prof.torque)) for label, prof in (paths or {}).items()}
+    curves = {label: (np.abs(prof.torque), prof.winding_speed * np.sign(prof.torque))
+              for label, prof in (paths or {}).items()}
     om_lo = min([0.0] + [om for _, om in pts.values()] + [float(np.min(c[1])) for c in curves.values()])
     om_line = np.array([1.1 * om_lo - 0.05 * motor.free_speed, motor.free_speed])
     tau_line = motor.torque_at(om_line)

@@ -91,6 +91,13 @@ class MoveProfile:
     tension: np.ndarray
     torque: np.ndarray
 
+    @property
+    def winding_speed(self) -> np.ndarray:
+        """Drum speed in the torque's sense (rad/s), shape (n, 2): positive reels cable in, the way the tension's
+        torque acts, so ``(torque, winding_speed)`` is an operating point for :func:`cdpr.check_motor`
+        (``-speed``)."""
+        return -self.speed
+
 
 def move_profile(inp: SizingInput | None = None, time_law: str = "quintic", rotor_inertia: float = 0.0,
                  n: int = _N_MOVE, g: float = G) -> MoveProfile:
