@@ -71,6 +71,8 @@ def test_table1_robot_dimensions():
     assert robot.frame_width == pytest.approx(1.42 * 0.9)
     assert robot.frame_height == pytest.approx(1.42 * 0.3)
     assert (robot.effector_width, robot.effector_height, robot.pulley_radius) == (0.12, 0.04, 0.05)
+    # chapter 2.1 builds the same robot from Table 1 with Robot.from_workspace (Table 1's values typed here)
+    assert cdpr.Robot.from_workspace(0.9, 0.3, 0.12, 0.04, 1.42, 0.05) == robot
 
 
 def test_cable_lengths_by_hand_at_the_centre():
