@@ -29,7 +29,8 @@ from pathlib import Path
 import numpy as np
 
 from .._data import data_path
-from ..units import PAPER_DT, PAPER_ENCODER_PPR, _check_ppr, rpm_to_deg_s
+from .._validate import integer, positive, real_array
+from ..units import PAPER_DT, PAPER_ENCODER_PPR, rpm_to_deg_s
 from .synthetic import (
     ESTIMATION_LEVELS,
     SEED,
@@ -57,10 +58,10 @@ STEP_DATA_COLUMNS = ("experiment", "time_s", "pwm_percent", "encoder_counts")
 _REQUIRED_META = ("ppr", "sample_time_s", "validation_experiment")
 
 # --------------------------------------------------------------------- eq. 10
-def _check_encoder(encoder_ppr, dt) -> None:
-    _check_ppr(encoder_ppr)
-    if not (np.all(np.isfinite(dt)) and np.all(np.asarray(dt) > 0)):
-        raise ValueError(f"dt must be > 0 s, got {dt!r}")
+def _encoder(encoder_ppr, dt) -> None:
+    """Checks eq. 10's ``encoder_ppr`` (counts per revolution) and ``dt`` (s): both > 0, numbers or arrays."""
+    real_array("encoder_ppr", encoder_ppr, lo=0.0, lo_open=True, unit="counts per revolution")
+    real_array("dt", dt, lo=0.0, lo_open=True, unit="s")
 
 
 def counts_to_rpm(counts, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
@@ -93,7 +94,7 @@ def counts_to_rpm(counts, encoder_ppr=PAPER_ENCODER_PPR, dt=PAPER_DT):
     >>> counts_to_rpm([1, 2])
     array([1.33928571, 2.67857143])
     """
-    _check_encoder(encoder_ppr, dt)
+    _encoder(encoder_ppr, dt)
     return np.asarray(counts, dtype=float) / encoder_ppr * 60.0 / dt
 
 
@@ -132,6 +133,11 @@ class StepData:
     validation_experiment: int
     source: str = ""
     metadata: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        integer("encoder_ppr", self.encoder_ppr, lo=1)
+        positive("dt", self.dt, "s")
+        integer("validation_experiment", self.validation_experiment)
 
     @property
     def experiments(self) -> tuple[int, ...]:
@@ -236,7 +242,7 @@ def _parse_rows(path: Path, lines: list[str], start: int) -> dict[str, np.ndarra
     return {"line": table[:, 0].astype(int), **{c: table[:, i + 1] for i, c in enumerate(STEP_DATA_COLUMNS)}}
 
 
-def _check_time(path: Path, cols: dict, dt: float) -> None:
+def _verify_times(path: Path, cols: dict, dt: float) -> None:
     exp, t, line = cols["experiment"], cols["time_s"], cols["line"]
     same = exp[1:] == exp[:-1]
     steps = np.diff(t)
@@ -288,9 +294,9 @@ def load_step_data(path: str | Path | None = None) -> StepData:
         validation = int(meta["validation_experiment"])
     except ValueError as err:
         raise ValueError(f"{path}: preamble value is not a number ({err})") from None
-    _check_encoder(encoder_ppr, dt)
+    _encoder(encoder_ppr, dt)
     cols = _parse_rows(path, lines, start)
-    _check_time(path, cols, dt)
+    _verify_times(path, cols, dt)
     exp = cols["experiment"].astype(int)
     if validation not in exp:
         raise ValueError(f"{path}: validation_experiment {validation} is not among the experiments")
@@ -311,6 +317,7 @@ def make_step_data(seed: int = SEED, motor: MotorParameters | None = None,
     noise : NoiseModel, optional
         Disturbance, jitter and encoder; defaults to ``NoiseModel()``.
     """
+    seed = integer("seed", seed, lo=0)
     motor = MotorParameters.from_datasheet() if motor is None else motor
     noise = NoiseModel() if noise is None else noise
     parts = []

@@ -52,7 +52,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..control.drive import DriveParams, _Prepared
+from .._validate import non_negative, one_of, positive, real, real_array
+from ..control.drive import DriveLoop, DriveParams
 from ..control.pid import paper_controllers
 from ..identification.dc_motor import load_input, paper_motor
 from ..model.kinematics import forward_kinematics, inverse_kinematics
@@ -176,14 +177,10 @@ class MoveResult:
         """How far each drum's reference turns over the move, (left, right) (rad, ≥ 0)."""
         return np.ptp(self.q_reference, axis=1)
 
-    @property
-    def mismatch(self) -> float:
-        """:attr:`gap`, under its former name."""
-        return self.gap
 
-
-def _check_point(name, p, robot):
-    x, y = (float(v) for v in p)
+def _point(name, p, robot):
+    """``p`` as ``(x, y)`` (m), checked to keep the effector's corners between and below the pulleys."""
+    x, y = (float(v) for v in real_array(name, p, unit="m"))
     w2, h2 = 0.5 * robot.effector_width, 0.5 * robot.effector_height
     if not (w2 < x < robot.frame_width - w2 and y < robot.frame_height - h2):
         raise ValueError(f"{name} must lie in ({w2}, {robot.frame_width - w2}) × (-inf, "
@@ -243,8 +240,7 @@ def _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, g, stall_to
 def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, gap: float = 0.0,
                   drive: DriveParams | tuple[DriveParams, DriveParams] | None = None, ideal: bool = False,
                   settle: float = SETTLE_TIME, controller=None, plants=None, mass: float | None = None,
-                  load: bool = True, stall_torque: float | None = None, mismatch: float | None = None,
-                  time_law: str = "quintic") -> MoveResult:
+                  load: bool = True, stall_torque: float | None = None, time_law: str = "quintic") -> MoveResult:
     """Simulate a straight move of the effector (fifth-order time law by default) through the two motor drives.
 
     Parameters
@@ -282,8 +278,6 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
         module's docstring); False: load-free motors, as identified.
     stall_torque : float, optional
         τ_stall of the PWM-to-torque relation (N·m); Table 3's by default.
-    mismatch : float, optional
-        The former name of ``gap``; when given, it is the gap (and errors name it).
     time_law : {"quintic", "constant"}
         How the effector moves along the straight line (:data:`cdpr.TIME_LAWS`,
         :func:`cdpr.path_parameter`): ``"quintic"`` (default, the paper's fifth-order law, at rest at both
@@ -299,20 +293,13 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
         For a bad duration, settle time, gap or mass, an end point
         outside the frame, or a load the drives cannot hold.
     """
-    if not (math.isfinite(duration) and duration > 0):
-        raise ValueError(f"duration must be a finite number > 0 (s), got {duration!r}")
-    if not (math.isfinite(settle) and settle >= 0):
-        raise ValueError(f"settle must be a finite number >= 0 (s), got {settle!r}")
-    gap_name, gap = ("gap", gap) if mismatch is None else ("mismatch", mismatch)
-    if not (math.isfinite(gap) and abs(gap) <= duration):
-        raise ValueError(f"{gap_name} must be a finite number in [-duration, duration] = "
-                         f"[{-duration}, {duration}] s, got {gap!r}")
-    mass = PAPER.value("sizing_input.payload") if mass is None else mass
-    if not (math.isfinite(mass) and mass >= 0):
-        raise ValueError(f"mass must be a finite number >= 0 (kg), got {mass!r}")
-    start, end = _check_point("start", start, robot), _check_point("end", end, robot)
-    if time_law not in TIME_LAWS:
-        raise ValueError(f"time_law must be one of {TIME_LAWS}, got {time_law!r}")
+    duration, settle = positive("duration", duration, "s"), non_negative("settle", settle, "s")
+    gap = real("gap", gap, lo=-duration, hi=duration, unit="s, within ±duration")
+    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
+    if stall_torque is not None:
+        positive("stall_torque", stall_torque, "N·m")
+    start, end = _point("start", start, robot), _point("end", end, robot)
+    one_of("time_law", time_law, TIME_LAWS)
     drive = DriveParams() if drive is None else drive
     drives = (drive, drive) if isinstance(drive, DriveParams) else tuple(drive)
     if len(drives) != 2 or drives[0].dt != drives[1].dt:
@@ -330,7 +317,7 @@ def simulate_move(robot: Robot, start, end, duration: float = MOVE_DURATION, *, 
     else:
         controller = paper_controllers(dt)["PD"] if controller is None else controller
         plants = (paper_motor().position_tf,) * 2 if plants is None else plants
-        preps = [_Prepared.of(controller, plant, d) for plant, d in zip(plants, drives, strict=True)]
+        preps = [DriveLoop.of(controller, plant, d) for plant, d in zip(plants, drives, strict=True)]
         per_rad = [d.units_per_rev / RAD_PER_REV for d in drives]  # plant units per rad
         refs = [q * u for q, u in zip(q_ref, per_rad, strict=True)]
         if load:

@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 
+from .._validate import integer, non_negative, positive, real
 from ..control.pid import LOOP_HORIZON
 from ..control.unit_readings import MethodLoop, UnitReadingLoop
 
@@ -66,7 +67,7 @@ class Table:
         self.rows = [tuple(r) for r in rows]
         if any(len(r) != len(self.columns) for r in self.rows):
             raise ValueError(f"rows must have one cell per column ({len(self.columns)} columns)")
-        self.digits = digits
+        self.digits = integer("digits", digits, lo=1)
         self.small = frozenset(small)
         self.right = frozenset(right)
 
@@ -165,9 +166,11 @@ def settling_cell(settling_time: float, stable: bool = True, horizon: float = LO
     horizon : float
         Simulated length, s, quoted for a loop not settled.
     """
+    settling_time = real("settling_time", settling_time, lo=0.0, unit="s", allow_inf=True)
+    horizon = positive("horizon", horizon, "s")
     if not stable:
         return "unstable"
-    return float(settling_time) if math.isfinite(settling_time) else f"not settled within {horizon:g} s"
+    return settling_time if math.isfinite(settling_time) else f"not settled within {horizon:g} s"
 
 
 def overshoot_cell(overshoot: float, resolution: float = 1e-6) -> float:
@@ -180,7 +183,8 @@ def overshoot_cell(overshoot: float, resolution: float = 1e-6) -> float:
     resolution : float
         Smallest overshoot shown, %.
     """
-    return 0.0 if abs(overshoot) < resolution else float(overshoot)
+    overshoot, resolution = real("overshoot", overshoot, unit="%"), non_negative("resolution", resolution, "%")
+    return 0.0 if abs(overshoot) < resolution else overshoot
 
 
 def relative_error_cell(value: float, limit: float = 1000.0) -> float | str:
@@ -196,9 +200,9 @@ def relative_error_cell(value: float, limit: float = 1000.0) -> float | str:
     limit : float
         Largest value shown as a number, %, > 0.
     """
-    if not (math.isfinite(limit) and limit > 0):
-        raise ValueError(f"limit must be a finite number > 0 (%), got {limit!r}")
-    return float(value) if value <= limit else "diverges (samples with r ≈ 0)"
+    value = real("value", value, lo=0.0, unit="%", allow_inf=True)
+    limit = positive("limit", limit, "%")
+    return value if value <= limit else "diverges (samples with r ≈ 0)"
 
 
 def loop_cells(loop: UnitReadingLoop | MethodLoop) -> tuple:
