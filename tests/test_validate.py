@@ -119,7 +119,8 @@ RECORDS = {
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate
 #: before computing); their callees' acceptance of numpy scalars is checked here.
-SLOW = {"tune_controller", "method_study", "load_effects", "mechanism_study", "gap_for_deviation", "spread_for_gap"}
+SLOW = {"tune_controller", "fastest_controller",
+        "method_study", "load_effects", "mechanism_study", "gap_for_deviation", "spread_for_gap"}
 
 _CSV = "time_s,pwm_percent,encoder_counts\n" + "".join(f"{0.01 * k:.2f},{50 if k else 0},{2 * k}\n"
                                                         for k in range(12))
@@ -213,6 +214,7 @@ VALID = {
     "settling_cell": lambda: {"settling_time": 1.5},
     "overshoot_cell": lambda: {"overshoot": 2.0},
     "tune_controller": lambda: {"plant": _PLANT, "structure": "PD", "settling_time_target": 1.5},
+    "fastest_controller": lambda: {"plant": _PLANT, "structure": "PI"},
     "pi_settling_bound": lambda: {"pole": 1.933},
     "DriveParams": lambda: {},
     "reflected_dynamics": lambda: {"stall_torque": 1.42, "free_speed_rpm": 150.0, "gear_ratio": 70.0,
@@ -256,6 +258,7 @@ OUT_OF_RANGE = {
     ("simulate_motor", "seed"): -1, ("synthetic_counts", "seed"): -1,
     ("settling_time", "y_final"): None, ("overshoot_cell", "overshoot"): None,
     ("tune_controller", "damping"): 1.5,
+    ("fastest_controller", "damping"): 1.5,
     ("simulate_drive", "initial_load"): 1000.0,  # beyond the 100 % saturation
     ("Transmission", "backdriving_efficiency"): 1.5,  # at most 1; <= 0 is a self-locking gear
     ("crossing_times", "start"): None,
