@@ -5,6 +5,7 @@ references; fixtures live in ``conftest.py``. No test module imports another tes
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import control as ct
@@ -17,7 +18,7 @@ import cdpr
 
 # --- Table 1 by hand: the sizing closed forms (chapter 3.1) ----------------------------------------------------------
 DEFAULT = cdpr.SizingInput()
-CORRECTED = DEFAULT.replace(reading="corrected")
+CORRECTED = dataclasses.replace(DEFAULT, reading="corrected")
 
 
 # Table 1: W = 1.42·0.9 = 1.278 m, H = 1.42·0.3 = 0.426 m, w = 0.12 m, h = 0.04 m, r = 0.05 m, m = 1 kg.
@@ -134,6 +135,14 @@ def scipy_samples(num, den, t, u, measurement):
     return np.diff(angle, prepend=0.0) / T
 
 
+def known_first_order(delay_samples=0):
+    """Instantaneous samples of 12 e^{-delay s}/(s + 3) by python-control (the delay as whole samples)."""
+    t = np.arange(400) * 0.01
+    u = np.where(t < 2.0, 50.0, 20.0)
+    y = ct.forced_response(ct.c2d(ct.tf([12.0], [1.0, 3.0]), 0.01), t, u).outputs
+    return t, u, np.r_[np.zeros(delay_samples), y[:t.size - delay_samples]]
+
+
 # --- Control (§3.3.2-3.3.3): python-control's loops ------------------------------------------------------------------
 def simulate_linear(controller, plant, t, reference) -> np.ndarray:
     """Position at ``t`` of ``feedback(ss(C) · c2d(ss(G), dt, "zoh"), 1)`` driven by ``reference``.
@@ -147,7 +156,7 @@ def simulate_linear(controller, plant, t, reference) -> np.ndarray:
     return np.asarray(ct.forced_response(loop, T=np.asarray(t, dtype=float), U=reference).outputs)
 
 
-PLANT = cdpr.paper_plant()
+PLANT = cdpr.paper_motor().position_tf
 
 
 # python-control's step_info (2 % band) on those loops; the paper's §3.3.2 targets are 1.5 s (PID, PD) and 4 s (PI)

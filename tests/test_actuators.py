@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -72,7 +73,7 @@ def test_units_at_the_edges():
 @given(st.floats(0.1, 50.0))
 def test_torque_and_power_proportional_to_payload(payload):
     base = cdpr.size_actuators()
-    res = cdpr.size_actuators(DEFAULT.replace(payload=payload))
+    res = cdpr.size_actuators(replace(DEFAULT, payload=payload))
     assert res.torque == pytest.approx(base.torque * payload, rel=1e-9)
     assert res.speed == pytest.approx(base.speed, rel=1e-12)
 
@@ -81,7 +82,7 @@ def test_torque_and_power_proportional_to_payload(payload):
 @pytest.mark.parametrize("radius", [0.01, 0.03, 0.1])
 def test_speed_inversely_proportional_to_pulley_radius(law, radius):
     base = cdpr.size_actuators(time_law=law)
-    res = cdpr.size_actuators(DEFAULT.replace(pulley_radius=radius), law)
+    res = cdpr.size_actuators(replace(DEFAULT, pulley_radius=radius), law)
     assert res.speed * radius == pytest.approx(base.speed * DEFAULT.pulley_radius, rel=1e-9)
     assert res.torque / radius == pytest.approx(base.torque / DEFAULT.pulley_radius, rel=1e-9)
 
@@ -90,7 +91,7 @@ def test_speed_inversely_proportional_to_pulley_radius(law, radius):
 @pytest.mark.parametrize("move_time", [0.25, 2.0, 7.0])
 def test_speed_inversely_proportional_to_move_time(law, move_time):
     base = cdpr.size_actuators(time_law=law)
-    res = cdpr.size_actuators(DEFAULT.replace(move_time=move_time), law)
+    res = cdpr.size_actuators(replace(DEFAULT, move_time=move_time), law)
     assert res.speed * move_time == pytest.approx(base.speed, rel=1e-9)
     assert res.torque == base.torque
 
@@ -101,15 +102,15 @@ def test_quintic_is_faster_than_constant_and_at_most_15_8():
 
 
 def test_mirror_symmetric_move_gives_the_same_speed_only_with_the_derived_eq8():
-    a = cdpr.size_actuators(CORRECTED.replace(x_initial=0.2, x_final=0.2))
-    b = cdpr.size_actuators(CORRECTED.replace(x_initial=0.7, x_final=0.7))
+    a = cdpr.size_actuators(replace(CORRECTED, x_initial=0.2, x_final=0.2))
+    b = cdpr.size_actuators(replace(CORRECTED, x_initial=0.7, x_final=0.7))
     assert a.speed == pytest.approx(b.speed, rel=1e-12)
     # The printed eq. 8 divides the right row by the left cable's length (L2 for L3): not symmetric.
     # By hand at the drop's bottom (y = 0.1 m, paper placement, desired workspace from x = 0.189 m): both rows are
     # (H - y - h) ẏ / (L1 r), L1 = hypot(x - w/2, H - y - h/2) the left cable, so the left drop asks more.
     for xd in (0.2, 0.7):
         x, dy = 0.189 + xd, H - 0.1 - h / 2
-        got = cdpr.size_actuators(DEFAULT.replace(x_initial=xd, x_final=xd)).speed
+        got = cdpr.size_actuators(replace(DEFAULT, x_initial=xd, x_final=xd)).speed
         assert got == pytest.approx((H - 0.1 - h) * 0.2 / (math.hypot(x - w / 2, dy) * r), rel=1e-9)
 
 
@@ -122,14 +123,12 @@ def test_result_as_dict_has_si_and_edge_units():
 def test_min_tension_violation_says_by_how_much():
     # Corrected: lowest tension at a bottom corner (0.189, 0.02) m: 3.111 N, against 0.5 · 1 kg · g = 4.905 N.
     with pytest.raises(ValueError, match=r"min_tension_factor = 0\.5.*1\.794 N \(36\.6 %\) below"):
-        cdpr.size_actuators(CORRECTED.replace(min_tension_factor=0.5))
+        cdpr.size_actuators(replace(CORRECTED, min_tension_factor=0.5))
 
 
-def test_unknown_time_law_and_field():
+def test_unknown_time_law():
     with pytest.raises(ValueError, match="time_law"):
         cdpr.size_actuators(time_law="cubic")
-    with pytest.raises(ValueError, match="unknown SizingInput fields"):
-        DEFAULT.replace(mass=1.0)
 
 
 def test_g_enters_the_torque():

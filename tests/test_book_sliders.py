@@ -85,8 +85,8 @@ def _tuning(p: float) -> dict:
     paper = cdpr.paper_gains()["PID"]
     controller = cdpr.pid_tf(cdpr.PIDGains(P=p, I=paper.I, D=paper.D, N=paper.N), cdpr.units.PAPER_DT,
                              "backward_euler")
-    metrics = cdpr.loop_metrics(controller, cdpr.paper_plant(), horizon=6.0)
-    radius = float(np.max(np.abs(ct.poles(cdpr.closed_loop(controller, cdpr.paper_plant())))))
+    metrics = cdpr.loop_metrics(controller, cdpr.paper_motor().position_tf, horizon=6.0)
+    radius = float(np.max(np.abs(ct.poles(cdpr.closed_loop(controller, cdpr.paper_motor().position_tf)))))
     return {"settling-time": metrics.settling_time, "overshoot": metrics.overshoot, "pole-radius": radius}
 
 

@@ -251,7 +251,7 @@ def test_chapter_3_3_3_is_table5_simulated(rows):
     sig = cdpr.pattern_signal(0.01)
     itae, rel = {}, {}
     for name, c in cdpr.paper_controllers().items():
-        e = saturated_drive(c, cdpr.paper_plant(), sig.t, sig.r) - sig.r
+        e = saturated_drive(c, cdpr.paper_motor().position_tf, sig.t, sig.r) - sig.r
         weighted = sig.t * np.abs(e)
         itae[name] = float(np.sum((weighted[1:] + weighted[:-1]) / 2 * np.diff(sig.t)))
         keep = np.abs(sig.r) > 0.01 * np.abs(sig.r).max()
@@ -267,7 +267,7 @@ def test_chapter_3_3_3_is_table5_simulated(rows):
 def test_chapter_3_3_4_is_the_step_gap(rows):
     (c,) = rows["3.3.4"]
     # the motors' linear loops by python-control; quantisation and saturation add a creep of a few samples
-    linear = python_control_gap(*cdpr.motor_pair()[0])
+    linear = python_control_gap(*cdpr.motor_pair().motors)
     assert linear <= c.ours <= linear + 0.03 and c.paper == cdpr.PAPER.value("synchronisation.max_step_gap")
     assert c.calibrated and c.paper_printed == "0.2"  # the spread is an assumption picked to give a gap this size
     assert sum("gap of two motors" in s.quantity for s in comparisons.summary()) == 1
@@ -281,7 +281,7 @@ def _linear_deviation_percent(robot, move):
     y, _, _ = cdpr.quintic(move.start[1], move.end[1], 2.0, t)
     l0 = np.array(cdpr.inverse_kinematics(robot, *move.start))[:, None]
     q = (np.array(cdpr.inverse_kinematics(robot, x, y)) - l0) / robot.pulley_radius
-    pd, plant = cdpr.paper_controllers()["PD"], cdpr.paper_plant()
+    pd, plant = cdpr.paper_controllers()["PD"], cdpr.paper_motor().position_tf
     q_sim = np.stack([simulate_linear(pd, plant, t, np.degrees(qi)) for qi in q])
     xs, ys = cdpr.forward_kinematics(robot, *(l0 + robot.pulley_radius * np.radians(q_sim)))
     return 100 * cdpr.path_distance(xs, ys, move.start, move.end).max() / move.length

@@ -7,7 +7,7 @@ import pytest
 import cdpr
 from references import CTRLS, saturated_drive, simulate_linear
 
-PLANT = cdpr.paper_plant()
+PLANT = cdpr.paper_motor().position_tf
 
 
 @pytest.mark.parametrize("name", ["PID", "PI", "PD"])

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -14,7 +15,7 @@ from references import CORRECTED, DEFAULT, W, h
 
 def test_reading_is_validated_and_one_argument_away():
     assert cdpr.SIZING_READINGS == ("paper", "corrected")
-    assert DEFAULT.replace(reading="corrected") == cdpr.SizingInput(reading="corrected")
+    assert replace(DEFAULT, reading="corrected") == cdpr.SizingInput(reading="corrected")
     with pytest.raises(ValueError, match=r"reading must be one of 'paper', 'corrected', got 'ours'"):
         cdpr.SizingInput(reading="ours")
     assert DEFAULT.robot() == CORRECTED.robot()  # the frame is the same under both
@@ -50,7 +51,7 @@ BAD = [
 @pytest.mark.parametrize("name,value", BAD, ids=[b[0] for b in BAD])
 def test_invalid_input_names_the_parameter(name, value):
     with pytest.raises(ValueError, match=name):
-        DEFAULT.replace(**{name: value})
+        replace(DEFAULT, **{name: value})
 
 
 def test_non_number_and_bool_rejected():
@@ -62,7 +63,7 @@ def test_non_number_and_bool_rejected():
 
 def test_dimension_factor_too_small_for_the_effector():
     with pytest.raises(ValueError, match=r"dimension_factor must be > 1\.13"):
-        DEFAULT.replace(dimension_factor=1.1)
+        replace(DEFAULT, dimension_factor=1.1)
 
 
 def test_move_clearance_of_table1_under_both_readings():
@@ -75,5 +76,5 @@ def test_move_clearance_of_table1_under_both_readings():
 def test_move_speed_is_table1s_20_cm_per_s():
     # Table 1's drop: (0.45, 0.3) → (0.45, 0.1) in 1 s; a 3-4-5 diagonal of 0.24 × 0.18 m is 0.3 m long
     assert DEFAULT.move_speed == pytest.approx(0.2)
-    diagonal = DEFAULT.replace(x_initial=0.0, x_final=0.24, y_initial=0.0, y_final=0.18, move_time=2.0)
+    diagonal = replace(DEFAULT, x_initial=0.0, x_final=0.24, y_initial=0.0, y_final=0.18, move_time=2.0)
     assert diagonal.move_speed == pytest.approx(0.15)

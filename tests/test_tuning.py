@@ -17,7 +17,7 @@ from scipy import signal
 import cdpr
 
 DT = 0.01
-PLANT = cdpr.paper_plant()
+PLANT = cdpr.paper_motor().position_tf
 _GN, _GD, _ = signal.cont2discrete(([17.18], [1.0, 1.933, 0.0]), DT, method="zoh")
 GN, GD = np.ravel(_GN), np.ravel(_GD)
 N_SAMPLES = 3000  # 30 s, well past every settling time the grids meet

@@ -15,9 +15,8 @@ assume it:
 * :func:`method_steps`: the command and position after a unit step under each
   discretisation (the chapter's figure).
 
-Each study returns frozen records with named fields; their ``cells()`` give
-the cells a table shows (a settling time, "unstable" or "not settled within
-60 s"; "–" for figures an unstable loop does not have).
+Each study returns frozen records with named fields;
+:func:`cdpr.report.tables.loop_cells` gives the cells a table shows of them.
 """
 
 from __future__ import annotations
@@ -47,12 +46,9 @@ from .pid import (
     closed_loop,
     filter_pole,
     loop_metrics,
-    overshoot_cell,
     paper_controllers,
     paper_gains,
-    paper_plant,
     pid_tf,
-    settling_cell,
 )
 
 __all__ = [
@@ -68,7 +64,6 @@ __all__ = [
     "method_steps",
 ]
 
-_UNSTABLE = "–"  # what a table shows for a figure an unstable loop does not have
 
 
 def full_pwm_speed_readings(gain: float, pole: float) -> dict[str, float]:
@@ -159,12 +154,6 @@ class UnitReadingLoop:
     overshoot: float | None
     damping: float | None
 
-    def cells(self) -> tuple:
-        """(settling time, overshoot, damping) as a table shows them (see the module docstring)."""
-        if not self.stable:
-            return settling_cell(math.inf, stable=False), _UNSTABLE, _UNSTABLE
-        return settling_cell(self.settling_time), overshoot_cell(self.overshoot), self.damping
-
 
 def unit_reading_study(method: str = "backward_euler") -> list[UnitReadingLoop]:
     """Table 4's loops when the controller reads the position in each unit of :data:`UNIT_READINGS`.
@@ -234,7 +223,8 @@ def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemCheck,
     """
     motor = paper_motor()
     free = PAPER.value("motor.free_speed_rpm")
-    settling = {k: loop_metrics(c, paper_plant()).settling_time for k, c in paper_controllers(method=method).items()}
+    plant = motor.position_tf
+    settling = {k: loop_metrics(c, plant).settling_time for k, c in paper_controllers(method=method).items()}
     out = []
     for reading, rpm_per_unit in (("rpm per PWM % → rpm·s (literal)", 1.0),
                                   ("°/s per PWM % → degrees (ours)", 1.0 / DEG_PER_S_PER_RPM)):
@@ -270,12 +260,6 @@ class MethodLoop:
     settling_time: float
     damping: float | None
 
-    def cells(self) -> tuple:
-        """(settling time, damping) as a table shows them (see the module docstring)."""
-        if not self.stable:
-            return settling_cell(math.inf, stable=False), _UNSTABLE
-        return settling_cell(self.settling_time), self.damping
-
 
 def method_study(dt: float = PAPER_DT) -> list[MethodLoop]:
     """Each discretisation of Table 4's PID and PD, with the loop it gives on eq. 12.
@@ -292,7 +276,7 @@ def method_study(dt: float = PAPER_DT) -> list[MethodLoop]:
     """
     dt = positive("dt", dt, "s")
     rows = []
-    plant = paper_plant()
+    plant = paper_motor().position_tf
     for name in ("PID", "PD"):
         g = paper_gains()[name]
         for m in PID_METHODS:

@@ -34,21 +34,20 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import control
 import numpy as np
 from scipy.optimize import least_squares
 
 from .._validate import real_array
 from .dc_motor import Motor
-from .measurement import _first_order_response, _integrated, _is_encoder
+from .measurement import _first_order_response, _is_encoder
 from .stepdata import make_step_data
 from .synthetic import SEED, MotorParameters, NoiseModel
 
 __all__ = [
     "fit_percent",
+    "Parameter",
     "FirstOrderModel",
     "identify_first_order",
-    "position_model",
     "identify_synthetic",
 ]
 
@@ -128,6 +127,34 @@ def _fit(residual, x0, lower, upper, y):
     return sol.x, np.sqrt(np.diag(cov))
 
 
+#: Units of the identified parameters when ``y`` is a speed in °/s and ``u`` a PWM in %, as in the whole book.
+_GAIN_UNIT, _DC_GAIN_UNIT = "°/s per PWM % per s", "°/s per PWM %"
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One identified parameter, as :meth:`FirstOrderModel.parameters` and :meth:`cdpr.SecondOrderModel.parameters`
+    give it.
+
+    Attributes
+    ----------
+    label : str
+        What it is, for a table ("Pole", "Dead time", ...).
+    value : float
+        The fitted value, in ``unit``.
+    standard_error : float
+        Its standard error from the Jacobian at the optimum, in ``unit``.
+    unit : str
+        Its unit when the model was fitted to a speed in °/s against a PWM in % (the book's data); "1/s" and "s"
+        whatever the data.
+    """
+
+    label: str
+    value: float
+    standard_error: float
+    unit: str
+
+
 class _FitsData:
     """What every identified model offers beside its ``simulate(u)``: its fit on other data."""
 
@@ -187,6 +214,17 @@ class FirstOrderModel(_FitsData, Motor):
     delay_std: float
     dt: float
     measurement: str = "encoder"
+
+    def parameters(self) -> dict[str, Parameter]:
+        """The identified parameters by name: ``"gain"`` (eq. 11's numerator K) and ``"pole"`` (p, 1/s); a
+        :class:`cdpr.DeadTimeModel` adds ``"delay"`` (s)."""
+        return {"gain": Parameter("Gain (eq. 11 numerator)", self.gain, self.gain_std, _GAIN_UNIT),
+                "pole": Parameter("Pole", self.pole, self.pole_std, "1/s")}
+
+    def __str__(self) -> str:
+        """The model in one line: ``K = 17.18, p = 1.933 1/s`` (and the dead time, if any, in ms)."""
+        text = f"K = {self.gain:.2f}, p = {self.pole:.3f} 1/s"
+        return text + (f", delay {self.delay * 1e3:.1f} ms" if self.delay else "")
 
     def simulate(self, u) -> np.ndarray:
         """Sampled response to the held input samples ``u``, from rest.
@@ -249,6 +287,7 @@ def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderMod
     Instantaneous samples of 12/(s + 3), computed by python-control, give back
     the gain and pole:
 
+    >>> import control
     >>> t = np.arange(300) * 0.01
     >>> u = np.where(t < 1.5, 50.0, 20.0)
     >>> y = control.forced_response(control.c2d(control.tf([12.0], [1.0, 3.0]), 0.01), t, u).outputs
@@ -267,36 +306,6 @@ def identify_first_order(t, u, y, measurement: str = "encoder") -> FirstOrderMod
     _refuse_falling_gain(gain)
     fit = fit_percent(y, simulate([gain, pole]))
     return FirstOrderModel(float(gain), float(pole), 0.0, fit, float(std[0]), float(std[1]), 0.0, T, measurement)
-
-
-def position_model(velocity) -> control.TransferFunction:
-    """Eq. 12: the position model, the velocity model times an integrator (eq. 9).
-
-    Parameters
-    ----------
-    velocity : control.TransferFunction or FirstOrderModel
-        Speed per input, e.g. °/s per PWM % (our reading of eq. 11).
-
-    Returns
-    -------
-    control.TransferFunction
-        Angle per input: degrees per PWM % when ``velocity`` is in °/s per %
-        (named "eq 12", input "PWM %", output "angle (°)").
-
-    Examples
-    --------
-    Eq. 11 as printed gives eq. 12 as printed, 17.18/(s² + 1.933 s):
-
-    >>> g = position_model(control.tf([17.18], [1.0, 1.933]))
-    >>> g.num[0][0].tolist(), g.den[0][0].tolist()
-    ([17.18], [1.0, 1.933, 0.0])
-    """
-    if isinstance(velocity, Motor):
-        return velocity.position_tf
-    tf = velocity.tf if hasattr(velocity, "tf") else velocity
-    pos = _integrated(tf)
-    return control.tf(pos.num, pos.den, inputs="PWM %", outputs="angle (°)", name="eq 12")
-
 
 
 def identify_synthetic(noise: NoiseModel | None = None, seed: int = SEED,

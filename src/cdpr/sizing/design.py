@@ -43,7 +43,7 @@ including the eq. 8 the speeds go through.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
@@ -79,7 +79,7 @@ MOTOR_CONVENTIONS = ("along-path", "corner")
 
 def _at(inp: SizingInput, k: float) -> SizingInput:
     """``inp`` with dimension factor ``k`` and no minimum-tension constraint (for torque and tension)."""
-    return inp.replace(dimension_factor=real("dimension_factor", k), min_tension_factor=0.0)
+    return replace(inp, dimension_factor=real("dimension_factor", k), min_tension_factor=0.0)
 
 
 def required_torque(inp: SizingInput, dimension_factor: float) -> float:

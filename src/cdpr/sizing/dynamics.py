@@ -18,7 +18,7 @@ when they pull cable in (what holds the payload up).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import brentq
@@ -97,6 +97,13 @@ class MoveProfile:
     static_tension: np.ndarray
     tension: np.ndarray
     torque: np.ndarray
+
+    @property
+    def winding_speed(self) -> np.ndarray:
+        """Drum speed in the torque's sense (rad/s), shape (n, 2): positive reels cable in, the way the tension's
+        torque acts, so ``(torque, winding_speed)`` is an operating point for :func:`cdpr.check_motor`
+        (``-speed``)."""
+        return -self.speed
 
 
 def move_profile(inp: SizingInput | None = None, time_law: str = "quintic", rotor_inertia: float = 0.0,
@@ -241,7 +248,7 @@ def dynamic_sizing(inp: SizingInput | None = None, move_time: float | None = Non
     inp = inp or SizingInput()
     rotor_inertia = non_negative("rotor_inertia", rotor_inertia, "kg m^2")
     if move_time is not None:
-        inp = inp.replace(move_time=move_time)
+        inp = replace(inp, move_time=move_time)
     res = size_actuators(inp, "quintic", g)
     prof = move_profile(inp, "quintic", rotor_inertia, g=g)
     r = res.robot.pulley_radius

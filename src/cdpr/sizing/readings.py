@@ -12,7 +12,7 @@ does to the other output.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import brentq
@@ -81,8 +81,8 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
         Table 1 by default.
     """
     inp = inp or SizingInput()
-    paper = size_actuators(inp.replace(reading="paper"))
-    corr_inp = inp.replace(reading="corrected")
+    paper = size_actuators(replace(inp, reading="paper"))
+    corr_inp = replace(inp, reading="corrected")
     corr = size_actuators(corr_inp)
     robot, r = corr.robot, inp.pulley_radius
 
@@ -99,7 +99,7 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
         Reading("corrected", "desired workspace inside the frame (lowest centres at y = h/2), eq. 8 derived",
                 corr.torque, corr.speed),
         Reading("floor-line", "as paper, but eq. 8 derived", paper.torque,
-                speed(*inp.replace(reading="paper").move(robot), inverse_jacobian)),
+                speed(*replace(inp, reading="paper").move(robot), inverse_jacobian)),
         Reading("printed-inside", "as corrected, but eq. 8 as printed", corr.torque,
                 speed(p0, p1, printed_inverse_jacobian)),
         Reading("frame-xy", "as corrected, but Table 1's X, Y in frame coordinates", corr.torque,
@@ -151,19 +151,19 @@ def table2_residual_closers(inp: SizingInput | None = None) -> list[ResidualClos
     inp : SizingInput, optional
         Table 1 by default; its :attr:`~SizingInput.reading` is ignored.
     """
-    inp = (inp or SizingInput()).replace(reading="paper")
+    inp = replace(inp or SizingInput(), reading="paper")
     target = {"torque": float(PAPER.value("sizing_output.torque")),
               "speed": rpm_to_rad_s(float(PAPER.value("sizing_output.speed_rpm")))}
     cases = [  # (name, closes, unit, bracket, sizing at a value)
         ("effector mass added to the payload", "torque", "kg", (0.0, inp.payload),
-         lambda v: size_actuators(inp.replace(payload=inp.payload + v))),
+         lambda v: size_actuators(replace(inp, payload=inp.payload + v))),
         ("gravity g", "torque", "m/s²", (0.9 * G, 1.1 * G), lambda v: size_actuators(inp, g=v)),
         ("pulley radius", "torque", "m", (0.9 * inp.pulley_radius, 1.1 * inp.pulley_radius),
-         lambda v: size_actuators(inp.replace(pulley_radius=v))),
+         lambda v: size_actuators(replace(inp, pulley_radius=v))),
         ("pulley radius", "speed", "m", (0.9 * inp.pulley_radius, 1.1 * inp.pulley_radius),
-         lambda v: size_actuators(inp.replace(pulley_radius=v))),
+         lambda v: size_actuators(replace(inp, pulley_radius=v))),
         ("move time", "speed", "s", (0.9 * inp.move_time, 1.1 * inp.move_time),
-         lambda v: size_actuators(inp.replace(move_time=v))),
+         lambda v: size_actuators(replace(inp, move_time=v))),
     ]
     out = []
     for name, closes, unit, (lo, hi), sized in cases:
