@@ -120,6 +120,21 @@ def staircase():
     return step_schedule((0.0, 30.0, -50.0, 80.0, 10.0), hold_time=0.73, dt=T)
 
 
+@pytest.fixture(scope="session")
+def simulated_moves():
+    """The paper's three test moves simulated on Table 1's robot (:func:`cdpr.simulate_paper_moves`)."""
+    return cdpr.simulate_paper_moves(cdpr.table1_robot())
+
+
+@pytest.fixture(scope="session")
+def small_video(tmp_path_factory, simulated_moves):
+    """A short, small synthetic video (480 × 270 px, 10 fps, 1.5 s) of the horizontal move, and its truth."""
+    from cdpr.video import Camera, render_move
+
+    return render_move(tmp_path_factory.mktemp("video") / "small.mp4", cdpr.table1_robot(),
+                       simulated_moves["horizontal"], Camera(width=480, height=270, fps=10), duration=1.5)
+
+
 @pytest.fixture
 def close_figures():
     """Close every figure a figure test opened."""

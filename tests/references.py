@@ -210,6 +210,10 @@ def python_control_gap(m1, m2, amplitude=180.0, dt=0.01):
     return float(np.max(np.abs(crossings[0] - crossings[1])))
 
 
+# --- Video (chapter 4's measurement) --------------------------------------------------------------------------------
+VIDEO_RMS_MAX, VIDEO_WORST_MAX = 0.5e-3, 1.5e-3  # m: the tracked path's rms and worst error the video must reach
+
+
 # --- Explorers -------------------------------------------------------------------------------------------------------
 def assert_no_traceback(app):
     """An explorer shows messages, never a traceback."""

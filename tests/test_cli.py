@@ -1,4 +1,4 @@
-"""``python -m cdpr size``: the same numbers as the API, one-line errors with exit code 2."""
+"""``python -m cdpr size`` and ``track``: the same numbers as the API, one-line errors with exit code 2."""
 
 from __future__ import annotations
 
@@ -10,6 +10,7 @@ import pytest
 
 import cdpr
 from cdpr.cli import main
+from cdpr.video import calibrate, frame_corners, track
 from conftest import timeout_s
 from references import CORR_RPM, CORR_TAU, PAPER_RPM, PAPER_TAU
 
@@ -93,3 +94,36 @@ def test_python_dash_m_entry_point():
     bad = subprocess.run([sys.executable, "-m", "cdpr", "size", "--payload", "0"], capture_output=True,
                          text=True, timeout=timeout_s(120))
     assert bad.returncode == 2 and bad.stdout == "" and len(bad.stderr.splitlines()) == 1
+
+
+# --- python -m cdpr track (cdpr.video) ------------------------------------------------------------------------------
+def _points(video):
+    return [f"{c:.4f}" for c in video.pixels.ravel()]
+
+
+def test_cli_track_writes_the_csv_and_reports_progress(tmp_path, small_video, capsys):
+    out = tmp_path / "path.csv"
+    assert main(["track", str(small_video.path), "--points", *_points(small_video), "--out", str(out)]) == 0
+    captured = capsys.readouterr()
+    assert "cdpr track: 16/16 frames" in captured.err
+    ref = track(small_video.path, calibrate(small_video.pixels.round(4), frame_corners(small_video.robot), (480, 270)))
+    assert f"{1e3 * ref.max_deviation:.3f} mm" in captured.out
+    assert len(out.read_text().splitlines()) == 17
+
+
+@pytest.mark.parametrize("points, message", [
+    (["1", "1", "2", "2", "3", "3", "4", "4"], "pixels are collinear"),
+    (["1", "1", "900", "2", "300", "200", "4", "200"], "pixels must lie inside the 480 × 270 px image"),
+])
+def test_cli_track_bad_points_exit_2_and_write_nothing(tmp_path, small_video, capsys, points, message):
+    out = tmp_path / "path.csv"
+    assert main(["track", str(small_video.path), "--points", *points, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1 and not out.exists()
+
+
+def test_cli_track_marker_never_found_writes_nothing(tmp_path, small_video, capsys):
+    out = tmp_path / "path.csv"
+    assert main(["track", str(small_video.path), "--points", *_points(small_video), "--out", str(out),
+                 "--colour", "#2040ff"]) == 2
+    assert "was found in none of its 16 frames" in capsys.readouterr().err and not out.exists()

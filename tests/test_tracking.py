@@ -1,0 +1,143 @@
+"""Tests of ``cdpr.video.tracking``: the tracker against the centres its videos were drawn or rendered with (never
+against another tracking), the reader on H.264, the CSV written whole, and every bad file."""
+
+from __future__ import annotations
+
+import subprocess
+
+import cv2
+import imageio_ffmpeg
+import numpy as np
+import pytest
+
+from cdpr.video import VideoReader, calibrate, frame_corners, path_error, track, write_csv
+from references import VIDEO_RMS_MAX
+
+
+def _drawn_video(path, centres, size=(320, 240), fps=25.0, hide=None):
+    """An MJPG avi (quality 100) of a green disc (radius 9 px) drawn anti-aliased at ``centres`` (px; None: no
+    disc); in frame ``hide`` a grey card covers the disc's left half."""
+    w = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"MJPG"), fps, size)
+    w.set(cv2.VIDEOWRITER_PROP_QUALITY, 100)
+    for c in centres:
+        img = np.full((size[1], size[0], 3), 128, np.uint8)
+        if c is not None:
+            cv2.circle(img, tuple(int(round(v * 16)) for v in c), 9 * 16, (60, 200, 30), -1, cv2.LINE_AA, 4)
+        if hide is not None and len(centres) > hide and c is centres[hide]:
+            cv2.rectangle(img, (int(c[0]) - 12, int(c[1]) - 12), (int(c[0]), int(c[1]) + 12), (110, 110, 110), -1)
+        w.write(img)
+    w.release()
+    return path
+
+
+def test_sub_pixel_centres_and_lost_frames_never_interpolated(tmp_path, robot):
+    centres = [(100.0 + 3.37 * k, 120.0 + 1.21 * k) for k in range(12)]
+    centres[4] = centres[5] = None
+    video = _drawn_video(tmp_path / "drawn.avi", centres)
+    cal = calibrate([[0, 239], [319, 239], [319, 0], [0, 0]], frame_corners(robot), (320, 240))
+    path = track(video, cal, "#1ec83c")
+    assert path.quality[4] == path.quality[5] == "lost"
+    assert path.reasons[4] == "no pixel of the marker's colour"
+    assert np.isnan(path.x[[4, 5]]).all() and np.isnan(path.u[[4, 5]]).all()
+    assert path.n_lost == 2 and path.n_frames == 12
+    assert path.t == pytest.approx(np.arange(12) / 25.0)
+    ok = [k for k, c in enumerate(centres) if c is not None]
+    assert {path.quality[k] for k in ok} == {"ok"}
+    err = np.hypot(path.u[ok] - [centres[k][0] for k in ok], path.v[ok] - [centres[k][1] for k in ok])
+    assert err.max() < 0.1  # px
+
+
+def test_a_half_hidden_marker_is_flagged_partial(tmp_path, robot):
+    centres = [(100.0 + 2 * k, 120.0) for k in range(8)]
+    video = _drawn_video(tmp_path / "hidden.avi", centres, hide=7)
+    cal = calibrate([[0, 239], [319, 239], [319, 0], [0, 0]], frame_corners(robot), (320, 240))
+    path = track(video, cal)
+    assert path.quality == ("ok",) * 7 + ("partial",) and path.n_lost == 0
+    assert "of its usual" in path.reasons[7] and "occluded" in path.reasons[7]
+    assert np.isfinite(path.x[7])
+
+
+def test_deviation_from_the_line_between_the_ends(tmp_path):
+    centres = [(60.0 + 20 * k, 120.0 + (8.0 if k == 3 else 0.0)) for k in range(8)]
+    video = _drawn_video(tmp_path / "bump.avi", centres)
+    cal = calibrate([[0, 240], [320, 240], [320, 0], [0, 0]], [[0, 0], [0.32, 0], [0.32, 0.24], [0, 0.24]],
+                    (321, 241))  # 1 mm a pixel, v down
+    with pytest.raises(ValueError, match="calibration is for a 321 × 241 px image but bump.avi is 320 × 240"):
+        track(video, cal)
+    cal = calibrate([[0, 239], [319, 239], [319, 0], [0, 0]], [[0, 0], [0.319, 0], [0.319, 0.239], [0, 0.239]],
+                    (320, 240))
+    path = track(video, cal)
+    (x0, y0), (x1, y1) = path.ends
+    # by hand: the distance of the bumped point from the line through the ends, 8 px = 8 mm
+    assert path.max_deviation == pytest.approx(8e-3, abs=0.2e-3)
+    assert path.length == pytest.approx(np.hypot(x1 - x0, y1 - y0))
+    assert path.max_deviation_percent == pytest.approx(100 * path.max_deviation / 0.14, rel=0.01)
+
+
+def test_reader_decodes_an_h264_mp4(tmp_path, small_video):
+    out = tmp_path / "phone.mp4"
+    subprocess.run([imageio_ffmpeg.get_ffmpeg_exe(), "-y", "-loglevel", "error", "-i", str(small_video.path),
+                    "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "18", str(out)], check=True)
+    with VideoReader(out) as reader:
+        assert reader.codec == "h264" and reader.size == (480, 270) and reader.fps == pytest.approx(10.0)
+        assert sum(1 for _ in reader) == small_video.t.size
+    tracked = track(out, small_video.calibration, small_video.colour)
+    err = path_error(tracked, small_video.t, small_video.x, small_video.y)
+    assert err.n_lost == 0 and err.rms <= 4 * VIDEO_RMS_MAX  # 480 × 270: a pixel is 2.7 mm here
+
+
+def _zero_frames(path):
+    cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"), 30, (64, 48)).release()
+    return path
+
+
+def _unknown_codec(path):
+    w = cv2.VideoWriter(str(path.with_suffix(".mjpg.avi")), cv2.VideoWriter_fourcc(*"MJPG"), 30, (64, 48))
+    for k in range(3):
+        w.write(np.full((48, 64, 3), 40 * k, np.uint8))
+    w.release()
+    path.write_bytes(path.with_suffix(".mjpg.avi").read_bytes().replace(b"MJPG", b"ZZZZ"))
+    return path
+
+
+@pytest.mark.parametrize("name, make, message", [
+    ("notes.mp4", lambda p: p.write_text("time,x\n0,1\n"), r"notes\.mp4 is not a video; give an mp4 or avi file"),
+    ("odd.avi", _unknown_codec, r"odd\.avi: its video codec 'ZZZZ' cannot be decoded here; re-encode it as H\.264"),
+    ("empty.mp4", _zero_frames, r"empty\.mp4 has zero frames; record or export the video again"),
+    ("missing.mp4", lambda p: None, r"missing\.mp4: no such file; give the path of an mp4 or avi video"),
+], ids=["not-a-video", "unknown-codec", "zero-frames", "missing"])
+def test_bad_files_give_one_line_naming_the_file(tmp_path, name, make, message):
+    path = tmp_path / name
+    make(path)
+    with pytest.raises(ValueError, match=message) as err:
+        VideoReader(path)
+    assert "\n" not in str(err.value)
+
+
+def test_marker_never_found(small_video):
+    with pytest.raises(ValueError, match=r"small\.mp4: the marker \(colour #2040ff\) was found in none of its 16 "
+                                         "frames; pick the marker's colour from the video"):
+        track(small_video.path, small_video.calibration, "#2040ff")
+    with pytest.raises(ValueError, match="colour must be a saturated colour"):
+        track(small_video.path, small_video.calibration, "#808080")
+
+
+def test_csv_is_written_whole_or_not_at_all(tmp_path, small_video, monkeypatch):
+    tracked = track(small_video.path, small_video.calibration)
+    out = tmp_path / "path.csv"
+    out.write_text("old\n")
+
+    def fail(*_):
+        raise OSError("disk full")
+
+    monkeypatch.setattr("cdpr.video.tracking.os.replace", fail)
+    with pytest.raises(OSError, match="disk full"):
+        write_csv(tracked, out)
+    assert out.read_text() == "old\n" and sorted(p.name for p in tmp_path.iterdir()) == ["path.csv"]
+    monkeypatch.undo()
+    write_csv(tracked, out)
+    rows = out.read_text().splitlines()
+    assert rows[0] == "time_s,x_m,y_m,u_px,v_px,quality,reason" and len(rows) == 1 + tracked.n_frames
+    assert float(rows[3].split(",")[1]) == pytest.approx(tracked.x[2], abs=1e-6)
+    with pytest.raises(ValueError, match="out: the folder .* does not exist"):
+        write_csv(tracked, tmp_path / "nowhere" / "path.csv")
