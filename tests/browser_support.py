@@ -33,7 +33,7 @@ VOILA_ENV = {"JUPYTER_PATH": str(ROOT / "app" / ".jupyter" / "share"),
              "JUPYTER_CONFIG_PATH": str(ROOT / "app" / ".jupyter")}
 
 __all__ = ["CHROMIUM", "CHROMIUM_ARGS", "INSTALL_LINE", "VIEWPORT", "Job", "payload_jobs", "launch_chromium", "voila",
-           "open_sessions", "change_each", "settled", "shown"]
+           "open_sessions", "change_each", "settled", "shown", "ExplorerPage", "upload"]
 
 
 def launch_chromium(playwright):
@@ -182,3 +182,79 @@ def settled(sessions: list, jobs: list[Job], timeout_ms: float) -> list[tuple[fl
 def shown(pg, job: Job) -> float:
     """The number ``job.name`` shows in page ``pg`` (its ``data-value``, unrounded)."""
     return float(pg.get_attribute(f".cdpr-{job.name}", "data-value"))
+
+
+class ExplorerPage:
+    """A page of one explorer, with the JavaScript errors it raised.
+
+    Opening does not wait for the kernel: open several, then :meth:`wait` on each (their kernels start in
+    parallel).
+
+    Parameters
+    ----------
+    browser : playwright.sync_api.Browser
+        Where the page opens (:func:`launch_chromium`).
+    url : str
+        The explorer's Voilà page.
+    action_timeout_ms : float
+        Longest wait for a click, a typed value or a number that should change (ms).
+    render_timeout_ms : float
+        Longest wait for the page's first render, its kernel's start included (ms).
+    """
+
+    def __init__(self, browser, url: str, action_timeout_ms: float, render_timeout_ms: float):
+        self.page = browser.new_page(viewport=VIEWPORT)
+        self.action_timeout_ms, self.render_timeout_ms = action_timeout_ms, render_timeout_ms
+        self.page.set_default_timeout(action_timeout_ms)
+        self.errors: list[str] = []
+        self.failed: list[str] = []
+        self.page.on("pageerror", lambda e: self.errors.append(str(e)))
+        self.page.on("requestfailed", lambda r: self.failed.append(r.url))
+        self.page.on("request", lambda r: self.failed.append(f"not the server: {r.url}")
+                     if not r.url.startswith(("http://127.0.0.1:", "data:", "blob:")) else None)
+        self.page.on("console", lambda m: self.errors.append(m.text) if m.type == "error" else None)
+        self.page.goto(url, wait_until="commit")
+
+    def wait(self) -> ExplorerPage:
+        self.page.wait_for_selector(".cdpr-output table", timeout=self.render_timeout_ms)
+        return self
+
+    def number(self, name: str) -> float:
+        return float(self.page.get_attribute(f".cdpr-{name}", "data-value"))
+
+    def settled(self, name: str, expected: float, rel: float = 1e-9) -> float:
+        """The number shown once it equals ``expected`` (or after a timeout, for the assertion to report)."""
+        try:
+            self.page.wait_for_function(
+                "([n, x, r]) => { const e = document.querySelector('.cdpr-' + n);"
+                " return e && Math.abs(parseFloat(e.dataset.value) - x) <= r * Math.abs(x); }",
+                arg=[name, expected, rel], timeout=self.action_timeout_ms)
+        except PlaywrightTimeout:
+            pass
+        return self.number(name)
+
+    def type_value(self, control: str, value: float) -> None:
+        box = self.page.locator(f".cdpr-{control} .cdpr-value input")
+        box.fill(str(value))
+        box.press("Enter")
+
+    def check_clean(self) -> None:
+        """No traceback shown, no JavaScript error, and the explorer fits 1280 × 800.
+
+        Every request went to the server and succeeded.
+        """
+        assert "Traceback" not in self.page.inner_text("body")
+        assert not self.failed, f"failed or external requests: {self.failed}"
+        assert not self.errors, f"JavaScript errors: {self.errors}"
+        right, bottom = self.page.evaluate(
+            "() => { window.scrollTo(0, 0); const r = document.querySelector('.cdpr-explorer')"
+            ".getBoundingClientRect(); return [r.right, r.bottom]; }")
+        assert right <= VIEWPORT["width"] and bottom <= VIEWPORT["height"], \
+            f"the explorer reaches ({right}, {bottom}) px, beyond 1280 × 800"
+
+
+def upload(page, path: Path) -> None:
+    """Choose ``path`` in the FileUpload's file dialog (its <input> is not in the page: catch the chooser)."""
+    with page.expect_file_chooser() as chooser:
+        page.locator(".cdpr-upload").click()
+    chooser.value.set_files(str(path))

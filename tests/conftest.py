@@ -89,6 +89,36 @@ def pytest_collection_modifyitems(items):
         item.add_marker(pytest.mark.timeout(*args, **kwargs), append=False)
 
 
+# --- browser tests (tests/browser_support.py; Playwright loads only when a browser test asks) -------------------------
+RENDER_TIMEOUT_MS = timeout_ms(180_000)  # a page's first render (its kernel starts)
+ACTION_TIMEOUT_MS = timeout_ms(60_000)  # a click, a typed value, a number that should change
+LISTEN_TIMEOUT_S = timeout_s(90)  # Voilà listening on its port
+
+
+@pytest.fixture(scope="module")
+def app_url(tmp_path_factory):
+    """Voilà serving app/ as ``make app`` does; yields the index URL."""
+    from browser_support import voila
+
+    with voila(tmp_path_factory.mktemp("voila") / "voila.log", LISTEN_TIMEOUT_S) as url:
+        yield url
+
+
+@pytest.fixture(scope="module")
+def browser():
+    """Debian's Chromium through Playwright (:func:`browser_support.launch_chromium`); a failure if it is missing."""
+    from browser_support import launch_chromium
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        try:
+            b = launch_chromium(p)
+        except FileNotFoundError as e:
+            pytest.fail(str(e))
+        yield b
+        b.close()
+
+
 @pytest.fixture(scope="module")
 def robot():
     """The paper's Table 1 robot."""

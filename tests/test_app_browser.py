@@ -22,102 +22,24 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from browser_support import VIEWPORT, change_each, launch_chromium, open_sessions, payload_jobs, settled, shown, voila
-from playwright.sync_api import TimeoutError, sync_playwright
+from browser_support import ExplorerPage, change_each, open_sessions, payload_jobs, settled, shown, upload
 
 import cdpr
-from conftest import timeout_ms, timeout_s
+from conftest import ACTION_TIMEOUT_MS, RENDER_TIMEOUT_MS
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(600)]
 
 APPS = ("sizing_app", "workspace", "identification", "tuning", "moves")
-RENDER_TIMEOUT_MS = timeout_ms(180_000)  # a page's first render (its kernel starts)
-ACTION_TIMEOUT_MS = timeout_ms(60_000)  # a click, a typed value, a number that should change
-LISTEN_TIMEOUT_S = timeout_s(90)
 SESSIONS = 10
 OPEN_WAVE = 5  # sessions whose kernels start together
 STAGGER_MS = 100
 
 
 @pytest.fixture(scope="module")
-def app_url(tmp_path_factory):
-    """Voilà serving app/ as ``make app`` does; yields the index URL."""
-    with voila(tmp_path_factory.mktemp("voila") / "voila.log", LISTEN_TIMEOUT_S) as url:
-        yield url
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with sync_playwright() as p:
-        try:
-            b = launch_chromium(p)
-        except FileNotFoundError as e:
-            pytest.fail(str(e))
-        yield b
-        b.close()
-
-
-class _Page:
-    """A page of one explorer, with the JavaScript errors it raised.
-
-    Opening does not wait for the kernel: open several, then :meth:`wait` on each (their kernels start in
-    parallel).
-    """
-
-    def __init__(self, browser, url: str):
-        self.page = browser.new_page(viewport=VIEWPORT)
-        self.page.set_default_timeout(ACTION_TIMEOUT_MS)
-        self.errors: list[str] = []
-        self.failed: list[str] = []
-        self.page.on("pageerror", lambda e: self.errors.append(str(e)))
-        self.page.on("requestfailed", lambda r: self.failed.append(r.url))
-        self.page.on("request", lambda r: self.failed.append(f"not the server: {r.url}")
-                     if not r.url.startswith(("http://127.0.0.1:", "data:", "blob:")) else None)
-        self.page.on("console", lambda m: self.errors.append(m.text) if m.type == "error" else None)
-        self.page.goto(url, wait_until="commit")
-
-    def wait(self) -> _Page:
-        self.page.wait_for_selector(".cdpr-output table", timeout=RENDER_TIMEOUT_MS)
-        return self
-
-    def number(self, name: str) -> float:
-        return float(self.page.get_attribute(f".cdpr-{name}", "data-value"))
-
-    def settled(self, name: str, expected: float, rel: float = 1e-9) -> float:
-        """The number shown once it equals ``expected`` (or after a timeout, for the assertion to report)."""
-        try:
-            self.page.wait_for_function(
-                "([n, x, r]) => { const e = document.querySelector('.cdpr-' + n);"
-                " return e && Math.abs(parseFloat(e.dataset.value) - x) <= r * Math.abs(x); }",
-                arg=[name, expected, rel], timeout=ACTION_TIMEOUT_MS)
-        except TimeoutError:
-            pass
-        return self.number(name)
-
-    def type_value(self, control: str, value: float) -> None:
-        box = self.page.locator(f".cdpr-{control} .cdpr-value input")
-        box.fill(str(value))
-        box.press("Enter")
-
-    def check_clean(self) -> None:
-        """No traceback shown, no JavaScript error, and the explorer fits 1280 × 800.
-
-        Every request went to the server and succeeded.
-        """
-        assert "Traceback" not in self.page.inner_text("body")
-        assert not self.failed, f"failed or external requests: {self.failed}"
-        assert not self.errors, f"JavaScript errors: {self.errors}"
-        right, bottom = self.page.evaluate(
-            "() => { window.scrollTo(0, 0); const r = document.querySelector('.cdpr-explorer')"
-            ".getBoundingClientRect(); return [r.right, r.bottom]; }")
-        assert right <= VIEWPORT["width"] and bottom <= VIEWPORT["height"], \
-            f"the explorer reaches ({right}, {bottom}) px, beyond 1280 × 800"
-
-
-@pytest.fixture(scope="module")
 def pages(app_url, browser):
     """One page per explorer, opened together."""
-    opened = {name: _Page(browser, f"{app_url}voila/render/{name}.ipynb") for name in APPS}
+    opened = {name: ExplorerPage(browser, f"{app_url}voila/render/{name}.ipynb", ACTION_TIMEOUT_MS, RENDER_TIMEOUT_MS)
+              for name in APPS}
     return {name: p.wait() for name, p in opened.items()}
 
 
@@ -195,13 +117,6 @@ def _csv(tmp_path, broken: bool) -> Path:
     return path
 
 
-def _upload(page, path: Path) -> None:
-    """Choose ``path`` in the FileUpload's file dialog (its <input> is not in the page: catch the chooser)."""
-    with page.expect_file_chooser() as chooser:
-        page.locator(".cdpr-upload").click()
-    chooser.value.set_files(str(path))
-
-
 def test_identification_upload_good_then_broken_csv(pages, tmp_path):
     p = pages["identification"]
     d = cdpr.load_step_data().estimation()
@@ -210,12 +125,12 @@ def test_identification_upload_good_then_broken_csv(pages, tmp_path):
     p.page.locator(".cdpr-measurement button", has_text="instantaneous").click()
     inst = cdpr.identify_first_order(d.time, d.pwm_percent, d.speed_deg_s, measurement="instantaneous")
     assert p.settled("gain", inst.gain) == pytest.approx(inst.gain, rel=1e-9)
-    _upload(p.page, _csv(tmp_path, broken=False))
+    upload(p.page, _csv(tmp_path, broken=False))
     p.page.wait_for_selector(".cdpr-upload-ok")
     y = d.counts / 4480 * 60 / 0.01 * 6  # eq. 10, in °/s
     ref = cdpr.identify_first_order(d.time, d.pwm_percent, y, measurement="instantaneous")
     assert p.settled("gain", ref.gain) == pytest.approx(ref.gain, rel=1e-9)
-    _upload(p.page, _csv(tmp_path, broken=True))
+    upload(p.page, _csv(tmp_path, broken=True))
     p.page.wait_for_selector(".cdpr-upload-message .cdpr-error")
     assert "is NaN at row 42 (line 43)" in p.page.inner_text(".cdpr-upload-message")
     assert p.number("gain") == pytest.approx(ref.gain, rel=1e-9)  # nothing else changed
