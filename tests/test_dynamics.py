@@ -3,6 +3,8 @@ enough? (beyond §3.1)"""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -12,7 +14,7 @@ from references import CORRECTED, DEFAULT, H, W, h, r, w, worst_drop_load
 
 def test_profile_rates_match_finite_differences_of_the_kinematics():
     """Corrected reading (derived eq. 8): the drum speeds are the time derivative of the cable lengths / r."""
-    inp = CORRECTED.replace(x_final=0.2)
+    inp = replace(CORRECTED, x_final=0.2)
     prof = cdpr.move_profile(inp, n=4001)
     rob = inp.robot()
     q1, q2 = cdpr.joint_angles(rob, prof.x, prof.y, prof.x[0], prof.y[0])
@@ -27,7 +29,7 @@ def test_profile_rates_match_finite_differences_of_the_kinematics():
 def test_paper_reading_profile_goes_through_the_printed_eq8(law):
     """Paper reading: q̇ = 1/(r L1) [[x - w, y + h - H], [x + w - W, y + h - H]] [ẋ, ẏ] (eq. 8 as printed, by hand),
     L1 = sqrt((x - w/2)² + (H - y - h/2)²); q̈ is its time derivative (finite differences)."""
-    inp = DEFAULT.replace(x_final=0.2)
+    inp = replace(DEFAULT, x_final=0.2)
     prof = cdpr.move_profile(inp, law, n=4001)
     vx, vy = np.gradient(prof.x, prof.t), np.gradient(prof.y, prof.t)
     l1 = np.hypot(prof.x - w / 2, H - prof.y - h / 2) * r
@@ -65,7 +67,7 @@ def test_along_path_direction_is_validated():
 
 
 def test_dynamic_tension_is_newton():
-    inp = DEFAULT.replace(x_final=0.1, y_final=0.25, move_time=0.6)
+    inp = replace(DEFAULT, x_final=0.1, y_final=0.25, move_time=0.6)
     prof = cdpr.move_profile(inp, "quintic", n=301)
     rob = inp.robot()
     a, b, d = cdpr.cable_geometry(rob, prof.x, prof.y)
@@ -101,7 +103,7 @@ def test_static_sizing_limit_is_the_slack_time_of_the_vertical_drop():
 
 
 def test_horizontal_move_at_the_top_needs_more_than_static_when_fast():
-    top = DEFAULT.replace(x_initial=0.35, x_final=0.55, y_initial=0.3, y_final=0.3)
+    top = replace(DEFAULT, x_initial=0.35, x_final=0.55, y_initial=0.3, y_final=0.3)
     fast = cdpr.dynamic_sizing(top, move_time=0.5)
     assert fast.dynamic_torque > fast.static_torque
     t_ok = cdpr.static_sizing_limit(top)

@@ -3,6 +3,9 @@ shipped data or to your own CSV."""
 
 from __future__ import annotations
 
+import html
+import json
+
 import numpy as np
 import pytest
 
@@ -93,7 +96,7 @@ def test_model_json_feeds_the_tuner(estimation):
     text = model_json(ident.result)
     model = cdpr.identify_first_order(estimation.time, estimation.pwm_percent, estimation.speed_deg_s)
     plant, description = plant_from_json(text)
-    expected = cdpr.position_model(model)
+    expected = model.position_tf
     np.testing.assert_allclose(plant.num[0][0], expected.num[0][0], rtol=1e-12)
     np.testing.assert_allclose(plant.den[0][0], expected.den[0][0], rtol=1e-12)
     assert "first order" in description
@@ -109,3 +112,9 @@ def test_model_json_feeds_the_tuner(estimation):
         plant_from_json('{"kind": "something else"}')
     with pytest.raises(ValueError, match="not a model"):
         plant_from_json("not json")
+
+
+def test_identification_shows_the_models_own_description():
+    app = IdentificationApp()
+    assert html.escape(str(app.result.model)) in app.output.value
+    assert json.loads(model_json(app.result))["description"] == str(app.result.model)

@@ -9,7 +9,7 @@ import pytest
 
 import cdpr
 from cdpr.identification.synthetic import MotorParameters
-from references import T, scipy_samples
+from references import T, known_first_order, scipy_samples
 
 
 def test_fit_percent_matches_matlab_definition():
@@ -118,11 +118,11 @@ def test_identify_rejects_bad_series(bad, match):
         cdpr.identify_first_order(**args)
 
 
-def test_position_model_is_velocity_times_integrator(shipped_fit):
-    pos = cdpr.position_model(shipped_fit)
-    assert pos.num[0][0][-1] == pytest.approx(shipped_fit.gain)
-    assert pos.den[0][0].tolist() == pytest.approx([1.0, shipped_fit.pole, 0.0])
-    assert cdpr.position_model(shipped_fit.tf).den[0][0].tolist() == pytest.approx([1.0, shipped_fit.pole, 0.0])
+def test_position_tf_is_velocity_times_integrator(shipped_fit):
+    ref = control.tf([1.0], [1.0, 0.0]) * control.tf([shipped_fit.gain], [1.0, shipped_fit.pole])  # python-control
+    pos = shipped_fit.position_tf
+    np.testing.assert_allclose(pos.num[0][0], ref.num[0][0])
+    np.testing.assert_allclose(pos.den[0][0], ref.den[0][0])
 
 
 @pytest.mark.parametrize("fit", [cdpr.identify_first_order, cdpr.identify_first_order_dead_time,
@@ -140,3 +140,13 @@ def test_a_falling_response_is_refused_with_its_meaning():
     y = -control.forced_response(control.c2d(control.tf([12.0], [1.0, 3.0]), 0.01), t, u).outputs
     with pytest.raises(ValueError, match=r"fitted gain is -12 .*encoder's counting direction"):
         cdpr.identify_first_order(t, u, y, measurement="instantaneous")
+
+
+def test_first_order_parameters_are_the_fitted_gain_and_pole():
+    m = cdpr.identify_first_order(*known_first_order(), measurement="instantaneous")
+    p = m.parameters()
+    assert list(p) == ["gain", "pole"]
+    assert p["gain"].value == pytest.approx(12.0, rel=1e-6) and p["pole"].value == pytest.approx(3.0, rel=1e-6)
+    assert (p["gain"].standard_error, p["pole"].standard_error) == (m.gain_std, m.pole_std)
+    assert p["pole"].unit == "1/s" and "PWM %" in p["gain"].unit
+    assert str(m) == "K = 12.00, p = 3.000 1/s"

@@ -13,7 +13,9 @@ pytestmark = pytest.mark.usefixtures("close_figures")
 
 
 def test_plot_loop_steps_draws_python_controls_unit_steps():
-    ax = plots.plot_loop_steps(CTRLS, PLANT, horizon=2.0)
+    metrics = {name: cdpr.loop_metrics(c, PLANT, horizon=2.0) for name, c in CTRLS.items()}
+    ax = plots.plot_loop_steps(metrics, t_max=1.5)
+    assert ax.get_xlim() == (0.0, 1.5)
     assert_units(ax.get_xlabel(), "s")
     assert_units(ax.get_ylabel(), "° per ° of step")
     for line, (name, c) in zip(ax.lines, CTRLS.items(), strict=True):
@@ -75,7 +77,7 @@ def test_plot_spread_sweep_draws_the_gaps_against_the_scale():
     np.testing.assert_allclose(line.get_xdata(), [0.0, 1.0])
     assert line.get_ydata()[0] == 0.0  # identical motors: no gap
     # the spread of 1 is motor_pair's: between python-control's linear gap and a creep of a few samples
-    linear = python_control_gap(*cdpr.motor_pair()[0])
+    linear = python_control_gap(*cdpr.motor_pair().motors)
     assert linear <= line.get_ydata()[1] <= linear + 0.03
 
 

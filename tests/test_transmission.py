@@ -12,6 +12,8 @@ from cdpr.control.transmission import Transmission, reflected_dynamics
 P_SLOW = 0.04  # a P loop on eq. 12 with K P < p² / 4: overdamped, the position approaches its rest monotonically
 
 
+PLANT = cdpr.paper_motor().position_tf  # eq. 12
+
 def test_backdrive_factor_and_self_locking():
     assert Transmission().backdrive_factor == 1.0 and not Transmission().self_locking
     assert Transmission(0.5, 0.6).backdrive_factor == pytest.approx(0.3)
@@ -43,7 +45,7 @@ def test_p_loop_rests_where_the_gear_edge_balances_the_input(driving, backdrivin
     r = np.full(t.size, step)
     r[0] = 0.0
     load = -10.0
-    res = cdpr.simulate_drive(ct.tf([P_SLOW], [1], 0.01), cdpr.paper_plant(), t, r, drive,
+    res = cdpr.simulate_drive(ct.tf([P_SLOW], [1], 0.01), PLANT, t, r, drive,
                               load=np.full(t.size, load), initial_load=load)
     edge = gear.backdrive_factor * load if step > 0 else load
     assert res.error[-1] == pytest.approx(edge / P_SLOW, abs=1e-6)
@@ -57,7 +59,7 @@ def test_self_locking_gear_holds_a_heavier_load_a_lossless_one_gives_way_to():
     runs = {}
     for name, gear in {"locking": Transmission(0.4, 0.0), "lossless": Transmission()}.items():
         drive = cdpr.DriveParams(u_limit=None, encoder_ppr=None, transmission=gear)
-        runs[name] = cdpr.simulate_drive(ctrl, cdpr.paper_plant(), t, np.zeros(t.size), drive, load=load,
+        runs[name] = cdpr.simulate_drive(ctrl, PLANT, t, np.zeros(t.size), drive, load=load,
                                          initial_load=-10.0)
     assert np.ptp(runs["locking"].y) == pytest.approx(0.0, abs=1e-9)  # input -10 % lies in the band [-20, 0]
     assert np.ptp(runs["lossless"].y) > 1.0
@@ -67,8 +69,8 @@ def test_lossless_gear_is_the_plain_drive():
     t = 0.01 * np.arange(300)
     r = 50 * np.sin(t)
     ctrl = cdpr.paper_controllers()["PD"]
-    plain = cdpr.simulate_drive(ctrl, cdpr.paper_plant(), t, r, load=np.full(t.size, 5.0))
-    via = cdpr.simulate_drive(ctrl, cdpr.paper_plant(), t, r, cdpr.DriveParams(transmission=Transmission(1.0, 1.0)),
+    plain = cdpr.simulate_drive(ctrl, PLANT, t, r, load=np.full(t.size, 5.0))
+    via = cdpr.simulate_drive(ctrl, PLANT, t, r, cdpr.DriveParams(transmission=Transmission(1.0, 1.0)),
                               load=np.full(t.size, 5.0))
     assert np.array_equal(plain.y, via.y)
 

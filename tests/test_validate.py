@@ -114,7 +114,7 @@ RECORDS = {
     "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopMetrics", "TunedController",
     "PatternSignal", "Performance", "SyncResult", "PairSpread", "StepGap", "UnitReadingLoop", "UnitSystemCheck",
     "MethodLoop", "MethodSteps", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
-    "ResidualCloser", "ReflectedDynamics", "Hypothesis",
+    "ResidualCloser", "ReflectedDynamics", "Hypothesis", "DeadTimeModel", "Parameter",
 }
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate
@@ -124,6 +124,9 @@ SLOW = {"tune_controller", "fastest_controller",
 
 _CSV = "time_s,pwm_percent,encoder_counts\n" + "".join(f"{0.01 * k:.2f},{50 if k else 0},{2 * k}\n"
                                                         for k in range(12))
+
+
+_PLANT = cdpr.paper_motor().position_tf  # eq. 12
 
 
 def _robot():
@@ -153,7 +156,6 @@ VALID = {
     "Robot": lambda: {"frame_width": 1.4, "frame_height": 1.0, "effector_width": 0.2, "effector_height": 0.2,
                       "pulley_radius": 0.05},
     "min_dimension_factor": lambda: {"length": 0.9, "height": 0.3, "effector_width": 0.12, "effector_height": 0.04},
-    "straight_move": lambda: {"x0": 0.5, "y0": 0.5, "x1": 0.9, "y1": 0.5, "duration": 2.0, "t": [0.0, 1.0]},
     "cable_tensions": lambda: {"robot": _robot(), "x": 0.7, "y": 0.5, "mass": 1.0},
     "drum_load_torques": lambda: {"robot": _robot(), "x": 0.7, "y": 0.5, "mass": 1.0},
     "is_feasible": lambda: {"robot": _robot(), "x": 0.7, "y": 0.5, "mass": 1.0, "t_max": 100.0},
@@ -186,7 +188,6 @@ VALID = {
                          "counts": np.zeros(1, dtype=np.int64), "encoder_ppr": 4480, "dt": 0.01,
                          "validation_experiment": 1},
     "counts_to_rpm": lambda: {"counts": [1, 2]},
-    "rpm_to_counts": lambda: {"rpm": [1.0, 2.0]},
     "step_series": lambda: {"table": cdpr.read_step_csv(_CSV), "time": "time_s", "pwm": "pwm_percent",
                             "output": "encoder_counts"},
     "simulate_zoh": lambda: {"tf": ct.tf([1.0], [1.0, 1.0]), "u": [1.0, 1.0, 1.0], "dt": 0.5},
@@ -207,18 +208,18 @@ VALID = {
     "PIDGains": lambda: {"P": 0.05, "N": 50.0},
     "pid_tf": lambda: {"gains": cdpr.PIDGains(0.05, 0.001)},
     "filter_pole": lambda: {"N": 50.0, "dt": 0.01},
-    "loop_metrics": lambda: {"controller": cdpr.pid_tf(cdpr.PIDGains(0.05)), "plant": cdpr.paper_plant(),
+    "loop_metrics": lambda: {"controller": cdpr.pid_tf(cdpr.PIDGains(0.05)), "plant": _PLANT,
                              "horizon": 5.0},
     "settling_time": lambda: {"t": [0.0, 1.0, 2.0], "y": [0.0, 1.0, 1.0]},
     "settling_cell": lambda: {"settling_time": 1.5},
     "overshoot_cell": lambda: {"overshoot": 2.0},
-    "tune_controller": lambda: {"plant": cdpr.paper_plant(), "structure": "PD", "settling_time_target": 1.5},
-    "fastest_controller": lambda: {"plant": cdpr.paper_plant(), "structure": "PI"},
+    "tune_controller": lambda: {"plant": _PLANT, "structure": "PD", "settling_time_target": 1.5},
+    "fastest_controller": lambda: {"plant": _PLANT, "structure": "PI"},
     "pi_settling_bound": lambda: {"pole": 1.933},
     "DriveParams": lambda: {},
     "reflected_dynamics": lambda: {"stall_torque": 1.42, "free_speed_rpm": 150.0, "gear_ratio": 70.0,
                                    "motor_mass": 0.22, "motor_diameter": 0.037},
-    "simulate_drive": lambda: {"controller": cdpr.pid_tf(cdpr.PIDGains(0.05)), "plant": cdpr.paper_plant(),
+    "simulate_drive": lambda: {"controller": cdpr.pid_tf(cdpr.PIDGains(0.05)), "plant": _PLANT,
                                "t": _t(), "reference": np.zeros(5), "initial_load": 10.0},
     "pattern_signal": lambda: {"duration_scale": 0.1},
     "relative_error": lambda: {"y": [1.1, 2.2], "r": [1.0, 2.0]},
@@ -232,7 +233,7 @@ VALID = {
     "step_gap": lambda: {"step_duration": 1.5},
     "spread_for_gap": lambda: {"target": 0.01, "max_scale": 1.0},
     "full_pwm_speed_readings": lambda: {"gain": 17.18, "pole": 1.933},
-    "method_steps": lambda: {"gains": cdpr.paper_gains()["PID"], "plant": cdpr.paper_plant(), "horizon": 0.05},
+    "method_steps": lambda: {"gains": cdpr.paper_gains()["PID"], "plant": _PLANT, "horizon": 0.05},
     "paper_moves": lambda: {"mass": 1.0, "min_tension_factor": 0.1},
     "simulate_move": lambda: {"robot": cdpr.table1_robot(), "start": (0.539, 0.17), "end": (0.739, 0.17),
                               "duration": 0.2, "settle": 0.0, "mass": 1.0, "stall_torque": 1.42},
@@ -252,8 +253,6 @@ OUT_OF_RANGE = {
     ("drum_load_torques", "ax"): None, ("drum_load_torques", "ay"): None,
     ("load_torques_at_lengths", "fx"): None, ("load_torques_at_lengths", "fy"): None,
     ("quintic_profile", "dq"): None,
-    ("straight_move", "x0"): None, ("straight_move", "y0"): None,
-    ("straight_move", "x1"): None, ("straight_move", "y1"): None,
     ("SizingInput", "x_initial"): 1.0, ("SizingInput", "x_final"): 1.0,  # beyond workspace_length = 0.9 m
     ("StepData", "validation_experiment"): None,
     ("simulate_motor", "seed"): -1, ("synthetic_counts", "seed"): -1,

@@ -147,7 +147,7 @@ def format_result(res: SizingResult, motor: MotorSpec) -> str:
 def _json_checks(res: SizingResult, motor: MotorSpec) -> dict:
     """The motor checks for ``--json``, each key naming its convention (``path``, ``reverse``, ``corner``, ``rest``)."""
     chk = _checks(res, motor)
-    out = {}
+    out: dict[str, object] = {}
     for name in ("path", "reverse"):
         c = chk[name]
         out |= {f"motor_{name}_load": c.load, f"motor_{name}_ok": c.ok, f"motor_{name}_quadrant": c.quadrant,

@@ -42,9 +42,7 @@ __all__ = [
     "rad_s_to_rpm",
     "rpm_to_deg_s",
     "deg_s_to_rpm",
-    "deg_to_rad",
     "rad_to_deg",
-    "hp_to_w",
     "w_to_hp",
     "counts_to_rad",
     "rad_to_counts",
@@ -158,26 +156,6 @@ def deg_s_to_rpm(deg_s: ArrayLike) -> float | NDArray[np.float64]:
 
 
 @overload
-def deg_to_rad(degrees: float) -> float: ...
-@overload
-def deg_to_rad(degrees: ArrayLike) -> float | NDArray[np.float64]: ...
-def deg_to_rad(degrees: ArrayLike) -> float | NDArray[np.float64]:
-    """Degrees to radians.
-
-    Parameters
-    ----------
-    degrees : float or array_like
-        Angle (°).
-
-    Examples
-    --------
-    >>> deg_to_rad(180.0)
-    3.141592653589793
-    """
-    return _times(degrees, RAD_PER_DEGREE)
-
-
-@overload
 def rad_to_deg(rad: float) -> float: ...
 @overload
 def rad_to_deg(rad: ArrayLike) -> float | NDArray[np.float64]: ...
@@ -195,26 +173,6 @@ def rad_to_deg(rad: ArrayLike) -> float | NDArray[np.float64]:
     90.0
     """
     return _times(rad, 1.0 / RAD_PER_DEGREE)
-
-
-@overload
-def hp_to_w(hp: float) -> float: ...
-@overload
-def hp_to_w(hp: ArrayLike) -> float | NDArray[np.float64]: ...
-def hp_to_w(hp: ArrayLike) -> float | NDArray[np.float64]:
-    """Mechanical horsepower to watts.
-
-    Parameters
-    ----------
-    hp : float or array_like
-        Power (HP).
-
-    Examples
-    --------
-    >>> hp_to_w(1.0)
-    745.6998715822702
-    """
-    return _times(hp, W_PER_HP)
 
 
 @overload

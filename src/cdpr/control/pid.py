@@ -40,7 +40,6 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import optimize
 
 from .._validate import non_negative, one_of, positive, real, real_array
-from ..identification.dc_motor import paper_motor
 from ..paper import PAPER
 from ..units import PAPER_DT
 
@@ -52,13 +51,11 @@ __all__ = [
     "filter_pole",
     "paper_gains",
     "paper_controllers",
-    "paper_plant",
+    "paper_settling_targets",
     "closed_loop",
     "loop_metrics",
     "settling_time",
     "critically_damped_settling_factor",
-    "settling_cell",
-    "overshoot_cell",
     "LOOP_HORIZON",
 ]
 
@@ -232,9 +229,14 @@ def paper_controllers(dt: float = PAPER_DT, method: str = "backward_euler") -> d
     return {name: pid_tf(g, dt, method) for name, g in paper_gains().items()}
 
 
-def paper_plant() -> ct.TransferFunction:
-    """The position plant of eq. 12, ``17.18 / (s² + 1.933 s)``: PWM % → degrees (our reading)."""
-    return paper_motor().position_tf
+def paper_settling_targets() -> dict[str, float]:
+    """§3.3.2's settling-time target of each of Table 4's loops, s, from ``data/paper.json``.
+
+    The paper gives two, 1.5 s and 4 s (``controllers.settling_times``): the first for the PID and the PD, the
+    second for the PI.
+    """
+    fast, slow = PAPER.value("controllers.settling_times")
+    return {"PID": float(fast), "PI": float(slow), "PD": float(fast)}
 
 
 def closed_loop(controller: ct.TransferFunction, plant: ct.TransferFunction) -> ct.TransferFunction:
@@ -325,6 +327,10 @@ class LoopMetrics:
         Closed-loop z-plane poles.
     stable : bool
         All poles strictly inside the unit circle.
+    t : ndarray
+        Times of the simulated unit step, s (0 to the horizon, at the controller's dt).
+    y : ndarray
+        The loop's output at ``t`` (plant output units per unit of step), the step the figures are read from.
     """
 
     settling_time: float
@@ -334,6 +340,8 @@ class LoopMetrics:
     dominant_damping: float
     poles: np.ndarray
     stable: bool
+    t: np.ndarray
+    y: np.ndarray
 
 
 def _damping(poles_z: ArrayLike, dt: float) -> tuple[float, float]:
@@ -344,7 +352,7 @@ def _damping(poles_z: ArrayLike, dt: float) -> tuple[float, float]:
 
 def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
                  horizon: float = LOOP_HORIZON) -> LoopMetrics:
-    """Settling time, overshoot and damping of ``closed_loop(controller, plant)``.
+    """Settling time, overshoot and damping of ``closed_loop(controller, plant)``, with the step they come from.
 
     Parameters
     ----------
@@ -377,38 +385,7 @@ def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
     zmin, zdom = _damping(poles, dt)
     ts = float(info["SettlingTime"])
     ts = ts if math.isfinite(ts) and ts < t[-1] else math.inf  # not settled within the horizon
-    return LoopMetrics(ts, float(info["RiseTime"]), float(info["Overshoot"]), zmin, zdom, poles, stable)
+    return LoopMetrics(ts, float(info["RiseTime"]), float(info["Overshoot"]), zmin, zdom, poles, stable, t, y)
 
 
 
-def settling_cell(settling_time: float, stable: bool = True, horizon: float = LOOP_HORIZON) -> float | str:
-    """A settling time (s) as a table shows it: the number, "unstable", or "not settled within ``horizon`` s".
-
-    Parameters
-    ----------
-    settling_time : float
-        Settling time, s (``inf``: not settled).
-    stable : bool
-        Whether the loop is stable.
-    horizon : float
-        Simulated length, s, quoted for a loop not settled.
-    """
-    settling_time = real("settling_time", settling_time, lo=0.0, unit="s", allow_inf=True)
-    horizon = positive("horizon", horizon, "s")
-    if not stable:
-        return "unstable"
-    return settling_time if math.isfinite(settling_time) else f"not settled within {horizon:g} s"
-
-
-def overshoot_cell(overshoot: float, resolution: float = 1e-6) -> float:
-    """An overshoot (%) for a table: values below ``resolution`` % (round-off of a monotone step) shown as 0.
-
-    Parameters
-    ----------
-    overshoot : float
-        Percent overshoot, %.
-    resolution : float
-        Smallest overshoot shown, %.
-    """
-    overshoot, resolution = real("overshoot", overshoot, unit="%"), non_negative("resolution", resolution, "%")
-    return 0.0 if abs(overshoot) < resolution else overshoot

@@ -201,7 +201,7 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
     Parameters
     ----------
     plant : control.TransferFunction
-        Continuous SISO plant (e.g. :func:`paper_plant`).
+        Continuous SISO plant (e.g. ``cdpr.paper_motor().position_tf``, eq. 12).
     structure : {'PI', 'PD', 'PID'}
         Controller terms.
     settling_time_target : float
@@ -316,7 +316,7 @@ def fastest_controller(plant: ct.TransferFunction, structure: str, method: str =
     Parameters
     ----------
     plant : control.TransferFunction
-        Continuous SISO plant (e.g. :func:`paper_plant`).
+        Continuous SISO plant (e.g. ``cdpr.paper_motor().position_tf``, eq. 12).
     structure : {'PI', 'PD', 'PID'}
         Controller terms.
     method : str
@@ -342,8 +342,8 @@ def fastest_controller(plant: ct.TransferFunction, structure: str, method: str =
     A critically damped PI on eq. 12 beats the no-overshoot bound of :func:`pi_settling_bound` (6.04 s)
     by overshooting inside the band:
 
-    >>> from cdpr import paper_plant
-    >>> fast = fastest_controller(paper_plant(), "PI")
+    >>> from cdpr import paper_motor
+    >>> fast = fastest_controller(paper_motor().position_tf, "PI")
     >>> bool(fast.metrics.settling_time < pi_settling_bound(1.933)), bool(fast.metrics.overshoot <= 2.0)
     (True, True)
     """

@@ -188,7 +188,7 @@ class SizingApp(Explorer):
             ("Motor load along the path, run backwards", result.path_reverse.load,
              f"({result.path_reverse.quadrant})", "reverse_load"),
             ("Corner bound, lifting (peak torque, peak speed)", corner.load, "", "corner_load"),
-            ("Holding bound (peak torque at rest)", motor.stall_share(res.torque), "", "rest_load"),
+            ("Holding bound (peak torque at rest)", float(motor.stall_share(res.torque)), "", "rest_load"),
         ]
 
     def notes(self, result: SizingComputation) -> str:

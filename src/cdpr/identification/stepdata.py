@@ -50,7 +50,6 @@ __all__ = [
     "make_step_data",
     "save_step_data",
     "counts_to_rpm",
-    "rpm_to_counts",
 ]
 
 #: Name of the shipped step-response file in ``data/``.
@@ -99,25 +98,6 @@ def counts_to_rpm(counts: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR,
     """
     _encoder(encoder_ppr, dt)
     return np.asarray(counts, dtype=float) / encoder_ppr * 60.0 / dt
-
-
-def rpm_to_counts(rpm: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR, dt: float = PAPER_DT) -> NDArray[np.float64]:
-    """Inverse of eq. 10: the (real-valued) counts per sample of a speed in rpm.
-
-    Parameters
-    ----------
-    rpm : array_like
-        Output speed (rpm).
-    encoder_ppr, dt : float
-        As in :func:`counts_to_rpm`.
-
-    Examples
-    --------
-    >>> float(rpm_to_counts(150.0))  # Table 3's free speed: 112 counts per 10 ms
-    112.0
-    """
-    _encoder(encoder_ppr, dt)
-    return np.asarray(rpm, dtype=float) * encoder_ppr * dt / 60.0
 
 
 @dataclass(frozen=True, eq=False)

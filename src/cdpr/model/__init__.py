@@ -3,6 +3,7 @@
 ``cdpr.model.symbolic`` (sympy) loads on first use.
 """
 
+import importlib as _importlib
 import types as _types
 import typing as _typing
 
@@ -21,7 +22,5 @@ if not _typing.TYPE_CHECKING:
 
 def __getattr__(name: str) -> _types.ModuleType:
     if name == "symbolic":  # sympy is slow to import: loaded on first use
-        import importlib
-
-        return importlib.import_module(f"{__name__}.symbolic")
+        return _importlib.import_module(f"{__name__}.symbolic")
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -44,7 +44,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -81,7 +81,7 @@ MOTOR_CONVENTIONS = ("along-path", "corner")
 
 def _at(inp: SizingInput, k: float) -> SizingInput:
     """``inp`` with dimension factor ``k`` and no minimum-tension constraint (for torque and tension)."""
-    return inp.replace(dimension_factor=real("dimension_factor", k), min_tension_factor=0.0)
+    return replace(inp, dimension_factor=real("dimension_factor", k), min_tension_factor=0.0)
 
 
 def required_torque(inp: SizingInput, dimension_factor: float) -> float:
