@@ -43,12 +43,13 @@ book: vendor $(STAMP)
 prerequisites:
 	@scripts/check_prerequisites.sh
 
-# The whole suite: lint, the book (executes every notebook; the browser tests read its HTML), pytest.
+# The whole suite: lint, types, the book (executes every notebook; the browser tests read its HTML), pytest.
 # Waits in the tests scale with CDPR_TEST_TIMEOUT_SCALE (tests/conftest.py): on a slow machine, e.g.
 # `CDPR_TEST_TIMEOUT_SCALE=5 make test`.
 test: prerequisites
 	@$(MAKE) --no-print-directory venv
 	$(BIN)/ruff check .
+	$(BIN)/mypy
 	$(MAKE) --no-print-directory book
 	$(BIN)/python -m pytest
 

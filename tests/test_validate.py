@@ -271,8 +271,9 @@ INF_ALLOWED = {("settling_cell", "settling_time"), ("relative_error_cell", "valu
 
 
 def _kind(p: inspect.Parameter) -> str | None:
-    """"int" or "real" for a numeric parameter (from its annotation, else its default), else None."""
-    if p.annotation is not inspect.Parameter.empty:
+    """"int" or "real" for a numeric parameter (from its annotation, else its default), else None; an
+    ``ArrayLike`` parameter (a number or an array) counts as numeric when its default is a number."""
+    if p.annotation is not inspect.Parameter.empty and "ArrayLike" not in str(p.annotation):
         parts = {s.strip() for s in str(p.annotation).split("|")}
         if not (parts & {"float", "int"}) or not parts <= {"float", "int", "None"}:
             return None

@@ -20,8 +20,10 @@ and an encoder count.
 from __future__ import annotations
 
 import math
+from typing import overload
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ._validate import real_array
 from .paper import PAPER
@@ -67,13 +69,17 @@ PAPER_ENCODER_PPR: int = int(PAPER.value("identification.encoder_ppr"))
 PAPER_GEAR_RATIO: int = int(PAPER.value("motor.gear_ratio"))
 
 
-def _times(x, factor: float):
+def _times(x: ArrayLike, factor: float) -> float | NDArray[np.float64]:
     """``x * factor`` as float (scalar ``x``) or ndarray."""
     y = np.asarray(x, dtype=float) * factor
     return float(y) if y.ndim == 0 else y
 
 
-def rpm_to_rad_s(rpm):
+@overload
+def rpm_to_rad_s(rpm: float) -> float: ...
+@overload
+def rpm_to_rad_s(rpm: ArrayLike) -> float | NDArray[np.float64]: ...
+def rpm_to_rad_s(rpm: ArrayLike) -> float | NDArray[np.float64]:
     """Revolutions per minute to rad/s.
 
     Parameters
@@ -89,7 +95,11 @@ def rpm_to_rad_s(rpm):
     return _times(rpm, RAD_PER_S_PER_RPM)
 
 
-def rad_s_to_rpm(rad_s):
+@overload
+def rad_s_to_rpm(rad_s: float) -> float: ...
+@overload
+def rad_s_to_rpm(rad_s: ArrayLike) -> float | NDArray[np.float64]: ...
+def rad_s_to_rpm(rad_s: ArrayLike) -> float | NDArray[np.float64]:
     """rad/s to revolutions per minute.
 
     Parameters
@@ -105,7 +115,11 @@ def rad_s_to_rpm(rad_s):
     return _times(rad_s, 1.0 / RAD_PER_S_PER_RPM)
 
 
-def rpm_to_deg_s(rpm):
+@overload
+def rpm_to_deg_s(rpm: float) -> float: ...
+@overload
+def rpm_to_deg_s(rpm: ArrayLike) -> float | NDArray[np.float64]: ...
+def rpm_to_deg_s(rpm: ArrayLike) -> float | NDArray[np.float64]:
     """Revolutions per minute to °/s (times 6).
 
     Parameters
@@ -121,7 +135,11 @@ def rpm_to_deg_s(rpm):
     return _times(rpm, DEG_PER_S_PER_RPM)
 
 
-def deg_s_to_rpm(deg_s):
+@overload
+def deg_s_to_rpm(deg_s: float) -> float: ...
+@overload
+def deg_s_to_rpm(deg_s: ArrayLike) -> float | NDArray[np.float64]: ...
+def deg_s_to_rpm(deg_s: ArrayLike) -> float | NDArray[np.float64]:
     """°/s to revolutions per minute (divided by 6).
 
     Parameters
@@ -137,7 +155,11 @@ def deg_s_to_rpm(deg_s):
     return _times(deg_s, 1.0 / DEG_PER_S_PER_RPM)
 
 
-def rad_to_deg(rad):
+@overload
+def rad_to_deg(rad: float) -> float: ...
+@overload
+def rad_to_deg(rad: ArrayLike) -> float | NDArray[np.float64]: ...
+def rad_to_deg(rad: ArrayLike) -> float | NDArray[np.float64]:
     """Radians to degrees.
 
     Parameters
@@ -153,7 +175,11 @@ def rad_to_deg(rad):
     return _times(rad, 1.0 / RAD_PER_DEGREE)
 
 
-def w_to_hp(w):
+@overload
+def w_to_hp(w: float) -> float: ...
+@overload
+def w_to_hp(w: ArrayLike) -> float | NDArray[np.float64]: ...
+def w_to_hp(w: ArrayLike) -> float | NDArray[np.float64]:
     """Watts to mechanical horsepower.
 
     Parameters
@@ -169,7 +195,11 @@ def w_to_hp(w):
     return _times(w, 1.0 / W_PER_HP)
 
 
-def counts_to_rad(counts, encoder_ppr=PAPER_ENCODER_PPR):
+@overload
+def counts_to_rad(counts: float, encoder_ppr: float = ...) -> float: ...
+@overload
+def counts_to_rad(counts: ArrayLike, encoder_ppr: float = ...) -> float | NDArray[np.float64]: ...
+def counts_to_rad(counts: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR) -> float | NDArray[np.float64]:
     """Encoder counts to the output-shaft angle they measure (rad).
 
     Parameters
@@ -188,7 +218,11 @@ def counts_to_rad(counts, encoder_ppr=PAPER_ENCODER_PPR):
     return _times(counts, RAD_PER_REV / encoder_ppr)
 
 
-def rad_to_counts(rad, encoder_ppr=PAPER_ENCODER_PPR):
+@overload
+def rad_to_counts(rad: float, encoder_ppr: float = ...) -> float: ...
+@overload
+def rad_to_counts(rad: ArrayLike, encoder_ppr: float = ...) -> float | NDArray[np.float64]: ...
+def rad_to_counts(rad: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR) -> float | NDArray[np.float64]:
     """Output-shaft angle (rad) to encoder counts (real-valued, not rounded).
 
     Parameters

@@ -21,9 +21,12 @@ gap between the two reaching the same fraction of the step.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
+import control as ct
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 from .._validate import positive, real, real_array
@@ -69,7 +72,7 @@ class DrivePair:
     motors: tuple[Motor, Motor]
     drives: tuple[DriveParams, DriveParams]
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if len(self.motors) != 2 or len(self.drives) != 2:
             raise ValueError(f"a DrivePair has two motors and two drives, got {len(self.motors)} and "
                              f"{len(self.drives)}")
@@ -77,7 +80,8 @@ class DrivePair:
             raise ValueError(f"both drives must sample at one dt, got {self.drives[0].dt} and {self.drives[1].dt} s")
 
 
-def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands=(0.3, 0.6)) -> DrivePair:
+def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1,
+               dead_bands: Sequence[float] = (0.3, 0.6)) -> DrivePair:
     """The two drives of the experiment: the paper's motor and a second one off by the given ratios.
 
     Parameters
@@ -150,7 +154,8 @@ def scaled_pair(scale: float) -> DrivePair:
     return motor_pair(1 - 0.1 * scale, 1 + 0.1 * scale, (0.3, 0.3 * (1 + scale)))
 
 
-def crossing_times(t, y, levels, start: float = 0.0, rising: bool = True) -> np.ndarray:
+def crossing_times(t: ArrayLike, y: ArrayLike, levels: ArrayLike, start: float = 0.0,
+                   rising: bool = True) -> NDArray[np.float64]:
     """First time after ``start`` at which ``y`` reaches each of ``levels`` (linear interpolation), s.
 
     Parameters
@@ -189,7 +194,8 @@ def crossing_times(t, y, levels, start: float = 0.0, rising: bool = True) -> np.
     return np.asarray(out)
 
 
-def step_time_gap(t, y1, y2, t_step: float, before: float, after: float, fractions=FRACTIONS) -> float:
+def step_time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before: float, after: float,
+                  fractions: Sequence[float] = FRACTIONS) -> float:
     """Largest gap, s, between two responses reaching the same fractions of a step (module docstring).
 
     ``inf`` if one of them never reaches a fraction the other reaches.
@@ -212,7 +218,8 @@ def step_time_gap(t, y1, y2, t_step: float, before: float, after: float, fractio
     Two ramps 0.3 s apart reach every fraction 0.3 s apart:
 
     >>> t = np.linspace(0.0, 3.0, 301)
-    >>> round(step_time_gap(t, np.clip(t, 0, 1), np.clip(t - 0.3, 0, 1), 0.0, 0.0, 1.0), 6)
+    >>> early, late = np.clip(t, 0, 1), np.clip(t - 0.3, 0, 1)
+    >>> round(step_time_gap(t, early, late, 0.0, 0.0, 1.0), 6)
     0.3
     """
     t_step, before, after = real("t_step", t_step, unit="s"), real("before", before), real("after", after)
@@ -285,13 +292,15 @@ class StepGap:
     gap: float
 
 
-def _experiment(controller, pair: DrivePair | None):
+def _experiment(controller: ct.TransferFunction | None, pair: DrivePair | None,
+                ) -> tuple[ct.TransferFunction, DrivePair]:
     """``(controller, pair)`` with Table 4's PD and :func:`motor_pair` for those not given."""
     controller = paper_controllers()["PD"] if controller is None else controller
     return controller, motor_pair() if pair is None else pair
 
 
-def step_gap(controller=None, pair: DrivePair | None = None, amplitude: float = PATTERN_AMPLITUDE,
+def step_gap(controller: ct.TransferFunction | None = None, pair: DrivePair | None = None,
+             amplitude: float = PATTERN_AMPLITUDE,
              step_duration: float = 5.0) -> StepGap:
     """Both positions after a step at 0.5 s and their time gap.
 
@@ -321,7 +330,8 @@ def step_gap(controller=None, pair: DrivePair | None = None, amplitude: float = 
     return StepGap(t, r, y1, y2, step_time_gap(t, y1, y2, 0.5, 0.0, amplitude))
 
 
-def synchronisation_study(controller=None, pair: DrivePair | None = None, amplitude: float = PATTERN_AMPLITUDE,
+def synchronisation_study(controller: ct.TransferFunction | None = None, pair: DrivePair | None = None,
+                          amplitude: float = PATTERN_AMPLITUDE,
                           step_duration: float = 5.0) -> SyncResult:
     """Run the same controller on two drives for a step and for the pattern.
 
@@ -364,7 +374,8 @@ class SpreadSweep:
     gaps: np.ndarray
 
 
-def spread_sweep(scales=None, amplitudes=(PATTERN_AMPLITUDE,), controller=None) -> SpreadSweep:
+def spread_sweep(scales: ArrayLike | None = None, amplitudes: Sequence[float] = (PATTERN_AMPLITUDE,),
+                 controller: ct.TransferFunction | None = None) -> SpreadSweep:
     """:func:`step_gap` of Table 4's PD (or ``controller``) for each spread scale and step height.
 
     Parameters
@@ -383,7 +394,7 @@ def spread_sweep(scales=None, amplitudes=(PATTERN_AMPLITUDE,), controller=None) 
     return SpreadSweep(scales, amps, gaps)
 
 
-def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controller=None,
+def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controller: ct.TransferFunction | None = None,
                    max_scale: float = 5.0) -> float:
     """Spread scale (:func:`scaled_pair`) at which the step gap equals ``target`` s.
 
@@ -408,7 +419,7 @@ def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controll
     target, amplitude = positive("target", target, "s"), positive("amplitude", amplitude, "degrees")
     max_scale = real("max_scale", max_scale, lo=0.0, hi=10.0, lo_open=True, hi_open=True)
 
-    def excess(s):
+    def excess(s: float) -> float:
         return step_gap(controller, scaled_pair(s), amplitude=amplitude).gap - target
 
     if not excess(max_scale) > 0:

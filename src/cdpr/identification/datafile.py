@@ -14,9 +14,11 @@ from __future__ import annotations
 
 import csv
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 import cdpr
 from cdpr._validate import one_of, positive
@@ -164,7 +166,7 @@ def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind:
     one_of("output_kind", output_kind, tuple(OUTPUT_KINDS))
     positive("encoder_ppr", encoder_ppr, "counts per revolution")
     t, u = _column(table, time, "time, s"), _column(table, pwm, "PWM, %")
-    y = _column(table, output, output_kind)
+    y: float | NDArray[np.float64] = _column(table, output, output_kind)
     dt = np.diff(t)
     if not dt[0] > 0:
         raise ValueError(f"column '{time}': time must increase, but row 2 ({t[1]:g} s) is not after row 1 "
@@ -183,7 +185,7 @@ def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind:
     return StepSeries(t, u, np.asarray(y, dtype=float), float(dt[0]), source)
 
 
-def guess_columns(names) -> tuple[str, str, str, str]:
+def guess_columns(names: Iterable[str]) -> tuple[str, str, str, str]:
     """Likely (time, PWM, output, output kind) columns, by name, else the first unused columns in order.
 
     Parameters

@@ -35,6 +35,7 @@ import math
 from dataclasses import dataclass, replace
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import expm
 from scipy.signal import lfilter
 
@@ -97,7 +98,7 @@ class MotorParameters:
     viscous_friction: float
     inertia: float
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for name in ("supply_voltage", "resistance", "torque_constant", "back_emf_constant", "inertia"):
             positive(name, getattr(self, name))
         for name in ("inductance", "coulomb_torque", "viscous_friction"):
@@ -196,14 +197,15 @@ class NoiseModel:
     timing_jitter: float = 0.75e-3
     encoder_ppr: int = PAPER_ENCODER_PPR
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         non_negative("disturbance_percent", self.disturbance_percent, "PWM %")
         positive("disturbance_time", self.disturbance_time, "s")
         non_negative("timing_jitter", self.timing_jitter, "s")
         integer("encoder_ppr", self.encoder_ppr, lo=1)
 
 
-def step_schedule(levels, hold_time: float = 3.0, dt: float = PAPER_DT):
+def step_schedule(levels: ArrayLike, hold_time: float = 3.0,
+                  dt: float = PAPER_DT) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """A staircase of PWM steps sampled every ``dt``.
 
     Parameters
@@ -225,10 +227,10 @@ def step_schedule(levels, hold_time: float = 3.0, dt: float = PAPER_DT):
     hold_time, dt = positive("hold_time", hold_time, "s"), positive("dt", dt, "s")
     per = int(round(hold_time / dt))
     pwm = np.repeat(np.asarray(levels, dtype=float), per)
-    return np.arange(pwm.size) * dt, pwm
+    return np.arange(pwm.size, dtype=float) * dt, pwm
 
 
-def _disturbance(n: int, noise: NoiseModel, step: float, rng) -> np.ndarray:
+def _disturbance(n: int, noise: NoiseModel, step: float, rng: np.random.Generator) -> NDArray[np.float64]:
     phi = math.exp(-step / noise.disturbance_time)
     white = rng.standard_normal(n) * noise.disturbance_percent * math.sqrt(1 - phi**2)
     white[0] = rng.standard_normal() * noise.disturbance_percent
@@ -251,8 +253,8 @@ def _moving_update(m: MotorParameters, step: float) -> np.ndarray:
     return expm(big * step)[:n]
 
 
-def simulate_motor(motor: MotorParameters, t, pwm_percent, noise: NoiseModel | None = None,
-                   seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+def simulate_motor(motor: MotorParameters, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
+                   seed: int = 0) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Output-shaft angle (rad) and speed (rad/s) at each sample of a PWM experiment.
 
     The PWM is held between samples; each sample period is integrated in
@@ -319,8 +321,8 @@ def simulate_motor(motor: MotorParameters, t, pwm_percent, noise: NoiseModel | N
     return angle, speed
 
 
-def synthetic_counts(motor: MotorParameters, t, pwm_percent, noise: NoiseModel | None = None,
-                     seed: int = 0) -> np.ndarray:
+def synthetic_counts(motor: MotorParameters, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
+                     seed: int = 0) -> NDArray[np.int64]:
     """Encoder counts per sample, as the acquisition board would log them.
 
     Simulates ``motor`` (:func:`simulate_motor`), reads the angle at
@@ -351,7 +353,7 @@ def synthetic_counts(motor: MotorParameters, t, pwm_percent, noise: NoiseModel |
     return encoder_counts(read, noise.encoder_ppr, float(rng.uniform()))
 
 
-def encoder_counts(angle_rad, encoder_ppr: int = PAPER_ENCODER_PPR, phase: float = 0.0) -> np.ndarray:
+def encoder_counts(angle_rad: ArrayLike, encoder_ppr: int = PAPER_ENCODER_PPR, phase: float = 0.0) -> NDArray[np.int64]:
     """Counts per sample of an ideal quadrature encoder (the raw input of eq. 10).
 
     Parameters

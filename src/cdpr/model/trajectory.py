@@ -6,6 +6,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .._validate import integer, one_of, positive, real
 
@@ -16,7 +17,8 @@ __all__ = ["TIME_LAWS", "quintic", "quintic_peaks", "QuinticProfile", "quintic_p
 TIME_LAWS = ("constant", "quintic")
 
 
-def quintic(q0, qf, duration: float, t):
+def quintic(q0: ArrayLike, qf: ArrayLike, duration: float,
+            t: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """Rest-to-rest fifth-order polynomial from ``q0`` to ``qf``.
 
     ``q(t) = q0 + Δq (10 s³ - 15 s⁴ + 6 s⁵)`` with ``s = t / T`` clipped to
@@ -57,7 +59,7 @@ def quintic(q0, qf, duration: float, t):
     return pos, vel, acc
 
 
-def quintic_peaks(dq, duration: float):
+def quintic_peaks(dq: ArrayLike, duration: float) -> tuple[float, float]:
     """Peak |velocity| and |acceleration| of :func:`quintic` over a move ``dq``.
 
     Found from the polynomial's own extrema: velocity at s = 1/2,
@@ -125,7 +127,8 @@ def quintic_profile(dq: float, duration: float, n: int = 201) -> QuinticProfile:
     return QuinticProfile(t, *quintic(0.0, dq, duration, t))
 
 
-def path_parameter(duration: float, t, time_law: str = "quintic"):
+def path_parameter(duration: float, t: ArrayLike,
+                   time_law: str = "quintic") -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """Fraction ``s`` of a straight move done at ``t``, with its rates, under a time law.
 
     Parameters
@@ -152,7 +155,8 @@ def path_parameter(duration: float, t, time_law: str = "quintic"):
     return s, ds, np.zeros_like(s)
 
 
-def straight_path(start, end, duration: float, t, time_law: str = "constant"):
+def straight_path(start: ArrayLike, end: ArrayLike, duration: float, t: ArrayLike, time_law: str = "constant",
+                  ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """Position, velocity and acceleration along a straight move from ``start`` to ``end`` (the package's one
     straight-move sampler: :func:`cdpr.table1_move`, the sizing and its move profile use it).
 
@@ -179,7 +183,8 @@ def straight_path(start, end, duration: float, t, time_law: str = "constant"):
     Half-way through a 2 s fifth-order move from (0, 0) to (0.4, -0.2), at 15/8 of the mean speed:
 
     >>> import cdpr
-    >>> pos, vel, acc = cdpr.straight_path((0.0, 0.0), (0.4, -0.2), 2.0, 1.0, "quintic")
+    >>> pos, vel, acc = cdpr.straight_path((0.0, 0.0), (0.4, -0.2), 2.0, 1.0,
+    ...                                    "quintic")
     >>> [float(v) for v in pos], [float(v) for v in vel], [float(v) for v in acc]
     ([0.2, -0.1], [0.375, -0.1875], [0.0, 0.0])
     """

@@ -2,14 +2,23 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import TYPE_CHECKING
+
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 from matplotlib.ticker import MaxNLocator, NullFormatter, ScalarFormatter
 
 from ..model.statics import feasible_workspace
 from ..sizing.torque_speed import MotorSpec
 from ._common import new_axes
+
+if TYPE_CHECKING:
+    from ..sizing.actuators import SizingResult
+    from ..sizing.dynamics import DynamicSweep, MoveProfile
 
 __all__ = ["SizingPlot", "sizing_figure", "plot_static_vs_dynamic", "plot_motor_check"]
 
@@ -32,12 +41,18 @@ class SizingPlot:
     legend : bool
         Draw the legends (text is most of a redraw's cost; the app explains
         the colours in HTML instead).
+    stacked : bool
+        The motor panel under the frame, each the figure's full width (the
+        book's column), instead of beside it.
     """
 
-    def __init__(self, fig=None, grid: tuple[int, int] = (48, 24), legend: bool = True):
-        self.fig = fig if fig is not None else plt.figure(figsize=(10.0, 4.4), layout="constrained")
+    def __init__(self, fig: Figure | None = None, grid: tuple[int, int] = (48, 24), legend: bool = True,
+                 stacked: bool = False) -> None:
+        size = (7.0, 7.4) if stacked else (10.0, 4.4)
+        self.fig = fig if fig is not None else plt.figure(figsize=size, layout="constrained")
         self.grid = grid
-        self.ax_frame, self.ax_motor = self.fig.subplots(1, 2, width_ratios=[2.0, 1.0])
+        self.ax_frame, self.ax_motor = (self.fig.subplots(2, 1, height_ratios=[1.0, 1.3]) if stacked else
+                                        self.fig.subplots(1, 2, width_ratios=[2.0, 1.0]))
         ax = self.ax_frame
         self.image = ax.imshow(np.zeros((2, 2)), origin="lower", extent=(0, 1, 0, 1), cmap="viridis",
                                interpolation="nearest", aspect="equal")
@@ -71,7 +86,8 @@ class SizingPlot:
             a.xaxis.set_major_locator(MaxNLocator(5))
             a.yaxis.set_major_locator(MaxNLocator(5))
 
-    def update(self, result, motor: MotorSpec | None = None, profile=None) -> SizingPlot:
+    def update(self, result: SizingResult, motor: MotorSpec | None = None,
+               profile: MoveProfile | None = None) -> SizingPlot:
         """Redraw for a :class:`cdpr.SizingResult`, a motor and a :class:`cdpr.MoveProfile`.
 
         Parameters
@@ -104,7 +120,7 @@ class SizingPlot:
         self._update_motor(result, motor, profile)
         return self
 
-    def _update_motor(self, result, motor, profile):
+    def _update_motor(self, result: SizingResult, motor: MotorSpec | None, profile: MoveProfile | None) -> None:
         tau_hi, om_hi = result.torque, result.speed
         if motor is not None:
             self.motor_line.set_data([0, motor.free_speed], [motor.stall_torque, 0])
@@ -120,8 +136,9 @@ class SizingPlot:
         self.ax_motor.set_title(f"{result.time_law} time law", fontsize="small")
 
 
-def sizing_figure(result, motor: MotorSpec | None = None, profile=None, grid=(320, 160)):
-    """A new :class:`SizingPlot` figure for ``result``; returns the figure.
+def sizing_figure(result: SizingResult, motor: MotorSpec | None = None, profile: MoveProfile | None = None,
+                  grid: tuple[int, int] = (320, 160)) -> Figure:
+    """A new :class:`SizingPlot` figure for ``result``, its panels stacked (a page's width each); returns it.
 
     Parameters
     ----------
@@ -134,10 +151,10 @@ def sizing_figure(result, motor: MotorSpec | None = None, profile=None, grid=(32
     grid : (int, int)
         Tension-map points along x and y.
     """
-    return SizingPlot(grid=grid).update(result, motor, profile).fig
+    return SizingPlot(grid=grid, stacked=True).update(result, motor, profile).fig
 
 
-def plot_static_vs_dynamic(sweeps: dict, ax=None):
+def plot_static_vs_dynamic(sweeps: Mapping[str, DynamicSweep], ax: Axes | None = None) -> Axes:
     """Peak dynamic torque of fifth-order moves against move time, with the static sizing.
 
     Parameters
@@ -171,7 +188,8 @@ def plot_static_vs_dynamic(sweeps: dict, ax=None):
     return ax
 
 
-def plot_motor_check(motor: MotorSpec, points: dict, paths: dict | None = None, ax=None):
+def plot_motor_check(motor: MotorSpec, points: Mapping[str, tuple[float, float]],
+                     paths: Mapping[str, MoveProfile] | None = None, ax: Axes | None = None) -> Axes:
     """A motor's torque–speed line in both quadrants, with required operating points and move paths.
 
     The horizontal axis is the speed counted in the torque's sense: > 0

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import html
 import math
+from collections.abc import Iterable
 
 import numpy as np
 
@@ -62,7 +63,8 @@ class Table:
         If a row does not have one cell per column.
     """
 
-    def __init__(self, columns, rows, digits: int = 4, small=frozenset(), right=frozenset()):
+    def __init__(self, columns: Iterable[str], rows: Iterable[Iterable[object]], digits: int = 4,
+                 small: Iterable[int] = frozenset(), right: Iterable[int] = frozenset()) -> None:
         self.columns = tuple(columns)
         self.rows = [tuple(r) for r in rows]
         if any(len(r) != len(self.columns) for r in self.rows):
@@ -71,7 +73,7 @@ class Table:
         self.small = frozenset(small)
         self.right = frozenset(right)
 
-    def _cell(self, v) -> str:
+    def _cell(self, v: object) -> str:
         if isinstance(v, float | np.floating):
             return f"{v:.{self.digits}g}"
         return str(v)
@@ -82,7 +84,7 @@ class Table:
     def _repr_html_(self) -> str:
         numeric = [i in self.right or self._numeric(i) for i in range(len(self.columns))]
 
-        def td(i, v):
+        def td(i: int, v: object) -> str:
             style = _PAD + ("text-align:right;white-space:nowrap;" if numeric[i] else "") + (
                 "font-size:0.85em;" if i in self.small else "")
             return f"<td style='{style}'>{html.escape(self._cell(v))}</td>"
@@ -219,8 +221,9 @@ def loop_cells(loop: UnitReadingLoop | MethodLoop) -> tuple:
     if not isinstance(loop, UnitReadingLoop | MethodLoop):
         raise TypeError(f"loop must be a UnitReadingLoop or a MethodLoop, got {type(loop).__name__}")
     figures = 2 if isinstance(loop, UnitReadingLoop) else 1
-    if not loop.stable:
+    overshoot = loop.overshoot if isinstance(loop, UnitReadingLoop) else 0.0
+    if not loop.stable or overshoot is None:  # a stable loop has an overshoot
         return (settling_cell(math.inf, stable=False), *([_UNSTABLE] * figures))
     if isinstance(loop, UnitReadingLoop):
-        return settling_cell(loop.settling_time), overshoot_cell(loop.overshoot), loop.damping
+        return settling_cell(loop.settling_time), overshoot_cell(overshoot), loop.damping
     return settling_cell(loop.settling_time), loop.damping

@@ -10,6 +10,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .._validate import one_of, real
 from ..model.kinematics import inverse_jacobian, printed_inverse_jacobian
@@ -84,7 +85,7 @@ class SizingInput:
     move_time: float = _table1("move_time")
     reading: str = "paper"
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         one_of("reading", self.reading, SIZING_READINGS)
         for name in ("workspace_length", "workspace_height", "effector_width", "effector_height",
                      "pulley_radius"):
@@ -126,7 +127,7 @@ class SizingInput:
         """Where the desired workspace sits under :attr:`reading` (:data:`cdpr.PLACEMENTS`)."""
         return _READING_MODEL[self.reading][0]
 
-    def speed_jacobian(self, robot: Robot, x, y) -> np.ndarray:
+    def speed_jacobian(self, robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
         """The reading's J⁻¹ of eq. 8 at (x, y) (rad/m): printed (``"paper"``) or derived.
 
         Parameters
