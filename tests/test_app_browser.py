@@ -30,8 +30,8 @@ from conftest import ACTION_TIMEOUT_MS, RENDER_TIMEOUT_MS
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(600)]
 
 APPS = ("sizing_app", "workspace", "identification", "tuning", "moves")
-SESSIONS = 10
-OPEN_WAVE = 5  # sessions whose kernels start together
+SESSIONS = 4  # simultaneous sessions: enough to show that none leaks into another (ten, timed: benchmarks/)
+OPEN_WAVE = 4  # sessions whose kernels start together
 STAGGER_MS = 100
 
 
@@ -54,10 +54,11 @@ def test_index_lists_every_explorer(app_url, browser):
 
 
 # ------------------------------------------------------------------ load
-# Runs before the per-explorer tests, so their five kernels are not yet running beside the ten sessions.
+# Runs before the per-explorer tests, so their five kernels are not yet running beside these sessions. The ten-session
+# load, with its latencies, is benchmarks/bench_sessions.py.
 @pytest.mark.parametrize("app", ["sizing_app", "moves"])
-def test_load_ten_sessions(app_url, browser, app):
-    """Ten sessions open at once, each changing its payload: each shows its own answer, and keeps it."""
+def test_simultaneous_sessions(app_url, browser, app):
+    """Sessions open at once, each changing its payload: each shows its own answer, and keeps it."""
     jobs = payload_jobs(app, SESSIONS)
     assert len({job.expected for job in jobs}) == SESSIONS  # a leaked answer would show as a wrong one
     sessions = open_sessions(browser, app_url, jobs, OPEN_WAVE, RENDER_TIMEOUT_MS)

@@ -344,7 +344,8 @@ def fastest_controller(plant: ct.TransferFunction, structure: str, method: str =
 
     >>> from cdpr import paper_motor
     >>> fast = fastest_controller(paper_motor().position_tf, "PI")
-    >>> bool(fast.metrics.settling_time < pi_settling_bound(1.933)), bool(fast.metrics.overshoot <= 2.0)
+    >>> m = fast.metrics
+    >>> bool(m.settling_time < pi_settling_bound(1.933)), bool(m.overshoot <= 2.0)
     (True, True)
     """
     dt, method, damping = _checked(structure, damping, dt, method)
