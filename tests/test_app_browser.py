@@ -8,9 +8,9 @@ identification app gets a good and a broken CSV; a value typed out of range
 gives a message, never a traceback; no page raises a JavaScript error or asks
 anything of a host other than the server (Voilà's own template would ask a CDN
 for Font Awesome: ``make app`` serves the project's offline template, app/.jupyter);
-each fits 1280 × 800. A load test (run first, on an otherwise idle server) holds 10
-sessions of the sizing app open at once, then 10 of the moves app (their
-kernels started in two waves of five), changes an input in each (100 ms
+each fits 1280 × 800. A session test (run first, on an otherwise idle server) holds
+four sessions of the sizing app open at once, then four of the moves app (the
+ten-session load is benchmarks/bench_sessions.py), changes an input in each (100 ms
 apart) and checks every session shows its own answer, and still does once all
 have changed (no session's answer leaks into another). How fast they answer is
 benchmarks/bench_sessions.py's question, not a test's; every wait here is a
