@@ -64,10 +64,11 @@ def _wait_listening(port: int, proc: subprocess.Popen, log: Path, timeout: float
 
 
 @contextlib.contextmanager
-def voila(log_path: Path, listen_timeout: float) -> Iterator[str]:
+def voila(log_path: Path, listen_timeout: float, config_path: Path | None = None) -> Iterator[str]:
     """Voilà serving app/ as ``make app`` does on a free loopback port; yields the index URL.
 
-    ``listen_timeout`` (s) bounds the wait for the server to listen; its output goes to ``log_path``.
+    ``listen_timeout`` (s) bounds the wait for the server to listen; its output goes to ``log_path``;
+    ``config_path``, when given, replaces app/.jupyter as the folder of voila.json.
     """
     port = _free_port()
     with log_path.open("w") as log:
@@ -75,7 +76,7 @@ def voila(log_path: Path, listen_timeout: float) -> Iterator[str]:
             [sys.executable, "-m", "voila", "app", "--template=cdpr", "--no-browser", "--Voila.ip=127.0.0.1",
              f"--port={port}"],
             cwd=ROOT, stdout=log, stderr=subprocess.STDOUT,
-            env={**os.environ, **VOILA_ENV},
+            env={**os.environ, **VOILA_ENV, **({"JUPYTER_CONFIG_PATH": str(config_path)} if config_path else {})},
         )
         try:
             _wait_listening(port, proc, log_path, listen_timeout)

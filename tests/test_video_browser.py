@@ -1,49 +1,178 @@
-"""The video explorer served by Voilà (as ``make app`` does), in a real browser: upload a short synthetic video,
-and the deviation shown equals the package's for that file; upload a broken file, and a message shows while the
-previous result stays. Voilà and Chromium are conftest's fixtures, the page checks tests/browser_support.py's.
+"""The video explorer served by Voilà (as ``make app`` does), in a real browser.
+
+Upload a short synthetic video: its own first frame shows at once, before any tracking; four mouse clicks near
+its corners (a few px off) place the calibration points, snapped within 0.2 px of the true marks; "Track" gives
+the package's path for that file and calibration; a bad point clears the numbers and greys the figure until it
+is fixed; a broken file is refused with its name. A 50 MB H.264 clip gets in and shows its first frame; a file
+over the upload limit is stopped in the page with a message naming its size and the file chooser.
+
+Voilà serves with a copy of app/.jupyter/voila.json whose upload limit is lowered to 64 MiB (so that the
+over-limit file stays small; the shipped 400 MiB is checked in tests/test_explorers_video.py). Chromium is
+conftest's fixture, the page checks tests/browser_support.py's.
 """
 
 from __future__ import annotations
 
+import base64
+import json
+import subprocess
+
+import cv2
+import imageio_ffmpeg
 import numpy as np
 import pytest
-from browser_support import ExplorerPage, upload
+from browser_support import ROOT, ExplorerPage, upload, voila
 
 import cdpr
-from cdpr.video import Camera, calibrate, render_move, track
-from conftest import ACTION_TIMEOUT_MS, RENDER_TIMEOUT_MS
+from cdpr.explorers._video_standin import estimate_lens, snap_points
+from cdpr.video import Camera, VideoReader, calibrate, frame_corners, render_move, track
+from conftest import ACTION_TIMEOUT_MS, LISTEN_TIMEOUT_S, RENDER_TIMEOUT_MS
 
-pytestmark = [pytest.mark.browser, pytest.mark.timeout(300)]
+pytestmark = [pytest.mark.browser, pytest.mark.timeout(400)]
+
+LIMIT = 64 * 1024 ** 2  # B: the upload limit these tests serve with
+OFF = np.array([[2.0, -2.0], [-2.0, 2.0], [2.0, 2.0], [-2.0, -2.0]])  # px: how far off the marks each click is
 
 
-def _type(page, name: str, value: float) -> None:
-    box = page.locator(f".cdpr-{name} input")
+@pytest.fixture(scope="module")
+def video_url(tmp_path_factory):
+    """Voilà serving app/ as ``make app`` does, with the upload limit lowered to :data:`LIMIT`."""
+    conf = tmp_path_factory.mktemp("jupyter_config")
+    settings = json.loads((ROOT / "app" / ".jupyter" / "voila.json").read_text())
+    settings["Voila"]["tornado_settings"]["websocket_max_message_size"] = LIMIT
+    (conf / "voila.json").write_text(json.dumps(settings))
+    with voila(tmp_path_factory.mktemp("voila") / "voila.log", LISTEN_TIMEOUT_S, conf) as url:
+        yield url
+
+
+@pytest.fixture
+def page(video_url, browser):
+    p = ExplorerPage(browser, f"{video_url}voila/render/video.ipynb", ACTION_TIMEOUT_MS, RENDER_TIMEOUT_MS).wait()
+    yield p
+    p.page.close()
+
+
+def _shown_frame(pg) -> np.ndarray:
+    """The frame image as the page shows it (BGR, with its pixel axes)."""
+    data = pg.evaluate("""async () => { const img = document.querySelector('.cdpr-frame');
+        const buf = await (await fetch(img.src)).arrayBuffer(); let s = '';
+        new Uint8Array(buf).forEach((b) => { s += String.fromCharCode(b); }); return btoa(s); }""")
+    return cv2.imdecode(np.frombuffer(base64.b64decode(data), np.uint8), cv2.IMREAD_COLOR)
+
+
+def _shows_first_frame(pg, video_path) -> None:
+    """The page's frame image is ``video_path``'s first frame, with the axes left of and under it (compared at an
+    eighth of the size: the page's JPEG does not keep pixel noise)."""
+    with VideoReader(video_path) as reader:
+        first = reader.first_frame
+    h, w = first.shape[:2]
+    pg.wait_for_function("([w, h]) => { const i = document.querySelector('.cdpr-frame');"
+                         " return i && i.naturalWidth > w && i.naturalHeight > h; }", arg=[w, h])
+    shown = _shown_frame(pg)
+    left = shown.shape[1] - w
+    small = [cv2.resize(img, (w // 8, h // 8), interpolation=cv2.INTER_AREA).astype(float)
+             for img in (shown[:h, left:], first)]
+    assert np.median(np.abs(small[0] - small[1])) < 8.0  # another picture differs by tens
+
+
+def _click(pg, u: float, v: float, width: int) -> None:
+    """A mouse click on the frame image at pixel (u, v) of a video ``width`` px wide (its axis is left of it)."""
+    box = pg.locator(".cdpr-frame").bounding_box()
+    natural_w, natural_h = pg.evaluate(
+        "() => { const i = document.querySelector('.cdpr-frame'); return [i.naturalWidth, i.naturalHeight]; }")
+    margin = natural_w - width
+    pg.mouse.click(box["x"] + (u + margin + 0.5) * box["width"] / natural_w,
+                   box["y"] + (v + 0.5) * box["height"] / natural_h)
+
+
+def _type(pg, cls: str, value: float) -> None:
+    box = pg.locator(f".{cls} input")
     box.fill(repr(value))
     box.press("Enter")
 
 
-def test_video_upload_synthetic_then_broken(app_url, browser, tmp_path):
-    p = ExplorerPage(browser, f"{app_url}voila/render/video.ipynb", ACTION_TIMEOUT_MS, RENDER_TIMEOUT_MS).wait()
+def _snapped(pg, k: int) -> tuple[float, float]:
+    el = pg.locator(f".cdpr-snapped-{k}")
+    return float(el.get_attribute("data-u")), float(el.get_attribute("data-v"))
+
+
+def test_video_click_calibrate_track(page, tmp_path):
+    pg = page.page
     rob = cdpr.table1_robot()
     move = cdpr.paper_moves(rob)["diagonal"]
     res = cdpr.simulate_move(rob, move.start, move.end)
     video = render_move(tmp_path / "diagonal.mp4", rob, res, Camera(width=480, height=270, fps=10, k1=0.0),
-                        seed=7, duration=2.5)
-    points = np.round(video.pixels, 2)
-    for k, (u, v) in enumerate(points):
-        _type(p.page, f"point-{k}-u", float(u))
-        _type(p.page, f"point-{k}-v", float(v))
-    ref = track(video.path, calibrate(points, cdpr.video.frame_corners(rob), (480, 270)), video.colour)
-    upload(p.page, video.path)
-    p.page.wait_for_selector(".cdpr-upload-ok")
+                        seed=7, duration=2.0)
+    upload(pg, video.path)
+    pg.wait_for_selector(".cdpr-upload-ok")
+    _shows_first_frame(pg, video.path)  # its own first frame, before any tracking:
+    assert pg.locator(".cdpr-output table").count() == 0 and "press Track" in pg.inner_text(".cdpr-output")
+    for k, ((u, v), d) in enumerate(zip(video.pixels, OFF, strict=True)):
+        before = pg.input_value(f".cdpr-point-{k}-u input")
+        _click(pg, u + d[0], v + d[1], 480)
+        pg.wait_for_function("([k, b]) => document.querySelector(`.cdpr-point-${k}-u input`).value !== b",
+                             arg=[k, before])  # as a person does: the next click once this one shows
+    pg.wait_for_selector(".cdpr-snapped-4")
+    clicked = np.array([[float(pg.input_value(f".cdpr-point-{k}-{a} input")) for a in "uv"] for k in range(4)])
+    assert np.abs(clicked - (video.pixels + OFF)).max() <= 1.5  # the clicks landed where aimed
+    snapped = np.array([_snapped(pg, k + 1) for k in range(4)])
+    assert np.abs(snapped - video.pixels).max() <= 0.2
+    with VideoReader(video.path) as reader:
+        first = reader.first_frame
+    ref_points = np.array([s.position for s in snap_points(first, clicked)])
+    np.testing.assert_allclose(snapped, ref_points, atol=1e-9)
+    lens = estimate_lens(first, ref_points).lens
+    ref = track(video.path, calibrate(ref_points, frame_corners(rob), (480, 270), lens=lens), video.colour)
+    pg.locator(".cdpr-track").click()
     expected = 1e3 * ref.max_deviation
-    assert p.settled("max-deviation", expected) == pytest.approx(expected, rel=1e-9)
-    assert p.number("frames") == ref.n_frames
-    assert p.page.locator(".cdpr-download").get_attribute("href").startswith("data:text/csv;base64,")
+    assert page.settled("max-deviation", expected) == pytest.approx(expected, rel=1e-9)
+    assert page.number("frames") == ref.n_frames
+    assert pg.locator(".cdpr-download").get_attribute("href").startswith("data:text/csv;base64,")
+    # a point outside the picture: the numbers go, the figure is greyed and says why, until it is fixed
+    _type(pg, "cdpr-point-0-u", 5000.0)
+    pg.wait_for_selector(".cdpr-stale-note .cdpr-error")
+    assert "not updated: point 1 (Bottom-left) u = 5000 px is outside the 480 × 270 px frame" in \
+        pg.inner_text(".cdpr-stale-note")
+    pg.locator(".cdpr-track").click()
+    pg.wait_for_selector(".cdpr-output .cdpr-error")
+    assert pg.locator(".cdpr-max-deviation").count() == 0 and pg.locator(".cdpr-figure.cdpr-stale").count() == 1
+    _type(pg, "cdpr-point-0-u", float(clicked[0, 0]))
+    pg.locator(".cdpr-track").click()
+    assert page.settled("max-deviation", expected) == pytest.approx(expected, rel=1e-9)
+    pg.wait_for_selector(".cdpr-stale-note", state="hidden")
+    assert pg.locator(".cdpr-stale").count() == 0
     broken = tmp_path / "broken.mp4"
     broken.write_bytes(b"this is not a video\n" * 10)
-    upload(p.page, broken)
-    p.page.wait_for_selector(".cdpr-upload-message .cdpr-error")
-    assert "broken.mp4 is not a video; give an mp4 or avi file" in p.page.inner_text(".cdpr-upload-message")
-    assert p.number("max-deviation") == pytest.approx(expected, rel=1e-9)  # the previous result stays
-    p.check_clean()
+    upload(pg, broken)
+    pg.wait_for_selector(".cdpr-upload-message .cdpr-error")
+    assert "broken.mp4 is not a video; give an mp4 or avi file" in pg.inner_text(".cdpr-upload-message")
+    assert page.number("max-deviation") == pytest.approx(expected, rel=1e-9)  # the previous result stays
+    page.check_clean()
+
+
+def _noisy_clip(path, frames: int = 26) -> None:
+    """A 1280 × 720 H.264 clip of noise, about 2 MB a frame (labelled synthetic by its name)."""
+    subprocess.run([imageio_ffmpeg.get_ffmpeg_exe(), "-v", "error", "-y", "-f", "lavfi", "-i",
+                    "testsrc2=size=1280x720:rate=30", "-vf", "noise=alls=100:allf=t", "-frames:v", str(frames),
+                    "-c:v", "libx264", "-preset", "ultrafast", "-qp", "0", "-pix_fmt", "yuv420p", str(path)],
+                   check=True)
+
+
+def test_video_large_upload_and_over_the_limit(page, tmp_path):
+    pg = page.page
+    clip = tmp_path / "synthetic_noise_50MB.mp4"
+    _noisy_clip(clip)
+    size = clip.stat().st_size
+    assert 45e6 <= size <= LIMIT, size
+    upload(pg, clip)
+    pg.wait_for_selector(".cdpr-upload-ok", timeout=page.render_timeout_ms)
+    assert clip.name in pg.inner_text(".cdpr-upload-message")
+    _shows_first_frame(pg, clip)
+    big = tmp_path / "phone_clip.mp4"
+    with big.open("wb") as f:  # sparse: nothing written but its length
+        f.truncate(LIMIT + 6 * 1024 ** 2)
+    upload(pg, big)
+    pg.wait_for_selector(".cdpr-upload-too-big")
+    text = pg.inner_text(".cdpr-upload-message")
+    assert "phone_clip.mp4 is 70 MB, more than the 64 MB an upload can take" in text and "Open…" in text
+    page.check_clean()

@@ -15,7 +15,7 @@ import contextlib
 import html
 import io
 import math
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from typing import Any
 
 import ipywidgets as widgets
@@ -48,6 +48,7 @@ _CSS = """<style>
 .cdpr-explorer .cdpr-output p, .cdpr-explorer .cdpr-key {margin: 4px 0; line-height: 1.3; font-size: 11px;}
 .cdpr-explorer .cdpr-error {color: #a00;}
 .cdpr-explorer .cdpr-warning {color: #a00; font-weight: bold;}
+.cdpr-explorer .cdpr-stale {opacity: 0.35;}
 </style>"""
 
 
@@ -201,8 +202,10 @@ class Explorer(widgets.VBox):
 
     what_fails = "Cannot compute this"
 
-    def _build(self, title: str, groups: list, figure: FigureView, key: str) -> None:
-        """Lay out the title, the input ``groups`` ([(heading, [widgets])]), the results and the figure."""
+    def _build(self, title: str, groups: list, figure: FigureView, key: str, *,
+               above_output: Sequence[widgets.Widget] = (), above_figure: Sequence[widgets.Widget] = ()) -> None:
+        """Lay out the title, the input ``groups`` ([(heading, [widgets])]), the results and the figure
+        (``above_output`` and ``above_figure``: widgets shown at the top of those two columns)."""
         self.title, self.key = title, key
         self.figure = figure
         self.output = widgets.HTML()
@@ -214,8 +217,8 @@ class Explorer(widgets.VBox):
         inputs = [w for head, items in groups for w in (heading(head), *items)]
         columns = widgets.HBox([
             widgets.VBox(inputs, layout=_INPUT_COLUMN),
-            widgets.VBox([self.output], layout=_TABLE_COLUMN),
-            widgets.VBox([figure.image, widgets.HTML(f"<p class='cdpr-key'>{key}</p>")],
+            widgets.VBox([*above_output, self.output], layout=_TABLE_COLUMN),
+            widgets.VBox([*above_figure, figure.image, widgets.HTML(f"<p class='cdpr-key'>{key}</p>")],
                          layout=_FIGURE_COLUMN),
         ], layout={"flex_flow": "row wrap", "align_items": "flex-start"})
         super().__init__([widgets.HTML(f"{_CSS}<h3>{html.escape(title)}</h3>"), columns])

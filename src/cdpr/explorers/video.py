@@ -1,21 +1,39 @@
 """The video explorer (chapter 4): the effector's path measured from your own video of the robot.
 
-Upload an mp4 or avi video, type where the frame's four corners show in its
-first frame (px: bottom-left, bottom-right, then the right and the left
-pulley; drawn on that frame), give the frame's size and pick the marker's
-colour; :func:`cdpr.video.track` measures the marker's path in the paper's
-Fig. 1 coordinates and the explorer shows it, its deviation from the
-straight line between its ends and a CSV to download. Until a video is
-uploaded it shows a short synthetic video of the horizontal move (labelled
-synthetic; rendered by :func:`cdpr.video.render_move` at 640 × 360 and
-15 fps, without lens distortion). A file that cannot be read leaves the
-last result as it was and says why.
+Open a video (upload it, or — when the explorer runs on your own machine with ``make app`` — pick it on the
+disk by path, with no transfer) and its first frame shows at once, with pixel axes. Click the frame's four
+corners on it (bottom-left, bottom-right, then the right and the left pulley; "Next click sets" says which
+point a click places and moves on to the next; drag a point to move it; the u, v boxes take typed values
+too), add any other point whose frame coordinates you know, and click the marker with "Next click sets:
+marker colour" to pick its colour. Each point snaps to the mark under it (:func:`cdpr.video.snap_points`;
+"Snap to marks" turns it off); both positions and the calibration's residual per point (px and mm) are
+shown, with the lens's distortion estimated from the first frame (:func:`cdpr.video.estimate_lens`; a
+switch turns it off). The frame slider scrubs through the video with the marker drawn (detected in that
+frame, or the tracked centre once tracked). "Track" measures the marker's path with
+:func:`cdpr.video.track` in the paper's Fig. 1 coordinates; the explorer shows it, its largest deviation
+from the straight line between its ends with that number's uncertainty from a 1 px error on each point
+(:func:`cdpr.video.deviation_uncertainty`), a CSV and, on request, the video with the tracked marker drawn
+on every frame (:func:`cdpr.video.write_overlay`).
+
+Until a video is opened it shows a short synthetic video of the horizontal move (labelled synthetic;
+rendered by :func:`cdpr.video.render_move` at 640 × 360 and 15 fps, without lens distortion), tracked with
+its own corners. A file that cannot be read leaves everything as it was and says why; an input that gives
+an error clears the results, greys the figure and says "not updated" with the reason until it is fixed.
+
+Clicks: ipyevents on an ``ipywidgets.Image`` of the frame. ipyevents reports a click on an Image in the
+image's own pixels (``dataX``, ``dataY``: the event's position scaled by the image's natural over its shown
+size), so a click maps to a frame pixel exactly however the page scales the picture, the frame is sent as a
+plain JPEG (cheap to redraw while scrubbing), and its lab extension is a prebuilt one that Voilà loads like
+ipywidgets' own. ipycanvas needs its canvas redrawn from Python through its own protocol and ipympl an
+interactive figure whose every redraw is a round trip through matplotlib — both slower for a 1080p frame.
 """
 
 from __future__ import annotations
 
 import base64
 import html
+import json
+import math
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,46 +42,122 @@ from typing import Any
 import cv2
 import ipywidgets as widgets
 import numpy as np
+from ipyevents import Event
+from ipyfilechooser import FileChooser
+from jupyter_core.paths import jupyter_config_path
 from matplotlib.figure import Figure
 
 import cdpr
-from cdpr.video import Camera, TrackedPath, VideoReader, calibrate, csv_text, render_move, track
+from cdpr.video import Camera, PlaneCalibration, TrackedPath, VideoReader, calibrate, csv_text, render_move, track
 
 from ._layout import Explorer, FigureView, css_class, error_box
+from ._video_standin import (
+    Detection,
+    DeviationUncertainty,
+    LensEstimate,
+    SnappedPoint,
+    detect_marker,
+    deviation_uncertainty,
+    estimate_lens,
+    frame,
+    marker_colour,
+    residuals,
+    snap_points,
+    write_overlay,
+)
 
 __all__ = ["VideoApp", "VideoView", "video_app"]
 
 _CORNERS = ("Bottom-left", "Bottom-right", "Right pulley", "Left pulley")
+_VIDEO_TYPES = (".mp4", ".avi", ".mov", ".m4v", ".mkv")
 _SAMPLE_CAMERA = Camera(width=640, height=360, fps=15.0, exposure=1 / 120, k1=0.0)
-_KEY = ("Top: the video's first frame with the four calibration points (numbered as typed) and the tracked "
-        "path (red). Middle: the path in the frame (mm; axes not to scale), with the straight line between its "
-        "ends (black dashes). Bottom: the distance from that line over time. Frames where the marker was lost "
-        "are left out, never interpolated. Run it live with <code>make app</code> (Voilà) or "
-        "<code>make lab</code>.")
+_DEFAULT_LIMIT = 10 * 1024 ** 2  # B: tornado's websocket message limit when voila.json sets none
+_DRAG_PX = 3.0  # px of the image: a press and release further apart than this is a drag
+_GRAB_PX = 12.0  # px of the shown image: a press this close to a point grabs it
+_KEY = ("Top: the frame shown (slider: any frame) with its pixel axes, the calibration points (circle: where "
+        "you clicked or typed; cross: snapped to the mark; numbered), the marker (magenta) and, once tracked, "
+        "the tracked path (red). Bottom: the path in the frame (mm; axes not to scale) with the straight line "
+        "between its ends (black dashes), and the distance from that line over time. Lost frames are left "
+        "out, never interpolated. Run it live with <code>make app</code> (Voilà) or <code>make lab</code>.")
+
+
+def upload_limit() -> int:
+    """The largest upload the server takes (bytes): its websocket message limit.
+
+    Voilà's ``Voila.tornado_settings.websocket_max_message_size`` from the first ``voila.json`` on the
+    Jupyter config path (``make app`` points it at ``app/.jupyter``), else tornado's default of 10 MiB.
+    """
+    for folder in jupyter_config_path():
+        conf = Path(folder) / "voila.json"
+        if conf.is_file():
+            settings = json.loads(conf.read_text()).get("Voila", {}).get("tornado_settings", {})
+            if "websocket_max_message_size" in settings:
+                return int(settings["websocket_max_message_size"])
+    return _DEFAULT_LIMIT
+
+
+def _size_text(n_bytes: float) -> str:
+    return f"{n_bytes / 1024 ** 2:.0f} MB"
+
+
+def _nice_step(span: float) -> int:
+    """A round tick step (px) near ``span``: 1, 2 or 5 times a power of ten."""
+    power = 10 ** math.floor(math.log10(max(span, 1.0)))
+    return int(min((m * power for m in (1, 2, 5, 10)), key=lambda s: abs(s - span)))
+
+
+def _with_pixel_axes(img: np.ndarray) -> tuple[np.ndarray, int]:
+    """``img`` (BGR) with a pixel axis under it (u) and left of it (v); returns it and the left margin (px)."""
+    h, w = img.shape[:2]
+    s = max(w / 640, 0.5)
+    left, bottom = int(round(34 * s)), int(round(16 * s))
+    font, thick, tick = 0.38 * s, max(1, int(round(s))), int(round(4 * s))
+    out = np.full((h + bottom, w + left, 3), 255, np.uint8)
+    out[:h, left:] = img
+    step = _nice_step(w / 7)
+    for u in range(0, w, step):
+        cv2.line(out, (left + u, h), (left + u, h + tick), (0, 0, 0), thick)
+        (tw, th), _ = cv2.getTextSize(str(u), cv2.FONT_HERSHEY_SIMPLEX, font, thick)
+        cv2.putText(out, str(u), (left + u - tw // 2, h + bottom - 2), cv2.FONT_HERSHEY_SIMPLEX, font, (0, 0, 0),
+                    thick, cv2.LINE_AA)
+    for v in range(0, h, step):
+        cv2.line(out, (left - tick, v), (left, v), (0, 0, 0), thick)
+        (tw, th), _ = cv2.getTextSize(str(v), cv2.FONT_HERSHEY_SIMPLEX, font, thick)
+        cv2.putText(out, str(v), (left - tick - tw - 1, max(v + th // 2, th + 1)), cv2.FONT_HERSHEY_SIMPLEX, font,
+                    (0, 0, 0), thick, cv2.LINE_AA)
+    return out, left
+
+
+def _fixed(u: float, v: float) -> tuple[int, int]:
+    """A point in cv2's fixed-point form (4 fractional bits, ``shift=4``)."""
+    return int(round(16 * u)), int(round(16 * v))
 
 
 @dataclass(frozen=True)
 class VideoView:
-    """What the video explorer shows.
+    """What the video explorer shows once a video is tracked.
 
     Attributes
     ----------
     name : str
-        The video's name.
+        The video's name (the user's own file name).
     tracked : cdpr.video.TrackedPath
         The measured path.
-    first_frame : ndarray
-        The video's first frame (RGB, uint8).
-    points : ndarray, shape (4, 2)
-        The calibration points typed (px).
+    calibration : cdpr.video.PlaneCalibration
+        The calibration it was measured with.
+    uncertainty : cdpr.video.DeviationUncertainty
+        The largest deviation's standard deviation from a 1 px error on each calibration point.
+    lens : str
+        One line on the lens used.
     synthetic : bool
         Whether it is the explorer's own synthetic sample.
     """
 
     name: str
     tracked: TrackedPath
-    first_frame: np.ndarray
-    points: np.ndarray
+    calibration: PlaneCalibration
+    uncertainty: DeviationUncertainty
+    lens: str
     synthetic: bool
 
 
@@ -78,21 +172,45 @@ class VideoApp(Explorer):
     Attributes
     ----------
     upload : ipywidgets.FileUpload
-        The video (mp4 or avi).
+        A video to send to the server (up to :attr:`upload_limit` bytes).
+    chooser : ipyfilechooser.FileChooser
+        A video on the server's disk, opened by path (no transfer; ``make app`` runs on your machine).
     upload_message : ipywidgets.HTML
-        What happened to the last upload (``cdpr-error`` when it was refused).
+        What happened to the last video opened (``cdpr-error`` when it was refused).
+    upload_limit : int
+        The server's websocket message limit (bytes), :func:`upload_limit`.
+    click_mode : ipywidgets.ToggleButtons
+        What the next click on the frame sets: a point's index (0 = point 1) or ``"colour"`` (the marker's).
     points : list of (ipywidgets.FloatText, ipywidgets.FloatText)
-        u, v (px) of the frame's bottom-left, bottom-right, right-pulley and left-pulley corners
-        (CSS classes ``cdpr-point-<k>-u``, ``cdpr-point-<k>-v``).
+        u, v (px) of each calibration point as clicked or typed: the frame's bottom-left, bottom-right,
+        right-pulley and left-pulley corners, then the extra points (CSS classes ``cdpr-point-<k>-u``,
+        ``cdpr-point-<k>-v``).
+    extra_points : list of (ipywidgets.FloatText, ipywidgets.FloatText)
+        x, y (m) of the points after the fourth, in the paper's Fig. 1 frame (``cdpr-point-<k>-x``, ``-y``).
+    snap : ipywidgets.Checkbox
+        Whether the points snap to the mark under them.
+    lens_switch : ipywidgets.Checkbox
+        Whether the lens's distortion estimated from the first frame is corrected.
+    calibration_view : ipywidgets.HTML
+        Each point as clicked and snapped (``cdpr-snapped-<k>`` with ``data-u``, ``data-v``) with its
+        residual (``cdpr-residual-px-<k>``, ``cdpr-residual-mm-<k>``), the lens line, or what is missing.
     frame_width, frame_height : ipywidgets.FloatText
         The frame's W and H (m), the Table 1 robot's by default.
     colour : ipywidgets.ColorPicker
         The marker's colour.
-    track_button : ipywidgets.Button
-        Tracks again with the typed points, frame size and colour.
+    frame_slider : ipywidgets.IntSlider
+        The frame shown (0 = the first).
+    frame_image : ipywidgets.Image
+        The frame shown, with its pixel axes: :attr:`frame_margin` px of axis left of the frame's pixel 0.
+    frame_events : ipyevents.Event
+        The mouse presses and releases on :attr:`frame_image` (handled by :meth:`on_frame_event`).
+    track_button, overlay_button : ipywidgets.Button
+        Track the video with the calibration; write the overlay video (once tracked).
+    overlay_link : ipywidgets.HTML
+        The overlay video's download link.
     numbers : dict
-        ``frames``, ``lost``, ``fps`` (1/s), ``length`` (mm), ``max_deviation`` (mm), ``max_deviation_percent``
-        (%).
+        ``frames``, ``fps`` (1/s), and once tracked ``lost``, ``length`` (mm), ``max_deviation`` (mm),
+        ``deviation_sigma`` (mm), ``max_deviation_percent`` (%).
     """
 
     what_fails = "Cannot measure this video"
@@ -104,46 +222,193 @@ class VideoApp(Explorer):
         res = cdpr.simulate_move(robot, move.start, move.end)
         sample = render_move(Path(self._tmp.name) / "synthetic_horizontal.mp4", robot, res, _SAMPLE_CAMERA,
                              duration=3.0)
-        self.video_path, self.video_name, self.synthetic = sample.path, "synthetic horizontal move", True
-        self.upload = widgets.FileUpload(accept=".mp4,.avi", multiple=False, description="Upload video",
-                                         layout={"width": "auto"})
-        self.upload.add_class("cdpr-upload")
-        self.upload_message = widgets.HTML("<span style='font-size:small'>An mp4 or avi video; until one is "
-                                           "uploaded, a SYNTHETIC video of the horizontal move.</span>")
-        self.upload_message.add_class("cdpr-upload-message")
-        self.points = [tuple(self._box(f"{label} {axis}" if axis == "u" else axis, float(round(c, 1)),
-                                       f"point_{k}_{axis}") for axis, c in zip("uv", sample.pixels[k], strict=True))
-                       for k, label in enumerate(_CORNERS)]
-        rows = [widgets.HBox(list(pair)) for pair in self.points]
+        self._lens_cache: dict[tuple, LensEstimate] = {}
+        self._down: tuple[int | None, float, float] | None = None
+        self._calibration: PlaneCalibration | None = None
+        self._snapped: tuple[SnappedPoint, ...] = ()
+        self._lens_line = ""
+        self._build_video_inputs()
+        self._build_point_inputs(sample.pixels)
         self.frame_width = self._box("Frame W (m)", robot.frame_width, "frame_width")
         self.frame_height = self._box("H (m)", robot.frame_height, "frame_height")
         self.colour = widgets.ColorPicker(value=sample.colour, description="Marker colour", concise=False,
-                                          style={"description_width": "150px"}, layout={"width": "300px"})
+                                          style={"description_width": "auto"}, layout={"width": "250px"})
         self.colour.add_class("cdpr-colour")
-        self.track_button = widgets.Button(description="Track again", layout={"width": "auto"})
-        self.track_button.add_class("cdpr-track")
-        view = FigureView((6.0, 6.4), dpi)
+        self.frame_slider = widgets.IntSlider(0, 0, 1, description="Frame", continuous_update=False,
+                                              style={"description_width": "auto"}, layout={"width": "400px"})
+        self.frame_slider.add_class("cdpr-frame-slider")
+        self.track_button = self._button("Track", "cdpr-track")
+        self.overlay_button = self._button("Overlay video", "cdpr-overlay", disabled=True)
+        self.overlay_link = widgets.HTML()
+        self.overlay_link.add_class("cdpr-overlay-link")
+        self.progress = widgets.HTML()
+        self.progress.add_class("cdpr-progress")
+        self.frame_image = widgets.Image(format="jpeg", layout={"width": "100%", "height": "auto"})
+        self.frame_image.add_class("cdpr-frame")
+        self.frame_events = Event(source=self.frame_image, watched_events=["mousedown", "mouseup"],
+                                  prevent_default_action=True)
+        self.frame_events.on_dom_event(self.on_frame_event)
+        self.frame_margin = 0
+        self.stale_note = widgets.HTML(layout={"display": "none"})
+        self.stale_note.add_class("cdpr-stale-note")
+        view = FigureView((6.0, 2.3), dpi)
         self._init_plot(view.fig)
-        groups = [("Video", [self.upload, self.upload_message]),
-                  ("Calibration: the frame's corners in the first frame (px)", rows),
+        groups = [("Video", [widgets.HBox([self.upload, self.upload_note]), self.chooser, self.upload_message]),
+                  ("Calibration: click the points on the frame (px)",
+                   [self.click_mode, self.point_rows, widgets.HBox([self.add_button, self.remove_button]),
+                    widgets.HBox([self.snap, self.lens_switch])]),
                   ("Frame and marker", [widgets.HBox([self.frame_width, self.frame_height]), self.colour,
-                                        self.track_button])]
-        self._build("The effector's path from a video", groups, view, _KEY)
+                                        self.frame_slider, widgets.HBox([self.track_button, self.overlay_button]),
+                                        self.progress, self.overlay_link])]
+        self._build("The effector's path from a video", groups, view, _KEY,
+                    above_output=[self.calibration_view, self.stale_note],
+                    above_figure=[self.frame_image])
+        self._open(sample.path, "synthetic horizontal move", synthetic=True)
+        self._placed = [True] * len(self.points)
         self.upload.observe(self._on_upload, names="value")
-        self.track_button.on_click(lambda _b: self.update())
-        self.update()
+        self.chooser.register_callback(self._on_choose)
+        self.track_button.on_click(lambda _b: self.track())
+        self.overlay_button.on_click(lambda _b: self.make_overlay())
+        self.frame_slider.observe(lambda _c: self._show_frame(), names="value")
+        for w in (self.snap, self.lens_switch, self.frame_width, self.frame_height):
+            w.observe(lambda _c: self._calibration_changed(), names="value")
+        self.colour.observe(lambda _c: self._inputs_changed(""), names="value")
+        self._calibration_changed()
+        self.track()
+
+    # ------------------------------------------------------------ controls
+    def _build_video_inputs(self) -> None:
+        self.upload_limit = upload_limit()
+        self.upload = widgets.FileUpload(accept=",".join(_VIDEO_TYPES), multiple=False, description="Upload video",
+                                         layout={"width": "auto"})
+        self.upload.add_class("cdpr-upload")
+        self.upload_note = widgets.HTML(
+            f"<span class='cdpr-upload-limit' data-bytes='{self.upload_limit}' style='font-size:small'>up to "
+            f"{_size_text(self.upload_limit)}; a larger one: open it by path below</span>")
+        self.chooser = FileChooser(str(Path.home()), title="<small>Or open a video on this computer by path "
+                                   "(no transfer):</small>", select_desc="Open…", change_desc="Open another…",
+                                   filter_pattern=[f"*{s}" for s in _VIDEO_TYPES + tuple(t.upper() for t in
+                                                                                         _VIDEO_TYPES)],
+                                   layout=widgets.Layout(width="400px"))
+        self.chooser.add_class("cdpr-chooser")
+        self.upload_message = widgets.HTML()
+        self.upload_message.add_class("cdpr-upload-message")
+
+    def _build_point_inputs(self, pixels: np.ndarray) -> None:
+        self.points: list[tuple[widgets.FloatText, widgets.FloatText]] = []
+        self.extra_points: list[tuple[widgets.FloatText, widgets.FloatText]] = []
+        self.point_rows = widgets.VBox()
+        self.click_mode = widgets.ToggleButtons(description="Next click sets", style={"description_width": "auto",
+                                                                                      "button_width": "auto"})
+        self.click_mode.add_class("cdpr-click-mode")
+        for u, v in pixels:
+            self._new_point(float(round(u, 1)), float(round(v, 1)))
+        self.add_button = self._button("Add a point", "cdpr-add-point")
+        self.remove_button = self._button("Remove the last", "cdpr-remove-point", disabled=True)
+        self.add_button.on_click(lambda _b: self.add_point())
+        self.remove_button.on_click(lambda _b: self.remove_point())
+        self.snap = widgets.Checkbox(True, description="Snap to marks", indent=False, layout={"width": "130px"})
+        self.snap.add_class("cdpr-snap")
+        self.lens_switch = widgets.Checkbox(True, description="Correct the lens (estimated)", indent=False,
+                                            layout={"width": "230px"})
+        self.lens_switch.add_class("cdpr-lens")
+        self.calibration_view = widgets.HTML()
+        self.calibration_view.add_class("cdpr-calibration")
 
     @staticmethod
-    def _box(label: str, value: float, name: str) -> widgets.FloatText:
+    def _box(label: str, value: float, name: str, width: str = "") -> widgets.FloatText:
         box = widgets.FloatText(value=value, description=label, style={"description_width": "auto"},
-                                layout={"width": "200px" if " " in label else "120px"})
+                                layout={"width": width or ("200px" if " " in label else "120px")})
         box.add_class(css_class(name))
         return box
 
+    @staticmethod
+    def _button(label: str, cls: str, disabled: bool = False) -> widgets.Button:
+        b = widgets.Button(description=label, disabled=disabled, layout={"width": "auto"})
+        b.add_class(cls)
+        return b
+
+    def _point_label(self, k: int) -> str:
+        return f"point {k + 1} ({_CORNERS[k]})" if k < 4 else f"point {k + 1}"
+
+    def _new_point(self, u: float, v: float, x: float = 0.0, y: float = 0.0) -> None:
+        k = len(self.points)
+        name = _CORNERS[k] if k < 4 else f"Point {k + 1}"
+        pair = (self._box(f"{k + 1} {name} u", u, f"point_{k}_u", "175px"), self._box("v", v, f"point_{k}_v", "95px"))
+        self.points.append(pair)
+        row: list[widgets.Widget] = list(pair)
+        if k >= 4:
+            xy = (self._box("x (m)", x, f"point_{k}_x", "95px"), self._box("y", y, f"point_{k}_y", "80px"))
+            self.extra_points.append(xy)
+            row += list(xy)
+            for w in xy:
+                w.observe(lambda _c: self._calibration_changed(), names="value")
+        for w in pair:
+            w.observe(lambda _c, k=k: self._typed(k), names="value")
+        self.point_rows.children = (*self.point_rows.children, widgets.HBox(row))
+        self._mode_options()
+
+    def _mode_options(self) -> None:
+        keep = self.click_mode.value
+        self.click_mode.options = [(str(k + 1), k) for k in range(len(self.points))] + [("marker colour",
+                                                                                          "colour")]
+        self.click_mode.value = keep if keep in [o[1] for o in self.click_mode.options] else 0
+
+    def add_point(self) -> None:
+        """Add a calibration point after the corners (its u, v from a click or typed, its x, y typed in m)."""
+        k = len(self.points)
+        self._new_point(0.0, 0.0)
+        self._placed.append(False)
+        self.click_mode.value = k
+        self.remove_button.disabled = False
+        self._calibration_changed()
+
+    def remove_point(self) -> None:
+        """Remove the last extra point (the four corners stay)."""
+        if len(self.points) <= 4:
+            return
+        self.points.pop()
+        self.extra_points.pop()
+        self._placed.pop()
+        self.point_rows.children = self.point_rows.children[:-1]
+        self._mode_options()
+        self.remove_button.disabled = len(self.points) <= 4
+        self._calibration_changed()
+
     # ---------------------------------------------------------- the video
+    def _open(self, path: Path, name: str, synthetic: bool = False) -> None:
+        """Make ``path`` the video (already read once by :class:`VideoReader`) and show its first frame."""
+        with VideoReader(path) as reader:
+            self._first, self._size, self._n_frames = reader.first_frame, reader.size, reader.frame_count
+        self.video_path, self.video_name, self.synthetic = path, name, synthetic
+        self._frame_cache: dict[int, np.ndarray] = {0: self._first}
+        self._lens_cache.clear()
+        self.result, self.error = None, ""
+        self.overlay_link.value = ""
+        self.overlay_button.disabled = True
+        with self.hold_updates():
+            self.frame_slider.value = 0
+            self.frame_slider.max = max(self._n_frames - 1, 0)
+
+    def _take(self, path: Path, name: str) -> None:
+        self._open(path, name)
+        self._placed = [False] * len(self.points)
+        self.click_mode.value = 0
+        self._set_stale("")
+        self.numbers = {"frames": float(self._n_frames)}
+        self.output.value = (f"<p>{html.escape(name)}: {self._size[0]} × {self._size[1]} px, {self._n_frames} "
+                             "frames. Click the four corners on its first frame (the next click sets the point "
+                             "shown in \"Next click sets\"), pick the marker's colour, then press Track.</p>")
+        self._calibration_changed()
+
+    def _refused(self, name: str, err: ValueError, path: Path) -> bool:
+        msg = str(err).replace(str(path), name)
+        self.upload_message.value = error_box(f"{name} was not loaded", ValueError(msg))
+        return False
+
     def load_video(self, content: bytes, name: str) -> bool:
-        """Take a video's bytes as the video and track it; a file that cannot be read leaves everything as it
-        was and says why.
+        """Take a video's bytes as the video and show its first frame; a file that cannot be read leaves
+        everything as it was and says why.
 
         Parameters
         ----------
@@ -157,20 +422,43 @@ class VideoApp(Explorer):
         bool
             Whether the video was taken.
         """
-        suffix = Path(name).suffix.lower() if Path(name).suffix.lower() in (".mp4", ".avi") else ".mp4"
-        path = Path(self._tmp.name) / f"upload_{len(list(Path(self._tmp.name).iterdir()))}{suffix}"
+        name = Path(name).name or "video.mp4"
+        folder = Path(tempfile.mkdtemp(dir=self._tmp.name))
+        path = folder / (name if Path(name).suffix.lower() in _VIDEO_TYPES else f"{name}.mp4")
         path.write_bytes(content)
         try:
             VideoReader(path).close()
         except ValueError as err:
             path.unlink(missing_ok=True)
-            msg = str(err).replace(str(path), name)
-            self.upload_message.value = error_box(f"{name} was not loaded", ValueError(msg))
-            return False
-        self.video_path, self.video_name, self.synthetic = path, name, False
+            return self._refused(name, err, path)
+        self.upload_message.value = (f"<span class='cdpr-upload-ok' style='font-size:small'>{html.escape(name)} "
+                                     f"taken ({len(content) / 1024 ** 2:.1f} MB).</span>")
+        self._take(path, name)
+        return True
+
+    def load_path(self, path: str | Path) -> bool:
+        """Open the video at ``path`` on this computer (read in place, never copied); a file that cannot be
+        read leaves everything as it was and says why.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            The video file.
+
+        Returns
+        -------
+        bool
+            Whether the video was taken.
+        """
+        path = Path(path)
+        try:
+            VideoReader(path).close()
+        except ValueError as err:
+            return self._refused(path.name, err, path)
         self.upload_message.value = (f"<span class='cdpr-upload-ok' style='font-size:small'>"
-                                     f"{html.escape(name)} taken.</span>")
-        self.update()
+                                     f"{html.escape(path.name)} opened from {html.escape(str(path.parent))}."
+                                     "</span>")
+        self._take(path, path.name)
         return True
 
     def _on_upload(self, change: dict[str, Any]) -> None:
@@ -178,22 +466,199 @@ class VideoApp(Explorer):
             item = change["new"][0]
             self.load_video(bytes(item["content"]), item["name"])
 
-    # ----------------------------------------------------------- numbers
+    def _on_choose(self, chooser: FileChooser) -> None:
+        if chooser.selected:
+            self.load_path(chooser.selected)
+
+    # ------------------------------------------------------------ clicks
+    def on_frame_event(self, event: dict[str, Any]) -> None:
+        """Handle a mouse press or release on the frame (an ipyevents event: ``type``, ``dataX``, ``dataY`` in
+        the shown image's pixels).
+
+        A press and release at one place sets what "Next click sets" says (a point, then the next point is
+        selected; or the marker's colour); a press on a point dragged elsewhere moves that point.
+
+        Parameters
+        ----------
+        event : dict
+            The ipyevents event.
+        """
+        u, v = float(event["dataX"]) - self.frame_margin, float(event["dataY"])
+        if event["type"] == "mousedown":
+            self._down = (self._grabbed(u, v, event), u, v)
+            return
+        if event["type"] != "mouseup":
+            return
+        grabbed, u0, v0 = self._down if self._down is not None else (None, u, v)  # a press lost: a click
+        self._down = None
+        w, h = self._size
+        if not (0 <= u <= w - 1 and 0 <= v <= h - 1):
+            return
+        if grabbed is not None and math.hypot(u - u0, v - v0) > _DRAG_PX:
+            self._set_point(grabbed, u, v)
+        elif self.click_mode.value == "colour":
+            self.colour.value = marker_colour(self._frame(self.frame_slider.value), u, v)
+        else:
+            k = int(self.click_mode.value)
+            self._set_point(k, u, v)
+            self.click_mode.value = (k + 1) % len(self.points)
+
+    def _grabbed(self, u: float, v: float, event: dict[str, Any]) -> int | None:
+        """The placed point nearest (u, v) within _GRAB_PX of the shown image, if any."""
+        shown = float(event.get("boundingRectWidth") or 0.0)
+        scale = (self._size[0] + self.frame_margin) / shown if shown > 0 else 1.0
+        best, best_d = None, _GRAB_PX * scale
+        for k, (bu, bv) in enumerate(self.points):
+            d = math.hypot(bu.value - u, bv.value - v)
+            if self._placed[k] and d <= best_d:
+                best, best_d = k, d
+        return best
+
+    def _set_point(self, k: int, u: float, v: float) -> None:
+        bu, bv = self.points[k]
+        self._placed[k] = True
+        with self.hold_updates():
+            bu.value, bv.value = u, v
+        self._calibration_changed()
+
+    def _typed(self, k: int) -> None:
+        if not self._holding:
+            self._placed[k] = True
+            self._calibration_changed()
+
+    # ------------------------------------------------------- calibration
     def typed_points(self) -> np.ndarray:
-        """The four calibration points as typed (px, shape (4, 2))."""
+        """The calibration points as clicked or typed (px, shape (n, 2))."""
         return np.array([[u.value, v.value] for u, v in self.points], float)
 
-    def compute(self) -> VideoView:
-        """Track the current video with the typed calibration (raises ValueError)."""
+    def frame_points(self) -> np.ndarray:
+        """The calibration points' frame coordinates (m, shape (n, 2)): the four corners, then the extras.
+
+        Raises
+        ------
+        ValueError
+            If the frame's W or H is not > 0 or an extra point's x, y is not a number.
+        """
         w, h = float(self.frame_width.value), float(self.frame_height.value)
-        if not (w > 0 and h > 0):
-            raise ValueError(f"the frame's W and H must be > 0 (m), got {w:g} and {h:g}")
-        with VideoReader(self.video_path) as reader:
-            first, size = cv2.cvtColor(reader.first_frame, cv2.COLOR_BGR2RGB), reader.size
-        pts = self.typed_points()
-        cal = calibrate(pts, [(0.0, 0.0), (w, 0.0), (w, h), (0.0, h)], size)
-        tracked = track(self.video_path, cal, self.colour.value)
-        return VideoView(self.video_name, tracked, first, pts, self.synthetic)
+        if not (math.isfinite(w) and w > 0):
+            raise ValueError(f"Frame W must be > 0 m, got {w:g}: type the frame's inner width in m")
+        if not (math.isfinite(h) and h > 0):
+            raise ValueError(f"H must be > 0 m, got {h:g}: type the frame's inner height in m")
+        extra = [(float(x.value), float(y.value)) for x, y in self.extra_points]
+        return np.array([(0.0, 0.0), (w, 0.0), (w, h), (0.0, h), *extra], float)
+
+    def _check_pixels(self, pixels: np.ndarray) -> None:
+        w, h = self._size
+        for k, (u, v) in enumerate(pixels):
+            if not self._placed[k]:
+                raise ValueError(f"{self._point_label(k)} is not placed yet: click on it in the frame (with "
+                                 f"\"Next click sets\" on {k + 1}) or type its u, v")
+            for axis, c, hi in (("u", u, w - 1), ("v", v, h - 1)):
+                if not (math.isfinite(c) and 0 <= c <= hi):
+                    raise ValueError(f"{self._point_label(k)} {axis} = {c:g} px is outside the {w} × {h} px "
+                                     f"frame ({axis} from 0 to {hi}): click on the mark in the frame or type "
+                                     f"a {axis} in that range")
+
+    def _lens(self, corners: np.ndarray) -> tuple[Any, str]:
+        if not self.lens_switch.value:
+            return None, "lens: not corrected (switched off)"
+        key = tuple(np.round(corners, 3).ravel())
+        if key not in self._lens_cache:
+            self._lens_cache[key] = estimate_lens(self._first, corners)
+        est = self._lens_cache[key]
+        return est.lens, est.message
+
+    def calibration(self) -> PlaneCalibration:
+        """The calibration from the points (snapped when :attr:`snap` is on) and the lens (raises ValueError
+        naming the field as labelled, its value and what to do)."""
+        pixels = self.typed_points()
+        self._check_pixels(pixels)
+        points = self.frame_points()
+        self._snapped = snap_points(self._first, pixels) if self.snap.value else ()
+        used = np.array([s.position for s in self._snapped], float) if self._snapped else pixels
+        lens, self._lens_line = self._lens(used[:4])
+        try:
+            return calibrate(used, points, self._size, lens=lens)
+        except ValueError as err:
+            raise ValueError(f"the calibration points do not give a calibration: {err}") from None
+
+    def _calibration_changed(self) -> None:
+        try:
+            self._calibration = self.calibration()
+            self.calibration_view.value = self._calibration_table(self._calibration)
+            reason = "the calibration changed since the last Track; press Track"
+        except ValueError as err:
+            self._calibration = None
+            self.calibration_view.value = error_box("Calibration", err)
+            reason = str(err)
+        self._inputs_changed(reason)
+        self._show_frame()
+
+    def _calibration_table(self, cal: PlaneCalibration) -> str:
+        pixels, points = self.typed_points(), self.frame_points()
+        used = np.array([s.position for s in self._snapped], float) if self._snapped else pixels
+        res_px, res_m = residuals(cal, used, points)
+        rows = []
+        for k, ((u, v), (su, sv), rp, rm) in enumerate(zip(pixels, used, res_px, res_m, strict=True)):
+            kind = self._snapped[k].kind if self._snapped else "not snapped"
+            rows.append(f"<tr><td>{k + 1}</td><td>{u:.1f}, {v:.1f}</td><td><span class='cdpr-snapped-{k + 1}' "
+                        f"data-u='{float(su)!r}' data-v='{float(sv)!r}' title='{kind}'>{su:.2f}, {sv:.2f}</span></td>"
+                        f"<td><span class='cdpr-residual-px-{k + 1}' data-value='{float(rp)!r}'>{rp:.2f}</span>"
+                        f"</td><td><span class='cdpr-residual-mm-{k + 1}' data-value='{1e3 * float(rm)!r}'>"
+                        f"{1e3 * rm:.2f}</span></td></tr>")
+        notes = [s.message for s in self._snapped if s.message]
+        return ("<table class='cdpr-results' style='font-size:11px; white-space:nowrap'><tr><td>#</td>"
+                "<td>clicked (px)</td><td>snapped (px)</td><td colspan='2'>residual px, mm</td></tr>"
+                + "".join(rows) + "</table>"
+                + "".join(f"<p class='cdpr-warning'>{html.escape(m)}</p>" for m in notes)
+                + f"<p class='cdpr-lens-line'>{html.escape(self._lens_line)}</p>")
+
+    # ------------------------------------------------------- staleness
+    def _inputs_changed(self, reason: str) -> None:
+        """After an input change: a shown result no longer matches the inputs (greyed, with ``reason``)."""
+        if self.result is not None and reason:
+            self._set_stale(reason)
+
+    def _set_stale(self, reason: str) -> None:
+        """Grey the results and the figure with "not updated: ``reason``" ('' removes the mark)."""
+        for w in (self.output, self.figure.image):
+            if reason:
+                w.add_class("cdpr-stale")
+            else:
+                w.remove_class("cdpr-stale")
+        self.stale_note.value = f"<p class='cdpr-error'>not updated: {html.escape(reason)}</p>" if reason else ""
+        self.stale_note.layout.display = "block" if reason else "none"
+
+    def update(self, draw: bool = True) -> None:
+        """Track (see :meth:`compute`) and show the numbers; an error clears them and greys the figure."""
+        super().update(draw)
+        self._set_stale(self.error)
+        self.overlay_button.disabled = self.result is None
+        self.overlay_link.value = ""
+        self._show_frame()
+
+    def track(self) -> None:
+        """Track the video with the calibration, the frame's size and the marker's colour (the Track button)."""
+        self.track_button.disabled = True
+        try:
+            self.update()
+        finally:
+            self.track_button.disabled = False
+            self.progress.value = ""
+
+    def _progress(self, done: int, total: int) -> None:
+        self.progress.value = f"<small>tracking: frame {done} of {total or '?'}</small>"
+
+    # ----------------------------------------------------------- numbers
+    def compute(self) -> VideoView:
+        """Track the current video with the calibration (raises ValueError naming the field to fix)."""
+        cal = self.calibration()
+        try:
+            tracked = track(self.video_path, cal, self.colour.value, progress=self._progress)
+        except ValueError as err:
+            raise ValueError(str(err).replace(str(self.video_path), self.video_name)) from None
+        return VideoView(self.video_name, tracked, cal, deviation_uncertainty(tracked, cal), self._lens_line,
+                         self.synthetic)
 
     def rows(self, result: VideoView) -> list[tuple[str, float, str, str]]:
         p = result.tracked
@@ -202,6 +667,7 @@ class VideoApp(Explorer):
                 ("Frame rate", p.fps, "1/s", "fps"),
                 ("Distance between the ends", 1e3 * p.length, "mm", "length"),
                 ("Largest deviation from that line", 1e3 * p.max_deviation, "mm", "max_deviation"),
+                ("… its uncertainty (1 px a point)", 1e3 * result.uncertainty.sigma, "mm", "deviation_sigma"),
                 ("… in % of the distance", p.max_deviation_percent if p.length > 0 else 0.0, "%",
                  "max_deviation_percent")]
 
@@ -212,18 +678,86 @@ class VideoApp(Explorer):
         flagged = sum(q == "partial" for q in p.quality)
         payload = base64.b64encode(csv_text(p).encode("utf-8")).decode("ascii")
         stem = Path(result.name).stem.replace(" ", "_") or "video"
-        return (f"{label}<p>{html.escape(result.name)}: {p.n_frames} frames, {flagged} partly hidden, "
-                f"{p.n_lost} lost.</p><p><a download='{html.escape(stem)}_path.csv' class='cdpr-download' "
-                f"href='data:text/csv;base64,{payload}'>Download the path (CSV)</a></p>")
+        return (f"{label}<p class='cdpr-uncertainty'>{html.escape(str(result.uncertainty))} (± one standard "
+                f"deviation from a {result.uncertainty.pixel_error:g} px error on each point)</p>"
+                f"<p>{html.escape(result.name)}: {p.n_frames} frames, {flagged} partly hidden, {p.n_lost} lost; "
+                f"{html.escape(result.lens)}.</p><p><a download='{html.escape(stem)}_path.csv' "
+                f"class='cdpr-download' href='data:text/csv;base64,{payload}'>Download the path (CSV)</a></p>")
+
+    def make_overlay(self) -> None:
+        """Write the video with the tracked marker drawn on every frame and offer it for download."""
+        if self.result is None:
+            return
+        stem = Path(self.video_name).stem.replace(" ", "_") or "video"
+        out = Path(tempfile.mkdtemp(dir=self._tmp.name)) / f"{stem}_overlay.mp4"
+        self.overlay_button.disabled = True
+        try:
+            write_overlay(self.video_path, self.result.tracked, out, progress=self._progress)
+        except ValueError as err:
+            self.overlay_link.value = error_box("Cannot write the overlay video", err)
+            return
+        finally:
+            self.overlay_button.disabled = False
+            self.progress.value = ""
+        payload = base64.b64encode(out.read_bytes()).decode("ascii")
+        self.overlay_link.value = (f"<a download='{html.escape(out.name)}' class='cdpr-overlay-download' "
+                                   f"href='data:video/mp4;base64,{payload}'>Download the overlay video "
+                                   f"({out.stat().st_size / 1024 ** 2:.1f} MB)</a>")
+
+    # ------------------------------------------------------------ frame
+    def _frame(self, index: int) -> np.ndarray:
+        if index not in self._frame_cache:
+            if len(self._frame_cache) > 8:
+                self._frame_cache = {0: self._first}
+            with VideoReader(self.video_path) as reader:
+                self._frame_cache[index] = frame(reader, index)
+        return self._frame_cache[index]
+
+    def _marker(self, index: int, img: np.ndarray) -> tuple[float, float, float] | None:
+        """(u, v, radius) px of the marker in frame ``index``: tracked once tracked, else detected."""
+        if self.result is not None and index < self.result.tracked.n_frames:
+            p = self.result.tracked
+            return (float(p.u[index]), float(p.v[index]), 10.0) if np.isfinite(p.u[index]) else None
+        found: Detection | None = detect_marker(img, self.colour.value)
+        return None if found is None else (found.u, found.v, math.sqrt(found.area / math.pi) + 3.0)
+
+    def _show_frame(self) -> None:
+        index = int(self.frame_slider.value)
+        try:
+            img = self._frame(index).copy()
+        except ValueError as err:
+            self.progress.value = error_box("Frame", err)
+            return
+        s = max(img.shape[1] / 640, 0.5)
+        thick = max(1, int(round(s)))
+        if self.result is not None:
+            p = self.result.tracked
+            ok = np.isfinite(p.u)
+            pts = np.round(16 * np.stack([p.u[ok], p.v[ok]], axis=-1)).astype(np.int32)
+            cv2.polylines(img, [pts], False, (40, 40, 230), thick, cv2.LINE_AA, shift=4)
+        marker = self._marker(index, img)
+        if marker is not None:
+            cv2.circle(img, _fixed(marker[0], marker[1]), int(round(16 * marker[2])), (230, 0, 230), thick,
+                       cv2.LINE_AA, shift=4)
+        snapped = [sp.position for sp in self._snapped] if self._snapped else []
+        for k, (bu, bv) in enumerate(self.points):
+            if not self._placed[k]:
+                continue
+            u, v = bu.value, bv.value
+            cv2.circle(img, _fixed(u, v), int(16 * 5 * s), (0, 230, 255), thick, cv2.LINE_AA, shift=4)
+            if k < len(snapped):
+                su, sv = snapped[k]
+                cv2.drawMarker(img, (int(round(su)), int(round(sv))), (255, 255, 0), cv2.MARKER_CROSS,
+                               int(12 * s), thick)
+            cv2.putText(img, str(k + 1), (int(u + 6 * s), int(v - 6 * s)), cv2.FONT_HERSHEY_SIMPLEX, 0.45 * s,
+                        (0, 230, 255), thick, cv2.LINE_AA)
+        shown, self.frame_margin = _with_pixel_axes(img)
+        ok, jpeg = cv2.imencode(".jpg", shown, [cv2.IMWRITE_JPEG_QUALITY, 90])
+        self.frame_image.value = jpeg.tobytes()
 
     # ----------------------------------------------------------- figure
     def _init_plot(self, fig: Figure) -> None:
-        self._ax_frame, self._ax_path, self._ax_dev = fig.subplots(3, 1, height_ratios=[1.2, 1.0, 0.8])
-        self._ax_frame.set_axis_off()
-        self._image = None
-        (self._corners,) = self._ax_frame.plot([], [], "o", color="yellow", mec="black", ms=5)
-        (self._pixels,) = self._ax_frame.plot([], [], color="tab:red", lw=1.0)
-        self._labels = [self._ax_frame.text(0, 0, str(k + 1), color="yellow", fontsize=8) for k in range(4)]
+        self._ax_path, self._ax_dev = fig.subplots(1, 2)
         (self._line,) = self._ax_path.plot([], [], "k--", lw=1.0)
         (self._path,) = self._ax_path.plot([], [], color="tab:purple", lw=1.4)
         self._ax_path.set_xlabel("x (mm)")
@@ -233,26 +767,14 @@ class VideoApp(Explorer):
         self._ax_dev.set_ylabel("deviation (mm)")
 
     def redraw(self, result: VideoView) -> None:
-        """Update the first frame, the path and the deviation for ``result`` (rendered by :meth:`update`).
+        """Update the path and the deviation for ``result`` (rendered by :meth:`update`).
 
         Parameters
         ----------
         result : VideoView
             What :meth:`compute` returned.
         """
-        p, img = result.tracked, result.first_frame
-        if self._image is None:
-            self._image = self._ax_frame.imshow(img)
-        else:
-            self._image.set_data(img)
-            self._image.set_extent((-0.5, img.shape[1] - 0.5, img.shape[0] - 0.5, -0.5))
-        self._ax_frame.set_xlim(-0.5, img.shape[1] - 0.5)
-        self._ax_frame.set_ylim(img.shape[0] - 0.5, -0.5)
-        self._corners.set_data(*result.points.T)
-        for k, (label, (u, v)) in enumerate(zip(self._labels, result.points, strict=True)):
-            label.set_position((u + 0.01 * img.shape[1], v - 0.01 * img.shape[0]))
-            label.set_text(str(k + 1))
-        self._pixels.set_data(p.u, p.v)
+        p = result.tracked
         ok = p.found
         (x0, y0), (x1, y1) = p.ends
         self._line.set_data([1e3 * x0, 1e3 * x1], [1e3 * y0, 1e3 * y1])
