@@ -1,26 +1,172 @@
-"""Tests of ``cdpr.explorers.video``: the video explorer tracks an uploaded video as the package does and keeps its
-result when the next upload is broken."""
+"""Tests of ``cdpr.explorers.video``, driving the widgets directly (a click is the ipyevents event dict the page
+sends): an opened video shows its own first frame and is not tracked until asked; clicks place, re-place and drag
+the points, which snap as :func:`cdpr.video.snap_points` does; "Track" gives :func:`cdpr.video.track`'s path for
+the same calibration; an error clears the numbers and greys the figure until it is fixed."""
 
 from __future__ import annotations
 
+import json
+
+import cv2
+import numpy as np
 import pytest
 
 from cdpr.explorers import VideoApp
-from cdpr.video import calibrate, frame_corners, track
+from cdpr.explorers._video_standin import estimate_lens, marker_colour, snap_points
+from cdpr.explorers.video import upload_limit
+from cdpr.video import VideoReader, calibrate, frame_corners, track
+from conftest import ROOT
+
+OFF = np.array([[1.5, -1.0], [-1.0, 1.5], [1.0, 1.0], [-1.5, -1.5]])  # px: how far off the marks each click is
 
 
-def test_explorer_tracks_an_upload_and_keeps_it_on_a_broken_one(small_video):
-    app = VideoApp()
+@pytest.fixture(scope="module")
+def app():
+    return VideoApp()
+
+
+def _click(app: VideoApp, u: float, v: float, to: tuple[float, float] | None = None) -> None:
+    """A press at frame pixel (u, v) and a release there (or at ``to``: a drag), as ipyevents sends them."""
+    app.on_frame_event({"type": "mousedown", "dataX": round(u) + app.frame_margin, "dataY": round(v),
+                        "boundingRectWidth": 600})
+    tu, tv = to if to is not None else (u, v)
+    app.on_frame_event({"type": "mouseup", "dataX": round(tu) + app.frame_margin, "dataY": round(tv),
+                        "boundingRectWidth": 600})
+
+
+def _shown(app: VideoApp) -> np.ndarray:
+    return cv2.imdecode(np.frombuffer(bytes(app.frame_image.value), np.uint8), cv2.IMREAD_COLOR)
+
+
+def _first(video) -> np.ndarray:
+    with VideoReader(video.path) as reader:
+        return reader.first_frame
+
+
+def _placed(app: VideoApp, video) -> np.ndarray:
+    """Open ``video`` in ``app`` and click its four corners (a little off); returns the clicked pixels."""
+    assert app.load_video(video.path.read_bytes(), "mine.mp4")
+    for (u, v), d in zip(video.pixels, OFF, strict=True):
+        _click(app, u + d[0], v + d[1])
+    return app.typed_points()
+
+
+def _reference(video, clicked: np.ndarray, colour: str):
+    """The package's path for the explorer's calibration: snapped clicks, the lens estimated from them."""
+    first = _first(video)
+    pts = np.array([s.position for s in snap_points(first, clicked)])
+    cal = calibrate(pts, frame_corners(video.robot), (480, 270), lens=estimate_lens(first, pts[:4]).lens)
+    return pts, track(video.path, cal, colour)
+
+
+def test_sample_is_tracked_and_labelled(app):
     assert app.error == "" and app.numbers["lost"] == 0 and "SYNTHETIC" in app.output.value
-    for (u, v), (pu, pv) in zip(app.points, small_video.pixels.round(2), strict=True):
-        u.value, v.value = float(pu), float(pv)
+    assert "largest deviation" in app.output.value and "cdpr-download" in app.output.value
+
+
+def test_an_upload_shows_its_first_frame_untracked_then_clicks_and_track(app, small_video):
+    first = _first(small_video)
     assert app.load_video(small_video.path.read_bytes(), "mine.mp4")
-    ref = track(small_video.path, calibrate(small_video.pixels.round(2), frame_corners(small_video.robot), (480, 270)))
-    assert app.numbers["max_deviation"] == pytest.approx(1e3 * ref.max_deviation, rel=1e-12)
+    shown = _shown(app)
+    assert shown.shape[1] == 480 + app.frame_margin and shown.shape[0] > 270  # its own size, axes beside it
+    assert np.median(np.abs(shown[:270, app.frame_margin:].astype(float) - first)) < 4.0
+    assert app.result is None and "cdpr-results" not in app.output.value and "mine.mp4" in app.output.value
+    assert "point 1 (Bottom-left) is not placed yet" in app.calibration_view.value
+    clicked = _placed(app, small_video)
+    np.testing.assert_allclose(clicked, np.round(small_video.pixels + OFF), atol=1e-12)
+    assert app.click_mode.value == 0  # back to point 1 after the fourth
+    pts, ref = _reference(small_video, clicked, app.colour.value)
+    snapped = np.array([s.position for s in app._snapped])
+    np.testing.assert_allclose(snapped, pts, atol=1e-12)
+    assert np.abs(snapped - small_video.pixels).max() <= 0.2
+    assert app.result is None  # nothing tracked until asked
+    app.track_button.click()
+    assert app.error == "" and app.numbers["max_deviation"] == pytest.approx(1e3 * ref.max_deviation, rel=1e-12)
     assert app.numbers["frames"] == ref.n_frames and "SYNTHETIC" not in app.output.value
+    assert "mine_path.csv" in app.output.value and "upload_" not in app.output.value
+    assert f"{1e3 * ref.max_deviation:.1f} ±" in app.output.value
+
+
+def test_clicks_re_place_and_drag_points_and_pick_the_colour(app, small_video):
+    _placed(app, small_video)
+    app.click_mode.value = 2  # re-click point 3
+    _click(app, 100.0, 100.0)
+    assert (app.points[2][0].value, app.points[2][1].value) == (100.0, 100.0)
+    assert app.click_mode.value == 3
+    _click(app, 100.0, 100.0, to=(140.0, 90.0))  # press on point 3 and drag it
+    assert (app.points[2][0].value, app.points[2][1].value) == (140.0, 90.0) and app.click_mode.value == 3
+    _click(app, 300.0, 5.0, to=(320.0, 5.0))  # a drag that starts on no point places the selected one
+    assert (app.points[3][0].value, app.points[3][1].value) == (320.0, 5.0)
+    app.click_mode.value = "colour"
+    x, y = small_video.x[0], small_video.y[0]
+    u, v = (float(c) for c in small_video.calibration.to_pixels(x, y))
+    _click(app, u, v)
+    assert app.colour.value == marker_colour(_first(small_video), round(u), round(v))
+
+
+def test_errors_clear_and_grey_until_fixed(app, small_video):
+    clicked = _placed(app, small_video)
+    app.track_button.click()
+    good = app.numbers["max_deviation"]
+    app.points[0][0].value = 5000.0
+    msg = "point 1 (Bottom-left) u = 5000 px is outside the 480 × 270 px frame (u from 0 to 479)"
+    assert msg in app.calibration_view.value and f"not updated: {msg}" in app.stale_note.value
+    assert "cdpr-stale" in app.figure.image._dom_classes
+    app.track_button.click()
+    assert app.result is None and "cdpr-error" in app.output.value and "max-deviation" not in app.output.value
+    assert "cdpr-stale" in app.figure.image._dom_classes and "Traceback" not in app.output.value
+    app.points[0][0].value = float(clicked[0, 0])
+    app.track_button.click()
+    assert app.numbers["max_deviation"] == good and app.stale_note.value == ""
+    assert "cdpr-stale" not in app.figure.image._dom_classes + app.output._dom_classes
+    app.frame_width.value = -1.0
+    assert "Frame W must be &gt; 0 m, got -1: type the frame's inner width in m" in app.calibration_view.value
+    app.frame_width.value = float(small_video.robot.frame_width)
     assert not app.load_video(b"not a video", "notes.mp4")
     assert "notes.mp4 is not a video" in app.upload_message.value and "Traceback" not in app.upload_message.value
-    assert app.numbers["max_deviation"] == pytest.approx(1e3 * ref.max_deviation, rel=1e-12)
-    app.points[0][0].value = 5000.0
+    assert app.numbers["max_deviation"] == good  # a refused file changes nothing
+
+
+def test_extra_point_lens_switch_and_residuals(app, small_video):
+    clicked = _placed(app, small_video)
+    w = small_video.robot.frame_width
+    app.add_point()
+    assert app.click_mode.value == 4 and len(app.points) == 5
+    u, v = (float(c) for c in small_video.calibration.to_pixels(w / 2, 0.0))
+    _click(app, u, v)
+    app.extra_points[0][0].value, app.extra_points[0][1].value = w / 2, 0.0
+    pixels = np.vstack([np.array([s.position for s in snap_points(_first(small_video), clicked)]),
+                        [s.position for s in snap_points(_first(small_video), [[round(u), round(v)]])]])
+    points = np.vstack([frame_corners(small_video.robot), [[w / 2, 0.0]]])
+    app.lens_switch.value = False
+    assert "switched off" in app.calibration_view.value
+    ref = calibrate(pixels, points, (480, 270))
+    for k in range(5):  # the residual shown is the least-squares calibration's own, point by point
+        x, y = ref.to_frame(*pixels[k])
+        shown = float(app.calibration_view.value.split(f"cdpr-residual-mm-{k + 1}' data-value='")[1].split("'")[0])
+        assert shown == pytest.approx(1e3 * np.hypot(x - points[k, 0], y - points[k, 1]), abs=1e-9)
+    app.remove_point()
+    assert len(app.points) == 4 and app.click_mode.value in range(4)
+    app.lens_switch.value = True
+
+
+def test_open_by_path_and_overlay(app, small_video):
+    assert app.load_path(small_video.path)
+    assert app.video_path == small_video.path and small_video.path.name in app.upload_message.value
+    assert not app.load_path(small_video.path.with_name("missing.mp4"))
+    assert "missing.mp4" in app.upload_message.value and app.video_path == small_video.path
+    for (u, v), d in zip(small_video.pixels, OFF, strict=True):
+        _click(app, u + d[0], v + d[1])
     app.track_button.click()
-    assert "pixels must lie inside the 480 × 270 px image" in app.output.value and app.result is None
+    app.overlay_button.click()
+    assert "data:video/mp4;base64," in app.overlay_link.value and "small_overlay.mp4" in app.overlay_link.value
+    app.frame_slider.value = 5
+    assert _shown(app).shape[1] == 480 + app.frame_margin
+
+
+def test_upload_limit_is_the_shipped_voila_json(monkeypatch):
+    monkeypatch.setenv("JUPYTER_CONFIG_PATH", str(ROOT / "app" / ".jupyter"))
+    shipped = json.loads((ROOT / "app" / ".jupyter" / "voila.json").read_text())
+    assert upload_limit() == shipped["Voila"]["tornado_settings"]["websocket_max_message_size"] == 400 * 1024 ** 2
+    template = (ROOT / "app/.jupyter/share/voila/templates/cdpr/index.html.j2").read_text()
+    assert ".cdpr-upload-limit" in template and "f.size > limit" in template
