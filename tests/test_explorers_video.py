@@ -13,7 +13,7 @@ import pytest
 
 from cdpr.explorers import VideoApp
 from cdpr.explorers._video_standin import estimate_lens, marker_colour, snap_points
-from cdpr.explorers.video import upload_limit
+from cdpr.explorers.video import _upload_limit
 from cdpr.video import VideoReader, calibrate, frame_corners, track
 from conftest import ROOT
 
@@ -151,8 +151,11 @@ def test_extra_point_lens_switch_and_residuals(app, small_video):
 
 
 def test_open_by_path_and_overlay(app, small_video):
-    assert app.load_path(small_video.path)
+    app.chooser.reset(path=str(small_video.path.parent), filename=small_video.path.name)
+    app.chooser._on_select_click(None)  # "Open…": the dialog opens at that folder with that file
+    app.chooser._on_select_click(None)  # "Open…" again: chosen
     assert app.video_path == small_video.path and small_video.path.name in app.upload_message.value
+    assert "opened from" in app.upload_message.value and app.result is None  # read in place, not tracked
     assert not app.load_path(small_video.path.with_name("missing.mp4"))
     assert "missing.mp4" in app.upload_message.value and app.video_path == small_video.path
     for (u, v), d in zip(small_video.pixels, OFF, strict=True):
@@ -167,6 +170,6 @@ def test_open_by_path_and_overlay(app, small_video):
 def test_upload_limit_is_the_shipped_voila_json(monkeypatch):
     monkeypatch.setenv("JUPYTER_CONFIG_PATH", str(ROOT / "app" / ".jupyter"))
     shipped = json.loads((ROOT / "app" / ".jupyter" / "voila.json").read_text())
-    assert upload_limit() == shipped["Voila"]["tornado_settings"]["websocket_max_message_size"] == 400 * 1024 ** 2
+    assert _upload_limit() == shipped["Voila"]["tornado_settings"]["websocket_max_message_size"] == 400 * 1024 ** 2
     template = (ROOT / "app/.jupyter/share/voila/templates/cdpr/index.html.j2").read_text()
     assert ".cdpr-upload-limit" in template and "f.size > limit" in template

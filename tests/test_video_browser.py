@@ -175,4 +175,8 @@ def test_video_large_upload_and_over_the_limit(page, tmp_path):
     pg.wait_for_selector(".cdpr-upload-too-big")
     text = pg.inner_text(".cdpr-upload-message")
     assert "phone_clip.mp4 is 70 MB, more than the 64 MB an upload can take" in text and "Open…" in text
+    pg.locator(".cdpr-chooser button", has_text="Open…").click()  # the chooser: a folder's videos, to pick one
+    pg.wait_for_selector(".cdpr-chooser select")
+    pg.locator(".cdpr-chooser button", has_text="Cancel").click()
+    pg.wait_for_selector(".cdpr-chooser select", state="hidden")
     page.check_clean()

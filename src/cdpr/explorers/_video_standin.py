@@ -15,6 +15,9 @@ import numpy as np
 
 from cdpr.video import PlaneCalibration, TrackedPath, VideoReader, hex_to_bgr
 
+__all__ = ["SNAP_RADIUS", "SnappedPoint", "snap_points", "LensEstimate", "estimate_lens", "Detection", "detect_marker",
+           "marker_colour", "frame", "residuals", "DeviationUncertainty", "deviation_uncertainty", "write_overlay"]
+
 SNAP_RADIUS = 6.0
 
 

@@ -81,7 +81,7 @@ _KEY = ("Top: the frame shown (slider: any frame) with its pixel axes, the calib
         "out, never interpolated. Run it live with <code>make app</code> (Voilà) or <code>make lab</code>.")
 
 
-def upload_limit() -> int:
+def _upload_limit() -> int:
     """The largest upload the server takes (bytes): its websocket message limit.
 
     Voilà's ``Voila.tornado_settings.websocket_max_message_size`` from the first ``voila.json`` on the
@@ -178,7 +178,8 @@ class VideoApp(Explorer):
     upload_message : ipywidgets.HTML
         What happened to the last video opened (``cdpr-error`` when it was refused).
     upload_limit : int
-        The server's websocket message limit (bytes), :func:`upload_limit`.
+        The server's websocket message limit (bytes): ``Voila.tornado_settings.websocket_max_message_size`` from
+        the ``voila.json`` on the Jupyter config path (``make app``: app/.jupyter), else tornado's 10 MiB.
     click_mode : ipywidgets.ToggleButtons
         What the next click on the frame sets: a point's index (0 = point 1) or ``"colour"`` (the marker's).
     points : list of (ipywidgets.FloatText, ipywidgets.FloatText)
@@ -278,7 +279,7 @@ class VideoApp(Explorer):
 
     # ------------------------------------------------------------ controls
     def _build_video_inputs(self) -> None:
-        self.upload_limit = upload_limit()
+        self.upload_limit = _upload_limit()
         self.upload = widgets.FileUpload(accept=",".join(_VIDEO_TYPES), multiple=False, description="Upload video",
                                          layout={"width": "auto"})
         self.upload.add_class("cdpr-upload")
@@ -630,7 +631,13 @@ class VideoApp(Explorer):
         self.stale_note.layout.display = "block" if reason else "none"
 
     def update(self, draw: bool = True) -> None:
-        """Track (see :meth:`compute`) and show the numbers; an error clears them and greys the figure."""
+        """Track (see :meth:`compute`) and show the numbers; an error clears them and greys the figure.
+
+        Parameters
+        ----------
+        draw : bool
+            Whether to redraw the figure too.
+        """
         super().update(draw)
         self._set_stale(self.error)
         self.overlay_button.disabled = self.result is None
