@@ -72,6 +72,7 @@ def test_an_upload_shows_its_first_frame_untracked_then_clicks_and_track(app, sm
     assert np.median(np.abs(shown[:270, app.frame_margin:].astype(float) - first)) < 4.0
     assert app.result is None and "cdpr-results" not in app.output.value and "mine.mp4" in app.output.value
     assert "point 1 (Bottom-left) is not placed yet" in app.calibration_view.value
+    assert [b.value for pair in app.points for b in pair] == [0.0] * 8  # the last video's points are gone
     clicked = _placed(app, small_video)
     np.testing.assert_allclose(clicked, np.round(small_video.pixels + OFF), atol=1e-12)
     assert app.click_mode.value == 0  # back to point 1 after the fourth

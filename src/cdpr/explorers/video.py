@@ -394,8 +394,12 @@ class VideoApp(Explorer):
     def _take(self, path: Path, name: str) -> None:
         self._open(path, name)
         self._placed = [False] * len(self.points)
+        with self.hold_updates():  # the last video's points mean nothing here: unplaced, shown as 0
+            for u, v in self.points:
+                u.value, v.value = 0.0, 0.0
         self.click_mode.value = 0
         self._set_stale("")
+        self._clear_plot()
         self.numbers = {"frames": float(self._n_frames)}
         self.output.value = (f"<p>{html.escape(name)}: {self._size[0]} × {self._size[1]} px, {self._n_frames} "
                              "frames. Click the four corners on its first frame (the next click sets the point "
@@ -772,6 +776,12 @@ class VideoApp(Explorer):
         (self._dev,) = self._ax_dev.plot([], [], color="tab:purple", lw=1.2)
         self._ax_dev.set_xlabel("time (s)")
         self._ax_dev.set_ylabel("deviation (mm)")
+
+    def _clear_plot(self) -> None:
+        """No path drawn (a new video, not tracked yet)."""
+        for line in (self._line, self._path, self._dev):
+            line.set_data([], [])
+        self.figure.render()
 
     def redraw(self, result: VideoView) -> None:
         """Update the path and the deviation for ``result`` (rendered by :meth:`update`).
