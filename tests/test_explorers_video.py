@@ -157,6 +157,8 @@ def test_open_by_path_and_overlay(app, small_video):
     app.chooser._on_select_click(None)  # "Open…" again: chosen
     assert app.video_path == small_video.path and small_video.path.name in app.upload_message.value
     assert "opened from" in app.upload_message.value and app.result is None  # read in place, not tracked
+    app.frame_slider.value = 3  # scrubbing before tracking: the marker as detected in that frame
+    assert "frame 3 (t = 0.30 s): marker detected at" in app.frame_info.value
     assert not app.load_path(small_video.path.with_name("missing.mp4"))
     assert "missing.mp4" in app.upload_message.value and app.video_path == small_video.path
     for (u, v), d in zip(small_video.pixels, OFF, strict=True):
@@ -165,6 +167,8 @@ def test_open_by_path_and_overlay(app, small_video):
     app.overlay_button.click()
     assert "data:video/mp4;base64," in app.overlay_link.value and "small_overlay.mp4" in app.overlay_link.value
     app.frame_slider.value = 5
+    p = app.result.tracked
+    assert f"tracked at ({p.u[5]:.1f}, {p.v[5]:.1f}) px" in app.frame_info.value
     assert _shown(app).shape[1] == 480 + app.frame_margin
 
 

@@ -244,6 +244,8 @@ class VideoApp(Explorer):
         self.overlay_link.add_class("cdpr-overlay-link")
         self.progress = widgets.HTML()
         self.progress.add_class("cdpr-progress")
+        self.frame_info = widgets.HTML()
+        self.frame_info.add_class("cdpr-frame-info")
         self.frame_image = widgets.Image(format="jpeg", layout={"width": "100%", "height": "auto"})
         self.frame_image.add_class("cdpr-frame")
         self.frame_events = Event(source=self.frame_image, watched_events=["mousedown", "mouseup"],
@@ -259,7 +261,8 @@ class VideoApp(Explorer):
                    [self.click_mode, self.point_rows, widgets.HBox([self.add_button, self.remove_button]),
                     widgets.HBox([self.snap, self.lens_switch])]),
                   ("Frame and marker", [widgets.HBox([self.frame_width, self.frame_height]), self.colour,
-                                        self.frame_slider, widgets.HBox([self.track_button, self.overlay_button]),
+                                        self.frame_slider, self.frame_info,
+                                        widgets.HBox([self.track_button, self.overlay_button]),
                                         self.progress, self.overlay_link])]
         self._build("The effector's path from a video", groups, view, _KEY,
                     above_output=[self.calibration_view, self.stale_note],
@@ -381,6 +384,7 @@ class VideoApp(Explorer):
         """Make ``path`` the video (already read once by :class:`VideoReader`) and show its first frame."""
         with VideoReader(path) as reader:
             self._first, self._size, self._n_frames = reader.first_frame, reader.size, reader.frame_count
+            self._fps = reader.fps
         self.video_path, self.video_name, self.synthetic = path, name, synthetic
         self._frame_cache: dict[int, np.ndarray] = {0: self._first}
         self._lens_cache.clear()
@@ -724,13 +728,22 @@ class VideoApp(Explorer):
                 self._frame_cache[index] = frame(reader, index)
         return self._frame_cache[index]
 
-    def _marker(self, index: int, img: np.ndarray) -> tuple[float, float, float] | None:
-        """(u, v, radius) px of the marker in frame ``index``: tracked once tracked, else detected."""
+    def _marker(self, index: int, img: np.ndarray) -> tuple[tuple[float, float, float] | None, str]:
+        """(u, v, radius) px of the marker in frame ``index`` (tracked once tracked, else detected; None when
+        there is none) and a line on it."""
         if self.result is not None and index < self.result.tracked.n_frames:
             p = self.result.tracked
-            return (float(p.u[index]), float(p.v[index]), 10.0) if np.isfinite(p.u[index]) else None
+            if not np.isfinite(p.u[index]):
+                return None, f"{p.quality[index]}: {p.reasons[index]}"
+            where = f"tracked at ({p.u[index]:.1f}, {p.v[index]:.1f}) px, ({1e3 * p.x[index]:.1f}, " \
+                    f"{1e3 * p.y[index]:.1f}) mm"
+            return (float(p.u[index]), float(p.v[index]), 10.0), where + (
+                f"; {p.quality[index]}: {p.reasons[index]}" if p.quality[index] != "ok" else "")
         found: Detection | None = detect_marker(img, self.colour.value)
-        return None if found is None else (found.u, found.v, math.sqrt(found.area / math.pi) + 3.0)
+        if found is None:
+            return None, f"no marker of colour {self.colour.value} detected"
+        return (found.u, found.v, math.sqrt(found.area / math.pi) + 3.0), \
+            f"marker detected at ({found.u:.1f}, {found.v:.1f}) px (not tracked yet)"
 
     def _show_frame(self) -> None:
         index = int(self.frame_slider.value)
@@ -746,7 +759,9 @@ class VideoApp(Explorer):
             ok = np.isfinite(p.u)
             pts = np.round(16 * np.stack([p.u[ok], p.v[ok]], axis=-1)).astype(np.int32)
             cv2.polylines(img, [pts], False, (40, 40, 230), thick, cv2.LINE_AA, shift=4)
-        marker = self._marker(index, img)
+        marker, line = self._marker(index, img)
+        self.frame_info.value = (f"<small>frame {index} (t = {index / self._fps:.2f} s): "
+                                 f"{html.escape(line)}</small>")
         if marker is not None:
             cv2.circle(img, _fixed(marker[0], marker[1]), int(round(16 * marker[2])), (230, 0, 230), thick,
                        cv2.LINE_AA, shift=4)
