@@ -157,8 +157,8 @@ def test_open_by_path_and_overlay(app, small_video):
     app.chooser._on_select_click(None)  # "Open…" again: chosen
     assert app.video_path == small_video.path and small_video.path.name in app.upload_message.value
     assert "opened from" in app.upload_message.value and app.result is None  # read in place, not tracked
-    app.frame_slider.value = 3  # scrubbing before tracking: the marker as detected in that frame
-    assert "frame 3 (t = 0.30 s): marker detected at" in app.frame_info.value
+    app.frame_slider.value = 6  # scrubbing before tracking: the marker as detected in that frame
+    assert "frame 6 (t = 0.60 s): marker detected at" in app.frame_info.value
     assert not app.load_path(small_video.path.with_name("missing.mp4"))
     assert "missing.mp4" in app.upload_message.value and app.video_path == small_video.path
     for (u, v), d in zip(small_video.pixels, OFF, strict=True):
