@@ -66,8 +66,9 @@ def _shows_first_frame(pg, video_path) -> None:
     with VideoReader(video_path) as reader:
         first = reader.first_frame
     h, w = first.shape[:2]
-    pg.wait_for_function("([w, h]) => { const i = document.querySelector('.cdpr-frame');"
-                         " return i && i.naturalWidth > w && i.naturalHeight > h; }", arg=[w, h])
+    pg.wait_for_function("([w, h]) => { const i = document.querySelector('.cdpr-frame'); return i &&"
+                         " i.naturalWidth > w && i.naturalWidth < 1.2 * w && i.naturalHeight > h"
+                         " && i.naturalHeight < 1.2 * h; }", arg=[w, h])  # this video's size, not the last one's
     shown = _shown_frame(pg)
     left = shown.shape[1] - w
     small = [cv2.resize(img, (w // 8, h // 8), interpolation=cv2.INTER_AREA).astype(float)
