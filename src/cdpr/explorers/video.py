@@ -22,7 +22,8 @@ an error clears the results, greys the figure and says "not updated" with the re
 
 Clicks: ipyevents on an ``ipywidgets.Image`` of the frame. ipyevents reports a click on an Image in the
 image's own pixels (``dataX``, ``dataY``: the event's position scaled by the image's natural over its shown
-size), so a click maps to a frame pixel exactly however the page scales the picture, the frame is sent as a
+size, to the nearest pixel), so a click maps to a frame pixel however the page scales the picture (the frame
+is shown at its own resolution beside its axes; snapping then refines it below a pixel), the frame is sent as a
 plain JPEG (cheap to redraw while scrubbing), and its lab extension is a prebuilt one that Voilà loads like
 ipywidgets' own. ipycanvas needs its canvas redrawn from Python through its own protocol and ipympl an
 interactive figure whose every redraw is a round trip through matplotlib — both slower for a 1080p frame.
