@@ -25,6 +25,16 @@ assumes that the gear passes the load back to the motor as well as it passes
 the motor's torque forward — with Table 3's stall torque net of the gear's
 losses, the most back-drivable gear possible. A dead band, if any, acts on
 that net input.
+
+Start history
+-------------
+A drive that starts at rest against a load (``initial_load``) holds it with any
+input inside the gear's band, so its start state depends on how it got there:
+on the drum's last motion before the run (``arrival``, one of :data:`ARRIVALS`).
+A drum that arrived *lifting* (turning against the load) stopped with its input
+at the driving edge ``d``; one that arrived *lowering* (turning with the load) at
+the back-driving edge ``λ d``. The two differ by ``(1 - λ) d``, of input and so of
+a PD's error; through the lossless gear they coincide.
 """
 
 from __future__ import annotations
@@ -38,7 +48,7 @@ import control as ct
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validate import integer, non_negative, positive, real, real_array
+from .._validate import integer, non_negative, one_of, positive, real, real_array
 from ..identification.dc_motor import Motor, as_motor
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR
 from .transmission import Transmission, _net_input
@@ -48,7 +58,13 @@ __all__ = [
     "DriveResult",
     "simulate_drive",
     "DriveLoop",
+    "ARRIVALS",
 ]
+
+#: The start histories of a drive held at rest against a load (:func:`simulate_drive`'s ``arrival``): the drum's
+#: last motion before the run was against the load ("lifting": the input at the gear's driving edge ``d``) or with
+#: it ("lowering": at the back-driving edge ``λ d``).
+ARRIVALS = ("lifting", "lowering")
 
 @dataclass(frozen=True)
 class DriveParams:
@@ -218,7 +234,7 @@ def _plant_matrices(plant: ct.LTI | Motor,
 def simulate_drive(controller: ct.TransferFunction, plant: ct.LTI | Motor, t: ArrayLike, reference: ArrayLike,
                    drive: DriveParams | None = None,
                    load: ArrayLike | Callable[[float, float], float] | None = None,
-                   initial_load: float | None = None) -> DriveResult:
+                   initial_load: float | None = None, arrival: str = "lifting") -> DriveResult:
     """Simulate a discrete ``controller`` driving a continuous ``plant`` through ``drive``.
 
     At every sample ``k``: read the (quantised) position, compute the error
@@ -254,23 +270,28 @@ def simulate_drive(controller: ct.TransferFunction, plant: ct.LTI | Motor, t: Ar
         Start in the loop's steady state holding ``reference[0]`` against
         this constant load (input units): at rest, the input equal to the
         load and the error ``load / C(1)`` (zero for a controller with an
-        integrator), so the plant starts at ``reference[0] - load / C(1)``:
-        the gear's driving edge, a hold for every transmission.
+        integrator), so the plant starts at ``reference[0] - load / C(1)``;
+        with ``arrival="lowering"`` the input and the error are ``λ`` times those.
         Needs a plant with an integrator (a type-1 plant such as eq. 12).
         None: at rest at position 0, controller at zero.
+    arrival : {"lifting", "lowering"}
+        The start history under ``initial_load`` (:data:`ARRIVALS`, the module's *Start history*): the drum's
+        last motion before the run, against the load (the gear's driving edge, the default) or with it (its
+        back-driving edge). The same for the lossless gear.
 
     Returns
     -------
     DriveResult
     """
     drive = DriveParams() if drive is None else drive
+    one_of("arrival", arrival, ARRIVALS)
     t, r = _times(t, reference, drive.dt)
     if load is not None and not callable(load):
         load = real_array("load", load, unit="PWM %")
         if load.shape != t.shape:
             raise ValueError(f"load must be None, a callable or finite values of the shape of t {t.shape}, "
                              f"got shape {load.shape}")
-    return DriveLoop.of(controller, plant, drive).run(t, r, load, initial_load)
+    return DriveLoop.of(controller, plant, drive).run(t, r, load, initial_load, arrival)
 
 
 @dataclass(frozen=True)
@@ -322,7 +343,7 @@ class DriveLoop:
         sys, ad, bd, cd = _plant_matrices(plant, drive.dt)
         return cls(b, a, ad.tolist(), bd.tolist(), cd.tolist(), sys, drive)
 
-    def hold(self, reference: float, load: float) -> tuple[list, float, float]:
+    def hold(self, reference: float, load: float, arrival: str = "lifting") -> tuple[list, float, float]:
         """Steady state holding ``reference`` against ``load``: plant state, error and input.
 
         Parameters
@@ -331,6 +352,9 @@ class DriveLoop:
             Position held (plant units).
         load : float
             Load input held (PWM %).
+        arrival : {"lifting", "lowering"}
+            The drum's last motion (:data:`ARRIVALS`): the input held is ``load`` (the gear's driving edge)
+            or ``λ load`` (its back-driving edge).
 
         Returns
         -------
@@ -339,6 +363,8 @@ class DriveLoop:
         """
         lim = math.inf if self.drive.u_limit is None else self.drive.u_limit
         load = real("initial_load", load, lo=-lim, hi=lim, unit="PWM %, within the saturation")
+        if one_of("arrival", arrival, ARRIVALS) == "lowering":
+            load *= self.drive.transmission.backdrive_factor
         den = 1.0 + sum(self.a)
         e0 = 0.0 if abs(den) < 1e-12 else load * den / sum(self.b)
         a_c, c_c = np.asarray(self.sys.A), np.asarray(self.sys.C)[0]
@@ -348,7 +374,7 @@ class DriveLoop:
             raise ValueError("initial_load needs a plant with an integrator (it must rest with zero input)")
         return (v * (reference - e0) / (c_c @ v)).tolist(), e0, load
 
-    def steps(self, r: list[float], initial_load: float | None = None) -> _Loop:
+    def steps(self, r: list[float], initial_load: float | None = None, arrival: str = "lifting") -> _Loop:
         """The loop as a generator: yields the true position at each sample, receives that sample's load.
 
         Yields ``len(r) + 1`` positions (the last after the final step) and
@@ -360,12 +386,14 @@ class DriveLoop:
             Reference at each sample (plant units).
         initial_load : float, optional
             Load held before the first sample (see :meth:`hold`); None: at rest at 0.
+        arrival : {"lifting", "lowering"}
+            The start history under ``initial_load`` (:meth:`hold`).
 
         Returns
         -------
         generator
         """
-        start = None if initial_load is None else self.hold(float(r[0]), initial_load)
+        start = None if initial_load is None else self.hold(float(r[0]), initial_load, arrival)
         small = len(self.bd) <= 2 and len(self.a) <= 2
         if self.drive.transmission.backdrive_factor != 1.0:
             return _steps2(r, self.b, self.a, self.ad, self.bd, self.cd, self.drive, start, self.gear())
@@ -387,7 +415,7 @@ class DriveLoop:
             np.linalg.inv(np.stack([c_c, vel]))
 
     def run(self, t: NDArray[np.floating[Any]], r: NDArray[np.floating[Any]], load: _Load = None,
-            initial_load: float | None = None) -> DriveResult:
+            initial_load: float | None = None, arrival: str = "lifting") -> DriveResult:
         """The loop on checked ``t``, ``r``; ``load`` None, an array of the shape of t, or ``f(t_k, y_k)``.
 
         Parameters
@@ -400,12 +428,14 @@ class DriveLoop:
             Load input (PWM %) per sample, or a function of the time and the true position.
         initial_load : float, optional
             Load held before the first sample.
+        arrival : {"lifting", "lowering"}
+            The start history under ``initial_load`` (:meth:`hold`).
 
         Returns
         -------
         DriveResult
         """
-        gen = self.steps(r.tolist(), initial_load)
+        gen = self.steps(r.tolist(), initial_load, arrival)
         y = next(gen)
         try:
             if callable(load):

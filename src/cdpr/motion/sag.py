@@ -45,7 +45,7 @@ from ..paper import PAPER
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR, RAD_PER_REV
 from .budget import MoveError, _load_range, move_errors
 from .moves import Move, paper_moves
-from .simulation import simulate_move
+from .simulation import MOVE_ARRIVALS, simulate_move
 
 __all__ = [
     "UNITS_PER_REV",
@@ -284,7 +284,7 @@ def reversed_moves(robot: Robot | None = None) -> dict[str, Move]:
 
 @dataclass(frozen=True)
 class TransmissionCase:
-    """The six moves of :func:`reversed_moves`, loaded, through one gear (PD, degree reading).
+    """The six moves of :func:`reversed_moves`, loaded, through one gear (PD, degree reading), from one start history.
 
     Attributes
     ----------
@@ -293,11 +293,14 @@ class TransmissionCase:
     transmission : cdpr.Transmission
     errors : dict
         Move name → :class:`cdpr.motion.budget.MoveError`.
+    arrival : str
+        The drums' start history (:data:`cdpr.MOVE_ARRIVALS`): their last motion before each move.
     """
 
     name: str
     transmission: Transmission
     errors: dict
+    arrival: str = "lifting"
 
     @property
     def worst(self) -> float:
@@ -320,9 +323,12 @@ def study_transmissions() -> dict[str, Transmission]:
             f"self-locking, η_d = {eta:.2f}, η_b = -0.5": Transmission(eta, -0.5)}
 
 
-def transmission_study(robot: Robot | None = None,
-                       transmissions: dict[str, Transmission] | None = None) -> list[TransmissionCase]:
+def transmission_study(robot: Robot | None = None, transmissions: dict[str, Transmission] | None = None,
+                       arrival: str = "lifting") -> list[TransmissionCase]:
     """Every move of :func:`reversed_moves` loaded through each gear (Table 4's PD, degree reading).
+
+    A lossy gear holds the start anywhere in its band, so the result depends on the drums' last motion before
+    each move (``arrival``, :data:`cdpr.MOVE_ARRIVALS`); the lossless gear's does not.
 
     Parameters
     ----------
@@ -330,13 +336,17 @@ def transmission_study(robot: Robot | None = None,
         Defaults to :func:`cdpr.table1_robot`.
     transmissions : dict, optional
         Name → :class:`cdpr.Transmission`; default :func:`study_transmissions`.
+    arrival : str
+        The start history of every move: "lifting" (default: both drums arrived against the load, at the
+        gear's driving edge), "lowering", "continuing" or "reversing" (:func:`cdpr.simulate_move`).
     """
     robot = robot or table1_robot()
     transmissions = study_transmissions() if transmissions is None else transmissions
+    one_of("arrival", arrival, MOVE_ARRIVALS)
     moves = reversed_moves(robot)
-    return [TransmissionCase(name, gear, {n: MoveError.of(simulate_move(robot, m.start, m.end,
+    return [TransmissionCase(name, gear, {n: MoveError.of(simulate_move(robot, m.start, m.end, arrival=arrival,
                                                                           drive=DriveParams(transmission=gear)))
-                                          for n, m in moves.items()})
+                                          for n, m in moves.items()}, arrival)
             for name, gear in transmissions.items()]
 
 
@@ -386,7 +396,8 @@ def paper_hypotheses(robot: Robot | None = None, mechanisms: Mechanisms | None =
     Each hypothesis changes one thing of the loaded model (Table 4's PD, degree reading, Table 3's motor):
     the payload (or, equivalently, a motor that many times stronger: the load enters as ``m / τ_stall``),
     scanned from Table 1's down to a thousandth; Table 4's P (D and N kept), from 1 to 1000 times; a gear's
-    back-driving factor λ, chapter 3.3.1's η_d, 0 and -1 (self-locking); an integrator added to the PD
+    back-driving factor λ, chapter 3.3.1's η_d, 0 and -1 (self-locking), each under the start history
+    (:data:`cdpr.MOVE_ARRIVALS`) most favourable to it; an integrator added to the PD
     (:func:`mechanism_study`'s scan); and what the paper's 3 % measures (the path deviation alone).
 
     Parameters
@@ -406,8 +417,8 @@ def paper_hypotheses(robot: Robot | None = None, mechanisms: Mechanisms | None =
         PIDGains(P=f * pd.P, I=0.0, D=pd.D, N=pd.N), PAPER_DT)), np.geomspace(1.0, 1e3, 4))
     motor = MotorParameters.from_datasheet()
     eta = motor.torque_constant / motor.back_emf_constant
-    lam_needed, lam_best = _threshold(lambda lam: _worst(robot, drive=DriveParams(
-        transmission=Transmission(eta, lam / eta))), np.array([eta, 0.0, -1.0]))
+    lam_needed, lam_best = _threshold(lambda lam: min(_worst(robot, arrival=a, drive=DriveParams(
+        transmission=Transmission(eta, lam / eta))) for a in MOVE_ARRIVALS), np.array([eta, 0.0, -1.0]))
     deviation = max(e.deviation for e in move_errors(robot).values())
     i_best = float(mechanisms.integral_worst.min())
     return [Hypothesis("a lighter payload (or a motor 1/m times stronger)", m_needed, "kg", mass, m_best),

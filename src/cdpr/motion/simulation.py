@@ -18,7 +18,8 @@ rest with the drives holding the start against its load — a PD with the
 steady error ``load / P`` of drum angle, a controller with an integrator
 with none — and the encoders, hence eq. 2's cable lengths, are zeroed
 there with the effector at ``start``: only the *change* of the load along
-the move shows, as in the paper's encoder-based paths. The load at each sample
+the move shows (the paper's encoder-based paths ran without the payload; that its
+filmed paths start from such a loaded rest is our assumption). The load at each sample
 is taken at the effector's *true* pose then (the forward kinematics of the
 true drum angles, not of the encoder counts), with the desired path's
 acceleration for the ``m a`` term (3 % of the weight on a 2 s move), and
@@ -28,6 +29,14 @@ causal), so :func:`simulate_move` steps them together (the loads by
 :func:`cdpr.model.statics.load_torques_at_lengths`, the same tensions on plain
 floats). ``load=False`` drops the load and gives
 exactly the load-free drives.
+
+Through a lossy gear the rest at the start depends on each drum's last motion
+before the move (:data:`cdpr.ARRIVALS`, the *Start history* of
+:mod:`cdpr.control.drive`); ``arrival`` names it for both drums
+(:data:`MOVE_ARRIVALS`): "lifting" or "lowering" for both, "continuing" (each
+drum arrived turning the way it moves next, as after a longer move in the same
+direction), "reversing" (each arrived turning the other way, as after the move
+back), or a pair of "lifting"/"lowering", (left, right).
 
 Motor time gap
 --------------
@@ -57,7 +66,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._validate import non_negative, one_of, positive, real, real_array
-from ..control.drive import DriveLoop, DriveParams, DriveResult
+from ..control.drive import ARRIVALS, DriveLoop, DriveParams, DriveResult
 from ..control.pid import paper_controllers
 from ..identification.dc_motor import Motor, load_input, paper_motor
 from ..model.kinematics import forward_kinematics, inverse_kinematics
@@ -72,7 +81,12 @@ __all__ = [
     "MoveResult",
     "simulate_move",
     "simulate_paper_moves",
+    "MOVE_ARRIVALS",
 ]
+
+#: The start histories :func:`simulate_move` names (its ``arrival``; see the module's docstring): both drums
+#: "lifting" or "lowering" (:data:`cdpr.ARRIVALS`), or each as its move continues or reverses its last motion.
+MOVE_ARRIVALS = (*ARRIVALS, "continuing", "reversing")
 
 @dataclass(frozen=True)
 class MoveResult:
@@ -218,17 +232,20 @@ def _drum_angles(runs: Sequence[DriveResult], per_rad: Sequence[float], measured
 def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.floating[Any]],
                    refs: Sequence[NDArray[np.float64]], preps: Sequence[DriveLoop], per_rad: Sequence[float],
                    mass: float, acc: NDArray[np.float64], g: float,
-                   stall_torque: float | None) -> tuple[list[DriveResult], NDArray[np.float64]]:
+                   stall_torque: float | None,
+                   arrival: str | tuple[str, str] = "lifting") -> tuple[list[DriveResult], NDArray[np.float64]]:
     """Both drives stepped together, each sample's drum loads taken at the true pose of that sample.
 
-    Each drive starts holding its first reference against the load at ``start``;
-    returns the two :class:`cdpr.DriveResult` and the load torques (N·m, shape (2, n)).
+    Each drive starts holding its first reference against the load at ``start``, from the start history
+    ``arrival`` (:data:`MOVE_ARRIVALS`); returns the two :class:`cdpr.DriveResult` and the load torques (N·m,
+    shape (2, n)).
     """
     per_torque = float(load_input(1.0, stall_torque))  # PWM % per N·m
     l0 = [float(v) for v in inverse_kinematics(robot, *start)]
     fx, fy = (mass * acc[0]).tolist(), (mass * (acc[1] + g)).tolist()
     holds = [-per_torque * tq for tq in load_torques_at_lengths(robot, l0[0], l0[1], fx[0], fy[0])]
-    gens = [p.steps(ref.tolist(), h) for p, ref, h in zip(preps, refs, holds, strict=True)]
+    edges = _arrivals(arrival, refs, holds)
+    gens = [p.steps(ref.tolist(), h, a) for p, ref, h, a in zip(preps, refs, holds, edges, strict=True)]
     gl, gr = gens
     y_left, y_right = next(gl), next(gr)
     y0_left, y0_right = y_left, y_right
@@ -246,11 +263,32 @@ def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.float
     return runs, -np.stack([np.asarray(run.load) for run in runs]) / per_torque
 
 
+def _arrivals(arrival: str | tuple[str, str], refs: Sequence[NDArray[np.float64]],
+              holds: Sequence[float]) -> tuple[str, str]:
+    """Each drum's start edge ("lifting" or "lowering") from ``arrival`` (:data:`MOVE_ARRIVALS` or a pair).
+
+    A drum lifts when its reference moves against its load (the load input opposes positive motion).
+    """
+    if not isinstance(arrival, str):
+        pair = tuple(arrival)
+        if len(pair) != 2:
+            raise ValueError(f"arrival must be one of {MOVE_ARRIVALS} or a (left, right) pair of {ARRIVALS}, "
+                             f"got {arrival!r}")
+        return one_of("arrival", pair[0], ARRIVALS), one_of("arrival", pair[1], ARRIVALS)  # type: ignore[return-value]
+    one_of("arrival", arrival, MOVE_ARRIVALS)
+    if arrival in ARRIVALS:
+        return arrival, arrival
+    lifts = [(float(r[-1]) - float(r[0])) * h >= 0 for r, h in zip(refs, holds, strict=True)]
+    same = arrival == "continuing"
+    return tuple("lifting" if lift == same else "lowering" for lift in lifts)  # type: ignore[return-value]
+
+
 def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], duration: float = MOVE_DURATION, *,
                   gap: float = 0.0, drive: DriveParams | tuple[DriveParams, ...] | None = None, ideal: bool = False,
                   settle: float = SETTLE_TIME, controller: ct.TransferFunction | None = None,
                   plants: Sequence[ct.LTI | Motor] | None = None, mass: float | None = None,
-                  load: bool = True, stall_torque: float | None = None, time_law: str = "quintic") -> MoveResult:
+                  load: bool = True, stall_torque: float | None = None, time_law: str = "quintic",
+                  arrival: str | tuple[str, str] = "lifting") -> MoveResult:
     """Simulate a straight move of the effector (fifth-order time law by default) through the two motor drives.
 
     Parameters
@@ -292,6 +330,10 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
         How the effector moves along the straight line (:data:`cdpr.TIME_LAWS`,
         :func:`cdpr.path_parameter`): ``"quintic"`` (default, the paper's fifth-order law, at rest at both
         ends) or ``"constant"`` (constant speed, the speed jumping at both ends).
+    arrival : str or (str, str)
+        The drums' start history with the load (:data:`MOVE_ARRIVALS`, see the module's docstring): "lifting"
+        (default: both at the gear's driving edge), "lowering", "continuing", "reversing", or a (left, right)
+        pair of "lifting"/"lowering". It matters only through a lossy gear.
 
     Returns
     -------
@@ -310,6 +352,8 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
         positive("stall_torque", stall_torque, "N·m")
     start, end = _point("start", start, robot), _point("end", end, robot)
     one_of("time_law", time_law, TIME_LAWS)
+    if isinstance(arrival, str):
+        one_of("arrival", arrival, MOVE_ARRIVALS)
     drive = DriveParams() if drive is None else drive
     drives = (drive, drive) if isinstance(drive, DriveParams) else tuple(drive)
     if len(drives) != 2 or drives[0].dt != drives[1].dt:
@@ -331,7 +375,7 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
         per_rad = [d.units_per_rev / RAD_PER_REV for d in drives]  # plant units per rad
         refs = [q * u for q, u in zip(q_ref, per_rad, strict=True)]
         if load:
-            runs, tau = _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, G, stall_torque)
+            runs, tau = _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, G, stall_torque, arrival)
         else:
             runs = [p.run(t, r) for p, r in zip(preps, refs, strict=True)]
         q_motor, q_meas = _drum_angles(runs, per_rad), _drum_angles(runs, per_rad, measured=True)
