@@ -12,6 +12,7 @@ import control as ct
 import numpy as np
 from hypothesis import settings
 from hypothesis import strategies as st
+from scipy.optimize import fsolve
 from scipy.signal import lsim, lti
 
 import cdpr
@@ -224,3 +225,32 @@ def assert_no_traceback(app):
 def assert_units(label: str, unit: str):
     """An axis label names its unit in parentheses, e.g. ``"time (s)"``."""
     assert f"({unit})" in label or f"({unit}," in label, (label, unit)
+
+
+# --- The PD's sag at rest, quasi-static (chapter 4's load and transmission studies) ----------------------------------
+def quasi_static_end_percent(move, backdrive_factor=1.0, arrival="lifting", mass=1.0, p=0.2964, stall=1.42):
+    """End error (% of length) of a PD at rest whose drum errors balance the load's change, hand model (Table 1).
+
+    At rest each PD's error is the load it holds over P (degrees, load in PWM % = 100 τ / τ_stall). A drum ends
+    on the edge of the regime it moves in: the whole load ``τ_end`` for one that winds in (the motor lifts), the
+    gear's back-driving factor λ times it for one that pays out. It starts on the edge of its last motion before
+    the move (``arrival``): ``τ_start`` lifting, ``λ τ_start`` lowering; "continuing" is the edge it moves on,
+    "reversing" the other one. The encoders are zeroed at the start, so a drum ends ``100 (e_end τ_end - e_start
+    τ_start) / (τ_stall P)`` degrees past its reference; fsolve finds the pose whose cable lengths match.
+    """
+    robot = cdpr.table1_robot()
+    l_start = np.array(cdpr.inverse_kinematics(robot, *move.start))
+    l_end = np.array(cdpr.inverse_kinematics(robot, *move.end))
+    tau_start = np.array(cdpr.drum_load_torques(robot, *move.start, mass))
+    lowers = l_end > l_start
+    edge = np.where(lowers, backdrive_factor, 1.0)
+    start = {"lifting": np.ones(2), "lowering": np.full(2, backdrive_factor), "continuing": edge,
+             "reversing": np.where(lowers, 1.0, backdrive_factor)}[arrival]
+
+    def residual(pose):
+        tau = np.array(cdpr.drum_load_torques(robot, *pose, mass))
+        extra = np.radians(100 * (edge * tau - start * tau_start) / (stall * p))
+        return np.array(cdpr.inverse_kinematics(robot, *pose)) - l_end - robot.pulley_radius * extra
+
+    pose = fsolve(residual, np.array(move.end), xtol=1e-12)
+    return 100 * np.hypot(*(pose - np.array(move.end))) / move.length

@@ -32,6 +32,7 @@ from references import (
     m,
     peak_speed_rpm,
     python_control_gap,
+    quasi_static_end_percent,
     r,
     saturated_drive,
     simulate_linear,
@@ -289,9 +290,9 @@ def _linear_deviation_percent(robot, move):
 
 def test_chapter_4_is_the_horizontal_moves_deviation_under_five_assumptions(rows, robot, moves):
     comps = rows["4"]
-    assert len(comps) == 5
+    assert len(comps) == 6
     assert all(c.paper == cdpr.PAPER.value("trajectories.max_deviation_percent") for c in comps)
-    matched, gap, pair, stretch, loaded = (c.ours for c in comps)
+    matched, gap, pair, stretch, loaded, _ = (c.ours for c in comps)
     # the full drive differs from the linear loop by its encoder counts: 1 count = 0.080° of drum, 70 µm of
     # cable, ~0.1 mm of effector at most, 0.05 % of the 200 mm move
     assert matched == pytest.approx(_linear_deviation_percent(robot, moves["horizontal"]), abs=0.05)
@@ -302,7 +303,7 @@ def test_chapter_4_is_the_horizontal_moves_deviation_under_five_assumptions(rows
 
 def test_chapter_4_stretch_row_names_the_diagonal_contradiction(rows, robot, moves):
     """The stretch row's label says what the same line does to the diagonal move, computed, not typed."""
-    label = rows["4"][-2].quantity
+    label = rows["4"][3].quantity
     d = moves["diagonal"]
     res = cdpr.simulate_move(robot, d.start, d.end, load=False)
     pct = 100 * cdpr.stretch_share(robot, res).combined / res.length
@@ -314,8 +315,18 @@ def test_chapter_4_stretch_row_names_the_diagonal_contradiction(rows, robot, mov
 def test_chapter_4_only_the_motor_pair_row_is_calibrated(rows):
     """The pair's spread is calibrated to §3.3.4's 0.2 s gap (cdpr.motor_pair), so that row says so."""
     comps = rows["4"]
-    assert [c.calibrated for c in comps] == [False, False, True, False, False]
+    assert [c.calibrated for c in comps] == [False, False, True, False, False, False]
     assert "calibrated" in comps[2].quantity
+
+
+def test_chapter_4_worst_loaded_row_is_the_vertical_end_of_the_quasi_static_sag(rows, moves):
+    """The worst loaded error over the three moves: the vertical move's end, within 1 % of the move of the hand
+    quasi-static sag (references.quasi_static_end_percent); both loaded rows name the lossless gear."""
+    horizontal, worst = rows["4"][-2:]
+    assert "λ = 1" in horizontal.quantity and "λ = 1" in worst.quantity
+    assert "vertical move's end-point error" in worst.quantity
+    assert worst.ours == pytest.approx(quasi_static_end_percent(moves["vertical"]), abs=1.0)
+    assert worst.ours > 10 * worst.paper  # the contradiction the horizontal row's agreement hides
 
 
 def test_chapter_5_is_our_optimisation_beside_the_papers_k(rows):

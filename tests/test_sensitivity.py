@@ -3,34 +3,12 @@
 
 import numpy as np
 import pytest
-from scipy.optimize import fsolve
 
 import cdpr
 from cdpr.motion import sag, sensitivity
+from references import quasi_static_end_percent
 
 ROBOT = cdpr.table1_robot()
-
-
-def quasi_static_end_percent(move, backdrive_factor=1.0, mass=1.0, p=0.2964, stall=1.42):
-    """End error (% of length) of a PD at rest whose drum errors balance the load's change, hand model.
-
-    At rest each PD's error is its load over P (degrees, load in PWM % = 100 τ / τ_stall); the drives start
-    holding the start's load and the encoders are zeroed there, so a drum ends ``100 (λ τ_end - τ_start) /
-    (τ_stall P)`` degrees past its reference, λ = 1 for a drum that winds in (the motor lifts) and the gear's
-    back-driving factor for one that pays out. fsolve finds the pose whose cable lengths match.
-    """
-    l_start = np.array(cdpr.inverse_kinematics(ROBOT, *move.start))
-    l_end = np.array(cdpr.inverse_kinematics(ROBOT, *move.end))
-    tau_start = np.array(cdpr.drum_load_torques(ROBOT, *move.start, mass))
-    edge = np.where(l_end > l_start, backdrive_factor, 1.0)
-
-    def residual(pose):
-        tau = np.array(cdpr.drum_load_torques(ROBOT, *pose, mass))
-        extra = np.radians(100 * (edge * tau - tau_start) / (stall * p))
-        return np.array(cdpr.inverse_kinematics(ROBOT, *pose)) - l_end - ROBOT.pulley_radius * extra
-
-    pose = fsolve(residual, np.array(move.end), xtol=1e-12)
-    return 100 * np.hypot(*(pose - np.array(move.end))) / move.length
 
 
 def test_move_through_places_the_midpoint():
@@ -70,6 +48,23 @@ def test_horizontal_above_vertical_by_hand():
     assert sens.worst.tolist() == [5.0, 6.0]
 
 
+def test_horizontal_above_leaves_out_moves_that_could_not_start():
+    """One convention for every measure, by hand: a blank (NaN) move is left out of its group; a case whose
+    vertical moves are all blank counts as not above."""
+    dirs = ("right", "left", "up", "down")
+    nan = np.nan
+    dev = np.array([[5.0, 5.0, 5.0], [4.0, 5.0, 5.0], [1.0, 6.0, nan], [nan, 1.0, nan]])
+    end = np.array([[3.0, 1.0, 3.0], [3.0, 1.0, 3.0], [1.0, 2.0, nan], [2.0, 1.0, nan]])
+    sens = sensitivity.Sensitivity(dirs, dev, end)
+    # case 1: down blank, up's 1 % below both horizontals on both; case 2: up strays 6 % > 5 %, ends 2 % > 1 %
+    assert sens.horizontal_above("deviation").tolist() == [True, False, False]
+    assert sens.horizontal_above("end").tolist() == [True, False, False]
+    assert sens.horizontal_above("both").tolist() == [True, False, False]
+    assert sens.horizontal_above_vertical.tolist() == [True, False, False]
+    with pytest.raises(ValueError, match="measure must be one of"):
+        sens.horizontal_above("speed")
+
+
 def test_transmission_study_lossless_and_spur_ends_match_the_quasi_static_sag():
     gears = {"lossless": cdpr.Transmission(), "spur": cdpr.Transmission(0.4, 0.4)}
     lossless, spur = sag.transmission_study(ROBOT, gears)
@@ -80,7 +75,8 @@ def test_transmission_study_lossless_and_spur_ends_match_the_quasi_static_sag():
         assert lossless.errors[name].end == pytest.approx(quasi_static_end_percent(move), abs=0.2)
     # one drum lifts, one lowers; both stop in their regime's balance
     assert spur.errors["horizontal"].end == pytest.approx(quasi_static_end_percent(moves["horizontal"], 0.16), abs=1.0)
-    # the poorly back-driven gear does not help: lowering errs more
+    # arrived lifting (the default history), the poorly back-driven gear errs more lowering; tests/test_start_history.py
+    # has the other history
     assert spur.errors["vertical back"].end > lossless.errors["vertical back"].end
 
 

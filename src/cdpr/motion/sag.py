@@ -49,6 +49,7 @@ from .simulation import MOVE_ARRIVALS, simulate_move
 
 __all__ = [
     "UNITS_PER_REV",
+    "EFFECTOR_ALONE",
     "pd_offsets",
     "SagCase",
     "sag_study",
@@ -62,6 +63,10 @@ __all__ = [
     "Hypothesis",
     "paper_hypotheses",
 ]
+
+#: Assumed masses of the effector alone, without the payload (kg), for the case that the robot was filmed without
+#: it: the paper gives no mass for the effector; these are our guesses for a small plate of Table 1's size.
+EFFECTOR_ALONE = (0.04, 0.08)
 
 #: Readings of eqs. 11–12: the plant's position unit as units per drum revolution. "rpm": eq. 11 in rpm, eq. 12
 #: in rpm·s (6°); "degrees": °/s and degrees (the book's reading); "encoder counts": counts/s and counts.

@@ -9,16 +9,16 @@ or at the workspace's centre with one parameter changed
 Every move is loaded (Table 4's PD, degree reading) and measured as in
 :class:`cdpr.motion.budget.MoveError`.
 
-:meth:`Sensitivity.horizontal_above_vertical` answers, case by case, whether
+:meth:`Sensitivity.horizontal_above` answers, case by case, whether
 the paper's "horizontal movements present more errors than vertical" holds
-on both measures: both horizontal moves' deviation and end error above both
-vertical moves'.
+on the path deviation, on the end-point error or on both (both horizontal
+moves above both vertical ones; a move that could not start is left out).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -36,11 +36,14 @@ from .simulation import simulate_move
 
 __all__ = [
     "DIRECTIONS",
+    "MEASURES",
     "move_through",
     "Sensitivity",
     "placement_sensitivity",
     "PARAMETERS",
     "parameter_sensitivity",
+    "STUDY_VALUES",
+    "sensitivity_study",
 ]
 
 #: Direction name → (dx, dy) travel (m): the paper's 200 mm horizontal and vertical moves and its
@@ -49,6 +52,9 @@ DIRECTIONS = {"right": (0.2, 0.0), "left": (-0.2, 0.0), "up": (0.0, 0.2), "down"
               "up-right": (0.1, 0.1), "down-left": (-0.1, -0.1), "up-left": (-0.1, 0.1), "down-right": (0.1, -0.1)}
 
 _HORIZONTAL, _VERTICAL = ("right", "left"), ("up", "down")
+
+#: The measures :meth:`Sensitivity.horizontal_above` compares: path deviation, end-point error, or both.
+MEASURES = ("deviation", "end", "both")
 
 
 def move_through(midpoint: Sequence[float], direction: str) -> Move:
@@ -94,18 +100,45 @@ class Sensitivity:
         k = self.directions.index(direction)
         return MoveError(self.deviation[k], self.end[k])
 
-    def _group(self, names: Iterable[str],
-               reduce: Callable[..., NDArray[np.float64]]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    def _extreme(self, names: Iterable[str], largest: bool) -> list[NDArray[np.float64]]:
+        """Deviation and end error of the group ``names``, per case: the largest (or smallest) of its moves that
+        started, NaN where none did."""
         rows = [self.directions.index(n) for n in names]
-        return reduce(self.deviation[rows], axis=0), reduce(self.end[rows], axis=0)
+        out = []
+        for a in (self.deviation[rows], self.end[rows]):
+            blank = np.isnan(a)
+            filled = np.where(blank, -np.inf if largest else np.inf, a)
+            out.append(np.where(blank.all(axis=0), np.nan, filled.max(axis=0) if largest else filled.min(axis=0)))
+        return out
+
+    def horizontal_above(self, measure: str = "both") -> np.ndarray:
+        """Per case: every horizontal move errs more than every vertical one on ``measure``.
+
+        One counting convention for every measure: a move that could not start (NaN, a blank in the maps)
+        is left out of its group; a case with no horizontal or no vertical move that started counts as not
+        above.
+
+        Parameters
+        ----------
+        measure : {"deviation", "end", "both"}
+            The path deviation, the end-point error, or both of them (:data:`MEASURES`).
+
+        Returns
+        -------
+        ndarray of bool
+            One per case.
+        """
+        one_of("measure", measure, MEASURES)
+        h_dev, h_end = self._extreme(_HORIZONTAL, largest=False)
+        v_dev, v_end = self._extreme(_VERTICAL, largest=True)
+        dev, end = h_dev > v_dev, h_end > v_end
+        return {"deviation": dev, "end": end, "both": dev & end}[measure]
 
     @property
     def horizontal_above_vertical(self) -> np.ndarray:
         """Per case: both horizontal moves err more than both vertical ones, in deviation *and* end error
-        (False where a move could not start)."""
-        h_dev, h_end = self._group(_HORIZONTAL, np.min)
-        v_dev, v_end = self._group(_VERTICAL, np.max)
-        return (h_dev > v_dev) & (h_end > v_end)
+        (:meth:`horizontal_above` ``("both")``, its convention for moves that could not start)."""
+        return self.horizontal_above("both")
 
     @property
     def worst(self) -> np.ndarray:
@@ -169,6 +202,28 @@ def placement_sensitivity(robot: Robot | None = None, nx: int = 5, ny: int = 3,
 
 #: Parameters :func:`parameter_sensitivity` varies: name → unit.
 PARAMETERS = {"duration": "s", "mass": "kg", "P": "× Table 4's P"}
+
+#: The values chapter 4 varies each of :data:`PARAMETERS` over (and chapter 5 counts): name → values.
+STUDY_VALUES = {"duration": (1.0, 2.0, 4.0, 8.0), "mass": (0.25, 0.5, 1.0, 1.25), "P": (0.5, 1.0, 2.0, 4.0, 8.0)}
+
+
+def sensitivity_study(robot: Robot | None = None) -> dict[str, Sensitivity]:
+    """Chapter 4's sensitivity cases: ``"placements"`` (:func:`placement_sensitivity`'s default grid) and each of
+    :data:`STUDY_VALUES` (:func:`parameter_sensitivity`), every direction.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+
+    Returns
+    -------
+    dict
+        ``"placements"`` and each parameter's name → :class:`Sensitivity`.
+    """
+    robot = robot or table1_robot()
+    return {"placements": placement_sensitivity(robot)[2],
+            **{name: parameter_sensitivity(name, values, robot) for name, values in STUDY_VALUES.items()}}
 
 
 def parameter_sensitivity(parameter: str, values: ArrayLike, robot: Robot | None = None,

@@ -31,6 +31,7 @@ from ..identification.fitting import identify_first_order
 from ..identification.stepdata import load_step_data
 from ..model.kinematics import joint_speeds, printed_inverse_jacobian, table1_move
 from ..model.robot import table1_robot
+from ..motion.budget import move_errors
 from ..motion.moves import paper_moves
 from ..motion.simulation import simulate_move
 from ..motion.studies import stretch_share
@@ -238,9 +239,11 @@ def _moves() -> list[Comparison]:
     labelled calibrated); matched motors on the stretchy nylon line of
     :data:`cdpr.NYLON_LINE`, whose label gives what the same line does to the
     diagonal move (several times the paper's largest deviation, which the
-    paper's measurements rule out). Last, matched motors carrying the payload
-    (:func:`cdpr.drum_load_torques`), with the diagonal move's deviation in
-    the label.
+    paper's measurements rule out). Then matched motors carrying the payload
+    (:func:`cdpr.drum_load_torques`) through the lossless gear (λ = 1), with the diagonal move's deviation in
+    the label; last, beside it, the worst loaded error over the three moves (deviation or end point, the
+    move and the measure in the label): the paper's 3 % bounds every move, so this row shows the
+    contradiction that the horizontal row's agreement hides.
     """
     robot = table1_robot()
     moves = paper_moves(robot)
@@ -251,7 +254,10 @@ def _moves() -> list[Comparison]:
     matched = simulate_move(robot, move.start, move.end, load=False)
     on_diagonal = stretch_share(robot, simulate_move(robot, diagonal.start, diagonal.end, load=False))
     ratio = on_diagonal.combined_percent / PAPER.value(key)
-    loaded_diagonal = simulate_move(robot, diagonal.start, diagonal.end).max_deviation_percent
+    loaded = move_errors(robot)
+    worst_move = max(loaded, key=lambda n: loaded[n].worst)
+    worst = loaded[worst_move]
+    measure = "end-point error" if worst.end >= worst.deviation else "deviation"
     rows = [  # (label, ours, calibrated)
         ("matched load-free motors (the red, encoder paths' counterpart; the paper gives no number for those)",
          matched.max_deviation_percent, False),
@@ -266,12 +272,15 @@ def _moves() -> list[Comparison]:
          f"{on_diagonal.combined_percent:.1f} %, {ratio:.1f} × the paper's largest: this line contradicts the paper)",
          stretch_share(robot, matched).combined_percent, False),
         (f"matched motors carrying the payload on their drums, the filmed (violet) paths' counterpart (Table 4's "
-         f"PD; the diagonal move: {loaded_diagonal:.1f} %)",
-         simulate_move(robot, move.start, move.end).max_deviation_percent, False),
+         f"PD, lossless gear λ = 1; the diagonal move: {loaded['diagonal'].deviation:.1f} %)",
+         loaded["horizontal"].deviation, False),
     ]
     what = f"Largest deviation, {1e3 * move.length:.0f} mm horizontal move, simulated"
-    return [compare(key, value, f"{what}, {label}", chapter="4", calibrated=calibrated)
-            for label, value, calibrated in rows]
+    return [*(compare(key, value, f"{what}, {label}", chapter="4", calibrated=calibrated)
+              for label, value, calibrated in rows),
+            compare(key, worst.worst, "Largest error over the three moves, simulated, matched motors carrying the "
+                    f"payload (Table 4's PD, lossless gear λ = 1): the {worst_move} move's {measure}, beside the "
+                    "paper's largest deviation, which bounds every move", chapter="4")]
 
 
 # --------------------------------------------------------------------------- chapter 5
