@@ -51,3 +51,13 @@ def test_relative_error_cell():
     assert cdpr.relative_error_cell(8.3e13).startswith("diverges")
     with pytest.raises(ValueError, match="limit"):
         cdpr.relative_error_cell(1.0, limit=0.0)
+
+
+def test_a_difference_that_rounds_to_zero_shows_without_a_sign():
+    """Hand values: -0.04 % rounds to 0.0 (not -0.0), -0.05 rounds half-even to 0.0 only if the float is below it
+    (-0.05 is -0.05000000000000000277, so it shows -0.1), 0.25 → +0.2 (0.25 is exact, half-even)."""
+    from cdpr.report.tables import signed_percent
+
+    assert [signed_percent(v) for v in (-0.04, -0.05, 0.0, 0.25, 12.34)] == ["0.0", "-0.1", "0.0", "+0.2", "+12.3"]
+    rows = cdpr.report.comparisons.chapter("3.3.1").rows()
+    assert all(r[5] != "-0.0" and r[5] != "+0.0" for r in rows)

@@ -224,6 +224,7 @@ VALID = {
     "pattern_signal": lambda: {"duration_scale": 0.1},
     "relative_error": lambda: {"y": [1.1, 2.2], "r": [1.0, 2.0]},
     "relative_error_cell": lambda: {"value": 5.0},
+    "signed_percent": lambda: {"value": 1.0},
     "crossing_times": lambda: {"t": [0.0, 1.0, 2.0], "y": [0.0, 1.0, 2.0], "levels": [0.5]},
     "step_time_gap": lambda: {"t": np.linspace(0.0, 3.0, 31), "y1": np.clip(np.linspace(0.0, 3.0, 31), 0, 1),
                               "y2": np.clip(np.linspace(-0.3, 2.7, 31), 0, 1), "t_step": 0.0, "before": 0.0,
@@ -264,6 +265,7 @@ OUT_OF_RANGE = {
     ("crossing_times", "start"): None,
     ("step_time_gap", "t_step"): None, ("step_time_gap", "before"): None, ("step_time_gap", "after"): None,
     ("compare", "ours"): None,
+    ("signed_percent", "value"): None,
 }
 
 #: Parameters whose infinity means something (a loop "not settled", an error that diverges).

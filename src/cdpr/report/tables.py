@@ -23,6 +23,7 @@ __all__ = [
     "ComparisonTable",
     "CALIBRATED_LABEL",
     "COMPUTED_LABEL",
+    "signed_percent",
     "settling_cell",
     "overshoot_cell",
     "relative_error_cell",
@@ -108,6 +109,24 @@ class Table:
         return "\n".join("  ".join(v.ljust(w) for v, w in zip(r, widths, strict=True)).rstrip() for r in cells)
 
 
+def signed_percent(value: float) -> str:
+    """``value`` (%) with its sign to one decimal, a value that rounds to zero as ``0.0`` (never ``-0.0``).
+
+    Parameters
+    ----------
+    value : float
+        A difference in %.
+
+    Examples
+    --------
+    >>> from cdpr.report.tables import signed_percent
+    >>> signed_percent(-0.04), signed_percent(2.36), signed_percent(-1.0)
+    ('0.0', '+2.4', '-1.0')
+    """
+    text = f"{real('value', value, unit='%'):+.1f}"
+    return "0.0" if float(text) == 0.0 else text
+
+
 #: What the "Ours is" column of a :class:`ComparisonTable` says of a calibrated row, and of any other.
 CALIBRATED_LABEL, COMPUTED_LABEL = "calibrated to the paper", "computed"
 
@@ -137,7 +156,7 @@ class ComparisonTable(tuple):
 
         return [
             (c.quantity, c.paper_printed or fmt(c.paper), fmt(c.ours), c.unit, fmt(c.difference),
-             f"{c.difference_percent:+.1f}", CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source,
+             signed_percent(c.difference_percent), CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source,
              c.chapter)
             for c in self
         ]
