@@ -216,3 +216,23 @@ def test_lowest_peak_is_on_the_axis_at_the_bottom_row_in_closed_form():
     d = robot.frame_height - (ws.y[0, 0] + 0.5 * robot.effector_height)
     assert x == pytest.approx(0.5 * robot.frame_width) and y == pytest.approx(ws.y[0, 0])
     assert tension == pytest.approx(mass * 9.81 * math.hypot(a, d) / (2 * d))
+
+
+def test_far_side_tension_is_bounded_below_by_mg_a_over_w_minus_w():
+    """Ch. 2.2: the far side's tension m g a L3 / (d (W - w)) is at least m g a / (W - w), and in the Table 1
+    frame it never approaches that bound near the near pulley: with a < 0.1 m the far leg b > 1.058 m while
+    d <= H - h = 0.386 m, so L3 / d >= hypot(1.058, 0.386) / 0.386 = 2.92 (hand). Tensions by a linear solve of
+    eqs. 5-6 from the geometry."""
+    robot = cdpr.table1_robot()
+    w, h, big_w, big_h = robot.effector_width, robot.effector_height, robot.frame_width, robot.frame_height
+    xs, ys = np.meshgrid(np.linspace(w / 2 + 0.01, big_w - w / 2 - 0.01, 40), np.linspace(h / 2, big_h - h, 20))
+    ratios, near = [], []
+    for x, y in zip(xs.ravel(), ys.ravel(), strict=True):
+        a, b, d = x - w / 2, big_w - x - w / 2, big_h - y - h / 2
+        units = np.array([[-a, b], [d, d]]) / np.hypot([a, b], [d, d])
+        _, t_right = np.linalg.solve(units, [0.0, 9.81])
+        ratios.append(t_right / (9.81 * a / (big_w - w)))
+        near.append(a < 0.1)
+    ratios = np.array(ratios)
+    assert ratios.min() >= 1.0 - 1e-12
+    assert ratios[np.array(near)].min() >= math.hypot(1.058, 0.386) / 0.386 - 1e-9
