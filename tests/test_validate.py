@@ -241,6 +241,7 @@ VALID = {
     "gap_for_deviation": lambda: {"percent": 5.0},
     "stretch_share": lambda: {"robot": cdpr.table1_robot(), "result": _move_result(), "mass": 1.0},
     "load_effects": lambda: {"mass": 1.0},
+    "drum_load_range": lambda: {"mass": 1.0},
     "pd_offsets": lambda: {"mass": 1.0},
     "placement_sensitivity": lambda: {"nx": 1, "ny": 1, "directions": ("right",)},
     "thread_friction_needed": lambda: {"drum_radius": 0.02, "thread_radius": 0.01},

@@ -156,6 +156,36 @@ class MotorParameters:
         return replace(base, inductance=0.0, coulomb_torque=0.0, viscous_friction=0.0, back_emf_constant=k_e,
                        inertia=base.torque_constant * k_e / (pole * base.resistance))
 
+    def holding_current(self, torque: float) -> float:
+        """Current (A) that holds ``torque`` (N·m, at the output) at rest: ``|τ| / k_t``, friction neglected.
+
+        Parameters
+        ----------
+        torque : float
+            The torque held (N·m), finite.
+
+        Examples
+        --------
+        Table 3's motor holding its stall torque draws its stall current:
+
+        >>> from cdpr.identification.synthetic import MotorParameters
+        >>> round(MotorParameters.from_datasheet().holding_current(1.42), 6)
+        5.0
+        """
+        return abs(real("torque", torque, unit="N·m")) / self.torque_constant
+
+    def holding_power(self, torque: float) -> float:
+        """Heat (W) in the winding while the motor holds ``torque`` at rest: ``R (τ / k_t)²``.
+
+        A motor at rest does no work, so this is all the electrical power it draws (friction neglected).
+
+        Parameters
+        ----------
+        torque : float
+            The torque held (N·m), finite.
+        """
+        return self.resistance * self.holding_current(torque) ** 2
+
     @property
     def dead_band_percent(self) -> float:
         """PWM (percent) below which the motor stays stuck: 100 R T_c / (k_t V_s)."""

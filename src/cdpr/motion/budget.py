@@ -43,6 +43,7 @@ __all__ = [
     "move_errors",
     "Effect",
     "load_effects",
+    "drum_load_range",
     "BudgetTerm",
     "error_budget",
 ]
@@ -97,6 +98,26 @@ def move_errors(robot: Robot | None = None, **kwargs: Any) -> dict[str, MoveErro
 def _path(move: Move, n: int = 201) -> NDArray[np.float64]:
     """``n`` points (x, y) evenly along ``move``'s segment (m)."""
     return straight_path(move.start, move.end, 1.0, np.linspace(0.0, 1.0, n))[0]
+
+
+def drum_load_range(robot: Robot | None = None, mass: float | None = None) -> dict[str, tuple[float, float]]:
+    """Smallest and largest static drum load (tension × radius, both drums) along each of :func:`cdpr.paper_moves`'
+    desired paths (N·m).
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    mass : float, optional
+        Effector plus payload (kg), ≥ 0; defaults to Table 1's payload.
+
+    Returns
+    -------
+    dict
+        Move name → ``(smallest, largest)`` (N·m).
+    """
+    robot = robot or table1_robot()
+    return _load_range(robot, non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg"))
 
 
 def _load_range(robot: Robot, mass: float) -> dict[str, tuple[float, float]]:
