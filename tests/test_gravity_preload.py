@@ -8,6 +8,7 @@ import pytest
 
 import cdpr
 from cdpr.motion import budget
+from references import CORR_TAU
 
 ROBOT = cdpr.table1_robot()
 MOVES = cdpr.paper_moves(ROBOT)
@@ -76,3 +77,16 @@ def test_the_vertical_stretch_row_both_is_below_drive_alone_because_the_sag_is_a
     assert share.drive == pytest.approx(max(hand, np.abs(x - move.end[0]).max()), rel=1e-6)
     assert share.combined < 1e-9 < share.drive
     assert share.displacement > 0.01
+
+
+def test_braking_past_stall_needs_more_than_the_stall_current():
+    """Chapter 3.1's caveat: on the braking side the line allows τ_s (1 + |ω|/ω_0) (closed form), and with torque
+    = k i through the stall point (5 A at 1.42 N·m) that takes 5 (1 + |ω|/ω_0) A > 5 A; the corrected reading's
+    hand static torque (references.CORR_TAU, above the stall torque) needs more than 5 A just to hold."""
+    motor, datasheet = cdpr.MotorSpec.from_paper(), cdpr.MotorParameters.from_datasheet()
+    drop = cdpr.along_path_check(cdpr.SizingInput(), motor, "constant", "forward")
+    assert drop.quadrant == "braking"
+    omega_0 = 150 * 2 * math.pi / 60
+    assert drop.torque_available == pytest.approx(1.42 * (1 + abs(drop.speed) / omega_0), rel=1e-9)
+    assert datasheet.holding_current(drop.torque_available) == pytest.approx(5 * (1 + abs(drop.speed) / omega_0))
+    assert datasheet.holding_current(CORR_TAU) == pytest.approx(5 * CORR_TAU / 1.42) and CORR_TAU > 1.42

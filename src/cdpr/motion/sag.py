@@ -428,7 +428,8 @@ def paper_hypotheses(robot: Robot | None = None, mechanisms: Mechanisms | None =
     i_best = float(mechanisms.integral_worst.min())
     return [Hypothesis("a lighter payload (or a motor 1/m times stronger)", m_needed, "kg", mass, m_best),
             Hypothesis("a stiffer PD: P times Table 4's", p_needed, "× Table 4's P", 1.0, p_best),
-            Hypothesis("a gear that back-drives less: back-driving factor λ", lam_needed, "λ", 1.0, lam_best),
+            Hypothesis("a gear that back-drives less: back-driving factor λ, from the start history most favourable "
+                       "to it", lam_needed, "λ", 1.0, lam_best),
             Hypothesis("an integrator added to Table 4's PD", mechanisms.best_integral_gain if i_best <= pct else None,
                        "PWM %/(°·s)", 0.0, i_best),
             Hypothesis("the paper's 3 % as path deviation only", None if deviation > pct else deviation,
