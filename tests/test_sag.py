@@ -13,11 +13,20 @@ from cdpr.motion import sag
 
 
 def test_thread_friction_by_hand():
-    """μ T r_t / cos β >= T r: μ = cos 30° · 50 mm / 3 mm = 14.43."""
-    assert sag.thread_friction_needed(0.05, 0.003) == pytest.approx(math.cos(math.pi / 6) * 50 / 3)
-    assert sag.thread_friction_needed(0.05, 0.05, 0.0) == pytest.approx(1.0)
+    """A radial pull T on a 60° thread (flank half-angle β = 30°): the flank's normal is at β to the axis, so its
+    radial component N sin β carries T and N = T / sin 30° = 2 T (not T / cos 30°, the axial-load case). Holding
+    needs μ N r_t >= T r, μ >= sin β · r / r_t: 0.5 with r_t = r, 0.5 · 50 mm / 3 mm = 8.33 on a 6 mm shaft, and
+    μ >= r / r_t in a plain bore (β = 90°, N = T)."""
+    r = 0.05
+    for beta in (math.radians(30), math.radians(14.5), math.pi / 2):
+        assert sag.thread_friction_needed(r, r, beta) == pytest.approx(math.sin(beta), rel=1e-12)
+    assert sag.thread_friction_needed(r, r) == pytest.approx(0.5, rel=1e-12)
+    assert sag.thread_friction_needed(0.05, 0.003) == pytest.approx(0.5 * 50 / 3)
+    assert sag.thread_friction_needed(0.05, 0.05, math.pi / 2) == pytest.approx(1.0)
     with pytest.raises(ValueError, match="thread_radius"):
         sag.thread_friction_needed(0.05, 0.0)
+    with pytest.raises(ValueError, match="flank_half_angle"):
+        sag.thread_friction_needed(0.05, 0.05, 0.0)
 
 
 def test_pd_offsets_are_load_over_p_in_each_unit():

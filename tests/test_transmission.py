@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.control.transmission import Transmission, reflected_dynamics
+from cdpr.control.transmission import (Transmission, datasheet_efficiency, reflected_dynamics,
+                                       staged_backdriving_efficiency)
 
 P_SLOW = 0.04  # a P loop on eq. 12 with K P < p² / 4: overdamped, the position approaches its rest monotonically
 
@@ -100,6 +101,47 @@ def test_reflected_dynamics_hand_values():
     assert dyn.solid_motor_inertia == pytest.approx(0.5 * 0.22 * 0.0185 ** 2)
     assert dyn.rotor_share == pytest.approx(j / 4900 / (0.5 * 0.22 * 0.0185 ** 2))
     assert dyn.bound_time_constant == pytest.approx(0.5 * 0.22 * 0.0185 ** 2 * 4900 / dyn.electrical_damping)
+
+
+def test_reflected_rotor_inertia_through_the_gears_efficiency():
+    """Issue 24: the rotor passes on τ_e - J_r N ω̇ and the drum gets η_d N times that (Table 3's torques are net
+    of η_d), so J = η_d N² J_r: J_r = J / (η_d N²). By hand: J = 1.42 / (100 · 17.18 · π/180) = 4.736e-3 kg·m²,
+    η_d = k_t / k_e = (1.42 / 5) / ((12 - 2.4 · 0.3) / (150 · 2π/60)) = 0.3955, N = 70: J_r = 244.4 g·cm², 65 % of
+    the bound 0.22 · 0.037² / 8 = 376.5 g·cm² (through a lossless gear 96.6 g·cm², 26 %)."""
+    j = 1.42 / (100 * 17.18 * math.pi / 180)
+    eta = (1.42 / 5) / ((12 - 12 / 5 * 0.3) / (150 * 2 * math.pi / 60))
+    dyn = reflected_dynamics()
+    assert dyn.driving_efficiency == pytest.approx(eta, rel=1e-12) == pytest.approx(0.3955, abs=1e-4)
+    assert 1e7 * dyn.lossy_rotor_inertia == pytest.approx(1e7 * j / (eta * 70 ** 2), rel=1e-9)
+    assert 1e7 * dyn.lossy_rotor_inertia == pytest.approx(244.4, abs=0.1)
+    assert 1e7 * dyn.rotor_inertia == pytest.approx(96.6, abs=0.1)
+    assert round(100 * dyn.lossy_rotor_share) == 65 and round(100 * dyn.rotor_share) == 26
+    assert dyn.lossy_bound_time_constant == pytest.approx(eta * dyn.bound_time_constant)
+    assert reflected_dynamics(driving_efficiency=1.0).lossy_rotor_inertia == pytest.approx(j / 4900)
+    with pytest.raises(ValueError, match="driving_efficiency"):
+        reflected_dynamics(driving_efficiency=0.0)
+
+
+def test_datasheet_efficiency_by_hand():
+    """k_t / k_e from Table 3 (12 V, 5 A stall, 0.3 A free, 1.42 N·m, 150 rpm): 0.284 / 0.7181 = 0.3955; with the
+    free current charged to the motor's friction, k_t = 1.42 / 4.7 = 0.3021 and η_d = 0.4207."""
+    k_e = (12 - 2.4 * 0.3) / (150 * 2 * math.pi / 60)
+    assert datasheet_efficiency() == pytest.approx(0.284 / k_e, rel=1e-12)
+    assert datasheet_efficiency(subtract_free_current=True) == pytest.approx(1.42 / 4.7 / k_e, rel=1e-12)
+    m = cdpr.MotorParameters.from_datasheet()
+    assert datasheet_efficiency() == pytest.approx(m.torque_constant / m.back_emf_constant, rel=1e-12)
+
+
+def test_staged_backdriving_efficiency_by_hand():
+    """Load-proportional losses: a stage loses (1 - η_s)/η_s of its output-side power either way, so it passes
+    2 - 1/η_s back. η_d = 0.40 in 4 stages: η_s = 0.4^(1/4) = 0.79527, 2 - 1/η_s = 0.74258, train 0.74258⁴ = 0.3041;
+    a single stage at 0.40 gives 2 - 2.5 = -0.5 (self-locking); a lossless train stays lossless."""
+    assert staged_backdriving_efficiency(0.4, 4) == pytest.approx(0.74258 ** 4, rel=1e-4)
+    assert staged_backdriving_efficiency(0.4, 1) == pytest.approx(-0.5)
+    assert staged_backdriving_efficiency(1.0, 3) == 1.0
+    assert staged_backdriving_efficiency(0.81, 2) == pytest.approx((2 - 1 / 0.9) ** 2)
+    with pytest.raises(ValueError, match="stages"):
+        staged_backdriving_efficiency(0.4, 0)
 
 
 def test_reflected_dynamics_time_constant_by_python_control():

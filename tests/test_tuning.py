@@ -2,7 +2,8 @@
 
 The grids close eq. 12 as printed, 17.18/(s² + 1.933 s), discretised by scipy's zero-order hold, with a PI
 discretised by backward Euler by hand (1/s → dt z/(z - 1)); a loop is admissible when every closed-loop pole,
-mapped to s = ln z / dt, has a damping ratio -Re s/|s| >= 0.99 ζ (the tuner's rule).
+mapped to s = ln z / dt, has a damping ratio -Re s/|s| >= 0.99 ζ, and at ζ = 1 (critically damped) when every
+pole is real (the tuner's rule).
 """
 
 import functools
@@ -24,7 +25,8 @@ N_SAMPLES = 3000  # 30 s, well past every settling time the grids meet
 
 
 def _grid_pi(p, i):
-    """2 % settling time (s) and smallest pole damping of the PI loop, from scipy's lfilter on 30 s."""
+    """2 % settling time (s) and smallest pole damping of the PI loop (1 only if every pole is real and positive
+    in z), from scipy's lfilter on 30 s."""
     cn, cd = [p + i * DT, -p], [1.0, -1.0]  # P + I dt z/(z - 1)
     on, od = np.convolve(cn, GN), np.convolve(cd, GD)
     den = od + np.pad(on, (od.size - on.size, 0))
@@ -35,7 +37,8 @@ def _grid_pi(p, i):
     y = signal.lfilter(on, den, np.ones(N_SAMPLES))
     out = np.nonzero(np.abs(y - 1) > 0.02)[0]
     ts = 0.0 if out.size == 0 else (math.inf if out[-1] == N_SAMPLES - 1 else (out[-1] + 1) * DT)
-    return ts, float(np.min(-s.real / np.abs(s)))
+    real = bool(np.all(z.imag == 0) and np.all(z.real > 0))
+    return ts, 1.0 if real else min(float(np.min(-s.real / np.abs(s))), 1 - 1e-15)
 
 
 def _grid_fastest(ps, is_, zeta):
@@ -44,7 +47,7 @@ def _grid_fastest(ps, is_, zeta):
     for p in ps:
         for i in is_:
             ts, damping = _grid_pi(p, i)
-            if damping >= 0.99 * zeta and ts < best[0]:
+            if damping >= (1.0 if zeta == 1.0 else 0.99 * zeta) and ts < best[0]:
                 best = (ts, p, i)
     return best
 
@@ -86,15 +89,25 @@ def test_fastest_pi_against_python_control(fastest):
     assert info["Overshoot"] <= 2.0 + 1e-6  # overshoot inside the band is what beats the no-overshoot bound
     _, damping, _ = control.damp(loop, doprint=False)
     assert damping.min() >= 0.99 * zeta - 1e-9
+    if zeta == 1.0:  # critically damped: python-control's poles of the loop are all real, none a complex pair
+        assert not np.any(control.poles(loop).imag)
 
 
 def test_fastest_critically_damped_pi_between_the_known_loops(fastest):
-    """Faster than the no-overshoot bound 5.834/(1.933/2) = 6.036 s, Table 4's PI (6.44 s, python-control) and
-    P = 0.0545, I = 0.00055 (5.25 s); the paper's 4 s stays out of reach."""
+    """Faster than the no-overshoot bound 5.834/(1.933/2) = 6.036 s and Table 4's PI (6.44 s, python-control),
+    no slower than the real-pole PI P = 0.0545, I = 0.00055 (5.25 s); the paper's 4 s stays out of reach. The
+    referee's independent search found 5.24 s with every pole real, so Table 4's PI is 6.44/5.24 - 1 = 23 % slower
+    (not the 27 % of the old ζ >= 0.99 loop, 5.08 s, which has a complex pair)."""
     zeta, fast, _ = fastest
     if zeta == 1.0:
-        assert 4.0 * 1.05 < fast.metrics.settling_time < 5.25 - DT
+        assert 4.0 * 1.05 < fast.metrics.settling_time <= 5.25
         assert fast.metrics.settling_time < 5.834 / (1.933 / 2)
+        table4 = cdpr.paper_gains()["PI"]
+        c = table4.P + table4.I * DT * control.tf([1, 0], [1, -1], DT)
+        loop = control.feedback(c * control.c2d(control.tf([17.18], [1, 1.933, 0]), DT, "zoh"), 1)
+        slow = control.step_info(loop, T=np.arange(0, 30, DT), SettlingTimeThreshold=0.02)["SettlingTime"]
+        assert slow == pytest.approx(6.44, abs=DT)
+        assert round(100 * (slow / fast.metrics.settling_time - 1)) in (23, 24)
     else:  # an oscillatory pair at ζ >= 0.69 settles a PI in under 4 s
         assert fast.metrics.settling_time < 4.0
 
@@ -152,7 +165,8 @@ def test_critically_damped_pi_bound():
 def test_tuner_meets_target_critically_damped(structure, target):
     res = cdpr.tune_controller(PLANT, structure, target, dt=0.01)
     assert abs(res.metrics.settling_time / target - 1) <= 0.05
-    assert res.metrics.damping >= 0.99
+    loop = control.feedback(res.controller * control.c2d(PLANT, 0.01, "zoh"), 1)
+    assert not np.any(control.poles(loop).imag)  # critically damped: every pole real (python-control)
     assert res.gains.structure == structure
 
 

@@ -44,7 +44,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validate import positive, real
+from .._validate import integer, positive, real
 from ..identification.dc_motor import Motor, model_inertia, paper_motor
 from ..paper import PAPER
 from ..units import RAD_PER_S_PER_RPM
@@ -53,6 +53,8 @@ __all__ = [
     "Transmission",
     "ReflectedDynamics",
     "reflected_dynamics",
+    "datasheet_efficiency",
+    "staged_backdriving_efficiency",
 ]
 
 
@@ -148,10 +150,13 @@ class ReflectedDynamics:
     gear_ratio : float
         N (70).
     rotor_inertia : float
-        ``J / N²`` (kg·m²): the rotor inertia J needs.
+        ``J / N²`` (kg·m²): the rotor inertia J needs through a lossless gear.
     solid_motor_inertia : float
         ``m D² / 8`` (kg·m²): Table 3's whole motor mass as a solid cylinder of its diameter spinning with
         the rotor, a bound no rotor reaches.
+    driving_efficiency : float
+        η_d of the gear (1: lossless). Under the module's convention (the drum gets ``η_d N`` times the torque
+        the rotor passes on) the rotor's inertia appears at the drum as ``η_d N² J_rotor``.
     """
 
     time_constant: float
@@ -161,27 +166,46 @@ class ReflectedDynamics:
     gear_ratio: float
     rotor_inertia: float
     solid_motor_inertia: float
+    driving_efficiency: float = 1.0
 
     @property
     def rotor_share(self) -> float:
-        """:attr:`rotor_inertia` / :attr:`solid_motor_inertia` (0–1 for a physical rotor)."""
+        """:attr:`rotor_inertia` / :attr:`solid_motor_inertia` (0–1 for a physical rotor; lossless gear)."""
         return self.rotor_inertia / self.solid_motor_inertia
 
     @property
+    def lossy_rotor_inertia(self) -> float:
+        """``J / (η_d N²)`` (kg·m²): the rotor inertia J needs through the gear's driving efficiency."""
+        return self.rotor_inertia / self.driving_efficiency
+
+    @property
+    def lossy_rotor_share(self) -> float:
+        """:attr:`lossy_rotor_inertia` / :attr:`solid_motor_inertia` (0–1 for a physical rotor)."""
+        return self.lossy_rotor_inertia / self.solid_motor_inertia
+
+    @property
     def bound_time_constant(self) -> float:
-        """The time constant (s) with the bound's inertia at the rotor and the electrical damping."""
+        """The time constant (s) with the bound's inertia at the rotor, a lossless gear and the electrical damping."""
         return self.solid_motor_inertia * self.gear_ratio ** 2 / self.electrical_damping
+
+    @property
+    def lossy_bound_time_constant(self) -> float:
+        """:attr:`bound_time_constant` through the gear's driving efficiency (``η_d N² J_bound / b``), s."""
+        return self.driving_efficiency * self.bound_time_constant
 
 
 def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = None,
                        free_speed_rpm: float | None = None, gear_ratio: float | None = None,
-                       motor_mass: float | None = None, motor_diameter: float | None = None) -> ReflectedDynamics:
+                       motor_mass: float | None = None, motor_diameter: float | None = None,
+                       driving_efficiency: float | None = None) -> ReflectedDynamics:
     """Eq. 11's ``K / (s + p)`` as ``J ω̇ = τ_m - b ω`` through the gear (degree reading, Table 3's motor).
 
     With ``τ_m = τ_stall u / 100`` (:mod:`cdpr.identification.dc_motor`), eq. 11 is
     ``J ω̇ = (τ_stall / 100) u - p J ω``: ``J = τ_stall / (100 K)`` (:func:`cdpr.model_inertia`) and ``b = p J``.
     A DC motor's own damping at the drum is its torque–speed slope ``τ_stall / ω_free``; the rotor inertia
-    seen at the drum is ``N² J_rotor``.
+    seen at the drum is ``N² J_rotor`` through a lossless gear and ``η_d N² J_rotor`` through one of driving
+    efficiency η_d: the rotor's torque less what accelerates it, ``τ_e - J_rotor N ω̇``, reaches the drum
+    multiplied by ``η_d N`` (the module's convention), so ``J = η_d N² J_rotor`` when the rotor carries it all.
 
     Parameters
     ----------
@@ -189,6 +213,8 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
         Defaults to eq. 11 (:func:`cdpr.paper_motor`).
     stall_torque, free_speed_rpm, gear_ratio, motor_mass, motor_diameter : float, optional
         Table 3's 1.42 N·m, 150 rpm, 70, 0.22 kg and 0.037 m by default; each > 0.
+    driving_efficiency : float, optional
+        η_d, in (0, 1]; by default the datasheet's :func:`datasheet_efficiency` (0.40).
 
     Returns
     -------
@@ -202,8 +228,63 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
               "motor_mass": v("motor.mass") if motor_mass is None else motor_mass,
               "motor_diameter": v("motor.diameter") if motor_diameter is None else motor_diameter}
     values = {name: positive(name, value) for name, value in values.items()}
+    eta = datasheet_efficiency() if driving_efficiency is None else driving_efficiency
+    eta = real("driving_efficiency", eta, lo=0.0, lo_open=True, hi=1.0)
     tau_s, n = values["stall_torque"], values["gear_ratio"]
     inertia = model_inertia(motor, tau_s)
     return ReflectedDynamics(1.0 / motor.pole, inertia, motor.pole * inertia,
                              tau_s / (values["free_speed_rpm"] * RAD_PER_S_PER_RPM), float(n), inertia / n ** 2,
-                             values["motor_mass"] * values["motor_diameter"] ** 2 / 8.0)
+                             values["motor_mass"] * values["motor_diameter"] ** 2 / 8.0, eta)
+
+
+def datasheet_efficiency(subtract_free_current: bool = False) -> float:
+    """η_d of Table 3's gear motor from its datasheet: ``k_t / k_e`` at the output shaft (chapter 3.3.1).
+
+    ``k_t = τ_stall / I_stall`` and ``k_e = (V - R I_free) / ω_free`` with ``R = V / I_stall``
+    (:meth:`cdpr.MotorParameters.from_datasheet`). The ratio holds every loss between the windings and the
+    output shaft, the motor's own friction as well as the gear's; charging the free-running current to the
+    motor's friction (``k_t = τ_stall / (I_stall - I_free)``) leaves a little more to the gear.
+
+    Parameters
+    ----------
+    subtract_free_current : bool
+        Use ``I_stall - I_free`` in ``k_t`` (False by default: the book's η_d).
+
+    Examples
+    --------
+    >>> round(datasheet_efficiency(), 3), round(datasheet_efficiency(subtract_free_current=True), 3)
+    (0.395, 0.421)
+    """
+    v = PAPER.value
+    volts, i_stall, i_free = v("motor.voltage"), v("motor.stall_current"), v("motor.free_current")
+    k_e = (volts - volts / i_stall * i_free) / (v("motor.free_speed_rpm") * RAD_PER_S_PER_RPM)
+    return v("motor.stall_torque") / (i_stall - (i_free if subtract_free_current else 0.0)) / k_e
+
+
+def staged_backdriving_efficiency(driving_efficiency: float, stages: int) -> float:
+    """Back-driving efficiency of ``stages`` equal stages of total driving efficiency η_d: ``(2 - 1/η_s)^n``.
+
+    With losses proportional to the tooth load, a stage that passes ``η_s`` of the power forwards passes
+    ``2 - 1/η_s`` backwards (the friction that took ``1 - η_s`` of the input now takes ``(1 - η_s)/η_s`` of the
+    output side's power), ``η_s = η_d^(1/n)``. A stage with ``η_s <= 1/2`` self-locks: the result is then at
+    most 0 (the first such stage already holds; its sign is not a back-driving efficiency of the train).
+
+    Parameters
+    ----------
+    driving_efficiency : float
+        η_d of the whole train, in (0, 1].
+    stages : int
+        n, >= 1.
+
+    Examples
+    --------
+    Table 3's 0.40 in four stages: each 0.795 forwards, 0.743 backwards, 0.30 for the train; in one stage it
+    self-locks (2 - 1/0.40 = -0.5):
+
+    >>> round(staged_backdriving_efficiency(0.4, 4), 3), staged_backdriving_efficiency(0.4, 1)
+    (0.304, -0.5)
+    """
+    eta = real("driving_efficiency", driving_efficiency, lo=0.0, lo_open=True, hi=1.0)
+    n = integer("stages", stages, lo=1)
+    stage = 2.0 - 1.0 / eta ** (1.0 / n)
+    return stage if stage <= 0 else stage ** n

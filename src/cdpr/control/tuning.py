@@ -65,7 +65,8 @@ class TunedController:
     damping_target: float = 1.0
 
 
-_DAMPING_SLACK = 0.99  # every closed-loop pole at damping >= 0.99 ζ ("critically damped" for ζ = 1: nearly real)
+_DAMPING_SLACK = 0.99  # below ζ = 1: every closed-loop pole at damping >= 0.99 ζ
+_SPLIT = 1e-5  # ζ = 1: the least gap between two real z-plane poles (rounding in a loop's polynomial cannot pair them)
 _PARAMS = {"PI": ("P", "I"), "PD": ("P", "D", "N"), "PID": ("P", "I", "D", "N")}
 
 
@@ -77,17 +78,39 @@ def _initial_gains(structure: str, plant: ct.TransferFunction, w: float) -> NDAr
     return np.log([g[k] for k in _PARAMS[structure]])
 
 
+def _shortfall(poles_z: ArrayLike, dt: float, damping: float) -> float:
+    """How far the z-plane ``poles_z`` of a loop sampled at ``dt`` (s) are from admissible at ``damping``; 0: admissible.
+
+    Below ζ = 1: ``0.99 ζ`` less the smallest damping ratio (s = ln z / dt). At ζ = 1 (critically damped) every
+    pole must be real and positive in z (real in s), two of them at least :data:`_SPLIT` apart: the shortfall is
+    the largest ``|Im s| / |s|`` (the sine of a pole's angle off the real axis), or what the closest pair lacks."""
+    z = np.asarray(poles_z, dtype=complex)
+    if damping < 1.0:
+        return max(0.0, _DAMPING_SLACK * damping - _damping(z, dt)[0])
+    s = np.log(z) / dt
+    angle = float(np.max(np.abs(s.imag) / np.maximum(np.abs(s), 1e-300)))
+    gap = float(np.min(np.diff(np.sort(z.real)))) if z.size > 1 else _SPLIT
+    return angle if angle > 0 else max(0.0, _SPLIT - gap)
+
+
+def _admissible_text(damping: float) -> str:
+    """What :func:`_shortfall` admits at ``damping``, in words."""
+    if damping == 1.0:
+        return "every closed-loop pole real"
+    return f"every closed-loop pole at damping >= {_DAMPING_SLACK * damping:.3g}"
+
+
 def _step_of(gains: PIDGains, gd_num: NDArray[np.float64], gd_den: NDArray[np.float64], dt: float, method: str,
-             n: int) -> tuple[NDArray[Any] | None, float]:
-    """Step response of the sampled loop and the smallest damping ratio of its poles (None if unstable)."""
+             n: int, damping: float) -> tuple[NDArray[Any] | None, float]:
+    """Step response of the sampled loop (None if unstable) and its poles' :func:`_shortfall` at ``damping``."""
     cn, cd = _pid_polys(gains, dt, method)
     on, od = np.convolve(cn, gd_num), np.convolve(cd, gd_den)
     size = max(on.size, od.size)
     den = np.pad(od, (size - od.size, 0)) + np.pad(on, (size - on.size, 0))
     poles = np.roots(den)
     if np.any(np.abs(poles) >= 1 - 1e-9):
-        return None, 0.0
-    return signal.lfilter(on, den, np.ones(n)), _damping(poles, dt)[0]
+        return None, 1.0
+    return signal.lfilter(on, den, np.ones(n)), _shortfall(poles, dt, damping)
 
 
 def _reference_step(t: NDArray[np.floating[Any]], w: float, zeta: float) -> NDArray[np.floating[Any]]:
@@ -141,15 +164,15 @@ def _band_exit(y: NDArray[Any], dt: float, threshold: float = _SEARCH_BAND) -> f
     return dt * (k + e[k] / (e[k] - e[k + 1]))
 
 
-def _penalised_settling(theta: NDArray[np.float64], loop: _Loop, min_damping: float,
+def _penalised_settling(theta: NDArray[np.float64], loop: _Loop, damping: float,
                         target: float | None = None) -> float:
     """Interpolated settling time (s) of the loop with gains ``exp(theta)`` (with a target: ``|T_s/target - 1|``);
-    an inadmissible loop (unstable, not settled, or a pole damped below ``min_damping``) scores above any
-    admissible one."""
+    an inadmissible loop (unstable, not settled, or poles short of ``damping``: :func:`_shortfall`) scores above
+    any admissible one."""
     names, gd_num, gd_den, dt, method, n = loop
-    y, zeta = _step_of(_gains_from(names, theta, dt), gd_num, gd_den, dt, method, n)
-    if y is None or zeta < min_damping:
-        return 2e3 - zeta
+    y, short = _step_of(_gains_from(names, theta, dt), gd_num, gd_den, dt, method, n, damping)
+    if y is None or short > 0:
+        return 2e3 + short
     ts = _band_exit(y, dt)
     if not math.isfinite(ts):
         return 1e3
@@ -185,13 +208,16 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
     The step response of the sampled loop is fitted (least squares over
     three settling times) to that of a second-order system ω²/(s² + 2ζω s + ω²)
     (for ζ = 1, critically damped, ``1 - (1 + ω t) e^{-ω t}``), with every
-    closed-loop pole kept at a damping ratio >= 0.99 ζ (for ζ = 1: critically
-    damped, no oscillatory pair); ``ω`` starts at the reference's own
+    closed-loop pole kept at a damping ratio >= 0.99 ζ (for ζ = 1: every pole
+    real, no oscillatory pair); ``ω`` starts at the reference's own
     ``ω T_s`` over ``T_s`` (5.834 / T_s for ζ = 1) and is rescaled until the loop's 2 %
     settling time is ``T_s`` (within 1 %). The filter coefficient N is kept
     below the Nyquist frequency ``π / dt``. Below ζ = 1 the fit follows the
     reference's overshoot, ``exp(-πζ/√(1-ζ²))``, as closely as the structure allows (a controller zero
-    adds some: the PD on eq. 12 at ζ = 0.7 overshoots 7 %, not 4.6 %).
+    adds some: the PD on eq. 12 at ζ = 0.7 overshoots 7 %, not 4.6 %). The requested ζ is a lower bound on
+    every pole's damping, not a value the loop must have: where the global search below decides, the loop
+    it returns may be better damped (a PI on eq. 12 asked for ζ = 0.7 and 4 s gets a smallest damping of
+    0.88).
 
     When no fit lands within 5 % (a structure that cannot take that shape at that speed, as a PI on eq. 12),
     :func:`fastest_controller` bounds what exists, and for a reachable target a global search
@@ -230,22 +256,21 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
     t = np.arange(n) * dt
     w = _settling_factor(damping) / settling_time_target
     theta0 = theta = _initial_gains(structure, plant, w)
-    min_damping = _DAMPING_SLACK * damping
     best: tuple[PIDGains, float] | None = None
     for _ in range(8):
         y_ref = _reference_step(t, w, damping)
 
         def cost(th: NDArray[np.float64], y_ref: NDArray[np.floating[Any]] = y_ref) -> float:
-            y, zeta = _step_of(_gains_from(names, th, dt), gd_num, gd_den, dt, method, n)
+            y, short = _step_of(_gains_from(names, th, dt), gd_num, gd_den, dt, method, n, damping)
             if y is None:
                 return 1e6
-            return float(np.sum((y - y_ref) ** 2) * dt) + max(0.0, min_damping - zeta)
+            return float(np.sum((y - y_ref) ** 2) * dt) + short
 
         theta = optimize.minimize(cost, theta, method="Nelder-Mead",
                                   options={"xatol": 1e-4, "fatol": 1e-10, "maxiter": 1500}).x
         gains = _gains_from(names, theta, dt)
-        y2, zeta = _step_of(gains, gd_num, gd_den, dt, method, 2 * n)
-        ok = y2 is not None and zeta >= min_damping
+        y2, short = _step_of(gains, gd_num, gd_den, dt, method, 2 * n, damping)
+        ok = y2 is not None and short == 0
         ts = settling_time(np.arange(2 * n) * dt, y2) if ok and y2 is not None else math.inf
         err = ts / settling_time_target - 1 if math.isfinite(ts) else math.inf
         if best is None or abs(err) < abs(best[1]):
@@ -259,7 +284,7 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
         gains = _search_target(plant, structure, settling_time_target, method, damping, dt, theta0)
     ctrl = pid_tf(gains, dt, method)
     metrics = loop_metrics(ctrl, plant, horizon=max(20 * settling_time_target, 10.0))
-    reached = math.isfinite(metrics.settling_time) and metrics.damping >= min_damping
+    reached = math.isfinite(metrics.settling_time) and _shortfall(metrics.poles, dt, damping) == 0
     if not (reached and abs(metrics.settling_time / settling_time_target - 1) <= 0.05):
         kind = "critically damped" if damping == 1.0 else f"damping {damping:g}"
         raise ValueError(f"settling_time_target = {settling_time_target} s was not reached by a {kind} "
@@ -276,7 +301,7 @@ def _search_target(plant: ct.TransferFunction, structure: str, target: float, me
         raise ValueError(_too_fast(plant, structure, target, damping, fastest))
     names = _PARAMS[structure]
     loop = (names, *_sampled_plant(plant, dt), dt, method, int(round(max(10 * target, 10.0) / dt)))
-    theta = _global_search(lambda th: _penalised_settling(th, loop, _DAMPING_SLACK * damping, target), theta0)
+    theta = _global_search(lambda th: _penalised_settling(th, loop, damping, target), theta0)
     return _gains_from(names, theta, dt)
 
 
@@ -307,7 +332,8 @@ def fastest_controller(plant: ct.TransferFunction, structure: str, method: str =
     """The admissible loop of ``structure`` on ``plant`` that settles soonest: what bounds :func:`tune_controller`.
 
     Admissible means every closed-loop pole at a damping ratio >= 0.99 ζ, as in :func:`tune_controller`
-    (for ζ = 1: real poles; overshoot inside the 2 % band is allowed). The search is a bracketed scan then a
+    (for ζ = 1: every pole real, two real poles at least 1e-5 apart in z so that rounding cannot pair them;
+    overshoot inside the 2 % band is allowed). The search is a bracketed scan then a
     refinement: the tuner's starting gains for 40 crossover frequencies from 0.01 rad/s to a tenth of the
     Nyquist frequency ``π / dt`` (log-spaced) bracket the fastest loop; differential evolution over three
     decades of every gain either side of the best of them, then Nelder-Mead, minimise the settling time
@@ -322,8 +348,8 @@ def fastest_controller(plant: ct.TransferFunction, structure: str, method: str =
     method : str
         Discretisation of ``1/s`` (:data:`PID_METHODS`).
     damping : float
-        Smallest damping ratio ζ allowed (with the tuner's 1 % slack), 0.2 <= ζ <= 1; 1 (default): critically
-        damped.
+        Smallest damping ratio ζ allowed (with the tuner's 1 % slack below 1), 0.2 <= ζ <= 1; 1 (default):
+        critically damped, every pole real.
     dt : float
         Sample time, s, > 0 (keyword only); the paper's 0.01 s by default.
 
@@ -339,27 +365,27 @@ def fastest_controller(plant: ct.TransferFunction, structure: str, method: str =
 
     Examples
     --------
-    A critically damped PI on eq. 12 beats the no-overshoot bound of :func:`pi_settling_bound` (6.04 s)
+    A PI on eq. 12 with every pole real beats the no-overshoot bound of :func:`pi_settling_bound` (6.04 s)
     by overshooting inside the band:
 
     >>> from cdpr import paper_motor
     >>> fast = fastest_controller(paper_motor().position_tf, "PI")
     >>> m = fast.metrics
-    >>> bool(m.settling_time < pi_settling_bound(1.933)), bool(m.overshoot <= 2.0)
-    (True, True)
+    >>> bool(m.settling_time < pi_settling_bound(1.933)), bool(m.overshoot <= 2.0), bool(m.poles.imag.any())
+    (True, True, False)
     """
     dt, method, damping = _checked(structure, damping, dt, method)
     gd_num, gd_den = _sampled_plant(plant, dt)
-    names, min_damping = _PARAMS[structure], _DAMPING_SLACK * damping
+    names = _PARAMS[structure]
     scan = (names, gd_num, gd_den, dt, method, int(round(_SCAN_HORIZON / dt)))
     starts = [_initial_gains(structure, plant, w) for w in np.geomspace(0.01, 0.1 * math.pi / dt, 40)]
-    slowness = [_penalised_settling(th, scan, min_damping) for th in starts]
+    slowness = [_penalised_settling(th, scan, damping) for th in starts]
     if min(slowness) >= 1e3:
-        raise ValueError(f"no {structure} with every closed-loop pole at damping >= {min_damping:.3g} settles "
+        raise ValueError(f"no {structure} with {_admissible_text(damping)} settles "
                          f"within {_SCAN_HORIZON:g} s on this plant")
     horizon = max(3 * min(slowness), 100 * dt)
     loop = (names, gd_num, gd_den, dt, method, int(round(horizon / dt)))
-    theta = _global_search(lambda th: _penalised_settling(th, loop, min_damping), starts[int(np.argmin(slowness))])
+    theta = _global_search(lambda th: _penalised_settling(th, loop, damping), starts[int(np.argmin(slowness))])
     gains = _gains_from(names, theta, dt)
     ctrl = pid_tf(gains, dt, method)
     metrics = loop_metrics(ctrl, plant, horizon=horizon)

@@ -123,7 +123,8 @@ class TuningApp(Explorer):
         self.damping_target = NumberInput("Damping ratio ζ", 0.2, 1.0, 0.01, 1.0, "damping_target")
         self.tune = widgets.Button(description="Tune to the specification",
                                    tooltip="cdpr.tune_controller: the step of a damping-ζ second-order loop, every "
-                                           "closed-loop pole at damping >= 0.99 ζ (ζ = 1: critically damped)",
+                                           "closed-loop pole at damping >= 0.99 ζ, a lower bound "
+                                           "(ζ = 1: every pole real)",
                                    layout={"width": "auto"})
         self.tune.add_class("cdpr-tune")
         self.tune_message = widgets.HTML()

@@ -144,13 +144,17 @@ def sag_study(robot: Robot | None = None) -> list[SagCase]:
 
 def thread_friction_needed(drum_radius: float, thread_radius: float,
                            flank_half_angle: float = math.radians(30)) -> float:
-    """Friction coefficient that makes a drum self-holding on a fixed threaded shaft: ``cos β · r / r_t``.
+    """Friction coefficient that makes a drum self-holding on a fixed threaded shaft: ``sin β · r / r_t``.
 
     The cable pulls the drum sideways with its tension T (at right angles to
-    the shaft, which is what the thread keeps aligned); the thread's flanks
-    carry it with normal force ``T / cos β`` (flank half-angle β, 30° for a
-    metric thread) at the thread radius ``r_t``, so friction can resist at
-    most ``μ T r_t / cos β`` against the load ``T r``. Independent of T.
+    the shaft, which is what the thread keeps aligned). A flank at half-angle β
+    to the shaft's cross-section (30° for a metric, 60° thread) has its normal
+    at β to the shaft's axis, so only ``N sin β`` of its normal force N carries
+    the radial pull: ``N = T / sin β`` (2 T at 30°; an axial load would need
+    ``T / cos β``). With that force concentrated where the cable pulls (a
+    pressure spread around the shaft needs a little less), friction at the
+    thread radius ``r_t`` resists at most ``μ T r_t / sin β`` against the load
+    ``T r``. Independent of T.
 
     Parameters
     ----------
@@ -159,21 +163,21 @@ def thread_friction_needed(drum_radius: float, thread_radius: float,
     thread_radius : float
         r_t (m), > 0.
     flank_half_angle : float
-        β (rad), in [0, π/2); 30° by default.
+        β (rad), in (0, π/2]; 30° by default. π/2 is a plain bore (no wedge: ``N = T``).
 
     Examples
     --------
-    A thread as large as the drum with flat flanks needs μ = 1; 30° flanks, cos 30° = 0.866:
+    A thread as large as the drum in a plain bore needs μ = 1; with 30° flanks the wedge halves it, sin 30° = 0.5:
 
     >>> from cdpr.motion.sag import thread_friction_needed
     >>> nominal = thread_friction_needed(0.02, 0.02)
-    >>> thread_friction_needed(0.02, 0.02, 0.0), round(nominal, 3)
-    (1.0, 0.866)
+    >>> round(thread_friction_needed(0.02, 0.02, math.pi / 2), 12), round(nominal, 3)
+    (1.0, 0.5)
     """
     drum_radius = positive("drum_radius", drum_radius, "m")
     thread_radius = positive("thread_radius", thread_radius, "m")
-    flank_half_angle = real("flank_half_angle", flank_half_angle, lo=0.0, hi=math.pi / 2, hi_open=True, unit="rad")
-    return math.cos(flank_half_angle) * drum_radius / thread_radius
+    flank_half_angle = real("flank_half_angle", flank_half_angle, lo=0.0, hi=math.pi / 2, lo_open=True, unit="rad")
+    return math.sin(flank_half_angle) * drum_radius / thread_radius
 
 
 @dataclass(frozen=True)
