@@ -7,8 +7,12 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.control.transmission import (Transmission, datasheet_efficiency, reflected_dynamics,
-                                       staged_backdriving_efficiency)
+from cdpr.control.transmission import (
+    Transmission,
+    datasheet_efficiency,
+    reflected_dynamics,
+    staged_backdriving_efficiency,
+)
 
 P_SLOW = 0.04  # a P loop on eq. 12 with K P < p² / 4: overdamped, the position approaches its rest monotonically
 

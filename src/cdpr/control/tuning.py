@@ -79,7 +79,7 @@ def _initial_gains(structure: str, plant: ct.TransferFunction, w: float) -> NDAr
 
 
 def _shortfall(poles_z: ArrayLike, dt: float, damping: float) -> float:
-    """How far the z-plane ``poles_z`` of a loop sampled at ``dt`` (s) are from admissible at ``damping``; 0: admissible.
+    """How far the z-plane ``poles_z`` of a loop sampled at ``dt`` (s) are from admissible at ``damping`` (0: it is).
 
     Below ζ = 1: ``0.99 ζ`` less the smallest damping ratio (s = ln z / dt). At ζ = 1 (critically damped) every
     pole must be real and positive in z (real in s), two of them at least :data:`_SPLIT` apart: the shortfall is
