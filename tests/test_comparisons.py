@@ -357,3 +357,16 @@ def test_reading_comparisons_cover_every_reading_and_output():
     assert rows["paper", "power"].paper == cdpr.PAPER.value("sizing_output.power_hp")
     assert "default reading 'paper'" in rows["paper", "torque"].quantity
     assert all(c.chapter == "3.1" for c in rows.values())
+
+
+def test_pi_settling_row_is_marked_inferred():
+    """§3.3.2 prints "settling times 1.5 and 4 seconds" for three loops without saying whose; the 4 s is the PI's
+    only by our reading, so that row (and only it) is flagged and its table cell says "(inferred)"."""
+    assert "settling times 1.5 and 4 seconds" in cdpr.PAPER["controllers.settling_times"].source
+    rows = [c for c in comparisons.chapter("3.3.2") if "settling time" in c.quantity]
+    flagged = {c.quantity.split()[0] for c in rows if c.paper_inferred}
+    assert flagged == {"PI"} == set(cdpr.PAPER_SETTLING_INFERRED)
+    pi = next(c for c in rows if c.paper_inferred)
+    assert pi.paper == 4.0
+    cells = cdpr.ComparisonTable(rows).rows()
+    assert [cell[1].endswith("(inferred)") for cell in cells] == [c.paper_inferred for c in rows]

@@ -156,3 +156,4 @@ def test_loop_metrics_carry_the_step_python_control_gives(name):
 
 def test_paper_settling_targets_are_section_3_3_2s():
     assert cdpr.paper_settling_targets() == {"PID": 1.5, "PI": 4.0, "PD": 1.5}  # §3.3.2, read by hand
+    assert "inference" in cdpr.paper_settling_targets.__doc__ and cdpr.PAPER_SETTLING_INFERRED == {"PI"}

@@ -139,6 +139,10 @@ class Comparison:
     paper_printed : str
         The paper's value with the digits it prints (e.g. ``"16.7119"``);
         empty for values derived from several entries (then ``paper`` is shown).
+    paper_inferred : bool
+        True when the paper prints the value but not against this quantity, so that pairing them is our
+        reading of its text (§3.3.2's "settling times 1.5 and 4 seconds": the 4 s for the PI); every table
+        marks the paper's value "inferred".
     """
 
     quantity: str
@@ -149,6 +153,7 @@ class Comparison:
     chapter: str = ""
     calibrated: bool = False
     paper_printed: str = ""
+    paper_inferred: bool = False
 
     @property
     def difference(self) -> float:

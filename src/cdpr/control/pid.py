@@ -52,6 +52,7 @@ __all__ = [
     "paper_gains",
     "paper_controllers",
     "paper_settling_targets",
+    "PAPER_SETTLING_INFERRED",
     "closed_loop",
     "loop_metrics",
     "settling_time",
@@ -229,11 +230,18 @@ def paper_controllers(dt: float = PAPER_DT, method: str = "backward_euler") -> d
     return {name: pid_tf(g, dt, method) for name, g in paper_gains().items()}
 
 
-def paper_settling_targets() -> dict[str, float]:
-    """§3.3.2's settling-time target of each of Table 4's loops, s, from ``data/paper.json``.
+#: The loops whose target :func:`paper_settling_targets` infers rather than reads: the PI's 4 s.
+PAPER_SETTLING_INFERRED = frozenset({"PI"})
 
-    The paper gives two, 1.5 s and 4 s (``controllers.settling_times``): the first for the PID and the PD, the
-    second for the PI.
+
+def paper_settling_targets() -> dict[str, float]:
+    """§3.3.2's settling-time target of each of Table 4's loops, s, from ``data/paper.json``: an inference.
+
+    The paper gives two, "settling times 1.5 and 4 seconds" (``controllers.settling_times``), for three
+    loops, without saying which is whose. We read the first for the PID and the PD (Table 4's loops settle in
+    it) and the second for the PI (:data:`PAPER_SETTLING_INFERRED`): the paper never assigns 4 s to the PI,
+    and Table 4's PI does not settle in it. Comparisons against these targets are marked inferred
+    (:attr:`cdpr.Comparison.paper_inferred`).
     """
     fast, slow = PAPER.value("controllers.settling_times")
     return {"PID": float(fast), "PI": float(slow), "PD": float(fast)}

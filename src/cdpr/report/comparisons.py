@@ -24,7 +24,7 @@ from types import MappingProxyType
 import numpy as np
 
 from ..control.evaluation import evaluate_controllers
-from ..control.pid import loop_metrics, paper_controllers, paper_settling_targets
+from ..control.pid import PAPER_SETTLING_INFERRED, loop_metrics, paper_controllers, paper_settling_targets
 from ..control.synchronisation import motor_pair, step_gap
 from ..identification.dc_motor import paper_motor
 from ..identification.fitting import identify_first_order
@@ -181,16 +181,23 @@ def _identification() -> list[Comparison]:
 
 # --------------------------------------------------------------------------- chapter 3.3.2
 def _loops() -> list[Comparison]:
-    """Settling time and smallest damping ratio of Table 4's loops with eq. 12, against §3.3.2."""
+    """Settling time and smallest damping ratio of Table 4's loops with eq. 12, against §3.3.2.
+
+    §3.3.2 prints two settling times for three loops and does not say which is whose: the PI's 4 s is our
+    reading (:func:`cdpr.paper_settling_targets`), so its row is marked inferred; the PID's and PD's 1.5 s
+    also are pairings of ours, but the only ones under which those loops meet a target.
+    """
     plant = paper_motor().position_tf
     rep = PAPER["controllers.settling_times"]
-    targets = paper_settling_targets()  # which of §3.3.2's two settling times each loop claims
+    targets = paper_settling_targets()  # which of §3.3.2's two settling times each loop claims: our reading
     out = []
     for name, c in paper_controllers().items():
         m = loop_metrics(c, plant)
         i = rep.value.index(targets[name])
-        out.append(Comparison(f"{name} loop: 2 % settling time", float(rep.value[i]), float(m.settling_time), "s",
-                              rep.source, "3.3.2", paper_printed=rep.printed[i]))
+        inferred = name in PAPER_SETTLING_INFERRED
+        label = f"{name} loop: 2 % settling time" + (" (which target is the PI's: our reading)" if inferred else "")
+        out.append(Comparison(label, float(rep.value[i]), float(m.settling_time), "s",
+                              rep.source, "3.3.2", paper_printed=rep.printed[i], paper_inferred=inferred))
         out.append(compare("controllers.damping_ratio", m.damping, f"{name} loop: smallest damping ratio",
                            chapter="3.3.2"))
     return out

@@ -110,6 +110,8 @@ class Table:
 
 #: What the "Ours is" column of a :class:`ComparisonTable` says of a calibrated row, and of any other.
 CALIBRATED_LABEL, COMPUTED_LABEL = "calibrated to the paper", "computed"
+#: What follows the paper's value of a row whose pairing with the paper is our reading (:attr:`Comparison.paper_inferred`).
+INFERRED_LABEL = " (inferred)"
 
 
 class ComparisonTable(tuple):
@@ -118,7 +120,8 @@ class ComparisonTable(tuple):
     The paper's value is shown with the digits the paper prints; ours and the
     difference to ``digits`` significant figures. The "Ours is" column says
     "calibrated to the paper" for calibrated rows (:attr:`cdpr.Comparison.calibrated`)
-    and "computed" for the others.
+    and "computed" for the others; the paper's value of a row paired with it by our reading of its text
+    (:attr:`cdpr.Comparison.paper_inferred`) is followed by "(inferred)".
     """
 
     columns = ("Quantity", "Paper", "Ours", "Unit", "Difference", "Difference (%)", "Ours is", "Paper source",
@@ -136,7 +139,7 @@ class ComparisonTable(tuple):
             return f"{v:.{digits}g}"
 
         return [
-            (c.quantity, c.paper_printed or fmt(c.paper), fmt(c.ours), c.unit, fmt(c.difference),
+            (c.quantity, (c.paper_printed or fmt(c.paper)) + (INFERRED_LABEL if c.paper_inferred else ""), fmt(c.ours), c.unit, fmt(c.difference),
              f"{c.difference_percent:+.1f}", CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source,
              c.chapter)
             for c in self
