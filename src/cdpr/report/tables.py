@@ -110,7 +110,7 @@ class Table:
 
 #: What the "Ours is" column of a :class:`ComparisonTable` says of a calibrated row, and of any other.
 CALIBRATED_LABEL, COMPUTED_LABEL = "calibrated to the paper", "computed"
-#: What follows the paper's value of a row whose pairing with the paper is our reading (:attr:`Comparison.paper_inferred`).
+#: What follows the paper's value of a row paired with it by our reading (:attr:`cdpr.Comparison.paper_inferred`).
 INFERRED_LABEL = " (inferred)"
 
 
@@ -139,8 +139,8 @@ class ComparisonTable(tuple):
             return f"{v:.{digits}g}"
 
         return [
-            (c.quantity, (c.paper_printed or fmt(c.paper)) + (INFERRED_LABEL if c.paper_inferred else ""), fmt(c.ours), c.unit, fmt(c.difference),
-             f"{c.difference_percent:+.1f}", CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source,
+            (c.quantity, (c.paper_printed or fmt(c.paper)) + (INFERRED_LABEL if c.paper_inferred else ""), fmt(c.ours),
+             c.unit, fmt(c.difference), f"{c.difference_percent:+.1f}", CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source,
              c.chapter)
             for c in self
         ]
