@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+import control
 import numpy as np
 import pytest
 
@@ -48,6 +49,29 @@ def test_mechanisms():
     mech = sag.mechanism_study(n=3)
     assert mech.peak_load == pytest.approx(1.0725, abs=1e-3)
     assert mech.peak_load_percent == pytest.approx(100 * 1.0725 / 1.42, abs=0.1)  # Table 3's 1.42 N·m stall torque
-    assert mech.thread_mu_largest_thread == pytest.approx(math.cos(math.pi / 6))
+    assert mech.thread_mu_largest_thread == pytest.approx(math.sin(math.pi / 6))  # 0.5: see the hand test above
+    assert mech.thread_mu_shaft == pytest.approx(0.5 * cdpr.table1_robot().pulley_radius / 0.003)
     assert mech.friction.shape == mech.friction_worst.shape == (3,)
     assert mech.table4_integral_gains == (0.00034, 0.00598)
+
+
+def test_sag_study_consistent_counts_mix():
+    """Issue 24: eq. 12 in degrees with Table 4's gains per encoder count (× 4480/360 = 12.44, N kept).
+
+    python-control: that PD (backward Euler, D N (z - 1)/((1 + N dt) z - 1)) on c2d(17.18/(s² + 1.933 s), zoh)
+    has a smallest pole damping of 0.77 (chapter 3.3.2's encoder-count row). The referee's own simulator gives the
+    loaded PD moves 0.26 / 0.29 % (horizontal), 5.5 / 7.6 % (diagonal), 0.0 / 13.7 % (vertical), deviation / end;
+    the vertical end is the steady offset load / P in counts, so the same as with plant and controller in counts.
+    """
+    f, dt = 4480 / 360, 0.01
+    pd = cdpr.paper_gains()["PD"]
+    z = control.tf([1, 0], [1], dt)
+    c = f * pd.P + f * pd.D * pd.N * (z - 1) / ((1 + pd.N * dt) * z - 1)
+    loop = control.feedback(c * control.c2d(control.tf([17.18], [1, 1.933, 0]), dt, "zoh"), 1)
+    assert control.damp(loop, doprint=False)[1].min() == pytest.approx(0.77, abs=0.01)
+    cases = {(k.reading, k.controller): k.errors for k in sag.sag_study()}
+    mix = cases[sag.COUNTS_ON_DEGREES, "PD"]
+    referee = {"horizontal": (0.26, 0.29), "diagonal": (5.5, 7.6), "vertical": (0.0, 13.7)}
+    for name, (dev, end) in referee.items():
+        assert mix[name].deviation == pytest.approx(dev, abs=0.1) and mix[name].end == pytest.approx(end, abs=0.1)
+    assert mix["vertical"].end == pytest.approx(cases["encoder counts", "PD"]["vertical"].end, abs=0.05)

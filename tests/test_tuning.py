@@ -131,6 +131,8 @@ def test_tuner_reaches_pi_targets_only_the_global_search_finds(target, zeta):
     ts, damping = _grid_pi(res.gains.P, res.gains.I)
     assert abs(ts / target - 1) <= 0.05
     assert damping >= 0.99 * zeta - 1e-9
+    if zeta < 1.0:  # the requested ζ is a floor: the referee's independent loop at 4 s has 0.88, above 0.7
+        assert damping == pytest.approx(0.88, abs=0.01)
 
 
 def test_fastest_controller_bad_arguments():

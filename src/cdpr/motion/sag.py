@@ -49,6 +49,7 @@ from .simulation import simulate_move
 
 __all__ = [
     "UNITS_PER_REV",
+    "COUNTS_ON_DEGREES",
     "pd_offsets",
     "SagCase",
     "sag_study",
@@ -66,6 +67,10 @@ __all__ = [
 #: Readings of eqs. 11–12: the plant's position unit as units per drum revolution. "rpm": eq. 11 in rpm, eq. 12
 #: in rpm·s (6°); "degrees": °/s and degrees (the book's reading); "encoder counts": counts/s and counts.
 UNITS_PER_REV = {"rpm": 60.0, "degrees": DEGREES_PER_REV, "encoder counts": float(PAPER_ENCODER_PPR)}
+
+#: :func:`sag_study`'s consistent mix: eq. 12 in degrees (the reading the free-speed check passes) with Table 4's
+#: gains per encoder count, chapter 3.3.2's last unit reading (its PD at a smallest damping ratio of 0.77).
+COUNTS_ON_DEGREES = "degrees, Table 4's gains per encoder count"
 
 
 def _percent() -> float:
@@ -111,7 +116,7 @@ class SagCase:
     Attributes
     ----------
     reading : str
-        Key of :data:`UNITS_PER_REV`.
+        Key of :data:`UNITS_PER_REV` (plant and controller in that unit), or :data:`COUNTS_ON_DEGREES`.
     controller : str
         "PD", "PI" or "PID" (Table 4).
     errors : dict
@@ -129,7 +134,13 @@ class SagCase:
 
 
 def sag_study(robot: Robot | None = None) -> list[SagCase]:
-    """Every reading of :data:`UNITS_PER_REV` × every Table 4 controller, the moves loaded.
+    """Every reading of :data:`UNITS_PER_REV` × every Table 4 controller, the moves loaded, then the mix
+    :data:`COUNTS_ON_DEGREES`.
+
+    Under a reading of :data:`UNITS_PER_REV` the plant and the controller share its unit, so Table 4's loops
+    keep their design and only the load's offset ``load / P`` changes size. The mix keeps the plant in degrees
+    and lets Table 4's gains act on encoder counts (P, I and D times 4480/360 = 12.4, N kept): the encoder-count
+    reading of the controller without that reading's too-slow motor.
 
     Parameters
     ----------
@@ -138,8 +149,13 @@ def sag_study(robot: Robot | None = None) -> list[SagCase]:
     """
     robot = robot or table1_robot()
     ctrls = paper_controllers()
-    return [SagCase(reading, name, move_errors(robot, drive=DriveParams(units_per_rev=units), controller=c))
-            for reading, units in UNITS_PER_REV.items() for name, c in ctrls.items()]
+    cases = [SagCase(reading, name, move_errors(robot, drive=DriveParams(units_per_rev=units), controller=c))
+             for reading, units in UNITS_PER_REV.items() for name, c in ctrls.items()]
+    per_count = UNITS_PER_REV["encoder counts"] / DEGREES_PER_REV  # counts per degree
+    for name, g in paper_gains().items():
+        scaled = PIDGains(P=g.P * per_count, I=g.I * per_count, D=g.D * per_count, N=g.N)
+        cases.append(SagCase(COUNTS_ON_DEGREES, name, move_errors(robot, controller=pid_tf(scaled, PAPER_DT))))
+    return cases
 
 
 def thread_friction_needed(drum_radius: float, thread_radius: float,
