@@ -198,3 +198,18 @@ def test_tuner_bad_structure_and_target():
         cdpr.tune_controller(PLANT, "PIDD", 1.5, dt=0.01)
     with pytest.raises(ValueError, match="settling_time_target"):
         cdpr.tune_controller(PLANT, "PD", 0.01, dt=0.01)
+
+
+def test_critically_damped_derivative_against_python_control():
+    """P + D s on 17.18/(s² + 1.933 s) with D = (2√(K P) - a)/K: python-control's continuous loop has a double
+    pole at -√(K P), damping 1. 81.4 × Table 4's P with Table 4's D kept instead gives ζ = (a + K D)/(2√(K P))
+    = (1.933 + 17.18 · 0.155)/(2√(17.18 · 24.13)) = 0.113."""
+    p = 81.42 * 0.2964
+    d = cdpr.critically_damped_derivative(p, 17.18, 1.933)
+    loop = control.feedback(control.tf([d, p], [1]) * control.tf([17.18], [1, 1.933, 0]), 1)
+    wn, zeta, poles = control.damp(loop, doprint=False)
+    assert zeta == pytest.approx([1.0, 1.0], abs=1e-6) and wn == pytest.approx([math.sqrt(17.18 * p)] * 2, rel=1e-6)
+    kept = control.feedback(control.tf([0.155, p], [1]) * control.tf([17.18], [1, 1.933, 0]), 1)
+    assert control.damp(kept, doprint=False)[1].min() == pytest.approx(0.113, abs=1e-3)
+    with pytest.raises(ValueError, match="proportional"):
+        cdpr.critically_damped_derivative(0.01, 17.18, 1.933)

@@ -216,6 +216,7 @@ VALID = {
     "tune_controller": lambda: {"plant": _PLANT, "structure": "PD", "settling_time_target": 1.5},
     "fastest_controller": lambda: {"plant": _PLANT, "structure": "PI"},
     "pi_settling_bound": lambda: {"pole": 1.933},
+    "critically_damped_derivative": lambda: {"proportional": 24.0, "gain": 17.18, "pole": 1.933},
     "DriveParams": lambda: {},
     "reflected_dynamics": lambda: {"stall_torque": 1.42, "free_speed_rpm": 150.0, "gear_ratio": 70.0,
                                    "motor_mass": 0.22, "motor_diameter": 0.037, "driving_efficiency": 0.4},

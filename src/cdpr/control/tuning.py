@@ -37,7 +37,8 @@ from .pid import (
     settling_time,
 )
 
-__all__ = ["TunedController", "tune_controller", "fastest_controller", "pi_settling_bound"]
+__all__ = ["TunedController", "tune_controller", "fastest_controller", "pi_settling_bound",
+           "critically_damped_derivative"]
 
 
 @dataclass(frozen=True)
@@ -419,3 +420,32 @@ def pi_settling_bound(pole: float, threshold: float = 0.02) -> float:
     """
     pole = positive("pole", pole, "1/s")
     return critically_damped_settling_factor(threshold) / (pole / 2.0)
+
+
+def critically_damped_derivative(proportional: float, gain: float, pole: float) -> float:
+    """The D that makes ``P + D s`` on ``gain / (s (s + pole))`` critically damped: ``(2 √(gain P) - pole) / gain``.
+
+    The continuous loop's characteristic polynomial is ``s² + (pole + gain D) s + gain P``; its two roots meet
+    (ζ = 1) when ``pole + gain D = 2 √(gain P)``. No derivative filter and no sampling: sampled at 0.01 s with
+    Table 4's filter, a loop this stiff is less damped than the continuous one.
+
+    Parameters
+    ----------
+    proportional : float
+        P (PWM % per degree), > 0, at least ``pole² / (4 gain)`` (below it the loop is overdamped with D = 0).
+    gain : float
+        The plant's gain K (eq. 12's 17.18, ° / s² per PWM %), > 0.
+    pole : float
+        The plant's pole a (1/s), > 0.
+
+    Examples
+    --------
+    81 times Table 4's P (0.2964) on eq. 12:
+
+    >>> round(critically_damped_derivative(81 * 0.2964, 17.18, 1.933), 3)
+    2.252
+    """
+    gain, pole = positive("gain", gain), positive("pole", pole, "1/s")
+    proportional = real("proportional", proportional, lo=pole ** 2 / (4 * gain),
+                        unit="PWM %/°; below pole²/(4 gain) no D is needed: the loop is overdamped with D = 0")
+    return (2.0 * math.sqrt(gain * proportional) - pole) / gain
