@@ -140,8 +140,8 @@ class ComparisonTable(tuple):
 
         return [
             (c.quantity, (c.paper_printed or fmt(c.paper)) + (INFERRED_LABEL if c.paper_inferred else ""), fmt(c.ours),
-             c.unit, fmt(c.difference), f"{c.difference_percent:+.1f}", CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source,
-             c.chapter)
+             c.unit, fmt(c.difference), f"{c.difference_percent:+.1f}",
+             CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source, c.chapter)
             for c in self
         ]
 
