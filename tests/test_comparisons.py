@@ -370,3 +370,17 @@ def test_pi_settling_row_is_marked_inferred():
     assert pi.paper == 4.0
     cells = cdpr.ComparisonTable(rows).rows()
     assert [cell[1].endswith("(inferred)") for cell in cells] == [c.paper_inferred for c in rows]
+
+
+def test_table2_agreement_is_worded_as_a_calibration():
+    """Issue 24 item 9: under the default reading, Table 2's torque, speed and power come out within 1.02 % (the
+    independent closed forms of tests/references.py against data/paper.json); since that reading was selected
+    because it lands there, the introduction and chapter 2.3 call the agreement a calibration, not a reproduction."""
+    ours = {"torque": PAPER_TAU, "speed_rpm": PAPER_RPM, "power_hp": horsepower(PAPER_TAU, PAPER_RPM)}
+    worst = max(abs(100 * (v / cdpr.PAPER.value(f"sizing_output.{k}") - 1)) for k, v in ours.items())
+    assert worst == pytest.approx(1.02, abs=0.01)
+    for stem in ("00_introduction", "03_velocity_analysis"):
+        text = " ".join(c.source for c in nbformat.read(NOTEBOOKS[0].parent / f"{stem}.ipynb", as_version=4).cells
+                        if c.cell_type == "markdown")
+        assert "reproduces Table 2" not in text and "settles it" not in text
+        assert "calibrat" in text and "selected" in text
