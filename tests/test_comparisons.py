@@ -368,3 +368,30 @@ def test_reading_comparisons_cover_every_reading_and_output():
     assert rows["paper", "power"].paper == cdpr.PAPER.value("sizing_output.power_hp")
     assert "default reading 'paper'" in rows["paper", "torque"].quantity
     assert all(c.chapter == "3.1" for c in rows.values())
+
+
+def test_pi_settling_row_is_marked_inferred():
+    """§3.3.2 prints "settling times 1.5 and 4 seconds" for three loops without saying whose; the 4 s is the PI's
+    only by our reading, so that row (and only it) is flagged and its table cell says "(inferred)"."""
+    assert "settling times 1.5 and 4 seconds" in cdpr.PAPER["controllers.settling_times"].source
+    rows = [c for c in comparisons.chapter("3.3.2") if "settling time" in c.quantity]
+    flagged = {c.quantity.split()[0] for c in rows if c.paper_inferred}
+    assert flagged == {"PI"} == set(cdpr.PAPER_SETTLING_INFERRED)
+    pi = next(c for c in rows if c.paper_inferred)
+    assert pi.paper == 4.0
+    cells = cdpr.ComparisonTable(rows).rows()
+    assert [cell[1].endswith("(inferred)") for cell in cells] == [c.paper_inferred for c in rows]
+
+
+def test_table2_agreement_is_worded_as_a_calibration():
+    """Issue 24 item 9: under the default reading, Table 2's torque, speed and power come out within 1.02 % (the
+    independent closed forms of tests/references.py against data/paper.json); since that reading was selected
+    because it lands there, the introduction and chapter 2.3 call the agreement a calibration, not a reproduction."""
+    ours = {"torque": PAPER_TAU, "speed_rpm": PAPER_RPM, "power_hp": horsepower(PAPER_TAU, PAPER_RPM)}
+    worst = max(abs(100 * (v / cdpr.PAPER.value(f"sizing_output.{k}") - 1)) for k, v in ours.items())
+    assert worst == pytest.approx(1.02, abs=0.01)
+    for stem in ("00_introduction", "03_velocity_analysis"):
+        text = " ".join(c.source for c in nbformat.read(NOTEBOOKS[0].parent / f"{stem}.ipynb", as_version=4).cells
+                        if c.cell_type == "markdown")
+        assert "reproduces Table 2" not in text and "settles it" not in text
+        assert "calibrat" in text and "selected" in text

@@ -50,6 +50,7 @@ from .simulation import MOVE_ARRIVALS, simulate_move
 __all__ = [
     "UNITS_PER_REV",
     "EFFECTOR_ALONE",
+    "COUNTS_ON_DEGREES",
     "pd_offsets",
     "SagCase",
     "sag_study",
@@ -71,6 +72,10 @@ EFFECTOR_ALONE = (0.04, 0.08)
 #: Readings of eqs. 11–12: the plant's position unit as units per drum revolution. "rpm": eq. 11 in rpm, eq. 12
 #: in rpm·s (6°); "degrees": °/s and degrees (the book's reading); "encoder counts": counts/s and counts.
 UNITS_PER_REV = {"rpm": 60.0, "degrees": DEGREES_PER_REV, "encoder counts": float(PAPER_ENCODER_PPR)}
+
+#: :func:`sag_study`'s consistent mix: eq. 12 in degrees (the reading the free-speed check passes) with Table 4's
+#: gains per encoder count, chapter 3.3.2's last unit reading (its PD at a smallest damping ratio of 0.77).
+COUNTS_ON_DEGREES = "degrees, Table 4's gains per encoder count"
 
 
 def _percent() -> float:
@@ -116,7 +121,7 @@ class SagCase:
     Attributes
     ----------
     reading : str
-        Key of :data:`UNITS_PER_REV`.
+        Key of :data:`UNITS_PER_REV` (plant and controller in that unit), or :data:`COUNTS_ON_DEGREES`.
     controller : str
         "PD", "PI" or "PID" (Table 4).
     errors : dict
@@ -134,7 +139,13 @@ class SagCase:
 
 
 def sag_study(robot: Robot | None = None) -> list[SagCase]:
-    """Every reading of :data:`UNITS_PER_REV` × every Table 4 controller, the moves loaded.
+    """Every reading of :data:`UNITS_PER_REV` × every Table 4 controller, the moves loaded, then the mix
+    :data:`COUNTS_ON_DEGREES`.
+
+    Under a reading of :data:`UNITS_PER_REV` the plant and the controller share its unit, so Table 4's loops
+    keep their design and only the load's offset ``load / P`` changes size. The mix keeps the plant in degrees
+    and lets Table 4's gains act on encoder counts (P, I and D times 4480/360 = 12.4, N kept): the encoder-count
+    reading of the controller without that reading's too-slow motor.
 
     Parameters
     ----------
@@ -143,19 +154,28 @@ def sag_study(robot: Robot | None = None) -> list[SagCase]:
     """
     robot = robot or table1_robot()
     ctrls = paper_controllers()
-    return [SagCase(reading, name, move_errors(robot, drive=DriveParams(units_per_rev=units), controller=c))
-            for reading, units in UNITS_PER_REV.items() for name, c in ctrls.items()]
+    cases = [SagCase(reading, name, move_errors(robot, drive=DriveParams(units_per_rev=units), controller=c))
+             for reading, units in UNITS_PER_REV.items() for name, c in ctrls.items()]
+    per_count = UNITS_PER_REV["encoder counts"] / DEGREES_PER_REV  # counts per degree
+    for name, g in paper_gains().items():
+        scaled = PIDGains(P=g.P * per_count, I=g.I * per_count, D=g.D * per_count, N=g.N)
+        cases.append(SagCase(COUNTS_ON_DEGREES, name, move_errors(robot, controller=pid_tf(scaled, PAPER_DT))))
+    return cases
 
 
 def thread_friction_needed(drum_radius: float, thread_radius: float,
                            flank_half_angle: float = math.radians(30)) -> float:
-    """Friction coefficient that makes a drum self-holding on a fixed threaded shaft: ``cos β · r / r_t``.
+    """Friction coefficient that makes a drum self-holding on a fixed threaded shaft: ``sin β · r / r_t``.
 
     The cable pulls the drum sideways with its tension T (at right angles to
-    the shaft, which is what the thread keeps aligned); the thread's flanks
-    carry it with normal force ``T / cos β`` (flank half-angle β, 30° for a
-    metric thread) at the thread radius ``r_t``, so friction can resist at
-    most ``μ T r_t / cos β`` against the load ``T r``. Independent of T.
+    the shaft, which is what the thread keeps aligned). A flank at half-angle β
+    to the shaft's cross-section (30° for a metric, 60° thread) has its normal
+    at β to the shaft's axis, so only ``N sin β`` of its normal force N carries
+    the radial pull: ``N = T / sin β`` (2 T at 30°; an axial load would need
+    ``T / cos β``). With that force concentrated where the cable pulls (a
+    pressure spread around the shaft needs a little less), friction at the
+    thread radius ``r_t`` resists at most ``μ T r_t / sin β`` against the load
+    ``T r``. Independent of T.
 
     Parameters
     ----------
@@ -164,21 +184,21 @@ def thread_friction_needed(drum_radius: float, thread_radius: float,
     thread_radius : float
         r_t (m), > 0.
     flank_half_angle : float
-        β (rad), in [0, π/2); 30° by default.
+        β (rad), in (0, π/2]; 30° by default. π/2 is a plain bore (no wedge: ``N = T``).
 
     Examples
     --------
-    A thread as large as the drum with flat flanks needs μ = 1; 30° flanks, cos 30° = 0.866:
+    A thread as large as the drum in a plain bore needs μ = 1; with 30° flanks the wedge halves it, sin 30° = 0.5:
 
     >>> from cdpr.motion.sag import thread_friction_needed
     >>> nominal = thread_friction_needed(0.02, 0.02)
-    >>> thread_friction_needed(0.02, 0.02, 0.0), round(nominal, 3)
-    (1.0, 0.866)
+    >>> round(thread_friction_needed(0.02, 0.02, math.pi / 2), 12), round(nominal, 3)
+    (1.0, 0.5)
     """
     drum_radius = positive("drum_radius", drum_radius, "m")
     thread_radius = positive("thread_radius", thread_radius, "m")
-    flank_half_angle = real("flank_half_angle", flank_half_angle, lo=0.0, hi=math.pi / 2, hi_open=True, unit="rad")
-    return math.cos(flank_half_angle) * drum_radius / thread_radius
+    flank_half_angle = real("flank_half_angle", flank_half_angle, lo=0.0, hi=math.pi / 2, lo_open=True, unit="rad")
+    return math.sin(flank_half_angle) * drum_radius / thread_radius
 
 
 @dataclass(frozen=True)

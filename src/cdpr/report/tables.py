@@ -129,6 +129,8 @@ def signed_percent(value: float) -> str:
 
 #: What the "Ours is" column of a :class:`ComparisonTable` says of a calibrated row, and of any other.
 CALIBRATED_LABEL, COMPUTED_LABEL = "calibrated to the paper", "computed"
+#: What follows the paper's value of a row paired with it by our reading (:attr:`cdpr.Comparison.paper_inferred`).
+INFERRED_LABEL = " (inferred)"
 
 
 class ComparisonTable(tuple):
@@ -137,7 +139,8 @@ class ComparisonTable(tuple):
     The paper's value is shown with the digits the paper prints; ours and the
     difference to ``digits`` significant figures. The "Ours is" column says
     "calibrated to the paper" for calibrated rows (:attr:`cdpr.Comparison.calibrated`)
-    and "computed" for the others.
+    and "computed" for the others; the paper's value of a row paired with it by our reading of its text
+    (:attr:`cdpr.Comparison.paper_inferred`) is followed by "(inferred)".
     """
 
     columns = ("Quantity", "Paper", "Ours", "Unit", "Difference", "Difference (%)", "Ours is", "Paper source",
@@ -155,9 +158,9 @@ class ComparisonTable(tuple):
             return f"{v:.{digits}g}"
 
         return [
-            (c.quantity, c.paper_printed or fmt(c.paper), fmt(c.ours), c.unit, fmt(c.difference),
-             signed_percent(c.difference_percent), CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source,
-             c.chapter)
+            (c.quantity, (c.paper_printed or fmt(c.paper)) + (INFERRED_LABEL if c.paper_inferred else ""), fmt(c.ours),
+             c.unit, fmt(c.difference), signed_percent(c.difference_percent),
+             CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source, c.chapter)
             for c in self
         ]
 
