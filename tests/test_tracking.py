@@ -14,9 +14,9 @@ from cdpr.video import VideoReader, calibrate, frame_corners, path_error, track,
 from references import VIDEO_RMS_MAX
 
 
-def _drawn_video(path, centres, size=(320, 240), fps=25.0, hide=None):
+def _drawn_video(path, centres, size=(320, 240), fps=25.0, hide=None, edge=0):
     """An MJPG avi (quality 100) of a green disc (radius 9 px) drawn anti-aliased at ``centres`` (px; None: no
-    disc); in frame ``hide`` a grey card covers the disc's left half."""
+    disc); in frame ``hide`` a grey card covers the disc's left part, up to ``edge`` px from its centre column."""
     w = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"MJPG"), fps, size)
     w.set(cv2.VIDEOWRITER_PROP_QUALITY, 100)
     for c in centres:
@@ -24,7 +24,8 @@ def _drawn_video(path, centres, size=(320, 240), fps=25.0, hide=None):
         if c is not None:
             cv2.circle(img, tuple(int(round(v * 16)) for v in c), 9 * 16, (60, 200, 30), -1, cv2.LINE_AA, 4)
         if hide is not None and len(centres) > hide and c is centres[hide]:
-            cv2.rectangle(img, (int(c[0]) - 12, int(c[1]) - 12), (int(c[0]), int(c[1]) + 12), (110, 110, 110), -1)
+            cv2.rectangle(img, (int(c[0]) - 12, int(c[1]) - 12), (int(c[0]) + edge, int(c[1]) + 12), (110, 110, 110),
+                          -1)
         w.write(img)
     w.release()
     return path
@@ -47,14 +48,23 @@ def test_sub_pixel_centres_and_lost_frames_never_interpolated(tmp_path, robot):
     assert err.max() < 0.1  # px
 
 
-def test_a_half_hidden_marker_is_flagged_partial(tmp_path, robot):
+@pytest.mark.parametrize("edge, quality", [(-3, "partial"), (0, "lost")], ids=["a-third-hidden", "half-hidden"])
+def test_a_partly_hidden_marker_is_partial_only_while_its_centre_can_be_trusted(tmp_path, robot, edge, quality):
+    # the card covers the disc (radius 9 px) up to 3 px left of its centre (29 % hidden, by the circular segment's
+    # area (θ - sin θ) / 2π with cos(θ/2) = 3/9), or up to and including its centre column (60 % hidden)
     centres = [(100.0 + 2 * k, 120.0) for k in range(8)]
-    video = _drawn_video(tmp_path / "hidden.avi", centres, hide=7)
+    video = _drawn_video(tmp_path / "hidden.avi", centres, hide=7, edge=edge)
     cal = calibrate([[0, 239], [319, 239], [319, 0], [0, 0]], frame_corners(robot), (320, 240))
     path = track(video, cal)
-    assert path.quality == ("ok",) * 7 + ("partial",) and path.n_lost == 0
-    assert "of its usual" in path.reasons[7] and "occluded" in path.reasons[7]
-    assert np.isfinite(path.x[7])
+    assert path.quality == ("ok",) * 7 + (quality,)
+    if quality == "partial":
+        assert "of its usual" in path.reasons[7] and "occluded" in path.reasons[7]
+        # the centre from the outline (a circle fitted to its arc), not the centroid of what shows (by hand, the
+        # centroid of the disc minus a segment 29 % of its area, 3 to 9 px left of the centre: 2.4 px to the right);
+        # to about a pixel: MJPG, like H.264, keeps the colour at half the resolution (4:2:0)
+        assert np.hypot(path.u[7] - centres[7][0], path.v[7] - centres[7][1]) < 1.2
+    else:
+        assert path.reasons[7] == "marker hidden (40% of its area visible)" and np.isnan(path.x[7])
 
 
 def test_deviation_from_the_line_between_the_ends(tmp_path):

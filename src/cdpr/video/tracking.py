@@ -12,22 +12,64 @@ the marker, a disc of one colour, in each frame:
    chroma (its colour minus its grey level): 1 on the marker, 0 on any grey,
    and linear in between, so a pixel half covered by the marker (its
    anti-aliased or motion-blurred edge) scores one half.
-2. **Blob.** Pixels above half the score's peak (and at least
+2. **Candidates.** Pixels above half the score's peak (and at least
    :data:`MIN_SCORE`) form a mask; a morphological closing bridges thin
-   lines in front of the marker (a cable crossing it); the largest connected
-   piece is the marker.
-3. **Sub-pixel centre.** The centre is the score-weighted centroid of the
-   blob and its edge (pixels the closing filled count as marker), hundredths
-   of a pixel on a sharp marker.
-4. **Region of interest.** The next frame is searched in a window around
-   the position predicted from the last two (a few marker diameters); the
-   whole frame only when the marker is lost or touches the window's edge.
+   lines in front of the marker (a cable crossing it); each connected piece
+   is a candidate, with its area, its roundness (its area over that of its
+   smallest enclosing circle, ``cv2.minEnclosingCircle``), its colour score
+   (the median over its pixels) and its hue (the angle between its mean
+   chroma and the marker's).
+3. **Gates: no false locks.** A candidate is the marker only if it agrees
+   with the marker's recent appearance (the medians over its last
+   :data:`HISTORY` "ok" frames) and motion:
 
-Each frame's quality is ``"ok"``, ``"partial"`` (found, but its area is
-below :data:`PARTIAL_AREA` of the typical one, or it touches the image's
-edge: occluded or leaving) or ``"lost"`` (no position: x and y are NaN,
-never interpolated), with the reason. Pixels become frame metres (the
-paper's Fig. 1 coordinates) through a :class:`cdpr.video.PlaneCalibration`.
+   * colour: its hue within :data:`COLOUR_ANGLE` of the marker's and its
+     colour score within a factor :data:`COLOUR_TOLERANCE` of the recent one
+     (a skin-coloured hand has the hue of an orange marker but a third of
+     its score; light flickering by ±10 % moves the score by ±10 %);
+   * area: at most :data:`MAX_AREA` times the recent area (a larger blob is
+     another object of the marker's colour);
+   * motion: within ``r + k·(|d| + MOTION_RADII·r)`` px of the position
+     predicted from the last two frames found, ``p + k·d``, where ``r`` is
+     the marker's radius (px), ``d`` its last displacement per frame (px) and
+     ``k`` the frames since it was last found (the bound grows while it is
+     lost, so that it is found again where it comes back);
+   * shape: "ok" needs at least :data:`PARTIAL_AREA` of the recent area and
+     :data:`ROUNDNESS_TOLERANCE` of its roundness, not touching the image's
+     edge.
+
+   Of the candidates that pass, the nearest to the prediction is the marker.
+   In the first frame (no history yet) it is the largest blob of the marker's
+   hue with a roundness of at least :data:`FIRST_ROUNDNESS`
+   (:func:`detect_marker`).
+4. **Partly hidden.** A candidate smaller than :data:`PARTIAL_AREA` of the
+   marker (a hand or the image's edge covers part of it) but with at least
+   :data:`MIN_VISIBLE` of it in view is "partial", its centre that of a
+   circle fitted (least squares) to the part of its outline on its smallest
+   enclosing circle, the disc's own edge: while at least half the disc
+   shows, that circle is the whole disc's (its outline spans half a turn or
+   more), so the centre is not pulled towards the visible part as the
+   centroid would be (for :data:`MIN_VISIBLE` = 0.45 the fit has at least
+   0.45 of a turn; the centre is good to about a pixel, the resolution of
+   the colour in a 4:2:0 video).
+   Less than that in view: "lost" ("marker hidden (30 % of its area
+   visible)", "left the picture").
+5. **Sub-pixel centre.** An "ok" centre is the score-weighted centroid of
+   the blob and its edge (pixels the closing filled count as marker),
+   hundredths of a pixel on a sharp marker.
+6. **Region of interest.** While the marker is found, the next frame is
+   searched in a window around the prediction (the motion bound plus two
+   radii); the whole frame when it was lost or a candidate touches the
+   window's edge.
+
+Each frame's quality is ``"ok"``, ``"partial"`` (found, but partly hidden
+or at the image's edge: its centre from the outline) or ``"lost"`` (no
+position: x and y are NaN, never interpolated, never guessed), with the
+reason in words ("an object of the marker's colour, 9× its area", "marker
+hidden (20 % of its area visible)", "left the picture", "a candidate 80 px
+from where the marker can be (at most 23 px)"). Pixels become frame metres
+(the paper's Fig. 1 coordinates) through a
+:class:`cdpr.video.PlaneCalibration`.
 """
 
 from __future__ import annotations
@@ -35,6 +77,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+import numbers
 import os
 import re
 import subprocess
@@ -47,20 +90,39 @@ import cv2
 import imageio_ffmpeg
 import numpy as np
 
+from .._validate import integer
 from ..motion.moves import path_distance
 from .calibration import PlaneCalibration
 from .rendering import hex_to_bgr
 
-__all__ = ["QUALITY", "MIN_SCORE", "PARTIAL_AREA", "VideoReader", "TrackedPath", "track", "csv_text",
-           "write_csv"]
+__all__ = ["QUALITY", "MIN_SCORE", "PARTIAL_AREA", "MIN_VISIBLE", "MAX_AREA", "ROUNDNESS_TOLERANCE",
+           "FIRST_ROUNDNESS", "COLOUR_TOLERANCE", "COLOUR_ANGLE", "MOTION_RADII", "HISTORY", "VideoReader",
+           "TrackedPath", "Detection", "track", "detect_marker", "marker_colour", "csv_text", "write_csv"]
 
 #: The per-frame quality flags.
 QUALITY = ("ok", "partial", "lost")
 #: Lowest colour score (1 on the marker's colour, 0 on grey) a pixel of the marker must reach.
 MIN_SCORE = 0.25
-#: A blob smaller than this share of the typical marker area is flagged "partial".
-PARTIAL_AREA = 0.6
+#: An "ok" marker shows at least this share of its recent area; below it is partly hidden ("partial").
+PARTIAL_AREA = 0.85
+#: A partly hidden marker showing less than this share of its recent area is "lost" (its centre untrustworthy).
+MIN_VISIBLE = 0.45
+#: A candidate larger than this many times the marker's recent area is another object.
+MAX_AREA = 1.5
+#: An "ok" marker keeps at least this share of its recent roundness.
+ROUNDNESS_TOLERANCE = 0.85
+#: With no history (the first frame, :func:`detect_marker`), the marker is a blob at least this round.
+FIRST_ROUNDNESS = 0.7
+#: The marker's colour score stays within this factor of its recent one (either way).
+COLOUR_TOLERANCE = 0.6
+#: The marker's hue stays within this angle of its colour's (degrees, between the chroma vectors).
+COLOUR_ANGLE = 30.0
+#: The marker may move this many radii a frame beyond its last displacement (see the motion gate).
+MOTION_RADII = 3.0
+#: The marker's recent appearance is the median over this many of its last "ok" frames.
+HISTORY = 30
 _MIN_AREA = 6  # px: smaller blobs are noise
+_MAX_CANDIDATES = 8  # largest blobs examined per frame
 _CLOSE = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (5, 5))
 
 
@@ -117,6 +179,7 @@ class VideoReader:
 
     def __init__(self, path: str | os.PathLike[str]) -> None:
         self.path = Path(path)
+        self._seeker: cv2.VideoCapture | None = None
         name = str(self.path)
         if not self.path.is_file():
             raise ValueError(f"{name}: no such file; give the path of an mp4 or avi video")
@@ -159,9 +222,42 @@ class VideoReader:
                 frame = None
         self.close()
 
+    def frame(self, index: int) -> np.ndarray:
+        """Frame ``index`` (BGR, uint8), read on its own (random access, e.g. for a frame slider; it does not
+        disturb the iteration).
+
+        Parameters
+        ----------
+        index : int
+            From 0 to :attr:`frame_count` - 1.
+
+        Raises
+        ------
+        ValueError
+            If ``index`` is out of that range, or the frame cannot be decoded.
+        """
+        name = self.path.name
+        last = self.frame_count - 1
+        if isinstance(index, bool) or not isinstance(index, numbers.Integral) or not 0 <= index <= last:
+            raise ValueError(f"index must be a frame number from 0 to {last} ({name} has {self.frame_count} "
+                             f"frames), got {index!r}")
+        if index == 0:
+            return self._first.copy()
+        if self._seeker is None:
+            self._seeker = cv2.VideoCapture(str(self.path), cv2.CAP_FFMPEG)
+        self._seeker.set(cv2.CAP_PROP_POS_FRAMES, int(index))
+        ok, image = self._seeker.read()
+        if not ok:
+            raise ValueError(f"{name}: frame {index} cannot be decoded (the file announces {self.frame_count} "
+                             "frames but may hold fewer); pick an earlier frame or re-encode the video")
+        return image
+
     def close(self) -> None:
         """Release the file."""
         self._cap.release()
+        if self._seeker is not None:
+            self._seeker.release()
+            self._seeker = None
 
     def __enter__(self) -> VideoReader:
         return self
@@ -190,6 +286,9 @@ class TrackedPath:
         The file's frame rate (1/s).
     source : str
         The video's file name.
+    calibration : PlaneCalibration or None
+        The calibration the positions were computed with (from u, v), so that they can be computed again
+        (e.g. with each calibration point moved, for the deviation's uncertainty); None when unknown.
     """
 
     t: np.ndarray
@@ -201,6 +300,7 @@ class TrackedPath:
     reasons: tuple[str, ...]
     fps: float
     source: str
+    calibration: PlaneCalibration | None = None
 
     @property
     def n_frames(self) -> int:
@@ -246,10 +346,15 @@ class TrackedPath:
         return 100.0 * self.max_deviation / self.length if self.length > 0 else math.nan
 
 
+def _chroma(colour: str) -> np.ndarray:
+    """The marker's chroma: its BGR colour minus its grey level (DN)."""
+    c = np.asarray(hex_to_bgr(colour), np.float64)
+    return c - c.mean()
+
+
 def _score_weights(colour: str) -> np.ndarray:
     """The 1 × 3 matrix giving a BGR pixel's colour score: its projection on the marker's chroma."""
-    c = np.asarray(hex_to_bgr(colour), np.float64)
-    chroma = c - c.mean()
+    chroma = _chroma(colour)
     norm = float(chroma @ chroma)
     if norm < 30.0 ** 2:
         raise ValueError(f"colour must be a saturated colour (the marker must not be grey), got {colour!r}")
@@ -257,30 +362,73 @@ def _score_weights(colour: str) -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class _Blob:
+class Detection:
+    """The marker found in one frame on its own (no history): :func:`detect_marker`.
+
+    Attributes
+    ----------
+    u, v : float
+        Its centre in the image (px): the colour-score-weighted centroid.
+    area : float
+        Its pixels (px²).
+    roundness : float
+        Its area over that of its smallest enclosing circle (1): about 1 for a disc, 2/π for a square,
+        1/2 for a half disc.
+    """
+
     u: float
     v: float
     area: float
-    touches: bool
+    roundness: float
 
 
-def _find(image: np.ndarray, weights: np.ndarray, u0: int, v0: int) -> _Blob | None:
-    """The marker in ``image`` (a window whose top-left is pixel (u0, v0)); None when nothing scores."""
+@dataclass(frozen=True)
+class _Candidate:
+    """A connected blob of the marker's colour (whole-image pixels)."""
+
+    u: float  # score-weighted centroid (px)
+    v: float
+    area: float  # px²
+    roundness: float  # area / enclosing circle's area
+    radius: float  # of the enclosing circle (px)
+    centre: tuple[float, float]  # of the enclosing circle (px)
+    level: float  # median colour score
+    angle: float  # degrees between its mean chroma and the marker's
+    touches: bool  # touches the image's edge
+    cut: bool  # touches the edge of the window searched (but not the image's)
+
+
+def _angle(mean_bgr: np.ndarray, chroma: np.ndarray) -> float:
+    c = mean_bgr - mean_bgr.mean()
+    n = float(np.linalg.norm(c) * np.linalg.norm(chroma))
+    return 180.0 if n == 0 else math.degrees(math.acos(max(-1.0, min(1.0, float(c @ chroma) / n))))
+
+
+def _candidates(image: np.ndarray, weights: np.ndarray, chroma: np.ndarray, origin: tuple[int, int],
+                size: tuple[int, int]) -> list[_Candidate]:
+    """The blobs of the marker's colour in ``image``, a window of the frame whose top-left is pixel ``origin``
+    of a frame of ``size`` (width, height); at most :data:`_MAX_CANDIDATES`, largest first."""
     score = cv2.transform(image.astype(np.float32), weights)
     peak = float(score.max())
     if peak < MIN_SCORE:
-        return None
+        return []
     mask = (score > max(MIN_SCORE, 0.5 * peak)).astype(np.uint8)
     closed = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, _CLOSE)
     n, labels, stats, _ = cv2.connectedComponentsWithStats(closed, connectivity=8)
-    if n < 2:
-        return None
-    k = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
-    area = float(stats[k, cv2.CC_STAT_AREA])
-    if area < _MIN_AREA:
-        return None
-    x0, y0, w, h = (int(stats[k, i]) for i in (cv2.CC_STAT_LEFT, cv2.CC_STAT_TOP, cv2.CC_STAT_WIDTH,
-                                               cv2.CC_STAT_HEIGHT))
+    order = 1 + np.argsort(-stats[1:, cv2.CC_STAT_AREA])
+    found = []
+    for k in order[:_MAX_CANDIDATES]:
+        if stats[k, cv2.CC_STAT_AREA] < _MIN_AREA:
+            break
+        found.append(_candidate(image, score, mask, labels, stats[k], int(k), chroma, origin, size))
+    return found
+
+
+def _candidate(image: np.ndarray, score: np.ndarray, mask: np.ndarray, labels: np.ndarray, stat: np.ndarray, k: int,
+               chroma: np.ndarray, origin: tuple[int, int], size: tuple[int, int]) -> _Candidate:
+    """One blob's centre, size, shape and colour."""
+    x0, y0, w, h, area = (int(stat[i]) for i in (cv2.CC_STAT_LEFT, cv2.CC_STAT_TOP, cv2.CC_STAT_WIDTH,
+                                                  cv2.CC_STAT_HEIGHT, cv2.CC_STAT_AREA))
     a0, b0 = max(x0 - 3, 0), max(y0 - 3, 0)
     a1, b1 = min(x0 + w + 3, image.shape[1]), min(y0 + h + 3, image.shape[0])
     blob, seen, sc = labels[b0:b1, a0:a1] == k, mask[b0:b1, a0:a1] > 0, score[b0:b1, a0:a1]
@@ -290,66 +438,244 @@ def _find(image: np.ndarray, weights: np.ndarray, u0: int, v0: int) -> _Blob | N
     wgt = np.where(blob & ~seen, level, np.clip(sc, 0.0, level) * near)
     total = float(wgt.sum())
     vv, uu = np.mgrid[b0:b1, a0:a1]
-    touches = x0 == 0 or y0 == 0 or x0 + w == image.shape[1] or y0 + h == image.shape[0]
-    return _Blob(u0 + float((wgt * uu).sum()) / total, v0 + float((wgt * vv).sum()) / total, area, touches)
+    contours, _ = cv2.findContours(blob.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    outline = np.concatenate(contours).reshape(-1, 2).astype(np.float64)
+    (cu, cv), rho = cv2.minEnclosingCircle(outline.astype(np.float32))
+    radius = rho + 0.5  # the contour runs through the edge pixels' centres, half a pixel inside the edge
+    cu, cv = _arc_centre(outline, (cu, cv), rho)
+    mean_bgr = image[b0:b1, a0:a1][blob & seen].mean(axis=0)
+    u0, v0 = origin
+    gx0, gy0 = u0 + x0, v0 + y0
+    touches = gx0 == 0 or gy0 == 0 or gx0 + w == size[0] or gy0 + h == size[1]
+    cut = not touches and (x0 == 0 or y0 == 0 or x0 + w == image.shape[1] or y0 + h == image.shape[0])
+    return _Candidate(u0 + float((wgt * uu).sum()) / total, v0 + float((wgt * vv).sum()) / total, float(area),
+                      min(1.0, area / (math.pi * radius * radius)), radius, (u0 + a0 + cu, v0 + b0 + cv), level,
+                      _angle(mean_bgr, chroma), touches, cut)
 
 
-class _Follower:
-    """The region of interest that follows the marker: where to look next, from the last two positions."""
+def _arc_centre(outline: np.ndarray, centre: tuple[float, float], rho: float) -> tuple[float, float]:
+    """The centre of the circle fitted (least squares, Kåsa's algebraic fit) to the points of ``outline`` (px)
+    on its smallest enclosing circle (``centre``, ``rho``): the disc's own edge, not the edge of what hides it."""
+    d = np.hypot(outline[:, 0] - centre[0], outline[:, 1] - centre[1])
+    arc = outline[d >= rho - 1.5]
+    if len(arc) < 8:
+        return centre
+    a = np.c_[2 * arc, np.ones(len(arc))]
+    sol, *_ = np.linalg.lstsq(a, (arc * arc).sum(axis=1), rcond=None)
+    return float(sol[0]), float(sol[1])
+
+
+def _first_pick(found: list[_Candidate]) -> _Candidate | None:
+    """With no history: the largest round blob of the marker's hue."""
+    round_ = [c for c in found if c.roundness >= FIRST_ROUNDNESS and c.angle <= COLOUR_ANGLE]
+    return max(round_, key=lambda c: c.area) if round_ else None
+
+
+def detect_marker(frame: np.ndarray, colour: str) -> Detection | None:
+    """The marker in one frame on its own (the whole image, no history): the largest blob of the marker's colour
+    that is round (:data:`FIRST_ROUNDNESS`) and of its hue (:data:`COLOUR_ANGLE`), as :func:`track` picks it
+    in its first frame.
+
+    Parameters
+    ----------
+    frame : ndarray, shape (h, w, 3)
+        A BGR image (uint8).
+    colour : str
+        The marker's colour, "#rrggbb" (not a grey).
+
+    Returns
+    -------
+    Detection or None
+        None when no such blob is in the picture.
+
+    Raises
+    ------
+    ValueError
+        If ``frame`` is not a BGR image or the colour is grey.
+    """
+    frame = np.asarray(frame)
+    if frame.ndim != 3 or frame.shape[2] != 3:
+        raise ValueError(f"frame must be a BGR image of shape (h, w, 3), got shape {frame.shape}")
+    size = (frame.shape[1], frame.shape[0])
+    pick = _first_pick(_candidates(frame, _score_weights(colour), _chroma(colour), (0, 0), size))
+    return None if pick is None else Detection(pick.u, pick.v, pick.area, pick.roundness)
+
+
+def marker_colour(image: np.ndarray, u: float, v: float, radius: int = 3) -> str:
+    """The marker's colour from a click on it: the median colour of the pixels within ``radius`` of (u, v).
+
+    Parameters
+    ----------
+    image : ndarray, shape (h, w, 3)
+        A BGR image (uint8), e.g. :attr:`VideoReader.first_frame`.
+    u, v : float
+        The click (px).
+    radius : int
+        Half the side of the square sampled (px), ≥ 0.
+
+    Returns
+    -------
+    str
+        "#rrggbb".
+
+    Raises
+    ------
+    ValueError
+        If (u, v) lies outside the image or ``image`` is not a BGR image.
+    """
+    image = np.asarray(image)
+    if image.ndim != 3 or image.shape[2] != 3:
+        raise ValueError(f"image must be a BGR image of shape (h, w, 3), got shape {image.shape}")
+    radius = integer("radius", radius, lo=0)
+    h, w = image.shape[:2]
+    if not (0 <= u <= w - 1 and 0 <= v <= h - 1):
+        raise ValueError(f"the click ({u:g}, {v:g}) px lies outside the {w} × {h} px image; click on the marker")
+    iu, iv = int(round(u)), int(round(v))
+    patch = image[max(iv - radius, 0):iv + radius + 1, max(iu - radius, 0):iu + radius + 1].reshape(-1, 3)
+    b, g, r = (int(round(c)) for c in np.median(patch, axis=0))
+    return f"#{r:02x}{g:02x}{b:02x}"
+
+
+@dataclass(frozen=True)
+class _Look:
+    """The marker's recent appearance: medians over its last ok frames."""
+
+    area: float
+    roundness: float
+    level: float
+    radius: float
+
+
+class _Memory:
+    """What the tracker knows of the marker: where it was last found, its motion and its recent appearance."""
 
     def __init__(self, size: tuple[int, int]):
         self.size = size
-        self.last: list[tuple[float, float]] = []
-        self.radius: float | None = None
+        self.found: list[tuple[int, float, float]] = []  # (frame, u, v) of the last two frames found
+        self.looks: list[tuple[float, float, float, float]] = []
 
-    def window(self) -> tuple[int, int, int, int] | None:
-        if not self.last or self.radius is None:
+    @property
+    def look(self) -> _Look | None:
+        if not self.looks:
             return None
-        (u, v), (du, dv) = self.last[-1], ((0.0, 0.0) if len(self.last) < 2 else
-                                           np.subtract(self.last[-1], self.last[-2]))
-        half = 4.0 * self.radius + 8.0 + 1.5 * math.hypot(du, dv)
-        cu, cv = u + du, v + dv
-        a0, b0 = int(max(cu - half, 0)), int(max(cv - half, 0))
-        a1, b1 = int(min(cu + half, self.size[0])), int(min(cv + half, self.size[1]))
+        return _Look(*(float(m) for m in np.median(np.array(self.looks[-HISTORY:]), axis=0)))
+
+    def prediction(self, frame: int) -> tuple[float, float, float] | None:
+        """(u, v, bound): where the marker should be in ``frame`` and how far from there it can be (px)."""
+        look = self.look
+        if not self.found or look is None:
+            return None
+        k, u, v = self.found[-1]
+        du = dv = 0.0
+        if len(self.found) == 2:
+            k0, u0, v0 = self.found[0]
+            du, dv = (u - u0) / (k - k0), (v - v0) / (k - k0)
+        gap = frame - k
+        r = look.radius
+        return u + gap * du, v + gap * dv, r + gap * (math.hypot(du, dv) + MOTION_RADII * r)
+
+    def window(self, frame: int) -> tuple[int, int, int, int] | None:
+        """The part of the frame searched: around the prediction when the marker was found in the last frame,
+        else (None) the whole frame."""
+        pred = self.prediction(frame)
+        if pred is None or self.found[-1][0] != frame - 1:
+            return None
+        u, v, bound = pred
+        half = bound + 2.0 * self.look.radius + 8.0  # type: ignore[union-attr]
+        a0, b0 = int(max(u - half, 0)), int(max(v - half, 0))
+        a1, b1 = int(min(u + half + 1, self.size[0])), int(min(v + half + 1, self.size[1]))
         return (a0, b0, a1, b1) if a1 - a0 > 4 and b1 - b0 > 4 else None
 
-    def seen(self, blob: _Blob | None) -> None:
-        if blob is None:
-            self.last = []
-            return
-        self.last = [*self.last[-1:], (blob.u, blob.v)]
+    def seen(self, frame: int, c: _Candidate, quality: str) -> None:
+        u, v = (c.u, c.v) if quality == "ok" else c.centre
+        self.found = [*self.found[-1:], (frame, u, v)]
+        if quality == "ok" or not self.looks:
+            self.looks = [*self.looks[-HISTORY + 1:], (c.area, c.roundness, c.level, c.radius)]
 
 
-def _locate(frame: np.ndarray, weights: np.ndarray, follower: _Follower,
-            typical_area: float | None) -> tuple[_Blob | None, str, str]:
-    """(blob or None, quality, reason) for one frame."""
-    win = follower.window()
-    blob = None
+def _times(ratio: float) -> str:
+    return f"{ratio:.0f}×" if ratio >= 2 else f"{ratio:.1f}×"
+
+
+def _judge(c: _Candidate, look: _Look, pred: tuple[float, float, float]) -> tuple[str, str]:
+    """(quality, reason) of one candidate against the marker's recent appearance and motion."""
+    shade = c.level / look.level
+    if c.angle > COLOUR_ANGLE or not COLOUR_TOLERANCE <= shade <= 1.0 / COLOUR_TOLERANCE:
+        return "lost", (f"marker hidden: an object of another colour where it should be (hue {c.angle:.0f}° "
+                        f"off, colour score {_times(shade)} the marker's)")
+    ratio = c.area / look.area
+    if ratio > MAX_AREA:
+        return "lost", f"an object of the marker's colour, {_times(ratio)} its area"
+    pu, pv, bound = pred
+    distance = math.hypot(c.u - pu, c.v - pv)
+    if distance > bound:
+        return "lost", f"a candidate {distance:.0f} px from where the marker can be (at most {bound:.0f} px)"
+    if ratio >= PARTIAL_AREA and c.roundness >= ROUNDNESS_TOLERANCE * look.roundness and not c.touches:
+        return "ok", ""
+    if ratio >= MIN_VISIBLE:
+        if c.touches:
+            return "partial", "the marker touches the image's edge; centre from its outline"
+        return "partial", (f"the marker shows {c.area:.0f} px of its usual {look.area:.0f} (occluded?); centre "
+                           "from its outline")
+    if c.touches:
+        return "lost", f"left the picture ({ratio:.0%} of the marker in view)"
+    return "lost", f"marker hidden ({ratio:.0%} of its area visible)"
+
+
+_RANK = {"ok": 0, "partial": 1, "lost": 2}
+
+
+def _choose(found: list[_Candidate], memory: _Memory, frame: int) -> tuple[_Candidate | None, str, str]:
+    """(the marker or None, quality, reason) among the candidates of one frame."""
+    look, pred = memory.look, memory.prediction(frame)
+    if look is None or pred is None:
+        pick = _first_pick(found)
+        if pick is None:
+            return None, "lost", ("no pixel of the marker's colour" if not found else
+                                  "no round blob of the marker's colour (yet)")
+        return pick, ("partial" if pick.touches else "ok"), ("the marker touches the image's edge" if pick.touches
+                                                             else "")
+    pu, pv, bound = pred
+    judged = sorted(((_judge(c, look, pred), math.hypot(c.u - pu, c.v - pv), c) for c in found),
+                    key=lambda j: (_RANK[j[0][0]], j[1]))
+    if judged and judged[0][0][0] != "lost":
+        (quality, why), _, c = judged[0]
+        return c, quality, why
+    near = [j for j in judged if j[1] <= bound]
+    if near:
+        return None, "lost", near[0][0][1]
+    r = look.radius
+    if not (-r <= pu <= memory.size[0] - 1 + r and -r <= pv <= memory.size[1] - 1 + r):
+        return None, "lost", "left the picture"
+    if not found:
+        return None, "lost", "no pixel of the marker's colour"
+    (_, why), distance, _ = min(judged, key=lambda j: j[1])
+    if why.startswith("a candidate"):
+        return None, "lost", f"marker hidden; {why}"
+    return None, "lost", (f"marker hidden; the nearest candidate, {distance:.0f} px from where the marker can be "
+                          f"(at most {bound:.0f} px), is {why}")
+
+
+def _locate(frame: np.ndarray, index: int, weights: np.ndarray, chroma: np.ndarray,
+            memory: _Memory) -> tuple[_Candidate | None, str, str]:
+    """(the marker or None, quality, reason) for frame ``index``."""
+    win = memory.window(index)
     if win is not None:
         a0, b0, a1, b1 = win
-        blob = _find(frame[b0:b1, a0:a1], weights, a0, b0)
-        if blob is not None and blob.touches and (a0, b0, a1, b1) != (0, 0, *follower.size):
-            blob = None  # cut by the window: look at the whole frame
-    if blob is None:
-        blob = _find(frame, weights, 0, 0)
-    if blob is None:
-        return None, "lost", "no pixel of the marker's colour"
-    edge = blob.touches and _touches_image(blob, follower.size, follower.radius)
-    if typical_area and blob.area < PARTIAL_AREA * typical_area:
-        return blob, "partial", f"the marker shows {blob.area:.0f} px of its usual {typical_area:.0f} (occluded?)"
-    if edge:
-        return blob, "partial", "the marker touches the image's edge"
-    return blob, "ok", ""
-
-
-def _touches_image(blob: _Blob, size: tuple[int, int], radius: float | None) -> bool:
-    r = radius or 0.0
-    return blob.u < r + 1 or blob.v < r + 1 or blob.u > size[0] - r - 2 or blob.v > size[1] - r - 2
+        found = _candidates(frame[b0:b1, a0:a1], weights, chroma, (a0, b0), memory.size)
+        if found and not any(c.cut for c in found):
+            pick, quality, why = _choose(found, memory, index)
+            if pick is not None:
+                return pick, quality, why
+    return _choose(_candidates(frame, weights, chroma, (0, 0), memory.size), memory, index)
 
 
 def track(path: str | os.PathLike[str], calibration: PlaneCalibration, colour: str = "#1ec83c", *,
           progress: Callable[[int, int], None] | None = None) -> TrackedPath:
     """Track the marker of ``colour`` through the video at ``path`` (streamed: one frame in memory at a time).
+
+    A blob is taken for the marker only when it passes the gates of the module's docstring (colour, area,
+    roundness, motion); a frame where none does is "lost", with the reason, and no position.
 
     Parameters
     ----------
@@ -372,44 +698,38 @@ def track(path: str | os.PathLike[str], calibration: PlaneCalibration, colour: s
         If :class:`VideoReader` refuses the file, the calibration is for another image size, the colour is
         grey, or the marker is found in no frame.
     """
-    weights = _score_weights(colour)
+    weights, chroma = _score_weights(colour), _chroma(colour)
     reader = VideoReader(path)
     if tuple(calibration.image_size) != reader.size:
         reader.close()
         raise ValueError(f"calibration is for a {calibration.image_size[0]} × {calibration.image_size[1]} px "
                          f"image but {reader.path.name} is {reader.size[0]} × {reader.size[1]} px: calibrate "
                          "with points from this video")
-    follower = _Follower(reader.size)
+    memory = _Memory(reader.size)
     us: list[float] = []
     vs: list[float] = []
     quality: list[str] = []
     reasons: list[str] = []
-    areas: list[float] = []
     for i, frame in enumerate(reader):
-        typical = float(np.median(areas[-60:])) if areas else None
-        blob, q, why = _locate(frame, weights, follower, typical)
-        follower.seen(blob)
+        blob, q, why = _locate(frame, i, weights, chroma, memory)
         if blob is not None:
-            if q == "ok":
-                areas.append(blob.area)
-                follower.radius = math.sqrt(float(np.median(areas[-60:])) / math.pi)
-            elif follower.radius is None:
-                follower.radius = math.sqrt(blob.area / math.pi)
-        us.append(math.nan if blob is None else blob.u)
-        vs.append(math.nan if blob is None else blob.v)
+            memory.seen(i, blob, q)
+        u, v = (math.nan, math.nan) if blob is None else (blob.u, blob.v) if q == "ok" else blob.centre
+        us.append(u)
+        vs.append(v)
         quality.append(q)
         reasons.append(why)
         if progress is not None and (i + 1) % 30 == 0:
             progress(i + 1, reader.frame_count)
     if progress is not None:
         progress(len(us), reader.frame_count)
-    u, v = np.array(us), np.array(vs)
-    if not np.isfinite(u).any():
-        raise ValueError(f"{reader.path.name}: the marker (colour {colour}) was found in none of its {u.size} "
+    u_px, v_px = np.array(us), np.array(vs)
+    if not np.isfinite(u_px).any():
+        raise ValueError(f"{reader.path.name}: the marker (colour {colour}) was found in none of its {u_px.size} "
                          "frames; pick the marker's colour from the video (or light it better)")
-    x, y = calibration.to_frame(u, v)
-    return TrackedPath(np.arange(u.size) / reader.fps, x, y, u, v, tuple(quality), tuple(reasons), reader.fps,
-                       reader.path.name)
+    x, y = calibration.to_frame(u_px, v_px)
+    return TrackedPath(np.arange(u_px.size) / reader.fps, x, y, u_px, v_px, tuple(quality), tuple(reasons),
+                       reader.fps, reader.path.name, calibration=calibration)
 
 
 def csv_text(path: TrackedPath) -> str:
