@@ -30,16 +30,21 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import cv2
+import imageio_ffmpeg
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validate import integer, non_negative, positive, real
+from .._validate import integer, non_negative, positive, real, real_array
 from ..model.kinematics import forward_kinematics, inverse_kinematics
 from ..model.robot import Robot
 from ..motion.simulation import MoveResult
 from .calibration import Lens, PlaneCalibration, calibrate, frame_corners
 
-__all__ = ["Camera", "SyntheticVideo", "true_path", "render_move", "hex_to_bgr"]
+__all__ = ["Camera", "Disturbances", "SKIN", "SyntheticVideo", "true_path", "render_move", "hex_to_bgr"]
+
+#: The hand's colour, "#rrggbb": a light skin tone, the hue of an orange marker ("#ff7f0e") at a third of its
+#: saturation.
+SKIN = "#e1b496"
 
 _WALL = np.array([178, 190, 200], np.float32)  # BGR, a pale wall
 _BAR = (150, 150, 156)
@@ -146,6 +151,81 @@ class Camera:
 
 
 @dataclass(frozen=True)
+class Disturbances:
+    """What a real scene adds to the synthetic picture, each off by default (:func:`render_move`): the test
+    scenes of the tracker's gates.
+
+    Parameters
+    ----------
+    hand : (int, int) or None
+        Frames ``first`` to ``last - 1`` during which a hand crosses the marker from left to right, in front
+        of it: a rounded polygon (a capsule) of skin colour (:data:`SKIN`, the hue of an orange marker, a
+        third of its saturation), :attr:`hand_width` marker diameters wide; it comes in touching the marker,
+        covers it wholly in the middle frames and leaves on the other side.
+    hand_width : float
+        The hand's width in marker diameters (1), in [1.5, 20].
+    decoy : bool
+        A second object of the marker's colour elsewhere in the picture: a rectangle (2 : 1) of
+        :attr:`decoy_area` times the marker's area on the wall, at the one of four places in the frame
+        farthest from the move.
+    decoy_area : float
+        Its area over the marker's (1), > 0.
+    framing : (float, float, float, float) or None
+        The part of the camera's picture the video keeps, (left, top, right, bottom) as shares of its width
+        and height: a tighter framing that cuts off part of the frame and of the move (the marker leaves the
+        picture and, if the move comes back, returns). The calibration points are then four points of the
+        plane inside the picture (:attr:`SyntheticVideo.points`).
+    flicker : float
+        The light's change from frame to frame: each frame's brightness times 1 + a uniform draw in
+        [-flicker, flicker] (1), in [0, 0.5] (0.1: ±10 %).
+    crf : int or None
+        Encode H.264 (libx264, yuv420p, through imageio-ffmpeg's ffmpeg) at this constant rate factor, in
+        [0, 51] (ffmpeg's default 23; higher compresses more); None: mp4v (OpenCV's writer).
+    """
+
+    hand: tuple[int, int] | None = None
+    hand_width: float = 4.0
+    decoy: bool = False
+    decoy_area: float = 9.0
+    framing: tuple[float, float, float, float] | None = None
+    flicker: float = 0.0
+    crf: int | None = None
+
+    def __post_init__(self) -> None:
+        if self.hand is not None:
+            first, last = (integer("hand", f, lo=0) for f in self.hand)
+            if last <= first:
+                raise ValueError(f"hand must be frames (first, last) with last > first, got {self.hand!r}")
+            object.__setattr__(self, "hand", (first, last))
+        object.__setattr__(self, "hand_width", real("hand_width", self.hand_width, lo=1.5, hi=20.0))
+        object.__setattr__(self, "decoy_area", positive("decoy_area", self.decoy_area))
+        if self.framing is not None:
+            box = real_array("framing", self.framing, lo=0.0, hi=1.0).reshape(-1)
+            if box.shape != (4,) or box[2] - box[0] < 0.1 or box[3] - box[1] < 0.1:
+                raise ValueError("framing must be (left, top, right, bottom) as shares of the picture, in [0, 1], "
+                                 f"at least 0.1 wide and high, got {self.framing!r}")
+            object.__setattr__(self, "framing", tuple(float(b) for b in box))
+        object.__setattr__(self, "flicker", real("flicker", self.flicker, lo=0.0, hi=0.5))
+        if self.crf is not None:
+            object.__setattr__(self, "crf", integer("crf", self.crf, lo=0, hi=51))
+
+    def crop(self, camera: Camera) -> tuple[int, int, int, int]:
+        """The picture kept, (u0, v0, u1, v1) px of the camera's image (even width and height).
+
+        Parameters
+        ----------
+        camera : Camera
+            The camera filming.
+        """
+        if self.framing is None:
+            return 0, 0, camera.width, camera.height
+        left, top, right, bottom = self.framing
+        u0, v0 = int(round(left * camera.width)), int(round(top * camera.height))
+        u1, v1 = int(round(right * camera.width)), int(round(bottom * camera.height))
+        return u0, v0, u0 + 2 * ((u1 - u0) // 2), v0 + 2 * ((v1 - v0) // 2)
+
+
+@dataclass(frozen=True)
 class SyntheticVideo:
     """A rendered synthetic video and the truth it was rendered from.
 
@@ -160,7 +240,7 @@ class SyntheticVideo:
     camera : Camera
     robot : Robot
     pixels : ndarray, shape (4, 2)
-        Where :func:`cdpr.video.frame_corners` show in the image (px): the calibration points.
+        Where :attr:`points` show in the image (px): the calibration points.
     colour : str
         The marker's colour ("#rrggbb").
     marker_diameter : float
@@ -169,6 +249,16 @@ class SyntheticVideo:
         Of the noise and the crossing lines.
     label : str
         The text on every frame (it says the video is synthetic).
+    disturbances : Disturbances
+        What the scene added (none by default).
+    visible : ndarray of bool, shape (n,)
+        Per frame, whether the marker is wholly in the picture and nothing hides any of it: the frames where
+        a tracker must find it; where it is not, a tracker must not report it "ok" with a wrong centre.
+    hidden : ndarray, shape (n,)
+        Per frame, the share of the marker's disc hidden (by the hand) or outside the picture (1).
+    points : ndarray, shape (4, 2) or None
+        The calibration points on the frame (m): :func:`cdpr.video.frame_corners` (None), or, with a framing
+        that cuts them off, four points of the plane inside the picture.
     """
 
     path: Path
@@ -182,12 +272,26 @@ class SyntheticVideo:
     marker_diameter: float
     seed: int
     label: str = field(default="SYNTHETIC")
+    disturbances: Disturbances = field(default_factory=Disturbances)
+    visible: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))
+    hidden: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    points: np.ndarray | None = None
+
+    @property
+    def image_size(self) -> tuple[int, int]:
+        """Width and height of the video's picture (px): the camera's, or its framing's."""
+        u0, v0, u1, v1 = self.disturbances.crop(self.camera)
+        return u1 - u0, v1 - v0
 
     @property
     def calibration(self) -> PlaneCalibration:
-        """The camera calibrated from :attr:`pixels` with the lens it was rendered through."""
-        return calibrate(self.pixels, frame_corners(self.robot), (self.camera.width, self.camera.height),
-                         self.camera.lens(self.robot))
+        """The camera calibrated from :attr:`pixels` and :attr:`points` with the lens it was rendered through."""
+        lens = self.camera.lens(self.robot)
+        u0, v0, _, _ = self.disturbances.crop(self.camera)
+        if (u0, v0) != (0, 0):
+            lens = Lens(lens.focal, (lens.centre[0] - u0, lens.centre[1] - v0), lens.k1)
+        points = frame_corners(self.robot) if self.points is None else self.points
+        return calibrate(self.pixels, points, self.image_size, lens)
 
 
 def hex_to_bgr(colour: str) -> tuple[int, int, int]:
@@ -239,6 +343,12 @@ class _Projector:
         w = pts @ self.h[:, :2].T + self.h[:, 2]
         u, v = self.lens.distort(w[..., 0] / w[..., 2], w[..., 1] / w[..., 2])
         return np.stack([u, v], axis=-1)
+
+    def back(self, px: np.ndarray) -> np.ndarray:
+        """Image pixels (n, 2) → frame metres (n, 2)."""
+        u, v = self.lens.undistort(px[:, 0], px[:, 1])
+        w = np.stack([u, v, np.ones_like(u)], axis=-1) @ np.linalg.inv(self.h).T
+        return w[:, :2] / w[:, 2:]
 
 
 def _fixed(pts: np.ndarray, shift: int = 4) -> np.ndarray:
@@ -336,7 +446,7 @@ def _frame_times(camera: Camera, duration: float) -> np.ndarray:
 
 def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, camera: Camera | None = None, *,
                 seed: int = 0, colour: str = "#1ec83c", marker_diameter: float = 0.03,
-                duration: float | None = None) -> SyntheticVideo:
+                duration: float | None = None, disturbances: Disturbances | None = None) -> SyntheticVideo:
     """Render ``move`` to an mp4 video as :class:`Camera` films it, and return the truth (labelled synthetic).
 
     Parameters
@@ -350,13 +460,15 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
     camera : Camera, optional
         The camera; :class:`Camera`'s defaults (1920 × 1080 at 60 fps, tilted and panned) if not given.
     seed : int
-        Seed of the noise and of the lines crossing the marker, ≥ 0.
+        Seed of the noise, of the lines crossing the marker and of the light's flicker, ≥ 0.
     colour : str
         The marker's colour, "#rrggbb".
     marker_diameter : float
         Of the marker disc (m), > 0 and at most the effector's height.
     duration : float, optional
         Length of the video (s), ≥ 0; the whole simulation (``move.t[-1]``) by default.
+    disturbances : Disturbances, optional
+        A hand, a second object of the marker's colour, a tighter framing, flicker, H.264 (none by default).
 
     Returns
     -------
@@ -365,7 +477,7 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
     Raises
     ------
     ValueError
-        For a bad argument, or when OpenCV cannot write ``path``.
+        For a bad argument, or when the video cannot be written to ``path``.
     """
     camera = camera or Camera()
     seed = integer("seed", seed, lo=0)
@@ -373,6 +485,7 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
     marker_diameter = real("marker_diameter", marker_diameter, lo=0.0, hi=robot.effector_height, lo_open=True,
                            unit="m")
     duration = float(move.t[-1]) if duration is None else non_negative("duration", duration, "s")
+    dist = disturbances or Disturbances()
     path = Path(path)
     if path.suffix.lower() != ".mp4":
         raise ValueError(f"path must end in .mp4 (an mp4v video), got {str(path)!r}")
@@ -380,52 +493,181 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
     k = camera.blur_samples
     offsets = (np.arange(k) + 0.5) / k - 0.5 if k > 1 else np.zeros(1)
     sub_x, sub_y = true_path(robot, move, times[:, None] + camera.exposure * offsets[None, :])
+    x, y = sub_x.mean(axis=1), sub_y.mean(axis=1)
     proj = _Projector(camera, robot)
     gain = _gain(camera)
     albedo = _albedo(camera, robot, proj)
+    if dist.decoy:
+        _decoy(albedo, proj, robot, x, y, marker_diameter / 2, dist.decoy_area, bgr)
     background = _lit(albedo, gain)
     rng = np.random.default_rng(seed)
     crossing = rng.random(times.size) < _CROSS_SHARE
     noise = _noise_bank(camera, rng)
-    label = f"SYNTHETIC video (cdpr, seed {seed})"
+    light = 1.0 + np.random.default_rng([seed, 1]).uniform(-dist.flicker, dist.flicker, times.size)
+    scene = _Scene(robot, proj, albedo, background, gain, marker_diameter / 2, bgr,
+                   f"SYNTHETIC video (cdpr, seed {seed})", noise, dist.crop(camera))
+    hands = [_hand(dist, i, proj, x[i], y[i], scene.marker_radius) for i in range(times.size)]
     partial = path.with_name(f".{path.stem}.partial.mp4")
-    writer = cv2.VideoWriter(str(partial), cv2.VideoWriter.fourcc(*"mp4v"), camera.fps,
-                             (camera.width, camera.height))
-    if not writer.isOpened():
-        raise ValueError(f"cannot write the video {str(path)!r}: check that its folder exists and is writable")
+    writer = _Writer(partial, path, camera.fps, scene.crop, dist.crf)
     try:
         for i in range(times.size):
             poses = np.stack([sub_x[i], sub_y[i]], axis=-1)
-            writer.write(_frame(robot, proj, (albedo, background), gain, poses, marker_diameter / 2, bgr,
-                                crossing[i], rng, label, noise))
+            writer.write(_frame(scene, poses, crossing[i], rng, hands[i], float(light[i])))
     except BaseException:
-        writer.release()
+        writer.close()
         partial.unlink(missing_ok=True)
         raise
-    writer.release()
+    writer.close()
     os.replace(partial, path)
-    pixels = proj(frame_corners(robot))
-    return SyntheticVideo(path, times, sub_x.mean(axis=1), sub_y.mean(axis=1), camera, robot, pixels, colour,
-                          marker_diameter, seed, label)
+    points = frame_corners(robot) if dist.framing is None else _inner_points(proj, scene.crop)
+    u0, v0 = scene.crop[:2]
+    pixels = proj(points) - (u0, v0)
+    hidden = np.array([_hidden(proj, x[i], y[i], scene.marker_radius, hands[i], scene.crop) for i in
+                       range(times.size)])
+    return SyntheticVideo(path, times, x, y, camera, robot, pixels, colour, marker_diameter, seed, scene.label,
+                          dist, hidden == 0.0, hidden, None if dist.framing is None else points)
 
 
-def _frame(robot: Robot, proj: _Projector, scene: tuple[np.ndarray, np.ndarray], gain: np.ndarray, poses: np.ndarray,
-           marker_radius: float, bgr: tuple[int, int, int], crossing: bool, rng: np.random.Generator, label: str,
-           noise: np.ndarray | None) -> np.ndarray:
-    albedo, background = scene
-    img = background.copy()
-    patch, (u0, v0) = _effector_patch(albedo, gain, proj, robot, poses, marker_radius, bgr)
+@dataclass(frozen=True)
+class _Scene:
+    """What every frame of one video shares."""
+
+    robot: Robot
+    proj: _Projector
+    albedo: np.ndarray
+    background: np.ndarray
+    gain: np.ndarray
+    marker_radius: float  # m
+    bgr: tuple[int, int, int]
+    label: str
+    noise: np.ndarray | None
+    crop: tuple[int, int, int, int]  # px of the camera's image kept
+
+
+class _Writer:
+    """mp4v through OpenCV, or H.264 at a crf through imageio-ffmpeg's ffmpeg (libx264)."""
+
+    def __init__(self, partial: Path, path: Path, fps: float, crop: tuple[int, int, int, int], crf: int | None):
+        size = (crop[2] - crop[0], crop[3] - crop[1])
+        self._cv: cv2.VideoWriter | None = None
+        self._ff = None
+        if crf is None:
+            self._cv = cv2.VideoWriter(str(partial), cv2.VideoWriter.fourcc(*"mp4v"), fps, size)
+            if not self._cv.isOpened():
+                raise ValueError(f"cannot write the video {str(path)!r}: check that its folder exists and is "
+                                 "writable")
+            return
+        if size[0] % 2 or size[1] % 2:
+            raise ValueError(f"crf: H.264 (yuv420p) needs an even width and height, the picture is {size[0]} × "
+                             f"{size[1]} px; give the camera an even size")
+        if not path.parent.is_dir():
+            raise ValueError(f"cannot write the video {str(path)!r}: check that its folder exists and is writable")
+        self._ff = imageio_ffmpeg.write_frames(str(partial), size, pix_fmt_in="bgr24", fps=fps, codec="libx264",
+                                               quality=None, macro_block_size=1, ffmpeg_log_level="error",
+                                               output_params=["-crf", str(crf)])
+        self._ff.send(None)
+
+    def write(self, img: np.ndarray) -> None:
+        if self._cv is not None:
+            self._cv.write(img)
+        else:
+            self._ff.send(np.ascontiguousarray(img))  # type: ignore[union-attr]
+
+    def close(self) -> None:
+        if self._cv is not None:
+            self._cv.release()
+        elif self._ff is not None:
+            self._ff.close()
+
+
+def _inner_points(proj: _Projector, crop: tuple[int, int, int, int]) -> np.ndarray:
+    """Four points of the plane (m) seen at the corners of the middle 80 % of the picture ``crop``: bottom-left,
+    bottom-right, top-right, top-left, as :func:`cdpr.video.frame_corners`."""
+    u0, v0, u1, v1 = crop
+    du, dv = 0.1 * (u1 - u0), 0.1 * (v1 - v0)
+    px = np.array([[u0 + du, v1 - dv], [u1 - du, v1 - dv], [u1 - du, v0 + dv], [u0 + du, v0 + dv]])
+    return proj.back(px)
+
+
+def _pixel_radius(proj: _Projector, x: float, y: float, radius: float) -> float:
+    """The marker's radius in the image near (x, y) (px)."""
+    c, e = proj(np.array([[x, y], [x + radius, y]]))
+    return float(np.hypot(*(e - c)))
+
+
+def _hand(dist: Disturbances, i: int, proj: _Projector, x: float, y: float, radius: float) -> np.ndarray | None:
+    """The hand's outline in frame ``i`` (px of the camera's image, shape (n, 2)), or None when it is not there.
+
+    A capsule (a rectangle with half-disc ends), tilted 20° from the vertical and three times as long as wide,
+    moving from left to right across the marker's centre over the frames of :attr:`Disturbances.hand`."""
+    if dist.hand is None or not dist.hand[0] <= i < dist.hand[1]:
+        return None
+    first, last = dist.hand
+    r = _pixel_radius(proj, x, y, radius)
+    half = dist.hand_width * r  # half its width: hand_width marker diameters
+    share = (i - first + 0.5) / (last - first)
+    travel = half + r + 1.0  # from just touching the marker on its left to just off it on its right
+    centre = proj(np.array([[x, y]]))[0] + (travel * (2 * share - 1), 0.0)
+    axis = np.array([math.sin(math.radians(20)), -math.cos(math.radians(20))])
+    normal = np.array([-axis[1], axis[0]])
+    a = np.linspace(-np.pi / 2, np.pi / 2, 16)[:, None]
+    top = centre + 2 * half * axis + half * (np.cos(a) * axis + np.sin(a) * normal)
+    bottom = centre - 2 * half * axis - half * (np.cos(a) * axis + np.sin(a) * normal)
+    return np.concatenate([top, bottom])
+
+
+def _hidden(proj: _Projector, x: float, y: float, radius: float, hand: np.ndarray | None,
+            crop: tuple[int, int, int, int]) -> float:
+    """The share of the marker's disc at (x, y) (m) hidden by ``hand`` or outside the picture ``crop``: of 400
+    points spread evenly over the disc (a sunflower pattern), the share not seen."""
+    k = np.arange(400) + 0.5
+    rho, phi = radius * np.sqrt(k / 400), k * math.pi * (3 - math.sqrt(5))
+    px = proj(np.stack([x + rho * np.cos(phi), y + rho * np.sin(phi)], axis=-1)).astype(np.float32)
+    u0, v0, u1, v1 = crop
+    seen = (px[:, 0] >= u0) & (px[:, 0] <= u1 - 1) & (px[:, 1] >= v0) & (px[:, 1] <= v1 - 1)
+    if hand is not None:
+        outline = hand.astype(np.float32).reshape(-1, 1, 2)
+        seen &= np.array([cv2.pointPolygonTest(outline, (float(u), float(v)), False) < 0 for u, v in px])
+    return float(1.0 - seen.mean())
+
+
+def _decoy(albedo: np.ndarray, proj: _Projector, robot: Robot, x: np.ndarray, y: np.ndarray, radius: float,
+           area: float, bgr: tuple[int, int, int]) -> None:
+    """Draw a rectangle (2 : 1) of the marker's colour, ``area`` times the marker's, on the wall inside the frame
+    where it is farthest from the path (x, y) (m)."""
+    w, h = robot.frame_width, robot.frame_height
+    places = np.array([[0.2 * w, 0.25 * h], [0.8 * w, 0.25 * h], [0.2 * w, 0.75 * h], [0.8 * w, 0.75 * h]])
+    gaps = [np.min(np.hypot(x - px, y - py)) for px, py in places]
+    cx, cy = places[int(np.argmax(gaps))]
+    a = radius * math.sqrt(math.pi * area / 2)  # a × 2a = area · π r²
+    _fill(albedo, proj, _polygon(np.array([(cx - a, cy - a / 2), (cx + a, cy - a / 2), (cx + a, cy + a / 2),
+                                           (cx - a, cy + a / 2)])), bgr)
+
+
+def _frame(scene: _Scene, poses: np.ndarray, crossing: bool, rng: np.random.Generator, hand: np.ndarray | None,
+           light: float) -> np.ndarray:
+    img = scene.background.copy()
+    patch, (u0, v0) = _effector_patch(scene.albedo, scene.gain, scene.proj, scene.robot, poses, scene.marker_radius,
+                                      scene.bgr)
     img[v0:v0 + patch.shape[0], u0:u0 + patch.shape[1]] = patch
     x, y = poses.mean(axis=0)
-    _cables(img, proj, robot, x, y)
+    _cables(img, scene.proj, scene.robot, x, y)
     if crossing:
-        _crossing(img, proj, x, y, marker_radius, rng)
+        _crossing(img, scene.proj, x, y, scene.marker_radius, rng)
+    if hand is not None:
+        cu, cv = np.clip(hand.mean(axis=0), 0, (img.shape[1] - 1, img.shape[0] - 1)).astype(int)
+        skin = tuple(float(c) * float(scene.gain[cv, cu, 0]) for c in hex_to_bgr(SKIN))
+        cv2.fillPoly(img, [_fixed(hand)], skin, cv2.LINE_AA, 4)
+    if light != 1.0:
+        img = cv2.convertScaleAbs(img, alpha=light)
+    c0, r0, c1, r1 = scene.crop
+    img = np.ascontiguousarray(img[r0:r1, c0:c1])
     scale = img.shape[0] / 1080
-    cv2.putText(img, label, (int(10 * scale), int(30 * scale)), cv2.FONT_HERSHEY_SIMPLEX, 0.8 * scale,
+    cv2.putText(img, scene.label, (int(10 * scale), int(30 * scale)), cv2.FONT_HERSHEY_SIMPLEX, 0.8 * scale,
                 (255, 255, 255), max(1, int(2 * scale)), cv2.LINE_AA)
-    if noise is not None:
+    if scene.noise is not None:
         du, dv = rng.integers(0, _NOISE_MARGIN, 2)
-        img = cv2.add(img, noise[dv:dv + img.shape[0], du:du + img.shape[1]], dtype=cv2.CV_8U)
+        img = cv2.add(img, scene.noise[dv:dv + img.shape[0], du:du + img.shape[1]], dtype=cv2.CV_8U)
     return img
 
 

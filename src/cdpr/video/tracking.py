@@ -42,18 +42,22 @@ the marker, a disc of one colour, in each frame:
    In the first frame (no history yet) it is the largest blob of the marker's
    hue with a roundness of at least :data:`FIRST_ROUNDNESS`
    (:func:`detect_marker`).
-4. **Partly hidden.** A candidate smaller than :data:`PARTIAL_AREA` of the
-   marker (a hand or the image's edge covers part of it) but with at least
-   :data:`MIN_VISIBLE` of it in view is "partial", its centre that of a
-   circle fitted (least squares) to the part of its outline on its smallest
-   enclosing circle, the disc's own edge: while at least half the disc
-   shows, that circle is the whole disc's (its outline spans half a turn or
-   more), so the centre is not pulled towards the visible part as the
-   centroid would be (for :data:`MIN_VISIBLE` = 0.45 the fit has at least
-   0.45 of a turn; the centre is good to about a pixel, the resolution of
-   the colour in a 4:2:0 video).
-   Less than that in view: "lost" ("marker hidden (30 % of its area
-   visible)", "left the picture").
+4. **Partly hidden.** "ok" also needs the centroid to agree with the
+   centre of the marker's outline (within :data:`CENTRE_AGREEMENT` radii):
+   the centre of a circle fitted (least squares) to the part of the blob's
+   outline on its smallest enclosing circle, the disc's own edge, not the
+   edge of what hides it. A hand over part of the marker pulls the centroid
+   towards what shows; the outline's circle stays where the disc is as long
+   as its arc spans more than half a turn. So a candidate that fails the
+   area, roundness or agreement test but shows at least
+   :data:`MIN_VISIBLE` of the marker's area, with an arc of at least
+   :data:`MIN_ARC` degrees whose circle has the marker's radius (within
+   :data:`RADIUS_TOLERANCE`), is "partial", its centre the outline's (good
+   to about a pixel: a 4:2:0 video keeps its colour at half the
+   resolution). Anything less is "lost": "marker hidden (62% of its area
+   visible)", "left the picture (30% of the marker in view)", "marker
+   partly hidden ... its centre cannot be trusted". A hand over half the
+   marker is never "ok" with a centre pulled towards what shows.
 5. **Sub-pixel centre.** An "ok" centre is the score-weighted centroid of
    the blob and its edge (pixels the closing filled count as marker),
    hundredths of a pixel on a sharp marker.
@@ -95,18 +99,25 @@ from ..motion.moves import path_distance
 from .calibration import PlaneCalibration
 from .rendering import hex_to_bgr
 
-__all__ = ["QUALITY", "MIN_SCORE", "PARTIAL_AREA", "MIN_VISIBLE", "MAX_AREA", "ROUNDNESS_TOLERANCE",
-           "FIRST_ROUNDNESS", "COLOUR_TOLERANCE", "COLOUR_ANGLE", "MOTION_RADII", "HISTORY", "VideoReader",
-           "TrackedPath", "Detection", "track", "detect_marker", "marker_colour", "csv_text", "write_csv"]
+__all__ = ["QUALITY", "MIN_SCORE", "PARTIAL_AREA", "CENTRE_AGREEMENT", "MIN_VISIBLE", "MIN_ARC",
+           "RADIUS_TOLERANCE", "MAX_AREA", "ROUNDNESS_TOLERANCE", "FIRST_ROUNDNESS", "COLOUR_TOLERANCE",
+           "COLOUR_ANGLE", "MOTION_RADII", "HISTORY", "VideoReader", "TrackedPath", "Detection", "track",
+           "detect_marker", "marker_colour", "csv_text", "write_csv"]
 
 #: The per-frame quality flags.
 QUALITY = ("ok", "partial", "lost")
 #: Lowest colour score (1 on the marker's colour, 0 on grey) a pixel of the marker must reach.
 MIN_SCORE = 0.25
 #: An "ok" marker shows at least this share of its recent area; below it is partly hidden ("partial").
-PARTIAL_AREA = 0.85
+PARTIAL_AREA = 0.7
+#: An "ok" marker's centroid is within this many radii (and at least 1 px) of its outline's centre.
+CENTRE_AGREEMENT = 0.1
 #: A partly hidden marker showing less than this share of its recent area is "lost" (its centre untrustworthy).
-MIN_VISIBLE = 0.45
+MIN_VISIBLE = 0.6
+#: A partly hidden marker's centre is taken from its outline only when the outline's arc spans this many degrees.
+MIN_ARC = 200.0
+#: ... and the circle fitted to that arc has the marker's recent radius within this share.
+RADIUS_TOLERANCE = 0.15
 #: A candidate larger than this many times the marker's recent area is another object.
 MAX_AREA = 1.5
 #: An "ok" marker keeps at least this share of its recent roundness.
@@ -124,6 +135,7 @@ HISTORY = 30
 _MIN_AREA = 6  # px: smaller blobs are noise
 _MAX_CANDIDATES = 8  # largest blobs examined per frame
 _CLOSE = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (5, 5))
+_GROUP = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (9, 9))  # pieces this close are one blob (a line across)
 
 
 _NOT_VIDEO = "{name} is not a video; give an mp4 or avi file (H.264, MPEG-4 or MJPG)"
@@ -391,7 +403,9 @@ class _Candidate:
     area: float  # px²
     roundness: float  # area / enclosing circle's area
     radius: float  # of the enclosing circle (px)
-    centre: tuple[float, float]  # of the enclosing circle (px)
+    centre: tuple[float, float]  # of the circle fitted to its outline's arc (px)
+    arc_radius: float  # that circle's radius (px)
+    span: float  # the turn its arc spans (degrees)
     level: float  # median colour score
     angle: float  # degrees between its mean chroma and the marker's
     touches: bool  # touches the image's edge
@@ -414,24 +428,34 @@ def _candidates(image: np.ndarray, weights: np.ndarray, chroma: np.ndarray, orig
         return []
     mask = (score > max(MIN_SCORE, 0.5 * peak)).astype(np.uint8)
     closed = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, _CLOSE)
-    n, labels, stats, _ = cv2.connectedComponentsWithStats(closed, connectivity=8)
+    # pieces a few pixels apart (a disc cut by a cable) are one candidate; its pixels are those of `closed`
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(cv2.dilate(closed, _GROUP), connectivity=8)
     order = 1 + np.argsort(-stats[1:, cv2.CC_STAT_AREA])
     found = []
     for k in order[:_MAX_CANDIDATES]:
-        if stats[k, cv2.CC_STAT_AREA] < _MIN_AREA:
-            break
-        found.append(_candidate(image, score, mask, labels, stats[k], int(k), chroma, origin, size))
+        c = _candidate(image, score, mask, closed, labels, stats[k], int(k), chroma, origin, size)
+        if c is not None:
+            found.append(c)
     return found
 
 
-def _candidate(image: np.ndarray, score: np.ndarray, mask: np.ndarray, labels: np.ndarray, stat: np.ndarray, k: int,
-               chroma: np.ndarray, origin: tuple[int, int], size: tuple[int, int]) -> _Candidate:
-    """One blob's centre, size, shape and colour."""
-    x0, y0, w, h, area = (int(stat[i]) for i in (cv2.CC_STAT_LEFT, cv2.CC_STAT_TOP, cv2.CC_STAT_WIDTH,
-                                                  cv2.CC_STAT_HEIGHT, cv2.CC_STAT_AREA))
+def _candidate(image: np.ndarray, score: np.ndarray, mask: np.ndarray, closed: np.ndarray, labels: np.ndarray,
+               stat: np.ndarray, k: int, chroma: np.ndarray, origin: tuple[int, int],
+               size: tuple[int, int]) -> _Candidate | None:
+    """One blob's centre, size, shape and colour (None for a speck)."""
+    a0, b0, a1, b1 = (int(stat[cv2.CC_STAT_LEFT]), int(stat[cv2.CC_STAT_TOP]),
+                      int(stat[cv2.CC_STAT_LEFT] + stat[cv2.CC_STAT_WIDTH]),
+                      int(stat[cv2.CC_STAT_TOP] + stat[cv2.CC_STAT_HEIGHT]))
+    blob = (labels[b0:b1, a0:a1] == k) & (closed[b0:b1, a0:a1] > 0)
+    area = int(blob.sum())
+    if area < _MIN_AREA:
+        return None
+    ys, xs = np.nonzero(blob)
+    x0, y0, w, h = a0 + int(xs.min()), b0 + int(ys.min()), int(xs.max() - xs.min()) + 1, int(ys.max() - ys.min()) + 1
     a0, b0 = max(x0 - 3, 0), max(y0 - 3, 0)
     a1, b1 = min(x0 + w + 3, image.shape[1]), min(y0 + h + 3, image.shape[0])
-    blob, seen, sc = labels[b0:b1, a0:a1] == k, mask[b0:b1, a0:a1] > 0, score[b0:b1, a0:a1]
+    blob = (labels[b0:b1, a0:a1] == k) & (closed[b0:b1, a0:a1] > 0)
+    seen, sc = mask[b0:b1, a0:a1] > 0, score[b0:b1, a0:a1]
     level = float(np.median(sc[blob & seen]))
     near = cv2.dilate(blob.astype(np.uint8), _CLOSE) > 0
     # the blob's own pixels and its anti-aliased edge by their score; pixels the closing filled as marker
@@ -442,27 +466,30 @@ def _candidate(image: np.ndarray, score: np.ndarray, mask: np.ndarray, labels: n
     outline = np.concatenate(contours).reshape(-1, 2).astype(np.float64)
     (cu, cv), rho = cv2.minEnclosingCircle(outline.astype(np.float32))
     radius = rho + 0.5  # the contour runs through the edge pixels' centres, half a pixel inside the edge
-    cu, cv = _arc_centre(outline, (cu, cv), rho)
+    cu, cv, arc_radius, span = _arc_fit(outline, (cu, cv), rho)
     mean_bgr = image[b0:b1, a0:a1][blob & seen].mean(axis=0)
     u0, v0 = origin
     gx0, gy0 = u0 + x0, v0 + y0
     touches = gx0 == 0 or gy0 == 0 or gx0 + w == size[0] or gy0 + h == size[1]
     cut = not touches and (x0 == 0 or y0 == 0 or x0 + w == image.shape[1] or y0 + h == image.shape[0])
     return _Candidate(u0 + float((wgt * uu).sum()) / total, v0 + float((wgt * vv).sum()) / total, float(area),
-                      min(1.0, area / (math.pi * radius * radius)), radius, (u0 + a0 + cu, v0 + b0 + cv), level,
-                      _angle(mean_bgr, chroma), touches, cut)
+                      min(1.0, area / (math.pi * radius * radius)), radius, (u0 + a0 + cu, v0 + b0 + cv),
+                      arc_radius + 0.5, span, level, _angle(mean_bgr, chroma), touches, cut)
 
 
-def _arc_centre(outline: np.ndarray, centre: tuple[float, float], rho: float) -> tuple[float, float]:
-    """The centre of the circle fitted (least squares, Kåsa's algebraic fit) to the points of ``outline`` (px)
-    on its smallest enclosing circle (``centre``, ``rho``): the disc's own edge, not the edge of what hides it."""
+def _arc_fit(outline: np.ndarray, centre: tuple[float, float], rho: float) -> tuple[float, float, float, float]:
+    """(u, v, radius, span): the circle fitted (least squares, Kåsa's algebraic fit) to the points of ``outline``
+    (px) on its smallest enclosing circle (``centre``, ``rho``), the disc's own edge, not the edge of what hides
+    it, and the turn those points span around its centre (degrees)."""
     d = np.hypot(outline[:, 0] - centre[0], outline[:, 1] - centre[1])
     arc = outline[d >= rho - 1.5]
     if len(arc) < 8:
-        return centre
+        return centre[0], centre[1], rho, 0.0
     a = np.c_[2 * arc, np.ones(len(arc))]
-    sol, *_ = np.linalg.lstsq(a, (arc * arc).sum(axis=1), rcond=None)
-    return float(sol[0]), float(sol[1])
+    (cu, cv, c), *_ = np.linalg.lstsq(a, (arc * arc).sum(axis=1), rcond=None)
+    angles = np.sort(np.arctan2(arc[:, 1] - cv, arc[:, 0] - cu))
+    gap = float(np.max(np.diff(np.r_[angles, angles[0] + 2 * np.pi])))
+    return float(cu), float(cv), math.sqrt(max(c + cu * cu + cv * cv, 0.0)), 360.0 - math.degrees(gap)
 
 
 def _first_pick(found: list[_Candidate]) -> _Candidate | None:
@@ -553,6 +580,7 @@ class _Memory:
         self.size = size
         self.found: list[tuple[int, float, float]] = []  # (frame, u, v) of the last two frames found
         self.looks: list[tuple[float, float, float, float]] = []
+        self.at_edge = False  # the marker was last seen at the image's edge
 
     @property
     def look(self) -> _Look | None:
@@ -590,7 +618,7 @@ class _Memory:
         u, v = (c.u, c.v) if quality == "ok" else c.centre
         self.found = [*self.found[-1:], (frame, u, v)]
         if quality == "ok" or not self.looks:
-            self.looks = [*self.looks[-HISTORY + 1:], (c.area, c.roundness, c.level, c.radius)]
+            self.looks = [*self.looks[-HISTORY + 1:], (c.area, c.roundness, c.level, c.arc_radius)]
 
 
 def _times(ratio: float) -> str:
@@ -610,15 +638,21 @@ def _judge(c: _Candidate, look: _Look, pred: tuple[float, float, float]) -> tupl
     distance = math.hypot(c.u - pu, c.v - pv)
     if distance > bound:
         return "lost", f"a candidate {distance:.0f} px from where the marker can be (at most {bound:.0f} px)"
-    if ratio >= PARTIAL_AREA and c.roundness >= ROUNDNESS_TOLERANCE * look.roundness and not c.touches:
+    r = look.radius
+    outline = c.span >= MIN_ARC and abs(c.arc_radius - r) <= RADIUS_TOLERANCE * r
+    agree = outline and math.hypot(c.u - c.centre[0], c.v - c.centre[1]) <= max(1.0, CENTRE_AGREEMENT * r)
+    if ratio >= PARTIAL_AREA and c.roundness >= ROUNDNESS_TOLERANCE * look.roundness and agree and not c.touches:
         return "ok", ""
-    if ratio >= MIN_VISIBLE:
+    if ratio >= MIN_VISIBLE and outline:
         if c.touches:
             return "partial", "the marker touches the image's edge; centre from its outline"
         return "partial", (f"the marker shows {c.area:.0f} px of its usual {look.area:.0f} (occluded?); centre "
                            "from its outline")
     if c.touches:
         return "lost", f"left the picture ({ratio:.0%} of the marker in view)"
+    if ratio >= MIN_VISIBLE:
+        return "lost", (f"marker partly hidden ({ratio:.0%} of its area visible) and less than {MIN_ARC:.0f}° of its "
+                        "outline: its centre cannot be trusted")
     return "lost", f"marker hidden ({ratio:.0%} of its area visible)"
 
 
@@ -642,10 +676,13 @@ def _choose(found: list[_Candidate], memory: _Memory, frame: int) -> tuple[_Cand
         (quality, why), _, c = judged[0]
         return c, quality, why
     near = [j for j in judged if j[1] <= bound]
-    if near:
+    w, h = memory.size
+    # it was at the image's edge and can be beyond it by now
+    leaving = memory.at_edge and min(pu, pv, w - 1 - pu, h - 1 - pv) <= bound
+    if near and not (leaving and near[0][0][1].startswith("marker hidden")):
         return None, "lost", near[0][0][1]
     r = look.radius
-    if not (-r <= pu <= memory.size[0] - 1 + r and -r <= pv <= memory.size[1] - 1 + r):
+    if leaving or not (-r <= pu <= w - 1 + r and -r <= pv <= h - 1 + r):
         return None, "lost", "left the picture"
     if not found:
         return None, "lost", "no pixel of the marker's colour"
@@ -714,6 +751,9 @@ def track(path: str | os.PathLike[str], calibration: PlaneCalibration, colour: s
         blob, q, why = _locate(frame, i, weights, chroma, memory)
         if blob is not None:
             memory.seen(i, blob, q)
+            memory.at_edge = blob.touches
+        elif why.startswith("left the picture"):
+            memory.at_edge = True
         u, v = (math.nan, math.nan) if blob is None else (blob.u, blob.v) if q == "ok" else blob.centre
         us.append(u)
         vs.append(v)
