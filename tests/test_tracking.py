@@ -3,6 +3,8 @@ against another tracking), the reader on H.264, the CSV written whole, and every
 
 from __future__ import annotations
 
+import dataclasses
+import re
 import subprocess
 
 import cv2
@@ -10,8 +12,20 @@ import imageio_ffmpeg
 import numpy as np
 import pytest
 
-from cdpr.video import VideoReader, calibrate, frame_corners, path_error, track, write_csv
-from references import VIDEO_RMS_MAX
+from cdpr.video import (
+    Camera,
+    Disturbances,
+    VideoReader,
+    calibrate,
+    detect_marker,
+    frame_corners,
+    marker_colour,
+    path_error,
+    render_move,
+    track,
+    write_csv,
+)
+from references import VIDEO_RMS_MAX, VIDEO_WORST_MAX
 
 
 def _drawn_video(path, centres, size=(320, 240), fps=25.0, hide=None, edge=0):
@@ -151,3 +165,96 @@ def test_csv_is_written_whole_or_not_at_all(tmp_path, small_video, monkeypatch):
     assert float(rows[3].split(",")[1]) == pytest.approx(tracked.x[2], abs=1e-6)
     with pytest.raises(ValueError, match="out: the folder .* does not exist"):
         write_csv(tracked, tmp_path / "nowhere" / "path.csv")
+
+
+# --- the test scenes of the gates (no false locks): labelled synthetic videos with their truth -----------------------
+# 960 × 540 at 10 fps (a pixel is about 1.5 mm on the frame here), an orange marker (the hue of skin); each scene
+# with the frames where the marker is hidden (by more than half: the renderer's own count of the disc's points
+# covered or outside the picture) and the frames where it is wholly visible.
+
+SCENE_CAMERA = dict(width=960, height=540, fps=10)
+ORANGE = "#ff7f0e"
+FALSE_OK_MM = 3.0  # an "ok" frame farther than this from the truth is a false lock (2 px here)
+
+
+def _there_and_back(move):
+    """The move followed by itself backwards (the marker goes out and comes back)."""
+    t = np.r_[move.t, move.t[-1] + (move.t[-1] - move.t[::-1])[1:]]
+    return dataclasses.replace(move, t=t, q_motor=np.c_[move.q_motor, move.q_motor[:, -2::-1]])
+
+
+SCENES = {
+    "hand": (Disturbances(hand=(4, 12)), 6),
+    "decoy": (Disturbances(decoy=True), 0),
+    "hand-and-decoy": (Disturbances(hand=(4, 12), decoy=True), 6),
+    "leaves-the-picture": (Disturbances(framing=(0.0, 0.0, 0.55, 1.0)), 59),
+    "flicker": (Disturbances(flicker=0.1), 0),
+    "h264-crf28": (Disturbances(crf=28), 0),
+}
+
+
+@pytest.mark.parametrize("scene", list(SCENES))
+def test_no_false_locks_in_the_test_scenes(tmp_path, robot, simulated_moves, scene):
+    disturbances, n_hidden = SCENES[scene]
+    move, duration = simulated_moves["horizontal"], 2.5
+    if disturbances.framing is not None:
+        move, duration = _there_and_back(move), None
+    video = render_move(tmp_path / f"{scene}.mp4", robot, move, Camera(**SCENE_CAMERA), colour=ORANGE,
+                        duration=duration, disturbances=disturbances)
+    tracked = track(video.path, video.calibration, video.colour)
+    quality = np.array(tracked.quality)
+    hidden = video.hidden > 0.5
+    assert hidden.sum() == n_hidden
+    assert (quality[hidden] == "lost").all() and np.isnan(tracked.x[hidden]).all()  # every hidden frame lost
+    err = np.hypot(tracked.x - video.x, tracked.y - video.y)
+    ok = quality == "ok"
+    assert not (ok & (err > FALSE_OK_MM * 1e-3)).any()  # no false "ok"
+    seen = video.visible & tracked.found
+    assert seen.sum() == video.visible.sum() >= 18  # every visible frame found again, after the loss too
+    assert np.sqrt(np.mean(err[seen] ** 2)) <= 2 * VIDEO_RMS_MAX and err[seen].max() <= 2 * VIDEO_WORST_MAX
+
+
+def test_lost_frames_say_why(tmp_path, robot, simulated_moves):
+    video = render_move(tmp_path / "why.mp4", robot, simulated_moves["horizontal"], Camera(**SCENE_CAMERA),
+                        colour=ORANGE, duration=1.5, disturbances=Disturbances(hand=(4, 12), decoy=True))
+    reasons = track(video.path, video.calibration, video.colour).reasons
+    covered = [r for r, h in zip(reasons, video.hidden, strict=True) if h == 1.0]
+    assert covered and all(r.startswith("marker hidden") for r in covered)
+    # the decoy, a rectangle of the marker's colour 9 × its area (8 × as seen), is named and refused
+    assert any(re.search(r"is an object of the marker's colour, [789]× its area", r) for r in covered), covered
+    hand = render_move(tmp_path / "hand.mp4", robot, simulated_moves["horizontal"], Camera(**SCENE_CAMERA),
+                       colour=ORANGE, duration=1.5, disturbances=Disturbances(hand=(4, 12)))
+    reasons = track(hand.path, hand.calibration, hand.colour).reasons
+    # the hand has the orange marker's hue but a third of its colour score: refused by its colour
+    assert any("an object of another colour where it should be" in r and "0.3× the marker's" in r for r in reasons)
+
+
+def test_detect_marker_and_its_colour_from_a_click(tmp_path):
+    img = np.full((120, 160, 3), 128, np.uint8)
+    cv2.rectangle(img, (10, 10), (50, 30), (14, 127, 255), -1)  # an orange rectangle 41 × 21 px: not round
+    cv2.circle(img, (100 * 16, 70 * 16), 8 * 16, (14, 127, 255), -1, cv2.LINE_AA, 4)  # the marker, radius 8 px
+    found = detect_marker(img, "#ff7f0e")
+    assert (found.u, found.v) == pytest.approx((100.0, 70.0), abs=0.05)
+    assert found.area == pytest.approx(np.pi * 8 ** 2, rel=0.1) and found.roundness > 0.8
+    assert detect_marker(img, "#1ec83c") is None
+    assert marker_colour(img, 100, 70) == "#ff7f0e" and marker_colour(img, 0, 0, radius=0) == "#808080"
+    with pytest.raises(ValueError, match=r"the click \(200, 70\) px lies outside the 160 × 120 px image"):
+        marker_colour(img, 200, 70)
+
+
+def test_frame_by_index(tmp_path, small_video):
+    with VideoReader(small_video.path) as reader:
+        frames = list(reader)
+    with VideoReader(small_video.path) as reader:
+        assert np.array_equal(reader.frame(7), frames[7]) and np.array_equal(reader.frame(0), frames[0])
+        assert np.array_equal(reader.frame(15), frames[15]) and np.array_equal(reader.frame(3), frames[3])
+        with pytest.raises(ValueError, match=r"index must be a frame number from 0 to 15 \(small\.mp4 has 16 frames\), "
+                                             "got 16"):
+            reader.frame(16)
+
+
+def test_tracked_path_keeps_its_calibration(small_video):
+    tracked = track(small_video.path, small_video.calibration, small_video.colour)
+    assert tracked.calibration is not None
+    x, y = tracked.calibration.to_frame(tracked.u, tracked.v)
+    assert np.array_equal(x, tracked.x) and np.array_equal(y, tracked.y)

@@ -166,8 +166,8 @@ class Disturbances:
         The hand's width in marker diameters (1), in [1.5, 20].
     decoy : bool
         A second object of the marker's colour elsewhere in the picture: a rectangle (2 : 1) of
-        :attr:`decoy_area` times the marker's area on the wall, at the one of four places in the frame
-        farthest from the move.
+        :attr:`decoy_area` times the marker's area on the wall, inside the frame where it is farthest from
+        the move and its cables.
     decoy_area : float
         Its area over the marker's (1), > 0.
     framing : (float, float, float, float) or None
@@ -631,14 +631,27 @@ def _hidden(proj: _Projector, x: float, y: float, radius: float, hand: np.ndarra
     return float(1.0 - seen.mean())
 
 
+def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distances (m) of the points ``p`` (n, 2) from the segments ``a``–``b`` (k, 2), shape (n, k)."""
+    ab = b - a
+    s = np.clip(((p[:, None, :] - a) * ab).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-12), 0.0, 1.0)
+    return np.hypot(*np.moveaxis(p[:, None, :] - (a + s[..., None] * ab), -1, 0))
+
+
 def _decoy(albedo: np.ndarray, proj: _Projector, robot: Robot, x: np.ndarray, y: np.ndarray, radius: float,
            area: float, bgr: tuple[int, int, int]) -> None:
-    """Draw a rectangle (2 : 1) of the marker's colour, ``area`` times the marker's, on the wall inside the frame
-    where it is farthest from the path (x, y) (m)."""
+    """Draw a rectangle (2 : 1) of the marker's colour, ``area`` times the marker's, on the wall inside the frame,
+    at the point of a 7 × 7 grid farthest from the effector's path (x, y) (m) and from its cables."""
     w, h = robot.frame_width, robot.frame_height
-    places = np.array([[0.2 * w, 0.25 * h], [0.8 * w, 0.25 * h], [0.2 * w, 0.75 * h], [0.8 * w, 0.75 * h]])
-    gaps = [np.min(np.hypot(x - px, y - py)) for px, py in places]
-    cx, cy = places[int(np.argmax(gaps))]
+    gx, gy = np.meshgrid(np.linspace(0.15, 0.85, 7) * w, np.linspace(0.15, 0.85, 7) * h)
+    grid = np.c_[gx.ravel(), gy.ravel()]
+    pose = np.c_[x, y][::max(1, len(x) // 12)]
+    corners = pose + (robot.effector_width / 2, robot.effector_height / 2)
+    ends = np.r_[np.c_[pose[:, 0] - robot.effector_width / 2, corners[:, 1]], corners]
+    pulleys = np.r_[np.tile([0.0, h], (len(pose), 1)), np.tile([w, h], (len(pose), 1))]
+    gap = np.minimum(_segment_distance(grid, pulleys, ends).min(axis=1),
+                     np.hypot(*(grid[:, None, :] - pose).transpose(2, 0, 1)).min(axis=1) - robot.effector_width)
+    cx, cy = grid[int(np.argmax(gap))]
     a = radius * math.sqrt(math.pi * area / 2)  # a × 2a = area · π r²
     _fill(albedo, proj, _polygon(np.array([(cx - a, cy - a / 2), (cx + a, cy - a / 2), (cx + a, cy + a / 2),
                                            (cx - a, cy + a / 2)])), bgr)
