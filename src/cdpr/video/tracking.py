@@ -62,8 +62,8 @@ the marker, a disc of one colour, in each frame:
    the blob and its edge (pixels the closing filled count as marker),
    hundredths of a pixel on a sharp marker.
 6. **Region of interest.** While the marker is found, the next frame is
-   searched in a window around the prediction (the motion bound plus two
-   radii); the whole frame when it was lost or a candidate touches the
+   searched in a window around the prediction (the motion bound plus a
+   radius); the whole frame when it was lost or a candidate touches the
    window's edge.
 
 Each frame's quality is ``"ok"``, ``"partial"`` (found, but partly hidden
@@ -580,13 +580,8 @@ class _Memory:
         self.size = size
         self.found: list[tuple[int, float, float]] = []  # (frame, u, v) of the last two frames found
         self.looks: list[tuple[float, float, float, float]] = []
+        self.look: _Look | None = None  # the medians of `looks`
         self.at_edge = False  # the marker was last seen at the image's edge
-
-    @property
-    def look(self) -> _Look | None:
-        if not self.looks:
-            return None
-        return _Look(*(float(m) for m in np.median(np.array(self.looks[-HISTORY:]), axis=0)))
 
     def prediction(self, frame: int) -> tuple[float, float, float] | None:
         """(u, v, bound): where the marker should be in ``frame`` and how far from there it can be (px)."""
@@ -609,7 +604,7 @@ class _Memory:
         if pred is None or self.found[-1][0] != frame - 1:
             return None
         u, v, bound = pred
-        half = bound + 2.0 * self.look.radius + 8.0  # type: ignore[union-attr]
+        half = bound + self.look.radius + 4.0  # type: ignore[union-attr]
         a0, b0 = int(max(u - half, 0)), int(max(v - half, 0))
         a1, b1 = int(min(u + half + 1, self.size[0])), int(min(v + half + 1, self.size[1]))
         return (a0, b0, a1, b1) if a1 - a0 > 4 and b1 - b0 > 4 else None
@@ -619,6 +614,7 @@ class _Memory:
         self.found = [*self.found[-1:], (frame, u, v)]
         if quality == "ok" or not self.looks:
             self.looks = [*self.looks[-HISTORY + 1:], (c.area, c.roundness, c.level, c.arc_radius)]
+            self.look = _Look(*(float(m) for m in np.median(np.array(self.looks), axis=0)))
 
 
 def _times(ratio: float) -> str:
