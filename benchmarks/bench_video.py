@@ -1,10 +1,17 @@
 """The video measurement (chapter 4, ``cdpr.video``) at the paper's full size: 1920 × 1080 at 60 fps.
 
 1. Rendering a 2 s synthetic move (121 frames): target < 10 s.
-2. Tracking that video with the region of interest that follows the marker: target ≥ 60 frames/s (real time).
+2. Tracking that video with the gates against false locks and the region of interest that follows the marker:
+   target ≥ 60 frames/s (real time).
 3. Accuracy at full size: the paper's three loaded moves, 5 s each at 60 fps, tracked against the truth they were
    rendered from (the tests check the same at 8 fps): target ≤ 0.5 mm RMS, ≤ 1.5 mm worst.
-4. Memory: tracking a long video (``--minutes``, default 5; a 10 s video looped by imageio-ffmpeg's ffmpeg, no
+4. The test scenes of the gates at full size (2 s at 1080p60, an orange marker; the tests run them at 960 × 540 and
+   10 fps): a hand crossing the marker, a second object of its colour, a framing the marker leaves and comes back
+   into, light flickering ±10 %, H.264 at crf 28, and all of a phone's at once (H.264 crf 23, flicker, the hand).
+   Per scene: the frames hidden (more than half the marker) and how many of them were lost (target: all), the false
+   "ok" frames (more than 3 mm off; target 0), and the RMS and worst error over the visible frames (target ≤ 0.5 mm
+   RMS, ≤ 1.5 mm worst), with the tracking rate.
+5. Memory: tracking a long video (``--minutes``, default 5; a 10 s video looped by imageio-ffmpeg's ffmpeg, no
    re-encoding) in a fresh process, against a 10 s one: peak resident memory flat in the length, target < 500 MB.
 
 Run: ``python benchmarks/bench_video.py [--minutes 5]``. Each time is printed as wall-clock and as the process's
@@ -14,6 +21,7 @@ CPU time (all threads), which is what the target means on a machine shared with 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import subprocess
 import sys
@@ -22,14 +30,24 @@ import time
 from pathlib import Path
 
 import imageio_ffmpeg
+import numpy as np
 
 import cdpr
-from cdpr.video import Camera, measure_move, render_move, track
+from cdpr.video import Camera, Disturbances, measure_move, render_move, track
 
 RENDER_TARGET_S = 10.0
 TRACK_TARGET_FPS = 60.0
 RMS_TARGET, WORST_TARGET = 0.5e-3, 1.5e-3  # m
 MEMORY_TARGET_MB = 500.0
+FALSE_OK_M = 3e-3  # an "ok" frame farther than this from the truth is a false lock
+SCENES = {  # 2 s at 60 fps: 121 frames
+    "hand": Disturbances(hand=(40, 64)),
+    "second object": Disturbances(decoy=True),
+    "leaves the picture": Disturbances(framing=(0.0, 0.0, 0.55, 1.0)),
+    "flicker ±10 %": Disturbances(flicker=0.1),
+    "H.264 crf 28": Disturbances(crf=28),
+    "phone (crf 23, flicker, hand)": Disturbances(crf=23, flicker=0.1, hand=(40, 64)),
+}
 
 _CHILD = """
 import json, resource, sys, time
@@ -51,6 +69,35 @@ def _tracked_in_child(video: Path, pixels) -> dict:
     return json.loads(out.stdout)
 
 
+def _there_and_back(move, seconds: float = 2.5):
+    """The move's first ``seconds`` followed by themselves backwards (the marker goes out of the framing and comes
+    back)."""
+    keep = move.t <= seconds
+    t, q = move.t[keep], move.q_motor[:, keep]
+    return dataclasses.replace(move, t=np.r_[t, t[-1] + (t[-1] - t[::-1])[1:]], q_motor=np.c_[q, q[:, -2::-1]])
+
+
+def _scenes(tmp: Path, robot, move) -> None:
+    for name, dist in SCENES.items():
+        m, duration = (_there_and_back(move), None) if dist.framing else (move, 2.0)
+        video = render_move(tmp / "scene.mp4", robot, m, Camera(), colour="#ff7f0e", duration=duration,
+                            disturbances=dist)
+        t0 = time.perf_counter()
+        tracked = track(video.path, video.calibration, video.colour)
+        fps = video.t.size / (time.perf_counter() - t0)
+        q = np.array(tracked.quality)
+        err = np.hypot(tracked.x - video.x, tracked.y - video.y)
+        hidden, seen = video.hidden > 0.5, video.visible & tracked.found
+        false_ok = int(np.sum((q == "ok") & (err > FALSE_OK_M)))
+        rms, worst = float(np.sqrt(np.mean(err[seen] ** 2))), float(err[seen].max())
+        ok = (q[hidden] == "lost").all() and false_ok == 0 and rms <= RMS_TARGET and worst <= WORST_TARGET
+        print(f"scene {name:30s}: {video.t.size} frames, hidden {hidden.sum():3d} "
+              f"(lost {np.sum(q[hidden] == 'lost')}), "
+              f"lost {np.sum(q == 'lost'):3d}, partial {np.sum(q == 'partial'):2d}, false ok {false_ok}; visible "
+              f"{video.visible.sum()} (found {seen.sum()}): RMS {1e3 * rms:.3f} mm, worst {1e3 * worst:.3f} mm; "
+              f"{fps:.0f} frames/s  ({'ok' if ok else 'OVER'})")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--minutes", type=float, default=5.0, help="length of the long video (min)")
@@ -68,13 +115,14 @@ def main() -> None:
         t0, c0 = time.perf_counter(), time.process_time()
         track(video.path, cal, video.colour)
         fps, cpu_fps = (video.t.size / (time.perf_counter() - t0), video.t.size / (time.process_time() - c0))
-        print(f"track 1080p60 with the region of interest: {fps:6.1f} frames/s wall, {cpu_fps:6.1f} per CPU s  "
+        print(f"track 1080p60 with the gates: {fps:6.1f} frames/s wall, {cpu_fps:6.1f} per CPU s  "
               f"({'ok' if max(fps, cpu_fps) >= TRACK_TARGET_FPS else 'SLOW'}, target >= {TRACK_TARGET_FPS:g})")
         for name, res in loaded.items():
             m = measure_move(tmp / f"{name}.mp4", robot, res, Camera(), seed=1)
             ok = m.error.rms <= RMS_TARGET and m.error.worst <= WORST_TARGET
             print(f"accuracy, {name:10s} ({m.tracked.n_frames} frames, {m.tracked.n_lost} lost): "
                   f"RMS {1e3 * m.error.rms:.3f} mm, worst {1e3 * m.error.worst:.3f} mm  ({'ok' if ok else 'OVER'})")
+        _scenes(tmp, robot, loaded["horizontal"])
         ten = render_move(tmp / "ten_seconds.mp4", robot, loaded["vertical"], Camera(), duration=10.0)
         loops = max(int(round(60 * args.minutes / 10.0)) - 1, 0)
         long = tmp / "long.mp4"

@@ -14,9 +14,10 @@ the marker, a disc of one colour, in each frame:
    anti-aliased or motion-blurred edge) scores one half.
 2. **Candidates.** Pixels above half the score's peak (and at least
    :data:`MIN_SCORE`) form a mask; a morphological closing bridges thin
-   lines in front of the marker (a cable crossing it); each connected piece
-   is a candidate, with its area, its roundness (its area over that of its
-   smallest enclosing circle, ``cv2.minEnclosingCircle``), its colour score
+   lines in front of the marker (a cable crossing it), and pieces a few
+   pixels apart (a disc cut by a thicker line) form one candidate, with its
+   area, its roundness (its area over that of its smallest enclosing
+   circle, ``cv2.minEnclosingCircle``), its colour score
    (the median over its pixels) and its hue (the angle between its mean
    chroma and the marker's).
 3. **Gates: no false locks.** A candidate is the marker only if it agrees
@@ -43,7 +44,8 @@ the marker, a disc of one colour, in each frame:
    hue with a roundness of at least :data:`FIRST_ROUNDNESS`
    (:func:`detect_marker`).
 4. **Partly hidden.** "ok" also needs the centroid to agree with the
-   centre of the marker's outline (within :data:`CENTRE_AGREEMENT` radii):
+   centre of the marker's outline (within :data:`CENTRE_AGREEMENT` radii,
+   and at least 1 px):
    the centre of a circle fitted (least squares) to the part of the blob's
    outline on its smallest enclosing circle, the disc's own edge, not the
    edge of what hides it. A hand over part of the marker pulls the centroid
@@ -70,8 +72,10 @@ Each frame's quality is ``"ok"``, ``"partial"`` (found, but partly hidden
 or at the image's edge: its centre from the outline) or ``"lost"`` (no
 position: x and y are NaN, never interpolated, never guessed), with the
 reason in words ("an object of the marker's colour, 9× its area", "marker
-hidden (20 % of its area visible)", "left the picture", "a candidate 80 px
-from where the marker can be (at most 23 px)"). Pixels become frame metres
+hidden (20% of its area visible)", "left the picture", "a candidate 80 px
+from where the marker can be (at most 23 px)", "marker hidden: an object of
+another colour where it should be (hue 4° off, colour score 0.3× the
+marker's)" for a hand over it). Pixels become frame metres
 (the paper's Fig. 1 coordinates) through a
 :class:`cdpr.video.PlaneCalibration`.
 """
