@@ -194,11 +194,39 @@ class PlaneCalibration:
         Width and height of the image (px).
     lens : Lens or None
         The lens's distortion; None for a distortion-free camera.
+    pixels : ndarray, shape (n, 2), optional
+        The image points it was calibrated from (px, as seen in the image, before undistortion).
+    points : ndarray, shape (n, 2), optional
+        Their frame coordinates (m).
     """
 
     matrix: np.ndarray
     image_size: tuple[int, int]
     lens: Lens | None = None
+    pixels: np.ndarray | None = None
+    points: np.ndarray | None = None
+
+    def _kept(self) -> tuple[np.ndarray, np.ndarray]:
+        if self.pixels is None or self.points is None:
+            raise ValueError("this calibration keeps no points (made from a matrix alone): calibrate() from "
+                             "points to get its residuals")
+        return self.pixels, self.points
+
+    @property
+    def residuals_px(self) -> np.ndarray:
+        """Per calibration point, the image distance between it and its frame point mapped back (px); zero for
+        four points, the least-squares misfit for more."""
+        pixels, points = self._kept()
+        u, v = self.to_pixels(*points.T)
+        return np.hypot(u - pixels[:, 0], v - pixels[:, 1])
+
+    @property
+    def residuals_m(self) -> np.ndarray:
+        """Per calibration point, the frame distance between its pixel mapped to the frame and its frame
+        point (m)."""
+        pixels, points = self._kept()
+        x, y = self.to_frame(*pixels.T)
+        return np.hypot(x - points[:, 0], y - points[:, 1])
 
     def to_frame(self, u: ArrayLike, v: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Frame coordinates (x, y) (m) of image pixels (u, v).
@@ -279,7 +307,8 @@ def calibrate(pixels: ArrayLike, points: ArrayLike, image_size: tuple[int, int],
                          f"v in [0, {height - 1}]); {outside} is outside: type where the points show in the "
                          "first frame")
     und = np.stack(lens.undistort(*src.T), axis=-1) if lens is not None else src
-    return PlaneCalibration(homography(und, points), (width, height), lens)
+    dst = _points("points", points, len(src))
+    return PlaneCalibration(homography(und, dst), (width, height), lens, src.copy(), dst.copy())
 
 
 def frame_corners(robot: Robot) -> np.ndarray:

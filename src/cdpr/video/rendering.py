@@ -51,6 +51,8 @@ _CABLE_PAIR = 0.004  # m between a side's front and back cable in the picture
 _CROSS_SHARE = 0.2  # of the frames a line crosses the marker
 _SEGMENTS = 24  # per straight edge, so that the lens bends it
 _NOISE_MARGIN = 64  # px of noise beyond the image, for the frames' random offsets
+_SUPERSAMPLE = 4  # the still scene is drawn this many times finer, then averaged down
+_AA_GROWTH = 0.68  # px: OpenCV's anti-aliased fillPoly paints this far beyond a polygon's edges (measured)
 
 
 @dataclass(frozen=True)
@@ -258,9 +260,21 @@ def _disc(cx: float, cy: float, radius: float, n: int = 96) -> np.ndarray:
     return np.stack([cx + radius * np.cos(a), cy + radius * np.sin(a)], axis=-1)
 
 
+def _inset(px: np.ndarray, d: float) -> np.ndarray:
+    """The closed polygon ``px`` (n, 2) with every edge moved ``d`` inwards (each vertex along its bisector)."""
+    e = np.roll(px, -1, axis=0) - px
+    e /= np.hypot(e[:, 0], e[:, 1])[:, None]
+    turn = np.sign(np.sum(px[:, 0] * np.roll(px[:, 1], -1) - np.roll(px[:, 0], -1) * px[:, 1]))
+    n = turn * np.stack([-e[:, 1], e[:, 0]], axis=-1)  # each edge's inward normal
+    before = np.roll(n, 1, axis=0)
+    return px + d * (n + before) / (1.0 + np.sum(n * before, axis=1))[:, None]
+
+
 def _fill(img: np.ndarray, proj: _Projector, pts: np.ndarray, colour: tuple[int, int, int],
           offset: tuple[int, int] = (0, 0)) -> None:
-    px = proj(pts) - np.asarray(offset, float)
+    """Fill the polygon ``pts`` (m) anti-aliased, inset by what OpenCV's anti-aliasing adds, so that the edges
+    show where the camera puts them."""
+    px = _inset(proj(pts) - np.asarray(offset, float), _AA_GROWTH)
     cv2.fillPoly(img, [_fixed(px)], colour, cv2.LINE_AA, 4)
 
 
@@ -273,17 +287,29 @@ def _gain(camera: Camera) -> np.ndarray:
 
 
 def _albedo(camera: Camera, robot: Robot, proj: _Projector) -> np.ndarray:
-    """The still scene before lighting: the wall, the frame's bars and the pulleys (uint8 BGR)."""
-    img = np.empty((camera.height, camera.width, 3), np.uint8)
-    img[:] = _WALL.astype(np.uint8)
+    """The still scene before lighting: the wall, the frame's bars and the pulleys (uint8 BGR).
+
+    Each layer is drawn :data:`_SUPERSAMPLE` times finer and averaged down (``cv2.INTER_AREA``), so that a pixel
+    holds the share of it each layer covers and the edges (the calibration marks) sit where the camera puts them
+    to a few hundredths of a pixel: OpenCV's anti-aliasing alone places a near-horizontal edge to half a pixel.
+    """
     w, h, m = robot.frame_width, robot.frame_height, _BAR_WIDTH
     bars = [[(-m, -m), (w + m, -m), (w + m, 0), (-m, 0)], [(-m, h), (w + m, h), (w + m, h + m), (-m, h + m)],
             [(-m, 0), (0, 0), (0, h), (-m, h)], [(w, 0), (w + m, 0), (w + m, h), (w, h)]]
-    for bar in bars:
-        _fill(img, proj, _polygon(np.array(bar, float)), _BAR)
-    for px in (0.0, w):
-        _fill(img, proj, _disc(px, h, robot.pulley_radius), _PULLEY)
-    return img
+    pulleys = [_disc(px, h, robot.pulley_radius) for px in (0.0, w)]
+    img = np.empty((camera.height, camera.width, 3), np.float32)
+    img[:] = _WALL
+    k = _SUPERSAMPLE
+    fine = np.empty((camera.height * k, camera.width * k), np.uint8)
+    for layer, colour in (([_polygon(np.array(b, float)) for b in bars], _BAR), (pulleys, _PULLEY)):
+        fine[:] = 0
+        for pts in layer:
+            px = _inset(k * (proj(pts) + 0.5) - 0.5, _AA_GROWTH)  # pixel centres: u → k (u + 1/2) - 1/2
+            cv2.fillPoly(fine, [_fixed(px)], 255, cv2.LINE_AA, 4)
+        cover = cv2.resize(fine, (camera.width, camera.height), interpolation=cv2.INTER_AREA)
+        share = cover.astype(np.float32)[..., None] / 255.0
+        img = img * (1.0 - share) + np.asarray(colour, np.float32) * share
+    return np.round(img).astype(np.uint8)
 
 
 def _lit(img: np.ndarray, gain: np.ndarray) -> np.ndarray:

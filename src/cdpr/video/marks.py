@@ -1,0 +1,356 @@
+"""Calibration points snapped to the mark under them: a clicked or typed pixel refined to a sub-pixel centre.
+
+A person clicking on a frame is a pixel or two off; a 1 px error on each of the four corners costs millimetres on
+the robot's plane. :func:`snap_point` looks within :data:`SNAP_RADIUS` of the typed point for one of the marks a
+calibration uses and returns its sub-pixel centre:
+
+* **a disc**, dark (the pulleys, the frame's top corners) or bright (a sticker): the disc is segmented (Otsu's
+  threshold in a window that grows until the disc fits, an opening that cuts off thin lines such as a cable
+  leaving a pulley), then its rim is found to sub-pixel on rays from its centre (where the intensity crosses the
+  half-way level between the disc's inside and the background just outside *that* ray) and an ellipse is fitted
+  to the rim points (``cv2.fitEllipse``): its centre is the mark's. Rays whose outside is not background (a
+  cable) are dropped. A plain intensity-weighted centroid would be pulled towards the brighter side when the
+  background differs around the disc, as it does for a pulley sitting on the corner of a grey bar and a pale wall;
+  the per-ray half-level rim does not care.
+* **a corner**, the inner corner of the frame's aluminium profile (an L: one quadrant of wall, three of bar) or a
+  checkerboard's X-corner: the strongest Shi–Tomasi response (``cv2.cornerMinEigenVal``) within the radius,
+  refined by ``cv2.cornerSubPix``. For an L or an X the gradient at every pixel of the window is perpendicular to
+  the line from the corner to that pixel, which is the condition ``cornerSubPix`` solves in the least-squares
+  sense: it is the intersection of the two edges fitted over the whole window, with no edge directions to guess.
+
+A point with no mark near it (plain wall, a straight edge) keeps its typed position, with a message saying so.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .._validate import positive, real_array
+
+__all__ = ["SNAP_RADIUS", "SnappedPoint", "snap_point", "snap_points"]
+
+#: px: a mark is searched within this distance of the typed point.
+SNAP_RADIUS = 6.0
+
+_MIN_CONTRAST = 12.0  # DN: a mark differs from its surroundings by at least this much
+_WINDOWS = (16, 32, 64, 128, 256)  # px: half-sides of the windows a disc is searched in, growing until it fits
+_MIN_DISC_RADIUS = 2.5  # px
+_ROUNDNESS = 0.08  # a disc's rim radius (whitened by its moments) varies by less than this share
+_CORNER_SHARE = 0.1  # a corner's smaller eigenvalue is at least this share of the larger (an edge: ~0)
+_CORNER_WIN = 5  # px: cornerSubPix's half window
+_EDGE_REACH = 24  # px: how far along its edges a corner is fitted
+
+
+@dataclass(frozen=True)
+class SnappedPoint:
+    """A typed point and the mark it snapped to.
+
+    Attributes
+    ----------
+    typed : (float, float)
+        (u, v) as clicked or typed (px).
+    position : (float, float)
+        (u, v) snapped to the mark's sub-pixel centre (px); equal to ``typed`` when no mark was found.
+    kind : str
+        ``"disc"`` (a dark or bright disc: the centre of the ellipse fitted to its rim), ``"corner"`` (a corner of
+        the frame's profile or a checkerboard corner: ``cv2.cornerSubPix``) or ``"none"``.
+    message : str
+        '' when snapped, else why not (e.g. "no mark found within 6 px of point 3; using your click").
+    """
+
+    typed: tuple[float, float]
+    position: tuple[float, float]
+    kind: str
+    message: str
+
+    @property
+    def snapped(self) -> bool:
+        """Whether a mark was found (``position`` is the mark's centre)."""
+        return self.kind != "none"
+
+
+def _grey(image: np.ndarray) -> np.ndarray:
+    """``image`` (BGR or grey, uint8) as a float32 grey image."""
+    img = np.asarray(image)
+    if img.ndim == 3 and img.shape[2] == 3:
+        img = cv2.cvtColor(img.astype(np.uint8), cv2.COLOR_BGR2GRAY)
+    elif img.ndim == 3 and img.shape[2] == 1:
+        img = img[..., 0]
+    if img.ndim != 2 or min(img.shape) < 8:
+        raise ValueError(f"image must be a BGR or grey picture (h, w[, 3]) of at least 8 × 8 px, got shape "
+                         f"{np.shape(image)}")
+    return img.astype(np.float32)
+
+
+def _window(shape: tuple[int, ...], u: float, v: float, half: int) -> tuple[int, int, int, int]:
+    h, w = shape[:2]
+    return (max(int(u) - half, 0), max(int(v) - half, 0), min(int(u) + half + 1, w), min(int(v) + half + 1, h))
+
+
+def _disc_blob(grey: np.ndarray, u: float, v: float,
+               radius: float) -> tuple[np.ndarray, float, float] | None:
+    """A round blob (dark or bright) whose centroid is within ``radius`` of (u, v): its mask in the window and
+    its rough centre (u, v) in the image; None if there is none."""
+    for half in _WINDOWS:
+        a0, b0, a1, b1 = _window(grey.shape, u, v, half)
+        win = grey[b0:b1, a0:a1]
+        lo, hi = np.percentile(win, (1, 99))
+        if hi - lo < _MIN_CONTRAST:
+            return None
+        t, _ = cv2.threshold(np.clip((win - lo) * (255.0 / (hi - lo)), 0, 255).astype(np.uint8), 0, 255,
+                             cv2.THRESH_BINARY | cv2.THRESH_OTSU)
+        level = lo + t * (hi - lo) / 255.0
+        grow = False
+        for mask in (win < level, win > level):
+            found = _round_component(mask, u - a0, v - b0, radius)
+            if found == "touches":
+                grow = True
+            elif found is not None:
+                comp, cu, cv = found
+                return comp, cu + a0, cv + b0
+        if not grow or (a1 - a0 >= grey.shape[1] and b1 - b0 >= grey.shape[0]):
+            return None
+    return None
+
+
+def _round_component(mask: np.ndarray, u: float, v: float,
+                     radius: float) -> tuple[np.ndarray, float, float] | str | None:
+    """The round component of ``mask`` whose centroid is nearest (u, v), within ``radius``; "touches" when the
+    nearest candidate touches the window's edge (the window is too small); None when there is none."""
+    m = mask.astype(np.uint8)
+    k = 5 if min(m.shape) > 40 else 3
+    m = cv2.morphologyEx(m, cv2.MORPH_OPEN, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
+    n, labels, stats, centroids = cv2.connectedComponentsWithStats(m, connectivity=4)
+    if n < 2:
+        return None
+    dist = np.hypot(centroids[1:, 0] - u, centroids[1:, 1] - v)
+    j = 1 + int(np.argmin(dist))
+    if dist[j - 1] > radius:
+        return None
+    x0, y0, w, h, area = (int(stats[j, i]) for i in range(5))
+    if x0 == 0 or y0 == 0 or x0 + w == m.shape[1] or y0 + h == m.shape[0]:
+        return "touches"
+    if area < math.pi * _MIN_DISC_RADIUS ** 2:
+        return None
+    comp = labels == j
+    if not _is_round(comp, centroids[j]):
+        return None
+    return comp, float(centroids[j, 0]), float(centroids[j, 1])
+
+
+def _is_round(comp: np.ndarray, centre: np.ndarray) -> bool:
+    """Whether the component's outline is an ellipse: its radius, whitened by the component's second moments,
+    varies by less than :data:`_ROUNDNESS` (plus half a pixel's quantisation)."""
+    vv, uu = np.nonzero(comp)
+    d = np.stack([uu - centre[0], vv - centre[1]])
+    cov = d @ d.T / d.shape[1]
+    contours, _ = cv2.findContours(comp.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    rim = np.concatenate(contours)[:, 0, :].T - centre[:, None]
+    evals, evecs = np.linalg.eigh(cov)
+    if evals.min() <= 0:
+        return False
+    white = (evecs.T @ rim) / np.sqrt(evals)[:, None]
+    r = np.hypot(*white)
+    mean_radius = 2.0 * math.sqrt(evals.min())
+    return bool(np.std(r) / np.mean(r) < _ROUNDNESS + 0.5 / mean_radius)
+
+
+def _disc_centre(grey: np.ndarray, comp: np.ndarray, cu: float, cv: float) -> tuple[float, float] | None:
+    """The centre of the ellipse fitted to the disc's sub-pixel rim (rays from the rough centre (cu, cv))."""
+    r0 = math.sqrt(comp.sum() / math.pi)
+    n_rays = int(np.clip(2 * math.pi * r0, 32, 360))
+    ang = np.linspace(0.0, 2 * math.pi, n_rays, endpoint=False)
+    rr = np.arange(0.4 * r0, r0 + 4.0, 0.25)
+    mu = (cu + np.cos(ang)[:, None] * rr[None, :]).astype(np.float32)
+    mv = (cv + np.sin(ang)[:, None] * rr[None, :]).astype(np.float32)
+    prof = cv2.remap(grey, mu, mv, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    inside = float(np.median(prof[:, rr <= 0.7 * r0]))
+    outside = np.median(prof[:, rr >= r0 + 2.0], axis=1)
+    contrast = outside - inside
+    typical = float(np.median(contrast))
+    keep = np.sign(contrast) == np.sign(typical)
+    keep &= np.abs(contrast) >= 0.5 * abs(typical)
+    pts = []
+    for k in np.flatnonzero(keep):
+        s = (prof[k] - 0.5 * (inside + outside[k])) * np.sign(typical)  # < 0 inside, > 0 outside
+        cross = np.flatnonzero((s[:-1] <= 0) & (s[1:] > 0))
+        if cross.size == 0:
+            continue
+        i = cross[np.argmin(np.abs(rr[cross] - r0))]
+        r = rr[i] + (rr[i + 1] - rr[i]) * s[i] / (s[i] - s[i + 1])
+        pts.append((cu + r * math.cos(ang[k]), cv + r * math.sin(ang[k]), r))
+    if len(pts) < 12:
+        return None
+    p = np.array(pts)
+    p = p[np.abs(p[:, 2] - np.median(p[:, 2])) < 1.5]
+    if len(p) < 12:
+        return None
+    (eu, ev), _, _ = cv2.fitEllipse(p[:, :2].astype(np.float32))
+    return float(eu), float(ev)
+
+
+def _corner(grey: np.ndarray, u: float, v: float, radius: float) -> tuple[float, float] | None:
+    """The sub-pixel corner (an L or an X) at the strongest corner response within ``radius`` of (u, v):
+    ``cv2.cornerSubPix``, then the intersection of the two edges fitted over :data:`_EDGE_REACH` px."""
+    half = int(math.ceil(radius)) + _CORNER_WIN + 4
+    a0, b0, a1, b1 = _window(grey.shape, u, v, half)
+    win = grey[b0:b1, a0:a1]
+    lo, hi = np.percentile(win, (1, 99))
+    if hi - lo < _MIN_CONTRAST:
+        return None
+    eig = cv2.cornerEigenValsAndVecs(win, 5, 3)
+    l1, l2 = eig[..., 0], eig[..., 1]
+    vv, uu = np.mgrid[b0:b1, a0:a1]
+    near = np.hypot(uu - u, vv - v) <= radius
+    score = np.where(near, np.minimum(l1, l2), -1.0)
+    j = np.unravel_index(int(np.argmax(score)), score.shape)
+    if score[j] <= _CORNER_SHARE * max(l1[j], l2[j]):
+        return None
+    start = np.array([[[uu[j], vv[j]]]], np.float32)
+    crit = (cv2.TERM_CRITERIA_EPS | cv2.TERM_CRITERIA_COUNT, 100, 1e-4)
+    out = cv2.cornerSubPix(grey, start, (_CORNER_WIN, _CORNER_WIN), (-1, -1), crit)
+    rough = np.asarray(out[0, 0], float)
+    refined = _edge_intersection(grey, rough)
+    cu, cv = (float(c) for c in (rough if refined is None else refined))
+    return (cu, cv) if math.hypot(cu - u, cv - v) <= radius else None
+
+
+def _sample(grey: np.ndarray, pu: np.ndarray, pv: np.ndarray) -> np.ndarray:
+    """``grey`` at the sub-pixel points (pu, pv) (bilinear)."""
+    return cv2.remap(grey, pu.astype(np.float32), pv.astype(np.float32), cv2.INTER_LINEAR,
+                     borderMode=cv2.BORDER_REPLICATE)
+
+
+def _edge_intersection(grey: np.ndarray, c: np.ndarray) -> np.ndarray | None:
+    """The corner near ``c`` as the intersection of its two edges (an L: two edges leave it; an X: two lines
+    cross at it), each fitted (total least squares) to sub-pixel edge points over :data:`_EDGE_REACH` px.
+    None when the edges are not two clear lines."""
+    ang = np.linspace(0.0, 2 * math.pi, 128, endpoint=False)
+    ring = _sample(grey, c[0] + 6.0 * np.cos(ang)[None, :], c[1] + 6.0 * np.sin(ang)[None, :])[0]
+    mid = 0.5 * (np.percentile(ring, 10) + np.percentile(ring, 90))
+    sgn = ring > mid
+    flips = np.flatnonzero(sgn != np.roll(sgn, -1))
+    if flips.size not in (2, 4):
+        return None
+    theta = [ang[i] + (ang[1] - ang[0]) * (mid - ring[i]) / (ring[(i + 1) % 128] - ring[i]) for i in flips]
+    rays = [_edge_points(grey, c, t) for t in theta]
+    if any(r is None for r in rays):
+        return None
+    lines = [rays[0], rays[1]] if len(rays) == 2 else [np.vstack([rays[0], rays[2]]), np.vstack([rays[1], rays[3]])]
+    fits = []
+    for pts in lines:
+        centre = pts.mean(axis=0)
+        normal = np.linalg.eigh(np.cov((pts - centre).T))[1][:, 0]
+        fits.append((normal, float(normal @ centre)))
+    (n1, d1), (n2, d2) = fits
+    m = np.array([n1, n2])
+    if abs(np.linalg.det(m)) < 0.2:  # the edges are nearly parallel: no corner
+        return None
+    return np.linalg.solve(m, [d1, d2])
+
+
+def _edge_points(grey: np.ndarray, c: np.ndarray, theta: float) -> np.ndarray | None:
+    """Sub-pixel points of the edge leaving ``c`` in the direction ``theta``: on each of the lines across it,
+    from 3 px out to :data:`_EDGE_REACH` px, where the intensity crosses half-way between its two sides."""
+    t = np.array([math.cos(theta), math.sin(theta)])
+    n = np.array([-t[1], t[0]])
+    d = np.arange(3.0, _EDGE_REACH + 1.0)
+    s = np.arange(-4.0, 4.01, 0.25)
+    pu = c[0] + d[:, None] * t[0] + s[None, :] * n[0]
+    pv = c[1] + d[:, None] * t[1] + s[None, :] * n[1]
+    prof = _sample(grey, pu, pv)
+    lo, hi = prof[:, :6].mean(axis=1), prof[:, -6:].mean(axis=1)
+    contrast = hi - lo
+    good = np.abs(contrast) >= 0.5 * np.abs(np.median(contrast[:4]))
+    good &= np.sign(contrast) == np.sign(np.median(contrast[:4]))
+    stop = np.flatnonzero(~good)
+    last = int(stop[0]) if stop.size else d.size  # the edge ends (another corner, the edge of the mark)
+    pts = []
+    for k in range(last):
+        x = (prof[k] - 0.5 * (lo[k] + hi[k])) * np.sign(contrast[k])
+        cross = np.flatnonzero((x[:-1] <= 0) & (x[1:] > 0))
+        if cross.size != 1:
+            continue
+        i = int(cross[0])
+        sk = s[i] + 0.25 * x[i] / (x[i] - x[i + 1])
+        pts.append(c + d[k] * t + sk * n)
+    return np.array(pts) if len(pts) >= 4 else None
+
+
+def snap_point(image: np.ndarray, u: float, v: float, radius: float = SNAP_RADIUS, *,
+               label: str = "point 1") -> SnappedPoint:
+    """Snap the typed pixel (u, v) to the sub-pixel centre of the calibration mark within ``radius`` of it.
+
+    Parameters
+    ----------
+    image : ndarray
+        The frame (BGR or grey, uint8), e.g. :attr:`cdpr.video.VideoReader.first_frame`.
+    u, v : float
+        The clicked or typed point (px; u right, v down).
+    radius : float
+        How far from (u, v) a mark is searched (px), > 0.
+    label : str
+        The point's name in messages ("point 3").
+
+    Returns
+    -------
+    SnappedPoint
+        The mark's centre (a disc's or a corner's), or the typed point with a message when no mark is near.
+
+    Raises
+    ------
+    ValueError
+        If (u, v) is not finite or lies outside the picture, or ``image`` is not a picture.
+    """
+    grey = _grey(image)
+    radius = positive("radius", radius, "px")
+    uv = real_array(label, [u, v]).reshape(2)
+    u, v = float(uv[0]), float(uv[1])
+    h, w = grey.shape
+    if not (0 <= u <= w - 1 and 0 <= v <= h - 1):
+        raise ValueError(f"{label} ({u:g}, {v:g}) px is outside the {w} × {h} px picture (u in [0, {w - 1}], "
+                         f"v in [0, {h - 1}]); click or type a point inside the first frame")
+    typed = (u, v)
+    blob = _disc_blob(grey, u, v, radius)
+    if blob is not None:
+        centre = _disc_centre(grey, *blob)
+        if centre is not None and math.dist(centre, typed) <= radius:
+            return SnappedPoint(typed, centre, "disc", "")
+    corner = _corner(grey, u, v, radius)
+    if corner is not None:
+        return SnappedPoint(typed, corner, "corner", "")
+    return SnappedPoint(typed, typed, "none", f"no mark found within {radius:g} px of {label}; using your click")
+
+
+def snap_points(image: np.ndarray, pixels: ArrayLike, radius: float = SNAP_RADIUS) -> tuple[SnappedPoint, ...]:
+    """Snap each of ``pixels`` (:func:`snap_point`), labelled "point 1", "point 2", ... in messages.
+
+    Parameters
+    ----------
+    image : ndarray
+        The frame (BGR or grey, uint8).
+    pixels : array_like, shape (n, 2)
+        The typed points (u, v) (px).
+    radius : float
+        How far from each point a mark is searched (px), > 0.
+
+    Returns
+    -------
+    tuple of SnappedPoint
+        One per point, in order.
+
+    Raises
+    ------
+    ValueError
+        If ``pixels`` is not an (n, 2) array of finite numbers, or a point lies outside the picture.
+    """
+    pts = real_array("pixels", pixels)
+    if pts.ndim != 2 or pts.shape[1] != 2:
+        raise ValueError(f"pixels must be points (u, v), an array of shape (n, 2), got shape {pts.shape}")
+    return tuple(snap_point(image, float(pu), float(pv), radius, label=f"point {k + 1}")
+                 for k, (pu, pv) in enumerate(pts))
