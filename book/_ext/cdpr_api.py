@@ -35,8 +35,8 @@ logger = logging.getLogger(__name__)
 
 #: Submodules whose names are public under the module's path: ``cdpr.units`` and those loaded on first use
 #: (``cdpr._LAZY``).
-LAZY_MODULES = ("units", "explorers", "plots", "model.symbolic", "cli", "video.calibration", "video.rendering",
-                "video.tracking", "video.accuracy")
+LAZY_MODULES = ("units", "explorers", "plots", "model.symbolic", "cli", "video.calibration", "video.marks",
+                "video.lens", "video.rendering", "video.tracking", "video.accuracy")
 _SHORT_VALUE = 70  # characters: longer reprs (tuples of records, mappings) are not shown
 _LITERALS = re.compile(r"(``.+?``|`[^`]*`)")
 _BARS = re.compile(r"(?<![\\|])\|(?=[^\s|])([^|]*?[^\s|\\])\|(?![_|])")

@@ -4,7 +4,8 @@
 positions its video was rendered from (never with another tracking), frame
 by frame; :func:`measure_move` renders a simulated move
 (:func:`cdpr.video.render_move`), tracks it (:func:`cdpr.video.track`) and
-compares. :func:`error_study` is the method's own error budget: how that
+compares. :func:`deviation_uncertainty` is what the calibration's own
+error does to a tracked path's largest deviation. :func:`error_study` is the method's own error budget: how that
 error grows as one setting of the camera or the marker changes — the
 marker's size, the resolution, the frame rate (with a half-frame exposure,
 the usual 180° shutter, so slower video blurs more), the exposure alone
@@ -23,14 +24,15 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._validate import one_of
+from .._validate import integer, non_negative, one_of
 from ..model.robot import Robot
 from ..motion.simulation import MoveResult
+from .calibration import PlaneCalibration, calibrate
 from .rendering import Camera, SyntheticVideo, render_move
 from .tracking import TrackedPath, track
 
-__all__ = ["PathError", "VideoMeasurement", "ErrorStudy", "STUDY_PARAMETERS", "path_error", "measure_move",
-           "error_study"]
+__all__ = ["PathError", "VideoMeasurement", "ErrorStudy", "STUDY_PARAMETERS", "DeviationUncertainty", "path_error",
+           "measure_move", "error_study", "deviation_uncertainty"]
 
 #: The settings :func:`error_study` varies, with their unit.
 STUDY_PARAMETERS = {"marker_diameter": "m", "height": "px", "fps": "1/s", "exposure": "s", "tilt": "degrees"}
@@ -206,3 +208,78 @@ def error_study(parameter: str, values: ArrayLike, robot: Robot, move: MoveResul
             pixel.append(m.video.calibration.pixel_size(*mid))
     return ErrorStudy(parameter, STUDY_PARAMETERS[parameter], values, np.array(rms), np.array(worst),
                       np.array(pixel))
+
+
+@dataclass(frozen=True)
+class DeviationUncertainty:
+    """A tracked path's largest deviation and its uncertainty from the calibration points' pixel error.
+
+    Attributes
+    ----------
+    max_deviation : float
+        The largest deviation from the straight line between the path's ends, with the calibration as given (m).
+    sigma : float
+        Its standard deviation when every calibration point moves by up to ``pixel_error`` (m).
+    pixel_error : float
+        The error on each coordinate of each calibration point (px).
+    samples : int
+        Monte Carlo draws.
+    """
+
+    max_deviation: float
+    sigma: float
+    pixel_error: float
+    samples: int = 200
+
+    def __str__(self) -> str:
+        return f"largest deviation {1e3 * self.max_deviation:.1f} ± {1e3 * self.sigma:.1f} mm"
+
+
+def _max_deviation(tracked: TrackedPath, calibration: PlaneCalibration) -> float:
+    x, y = calibration.to_frame(tracked.u, tracked.v)
+    return dataclasses.replace(tracked, x=x, y=y).max_deviation
+
+
+def deviation_uncertainty(tracked: TrackedPath, calibration: PlaneCalibration, pixel_error: float = 1.0, *,
+                          samples: int = 200, seed: int = 0) -> DeviationUncertainty:
+    """The largest deviation of ``tracked`` and its standard deviation from a ±``pixel_error`` error on each
+    calibration point (Monte Carlo, seeded).
+
+    Each draw moves every coordinate of every calibration point (``calibration.pixels``) by an independent
+    uniform error in [-pixel_error, pixel_error] px (what "a pixel off" means for a clicked point), calibrates
+    again with the same frame points and lens, maps the tracked pixels (u, v) to the frame and takes the largest
+    deviation; ``sigma`` is the standard deviation of those.
+
+    Parameters
+    ----------
+    tracked : TrackedPath
+        The tracked path (its pixels u, v are re-mapped).
+    calibration : PlaneCalibration
+        The calibration it was tracked with, made by :func:`cdpr.video.calibrate` (it keeps its points).
+    pixel_error : float
+        Half-width of the uniform error on each coordinate (px), >= 0.
+    samples : int
+        Monte Carlo draws, >= 2.
+    seed : int
+        Of the draws, >= 0.
+
+    Returns
+    -------
+    DeviationUncertainty
+
+    Raises
+    ------
+    ValueError
+        If the calibration keeps no points, or an argument is out of range.
+    """
+    pixel_error = non_negative("pixel_error", pixel_error, "px")
+    samples = integer("samples", samples, lo=2)
+    seed = integer("seed", seed, lo=0)
+    pixels, points = calibration._kept()
+    rng = np.random.default_rng(seed)
+    dev = np.empty(samples)
+    for k in range(samples):
+        moved = pixels + rng.uniform(-pixel_error, pixel_error, pixels.shape)
+        dev[k] = _max_deviation(tracked, calibrate(moved, points, calibration.image_size, calibration.lens))
+    return DeviationUncertainty(_max_deviation(tracked, calibration), float(np.std(dev, ddof=1)), pixel_error,
+                                samples)

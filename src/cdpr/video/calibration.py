@@ -207,6 +207,7 @@ class PlaneCalibration:
     points: np.ndarray | None = None
 
     def _kept(self) -> tuple[np.ndarray, np.ndarray]:
+        """The calibration points (pixels, frame points); ValueError for a calibration made without them."""
         if self.pixels is None or self.points is None:
             raise ValueError("this calibration keeps no points (made from a matrix alone): calibrate() from "
                              "points to get its residuals")

@@ -110,9 +110,9 @@ def _edge(grey: np.ndarray, a: np.ndarray, b: np.ndarray, inside: np.ndarray) ->
     g0, g1, g2 = g[rows, k - 1], g[rows, k], g[rows, k + 1]
     den = g0 - 2 * g1 + g2
     off = across[k] + 0.5 * np.where(den < 0, 0.5 * (g0 - g2) / np.where(den < 0, den, -1.0), 0.0)
-    # the step across the edge (6 px beyond against 6 px before) must be the frame's: not a line, not a pulley
-    j = np.arange(across.size)
-    step = np.array([sign * (prof[r, (j > kk + 3) & (j <= kk + 12)].mean() - prof[r, (j < kk - 3) & (j >= kk - 12)].mean())
+    # the step across the edge (2 to 6 px beyond against as far before) must be the frame's: not a thin line (a
+    # cable), not a much darker disc (a pulley)
+    step = np.array([sign * (prof[r, kk + 4:kk + 13].mean() - prof[r, kk - 12:kk - 3].mean())
                      if 12 <= kk < across.size - 12 else np.nan for r, kk in zip(rows, k, strict=True)])
     typical = np.nanmedian(step)
     good = np.isfinite(step) & (step > 0.6 * typical) & (step < 1.6 * typical) & (g1 > 0)
@@ -223,7 +223,7 @@ def lens_from_checkerboard(video: str | os.PathLike[str], pattern: tuple[int, in
                 break
             n_read += 1
             grey = cv2.cvtColor(frame, cv2.COLOR_BGR2GRAY)
-            ok, pts = cv2.findChessboardCorners(grey, (cols, rows),
+            ok, pts = cv2.findChessboardCorners(grey, (cols, rows), None,
                                                 cv2.CALIB_CB_ADAPTIVE_THRESH | cv2.CALIB_CB_NORMALIZE_IMAGE)
             if ok:
                 crit = (cv2.TERM_CRITERIA_EPS | cv2.TERM_CRITERIA_COUNT, 50, 1e-4)

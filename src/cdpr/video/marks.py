@@ -24,15 +24,16 @@ A point with no mark near it (plain wall, a straight edge) keeps its typed posit
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 
 import cv2
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .._validate import positive, real_array
+from .calibration import PlaneCalibration
 
-__all__ = ["SNAP_RADIUS", "SnappedPoint", "snap_point", "snap_points"]
+__all__ = ["SNAP_RADIUS", "SnappedPoint", "snap_point", "snap_points", "recentre_discs"]
 
 #: px: a mark is searched within this distance of the typed point.
 SNAP_RADIUS = 6.0
@@ -61,12 +62,15 @@ class SnappedPoint:
         the frame's profile or a checkerboard corner: ``cv2.cornerSubPix``) or ``"none"``.
     message : str
         '' when snapped, else why not (e.g. "no mark found within 6 px of point 3; using your click").
+    rim : ndarray, shape (m, 2), optional
+        A disc's sub-pixel rim points (px), for :func:`recentre_discs`; None for other marks.
     """
 
     typed: tuple[float, float]
     position: tuple[float, float]
     kind: str
     message: str
+    rim: np.ndarray | None = field(default=None, repr=False, compare=False)
 
     @property
     def snapped(self) -> bool:
@@ -107,8 +111,8 @@ def _disc_blob(grey: np.ndarray, u: float, v: float,
         level = lo + t * (hi - lo) / 255.0
         grow = False
         for mask in (win < level, win > level):
-            found = _round_component(mask, u - a0, v - b0, radius)
-            if found == "touches":
+            found = _round_component(mask, u - a0, v - b0, radius, 3 if half <= 16 else half // 4 + 1)
+            if isinstance(found, str):
                 grow = True
             elif found is not None:
                 comp, cu, cv = found
@@ -118,13 +122,12 @@ def _disc_blob(grey: np.ndarray, u: float, v: float,
     return None
 
 
-def _round_component(mask: np.ndarray, u: float, v: float,
-                     radius: float) -> tuple[np.ndarray, float, float] | str | None:
-    """The round component of ``mask`` whose centroid is nearest (u, v), within ``radius``; "touches" when the
-    nearest candidate touches the window's edge (the window is too small); None when there is none."""
-    m = mask.astype(np.uint8)
-    k = 5 if min(m.shape) > 40 else 3
-    m = cv2.morphologyEx(m, cv2.MORPH_OPEN, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
+def _round_component(mask: np.ndarray, u: float, v: float, radius: float,
+                     k: int) -> tuple[np.ndarray, float, float] | str | None:
+    """The round component of ``mask`` (opened by a ``k`` px disc: lines thinner than that, a cable leaving a
+    pulley, are cut off) whose centroid is nearest (u, v), within ``radius``; "touches" when the nearest candidate
+    touches the window's edge (the window is too small); None when there is none."""
+    m = cv2.morphologyEx(mask.astype(np.uint8), cv2.MORPH_OPEN, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
     n, labels, stats, centroids = cv2.connectedComponentsWithStats(m, connectivity=4)
     if n < 2:
         return None
@@ -160,7 +163,8 @@ def _is_round(comp: np.ndarray, centre: np.ndarray) -> bool:
     return bool(np.std(r) / np.mean(r) < _ROUNDNESS + 0.5 / mean_radius)
 
 
-def _disc_centre(grey: np.ndarray, comp: np.ndarray, cu: float, cv: float) -> tuple[float, float] | None:
+def _disc_centre(grey: np.ndarray, comp: np.ndarray, cu: float,
+                 cv: float) -> tuple[tuple[float, float], np.ndarray] | None:
     """The centre of the ellipse fitted to the disc's sub-pixel rim (rays from the rough centre (cu, cv))."""
     r0 = math.sqrt(comp.sum() / math.pi)
     n_rays = int(np.clip(2 * math.pi * r0, 32, 360))
@@ -191,7 +195,7 @@ def _disc_centre(grey: np.ndarray, comp: np.ndarray, cu: float, cv: float) -> tu
     if len(p) < 12:
         return None
     (eu, ev), _, _ = cv2.fitEllipse(p[:, :2].astype(np.float32))
-    return float(eu), float(ev)
+    return (float(eu), float(ev)), p[:, :2]
 
 
 def _corner(grey: np.ndarray, u: float, v: float, radius: float) -> tuple[float, float] | None:
@@ -238,8 +242,9 @@ def _edge_intersection(grey: np.ndarray, c: np.ndarray) -> np.ndarray | None:
     if flips.size not in (2, 4):
         return None
     theta = [ang[i] + (ang[1] - ang[0]) * (mid - ring[i]) / (ring[(i + 1) % 128] - ring[i]) for i in flips]
-    rays = [_edge_points(grey, c, t) for t in theta]
-    if any(r is None for r in rays):
+    found = [_edge_points(grey, c, t) for t in theta]
+    rays = [r for r in found if r is not None]
+    if len(rays) < len(found):
         return None
     lines = [rays[0], rays[1]] if len(rays) == 2 else [np.vstack([rays[0], rays[2]]), np.vstack([rays[1], rays[3]])]
     fits = []
@@ -317,10 +322,9 @@ def snap_point(image: np.ndarray, u: float, v: float, radius: float = SNAP_RADIU
                          f"v in [0, {h - 1}]); click or type a point inside the first frame")
     typed = (u, v)
     blob = _disc_blob(grey, u, v, radius)
-    if blob is not None:
-        centre = _disc_centre(grey, *blob)
-        if centre is not None and math.dist(centre, typed) <= radius:
-            return SnappedPoint(typed, centre, "disc", "")
+    disc = None if blob is None else _disc_centre(grey, *blob)
+    if disc is not None and math.dist(disc[0], typed) <= radius:
+        return SnappedPoint(typed, disc[0], "disc", "", disc[1])
     corner = _corner(grey, u, v, radius)
     if corner is not None:
         return SnappedPoint(typed, corner, "corner", "")
@@ -354,3 +358,38 @@ def snap_points(image: np.ndarray, pixels: ArrayLike, radius: float = SNAP_RADIU
         raise ValueError(f"pixels must be points (u, v), an array of shape (n, 2), got shape {pts.shape}")
     return tuple(snap_point(image, float(pu), float(pv), radius, label=f"point {k + 1}")
                  for k, (pu, pv) in enumerate(pts))
+
+
+def recentre_discs(snapped: tuple[SnappedPoint, ...], calibration: PlaneCalibration) -> tuple[SnappedPoint, ...]:
+    """The discs among ``snapped`` re-centred on the robot's plane: their rims mapped to the plane through
+    ``calibration``, a circle fitted there (least squares), its centre mapped back to the image.
+
+    The centre of a disc's image is not the image of its centre: the lens's distortion and the perspective
+    stretch one side of it more than the other (half a pixel for a pulley near the corner of a 1080p picture
+    with 6 % barrel distortion). On the plane the rim is a circle again, whose centre is the disc's. A first
+    calibration from the snapped points (off by that half pixel) is close enough for this correction; calibrate
+    again with the new positions. Corners and unsnapped points are returned as they are.
+
+    Parameters
+    ----------
+    snapped : tuple of SnappedPoint
+        From :func:`snap_points`.
+    calibration : PlaneCalibration
+        The camera calibrated from their positions (with the lens, if any).
+
+    Returns
+    -------
+    tuple of SnappedPoint
+        The same points, each disc's ``position`` moved to its re-centred pixel.
+    """
+    out = []
+    for p in snapped:
+        if p.kind != "disc" or p.rim is None:
+            out.append(p)
+            continue
+        x, y = calibration.to_frame(p.rim[:, 0], p.rim[:, 1])
+        a = np.c_[x, y, np.ones_like(x)]
+        d, e, _ = np.linalg.lstsq(a, x * x + y * y, rcond=None)[0]  # x² + y² = d x + e y + f
+        u, v = calibration.to_pixels(0.5 * d, 0.5 * e)
+        out.append(replace(p, position=(float(u), float(v))))
+    return tuple(out)
