@@ -41,10 +41,13 @@ SNAP_RADIUS = 6.0
 _MIN_CONTRAST = 12.0  # DN: a mark differs from its surroundings by at least this much
 _WINDOWS = (16, 32, 64, 128, 256)  # px: half-sides of the windows a disc is searched in, growing until it fits
 _MIN_DISC_RADIUS = 2.5  # px
+_RIM_SHARE = 0.7  # of the rays from a disc's centre must cross its rim (the rest: cables, other marks)
 _ROUNDNESS = 0.08  # a disc's rim radius (whitened by its moments) varies by less than this share
 _CORNER_SHARE = 0.1  # a corner's smaller eigenvalue is at least this share of the larger (an edge: ~0)
 _CORNER_WIN = 5  # px: cornerSubPix's half window
-_EDGE_REACH = 24  # px: how far along its edges a corner is fitted
+_EDGE_REACH = 40  # px: how far along its edges a corner is fitted
+_EDGE_START = 16  # px: the first, rough stretch of each edge
+_EDGE_SPAN = 2.5  # px each side of an edge over which its profile is integrated (its levels: 3 to 4 px out)
 
 
 @dataclass(frozen=True)
@@ -188,11 +191,11 @@ def _disc_centre(grey: np.ndarray, comp: np.ndarray, cu: float,
         i = cross[np.argmin(np.abs(rr[cross] - r0))]
         r = rr[i] + (rr[i + 1] - rr[i]) * s[i] / (s[i] - s[i + 1])
         pts.append((cu + r * math.cos(ang[k]), cv + r * math.sin(ang[k]), r))
-    if len(pts) < 12:
+    if len(pts) < _RIM_SHARE * n_rays:
         return None
     p = np.array(pts)
     p = p[np.abs(p[:, 2] - np.median(p[:, 2])) < 1.5]
-    if len(p) < 12:
+    if len(p) < _RIM_SHARE * n_rays:  # not a disc all round: a piece cut out of a larger shape
         return None
     (eu, ev), _, _ = cv2.fitEllipse(p[:, :2].astype(np.float32))
     return (float(eu), float(ev)), p[:, :2]
@@ -242,7 +245,7 @@ def _edge_intersection(grey: np.ndarray, c: np.ndarray) -> np.ndarray | None:
     if flips.size not in (2, 4):
         return None
     theta = [ang[i] + (ang[1] - ang[0]) * (mid - ring[i]) / (ring[(i + 1) % 128] - ring[i]) for i in flips]
-    found = [_edge_points(grey, c, t) for t in theta]
+    found = [_edge_line(grey, c, t) for t in theta]
     rays = [r for r in found if r is not None]
     if len(rays) < len(found):
         return None
@@ -259,32 +262,46 @@ def _edge_intersection(grey: np.ndarray, c: np.ndarray) -> np.ndarray | None:
     return np.linalg.solve(m, [d1, d2])
 
 
-def _edge_points(grey: np.ndarray, c: np.ndarray, theta: float) -> np.ndarray | None:
-    """Sub-pixel points of the edge leaving ``c`` in the direction ``theta``: on each of the lines across it,
-    from 3 px out to :data:`_EDGE_REACH` px, where the intensity crosses half-way between its two sides."""
+def _edge_line(grey: np.ndarray, c: np.ndarray, theta: float) -> np.ndarray | None:
+    """Sub-pixel points of the straight edge leaving ``c`` about the direction ``theta``: found over the first
+    :data:`_EDGE_START` px, then again on lines square to the line they fit, out to :data:`_EDGE_REACH` px
+    (the edge stays centred on the lines across it however rough ``theta`` was)."""
+    near = _edge_points(grey, c, theta, _EDGE_START)
+    if near is None:
+        return None
+    m = near.mean(axis=0)
+    t = np.linalg.eigh(np.cov((near - m).T))[1][:, 1]
+    t = t if t @ [math.cos(theta), math.sin(theta)] > 0 else -t
+    return _edge_points(grey, m + ((c - m) @ t) * t, math.atan2(t[1], t[0]), _EDGE_REACH)
+
+
+def _edge_points(grey: np.ndarray, c: np.ndarray, theta: float, reach: float) -> np.ndarray | None:
+    """Sub-pixel points of the edge leaving ``c`` in the direction ``theta``, on lines across it from 3 px out
+    to ``reach`` px. On each line the edge is where a sharp step of the same area would be: the line's
+    end minus the integral of the profile normalised from 0 (one side's level) to 1 (the other's). This is exact
+    for an edge the pixels average over their area (a camera's, a renderer's anti-aliasing), where the half-level
+    crossing of the interpolated profile is off by up to a tenth of a pixel, depending on the edge's phase."""
     t = np.array([math.cos(theta), math.sin(theta)])
     n = np.array([-t[1], t[0]])
-    d = np.arange(3.0, _EDGE_REACH + 1.0)
+    d = np.arange(3.0, reach + 1.0)
     s = np.arange(-4.0, 4.01, 0.25)
     pu = c[0] + d[:, None] * t[0] + s[None, :] * n[0]
     pv = c[1] + d[:, None] * t[1] + s[None, :] * n[1]
     prof = _sample(grey, pu, pv)
-    lo, hi = prof[:, :6].mean(axis=1), prof[:, -6:].mean(axis=1)
+    lo, hi = prof[:, :4].mean(axis=1), prof[:, -4:].mean(axis=1)
     contrast = hi - lo
-    good = np.abs(contrast) >= 0.5 * np.abs(np.median(contrast[:4]))
-    good &= np.sign(contrast) == np.sign(np.median(contrast[:4]))
+    typical = float(np.median(contrast[:4]))
+    good = (np.sign(contrast) == np.sign(typical)) & (np.abs(contrast) >= 0.5 * abs(typical))
     stop = np.flatnonzero(~good)
     last = int(stop[0]) if stop.size else d.size  # the edge ends (another corner, the edge of the mark)
-    pts = []
-    for k in range(last):
-        x = (prof[k] - 0.5 * (lo[k] + hi[k])) * np.sign(contrast[k])
-        cross = np.flatnonzero((x[:-1] <= 0) & (x[1:] > 0))
-        if cross.size != 1:
-            continue
-        i = int(cross[0])
-        sk = s[i] + 0.25 * x[i] / (x[i] - x[i + 1])
-        pts.append(c + d[k] * t + sk * n)
-    return np.array(pts) if len(pts) >= 4 else None
+    if last < 4:
+        return None
+    mid = np.abs(s) <= _EDGE_SPAN
+    share = (prof[:last, mid] - lo[:last, None]) / contrast[:last, None]
+    ds = s[1] - s[0]
+    at = _EDGE_SPAN - ds * (share.sum(axis=1) - 0.5 * (share[:, 0] + share[:, -1]))  # trapezoidal integral
+    keep = np.abs(at) < 3.0
+    return c + d[:last, None][keep] * t + at[keep, None] * n if keep.sum() >= 4 else None
 
 
 def snap_point(image: np.ndarray, u: float, v: float, radius: float = SNAP_RADIUS, *,
