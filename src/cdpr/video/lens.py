@@ -114,6 +114,8 @@ def _edge(grey: np.ndarray, a: np.ndarray, b: np.ndarray, inside: np.ndarray) ->
     # cable), not a much darker disc (a pulley)
     step = np.array([sign * (prof[r, kk + 4:kk + 13].mean() - prof[r, kk - 12:kk - 3].mean())
                      if 12 <= kk < across.size - 12 else np.nan for r, kk in zip(rows, k, strict=True)])
+    if not np.isfinite(step).any():
+        return np.empty((0, 2))
     typical = np.nanmedian(step)
     good = np.isfinite(step) & (step > 0.6 * typical) & (step < 1.6 * typical) & (g1 > 0)
     for _ in range(3):
