@@ -9,6 +9,8 @@ benchmarks/bench_video.py.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -35,3 +37,55 @@ def test_error_study_grows_as_the_resolution_drops(robot, simulated_moves):
     assert study.rms[0] > study.rms[1]
     with pytest.raises(ValueError, match="parameter must be one of"):
         error_study("zoom", [1], robot, simulated_moves["horizontal"])
+
+
+def _bulged_path(robot, cal, n=41):
+    """A synthetic tracked path: from (0.3, 0.15) to (0.95, 0.25) m with a sine bulge of 10 mm, imaged through
+    ``cal`` (its pixels are where ``cal`` puts those points)."""
+    from cdpr.video import TrackedPath
+
+    s = np.linspace(0.0, 1.0, n)
+    x = 0.3 + 0.65 * s - 0.01 * np.sin(np.pi * s) * 0.1 / np.hypot(0.65, 0.1)
+    y = 0.15 + 0.1 * s + 0.01 * np.sin(np.pi * s) * 0.65 / np.hypot(0.65, 0.1)
+    u, v = cal.to_pixels(x, y)
+    return TrackedPath(s, x, y, u, v, ("ok",) * n, ("",) * n, 10.0, "synthetic")
+
+
+def test_deviation_uncertainty_matches_the_linearised_propagation(robot):
+    from cdpr.video import calibrate, deviation_uncertainty, frame_corners
+
+    pixels = np.array([[93.9, 408.4], [837.1, 377.1], [851.1, 137.0], [76.4, 148.9]])  # a 960 × 540 view
+    cal = calibrate(pixels, frame_corners(robot), (960, 540))
+    tracked = _bulged_path(robot, cal)
+    result = deviation_uncertainty(tracked, cal, 1.0, samples=400, seed=2)
+    assert result.max_deviation == pytest.approx(tracked.max_deviation, rel=1e-9)
+    assert result.max_deviation == pytest.approx(0.01, rel=1e-3)  # the bulge, by construction
+
+    # the reference: the gradient of the largest deviation with respect to the 8 pixel coordinates by central
+    # differences, and a uniform error on [-1, 1] px (variance 1/3) on each
+    def max_dev(p):
+        c = calibrate(p, frame_corners(robot), (960, 540))
+        x, y = c.to_frame(tracked.u, tracked.v)
+        return dataclasses.replace(tracked, x=x, y=y).max_deviation
+
+    grad = np.zeros(8)
+    for k in range(8):
+        step = np.zeros(8)
+        step[k] = 1e-3
+        grad[k] = (max_dev(pixels + step.reshape(4, 2)) - max_dev(pixels - step.reshape(4, 2))) / 2e-3
+    sigma = np.sqrt(np.sum(grad ** 2) / 3.0)
+    assert result.sigma == pytest.approx(sigma, rel=0.15)
+    assert str(result) == f"largest deviation {1e3 * result.max_deviation:.1f} ± {1e3 * result.sigma:.1f} mm"
+    again = deviation_uncertainty(tracked, cal, 1.0, samples=400, seed=2)
+    assert again == result  # seeded
+
+
+def test_deviation_uncertainty_refusals(robot):
+    from cdpr.video import PlaneCalibration, calibrate, deviation_uncertainty, frame_corners
+
+    cal = calibrate([[100.0, 400], [540, 420], [560, 80], [80, 60]], frame_corners(robot), (640, 480))
+    tracked = _bulged_path(robot, cal)
+    with pytest.raises(ValueError, match="pixel_error must be"):
+        deviation_uncertainty(tracked, cal, -1.0)
+    with pytest.raises(ValueError, match="keeps no points"):
+        deviation_uncertainty(tracked, PlaneCalibration(cal.matrix, (640, 480)))

@@ -84,3 +84,35 @@ def test_calibration_maps_the_corners_and_back(robot):
     cal = calibrate(pixels, frame_corners(robot), (640, 480))
     assert np.stack(cal.to_frame(*pixels.T), axis=-1) == pytest.approx(frame_corners(robot), abs=1e-12)
     assert np.stack(cal.to_pixels(*frame_corners(robot).T), axis=-1) == pytest.approx(pixels, abs=1e-9)
+
+
+def test_calibration_keeps_its_points_and_four_points_fit_exactly(robot):
+    pixels = np.array([[100.0, 400], [540, 420], [560, 80], [80, 60]])
+    cal = calibrate(pixels, frame_corners(robot), (640, 480))
+    assert cal.pixels.tolist() == pixels.tolist() and cal.points.tolist() == frame_corners(robot).tolist()
+    assert cal.residuals_px == pytest.approx(np.zeros(4), abs=1e-9)
+    assert cal.residuals_m == pytest.approx(np.zeros(4), abs=1e-12)
+
+
+def test_residuals_of_five_points_match_opencv_least_squares():
+    # four corners of a 1 m × 0.5 m rectangle seen as 400 × 200 px (0.0025 m/px) and its centre, whose frame
+    # point is given 5 mm off to the right: least squares spreads that error over all five points
+    pixels = np.array([[100.0, 300], [500, 300], [500, 100], [100, 100], [300, 200]])
+    points = np.array([[0.0, 0], [1, 0], [1, 0.5], [0, 0.5], [0.505, 0.25]])
+    cal = calibrate(pixels, points, (640, 480))
+    ref, _ = cv2.findHomography(pixels, points, 0)  # OpenCV's least-squares homography, the reference
+    mapped = _apply(ref, pixels)
+    assert cal.residuals_m == pytest.approx(np.hypot(*(mapped - points).T), abs=2e-5)
+    back = _apply(np.linalg.inv(ref), points)
+    assert cal.residuals_px == pytest.approx(np.hypot(*(back - pixels).T), abs=1e-2)
+    # by hand: the 5 mm misfit is shared, the centre keeping most of it (between 1/5 and all of it), in px at
+    # 0.0025 m/px
+    assert 0.001 < cal.residuals_m[4] < 0.005 and cal.residuals_px[4] == pytest.approx(cal.residuals_m[4] / 0.0025,
+                                                                                      rel=0.05)
+
+
+def test_residuals_need_the_points():
+    from cdpr.video import PlaneCalibration
+
+    with pytest.raises(ValueError, match="keeps no points"):
+        _ = PlaneCalibration(np.eye(3), (640, 480)).residuals_px

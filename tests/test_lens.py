@@ -16,8 +16,18 @@ import numpy as np
 import pytest
 from video_frames import CORNER_K1, corner_k1, first_frame, h264
 
-from cdpr.video import (Lens, LensEstimate, calibrate, default_lens, estimate_lens, frame_corners,
-                        lens_from_checkerboard, read_lens, resolve_lens, write_lens)
+from cdpr.video import (
+    Lens,
+    LensEstimate,
+    calibrate,
+    default_lens,
+    estimate_lens,
+    frame_corners,
+    lens_from_checkerboard,
+    read_lens,
+    resolve_lens,
+    write_lens,
+)
 
 K1_TOLERANCE = 0.005  # the estimated distortion at the image's corners, as a fraction of the radius (0.5 %)
 
@@ -79,7 +89,8 @@ def _board_clip(path, lens, size=(640, 480), poses=((18, 0), (-18, 8), (0, -20),
                 texture[(j + 1) * sq:(j + 2) * sq, (i + 1) * sq:(i + 2) * sq] = 20
     v, u = np.mgrid[0:size[1], 0:size[0]].astype(float)
     mu, mv = lens.undistort(u, v)
-    to_board = np.array([[1 / sq, 0, -6.0], [0, 1 / sq, -4.5], [0, 0, 1]])  # texture px → board units, centred
+    # texture px → board units, centred (the squares' edges are at pixel edges: board = (px + 1/2) / sq - 6)
+    to_board = np.array([[1 / sq, 0, 0.5 / sq - 6.0], [0, 1 / sq, 0.5 / sq - 4.5], [0, 0, 1]])
     writer = cv2.VideoWriter(str(path), cv2.VideoWriter.fourcc(*"MJPG"), 10, size)
     for tilt, pan in poses:
         rot, _ = cv2.Rodrigues(np.radians([tilt, pan, 5.0]))
@@ -126,7 +137,8 @@ def test_lens_specs(tmp_path):
     corners = [[100, 400], [800, 400], [800, 100], [100, 100]]
     assert resolve_lens("none", image, corners) == (None, "lens: none (no distortion correction)")
     lens, line = resolve_lens("-0.06", image, corners)
-    assert lens == default_lens((960, 540), -0.06) and line == "lens: k1 = -0.060 typed (the distortion at the image's corners)"
+    assert lens == default_lens((960, 540), -0.06)
+    assert line == "lens: k1 = -0.060 typed (the distortion at the image's corners)"
     path = write_lens(Lens(900.0, (480.0, 270.0), -0.1), tmp_path / "camera.json")
     lens, line = resolve_lens(str(path), image, corners)
     assert lens == Lens(900.0, (480.0, 270.0), -0.1) and line.endswith("from camera.json")
