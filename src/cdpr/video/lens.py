@@ -15,6 +15,10 @@ of the one-coefficient model :class:`cdpr.video.Lens`:
 * typed: a number (:func:`default_lens`), or a camera.json (:func:`read_lens`, also OpenCV's
   ``camera_matrix`` / ``dist_coeffs``).
 
+:func:`calibrate_on_frame` is the whole calibration from a first frame and typed points: snapped
+(:func:`cdpr.video.snap_points`), the lens resolved, calibrated, the discs re-centred on the plane
+(:func:`cdpr.video.recentre_discs`), the lens estimated again and calibrated again.
+
 Convention for a lens without a known focal length (estimated or typed): the centre is the image's centre and the
 focal length half the image's diagonal (px), so :math:`k_1` is the radial distortion at the image's corners as a
 fraction (:math:`k_1 = -0.06`: barrel, 6 % of the radius at the corners). The model's distortion depends on
@@ -35,12 +39,12 @@ from numpy.typing import ArrayLike
 from scipy.optimize import minimize_scalar
 
 from .._validate import real, real_array
-from .calibration import Lens
-from .marks import _grey
+from .calibration import Lens, PlaneCalibration, calibrate
+from .marks import SNAP_RADIUS, SnappedPoint, _grey, recentre_discs, snap_points
 from .tracking import VideoReader
 
-__all__ = ["LensEstimate", "default_lens", "estimate_lens", "lens_from_checkerboard", "read_lens", "write_lens",
-           "resolve_lens"]
+__all__ = ["LensEstimate", "FrameCalibration", "default_lens", "estimate_lens", "lens_from_checkerboard", "read_lens",
+           "write_lens", "resolve_lens", "calibrate_on_frame"]
 
 _K1_BOUND = 0.3  # the plumb-line fit searches k1 (default_lens convention) in [-0.3, 0.3]
 _STEP = 2.0  # px between the lines across an edge
@@ -338,3 +342,70 @@ def resolve_lens(spec: str, image: np.ndarray, corners: ArrayLike) -> tuple[Lens
         raise ValueError(f"--lens K1 must be a number in [-0.5, 0.5] (the distortion at the image's corners, e.g. "
                          f"-0.06 for 6 % barrel), got {spec!r}")
     return default_lens(size, k1), f"lens: k1 = {k1:.3f} typed (the distortion at the image's corners)"
+
+
+@dataclass(frozen=True)
+class FrameCalibration:
+    """The camera calibrated on a first frame from typed points: what :func:`calibrate_on_frame` did.
+
+    Attributes
+    ----------
+    calibration : PlaneCalibration
+        The calibration (its ``pixels`` are the snapped positions, its ``lens`` the one resolved).
+    snapped : tuple of SnappedPoint
+        Each typed point and where it snapped (the typed position, kind "none", when snapping was off).
+    lens_message : str
+        The lens's line for the user (:func:`resolve_lens`).
+    """
+
+    calibration: PlaneCalibration
+    snapped: tuple[SnappedPoint, ...]
+    lens_message: str
+
+
+def calibrate_on_frame(image: np.ndarray, pixels: ArrayLike, points: ArrayLike, lens: str = "auto", *,
+                       snap: bool = True, radius: float = SNAP_RADIUS) -> FrameCalibration:
+    """Calibrate the camera on ``image`` from typed points: snap them, resolve the lens, calibrate, re-centre the
+    discs on the plane, and calibrate again.
+
+    Parameters
+    ----------
+    image : ndarray
+        The first frame (BGR or grey, uint8).
+    pixels : array_like, shape (n, 2)
+        The typed points (u, v) (px), n >= 4; the first four are the frame's corners (bottom-left, bottom-right,
+        right pulley, left pulley), whose edges :func:`estimate_lens` uses.
+    points : array_like, shape (n, 2)
+        Their frame coordinates (m).
+    lens : str
+        As :func:`resolve_lens`: "auto", "none", a number k1 or a camera.json path.
+    snap : bool
+        Snap the points to their marks (:func:`cdpr.video.snap_points`); off: use them as typed.
+    radius : float
+        How far from each point a mark is searched (px).
+
+    Returns
+    -------
+    FrameCalibration
+
+    Raises
+    ------
+    ValueError
+        As :func:`cdpr.video.snap_points`, :func:`resolve_lens` and :func:`cdpr.video.calibrate` do.
+    """
+    typed = real_array("pixels", pixels)
+    if typed.ndim != 2 or typed.shape[1] != 2 or len(typed) < 4:
+        raise ValueError(f"pixels must be at least 4 points (an array of shape (n, 2)), got shape {typed.shape}")
+    size = (int(image.shape[1]), int(image.shape[0]))
+    snapped = snap_points(image, typed, radius) if snap else tuple(
+        SnappedPoint((float(u), float(v)), (float(u), float(v)), "none", "") for u, v in typed)
+    pos = np.array([p.position for p in snapped])
+    resolved, line = resolve_lens(lens, image, pos[:4])
+    cal = calibrate(pos, points, size, resolved)
+    if any(p.kind == "disc" for p in snapped):
+        snapped = recentre_discs(snapped, cal)
+        pos = np.array([p.position for p in snapped])
+        if str(lens).strip() == "auto":
+            resolved, line = resolve_lens(lens, image, pos[:4])
+        cal = calibrate(pos, points, size, resolved)
+    return FrameCalibration(cal, snapped, line)

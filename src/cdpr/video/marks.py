@@ -166,39 +166,63 @@ def _is_round(comp: np.ndarray, centre: np.ndarray) -> bool:
     return bool(np.std(r) / np.mean(r) < _ROUNDNESS + 0.5 / mean_radius)
 
 
+def _ellipse_radius(cov4: np.ndarray, ang: np.ndarray) -> np.ndarray:
+    """The radius in each direction ``ang`` of the ellipse x^T cov4^-1 x = 1 (px)."""
+    d = np.stack([np.cos(ang), np.sin(ang)])
+    return 1.0 / np.sqrt(np.einsum("in,ij,jn->n", d, np.linalg.inv(cov4), d))
+
+
+def _fit_ellipse(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``cv2.fitEllipse`` of the points ``p`` (n, 2): its centre and 4 × its covariance (axes² on the diagonal)."""
+    (eu, ev), (w, h), deg = cv2.fitEllipse(p.astype(np.float32))
+    a = math.radians(deg)
+    rot = np.array([[math.cos(a), -math.sin(a)], [math.sin(a), math.cos(a)]])
+    return np.array([eu, ev]), rot @ np.diag([(w / 2) ** 2, (h / 2) ** 2]) @ rot.T
+
+
 def _disc_centre(grey: np.ndarray, comp: np.ndarray, cu: float,
                  cv: float) -> tuple[tuple[float, float], np.ndarray] | None:
-    """The centre of the ellipse fitted to the disc's sub-pixel rim (rays from the rough centre (cu, cv))."""
+    """The centre of the ellipse fitted to the disc's sub-pixel rim, and the rim points (px).
+
+    On rays from the rough centre (cu, cv), about the rim the blob's moments predict (an ellipse: a disc seen
+    at an angle), the rim is where the intensity crosses half-way between the disc's inside and the background
+    just outside that ray. Rays whose outside is not background (a cable leaving the disc) are dropped, then
+    points more than a pixel off the fitted ellipse, and the ellipse fitted again."""
+    vv, uu = np.nonzero(comp)
+    cov4 = 4.0 * np.cov(np.stack([uu, vv]).astype(float))
     r0 = math.sqrt(comp.sum() / math.pi)
     n_rays = int(np.clip(2 * math.pi * r0, 32, 360))
     ang = np.linspace(0.0, 2 * math.pi, n_rays, endpoint=False)
-    rr = np.arange(0.4 * r0, r0 + 4.0, 0.25)
-    mu = (cu + np.cos(ang)[:, None] * rr[None, :]).astype(np.float32)
-    mv = (cv + np.sin(ang)[:, None] * rr[None, :]).astype(np.float32)
-    prof = cv2.remap(grey, mu, mv, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-    inside = float(np.median(prof[:, rr <= 0.7 * r0]))
-    outside = np.median(prof[:, rr >= r0 + 2.0], axis=1)
+    rim = _ellipse_radius(cov4, ang)
+    dr = np.arange(-min(6.0, 0.5 * r0), 6.01, 0.25)
+    rr = rim[:, None] + dr[None, :]
+    prof = _sample(grey, cu + np.cos(ang)[:, None] * rr, cv + np.sin(ang)[:, None] * rr)
+    inside = float(np.median(prof[:, dr <= -0.5 * min(6.0, 0.5 * r0)]))
+    outside = np.median(prof[:, dr >= 3.0], axis=1)
     contrast = outside - inside
     typical = float(np.median(contrast))
-    keep = np.sign(contrast) == np.sign(typical)
-    keep &= np.abs(contrast) >= 0.5 * abs(typical)
+    keep = (np.sign(contrast) == np.sign(typical)) & (np.abs(contrast) >= 0.5 * abs(typical))
     pts = []
     for k in np.flatnonzero(keep):
-        s = (prof[k] - 0.5 * (inside + outside[k])) * np.sign(typical)  # < 0 inside, > 0 outside
-        cross = np.flatnonzero((s[:-1] <= 0) & (s[1:] > 0))
+        x = (prof[k] - 0.5 * (inside + outside[k])) * np.sign(typical)  # < 0 inside, > 0 outside
+        cross = np.flatnonzero((x[:-1] <= 0) & (x[1:] > 0))
         if cross.size == 0:
             continue
-        i = cross[np.argmin(np.abs(rr[cross] - r0))]
-        r = rr[i] + (rr[i + 1] - rr[i]) * s[i] / (s[i] - s[i + 1])
-        pts.append((cu + r * math.cos(ang[k]), cv + r * math.sin(ang[k]), r))
+        i = cross[np.argmin(np.abs(dr[cross]))]
+        r = rr[k, i] + 0.25 * x[i] / (x[i] - x[i + 1])
+        pts.append((cu + r * math.cos(ang[k]), cv + r * math.sin(ang[k])))
     if len(pts) < _RIM_SHARE * n_rays:
         return None
     p = np.array(pts)
-    p = p[np.abs(p[:, 2] - np.median(p[:, 2])) < 1.5]
-    if len(p) < _RIM_SHARE * n_rays:  # not a disc all round: a piece cut out of a larger shape
-        return None
-    (eu, ev), _, _ = cv2.fitEllipse(p[:, :2].astype(np.float32))
-    return (float(eu), float(ev)), p[:, :2]
+    for _ in range(2):
+        centre, fit = _fit_ellipse(p)
+        d = p - centre
+        off = np.hypot(*d.T) - _ellipse_radius(fit, np.arctan2(d[:, 1], d[:, 0]))
+        p = p[np.abs(off) < 1.0]
+        if len(p) < _RIM_SHARE * n_rays:  # not a disc all round: a piece cut out of a larger shape
+            return None
+    centre, _ = _fit_ellipse(p)
+    return (float(centre[0]), float(centre[1])), p
 
 
 def _corner(grey: np.ndarray, u: float, v: float, radius: float) -> tuple[float, float] | None:
