@@ -146,3 +146,17 @@ def test_lens_specs(tmp_path):
         resolve_lens("fisheye", image, corners)
     with pytest.raises(ValueError, match=r"^--lens K1 must be a number in \[-0.5, 0.5\]"):
         resolve_lens("0.9", image, corners)
+
+
+def test_calibrate_on_frame_from_whole_pixels_a_pixel_and_a_half_off(frames, robot):
+    from cdpr.video import calibrate_on_frame
+
+    video, images = frames
+    typed = np.round(video.pixels + np.random.default_rng(4).uniform(-1.5, 1.5, (4, 2)))
+    fc = calibrate_on_frame(images["h264"], typed, frame_corners(robot))
+    assert [p.kind for p in fc.snapped] == ["corner", "corner", "disc", "disc"]
+    assert fc.calibration.lens is not None and fc.lens_message.startswith("lens: k1 = ")
+    assert np.hypot(*(fc.calibration.pixels - video.pixels).T).max() <= 0.2
+    plain = calibrate_on_frame(images["h264"], typed, frame_corners(robot), "none", snap=False)
+    assert plain.calibration.lens is None and plain.calibration.pixels.tolist() == typed.tolist()
+    assert all(p.kind == "none" and p.message == "" for p in plain.snapped)
