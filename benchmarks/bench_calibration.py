@@ -13,6 +13,9 @@ writes it (mp4v) and after an H.264 round trip at crf 23 (imageio-ffmpeg's ffmpe
    effector's centre: the frame inset by half the effector), as RMS and worst (mm). The tracked path's error adds
    the marker's own (about 0.1 mm, benchmarks/bench_video.py). Target for the whole measurement: <= 0.5 mm RMS,
    <= 1.5 mm worst.
+3. The whole measurement: 2 s of the paper's horizontal move at 60 fps through that lens (mp4v, and re-encoded as
+   H.264 crf 23), tracked with the calibration of 2. from one draw of typed corners, against the truth; and the
+   largest deviation with its uncertainty from ±1 px (and ±0.2 px, what snapping leaves) on each point.
 
 Run: ``python benchmarks/bench_calibration.py [--draws 20]``.
 """
@@ -32,7 +35,16 @@ import imageio_ffmpeg
 import numpy as np
 
 import cdpr
-from cdpr.video import Camera, calibrate, calibrate_on_frame, frame_corners, render_move
+from cdpr.video import (
+    Camera,
+    calibrate,
+    calibrate_on_frame,
+    deviation_uncertainty,
+    frame_corners,
+    path_error,
+    render_move,
+    track,
+)
 
 SPEED_TARGET_S = 2.0
 RMS_TARGET, WORST_TARGET = 0.5e-3, 1.5e-3  # m
@@ -82,12 +94,19 @@ def main() -> int:
         cap = cv2.VideoCapture(str(video.path))
         ok, frame = cap.read()
         cap.release()
+        ok_all = _calibration(robot, camera, video, frame, args.draws)
+        ok_all &= _tracked(robot, camera, move, Path(tmp))
+    return 0 if ok_all else 1
+
+
+def _calibration(robot: cdpr.Robot, camera: Camera, video: cdpr.video.SyntheticVideo, frame: np.ndarray,
+                 draws: int) -> bool:
     images = {"mp4v": frame, "h264 crf 23": _h264(frame)}
     corners = frame_corners(robot)
     grid, truth = _truth_grid(robot, camera)
     true_lens = camera.lens(robot)
     rng = np.random.default_rng(0)
-    typed = [np.round(video.pixels + rng.uniform(-1.5, 1.5, (4, 2))) for _ in range(args.draws)]
+    typed = [np.round(video.pixels + rng.uniform(-1.5, 1.5, (4, 2))) for _ in range(draws)]
 
     print("1. Snapping the four corners and the lens estimate on a 1920 × 1080 first frame (calibrate_on_frame, "
           "--lens auto)")
@@ -104,7 +123,7 @@ def main() -> int:
         print(f"   {name}: {t:.3f} s (median of 5; target <= {SPEED_TARGET_S:g} s) {verdict}")
 
     print(f"\n2. Calibration error over the working area, corners typed as whole pixels up to 1.5 px off "
-          f"({args.draws} draws), lens 6 % barrel at the corners")
+          f"({draws} draws), lens 6 % barrel at the corners")
     for name, image in images.items():
         rows: dict[str, list[tuple[float, float]]] = {"typed, no lens": [], "typed, true lens": [],
                                                       "snapped, no lens": [], "snapped, --lens auto": []}
@@ -132,7 +151,31 @@ def main() -> int:
         ok_all &= good
         print(f"     target (whole measurement <= {1e3 * RMS_TARGET:g} mm RMS, <= {1e3 * WORST_TARGET:g} mm worst): "
               f"{'within reach' if good else 'MISSED by the calibration alone'}")
-    return 0 if ok_all else 1
+    return ok_all
+
+
+def _tracked(robot: cdpr.Robot, camera: Camera, move: cdpr.MoveResult, folder: Path) -> bool:
+    print("\n3. The tracked path: 2 s of the horizontal move at 60 fps, corners typed up to 1.5 px off, snapped, "
+          "--lens auto")
+    video = render_move(folder / "move.mp4", robot, move, camera, duration=2.0, seed=6)
+    coded = folder / "move_h264.mp4"
+    subprocess.run([imageio_ffmpeg.get_ffmpeg_exe(), "-loglevel", "error", "-y", "-i", str(video.path), "-c:v",
+                    "libx264", "-crf", "23", "-pix_fmt", "yuv420p", str(coded)], check=True)
+    typed = np.round(video.pixels + np.random.default_rng(1).uniform(-1.5, 1.5, (4, 2)))
+    ok_all = True
+    for name, path in (("mp4v", video.path), ("h264 crf 23", coded)):
+        with cdpr.video.VideoReader(path) as reader:
+            first = reader.first_frame
+        fc = calibrate_on_frame(first, typed, frame_corners(robot))
+        tracked = track(path, fc.calibration, video.colour)
+        err = path_error(tracked, video.t, video.x, video.y)
+        good = err.rms <= RMS_TARGET and err.worst <= WORST_TARGET
+        ok_all &= good
+        print(f"   {name}: {1e3 * err.rms:.3f} mm RMS, {1e3 * err.worst:.3f} mm worst over {err.n_compared} frames "
+              f"({err.n_lost} lost): {'ok' if good else 'MISSED'}; {fc.lens_message}")
+        for px in (1.0, 0.2):
+            print(f"     ±{px:g} px on each point: {deviation_uncertainty(tracked, fc.calibration, px)}")
+    return ok_all
 
 
 if __name__ == "__main__":

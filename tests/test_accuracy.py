@@ -75,7 +75,10 @@ def test_deviation_uncertainty_matches_the_linearised_propagation(robot):
         grad[k] = (max_dev(pixels + step.reshape(4, 2)) - max_dev(pixels - step.reshape(4, 2))) / 2e-3
     sigma = np.sqrt(np.sum(grad ** 2) / 3.0)
     assert result.sigma == pytest.approx(sigma, rel=0.15)
-    assert str(result) == f"largest deviation {1e3 * result.max_deviation:.1f} ± {1e3 * result.sigma:.1f} mm"
+    # a homography keeps lines straight: the calibration's error barely moves a deviation (0.02 mm here, shown
+    # to its first digit)
+    assert str(result) == f"largest deviation {1e3 * result.max_deviation:.2f} ± {1e3 * result.sigma:.2f} mm"
+    assert str(dataclasses.replace(result, max_deviation=0.0139, sigma=0.00042)) == "largest deviation 13.9 ± 0.4 mm"
     again = deviation_uncertainty(tracked, cal, 1.0, samples=400, seed=2)
     assert again == result  # seeded
 

@@ -15,6 +15,7 @@ the usual 180° shutter, so slower video blurs more), the exposure alone
 from __future__ import annotations
 
 import dataclasses
+import math
 import os
 import tempfile
 from dataclasses import dataclass
@@ -232,7 +233,11 @@ class DeviationUncertainty:
     samples: int = 200
 
     def __str__(self) -> str:
-        return f"largest deviation {1e3 * self.max_deviation:.1f} ± {1e3 * self.sigma:.1f} mm"
+        """"largest deviation 13.9 ± 0.4 mm": in mm, to the decimal that shows the uncertainty's first digit
+        (one to three decimals)."""
+        sigma_mm = 1e3 * self.sigma
+        digits = 1 if sigma_mm <= 0 else int(min(3, max(1, -math.floor(math.log10(sigma_mm)))))
+        return f"largest deviation {1e3 * self.max_deviation:.{digits}f} ± {sigma_mm:.{digits}f} mm"
 
 
 def _max_deviation(tracked: TrackedPath, calibration: PlaneCalibration) -> float:
