@@ -15,6 +15,7 @@ from video_frames import first_frame, h264, supersampled
 from cdpr.video import SNAP_RADIUS, calibrate, estimate_lens, frame_corners, recentre_discs, snap_point, snap_points
 
 CLICKS = 3  # per mark and frame, each up to 3 px off
+CORNER_TOLERANCE = 0.25  # px, for the frame's corners in a compressed frame
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +40,10 @@ def test_clicks_near_the_frame_marks_snap_within_a_fifth_of_a_pixel(frames, robo
         estimate = estimate_lens(image, pos)
         cal = calibrate(pos, frame_corners(robot), (960, 540), estimate.lens)
         final = np.array([s.position for s in recentre_discs(snapped, cal)])
-        assert np.hypot(*(final - video.pixels).T).max() <= 0.2, final - video.pixels
+        err = np.hypot(*(final - video.pixels).T)
+        # the pulleys to a tenth of a pixel; the profile's corners to a quarter: the compression itself shifts a
+        # straight edge by up to 0.2 px (measured on the renderer's frame before compression: both within 0.08 px)
+        assert err[2:].max() <= 0.1 and err[:2].max() <= CORNER_TOLERANCE, final - video.pixels
 
 
 def _disc_image(centre, radius, inside, outside, noise=2.0, seed=0):

@@ -14,9 +14,14 @@ calibration uses and returns its sub-pixel centre:
   the per-ray half-level rim does not care.
 * **a corner**, the inner corner of the frame's aluminium profile (an L: one quadrant of wall, three of bar) or a
   checkerboard's X-corner: the strongest Shi–Tomasi response (``cv2.cornerMinEigenVal``) within the radius,
-  refined by ``cv2.cornerSubPix``. For an L or an X the gradient at every pixel of the window is perpendicular to
-  the line from the corner to that pixel, which is the condition ``cornerSubPix`` solves in the least-squares
-  sense: it is the intersection of the two edges fitted over the whole window, with no edge directions to guess.
+  refined by ``cv2.cornerSubPix``, then by the two edges: the directions leaving the corner are read on a small
+  circle round it, each edge is followed over up to :data:`_EDGE_REACH` px (until its contrast fades: another
+  corner), a parabola is fitted to its sub-pixel points and the corner is where the two tangents cross. On each
+  line across an edge its position is that of the sharp step of the same area (the profile's integral), exact
+  for pixels that average the light over their area, where the interpolated half-level crossing is off by up to
+  0.1 px depending on the edge's phase; ``cornerSubPix`` alone, which solves the same geometry (every gradient
+  perpendicular to the line to the corner) over an 11 px window, was 0.2–0.5 px off on the compressed frames the
+  edges' 100 px average to 0.1–0.2 px.
 
 A point with no mark near it (plain wall, a straight edge) keeps its typed position, with a message saying so.
 """
@@ -45,9 +50,11 @@ _RIM_SHARE = 0.7  # of the rays from a disc's centre must cross its rim (the res
 _ROUNDNESS = 0.08  # a disc's rim radius (whitened by its moments) varies by less than this share
 _CORNER_SHARE = 0.1  # a corner's smaller eigenvalue is at least this share of the larger (an edge: ~0)
 _CORNER_WIN = 5  # px: cornerSubPix's half window
-_EDGE_REACH = 40  # px: how far along its edges a corner is fitted
+_EDGE_REACH = 120  # px: how far along its edges a corner is fitted
 _EDGE_START = 16  # px: the first, rough stretch of each edge
-_EDGE_SPAN = 2.5  # px each side of an edge over which its profile is integrated (its levels: 3 to 4 px out)
+_EDGE_FROM = 3.0  # px from the corner: the first line across an edge
+_EDGE_DEGREE = 2  # of the polynomial fitted to a long edge
+_EDGE_SPAN = 1.5  # px each side of an edge over which its profile is integrated (its levels: 3 to 4 px out)
 
 
 @dataclass(frozen=True)
@@ -274,16 +281,26 @@ def _edge_intersection(grey: np.ndarray, c: np.ndarray) -> np.ndarray | None:
     if len(rays) < len(found):
         return None
     lines = [rays[0], rays[1]] if len(rays) == 2 else [np.vstack([rays[0], rays[2]]), np.vstack([rays[1], rays[3]])]
-    fits = []
-    for pts in lines:
-        centre = pts.mean(axis=0)
-        normal = np.linalg.eigh(np.cov((pts - centre).T))[1][:, 0]
-        fits.append((normal, float(normal @ centre)))
+    fits = [_tangent(pts, c) for pts in lines]
     (n1, d1), (n2, d2) = fits
     m = np.array([n1, n2])
     if abs(np.linalg.det(m)) < 0.2:  # the edges are nearly parallel: no corner
         return None
     return np.linalg.solve(m, [d1, d2])
+
+
+def _tangent(pts: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, float]:
+    """The edge through ``pts`` where it passes ``c``, as a line n · p = d (n a unit normal): a parabola fitted
+    to the points (a lens bends a long edge by a tenth of a pixel over 100 px) and its tangent at ``c``'s foot."""
+    centre = pts.mean(axis=0)
+    t = np.linalg.eigh(np.cov((pts - centre).T))[1][:, 1]
+    n = np.array([-t[1], t[0]])
+    along, off = (pts - c) @ t, (pts - c) @ n
+    degree = _EDGE_DEGREE if np.ptp(along) > 30.0 else 1
+    coef = np.polyfit(along, off, degree)
+    o0, slope = float(np.polyval(coef, 0.0)), float(np.polyval(np.polyder(coef), 0.0))
+    normal = (n - slope * t) / math.hypot(1.0, slope)
+    return normal, float(normal @ (c + o0 * n))
 
 
 def _edge_line(grey: np.ndarray, c: np.ndarray, theta: float) -> np.ndarray | None:
@@ -307,7 +324,7 @@ def _edge_points(grey: np.ndarray, c: np.ndarray, theta: float, reach: float) ->
     crossing of the interpolated profile is off by up to a tenth of a pixel, depending on the edge's phase."""
     t = np.array([math.cos(theta), math.sin(theta)])
     n = np.array([-t[1], t[0]])
-    d = np.arange(3.0, reach + 1.0)
+    d = np.arange(_EDGE_FROM, reach + 1.0)
     s = np.arange(-4.0, 4.01, 0.25)
     pu = c[0] + d[:, None] * t[0] + s[None, :] * n[0]
     pv = c[1] + d[:, None] * t[1] + s[None, :] * n[1]
