@@ -1,5 +1,6 @@
 """Tests of ``cdpr.video.accuracy``: the paper's loaded moves measured from their synthetic videos, against the
-truth they were rendered from; the error study.
+truth they were rendered from; the error study; the deviation's uncertainty from the calibration points (Monte Carlo)
+against the linearised propagation computed here.
 
 Scaling: the paper's three loaded moves are rendered at the full 1920 × 1080 with the camera's own 1/120 s
 exposure, but at 8 frames per second instead of 60 and only the first 2.5 s (the move and the start of the

@@ -1,5 +1,5 @@
 """Tests of ``cdpr.video.calibration``: the homography against OpenCV and hand-solved cases, the lens against
-OpenCV's projection, the plane calibration and its refusals."""
+OpenCV's projection, the plane calibration and its refusals, its residuals against OpenCV's least-squares homography."""
 
 from __future__ import annotations
 

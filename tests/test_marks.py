@@ -25,7 +25,7 @@ def frames(tmp_path_factory, simulated_moves):
 
 
 @pytest.mark.parametrize("codec", ["mp4v", "h264"])
-def test_clicks_near_the_frame_marks_snap_within_a_fifth_of_a_pixel(frames, robot, codec):
+def test_clicks_near_the_frame_marks_snap_to_them(frames, robot, codec):
     video, images = frames
     image = images[codec]
     rng = np.random.default_rng(7)
