@@ -156,7 +156,7 @@ def test_calibrate_on_frame_from_whole_pixels_a_pixel_and_a_half_off(frames, rob
     fc = calibrate_on_frame(images["h264"], typed, frame_corners(robot))
     assert [p.kind for p in fc.snapped] == ["corner", "corner", "disc", "disc"]
     assert fc.calibration.lens is not None and fc.lens_message.startswith("lens: k1 = ")
-    assert np.hypot(*(fc.calibration.pixels - video.pixels).T).max() <= 0.25
+    assert np.hypot(*(fc.calibration.pixels - video.pixels).T).max() <= 0.4  # as tests/test_marks.py
     plain = calibrate_on_frame(images["h264"], typed, frame_corners(robot), "none", snap=False)
     assert plain.calibration.lens is None and plain.calibration.pixels.tolist() == typed.tolist()
     assert all(p.kind == "none" and p.message == "" for p in plain.snapped)

@@ -53,6 +53,7 @@ _SEGMENTS = 24  # per straight edge, so that the lens bends it
 _NOISE_MARGIN = 64  # px of noise beyond the image, for the frames' random offsets
 _SUPERSAMPLE = 4  # the still scene is drawn this many times finer, then averaged down
 _AA_GROWTH = 0.68  # px: OpenCV's anti-aliased fillPoly paints this far beyond a polygon's edges (measured)
+# (the still scene's polygons are inset by it; the effector's and the marker's are not: their centres do not move)
 
 
 @dataclass(frozen=True)
@@ -272,9 +273,7 @@ def _inset(px: np.ndarray, d: float) -> np.ndarray:
 
 def _fill(img: np.ndarray, proj: _Projector, pts: np.ndarray, colour: tuple[int, int, int],
           offset: tuple[int, int] = (0, 0)) -> None:
-    """Fill the polygon ``pts`` (m) anti-aliased, inset by what OpenCV's anti-aliasing adds, so that the edges
-    show where the camera puts them."""
-    px = _inset(proj(pts) - np.asarray(offset, float), _AA_GROWTH)
+    px = proj(pts) - np.asarray(offset, float)
     cv2.fillPoly(img, [_fixed(px)], colour, cv2.LINE_AA, 4)
 
 
@@ -289,9 +288,10 @@ def _gain(camera: Camera) -> np.ndarray:
 def _albedo(camera: Camera, robot: Robot, proj: _Projector) -> np.ndarray:
     """The still scene before lighting: the wall, the frame's bars and the pulleys (uint8 BGR).
 
-    Each layer is drawn :data:`_SUPERSAMPLE` times finer and averaged down (``cv2.INTER_AREA``), so that a pixel
-    holds the share of it each layer covers and the edges (the calibration marks) sit where the camera puts them
-    to a few hundredths of a pixel: OpenCV's anti-aliasing alone places a near-horizontal edge to half a pixel.
+    Each layer is drawn :data:`_SUPERSAMPLE` times finer, its polygons inset by what OpenCV's anti-aliasing adds
+    (:data:`_AA_GROWTH`), and averaged down (``cv2.INTER_AREA``), so that a pixel holds the share of it each layer
+    covers and the edges (the calibration marks) sit where the camera puts them to a few hundredths of a pixel:
+    OpenCV's anti-aliasing alone grows a polygon by 0.7 px and places a near-horizontal edge to half a pixel.
     """
     w, h, m = robot.frame_width, robot.frame_height, _BAR_WIDTH
     bars = [[(-m, -m), (w + m, -m), (w + m, 0), (-m, 0)], [(-m, h), (w + m, h), (w + m, h + m), (-m, h + m)],
