@@ -16,12 +16,13 @@ calibration uses and returns its sub-pixel centre:
   checkerboard's X-corner: the strongest Shi–Tomasi response (``cv2.cornerMinEigenVal``) within the radius,
   refined by ``cv2.cornerSubPix``, then by the two edges: the directions leaving the corner are read on a small
   circle round it, each edge is followed over up to :data:`_EDGE_REACH` px (until its contrast fades: another
-  corner), a parabola is fitted to its sub-pixel points and the corner is where the two tangents cross. On each
+  corner), a straight line is fitted to its sub-pixel points and the corner is where the two lines cross. On each
   line across an edge its position is that of the sharp step of the same area (the profile's integral), exact
-  for pixels that average the light over their area, where the interpolated half-level crossing is off by up to
-  0.1 px depending on the edge's phase; ``cornerSubPix`` alone, which solves the same geometry (every gradient
-  perpendicular to the line to the corner) over an 11 px window, was 0.2–0.5 px off on the compressed frames the
-  edges' 100 px average to 0.1–0.2 px.
+  for pixels that average the light over their area, where the interpolated half-level crossing (or the
+  gradient's peak) is off by up to 0.1 px depending on the edge's phase. ``cornerSubPix`` alone, which solves the
+  same geometry (every gradient perpendicular to the line to the corner) over an 11 px window, was 0.2–0.5 px
+  off on compressed frames; the edges' 60 px bring that to 0.1–0.3 px (compression itself shifts an edge by up
+  to 0.2 px; on the uncompressed synthetic frame the corners are within 0.08 px).
 
 A point with no mark near it (plain wall, a straight edge) keeps its typed position, with a message saying so.
 """
@@ -50,10 +51,9 @@ _RIM_SHARE = 0.7  # of the rays from a disc's centre must cross its rim (the res
 _ROUNDNESS = 0.08  # a disc's rim radius (whitened by its moments) varies by less than this share
 _CORNER_SHARE = 0.1  # a corner's smaller eigenvalue is at least this share of the larger (an edge: ~0)
 _CORNER_WIN = 5  # px: cornerSubPix's half window
-_EDGE_REACH = 120  # px: how far along its edges a corner is fitted
+_EDGE_REACH = 60  # px: how far along its edges a corner is fitted
 _EDGE_START = 16  # px: the first, rough stretch of each edge
 _EDGE_FROM = 3.0  # px from the corner: the first line across an edge
-_EDGE_DEGREE = 2  # of the polynomial fitted to a long edge
 _EDGE_SPAN = 1.5  # px each side of an edge over which its profile is integrated (its levels: 3 to 4 px out)
 
 
@@ -266,7 +266,7 @@ def _sample(grey: np.ndarray, pu: np.ndarray, pv: np.ndarray) -> np.ndarray:
 
 def _edge_intersection(grey: np.ndarray, c: np.ndarray) -> np.ndarray | None:
     """The corner near ``c`` as the intersection of its two edges (an L: two edges leave it; an X: two lines
-    cross at it), each fitted (total least squares) to sub-pixel edge points over :data:`_EDGE_REACH` px.
+    cross at it), each fitted to sub-pixel edge points over :data:`_EDGE_REACH` px.
     None when the edges are not two clear lines."""
     ang = np.linspace(0.0, 2 * math.pi, 128, endpoint=False)
     ring = _sample(grey, c[0] + 6.0 * np.cos(ang)[None, :], c[1] + 6.0 * np.sin(ang)[None, :])[0]
@@ -281,7 +281,7 @@ def _edge_intersection(grey: np.ndarray, c: np.ndarray) -> np.ndarray | None:
     if len(rays) < len(found):
         return None
     lines = [rays[0], rays[1]] if len(rays) == 2 else [np.vstack([rays[0], rays[2]]), np.vstack([rays[1], rays[3]])]
-    fits = [_tangent(pts, c) for pts in lines]
+    fits = [_tangent(pts) for pts in lines]
     (n1, d1), (n2, d2) = fits
     m = np.array([n1, n2])
     if abs(np.linalg.det(m)) < 0.2:  # the edges are nearly parallel: no corner
@@ -289,18 +289,11 @@ def _edge_intersection(grey: np.ndarray, c: np.ndarray) -> np.ndarray | None:
     return np.linalg.solve(m, [d1, d2])
 
 
-def _tangent(pts: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, float]:
-    """The edge through ``pts`` where it passes ``c``, as a line n · p = d (n a unit normal): a parabola fitted
-    to the points (a lens bends a long edge by a tenth of a pixel over 100 px) and its tangent at ``c``'s foot."""
+def _tangent(pts: np.ndarray) -> tuple[np.ndarray, float]:
+    """The straight line through ``pts`` (total least squares) as n · p = d, n a unit normal."""
     centre = pts.mean(axis=0)
-    t = np.linalg.eigh(np.cov((pts - centre).T))[1][:, 1]
-    n = np.array([-t[1], t[0]])
-    along, off = (pts - c) @ t, (pts - c) @ n
-    degree = _EDGE_DEGREE if np.ptp(along) > 30.0 else 1
-    coef = np.polyfit(along, off, degree)
-    o0, slope = float(np.polyval(coef, 0.0)), float(np.polyval(np.polyder(coef), 0.0))
-    normal = (n - slope * t) / math.hypot(1.0, slope)
-    return normal, float(normal @ (c + o0 * n))
+    normal = np.linalg.eigh(np.cov((pts - centre).T))[1][:, 0]
+    return normal, float(normal @ centre)
 
 
 def _edge_line(grey: np.ndarray, c: np.ndarray, theta: float) -> np.ndarray | None:
