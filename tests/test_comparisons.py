@@ -32,6 +32,7 @@ from references import (
     m,
     peak_speed_rpm,
     python_control_gap,
+    quasi_static_end_percent,
     r,
     saturated_drive,
     simulate_linear,
@@ -289,9 +290,9 @@ def _linear_deviation_percent(robot, move):
 
 def test_chapter_4_is_the_horizontal_moves_deviation_under_five_assumptions(rows, robot, moves):
     comps = rows["4"]
-    assert len(comps) == 5
+    assert len(comps) == 6
     assert all(c.paper == cdpr.PAPER.value("trajectories.max_deviation_percent") for c in comps)
-    matched, gap, pair, stretch, loaded = (c.ours for c in comps)
+    matched, gap, pair, stretch, loaded, _ = (c.ours for c in comps)
     # the full drive differs from the linear loop by its encoder counts: 1 count = 0.080° of drum, 70 µm of
     # cable, ~0.1 mm of effector at most, 0.05 % of the 200 mm move
     assert matched == pytest.approx(_linear_deviation_percent(robot, moves["horizontal"]), abs=0.05)
@@ -302,7 +303,7 @@ def test_chapter_4_is_the_horizontal_moves_deviation_under_five_assumptions(rows
 
 def test_chapter_4_stretch_row_names_the_diagonal_contradiction(rows, robot, moves):
     """The stretch row's label says what the same line does to the diagonal move, computed, not typed."""
-    label = rows["4"][-2].quantity
+    label = rows["4"][3].quantity
     d = moves["diagonal"]
     res = cdpr.simulate_move(robot, d.start, d.end, load=False)
     pct = 100 * cdpr.stretch_share(robot, res).combined / res.length
@@ -314,8 +315,18 @@ def test_chapter_4_stretch_row_names_the_diagonal_contradiction(rows, robot, mov
 def test_chapter_4_only_the_motor_pair_row_is_calibrated(rows):
     """The pair's spread is calibrated to §3.3.4's 0.2 s gap (cdpr.motor_pair), so that row says so."""
     comps = rows["4"]
-    assert [c.calibrated for c in comps] == [False, False, True, False, False]
+    assert [c.calibrated for c in comps] == [False, False, True, False, False, False]
     assert "calibrated" in comps[2].quantity
+
+
+def test_chapter_4_worst_loaded_row_is_the_vertical_end_of_the_quasi_static_sag(rows, moves):
+    """The worst loaded error over the three moves: the vertical move's end, within 1 % of the move of the hand
+    quasi-static sag (references.quasi_static_end_percent); both loaded rows name the lossless gear."""
+    horizontal, worst = rows["4"][-2:]
+    assert "λ = 1" in horizontal.quantity and "λ = 1" in worst.quantity
+    assert "vertical move's end-point error" in worst.quantity
+    assert worst.ours == pytest.approx(quasi_static_end_percent(moves["vertical"]), abs=1.0)
+    assert worst.ours > 10 * worst.paper  # the contradiction the horizontal row's agreement hides
 
 
 def test_chapter_5_is_our_optimisation_beside_the_papers_k(rows):
@@ -357,3 +368,30 @@ def test_reading_comparisons_cover_every_reading_and_output():
     assert rows["paper", "power"].paper == cdpr.PAPER.value("sizing_output.power_hp")
     assert "default reading 'paper'" in rows["paper", "torque"].quantity
     assert all(c.chapter == "3.1" for c in rows.values())
+
+
+def test_pi_settling_row_is_marked_inferred():
+    """§3.3.2 prints "settling times 1.5 and 4 seconds" for three loops without saying whose; the 4 s is the PI's
+    only by our reading, so that row (and only it) is flagged and its table cell says "(inferred)"."""
+    assert "settling times 1.5 and 4 seconds" in cdpr.PAPER["controllers.settling_times"].source
+    rows = [c for c in comparisons.chapter("3.3.2") if "settling time" in c.quantity]
+    flagged = {c.quantity.split()[0] for c in rows if c.paper_inferred}
+    assert flagged == {"PI"} == set(cdpr.PAPER_SETTLING_INFERRED)
+    pi = next(c for c in rows if c.paper_inferred)
+    assert pi.paper == 4.0
+    cells = cdpr.ComparisonTable(rows).rows()
+    assert [cell[1].endswith("(inferred)") for cell in cells] == [c.paper_inferred for c in rows]
+
+
+def test_table2_agreement_is_worded_as_a_calibration():
+    """Issue 24 item 9: under the default reading, Table 2's torque, speed and power come out within 1.02 % (the
+    independent closed forms of tests/references.py against data/paper.json); since that reading was selected
+    because it lands there, the introduction and chapter 2.3 call the agreement a calibration, not a reproduction."""
+    ours = {"torque": PAPER_TAU, "speed_rpm": PAPER_RPM, "power_hp": horsepower(PAPER_TAU, PAPER_RPM)}
+    worst = max(abs(100 * (v / cdpr.PAPER.value(f"sizing_output.{k}") - 1)) for k, v in ours.items())
+    assert worst == pytest.approx(1.02, abs=0.01)
+    for stem in ("00_introduction", "03_velocity_analysis"):
+        text = " ".join(c.source for c in nbformat.read(NOTEBOOKS[0].parent / f"{stem}.ipynb", as_version=4).cells
+                        if c.cell_type == "markdown")
+        assert "reproduces Table 2" not in text and "settles it" not in text
+        assert "calibrat" in text and "selected" in text
