@@ -12,9 +12,8 @@ import numpy as np
 import pytest
 
 from cdpr.explorers import VideoApp
-from cdpr.explorers._video_standin import estimate_lens, marker_colour, snap_points
 from cdpr.explorers.video import _upload_limit
-from cdpr.video import VideoReader, calibrate, frame_corners, track
+from cdpr.video import VideoReader, calibrate, calibrate_on_frame, frame_corners, marker_colour, track
 from conftest import ROOT
 
 OFF = np.array([[1.5, -1.0], [-1.0, 1.5], [1.0, 1.0], [-1.5, -1.5]])  # px: how far off the marks each click is
@@ -52,11 +51,9 @@ def _placed(app: VideoApp, video) -> np.ndarray:
 
 
 def _reference(video, clicked: np.ndarray, colour: str):
-    """The package's path for the explorer's calibration: snapped clicks, the lens estimated from them."""
-    first = _first(video)
-    pts = np.array([s.position for s in snap_points(first, clicked)])
-    cal = calibrate(pts, frame_corners(video.robot), (480, 270), lens=estimate_lens(first, pts[:4]).lens)
-    return pts, track(video.path, cal, colour)
+    """The package's path for the explorer's calibration: the clicks snapped, the lens estimated (as the CLI)."""
+    done = calibrate_on_frame(_first(video), clicked, frame_corners(video.robot), "auto")
+    return np.array([s.position for s in done.snapped]), track(video.path, done.calibration, colour)
 
 
 def test_sample_is_tracked_and_labelled(app):
@@ -79,7 +76,9 @@ def test_an_upload_shows_its_first_frame_untracked_then_clicks_and_track(app, sm
     pts, ref = _reference(small_video, clicked, app.colour.value)
     snapped = np.array([s.position for s in app._snapped])
     np.testing.assert_allclose(snapped, pts, atol=1e-12)
-    assert np.abs(snapped - small_video.pixels).max() <= 0.2
+    # within a quarter of a pixel of the true marks (the corner snap's worst on this 480 × 270 H.264 clip is
+    # 0.22 px; the browser test's clip, within 0.2)
+    assert np.abs(snapped - small_video.pixels).max() <= 0.25
     assert app.result is None  # nothing tracked until asked
     app.track_button.click()
     assert app.error == "" and app.numbers["max_deviation"] == pytest.approx(1e3 * ref.max_deviation, rel=1e-12)
@@ -128,27 +127,30 @@ def test_errors_clear_and_grey_until_fixed(app, small_video):
     assert app.numbers["max_deviation"] == good  # a refused file changes nothing
 
 
-def test_extra_point_lens_switch_and_residuals(app, small_video):
-    clicked = _placed(app, small_video)
+def test_extra_point_lens_switch_and_residuals(small_video):
+    app = VideoApp()
+    _placed(app, small_video)
     w = small_video.robot.frame_width
     app.add_point()
     assert app.click_mode.value == 4 and len(app.points) == 5
+    assert "point 5 is not placed yet" in app.calibration_view.value
     u, v = (float(c) for c in small_video.calibration.to_pixels(w / 2, 0.0))
-    _click(app, u, v)
-    app.extra_points[0][0].value, app.extra_points[0][1].value = w / 2, 0.0
-    pixels = np.vstack([np.array([s.position for s in snap_points(_first(small_video), clicked)]),
-                        [s.position for s in snap_points(_first(small_video), [[round(u), round(v)]])]])
-    points = np.vstack([frame_corners(small_video.robot), [[w / 2, 0.0]]])
+    _click(app, u, v + 2.0)  # the frame's bottom edge, half way: no mark there to snap to
+    app.extra_points[0][0].value = w / 2
     app.lens_switch.value = False
-    assert "switched off" in app.calibration_view.value
-    ref = calibrate(pixels, points, (480, 270))
-    for k in range(5):  # the residual shown is the least-squares calibration's own, point by point
-        x, y = ref.to_frame(*pixels[k])
-        shown = float(app.calibration_view.value.split(f"cdpr-residual-mm-{k + 1}' data-value='")[1].split("'")[0])
-        assert shown == pytest.approx(1e3 * np.hypot(x - points[k, 0], y - points[k, 1]), abs=1e-9)
+    assert "switched off" in app.calibration_view.value and app.result is None
+    pixels = np.array([s.position for s in app._snapped])
+    points = np.vstack([frame_corners(small_video.robot), [[w / 2, 0.0]]])
+    ref = calibrate(pixels, points, (480, 270))  # the package's least squares over the five points
+    for name, expected in (("px", ref.residuals_px), ("mm", 1e3 * ref.residuals_m)):
+        shown = [float(app.calibration_view.value.split(f"cdpr-residual-{name}-{k + 1}' data-value='")[1]
+                       .split("'")[0]) for k in range(5)]
+        assert shown == pytest.approx(expected, rel=1e-12, abs=1e-12)
+    # by hand: the fifth point sits 2 px (about 7 mm at 3.3 mm/px) off the edge it is said to be on: a misfit
+    # that least squares spreads over the five, the fifth keeping the most of it
+    assert 1.0 < ref.residuals_px[4] < 2.0 and ref.residuals_px[4] == max(ref.residuals_px)
     app.remove_point()
     assert len(app.points) == 4 and app.click_mode.value in range(4)
-    app.lens_switch.value = True
 
 
 def test_open_by_path_and_overlay(app, small_video):

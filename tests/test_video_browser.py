@@ -24,8 +24,7 @@ import pytest
 from browser_support import ROOT, ExplorerPage, upload, voila
 
 import cdpr
-from cdpr.explorers._video_standin import estimate_lens, snap_points
-from cdpr.video import Camera, VideoReader, calibrate, frame_corners, render_move, track
+from cdpr.video import Camera, VideoReader, calibrate_on_frame, frame_corners, render_move, track
 from conftest import ACTION_TIMEOUT_MS, LISTEN_TIMEOUT_S, RENDER_TIMEOUT_MS
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(400)]
@@ -120,10 +119,9 @@ def test_video_click_calibrate_track(page, tmp_path):
     assert np.abs(snapped - video.pixels).max() <= 0.2
     with VideoReader(video.path) as reader:
         first = reader.first_frame
-    ref_points = np.array([s.position for s in snap_points(first, clicked)])
-    np.testing.assert_allclose(snapped, ref_points, atol=1e-9)
-    lens = estimate_lens(first, ref_points).lens
-    ref = track(video.path, calibrate(ref_points, frame_corners(rob), (480, 270), lens=lens), video.colour)
+    done = calibrate_on_frame(first, clicked, frame_corners(rob), "auto")  # as `python -m cdpr track` does
+    np.testing.assert_allclose(snapped, [s.position for s in done.snapped], atol=1e-9)
+    ref = track(video.path, done.calibration, video.colour)
     pg.locator(".cdpr-track").click()
     expected = 1e3 * ref.max_deviation
     assert page.settled("max-deviation", expected) == pytest.approx(expected, rel=1e-9)

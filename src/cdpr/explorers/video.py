@@ -49,23 +49,25 @@ from jupyter_core.paths import jupyter_config_path
 from matplotlib.figure import Figure
 
 import cdpr
-from cdpr.video import Camera, PlaneCalibration, TrackedPath, VideoReader, calibrate, csv_text, render_move, track
-
-from ._layout import Explorer, FigureView, css_class, error_box
-from ._video_standin import (
+from cdpr.video import (
+    Camera,
     Detection,
     DeviationUncertainty,
-    LensEstimate,
+    PlaneCalibration,
     SnappedPoint,
+    TrackedPath,
+    VideoReader,
+    calibrate_on_frame,
+    csv_text,
     detect_marker,
     deviation_uncertainty,
-    estimate_lens,
-    frame,
     marker_colour,
-    residuals,
-    snap_points,
+    render_move,
+    track,
     write_overlay,
 )
+
+from ._layout import Explorer, FigureView, css_class, error_box
 
 __all__ = ["VideoApp", "VideoView", "video_app"]
 
@@ -224,7 +226,6 @@ class VideoApp(Explorer):
         res = cdpr.simulate_move(robot, move.start, move.end)
         sample = render_move(Path(self._tmp.name) / "synthetic_horizontal.mp4", robot, res, _SAMPLE_CAMERA,
                              duration=3.0)
-        self._lens_cache: dict[tuple, LensEstimate] = {}
         self._down: tuple[int | None, float, float] | None = None
         self._calibration: PlaneCalibration | None = None
         self._snapped: tuple[SnappedPoint, ...] = ()
@@ -388,7 +389,6 @@ class VideoApp(Explorer):
             self._fps = reader.fps
         self.video_path, self.video_name, self.synthetic = path, name, synthetic
         self._frame_cache: dict[int, np.ndarray] = {0: self._first}
-        self._lens_cache.clear()
         self.result, self.error = None, ""
         self.overlay_link.value = ""
         self.overlay_button.disabled = True
@@ -569,28 +569,22 @@ class VideoApp(Explorer):
                                      f"frame ({axis} from 0 to {hi}): click on the mark in the frame or type "
                                      f"a {axis} in that range")
 
-    def _lens(self, corners: np.ndarray) -> tuple[Any, str]:
-        if not self.lens_switch.value:
-            return None, "lens: not corrected (switched off)"
-        key = tuple(np.round(corners, 3).ravel())
-        if key not in self._lens_cache:
-            self._lens_cache[key] = estimate_lens(self._first, corners)
-        est = self._lens_cache[key]
-        return est.lens, est.message
-
     def calibration(self) -> PlaneCalibration:
-        """The calibration from the points (snapped when :attr:`snap` is on) and the lens (raises ValueError
-        naming the field as labelled, its value and what to do)."""
+        """The calibration from the points (snapped when :attr:`snap` is on) and the lens (estimated when
+        :attr:`lens_switch` is on) by :func:`cdpr.video.calibrate_on_frame`, as ``python -m cdpr track`` does
+        (raises ValueError naming the field as labelled, its value and what to do)."""
+        self._snapped = ()
         pixels = self.typed_points()
         self._check_pixels(pixels)
         points = self.frame_points()
-        self._snapped = snap_points(self._first, pixels) if self.snap.value else ()
-        used = np.array([s.position for s in self._snapped], float) if self._snapped else pixels
-        lens, self._lens_line = self._lens(used[:4])
+        lens = "auto" if self.lens_switch.value else "none"
         try:
-            return calibrate(used, points, self._size, lens=lens)
+            done = calibrate_on_frame(self._first, pixels, points, lens, snap=self.snap.value)
         except ValueError as err:
             raise ValueError(f"the calibration points do not give a calibration: {err}") from None
+        self._snapped = done.snapped
+        self._lens_line = done.lens_message if self.lens_switch.value else "lens: not corrected (switched off)"
+        return done.calibration
 
     def _calibration_changed(self) -> None:
         try:
@@ -605,12 +599,9 @@ class VideoApp(Explorer):
         self._show_frame()
 
     def _calibration_table(self, cal: PlaneCalibration) -> str:
-        pixels, points = self.typed_points(), self.frame_points()
-        used = np.array([s.position for s in self._snapped], float) if self._snapped else pixels
-        res_px, res_m = residuals(cal, used, points)
         rows = []
-        for k, ((u, v), (su, sv), rp, rm) in enumerate(zip(pixels, used, res_px, res_m, strict=True)):
-            kind = self._snapped[k].kind if self._snapped else "not snapped"
+        for k, (s, rp, rm) in enumerate(zip(self._snapped, cal.residuals_px, cal.residuals_m, strict=True)):
+            (u, v), (su, sv), kind = s.typed, s.position, s.kind if self.snap.value else "not snapped"
             rows.append(f"<tr><td>{k + 1}</td><td>{u:.1f}, {v:.1f}</td><td><span class='cdpr-snapped-{k + 1}' "
                         f"data-u='{float(su)!r}' data-v='{float(sv)!r}' title='{kind}'>{su:.2f}, {sv:.2f}</span></td>"
                         f"<td><span class='cdpr-residual-px-{k + 1}' data-value='{float(rp)!r}'>{rp:.2f}</span>"
@@ -726,7 +717,7 @@ class VideoApp(Explorer):
             if len(self._frame_cache) > 8:
                 self._frame_cache = {0: self._first}
             with VideoReader(self.video_path) as reader:
-                self._frame_cache[index] = frame(reader, index)
+                self._frame_cache[index] = reader.frame(index)
         return self._frame_cache[index]
 
     def _marker(self, index: int, img: np.ndarray) -> tuple[tuple[float, float, float] | None, str]:
@@ -766,7 +757,7 @@ class VideoApp(Explorer):
         if marker is not None:
             cv2.circle(img, _fixed(marker[0], marker[1]), int(round(16 * marker[2])), (230, 0, 230), thick,
                        cv2.LINE_AA, shift=4)
-        snapped = [sp.position for sp in self._snapped] if self._snapped else []
+        snapped = [sp.position for sp in self._snapped] if self.snap.value else []
         for k, (bu, bv) in enumerate(self.points):
             if not self._placed[k]:
                 continue
