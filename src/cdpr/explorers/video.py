@@ -5,10 +5,10 @@ disk by path, with no transfer) and its first frame shows at once, with pixel ax
 corners on it (bottom-left, bottom-right, then the right and the left pulley; "Next click sets" says which
 point a click places and moves on to the next; drag a point to move it; the u, v boxes take typed values
 too), add any other point whose frame coordinates you know, and click the marker with "Next click sets:
-marker colour" to pick its colour. Each point snaps to the mark under it (:func:`cdpr.video.snap_points`;
-"Snap to marks" turns it off); both positions and the calibration's residual per point (px and mm) are
-shown, with the lens's distortion estimated from the first frame (:func:`cdpr.video.estimate_lens`; a
-switch turns it off). The frame slider scrubs through the video with the marker drawn (detected in that
+marker colour" to pick its colour. Each point snaps to the mark under it ("Snap to marks" turns it off)
+and the lens's distortion is estimated from the first frame (a switch turns it off), both by
+:func:`cdpr.video.calibrate_on_frame` as ``python -m cdpr track`` does; both positions of each point and the
+calibration's residual per point (px and mm) are shown, with the lens's estimate. The frame slider scrubs through the video with the marker drawn (detected in that
 frame, or the tracked centre once tracked). "Track" measures the marker's path with
 :func:`cdpr.video.track` in the paper's Fig. 1 coordinates; the explorer shows it, its largest deviation
 from the straight line between its ends with that number's uncertainty from a 1 px error on each point
