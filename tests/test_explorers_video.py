@@ -13,7 +13,15 @@ import pytest
 
 from cdpr.explorers import VideoApp
 from cdpr.explorers.video import _upload_limit
-from cdpr.video import VideoReader, calibrate, calibrate_on_frame, frame_corners, marker_colour, track
+from cdpr.video import (
+    VideoReader,
+    calibrate,
+    calibrate_on_frame,
+    deviation_uncertainty,
+    frame_corners,
+    marker_colour,
+    track,
+)
 from conftest import ROOT
 
 OFF = np.array([[1.5, -1.0], [-1.0, 1.5], [1.0, 1.0], [-1.5, -1.5]])  # px: how far off the marks each click is
@@ -84,7 +92,7 @@ def test_an_upload_shows_its_first_frame_untracked_then_clicks_and_track(app, sm
     assert app.error == "" and app.numbers["max_deviation"] == pytest.approx(1e3 * ref.max_deviation, rel=1e-12)
     assert app.numbers["frames"] == ref.n_frames and "SYNTHETIC" not in app.output.value
     assert "mine_path.csv" in app.output.value and "upload_" not in app.output.value
-    assert f"{1e3 * ref.max_deviation:.1f} ±" in app.output.value
+    assert str(deviation_uncertainty(ref, ref.calibration)) in app.output.value  # "largest deviation 1.7 ± 0.02 mm"
 
 
 def test_clicks_re_place_and_drag_points_and_pick_the_colour(app, small_video):
@@ -119,6 +127,12 @@ def test_errors_clear_and_grey_until_fixed(app, small_video):
     app.track_button.click()
     assert app.numbers["max_deviation"] == good and app.stale_note.value == ""
     assert "cdpr-stale" not in app.figure.image._dom_classes + app.output._dom_classes
+    with app.hold_updates():
+        app.points[1][0].value, app.points[1][1].value = clicked[0, 0] + 8.0, clicked[0, 1]
+    app.points[1][1].value = clicked[0, 1] + 1.0  # two corners 8 px apart: no frame edge between them
+    assert "the lens cannot be estimated from these four corners" in app.calibration_view.value
+    app.points[1][0].value, app.points[1][1].value = (float(c) for c in clicked[1])
+    assert app.calibration_view.value.startswith("<table")
     app.frame_width.value = -1.0
     assert "Frame W must be &gt; 0 m, got -1: type the frame's inner width in m" in app.calibration_view.value
     app.frame_width.value = float(small_video.robot.frame_width)

@@ -3,28 +3,28 @@
 Open a video (upload it, or — when the explorer runs on your own machine with ``make app`` — pick it on the
 disk by path, with no transfer) and its first frame shows at once, with pixel axes. Click the frame's four
 corners on it (bottom-left, bottom-right, then the right and the left pulley; "Next click sets" says which
-point a click places and moves on to the next; drag a point to move it; the u, v boxes take typed values
-too), add any other point whose frame coordinates you know, and click the marker with "Next click sets:
-marker colour" to pick its colour. Each point snaps to the mark under it ("Snap to marks" turns it off)
-and the lens's distortion is estimated from the first frame (a switch turns it off), both by
+point a click places and moves on to the next; drag a point to move it; the u, v boxes take typed values too),
+add any other point whose frame coordinates you know, and click the marker with "Next click sets: marker
+colour" to pick its colour. Each point snaps to the mark under it ("Snap to marks" turns it off) and the
+lens's distortion is estimated from the first frame (a switch turns it off), both by
 :func:`cdpr.video.calibrate_on_frame` as ``python -m cdpr track`` does; both positions of each point and the
-calibration's residual per point (px and mm) are shown, with the lens's estimate. The frame slider scrubs through the video with the marker drawn (detected in that
-frame, or the tracked centre once tracked). "Track" measures the marker's path with
-:func:`cdpr.video.track` in the paper's Fig. 1 coordinates; the explorer shows it, its largest deviation
-from the straight line between its ends with that number's uncertainty from a 1 px error on each point
-(:func:`cdpr.video.deviation_uncertainty`), a CSV and, on request, the video with the tracked marker drawn
-on every frame (:func:`cdpr.video.write_overlay`).
+calibration's residual per point (px and mm) are shown, with the lens's estimate. The frame slider scrubs
+through the video with the marker drawn (detected in that frame, or the tracked centre once tracked). "Track"
+measures the marker's path with :func:`cdpr.video.track` in the paper's Fig. 1 coordinates; the explorer shows
+it, its largest deviation from the straight line between its ends with that number's uncertainty from a 1 px
+error on each point (:func:`cdpr.video.deviation_uncertainty`), a CSV and, on request, the video with the
+tracked marker drawn on every frame (:func:`cdpr.video.write_overlay`).
 
-Until a video is opened it shows a short synthetic video of the horizontal move (labelled synthetic;
-rendered by :func:`cdpr.video.render_move` at 640 × 360 and 15 fps, without lens distortion), tracked with
-its own corners. A file that cannot be read leaves everything as it was and says why; an input that gives
-an error clears the results, greys the figure and says "not updated" with the reason until it is fixed.
+Until a video is opened it shows a short synthetic video of the horizontal move (labelled synthetic; rendered
+by :func:`cdpr.video.render_move` at 640 × 360 and 15 fps, without lens distortion), tracked with its own
+corners. A file that cannot be read leaves everything as it was and says why; an input that gives an error
+clears the results, greys the figure and says "not updated" with the reason until it is fixed.
 
 Clicks: ipyevents on an ``ipywidgets.Image`` of the frame. ipyevents reports a click on an Image in the
 image's own pixels (``dataX``, ``dataY``: the event's position scaled by the image's natural over its shown
 size, to the nearest pixel), so a click maps to a frame pixel however the page scales the picture (the frame
-is shown at its own resolution beside its axes; snapping then refines it below a pixel), the frame is sent as a
-plain JPEG (cheap to redraw while scrubbing), and its lab extension is a prebuilt one that Voilà loads like
+is shown at its own resolution beside its axes; snapping then refines it below a pixel), the frame is sent as
+a plain JPEG (cheap to redraw while scrubbing), and its lab extension is a prebuilt one that Voilà loads like
 ipywidgets' own. ipycanvas needs its canvas redrawn from Python through its own protocol and ipympl an
 interactive figure whose every redraw is a round trip through matplotlib — both slower for a 1080p frame.
 """
@@ -582,6 +582,10 @@ class VideoApp(Explorer):
             done = calibrate_on_frame(self._first, pixels, points, lens, snap=self.snap.value)
         except ValueError as err:
             raise ValueError(f"the calibration points do not give a calibration: {err}") from None
+        except cv2.error:  # estimate_lens on corners a few px apart (reported to cdpr.video's authors)
+            raise ValueError("the lens cannot be estimated from these four corners (two of them are too close "
+                             "together): place them on the frame's corners, or switch \"Correct the lens\" "
+                             "off") from None
         self._snapped = done.snapped
         self._lens_line = done.lens_message if self.lens_switch.value else "lens: not corrected (switched off)"
         return done.calibration
