@@ -24,7 +24,7 @@ import pytest
 from browser_support import ROOT, ExplorerPage, upload, voila
 
 import cdpr
-from cdpr.video import Camera, VideoReader, calibrate_on_frame, frame_corners, render_move, track
+from cdpr.video import Camera, VideoReader, calibrate_on_frame, frame_corners, marker_colour, render_move, track
 from conftest import ACTION_TIMEOUT_MS, LISTEN_TIMEOUT_S, RENDER_TIMEOUT_MS
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(400)]
@@ -75,14 +75,32 @@ def _shows_first_frame(pg, video_path) -> None:
     assert np.median(np.abs(small[0] - small[1])) < 8.0  # another picture differs by tens
 
 
-def _click(pg, u: float, v: float, width: int) -> None:
-    """A mouse click on the frame image at pixel (u, v) of a video ``width`` px wide (its axis is left of it)."""
+def _screen(pg, u: float, v: float, width: int) -> tuple[float, float]:
+    """Where the frame image shows pixel (u, v) of a video ``width`` px wide (its axis is left of it)."""
     box = pg.locator(".cdpr-frame").bounding_box()
     natural_w, natural_h = pg.evaluate(
         "() => { const i = document.querySelector('.cdpr-frame'); return [i.naturalWidth, i.naturalHeight]; }")
     margin = natural_w - width
-    pg.mouse.click(box["x"] + (u + margin + 0.5) * box["width"] / natural_w,
-                   box["y"] + (v + 0.5) * box["height"] / natural_h)
+    return (box["x"] + (u + margin + 0.5) * box["width"] / natural_w,
+            box["y"] + (v + 0.5) * box["height"] / natural_h)
+
+
+def _click(pg, u: float, v: float, width: int) -> None:
+    """A mouse click on the frame image at pixel (u, v) of a video ``width`` px wide."""
+    pg.mouse.click(*_screen(pg, u, v, width))
+
+
+def _drag(pg, start: tuple[float, float], end: tuple[float, float], width: int) -> None:
+    """Press the mouse on the frame image at pixel ``start``, move it to ``end`` and release it there."""
+    pg.mouse.move(*_screen(pg, *start, width))
+    pg.mouse.down()
+    pg.mouse.move(*_screen(pg, *end, width), steps=4)
+    pg.mouse.up()
+
+
+def _changed(pg, cls: str, before: str) -> None:
+    """Wait until the input of ``cls`` no longer shows ``before`` (the kernel took the last mouse action)."""
+    pg.wait_for_function("([c, b]) => document.querySelector(`.${c} input`).value !== b", arg=[cls, before])
 
 
 def _type(pg, cls: str, value: float) -> None:
@@ -110,8 +128,23 @@ def test_video_click_calibrate_track(page, tmp_path):
     for k, ((u, v), d) in enumerate(zip(video.pixels, OFF, strict=True)):
         before = pg.input_value(f".cdpr-point-{k}-u input")
         _click(pg, u + d[0], v + d[1], 480)
-        pg.wait_for_function("([k, b]) => document.querySelector(`.cdpr-point-${k}-u input`).value !== b",
-                             arg=[k, before])  # as a person does: the next click once this one shows
+        _changed(pg, f"cdpr-point-{k}-u", before)  # as a person does: the next click once this one shows
+    aimed = video.pixels[0] + OFF[0]
+    before = pg.input_value(".cdpr-point-0-u input")
+    _drag(pg, tuple(aimed), (aimed[0] + 15, aimed[1] - 10), 480)  # drag point 1 away (off any mark) ...
+    _changed(pg, "cdpr-point-0-u", before)
+    assert abs(float(pg.input_value(".cdpr-point-0-u input")) - (aimed[0] + 15)) <= 1.5
+    _drag(pg, (aimed[0] + 15, aimed[1] - 10), tuple(aimed), 480)  # ... and back onto its mark
+    pg.wait_for_function("(u) => Math.abs(document.querySelector('.cdpr-point-0-u input').value - u) <= 1.5",
+                         arg=float(aimed[0]))
+    pg.locator(".cdpr-click-mode button", has_text="marker colour").click()  # the marker's colour, by a click
+    mu, mv = (float(c) for c in video.calibration.to_pixels(video.x[0], video.y[0]))
+    box = pg.locator(".cdpr-colour input[type=text]")
+    box.fill("#ff0000")
+    box.press("Enter")
+    _click(pg, mu, mv, 480)
+    pg.wait_for_function("() => document.querySelector('.cdpr-colour input[type=text]').value !== '#ff0000'")
+    colour = box.input_value()
     pg.wait_for_selector(".cdpr-snapped-4")
     clicked = np.array([[float(pg.input_value(f".cdpr-point-{k}-{a} input")) for a in "uv"] for k in range(4)])
     assert np.abs(clicked - (video.pixels + OFF)).max() <= 1.5  # the clicks landed where aimed
@@ -121,7 +154,9 @@ def test_video_click_calibrate_track(page, tmp_path):
         first = reader.first_frame
     done = calibrate_on_frame(first, clicked, frame_corners(rob), "auto")  # as `python -m cdpr track` does
     np.testing.assert_allclose(snapped, [s.position for s in done.snapped], atol=1e-9)
-    ref = track(video.path, done.calibration, video.colour)
+    with VideoReader(video.path) as reader:
+        assert colour == marker_colour(reader.first_frame, round(mu), round(mv))
+    ref = track(video.path, done.calibration, colour)
     pg.locator(".cdpr-track").click()
     expected = 1e3 * ref.max_deviation
     assert page.settled("max-deviation", expected) == pytest.approx(expected, rel=1e-9)
