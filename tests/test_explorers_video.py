@@ -32,13 +32,19 @@ def app():
     return VideoApp()
 
 
+def _event(app: VideoApp, kind: str, u: float, v: float, width: float = 600.0) -> dict:
+    """The event ipyevents sends for a press or release at frame pixel (u, v), the frame shown ``width`` px wide."""
+    shown_h, shown_w = _shown(app).shape[:2]
+    height = width * shown_h / shown_w
+    x, y = u + app.frame_margin + 0.5, v + 0.5  # from the image's left and top edges (pixel centres at .5)
+    return {"type": kind, "relativeX": x * width / shown_w, "relativeY": y * height / shown_h,
+            "boundingRectWidth": width, "boundingRectHeight": height, "dataX": round(x), "dataY": round(y)}
+
+
 def _click(app: VideoApp, u: float, v: float, to: tuple[float, float] | None = None) -> None:
     """A press at frame pixel (u, v) and a release there (or at ``to``: a drag), as ipyevents sends them."""
-    app.on_frame_event({"type": "mousedown", "dataX": round(u) + app.frame_margin, "dataY": round(v),
-                        "boundingRectWidth": 600})
-    tu, tv = to if to is not None else (u, v)
-    app.on_frame_event({"type": "mouseup", "dataX": round(tu) + app.frame_margin, "dataY": round(tv),
-                        "boundingRectWidth": 600})
+    app.on_frame_event(_event(app, "mousedown", u, v))
+    app.on_frame_event(_event(app, "mouseup", *(to if to is not None else (u, v))))
 
 
 def _shown(app: VideoApp) -> np.ndarray:
@@ -79,7 +85,7 @@ def test_an_upload_shows_its_first_frame_untracked_then_clicks_and_track(app, sm
     assert "point 1 (Bottom-left) is not placed yet" in app.calibration_view.value
     assert [b.value for pair in app.points for b in pair] == [0.0] * 8  # the last video's points are gone
     clicked = _placed(app, small_video)
-    np.testing.assert_allclose(clicked, np.round(small_video.pixels + OFF), atol=1e-12)
+    np.testing.assert_allclose(clicked, np.round(small_video.pixels + OFF, 1), atol=1e-9)  # to 0.1 px
     assert app.click_mode.value == 0  # back to point 1 after the fourth
     pts, ref = _reference(small_video, clicked, app.colour.value)
     snapped = np.array([s.position for s in app._snapped])
@@ -109,7 +115,11 @@ def test_clicks_re_place_and_drag_points_and_pick_the_colour(app, small_video):
     x, y = small_video.x[0], small_video.y[0]
     u, v = (float(c) for c in small_video.calibration.to_pixels(x, y))
     _click(app, u, v)
-    assert app.colour.value == marker_colour(_first(small_video), round(u), round(v))
+    assert app.colour.value == marker_colour(_first(small_video), round(u, 1), round(v, 1))
+    app.click_mode.value = 0  # a bare ipyevents event (dataX, dataY only) also places a point
+    app.on_frame_event({"type": "mousedown", "dataX": 60 + app.frame_margin, "dataY": 50})
+    app.on_frame_event({"type": "mouseup", "dataX": 60 + app.frame_margin, "dataY": 50})
+    assert (app.points[0][0].value, app.points[0][1].value) == (60.0, 50.0)
 
 
 def test_errors_clear_and_grey_until_fixed(app, small_video):

@@ -77,6 +77,8 @@ def _shows_first_frame(pg, video_path) -> None:
 
 def _screen(pg, u: float, v: float, width: int) -> tuple[float, float]:
     """Where the frame image shows pixel (u, v) of a video ``width`` px wide (its axis is left of it)."""
+    pg.wait_for_function("() => { const i = document.querySelector('.cdpr-frame');"
+                         " return i.complete && i.naturalWidth > 0; }")  # not while a redrawn frame loads
     box = pg.locator(".cdpr-frame").bounding_box()
     natural_w, natural_h = pg.evaluate(
         "() => { const i = document.querySelector('.cdpr-frame'); return [i.naturalWidth, i.naturalHeight]; }")

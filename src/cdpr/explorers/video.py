@@ -254,6 +254,7 @@ class VideoApp(Explorer):
                                   prevent_default_action=True)
         self.frame_events.on_dom_event(self.on_frame_event)
         self.frame_margin = 0
+        self._shown_size = (1, 1)
         self.stale_note = widgets.HTML(layout={"display": "none"})
         self.stale_note.add_class("cdpr-stale-note")
         view = FigureView((6.0, 2.3), dpi)
@@ -482,8 +483,13 @@ class VideoApp(Explorer):
 
     # ------------------------------------------------------------ clicks
     def on_frame_event(self, event: dict[str, Any]) -> None:
-        """Handle a mouse press or release on the frame (an ipyevents event: ``type``, ``dataX``, ``dataY`` in
+        """Handle a mouse press or release on the frame (an ipyevents event: ``type``, and ``relativeX``,
+        ``relativeY`` with ``boundingRectWidth``, ``boundingRectHeight`` in screen px, or ``dataX``, ``dataY`` in
         the shown image's pixels).
+
+        The screen position is scaled to the image sent (whose size the explorer knows) rather than taken from
+        ``dataX``: ipyevents scales by the image element's natural size, which the browser reports as 0 while
+        a redrawn frame loads, so a click at that moment would be lost.
 
         A press and release at one place sets what "Next click sets" says (a point, then the next point is
         selected; or the marker's colour); a press on a point dragged elsewhere moves that point.
@@ -493,7 +499,7 @@ class VideoApp(Explorer):
         event : dict
             The ipyevents event.
         """
-        u, v = float(event["dataX"]) - self.frame_margin, float(event["dataY"])
+        u, v = self._event_pixel(event)
         if event["type"] == "mousedown":
             self._down = (self._grabbed(u, v, event), u, v)
             return
@@ -512,6 +518,16 @@ class VideoApp(Explorer):
             k = int(self.click_mode.value)
             self._set_point(k, u, v)
             self.click_mode.value = (k + 1) % len(self.points)
+
+    def _event_pixel(self, event: dict[str, Any]) -> tuple[float, float]:
+        """The frame pixel (u, v) of a mouse event (pixel centres at whole numbers, as OpenCV's)."""
+        width, height = float(event.get("boundingRectWidth") or 0), float(event.get("boundingRectHeight") or 0)
+        if width > 0 and height > 0 and "relativeX" in event:
+            shown_w, shown_h = self._shown_size
+            x = float(event["relativeX"]) / width * shown_w - 0.5
+            y = float(event["relativeY"]) / height * shown_h - 0.5
+            return round(x - self.frame_margin, 1), round(y, 1)
+        return float(event["dataX"]) - self.frame_margin, float(event["dataY"])
 
     def _grabbed(self, u: float, v: float, event: dict[str, Any]) -> int | None:
         """The placed point nearest (u, v) within _GRAB_PX of the shown image, if any."""
@@ -774,6 +790,7 @@ class VideoApp(Explorer):
             cv2.putText(img, str(k + 1), (int(u + 6 * s), int(v - 6 * s)), cv2.FONT_HERSHEY_SIMPLEX, 0.45 * s,
                         (0, 230, 255), thick, cv2.LINE_AA)
         shown, self.frame_margin = _with_pixel_axes(img)
+        self._shown_size = (shown.shape[1], shown.shape[0])
         ok, jpeg = cv2.imencode(".jpg", shown, [cv2.IMWRITE_JPEG_QUALITY, 90])
         self.frame_image.value = jpeg.tobytes()
 
