@@ -154,3 +154,102 @@ def test_cli_track_marker_never_found_writes_nothing(tmp_path, small_video, caps
     assert main(["track", str(small_video.path), "--points", *_points(small_video), "--out", str(out),
                  "--colour", "#2040ff"]) == 2
     assert "was found in none of its 16 frames" in capsys.readouterr().err and not out.exists()
+
+
+def test_cli_track_first_frame_writes_the_grid_and_exits(tmp_path, small_video, capsys):
+    import cv2
+
+    png = tmp_path / "frame.png"
+    assert main(["track", str(small_video.path), "--first-frame", str(png)]) == 0
+    image = cv2.imread(str(png))
+    assert image.shape[:2] == (270, 480)  # the video's own size: pixels read off it are the video's
+    assert str(png) in capsys.readouterr().out
+
+
+def test_cli_track_needs_points_and_out_unless_first_frame(tmp_path, small_video, capsys):
+    assert main(["track", str(small_video.path)]) == 2
+    err = capsys.readouterr().err
+    assert "--points and --out required" in err and "--first-frame" in err and err.count("\n") == 1
+
+
+def test_cli_track_snaps_typed_points_to_the_marks(tmp_path, small_video, capsys):
+    """Corners typed as whole pixels (up to ~1.5 px off) snap back: the path is the one from the true pixels."""
+    out = tmp_path / "path.csv"
+    typed = [f"{c:.0f}" for c in small_video.pixels.ravel()]
+    assert main(["track", str(small_video.path), "--points", *typed, "--out", str(out), "--lens", "none"]) == 0
+    err = capsys.readouterr().err
+    assert err.count("snapped to") == 4
+    exact = track(small_video.path, calibrate(small_video.pixels, frame_corners(small_video.robot), (480, 270)))
+    rows = [line.split(",") for line in out.read_text().splitlines() if not line.startswith("#")][1:]
+    xs = [float(r[1]) for r in rows if r[1]]
+    assert max(abs(a - b) for a, b in zip(xs, exact.x[exact.found], strict=True)) < 1e-3  # m: 1 mm
+
+
+def test_cli_track_no_snap_keeps_the_typed_points(tmp_path, small_video, capsys):
+    out = tmp_path / "path.csv"
+    assert main(["track", str(small_video.path), "--points", *_points(small_video), "--out", str(out),
+                 "--no-snap", "--lens", "none"]) == 0
+    assert "snapped" not in capsys.readouterr().err
+
+
+def test_cli_track_extra_point_is_a_fifth_calibration_point(tmp_path, small_video, capsys):
+    """A fifth point of known frame coordinates: the bottom bar's midpoint, where the true calibration images it."""
+    cal = small_video.calibration
+    w = small_video.robot.frame_width
+    u, v = (float(c) for c in cal.to_pixels(w / 2, 0.0))
+    out = tmp_path / "path.csv"
+    assert main(["track", str(small_video.path), "--points", *_points(small_video), "--out", str(out),
+                 "--no-snap", "--lens", "none", "--extra-point", f"{u:.4f}", f"{v:.4f}", f"{w / 2}", "0"]) == 0
+    err = capsys.readouterr().err
+    assert "point 5 residual" in err
+
+
+@pytest.mark.parametrize("spec", ["none", "-0.03", "auto"])
+def test_cli_track_lens_options_say_what_they_used(tmp_path, small_video, capsys, spec):
+    out = tmp_path / "path.csv"
+    assert main(["track", str(small_video.path), "--points", *_points(small_video), "--out", str(out),
+                 "--lens", spec]) == 0
+    assert "lens" in capsys.readouterr().err
+
+
+def test_cli_track_bad_lens_is_one_line(tmp_path, small_video, capsys):
+    out = tmp_path / "path.csv"
+    assert main(["track", str(small_video.path), "--points", *_points(small_video), "--out", str(out),
+                 "--lens", "fisheye"]) == 2
+    err = capsys.readouterr().err
+    assert "--lens" in err and err.count("\n") == 1 and not out.exists()
+
+
+def test_cli_track_overlay_writes_every_frame(tmp_path, small_video, capsys):
+    from cdpr.video import VideoReader
+
+    out, overlay = tmp_path / "path.csv", tmp_path / "overlay.mp4"
+    assert main(["track", str(small_video.path), "--points", *_points(small_video), "--out", str(out),
+                 "--overlay", str(overlay)]) == 0
+    with VideoReader(overlay) as reader:
+        assert reader.size == (480, 270) and sum(1 for _ in reader) == 16
+    assert str(overlay) in capsys.readouterr().out
+
+
+def test_cli_track_reports_the_deviation_with_its_uncertainty(tmp_path, small_video, capsys):
+    out = tmp_path / "path.csv"
+    assert main(["track", str(small_video.path), "--points", *_points(small_video), "--out", str(out)]) == 0
+    captured = capsys.readouterr()
+    assert " ± " in captured.out and "mm" in captured.out
+    assert captured.err.count("16/16 frames") == 1  # progress printed once
+
+
+def test_cli_alone_lists_the_commands_and_has_a_version(capsys):
+    assert main([]) == 0
+    out = capsys.readouterr().out
+    assert "size" in out and "track" in out
+    with pytest.raises(SystemExit) as stop:
+        main(["--version"])
+    assert stop.value.code == 0 and cdpr.__version__ in capsys.readouterr().out
+
+
+def test_cli_closed_pipe_ends_quietly():
+    """``cdpr size --json | head -2``: no BrokenPipeError traceback."""
+    run = subprocess.run(f"{sys.executable} -m cdpr size --json | head -2", shell=True, capture_output=True,
+                         text=True, timeout=timeout_s(120))
+    assert len(run.stdout.splitlines()) == 2 and "Traceback" not in run.stderr and "BrokenPipe" not in run.stderr

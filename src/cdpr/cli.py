@@ -11,13 +11,28 @@ speed while lifting, a conservative bound, and holding the peak torque at
 rest, the bound while braking. Every motor line names its convention.
 
 ``track VIDEO --points U1 V1 U2 V2 U3 V3 U4 V4 --out path.csv [--frame-size W H]
-[--colour '#1ec83c']`` measures the effector's path from a video
+[--colour '#1ec83c'] [--extra-point U V X Y ...] [--lens auto|none|K1|camera.json] [--no-snap]
+[--overlay out.mp4]`` measures the effector's path from a video
 (:func:`cdpr.video.track`, paper §4): the points are where the frame's
 corners show in the video's first frame (px), bottom-left, bottom-right,
 then the right and the left pulley (:func:`cdpr.video.frame_corners`; the
-frame is the Table 1 robot's unless ``--frame-size`` says otherwise). It
-writes the CSV atomically, prints progress on stderr and a summary on
-stdout. Bad arguments or input print one line to stderr and exit with code 2.
+frame is the Table 1 robot's unless ``--frame-size`` says otherwise); each
+``--extra-point`` adds a point of known frame coordinates (m), and more than
+four points are solved in the least-squares sense. Every point is snapped to
+the sub-pixel centre of the mark under it (:func:`cdpr.video.snap_points`)
+unless ``--no-snap``; the lens is estimated from the frame's straight
+profiles (``--lens auto``, the default; :func:`cdpr.video.resolve_lens`).
+``track VIDEO --first-frame frame.png`` writes the first frame with a pixel
+grid (to read the points off) and exits. It writes the CSV atomically (the
+calibration's points and residuals in its ``#`` header lines), prints
+progress on stderr and a summary on stdout, the largest deviation with its
+uncertainty from ±1 px on every calibration point
+(:func:`cdpr.video.deviation_uncertainty`). Bad arguments or input print
+one line to stderr and exit with code 2.
+
+``python -m cdpr`` alone lists the commands; ``--version`` prints the
+version. Output cut short by a closed pipe (``cdpr size --json | head``)
+ends quietly, as Unix tools do.
 """
 
 from __future__ import annotations
@@ -25,11 +40,14 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
+from collections.abc import Callable
 from dataclasses import fields
 from pathlib import Path
 from typing import NoReturn
 
+from . import __version__
 from ._validate import positive
 from .model.robot import table1_robot
 from .model.trajectory import TIME_LAWS
@@ -38,8 +56,12 @@ from .sizing.dynamics import along_path_check
 from .sizing.inputs import SIZING_READINGS, SizingInput
 from .sizing.torque_speed import MotorSpec
 from .units import rad_s_to_rpm, rpm_to_rad_s
-from .video.calibration import calibrate
-from .video.tracking import VideoReader, track, write_csv
+from .video.accuracy import deviation_uncertainty
+from .video.calibration import PlaneCalibration, calibrate
+from .video.lens import resolve_lens
+from .video.marks import snap_points
+from .video.overlay import write_first_frame, write_overlay
+from .video.tracking import TrackedPath, VideoReader, track, write_csv
 
 __all__ = ["main", "build_parser", "format_result"]
 
@@ -58,6 +80,7 @@ class _OneLineParser(argparse.ArgumentParser):
 def build_parser() -> argparse.ArgumentParser:
     """The ``cdpr`` argument parser (sub-commands ``size`` and ``track``)."""
     parser = _OneLineParser(prog="cdpr", description="Models of the paper's parametric planar cable robot.")
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_OneLineParser)
     size = sub.add_parser("size", help="size the actuators (paper §3.1, Tables 1-3)",
                           description="Size the two motors; defaults are the paper's Table 1.")
@@ -85,15 +108,30 @@ def build_parser() -> argparse.ArgumentParser:
 def _track_parser(sub: argparse._SubParsersAction[_OneLineParser]) -> None:
     rob = table1_robot()
     trk = sub.add_parser("track", help="measure the effector's path from a video (paper §4)",
-                         description="Track the effector's marker through a video and write its path as CSV.")
+                         description="Track the effector's marker through a video and write its path as CSV. "
+                                     "Start with --first-frame to read the corners' pixels off a grid.")
     trk.add_argument("video", metavar="VIDEO", help="the video file (mp4 or avi)")
-    trk.add_argument("--points", type=float, nargs=8, required=True, metavar="PX",
+    trk.add_argument("--first-frame", metavar="PNG",
+                     help="write the video's first frame with a pixel grid to PNG and exit")
+    trk.add_argument("--points", type=float, nargs=8, metavar="PX",
                      help="u v of the frame's bottom-left, bottom-right, right-pulley and left-pulley corners in "
                           "the first frame (px)")
-    trk.add_argument("--out", required=True, metavar="CSV", help="the CSV file to write")
+    trk.add_argument("--extra-point", type=float, nargs=4, action="append", default=[], metavar=("U", "V", "X", "Y"),
+                     help="another calibration point: its pixel (u, v) and its frame coordinates (x, y) (m); "
+                          "repeatable")
+    trk.add_argument("--out", metavar="CSV", help="the CSV file to write")
     trk.add_argument("--frame-size", type=float, nargs=2, default=(rob.frame_width, rob.frame_height),
                      metavar="M", help="the frame's width W and height H (m); default the Table 1 robot's")
     trk.add_argument("--colour", default="#1ec83c", help="the marker's colour, '#rrggbb'; default %(default)s")
+    trk.add_argument("--lens", default="auto", metavar="auto|none|K1|JSON",
+                     help="the lens's radial distortion: 'auto' (estimated from the frame's straight profiles; "
+                          "none when they are not found), 'none', a number k1 (the distortion at the image's "
+                          "corners as a fraction, < 0 barrel) or a camera.json; default %(default)s")
+    trk.add_argument("--no-snap", action="store_true",
+                     help="keep the points as typed (by default each is moved to the sub-pixel centre of the "
+                          "mark under it)")
+    trk.add_argument("--overlay", metavar="MP4",
+                     help="also write the video with the detected marker circled on every frame")
 
 
 def _checks(res: SizingResult, motor: MotorSpec) -> dict:
@@ -166,9 +204,20 @@ def main(argv: list[str] | None = None) -> int:
         Arguments after the program name; default ``sys.argv[1:]``.
     """
     parser = build_parser()
+    argv = sys.argv[1:] if argv is None else argv
+    if not argv:
+        parser.print_help()
+        return 0
     args = parser.parse_args(argv)
-    if args.command == "track":
-        return _track(args)
+    try:
+        return _track(args) if args.command == "track" else _size(args)
+    except BrokenPipeError:  # the reader went away (``| head``): stop quietly, as Unix tools do
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # nothing left to flush at exit
+        return 1
+
+
+def _size(args: argparse.Namespace) -> int:
+    """``cdpr size``: the sizing table or JSON; 0, or 2 with one line on stderr."""
     try:
         inp = SizingInput(**{name: getattr(args, name) for name in _NUMBERS}, reading=args.reading)
         motor = MotorSpec(args.stall_torque, rpm_to_rad_s(args.free_speed_rpm), "command line")
@@ -183,25 +232,71 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _track(args: argparse.Namespace) -> int:
-    """``cdpr track``: the path from a video, as CSV; 0, or 2 with one line on stderr."""
-    def progress(done: int, total: int) -> None:
-        print(f"cdpr track: {done}/{total or '?'} frames", file=sys.stderr, flush=True)
+def _progress() -> Callable[[int, int], None]:
+    """A progress printer for :func:`cdpr.video.track` that prints each count once (on stderr)."""
+    shown: set[int] = set()
 
+    def progress(done: int, total: int) -> None:
+        if done not in shown:
+            shown.add(done)
+            print(f"cdpr track: {done}/{total or '?'} frames", file=sys.stderr, flush=True)
+    return progress
+
+
+def _calibration(args: argparse.Namespace) -> PlaneCalibration:
+    """The calibration from the typed points: snapped (unless ``--no-snap``), the lens resolved; each step said
+    on stderr."""
+    w, h = (positive(f"--frame-size {n}", v, "m") for n, v in zip("WH", args.frame_size, strict=True))
+    pixels = [args.points[i:i + 2] for i in range(0, 8, 2)] + [e[:2] for e in args.extra_point]
+    points = [(0.0, 0.0), (w, 0.0), (w, h), (0.0, h)] + [e[2:] for e in args.extra_point]
+    with VideoReader(args.video) as reader:
+        first, size = reader.first_frame, reader.size
+    if not args.no_snap:
+        snapped = snap_points(first, pixels)
+        for k, s in enumerate(snapped, start=1):
+            (u0, v0), (u1, v1) = s.typed, s.position
+            print(f"cdpr track: point {k}: {s.message}" if not s.snapped else
+                  f"cdpr track: point {k}: ({u0:g}, {v0:g}) snapped to ({u1:.2f}, {v1:.2f}) px ({s.kind})",
+                  file=sys.stderr)
+        pixels = [s.position for s in snapped]
+    lens, line = resolve_lens(args.lens, first, pixels[:4])
+    print(f"cdpr track: {line}", file=sys.stderr)
+    cal = calibrate(pixels, points, size, lens)
+    for k, (r_px, r_m) in enumerate(zip(cal.residuals_px, cal.residuals_m, strict=True), start=1):
+        print(f"cdpr track: point {k} residual {r_px:.2f} px, {1e3 * r_m:.2f} mm", file=sys.stderr)
+    return cal
+
+
+def _track(args: argparse.Namespace) -> int:
+    """``cdpr track``: the first frame with a grid, or the path from a video as CSV; 0, or 2 with one line on
+    stderr."""
     try:
-        w, h = (positive(f"--frame-size {n}", v, "m") for n, v in zip("WH", args.frame_size, strict=True))
-        corners = [(0.0, 0.0), (w, 0.0), (w, h), (0.0, h)]
+        if args.first_frame is not None:
+            out = write_first_frame(args.video, args.first_frame)
+            print(f"{out}: the first frame of {Path(args.video).name} with a pixel grid; read the corners' u v "
+                  "off it for --points")
+            return 0
+        missing = [flag for flag, value in (("--points", args.points), ("--out", args.out)) if value is None]
+        if missing:
+            raise ValueError(f"{' and '.join(missing)} required (or --first-frame PNG to see the first frame)")
         if not Path(args.out).resolve().parent.is_dir():
             raise ValueError(f"--out: the folder of {args.out!r} does not exist; create it or give another path")
-        with VideoReader(args.video) as reader:
-            size = reader.size
-        cal = calibrate([args.points[i:i + 2] for i in range(0, 8, 2)], corners, size)
-        path = track(args.video, cal, args.colour, progress=progress)
+        cal = _calibration(args)
+        path = track(args.video, cal, args.colour, progress=_progress())
         write_csv(path, args.out)
+        if args.overlay is not None:
+            write_overlay(args.video, path, args.overlay)
     except ValueError as err:
         print(f"cdpr track: error: {err}", file=sys.stderr)
         return 2
-    print(f"{path.source}: {path.n_frames} frames at {path.fps:g} fps, {path.n_lost} lost; largest deviation "
-          f"from the straight line between its ends {1e3 * path.max_deviation:.3f} mm "
-          f"({path.max_deviation_percent:.3g} % of {1e3 * path.length:.1f} mm); written to {args.out}")
+    print(_summary(path, cal, args))
     return 0
+
+
+def _summary(path: TrackedPath, cal: PlaneCalibration, args: argparse.Namespace) -> str:
+    """The line ``cdpr track`` ends with: frames, the largest deviation with its uncertainty, the files."""
+    spread = deviation_uncertainty(path, cal, 1.0)
+    files = args.out + (f" and {args.overlay}" if args.overlay is not None else "")
+    return (f"{path.source}: {path.n_frames} frames at {path.fps:g} fps, {path.n_lost} lost; {spread} "
+            f"(±1 px on every calibration point) from the straight line between its ends, "
+            f"{path.max_deviation_percent:.3g} % of {1e3 * path.length:.1f} mm; written to {files}")
