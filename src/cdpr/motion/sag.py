@@ -45,10 +45,12 @@ from ..paper import PAPER
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR, RAD_PER_REV
 from .budget import MoveError, _load_range, move_errors
 from .moves import Move, paper_moves
-from .simulation import simulate_move
+from .simulation import MOVE_ARRIVALS, simulate_move
 
 __all__ = [
     "UNITS_PER_REV",
+    "EFFECTOR_ALONE",
+    "COUNTS_ON_DEGREES",
     "pd_offsets",
     "SagCase",
     "sag_study",
@@ -63,9 +65,17 @@ __all__ = [
     "paper_hypotheses",
 ]
 
+#: Assumed masses of the effector alone, without the payload (kg), for the case that the robot was filmed without
+#: it: the paper gives no mass for the effector; these are our guesses for a small plate of Table 1's size.
+EFFECTOR_ALONE = (0.04, 0.08)
+
 #: Readings of eqs. 11–12: the plant's position unit as units per drum revolution. "rpm": eq. 11 in rpm, eq. 12
 #: in rpm·s (6°); "degrees": °/s and degrees (the book's reading); "encoder counts": counts/s and counts.
 UNITS_PER_REV = {"rpm": 60.0, "degrees": DEGREES_PER_REV, "encoder counts": float(PAPER_ENCODER_PPR)}
+
+#: :func:`sag_study`'s consistent mix: eq. 12 in degrees (the reading the free-speed check passes) with Table 4's
+#: gains per encoder count, chapter 3.3.2's last unit reading (its PD at a smallest damping ratio of 0.77).
+COUNTS_ON_DEGREES = "degrees, Table 4's gains per encoder count"
 
 
 def _percent() -> float:
@@ -111,7 +121,7 @@ class SagCase:
     Attributes
     ----------
     reading : str
-        Key of :data:`UNITS_PER_REV`.
+        Key of :data:`UNITS_PER_REV` (plant and controller in that unit), or :data:`COUNTS_ON_DEGREES`.
     controller : str
         "PD", "PI" or "PID" (Table 4).
     errors : dict
@@ -129,7 +139,13 @@ class SagCase:
 
 
 def sag_study(robot: Robot | None = None) -> list[SagCase]:
-    """Every reading of :data:`UNITS_PER_REV` × every Table 4 controller, the moves loaded.
+    """Every reading of :data:`UNITS_PER_REV` × every Table 4 controller, the moves loaded, then the mix
+    :data:`COUNTS_ON_DEGREES`.
+
+    Under a reading of :data:`UNITS_PER_REV` the plant and the controller share its unit, so Table 4's loops
+    keep their design and only the load's offset ``load / P`` changes size. The mix keeps the plant in degrees
+    and lets Table 4's gains act on encoder counts (P, I and D times 4480/360 = 12.4, N kept): the encoder-count
+    reading of the controller without that reading's too-slow motor.
 
     Parameters
     ----------
@@ -138,19 +154,28 @@ def sag_study(robot: Robot | None = None) -> list[SagCase]:
     """
     robot = robot or table1_robot()
     ctrls = paper_controllers()
-    return [SagCase(reading, name, move_errors(robot, drive=DriveParams(units_per_rev=units), controller=c))
-            for reading, units in UNITS_PER_REV.items() for name, c in ctrls.items()]
+    cases = [SagCase(reading, name, move_errors(robot, drive=DriveParams(units_per_rev=units), controller=c))
+             for reading, units in UNITS_PER_REV.items() for name, c in ctrls.items()]
+    per_count = UNITS_PER_REV["encoder counts"] / DEGREES_PER_REV  # counts per degree
+    for name, g in paper_gains().items():
+        scaled = PIDGains(P=g.P * per_count, I=g.I * per_count, D=g.D * per_count, N=g.N)
+        cases.append(SagCase(COUNTS_ON_DEGREES, name, move_errors(robot, controller=pid_tf(scaled, PAPER_DT))))
+    return cases
 
 
 def thread_friction_needed(drum_radius: float, thread_radius: float,
                            flank_half_angle: float = math.radians(30)) -> float:
-    """Friction coefficient that makes a drum self-holding on a fixed threaded shaft: ``cos β · r / r_t``.
+    """Friction coefficient that makes a drum self-holding on a fixed threaded shaft: ``sin β · r / r_t``.
 
     The cable pulls the drum sideways with its tension T (at right angles to
-    the shaft, which is what the thread keeps aligned); the thread's flanks
-    carry it with normal force ``T / cos β`` (flank half-angle β, 30° for a
-    metric thread) at the thread radius ``r_t``, so friction can resist at
-    most ``μ T r_t / cos β`` against the load ``T r``. Independent of T.
+    the shaft, which is what the thread keeps aligned). A flank at half-angle β
+    to the shaft's cross-section (30° for a metric, 60° thread) has its normal
+    at β to the shaft's axis, so only ``N sin β`` of its normal force N carries
+    the radial pull: ``N = T / sin β`` (2 T at 30°; an axial load would need
+    ``T / cos β``). With that force concentrated where the cable pulls (a
+    pressure spread around the shaft needs a little less), friction at the
+    thread radius ``r_t`` resists at most ``μ T r_t / sin β`` against the load
+    ``T r``. Independent of T.
 
     Parameters
     ----------
@@ -159,21 +184,21 @@ def thread_friction_needed(drum_radius: float, thread_radius: float,
     thread_radius : float
         r_t (m), > 0.
     flank_half_angle : float
-        β (rad), in [0, π/2); 30° by default.
+        β (rad), in (0, π/2]; 30° by default. π/2 is a plain bore (no wedge: ``N = T``).
 
     Examples
     --------
-    A thread as large as the drum with flat flanks needs μ = 1; 30° flanks, cos 30° = 0.866:
+    A thread as large as the drum in a plain bore needs μ = 1; with 30° flanks the wedge halves it, sin 30° = 0.5:
 
     >>> from cdpr.motion.sag import thread_friction_needed
     >>> nominal = thread_friction_needed(0.02, 0.02)
-    >>> thread_friction_needed(0.02, 0.02, 0.0), round(nominal, 3)
-    (1.0, 0.866)
+    >>> round(thread_friction_needed(0.02, 0.02, math.pi / 2), 12), round(nominal, 3)
+    (1.0, 0.5)
     """
     drum_radius = positive("drum_radius", drum_radius, "m")
     thread_radius = positive("thread_radius", thread_radius, "m")
-    flank_half_angle = real("flank_half_angle", flank_half_angle, lo=0.0, hi=math.pi / 2, hi_open=True, unit="rad")
-    return math.cos(flank_half_angle) * drum_radius / thread_radius
+    flank_half_angle = real("flank_half_angle", flank_half_angle, lo=0.0, hi=math.pi / 2, lo_open=True, unit="rad")
+    return math.sin(flank_half_angle) * drum_radius / thread_radius
 
 
 @dataclass(frozen=True)
@@ -284,7 +309,7 @@ def reversed_moves(robot: Robot | None = None) -> dict[str, Move]:
 
 @dataclass(frozen=True)
 class TransmissionCase:
-    """The six moves of :func:`reversed_moves`, loaded, through one gear (PD, degree reading).
+    """The six moves of :func:`reversed_moves`, loaded, through one gear (PD, degree reading), from one start history.
 
     Attributes
     ----------
@@ -293,11 +318,14 @@ class TransmissionCase:
     transmission : cdpr.Transmission
     errors : dict
         Move name → :class:`cdpr.motion.budget.MoveError`.
+    arrival : str
+        The drums' start history (:data:`cdpr.MOVE_ARRIVALS`): their last motion before each move.
     """
 
     name: str
     transmission: Transmission
     errors: dict
+    arrival: str = "lifting"
 
     @property
     def worst(self) -> float:
@@ -320,9 +348,12 @@ def study_transmissions() -> dict[str, Transmission]:
             f"self-locking, η_d = {eta:.2f}, η_b = -0.5": Transmission(eta, -0.5)}
 
 
-def transmission_study(robot: Robot | None = None,
-                       transmissions: dict[str, Transmission] | None = None) -> list[TransmissionCase]:
+def transmission_study(robot: Robot | None = None, transmissions: dict[str, Transmission] | None = None,
+                       arrival: str = "lifting") -> list[TransmissionCase]:
     """Every move of :func:`reversed_moves` loaded through each gear (Table 4's PD, degree reading).
+
+    A lossy gear holds the start anywhere in its band, so the result depends on the drums' last motion before
+    each move (``arrival``, :data:`cdpr.MOVE_ARRIVALS`); the lossless gear's does not.
 
     Parameters
     ----------
@@ -330,13 +361,17 @@ def transmission_study(robot: Robot | None = None,
         Defaults to :func:`cdpr.table1_robot`.
     transmissions : dict, optional
         Name → :class:`cdpr.Transmission`; default :func:`study_transmissions`.
+    arrival : str
+        The start history of every move: "lifting" (default: both drums arrived against the load, at the
+        gear's driving edge), "lowering", "continuing" or "reversing" (:func:`cdpr.simulate_move`).
     """
     robot = robot or table1_robot()
     transmissions = study_transmissions() if transmissions is None else transmissions
+    one_of("arrival", arrival, MOVE_ARRIVALS)
     moves = reversed_moves(robot)
-    return [TransmissionCase(name, gear, {n: MoveError.of(simulate_move(robot, m.start, m.end,
+    return [TransmissionCase(name, gear, {n: MoveError.of(simulate_move(robot, m.start, m.end, arrival=arrival,
                                                                           drive=DriveParams(transmission=gear)))
-                                          for n, m in moves.items()})
+                                          for n, m in moves.items()}, arrival)
             for name, gear in transmissions.items()]
 
 
@@ -386,7 +421,8 @@ def paper_hypotheses(robot: Robot | None = None, mechanisms: Mechanisms | None =
     Each hypothesis changes one thing of the loaded model (Table 4's PD, degree reading, Table 3's motor):
     the payload (or, equivalently, a motor that many times stronger: the load enters as ``m / τ_stall``),
     scanned from Table 1's down to a thousandth; Table 4's P (D and N kept), from 1 to 1000 times; a gear's
-    back-driving factor λ, chapter 3.3.1's η_d, 0 and -1 (self-locking); an integrator added to the PD
+    back-driving factor λ, chapter 3.3.1's η_d, 0 and -1 (self-locking), each under the start history
+    (:data:`cdpr.MOVE_ARRIVALS`) most favourable to it; an integrator added to the PD
     (:func:`mechanism_study`'s scan); and what the paper's 3 % measures (the path deviation alone).
 
     Parameters
@@ -406,13 +442,14 @@ def paper_hypotheses(robot: Robot | None = None, mechanisms: Mechanisms | None =
         PIDGains(P=f * pd.P, I=0.0, D=pd.D, N=pd.N), PAPER_DT)), np.geomspace(1.0, 1e3, 4))
     motor = MotorParameters.from_datasheet()
     eta = motor.torque_constant / motor.back_emf_constant
-    lam_needed, lam_best = _threshold(lambda lam: _worst(robot, drive=DriveParams(
-        transmission=Transmission(eta, lam / eta))), np.array([eta, 0.0, -1.0]))
+    lam_needed, lam_best = _threshold(lambda lam: min(_worst(robot, arrival=a, drive=DriveParams(
+        transmission=Transmission(eta, lam / eta))) for a in MOVE_ARRIVALS), np.array([eta, 0.0, -1.0]))
     deviation = max(e.deviation for e in move_errors(robot).values())
     i_best = float(mechanisms.integral_worst.min())
     return [Hypothesis("a lighter payload (or a motor 1/m times stronger)", m_needed, "kg", mass, m_best),
             Hypothesis("a stiffer PD: P times Table 4's", p_needed, "× Table 4's P", 1.0, p_best),
-            Hypothesis("a gear that back-drives less: back-driving factor λ", lam_needed, "λ", 1.0, lam_best),
+            Hypothesis("a gear that back-drives less: back-driving factor λ, from the start history most favourable "
+                       "to it", lam_needed, "λ", 1.0, lam_best),
             Hypothesis("an integrator added to Table 4's PD", mechanisms.best_integral_gain if i_best <= pct else None,
                        "PWM %/(°·s)", 0.0, i_best),
             Hypothesis("the paper's 3 % as path deviation only", None if deviation > pct else deviation,

@@ -23,6 +23,7 @@ __all__ = [
     "ComparisonTable",
     "CALIBRATED_LABEL",
     "COMPUTED_LABEL",
+    "signed_percent",
     "settling_cell",
     "overshoot_cell",
     "relative_error_cell",
@@ -108,8 +109,28 @@ class Table:
         return "\n".join("  ".join(v.ljust(w) for v, w in zip(r, widths, strict=True)).rstrip() for r in cells)
 
 
+def signed_percent(value: float) -> str:
+    """``value`` (%) with its sign to one decimal, a value that rounds to zero as ``0.0`` (never ``-0.0``).
+
+    Parameters
+    ----------
+    value : float
+        A difference in %.
+
+    Examples
+    --------
+    >>> from cdpr.report.tables import signed_percent
+    >>> signed_percent(-0.04), signed_percent(2.36), signed_percent(-1.0)
+    ('0.0', '+2.4', '-1.0')
+    """
+    text = f"{real('value', value, unit='%'):+.1f}"
+    return "0.0" if float(text) == 0.0 else text
+
+
 #: What the "Ours is" column of a :class:`ComparisonTable` says of a calibrated row, and of any other.
 CALIBRATED_LABEL, COMPUTED_LABEL = "calibrated to the paper", "computed"
+#: What follows the paper's value of a row paired with it by our reading (:attr:`cdpr.Comparison.paper_inferred`).
+INFERRED_LABEL = " (inferred)"
 
 
 class ComparisonTable(tuple):
@@ -118,7 +139,8 @@ class ComparisonTable(tuple):
     The paper's value is shown with the digits the paper prints; ours and the
     difference to ``digits`` significant figures. The "Ours is" column says
     "calibrated to the paper" for calibrated rows (:attr:`cdpr.Comparison.calibrated`)
-    and "computed" for the others.
+    and "computed" for the others; the paper's value of a row paired with it by our reading of its text
+    (:attr:`cdpr.Comparison.paper_inferred`) is followed by "(inferred)".
     """
 
     columns = ("Quantity", "Paper", "Ours", "Unit", "Difference", "Difference (%)", "Ours is", "Paper source",
@@ -136,9 +158,9 @@ class ComparisonTable(tuple):
             return f"{v:.{digits}g}"
 
         return [
-            (c.quantity, c.paper_printed or fmt(c.paper), fmt(c.ours), c.unit, fmt(c.difference),
-             f"{c.difference_percent:+.1f}", CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source,
-             c.chapter)
+            (c.quantity, (c.paper_printed or fmt(c.paper)) + (INFERRED_LABEL if c.paper_inferred else ""), fmt(c.ours),
+             c.unit, fmt(c.difference), signed_percent(c.difference_percent),
+             CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source, c.chapter)
             for c in self
         ]
 
