@@ -103,7 +103,7 @@ def test_table_output(capsys):
     (["size", "--reading", "ours"], "--reading"),
     (["size", "--stall-torque", "0"], "stall_torque"),
     (["size", "--no-such-option"], "unrecognized"),
-    ([], "command"),
+    (["--payload", "2"], "command"),
 ])
 def test_bad_arguments_one_line_exit_2(capsys, args, needle):
     with pytest.raises(SystemExit) as exc:
@@ -129,18 +129,25 @@ def _points(video):
 
 
 def test_cli_track_writes_the_csv_and_reports_progress(tmp_path, small_video, capsys):
+    """The exact corners, no snapping, no lens: the path is the package's for the same calibration."""
     out = tmp_path / "path.csv"
-    assert main(["track", str(small_video.path), "--points", *_points(small_video), "--out", str(out)]) == 0
+    assert main(["track", str(small_video.path), "--points", *_points(small_video), "--out", str(out),
+                 "--no-snap", "--lens", "none"]) == 0
     captured = capsys.readouterr()
     assert "cdpr track: 16/16 frames" in captured.err
-    ref = track(small_video.path, calibrate(small_video.pixels.round(4), frame_corners(small_video.robot), (480, 270)))
-    assert f"{1e3 * ref.max_deviation:.3f} mm" in captured.out
-    assert len(out.read_text().splitlines()) == 17
+    cal = calibrate(small_video.pixels.round(4), frame_corners(small_video.robot), (480, 270))
+    ref = track(small_video.path, cal)
+    assert str(cdpr.video.deviation_uncertainty(ref, cal, 1.0)) in captured.out
+    lines = out.read_text().splitlines()
+    notes = [ln for ln in lines if ln.startswith("# calibration point")]
+    assert len(notes) == 4 and len(lines) == 4 + 1 + 1 + 16  # points, the lens, the header, a row a frame
+    for note, r_px in zip(notes, cal.residuals_px, strict=True):
+        assert f"residual {r_px:.3f} px" in note
 
 
 @pytest.mark.parametrize("points, message", [
     (["1", "1", "2", "2", "3", "3", "4", "4"], "pixels are collinear"),
-    (["1", "1", "900", "2", "300", "200", "4", "200"], "pixels must lie inside the 480 × 270 px image"),
+    (["1", "1", "900", "2", "300", "200", "4", "200"], "point 2 (900, 2) px is outside the 480 × 270 px picture"),
 ])
 def test_cli_track_bad_points_exit_2_and_write_nothing(tmp_path, small_video, capsys, points, message):
     out = tmp_path / "path.csv"

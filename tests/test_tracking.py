@@ -160,7 +160,9 @@ def test_csv_is_written_whole_or_not_at_all(tmp_path, small_video, monkeypatch):
     assert out.read_text() == "old\n" and sorted(p.name for p in tmp_path.iterdir()) == ["path.csv"]
     monkeypatch.undo()
     write_csv(tracked, out)
-    rows = out.read_text().splitlines()
+    lines = out.read_text().splitlines()
+    notes, rows = [ln for ln in lines if ln.startswith("#")], [ln for ln in lines if not ln.startswith("#")]
+    assert lines[:len(notes)] == notes and len(notes) == 5  # the four calibration points and the lens, first
     assert rows[0] == "time_s,x_m,y_m,u_px,v_px,quality,reason" and len(rows) == 1 + tracked.n_frames
     assert float(rows[3].split(",")[1]) == pytest.approx(tracked.x[2], abs=1e-6)
     with pytest.raises(ValueError, match="out: the folder .* does not exist"):

@@ -57,9 +57,8 @@ from .sizing.inputs import SIZING_READINGS, SizingInput
 from .sizing.torque_speed import MotorSpec
 from .units import rad_s_to_rpm, rpm_to_rad_s
 from .video.accuracy import deviation_uncertainty
-from .video.calibration import PlaneCalibration, calibrate
-from .video.lens import resolve_lens
-from .video.marks import snap_points
+from .video.calibration import PlaneCalibration
+from .video.lens import calibrate_on_frame
 from .video.overlay import write_first_frame, write_overlay
 from .video.tracking import TrackedPath, VideoReader, track, write_csv
 
@@ -244,24 +243,27 @@ def _progress() -> Callable[[int, int], None]:
 
 
 def _calibration(args: argparse.Namespace) -> PlaneCalibration:
-    """The calibration from the typed points: snapped (unless ``--no-snap``), the lens resolved; each step said
-    on stderr."""
+    """The calibration from the typed points (:func:`cdpr.video.calibrate_on_frame`: snapped unless
+    ``--no-snap``, the lens resolved from ``--lens``); each step said on stderr."""
     w, h = (positive(f"--frame-size {n}", v, "m") for n, v in zip("WH", args.frame_size, strict=True))
     pixels = [args.points[i:i + 2] for i in range(0, 8, 2)] + [e[:2] for e in args.extra_point]
     points = [(0.0, 0.0), (w, 0.0), (w, h), (0.0, h)] + [e[2:] for e in args.extra_point]
     with VideoReader(args.video) as reader:
-        first, size = reader.first_frame, reader.size
-    if not args.no_snap:
-        snapped = snap_points(first, pixels)
-        for k, s in enumerate(snapped, start=1):
-            (u0, v0), (u1, v1) = s.typed, s.position
-            print(f"cdpr track: point {k}: {s.message}" if not s.snapped else
-                  f"cdpr track: point {k}: ({u0:g}, {v0:g}) snapped to ({u1:.2f}, {v1:.2f}) px ({s.kind})",
+        first = reader.first_frame
+    try:
+        done = calibrate_on_frame(first, pixels, points, args.lens, snap=not args.no_snap)
+    except ValueError as err:
+        raise ValueError(f"--lens {args.lens}: {err}" if "lens" in str(err) and "--lens" not in str(err)
+                         else str(err)) from None
+    for k, s in enumerate(done.snapped, start=1):
+        (u0, v0), (u1, v1) = s.typed, s.position
+        if s.snapped:
+            print(f"cdpr track: point {k}: ({u0:g}, {v0:g}) snapped to ({u1:.2f}, {v1:.2f}) px ({s.kind})",
                   file=sys.stderr)
-        pixels = [s.position for s in snapped]
-    lens, line = resolve_lens(args.lens, first, pixels[:4])
-    print(f"cdpr track: {line}", file=sys.stderr)
-    cal = calibrate(pixels, points, size, lens)
+        elif s.message:
+            print(f"cdpr track: {s.message}", file=sys.stderr)
+    print(f"cdpr track: {done.lens_message}", file=sys.stderr)
+    cal = done.calibration
     for k, (r_px, r_m) in enumerate(zip(cal.residuals_px, cal.residuals_m, strict=True), start=1):
         print(f"cdpr track: point {k} residual {r_px:.2f} px, {1e3 * r_m:.2f} mm", file=sys.stderr)
     return cal

@@ -93,6 +93,8 @@ class LensEstimate:
 def _edge(grey: np.ndarray, a: np.ndarray, b: np.ndarray, inside: np.ndarray) -> np.ndarray:
     """Sub-pixel points of the frame's edge that runs from corner ``a`` to corner ``b`` (px, as seen)."""
     length = float(np.hypot(*(b - a)))
+    if length < 4 * _MIN_POINTS:  # px: too short an edge to hold the points a fit needs (or the corners coincide)
+        return np.empty((0, 2))
     t = (b - a) / length
     n = np.array([-t[1], t[0]])
     if n @ (0.5 * (a + b) - inside) < 0:

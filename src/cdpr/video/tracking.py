@@ -773,7 +773,8 @@ def track(path: str | os.PathLike[str], calibration: PlaneCalibration, colour: s
 
 
 def csv_text(path: TrackedPath) -> str:
-    """``path`` as CSV text: a header, then one row a frame (time, x, y, u, v, quality, reason; lost frames with
+    """``path`` as CSV text: the calibration in ``#`` lines (each point's pixel, frame coordinates and residual in
+    px and mm; the lens), a header, then one row a frame (time, x, y, u, v, quality, reason; lost frames with
     empty positions).
 
     Parameters
@@ -782,6 +783,7 @@ def csv_text(path: TrackedPath) -> str:
         The tracked path.
     """
     buf = io.StringIO()
+    buf.writelines(f"# {line}\n" for line in _calibration_lines(path.calibration))
     out = csv.writer(buf, lineterminator="\n")
     out.writerow(["time_s", "x_m", "y_m", "u_px", "v_px", "quality", "reason"])
     for row in zip(path.t, path.x, path.y, path.u, path.v, path.quality, path.reasons, strict=True):
@@ -789,6 +791,21 @@ def csv_text(path: TrackedPath) -> str:
         out.writerow([f"{t:.6f}", *("" if math.isnan(c) else f"{c:.6f}" for c in (x, y)),
                       *("" if math.isnan(c) else f"{c:.3f}" for c in (u, v)), q, why])
     return buf.getvalue()
+
+
+def _calibration_lines(cal: PlaneCalibration | None) -> list[str]:
+    """What :func:`csv_text` says of the calibration: one line per point, then the lens."""
+    if cal is None or cal.pixels is None or cal.points is None:
+        return []
+    lines = [f"calibration point {k}: pixel ({u:.3f}, {v:.3f}) px = frame ({x:.6f}, {y:.6f}) m; residual "
+             f"{r_px:.3f} px, {1e3 * r_m:.3f} mm"
+             for k, ((u, v), (x, y), r_px, r_m) in enumerate(zip(cal.pixels, cal.points, cal.residuals_px,
+                                                                 cal.residuals_m, strict=True), start=1)]
+    lens = cal.lens
+    lines.append("lens: none" if lens is None else
+                 f"lens: k1 = {lens.k1:.6g}, focal {lens.focal:.1f} px, centre ({lens.centre[0]:.1f}, "
+                 f"{lens.centre[1]:.1f}) px (OpenCV's radial model)")
+    return lines
 
 
 def write_csv(path: TrackedPath, out: str | os.PathLike[str]) -> Path:
