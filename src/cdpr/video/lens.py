@@ -166,7 +166,7 @@ def estimate_lens(image: np.ndarray, corners: ArrayLike) -> LensEstimate:
     -------
     LensEstimate
         With ``lens`` None and a message saying so when fewer than three edges are found or they are not
-        straight to :data:`_MAX_RESIDUAL` px (never raises for that).
+        straight to 1.5 px RMS (never raises for that).
     """
     c, edges = _edge_points(image, corners)
     size = (image.shape[1], image.shape[0])

@@ -345,7 +345,7 @@ def snap_point(image: np.ndarray, u: float, v: float, radius: float = SNAP_RADIU
     Parameters
     ----------
     image : ndarray
-        The frame (BGR or grey, uint8), e.g. :attr:`cdpr.video.VideoReader.first_frame`.
+        The frame (BGR or grey, uint8), e.g. a video's first frame (``cdpr.video.VideoReader(path).first_frame``).
     u, v : float
         The clicked or typed point (px; u right, v down).
     radius : float
