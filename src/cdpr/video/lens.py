@@ -93,6 +93,8 @@ class LensEstimate:
 def _edge(grey: np.ndarray, a: np.ndarray, b: np.ndarray, inside: np.ndarray) -> np.ndarray:
     """Sub-pixel points of the frame's edge that runs from corner ``a`` to corner ``b`` (px, as seen)."""
     length = float(np.hypot(*(b - a)))
+    if length < 4 * _MIN_POINTS:  # px: too short an edge to hold the points a fit needs (or the corners coincide)
+        return np.empty((0, 2))
     t = (b - a) / length
     n = np.array([-t[1], t[0]])
     if n @ (0.5 * (a + b) - inside) < 0:
@@ -164,7 +166,7 @@ def estimate_lens(image: np.ndarray, corners: ArrayLike) -> LensEstimate:
     -------
     LensEstimate
         With ``lens`` None and a message saying so when fewer than three edges are found or they are not
-        straight to :data:`_MAX_RESIDUAL` px (never raises for that).
+        straight to 1.5 px RMS (never raises for that).
     """
     c, edges = _edge_points(image, corners)
     size = (image.shape[1], image.shape[0])
