@@ -140,7 +140,7 @@ def test_errors_clear_and_grey_until_fixed(app, small_video):
     with app.hold_updates():
         app.points[1][0].value, app.points[1][1].value = clicked[0, 0] + 8.0, clicked[0, 1]
     app.points[1][1].value = clicked[0, 1] + 1.0  # two corners 8 px apart: no frame edge between them
-    assert "the lens cannot be estimated from these four corners" in app.calibration_view.value
+    assert "edges" in app.calibration_view.value.split("cdpr-lens-line")[1]  # the lens found no edge: said
     app.points[1][0].value, app.points[1][1].value = (float(c) for c in clicked[1])
     assert app.calibration_view.value.startswith("<table")
     app.frame_width.value = -1.0

@@ -598,10 +598,6 @@ class VideoApp(Explorer):
             done = calibrate_on_frame(self._first, pixels, points, lens, snap=self.snap.value)
         except ValueError as err:
             raise ValueError(f"the calibration points do not give a calibration: {err}") from None
-        except cv2.error:  # estimate_lens on corners a few px apart (reported to cdpr.video's authors)
-            raise ValueError("the lens cannot be estimated from these four corners (two of them are too close "
-                             "together): place them on the frame's corners, or switch \"Correct the lens\" "
-                             "off") from None
         self._snapped = done.snapped
         self._lens_line = done.lens_message if self.lens_switch.value else "lens: not corrected (switched off)"
         return done.calibration
