@@ -90,9 +90,7 @@ def test_an_upload_shows_its_first_frame_untracked_then_clicks_and_track(app, sm
     pts, ref = _reference(small_video, clicked, app.colour.value)
     snapped = np.array([s.position for s in app._snapped])
     np.testing.assert_allclose(snapped, pts, atol=1e-12)
-    # within a quarter of a pixel of the true marks (the corner snap's worst on this 480 × 270 H.264 clip is
-    # 0.22 px; the browser test's clip, within 0.2)
-    assert np.abs(snapped - small_video.pixels).max() <= 0.25
+    assert np.abs(snapped - small_video.pixels).max() <= 0.2  # px from the true marks
     assert app.result is None  # nothing tracked until asked
     app.track_button.click()
     assert app.error == "" and app.numbers["max_deviation"] == pytest.approx(1e3 * ref.max_deviation, rel=1e-12)
