@@ -1,6 +1,7 @@
 """Tests of ``cdpr.video.accuracy``: the paper's loaded moves measured from their synthetic videos, against the
 truth they were rendered from; the error study; the deviation's uncertainty from the calibration points (Monte Carlo)
-against the linearised propagation computed here.
+against the linearised propagation computed here; the calibration's part of the error budget (typed corners, snapping,
+the lens, compression) against the renderer's truth, one row by hand and one by OpenCV alone.
 
 Scaling: the paper's three loaded moves are rendered at the full 1920 × 1080 with the camera's own 1/120 s
 exposure, but at 8 frames per second instead of 60 and only the first 2.5 s (the move and the start of the
@@ -12,10 +13,11 @@ from __future__ import annotations
 
 import dataclasses
 
+import cv2
 import numpy as np
 import pytest
 
-from cdpr.video import Camera, error_study, measure_move
+from cdpr.video import Camera, error_study, frame_corners, measure_move
 from references import VIDEO_RMS_MAX, VIDEO_WORST_MAX
 
 
@@ -93,3 +95,112 @@ def test_deviation_uncertainty_refusals(robot):
         deviation_uncertainty(tracked, cal, -1.0)
     with pytest.raises(ValueError, match="keeps no points"):
         deviation_uncertainty(tracked, PlaneCalibration(cal.matrix, (640, 480)))
+
+
+# --- the calibration's part of the error budget ---------------------------------------------------------------------
+# 960 × 540 (a pixel is about 1.65 mm on the frame), 5 fps, the first 2 s of the loaded vertical move: 11 frames.
+
+
+def test_filmed_error_against_a_hand_computed_path(simulated_moves):
+    from cdpr.video import filmed_error
+
+    move = simulated_moves["vertical"]  # straight up, from start to end (x constant)
+    (x0, y0), (_, y1) = move.start, move.end
+    s = np.linspace(0.0, 1.0, 21)
+    x = x0 + 0.004 * np.sin(np.pi * s)  # a 4 mm bulge sideways
+    y = y0 + 0.9 * (y1 - y0) * s  # ends 10 % of the move short
+    x[5] = y[5] = np.nan  # a lost frame is left out
+    err = filmed_error(x, y, move)
+    assert err.deviation == pytest.approx(100 * 0.004 / abs(y1 - y0), rel=1e-9)
+    assert err.end == pytest.approx(10.0, rel=1e-9)
+    with pytest.raises(ValueError, match="no finite position"):
+        filmed_error([np.nan], [np.nan], move)
+
+
+def test_typed_points_are_whole_pixels_at_most_half_a_pixel_beyond_the_error():
+    from cdpr.video import TypedPoints
+
+    true = np.array([[93.37, 408.52], [837.08, 377.11], [851.5, 137.0], [76.4, 148.94]])
+    for seed in range(20):
+        typed = TypedPoints(1.0, seed).typed(true)
+        assert np.array_equal(typed, np.round(typed)) and np.abs(typed - true).max() <= 1.5
+    assert np.array_equal(TypedPoints(1.0, 3).typed(true), TypedPoints(1.0, 3).typed(true))  # seeded
+    assert np.array_equal(TypedPoints(0.0, 3).typed(true), np.round(true))
+    with pytest.raises(ValueError, match="pixel_error must be"):
+        TypedPoints(-1.0)
+
+
+def _opencv_frame_points(u, v, typed, points, lens):
+    """The reference mapping, by OpenCV alone: undistort (cv2.undistortPointsIter) and the homography of the four
+    undistorted typed points (cv2.getPerspectiveTransform)."""
+    crit = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 50, 1e-12)
+
+    def undistort(p):
+        return cv2.undistortPointsIter(np.asarray(p, float).reshape(-1, 1, 2), lens.matrix, lens.coefficients, None,
+                                       lens.matrix, crit)
+
+    h = cv2.getPerspectiveTransform(undistort(typed).astype(np.float32), points.astype(np.float32))
+    return cv2.perspectiveTransform(undistort(np.c_[u, v]), h)[:, 0, :]
+
+
+@pytest.fixture(scope="module")
+def budget(tmp_path_factory, robot, simulated_moves):
+    from cdpr.video import calibration_budget
+
+    folder = tmp_path_factory.mktemp("budget")
+    m = measure_move(folder / "vertical.mp4", robot, simulated_moves["vertical"], Camera(width=960, height=540, fps=5),
+                     duration=2.0, seed=2)
+    return m, calibration_budget(m, simulated_moves["vertical"], draws=3, crfs=(23,), workdir=folder)
+
+
+def test_budget_rows_against_the_truth(budget, robot, simulated_moves):
+    from cdpr.video import BUDGET_CALIBRATIONS, CODEC_CALIBRATIONS, TypedPoints, filmed_error
+
+    m, b = budget
+    assert [(r.corners, r.lens) for r in b.rows] == [*BUDGET_CALIBRATIONS, *CODEC_CALIBRATIONS]
+    assert b.codecs == ("mp4v", "H.264 crf 23") and b.draws == 3 and b.pixel_error == 1.0
+    # row (a), by hand: the renderer's exact corners and lens are what measure_move tracked with
+    floor = b.row("exact", "true")
+    assert floor.draws == 1 and floor.deviation_sd == 0.0
+    assert (floor.rms, floor.worst) == pytest.approx((m.error.rms, m.error.worst), rel=1e-9)
+    assert floor.deviation == pytest.approx(filmed_error(m.tracked.x, m.tracked.y, simulated_moves["vertical"])
+                                            .deviation, rel=1e-9)
+    assert b.truth == filmed_error(m.video.x, m.video.y, simulated_moves["vertical"])
+    # row (b), from the renderer's truth by OpenCV alone: the same three draws of typed corners, the true lens
+    found = m.tracked.found
+    errors = []
+    for seed in range(3):
+        typed = TypedPoints(1.0, seed).typed(m.video.pixels)
+        xy = _opencv_frame_points(m.tracked.u[found], m.tracked.v[found], typed, frame_corners(robot),
+                                  m.video.camera.lens(robot))
+        errors.append(np.hypot(xy[:, 0] - m.video.x[found], xy[:, 1] - m.video.y[found]))
+    typed_row = b.row("typed", "true")
+    assert typed_row.draws == 3
+    assert typed_row.rms == pytest.approx(np.sqrt(np.mean(np.concatenate(errors) ** 2)), rel=1e-4)
+    assert typed_row.worst == pytest.approx(max(e.max() for e in errors), rel=1e-4)
+
+
+def test_budget_snapping_and_the_lens(budget):
+    _, b = budget
+    pixel = b.pixel  # about 1.65 mm at 960 × 540
+    typed, snapped = b.row("typed", "true"), b.row("typed, snapped", "true")
+    # whole pixels up to 1.5 px off cost about a pixel; snapped, the corners land on their marks' sub-pixel centres,
+    # the same whichever whole pixel was typed, and the error is the tracking's own (within a third of a pixel)
+    assert typed.rms > 0.5 * pixel and typed.deviation_sd > 0
+    assert snapped.deviation_sd == pytest.approx(0.0, abs=1e-9)
+    floor = b.row("exact", "true")
+    for row in (snapped, b.row("typed, snapped", "estimated"), b.row("exact", "true", "H.264 crf 23"),
+                b.row("typed, snapped", "estimated", "H.264 crf 23")):
+        assert row.rms <= floor.rms + pixel / 3 and row.worst <= floor.worst + pixel / 3, row
+    with pytest.raises(ValueError, match="no row with corners 'typed', lens 'estimated' and codec 'mp4v'"):
+        b.row("typed", "estimated")
+
+
+def test_calibration_budget_refusals(budget, simulated_moves):
+    from cdpr.video import calibration_budget
+
+    m, _ = budget
+    with pytest.raises(ValueError, match="draws must be"):
+        calibration_budget(m, simulated_moves["vertical"], draws=1, crfs=())
+    with pytest.raises(ValueError, match="crfs must be"):
+        calibration_budget(m, simulated_moves["vertical"], crfs=(60,))

@@ -160,3 +160,8 @@ def test_calibrate_on_frame_from_whole_pixels_a_pixel_and_a_half_off(frames, rob
     plain = calibrate_on_frame(images["h264"], typed, frame_corners(robot), "none", snap=False)
     assert plain.calibration.lens is None and plain.calibration.pixels.tolist() == typed.tolist()
     assert all(p.kind == "none" and p.message == "" for p in plain.snapped)
+    # a lens known otherwise (a synthetic video's own) is used as given, not resolved
+    given = Lens(1200.0, (480.0, 270.0), -0.04)
+    known = calibrate_on_frame(images["h264"], typed, frame_corners(robot), given, snap=False)
+    assert known.calibration.lens is given and known.lens_message.startswith("lens: k1 = -0.040, focal 1200 px")
+    assert np.allclose(known.calibration.matrix, calibrate(typed, frame_corners(robot), (960, 540), given).matrix)

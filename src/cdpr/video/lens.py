@@ -363,7 +363,7 @@ class FrameCalibration:
     lens_message: str
 
 
-def calibrate_on_frame(image: np.ndarray, pixels: ArrayLike, points: ArrayLike, lens: str = "auto", *,
+def calibrate_on_frame(image: np.ndarray, pixels: ArrayLike, points: ArrayLike, lens: str | Lens = "auto", *,
                        snap: bool = True, radius: float = SNAP_RADIUS) -> FrameCalibration:
     """Calibrate the camera on ``image`` from typed points: snap them, resolve the lens, calibrate, re-centre the
     discs on the plane, and calibrate again.
@@ -377,8 +377,9 @@ def calibrate_on_frame(image: np.ndarray, pixels: ArrayLike, points: ArrayLike, 
         right pulley, left pulley), whose edges :func:`estimate_lens` uses.
     points : array_like, shape (n, 2)
         Their frame coordinates (m).
-    lens : str
-        As :func:`resolve_lens`: "auto", "none", a number k1 or a camera.json path.
+    lens : str or Lens
+        As :func:`resolve_lens`: "auto", "none", a number k1 or a camera.json path; or the lens itself (one known
+        otherwise, e.g. a synthetic video's own).
     snap : bool
         Snap the points to their marks (:func:`cdpr.video.snap_points`); off: use them as typed.
     radius : float
@@ -400,12 +401,16 @@ def calibrate_on_frame(image: np.ndarray, pixels: ArrayLike, points: ArrayLike, 
     snapped = snap_points(image, typed, radius) if snap else tuple(
         SnappedPoint((float(u), float(v)), (float(u), float(v)), "none", "") for u, v in typed)
     pos = np.array([p.position for p in snapped])
-    resolved, line = resolve_lens(lens, image, pos[:4])
+    resolved: Lens | None
+    if isinstance(lens, Lens):
+        resolved, line = lens, f"lens: k1 = {lens.k1:.3f}, focal {lens.focal:.0f} px, given"
+    else:
+        resolved, line = resolve_lens(lens, image, pos[:4])
     cal = calibrate(pos, points, size, resolved)
     if any(p.kind == "disc" for p in snapped):
         snapped = recentre_discs(snapped, cal)
         pos = np.array([p.position for p in snapped])
-        if str(lens).strip() == "auto":
+        if isinstance(lens, str) and lens.strip() == "auto":
             resolved, line = resolve_lens(lens, image, pos[:4])
         cal = calibrate(pos, points, size, resolved)
     return FrameCalibration(cal, snapped, line)
