@@ -11,7 +11,14 @@
    Per scene: the frames hidden (more than half the marker) and how many of them were lost (target: all), the false
    "ok" frames (more than 3 mm off; target 0), and the RMS and worst error over the visible frames (target ≤ 0.5 mm
    RMS, ≤ 1.5 mm worst), with the tracking rate.
-5. Memory: tracking a long video (``--minutes``, default 5; a 10 s video looped by imageio-ffmpeg's ffmpeg, no
+5. The headline, a phone on a tripod measured as a person does (as tests/test_phone_video.py at 960 × 540 and
+   10 fps): 2 s of each loaded move at 1080p60 through a lens whose barrel distortion is 6 % of the radius at the
+   image's corners, H.264 crf 23, flicker ±10 %, a hand crossing the orange marker; the four corners typed as whole
+   pixels 1 to 1.5 px off, snapped, the lens estimated from the frame (``calibrate_on_frame(lens="auto")``). Per
+   move: hidden frames lost (target: all), false "ok" (target 0), RMS and worst error over the visible frames
+   (target <= 0.5 mm RMS, <= 1.5 mm worst). The speed of snapping and the lens estimate (target <= 2 s) is
+   benchmarks/bench_calibration.py's first line.
+6. Memory: tracking a long video (``--minutes``, default 5; a 10 s video looped by imageio-ffmpeg's ffmpeg, no
    re-encoding) in a fresh process, against a 10 s one: peak resident memory flat in the length, target < 500 MB.
 
 Run: ``python benchmarks/bench_video.py [--minutes 5]``. Each time is printed as wall-clock and as the process's
@@ -33,7 +40,19 @@ import imageio_ffmpeg
 import numpy as np
 
 import cdpr
-from cdpr.video import Camera, Disturbances, measure_move, render_move, track
+from cdpr.video import (
+    Camera,
+    Disturbances,
+    VideoReader,
+    calibrate_on_frame,
+    frame_corners,
+    measure_move,
+    render_move,
+    track,
+)
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from video_frames import corner_camera, typed_corners  # noqa: E402  (the tests' phone camera and typed corners)
 
 RENDER_TARGET_S = 10.0
 TRACK_TARGET_FPS = 60.0
@@ -77,6 +96,20 @@ def _there_and_back(move, seconds: float = 2.5):
     return dataclasses.replace(move, t=np.r_[t, t[-1] + (t[-1] - t[::-1])[1:]], q_motor=np.c_[q, q[:, -2::-1]])
 
 
+def _verdict(label: str, video, tracked, fps: float) -> str:
+    """One line on ``tracked`` against ``video``'s truth: hidden frames lost, false "ok", the visible frames' error."""
+    q = np.array(tracked.quality)
+    err = np.hypot(tracked.x - video.x, tracked.y - video.y)
+    hidden, seen = video.hidden > 0.5, video.visible & tracked.found
+    false_ok = int(np.sum((q == "ok") & (err > FALSE_OK_M)))
+    rms, worst = float(np.sqrt(np.mean(err[seen] ** 2))), float(err[seen].max())
+    ok = (q[hidden] == "lost").all() and false_ok == 0 and rms <= RMS_TARGET and worst <= WORST_TARGET
+    return (f"{label:30s}: {video.t.size} frames, hidden {hidden.sum():3d} (lost {np.sum(q[hidden] == 'lost')}), "
+            f"lost {np.sum(q == 'lost'):3d}, partial {np.sum(q == 'partial'):2d}, false ok {false_ok}; visible "
+            f"{video.visible.sum()} (found {seen.sum()}): RMS {1e3 * rms:.3f} mm, worst {1e3 * worst:.3f} mm; "
+            f"{fps:.0f} frames/s  ({'ok' if ok else 'OVER'})")
+
+
 def _scenes(tmp: Path, robot, move) -> None:
     for name, dist in SCENES.items():
         m, duration = (_there_and_back(move), None) if dist.framing else (move, 2.0)
@@ -84,18 +117,21 @@ def _scenes(tmp: Path, robot, move) -> None:
                             disturbances=dist)
         t0 = time.perf_counter()
         tracked = track(video.path, video.calibration, video.colour)
-        fps = video.t.size / (time.perf_counter() - t0)
-        q = np.array(tracked.quality)
-        err = np.hypot(tracked.x - video.x, tracked.y - video.y)
-        hidden, seen = video.hidden > 0.5, video.visible & tracked.found
-        false_ok = int(np.sum((q == "ok") & (err > FALSE_OK_M)))
-        rms, worst = float(np.sqrt(np.mean(err[seen] ** 2))), float(err[seen].max())
-        ok = (q[hidden] == "lost").all() and false_ok == 0 and rms <= RMS_TARGET and worst <= WORST_TARGET
-        print(f"scene {name:30s}: {video.t.size} frames, hidden {hidden.sum():3d} "
-              f"(lost {np.sum(q[hidden] == 'lost')}), "
-              f"lost {np.sum(q == 'lost'):3d}, partial {np.sum(q == 'partial'):2d}, false ok {false_ok}; visible "
-              f"{video.visible.sum()} (found {seen.sum()}): RMS {1e3 * rms:.3f} mm, worst {1e3 * worst:.3f} mm; "
-              f"{fps:.0f} frames/s  ({'ok' if ok else 'OVER'})")
+        print("scene " + _verdict(name, video, tracked, video.t.size / (time.perf_counter() - t0)))
+
+
+def _phone(tmp: Path, robot, loaded) -> None:
+    """The headline: a phone's video (6 % barrel lens, H.264 crf 23, flicker, a hand), calibrated as a person does."""
+    for name, res in loaded.items():
+        video = render_move(tmp / "phone.mp4", robot, res, corner_camera(1920, 1080), colour="#ff7f0e",
+                            duration=2.0, seed=1, disturbances=SCENES["phone (crf 23, flicker, hand)"])
+        with VideoReader(video.path) as reader:
+            first = reader.first_frame
+        made = calibrate_on_frame(first, typed_corners(video.pixels), frame_corners(robot), lens="auto", snap=True)
+        t0 = time.perf_counter()
+        tracked = track(video.path, made.calibration, video.colour)
+        print("phone, " + _verdict(f"{name}, typed ±1.5 px, auto", video, tracked,
+                                   video.t.size / (time.perf_counter() - t0)) + f"; {made.lens_message}")
 
 
 def main() -> None:
@@ -123,6 +159,7 @@ def main() -> None:
             print(f"accuracy, {name:10s} ({m.tracked.n_frames} frames, {m.tracked.n_lost} lost): "
                   f"RMS {1e3 * m.error.rms:.3f} mm, worst {1e3 * m.error.worst:.3f} mm  ({'ok' if ok else 'OVER'})")
         _scenes(tmp, robot, loaded["horizontal"])
+        _phone(tmp, robot, loaded)
         ten = render_move(tmp / "ten_seconds.mp4", robot, loaded["vertical"], Camera(), duration=10.0)
         loops = max(int(round(60 * args.minutes / 10.0)) - 1, 0)
         long = tmp / "long.mp4"

@@ -28,6 +28,13 @@ def corner_camera(width: int, height: int, corner_k1: float = CORNER_K1, **kwarg
     return Camera(width=width, height=height, k1=corner_k1 / (math.hypot(width, height) / 2 / focal) ** 2, **kwargs)
 
 
+def typed_corners(pixels: np.ndarray) -> np.ndarray:
+    """Calibration points typed as whole pixels 1 to 1.5 px off on every coordinate: the nearest whole pixel, then
+    one more away from the truth ``pixels`` (px)."""
+    near = np.round(pixels)
+    return near + np.where(near >= pixels, 1.0, -1.0)
+
+
 def corner_k1(video: SyntheticVideo) -> float:
     """The true distortion at the image's corners of ``video``'s lens."""
     lens = video.camera.lens(video.robot)
