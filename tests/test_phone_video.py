@@ -11,12 +11,10 @@ The truth is the renderer's.
 
 Size: 960 × 540 at 10 fps, 2.5 s of each of the paper's loaded moves (26 frames), against the paper's 1920 × 1080 at
 60 fps (benchmarks/bench_video.py runs the same scene at full size and checks the targets there: <= 0.5 mm RMS,
-<= 1.5 mm worst). The bound here is stated in pixels of the frame at the workspace's centre (1.65 mm at this size),
-since the tracked centre's error and the snapped corners' are fractions of a pixel that do not shrink with the
-pixel: the marker is 18 px across here (its colour 9 px in 4:2:0), 36 px at 1080p. Over 6 seeds of the noise and the
-three moves this scene measured at most 0.31 px RMS and 1.16 px worst; the bound is 0.35 px RMS and 1.25 px worst
-(0.58 mm and 2.1 mm here; at 1080p, where a pixel is 0.83 mm, the same bound is 0.29 mm and 1.03 mm, within the
-targets).
+<= 1.5 mm worst). The bound here is stated in pixels of the frame at the workspace's centre (1.65 mm at this
+size): the marker is 18 px across here (its colour 9 px in 4:2:0), so its centre, like the snapped corners, is good
+to a fraction of this larger pixel. Over 6 seeds of the noise and the three moves this scene measured at most
+0.31 px RMS and 1.16 px worst; the bound is 0.35 px RMS and 1.25 px worst (0.58 mm and 2.1 mm at this size).
 """
 
 from __future__ import annotations
