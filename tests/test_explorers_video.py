@@ -202,3 +202,39 @@ def test_upload_limit_is_the_shipped_voila_json(monkeypatch):
     assert _upload_limit() == shipped["Voila"]["tornado_settings"]["websocket_max_message_size"] == 400 * 1024 ** 2
     template = (ROOT / "app/.jupyter/share/voila/templates/cdpr/index.html.j2").read_text()
     assert ".cdpr-upload-limit" in template and "f.size > limit" in template
+
+
+# --- a path measured with Tracker (its data table exported as text) ------------------------------------------------
+# Written here from Tracker's documented export: a line naming the track, the header "t x y", tab-separated rows (m).
+# The path runs 0.2 m along x and bulges 5 mm at its middle frame: its largest deviation from the straight line
+# between its ends is 5 mm (the ends are on y = 0), 2.5 % of the 200 mm, by hand.
+TRACKER_TEXT = "mass_A\nt\tx\ty\n" + "".join(
+    f"{k / 10:.1f}\t{0.05 * k:.3f}\t{0.005 if k == 2 else 0.0:.3f}\n" for k in range(5))
+
+
+def test_a_tracker_export_is_shown_with_the_same_deviation_measure(app):
+    assert app.load_tracker(TRACKER_TEXT.encode(), "filmed.txt")
+    assert app.numbers["max_deviation"] == pytest.approx(5.0)  # mm, by hand above
+    assert app.numbers["length"] == pytest.approx(200.0)
+    assert app.numbers["max_deviation_percent"] == pytest.approx(2.5)
+    assert "deviation_sigma" not in app.numbers and "filmed.txt" in app.output.value
+    assert app.overlay_button.disabled and app.tracker_track.layout.display == "none"
+
+
+def test_a_malformed_tracker_file_names_its_line_and_keeps_the_result(app):
+    assert app.load_tracker(TRACKER_TEXT.encode(), "filmed.txt")
+    before = dict(app.numbers)
+    bad = TRACKER_TEXT.replace("0.2\t0.100\t0.005", "0.2\t0.100")
+    assert not app.load_tracker(bad.encode(), "broken.txt")
+    assert "broken.txt" in app.upload_message.value and "line 5" in app.upload_message.value
+    assert app.numbers == before
+
+
+def test_a_tracker_file_with_several_tracks_offers_them(app):
+    # the #multi: form: the names row has each track's name over its first column (the time column has none)
+    multi = "#multi:\n\tmass_A\t\tmass_B\t\nt\tx\ty\tx\ty\n" + "".join(
+        f"{k / 10:.1f}\t{0.05 * k:.3f}\t0.000\t{0.05 * k:.3f}\t{0.01 if k == 2 else 0.0:.3f}\n" for k in range(5))
+    assert app.load_tracker(multi.encode(), "two.txt")
+    assert app.tracker_track.layout.display == "flex" and len(app.tracker_track.options) == 2
+    app.tracker_track.value = app.tracker_track.options[1]
+    assert app.numbers["max_deviation"] == pytest.approx(10.0)  # mm: the second track bulges 10 mm

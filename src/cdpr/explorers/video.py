@@ -13,7 +13,9 @@ through the video with the marker drawn (detected in that frame, or the tracked 
 measures the marker's path with :func:`cdpr.video.track` in the paper's Fig. 1 coordinates; the explorer shows
 it, its largest deviation from the straight line between its ends with that number's uncertainty from a 1 px
 error on each point (:func:`cdpr.video.deviation_uncertainty`), a CSV and, on request, the video with the
-tracked marker drawn on every frame (:func:`cdpr.video.write_overlay`).
+tracked marker drawn on every frame (:func:`cdpr.video.write_overlay`). "Tracker data" takes a path exported
+from Tracker's data table instead (:func:`cdpr.video.read_tracker`; a "Track" list when the file holds several)
+and shows it with the same deviation measure.
 
 Until a video is opened it shows a short synthetic video of the horizontal move (labelled synthetic; rendered
 by :func:`cdpr.video.render_move` at 640 × 360 and 15 fps, without lens distortion), tracked with its own
@@ -62,12 +64,13 @@ from cdpr.video import (
     detect_marker,
     deviation_uncertainty,
     marker_colour,
+    read_tracker,
     render_move,
     track,
     write_overlay,
 )
 
-from ._layout import Explorer, FigureView, css_class, error_box
+from ._layout import Explorer, FigureView, css_class, error_box, number_row
 
 __all__ = ["VideoApp", "VideoView", "video_app"]
 
@@ -146,20 +149,21 @@ class VideoView:
         The video's name (the user's own file name).
     tracked : cdpr.video.TrackedPath
         The measured path.
-    calibration : cdpr.video.PlaneCalibration
-        The calibration it was measured with.
-    uncertainty : cdpr.video.DeviationUncertainty
-        The largest deviation's standard deviation from a 1 px error on each calibration point.
+    calibration : cdpr.video.PlaneCalibration or None
+        The calibration it was measured with; None for a path measured with Tracker (its own calibration).
+    uncertainty : cdpr.video.DeviationUncertainty or None
+        The largest deviation's standard deviation from a 1 px error on each calibration point; None for a
+        path measured with Tracker.
     lens : str
-        One line on the lens used.
+        One line on the lens used (or on where the path comes from).
     synthetic : bool
         Whether it is the explorer's own synthetic sample.
     """
 
     name: str
     tracked: TrackedPath
-    calibration: PlaneCalibration
-    uncertainty: DeviationUncertainty
+    calibration: PlaneCalibration | None
+    uncertainty: DeviationUncertainty | None
     lens: str
     synthetic: bool
 
@@ -178,8 +182,14 @@ class VideoApp(Explorer):
         A video to send to the server (up to :attr:`upload_limit` bytes).
     chooser : ipyfilechooser.FileChooser
         A video on the server's disk, opened by path (no transfer; ``make app`` runs on your machine).
+    tracker_upload : ipywidgets.FileUpload
+        A path exported from Tracker's data table (text: a line naming the track, a ``t x y`` header; tab-,
+        comma- or space-separated; ``#multi:`` with several tracks), read by :func:`cdpr.video.read_tracker` and
+        shown with the same deviation measure.
+    tracker_track : ipywidgets.Dropdown
+        Which track of a Tracker file is shown (visible when the file has more than one).
     upload_message : ipywidgets.HTML
-        What happened to the last video opened (``cdpr-error`` when it was refused).
+        What happened to the last video or Tracker file opened (``cdpr-error`` when it was refused).
     upload_limit : int
         The server's websocket message limit (bytes): ``Voila.tornado_settings.websocket_max_message_size`` from
         the ``voila.json`` on the Jupyter config path (``make app``: app/.jupyter), else tornado's 10 MiB.
@@ -259,7 +269,8 @@ class VideoApp(Explorer):
         self.stale_note.add_class("cdpr-stale-note")
         view = FigureView((6.0, 2.3), dpi)
         self._init_plot(view.fig)
-        groups = [("Video", [widgets.HBox([self.upload, self.upload_note]), self.chooser, self.upload_message]),
+        groups = [("Video", [widgets.HBox([self.upload, self.upload_note]), self.chooser,
+                             widgets.HBox([self.tracker_upload, self.tracker_track]), self.upload_message]),
                   ("Calibration: click the points on the frame (px)",
                    [self.click_mode, self.point_rows, widgets.HBox([self.add_button, self.remove_button]),
                     widgets.HBox([self.snap, self.lens_switch])]),
@@ -273,6 +284,8 @@ class VideoApp(Explorer):
         self._open(sample.path, "synthetic horizontal move", synthetic=True)
         self._placed = [True] * len(self.points)
         self.upload.observe(self._on_upload, names="value")
+        self.tracker_upload.observe(self._on_tracker_upload, names="value")
+        self.tracker_track.observe(lambda _c: None if self._holding else self._show_tracker_path(), names="value")
         self.chooser.register_callback(self._on_choose)
         self.track_button.on_click(lambda _b: self.track())
         self.overlay_button.on_click(lambda _b: self.make_overlay())
@@ -300,6 +313,15 @@ class VideoApp(Explorer):
         self.chooser.add_class("cdpr-chooser")
         self.upload_message = widgets.HTML()
         self.upload_message.add_class("cdpr-upload-message")
+        self.tracker_upload = widgets.FileUpload(accept=".txt,.csv,.tsv,.dat", multiple=False,
+                                                 description="Tracker data", layout={"width": "auto"},
+                                                 tooltip="a path exported from Tracker's data table (t x y)")
+        self.tracker_upload.add_class("cdpr-tracker-upload")
+        self.tracker_track = widgets.Dropdown(description="Track", layout={"width": "250px", "display": "none"},
+                                              style={"description_width": "auto"})
+        self.tracker_track.add_class("cdpr-tracker-track")
+        self._tracker_paths: dict[str, TrackedPath] = {}
+        self._tracker_name = ""
 
     def _build_point_inputs(self, pixels: np.ndarray) -> None:
         self.points: list[tuple[widgets.FloatText, widgets.FloatText]] = []
@@ -480,6 +502,66 @@ class VideoApp(Explorer):
     def _on_choose(self, chooser: FileChooser) -> None:
         if chooser.selected:
             self.load_path(chooser.selected)
+
+    def load_tracker(self, content: bytes, name: str) -> bool:
+        """Show a path exported from Tracker's data table beside the video's, with the same deviation measure;
+        a file that cannot be read leaves everything as it was and says which line and why.
+
+        Parameters
+        ----------
+        content : bytes
+            The file's content (UTF-8 text).
+        name : str
+            Its name.
+
+        Returns
+        -------
+        bool
+            Whether the file was taken.
+        """
+        name = Path(name).name or "tracker.txt"
+        try:
+            paths = read_tracker(content.decode("utf-8-sig"))
+        except UnicodeDecodeError:
+            return self._refused(name, ValueError(f"{name} is not a text file; export Tracker's data table as "
+                                                  "text (File > Export > Data)"), Path(name))
+        except ValueError as err:
+            return self._refused(name, err, Path(name))
+        self._tracker_name = name
+        self._tracker_paths = {p.source.split(": ", 1)[-1] or f"track {k + 1}": p for k, p in enumerate(paths)}
+        names = list(self._tracker_paths)
+        with self.hold_updates():
+            self.tracker_track.options = names
+            self.tracker_track.value = names[0]
+        self.tracker_track.layout.display = "flex" if len(paths) > 1 else "none"
+        self.upload_message.value = (f"<span class='cdpr-upload-ok' style='font-size:small'>{html.escape(name)} "
+                                     f"taken: {len(paths)} track{'s' if len(paths) > 1 else ''} measured with "
+                                     "Tracker; press Track to measure the video instead.</span>")
+        self._show_tracker_path()
+        return True
+
+    def _show_tracker_path(self) -> None:
+        """The Tracker track chosen, shown as the result (numbers and figure)."""
+        path = self._tracker_paths.get(self.tracker_track.value or "")
+        if path is None:
+            return
+        view: Any = VideoView(self._tracker_name, path, None, None, "measured with Tracker, in its own calibration",
+                              False)
+        self.result, self.error = view, ""
+        self.overlay_button.disabled, self.overlay_link.value = True, ""  # no video frames to draw it on
+        rows = self.rows(view)
+        self.numbers = {key: float(value) for _, value, _, key in rows}
+        self.output.value = ("<table class='cdpr-results'>" + "".join(number_row(*r) for r in rows) + "</table>"
+                             + self.notes(view))
+        self._set_stale("")
+        self.redraw(view)
+        self.figure.render()
+        self._show_frame()
+
+    def _on_tracker_upload(self, change: dict[str, Any]) -> None:
+        if change["new"]:
+            item = change["new"][0]
+            self.load_tracker(bytes(item["content"]), item["name"])
 
     # ------------------------------------------------------------ clicks
     def on_frame_event(self, event: dict[str, Any]) -> None:
@@ -690,7 +772,8 @@ class VideoApp(Explorer):
                 ("Frame rate", p.fps, "1/s", "fps"),
                 ("Distance between the ends", 1e3 * p.length, "mm", "length"),
                 ("Largest deviation from that line", 1e3 * p.max_deviation, "mm", "max_deviation"),
-                ("… its uncertainty (1 px a point)", 1e3 * result.uncertainty.sigma, "mm", "deviation_sigma"),
+                *([("… its uncertainty (1 px a point)", 1e3 * result.uncertainty.sigma, "mm", "deviation_sigma")]
+                  if result.uncertainty is not None else []),
                 ("… in % of the distance", p.max_deviation_percent if p.length > 0 else 0.0, "%",
                  "max_deviation_percent")]
 
@@ -701,8 +784,10 @@ class VideoApp(Explorer):
         flagged = sum(q == "partial" for q in p.quality)
         payload = base64.b64encode(csv_text(p).encode("utf-8")).decode("ascii")
         stem = Path(result.name).stem.replace(" ", "_") or "video"
-        return (f"{label}<p class='cdpr-uncertainty'>{html.escape(str(result.uncertainty))} (± one standard "
-                f"deviation from a {result.uncertainty.pixel_error:g} px error on each point)</p>"
+        spread = ("" if result.uncertainty is None else
+                  f"<p class='cdpr-uncertainty'>{html.escape(str(result.uncertainty))} (± one standard deviation "
+                  f"from a {result.uncertainty.pixel_error:g} px error on each point)</p>")
+        return (f"{label}{spread}"
                 f"<p>{html.escape(result.name)}: {p.n_frames} frames, {flagged} partly hidden, {p.n_lost} lost; "
                 f"{html.escape(result.lens)}.</p><p><a download='{html.escape(stem)}_path.csv' "
                 f"class='cdpr-download' href='data:text/csv;base64,{payload}'>Download the path (CSV)</a></p>")
@@ -739,7 +824,7 @@ class VideoApp(Explorer):
     def _marker(self, index: int, img: np.ndarray) -> tuple[tuple[float, float, float] | None, str]:
         """(u, v, radius) px of the marker in frame ``index`` (tracked once tracked, else detected; None when
         there is none) and a line on it."""
-        if self.result is not None and index < self.result.tracked.n_frames:
+        if self._tracked_here() and self.result is not None and index < self.result.tracked.n_frames:
             p = self.result.tracked
             if not np.isfinite(p.u[index]):
                 return None, f"{p.quality[index]}: {p.reasons[index]}"
@@ -753,6 +838,10 @@ class VideoApp(Explorer):
         return (found.u, found.v, math.sqrt(found.area / math.pi) + 3.0), \
             f"marker detected at ({found.u:.1f}, {found.v:.1f}) px (not tracked yet)"
 
+    def _tracked_here(self) -> bool:
+        """Whether the result shown was tracked on this video (not read from a Tracker file)."""
+        return self.result is not None and self.result.calibration is not None
+
     def _show_frame(self) -> None:
         index = int(self.frame_slider.value)
         try:
@@ -762,7 +851,7 @@ class VideoApp(Explorer):
             return
         s = max(img.shape[1] / 640, 0.5)
         thick = max(1, int(round(s)))
-        if self.result is not None:
+        if self._tracked_here() and self.result is not None:
             p = self.result.tracked
             ok = np.isfinite(p.u)
             pts = np.round(16 * np.stack([p.u[ok], p.v[ok]], axis=-1)).astype(np.int32)
