@@ -6,17 +6,30 @@ box; then the results table and the figure side by side. The three columns
 fit a 1280 × 800 window and wrap under each other in a narrower page (the
 book's text column). An input typed out of its range leaves the value as it
 was and says so under the box; a ValueError from the package shows as a
-message in place of the results, never as a traceback.
+message, never as a traceback.
+
+A result on screen is the result of what the inputs now say. While the inputs
+give an error (the package's ValueError, or a value typed out of range), the
+last figure and table stay on screen greyed (CSS class ``cdpr-stale``) under a
+banner "Not updated: <reason>" (``cdpr-stale-banner``); the mark and the
+banner go as soon as their cause does. :class:`Explorer` does this for every
+subclass: :meth:`Explorer.update` marks the result stale on an error, and
+:meth:`Explorer.mark_stale` / :meth:`Explorer.clear_stale` let a subclass add
+a reason of its own (an upload refused, say). The package's messages name its
+parameters; :meth:`Explorer.say` rewrites each parameter's name as the field's
+label on screen (:attr:`Explorer.labels`, built from the inputs).
 """
 
 from __future__ import annotations
 
+import asyncio
 import contextlib
 import html
 import io
 import math
-from collections.abc import Iterator
-from typing import Any
+import re
+from collections.abc import Callable, Iterator
+from typing import Any, ClassVar
 
 import ipywidgets as widgets
 import traitlets
@@ -25,7 +38,8 @@ from matplotlib.figure import Figure
 from PIL import Image
 
 __all__ = [
-    "css_class", "NumberInput", "heading", "choice", "number_row", "error_box", "FigureView", "Explorer"
+    "css_class", "InputError", "NumberInput", "heading", "choice", "number_row", "error_box", "user_words",
+    "data_artists", "colorbar_axes", "steady_autoscale", "FigureView", "Explorer"
 ]
 
 _LABEL_WIDTH = "150px"  # room for the longest label with its unit
@@ -48,7 +62,16 @@ _CSS = """<style>
 .cdpr-explorer .cdpr-output p, .cdpr-explorer .cdpr-key {margin: 4px 0; line-height: 1.3; font-size: 11px;}
 .cdpr-explorer .cdpr-error {color: #a00;}
 .cdpr-explorer .cdpr-warning {color: #a00; font-weight: bold;}
+.cdpr-explorer .cdpr-stale {opacity: 0.35; filter: grayscale(100%);}
+.cdpr-explorer .cdpr-stale a {pointer-events: none;}
+.cdpr-explorer .cdpr-stale-banner {background: #fff3cd; border: 1px solid #d9a400; padding: 3px 5px; margin: 0 0 4px 0;}
 </style>"""
+#: How long a change that came from the page waits for newer ones before the explorer recomputes (s).
+COALESCE_S = 0.01
+
+
+class InputError(ValueError):
+    """An explorer's own message, already in the user's words: :meth:`Explorer.say` shows it as it is."""
 
 
 def css_class(name: str) -> str:
@@ -75,9 +98,13 @@ class NumberInput(widgets.VBox):
     """
 
     value = traitlets.Float()
+    #: The message of a typed value that was not taken ('' when the box shows the value).
+    rejected = traitlets.Unicode("")
 
     def __init__(self, label: str, lo: float, hi: float, step: float, value: float, name: str):
-        self.label = label
+        self.label, self.name = label, name
+        unit = re.search(r"\(([^()]*)\)\s*$", label)
+        self.unit = f" {unit.group(1)}" if unit else ""
         self.slider = widgets.FloatSlider(value=value, min=lo, max=hi, step=step, description=label,
                                           readout=False, continuous_update=False,
                                           style={"description_width": _LABEL_WIDTH},
@@ -108,14 +135,16 @@ class NumberInput(widgets.VBox):
         if v == self.value:
             return
         if not (math.isfinite(v) and lo <= v <= hi):
-            self._say(f"{html.escape(self.label)} must be between {lo:g} and {hi:g}; {v:g} was not taken "
-                      f"(still {self.value:g})")
+            u = self.unit
+            self._say(f"{self.label} must be between {lo:g} and {hi:g}{u}; {v:g}{u} was not taken (still "
+                      f"{self.value:g}{u}): type a value in that range")
             return
         self.value = v
 
     def _say(self, text: str) -> None:
-        self.message.value = text
+        self.message.value = html.escape(text)
         self.message.layout.display = "block" if text else "none"
+        self.rejected = text
 
 
 def heading(text: str) -> widgets.HTML:
@@ -132,6 +161,7 @@ def choice(kind: type[widgets.ToggleButtons] | type[widgets.Dropdown], options: 
     w = kind(options=options, value=value, description=description, style=style,
              layout={"width": _INPUT_COLUMN["width"]}, **kwargs)
     w.add_class(css_class(name))
+    w.cdpr_name = name
     return w
 
 
@@ -141,25 +171,106 @@ def number_row(label: str, value: float, unit: str, name: str, digits: int = 4) 
             f"data-value='{float(value)!r}'>{float(value):.{digits}g}</span></td><td>{unit}</td></tr>")
 
 
-def error_box(what: str, err: Exception) -> str:
-    """A package's ValueError as the message shown in place of the results."""
+def error_box(what: str, err: Exception | str) -> str:
+    """A package's ValueError (or a message) as the message shown in place of the results."""
     return f"<div class='cdpr-error'><b>{html.escape(what)}:</b> {html.escape(str(err), quote=False)}</div>"
+
+
+def user_words(message: str, words: dict[str, str]) -> str:
+    """``message`` with each parameter name of ``words`` (a whole word) replaced, and long decimals shortened.
+
+    Parameters
+    ----------
+    message : str
+        A package's message, e.g. "y_final must be in [0, 0.62] (m), got 0.7000000000000001".
+    words : dict
+        Parameter name → what the user reads instead, e.g. ``{"y_final": "'Y final (m)'"}``.
+
+    Returns
+    -------
+    str
+        E.g. "'Y final (m)' must be in [0, 0.62] (m), got 0.7".
+    """
+    text = re.sub(r"-?\d+\.\d{7,}(?:e[-+]?\d+)?", lambda m: f"{float(m.group(0)):.6g}", message)
+    if not words:
+        return text
+    names = sorted(words, key=len, reverse=True)
+    pattern = re.compile(r"(?<![\w'])(" + "|".join(re.escape(n) for n in names) + r")(?![\w'])")
+    return pattern.sub(lambda m: words[m.group(1)], text)
+
+
+def data_artists(ax: Any) -> list:
+    """What an explorer's redraw changes in one axes: lines, images, collections, patches, texts, title, legend."""
+    artists = [*ax.lines, *ax.images, *ax.collections, *ax.patches, *ax.texts, ax.title]
+    if ax.get_legend() is not None:
+        artists.append(ax.get_legend())
+    return sorted(artists, key=lambda a: a.get_zorder())
+
+
+def colorbar_axes(fig: Figure) -> list:
+    """The axes of the colour bars in ``fig`` (they follow their mappable's limits)."""
+    return [bar.ax for ax in fig.axes for m in (*ax.images, *ax.collections)
+            if (bar := getattr(m, "colorbar", None)) is not None]
+
+
+def steady_autoscale(ax: Any, keep: float = 0.5) -> None:
+    """Autoscale ``ax`` to its data, but keep each axis' limits while the data fit them and fill ``keep`` of them.
+
+    Limits that do not jump at every change are easier to read, and they let :class:`FigureView` blit.
+    """
+    old = ax.get_xlim(), ax.get_ylim()
+    ax.relim()
+    ax.autoscale_view()
+    for (lo, hi), new, setter in zip(old, (ax.get_xlim(), ax.get_ylim()), (ax.set_xlim, ax.set_ylim), strict=True):
+        if lo <= new[0] and new[1] <= hi and (new[1] - new[0]) >= keep * (hi - lo):
+            setter(lo, hi)
 
 
 class FigureView:
     """A matplotlib figure rendered into an ``ipywidgets.Image`` (PNG) quickly.
 
     The constrained layout is solved on the first render only, then frozen
-    (re-solving it costs more than the drawing); the Agg buffer goes to PNG
-    through Pillow at low compression (cheaper than ``savefig``).
+    (re-solving it costs more than the drawing). The background (axes, ticks,
+    labels) is drawn once per set of axes limits; each render restores it and
+    draws only the data artists (:func:`data_artists`) and the colour bars on
+    it. The Agg buffer goes to PNG through Pillow at low compression (cheaper
+    than ``savefig``).
+
+    Attributes
+    ----------
+    fig : matplotlib.figure.Figure
+    image : ipywidgets.Image
+        The figure as shown (CSS class ``cdpr-figure``).
+    full_draws : int
+        How many renders drew the background anew (the others blitted).
     """
 
     def __init__(self, figsize: tuple[float, float], dpi: int = 100) -> None:
         self.fig = Figure(figsize=figsize, dpi=dpi, layout="constrained")
         self._canvas = FigureCanvasAgg(self.fig)
         self._frozen = False
+        self._background: Any = None
+        self._signature: tuple = ()
+        self.full_draws = 0
+        self._events: Any = None
         self.image = widgets.Image(format="png", layout=_IMAGE_LAYOUT)
         self.image.add_class("cdpr-figure")
+
+    def _limits(self) -> tuple:
+        bars = colorbar_axes(self.fig)
+        return tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xscale(), ax.get_yscale())
+                     for ax in self.fig.axes if ax not in bars)
+
+    def _draw_background(self) -> None:
+        artists = [a for ax in self.fig.axes for a in data_artists(ax)] + colorbar_axes(self.fig)
+        shown = [a.get_visible() for a in artists]
+        for a in artists:
+            a.set_visible(False)
+        self._canvas.draw()
+        self._background = self._canvas.copy_from_bbox(self.fig.bbox)
+        for a, v in zip(artists, shown, strict=True):
+            a.set_visible(v)
+        self.full_draws += 1
 
     def render(self) -> None:
         """Draw the figure and show it."""
@@ -167,12 +278,81 @@ class FigureView:
             self.fig.draw_without_rendering()
             self.fig.set_layout_engine("none")
             self._frozen = True
-        self._canvas.draw()
+        signature = self._limits()
+        if self._background is None or signature != self._signature:
+            self._draw_background()
+            self._signature = signature
+        self._canvas.restore_region(self._background)
+        bars = colorbar_axes(self.fig)
+        for ax in self.fig.axes:
+            if ax not in bars:
+                for a in data_artists(ax):
+                    ax.draw_artist(a)
+        for ax in bars:
+            self.fig.draw_artist(ax)
         rgba = Image.frombuffer("RGBA", self._canvas.get_width_height(), self._canvas.buffer_rgba(),
                                 "raw", "RGBA", 0, 1)
         buf = io.BytesIO()
         rgba.save(buf, format="png", compress_level=1)
         self.image.value = buf.getvalue()
+
+    def locate(self, px: float, py: float) -> tuple[Any, float, float] | None:
+        """The axes under image pixel (``px``, ``py``) (from the top left) and the data coordinates there.
+
+        Parameters
+        ----------
+        px, py : float
+            A pixel of the rendered image, x to the right and y down from its top left corner.
+
+        Returns
+        -------
+        (Axes, float, float) or None
+            None outside every axes (colour bars excluded).
+        """
+        height = self._canvas.get_width_height()[1]
+        x, y = float(px), height - float(py)  # matplotlib's display coordinates run up from the bottom
+        bars = colorbar_axes(self.fig)
+        for ax in self.fig.axes:
+            if ax not in bars and ax.bbox.contains(x, y):
+                xd, yd = ax.transData.inverted().transform((x, y))
+                return ax, float(xd), float(yd)
+        return None
+
+    def on_click(self, callback: Callable[[Any, float, float], None]) -> None:
+        """Call ``callback(axes, x, y)`` (data coordinates) when the figure is clicked in an axes (ipyevents).
+
+        Parameters
+        ----------
+        callback : callable
+            Gets the axes clicked and the data coordinates of the click.
+        """
+        from ipyevents import Event
+
+        def clicked(event: dict[str, Any]) -> None:
+            hit = self.locate(event["dataX"], event["dataY"])
+            if hit is not None:
+                callback(*hit)
+
+        self._events = Event(source=self.image, watched_events=["click"])
+        self._events.on_dom_event(clicked)
+        self.image.add_class("cdpr-clickable")
+
+
+def _page_loop() -> asyncio.AbstractEventLoop | None:
+    """The kernel's event loop while it handles a widget message from the page; None otherwise.
+
+    A change the page sent is coalesced with the ones queued behind it; a change made by code (a notebook
+    cell, a test) recomputes at once, so the code reads the new numbers on its next line.
+    """
+    try:
+        loop = asyncio.get_running_loop()
+        from ipykernel.kernelbase import Kernel
+    except (RuntimeError, ImportError):
+        return None
+    if not Kernel.initialized():
+        return None
+    parent = Kernel.instance().get_parent()
+    return loop if parent.get("header", {}).get("msg_type") == "comm_msg" else None
 
 
 class Explorer(widgets.VBox):
@@ -181,7 +361,24 @@ class Explorer(widgets.VBox):
     A subclass builds its inputs, calls :meth:`_build`, and implements
     :meth:`compute` (the package's numbers for the current inputs; may raise
     ValueError), :meth:`rows` (the results table of a computed result) and
-    :meth:`redraw` (the figure of a computed result).
+    :meth:`redraw` (the figure of a computed result: it sets the data of the
+    figure's artists, it computes nothing).
+
+    What the inputs give is what is shown, or the shown result is marked
+    stale: on an error :meth:`update` greys the last table and figure (CSS
+    class ``cdpr-stale``) under a banner "Not updated: <reason>"
+    (``cdpr-stale-banner``), and the next successful update removes both. A
+    value typed out of range in a :class:`NumberInput` marks the result stale
+    until the box shows a taken value again. A subclass marks a reason of its
+    own with :meth:`mark_stale` (e.g. ``self.mark_stale("the file was not
+    loaded: …", "upload")``) and removes it with :meth:`clear_stale`; side
+    messages registered with :meth:`transient` are emptied at every change of
+    an input. Messages pass through :meth:`say`, which names each parameter by
+    its field's label (:attr:`labels`).
+
+    Changes sent by the page are coalesced (:data:`COALESCE_S`): the
+    explorer recomputes once, for the latest values, however many changes
+    queued while it was busy.
 
     Attributes
     ----------
@@ -190,31 +387,54 @@ class Explorer(widgets.VBox):
     key : str
         The figure's legend (HTML).
     output : ipywidgets.HTML
-        The results table, or a ``<div class="cdpr-error">`` message.
+        The results table, or the banner over the last table greyed.
     result : object or None
         The last computed result; None while the inputs give an error.
     error : str
-        The last error message ('' when the inputs are fine).
+        The last error message, in the user's words ('' when the inputs are fine).
+    stale : dict
+        Source → reason of every cause that keeps the shown result from being the inputs' (empty when it is).
+    labels : dict
+        Parameter name (as the package's messages name it) → the field's label on screen.
     numbers : dict
         Name → the number shown in the table (its CSS class is ``cdpr-<name>``).
     """
 
     what_fails = "Cannot compute this"
+    #: Parameter name → a phrase for it, where it is no single field's label (e.g. a point of two fields).
+    phrases: ClassVar[dict[str, str]] = {}
+    #: Parameter name → what to do, added to a message that starts with that parameter.
+    hints: ClassVar[dict[str, str]] = {}
 
-    def _build(self, title: str, groups: list, figure: FigureView, key: str) -> None:
-        """Lay out the title, the input ``groups`` ([(heading, [widgets])]), the results and the figure."""
+    def _build(self, title: str, groups: list, figure: FigureView, key: str,
+               extras: tuple[widgets.Widget, ...] = ()) -> None:
+        """Lay out the title, the input ``groups`` ([(heading, [widgets])]), the results and the figure.
+
+        ``extras`` go under the results (e.g. a download link); they are greyed with the result when it is stale.
+        """
         self.title, self.key = title, key
         self.figure = figure
         self.output = widgets.HTML()
         self.output.add_class("cdpr-output")
         self.result = None
         self.error = ""
+        self.stale: dict[str, str] = {}
         self.numbers: dict[str, float] = {}
+        self._table = ""
         self._holding = False
+        self._pending = False
+        self._transient: list[widgets.HTML] = []
+        self._extras = extras
         inputs = [w for head, items in groups for w in (heading(head), *items)]
+        self.labels = {**{w.name: w.label for w in inputs if isinstance(w, NumberInput)},
+                       **{w.cdpr_name: w.description for w in inputs if hasattr(w, "cdpr_name")},
+                       **getattr(self, "labels", {})}  # a subclass may add labels before _build
+        for w in inputs:
+            if isinstance(w, NumberInput):
+                w.observe(self._on_rejected, names="rejected")
         columns = widgets.HBox([
             widgets.VBox(inputs, layout=_INPUT_COLUMN),
-            widgets.VBox([self.output], layout=_TABLE_COLUMN),
+            widgets.VBox([self.output, *extras], layout=_TABLE_COLUMN),
             widgets.VBox([figure.image, widgets.HTML(f"<p class='cdpr-key'>{key}</p>")],
                          layout=_FIGURE_COLUMN),
         ], layout={"flex_flow": "row wrap", "align_items": "flex-start"})
@@ -226,9 +446,31 @@ class Explorer(widgets.VBox):
         for w in controls:
             w.observe(self._on_change, names="value")
 
+    def transient(self, *messages: widgets.HTML) -> None:
+        """Empty each of ``messages`` (side messages, e.g. of a button) whenever a watched input changes."""
+        self._transient += messages
+
     def _on_change(self, _change: dict[str, Any] | None = None) -> None:
-        if not self._holding:
+        if self._holding:
+            return
+        for w in self._transient:
+            w.value = ""
+        loop = _page_loop()
+        if loop is None:
             self.update()
+        elif not self._pending:  # the update already waiting will read the newest values
+            self._pending = True
+            loop.call_later(COALESCE_S, self._run_pending)
+
+    def _run_pending(self) -> None:
+        self._pending = False
+        self.update()
+
+    def _on_rejected(self, change: dict[str, Any]) -> None:
+        if change["new"]:
+            self.mark_stale(change["new"], change["owner"].name)
+        else:
+            self.clear_stale(change["owner"].name)
 
     @contextlib.contextmanager
     def hold_updates(self) -> Iterator[None]:
@@ -238,6 +480,65 @@ class Explorer(widgets.VBox):
             yield
         finally:
             self._holding = False
+
+    def say(self, err: Exception | str) -> str:
+        """``err``'s message in the user's words: each parameter named by its field's label (:attr:`labels`).
+
+        Parameters
+        ----------
+        err : Exception or str
+            A package's ValueError, or a message.
+        """
+        text = str(err)
+        if isinstance(err, InputError):
+            return text
+        first = re.match(r"\w+", text)
+        hint = self.hints.get(first.group(0), "") if first else ""
+        words = {**{name: f"'{label}'" for name, label in self.labels.items()}, **self.phrases}
+        said = user_words(text, words)
+        return f"{said}; {hint}" if hint else said
+
+    def mark_stale(self, reason: str, source: str = "inputs") -> None:
+        """Grey the shown table and figure under a banner "Not updated: ``reason``", until :meth:`clear_stale`.
+
+        Parameters
+        ----------
+        reason : str
+            What keeps the result from being the inputs' (plain text), in the user's words.
+        source : str
+            The cause's name: a later mark from the same source replaces this one.
+        """
+        self.stale[source] = reason
+        self._show_state()
+
+    def clear_stale(self, source: str = "inputs") -> None:
+        """Remove the stale mark of ``source`` (the result is shown plain when no mark is left).
+
+        Parameters
+        ----------
+        source : str
+            As given to :meth:`mark_stale`.
+        """
+        if self.stale.pop(source, None) is not None:
+            self._show_state()
+
+    @property
+    def banner(self) -> str:
+        """The banner over a stale result (HTML; '' when the result is the inputs')."""
+        if not self.stale:
+            return ""
+        lines = "".join(f"<div>{html.escape(reason, quote=False)}</div>" for reason in self.stale.values())
+        return f"<div class='cdpr-error cdpr-stale-banner'><b>Not updated:</b>{lines}</div>"
+
+    def _show_state(self) -> None:
+        if self.stale:
+            self.output.value = f"{self.banner}<div class='cdpr-stale'>{self._table}</div>"
+            for w in (self.figure.image, *self._extras):
+                w.add_class("cdpr-stale")
+        else:
+            self.output.value = self._table
+            for w in (self.figure.image, *self._extras):
+                w.remove_class("cdpr-stale")
 
     def compute(self) -> Any:  # pragma: no cover - abstract
         raise NotImplementedError
@@ -265,19 +566,31 @@ class Explorer(widgets.VBox):
         """
         return ""
 
+    def shown(self, result: Any) -> None:
+        """After a successful update with its figure: update what else shows ``result`` (none by default).
+
+        Parameters
+        ----------
+        result : object
+            What :meth:`compute` returned.
+        """
+
     def update(self, draw: bool = True) -> None:
-        """Recompute and show the numbers (and redraw the figure when ``draw``)."""
+        """Recompute and show the numbers (and redraw the figure when ``draw``); on an error mark them stale."""
         try:
             result = self.compute()
         except (ValueError, TypeError) as err:  # a bad input is a message, never a traceback
-            self.result, self.error, self.numbers = None, str(err), {}
-            self.output.value = error_box(self.what_fails, err)
+            self.result, self.error, self.numbers = None, self.say(err), {}
+            self.mark_stale(f"{self.what_fails}: {self.error}", "compute")
             return
         rows = self.rows(result)
         self.result, self.error = result, ""
         self.numbers = {name: float(value) for _, value, _, name in rows}
         table = "".join(number_row(*row) for row in rows)
-        self.output.value = f"<table class='cdpr-results'>{table}</table>{self.notes(result)}"
+        self._table = f"<table class='cdpr-results'>{table}</table>{self.notes(result)}"
         if draw:
             self.redraw(result)
             self.figure.render()
+            self.shown(result)
+        self.stale.pop("compute", None)
+        self._show_state()

@@ -11,9 +11,12 @@ commanded and actual angle.
 
 from __future__ import annotations
 
+import base64
+import io
 import math
+import re
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 import ipywidgets as widgets
 import numpy as np
@@ -21,7 +24,7 @@ from matplotlib.figure import Figure
 
 import cdpr
 
-from ._layout import Explorer, FigureView, NumberInput, choice
+from ._layout import Explorer, FigureView, InputError, NumberInput, choice, steady_autoscale
 
 __all__ = ["MovesApp", "MoveView", "moves_app"]
 
@@ -94,18 +97,27 @@ class MovesApp(Explorer):
     """
 
     what_fails = "Cannot simulate this move"
+    phrases: ClassVar[dict[str, str]] = {
+        "mass": "'Payload (kg)'", "start": "the start point ('Start x (m)', 'Start y (m)')",
+        "end": "the end point ('End x (m)', 'End y (m)')",
+        "initial_load": "the PWM that holds the payload at the start",
+        "use a stiffer cable": "use a stiffer cable (raise 'Young's modulus (GPa)' or 'Diameter (mm)')"}
+    hints: ClassVar[dict[str, str]] = {
+        "gap": "the right motor's delay must stay within the move's duration: shorten the delay or lengthen the move"}
 
     def __init__(self, dpi: int = 100):
         self.robot = cdpr.table1_robot()
         move = cdpr.paper_moves(self.robot)["horizontal"]
+        step = 0.001
         x_lo, x_hi, y_lo, y_hi = self.robot.centre_bounds
+        x_lo, x_hi, y_hi = x_lo + step, x_hi - step, y_hi - step  # strictly inside: corners below the pulleys
         line = cdpr.NYLON_LINE
         groups = {
             "Move (effector centre)": {
-                "x_start": ("Start x (m)", x_lo, x_hi, 0.001, move.start[0]),
-                "y_start": ("Start y (m)", y_lo, y_hi, 0.001, move.start[1]),
-                "x_end": ("End x (m)", x_lo, x_hi, 0.001, move.end[0]),
-                "y_end": ("End y (m)", y_lo, y_hi, 0.001, move.end[1]),
+                "x_start": ("Start x (m)", x_lo, x_hi, step, move.start[0]),
+                "y_start": ("Start y (m)", y_lo, y_hi, step, move.start[1]),
+                "x_end": ("End x (m)", x_lo, x_hi, step, move.end[0]),
+                "y_end": ("End y (m)", y_lo, y_hi, step, move.end[1]),
                 "duration": ("Duration (s)", 0.2, 10.0, 0.05, cdpr.MOVE_DURATION)},
             "Motors": {"gap": ("Right motor late by (s)", -1.0, 1.0, 0.005, 0.0)},
             "Cables": {"youngs_modulus": ("Young's modulus (GPa)", 0.1, 10.0, 0.05, line.youngs_modulus / 1e9),
@@ -118,13 +130,15 @@ class MovesApp(Explorer):
         self.elastic.add_class("cdpr-elastic")
         self.load = widgets.Checkbox(value=True, description="The payload's weight loads the drums", indent=False)
         self.load.add_class("cdpr-load")
+        self.download = widgets.HTML()
+        self.download.add_class("cdpr-download-box")
         view = FigureView((6.0, 6.4), dpi)
         self._init_plot(view.fig)
         layout = [(title, [self.controls[n] for n in names]) for title, names in groups.items()]
         layout[0][1].append(self.time_law)
         layout[2][1].insert(0, self.elastic)
         layout[3][1].append(self.load)
-        self._build("A straight move of the Table 1 robot", layout, view, _KEY)
+        self._build("A straight move of the Table 1 robot", layout, view, _KEY, (self.download,))
         self.watch(*self.controls.values(), self.time_law, self.elastic, self.load)
         self.update()
 
@@ -149,7 +163,10 @@ class MovesApp(Explorer):
         v, rob, mass = self.value, self.robot, self.value("payload")
         start, end = (v("x_start"), v("y_start")), (v("x_end"), v("y_end"))
         if math.dist(start, end) == 0:
-            raise ValueError(f"the end point must differ from the start point, both are {start} m")
+            raise InputError(f"the end point must differ from the start point, both are ({start[0]:.4g}, "
+                             f"{start[1]:.4g}) m: move 'End x (m)' or 'End y (m)'")
+        if self.load.value:
+            self._check_hold(start, mass)
         res = cdpr.simulate_move(rob, start, end, v("duration"), gap=v("gap"), mass=mass,
                                  load=bool(self.load.value), time_law=self.time_law.value)
         feasible = tuple(bool(cdpr.is_feasible(rob, *p, mass)) for p in (start, end))
@@ -159,6 +176,73 @@ class MovesApp(Explorer):
         sag = np.stack(cdpr.stretch_along_path(rob, res.simulated[0], res.simulated[1], mass, cable))
         share = cdpr.stretch_share(rob, res, mass, cable)
         return MoveView(rob, mass, res, cable, res.simulated + sag, share, feasible)
+
+    def _check_hold(self, start: tuple[float, float], mass: float) -> None:
+        """Refuse, in the user's words, a payload a motor cannot hold at the start within its PWM limit."""
+        limit = cdpr.DriveParams().u_limit
+        if limit is None:
+            return
+        lengths = cdpr.inverse_kinematics(self.robot, *start)
+        torques = cdpr.load_torques_at_lengths(self.robot, float(lengths[0]), float(lengths[1]), 0.0, mass * cdpr.G)
+        pwm = [abs(float(cdpr.load_input(tq))) for tq in torques]  # PWM % that holds each drum's load torque
+        for side, need in zip(("left", "right"), pwm, strict=True):
+            if need > limit:
+                raise InputError(
+                    f"the {side} motor cannot hold {mass:g} kg here: it would need {need:.0f} % PWM at the start "
+                    f"(at most {limit:g} %); lighten the payload or untick '{self.load.description}'")
+
+    def say(self, err: Exception | str) -> str:
+        """The package's message in the user's words; a pose the cables cannot reach said as such.
+
+        Parameters
+        ----------
+        err : Exception or str
+            A package's ValueError, or a message.
+        """
+        text = str(err)
+        if "close no pose" in text:
+            lengths = [float(v) for v in re.findall(r"l_(?:left|right)=([-\d.e+]+)", text)]
+            return (f"the drums pay out cable lengths (left {lengths[0]:.3f} m, right {lengths[1]:.3f} m) that "
+                    "no pose of the effector fits, so a cable would go slack; make 'Right motor late by (s)' "
+                    "smaller or the move longer")
+        return super().say(err)
+
+    def csv(self, result: MoveView) -> str:
+        """The desired and simulated paths of ``result`` as CSV text (SI units, one row per sample).
+
+        Parameters
+        ----------
+        result : MoveView
+            What :meth:`compute` returned.
+
+        Returns
+        -------
+        str
+            Columns ``time_s``, ``desired_x_m``, ``desired_y_m``, ``simulated_x_m``, ``simulated_y_m``,
+            ``deviation_m`` and, with elastic cables, ``stretched_x_m``, ``stretched_y_m``.
+        """
+        m = result.move
+        columns = {"time_s": m.t, "desired_x_m": m.desired[0], "desired_y_m": m.desired[1],
+                   "simulated_x_m": m.simulated[0], "simulated_y_m": m.simulated[1], "deviation_m": m.deviation}
+        if result.stretched is not None:
+            columns |= {"stretched_x_m": result.stretched[0], "stretched_y_m": result.stretched[1]}
+        buf = io.StringIO()
+        np.savetxt(buf, np.column_stack(list(columns.values())), fmt="%.9g", delimiter=",",
+                   header=",".join(columns), comments="")
+        return buf.getvalue()
+
+    def shown(self, result: MoveView) -> None:
+        """Offer the paths shown as a CSV download (:meth:`csv`).
+
+        Parameters
+        ----------
+        result : MoveView
+            What :meth:`compute` returned.
+        """
+        payload = base64.b64encode(self.csv(result).encode("ascii")).decode("ascii")
+        self.download.value = (f"<p><a download='move_paths.csv' class='cdpr-download' "
+                               f"href='data:text/csv;base64,{payload}'>Download the desired and simulated paths "
+                               "(CSV)</a></p>")
 
     def rows(self, result: MoveView) -> list[tuple[str, float, str, str]]:
         m = result.move
@@ -228,8 +312,7 @@ class MovesApp(Explorer):
             ref.set_data(m.t, cdpr.units.rad_to_deg(q_ref))
             act.set_data(m.t, cdpr.units.rad_to_deg(q))
         for ax in (self._ax_path, self._ax_dev, self._ax_drum):
-            ax.relim()
-            ax.autoscale_view()
+            steady_autoscale(ax)
 
 
 def moves_app(**kwargs: Any) -> MovesApp:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 import ipywidgets as widgets
 
@@ -51,6 +51,7 @@ _KEY = ("Left: the frame (grey, pulleys as dots), the larger per-side static ten
         "checks, and the corner, peak torque with peak speed (red square), a conservative bound while lifting. "
         "Run it live with <code>make app</code> (Voilà) or "
         "<code>make lab</code>.")
+_INSIDE = "the move's ends must lie in the desired workspace: move the point or enlarge the workspace ('Workspace {}')"
 
 
 @dataclass(frozen=True)
@@ -123,6 +124,10 @@ class SizingApp(Explorer):
     """
 
     what_fails = "Cannot size this robot"
+    hints: ClassVar[dict[str, str]] = {
+        **{f"{axis}_{end}": _INSIDE.format("length (m)" if axis == "x" else "height (m)")
+           for axis in "xy" for end in ("initial", "final")},
+        "dimension_factor": "raise 'Dimension factor', or make the effector or the workspace smaller"}
 
     def __init__(self, grid: tuple[int, int] = (96, 48), dpi: int = 100):
         defaults, motor = cdpr.SizingInput(), cdpr.MotorSpec.from_paper()

@@ -35,13 +35,11 @@ from typing import Any
 
 import comm
 import numpy as np
-from matplotlib.axes import Axes
-from matplotlib.figure import Figure
 from PIL import Image
 
 import cdpr
 
-from ._layout import _CSS, Explorer
+from ._layout import _CSS, Explorer, colorbar_axes, data_artists
 
 __all__ = ["Knob", "StaticState", "StaticView", "static_view", "BOOK_VIEWS", "book_view"]
 
@@ -285,17 +283,6 @@ def _no_frontend() -> Iterator[None]:
 
 
 # ------------------------------------------------------------- figures
-def _data_artists(ax: Axes) -> list:
-    """What changes between states in one axes: its lines, images, collections, patches, texts and title."""
-    artists = [*ax.lines, *ax.images, *ax.collections, *ax.patches, *ax.texts, ax.title]
-    return sorted(artists, key=lambda a: a.get_zorder())
-
-
-def _colorbar_axes(fig: Figure) -> list:
-    return [bar.ax for ax in fig.axes for m in (*ax.images, *ax.collections)
-            if (bar := getattr(m, "colorbar", None)) is not None]
-
-
 class _Blitter:
     """Each state's figure on a common background.
 
@@ -306,7 +293,7 @@ class _Blitter:
     def __init__(self, explorer: Explorer, results: list):
         self.explorer, self.view = explorer, explorer.figure
         fig = self.view.fig
-        self.bars = _colorbar_axes(fig)
+        self.bars = colorbar_axes(fig)
         self.limits = {ax: [np.inf, -np.inf, np.inf, -np.inf] for ax in fig.axes if ax not in self.bars}
         for r in results:
             explorer.redraw(r)
@@ -318,7 +305,7 @@ class _Blitter:
         fig.draw_without_rendering()
         fig.set_layout_engine("none")
         # The background: no data artist, no colour bar, empty titles (hidden ones would be placed elsewhere).
-        artists = [a for ax in self.limits for a in _data_artists(ax) if a is not ax.title] + self.bars
+        artists = [a for ax in self.limits for a in data_artists(ax) if a is not ax.title] + self.bars
         shown = [a.get_visible() for a in artists]
         titles = [ax.title.get_text() for ax in self.limits]
         for a in artists:
@@ -344,7 +331,7 @@ class _Blitter:
         canvas, fig = self.view._canvas, self.view.fig
         canvas.restore_region(self.background)
         for ax in self.limits:
-            for a in _data_artists(ax):
+            for a in data_artists(ax):
                 ax.draw_artist(a)
         for ax in self.bars:
             fig.draw_artist(ax)
@@ -388,7 +375,8 @@ def static_view(make: Callable[..., Explorer], knobs: Sequence[Knob], start: Seq
             for knob, v in zip(knobs, values, strict=True):
                 knob.apply(explorer, v)
         explorer.update(draw=False)
-        computed.append((values, explorer.result, dict(explorer.numbers), explorer.error, explorer.output.value))
+        table = explorer.output.value if explorer.result is not None else explorer.banner  # no other state's table
+        computed.append((values, explorer.result, dict(explorer.numbers), explorer.error, table))
     results = [r for _, r, *_ in computed if r is not None]
     blit = _Blitter(explorer, results) if results else None
     images: list[bytes] = []

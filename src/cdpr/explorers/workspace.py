@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 import ipywidgets as widgets
 import numpy as np
@@ -26,9 +26,9 @@ __all__ = ["WorkspaceApp", "WorkspaceView", "workspace_app"]
 
 _GRID = (160, 80)
 _KEY = ("Each panel: one side's tension (colour) over the effector centres that keep the effector inside the frame; "
-        "grey where the effector cannot hang with both tensions in (t_min, t_max], so the coloured region is the "
-        "feasible workspace. Black: the frame and its top pulleys; red cross: the picked point. Run it live with "
-        "<code>make app</code> (Voilà) or <code>make lab</code>.")
+        "grey where the effector cannot hang with both tensions above the minimum and at most the maximum, so the "
+        "coloured region is the feasible workspace. Black: the frame and its top pulleys; red cross: the picked point "
+        "(click a map to pick one). Run it live with <code>make app</code> (Voilà) or <code>make lab</code>.")
 
 
 @dataclass(frozen=True)
@@ -83,10 +83,17 @@ class WorkspaceApp(Explorer):
     limit_t_max : ipywidgets.Checkbox
         Whether ``t_max`` applies (no upper limit otherwise).
     numbers : dict
-        ``area`` (m²), ``area_share`` (%), ``t_left``, ``t_right`` (N, at the point).
+        ``area`` (m²), ``area_share`` (%), ``t_left``, ``t_right`` (N, at the point; absent when it is outside the
+        frame).
     """
 
     what_fails = "Cannot map this workspace"
+    phrases: ClassVar[dict[str, str]] = {"mass": "'Payload (kg)'"}
+    hints: ClassVar[dict[str, str]] = {
+        "t_max": "the maximum must exceed 'Min. tension per side (N)': raise it, lower the minimum or untick "
+                 "'Limit the maximum tension'",
+        "effector_width": "make the effector narrower or the frame wider",
+        "effector_height": "make the effector lower or the frame taller"}
 
     def __init__(self, dpi: int = 100):
         rob = cdpr.table1_robot()
@@ -99,13 +106,13 @@ class WorkspaceApp(Explorer):
                                      "effector_height": ("Effector height (m)", 0.01, 0.3, 0.005,
                                                          rob.effector_height),
                                      "payload": ("Payload (kg)", 0.0, 20.0, 0.1, payload)},
-            "Tension limits (per side)": {"t_min": ("t_min (N)", 0.0, 100.0, 0.1, 0.0),
-                                          "t_max": ("t_max (N)", 0.5, 500.0, 0.5, 30.0)},
+            "Tension limits (per side)": {"t_min": ("Min. tension per side (N)", 0.0, 100.0, 0.1, 0.0),
+                                          "t_max": ("Max. tension per side (N)", 0.5, 500.0, 0.5, 30.0)},
             "Picked point (effector centre)": {"x": ("x (m)", 0.0, 3.0, 0.002, 0.5 * rob.frame_width),
                                                "y": ("y (m)", 0.0, 2.0, 0.002, 0.5 * rob.frame_height)},
         }
         self.controls = {name: NumberInput(*spec, name) for g in groups.values() for name, spec in g.items()}
-        self.limit_t_max = widgets.Checkbox(value=True, description="Limit the maximum tension (t_max)",
+        self.limit_t_max = widgets.Checkbox(value=True, description="Limit the maximum tension",
                                             indent=False)
         self.limit_t_max.add_class("cdpr-limit-t-max")
         view = FigureView((6.0, 4.4), dpi)
@@ -114,6 +121,25 @@ class WorkspaceApp(Explorer):
         layout[2][1].insert(0, self.limit_t_max)
         self._build("Feasible workspace and cable tensions", layout, view, _KEY)
         self.watch(*self.controls.values(), self.limit_t_max)
+        view.on_click(self.pick)
+        self.update()
+
+    def pick(self, _ax: Any, x: float, y: float) -> None:
+        """Pick the point (``x``, ``y``) (m), as a click on a map does: the x and y inputs take it, rounded to their
+        step and kept in their range.
+
+        Parameters
+        ----------
+        _ax : matplotlib.axes.Axes
+            The map clicked (both show the same frame).
+        x, y : float
+            Data coordinates of the click (m).
+        """
+        with self.hold_updates():
+            for name, v in (("x", x), ("y", y)):
+                box = self.controls[name]
+                (lo, hi), step = box.bounds, box.slider.step
+                box.value = min(max(round(v / step) * step, lo), hi)
         self.update()
 
     def value(self, name: str) -> float:
@@ -145,19 +171,20 @@ class WorkspaceApp(Explorer):
 
     def rows(self, result: WorkspaceView) -> list[tuple[str, float, str, str]]:
         tl, tr = result.point_tensions
-        return [
-            ("Feasible area", result.workspace.area, "m²", "area"),
-            ("Share of the frame's centres", result.area_share, "%", "area_share"),
-            ("Tension at the point, left (cables 1 + 2)", tl, "N", "t_left"),
-            ("Tension at the point, right (cables 3 + 4)", tr, "N", "t_right"),
-        ]
+        rows = [("Feasible area", result.workspace.area, "m²", "area"),
+                ("Share of the frame's centres", result.area_share, "%", "area_share")]
+        if result.inside:  # outside the frame there are no tensions: the notes say why
+            rows += [("Tension at the point, left (cables 1 + 2)", tl, "N", "t_left"),
+                     ("Tension at the point, right (cables 3 + 4)", tr, "N", "t_right")]
+        return rows
 
     def notes(self, result: WorkspaceView) -> str:
         x, y = result.point
         if not result.inside:
-            text = ("<span class='cdpr-warning'>the picked point is outside the frame (the effector must stay "
-                    f"inside x ∈ [{result.robot.centre_bounds[0]:.3g}, {result.robot.centre_bounds[1]:.3g}] m, "
-                    f"y ∈ [{result.robot.centre_bounds[2]:.3g}, {result.robot.centre_bounds[3]:.3g}] m)</span>")
+            x0, x1, y0, y1 = result.robot.centre_bounds
+            text = ("<span class='cdpr-warning'>the picked point is outside the frame, so no tension is shown: the "
+                    f"effector's centre must stay within x ∈ [{x0:.3g}, {x1:.3g}] m, y ∈ [{y0:.3g}, {y1:.3g}] m; "
+                    "click a map or set 'x (m)' and 'y (m)' inside</span>")
         elif result.point_feasible:
             text = "<span style='color:#070'>the picked point is feasible</span>"
         else:
