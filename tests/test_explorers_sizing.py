@@ -3,10 +3,12 @@ served by Voilà."""
 
 from __future__ import annotations
 
+import html
 import re
 from dataclasses import fields
 
 import pytest
+from explorer_checks import assert_fresh, assert_stale, assert_typed_message, identifiers, labels_in, walk_bounds
 
 import cdpr
 from cdpr.explorers import SizingApp, sizing_app
@@ -88,16 +90,16 @@ def test_changing_payload_time_law_and_motor_updates(app):
 
 
 @pytest.mark.parametrize("name,value,needle", [
-    ("min_tension_factor", 0.6, "min_tension_factor"),
-    ("x_final", 2.5, "x_final"),
-    ("dimension_factor", 1.05, "dimension_factor"),
+    ("min_tension_factor", 0.6, "'Min. tension factor' = 0.6"),
+    ("x_final", 2.5, "'X final (m)' must be"),
+    ("dimension_factor", 1.05, "'Dimension factor' must be > "),
 ])
 def test_infeasible_input_shows_a_message_then_recovers(name, value, needle):
     app = sizing_app()
     good = app.output.value
     app.controls[name].value = value
-    assert app.result is None and needle in app.error
-    assert "cdpr-error" in app.output.value and needle in app.output.value
+    assert app.result is None and needle in app.error and name not in app.error  # the label, not the parameter
+    assert "cdpr-error" in app.output.value and html.escape(needle, quote=False) in app.output.value
     assert "Traceback" not in app.output.value
     app.controls[name].value = getattr(cdpr.SizingInput(), name)
     assert app.result is not None and app.output.value == good
@@ -121,3 +123,29 @@ def test_verdict_leads_along_the_path_and_names_each_convention():
     app.stall_torque.value = 1.2  # below the peak static torque: short along the path and at rest
     note = app.output.value[app.output.value.index("<p>"):]
     assert "Along the path the motor is short" in note and "Traceback" not in note
+
+
+def test_every_refusal_names_the_fields_in_the_users_words():
+    app = sizing_app()
+    refused = walk_bounds(app)
+    assert {name for name, _, _ in refused} >= {"x_final", "y_final", "dimension_factor", "min_tension_factor"}
+    for name, value, msg in refused:
+        assert not identifiers(msg), (name, value, msg)
+        assert labels_in(msg, app), (name, value, msg)
+    assert_typed_message(app.controls["y_final"], 7.0)
+
+
+def test_an_error_greys_the_last_result_until_the_inputs_are_fixed():
+    app = sizing_app()
+    png = app.image.value
+    app.controls["x_final"].value = 2.5  # beyond the 0.9 m desired workspace
+    assert_stale(app, "'X final (m)' must be", "Workspace length (m)")
+    assert app.image.value == png and app.result is None  # the old figure stays, greyed
+    app.controls["x_final"].value = 0.6
+    assert_fresh(app)
+    box = app.controls["payload"]
+    box.text.value = 25.0  # typed out of range: the result is no longer what the box shows
+    assert_stale(app, "Payload (kg) must be between 0.1 and 20 kg")
+    box.text.value = 2.0
+    assert_fresh(app)
+    assert app.numbers["torque"] == cdpr.size_actuators(cdpr.SizingInput(payload=2.0, x_final=0.6)).torque

@@ -3,9 +3,13 @@ tension maps of a robot."""
 
 from __future__ import annotations
 
+import io
 import math
 
+import numpy as np
 import pytest
+from explorer_checks import assert_fresh, assert_stale, assert_typed_message, identifiers, labels_in, walk_bounds
+from PIL import Image
 
 import cdpr
 from cdpr.explorers import WorkspaceApp
@@ -49,13 +53,77 @@ def test_workspace_tensions_at_the_centre_line_match_the_closed_form():
 def test_workspace_point_outside_the_frame_and_bad_inputs_give_messages():
     app = WorkspaceApp()
     app.controls["x"].value = 2.9  # beyond the 1.278 m frame
-    assert app.result is not None and math.isnan(app.numbers["t_left"])
-    assert "outside the frame" in app.output.value
-    app.controls["t_min"].value = 40.0  # above t_max = 30 N: the package refuses
-    assert app.result is None and "t_max" in app.error and "cdpr-error" in app.output.value
+    assert app.result is not None and "t_left" not in app.numbers and "t_right" not in app.numbers
+    assert "nan" not in app.output.value.lower()  # no tension shown, a message instead
+    assert "outside the frame, so no tension is shown" in app.output.value and "'x (m)'" in app.output.value
+    app.controls["t_min"].value = 40.0  # above the maximum of 30 N: the package refuses
+    assert app.result is None and "'Max. tension per side (N)' must be" in app.error and "t_max" not in app.error
+    assert "cdpr-error" in app.output.value
     assert_no_traceback(app)
     app.controls["t_min"].value = 0.0
     app.controls["effector_width"].value = 0.5
     app.controls["frame_width"].value = 0.4
-    assert app.result is None and "effector_width" in app.error
+    assert app.result is None and "'Effector width (m)' must be" in app.error
+    assert "make the effector narrower or the frame wider" in app.error
     assert_no_traceback(app)
+
+
+def test_every_refusal_names_the_fields_in_the_users_words():
+    app = WorkspaceApp()
+    refused = walk_bounds(app)
+    with app.hold_updates():  # the frame narrower than the effector, and lower
+        app.controls["frame_width"].value, app.controls["effector_width"].value = 0.2, 0.5
+    app.update(draw=False)
+    refused.append(("frame_width", 0.2, app.error))
+    with app.hold_updates():
+        app.controls["frame_width"].value, app.controls["effector_width"].value = 1.2, 0.1
+        app.controls["frame_height"].value, app.controls["effector_height"].value = 0.1, 0.3
+    app.update(draw=False)
+    refused.append(("frame_height", 0.1, app.error))
+    assert {name for name, _, _ in refused} >= {"t_min", "frame_width", "frame_height"}
+    for name, value, msg in refused:
+        assert msg and not identifiers(msg), (name, value, msg)
+        assert labels_in(msg, app), (name, value, msg)
+    assert_typed_message(app.controls["t_min"], 120.0)
+
+
+def test_an_error_greys_the_maps_until_the_inputs_are_fixed():
+    app = WorkspaceApp()
+    png = app.figure.image.value
+    app.controls["t_min"].value = 40.0
+    assert_stale(app, "Cannot map this workspace", "'Max. tension per side (N)'")
+    assert app.figure.image.value == png
+    app.limit_t_max.value = False  # no maximum: the cause is gone
+    assert_fresh(app)
+    assert app.figure.image.value != png
+
+
+def _red_centroid(png: bytes, box: tuple[int, int, int, int]) -> tuple[float, float]:
+    """Mean pixel (x right, y down) of the pure-red pixels (the picked point's cross) inside ``box``."""
+    rgb = np.asarray(Image.open(io.BytesIO(png)).convert("RGB")).astype(int)
+    x0, y0, x1, y1 = box
+    r, g, b = (rgb[y0:y1, x0:x1, k] for k in range(3))
+    ys, xs = np.nonzero((r > 200) & (g < 80) & (b < 80))
+    assert xs.size, "no red cross in the box"
+    return x0 + xs.mean(), y0 + ys.mean()
+
+
+def test_a_click_on_a_map_picks_the_point_under_it():
+    """A click at an image pixel moves the red cross there: the cross is found in the new image by its colour."""
+    app = WorkspaceApp()
+    fig = app.figure.fig
+    height = fig.canvas.get_width_height()[1]
+    top = app._axes[0].bbox  # the upper map, in display pixels (up from the bottom)
+    box = (int(top.x0), int(height - top.y1), int(top.x1), int(height - top.y0))
+    px, py = box[0] + 0.3 * (box[2] - box[0]), box[1] + 0.4 * (box[3] - box[1])
+    before = (app.controls["x"].value, app.controls["y"].value)
+    app.figure.click(px, py)
+    assert (app.controls["x"].value, app.controls["y"].value) != before and app.error == ""
+    cx, cy = _red_centroid(app.figure.image.value, box)
+    step_px = 0.002 * top.width / np.diff(app._axes[0].get_xlim())[0]  # the inputs' 2 mm step, in pixels
+    assert abs(cx - px) <= step_px + 1.0 and abs(cy - py) <= step_px + 1.0
+    assert app.numbers["t_left"] == float(cdpr.cable_tensions(cdpr.table1_robot(), app.controls["x"].value,
+                                                              app.controls["y"].value,
+                                                              app.controls["payload"].value)[0])
+    app.figure.click(2, 2)  # the figure's corner, outside both maps: nothing changes
+    assert (app.controls["x"].value, app.controls["y"].value) != before

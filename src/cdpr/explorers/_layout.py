@@ -64,6 +64,7 @@ _CSS = """<style>
 .cdpr-explorer .cdpr-warning {color: #a00; font-weight: bold;}
 .cdpr-explorer .cdpr-stale {opacity: 0.35; filter: grayscale(100%);}
 .cdpr-explorer .cdpr-stale a {pointer-events: none;}
+.cdpr-explorer .cdpr-clickable {cursor: crosshair;}
 .cdpr-explorer .cdpr-stale-banner {background: #fff3cd; border: 1px solid #d9a400; padding: 3px 5px; margin: 0 0 4px 0;}
 </style>"""
 #: How long a change that came from the page waits for newer ones before the explorer recomputes (s).
@@ -253,6 +254,7 @@ class FigureView:
         self._signature: tuple = ()
         self.full_draws = 0
         self._events: Any = None
+        self._callback: Callable[[Any, float, float], None] | None = None
         self.image = widgets.Image(format="png", layout=_IMAGE_LAYOUT)
         self.image.add_class("cdpr-figure")
 
@@ -328,14 +330,22 @@ class FigureView:
         """
         from ipyevents import Event
 
-        def clicked(event: dict[str, Any]) -> None:
-            hit = self.locate(event["dataX"], event["dataY"])
-            if hit is not None:
-                callback(*hit)
-
+        self._callback = callback
         self._events = Event(source=self.image, watched_events=["click"])
-        self._events.on_dom_event(clicked)
+        self._events.on_dom_event(lambda event: self.click(event["dataX"], event["dataY"]))
         self.image.add_class("cdpr-clickable")
+
+    def click(self, px: float, py: float) -> None:
+        """A click at image pixel (``px``, ``py``) (from the top left): the click callback gets its axes and data.
+
+        Parameters
+        ----------
+        px, py : float
+            As ipyevents gives them for an Image (``dataX``, ``dataY``: pixels of the image itself).
+        """
+        hit = self.locate(px, py)
+        if hit is not None and self._callback is not None:
+            self._callback(*hit)
 
 
 def _page_loop() -> asyncio.AbstractEventLoop | None:

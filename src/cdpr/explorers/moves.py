@@ -189,7 +189,7 @@ class MovesApp(Explorer):
             if need > limit:
                 raise InputError(
                     f"the {side} motor cannot hold {mass:g} kg here: it would need {need:.0f} % PWM at the start "
-                    f"(at most {limit:g} %); lighten the payload or untick '{self.load.description}'")
+                    f"(at most {limit:g} %); lighten 'Payload (kg)' or untick '{self.load.description}'")
 
     def say(self, err: Exception | str) -> str:
         """The package's message in the user's words; a pose the cables cannot reach said as such.
