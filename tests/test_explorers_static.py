@@ -64,12 +64,15 @@ def test_a_rejected_state_shows_the_message_and_no_figure():
     def set_factor(explorer, factor):
         explorer.controls["dimension_factor"].value = factor
 
-    v = static_view(SizingApp, (Knob("dimension_factor", "Dimension factor", (1.12, 1.42), set_factor),), (1.42,),
+    v = static_view(SizingApp, (Knob("dimension_factor", "Dimension factor", (1.42, 1.12), set_factor),), (1.42,),
                     dpi=40)
-    with pytest.raises(ValueError) as err:
+    with pytest.raises(ValueError, match=r"dimension_factor must be > 1.13333 ") as err:
         cdpr.size_actuators(cdpr.SizingInput(dimension_factor=1.12), "constant")
     bad, good = v.state(1.12), v.state(1.42)
-    assert bad.error == str(err.value) and bad.image is None and not bad.numbers and "cdpr-error" in bad.table
+    # the package's message with the field's label for its parameter's name
+    assert bad.error.startswith(str(err.value).replace("dimension_factor", "'Dimension factor'"))
+    assert bad.image is None and not bad.numbers and "cdpr-error" in bad.table
+    assert "cdpr-torque" not in bad.table  # the state computed before it (1.42) is not shown greyed in the book
     assert good.numbers["torque"] == cdpr.size_actuators(cdpr.SizingInput(dimension_factor=1.42), "constant").torque
     assert good.image is not None
 
