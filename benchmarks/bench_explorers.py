@@ -1,4 +1,4 @@
-"""Speed of every explorer: one control change → numbers (≤ 10 ms) and → numbers + redrawn figure (≤ 100 ms).
+"""Speed of every explorer: one control change → numbers (≤ 10 ms) and → numbers + redrawn figure (≤ 50 ms).
 
 Run: ``python benchmarks/bench_explorers.py``. Prints medians in milliseconds. Each change sets one
 control (with the app's own recomputation held) and then times ``update(draw=False)`` (the package's
@@ -13,7 +13,7 @@ from _timing import median_time
 from cdpr.explorers import IdentificationApp, MovesApp, SizingApp, TuningApp, WorkspaceApp
 
 REPEAT = 30
-COMPUTE_BUDGET_MS, REDRAW_BUDGET_MS = 10.0, 100.0
+COMPUTE_BUDGET_MS, REDRAW_BUDGET_MS = 10.0, 50.0
 
 
 def _cases():

@@ -39,7 +39,7 @@ from PIL import Image
 
 __all__ = [
     "css_class", "InputError", "NumberInput", "heading", "choice", "number_row", "error_box", "user_words",
-    "data_artists", "colorbar_axes", "steady_autoscale", "FigureView", "Explorer"
+    "data_artists", "colorbar_axes", "keep_steady", "steady_autoscale", "steady_limits", "FigureView", "Explorer"
 ]
 
 _LABEL_WIDTH = "150px"  # room for the longest label with its unit
@@ -214,17 +214,46 @@ def colorbar_axes(fig: Figure) -> list:
             if (bar := getattr(m, "colorbar", None)) is not None]
 
 
-def steady_autoscale(ax: Any, keep: float = 0.5) -> None:
-    """Autoscale ``ax`` to its data, but keep each axis' limits while the data fit them and fill ``keep`` of them.
+def keep_steady(before: tuple[float, float], after: tuple[float, float], keep: float = 0.5) -> tuple[float, float]:
+    """``before`` while ``after`` fits inside it and spans at least ``keep`` of it; ``after`` otherwise.
 
-    Limits that do not jump at every change are easier to read, and they let :class:`FigureView` blit.
+    Limits (of an axis, of a colour scale) that do not jump at every change are easier to compare, and they let
+    :class:`FigureView` blit.
+
+    Parameters
+    ----------
+    before, after : (float, float)
+        The limits shown, and the limits the new data ask for.
+    keep : float
+        The least share of ``before`` that ``after`` must span to keep ``before``.
     """
+    lo, hi = before
+    if lo <= after[0] and after[1] <= hi and (after[1] - after[0]) >= keep * (hi - lo):
+        return float(lo), float(hi)
+    return float(after[0]), float(after[1])
+
+
+def steady_autoscale(ax: Any, keep: float = 0.5) -> None:
+    """Autoscale ``ax`` to its data, each axis keeping its limits as :func:`keep_steady` says."""
     old = ax.get_xlim(), ax.get_ylim()
     ax.relim()
     ax.autoscale_view()
-    for (lo, hi), new, setter in zip(old, (ax.get_xlim(), ax.get_ylim()), (ax.set_xlim, ax.set_ylim), strict=True):
-        if lo <= new[0] and new[1] <= hi and (new[1] - new[0]) >= keep * (hi - lo):
-            setter(lo, hi)
+    steady_limits(ax, old, keep)
+
+
+def steady_limits(ax: Any, before: tuple, keep: float = 0.5) -> None:
+    """Put back ``ax``'s limits ``before`` ((xlim, ylim), taken before an update) where :func:`keep_steady` says.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    before : ((float, float), (float, float))
+        The x and y limits before the update set new ones.
+    keep : float
+        As for :func:`keep_steady`.
+    """
+    ax.set_xlim(*keep_steady(before[0], ax.get_xlim(), keep))
+    ax.set_ylim(*keep_steady(before[1], ax.get_ylim(), keep))
 
 
 class FigureView:
@@ -232,9 +261,9 @@ class FigureView:
 
     The constrained layout is solved on the first render only, then frozen
     (re-solving it costs more than the drawing). The background (axes, ticks,
-    labels) is drawn once per set of axes limits; each render restores it and
-    draws only the data artists (:func:`data_artists`) and the colour bars on
-    it. The Agg buffer goes to PNG through Pillow at low compression (cheaper
+    labels, colour bars) is drawn once per set of axes and colour limits; each
+    render restores it and draws only the data artists (:func:`data_artists`)
+    on it. The Agg buffer goes to PNG through Pillow at low compression (cheaper
     than ``savefig``).
 
     Attributes
@@ -258,13 +287,18 @@ class FigureView:
         self.image = widgets.Image(format="png", layout=_IMAGE_LAYOUT)
         self.image.add_class("cdpr-figure")
 
-    def _limits(self) -> tuple:
+    def _plot_axes(self) -> list:
         bars = colorbar_axes(self.fig)
-        return tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xscale(), ax.get_yscale())
-                     for ax in self.fig.axes if ax not in bars)
+        return [ax for ax in self.fig.axes if ax not in bars]
+
+    def _limits(self) -> tuple:
+        axes = tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xscale(), ax.get_yscale()) for ax in self._plot_axes())
+        scales = tuple(m.get_clim() for ax in self.fig.axes for m in (*ax.images, *ax.collections)
+                       if getattr(m, "colorbar", None) is not None)
+        return axes + scales
 
     def _draw_background(self) -> None:
-        artists = [a for ax in self.fig.axes for a in data_artists(ax)] + colorbar_axes(self.fig)
+        artists = [a for ax in self._plot_axes() for a in data_artists(ax)]
         shown = [a.get_visible() for a in artists]
         for a in artists:
             a.set_visible(False)
@@ -285,13 +319,9 @@ class FigureView:
             self._draw_background()
             self._signature = signature
         self._canvas.restore_region(self._background)
-        bars = colorbar_axes(self.fig)
-        for ax in self.fig.axes:
-            if ax not in bars:
-                for a in data_artists(ax):
-                    ax.draw_artist(a)
-        for ax in bars:
-            self.fig.draw_artist(ax)
+        for ax in self._plot_axes():
+            for a in data_artists(ax):
+                ax.draw_artist(a)
         rgba = Image.frombuffer("RGBA", self._canvas.get_width_height(), self._canvas.buffer_rgba(),
                                 "raw", "RGBA", 0, 1)
         buf = io.BytesIO()

@@ -18,7 +18,7 @@ import ipywidgets as widgets
 import cdpr
 from cdpr.plots import SizingPlot
 
-from ._layout import Explorer, FigureView, NumberInput, choice
+from ._layout import Explorer, FigureView, NumberInput, choice, keep_steady, steady_limits
 
 __all__ = ["SizingApp", "SizingComputation", "sizing_app"]
 
@@ -210,7 +210,14 @@ class SizingApp(Explorer):
         result : SizingComputation
             What :meth:`compute` returned.
         """
+        axes = (self.plot.ax_frame, self.plot.ax_motor)
+        before = [(ax.get_xlim(), ax.get_ylim()) for ax in axes]
+        clim = self.plot.image.get_clim()
         self.plot.update(result.sizing, result.motor, result.profile)
+        if self.figure.full_draws:  # after the first draw, the limits and the colour scale stay while they fit
+            for ax, old in zip(axes, before, strict=True):
+                steady_limits(ax, old)
+            self.plot.image.set_clim(*keep_steady(clim, self.plot.image.get_clim()))
 
 
 def sizing_app(**kwargs: Any) -> SizingApp:

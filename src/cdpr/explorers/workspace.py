@@ -20,7 +20,7 @@ from matplotlib.patches import Rectangle
 
 import cdpr
 
-from ._layout import Explorer, FigureView, NumberInput
+from ._layout import Explorer, FigureView, NumberInput, keep_steady
 
 __all__ = ["WorkspaceApp", "WorkspaceView", "workspace_app"]
 
@@ -222,12 +222,13 @@ class WorkspaceApp(Explorer):
         W, H = rob.frame_width, rob.frame_height
         maps = [np.ma.masked_where(~ws.mask, t) for t in (ws.t_left, ws.t_right)]
         finite = np.concatenate([m.compressed() for m in maps])
-        top = float(np.percentile(finite, 99)) if finite.size else 1.0
+        top = max(float(np.percentile(finite, 99)) if finite.size else 1.0, 1e-9)
+        clim = keep_steady(self._images[0].get_clim(), (0.0, top)) if self.figure.full_draws else (0.0, top)
         for ax, img, data, (frame, pulleys), point in zip(self._axes, self._images, maps, self._frames,
                                                           self._points, strict=True):
             img.set_data(data)
             img.set_extent(ws.extent)
-            img.set_clim(0.0, max(top, 1e-9))
+            img.set_clim(*clim)
             frame.set_bounds(0, 0, W, H)
             pulleys.set_data([0, W], [H, H])
             point.set_data([result.point[0]], [result.point[1]])
