@@ -33,7 +33,8 @@ VOILA_ENV = {"JUPYTER_PATH": str(ROOT / "app" / ".jupyter" / "share"),
              "JUPYTER_CONFIG_PATH": str(ROOT / "app" / ".jupyter")}
 
 __all__ = ["CHROMIUM", "CHROMIUM_ARGS", "INSTALL_LINE", "VIEWPORT", "Job", "payload_jobs", "launch_chromium", "voila",
-           "open_sessions", "change_each", "settled", "shown", "ExplorerPage", "upload"]
+           "open_sessions", "change_each", "settled", "shown", "ExplorerPage", "upload", "stale_state", "colourfulness",
+           "red_centroid"]
 
 
 def launch_chromium(playwright):
@@ -258,3 +259,45 @@ def upload(page, path: Path) -> None:
     with page.expect_file_chooser() as chooser:
         page.locator(".cdpr-upload").click()
     chooser.value.set_files(str(path))
+
+
+# ------------------------------------------------------------- the stale mark, as a user sees it (issue 25)
+_STALE_STATE = """() => {
+  const fig = document.querySelector('.cdpr-explorer .cdpr-figure');
+  const table = document.querySelector('.cdpr-output table.cdpr-results');
+  const banner = document.querySelector('.cdpr-output .cdpr-stale-banner');
+  const opacity = e => { let o = 1; for (; e; e = e.parentElement) o *= parseFloat(getComputedStyle(e).opacity);
+                         return o; };
+  return {figure: fig.classList.contains('cdpr-stale'), figure_opacity: opacity(fig),
+          figure_filter: getComputedStyle(fig).filter, table_opacity: table ? opacity(table) : null,
+          banner: banner ? banner.innerText : ''};
+}"""
+
+
+def stale_state(page) -> dict:
+    """How the page shows the explorer's result: the figure's stale class, its and the table's opacity (the
+    product over their ancestors, as drawn), the figure's CSS filter and the banner's text ('' when none)."""
+    return page.evaluate(_STALE_STATE)
+
+
+def colourfulness(png: bytes) -> tuple[float, float]:
+    """Mean saturation and mean brightness (0–255) of a screenshot (greyed: saturation near 0, brighter)."""
+    import io
+
+    import numpy as np
+    from PIL import Image
+
+    hsv = np.asarray(Image.open(io.BytesIO(png)).convert("RGB").convert("HSV")).astype(float)
+    return float(hsv[..., 1].mean()), float(hsv[..., 2].mean())
+
+
+def red_centroid(png: bytes) -> tuple[float, float] | None:
+    """Mean pixel (x right, y down) of a screenshot's pure-red pixels (an explorer's picked-point cross)."""
+    import io
+
+    import numpy as np
+    from PIL import Image
+
+    rgb = np.asarray(Image.open(io.BytesIO(png)).convert("RGB")).astype(int)
+    ys, xs = np.nonzero((rgb[..., 0] > 200) & (rgb[..., 1] < 80) & (rgb[..., 2] < 80))
+    return (float(xs.mean()), float(ys.mean())) if xs.size else None

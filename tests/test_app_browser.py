@@ -19,10 +19,23 @@ timeout scaled by ``CDPR_TEST_TIMEOUT_SCALE`` (tests/conftest.py).
 
 from __future__ import annotations
 
+import base64
+import io
 from pathlib import Path
 
 import pytest
-from browser_support import ExplorerPage, change_each, open_sessions, payload_jobs, settled, shown, upload
+from browser_support import (
+    ExplorerPage,
+    change_each,
+    colourfulness,
+    open_sessions,
+    payload_jobs,
+    red_centroid,
+    settled,
+    shown,
+    stale_state,
+    upload,
+)
 
 import cdpr
 from conftest import ACTION_TIMEOUT_MS, RENDER_TIMEOUT_MS
@@ -94,8 +107,9 @@ def test_sizing_out_of_range_value_shows_a_message(pages):
     before = p.number("torque")
     p.type_value("payload", 25)
     p.page.wait_for_selector(".cdpr-payload .cdpr-input-message:visible")
-    assert "between 0.1 and 20" in p.page.inner_text(".cdpr-payload .cdpr-input-message")
+    assert "between 0.1 and 20 kg" in p.page.inner_text(".cdpr-payload .cdpr-input-message")
     assert p.number("torque") == before
+    _assert_marked(p, "Payload (kg) must be between 0.1 and 20 kg; 25 kg was not taken")
     p.check_clean()
 
 
@@ -161,3 +175,88 @@ def test_moves_payload_changes_the_deviation(pages):
     ref = cdpr.simulate_move(rob, m.start, m.end, cdpr.MOVE_DURATION, mass=0.5)
     assert p.settled("max-deviation", 1e3 * ref.max_deviation) == pytest.approx(1e3 * ref.max_deviation, rel=1e-9)
     p.check_clean()
+
+
+# ------------------------------------------------------- a result on screen is the inputs' (issue 25)
+def _assert_marked(p, *reason: str) -> None:
+    """The old figure and table greyed as drawn (opacity, no colour left) under a banner naming ``reason``."""
+    p.page.wait_for_selector(".cdpr-figure.cdpr-stale")
+    p.page.wait_for_selector(".cdpr-output .cdpr-stale-banner")
+    state = stale_state(p.page)
+    assert state["figure"] and state["figure_opacity"] < 0.5 and "grayscale" in state["figure_filter"], state
+    assert state["table_opacity"] is not None and state["table_opacity"] < 0.5, state
+    assert state["banner"].startswith("Not updated:"), state
+    for r in reason:
+        assert r in state["banner"], (r, state["banner"])
+
+
+def _assert_clear(p) -> None:
+    p.page.wait_for_function("() => !document.querySelector('.cdpr-figure.cdpr-stale')")
+    state = stale_state(p.page)
+    assert state["figure_opacity"] == 1 and state["table_opacity"] == 1 and state["banner"] == "", state
+
+
+def _figure_shot(p) -> bytes:
+    return p.page.locator(".cdpr-figure").screenshot(animations="disabled")
+
+
+@pytest.mark.parametrize("app,control,bad,reason,good", [
+    ("sizing_app", "x-final", 2.5, "'X final (m)' must be", 0.6),
+    ("workspace", "t-min", 40, "'Max. tension per side (N)' must be", 0),
+    ("moves", "payload", 4.5, "cannot hold 4.5 kg here", 1.0),
+])
+def test_an_error_greys_the_last_result_until_it_is_fixed(pages, app, control, bad, reason, good):
+    p = pages[app]
+    if app == "sizing_app":  # an earlier test left a typed value refused in the payload box
+        p.type_value("payload", 1.0)
+    _assert_clear(p)
+    colour, light = colourfulness(_figure_shot(p))
+    p.type_value(control, bad)
+    _assert_marked(p, reason)
+    grey, lighter = colourfulness(_figure_shot(p))
+    assert grey < 0.2 * colour and lighter > light, (colour, light, grey, lighter)  # what a user sees: greyed
+    assert "_" not in stale_state(p.page)["banner"]  # in the fields' words, no Python name
+    p.type_value(control, good)
+    _assert_clear(p)
+    assert colourfulness(_figure_shot(p))[0] > 0.5 * colour
+    p.check_clean()
+
+
+def test_a_value_typed_out_of_range_marks_the_result_until_a_good_one(pages):
+    p = pages["moves"]
+    p.type_value("duration", 20)
+    _assert_marked(p, "Duration (s) must be between 0.2 and 10 s")
+    p.type_value("duration", 2)
+    _assert_clear(p)
+
+
+def test_a_click_on_the_workspace_map_picks_the_point(pages):
+    p = pages["workspace"]
+    before = float(p.page.input_value(".cdpr-x .cdpr-value input"))
+    box = p.page.locator(".cdpr-figure").bounding_box()
+    # a point on the upper map, left of the centre (the maps span the figure's width; the upper one its top half)
+    at = (0.35 * box["width"], 0.25 * box["height"])
+    p.page.locator(".cdpr-figure").click(position={"x": at[0], "y": at[1]})
+    p.page.wait_for_function("x => parseFloat(document.querySelector('.cdpr-x .cdpr-value input').value) !== x",
+                             arg=before)
+    x, y = (float(p.page.input_value(f".cdpr-{n} .cdpr-value input")) for n in ("x", "y"))
+    rob = cdpr.table1_robot()
+    tl = float(cdpr.cable_tensions(rob, x, y, cdpr.SizingInput().payload)[0])
+    assert p.settled("t-left", tl) == pytest.approx(tl, rel=1e-9)
+    shot = p.page.locator(".cdpr-figure").screenshot()
+    from PIL import Image
+    half = Image.open(io.BytesIO(shot))
+    upper = io.BytesIO()
+    half.crop((0, 0, half.width, half.height // 2)).save(upper, format="png")
+    cross = red_centroid(upper.getvalue())
+    scale = half.width / box["width"]  # screenshot pixels per CSS pixel
+    assert cross is not None and abs(cross[0] / scale - at[0]) < 4 and abs(cross[1] / scale - at[1]) < 4, (cross, at)
+    p.check_clean()
+
+
+def test_moves_offers_the_paths_as_csv(pages):
+    p = pages["moves"]
+    href = p.page.get_attribute(".cdpr-download-box a.cdpr-download", "href")
+    assert href.startswith("data:text/csv;base64,")
+    text = base64.b64decode(href.split(",", 1)[1]).decode("ascii")
+    assert text.splitlines()[0].startswith("time_s,desired_x_m,desired_y_m,simulated_x_m,simulated_y_m")
