@@ -8,7 +8,9 @@
 - :class:`VideoApp` (chapter 4): the effector's path measured from your own video.
 
 Each separates ``compute()`` (the package's numbers) from ``redraw()`` (the
-figure), shows its numbers in ``numbers`` and a ValueError or TypeError as a message.
+figure), shows its numbers in ``numbers`` and a ValueError or TypeError as a message
+in the fields' own words; while the inputs give an error the last table and figure
+stay greyed under "Not updated: <reason>", until the cause is gone.
 
 - :func:`book_view` (``cdpr.explorers.static``): what the rendered book shows of each, one or two knobs live
   over states the explorer itself computed at build time, with no kernel.

@@ -133,7 +133,8 @@ class NumberInput(widgets.VBox):
 
     def _typed(self, change: dict[str, Any]) -> None:
         v, (lo, hi) = change["new"], self.bounds
-        if v == self.value:
+        if v == self.value:  # the box shows the value again: no message
+            self._say("")
             return
         if not (math.isfinite(v) and lo <= v <= hi):
             u = self.unit
