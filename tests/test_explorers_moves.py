@@ -105,9 +105,9 @@ def test_every_refusal_names_the_fields_in_the_users_words():
         assert msg and not identifiers(msg), (name, value, msg)
         assert labels_in(msg, app), (name, value, msg)
     assert_typed_message(app.controls["duration"], 12.0)
-    assert app.stale
+    assert "duration" in app.stale
     app.controls["duration"].text.value = app.controls["duration"].value  # the value it kept, typed back
-    assert not app.stale and app.controls["duration"].message.layout.display == "none"
+    assert "duration" not in app.stale and app.controls["duration"].message.layout.display == "none"
 
 
 def test_the_csv_download_holds_the_paths_shown():
