@@ -175,8 +175,9 @@ def test_live_explorer_follows_the_package(browser, name):
                 values = state["shown"]
                 expected, error = _package(name, values)
                 where = f"{name} at {dict(zip([k['name'] for k in knobs], values, strict=True))}"
-                if error:
-                    assert error in state["error"], f"{where}: the package says {error!r}, the page {state['error']!r}"
+                if error:  # the page names the parameter (the message's first word) by its field's label
+                    said = error.split(" ", 1)[1]
+                    assert said in state["error"], f"{where}: the package says {error!r}, the page {state['error']!r}"
                     assert not state["visible"], f"{where}: a figure is shown for inputs the package rejects"
                     continue
                 assert not state["error"], f"{where}: the page shows an error {state['error']!r}"
