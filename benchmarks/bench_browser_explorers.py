@@ -28,7 +28,7 @@ from browser_support import VIEWPORT, launch_chromium, voila  # noqa: E402
 import cdpr  # noqa: E402
 
 #: Explorer page → the slider dragged (its CSS class without ``cdpr-``).
-SLIDERS = {"sizing_app": "payload", "workspace": "t-min", "moves": "payload"}
+SLIDERS = {"sizing_app": "payload", "workspace": "t-min", "moves": "duration"}
 CHANGE_BUDGET_MS, SETTLE_BUDGET_MS = 150.0, 500.0
 CHANGES, DRAGS, DRAG_GAP_MS, DRAG_PX = 5, 5, 80, 12
 RENDER_TIMEOUT_MS, LISTEN_TIMEOUT_S, QUIET_S = 600_000, 300, 3.0
