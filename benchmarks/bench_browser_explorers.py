@@ -1,4 +1,4 @@
-"""Through Voilà, in a browser: a slider change → the new figure on screen (≤ 150 ms), and five quick drags.
+"""Through Voilà, in a browser: a slider change → the new figure on screen (≤ 150 ms), and five quick changes.
 
 Run: ``python benchmarks/bench_browser_explorers.py`` (needs Debian's Chromium, as the browser tests do). Starts
 Voilà on ``app/`` as ``make app`` does and opens each explorer in turn. In the page a MutationObserver notes when
@@ -6,10 +6,10 @@ the figure's image changes and ``img.decode()`` when it is ready to paint.
 
 - One change: a key press (ArrowRight) on a slider's handle, timed from the key's ``keydown`` to the new figure
   decoded; the median of five, a second apart (budget 150 ms).
-- Five quick drags: the handle dragged five times in a row with the mouse (80 ms apart), timed from the last
-  ``pointerup`` to the last new figure (budget 500 ms); the figures that came in between are counted (coalesced
-  changes show fewer than five) and the number shown at the end is the explorer's own for the value the slider
-  ends on (sizing: the payload's torque).
+- Five quick changes: five key presses on the handle, 30 ms apart (each a change the page sends, as a drag's
+  release does, faster than an explorer can answer), timed from the last ``keydown`` to the last new figure
+  (budget 500 ms); the figures that came in between are counted (coalesced changes show fewer than five) and the
+  number shown at the end is the explorer's own for the value the slider ends on (sizing: the payload's torque).
 """
 
 from __future__ import annotations
@@ -30,17 +30,16 @@ import cdpr  # noqa: E402
 #: Explorer page → the slider dragged (its CSS class without ``cdpr-``).
 SLIDERS = {"sizing_app": "payload", "workspace": "t-min", "moves": "duration"}
 CHANGE_BUDGET_MS, SETTLE_BUDGET_MS = 150.0, 500.0
-CHANGES, DRAGS, DRAG_GAP_MS, DRAG_PX = 5, 5, 80, 12
+CHANGES, DRAGS, DRAG_GAP_MS = 5, 5, 30
 RENDER_TIMEOUT_MS, LISTEN_TIMEOUT_S, QUIET_S = 600_000, 300, 3.0
 
 _WATCH = """() => {
   const img = document.querySelector('.cdpr-figure');
-  window.__bench = {keys: [], ups: [], figures: []};
+  window.__bench = {keys: [], figures: []};
   new MutationObserver(() => { img.decode().then(() => window.__bench.figures.push(performance.now()),
                                                  () => window.__bench.figures.push(performance.now())); })
     .observe(img, {attributes: true, attributeFilter: ['src']});
   document.addEventListener('keydown', () => window.__bench.keys.push(performance.now()), true);
-  document.addEventListener('pointerup', () => window.__bench.ups.push(performance.now()), true);
 }"""
 
 
@@ -59,21 +58,16 @@ def _one_change(page, slider: str) -> float:
 
 
 def _drags(page, slider: str) -> tuple[float, int]:
-    """(ms from the last of five quick drags' release to the last new figure, figures shown meanwhile)."""
-    handle = page.locator(f".cdpr-{slider} .noUi-handle")
+    """(ms from the last of five quick changes to the last new figure, figures shown meanwhile)."""
     n = len(_bench(page)["figures"])
+    page.focus(f".cdpr-{slider} .noUi-handle")
     for _ in range(DRAGS):
-        box = handle.bounding_box()
-        x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-        page.mouse.move(x, y)
-        page.mouse.down()
-        page.mouse.move(x + DRAG_PX, y, steps=3)
-        page.mouse.up()
+        page.keyboard.press("ArrowRight")
         page.wait_for_timeout(DRAG_GAP_MS)
     time.sleep(QUIET_S)  # long enough for every queued update to arrive
     page.wait_for_function("n => window.__bench.figures.length > n", arg=n, timeout=60_000)
     b = _bench(page)
-    return b["figures"][-1] - b["ups"][-1], len(b["figures"]) - n
+    return b["figures"][-1] - b["keys"][-1], len(b["figures"]) - n
 
 
 def _check_sizing(page) -> str:
@@ -100,13 +94,13 @@ def _run(browser, url: str, app: str, slider: str) -> None:
     over = [w for w, t, b in (("change", median, CHANGE_BUDGET_MS), ("drags", settle, SETTLE_BUDGET_MS)) if t > b]
     check = f"; {_check_sizing(page)}" if app == "sizing_app" else ""
     print(f"{app:11s} first render {rendered:5.1f} s; slider → figure median {median:4.0f} ms "
-          f"({', '.join(f'{c:.0f}' for c in changes)}); {DRAGS} quick drags settle {settle:4.0f} ms after the last, "
+          f"({', '.join(f'{c:.0f}' for c in changes)}); {DRAGS} quick changes settle {settle:4.0f} ms after the last, "
           f"{shown} figures shown{check}{'   OVER BUDGET: ' + ', '.join(over) if over else ''}")
     page.close()
 
 
 def main() -> None:
-    print(f"budgets: slider → figure {CHANGE_BUDGET_MS:g} ms, five drags settled {SETTLE_BUDGET_MS:g} ms after "
+    print(f"budgets: slider → figure {CHANGE_BUDGET_MS:g} ms, five quick changes settled {SETTLE_BUDGET_MS:g} ms after "
           "the last")
     with tempfile.TemporaryDirectory() as tmp, voila(Path(tmp) / "voila.log", LISTEN_TIMEOUT_S) as url, \
             sync_playwright() as p:
