@@ -215,8 +215,10 @@ def colorbar_axes(fig: Figure) -> list:
             if (bar := getattr(m, "colorbar", None)) is not None]
 
 
-def keep_steady(before: tuple[float, float], after: tuple[float, float], keep: float = 0.5) -> tuple[float, float]:
-    """``before`` while ``after`` fits inside it and spans at least ``keep`` of it; ``after`` otherwise.
+def keep_steady(before: tuple[float, float], after: tuple[float, float], keep: float = 0.5,
+                headroom: float = 0.2) -> tuple[float, float]:
+    """``before`` while ``after`` fits inside it and spans at least ``keep`` of it; otherwise ``after``, each end
+    that went beyond ``before`` pushed out by ``headroom`` of its span (so the next small step still fits).
 
     Limits (of an axis, of a colour scale) that do not jump at every change are easier to compare, and they let
     :class:`FigureView` blit.
@@ -227,22 +229,25 @@ def keep_steady(before: tuple[float, float], after: tuple[float, float], keep: f
         The limits shown, and the limits the new data ask for.
     keep : float
         The least share of ``before`` that ``after`` must span to keep ``before``.
+    headroom : float
+        The share of ``after``'s span added beyond an end that outgrew ``before``.
     """
     lo, hi = before
     if lo <= after[0] and after[1] <= hi and (after[1] - after[0]) >= keep * (hi - lo):
         return float(lo), float(hi)
-    return float(after[0]), float(after[1])
+    room = headroom * (after[1] - after[0])
+    return float(after[0] - room if after[0] < lo else after[0]), float(after[1] + room if after[1] > hi else after[1])
 
 
-def steady_autoscale(ax: Any, keep: float = 0.5) -> None:
+def steady_autoscale(ax: Any, keep: float = 0.5, headroom: float = 0.2) -> None:
     """Autoscale ``ax`` to its data, each axis keeping its limits as :func:`keep_steady` says."""
     old = ax.get_xlim(), ax.get_ylim()
     ax.relim()
     ax.autoscale_view()
-    steady_limits(ax, old, keep)
+    steady_limits(ax, old, keep, headroom)
 
 
-def steady_limits(ax: Any, before: tuple, keep: float = 0.5) -> None:
+def steady_limits(ax: Any, before: tuple, keep: float = 0.5, headroom: float = 0.2) -> None:
     """Put back ``ax``'s limits ``before`` ((xlim, ylim), taken before an update) where :func:`keep_steady` says.
 
     Parameters
@@ -250,11 +255,11 @@ def steady_limits(ax: Any, before: tuple, keep: float = 0.5) -> None:
     ax : matplotlib.axes.Axes
     before : ((float, float), (float, float))
         The x and y limits before the update set new ones.
-    keep : float
+    keep, headroom : float
         As for :func:`keep_steady`.
     """
-    ax.set_xlim(*keep_steady(before[0], ax.get_xlim(), keep))
-    ax.set_ylim(*keep_steady(before[1], ax.get_ylim(), keep))
+    ax.set_xlim(*keep_steady(before[0], ax.get_xlim(), keep, headroom))
+    ax.set_ylim(*keep_steady(before[1], ax.get_ylim(), keep, headroom))
 
 
 class FigureView:

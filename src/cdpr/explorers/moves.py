@@ -312,7 +312,7 @@ class MovesApp(Explorer):
             ref.set_data(m.t, cdpr.units.rad_to_deg(q_ref))
             act.set_data(m.t, cdpr.units.rad_to_deg(q))
         for ax in (self._ax_path, self._ax_dev, self._ax_drum):
-            steady_autoscale(ax)
+            steady_autoscale(ax, headroom=0.2 if self.figure.full_draws else 0.0)  # the first fits its data
 
 
 def moves_app(**kwargs: Any) -> MovesApp:
