@@ -126,14 +126,14 @@ def test_errors_clear_and_grey_until_fixed(app, small_video):
     good = app.numbers["max_deviation"]
     app.points[0][0].value = 5000.0
     msg = "point 1 (Bottom-left) u = 5000 px is outside the 480 × 270 px frame (u from 0 to 479)"
-    assert msg in app.calibration_view.value and f"not updated: {msg}" in app.stale_note.value
-    assert "cdpr-stale" in app.figure.image._dom_classes
-    app.track_button.click()
-    assert app.result is None and "cdpr-error" in app.output.value and "max-deviation" not in app.output.value
+    assert msg in app.calibration_view.value and msg in app.banner and "Not updated" in app.banner
+    assert "cdpr-stale" in app.figure.image._dom_classes and "<div class='cdpr-stale'>" in app.output.value
+    app.track_button.click()  # the explorers' one pattern: the last result stays, greyed, under the reasons
+    assert app.result is None and app.numbers == {} and "cdpr-stale-banner" in app.output.value
     assert "cdpr-stale" in app.figure.image._dom_classes and "Traceback" not in app.output.value
     app.points[0][0].value = float(clicked[0, 0])
     app.track_button.click()
-    assert app.numbers["max_deviation"] == good and app.stale_note.value == ""
+    assert app.numbers["max_deviation"] == good and app.banner == "" and "cdpr-stale" not in app.output.value
     assert "cdpr-stale" not in app.figure.image._dom_classes + app.output._dom_classes
     with app.hold_updates():
         app.points[1][0].value, app.points[1][1].value = clicked[0, 0] + 8.0, clicked[0, 1]

@@ -164,18 +164,18 @@ def test_video_click_calibrate_track(page, tmp_path):
     assert page.settled("max-deviation", expected) == pytest.approx(expected, rel=1e-9)
     assert page.number("frames") == ref.n_frames
     assert pg.locator(".cdpr-download").get_attribute("href").startswith("data:text/csv;base64,")
-    # a point outside the picture: the numbers go, the figure is greyed and says why, until it is fixed
+    # a point outside the picture: the last result greyed under "Not updated" with the reason, until it is fixed
     _type(pg, "cdpr-point-0-u", 5000.0)
-    pg.wait_for_selector(".cdpr-stale-note .cdpr-error")
-    assert "not updated: point 1 (Bottom-left) u = 5000 px is outside the 480 × 270 px frame" in \
-        pg.inner_text(".cdpr-stale-note")
+    pg.wait_for_selector(".cdpr-stale-banner")
+    assert "point 1 (Bottom-left) u = 5000 px is outside the 480 × 270 px frame" in \
+        pg.inner_text(".cdpr-stale-banner")
     pg.locator(".cdpr-track").click()
-    pg.wait_for_selector(".cdpr-output .cdpr-error")
-    assert pg.locator(".cdpr-max-deviation").count() == 0 and pg.locator(".cdpr-figure.cdpr-stale").count() == 1
+    pg.wait_for_selector(".cdpr-output .cdpr-stale .cdpr-max-deviation")
+    assert pg.locator(".cdpr-figure.cdpr-stale").count() == 1
     _type(pg, "cdpr-point-0-u", float(clicked[0, 0]))
     pg.locator(".cdpr-track").click()
+    pg.wait_for_selector(".cdpr-stale-banner", state="detached")
     assert page.settled("max-deviation", expected) == pytest.approx(expected, rel=1e-9)
-    pg.wait_for_selector(".cdpr-stale-note", state="hidden")
     assert pg.locator(".cdpr-stale").count() == 0
     broken = tmp_path / "broken.mp4"
     broken.write_bytes(b"this is not a video\n" * 10)

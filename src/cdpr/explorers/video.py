@@ -265,8 +265,6 @@ class VideoApp(Explorer):
         self.frame_events.on_dom_event(self.on_frame_event)
         self.frame_margin = 0
         self._shown_size = (1, 1)
-        self.stale_note = widgets.HTML(layout={"display": "none"})
-        self.stale_note.add_class("cdpr-stale-note")
         view = FigureView((6.0, 2.3), dpi)
         self._init_plot(view.fig)
         groups = [("Video", [widgets.HBox([self.upload, self.upload_note]), self.chooser,
@@ -279,7 +277,7 @@ class VideoApp(Explorer):
                                         widgets.HBox([self.track_button, self.overlay_button]),
                                         self.progress, self.overlay_link])]
         self._build("The effector's path from a video", groups, view, _KEY,
-                    above_output=[self.calibration_view, self.stale_note],
+                    above_output=[self.calibration_view],
                     above_figure=[self.frame_image])
         self._open(sample.path, "synthetic horizontal move", synthetic=True)
         self._placed = [True] * len(self.points)
@@ -426,10 +424,9 @@ class VideoApp(Explorer):
             for u, v in self.points:
                 u.value, v.value = 0.0, 0.0
         self.click_mode.value = 0
-        self._set_stale("")
         self._clear_plot()
         self.numbers = {"frames": float(self._n_frames)}
-        self.output.value = (f"<p>{html.escape(name)}: {self._size[0]} × {self._size[1]} px, {self._n_frames} "
+        self._show_message(f"<p>{html.escape(name)}: {self._size[0]} × {self._size[1]} px, {self._n_frames} "
                              "frames. Click the four corners on its first frame (the next click sets the point "
                              "shown in \"Next click sets\"), pick the marker's colour, then press Track.</p>")
         self._calibration_changed()
@@ -551,9 +548,8 @@ class VideoApp(Explorer):
         self.overlay_button.disabled, self.overlay_link.value = True, ""  # no video frames to draw it on
         rows = self.rows(view)
         self.numbers = {key: float(value) for _, value, _, key in rows}
-        self.output.value = ("<table class='cdpr-results'>" + "".join(number_row(*r) for r in rows) + "</table>"
-                             + self.notes(view))
-        self._set_stale("")
+        self._show_message("<table class='cdpr-results'>" + "".join(number_row(*r) for r in rows) + "</table>"
+                           + self.notes(view))
         self.redraw(view)
         self.figure.render()
         self._show_frame()
@@ -714,22 +710,20 @@ class VideoApp(Explorer):
 
     # ------------------------------------------------------- staleness
     def _inputs_changed(self, reason: str) -> None:
-        """After an input change: a shown result no longer matches the inputs (greyed, with ``reason``)."""
+        """After an input change: a shown result no longer matches the inputs (greyed under "Not updated:
+        ``reason``", the explorers' one pattern, until the next Track)."""
         if self.result is not None and reason:
-            self._set_stale(reason)
+            self.mark_stale(reason, "inputs")
 
-    def _set_stale(self, reason: str) -> None:
-        """Grey the results and the figure with "not updated: ``reason``" ('' removes the mark)."""
-        for w in (self.output, self.figure.image):
-            if reason:
-                w.add_class("cdpr-stale")
-            else:
-                w.remove_class("cdpr-stale")
-        self.stale_note.value = f"<p class='cdpr-error'>not updated: {html.escape(reason)}</p>" if reason else ""
-        self.stale_note.layout.display = "block" if reason else "none"
+    def _show_message(self, text: str) -> None:
+        """Show ``text`` (HTML) in place of the results, with no stale mark (a new video, a Tracker file)."""
+        self._table = text
+        self.stale.clear()
+        self._show_state()
 
     def update(self, draw: bool = True) -> None:
-        """Track (see :meth:`compute`) and show the numbers; an error clears them and greys the figure.
+        """Track (see :meth:`compute`) and show the numbers; an error greys the last result under "Not updated"
+        with the reason, as in every explorer.
 
         Parameters
         ----------
@@ -737,7 +731,9 @@ class VideoApp(Explorer):
             Whether to redraw the figure too.
         """
         super().update(draw)
-        self._set_stale(self.error)
+        if self.result is not None:  # tracked with what the inputs now say: no older mark holds
+            self.stale.clear()
+            self._show_state()
         self.overlay_button.disabled = self.result is None
         self.overlay_link.value = ""
         self._show_frame()
