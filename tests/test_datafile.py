@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from cdpr.explorers.identification import guess_columns, read_step_csv, step_series
+from cdpr.identification.datafile import ACCEPTED_FORMATS, decode_csv
 
 # 12 samples at 0.01 s, a PWM step from 0 to 50 % at row 3, the encoder counting 0, then 7 per sample.
 GOOD = "# a comment\n\ntime,pwm,counts\n" + "\n".join(
@@ -59,8 +60,8 @@ def test_broken_files_are_named_precisely(text, needle):
     (lambda t: t, ("time", "pwm", "speed"), "missing column 'speed' (encoder counts per sample): the file has the "
                                            "columns ['time', 'pwm', 'counts']"),
     (lambda t: _with_row(t, 6, "0.055,50,7"), ("time", "pwm", "counts"),
-     "non-uniform sampling in column 'time': from row 5 to row 6 the time steps by 0.015 s"),
-    (lambda t: _with_row(t, 2, "0.00,0,0"), ("time", "pwm", "counts"), "time must increase"),
+     "non-uniform sampling in the time column 'time': from row 5 to row 6 the time steps by 0.015 s"),
+    (lambda t: _with_row(t, 2, "0.00,0,0"), ("time", "pwm", "counts"), "the time column 'time' must increase"),
     (lambda t: t.replace(",50,", ",0,"), ("time", "pwm", "counts"),
      "no step: the PWM column 'pwm' is 0 % on every row"),
 ])
@@ -83,3 +84,63 @@ def test_guess_columns_by_name_or_order():
     assert guess_columns(["x", "y", "z"]) == ("x", "y", "z", "speed (°/s)")
     with pytest.raises(ValueError, match="missing column: the file has the columns"):
         guess_columns(["time", "pwm"])
+
+
+# --- Files as Excel writes them ------------------------------------------------------------------------------------
+# Excel's "CSV UTF-8" starts with a byte-order mark; its plain "CSV" is the Windows code page (cp1252 in Western
+# locales); both end lines with CR LF. In a locale whose decimal mark is a comma (Spanish, as in Colombia; German)
+# the list separator is a semicolon and numbers are written "0,01".
+_TIMES = [0.01 * i for i in range(12)]
+_PWM = [0.0 if i < 2 else 50.0 for i in range(12)]
+_SPEED = [0.0 if i < 3 else 12.5 + 0.25 * i for i in range(12)]
+
+
+def _excel(sep: str, decimal: str, encoding: str, header: str) -> bytes:
+    def num(v: float) -> str:
+        return f"{v:g}".replace(".", decimal)
+    rows = [header] + [sep.join(num(v) for v in row) for row in zip(_TIMES, _PWM, _SPEED, strict=True)]
+    return ("\r\n".join(rows) + "\r\n").encode(encoding)
+
+
+@pytest.mark.parametrize("sep,decimal,encoding,header", [
+    (",", ".", "utf-8-sig", "time_s,pwm_percent,speed_deg_s"),  # English, CSV UTF-8 (BOM)
+    (",", ".", "cp1252", "tiempo (s),PWM (%),velocidad (°/s)"),  # English locale, plain CSV, a ° in cp1252
+    (";", ",", "cp1252", "tiempo (s);PWM (%);velocidad (°/s)"),  # Spanish locale, plain CSV
+    (";", ",", "utf-8-sig", "tiempo_s;pwm_porcentaje;velocidad_grados_s"),  # Spanish locale, CSV UTF-8
+    ("\t", ",", "utf-8", "t\tu\ty"),  # tab-separated with decimal commas ("Text (tab delimited)")
+])
+def test_files_as_excel_writes_them(sep, decimal, encoding, header):
+    data = _excel(sep, decimal, encoding, header)
+    table = read_step_csv(decode_csv(data))
+    assert table.names == tuple(h.strip() for h in header.split(sep)) and table.rows == 12
+    values = list(table.columns.values())
+    np.testing.assert_allclose(values[0], _TIMES)
+    np.testing.assert_allclose(values[1], _PWM)
+    np.testing.assert_allclose(values[2], _SPEED)
+    assert table.lines[0] == 2
+
+
+def test_decode_csv_reads_utf8_with_a_bom_and_cp1252():
+    assert decode_csv("\ufeffvelocidad (°/s)".encode()) == "velocidad (°/s)"
+    assert decode_csv("velocidad (°/s)".encode("cp1252")) == "velocidad (°/s)"
+    assert decode_csv(b"\x81\x8d") == "\x81\x8d"  # bytes cp1252 leaves undefined: Latin-1
+
+
+def test_a_file_without_a_header_is_refused():
+    headerless = "\n".join(GOOD.splitlines()[3:])
+    with pytest.raises(ValueError) as err:
+        read_step_csv(headerless)
+    assert "the first line looks like numbers" in str(err.value)
+    assert "add a header line such as `time_s,pwm_percent,speed_deg_s`" in str(err.value)
+    with pytest.raises(ValueError, match="looks like numbers"):
+        read_step_csv(_excel(";", ",", "cp1252", "0;0;0").decode("cp1252"))
+
+
+def test_a_wrong_field_count_names_the_separator():
+    with pytest.raises(ValueError, match=r"has 2 fields, the header has 3 \(separated by semicolons\)"):
+        read_step_csv(_with_row(GOOD.replace(",", ";"), 5, "0.05;50"))
+
+
+def test_the_accepted_formats_name_separators_decimal_commas_and_encodings():
+    for word in ("header", "commas", "semicolons", "tabs", "decimal comma", "UTF-8", "Windows-1252"):
+        assert word in ACCEPTED_FORMATS

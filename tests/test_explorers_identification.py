@@ -5,9 +5,12 @@ from __future__ import annotations
 
 import html
 import json
+import math
 
+import control as ct
 import numpy as np
 import pytest
+from user_words import assert_user_words, visible_text
 
 import cdpr
 from cdpr.explorers import IdentificationApp, TuningApp
@@ -75,6 +78,11 @@ def test_broken_csv_changes_nothing_but_the_message(estimation, edit, needle):
     assert needle in app.upload_message.value
     assert "cdpr-error" in app.upload_message.value and "Traceback" not in app.upload_message.value
     assert app.numbers == before and app.table_name == "good.csv" and app.source.value == "uploaded file"
+    # the fit still shown is good.csv's: marked as not updated, the figure veiled, until an input changes
+    assert "cdpr-not-updated" in app.output.value and "bad.csv was not loaded" in app.output.value
+    assert "still good.csv" in app.output.value and app.staleness.stale
+    app.measurement.value = "instantaneous"
+    assert "cdpr-not-updated" not in app.output.value and not app.staleness.stale
 
 
 def test_a_wrong_column_choice_or_a_file_without_a_step_shows_a_message_and_recovers(estimation):
@@ -82,7 +90,8 @@ def test_a_wrong_column_choice_or_a_file_without_a_step_shows_a_message_and_reco
     app.load_csv(_csv(estimation), "good.csv")
     good = dict(app.numbers)
     app.time_column.value = "pwm_percent"  # not a clock: the app says so in place of the results
-    assert app.result is None and "time must increase" in app.error and "cdpr-error" in app.output.value
+    assert app.result is None and "the time column 'pwm_percent' must increase" in app.error
+    assert "cdpr-error" in app.output.value
     app.time_column.value = "time_s"
     assert app.numbers == good
     text = "t,u,y\n" + "\n".join(f"{0.01 * i:.2f},50,{i}" for i in range(20))
@@ -118,3 +127,88 @@ def test_identification_shows_the_models_own_description():
     app = IdentificationApp()
     assert html.escape(str(app.result.model)) in app.output.value
     assert json.loads(model_json(app.result))["description"] == str(app.result.model)
+
+
+def _upload(app, name, data: bytes):
+    app._on_upload({"new": [{"name": name, "content": data}]})
+
+
+def test_a_spanish_excel_file_uploads_and_fits_as_its_numbers(estimation):
+    """Semicolons, decimal commas, CR LF and cp1252 (Excel's "CSV" in a Spanish locale)."""
+    d = estimation
+    rows = ["tiempo (s);PWM (%);velocidad (°/s)"] + [
+        f"{t:.2f};{u:g};{float(v)!r}".replace(".", ",")
+        for t, u, v in zip(d.time, d.pwm_percent, d.speed_deg_s, strict=True)]
+    app = IdentificationApp()
+    _upload(app, "ensayo motor.csv", ("\r\n".join(rows) + "\r\n").encode("cp1252"))
+    assert "cdpr-upload-ok" in app.upload_message.value and "ensayo motor.csv" in app.upload_message.value
+    assert app.output_kind.value == "speed (°/s)"
+    ref = cdpr.identify_first_order(d.time, d.pwm_percent, d.speed_deg_s)
+    assert app.numbers["gain"] == pytest.approx(ref.gain, rel=1e-9)
+
+
+def test_the_upload_help_lists_the_accepted_formats():
+    text = visible_text(IdentificationApp().upload_message.value)
+    assert "semicolons" in text and "decimal comma" in text and "header line" in text
+
+
+def _first_order_csv(seed=2):
+    """Synthetic first-order data from python-control: 25/(s + 3) sampled instantaneously at 0.01 s, a 60 % PWM
+    step at 0.5 s, seeded white noise of 5 °/s (labelled synthetic)."""
+    t = np.arange(600) * 0.01
+    u = np.where(t < 0.5, 0.0, 60.0)
+    y = ct.forced_response(ct.c2d(ct.tf([25.0], [1.0, 3.0]), 0.01), t, u).outputs
+    y = y + np.random.default_rng(seed).normal(0.0, 5.0, t.size)
+    return "# synthetic\ntime_s,pwm_percent,speed_deg_s\n" + "\n".join(
+        f"{a:.2f},{b:g},{float(c)!r}" for a, b, c in zip(t, u, y, strict=True))
+
+
+def test_a_parameter_the_data_do_not_determine_is_flagged_with_the_simpler_model():
+    app = IdentificationApp()
+    assert app.load_csv(_first_order_csv(), "first.csv")
+    app.measurement.value = "instantaneous"
+    assert "cdpr-fit-warning" not in app.output.value  # one pole: every parameter determined
+    app.model.value = "second order"
+    p = app.result.model.parameters()["second_pole"]
+    assert not p.determined and (p.at_limit or p.standard_error > p.value)
+    text = visible_text(app.output.value)
+    assert "The data do not determine the fast pole: the first-order model is enough." in text
+    assert "Fast pole (not determined)" in text and "Slow pole (not determined)" not in text
+    app.model.value = "first order with dead time"
+    assert "do not determine the dead time: the first-order model is enough" in visible_text(app.output.value)
+    assert not app.result.model.parameters()["delay"].determined
+
+
+def test_a_fit_run_to_its_bound_is_flagged():
+    """Noise-free first-order data: the fast pole runs to the search's bound, 10⁴/T = 10⁶ 1/s."""
+    t = np.arange(300) * 0.01
+    u = np.where(t < 0.5, 0.0, 60.0)
+    y = ct.forced_response(ct.c2d(ct.tf([25.0], [1.0, 3.0]), 0.01), t, u).outputs
+    m = cdpr.identify_second_order(t, u, y, measurement="instantaneous")
+    p = m.parameters()["second_pole"]
+    assert not p.determined
+    assert p.at_limit or p.standard_error > p.value
+    assert cdpr.fit_warnings(m) == ("the data do not determine the fast pole: the first-order model is enough",)
+    assert math.isclose(m.pole, 3.0, rel_tol=1e-3)
+
+
+def test_every_bad_input_is_said_in_the_users_words(estimation):
+    app = IdentificationApp()
+    app.encoder_ppr.text.value = 0.0
+    assert_user_words(app.encoder_ppr.message.value, "Encoder (counts/rev)")
+    headerless = "\n".join(_csv(estimation).splitlines()[2:])
+    for name, text, label in (("no header.csv", headerless, "header line"),
+                              ("short.csv", "t,u,y\n1,2,3", "data rows"),
+                              ("fields.csv", _csv(estimation).replace("\n0.05,", "\n0.05,1,", 1), "fields")):
+        assert not app.load_csv(text, name)
+        assert_user_words(app.upload_message.value, name)
+        assert label in visible_text(app.upload_message.value)
+    assert app.load_csv(_csv(estimation), "good.csv")
+    app.time_column.value = "pwm_percent"
+    assert_user_words(app.output.value, "time column")
+    app.time_column.value = "time_s"
+    app.pwm_column.value = "encoder_counts"
+    app.output_column.value = "pwm_percent"
+    app.output_kind.value = "speed (°/s)"
+    if app.result is None:  # a fit that falls or does not converge says so in words
+        assert_user_words(app.output.value)

@@ -54,6 +54,7 @@ __all__ = [
     "paper_settling_targets",
     "PAPER_SETTLING_INFERRED",
     "closed_loop",
+    "difference_equation",
     "loop_metrics",
     "settling_time",
     "critically_damped_settling_factor",
@@ -258,6 +259,42 @@ def closed_loop(controller: ct.TransferFunction, plant: ct.TransferFunction) -> 
         Continuous plant, discretised with ``control.c2d(plant, dt, "zoh")``.
     """
     return ct.feedback(controller * ct.c2d(plant, controller.dt, method="zoh"), 1)
+
+
+def difference_equation(controller: ct.TransferFunction, output: str = "u", error: str = "e") -> str:
+    """A discrete controller as the difference equation a microcontroller runs, as text.
+
+    ``C(z) = (b0 + b1 z⁻¹ + …) / (1 + a1 z⁻¹ + …)`` becomes
+    ``u[k] = -a1 u[k-1] - … + b0 e[k] + b1 e[k-1] + …`` (terms with a zero coefficient left out).
+
+    Parameters
+    ----------
+    controller : control.TransferFunction
+        Discrete SISO controller (e.g. :func:`pid_tf`), proper.
+    output, error : str
+        The names of its output (PWM %) and input (error, degrees).
+
+    Examples
+    --------
+    A PI with backward Euler, ``P + I dt z/(z - 1)`` with P = 2, I = 10, dt = 0.01 s:
+    ``u[k] = u[k-1] + (P + I dt) e[k] - P e[k-1]``.
+
+    >>> difference_equation(pid_tf(PIDGains(P=2.0, I=10.0), 0.01))
+    'u[k] = u[k-1] + 2.1 e[k] - 2 e[k-1]'
+    """
+    num = np.trim_zeros(np.asarray(controller.num[0][0], float), "f")
+    den = np.asarray(controller.den[0][0], float)
+    if not (controller.isdtime(strict=True) and den.size >= num.size and den[0] != 0):
+        raise ValueError("controller must be a proper discrete transfer function")
+    b = np.r_[np.zeros(den.size - num.size), num] / den[0]
+    a = den / den[0]
+    terms = [(-c, f"{output}[k-{i}]") for i, c in enumerate(a) if i and c != 0]
+    terms += [(c, f"{error}[k{'-' + str(i) if i else ''}]") for i, c in enumerate(b) if c != 0]
+    text = ""
+    for c, name in terms:
+        mag = "" if math.isclose(abs(c), 1.0, rel_tol=1e-12) else f"{abs(c):.8g} "
+        text += (f"{'-' if c < 0 else ''}{mag}{name}" if not text else f" {'-' if c < 0 else '+'} {mag}{name}")
+    return f"{output}[k] = {text or '0'}"
 
 
 def critically_damped_settling_factor(threshold: float = 0.02) -> float:

@@ -37,7 +37,7 @@ from .pid import (
     settling_time,
 )
 
-__all__ = ["TunedController", "tune_controller", "fastest_controller", "pi_settling_bound",
+__all__ = ["TunedController", "OutOfReach", "tune_controller", "fastest_controller", "pi_settling_bound",
            "critically_damped_derivative"]
 
 
@@ -64,6 +64,35 @@ class TunedController:
     target: float
     metrics: LoopMetrics
     damping_target: float = 1.0
+
+
+class OutOfReach(ValueError):
+    """No loop of the structure and damping settles in the time asked: what :func:`tune_controller` and
+    :func:`fastest_controller` raise then, with the numbers a message in other words needs.
+
+    Parameters
+    ----------
+    message : str
+        The message (in the API's names).
+    structure : str
+        'PI', 'PD' or 'PID'.
+    damping : float
+        The damping ratio ζ asked for (1: critically damped).
+    target : float
+        The settling time asked for, s (inf: any, for :func:`fastest_controller`).
+    closest : float
+        The settling time of the closest admissible loop found, s (inf: none settles).
+    fastest : float or None
+        For a target faster than every admissible loop: the fastest one's settling time, s.
+    pi_bound : float or None
+        For a PI on ``K/(s (s + a))``: the no-overshoot bound of :func:`pi_settling_bound`, s.
+    """
+
+    def __init__(self, message: str, structure: str, damping: float, target: float, closest: float,
+                 fastest: float | None = None, pi_bound: float | None = None) -> None:
+        super().__init__(message)
+        self.structure, self.damping, self.target, self.closest = structure, damping, target, closest
+        self.fastest, self.pi_bound = fastest, pi_bound
 
 
 _DAMPING_SLACK = 0.99  # below ζ = 1: every closed-loop pole at damping >= 0.99 ζ
@@ -244,7 +273,8 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
     Raises
     ------
     ValueError
-        For bad arguments, or if no loop of that structure and damping settles within 5 % of the target. The
+        For bad arguments; :class:`OutOfReach` if no loop of that structure and damping settles within 5 % of
+        the target. The
         message gives the closest settling time that exists (for a target faster than every such loop,
         :func:`fastest_controller`'s) and, for a PI on ``K/(s (s + a))``, why: its poles sum to ``-a``
         (:func:`pi_settling_bound`).
@@ -288,9 +318,10 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
     reached = math.isfinite(metrics.settling_time) and _shortfall(metrics.poles, dt, damping) == 0
     if not (reached and abs(metrics.settling_time / settling_time_target - 1) <= 0.05):
         kind = "critically damped" if damping == 1.0 else f"damping {damping:g}"
-        raise ValueError(f"settling_time_target = {settling_time_target} s was not reached by a {kind} "
-                         f"{structure} on this plant (closest found: "
-                         f"{metrics.settling_time if reached else math.inf:.3g} s)")
+        closest = metrics.settling_time if reached else math.inf
+        raise OutOfReach(f"settling_time_target = {settling_time_target} s was not reached by a {kind} "
+                         f"{structure} on this plant (closest found: {closest:.3g} s)", structure, damping,
+                         settling_time_target, closest)
     return TunedController(gains, ctrl, float(settling_time_target), metrics, float(damping))
 
 
@@ -299,7 +330,10 @@ def _search_target(plant: ct.TransferFunction, structure: str, target: float, me
     """Gains of the global search for ``target``; ValueError (the fastest loop that exists, and why) if too fast."""
     fastest = fastest_controller(plant, structure, method, damping, dt=dt).metrics.settling_time
     if target < (1 - 0.05) * fastest:
-        raise ValueError(_too_fast(plant, structure, target, damping, fastest))
+        a = _integrator_pole(plant)
+        bound = pi_settling_bound(a) if structure == "PI" and a is not None else None
+        raise OutOfReach(_too_fast(plant, structure, target, damping, fastest), structure, damping, target,
+                         fastest, fastest, bound)
     names = _PARAMS[structure]
     loop = (names, *_sampled_plant(plant, dt), dt, method, int(round(max(10 * target, 10.0) / dt)))
     theta = _global_search(lambda th: _penalised_settling(th, loop, damping, target), theta0)
@@ -362,7 +396,7 @@ def fastest_controller(plant: ct.TransferFunction, structure: str, method: str =
     Raises
     ------
     ValueError
-        For bad arguments, or if no admissible loop of the scan settles within 60 s.
+        For bad arguments; :class:`OutOfReach` if no admissible loop of the scan settles within 60 s.
 
     Examples
     --------
@@ -382,8 +416,8 @@ def fastest_controller(plant: ct.TransferFunction, structure: str, method: str =
     starts = [_initial_gains(structure, plant, w) for w in np.geomspace(0.01, 0.1 * math.pi / dt, 40)]
     slowness = [_penalised_settling(th, scan, damping) for th in starts]
     if min(slowness) >= 1e3:
-        raise ValueError(f"no {structure} with {_admissible_text(damping)} settles "
-                         f"within {_SCAN_HORIZON:g} s on this plant")
+        raise OutOfReach(f"no {structure} with {_admissible_text(damping)} settles within {_SCAN_HORIZON:g} s on "
+                         "this plant", structure, damping, math.inf, math.inf)
     horizon = max(3 * min(slowness), 100 * dt)
     loop = (names, gd_num, gd_den, dt, method, int(round(horizon / dt)))
     theta = _global_search(lambda th: _penalised_settling(th, loop, damping), starts[int(np.argmin(slowness))])

@@ -31,21 +31,24 @@ import control as ct
 import ipywidgets as widgets
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.patches import Rectangle
 
 import cdpr
 from cdpr.units import PAPER_ENCODER_PPR
 
 from ..identification.datafile import (
+    ACCEPTED_FORMATS,
     OUTPUT_KINDS,
     StepSeries,
     StepTable,
+    decode_csv,
     guess_columns,
     read_step_csv,
     shipped_series,
     step_series,
 )
 from ..identification.fitting import FirstOrderModel
-from ..identification.structures import SecondOrderModel
+from ..identification.structures import SecondOrderModel, fit_warnings
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box
 
 __all__ = [
@@ -65,6 +68,46 @@ _UPLOADED = "uploaded file"
 _KEY = ("Top: the measured speed (grey) and the identified model's simulated speed (blue) for the same PWM "
         "input. Bottom: the residuals, measured minus simulated. Run it live with <code>make app</code> (Voilà) "
         "or <code>make lab</code>.")
+_NOT_UPDATED = "<div class='cdpr-error cdpr-not-updated'><b>Not updated:</b> {}</div><div style='opacity:0.4'>{}</div>"
+
+
+class _Staleness:
+    """Marks an explorer's result as not updated (a white veil and the reason over the figure, the table
+    greyed) until the next result replaces it.
+
+    Parameters
+    ----------
+    explorer : Explorer
+        Its figure gets the veil (hidden until :meth:`mark`).
+    """
+
+    def __init__(self, explorer: Explorer) -> None:
+        self.explorer = explorer
+        fig = explorer.figure.fig
+        self._veil = fig.add_artist(Rectangle((0.0, 0.0), 1.0, 1.0, transform=fig.transFigure, color="white",
+                                              alpha=0.7, zorder=10, visible=False))
+        self._text = fig.text(0.5, 0.5, "", ha="center", va="center", color="#a00", fontsize="medium", wrap=True,
+                              zorder=11, visible=False)
+        self.stale = False
+
+    def mark(self, reason: str, grey_table: bool = True) -> None:
+        """Veil the figure with "not updated: ``reason``" and (when ``grey_table``) grey the table under it."""
+        e = self.explorer
+        if grey_table:
+            e.output.value = _NOT_UPDATED.format(html.escape(reason, quote=False), e.output.value)
+        short = reason if len(reason) < 160 else reason[:157] + "…"
+        self._text.set_text(f"not updated: {short}")
+        self._set(True)
+        e.figure.render()
+
+    def clear(self) -> None:
+        """Remove the veil (the next render shows the figure as drawn)."""
+        self._set(False)
+
+    def _set(self, on: bool) -> None:
+        self.stale = on
+        self._veil.set_visible(on)
+        self._text.set_visible(on)
 
 
 # ------------------------------------------------------------- the model
@@ -130,11 +173,12 @@ def plant_from_json(text: str) -> tuple[ct.TransferFunction, str]:
         doc = json.loads(text)
         num, den = doc["velocity_tf"]["num"], doc["velocity_tf"]["den"]
         coeffs = np.array([*num, *den], dtype=float)
-    except (json.JSONDecodeError, KeyError, TypeError) as err:
-        raise ValueError(f"not a model of the identification explorer (velocity_tf num/den expected): {err}") \
-            from None
+    except (json.JSONDecodeError, KeyError, TypeError):
+        raise ValueError("not a model saved by the identification explorer (its transfer function is missing "
+                         "or unreadable); download the model there and load that file") from None
     if not (doc.get("kind") == "cdpr identified motor model" and np.all(np.isfinite(coeffs)) and den and den[0]):
-        raise ValueError("not a model of the identification explorer (kind, finite num/den with den[0] != 0)")
+        raise ValueError("not a model saved by the identification explorer (its kind or its transfer function's "
+                         "coefficients are wrong); download the model there and load that file")
     plant = ct.tf(num, [*den, 0.0], inputs="PWM %", outputs="angle (°)", name="eq 12")  # velocity × 1/s
     delay = doc.get("parameters", {}).get("delay", {}).get("value", 0.0)
     note = f", dead time {delay:.3g} s left out" if delay else ""
@@ -178,8 +222,8 @@ class IdentificationApp(Explorer):
         self.upload = widgets.FileUpload(accept=".csv", multiple=False, description="Upload CSV",
                                          layout={"width": "auto"})
         self.upload.add_class("cdpr-upload")
-        self.upload_message = widgets.HTML("<span style='font-size:small'>A CSV: a header line, then one row per "
-                                           "sample; time (s), PWM (%), counts per sample or speed.</span>")
+        self.upload_message = widgets.HTML(f"<span style='font-size:small'>A CSV with time (s), PWM (%) and encoder "
+                                           f"counts per sample or a speed: {html.escape(ACCEPTED_FORMATS)}.</span>")
         self.upload_message.add_class("cdpr-upload-message")
         self.time_column = choice(widgets.Dropdown, ("—",), "—", "Time column (s)", "time_column")
         self.pwm_column = choice(widgets.Dropdown, ("—",), "—", "PWM column (%)", "pwm_column")
@@ -197,9 +241,17 @@ class IdentificationApp(Explorer):
                   ("Columns of the uploaded file", list(self._columns)),
                   ("Model", [self.model, self.measurement])]
         self._build("Identification of the drive motor from a PWM step", groups, view, _KEY)
+        self.staleness = _Staleness(self)
         self.watch(self.source, *self._columns, self.model, self.measurement)
         self.upload.observe(self._on_upload, names="value")
         self.update()
+
+    def update(self, draw: bool = True) -> None:
+        """Recompute and show (the figure veiled as not updated when the inputs give an error)."""
+        self.staleness.clear()
+        super().update(draw)
+        if self.result is None and draw:
+            self.staleness.mark(self.error, grey_table=False)
 
     # ---------------------------------------------------------- the data
     def load_csv(self, text: str, name: str = "uploaded file") -> bool:
@@ -224,6 +276,8 @@ class IdentificationApp(Explorer):
             series = step_series(table, *columns, encoder_ppr=float(self.encoder_ppr.value), source=name)
         except (ValueError, TypeError) as err:
             self.upload_message.value = error_box(f"{name} was not loaded", err)
+            kept = f"the data in use are still {self.result.series.source}" if self.result is not None else ""
+            self.staleness.mark(f"{name} was not loaded ({err}); {kept}" if kept else f"{name} was not loaded")
             return False
         with self.hold_updates():
             self.table, self.table_name = table, name
@@ -242,13 +296,7 @@ class IdentificationApp(Explorer):
         if not change["new"]:
             return
         item = change["new"][0]
-        try:
-            text = bytes(item["content"]).decode("utf-8")
-        except UnicodeDecodeError:
-            self.upload_message.value = error_box(f"{item['name']} was not loaded",
-                                                  ValueError("the file is not UTF-8 text"))
-            return
-        self.load_csv(text, item["name"])
+        self.load_csv(decode_csv(bytes(item["content"])), item["name"])
 
     def series(self) -> StepSeries:
         """The data in use (raises ValueError when the chosen columns do not form a step experiment)."""
@@ -268,14 +316,18 @@ class IdentificationApp(Explorer):
     def rows(self, result: IdentificationView) -> list[tuple[str, float, str, str]]:
         rows = [("Fit (MATLAB compare)", result.model.fit_percent, "%", "fit")]
         for name, p in result.model.parameters().items():
-            rows += [(p.label, p.value, p.unit, name), ("± standard error", p.standard_error, p.unit, f"{name}_std")]
+            label = p.label if p.determined else f"{p.label} (not determined)"
+            rows += [(label, p.value, p.unit, name), ("± standard error", p.standard_error, p.unit, f"{name}_std")]
         rms = float(np.sqrt(np.mean(result.residuals ** 2)))
         return rows + [("RMS residual", rms, "°/s", "rms_residual")]
 
     def notes(self, result: IdentificationView) -> str:
         s = result.series
         payload = base64.b64encode(model_json(result).encode("utf-8")).decode("ascii")
-        return (f"<p class='cdpr-model'>{html.escape(result.model_name)}: {html.escape(str(result.model))}</p>"
+        warnings = "".join(f"<p class='cdpr-warning cdpr-fit-warning'>{html.escape(w.capitalize())}.</p>"
+                           for w in fit_warnings(result.model))
+        model = f"{html.escape(result.model_name)}: {html.escape(str(result.model))}"
+        return (f"{warnings}<p class='cdpr-model'>{model}</p>"
                 f"<p>{html.escape(s.source)}: {s.t.size} samples at {s.dt:g} s. "
                 "Standard errors from the least-squares Jacobian (optimistic when the residuals are "
                 "correlated).</p><p><a download='cdpr_motor_model.json' class='cdpr-download' "

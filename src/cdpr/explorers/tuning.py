@@ -1,18 +1,25 @@
 """The tuning explorer (chapter 3.3.2): a PID, PI or PD on the motor, its discrete closed-loop step.
 
-Gains come from sliders, from Table 4 (:func:`cdpr.paper_gains`) or from a
-settling-time and damping specification through :func:`cdpr.tune_controller`; the
-controller is discretised by :func:`cdpr.pid_tf` and closed around the plant
-(eq. 12, ``cdpr.paper_motor().position_tf``, or a model identified in the
+Gains come from sliders, from Table 4 (:func:`cdpr.paper_gains`), from a
+settling-time and damping specification through :func:`cdpr.tune_controller`, or
+from a controller saved here (:func:`controller_json`); the controller is
+discretised by :func:`cdpr.pid_tf` and closed around the plant (eq. 12,
+``cdpr.paper_motor().position_tf``, or a model identified in the
 identification explorer) by :func:`cdpr.closed_loop`. Shown: the step
-response, settling time and overshoot (:func:`cdpr.loop_metrics`), ITAE and
-ê of the step (:func:`cdpr.itae`, :func:`cdpr.relative_error`), the
-closed-loop poles, and a warning when the loop is unstable.
+response and the control effort (PWM %) it takes, settling time and overshoot
+(:func:`cdpr.loop_metrics`), ITAE and ê of the step (:func:`cdpr.itae`,
+:func:`cdpr.relative_error`), the open loop's Bode plot with its gain and phase
+margins (``control.frequency_response``, ``control.stability_margins``), the
+closed-loop poles, a warning when the loop is unstable, and the controller to
+download (JSON) with its difference equation (:func:`cdpr.difference_equation`).
+Everything is computed in :meth:`TuningApp.compute`; the figure only draws it.
 """
 
 from __future__ import annotations
 
+import base64
 import html
+import json
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -27,26 +34,35 @@ import cdpr
 from cdpr.units import PAPER_DT
 
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box
-from .identification import plant_from_json
+from .identification import _Staleness, plant_from_json
 
-__all__ = ["TuningApp", "LoopView", "tuning_app"]
+__all__ = ["TuningApp", "LoopView", "controller_json", "controller_from_json", "tuning_app"]
 
 _PAPER_PLANT = "eq. 12 (paper)"
 _IDENTIFIED = "identified model"
-_KEY = ("Top: the discrete closed loop's response to a unit step of the position reference (the output between "
-        "samples is not drawn); dashes: the 2 % band. Bottom: the closed-loop poles in the z-plane with the unit "
-        "circle; a pole outside it makes the loop unstable. Run it live with <code>make app</code> (Voilà) or "
-        "<code>make lab</code>.")
+_KEY = ("Top left: the discrete closed loop's response to a step of the position reference (the output between "
+        "samples is not drawn); dashes: the 2 % band. Top right: the PWM the controller asks for during that step "
+        "(dashes: the ±100 % the motor driver can give). Middle and bottom left: the Bode plot of the open loop "
+        "(controller times the sampled plant) up to the Nyquist frequency, the gain margin at the phase crossover "
+        "and the phase margin at the gain crossover marked. Right: the closed-loop poles in the z-plane with the "
+        "unit circle; a pole outside it makes the loop unstable. Run it live with <code>make app</code> (Voilà) "
+        "or <code>make lab</code>.")
 _GAINS = {"P": ("P (PWM % per °)", 0.0, 3.0, 0.0005),
           "I": ("I (PWM % per ° s)", 0.0, 0.1, 0.00001),
           "D": ("D (PWM % s per °)", 0.0, 1.0, 0.0005),
           "N": ("N, filter (rad/s)", 1.0, 1000.0, 0.1)}
+#: The Discretisation menu: label → the method of :func:`cdpr.pid_tf`.
+_METHODS = (("backward Euler", "backward_euler"), ("forward Euler", "forward_euler"), ("Tustin", "tustin"),
+            ("matched", "matched"))
+_METHOD_LABEL = {v: k for k, v in _METHODS}
 _DIVERGED = 1e6  # an unstable response is drawn until it grows past this
+_BODE_POINTS = 200
+_CONTROLLER_KIND = "cdpr controller"
 
 
 @dataclass(frozen=True)
 class LoopView:
-    """What the tuning explorer shows.
+    """What the tuning explorer shows, all computed by :meth:`TuningApp.compute`.
 
     Attributes
     ----------
@@ -57,6 +73,8 @@ class LoopView:
         Continuous position plant.
     t, y : ndarray
         Step response of the closed loop at the samples (unit step reference).
+    effort : ndarray
+        The controller's output during that step (PWM % per degree of step).
     poles : ndarray
         Closed-loop z-plane poles.
     metrics : cdpr.LoopMetrics or None
@@ -65,6 +83,14 @@ class LoopView:
         ITAE of the step response (eq. 13, position unit · s²); NaN when unstable.
     relative_error : float
         ê of the step response (eq. 14, %); NaN when unstable.
+    omega, magnitude, phase : ndarray
+        The open loop's frequency response: rad/s (up to the Nyquist frequency), gain (ratio), phase (degrees,
+        unwrapped).
+    gain_margin, phase_margin : float
+        ``control.stability_margins`` of the open loop's frequency response: gain margin (ratio; inf: none), phase margin (degrees;
+        inf: none).
+    phase_crossover, gain_crossover : float
+        Where they are measured, rad/s (NaN: no crossover).
     """
 
     gains: cdpr.PIDGains
@@ -72,15 +98,74 @@ class LoopView:
     plant: ct.TransferFunction
     t: np.ndarray
     y: np.ndarray
+    effort: np.ndarray
     poles: np.ndarray
     metrics: cdpr.LoopMetrics | None
     itae: float
     relative_error: float
+    omega: np.ndarray
+    magnitude: np.ndarray
+    phase: np.ndarray
+    gain_margin: float
+    phase_margin: float
+    phase_crossover: float
+    gain_crossover: float
 
     @property
     def stable(self) -> bool:
         """All closed-loop poles strictly inside the unit circle."""
         return bool(np.all(np.abs(self.poles) < 1))
+
+
+def controller_json(gains: cdpr.PIDGains, controller: ct.TransferFunction, method: str) -> str:
+    """The controller as JSON (the tuner loads it back: :func:`controller_from_json`), with its discrete transfer
+    function and difference equation.
+
+    Parameters
+    ----------
+    gains : cdpr.PIDGains
+    controller : control.TransferFunction
+        Its discretisation (:func:`cdpr.pid_tf`), whose ``dt`` is the sample time.
+    method : str
+        The discretisation method, one of :data:`cdpr.PID_METHODS`.
+    """
+    doc = {"kind": _CONTROLLER_KIND, "structure": gains.structure,
+           "gains": {"P": gains.P, "I": gains.I, "D": gains.D, "N": gains.N},
+           "units": {"P": "PWM % per °", "I": "PWM % per ° s", "D": "PWM % s per °", "N": "rad/s"},
+           "form": "P + I/s + D N/(1 + N/s)", "method": method, "sample_time_s": float(controller.dt),
+           "discrete_tf": {"num": [float(c) for c in np.ravel(controller.num[0][0])],
+                           "den": [float(c) for c in np.ravel(controller.den[0][0])],
+                           "input": "error e = reference - position (°)", "output": "u, PWM %"},
+           "difference_equation": cdpr.difference_equation(controller)}
+    return json.dumps(doc, indent=1, ensure_ascii=False)
+
+
+def controller_from_json(text: str) -> tuple[cdpr.PIDGains, str, float]:
+    """The gains, discretisation method and sample time (s) of a :func:`controller_json` document.
+
+    Raises
+    ------
+    ValueError
+        If ``text`` is not such a document.
+    """
+    try:
+        doc = json.loads(text)
+        g = doc["gains"]
+        gains = cdpr.PIDGains(P=float(g["P"]), I=float(g["I"]), D=float(g["D"]),
+                              N=None if g["N"] is None else float(g["N"]))
+        method, dt = str(doc["method"]), float(doc["sample_time_s"])
+    except (json.JSONDecodeError, KeyError, TypeError, ValueError) as err:
+        raise ValueError(f"not a controller saved by the tuner (gains P, I, D, N, method and sample time "
+                         f"expected): {err}") from None
+    if doc.get("kind") != _CONTROLLER_KIND or method not in cdpr.PID_METHODS or not dt > 0:
+        raise ValueError("not a controller saved by the tuner (its kind, method or sample time is wrong)")
+    return gains, method, dt
+
+
+def _with_zeros(tf: ct.TransferFunction) -> tuple[np.ndarray, np.ndarray]:
+    """A discrete SISO ``tf``'s numerator (front-padded to the denominator's length) and denominator, for lfilter."""
+    num, den = np.asarray(tf.num[0][0], float), np.asarray(tf.den[0][0], float)
+    return np.r_[np.zeros(den.size - num.size), num], den
 
 
 class TuningApp(Explorer):
@@ -94,27 +179,30 @@ class TuningApp(Explorer):
     Attributes
     ----------
     structure : ipywidgets.ToggleButtons
-        'PID', 'PI' or 'PD' (the gains a structure lacks are not used).
+        'PID', 'PI' or 'PD' (the gains a structure lacks are not used; switching to a structure whose I or D is 0
+        sets Table 4's gains of that structure, so that the controller is one of that structure).
     gains : dict
         'P', 'I', 'D', 'N' → :class:`NumberInput`.
-    dt, horizon, settling_target, damping_target : NumberInput
-        Sample time (s), length of the simulated step (s), the specification's settling time (s) and damping
-        ratio ζ (1: critically damped, the paper's).
+    dt, horizon, step_size, settling_target, damping_target : NumberInput
+        Sample time (s), length of the simulated step (s), the step's size for the PWM plot (°), the
+        specification's settling time (s) and damping ratio ζ (1: critically damped, the paper's).
     method : ipywidgets.Dropdown
-        Discretisation (:data:`cdpr.PID_METHODS`).
+        Discretisation (its values are :data:`cdpr.PID_METHODS`).
     plant_choice : ipywidgets.ToggleButtons
         Eq. 12 or the identified model (once one is loaded: :meth:`use_model` or the JSON upload).
     preset, tune : ipywidgets.Button
         Table 4's gains; gains from the settling-time specification.
     numbers : dict
         ``settling_time`` (s), ``overshoot`` (%), ``rise_time`` (s), ``damping``, ``itae``,
-        ``relative_error`` (%), ``pole_radius`` (largest |pole|).
+        ``relative_error`` (%), ``pole_radius`` (largest |pole|), ``peak_pwm`` (%), ``gain_margin`` (dB) and
+        ``phase_margin`` (°) when they exist.
     """
 
     what_fails = "Cannot build this loop"
 
     def __init__(self, dpi: int = 100):
         paper = cdpr.paper_gains()["PID"]
+        self._keep_message = False
         self.structure = choice(widgets.ToggleButtons, ("PID", "PI", "PD"), "PID", "Structure", "structure")
         self.gains = {k: NumberInput(*spec, getattr(paper, k), f"gain_{k}") for k, spec in _GAINS.items()}
         self.preset = widgets.Button(description="Table 4 gains", tooltip="Set the gains of Table 4's controller")
@@ -122,33 +210,38 @@ class TuningApp(Explorer):
         self.settling_target = NumberInput("Settling time (s)", 0.1, 20.0, 0.01, 1.5, "settling_target")
         self.damping_target = NumberInput("Damping ratio ζ", 0.2, 1.0, 0.01, 1.0, "damping_target")
         self.tune = widgets.Button(description="Tune to the specification",
-                                   tooltip="cdpr.tune_controller: the step of a damping-ζ second-order loop, every "
-                                           "closed-loop pole at damping >= 0.99 ζ, a lower bound "
-                                           "(ζ = 1: every pole real)",
-                                   layout={"width": "auto"})
+                                   tooltip="Gains whose step matches a second-order step of that settling time and "
+                                           "damping, every closed-loop pole at least that damped (ζ = 1: every "
+                                           "pole real)", layout={"width": "auto"})
         self.tune.add_class("cdpr-tune")
         self.tune_message = widgets.HTML()
         self.tune_message.add_class("cdpr-tune-message")
-        self.method = choice(widgets.Dropdown, cdpr.PID_METHODS, "backward_euler", "Discretisation", "method")
+        self.method = choice(widgets.Dropdown, _METHODS, "backward_euler", "Discretisation", "method")
         self.dt = NumberInput("Sample time (s)", 0.001, 0.1, 0.001, PAPER_DT, "dt")
         self.horizon = NumberInput("Step shown (s)", 1.0, 60.0, 0.5, 6.0, "horizon")
+        self.step_size = NumberInput("Step size (°)", 1.0, 360.0, 1.0, 10.0, "step_size")
         self.plant_choice = choice(widgets.ToggleButtons, (_PAPER_PLANT,), _PAPER_PLANT, "Plant", "plant")
-        self.model_upload = widgets.FileUpload(accept=".json", multiple=False, description="Identified model",
-                                               layout={"width": "auto"})
+        self.model_upload = widgets.FileUpload(accept=".json", multiple=False,
+                                               description="Model or controller (JSON)", layout={"width": "auto"})
         self.model_upload.add_class("cdpr-model-upload")
-        self.model_message = widgets.HTML()
+        self.model_message = widgets.HTML("<span style='font-size:small'>A motor model saved by the identification "
+                                          "explorer, or a controller saved here.</span>")
         self.model_message.add_class("cdpr-model-message")
         self.identified: ct.TransferFunction | None = None
-        view = FigureView((6.0, 5.6), dpi)
+        view = FigureView((6.4, 6.4), dpi)
         self._init_plot(view.fig)
         groups = [("Controller", [self.structure, self.preset]),
                   ("Gains (parallel form P + I/s + D N/(1 + N/s))", list(self.gains.values())),
                   ("Gains by specification", [self.settling_target, self.damping_target, self.tune,
                                               self.tune_message]),
-                  ("Discretisation and plant", [self.method, self.dt, self.horizon, self.plant_choice,
-                                                self.model_upload, self.model_message])]
+                  ("Discretisation and plant", [self.method, self.dt, self.horizon, self.step_size,
+                                                self.plant_choice, self.model_upload, self.model_message])]
         self._build("Position controller of one drum", groups, view, _KEY)
-        self.watch(self.structure, *self.gains.values(), self.method, self.dt, self.horizon, self.plant_choice)
+        self.staleness = _Staleness(self)
+        self.watch(*self.gains.values(), self.method, self.dt, self.horizon, self.step_size, self.plant_choice)
+        self.settling_target.observe(self._spec_changed, names="value")
+        self.damping_target.observe(self._spec_changed, names="value")
+        self.structure.observe(self._on_structure, names="value")
         self.preset.on_click(lambda _b: self.set_paper_gains())
         self.tune.on_click(lambda _b: self.tune_to_spec())
         self.model_upload.observe(self._on_model_upload, names="value")
@@ -185,19 +278,57 @@ class TuningApp(Explorer):
         """Table 4's gains of the chosen structure."""
         self.set_gains(cdpr.paper_gains()[self.structure.value])
 
+    def _say(self, text: str) -> None:
+        """Show ``text`` under the Tune button (until an input changes)."""
+        self.tune_message.value = text
+
+    def _set_gains_for_message(self, gains: cdpr.PIDGains) -> None:
+        """:meth:`set_gains`, keeping the message about to be shown."""
+        self._keep_message = True
+        self.set_gains(gains)
+
+    def _spec_changed(self, _change: dict[str, Any]) -> None:
+        self.tune_message.value = ""
+
+    def _on_structure(self, change: dict[str, Any]) -> None:
+        if self._holding:
+            return
+        s, g = change["new"], self.gains
+        missing = [k for k in ("I", "D") if k in s and g[k].value == 0]
+        if not missing:
+            self.update()
+            return
+        self._set_gains_for_message(cdpr.paper_gains()[s])
+        self._say(f"<span style='font-size:small'>A {s} needs {' and '.join(missing)} above 0: Table 4's {s} gains "
+                  f"set (press “Tune to the specification” to tune it).</span>")
+
+    def _check_spec(self) -> None:
+        """The specification in the inputs' words (ValueError) before the tuner is called."""
+        target, dt = float(self.settling_target.value), float(self.dt.value)
+        if target <= 5 * dt:
+            raise ValueError(f"Settling time (s) {target:g} s is not more than 5 samples of the Sample time (s) "
+                             f"{dt:g} s: ask for more than {5 * dt:g} s or shorten the sample time")
+
     def tune_to_spec(self) -> None:
         """Gains from :func:`cdpr.tune_controller` for the settling-time and damping specification (a message if
         out of reach)."""
+        structure, damping = self.structure.value, float(self.damping_target.value)
         try:
-            tuned = cdpr.tune_controller(self.plant(), self.structure.value, float(self.settling_target.value),
-                                         self.method.value, damping=float(self.damping_target.value),
-                                         dt=float(self.dt.value))
-        except (ValueError, TypeError) as err:
-            self.tune_message.value = error_box("No such controller", err)
+            self._check_spec()
+            tuned = cdpr.tune_controller(self.plant(), structure, float(self.settling_target.value),
+                                         self.method.value, damping=damping, dt=float(self.dt.value))
+        except cdpr.OutOfReach as err:
+            self._say(error_box("Cannot tune", ValueError(_out_of_reach_text(err))))
             return
-        self.tune_message.value = (f"<span style='font-size:small'>tuned: settles in "
-                                   f"{tuned.metrics.settling_time:.3g} s, damping {tuned.metrics.damping:.3g}</span>")
-        self.set_gains(tuned.gains)
+        except (ValueError, TypeError) as err:
+            text = str(err) if "Sample time" in str(err) else (
+                f"no {structure} was found for these settings; try another Settling time (s), Damping ratio ζ, "
+                f"Sample time (s) or Discretisation")
+            self._say(error_box("Cannot tune", ValueError(text)))
+            return
+        self._set_gains_for_message(tuned.gains)
+        self._say(f"<span style='font-size:small'>tuned: settles in {tuned.metrics.settling_time:.3g} s, damping "
+                  f"{tuned.metrics.damping:.3g}</span>")
 
     def use_model(self, model_json: str) -> None:
         """Take an identified model (the identification explorer's JSON) as the plant (ValueError if unreadable).
@@ -215,38 +346,82 @@ class TuningApp(Explorer):
             self.plant_choice.value = _IDENTIFIED
         self.update()
 
+    def use_controller(self, text: str) -> None:
+        """Take a controller saved by :func:`controller_json`: its structure, gains, discretisation and sample time.
+
+        Parameters
+        ----------
+        text : str
+            The JSON document (ValueError if it is not one).
+        """
+        gains, method, dt = controller_from_json(text)
+        with self.hold_updates():
+            self.structure.value = gains.structure if gains.structure in ("PID", "PI", "PD") else "PID"
+            self.method.value, self.dt.value = method, dt
+        self.set_gains(gains)
+        self.model_message.value = (f"<span style='font-size:small'>controller loaded: {gains.structure}, "
+                                    f"{_METHOD_LABEL[method]}, {dt:g} s</span>")
+
     def _on_model_upload(self, change: dict[str, Any]) -> None:
         if not change["new"]:
             return
         item = change["new"][0]
         try:
-            self.use_model(bytes(item["content"]).decode("utf-8"))
+            text = bytes(item["content"]).decode("utf-8")
+            kind = json.loads(text).get("kind") if text.lstrip().startswith("{") else None
+            (self.use_controller if kind == _CONTROLLER_KIND else self.use_model)(text)
         except (ValueError, TypeError, UnicodeDecodeError) as err:
-            self.model_message.value = error_box(f"{item['name']} is not a model", err)
+            self.model_message.value = error_box(f"{item['name']} was not loaded", err)
 
     # ----------------------------------------------------------- numbers
+    def _check_filter(self, gains: cdpr.PIDGains, dt: float) -> None:
+        """An unstable forward-Euler derivative filter, in the inputs' words (ValueError)."""
+        if gains.D > 0 and gains.N is not None and self.method.value == "forward_euler" and gains.N * dt >= 2:
+            raise ValueError(f"N, filter {gains.N:g} rad/s × Sample time {dt:g} s = {gains.N * dt:.3g}: with the "
+                             f"forward Euler Discretisation the derivative filter is unstable from 2 on; lower N "
+                             f"below {2 / dt:g} rad/s, shorten the sample time, or choose another Discretisation")
+
     def compute(self) -> LoopView:
-        """Discrete loop, its step response, metrics and poles (raises ValueError for invalid inputs).
+        """Discrete loop, its step response and PWM, metrics, poles, Bode plot and margins (ValueError for invalid
+        inputs).
 
         A stable loop's step is the one :func:`cdpr.loop_metrics` measured (its ``t`` and ``y``); an unstable
         loop has no metrics, so its step is simulated here, only until it diverges.
         """
         gains, dt = self.controller_gains(), float(self.dt.value)
+        self._check_filter(gains, dt)
         controller = cdpr.pid_tf(gains, dt, self.method.value)
         plant = self.plant()
-        loop = cdpr.closed_loop(controller, plant)
+        open_loop = controller * ct.c2d(plant, dt, method="zoh")
+        loop = ct.feedback(open_loop, 1)  # = cdpr.closed_loop(controller, plant)
         poles = ct.poles(loop)
         radius = float(np.max(np.abs(poles)))
+        metrics = None
         if radius >= 1:
             t, y = _diverging_step(loop, float(self.horizon.value), radius)
-            return LoopView(gains, controller, plant, t, y, poles, None, math.nan, math.nan)
-        metrics = cdpr.loop_metrics(controller, plant, horizon=float(self.horizon.value))
-        ones = np.ones_like(metrics.t)
-        return LoopView(gains, controller, plant, metrics.t, metrics.y, poles, metrics,
-                        cdpr.itae(metrics.t, metrics.y, ones), cdpr.relative_error(metrics.y, ones))
+            itae = rel = math.nan
+        else:
+            metrics = cdpr.loop_metrics(controller, plant, horizon=float(self.horizon.value))
+            t, y = metrics.t, metrics.y
+            ones = np.ones_like(t)
+            itae, rel = cdpr.itae(t, y, ones), cdpr.relative_error(y, ones)
+        effort = lfilter(*_with_zeros(controller), 1.0 - y)
+        omega = np.geomspace(1e-2, math.pi / dt, _BODE_POINTS)
+        response = ct.frequency_response(open_loop, omega)
+        phase = np.degrees(np.unwrap(np.asarray(response.phase, float)))
+        # on the frequency response drawn (its "poly" method misses a PI's phase margin by 0.1°)
+        gm, pm, _sm, wpc, wgc, _wms = ct.stability_margins(response)
+        return LoopView(gains, controller, plant, t, y, effort, poles, metrics, itae, rel, omega,
+                        np.asarray(response.magnitude, float), phase, float(gm), float(pm), float(wpc), float(wgc))
 
     def rows(self, result: LoopView) -> list[tuple[str, float, str, str]]:
-        rows = [("Largest |pole|", float(np.max(np.abs(result.poles))), "", "pole_radius")]
+        rows = [("Largest |pole|", float(np.max(np.abs(result.poles))), "", "pole_radius"),
+                ("Peak PWM of the step", float(np.max(np.abs(result.effort))) * float(self.step_size.value), "%",
+                 "peak_pwm")]
+        if math.isfinite(result.gain_margin) and result.gain_margin > 0:
+            rows.append(("Gain margin", 20 * math.log10(result.gain_margin), "dB", "gain_margin"))
+        if math.isfinite(result.phase_margin):
+            rows.append(("Phase margin", result.phase_margin, "°", "phase_margin"))
         m = result.metrics
         if m is None:
             return rows
@@ -266,19 +441,62 @@ class TuningApp(Explorer):
                 "the position runs away (no settling time, overshoot, ITAE or ê exist).</p>")
         settled = ("" if result.metrics is None or math.isfinite(result.metrics.settling_time) else
                    "<p class='cdpr-warning'>Not settled within the step shown: lengthen it.</p>")
-        return (f"{warn}{settled}<p>{result.gains.structure} gains P = {result.gains.P:.4g}, "
+        peak = float(np.max(np.abs(result.effort))) * float(self.step_size.value)
+        saturates = ("" if peak <= 100 or not result.stable else
+                     f"<p class='cdpr-warning cdpr-saturates'>A {self.step_size.value:g}° step asks for {peak:.0f} % "
+                     "PWM: the driver saturates at 100 %, so the real step is slower than the one shown; take a "
+                     "smaller step or lower the gains.</p>")
+        doc = controller_json(result.gains, result.controller, self.method.value)
+        payload = base64.b64encode(doc.encode("utf-8")).decode("ascii")
+        equation = html.escape(cdpr.difference_equation(result.controller))
+        return (f"{warn}{settled}{saturates}<p>{result.gains.structure} gains P = {result.gains.P:.4g}, "
                 f"I = {result.gains.I:.4g}, D = {result.gains.D:.4g}, N = {result.gains.N or 0:.4g}; closed-loop "
-                f"poles (z): <span class='cdpr-poles'>{poles}</span></p>")
+                f"poles (z): <span class='cdpr-poles'>{poles}</span></p>"
+                f"<p>Difference equation (e: reference − position in °, u: PWM %, k: sample):<br>"
+                f"<code class='cdpr-difference-equation'>{equation}</code></p>"
+                f"<p><a download='cdpr_controller.json' class='cdpr-controller-download' "
+                f"href='data:application/json;base64,{payload}'>Download the controller (JSON; load it here "
+                "again)</a></p>")
+
+    def update(self, draw: bool = True) -> None:
+        """Recompute and show (the tuner's message cleared unless it describes this change; the figure veiled as
+        not updated when the inputs give an error)."""
+        if not self._keep_message:
+            self.tune_message.value = ""
+        self._keep_message = False
+        self.staleness.clear()
+        super().update(draw)
+        if self.result is None and draw:
+            self.staleness.mark(self.error, grey_table=False)
 
     # ----------------------------------------------------------- figure
     def _init_plot(self, fig: Figure) -> None:
-        self._ax_step, self._ax_poles = fig.subplots(2, 1, height_ratios=[1.0, 1.0])
+        axes = fig.subplot_mosaic([["step", "effort"], ["mag", "poles"], ["phase", "poles"]],
+                                  height_ratios=[1.0, 0.7, 0.7])
+        self._ax_step, self._ax_effort, self._ax_poles = axes["step"], axes["effort"], axes["poles"]
+        self._ax_mag, self._ax_phase = axes["mag"], axes["phase"]
         ax = self._ax_step
         (self._ref,) = ax.plot([], [], color="0.5", lw=1.0, label="reference")
         (self._step,) = ax.plot([], [], color="tab:blue", lw=1.5, drawstyle="steps-post", label="position")
         self._band = [ax.axhline(v, color="0.6", ls="--", lw=0.8) for v in (0.98, 1.02)]
         ax.set_xlabel("time (s)")
         ax.set_ylabel("position (° per ° of step)")
+        ax = self._ax_effort
+        (self._effort,) = ax.plot([], [], color="tab:orange", lw=1.2, drawstyle="steps-post")
+        for v in (-100.0, 100.0):
+            ax.axhline(v, color="0.6", ls="--", lw=0.8)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("PWM (%)")
+        for ax, label in ((self._ax_mag, "gain (dB)"), (self._ax_phase, "phase (°)")):
+            ax.set_xscale("log")
+            ax.set_ylabel(label)
+        (self._mag,) = self._ax_mag.plot([], [], color="tab:blue", lw=1.2)
+        (self._phase,) = self._ax_phase.plot([], [], color="tab:blue", lw=1.2)
+        self._ax_mag.axhline(0.0, color="0.6", lw=0.8)
+        self._ax_phase.axhline(-180.0, color="0.6", lw=0.8)
+        self._gm_mark = self._ax_mag.axvline(1.0, color="tab:red", ls=":", lw=1.0)
+        self._pm_mark = self._ax_phase.axvline(1.0, color="tab:green", ls=":", lw=1.0)
+        self._ax_phase.set_xlabel("frequency (rad/s)")
         ax = self._ax_poles
         theta = np.linspace(0, 2 * np.pi, 361)
         ax.plot(np.cos(theta), np.sin(theta), color="0.4", lw=1.0)
@@ -290,7 +508,7 @@ class TuningApp(Explorer):
         ax.set_ylim(-1.1, 1.1)
 
     def redraw(self, result: LoopView) -> None:
-        """Update the step response and the pole map for ``result`` (rendered by :meth:`update`).
+        """Update the step, PWM, Bode and pole plots for ``result`` (rendered by :meth:`update`; nothing computed).
 
         Parameters
         ----------
@@ -298,25 +516,71 @@ class TuningApp(Explorer):
             What :meth:`compute` returned.
         """
         t, y = result.t, result.y
-        self._ref.set_data([0.0, t[-1]], [1.0, 1.0])
+        t_end = max(float(t[-1]), 1e-3)
+        self._ref.set_data([0.0, t_end], [1.0, 1.0])
         self._step.set_data(t, y)
-        self._ax_step.set_xlim(0.0, max(t[-1], 1e-3))
-        lo, hi = min(0.0, float(np.min(y))), max(1.1, float(np.max(y)))
-        self._ax_step.set_ylim(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo))
+        self._ax_step.set_xlim(0.0, t_end)
+        _fit_ylim(self._ax_step, y, 0.0, 1.1)
         self._ax_step.set_title("stable" if result.stable else "UNSTABLE", fontsize="small",
                                 color="k" if result.stable else "#a00")
+        u = result.effort * float(self.step_size.value)
+        self._effort.set_data(t, u)
+        self._ax_effort.set_xlim(0.0, t_end)
+        _fit_ylim(self._ax_effort, u, -5.0, 5.0)
+        self._ax_effort.set_title(f"PWM for a {self.step_size.value:g}° step", fontsize="small")
+        self._draw_bode(result)
         self._pole_marks.set_data(result.poles.real, result.poles.imag)
         reach = max(1.1, 1.1 * float(np.max(np.abs(result.poles))))
         self._ax_poles.set_xlim(-reach - 0.2, reach + 0.2)
         self._ax_poles.set_ylim(-reach, reach)
+
+    def _draw_bode(self, result: LoopView) -> None:
+        w, db = result.omega, 20 * np.log10(np.maximum(result.magnitude, 1e-300))
+        self._mag.set_data(w, db)
+        self._phase.set_data(w, result.phase)
+        for ax in (self._ax_mag, self._ax_phase):
+            ax.set_xlim(float(w[0]), float(w[-1]))
+        _fit_ylim(self._ax_mag, np.clip(db, -150.0, 150.0), -10.0, 10.0)
+        _fit_ylim(self._ax_phase, result.phase, -190.0, -170.0)
+        gm, pm = result.gain_margin, result.phase_margin
+        for mark, w_c in ((self._gm_mark, result.phase_crossover), (self._pm_mark, result.gain_crossover)):
+            mark.set_visible(math.isfinite(w_c))
+            if math.isfinite(w_c):
+                mark.set_xdata([w_c, w_c])
+        gm_text = f"{20 * math.log10(gm):.3g} dB" if math.isfinite(gm) and gm > 0 else "none"
+        pm_text = f"{pm:.3g}°" if math.isfinite(pm) else "none"
+        self._ax_mag.set_title(f"open loop: gain margin {gm_text}, phase margin {pm_text}", fontsize="small")
+
+
+def _fit_ylim(ax: Any, y: np.ndarray, lo: float, hi: float) -> None:
+    """Y limits around ``y`` and at least ``[lo, hi]``, with a 5 % margin."""
+    lo, hi = min(lo, float(np.min(y))), max(hi, float(np.max(y)))
+    ax.set_ylim(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo))
+
+
+def _out_of_reach_text(err: cdpr.OutOfReach) -> str:
+    """A :class:`cdpr.OutOfReach` in the explorer's words: the field, the value, what exists and what to do."""
+    kind = "critically damped" if err.damping == 1.0 else f"damping {err.damping:g}"
+    if err.fastest is not None:
+        text = (f"Settling time (s) {err.target:g} s is out of reach of a {kind} {err.structure} on this plant: "
+                f"the fastest settles in {err.fastest:.3g} s. Ask for {err.fastest:.3g} s or more, lower the "
+                "Damping ratio ζ, or choose another Structure")
+        if err.pi_bound is not None:
+            text += (f" (a PI's closed-loop poles on this plant sum to the motor's pole whatever its gains, so "
+                     f"without overshoot it cannot settle in less than {err.pi_bound:.3g} s)")
+        return text
+    if math.isfinite(err.closest):
+        return (f"no {kind} {err.structure} settling in Settling time (s) {err.target:g} s was found on this plant "
+                f"(the closest settles in {err.closest:.3g} s); try another settling time or Damping ratio ζ")
+    return (f"no {kind} {err.structure} settles within 60 s on this plant; lower the Damping ratio ζ or choose "
+            "another Structure")
 
 
 def _diverging_step(loop: ct.TransferFunction, horizon: float, radius: float) -> tuple[np.ndarray, np.ndarray]:
     """Unit step of an unstable discrete ``loop`` (largest pole ``radius`` >= 1) until it diverges or ``horizon`` s."""
     dt = float(loop.dt)
     n = min(int(round(horizon / dt)), max(2, int(math.log(_DIVERGED) / max(math.log(radius), 1e-6))))
-    num, den = np.asarray(loop.num[0][0], float), np.asarray(loop.den[0][0], float)
-    return dt * np.arange(n), lfilter(np.r_[np.zeros(den.size - num.size), num], den, np.ones(n))
+    return dt * np.arange(n), lfilter(*_with_zeros(loop), np.ones(n))
 
 
 def tuning_app(**kwargs: Any) -> TuningApp:

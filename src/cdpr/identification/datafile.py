@@ -1,7 +1,8 @@
 """Step experiments from a CSV file, for the identification explorer (chapter 3.3.1): read, pick, check.
 
-:func:`read_step_csv` reads the numeric table (naming the row and line of a
-bad value), :func:`step_series` picks the time (s), PWM (%) and output
+:func:`decode_csv` turns a file's bytes into text, :func:`read_step_csv` reads the
+numeric table (the separator and a decimal comma sniffed; naming the row and
+line of a bad value), :func:`step_series` picks the time (s), PWM (%) and output
 columns and checks they form a step experiment (uniform sampling, a step in
 the PWM), turning encoder counts per sample into °/s by eq. 10
 (:func:`cdpr.counts_to_rpm`, :func:`cdpr.units.rpm_to_deg_s`), the unit in which the book reads eq. 11;
@@ -14,6 +15,7 @@ from __future__ import annotations
 
 import csv
 import math
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -24,8 +26,8 @@ import cdpr
 from cdpr._validate import one_of, positive
 from cdpr.units import PAPER_ENCODER_PPR, rpm_to_deg_s
 
-__all__ = ["StepTable", "StepSeries", "OUTPUT_KINDS", "read_step_csv", "step_series", "guess_columns",
-           "shipped_series"]
+__all__ = ["StepTable", "StepSeries", "OUTPUT_KINDS", "ACCEPTED_FORMATS", "decode_csv", "read_step_csv",
+           "step_series", "guess_columns", "shipped_series"]
 
 #: What the output column holds → its unit as shown.
 OUTPUT_KINDS = {"encoder counts per sample": "counts", "speed (°/s)": "°/s", "speed (rpm)": "rpm"}
@@ -58,6 +60,34 @@ class StepTable:
         return int(self.lines.size)
 
 
+#: What :func:`read_step_csv` takes, in words (the upload's help shows it).
+ACCEPTED_FORMATS = ("a header line naming the columns (e.g. time_s,pwm_percent,speed_deg_s), then one row per "
+                    "sample; separated by commas, semicolons or tabs; a decimal point or a decimal comma (as Excel "
+                    "writes in a Spanish or German locale); UTF-8 (with or without a BOM) or Windows-1252 text; "
+                    "lines starting with # are comments")
+_EXAMPLE_HEADER = "time_s,pwm_percent,speed_deg_s"
+_SEPARATORS = ",;\t"
+_SEPARATOR_NAMES = {",": "commas", ";": "semicolons", "\t": "tabs"}
+_DECIMAL_COMMA = re.compile(r"^\s*[-+]?\d*,\d+(?:[eE][-+]?\d+)?\s*$")
+
+
+def decode_csv(data: bytes) -> str:
+    """A file's bytes as text: UTF-8 (a byte-order mark dropped), else Windows-1252 (Excel's "CSV" in Western
+    locales), else Latin-1.
+
+    Parameters
+    ----------
+    data : bytes
+        The file's content.
+    """
+    for encoding in ("utf-8-sig", "cp1252"):
+        try:
+            return data.decode(encoding)
+        except UnicodeDecodeError:
+            continue
+    return data.decode("latin-1")  # every byte is a character: never fails
+
+
 def _number(text: str, name: str, row: int, line: int) -> float:
     try:
         v = float(text)
@@ -70,13 +100,36 @@ def _number(text: str, name: str, row: int, line: int) -> float:
     return v
 
 
+def _is_number(text: str) -> bool:
+    try:
+        float(text.replace(",", "."))
+    except ValueError:
+        return False
+    return True
+
+
+def _dialect(lines: list[str]) -> tuple[str, bool]:
+    """The separator of the header and first data ``lines`` (``csv.Sniffer``) and whether numbers use a decimal
+    comma."""
+    sample = "\n".join(lines[:20])
+    try:
+        sep = csv.Sniffer().sniff(sample, delimiters=_SEPARATORS).delimiter
+    except csv.Error:  # one column, or no separator used consistently: the most frequent one in the header
+        sep = max(_SEPARATORS, key=lines[0].count)
+    decimal_comma = sep != "," and any(_DECIMAL_COMMA.match(f) for line in lines[1:20] for f in line.split(sep))
+    return sep, decimal_comma
+
+
 def read_step_csv(text: str) -> StepTable:
-    """Read a comma-separated table: optional ``#`` comment lines, a header line, then numeric rows.
+    """Read a table: optional ``#`` comment lines, a header line, then numeric rows (:data:`ACCEPTED_FORMATS`).
+
+    The separator (comma, semicolon or tab) is found by ``csv.Sniffer``; with a semicolon or tab separator a
+    decimal comma ("0,25") is read as a decimal point. A leading byte-order mark is dropped.
 
     Parameters
     ----------
     text : str
-        The file's contents.
+        The file's contents (:func:`decode_csv` turns a file's bytes into it).
 
     Returns
     -------
@@ -85,24 +138,30 @@ def read_step_csv(text: str) -> StepTable:
     Raises
     ------
     ValueError
-        Naming the problem and where: no header, an empty or repeated column
-        name, a row with the wrong number of fields, a value that is not a
-        number, NaN or infinite (row number counted from the first data row,
-        and the file's line), fewer than 10 rows.
+        Naming the problem and where: no header (or a first line of numbers: a header line is needed), an
+        empty or repeated column name, a row with the wrong number of fields, a value that is not a number,
+        NaN or infinite (row number counted from the first data row, and the file's line), fewer than 10 rows.
     """
-    numbered = [(i, line) for i, line in enumerate(text.splitlines(), start=1)
+    numbered = [(i, line) for i, line in enumerate(text.removeprefix("\ufeff").splitlines(), start=1)
                 if line.strip() and not line.lstrip().startswith("#")]
     if not numbered:
-        raise ValueError("the file holds no header line and no data (expected e.g. 'time_s,pwm_percent,"
-                         "encoder_counts' and one row per sample)")
-    header_line, header = numbered[0][0], [h.strip() for h in next(csv.reader([numbered[0][1]]))]
+        raise ValueError(f"the file holds no header line and no data (expected a header such as "
+                         f"'{_EXAMPLE_HEADER}' and one row per sample)")
+    sep, decimal_comma = _dialect([t for _, t in numbered])
+    header_line, header = numbered[0][0], [h.strip() for h in next(csv.reader([numbered[0][1]], delimiter=sep))]
+    if all(_is_number(h) for h in header):
+        raise ValueError(f"the first line looks like numbers ({numbered[0][1].strip()[:40]}): add a header line "
+                         f"such as `{_EXAMPLE_HEADER}`")
     if any(not h for h in header) or len(set(header)) != len(header):
         raise ValueError(f"line {header_line}: the header {header} has an empty or repeated column name")
     rows, lines = [], []
-    for row, (line, fields) in enumerate(zip((n for n, _ in numbered[1:]),
-                                             csv.reader(t for _, t in numbered[1:]), strict=True), start=1):
+    reader = csv.reader((t for _, t in numbered[1:]), delimiter=sep)
+    for row, (line, fields) in enumerate(zip((n for n, _ in numbered[1:]), reader, strict=True), start=1):
         if len(fields) != len(header):
-            raise ValueError(f"row {row} (line {line}) has {len(fields)} fields, the header has {len(header)}")
+            raise ValueError(f"row {row} (line {line}) has {len(fields)} fields, the header has {len(header)} "
+                             f"(separated by {_SEPARATOR_NAMES[sep]}); every row needs one value per column")
+        if decimal_comma:
+            fields = [f.replace(",", ".") for f in fields]
         rows.append([_number(v, name, row, line) for v, name in zip(fields, header, strict=True)])
         lines.append(line)
     if len(rows) < _MIN_ROWS:
@@ -169,13 +228,13 @@ def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind:
     y: float | NDArray[np.float64] = _column(table, output, output_kind)
     dt = np.diff(t)
     if not dt[0] > 0:
-        raise ValueError(f"column '{time}': time must increase, but row 2 ({t[1]:g} s) is not after row 1 "
-                         f"({t[0]:g} s)")
+        raise ValueError(f"the time column '{time}' must increase, but row 2 ({t[1]:g} s) is not after row 1 "
+                         f"({t[0]:g} s); choose the column that holds the sample times (s)")
     bad = np.flatnonzero(~np.isclose(dt, dt[0], rtol=1e-6, atol=1e-12))
     if bad.size:
         k = int(bad[0])
-        raise ValueError(f"non-uniform sampling in column '{time}': from row {k + 1} to row {k + 2} the time "
-                         f"steps by {dt[k]:.6g} s, the first step is {dt[0]:.6g} s")
+        raise ValueError(f"non-uniform sampling in the time column '{time}': from row {k + 1} to row {k + 2} the "
+                         f"time steps by {dt[k]:.6g} s, the first step is {dt[0]:.6g} s")
     if np.all(u == u[0]):
         raise ValueError(f"no step: the PWM column '{pwm}' is {u[0]:g} % on every row")
     if output_kind == "encoder counts per sample":

@@ -123,13 +123,15 @@ def _initial_guess(t: NDArray[np.float64], u: NDArray[np.float64], y: NDArray[np
 
 
 def _fit(residual: Callable[[NDArray[np.float64]], NDArray[np.float64]], x0: Sequence[float], lower: Sequence[float],
-         upper: Sequence[float], y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """least_squares around ``residual``; the solution and its standard errors."""
+         upper: Sequence[float], y: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64],
+                                                                  NDArray[np.bool_]]:
+    """least_squares around ``residual``; the solution, its standard errors and which of it lies on a bound
+    (``least_squares``' own ``active_mask``)."""
     sol = least_squares(residual, x0, bounds=(lower, upper), x_scale="jac")
     dof = max(y.size - sol.x.size, 1)
     jac = cast("NDArray[np.float64]", sol.jac)  # dense: no jac_sparsity and the default "2-point" jacobian
     cov = np.linalg.pinv(jac.T @ jac) * (2 * sol.cost / dof)
-    return sol.x, np.sqrt(np.diag(cov))
+    return sol.x, np.sqrt(np.diag(cov)), np.asarray(sol.active_mask) != 0
 
 
 class _Simulates(Protocol):
@@ -154,12 +156,21 @@ class Parameter:
     unit : str
         Its unit when the model was fitted to a speed in °/s against a PWM in % (the book's data); "1/s" and "s"
         whatever the data.
+    at_limit : bool
+        The fit ran to a bound of its search (e.g. a dead time of 0, a fast pole at 10⁴/T), or a pole beyond
+        what the samples resolve (faster than 1/T: a time constant shorter than the sample period).
     """
 
     label: str
     value: float
     standard_error: float
     unit: str
+    at_limit: bool = False
+
+    @property
+    def determined(self) -> bool:
+        """Whether the data determine it: not at a limit (:attr:`at_limit`), and a standard error below its size."""
+        return not self.at_limit and self.standard_error < abs(self.value)
 
 
 class _FitsData:
@@ -202,6 +213,8 @@ class FirstOrderModel(_FitsData, Motor):
     measurement : str
         The measurement model it was fitted with, one of :data:`MEASUREMENTS`
         (``"encoder"``: each sample the mean over its period).
+    at_bounds : tuple of str
+        Names (of :meth:`parameters`) of the parameters the fit left on a bound of its search.
 
     Examples
     --------
@@ -222,12 +235,15 @@ class FirstOrderModel(_FitsData, Motor):
     delay_std: float
     dt: float
     measurement: str = "encoder"
+    at_bounds: tuple[str, ...] = ()
 
     def parameters(self) -> dict[str, Parameter]:
         """The identified parameters by name: ``"gain"`` (eq. 11's numerator K) and ``"pole"`` (p, 1/s); a
         :class:`cdpr.DeadTimeModel` adds ``"delay"`` (s)."""
-        return {"gain": Parameter("Gain (eq. 11 numerator)", self.gain, self.gain_std, _GAIN_UNIT),
-                "pole": Parameter("Pole", self.pole, self.pole_std, "1/s")}
+        return {"gain": Parameter("Gain (eq. 11 numerator)", self.gain, self.gain_std, _GAIN_UNIT,
+                                  "gain" in self.at_bounds),
+                "pole": Parameter("Pole", self.pole, self.pole_std, "1/s",
+                                  "pole" in self.at_bounds or self.pole * self.dt > 1)}
 
     def __str__(self) -> str:
         """The model in one line: ``K = 17.18, p = 1.933 1/s`` (and the dead time, if any, in ms)."""
@@ -311,10 +327,16 @@ def identify_first_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: 
     def simulate(x: Sequence[float] | NDArray[np.float64]) -> NDArray[np.float64]:
         return _first_order_response(x[0], x[1], 0.0, u, T, mean)
 
-    (gain, pole), std = _fit(lambda x: simulate(x) - y, x0, [-np.inf, 1e-6], [np.inf, 10.0 / T], y)
+    (gain, pole), std, bound = _fit(lambda x: simulate(x) - y, x0, [-np.inf, 1e-6], [np.inf, 10.0 / T], y)
     _refuse_falling_gain(gain)
     fit = float(fit_percent(y, simulate([gain, pole])))
-    return FirstOrderModel(float(gain), float(pole), 0.0, fit, float(std[0]), float(std[1]), 0.0, T, measurement)
+    return FirstOrderModel(float(gain), float(pole), 0.0, fit, float(std[0]), float(std[1]), 0.0, T, measurement,
+                           _names_at(("gain", "pole"), bound))
+
+
+def _names_at(names: Sequence[str], at_bound: NDArray[np.bool_]) -> tuple[str, ...]:
+    """The ``names`` whose ``at_bound`` is set."""
+    return tuple(n for n, b in zip(names, at_bound, strict=True) if b)
 
 
 def identify_synthetic(noise: NoiseModel | None = None, seed: int = SEED,

@@ -21,6 +21,7 @@ from .fitting import (
     Parameter,
     _fit,
     _FitsData,
+    _names_at,
     _refuse_falling_gain,
     _series,
     fit_percent,
@@ -28,7 +29,8 @@ from .fitting import (
 )
 from .measurement import _first_order_response, _is_encoder, simulate_zoh
 
-__all__ = ["DeadTimeModel", "SecondOrderModel", "identify_first_order_dead_time", "identify_second_order"]
+__all__ = ["DeadTimeModel", "SecondOrderModel", "identify_first_order_dead_time", "identify_second_order",
+           "fit_warnings"]
 
 
 @dataclass(frozen=True)
@@ -53,7 +55,8 @@ class DeadTimeModel(FirstOrderModel):
 
     def parameters(self) -> dict[str, Parameter]:
         """``"gain"`` and ``"pole"`` as in :meth:`cdpr.FirstOrderModel.parameters`, and ``"delay"`` (s)."""
-        return {**super().parameters(), "delay": Parameter("Dead time", self.delay, self.delay_std, "s")}
+        return {**super().parameters(),
+                "delay": Parameter("Dead time", self.delay, self.delay_std, "s", "delay" in self.at_bounds)}
 
 
 @dataclass(frozen=True)
@@ -74,6 +77,8 @@ class SecondOrderModel(_FitsData):
         Sample period (s).
     measurement : str
         As in :class:`FirstOrderModel`.
+    at_bounds : tuple of str
+        Names (of :meth:`parameters`) of the parameters the fit left on a bound of its search.
     """
 
     dc_gain: float
@@ -85,6 +90,7 @@ class SecondOrderModel(_FitsData):
     second_pole_std: float
     dt: float
     measurement: str = "encoder"
+    at_bounds: tuple[str, ...] = ()
 
     @property
     def tf(self) -> control.TransferFunction:
@@ -94,9 +100,12 @@ class SecondOrderModel(_FitsData):
 
     def parameters(self) -> dict[str, Parameter]:
         """The identified parameters by name: ``"dc_gain"``, ``"pole"`` (slow, 1/s), ``"second_pole"`` (fast, 1/s)."""
-        return {"dc_gain": Parameter("Steady gain", self.dc_gain, self.dc_gain_std, _DC_GAIN_UNIT),
-                "pole": Parameter("Slow pole", self.pole, self.pole_std, "1/s"),
-                "second_pole": Parameter("Fast pole", self.second_pole, self.second_pole_std, "1/s")}
+        bound = self.at_bounds
+        return {"dc_gain": Parameter("Steady gain", self.dc_gain, self.dc_gain_std, _DC_GAIN_UNIT, "dc_gain" in bound),
+                "pole": Parameter("Slow pole", self.pole, self.pole_std, "1/s",
+                                  "pole" in bound or self.pole * self.dt > 1),
+                "second_pole": Parameter("Fast pole", self.second_pole, self.second_pole_std, "1/s",
+                                         "second_pole" in bound or self.second_pole * self.dt > 1)}
 
     def __str__(self) -> str:
         """The model in one line: its poles (1/s) and steady gain."""
@@ -152,12 +161,13 @@ def identify_first_order_dead_time(t: ArrayLike, u: ArrayLike, y: ArrayLike, mea
     def simulate(x: Sequence[float] | NDArray[np.float64]) -> NDArray[np.float64]:
         return _first_order_response(x[0], x[1], x[2], u, T, mean)
 
-    x, std = _fit(lambda x: simulate(x) - y, [base.gain, base.pole, 0.25 * T],
-                  [-np.inf, 1e-6, 0.0], [np.inf, 10.0 / T, max_delay], y)
+    x, std, bound = _fit(lambda x: simulate(x) - y, [base.gain, base.pole, 0.25 * T],
+                         [-np.inf, 1e-6, 0.0], [np.inf, 10.0 / T, max_delay], y)
     _refuse_falling_gain(x[0])
     fit = float(fit_percent(y, simulate(x)))
     x, std = x.tolist(), std.tolist()
-    return DeadTimeModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement)
+    return DeadTimeModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement,
+                         _names_at(("gain", "pole", "delay"), bound))
 
 
 def identify_second_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str = "encoder") -> SecondOrderModel:
@@ -178,9 +188,47 @@ def identify_second_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement:
         k, p1, tau2 = x
         return _two_pole_response(k, p1, 1.0 / tau2, u, T, measurement)
 
-    x, std = _fit(lambda x: simulate(x) - y, [base.dc_gain, base.pole, 0.1 * T],
-                  [-np.inf, 1e-6, 1e-4 * T], [np.inf, 10.0 / T, 10.0], y)
+    x, std, bound = _fit(lambda x: simulate(x) - y, [base.dc_gain, base.pole, 0.1 * T],
+                         [-np.inf, 1e-6, 1e-4 * T], [np.inf, 10.0 / T, 10.0], y)
     k, p1, tau2 = x.tolist()
     fit = float(fit_percent(y, simulate(x)))
     return SecondOrderModel(k, p1, 1.0 / tau2, fit, float(std[0]), float(std[1]), float(std[2]) / tau2**2, T,
-                            measurement)
+                            measurement, _names_at(("dc_gain", "pole", "second_pole"), bound))
+
+
+#: The parameters a simpler model leaves out → that model.
+_SIMPLER = {"second_pole": "first-order", "delay": "first-order"}
+
+
+def fit_warnings(model: FirstOrderModel | SecondOrderModel) -> tuple[str, ...]:
+    """One sentence for each parameter of ``model`` the data do not determine (:attr:`Parameter.determined`),
+    recommending the simpler model where there is one.
+
+    Parameters
+    ----------
+    model : FirstOrderModel, DeadTimeModel or SecondOrderModel
+        A fit of :func:`identify_first_order`, :func:`identify_first_order_dead_time` or
+        :func:`identify_second_order`.
+
+    Returns
+    -------
+    tuple of str
+        Empty when every parameter is determined, e.g. "the data do not determine the fast pole: the
+        first-order model is enough".
+
+    Examples
+    --------
+    A dead time of 1e-15 s ± 1e-3 s is not determined:
+
+    >>> m = DeadTimeModel(12.0, 3.0, 1e-15, 99.0, 0.1, 0.01, 1e-3, 0.01)
+    >>> fit_warnings(m)
+    ('the data do not determine the dead time: the first-order model is enough',)
+    """
+    out = []
+    for name, p in model.parameters().items():
+        if p.determined:
+            continue
+        advice = (f"the {_SIMPLER[name]} model is enough" if name in _SIMPLER else
+                  "record a longer step or one with less noise")
+        out.append(f"the data do not determine the {p.label.lower()}: {advice}")
+    return tuple(out)
