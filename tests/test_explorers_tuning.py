@@ -175,7 +175,7 @@ def test_bode_and_margins_against_python_control(structure):
     assert abs(at) == pytest.approx(1.0, rel=1e-4)
     assert np.degrees(np.angle(at)) % 360 == pytest.approx((r.phase_margin - 180) % 360, abs=0.01)
     np.testing.assert_allclose(r.magnitude, np.abs(_response(loop, r.omega, dt)), rtol=1e-9)
-    assert r.omega[-1] == pytest.approx(np.pi / dt)  # up to the Nyquist frequency
+    assert r.omega[-1] == pytest.approx(np.pi / dt, rel=2e-3)  # up to the Nyquist frequency
     np.testing.assert_array_equal(app._mag.get_xdata(), r.omega)  # the figure draws what compute gave
     assert "gain margin" in app._ax_mag.get_title() and "phase margin" in app._ax_mag.get_title()
 

@@ -49,7 +49,8 @@ from ..identification.datafile import (
 )
 from ..identification.fitting import FirstOrderModel
 from ..identification.structures import SecondOrderModel, fit_warnings
-from ._layout import Explorer, FigureView, NumberInput, choice, error_box
+from ._blit import BlitFigureView, nice_limits
+from ._layout import Explorer, NumberInput, choice, error_box
 
 __all__ = [
     "IdentificationApp",
@@ -89,6 +90,8 @@ class _Staleness:
         self._text = fig.text(0.5, 0.5, "", ha="center", va="center", color="#a00", fontsize="medium", wrap=True,
                               zorder=11, visible=False)
         self.stale = False
+        if hasattr(explorer.figure, "moving"):
+            explorer.figure.moving(self._veil, self._text)
 
     def mark(self, reason: str, grey_table: bool = True) -> None:
         """Veil the figure with "not updated: ``reason``" and (when ``grey_table``) grey the table under it."""
@@ -234,8 +237,9 @@ class IdentificationApp(Explorer):
                                        "encoder_ppr")
         self.model = choice(widgets.Dropdown, tuple(MODELS), "first order", "Model", "model")
         self.measurement = choice(widgets.ToggleButtons, cdpr.MEASUREMENTS, "encoder", "Measurement", "measurement")
-        view = FigureView((6.0, 5.2), dpi)
+        view = BlitFigureView((6.0, 5.2), dpi)
         self._init_plot(view.fig)
+        view.moving(self._measured, self._fitted, self._residual, self._ax_fit.title)
         self._columns = (self.time_column, self.pwm_column, self.output_column, self.output_kind, self.encoder_ppr)
         groups = [("Data", [self.source, self.upload, self.upload_message]),
                   ("Columns of the uploaded file", list(self._columns)),
@@ -247,7 +251,13 @@ class IdentificationApp(Explorer):
         self.update()
 
     def update(self, draw: bool = True) -> None:
-        """Recompute and show (the figure veiled as not updated when the inputs give an error)."""
+        """Recompute and show (the figure veiled as not updated when the inputs give an error).
+
+        Parameters
+        ----------
+        draw : bool
+            Redraw the figure too.
+        """
         self.staleness.clear()
         super().update(draw)
         if self.result is None and draw:
@@ -345,9 +355,10 @@ class IdentificationApp(Explorer):
         self._measured.set_data(s.t, s.y)
         self._fitted.set_data(s.t, result.simulated)
         self._residual.set_data(s.t, result.residuals)
-        for ax in (self._ax_fit, self._ax_res):
-            ax.relim()
-            ax.autoscale_view()
+        self._ax_fit.set_xlim(float(s.t[0]), float(s.t[-1]))
+        both = (s.y, result.simulated)
+        self._ax_fit.set_ylim(*nice_limits(float(min(np.min(b) for b in both)), float(max(np.max(b) for b in both))))
+        self._ax_res.set_ylim(*nice_limits(float(np.min(result.residuals)), float(np.max(result.residuals))))
         self._ax_fit.set_title(f"{result.model_name}, {result.measurement}: fit {result.model.fit_percent:.2f} %",
                                fontsize="small")
 

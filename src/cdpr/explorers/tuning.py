@@ -9,7 +9,7 @@ identification explorer) by :func:`cdpr.closed_loop`. Shown: the step
 response and the control effort (PWM %) it takes, settling time and overshoot
 (:func:`cdpr.loop_metrics`), ITAE and ê of the step (:func:`cdpr.itae`,
 :func:`cdpr.relative_error`), the open loop's Bode plot with its gain and phase
-margins (``control.frequency_response``, ``control.stability_margins``), the
+margins (``control.frequency_response``; the margins as ``control.stability_margins`` gives them), the
 closed-loop poles, a warning when the loop is unstable, and the controller to
 download (JSON) with its difference equation (:func:`cdpr.difference_equation`).
 Everything is computed in :meth:`TuningApp.compute`; the figure only draws it.
@@ -28,12 +28,14 @@ import control as ct
 import ipywidgets as widgets
 import numpy as np
 from matplotlib.figure import Figure
+from scipy.optimize import brentq
 from scipy.signal import lfilter
 
 import cdpr
 from cdpr.units import PAPER_DT
 
-from ._layout import Explorer, FigureView, NumberInput, choice, error_box
+from ._blit import BlitFigureView, nice_limits
+from ._layout import Explorer, NumberInput, choice, error_box
 from .identification import _Staleness, plant_from_json
 
 __all__ = ["TuningApp", "LoopView", "controller_json", "controller_from_json", "tuning_app"]
@@ -87,7 +89,7 @@ class LoopView:
         The open loop's frequency response: rad/s (up to the Nyquist frequency), gain (ratio), phase (degrees,
         unwrapped).
     gain_margin, phase_margin : float
-        ``control.stability_margins`` of the open loop's frequency response: gain margin (ratio; inf: none), phase margin (degrees;
+        The open loop's stability margins (as ``control.stability_margins`` gives them): gain margin (ratio; inf: none), phase margin (degrees;
         inf: none).
     phase_crossover, gain_crossover : float
         Where they are measured, rad/s (NaN: no crossover).
@@ -228,8 +230,10 @@ class TuningApp(Explorer):
                                           "explorer, or a controller saved here.</span>")
         self.model_message.add_class("cdpr-model-message")
         self.identified: ct.TransferFunction | None = None
-        view = FigureView((6.4, 6.4), dpi)
+        view = BlitFigureView((6.4, 6.4), dpi)
         self._init_plot(view.fig)
+        view.moving(self._ref, self._step, self._effort, self._mag, self._phase, self._pole_marks, self._gm_mark,
+                    self._pm_mark, self._ax_step.title, self._ax_effort.title, self._ax_mag.title)
         groups = [("Controller", [self.structure, self.preset]),
                   ("Gains (parallel form P + I/s + D N/(1 + N/s))", list(self.gains.values())),
                   ("Gains by specification", [self.settling_target, self.damping_target, self.tune,
@@ -406,13 +410,12 @@ class TuningApp(Explorer):
             ones = np.ones_like(t)
             itae, rel = cdpr.itae(t, y, ones), cdpr.relative_error(y, ones)
         effort = lfilter(*_with_zeros(controller), 1.0 - y)
-        omega = np.geomspace(1e-2, math.pi / dt, _BODE_POINTS)
+        omega = np.geomspace(1e-2, 0.999 * math.pi / dt, _BODE_POINTS)  # at π/dt itself the phase is ±180°
         response = ct.frequency_response(open_loop, omega)
         phase = np.degrees(np.unwrap(np.asarray(response.phase, float)))
-        # on the frequency response drawn (its "poly" method misses a PI's phase margin by 0.1°)
-        gm, pm, _sm, wpc, wgc, _wms = ct.stability_margins(response)
+        gm, pm, wpc, wgc = _margins(open_loop, omega, np.asarray(response.complex, complex))
         return LoopView(gains, controller, plant, t, y, effort, poles, metrics, itae, rel, omega,
-                        np.asarray(response.magnitude, float), phase, float(gm), float(pm), float(wpc), float(wgc))
+                        np.asarray(response.magnitude, float), phase, gm, pm, wpc, wgc)
 
     def rows(self, result: LoopView) -> list[tuple[str, float, str, str]]:
         rows = [("Largest |pole|", float(np.max(np.abs(result.poles))), "", "pole_radius"),
@@ -460,7 +463,13 @@ class TuningApp(Explorer):
 
     def update(self, draw: bool = True) -> None:
         """Recompute and show (the tuner's message cleared unless it describes this change; the figure veiled as
-        not updated when the inputs give an error)."""
+        not updated when the inputs give an error).
+
+        Parameters
+        ----------
+        draw : bool
+            Redraw the figure too.
+        """
         if not self._keep_message:
             self.tune_message.value = ""
         self._keep_message = False
@@ -530,7 +539,7 @@ class TuningApp(Explorer):
         self._ax_effort.set_title(f"PWM for a {self.step_size.value:g}° step", fontsize="small")
         self._draw_bode(result)
         self._pole_marks.set_data(result.poles.real, result.poles.imag)
-        reach = max(1.1, 1.1 * float(np.max(np.abs(result.poles))))
+        reach = max(1.1, 0.5 * math.ceil(2.2 * float(np.max(np.abs(result.poles)))))
         self._ax_poles.set_xlim(-reach - 0.2, reach + 0.2)
         self._ax_poles.set_ylim(-reach, reach)
 
@@ -553,9 +562,43 @@ class TuningApp(Explorer):
 
 
 def _fit_ylim(ax: Any, y: np.ndarray, lo: float, hi: float) -> None:
-    """Y limits around ``y`` and at least ``[lo, hi]``, with a 5 % margin."""
-    lo, hi = min(lo, float(np.min(y))), max(hi, float(np.max(y)))
-    ax.set_ylim(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo))
+    """Y limits around ``y`` and at least ``[lo, hi]``, rounded outwards (:func:`nice_limits`)."""
+    ax.set_ylim(*nice_limits(min(lo, float(np.min(y))), max(hi, float(np.max(y)))))
+
+
+def _margins(open_loop: ct.TransferFunction, omega: np.ndarray,
+             response: np.ndarray) -> tuple[float, float, float, float]:
+    """Gain margin (ratio), phase margin (°), phase and gain crossovers (rad/s) of a discrete ``open_loop``.
+
+    The crossings of ``response`` (at ``omega``) are bracketed on the grid and solved exactly on the transfer
+    function (``scipy.optimize.brentq``): the smallest margins, as ``control.stability_margins`` gives them (the
+    tests compare), at a tenth of its cost (its "poly" method, faster still, misses a PI's phase margin by 0.1°).
+    """
+    num, den = np.asarray(open_loop.num[0][0], float), np.asarray(open_loop.den[0][0], float)
+    dt = float(open_loop.dt)
+
+    def at(w: float) -> complex:
+        z = np.exp(1j * w * dt)
+        return complex(np.polyval(num, z) / np.polyval(den, z))
+
+    gm, wpc, pm, wgc = math.inf, math.nan, math.inf, math.nan
+    for i in _sign_changes(response.imag):  # the phase crosses -180° where Im L = 0 and Re L < 0
+        w = brentq(lambda x: at(x).imag, omega[i], omega[i + 1])
+        v = at(w)
+        if v.real < 0 and 1 / abs(v) < gm:
+            gm, wpc = 1 / abs(v), w
+    for i in _sign_changes(np.abs(response) - 1.0):
+        w = brentq(lambda x: abs(at(x)) - 1.0, omega[i], omega[i + 1])
+        margin = (math.degrees(np.angle(at(w))) + 180.0) % 360.0
+        margin = margin - 360.0 if margin > 180.0 else margin
+        if abs(margin) < abs(pm):
+            pm, wgc = margin, w
+    return gm, pm, wpc, wgc
+
+
+def _sign_changes(x: np.ndarray) -> np.ndarray:
+    """Indices ``i`` where ``x`` changes sign from ``i`` to ``i + 1``."""
+    return np.flatnonzero(np.sign(x[:-1]) * np.sign(x[1:]) < 0)
 
 
 def _out_of_reach_text(err: cdpr.OutOfReach) -> str:

@@ -51,6 +51,8 @@ class DeadTimeModel(FirstOrderModel):
         Sample period (s).
     measurement : str
         As in :class:`cdpr.FirstOrderModel`.
+    at_bounds : tuple of str
+        Names (of :meth:`parameters`) of the parameters the fit left on a bound of its search.
     """
 
     def parameters(self) -> dict[str, Parameter]:
