@@ -89,8 +89,8 @@ class LoopView:
         The open loop's frequency response: rad/s (up to the Nyquist frequency), gain (ratio), phase (degrees,
         unwrapped).
     gain_margin, phase_margin : float
-        The open loop's stability margins (as ``control.stability_margins`` gives them): gain margin (ratio; inf: none), phase margin (degrees;
-        inf: none).
+        The open loop's stability margins (as ``control.stability_margins`` gives them): gain margin (ratio;
+        inf: none), phase margin (degrees; inf: none).
     phase_crossover, gain_crossover : float
         Where they are measured, rad/s (NaN: no crossover).
     """
