@@ -3,6 +3,7 @@ closed-loop step."""
 
 from __future__ import annotations
 
+import io
 import json
 import math
 import re
@@ -10,10 +11,12 @@ import re
 import control as ct
 import numpy as np
 import pytest
+from PIL import Image
 from user_words import assert_user_words, visible_text
 
 import cdpr
 from cdpr.explorers import TuningApp
+from cdpr.explorers._blit import nice_limits
 from cdpr.explorers.tuning import _GAINS, controller_from_json, controller_json
 from references import assert_no_traceback
 
@@ -178,6 +181,8 @@ def test_bode_and_margins_against_python_control(structure):
     assert r.omega[-1] == pytest.approx(np.pi / dt, rel=2e-3)  # up to the Nyquist frequency
     np.testing.assert_array_equal(app._mag.get_xdata(), r.omega)  # the figure draws what compute gave
     assert "gain margin" in app._ax_mag.get_title() and "phase margin" in app._ax_mag.get_title()
+    if math.isfinite(r.gain_crossover):
+        assert app._pm_mark.get_xdata()[0] == r.gain_crossover
 
 
 def test_the_pwm_plot_is_the_controllers_output_during_the_step():
@@ -254,3 +259,20 @@ def test_every_bad_input_is_said_in_the_users_words():
     for message in _messages(app):
         if message:
             assert_user_words(message)
+
+
+def test_the_blitted_figure_is_the_fully_drawn_one():
+    """After a change drawn over the saved background, a full redraw gives the same pixels."""
+    app = TuningApp(dpi=40)
+    app.gains["P"].value = 0.25  # limits unchanged: only the moving artists are drawn
+    blitted = np.asarray(Image.open(io.BytesIO(app.figure.image.value)))
+    app.figure._background = None
+    app.figure.render()
+    full = np.asarray(Image.open(io.BytesIO(app.figure.image.value)))
+    assert blitted.shape == full.shape and np.abs(blitted.astype(int) - full).max() <= 1
+
+
+def test_nice_limits_round_outwards_to_a_1_2_5_step():
+    assert nice_limits(0.0, 1.07) == (0.0, 1.5)  # a fifth of the span, 0.214, rounds up to the step 0.5
+    assert nice_limits(-3.0, 112.0) == (-50.0, 150.0)  # 23 → step 50
+    assert nice_limits(2.0, 2.0) == (1.0, 3.0)  # a constant: widened by half its size each way, 0.4 → step 0.5

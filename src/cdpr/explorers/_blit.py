@@ -2,7 +2,7 @@
 
 The axes, ticks and labels are drawn once into a saved background; a redraw restores it and draws only the
 artists registered as moving (lines, titles, the not-updated veil). The background is drawn again only when an
-axis' limits or scale change, which :func:`nice_limits` keeps rare by rounding limits outwards to a 1-2-5 step.
+axis' limits, scale or title change, which :func:`nice_limits` keeps rare by rounding limits outwards to a 1-2-5 step.
 """
 
 from __future__ import annotations
@@ -60,7 +60,9 @@ class BlitFigureView(FigureView):
             self._moving.append(a)
 
     def _static_key(self) -> tuple[Any, ...]:
-        return tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xscale(), ax.get_yscale()) for ax in self.fig.axes)
+        """What the background shows: each axis' limits, scales and title."""
+        return tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xscale(), ax.get_yscale(), ax.get_title())
+                     for ax in self.fig.axes)
 
     def render(self) -> None:
         """Draw the moving artists over the background (drawn again when the axes changed) and show the figure."""

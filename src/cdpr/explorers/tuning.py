@@ -45,8 +45,9 @@ _IDENTIFIED = "identified model"
 _KEY = ("Top left: the discrete closed loop's response to a step of the position reference (the output between "
         "samples is not drawn); dashes: the 2 % band. Top right: the PWM the controller asks for during that step "
         "(dashes: the ±100 % the motor driver can give). Middle and bottom left: the Bode plot of the open loop "
-        "(controller times the sampled plant) up to the Nyquist frequency, the gain margin at the phase crossover "
-        "and the phase margin at the gain crossover marked. Right: the closed-loop poles in the z-plane with the "
+        "(controller times the sampled plant) up to the Nyquist frequency; dotted: the phase crossover, where the "
+        "gain margin is read (red), and the gain crossover, where the phase margin is read (green); their values "
+        "are in the table. Right: the closed-loop poles in the z-plane with the "
         "unit circle; a pole outside it makes the loop unstable. Run it live with <code>make app</code> (Voilà) "
         "or <code>make lab</code>.")
 _GAINS = {"P": ("P (PWM % per °)", 0.0, 3.0, 0.0005),
@@ -233,7 +234,7 @@ class TuningApp(Explorer):
         view = BlitFigureView((6.4, 6.4), dpi)
         self._init_plot(view.fig)
         view.moving(self._ref, self._step, self._effort, self._mag, self._phase, self._pole_marks, self._gm_mark,
-                    self._pm_mark, self._ax_step.title, self._ax_effort.title, self._ax_mag.title)
+                    self._pm_mark)
         groups = [("Controller", [self.structure, self.preset]),
                   ("Gains (parallel form P + I/s + D N/(1 + N/s))", list(self.gains.values())),
                   ("Gains by specification", [self.settling_target, self.damping_target, self.tune,
@@ -506,6 +507,8 @@ class TuningApp(Explorer):
         self._gm_mark = self._ax_mag.axvline(1.0, color="tab:red", ls=":", lw=1.0)
         self._pm_mark = self._ax_phase.axvline(1.0, color="tab:green", ls=":", lw=1.0)
         self._ax_phase.set_xlabel("frequency (rad/s)")
+        # the margins' values are in the table: a title that changed with every gain would cost a text layout
+        self._ax_mag.set_title("open loop; dotted: gain margin (red), phase margin (green)", fontsize="small")
         ax = self._ax_poles
         theta = np.linspace(0, 2 * np.pi, 361)
         ax.plot(np.cos(theta), np.sin(theta), color="0.4", lw=1.0)
@@ -551,14 +554,10 @@ class TuningApp(Explorer):
             ax.set_xlim(float(w[0]), float(w[-1]))
         _fit_ylim(self._ax_mag, np.clip(db, -150.0, 150.0), -10.0, 10.0)
         _fit_ylim(self._ax_phase, result.phase, -190.0, -170.0)
-        gm, pm = result.gain_margin, result.phase_margin
         for mark, w_c in ((self._gm_mark, result.phase_crossover), (self._pm_mark, result.gain_crossover)):
             mark.set_visible(math.isfinite(w_c))
             if math.isfinite(w_c):
                 mark.set_xdata([w_c, w_c])
-        gm_text = f"{20 * math.log10(gm):.3g} dB" if math.isfinite(gm) and gm > 0 else "none"
-        pm_text = f"{pm:.3g}°" if math.isfinite(pm) else "none"
-        self._ax_mag.set_title(f"open loop: gain margin {gm_text}, phase margin {pm_text}", fontsize="small")
 
 
 def _fit_ylim(ax: Any, y: np.ndarray, lo: float, hi: float) -> None:
