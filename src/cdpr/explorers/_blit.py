@@ -60,9 +60,9 @@ class BlitFigureView(FigureView):
             self._moving.append(a)
 
     def _static_key(self) -> tuple[Any, ...]:
-        """What the background shows: each axis' limits, scales and title."""
-        return tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xscale(), ax.get_yscale(), ax.get_title())
-                     for ax in self.fig.axes)
+        """What the background shows: each axis' limits, scales and (unless it moves) title."""
+        return tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xscale(), ax.get_yscale(),
+                      None if ax.title in self._moving else ax.get_title()) for ax in self.fig.axes)
 
     def render(self) -> None:
         """Draw the moving artists over the background (drawn again when the axes changed) and show the figure."""
