@@ -260,3 +260,26 @@ def test_cli_closed_pipe_ends_quietly():
     run = subprocess.run(f"{sys.executable} -m cdpr size --json | head -2", shell=True, capture_output=True,
                          text=True, timeout=timeout_s(120))
     assert len(run.stdout.splitlines()) == 2 and "Traceback" not in run.stderr and "BrokenPipe" not in run.stderr
+
+
+def test_cli_size_prints_no_unit_one():
+    """A motor load (1 = the motor's limit) is printed "of the limit", a ratio flag is "a ratio": never "1"."""
+    out = subprocess.run([sys.executable, "-m", "cdpr", "size"], capture_output=True, text=True,
+                         timeout=timeout_s(120)).stdout
+    assert [ln.split()[-1] for ln in out.splitlines() if ln.rstrip().endswith(" 1")] == []
+    assert out.count("of the limit") == 4
+    helptext = subprocess.run([sys.executable, "-m", "cdpr", "size", "--help"], capture_output=True, text=True,
+                              timeout=timeout_s(120)).stdout
+    assert "(1)" not in helptext and "--dimension-factor RATIO" in helptext
+
+
+def test_cli_track_not_a_video_is_one_line_on_stderr(tmp_path):
+    """An mp4 with no moov atom (random bytes): FFmpeg's own "moov atom not found" (printed by OpenCV's backend
+    to the process's stderr, hence a subprocess here) stays quiet; only cdpr's one line is shown."""
+    bad = tmp_path / "broken.mp4"
+    bad.write_bytes(b"\x00\x00\x00\x18ftypmp42\x00\x00\x00\x00mp42isom" + bytes(4000))
+    run = subprocess.run([sys.executable, "-m", "cdpr", "track", str(bad), "--first-frame", str(tmp_path / "f.png")],
+                         capture_output=True, text=True, timeout=timeout_s(120))
+    assert run.returncode == 2
+    assert run.stderr.splitlines() == [f"cdpr track: error: {bad} is not a video; give an mp4 or avi file "
+                                       "(H.264, MPEG-4 or MJPG)"], run.stderr

@@ -64,7 +64,9 @@ from .video.tracking import TrackedPath, VideoReader, track, write_csv
 
 __all__ = ["main", "build_parser", "format_result"]
 
-_UNITS = {"payload": "kg", "dimension_factor": "1", "min_tension_factor": "1", "move_time": "s"}
+# Flags and their units; a ratio has none (its help and metavar say "ratio", never "1").
+_UNITS = {"payload": "kg", "dimension_factor": "", "min_tension_factor": "", "move_time": "s"}
+_OF_LIMIT = "of the limit"  # what a motor load (1 = the motor's limit) is printed with
 # SizingInput's fields given as numbers (the rest, ``reading``, is a choice).
 _NUMBERS = tuple(f.name for f in fields(SizingInput) if f.name != "reading")
 
@@ -87,8 +89,8 @@ def build_parser() -> argparse.ArgumentParser:
     for name in _NUMBERS:
         unit = _UNITS.get(name, "m")
         size.add_argument(f"--{name.replace('_', '-')}", type=float, default=getattr(defaults, name),
-                          metavar=unit.upper() if unit != "1" else "X",
-                          help=f"{name.replace('_', ' ')} ({unit}); default %(default)s")
+                          metavar=unit.upper() or "RATIO",
+                          help=f"{name.replace('_', ' ')} ({unit or 'a ratio'}); default %(default)s")
     motor = MotorSpec.from_paper()
     size.add_argument("--reading", choices=SIZING_READINGS, default=defaults.reading,
                       help="reading of the paper's program: 'paper' (desired workspace from y = 0, eq. 8 as "
@@ -165,14 +167,14 @@ def format_result(res: SizingResult, motor: MotorSpec) -> str:
         ("Frame (W x H)", f"{res.robot.frame_width:.6g} x {res.robot.frame_height:.6g}", "m"),
         ("Torque peaks at", f"({res.peak_location[0]:.4g}, {res.peak_location[1]:.4g}), {res.peak_side}", "m"),
         ("Lowest tension / required", f"{res.min_tension:.4g} / {res.min_tension_required:.4g}", "N"),
-        ("Motor load along the path, as set", f"{path.load:.4g} ({verdict(path.load)}, {path.quadrant})", "1"),
+        ("Motor load along the path, as set", f"{path.load:.4g} ({verdict(path.load)}, {path.quadrant})", _OF_LIMIT),
         ("Motor load along the path, run backwards",
-         f"{reverse.load:.4g} ({verdict(reverse.load)}, {reverse.quadrant})", "1"),
+         f"{reverse.load:.4g} ({verdict(reverse.load)}, {reverse.quadrant})", _OF_LIMIT),
         ("Motor torque margin along the path", f"{100 * path.torque_margin:+.2f}", "%"),
         ("Motor speed margin along the path", *((f"{100 * path.speed_margin:+.2f}", "%")
                                                 if path.quadrant == "motoring" else ("unbounded", "(braking)"))),
-        ("Corner bound, lifting (peak torque, peak speed)", f"{corner.load:.4g} ({verdict(corner.load)})", "1"),
-        ("Holding bound, at rest (peak torque / stall)", f"{chk['rest']:.4g} ({verdict(chk['rest'])})", "1"),
+        ("Corner bound, lifting (peak torque, peak speed)", f"{corner.load:.4g} ({verdict(corner.load)})", _OF_LIMIT),
+        ("Holding bound, at rest (peak torque / stall)", f"{chk['rest']:.4g} ({verdict(chk['rest'])})", _OF_LIMIT),
     ]
     width = max(len(r[0]) for r in rows)
     vwidth = max(len(r[1]) for r in rows)

@@ -98,6 +98,11 @@ import cv2
 import imageio_ffmpeg
 import numpy as np
 
+# OpenCV's FFmpeg backend logs FFmpeg's own errors ("moov atom not found") straight to the process's stderr,
+# before :class:`VideoReader` says what is wrong in one line: quiet (AV_LOG_QUIET) unless the user set a level.
+# Read once, when OpenCV first opens a file through FFmpeg, hence set here, before any capture.
+os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")
+
 from .._validate import integer
 from ..motion.moves import path_distance
 from .calibration import PlaneCalibration
