@@ -53,8 +53,15 @@ test: prerequisites
 	$(MAKE) --no-print-directory book
 	$(BIN)/python -m pytest
 
+# JupyterLab on the chapters, their MyST prose rendered by jupyterlab-myst. The token is made here (a new one each
+# run, or LAB_TOKEN=...) so that the printed address logs straight in; `jupyter server list` shows it too.
+ifndef LAB_TOKEN
+LAB_TOKEN := $(shell od -An -N16 -tx1 /dev/urandom | tr -d ' \n')
+endif
 lab: $(STAMP)
-	$(BIN)/jupyter lab --allow-root --no-browser --ip=127.0.0.1 --port=$(LAB_PORT) notebooks
+	@echo "JupyterLab: http://127.0.0.1:$(LAB_PORT)/lab?token=$(LAB_TOKEN)"
+	$(BIN)/jupyter lab --allow-root --no-browser --ip=127.0.0.1 --port=$(LAB_PORT) \
+	  --IdentityProvider.token=$(LAB_TOKEN) notebooks
 
 # The explorers (app/*.ipynb) with Voilà on the loopback interface: / lists them, each has its own URL.
 # The page template is the project's (app/.jupyter/share/voila/templates/cdpr): Voilà's lab template without its
