@@ -68,11 +68,19 @@ lab: $(STAMP)
 # Font Awesome links to a CDN, so the apps ask nothing of the internet. app/.jupyter/voila.json gives a busy or
 # slow machine time: a kernel may take 300 s to start, and its outputs 120 s to arrive after a cell (Voilà's 4 s
 # default drops a late explorer, and the page shows nothing).
+# Each notebook has one kernel preheated (voila.json: it has run the explorer before the page is asked for, and
+# a new one heats up behind it); CDPR_APP=1 tells the explorers they run here (links to the index and the book
+# instead of "run it live"). A built book is copied where Voilà serves it (the template's static/book/), so that
+# each explorer links to its chapter.
+APP_BOOK := app/.jupyter/share/voila/templates/cdpr/static/book
 app: $(STAMP)
-	@echo "The explorers: index at http://127.0.0.1:$(APP_PORT)/"
+	@rm -rf $(APP_BOOK)
+	@if [ -f $(BOOK_HTML) ]; then mkdir -p $(APP_BOOK) && cp -a book/_build/html/. $(APP_BOOK)/ && rm -rf $(APP_BOOK)/_sources; \
+	  else echo "(no built book: the explorers' chapter links need make book first)"; fi
+	@echo "The explorers: index at http://127.0.0.1:$(APP_PORT)/voila/render/index.ipynb"
 	@for nb in app/*.ipynb; do echo "  http://127.0.0.1:$(APP_PORT)/voila/render/$${nb#app/}"; done
-	JUPYTER_PATH=$(CURDIR)/app/.jupyter/share JUPYTER_CONFIG_PATH=$(CURDIR)/app/.jupyter $(BIN)/voila app --template=cdpr --no-browser \
-	  --Voila.ip=127.0.0.1 --port=$(APP_PORT)
+	CDPR_APP=1 JUPYTER_PATH=$(CURDIR)/app/.jupyter/share JUPYTER_CONFIG_PATH=$(CURDIR)/app/.jupyter \
+	  $(BIN)/voila app --template=cdpr --no-browser --Voila.ip=127.0.0.1 --port=$(APP_PORT)
 
 # The README's picture (committed): redraw it after changing the robot drawing.
 readme-figure: $(STAMP)

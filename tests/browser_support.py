@@ -30,7 +30,7 @@ INSTALL_LINE = "sudo apt-get install chromium"
 VIEWPORT = {"width": 1280, "height": 800}
 #: As `make app` serves: the project's Voilà template (lab's, without links to a CDN) and its voila.json.
 VOILA_ENV = {"JUPYTER_PATH": str(ROOT / "app" / ".jupyter" / "share"),
-             "JUPYTER_CONFIG_PATH": str(ROOT / "app" / ".jupyter")}
+             "JUPYTER_CONFIG_PATH": str(ROOT / "app" / ".jupyter"), "CDPR_APP": "1"}
 
 __all__ = ["CHROMIUM", "CHROMIUM_ARGS", "INSTALL_LINE", "VIEWPORT", "Job", "payload_jobs", "launch_chromium", "voila",
            "open_sessions", "change_each", "settled", "shown", "ExplorerPage", "upload"]

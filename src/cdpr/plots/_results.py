@@ -15,7 +15,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator
 from numpy.typing import ArrayLike, NDArray
 
-from ._common import new_axes
+from ._common import COLUMN_WIDTH, column_grid, new_axes
 
 if TYPE_CHECKING:
     from ..model.elasticity import StretchMap
@@ -51,8 +51,8 @@ def plot_desired_moves(results: Mapping[str, MoveResult], bounds: tuple[float, f
     title : str
         Figure title ("" for none).
     """
-    fig, (ax_p, ax_t) = plt.subplots(1, 2, figsize=(10.0, 4.4), layout="constrained",
-                                     gridspec_kw={"width_ratios": [2.2, 1.0]})
+    fig, (ax_p, ax_t) = plt.subplots(2, 1, figsize=(COLUMN_WIDTH, 7.6), layout="constrained",
+                                     gridspec_kw={"height_ratios": [1.4, 1.0]})
     if bounds is not None:
         x0, x1, y0, y1 = (v * _MM for v in bounds)
         ax_p.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], "--", color="0.5", label="desired workspace")
@@ -69,7 +69,7 @@ def plot_desired_moves(results: Mapping[str, MoveResult], bounds: tuple[float, f
     ax_p.plot([], [], "s", color="0.3", mec="k", label="start")
     ax_p.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
     ax_p.margins(0.05)
-    ax_p.legend(fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.18), ncols=5)
+    ax_p.legend(fontsize="small", loc="upper center", bbox_to_anchor=(0.5, -0.16), ncols=3)
     durations = {res.duration for res in results.values()}
     for d in durations:
         ax_t.axvline(d, color="0.6", lw=0.8, ls="--")
@@ -101,7 +101,7 @@ def plot_simulated_move(result: MoveResult, paper_percent: float | None = None, 
     title : str
         Figure title ("" for none).
     """
-    fig, (ax_p, ax_d, ax_l) = plt.subplots(1, 3, figsize=(12.0, 3.8), layout="constrained")
+    fig, (ax_p, ax_d, ax_l) = plt.subplots(3, 1, figsize=(COLUMN_WIDTH, 9.6), layout="constrained")
     ax_p.plot(*(result.desired * _MM), color="C0", lw=2.5, label="desired")
     ax_p.plot(*(result.simulated * _MM), color="C3", lw=1.2, label="simulated (encoders + FK)")
     both = np.concatenate([result.desired, result.simulated], axis=1) * _MM
@@ -197,7 +197,7 @@ def plot_design_study(sweep: DesignSweep, optima: Sequence[DesignOptimum] = (), 
     boundary : (ndarray, ndarray), optional
         Feasibility boundary ``(f, k_f)``: the smallest k keeping f·m·g, drawn on the right axes.
     """
-    fig, (ax_t, ax_s) = plt.subplots(1, 2, figsize=(11.0, 4.2), layout="constrained")
+    fig, (ax_t, ax_s) = plt.subplots(2, 1, figsize=(COLUMN_WIDTH, 8.0), layout="constrained")
     ks = sweep.dimension_factors
     for m, tq in zip(sweep.payloads, sweep.torque, strict=True):
         ax_t.plot(ks, tq, label=f"payload {m:g} kg")
@@ -243,7 +243,12 @@ def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveR
     title : str
         Figure title ("" for none).
     """
-    fig, axes = plt.subplots(1, len(free), figsize=(10.0, 4.0), layout="constrained")
+    rows, cols = column_grid(len(free))
+    fig, axes = plt.subplots(rows, cols, figsize=(COLUMN_WIDTH, 3.4 * rows + 0.6), layout="constrained",
+                             squeeze=False)
+    for ax in axes.flat[len(free):]:
+        ax.set_visible(False)
+    axes = axes.flat[:len(free)]
     for ax, (name, res) in zip(np.atleast_1d(axes), free.items(), strict=True):
         x, y = res.desired * _MM
         paths = np.hstack([res.desired, res.simulated, loaded[name].simulated]) * _MM
@@ -259,7 +264,7 @@ def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveR
         ax.xaxis.set_major_locator(MaxNLocator(4))
         ax.yaxis.set_major_locator(MaxNLocator(5))
     handles, labels = np.atleast_1d(axes)[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncols=4, fontsize="small")
+    fig.legend(handles, labels, loc="outside lower center", ncols=2, fontsize="small")
     if title:
         fig.suptitle(title)
     return fig

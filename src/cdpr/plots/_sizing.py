@@ -56,7 +56,10 @@ class SizingPlot:
         ax = self.ax_frame
         self.image = ax.imshow(np.zeros((2, 2)), origin="lower", extent=(0, 1, 0, 1), cmap="viridis",
                                interpolation="nearest", aspect="equal")
-        cbar = self.fig.colorbar(self.image, ax=ax, label="larger side tension (N)", shrink=0.8)
+        # Side by side, the colour bar goes under the frame: on its right its label would meet the motor panel's
+        # torque axis label in a narrow figure (the app's).
+        cbar = self.fig.colorbar(self.image, ax=ax, label="larger side tension (N)", shrink=0.8,
+                                 location="right" if stacked else "bottom", aspect=30 if not stacked else 20)
         cbar.locator = MaxNLocator(5)
         (self.frame_line,) = ax.plot([], [], color="0.3", lw=1.5, label="frame and pulleys", marker="o",
                                      markevery=[1, 2])

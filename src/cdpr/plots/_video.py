@@ -9,6 +9,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
+from ._common import COLUMN_WIDTH, column_grid
+
 if TYPE_CHECKING:
     from ..motion.simulation import MoveResult
     from ..video.accuracy import VideoMeasurement
@@ -33,8 +35,13 @@ def plot_video_moves(free: Mapping[str, MoveResult], measured: Mapping[str, Vide
     title : str
         Figure title ("" for none).
     """
-    fig, axes = plt.subplots(1, len(free), figsize=(10.0, 3.8), layout="constrained")
-    for ax, (name, res) in zip(np.atleast_1d(axes), free.items(), strict=True):
+    rows, cols = column_grid(len(free))
+    fig, axes = plt.subplots(rows, cols, figsize=(COLUMN_WIDTH, 3.2 * rows + 0.8), layout="constrained",
+                             squeeze=False)
+    for ax in axes.flat[len(free):]:
+        ax.set_visible(False)
+    axes = axes.flat[:len(free)]
+    for ax, (name, res) in zip(axes, free.items(), strict=True):
         tracked = measured[name].tracked
         ok = tracked.found
         ax.plot(*(res.desired * _MM), color="black", lw=1.0, label="desired")
@@ -44,7 +51,7 @@ def plot_video_moves(free: Mapping[str, MoveResult], measured: Mapping[str, Vide
         ax.set(title=name, xlabel="x (mm)", ylabel="y (mm)")
         ax.margins(0.1)
     handles, labels = np.atleast_1d(axes)[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncols=3, fontsize="small")
+    fig.legend(handles, labels, loc="outside lower center", ncols=1, fontsize="small")
     if title:
         fig.suptitle(title)
     return fig
