@@ -15,6 +15,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
+import psutil  # noqa: E402
 from browser_support import launch_chromium, voila  # noqa: E402
 from playwright.sync_api import sync_playwright  # noqa: E402
 
@@ -23,14 +24,31 @@ TARGET_S = 3.0
 WARM_TIMEOUT_S = 900.0  # the pool's kernels start and run their explorer together: minutes on a busy 2-core machine
 
 
+def _cpu_seconds() -> float:
+    """CPU time (s) used so far by this process's descendants (Voilà and its kernels)."""
+    total = 0.0
+    for child in psutil.Process().children(recursive=True):
+        try:
+            t = child.cpu_times()
+            total += t.user + t.system
+        except psutil.Error:
+            pass
+    return total
+
+
 def _wait_warm(log: Path, count: int) -> float:
-    """Seconds until the log shows ``count`` filled pools (Voilà: "Kernel pool of ... is filled")."""
+    """Seconds until the log shows ``count`` filled pools (Voilà: "Kernel pool of ... is filled") and the kernels
+    have finished running their notebooks (Voilà and its kernels use under a tenth of a core for 3 s)."""
     start = time.perf_counter()
     while time.perf_counter() - start < WARM_TIMEOUT_S:
-        text = log.read_text(errors="replace")
-        if text.count("is filled with") >= count:
-            return time.perf_counter() - start
+        if log.read_text(errors="replace").count("is filled with") >= count:
+            break
         time.sleep(1.0)
+    while time.perf_counter() - start < WARM_TIMEOUT_S:
+        before = _cpu_seconds()
+        time.sleep(3.0)
+        if _cpu_seconds() - before < 0.3:
+            break
     return time.perf_counter() - start
 
 
@@ -39,10 +57,10 @@ def main() -> int:
     with voila(log, 300.0) as url, sync_playwright() as p:
         browser = launch_chromium(p)
         warm = _wait_warm(log, len(APPS))
-        time.sleep(5.0)  # the last kernel's render settles
         print(f"pool warm after {warm:.0f} s (server log {log})")
         worst = 0.0
         for app in APPS:
+            _wait_warm(log, len(APPS))  # the kernel that replaces the last one used has run (a user's pause)
             page = browser.new_page(viewport={"width": 1280, "height": 800})
             t0 = time.perf_counter()
             page.goto(f"{url}voila/render/{app}.ipynb", wait_until="commit", timeout=300_000)

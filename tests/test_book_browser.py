@@ -310,3 +310,103 @@ def test_nothing_is_wider_than_its_box(site):
     bad = {p.path: p.too_wide for p in site.values() if p.too_wide}
     assert not bad, "wider than their box at 1280 px:\n" + "\n".join(
         f"{path}: {item}" for path, items in sorted(bad.items()) for item in items)
+
+
+# ------------------------------------------------------------------ a phone and a desktop (390 and 1280 px)
+PHONE, DESKTOP = {"width": 390, "height": 844}, {"width": 1280, "height": 800}
+#: Longest a page may grow on a phone, as a multiple of its height at 1280 px.
+PHONE_HEIGHT_RATIO = 3.0
+#: The figures' axis and tick labels: matplotlib's 10 pt at the inline backend's 100 dpi, 13.9 px as drawn; on
+#: screen at 1280 px they must stay at or above 9 px, hence a figure shown at no less than this share of its size.
+FIGURE_TEXT_PX, MIN_TEXT_PX = 10 * 100 / 72, 9.0
+
+# Per page: its height and width; each table cell narrower than its longest word (words split at spaces and at
+# the break a browser may take after a hyphen, dash or slash); each image's drawn and shown width; the page's text.
+_JS_READING = """() => {
+  const ctx = document.createElement('canvas').getContext('2d');
+  const narrow = [];
+  document.querySelectorAll('article.bd-article table td, article.bd-article table th').forEach(td => {
+    const r = td.getBoundingClientRect();
+    if (r.width === 0) return;
+    const cs = getComputedStyle(td);
+    ctx.font = `${cs.fontStyle} ${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+    const words = td.innerText.split(/\\s+|(?<=[-\u2010-\u2014/])/).filter(w => w);
+    const widest = Math.max(0, ...words.map(w => ctx.measureText(w).width));
+    const inner = r.width - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight);
+    if (widest > inner + 1)
+      narrow.push(`"${td.innerText.trim().slice(0, 40)}" ${inner.toFixed(0)} px < ${widest.toFixed(0)} px`);
+  });
+  const images = Array.from(document.querySelectorAll('article.bd-article div.cell_output img'))
+    .filter(i => i.naturalWidth > 0 && i.getBoundingClientRect().width > 0)
+    .map(i => [i.getAttribute('alt') || i.src.split('/').pop(), i.naturalWidth, i.getBoundingClientRect().width]);
+  return {height: document.documentElement.scrollHeight, width: document.documentElement.scrollWidth,
+          viewport: document.documentElement.clientWidth, narrow, images, text: document.body.innerText};
+}"""
+
+
+@pytest.fixture(scope="module")
+def reading() -> dict[str, dict[str, dict]]:
+    """Every chapter page and the introduction, read at 390 × 844 and at 1280 × 800 (see _JS_READING)."""
+    if not (HTML / "index.html").is_file():
+        pytest.fail(f"the book is not built: {HTML / 'index.html'} is missing; run `make book` (make test does)")
+    handler = functools.partial(_QuietHandler, directory=str(HTML))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    base = f"http://127.0.0.1:{server.server_address[1]}/"
+    paths = [p for p in _pages() if p.startswith("notebooks/")] + ["book/intro.html"]
+    out: dict[str, dict[str, dict]] = {"phone": {}, "desktop": {}}
+    try:
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+            try:
+                for name, viewport in (("phone", PHONE), ("desktop", DESKTOP)):
+                    for path in paths:
+                        tab = browser.new_page(viewport=viewport)
+                        tab.set_default_timeout(PAGE_TIMEOUT_MS)
+                        tab.route("**/*", lambda r: r.continue_() if r.request.url.startswith(base) else r.abort())
+                        tab.goto(base + path, wait_until="load")
+                        out[name][path] = tab.evaluate(_JS_READING)
+                        tab.close()
+            finally:
+                browser.close()
+    finally:
+        server.shutdown()
+        server.server_close()
+    return out
+
+
+@pytest.mark.parametrize("device", ["phone", "desktop"])
+def test_no_table_cell_is_narrower_than_a_word(reading, device):
+    """No word broken inside a table cell ("U/ni/t"): at 390 px a wide table scrolls sideways instead (its first
+    column kept in view), at 1280 px it fits the column with whole words."""
+    bad = {path: r["narrow"] for path, r in reading[device].items() if r["narrow"]}
+    assert not bad, f"table cells narrower than their longest word at {device} width:\n" + "\n".join(
+        f"{path}: {cell}" for path, cells in sorted(bad.items()) for cell in cells[:5])
+
+
+def test_a_phone_page_is_no_wider_than_the_screen_nor_much_longer(reading):
+    """At 390 px nothing widens the page (long inline code breaks) and no page is more than
+    PHONE_HEIGHT_RATIO times as long as at 1280 px (the tables used to stack one letter a line: 91,695 px)."""
+    wide = {path: r["width"] for path, r in reading["phone"].items() if r["width"] > r["viewport"]}
+    assert not wide, f"pages wider than the 390 px screen: {wide}"
+    long = {path: (r["height"], reading["desktop"][path]["height"]) for path, r in reading["phone"].items()
+            if r["height"] > PHONE_HEIGHT_RATIO * reading["desktop"][path]["height"]}
+    assert not long, f"pages more than {PHONE_HEIGHT_RATIO}× their 1280 px height on a phone (phone, desktop): {long}"
+
+
+def test_figure_text_is_at_least_9_px_at_1280(reading):
+    """Figures are drawn for the column (multi-panel ones stacked), so that their 10 pt labels show ≥ 9 px."""
+    small = {path: [f"{alt}: drawn {nat} px, shown {shown:.0f} px, text {FIGURE_TEXT_PX * shown / nat:.1f} px"
+                    for alt, nat, shown in r["images"] if FIGURE_TEXT_PX * shown / nat < MIN_TEXT_PX]
+             for path, r in reading["desktop"].items()}
+    small = {path: items for path, items in small.items() if items}
+    assert not small, "figures whose text shows under 9 px at 1280 px:\n" + "\n".join(
+        f"{path}: {item}" for path, items in sorted(small.items()) for item in items)
+
+
+@pytest.mark.parametrize("device", ["phone", "desktop"])
+def test_no_nan_is_shown(reading, device):
+    """No "nan" (a number that is not one) in any page's text."""
+    bad = {path: re.findall(r".{0,40}\bnan\b.{0,40}", r["text"]) for path, r in reading[device].items()
+           if re.search(r"\bnan\b", r["text"])}
+    assert not bad, f"'nan' shown: {bad}"
