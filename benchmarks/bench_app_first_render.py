@@ -60,7 +60,8 @@ def main() -> int:
         print(f"pool warm after {warm:.0f} s (server log {log})")
         worst = 0.0
         for app in APPS:
-            _wait_warm(log, len(APPS))  # the kernel that replaces the last one used has run (a user's pause)
+            time.sleep(15.0)  # the pool refills 10 s after a kernel is used (voila.json fill_delay): let it run
+            _wait_warm(log, len(APPS))
             page = browser.new_page(viewport={"width": 1280, "height": 800})
             t0 = time.perf_counter()
             page.goto(f"{url}voila/render/{app}.ipynb", wait_until="commit", timeout=300_000)
