@@ -35,8 +35,8 @@ logger = logging.getLogger(__name__)
 
 #: Submodules whose names are public under the module's path: ``cdpr.units`` and those loaded on first use
 #: (``cdpr._LAZY``).
-LAZY_MODULES = ("units", "explorers", "explorers.where", "plots", "model.symbolic", "cli", "video.calibration", "video.marks",
-                "video.lens", "video.rendering", "video.tracking", "video.tracker_data", "video.overlay",
+LAZY_MODULES = ("units", "explorers", "explorers.where", "plots", "model.symbolic", "cli", "video.calibration",
+                "video.marks", "video.lens", "video.rendering", "video.tracking", "video.tracker_data", "video.overlay",
                 "video.accuracy")
 _SHORT_VALUE = 70  # characters: longer reprs (tuples of records, mappings) are not shown
 _LITERALS = re.compile(r"(``.+?``|`[^`]*`)")
