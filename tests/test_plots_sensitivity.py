@@ -17,15 +17,17 @@ def test_plot_placement_sensitivity_maps_each_direction_and_measure(robot):
     xs, ys, sens = sensitivity.placement_sensitivity(robot, nx=2, ny=2, directions=("up", "left"))
     fig = plots.plot_placement_sensitivity(xs, ys, sens, title="placements")
     maps, colourbars = fig.axes[:4], fig.axes[4:]
-    for k, field in enumerate(("deviation", "end")):
+    for k, field in enumerate(("deviation", "end")):  # one row per direction, one column per measure
         for j, name in enumerate(sens.directions):
-            ax = maps[2 * k + j]
+            ax = maps[2 * j + k]
             assert ax.get_title() == name
             np.testing.assert_allclose(np.ravel(ax.collections[0].get_array()), np.ravel(getattr(sens, field)[j]))
-        assert_units(maps[2 * k].get_ylabel(), "mm")
+            if k == 0:
+                assert_units(ax.get_ylabel(), "mm")
     for ax in maps[2:]:
         assert_units(ax.get_xlabel(), "mm")
-    assert [c.get_ylabel() for c in colourbars] == ["largest deviation (%)", "end-point error (%)"]
+    assert [c.get_xlabel() for c in colourbars] == ["largest deviation (%)", "end-point error (%)"]
+    assert fig.get_size_inches()[0] <= 6.8  # drawn for the book's column
     # the midpoints 0.1 m in from the desired workspace's sides (x from 0.189 to 1.089 m), drawn in mm
     assert xs == pytest.approx([0.289, 0.989])
     x_lo, x_hi = maps[0].get_xlim()

@@ -13,6 +13,8 @@ import numpy as np
 from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
+from ._common import COLUMN_WIDTH
+
 if TYPE_CHECKING:
     from ..motion.sensitivity import Sensitivity
 
@@ -34,20 +36,20 @@ def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitiv
         Figure title ("" for none).
     """
     n = len(sensitivity.directions)
-    fig, axes = plt.subplots(2, n, figsize=(1.45 * n + 1.2, 3.6), layout="constrained", sharex=True, sharey=True,
-                             squeeze=False)
+    # One row per direction, one column per measure: drawn for the book's column (COLUMN_WIDTH), not spread wide.
+    fig, axes = plt.subplots(n, 2, figsize=(COLUMN_WIDTH, 1.35 * n + 1.4), layout="constrained", sharex=True,
+                             sharey=True, squeeze=False)
     x_mm, y_mm = 1e3 * np.asarray(x), 1e3 * np.asarray(y)
-    for row, (field, label) in zip(axes, _MEASURES, strict=True):
+    for col, (field, label) in zip(axes.T, _MEASURES, strict=True):
         data = getattr(sensitivity, field)
         vmax = float(np.nanmax(data))
-        for ax, name, values in zip(row, sensitivity.directions, data, strict=True):
+        for ax, name, values in zip(col, sensitivity.directions, data, strict=True):
             image = ax.pcolormesh(x_mm, y_mm, values, vmin=0.0, vmax=vmax, cmap="viridis", shading="nearest")
             ax.set_title(name, fontsize="small")
-            ax.tick_params(labelsize="x-small")
-        fig.colorbar(image, ax=row, label=label, shrink=0.9)
-        row[0].set_ylabel("midpoint y (mm)", fontsize="small")
-    for ax in axes[-1]:
-        ax.set_xlabel("midpoint x (mm)", fontsize="small")
+        fig.colorbar(image, ax=col, label=label, location="bottom", shrink=0.9, aspect=25)
+        col[-1].set_xlabel("midpoint x (mm)")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("y (mm)")
     if title:
         fig.suptitle(title)
     return fig
