@@ -53,19 +53,34 @@ test: prerequisites
 	$(MAKE) --no-print-directory book
 	$(BIN)/python -m pytest
 
+# JupyterLab on the chapters, their MyST prose rendered by jupyterlab-myst. The token is made here (a new one each
+# run, or LAB_TOKEN=...) so that the printed address logs straight in; `jupyter server list` shows it too.
+ifndef LAB_TOKEN
+LAB_TOKEN := $(shell od -An -N16 -tx1 /dev/urandom | tr -d ' \n')
+endif
 lab: $(STAMP)
-	$(BIN)/jupyter lab --allow-root --no-browser --ip=127.0.0.1 --port=$(LAB_PORT) notebooks
+	@echo "JupyterLab: http://127.0.0.1:$(LAB_PORT)/lab?token=$(LAB_TOKEN)"
+	$(BIN)/jupyter lab --allow-root --no-browser --ip=127.0.0.1 --port=$(LAB_PORT) \
+	  --IdentityProvider.token=$(LAB_TOKEN) notebooks
 
 # The explorers (app/*.ipynb) with Voilà on the loopback interface: / lists them, each has its own URL.
 # The page template is the project's (app/.jupyter/share/voila/templates/cdpr): Voilà's lab template without its
 # Font Awesome links to a CDN, so the apps ask nothing of the internet. app/.jupyter/voila.json gives a busy or
 # slow machine time: a kernel may take 300 s to start, and its outputs 120 s to arrive after a cell (Voilà's 4 s
 # default drops a late explorer, and the page shows nothing).
+# Each notebook has one kernel preheated (voila.json: it has run the explorer before the page is asked for, and
+# a new one heats up behind it); CDPR_APP=1 tells the explorers they run here (links to the index and the book
+# instead of "run it live"). A built book is copied where Voilà serves it (the template's static/book/), so that
+# each explorer links to its chapter.
+APP_BOOK := app/.jupyter/share/voila/templates/cdpr/static/book
 app: $(STAMP)
-	@echo "The explorers: index at http://127.0.0.1:$(APP_PORT)/"
+	@rm -rf $(APP_BOOK)
+	@if [ -f $(BOOK_HTML) ]; then mkdir -p $(APP_BOOK) && cp -a book/_build/html/. $(APP_BOOK)/ && rm -rf $(APP_BOOK)/_sources; \
+	  else echo "(no built book: the explorers' chapter links need make book first)"; fi
+	@echo "The explorers: index at http://127.0.0.1:$(APP_PORT)/voila/render/index.ipynb"
 	@for nb in app/*.ipynb; do echo "  http://127.0.0.1:$(APP_PORT)/voila/render/$${nb#app/}"; done
-	JUPYTER_PATH=$(CURDIR)/app/.jupyter/share JUPYTER_CONFIG_PATH=$(CURDIR)/app/.jupyter $(BIN)/voila app --template=cdpr --no-browser \
-	  --Voila.ip=127.0.0.1 --port=$(APP_PORT)
+	CDPR_APP=1 JUPYTER_PATH=$(CURDIR)/app/.jupyter/share JUPYTER_CONFIG_PATH=$(CURDIR)/app/.jupyter \
+	  $(BIN)/voila app --template=cdpr --no-browser --Voila.ip=127.0.0.1 --port=$(APP_PORT)
 
 # The README's picture (committed): redraw it after changing the robot drawing.
 readme-figure: $(STAMP)
