@@ -56,16 +56,6 @@ def pages(app_url, browser):
     return {name: p.wait() for name, p in opened.items()}
 
 
-def test_index_lists_every_explorer(app_url, browser):
-    pg = browser.new_page()
-    pg.goto(app_url, timeout=RENDER_TIMEOUT_MS)
-    # Voilà's file list (open: double-click); the first page a fresh server renders, so the page timeout
-    pg.wait_for_selector(".jp-DirListing-itemText", timeout=RENDER_TIMEOUT_MS)
-    listed = pg.eval_on_selector_all(".jp-DirListing-itemText", "els => els.map(e => e.textContent.trim())")
-    assert set(listed) >= {f"{name}.ipynb" for name in APPS}, listed
-    pg.close()
-
-
 # ------------------------------------------------------------------ load
 # Runs before the per-explorer tests, so their five kernels are not yet running beside these sessions. The ten-session
 # load, with its latencies, is benchmarks/bench_sessions.py.

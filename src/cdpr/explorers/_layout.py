@@ -202,8 +202,9 @@ def user_words(message: str, words: dict[str, str]) -> str:
 
 
 def data_artists(ax: Any) -> list:
-    """What an explorer's redraw changes in one axes: lines, images, collections, patches, texts, title, legend."""
-    artists = [*ax.lines, *ax.images, *ax.collections, *ax.patches, *ax.texts, ax.title]
+    """What an explorer's redraw changes in one axes: lines, images, collections, patches, texts, legend (not the
+    title: the axes place it when they draw, so it belongs to the background, redrawn when it changes)."""
+    artists = [*ax.lines, *ax.images, *ax.collections, *ax.patches, *ax.texts]
     if ax.get_legend() is not None:
         artists.append(ax.get_legend())
     return sorted(artists, key=lambda a: a.get_zorder())
@@ -298,7 +299,8 @@ class FigureView:
         return [ax for ax in self.fig.axes if ax not in bars]
 
     def _limits(self) -> tuple:
-        axes = tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xscale(), ax.get_yscale()) for ax in self._plot_axes())
+        axes = tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xscale(), ax.get_yscale(), ax.get_title())
+                     for ax in self._plot_axes())
         scales = tuple(m.get_clim() for ax in self.fig.axes for m in (*ax.images, *ax.collections)
                        if getattr(m, "colorbar", None) is not None)
         return axes + scales

@@ -25,6 +25,7 @@ from matplotlib.figure import Figure
 import cdpr
 
 from ._layout import Explorer, FigureView, InputError, NumberInput, choice, steady_autoscale
+from .where import where_line
 
 __all__ = ["MovesApp", "MoveView", "moves_app"]
 
@@ -34,7 +35,7 @@ _LAW_TEXT = {"quintic": "fifth-order time law", "constant": "constant speed"}
 _KEY = ("Top: the effector centre's path in the frame (mm), desired (black dashes), simulated through the drives "
         "(blue) and that path displaced by the cables' stretch (orange; axes not to scale, so the deviation shows). "
         "Middle: distance from the desired path over time. Bottom: each drum's commanded angle (thin) and actual "
-        "angle (thick). Run it live with <code>make app</code> (Voilà) or <code>make lab</code>.")
+        "angle (thick).")
 
 
 @dataclass(frozen=True)
@@ -138,7 +139,8 @@ class MovesApp(Explorer):
         layout[0][1].append(self.time_law)
         layout[2][1].insert(0, self.elastic)
         layout[3][1].append(self.load)
-        self._build("A straight move of the Table 1 robot", layout, view, _KEY, (self.download,))
+        self._build("A straight move of the Table 1 robot", layout, view, _KEY + where_line("moves.ipynb"),
+                    (self.download,))
         self.watch(*self.controls.values(), self.time_law, self.elastic, self.load)
         self.update()
 

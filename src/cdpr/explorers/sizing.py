@@ -19,6 +19,7 @@ import cdpr
 from cdpr.plots import SizingPlot
 
 from ._layout import Explorer, FigureView, NumberInput, choice, keep_steady, steady_limits
+from .where import where_line
 
 __all__ = ["SizingApp", "SizingComputation", "sizing_app"]
 
@@ -48,9 +49,7 @@ _KEY = ("Left: the frame (grey, pulleys as dots), the larger per-side static ten
         "would hold less than the minimum tension), the desired workspace (white dashes), the move (red, dot at its "
         "start) and the effector with its cables where the torque peaks (orange). Right: the motor's torque–speed "
         "line (black), each drum's (speed, torque) along the move (blue: left, green dashes: right), which the verdict "
-        "checks, and the corner, peak torque with peak speed (red square), a conservative bound while lifting. "
-        "Run it live with <code>make app</code> (Voilà) or "
-        "<code>make lab</code>.")
+        "checks, and the corner, peak torque with peak speed (red square), a conservative bound while lifting.")
 _INSIDE = "the move's ends must lie in the desired workspace: move the point or enlarge the workspace ('Workspace {}')"
 
 
@@ -148,7 +147,8 @@ class SizingApp(Explorer):
         groups[0][1].append(self.reading)
         groups[2][1].append(self.time_law)
         groups.append(("Motor to check", [self.stall_torque, self.free_speed_rpm, self.rotor_inertia]))
-        self._build("Actuator sizing of a suspended planar cable robot", groups, view, _KEY)
+        self._build("Actuator sizing of a suspended planar cable robot", groups, view,
+                    _KEY + where_line("sizing_app.ipynb"))
         self.watch(*self.controls.values(), self.reading, self.time_law, self.stall_torque, self.free_speed_rpm,
                    self.rotor_inertia)
         self.update()

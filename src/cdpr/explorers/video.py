@@ -71,6 +71,7 @@ from cdpr.video import (
 )
 
 from ._layout import Explorer, FigureView, css_class, error_box, number_row
+from .where import where_line
 
 __all__ = ["VideoApp", "VideoView", "video_app"]
 
@@ -84,7 +85,7 @@ _KEY = ("Top: the frame shown (slider: any frame) with its pixel axes, the calib
         "you clicked or typed; cross: snapped to the mark; numbered), the marker (magenta) and, once tracked, "
         "the tracked path (red). Bottom: the path in the frame (mm; axes not to scale) with the straight line "
         "between its ends (black dashes), and the distance from that line over time. Lost frames are left "
-        "out, never interpolated. Run it live with <code>make app</code> (Voilà) or <code>make lab</code>.")
+        "out, never interpolated.")
 
 
 def _upload_limit() -> int:
@@ -276,7 +277,7 @@ class VideoApp(Explorer):
                                         self.frame_slider, self.frame_info,
                                         widgets.HBox([self.track_button, self.overlay_button]),
                                         self.progress, self.overlay_link])]
-        self._build("The effector's path from a video", groups, view, _KEY,
+        self._build("The effector's path from a video", groups, view, _KEY + where_line("video.ipynb"),
                     above_output=[self.calibration_view],
                     above_figure=[self.frame_image])
         self._open(sample.path, "synthetic horizontal move", synthetic=True)

@@ -15,12 +15,14 @@ from typing import Any, ClassVar
 
 import ipywidgets as widgets
 import numpy as np
+from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
 import cdpr
 
 from ._layout import Explorer, FigureView, NumberInput, keep_steady
+from .where import where_line
 
 __all__ = ["WorkspaceApp", "WorkspaceView", "workspace_app"]
 
@@ -28,7 +30,7 @@ _GRID = (160, 80)
 _KEY = ("Each panel: one side's tension (colour) over the effector centres that keep the effector inside the frame; "
         "grey where the effector cannot hang with both tensions above the minimum and at most the maximum, so the "
         "coloured region is the feasible workspace. Black: the frame and its top pulleys; red cross: the picked point "
-        "(click a map to pick one). Run it live with <code>make app</code> (Voilà) or <code>make lab</code>.")
+        "(click a map to pick one).")
 
 
 @dataclass(frozen=True)
@@ -119,7 +121,7 @@ class WorkspaceApp(Explorer):
         self._init_plot(view.fig)
         layout = [(title, [self.controls[n] for n in names]) for title, names in groups.items()]
         layout[2][1].insert(0, self.limit_t_max)
-        self._build("Feasible workspace and cable tensions", layout, view, _KEY)
+        self._build("Feasible workspace and cable tensions", layout, view, _KEY + where_line("workspace.ipynb"))
         self.watch(*self.controls.values(), self.limit_t_max)
         view.on_click(self.pick)
         self.update()
@@ -199,8 +201,8 @@ class WorkspaceApp(Explorer):
         self._images, self._frames, self._points = [], [], []
         for ax, side in zip(self._axes, ("left side, cables 1 + 2", "right side, cables 3 + 4"), strict=True):
             ax.set_facecolor("0.85")
-            self._images.append(ax.imshow(np.zeros((2, 2)), origin="lower", extent=(0, 1, 0, 1), cmap="viridis",
-                                          interpolation="nearest", aspect="equal"))
+            self._images.append(ax.imshow(np.ones((2, 2)), origin="lower", extent=(0, 1, 0, 1), cmap="magma_r",
+                                          norm=LogNorm(1.0, 10.0), interpolation="nearest", aspect="equal"))
             frame = Rectangle((0, 0), 1, 1, fill=False, ec="k", lw=1.5)
             ax.add_patch(frame)
             self._frames.append((frame, ax.plot([], [], "ko", ms=4)[0]))
@@ -208,7 +210,10 @@ class WorkspaceApp(Explorer):
             ax.set_title(f"Tension, {side}", fontsize="small")
             ax.set_ylabel("y (m)")
         self._axes[1].set_xlabel("x (m)")
-        fig.colorbar(self._images[0], ax=self._axes, label="tension per side (N)", shrink=0.8)
+        # a log scale, as the book's maps (the tensions span decades near the pulley line); under the maps, so that
+        # its label has the figure's width
+        fig.colorbar(self._images[0], ax=self._axes, label="tension per side (N, log scale)", shrink=0.8,
+                     location="bottom")
 
     def redraw(self, result: WorkspaceView) -> None:
         """Update the two tension maps for ``result`` (rendered by :meth:`update`).
@@ -222,8 +227,12 @@ class WorkspaceApp(Explorer):
         W, H = rob.frame_width, rob.frame_height
         maps = [np.ma.masked_where(~ws.mask, t) for t in (ws.t_left, ws.t_right)]
         finite = np.concatenate([m.compressed() for m in maps])
-        top = max(float(np.percentile(finite, 99)) if finite.size else 1.0, 1e-9)
-        clim = keep_steady(self._images[0].get_clim(), (0.0, top)) if self.figure.full_draws else (0.0, top)
+        finite = finite[finite > 0]
+        top = max(float(np.percentile(finite, 99)) if finite.size else 10.0, 1e-9)
+        bottom = min(float(finite.min()) if finite.size else 1.0, 0.5 * top)
+        wanted = (np.log10(bottom), np.log10(top))
+        steady = keep_steady(tuple(np.log10(self._images[0].get_clim())), wanted) if self.figure.full_draws else wanted
+        clim = (10.0 ** steady[0], 10.0 ** steady[1])
         for ax, img, data, (frame, pulleys), point in zip(self._axes, self._images, maps, self._frames,
                                                           self._points, strict=True):
             img.set_data(data)
