@@ -46,6 +46,9 @@ from cdpr.video import (
     track,
 )
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from video_frames import h264  # noqa: E402  (the tests' H.264 round trip of one frame)
+
 SPEED_TARGET_S = 2.0
 RMS_TARGET, WORST_TARGET = 0.5e-3, 1.5e-3  # m
 CORNER_K1 = -0.06
@@ -54,17 +57,6 @@ CORNER_K1 = -0.06
 def _camera(robot: cdpr.Robot) -> Camera:
     focal = Camera().plane_homography(robot)[1]
     return Camera(k1=CORNER_K1 / (math.hypot(1920, 1080) / 2 / focal) ** 2)
-
-
-def _h264(frame: np.ndarray, crf: int = 23) -> np.ndarray:
-    h, w = frame.shape[:2]
-    exe, raw = imageio_ffmpeg.get_ffmpeg_exe(), ["-f", "rawvideo", "-pix_fmt", "bgr24"]
-    coded = subprocess.run([exe, "-loglevel", "error", *raw, "-s", f"{w}x{h}", "-i", "-", "-c:v", "libx264",
-                            "-crf", str(crf), "-pix_fmt", "yuv420p", "-f", "h264", "-"],
-                           input=frame.tobytes(), capture_output=True, check=True).stdout
-    out = subprocess.run([exe, "-loglevel", "error", "-f", "h264", "-i", "-", *raw, "-"], input=coded,
-                         capture_output=True, check=True).stdout
-    return np.frombuffer(out, np.uint8)[:h * w * 3].reshape(h, w, 3).copy()
 
 
 def _truth_grid(robot: cdpr.Robot, camera: Camera) -> tuple[np.ndarray, np.ndarray]:
@@ -101,7 +93,7 @@ def main() -> int:
 
 def _calibration(robot: cdpr.Robot, camera: Camera, video: cdpr.video.SyntheticVideo, frame: np.ndarray,
                  draws: int) -> bool:
-    images = {"mp4v": frame, "h264 crf 23": _h264(frame)}
+    images = {"mp4v": frame, "h264 crf 23": h264(frame)}
     corners = frame_corners(robot)
     grid, truth = _truth_grid(robot, camera)
     true_lens = camera.lens(robot)

@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._validate import integer
-from .tracking import TrackedPath, VideoReader
+from .tracking import TrackedPath, VideoReader, _write_atomically
 
 __all__ = ["GRID_COLOUR", "QUALITY_COLOURS", "LOST_COLOUR", "grid_step", "grid_image", "write_first_frame",
            "draw_track", "write_overlay"]
@@ -113,19 +113,6 @@ def grid_image(frame: ArrayLike, points: ArrayLike | None = None, *, step: int |
             cv2.circle(img, centre, int(8 * 16 * scale / 0.5), LOST_COLOUR, 2, cv2.LINE_AA, 4)
             _text(img, str(n), (int(u) + 8, int(v) - 8), LOST_COLOUR, scale)
     return img
-
-
-def _write_atomically(out: Path, data: bytes) -> Path:
-    """``data`` to ``out``: a temporary file beside it, then renamed (``out`` is the old file or the new one)."""
-    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".partial", dir=out.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.replace(tmp, out)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return out
 
 
 def _out(out: str | os.PathLike[str], suffix: str, name: str) -> Path:

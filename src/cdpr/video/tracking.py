@@ -837,11 +837,15 @@ def write_csv(path: TrackedPath, out: str | os.PathLike[str]) -> Path:
     out = Path(out)
     if not out.parent.is_dir():
         raise ValueError(f"out: the folder {str(out.parent)!r} does not exist; create it or give another path")
-    text = csv_text(path)
+    return _write_atomically(out, csv_text(path).encode("utf-8"))
+
+
+def _write_atomically(out: Path, data: bytes) -> Path:
+    """``data`` to ``out``: a temporary file beside it, then renamed (``out`` is the old file or the new one)."""
     fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".partial", dir=out.parent)
     try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
-            f.write(text)
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
         os.replace(tmp, out)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
