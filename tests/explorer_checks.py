@@ -2,12 +2,20 @@
 
 from __future__ import annotations
 
+import html
 import re
 
+import cdpr
 from cdpr.explorers._layout import NumberInput
 
 #: Words that are Python identifiers the package's messages use for parameters without an underscore.
 PARAMETERS = ("payload", "mass", "gap", "duration", "start", "end", "diameter", "reading", "x", "y")
+#: Names a message must not cite: the package's public names with an underscore, and parameter names the
+#: package's own messages used to cite.
+_KNOWN = {n for n in cdpr.__all__ if "_" in n} | {
+    "dt", "settling_time_target", "fastest_controller", "pi_settling_bound", "tune_controller", "pid_tf",
+    "velocity_tf", "num", "den", "output_kind", "encoder_ppr", "forward_euler", "backward_euler"}
+_QUOTED = re.compile(r"'[^']*'|`[^`]*`|\"[^\"]*\"|“[^”]*”")  # the user's own names, examples of what to write
 
 
 def assert_stale(app, *reason: str) -> None:
@@ -28,11 +36,27 @@ def assert_fresh(app) -> None:
     assert "cdpr-stale" not in app.output.value and "Not updated" not in app.output.value
 
 
+def visible_text(value: str) -> str:
+    """The text an HTML widget's ``value`` shows (tags dropped, entities decoded)."""
+    return html.unescape(re.sub(r"<style>.*?</style>|<[^>]+>", " ", value, flags=re.S))
+
+
 def identifiers(message: str) -> list[str]:
-    """The Python identifiers in ``message``: words with an underscore, and parameter names used as such."""
-    words = re.findall(r"\b\w*_\w*\b", message)
-    bare = [p for p in PARAMETERS if re.search(rf"(?<![\w'(]){p}\b\s*(?:must|=|needs|is )", message)]
-    return words + bare
+    """The Python identifiers ``message`` (text or HTML) shows outside quotes: words with an underscore, the
+    package's parameter names, parameter names used as such, calls."""
+    bare = _QUOTED.sub(" ", visible_text(message))
+    words = set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", bare))
+    named = [p for p in PARAMETERS if re.search(rf"(?<![\w'(]){p}\b\s*(?:must|=|needs|is )", bare)]
+    return sorted(w for w in words if "_" in w or w in _KNOWN) + named + (["()"] if "()" in bare else [])
+
+
+def assert_user_words(message: str, label: str | None = None) -> None:
+    """``message`` (HTML or text) is shown, names ``label`` and holds no Python identifier nor traceback."""
+    text = visible_text(message)
+    assert text.strip(), "no message shown"
+    if label is not None:
+        assert label.lower() in text.lower(), (label, text)
+    assert not identifiers(text) and "Traceback" not in text, text
 
 
 def labels_in(message: str, app) -> list[str]:

@@ -10,7 +10,7 @@ import math
 import control as ct
 import numpy as np
 import pytest
-from user_words import assert_user_words, visible_text
+from explorer_checks import assert_fresh, assert_stale, assert_user_words, visible_text
 
 import cdpr
 from cdpr.explorers import IdentificationApp, TuningApp
@@ -78,11 +78,10 @@ def test_broken_csv_changes_nothing_but_the_message(estimation, edit, needle):
     assert needle in app.upload_message.value
     assert "cdpr-error" in app.upload_message.value and "Traceback" not in app.upload_message.value
     assert app.numbers == before and app.table_name == "good.csv" and app.source.value == "uploaded file"
-    # the fit still shown is good.csv's: marked as not updated, the figure veiled, until an input changes
-    assert "cdpr-not-updated" in app.output.value and "bad.csv was not loaded" in app.output.value
-    assert "still good.csv" in app.output.value and app.staleness.stale
+    # the fit still shown is good.csv's: greyed as not updated, naming the refused file, until an input changes
+    assert_stale(app, "bad.csv was not loaded", "still good.csv")
     app.measurement.value = "instantaneous"
-    assert "cdpr-not-updated" not in app.output.value and not app.staleness.stale
+    assert_fresh(app)
 
 
 def test_a_wrong_column_choice_or_a_file_without_a_step_shows_a_message_and_recovers(estimation):

@@ -11,12 +11,11 @@ import re
 import control as ct
 import numpy as np
 import pytest
+from explorer_checks import assert_fresh, assert_stale, assert_user_words, visible_text
 from PIL import Image
-from user_words import assert_user_words, visible_text
 
 import cdpr
 from cdpr.explorers import TuningApp
-from cdpr.explorers._blit import nice_limits
 from cdpr.explorers.tuning import _GAINS, controller_from_json, controller_json
 from references import assert_no_traceback
 
@@ -95,11 +94,11 @@ def test_unstable_loop_warns_and_bad_discretisation_is_said_in_the_inputs_words(
         cdpr.pid_tf(app.controller_gains(), 0.01, "forward_euler")
     assert_user_words(app.output.value, "N, filter")
     assert_user_words(app.output.value, "Discretisation")
-    assert app.staleness.stale and "not updated" in app.staleness._text.get_text()
+    assert_stale(app, "Cannot build this loop", "N, filter")  # the last figure, its "stable" title, greyed
     assert_no_traceback(app)
-    app.method.value = "tustin"  # the cause goes: so do the message and the veil
-    assert app.result is not None and app.error == "" and "cdpr-error" not in app.output.value
-    assert not app.staleness.stale
+    app.method.value = "tustin"  # the cause goes: so do the message and the grey
+    assert app.result is not None and "cdpr-error" not in app.output.value
+    assert_fresh(app)
 
 
 def test_tuning_draws_the_step_loop_metrics_measured():
@@ -264,15 +263,12 @@ def test_every_bad_input_is_said_in_the_users_words():
 def test_the_blitted_figure_is_the_fully_drawn_one():
     """After a change drawn over the saved background, a full redraw gives the same pixels."""
     app = TuningApp(dpi=40)
-    app.gains["P"].value = 0.25  # limits unchanged: only the moving artists are drawn
+    draws = app.figure.full_draws
+    app.gains["P"].value = 0.25  # limits unchanged: only the data artists are drawn, over the saved background
+    assert app.figure.full_draws == draws
     blitted = np.asarray(Image.open(io.BytesIO(app.figure.image.value)))
     app.figure._background = None
     app.figure.render()
     full = np.asarray(Image.open(io.BytesIO(app.figure.image.value)))
     assert blitted.shape == full.shape and np.abs(blitted.astype(int) - full).max() <= 1
 
-
-def test_nice_limits_round_outwards_to_a_1_2_5_step():
-    assert nice_limits(0.0, 1.07) == (0.0, 1.5)  # a fifth of the span, 0.214, rounds up to the step 0.5
-    assert nice_limits(-3.0, 112.0) == (-50.0, 150.0)  # 23 → step 50
-    assert nice_limits(2.0, 2.0) == (1.0, 3.0)  # a constant: widened by half its size each way, 0.4 → step 0.5

@@ -31,7 +31,6 @@ import control as ct
 import ipywidgets as widgets
 import numpy as np
 from matplotlib.figure import Figure
-from matplotlib.patches import Rectangle
 
 import cdpr
 from cdpr.units import PAPER_ENCODER_PPR
@@ -49,8 +48,7 @@ from ..identification.datafile import (
 )
 from ..identification.fitting import FirstOrderModel
 from ..identification.structures import SecondOrderModel, fit_warnings
-from ._blit import BlitFigureView, nice_limits
-from ._layout import Explorer, NumberInput, choice, error_box
+from ._layout import Explorer, FigureView, NumberInput, choice, error_box, steady_autoscale
 
 __all__ = [
     "IdentificationApp",
@@ -69,48 +67,6 @@ _UPLOADED = "uploaded file"
 _KEY = ("Top: the measured speed (grey) and the identified model's simulated speed (blue) for the same PWM "
         "input. Bottom: the residuals, measured minus simulated. Run it live with <code>make app</code> (Voilà) "
         "or <code>make lab</code>.")
-_NOT_UPDATED = "<div class='cdpr-error cdpr-not-updated'><b>Not updated:</b> {}</div><div style='opacity:0.4'>{}</div>"
-
-
-class _Staleness:
-    """Marks an explorer's result as not updated (a white veil and the reason over the figure, the table
-    greyed) until the next result replaces it.
-
-    Parameters
-    ----------
-    explorer : Explorer
-        Its figure gets the veil (hidden until :meth:`mark`).
-    """
-
-    def __init__(self, explorer: Explorer) -> None:
-        self.explorer = explorer
-        fig = explorer.figure.fig
-        self._veil = fig.add_artist(Rectangle((0.0, 0.0), 1.0, 1.0, transform=fig.transFigure, color="white",
-                                              alpha=0.7, zorder=10, visible=False))
-        self._text = fig.text(0.5, 0.5, "", ha="center", va="center", color="#a00", fontsize="medium", wrap=True,
-                              zorder=11, visible=False)
-        self.stale = False
-        if hasattr(explorer.figure, "moving"):
-            explorer.figure.moving(self._veil, self._text)
-
-    def mark(self, reason: str, grey_table: bool = True) -> None:
-        """Veil the figure with "not updated: ``reason``" and (when ``grey_table``) grey the table under it."""
-        e = self.explorer
-        if grey_table:
-            e.output.value = _NOT_UPDATED.format(html.escape(reason, quote=False), e.output.value)
-        short = reason if len(reason) < 160 else reason[:157] + "…"
-        self._text.set_text(f"not updated: {short}")
-        self._set(True)
-        e.figure.render()
-
-    def clear(self) -> None:
-        """Remove the veil (the next render shows the figure as drawn)."""
-        self._set(False)
-
-    def _set(self, on: bool) -> None:
-        self.stale = on
-        self._veil.set_visible(on)
-        self._text.set_visible(on)
 
 
 # ------------------------------------------------------------- the model
@@ -237,31 +193,27 @@ class IdentificationApp(Explorer):
                                        "encoder_ppr")
         self.model = choice(widgets.Dropdown, tuple(MODELS), "first order", "Model", "model")
         self.measurement = choice(widgets.ToggleButtons, cdpr.MEASUREMENTS, "encoder", "Measurement", "measurement")
-        view = BlitFigureView((6.0, 5.2), dpi)
+        view = FigureView((6.0, 5.2), dpi)
         self._init_plot(view.fig)
-        view.moving(self._measured, self._fitted, self._residual, self._ax_fit.title)
         self._columns = (self.time_column, self.pwm_column, self.output_column, self.output_kind, self.encoder_ppr)
         groups = [("Data", [self.source, self.upload, self.upload_message]),
                   ("Columns of the uploaded file", list(self._columns)),
                   ("Model", [self.model, self.measurement])]
         self._build("Identification of the drive motor from a PWM step", groups, view, _KEY)
-        self.staleness = _Staleness(self)
         self.watch(self.source, *self._columns, self.model, self.measurement)
         self.upload.observe(self._on_upload, names="value")
         self.update()
 
     def update(self, draw: bool = True) -> None:
-        """Recompute and show (the figure veiled as not updated when the inputs give an error).
+        """Recompute and show; a refused file's mark goes with this change of the inputs.
 
         Parameters
         ----------
         draw : bool
             Redraw the figure too.
         """
-        self.staleness.clear()
+        self.stale.pop("upload", None)  # shown again by super().update
         super().update(draw)
-        if self.result is None and draw:
-            self.staleness.mark(self.error, grey_table=False)
 
     # ---------------------------------------------------------- the data
     def load_csv(self, text: str, name: str = "uploaded file") -> bool:
@@ -286,8 +238,8 @@ class IdentificationApp(Explorer):
             series = step_series(table, *columns, encoder_ppr=float(self.encoder_ppr.value), source=name)
         except (ValueError, TypeError) as err:
             self.upload_message.value = error_box(f"{name} was not loaded", err)
-            kept = f"the data in use are still {self.result.series.source}" if self.result is not None else ""
-            self.staleness.mark(f"{name} was not loaded ({err}); {kept}" if kept else f"{name} was not loaded")
+            kept = f"; the data in use are still {self.result.series.source}" if self.result is not None else ""
+            self.mark_stale(f"{name} was not loaded ({self.say(err)}){kept}", "upload")
             return False
         with self.hold_updates():
             self.table, self.table_name = table, name
@@ -355,18 +307,19 @@ class IdentificationApp(Explorer):
         self._measured.set_data(s.t, s.y)
         self._fitted.set_data(s.t, result.simulated)
         self._residual.set_data(s.t, result.residuals)
-        self._ax_fit.set_xlim(float(s.t[0]), float(s.t[-1]))
-        both = (s.y, result.simulated)
-        self._ax_fit.set_ylim(*nice_limits(float(min(np.min(b) for b in both)), float(max(np.max(b) for b in both))))
-        self._ax_res.set_ylim(*nice_limits(float(np.min(result.residuals)), float(np.max(result.residuals))))
-        self._ax_fit.set_title(f"{result.model_name}, {result.measurement}: fit {result.model.fit_percent:.2f} %",
-                               fontsize="small")
+        for ax in (self._ax_fit, self._ax_res):
+            steady_autoscale(ax)
+        self._ax_fit.set_xlim(float(s.t[0]), float(s.t[-1]))  # the record's span (shared by the residuals)
+        self._heading.set_text(f"{result.model_name}, {result.measurement}: fit {result.model.fit_percent:.2f} %")
 
     def _init_plot(self, fig: Figure) -> None:
         self._ax_fit, self._ax_res = fig.subplots(2, 1, sharex=True, height_ratios=[1.6, 1.0])
         (self._measured,) = self._ax_fit.plot([], [], color="0.55", lw=0.8, label="measured")
         (self._fitted,) = self._ax_fit.plot([], [], color="tab:blue", lw=1.4, label="model")
         self._ax_fit.set_ylabel("speed (°/s)")
+        # in place of a title: a text is drawn over the saved background, a changed title would redraw it all
+        self._heading = self._ax_fit.text(0.5, 1.02, "", transform=self._ax_fit.transAxes, ha="center",
+                                          va="bottom", fontsize="small")
         (self._residual,) = self._ax_res.plot([], [], color="tab:red", lw=0.8)
         self._ax_res.axhline(0.0, color="0.3", lw=0.8)
         self._ax_res.set_ylabel("residual (°/s)")

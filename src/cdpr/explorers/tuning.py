@@ -34,9 +34,8 @@ from scipy.signal import lfilter
 import cdpr
 from cdpr.units import PAPER_DT
 
-from ._blit import BlitFigureView, nice_limits
-from ._layout import Explorer, NumberInput, choice, error_box
-from .identification import _Staleness, plant_from_json
+from ._layout import Explorer, FigureView, NumberInput, choice, error_box, keep_steady
+from .identification import plant_from_json
 
 __all__ = ["TuningApp", "LoopView", "controller_json", "controller_from_json", "tuning_app"]
 
@@ -205,7 +204,6 @@ class TuningApp(Explorer):
 
     def __init__(self, dpi: int = 100):
         paper = cdpr.paper_gains()["PID"]
-        self._keep_message = False
         self.structure = choice(widgets.ToggleButtons, ("PID", "PI", "PD"), "PID", "Structure", "structure")
         self.gains = {k: NumberInput(*spec, getattr(paper, k), f"gain_{k}") for k, spec in _GAINS.items()}
         self.preset = widgets.Button(description="Table 4 gains", tooltip="Set the gains of Table 4's controller")
@@ -231,10 +229,8 @@ class TuningApp(Explorer):
                                           "explorer, or a controller saved here.</span>")
         self.model_message.add_class("cdpr-model-message")
         self.identified: ct.TransferFunction | None = None
-        view = BlitFigureView((6.4, 6.4), dpi)
+        view = FigureView((6.4, 6.4), dpi)
         self._init_plot(view.fig)
-        view.moving(self._ref, self._step, self._effort, self._mag, self._phase, self._pole_marks, self._gm_mark,
-                    self._pm_mark)
         groups = [("Controller", [self.structure, self.preset]),
                   ("Gains (parallel form P + I/s + D N/(1 + N/s))", list(self.gains.values())),
                   ("Gains by specification", [self.settling_target, self.damping_target, self.tune,
@@ -242,8 +238,8 @@ class TuningApp(Explorer):
                   ("Discretisation and plant", [self.method, self.dt, self.horizon, self.step_size,
                                                 self.plant_choice, self.model_upload, self.model_message])]
         self._build("Position controller of one drum", groups, view, _KEY)
-        self.staleness = _Staleness(self)
         self.watch(*self.gains.values(), self.method, self.dt, self.horizon, self.step_size, self.plant_choice)
+        self.transient(self.tune_message)
         self.settling_target.observe(self._spec_changed, names="value")
         self.damping_target.observe(self._spec_changed, names="value")
         self.structure.observe(self._on_structure, names="value")
@@ -265,7 +261,7 @@ class TuningApp(Explorer):
         return self.identified if self.plant_choice.value == _IDENTIFIED else cdpr.paper_motor().position_tf
 
     def set_gains(self, gains: cdpr.PIDGains) -> None:
-        """Show ``gains`` on the sliders (one recomputation).
+        """Show ``gains`` on the sliders (one recomputation; the tuner's message about the last controller goes).
 
         Parameters
         ----------
@@ -277,7 +273,7 @@ class TuningApp(Explorer):
                 self.gains[k].value = getattr(gains, k)
             if gains.N is not None:
                 self.gains["N"].value = gains.N
-        self.update()
+        self._on_change()
 
     def set_paper_gains(self) -> None:
         """Table 4's gains of the chosen structure."""
@@ -286,11 +282,6 @@ class TuningApp(Explorer):
     def _say(self, text: str) -> None:
         """Show ``text`` under the Tune button (until an input changes)."""
         self.tune_message.value = text
-
-    def _set_gains_for_message(self, gains: cdpr.PIDGains) -> None:
-        """:meth:`set_gains`, keeping the message about to be shown."""
-        self._keep_message = True
-        self.set_gains(gains)
 
     def _spec_changed(self, _change: dict[str, Any]) -> None:
         self.tune_message.value = ""
@@ -301,9 +292,9 @@ class TuningApp(Explorer):
         s, g = change["new"], self.gains
         missing = [k for k in ("I", "D") if k in s and g[k].value == 0]
         if not missing:
-            self.update()
+            self._on_change()
             return
-        self._set_gains_for_message(cdpr.paper_gains()[s])
+        self.set_gains(cdpr.paper_gains()[s])
         self._say(f"<span style='font-size:small'>A {s} needs {' and '.join(missing)} above 0: Table 4's {s} gains "
                   f"set (press “Tune to the specification” to tune it).</span>")
 
@@ -331,7 +322,7 @@ class TuningApp(Explorer):
                 f"Sample time (s) or Discretisation")
             self._say(error_box("Cannot tune", ValueError(text)))
             return
-        self._set_gains_for_message(tuned.gains)
+        self.set_gains(tuned.gains)
         self._say(f"<span style='font-size:small'>tuned: settles in {tuned.metrics.settling_time:.3g} s, damping "
                   f"{tuned.metrics.damping:.3g}</span>")
 
@@ -349,7 +340,7 @@ class TuningApp(Explorer):
         with self.hold_updates():
             self.plant_choice.options = (_PAPER_PLANT, _IDENTIFIED)
             self.plant_choice.value = _IDENTIFIED
-        self.update()
+        self._on_change()
 
     def use_controller(self, text: str) -> None:
         """Take a controller saved by :func:`controller_json`: its structure, gains, discretisation and sample time.
@@ -462,23 +453,6 @@ class TuningApp(Explorer):
                 f"href='data:application/json;base64,{payload}'>Download the controller (JSON; load it here "
                 "again)</a></p>")
 
-    def update(self, draw: bool = True) -> None:
-        """Recompute and show (the tuner's message cleared unless it describes this change; the figure veiled as
-        not updated when the inputs give an error).
-
-        Parameters
-        ----------
-        draw : bool
-            Redraw the figure too.
-        """
-        if not self._keep_message:
-            self.tune_message.value = ""
-        self._keep_message = False
-        self.staleness.clear()
-        super().update(draw)
-        if self.result is None and draw:
-            self.staleness.mark(self.error, grey_table=False)
-
     # ----------------------------------------------------------- figure
     def _init_plot(self, fig: Figure) -> None:
         axes = fig.subplot_mosaic([["step", "effort"], ["mag", "poles"], ["phase", "poles"]],
@@ -561,8 +535,10 @@ class TuningApp(Explorer):
 
 
 def _fit_ylim(ax: Any, y: np.ndarray, lo: float, hi: float) -> None:
-    """Y limits around ``y`` and at least ``[lo, hi]``, rounded outwards (:func:`nice_limits`)."""
-    ax.set_ylim(*nice_limits(min(lo, float(np.min(y))), max(hi, float(np.max(y)))))
+    """Y limits around ``y`` and at least ``[lo, hi]``, 5 % beyond, kept while they fit (:func:`keep_steady`)."""
+    bottom, top = min(lo, float(np.min(y))), max(hi, float(np.max(y)))
+    margin = 0.05 * (top - bottom)
+    ax.set_ylim(*keep_steady(ax.get_ylim(), (bottom - margin, top + margin)))
 
 
 def _margins(open_loop: ct.TransferFunction, omega: np.ndarray,
