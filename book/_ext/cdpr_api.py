@@ -155,6 +155,12 @@ def _candidates(target: str, module: str | None) -> list[str]:
     return [f"cdpr.{target}"] + ([f"{module}.{target}"] if module and module != "cdpr" else [])
 
 
+def _one_module_more(key: list[str], target: list[str]) -> bool:
+    """Whether ``key`` is ``target`` with one module name inserted after its package (``cdpr.<subpackage>``)."""
+    return len(key) == len(target) + 1 and any(key[:i] == target[:i] and key[i + 1:] == target[i:]
+                                               for i in range(2, len(target)))
+
+
 def _resolve_top_level(app, env, node, contnode):
     """A reference by module path or relative name to its top-level entry; a class's field to the class."""
     if node.get("refdomain") != "py":
@@ -169,6 +175,10 @@ def _resolve_top_level(app, env, node, contnode):
     within = target.rsplit(".", 1)[0] + "." if "." in target else "cdpr."
     matches = [k for k in py.objects if k.startswith(within) and k.endswith(f".{short}")]
     candidates += matches if len(matches) == 1 else []
+    # or the target with its module left out (``cdpr.video.SyntheticVideo.pixels`` is
+    # ``cdpr.video.rendering.SyntheticVideo.pixels``), when one module documents it
+    inserted = [k for k in py.objects if _one_module_more(k.split("."), target.split("."))]
+    candidates += inserted if len(inserted) == 1 else []
     for candidate in candidates:
         if candidate in py.objects:
             return py.resolve_xref(env, node["refdoc"], app.builder, node["reftype"], candidate, node, contnode)

@@ -422,7 +422,7 @@ class Explorer(widgets.VBox):
     loaded: …", "upload")``) and removes it with :meth:`clear_stale`; side
     messages registered with :meth:`transient` are emptied at every change of
     an input. Messages pass through :meth:`say`, which names each parameter by
-    its field's label (:attr:`labels`).
+    its field's label (``labels``).
 
     Changes sent by the page are coalesced (:data:`COALESCE_S`): the
     explorer recomputes once, for the latest values, however many changes
@@ -532,7 +532,7 @@ class Explorer(widgets.VBox):
             self._holding = False
 
     def say(self, err: Exception | str) -> str:
-        """``err``'s message in the user's words: each parameter named by its field's label (:attr:`labels`).
+        """``err``'s message in the user's words: each parameter named by its field's label (``labels``).
 
         Parameters
         ----------

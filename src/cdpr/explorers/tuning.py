@@ -2,7 +2,7 @@
 
 Gains come from sliders, from Table 4 (:func:`cdpr.paper_gains`), from a
 settling-time and damping specification through :func:`cdpr.tune_controller`, or
-from a controller saved here (:func:`controller_json`); the controller is
+from a controller saved here (``controller_json``); the controller is
 discretised by :func:`cdpr.pid_tf` and closed around the plant (eq. 12,
 ``cdpr.paper_motor().position_tf``, or a model identified in the
 identification explorer) by :func:`cdpr.closed_loop`. Shown: the step
@@ -143,7 +143,7 @@ def controller_json(gains: cdpr.PIDGains, controller: ct.TransferFunction, metho
 
 
 def controller_from_json(text: str) -> tuple[cdpr.PIDGains, str, float]:
-    """The gains, discretisation method and sample time (s) of a :func:`controller_json` document.
+    """The gains, discretisation method and sample time (s) of a ``controller_json`` document.
 
     Raises
     ------
@@ -343,7 +343,7 @@ class TuningApp(Explorer):
         self._on_change()
 
     def use_controller(self, text: str) -> None:
-        """Take a controller saved by :func:`controller_json`: its structure, gains, discretisation and sample time.
+        """Take a controller saved by ``controller_json``: its structure, gains, discretisation and sample time.
 
         Parameters
         ----------

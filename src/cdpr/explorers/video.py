@@ -216,7 +216,7 @@ class VideoApp(Explorer):
     frame_slider : ipywidgets.IntSlider
         The frame shown (0 = the first).
     frame_image : ipywidgets.Image
-        The frame shown, with its pixel axes: :attr:`frame_margin` px of axis left of the frame's pixel 0.
+        The frame shown, with its pixel axes: ``frame_margin`` px of axis left of the frame's pixel 0.
     frame_events : ipyevents.Event
         The mouse presses and releases on :attr:`frame_image` (handled by :meth:`on_frame_event`).
     track_button, overlay_button : ipywidgets.Button
