@@ -49,6 +49,7 @@ from ..identification.datafile import (
 from ..identification.fitting import FirstOrderModel
 from ..identification.structures import SecondOrderModel, fit_warnings
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box, steady_autoscale
+from .where import where_line
 
 __all__ = [
     "IdentificationApp",
@@ -65,8 +66,7 @@ MODELS = {"first order": "identify_first_order", "first order with dead time": "
 _SHIPPED = "shipped synthetic data"
 _UPLOADED = "uploaded file"
 _KEY = ("Top: the measured speed (grey) and the identified model's simulated speed (blue) for the same PWM "
-        "input. Bottom: the residuals, measured minus simulated. Run it live with <code>make app</code> (Voilà) "
-        "or <code>make lab</code>.")
+        "input. Bottom: the residuals, measured minus simulated.")
 
 
 # ------------------------------------------------------------- the model
@@ -199,7 +199,8 @@ class IdentificationApp(Explorer):
         groups = [("Data", [self.source, self.upload, self.upload_message]),
                   ("Columns of the uploaded file", list(self._columns)),
                   ("Model", [self.model, self.measurement])]
-        self._build("Identification of the drive motor from a PWM step", groups, view, _KEY)
+        self._build("Identification of the drive motor from a PWM step", groups, view,
+                    _KEY + where_line("identification.ipynb"))
         self.watch(self.source, *self._columns, self.model, self.measurement)
         self.upload.observe(self._on_upload, names="value")
         self.update()

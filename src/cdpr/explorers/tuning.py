@@ -36,6 +36,7 @@ from cdpr.units import PAPER_DT
 
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box, keep_steady
 from .identification import plant_from_json
+from .where import where_line
 
 __all__ = ["TuningApp", "LoopView", "controller_json", "controller_from_json", "tuning_app"]
 
@@ -47,8 +48,7 @@ _KEY = ("Top left: the discrete closed loop's response to a step of the position
         "(controller times the sampled plant) up to the Nyquist frequency; dotted: the phase crossover, where the "
         "gain margin is read (red), and the gain crossover, where the phase margin is read (green); their values "
         "are in the table. Right: the closed-loop poles in the z-plane with the "
-        "unit circle; a pole outside it makes the loop unstable. Run it live with <code>make app</code> (Voilà) "
-        "or <code>make lab</code>.")
+        "unit circle; a pole outside it makes the loop unstable.")
 _GAINS = {"P": ("P (PWM % per °)", 0.0, 3.0, 0.0005),
           "I": ("I (PWM % per ° s)", 0.0, 0.1, 0.00001),
           "D": ("D (PWM % s per °)", 0.0, 1.0, 0.0005),
@@ -237,7 +237,7 @@ class TuningApp(Explorer):
                                               self.tune_message]),
                   ("Discretisation and plant", [self.method, self.dt, self.horizon, self.step_size,
                                                 self.plant_choice, self.model_upload, self.model_message])]
-        self._build("Position controller of one drum", groups, view, _KEY)
+        self._build("Position controller of one drum", groups, view, _KEY + where_line("tuning.ipynb"))
         self.watch(*self.gains.values(), self.method, self.dt, self.horizon, self.step_size, self.plant_choice)
         self.transient(self.tune_message)
         self.settling_target.observe(self._spec_changed, names="value")
