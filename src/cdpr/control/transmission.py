@@ -252,8 +252,10 @@ def datasheet_efficiency(subtract_free_current: bool = False) -> float:
 
     Examples
     --------
-    >>> round(datasheet_efficiency(), 3), round(datasheet_efficiency(subtract_free_current=True), 3)
-    (0.395, 0.421)
+    >>> round(datasheet_efficiency(), 3)
+    0.395
+    >>> round(datasheet_efficiency(subtract_free_current=True), 3)
+    0.421
     """
     v = PAPER.value
     volts, i_stall, i_free = v("motor.voltage"), v("motor.stall_current"), v("motor.free_current")
@@ -281,8 +283,10 @@ def staged_backdriving_efficiency(driving_efficiency: float, stages: int) -> flo
     Table 3's 0.40 in four stages: each 0.795 forwards, 0.743 backwards, 0.30 for the train; in one stage it
     self-locks (2 - 1/0.40 = -0.5):
 
-    >>> round(staged_backdriving_efficiency(0.4, 4), 3), staged_backdriving_efficiency(0.4, 1)
-    (0.304, -0.5)
+    >>> round(staged_backdriving_efficiency(0.4, 4), 3)
+    0.304
+    >>> staged_backdriving_efficiency(0.4, 1)
+    -0.5
     """
     eta = real("driving_efficiency", driving_efficiency, lo=0.0, lo_open=True, hi=1.0)
     n = integer("stages", stages, lo=1)

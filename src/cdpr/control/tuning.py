@@ -406,8 +406,10 @@ def fastest_controller(plant: ct.TransferFunction, structure: str, method: str =
     >>> from cdpr import paper_motor
     >>> fast = fastest_controller(paper_motor().position_tf, "PI")
     >>> m = fast.metrics
-    >>> bool(m.settling_time < pi_settling_bound(1.933)), bool(m.overshoot <= 2.0), bool(m.poles.imag.any())
-    (True, True, False)
+    >>> bool(m.settling_time < pi_settling_bound(1.933)), bool(m.overshoot <= 2.0)
+    (True, True)
+    >>> bool(m.poles.imag.any())  # every closed-loop pole real
+    False
     """
     dt, method, damping = _checked(structure, damping, dt, method)
     gd_num, gd_den = _sampled_plant(plant, dt)
