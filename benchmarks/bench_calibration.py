@@ -47,16 +47,10 @@ from cdpr.video import (
 )
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from video_frames import h264  # noqa: E402  (the tests' H.264 round trip of one frame)
+from video_frames import CORNER_K1, corner_camera, h264  # noqa: E402  (the tests' phone lens and H.264 round trip)
 
 SPEED_TARGET_S = 2.0
 RMS_TARGET, WORST_TARGET = 0.5e-3, 1.5e-3  # m
-CORNER_K1 = -0.06
-
-
-def _camera(robot: cdpr.Robot) -> Camera:
-    focal = Camera().plane_homography(robot)[1]
-    return Camera(k1=CORNER_K1 / (math.hypot(1920, 1080) / 2 / focal) ** 2)
 
 
 def _truth_grid(robot: cdpr.Robot, camera: Camera) -> tuple[np.ndarray, np.ndarray]:
@@ -79,7 +73,7 @@ def main() -> int:
     parser.add_argument("--draws", type=int, default=20, help="seeded draws of the typed corners")
     args = parser.parse_args()
     robot = cdpr.table1_robot()
-    camera = _camera(robot)
+    camera = corner_camera(1920, 1080)
     move = cdpr.simulate_paper_moves(robot)["horizontal"]
     with tempfile.TemporaryDirectory() as tmp:
         video = render_move(Path(tmp) / "first.mp4", robot, move, camera, duration=0.0, seed=5)
