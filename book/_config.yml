@@ -83,6 +83,7 @@ sphinx:
     # Local copies of the browser assets (relative paths are relative to the HTML's _static/).
     html_static_path: ["book/_static"]
     html_css_files: ["cdpr.css"]      # pages that fit the column at 1280 px (code, tables, images)
+    html_js_files: ["cdpr-figures.js"]  # on a phone a figure keeps the width at which its labels show 9 px
     mathjax_path: "vendor/mathjax/tex-mml-chtml.js"
     # Loaded only on pages whose notebook stored widget state (nbclient's store_widget_state, on by default);
     # widgets-offline.js (committed, in book/_static/) points require.js at the vendored html-manager.

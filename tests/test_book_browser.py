@@ -394,13 +394,16 @@ def test_a_phone_page_is_no_wider_than_the_screen_nor_much_longer(reading):
     assert not long, f"pages more than {PHONE_HEIGHT_RATIO}× their 1280 px height on a phone (phone, desktop): {long}"
 
 
-def test_figure_text_is_at_least_9_px_at_1280(reading):
-    """Figures are drawn for the column (multi-panel ones stacked), so that their 10 pt labels show ≥ 9 px."""
+@pytest.mark.parametrize("device", ["phone", "desktop"])
+def test_figure_text_is_at_least_9_px(reading, device):
+    """Figures are drawn for the 1280 px column (multi-panel ones stacked), so that their 10 pt labels show
+    ≥ 9 px; on a phone a figure keeps the width at which they do and scrolls sideways in its box
+    (book/_static/cdpr-figures.js; without it they showed at 342 px, about 6.9 px text)."""
     small = {path: [f"{alt}: drawn {nat} px, shown {shown:.0f} px, text {FIGURE_TEXT_PX * shown / nat:.1f} px"
                     for alt, nat, shown in r["images"] if FIGURE_TEXT_PX * shown / nat < MIN_TEXT_PX]
-             for path, r in reading["desktop"].items()}
+             for path, r in reading[device].items()}
     small = {path: items for path, items in small.items() if items}
-    assert not small, "figures whose text shows under 9 px at 1280 px:\n" + "\n".join(
+    assert not small, f"figures whose text shows under 9 px at the {device} width:\n" + "\n".join(
         f"{path}: {item}" for path, items in sorted(small.items()) for item in items)
 
 
