@@ -1,8 +1,8 @@
 """Every public function and class has a numpydoc docstring that documents each of its arguments.
 
 In the spirit of python-control's ``control/tests/docstrings_test.py``. The public names are those of the book's
-API chapter (``public_names`` in book/_ext/cdpr_api.py: the top-level ``cdpr.<name>`` and the names of the lazily
-loaded modules and of ``cdpr.units``). For a function, each parameter of its signature (``*args`` and
+API chapter (``public_names`` in book/_ext/cdpr_api.py: ``cdpr.<name>``, ``cdpr.<subpackage>.<name>`` and the
+names of ``cdpr.units`` and the lazily loaded modules). For a function, each parameter of its signature (``*args`` and
 ``**kwargs`` included) must be listed in its Parameters section
 (``name : type``; ``x, y : float`` documents both). A class's constructor parameters (a dataclass's fields) may
 be listed under Parameters or Attributes; a public method defined in the package needs a docstring, and one that

@@ -1,15 +1,14 @@
 """The API chapter's directive: ``.. cdpr-api:: <module>`` documents every public name of ``cdpr.<module>``.
 
-A name the package re-exports at the top level is documented as ``cdpr.<name>`` (how the chapters call it; the
-module layout may change, the top-level names do not); any other public name of the module (the lazily loaded
-``cdpr.plots``, ``cdpr.explorers``, ``cdpr.model.symbolic``, ``cdpr.cli``, and ``cdpr.units``) as
-``cdpr.<module>.<name>``. The directive writes an autosummary
-table, then an autodoc entry per name (numpydoc sections rendered by ``sphinx.ext.napoleon``). A module constant
-is shown with its value and its ``#:`` comment.
+A name is documented by the shortest path a user reaches it by: ``cdpr.<name>`` for the paper's entry points
+(``cdpr.__all__``), ``cdpr.<subpackage>.<name>`` for the rest of a subpackage's ``__all__`` (``cdpr.model``,
+``cdpr.video``, ...), ``cdpr.<module>.<name>`` for a module's own (``cdpr.units``, ``cdpr.model.symbolic``,
+``cdpr.cli``). The directive writes an autosummary table, then an autodoc entry per name (numpydoc sections
+rendered by ``sphinx.ext.napoleon``). A module constant is shown with its value and its ``#:`` comment.
 
 Cross-references written with a module path (``cdpr.model.kinematics.cable_geometry``) or relative to a module
-(``:func:`tune_controller``` in a submodule's docstring) are resolved to the top-level name when the module path
-itself is not documented. Numpydoc writes absolute values as ``|x|``, which reStructuredText would read as a
+(``:func:`tune_controller``` in a submodule's docstring) are resolved to the documented path when the written one
+is not documented. Numpydoc writes absolute values as ``|x|``, which reStructuredText would read as a
 substitution: outside inline literals and roles they are rendered as they are written.
 
 When the build ends, every public name of the package must have been documented by some ``cdpr-api`` directive:
@@ -33,11 +32,9 @@ from sphinx.util.nodes import nested_parse_with_titles
 
 logger = logging.getLogger(__name__)
 
-#: Submodules whose names are public under the module's path: ``cdpr.units`` and those loaded on first use
-#: (``cdpr._LAZY``).
-LAZY_MODULES = ("units", "explorers", "explorers.where", "plots", "model.symbolic", "cli", "video.calibration",
-                "video.marks", "video.lens", "video.rendering", "video.tracking", "video.tracker_data", "video.overlay",
-                "video.accuracy")
+#: Every module whose ``__all__`` holds public names: the subpackages, and the modules loaded on first use.
+PUBLIC_MODULES = ("model", "sizing", "identification", "control", "motion", "report", "paper", "units", "video",
+                  "plots", "explorers", "explorers.where", "model.symbolic", "cli")
 _SHORT_VALUE = 70  # characters: longer reprs (tuples of records, mappings) are not shown
 _LITERALS = re.compile(r"(``.+?``|`[^`]*`)")
 _BARS = re.compile(r"(?<![\\|])\|(?=[^\s|])([^|]*?[^\s|\\])\|(?![_|])")
@@ -53,26 +50,28 @@ def _module_names(module: ModuleType) -> list[str]:
 
 def public_names() -> set[str]:
     """Every public name of the package, fully qualified as the API chapter documents it."""
-    import cdpr
+    names = set()
+    for mod in PUBLIC_MODULES:
+        module = importlib.import_module(f"cdpr.{mod}")
+        names |= {_qualified(module, n) for n in _module_names(module)}
+    return names
 
-    top = {f"cdpr.{n}" for n, obj in vars(cdpr).items()
-           if not n.startswith("_") and not inspect.ismodule(obj) and type(obj).__module__ != "__future__"}
-    by_path = set()
-    for mod in LAZY_MODULES:
-        try:
-            module = importlib.import_module(f"cdpr.{mod}")
-        except ModuleNotFoundError:
-            continue
-        by_path |= {_qualified(module, n) for n in _module_names(module)}
-    return top | by_path
+
+def _exports(path: str, name: str, obj) -> bool:
+    """Whether the module at ``path`` lists ``name`` in its ``__all__`` as this very object."""
+    module = importlib.import_module(path)
+    return name in getattr(module, "__all__", ()) and getattr(module, name, None) is obj
 
 
 def _qualified(module: ModuleType, name: str) -> str:
-    import cdpr
-
-    short = module.__name__.removeprefix("cdpr.")
-    same = short not in LAZY_MODULES and getattr(cdpr, name, None) is getattr(module, name)
-    return f"cdpr.{name}" if same else f"{module.__name__}.{name}"
+    """The shortest path that reaches ``module.name``: the top level, its subpackage, or the module itself."""
+    obj = getattr(module, name)
+    parts = module.__name__.split(".")
+    for k in range(1, len(parts)):
+        path = ".".join(parts[:k])
+        if _exports(path, name, obj):
+            return f"{path}.{name}"
+    return f"{module.__name__}.{name}"
 
 
 def _data_entry(module: ModuleType, qualname: str, value) -> list[str]:
@@ -113,10 +112,9 @@ class CdprApi(SphinxDirective):
         exclude = set(self.options.get("exclude", "").split())
         names = [n for n in _module_names(module) if n not in exclude]
         qualified = [_qualified(module, n) for n in names]
-        current = module.__name__ if module.__name__.removeprefix("cdpr.") in LAZY_MODULES else "cdpr"
-        lines = [f".. py:module:: {module.__name__}", "", f".. currentmodule:: {current}", "", ".. autosummary::", ""]
+        lines = [f".. py:module:: {module.__name__}", "", ".. currentmodule:: cdpr", "", ".. autosummary::", ""]
         # Constants are left out of the table: autosummary would summarise their type's docstring (dict, float).
-        lines += [f"   {q.removeprefix(current + '.')}" for n, q in zip(names, qualified, strict=True)
+        lines += [f"   {q.removeprefix('cdpr.')}" for n, q in zip(names, qualified, strict=True)
                   if callable(getattr(module, n))] + [""]
         seen = self.env.temp_data.setdefault("cdpr_api_objects", {})  # id(object) -> the name it is documented as
         for name, qual in zip(names, qualified, strict=True):
@@ -148,11 +146,13 @@ def _escape_bars(app, what, name, obj, options, lines) -> None:
 
 
 def _candidates(target: str, module: str | None) -> list[str]:
-    """Top-level spellings of a Python cross-reference target."""
+    """Shorter spellings of a Python cross-reference target: module paths left out, or relative to ``module``
+    and its packages (``cdpr.model.kinematics.cable_geometry`` may be ``cdpr.model.cable_geometry``)."""
     parts = target.split(".")
     if parts[0] == "cdpr":
-        return [".".join(["cdpr", *parts[k:]]) for k in range(2, len(parts))]
-    return [f"cdpr.{target}"] + ([f"{module}.{target}"] if module and module != "cdpr" else [])
+        return [".".join(parts[:i] + parts[j:]) for i in range(len(parts) - 2, 0, -1) for j in range(i + 1, len(parts))]
+    packages = module.split(".") if module else ["cdpr"]
+    return [".".join([*packages[:k], target]) for k in range(len(packages), 0, -1)]
 
 
 def _one_module_more(key: list[str], target: list[str]) -> bool:
