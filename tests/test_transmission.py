@@ -18,6 +18,8 @@ P_SLOW = 0.04  # a P loop on eq. 12 with K P < p² / 4: overdamped, the position
 
 
 PLANT = cdpr.paper_motor().position_tf  # eq. 12
+#: Eq. 12 behind a fast first-order lag (an armature pole at 100 rad/s): a third-order plant of relative degree 3.
+LAGGED = PLANT * ct.tf([100.0], [1.0, 100.0])
 
 def test_backdrive_factor_and_self_locking():
     assert Transmission().backdrive_factor == 1.0 and not Transmission().self_locking
@@ -38,8 +40,9 @@ def test_net_input_is_the_hand_band():
 
 @pytest.mark.parametrize(("driving", "backdriving"), [(1.0, 1.0), (0.4, 0.4), (0.4, 0.0), (0.4, -0.5)])
 @pytest.mark.parametrize("step", [600.0, -600.0])
-def test_p_loop_rests_where_the_gear_edge_balances_the_input(driving, backdriving, step):
-    """Hand closed form: a P loop at rest has P e on the edge of the regime it arrived in.
+@pytest.mark.parametrize("plant", [PLANT, LAGGED], ids=["eq12", "eq12-lagged"])
+def test_p_loop_rests_where_the_gear_edge_balances_the_input(driving, backdriving, step, plant):
+    """Hand closed form: a P loop at rest has P e on the edge of the regime it arrived in, whatever the plant's order.
 
     The load d = -10 % assists positive motion, so a positive step lowers (the gear back-driven: e = λ d / P)
     and a negative one lifts (the motor turns the gear: e = d / P).
@@ -50,7 +53,7 @@ def test_p_loop_rests_where_the_gear_edge_balances_the_input(driving, backdrivin
     r = np.full(t.size, step)
     r[0] = 0.0
     load = -10.0
-    res = cdpr.simulate_drive(ct.tf([P_SLOW], [1], 0.01), PLANT, t, r, drive,
+    res = cdpr.simulate_drive(ct.tf([P_SLOW], [1], 0.01), plant, t, r, drive,
                               load=np.full(t.size, load), initial_load=load)
     edge = gear.backdrive_factor * load if step > 0 else load
     assert res.error[-1] == pytest.approx(edge / P_SLOW, abs=1e-6)
@@ -87,10 +90,13 @@ def test_transmission_checks():
         Transmission(0.5, 1.5)
     with pytest.raises(TypeError, match="transmission must be a cdpr.Transmission"):
         cdpr.DriveParams(transmission=0.5)
-    third = ct.tf([1.0], [1.0, 3.0, 2.0, 0.0])
+    degree_one = ct.tf([1.0, 1.0], [1.0, 3.0, 0.0])  # its velocity jumps with the input: not a state
     t = 0.01 * np.arange(10)
-    with pytest.raises(ValueError, match="needs a second-order plant"):
-        cdpr.simulate_drive(ct.tf([0.1], [1], 0.01), third, t, np.ones(10),
+    with pytest.raises(ValueError, match="needs a plant whose velocity is a state"):
+        cdpr.simulate_drive(ct.tf([0.1], [1], 0.01), degree_one, t, np.ones(10),
+                            cdpr.DriveParams(transmission=Transmission(0.5, 0.5)))
+    with pytest.raises(ValueError, match="a lossy transmission needs a plant with an integrator"):
+        cdpr.simulate_drive(ct.tf([0.1], [1], 0.01), ct.tf([1.0], [1.0, 3.0, 2.0]), t, np.ones(10),
                             cdpr.DriveParams(transmission=Transmission(0.5, 0.5)))
 
 

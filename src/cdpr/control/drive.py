@@ -40,6 +40,7 @@ a PD's error; through the lossless gear they coincide.
 from __future__ import annotations
 
 import math
+import operator
 from collections.abc import Callable, Generator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -186,8 +187,8 @@ _Records = tuple[Sequence[Sequence[float]], list[float], list[float], list[float
 _Loop = Generator[float, float, _Records]
 #: A load input per sample (PWM %), or a function of the time (s) and the true position (plant units).
 _Load = NDArray[np.float64] | Callable[[float, float], float] | None
-#: :meth:`DriveLoop.gear`: the backdrive factor λ, the velocity weights and the stop matrix.
-_Gear = tuple[float, float, float, NDArray[np.float64]]
+#: :meth:`DriveLoop.gear`: the backdrive factor λ, the velocity weights and the rest direction.
+_Gear = tuple[float, tuple[float, ...], tuple[float, ...]]
 
 
 def _times(t: ArrayLike, reference: ArrayLike, dt: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -367,12 +368,7 @@ class DriveLoop:
             load *= self.drive.transmission.backdrive_factor
         den = 1.0 + sum(self.a)
         e0 = 0.0 if abs(den) < 1e-12 else load * den / sum(self.b)
-        a_c, c_c = np.asarray(self.sys.A), np.asarray(self.sys.C)[0]
-        _, sv, vt = np.linalg.svd(a_c)
-        v = vt[-1]
-        if sv[-1] > 1e-9 * max(sv[0], 1.0) or abs(c_c @ v) < 1e-12:
-            raise ValueError("initial_load needs a plant with an integrator (it must rest with zero input)")
-        return (v * (reference - e0) / (c_c @ v)).tolist(), e0, load
+        return (_rest_direction(self.sys, "initial_load") * (reference - e0)).tolist(), e0, load
 
     def steps(self, r: list[float], initial_load: float | None = None, arrival: str = "lifting") -> _Loop:
         """The loop as a generator: yields the true position at each sample, receives that sample's load.
@@ -394,25 +390,21 @@ class DriveLoop:
         generator
         """
         start = None if initial_load is None else self.hold(float(r[0]), initial_load, arrival)
-        small = len(self.bd) <= 2 and len(self.a) <= 2
-        if self.drive.transmission.backdrive_factor != 1.0:
-            return _steps2(r, self.b, self.a, self.ad, self.bd, self.cd, self.drive, start, self.gear())
-        steps = _steps2 if small else _steps
-        return steps(r, self.b, self.a, self.ad, self.bd, self.cd, self.drive, start)
+        gear = None if self.drive.transmission.backdrive_factor == 1.0 else self.gear()
+        return _recursion(r, self, start, gear)
 
     def gear(self) -> _Gear:
-        """What the loop needs to follow the gear's regime: ``(λ, velocity weights, stop matrix)``.
+        """What the loop needs to follow the gear's regime: ``(λ, velocity weights, rest direction)``.
 
-        The velocity is ``C A x`` (a plant of relative degree 2); the stop matrix maps ``(y, 0)`` to the
-        state at rest at ``y``.
+        The velocity is ``C A x`` (a plant of relative degree 2 or more, such as eq. 12); the state at rest at
+        position ``y`` is ``y`` times the rest direction, the plant's integrator mode scaled to ``C v = 1``.
         """
         a_c, b_c, c_c = (np.asarray(m) for m in (self.sys.A, self.sys.B[:, 0], self.sys.C[0]))
-        if a_c.shape != (2, 2) or abs(c_c @ b_c) > 1e-12 * max(1.0, float(np.abs(c_c).max() * np.abs(b_c).max())):
-            raise ValueError("a transmission other than the lossless one needs a second-order plant whose velocity "
-                             "is a state (relative degree 2), such as eq. 12")
-        vel = c_c @ a_c
-        return self.drive.transmission.backdrive_factor, float(vel[0]), float(vel[1]), \
-            np.linalg.inv(np.stack([c_c, vel]))
+        if abs(c_c @ b_c) > 1e-12 * max(1.0, float(np.abs(c_c).max() * np.abs(b_c).max())):
+            raise ValueError("a transmission other than the lossless one needs a plant whose velocity is a state "
+                             "(relative degree 2 or more), such as eq. 12")
+        rest = _rest_direction(self.sys, "a lossy transmission")
+        return self.drive.transmission.backdrive_factor, tuple((c_c @ a_c).tolist()), tuple(rest.tolist())
 
     def run(self, t: NDArray[np.floating[Any]], r: NDArray[np.floating[Any]], load: _Load = None,
             initial_load: float | None = None, arrival: str = "lifting") -> DriveResult:
@@ -479,102 +471,97 @@ class DriveLoop:
         return DriveResult(t, r, y, y_meas, vel, np.asarray(u_cmd), u, drive, d)
 
 
-def _steps(r: Sequence[float], b: Sequence[float], a: Sequence[float], ad: Sequence[Sequence[float]],
-           bd: Sequence[float], cd: Sequence[float], drive: DriveParams,
-           start: tuple[list[float], float, float] | None = None) -> _Loop:
-    """The sample-by-sample recursion on plain floats (any order), as a generator (see :meth:`DriveLoop.steps`).
+def _rest_direction(sys: ct.StateSpace, needed_by: str) -> NDArray[np.float64]:
+    """The state at rest at position 1 with zero input: the integrator mode ``v`` of ``A`` scaled to ``C v = 1``."""
+    a_c, c_c = np.asarray(sys.A), np.asarray(sys.C)[0]
+    _, sv, vt = np.linalg.svd(a_c)
+    v = vt[-1]
+    if sv[-1] > 1e-9 * max(sv[0], 1.0) or abs(c_c @ v) < 1e-12:
+        raise ValueError(f"{needed_by} needs a plant with an integrator (it must rest with zero input)")
+    return np.asarray(v / (c_c @ v))
 
-    ``start``: None (rest at 0) or ``(plant state, error, input)`` held before the first sample.
+
+def _form(c: Sequence[float]) -> Callable[[Sequence[float]], float]:
+    """The linear form ``x -> c · x`` on plain floats, written out for one and two states (the drive's hot path)."""
+    if len(c) == 1:
+        c1, = c
+        return lambda x: c1 * x[0]
+    if len(c) == 2:
+        c1, c2 = c
+        return lambda x: c1 * x[0] + c2 * x[1]
+    return lambda x: sum(map(operator.mul, c, x))
+
+
+def _shift(m: int) -> Callable[[tuple[float, ...], float, float], tuple[float, ...]]:
+    """The controller's past ``(e_{k-1..k-m}, u_{k-1..k-m})`` shifted by one sample, written out for m <= 2."""
+    if m == 0:
+        return lambda z, e, u: z
+    if m == 1:
+        return lambda z, e, u: (e, u)
+    if m == 2:
+        return lambda z, e, u: (e, z[0], u, z[2])
+    return lambda z, e, u: (e, *z[:m - 1], u, *z[m:-1])
+
+
+def _zoh_step(ad: Sequence[Sequence[float]], bd: Sequence[float]) -> Callable[[Sequence[float], float],
+                                                                              tuple[float, ...]]:
+    """The plant's sample step ``(x, u) -> A_d x + B_d u`` on plain floats, written out for one and two states."""
+    if len(bd) == 1:
+        (a11,), = ad
+        b1, = bd
+        return lambda x, u: (a11 * x[0] + b1 * u,)
+    if len(bd) == 2:
+        (a11, a12), (a21, a22) = ad
+        b1, b2 = bd
+        return lambda x, u: (a11 * x[0] + a12 * x[1] + b1 * u, a21 * x[0] + a22 * x[1] + b2 * u)
+    rows = [(_form(row), bi) for row, bi in zip(ad, bd, strict=True)]
+    return lambda x, u: tuple(row(x) + bi * u for row, bi in rows)
+
+
+def _recursion(r: Sequence[float], loop: DriveLoop, start: tuple[list[float], float, float] | None = None,
+               gear: _Gear | None = None) -> _Loop:
+    """The sample-by-sample recursion on plain floats, any plant and controller order (see :meth:`DriveLoop.steps`).
+
+    ``start``: None (rest at 0) or ``(plant state, error, input)`` held before the first sample. ``gear``: None
+    (lossless gear, the plant driven by ``u - load``) or :meth:`DriveLoop.gear`'s ``(λ, velocity weights, rest
+    direction)``. Then the load the motor feels follows the gear's regime at the start of each sample: the whole
+    load while the drum turns against it, ``λ`` times it while the drum turns with it, and at rest the band of
+    :meth:`cdpr.Transmission.net_input` (the gear holds inside it). A step that would reverse the drum's motion
+    stops it at rest instead (the gear's friction cannot push it back).
     """
-    n, m = len(bd), len(a)
+    drive = loop.drive
+    output, advance = _form(loop.cd), _zoh_step(loop.ad, loop.bd)
+    lam, velocity, rest = (1.0, output, ()) if gear is None else (gear[0], _form(gear[1]), gear[2])
+    m, b0 = len(loop.a), loop.b[0]
+    past, shift = _form([*loop.b[1:], *(-ai for ai in loop.a)]), _shift(m)
     lim = math.inf if drive.u_limit is None else drive.u_limit
     q, db, aw = drive.quantum, drive.dead_band, drive.anti_windup
-    x0, e0, u0 = ([0.0] * n, 0.0, 0.0) if start is None else start
-    x = list(x0)
-    e_hist = [e0] * m  # e_{k-1}, ..., e_{k-m}
-    u_hist = [u0] * m  # past controller outputs fed back
-    b0, b_rest = b[0], b[1:]
+    x0, e0, u0 = ([0.0] * len(loop.bd), 0.0, 0.0) if start is None else start
+    x: tuple[float, ...] = tuple(x0)
+    z = (e0,) * m + (u0,) * m  # the controller's past: e_{k-1}, ..., e_{k-m}, then the outputs fed back
     x_hist, u_cmd, u_out, d_out, net_out = [], [], [], [], []
     for rk in r:
         x_hist.append(x)
-        yt = sum(c * xi for c, xi in zip(cd, x, strict=True))
+        yt = output(x)
         dk = yield yt
-        y = math.floor(yt / q) * q if q else yt
-        e = rk - y
-        v = b0 * e + sum(bi * ei for bi, ei in zip(b_rest, e_hist, strict=True)) \
-            - sum(ai * ui for ai, ui in zip(a, u_hist, strict=True))
-        us = min(max(v, -lim), lim)
-        ue = us - dk
-        if db:
-            ue = 0.0 if abs(ue) <= db else ue - math.copysign(db, ue)
-        if m:
-            e_hist = [e, *e_hist[:-1]]
-            u_hist = [us if aw else v, *u_hist[:-1]]
-        u_cmd.append(v)
-        u_out.append(us)
-        d_out.append(dk)
-        net_out.append(ue)
-        x = [sum(aij * xj for aij, xj in zip(row, x, strict=True)) + bi * ue
-             for row, bi in zip(ad, bd, strict=True)]
-    yield sum(c * xi for c, xi in zip(cd, x, strict=True))
-    return x_hist, u_cmd, u_out, d_out, net_out
-
-
-def _steps2(r: Sequence[float], b: Sequence[float], a: Sequence[float], ad: Sequence[Sequence[float]],
-            bd: Sequence[float], cd: Sequence[float], drive: DriveParams,
-            start: tuple[list[float], float, float] | None = None, gear: _Gear | None = None) -> _Loop:
-    """:func:`_steps` unrolled for plants and controllers of order <= 2 (zero-padded).
-
-    ``gear``: None (lossless gear, the plant driven by ``u - load``) or :meth:`DriveLoop.gear`'s
-    ``(λ, v1, v2, stop)``. Then the load the motor feels follows the gear's regime at the start of each
-    sample: the whole load while the drum turns against it, ``λ`` times it while the drum turns with it, and
-    at rest the band of :meth:`cdpr.Transmission.net_input` (the gear holds inside it). A step that would
-    reverse the drum's motion stops it at rest instead (the gear's friction cannot push it back).
-    """
-    b = list(b) + [0.0] * (3 - len(b))  # b0 e_k + b1 e_{k-1} + b2 e_{k-2}
-    a = list(a) + [0.0] * (2 - len(a))
-    x0, e0, u0 = ([0.0] * len(bd), 0.0, 0.0) if start is None else start
-    if len(bd) == 1:
-        ad, bd, cd, x0 = [[ad[0][0], 0.0], [0.0, 0.0]], [bd[0], 0.0], [cd[0], 0.0], [x0[0], 0.0]
-    (a11, a12), (a21, a22) = ad
-    b1, b2 = bd
-    c1, c2 = cd
-    g0, g1, g2 = b
-    f1, f2 = a
-    lim = math.inf if drive.u_limit is None else drive.u_limit
-    q, db, aw = drive.quantum, drive.dead_band, drive.anti_windup
-    x1, x2 = x0
-    e1 = e2 = e0
-    u1 = u2 = u0
-    x_hist, u_cmd, u_out, d_out, net_out = [], [], [], [], []
-    for rk in r:
-        x_hist.append((x1, x2))
-        yt = c1 * x1 + c2 * x2
-        dk = yield yt
-        y = math.floor(yt / q) * q if q else yt
-        e = rk - y
-        v = g0 * e + g1 * e1 + g2 * e2 - f1 * u1 - f2 * u2
-        us = v if v <= lim else lim
-        if us < -lim:
-            us = -lim
+        e = rk - (math.floor(yt / q) * q if q else yt)
+        v = b0 * e + past(z)
+        us = v if -lim <= v <= lim else math.copysign(lim, v)
         if gear is None:
             ue = us - dk
         else:
-            lam, v1, v2, stop = gear
-            w = v1 * x1 + v2 * x2
+            w = velocity(x)
             moving = abs(w) > 1e-9
-            ue = _net_input(us, dk, lam) if not moving else us - (dk if w * dk > 0 else lam * dk)
+            ue = us - (dk if w * dk > 0 else lam * dk) if moving else _net_input(us, dk, lam)
         if db:
             ue = 0.0 if abs(ue) <= db else ue - math.copysign(db, ue)
-        e2, e1 = e1, e
-        u2, u1 = u1, (us if aw else v)
+        z = shift(z, e, us if aw else v)
         u_cmd.append(v)
         u_out.append(us)
         d_out.append(dk)
         net_out.append(ue)
-        x1, x2 = a11 * x1 + a12 * x2 + b1 * ue, a21 * x1 + a22 * x2 + b2 * ue
-        if gear is not None and (v1 * x1 + v2 * x2) * (w if moving else ue) < 0:
-            yr = c1 * x1 + c2 * x2
-            x1, x2 = float(stop[0, 0] * yr), float(stop[1, 0] * yr)
-    yield c1 * x1 + c2 * x2
+        x = advance(x, ue)
+        if gear is not None and velocity(x) * (w if moving else ue) < 0:
+            x = tuple(ri * output(x) for ri in rest)
+    yield output(x)
     return x_hist, u_cmd, u_out, d_out, net_out
