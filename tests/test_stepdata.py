@@ -17,20 +17,20 @@ from cdpr.identification.synthetic import SEED
 
 def test_counts_to_rpm_is_eq_10():
     # 4480 counts in 0.01 s is one revolution per 0.01 s = 6000 rpm
-    assert cdpr.counts_to_rpm(4480) == pytest.approx(6000.0)
-    assert cdpr.counts_to_rpm(1) == pytest.approx(60 / 4480 / 0.01)
+    assert cdpr.units.counts_to_rpm(4480) == pytest.approx(6000.0)
+    assert cdpr.units.counts_to_rpm(1) == pytest.approx(60 / 4480 / 0.01)
 
 
 @given(st.floats(-1e4, 1e4), st.integers(1, 100000), st.floats(1e-4, 1.0))
 def test_counts_to_rpm_over_any_encoder_and_period(rpm, ppr, dt):
     counts = rpm / 60 * ppr * dt  # revolutions per second, times counts per revolution, times seconds per sample
-    assert cdpr.counts_to_rpm(counts, ppr, dt) == pytest.approx(rpm, rel=1e-12, abs=1e-9)
+    assert cdpr.units.counts_to_rpm(counts, ppr, dt) == pytest.approx(rpm, rel=1e-12, abs=1e-9)
 
 
 @pytest.mark.parametrize("kw", [{"encoder_ppr": 0}, {"encoder_ppr": -3}, {"dt": 0.0}, {"dt": np.nan}])
 def test_eq_10_rejects_bad_encoder(kw):
     with pytest.raises(ValueError, match=f"^{next(iter(kw))} must be"):
-        cdpr.counts_to_rpm(10, **kw)
+        cdpr.units.counts_to_rpm(10, **kw)
 
 
 def test_shipped_file_is_reproduced_by_its_seed(tmp_path, shipped):
@@ -64,7 +64,7 @@ def test_good_small_file_loads(tmp_path):
     data = cdpr.load_step_data(_write(tmp_path, GOOD))
     assert data.experiments == (1, 2)
     assert data.validation().counts.tolist() == [0, 2]
-    assert data.estimation().speed_rpm[1] == pytest.approx(cdpr.counts_to_rpm(3))
+    assert data.estimation().speed_rpm[1] == pytest.approx(cdpr.units.counts_to_rpm(3))
 
 
 def test_shipped_file_loads(shipped):

@@ -187,7 +187,6 @@ VALID = {
     "StepData": lambda: {"experiment": np.array([1]), "time": np.zeros(1), "pwm_percent": np.zeros(1),
                          "counts": np.zeros(1, dtype=np.int64), "encoder_ppr": 4480, "dt": 0.01,
                          "validation_experiment": 1},
-    "counts_to_rpm": lambda: {"counts": [1, 2]},
     "step_series": lambda: {"table": cdpr.read_step_csv(_CSV), "time": "time_s", "pwm": "pwm_percent",
                             "output": "encoder_counts"},
     "simulate_zoh": lambda: {"tf": ct.tf([1.0], [1.0, 1.0]), "u": [1.0, 1.0, 1.0], "dt": 0.5},

@@ -46,6 +46,7 @@ __all__ = [
     "w_to_hp",
     "counts_to_rad",
     "rad_to_counts",
+    "counts_to_rpm",
 ]
 
 #: Radians in one degree, π/180.
@@ -239,3 +240,38 @@ def rad_to_counts(rad: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR) -> flo
     """
     real_array("encoder_ppr", encoder_ppr, lo=0.0, lo_open=True, unit="counts per revolution")
     return _times(rad, encoder_ppr / RAD_PER_REV)
+
+
+def counts_to_rpm(counts: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR,
+                  dt: float = PAPER_DT) -> NDArray[np.float64]:
+    """Eq. 10: encoder counts per sample to output speed (rpm).
+
+    ω = counts / ppr · 60 / T.
+
+    Parameters
+    ----------
+    counts : array_like
+        Counts registered during one sample period.
+    encoder_ppr : float
+        Counts per output revolution, > 0; the paper's 4480 (:data:`PAPER_ENCODER_PPR`).
+    dt : float
+        T, the sample period (s), > 0; the paper's 0.01 (:data:`PAPER_DT`).
+
+    Returns
+    -------
+    ndarray
+        Speed (rpm), the shape of ``counts``.
+
+    Examples
+    --------
+    One revolution (4480 counts) in 10 ms is 100 rev/s, 6000 rpm; one count
+    is 60 / (4480 · 0.01) = 1.339 rpm:
+
+    >>> float(counts_to_rpm(4480))
+    6000.0
+    >>> counts_to_rpm([1, 2])
+    array([1.33928571, 2.67857143])
+    """
+    real_array("encoder_ppr", encoder_ppr, lo=0.0, lo_open=True, unit="counts per revolution")
+    real_array("dt", dt, lo=0.0, lo_open=True, unit="s")
+    return np.asarray(counts, dtype=float) / encoder_ppr * 60.0 / dt

@@ -3,7 +3,7 @@
 Data: the shipped synthetic step experiment (:func:`cdpr.load_step_data`) or
 an uploaded CSV with a time column (s), a PWM column (%) and either encoder
 counts per sample or a speed (°/s or rpm); which column is which is chosen
-in the app. Counts become °/s through eq. 10 (:func:`cdpr.counts_to_rpm`)
+in the app. Counts become °/s through eq. 10 (:func:`cdpr.units.counts_to_rpm`)
 times 6, the unit in which the book reads eq. 11. Models:
 :func:`cdpr.identify_first_order`, :func:`cdpr.identify_first_order_dead_time`
 and :func:`cdpr.identify_second_order`, with the measurement model "encoder"

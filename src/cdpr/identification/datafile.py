@@ -5,7 +5,7 @@ numeric table (the separator and a decimal comma sniffed; naming the row and
 line of a bad value), :func:`step_series` picks the time (s), PWM (%) and output
 columns and checks they form a step experiment (uniform sampling, a step in
 the PWM), turning encoder counts per sample into °/s by eq. 10
-(:func:`cdpr.counts_to_rpm`, :func:`cdpr.units.rpm_to_deg_s`), the unit in which the book reads eq. 11;
+(:func:`cdpr.units.counts_to_rpm`, :func:`cdpr.units.rpm_to_deg_s`), the unit in which the book reads eq. 11;
 :func:`guess_columns` proposes the columns by name, :func:`shipped_series`
 gives the shipped synthetic data in the same form. Each raises ValueError
 with a message naming the problem.
@@ -22,9 +22,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-import cdpr
-from cdpr._validate import one_of, positive
-from cdpr.units import PAPER_ENCODER_PPR, rpm_to_deg_s
+from .._validate import one_of, positive
+from ..units import PAPER_ENCODER_PPR, counts_to_rpm, rpm_to_deg_s
+from .stepdata import load_step_data
 
 __all__ = ["StepTable", "StepSeries", "OUTPUT_KINDS", "ACCEPTED_FORMATS", "decode_csv", "read_step_csv",
            "step_series", "guess_columns", "shipped_series"]
@@ -238,7 +238,7 @@ def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind:
     if np.all(u == u[0]):
         raise ValueError(f"no step: the PWM column '{pwm}' is {u[0]:g} % on every row")
     if output_kind == "encoder counts per sample":
-        y = rpm_to_deg_s(cdpr.counts_to_rpm(y, encoder_ppr, float(dt[0])))
+        y = rpm_to_deg_s(counts_to_rpm(y, encoder_ppr, float(dt[0])))
     elif output_kind == "speed (rpm)":
         y = rpm_to_deg_s(y)
     return StepSeries(t, u, np.asarray(y, dtype=float), float(dt[0]), source)
@@ -277,6 +277,6 @@ def guess_columns(names: Iterable[str]) -> tuple[str, str, str, str]:
 
 def shipped_series() -> StepSeries:
     """The shipped synthetic estimation experiment (:func:`cdpr.load_step_data`), speed in °/s."""
-    est = cdpr.load_step_data().estimation()
+    est = load_step_data().estimation()
     return StepSeries(est.time, est.pwm_percent, est.speed_deg_s, est.dt,
                       "shipped synthetic data (data/step_response.csv, estimation experiment; not measured)")

@@ -27,11 +27,11 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from .._data import data_path
 from .._validate import integer, positive, real_array
-from ..units import PAPER_DT, PAPER_ENCODER_PPR, rpm_to_deg_s
+from ..units import PAPER_DT, counts_to_rpm, rpm_to_deg_s
 from .synthetic import (
     ESTIMATION_LEVELS,
     SEED,
@@ -49,7 +49,6 @@ __all__ = [
     "load_step_data",
     "make_step_data",
     "save_step_data",
-    "counts_to_rpm",
 ]
 
 #: Name of the shipped step-response file in ``data/``.
@@ -58,46 +57,11 @@ STEP_DATA_FILE = "step_response.csv"
 STEP_DATA_COLUMNS = ("experiment", "time_s", "pwm_percent", "encoder_counts")
 _REQUIRED_META = ("ppr", "sample_time_s", "validation_experiment")
 
-# --------------------------------------------------------------------- eq. 10
+# ------------------------------------------------------- eq. 10 (cdpr.units.counts_to_rpm)
 def _encoder(encoder_ppr: ArrayLike, dt: ArrayLike) -> None:
     """Checks eq. 10's ``encoder_ppr`` (counts per revolution) and ``dt`` (s): both > 0, numbers or arrays."""
     real_array("encoder_ppr", encoder_ppr, lo=0.0, lo_open=True, unit="counts per revolution")
     real_array("dt", dt, lo=0.0, lo_open=True, unit="s")
-
-
-def counts_to_rpm(counts: ArrayLike, encoder_ppr: float = PAPER_ENCODER_PPR,
-                  dt: float = PAPER_DT) -> NDArray[np.float64]:
-    """Eq. 10: encoder counts per sample to output speed (rpm).
-
-    ω = counts / ppr · 60 / T.
-
-    Parameters
-    ----------
-    counts : array_like
-        Counts registered during one sample period.
-    encoder_ppr : float
-        Counts per output revolution, > 0; the paper's 4480
-        (:data:`cdpr.units.PAPER_ENCODER_PPR`).
-    dt : float
-        T, the sample period (s), > 0; the paper's 0.01 (:data:`cdpr.units.PAPER_DT`).
-
-    Returns
-    -------
-    ndarray
-        Speed (rpm), the shape of ``counts``.
-
-    Examples
-    --------
-    One revolution (4480 counts) in 10 ms is 100 rev/s, 6000 rpm; one count
-    is 60 / (4480 · 0.01) = 1.339 rpm:
-
-    >>> float(counts_to_rpm(4480))
-    6000.0
-    >>> counts_to_rpm([1, 2])
-    array([1.33928571, 2.67857143])
-    """
-    _encoder(encoder_ppr, dt)
-    return np.asarray(counts, dtype=float) / encoder_ppr * 60.0 / dt
 
 
 @dataclass(frozen=True, eq=False)
