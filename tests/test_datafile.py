@@ -3,11 +3,14 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
 from cdpr.explorers.identification import guess_columns, read_step_csv, step_series
-from cdpr.identification.datafile import ACCEPTED_FORMATS, decode_csv
+from cdpr.identification import FirstOrderModel
+from cdpr.identification.datafile import ACCEPTED_FORMATS, decode_csv, model_to_json, plant_from_json
 
 # 12 samples at 0.01 s, a PWM step from 0 to 50 % at row 3, the encoder counting 0, then 7 per sample.
 GOOD = "# a comment\n\ntime,pwm,counts\n" + "\n".join(
@@ -144,3 +147,21 @@ def test_a_wrong_field_count_names_the_separator():
 def test_the_accepted_formats_name_separators_decimal_commas_and_encodings():
     for word in ("header", "commas", "semicolons", "tabs", "decimal comma", "UTF-8", "Windows-1252"):
         assert word in ACCEPTED_FORMATS
+
+
+def test_model_json_round_trip_is_eq_12_by_hand():
+    """Eq. 11 as printed, 17.18/(s + 1.933), written and read back: eq. 12 is 17.18 / (s² + 1.933 s), PWM % → °."""
+    model = FirstOrderModel(gain=17.18, pole=1.933, delay=0.0, fit_percent=88.61, gain_std=0.1, pole_std=0.01,
+                            delay_std=0.0, dt=0.01)
+    text = model_to_json(model, "first order", "paper")
+    doc = json.loads(text)
+    assert doc["velocity_tf"]["num"] == [17.18] and doc["velocity_tf"]["den"] == [1.0, 1.933]
+    assert doc["parameters"]["pole"] == {"value": 1.933, "standard_error": 0.01, "unit": "1/s"}
+    assert doc["sample_time_s"] == 0.01 and doc["data"] == "paper" and doc["measurement"] == "encoder"
+    plant, description = plant_from_json(text)
+    np.testing.assert_allclose(plant.num[0][0], [17.18])
+    np.testing.assert_allclose(plant.den[0][0], [1.0, 1.933, 0.0])
+    assert description == "first order (encoder), fit 88.61 %, times an integrator"
+    for bad in ('{"kind": "something else"}', "not json", json.dumps({**doc, "velocity_tf": {"num": [1], "den": [0]}})):
+        with pytest.raises(ValueError, match="not a model saved by the identification explorer"):
+            plant_from_json(bad)

@@ -1,4 +1,4 @@
-"""Step experiments from a CSV file, for the identification explorer (chapter 3.3.1): read, pick, check.
+"""The identification explorer's files (chapter 3.3.1): step experiments from a CSV file in, the model as JSON out.
 
 :func:`decode_csv` turns a file's bytes into text, :func:`read_step_csv` reads the
 numeric table (the separator and a decimal comma sniffed; naming the row and
@@ -8,26 +8,32 @@ the PWM), turning encoder counts per sample into °/s by eq. 10
 (:func:`cdpr.units.counts_to_rpm`, :func:`cdpr.units.rpm_to_deg_s`), the unit in which the book reads eq. 11;
 :func:`guess_columns` proposes the columns by name, :func:`shipped_series`
 gives the shipped synthetic data in the same form. Each raises ValueError
-with a message naming the problem.
+with a message naming the problem. :func:`model_to_json` writes an identified
+model as the JSON document the explorer offers for download, and
+:func:`plant_from_json` reads one back as eq. 12's position plant, the tuner's.
 """
 
 from __future__ import annotations
 
 import csv
+import json
 import math
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+import control as ct
 import numpy as np
 from numpy.typing import NDArray
 
 from .._validate import one_of, positive
 from ..units import PAPER_ENCODER_PPR, counts_to_rpm, rpm_to_deg_s
+from .fitting import FirstOrderModel
 from .stepdata import load_step_data
+from .structures import SecondOrderModel
 
 __all__ = ["StepTable", "StepSeries", "OUTPUT_KINDS", "ACCEPTED_FORMATS", "decode_csv", "read_step_csv",
-           "step_series", "guess_columns", "shipped_series"]
+           "step_series", "guess_columns", "shipped_series", "model_to_json", "plant_from_json"]
 
 #: What the output column holds → its unit as shown.
 OUTPUT_KINDS = {"encoder counts per sample": "counts", "speed (°/s)": "°/s", "speed (rpm)": "rpm"}
@@ -280,3 +286,74 @@ def shipped_series() -> StepSeries:
     est = load_step_data().estimation()
     return StepSeries(est.time, est.pwm_percent, est.speed_deg_s, est.dt,
                       "shipped synthetic data (data/step_response.csv, estimation experiment; not measured)")
+
+
+#: The ``kind`` of a :func:`model_to_json` document.
+_MODEL_KIND = "cdpr identified motor model"
+
+
+def model_to_json(model: FirstOrderModel | SecondOrderModel, name: str, source: str) -> str:
+    """An identified model as JSON: velocity transfer function (°/s per PWM %), parameters, fit and provenance.
+
+    Parameters
+    ----------
+    model : FirstOrderModel or SecondOrderModel
+        The fit (its ``tf``, ``parameters()``, ``fit_percent``, ``measurement`` and ``dt`` are written).
+        Its transfer function leaves a dead time out; the parameters keep it.
+    name : str
+        The model structure's name as the explorer lists it ("first order", ...).
+    source : str
+        Where the data came from (a file name, "shipped synthetic data").
+
+    Returns
+    -------
+    str
+        The document :func:`plant_from_json` reads.
+    """
+    tf = model.tf
+    params = {key: {"value": float(p.value), "standard_error": float(p.standard_error), "unit": p.unit}
+              for key, p in model.parameters().items()}
+    doc = {"kind": _MODEL_KIND, "model": name, "description": str(model), "measurement": model.measurement,
+           "velocity_tf": {"num": [float(c) for c in np.ravel(tf.num[0][0])],
+                           "den": [float(c) for c in np.ravel(tf.den[0][0])],
+                           "input": "PWM %", "output": "speed (°/s)"},
+           "parameters": params, "fit_percent": float(model.fit_percent), "sample_time_s": float(model.dt),
+           "data": source}
+    return json.dumps(doc, indent=1, ensure_ascii=False)
+
+
+def plant_from_json(text: str) -> tuple[ct.TransferFunction, str]:
+    """The position plant (eq. 12's form: the velocity model times an integrator) of a :func:`model_to_json` document.
+
+    Parameters
+    ----------
+    text : str
+        The document.
+
+    Returns
+    -------
+    plant : control.TransferFunction
+        PWM % → degrees (a dead time, if the model has one, is left out).
+    description : str
+        The model, its measurement and fit in one line.
+
+    Raises
+    ------
+    ValueError
+        If ``text`` is not such a document.
+    """
+    try:
+        doc = json.loads(text)
+        num, den = doc["velocity_tf"]["num"], doc["velocity_tf"]["den"]
+        coeffs = np.array([*num, *den], dtype=float)
+    except (json.JSONDecodeError, KeyError, TypeError):
+        raise ValueError("not a model saved by the identification explorer (its transfer function is missing "
+                         "or unreadable); download the model there and load that file") from None
+    if not (doc.get("kind") == _MODEL_KIND and np.all(np.isfinite(coeffs)) and den and den[0]):
+        raise ValueError("not a model saved by the identification explorer (its kind or its transfer function's "
+                         "coefficients are wrong); download the model there and load that file")
+    plant = ct.tf(num, [*den, 0.0], inputs="PWM %", outputs="angle (°)", name="eq 12")  # velocity × 1/s
+    delay = doc.get("parameters", {}).get("delay", {}).get("value", 0.0)
+    note = f", dead time {delay:.3g} s left out" if delay else ""
+    name, measurement = doc.get("model", "model"), doc.get("measurement", "?")
+    return plant, f"{name} ({measurement}), fit {doc.get('fit_percent', 0):.4g} %{note}, times an integrator"
