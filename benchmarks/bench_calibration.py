@@ -153,7 +153,7 @@ def _tracked(robot: cdpr.Robot, camera: Camera, move: cdpr.MoveResult, folder: P
         with cdpr.video.VideoReader(path) as reader:
             first = reader.first_frame
         fc = calibrate_on_frame(first, typed, frame_corners(robot))
-        tracked = track(path, fc.calibration, video.colour)
+        tracked = track(path, fc.calibration, video.marker_color)
         err = path_error(tracked, video.t, video.x, video.y)
         good = err.rms <= RMS_TARGET and err.worst <= WORST_TARGET
         ok_all &= good

@@ -113,23 +113,23 @@ def _verdict(label: str, video, tracked, fps: float) -> str:
 def _scenes(tmp: Path, robot, move) -> None:
     for name, dist in SCENES.items():
         m, duration = (_there_and_back(move), None) if dist.framing else (move, 2.0)
-        video = render_move(tmp / "scene.mp4", robot, m, Camera(), colour="#ff7f0e", duration=duration,
+        video = render_move(tmp / "scene.mp4", robot, m, Camera(), marker_color="#ff7f0e", duration=duration,
                             disturbances=dist)
         t0 = time.perf_counter()
-        tracked = track(video.path, video.calibration, video.colour)
+        tracked = track(video.path, video.calibration, video.marker_color)
         print("scene " + _verdict(name, video, tracked, video.t.size / (time.perf_counter() - t0)))
 
 
 def _phone(tmp: Path, robot, loaded) -> None:
     """The headline: a phone's video (6 % barrel lens, H.264 crf 23, flicker, a hand), calibrated as a person does."""
     for name, res in loaded.items():
-        video = render_move(tmp / "phone.mp4", robot, res, corner_camera(1920, 1080), colour="#ff7f0e",
+        video = render_move(tmp / "phone.mp4", robot, res, corner_camera(1920, 1080), marker_color="#ff7f0e",
                             duration=2.0, seed=1, disturbances=SCENES["phone (crf 23, flicker, hand)"])
         with VideoReader(video.path) as reader:
             first = reader.first_frame
         made = calibrate_on_frame(first, typed_corners(video.pixels), frame_corners(robot), lens="auto", snap=True)
         t0 = time.perf_counter()
-        tracked = track(video.path, made.calibration, video.colour)
+        tracked = track(video.path, made.calibration, video.marker_color)
         print("phone, " + _verdict(f"{name}, typed ±1.5 px, auto", video, tracked,
                                    video.t.size / (time.perf_counter() - t0)) + f"; {made.lens_message}")
 
@@ -149,7 +149,7 @@ def main() -> None:
               f"({'ok' if min(t_render, c_render) < RENDER_TARGET_S else 'SLOW'}, target < {RENDER_TARGET_S:g} s)")
         cal = video.calibration
         t0, c0 = time.perf_counter(), time.process_time()
-        track(video.path, cal, video.colour)
+        track(video.path, cal, video.marker_color)
         fps, cpu_fps = (video.t.size / (time.perf_counter() - t0), video.t.size / (time.process_time() - c0))
         print(f"track 1080p60 with the gates: {fps:6.1f} frames/s wall, {cpu_fps:6.1f} per CPU s  "
               f"({'ok' if max(fps, cpu_fps) >= TRACK_TARGET_FPS else 'SLOW'}, target >= {TRACK_TARGET_FPS:g})")

@@ -19,7 +19,7 @@ from cdpr.video import (
     calibrate_on_frame,
     deviation_uncertainty,
     frame_corners,
-    marker_colour,
+    marker_color_at,
     track,
 )
 from conftest import ROOT
@@ -87,7 +87,7 @@ def test_an_upload_shows_its_first_frame_untracked_then_clicks_and_track(app, sm
     clicked = _placed(app, small_video)
     np.testing.assert_allclose(clicked, np.round(small_video.pixels + OFF, 1), atol=1e-9)  # to 0.1 px
     assert app.click_mode.value == 0  # back to point 1 after the fourth
-    pts, ref = _reference(small_video, clicked, app.colour.value)
+    pts, ref = _reference(small_video, clicked, app.marker_color.value)
     snapped = np.array([s.position for s in app._snapped])
     np.testing.assert_allclose(snapped, pts, atol=1e-12)
     assert np.abs(snapped - small_video.pixels).max() <= 0.2  # px from the true marks
@@ -113,7 +113,7 @@ def test_clicks_re_place_and_drag_points_and_pick_the_colour(app, small_video):
     x, y = small_video.x[0], small_video.y[0]
     u, v = (float(c) for c in small_video.calibration.to_pixels(x, y))
     _click(app, u, v)
-    assert app.colour.value == marker_colour(_first(small_video), round(u, 1), round(v, 1))
+    assert app.marker_color.value == marker_color_at(_first(small_video), round(u, 1), round(v, 1))
     app.click_mode.value = 0  # a bare ipyevents event (dataX, dataY only) also places a point
     app.on_frame_event({"type": "mousedown", "dataX": 60 + app.frame_margin, "dataY": 50})
     app.on_frame_event({"type": "mouseup", "dataX": 60 + app.frame_margin, "dataY": 50})

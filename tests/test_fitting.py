@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.identification.synthetic import MotorParameters
+from cdpr.identification.synthetic import MotorParams
 from references import T, known_first_order, scipy_samples
 
 
@@ -84,7 +84,7 @@ def test_held_out_experiment_validates(shipped, shipped_fit):
 @pytest.mark.parametrize("gain,pole,seed", [(5.0, 10.0, 1), (50.0, 0.5, 2), (20.0, 5.0, 3), (8.0, 1.0, 4),
                                             (35.0, 3.0, 5)])
 def test_other_plants_recovered_within_3_percent(gain, pole, seed):
-    m = cdpr.identify_synthetic(motor=MotorParameters.first_order(gain, pole), seed=seed)
+    m = cdpr.identify_synthetic(motor=MotorParams.first_order(gain, pole), seed=seed)
     assert m.gain == pytest.approx(gain, rel=0.03)
     assert m.pole == pytest.approx(pole, rel=0.03)
 

@@ -55,7 +55,7 @@ def test_the_gravity_preload_never_reverses_along_the_loaded_moves():
 def test_holding_current_and_heat_by_hand():
     """Table 3: k_t = 1.42 N·m / 5 A = 0.284 N·m/A, R = 12 V / 5 A = 2.4 Ω; holding 1.0725 N·m takes
     1.0725 / 0.284 = 3.776 A and 2.4 × 3.776² = 34.2 W."""
-    motor = cdpr.MotorParameters.from_datasheet()
+    motor = cdpr.MotorParams.from_datasheet()
     assert motor.holding_current(1.0725) == pytest.approx(1.0725 / 0.284, rel=1e-12)
     assert motor.holding_current(-1.0725) == pytest.approx(3.7764, abs=1e-4)
     assert motor.holding_power(1.0725) == pytest.approx(2.4 * (1.0725 / 0.284) ** 2, rel=1e-12)
@@ -83,7 +83,7 @@ def test_braking_past_stall_needs_more_than_the_stall_current():
     """Chapter 3.1's caveat: on the braking side the line allows τ_s (1 + |ω|/ω_0) (closed form), and with torque
     = k i through the stall point (5 A at 1.42 N·m) that takes 5 (1 + |ω|/ω_0) A > 5 A; the corrected reading's
     hand static torque (references.CORR_TAU, above the stall torque) needs more than 5 A just to hold."""
-    motor, datasheet = cdpr.MotorSpec.from_paper(), cdpr.MotorParameters.from_datasheet()
+    motor, datasheet = cdpr.MotorSpec.from_paper(), cdpr.MotorParams.from_datasheet()
     drop = cdpr.along_path_check(cdpr.SizingInput(), motor, "constant", "forward")
     assert drop.quadrant == "braking"
     omega_0 = 150 * 2 * math.pi / 60

@@ -43,7 +43,7 @@ def test_grid_lines_sit_at_the_stated_pixels():
 
 
 def test_drawn_centres_and_overlay_circles_sit_on_the_tracked_centres(tmp_path, small_video):
-    tracked = track(small_video.path, small_video.calibration, small_video.colour)
+    tracked = track(small_video.path, small_video.calibration, small_video.marker_color)
     with VideoReader(small_video.path) as reader:
         first = reader.first_frame
     drawn = draw_track(first, tracked)
@@ -68,7 +68,7 @@ def test_drawn_centres_and_overlay_circles_sit_on_the_tracked_centres(tmp_path, 
 
 
 def test_lost_frames_are_marked_and_files_written_whole(tmp_path, small_video):
-    tracked = track(small_video.path, small_video.calibration, small_video.colour)
+    tracked = track(small_video.path, small_video.calibration, small_video.marker_color)
     lost = tracked.__class__(**{**tracked.__dict__, "quality": ("lost",) + tracked.quality[1:],
                                 "reasons": ("marker hidden",) + tracked.reasons[1:]})
     out = write_overlay(small_video.path, lost, tmp_path / "o.mp4")

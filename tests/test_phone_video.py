@@ -35,7 +35,7 @@ FALSE_OK_PX = 2.0  # an "ok" frame farther than this from the truth is a false l
 @pytest.mark.parametrize("name", ["horizontal", "diagonal", "vertical"])
 def test_a_phone_video_measured_as_a_person_does(tmp_path, robot, simulated_moves, name):
     video = render_move(tmp_path / f"{name}.mp4", robot, simulated_moves[name], corner_camera(960, 540, fps=10),
-                        colour=ORANGE, duration=2.5, seed=1, disturbances=PHONE)
+                        marker_color=ORANGE, duration=2.5, seed=1, disturbances=PHONE)
     assert corner_k1(video) == pytest.approx(CORNER_K1)
     typed = typed_corners(video.pixels)
     assert np.abs(typed - video.pixels).min() >= 1.0 and np.abs(typed - video.pixels).max() <= 1.5
@@ -44,7 +44,7 @@ def test_a_phone_video_measured_as_a_person_does(tmp_path, robot, simulated_move
     made = calibrate_on_frame(first, typed, frame_corners(robot), lens="auto", snap=True)
     lens = made.calibration.lens
     assert lens is not None and lens.k1 == pytest.approx(CORNER_K1, abs=0.005), made.lens_message
-    tracked = track(video.path, made.calibration, video.colour)
+    tracked = track(video.path, made.calibration, video.marker_color)
 
     quality = np.array(tracked.quality)
     hidden = video.hidden > 0.5

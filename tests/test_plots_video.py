@@ -19,7 +19,7 @@ MM = 1e3
 def test_plot_video_moves_draws_the_desired_the_free_and_the_measured_path(small_video, simulated_moves):
     loaded = simulated_moves["horizontal"]
     free = cdpr.simulate_move(small_video.robot, loaded.start, loaded.end, load=False)
-    tracked = track(small_video.path, small_video.calibration, small_video.colour)
+    tracked = track(small_video.path, small_video.calibration, small_video.marker_color)
     measured = VideoMeasurement(small_video, tracked, path_error(tracked, small_video.t, small_video.x, small_video.y))
     fig = plots.plot_video_moves({"horizontal": free}, {"horizontal": measured}, title="video")
     ax = fig.axes[0]

@@ -23,7 +23,7 @@ SMALL = dict(width=480, height=270, fps=10)
 
 def test_a_hand_hides_the_marker_in_the_middle_of_its_frames(tmp_path, robot, simulated_moves):
     video = render_move(tmp_path / "hand.mp4", robot, simulated_moves["horizontal"], Camera(**SMALL), duration=1.5,
-                        colour="#ff7f0e", disturbances=Disturbances(hand=(4, 12)))
+                        marker_color="#ff7f0e", disturbances=Disturbances(hand=(4, 12)))
     assert video.visible.tolist() == (video.hidden == 0).tolist()
     assert (video.hidden[:4] == 0).all() and (video.hidden[12:] == 0).all() and (video.hidden[6:10] == 1).all()
     with VideoReader(video.path) as reader:

@@ -21,10 +21,9 @@ def test_mismatch_of_shifted_responses_is_the_shift():
     t = np.arange(0, 10, 0.001)
     y1 = np.clip(t - 1, 0, 1)
     y2 = np.clip(t - 1.3, 0, 1)
-    assert cdpr.step_time_gap(t, y1, y2, 0.0, 0.0, 1.0) == pytest.approx(0.3, abs=1e-6)
-    assert cdpr.step_time_gap is cdpr.step_time_gap  # the old name
+    assert cdpr.time_gap(t, y1, y2, 0.0, 0.0, 1.0) == pytest.approx(0.3, abs=1e-6)
     with pytest.raises(ValueError, match="after"):
-        cdpr.step_time_gap(t, y1, y2, 0.0, 1.0, 1.0)
+        cdpr.time_gap(t, y1, y2, 0.0, 1.0, 1.0)
 
 
 def test_identical_motors_have_no_mismatch_and_spread_gives_one():
@@ -41,7 +40,7 @@ def test_identical_motors_have_no_mismatch_and_spread_gives_one():
 def test_linear_step_gap_matches_python_control():
     motors = cdpr.motor_pair().motors
     linear = (cdpr.DriveParams.linear(), cdpr.DriveParams.linear())
-    gap = cdpr.step_gap(None, cdpr.DrivePair(motors, linear)).gap
+    gap = cdpr.pair_step_gap(None, cdpr.DrivePair(motors, linear))
     assert gap == pytest.approx(python_control_gap(*motors), abs=1e-9)
     assert 0.15 < gap < 0.3  # python-control's own number is 0.214 s
 
@@ -60,7 +59,7 @@ def test_spread_sweep_grows_from_zero_and_spread_for_gap_hits_target():
     assert linear <= gaps[2] <= linear + 0.03
     s = cdpr.spread_for_gap(0.2)
     assert gaps[1] < 0.2 < gaps[2] and 0.5 < s < 1.0  # the gap grows with the scale, so the root is between
-    assert cdpr.step_gap(None, cdpr.scaled_pair(s)).gap == pytest.approx(0.2, abs=0.005)
+    assert cdpr.pair_step_gap(None, cdpr.scaled_pair(s)) == pytest.approx(0.2, abs=0.005)
     with pytest.raises(ValueError, match="target"):
         cdpr.spread_for_gap(50.0, max_scale=1.0)
 
@@ -79,10 +78,10 @@ def test_scaled_pair_is_the_default_at_one():
 
 def test_pair_spread_by_hand():
     # gain 0.8 of the first's is 20 % below; pole 1.25 of it is 25 % above; dead bands 0.2 and 0.5: ratio 2.5
-    spread = cdpr.pair_spread(cdpr.motor_pair(gain_ratio=0.8, pole_ratio=1.25, dead_bands=(0.2, 0.5)))
-    assert spread.gain_percent == pytest.approx(20.0)
-    assert spread.pole_percent == pytest.approx(25.0)
-    assert spread.dead_band_ratio == pytest.approx(2.5)
+    pair = cdpr.motor_pair(gain_ratio=0.8, pole_ratio=1.25, dead_bands=(0.2, 0.5))
+    assert pair.gain_spread_percent == pytest.approx(20.0)
+    assert pair.pole_spread_percent == pytest.approx(25.0)
+    assert pair.dead_band_ratio == pytest.approx(2.5)
 
 
 def test_motor_pair_is_a_record_of_two_motors_and_two_drives():

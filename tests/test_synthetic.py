@@ -11,11 +11,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import cdpr
-from cdpr.identification.synthetic import MotorParameters, NoiseModel, encoder_counts, step_schedule
+from cdpr.identification.synthetic import MotorParams, NoiseModel, encoder_counts, step_schedule
 
 
 def test_datasheet_motor_matches_table_3():
-    m = MotorParameters.from_datasheet()
+    m = MotorParams.from_datasheet()
     # steady state at 12 V: free speed 150 rpm where the current is the free current 0.3 A
     w = 150 * 2 * math.pi / 60
     i = (m.torque_constant * 0 + m.coulomb_torque + m.viscous_friction * w) / m.torque_constant
@@ -26,7 +26,7 @@ def test_datasheet_motor_matches_table_3():
 
 
 def test_first_order_motor_has_the_asked_pole_and_gain():
-    m = MotorParameters.first_order(20.0, 4.0)
+    m = MotorParams.first_order(20.0, 4.0)
     assert m.mechanical_pole == pytest.approx(4.0)
     assert math.degrees(m.speed_per_percent) * 4.0 == pytest.approx(20.0)
 
@@ -35,7 +35,7 @@ def test_first_order_motor_has_the_asked_pole_and_gain():
                                 {"inductance": -1.0}])
 def test_motor_rejects_bad_parameters(kw):
     with pytest.raises(ValueError, match=next(iter(kw))):
-        MotorParameters.from_datasheet(**kw)
+        MotorParams.from_datasheet(**kw)
 
 
 def test_noise_model_rejects_bad_ppr():
@@ -52,7 +52,7 @@ def test_encoder_counts_sum_to_the_total_angle(steps, ppr, phase):
 
 
 def test_stiction_holds_the_motor_inside_the_dead_band():
-    m = MotorParameters.from_datasheet()
+    m = MotorParams.from_datasheet()
     t, u = step_schedule((0.0, 0.5 * m.dead_band_percent), hold_time=1.0)
     angle, _ = cdpr.identification.synthetic.simulate_motor(m, t, u, NoiseModel(disturbance_percent=0.0))
     assert np.all(angle == 0.0)

@@ -63,7 +63,7 @@ def test_multi_tracks_side_by_side():
 
 
 def test_round_trip(small_video):
-    tracked = track(small_video.path, small_video.calibration, small_video.colour)
+    tracked = track(small_video.path, small_video.calibration, small_video.marker_color)
     for units, delimiter in (("m", "\t"), ("mm", ",")):
         text = tracker_text(tracked, "mass A", units=units, delimiter=delimiter)
         assert text.splitlines()[:2] == ["mass_A", delimiter.join("txy")]

@@ -19,7 +19,7 @@ from cdpr.video import (
     calibrate,
     detect_marker,
     frame_corners,
-    marker_colour,
+    marker_color_at,
     path_error,
     render_move,
     track,
@@ -105,7 +105,7 @@ def test_reader_decodes_an_h264_mp4(tmp_path, small_video):
     with VideoReader(out) as reader:
         assert reader.codec == "h264" and reader.size == (480, 270) and reader.fps == pytest.approx(10.0)
         assert sum(1 for _ in reader) == small_video.t.size
-    tracked = track(out, small_video.calibration, small_video.colour)
+    tracked = track(out, small_video.calibration, small_video.marker_color)
     err = path_error(tracked, small_video.t, small_video.x, small_video.y)
     assert err.n_lost == 0 and err.rms <= 4 * VIDEO_RMS_MAX  # 480 × 270: a pixel is 2.7 mm here
 
@@ -142,7 +142,7 @@ def test_marker_never_found(small_video):
     with pytest.raises(ValueError, match=r"small\.mp4: the marker \(colour #2040ff\) was found in none of its 16 "
                                          "frames; pick the marker's colour from the video"):
         track(small_video.path, small_video.calibration, "#2040ff")
-    with pytest.raises(ValueError, match="colour must be a saturated colour"):
+    with pytest.raises(ValueError, match="marker_color must be a saturated colour"):
         track(small_video.path, small_video.calibration, "#808080")
 
 
@@ -201,9 +201,9 @@ def test_no_false_locks_in_the_test_scenes(tmp_path, robot, simulated_moves, sce
     move, duration = simulated_moves["horizontal"], 2.5
     if disturbances.framing is not None:
         move, duration = _there_and_back(move), None
-    video = render_move(tmp_path / f"{scene}.mp4", robot, move, Camera(**SCENE_CAMERA), colour=ORANGE,
+    video = render_move(tmp_path / f"{scene}.mp4", robot, move, Camera(**SCENE_CAMERA), marker_color=ORANGE,
                         duration=duration, disturbances=disturbances)
-    tracked = track(video.path, video.calibration, video.colour)
+    tracked = track(video.path, video.calibration, video.marker_color)
     quality = np.array(tracked.quality)
     hidden = video.hidden > 0.5
     assert hidden.sum() == n_hidden
@@ -218,15 +218,15 @@ def test_no_false_locks_in_the_test_scenes(tmp_path, robot, simulated_moves, sce
 
 def test_lost_frames_say_why(tmp_path, robot, simulated_moves):
     video = render_move(tmp_path / "why.mp4", robot, simulated_moves["horizontal"], Camera(**SCENE_CAMERA),
-                        colour=ORANGE, duration=1.5, disturbances=Disturbances(hand=(4, 12), decoy=True))
-    reasons = track(video.path, video.calibration, video.colour).reasons
+                        marker_color=ORANGE, duration=1.5, disturbances=Disturbances(hand=(4, 12), decoy=True))
+    reasons = track(video.path, video.calibration, video.marker_color).reasons
     covered = [r for r, h in zip(reasons, video.hidden, strict=True) if h == 1.0]
     assert covered and all(r.startswith("marker hidden") for r in covered)
     # the decoy, a rectangle of the marker's colour 9 × its area (8 × as seen), is named and refused
     assert any(re.search(r"is an object of the marker's colour, [789]× its area", r) for r in covered), covered
     hand = render_move(tmp_path / "hand.mp4", robot, simulated_moves["horizontal"], Camera(**SCENE_CAMERA),
-                       colour=ORANGE, duration=1.5, disturbances=Disturbances(hand=(4, 12)))
-    reasons = track(hand.path, hand.calibration, hand.colour).reasons
+                       marker_color=ORANGE, duration=1.5, disturbances=Disturbances(hand=(4, 12)))
+    reasons = track(hand.path, hand.calibration, hand.marker_color).reasons
     # the hand has the orange marker's hue but a third of its colour score: refused by its colour
     assert any("an object of another colour where it should be" in r and "0.3× the marker's" in r for r in reasons)
 
@@ -239,9 +239,9 @@ def test_detect_marker_and_its_colour_from_a_click(tmp_path):
     assert (found.u, found.v) == pytest.approx((100.0, 70.0), abs=0.05)
     assert found.area == pytest.approx(np.pi * 8 ** 2, rel=0.1) and found.roundness > 0.8
     assert detect_marker(img, "#1ec83c") is None
-    assert marker_colour(img, 100, 70) == "#ff7f0e" and marker_colour(img, 0, 0, radius=0) == "#808080"
+    assert marker_color_at(img, 100, 70) == "#ff7f0e" and marker_color_at(img, 0, 0, radius=0) == "#808080"
     with pytest.raises(ValueError, match=r"the click \(200, 70\) px lies outside the 160 × 120 px image"):
-        marker_colour(img, 200, 70)
+        marker_color_at(img, 200, 70)
 
 
 def test_frame_by_index(tmp_path, small_video):
@@ -256,7 +256,7 @@ def test_frame_by_index(tmp_path, small_video):
 
 
 def test_tracked_path_keeps_its_calibration(small_video):
-    tracked = track(small_video.path, small_video.calibration, small_video.colour)
+    tracked = track(small_video.path, small_video.calibration, small_video.marker_color)
     assert tracked.calibration is not None
     x, y = tracked.calibration.to_frame(tracked.u, tracked.v)
     assert np.array_equal(x, tracked.x) and np.array_equal(y, tracked.y)

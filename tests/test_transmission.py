@@ -138,7 +138,7 @@ def test_datasheet_efficiency_by_hand():
     k_e = (12 - 2.4 * 0.3) / (150 * 2 * math.pi / 60)
     assert datasheet_efficiency() == pytest.approx(0.284 / k_e, rel=1e-12)
     assert datasheet_efficiency(subtract_free_current=True) == pytest.approx(1.42 / 4.7 / k_e, rel=1e-12)
-    m = cdpr.MotorParameters.from_datasheet()
+    m = cdpr.MotorParams.from_datasheet()
     assert datasheet_efficiency() == pytest.approx(m.torque_constant / m.back_emf_constant, rel=1e-12)
 
 

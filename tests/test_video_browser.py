@@ -24,7 +24,7 @@ import pytest
 from browser_support import ROOT, ExplorerPage, upload, voila
 
 import cdpr
-from cdpr.video import Camera, VideoReader, calibrate_on_frame, frame_corners, marker_colour, render_move, track
+from cdpr.video import Camera, VideoReader, calibrate_on_frame, frame_corners, marker_color_at, render_move, track
 from conftest import ACTION_TIMEOUT_MS, LISTEN_TIMEOUT_S, RENDER_TIMEOUT_MS
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(400)]
@@ -157,7 +157,7 @@ def test_video_click_calibrate_track(page, tmp_path):
     done = calibrate_on_frame(first, clicked, frame_corners(rob), "auto")  # as `python -m cdpr track` does
     np.testing.assert_allclose(snapped, [s.position for s in done.snapped], atol=1e-9)
     with VideoReader(video.path) as reader:
-        assert colour == marker_colour(reader.first_frame, round(mu), round(mv))
+        assert colour == marker_color_at(reader.first_frame, round(mu), round(mv))
     ref = track(video.path, done.calibration, colour)
     pg.locator(".cdpr-track").click()
     expected = 1e3 * ref.max_deviation

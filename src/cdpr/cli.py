@@ -123,7 +123,8 @@ def _track_parser(sub: argparse._SubParsersAction[_OneLineParser]) -> None:
     trk.add_argument("--out", metavar="CSV", help="the CSV file to write")
     trk.add_argument("--frame-size", type=float, nargs=2, default=(rob.frame_width, rob.frame_height),
                      metavar="M", help="the frame's width W and height H (m); default the Table 1 robot's")
-    trk.add_argument("--colour", default="#1ec83c", help="the marker's colour, '#rrggbb'; default %(default)s")
+    trk.add_argument("--colour", dest="marker_color", default="#1ec83c",
+                     help="the marker's colour, '#rrggbb'; default %(default)s")
     trk.add_argument("--lens", default="auto", metavar="auto|none|K1|JSON",
                      help="the lens's radial distortion: 'auto' (estimated from the frame's straight profiles; "
                           "none when they are not found), 'none', a number k1 (the distortion at the image's "
@@ -286,7 +287,7 @@ def _track(args: argparse.Namespace) -> int:
         if not Path(args.out).resolve().parent.is_dir():
             raise ValueError(f"--out: the folder of {args.out!r} does not exist; create it or give another path")
         cal = _calibration(args)
-        path = track(args.video, cal, args.colour, progress=_progress())
+        path = track(args.video, cal, args.marker_color, progress=_progress())
         write_csv(path, args.out)
         if args.overlay is not None:
             write_overlay(args.video, path, args.overlay)

@@ -8,14 +8,14 @@ discretisation; the only approximations are the ones the hardware makes.
 
 Units
 -----
-The drive works in the plant's own units (:mod:`cdpr.identification.dc_motor`): position
+The drive works in the plant's own units (:mod:`cdpr.identification.motor_model`): position
 in ``units_per_rev``-ths of a revolution (360: degrees, our reading of eq. 12),
 input in the plant's input unit (PWM percent).
 
 Load
 ----
 A load torque enters as the input :func:`cdpr.load_input` gives it (Table 3's
-PWM-to-torque relation, derived in :mod:`cdpr.identification.dc_motor`), and
+PWM-to-torque relation, derived in :mod:`cdpr.identification.motor_model`), and
 reaches the motor through the drive's :class:`cdpr.Transmission`: undiminished
 while the motor turns the gear against it, times the back-driving factor
 ``λ = η_d η_b`` while the load turns the gear, held by the gear between those
@@ -50,7 +50,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import integer, non_negative, one_of, positive, real, real_array
-from ..identification.dc_motor import Motor, as_motor
+from ..identification.motor_model import Motor, as_motor
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR
 from .transmission import Transmission, _net_input
 

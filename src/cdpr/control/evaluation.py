@@ -35,7 +35,7 @@ from .drive import DriveParams, simulate_drive
 if TYPE_CHECKING:  # drive imports this module
     import control as ct
 
-    from ..identification.dc_motor import Motor
+    from ..identification.motor_model import Motor
     from .drive import DriveParams
 
 __all__ = [

@@ -30,7 +30,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 from .._validate import positive, real, real_array
-from ..identification.dc_motor import Motor, paper_motor
+from ..identification.motor_model import Motor, paper_motor
 from .drive import DriveParams, simulate_drive
 from .evaluation import PATTERN_AMPLITUDE, PatternSignal, pattern_signal
 from .pid import paper_controllers
@@ -40,14 +40,11 @@ __all__ = [
     "SyncResult",
     "DrivePair",
     "motor_pair",
-    "PairSpread",
-    "pair_spread",
     "crossing_times",
-    "step_time_gap",
+    "time_gap",
     "synchronisation_study",
     "scaled_pair",
-    "StepGap",
-    "step_gap",
+    "pair_step_gap",
     "SpreadSweep",
     "spread_sweep",
     "spread_for_gap",
@@ -79,6 +76,21 @@ class DrivePair:
         if self.drives[0].dt != self.drives[1].dt:
             raise ValueError(f"both drives must sample at one dt, got {self.drives[0].dt} and {self.drives[1].dt} s")
 
+    @property
+    def gain_spread_percent(self) -> float:
+        """Second motor's velocity gain below the first's, % of the first's."""
+        return 100.0 * (1.0 - self.motors[1].gain / self.motors[0].gain)
+
+    @property
+    def pole_spread_percent(self) -> float:
+        """Second motor's pole above the first's, % of the first's."""
+        return 100.0 * (self.motors[1].pole / self.motors[0].pole - 1.0)
+
+    @property
+    def dead_band_ratio(self) -> float:
+        """Second drive's dead band over the first's (the first's > 0)."""
+        return self.drives[1].dead_band / self.drives[0].dead_band
+
 
 def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1,
                dead_bands: Sequence[float] = (0.3, 0.6)) -> DrivePair:
@@ -105,38 +117,6 @@ def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1,
     m2 = Motor(m1.gain * gain_ratio, m1.pole * pole_ratio)
     d1, d2 = (DriveParams(dead_band=float(d)) for d in bands)
     return DrivePair((m1, m2), (d1, d2))
-
-
-@dataclass(frozen=True)
-class PairSpread:
-    """How far the second drive of a pair is off the first (:func:`pair_spread`).
-
-    Attributes
-    ----------
-    gain_percent : float
-        Second motor's velocity gain below the first's, % of the first's.
-    pole_percent : float
-        Second motor's pole above the first's, % of the first's.
-    dead_band_ratio : float
-        Second drive's dead band over the first's.
-    """
-
-    gain_percent: float
-    pole_percent: float
-    dead_band_ratio: float
-
-
-def pair_spread(pair: DrivePair) -> PairSpread:
-    """How far the second drive of ``pair`` is off the first.
-
-    Parameters
-    ----------
-    pair : DrivePair
-        E.g. :func:`motor_pair`'s; the first drive's dead band > 0.
-    """
-    (m1, m2), (d1, d2) = pair.motors, pair.drives
-    return PairSpread(100.0 * (1.0 - m2.gain / m1.gain), 100.0 * (m2.pole / m1.pole - 1.0),
-                      d2.dead_band / d1.dead_band)
 
 
 def scaled_pair(scale: float) -> DrivePair:
@@ -194,7 +174,7 @@ def crossing_times(t: ArrayLike, y: ArrayLike, levels: ArrayLike, start: float =
     return np.asarray(out)
 
 
-def step_time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before: float, after: float,
+def time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before: float, after: float,
                   fractions: Sequence[float] = FRACTIONS) -> float:
     """Largest gap, s, between two responses reaching the same fractions of a step (module docstring).
 
@@ -219,7 +199,7 @@ def step_time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, bef
 
     >>> t = np.linspace(0.0, 3.0, 301)
     >>> early, late = np.clip(t, 0, 1), np.clip(t - 0.3, 0, 1)
-    >>> round(step_time_gap(t, early, late, 0.0, 0.0, 1.0), 6)
+    >>> round(time_gap(t, early, late, 0.0, 0.0, 1.0), 6)
     0.3
     """
     t_step, before, after = real("t_step", t_step, unit="s"), real("before", before), real("after", after)
@@ -269,29 +249,6 @@ class SyncResult:
     max_position_gap: float
 
 
-@dataclass(frozen=True)
-class StepGap:
-    """Both motors on one step, and the time gap between them (:func:`step_gap`).
-
-    Attributes
-    ----------
-    t : ndarray
-        Times, s.
-    reference : ndarray
-        The step (at 0.5 s), degrees.
-    y1, y2 : ndarray
-        The two positions, degrees.
-    gap : float
-        Time gap between the two (module docstring), s.
-    """
-
-    t: np.ndarray
-    reference: np.ndarray
-    y1: np.ndarray
-    y2: np.ndarray
-    gap: float
-
-
 def _experiment(controller: ct.TransferFunction | None, pair: DrivePair | None,
                 ) -> tuple[ct.TransferFunction, DrivePair]:
     """``(controller, pair)`` with Table 4's PD and :func:`motor_pair` for those not given."""
@@ -299,10 +256,21 @@ def _experiment(controller: ct.TransferFunction | None, pair: DrivePair | None,
     return controller, motor_pair() if pair is None else pair
 
 
-def step_gap(controller: ct.TransferFunction | None = None, pair: DrivePair | None = None,
-             amplitude: float = PATTERN_AMPLITUDE,
-             step_duration: float = 5.0) -> StepGap:
-    """Both positions after a step at 0.5 s and their time gap.
+def _pair_step(controller: ct.TransferFunction, pair: DrivePair, amplitude: float,
+               step_duration: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Times (s), the step at 0.5 s (degrees) and both positions (degrees) of ``pair`` under ``controller``."""
+    amplitude = positive("amplitude", amplitude, "degrees")
+    step_duration = real("step_duration", step_duration, lo=1.0, lo_open=True, unit="s")
+    dt = pair.drives[0].dt
+    t = np.arange(int(round(step_duration / dt)) + 1) * dt
+    r = np.where(t >= 0.5 - 1e-9, amplitude, 0.0)
+    y1, y2 = (simulate_drive(controller, m, t, r, d).y for m, d in zip(pair.motors, pair.drives, strict=True))
+    return t, r, y1, y2
+
+
+def pair_step_gap(controller: ct.TransferFunction | None = None, pair: DrivePair | None = None,
+                  amplitude: float = PATTERN_AMPLITUDE, step_duration: float = 5.0) -> float:
+    """The time gap (s, :func:`time_gap`) between the two drives of ``pair`` after a step at 0.5 s.
 
     Parameters
     ----------
@@ -317,17 +285,12 @@ def step_gap(controller: ct.TransferFunction | None = None, pair: DrivePair | No
 
     Returns
     -------
-    StepGap
-        The responses and their gap (s).
+    float
+        The gap, s (:attr:`SyncResult.step_gap` of :func:`synchronisation_study` without the pattern).
     """
-    amplitude = positive("amplitude", amplitude, "degrees")
-    step_duration = real("step_duration", step_duration, lo=1.0, lo_open=True, unit="s")
     controller, pair = _experiment(controller, pair)
-    dt = pair.drives[0].dt
-    t = np.arange(int(round(step_duration / dt)) + 1) * dt
-    r = np.where(t >= 0.5 - 1e-9, amplitude, 0.0)
-    y1, y2 = (simulate_drive(controller, m, t, r, d).y for m, d in zip(pair.motors, pair.drives, strict=True))
-    return StepGap(t, r, y1, y2, step_time_gap(t, y1, y2, 0.5, 0.0, amplitude))
+    t, _, y1, y2 = _pair_step(controller, pair, amplitude, step_duration)
+    return time_gap(t, y1, y2, 0.5, 0.0, amplitude)
 
 
 def synchronisation_study(controller: ct.TransferFunction | None = None, pair: DrivePair | None = None,
@@ -347,11 +310,11 @@ def synchronisation_study(controller: ct.TransferFunction | None = None, pair: D
         Length of the step experiment, s, > 1 (the step is at 0.5 s).
     """
     controller, pair = _experiment(controller, pair)
-    step = step_gap(controller, pair, amplitude, step_duration)
+    t, r, y1, y2 = _pair_step(controller, pair, amplitude, step_duration)
     pat = pattern_signal(pair.drives[0].dt, amplitude)
     ps = [simulate_drive(controller, m, pat.t, pat.r, d).y for m, d in zip(pair.motors, pair.drives, strict=True)]
-    gaps = tuple(step_time_gap(pat.t, ps[0], ps[1], t0, a, b) for t0, a, b, _ in pat.step_times())
-    return SyncResult(step.t, step.reference, step.y1, step.y2, step.gap, pat, ps[0], ps[1], gaps,
+    gaps = tuple(time_gap(pat.t, ps[0], ps[1], t0, a, b) for t0, a, b, _ in pat.step_times())
+    return SyncResult(t, r, y1, y2, time_gap(t, y1, y2, 0.5, 0.0, amplitude), pat, ps[0], ps[1], gaps,
                       float(np.max(np.abs(ps[0] - ps[1]))))
 
 
@@ -376,7 +339,7 @@ class SpreadSweep:
 
 def spread_sweep(scales: ArrayLike | None = None, amplitudes: Sequence[float] = (PATTERN_AMPLITUDE,),
                  controller: ct.TransferFunction | None = None) -> SpreadSweep:
-    """:func:`step_gap` of Table 4's PD (or ``controller``) for each spread scale and step height.
+    """:func:`pair_step_gap` of Table 4's PD (or ``controller``) for each spread scale and step height.
 
     Parameters
     ----------
@@ -389,7 +352,7 @@ def spread_sweep(scales: ArrayLike | None = None, amplitudes: Sequence[float] = 
     """
     scales = np.linspace(0.0, 3.0, 13) if scales is None else real_array("scales", scales, lo=0.0)
     amps = real_array("amplitudes", amplitudes, lo=0.0, lo_open=True, unit="degrees")
-    gaps = np.array([[step_gap(controller, scaled_pair(float(s)), amplitude=float(a)).gap for s in scales]
+    gaps = np.array([[pair_step_gap(controller, scaled_pair(float(s)), amplitude=float(a)) for s in scales]
                      for a in amps])
     return SpreadSweep(scales, amps, gaps)
 
@@ -398,7 +361,7 @@ def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controll
                    max_scale: float = 5.0) -> float:
     """Spread scale (:func:`scaled_pair`) at which the step gap equals ``target`` s.
 
-    Root of ``step_gap(scale) - target`` on [0, ``max_scale``] by Brent's method.
+    Root of ``pair_step_gap(scale) - target`` on [0, ``max_scale``] by Brent's method.
 
     Parameters
     ----------
@@ -420,7 +383,7 @@ def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controll
     max_scale = real("max_scale", max_scale, lo=0.0, hi=10.0, lo_open=True, hi_open=True)
 
     def excess(s: float) -> float:
-        return step_gap(controller, scaled_pair(s), amplitude=amplitude).gap - target
+        return pair_step_gap(controller, scaled_pair(s), amplitude=amplitude) - target
 
     if not excess(max_scale) > 0:
         raise ValueError(f"target = {target} s is not reached with a spread scale up to max_scale = {max_scale}")

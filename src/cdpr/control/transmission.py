@@ -15,7 +15,7 @@ directions, but not equally:
 - **driving** (the motor turns the gear, lifting): the drum gets
   ``η_d τ_g``; Table 3's stall torque and eq. 11 were measured at the output
   shaft, so they are already net of ``η_d``: with ``τ_m = η_d τ_g`` (the
-  torque of the torque–speed line, :mod:`cdpr.identification.dc_motor`),
+  torque of the torque–speed line, :mod:`cdpr.identification.motor_model`),
   ``J ω̇ = τ_m - τ_L``;
 - **back-driving** (the load turns the gear, lowering): the rotor gets
   ``η_b τ_L``, so ``τ_g = η_b τ_L`` holds it and, on the same scale,
@@ -45,7 +45,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import integer, positive, real
-from ..identification.dc_motor import Motor, model_inertia, paper_motor
+from ..identification.motor_model import Motor, model_inertia, paper_motor
 from ..paper import PAPER
 from ..units import RAD_PER_S_PER_RPM
 
@@ -200,7 +200,7 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
                        driving_efficiency: float | None = None) -> ReflectedDynamics:
     """Eq. 11's ``K / (s + p)`` as ``J ω̇ = τ_m - b ω`` through the gear (degree reading, Table 3's motor).
 
-    With ``τ_m = τ_stall u / 100`` (:mod:`cdpr.identification.dc_motor`), eq. 11 is
+    With ``τ_m = τ_stall u / 100`` (:mod:`cdpr.identification.motor_model`), eq. 11 is
     ``J ω̇ = (τ_stall / 100) u - p J ω``: ``J = τ_stall / (100 K)`` (:func:`cdpr.model_inertia`) and ``b = p J``.
     A DC motor's own damping at the drum is its torque–speed slope ``τ_stall / ω_free``; the rotor inertia
     seen at the drum is ``N² J_rotor`` through a lossless gear and ``η_d N² J_rotor`` through one of driving
@@ -241,7 +241,7 @@ def datasheet_efficiency(subtract_free_current: bool = False) -> float:
     """η_d of Table 3's gear motor from its datasheet: ``k_t / k_e`` at the output shaft (chapter 3.3.1).
 
     ``k_t = τ_stall / I_stall`` and ``k_e = (V - R I_free) / ω_free`` with ``R = V / I_stall``
-    (:meth:`cdpr.MotorParameters.from_datasheet`). The ratio holds every loss between the windings and the
+    (:meth:`cdpr.MotorParams.from_datasheet`). The ratio holds every loss between the windings and the
     output shaft, the motor's own friction as well as the gear's; charging the free-running current to the
     motor's friction (``k_t = τ_stall / (I_stall - I_free)``) leaves a little more to the gear.
 

@@ -28,7 +28,7 @@ import control as ct
 import numpy as np
 
 from .._validate import positive
-from ..identification.dc_motor import paper_motor
+from ..identification.motor_model import paper_motor
 from ..paper import PAPER
 from ..units import (
     DEG_PER_S_PER_RPM,

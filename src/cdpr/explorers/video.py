@@ -63,7 +63,7 @@ from cdpr.video import (
     csv_text,
     detect_marker,
     deviation_uncertainty,
-    marker_colour,
+    marker_color_at,
     read_tracker,
     render_move,
     track,
@@ -245,9 +245,9 @@ class VideoApp(Explorer):
         self._build_point_inputs(sample.pixels)
         self.frame_width = self._box("Frame W (m)", robot.frame_width, "frame_width")
         self.frame_height = self._box("H (m)", robot.frame_height, "frame_height")
-        self.colour = widgets.ColorPicker(value=sample.colour, description="Marker colour", concise=False,
+        self.marker_color = widgets.ColorPicker(value=sample.marker_color, description="Marker colour", concise=False,
                                           style={"description_width": "auto"}, layout={"width": "250px"})
-        self.colour.add_class("cdpr-colour")
+        self.marker_color.add_class("cdpr-colour")
         self.frame_slider = widgets.IntSlider(0, 0, 1, description="Frame", continuous_update=False,
                                               style={"description_width": "auto"}, layout={"width": "400px"})
         self.frame_slider.add_class("cdpr-frame-slider")
@@ -273,7 +273,7 @@ class VideoApp(Explorer):
                   ("Calibration: click the points on the frame (px)",
                    [self.click_mode, self.point_rows, widgets.HBox([self.add_button, self.remove_button]),
                     widgets.HBox([self.snap, self.lens_switch])]),
-                  ("Frame and marker", [widgets.HBox([self.frame_width, self.frame_height]), self.colour,
+                  ("Frame and marker", [widgets.HBox([self.frame_width, self.frame_height]), self.marker_color,
                                         self.frame_slider, self.frame_info,
                                         widgets.HBox([self.track_button, self.overlay_button]),
                                         self.progress, self.overlay_link])]
@@ -291,7 +291,7 @@ class VideoApp(Explorer):
         self.frame_slider.observe(lambda _c: self._show_frame(), names="value")
         for w in (self.snap, self.lens_switch, self.frame_width, self.frame_height):
             w.observe(lambda _c: self._calibration_changed(), names="value")
-        self.colour.observe(lambda _c: self._inputs_changed(""), names="value")
+        self.marker_color.observe(lambda _c: self._inputs_changed(""), names="value")
         self._calibration_changed()
         self.track()
 
@@ -592,7 +592,7 @@ class VideoApp(Explorer):
         if grabbed is not None and math.hypot(u - u0, v - v0) > _DRAG_PX:
             self._set_point(grabbed, u, v)
         elif self.click_mode.value == "colour":
-            self.colour.value = marker_colour(self._frame(self.frame_slider.value), u, v)
+            self.marker_color.value = marker_color_at(self._frame(self.frame_slider.value), u, v)
         else:
             k = int(self.click_mode.value)
             self._set_point(k, u, v)
@@ -756,7 +756,7 @@ class VideoApp(Explorer):
         """Track the current video with the calibration (raises ValueError naming the field to fix)."""
         cal = self.calibration()
         try:
-            tracked = track(self.video_path, cal, self.colour.value, progress=self._progress)
+            tracked = track(self.video_path, cal, self.marker_color.value, progress=self._progress)
         except ValueError as err:
             raise ValueError(str(err).replace(str(self.video_path), self.video_name)) from None
         return VideoView(self.video_name, tracked, cal, deviation_uncertainty(tracked, cal), self._lens_line,
@@ -829,9 +829,9 @@ class VideoApp(Explorer):
                     f"{1e3 * p.y[index]:.1f}) mm"
             return (float(p.u[index]), float(p.v[index]), 10.0), where + (
                 f"; {p.quality[index]}: {p.reasons[index]}" if p.quality[index] != "ok" else "")
-        found: Detection | None = detect_marker(img, self.colour.value)
+        found: Detection | None = detect_marker(img, self.marker_color.value)
         if found is None:
-            return None, f"no marker of colour {self.colour.value} detected"
+            return None, f"no marker of colour {self.marker_color.value} detected"
         return (found.u, found.v, math.sqrt(found.area / math.pi) + 3.0), \
             f"marker detected at ({found.u:.1f}, {found.v:.1f}) px (not tracked yet)"
 

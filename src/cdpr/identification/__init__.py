@@ -4,11 +4,11 @@ motor of eqs. 11–12 and the synthetic motor that stands in for the hardware.
 
 import typing as _typing
 
-from . import datafile, dc_motor, fitting, measurement, stepdata, structures, synthetic
+from . import datafile, fitting, measurement, motor_model, stepdata, structures, synthetic
 from .datafile import *  # noqa: F403
-from .dc_motor import *  # noqa: F403
 from .fitting import *  # noqa: F403
 from .measurement import *  # noqa: F403
+from .motor_model import *  # noqa: F403
 from .stepdata import *  # noqa: F403
 from .structures import *  # noqa: F403
 from .synthetic import *  # noqa: F403
@@ -18,5 +18,5 @@ from .synthetic import *  # noqa: F403
 if not _typing.TYPE_CHECKING:
     __all__ = [
         *stepdata.__all__, *datafile.__all__, *measurement.__all__, *fitting.__all__, *structures.__all__,
-        *dc_motor.__all__, *synthetic.__all__
+        *motor_model.__all__, *synthetic.__all__
     ]

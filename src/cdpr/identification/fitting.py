@@ -41,10 +41,10 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import least_squares
 
 from .._validate import real_array
-from .dc_motor import Motor
 from .measurement import _first_order_response, _is_encoder
+from .motor_model import Motor
 from .stepdata import make_step_data
-from .synthetic import SEED, MotorParameters, NoiseModel
+from .synthetic import SEED, MotorParams, NoiseModel
 
 __all__ = [
     "fit_percent",
@@ -340,7 +340,7 @@ def _names_at(names: Sequence[str], at_bound: NDArray[np.bool_]) -> tuple[str, .
 
 
 def identify_synthetic(noise: NoiseModel | None = None, seed: int = SEED,
-                       motor: MotorParameters | None = None) -> FirstOrderModel:
+                       motor: MotorParams | None = None) -> FirstOrderModel:
     """Regenerate the estimation experiment with ``noise`` and fit one pole to it (°/s per %).
 
     For studies of how the fit depends on the encoder and the noise.
@@ -351,8 +351,8 @@ def identify_synthetic(noise: NoiseModel | None = None, seed: int = SEED,
         Disturbance, jitter and encoder; defaults to ``NoiseModel()``.
     seed : int
         Seed of every random draw.
-    motor : MotorParameters, optional
-        The "true" motor; defaults to ``MotorParameters.from_datasheet()``.
+    motor : MotorParams, optional
+        The "true" motor; defaults to ``MotorParams.from_datasheet()``.
     """
     est = make_step_data(seed, motor, noise).estimation()
     return identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)

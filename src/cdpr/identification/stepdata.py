@@ -36,7 +36,7 @@ from .synthetic import (
     ESTIMATION_LEVELS,
     SEED,
     VALIDATION_LEVELS,
-    MotorParameters,
+    MotorParams,
     NoiseModel,
     step_schedule,
     synthetic_counts,
@@ -270,7 +270,7 @@ def load_step_data(path: str | Path | None = None) -> StepData:
                     encoder_ppr, dt, validation, str(path), meta)
 
 
-def make_step_data(seed: int = SEED, motor: MotorParameters | None = None,
+def make_step_data(seed: int = SEED, motor: MotorParams | None = None,
                    noise: NoiseModel | None = None) -> StepData:
     """Generate the synthetic step experiments (estimation, then validation), sampled at :data:`~cdpr.units.PAPER_DT`.
 
@@ -278,13 +278,13 @@ def make_step_data(seed: int = SEED, motor: MotorParameters | None = None,
     ----------
     seed : int
         Seed of every random draw (:data:`cdpr.identification.synthetic.SEED` for the shipped file).
-    motor : MotorParameters, optional
-        The "true" motor; defaults to ``MotorParameters.from_datasheet()``.
+    motor : MotorParams, optional
+        The "true" motor; defaults to ``MotorParams.from_datasheet()``.
     noise : NoiseModel, optional
         Disturbance, jitter and encoder; defaults to ``NoiseModel()``.
     """
     seed = integer("seed", seed, lo=0)
-    motor = MotorParameters.from_datasheet() if motor is None else motor
+    motor = MotorParams.from_datasheet() if motor is None else motor
     noise = NoiseModel() if noise is None else noise
     parts = []
     for number, levels in enumerate((ESTIMATION_LEVELS, VALIDATION_LEVELS), start=1):

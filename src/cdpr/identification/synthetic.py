@@ -16,7 +16,7 @@ chapter fits, so that the fit has something to miss:
   holds the counts per sample (the raw input of eq. 10).
 
 Everything is referred to the gearbox's output shaft. The datasheet values of
-the paper's Table 3 give R, k_t, k_e and T_c (:meth:`MotorParameters.from_datasheet`);
+the paper's Table 3 give R, k_t, k_e and T_c (:meth:`MotorParams.from_datasheet`);
 the inertia, the inductance and the disturbance are not in the paper and are
 documented assumptions (see the chapter's notebook). Three of them are
 calibrations, chosen so that the paper's values come out: the mechanical time
@@ -44,7 +44,7 @@ from ..paper import PAPER
 from ..units import PAPER_DT, PAPER_ENCODER_PPR, rad_to_counts, rpm_to_rad_s
 
 __all__ = [
-    "MotorParameters",
+    "MotorParams",
     "NoiseModel",
     "step_schedule",
     "simulate_motor",
@@ -66,7 +66,7 @@ SEED = 331
 
 
 @dataclass(frozen=True)
-class MotorParameters:
+class MotorParams:
     """A brushed DC gear-motor, referred to the output shaft.
 
     Parameters
@@ -106,7 +106,7 @@ class MotorParameters:
 
     @classmethod
     def from_datasheet(cls, mechanical_time_constant: float = 0.53, coulomb_share: float = 0.2,
-                       inductance: float = 1.5e-3) -> MotorParameters:
+                       inductance: float = 1.5e-3) -> MotorParams:
         """The paper's motor (Table 3) with an assumed inertia, friction split and inductance.
 
         R = V / I_stall and k_t = T_stall / I_stall. The free-running current
@@ -138,7 +138,7 @@ class MotorParameters:
         return cls(volts, resistance, inductance, k_t, k_e, coulomb_share * friction, b, inertia)
 
     @classmethod
-    def first_order(cls, gain: float, pole: float) -> MotorParameters:
+    def first_order(cls, gain: float, pole: float) -> MotorParams:
         """A frictionless motor without inductance: exactly ``gain/(s + pole)``.
 
         Parameters
@@ -168,8 +168,8 @@ class MotorParameters:
         --------
         Table 3's motor holding its stall torque draws its stall current:
 
-        >>> from cdpr.identification.synthetic import MotorParameters
-        >>> round(MotorParameters.from_datasheet().holding_current(1.42), 6)
+        >>> from cdpr.identification.synthetic import MotorParams
+        >>> round(MotorParams.from_datasheet().holding_current(1.42), 6)
         5.0
         """
         return abs(real("torque", torque, unit="N·m")) / self.torque_constant
@@ -267,7 +267,7 @@ def _disturbance(n: int, noise: NoiseModel, step: float, rng: np.random.Generato
     return lfilter([1.0], [1.0, -phi], white)
 
 
-def _moving_update(m: MotorParameters, step: float) -> np.ndarray:
+def _moving_update(m: MotorParams, step: float) -> np.ndarray:
     """Exact discretisation over ``step`` of [i, ω, θ] (or [ω, θ] if L = 0) with inputs [V, T_load]."""
     if m.inductance > 0:
         a = np.array([[-m.resistance / m.inductance, -m.back_emf_constant / m.inductance, 0.0],
@@ -283,7 +283,7 @@ def _moving_update(m: MotorParameters, step: float) -> np.ndarray:
     return expm(big * step)[:n]
 
 
-def simulate_motor(motor: MotorParameters, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
+def simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
                    seed: int = 0) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Output-shaft angle (rad) and speed (rad/s) at each sample of a PWM experiment.
 
@@ -293,7 +293,7 @@ def simulate_motor(motor: MotorParameters, t: ArrayLike, pwm_percent: ArrayLike,
 
     Parameters
     ----------
-    motor : MotorParameters
+    motor : MotorParams
         The plant.
     t : array_like
         Uniform sample times (s), from the start of the experiment (motor at rest).
@@ -351,7 +351,7 @@ def simulate_motor(motor: MotorParameters, t: ArrayLike, pwm_percent: ArrayLike,
     return angle, speed
 
 
-def synthetic_counts(motor: MotorParameters, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
+def synthetic_counts(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
                      seed: int = 0) -> NDArray[np.int64]:
     """Encoder counts per sample, as the acquisition board would log them.
 
@@ -361,7 +361,7 @@ def synthetic_counts(motor: MotorParameters, t: ArrayLike, pwm_percent: ArrayLik
 
     Parameters
     ----------
-    motor : MotorParameters
+    motor : MotorParams
         The plant.
     t, pwm_percent : array_like
         Uniform sample times (s) and the PWM (percent) held from each.

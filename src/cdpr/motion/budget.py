@@ -28,7 +28,7 @@ from numpy.typing import NDArray
 from .._validate import non_negative
 from ..control.drive import DriveParams
 from ..control.pid import paper_controllers
-from ..identification.dc_motor import load_input, model_inertia
+from ..identification.motor_model import load_input, model_inertia
 from ..model.elasticity import NYLON_LINE, stretch_along_path
 from ..model.robot import Robot, table1_robot
 from ..model.statics import G, drum_load_torques

@@ -38,8 +38,8 @@ from .._validate import integer, non_negative, one_of, positive, real
 from ..control.drive import DriveParams
 from ..control.pid import PIDGains, paper_controllers, paper_gains, pid_tf
 from ..control.transmission import Transmission
-from ..identification.dc_motor import load_input
-from ..identification.synthetic import MotorParameters
+from ..identification.motor_model import load_input
+from ..identification.synthetic import MotorParams
 from ..model.robot import Robot, table1_robot
 from ..paper import PAPER
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR, RAD_PER_REV
@@ -337,10 +337,10 @@ def study_transmissions() -> dict[str, Transmission]:
     """The gears of :func:`transmission_study`, by name.
 
     η_d is chapter 3.3.1's efficiency ``k_t / k_e`` of the datasheet motor
-    (:meth:`cdpr.MotorParameters.from_datasheet`); the back-driving efficiencies are
+    (:meth:`cdpr.MotorParams.from_datasheet`); the back-driving efficiencies are
     assumptions: as efficient as driving, at the self-locking limit, and self-locking.
     """
-    m = MotorParameters.from_datasheet()
+    m = MotorParams.from_datasheet()
     eta = m.torque_constant / m.back_emf_constant
     return {"lossless both ways (the default)": Transmission(),
             f"spur gear, η_d = η_b = {eta:.2f}": Transmission(eta, eta),
@@ -440,7 +440,7 @@ def paper_hypotheses(robot: Robot | None = None, mechanisms: Mechanisms | None =
     m_needed, m_best = _threshold(lambda m: _worst(robot, mass=m), np.geomspace(mass, 1e-3 * mass, 4))
     p_needed, p_best = _threshold(lambda f: _worst(robot, controller=pid_tf(
         PIDGains(P=f * pd.P, I=0.0, D=pd.D, N=pd.N), PAPER_DT)), np.geomspace(1.0, 1e3, 4))
-    motor = MotorParameters.from_datasheet()
+    motor = MotorParams.from_datasheet()
     eta = motor.torque_constant / motor.back_emf_constant
     lam_needed, lam_best = _threshold(lambda lam: min(_worst(robot, arrival=a, drive=DriveParams(
         transmission=Transmission(eta, lam / eta))) for a in MOVE_ARRIVALS), np.array([eta, 0.0, -1.0]))

@@ -68,7 +68,7 @@ from numpy.typing import NDArray
 from .._validate import non_negative, one_of, positive, real, real_array
 from ..control.drive import ARRIVALS, DriveLoop, DriveParams, DriveResult
 from ..control.pid import paper_controllers
-from ..identification.dc_motor import Motor, load_input, paper_motor
+from ..identification.motor_model import Motor, load_input, paper_motor
 from ..model.kinematics import forward_kinematics, inverse_kinematics
 from ..model.robot import Robot, table1_robot
 from ..model.statics import G, load_torques_at_lengths

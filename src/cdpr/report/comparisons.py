@@ -25,9 +25,9 @@ import numpy as np
 
 from ..control.evaluation import evaluate_controllers
 from ..control.pid import PAPER_SETTLING_INFERRED, loop_metrics, paper_controllers, paper_settling_targets
-from ..control.synchronisation import motor_pair, step_gap
-from ..identification.dc_motor import paper_motor
+from ..control.synchronisation import motor_pair, pair_step_gap
 from ..identification.fitting import identify_first_order
+from ..identification.motor_model import paper_motor
 from ..identification.stepdata import load_step_data
 from ..model.kinematics import joint_speeds, printed_inverse_jacobian, table1_move
 from ..model.robot import table1_robot
@@ -221,13 +221,13 @@ def _table5() -> list[Comparison]:
 
 # --------------------------------------------------------------------------- chapter 3.3.4
 def _step_gap() -> list[Comparison]:
-    """The largest step gap of two motors (:func:`cdpr.step_gap`).
+    """The largest step gap of two motors (:func:`cdpr.pair_step_gap`).
 
     The motors' spread (:func:`cdpr.motor_pair`) is an assumption picked to
     give a gap of the paper's size, so the row is labelled calibrated: it
     shows the mechanism, not the paper's motors.
     """
-    return [compare("synchronisation.max_step_gap", step_gap().gap,
+    return [compare("synchronisation.max_step_gap", pair_step_gap(),
                     "largest step time gap of two motors (assumed spread, 180° step)", chapter="3.3.4",
                     calibrated=True)]
 

@@ -255,11 +255,11 @@ def measure_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, c
         Calibrate from the corners as a person gives them (typed, snapped, the lens resolved on the first frame);
         by default the video's own calibration, the renderer's exact corners and lens.
     **kwargs
-        Passed to :func:`render_move` (``seed``, ``colour``, ``marker_diameter``, ``duration``, ``disturbances``).
+        Passed to :func:`render_move` (``seed``, ``marker_color``, ``marker_diameter``, ``duration``, ``disturbances``).
     """
     video = render_move(path, robot, move, camera, **kwargs)
     made = points.calibrate(video) if points is not None else None
-    tracked = track(video.path, made.calibration if made is not None else video.calibration, video.colour)
+    tracked = track(video.path, made.calibration if made is not None else video.calibration, video.marker_color)
     return VideoMeasurement(video, tracked, path_error(tracked, video.t, video.x, video.y), made)
 
 
@@ -541,10 +541,10 @@ def _rendered_again(m: VideoMeasurement, move: MoveResult, crf: int, path: Path)
     """``m``'s video rendered again as H.264 at ``crf`` (the same scene, seed and length), tracked with its exact
     calibration."""
     v = m.video
-    again = render_move(path, v.robot, move, v.camera, seed=v.seed, colour=v.colour,
+    again = render_move(path, v.robot, move, v.camera, seed=v.seed, marker_color=v.marker_color,
                         marker_diameter=v.marker_diameter, duration=float(v.t[-1]),
                         disturbances=dataclasses.replace(v.disturbances, crf=crf))
-    tracked = track(again.path, again.calibration, again.colour)
+    tracked = track(again.path, again.calibration, again.marker_color)
     return VideoMeasurement(again, tracked, path_error(tracked, again.t, again.x, again.y))
 
 

@@ -59,11 +59,11 @@ def _bgr(frame: ArrayLike) -> np.ndarray:
     return np.ascontiguousarray(img, dtype=np.uint8).copy()
 
 
-def _text(img: np.ndarray, text: str, org: tuple[int, int], colour: tuple[int, int, int], scale: float) -> None:
+def _text(img: np.ndarray, text: str, org: tuple[int, int], color: tuple[int, int, int], scale: float) -> None:
     """Text with a dark outline, readable on any background."""
     thick = max(1, int(round(2 * scale)))
     cv2.putText(img, text, org, _FONT, scale, (0, 0, 0), thick + 2, cv2.LINE_AA)
-    cv2.putText(img, text, org, _FONT, scale, colour, thick, cv2.LINE_AA)
+    cv2.putText(img, text, org, _FONT, scale, color, thick, cv2.LINE_AA)
 
 
 def _scale(img: np.ndarray) -> float:

@@ -244,7 +244,7 @@ class SyntheticVideo:
     robot : Robot
     pixels : ndarray, shape (4, 2)
         Where :attr:`points` show in the image (px): the calibration points.
-    colour : str
+    marker_color : str
         The marker's colour ("#rrggbb").
     marker_diameter : float
         Of the marker disc (m).
@@ -271,7 +271,7 @@ class SyntheticVideo:
     camera: Camera
     robot: Robot
     pixels: np.ndarray
-    colour: str
+    marker_color: str
     marker_diameter: float
     seed: int
     label: str = field(default="SYNTHETIC")
@@ -297,20 +297,22 @@ class SyntheticVideo:
         return calibrate(self.pixels, points, self.image_size, lens)
 
 
-def hex_to_bgr(colour: str) -> tuple[int, int, int]:
+def hex_to_bgr(color: str, name: str = "color") -> tuple[int, int, int]:
     """An "#rrggbb" colour as OpenCV's (blue, green, red).
 
     Parameters
     ----------
-    colour : str
+    color : str
         "#rrggbb" (hex digits, case ignored).
+    name : str
+        The parameter's name in the error message (e.g. ``"marker_color"``).
     """
-    if not (isinstance(colour, str) and len(colour) == 7 and colour[0] == "#"):
-        raise ValueError(f"colour must be '#rrggbb' (hex), got {colour!r}")
+    if not (isinstance(color, str) and len(color) == 7 and color[0] == "#"):
+        raise ValueError(f"{name} must be '#rrggbb' (hex), got {color!r}")
     try:
-        r, g, b = (int(colour[i:i + 2], 16) for i in (1, 3, 5))
+        r, g, b = (int(color[i:i + 2], 16) for i in (1, 3, 5))
     except ValueError:
-        raise ValueError(f"colour must be '#rrggbb' (hex), got {colour!r}") from None
+        raise ValueError(f"{name} must be '#rrggbb' (hex), got {color!r}") from None
     return b, g, r
 
 
@@ -381,10 +383,10 @@ def _inset(px: np.ndarray, d: float) -> np.ndarray:
     return px + d * (n + before) / (1.0 + np.sum(n * before, axis=1))[:, None]
 
 
-def _fill(img: np.ndarray, proj: _Projector, pts: np.ndarray, colour: tuple[int, int, int],
+def _fill(img: np.ndarray, proj: _Projector, pts: np.ndarray, color: tuple[int, int, int],
           offset: tuple[int, int] = (0, 0)) -> None:
     px = proj(pts) - np.asarray(offset, float)
-    cv2.fillPoly(img, [_fixed(px)], colour, cv2.LINE_AA, 4)
+    cv2.fillPoly(img, [_fixed(px)], color, cv2.LINE_AA, 4)
 
 
 def _gain(camera: Camera) -> np.ndarray:
@@ -411,14 +413,14 @@ def _albedo(camera: Camera, robot: Robot, proj: _Projector) -> np.ndarray:
     img[:] = _WALL
     k = _SUPERSAMPLE
     fine = np.empty((camera.height * k, camera.width * k), np.uint8)
-    for layer, colour in (([_polygon(np.array(b, float)) for b in bars], _BAR), (pulleys, _PULLEY)):
+    for layer, color in (([_polygon(np.array(b, float)) for b in bars], _BAR), (pulleys, _PULLEY)):
         fine[:] = 0
         for pts in layer:
             px = _inset(k * (proj(pts) + 0.5) - 0.5, _AA_GROWTH)  # pixel centres: u → k (u + 1/2) - 1/2
             cv2.fillPoly(fine, [_fixed(px)], 255, cv2.LINE_AA, 4)
         cover = cv2.resize(fine, (camera.width, camera.height), interpolation=cv2.INTER_AREA)
         share = cover.astype(np.float32)[..., None] / 255.0
-        img = img * (1.0 - share) + np.asarray(colour, np.float32) * share
+        img = img * (1.0 - share) + np.asarray(color, np.float32) * share
     return np.round(img).astype(np.uint8)
 
 
@@ -427,7 +429,7 @@ def _lit(img: np.ndarray, gain: np.ndarray) -> np.ndarray:
 
 
 def _effector_patch(albedo: np.ndarray, gain: np.ndarray, proj: _Projector, robot: Robot, poses: np.ndarray,
-                    marker_radius: float, colour: tuple[int, int, int]) -> tuple[np.ndarray, tuple[int, int]]:
+                    marker_radius: float, color: tuple[int, int, int]) -> tuple[np.ndarray, tuple[int, int]]:
     """The effector and its marker drawn (anti-aliased) at each of ``poses`` (m, shape (k, 2)), averaged (the
     motion blur) and lit. Returns the patch (uint8) and its top-left pixel."""
     w2, h2 = robot.effector_width / 2, robot.effector_height / 2
@@ -441,7 +443,7 @@ def _effector_patch(albedo: np.ndarray, gain: np.ndarray, proj: _Projector, robo
     for plate, (x, y) in zip(plates, poses, strict=True):
         patch = albedo[v0:v1, u0:u1].copy()
         _fill(patch, proj, plate, _PLATE, (u0, v0))
-        _fill(patch, proj, _disc(x, y, marker_radius), colour, (u0, v0))
+        _fill(patch, proj, _disc(x, y, marker_radius), color, (u0, v0))
         acc += patch
     return _lit(acc / len(poses), gain[v0:v1, u0:u1]), (u0, v0)
 
@@ -471,7 +473,7 @@ def _frame_times(camera: Camera, duration: float) -> np.ndarray:
 
 
 def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, camera: Camera | None = None, *,
-                seed: int = 0, colour: str = "#1ec83c", marker_diameter: float = 0.03,
+                seed: int = 0, marker_color: str = "#1ec83c", marker_diameter: float = 0.03,
                 duration: float | None = None, disturbances: Disturbances | None = None) -> SyntheticVideo:
     """Render ``move`` to an mp4 video as :class:`Camera` films it, and return the truth (labelled synthetic).
 
@@ -487,7 +489,7 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
         The camera; :class:`Camera`'s defaults (1920 × 1080 at 60 fps, tilted and panned) if not given.
     seed : int
         Seed of the noise, of the lines crossing the marker and of the light's flicker, ≥ 0.
-    colour : str
+    marker_color : str
         The marker's colour, "#rrggbb".
     marker_diameter : float
         Of the marker disc (m), > 0 and at most the effector's height.
@@ -507,7 +509,7 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
     """
     camera = camera or Camera()
     seed = integer("seed", seed, lo=0)
-    bgr = hex_to_bgr(colour)
+    bgr = hex_to_bgr(marker_color, "marker_color")
     marker_diameter = real("marker_diameter", marker_diameter, lo=0.0, hi=robot.effector_height, lo_open=True,
                            unit="m")
     duration = float(move.t[-1]) if duration is None else non_negative("duration", duration, "s")
@@ -550,7 +552,7 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
     pixels = proj(points) - (u0, v0)
     hidden = np.array([_hidden(proj, x[i], y[i], scene.marker_radius, hands[i], scene.crop) for i in
                        range(times.size)])
-    return SyntheticVideo(path, times, x, y, camera, robot, pixels, colour, marker_diameter, seed, scene.label,
+    return SyntheticVideo(path, times, x, y, camera, robot, pixels, marker_color, marker_diameter, seed, scene.label,
                           dist, hidden == 0.0, hidden, None if dist.framing is None else points)
 
 

@@ -24,7 +24,7 @@ the marker, a disc of one colour, in each frame:
    with the marker's recent appearance (the medians over its last
    :data:`HISTORY` "ok" frames) and motion:
 
-   * colour: its hue within :data:`COLOUR_ANGLE` of the marker's and its
+   * colour: its hue within :data:`COLOR_ANGLE` of the marker's and its
      colour score within a factor :data:`COLOUR_TOLERANCE` of the recent one
      (a skin-coloured hand has the hue of an orange marker but a third of
      its score; light flickering by ±10 % moves the score by ±10 %);
@@ -110,8 +110,8 @@ from .rendering import hex_to_bgr
 
 __all__ = ["QUALITY", "MIN_SCORE", "PARTIAL_AREA", "CENTRE_AGREEMENT", "MIN_VISIBLE", "MIN_ARC",
            "RADIUS_TOLERANCE", "MAX_AREA", "ROUNDNESS_TOLERANCE", "FIRST_ROUNDNESS", "COLOUR_TOLERANCE",
-           "COLOUR_ANGLE", "MOTION_RADII", "HISTORY", "VideoReader", "TrackedPath", "Detection", "track",
-           "detect_marker", "marker_colour", "csv_text", "write_csv"]
+           "COLOR_ANGLE", "MOTION_RADII", "HISTORY", "VideoReader", "TrackedPath", "Detection", "track",
+           "detect_marker", "marker_color_at", "csv_text", "write_csv"]
 
 #: The per-frame quality flags.
 QUALITY = ("ok", "partial", "lost")
@@ -136,7 +136,7 @@ FIRST_ROUNDNESS = 0.7
 #: The marker's colour score stays within this factor of its recent one (either way).
 COLOUR_TOLERANCE = 0.6
 #: The marker's hue stays within this angle of its colour's (degrees, between the chroma vectors).
-COLOUR_ANGLE = 30.0
+COLOR_ANGLE = 30.0
 #: The marker may move this many radii a frame beyond its last displacement (see the motion gate).
 MOTION_RADII = 3.0
 #: The marker's recent appearance is the median over this many of its last "ok" frames.
@@ -367,18 +367,19 @@ class TrackedPath:
         return 100.0 * self.max_deviation / self.length if self.length > 0 else math.nan
 
 
-def _chroma(colour: str) -> np.ndarray:
+def _chroma(marker_color: str) -> np.ndarray:
     """The marker's chroma: its BGR colour minus its grey level (DN)."""
-    c = np.asarray(hex_to_bgr(colour), np.float64)
+    c = np.asarray(hex_to_bgr(marker_color, "marker_color"), np.float64)
     return c - c.mean()
 
 
-def _score_weights(colour: str) -> np.ndarray:
+def _score_weights(marker_color: str) -> np.ndarray:
     """The 1 × 3 matrix giving a BGR pixel's colour score: its projection on the marker's chroma."""
-    chroma = _chroma(colour)
+    chroma = _chroma(marker_color)
     norm = float(chroma @ chroma)
     if norm < 30.0 ** 2:
-        raise ValueError(f"colour must be a saturated colour (the marker must not be grey), got {colour!r}")
+        raise ValueError(f"marker_color must be a saturated colour (the marker must not be grey), "
+                         f"got {marker_color!r}")
     return (chroma / norm)[None, :].astype(np.float32)
 
 
@@ -503,20 +504,20 @@ def _arc_fit(outline: np.ndarray, centre: tuple[float, float], rho: float) -> tu
 
 def _first_pick(found: list[_Candidate]) -> _Candidate | None:
     """With no history: the largest round blob of the marker's hue."""
-    round_ = [c for c in found if c.roundness >= FIRST_ROUNDNESS and c.angle <= COLOUR_ANGLE]
+    round_ = [c for c in found if c.roundness >= FIRST_ROUNDNESS and c.angle <= COLOR_ANGLE]
     return max(round_, key=lambda c: c.area) if round_ else None
 
 
-def detect_marker(frame: np.ndarray, colour: str) -> Detection | None:
+def detect_marker(frame: np.ndarray, marker_color: str) -> Detection | None:
     """The marker in one frame on its own (the whole image, no history): the largest blob of the marker's colour
-    that is round (:data:`FIRST_ROUNDNESS`) and of its hue (:data:`COLOUR_ANGLE`), as :func:`track` picks it
+    that is round (:data:`FIRST_ROUNDNESS`) and of its hue (:data:`COLOR_ANGLE`), as :func:`track` picks it
     in its first frame.
 
     Parameters
     ----------
     frame : ndarray, shape (h, w, 3)
         A BGR image (uint8).
-    colour : str
+    marker_color : str
         The marker's colour, "#rrggbb" (not a grey).
 
     Returns
@@ -533,11 +534,11 @@ def detect_marker(frame: np.ndarray, colour: str) -> Detection | None:
     if frame.ndim != 3 or frame.shape[2] != 3:
         raise ValueError(f"frame must be a BGR image of shape (h, w, 3), got shape {frame.shape}")
     size = (frame.shape[1], frame.shape[0])
-    pick = _first_pick(_candidates(frame, _score_weights(colour), _chroma(colour), (0, 0), size))
+    pick = _first_pick(_candidates(frame, _score_weights(marker_color), _chroma(marker_color), (0, 0), size))
     return None if pick is None else Detection(pick.u, pick.v, pick.area, pick.roundness)
 
 
-def marker_colour(image: np.ndarray, u: float, v: float, radius: int = 3) -> str:
+def marker_color_at(image: np.ndarray, u: float, v: float, radius: int = 3) -> str:
     """The marker's colour from a click on it: the median colour of the pixels within ``radius`` of (u, v).
 
     Parameters
@@ -633,7 +634,7 @@ def _times(ratio: float) -> str:
 def _judge(c: _Candidate, look: _Look, pred: tuple[float, float, float]) -> tuple[str, str]:
     """(quality, reason) of one candidate against the marker's recent appearance and motion."""
     shade = c.level / look.level
-    if c.angle > COLOUR_ANGLE or not COLOUR_TOLERANCE <= shade <= 1.0 / COLOUR_TOLERANCE:
+    if c.angle > COLOR_ANGLE or not COLOUR_TOLERANCE <= shade <= 1.0 / COLOUR_TOLERANCE:
         return "lost", (f"marker hidden: an object of another colour where it should be (hue {c.angle:.0f}° "
                         f"off, colour score {_times(shade)} the marker's)")
     ratio = c.area / look.area
@@ -712,9 +713,9 @@ def _locate(frame: np.ndarray, index: int, weights: np.ndarray, chroma: np.ndarr
     return _choose(_candidates(frame, weights, chroma, (0, 0), memory.size), memory, index)
 
 
-def track(path: str | os.PathLike[str], calibration: PlaneCalibration, colour: str = "#1ec83c", *,
+def track(path: str | os.PathLike[str], calibration: PlaneCalibration, marker_color: str = "#1ec83c", *,
           progress: Callable[[int, int], None] | None = None) -> TrackedPath:
-    """Track the marker of ``colour`` through the video at ``path`` (streamed: one frame in memory at a time).
+    """Track the marker of ``marker_color`` through the video at ``path`` (streamed: one frame in memory at a time).
 
     A blob is taken for the marker only when it passes the gates of the module's docstring (colour, area,
     roundness, motion); a frame where none does is "lost", with the reason, and no position.
@@ -725,7 +726,7 @@ def track(path: str | os.PathLike[str], calibration: PlaneCalibration, colour: s
         The video file (mp4 or avi).
     calibration : PlaneCalibration
         The camera calibrated on the robot's plane (:func:`cdpr.video.calibrate`), for this video's image size.
-    colour : str
+    marker_color : str
         The marker's colour, "#rrggbb" (not a grey).
     progress : callable, optional
         Called as ``progress(frames_done, frames_announced)`` every 30 frames and at the end.
@@ -740,7 +741,7 @@ def track(path: str | os.PathLike[str], calibration: PlaneCalibration, colour: s
         If :class:`VideoReader` refuses the file, the calibration is for another image size, the colour is
         grey, or the marker is found in no frame.
     """
-    weights, chroma = _score_weights(colour), _chroma(colour)
+    weights, chroma = _score_weights(marker_color), _chroma(marker_color)
     reader = VideoReader(path)
     if tuple(calibration.image_size) != reader.size:
         reader.close()
@@ -770,7 +771,7 @@ def track(path: str | os.PathLike[str], calibration: PlaneCalibration, colour: s
         progress(len(us), reader.frame_count)
     u_px, v_px = np.array(us), np.array(vs)
     if not np.isfinite(u_px).any():
-        raise ValueError(f"{reader.path.name}: the marker (colour {colour}) was found in none of its {u_px.size} "
+        raise ValueError(f"{reader.path.name}: the marker (colour {marker_color}) was found in none of its {u_px.size} "
                          "frames; pick the marker's colour from the video (or light it better)")
     x, y = calibration.to_frame(u_px, v_px)
     return TrackedPath(np.arange(u_px.size) / reader.fps, x, y, u_px, v_px, tuple(quality), tuple(reasons),

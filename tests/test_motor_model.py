@@ -1,4 +1,4 @@
-"""Tests of ``cdpr.identification.dc_motor``: eq. 11–12: the identified motor as a model, and the load torque as its
+"""Tests of ``cdpr.identification.motor_model``: eq. 11–12: the identified motor as a model, and the load torque as its
 input (paper §3.3.1)."""
 
 import numpy as np
