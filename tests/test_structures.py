@@ -44,7 +44,8 @@ def test_richer_models_fit_at_least_as_well(shipped, shipped_fit):
 
 def test_dead_time_parameters_include_the_delay():
     m = cdpr.identify_first_order_dead_time(*known_first_order(5), measurement="instantaneous")
-    assert isinstance(m, cdpr.DeadTimeModel) and isinstance(m, cdpr.FirstOrderModel)
+    assert isinstance(m, cdpr.FirstOrderModel) and m.delay_fitted
+    assert list(cdpr.identify_first_order(*known_first_order(5)).parameters()) == ["gain", "pole"]
     p = m.parameters()
     assert list(p) == ["gain", "pole", "delay"] and p["delay"].unit == "s"
     assert p["delay"].value == pytest.approx(0.05, abs=1e-4)  # five samples of 0.01 s

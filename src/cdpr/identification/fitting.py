@@ -215,6 +215,9 @@ class FirstOrderModel(_FitsData, Motor):
         (``"encoder"``: each sample the mean over its period).
     at_bounds : tuple of str
         Names (of :meth:`parameters`) of the parameters the fit left on a bound of its search.
+    delay_fitted : bool
+        Whether the dead time was fitted (:func:`cdpr.identify_first_order_dead_time`); then :meth:`parameters`
+        includes it.
 
     Examples
     --------
@@ -236,14 +239,18 @@ class FirstOrderModel(_FitsData, Motor):
     dt: float
     measurement: str = "encoder"
     at_bounds: tuple[str, ...] = ()
+    delay_fitted: bool = False
 
     def parameters(self) -> dict[str, Parameter]:
-        """The identified parameters by name: ``"gain"`` (eq. 11's numerator K) and ``"pole"`` (p, 1/s); a
-        :class:`cdpr.DeadTimeModel` adds ``"delay"`` (s)."""
-        return {"gain": Parameter("Gain (eq. 11 numerator)", self.gain, self.gain_std, _GAIN_UNIT,
-                                  "gain" in self.at_bounds),
-                "pole": Parameter("Pole", self.pole, self.pole_std, "1/s",
-                                  "pole" in self.at_bounds or self.pole * self.dt > 1)}
+        """The identified parameters by name: ``"gain"`` (eq. 11's numerator K) and ``"pole"`` (p, 1/s), and
+        ``"delay"`` (s) when it was fitted (:attr:`delay_fitted`)."""
+        out = {"gain": Parameter("Gain (eq. 11 numerator)", self.gain, self.gain_std, _GAIN_UNIT,
+                                 "gain" in self.at_bounds),
+               "pole": Parameter("Pole", self.pole, self.pole_std, "1/s",
+                                 "pole" in self.at_bounds or self.pole * self.dt > 1)}
+        if self.delay_fitted:
+            out["delay"] = Parameter("Dead time", self.delay, self.delay_std, "s", "delay" in self.at_bounds)
+        return out
 
     def __str__(self) -> str:
         """The model in one line: ``K = 17.18, p = 1.933 1/s`` (and the dead time, if any, in ms)."""

@@ -29,36 +29,8 @@ from .fitting import (
 )
 from .measurement import _first_order_response, _is_encoder, simulate_zoh
 
-__all__ = ["DeadTimeModel", "SecondOrderModel", "identify_first_order_dead_time", "identify_second_order",
+__all__ = ["SecondOrderModel", "identify_first_order_dead_time", "identify_second_order",
            "fit_warnings"]
-
-
-@dataclass(frozen=True)
-class DeadTimeModel(FirstOrderModel):
-    """gain·e^{-delay s}/(s + pole) with the dead time fitted (:func:`identify_first_order_dead_time`).
-
-    A :class:`cdpr.FirstOrderModel` whose :meth:`parameters` include the dead time.
-
-    Attributes
-    ----------
-    gain, pole, delay : float
-        Numerator (unit of y per unit of u per second), pole (1/s) and dead time (s).
-    fit_percent : float
-        Fit on the identification data (%).
-    gain_std, pole_std, delay_std : float
-        Standard errors from the Jacobian.
-    dt : float
-        Sample period (s).
-    measurement : str
-        As in :class:`cdpr.FirstOrderModel`.
-    at_bounds : tuple of str
-        Names (of :meth:`parameters`) of the parameters the fit left on a bound of its search.
-    """
-
-    def parameters(self) -> dict[str, Parameter]:
-        """``"gain"`` and ``"pole"`` as in :meth:`cdpr.FirstOrderModel.parameters`, and ``"delay"`` (s)."""
-        return {**super().parameters(),
-                "delay": Parameter("Dead time", self.delay, self.delay_std, "s", "delay" in self.at_bounds)}
 
 
 @dataclass(frozen=True)
@@ -143,7 +115,7 @@ def _two_pole_response(dc_gain: float, pole: float, second_pole: float, u: NDArr
 
 
 def identify_first_order_dead_time(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str = "encoder",
-                                   max_delay: float = 0.5) -> DeadTimeModel:
+                                   max_delay: float = 0.5) -> FirstOrderModel:
     """Fit gain·e^{-delay s}/(s + pole), the dead time bounded by ``max_delay`` (s).
 
     Errors are those of :func:`identify_first_order`.
@@ -168,8 +140,8 @@ def identify_first_order_dead_time(t: ArrayLike, u: ArrayLike, y: ArrayLike, mea
     _refuse_falling_gain(x[0])
     fit = float(fit_percent(y, simulate(x)))
     x, std = x.tolist(), std.tolist()
-    return DeadTimeModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement,
-                         _names_at(("gain", "pole", "delay"), bound))
+    return FirstOrderModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement,
+                           _names_at(("gain", "pole", "delay"), bound), delay_fitted=True)
 
 
 def identify_second_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str = "encoder") -> SecondOrderModel:
@@ -208,7 +180,7 @@ def fit_warnings(model: FirstOrderModel | SecondOrderModel) -> tuple[str, ...]:
 
     Parameters
     ----------
-    model : FirstOrderModel, DeadTimeModel or SecondOrderModel
+    model : FirstOrderModel or SecondOrderModel
         A fit of :func:`identify_first_order`, :func:`identify_first_order_dead_time` or
         :func:`identify_second_order`.
 
@@ -222,7 +194,7 @@ def fit_warnings(model: FirstOrderModel | SecondOrderModel) -> tuple[str, ...]:
     --------
     A dead time of 1e-15 s ± 1e-3 s is not determined:
 
-    >>> m = DeadTimeModel(12.0, 3.0, 1e-15, 99.0, 0.1, 0.01, 1e-3, 0.01)
+    >>> m = FirstOrderModel(12.0, 3.0, 1e-15, 99.0, 0.1, 0.01, 1e-3, 0.01, delay_fitted=True)
     >>> fit_warnings(m)
     ('the data do not determine the dead time: the first-order model is enough',)
     """
