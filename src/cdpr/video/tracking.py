@@ -93,6 +93,7 @@ import tempfile
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import cv2
 import imageio_ffmpeg
@@ -404,9 +405,8 @@ class Detection:
     roundness: float
 
 
-@dataclass(frozen=True)
-class _Candidate:
-    """A connected blob of the marker's colour (whole-image pixels)."""
+class _Candidate(NamedTuple):
+    """A connected blob of the marker's colour (whole-image pixels): one per blob per frame, a plain tuple."""
 
     u: float  # score-weighted centroid (px)
     v: float
@@ -573,9 +573,8 @@ def marker_color_at(image: np.ndarray, u: float, v: float, radius: int = 3) -> s
     return f"#{r:02x}{g:02x}{b:02x}"
 
 
-@dataclass(frozen=True)
-class _Look:
-    """The marker's recent appearance: medians over its last ok frames."""
+class _Look(NamedTuple):
+    """The marker's recent appearance: medians over its last ok frames (the columns of ``_Memory.looks``)."""
 
     area: float
     roundness: float
