@@ -40,8 +40,9 @@ def test_study_tables_say_unstable_or_not_settled_instead_of_inf():
 
 
 def test_loop_cells_of_an_unstable_loop_are_dashes():
-    unstable = cdpr.MethodLoop("PID", "forward_euler", -2.0, False, math.inf, None)
-    assert cdpr.loop_cells(unstable) == ("unstable", "–")
+    unstable = cdpr.LoopStudy("PID", False, math.inf, None, None, method="forward_euler", filter_pole=-2.0)
+    assert cdpr.loop_cells(unstable, overshoot=False) == ("unstable", "–")
+    assert cdpr.loop_cells(unstable) == ("unstable", "–", "–")
     with pytest.raises(TypeError, match="loop must be"):
         cdpr.loop_cells(1.5)
 

@@ -112,8 +112,8 @@ def test_real_array_checks_every_element():
 RECORDS = {
     "Workspace", "StretchMap", "SizingResult", "MotorCheck", "DynamicSizing", "DynamicSweep", "Reading",
     "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopMetrics", "TunedController",
-    "PatternSignal", "Performance", "SyncResult", "UnitReadingLoop", "UnitSystemCheck",
-    "MethodLoop", "MethodSteps", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
+    "PatternSignal", "Performance", "SyncResult", "LoopStudy", "UnitSystemCheck",
+    "MethodSteps", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
     "ResidualCloser", "ReflectedDynamics", "Hypothesis", "Parameter", "OutOfReach",
 }
 

@@ -55,11 +55,10 @@ from .pid import (
 __all__ = [
     "full_pwm_speed_readings",
     "UNIT_READINGS",
-    "UnitReadingLoop",
+    "LoopStudy",
     "unit_reading_study",
     "UnitSystemCheck",
     "unit_system_checks",
-    "MethodLoop",
     "method_study",
     "MethodSteps",
     "method_steps",
@@ -127,15 +126,12 @@ def _loop_figures(controller: ct.TransferFunction,
 
 
 @dataclass(frozen=True)
-class UnitReadingLoop:
-    """One of Table 4's loops with the controller reading the position in one unit.
+class LoopStudy:
+    """One row of a study of Table 4's loops: a controller under one unit reading (:func:`unit_reading_study`)
+    or one discretisation (:func:`method_study`), and the loop it gives on eq. 12.
 
     Attributes
     ----------
-    reading : str
-        The unit, a key of :data:`UNIT_READINGS`.
-    factor : float
-        Controller position units per eq. 12 unit (its value there).
     controller : str
         "PID", "PI" or "PD".
     stable : bool
@@ -146,18 +142,30 @@ class UnitReadingLoop:
         Percent overshoot, %; None if unstable.
     damping : float or None
         Smallest damping ratio of the closed-loop poles; None if unstable.
+    reading : str or None
+        :func:`unit_reading_study`'s row: the unit the controller reads the position in, a key of
+        :data:`UNIT_READINGS`; None in :func:`method_study`'s rows.
+    factor : float or None
+        With ``reading``: controller position units per eq. 12 unit (its value there).
+    method : str or None
+        :func:`method_study`'s row: the discretisation of ``1/s``, one of :data:`cdpr.PID_METHODS`; None in
+        :func:`unit_reading_study`'s rows.
+    filter_pole : float or None
+        With ``method``: z-plane pole of the derivative filter (:func:`cdpr.filter_pole`).
     """
 
-    reading: str
-    factor: float
     controller: str
     stable: bool
     settling_time: float
     overshoot: float | None
     damping: float | None
+    reading: str | None = None
+    factor: float | None = None
+    method: str | None = None
+    filter_pole: float | None = None
 
 
-def unit_reading_study(method: str = "backward_euler") -> list[UnitReadingLoop]:
+def unit_reading_study(method: str = "backward_euler") -> list[LoopStudy]:
     """Table 4's loops when the controller reads the position in each unit of :data:`UNIT_READINGS`.
 
     The plant seen by the controller is eq. 12 times the factor (controller
@@ -171,7 +179,7 @@ def unit_reading_study(method: str = "backward_euler") -> list[UnitReadingLoop]:
 
     Returns
     -------
-    list of UnitReadingLoop
+    list of LoopStudy
         One per reading and controller, readings in the order of :data:`UNIT_READINGS`.
     """
     motor = paper_motor()
@@ -180,7 +188,7 @@ def unit_reading_study(method: str = "backward_euler") -> list[UnitReadingLoop]:
     for reading, factor in UNIT_READINGS.items():
         plant = ct.tf([motor.gain * factor], [1.0, motor.pole, 0.0])
         for name, c in controllers.items():
-            rows.append(UnitReadingLoop(reading, factor, name, *_loop_figures(c, plant)))
+            rows.append(LoopStudy(name, *_loop_figures(c, plant), reading=reading, factor=factor))
     return rows
 
 
@@ -235,35 +243,7 @@ def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemCheck,
     return out[0], out[1]
 
 
-@dataclass(frozen=True)
-class MethodLoop:
-    """Table 4's PID or PD loop under one discretisation of ``1/s``.
-
-    Attributes
-    ----------
-    controller : str
-        "PID" or "PD".
-    method : str
-        One of :data:`cdpr.PID_METHODS`.
-    filter_pole : float
-        z-plane pole of the derivative filter (:func:`cdpr.filter_pole`).
-    stable : bool
-        Whether the loop is stable.
-    settling_time : float
-        2 % settling time, s; ``inf`` if unstable or not settled within 60 s.
-    damping : float or None
-        Smallest damping ratio of the closed-loop poles; None if unstable.
-    """
-
-    controller: str
-    method: str
-    filter_pole: float
-    stable: bool
-    settling_time: float
-    damping: float | None
-
-
-def method_study(dt: float = PAPER_DT) -> list[MethodLoop]:
+def method_study(dt: float = PAPER_DT) -> list[LoopStudy]:
     """Each discretisation of Table 4's PID and PD, with the loop it gives on eq. 12.
 
     Parameters
@@ -273,7 +253,7 @@ def method_study(dt: float = PAPER_DT) -> list[MethodLoop]:
 
     Returns
     -------
-    list of MethodLoop
+    list of LoopStudy
         PID then PD, each in the order of :data:`cdpr.PID_METHODS`.
     """
     dt = positive("dt", dt, "s")
@@ -282,8 +262,8 @@ def method_study(dt: float = PAPER_DT) -> list[MethodLoop]:
     for name in ("PID", "PD"):
         g = paper_gains()[name]
         for m in PID_METHODS:
-            stable, ts, _, damping = _loop_figures(pid_tf(g, dt, m, allow_unstable=True), plant)
-            rows.append(MethodLoop(name, m, filter_pole(_filter_coefficient(g), dt, m), stable, ts, damping))
+            rows.append(LoopStudy(name, *_loop_figures(pid_tf(g, dt, m, allow_unstable=True), plant), method=m,
+                                  filter_pole=filter_pole(_filter_coefficient(g), dt, m)))
     return rows
 
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from .._validate import integer, non_negative, positive, real
 from ..control.pid import LOOP_HORIZON
-from ..control.unit_readings import MethodLoop, UnitReadingLoop
+from ..control.unit_readings import LoopStudy
 
 __all__ = [
     "Table",
@@ -229,23 +229,23 @@ def relative_error_cell(value: float, limit: float = 1000.0) -> float | str:
     return value if value <= limit else "diverges (samples with r ≈ 0)"
 
 
-def loop_cells(loop: UnitReadingLoop | MethodLoop) -> tuple:
-    """A study's loop as a table shows it: (settling time, overshoot, damping) of a
-    :class:`cdpr.UnitReadingLoop`, (settling time, damping) of a :class:`cdpr.MethodLoop`.
+def loop_cells(loop: LoopStudy, overshoot: bool = True) -> tuple:
+    """A study's loop as a table shows it: (settling time, overshoot, damping), or (settling time, damping).
 
     An unstable loop shows "unstable" and "–" for the figures it does not have.
 
     Parameters
     ----------
-    loop : UnitReadingLoop or MethodLoop
+    loop : LoopStudy
         A row of :func:`cdpr.unit_reading_study` or :func:`cdpr.method_study`.
+    overshoot : bool
+        Whether the cells include the overshoot (chapter 3.3.2's unit-reading table does, its discretisation
+        table does not).
     """
-    if not isinstance(loop, UnitReadingLoop | MethodLoop):
-        raise TypeError(f"loop must be a UnitReadingLoop or a MethodLoop, got {type(loop).__name__}")
-    figures = 2 if isinstance(loop, UnitReadingLoop) else 1
-    overshoot = loop.overshoot if isinstance(loop, UnitReadingLoop) else 0.0
-    if not loop.stable or overshoot is None:  # a stable loop has an overshoot
-        return (settling_cell(math.inf, stable=False), *([_UNSTABLE] * figures))
-    if isinstance(loop, UnitReadingLoop):
-        return settling_cell(loop.settling_time), overshoot_cell(overshoot), loop.damping
+    if not isinstance(loop, LoopStudy):
+        raise TypeError(f"loop must be a LoopStudy, got {type(loop).__name__}")
+    if not loop.stable or loop.overshoot is None:  # a stable loop has an overshoot
+        return (settling_cell(math.inf, stable=False), *([_UNSTABLE] * (2 if overshoot else 1)))
+    if overshoot:
+        return settling_cell(loop.settling_time), overshoot_cell(loop.overshoot), loop.damping
     return settling_cell(loop.settling_time), loop.damping
