@@ -1,6 +1,7 @@
 """Tests of ``cdpr.control.drive``: A sampled DC-motor drive in closed loop with a discrete controller (paper
 §3.3.3)."""
 
+import control as ct
 import numpy as np
 import pytest
 
@@ -18,6 +19,16 @@ def test_linear_drive_agrees_with_forced_response(name, kind):
     res = cdpr.simulate_drive(CTRLS[name], PLANT, t, r, cdpr.DriveParams.linear())
     ref = simulate_linear(CTRLS[name], PLANT, t, r)
     assert np.max(np.abs(res.y - ref)) <= 1e-9
+
+
+@pytest.mark.parametrize("plant", [ct.tf([2.0], [1.0, 3.0]), PLANT * ct.tf([100.0], [1.0, 100.0]),
+                                   ct.tf([1.0], [1.0, 3.0, 2.0, 0.0])], ids=["first", "eq12-lagged", "third"])
+def test_linear_drive_of_any_plant_order_agrees_with_forced_response(plant):
+    """One recursion for every order: a first-order and two third-order plants against python-control."""
+    t = np.arange(0, 5.0, 0.01)
+    for name in ("PID", "PD"):
+        res = cdpr.simulate_drive(CTRLS[name], plant, t, np.sin(t), cdpr.DriveParams.linear())
+        assert np.max(np.abs(res.y - simulate_linear(CTRLS[name], plant, t, np.sin(t)))) <= 1e-9
 
 
 def test_motor_and_tf_plants_agree_and_velocity_is_derivative():

@@ -368,7 +368,12 @@ class DriveLoop:
             load *= self.drive.transmission.backdrive_factor
         den = 1.0 + sum(self.a)
         e0 = 0.0 if abs(den) < 1e-12 else load * den / sum(self.b)
-        return (_rest_direction(self.sys, "initial_load") * (reference - e0)).tolist(), e0, load
+        a_c, c_c = np.asarray(self.sys.A), np.asarray(self.sys.C)[0]
+        _, sv, vt = np.linalg.svd(a_c)
+        v = vt[-1]
+        if sv[-1] > 1e-9 * max(sv[0], 1.0) or abs(c_c @ v) < 1e-12:
+            raise ValueError("initial_load needs a plant with an integrator (it must rest with zero input)")
+        return (v * (reference - e0) / (c_c @ v)).tolist(), e0, load
 
     def steps(self, r: list[float], initial_load: float | None = None, arrival: str = "lifting") -> _Loop:
         """The loop as a generator: yields the true position at each sample, receives that sample's load.
@@ -397,14 +402,20 @@ class DriveLoop:
         """What the loop needs to follow the gear's regime: ``(λ, velocity weights, rest direction)``.
 
         The velocity is ``C A x`` (a plant of relative degree 2 or more, such as eq. 12); the state at rest at
-        position ``y`` is ``y`` times the rest direction, the plant's integrator mode scaled to ``C v = 1``.
+        position ``y`` is ``y`` times the rest direction ``v``: ``C v = 1`` and ``C A^k v = 0`` (k = 1 … n-1), the
+        first column of the inverse observability matrix, which is the plant's integrator mode (``A v = 0``).
         """
         a_c, b_c, c_c = (np.asarray(m) for m in (self.sys.A, self.sys.B[:, 0], self.sys.C[0]))
         if abs(c_c @ b_c) > 1e-12 * max(1.0, float(np.abs(c_c).max() * np.abs(b_c).max())):
             raise ValueError("a transmission other than the lossless one needs a plant whose velocity is a state "
                              "(relative degree 2 or more), such as eq. 12")
-        rest = _rest_direction(self.sys, "a lossy transmission")
-        return self.drive.transmission.backdrive_factor, tuple((c_c @ a_c).tolist()), tuple(rest.tolist())
+        rows = [c_c]
+        while len(rows) < a_c.shape[0]:
+            rows.append(rows[-1] @ a_c)
+        rest = np.linalg.inv(np.stack(rows))[:, 0]
+        if np.abs(a_c @ rest).max() > 1e-9 * max(1.0, float(np.abs(a_c).max() * np.abs(rest).max())):
+            raise ValueError("a lossy transmission needs a plant with an integrator (it must rest with zero input)")
+        return self.drive.transmission.backdrive_factor, tuple(rows[1].tolist()), tuple(rest.tolist())
 
     def run(self, t: NDArray[np.floating[Any]], r: NDArray[np.floating[Any]], load: _Load = None,
             initial_load: float | None = None, arrival: str = "lifting") -> DriveResult:
@@ -471,16 +482,6 @@ class DriveLoop:
         return DriveResult(t, r, y, y_meas, vel, np.asarray(u_cmd), u, drive, d)
 
 
-def _rest_direction(sys: ct.StateSpace, needed_by: str) -> NDArray[np.float64]:
-    """The state at rest at position 1 with zero input: the integrator mode ``v`` of ``A`` scaled to ``C v = 1``."""
-    a_c, c_c = np.asarray(sys.A), np.asarray(sys.C)[0]
-    _, sv, vt = np.linalg.svd(a_c)
-    v = vt[-1]
-    if sv[-1] > 1e-9 * max(sv[0], 1.0) or abs(c_c @ v) < 1e-12:
-        raise ValueError(f"{needed_by} needs a plant with an integrator (it must rest with zero input)")
-    return np.asarray(v / (c_c @ v))
-
-
 def _form(c: Sequence[float]) -> Callable[[Sequence[float]], float]:
     """The linear form ``x -> c · x`` on plain floats, written out for one and two states (the drive's hot path)."""
     if len(c) == 1:
@@ -490,6 +491,24 @@ def _form(c: Sequence[float]) -> Callable[[Sequence[float]], float]:
         c1, c2 = c
         return lambda x: c1 * x[0] + c2 * x[1]
     return lambda x: sum(map(operator.mul, c, x))
+
+
+def _difference_equation(b: Sequence[float], a: Sequence[float]) -> Callable[[float, tuple[float, ...]], float]:
+    """The controller's output ``b0 e_k + b1 e_{k-1} + … - a1 u_{k-1} - …`` from the error and its past ``z``
+    (:func:`_shift`'s), written out for orders <= 2 (the drive's hot path)."""
+    if len(a) == 0:
+        g0, = b
+        return lambda e, z: g0 * e
+    if len(a) == 1:
+        g0, g1 = b
+        f1, = a
+        return lambda e, z: g0 * e + g1 * z[0] - f1 * z[1]
+    if len(a) == 2:
+        g0, g1, g2 = b
+        f1, f2 = a
+        return lambda e, z: g0 * e + g1 * z[0] + g2 * z[1] - f1 * z[2] - f2 * z[3]
+    weights = [*b[1:], *(-ai for ai in a)]
+    return lambda e, z: b[0] * e + sum(map(operator.mul, weights, z))
 
 
 def _shift(m: int) -> Callable[[tuple[float, ...], float, float], tuple[float, ...]]:
@@ -532,12 +551,13 @@ def _recursion(r: Sequence[float], loop: DriveLoop, start: tuple[list[float], fl
     drive = loop.drive
     output, advance = _form(loop.cd), _zoh_step(loop.ad, loop.bd)
     lam, velocity, rest = (1.0, output, ()) if gear is None else (gear[0], _form(gear[1]), gear[2])
-    m, b0 = len(loop.a), loop.b[0]
-    past, shift = _form([*loop.b[1:], *(-ai for ai in loop.a)]), _shift(m)
+    m = len(loop.a)
+    controller, shift = _difference_equation(loop.b, loop.a), _shift(m)
     lim = math.inf if drive.u_limit is None else drive.u_limit
     q, db, aw = drive.quantum, drive.dead_band, drive.anti_windup
     x0, e0, u0 = ([0.0] * len(loop.bd), 0.0, 0.0) if start is None else start
     x: tuple[float, ...] = tuple(x0)
+    w = velocity(x)  # the velocity at the sample's start (gear only)
     z = (e0,) * m + (u0,) * m  # the controller's past: e_{k-1}, ..., e_{k-m}, then the outputs fed back
     x_hist, u_cmd, u_out, d_out, net_out = [], [], [], [], []
     for rk in r:
@@ -545,12 +565,11 @@ def _recursion(r: Sequence[float], loop: DriveLoop, start: tuple[list[float], fl
         yt = output(x)
         dk = yield yt
         e = rk - (math.floor(yt / q) * q if q else yt)
-        v = b0 * e + past(z)
+        v = controller(e, z)
         us = v if -lim <= v <= lim else math.copysign(lim, v)
         if gear is None:
             ue = us - dk
         else:
-            w = velocity(x)
             moving = abs(w) > 1e-9
             ue = us - (dk if w * dk > 0 else lam * dk) if moving else _net_input(us, dk, lam)
         if db:
@@ -561,7 +580,11 @@ def _recursion(r: Sequence[float], loop: DriveLoop, start: tuple[list[float], fl
         d_out.append(dk)
         net_out.append(ue)
         x = advance(x, ue)
-        if gear is not None and velocity(x) * (w if moving else ue) < 0:
-            x = tuple(ri * output(x) for ri in rest)
+        if gear is not None:
+            w_next = velocity(x)
+            if w_next * (w if moving else ue) < 0:
+                x = tuple(ri * output(x) for ri in rest)
+                w_next = velocity(x)
+            w = w_next
     yield output(x)
     return x_hist, u_cmd, u_out, d_out, net_out
