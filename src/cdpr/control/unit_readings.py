@@ -235,12 +235,10 @@ def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemCheck,
     free = PAPER.value("motor.free_speed_rpm")
     plant = motor.position_tf
     settling = {k: loop_metrics(c, plant).settling_time for k, c in paper_controllers(method=method).items()}
-    out = []
-    for reading, rpm_per_unit in (("rpm per PWM % → rpm·s (literal)", 1.0),
-                                  ("°/s per PWM % → degrees (ours)", 1.0 / DEG_PER_S_PER_RPM)):
-        full = 100.0 * motor.dc_gain * rpm_per_unit
-        out.append(UnitSystemCheck(reading, full, full / free, dict(settling)))
-    return out[0], out[1]
+    speeds = full_pwm_speed_readings(motor.gain, motor.pole)
+    literal, ours = speeds["rpm per PWM % (eq. 10 literally)"], speeds["°/s per PWM % (our reading)"]
+    return (UnitSystemCheck("rpm per PWM % → rpm·s (literal)", literal, literal / free, dict(settling)),
+            UnitSystemCheck("°/s per PWM % → degrees (ours)", ours, ours / free, dict(settling)))
 
 
 def method_study(dt: float = PAPER_DT) -> list[LoopStudy]:
