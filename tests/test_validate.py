@@ -112,9 +112,9 @@ def test_real_array_checks_every_element():
 RECORDS = {
     "Workspace", "StretchMap", "SizingResult", "MotorCheck", "DynamicSizing", "DynamicSweep", "Reading",
     "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopMetrics", "TunedController",
-    "PatternSignal", "Performance", "SyncResult", "PairSpread", "StepGap", "UnitReadingLoop", "UnitSystemCheck",
-    "MethodLoop", "MethodSteps", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
-    "ResidualCloser", "ReflectedDynamics", "Hypothesis", "DeadTimeModel", "Parameter", "OutOfReach",
+    "PatternSignal", "Performance", "SyncResult", "LoopStudy", "UnitSystemCheck",
+    "MethodSteps", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
+    "ResidualCloser", "ReflectedDynamics", "Hypothesis", "Parameter", "OutOfReach",
 }
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate
@@ -187,7 +187,6 @@ VALID = {
     "StepData": lambda: {"experiment": np.array([1]), "time": np.zeros(1), "pwm_percent": np.zeros(1),
                          "counts": np.zeros(1, dtype=np.int64), "encoder_ppr": 4480, "dt": 0.01,
                          "validation_experiment": 1},
-    "counts_to_rpm": lambda: {"counts": [1, 2]},
     "step_series": lambda: {"table": cdpr.read_step_csv(_CSV), "time": "time_s", "pwm": "pwm_percent",
                             "output": "encoder_counts"},
     "simulate_zoh": lambda: {"tf": ct.tf([1.0], [1.0, 1.0]), "u": [1.0, 1.0, 1.0], "dt": 0.5},
@@ -195,14 +194,14 @@ VALID = {
     "free_speed_input": lambda: {"free_speed_rpm": 150.0},
     "load_input": lambda: {"torque": 0.71, "stall_torque": 1.42},
     "model_inertia": lambda: {"stall_torque": 1.42},
-    "MotorParameters": lambda: {"supply_voltage": 12.0, "resistance": 2.0, "inductance": 1e-3,
+    "MotorParams": lambda: {"supply_voltage": 12.0, "resistance": 2.0, "inductance": 1e-3,
                                 "torque_constant": 0.5, "back_emf_constant": 0.6, "coulomb_torque": 0.01,
                                 "viscous_friction": 0.001, "inertia": 0.05},
     "step_schedule": lambda: {"levels": [10.0, 20.0], "hold_time": 0.05},
-    "simulate_motor": lambda: {"motor": cdpr.MotorParameters.from_datasheet(), "t": _t(),
+    "simulate_motor": lambda: {"motor": cdpr.MotorParams.from_datasheet(), "t": _t(),
                                "pwm_percent": np.full(5, 50.0)},
     "encoder_counts": lambda: {"angle_rad": [0.0, 0.1]},
-    "synthetic_counts": lambda: {"motor": cdpr.MotorParameters.from_datasheet(), "t": _t(),
+    "synthetic_counts": lambda: {"motor": cdpr.MotorParams.from_datasheet(), "t": _t(),
                                  "pwm_percent": np.full(5, 50.0)},
     "Motor": lambda: {"gain": 17.18, "pole": 1.933},
     "PIDGains": lambda: {"P": 0.05, "N": 50.0},
@@ -228,12 +227,12 @@ VALID = {
     "relative_error_cell": lambda: {"value": 5.0},
     "signed_percent": lambda: {"value": 1.0},
     "crossing_times": lambda: {"t": [0.0, 1.0, 2.0], "y": [0.0, 1.0, 2.0], "levels": [0.5]},
-    "step_time_gap": lambda: {"t": np.linspace(0.0, 3.0, 31), "y1": np.clip(np.linspace(0.0, 3.0, 31), 0, 1),
+    "time_gap": lambda: {"t": np.linspace(0.0, 3.0, 31), "y1": np.clip(np.linspace(0.0, 3.0, 31), 0, 1),
                               "y2": np.clip(np.linspace(-0.3, 2.7, 31), 0, 1), "t_step": 0.0, "before": 0.0,
                               "after": 1.0},
     "synchronisation_study": lambda: {"step_duration": 1.5},
     "scaled_pair": lambda: {"scale": 1.0},
-    "step_gap": lambda: {"step_duration": 1.5},
+    "pair_step_gap": lambda: {"step_duration": 1.5},
     "spread_for_gap": lambda: {"target": 0.01, "max_scale": 1.0},
     "full_pwm_speed_readings": lambda: {"gain": 17.18, "pole": 1.933},
     "method_steps": lambda: {"gains": cdpr.paper_gains()["PID"], "plant": _PLANT, "horizon": 0.05},
@@ -266,7 +265,7 @@ OUT_OF_RANGE = {
     ("simulate_drive", "initial_load"): 1000.0,  # beyond the 100 % saturation
     ("Transmission", "backdriving_efficiency"): 1.5,  # at most 1; <= 0 is a self-locking gear
     ("crossing_times", "start"): None,
-    ("step_time_gap", "t_step"): None, ("step_time_gap", "before"): None, ("step_time_gap", "after"): None,
+    ("time_gap", "t_step"): None, ("time_gap", "before"): None, ("time_gap", "after"): None,
     ("compare", "ours"): None,
     ("signed_percent", "value"): None,
 }
