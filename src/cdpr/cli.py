@@ -55,7 +55,7 @@ from .sizing.actuators import SizingResult, size_actuators
 from .sizing.dynamics import along_path_check
 from .sizing.inputs import SIZING_READINGS, SizingInput
 from .sizing.torque_speed import MotorSpec
-from .units import rad_s_to_rpm, rpm_to_rad_s
+from .units import m_to_mm, rad_s_to_rpm, rpm_to_rad_s
 from .video.accuracy import deviation_uncertainty
 from .video.calibration import PlaneCalibration
 from .video.lens import calibrate_on_frame
@@ -267,7 +267,7 @@ def _calibration(args: argparse.Namespace) -> PlaneCalibration:
     print(f"cdpr track: {done.lens_message}", file=sys.stderr)
     cal = done.calibration
     for k, (r_px, r_m) in enumerate(zip(cal.residuals_px, cal.residuals_m, strict=True), start=1):
-        print(f"cdpr track: point {k} residual {r_px:.2f} px, {1e3 * r_m:.2f} mm", file=sys.stderr)
+        print(f"cdpr track: point {k} residual {r_px:.2f} px, {m_to_mm(r_m):.2f} mm", file=sys.stderr)
     return cal
 
 
@@ -303,4 +303,4 @@ def _summary(path: TrackedPath, cal: PlaneCalibration, args: argparse.Namespace)
     files = args.out + (f" and {args.overlay}" if args.overlay is not None else "")
     return (f"{path.source}: {path.n_frames} frames at {path.fps:g} fps, {path.n_lost} lost; {spread} "
             f"(±1 px on every calibration point) from the straight line between its ends, "
-            f"{path.max_deviation_percent:.3g} % of {1e3 * path.length:.1f} mm; written to {files}")
+            f"{path.max_deviation_percent:.3g} % of {m_to_mm(path.length):.1f} mm; written to {files}")

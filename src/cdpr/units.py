@@ -35,6 +35,8 @@ __all__ = [
     "RAD_PER_S_PER_RPM",
     "DEG_PER_S_PER_RPM",
     "W_PER_HP",
+    "MM_PER_M",
+    "m_to_mm",
     "PAPER_DT",
     "PAPER_ENCODER_PPR",
     "PAPER_GEAR_RATIO",
@@ -60,6 +62,8 @@ RAD_PER_S_PER_RPM = RAD_PER_REV / 60.0
 DEG_PER_S_PER_RPM = DEGREES_PER_REV / 60.0
 #: Watts in one mechanical horsepower (550 ft·lbf/s), the HP of the paper's Table 2.
 W_PER_HP = 745.6998715822702
+#: Millimetres in one metre: the book shows lengths in mm, the package computes in m.
+MM_PER_M = 1e3
 
 #: Sampling period T of eq. 10 and of the controllers (s), from ``data/paper.json``.
 PAPER_DT: float = float(PAPER.value("identification.sample_time"))
@@ -73,6 +77,26 @@ def _times(x: ArrayLike, factor: float) -> float | NDArray[np.float64]:
     """``x * factor`` as float (scalar ``x``) or ndarray."""
     y = np.asarray(x, dtype=float) * factor
     return float(y) if y.ndim == 0 else y
+
+
+@overload
+def m_to_mm(m: float) -> float: ...
+@overload
+def m_to_mm(m: ArrayLike) -> float | NDArray[np.float64]: ...
+def m_to_mm(m: ArrayLike) -> float | NDArray[np.float64]:
+    """Metres to millimetres, how the book shows lengths and deviations.
+
+    Parameters
+    ----------
+    m : float or array_like
+        Length (m).
+
+    Examples
+    --------
+    >>> m_to_mm(0.2)  # the paper's horizontal move
+    200.0
+    """
+    return _times(m, MM_PER_M)
 
 
 @overload

@@ -23,6 +23,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 import cdpr
+from cdpr.units import m_to_mm
 
 from ._layout import Explorer, FigureView, InputError, NumberInput, choice, steady_autoscale
 from .where import where_line
@@ -122,7 +123,7 @@ class MovesApp(Explorer):
                 "duration": ("Duration (s)", 0.2, 10.0, 0.05, cdpr.MOVE_DURATION)},
             "Motors": {"gap": ("Right motor late by (s)", -1.0, 1.0, 0.005, 0.0)},
             "Cables": {"youngs_modulus": ("Young's modulus (GPa)", 0.1, 10.0, 0.05, line.youngs_modulus / 1e9),
-                       "diameter": ("Diameter (mm)", 0.1, 3.0, 0.05, line.diameter * 1e3)},
+                       "diameter": ("Diameter (mm)", 0.1, 3.0, 0.05, m_to_mm(line.diameter))},
             "Payload": {"payload": ("Payload (kg)", 0.0, 5.0, 0.05, cdpr.SizingInput().payload)},
         }
         self.controls = {name: NumberInput(*spec, name) for g in groups.values() for name, spec in g.items()}
@@ -249,17 +250,17 @@ class MovesApp(Explorer):
     def rows(self, result: MoveView) -> list[tuple[str, float, str, str]]:
         m = result.move
         peak = cdpr.units.rad_to_deg(np.abs(m.q_reference).max(axis=1))
-        rows = [("Largest deviation from the path", 1e3 * m.max_deviation, "mm", "max_deviation"),
+        rows = [("Largest deviation from the path", m_to_mm(m.max_deviation), "mm", "max_deviation"),
                 ("… in % of the move's length", m.max_deviation_percent, "%", "max_deviation_percent"),
-                ("End-point error", 1e3 * m.final_error, "mm", "final_error"),
-                ("Largest tracking error", 1e3 * m.max_tracking_error, "mm", "max_tracking_error"),
+                ("End-point error", m_to_mm(m.final_error), "mm", "final_error"),
+                ("Largest tracking error", m_to_mm(m.max_tracking_error), "mm", "max_tracking_error"),
                 ("Peak command, left drum", peak[0], "°", "peak_command_left"),
                 ("Peak command, right drum", peak[1], "°", "peak_command_right"),
                 ("Peak load torque on a drum", 0.0 if m.load_torque is None else float(np.abs(m.load_torque).max()),
                  "N·m", "peak_load_torque")]
         if result.share is not None:
-            rows += [("Deviation from the stretch alone", 1e3 * result.share.stretch, "mm", "stretch_deviation"),
-                     ("Deviation, drives + stretch", 1e3 * result.share.combined, "mm", "combined_deviation")]
+            rows += [("Deviation from the stretch alone", m_to_mm(result.share.stretch), "mm", "stretch_deviation"),
+                     ("Deviation, drives + stretch", m_to_mm(result.share.combined), "mm", "combined_deviation")]
         return rows
 
     def notes(self, result: MoveView) -> str:
@@ -267,7 +268,7 @@ class MovesApp(Explorer):
         bad = [name for name, ok in zip(("start", "end"), result.feasible, strict=True) if not ok]
         warn = (f"<p class='cdpr-warning'>The {' and '.join(bad)} point is outside the feasible workspace "
                 f"(a cable would go slack with {result.mass:g} kg).</p>" if bad else "")
-        return (f"{warn}<p>{1e3 * m.length:.4g} mm from ({m.start[0]:.3f}, "
+        return (f"{warn}<p>{m_to_mm(m.length):.4g} mm from ({m.start[0]:.3f}, "
                 f"{m.start[1]:.3f}) m to ({m.end[0]:.3f}, {m.end[1]:.3f}) m in {m.duration:g} s, "
                 f"{_LAW_TEXT[self.time_law.value]}, Table 4's PD on eq. 12 for each drum.</p>")
 
@@ -300,16 +301,16 @@ class MovesApp(Explorer):
             What :meth:`compute` returned.
         """
         m = result.move
-        self._desired.set_data(*(1e3 * m.desired))
-        self._simulated.set_data(*(1e3 * m.simulated))
-        self._dev.set_data(m.t, 1e3 * m.deviation)
+        self._desired.set_data(*m_to_mm(m.desired))
+        self._simulated.set_data(*m_to_mm(m.simulated))
+        self._dev.set_data(m.t, m_to_mm(m.deviation))
         deviation = result.stretched_deviation
         if result.stretched is None or deviation is None:
             self._stretched.set_data([], [])
             self._dev_stretch.set_data([], [])
         else:
-            self._stretched.set_data(*(1e3 * result.stretched))
-            self._dev_stretch.set_data(m.t, 1e3 * deviation)
+            self._stretched.set_data(*m_to_mm(result.stretched))
+            self._dev_stretch.set_data(m.t, m_to_mm(deviation))
         for (ref, act), q_ref, q in zip(self._drums, m.q_reference, m.q_motor, strict=True):
             ref.set_data(m.t, cdpr.units.rad_to_deg(q_ref))
             act.set_data(m.t, cdpr.units.rad_to_deg(q))

@@ -51,6 +51,7 @@ from jupyter_core.paths import jupyter_config_path
 from matplotlib.figure import Figure
 
 import cdpr
+from cdpr.units import m_to_mm
 from cdpr.video import (
     Camera,
     Detection,
@@ -700,8 +701,8 @@ class VideoApp(Explorer):
             rows.append(f"<tr><td>{k + 1}</td><td>{u:.1f}, {v:.1f}</td><td><span class='cdpr-snapped-{k + 1}' "
                         f"data-u='{float(su)!r}' data-v='{float(sv)!r}' title='{kind}'>{su:.2f}, {sv:.2f}</span></td>"
                         f"<td><span class='cdpr-residual-px-{k + 1}' data-value='{float(rp)!r}'>{rp:.2f}</span>"
-                        f"</td><td><span class='cdpr-residual-mm-{k + 1}' data-value='{1e3 * float(rm)!r}'>"
-                        f"{1e3 * rm:.2f}</span></td></tr>")
+                        f"</td><td><span class='cdpr-residual-mm-{k + 1}' data-value='{m_to_mm(float(rm))!r}'>"
+                        f"{m_to_mm(rm):.2f}</span></td></tr>")
         notes = [s.message for s in self._snapped if s.message]
         return ("<table class='cdpr-results' style='font-size:11px; white-space:nowrap'><tr><td>#</td>"
                 "<td>clicked (px)</td><td>snapped (px)</td><td colspan='2'>residual px, mm</td></tr>"
@@ -767,9 +768,9 @@ class VideoApp(Explorer):
         return [("Frames", p.n_frames, "", "frames"),
                 ("… lost (not interpolated)", p.n_lost, "", "lost"),
                 ("Frame rate", p.fps, "1/s", "fps"),
-                ("Distance between the ends", 1e3 * p.length, "mm", "length"),
-                ("Largest deviation from that line", 1e3 * p.max_deviation, "mm", "max_deviation"),
-                *([("… its uncertainty (1 px a point)", 1e3 * result.uncertainty.sigma, "mm", "deviation_sigma")]
+                ("Distance between the ends", m_to_mm(p.length), "mm", "length"),
+                ("Largest deviation from that line", m_to_mm(p.max_deviation), "mm", "max_deviation"),
+                *([("… its uncertainty (1 px a point)", m_to_mm(result.uncertainty.sigma), "mm", "deviation_sigma")]
                   if result.uncertainty is not None else []),
                 ("… in % of the distance", p.max_deviation_percent if p.length > 0 else 0.0, "%",
                  "max_deviation_percent")]
@@ -825,8 +826,8 @@ class VideoApp(Explorer):
             p = self.result.tracked
             if not np.isfinite(p.u[index]):
                 return None, f"{p.quality[index]}: {p.reasons[index]}"
-            where = f"tracked at ({p.u[index]:.1f}, {p.v[index]:.1f}) px, ({1e3 * p.x[index]:.1f}, " \
-                    f"{1e3 * p.y[index]:.1f}) mm"
+            where = f"tracked at ({p.u[index]:.1f}, {p.v[index]:.1f}) px, ({m_to_mm(p.x[index]):.1f}, " \
+                    f"{m_to_mm(p.y[index]):.1f}) mm"
             return (float(p.u[index]), float(p.v[index]), 10.0), where + (
                 f"; {p.quality[index]}: {p.reasons[index]}" if p.quality[index] != "ok" else "")
         found: Detection | None = detect_marker(img, self.colour.value)
@@ -904,9 +905,9 @@ class VideoApp(Explorer):
         p = result.tracked
         ok = p.found
         (x0, y0), (x1, y1) = p.ends
-        self._line.set_data([1e3 * x0, 1e3 * x1], [1e3 * y0, 1e3 * y1])
-        self._path.set_data(1e3 * p.x[ok], 1e3 * p.y[ok])
-        self._dev.set_data(p.t[ok], 1e3 * p.deviation)
+        self._line.set_data([m_to_mm(x0), m_to_mm(x1)], [m_to_mm(y0), m_to_mm(y1)])
+        self._path.set_data(m_to_mm(p.x[ok]), m_to_mm(p.y[ok]))
+        self._dev.set_data(p.t[ok], m_to_mm(p.deviation))
         for ax in (self._ax_path, self._ax_dev):
             ax.relim()
             ax.autoscale_view()

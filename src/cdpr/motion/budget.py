@@ -34,6 +34,7 @@ from ..model.robot import Robot, table1_robot
 from ..model.statics import G, drum_load_torques
 from ..model.trajectory import quintic_peaks, straight_path
 from ..paper import PAPER
+from ..units import m_to_mm
 from .moves import MOVE_DURATION, Move, paper_moves, path_distance
 from .simulation import MoveResult, simulate_move
 from .studies import stretch_share
@@ -206,7 +207,7 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
                                          {n: 100 * mass * r * r / j for n in moves}, "yes: through the load's m a",
                                          "no"),
         "cable_stretch": Effect("cable stretch (assumed nylon line)", "change of sag across the path, mm",
-                                {n: round(1e3 * stretch_share(robot, res, mass, NYLON_LINE).stretch, 9)
+                                {n: round(m_to_mm(stretch_share(robot, res, mass, NYLON_LINE).stretch), 9)
                                  for n, res in free.items()},
                                 "separately (cdpr.stretch_share), rigid cables in the drives", "§4 (elongation)"),
         "friction": Effect("gear losses, friction, dead band", "unknown", dict.fromkeys(moves, "—"),

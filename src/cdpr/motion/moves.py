@@ -34,6 +34,7 @@ from ..model.robot import Robot, table1_robot
 from ..model.statics import G, cable_tensions
 from ..model.trajectory import straight_path
 from ..paper import PAPER
+from ..units import m_to_mm
 
 __all__ = [
     "MOVE_DURATION",
@@ -135,8 +136,8 @@ def describe_move(move: Move) -> str:
     move : Move
         The move (or anything with ``name``, ``start`` and ``end``).
     """
-    travel = [f"{round(1e3 * abs(e - s))} mm" for s, e in zip(move.start, move.end, strict=True)
-              if round(1e3 * abs(e - s))]
+    travel = [f"{round(m_to_mm(abs(e - s)))} mm" for s, e in zip(move.start, move.end, strict=True)
+              if round(m_to_mm(abs(e - s)))]
     return f"{move.name.capitalize()} move of {' + '.join(travel) or '0 mm'}"
 
 

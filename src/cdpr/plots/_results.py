@@ -15,6 +15,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator
 from numpy.typing import ArrayLike, NDArray
 
+from ..units import MM_PER_M
 from ._common import COLUMN_WIDTH, column_grid, new_axes
 
 if TYPE_CHECKING:
@@ -27,7 +28,6 @@ if TYPE_CHECKING:
 __all__ = ["plot_desired_moves", "plot_simulated_move", "plot_gap_sweep", "plot_stretch_map",
            "plot_design_study", "plot_loaded_moves"]
 
-_MM = 1e3
 
 
 def _min_span(ax: Axes, x: ArrayLike, y: ArrayLike, span_mm: float) -> None:
@@ -54,10 +54,10 @@ def plot_desired_moves(results: Mapping[str, MoveResult], bounds: tuple[float, f
     fig, (ax_p, ax_t) = plt.subplots(2, 1, figsize=(COLUMN_WIDTH, 7.6), layout="constrained",
                                      gridspec_kw={"height_ratios": [1.4, 1.0]})
     if bounds is not None:
-        x0, x1, y0, y1 = (v * _MM for v in bounds)
+        x0, x1, y0, y1 = (v * MM_PER_M for v in bounds)
         ax_p.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], "--", color="0.5", label="desired workspace")
     for i, (name, res) in enumerate(results.items()):
-        x, y = res.desired * _MM
+        x, y = res.desired * MM_PER_M
         step = max(1, int(round(0.1 / (res.t[1] - res.t[0]))))
         moving = res.t <= res.duration
         ax_p.plot(x, y, color=f"C{i}", label=name)
@@ -102,23 +102,23 @@ def plot_simulated_move(result: MoveResult, paper_percent: float | None = None, 
         Figure title ("" for none).
     """
     fig, (ax_p, ax_d, ax_l) = plt.subplots(3, 1, figsize=(COLUMN_WIDTH, 9.6), layout="constrained")
-    ax_p.plot(*(result.desired * _MM), color="C0", lw=2.5, label="desired")
-    ax_p.plot(*(result.simulated * _MM), color="C3", lw=1.2, label="simulated (encoders + FK)")
-    both = np.concatenate([result.desired, result.simulated], axis=1) * _MM
+    ax_p.plot(*(result.desired * MM_PER_M), color="C0", lw=2.5, label="desired")
+    ax_p.plot(*(result.simulated * MM_PER_M), color="C3", lw=1.2, label="simulated (encoders + FK)")
+    both = np.concatenate([result.desired, result.simulated], axis=1) * MM_PER_M
     _min_span(ax_p, both[0], both[1], 20.0)
     ax_p.set(xlabel="x (mm)", ylabel="y (mm)", title="paths")
     ax_p.legend(fontsize="small", loc="best")
-    ax_d.plot(result.t, result.deviation * _MM, color="C3", label="distance from desired path")
+    ax_d.plot(result.t, result.deviation * MM_PER_M, color="C3", label="distance from desired path")
     i = int(np.argmax(result.deviation))
-    ax_d.plot(result.t[i], result.deviation[i] * _MM, "o", color="C3", ms=5,
-              label=f"largest: {result.max_deviation * _MM:.2f} mm = {result.max_deviation_percent:.2f} %")
+    ax_d.plot(result.t[i], result.deviation[i] * MM_PER_M, "o", color="C3", ms=5,
+              label=f"largest: {result.max_deviation * MM_PER_M:.2f} mm = {result.max_deviation_percent:.2f} %")
     if paper_percent is not None:
-        ax_d.axhline(paper_percent / 100 * result.length * _MM, color="C4", ls="--",
-                     label=f"paper's largest, {paper_percent:g} % of {result.length * _MM:.0f} mm")
+        ax_d.axhline(paper_percent / 100 * result.length * MM_PER_M, color="C4", ls="--",
+                     label=f"paper's largest, {paper_percent:g} % of {result.length * MM_PER_M:.0f} mm")
     ax_d.set(xlabel="time (s)", ylabel="distance from the path (mm)", title="deviation")
     ax_d.set_ylim(bottom=0)
     ax_d.legend(fontsize="small", loc="best")
-    ax_l.plot(result.t, result.tracking_error * _MM, color="0.3", ls=":",
+    ax_l.plot(result.t, result.tracking_error * MM_PER_M, color="0.3", ls=":",
               label="distance from desired point (same time)")
     ax_l.set(xlabel="time (s)", ylabel="distance from the point (mm)", title="lag along the path")
     ax_l.set_ylim(bottom=0)
@@ -163,16 +163,16 @@ def plot_stretch_map(smap: StretchMap, moves: Mapping[str, Move] | None = None, 
         Where to draw; a new figure if None.
     """
     ax = new_axes(ax, figsize=(7.0, 3.4))
-    cs = ax.contourf(smap.x * _MM, smap.y * _MM, smap.magnitude * _MM, levels=15, cmap="viridis")
+    cs = ax.contourf(smap.x * MM_PER_M, smap.y * MM_PER_M, smap.magnitude * MM_PER_M, levels=15, cmap="viridis")
     ax.figure.colorbar(cs, ax=ax, label="static position error (mm)")
     k = max(1, smap.x.shape[1] // 10)
-    xs, ys = smap.x[::k, ::k] * _MM, smap.y[::k, ::k] * _MM
+    xs, ys = smap.x[::k, ::k] * MM_PER_M, smap.y[::k, ::k] * MM_PER_M
     spacing = min(np.diff(xs[0]).min(), np.diff(ys[:, 0]).min())
     scale = smap.magnitude.max() / (0.9 * spacing) if smap.magnitude.max() > 0 else 1.0
     ax.quiver(xs, ys, smap.dx[::k, ::k], smap.dy[::k, ::k], color="w", angles="xy", scale_units="xy",
               scale=scale, pivot="tail", width=0.003)
     for name, m in (moves or {}).items():
-        ax.plot([m.start[0] * _MM, m.end[0] * _MM], [m.start[1] * _MM, m.end[1] * _MM], lw=2, label=name)
+        ax.plot(*(np.array([m.start, m.end]).T * MM_PER_M), lw=2, label=name)
     ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
     if moves:
         ax.legend(fontsize="small", loc="lower right")
@@ -250,12 +250,12 @@ def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveR
         ax.set_visible(False)
     axes = axes.flat[:len(free)]
     for ax, (name, res) in zip(np.atleast_1d(axes), free.items(), strict=True):
-        x, y = res.desired * _MM
-        paths = np.hstack([res.desired, res.simulated, loaded[name].simulated]) * _MM
+        x, y = res.desired * MM_PER_M
+        paths = np.hstack([res.desired, res.simulated, loaded[name].simulated]) * MM_PER_M
         ax.plot(x, y, color="C0", label="desired")
-        ax.plot(*(res.simulated * _MM), color="C1", ls="--", label="simulated, load-free drives")
-        ax.plot(*(loaded[name].simulated * _MM), color="C3", label="simulated, payload on the drums")
-        ax.plot(*(loaded[name].simulated[:, -1] * _MM), "o", color="C3", ms=4, label="loaded end point")
+        ax.plot(*(res.simulated * MM_PER_M), color="C1", ls="--", label="simulated, load-free drives")
+        ax.plot(*(loaded[name].simulated * MM_PER_M), color="C3", label="simulated, payload on the drums")
+        ax.plot(*(loaded[name].simulated[:, -1] * MM_PER_M), "o", color="C3", ms=4, label="loaded end point")
         half = 0.575 * float(np.ptp(paths, axis=1).max())
         for centre, setter in zip(0.5 * (paths.min(axis=1) + paths.max(axis=1)), (ax.set_xlim, ax.set_ylim),
                                   strict=True):

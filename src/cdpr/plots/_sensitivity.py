@@ -13,6 +13,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
+from ..units import m_to_mm
 from ._common import COLUMN_WIDTH
 
 if TYPE_CHECKING:
@@ -39,7 +40,7 @@ def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitiv
     # One row per direction, one column per measure: drawn for the book's column (COLUMN_WIDTH), not spread wide.
     fig, axes = plt.subplots(n, 2, figsize=(COLUMN_WIDTH, 1.35 * n + 1.4), layout="constrained", sharex=True,
                              sharey=True, squeeze=False)
-    x_mm, y_mm = 1e3 * np.asarray(x), 1e3 * np.asarray(y)
+    x_mm, y_mm = m_to_mm(x), m_to_mm(y)
     for col, (field, label) in zip(axes.T, _MEASURES, strict=True):
         data = getattr(sensitivity, field)
         vmax = float(np.nanmax(data))

@@ -9,6 +9,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..units import MM_PER_M
 from ._common import COLUMN_WIDTH, column_grid
 
 if TYPE_CHECKING:
@@ -17,7 +18,6 @@ if TYPE_CHECKING:
 
 __all__ = ["plot_video_moves"]
 
-_MM = 1e3
 
 
 def plot_video_moves(free: Mapping[str, MoveResult], measured: Mapping[str, VideoMeasurement],
@@ -44,9 +44,9 @@ def plot_video_moves(free: Mapping[str, MoveResult], measured: Mapping[str, Vide
     for ax, (name, res) in zip(axes, free.items(), strict=True):
         tracked = measured[name].tracked
         ok = tracked.found
-        ax.plot(*(res.desired * _MM), color="black", lw=1.0, label="desired")
-        ax.plot(*(res.simulated * _MM), color="tab:red", lw=1.4, label="load-free drives, direct kinematics")
-        ax.plot(tracked.x[ok] * _MM, tracked.y[ok] * _MM, ".-", color="darkviolet", lw=0.8, ms=2.5,
+        ax.plot(*(res.desired * MM_PER_M), color="black", lw=1.0, label="desired")
+        ax.plot(*(res.simulated * MM_PER_M), color="tab:red", lw=1.4, label="load-free drives, direct kinematics")
+        ax.plot(tracked.x[ok] * MM_PER_M, tracked.y[ok] * MM_PER_M, ".-", color="darkviolet", lw=0.8, ms=2.5,
                 label="loaded, measured from its synthetic video")
         ax.set(title=name, xlabel="x (mm)", ylabel="y (mm)")
         ax.margins(0.1)

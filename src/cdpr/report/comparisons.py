@@ -40,7 +40,7 @@ from ..sizing.actuators import size_actuators
 from ..sizing.design import optimal_dimension_factor
 from ..sizing.inputs import SizingInput
 from ..sizing.readings import table2_readings
-from ..units import rad_s_to_rpm
+from ..units import m_to_mm, rad_s_to_rpm
 from .tables import ComparisonTable
 
 __all__ = [
@@ -282,7 +282,7 @@ def _moves() -> list[Comparison]:
          f"PD, lossless gear λ = 1; the diagonal move: {loaded['diagonal'].deviation:.1f} %)",
          loaded["horizontal"].deviation, False),
     ]
-    what = f"Largest deviation, {1e3 * move.length:.0f} mm horizontal move, simulated"
+    what = f"Largest deviation, {m_to_mm(move.length):.0f} mm horizontal move, simulated"
     return [*(compare(key, value, f"{what}, {label}", chapter="4", calibrated=calibrated)
               for label, value, calibrated in rows),
             compare(key, worst.worst, "Largest error over the three moves, simulated, matched motors carrying the "
