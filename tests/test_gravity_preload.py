@@ -22,8 +22,8 @@ def _hand_load_range(move, mass=1.0, n=201):
     y = move.start[1] + s * (move.end[1] - move.start[1])
     w, h, big_w, big_h = ROBOT.effector_width, ROBOT.effector_height, ROBOT.frame_width, ROBOT.frame_height
     a, b, d = x - w / 2, big_w - x - w / 2, big_h - y - h / 2
-    left = mass * cdpr.G * b * np.hypot(a, d) / (d * (big_w - w))
-    right = mass * cdpr.G * a * np.hypot(b, d) / (d * (big_w - w))
+    left = mass * cdpr.GRAVITY * b * np.hypot(a, d) / (d * (big_w - w))
+    right = mass * cdpr.GRAVITY * a * np.hypot(b, d) / (d * (big_w - w))
     tau = ROBOT.pulley_radius * np.concatenate([left, right])
     return tau.min(), tau.max()
 

@@ -30,7 +30,7 @@ def test_tensions_satisfy_force_equilibrium(case, mass):
     robot, x, y = case
     tl, tr = cdpr.cable_tensions(robot, x, y, mass)
     ul, ur = _unit_vectors(robot, x, y)
-    residual = tl * ul + tr * ur + np.array([0.0, -mass * cdpr.G])
+    residual = tl * ul + tr * ur + np.array([0.0, -mass * cdpr.GRAVITY])
     assert np.abs(residual).max() <= 1e-9
 
 
@@ -49,7 +49,7 @@ def test_a_point_is_in_the_positive_tension_workspace_exactly_when_both_tensions
 @settings(max_examples=40, deadline=None)
 @given(robots(), st.floats(0.1, 20.0), st.floats(0.0, 2.0), st.floats(2.5, 20.0))
 def test_workspace_mask_is_both_tensions_within_the_limits(robot, mass, k_lo, k_hi):
-    t_min, t_max = k_lo * mass * cdpr.G, k_hi * mass * cdpr.G
+    t_min, t_max = k_lo * mass * cdpr.GRAVITY, k_hi * mass * cdpr.GRAVITY
     ws = cdpr.feasible_workspace(robot, mass, t_min, t_max, n=(23, 17))
     expected = (ws.t_left > t_min) & (ws.t_right > t_min) & (ws.t_left <= t_max) & (ws.t_right <= t_max)
     np.testing.assert_array_equal(ws.mask, expected)
@@ -61,7 +61,7 @@ def test_tensions_match_a_linear_solve_of_eq_5_6():
     robot = cdpr.table1_robot()
     x, y, mass = 0.4, 0.2, 1.0
     ul, ur = _unit_vectors(robot, x, y)
-    expected = np.linalg.solve(np.column_stack([ul, ur]), [0.0, mass * cdpr.G])
+    expected = np.linalg.solve(np.column_stack([ul, ur]), [0.0, mass * cdpr.GRAVITY])
     np.testing.assert_allclose(cdpr.cable_tensions(robot, x, y, mass), expected, rtol=1e-12)
 
 
@@ -122,7 +122,7 @@ def test_the_four_edges_of_the_centre_bounds(robot):
     assert not cdpr.is_feasible(robot, xm, y_hi, 1.0)
     for x, vertical in ((x_lo, 0), (x_hi, 1)):
         t = cdpr.cable_tensions(robot, x, ym, 1.0)
-        assert t[vertical] == pytest.approx(cdpr.G, rel=1e-12) and t[1 - vertical] == 0.0
+        assert t[vertical] == pytest.approx(cdpr.GRAVITY, rel=1e-12) and t[1 - vertical] == 0.0
         assert not cdpr.is_feasible(robot, x, ym, 1.0)
     assert np.all(np.isfinite(cdpr.cable_tensions(robot, xm, y_lo, 1.0)))
     assert cdpr.is_feasible(robot, xm, y_lo, 1.0)

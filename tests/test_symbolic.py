@@ -82,7 +82,7 @@ def test_symbolic_tensions_match_the_package():
     tl, tr = S._tensions_expr()
     robot = cdpr.table1_robot()
     vals = {X: 0.4, Y: 0.2, W: robot.frame_width, H: robot.frame_height, w: robot.effector_width,
-            h: robot.effector_height, M: 1.0, G: cdpr.G}
+            h: robot.effector_height, M: 1.0, G: cdpr.GRAVITY}
     ours = cdpr.cable_tensions(robot, 0.4, 0.2, 1.0)
     np.testing.assert_allclose([float(tl.subs(vals)), float(tr.subs(vals))], ours, rtol=1e-12)
 

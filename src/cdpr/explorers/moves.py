@@ -124,7 +124,7 @@ class MovesApp(Explorer):
             "Motors": {"gap": ("Right motor late by (s)", -1.0, 1.0, 0.005, 0.0)},
             "Cables": {"youngs_modulus": ("Young's modulus (GPa)", 0.1, 10.0, 0.05, line.youngs_modulus / 1e9),
                        "diameter": ("Diameter (mm)", 0.1, 3.0, 0.05, m_to_mm(line.diameter))},
-            "Payload": {"payload": ("Payload (kg)", 0.0, 5.0, 0.05, cdpr.SizingInput().payload)},
+            "Payload": {"payload": ("Payload (kg)", 0.0, 5.0, 0.05, cdpr.payload_mass())},
         }
         self.controls = {name: NumberInput(*spec, name) for g in groups.values() for name, spec in g.items()}
         self.time_law = choice(widgets.ToggleButtons, tuple(_LAW_TEXT), "quintic", "Time law", "time_law")
@@ -186,7 +186,8 @@ class MovesApp(Explorer):
         if limit is None:
             return
         lengths = cdpr.inverse_kinematics(self.robot, *start)
-        torques = cdpr.load_torques_at_lengths(self.robot, float(lengths[0]), float(lengths[1]), 0.0, mass * cdpr.G)
+        torques = cdpr.load_torques_at_lengths(self.robot, float(lengths[0]), float(lengths[1]), 0.0,
+                                               mass * cdpr.GRAVITY)
         pwm = [abs(float(cdpr.load_input(tq))) for tq in torques]  # PWM % that holds each drum's load torque
         for side, need in zip(("left", "right"), pwm, strict=True):
             if need > limit:

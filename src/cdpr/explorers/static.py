@@ -426,8 +426,8 @@ def _sizing() -> StaticView:
 
 def _workspace() -> StaticView:
     from .workspace import WorkspaceApp
-    mass = cdpr.SizingInput().payload
-    weight = mass * cdpr.G
+    mass = cdpr.payload_mass()
+    weight = mass * cdpr.GRAVITY
 
     def apply(explorer: Explorer, k: Any) -> None:
         explorer.controls["t_min"].value = k * weight
@@ -462,7 +462,7 @@ def _tuning() -> StaticView:
 
 def _moves() -> StaticView:
     from .moves import MovesApp
-    payload = cdpr.SizingInput().payload
+    payload = cdpr.payload_mass()
     knobs = (Knob("gap", "Right motor late by (s)", _grid(-0.28, 0.28, 15, 0.0), _set("gap")),
              Knob("payload", "Payload (kg)", _grid(0.25, 2.0, 15, payload), _set("payload")))
     fixed = (f"Table 1's horizontal move in {cdpr.MOVE_DURATION:g} s under the fifth-order law, elastic nylon "

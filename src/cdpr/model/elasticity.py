@@ -51,7 +51,7 @@ from numpy.typing import ArrayLike, NDArray
 from .._validate import integer, non_negative, one_of, positive
 from .kinematics import forward_kinematics, inverse_jacobian, inverse_kinematics
 from .robot import Robot
-from .statics import G, cable_tensions
+from .statics import GRAVITY, cable_tensions
 
 __all__ = ["CableStiffness", "NYLON_66_MODULUS_RANGE", "NYLON_LINE", "stretch_error", "StretchMap", "stretch_map",
            "stretch_along_path"]
@@ -104,7 +104,7 @@ def _stretch(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, ea: float, e
 
 
 def stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: CableStiffness = NYLON_LINE,
-                  extra_length: float | None = None, g: float = G, method: str = "exact",
+                  extra_length: float | None = None, g: float = GRAVITY, method: str = "exact",
                   tol: float = 1e-10, max_iter: int = 200) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Static displacement of the effector caused by the cables' stretch.
 

@@ -14,10 +14,10 @@ from dataclasses import dataclass, fields
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validate import one_of, positive, real
+from .._validate import non_negative, one_of, positive, real
 from ..paper import PAPER
 
-__all__ = ["Robot", "min_dimension_factor", "PLACEMENTS", "table1_robot"]
+__all__ = ["Robot", "min_dimension_factor", "PLACEMENTS", "table1_robot", "payload_mass"]
 
 
 #: Where a desired workspace of effector centres sits vertically in its frame
@@ -259,3 +259,20 @@ def table1_robot() -> Robot:
     return Robot.from_workspace(v("sizing_input.workspace_length"), v("sizing_input.workspace_height"),
                                 v("sizing_input.effector_width"), v("sizing_input.effector_height"),
                                 v("sizing_input.dimension_factor"), v("sizing_input.pulley_radius"))
+
+
+def payload_mass(mass: float | None = None) -> float:
+    """Effector plus payload (kg): ``mass`` checked to be ≥ 0, or Table 1's payload (``sizing_input.payload``) if
+    None; the default of every function that loads the cables.
+
+    Parameters
+    ----------
+    mass : float, optional
+        Mass (kg), ≥ 0.
+
+    Examples
+    --------
+    >>> payload_mass(), payload_mass(0.5)
+    (1.0, 0.5)
+    """
+    return non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")

@@ -18,7 +18,7 @@ from .kinematics import cable_geometry
 from .robot import Robot
 
 __all__ = [
-    "G",
+    "GRAVITY",
     "cable_tensions",
     "wrench_tensions",
     "drum_load_torques",
@@ -29,7 +29,7 @@ __all__ = [
 ]
 
 #: Standard gravity (m/s²).
-G = 9.81
+GRAVITY = 9.81
 
 _Real = TypeVar("_Real", float, NDArray[np.float64])
 
@@ -40,7 +40,7 @@ def _limits(t_min: float, t_max: float | None) -> tuple[float, float]:
 
 
 def cable_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
-                   g: float = G) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+                   g: float = GRAVITY) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Per-side cable tensions holding the effector still at (x, y) (eq. 4–6).
 
     Solves ``A T = [0, m g]`` (eq. 5–6) with A's columns the unit vectors
@@ -134,7 +134,7 @@ def _side_tensions(s: float, a: _Real, b: _Real, d: _Real, l_left: _Real, l_righ
 
 
 def drum_load_torques(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike, ax: ArrayLike = 0.0,
-                      ay: ArrayLike = 0.0, g: float = G) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+                      ay: ArrayLike = 0.0, g: float = GRAVITY) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Torque each side's cables apply to their drum with the effector at (x, y) (N·m): ``T r``.
 
     The one load model of the package: chapter 3.1's dynamic sizing
@@ -235,7 +235,7 @@ def _mask(t_left: NDArray[np.float64], t_right: NDArray[np.float64], t_min: floa
 
 
 def is_feasible(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike, t_min: float = 0.0,
-                t_max: float | None = None, g: float = G) -> NDArray[np.bool_]:
+                t_max: float | None = None, g: float = GRAVITY) -> NDArray[np.bool_]:
     """Whether the effector can hang still at (x, y): ``t_min < T ≤ t_max`` on both sides (eq. 3).
 
     Parameters
@@ -379,7 +379,7 @@ def feasible_workspace(
     t_min: float = 0.0,
     t_max: float | None = None,
     n: int | tuple[int, int] = 201,
-    g: float = G,
+    g: float = GRAVITY,
 ) -> Workspace:
     """The effector centres where both tensions lie in ``(t_min, t_max]`` (eq. 3).
 

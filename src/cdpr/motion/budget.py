@@ -25,13 +25,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .._validate import non_negative
 from ..control.drive import DriveParams
 from ..control.pid import paper_controllers
 from ..identification.dc_motor import load_input, model_inertia
 from ..model.elasticity import NYLON_LINE, stretch_along_path
-from ..model.robot import Robot, table1_robot
-from ..model.statics import G, drum_load_torques
+from ..model.robot import Robot, payload_mass, table1_robot
+from ..model.statics import GRAVITY, drum_load_torques
 from ..model.trajectory import quintic_peaks, straight_path
 from ..paper import PAPER
 from ..units import m_to_mm
@@ -118,7 +117,7 @@ def drum_load_range(robot: Robot | None = None, mass: float | None = None) -> di
         Move name → ``(smallest, largest)`` (N·m).
     """
     robot = robot or table1_robot()
-    return _load_range(robot, non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg"))
+    return _load_range(robot, payload_mass(mass))
 
 
 def _load_range(robot: Robot, mass: float) -> dict[str, tuple[float, float]]:
@@ -179,7 +178,7 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
         ``"sampling"``.
     """
     robot = robot or table1_robot()
-    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
+    mass = payload_mass(mass)
     moves = paper_moves(robot)
     load = _load_range(robot, mass)
     j = model_inertia()
@@ -197,7 +196,7 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
                           "yes: the load of cdpr.simulate_move", "Table 2's 1.3741 N·m is this torque (for the "
                           "sizing); its effect on tracking is not discussed"),
         "effector_inertia": Effect("effector inertia m·a", "peak m a / m g, %",
-                                   {n: 100 * a / G for n, a in accel.items()},
+                                   {n: 100 * a / GRAVITY for n, a in accel.items()},
                                    "yes: m a of the desired path in the load", "§5 (dynamic effects, for the sizing)"),
         "drive_inertia": Effect("drive inertia J q̈ (rotor, gears, drum)",
                                 f"peak J q̈, N·m (J = {j:.3f} kg·m² from eq. 11)",
@@ -244,7 +243,7 @@ def _stretched(robot: Robot, result: MoveResult | None, move: Move) -> MoveError
     if result is None:
         result = simulate_move(robot, move.start, move.end, ideal=True, settle=0.0)
     x, y = result.simulated
-    p = result.simulated + np.stack(stretch_along_path(robot, x, y, PAPER.value("sizing_input.payload")))
+    p = result.simulated + np.stack(stretch_along_path(robot, x, y, payload_mass()))
     return MoveError(100 * float(path_distance(p[0], p[1], move.start, move.end).max()) / move.length,
                      100 * math.dist(p[:, -1], move.end) / move.length)
 

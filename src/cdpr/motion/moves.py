@@ -30,8 +30,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import non_negative
-from ..model.robot import Robot, table1_robot
-from ..model.statics import G, cable_tensions
+from ..model.robot import Robot, payload_mass, table1_robot
+from ..model.statics import GRAVITY, cable_tensions
 from ..model.trajectory import straight_path
 from ..paper import PAPER
 from ..units import m_to_mm
@@ -110,7 +110,7 @@ def paper_moves(robot: Robot | None = None, mass: float | None = None,
         If a move leaves the feasible workspace of ``robot``.
     """
     robot = robot or table1_robot()
-    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
+    mass = payload_mass(mass)
     f = non_negative("min_tension_factor", PAPER.value("sizing_input.min_tension_factor")
                      if min_tension_factor is None else min_tension_factor)
     cx, cy = workspace_centre(robot)
@@ -121,9 +121,9 @@ def paper_moves(robot: Robot | None = None, mass: float | None = None,
         move = Move(name, (cx - 0.5 * dx, cy - 0.5 * dy), (cx + 0.5 * dx, cy + 0.5 * dy))
         (x, y), _, _ = straight_path(move.start, move.end, 1.0, np.linspace(0.0, 1.0, 51))
         t_min = np.minimum(*cable_tensions(robot, x, y, mass)).min()
-        if not t_min >= f * mass * G:
+        if not t_min >= f * mass * GRAVITY:
             raise ValueError(f"the {name} move leaves the feasible workspace of {robot}: tension falls to "
-                             f"{t_min:.4g} N < f·m·g = {f * mass * G:.4g} N")
+                             f"{t_min:.4g} N < f·m·g = {f * mass * GRAVITY:.4g} N")
         moves[name] = move
     return moves
 

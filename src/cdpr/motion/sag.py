@@ -34,13 +34,13 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import brentq
 
-from .._validate import integer, non_negative, one_of, positive, real
+from .._validate import integer, one_of, positive, real
 from ..control.drive import DriveParams
 from ..control.pid import PIDGains, paper_controllers, paper_gains, pid_tf
 from ..control.transmission import Transmission
 from ..identification.dc_motor import load_input
 from ..identification.synthetic import MotorParameters
-from ..model.robot import Robot, table1_robot
+from ..model.robot import Robot, payload_mass, table1_robot
 from ..paper import PAPER
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR, RAD_PER_REV
 from .budget import MoveError, _load_range, move_errors
@@ -106,7 +106,7 @@ def pd_offsets(robot: Robot | None = None, mass: float | None = None, reading: s
         desired poses: drum angle (rad), or cable (m) if ``cable``.
     """
     robot = robot or table1_robot()
-    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
+    mass = payload_mass(mass)
     one_of("reading", reading, tuple(UNITS_PER_REV))
     per_unit = RAD_PER_REV / UNITS_PER_REV[reading] * (robot.pulley_radius if cable else 1.0)
     p = paper_gains()["PD"].P
@@ -275,7 +275,7 @@ def mechanism_study(robot: Robot | None = None, n: int = 9) -> Mechanisms:
     """
     n = integer("n", n, lo=2)
     robot = robot or table1_robot()
-    peak = max(hi for _, hi in _load_range(robot, PAPER.value("sizing_input.payload")).values())
+    peak = max(hi for _, hi in _load_range(robot, payload_mass()).values())
     per_torque = float(load_input(1.0))
     friction = np.linspace(0.0, peak, n)
     pd = paper_gains()["PD"]
@@ -435,7 +435,7 @@ def paper_hypotheses(robot: Robot | None = None, mechanisms: Mechanisms | None =
     robot = robot or table1_robot()
     mechanisms = mechanism_study(robot, n=5) if mechanisms is None else mechanisms
     pct = _percent()
-    mass = PAPER.value("sizing_input.payload")
+    mass = payload_mass()
     pd = paper_gains()["PD"]
     m_needed, m_best = _threshold(lambda m: _worst(robot, mass=m), np.geomspace(mass, 1e-3 * mass, 4))
     p_needed, p_best = _threshold(lambda f: _worst(robot, controller=pid_tf(

@@ -70,10 +70,9 @@ from ..control.drive import ARRIVALS, DriveLoop, DriveParams, DriveResult
 from ..control.pid import paper_controllers
 from ..identification.dc_motor import Motor, load_input, paper_motor
 from ..model.kinematics import forward_kinematics, inverse_kinematics
-from ..model.robot import Robot, table1_robot
-from ..model.statics import G, load_torques_at_lengths
+from ..model.robot import Robot, payload_mass, table1_robot
+from ..model.statics import GRAVITY, load_torques_at_lengths
 from ..model.trajectory import TIME_LAWS, straight_path
-from ..paper import PAPER
 from ..units import RAD_PER_REV
 from .moves import MOVE_DURATION, SETTLE_TIME, paper_moves, path_distance
 
@@ -347,7 +346,7 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
     """
     duration, settle = positive("duration", duration, "s"), non_negative("settle", settle, "s")
     gap = real("gap", gap, lo=-duration, hi=duration, unit="s, within ±duration")
-    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
+    mass = payload_mass(mass)
     if stall_torque is not None:
         positive("stall_torque", stall_torque, "N·m")
     start, end = _point("start", start, robot), _point("end", end, robot)
@@ -375,7 +374,7 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
         per_rad = [d.units_per_rev / RAD_PER_REV for d in drives]  # plant units per rad
         refs = [q * u for q, u in zip(q_ref, per_rad, strict=True)]
         if load:
-            runs, tau = _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, G, stall_torque, arrival)
+            runs, tau = _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, GRAVITY, stall_torque, arrival)
         else:
             runs = [p.run(t, r) for p, r in zip(preps, refs, strict=True)]
         q_motor, q_meas = _drum_angles(runs, per_rad), _drum_angles(runs, per_rad, measured=True)

@@ -16,9 +16,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
-from .._validate import non_negative, positive
+from .._validate import positive
 from ..model.elasticity import NYLON_LINE, CableStiffness, stretch_along_path
-from ..model.robot import Robot, table1_robot
+from ..model.robot import Robot, payload_mass, table1_robot
 from ..paper import PAPER
 from .moves import MOVE_DURATION, Move, paper_moves, path_distance
 from .simulation import MoveResult, simulate_move
@@ -217,7 +217,7 @@ def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
     -------
     StretchShare
     """
-    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
+    mass = payload_mass(mass)
 
     def dev(p: NDArray[np.float64]) -> float:
         return float(path_distance(p[0], p[1], result.start, result.end).max())

@@ -73,7 +73,7 @@ from numpy.typing import ArrayLike, NDArray
 from .._validate import one_of, positive
 from ..model.kinematics import inverse_jacobian, joint_speeds
 from ..model.robot import Robot
-from ..model.statics import G, cable_tensions
+from ..model.statics import GRAVITY, cable_tensions
 from ..model.trajectory import TIME_LAWS, straight_path
 from ..units import rad_s_to_rpm, w_to_hp
 from .inputs import _READING_MODEL, SizingInput
@@ -224,7 +224,7 @@ class SizingResult:
         }
 
 
-def size_actuators(inp: SizingInput | None = None, time_law: str = "constant", g: float = G) -> SizingResult:
+def size_actuators(inp: SizingInput | None = None, time_law: str = "constant", g: float = GRAVITY) -> SizingResult:
     """Size the two motors for a desired workspace and a move (paper §3.1).
 
     The reading of the paper's program is ``inp.reading`` (module docstring,

@@ -51,7 +51,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq, minimize_scalar
 
 from .._validate import integer, one_of, positive, real, real_array
-from ..model.statics import G, cable_tensions
+from ..model.statics import GRAVITY, cable_tensions
 from .actuators import size_actuators
 from .dynamics import along_path_check
 from .inputs import SizingInput
@@ -141,7 +141,7 @@ def vertical_cable_torque(inp: SizingInput) -> float:
     inp : SizingInput
         The payload and the pulley radius.
     """
-    return inp.payload * G * inp.pulley_radius / 2.0
+    return inp.payload * GRAVITY * inp.pulley_radius / 2.0
 
 
 def min_side_tension(inp: SizingInput, dimension_factor: float) -> float:
@@ -155,7 +155,7 @@ def min_side_tension(inp: SizingInput, dimension_factor: float) -> float:
         k, > ``inp.min_dimension_factor``.
     """
     res = size_actuators(_at(inp, dimension_factor))
-    return res.min_tension / (inp.payload * G)
+    return res.min_tension / (inp.payload * GRAVITY)
 
 
 def feasible_share(inp: SizingInput, dimension_factor: float, min_tension_factor: ArrayLike,
@@ -186,7 +186,7 @@ def feasible_share(inp: SizingInput, dimension_factor: float, min_tension_factor
     robot = sub.robot()
     x_lo, x_hi, y_lo, y_hi = sub.bounds(robot)
     x, y = np.meshgrid(np.linspace(x_lo, x_hi, n), np.linspace(y_lo, y_hi, n))
-    t_low = np.minimum(*cable_tensions(robot, x, y, 1.0)).ravel() / G  # in units of m g
+    t_low = np.minimum(*cable_tensions(robot, x, y, 1.0)).ravel() / GRAVITY  # in units of m g
     return np.mean(t_low[:, None] >= f.ravel()[None, :], axis=0).reshape(f.shape)
 
 

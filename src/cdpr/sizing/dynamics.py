@@ -28,7 +28,7 @@ from scipy.optimize import brentq
 from .._validate import integer, non_negative, one_of, positive, real, real_array
 from ..model.kinematics import joint_speeds
 from ..model.robot import Robot
-from ..model.statics import G, cable_tensions, drum_load_torques
+from ..model.statics import GRAVITY, cable_tensions, drum_load_torques
 from ..model.trajectory import straight_path
 from .actuators import _N_MOVE, size_actuators
 from .inputs import SizingInput
@@ -68,7 +68,7 @@ def _drum_rates(robot: Robot, pos: NDArray[np.float64], vel: NDArray[np.float64]
     return qd, qdd + np.einsum("...ij,j...->...i", jinv_dot, vel)
 
 def _dynamic_tensions(robot: Robot, pos: NDArray[np.float64], acc: NDArray[np.float64], mass: float,
-                      g: float = G) -> NDArray[np.float64]:
+                      g: float = GRAVITY) -> NDArray[np.float64]:
     """Per-side tensions that give the effector acceleration ``acc`` (N), shape (n, 2): the drum load
     torques of :func:`cdpr.model.statics.drum_load_torques` (the package's one load model) over the drum radius."""
     load = drum_load_torques(robot, pos[0], pos[1], mass, acc[0], acc[1], g)
@@ -112,7 +112,7 @@ class MoveProfile:
 
 
 def move_profile(inp: SizingInput | None = None, time_law: str = "quintic", rotor_inertia: float = 0.0,
-                 n: int = _N_MOVE, g: float = G) -> MoveProfile:
+                 n: int = _N_MOVE, g: float = GRAVITY) -> MoveProfile:
     """Speeds, tensions and torques along the move of ``inp`` (beyond the paper's static sizing).
 
     The effector (mass = payload) is a point mass pulled by the two sides'
@@ -237,7 +237,7 @@ class DynamicSizing:
 
 
 def dynamic_sizing(inp: SizingInput | None = None, move_time: float | None = None,
-                   rotor_inertia: float = 0.0, g: float = G) -> DynamicSizing:
+                   rotor_inertia: float = 0.0, g: float = GRAVITY) -> DynamicSizing:
     """Compare the static sizing with the torque the fifth-order move really needs.
 
     Parameters

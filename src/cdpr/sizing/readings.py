@@ -21,7 +21,7 @@ from scipy.optimize import brentq
 
 from ..model.kinematics import inverse_jacobian, printed_inverse_jacobian
 from ..model.robot import Robot
-from ..model.statics import G, cable_tensions
+from ..model.statics import GRAVITY, cable_tensions
 from ..paper import PAPER
 from ..units import rad_s_to_rpm, rpm_to_rad_s, w_to_hp
 from .actuators import _drum_speeds_on_move, size_actuators
@@ -161,7 +161,7 @@ def table2_residual_closers(inp: SizingInput | None = None) -> list[ResidualClos
     cases = [  # (name, closes, unit, bracket, sizing at a value)
         ("effector mass added to the payload", "torque", "kg", (0.0, inp.payload),
          lambda v: size_actuators(replace(inp, payload=inp.payload + v))),
-        ("gravity g", "torque", "m/s²", (0.9 * G, 1.1 * G), lambda v: size_actuators(inp, g=v)),
+        ("gravity g", "torque", "m/s²", (0.9 * GRAVITY, 1.1 * GRAVITY), lambda v: size_actuators(inp, g=v)),
         ("pulley radius", "torque", "m", (0.9 * inp.pulley_radius, 1.1 * inp.pulley_radius),
          lambda v: size_actuators(replace(inp, pulley_radius=v))),
         ("pulley radius", "speed", "m", (0.9 * inp.pulley_radius, 1.1 * inp.pulley_radius),
