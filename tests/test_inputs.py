@@ -78,3 +78,24 @@ def test_move_speed_is_table1s_20_cm_per_s():
     assert DEFAULT.move_speed == pytest.approx(0.2)
     diagonal = replace(DEFAULT, x_initial=0.0, x_final=0.24, y_initial=0.0, y_final=0.18, move_time=2.0)
     assert diagonal.move_speed == pytest.approx(0.15)
+
+
+def test_table1_move_is_the_centreline_in_the_robot_frame():
+    robot = cdpr.table1_robot()
+    x, y, vx, vy = cdpr.table1_move(robot, np.array([0.0, 0.5, 1.0]), "inside")
+    np.testing.assert_allclose(x, robot.frame_width / 2)
+    np.testing.assert_allclose(y, np.array([0.3, 0.2, 0.1]) + robot.effector_height / 2)
+    np.testing.assert_allclose(vy, -0.2)
+    np.testing.assert_allclose(vx, 0.0)
+
+
+def test_table1_move_floor_line_is_the_paper_readings_move_h_over_2_lower():
+    """Table 1's Y read on the floor line (y = 0 at the workspace's bottom): 0.3 → 0.1 m, the ends of
+    SizingInput().move() under the default "paper" reading; "inside" lies h/2 higher."""
+    inp, robot = cdpr.SizingInput(), cdpr.table1_robot()
+    assert inp.robot() == robot
+    x, y, _, _ = cdpr.table1_move(robot, np.array([0.0, 1.0]), "floor-line")
+    np.testing.assert_allclose(y, [0.3, 0.1], atol=1e-12)
+    np.testing.assert_allclose(np.array(inp.move(robot)).T, [x, y], atol=1e-12)
+    inside = np.array(inp.move(robot, "inside"))
+    np.testing.assert_allclose(inside[:, 1] - y, robot.effector_height / 2, atol=1e-12)

@@ -90,15 +90,6 @@ def test_forward_kinematics_raises_for_unreachable_scalar_lengths(lengths):
         cdpr.forward_kinematics(cdpr.table1_robot(), *lengths)
 
 
-def test_table1_move_is_the_centreline_in_the_robot_frame():
-    robot = cdpr.table1_robot()
-    x, y, vx, vy = cdpr.table1_move(robot, np.array([0.0, 0.5, 1.0]))
-    np.testing.assert_allclose(x, robot.frame_width / 2)
-    np.testing.assert_allclose(y, np.array([0.3, 0.2, 0.1]) + robot.effector_height / 2)
-    np.testing.assert_allclose(vy, -0.2)
-    np.testing.assert_allclose(vx, 0.0)
-
-
 def test_quintic_straight_path_rests_at_both_ends():
     (x, y), (vx, vy), _ = cdpr.straight_path((0.0, 0.0), (0.3, 0.1), 2.0, np.array([0.0, 1.0, 2.0]), "quintic")
     np.testing.assert_allclose([x[-1], y[-1]], [0.3, 0.1])

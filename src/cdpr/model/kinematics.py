@@ -16,9 +16,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..paper import PAPER
 from .robot import Robot
-from .trajectory import straight_path
 
 __all__ = [
     "cable_geometry",
@@ -29,7 +27,6 @@ __all__ = [
     "inverse_jacobian",
     "printed_inverse_jacobian",
     "joint_speeds",
-    "table1_move",
 ]
 
 
@@ -355,33 +352,3 @@ def joint_speeds(robot: Robot, x: ArrayLike, y: ArrayLike, vx: ArrayLike, vy: Ar
     vy = np.asarray(vy, dtype=float)
     return jinv[..., 0, 0] * vx + jinv[..., 0, 1] * vy, jinv[..., 1, 0] * vx + jinv[..., 1, 1] * vy
 
-
-def table1_move(robot: Robot, t: ArrayLike, time_law: str = "constant",
-                ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """The paper's Table 1 move (X 0.45 → 0.45 m, Y 0.3 → 0.1 m in 1 s) in ``robot``'s frame.
-
-    Reading: Table 1's X and Y are in the *desired workspace's* frame
-    (origin at its bottom-left corner; X = 0.45 m is the middle of the
-    0.9 m workspace), mapped with :meth:`Robot.desired_to_frame`. For the
-    Table 1 robot that is a vertical move down the centreline x = W/2.
-
-    Parameters
-    ----------
-    robot : Robot
-    t : array_like
-        Times (s).
-    time_law : {"constant", "quintic"}
-        See :func:`cdpr.model.trajectory.path_parameter`.
-
-    Returns
-    -------
-    x, y, vx, vy : ndarray
-        Position (m) and velocity (m/s) at ``t``.
-    """
-    v = PAPER.value
-    size = v("sizing_input.workspace_length"), v("sizing_input.workspace_height")
-    x0, y0 = robot.desired_to_frame(v("sizing_input.x_initial"), v("sizing_input.y_initial"), *size)
-    x1, y1 = robot.desired_to_frame(v("sizing_input.x_final"), v("sizing_input.y_final"), *size)
-    pos, vel, _ = straight_path((float(x0), float(y0)), (float(x1), float(y1)), v("sizing_input.move_time"), t,
-                                time_law)
-    return pos[0], pos[1], vel[0], vel[1]

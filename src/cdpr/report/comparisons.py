@@ -29,7 +29,7 @@ from ..control.synchronisation import motor_pair, step_gap
 from ..identification.dc_motor import paper_motor
 from ..identification.fitting import identify_first_order
 from ..identification.stepdata import load_step_data
-from ..model.kinematics import joint_speeds, printed_inverse_jacobian, table1_move
+from ..model.kinematics import joint_speeds, printed_inverse_jacobian
 from ..model.robot import table1_robot
 from ..motion.budget import move_errors
 from ..motion.moves import paper_moves
@@ -38,7 +38,7 @@ from ..motion.studies import stretch_share
 from ..paper import PAPER, Comparison, compare
 from ..sizing.actuators import size_actuators
 from ..sizing.design import optimal_dimension_factor
-from ..sizing.inputs import SizingInput
+from ..sizing.inputs import SizingInput, table1_move
 from ..sizing.readings import table2_readings
 from ..units import m_to_mm, rad_s_to_rpm
 from .tables import ComparisonTable
@@ -57,12 +57,12 @@ __all__ = [
 def _velocity_analysis() -> list[Comparison]:
     """Table 2's "Maximum velocity" against the Table 1 move's peak motor speed through J⁻¹ (eq. 7–8).
 
-    The move read as in :func:`cdpr.table1_move`, at constant speed, through
+    The move read as in :func:`cdpr.table1_move`, placed "inside", at constant speed, through
     the derived J⁻¹ and through eq. 8 as printed; chapter 3.1 sizes the
     actuators in full.
     """
     robot = table1_robot()
-    x, y, vx, vy = table1_move(robot, np.linspace(0.0, PAPER.value("sizing_input.move_time"), 201))
+    x, y, vx, vy = table1_move(robot, np.linspace(0.0, PAPER.value("sizing_input.move_time"), 201), "inside")
     out = []
     for label, jacobian in (("derived J⁻¹ (eq. 8 corrected)", None), ("eq. 8 as printed", printed_inverse_jacobian)):
         peak = float(np.max(np.abs(joint_speeds(robot, x, y, vx, vy, jacobian))))

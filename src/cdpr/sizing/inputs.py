@@ -14,10 +14,11 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._validate import one_of, real
 from ..model.kinematics import inverse_jacobian, printed_inverse_jacobian
-from ..model.robot import Robot, min_dimension_factor
+from ..model.robot import PLACEMENTS, Robot, min_dimension_factor
+from ..model.trajectory import straight_path
 from ..paper import PAPER
 
-__all__ = ["SIZING_READINGS", "SizingInput"]
+__all__ = ["SIZING_READINGS", "SizingInput", "table1_move"]
 
 #: The named readings of the paper's sizing program (:attr:`SizingInput.reading`), the paper's first.
 SIZING_READINGS = ("paper", "corrected")
@@ -150,16 +151,21 @@ class SizingInput:
         robot = robot or self.robot()
         return robot.desired_workspace(self.workspace_length, self.workspace_height, self.placement)
 
-    def move(self, robot: Robot | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """Move's start and end points ``(p0, p1)`` in frame coordinates (m), shape (2,) each.
+    def move(self, robot: Robot | None = None, placement: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Move's start and end points ``(p0, p1)`` in frame coordinates (m), shape (2,) each: with the defaults,
+        Table 1's move (:func:`table1_move` samples it).
 
         Parameters
         ----------
         robot : Robot, optional
             The frame; default :meth:`robot`.
+        placement : {"inside", "floor-line"}, optional
+            Where the desired workspace sits (:data:`cdpr.PLACEMENTS`); default the reading's
+            (:attr:`placement`): "floor-line" under ``"paper"``, h/2 lower than "inside".
         """
         robot = robot or self.robot()
-        size = self.workspace_length, self.workspace_height, self.placement
+        placement = self.placement if placement is None else one_of("placement", placement, PLACEMENTS)
+        size = self.workspace_length, self.workspace_height, placement
         return (np.array(robot.desired_to_frame(self.x_initial, self.y_initial, *size)),
                 np.array(robot.desired_to_frame(self.x_final, self.y_final, *size)))
 
@@ -175,3 +181,36 @@ class SizingInput:
         """
         p0, p1 = self.move(robot)
         return float(min(p0[1], p1[1]) - 0.5 * self.effector_height)
+
+
+def table1_move(robot: Robot, t: ArrayLike, placement: str, time_law: str = "constant",
+                ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """The paper's Table 1 move (X 0.45 → 0.45 m, Y 0.3 → 0.1 m in 1 s) in ``robot``'s frame, sampled at ``t``.
+
+    Reading: Table 1's X and Y are in the *desired workspace's* frame
+    (origin at its bottom-left corner; X = 0.45 m is the middle of the
+    0.9 m workspace), mapped with :meth:`Robot.desired_to_frame` (the ends of
+    ``SizingInput().move(robot, placement)``). For the Table 1 robot that is a
+    vertical move down the centreline x = W/2.
+
+    Parameters
+    ----------
+    robot : Robot
+    t : array_like
+        Times (s).
+    placement : {"inside", "floor-line"}
+        Where the desired workspace sits (:data:`cdpr.PLACEMENTS`): "inside" (its lowest centres at y = h/2,
+        the corrected reading's) or "floor-line" (at y = 0, the paper reading's); named in every call.
+    time_law : {"constant", "quintic"}
+        See :func:`cdpr.model.trajectory.path_parameter`.
+
+    Returns
+    -------
+    x, y, vx, vy : ndarray
+        Position (m) and velocity (m/s) at ``t``.
+    """
+    inp = SizingInput()
+    p0, p1 = inp.move(robot, placement)
+    pos, vel, _ = straight_path((float(p0[0]), float(p0[1])), (float(p1[0]), float(p1[1])), inp.move_time, t,
+                                time_law)
+    return pos[0], pos[1], vel[0], vel[1]
