@@ -28,7 +28,7 @@ def test_table1_defaults_match_the_api(capsys):
     assert out["speed_rpm"] == res.speed_rpm
     assert out["power_W"] == res.power
     assert out["power_hp"] == res.power_hp
-    assert out["motor_path_ok"] is cdpr.along_path_check(res.input, cdpr.MotorSpec.from_paper(), res.time_law,
+    assert out["motor_path_ok"] is cdpr.path_check(res.input, cdpr.MotorSpec.from_paper(), res.time_law,
                                                          "forward").ok
 
 
@@ -58,8 +58,8 @@ def test_reading_flag(capsys):
 def test_motor_options(capsys):
     out = _json(capsys, "--stall-torque", "10", "--free-speed-rpm", "300")
     motor = cdpr.MotorSpec(10.0, 300 * cdpr.units.RAD_PER_S_PER_RPM)
-    assert out["motor_corner_load"] == pytest.approx(cdpr.size_actuators().check_motor(motor, "motoring").load)
-    assert out["motor_path_load"] == pytest.approx(cdpr.along_path_check(None, motor, "constant", "forward").load)
+    assert out["motor_corner_load"] == pytest.approx(cdpr.size_actuators().corner_check(motor, "motoring").load)
+    assert out["motor_path_load"] == pytest.approx(cdpr.path_check(None, motor, "constant", "forward").load)
     assert out["motor_path_ok"] and out["motor_corner_ok"] and out["motor_rest_load"] == pytest.approx(
         cdpr.size_actuators().torque / 10.0)
 

@@ -45,25 +45,25 @@ def test_paper_reading_profile_goes_through_the_printed_eq8(law):
                          ids=["paper", "corrected"])
 def test_along_path_load_against_the_closed_form(inp, y0, printed):
     motor = cdpr.MotorSpec.from_paper()
-    lift, drop = (cdpr.along_path_check(inp, motor, direction=d) for d in ("reverse", "forward"))
+    lift, drop = (cdpr.path_check(inp, motor, direction=d) for d in ("reverse", "forward"))
     assert lift.quadrant == "motoring" and drop.quadrant == "braking"
     assert lift.load == pytest.approx(worst_drop_load(y0, printed, which=0), rel=1e-5)
     assert drop.load == pytest.approx(worst_drop_load(y0, printed, which=1), rel=1e-5)
-    assert cdpr.along_path_check(inp, motor).load == lift.load  # "both": the worse of the two
+    assert cdpr.path_check(inp, motor).load == lift.load  # "both": the worse of the two
     # The corner (workspace peak torque with the move's peak speed) bounds the lift from above.
-    assert cdpr.size_actuators(inp).check_motor(motor, "motoring").load > lift.load
+    assert cdpr.size_actuators(inp).corner_check(motor, "motoring").load > lift.load
 
 
 def test_along_path_referee_values():
     """The referee's numbers at k = 1.42 (paper placement): 0.996 with the printed eq. 8 (the paper reading)."""
     assert worst_drop_load(0.0, True) == pytest.approx(0.996, abs=5e-4)
     assert worst_drop_load(0.0, False) == pytest.approx(1.005, abs=5e-4)
-    assert cdpr.along_path_check().load == pytest.approx(0.996, abs=5e-4)
+    assert cdpr.path_check().load == pytest.approx(0.996, abs=5e-4)
 
 
 def test_along_path_direction_is_validated():
     with pytest.raises(ValueError, match="direction"):
-        cdpr.along_path_check(direction="sideways")
+        cdpr.path_check(direction="sideways")
 
 
 def test_dynamic_tension_is_newton():
@@ -132,7 +132,22 @@ def test_table3_verdicts_along_the_path_and_at_the_corner():
     motor = cdpr.MotorSpec.from_paper()
     for law in ("constant", "quintic"):
         for direction in ("forward", "reverse"):
-            assert cdpr.along_path_check(DEFAULT, motor, law, direction).ok
-            assert not cdpr.along_path_check(CORRECTED, motor, law, direction).ok
-    assert not cdpr.size_actuators(DEFAULT).check_motor(motor, "motoring").ok
+            assert cdpr.path_check(DEFAULT, motor, law, direction).ok
+            assert not cdpr.path_check(CORRECTED, motor, law, direction).ok
+    assert not cdpr.size_actuators(DEFAULT).corner_check(motor, "motoring").ok
     assert 1.3741 / 1.42 + 16.7119 / 150 > 1 > 1.3741 / 1.42 - 16.7119 / 150
+
+
+def test_motor_checks_gathers_the_four_conventions_by_hand():
+    """Table 1's drop at constant speed: along the path it brakes (|τ|/τ_s - |ω|/ω_0), run backwards it motors
+    (|τ|/τ_s + |ω|/ω_0); the corner pairs the peak torque with the peak speed; at rest the peak torque / stall."""
+    motor = cdpr.MotorSpec.from_paper()
+    res = cdpr.size_actuators()
+    chk = cdpr.motor_checks(res, motor)
+    prof = cdpr.move_profile(res.input, "constant")
+    tau, om = abs(prof.torque) / motor.stall_torque, abs(prof.speed) / motor.free_speed
+    assert (chk.path.load, chk.reverse.load) == (pytest.approx((tau - om).max()), pytest.approx((tau + om).max()))
+    assert chk.path.quadrant == "braking" and chk.reverse.quadrant == "motoring"
+    assert chk.corner.load == pytest.approx(res.torque / motor.stall_torque + res.speed / motor.free_speed)
+    assert chk.rest == pytest.approx(res.torque / motor.stall_torque) and chk.rest_ok is (chk.rest <= 1.0)
+    assert set(cdpr.MotorChecks.LABELS) == {"path", "reverse", "corner", "rest"}

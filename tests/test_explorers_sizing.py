@@ -44,7 +44,7 @@ def test_table1_numbers_equal_the_api(app):
         assert exact == value
         assert text == pytest.approx(value, rel=5e-4) and float(f"{value:.4g}") == text  # four digits shown
     motor = cdpr.MotorSpec.from_paper()
-    assert _shown(app, "cdpr-corner-load")[0] == res.check_motor(motor, "motoring").load
+    assert _shown(app, "cdpr-corner-load")[0] == res.corner_check(motor, "motoring").load
     assert _shown(app, "cdpr-rest-load")[0] == res.torque / motor.stall_torque
     assert app.image.value[:8] == b"\x89PNG\r\n\x1a\n"
 
@@ -81,8 +81,8 @@ def test_changing_payload_time_law_and_motor_updates(app):
     assert _shown(app, "cdpr-torque")[0] == res.torque
     assert _shown(app, "cdpr-speed")[0] == res.speed
     motor = cdpr.MotorSpec(5.0, app.free_speed_rpm.value * cdpr.units.RAD_PER_S_PER_RPM)
-    assert _shown(app, "cdpr-corner-load")[0] == pytest.approx(res.check_motor(motor, "motoring").load)
-    path = cdpr.along_path_check(inp, motor, "quintic", "forward")
+    assert _shown(app, "cdpr-corner-load")[0] == pytest.approx(res.corner_check(motor, "motoring").load)
+    path = cdpr.path_check(inp, motor, "quintic", "forward")
     assert _shown(app, "cdpr-path-load")[0] == pytest.approx(path.load)
     app.rotor_inertia.value = 0.01
     prof = cdpr.move_profile(inp, "quintic", 0.01, n=161)

@@ -63,16 +63,14 @@ class SizingComputation:
     motor : cdpr.MotorSpec
     profile : cdpr.MoveProfile
         Torque and speed of each drum along the move, with the drum inertia.
-    path, path_reverse : cdpr.MotorCheck
-        The motor along the move as set and run backwards (:func:`cdpr.along_path_check`, the along-path
-        convention the verdict leads with).
+    checks : cdpr.MotorChecks
+        The motor checks (:func:`cdpr.motor_checks`), the along-path convention the verdict leads with.
     """
 
     sizing: cdpr.SizingResult
     motor: cdpr.MotorSpec
     profile: cdpr.MoveProfile
-    path: cdpr.MotorCheck
-    path_reverse: cdpr.MotorCheck
+    checks: cdpr.MotorChecks
 
     def __iter__(self) -> Iterator[cdpr.SizingResult | cdpr.MotorSpec | cdpr.MoveProfile]:
         return iter((self.sizing, self.motor, self.profile))
@@ -80,15 +78,14 @@ class SizingComputation:
 
 def _verdict(result: SizingComputation) -> str:
     """The along-path verdict (the move as set), then the corner bound (lifting) and the holding bound, each named."""
-    res, motor = result.sizing, result.motor
-    path, corner = result.path, res.check_motor(motor, "motoring")
+    path, corner = result.checks.path, result.checks.corner
     state = (("<span style='color:#070'>Along the path the motor carries the move</span>", "≤") if path.ok else
              ("<span class='cdpr-warning'>Along the path the motor is short</span>", ">"))
     bound = "within the line" if corner.ok else "over the line, as a bound that pairs two peaks may be"
     return (f"{state[0]} (move as set, worst instant "
             f"<span class='cdpr-path-quadrant'>{path.quadrant}</span>: load {path.load:.3f} {state[1]} 1). Corner "
             f"bound, peak torque with peak speed while lifting: {corner.load:.3f}, {bound}; holding the peak "
-            f"torque at rest, the bound while braking: {motor.stall_share(res.torque):.3f} of the stall torque")
+            f"torque at rest, the bound while braking: {result.checks.rest:.3f} of the stall torque")
 
 
 class SizingApp(Explorer):
@@ -174,12 +171,10 @@ class SizingApp(Explorer):
         res = cdpr.size_actuators(inp, self.time_law.value)
         law, inertia, motor = self.time_law.value, float(self.rotor_inertia.value), self.motor()
         prof = cdpr.move_profile(inp, law, inertia, n=161)
-        return SizingComputation(res, motor, prof, *(cdpr.along_path_check(inp, motor, law, way, inertia)
-                                                     for way in ("forward", "reverse")))
+        return SizingComputation(res, motor, prof, cdpr.motor_checks(res, motor, inertia))
 
     def rows(self, result: SizingComputation) -> list[tuple[str, float, str, str]]:
-        res, motor, prof = result.sizing, result.motor, result.profile
-        path, corner = result.path, res.check_motor(motor, "motoring")
+        res, prof, chk, label = result.sizing, result.profile, result.checks, cdpr.MotorChecks.LABELS
         return [
             ("Minimum torque required", res.torque, "N·m", "torque"),
             ("Maximum velocity", res.speed, "rad/s", "speed"),
@@ -188,12 +183,11 @@ class SizingApp(Explorer):
             ("Power", res.power_hp, "HP", "power_hp"),
             ("Peak torque on the move, with inertia", float(abs(prof.torque).max()), "N·m", "dynamic_torque"),
             ("Lowest tension", res.min_tension, f"N (required {res.min_tension_required:.4g})", "min_tension"),
-            ("Motor load along the path, move as set", path.load, f"({path.quadrant})", "path_load"),
-            ("Motor torque margin along the path", 100 * path.torque_margin, "%", "path_torque_margin"),
-            ("Motor load along the path, run backwards", result.path_reverse.load,
-             f"({result.path_reverse.quadrant})", "reverse_load"),
-            ("Corner bound, lifting (peak torque, peak speed)", corner.load, "", "corner_load"),
-            ("Holding bound (peak torque at rest)", float(motor.stall_share(res.torque)), "", "rest_load"),
+            (label["path"], chk.path.load, f"({chk.path.quadrant})", "path_load"),
+            ("Motor torque margin along the path", 100 * chk.path.torque_margin, "%", "path_torque_margin"),
+            (label["reverse"], chk.reverse.load, f"({chk.reverse.quadrant})", "reverse_load"),
+            (label["corner"], chk.corner.load, "", "corner_load"),
+            (label["rest"], chk.rest, "", "rest_load"),
         ]
 
     def notes(self, result: SizingComputation) -> str:

@@ -205,7 +205,7 @@ def plot_motor_check(motor: MotorSpec, points: Mapping[str, tuple[float, float]]
     motor : MotorSpec
     points : dict
         Label → (torque N·m, speed rad/s), signed in one common sense of
-        rotation (as :func:`cdpr.check_motor` takes them).
+        rotation (as :func:`cdpr.motor_check` takes them).
     paths : dict, optional
         Label → :class:`cdpr.MoveProfile`; both drums drawn (its torque pulls
         cable in, its speed counts paying out).

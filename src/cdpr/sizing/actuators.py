@@ -77,7 +77,7 @@ from ..model.statics import GRAVITY, cable_tensions
 from ..model.trajectory import TIME_LAWS, straight_path
 from ..units import rad_s_to_rpm, w_to_hp
 from .inputs import _READING_MODEL, SizingInput
-from .torque_speed import QUADRANTS, MotorCheck, MotorSpec, check_motor
+from .torque_speed import QUADRANTS, MotorCheck, MotorSpec, motor_check
 
 __all__ = [
     "SizingResult",
@@ -187,13 +187,13 @@ class SizingResult:
         """``min_tension - min_tension_required`` (N), ≥ 0 for any result."""
         return self.min_tension - self.min_tension_required
 
-    def check_motor(self, motor: MotorSpec, quadrant: str | None = None) -> MotorCheck:
-        """:func:`check_motor` at the *corner*: the workspace's peak static torque with the move's peak speed.
+    def corner_check(self, motor: MotorSpec, quadrant: str | None = None) -> MotorCheck:
+        """:func:`motor_check` at the *corner*: the workspace's peak static torque with the move's peak speed.
 
         The two need not happen together (on Table 1's drop the torque peaks
         at the top, the speed at the bottom), so in the motoring quadrant the
         corner's load ``τ/τ_s + ω/ω_0`` is a conservative bound of the load
-        the move meets (:func:`cdpr.along_path_check`, the along-path
+        the move meets (:func:`cdpr.path_check`, the along-path
         convention). In the braking quadrant, where speed *relieves* the
         motor (``τ/τ_s - ω/ω_0``), the corner is no bound: the peak torque at
         rest, :meth:`MotorSpec.stall_share`, is.
@@ -208,7 +208,7 @@ class SizingResult:
             ``"motoring"``. ``"motoring"`` also covers the reverse move.
         """
         quadrant = str(one_of("quadrant", quadrant or ("braking" if self.pays_out else "motoring"), QUADRANTS))
-        return check_motor(motor, self.torque, -self.speed if quadrant == "braking" else self.speed)
+        return motor_check(motor, self.torque, -self.speed if quadrant == "braking" else self.speed)
 
     def as_dict(self) -> dict:
         """Plain-number summary (SI plus rpm and HP), e.g. for JSON."""

@@ -26,7 +26,7 @@ is ours, set beside the paper's chosen k = 1.42 for orientation only.
 By default the torque limit is the motor's torque–speed line along the
 move, in the *along-path* convention (:data:`MOTOR_CONVENTIONS`): at every
 instant of Table 1's move, run both ways, the torque and speed of that
-instant must satisfy ``τ/τ_s ± ω/ω_0 ≤ 1`` (:func:`cdpr.along_path_check`),
+instant must satisfy ``τ/τ_s ± ω/ω_0 ≤ 1`` (:func:`cdpr.path_check`),
 and the torque boundary is where the worst instant's load reaches 1. The
 ``"corner"`` convention pairs the workspace's peak torque with the move's
 peak speed, ``τ ≤ τ_s (1 - ω(k)/ω_0)``: a conservative bound (the two peaks
@@ -53,7 +53,7 @@ from scipy.optimize import brentq, minimize_scalar
 from .._validate import integer, one_of, positive, real, real_array
 from ..model.statics import GRAVITY, cable_tensions
 from .actuators import size_actuators
-from .dynamics import along_path_check
+from .dynamics import path_check
 from .inputs import SizingInput
 from .torque_speed import MotorSpec
 
@@ -287,7 +287,7 @@ def _torque_excess(inp: SizingInput, torque_limit: float | None, motor: MotorSpe
     motor = motor or MotorSpec.from_paper()
 
     def along_path(k: float) -> float:
-        return motor.stall_torque * (1.0 - along_path_check(_at(inp, k), motor).load)
+        return motor.stall_torque * (1.0 - path_check(_at(inp, k), motor).load)
 
     def corner(k: float) -> float:
         res = size_actuators(_at(inp, k))
@@ -396,7 +396,7 @@ def optimal_dimension_factor(inp: SizingInput | None = None, torque_limit: float
     if torque_limit is not None:
         limit, convention = float(torque_limit), "fixed"
     elif convention == "along-path":
-        limit = along_path_check(_at(inp, k), motor).torque_available
+        limit = path_check(_at(inp, k), motor).torque_available
     else:
         limit = float(motor.torque_at(res.speed))
     return DesignOptimum(k, res.torque, k_f, k_t, limit, "torque" if k_t >= k_f else "min_tension",

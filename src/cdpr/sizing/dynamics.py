@@ -6,10 +6,10 @@ accelerations, taking the per-side tensions from
 :func:`cdpr.drum_load_torques` (the package's one load model, the one the
 move simulation uses); :func:`dynamic_sizing` sets the peak beside the
 static sizing and :func:`static_sizing_limit` finds the shortest move time
-the static sizing covers. :func:`along_path_check` sets the move's own
+the static sizing covers. :func:`path_check` sets the move's own
 torques and speeds, instant by instant, against a motor's torque–speed line
 (the *along-path* convention, beside the *corner* of
-:meth:`cdpr.SizingResult.check_motor`).
+:meth:`cdpr.SizingResult.corner_check`).
 
 Sign conventions: drum speeds and accelerations are positive when the drum
 pays cable out (as :func:`cdpr.joint_speeds`); drum torques are positive
@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from typing import ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -30,15 +31,17 @@ from ..model.kinematics import joint_speeds
 from ..model.robot import Robot
 from ..model.statics import GRAVITY, cable_tensions, drum_load_torques
 from ..model.trajectory import straight_path
-from .actuators import _N_MOVE, size_actuators
+from .actuators import _N_MOVE, SizingResult, size_actuators
 from .inputs import SizingInput
-from .torque_speed import MotorCheck, MotorSpec, check_motor
+from .torque_speed import MotorCheck, MotorSpec, motor_check
 
 __all__ = [
     "MoveProfile",
     "move_profile",
-    "PATH_DIRECTIONS",
-    "along_path_check",
+    "PATH_CHECK_RUNS",
+    "path_check",
+    "MotorChecks",
+    "motor_checks",
     "DynamicSizing",
     "dynamic_sizing",
     "static_sizing_limit",
@@ -48,8 +51,8 @@ __all__ = [
 
 
 _DT = 1e-6  # s of travel for the derivative of J⁻¹ along the path (central difference)
-#: How :func:`along_path_check` runs a move: as given, backwards (the same points, speeds reversed), or both.
-PATH_DIRECTIONS = ("forward", "reverse", "both")
+#: How :func:`path_check` runs a move: as given, backwards (the same points, speeds reversed), or both.
+PATH_CHECK_RUNS = ("forward", "reverse", "both")
 
 
 def _drum_rates(robot: Robot, pos: NDArray[np.float64], vel: NDArray[np.float64], acc: NDArray[np.float64],
@@ -106,7 +109,7 @@ class MoveProfile:
     @property
     def winding_speed(self) -> np.ndarray:
         """Drum speed in the torque's sense (rad/s), shape (n, 2): positive reels cable in, the way the tension's
-        torque acts, so ``(torque, winding_speed)`` is an operating point for :func:`cdpr.check_motor`
+        torque acts, so ``(torque, winding_speed)`` is an operating point for :func:`cdpr.motor_check`
         (``-speed``)."""
         return -self.speed
 
@@ -150,14 +153,14 @@ def move_profile(inp: SizingInput | None = None, time_law: str = "quintic", roto
     return MoveProfile(t, pos[0], pos[1], qd, qdd, static, tension, torque)
 
 
-def along_path_check(inp: SizingInput | None = None, motor: MotorSpec | None = None, time_law: str = "constant",
+def path_check(inp: SizingInput | None = None, motor: MotorSpec | None = None, time_law: str = "constant",
                      direction: str = "both", rotor_inertia: float = 0.0) -> MotorCheck:
     """The motor's load along the move itself: each instant's torque with the same instant's speed.
 
-    The *along-path* convention: :func:`check_motor` over the drums' (torque,
+    The *along-path* convention: :func:`motor_check` over the drums' (torque,
     speed) pairs of :func:`move_profile`, both drums, the worst instant
     reported. It is what the motor meets on the move. The *corner*
-    (:meth:`SizingResult.check_motor`: the workspace's peak torque with the
+    (:meth:`SizingResult.corner_check`: the workspace's peak torque with the
     move's peak speed, which need not occur together) bounds it from above in
     the motoring quadrant.
 
@@ -185,12 +188,65 @@ def along_path_check(inp: SizingInput | None = None, motor: MotorSpec | None = N
         At the worst instant; its torque is signed to pull cable in and its
         speed to wind cable in in the direction run (τ·ω < 0: braking).
     """
-    one_of("direction", direction, PATH_DIRECTIONS)
+    one_of("direction", direction, PATH_CHECK_RUNS)
     prof = move_profile(inp, time_law, rotor_inertia)
     senses = {"forward": (-1.0,), "reverse": (1.0,), "both": (-1.0, 1.0)}[direction]
     # The profile's torque pulls cable in and its speed counts paying out: -speed winds in on the move as run.
-    return check_motor(motor or MotorSpec.from_paper(), np.concatenate([prof.torque] * len(senses)),
+    return motor_check(motor or MotorSpec.from_paper(), np.concatenate([prof.torque] * len(senses)),
                        np.concatenate([s * prof.speed for s in senses]))
+
+
+@dataclass(frozen=True)
+class MotorChecks:
+    """A sizing's motor checked in every convention the book reports, the along-path one first.
+
+    Attributes
+    ----------
+    motor : MotorSpec
+    path, reverse : MotorCheck
+        Along the path (:func:`path_check`), the move as set and run backwards.
+    corner : MotorCheck
+        The corner while lifting (:meth:`cdpr.SizingResult.corner_check` ``(motor, "motoring")``): peak torque
+        with peak speed, a conservative bound.
+    rest : float
+        Holding the peak torque at rest (:meth:`MotorSpec.stall_share`): the bound while braking (1 = the limit).
+    """
+
+    #: How the command line and the sizing explorer name each check (the attribute's name → its label).
+    LABELS: ClassVar[dict[str, str]] = {
+        "path": "Motor load along the path, as set", "reverse": "Motor load along the path, run backwards",
+        "corner": "Corner bound, lifting (peak torque, peak speed)",
+        "rest": "Holding bound, at rest (peak torque / stall)"}
+
+    motor: MotorSpec
+    path: MotorCheck
+    reverse: MotorCheck
+    corner: MotorCheck
+    rest: float
+
+    @property
+    def rest_ok(self) -> bool:
+        """Whether the motor holds the peak torque at rest (:attr:`rest` ≤ 1)."""
+        return self.rest <= 1.0
+
+
+def motor_checks(sizing: SizingResult, motor: MotorSpec | None = None, rotor_inertia: float = 0.0) -> MotorChecks:
+    """:class:`MotorChecks` of ``sizing`` (its input and time law) against ``motor``.
+
+    Parameters
+    ----------
+    sizing : SizingResult
+        :func:`cdpr.size_actuators`'s result.
+    motor : MotorSpec, optional
+        Default Table 3's (:meth:`cdpr.MotorSpec.from_paper`).
+    rotor_inertia : float
+        J ≥ 0 (kg·m²) per drum in the along-path checks, see :func:`move_profile`.
+    """
+    motor = motor or MotorSpec.from_paper()
+    path, reverse = (path_check(sizing.input, motor, sizing.time_law, way, rotor_inertia)
+                     for way in ("forward", "reverse"))
+    return MotorChecks(motor, path, reverse, sizing.corner_check(motor, "motoring"),
+                       float(motor.stall_share(sizing.torque)))
 
 
 @dataclass(frozen=True)

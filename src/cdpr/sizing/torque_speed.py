@@ -2,7 +2,7 @@
 
 The paper picks its motor (Table 3) by setting Table 2's requirement beside
 the gearmotor's rated figures. :class:`MotorSpec` is the gearmotor's linear
-torque–speed line at its output shaft, :func:`check_motor` places signed
+torque–speed line at its output shaft, :func:`motor_check` places signed
 operating points (torque, speed) on it, quadrant by quadrant
 (:data:`QUADRANTS`): a drum paying cable out under the hanging payload is
 *braking*, and the line extended into that quadrant allows more than the
@@ -21,9 +21,9 @@ from .._validate import one_of, real, real_array
 from ..paper import PAPER
 from ..units import RAD_PER_S_PER_RPM
 
-__all__ = ["QUADRANTS", "MotorSpec", "MotorCheck", "check_motor"]
+__all__ = ["QUADRANTS", "MotorSpec", "MotorCheck", "motor_check"]
 
-#: The quadrants of the torque–speed plane :func:`check_motor` tells apart.
+#: The quadrants of the torque–speed plane :func:`motor_check` tells apart.
 QUADRANTS = ("motoring", "braking")
 
 
@@ -186,7 +186,7 @@ class MotorCheck:
         return self.speed_available / abs(self.speed) - 1.0 if self.speed != 0 else math.inf
 
 
-def check_motor(motor: MotorSpec, torque: ArrayLike, speed: ArrayLike) -> MotorCheck:
+def motor_check(motor: MotorSpec, torque: ArrayLike, speed: ArrayLike) -> MotorCheck:
     """Check operating points against ``motor``'s linear torque–speed line, quadrant by quadrant.
 
     Parameters
