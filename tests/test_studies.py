@@ -52,3 +52,17 @@ def test_stretch_share_percentages(robot, moves):
     assert s.length == pytest.approx(0.2)
     assert s.combined_percent == pytest.approx(100 * s.combined / 0.2)
     assert s.share_percent == pytest.approx(100 * s.stretch / (s.stretch + s.drive))
+
+
+def test_stretched_path_on_the_centreline_moves_only_vertically(robot):
+    """On the centreline x = W/2 the two sides pull alike, so the stretch moves the effector only vertically, and
+    (encoders zeroed at the first point) not at all there; without a mass the path stays as it is."""
+    x = robot.frame_width / 2
+    path = np.array([[x, x], [0.15, 0.05]])
+    np.testing.assert_allclose(cdpr.stretched_path(robot, path, mass=0.0), path, atol=1e-15)
+    moved = cdpr.stretched_path(robot, path, mass=100.0) - path
+    np.testing.assert_allclose(moved[:, 0], 0.0, atol=1e-15)
+    assert abs(moved[1, 0]) < 1e-12 and abs(moved[1, 1]) > 1e-4
+    s = cdpr.stretch_share(robot, cdpr.simulate_move(robot, (x, 0.15), (x, 0.05), load=False))
+    assert s.combined == pytest.approx(
+        float(cdpr.path_distance(*s.stretched, (x, 0.15), (x, 0.05)).max()))

@@ -176,9 +176,8 @@ class MovesApp(Explorer):
         cable = self.cable()
         if cable is None:
             return MoveView(rob, mass, res, None, None, None, feasible)
-        sag = np.stack(cdpr.stretch_along_path(rob, res.simulated[0], res.simulated[1], mass, cable))
         share = cdpr.stretch_share(rob, res, mass, cable)
-        return MoveView(rob, mass, res, cable, res.simulated + sag, share, feasible)
+        return MoveView(rob, mass, res, cable, share.stretched, share, feasible)
 
     def _check_hold(self, start: tuple[float, float], mass: float) -> None:
         """Refuse, in the user's words, a payload a motor cannot hold at the start within its PWM limit."""

@@ -28,13 +28,13 @@ from numpy.typing import NDArray
 from ..control.drive import DriveParams
 from ..control.pid import paper_controllers
 from ..identification.dc_motor import load_input, model_inertia
-from ..model.elasticity import NYLON_LINE, stretch_along_path
+from ..model.elasticity import NYLON_LINE
 from ..model.robot import Robot, payload_mass, table1_robot
 from ..model.statics import GRAVITY, drum_load_torques
 from ..model.trajectory import quintic_peaks, straight_path
 from ..paper import PAPER
 from ..units import m_to_mm
-from .moves import MOVE_DURATION, Move, paper_moves, path_distance
+from .moves import MOVE_DURATION, Move, paper_moves, percent_of_length
 from .simulation import MoveResult, simulate_move
 from .studies import stretch_share
 
@@ -242,10 +242,9 @@ def _stretched(robot: Robot, result: MoveResult | None, move: Move) -> MoveError
     """Errors of ``result``'s simulated path (the desired path if None) displaced by the line's stretch."""
     if result is None:
         result = simulate_move(robot, move.start, move.end, ideal=True, settle=0.0)
-    x, y = result.simulated
-    p = result.simulated + np.stack(stretch_along_path(robot, x, y, payload_mass()))
-    return MoveError(100 * float(path_distance(p[0], p[1], move.start, move.end).max()) / move.length,
-                     100 * math.dist(p[:, -1], move.end) / move.length)
+    share = stretch_share(robot, result, cable=NYLON_LINE)
+    return MoveError(share.combined_percent,
+                     float(percent_of_length(math.dist(share.stretched[:, -1], move.end), move.length)))
 
 
 def error_budget(robot: Robot | None = None) -> list[BudgetTerm]:
@@ -284,7 +283,7 @@ def error_budget(robot: Robot | None = None) -> list[BudgetTerm]:
                    {n: _stretched(robot, None, m) for n, m in moves.items()}, "§4 (elongation)"),
         BudgetTerm("discretisation (encoder counts, 10 ms sampling)",
                    {n: MoveError(abs(free[n].max_deviation_percent - fine[n].deviation),
-                                 abs(100 * free[n].final_error / free[n].length - fine[n].end)) for n in moves},
+                                 abs(free[n].final_error_percent - fine[n].end)) for n in moves},
                    "§3.3.3 (encoder resolution)"),
         BudgetTerm(f"load and the {gap:g} s gap", move_errors(robot, gap=gap), "—"),
         BudgetTerm("load and the stretch (along the loaded path)",

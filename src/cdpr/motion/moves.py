@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validate import non_negative
+from .._validate import non_negative, real_array
 from ..model.robot import Robot, payload_mass, table1_robot
 from ..model.statics import GRAVITY, cable_tensions
 from ..model.trajectory import straight_path
@@ -44,6 +44,7 @@ __all__ = [
     "paper_moves",
     "describe_move",
     "path_distance",
+    "percent_of_length",
 ]
 
 #: Duration of each of the paper's moves (s): our choice, the paper gives none.
@@ -169,3 +170,22 @@ def path_distance(x: ArrayLike, y: ArrayLike, start: ArrayLike, end: ArrayLike) 
     ab = np.asarray(end, dtype=float) - a
     s = np.clip(((p - a) @ ab) / (ab @ ab), 0.0, 1.0)
     return np.linalg.norm(p - (a + s[..., None] * ab), axis=-1)
+
+
+def percent_of_length(distance: ArrayLike, length: ArrayLike) -> float | NDArray[np.float64]:
+    """A distance (m) in % of a move's length (m): how the paper's 3 % and every deviation of the book are given.
+
+    Parameters
+    ----------
+    distance : array_like
+        Distances (m), e.g. a largest deviation (:func:`path_distance`) or an end-point error.
+    length : array_like
+        The move's length (m), > 0; broadcast with ``distance``.
+
+    Examples
+    --------
+    >>> percent_of_length(0.006, 0.2)  # the paper's 3 % of its 200 mm horizontal move
+    3.0
+    """
+    share = 100.0 * np.asarray(distance, dtype=float) / real_array("length", length, lo=0.0, lo_open=True, unit="m")
+    return float(share) if share.ndim == 0 else share

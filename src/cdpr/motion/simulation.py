@@ -74,7 +74,7 @@ from ..model.robot import Robot, payload_mass, table1_robot
 from ..model.statics import GRAVITY, load_torques_at_lengths
 from ..model.trajectory import TIME_LAWS, straight_path
 from ..units import RAD_PER_REV
-from .moves import MOVE_DURATION, SETTLE_TIME, paper_moves, path_distance
+from .moves import MOVE_DURATION, SETTLE_TIME, paper_moves, path_distance, percent_of_length
 
 __all__ = [
     "MoveResult",
@@ -159,7 +159,7 @@ class MoveResult:
     @property
     def max_deviation_percent(self) -> float:
         """:attr:`max_deviation` in % of the move's length."""
-        return 100.0 * self.max_deviation / self.length
+        return float(percent_of_length(self.max_deviation, self.length))
 
     @property
     def cross_track(self) -> np.ndarray:
@@ -187,7 +187,7 @@ class MoveResult:
     @property
     def final_error_percent(self) -> float:
         """:attr:`final_error` in % of the move's length."""
-        return 100.0 * self.final_error / self.length
+        return float(percent_of_length(self.final_error, self.length))
 
     @property
     def drum_travel(self) -> np.ndarray:

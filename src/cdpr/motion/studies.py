@@ -20,13 +20,14 @@ from .._validate import positive
 from ..model.elasticity import NYLON_LINE, CableStiffness, stretch_along_path
 from ..model.robot import Robot, payload_mass, table1_robot
 from ..paper import PAPER
-from .moves import MOVE_DURATION, Move, paper_moves, path_distance
+from .moves import MOVE_DURATION, Move, paper_moves, path_distance, percent_of_length
 from .simulation import MoveResult, simulate_move
 
 __all__ = [
     "GapSweep",
     "gap_sweep",
     "gap_for_deviation",
+    "stretched_path",
     "StretchShare",
     "stretch_share",
 ]
@@ -56,7 +57,7 @@ class GapSweep:
     @property
     def max_deviation_percent(self) -> np.ndarray:
         """In % of each move's length, shape (m, k)."""
-        return 100.0 * self.max_deviation / self.lengths[:, None]
+        return percent_of_length(self.max_deviation, self.lengths[:, None])
 
     def of(self, name: str) -> np.ndarray:
         """Row of ``max_deviation`` (m) for one move.
@@ -170,6 +171,9 @@ class StretchShare:
         direction, along the path included (m).
     length : float
         The move's length (m).
+    stretched : ndarray, shape (2, n)
+        The simulated path displaced by the stretch (m, :func:`stretched_path`), whose deviation is
+        :attr:`combined`.
     """
 
     drive: float
@@ -177,6 +181,7 @@ class StretchShare:
     combined: float
     displacement: float
     length: float
+    stretched: np.ndarray
 
     @property
     def share(self) -> float:
@@ -195,7 +200,30 @@ class StretchShare:
     @property
     def combined_percent(self) -> float:
         """:attr:`combined` in % of the move's length."""
-        return 100.0 * self.combined / self.length
+        return float(percent_of_length(self.combined, self.length))
+
+
+def stretched_path(robot: Robot, path: ArrayLike, mass: float | None = None,
+                   cable: CableStiffness = NYLON_LINE) -> NDArray[np.float64]:
+    """``path`` displaced by the cables' stretch under ``mass`` (encoders zeroed at its first point), (x, y) (m).
+
+    Parameters
+    ----------
+    robot : Robot
+    path : array_like, shape (2, n)
+        Effector centres (x, y) (m), e.g. a simulated move's :attr:`cdpr.MoveResult.simulated`.
+    mass : float, optional
+        Effector plus payload (kg); defaults to Table 1's payload.
+    cable : CableStiffness
+        The line; default the assumed nylon line :data:`cdpr.NYLON_LINE`.
+
+    Returns
+    -------
+    ndarray, shape (2, n)
+        ``path`` plus :func:`cdpr.stretch_along_path` there (m).
+    """
+    p = np.asarray(path, dtype=float)
+    return p + np.stack(stretch_along_path(robot, p[0], p[1], payload_mass(mass), cable))
 
 
 def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
@@ -223,7 +251,6 @@ def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
         return float(path_distance(p[0], p[1], result.start, result.end).max())
 
     sag = np.stack(stretch_along_path(robot, result.desired[0], result.desired[1], mass, cable))
-    combined = np.stack(stretch_along_path(robot, result.simulated[0], result.simulated[1], mass, cable)
-                        ) + result.simulated
+    combined = stretched_path(robot, result.simulated, mass, cable)
     return StretchShare(result.max_deviation, dev(result.desired + sag), dev(combined),
-                        float(np.hypot(*sag).max()), result.length)
+                        float(np.hypot(*sag).max()), result.length, combined)
