@@ -12,7 +12,7 @@ from cdpr.motion import budget
 
 
 def test_budget_terms():
-    terms = {b.term: b for b in budget.error_budget()}
+    terms = {b.name: b for b in budget.error_budget()}
     assert len(terms) == 8
     stretch = terms["cable stretch (assumed 0.5 mm nylon line)"]
     # on the axis of symmetry the sag stays on the path: no deviation, only an end-point error

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.motion import sag
+from cdpr.motion import holding, sag
 
 
 def test_thread_friction_by_hand():
@@ -20,14 +20,14 @@ def test_thread_friction_by_hand():
     μ >= r / r_t in a plain bore (β = 90°, N = T)."""
     r = 0.05
     for beta in (math.radians(30), math.radians(14.5), math.pi / 2):
-        assert sag.thread_friction_needed(r, r, beta) == pytest.approx(math.sin(beta), rel=1e-12)
-    assert sag.thread_friction_needed(r, r) == pytest.approx(0.5, rel=1e-12)
-    assert sag.thread_friction_needed(0.05, 0.003) == pytest.approx(0.5 * 50 / 3)
-    assert sag.thread_friction_needed(0.05, 0.05, math.pi / 2) == pytest.approx(1.0)
+        assert holding.thread_friction_needed(r, r, beta) == pytest.approx(math.sin(beta), rel=1e-12)
+    assert holding.thread_friction_needed(r, r) == pytest.approx(0.5, rel=1e-12)
+    assert holding.thread_friction_needed(0.05, 0.003) == pytest.approx(0.5 * 50 / 3)
+    assert holding.thread_friction_needed(0.05, 0.05, math.pi / 2) == pytest.approx(1.0)
     with pytest.raises(ValueError, match="thread_radius"):
-        sag.thread_friction_needed(0.05, 0.0)
+        holding.thread_friction_needed(0.05, 0.0)
     with pytest.raises(ValueError, match="flank_half_angle"):
-        sag.thread_friction_needed(0.05, 0.05, 0.0)
+        holding.thread_friction_needed(0.05, 0.05, 0.0)
 
 
 def test_pd_offsets_are_load_over_p_in_each_unit():
@@ -46,7 +46,7 @@ def test_pd_offsets_are_load_over_p_in_each_unit():
 
 
 def test_mechanisms():
-    mech = sag.mechanism_study(n=3)
+    mech = holding.mechanism_study(n=3)
     assert mech.peak_load == pytest.approx(1.0725, abs=1e-3)
     assert mech.peak_load_percent == pytest.approx(100 * 1.0725 / 1.42, abs=0.1)  # Table 3's 1.42 N·m stall torque
     assert mech.thread_mu_largest_thread == pytest.approx(math.sin(math.pi / 6))  # 0.5: see the hand test above
@@ -69,7 +69,7 @@ def test_sag_study_consistent_counts_mix():
     c = f * pd.P + f * pd.D * pd.N * (z - 1) / ((1 + pd.N * dt) * z - 1)
     loop = control.feedback(c * control.c2d(control.tf([17.18], [1, 1.933, 0]), dt, "zoh"), 1)
     assert control.damp(loop, doprint=False)[1].min() == pytest.approx(0.77, abs=0.01)
-    cases = {(k.reading, k.controller): k.errors for k in sag.sag_study()}
+    cases = {(k.name, k.controller): k.errors for k in sag.sag_study()}
     mix = cases[sag.COUNTS_ON_DEGREES, "PD"]
     referee = {"horizontal": (0.26, 0.29), "diagonal": (5.5, 7.6), "vertical": (0.0, 13.7)}
     for name, (dev, end) in referee.items():

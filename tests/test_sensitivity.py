@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.motion import sag, sensitivity
+from cdpr.motion import backdriving, sag, sensitivity
 from references import quasi_static_end_percent
 
 ROBOT = cdpr.table1_robot()
@@ -67,8 +67,8 @@ def test_horizontal_above_leaves_out_moves_that_could_not_start():
 
 def test_transmission_study_lossless_and_spur_ends_match_the_quasi_static_sag():
     gears = {"lossless": cdpr.Transmission(), "spur": cdpr.Transmission(0.4, 0.4)}
-    lossless, spur = sag.transmission_study(ROBOT, gears)
-    moves = sag.reversed_moves(ROBOT)
+    lossless, spur = backdriving.transmission_study(ROBOT, gears)
+    moves = backdriving.reversed_moves(ROBOT)
     assert set(lossless.errors) == {"horizontal", "diagonal", "vertical", "horizontal back", "diagonal back",
                                     "vertical back"}
     for name, move in moves.items():

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.motion import sag
+from cdpr.motion import backdriving, holding, hypotheses, sag
 from references import quasi_static_end_percent
 
 ROBOT = cdpr.table1_robot()
@@ -20,7 +20,7 @@ HISTORIES = ("lifting", "lowering")
 @pytest.fixture(scope="module")
 def study():
     """The transmission study of chapter 4 under each start history of cdpr.MOVE_ARRIVALS."""
-    return {a: sag.transmission_study(ROBOT, arrival=a) for a in cdpr.MOVE_ARRIVALS}
+    return {a: backdriving.transmission_study(ROBOT, arrival=a) for a in cdpr.MOVE_ARRIVALS}
 
 
 def _p_run(r, arrival, gear=SPUR, load=-10.0):
@@ -73,7 +73,7 @@ def test_continuing_and_reversing_name_each_drums_edge():
 def test_horizontal_ends_match_the_quasi_static_sag_under_each_history(study, arrival):
     """One drum lifts, one lowers; each stops on its regime's edge from its start edge (hand fsolve model; the
     gears with λ >= 0, the self-locking one's drum pushed down stops short of its balance)."""
-    moves = sag.reversed_moves(ROBOT)
+    moves = backdriving.reversed_moves(ROBOT)
     for case in study[arrival][:3]:
         lam = case.transmission.backdrive_factor
         hand = quasi_static_end_percent(moves["horizontal"], lam, arrival)
@@ -94,7 +94,7 @@ def test_the_horizontal_move_errs_more_through_every_lossy_gear(study, arrival):
     """Chapter 4: from either single-edge history one horizontal drum starts on the wrong edge, so every lossy gear
     makes the horizontal move worse than the lossless one — in the simulation and in the hand model."""
     lossless, *lossy = study[arrival]
-    h = sag.reversed_moves(ROBOT)["horizontal"]
+    h = backdriving.reversed_moves(ROBOT)["horizontal"]
     for c in lossy:
         assert c.errors["horizontal"].worst > lossless.errors["horizontal"].worst
         assert quasi_static_end_percent(h, c.transmission.backdrive_factor, arrival) > quasi_static_end_percent(h)
@@ -104,7 +104,7 @@ def test_the_history_sets_the_sign_of_the_spur_gears_effect_lowering(study):
     """Chapter 4: the vertical move down through the spur gear errs more than through the lossless gear after
     arriving lifting and less after arriving lowering; the hand model gives the same signs, and its value
     lowering (the drum starts and ends on the back-driving edge)."""
-    v = sag.reversed_moves(ROBOT)["vertical back"]
+    v = backdriving.reversed_moves(ROBOT)["vertical back"]
     lossless = study["lifting"][0].errors["vertical back"].end
     lam = study["lifting"][1].transmission.backdrive_factor
     down = {a: study[a][1].errors["vertical back"].end for a in HISTORIES}
@@ -117,7 +117,7 @@ def test_the_history_sets_the_sign_of_the_spur_gears_effect_lowering(study):
 def test_the_history_sets_the_sign_lifting_too(study):
     """Chapter 4: up, arrived lifting, the lossy gears keep the loop's overshoot past the static balance (below the
     lossless gear's end, which is the hand model's); arrived lowering they err more (the hand model agrees)."""
-    v = sag.reversed_moves(ROBOT)["vertical"]
+    v = backdriving.reversed_moves(ROBOT)["vertical"]
     lossless = study["lifting"][0].errors["vertical"].end
     assert lossless == pytest.approx(quasi_static_end_percent(v), abs=1.0)
     for lift, low in zip(study["lifting"][1:], study["lowering"][1:], strict=True):
@@ -141,6 +141,6 @@ def test_the_effector_alone_still_contradicts_the_paper(mass):
 def test_the_lambda_hypothesis_takes_the_most_favourable_history():
     """The back-driving hypothesis's best is the smallest worst error over λ and every history; the vertical move
     up, lifting, sets it (≥ the 43 % of chapter 4), far above 3 %."""
-    hyp = {h.name.split(":")[0]: h for h in sag.paper_hypotheses(ROBOT, sag.mechanism_study(ROBOT, n=2))}
+    hyp = {h.name.split(":")[0]: h for h in hypotheses.paper_hypotheses(ROBOT, holding.mechanism_study(ROBOT, n=2))}
     lam = hyp["a gear that back-drives less"]
     assert lam.needed is None and lam.best > 10 * PAPER_PCT

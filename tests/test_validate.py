@@ -110,11 +110,11 @@ def test_real_array_checks_every_element():
 #: Records the package builds from its own computations (results, not inputs): their fields are not checked
 #: (some hold ``inf`` on purpose, e.g. a settling time "not settled").
 RECORDS = {
-    "Workspace", "StretchMap", "SizingResult", "MotorCheck", "DynamicSizing", "DynamicSweep", "Reading",
+    "Workspace", "StretchMap", "SizingResult", "MotorCheck", "MotorChecks", "DynamicSizing", "DynamicSweep", "Reading",
     "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopMetrics", "TunedController",
     "PatternSignal", "Performance", "SyncResult", "PairSpread", "StepGap", "UnitReadingLoop", "UnitSystemCheck",
     "MethodLoop", "MethodSteps", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
-    "ResidualCloser", "ReflectedDynamics", "Hypothesis", "DeadTimeModel", "Parameter", "OutOfReach",
+    "ResidualCloser", "ReflectedDynamics", "PrototypeHypothesis", "DeadTimeModel", "Parameter", "OutOfReach",
 }
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate
@@ -245,6 +245,9 @@ VALID = {
     "load_effects": lambda: {"mass": 1.0},
     "drum_load_range": lambda: {"mass": 1.0},
     "pd_offsets": lambda: {"mass": 1.0},
+    "payload_mass": lambda: {"mass": 1.0},
+    "motor_checks": lambda: {"sizing": cdpr.size_actuators()},
+    "stretched_path": lambda: {"robot": cdpr.table1_robot(), "path": [[0.6, 0.64], [0.2, 0.2]], "mass": 1.0},
     "placement_sensitivity": lambda: {"nx": 1, "ny": 1, "directions": ("right",)},
     "thread_friction_needed": lambda: {"drum_radius": 0.02, "thread_radius": 0.01},
     "mechanism_study": lambda: {"n": 2},

@@ -20,7 +20,7 @@ and an encoder count.
 from __future__ import annotations
 
 import math
-from typing import overload
+from typing import Any, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -81,6 +81,8 @@ def _times(x: ArrayLike, factor: float) -> float | NDArray[np.float64]:
 
 @overload
 def m_to_mm(m: float) -> float: ...
+@overload
+def m_to_mm(m: NDArray[np.floating[Any]]) -> NDArray[np.float64]: ...
 @overload
 def m_to_mm(m: ArrayLike) -> float | NDArray[np.float64]: ...
 def m_to_mm(m: ArrayLike) -> float | NDArray[np.float64]:

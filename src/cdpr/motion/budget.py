@@ -27,6 +27,7 @@ from numpy.typing import NDArray
 
 from ..control.drive import DriveParams
 from ..control.pid import paper_controllers
+from ..control.transmission import Transmission
 from ..identification.dc_motor import load_input, model_inertia
 from ..model.elasticity import NYLON_LINE
 from ..model.robot import Robot, payload_mass, table1_robot
@@ -44,7 +45,7 @@ __all__ = [
     "Effect",
     "load_effects",
     "drum_load_range",
-    "BudgetTerm",
+    "MoveCase",
     "error_budget",
 ]
 
@@ -221,21 +222,44 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
 
 
 @dataclass(frozen=True)
-class BudgetTerm:
-    """One error term of chapters 4–5, sized on each move.
+class MoveCase:
+    """One case of a study on the paper's moves, a row of its table: the moves' errors under it.
+
+    The error budget (:func:`error_budget`), the sag under each reading (:func:`cdpr.motion.sag.sag_study`) and
+    the gears (:func:`cdpr.motion.backdriving.transmission_study`) each give a list of them.
 
     Attributes
     ----------
-    term : str
+    name : str
+        The case as its table names it: the error term, the reading of eqs. 11–12, or the gear.
     errors : dict
-        Move name → :class:`MoveError` (% of length) of the term alone (or of all of them together).
+        Move name → :class:`MoveError` (% of length) under the case.
     paper : str
-        Where the paper names the term ("no" if nowhere).
+        Where the paper names the case ("no" if nowhere, "—" for a combination); "" if its study does not say.
+    controller : str
+        The Table 4 controller ("PD", "PI" or "PID") of a sag case; "" otherwise.
+    arrival : str
+        The drums' start history of a gear's case (:data:`cdpr.MOVE_ARRIVALS`); "" otherwise.
+    transmission : cdpr.Transmission or None
+        The gear of a gear's case; None otherwise.
     """
 
-    term: str
+    name: str
     errors: dict
-    paper: str
+    paper: str = ""
+    controller: str = ""
+    arrival: str = ""
+    transmission: Transmission | None = None
+
+    @property
+    def worst(self) -> float:
+        """The largest error over the moves (%)."""
+        return max(e.worst for e in self.errors.values())
+
+    @property
+    def within(self) -> bool:
+        """Whether every move stays within the paper's 3 % (deviation and end point)."""
+        return self.worst <= PAPER.value("trajectories.max_deviation_percent")
 
 
 def _stretched(robot: Robot, result: MoveResult | None, move: Move) -> MoveError:
@@ -247,7 +271,7 @@ def _stretched(robot: Robot, result: MoveResult | None, move: Move) -> MoveError
                      float(percent_of_length(math.dist(share.stretched[:, -1], move.end), move.length)))
 
 
-def error_budget(robot: Robot | None = None) -> list[BudgetTerm]:
+def error_budget(robot: Robot | None = None) -> list[MoveCase]:
     """Every error term we model, each alone on each move, then all together.
 
     Terms alone: matched load-free drives (loop lag and the curved drum
@@ -273,20 +297,20 @@ def error_budget(robot: Robot | None = None) -> list[BudgetTerm]:
     together = {n: _stretched(robot, simulate_move(robot, m.start, m.end, gap=gap), m)
                 for n, m in moves.items()}
     return [
-        BudgetTerm("matched load-free drives (loop lag on curved drum paths)",
-                   {n: MoveError.of(r) for n, r in free.items()}, "no"),
-        BudgetTerm("payload load on the drums (Table 4's PD, degree reading)",
-                   {n: MoveError.of(r) for n, r in loaded.items()},
-                   "its torque in Table 2, not its effect on tracking"),
-        BudgetTerm(f"motor time gap of {gap:g} s", move_errors(robot, load=False, gap=gap), "§3.3.4, §4"),
-        BudgetTerm("cable stretch (assumed 0.5 mm nylon line)",
-                   {n: _stretched(robot, None, m) for n, m in moves.items()}, "§4 (elongation)"),
-        BudgetTerm("discretisation (encoder counts, 10 ms sampling)",
-                   {n: MoveError(abs(free[n].max_deviation_percent - fine[n].deviation),
-                                 abs(free[n].final_error_percent - fine[n].end)) for n in moves},
-                   "§3.3.3 (encoder resolution)"),
-        BudgetTerm(f"load and the {gap:g} s gap", move_errors(robot, gap=gap), "—"),
-        BudgetTerm("load and the stretch (along the loaded path)",
-                   {n: _stretched(robot, loaded[n], m) for n, m in moves.items()}, "—"),
-        BudgetTerm(f"all together (load, {gap:g} s gap, stretch, discretisation)", together, "—"),
+        MoveCase("matched load-free drives (loop lag on curved drum paths)",
+                 {n: MoveError.of(r) for n, r in free.items()}, "no"),
+        MoveCase("payload load on the drums (Table 4's PD, degree reading)",
+                 {n: MoveError.of(r) for n, r in loaded.items()},
+                 "its torque in Table 2, not its effect on tracking"),
+        MoveCase(f"motor time gap of {gap:g} s", move_errors(robot, load=False, gap=gap), "§3.3.4, §4"),
+        MoveCase("cable stretch (assumed 0.5 mm nylon line)",
+                 {n: _stretched(robot, None, m) for n, m in moves.items()}, "§4 (elongation)"),
+        MoveCase("discretisation (encoder counts, 10 ms sampling)",
+                 {n: MoveError(abs(free[n].max_deviation_percent - fine[n].deviation),
+                               abs(free[n].final_error_percent - fine[n].end)) for n in moves},
+                 "§3.3.3 (encoder resolution)"),
+        MoveCase(f"load and the {gap:g} s gap", move_errors(robot, gap=gap), "—"),
+        MoveCase("load and the stretch (along the loaded path)",
+                 {n: _stretched(robot, loaded[n], m) for n, m in moves.items()}, "—"),
+        MoveCase(f"all together (load, {gap:g} s gap, stretch, discretisation)", together, "—"),
     ]

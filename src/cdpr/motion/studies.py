@@ -57,7 +57,7 @@ class GapSweep:
     @property
     def max_deviation_percent(self) -> np.ndarray:
         """In % of each move's length, shape (m, k)."""
-        return percent_of_length(self.max_deviation, self.lengths[:, None])
+        return np.asarray(percent_of_length(self.max_deviation, self.lengths[:, None]))
 
     def of(self, name: str) -> np.ndarray:
         """Row of ``max_deviation`` (m) for one move.

@@ -164,7 +164,7 @@ class SizingInput:
             (:attr:`placement`): "floor-line" under ``"paper"``, h/2 lower than "inside".
         """
         robot = robot or self.robot()
-        placement = self.placement if placement is None else one_of("placement", placement, PLACEMENTS)
+        placement = self.placement if placement is None else str(one_of("placement", placement, PLACEMENTS))
         size = self.workspace_length, self.workspace_height, placement
         return (np.array(robot.desired_to_frame(self.x_initial, self.y_initial, *size)),
                 np.array(robot.desired_to_frame(self.x_final, self.y_final, *size)))

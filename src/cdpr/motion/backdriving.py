@@ -1,0 +1,87 @@
+"""Back-driving: the paper's moves lifting and lowering the payload through gears that back-drive well, poorly or
+not at all (:class:`cdpr.Transmission`, ch. 4–5).
+
+- :func:`reversed_moves`: the three moves and the same run backwards;
+- :func:`transmission_gears`: the gears studied;
+- :func:`transmission_study`: every move loaded through each gear, from one start history of the drums.
+"""
+
+from __future__ import annotations
+
+from .._validate import one_of
+from ..control.drive import DriveParams
+from ..control.transmission import Transmission
+from ..identification.synthetic import MotorParameters
+from ..model.robot import Robot, table1_robot
+from .budget import MoveCase, MoveError
+from .moves import Move, paper_moves
+from .simulation import MOVE_ARRIVALS, simulate_move
+
+__all__ = [
+    "reversed_moves",
+    "transmission_gears",
+    "transmission_study",
+]
+
+
+def reversed_moves(robot: Robot | None = None) -> dict[str, Move]:
+    """The paper's three moves (lifting or level) and the same three run backwards (lowering or level).
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+
+    Returns
+    -------
+    dict
+        ``"horizontal"``, ``"diagonal"``, ``"vertical"`` (as :func:`cdpr.paper_moves`) and the same names with
+        ``" back"`` → :class:`cdpr.Move`.
+    """
+    moves = paper_moves(robot)
+    return {**moves, **{f"{n} back": Move(f"{n} back", m.end, m.start) for n, m in moves.items()}}
+
+
+def transmission_gears() -> dict[str, Transmission]:
+    """The gears of :func:`transmission_study`, by name.
+
+    η_d is chapter 3.3.1's efficiency ``k_t / k_e`` of the datasheet motor
+    (:meth:`cdpr.MotorParameters.from_datasheet`); the back-driving efficiencies are
+    assumptions: as efficient as driving, at the self-locking limit, and self-locking.
+    """
+    m = MotorParameters.from_datasheet()
+    eta = m.torque_constant / m.back_emf_constant
+    return {"lossless both ways (the default)": Transmission(),
+            f"spur gear, η_d = η_b = {eta:.2f}": Transmission(eta, eta),
+            f"self-locking limit, η_d = {eta:.2f}, η_b = 0": Transmission(eta, 0.0),
+            f"self-locking, η_d = {eta:.2f}, η_b = -0.5": Transmission(eta, -0.5)}
+
+
+def transmission_study(robot: Robot | None = None, transmissions: dict[str, Transmission] | None = None,
+                       arrival: str = "lifting") -> list[MoveCase]:
+    """Every move of :func:`reversed_moves` loaded through each gear (Table 4's PD, degree reading).
+
+    Each gear's case is a :class:`cdpr.motion.budget.MoveCase` named by the gear, with its ``transmission`` and
+    ``arrival``.
+
+    A lossy gear holds the start anywhere in its band, so the result depends on the drums' last motion before
+    each move (``arrival``, :data:`cdpr.MOVE_ARRIVALS`); the lossless gear's does not.
+
+    Parameters
+    ----------
+    robot : Robot, optional
+        Defaults to :func:`cdpr.table1_robot`.
+    transmissions : dict, optional
+        Name → :class:`cdpr.Transmission`; default :func:`transmission_gears`.
+    arrival : str
+        The start history of every move: "lifting" (default: both drums arrived against the load, at the
+        gear's driving edge), "lowering", "continuing" or "reversing" (:func:`cdpr.simulate_move`).
+    """
+    robot = robot or table1_robot()
+    transmissions = transmission_gears() if transmissions is None else transmissions
+    one_of("arrival", arrival, MOVE_ARRIVALS)
+    moves = reversed_moves(robot)
+    return [MoveCase(name, {n: MoveError.of(simulate_move(robot, m.start, m.end, arrival=arrival,
+                                                          drive=DriveParams(transmission=gear)))
+                            for n, m in moves.items()}, arrival=arrival, transmission=gear)
+            for name, gear in transmissions.items()]
