@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.motion import backdriving, sag, sensitivity
+from cdpr.motion import backdriving, hypotheses, sensitivity
 from references import quasi_static_end_percent
 
 ROBOT = cdpr.table1_robot()
@@ -82,6 +82,6 @@ def test_transmission_study_lossless_and_spur_ends_match_the_quasi_static_sag():
 
 def test_threshold_finds_a_hand_root():
     """worst(v) = 10 v falls to 3 % at v = 0.3, scanning down from 1."""
-    needed, best = sag._threshold(lambda v: 10 * v, np.array([1.0, 0.5, 0.1]))
+    needed, best = hypotheses._threshold(lambda v: 10 * v, np.array([1.0, 0.5, 0.1]))
     assert needed == pytest.approx(0.3, rel=1e-3) and best == pytest.approx(1.0)
-    assert sag._threshold(lambda v: 10 + v, np.array([1.0, 0.0])) == (None, 10.0)
+    assert hypotheses._threshold(lambda v: 10 + v, np.array([1.0, 0.0])) == (None, 10.0)

@@ -1,7 +1,7 @@
 """How the loaded moves' errors depend on the move and the robot: placement, direction, duration, payload, P (ch. 4).
 
 Chapter 4's loaded errors are those of three moves at one placement. Here
-every move is one of :data:`DIRECTIONS` — the paper's horizontal and
+every move is one of :data:`MOVE_TRAVELS` — the paper's horizontal and
 vertical 200 mm moves and its 100 mm + 100 mm diagonal, each way — with its
 midpoint on a grid over the desired workspace (:func:`placement_sensitivity`),
 or at the workspace's centre with one parameter changed
@@ -35,20 +35,20 @@ from .moves import Move, workspace_centre
 from .simulation import simulate_move
 
 __all__ = [
-    "DIRECTIONS",
+    "MOVE_TRAVELS",
     "MEASURES",
     "move_through",
     "Sensitivity",
     "placement_sensitivity",
-    "PARAMETERS",
+    "SENSITIVITY_PARAMETERS",
     "parameter_sensitivity",
-    "STUDY_VALUES",
+    "SENSITIVITY_VALUES",
     "sensitivity_study",
 ]
 
 #: Direction name → (dx, dy) travel (m): the paper's 200 mm horizontal and vertical moves and its
 #: 100 mm + 100 mm diagonal, each way.
-DIRECTIONS = {"right": (0.2, 0.0), "left": (-0.2, 0.0), "up": (0.0, 0.2), "down": (0.0, -0.2),
+MOVE_TRAVELS = {"right": (0.2, 0.0), "left": (-0.2, 0.0), "up": (0.0, 0.2), "down": (0.0, -0.2),
               "up-right": (0.1, 0.1), "down-left": (-0.1, -0.1), "up-left": (-0.1, 0.1), "down-right": (0.1, -0.1)}
 
 _HORIZONTAL, _VERTICAL = ("right", "left"), ("up", "down")
@@ -58,17 +58,17 @@ MEASURES = ("deviation", "end", "both")
 
 
 def move_through(midpoint: Sequence[float], direction: str) -> Move:
-    """The move of :data:`DIRECTIONS` ``direction`` whose midpoint is ``midpoint``.
+    """The move of :data:`MOVE_TRAVELS` ``direction`` whose midpoint is ``midpoint``.
 
     Parameters
     ----------
     midpoint : (float, float)
         (x, y) (m).
     direction : str
-        A key of :data:`DIRECTIONS`.
+        A key of :data:`MOVE_TRAVELS`.
     """
-    one_of("direction", direction, tuple(DIRECTIONS))
-    (x, y), (dx, dy) = midpoint, DIRECTIONS[direction]
+    one_of("direction", direction, tuple(MOVE_TRAVELS))
+    (x, y), (dx, dy) = midpoint, MOVE_TRAVELS[direction]
     return Move(direction, (x - 0.5 * dx, y - 0.5 * dy), (x + 0.5 * dx, y + 0.5 * dy))
 
 
@@ -79,7 +79,7 @@ class Sensitivity:
     Attributes
     ----------
     directions : tuple of str
-        Keys of :data:`DIRECTIONS`.
+        Keys of :data:`MOVE_TRAVELS`.
     deviation, end : ndarray, shape (n_directions, ...)
         :class:`cdpr.motion.budget.MoveError`'s two errors (% of the move's length) per direction and case;
         NaN where the load at the start exceeds what the motor holds at full PWM (Table 3's stall torque).
@@ -162,7 +162,7 @@ def _errors(robot: Robot, moves: Iterable[Move], **kwargs: Any) -> tuple[list[fl
 
 
 def placement_sensitivity(robot: Robot | None = None, nx: int = 5, ny: int = 3,
-                          directions: Sequence[str] = tuple(DIRECTIONS),
+                          directions: Sequence[str] = tuple(MOVE_TRAVELS),
                           ) -> tuple[np.ndarray, np.ndarray, Sensitivity]:
     """Every direction with its midpoint on an ``nx`` × ``ny`` grid over the desired workspace, loaded.
 
@@ -176,7 +176,7 @@ def placement_sensitivity(robot: Robot | None = None, nx: int = 5, ny: int = 3,
     nx, ny : int
         Grid points across and up, each >= 1 (1: the centre line).
     directions : tuple of str
-        Keys of :data:`DIRECTIONS`.
+        Keys of :data:`MOVE_TRAVELS`.
 
     Returns
     -------
@@ -190,7 +190,7 @@ def placement_sensitivity(robot: Robot | None = None, nx: int = 5, ny: int = 3,
     x0, x1, y0, y1 = robot.desired_workspace(PAPER.value("sizing_input.workspace_length"),
                                              PAPER.value("sizing_input.workspace_height"))
     cx, cy = workspace_centre(robot)
-    margin = max(max(abs(dx), abs(dy)) for dx, dy in DIRECTIONS.values()) / 2
+    margin = max(max(abs(dx), abs(dy)) for dx, dy in MOVE_TRAVELS.values()) / 2
     xs = np.linspace(x0 + margin, x1 - margin, nx) if nx > 1 else np.array([cx])
     ys = np.linspace(y0 + margin, y1 - margin, ny) if ny > 1 else np.array([cy])
     dev, end = np.empty((len(directions), ny, nx)), np.empty((len(directions), ny, nx))
@@ -201,15 +201,15 @@ def placement_sensitivity(robot: Robot | None = None, nx: int = 5, ny: int = 3,
 
 
 #: Parameters :func:`parameter_sensitivity` varies: name → unit.
-PARAMETERS = {"duration": "s", "mass": "kg", "P": "× Table 4's P"}
+SENSITIVITY_PARAMETERS = {"duration": "s", "mass": "kg", "P": "× Table 4's P"}
 
-#: The values chapter 4 varies each of :data:`PARAMETERS` over (and chapter 5 counts): name → values.
-STUDY_VALUES = {"duration": (1.0, 2.0, 4.0, 8.0), "mass": (0.25, 0.5, 1.0, 1.25), "P": (0.5, 1.0, 2.0, 4.0, 8.0)}
+#: The values chapter 4 varies each of :data:`SENSITIVITY_PARAMETERS` over (and chapter 5 counts): name → values.
+SENSITIVITY_VALUES = {"duration": (1.0, 2.0, 4.0, 8.0), "mass": (0.25, 0.5, 1.0, 1.25), "P": (0.5, 1.0, 2.0, 4.0, 8.0)}
 
 
 def sensitivity_study(robot: Robot | None = None) -> dict[str, Sensitivity]:
     """Chapter 4's sensitivity cases: ``"placements"`` (:func:`placement_sensitivity`'s default grid) and each of
-    :data:`STUDY_VALUES` (:func:`parameter_sensitivity`), every direction.
+    :data:`SENSITIVITY_VALUES` (:func:`parameter_sensitivity`), every direction.
 
     Parameters
     ----------
@@ -223,31 +223,31 @@ def sensitivity_study(robot: Robot | None = None) -> dict[str, Sensitivity]:
     """
     robot = robot or table1_robot()
     return {"placements": placement_sensitivity(robot)[2],
-            **{name: parameter_sensitivity(name, values, robot) for name, values in STUDY_VALUES.items()}}
+            **{name: parameter_sensitivity(name, values, robot) for name, values in SENSITIVITY_VALUES.items()}}
 
 
 def parameter_sensitivity(parameter: str, values: ArrayLike, robot: Robot | None = None,
-                          directions: Sequence[str] = tuple(DIRECTIONS)) -> Sensitivity:
+                          directions: Sequence[str] = tuple(MOVE_TRAVELS)) -> Sensitivity:
     """Every direction through the desired workspace's centre, loaded, with one parameter at each value.
 
     Parameters
     ----------
     parameter : str
-        A key of :data:`PARAMETERS`: the move's ``"duration"`` (s), the effector's ``"mass"`` with its payload
-        (kg), or Table 4's ``"P"`` as a multiple (D and N kept).
+        A key of :data:`SENSITIVITY_PARAMETERS`: the move's ``"duration"`` (s), the effector's ``"mass"`` with its
+        payload (kg), or Table 4's ``"P"`` as a multiple (D and N kept).
     values : array_like
         The values, each > 0.
     robot : Robot, optional
         Defaults to :func:`cdpr.table1_robot`.
     directions : tuple of str
-        Keys of :data:`DIRECTIONS`.
+        Keys of :data:`MOVE_TRAVELS`.
 
     Returns
     -------
     Sensitivity
         Errors of shape (n_directions, n_values).
     """
-    one_of("parameter", parameter, tuple(PARAMETERS))
+    one_of("parameter", parameter, tuple(SENSITIVITY_PARAMETERS))
     values = np.atleast_1d(real_array("values", values, lo=0.0, lo_open=True))
     robot = robot or table1_robot()
     moves = [move_through(workspace_centre(robot), d) for d in directions]
@@ -258,7 +258,7 @@ def parameter_sensitivity(parameter: str, values: ArrayLike, robot: Robot | None
 
 
 def _setting(parameter: str, value: float) -> dict:
-    """:func:`cdpr.simulate_move`'s keyword arguments for one value of one of :data:`PARAMETERS`."""
+    """:func:`cdpr.simulate_move`'s keyword arguments for one value of one of :data:`SENSITIVITY_PARAMETERS`."""
     if parameter == "P":
         pd = paper_gains()["PD"]
         return {"controller": pid_tf(PIDGains(P=value * pd.P, I=0.0, D=pd.D, N=pd.N), PAPER_DT)}

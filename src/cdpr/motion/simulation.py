@@ -69,7 +69,7 @@ from .._validate import non_negative, one_of, positive, real, real_array
 from ..control.drive import ARRIVALS, DriveLoop, DriveParams, DriveResult
 from ..control.pid import paper_controllers
 from ..identification.dc_motor import Motor, load_input, paper_motor
-from ..model.kinematics import forward_kinematics, inverse_kinematics
+from ..model.kinematics import forward_kinematics, inverse_kinematics, joint_angles
 from ..model.robot import Robot, payload_mass, table1_robot
 from ..model.statics import GRAVITY, load_torques_at_lengths
 from ..model.trajectory import TIME_LAWS, straight_path
@@ -211,8 +211,7 @@ def _angles(robot: Robot, start: tuple[float, float], end: tuple[float, float], 
     """The straight path under ``time_law`` at ``t`` (m, shape (2, n)), its acceleration (m/s²) and the drum
     angles it needs (rad, shape (2, n), eq. 2 from ``start``)."""
     pos, _, acc = straight_path(start, end, duration, t, time_law)
-    l0 = np.asarray(inverse_kinematics(robot, *start))[:, None]
-    return pos, acc, (np.stack(inverse_kinematics(robot, *pos)) - l0) / robot.pulley_radius
+    return pos, acc, np.stack(joint_angles(robot, pos[0], pos[1], *start))
 
 
 def _pose(robot: Robot, start: tuple[float, float], q: NDArray[np.float64]) -> NDArray[np.float64]:
