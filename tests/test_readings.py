@@ -60,9 +60,9 @@ def test_residual_closers_against_the_proportionalities():
     assert {(c.name, c.closes): c.value for c in closers} == pytest.approx(expected, rel=1e-7)
     assert 0.008 < expected["effector mass added to the payload", "torque"] < 0.010  # about 9 g
     for c in closers:
-        assert getattr(c.reading, "speed_rpm" if c.closes == "speed" else "torque") == pytest.approx(
+        assert getattr(c, "speed_rpm" if c.closes == "speed" else "torque") == pytest.approx(
             rpm_p if c.closes == "speed" else tau_p, rel=1e-9)
     # No single change closes both: the radius trades one residual for the other.
-    by = {(c.name, c.closes): c.reading for c in closers}
+    by = {(c.name, c.closes): c for c in closers}
     assert by["pulley radius", "torque"].speed_rpm / rpm_p - 1 < -0.01
     assert by["effector mass added to the payload", "torque"].speed_rpm == pytest.approx(PAPER_RPM, rel=1e-9)

@@ -114,7 +114,7 @@ RECORDS = {
     "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopMetrics", "TunedController",
     "PatternSignal", "Performance", "SyncResult", "PairSpread", "StepGap", "UnitReadingLoop", "UnitSystemCheck",
     "MethodLoop", "MethodSteps", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
-    "ResidualCloser", "ReflectedDynamics", "PrototypeHypothesis", "DeadTimeModel", "Parameter", "OutOfReach",
+    "ReflectedDynamics", "PrototypeHypothesis", "DeadTimeModel", "Parameter", "OutOfReach",
 }
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate

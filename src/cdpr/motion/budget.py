@@ -28,7 +28,7 @@ from numpy.typing import NDArray
 from ..control.drive import DriveParams
 from ..control.pid import paper_controllers
 from ..control.transmission import Transmission
-from ..identification.dc_motor import load_input, model_inertia
+from ..identification.dc_motor import model_inertia
 from ..model.elasticity import NYLON_LINE
 from ..model.robot import Robot, payload_mass, table1_robot
 from ..model.statics import GRAVITY, drum_load_torques
@@ -141,7 +141,7 @@ class Effect:
     measure : str
         What the sizes are, with their unit.
     sizes : dict
-        Move name → size.
+        Move name → size (a number, or the ``(smallest, largest)`` pair of a range); empty if unknown.
     modelled : str
         How (or whether) chapter 4's simulation includes it.
     paper : str
@@ -154,11 +154,25 @@ class Effect:
     modelled: str
     paper: str
 
+    def cell(self, move: str) -> float | str:
+        """The size on ``move`` as a table cell: the number, a range as "smallest–largest" (2 decimals), or "—"
+        if unknown.
+
+        Parameters
+        ----------
+        move : str
+            A move's name.
+        """
+        size = self.sizes.get(move)
+        if size is None:
+            return "—"
+        return f"{size[0]:.2f}–{size[1]:.2f}" if isinstance(size, tuple) else size
+
 
 def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[str, Effect]:
     """Every force and effect on the drums and the effector, sized on the paper's three moves (2 s, quintic).
 
-    Sizes: the drum load from gravity (tension × radius, N·m, and as PWM %);
+    Sizes: the drum load from gravity (tension × radius, smallest and largest, N·m);
     the effector's ``m a`` against its weight; the identified drive inertia
     ``J q̈`` and the effector's ``m r²`` against ``J``; the change of the
     cable stretch across each move; one encoder count and one 10 ms sample
@@ -190,10 +204,8 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
     fine = move_errors(robot, load=False, drive=DriveParams.linear(0.001), controller=paper_controllers(0.001)["PD"])
     sampled = move_errors(robot, load=False, drive=DriveParams.linear())
     peak_qdd = {n: float(np.abs(np.diff(res.q_reference, 2, axis=1)).max()) / res.t[1] ** 2 for n, res in free.items()}
-    gravity = {n: f"{lo:.2f}–{hi:.2f} ({float(load_input(lo)):.0f}–{float(load_input(hi)):.0f} %)"
-               for n, (lo, hi) in load.items()}
     return {
-        "gravity": Effect("gravity: tension × drum radius", "drum load, N·m (PWM %)", gravity,
+        "gravity": Effect("gravity: tension × drum radius", "drum load, smallest–largest, N·m", load,
                           "yes: the load of cdpr.simulate_move", "Table 2's 1.3741 N·m is this torque (for the "
                           "sizing); its effect on tracking is not discussed"),
         "effector_inertia": Effect("effector inertia m·a", "peak m a / m g, %",
@@ -210,7 +222,7 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
                                 {n: round(m_to_mm(stretch_share(robot, res, mass, NYLON_LINE).stretch), 9)
                                  for n, res in free.items()},
                                 "separately (cdpr.stretch_share), rigid cables in the drives", "§4 (elongation)"),
-        "friction": Effect("gear losses, friction, dead band", "unknown", dict.fromkeys(moves, "—"),
+        "friction": Effect("gear losses, friction, dead band", "unknown", {},
                            "no (lossless gear, zero dead band); see the mechanism study",
                            "no friction; §3.3.3 gear backlash, §5 drum-thread backlash"),
         "encoder_quantisation": Effect("encoder quantisation (0.080°)", "deviation change, % of length",

@@ -27,27 +27,38 @@ from ..units import rad_s_to_rpm, rpm_to_rad_s, w_to_hp
 from .actuators import _drum_speeds_on_move, size_actuators
 from .inputs import SizingInput
 
-__all__ = ["Reading", "table2_readings", "ResidualCloser", "table2_residual_closers"]
+__all__ = ["Reading", "table2_readings", "table2_residual_closers"]
 
 
 @dataclass(frozen=True)
 class Reading:
-    """One candidate reading of how the paper's program gets Table 2.
+    """One candidate reading of how the paper's program gets Table 2, or one input change of the default reading
+    that lands one output on Table 2 (:func:`table2_residual_closers`).
 
     Attributes
     ----------
     name : str
+        The reading, or what the input change changes.
     description : str
     torque : float
         (N·m).
     speed : float
         (rad/s).
+    closes : str
+        Of an input change: ``"torque"`` or ``"speed"``, the Table 2 output it lands on; "" for a reading.
+    value : float or None
+        Of an input change: the input's value that does it, in :attr:`unit`; None for a reading.
+    unit : str
+        Of :attr:`value`.
     """
 
     name: str
     description: str
     torque: float
     speed: float
+    closes: str = ""
+    value: float | None = None
+    unit: str = ""
 
     @property
     def speed_rpm(self) -> float:
@@ -117,36 +128,13 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
     ]
 
 
-@dataclass(frozen=True)
-class ResidualCloser:
-    """One input change that puts one output of the default reading exactly on Table 2.
-
-    Attributes
-    ----------
-    name : str
-        What is changed.
-    closes : str
-        ``"torque"`` or ``"speed"``: the Table 2 output it lands on.
-    value : float
-        The input's value that does it, in ``unit``.
-    unit : str
-    reading : Reading
-        Both outputs with the change (the other output shows what it costs).
-    """
-
-    name: str
-    closes: str
-    value: float
-    unit: str
-    reading: Reading
-
-
-def table2_residual_closers(inp: SizingInput | None = None) -> list[ResidualCloser]:
+def table2_residual_closers(inp: SizingInput | None = None) -> list[Reading]:
     """What single input change the default reading would need to land on Table 2's torque or speed.
 
     Each value is a root (:func:`scipy.optimize.brentq`) of
     :func:`cdpr.size_actuators` under the ``"paper"`` reading minus
-    Table 2's value: an effector mass added to the payload, g, and the pulley
+    Table 2's value (each a :class:`Reading` with ``closes``, ``value`` and ``unit``; its two outputs show
+    what the change costs the other): an effector mass added to the payload, g, and the pulley
     radius for the torque; the pulley radius and the move time for the
     speed (the mass and g do not enter the speed).
 
@@ -174,6 +162,5 @@ def table2_residual_closers(inp: SizingInput | None = None) -> list[ResidualClos
         value = float(brentq(lambda v, sized=sized, closes=closes: getattr(sized(v), closes) - target[closes],
                              lo, hi, xtol=1e-12))
         res = sized(value)
-        out.append(ResidualCloser(name, closes, value, unit,
-                                  Reading(name, f"{name} = {value:.6g} {unit}", res.torque, res.speed)))
+        out.append(Reading(name, f"{name} = {value:.6g} {unit}", res.torque, res.speed, closes, value, unit))
     return out
