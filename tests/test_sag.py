@@ -75,3 +75,9 @@ def test_sag_study_consistent_counts_mix():
     for name, (dev, end) in referee.items():
         assert mix[name].deviation == pytest.approx(dev, abs=0.1) and mix[name].end == pytest.approx(end, abs=0.1)
     assert mix["vertical"].end == pytest.approx(cases["encoder counts", "PD"]["vertical"].end, abs=0.05)
+
+
+def test_sag_readings_are_control_unit_readings_per_revolution():
+    """rpm·s = 6°: 360/6 = 60 a revolution; degrees 360; encoder counts the paper's 4480 (eq. 10)."""
+    assert [sag._plant_units_per_rev(r) for r in sag.SAG_READINGS] == [60.0, 360.0, 4480.0]
+    assert set(sag.SAG_READINGS.values()) <= set(cdpr.UNIT_READINGS)

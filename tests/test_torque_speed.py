@@ -93,7 +93,7 @@ def test_invalid_motor(kwargs, name):
         cdpr.MotorSpec(**kwargs)
 
 
-def test_check_motor_rejects_nan():
+def test_motor_check_rejects_nan():
     with pytest.raises(ValueError, match="finite"):
         cdpr.motor_check(cdpr.MotorSpec(1.0, 1.0), math.nan, 0.0)
 

@@ -29,7 +29,6 @@ from .budget import MoveCase, _load_range, move_errors
 
 __all__ = [
     "SAG_READINGS",
-    "plant_units_per_rev",
     "EFFECTOR_ALONE",
     "COUNTS_ON_DEGREES",
     "pd_offsets",
@@ -52,7 +51,7 @@ SAG_READINGS = {"rpm": "rpm·s = 6°, plant in degrees (mixed: controller litera
 COUNTS_ON_DEGREES = "degrees, Table 4's gains per encoder count"
 
 
-def plant_units_per_rev(reading: str) -> float:
+def _plant_units_per_rev(reading: str) -> float:
     """The plant's position units per drum revolution under a reading of :data:`SAG_READINGS`.
 
     ``360 ×`` :data:`cdpr.UNIT_READINGS`' units per degree: 60 (rpm·s), 360 (degrees), 4480 (encoder counts).
@@ -62,10 +61,6 @@ def plant_units_per_rev(reading: str) -> float:
     reading : str
         A key of :data:`SAG_READINGS`.
 
-    Examples
-    --------
-    >>> [plant_units_per_rev(r) for r in SAG_READINGS]
-    [60.0, 360.0, 4480.0]
     """
     one_of("reading", reading, tuple(SAG_READINGS))
     return DEGREES_PER_REV * UNIT_READINGS[SAG_READINGS[reading]]
@@ -94,7 +89,7 @@ def pd_offsets(robot: Robot | None = None, mass: float | None = None, reading: s
     """
     robot = robot or table1_robot()
     mass = payload_mass(mass)
-    per_unit = RAD_PER_REV / plant_units_per_rev(reading) * (robot.pulley_radius if cable else 1.0)
+    per_unit = RAD_PER_REV / _plant_units_per_rev(reading) * (robot.pulley_radius if cable else 1.0)
     p = paper_gains()["PD"].P
     return {n: (float(load_input(lo)) / p * per_unit, float(load_input(hi)) / p * per_unit)
             for n, (lo, hi) in _load_range(robot, mass).items()}
@@ -117,7 +112,7 @@ def sag_study(robot: Robot | None = None) -> list[MoveCase]:
     """
     robot = robot or table1_robot()
     ctrls = paper_controllers()
-    cases = [MoveCase(reading, move_errors(robot, drive=DriveParams(units_per_rev=plant_units_per_rev(reading)),
+    cases = [MoveCase(reading, move_errors(robot, drive=DriveParams(units_per_rev=_plant_units_per_rev(reading)),
                                            controller=c), controller=name)
              for reading in SAG_READINGS for name, c in ctrls.items()]
     per_count = UNIT_READINGS[SAG_READINGS["encoder counts"]]  # counts per degree
