@@ -49,11 +49,10 @@ from typing import NoReturn
 
 from . import __version__
 from ._validate import positive
-from .model.robot import table1_robot
 from .model.trajectory import TIME_LAWS
 from .sizing.actuators import SizingResult, size_actuators
 from .sizing.dynamics import MotorChecks, motor_checks
-from .sizing.inputs import SIZING_READINGS, SizingInput
+from .sizing.inputs import SIZING_READINGS, SizingInput, table1_robot
 from .sizing.torque_speed import MotorSpec
 from .units import m_to_mm, rad_s_to_rpm, rpm_to_rad_s
 from .video.accuracy import deviation_uncertainty

@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 from .._validate import non_negative, one_of, positive, real
 from ..paper import PAPER
 
-__all__ = ["Robot", "min_dimension_factor", "PLACEMENTS", "table1_robot", "payload_mass"]
+__all__ = ["Robot", "min_dimension_factor", "PLACEMENTS", "payload_mass"]
 
 
 #: Where a desired workspace of effector centres sits vertically in its frame
@@ -250,15 +250,6 @@ def min_dimension_factor(length: float, height: float, effector_width: float, ef
     effector_width = positive("effector_width", effector_width, "m")
     effector_height = positive("effector_height", effector_height, "m")
     return max(1.0 + effector_width / length, 1.0 + effector_height / height)
-
-
-def table1_robot() -> Robot:
-    """The paper's robot, built from its Table 1 inputs (``cdpr.PAPER['sizing_input.*']``)
-    with :meth:`Robot.from_workspace`: W = 1.42 × 0.9 m, H = 1.42 × 0.3 m."""
-    v = PAPER.value
-    return Robot.from_workspace(v("sizing_input.workspace_length"), v("sizing_input.workspace_height"),
-                                v("sizing_input.effector_width"), v("sizing_input.effector_height"),
-                                v("sizing_input.dimension_factor"), v("sizing_input.pulley_radius"))
 
 
 def payload_mass(mass: float | None = None) -> float:

@@ -12,7 +12,8 @@ from .._validate import one_of
 from ..control.drive import DriveParams
 from ..control.transmission import Transmission
 from ..identification.synthetic import MotorParameters
-from ..model.robot import Robot, table1_robot
+from ..model.robot import Robot
+from ..sizing.inputs import table1_robot
 from .budget import MoveCase, MoveError
 from .moves import Move, paper_moves
 from .simulation import MOVE_ARRIVALS, simulate_move

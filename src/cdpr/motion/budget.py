@@ -30,10 +30,11 @@ from ..control.pid import paper_controllers
 from ..control.transmission import Transmission
 from ..identification.dc_motor import model_inertia
 from ..model.elasticity import NYLON_LINE
-from ..model.robot import Robot, payload_mass, table1_robot
+from ..model.robot import Robot, payload_mass
 from ..model.statics import GRAVITY, drum_load_torques
 from ..model.trajectory import quintic_peaks, straight_path
 from ..paper import PAPER
+from ..sizing.inputs import table1_robot
 from ..units import m_to_mm
 from .moves import MOVE_DURATION, Move, paper_moves, percent_of_length
 from .simulation import MoveResult, simulate_move

@@ -20,8 +20,9 @@ from .._validate import integer, positive, real
 from ..control.drive import DriveParams
 from ..control.pid import PIDGains, paper_gains, pid_tf
 from ..identification.dc_motor import load_input
-from ..model.robot import Robot, payload_mass, table1_robot
+from ..model.robot import Robot, payload_mass
 from ..paper import PAPER
+from ..sizing.inputs import table1_robot
 from ..units import PAPER_DT
 from .budget import _load_range, move_errors
 

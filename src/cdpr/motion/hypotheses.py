@@ -20,7 +20,8 @@ from ..control.drive import DriveParams
 from ..control.pid import PIDGains, paper_gains, pid_tf
 from ..control.transmission import Transmission
 from ..identification.synthetic import MotorParameters
-from ..model.robot import Robot, payload_mass, table1_robot
+from ..model.robot import Robot, payload_mass
+from ..sizing.inputs import table1_robot
 from ..units import PAPER_DT
 from .budget import move_errors
 from .holding import Mechanisms, _percent, _worst, mechanism_study

@@ -30,10 +30,11 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import non_negative, real_array
-from ..model.robot import Robot, payload_mass, table1_robot
+from ..model.robot import Robot, payload_mass
 from ..model.statics import GRAVITY, cable_tensions
 from ..model.trajectory import straight_path
 from ..paper import PAPER
+from ..sizing.inputs import table1_robot
 from ..units import m_to_mm
 
 __all__ = [

@@ -23,7 +23,8 @@ from ..control.drive import DriveParams
 from ..control.pid import PIDGains, paper_controllers, paper_gains, pid_tf
 from ..control.unit_readings import UNIT_READINGS
 from ..identification.dc_motor import load_input
-from ..model.robot import Robot, payload_mass, table1_robot
+from ..model.robot import Robot, payload_mass
+from ..sizing.inputs import table1_robot
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR, RAD_PER_REV
 from .budget import MoveCase, _load_range, move_errors
 

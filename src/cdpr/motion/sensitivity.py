@@ -27,8 +27,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._validate import integer, one_of, real_array
 from ..control.pid import PIDGains, paper_gains, pid_tf
-from ..model.robot import Robot, table1_robot
+from ..model.robot import Robot
 from ..paper import PAPER
+from ..sizing.inputs import table1_robot
 from ..units import PAPER_DT
 from .budget import MoveError
 from .moves import Move, workspace_centre

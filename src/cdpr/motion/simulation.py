@@ -70,9 +70,10 @@ from ..control.drive import ARRIVALS, DriveLoop, DriveParams, DriveResult
 from ..control.pid import paper_controllers
 from ..identification.dc_motor import Motor, load_input, paper_motor
 from ..model.kinematics import forward_kinematics, inverse_kinematics, joint_angles
-from ..model.robot import Robot, payload_mass, table1_robot
+from ..model.robot import Robot, payload_mass
 from ..model.statics import GRAVITY, load_torques_at_lengths
 from ..model.trajectory import TIME_LAWS, straight_path
+from ..sizing.inputs import table1_robot
 from ..units import RAD_PER_REV
 from .moves import MOVE_DURATION, SETTLE_TIME, paper_moves, path_distance, percent_of_length
 

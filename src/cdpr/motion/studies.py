@@ -18,8 +18,9 @@ from scipy.optimize import brentq
 
 from .._validate import positive
 from ..model.elasticity import NYLON_LINE, CableStiffness, stretch_along_path
-from ..model.robot import Robot, payload_mass, table1_robot
+from ..model.robot import Robot, payload_mass
 from ..paper import PAPER
+from ..sizing.inputs import table1_robot
 from .moves import MOVE_DURATION, Move, paper_moves, path_distance, percent_of_length
 from .simulation import MoveResult, simulate_move
 

@@ -30,7 +30,6 @@ from ..identification.dc_motor import paper_motor
 from ..identification.fitting import identify_first_order
 from ..identification.stepdata import load_step_data
 from ..model.kinematics import joint_speeds, printed_inverse_jacobian
-from ..model.robot import table1_robot
 from ..motion.budget import move_errors
 from ..motion.moves import paper_moves
 from ..motion.simulation import simulate_move
@@ -38,7 +37,7 @@ from ..motion.studies import stretch_share
 from ..paper import PAPER, Comparison, compare
 from ..sizing.actuators import size_actuators
 from ..sizing.design import optimal_dimension_factor
-from ..sizing.inputs import SizingInput, table1_move
+from ..sizing.inputs import SizingInput, table1_move, table1_robot
 from ..sizing.readings import table2_readings
 from ..units import m_to_mm, rad_s_to_rpm
 from .tables import ComparisonTable

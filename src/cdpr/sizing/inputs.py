@@ -18,7 +18,7 @@ from ..model.robot import PLACEMENTS, Robot, min_dimension_factor
 from ..model.trajectory import straight_path
 from ..paper import PAPER
 
-__all__ = ["SIZING_READINGS", "SizingInput", "table1_move"]
+__all__ = ["SIZING_READINGS", "SizingInput", "table1_robot", "table1_move"]
 
 #: The named readings of the paper's sizing program (:attr:`SizingInput.reading`), the paper's first.
 SIZING_READINGS = ("paper", "corrected")
@@ -181,6 +181,12 @@ class SizingInput:
         """
         p0, p1 = self.move(robot)
         return float(min(p0[1], p1[1]) - 0.5 * self.effector_height)
+
+
+def table1_robot() -> Robot:
+    """The paper's robot: the frame the sizing program chooses for Table 1's inputs, ``SizingInput().robot()``
+    (:meth:`Robot.from_workspace`: W = 1.42 × 0.9 m, H = 1.42 × 0.3 m)."""
+    return SizingInput().robot()
 
 
 def table1_move(robot: Robot, t: ArrayLike, placement: str, time_law: str = "constant",
