@@ -7,8 +7,10 @@ radius (:func:`cdpr.drum_load_torques`). This module computes, for chapters 4 an
   effector, sized on the paper's three moves;
 - :func:`error_budget`: every error term we model, each on each move;
 - :func:`move_errors`: the two errors (:class:`MoveError`) of each move, which
-  both use, and so does :mod:`cdpr.motion.sag` (the load under each unit reading and
-  controller, and what could hold it).
+  both use, and so do :mod:`cdpr.motion.sag` (the load under each unit reading and
+  controller), :mod:`cdpr.motion.holding` (what could hold it), :mod:`cdpr.motion.backdriving`
+  and :mod:`cdpr.motion.hypotheses`;
+- :class:`MoveCase`: one case of such a study, a row of its table.
 
 "Within 3 %" is our reading of the paper's percentage (which it does not
 define): the path deviation *and* the end-point error of each move at most
