@@ -11,7 +11,7 @@ from __future__ import annotations
 from .._validate import one_of
 from ..control.drive import DriveParams
 from ..control.transmission import Transmission
-from ..identification.synthetic import MotorParameters
+from ..identification.synthetic import MotorParams
 from ..model.robot import Robot
 from ..sizing.inputs import table1_robot
 from .budget import MoveCase, MoveError
@@ -47,10 +47,10 @@ def transmission_gears() -> dict[str, Transmission]:
     """The gears of :func:`transmission_study`, by name.
 
     η_d is chapter 3.3.1's efficiency ``k_t / k_e`` of the datasheet motor
-    (:meth:`cdpr.MotorParameters.from_datasheet`); the back-driving efficiencies are
+    (:meth:`cdpr.MotorParams.from_datasheet`); the back-driving efficiencies are
     assumptions: as efficient as driving, at the self-locking limit, and self-locking.
     """
-    m = MotorParameters.from_datasheet()
+    m = MotorParams.from_datasheet()
     eta = m.torque_constant / m.back_emf_constant
     return {"lossless both ways (the default)": Transmission(),
             f"spur gear, η_d = η_b = {eta:.2f}": Transmission(eta, eta),

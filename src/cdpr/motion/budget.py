@@ -30,7 +30,7 @@ from numpy.typing import NDArray
 from ..control.drive import DriveParams
 from ..control.pid import paper_controllers
 from ..control.transmission import Transmission
-from ..identification.dc_motor import model_inertia
+from ..identification.motor_model import model_inertia
 from ..model.elasticity import NYLON_LINE
 from ..model.robot import Robot, payload_mass
 from ..model.statics import GRAVITY, drum_load_torques

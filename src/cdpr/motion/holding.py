@@ -19,7 +19,7 @@ import numpy as np
 from .._validate import integer, positive, real
 from ..control.drive import DriveParams
 from ..control.pid import PIDGains, paper_gains, pid_tf
-from ..identification.dc_motor import load_input
+from ..identification.motor_model import load_input
 from ..model.robot import Robot, payload_mass
 from ..paper import PAPER
 from ..sizing.inputs import table1_robot

@@ -19,7 +19,7 @@ from scipy.optimize import brentq
 from ..control.drive import DriveParams
 from ..control.pid import PIDGains, paper_gains, pid_tf
 from ..control.transmission import Transmission
-from ..identification.synthetic import MotorParameters
+from ..identification.synthetic import MotorParams
 from ..model.robot import Robot, payload_mass
 from ..sizing.inputs import table1_robot
 from ..units import PAPER_DT
@@ -98,7 +98,7 @@ def paper_hypotheses(robot: Robot | None = None, mechanisms: Mechanisms | None =
     m_needed, m_best = _threshold(lambda m: _worst(robot, mass=m), np.geomspace(mass, 1e-3 * mass, 4))
     p_needed, p_best = _threshold(lambda f: _worst(robot, controller=pid_tf(
         PIDGains(P=f * pd.P, I=0.0, D=pd.D, N=pd.N), PAPER_DT)), np.geomspace(1.0, 1e3, 4))
-    motor = MotorParameters.from_datasheet()
+    motor = MotorParams.from_datasheet()
     eta = motor.torque_constant / motor.back_emf_constant
     lam_needed, lam_best = _threshold(lambda lam: min(_worst(robot, arrival=a, drive=DriveParams(
         transmission=Transmission(eta, lam / eta))) for a in MOVE_ARRIVALS), np.array([eta, 0.0, -1.0]))

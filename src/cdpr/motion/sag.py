@@ -22,7 +22,7 @@ from .._validate import one_of
 from ..control.drive import DriveParams
 from ..control.pid import PIDGains, paper_controllers, paper_gains, pid_tf
 from ..control.unit_readings import UNIT_READINGS
-from ..identification.dc_motor import load_input
+from ..identification.motor_model import load_input
 from ..model.robot import Robot, payload_mass
 from ..sizing.inputs import table1_robot
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR, RAD_PER_REV
