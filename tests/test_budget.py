@@ -12,7 +12,7 @@ from cdpr.motion import budget
 
 
 def test_budget_terms():
-    terms = {b.term: b for b in budget.error_budget()}
+    terms = {b.name: b for b in budget.error_budget()}
     assert len(terms) == 8
     stretch = terms["cable stretch (assumed 0.5 mm nylon line)"]
     # on the axis of symmetry the sag stays on the path: no deviation, only an end-point error
@@ -31,4 +31,4 @@ def test_effects_list():
     assert effects["gravity"].name.startswith("gravity") and "m·a" in effects["effector_inertia"].name
     # m a / m g: the quintic's peak acceleration 10/√3 · L / T² against g
     peak = 10 / math.sqrt(3) * 0.2 / 4
-    assert effects["effector_inertia"].sizes["horizontal"] == pytest.approx(100 * peak / cdpr.G)
+    assert effects["effector_inertia"].sizes["horizontal"] == pytest.approx(100 * peak / cdpr.GRAVITY)
