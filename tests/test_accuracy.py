@@ -154,10 +154,11 @@ def budget(tmp_path_factory, robot, simulated_moves):
 
 
 def test_budget_rows_against_the_truth(budget, robot, simulated_moves):
-    from cdpr.video import BUDGET_CALIBRATIONS, CODEC_CALIBRATIONS, TypedPoints, filmed_error
+    from cdpr.video import TypedPoints, filmed_error
+    from cdpr.video.accuracy import _BUDGET_CALIBRATIONS, _CODEC_CALIBRATIONS
 
     m, b = budget
-    assert [(r.corners, r.lens) for r in b.rows] == [*BUDGET_CALIBRATIONS, *CODEC_CALIBRATIONS]
+    assert [(r.corners, r.lens) for r in b.rows] == [*_BUDGET_CALIBRATIONS, *_CODEC_CALIBRATIONS]
     assert b.codecs == ("mp4v", "H.264 crf 23") and b.draws == 3 and b.pixel_error == 1.0
     # row (a), by hand: the renderer's exact corners and lens are what measure_move tracked with
     floor = b.row("exact", "true")

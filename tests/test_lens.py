@@ -18,16 +18,14 @@ from video_frames import CORNER_K1, corner_k1, first_frame, h264
 
 from cdpr.video import (
     Lens,
-    LensEstimate,
     calibrate,
-    default_lens,
-    estimate_lens,
     frame_corners,
     lens_from_checkerboard,
     read_lens,
     resolve_lens,
     write_lens,
 )
+from cdpr.video.lens import _default_lens, _estimate_lens, _LensEstimate
 
 K1_TOLERANCE = 0.005  # the estimated distortion at the image's corners, as a fraction of the radius (0.5 %)
 
@@ -40,7 +38,7 @@ def frames(tmp_path_factory, simulated_moves):
 
 def test_default_lens_k1_is_the_distortion_at_the_corners():
     # by hand: the focal length is half the diagonal, so a corner is at normalised radius 1 and moves to 1 + k1
-    lens = default_lens((800, 600), -0.06)
+    lens = _default_lens((800, 600), -0.06)
     assert lens.focal == 500.0 and lens.centre == (400.0, 300.0)
     u, v = lens.distort(0.0, 0.0)
     assert math.hypot(u - 400, v - 300) == pytest.approx(500 * (1 - 0.06))
@@ -50,8 +48,8 @@ def test_default_lens_k1_is_the_distortion_at_the_corners():
 def test_plumb_line_recovers_the_distortion_at_the_corners(frames, robot, codec):
     video, images = frames
     assert corner_k1(video) == pytest.approx(CORNER_K1)
-    est = estimate_lens(images[codec], video.pixels)
-    assert isinstance(est, LensEstimate) and est.lens is not None
+    est = _estimate_lens(images[codec], video.pixels)
+    assert isinstance(est, _LensEstimate) and est.lens is not None
     assert est.lens.k1 == pytest.approx(CORNER_K1, abs=K1_TOLERANCE)
     assert est.n_edge_points > 400 and est.residual_px < 0.5
     assert est.message.startswith(f"lens: k1 = {est.lens.k1:.3f} from the frame's edges (4 edges, ")
@@ -71,7 +69,7 @@ def test_plumb_line_recovers_the_distortion_at_the_corners(frames, robot, codec)
 def test_no_straight_edges_means_no_lens_and_a_line_saying_so(frames):
     video, _ = frames
     blank = np.full((540, 960, 3), 128, np.uint8)
-    est = estimate_lens(blank, video.pixels)
+    est = _estimate_lens(blank, video.pixels)
     assert est.lens is None and "straight edges were not found" in est.message and "\n" not in est.message
     lens, line = resolve_lens("auto", blank, video.pixels)
     assert lens is None and line == est.message
@@ -137,7 +135,7 @@ def test_lens_specs(tmp_path):
     corners = [[100, 400], [800, 400], [800, 100], [100, 100]]
     assert resolve_lens("none", image, corners) == (None, "lens: none (no distortion correction)")
     lens, line = resolve_lens("-0.06", image, corners)
-    assert lens == default_lens((960, 540), -0.06)
+    assert lens == _default_lens((960, 540), -0.06)
     assert line == "lens: k1 = -0.060 typed (the distortion at the image's corners)"
     path = write_lens(Lens(900.0, (480.0, 270.0), -0.1), tmp_path / "camera.json")
     lens, line = resolve_lens(str(path), image, corners)

@@ -12,7 +12,9 @@ import numpy as np
 import pytest
 from video_frames import first_frame, h264, supersampled
 
-from cdpr.video import SNAP_RADIUS, calibrate, estimate_lens, frame_corners, recentre_discs, snap_point, snap_points
+from cdpr.video import calibrate, frame_corners, snap_points
+from cdpr.video.lens import _estimate_lens
+from cdpr.video.marks import _SNAP_RADIUS, _recentre_discs, _snap_point
 
 CLICKS = 3  # per mark and frame, each up to 3 px off
 CORNER_TOLERANCE = 0.4  # px, for the frame's corners in a compressed 960 × 540 frame
@@ -37,9 +39,9 @@ def test_clicks_near_the_frame_marks_snap_to_them(frames, robot, codec):
         pos = np.array([s.position for s in snapped])
         # a disc's image centre is not the image of its centre (lens and perspective): a third of a pixel here
         assert np.hypot(*(pos - video.pixels).T) == pytest.approx(0, abs=0.4)
-        estimate = estimate_lens(image, pos)
+        estimate = _estimate_lens(image, pos)
         cal = calibrate(pos, frame_corners(robot), (960, 540), estimate.lens)
-        final = np.array([s.position for s in recentre_discs(snapped, cal)])
+        final = np.array([s.position for s in _recentre_discs(snapped, cal)])
         err = np.hypot(*(final - video.pixels).T)
         # the pulleys to a tenth of a pixel; the profile's corners to 0.4 px: the compression itself shifts a
         # straight edge by up to 0.2 px, by an amount that changes with the rest of the picture (measured on the
@@ -60,7 +62,7 @@ def test_a_bright_sticker_and_a_dark_disc_snap_to_their_centre(inside, outside, 
     centre = (38.37, 41.71)
     img = _disc_image(centre, radius, inside, outside)
     for du, dv in ((2.5, -1.0), (-2.0, -2.0), (0.0, 3.0)):
-        s = snap_point(img, centre[0] + du, centre[1] + dv)
+        s = _snap_point(img, centre[0] + du, centre[1] + dv)
         assert s.kind == "disc" and s.position == pytest.approx(centre, abs=0.1)
         assert s.typed == (centre[0] + du, centre[1] + dv)
 
@@ -78,7 +80,7 @@ def test_a_checkerboard_corner_snaps_to_the_crossing():
                     cv2.fillPoly(img, [fixed(sq)], 30, cv2.LINE_AA, 4)
     img = supersampled(draw, (80, 80), 220)
     for du, dv in ((2.0, 2.0), (-3.0, 0.5)):
-        s = snap_point(img, corner[0] + du, corner[1] + dv)
+        s = _snap_point(img, corner[0] + du, corner[1] + dv)
         assert s.kind == "corner" and s.position == pytest.approx(corner, abs=0.1)
 
 
@@ -88,7 +90,7 @@ def test_a_point_with_no_mark_keeps_the_click_and_says_so(frames):
     edge = 0.5 * (video.pixels[0] + video.pixels[1])  # the middle of the bottom bar's edge: a line, not a corner
     snapped = snap_points(images["mp4v"], [video.pixels[0], video.pixels[1], wall, edge])
     assert snapped[2].kind == "none" and snapped[2].position == wall and not snapped[2].snapped
-    assert snapped[2].message == f"no mark found within {SNAP_RADIUS:g} px of point 3; using your click"
+    assert snapped[2].message == f"no mark found within {_SNAP_RADIUS:g} px of point 3; using your click"
     assert snapped[3].kind == "none" and snapped[3].message.endswith("of point 4; using your click")
 
 

@@ -8,17 +8,8 @@ import cv2
 import numpy as np
 import pytest
 
-from cdpr.video import (
-    GRID_COLOUR,
-    QUALITY_COLOURS,
-    VideoReader,
-    draw_track,
-    grid_image,
-    grid_step,
-    track,
-    write_first_frame,
-    write_overlay,
-)
+from cdpr.video import VideoReader, track, write_first_frame, write_overlay
+from cdpr.video.overlay import _GRID_COLOUR, _QUALITY_COLOURS, _draw_track, _grid_image, _grid_step
 
 
 def _near(img, colour, tol=60):
@@ -28,9 +19,9 @@ def _near(img, colour, tol=60):
 
 def test_grid_lines_sit_at_the_stated_pixels():
     frame = np.full((270, 480, 3), 90, np.uint8)
-    img = grid_image(frame, [(100.0, 50.0)])
-    assert grid_step(480) == 25 and grid_step(1920) == 100 and grid_step(100) == 10
-    lines = np.all(img == GRID_COLOUR, axis=-1)  # the labels cover a few lines in places
+    img = _grid_image(frame, [(100.0, 50.0)])
+    assert _grid_step(480) == 25 and _grid_step(1920) == 100 and _grid_step(100) == 10
+    lines = np.all(img == _GRID_COLOUR, axis=-1)  # the labels cover a few lines in places
     full_columns = np.flatnonzero(lines.mean(axis=0) > 0.7)
     full_rows = np.flatnonzero(lines.mean(axis=1) > 0.7)
     assert full_columns.tolist() == list(range(0, 480, 25)) and full_rows.tolist() == list(range(0, 270, 25))
@@ -39,17 +30,17 @@ def test_grid_lines_sit_at_the_stated_pixels():
     red = _near(img, (0, 0, 255), 40)
     vv, uu = np.nonzero(red[30:71, 80:121])
     assert (uu.mean() + 80, vv.mean() + 30) == pytest.approx((100, 50), abs=1.0)
-    assert np.all(grid_image(frame, step=40)[:, 40] == GRID_COLOUR, axis=-1).mean() > 0.7
+    assert np.all(_grid_image(frame, step=40)[:, 40] == _GRID_COLOUR, axis=-1).mean() > 0.7
 
 
 def test_drawn_centres_and_overlay_circles_sit_on_the_tracked_centres(tmp_path, small_video):
     tracked = track(small_video.path, small_video.calibration, small_video.marker_color)
     with VideoReader(small_video.path) as reader:
         first = reader.first_frame
-    drawn = draw_track(first, tracked)
+    drawn = _draw_track(first, tracked)
     k = 8
     u, v = tracked.u[k], tracked.v[k]
-    dot = _near(drawn, QUALITY_COLOURS[tracked.quality[k]], 30)
+    dot = _near(drawn, _QUALITY_COLOURS[tracked.quality[k]], 30)
     iu, iv = int(round(u)), int(round(v))
     assert dot[iv - 1:iv + 2, iu - 1:iu + 2].all()  # the dot (radius 2 px here) covers the centre
     calls = []
@@ -62,7 +53,7 @@ def test_drawn_centres_and_overlay_circles_sit_on_the_tracked_centres(tmp_path, 
     for k in (0, 8, 15):
         u, v, q = tracked.u[k], tracked.v[k], tracked.quality[k]
         r = 8 + 3  # the circle's radius (at least 8 px) and its line
-        ring = _near(frames[k], QUALITY_COLOURS[q])[int(v) - r:int(v) + r + 1, int(u) - r:int(u) + r + 1]
+        ring = _near(frames[k], _QUALITY_COLOURS[q])[int(v) - r:int(v) + r + 1, int(u) - r:int(u) + r + 1]
         vv, uu = np.nonzero(ring)
         assert (uu.mean() + int(u) - r, vv.mean() + int(v) - r) == pytest.approx((u, v), abs=0.6)
 
@@ -82,7 +73,7 @@ def test_lost_frames_are_marked_and_files_written_whole(tmp_path, small_video):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["o.mp4"]
     png = write_first_frame(small_video.path, tmp_path / "first.png", small_video.pixels)
     img = cv2.imread(str(png))
-    assert img.shape == (270, 480, 3) and np.all(img[:, 100] == GRID_COLOUR, axis=-1).mean() > 0.7
+    assert img.shape == (270, 480, 3) and np.all(img[:, 100] == _GRID_COLOUR, axis=-1).mean() > 0.7
     with pytest.raises(ValueError, match="out_png must end in .png"):
         write_first_frame(small_video.path, tmp_path / "first.jpg")
     with pytest.raises(ValueError, match="out_mp4: the folder .* does not exist"):

@@ -8,7 +8,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cdpr.video import read_tracker, track, tracker_text
+from cdpr.video import read_tracker, track
+from cdpr.video.tracker_data import _tracker_text
 
 # as Tracker's Export Data writes one point mass ("mass A") in cm, tab-delimited: a delimiter ends each row, and the
 # frame at t = 0.1 s has no mark
@@ -65,7 +66,7 @@ def test_multi_tracks_side_by_side():
 def test_round_trip(small_video):
     tracked = track(small_video.path, small_video.calibration, small_video.marker_color)
     for units, delimiter in (("m", "\t"), ("mm", ",")):
-        text = tracker_text(tracked, "mass A", units=units, delimiter=delimiter)
+        text = _tracker_text(tracked, "mass A", units=units, delimiter=delimiter)
         assert text.splitlines()[:2] == ["mass_A", delimiter.join("txy")]
         (back,) = read_tracker(text, units=units)
         assert back.found.tolist() == tracked.found.tolist() and back.source == "text: mass_A"
@@ -73,7 +74,7 @@ def test_round_trip(small_video):
                                    rtol=1e-12, atol=1e-15)
         assert back.fps == pytest.approx(tracked.fps)
         if units == "m":  # in mm, x / 1e-3 * 1e-3 may differ from x in its last bit
-            assert tracker_text(back, "mass A", units=units, delimiter=delimiter) == text
+            assert _tracker_text(back, "mass A", units=units, delimiter=delimiter) == text
 
 
 @pytest.mark.parametrize("text, message", [

@@ -2,7 +2,7 @@
 with a known barrel distortion, as written by the renderer (mp4v) and after an H.264 round trip.
 
 ``Camera.k1`` is relative to the camera's own focal length; :func:`corner_camera` converts the distortion wanted
-at the image's corners (:func:`cdpr.video.default_lens`' convention, half the diagonal) into it:
+at the image's corners (the lens convention of :mod:`cdpr.video.lens`, half the diagonal) into it:
 k1_camera = k1_corner / (half diagonal / focal)².
 """
 

@@ -45,12 +45,12 @@ from .lens import FrameCalibration, calibrate_on_frame
 from .rendering import Camera, SyntheticVideo, render_move
 from .tracking import TrackedPath, VideoReader, track
 
-__all__ = ["PathError", "VideoMeasurement", "ErrorStudy", "STUDY_PARAMETERS", "DeviationUncertainty", "TypedPoints",
-           "BudgetRow", "CalibrationBudget", "BUDGET_CALIBRATIONS", "CODEC_CALIBRATIONS", "path_error", "filmed_error",
-           "measure_move", "error_study", "deviation_uncertainty", "calibration_budget"]
+__all__ = ["PathError", "VideoMeasurement", "ErrorStudy", "DeviationUncertainty", "TypedPoints", "BudgetRow",
+           "CalibrationBudget", "path_error", "filmed_error", "measure_move", "error_study", "deviation_uncertainty",
+           "calibration_budget"]
 
 #: The settings :func:`error_study` varies, with their unit.
-STUDY_PARAMETERS = {"marker_diameter": "m", "height": "px", "fps": "1/s", "exposure": "s", "tilt": "degrees"}
+_STUDY_PARAMETERS = {"marker_diameter": "m", "height": "px", "fps": "1/s", "exposure": "s", "tilt": "degrees"}
 
 
 @dataclass(frozen=True)
@@ -103,7 +103,7 @@ class ErrorStudy:
     Attributes
     ----------
     parameter : str
-        The setting varied (a key of :data:`STUDY_PARAMETERS`).
+        The setting varied: "marker_diameter", "height", "fps", "exposure" or "tilt".
     unit : str
         Its unit.
     values : ndarray
@@ -284,7 +284,7 @@ def error_study(parameter: str, values: ArrayLike, robot: Robot, move: MoveResul
     Parameters
     ----------
     parameter : str
-        One of :data:`STUDY_PARAMETERS`: ``"marker_diameter"`` (m), ``"height"`` (image height in px, the
+        ``"marker_diameter"`` (m), ``"height"`` (image height in px, the
         width keeping the aspect ratio), ``"fps"`` (1/s, with an exposure of half a frame), ``"exposure"``
         (s) or ``"tilt"`` (degrees).
     values : array_like
@@ -302,7 +302,7 @@ def error_study(parameter: str, values: ArrayLike, robot: Robot, move: MoveResul
     workdir : str or os.PathLike, optional
         Where the videos are written (a temporary folder, removed after, by default).
     """
-    one_of("parameter", parameter, tuple(STUDY_PARAMETERS))
+    one_of("parameter", parameter, tuple(_STUDY_PARAMETERS))
     camera = camera or Camera()
     values = np.atleast_1d(np.asarray(values, float))
     mid = 0.5 * (np.asarray(move.start) + np.asarray(move.end))
@@ -316,7 +316,7 @@ def error_study(parameter: str, values: ArrayLike, robot: Robot, move: MoveResul
             rms.append(m.error.rms)
             worst.append(m.error.worst)
             pixel.append(m.video.calibration.pixel_size(*mid))
-    return ErrorStudy(parameter, STUDY_PARAMETERS[parameter], values, np.array(rms), np.array(worst),
+    return ErrorStudy(parameter, _STUDY_PARAMETERS[parameter], values, np.array(rms), np.array(worst),
                       np.array(pixel))
 
 
@@ -407,11 +407,11 @@ def deviation_uncertainty(tracked: TrackedPath, calibration: PlaneCalibration, p
 #: The calibrations :func:`calibration_budget` compares, as (corners, lens): the renderer's exact corners and lens
 #: (the tracking's own floor); the corners typed, as given; typed and snapped; snapped with the lens ignored; and
 #: snapped with the lens estimated from the frame's edges (what a person filming a robot does).
-BUDGET_CALIBRATIONS = (("exact", "true"), ("typed", "true"), ("typed, snapped", "true"), ("typed, snapped", "none"),
+_BUDGET_CALIBRATIONS = (("exact", "true"), ("typed", "true"), ("typed, snapped", "true"), ("typed, snapped", "none"),
                        ("typed, snapped", "estimated"))
 #: The calibrations :func:`calibration_budget` compares on each re-rendered codec: the compression's own floor and
 #: what a person gets.
-CODEC_CALIBRATIONS = (BUDGET_CALIBRATIONS[0], BUDGET_CALIBRATIONS[-1])
+_CODEC_CALIBRATIONS = (_BUDGET_CALIBRATIONS[0], _BUDGET_CALIBRATIONS[-1])
 
 
 @dataclass(frozen=True)
@@ -425,7 +425,7 @@ class BudgetRow:
         :class:`TypedPoints`) or "typed, snapped" (then snapped to their marks).
     lens : str
         "true" (the renderer's lens), "none" (ignored) or "estimated" (from the frame's edges,
-        :func:`cdpr.video.estimate_lens`).
+        ``_estimate_lens``).
     codec : str
         "mp4v" or "H.264 crf N".
     rms, worst : float
@@ -460,7 +460,7 @@ class CalibrationBudget:
     Attributes
     ----------
     rows : tuple of BudgetRow
-        One per :data:`BUDGET_CALIBRATIONS` on the measured video, then one per :data:`CODEC_CALIBRATIONS` on each
+        One per ``_BUDGET_CALIBRATIONS`` on the measured video, then one per ``_CODEC_CALIBRATIONS`` on each
         re-rendered codec.
     truth : MoveError
         The true path's deviation and end-point error (% of the move's length), the floor of what a filmed path
@@ -490,7 +490,7 @@ class CalibrationBudget:
         Parameters
         ----------
         corners, lens : str
-            One of :data:`BUDGET_CALIBRATIONS`.
+            One of ``_BUDGET_CALIBRATIONS``.
         codec : str
             One of :attr:`codecs`.
 
@@ -503,7 +503,7 @@ class CalibrationBudget:
             if (r.corners, r.lens, r.codec) == (corners, lens, codec):
                 return r
         raise ValueError(f"no row with corners {corners!r}, lens {lens!r} and codec {codec!r}: corners and lens are "
-                         f"one of {list(BUDGET_CALIBRATIONS)}, codec one of {list(self.codecs)}")
+                         f"one of {list(_BUDGET_CALIBRATIONS)}, codec one of {list(self.codecs)}")
 
 
 def _codec(video: SyntheticVideo) -> str:
@@ -513,7 +513,7 @@ def _codec(video: SyntheticVideo) -> str:
 
 def _calibrations(video: SyntheticVideo, corners: str, lens: str, seeds: range,
                   pixel_error: float) -> list[PlaneCalibration]:
-    """The calibrations of one condition of :data:`BUDGET_CALIBRATIONS`, one per seed (one for exact corners)."""
+    """The calibrations of one condition of ``_BUDGET_CALIBRATIONS``, one per seed (one for exact corners)."""
     if corners == "exact":
         return [video.calibration]
     with VideoReader(video.path) as reader:
@@ -553,11 +553,11 @@ def calibration_budget(measurement: VideoMeasurement, move: MoveResult, *, draws
                        workdir: str | os.PathLike[str] | None = None) -> CalibrationBudget:
     """What the calibration, the lens and the compression add to the error of ``measurement``'s filmed move.
 
-    For each calibration of :data:`BUDGET_CALIBRATIONS` the path tracked once (in pixels, which do not depend on
+    For each calibration of ``_BUDGET_CALIBRATIONS`` the path tracked once (in pixels, which do not depend on
     the calibration) is mapped to the frame again (:meth:`cdpr.video.PlaneCalibration.to_frame`) and compared
     with the video's truth; typed corners are ``draws`` seeded draws of :class:`TypedPoints`, the same draws for
     every row. The video is then rendered again as H.264 at each of ``crfs`` (the same scene and seed), tracked
-    once and compared the same way under :data:`CODEC_CALIBRATIONS`, each calibration made on that video's own
+    once and compared the same way under ``_CODEC_CALIBRATIONS``, each calibration made on that video's own
     first frame.
 
     Parameters
@@ -590,12 +590,12 @@ def calibration_budget(measurement: VideoMeasurement, move: MoveResult, *, draws
     pixel_error = non_negative("pixel_error", pixel_error, "px")
     seeds = range(integer("seed", seed, lo=0), seed + draws)
     crfs = tuple(integer("crfs", c, lo=0, hi=51) for c in crfs)
-    rows = [_budget_row(measurement, move, c, lens, seeds, pixel_error) for c, lens in BUDGET_CALIBRATIONS]
+    rows = [_budget_row(measurement, move, c, lens, seeds, pixel_error) for c, lens in _BUDGET_CALIBRATIONS]
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(workdir) if workdir is not None else Path(tmp)
         for crf in (c for c in crfs if c != measurement.video.disturbances.crf):
             again = _rendered_again(measurement, move, crf, folder / f"budget_crf{crf}.mp4")
-            rows += [_budget_row(again, move, c, lens, seeds, pixel_error) for c, lens in CODEC_CALIBRATIONS]
+            rows += [_budget_row(again, move, c, lens, seeds, pixel_error) for c, lens in _CODEC_CALIBRATIONS]
     v = measurement.video
     mid = 0.5 * (np.asarray(move.start) + np.asarray(move.end))
     return CalibrationBudget(tuple(rows), filmed_error(v.x, v.y, move), pixel_error, draws,

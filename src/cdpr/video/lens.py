@@ -4,20 +4,20 @@ A phone's or a webcam's wide lens bends straight lines (barrel distortion, sever
 image's corners), which a plane-to-plane homography cannot undo: millimetres on the robot's plane. Three sources
 of the one-coefficient model :class:`cdpr.video.Lens`:
 
-* :func:`estimate_lens`, the **plumb-line method** on the first frame itself: the inner edges of the frame's
-  profile run straight between the four calibration points in the world, so their curvature in the image is the
-  lens's. Sub-pixel points of each edge are found on lines across it (the gradient's maximum, a parabola through
-  its three top samples), then :math:`k_1` is the value (``scipy.optimize.minimize_scalar``) that makes each
-  edge's undistorted points collinear (least squares on their distances from each edge's own best line).
+* estimated (``--lens auto``, :func:`resolve_lens`), the **plumb-line method** on the first frame itself: the inner
+  edges of the frame's profile run straight between the four calibration points in the world, so their curvature in
+  the image is the lens's. Sub-pixel points of each edge are found on lines across it (the gradient's maximum, a
+  parabola through its three top samples), then :math:`k_1` is the value (``scipy.optimize.minimize_scalar``) that
+  makes each edge's undistorted points collinear (least squares on their distances from each edge's own best line).
 * :func:`lens_from_checkerboard`: a clip of a printed checkerboard (``cv2.findChessboardCorners``,
   ``cv2.cornerSubPix``, ``cv2.calibrateCamera`` with the principal point at the image's centre, square pixels,
   no tangential distortion and :math:`k_1` only).
-* typed: a number (:func:`default_lens`), or a camera.json (:func:`read_lens`, also OpenCV's
+* typed: a number (the distortion at the image's corners), or a camera.json (:func:`read_lens`, also OpenCV's
   ``camera_matrix`` / ``dist_coeffs``).
 
 :func:`calibrate_on_frame` is the whole calibration from a first frame and typed points: snapped
 (:func:`cdpr.video.snap_points`), the lens resolved, calibrated, the discs re-centred on the plane
-(:func:`cdpr.video.recentre_discs`), the lens estimated again and calibrated again.
+(each disc's rim undistorted, its centre fitted again), the lens estimated again and calibrated again.
 
 Convention for a lens without a known focal length (estimated or typed): the centre is the image's centre and the
 focal length half the image's diagonal (px), so :math:`k_1` is the radial distortion at the image's corners as a
@@ -32,6 +32,7 @@ import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import cv2
 import numpy as np
@@ -40,19 +41,19 @@ from scipy.optimize import minimize_scalar
 
 from .._validate import real, real_array
 from .calibration import Lens, PlaneCalibration, calibrate
-from .marks import SNAP_RADIUS, SnappedPoint, _grey, recentre_discs, snap_points
+from .marks import _SNAP_RADIUS, SnappedPoint, _grey, _recentre_discs, snap_points
 from .tracking import VideoReader
 
-__all__ = ["LensEstimate", "FrameCalibration", "default_lens", "estimate_lens", "lens_from_checkerboard", "read_lens",
-           "write_lens", "resolve_lens", "calibrate_on_frame"]
+__all__ = ["FrameCalibration", "lens_from_checkerboard", "read_lens", "write_lens", "resolve_lens",
+           "calibrate_on_frame"]
 
-_K1_BOUND = 0.3  # the plumb-line fit searches k1 (default_lens convention) in [-0.3, 0.3]
+_K1_BOUND = 0.3  # the plumb-line fit searches k1 (_default_lens convention) in [-0.3, 0.3]
 _STEP = 2.0  # px between the lines across an edge
 _MIN_POINTS = 20  # edge points an edge needs to count
 _MAX_RESIDUAL = 1.5  # px RMS: straighter than this, or the "edges" were not the frame's
 
 
-def default_lens(image_size: tuple[int, int], k1: float) -> Lens:
+def _default_lens(image_size: tuple[int, int], k1: float) -> Lens:
     """The lens of distortion ``k1`` at the image's corners: centre at the image's centre, focal length half its
     diagonal.
 
@@ -68,14 +69,13 @@ def default_lens(image_size: tuple[int, int], k1: float) -> Lens:
     return Lens(math.hypot(w, h) / 2.0, (w / 2.0, h / 2.0), k1)
 
 
-@dataclass(frozen=True)
-class LensEstimate:
-    """What :func:`estimate_lens` found on the frame's edges.
+class _LensEstimate(NamedTuple):
+    """What ``_estimate_lens`` found on the frame's edges.
 
     Attributes
     ----------
     lens : Lens or None
-        The estimate (:func:`default_lens` convention); None when the frame's edges were not found.
+        The estimate (:func:`_default_lens` convention); None when the frame's edges were not found.
     n_edge_points : int
         Edge points the fit used.
     residual_px : float
@@ -150,7 +150,7 @@ def _edge_points(image: np.ndarray, corners: ArrayLike) -> tuple[np.ndarray, lis
     return c, edges
 
 
-def estimate_lens(image: np.ndarray, corners: ArrayLike) -> LensEstimate:
+def _estimate_lens(image: np.ndarray, corners: ArrayLike) -> _LensEstimate:
     """The lens's distortion from the curvature of the frame's straight profiles in the first frame (plumb line).
 
     Parameters
@@ -164,7 +164,7 @@ def estimate_lens(image: np.ndarray, corners: ArrayLike) -> LensEstimate:
 
     Returns
     -------
-    LensEstimate
+    _LensEstimate
         With ``lens`` None and a message saying so when fewer than three edges are found or they are not
         straight to 1.5 px RMS (never raises for that).
     """
@@ -173,22 +173,22 @@ def estimate_lens(image: np.ndarray, corners: ArrayLike) -> LensEstimate:
     used = [(np.vstack([e, c[i], c[(i + 1) % 4]])) for i, e in enumerate(edges) if len(e) >= _MIN_POINTS]
     n_points = int(sum(len(e) for e in edges if len(e) >= _MIN_POINTS))
     if len(used) < 3:
-        return LensEstimate(None, n_points, math.nan,
+        return _LensEstimate(None, n_points, math.nan,
                             f"lens: the frame's straight edges were not found between the corners ({len(used)} of 4 "
                             "edges); assuming no distortion (give --lens K1 or a camera.json to correct it)")
 
     def cost(k1: float) -> float:
-        lens = default_lens(size, k1)
+        lens = _default_lens(size, k1)
         return float(sum(np.sum(_line_residuals(np.stack(lens.undistort(*e.T), axis=-1)) ** 2) for e in used))
 
     best = minimize_scalar(cost, bounds=(-_K1_BOUND, _K1_BOUND), method="bounded", options={"xatol": 1e-6})
     k1 = float(best.x)
     residual = math.sqrt(float(best.fun) / sum(len(e) for e in used))
     if residual > _MAX_RESIDUAL:
-        return LensEstimate(None, n_points, residual,
+        return _LensEstimate(None, n_points, residual,
                             f"lens: the edges between the corners are not straight lines ({residual:.1f} px RMS "
                             "after the best correction): not the frame's profile? assuming no distortion")
-    return LensEstimate(default_lens(size, k1), n_points, residual,
+    return _LensEstimate(_default_lens(size, k1), n_points, residual,
                         f"lens: k1 = {k1:.3f} from the frame's edges ({len(used)} edges, {n_points} points, "
                         f"{residual:.2f} px RMS)")
 
@@ -241,7 +241,7 @@ def lens_from_checkerboard(video: str | os.PathLike[str], pattern: tuple[int, in
                          f"({n_read} frames read); film one, or use --lens auto")
     views = [found[i] for i in np.unique(np.linspace(0, len(found) - 1, min(max_views, len(found))).astype(int))]
     w, h = size
-    guess = default_lens(size, 0.0).matrix
+    guess = _default_lens(size, 0.0).matrix
     flags = (cv2.CALIB_USE_INTRINSIC_GUESS | cv2.CALIB_FIX_PRINCIPAL_POINT | cv2.CALIB_FIX_ASPECT_RATIO
              | cv2.CALIB_ZERO_TANGENT_DIST | cv2.CALIB_FIX_K2 | cv2.CALIB_FIX_K3)
     _, k, dist, _, _ = cv2.calibrateCamera([grid] * len(views), views, (w, h), guess, np.zeros(5), flags=flags)
@@ -312,9 +312,9 @@ def resolve_lens(spec: str, image: np.ndarray, corners: ArrayLike) -> tuple[Lens
     Parameters
     ----------
     spec : str
-        ``"auto"`` (:func:`estimate_lens`; no lens, with a line saying so, when the frame's edges are not found),
-        ``"none"``, a number (k1, the distortion at the image's corners: :func:`default_lens`) or a .json file
-        (:func:`read_lens`).
+        ``"auto"`` (estimated from the frame's edges, the plumb-line method; no lens, with a line saying so, when
+        the frame's edges are not found), ``"none"``, a number (k1, the distortion at the image's corners, with
+        the convention above) or a .json file (:func:`read_lens`).
     image : ndarray
         The first frame (BGR or grey, uint8).
     corners : array_like, shape (4, 2)
@@ -328,7 +328,7 @@ def resolve_lens(spec: str, image: np.ndarray, corners: ArrayLike) -> tuple[Lens
     text = str(spec).strip()
     size = (int(image.shape[1]), int(image.shape[0]))
     if text == "auto":
-        est = estimate_lens(image, corners)
+        est = _estimate_lens(image, corners)
         return est.lens, est.message
     if text == "none":
         return None, "lens: none (no distortion correction)"
@@ -343,7 +343,7 @@ def resolve_lens(spec: str, image: np.ndarray, corners: ArrayLike) -> tuple[Lens
     if not (math.isfinite(k1) and -0.5 <= k1 <= 0.5):
         raise ValueError(f"--lens K1 must be a number in [-0.5, 0.5] (the distortion at the image's corners, e.g. "
                          f"-0.06 for 6 % barrel), got {spec!r}")
-    return default_lens(size, k1), f"lens: k1 = {k1:.3f} typed (the distortion at the image's corners)"
+    return _default_lens(size, k1), f"lens: k1 = {k1:.3f} typed (the distortion at the image's corners)"
 
 
 @dataclass(frozen=True)
@@ -366,7 +366,7 @@ class FrameCalibration:
 
 
 def calibrate_on_frame(image: np.ndarray, pixels: ArrayLike, points: ArrayLike, lens: str | Lens = "auto", *,
-                       snap: bool = True, radius: float = SNAP_RADIUS) -> FrameCalibration:
+                       snap: bool = True, radius: float = _SNAP_RADIUS) -> FrameCalibration:
     """Calibrate the camera on ``image`` from typed points: snap them, resolve the lens, calibrate, re-centre the
     discs on the plane, and calibrate again.
 
@@ -376,7 +376,7 @@ def calibrate_on_frame(image: np.ndarray, pixels: ArrayLike, points: ArrayLike, 
         The first frame (BGR or grey, uint8).
     pixels : array_like, shape (n, 2)
         The typed points (u, v) (px), n >= 4; the first four are the frame's corners (bottom-left, bottom-right,
-        right pulley, left pulley), whose edges :func:`estimate_lens` uses.
+        right pulley, left pulley), whose edges the lens estimate (``lens="auto"``) uses.
     points : array_like, shape (n, 2)
         Their frame coordinates (m).
     lens : str or Lens
@@ -410,7 +410,7 @@ def calibrate_on_frame(image: np.ndarray, pixels: ArrayLike, points: ArrayLike, 
         resolved, line = resolve_lens(lens, image, pos[:4])
     cal = calibrate(pos, points, size, resolved)
     if any(p.kind == "disc" for p in snapped):
-        snapped = recentre_discs(snapped, cal)
+        snapped = _recentre_discs(snapped, cal)
         pos = np.array([p.position for p in snapped])
         if isinstance(lens, str) and lens.strip() == "auto":
             resolved, line = resolve_lens(lens, image, pos[:4])

@@ -1,7 +1,7 @@
 """Calibration points snapped to the mark under them: a clicked or typed pixel refined to a sub-pixel centre.
 
 A person clicking on a frame is a pixel or two off; a 1 px error on each of the four corners costs millimetres on
-the robot's plane. :func:`snap_point` looks within :data:`SNAP_RADIUS` of the typed point for one of the marks a
+the robot's plane. :func:`snap_points` looks within 6 px of each typed point for one of the marks a
 calibration uses and returns its sub-pixel centre:
 
 * **a disc**, dark (the pulleys, the frame's top corners) or bright (a sticker): the disc is segmented (Otsu's
@@ -39,10 +39,10 @@ from numpy.typing import ArrayLike
 from .._validate import positive, real_array
 from .calibration import PlaneCalibration
 
-__all__ = ["SNAP_RADIUS", "SnappedPoint", "snap_point", "snap_points", "recentre_discs"]
+__all__ = ["SnappedPoint", "snap_points"]
 
 #: px: a mark is searched within this distance of the typed point.
-SNAP_RADIUS = 6.0
+_SNAP_RADIUS = 6.0
 
 _MIN_CONTRAST = 12.0  # DN: a mark differs from its surroundings by at least this much
 _WINDOWS = (16, 32, 64, 128, 256)  # px: half-sides of the windows a disc is searched in, growing until it fits
@@ -73,7 +73,8 @@ class SnappedPoint:
     message : str
         '' when snapped, else why not (e.g. "no mark found within 6 px of point 3; using your click").
     rim : ndarray, shape (m, 2), optional
-        A disc's sub-pixel rim points (px), for :func:`recentre_discs`; None for other marks.
+        A disc's sub-pixel rim points (px), for
+        :func:`cdpr.video.calibrate_on_frame` to re-centre the disc on the plane; None for other marks.
     """
 
     typed: tuple[float, float]
@@ -338,7 +339,7 @@ def _edge_points(grey: np.ndarray, c: np.ndarray, theta: float, reach: float) ->
     return c + d[:last, None][keep] * t + at[keep, None] * n if keep.sum() >= 4 else None
 
 
-def snap_point(image: np.ndarray, u: float, v: float, radius: float = SNAP_RADIUS, *,
+def _snap_point(image: np.ndarray, u: float, v: float, radius: float = _SNAP_RADIUS, *,
                label: str = "point 1") -> SnappedPoint:
     """Snap the typed pixel (u, v) to the sub-pixel centre of the calibration mark within ``radius`` of it.
 
@@ -382,8 +383,8 @@ def snap_point(image: np.ndarray, u: float, v: float, radius: float = SNAP_RADIU
     return SnappedPoint(typed, typed, "none", f"no mark found within {radius:g} px of {label}; using your click")
 
 
-def snap_points(image: np.ndarray, pixels: ArrayLike, radius: float = SNAP_RADIUS) -> tuple[SnappedPoint, ...]:
-    """Snap each of ``pixels`` (:func:`snap_point`), labelled "point 1", "point 2", ... in messages.
+def snap_points(image: np.ndarray, pixels: ArrayLike, radius: float = _SNAP_RADIUS) -> tuple[SnappedPoint, ...]:
+    """Snap each of ``pixels`` to the mark under it, labelled "point 1", "point 2", ... in messages.
 
     Parameters
     ----------
@@ -407,11 +408,11 @@ def snap_points(image: np.ndarray, pixels: ArrayLike, radius: float = SNAP_RADIU
     pts = real_array("pixels", pixels)
     if pts.ndim != 2 or pts.shape[1] != 2:
         raise ValueError(f"pixels must be points (u, v), an array of shape (n, 2), got shape {pts.shape}")
-    return tuple(snap_point(image, float(pu), float(pv), radius, label=f"point {k + 1}")
+    return tuple(_snap_point(image, float(pu), float(pv), radius, label=f"point {k + 1}")
                  for k, (pu, pv) in enumerate(pts))
 
 
-def recentre_discs(snapped: tuple[SnappedPoint, ...], calibration: PlaneCalibration) -> tuple[SnappedPoint, ...]:
+def _recentre_discs(snapped: tuple[SnappedPoint, ...], calibration: PlaneCalibration) -> tuple[SnappedPoint, ...]:
     """The discs among ``snapped`` re-centred on the robot's plane: their rims mapped to the plane through
     ``calibration``, a circle fitted there (least squares), its centre mapped back to the image.
 

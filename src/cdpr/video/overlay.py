@@ -1,10 +1,9 @@
 """What a Tracker user checks by eye: the first frame with a pixel grid, the tracked centres drawn on it, and the
 video with the detected marker circled on every frame (OpenCV's drawing).
 
-:func:`grid_image` draws a labelled grid in pixels on a frame, so that the
+:func:`write_first_frame` draws a labelled grid in pixels on a frame, so that the
 calibration points' pixels can be read off it (the CLI's ``--first-frame``
-writes it with :func:`write_first_frame`); :func:`draw_track` draws the
-tracked centres and marks the lost frames; :func:`write_overlay` writes the
+writes it); :func:`write_overlay` writes the
 whole video again with each detected centre circled ("ok" magenta, "partial"
 cyan) and each lost frame marked in red with its reason.
 """
@@ -24,20 +23,19 @@ from numpy.typing import ArrayLike
 from .._validate import integer
 from .tracking import TrackedPath, VideoReader, _write_atomically
 
-__all__ = ["GRID_COLOUR", "QUALITY_COLOURS", "LOST_COLOUR", "grid_step", "grid_image", "write_first_frame",
-           "draw_track", "write_overlay"]
+__all__ = ["write_first_frame", "write_overlay"]
 
 #: The grid's lines (BGR): yellow.
-GRID_COLOUR = (0, 255, 255)
+_GRID_COLOUR = (0, 255, 255)
 #: The circle and dot drawn at a centre, by quality (BGR): "ok" magenta, "partial" cyan (colours no marker has).
-QUALITY_COLOURS = {"ok": (255, 0, 255), "partial": (255, 255, 0)}
+_QUALITY_COLOURS = {"ok": (255, 0, 255), "partial": (255, 255, 0)}
 #: Lost frames' marks (BGR): red.
-LOST_COLOUR = (0, 0, 255)
+_LOST_COLOUR = (0, 0, 255)
 _STEPS = (10, 20, 25, 50, 100, 200, 250, 500, 1000)
 _FONT = cv2.FONT_HERSHEY_SIMPLEX
 
 
-def grid_step(width: int) -> int:
+def _grid_step(width: int) -> int:
     """The grid's spacing for an image ``width`` px wide: the smallest of 10, 20, 25, 50, 100, 200, 250, 500 and
     1000 px that draws at most 20 lines across.
 
@@ -70,8 +68,8 @@ def _scale(img: np.ndarray) -> float:
     return max(0.35, img.shape[0] / 1080 * 0.7)
 
 
-def grid_image(frame: ArrayLike, points: ArrayLike | None = None, *, step: int | None = None) -> np.ndarray:
-    """``frame`` with a pixel grid: a 1 px line of :data:`GRID_COLOUR` at every multiple of ``step`` in u
+def _grid_image(frame: ArrayLike, points: ArrayLike | None = None, *, step: int | None = None) -> np.ndarray:
+    """``frame`` with a pixel grid: a 1 px line of ``_GRID_COLOUR`` at every multiple of ``step`` in u
     (columns) and v (rows), each labelled with its pixel along the top and the left edge, and the given
     points circled and numbered 1, 2, ...
 
@@ -82,7 +80,7 @@ def grid_image(frame: ArrayLike, points: ArrayLike | None = None, *, step: int |
     points : array_like, shape (n, 2), optional
         Points (u, v) (px) to mark, e.g. the calibration points.
     step : int, optional
-        Grid spacing (px), ≥ 5; :func:`grid_step` of the width by default.
+        Grid spacing (px), ≥ 5; ``_grid_step`` of the width by default.
 
     Returns
     -------
@@ -91,27 +89,27 @@ def grid_image(frame: ArrayLike, points: ArrayLike | None = None, *, step: int |
     """
     img = _bgr(frame)
     h, w = img.shape[:2]
-    step = grid_step(w) if step is None else integer("step", step, lo=5)
+    step = _grid_step(w) if step is None else integer("step", step, lo=5)
     scale = _scale(img)
     for u in range(0, w, step):
-        img[:, u] = GRID_COLOUR
+        img[:, u] = _GRID_COLOUR
     for v in range(0, h, step):
-        img[v, :] = GRID_COLOUR
+        img[v, :] = _GRID_COLOUR
     every = max(1, int(math.ceil(45 * scale / step)))  # labels that do not overlap
     for k, u in enumerate(range(0, w, step)):
         if k % every == 0 and u > 0:
-            _text(img, str(u), (u + 2, int(16 * scale / 0.5)), GRID_COLOUR, scale)
+            _text(img, str(u), (u + 2, int(16 * scale / 0.5)), _GRID_COLOUR, scale)
     for k, v in enumerate(range(0, h, step)):
         if k % every == 0 and v > 0:
-            _text(img, str(v), (2, v - 3), GRID_COLOUR, scale)
-    _text(img, "u (px) ->", (w - int(120 * scale / 0.5), h - 8), GRID_COLOUR, scale)
-    _text(img, "v (px) down", (2, h - 8), GRID_COLOUR, scale)
+            _text(img, str(v), (2, v - 3), _GRID_COLOUR, scale)
+    _text(img, "u (px) ->", (w - int(120 * scale / 0.5), h - 8), _GRID_COLOUR, scale)
+    _text(img, "v (px) down", (2, h - 8), _GRID_COLOUR, scale)
     if points is not None:
         pts = np.asarray(points, float).reshape(-1, 2)
         for n, (u, v) in enumerate(pts, start=1):
             centre = (int(round(u * 16)), int(round(v * 16)))
-            cv2.circle(img, centre, int(8 * 16 * scale / 0.5), LOST_COLOUR, 2, cv2.LINE_AA, 4)
-            _text(img, str(n), (int(u) + 8, int(v) - 8), LOST_COLOUR, scale)
+            cv2.circle(img, centre, int(8 * 16 * scale / 0.5), _LOST_COLOUR, 2, cv2.LINE_AA, 4)
+            _text(img, str(n), (int(u) + 8, int(v) - 8), _LOST_COLOUR, scale)
     return img
 
 
@@ -126,7 +124,7 @@ def _out(out: str | os.PathLike[str], suffix: str, name: str) -> Path:
 
 def write_first_frame(video: str | os.PathLike[str], out_png: str | os.PathLike[str],
                       points: ArrayLike | None = None) -> Path:
-    """Write the video's first frame with the pixel grid (:func:`grid_image`) to a PNG file, atomically.
+    """Write the video's first frame with a labelled pixel grid to a PNG file, atomically.
 
     Parameters
     ----------
@@ -149,7 +147,7 @@ def write_first_frame(video: str | os.PathLike[str], out_png: str | os.PathLike[
     """
     out = _out(out_png, ".png", "out_png")
     with VideoReader(video) as reader:
-        img = grid_image(reader.first_frame, points)
+        img = _grid_image(reader.first_frame, points)
     ok, data = cv2.imencode(".png", img)
     if not ok:  # pragma: no cover - OpenCV encodes any uint8 BGR image
         raise ValueError(f"cannot encode the first frame of {video} as PNG")
@@ -162,9 +160,9 @@ def _runs(lost: np.ndarray) -> list[tuple[int, int]]:
     return [(int(a), int(b) - 1) for a, b in zip(edges[::2], edges[1::2], strict=True)]
 
 
-def draw_track(frame: ArrayLike, tracked: TrackedPath) -> np.ndarray:
+def _draw_track(frame: ArrayLike, tracked: TrackedPath) -> np.ndarray:
     """``frame`` (usually the first) with the tracked centres: a line through them, a dot at each ("ok" magenta,
-    "partial" cyan, :data:`QUALITY_COLOURS`), a red cross where each run of lost frames began (at the last
+    "partial" cyan), a red cross where each run of lost frames began (at the last
     centre found before it) labelled with its frames, and a line of counts.
 
     Parameters
@@ -188,16 +186,16 @@ def draw_track(frame: ArrayLike, tracked: TrackedPath) -> np.ndarray:
         cv2.polylines(img, [fixed], False, (255, 255, 255), 1, cv2.LINE_AA, 4)
     dot = max(2, int(round(3 * scale / 0.5)))
     for (u, v), q in zip(pts[found], np.array(tracked.quality)[found], strict=True):
-        cv2.circle(img, (int(round(u * 16)), int(round(v * 16))), dot * 16, QUALITY_COLOURS[q], -1, cv2.LINE_AA, 4)
+        cv2.circle(img, (int(round(u * 16)), int(round(v * 16))), dot * 16, _QUALITY_COLOURS[q], -1, cv2.LINE_AA, 4)
     lost = ~found
     for first, last in _runs(lost):
         before = np.flatnonzero(found[:first])
         if before.size:
             u, v = pts[before[-1]]
             size = 3 * dot
-            cv2.drawMarker(img, (int(round(u)), int(round(v))), LOST_COLOUR, cv2.MARKER_TILTED_CROSS, size, 2)
+            cv2.drawMarker(img, (int(round(u)), int(round(v))), _LOST_COLOUR, cv2.MARKER_TILTED_CROSS, size, 2)
             label = f"lost {first}" if first == last else f"lost {first}-{last}"
-            _text(img, label, (int(u) + size, int(v) + size), LOST_COLOUR, scale)
+            _text(img, label, (int(u) + size, int(v) + size), _LOST_COLOUR, scale)
     counts = {q: tracked.quality.count(q) for q in ("ok", "partial", "lost")}
     _text(img, f"{tracked.n_frames} frames: {counts['ok']} ok, {counts['partial']} partial, {counts['lost']} lost",
           (4, img.shape[0] - int(30 * scale / 0.5)), (255, 255, 255), scale)
@@ -210,12 +208,12 @@ def _marked(frame: np.ndarray, k: int, tracked: TrackedPath, radius: int) -> np.
     scale = _scale(img)
     q = tracked.quality[k]
     if q == "lost":
-        cv2.rectangle(img, (0, 0), (img.shape[1] - 1, img.shape[0] - 1), LOST_COLOUR, max(2, int(6 * scale)))
-        _text(img, f"frame {k}: LOST ({tracked.reasons[k]})", (8, img.shape[0] - 12), LOST_COLOUR, scale)
+        cv2.rectangle(img, (0, 0), (img.shape[1] - 1, img.shape[0] - 1), _LOST_COLOUR, max(2, int(6 * scale)))
+        _text(img, f"frame {k}: LOST ({tracked.reasons[k]})", (8, img.shape[0] - 12), _LOST_COLOUR, scale)
         return img
     centre = (int(round(tracked.u[k] * 16)), int(round(tracked.v[k] * 16)))
-    cv2.circle(img, centre, radius * 16, QUALITY_COLOURS[q], 2, cv2.LINE_AA, 4)
-    _text(img, f"frame {k}: {q}", (8, img.shape[0] - 12), QUALITY_COLOURS[q], scale)
+    cv2.circle(img, centre, radius * 16, _QUALITY_COLOURS[q], 2, cv2.LINE_AA, 4)
+    _text(img, f"frame {k}: {q}", (8, img.shape[0] - 12), _QUALITY_COLOURS[q], scale)
     return img
 
 

@@ -40,11 +40,11 @@ from ..model.robot import Robot
 from ..motion.simulation import MoveResult
 from .calibration import Lens, PlaneCalibration, calibrate, frame_corners
 
-__all__ = ["Camera", "Disturbances", "SKIN", "SyntheticVideo", "true_path", "render_move", "hex_to_bgr"]
+__all__ = ["Camera", "Disturbances", "SyntheticVideo", "render_move"]
 
 #: The hand's colour, "#rrggbb": a light skin tone, the hue of an orange marker ("#ff7f0e") at a third of its
 #: saturation.
-SKIN = "#e1b496"
+_SKIN = "#e1b496"
 
 _WALL = np.array([178, 190, 200], np.float32)  # BGR, a pale wall
 _BAR = (150, 150, 156)
@@ -162,7 +162,7 @@ class Disturbances:
     ----------
     hand : (int, int) or None
         Frames ``first`` to ``last - 1`` during which a hand crosses the marker from left to right, in front
-        of it: a rounded polygon (a capsule) of skin colour (:data:`SKIN`, the hue of an orange marker, a
+        of it: a rounded polygon (a capsule) of skin colour ("#e1b496", the hue of an orange marker, a
         third of its saturation), :attr:`hand_width` marker diameters wide; it comes in touching the marker,
         covers it wholly in the middle frames and leaves on the other side.
     hand_width : float
@@ -297,7 +297,7 @@ class SyntheticVideo:
         return calibrate(self.pixels, points, self.image_size, lens)
 
 
-def hex_to_bgr(color: str, name: str = "color") -> tuple[int, int, int]:
+def _hex_to_bgr(color: str, name: str = "color") -> tuple[int, int, int]:
     """An "#rrggbb" colour as OpenCV's (blue, green, red).
 
     Parameters
@@ -316,7 +316,7 @@ def hex_to_bgr(color: str, name: str = "color") -> tuple[int, int, int]:
     return b, g, r
 
 
-def true_path(robot: Robot, move: MoveResult, times: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+def _true_path(robot: Robot, move: MoveResult, times: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """The effector centre's true position (m) at ``times``: forward kinematics of the true drum angles,
     linearly interpolated between the drive's samples (held at the ends).
 
@@ -509,7 +509,7 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
     """
     camera = camera or Camera()
     seed = integer("seed", seed, lo=0)
-    bgr = hex_to_bgr(marker_color, "marker_color")
+    bgr = _hex_to_bgr(marker_color, "marker_color")
     marker_diameter = real("marker_diameter", marker_diameter, lo=0.0, hi=robot.effector_height, lo_open=True,
                            unit="m")
     duration = float(move.t[-1]) if duration is None else non_negative("duration", duration, "s")
@@ -520,7 +520,7 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
     times = _frame_times(camera, duration)
     k = camera.blur_samples
     offsets = (np.arange(k) + 0.5) / k - 0.5 if k > 1 else np.zeros(1)
-    sub_x, sub_y = true_path(robot, move, times[:, None] + camera.exposure * offsets[None, :])
+    sub_x, sub_y = _true_path(robot, move, times[:, None] + camera.exposure * offsets[None, :])
     x, y = sub_x.mean(axis=1), sub_y.mean(axis=1)
     proj = _Projector(camera, robot)
     gain = _gain(camera)
@@ -697,7 +697,7 @@ def _frame(scene: _Scene, poses: np.ndarray, crossing: bool, rng: np.random.Gene
         _crossing(img, scene.proj, x, y, scene.marker_radius, rng)
     if hand is not None:
         cu, cv = np.clip(hand.mean(axis=0), 0, (img.shape[1] - 1, img.shape[0] - 1)).astype(int)
-        skin = tuple(float(c) * float(scene.gain[cv, cu, 0]) for c in hex_to_bgr(SKIN))
+        skin = tuple(float(c) * float(scene.gain[cv, cu, 0]) for c in _hex_to_bgr(_SKIN))
         cv2.fillPoly(img, [_fixed(hand)], skin, cv2.LINE_AA, 4)
     if light != 1.0:
         img = cv2.convertScaleAbs(img, alpha=light)

@@ -32,10 +32,10 @@ import numpy as np
 from .._validate import one_of
 from .tracking import TrackedPath
 
-__all__ = ["TRACKER_UNITS", "read_tracker", "tracker_text"]
+__all__ = ["read_tracker"]
 
 #: The length units Tracker's calibration may use, in metres.
-TRACKER_UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
+_TRACKER_UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
 _LOST = "no mark on this frame in Tracker's table"
 _SPACES = re.compile(r"\s+")
 _SUFFIXES = (".txt", ".csv", ".tsv", ".dat")
@@ -132,7 +132,7 @@ def read_tracker(path_or_text: str | os.PathLike[str], *, units: str = "m") -> t
     path_or_text : str or os.PathLike
         The file (a path), or its text.
     units : str
-        The length unit of Tracker's x and y: one of :data:`TRACKER_UNITS` (``"m"``, ``"cm"``, ``"mm"``).
+        The length unit of Tracker's x and y: ``"m"``, ``"cm"`` or ``"mm"``.
 
     Returns
     -------
@@ -149,7 +149,7 @@ def read_tracker(path_or_text: str | os.PathLike[str], *, units: str = "m") -> t
         values than the header (naming the line: "line 7: 2 values, the header has 3") or a cell that is
         not a number.
     """
-    one_of("units", units, tuple(TRACKER_UNITS))
+    one_of("units", units, tuple(_TRACKER_UNITS))
     text, name = _text(path_or_text)
     lines = [(k + 1, line.rstrip("\r")) for k, line in enumerate(text.split("\n")) if line.strip()]
     if not lines:
@@ -179,7 +179,7 @@ def read_tracker(path_or_text: str | os.PathLike[str], *, units: str = "m") -> t
     if not np.isfinite(t).all():
         lineno = rows[int(np.flatnonzero(~np.isfinite(t))[0])][0]
         raise ValueError(f"{name}: line {lineno}: no time in the t column")
-    scale = TRACKER_UNITS[units]
+    scale = _TRACKER_UNITS[units]
     if not multi:
         track = names_line[1].strip() if names_line else Path(name).stem
         return (_track(rows, _columns(header, 0, len(header), name, track), name, delimiter, track, scale, t),)
@@ -193,7 +193,7 @@ def read_tracker(path_or_text: str | os.PathLike[str], *, units: str = "m") -> t
                  for (i, track), end in zip(starts, ends, strict=True))
 
 
-def tracker_text(tracked: TrackedPath, name: str = "mass A", *, units: str = "m", delimiter: str = "\t") -> str:
+def _tracker_text(tracked: TrackedPath, name: str = "mass A", *, units: str = "m", delimiter: str = "\t") -> str:
     """``tracked`` as Tracker exports a track's data table: the name line (spaces as underscores, as Tracker
     writes it), the header ``t x y``, then one row a frame (a lost frame with empty x and y).
 
@@ -204,7 +204,7 @@ def tracker_text(tracked: TrackedPath, name: str = "mass A", *, units: str = "m"
     name : str
         The track's name.
     units : str
-        The length unit to write x and y in: one of :data:`TRACKER_UNITS`.
+        The length unit to write x and y in: ``"m"``, ``"cm"`` or ``"mm"``.
     delimiter : str
         Tab (Tracker's default), ``","`` or ``";"``.
 
@@ -213,9 +213,9 @@ def tracker_text(tracked: TrackedPath, name: str = "mass A", *, units: str = "m"
     str
         The text, ending in a newline; :func:`read_tracker` reads it back.
     """
-    one_of("units", units, tuple(TRACKER_UNITS))
+    one_of("units", units, tuple(_TRACKER_UNITS))
     one_of("delimiter", delimiter, ("\t", ",", ";"))
-    scale = 1.0 / TRACKER_UNITS[units]
+    scale = 1.0 / _TRACKER_UNITS[units]
     lines = [name.strip().replace(" ", "_"), delimiter.join(("t", "x", "y"))]
     for t, x, y in zip(tracked.t, tracked.x, tracked.y, strict=True):
         cells = ["" if math.isnan(c) else repr(float(c * scale)) for c in (x, y)]

@@ -13,7 +13,7 @@ the marker, a disc of one colour, in each frame:
    and linear in between, so a pixel half covered by the marker (its
    anti-aliased or motion-blurred edge) scores one half.
 2. **Candidates.** Pixels above half the score's peak (and at least
-   :data:`MIN_SCORE`) form a mask; a morphological closing bridges thin
+   0.25) form a mask; a morphological closing bridges thin
    lines in front of the marker (a cable crossing it), and pieces a few
    pixels apart (a disc cut by a thicker line) form one candidate, with its
    area, its roundness (its area over that of its smallest enclosing
@@ -22,29 +22,29 @@ the marker, a disc of one colour, in each frame:
    chroma and the marker's).
 3. **Gates: no false locks.** A candidate is the marker only if it agrees
    with the marker's recent appearance (the medians over its last
-   :data:`HISTORY` "ok" frames) and motion:
+   30 "ok" frames) and motion:
 
-   * colour: its hue within :data:`COLOR_ANGLE` of the marker's and its
-     colour score within a factor :data:`COLOUR_TOLERANCE` of the recent one
+   * colour: its hue within 30° of the marker's and its
+     colour score within a factor 0.6 of the recent one
      (a skin-coloured hand has the hue of an orange marker but a third of
      its score; light flickering by ±10 % moves the score by ±10 %);
-   * area: at most :data:`MAX_AREA` times the recent area (a larger blob is
+   * area: at most 1.5 times the recent area (a larger blob is
      another object of the marker's colour);
-   * motion: within ``r + k·(|d| + MOTION_RADII·r)`` px of the position
+   * motion: within ``r + k·(|d| + 3r)`` px of the position
      predicted from the last two frames found, ``p + k·d``, where ``r`` is
      the marker's radius (px), ``d`` its last displacement per frame (px) and
      ``k`` the frames since it was last found (the bound grows while it is
      lost, so that it is found again where it comes back);
-   * shape: "ok" needs at least :data:`PARTIAL_AREA` of the recent area and
-     :data:`ROUNDNESS_TOLERANCE` of its roundness, not touching the image's
+   * shape: "ok" needs at least 70 % of the recent area and
+     85 % of its roundness, not touching the image's
      edge.
 
    Of the candidates that pass, the nearest to the prediction is the marker.
    In the first frame (no history yet) it is the largest blob of the marker's
-   hue with a roundness of at least :data:`FIRST_ROUNDNESS`
+   hue with a roundness of at least 0.7
    (:func:`detect_marker`).
 4. **Partly hidden.** "ok" also needs the centroid to agree with the
-   centre of the marker's outline (within :data:`CENTRE_AGREEMENT` radii,
+   centre of the marker's outline (within 0.1 radii,
    and at least 1 px):
    the centre of a circle fitted (least squares) to the part of the blob's
    outline on its smallest enclosing circle, the disc's own edge, not the
@@ -52,9 +52,9 @@ the marker, a disc of one colour, in each frame:
    towards what shows; the outline's circle stays where the disc is as long
    as its arc spans more than half a turn. So a candidate that fails the
    area, roundness or agreement test but shows at least
-   :data:`MIN_VISIBLE` of the marker's area, with an arc of at least
-   :data:`MIN_ARC` degrees whose circle has the marker's radius (within
-   :data:`RADIUS_TOLERANCE`), is "partial", its centre the outline's (good
+   60 % of the marker's area, with an arc of at least
+   200 degrees whose circle has the marker's radius (within
+   15 %), is "partial", its centre the outline's (good
    to about a pixel: a 4:2:0 video keeps its colour at half the
    resolution). Anything less is "lost": "marker hidden (62% of its area
    visible)", "left the picture (30% of the marker in view)", "marker
@@ -107,41 +107,37 @@ os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")
 from .._validate import integer
 from ..motion.moves import path_distance
 from .calibration import PlaneCalibration
-from .rendering import hex_to_bgr
+from .rendering import _hex_to_bgr
 
-__all__ = ["QUALITY", "MIN_SCORE", "PARTIAL_AREA", "CENTRE_AGREEMENT", "MIN_VISIBLE", "MIN_ARC",
-           "RADIUS_TOLERANCE", "MAX_AREA", "ROUNDNESS_TOLERANCE", "FIRST_ROUNDNESS", "COLOUR_TOLERANCE",
-           "COLOR_ANGLE", "MOTION_RADII", "HISTORY", "VideoReader", "TrackedPath", "Detection", "track",
-           "detect_marker", "marker_color_at", "csv_text", "write_csv"]
+__all__ = ["VideoReader", "TrackedPath", "Detection", "track", "detect_marker", "marker_color_at", "csv_text",
+           "write_csv"]
 
-#: The per-frame quality flags.
-QUALITY = ("ok", "partial", "lost")
 #: Lowest colour score (1 on the marker's colour, 0 on grey) a pixel of the marker must reach.
-MIN_SCORE = 0.25
+_MIN_SCORE = 0.25
 #: An "ok" marker shows at least this share of its recent area; below it is partly hidden ("partial").
-PARTIAL_AREA = 0.7
+_PARTIAL_AREA = 0.7
 #: An "ok" marker's centroid is within this many radii (and at least 1 px) of its outline's centre.
-CENTRE_AGREEMENT = 0.1
+_CENTRE_AGREEMENT = 0.1
 #: A partly hidden marker showing less than this share of its recent area is "lost" (its centre untrustworthy).
-MIN_VISIBLE = 0.6
+_MIN_VISIBLE = 0.6
 #: A partly hidden marker's centre is taken from its outline only when the outline's arc spans this many degrees.
-MIN_ARC = 200.0
+_MIN_ARC = 200.0
 #: ... and the circle fitted to that arc has the marker's recent radius within this share.
-RADIUS_TOLERANCE = 0.15
+_RADIUS_TOLERANCE = 0.15
 #: A candidate larger than this many times the marker's recent area is another object.
-MAX_AREA = 1.5
+_MAX_AREA = 1.5
 #: An "ok" marker keeps at least this share of its recent roundness.
-ROUNDNESS_TOLERANCE = 0.85
+_ROUNDNESS_TOLERANCE = 0.85
 #: With no history (the first frame, :func:`detect_marker`), the marker is a blob at least this round.
-FIRST_ROUNDNESS = 0.7
+_FIRST_ROUNDNESS = 0.7
 #: The marker's colour score stays within this factor of its recent one (either way).
-COLOUR_TOLERANCE = 0.6
+_COLOUR_TOLERANCE = 0.6
 #: The marker's hue stays within this angle of its colour's (degrees, between the chroma vectors).
-COLOR_ANGLE = 30.0
+_COLOR_ANGLE = 30.0
 #: The marker may move this many radii a frame beyond its last displacement (see the motion gate).
-MOTION_RADII = 3.0
+_MOTION_RADII = 3.0
 #: The marker's recent appearance is the median over this many of its last "ok" frames.
-HISTORY = 30
+_HISTORY = 30
 _MIN_AREA = 6  # px: smaller blobs are noise
 _MAX_CANDIDATES = 8  # largest blobs examined per frame
 _CLOSE = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (5, 5))
@@ -301,7 +297,7 @@ class TrackedPath:
     u, v : ndarray, shape (n,)
         Its centre in the image (px); NaN where lost.
     quality : tuple of str
-        Per frame, one of :data:`QUALITY`.
+        Per frame, "ok", "partial" or "lost".
     reasons : tuple of str
         Per frame, why it is not "ok" ('' when it is).
     fps : float
@@ -370,7 +366,7 @@ class TrackedPath:
 
 def _chroma(marker_color: str) -> np.ndarray:
     """The marker's chroma: its BGR colour minus its grey level (DN)."""
-    c = np.asarray(hex_to_bgr(marker_color, "marker_color"), np.float64)
+    c = np.asarray(_hex_to_bgr(marker_color, "marker_color"), np.float64)
     return c - c.mean()
 
 
@@ -434,9 +430,9 @@ def _candidates(image: np.ndarray, weights: np.ndarray, chroma: np.ndarray, orig
     of a frame of ``size`` (width, height); at most :data:`_MAX_CANDIDATES`, largest first."""
     score = cv2.transform(image.astype(np.float32), weights)
     peak = float(score.max())
-    if peak < MIN_SCORE:
+    if peak < _MIN_SCORE:
         return []
-    mask = (score > max(MIN_SCORE, 0.5 * peak)).astype(np.uint8)
+    mask = (score > max(_MIN_SCORE, 0.5 * peak)).astype(np.uint8)
     closed = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, _CLOSE)
     # pieces a few pixels apart (a disc cut by a cable) are one candidate; its pixels are those of `closed`
     n, labels, stats, _ = cv2.connectedComponentsWithStats(cv2.dilate(closed, _GROUP), connectivity=8)
@@ -504,13 +500,13 @@ def _arc_fit(outline: np.ndarray, centre: tuple[float, float], rho: float) -> tu
 
 def _first_pick(found: list[_Candidate]) -> _Candidate | None:
     """With no history: the largest round blob of the marker's hue."""
-    round_ = [c for c in found if c.roundness >= FIRST_ROUNDNESS and c.angle <= COLOR_ANGLE]
+    round_ = [c for c in found if c.roundness >= _FIRST_ROUNDNESS and c.angle <= _COLOR_ANGLE]
     return max(round_, key=lambda c: c.area) if round_ else None
 
 
 def detect_marker(frame: np.ndarray, marker_color: str) -> Detection | None:
     """The marker in one frame on its own (the whole image, no history): the largest blob of the marker's colour
-    that is round (:data:`FIRST_ROUNDNESS`) and of its hue (:data:`COLOR_ANGLE`), as :func:`track` picks it
+    that is round (a roundness of at least 0.7) and of its hue (within 30°), as :func:`track` picks it
     in its first frame.
 
     Parameters
@@ -604,7 +600,7 @@ class _Memory:
             du, dv = (u - u0) / (k - k0), (v - v0) / (k - k0)
         gap = frame - k
         r = look.radius
-        return u + gap * du, v + gap * dv, r + gap * (math.hypot(du, dv) + MOTION_RADII * r)
+        return u + gap * du, v + gap * dv, r + gap * (math.hypot(du, dv) + _MOTION_RADII * r)
 
     def window(self, frame: int) -> tuple[int, int, int, int] | None:
         """The part of the frame searched: around the prediction when the marker was found in the last frame,
@@ -622,7 +618,7 @@ class _Memory:
         u, v = (c.u, c.v) if quality == "ok" else c.centre
         self.found = [*self.found[-1:], (frame, u, v)]
         if quality == "ok" or not self.looks:
-            self.looks = [*self.looks[-HISTORY + 1:], (c.area, c.roundness, c.level, c.arc_radius)]
+            self.looks = [*self.looks[-_HISTORY + 1:], (c.area, c.roundness, c.level, c.arc_radius)]
             self.look = _Look(*(float(m) for m in np.median(np.array(self.looks), axis=0)))
 
 
@@ -633,30 +629,30 @@ def _times(ratio: float) -> str:
 def _judge(c: _Candidate, look: _Look, pred: tuple[float, float, float]) -> tuple[str, str]:
     """(quality, reason) of one candidate against the marker's recent appearance and motion."""
     shade = c.level / look.level
-    if c.angle > COLOR_ANGLE or not COLOUR_TOLERANCE <= shade <= 1.0 / COLOUR_TOLERANCE:
+    if c.angle > _COLOR_ANGLE or not _COLOUR_TOLERANCE <= shade <= 1.0 / _COLOUR_TOLERANCE:
         return "lost", (f"marker hidden: an object of another colour where it should be (hue {c.angle:.0f}° "
                         f"off, colour score {_times(shade)} the marker's)")
     ratio = c.area / look.area
-    if ratio > MAX_AREA:
+    if ratio > _MAX_AREA:
         return "lost", f"an object of the marker's colour, {_times(ratio)} its area"
     pu, pv, bound = pred
     distance = math.hypot(c.u - pu, c.v - pv)
     if distance > bound:
         return "lost", f"a candidate {distance:.0f} px from where the marker can be (at most {bound:.0f} px)"
     r = look.radius
-    outline = c.span >= MIN_ARC and abs(c.arc_radius - r) <= RADIUS_TOLERANCE * r
-    agree = outline and math.hypot(c.u - c.centre[0], c.v - c.centre[1]) <= max(1.0, CENTRE_AGREEMENT * r)
-    if ratio >= PARTIAL_AREA and c.roundness >= ROUNDNESS_TOLERANCE * look.roundness and agree and not c.touches:
+    outline = c.span >= _MIN_ARC and abs(c.arc_radius - r) <= _RADIUS_TOLERANCE * r
+    agree = outline and math.hypot(c.u - c.centre[0], c.v - c.centre[1]) <= max(1.0, _CENTRE_AGREEMENT * r)
+    if ratio >= _PARTIAL_AREA and c.roundness >= _ROUNDNESS_TOLERANCE * look.roundness and agree and not c.touches:
         return "ok", ""
-    if ratio >= MIN_VISIBLE and outline:
+    if ratio >= _MIN_VISIBLE and outline:
         if c.touches:
             return "partial", "the marker touches the image's edge; centre from its outline"
         return "partial", (f"the marker shows {c.area:.0f} px of its usual {look.area:.0f} (occluded?); centre "
                            "from its outline")
     if c.touches:
         return "lost", f"left the picture ({ratio:.0%} of the marker in view)"
-    if ratio >= MIN_VISIBLE:
-        return "lost", (f"marker partly hidden ({ratio:.0%} of its area visible) and less than {MIN_ARC:.0f}° of its "
+    if ratio >= _MIN_VISIBLE:
+        return "lost", (f"marker partly hidden ({ratio:.0%} of its area visible) and less than {_MIN_ARC:.0f}° of its "
                         "outline: its centre cannot be trusted")
     return "lost", f"marker hidden ({ratio:.0%} of its area visible)"
 
