@@ -37,11 +37,11 @@ import numpy as np
 import cdpr
 from cdpr.video import (
     Camera,
+    VideoMeasurement,
     calibrate,
     calibrate_on_frame,
     deviation_uncertainty,
     frame_corners,
-    path_error,
     render_move,
     track,
 )
@@ -154,11 +154,12 @@ def _tracked(robot: cdpr.Robot, camera: Camera, move: cdpr.MoveResult, folder: P
             first = reader.first_frame
         fc = calibrate_on_frame(first, typed, frame_corners(robot))
         tracked = track(path, fc.calibration, video.marker_color)
-        err = path_error(tracked, video.t, video.x, video.y)
+        err = VideoMeasurement.of(video, tracked)
         good = err.rms <= RMS_TARGET and err.worst <= WORST_TARGET
         ok_all &= good
-        print(f"   {name}: {1e3 * err.rms:.3f} mm RMS, {1e3 * err.worst:.3f} mm worst over {err.n_compared} frames "
-              f"({err.n_lost} lost): {'ok' if good else 'MISSED'}; {fc.lens_message}")
+        print(f"   {name}: {1e3 * err.rms:.3f} mm RMS, {1e3 * err.worst:.3f} mm worst over "
+              f"{int(tracked.found.sum())} frames ({tracked.n_lost} lost): {'ok' if good else 'MISSED'}; "
+              f"{fc.lens_message}")
         for px in (1.0, 0.2):
             print(f"     ±{px:g} px on each point: {deviation_uncertainty(tracked, fc.calibration, px)}")
     return ok_all

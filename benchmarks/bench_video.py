@@ -155,9 +155,9 @@ def main() -> None:
               f"({'ok' if max(fps, cpu_fps) >= TRACK_TARGET_FPS else 'SLOW'}, target >= {TRACK_TARGET_FPS:g})")
         for name, res in loaded.items():
             m = measure_move(tmp / f"{name}.mp4", robot, res, Camera(), seed=1)
-            ok = m.error.rms <= RMS_TARGET and m.error.worst <= WORST_TARGET
+            ok = m.rms <= RMS_TARGET and m.worst <= WORST_TARGET
             print(f"accuracy, {name:10s} ({m.tracked.n_frames} frames, {m.tracked.n_lost} lost): "
-                  f"RMS {1e3 * m.error.rms:.3f} mm, worst {1e3 * m.error.worst:.3f} mm  ({'ok' if ok else 'OVER'})")
+                  f"RMS {1e3 * m.rms:.3f} mm, worst {1e3 * m.worst:.3f} mm  ({'ok' if ok else 'OVER'})")
         _scenes(tmp, robot, loaded["horizontal"])
         _phone(tmp, robot, loaded)
         ten = render_move(tmp / "ten_seconds.mp4", robot, loaded["vertical"], Camera(), duration=10.0)

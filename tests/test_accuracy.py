@@ -30,7 +30,7 @@ def test_tracked_paper_moves_within_half_a_millimetre(tmp_path, robot, simulated
     assert (m.video.x[0], m.video.y[0]) == pytest.approx(simulated_moves[name].start, abs=1e-6)
     err = np.hypot(m.tracked.x - m.video.x, m.tracked.y - m.video.y)
     assert np.sqrt(np.mean(err ** 2)) <= VIDEO_RMS_MAX and err.max() <= VIDEO_WORST_MAX, err
-    assert m.error.rms == pytest.approx(np.sqrt(np.mean(err ** 2)))
+    assert m.rms == pytest.approx(np.sqrt(np.mean(err ** 2)))
 
 
 def test_error_study_grows_as_the_resolution_drops(robot, simulated_moves):
@@ -163,7 +163,7 @@ def test_budget_rows_against_the_truth(budget, robot, simulated_moves):
     # row (a), by hand: the renderer's exact corners and lens are what measure_move tracked with
     floor = b.row("exact", "true")
     assert floor.draws == 1 and floor.deviation_sd == 0.0
-    assert (floor.rms, floor.worst) == pytest.approx((m.error.rms, m.error.worst), rel=1e-9)
+    assert (floor.rms, floor.worst) == pytest.approx((m.rms, m.worst), rel=1e-9)
     assert floor.deviation == pytest.approx(filmed_error(m.tracked.x, m.tracked.y, simulated_moves["vertical"])
                                             .deviation, rel=1e-9)
     assert b.truth == filmed_error(m.video.x, m.video.y, simulated_moves["vertical"])

@@ -8,7 +8,7 @@ import pytest
 
 import cdpr
 from cdpr import plots
-from cdpr.video import VideoMeasurement, path_error, track
+from cdpr.video import VideoMeasurement, track
 from references import assert_units
 
 pytestmark = pytest.mark.usefixtures("close_figures")
@@ -20,7 +20,7 @@ def test_plot_video_moves_draws_the_desired_the_free_and_the_measured_path(small
     loaded = simulated_moves["horizontal"]
     free = cdpr.simulate_move(small_video.robot, loaded.start, loaded.end, load=False)
     tracked = track(small_video.path, small_video.calibration, small_video.marker_color)
-    measured = VideoMeasurement(small_video, tracked, path_error(tracked, small_video.t, small_video.x, small_video.y))
+    measured = VideoMeasurement.of(small_video, tracked)
     fig = plots.plot_video_moves({"horizontal": free}, {"horizontal": measured}, title="video")
     ax = fig.axes[0]
     assert_units(ax.get_xlabel(), "mm")

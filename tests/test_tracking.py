@@ -15,12 +15,12 @@ import pytest
 from cdpr.video import (
     Camera,
     Disturbances,
+    VideoMeasurement,
     VideoReader,
     calibrate,
     detect_marker,
     frame_corners,
     marker_color_at,
-    path_error,
     render_move,
     track,
     write_csv,
@@ -106,8 +106,8 @@ def test_reader_decodes_an_h264_mp4(tmp_path, small_video):
         assert reader.codec == "h264" and reader.size == (480, 270) and reader.fps == pytest.approx(10.0)
         assert sum(1 for _ in reader) == small_video.t.size
     tracked = track(out, small_video.calibration, small_video.marker_color)
-    err = path_error(tracked, small_video.t, small_video.x, small_video.y)
-    assert err.n_lost == 0 and err.rms <= 4 * VIDEO_RMS_MAX  # 480 × 270: a pixel is 2.7 mm here
+    err = VideoMeasurement.of(small_video, tracked)
+    assert tracked.n_lost == 0 and err.rms <= 4 * VIDEO_RMS_MAX  # 480 × 270: a pixel is 2.7 mm here
 
 
 def _zero_frames(path):

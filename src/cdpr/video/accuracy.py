@@ -1,6 +1,6 @@
 """How accurate the video measurement is: tracked paths against the truth of synthetic videos, and its budget.
 
-:func:`path_error` compares a :class:`cdpr.video.TrackedPath` with the true
+:meth:`VideoMeasurement.of` compares a :class:`cdpr.video.TrackedPath` with the true
 positions its video was rendered from (never with another tracking), frame
 by frame; :func:`filmed_error` gives a filmed path's deviation and end-point
 error as chapter 4 gives a simulated move's (:class:`cdpr.motion.budget.MoveError`);
@@ -45,8 +45,8 @@ from .lens import FrameCalibration, calibrate_on_frame
 from .rendering import Camera, SyntheticVideo, render_move
 from .tracking import TrackedPath, VideoReader, track
 
-__all__ = ["PathError", "VideoMeasurement", "ErrorStudy", "DeviationUncertainty", "TypedPoints", "BudgetRow",
-           "CalibrationBudget", "path_error", "filmed_error", "measure_move", "error_study", "deviation_uncertainty",
+__all__ = ["VideoMeasurement", "ErrorStudy", "DeviationUncertainty", "TypedPoints", "BudgetRow",
+           "CalibrationBudget", "filmed_error", "measure_move", "error_study", "deviation_uncertainty",
            "calibration_budget"]
 
 #: The settings :func:`error_study` varies, with their unit.
@@ -54,37 +54,19 @@ _STUDY_PARAMETERS = {"marker_diameter": "m", "height": "px", "fps": "1/s", "expo
 
 
 @dataclass(frozen=True)
-class PathError:
-    """A tracked path against the truth, over the frames where the marker was found.
-
-    Attributes
-    ----------
-    rms, worst : float
-        Root-mean-square and largest distance between tracked and true position (m).
-    n_compared : int
-        Frames compared (found).
-    n_lost : int
-        Frames lost (not compared).
-    """
-
-    rms: float
-    worst: float
-    n_compared: int
-    n_lost: int
-
-
-@dataclass(frozen=True)
 class VideoMeasurement:
-    """A simulated move filmed, tracked and compared with the truth.
+    """A synthetic video tracked and compared with its truth, over the frames where the marker was found.
+
+    Made by :meth:`of` (never from another tracking: the truth is the positions the video was rendered from).
 
     Attributes
     ----------
     video : SyntheticVideo
         The rendered video and its truth.
     tracked : TrackedPath
-        What the tracker measured on it.
-    error : PathError
-        ``tracked`` against ``video``'s truth.
+        What the tracker measured on it (its ``n_lost`` frames are not compared).
+    rms, worst : float
+        Root-mean-square and largest distance between tracked and true position (m).
     frame_calibration : FrameCalibration or None
         How the calibration was made from typed points (:class:`TypedPoints`); None when ``tracked`` used the
         renderer's exact corners and lens (:attr:`cdpr.video.SyntheticVideo.calibration`).
@@ -92,8 +74,36 @@ class VideoMeasurement:
 
     video: SyntheticVideo
     tracked: TrackedPath
-    error: PathError
+    rms: float
+    worst: float
     frame_calibration: FrameCalibration | None = None
+
+    @classmethod
+    def of(cls, video: SyntheticVideo, tracked: TrackedPath,
+           frame_calibration: FrameCalibration | None = None) -> VideoMeasurement:
+        """``tracked`` against ``video``'s true positions at the same frame times.
+
+        Parameters
+        ----------
+        video : SyntheticVideo
+            The video tracked (its frame times ``t`` and true positions ``x``, ``y``).
+        tracked : TrackedPath
+            The measurement.
+        frame_calibration : FrameCalibration, optional
+            How ``tracked``'s calibration was made from typed points, if it was.
+
+        Raises
+        ------
+        ValueError
+            If ``tracked`` does not have one frame per frame of ``video``, at the same times, or no frame was found.
+        """
+        if video.t.shape != tracked.t.shape or not np.allclose(video.t, tracked.t, atol=1e-6):
+            raise ValueError(f"tracked must have the video's {video.t.size} frame times, got {tracked.n_frames}")
+        ok = tracked.found
+        if not ok.any():
+            raise ValueError(f"tracked has no frame with the marker found ({tracked.source})")
+        d = np.hypot(tracked.x[ok] - video.x[ok], tracked.y[ok] - video.y[ok])
+        return cls(video, tracked, float(np.sqrt(np.mean(d * d))), float(d.max()), frame_calibration)
 
 
 @dataclass(frozen=True)
@@ -120,33 +130,6 @@ class ErrorStudy:
     rms: np.ndarray
     worst: np.ndarray
     pixel: np.ndarray
-
-
-def path_error(tracked: TrackedPath, t: ArrayLike, x: ArrayLike, y: ArrayLike) -> PathError:
-    """The distance between ``tracked`` and the true positions (x, y) at the same frame times ``t``.
-
-    Parameters
-    ----------
-    tracked : TrackedPath
-        The measurement.
-    t : array_like, shape (n,)
-        The true path's frame times (s), those of the video.
-    x, y : array_like, shape (n,)
-        The true positions (m).
-
-    Raises
-    ------
-    ValueError
-        If the truth does not have one time per tracked frame, at the same times, or no frame was found.
-    """
-    t, x, y = (np.asarray(a, float) for a in (t, x, y))
-    if t.shape != tracked.t.shape or not np.allclose(t, tracked.t, atol=1e-6):
-        raise ValueError(f"t must be the tracked path's {tracked.n_frames} frame times, got {t.size} times")
-    ok = tracked.found
-    if not ok.any():
-        raise ValueError(f"tracked has no frame with the marker found ({tracked.source})")
-    d = np.hypot(tracked.x[ok] - x[ok], tracked.y[ok] - y[ok])
-    return PathError(float(np.sqrt(np.mean(d * d))), float(d.max()), int(ok.sum()), tracked.n_lost)
 
 
 def filmed_error(x: ArrayLike, y: ArrayLike, move: MoveResult) -> MoveError:
@@ -260,7 +243,7 @@ def measure_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, c
     video = render_move(path, robot, move, camera, **kwargs)
     made = points.calibrate(video) if points is not None else None
     tracked = track(video.path, made.calibration if made is not None else video.calibration, video.marker_color)
-    return VideoMeasurement(video, tracked, path_error(tracked, video.t, video.x, video.y), made)
+    return VideoMeasurement.of(video, tracked, made)
 
 
 def _setting(camera: Camera, parameter: str, value: float) -> tuple[Camera, dict]:
@@ -313,8 +296,8 @@ def error_study(parameter: str, values: ArrayLike, robot: Robot, move: MoveResul
             cam, extra = _setting(camera, parameter, value)
             m = measure_move(folder / f"study_{parameter}_{k}.mp4", robot, move, cam, seed=seed,
                              duration=duration, **extra)
-            rms.append(m.error.rms)
-            worst.append(m.error.worst)
+            rms.append(m.rms)
+            worst.append(m.worst)
             pixel.append(m.video.calibration.pixel_size(*mid))
     return ErrorStudy(parameter, _STUDY_PARAMETERS[parameter], values, np.array(rms), np.array(worst),
                       np.array(pixel))
@@ -529,7 +512,7 @@ def _budget_row(m: VideoMeasurement, move: MoveResult, corners: str, lens: str, 
     errors, filmed = [], []
     for cal in _calibrations(m.video, corners, lens, seeds, pixel_error):
         path = _remapped(m.tracked, cal)
-        errors.append(path_error(path, m.video.t, m.video.x, m.video.y))
+        errors.append(VideoMeasurement.of(m.video, path))
         filmed.append(filmed_error(path.x, path.y, move))
     dev = np.array([f.deviation for f in filmed])
     return BudgetRow(corners, lens, _codec(m.video), float(np.sqrt(np.mean([e.rms ** 2 for e in errors]))),
@@ -545,7 +528,7 @@ def _rendered_again(m: VideoMeasurement, move: MoveResult, crf: int, path: Path)
                         marker_diameter=v.marker_diameter, duration=float(v.t[-1]),
                         disturbances=dataclasses.replace(v.disturbances, crf=crf))
     tracked = track(again.path, again.calibration, again.marker_color)
-    return VideoMeasurement(again, tracked, path_error(tracked, again.t, again.x, again.y))
+    return VideoMeasurement.of(again, tracked)
 
 
 def calibration_budget(measurement: VideoMeasurement, move: MoveResult, *, draws: int = 10,
