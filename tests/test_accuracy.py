@@ -145,12 +145,12 @@ def _opencv_frame_points(u, v, typed, points, lens):
 
 @pytest.fixture(scope="module")
 def budget(tmp_path_factory, robot, simulated_moves):
-    from cdpr.video import calibration_budget
+    from cdpr.video import calibration_study
 
     folder = tmp_path_factory.mktemp("budget")
     m = measure_move(folder / "vertical.mp4", robot, simulated_moves["vertical"], Camera(width=960, height=540, fps=5),
                      duration=2.0, seed=2)
-    return m, calibration_budget(m, simulated_moves["vertical"], draws=3, crfs=(23,), workdir=folder)
+    return m, calibration_study(m, simulated_moves["vertical"], draws=3, crfs=(23,), workdir=folder)
 
 
 def test_budget_rows_against_the_truth(budget, robot, simulated_moves):
@@ -158,14 +158,14 @@ def test_budget_rows_against_the_truth(budget, robot, simulated_moves):
     from cdpr.video.accuracy import _BUDGET_CALIBRATIONS, _CODEC_CALIBRATIONS
 
     m, b = budget
-    assert [(r.corners, r.lens) for r in b.rows] == [*_BUDGET_CALIBRATIONS, *_CODEC_CALIBRATIONS]
+    assert list(zip(b.corners, b.lens, strict=True)) == [*_BUDGET_CALIBRATIONS, *_CODEC_CALIBRATIONS]
     assert b.codecs == ("mp4v", "H.264 crf 23") and b.draws == 3 and b.pixel_error == 1.0
     # row (a), by hand: the renderer's exact corners and lens are what measure_move tracked with
-    floor = b.row("exact", "true")
-    assert floor.draws == 1 and floor.deviation_sd == 0.0
-    assert (floor.rms, floor.worst) == pytest.approx((m.rms, m.worst), rel=1e-9)
-    assert floor.deviation == pytest.approx(filmed_error(m.tracked.x, m.tracked.y, simulated_moves["vertical"])
-                                            .deviation, rel=1e-9)
+    floor = b.index("exact", "true")
+    assert b.deviation_sd[floor] == 0.0
+    assert (b.rms[floor], b.worst[floor]) == pytest.approx((m.rms, m.worst), rel=1e-9)
+    assert b.deviation[floor] == pytest.approx(filmed_error(m.tracked.x, m.tracked.y, simulated_moves["vertical"])
+                                               .deviation, rel=1e-9)
     assert b.truth == filmed_error(m.video.x, m.video.y, simulated_moves["vertical"])
     # row (b), from the renderer's truth by OpenCV alone: the same three draws of typed corners, the true lens
     found = m.tracked.found
@@ -175,33 +175,32 @@ def test_budget_rows_against_the_truth(budget, robot, simulated_moves):
         xy = _opencv_frame_points(m.tracked.u[found], m.tracked.v[found], typed, frame_corners(robot),
                                   m.video.camera.lens(robot))
         errors.append(np.hypot(xy[:, 0] - m.video.x[found], xy[:, 1] - m.video.y[found]))
-    typed_row = b.row("typed", "true")
-    assert typed_row.draws == 3
-    assert typed_row.rms == pytest.approx(np.sqrt(np.mean(np.concatenate(errors) ** 2)), rel=1e-4)
-    assert typed_row.worst == pytest.approx(max(e.max() for e in errors), rel=1e-4)
+    typed_row = b.index("typed", "true")
+    assert b.rms[typed_row] == pytest.approx(np.sqrt(np.mean(np.concatenate(errors) ** 2)), rel=1e-4)
+    assert b.worst[typed_row] == pytest.approx(max(e.max() for e in errors), rel=1e-4)
 
 
 def test_budget_snapping_and_the_lens(budget):
     _, b = budget
     pixel = b.pixel  # about 1.65 mm at 960 × 540
-    typed, snapped = b.row("typed", "true"), b.row("typed, snapped", "true")
+    typed, snapped = b.index("typed", "true"), b.index("typed, snapped", "true")
     # whole pixels up to 1.5 px off cost about a pixel; snapped, the corners land on their marks' sub-pixel centres,
     # the same whichever whole pixel was typed, and the error is the tracking's own (within a third of a pixel)
-    assert typed.rms > 0.5 * pixel and typed.deviation_sd > 0
-    assert snapped.deviation_sd == pytest.approx(0.0, abs=1e-9)
-    floor = b.row("exact", "true")
-    for row in (snapped, b.row("typed, snapped", "estimated"), b.row("exact", "true", "H.264 crf 23"),
-                b.row("typed, snapped", "estimated", "H.264 crf 23")):
-        assert row.rms <= floor.rms + pixel / 3 and row.worst <= floor.worst + pixel / 3, row
+    assert b.rms[typed] > 0.5 * pixel and b.deviation_sd[typed] > 0
+    assert b.deviation_sd[snapped] == pytest.approx(0.0, abs=1e-9)
+    floor = b.index("exact", "true")
+    for row in (snapped, b.index("typed, snapped", "estimated"), b.index("exact", "true", "H.264 crf 23"),
+                b.index("typed, snapped", "estimated", "H.264 crf 23")):
+        assert b.rms[row] <= b.rms[floor] + pixel / 3 and b.worst[row] <= b.worst[floor] + pixel / 3, row
     with pytest.raises(ValueError, match="no row with corners 'typed', lens 'estimated' and codec 'mp4v'"):
-        b.row("typed", "estimated")
+        b.index("typed", "estimated")
 
 
-def test_calibration_budget_refusals(budget, simulated_moves):
-    from cdpr.video import calibration_budget
+def test_calibration_study_refusals(budget, simulated_moves):
+    from cdpr.video import calibration_study
 
     m, _ = budget
     with pytest.raises(ValueError, match="draws must be"):
-        calibration_budget(m, simulated_moves["vertical"], draws=1, crfs=())
+        calibration_study(m, simulated_moves["vertical"], draws=1, crfs=())
     with pytest.raises(ValueError, match="crfs must be"):
-        calibration_budget(m, simulated_moves["vertical"], crfs=(60,))
+        calibration_study(m, simulated_moves["vertical"], crfs=(60,))

@@ -11,14 +11,14 @@ person does it, from :class:`TypedPoints` (whole pixels a pixel off, snapped,
 the lens estimated from the frame: :func:`cdpr.video.calibrate_on_frame`).
 :func:`deviation_uncertainty` is what the calibration's own
 error does to a tracked path's largest deviation. The method's own error budget has two parts:
-:func:`calibration_budget`, what the calibration (typed corners, with and without snapping), the lens (ignored,
+:func:`calibration_study`, what the calibration (typed corners, with and without snapping), the lens (ignored,
 estimated or true) and the compression (mp4v, H.264) add to the error of one tracked path; and :func:`error_study`,
 how the error grows as one setting of the camera or the marker changes — the
 marker's size, the resolution, the frame rate (with a half-frame exposure,
 the usual 180° shutter, so slower video blurs more), the exposure alone
 (motion blur) and the camera's tilt.
 
-The tracking itself works in pixels and does not depend on the calibration, so :func:`calibration_budget` tracks
+The tracking itself works in pixels and does not depend on the calibration, so :func:`calibration_study` tracks
 each video once and maps its pixels (u, v) through each calibration (:meth:`cdpr.video.PlaneCalibration.to_frame`);
 only another codec needs another render.
 """
@@ -45,9 +45,8 @@ from .lens import FrameCalibration, calibrate_on_frame
 from .rendering import Camera, SyntheticVideo, render_move
 from .tracking import TrackedPath, VideoReader, track
 
-__all__ = ["VideoMeasurement", "ErrorStudy", "DeviationUncertainty", "TypedPoints", "BudgetRow",
-           "CalibrationBudget", "filmed_error", "measure_move", "error_study", "deviation_uncertainty",
-           "calibration_budget"]
+__all__ = ["VideoMeasurement", "ErrorStudy", "DeviationUncertainty", "TypedPoints", "CalibrationStudy",
+           "filmed_error", "measure_move", "error_study", "deviation_uncertainty", "calibration_study"]
 
 #: The settings :func:`error_study` varies, with their unit.
 _STUDY_PARAMETERS = {"marker_diameter": "m", "height": "px", "fps": "1/s", "exposure": "s", "tilt": "degrees"}
@@ -387,64 +386,45 @@ def deviation_uncertainty(tracked: TrackedPath, calibration: PlaneCalibration, p
                                 samples)
 
 
-#: The calibrations :func:`calibration_budget` compares, as (corners, lens): the renderer's exact corners and lens
+#: The calibrations :func:`calibration_study` compares, as (corners, lens): the renderer's exact corners and lens
 #: (the tracking's own floor); the corners typed, as given; typed and snapped; snapped with the lens ignored; and
 #: snapped with the lens estimated from the frame's edges (what a person filming a robot does).
 _BUDGET_CALIBRATIONS = (("exact", "true"), ("typed", "true"), ("typed, snapped", "true"), ("typed, snapped", "none"),
-                       ("typed, snapped", "estimated"))
-#: The calibrations :func:`calibration_budget` compares on each re-rendered codec: the compression's own floor and
+                        ("typed, snapped", "estimated"))
+#: The calibrations :func:`calibration_study` compares on each re-rendered codec: the compression's own floor and
 #: what a person gets.
 _CODEC_CALIBRATIONS = (_BUDGET_CALIBRATIONS[0], _BUDGET_CALIBRATIONS[-1])
 
 
 @dataclass(frozen=True)
-class BudgetRow:
-    """One condition of :func:`calibration_budget` and the tracked path's error under it.
+class CalibrationStudy:
+    """What the calibration, the lens and the compression add to the error of one filmed move: one row per
+    condition (corners, lens, codec), the columns below in that order.
+
+    The rows are the five calibrations ``(corners, lens)`` ``("exact", "true")``, ``("typed", "true")``,
+    ``("typed, snapped", "true")``, ``("typed, snapped", "none")`` and ``("typed, snapped", "estimated")`` on the
+    measured video, then ``("exact", "true")`` and ``("typed, snapped", "estimated")`` on each re-rendered codec.
 
     Attributes
     ----------
-    corners : str
-        How the calibration points were given: "exact" (the renderer's sub-pixel corners), "typed" (whole pixels,
-        :class:`TypedPoints`) or "typed, snapped" (then snapped to their marks).
-    lens : str
-        "true" (the renderer's lens), "none" (ignored) or "estimated" (from the frame's edges,
-        ``_estimate_lens``).
-    codec : str
+    corners : tuple of str
+        How the calibration points were given: "exact" (the renderer's sub-pixel corners, one calibration),
+        "typed" (whole pixels, :class:`TypedPoints`, ``draws`` calibrations) or "typed, snapped" (then snapped to
+        their marks).
+    lens : tuple of str
+        "true" (the renderer's lens), "none" (ignored) or "estimated" (from the frame's edges, ``--lens auto``).
+    codec : tuple of str
         "mp4v" or "H.264 crf N".
-    rms, worst : float
+    rms, worst : ndarray
         The tracked path against the truth over the frames found (m): RMS over every draw's frames, largest over
         every draw.
-    deviation : float
+    deviation : ndarray
         The filmed path's largest deviation from the desired path (% of the move's length,
         :func:`filmed_error`), the mean over the draws.
-    deviation_sd : float
-        Its standard deviation over the draws (%); 0 for one draw.
-    end : float
+    deviation_sd : ndarray
+        Its standard deviation over the draws (%); 0 for exact corners.
+    end : ndarray
         The filmed path's end-point error (% of the move's length, :func:`filmed_error`), the mean over the draws.
-    draws : int
-        Calibrations compared (1 for the exact corners, else the typed draws).
-    """
-
-    corners: str
-    lens: str
-    codec: str
-    rms: float
-    worst: float
-    deviation: float
-    deviation_sd: float
-    end: float
-    draws: int
-
-
-@dataclass(frozen=True)
-class CalibrationBudget:
-    """What the calibration, the lens and the compression add to the error of one filmed move.
-
-    Attributes
-    ----------
-    rows : tuple of BudgetRow
-        One per ``_BUDGET_CALIBRATIONS`` on the measured video, then one per ``_CODEC_CALIBRATIONS`` on each
-        re-rendered codec.
     truth : MoveError
         The true path's deviation and end-point error (% of the move's length), the floor of what a filmed path
         can show.
@@ -456,7 +436,14 @@ class CalibrationBudget:
         The side of one pixel at the move's middle (m).
     """
 
-    rows: tuple[BudgetRow, ...]
+    corners: tuple[str, ...]
+    lens: tuple[str, ...]
+    codec: tuple[str, ...]
+    rms: np.ndarray
+    worst: np.ndarray
+    deviation: np.ndarray
+    deviation_sd: np.ndarray
+    end: np.ndarray
     truth: MoveError
     pixel_error: float
     draws: int
@@ -465,15 +452,15 @@ class CalibrationBudget:
     @property
     def codecs(self) -> tuple[str, ...]:
         """The codecs compared, in order."""
-        return tuple(dict.fromkeys(r.codec for r in self.rows))
+        return tuple(dict.fromkeys(self.codec))
 
-    def row(self, corners: str, lens: str, codec: str = "mp4v") -> BudgetRow:
+    def index(self, corners: str, lens: str, codec: str = "mp4v") -> int:
         """The row of one condition.
 
         Parameters
         ----------
         corners, lens : str
-            One of ``_BUDGET_CALIBRATIONS``.
+            One of the calibrations compared (see the class's description).
         codec : str
             One of :attr:`codecs`.
 
@@ -482,9 +469,9 @@ class CalibrationBudget:
         ValueError
             If there is no such row.
         """
-        for r in self.rows:
-            if (r.corners, r.lens, r.codec) == (corners, lens, codec):
-                return r
+        for k, row in enumerate(zip(self.corners, self.lens, self.codec, strict=True)):
+            if row == (corners, lens, codec):
+                return k
         raise ValueError(f"no row with corners {corners!r}, lens {lens!r} and codec {codec!r}: corners and lens are "
                          f"one of {list(_BUDGET_CALIBRATIONS)}, codec one of {list(self.codecs)}")
 
@@ -507,17 +494,18 @@ def _calibrations(video: SyntheticVideo, corners: str, lens: str, seeds: range,
 
 
 def _budget_row(m: VideoMeasurement, move: MoveResult, corners: str, lens: str, seeds: range,
-                pixel_error: float) -> BudgetRow:
-    """One row of :func:`calibration_budget`: ``m``'s tracked pixels mapped through each calibration."""
+                pixel_error: float) -> tuple[str, str, str, float, float, float, float, float]:
+    """One row of :func:`calibration_study` (its columns in order): ``m``'s tracked pixels mapped through each
+    calibration."""
     errors, filmed = [], []
     for cal in _calibrations(m.video, corners, lens, seeds, pixel_error):
         path = _remapped(m.tracked, cal)
         errors.append(VideoMeasurement.of(m.video, path))
         filmed.append(filmed_error(path.x, path.y, move))
     dev = np.array([f.deviation for f in filmed])
-    return BudgetRow(corners, lens, _codec(m.video), float(np.sqrt(np.mean([e.rms ** 2 for e in errors]))),
-                     max(e.worst for e in errors), float(dev.mean()), float(dev.std(ddof=1)) if dev.size > 1 else 0.0,
-                     float(np.mean([f.end for f in filmed])), len(errors))
+    return (corners, lens, _codec(m.video), float(np.sqrt(np.mean([e.rms ** 2 for e in errors]))),
+            max(e.worst for e in errors), float(dev.mean()), float(dev.std(ddof=1)) if dev.size > 1 else 0.0,
+            float(np.mean([f.end for f in filmed])))
 
 
 def _rendered_again(m: VideoMeasurement, move: MoveResult, crf: int, path: Path) -> VideoMeasurement:
@@ -531,17 +519,17 @@ def _rendered_again(m: VideoMeasurement, move: MoveResult, crf: int, path: Path)
     return VideoMeasurement.of(again, tracked)
 
 
-def calibration_budget(measurement: VideoMeasurement, move: MoveResult, *, draws: int = 10,
-                       pixel_error: float = 1.0, seed: int = 0, crfs: tuple[int, ...] = (23, 28),
-                       workdir: str | os.PathLike[str] | None = None) -> CalibrationBudget:
+def calibration_study(measurement: VideoMeasurement, move: MoveResult, *, draws: int = 10,
+                      pixel_error: float = 1.0, seed: int = 0, crfs: tuple[int, ...] = (23, 28),
+                      workdir: str | os.PathLike[str] | None = None) -> CalibrationStudy:
     """What the calibration, the lens and the compression add to the error of ``measurement``'s filmed move.
 
-    For each calibration of ``_BUDGET_CALIBRATIONS`` the path tracked once (in pixels, which do not depend on
-    the calibration) is mapped to the frame again (:meth:`cdpr.video.PlaneCalibration.to_frame`) and compared
-    with the video's truth; typed corners are ``draws`` seeded draws of :class:`TypedPoints`, the same draws for
-    every row. The video is then rendered again as H.264 at each of ``crfs`` (the same scene and seed), tracked
-    once and compared the same way under ``_CODEC_CALIBRATIONS``, each calibration made on that video's own
-    first frame.
+    For each of the five calibrations of :class:`CalibrationStudy` the path tracked once (in pixels, which do not
+    depend on the calibration) is mapped to the frame again (:meth:`cdpr.video.PlaneCalibration.to_frame`) and
+    compared with the video's truth; typed corners are ``draws`` seeded draws of :class:`TypedPoints`, the same
+    draws for every row. The video is then rendered again as H.264 at each of ``crfs`` (the same scene and seed),
+    tracked once and compared the same way with exact corners and with typed, snapped corners and the lens
+    estimated, each calibration made on that video's own first frame.
 
     Parameters
     ----------
@@ -562,7 +550,7 @@ def calibration_budget(measurement: VideoMeasurement, move: MoveResult, *, draws
 
     Returns
     -------
-    CalibrationBudget
+    CalibrationStudy
 
     Raises
     ------
@@ -581,5 +569,7 @@ def calibration_budget(measurement: VideoMeasurement, move: MoveResult, *, draws
             rows += [_budget_row(again, move, c, lens, seeds, pixel_error) for c, lens in _CODEC_CALIBRATIONS]
     v = measurement.video
     mid = 0.5 * (np.asarray(move.start) + np.asarray(move.end))
-    return CalibrationBudget(tuple(rows), filmed_error(v.x, v.y, move), pixel_error, draws,
-                             v.calibration.pixel_size(*mid))
+    corners, lens, codec, rms, worst, deviation, sd, end = zip(*rows, strict=True)
+    return CalibrationStudy(corners, lens, codec, np.array(rms), np.array(worst), np.array(deviation), np.array(sd),
+                            np.array(end), filmed_error(v.x, v.y, move), pixel_error, draws,
+                            v.calibration.pixel_size(*mid))
