@@ -28,6 +28,7 @@ import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import cv2
 import imageio_ffmpeg
@@ -556,8 +557,7 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
                           dist, hidden == 0.0, hidden, None if dist.framing is None else points)
 
 
-@dataclass(frozen=True)
-class _Scene:
+class _Scene(NamedTuple):
     """What every frame of one video shares."""
 
     robot: Robot
