@@ -7,7 +7,8 @@ import cv2
 import numpy as np
 import pytest
 
-from cdpr.video import Lens, calibrate, frame_corners, homography
+from cdpr.video import Lens, calibrate, frame_corners
+from cdpr.video.calibration import _homography
 
 
 def _apply(h, pts):
@@ -17,14 +18,14 @@ def _apply(h, pts):
 
 def test_homography_hand_solved_scale_and_shift():
     # pixels (0, 0)..(100, 50) onto (1, 2)..(3, 3): x = 1 + u/50, y = 2 + v/50 by hand
-    h = homography([[0, 0], [100, 0], [100, 50], [0, 50]], [[1, 2], [3, 2], [3, 3], [1, 3]])
+    h = _homography([[0, 0], [100, 0], [100, 50], [0, 50]], [[1, 2], [3, 2], [3, 3], [1, 3]])
     assert h == pytest.approx(np.array([[0.02, 0, 1], [0, 0.02, 2], [0, 0, 1]]), abs=1e-12)
 
 
 def test_homography_hand_solved_projective():
     # the unit square onto (0, 0), (1, 0), (2, 2), (0, 1). By symmetry x = a u / (g u + g v + 1), y = a v / (...);
     # (1, 0) → (1, 0) gives a = g + 1, (1, 1) → (2, 2) gives a = 2 (2 g + 1): g = -1/3, a = 2/3.
-    h = homography([[0, 0], [1, 0], [1, 1], [0, 1]], [[0, 0], [1, 0], [2, 2], [0, 1]])
+    h = _homography([[0, 0], [1, 0], [1, 1], [0, 1]], [[0, 0], [1, 0], [2, 2], [0, 1]])
     assert h == pytest.approx(np.array([[2 / 3, 0, 0], [0, 2 / 3, 0], [-1 / 3, -1 / 3, 1]]), abs=1e-12)
     assert _apply(h, np.array([[0.5, 0.5]]))[0] == pytest.approx([0.5, 0.5])  # (1/3) / (2/3)
 
@@ -35,7 +36,7 @@ def test_homography_matches_opencv_find_homography(n):
     pixels = rng.uniform([100, 80], [1800, 1000], (n, 2))
     true = np.array([[8e-4, 1e-5, -0.05], [-2e-5, -7e-4, 0.8], [1e-5, 2e-5, 1.0]])
     points = _apply(true, pixels)
-    ours = homography(pixels, points)
+    ours = _homography(pixels, points)
     ref, _ = cv2.findHomography(pixels, points, 0)
     grid = np.stack(np.meshgrid(np.linspace(0, 1919, 7), np.linspace(0, 1079, 5)), axis=-1).reshape(-1, 2)
     assert _apply(ours, grid) == pytest.approx(_apply(ref, grid), abs=1e-6)  # OpenCV's own precision, µm
@@ -47,7 +48,7 @@ def test_homography_least_squares_matches_opencv_with_noise():
     pixels = rng.uniform(0, 1000, (12, 2))
     points = pixels * 1e-3 + rng.normal(0, 1e-5, (12, 2))
     ref, _ = cv2.findHomography(pixels, points, 0)
-    assert _apply(homography(pixels, points), pixels) == pytest.approx(_apply(ref, pixels), abs=2e-6)
+    assert _apply(_homography(pixels, points), pixels) == pytest.approx(_apply(ref, pixels), abs=2e-6)
 
 
 def test_lens_distortion_matches_opencv_project_points():
@@ -76,7 +77,7 @@ def test_out_of_image_points_are_refused(robot):
 
 def test_too_few_points_are_refused():
     with pytest.raises(ValueError, match=r"pixels must be at least 4 points.*\(3, 2\)"):
-        homography([[0, 0], [1, 0], [1, 1]], [[0, 0], [1, 0], [1, 1]])
+        _homography([[0, 0], [1, 0], [1, 1]], [[0, 0], [1, 0], [1, 1]])
 
 
 def test_calibration_maps_the_corners_and_back(robot):

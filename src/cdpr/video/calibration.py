@@ -31,7 +31,7 @@ from numpy.typing import ArrayLike
 from .._validate import positive, real, real_array
 from ..model.robot import Robot
 
-__all__ = ["Lens", "PlaneCalibration", "homography", "calibrate", "frame_corners"]
+__all__ = ["Lens", "PlaneCalibration", "calibrate", "frame_corners"]
 
 #: Three points count as collinear when the triangle they span is thinner than this share of its longest side.
 _COLLINEAR = 1e-3
@@ -138,7 +138,7 @@ def _normaliser(pts: np.ndarray) -> np.ndarray:
     return np.array([[s, 0.0, -s * c[0]], [0.0, s, -s * c[1]], [0.0, 0.0, 1.0]])
 
 
-def homography(pixels: ArrayLike, points: ArrayLike) -> np.ndarray:
+def _homography(pixels: ArrayLike, points: ArrayLike) -> np.ndarray:
     """The homography H (3 × 3, last entry 1) taking ``pixels`` to ``points`` (normalised DLT).
 
     Parameters
@@ -162,7 +162,7 @@ def homography(pixels: ArrayLike, points: ArrayLike) -> np.ndarray:
     Examples
     --------
     >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
-    >>> h = homography([[0, 0], [2, 0], [2, 2], [0, 2]], square)
+    >>> h = _homography([[0, 0], [2, 0], [2, 2], [0, 2]], square)
     >>> np.round(h, 12).tolist()
     [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 1.0]]
     """
@@ -295,7 +295,7 @@ def calibrate(pixels: ArrayLike, points: ArrayLike, image_size: tuple[int, int],
     Raises
     ------
     ValueError
-        If a pixel lies outside the image, or :func:`homography` refuses the points.
+        If a pixel lies outside the image, or the homography refuses the points.
     """
     size = real_array("image_size", image_size, lo=1.0).reshape(-1)
     if size.shape != (2,):
@@ -309,7 +309,7 @@ def calibrate(pixels: ArrayLike, points: ArrayLike, image_size: tuple[int, int],
                          "first frame")
     und = np.stack(lens.undistort(*src.T), axis=-1) if lens is not None else src
     dst = _points("points", points, len(src))
-    return PlaneCalibration(homography(und, dst), (width, height), lens, src.copy(), dst.copy())
+    return PlaneCalibration(_homography(und, dst), (width, height), lens, src.copy(), dst.copy())
 
 
 def frame_corners(robot: Robot) -> np.ndarray:
