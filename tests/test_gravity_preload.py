@@ -22,8 +22,8 @@ def _hand_load_range(move, mass=1.0, n=201):
     y = move.start[1] + s * (move.end[1] - move.start[1])
     w, h, big_w, big_h = ROBOT.effector_width, ROBOT.effector_height, ROBOT.frame_width, ROBOT.frame_height
     a, b, d = x - w / 2, big_w - x - w / 2, big_h - y - h / 2
-    left = mass * cdpr.G * b * np.hypot(a, d) / (d * (big_w - w))
-    right = mass * cdpr.G * a * np.hypot(b, d) / (d * (big_w - w))
+    left = mass * cdpr.GRAVITY * b * np.hypot(a, d) / (d * (big_w - w))
+    right = mass * cdpr.GRAVITY * a * np.hypot(b, d) / (d * (big_w - w))
     tau = ROBOT.pulley_radius * np.concatenate([left, right])
     return tau.min(), tau.max()
 
@@ -84,7 +84,7 @@ def test_braking_past_stall_needs_more_than_the_stall_current():
     = k i through the stall point (5 A at 1.42 N·m) that takes 5 (1 + |ω|/ω_0) A > 5 A; the corrected reading's
     hand static torque (references.CORR_TAU, above the stall torque) needs more than 5 A just to hold."""
     motor, datasheet = cdpr.MotorSpec.from_paper(), cdpr.MotorParams.from_datasheet()
-    drop = cdpr.along_path_check(cdpr.SizingInput(), motor, "constant", "forward")
+    drop = cdpr.path_check(cdpr.SizingInput(), motor, "constant", "forward")
     assert drop.quadrant == "braking"
     omega_0 = 150 * 2 * math.pi / 60
     assert drop.torque_available == pytest.approx(1.42 * (1 + abs(drop.speed) / omega_0), rel=1e-9)

@@ -7,8 +7,10 @@ radius (:func:`cdpr.drum_load_torques`). This module computes, for chapters 4 an
   effector, sized on the paper's three moves;
 - :func:`error_budget`: every error term we model, each on each move;
 - :func:`move_errors`: the two errors (:class:`MoveError`) of each move, which
-  both use, and so does :mod:`cdpr.motion.sag` (the load under each unit reading and
-  controller, and what could hold it).
+  both use, and so do :mod:`cdpr.motion.sag` (the load under each unit reading and
+  controller), :mod:`cdpr.motion.holding` (what could hold it), :mod:`cdpr.motion.backdriving`
+  and :mod:`cdpr.motion.hypotheses`;
+- :class:`MoveCase`: one case of such a study, a row of its table.
 
 "Within 3 %" is our reading of the paper's percentage (which it does not
 define): the path deviation *and* the end-point error of each move at most
@@ -25,16 +27,18 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .._validate import non_negative
 from ..control.drive import DriveParams
 from ..control.pid import paper_controllers
-from ..identification.motor_model import load_input, model_inertia
-from ..model.elasticity import NYLON_LINE, stretch_along_path
-from ..model.robot import Robot, table1_robot
-from ..model.statics import G, drum_load_torques
+from ..control.transmission import Transmission
+from ..identification.motor_model import model_inertia
+from ..model.elasticity import NYLON_LINE
+from ..model.robot import Robot, payload_mass
+from ..model.statics import GRAVITY, drum_load_torques
 from ..model.trajectory import quintic_peaks, straight_path
 from ..paper import PAPER
-from .moves import MOVE_DURATION, Move, paper_moves, path_distance
+from ..sizing.inputs import table1_robot
+from ..units import m_to_mm
+from .moves import MOVE_DURATION, Move, paper_moves, percent_of_length
 from .simulation import MoveResult, simulate_move
 from .studies import stretch_share
 
@@ -44,7 +48,7 @@ __all__ = [
     "Effect",
     "load_effects",
     "drum_load_range",
-    "BudgetTerm",
+    "MoveCase",
     "error_budget",
 ]
 
@@ -117,7 +121,7 @@ def drum_load_range(robot: Robot | None = None, mass: float | None = None) -> di
         Move name → ``(smallest, largest)`` (N·m).
     """
     robot = robot or table1_robot()
-    return _load_range(robot, non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg"))
+    return _load_range(robot, payload_mass(mass))
 
 
 def _load_range(robot: Robot, mass: float) -> dict[str, tuple[float, float]]:
@@ -140,7 +144,7 @@ class Effect:
     measure : str
         What the sizes are, with their unit.
     sizes : dict
-        Move name → size.
+        Move name → size (a number, or the ``(smallest, largest)`` pair of a range); empty if unknown.
     modelled : str
         How (or whether) chapter 4's simulation includes it.
     paper : str
@@ -153,11 +157,25 @@ class Effect:
     modelled: str
     paper: str
 
+    def cell(self, move: str) -> float | str:
+        """The size on ``move`` as a table cell: the number, a range as "smallest–largest" (2 decimals), or "—"
+        if unknown.
+
+        Parameters
+        ----------
+        move : str
+            A move's name.
+        """
+        size = self.sizes.get(move)
+        if size is None:
+            return "—"
+        return f"{size[0]:.2f}–{size[1]:.2f}" if isinstance(size, tuple) else size
+
 
 def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[str, Effect]:
     """Every force and effect on the drums and the effector, sized on the paper's three moves (2 s, quintic).
 
-    Sizes: the drum load from gravity (tension × radius, N·m, and as PWM %);
+    Sizes: the drum load from gravity (tension × radius, smallest and largest, N·m);
     the effector's ``m a`` against its weight; the identified drive inertia
     ``J q̈`` and the effector's ``m r²`` against ``J``; the change of the
     cable stretch across each move; one encoder count and one 10 ms sample
@@ -178,7 +196,7 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
         ``"sampling"``.
     """
     robot = robot or table1_robot()
-    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
+    mass = payload_mass(mass)
     moves = paper_moves(robot)
     load = _load_range(robot, mass)
     j = model_inertia()
@@ -189,14 +207,12 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
     fine = move_errors(robot, load=False, drive=DriveParams.linear(0.001), controller=paper_controllers(0.001)["PD"])
     sampled = move_errors(robot, load=False, drive=DriveParams.linear())
     peak_qdd = {n: float(np.abs(np.diff(res.q_reference, 2, axis=1)).max()) / res.t[1] ** 2 for n, res in free.items()}
-    gravity = {n: f"{lo:.2f}–{hi:.2f} ({float(load_input(lo)):.0f}–{float(load_input(hi)):.0f} %)"
-               for n, (lo, hi) in load.items()}
     return {
-        "gravity": Effect("gravity: tension × drum radius", "drum load, N·m (PWM %)", gravity,
+        "gravity": Effect("gravity: tension × drum radius", "drum load, smallest–largest, N·m", load,
                           "yes: the load of cdpr.simulate_move", "Table 2's 1.3741 N·m is this torque (for the "
                           "sizing); its effect on tracking is not discussed"),
         "effector_inertia": Effect("effector inertia m·a", "peak m a / m g, %",
-                                   {n: 100 * a / G for n, a in accel.items()},
+                                   {n: 100 * a / GRAVITY for n, a in accel.items()},
                                    "yes: m a of the desired path in the load", "§5 (dynamic effects, for the sizing)"),
         "drive_inertia": Effect("drive inertia J q̈ (rotor, gears, drum)",
                                 f"peak J q̈, N·m (J = {j:.3f} kg·m² from eq. 11)",
@@ -206,10 +222,10 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
                                          {n: 100 * mass * r * r / j for n in moves}, "yes: through the load's m a",
                                          "no"),
         "cable_stretch": Effect("cable stretch (assumed nylon line)", "change of sag across the path, mm",
-                                {n: round(1e3 * stretch_share(robot, res, mass, NYLON_LINE).stretch, 9)
+                                {n: round(m_to_mm(stretch_share(robot, res, mass, NYLON_LINE).stretch), 9)
                                  for n, res in free.items()},
                                 "separately (cdpr.stretch_share), rigid cables in the drives", "§4 (elongation)"),
-        "friction": Effect("gear losses, friction, dead band", "unknown", dict.fromkeys(moves, "—"),
+        "friction": Effect("gear losses, friction, dead band", "unknown", {},
                            "no (lossless gear, zero dead band); see the mechanism study",
                            "no friction; §3.3.3 gear backlash, §5 drum-thread backlash"),
         "encoder_quantisation": Effect("encoder quantisation (0.080°)", "deviation change, % of length",
@@ -221,34 +237,56 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
 
 
 @dataclass(frozen=True)
-class BudgetTerm:
-    """One error term of chapters 4–5, sized on each move.
+class MoveCase:
+    """One case of a study on the paper's moves, a row of its table: the moves' errors under it.
+
+    The error budget (:func:`error_budget`), the sag under each reading (:func:`cdpr.motion.sag.sag_study`) and
+    the gears (:func:`cdpr.motion.backdriving.transmission_study`) each give a list of them.
 
     Attributes
     ----------
-    term : str
+    name : str
+        The case as its table names it: the error term, the reading of eqs. 11–12, or the gear.
     errors : dict
-        Move name → :class:`MoveError` (% of length) of the term alone (or of all of them together).
+        Move name → :class:`MoveError` (% of length) under the case.
     paper : str
-        Where the paper names the term ("no" if nowhere).
+        Where the paper names the case ("no" if nowhere, "—" for a combination); "" if its study does not say.
+    controller : str
+        The Table 4 controller ("PD", "PI" or "PID") of a sag case; "" otherwise.
+    arrival : str
+        The drums' start history of a gear's case (:data:`cdpr.MOVE_ARRIVALS`); "" otherwise.
+    transmission : cdpr.Transmission or None
+        The gear of a gear's case; None otherwise.
     """
 
-    term: str
+    name: str
     errors: dict
-    paper: str
+    paper: str = ""
+    controller: str = ""
+    arrival: str = ""
+    transmission: Transmission | None = None
+
+    @property
+    def worst(self) -> float:
+        """The largest error over the moves (%)."""
+        return max(e.worst for e in self.errors.values())
+
+    @property
+    def within(self) -> bool:
+        """Whether every move stays within the paper's 3 % (deviation and end point)."""
+        return self.worst <= PAPER.value("trajectories.max_deviation_percent")
 
 
 def _stretched(robot: Robot, result: MoveResult | None, move: Move) -> MoveError:
     """Errors of ``result``'s simulated path (the desired path if None) displaced by the line's stretch."""
     if result is None:
         result = simulate_move(robot, move.start, move.end, ideal=True, settle=0.0)
-    x, y = result.simulated
-    p = result.simulated + np.stack(stretch_along_path(robot, x, y, PAPER.value("sizing_input.payload")))
-    return MoveError(100 * float(path_distance(p[0], p[1], move.start, move.end).max()) / move.length,
-                     100 * math.dist(p[:, -1], move.end) / move.length)
+    share = stretch_share(robot, result, cable=NYLON_LINE)
+    return MoveError(share.combined_percent,
+                     float(percent_of_length(math.dist(share.stretched[:, -1], move.end), move.length)))
 
 
-def error_budget(robot: Robot | None = None) -> list[BudgetTerm]:
+def error_budget(robot: Robot | None = None) -> list[MoveCase]:
     """Every error term we model, each alone on each move, then all together.
 
     Terms alone: matched load-free drives (loop lag and the curved drum
@@ -274,20 +312,20 @@ def error_budget(robot: Robot | None = None) -> list[BudgetTerm]:
     together = {n: _stretched(robot, simulate_move(robot, m.start, m.end, gap=gap), m)
                 for n, m in moves.items()}
     return [
-        BudgetTerm("matched load-free drives (loop lag on curved drum paths)",
-                   {n: MoveError.of(r) for n, r in free.items()}, "no"),
-        BudgetTerm("payload load on the drums (Table 4's PD, degree reading)",
-                   {n: MoveError.of(r) for n, r in loaded.items()},
-                   "its torque in Table 2, not its effect on tracking"),
-        BudgetTerm(f"motor time gap of {gap:g} s", move_errors(robot, load=False, gap=gap), "§3.3.4, §4"),
-        BudgetTerm("cable stretch (assumed 0.5 mm nylon line)",
-                   {n: _stretched(robot, None, m) for n, m in moves.items()}, "§4 (elongation)"),
-        BudgetTerm("discretisation (encoder counts, 10 ms sampling)",
-                   {n: MoveError(abs(free[n].max_deviation_percent - fine[n].deviation),
-                                 abs(100 * free[n].final_error / free[n].length - fine[n].end)) for n in moves},
-                   "§3.3.3 (encoder resolution)"),
-        BudgetTerm(f"load and the {gap:g} s gap", move_errors(robot, gap=gap), "—"),
-        BudgetTerm("load and the stretch (along the loaded path)",
-                   {n: _stretched(robot, loaded[n], m) for n, m in moves.items()}, "—"),
-        BudgetTerm(f"all together (load, {gap:g} s gap, stretch, discretisation)", together, "—"),
+        MoveCase("matched load-free drives (loop lag on curved drum paths)",
+                 {n: MoveError.of(r) for n, r in free.items()}, "no"),
+        MoveCase("payload load on the drums (Table 4's PD, degree reading)",
+                 {n: MoveError.of(r) for n, r in loaded.items()},
+                 "its torque in Table 2, not its effect on tracking"),
+        MoveCase(f"motor time gap of {gap:g} s", move_errors(robot, load=False, gap=gap), "§3.3.4, §4"),
+        MoveCase("cable stretch (assumed 0.5 mm nylon line)",
+                 {n: _stretched(robot, None, m) for n, m in moves.items()}, "§4 (elongation)"),
+        MoveCase("discretisation (encoder counts, 10 ms sampling)",
+                 {n: MoveError(abs(free[n].max_deviation_percent - fine[n].deviation),
+                               abs(free[n].final_error_percent - fine[n].end)) for n in moves},
+                 "§3.3.3 (encoder resolution)"),
+        MoveCase(f"load and the {gap:g} s gap", move_errors(robot, gap=gap), "—"),
+        MoveCase("load and the stretch (along the loaded path)",
+                 {n: _stretched(robot, loaded[n], m) for n, m in moves.items()}, "—"),
+        MoveCase(f"all together (load, {gap:g} s gap, stretch, discretisation)", together, "—"),
     ]

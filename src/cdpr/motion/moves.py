@@ -29,11 +29,13 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validate import non_negative
-from ..model.robot import Robot, table1_robot
-from ..model.statics import G, cable_tensions
+from .._validate import non_negative, real_array
+from ..model.robot import Robot, payload_mass
+from ..model.statics import GRAVITY, cable_tensions
 from ..model.trajectory import straight_path
 from ..paper import PAPER
+from ..sizing.inputs import table1_robot
+from ..units import m_to_mm
 
 __all__ = [
     "MOVE_DURATION",
@@ -43,6 +45,7 @@ __all__ = [
     "paper_moves",
     "describe_move",
     "path_distance",
+    "percent_of_length",
 ]
 
 #: Duration of each of the paper's moves (s): our choice, the paper gives none.
@@ -109,7 +112,7 @@ def paper_moves(robot: Robot | None = None, mass: float | None = None,
         If a move leaves the feasible workspace of ``robot``.
     """
     robot = robot or table1_robot()
-    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
+    mass = payload_mass(mass)
     f = non_negative("min_tension_factor", PAPER.value("sizing_input.min_tension_factor")
                      if min_tension_factor is None else min_tension_factor)
     cx, cy = workspace_centre(robot)
@@ -120,9 +123,9 @@ def paper_moves(robot: Robot | None = None, mass: float | None = None,
         move = Move(name, (cx - 0.5 * dx, cy - 0.5 * dy), (cx + 0.5 * dx, cy + 0.5 * dy))
         (x, y), _, _ = straight_path(move.start, move.end, 1.0, np.linspace(0.0, 1.0, 51))
         t_min = np.minimum(*cable_tensions(robot, x, y, mass)).min()
-        if not t_min >= f * mass * G:
+        if not t_min >= f * mass * GRAVITY:
             raise ValueError(f"the {name} move leaves the feasible workspace of {robot}: tension falls to "
-                             f"{t_min:.4g} N < f·m·g = {f * mass * G:.4g} N")
+                             f"{t_min:.4g} N < f·m·g = {f * mass * GRAVITY:.4g} N")
         moves[name] = move
     return moves
 
@@ -135,8 +138,8 @@ def describe_move(move: Move) -> str:
     move : Move
         The move (or anything with ``name``, ``start`` and ``end``).
     """
-    travel = [f"{round(1e3 * abs(e - s))} mm" for s, e in zip(move.start, move.end, strict=True)
-              if round(1e3 * abs(e - s))]
+    travel = [f"{round(m_to_mm(abs(e - s)))} mm" for s, e in zip(move.start, move.end, strict=True)
+              if round(m_to_mm(abs(e - s)))]
     return f"{move.name.capitalize()} move of {' + '.join(travel) or '0 mm'}"
 
 
@@ -168,3 +171,22 @@ def path_distance(x: ArrayLike, y: ArrayLike, start: ArrayLike, end: ArrayLike) 
     ab = np.asarray(end, dtype=float) - a
     s = np.clip(((p - a) @ ab) / (ab @ ab), 0.0, 1.0)
     return np.linalg.norm(p - (a + s[..., None] * ab), axis=-1)
+
+
+def percent_of_length(distance: ArrayLike, length: ArrayLike) -> float | NDArray[np.float64]:
+    """A distance (m) in % of a move's length (m): how the paper's 3 % and every deviation of the book are given.
+
+    Parameters
+    ----------
+    distance : array_like
+        Distances (m), e.g. a largest deviation (:func:`path_distance`) or an end-point error.
+    length : array_like
+        The move's length (m), > 0; broadcast with ``distance``.
+
+    Examples
+    --------
+    >>> percent_of_length(0.006, 0.2)  # the paper's 3 % of its 200 mm horizontal move
+    3.0
+    """
+    share = 100.0 * np.asarray(distance, dtype=float) / real_array("length", length, lo=0.0, lo_open=True, unit="m")
+    return float(share) if share.ndim == 0 else share
