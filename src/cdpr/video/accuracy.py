@@ -1,6 +1,6 @@
 """How accurate the video measurement is: tracked paths against the truth of synthetic videos, and its budget.
 
-:func:`path_error` compares a :class:`cdpr.video.TrackedPath` with the true
+:meth:`VideoMeasurement.of` compares a :class:`cdpr.video.TrackedPath` with the true
 positions its video was rendered from (never with another tracking), frame
 by frame; :func:`filmed_error` gives a filmed path's deviation and end-point
 error as chapter 4 gives a simulated move's (:class:`cdpr.motion.budget.MoveError`);
@@ -11,14 +11,14 @@ person does it, from :class:`TypedPoints` (whole pixels a pixel off, snapped,
 the lens estimated from the frame: :func:`cdpr.video.calibrate_on_frame`).
 :func:`deviation_uncertainty` is what the calibration's own
 error does to a tracked path's largest deviation. The method's own error budget has two parts:
-:func:`calibration_budget`, what the calibration (typed corners, with and without snapping), the lens (ignored,
+:func:`calibration_study`, what the calibration (typed corners, with and without snapping), the lens (ignored,
 estimated or true) and the compression (mp4v, H.264) add to the error of one tracked path; and :func:`error_study`,
 how the error grows as one setting of the camera or the marker changes — the
 marker's size, the resolution, the frame rate (with a half-frame exposure,
 the usual 180° shutter, so slower video blurs more), the exposure alone
 (motion blur) and the camera's tilt.
 
-The tracking itself works in pixels and does not depend on the calibration, so :func:`calibration_budget` tracks
+The tracking itself works in pixels and does not depend on the calibration, so :func:`calibration_study` tracks
 each video once and maps its pixels (u, v) through each calibration (:meth:`cdpr.video.PlaneCalibration.to_frame`);
 only another codec needs another render.
 """
@@ -45,46 +45,27 @@ from .lens import FrameCalibration, calibrate_on_frame
 from .rendering import Camera, SyntheticVideo, render_move
 from .tracking import TrackedPath, VideoReader, track
 
-__all__ = ["PathError", "VideoMeasurement", "ErrorStudy", "STUDY_PARAMETERS", "DeviationUncertainty", "TypedPoints",
-           "BudgetRow", "CalibrationBudget", "BUDGET_CALIBRATIONS", "CODEC_CALIBRATIONS", "path_error", "filmed_error",
-           "measure_move", "error_study", "deviation_uncertainty", "calibration_budget"]
+__all__ = ["VideoMeasurement", "ErrorStudy", "DeviationUncertainty", "TypedPoints", "CalibrationStudy",
+           "filmed_error", "measure_move", "error_study", "deviation_uncertainty", "calibration_study"]
 
 #: The settings :func:`error_study` varies, with their unit.
-STUDY_PARAMETERS = {"marker_diameter": "m", "height": "px", "fps": "1/s", "exposure": "s", "tilt": "degrees"}
-
-
-@dataclass(frozen=True)
-class PathError:
-    """A tracked path against the truth, over the frames where the marker was found.
-
-    Attributes
-    ----------
-    rms, worst : float
-        Root-mean-square and largest distance between tracked and true position (m).
-    n_compared : int
-        Frames compared (found).
-    n_lost : int
-        Frames lost (not compared).
-    """
-
-    rms: float
-    worst: float
-    n_compared: int
-    n_lost: int
+_STUDY_PARAMETERS = {"marker_diameter": "m", "height": "px", "fps": "1/s", "exposure": "s", "tilt": "degrees"}
 
 
 @dataclass(frozen=True)
 class VideoMeasurement:
-    """A simulated move filmed, tracked and compared with the truth.
+    """A synthetic video tracked and compared with its truth, over the frames where the marker was found.
+
+    Made by :meth:`of` (never from another tracking: the truth is the positions the video was rendered from).
 
     Attributes
     ----------
     video : SyntheticVideo
         The rendered video and its truth.
     tracked : TrackedPath
-        What the tracker measured on it.
-    error : PathError
-        ``tracked`` against ``video``'s truth.
+        What the tracker measured on it (its ``n_lost`` frames are not compared).
+    rms, worst : float
+        Root-mean-square and largest distance between tracked and true position (m).
     frame_calibration : FrameCalibration or None
         How the calibration was made from typed points (:class:`TypedPoints`); None when ``tracked`` used the
         renderer's exact corners and lens (:attr:`cdpr.video.SyntheticVideo.calibration`).
@@ -92,8 +73,36 @@ class VideoMeasurement:
 
     video: SyntheticVideo
     tracked: TrackedPath
-    error: PathError
+    rms: float
+    worst: float
     frame_calibration: FrameCalibration | None = None
+
+    @classmethod
+    def of(cls, video: SyntheticVideo, tracked: TrackedPath,
+           frame_calibration: FrameCalibration | None = None) -> VideoMeasurement:
+        """``tracked`` against ``video``'s true positions at the same frame times.
+
+        Parameters
+        ----------
+        video : SyntheticVideo
+            The video tracked (its frame times ``t`` and true positions ``x``, ``y``).
+        tracked : TrackedPath
+            The measurement.
+        frame_calibration : FrameCalibration, optional
+            How ``tracked``'s calibration was made from typed points, if it was.
+
+        Raises
+        ------
+        ValueError
+            If ``tracked`` does not have one frame per frame of ``video``, at the same times, or no frame was found.
+        """
+        if video.t.shape != tracked.t.shape or not np.allclose(video.t, tracked.t, atol=1e-6):
+            raise ValueError(f"tracked must have the video's {video.t.size} frame times, got {tracked.n_frames}")
+        ok = tracked.found
+        if not ok.any():
+            raise ValueError(f"tracked has no frame with the marker found ({tracked.source})")
+        d = np.hypot(tracked.x[ok] - video.x[ok], tracked.y[ok] - video.y[ok])
+        return cls(video, tracked, float(np.sqrt(np.mean(d * d))), float(d.max()), frame_calibration)
 
 
 @dataclass(frozen=True)
@@ -103,7 +112,7 @@ class ErrorStudy:
     Attributes
     ----------
     parameter : str
-        The setting varied (a key of :data:`STUDY_PARAMETERS`).
+        The setting varied: "marker_diameter", "height", "fps", "exposure" or "tilt".
     unit : str
         Its unit.
     values : ndarray
@@ -120,33 +129,6 @@ class ErrorStudy:
     rms: np.ndarray
     worst: np.ndarray
     pixel: np.ndarray
-
-
-def path_error(tracked: TrackedPath, t: ArrayLike, x: ArrayLike, y: ArrayLike) -> PathError:
-    """The distance between ``tracked`` and the true positions (x, y) at the same frame times ``t``.
-
-    Parameters
-    ----------
-    tracked : TrackedPath
-        The measurement.
-    t : array_like, shape (n,)
-        The true path's frame times (s), those of the video.
-    x, y : array_like, shape (n,)
-        The true positions (m).
-
-    Raises
-    ------
-    ValueError
-        If the truth does not have one time per tracked frame, at the same times, or no frame was found.
-    """
-    t, x, y = (np.asarray(a, float) for a in (t, x, y))
-    if t.shape != tracked.t.shape or not np.allclose(t, tracked.t, atol=1e-6):
-        raise ValueError(f"t must be the tracked path's {tracked.n_frames} frame times, got {t.size} times")
-    ok = tracked.found
-    if not ok.any():
-        raise ValueError(f"tracked has no frame with the marker found ({tracked.source})")
-    d = np.hypot(tracked.x[ok] - x[ok], tracked.y[ok] - y[ok])
-    return PathError(float(np.sqrt(np.mean(d * d))), float(d.max()), int(ok.sum()), tracked.n_lost)
 
 
 def filmed_error(x: ArrayLike, y: ArrayLike, move: MoveResult) -> MoveError:
@@ -260,7 +242,7 @@ def measure_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, c
     video = render_move(path, robot, move, camera, **kwargs)
     made = points.calibrate(video) if points is not None else None
     tracked = track(video.path, made.calibration if made is not None else video.calibration, video.marker_color)
-    return VideoMeasurement(video, tracked, path_error(tracked, video.t, video.x, video.y), made)
+    return VideoMeasurement.of(video, tracked, made)
 
 
 def _setting(camera: Camera, parameter: str, value: float) -> tuple[Camera, dict]:
@@ -284,7 +266,7 @@ def error_study(parameter: str, values: ArrayLike, robot: Robot, move: MoveResul
     Parameters
     ----------
     parameter : str
-        One of :data:`STUDY_PARAMETERS`: ``"marker_diameter"`` (m), ``"height"`` (image height in px, the
+        ``"marker_diameter"`` (m), ``"height"`` (image height in px, the
         width keeping the aspect ratio), ``"fps"`` (1/s, with an exposure of half a frame), ``"exposure"``
         (s) or ``"tilt"`` (degrees).
     values : array_like
@@ -302,7 +284,7 @@ def error_study(parameter: str, values: ArrayLike, robot: Robot, move: MoveResul
     workdir : str or os.PathLike, optional
         Where the videos are written (a temporary folder, removed after, by default).
     """
-    one_of("parameter", parameter, tuple(STUDY_PARAMETERS))
+    one_of("parameter", parameter, tuple(_STUDY_PARAMETERS))
     camera = camera or Camera()
     values = np.atleast_1d(np.asarray(values, float))
     mid = 0.5 * (np.asarray(move.start) + np.asarray(move.end))
@@ -313,10 +295,10 @@ def error_study(parameter: str, values: ArrayLike, robot: Robot, move: MoveResul
             cam, extra = _setting(camera, parameter, value)
             m = measure_move(folder / f"study_{parameter}_{k}.mp4", robot, move, cam, seed=seed,
                              duration=duration, **extra)
-            rms.append(m.error.rms)
-            worst.append(m.error.worst)
+            rms.append(m.rms)
+            worst.append(m.worst)
             pixel.append(m.video.calibration.pixel_size(*mid))
-    return ErrorStudy(parameter, STUDY_PARAMETERS[parameter], values, np.array(rms), np.array(worst),
+    return ErrorStudy(parameter, _STUDY_PARAMETERS[parameter], values, np.array(rms), np.array(worst),
                       np.array(pixel))
 
 
@@ -404,64 +386,45 @@ def deviation_uncertainty(tracked: TrackedPath, calibration: PlaneCalibration, p
                                 samples)
 
 
-#: The calibrations :func:`calibration_budget` compares, as (corners, lens): the renderer's exact corners and lens
+#: The calibrations :func:`calibration_study` compares, as (corners, lens): the renderer's exact corners and lens
 #: (the tracking's own floor); the corners typed, as given; typed and snapped; snapped with the lens ignored; and
 #: snapped with the lens estimated from the frame's edges (what a person filming a robot does).
-BUDGET_CALIBRATIONS = (("exact", "true"), ("typed", "true"), ("typed, snapped", "true"), ("typed, snapped", "none"),
-                       ("typed, snapped", "estimated"))
-#: The calibrations :func:`calibration_budget` compares on each re-rendered codec: the compression's own floor and
+_BUDGET_CALIBRATIONS = (("exact", "true"), ("typed", "true"), ("typed, snapped", "true"), ("typed, snapped", "none"),
+                        ("typed, snapped", "estimated"))
+#: The calibrations :func:`calibration_study` compares on each re-rendered codec: the compression's own floor and
 #: what a person gets.
-CODEC_CALIBRATIONS = (BUDGET_CALIBRATIONS[0], BUDGET_CALIBRATIONS[-1])
+_CODEC_CALIBRATIONS = (_BUDGET_CALIBRATIONS[0], _BUDGET_CALIBRATIONS[-1])
 
 
 @dataclass(frozen=True)
-class BudgetRow:
-    """One condition of :func:`calibration_budget` and the tracked path's error under it.
+class CalibrationStudy:
+    """What the calibration, the lens and the compression add to the error of one filmed move: one row per
+    condition (corners, lens, codec), the columns below in that order.
+
+    The rows are the five calibrations ``(corners, lens)`` ``("exact", "true")``, ``("typed", "true")``,
+    ``("typed, snapped", "true")``, ``("typed, snapped", "none")`` and ``("typed, snapped", "estimated")`` on the
+    measured video, then ``("exact", "true")`` and ``("typed, snapped", "estimated")`` on each re-rendered codec.
 
     Attributes
     ----------
-    corners : str
-        How the calibration points were given: "exact" (the renderer's sub-pixel corners), "typed" (whole pixels,
-        :class:`TypedPoints`) or "typed, snapped" (then snapped to their marks).
-    lens : str
-        "true" (the renderer's lens), "none" (ignored) or "estimated" (from the frame's edges,
-        :func:`cdpr.video.estimate_lens`).
-    codec : str
+    corners : tuple of str
+        How the calibration points were given: "exact" (the renderer's sub-pixel corners, one calibration),
+        "typed" (whole pixels, :class:`TypedPoints`, ``draws`` calibrations) or "typed, snapped" (then snapped to
+        their marks).
+    lens : tuple of str
+        "true" (the renderer's lens), "none" (ignored) or "estimated" (from the frame's edges, ``--lens auto``).
+    codec : tuple of str
         "mp4v" or "H.264 crf N".
-    rms, worst : float
+    rms, worst : ndarray
         The tracked path against the truth over the frames found (m): RMS over every draw's frames, largest over
         every draw.
-    deviation : float
+    deviation : ndarray
         The filmed path's largest deviation from the desired path (% of the move's length,
         :func:`filmed_error`), the mean over the draws.
-    deviation_sd : float
-        Its standard deviation over the draws (%); 0 for one draw.
-    end : float
+    deviation_sd : ndarray
+        Its standard deviation over the draws (%); 0 for exact corners.
+    end : ndarray
         The filmed path's end-point error (% of the move's length, :func:`filmed_error`), the mean over the draws.
-    draws : int
-        Calibrations compared (1 for the exact corners, else the typed draws).
-    """
-
-    corners: str
-    lens: str
-    codec: str
-    rms: float
-    worst: float
-    deviation: float
-    deviation_sd: float
-    end: float
-    draws: int
-
-
-@dataclass(frozen=True)
-class CalibrationBudget:
-    """What the calibration, the lens and the compression add to the error of one filmed move.
-
-    Attributes
-    ----------
-    rows : tuple of BudgetRow
-        One per :data:`BUDGET_CALIBRATIONS` on the measured video, then one per :data:`CODEC_CALIBRATIONS` on each
-        re-rendered codec.
     truth : MoveError
         The true path's deviation and end-point error (% of the move's length), the floor of what a filmed path
         can show.
@@ -473,7 +436,14 @@ class CalibrationBudget:
         The side of one pixel at the move's middle (m).
     """
 
-    rows: tuple[BudgetRow, ...]
+    corners: tuple[str, ...]
+    lens: tuple[str, ...]
+    codec: tuple[str, ...]
+    rms: np.ndarray
+    worst: np.ndarray
+    deviation: np.ndarray
+    deviation_sd: np.ndarray
+    end: np.ndarray
     truth: MoveError
     pixel_error: float
     draws: int
@@ -482,15 +452,15 @@ class CalibrationBudget:
     @property
     def codecs(self) -> tuple[str, ...]:
         """The codecs compared, in order."""
-        return tuple(dict.fromkeys(r.codec for r in self.rows))
+        return tuple(dict.fromkeys(self.codec))
 
-    def row(self, corners: str, lens: str, codec: str = "mp4v") -> BudgetRow:
+    def index(self, corners: str, lens: str, codec: str = "mp4v") -> int:
         """The row of one condition.
 
         Parameters
         ----------
         corners, lens : str
-            One of :data:`BUDGET_CALIBRATIONS`.
+            One of the calibrations compared (see the class's description).
         codec : str
             One of :attr:`codecs`.
 
@@ -499,11 +469,11 @@ class CalibrationBudget:
         ValueError
             If there is no such row.
         """
-        for r in self.rows:
-            if (r.corners, r.lens, r.codec) == (corners, lens, codec):
-                return r
+        for k, row in enumerate(zip(self.corners, self.lens, self.codec, strict=True)):
+            if row == (corners, lens, codec):
+                return k
         raise ValueError(f"no row with corners {corners!r}, lens {lens!r} and codec {codec!r}: corners and lens are "
-                         f"one of {list(BUDGET_CALIBRATIONS)}, codec one of {list(self.codecs)}")
+                         f"one of {list(_BUDGET_CALIBRATIONS)}, codec one of {list(self.codecs)}")
 
 
 def _codec(video: SyntheticVideo) -> str:
@@ -513,7 +483,7 @@ def _codec(video: SyntheticVideo) -> str:
 
 def _calibrations(video: SyntheticVideo, corners: str, lens: str, seeds: range,
                   pixel_error: float) -> list[PlaneCalibration]:
-    """The calibrations of one condition of :data:`BUDGET_CALIBRATIONS`, one per seed (one for exact corners)."""
+    """The calibrations of one condition of ``_BUDGET_CALIBRATIONS``, one per seed (one for exact corners)."""
     if corners == "exact":
         return [video.calibration]
     with VideoReader(video.path) as reader:
@@ -524,17 +494,18 @@ def _calibrations(video: SyntheticVideo, corners: str, lens: str, seeds: range,
 
 
 def _budget_row(m: VideoMeasurement, move: MoveResult, corners: str, lens: str, seeds: range,
-                pixel_error: float) -> BudgetRow:
-    """One row of :func:`calibration_budget`: ``m``'s tracked pixels mapped through each calibration."""
+                pixel_error: float) -> tuple[str, str, str, float, float, float, float, float]:
+    """One row of :func:`calibration_study` (its columns in order): ``m``'s tracked pixels mapped through each
+    calibration."""
     errors, filmed = [], []
     for cal in _calibrations(m.video, corners, lens, seeds, pixel_error):
         path = _remapped(m.tracked, cal)
-        errors.append(path_error(path, m.video.t, m.video.x, m.video.y))
+        errors.append(VideoMeasurement.of(m.video, path))
         filmed.append(filmed_error(path.x, path.y, move))
     dev = np.array([f.deviation for f in filmed])
-    return BudgetRow(corners, lens, _codec(m.video), float(np.sqrt(np.mean([e.rms ** 2 for e in errors]))),
-                     max(e.worst for e in errors), float(dev.mean()), float(dev.std(ddof=1)) if dev.size > 1 else 0.0,
-                     float(np.mean([f.end for f in filmed])), len(errors))
+    return (corners, lens, _codec(m.video), float(np.sqrt(np.mean([e.rms ** 2 for e in errors]))),
+            max(e.worst for e in errors), float(dev.mean()), float(dev.std(ddof=1)) if dev.size > 1 else 0.0,
+            float(np.mean([f.end for f in filmed])))
 
 
 def _rendered_again(m: VideoMeasurement, move: MoveResult, crf: int, path: Path) -> VideoMeasurement:
@@ -545,20 +516,20 @@ def _rendered_again(m: VideoMeasurement, move: MoveResult, crf: int, path: Path)
                         marker_diameter=v.marker_diameter, duration=float(v.t[-1]),
                         disturbances=dataclasses.replace(v.disturbances, crf=crf))
     tracked = track(again.path, again.calibration, again.marker_color)
-    return VideoMeasurement(again, tracked, path_error(tracked, again.t, again.x, again.y))
+    return VideoMeasurement.of(again, tracked)
 
 
-def calibration_budget(measurement: VideoMeasurement, move: MoveResult, *, draws: int = 10,
-                       pixel_error: float = 1.0, seed: int = 0, crfs: tuple[int, ...] = (23, 28),
-                       workdir: str | os.PathLike[str] | None = None) -> CalibrationBudget:
+def calibration_study(measurement: VideoMeasurement, move: MoveResult, *, draws: int = 10,
+                      pixel_error: float = 1.0, seed: int = 0, crfs: tuple[int, ...] = (23, 28),
+                      workdir: str | os.PathLike[str] | None = None) -> CalibrationStudy:
     """What the calibration, the lens and the compression add to the error of ``measurement``'s filmed move.
 
-    For each calibration of :data:`BUDGET_CALIBRATIONS` the path tracked once (in pixels, which do not depend on
-    the calibration) is mapped to the frame again (:meth:`cdpr.video.PlaneCalibration.to_frame`) and compared
-    with the video's truth; typed corners are ``draws`` seeded draws of :class:`TypedPoints`, the same draws for
-    every row. The video is then rendered again as H.264 at each of ``crfs`` (the same scene and seed), tracked
-    once and compared the same way under :data:`CODEC_CALIBRATIONS`, each calibration made on that video's own
-    first frame.
+    For each of the five calibrations of :class:`CalibrationStudy` the path tracked once (in pixels, which do not
+    depend on the calibration) is mapped to the frame again (:meth:`cdpr.video.PlaneCalibration.to_frame`) and
+    compared with the video's truth; typed corners are ``draws`` seeded draws of :class:`TypedPoints`, the same
+    draws for every row. The video is then rendered again as H.264 at each of ``crfs`` (the same scene and seed),
+    tracked once and compared the same way with exact corners and with typed, snapped corners and the lens
+    estimated, each calibration made on that video's own first frame.
 
     Parameters
     ----------
@@ -579,7 +550,7 @@ def calibration_budget(measurement: VideoMeasurement, move: MoveResult, *, draws
 
     Returns
     -------
-    CalibrationBudget
+    CalibrationStudy
 
     Raises
     ------
@@ -590,13 +561,15 @@ def calibration_budget(measurement: VideoMeasurement, move: MoveResult, *, draws
     pixel_error = non_negative("pixel_error", pixel_error, "px")
     seeds = range(integer("seed", seed, lo=0), seed + draws)
     crfs = tuple(integer("crfs", c, lo=0, hi=51) for c in crfs)
-    rows = [_budget_row(measurement, move, c, lens, seeds, pixel_error) for c, lens in BUDGET_CALIBRATIONS]
+    rows = [_budget_row(measurement, move, c, lens, seeds, pixel_error) for c, lens in _BUDGET_CALIBRATIONS]
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(workdir) if workdir is not None else Path(tmp)
         for crf in (c for c in crfs if c != measurement.video.disturbances.crf):
             again = _rendered_again(measurement, move, crf, folder / f"budget_crf{crf}.mp4")
-            rows += [_budget_row(again, move, c, lens, seeds, pixel_error) for c, lens in CODEC_CALIBRATIONS]
+            rows += [_budget_row(again, move, c, lens, seeds, pixel_error) for c, lens in _CODEC_CALIBRATIONS]
     v = measurement.video
     mid = 0.5 * (np.asarray(move.start) + np.asarray(move.end))
-    return CalibrationBudget(tuple(rows), filmed_error(v.x, v.y, move), pixel_error, draws,
-                             v.calibration.pixel_size(*mid))
+    corners, lens, codec, rms, worst, deviation, sd, end = zip(*rows, strict=True)
+    return CalibrationStudy(corners, lens, codec, np.array(rms), np.array(worst), np.array(deviation), np.array(sd),
+                            np.array(end), filmed_error(v.x, v.y, move), pixel_error, draws,
+                            v.calibration.pixel_size(*mid))
