@@ -23,7 +23,7 @@ import pytest
 from hypothesis import settings
 
 import cdpr
-from cdpr.identification.synthetic import step_schedule
+from cdpr.identification.synthetic import _step_schedule
 from references import T
 
 matplotlib.use("Agg")  # the figure tests draw off screen
@@ -147,7 +147,7 @@ def shipped_fit(shipped):
 @pytest.fixture(scope="module")
 def staircase():
     """A held-input staircase (t, u) of five levels, 0.73 s each, sampled every T."""
-    return step_schedule((0.0, 30.0, -50.0, 80.0, 10.0), hold_time=0.73, dt=T)
+    return _step_schedule((0.0, 30.0, -50.0, 80.0, 10.0), hold_time=0.73, dt=T)
 
 
 @pytest.fixture(scope="session")

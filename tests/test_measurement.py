@@ -7,8 +7,7 @@ import control
 import numpy as np
 import pytest
 
-import cdpr
-from cdpr.identification.measurement import _first_order_response
+from cdpr.identification.measurement import _first_order_response, _simulate_zoh
 from references import T
 
 
@@ -17,7 +16,7 @@ def test_first_order_recursion_matches_control_forced_response(staircase):
     tf = control.tf([17.18], [1, 1.933])
     ref = control.forced_response(control.c2d(tf, T, "zoh"), t, u).outputs
     np.testing.assert_allclose(_first_order_response(17.18, 1.933, 0.0, u, T, False), ref, atol=1e-9)
-    np.testing.assert_allclose(cdpr.simulate_zoh(tf, u, T), ref, atol=1e-9)
+    np.testing.assert_allclose(_simulate_zoh(tf, u, T), ref, atol=1e-9)
 
 
 def test_mean_over_sample_is_the_differenced_position_model(staircase):
@@ -26,7 +25,7 @@ def test_mean_over_sample_is_the_differenced_position_model(staircase):
     angle = control.forced_response(control.c2d(tf * control.tf([1], [1, 0]), T, "zoh"), t, u).outputs
     ref = np.diff(angle, prepend=0.0) / T
     np.testing.assert_allclose(_first_order_response(17.18, 1.933, 0.0, u, T, True), ref, atol=1e-8)
-    np.testing.assert_allclose(cdpr.simulate_zoh(tf, u, T, measurement="encoder"), ref, atol=1e-8)
+    np.testing.assert_allclose(_simulate_zoh(tf, u, T, measurement="encoder"), ref, atol=1e-8)
 
 
 @pytest.mark.parametrize("mean", [False, True])
@@ -46,4 +45,4 @@ def test_second_order_simulation_matches_control(staircase):
     t, u = staircase
     tf = control.tf([900.0], [1, 32.0, 60.0])
     ref = control.forced_response(control.c2d(tf, T), t, u).outputs
-    np.testing.assert_allclose(cdpr.simulate_zoh(tf, u, T), ref, atol=1e-9)
+    np.testing.assert_allclose(_simulate_zoh(tf, u, T), ref, atol=1e-9)

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 import cdpr
+from cdpr.control.synchronisation import _time_gap
 from references import python_control_gap
 
 
@@ -21,9 +22,9 @@ def test_mismatch_of_shifted_responses_is_the_shift():
     t = np.arange(0, 10, 0.001)
     y1 = np.clip(t - 1, 0, 1)
     y2 = np.clip(t - 1.3, 0, 1)
-    assert cdpr.time_gap(t, y1, y2, 0.0, 0.0, 1.0) == pytest.approx(0.3, abs=1e-6)
+    assert _time_gap(t, y1, y2, 0.0, 0.0, 1.0) == pytest.approx(0.3, abs=1e-6)
     with pytest.raises(ValueError, match="after"):
-        cdpr.time_gap(t, y1, y2, 0.0, 1.0, 1.0)
+        _time_gap(t, y1, y2, 0.0, 1.0, 1.0)
 
 
 def test_identical_motors_have_no_mismatch_and_spread_gives_one():

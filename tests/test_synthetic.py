@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import cdpr
-from cdpr.identification.synthetic import MotorParams, NoiseModel, encoder_counts, step_schedule
+from cdpr.identification.synthetic import MotorParams, NoiseModel, _encoder_counts, _step_schedule
 
 
 def test_datasheet_motor_matches_table_3():
@@ -47,12 +47,12 @@ def test_noise_model_rejects_bad_ppr():
 @given(st.lists(st.floats(-50, 50), min_size=2, max_size=50), st.integers(1, 10000), st.floats(0, 0.999))
 def test_encoder_counts_sum_to_the_total_angle(steps, ppr, phase):
     angle = np.concatenate([[0.0], np.cumsum(steps)])
-    counts = encoder_counts(angle, ppr, phase)
+    counts = _encoder_counts(angle, ppr, phase)
     assert counts.sum() == math.floor(angle[-1] * ppr / (2 * math.pi) + phase) - math.floor(phase)
 
 
 def test_stiction_holds_the_motor_inside_the_dead_band():
     m = MotorParams.from_datasheet()
-    t, u = step_schedule((0.0, 0.5 * m.dead_band_percent), hold_time=1.0)
-    angle, _ = cdpr.identification.synthetic.simulate_motor(m, t, u, NoiseModel(disturbance_percent=0.0))
+    t, u = _step_schedule((0.0, 0.5 * m.dead_band_percent), hold_time=1.0)
+    angle, _ = cdpr.identification.synthetic._simulate_motor(m, t, u, NoiseModel(disturbance_percent=0.0))
     assert np.all(angle == 0.0)

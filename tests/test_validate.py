@@ -16,12 +16,12 @@ import inspect
 import math
 import numbers
 
-import control as ct
 import numpy as np
 import pytest
 
 import cdpr
 from cdpr import _validate as v
+from cdpr.identification.measurement import _simulate_zoh
 
 # ------------------------------------------------------------------------------------------- the validator
 
@@ -136,7 +136,7 @@ def _robot():
 def _step():
     t = np.arange(40) * 0.01
     u = np.where(t > 0, 50.0, 0.0)
-    return {"t": t, "u": u, "y": cdpr.simulate_zoh(cdpr.paper_motor().tf, u, 0.01)}
+    return {"t": t, "u": u, "y": _simulate_zoh(cdpr.paper_motor().tf, u, 0.01)}
 
 
 @functools.cache
@@ -189,7 +189,6 @@ VALID = {
                          "validation_experiment": 1},
     "step_series": lambda: {"table": cdpr.read_step_csv(_CSV), "time": "time_s", "pwm": "pwm_percent",
                             "output": "encoder_counts"},
-    "simulate_zoh": lambda: {"tf": ct.tf([1.0], [1.0, 1.0]), "u": [1.0, 1.0, 1.0], "dt": 0.5},
     "identify_first_order_dead_time": lambda: {**_step(), "max_delay": 0.05},
     "free_speed_input": lambda: {"free_speed_rpm": 150.0},
     "load_input": lambda: {"torque": 0.71, "stall_torque": 1.42},
@@ -197,12 +196,6 @@ VALID = {
     "MotorParams": lambda: {"supply_voltage": 12.0, "resistance": 2.0, "inductance": 1e-3,
                                 "torque_constant": 0.5, "back_emf_constant": 0.6, "coulomb_torque": 0.01,
                                 "viscous_friction": 0.001, "inertia": 0.05},
-    "step_schedule": lambda: {"levels": [10.0, 20.0], "hold_time": 0.05},
-    "simulate_motor": lambda: {"motor": cdpr.MotorParams.from_datasheet(), "t": _t(),
-                               "pwm_percent": np.full(5, 50.0)},
-    "encoder_counts": lambda: {"angle_rad": [0.0, 0.1]},
-    "synthetic_counts": lambda: {"motor": cdpr.MotorParams.from_datasheet(), "t": _t(),
-                                 "pwm_percent": np.full(5, 50.0)},
     "Motor": lambda: {"gain": 17.18, "pole": 1.933},
     "PIDGains": lambda: {"P": 0.05, "N": 50.0},
     "pid_tf": lambda: {"gains": cdpr.PIDGains(0.05, 0.001)},
@@ -227,9 +220,6 @@ VALID = {
     "relative_error_cell": lambda: {"value": 5.0},
     "signed_percent": lambda: {"value": 1.0},
     "crossing_times": lambda: {"t": [0.0, 1.0, 2.0], "y": [0.0, 1.0, 2.0], "levels": [0.5]},
-    "time_gap": lambda: {"t": np.linspace(0.0, 3.0, 31), "y1": np.clip(np.linspace(0.0, 3.0, 31), 0, 1),
-                              "y2": np.clip(np.linspace(-0.3, 2.7, 31), 0, 1), "t_step": 0.0, "before": 0.0,
-                              "after": 1.0},
     "synchronisation_study": lambda: {"step_duration": 1.5},
     "scaled_pair": lambda: {"scale": 1.0},
     "pair_step_gap": lambda: {"step_duration": 1.5},
@@ -258,14 +248,12 @@ OUT_OF_RANGE = {
     ("quintic_profile", "dq"): None,
     ("SizingInput", "x_initial"): 1.0, ("SizingInput", "x_final"): 1.0,  # beyond workspace_length = 0.9 m
     ("StepData", "validation_experiment"): None,
-    ("simulate_motor", "seed"): -1, ("synthetic_counts", "seed"): -1,
     ("settling_time", "y_final"): None, ("overshoot_cell", "overshoot"): None,
     ("tune_controller", "damping"): 1.5,
     ("fastest_controller", "damping"): 1.5,
     ("simulate_drive", "initial_load"): 1000.0,  # beyond the 100 % saturation
     ("Transmission", "backdriving_efficiency"): 1.5,  # at most 1; <= 0 is a self-locking gear
     ("crossing_times", "start"): None,
-    ("time_gap", "t_step"): None, ("time_gap", "before"): None, ("time_gap", "after"): None,
     ("compare", "ours"): None,
     ("signed_percent", "value"): None,
 }

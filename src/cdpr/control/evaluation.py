@@ -39,7 +39,6 @@ if TYPE_CHECKING:  # drive imports this module
     from .drive import DriveParams
 
 __all__ = [
-    "RELATIVE_ERROR_DIVISORS",
     "PatternSignal",
     "Performance",
     "pattern_signal",
@@ -130,7 +129,7 @@ def pattern_signal(dt: float = PAPER_DT, amplitude: float = PATTERN_AMPLITUDE,
 
 
 #: What eq. 14's error may be divided by (:func:`relative_error`): our reading first, the paper's printed form second.
-RELATIVE_ERROR_DIVISORS = ("reference", "output")
+_RELATIVE_ERROR_DIVISORS = ("reference", "output")
 
 
 def _pair(y: ArrayLike, r: ArrayLike, name_y: str = "y") -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -221,7 +220,7 @@ def relative_error(y: ArrayLike, r: ArrayLike, floor: float = 0.01, divide_by: s
     """
     y, r = _pair(y, r)
     floor = real("floor", floor, lo=0.0, hi=1.0, hi_open=True)
-    one_of("divide_by", divide_by, RELATIVE_ERROR_DIVISORS)
+    one_of("divide_by", divide_by, _RELATIVE_ERROR_DIVISORS)
     d = r if divide_by == "reference" else y
     keep = np.abs(d) > floor * np.max(np.abs(d))
     if not np.any(keep):

@@ -41,7 +41,6 @@ __all__ = [
     "DrivePair",
     "motor_pair",
     "crossing_times",
-    "time_gap",
     "synchronisation_study",
     "scaled_pair",
     "pair_step_gap",
@@ -174,7 +173,7 @@ def crossing_times(t: ArrayLike, y: ArrayLike, levels: ArrayLike, start: float =
     return np.asarray(out)
 
 
-def time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before: float, after: float,
+def _time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before: float, after: float,
                   fractions: Sequence[float] = FRACTIONS) -> float:
     """Largest gap, s, between two responses reaching the same fractions of a step (module docstring).
 
@@ -199,7 +198,7 @@ def time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before: 
 
     >>> t = np.linspace(0.0, 3.0, 301)
     >>> early, late = np.clip(t, 0, 1), np.clip(t - 0.3, 0, 1)
-    >>> round(time_gap(t, early, late, 0.0, 0.0, 1.0), 6)
+    >>> round(_time_gap(t, early, late, 0.0, 0.0, 1.0), 6)
     0.3
     """
     t_step, before, after = real("t_step", t_step, unit="s"), real("before", before), real("after", after)
@@ -270,7 +269,7 @@ def _pair_step(controller: ct.TransferFunction, pair: DrivePair, amplitude: floa
 
 def pair_step_gap(controller: ct.TransferFunction | None = None, pair: DrivePair | None = None,
                   amplitude: float = PATTERN_AMPLITUDE, step_duration: float = 5.0) -> float:
-    """The time gap (s, :func:`time_gap`) between the two drives of ``pair`` after a step at 0.5 s.
+    """The time gap (s, the module's *Time gap*) between the two drives of ``pair`` after a step at 0.5 s.
 
     Parameters
     ----------
@@ -290,7 +289,7 @@ def pair_step_gap(controller: ct.TransferFunction | None = None, pair: DrivePair
     """
     controller, pair = _experiment(controller, pair)
     t, _, y1, y2 = _pair_step(controller, pair, amplitude, step_duration)
-    return time_gap(t, y1, y2, 0.5, 0.0, amplitude)
+    return _time_gap(t, y1, y2, 0.5, 0.0, amplitude)
 
 
 def synchronisation_study(controller: ct.TransferFunction | None = None, pair: DrivePair | None = None,
@@ -313,8 +312,8 @@ def synchronisation_study(controller: ct.TransferFunction | None = None, pair: D
     t, r, y1, y2 = _pair_step(controller, pair, amplitude, step_duration)
     pat = pattern_signal(pair.drives[0].dt, amplitude)
     ps = [simulate_drive(controller, m, pat.t, pat.r, d).y for m, d in zip(pair.motors, pair.drives, strict=True)]
-    gaps = tuple(time_gap(pat.t, ps[0], ps[1], t0, a, b) for t0, a, b, _ in pat.step_times())
-    return SyncResult(t, r, y1, y2, time_gap(t, y1, y2, 0.5, 0.0, amplitude), pat, ps[0], ps[1], gaps,
+    gaps = tuple(_time_gap(pat.t, ps[0], ps[1], t0, a, b) for t0, a, b, _ in pat.step_times())
+    return SyncResult(t, r, y1, y2, _time_gap(t, y1, y2, 0.5, 0.0, amplitude), pat, ps[0], ps[1], gaps,
                       float(np.max(np.abs(ps[0] - ps[1]))))
 
 

@@ -34,7 +34,7 @@ from scipy.signal import lfilter
 
 from .._validate import one_of, positive
 
-__all__ = ["MEASUREMENTS", "simulate_zoh"]
+__all__ = ["MEASUREMENTS"]
 
 #: The measurement models the fitting functions accept (see the module docstring).
 MEASUREMENTS = ("encoder", "instantaneous")
@@ -51,7 +51,7 @@ def _integrated(tf: control.TransferFunction) -> control.TransferFunction:
     return tf * control.tf([1.0], [1.0, 0.0])
 
 
-def simulate_zoh(tf: control.TransferFunction, u: ArrayLike, dt: float,
+def _simulate_zoh(tf: control.TransferFunction, u: ArrayLike, dt: float,
                  measurement: str = "instantaneous") -> NDArray[np.float64]:
     """Response of a continuous ``tf`` to samples of ``u`` held between samples, from rest.
 
@@ -82,12 +82,12 @@ def simulate_zoh(tf: control.TransferFunction, u: ArrayLike, dt: float,
     A unit step into 1/(s + 1) sampled every 0.5 s: 1 - e^{-t}, i.e. 0,
     1 - e^{-0.5} = 0.393, 1 - e^{-1} = 0.632:
 
-    >>> simulate_zoh(control.tf([1.0], [1.0, 1.0]), [1.0, 1.0, 1.0], 0.5)
+    >>> _simulate_zoh(control.tf([1.0], [1.0, 1.0]), [1.0, 1.0, 1.0], 0.5)
     array([0.        , 0.39346934, 0.63212056])
     """
     dt = positive("dt", dt, "s")
     if _is_encoder(measurement):
-        angle = simulate_zoh(_integrated(tf), u, dt)
+        angle = _simulate_zoh(_integrated(tf), u, dt)
         return np.diff(angle, prepend=angle[0]) / dt
     sysd = control.c2d(tf, dt, "zoh")
     num, den = sysd.num[0][0], sysd.den[0][0]

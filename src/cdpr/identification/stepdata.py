@@ -10,7 +10,7 @@ File format
 -----------
 ``# key: value`` lines (``ppr``, ``sample_time_s`` and
 ``validation_experiment`` required; the names are the file's and do not
-change), a header naming :data:`STEP_DATA_COLUMNS` (units in the names), then
+change), a header naming the columns ``experiment,time_s,pwm_percent,encoder_counts`` (units in the names), then
 one row per sample. :class:`StepData` calls the same quantities
 ``encoder_ppr`` and ``dt``, the package's names.
 
@@ -33,18 +33,17 @@ from .._data import data_path
 from .._validate import integer, positive, real_array
 from ..units import PAPER_DT, counts_to_rpm, rpm_to_deg_s
 from .synthetic import (
-    ESTIMATION_LEVELS,
-    SEED,
-    VALIDATION_LEVELS,
+    _ESTIMATION_LEVELS,
+    _SEED,
+    _VALIDATION_LEVELS,
     MotorParams,
     NoiseModel,
-    step_schedule,
-    synthetic_counts,
+    _step_schedule,
+    _synthetic_counts,
 )
 
 __all__ = [
     "STEP_DATA_FILE",
-    "STEP_DATA_COLUMNS",
     "StepData",
     "load_step_data",
     "make_step_data",
@@ -54,7 +53,7 @@ __all__ = [
 #: Name of the shipped step-response file in ``data/``.
 STEP_DATA_FILE = "step_response.csv"
 #: Its columns, units in the names.
-STEP_DATA_COLUMNS = ("experiment", "time_s", "pwm_percent", "encoder_counts")
+_STEP_DATA_COLUMNS = ("experiment", "time_s", "pwm_percent", "encoder_counts")
 _REQUIRED_META = ("ppr", "sample_time_s", "validation_experiment")
 
 # ------------------------------------------------------- eq. 10 (cdpr.units.counts_to_rpm)
@@ -178,12 +177,12 @@ def _parse_meta(path: Path, lines: list[str]) -> tuple[dict, int]:
 
 def _parse_rows(path: Path, lines: list[str], start: int) -> dict[str, np.ndarray]:
     if start >= len(lines):
-        raise ValueError(f"{path}: no header line after the preamble (expected {','.join(STEP_DATA_COLUMNS)})")
+        raise ValueError(f"{path}: no header line after the preamble (expected {','.join(_STEP_DATA_COLUMNS)})")
     header = [h.strip() for h in lines[start].split(",")]
-    for name in STEP_DATA_COLUMNS:
+    for name in _STEP_DATA_COLUMNS:
         if name not in header:
             raise ValueError(f"{path}, line {start + 1}: missing column '{name}' in the header {header}")
-    index = [header.index(name) for name in STEP_DATA_COLUMNS]
+    index = [header.index(name) for name in _STEP_DATA_COLUMNS]
     rows = []
     for n, row in enumerate(csv.reader(lines[start + 1:]), start=start + 2):
         if not row:
@@ -191,7 +190,7 @@ def _parse_rows(path: Path, lines: list[str], start: int) -> dict[str, np.ndarra
         if len(row) != len(header):
             raise ValueError(f"{path}, line {n}: {len(row)} fields, the header has {len(header)}")
         values = []
-        for name, i in zip(STEP_DATA_COLUMNS, index, strict=True):
+        for name, i in zip(_STEP_DATA_COLUMNS, index, strict=True):
             try:
                 v = float(row[i])
             except ValueError:
@@ -205,7 +204,7 @@ def _parse_rows(path: Path, lines: list[str], start: int) -> dict[str, np.ndarra
     if not rows:
         raise ValueError(f"{path}: the file has a header but no data rows")
     table = np.array(rows)
-    return {"line": table[:, 0].astype(int), **{c: table[:, i + 1] for i, c in enumerate(STEP_DATA_COLUMNS)}}
+    return {"line": table[:, 0].astype(int), **{c: table[:, i + 1] for i, c in enumerate(_STEP_DATA_COLUMNS)}}
 
 
 def _verify_times(path: Path, cols: dict, dt: float) -> None:
@@ -232,7 +231,7 @@ def load_step_data(path: str | Path | None = None) -> StepData:
 
     The file starts with ``# key: value`` lines (``ppr``, ``sample_time_s``,
     ``validation_experiment`` required), then a header naming the columns
-    :data:`STEP_DATA_COLUMNS` (units in the names), then one row per sample.
+    ``experiment,time_s,pwm_percent,encoder_counts`` (units in the names), then one row per sample.
     Its SHA-256 must match the first word of ``<file>.sha256`` next to it.
 
     Parameters
@@ -270,14 +269,14 @@ def load_step_data(path: str | Path | None = None) -> StepData:
                     encoder_ppr, dt, validation, str(path), meta)
 
 
-def make_step_data(seed: int = SEED, motor: MotorParams | None = None,
+def make_step_data(seed: int = _SEED, motor: MotorParams | None = None,
                    noise: NoiseModel | None = None) -> StepData:
     """Generate the synthetic step experiments (estimation, then validation), sampled at :data:`~cdpr.units.PAPER_DT`.
 
     Parameters
     ----------
     seed : int
-        Seed of every random draw (:data:`cdpr.identification.synthetic.SEED` for the shipped file).
+        Seed of every random draw (331, the default, for the shipped file).
     motor : MotorParams, optional
         The "true" motor; defaults to ``MotorParams.from_datasheet()``.
     noise : NoiseModel, optional
@@ -287,9 +286,9 @@ def make_step_data(seed: int = SEED, motor: MotorParams | None = None,
     motor = MotorParams.from_datasheet() if motor is None else motor
     noise = NoiseModel() if noise is None else noise
     parts = []
-    for number, levels in enumerate((ESTIMATION_LEVELS, VALIDATION_LEVELS), start=1):
-        t, u = step_schedule(levels, dt=PAPER_DT)
-        counts = synthetic_counts(motor, t, u, noise, seed=seed * 10 + number)
+    for number, levels in enumerate((_ESTIMATION_LEVELS, _VALIDATION_LEVELS), start=1):
+        t, u = _step_schedule(levels, dt=PAPER_DT)
+        counts = _synthetic_counts(motor, t, u, noise, seed=seed * 10 + number)
         parts.append((np.full(t.size, number), t, u, counts))
     exp, t, u, counts = (np.concatenate(c) for c in zip(*parts, strict=True))
     meta = {"synthetic": "true", "seed": str(seed), "ppr": str(noise.encoder_ppr), "sample_time_s": str(PAPER_DT),
@@ -313,7 +312,7 @@ def save_step_data(data: StepData, path: str | Path) -> str:
         "# SYNTHETIC DATA - PWM step experiments of a simulated DC gear-motor standing in for the paper's",
         "# unpublished Fig. 13 data; not measured on hardware. Made by scripts/generate_step_data.py.",
         *(f"# {k}: {v}" for k, v in data.metadata.items()),
-        ",".join(STEP_DATA_COLUMNS),
+        ",".join(_STEP_DATA_COLUMNS),
     ]
     rows = [f"{e},{t:.2f},{u:g},{c}" for e, t, u, c in
             zip(data.experiment, data.time, data.pwm_percent, data.counts, strict=True)]

@@ -27,7 +27,7 @@ from .fitting import (
     fit_percent,
     identify_first_order,
 )
-from .measurement import _first_order_response, _is_encoder, simulate_zoh
+from .measurement import _first_order_response, _is_encoder, _simulate_zoh
 
 __all__ = ["SecondOrderModel", "identify_first_order_dead_time", "identify_second_order",
            "fit_warnings"]
@@ -104,12 +104,12 @@ def _two_pole_response(dc_gain: float, pole: float, second_pole: float, u: NDArr
 
     By partial fractions, c/(s + p1) - c/(s + p2) with c = dc_gain·p1·p2/(p2 - p1): two exact first-order
     responses (a few array operations, no ``c2d``). Poles closer than 10⁻⁶ relative (where the difference
-    would cancel) go through :func:`cdpr.simulate_zoh`.
+    would cancel) go through :func:`._simulate_zoh`.
     """
     mean = _is_encoder(measurement)
     p1, p2 = pole, second_pole
     if abs(p2 - p1) <= 1e-6 * max(p1, p2):
-        return simulate_zoh(control.tf([dc_gain * p1 * p2], [1.0, p1 + p2, p1 * p2]), u, dt, measurement)
+        return _simulate_zoh(control.tf([dc_gain * p1 * p2], [1.0, p1 + p2, p1 * p2]), u, dt, measurement)
     c = dc_gain * p1 * p2 / (p2 - p1)
     return _first_order_response(c, p1, 0.0, u, dt, mean) - _first_order_response(c, p2, 0.0, u, dt, mean)
 

@@ -46,23 +46,16 @@ from ..units import PAPER_DT, PAPER_ENCODER_PPR, rad_to_counts, rpm_to_rad_s
 __all__ = [
     "MotorParams",
     "NoiseModel",
-    "step_schedule",
-    "simulate_motor",
-    "encoder_counts",
-    "synthetic_counts",
-    "ESTIMATION_LEVELS",
-    "SEED",
-    "VALIDATION_LEVELS",
 ]
 
 #: PWM levels (percent) of the estimation experiment, each held ``hold_time``.
-ESTIMATION_LEVELS = (0.0, 20.0, 60.0, 40.0, 90.0, 30.0, 0.0, -30.0, -70.0, -10.0, 0.0)
+_ESTIMATION_LEVELS = (0.0, 20.0, 60.0, 40.0, 90.0, 30.0, 0.0, -30.0, -70.0, -10.0, 0.0)
 #: PWM levels (percent) of the held-out validation experiment.
-VALIDATION_LEVELS = (0.0, 50.0, 100.0, 15.0, -45.0, -90.0, -20.0, 0.0)
+_VALIDATION_LEVELS = (0.0, 50.0, 100.0, 15.0, -45.0, -90.0, -20.0, 0.0)
 
 _SUBSTEPS = 10
 #: Seed of the shipped data set (``data/step_response.csv``).
-SEED = 331
+_SEED = 331
 
 
 @dataclass(frozen=True)
@@ -234,7 +227,7 @@ class NoiseModel:
         integer("encoder_ppr", self.encoder_ppr, lo=1)
 
 
-def step_schedule(levels: ArrayLike, hold_time: float = 3.0,
+def _step_schedule(levels: ArrayLike, hold_time: float = 3.0,
                   dt: float = PAPER_DT) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """A staircase of PWM steps sampled every ``dt``.
 
@@ -283,7 +276,7 @@ def _moving_update(m: MotorParams, step: float) -> np.ndarray:
     return expm(big * step)[:n]
 
 
-def simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
+def _simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
                    seed: int = 0) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Output-shaft angle (rad) and speed (rad/s) at each sample of a PWM experiment.
 
@@ -351,13 +344,13 @@ def simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, noi
     return angle, speed
 
 
-def synthetic_counts(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
+def _synthetic_counts(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
                      seed: int = 0) -> NDArray[np.int64]:
     """Encoder counts per sample, as the acquisition board would log them.
 
-    Simulates ``motor`` (:func:`simulate_motor`), reads the angle at
+    Simulates ``motor`` (:func:`_simulate_motor`), reads the angle at
     instants jittered by ``noise.timing_jitter`` and quantises it with a
-    ``noise.encoder_ppr`` encoder of random phase (:func:`encoder_counts`).
+    ``noise.encoder_ppr`` encoder of random phase (:func:`_encoder_counts`).
 
     Parameters
     ----------
@@ -376,14 +369,15 @@ def synthetic_counts(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, n
         Counts per sample (0 for the first).
     """
     noise = NoiseModel() if noise is None else noise
-    angle, speed = simulate_motor(motor, t, pwm_percent, noise, seed)
+    angle, speed = _simulate_motor(motor, t, pwm_percent, noise, seed)
     rng = np.random.default_rng([seed, 1])
     read = angle + speed * rng.normal(0.0, noise.timing_jitter, angle.size)
     read[0] = 0.0
-    return encoder_counts(read, noise.encoder_ppr, float(rng.uniform()))
+    return _encoder_counts(read, noise.encoder_ppr, float(rng.uniform()))
 
 
-def encoder_counts(angle_rad: ArrayLike, encoder_ppr: int = PAPER_ENCODER_PPR, phase: float = 0.0) -> NDArray[np.int64]:
+def _encoder_counts(angle_rad: ArrayLike, encoder_ppr: int = PAPER_ENCODER_PPR,
+                    phase: float = 0.0) -> NDArray[np.int64]:
     """Counts per sample of an ideal quadrature encoder (the raw input of eq. 10).
 
     Parameters
