@@ -145,7 +145,7 @@ def test_settling_factor_and_settling_time():
 
 @pytest.mark.parametrize("name", ["PID", "PI", "PD"])
 def test_loop_metrics_carry_the_step_python_control_gives(name):
-    """LoopMetrics.t and .y are the unit step of the loop built from python-control alone."""
+    """LoopResult.t and .y are the unit step of the loop built from python-control alone."""
     m = cdpr.loop_metrics(cdpr.paper_controllers()[name], PLANT, horizon=8.0)
     t = np.arange(0.0, 8.0, 0.01)
     np.testing.assert_allclose(m.t, t, rtol=0, atol=1e-12)

@@ -41,7 +41,7 @@ def test_identical_motors_have_no_mismatch_and_spread_gives_one():
 def test_linear_step_gap_matches_python_control():
     motors = cdpr.motor_pair().motors
     linear = (cdpr.DriveParams.linear(), cdpr.DriveParams.linear())
-    gap = cdpr.pair_step_gap(None, cdpr.DrivePair(motors, linear))
+    gap = cdpr.pair_step_gap(None, cdpr.DrivePairParams(motors, linear))
     assert gap == pytest.approx(python_control_gap(*motors), abs=1e-9)
     assert 0.15 < gap < 0.3  # python-control's own number is 0.214 s
 
@@ -94,4 +94,4 @@ def test_motor_pair_is_a_record_of_two_motors_and_two_drives():
     with pytest.raises(dataclasses.FrozenInstanceError):
         pair.motors = ()
     with pytest.raises(ValueError, match="one dt"):
-        cdpr.DrivePair(pair.motors, (cdpr.DriveParams(dt=0.01), cdpr.DriveParams(dt=0.02)))
+        cdpr.DrivePairParams(pair.motors, (cdpr.DriveParams(dt=0.01), cdpr.DriveParams(dt=0.02)))

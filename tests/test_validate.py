@@ -111,9 +111,9 @@ def test_real_array_checks_every_element():
 #: (some hold ``inf`` on purpose, e.g. a settling time "not settled").
 RECORDS = {
     "Workspace", "StretchMap", "SizingResult", "MotorCheck", "DynamicSizing", "DynamicSweep", "Reading",
-    "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopMetrics", "TunedController",
-    "PatternSignal", "Performance", "SyncResult", "LoopStudy", "UnitSystemCheck",
-    "MethodSteps", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
+    "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult", "TuningResult",
+    "PatternSignal", "PatternStudy", "SyncResult", "LoopStudy", "UnitSystemStudy",
+    "MethodStepsResult", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
     "ResidualCloser", "ReflectedDynamics", "Hypothesis", "Parameter", "OutOfReach",
 }
 
@@ -379,4 +379,4 @@ def test_the_issues_cases():
     with pytest.raises(TypeError, match="frame_width"):
         cdpr.Robot(True, 1.0, 0.2, 0.2, 0.05)
     assert cdpr.pid_tf(cdpr.PIDGains(0.05), dt=np.float32(0.01)).dt == pytest.approx(0.01)
-    assert cdpr.NoiseModel(encoder_ppr=np.int64(64)).encoder_ppr == 64
+    assert cdpr.NoiseParams(encoder_ppr=np.int64(64)).encoder_ppr == 64

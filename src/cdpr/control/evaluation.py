@@ -40,7 +40,7 @@ if TYPE_CHECKING:  # drive imports this module
 
 __all__ = [
     "PatternSignal",
-    "Performance",
+    "PatternStudy",
     "pattern_signal",
     "itae",
     "relative_error",
@@ -229,7 +229,7 @@ def relative_error(y: ArrayLike, r: ArrayLike, floor: float = 0.01, divide_by: s
 
 
 @dataclass(frozen=True)
-class Performance:
+class PatternStudy:
     """Eq. 13 and eq. 14 for one controller on the pattern.
 
     Attributes
@@ -246,7 +246,7 @@ class Performance:
 
 def evaluate_controllers(controllers: dict[str, ct.TransferFunction], plant: ct.LTI | Motor,
                          signal: PatternSignal | None = None,
-                         drive: DriveParams | None = None) -> dict[str, Performance]:
+                         drive: DriveParams | None = None) -> dict[str, PatternStudy]:
     """Table 5's counterpart: each controller through the drive model on the pattern.
 
     Parameters
@@ -266,16 +266,16 @@ def evaluate_controllers(controllers: dict[str, ct.TransferFunction], plant: ct.
     out = {}
     for name, c in controllers.items():
         res = simulate_drive(c, plant, signal.t, signal.r, drive)
-        out[name] = Performance(itae(res.t, res.y, res.reference), relative_error(res.y, res.reference))
+        out[name] = PatternStudy(itae(res.t, res.y, res.reference), relative_error(res.y, res.reference))
     return out
 
 
-def ranking(performance: dict[str, Performance], metric: str = "itae") -> list[str]:
+def ranking(performance: dict[str, PatternStudy], metric: str = "itae") -> list[str]:
     """Controller names from best (smallest ``metric``) to worst.
 
     Parameters
     ----------
-    performance : dict of str → Performance
+    performance : dict of str → PatternStudy
         As :func:`evaluate_controllers` returns.
     metric : {"itae", "relative_error"}
         The figure to rank by.

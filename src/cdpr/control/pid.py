@@ -46,7 +46,7 @@ from ..units import PAPER_DT
 __all__ = [
     "PID_METHODS",
     "PIDGains",
-    "LoopMetrics",
+    "LoopResult",
     "pid_tf",
     "filter_pole",
     "paper_gains",
@@ -351,7 +351,7 @@ def settling_time(t: ArrayLike, y: ArrayLike, y_final: float = 1.0, threshold: f
 
 
 @dataclass(frozen=True)
-class LoopMetrics:
+class LoopResult:
     """Step-response figures of a sampled unity-feedback loop.
 
     Attributes
@@ -396,7 +396,7 @@ def _damping(poles_z: ArrayLike, dt: float) -> tuple[float, float]:
 
 
 def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
-                 horizon: float = LOOP_HORIZON) -> LoopMetrics:
+                 horizon: float = LOOP_HORIZON) -> LoopResult:
     """Settling time, overshoot and damping of ``closed_loop(controller, plant)``, with the step they come from.
 
     Parameters
@@ -430,7 +430,7 @@ def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
     zmin, zdom = _damping(poles, dt)
     ts = float(info["SettlingTime"])
     ts = ts if math.isfinite(ts) and ts < t[-1] else math.inf  # not settled within the horizon
-    return LoopMetrics(ts, float(info["RiseTime"]), float(info["Overshoot"]), zmin, zdom, poles, stable, t, y)
+    return LoopResult(ts, float(info["RiseTime"]), float(info["Overshoot"]), zmin, zdom, poles, stable, t, y)
 
 
 

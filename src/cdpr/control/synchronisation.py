@@ -38,13 +38,13 @@ from .pid import paper_controllers
 __all__ = [
     "FRACTIONS",
     "SyncResult",
-    "DrivePair",
+    "DrivePairParams",
     "motor_pair",
     "crossing_times",
     "synchronisation_study",
     "scaled_pair",
     "pair_step_gap",
-    "SpreadSweep",
+    "SpreadSweepResult",
     "spread_sweep",
     "spread_for_gap",
 ]
@@ -54,7 +54,7 @@ FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
 
 
 @dataclass(frozen=True)
-class DrivePair:
+class DrivePairParams:
     """The two drives of the synchronisation experiment: motor 1 (left drum) and motor 2 (right drum).
 
     Attributes
@@ -70,7 +70,7 @@ class DrivePair:
 
     def __post_init__(self) -> None:
         if len(self.motors) != 2 or len(self.drives) != 2:
-            raise ValueError(f"a DrivePair has two motors and two drives, got {len(self.motors)} and "
+            raise ValueError(f"a DrivePairParams has two motors and two drives, got {len(self.motors)} and "
                              f"{len(self.drives)}")
         if self.drives[0].dt != self.drives[1].dt:
             raise ValueError(f"both drives must sample at one dt, got {self.drives[0].dt} and {self.drives[1].dt} s")
@@ -92,7 +92,7 @@ class DrivePair:
 
 
 def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1,
-               dead_bands: Sequence[float] = (0.3, 0.6)) -> DrivePair:
+               dead_bands: Sequence[float] = (0.3, 0.6)) -> DrivePairParams:
     """The two drives of the experiment: the paper's motor and a second one off by the given ratios.
 
     Parameters
@@ -104,7 +104,7 @@ def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1,
 
     Returns
     -------
-    DrivePair
+    DrivePairParams
         The paper's motor and the second; ``DriveParams``' defaults (the paper's 0.01 s and 4480-ppr encoder,
         100 % saturation) with the given dead bands.
     """
@@ -115,10 +115,10 @@ def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1,
     m1 = paper_motor()
     m2 = Motor(m1.gain * gain_ratio, m1.pole * pole_ratio)
     d1, d2 = (DriveParams(dead_band=float(d)) for d in bands)
-    return DrivePair((m1, m2), (d1, d2))
+    return DrivePairParams((m1, m2), (d1, d2))
 
 
-def scaled_pair(scale: float) -> DrivePair:
+def scaled_pair(scale: float) -> DrivePairParams:
     """:func:`motor_pair` with the default spread times ``scale`` (>= 0; 0: identical motors).
 
     Second motor's gain ``1 - 0.1 scale`` and pole ``1 + 0.1 scale`` times
@@ -248,14 +248,14 @@ class SyncResult:
     max_position_gap: float
 
 
-def _experiment(controller: ct.TransferFunction | None, pair: DrivePair | None,
-                ) -> tuple[ct.TransferFunction, DrivePair]:
+def _experiment(controller: ct.TransferFunction | None, pair: DrivePairParams | None,
+                ) -> tuple[ct.TransferFunction, DrivePairParams]:
     """``(controller, pair)`` with Table 4's PD and :func:`motor_pair` for those not given."""
     controller = paper_controllers()["PD"] if controller is None else controller
     return controller, motor_pair() if pair is None else pair
 
 
-def _pair_step(controller: ct.TransferFunction, pair: DrivePair, amplitude: float,
+def _pair_step(controller: ct.TransferFunction, pair: DrivePairParams, amplitude: float,
                step_duration: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Times (s), the step at 0.5 s (degrees) and both positions (degrees) of ``pair`` under ``controller``."""
     amplitude = positive("amplitude", amplitude, "degrees")
@@ -267,7 +267,7 @@ def _pair_step(controller: ct.TransferFunction, pair: DrivePair, amplitude: floa
     return t, r, y1, y2
 
 
-def pair_step_gap(controller: ct.TransferFunction | None = None, pair: DrivePair | None = None,
+def pair_step_gap(controller: ct.TransferFunction | None = None, pair: DrivePairParams | None = None,
                   amplitude: float = PATTERN_AMPLITUDE, step_duration: float = 5.0) -> float:
     """The time gap (s, the module's *Time gap*) between the two drives of ``pair`` after a step at 0.5 s.
 
@@ -275,7 +275,7 @@ def pair_step_gap(controller: ct.TransferFunction | None = None, pair: DrivePair
     ----------
     controller : control.TransferFunction, optional
         Discrete controller; defaults to Table 4's PD (backward Euler, 0.01 s).
-    pair : DrivePair, optional
+    pair : DrivePairParams, optional
         The two drives; defaults to :func:`motor_pair`'s.
     amplitude : float
         Step height, degrees, > 0.
@@ -292,7 +292,7 @@ def pair_step_gap(controller: ct.TransferFunction | None = None, pair: DrivePair
     return _time_gap(t, y1, y2, 0.5, 0.0, amplitude)
 
 
-def synchronisation_study(controller: ct.TransferFunction | None = None, pair: DrivePair | None = None,
+def synchronisation_study(controller: ct.TransferFunction | None = None, pair: DrivePairParams | None = None,
                           amplitude: float = PATTERN_AMPLITUDE,
                           step_duration: float = 5.0) -> SyncResult:
     """Run the same controller on two drives for a step and for the pattern.
@@ -301,7 +301,7 @@ def synchronisation_study(controller: ct.TransferFunction | None = None, pair: D
     ----------
     controller : control.TransferFunction, optional
         Discrete controller; defaults to Table 4's PD (backward Euler, 0.01 s).
-    pair : DrivePair, optional
+    pair : DrivePairParams, optional
         The two drives; defaults to :func:`motor_pair`'s.
     amplitude : float
         Step height and pattern amplitude, degrees, > 0.
@@ -318,7 +318,7 @@ def synchronisation_study(controller: ct.TransferFunction | None = None, pair: D
 
 
 @dataclass(frozen=True)
-class SpreadSweep:
+class SpreadSweepResult:
     """Step time gap against the scale of the motors' spread (:func:`scaled_pair`).
 
     Attributes
@@ -337,7 +337,7 @@ class SpreadSweep:
 
 
 def spread_sweep(scales: ArrayLike | None = None, amplitudes: Sequence[float] = (PATTERN_AMPLITUDE,),
-                 controller: ct.TransferFunction | None = None) -> SpreadSweep:
+                 controller: ct.TransferFunction | None = None) -> SpreadSweepResult:
     """:func:`pair_step_gap` of Table 4's PD (or ``controller``) for each spread scale and step height.
 
     Parameters
@@ -353,7 +353,7 @@ def spread_sweep(scales: ArrayLike | None = None, amplitudes: Sequence[float] = 
     amps = real_array("amplitudes", amplitudes, lo=0.0, lo_open=True, unit="degrees")
     gaps = np.array([[pair_step_gap(controller, scaled_pair(float(s)), amplitude=float(a)) for s in scales]
                      for a in amps])
-    return SpreadSweep(scales, amps, gaps)
+    return SpreadSweepResult(scales, amps, gaps)
 
 
 def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controller: ct.TransferFunction | None = None,

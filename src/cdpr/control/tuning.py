@@ -25,7 +25,7 @@ from scipy import optimize, signal
 from .._validate import one_of, positive, real
 from ..units import PAPER_DT
 from .pid import (
-    LoopMetrics,
+    LoopResult,
     PIDGains,
     _damping,
     _dt,
@@ -37,12 +37,12 @@ from .pid import (
     settling_time,
 )
 
-__all__ = ["TunedController", "OutOfReach", "tune_controller", "fastest_controller", "pi_settling_bound",
+__all__ = ["TuningResult", "OutOfReach", "tune_controller", "fastest_controller", "pi_settling_bound",
            "critically_damped_derivative"]
 
 
 @dataclass(frozen=True)
-class TunedController:
+class TuningResult:
     """Result of :func:`tune_controller`.
 
     Attributes
@@ -53,7 +53,7 @@ class TunedController:
         Their discretisation.
     target : float
         Requested 2 % settling time, s (from :func:`fastest_controller`: the one found).
-    metrics : LoopMetrics
+    metrics : LoopResult
         The achieved loop (its ``settling_time`` is within 5 % of ``target``).
     damping_target : float
         Requested damping ratio ζ (1: critically damped).
@@ -62,7 +62,7 @@ class TunedController:
     gains: PIDGains
     controller: ct.TransferFunction
     target: float
-    metrics: LoopMetrics
+    metrics: LoopResult
     damping_target: float = 1.0
 
 
@@ -232,7 +232,7 @@ def _checked(structure: object, damping: object, dt: object, method: object) -> 
 
 
 def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_target: float,
-                    method: str = "backward_euler", damping: float = 1.0, *, dt: float = PAPER_DT) -> TunedController:
+                    method: str = "backward_euler", damping: float = 1.0, *, dt: float = PAPER_DT) -> TuningResult:
     """Gains of ``structure`` whose loop with ``plant`` settles in a given time at a given damping.
 
     The step response of the sampled loop is fitted (least squares over
@@ -322,7 +322,7 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
         raise OutOfReach(f"settling_time_target = {settling_time_target} s was not reached by a {kind} "
                          f"{structure} on this plant (closest found: {closest:.3g} s)", structure, damping,
                          settling_time_target, closest)
-    return TunedController(gains, ctrl, float(settling_time_target), metrics, float(damping))
+    return TuningResult(gains, ctrl, float(settling_time_target), metrics, float(damping))
 
 
 def _search_target(plant: ct.TransferFunction, structure: str, target: float, method: str, damping: float,
@@ -363,7 +363,7 @@ def _integrator_pole(plant: ct.TransferFunction) -> float | None:
 
 
 def fastest_controller(plant: ct.TransferFunction, structure: str, method: str = "backward_euler",
-                       damping: float = 1.0, *, dt: float = PAPER_DT) -> TunedController:
+                       damping: float = 1.0, *, dt: float = PAPER_DT) -> TuningResult:
     """The admissible loop of ``structure`` on ``plant`` that settles soonest: what bounds :func:`tune_controller`.
 
     Admissible means every closed-loop pole at a damping ratio >= 0.99 ζ, as in :func:`tune_controller`
@@ -390,7 +390,7 @@ def fastest_controller(plant: ct.TransferFunction, structure: str, method: str =
 
     Returns
     -------
-    TunedController
+    TuningResult
         Its ``target`` is the settling time found (s), its ``metrics`` those of its loop.
 
     Raises
@@ -426,7 +426,7 @@ def fastest_controller(plant: ct.TransferFunction, structure: str, method: str =
     gains = _gains_from(names, theta, dt)
     ctrl = pid_tf(gains, dt, method)
     metrics = loop_metrics(ctrl, plant, horizon=horizon)
-    return TunedController(gains, ctrl, metrics.settling_time, metrics, float(damping))
+    return TuningResult(gains, ctrl, metrics.settling_time, metrics, float(damping))
 
 
 def pi_settling_bound(pole: float, threshold: float = 0.02) -> float:

@@ -57,10 +57,10 @@ __all__ = [
     "UNIT_READINGS",
     "LoopStudy",
     "unit_reading_study",
-    "UnitSystemCheck",
+    "UnitSystemStudy",
     "unit_system_checks",
     "method_study",
-    "MethodSteps",
+    "MethodStepsResult",
     "method_steps",
 ]
 
@@ -193,7 +193,7 @@ def unit_reading_study(method: str = "backward_euler") -> list[LoopStudy]:
 
 
 @dataclass(frozen=True)
-class UnitSystemCheck:
+class UnitSystemStudy:
     """One consistent reading of eq. 11-12 and Table 4, against both checks the paper allows.
 
     Attributes
@@ -214,7 +214,7 @@ class UnitSystemCheck:
     settling_times: dict
 
 
-def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemCheck, UnitSystemCheck]:
+def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemStudy, UnitSystemStudy]:
     """The literal reading (rpm, rpm·s) and ours (°/s, degrees) against Table 3 and Table 4.
 
     In both the controller reads position in eq. 12's own unit, so the loops
@@ -228,7 +228,7 @@ def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemCheck,
 
     Returns
     -------
-    (UnitSystemCheck, UnitSystemCheck)
+    (UnitSystemStudy, UnitSystemStudy)
         The literal reading, then ours.
     """
     motor = paper_motor()
@@ -237,8 +237,8 @@ def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemCheck,
     settling = {k: loop_metrics(c, plant).settling_time for k, c in paper_controllers(method=method).items()}
     speeds = full_pwm_speed_readings(motor.gain, motor.pole)
     literal, ours = speeds["rpm per PWM % (eq. 10 literally)"], speeds["°/s per PWM % (our reading)"]
-    return (UnitSystemCheck("rpm per PWM % → rpm·s (literal)", literal, literal / free, dict(settling)),
-            UnitSystemCheck("°/s per PWM % → degrees (ours)", ours, ours / free, dict(settling)))
+    return (UnitSystemStudy("rpm per PWM % → rpm·s (literal)", literal, literal / free, dict(settling)),
+            UnitSystemStudy("°/s per PWM % → degrees (ours)", ours, ours / free, dict(settling)))
 
 
 def method_study(dt: float = PAPER_DT) -> list[LoopStudy]:
@@ -266,7 +266,7 @@ def method_study(dt: float = PAPER_DT) -> list[LoopStudy]:
 
 
 @dataclass(frozen=True)
-class MethodSteps:
+class MethodStepsResult:
     """A controller's unit-step responses under each discretisation of ``1/s`` (:func:`method_steps`).
 
     Attributes
@@ -291,7 +291,7 @@ class MethodSteps:
 
 
 def method_steps(gains: PIDGains, plant: ct.TransferFunction, dt: float = PAPER_DT,
-                 horizon: float = 0.3) -> MethodSteps:
+                 horizon: float = 0.3) -> MethodStepsResult:
     """Command and position after a unit step of the reference, for each discretisation of ``gains``.
 
     Parameters
@@ -307,7 +307,7 @@ def method_steps(gains: PIDGains, plant: ct.TransferFunction, dt: float = PAPER_
 
     Returns
     -------
-    MethodSteps
+    MethodStepsResult
     """
     dt, horizon = positive("dt", dt, "s"), positive("horizon", horizon, "s")
     t = np.arange(0.0, horizon, dt)
@@ -318,4 +318,4 @@ def method_steps(gains: PIDGains, plant: ct.TransferFunction, dt: float = PAPER_
         positions[m] = ct.step_response(loop, T=t).outputs
         commands[m] = ct.step_response(ct.feedback(c, ct.c2d(plant, dt, method="zoh")), T=t).outputs
         stable[m] = bool(np.all(np.abs(loop.poles()) < 1.0))
-    return MethodSteps(t, commands, positions, stable, _filter_coefficient(gains) * dt)
+    return MethodStepsResult(t, commands, positions, stable, _filter_coefficient(gains) * dt)

@@ -79,7 +79,7 @@ class LoopView:
         The controller's output during that step (PWM % per degree of step).
     poles : ndarray
         Closed-loop z-plane poles.
-    metrics : cdpr.LoopMetrics or None
+    metrics : cdpr.LoopResult or None
         None when the loop is unstable.
     itae : float
         ITAE of the step response (eq. 13, position unit · s²); NaN when unstable.
@@ -102,7 +102,7 @@ class LoopView:
     y: np.ndarray
     effort: np.ndarray
     poles: np.ndarray
-    metrics: cdpr.LoopMetrics | None
+    metrics: cdpr.LoopResult | None
     itae: float
     relative_error: float
     omega: np.ndarray

@@ -44,7 +44,7 @@ from .._validate import real_array
 from .measurement import _first_order_response, _is_encoder
 from .motor_model import Motor
 from .stepdata import make_step_data
-from .synthetic import _SEED, MotorParams, NoiseModel
+from .synthetic import _SEED, MotorParams, NoiseParams
 
 __all__ = [
     "fit_percent",
@@ -346,7 +346,7 @@ def _names_at(names: Sequence[str], at_bound: NDArray[np.bool_]) -> tuple[str, .
     return tuple(n for n, b in zip(names, at_bound, strict=True) if b)
 
 
-def identify_synthetic(noise: NoiseModel | None = None, seed: int = _SEED,
+def identify_synthetic(noise: NoiseParams | None = None, seed: int = _SEED,
                        motor: MotorParams | None = None) -> FirstOrderModel:
     """Regenerate the estimation experiment with ``noise`` and fit one pole to it (°/s per %).
 
@@ -354,8 +354,8 @@ def identify_synthetic(noise: NoiseModel | None = None, seed: int = _SEED,
 
     Parameters
     ----------
-    noise : NoiseModel, optional
-        Disturbance, jitter and encoder; defaults to ``NoiseModel()``.
+    noise : NoiseParams, optional
+        Disturbance, jitter and encoder; defaults to ``NoiseParams()``.
     seed : int
         Seed of every random draw.
     motor : MotorParams, optional

@@ -37,7 +37,7 @@ from .synthetic import (
     _SEED,
     _VALIDATION_LEVELS,
     MotorParams,
-    NoiseModel,
+    NoiseParams,
     _step_schedule,
     _synthetic_counts,
 )
@@ -270,7 +270,7 @@ def load_step_data(path: str | Path | None = None) -> StepData:
 
 
 def make_step_data(seed: int = _SEED, motor: MotorParams | None = None,
-                   noise: NoiseModel | None = None) -> StepData:
+                   noise: NoiseParams | None = None) -> StepData:
     """Generate the synthetic step experiments (estimation, then validation), sampled at :data:`~cdpr.units.PAPER_DT`.
 
     Parameters
@@ -279,12 +279,12 @@ def make_step_data(seed: int = _SEED, motor: MotorParams | None = None,
         Seed of every random draw (331, the default, for the shipped file).
     motor : MotorParams, optional
         The "true" motor; defaults to ``MotorParams.from_datasheet()``.
-    noise : NoiseModel, optional
-        Disturbance, jitter and encoder; defaults to ``NoiseModel()``.
+    noise : NoiseParams, optional
+        Disturbance, jitter and encoder; defaults to ``NoiseParams()``.
     """
     seed = integer("seed", seed, lo=0)
     motor = MotorParams.from_datasheet() if motor is None else motor
-    noise = NoiseModel() if noise is None else noise
+    noise = NoiseParams() if noise is None else noise
     parts = []
     for number, levels in enumerate((_ESTIMATION_LEVELS, _VALIDATION_LEVELS), start=1):
         t, u = _step_schedule(levels, dt=PAPER_DT)

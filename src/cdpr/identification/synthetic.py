@@ -45,7 +45,7 @@ from ..units import PAPER_DT, PAPER_ENCODER_PPR, rad_to_counts, rpm_to_rad_s
 
 __all__ = [
     "MotorParams",
-    "NoiseModel",
+    "NoiseParams",
 ]
 
 #: PWM levels (percent) of the estimation experiment, each held ``hold_time``.
@@ -197,7 +197,7 @@ class MotorParams:
 
 
 @dataclass(frozen=True)
-class NoiseModel:
+class NoiseParams:
     """The disturbance and the encoder shared by every synthetic experiment.
 
     Parameters
@@ -253,7 +253,7 @@ def _step_schedule(levels: ArrayLike, hold_time: float = 3.0,
     return np.arange(pwm.size, dtype=float) * dt, pwm
 
 
-def _disturbance(n: int, noise: NoiseModel, step: float, rng: np.random.Generator) -> NDArray[np.float64]:
+def _disturbance(n: int, noise: NoiseParams, step: float, rng: np.random.Generator) -> NDArray[np.float64]:
     phi = math.exp(-step / noise.disturbance_time)
     white = rng.standard_normal(n) * noise.disturbance_percent * math.sqrt(1 - phi**2)
     white[0] = rng.standard_normal() * noise.disturbance_percent
@@ -276,7 +276,7 @@ def _moving_update(m: MotorParams, step: float) -> np.ndarray:
     return expm(big * step)[:n]
 
 
-def _simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
+def _simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseParams | None = None,
                    seed: int = 0) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Output-shaft angle (rad) and speed (rad/s) at each sample of a PWM experiment.
 
@@ -292,8 +292,8 @@ def _simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, no
         Uniform sample times (s), from the start of the experiment (motor at rest).
     pwm_percent : array_like
         PWM command (percent) held from each sample to the next; clipped to ±100.
-    noise : NoiseModel, optional
-        The load disturbance (defaults to ``NoiseModel()``); its encoder
+    noise : NoiseParams, optional
+        The load disturbance (defaults to ``NoiseParams()``); its encoder
         fields are not used here.
     seed : int
         Seed of the disturbance.
@@ -305,7 +305,7 @@ def _simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, no
     speed : ndarray
         The true angular speed (rad/s) at each time in ``t``.
     """
-    noise = NoiseModel() if noise is None else noise
+    noise = NoiseParams() if noise is None else noise
     t, u = np.asarray(t, float), np.clip(np.asarray(pwm_percent, float), -100.0, 100.0)
     step = (t[1] - t[0]) / _SUBSTEPS
     volts = np.repeat(u[:-1], _SUBSTEPS) * motor.supply_voltage / 100.0
@@ -344,7 +344,7 @@ def _simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, no
     return angle, speed
 
 
-def _synthetic_counts(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseModel | None = None,
+def _synthetic_counts(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseParams | None = None,
                      seed: int = 0) -> NDArray[np.int64]:
     """Encoder counts per sample, as the acquisition board would log them.
 
@@ -358,8 +358,8 @@ def _synthetic_counts(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, 
         The plant.
     t, pwm_percent : array_like
         Uniform sample times (s) and the PWM (percent) held from each.
-    noise : NoiseModel, optional
-        Disturbance, jitter and encoder (defaults to ``NoiseModel()``).
+    noise : NoiseParams, optional
+        Disturbance, jitter and encoder (defaults to ``NoiseParams()``).
     seed : int
         Seed of every random draw.
 
@@ -368,7 +368,7 @@ def _synthetic_counts(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, 
     ndarray of int
         Counts per sample (0 for the first).
     """
-    noise = NoiseModel() if noise is None else noise
+    noise = NoiseParams() if noise is None else noise
     angle, speed = _simulate_motor(motor, t, pwm_percent, noise, seed)
     rng = np.random.default_rng([seed, 1])
     read = angle + speed * rng.normal(0.0, noise.timing_jitter, angle.size)

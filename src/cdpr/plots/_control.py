@@ -13,9 +13,9 @@ from matplotlib.figure import Figure, SubFigure
 if TYPE_CHECKING:
     from ..control.drive import DriveResult
     from ..control.evaluation import PatternSignal
-    from ..control.pid import LoopMetrics
-    from ..control.synchronisation import SpreadSweep, SyncResult
-    from ..control.unit_readings import MethodSteps
+    from ..control.pid import LoopResult
+    from ..control.synchronisation import SpreadSweepResult, SyncResult
+    from ..control.unit_readings import MethodStepsResult
     from ..model.trajectory import QuinticProfile
 
 from ._common import new_axes
@@ -24,12 +24,12 @@ __all__ = ["plot_loop_steps", "plot_filter_methods", "plot_pattern_tracking", "p
            "plot_spread_sweep", "plot_quintic"]
 
 
-def plot_loop_steps(metrics: Mapping[str, LoopMetrics], t_max: float | None = None, ax: Axes | None = None) -> Axes:
-    """The unit steps the loop figures were read from (:attr:`cdpr.LoopMetrics.t`, ``y``); position (degrees) vs s.
+def plot_loop_steps(metrics: Mapping[str, LoopResult], t_max: float | None = None, ax: Axes | None = None) -> Axes:
+    """The unit steps the loop figures were read from (:attr:`cdpr.LoopResult.t`, ``y``); position (degrees) vs s.
 
     Parameters
     ----------
-    metrics : dict of str → cdpr.LoopMetrics
+    metrics : dict of str → cdpr.LoopResult
         What :func:`cdpr.loop_metrics` returned for each loop, by label.
     t_max : float, optional
         Last time shown, s; the whole of the simulated steps if None.
@@ -47,15 +47,15 @@ def plot_loop_steps(metrics: Mapping[str, LoopMetrics], t_max: float | None = No
     return ax
 
 
-def plot_filter_methods(steps: MethodSteps, axs: Sequence[Axes] | None = None) -> Figure | SubFigure:
-    """Controller output after a unit step of the reference for each discretisation (a :class:`cdpr.MethodSteps`).
+def plot_filter_methods(steps: MethodStepsResult, axs: Sequence[Axes] | None = None) -> Figure | SubFigure:
+    """Controller output after a unit step of the reference for each discretisation (a :class:`cdpr.MethodStepsResult`).
 
     Draws the command u (PWM % per degree of step) of the stable forms and, beside, the position of the unstable
     ones (forward Euler when N dt > 2) on a log scale.
 
     Parameters
     ----------
-    steps : cdpr.MethodSteps
+    steps : cdpr.MethodStepsResult
         From :func:`cdpr.method_steps`.
     axs : pair of matplotlib.axes.Axes, optional
         Where to draw (command, position); a new figure if None.
@@ -121,7 +121,7 @@ def plot_synchronisation(sync: SyncResult, ax: Axes | None = None) -> Axes:
     return ax
 
 
-def plot_spread_sweep(sweep: SpreadSweep, paper_gap: float | None = None, assumed_scale: float = 1.0,
+def plot_spread_sweep(sweep: SpreadSweepResult, paper_gap: float | None = None, assumed_scale: float = 1.0,
                       ax: Axes | None = None) -> Axes:
     """Step time gap (s) against the spread scale, one line per step height (``cdpr.spread_sweep``).
 
@@ -129,7 +129,7 @@ def plot_spread_sweep(sweep: SpreadSweep, paper_gap: float | None = None, assume
 
     Parameters
     ----------
-    sweep : cdpr.SpreadSweep
+    sweep : cdpr.SpreadSweepResult
         As :func:`cdpr.spread_sweep` returns.
     paper_gap : float, optional
         The paper's gap (s), drawn as a dotted horizontal line.
