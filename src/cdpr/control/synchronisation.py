@@ -36,7 +36,7 @@ from .evaluation import PATTERN_AMPLITUDE, PatternSignal, pattern_signal
 from .pid import paper_controllers
 
 __all__ = [
-    "FRACTIONS",
+    "GAP_FRACTIONS",
     "SyncResult",
     "DrivePairParams",
     "motor_pair",
@@ -49,7 +49,7 @@ __all__ = [
     "spread_for_gap",
 ]
 
-FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
+GAP_FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
 """Fractions of a step at which the two motors' crossing times are compared."""
 
 
@@ -174,7 +174,7 @@ def crossing_times(t: ArrayLike, y: ArrayLike, levels: ArrayLike, start: float =
 
 
 def _time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before: float, after: float,
-                  fractions: Sequence[float] = FRACTIONS) -> float:
+                  fractions: Sequence[float] = GAP_FRACTIONS) -> float:
     """Largest gap, s, between two responses reaching the same fractions of a step (module docstring).
 
     ``inf`` if one of them never reaches a fraction the other reaches.
@@ -190,7 +190,7 @@ def _time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before:
     before, after : float
         Levels before and after the step (different).
     fractions : sequence of float
-        Fractions of the step compared; :data:`FRACTIONS` by default.
+        Fractions of the step compared; :data:`GAP_FRACTIONS` by default.
 
     Examples
     --------
