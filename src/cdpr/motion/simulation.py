@@ -69,13 +69,13 @@ from .._validate import non_negative, one_of, positive, real, real_array
 from ..control.drive import ARRIVALS, DriveLoop, DriveParams, DriveResult
 from ..control.pid import paper_controllers
 from ..identification.motor_model import Motor, load_input, paper_motor
-from ..model.kinematics import forward_kinematics, inverse_kinematics
-from ..model.robot import Robot, table1_robot
-from ..model.statics import G, load_torques_at_lengths
+from ..model.kinematics import forward_kinematics, inverse_kinematics, joint_angles
+from ..model.robot import Robot, payload_mass
+from ..model.statics import GRAVITY, load_torques_at_lengths
 from ..model.trajectory import TIME_LAWS, straight_path
-from ..paper import PAPER
+from ..sizing.inputs import table1_robot
 from ..units import RAD_PER_REV
-from .moves import MOVE_DURATION, SETTLE_TIME, paper_moves, path_distance
+from .moves import MOVE_DURATION, SETTLE_TIME, paper_moves, path_distance, percent_of_length
 
 __all__ = [
     "MoveResult",
@@ -160,7 +160,7 @@ class MoveResult:
     @property
     def max_deviation_percent(self) -> float:
         """:attr:`max_deviation` in % of the move's length."""
-        return 100.0 * self.max_deviation / self.length
+        return float(percent_of_length(self.max_deviation, self.length))
 
     @property
     def cross_track(self) -> np.ndarray:
@@ -188,7 +188,7 @@ class MoveResult:
     @property
     def final_error_percent(self) -> float:
         """:attr:`final_error` in % of the move's length."""
-        return 100.0 * self.final_error / self.length
+        return float(percent_of_length(self.final_error, self.length))
 
     @property
     def drum_travel(self) -> np.ndarray:
@@ -212,8 +212,7 @@ def _angles(robot: Robot, start: tuple[float, float], end: tuple[float, float], 
     """The straight path under ``time_law`` at ``t`` (m, shape (2, n)), its acceleration (m/s²) and the drum
     angles it needs (rad, shape (2, n), eq. 2 from ``start``)."""
     pos, _, acc = straight_path(start, end, duration, t, time_law)
-    l0 = np.asarray(inverse_kinematics(robot, *start))[:, None]
-    return pos, acc, (np.stack(inverse_kinematics(robot, *pos)) - l0) / robot.pulley_radius
+    return pos, acc, np.stack(joint_angles(robot, pos[0], pos[1], *start))
 
 
 def _pose(robot: Robot, start: tuple[float, float], q: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -347,7 +346,7 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
     """
     duration, settle = positive("duration", duration, "s"), non_negative("settle", settle, "s")
     gap = real("gap", gap, lo=-duration, hi=duration, unit="s, within ±duration")
-    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
+    mass = payload_mass(mass)
     if stall_torque is not None:
         positive("stall_torque", stall_torque, "N·m")
     start, end = _point("start", start, robot), _point("end", end, robot)
@@ -375,7 +374,7 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
         per_rad = [d.units_per_rev / RAD_PER_REV for d in drives]  # plant units per rad
         refs = [q * u for q, u in zip(q_ref, per_rad, strict=True)]
         if load:
-            runs, tau = _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, G, stall_torque, arrival)
+            runs, tau = _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, GRAVITY, stall_torque, arrival)
         else:
             runs = [p.run(t, r) for p, r in zip(preps, refs, strict=True)]
         q_motor, q_meas = _drum_angles(runs, per_rad), _drum_angles(runs, per_rad, measured=True)

@@ -16,17 +16,19 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
-from .._validate import non_negative, positive
+from .._validate import positive
 from ..model.elasticity import NYLON_LINE, CableStiffness, stretch_along_path
-from ..model.robot import Robot, table1_robot
+from ..model.robot import Robot, payload_mass
 from ..paper import PAPER
-from .moves import MOVE_DURATION, Move, paper_moves, path_distance
+from ..sizing.inputs import table1_robot
+from .moves import MOVE_DURATION, Move, paper_moves, path_distance, percent_of_length
 from .simulation import MoveResult, simulate_move
 
 __all__ = [
     "GapSweep",
     "gap_sweep",
     "gap_for_deviation",
+    "stretched_path",
     "StretchShare",
     "stretch_share",
 ]
@@ -56,7 +58,7 @@ class GapSweep:
     @property
     def max_deviation_percent(self) -> np.ndarray:
         """In % of each move's length, shape (m, k)."""
-        return 100.0 * self.max_deviation / self.lengths[:, None]
+        return np.asarray(percent_of_length(self.max_deviation, self.lengths[:, None]))
 
     def of(self, name: str) -> np.ndarray:
         """Row of ``max_deviation`` (m) for one move.
@@ -170,6 +172,9 @@ class StretchShare:
         direction, along the path included (m).
     length : float
         The move's length (m).
+    stretched : ndarray, shape (2, n)
+        The simulated path displaced by the stretch (m, :func:`stretched_path`), whose deviation is
+        :attr:`combined`.
     """
 
     drive: float
@@ -177,6 +182,7 @@ class StretchShare:
     combined: float
     displacement: float
     length: float
+    stretched: np.ndarray
 
     @property
     def share(self) -> float:
@@ -195,7 +201,30 @@ class StretchShare:
     @property
     def combined_percent(self) -> float:
         """:attr:`combined` in % of the move's length."""
-        return 100.0 * self.combined / self.length
+        return float(percent_of_length(self.combined, self.length))
+
+
+def stretched_path(robot: Robot, path: ArrayLike, mass: float | None = None,
+                   cable: CableStiffness = NYLON_LINE) -> NDArray[np.float64]:
+    """``path`` displaced by the cables' stretch under ``mass`` (encoders zeroed at its first point), (x, y) (m).
+
+    Parameters
+    ----------
+    robot : Robot
+    path : array_like, shape (2, n)
+        Effector centres (x, y) (m), e.g. a simulated move's :attr:`cdpr.MoveResult.simulated`.
+    mass : float, optional
+        Effector plus payload (kg); defaults to Table 1's payload.
+    cable : CableStiffness
+        The line; default the assumed nylon line :data:`cdpr.NYLON_LINE`.
+
+    Returns
+    -------
+    ndarray, shape (2, n)
+        ``path`` plus :func:`cdpr.stretch_along_path` there (m).
+    """
+    p = np.asarray(path, dtype=float)
+    return p + np.stack(stretch_along_path(robot, p[0], p[1], payload_mass(mass), cable))
 
 
 def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
@@ -217,13 +246,12 @@ def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
     -------
     StretchShare
     """
-    mass = non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
+    mass = payload_mass(mass)
 
     def dev(p: NDArray[np.float64]) -> float:
         return float(path_distance(p[0], p[1], result.start, result.end).max())
 
     sag = np.stack(stretch_along_path(robot, result.desired[0], result.desired[1], mass, cable))
-    combined = np.stack(stretch_along_path(robot, result.simulated[0], result.simulated[1], mass, cable)
-                        ) + result.simulated
+    combined = stretched_path(robot, result.simulated, mass, cable)
     return StretchShare(result.max_deviation, dev(result.desired + sag), dev(combined),
-                        float(np.hypot(*sag).max()), result.length)
+                        float(np.hypot(*sag).max()), result.length, combined)
