@@ -2,7 +2,7 @@
 
 import pytest
 
-from cdpr.control.evaluation import Performance
+from cdpr.control.evaluation import PatternStudy
 from cdpr.report import glue_table, paper_table5, table5_ranking
 
 
@@ -26,7 +26,7 @@ def test_paper_table5_is_the_papers_table():
 def test_table5_ranking_by_hand():
     """A made-up simulation where the PI is worst: ranks PD 1, PID 2, PI 3; the paper ranks PD 1, PI 2, PID 3.
     Ratios to the PD's ITAE: ours 2/1 = 2 (PID) and 6/1 = 6 (PI); the paper's 21.68/8.905 = 2.43460 (PID)."""
-    ours = {"PID": Performance(2.0, 30.0), "PI": Performance(6.0, 40.0), "PD": Performance(1.0, 20.0)}
+    ours = {"PID": PatternStudy(2.0, 30.0), "PI": PatternStudy(6.0, 40.0), "PD": PatternStudy(1.0, 20.0)}
     rows = {r[1]: r for r in table5_ranking({"sim": ours}).rows}
     assert [rows[k][6:8] for k in ("PID", "PI", "PD")] == [(3, 2), (2, 3), (1, 1)]
     assert rows["PID"][4] == pytest.approx(2.43460, rel=1e-5)
@@ -36,4 +36,4 @@ def test_table5_ranking_by_hand():
 
 def test_table5_ranking_refuses_an_unknown_reference():
     with pytest.raises(ValueError, match="reference must be one of the controllers"):
-        table5_ranking({"sim": {"PD": Performance(1.0, 1.0)}}, reference="P")
+        table5_ranking({"sim": {"PD": PatternStudy(1.0, 1.0)}}, reference="P")

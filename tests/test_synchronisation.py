@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 import cdpr
+from cdpr.control.synchronisation import _time_gap
 from references import python_control_gap
 
 
@@ -21,9 +22,9 @@ def test_mismatch_of_shifted_responses_is_the_shift():
     t = np.arange(0, 10, 0.001)
     y1 = np.clip(t - 1, 0, 1)
     y2 = np.clip(t - 1.3, 0, 1)
-    assert cdpr.time_gap(t, y1, y2, 0.0, 0.0, 1.0) == pytest.approx(0.3, abs=1e-6)
+    assert _time_gap(t, y1, y2, 0.0, 0.0, 1.0) == pytest.approx(0.3, abs=1e-6)
     with pytest.raises(ValueError, match="after"):
-        cdpr.time_gap(t, y1, y2, 0.0, 1.0, 1.0)
+        _time_gap(t, y1, y2, 0.0, 1.0, 1.0)
 
 
 def test_identical_motors_have_no_mismatch_and_spread_gives_one():
@@ -40,7 +41,7 @@ def test_identical_motors_have_no_mismatch_and_spread_gives_one():
 def test_linear_step_gap_matches_python_control():
     motors = cdpr.motor_pair().motors
     linear = (cdpr.DriveParams.linear(), cdpr.DriveParams.linear())
-    gap = cdpr.pair_step_gap(None, cdpr.DrivePair(motors, linear))
+    gap = cdpr.pair_step_gap(None, cdpr.DrivePairParams(motors, linear))
     assert gap == pytest.approx(python_control_gap(*motors), abs=1e-9)
     assert 0.15 < gap < 0.3  # python-control's own number is 0.214 s
 
@@ -93,4 +94,4 @@ def test_motor_pair_is_a_record_of_two_motors_and_two_drives():
     with pytest.raises(dataclasses.FrozenInstanceError):
         pair.motors = ()
     with pytest.raises(ValueError, match="one dt"):
-        cdpr.DrivePair(pair.motors, (cdpr.DriveParams(dt=0.01), cdpr.DriveParams(dt=0.02)))
+        cdpr.DrivePairParams(pair.motors, (cdpr.DriveParams(dt=0.01), cdpr.DriveParams(dt=0.02)))

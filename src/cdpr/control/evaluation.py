@@ -39,9 +39,8 @@ if TYPE_CHECKING:  # drive imports this module
     from .drive import DriveParams
 
 __all__ = [
-    "RELATIVE_ERROR_DIVISORS",
     "PatternSignal",
-    "Performance",
+    "PatternStudy",
     "pattern_signal",
     "itae",
     "relative_error",
@@ -130,7 +129,7 @@ def pattern_signal(dt: float = PAPER_DT, amplitude: float = PATTERN_AMPLITUDE,
 
 
 #: What eq. 14's error may be divided by (:func:`relative_error`): our reading first, the paper's printed form second.
-RELATIVE_ERROR_DIVISORS = ("reference", "output")
+_RELATIVE_ERROR_DIVISORS = ("reference", "output")
 
 
 def _pair(y: ArrayLike, r: ArrayLike, name_y: str = "y") -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -221,7 +220,7 @@ def relative_error(y: ArrayLike, r: ArrayLike, floor: float = 0.01, divide_by: s
     """
     y, r = _pair(y, r)
     floor = real("floor", floor, lo=0.0, hi=1.0, hi_open=True)
-    one_of("divide_by", divide_by, RELATIVE_ERROR_DIVISORS)
+    one_of("divide_by", divide_by, _RELATIVE_ERROR_DIVISORS)
     d = r if divide_by == "reference" else y
     keep = np.abs(d) > floor * np.max(np.abs(d))
     if not np.any(keep):
@@ -230,7 +229,7 @@ def relative_error(y: ArrayLike, r: ArrayLike, floor: float = 0.01, divide_by: s
 
 
 @dataclass(frozen=True)
-class Performance:
+class PatternStudy:
     """Eq. 13 and eq. 14 for one controller on the pattern.
 
     Attributes
@@ -247,7 +246,7 @@ class Performance:
 
 def evaluate_controllers(controllers: dict[str, ct.TransferFunction], plant: ct.LTI | Motor,
                          signal: PatternSignal | None = None,
-                         drive: DriveParams | None = None) -> dict[str, Performance]:
+                         drive: DriveParams | None = None) -> dict[str, PatternStudy]:
     """Table 5's counterpart: each controller through the drive model on the pattern.
 
     Parameters
@@ -267,16 +266,16 @@ def evaluate_controllers(controllers: dict[str, ct.TransferFunction], plant: ct.
     out = {}
     for name, c in controllers.items():
         res = simulate_drive(c, plant, signal.t, signal.r, drive)
-        out[name] = Performance(itae(res.t, res.y, res.reference), relative_error(res.y, res.reference))
+        out[name] = PatternStudy(itae(res.t, res.y, res.reference), relative_error(res.y, res.reference))
     return out
 
 
-def ranking(performance: dict[str, Performance], metric: str = "itae") -> list[str]:
+def ranking(performance: dict[str, PatternStudy], metric: str = "itae") -> list[str]:
     """Controller names from best (smallest ``metric``) to worst.
 
     Parameters
     ----------
-    performance : dict of str → Performance
+    performance : dict of str → PatternStudy
         As :func:`evaluate_controllers` returns.
     metric : {"itae", "relative_error"}
         The figure to rank by.

@@ -2,7 +2,7 @@
 
 :func:`glue_table` glues a chapter's quoted numbers (one call per paragraph) and shows them as a table, so the
 cell that computes a number the prose quotes is on the page and prints it. :func:`paper_table5` is the paper's
-Table 5 as :class:`cdpr.control.evaluation.Performance` records, and :func:`table5_ranking` sets a simulated
+Table 5 as :class:`cdpr.control.evaluation.PatternStudy` records, and :func:`table5_ranking` sets a simulated
 Table 5 beside it: ITAE, its ratio to a reference controller's, the ranks and the relative error, per drive model.
 """
 
@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
-from ..control.evaluation import Performance, ranking
+from ..control.evaluation import PatternStudy, ranking
 from ..paper import PAPER
 from .tables import Table
 
@@ -58,34 +58,34 @@ def glue_table(numbers: Mapping[str, object], glue: Callable[..., object], digit
     return Table(["Quoted in the text as", "Value"], numbers.items(), digits=digits)
 
 
-def paper_table5() -> dict[str, Performance]:
+def paper_table5() -> dict[str, PatternStudy]:
     """The paper's Table 5: ITAE and relative error of each controller on its hardware.
 
     Returns
     -------
-    dict of str → Performance
+    dict of str → PatternStudy
         ``{"PD", "PI", "PID"}`` in the paper's row order; ITAE in the paper's unstated unit,
         the relative error ê in % (read from ``cdpr.PAPER["performance.<name>"]``).
     """
     names = [k.removeprefix("performance.") for k in PAPER if k.startswith("performance.") and k != "performance.best"]
-    return {k: Performance(PAPER.value(f"performance.{k}")["ITAE"], PAPER.value(f"performance.{k}")["relative_error"])
+    return {k: PatternStudy(PAPER.value(f"performance.{k}")["ITAE"], PAPER.value(f"performance.{k}")["relative_error"])
             for k in names}
 
 
-def table5_ranking(performance: Mapping[str, Mapping[str, Performance]], reference: str = "PD",
-                   paper: Mapping[str, Performance] | None = None) -> Table:
+def table5_ranking(performance: Mapping[str, Mapping[str, PatternStudy]], reference: str = "PD",
+                   paper: Mapping[str, PatternStudy] | None = None) -> Table:
     """Simulated Table 5s beside the paper's: ITAE, its ratio to one controller's, the ranks, ê.
 
     ITAE ranks the controllers (best, the smallest ITAE, is rank 1), in the paper and in each simulation.
 
     Parameters
     ----------
-    performance : mapping of str → (mapping of str → Performance)
+    performance : mapping of str → (mapping of str → PatternStudy)
         Per drive model (its label), each controller's figures, as
         :func:`cdpr.evaluate_controllers` returns them.
     reference : str
         The controller whose ITAE the ratios divide by (the paper's best, the PD).
-    paper : mapping of str → Performance, optional
+    paper : mapping of str → PatternStudy, optional
         The paper's figures; :func:`paper_table5` by default.
 
     Returns
