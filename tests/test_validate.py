@@ -153,6 +153,7 @@ def _t(n=5):
 #: Valid arguments (small inputs, to keep it fast): every required parameter, every numeric parameter whose
 #: default is None (so that a numpy scalar of a valid value can replace it), and defaults that would be slow.
 VALID = {
+    "glue_table": lambda: {"numbers": {"x": 1.0}, "glue": lambda *args, **kwargs: None},
     "Robot": lambda: {"frame_width": 1.4, "frame_height": 1.0, "effector_width": 0.2, "effector_height": 0.2,
                       "pulley_radius": 0.05},
     "min_dimension_factor": lambda: {"length": 0.9, "height": 0.3, "effector_width": 0.12, "effector_height": 0.04},
