@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 
 import pytest
 
 import cdpr
-from cdpr.cli import main
+from cdpr.cli import build_parser, main
 from cdpr.video import calibrate, frame_corners, track
 from conftest import timeout_s
 from references import CORR_RPM, CORR_TAU, PAPER_RPM, PAPER_TAU
@@ -95,13 +96,15 @@ def test_table_output(capsys):
 
 
 @pytest.mark.parametrize("args,needle", [
-    (["size", "--payload", "-1"], "payload"),
+    (["size", "--payload", "-1"], "--payload"),
     (["size", "--payload", "abc"], "--payload"),
-    (["size", "--min-tension-factor", "0.5"], "min_tension_factor"),
-    (["size", "--x-final", "2"], "x_final"),
+    (["size", "--min-tension-factor", "0.5"], "--min-tension-factor"),
+    (["size", "--x-final", "2"], "--x-final"),
     (["size", "--time-law", "cubic"], "--time-law"),
     (["size", "--reading", "ours"], "--reading"),
-    (["size", "--stall-torque", "0"], "stall_torque"),
+    (["size", "--stall-torque", "0"], "--stall-torque"),
+    (["size", "--free-speed-rpm", "-5"], "--free-speed-rpm must be a finite number > 0 (rpm), got -5.0"),
+    (["size", "--effector-width", "2"], "the frame's width (--workspace-length × --dimension-factor)"),
     (["size", "--no-such-option"], "unrecognized"),
     (["--payload", "2"], "command"),
 ])
@@ -112,6 +115,16 @@ def test_bad_arguments_one_line_exit_2(capsys, args, needle):
     assert exc.value.code == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and needle in err
+
+
+@pytest.mark.parametrize("flag", [a.option_strings[0] for a in build_parser()._subparsers._group_actions[0]
+                                  .choices["size"]._actions if a.type is float])
+def test_a_bad_size_number_is_named_by_its_flag(capsys, flag):
+    """Every number flag of ``cdpr size`` given a value out of its range: the one-line message names the flag,
+    never the model's parameter (``min_tension_factor``) or another identifier."""
+    assert main(["size", f"{flag}=-1e6"]) == 2
+    err = capsys.readouterr().err
+    assert flag in err and not re.search(r"\b[a-z]+_[a-z_]+\b", err), err
 
 
 def test_python_dash_m_entry_point():

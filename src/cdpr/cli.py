@@ -41,6 +41,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 from collections.abc import Callable
 from dataclasses import fields
@@ -208,14 +209,24 @@ def main(argv: list[str] | None = None) -> int:
         return 1
 
 
+def _flags(message: str) -> str:
+    """A model's message with each parameter named by its ``cdpr size`` flag (``--min-tension-factor``)."""
+    for name in (*_NUMBERS, "stall_torque"):
+        message = re.sub(rf"(?<![\w-]){name}\b", f"--{name.replace('_', '-')}", message)
+    for side, flag in (("width", "length"), ("height", "height")):
+        message = message.replace(f"frame_{side}", f"the frame's {side} (--workspace-{flag} × --dimension-factor)")
+    return message
+
+
 def _size(args: argparse.Namespace) -> int:
     """``cdpr size``: the sizing table or JSON; 0, or 2 with one line on stderr."""
     try:
         inp = SizingInput(**{name: getattr(args, name) for name in _NUMBERS}, reading=args.reading)
-        motor = MotorSpec(args.stall_torque, rpm_to_rad_s(args.free_speed_rpm), "command line")
+        free_speed = rpm_to_rad_s(positive("--free-speed-rpm", args.free_speed_rpm, "rpm"))
+        motor = MotorSpec(args.stall_torque, free_speed, "command line")
         res = size_actuators(inp, args.time_law)
     except (ValueError, TypeError) as err:
-        print(f"cdpr size: error: {err}", file=sys.stderr)
+        print(f"cdpr size: error: {_flags(str(err))}", file=sys.stderr)
         return 2
     if args.json:
         print(json.dumps({**res.as_dict(), **_json_checks(res, motor)}, indent=2))
