@@ -24,8 +24,9 @@ def main(out: Path = DEFAULT_OUT) -> Path:
     inp = cdpr.SizingInput()  # Table 1, the default ("paper") reading of the sizing program
     robot = inp.robot()
     p0, p1 = inp.move(robot)
+    lengths = cdpr.inverse_kinematics(robot, float(p0[0]), float(p0[1]))
     ax = cdpr.plots.draw_robot(robot, float(p0[0]), float(p0[1]), desired=inp.bounds(robot),
-                               path=([float(p0[0]), float(p1[0])], [float(p0[1]), float(p1[1])]))
+                               path=([float(p0[0]), float(p1[0])], [float(p0[1]), float(p1[1])]), lengths=lengths)
     out.parent.mkdir(parents=True, exist_ok=True)
     ax.figure.savefig(out, dpi=110, bbox_inches="tight")
     return out

@@ -27,8 +27,8 @@ def test_plot_loop_steps_draws_python_controls_unit_steps():
 
 def test_plot_filter_methods_draws_each_discretisations_command():
     steps = cdpr.method_steps(cdpr.paper_gains()["PD"], PLANT)
-    fig = plots.plot_filter_methods(steps)
-    ax_u, ax_y = fig.axes
+    axs = plots.plot_filter_methods(steps)
+    ax_u, ax_y = axs.flat
     assert_units(ax_u.get_xlabel(), "s")
     assert_units(ax_u.get_ylabel(), "PWM % per ° of step")
     stable = [m for m, ok in steps.stable.items() if ok]
@@ -83,13 +83,13 @@ def test_plot_spread_sweep_draws_the_gaps_against_the_scale():
 
 def test_plot_quintic_draws_the_fifth_order_law():
     profile = cdpr.quintic_profile(1.0, 2.0, n=41)
-    fig = plots.plot_quintic(profile)
+    axs = plots.plot_quintic(profile)
     units = ("rad", "rad/s", "rad/s²")
     # by hand, s = t/T: q = 10 s³ - 15 s⁴ + 6 s⁵, q̇ = (30 s² - 60 s³ + 30 s⁴)/T, q̈ = (60 s - 180 s² + 120 s³)/T²
     s = profile.t / 2.0
     by_hand = (10 * s**3 - 15 * s**4 + 6 * s**5, (30 * s**2 - 60 * s**3 + 30 * s**4) / 2.0,
                (60 * s - 180 * s**2 + 120 * s**3) / 4.0)
-    for ax, unit, expected in zip(fig.axes, units, by_hand, strict=True):
+    for ax, unit, expected in zip(axs.flat, units, by_hand, strict=True):
         assert_units(ax.get_ylabel(), unit)
         np.testing.assert_allclose(ax.lines[0].get_ydata(), expected, atol=1e-12)
-    assert_units(fig.axes[-1].get_xlabel(), "s")
+    assert_units(axs[-1, 0].get_xlabel(), "s")

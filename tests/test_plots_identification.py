@@ -21,8 +21,9 @@ def estimation(shipped):
 
 def test_plot_step_data_draws_the_input_and_eq_10s_speed(estimation):
     d = estimation
-    fig = plots.plot_step_data(d, title="Shipped")
-    top, bottom = fig.axes
+    axs = plots.plot_step_data(d, title="Shipped")
+    fig = axs.flat[0].figure
+    top, bottom = axs.flat
     assert_units(top.get_ylabel(), "%")
     assert_units(bottom.get_ylabel(), "°/s")
     assert_units(bottom.get_xlabel(), "s")
@@ -39,10 +40,10 @@ def test_plot_step_data_draws_the_input_and_eq_10s_speed(estimation):
     np.testing.assert_allclose(rpm.get_ylim(), np.array(bottom.get_ylim()) / 6)  # 1 rpm = 6 °/s
 
 
-def test_plot_model_fit_draws_each_models_response_and_residual(estimation, shipped_fit):
+def test_plot_model_fit_draws_each_response_and_its_residual(estimation, shipped_fit):
     d = estimation
-    fig = plots.plot_model_fit(d, {"one pole": shipped_fit})
-    top, bottom = fig.axes
+    axs = plots.plot_model_fit(d, {"one pole": shipped_fit.simulate(d.pwm_percent)})
+    top, bottom = axs.flat
     for ax, unit in ((top, "°/s"), (bottom, "°/s")):
         assert_units(ax.get_ylabel(), unit)
     assert_units(bottom.get_xlabel(), "s")
@@ -60,8 +61,8 @@ def test_plot_fit_sensitivity_draws_each_models_fit(staircase):
     y = scipy_samples([12.0], [1.0, 3.0], t, u, "encoder")
     clean = cdpr.identify_first_order(t, u, y)
     noisy = cdpr.identify_first_order(t, u, y + np.random.default_rng(0).normal(0.0, 20.0, y.size))
-    fig = plots.plot_fit_sensitivity([4480, 448], [clean, noisy], [0.0, 0.002], [noisy, clean], paper_fit=90.0)
-    left, right = fig.axes
+    axs = plots.plot_fit_sensitivity([4480, 448], [clean, noisy], [0.0, 0.002], [noisy, clean], paper_fit=90.0)
+    left, right = axs.flat
     assert_units(left.get_xlabel(), "counts per revolution")
     assert_units(left.get_ylabel(), "%")
     assert_units(right.get_xlabel(), "ms")

@@ -41,8 +41,8 @@ def _assert_mm(ax):
 def test_plot_desired_moves_draws_the_quintic_paths(robot, simulated_moves):
     res = simulated_moves["diagonal"]
     bounds = robot.desired_workspace(0.9, 0.3)
-    fig = plots.plot_desired_moves({"diagonal": res}, bounds=bounds)
-    ax_p, ax_t = fig.axes
+    axs = plots.plot_desired_moves({"diagonal": res}, bounds=bounds)
+    ax_p, ax_t = axs.flat
     _assert_mm(ax_p)
     assert_units(ax_t.get_xlabel(), "s")
     assert_units(ax_t.get_ylabel(), "mm")
@@ -63,8 +63,8 @@ def test_plot_desired_moves_draws_the_quintic_paths(robot, simulated_moves):
 
 def test_plot_simulated_move_draws_the_paths_the_deviation_and_the_lag(simulated_moves):
     res = simulated_moves["diagonal"]
-    fig = plots.plot_simulated_move(res, paper_percent=1.0)
-    ax_p, ax_d, ax_l = fig.axes
+    axs = plots.plot_simulated_move(res, paper_percent=1.0)
+    ax_p, ax_d, ax_l = axs.flat
     _assert_mm(ax_p)
     for ax in (ax_d, ax_l):
         assert_units(ax.get_xlabel(), "s")
@@ -118,8 +118,9 @@ def test_plot_design_study_draws_the_torque_and_the_feasible_share():
     optimum = cdpr.optimal_dimension_factor(torque_limit=1.42)
     fs = np.array([0.1, 0.2])
     boundary = fs, np.array([cdpr.feasibility_boundary(replace(DEFAULT, min_tension_factor=f)) for f in fs])
-    fig = plots.plot_design_study(sweep, [optimum], torque_limit=1.42, paper_factor=1.42, boundary=boundary)
-    ax_t, ax_s = fig.axes[:2]
+    axs = plots.plot_design_study(sweep, [optimum], torque_limit=1.42, paper_factor=1.42, boundary=boundary)
+    fig = axs.flat[0].figure
+    ax_t, ax_s = axs.flat
     assert_units(ax_t.get_ylabel(), "N·m")
     assert ax_t.get_xlabel() == ax_s.get_xlabel() == "dimension factor k"  # no unit: a ratio
     assert ax_s.get_ylabel() == "minimum-tension factor f"
@@ -141,8 +142,8 @@ def test_plot_design_study_draws_the_torque_and_the_feasible_share():
 def test_plot_loaded_moves_draws_both_simulations_on_square_axes(robot, simulated_moves):
     loaded = simulated_moves["vertical"]
     free = cdpr.simulate_move(robot, loaded.start, loaded.end, load=False)
-    fig = plots.plot_loaded_moves({"vertical": free}, {"vertical": loaded})
-    ax = fig.axes[0]
+    axs = plots.plot_loaded_moves({"vertical": free}, {"vertical": loaded})
+    ax = axs[0, 0]
     _assert_mm(ax)
     desired, free_line, loaded_line, end = ax.lines
     np.testing.assert_allclose(desired.get_ydata(), MM * free.desired[1])

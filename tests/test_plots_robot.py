@@ -27,27 +27,33 @@ def test_draw_frame_is_the_frame_and_the_desired_workspace(robot):
 
 def test_draw_robot_cables_end_at_the_effector_corners_with_the_ik_lengths(robot):
     x, y = 0.5, 0.2
-    ax = plots.draw_robot(robot, x, y)
+    l1, l3 = cdpr.inverse_kinematics(robot, x, y)
+    ax = plots.draw_robot(robot, x, y, lengths=(l1, l3))
     left, right = (line for line in ax.lines if line.get_label().startswith("cables"))
     w, h, H = robot.effector_width, robot.effector_height, robot.frame_height
     np.testing.assert_allclose(np.c_[left.get_xdata(), left.get_ydata()], [[0, H], [x - w / 2, y + h / 2]])
     np.testing.assert_allclose(np.c_[right.get_xdata(), right.get_ydata()],
                                [[robot.frame_width, H], [x + w / 2, y + h / 2]])
-    l1, l3 = cdpr.inverse_kinematics(robot, x, y)
     assert f"L1 = L2 = {float(l1):.3f} m" in left.get_label() and f"L3 = L4 = {float(l3):.3f} m" in right.get_label()
 
 
-def test_plot_joint_path_draws_the_inverse_kinematics(robot):
+def test_draw_robot_without_lengths_names_the_cables_only(robot):
+    ax = plots.draw_robot(robot, 0.5, 0.2)
+    assert sorted(line.get_label() for line in ax.lines if line.get_label().startswith("cables")) == [
+        "cables 1, 2", "cables 3, 4"]
+
+
+def test_plot_joint_path_draws_the_lengths_and_angles_given(robot):
     t = np.linspace(0.0, 1.0, 21)
     x, _, _ = cdpr.quintic(0.4, 0.8, 1.0, t)
     y = np.full_like(t, 0.2)
-    fig = plots.plot_joint_path(robot, t, x, y)
-    ax_l, ax_q = fig.axes
+    l1, l3 = cdpr.inverse_kinematics(robot, x, y)
+    q1, q2 = cdpr.joint_angles(robot, x, y, x[0], y[0])
+    axs = plots.plot_joint_path(t, (l1, l3), (q1, q2))
+    ax_l, ax_q = axs.flat
     for ax, unit in ((ax_l, "m"), (ax_q, "rad")):
         assert_units(ax.get_xlabel(), "s")
         assert_units(ax.get_ylabel(), unit)
-    l1, l3 = cdpr.inverse_kinematics(robot, x, y)
-    q1, q2 = cdpr.joint_angles(robot, x, y, x[0], y[0])
     for line, expected in zip([*ax_l.lines, *ax_q.lines], (l1, l3, q1, q2), strict=True):
         np.testing.assert_allclose(line.get_xdata(), t)
         np.testing.assert_allclose(line.get_ydata(), expected)

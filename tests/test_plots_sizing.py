@@ -19,9 +19,14 @@ TABLE3_FREE_SPEED = 150 * math.pi / 30  # Table 3's 150 rpm, rad/s
 GRID = (16, 8)
 
 
+def _tension_map(result):
+    return cdpr.feasible_workspace(result.robot, result.input.payload, t_min=result.min_tension_required, n=GRID)
+
+
 def test_sizing_plot_draws_the_frame_the_map_and_the_corner():
     result, motor, profile = cdpr.size_actuators(), cdpr.MotorSpec.from_paper(), cdpr.move_profile()
-    p = plots.SizingPlot(grid=GRID).update(result, motor, profile)
+    ws_map = _tension_map(result)
+    p = plots.SizingPlot().update(result, ws_map, motor, profile)
     for ax, unit in ((p.ax_frame, "m"), (p.ax_motor, "rad/s")):
         assert_units(ax.get_xlabel(), unit)
     assert_units(p.ax_frame.get_ylabel(), "m")
@@ -37,7 +42,6 @@ def test_sizing_plot_draws_the_frame_the_map_and_the_corner():
     for line, k in ((p.path_left, 0), (p.path_right, 1)):
         np.testing.assert_array_equal(line.get_xdata(), np.abs(profile.speed[:, k]))
         np.testing.assert_array_equal(line.get_ydata(), np.abs(profile.torque[:, k]))
-    ws_map = cdpr.feasible_workspace(result.robot, result.input.payload, t_min=result.min_tension_required, n=GRID)
     expected = np.where(ws_map.mask, np.maximum(ws_map.t_left, ws_map.t_right), np.nan)
     drawn = p.image.get_array()
     np.testing.assert_array_equal(drawn.mask, np.isnan(expected))
@@ -45,19 +49,24 @@ def test_sizing_plot_draws_the_frame_the_map_and_the_corner():
 
 
 def test_sizing_plot_redraws_in_place():
-    p = plots.SizingPlot(grid=GRID, legend=False).update(cdpr.size_actuators())
-    corner = p.corner
-    p.update(cdpr.size_actuators(replace(DEFAULT, payload=2.0)))
+    result = cdpr.size_actuators()
+    p = plots.SizingPlot(legend=False).update(result, _tension_map(result))
+    corner, heading = p.corner, p.headings[0]
+    heavier = cdpr.size_actuators(replace(DEFAULT, payload=2.0))
+    p.update(heavier, _tension_map(heavier))
+    assert p.headings[0] is heading and "payload 2 kg" in heading.get_text()  # a text updated in place, no title
+    assert p.ax_frame.get_title() == ""
     assert p.corner is corner and corner.get_ydata()[0] == pytest.approx(2 * PAPER_TAU)  # torque ∝ payload
     assert len(p.motor_line.get_xdata()) == 0  # no motor given: no line
 
 
 def test_sizing_figure_is_a_sizing_plots_figure():
     result = cdpr.size_actuators()
-    fig = plots.sizing_figure(result, grid=GRID)
-    ax_frame, ax_motor = fig.axes[:2]
+    axs = plots.sizing_figure(result, _tension_map(result))
+    assert axs.shape == (2, 1)  # stacked
+    ax_frame, ax_motor = axs.flat
     assert_units(ax_motor.get_xlabel(), "rad/s")
-    assert f"payload {result.input.payload:.3g} kg" in ax_frame.get_title()
+    assert any(f"payload {result.input.payload:.3g} kg" in t.get_text() for t in ax_frame.texts)
 
 
 def test_plot_static_vs_dynamic_draws_the_sweep_and_the_static_sizing():

@@ -21,8 +21,9 @@ def test_plot_video_moves_draws_the_desired_the_free_and_the_measured_path(small
     free = cdpr.simulate_move(small_video.robot, loaded.start, loaded.end, load=False)
     tracked = track(small_video.path, small_video.calibration, small_video.colour)
     measured = VideoMeasurement(small_video, tracked, path_error(tracked, small_video.t, small_video.x, small_video.y))
-    fig = plots.plot_video_moves({"horizontal": free}, {"horizontal": measured}, title="video")
-    ax = fig.axes[0]
+    axs = plots.plot_video_moves({"horizontal": free}, {"horizontal": measured}, title="video")
+    fig = axs.flat[0].figure
+    ax = axs[0, 0]
     assert_units(ax.get_xlabel(), "mm")
     assert_units(ax.get_ylabel(), "mm")
     assert ax.get_title() == "horizontal" and fig.get_suptitle() == "video"

@@ -42,8 +42,9 @@ def test_plot_workspace_family_names_every_area(ws, robot):
 
 
 def test_plot_tension_maps_colours_the_statics_tensions(ws, robot):
-    fig = plots.plot_tension_maps(ws, robot, vmax=50.0)
-    top, bottom = fig.axes[:2]
+    axs = plots.plot_tension_maps(ws, robot, vmax=50.0)
+    fig = axs.flat[0].figure
+    top, bottom = axs.flat
     t_left, t_right = cdpr.cable_tensions(robot, ws.x, ws.y, 1.0)
     for ax, tension in ((top, t_left), (bottom, t_right)):
         (mesh,) = [c for c in ax.collections if c.__class__.__name__ == "QuadMesh"]
@@ -56,8 +57,8 @@ def test_plot_tension_maps_colours_the_statics_tensions(ws, robot):
 
 def test_plot_area_curves_draws_the_areas_against_each_limit(ws):
     t_min, t_max = np.linspace(0.0, 8.0, 5), np.linspace(10.0, 40.0, 4)
-    fig = plots.plot_area_curves(ws, t_min, t_max)
-    ax_lo, ax_hi = fig.axes
+    axs = plots.plot_area_curves(ws, t_min, t_max)
+    ax_lo, ax_hi = axs.flat
     assert_units(ax_lo.get_xlabel(), "N")
     assert_units(ax_hi.get_xlabel(), "N")
     assert_units(ax_lo.get_ylabel(), "m²")

@@ -1,7 +1,12 @@
 """Figures for the chapters: one private module per chapter's topic.
 
-Every figure has labelled axes with units; functions take an optional
-matplotlib ``ax`` and return the axes (or figure) they drew on.
+Every figure has labelled axes with units. A plot function draws what the
+package computed (a record or arrays, never a model run of its own) and takes
+its axes through one helper, as python-control's plots do: ``ax=`` (one
+matplotlib Axes) or ``axs=`` (several, in the panels' order); None draws on a
+new figure. It returns what it drew on, in the form it takes it: the Axes
+for ``ax=``, a 2-D ndarray of Axes (the panels' rows and columns) for
+``axs=``; the figure is ``ax.figure``.
 """
 
 import typing as _typing

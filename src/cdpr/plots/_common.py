@@ -1,11 +1,16 @@
-"""Plot helpers shared by every chapter."""
+"""Plot helpers shared by every chapter: the one way a plot function gets its axes."""
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
-from matplotlib.axes import Axes
+import math
+from typing import Any
 
-__all__ = ["new_axes", "COLUMN_WIDTH", "column_grid"]
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.axes import Axes
+from numpy.typing import NDArray
+
+__all__ = ["COLUMN_WIDTH", "column_grid"]
 
 #: Width (inches) of a figure drawn for the book's column (about 690 px at the inline backend's 100 dpi, shown at
 #: nearly its drawn size in the 1280 px page's 672 px column, so that 10 pt text stays above 9 px on screen);
@@ -13,20 +18,36 @@ __all__ = ["new_axes", "COLUMN_WIDTH", "column_grid"]
 COLUMN_WIDTH = 6.8
 
 
-def new_axes(ax: Axes | None = None, figsize: tuple[float, float] = (6.4, 4.0)) -> Axes:
-    """Return ``ax`` or a fresh axes on a new figure of ``figsize`` (inches).
+def _axes(axs: Any, shape: tuple[int, int] = (1, 1), figsize: tuple[float, float] = (6.4, 4.0),
+          **subplots: Any) -> NDArray[Any]:
+    """The axes a plot function draws on, as an array of ``shape``: ``axs`` reshaped, or a new figure's grid.
 
-    Parameters
-    ----------
-    ax : matplotlib.axes.Axes, optional
-        Returned as it is when given.
-    figsize : (float, float)
-        Width and height of the new figure (inches), when ``ax`` is None.
+    Every plot function takes its axes through this one helper (as python-control's ``_process_ax_keyword``):
+    ``ax=`` (one axes, ``shape`` (1, 1)) or ``axs=`` (several); None makes a new constrained-layout figure of
+    ``figsize`` (inches) with ``plt.subplots(*shape, **subplots)``.
+
+    Raises
+    ------
+    ValueError
+        If ``axs`` does not hold ``rows × columns`` axes.
+    TypeError
+        If an item of ``axs`` is not a matplotlib Axes.
     """
-    if ax is not None:
-        return ax
-    _, ax = plt.subplots(figsize=figsize, layout="constrained")
-    return ax
+    if axs is None:
+        _, grid = plt.subplots(*shape, figsize=figsize, layout="constrained", squeeze=False, **subplots)
+        return np.asarray(grid, dtype=object)
+    grid = np.empty(1, dtype=object)
+    grid[0] = axs
+    if not isinstance(axs, Axes):
+        grid = np.asarray(axs, dtype=object)
+    name = "ax" if shape == (1, 1) else "axs"
+    if grid.size != math.prod(shape):
+        raise ValueError(f"{name} must hold {shape[0]} × {shape[1]} = {math.prod(shape)} matplotlib Axes, got "
+                         f"{grid.size}: pass that many, or None for a new figure")
+    bad = [type(a).__name__ for a in grid.flat if not isinstance(a, Axes)]
+    if bad:
+        raise TypeError(f"{name} must hold matplotlib Axes, got {bad[0]}")
+    return grid.reshape(shape)
 
 
 def column_grid(n: int) -> tuple[int, int]:

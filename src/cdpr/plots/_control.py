@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.figure import Figure, SubFigure
+from numpy.typing import NDArray
 
 if TYPE_CHECKING:
     from ..control.drive import DriveResult
@@ -18,7 +17,7 @@ if TYPE_CHECKING:
     from ..control.unit_readings import MethodSteps
     from ..model.trajectory import QuinticProfile
 
-from ._common import new_axes
+from ._common import _axes
 
 __all__ = ["plot_loop_steps", "plot_filter_methods", "plot_pattern_tracking", "plot_synchronisation",
            "plot_spread_sweep", "plot_quintic"]
@@ -35,8 +34,13 @@ def plot_loop_steps(metrics: Mapping[str, LoopMetrics], t_max: float | None = No
         Last time shown, s; the whole of the simulated steps if None.
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure if None.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on.
     """
-    ax = new_axes(ax)
+    ax = _axes(ax)[0, 0]
     for name, m in metrics.items():
         ax.plot(m.t, m.y, label=name)
     if t_max is not None:
@@ -47,7 +51,7 @@ def plot_loop_steps(metrics: Mapping[str, LoopMetrics], t_max: float | None = No
     return ax
 
 
-def plot_filter_methods(steps: MethodSteps, axs: Sequence[Axes] | None = None) -> Figure | SubFigure:
+def plot_filter_methods(steps: MethodSteps, axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Controller output after a unit step of the reference for each discretisation (a :class:`cdpr.MethodSteps`).
 
     Draws the command u (PWM % per degree of step) of the stable forms and, beside, the position of the unstable
@@ -59,10 +63,14 @@ def plot_filter_methods(steps: MethodSteps, axs: Sequence[Axes] | None = None) -
         From :func:`cdpr.method_steps`.
     axs : pair of matplotlib.axes.Axes, optional
         Where to draw (command, position); a new figure if None.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes, shape (1, 2)
+        The axes drawn on.
     """
-    if axs is None:
-        _, axs = plt.subplots(1, 2, figsize=(9.6, 3.8), layout="constrained")
-    ax_u, ax_y = axs
+    grid = _axes(axs, (1, 2), (9.6, 3.8))
+    ax_u, ax_y = grid.flat
     for m, stable in steps.stable.items():
         if stable:
             ax_u.step(steps.t, steps.commands[m], where="post", label=m)
@@ -73,7 +81,7 @@ def plot_filter_methods(steps: MethodSteps, axs: Sequence[Axes] | None = None) -
     ax_y.set(xlabel="time t (s)", ylabel="|position y| (° per ° of step)",
              title=f"unstable discretisations, N·dt = {steps.filter_product:.2f}")
     ax_y.legend()
-    return ax_u.figure
+    return grid
 
 
 def plot_pattern_tracking(signal: PatternSignal, results: Mapping[str, DriveResult], ax: Axes | None = None) -> Axes:
@@ -87,8 +95,13 @@ def plot_pattern_tracking(signal: PatternSignal, results: Mapping[str, DriveResu
         Simulated runs, by label.
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure if None.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on.
     """
-    ax = new_axes(ax, figsize=(8.0, 4.0))
+    ax = _axes(ax, figsize=(8.0, 4.0))[0, 0]
     ax.plot(signal.t, signal.r, "k", lw=2.5, alpha=0.35, label="reference (pattern)")
     for name, res in results.items():
         ax.plot(res.t, res.y, lw=1.2, label=name)
@@ -110,8 +123,13 @@ def plot_synchronisation(sync: SyncResult, ax: Axes | None = None) -> Axes:
         As :func:`cdpr.synchronisation_study` returns.
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure if None.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on.
     """
-    ax = new_axes(ax)
+    ax = _axes(ax)[0, 0]
     ax.plot(sync.step_t, sync.step_reference, "k--", lw=1, label="reference")
     ax.plot(sync.step_t, sync.step_y1, label="motor 1")
     ax.plot(sync.step_t, sync.step_y2, label="motor 2")
@@ -137,8 +155,13 @@ def plot_spread_sweep(sweep: SpreadSweep, paper_gap: float | None = None, assume
         The book's assumed spread, drawn as a dashed vertical line.
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure if None.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on.
     """
-    ax = new_axes(ax)
+    ax = _axes(ax)[0, 0]
     for amp, gaps in zip(sweep.amplitudes, sweep.gaps, strict=True):
         ok = np.isfinite(gaps)
         ax.plot(sweep.scales[ok], gaps[ok], "o-", ms=3, label=f"{amp:g}° step")
@@ -151,7 +174,7 @@ def plot_spread_sweep(sweep: SpreadSweep, paper_gap: float | None = None, assume
     return ax
 
 
-def plot_quintic(profile: QuinticProfile, axs: Sequence[Axes] | None = None) -> Figure | SubFigure:
+def plot_quintic(profile: QuinticProfile, axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Position, velocity and acceleration of a rest-to-rest quintic (counterpart of Fig. 16).
 
     Parameters
@@ -160,14 +183,18 @@ def plot_quintic(profile: QuinticProfile, axs: Sequence[Axes] | None = None) -> 
         From :func:`cdpr.quintic_profile`.
     axs : three matplotlib.axes.Axes, optional
         Where to draw (position, velocity, acceleration); a new figure if None.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes, shape (3, 1)
+        The axes drawn on.
     """
-    if axs is None:
-        _, axs = plt.subplots(3, 1, figsize=(6.4, 6.0), sharex=True, layout="constrained")
+    grid = _axes(axs, (3, 1), (6.4, 6.0), sharex=True)
     rows = (profile.position, profile.velocity, profile.acceleration)
-    for ax, v, lab in zip(axs, rows, ("position q (rad)", "velocity q̇ (rad/s)", "acceleration q̈ (rad/s²)"),
+    for ax, v, lab in zip(grid.flat, rows, ("position q (rad)", "velocity q̇ (rad/s)", "acceleration q̈ (rad/s²)"),
                           strict=True):
         ax.plot(profile.t, v)
         ax.set_ylabel(lab)
         ax.grid(alpha=0.3)
-    axs[-1].set_xlabel("time t (s)")
-    return axs[-1].figure
+    grid[-1, 0].set_xlabel("time t (s)")
+    return grid

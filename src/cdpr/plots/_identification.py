@@ -6,33 +6,42 @@ Every figure of the synthetic data says so in its title.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
-import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.figure import Figure
+from matplotlib.axes import Axes
+from numpy.typing import ArrayLike, NDArray
 
 if TYPE_CHECKING:
     from ..identification.fitting import FirstOrderModel
     from ..identification.stepdata import StepData
-    from ..identification.structures import SecondOrderModel
 
 from ..units import deg_s_to_rpm, rpm_to_deg_s
+from ._common import _axes
 
 __all__ = ["plot_step_data", "plot_model_fit", "plot_fit_sensitivity"]
 
 
-def plot_step_data(data: StepData, title: str = "Synthetic step experiment") -> Figure:
-    """PWM input (top) and eq. 10 speed (bottom, °/s and rpm) of one experiment; returns the figure.
+def plot_step_data(data: StepData, title: str = "Synthetic step experiment",
+                   axs: Sequence[Axes] | None = None) -> NDArray[Any]:
+    """PWM input (top) and eq. 10 speed (bottom, °/s and rpm) of one experiment.
 
     Parameters
     ----------
     data : cdpr.StepData
         One experiment.
     title : str
-        Figure title; "(SYNTHETIC data, not measured)" is appended.
+        Title of the top axes; "(SYNTHETIC data, not measured)" is appended.
+    axs : two matplotlib.axes.Axes, optional
+        Where to draw (input, speed); a new figure if None.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes, shape (2, 1)
+        The axes drawn on.
     """
-    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(7.0, 4.8), layout="constrained")
+    grid = _axes(axs, (2, 1), (7.0, 4.8), sharex=True)
+    top, bottom = grid.flat
     top.step(data.time, data.pwm_percent, where="post", color="C0")
     top.set_ylabel("PWM (%)")
     top.set_title(f"{title} (SYNTHETIC data, not measured)")
@@ -44,28 +53,36 @@ def plot_step_data(data: StepData, title: str = "Synthetic step experiment") -> 
     bottom.legend(loc="lower left")
     for ax in (top, bottom):
         ax.grid(alpha=0.3)
-    return fig
+    return grid
 
 
-def plot_model_fit(data: StepData, models: Mapping[str, FirstOrderModel | SecondOrderModel],
-                   title: str = "Synthetic data") -> Figure:
-    """Measured speed with each model's simulation (top) and the residuals (bottom).
+def plot_model_fit(data: StepData, responses: Mapping[str, ArrayLike], title: str = "Synthetic data",
+                   axs: Sequence[Axes] | None = None) -> NDArray[Any]:
+    """Measured speed with each model's simulated speed (top) and the residuals (bottom).
 
     Parameters
     ----------
     data : cdpr.StepData
         One experiment.
-    models : dict
-        Label -> identified model (anything with ``simulate(u)``).
+    responses : dict
+        Label -> a model's simulated speed (°/s) at ``data.time`` for ``data.pwm_percent``, e.g.
+        ``model.simulate(data.pwm_percent)`` of an identified model.
     title : str
-        Figure title; "(SYNTHETIC data)" is appended.
+        Title of the top axes; "(SYNTHETIC data)" is appended.
+    axs : two matplotlib.axes.Axes, optional
+        Where to draw (speeds, residuals); a new figure if None.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes, shape (2, 1)
+        The axes drawn on.
     """
-    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(7.0, 4.8), layout="constrained",
-                                      gridspec_kw={"height_ratios": [2, 1]})
+    grid = _axes(axs, (2, 1), (7.0, 4.8), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
+    top, bottom = grid.flat
     y = data.speed_deg_s
     top.plot(data.time, y, lw=0.8, color="0.6", label="measured (synthetic)")
-    for i, (label, model) in enumerate(models.items()):
-        y_hat = model.simulate(data.pwm_percent)
+    for i, (label, response) in enumerate(responses.items()):
+        y_hat = np.asarray(response, dtype=float)
         top.plot(data.time, y_hat, lw=1.2, color=f"C{i}", ls=("-", "--", ":")[i % 3], label=label)
         bottom.plot(data.time, y - y_hat, lw=0.6, color=f"C{i}", alpha=0.8)
     top.set_ylabel("speed (°/s)")
@@ -75,12 +92,12 @@ def plot_model_fit(data: StepData, models: Mapping[str, FirstOrderModel | Second
     bottom.set_xlabel("time (s)")
     for ax in (top, bottom):
         ax.grid(alpha=0.3)
-    return fig
+    return grid
 
 
 def plot_fit_sensitivity(encoder_ppr_values: Sequence[int], encoder_ppr_models: Sequence[FirstOrderModel],
                          jitter_s: Sequence[float], jitter_models: Sequence[FirstOrderModel],
-                         paper_fit: float | None = None) -> Figure:
+                         paper_fit: float | None = None, axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Fit (%) of the one-pole model against encoder resolution (left) and timing jitter (right).
 
     Parameters
@@ -95,8 +112,16 @@ def plot_fit_sensitivity(encoder_ppr_values: Sequence[int], encoder_ppr_models: 
         The model identified at each jitter.
     paper_fit : float, optional
         The paper's fit (%), drawn as a dotted line.
+    axs : two matplotlib.axes.Axes, optional
+        Where to draw (resolution, jitter); a new figure if None.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes, shape (1, 2)
+        The axes drawn on.
     """
-    fig, (left, right) = plt.subplots(1, 2, sharey=True, figsize=(7.5, 3.4), layout="constrained")
+    grid = _axes(axs, (1, 2), (7.5, 3.4), sharey=True)
+    left, right = grid.flat
     left.semilogx(encoder_ppr_values, [m.fit_percent for m in encoder_ppr_models], "o-")
     left.set_xlabel("encoder resolution (counts per revolution)")
     left.set_ylabel("fit (%)")
@@ -107,5 +132,5 @@ def plot_fit_sensitivity(encoder_ppr_values: Sequence[int], encoder_ppr_models: 
             ax.axhline(paper_fit, color="k", ls=":", lw=1, label="paper's fit")
         ax.grid(alpha=0.3)
     left.legend(loc="lower right")
-    fig.suptitle("One-pole fit on regenerated SYNTHETIC data")
-    return fig
+    left.figure.suptitle("One-pole fit on regenerated SYNTHETIC data")
+    return grid

@@ -6,16 +6,15 @@ Lengths are drawn in millimetres (the package works in metres).
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator
 from numpy.typing import ArrayLike, NDArray
 
-from ._common import COLUMN_WIDTH, column_grid, new_axes
+from ._common import COLUMN_WIDTH, _axes, column_grid
 
 if TYPE_CHECKING:
     from ..model.elasticity import StretchMap
@@ -39,8 +38,8 @@ def _min_span(ax: Axes, x: ArrayLike, y: ArrayLike, span_mm: float) -> None:
 
 
 def plot_desired_moves(results: Mapping[str, MoveResult], bounds: tuple[float, float, float, float] | None = None,
-                       title: str = "") -> Figure:
-    """Several moves' desired paths in the plane and their progress against time (one figure, two axes).
+                       title: str = "", axs: Sequence[Axes] | None = None) -> NDArray[Any]:
+    """Several moves' desired paths in the plane and their progress against time (two axes).
 
     Parameters
     ----------
@@ -50,9 +49,16 @@ def plot_desired_moves(results: Mapping[str, MoveResult], bounds: tuple[float, f
         The desired workspace (m), drawn dashed as the paths' context.
     title : str
         Figure title ("" for none).
+    axs : two matplotlib.axes.Axes, optional
+        Where to draw (paths, distance against time); a new figure if None.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes, shape (2, 1)
+        The axes drawn on.
     """
-    fig, (ax_p, ax_t) = plt.subplots(2, 1, figsize=(COLUMN_WIDTH, 7.6), layout="constrained",
-                                     gridspec_kw={"height_ratios": [1.4, 1.0]})
+    grid = _axes(axs, (2, 1), (COLUMN_WIDTH, 7.6), gridspec_kw={"height_ratios": [1.4, 1.0]})
+    ax_p, ax_t = grid.flat
     if bounds is not None:
         x0, x1, y0, y1 = (v * _MM for v in bounds)
         ax_p.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], "--", color="0.5", label="desired workspace")
@@ -76,12 +82,13 @@ def plot_desired_moves(results: Mapping[str, MoveResult], bounds: tuple[float, f
     ax_t.set(xlabel="time (s)", ylabel="distance from the start (mm)")
     ax_t.legend(fontsize="small")
     if title:
-        fig.suptitle(title)
-    return fig
+        ax_p.figure.suptitle(title)
+    return grid
 
 
-def plot_simulated_move(result: MoveResult, paper_percent: float | None = None, title: str = "") -> Figure:
-    """Desired against simulated path, the distance from the path and the lag against time (one figure).
+def plot_simulated_move(result: MoveResult, paper_percent: float | None = None, title: str = "",
+                        axs: Sequence[Axes] | None = None) -> NDArray[Any]:
+    """Desired against simulated path, the distance from the path and the lag against time (three axes).
 
     Three axes: the paths; the distance from the desired path, with the
     largest deviation marked in mm and in % of the move's length; the
@@ -100,8 +107,16 @@ def plot_simulated_move(result: MoveResult, paper_percent: float | None = None, 
         share of this move's length (mm).
     title : str
         Figure title ("" for none).
+    axs : three matplotlib.axes.Axes, optional
+        Where to draw (paths, deviation, lag); a new figure if None.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes, shape (3, 1)
+        The axes drawn on.
     """
-    fig, (ax_p, ax_d, ax_l) = plt.subplots(3, 1, figsize=(COLUMN_WIDTH, 9.6), layout="constrained")
+    grid = _axes(axs, (3, 1), (COLUMN_WIDTH, 9.6))
+    ax_p, ax_d, ax_l = grid.flat
     ax_p.plot(*(result.desired * _MM), color="C0", lw=2.5, label="desired")
     ax_p.plot(*(result.simulated * _MM), color="C3", lw=1.2, label="simulated (encoders + FK)")
     both = np.concatenate([result.desired, result.simulated], axis=1) * _MM
@@ -124,8 +139,8 @@ def plot_simulated_move(result: MoveResult, paper_percent: float | None = None, 
     ax_l.set_ylim(bottom=0)
     ax_l.legend(fontsize="small", loc="best")
     if title:
-        fig.suptitle(title)
-    return fig
+        ax_p.figure.suptitle(title)
+    return grid
 
 
 def plot_gap_sweep(sweep: GapSweep, paper_percent: float | None = None, ax: Axes | None = None) -> Axes:
@@ -139,8 +154,13 @@ def plot_gap_sweep(sweep: GapSweep, paper_percent: float | None = None, ax: Axes
         The paper's largest deviation (%), drawn as a level.
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure if None.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on.
     """
-    ax = new_axes(ax)
+    ax = _axes(ax)[0, 0]
     for name, pct in zip(sweep.names, sweep.max_deviation_percent, strict=True):
         ax.plot(sweep.gaps, pct, "o-", ms=3, label=name)
     if paper_percent is not None:
@@ -161,8 +181,13 @@ def plot_stretch_map(smap: StretchMap, moves: Mapping[str, Move] | None = None, 
         Drawn on top.
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure if None.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on.
     """
-    ax = new_axes(ax, figsize=(7.0, 3.4))
+    ax = _axes(ax, figsize=(7.0, 3.4))[0, 0]
     cs = ax.contourf(smap.x * _MM, smap.y * _MM, smap.magnitude * _MM, levels=15, cmap="viridis")
     ax.figure.colorbar(cs, ax=ax, label="static position error (mm)")
     k = max(1, smap.x.shape[1] // 10)
@@ -181,8 +206,9 @@ def plot_stretch_map(smap: StretchMap, moves: Mapping[str, Move] | None = None, 
 
 def plot_design_study(sweep: DesignSweep, optima: Sequence[DesignOptimum] = (), torque_limit: float | None = None,
                       paper_factor: float | None = None,
-                      boundary: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None) -> Figure:
-    """Required torque and feasible share against the dimension factor (one figure, two axes).
+                      boundary: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None,
+                      axs: Sequence[Axes] | None = None) -> NDArray[Any]:
+    """Required torque and feasible share against the dimension factor (two axes).
 
     Parameters
     ----------
@@ -195,9 +221,17 @@ def plot_design_study(sweep: DesignSweep, optima: Sequence[DesignOptimum] = (), 
     paper_factor : float, optional
         The paper's dimension factor, drawn as a vertical line.
     boundary : (ndarray, ndarray), optional
-        Feasibility boundary ``(f, k_f)``: the smallest k keeping f·m·g, drawn on the right axes.
+        Feasibility boundary ``(f, k_f)``: the smallest k keeping f·m·g, drawn on the lower axes.
+    axs : two matplotlib.axes.Axes, optional
+        Where to draw (torque, feasible share); a new figure if None.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes, shape (2, 1)
+        The axes drawn on.
     """
-    fig, (ax_t, ax_s) = plt.subplots(2, 1, figsize=(COLUMN_WIDTH, 8.0), layout="constrained")
+    grid = _axes(axs, (2, 1), (COLUMN_WIDTH, 8.0))
+    ax_t, ax_s = grid.flat
     ks = sweep.dimension_factors
     for m, tq in zip(sweep.payloads, sweep.torque, strict=True):
         ax_t.plot(ks, tq, label=f"payload {m:g} kg")
@@ -216,7 +250,7 @@ def plot_design_study(sweep: DesignSweep, optima: Sequence[DesignOptimum] = (), 
     cmap = plt.get_cmap("viridis").with_extremes(over="0.92")
     mesh = ax_s.pcolormesh(ks, sweep.min_tension_factors, share, shading="nearest", cmap=cmap,
                            vmin=np.floor(share.min()), vmax=100 - 1e-9)
-    fig.colorbar(mesh, ax=ax_s, extend="max",
+    ax_s.figure.colorbar(mesh, ax=ax_s, extend="max",
                  label="feasible share of the desired workspace (%)\n(grey: 100 %)")
     if partial.size:  # zoom on the k where part of the workspace is infeasible
         ax_s.set_xlim(ks[0], ks[min(ks.size - 1, 2 * partial[-1] + 2)])
@@ -227,10 +261,11 @@ def plot_design_study(sweep: DesignSweep, optima: Sequence[DesignOptimum] = (), 
         if paper_factor is not None:
             ax.axvline(paper_factor, color="C3", ls=":", label="paper's k")
         ax.legend(fontsize="small", loc="upper right")
-    return fig
+    return grid
 
 
-def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveResult], title: str = "") -> Figure:
+def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveResult], title: str = "",
+                      axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Each move's desired path, its load-free and its loaded simulated path (one square axis per move, mm).
 
     Every axis spans the same length on x and y (the larger of the move's extents plus a margin), so that a
@@ -242,14 +277,21 @@ def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveR
         The same moves simulated without and with the payload's load on the drums.
     title : str
         Figure title ("" for none).
+    axs : matplotlib.axes.Axes, optional
+        Where to draw: :func:`cdpr.plots.column_grid` ``(len(free))`` axes (one per move, two per row; a spare one is
+        hidden); a new figure if None.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes, shape ``column_grid(len(free))``
+        The axes drawn on.
     """
     rows, cols = column_grid(len(free))
-    fig, axes = plt.subplots(rows, cols, figsize=(COLUMN_WIDTH, 3.4 * rows + 0.6), layout="constrained",
-                             squeeze=False)
-    for ax in axes.flat[len(free):]:
+    grid = _axes(axs, (rows, cols), (COLUMN_WIDTH, 3.4 * rows + 0.6))
+    for ax in grid.flat[len(free):]:
         ax.set_visible(False)
-    axes = axes.flat[:len(free)]
-    for ax, (name, res) in zip(np.atleast_1d(axes), free.items(), strict=True):
+    axes = grid.flat[:len(free)]
+    for ax, (name, res) in zip(axes, free.items(), strict=True):
         x, y = res.desired * _MM
         paths = np.hstack([res.desired, res.simulated, loaded[name].simulated]) * _MM
         ax.plot(x, y, color="C0", label="desired")
@@ -263,8 +305,9 @@ def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveR
         ax.set(title=name, xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
         ax.xaxis.set_major_locator(MaxNLocator(4))
         ax.yaxis.set_major_locator(MaxNLocator(5))
-    handles, labels = np.atleast_1d(axes)[0].get_legend_handles_labels()
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig = axes[0].figure
     fig.legend(handles, labels, loc="outside lower center", ncols=2, fontsize="small")
     if title:
         fig.suptitle(title)
-    return fig
+    return grid

@@ -2,19 +2,19 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Rectangle
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
-from ..model.kinematics import inverse_kinematics, joint_angles
-from ..model.robot import Robot
 from ..units import rad_s_to_rpm, rpm_to_rad_s
-from ._common import new_axes
+from ._common import _axes
+
+if TYPE_CHECKING:
+    from ..model.robot import Robot
 
 __all__ = ["draw_frame", "draw_robot", "plot_joint_path", "plot_joint_speeds"]
 
@@ -34,9 +34,10 @@ def draw_frame(robot: Robot, ax: Axes | None = None, desired: tuple[float, float
 
     Returns
     -------
-    matplotlib Axes
+    matplotlib.axes.Axes
+        The axes drawn on.
     """
-    ax = new_axes(ax)
+    ax = _axes(ax)[0, 0]
     W, H, r = robot.frame_width, robot.frame_height, robot.pulley_radius
     ax.add_patch(Rectangle((0, 0), W, H, fill=False, lw=2.0, ec="0.3", label="frame"))
     for px in (0.0, W):
@@ -57,7 +58,8 @@ def draw_frame(robot: Robot, ax: Axes | None = None, desired: tuple[float, float
 
 def draw_robot(robot: Robot, x: float, y: float, ax: Axes | None = None,
                desired: tuple[float, float, float, float] | None = None,
-               path: tuple[ArrayLike, ArrayLike] | None = None, pair_gap: float | None = None) -> Axes:
+               path: tuple[ArrayLike, ArrayLike] | None = None, pair_gap: float | None = None,
+               lengths: tuple[float, float] | None = None) -> Axes:
     """Draw the robot at effector centre (x, y): frame, pulleys, effector and the four cables.
 
     The model puts cables 1 and 2 (and 3 and 4) on one line, from the pulley
@@ -77,22 +79,24 @@ def draw_robot(robot: Robot, x: float, y: float, ax: Axes | None = None,
         Effector-centre path (m) to draw.
     pair_gap : float, optional
         Drawing offset of cables 2 and 4 (m); default h/2.
+    lengths : (float, float), optional
+        L1 = L2 and L3 = L4 (m) at (x, y), as :func:`cdpr.inverse_kinematics` gives them, shown in the
+        cables' legend labels; not shown if None.
 
     Returns
     -------
-    matplotlib Axes
+    matplotlib.axes.Axes
+        The axes drawn on.
     """
     ax = draw_frame(robot, ax, desired)
     W, H = robot.frame_width, robot.frame_height
     w, h = robot.effector_width, robot.effector_height
     gap = 0.5 * h if pair_gap is None else pair_gap
-    l1, l3 = (float(v) for v in inverse_kinematics(robot, x, y))
     corners = {"left": (x - w / 2, y + h / 2), "right": (x + w / 2, y + h / 2)}
-    for side, px, color, names, length in (("left", 0.0, _LEFT, ("1", "2"), l1),
-                                           ("right", W, _RIGHT, ("3", "4"), l3)):
+    for k, (side, px, color, a, b) in enumerate((("left", 0.0, _LEFT, "1", "2"), ("right", W, _RIGHT, "3", "4"))):
         cx, cy = corners[side]
-        ax.plot([px, cx], [H, cy], color=color, lw=1.6, label=f"cables {names[0]}, {names[1]}: "
-                f"L{names[0]} = L{names[1]} = {length:.3f} m")
+        label = f"cables {a}, {b}" + ("" if lengths is None else f": L{a} = L{b} = {float(lengths[k]):.3f} m")
+        ax.plot([px, cx], [H, cy], color=color, lw=1.6, label=label)
         ax.plot([px, cx], [H - gap, cy - gap], color=color, lw=1.0, ls=(0, (4, 2)))
     ax.add_patch(Rectangle((x - w / 2, y - h / 2), w, h, fc="0.6", ec="k", zorder=5, label="effector"))
     ax.plot(x, y, "wo", ms=3, zorder=6)
@@ -102,25 +106,29 @@ def draw_robot(robot: Robot, x: float, y: float, ax: Axes | None = None,
     return ax
 
 
-def plot_joint_path(robot: Robot, t: ArrayLike, x: ArrayLike, y: ArrayLike) -> Figure:
+def plot_joint_path(t: ArrayLike, lengths: tuple[ArrayLike, ArrayLike], angles: tuple[ArrayLike, ArrayLike],
+                    axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Cable lengths and motor angles (from the first pose) along a path of effector centres.
 
     Parameters
     ----------
-    robot : Robot
     t : array_like
         Times (s).
-    x, y : array_like
-        Effector centre (m) at ``t``.
+    lengths : (array_like, array_like)
+        L1 = L2 and L3 = L4 (m) at ``t``, as :func:`cdpr.inverse_kinematics` gives them.
+    angles : (array_like, array_like)
+        q1 and q2 (rad) at ``t``, from the first pose, as :func:`cdpr.joint_angles` gives them (eq. 2).
+    axs : two matplotlib.axes.Axes, optional
+        Where to draw (lengths, angles); a new figure if None.
 
     Returns
     -------
-    matplotlib Figure
-        Two panels: L1 = L2 and L3 = L4 (m); q1 and q2 (rad), eq. 2.
+    ndarray of matplotlib.axes.Axes, shape (1, 2)
+        The axes drawn on.
     """
-    fig, (ax_l, ax_q) = plt.subplots(1, 2, figsize=(9.0, 3.4), layout="constrained")
-    l1, l3 = inverse_kinematics(robot, x, y)
-    q1, q2 = joint_angles(robot, x, y, np.asarray(x)[0], np.asarray(y)[0])
+    grid = _axes(axs, (1, 2), (9.0, 3.4))
+    ax_l, ax_q = grid.flat
+    (l1, l3), (q1, q2) = lengths, angles
     ax_l.plot(t, l1, color=_LEFT, label="left, L1 = L2")
     ax_l.plot(t, l3, color=_RIGHT, label="right, L3 = L4")
     ax_l.set_ylabel("cable length (m)")
@@ -131,7 +139,7 @@ def plot_joint_path(robot: Robot, t: ArrayLike, x: ArrayLike, y: ArrayLike) -> F
         ax.set_xlabel("time (s)")
         ax.grid(alpha=0.3)
         ax.legend()
-    return fig
+    return grid
 
 
 def plot_joint_speeds(t: ArrayLike, speeds: Mapping[str, tuple[ArrayLike, ArrayLike]], ax: Axes | None = None) -> Axes:
@@ -148,10 +156,10 @@ def plot_joint_speeds(t: ArrayLike, speeds: Mapping[str, tuple[ArrayLike, ArrayL
 
     Returns
     -------
-    matplotlib Axes
-        With a secondary y axis in rpm.
+    matplotlib.axes.Axes
+        The axes drawn on, with a secondary y axis in rpm.
     """
-    ax = new_axes(ax)
+    ax = _axes(ax)[0, 0]
     styles = ["-", "--", ":", "-."]
     for k, (label, (qd1, qd2)) in enumerate(speeds.items()):
         ls = styles[k % len(styles)]

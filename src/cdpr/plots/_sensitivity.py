@@ -5,15 +5,14 @@ Errors are in % of each move's length (:class:`cdpr.motion.sensitivity.Sensitivi
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import TYPE_CHECKING
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
-import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.figure import Figure
-from numpy.typing import ArrayLike
+from matplotlib.axes import Axes
+from numpy.typing import ArrayLike, NDArray
 
-from ._common import COLUMN_WIDTH
+from ._common import COLUMN_WIDTH, _axes
 
 if TYPE_CHECKING:
     from ..motion.sensitivity import Sensitivity
@@ -23,7 +22,8 @@ __all__ = ["plot_placement_sensitivity", "plot_parameter_sensitivity"]
 _MEASURES = (("deviation", "largest deviation (%)"), ("end", "end-point error (%)"))
 
 
-def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitivity, title: str = "") -> Figure:
+def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitivity, title: str = "",
+                               axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """One map per direction and measure: the loaded error against the move's midpoint (mm).
 
     Parameters
@@ -34,11 +34,19 @@ def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitiv
         Errors of shape (n_directions, len(y), len(x)); NaN (a move the motors cannot start) drawn blank.
     title : str
         Figure title ("" for none).
+    axs : matplotlib.axes.Axes, optional
+        Where to draw: one row per direction, one column per measure (largest deviation, end-point error); a
+        new figure if None.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes, shape (n_directions, 2)
+        The axes drawn on.
     """
     n = len(sensitivity.directions)
     # One row per direction, one column per measure: drawn for the book's column (COLUMN_WIDTH), not spread wide.
-    fig, axes = plt.subplots(n, 2, figsize=(COLUMN_WIDTH, 1.35 * n + 1.4), layout="constrained", sharex=True,
-                             sharey=True, squeeze=False)
+    axes = _axes(axs, (n, 2), (COLUMN_WIDTH, 1.35 * n + 1.4), sharex=True, sharey=True)
+    fig = axes[0, 0].figure
     x_mm, y_mm = 1e3 * np.asarray(x), 1e3 * np.asarray(y)
     for col, (field, label) in zip(axes.T, _MEASURES, strict=True):
         data = getattr(sensitivity, field)
@@ -52,10 +60,11 @@ def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitiv
         ax.set_ylabel("y (mm)")
     if title:
         fig.suptitle(title)
-    return fig
+    return axes
 
 
-def plot_parameter_sensitivity(sweeps: Mapping[str, tuple[ArrayLike, Sensitivity]], title: str = "") -> Figure:
+def plot_parameter_sensitivity(sweeps: Mapping[str, tuple[ArrayLike, Sensitivity]], title: str = "",
+                               axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """The loaded errors of every direction against each parameter (one column per parameter).
 
     Parameters
@@ -65,8 +74,17 @@ def plot_parameter_sensitivity(sweeps: Mapping[str, tuple[ArrayLike, Sensitivity
         as :func:`cdpr.motion.sensitivity.parameter_sensitivity` returns it.
     title : str
         Figure title ("" for none).
+    axs : matplotlib.axes.Axes, optional
+        Where to draw: two rows (largest deviation, end-point error), one column per parameter; a new figure
+        if None.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes, shape (2, len(sweeps))
+        The axes drawn on.
     """
-    fig, axes = plt.subplots(2, len(sweeps), figsize=(3.3 * len(sweeps), 5.2), layout="constrained", squeeze=False)
+    axes = _axes(axs, (2, len(sweeps)), (3.3 * len(sweeps), 5.2))
+    fig = axes[0, 0].figure
     for col, (label, (values, sens)) in enumerate(sweeps.items()):
         for row, (field, measure) in enumerate(_MEASURES):
             ax = axes[row, col]
@@ -78,4 +96,4 @@ def plot_parameter_sensitivity(sweeps: Mapping[str, tuple[ArrayLike, Sensitivity
     fig.legend(handles, labels, loc="outside lower center", ncols=len(labels), fontsize="small")
     if title:
         fig.suptitle(title)
-    return fig
+    return axes

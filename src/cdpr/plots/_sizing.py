@@ -2,23 +2,22 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import TYPE_CHECKING
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 from matplotlib.ticker import MaxNLocator, NullFormatter, ScalarFormatter
+from numpy.typing import NDArray
 
-from ..model.statics import feasible_workspace
-from ..sizing.torque_speed import MotorSpec
-from ._common import new_axes
+from ._common import _axes
 
 if TYPE_CHECKING:
+    from ..model.statics import Workspace
     from ..sizing.actuators import SizingResult
     from ..sizing.dynamics import DynamicSweep, MoveProfile
+    from ..sizing.torque_speed import MotorSpec
 
 __all__ = ["SizingPlot", "sizing_figure", "plot_static_vs_dynamic", "plot_motor_check"]
 
@@ -30,36 +29,42 @@ class SizingPlot:
     tension over the frame (blank where a side falls below ``f·m·g``), the
     desired workspace, the move, and the effector and cables where the torque
     peaks. Right: the motor's torque–speed line, the required corner point and
-    the (|speed|, |torque|) path of each drum along the move.
+    the (|speed|, |torque|) path of each drum along the move. Each panel's
+    heading is a text updated like the data (a changed title would redraw the
+    whole figure, not just its data, in the explorer).
 
     Parameters
     ----------
-    fig : matplotlib.figure.Figure, optional
-        Drawn on; a new pyplot figure when None.
-    grid : (int, int)
-        Tension-map points along x and y.
+    axs : two matplotlib.axes.Axes, optional
+        Where to draw (frame, motor); a new figure if None.
     legend : bool
         Draw the legends (text is most of a redraw's cost; the app explains
         the colours in HTML instead).
     stacked : bool
         The motor panel under the frame, each the figure's full width (the
-        book's column), instead of beside it.
+        book's column), instead of beside it (for a new figure).
+
+    Attributes
+    ----------
+    axs : ndarray of matplotlib.axes.Axes
+        The frame's and the motor's axes.
+    ax_frame, ax_motor : matplotlib.axes.Axes
+        The same, by name.
+    image : matplotlib.image.AxesImage
+        The tension map.
     """
 
-    def __init__(self, fig: Figure | None = None, grid: tuple[int, int] = (48, 24), legend: bool = True,
-                 stacked: bool = False) -> None:
-        size = (7.0, 7.4) if stacked else (10.0, 4.4)
-        self.fig = fig if fig is not None else plt.figure(figsize=size, layout="constrained")
-        self.grid = grid
-        self.ax_frame, self.ax_motor = (self.fig.subplots(2, 1, height_ratios=[1.0, 1.3]) if stacked else
-                                        self.fig.subplots(1, 2, width_ratios=[2.0, 1.0]))
+    def __init__(self, axs: Sequence[Axes] | None = None, legend: bool = True, stacked: bool = False) -> None:
+        self.axs = (_axes(axs, (2, 1), (7.0, 7.4), height_ratios=[1.0, 1.3]) if stacked else
+                    _axes(axs, (1, 2), (10.0, 4.4), width_ratios=[2.0, 1.0]))
+        self.ax_frame, self.ax_motor = self.axs.flat
         ax = self.ax_frame
         self.image = ax.imshow(np.zeros((2, 2)), origin="lower", extent=(0, 1, 0, 1), cmap="viridis",
                                interpolation="nearest", aspect="equal")
         # Side by side, the colour bar goes under the frame: on its right its label would meet the motor panel's
         # torque axis label in a narrow figure (the app's).
-        cbar = self.fig.colorbar(self.image, ax=ax, label="larger side tension (N)", shrink=0.8,
-                                 location="right" if stacked else "bottom", aspect=30 if not stacked else 20)
+        cbar = ax.figure.colorbar(self.image, ax=ax, label="larger side tension (N)", shrink=0.8,
+                                  location="right" if stacked else "bottom", aspect=30 if not stacked else 20)
         cbar.locator = MaxNLocator(5)
         (self.frame_line,) = ax.plot([], [], color="0.3", lw=1.5, label="frame and pulleys", marker="o",
                                      markevery=[1, 2])
@@ -85,26 +90,35 @@ class SizingPlot:
         am.set_ylabel("drum torque (N m)")
         if legend:
             am.legend(loc="center right", fontsize="small")
+        self.headings = [a.text(0.5, 1.02, " ", transform=a.transAxes, ha="center", va="bottom", fontsize="small")
+                         for a in (ax, am)]
         for a in (ax, am):
             a.xaxis.set_major_locator(MaxNLocator(5))
             a.yaxis.set_major_locator(MaxNLocator(5))
 
-    def update(self, result: SizingResult, motor: MotorSpec | None = None,
+    def update(self, result: SizingResult, workspace: Workspace, motor: MotorSpec | None = None,
                profile: MoveProfile | None = None) -> SizingPlot:
-        """Redraw for a :class:`cdpr.SizingResult`, a motor and a :class:`cdpr.MoveProfile`.
+        """Redraw for a :class:`cdpr.SizingResult`, its tension map, a motor and a :class:`cdpr.MoveProfile`.
 
         Parameters
         ----------
         result : SizingResult
             The sizing drawn.
+        workspace : cdpr.Workspace
+            The tensions over the frame, ``cdpr.feasible_workspace(result.robot, payload,
+            t_min=result.min_tension_required)``: the map shows the larger side where it is feasible.
         motor : MotorSpec, optional
             Its torque–speed line is drawn.
         profile : MoveProfile, optional
             The drums' (|speed|, |torque|) paths along the move.
+
+        Returns
+        -------
+        SizingPlot
+            Itself.
         """
-        inp, rob = result.input, result.robot
+        inp, rob, ws = result.input, result.robot, workspace
         W, H, w, h = rob.frame_width, rob.frame_height, rob.effector_width, rob.effector_height
-        ws = feasible_workspace(rob, inp.payload, t_min=result.min_tension_required, n=self.grid)
         tmax = np.where(ws.mask, np.maximum(ws.t_left, ws.t_right), np.nan)
         self.image.set_data(np.ma.masked_invalid(tmax))
         self.image.set_extent(ws.extent)
@@ -119,7 +133,7 @@ class SizingPlot:
         self.move_line.set_data([p0[0], p1[0]], [p0[1], p1[1]])
         self.ax_frame.set_xlim(-0.03 * W, 1.03 * W)
         self.ax_frame.set_ylim(-0.05 * H, 1.08 * H)
-        self.ax_frame.set_title(f"frame {W:.3g} m × {H:.3g} m, payload {inp.payload:.3g} kg", fontsize="small")
+        self.headings[0].set_text(f"frame {W:.3g} m × {H:.3g} m, payload {inp.payload:.3g} kg")
         self._update_motor(result, motor, profile)
         return self
 
@@ -136,25 +150,32 @@ class SizingPlot:
         self.corner.set_data([result.speed], [result.torque])
         self.ax_motor.set_xlim(0, 1.05 * om_hi)
         self.ax_motor.set_ylim(0, 1.15 * tau_hi)
-        self.ax_motor.set_title(f"{result.time_law} time law", fontsize="small")
+        self.headings[1].set_text(f"{result.time_law} time law")
 
 
-def sizing_figure(result: SizingResult, motor: MotorSpec | None = None, profile: MoveProfile | None = None,
-                  grid: tuple[int, int] = (320, 160)) -> Figure:
-    """A new :class:`SizingPlot` figure for ``result``, its panels stacked (a page's width each); returns it.
+def sizing_figure(result: SizingResult, workspace: Workspace, motor: MotorSpec | None = None,
+                  profile: MoveProfile | None = None, axs: Sequence[Axes] | None = None) -> NDArray[Any]:
+    """A :class:`SizingPlot` of ``result``, its panels stacked (a page's width each).
 
     Parameters
     ----------
     result : SizingResult
         The sizing drawn.
+    workspace : cdpr.Workspace
+        The tensions over the frame (as :meth:`SizingPlot.update` takes them).
     motor : MotorSpec, optional
         Its torque–speed line is drawn.
     profile : MoveProfile, optional
         The drums' paths along the move.
-    grid : (int, int)
-        Tension-map points along x and y.
+    axs : two matplotlib.axes.Axes, optional
+        Where to draw (frame above motor); a new figure if None.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes, shape (2, 1)
+        The axes drawn on.
     """
-    return SizingPlot(grid=grid, stacked=True).update(result, motor, profile).fig
+    return SizingPlot(axs, stacked=True).update(result, workspace, motor, profile).axs
 
 
 def plot_static_vs_dynamic(sweeps: Mapping[str, DynamicSweep], ax: Axes | None = None) -> Axes:
@@ -166,8 +187,13 @@ def plot_static_vs_dynamic(sweeps: Mapping[str, DynamicSweep], ax: Axes | None =
         Label → :class:`cdpr.DynamicSweep` (:func:`cdpr.dynamic_sweep` of a move), all of one desired workspace.
     ax : matplotlib.axes.Axes, optional
         Drawn on; new axes when None.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on.
     """
-    ax = new_axes(ax)
+    ax = _axes(ax)[0, 0]
     for label, sw in sweeps.items():
         line = ax.plot(sw.move_times, sw.dynamic_torque, label=f"{label}: dynamic peak")[0]
         ax.plot(sw.move_times, sw.move_static_torque, ls=":", lw=2.0, color=line.get_color(), zorder=3,
@@ -211,8 +237,13 @@ def plot_motor_check(motor: MotorSpec, points: Mapping[str, tuple[float, float]]
         cable in, its speed counts paying out).
     ax : matplotlib.axes.Axes, optional
         Drawn on; new axes when None.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on.
     """
-    ax = new_axes(ax)
+    ax = _axes(ax)[0, 0]
     pts = {label: (abs(tau), om * np.sign(tau) if tau else om) for label, (tau, om) in points.items()}
     curves = {label: (np.abs(prof.torque), prof.winding_speed * np.sign(prof.torque))
               for label, prof in (paths or {}).items()}

@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import TYPE_CHECKING
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
-import matplotlib.pyplot as plt
-import numpy as np
-from matplotlib.figure import Figure
+from matplotlib.axes import Axes
+from numpy.typing import NDArray
 
-from ._common import COLUMN_WIDTH, column_grid
+from ._common import COLUMN_WIDTH, _axes, column_grid
 
 if TYPE_CHECKING:
     from ..motion.simulation import MoveResult
@@ -21,7 +20,7 @@ _MM = 1e3
 
 
 def plot_video_moves(free: Mapping[str, MoveResult], measured: Mapping[str, VideoMeasurement],
-                     title: str = "") -> Figure:
+                     title: str = "", axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Each move's desired path, the load-free drives' path through the direct kinematics (red) and the loaded
     move as measured from its synthetic video (violet); one axis per move (mm, axes not to scale).
 
@@ -34,13 +33,20 @@ def plot_video_moves(free: Mapping[str, MoveResult], measured: Mapping[str, Vide
         The same moves with the load, rendered to video and tracked.
     title : str
         Figure title ("" for none).
+    axs : matplotlib.axes.Axes, optional
+        Where to draw: :func:`cdpr.plots.column_grid` ``(len(free))`` axes (one per move, two per row; a spare
+        one is hidden); a new figure if None.
+
+    Returns
+    -------
+    ndarray of matplotlib.axes.Axes, shape ``column_grid(len(free))``
+        The axes drawn on.
     """
     rows, cols = column_grid(len(free))
-    fig, axes = plt.subplots(rows, cols, figsize=(COLUMN_WIDTH, 3.2 * rows + 0.8), layout="constrained",
-                             squeeze=False)
-    for ax in axes.flat[len(free):]:
+    grid = _axes(axs, (rows, cols), (COLUMN_WIDTH, 3.2 * rows + 0.8))
+    for ax in grid.flat[len(free):]:
         ax.set_visible(False)
-    axes = axes.flat[:len(free)]
+    axes = grid.flat[:len(free)]
     for ax, (name, res) in zip(axes, free.items(), strict=True):
         tracked = measured[name].tracked
         ok = tracked.found
@@ -50,8 +56,9 @@ def plot_video_moves(free: Mapping[str, MoveResult], measured: Mapping[str, Vide
                 label="loaded, measured from its synthetic video")
         ax.set(title=name, xlabel="x (mm)", ylabel="y (mm)")
         ax.margins(0.1)
-    handles, labels = np.atleast_1d(axes)[0].get_legend_handles_labels()
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig = axes[0].figure
     fig.legend(handles, labels, loc="outside lower center", ncols=1, fontsize="small")
     if title:
         fig.suptitle(title)
-    return fig
+    return grid

@@ -3,18 +3,21 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.colors import LogNorm
-from matplotlib.figure import Figure
 from matplotlib.patches import Patch
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
-from ..model.robot import Robot
-from ..model.statics import Workspace
+from ._common import _axes
 from ._robot import draw_frame
+
+if TYPE_CHECKING:
+    from ..model.robot import Robot
+    from ..model.statics import Workspace
 
 __all__ = ["plot_workspace", "plot_workspace_family", "plot_tension_maps", "plot_area_curves"]
 
@@ -38,12 +41,14 @@ def plot_workspace(ws: Workspace, robot: Robot, ax: Axes | None = None,
     desired : (x_min, x_max, y_min, y_max), optional
         Desired workspace bounds (m), drawn dashed.
     color : color
+        Fill colour of the feasible centres (matplotlib's ``color``).
     label : str, optional
         Legend label; default states the area.
 
     Returns
     -------
-    matplotlib Axes
+    matplotlib.axes.Axes
+        The axes drawn on.
     """
     ax = draw_frame(robot, ax, desired)
     _fill(ax, ws, color)
@@ -72,7 +77,8 @@ def plot_workspace_family(workspaces: Mapping[str, Workspace], robot: Robot, ax:
 
     Returns
     -------
-    matplotlib Axes
+    matplotlib.axes.Axes
+        The axes drawn on.
     """
     ax = draw_frame(robot, ax, desired)
     colors = plt.get_cmap(cmap)(np.linspace(0.15, 0.9, len(workspaces)))
@@ -88,8 +94,8 @@ def plot_workspace_family(workspaces: Mapping[str, Workspace], robot: Robot, ax:
     return ax
 
 
-def plot_tension_maps(ws: Workspace, robot: Robot, levels: ArrayLike | None = None,
-                      vmax: float | None = None) -> Figure:
+def plot_tension_maps(ws: Workspace, robot: Robot, levels: ArrayLike | None = None, vmax: float | None = None,
+                      axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Left and right per-side tensions over the grid, log colour scale with labelled contours.
 
     Parameters
@@ -101,13 +107,16 @@ def plot_tension_maps(ws: Workspace, robot: Robot, levels: ArrayLike | None = No
     vmax : float, optional
         Top of the colour scale (N); default the 99th percentile of the
         finite tensions (they blow up at the pulley line).
+    axs : two matplotlib.axes.Axes, optional
+        Where to draw: left (cables 1+2) and right (cables 3+4); a new figure if None.
 
     Returns
     -------
-    matplotlib Figure
-        Two stacked panels, left (cables 1+2) and right (cables 3+4).
+    ndarray of matplotlib.axes.Axes, shape (2, 1)
+        The axes drawn on, left side above right side.
     """
-    fig, axes = plt.subplots(2, 1, figsize=(7.0, 6.0), layout="constrained", sharex=True)
+    grid = _axes(axs, (2, 1), (7.0, 6.0), sharex=True)
+    axes = grid[:, 0]
     both = np.concatenate([ws.t_left.ravel(), ws.t_right.ravel()])
     both = both[np.isfinite(both) & (both > 0)]
     vmin = float(both.min())
@@ -126,13 +135,14 @@ def plot_tension_maps(ws: Workspace, robot: Robot, levels: ArrayLike | None = No
         cs = ax.contour(ws.x, ws.y, data, levels=levels, colors="k", linewidths=0.7)
         ax.clabel(cs, fmt="%g N", fontsize="x-small")
         ax.set_title(f"Tension, {name}", fontsize="medium")
-    fig.colorbar(mesh, ax=axes, label="tension per side (N)", shrink=0.8)
+    axes[0].figure.colorbar(mesh, ax=list(axes), label="tension per side (N)", shrink=0.8)
     axes[0].set_xlabel("")
-    return fig
+    return grid
 
 
 def plot_area_curves(ws: Workspace, t_min: ArrayLike, t_max: ArrayLike, t_max_cases: Sequence[float | None] = (None,),
-                     t_min_cases: Sequence[float] = (0.0,), weight: float | None = None) -> Figure:
+                     t_min_cases: Sequence[float] = (0.0,), weight: float | None = None,
+                     axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Feasible area against the minimum and the maximum tension.
 
     Parameters
@@ -150,15 +160,19 @@ def plot_area_curves(ws: Workspace, t_min: ArrayLike, t_max: ArrayLike, t_max_ca
     weight : float, optional
         The payload's weight m g (N). When given, the legends name each case
         as a multiple of m g, as the workspace-family figures do.
+    axs : two matplotlib.axes.Axes, optional
+        Where to draw (against the minimum, against the maximum); a new figure if None.
 
     Returns
     -------
-    matplotlib Figure
+    ndarray of matplotlib.axes.Axes, shape (1, 2)
+        The axes drawn on.
     """
     def name(kind: str, value: float) -> str:
         return f"{kind} = {value / weight:.3g} m g" if weight else f"{kind} = {value:.3g} N"
 
-    fig, (ax_lo, ax_hi) = plt.subplots(1, 2, figsize=(9.0, 3.6), layout="constrained", sharey=True)
+    grid = _axes(axs, (1, 2), (9.0, 3.6), sharey=True)
+    ax_lo, ax_hi = grid.flat
     t_min = np.asarray(t_min, dtype=float)
     t_max = np.asarray(t_max, dtype=float)
     for cap in t_max_cases:
@@ -174,4 +188,4 @@ def plot_area_curves(ws: Workspace, t_min: ArrayLike, t_max: ArrayLike, t_max_ca
     for ax in (ax_lo, ax_hi):
         ax.grid(alpha=0.3)
         ax.legend(fontsize="small")
-    return fig
+    return grid
