@@ -39,7 +39,8 @@ from PIL import Image
 
 __all__ = [
     "css_class", "InputError", "NumberInput", "heading", "choice", "number_row", "error_box", "user_words",
-    "data_artists", "colorbar_axes", "keep_steady", "steady_autoscale", "steady_limits", "FigureView", "Explorer"
+    "data_artists", "colorbar_mappables", "colorbar_axes", "keep_steady", "steady_autoscale", "steady_limits",
+    "FigureView", "Explorer"
 ]
 
 _LABEL_WIDTH = "150px"  # room for the longest label with its unit
@@ -210,10 +211,14 @@ def data_artists(ax: Any) -> list:
     return sorted(artists, key=lambda a: a.get_zorder())
 
 
+def colorbar_mappables(fig: Figure) -> list:
+    """The images and collections of ``fig`` that have a colour bar."""
+    return [m for ax in fig.axes for m in (*ax.images, *ax.collections) if getattr(m, "colorbar", None) is not None]
+
+
 def colorbar_axes(fig: Figure) -> list:
     """The axes of the colour bars in ``fig`` (they follow their mappable's limits)."""
-    return [bar.ax for ax in fig.axes for m in (*ax.images, *ax.collections)
-            if (bar := getattr(m, "colorbar", None)) is not None]
+    return [m.colorbar.ax for m in colorbar_mappables(fig)]
 
 
 def keep_steady(before: tuple[float, float], after: tuple[float, float], keep: float = 0.5,
@@ -264,14 +269,17 @@ def steady_limits(ax: Any, before: tuple, keep: float = 0.5, headroom: float = 0
 
 
 class FigureView:
-    """A matplotlib figure rendered into an ``ipywidgets.Image`` (PNG) quickly.
+    """A matplotlib figure rendered into an ``ipywidgets.Image`` (PNG) quickly, by blitting.
 
     The constrained layout is solved on the first render only, then frozen
     (re-solving it costs more than the drawing). The background (axes, ticks,
-    labels, colour bars) is drawn once per set of axes and colour limits; each
-    render restores it and draws only the data artists (:func:`data_artists`)
-    on it. The Agg buffer goes to PNG through Pillow at low compression (cheaper
-    than ``savefig``).
+    labels, titles, colour bars) is drawn once per set of axes limits, scales,
+    titles and colour limits; each render restores it and draws on it only the
+    data artists (:func:`data_artists`). A heading that changes with the data
+    is a text artist, drawn like the data, not a title. The Agg buffer goes to PNG
+    through Pillow at low compression (cheaper than ``savefig``). The book's
+    static views (:mod:`cdpr.explorers.static`) take each state's picture
+    from the same blit (:meth:`snapshot`).
 
     Attributes
     ----------
@@ -301,9 +309,7 @@ class FigureView:
     def _limits(self) -> tuple:
         axes = tuple((ax.get_xlim(), ax.get_ylim(), ax.get_xscale(), ax.get_yscale(), ax.get_title())
                      for ax in self._plot_axes())
-        scales = tuple(m.get_clim() for ax in self.fig.axes for m in (*ax.images, *ax.collections)
-                       if getattr(m, "colorbar", None) is not None)
-        return axes + scales
+        return axes + tuple(m.get_clim() for m in colorbar_mappables(self.fig))
 
     def _draw_background(self) -> None:
         artists = [a for ax in self._plot_axes() for a in data_artists(ax)]
@@ -316,12 +322,17 @@ class FigureView:
             a.set_visible(v)
         self.full_draws += 1
 
-    def render(self) -> None:
-        """Draw the figure and show it."""
+    def freeze_layout(self) -> None:
+        """Solve the constrained layout for the axes as they are now and keep it (the first render does this)."""
+        self.fig.set_layout_engine("constrained")
+        self.fig.draw_without_rendering()
+        self.fig.set_layout_engine("none")
+        self._frozen = True
+
+    def snapshot(self) -> Image.Image:
+        """The figure as it is now (RGBA): the data artists blitted over the background."""
         if not self._frozen:
-            self.fig.draw_without_rendering()
-            self.fig.set_layout_engine("none")
-            self._frozen = True
+            self.freeze_layout()
         signature = self._limits()
         if self._background is None or signature != self._signature:
             self._draw_background()
@@ -330,10 +341,13 @@ class FigureView:
         for ax in self._plot_axes():
             for a in data_artists(ax):
                 ax.draw_artist(a)
-        rgba = Image.frombuffer("RGBA", self._canvas.get_width_height(), self._canvas.buffer_rgba(),
-                                "raw", "RGBA", 0, 1)
+        return Image.frombuffer("RGBA", self._canvas.get_width_height(), self._canvas.buffer_rgba(), "raw",
+                                "RGBA", 0, 1)
+
+    def render(self) -> None:
+        """Draw the figure and show it."""
         buf = io.BytesIO()
-        rgba.save(buf, format="png", compress_level=1)
+        self.snapshot().save(buf, format="png", compress_level=1)
         self.image.value = buf.getvalue()
 
     def locate(self, px: float, py: float) -> tuple[Any, float, float] | None:

@@ -55,11 +55,14 @@ _INSIDE = "the move's ends must lie in the desired workspace: move the point or 
 
 @dataclass(frozen=True)
 class SizingComputation:
-    """What the sizing explorer shows: the sizing, the motor checked, the move's profile and the motor checks.
+    """What the sizing explorer shows: the sizing, its tension map, the motor checked, the move's profile and the
+    motor checks.
 
     Attributes
     ----------
     sizing : cdpr.SizingResult
+    workspace : cdpr.Workspace
+        The tensions over the frame against the sizing's minimum tension (the figure's map).
     motor : cdpr.MotorSpec
     profile : cdpr.MoveProfile
         Torque and speed of each drum along the move, with the drum inertia.
@@ -69,6 +72,7 @@ class SizingComputation:
     """
 
     sizing: cdpr.SizingResult
+    workspace: cdpr.Workspace
     motor: cdpr.MotorSpec
     profile: cdpr.MoveProfile
     path: cdpr.MotorCheck
@@ -140,8 +144,9 @@ class SizingApp(Explorer):
         self.free_speed_rpm = NumberInput("Free speed (rpm)", 5.0, 2000.0, 1.0,
                                           motor.free_speed / cdpr.units.RAD_PER_S_PER_RPM, "free_speed")
         self.rotor_inertia = NumberInput("Drum inertia (kg m²)", 0.0, 0.05, 0.0005, 0.0, "rotor_inertia")
+        self.grid = grid
         view = FigureView((6.4, 3.0), dpi)
-        self.plot = SizingPlot(view.fig, grid=grid, legend=False)
+        self.plot = SizingPlot(view.fig.subplots(1, 2, width_ratios=[2.0, 1.0]), legend=False)
         self.image = view.image
         groups = [(title, [self.controls[n] for n in names]) for title, names in _GROUPS.items()]
         groups[0][1].append(self.reading)
@@ -169,13 +174,14 @@ class SizingApp(Explorer):
                               "chosen motor")
 
     def compute(self) -> SizingComputation:
-        """Sizing, motor and move profile for the current controls (raises ValueError)."""
+        """Sizing, tension map, motor and move profile for the current controls (raises ValueError)."""
         inp = self.inputs()
         res = cdpr.size_actuators(inp, self.time_law.value)
+        ws = cdpr.feasible_workspace(res.robot, inp.payload, t_min=res.min_tension_required, n=self.grid)
         law, inertia, motor = self.time_law.value, float(self.rotor_inertia.value), self.motor()
         prof = cdpr.move_profile(inp, law, inertia, n=161)
-        return SizingComputation(res, motor, prof, *(cdpr.along_path_check(inp, motor, law, way, inertia)
-                                                     for way in ("forward", "reverse")))
+        return SizingComputation(res, ws, motor, prof, *(cdpr.along_path_check(inp, motor, law, way, inertia)
+                                                         for way in ("forward", "reverse")))
 
     def rows(self, result: SizingComputation) -> list[tuple[str, float, str, str]]:
         res, motor, prof = result.sizing, result.motor, result.profile
@@ -213,7 +219,7 @@ class SizingApp(Explorer):
         axes = (self.plot.ax_frame, self.plot.ax_motor)
         before = [(ax.get_xlim(), ax.get_ylim()) for ax in axes]
         clim = self.plot.image.get_clim()
-        self.plot.update(result.sizing, result.motor, result.profile)
+        self.plot.update(result.sizing, result.workspace, result.motor, result.profile)
         if self.figure.full_draws:  # after the first draw, the limits and the colour scale stay while they fit
             for ax, old in zip(axes, before, strict=True):
                 steady_limits(ax, old)

@@ -9,9 +9,10 @@ JavaScript that swap them when a knob moves. Nothing is interpolated in the
 page and nothing is requested from anywhere: the page works from ``file://``.
 
 The figures of a view share their axes' limits and colour scales (the union
-over its states), so that one state compares with the next; the background
-(axes, ticks, labels) is drawn once and each state's artists are blitted onto
-it, which keeps the precomputation to a fraction of a full draw per state.
+over its states), so that one state compares with the next; the explorer's own ``FigureView``
+draws the background (axes, ticks, labels) once and blits each state's
+artists and colour bars onto it, which keeps the precomputation to a fraction
+of a full draw per state.
 
 The explorers' widgets are built with comms that reach no frontend, so a
 notebook that shows a view stores no widget state and its page loads no
@@ -35,11 +36,10 @@ from typing import Any
 
 import comm
 import numpy as np
-from PIL import Image
 
 import cdpr
 
-from ._layout import _CSS, Explorer, colorbar_axes, data_artists
+from ._layout import _CSS, Explorer, colorbar_axes, colorbar_mappables
 
 __all__ = ["Knob", "StaticState", "StaticView", "static_view", "BOOK_VIEWS", "book_view"]
 
@@ -283,62 +283,32 @@ def _no_frontend() -> Iterator[None]:
 
 
 # ------------------------------------------------------------- figures
-class _Blitter:
-    """Each state's figure on a common background.
+def _common_limits(explorer: Explorer, results: list) -> list[tuple[Any, Callable[..., Any], tuple]]:
+    """(artist, setter, limits) of each plot axis and colour scale of the explorer's figure: the union of its
+    limits over ``results``' redraws."""
+    fig = explorer.figure.fig
+    bars = colorbar_axes(fig)
+    axes = [ax for ax in fig.axes if ax not in bars]
+    kinds = [*((ax, ax.get_xlim, ax.set_xlim) for ax in axes), *((ax, ax.get_ylim, ax.set_ylim) for ax in axes),
+             *((m, m.get_clim, m.set_clim) for m in colorbar_mappables(fig))]
+    spans = [[np.inf, -np.inf] for _ in kinds]
+    for r in results:
+        explorer.redraw(r)
+        for span, (_, get, _) in zip(spans, kinds, strict=True):
+            lo, hi = get()
+            span[:] = [min(span[0], lo), max(span[1], hi)]
+    return [(artist, put, tuple(span)) for span, (artist, _, put) in zip(spans, kinds, strict=True)]
 
-    The axes keep the union of the states' limits; a colour bar follows its state (as in the explorer) and is
-    drawn whole with each state, the rest of the background (axes, ticks, labels) once.
-    """
 
-    def __init__(self, explorer: Explorer, results: list):
-        self.explorer, self.view = explorer, explorer.figure
-        fig = self.view.fig
-        self.bars = colorbar_axes(fig)
-        self.limits = {ax: [np.inf, -np.inf, np.inf, -np.inf] for ax in fig.axes if ax not in self.bars}
-        for r in results:
-            explorer.redraw(r)
-            for ax, lim in self.limits.items():
-                (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
-                lim[:] = [min(lim[0], x0), max(lim[1], x1), min(lim[2], y0), max(lim[3], y1)]
-        self._fix()
-        fig.set_layout_engine("constrained")  # solved anew for these limits' tick labels, then frozen
-        fig.draw_without_rendering()
-        fig.set_layout_engine("none")
-        # The background: no data artist, no colour bar, empty titles (hidden ones would be placed elsewhere).
-        artists = [a for ax in self.limits for a in data_artists(ax) if a is not ax.title] + self.bars
-        shown = [a.get_visible() for a in artists]
-        titles = [ax.title.get_text() for ax in self.limits]
-        for a in artists:
-            a.set_visible(False)
-        for ax in self.limits:
-            ax.title.set_text("")
-        self.view._canvas.draw()
-        self.background = self.view._canvas.copy_from_bbox(fig.bbox)
-        for a, v in zip(artists, shown, strict=True):
-            a.set_visible(v)
-        for ax, text in zip(self.limits, titles, strict=True):
-            ax.title.set_text(text)
-
-    def _fix(self) -> None:
-        for ax, (x0, x1, y0, y1) in self.limits.items():
-            ax.set_xlim(x0, x1)
-            ax.set_ylim(y0, y1)
-
-    def frame(self, result: Any) -> bytes:
-        """The figure of ``result`` (WebP)."""
-        self.explorer.redraw(result)
-        self._fix()
-        canvas, fig = self.view._canvas, self.view.fig
-        canvas.restore_region(self.background)
-        for ax in self.limits:
-            for a in data_artists(ax):
-                ax.draw_artist(a)
-        for ax in self.bars:
-            fig.draw_artist(ax)
-        rgba = Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
-        buf = io.BytesIO()
-        rgba.convert("RGB").save(buf, format="webp", quality=_WEBP_QUALITY, method=4)
-        return buf.getvalue()
+def _frame(explorer: Explorer, result: Any, limits: list[tuple[Any, Callable[..., Any], tuple]]) -> bytes:
+    """The figure of ``result`` (WebP) at the view's common ``limits``, blitted by the explorer's ``FigureView``
+    over its one background."""
+    explorer.redraw(result)
+    for _, put, span in limits:  # the redraw sets limits of its own: the view keeps the common ones
+        put(*span)
+    buf = io.BytesIO()
+    explorer.figure.snapshot().convert("RGB").save(buf, format="webp", quality=_WEBP_QUALITY, method=4)
+    return buf.getvalue()
 
 
 def static_view(make: Callable[..., Explorer], knobs: Sequence[Knob], start: Sequence, fixed: str = "",
@@ -378,14 +348,18 @@ def static_view(make: Callable[..., Explorer], knobs: Sequence[Knob], start: Seq
         table = explorer.output.value if explorer.result is not None else explorer.banner  # no other state's table
         computed.append((values, explorer.result, dict(explorer.numbers), explorer.error, table))
     results = [r for _, r, *_ in computed if r is not None]
-    blit = _Blitter(explorer, results) if results else None
+    limits = _common_limits(explorer, results)
+    if results:
+        for _, put, span in limits:
+            put(*span)
+        explorer.figure.freeze_layout()  # solved for these limits' tick labels
     images: list[bytes] = []
     seen: dict[bytes, int] = {}
     states = []
     for values, result, numbers, error, table in computed:
         index = None
         if result is not None:
-            webp = blit.frame(result)
+            webp = _frame(explorer, result, limits)
             index = seen.setdefault(webp, len(images))
             if index == len(images):
                 images.append(webp)

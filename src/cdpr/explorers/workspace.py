@@ -226,10 +226,13 @@ class WorkspaceApp(Explorer):
         ws, rob = result.workspace, result.robot
         W, H = rob.frame_width, rob.frame_height
         maps = [np.ma.masked_where(~ws.mask, t) for t in (ws.t_left, ws.t_right)]
-        finite = np.concatenate([m.compressed() for m in maps])
-        finite = finite[finite > 0]
-        top = max(float(np.percentile(finite, 99)) if finite.size else 10.0, 1e-9)
-        bottom = min(float(finite.min()) if finite.size else 1.0, 0.5 * top)
+        # The colour scale spans the tensions over the whole frame, up to t_max when it applies: the limits only
+        # grey the map, so a change of t_min keeps the scale (and the saved background).
+        every = np.concatenate([ws.t_left.ravel(), ws.t_right.ravel()])
+        every = every[np.isfinite(every) & (every > 0)]
+        top = ws.t_max if math.isfinite(ws.t_max) else (float(np.percentile(every, 99)) if every.size else 10.0)
+        top = max(top, 1e-9)
+        bottom = min(float(every.min()) if every.size else 1.0, 0.5 * top)
         wanted = (np.log10(bottom), np.log10(top))
         steady = keep_steady(tuple(np.log10(self._images[0].get_clim())), wanted) if self.figure.full_draws else wanted
         clim = (10.0 ** steady[0], 10.0 ** steady[1])
