@@ -6,8 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cdpr.explorers.identification import guess_columns, read_step_csv, step_series
-from cdpr.identification.datafile import ACCEPTED_FORMATS, decode_csv
+from cdpr.identification.datafile import ACCEPTED_FORMATS, decode_csv, guess_columns, read_step_csv, step_series
 
 # 12 samples at 0.01 s, a PWM step from 0 to 50 % at row 3, the encoder counting 0, then 7 per sample.
 GOOD = "# a comment\n\ntime,pwm,counts\n" + "\n".join(

@@ -1,4 +1,4 @@
-"""Tests of ``cdpr.explorers.identification``: the identification explorer (chapter 3.3.1): fit a motor model to the
+"""Tests of ``cdpr.explorers.identification_app``: the identification explorer (chapter 3.3.1): fit a motor model to the
 shipped data or to your own CSV."""
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from explorer_checks import assert_fresh, assert_stale, assert_user_words, visib
 
 import cdpr
 from cdpr.explorers import IdentificationApp, TuningApp
-from cdpr.explorers.identification import model_json, plant_from_json
+from cdpr.explorers.identification_app import model_json, plant_from_json
 
 
 @pytest.fixture(scope="module")

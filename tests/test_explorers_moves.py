@@ -1,5 +1,5 @@
-"""Tests of ``cdpr.explorers.moves``: the moves explorer (chapter 4): a straight move of the Table 1 robot through the
-two motor drives."""
+"""Tests of ``cdpr.explorers.moves_app``: the moves explorer (chapter 4): a straight move of the Table 1 robot
+through the two motor drives."""
 
 from __future__ import annotations
 

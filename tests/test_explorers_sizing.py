@@ -1,5 +1,5 @@
-"""Tests of ``cdpr.explorers.sizing``: the sizing explorer: the paper's §3.1 program (Fig. 7) as an ipywidgets app, also
-served by Voilà."""
+"""Tests of ``cdpr.explorers.sizing_app``: the sizing explorer: the paper's §3.1 program (Fig. 7) as an ipywidgets app,
+also served by Voilà."""
 
 from __future__ import annotations
 

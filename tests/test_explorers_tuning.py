@@ -1,5 +1,5 @@
-"""Tests of ``cdpr.explorers.tuning``: the tuning explorer (chapter 3.3.2): a PID, PI or PD on the motor, its discrete
-closed-loop step."""
+"""Tests of ``cdpr.explorers.tuning_app``: the tuning explorer (chapter 3.3.2): a PID, PI or PD on the motor, its
+discrete closed-loop step."""
 
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ from PIL import Image
 
 import cdpr
 from cdpr.explorers import TuningApp
-from cdpr.explorers.tuning import _GAINS, controller_from_json, controller_json
+from cdpr.explorers.tuning_app import _GAINS, controller_from_json, controller_json
 from references import assert_no_traceback
 
 

@@ -1,4 +1,4 @@
-"""Tests of ``cdpr.explorers.video``, driving the widgets directly (a click is the ipyevents event dict the page
+"""Tests of ``cdpr.explorers.video_app``, driving the widgets directly (a click is the ipyevents event dict the page
 sends): an opened video shows its own first frame and is not tracked until asked; clicks place, re-place and drag
 the points, which snap as :func:`cdpr.video.snap_points` does; "Track" gives :func:`cdpr.video.track`'s path for
 the same calibration; an error clears the numbers and greys the figure until it is fixed."""
@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from cdpr.explorers import VideoApp
-from cdpr.explorers.video import _upload_limit
+from cdpr.explorers.video_app import _upload_limit
 from cdpr.video import (
     VideoReader,
     calibrate,

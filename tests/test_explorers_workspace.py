@@ -1,4 +1,4 @@
-"""Tests of ``cdpr.explorers.workspace``: the workspace explorer (chapter 2.2): the feasible workspace and the two
+"""Tests of ``cdpr.explorers.workspace_app``: the workspace explorer (chapter 2.2): the feasible workspace and the two
 tension maps of a robot."""
 
 from __future__ import annotations

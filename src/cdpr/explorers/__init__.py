@@ -16,13 +16,13 @@ stay greyed under "Not updated: <reason>", until the cause is gone.
   over states the explorer itself computed at build time, with no kernel.
 """
 
-from .identification import IdentificationApp, identification_app
-from .moves import MovesApp, moves_app
-from .sizing import SizingApp, sizing_app
+from .identification_app import IdentificationApp, identification_app
+from .moves_app import MovesApp, moves_app
+from .sizing_app import SizingApp, sizing_app
 from .static import BOOK_VIEWS, Knob, StaticState, StaticView, book_view, static_view
-from .tuning import TuningApp, tuning_app
-from .video import VideoApp, video_app
-from .workspace import WorkspaceApp, workspace_app
+from .tuning_app import TuningApp, tuning_app
+from .video_app import VideoApp, video_app
+from .workspace_app import WorkspaceApp, workspace_app
 
 __all__ = ["SizingApp", "sizing_app", "WorkspaceApp", "workspace_app", "IdentificationApp", "identification_app",
            "TuningApp", "tuning_app", "MovesApp", "moves_app", "VideoApp", "video_app", "book_view", "BOOK_VIEWS",

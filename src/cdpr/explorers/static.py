@@ -388,7 +388,7 @@ def _grid(lo: float, hi: float, n: int, *extra: float) -> tuple:
 
 
 def _sizing() -> StaticView:
-    from .sizing import SizingApp
+    from .sizing_app import SizingApp
     d = cdpr.SizingInput()
     knobs = (Knob("payload", "Payload (kg)", _grid(0.5, 4.0, 15, d.payload), _set("payload")),
              Knob("dimension_factor", "Dimension factor", _grid(1.12, 2.52, 15, d.dimension_factor),
@@ -399,7 +399,7 @@ def _sizing() -> StaticView:
 
 
 def _workspace() -> StaticView:
-    from .workspace import WorkspaceApp
+    from .workspace_app import WorkspaceApp
     mass = cdpr.SizingInput().payload
     weight = mass * cdpr.G
 
@@ -414,7 +414,7 @@ def _workspace() -> StaticView:
 
 
 def _identification() -> StaticView:
-    from .identification import MODELS, IdentificationApp
+    from .identification_app import MODELS, IdentificationApp
     knobs = (Knob("measurement", "Measurement model", tuple(cdpr.MEASUREMENTS), _set_attr("measurement")),
              Knob("model", "Model structure", tuple(MODELS), _set_attr("model")))
     return static_view(IdentificationApp, knobs, ("encoder", "first order"),
@@ -422,7 +422,7 @@ def _identification() -> StaticView:
 
 
 def _tuning() -> StaticView:
-    from .tuning import TuningApp
+    from .tuning_app import TuningApp
     paper = cdpr.paper_gains()["PID"]
 
     def apply(explorer: Explorer, p: Any) -> None:
@@ -435,7 +435,7 @@ def _tuning() -> StaticView:
 
 
 def _moves() -> StaticView:
-    from .moves import MovesApp
+    from .moves_app import MovesApp
     payload = cdpr.SizingInput().payload
     knobs = (Knob("gap", "Right motor late by (s)", _grid(-0.28, 0.28, 15, 0.0), _set("gap")),
              Knob("payload", "Payload (kg)", _grid(0.25, 2.0, 15, payload), _set("payload")))

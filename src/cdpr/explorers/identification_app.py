@@ -158,7 +158,7 @@ class IdentificationApp(Explorer):
     source : ipywidgets.ToggleButtons
         The shipped data or the uploaded file (once one is loaded).
     upload : ipywidgets.FileUpload
-        A CSV (checked by ``cdpr.explorers.identification.read_step_csv``); :meth:`load_csv` does the same
+        A CSV (checked by :func:`cdpr.identification.datafile.read_step_csv`); :meth:`load_csv` does the same
         from text.
     time_column, pwm_column, output_column, output_kind : ipywidgets.Dropdown
     encoder_ppr : NumberInput
