@@ -29,7 +29,6 @@ import ipywidgets as widgets
 import numpy as np
 from matplotlib.figure import Figure
 from scipy.optimize import brentq
-from scipy.signal import lfilter
 
 import cdpr
 from cdpr.units import PAPER_DT
@@ -162,12 +161,6 @@ def controller_from_json(text: str) -> tuple[cdpr.PIDGains, str, float]:
     if doc.get("kind") != _CONTROLLER_KIND or method not in cdpr.PID_METHODS or not dt > 0:
         raise ValueError("not a controller saved by the tuner (its kind, method or sample time is wrong)")
     return gains, method, dt
-
-
-def _with_zeros(tf: ct.TransferFunction) -> tuple[np.ndarray, np.ndarray]:
-    """A discrete SISO ``tf``'s numerator (front-padded to the denominator's length) and denominator, for lfilter."""
-    num, den = np.asarray(tf.num[0][0], float), np.asarray(tf.den[0][0], float)
-    return np.r_[np.zeros(den.size - num.size), num], den
 
 
 class TuningApp(Explorer):
@@ -401,7 +394,7 @@ class TuningApp(Explorer):
             t, y = metrics.t, metrics.y
             ones = np.ones_like(t)
             itae, rel = cdpr.itae(t, y, ones), cdpr.relative_error(y, ones)
-        effort = lfilter(*_with_zeros(controller), 1.0 - y)
+        effort = cdpr.discrete_response(controller, 1.0 - y)  # the controller's output for the step's error
         omega = np.geomspace(1e-2, 0.999 * math.pi / dt, _BODE_POINTS)  # at π/dt itself the phase is ±180°
         response = ct.frequency_response(open_loop, omega)
         phase = np.degrees(np.unwrap(np.asarray(response.phase, float)))
@@ -598,7 +591,7 @@ def _diverging_step(loop: ct.TransferFunction, horizon: float, radius: float) ->
     """Unit step of an unstable discrete ``loop`` (largest pole ``radius`` >= 1) until it diverges or ``horizon`` s."""
     dt = float(loop.dt)
     n = min(int(round(horizon / dt)), max(2, int(math.log(_DIVERGED) / max(math.log(radius), 1e-6))))
-    return dt * np.arange(n), lfilter(*_with_zeros(loop), np.ones(n))
+    return dt * np.arange(n), cdpr.discrete_response(loop, np.ones(n))
 
 
 def tuning_app(**kwargs: Any) -> TuningApp:
