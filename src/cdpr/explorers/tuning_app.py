@@ -464,6 +464,10 @@ class TuningApp(Explorer):
             ax.axhline(v, color="0.6", ls="--", lw=0.8)
         ax.set_xlabel("time (s)")
         ax.set_ylabel("PWM (%)")
+        # in place of titles: texts are drawn over the saved background, a changed title would redraw it all
+        self._step_heading, self._effort_heading = (
+            a.text(0.5, 1.02, " ", transform=a.transAxes, ha="center", va="bottom", fontsize="small")
+            for a in (self._ax_step, self._ax_effort))
         for ax, label in ((self._ax_mag, "gain (dB)"), (self._ax_phase, "phase (°)")):
             ax.set_xscale("log")
             ax.set_ylabel(label)
@@ -500,13 +504,13 @@ class TuningApp(Explorer):
         self._step.set_data(t, y)
         self._ax_step.set_xlim(0.0, t_end)
         _fit_ylim(self._ax_step, y, 0.0, 1.1)
-        self._ax_step.set_title("stable" if result.stable else "UNSTABLE", fontsize="small",
-                                color="k" if result.stable else "#a00")
+        self._step_heading.set_text("stable" if result.stable else "UNSTABLE")
+        self._step_heading.set_color("k" if result.stable else "#a00")
         u = result.effort * float(self.step_size.value)
         self._effort.set_data(t, u)
         self._ax_effort.set_xlim(0.0, t_end)
         _fit_ylim(self._ax_effort, u, -5.0, 5.0)
-        self._ax_effort.set_title(f"PWM for a {self.step_size.value:g}° step", fontsize="small")
+        self._effort_heading.set_text(f"PWM for a {self.step_size.value:g}° step")
         self._draw_bode(result)
         self._pole_marks.set_data(result.poles.real, result.poles.imag)
         reach = max(1.1, 0.5 * math.ceil(2.2 * float(np.max(np.abs(result.poles)))))
