@@ -1,9 +1,14 @@
-"""Checks shared by the explorers' widget tests: the stale mark, and messages in the user's words."""
+"""Checks shared by the explorers' widget tests: the stale mark, messages in the user's words, and the blit."""
 
 from __future__ import annotations
 
 import html
+import io
 import re
+from collections.abc import Callable
+
+import numpy as np
+from PIL import Image
 
 import cdpr
 from cdpr.explorers._layout import NumberInput
@@ -88,3 +93,16 @@ def assert_typed_message(box: NumberInput, typed: float) -> None:
     lo, hi = box.bounds
     assert msg.startswith(box.label) and f"{typed:g}" in msg and f"between {lo:g} and {hi:g}{box.unit}" in msg
     assert "type a value in that range" in msg and not identifiers(msg), msg
+
+
+def assert_blits(app, change: Callable[[], None]) -> None:
+    """After ``change()`` the figure is redrawn over the saved background (no full draw), and a full redraw then
+    gives the same pixels (what changed is drawn: a heading that changed with the data is no title)."""
+    draws = app.figure.full_draws
+    change()
+    assert app.figure.full_draws == draws, "the change redrew the whole figure, not only its data"
+    blitted = np.asarray(Image.open(io.BytesIO(app.figure.image.value)))
+    app.figure._background = None
+    app.figure.render()
+    full = np.asarray(Image.open(io.BytesIO(app.figure.image.value)))
+    assert blitted.shape == full.shape and np.abs(blitted.astype(int) - full).max() <= 1

@@ -8,7 +8,15 @@ import re
 from dataclasses import fields
 
 import pytest
-from explorer_checks import assert_fresh, assert_stale, assert_typed_message, identifiers, labels_in, walk_bounds
+from explorer_checks import (
+    assert_blits,
+    assert_fresh,
+    assert_stale,
+    assert_typed_message,
+    identifiers,
+    labels_in,
+    walk_bounds,
+)
 
 import cdpr
 from cdpr.explorers import SizingApp, sizing_app
@@ -149,3 +157,14 @@ def test_an_error_greys_the_last_result_until_the_inputs_are_fixed():
     box.text.value = 2.0
     assert_fresh(app)
     assert app.numbers["torque"] == cdpr.size_actuators(cdpr.SizingInput(payload=2.0, x_final=0.6)).torque
+
+
+def test_a_new_payload_is_drawn_over_the_saved_background():
+    """The heading says the payload: a text drawn with the data, not a title that would redraw the whole figure."""
+    app = SizingApp(grid=(24, 12), dpi=40)
+
+    def change():
+        app.controls["payload"].value = 0.95 * app.controls["payload"].value  # the limits and colours still fit
+
+    assert_blits(app, change)
+    assert f"payload {app.controls['payload'].value:.3g} kg" in app.plot.headings[0].get_text()

@@ -3,7 +3,6 @@ discrete closed-loop step."""
 
 from __future__ import annotations
 
-import io
 import json
 import math
 import re
@@ -11,8 +10,7 @@ import re
 import control as ct
 import numpy as np
 import pytest
-from explorer_checks import assert_fresh, assert_stale, assert_user_words, visible_text
-from PIL import Image
+from explorer_checks import assert_blits, assert_fresh, assert_stale, assert_user_words, visible_text
 
 import cdpr
 from cdpr.explorers import TuningApp
@@ -263,12 +261,11 @@ def test_every_bad_input_is_said_in_the_users_words():
 def test_the_blitted_figure_is_the_fully_drawn_one():
     """After a change drawn over the saved background, a full redraw gives the same pixels."""
     app = TuningApp(dpi=40)
-    draws = app.figure.full_draws
-    app.gains["P"].value = 0.25  # limits unchanged: only the data artists are drawn, over the saved background
-    assert app.figure.full_draws == draws
-    blitted = np.asarray(Image.open(io.BytesIO(app.figure.image.value)))
-    app.figure._background = None
-    app.figure.render()
-    full = np.asarray(Image.open(io.BytesIO(app.figure.image.value)))
-    assert blitted.shape == full.shape and np.abs(blitted.astype(int) - full).max() <= 1
+
+    def change():
+        app.gains["P"].value = 0.25  # limits unchanged: only the data artists are drawn, over the saved background
+        app.step_size.value = 9.0  # the PWM plot's heading says the step: a text drawn with the data
+
+    assert_blits(app, change)
+    assert app._effort_heading.get_text() == "PWM for a 9° step"
 

@@ -8,7 +8,15 @@ import math
 
 import numpy as np
 import pytest
-from explorer_checks import assert_fresh, assert_stale, assert_typed_message, identifiers, labels_in, walk_bounds
+from explorer_checks import (
+    assert_blits,
+    assert_fresh,
+    assert_stale,
+    assert_typed_message,
+    identifiers,
+    labels_in,
+    walk_bounds,
+)
 from PIL import Image
 
 import cdpr
@@ -127,3 +135,15 @@ def test_a_click_on_a_map_picks_the_point_under_it():
                                                               app.controls["payload"].value)[0])
     app.figure.click(2, 2)  # the figure's corner, outside both maps: nothing changes
     assert (app.controls["x"].value, app.controls["y"].value) != before
+
+
+def test_a_new_minimum_tension_is_drawn_over_the_saved_background():
+    """t_min greys more of the maps; their colour scale (the frame's tensions up to t_max) stays."""
+    app = WorkspaceApp(dpi=40)
+    clim = app._images[0].get_clim()
+
+    def change():
+        app.controls["t_min"].value = 2.0
+
+    assert_blits(app, change)
+    assert app._images[0].get_clim() == clim
