@@ -2,12 +2,17 @@
 
 Run: ``python benchmarks/bench_explorers.py``. Prints medians in milliseconds. Each change sets one
 control (with the app's own recomputation held) and then times ``update(draw=False)`` (the package's
-numbers and the results table) and ``update(draw=True)`` (plus the figure, rendered to PNG).
+numbers and the results table) and ``update(draw=True)`` (plus the figure, rendered to PNG). The budgets
+are checked on the wall time; the machine may be shared, so the load average is printed first and the last
+column gives the figure's median CPU time of this process, which other processes inflate less.
 """
 
 from __future__ import annotations
 
 import itertools
+import os
+import statistics
+import time
 
 from _timing import median_time
 from cdpr.explorers import IdentificationApp, MovesApp, SizingApp, TuningApp, WorkspaceApp
@@ -32,7 +37,7 @@ def _cases():
     ]
 
 
-def _median_ms(app, control, values, draw: bool) -> float:
+def _change(app, control, values, draw: bool):
     cycle = itertools.cycle(values)
 
     def change():
@@ -40,19 +45,36 @@ def _median_ms(app, control, values, draw: bool) -> float:
             control.value = next(cycle)
         app.update(draw=draw)
 
-    return 1e3 * median_time(change, REPEAT)
+    return change
+
+
+def _median_ms(app, control, values, draw: bool) -> float:
+    return 1e3 * median_time(_change(app, control, values, draw), REPEAT)
+
+
+def _median_cpu_ms(app, control, values) -> float:
+    change = _change(app, control, values, True)
+    change()
+    times = []
+    for _ in range(REPEAT):
+        t0 = time.process_time()
+        change()
+        times.append(time.process_time() - t0)
+    return 1e3 * statistics.median(times)
 
 
 def main() -> None:
-    print(f"{'explorer: control changed':46s} {'numbers':>9s} {'+ figure':>9s}   (budgets {COMPUTE_BUDGET_MS:g} ms, "
-          f"{REDRAW_BUDGET_MS:g} ms)")
+    print("load average (1, 5, 15 min): " + ", ".join(f"{v:.2f}" for v in os.getloadavg()))
+    print(f"{'explorer: control changed':46s} {'numbers':>9s} {'+ figure':>9s} {'(CPU)':>9s}   (budgets "
+          f"{COMPUTE_BUDGET_MS:g} ms, {REDRAW_BUDGET_MS:g} ms)")
     for name, app, control, values in _cases():
         numbers = _median_ms(app, control, values, draw=False)
         figure = _median_ms(app, control, values, draw=True)
+        cpu = _median_cpu_ms(app, control, values)
         over = [what for what, t, budget in (("numbers", numbers, COMPUTE_BUDGET_MS),
                                              ("figure", figure, REDRAW_BUDGET_MS)) if t > budget]
         flag = f"   OVER BUDGET: {', '.join(over)}" if over else ""
-        print(f"{name:46s} {numbers:7.2f} ms {figure:7.2f} ms{flag}")
+        print(f"{name:46s} {numbers:7.2f} ms {figure:7.2f} ms {cpu:7.2f} ms{flag}")
 
 
 if __name__ == "__main__":

@@ -277,7 +277,7 @@ class FigureView:
     titles and colour limits; each render restores it and draws on it only the
     data artists (:func:`data_artists`). A heading that changes with the data
     is a text artist, drawn like the data, not a title. The Agg buffer goes to PNG
-    through Pillow at low compression (cheaper than ``savefig``). The book's
+    through Pillow as RGB at low compression (cheaper than ``savefig``). The book's
     static views (:mod:`cdpr.explorers.static`) take each state's picture
     from the same blit (:meth:`snapshot`).
 
@@ -347,7 +347,7 @@ class FigureView:
     def render(self) -> None:
         """Draw the figure and show it."""
         buf = io.BytesIO()
-        self.snapshot().save(buf, format="png", compress_level=1)
+        self.snapshot().convert("RGB").save(buf, format="png", compress_level=1)  # opaque: RGB encodes 2-3× faster
         self.image.value = buf.getvalue()
 
     def locate(self, px: float, py: float) -> tuple[Any, float, float] | None:
