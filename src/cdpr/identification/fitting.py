@@ -41,10 +41,10 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import least_squares
 
 from .._validate import real_array
-from .dc_motor import Motor
 from .measurement import _first_order_response, _is_encoder
+from .motor_model import Motor
 from .stepdata import make_step_data
-from .synthetic import SEED, MotorParameters, NoiseModel
+from .synthetic import SEED, MotorParams, NoiseModel
 
 __all__ = [
     "fit_percent",
@@ -215,6 +215,9 @@ class FirstOrderModel(_FitsData, Motor):
         (``"encoder"``: each sample the mean over its period).
     at_bounds : tuple of str
         Names (of :meth:`parameters`) of the parameters the fit left on a bound of its search.
+    delay_fitted : bool
+        Whether the dead time was fitted (:func:`cdpr.identify_first_order_dead_time`); then :meth:`parameters`
+        includes it.
 
     Examples
     --------
@@ -236,14 +239,18 @@ class FirstOrderModel(_FitsData, Motor):
     dt: float
     measurement: str = "encoder"
     at_bounds: tuple[str, ...] = ()
+    delay_fitted: bool = False
 
     def parameters(self) -> dict[str, Parameter]:
-        """The identified parameters by name: ``"gain"`` (eq. 11's numerator K) and ``"pole"`` (p, 1/s); a
-        :class:`cdpr.DeadTimeModel` adds ``"delay"`` (s)."""
-        return {"gain": Parameter("Gain (eq. 11 numerator)", self.gain, self.gain_std, _GAIN_UNIT,
-                                  "gain" in self.at_bounds),
-                "pole": Parameter("Pole", self.pole, self.pole_std, "1/s",
-                                  "pole" in self.at_bounds or self.pole * self.dt > 1)}
+        """The identified parameters by name: ``"gain"`` (eq. 11's numerator K) and ``"pole"`` (p, 1/s), and
+        ``"delay"`` (s) when it was fitted (:attr:`delay_fitted`)."""
+        out = {"gain": Parameter("Gain (eq. 11 numerator)", self.gain, self.gain_std, _GAIN_UNIT,
+                                 "gain" in self.at_bounds),
+               "pole": Parameter("Pole", self.pole, self.pole_std, "1/s",
+                                 "pole" in self.at_bounds or self.pole * self.dt > 1)}
+        if self.delay_fitted:
+            out["delay"] = Parameter("Dead time", self.delay, self.delay_std, "s", "delay" in self.at_bounds)
+        return out
 
     def __str__(self) -> str:
         """The model in one line: ``K = 17.18, p = 1.933 1/s`` (and the dead time, if any, in ms)."""
@@ -340,7 +347,7 @@ def _names_at(names: Sequence[str], at_bound: NDArray[np.bool_]) -> tuple[str, .
 
 
 def identify_synthetic(noise: NoiseModel | None = None, seed: int = SEED,
-                       motor: MotorParameters | None = None) -> FirstOrderModel:
+                       motor: MotorParams | None = None) -> FirstOrderModel:
     """Regenerate the estimation experiment with ``noise`` and fit one pole to it (°/s per %).
 
     For studies of how the fit depends on the encoder and the noise.
@@ -351,8 +358,8 @@ def identify_synthetic(noise: NoiseModel | None = None, seed: int = SEED,
         Disturbance, jitter and encoder; defaults to ``NoiseModel()``.
     seed : int
         Seed of every random draw.
-    motor : MotorParameters, optional
-        The "true" motor; defaults to ``MotorParameters.from_datasheet()``.
+    motor : MotorParams, optional
+        The "true" motor; defaults to ``MotorParams.from_datasheet()``.
     """
     est = make_step_data(seed, motor, noise).estimation()
     return identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)
