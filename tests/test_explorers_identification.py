@@ -3,9 +3,11 @@ shipped data or to your own CSV."""
 
 from __future__ import annotations
 
+import base64
 import html
 import json
 import math
+import re
 
 import control as ct
 import numpy as np
@@ -14,7 +16,7 @@ from explorer_checks import assert_fresh, assert_stale, assert_user_words, visib
 
 import cdpr
 from cdpr.explorers import IdentificationApp, TuningApp
-from cdpr.explorers.identification_app import model_json, plant_from_json
+from cdpr.identification.datafile import plant_from_json
 
 
 @pytest.fixture(scope="module")
@@ -99,9 +101,16 @@ def test_a_wrong_column_choice_or_a_file_without_a_step_shows_a_message_and_reco
     assert app.numbers == good
 
 
+def _downloaded_model(app) -> str:
+    """The JSON document behind the explorer's download link."""
+    payload = re.search(r"download='cdpr_motor_model.json' class='cdpr-download' href='data:application/json;"
+                        r"base64,([^']+)'", app.output.value).group(1)
+    return base64.b64decode(payload).decode("utf-8")
+
+
 def test_model_json_feeds_the_tuner(estimation):
     ident = IdentificationApp()
-    text = model_json(ident.result)
+    text = _downloaded_model(ident)
     model = cdpr.identify_first_order(estimation.time, estimation.pwm_percent, estimation.speed_deg_s)
     plant, description = plant_from_json(text)
     expected = model.position_tf
@@ -125,7 +134,7 @@ def test_model_json_feeds_the_tuner(estimation):
 def test_identification_shows_the_models_own_description():
     app = IdentificationApp()
     assert html.escape(str(app.result.model)) in app.output.value
-    assert json.loads(model_json(app.result))["description"] == str(app.result.model)
+    assert json.loads(_downloaded_model(app))["description"] == str(app.result.model)
 
 
 def _upload(app, name, data: bytes):

@@ -10,8 +10,9 @@ and :func:`cdpr.identify_second_order`, with the measurement model "encoder"
 (each sample the mean speed over its period) or "instantaneous". Shown: the
 fit over the data, the fit %, each parameter with its standard error (from
 the package's least-squares Jacobian), the residuals, and the model as JSON
-to download; :class:`cdpr.explorers.TuningApp` takes that JSON as its plant
-(:func:`plant_from_json`).
+to download (:func:`cdpr.identification.datafile.model_to_json`);
+:class:`cdpr.explorers.TuningApp` takes that JSON as its plant
+(:func:`cdpr.identification.datafile.plant_from_json`).
 
 A broken file (missing column, a non-number, NaN, non-uniform or decreasing
 time, no step in the PWM) is rejected with a message naming the problem
@@ -23,11 +24,9 @@ from __future__ import annotations
 
 import base64
 import html
-import json
 from dataclasses import dataclass
 from typing import Any
 
-import control as ct
 import ipywidgets as widgets
 import numpy as np
 from matplotlib.figure import Figure
@@ -42,6 +41,7 @@ from ..identification.datafile import (
     StepTable,
     decode_csv,
     guess_columns,
+    model_to_json,
     read_step_csv,
     shipped_series,
     step_series,
@@ -55,8 +55,6 @@ __all__ = [
     "IdentificationApp",
     "IdentificationView",
     "MODELS",
-    "model_json",
-    "plant_from_json",
     "identification_app",
 ]
 
@@ -97,52 +95,6 @@ class IdentificationView:
     def residuals(self) -> np.ndarray:
         """Measured minus simulated speed (°/s)."""
         return self.series.y - self.simulated
-
-
-def model_json(view: IdentificationView) -> str:
-    """The identified model as JSON: velocity transfer function (°/s per PWM %), parameters, fit and provenance."""
-    tf = view.model.tf
-    params = {name: {"value": float(p.value), "standard_error": float(p.standard_error), "unit": p.unit}
-              for name, p in view.model.parameters().items()}
-    doc = {"kind": "cdpr identified motor model", "model": view.model_name, "description": str(view.model),
-           "measurement": view.measurement,
-           "velocity_tf": {"num": [float(c) for c in np.ravel(tf.num[0][0])],
-                           "den": [float(c) for c in np.ravel(tf.den[0][0])],
-                           "input": "PWM %", "output": "speed (°/s)"},
-           "parameters": params, "fit_percent": float(view.model.fit_percent),
-           "sample_time_s": view.series.dt, "data": view.series.source}
-    return json.dumps(doc, indent=1, ensure_ascii=False)
-
-
-def plant_from_json(text: str) -> tuple[ct.TransferFunction, str]:
-    """The position plant (eq. 12's form: the velocity model times an integrator) of a :func:`model_json` document.
-
-    Returns
-    -------
-    plant : control.TransferFunction
-        PWM % → degrees (a dead time, if the model has one, is left out).
-    description : str
-
-    Raises
-    ------
-    ValueError
-        If ``text`` is not such a document.
-    """
-    try:
-        doc = json.loads(text)
-        num, den = doc["velocity_tf"]["num"], doc["velocity_tf"]["den"]
-        coeffs = np.array([*num, *den], dtype=float)
-    except (json.JSONDecodeError, KeyError, TypeError):
-        raise ValueError("not a model saved by the identification explorer (its transfer function is missing "
-                         "or unreadable); download the model there and load that file") from None
-    if not (doc.get("kind") == "cdpr identified motor model" and np.all(np.isfinite(coeffs)) and den and den[0]):
-        raise ValueError("not a model saved by the identification explorer (its kind or its transfer function's "
-                         "coefficients are wrong); download the model there and load that file")
-    plant = ct.tf(num, [*den, 0.0], inputs="PWM %", outputs="angle (°)", name="eq 12")  # velocity × 1/s
-    delay = doc.get("parameters", {}).get("delay", {}).get("value", 0.0)
-    note = f", dead time {delay:.3g} s left out" if delay else ""
-    name, measurement = doc.get("model", "model"), doc.get("measurement", "?")
-    return plant, f"{name} ({measurement}), fit {doc.get('fit_percent', 0):.4g} %{note}, times an integrator"
 
 
 class IdentificationApp(Explorer):
@@ -286,7 +238,8 @@ class IdentificationApp(Explorer):
 
     def notes(self, result: IdentificationView) -> str:
         s = result.series
-        payload = base64.b64encode(model_json(result).encode("utf-8")).decode("ascii")
+        doc = model_to_json(result.model, result.model_name, s.source)
+        payload = base64.b64encode(doc.encode("utf-8")).decode("ascii")
         warnings = "".join(f"<p class='cdpr-warning cdpr-fit-warning'>{html.escape(w.capitalize())}.</p>"
                            for w in fit_warnings(result.model))
         model = f"{html.escape(result.model_name)}: {html.escape(str(result.model))}"

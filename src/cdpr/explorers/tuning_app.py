@@ -33,8 +33,8 @@ from scipy.optimize import brentq
 import cdpr
 from cdpr.units import PAPER_DT
 
+from ..identification.datafile import plant_from_json
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box, keep_steady
-from .identification_app import plant_from_json
 from .where import where_line
 
 __all__ = ["TuningApp", "LoopView", "controller_json", "controller_from_json", "tuning_app"]
@@ -326,7 +326,7 @@ class TuningApp(Explorer):
         ----------
         model_json : str
             The JSON document the identification explorer offers for download
-            (``cdpr.explorers.identification_app.model_json``).
+            (:func:`cdpr.identification.datafile.model_to_json`).
         """
         self.identified, description = plant_from_json(model_json)
         self.model_message.value = f"<span style='font-size:small'>{html.escape(description)}</span>"
