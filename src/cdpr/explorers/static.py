@@ -283,28 +283,26 @@ def _no_frontend() -> Iterator[None]:
 
 
 # ------------------------------------------------------------- figures
-def _common_limits(explorer: Explorer, results: list) -> list[tuple[Any, Callable[..., Any], tuple]]:
-    """(artist, setter, limits) of each plot axis and colour scale of the explorer's figure: the union of its
-    limits over ``results``' redraws."""
+def _common_limits(explorer: Explorer, results: list) -> list[tuple[Callable[..., Any], tuple[float, float]]]:
+    """(setter, limits) of each plot axis and colour scale of the explorer's figure: the union of its limits over
+    ``results``' redraws."""
     fig = explorer.figure.fig
     bars = colorbar_axes(fig)
     axes = [ax for ax in fig.axes if ax not in bars]
-    kinds = [*((ax, ax.get_xlim, ax.set_xlim) for ax in axes), *((ax, ax.get_ylim, ax.set_ylim) for ax in axes),
-             *((m, m.get_clim, m.set_clim) for m in colorbar_mappables(fig))]
-    spans = [[np.inf, -np.inf] for _ in kinds]
+    kinds = [*((ax.get_xlim, ax.set_xlim) for ax in axes), *((ax.get_ylim, ax.set_ylim) for ax in axes),
+             *((m.get_clim, m.set_clim) for m in colorbar_mappables(fig))]
+    spans = [(np.inf, -np.inf)] * len(kinds)
     for r in results:
         explorer.redraw(r)
-        for span, (_, get, _) in zip(spans, kinds, strict=True):
-            lo, hi = get()
-            span[:] = [min(span[0], lo), max(span[1], hi)]
-    return [(artist, put, tuple(span)) for span, (artist, _, put) in zip(spans, kinds, strict=True)]
+        spans = [(min(lo, get()[0]), max(hi, get()[1])) for (lo, hi), (get, _) in zip(spans, kinds, strict=True)]
+    return [(put, span) for span, (_, put) in zip(spans, kinds, strict=True)]
 
 
-def _frame(explorer: Explorer, result: Any, limits: list[tuple[Any, Callable[..., Any], tuple]]) -> bytes:
+def _frame(explorer: Explorer, result: Any, limits: list[tuple[Callable[..., Any], tuple[float, float]]]) -> bytes:
     """The figure of ``result`` (WebP) at the view's common ``limits``, blitted by the explorer's ``FigureView``
     over its one background."""
     explorer.redraw(result)
-    for _, put, span in limits:  # the redraw sets limits of its own: the view keeps the common ones
+    for put, span in limits:  # the redraw sets limits of its own: the view keeps the common ones
         put(*span)
     buf = io.BytesIO()
     explorer.figure.snapshot().convert("RGB").save(buf, format="webp", quality=_WEBP_QUALITY, method=4)
@@ -350,7 +348,7 @@ def static_view(make: Callable[..., Explorer], knobs: Sequence[Knob], start: Seq
     results = [r for _, r, *_ in computed if r is not None]
     limits = _common_limits(explorer, results)
     if results:
-        for _, put, span in limits:
+        for put, span in limits:
             put(*span)
         explorer.figure.freeze_layout()  # solved for these limits' tick labels
     images: list[bytes] = []
