@@ -3,6 +3,7 @@ draws on the axes given and returns them; bad axes are refused with the paramete
 
 from __future__ import annotations
 
+import ast
 import inspect
 
 import matplotlib.pyplot as plt
@@ -12,6 +13,7 @@ import pytest
 import cdpr
 from cdpr import plots
 from cdpr.plots._common import _axes
+from conftest import ROOT
 
 pytestmark = pytest.mark.usefixtures("close_figures")
 
@@ -57,3 +59,13 @@ def test_the_helper_refuses_the_wrong_number_or_kind_of_axes():
         _axes(axs, (1, 1))
     with pytest.raises(TypeError, match="axs must hold matplotlib Axes, got str"):
         _axes(["a", "b"], (1, 2))
+
+
+def test_no_plot_module_imports_a_model_to_run():
+    """The plots import the model subpackages for their types only (under TYPE_CHECKING): they draw records."""
+    runs = []
+    for path in sorted((ROOT / "src" / "cdpr" / "plots").glob("*.py")):
+        for node in ast.parse(path.read_text()).body:  # module level, outside ``if TYPE_CHECKING:``
+            if isinstance(node, ast.ImportFrom) and node.level == 2 and node.module != "units":
+                runs.append(f"{path.name}: from ..{node.module} import {', '.join(a.name for a in node.names)}")
+    assert not runs, runs
