@@ -8,9 +8,16 @@ import json
 import numpy as np
 import pytest
 
-from cdpr.explorers.identification import guess_columns, read_step_csv, step_series
 from cdpr.identification import FirstOrderModel
-from cdpr.identification.datafile import ACCEPTED_FORMATS, decode_csv, model_to_json, plant_from_json
+from cdpr.identification.datafile import (
+    ACCEPTED_FORMATS,
+    decode_csv,
+    guess_columns,
+    model_to_json,
+    plant_from_json,
+    read_step_csv,
+    step_series,
+)
 
 # 12 samples at 0.01 s, a PWM step from 0 to 50 % at row 3, the encoder counting 0, then 7 per sample.
 GOOD = "# a comment\n\ntime,pwm,counts\n" + "\n".join(

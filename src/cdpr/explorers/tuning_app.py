@@ -29,13 +29,12 @@ import ipywidgets as widgets
 import numpy as np
 from matplotlib.figure import Figure
 from scipy.optimize import brentq
-from scipy.signal import lfilter
 
 import cdpr
 from cdpr.units import PAPER_DT
 
+from ..identification.datafile import plant_from_json
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box, keep_steady
-from .identification import plant_from_json
 from .where import where_line
 
 __all__ = ["TuningApp", "LoopView", "controller_json", "controller_from_json", "tuning_app"]
@@ -162,12 +161,6 @@ def controller_from_json(text: str) -> tuple[cdpr.PIDGains, str, float]:
     if doc.get("kind") != _CONTROLLER_KIND or method not in cdpr.PID_METHODS or not dt > 0:
         raise ValueError("not a controller saved by the tuner (its kind, method or sample time is wrong)")
     return gains, method, dt
-
-
-def _with_zeros(tf: ct.TransferFunction) -> tuple[np.ndarray, np.ndarray]:
-    """A discrete SISO ``tf``'s numerator (front-padded to the denominator's length) and denominator, for lfilter."""
-    num, den = np.asarray(tf.num[0][0], float), np.asarray(tf.den[0][0], float)
-    return np.r_[np.zeros(den.size - num.size), num], den
 
 
 class TuningApp(Explorer):
@@ -333,7 +326,7 @@ class TuningApp(Explorer):
         ----------
         model_json : str
             The JSON document the identification explorer offers for download
-            (``cdpr.explorers.identification.model_json``).
+            (:func:`cdpr.identification.datafile.model_to_json`).
         """
         self.identified, description = plant_from_json(model_json)
         self.model_message.value = f"<span style='font-size:small'>{html.escape(description)}</span>"
@@ -401,7 +394,7 @@ class TuningApp(Explorer):
             t, y = metrics.t, metrics.y
             ones = np.ones_like(t)
             itae, rel = cdpr.itae(t, y, ones), cdpr.relative_error(y, ones)
-        effort = lfilter(*_with_zeros(controller), 1.0 - y)
+        effort = cdpr.discrete_response(controller, 1.0 - y)  # the controller's output for the step's error
         omega = np.geomspace(1e-2, 0.999 * math.pi / dt, _BODE_POINTS)  # at π/dt itself the phase is ±180°
         response = ct.frequency_response(open_loop, omega)
         phase = np.degrees(np.unwrap(np.asarray(response.phase, float)))
@@ -471,6 +464,10 @@ class TuningApp(Explorer):
             ax.axhline(v, color="0.6", ls="--", lw=0.8)
         ax.set_xlabel("time (s)")
         ax.set_ylabel("PWM (%)")
+        # in place of titles: texts are drawn over the saved background, a changed title would redraw it all
+        self._step_heading, self._effort_heading = (
+            a.text(0.5, 1.02, " ", transform=a.transAxes, ha="center", va="bottom", fontsize="small")
+            for a in (self._ax_step, self._ax_effort))
         for ax, label in ((self._ax_mag, "gain (dB)"), (self._ax_phase, "phase (°)")):
             ax.set_xscale("log")
             ax.set_ylabel(label)
@@ -507,13 +504,13 @@ class TuningApp(Explorer):
         self._step.set_data(t, y)
         self._ax_step.set_xlim(0.0, t_end)
         _fit_ylim(self._ax_step, y, 0.0, 1.1)
-        self._ax_step.set_title("stable" if result.stable else "UNSTABLE", fontsize="small",
-                                color="k" if result.stable else "#a00")
+        self._step_heading.set_text("stable" if result.stable else "UNSTABLE")
+        self._step_heading.set_color("k" if result.stable else "#a00")
         u = result.effort * float(self.step_size.value)
         self._effort.set_data(t, u)
         self._ax_effort.set_xlim(0.0, t_end)
         _fit_ylim(self._ax_effort, u, -5.0, 5.0)
-        self._ax_effort.set_title(f"PWM for a {self.step_size.value:g}° step", fontsize="small")
+        self._effort_heading.set_text(f"PWM for a {self.step_size.value:g}° step")
         self._draw_bode(result)
         self._pole_marks.set_data(result.poles.real, result.poles.imag)
         reach = max(1.1, 0.5 * math.ceil(2.2 * float(np.max(np.abs(result.poles)))))
@@ -598,7 +595,7 @@ def _diverging_step(loop: ct.TransferFunction, horizon: float, radius: float) ->
     """Unit step of an unstable discrete ``loop`` (largest pole ``radius`` >= 1) until it diverges or ``horizon`` s."""
     dt = float(loop.dt)
     n = min(int(round(horizon / dt)), max(2, int(math.log(_DIVERGED) / max(math.log(radius), 1e-6))))
-    return dt * np.arange(n), lfilter(*_with_zeros(loop), np.ones(n))
+    return dt * np.arange(n), cdpr.discrete_response(loop, np.ones(n))
 
 
 def tuning_app(**kwargs: Any) -> TuningApp:
