@@ -140,7 +140,7 @@ def _calibration(robot: cdpr.Robot, camera: Camera, video: cdpr.video.SyntheticV
     return ok_all
 
 
-def _tracked(robot: cdpr.Robot, camera: Camera, move: cdpr.MoveResult, folder: Path) -> bool:
+def _tracked(robot: cdpr.Robot, camera: Camera, move: cdpr.motion.MoveResult, folder: Path) -> bool:
     print("\n3. The tracked path: 2 s of the horizontal move at 60 fps, corners typed up to 1.5 px off, snapped, "
           "--lens auto")
     video = render_move(folder / "move.mp4", robot, move, camera, duration=2.0, seed=6)

@@ -9,7 +9,7 @@ from _timing import median_time
 
 def main(repeats: int = 15) -> dict[str, float]:
     plant = cdpr.paper_motor().position_tf
-    sig = cdpr.pattern_signal(0.01)
+    sig = cdpr.control.pattern_signal(0.01)
     out = {}
     for name, c in cdpr.paper_controllers().items():
         drive = cdpr.DriveParams(dead_band=0.3, anti_windup=True)

@@ -11,10 +11,10 @@ def main() -> None:
     args = (est.time, est.pwm_percent, est.speed_deg_s)
     cases = {
         "load_step_data (checksum + parse)": cdpr.load_step_data,
-        "make_step_data (simulate both experiments)": cdpr.make_step_data,
+        "make_step_data (simulate both experiments)": cdpr.identification.make_step_data,
         "identify_first_order (target <= 1 s)": lambda: cdpr.identify_first_order(*args),
-        "identify_first_order_dead_time": lambda: cdpr.identify_first_order_dead_time(*args),
-        "identify_second_order": lambda: cdpr.identify_second_order(*args),
+        "identify_first_order_dead_time": lambda: cdpr.identification.identify_first_order_dead_time(*args),
+        "identify_second_order": lambda: cdpr.identification.identify_second_order(*args),
         "chapter 3.3.1 comparisons": lambda: cdpr.report.comparisons.chapter("3.3.1"),
     }
     print(f"{est.time.size} samples in the estimation experiment")

@@ -9,7 +9,7 @@ import itertools
 
 import cdpr
 from _timing import median_time
-from cdpr.explorers import sizing_app
+from cdpr.explorers import SizingApp
 
 REPEAT = 40
 
@@ -23,7 +23,7 @@ def _median_ms(fn) -> float:
 def main() -> None:
     payloads = [1.0 + 0.1 * (i % 7) for i in range(REPEAT)]
     api = _median_ms(lambda i: cdpr.size_actuators(cdpr.SizingInput(payload=payloads[i])))
-    app = sizing_app()
+    app = SizingApp()
 
     def change(i, draw):
         app.controls["payload"].unobserve_all()  # time update() itself, once per change

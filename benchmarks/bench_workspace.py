@@ -26,7 +26,7 @@ def _solve_loop(robot, x, y, mass, t_min, t_max):
     """Per-point reference: A T = [0, m g] solved point by point (eq. 5–6)."""
     W, H = robot.frame_width, robot.frame_height
     w2, h2 = robot.effector_width / 2, robot.effector_height / 2
-    rhs = np.array([0.0, mass * cdpr.GRAVITY])
+    rhs = np.array([0.0, mass * cdpr.model.GRAVITY])
     out = np.empty((x.size, 2))
     ok = np.empty(x.size, dtype=bool)
     for k, (xk, yk) in enumerate(zip(x, y, strict=True)):
@@ -41,7 +41,7 @@ def _solve_loop(robot, x, y, mass, t_min, t_max):
 def main() -> None:
     robot = cdpr.table1_robot()
     mass = cdpr.PAPER.value("sizing_input.payload")
-    t_min = cdpr.PAPER.value("sizing_input.min_tension_factor") * mass * cdpr.GRAVITY
+    t_min = cdpr.PAPER.value("sizing_input.min_tension_factor") * mass * cdpr.model.GRAVITY
     t_max = 30.0
 
     ws = cdpr.feasible_workspace(robot, mass, t_min, t_max, n=N)  # warm-up, and the points to check

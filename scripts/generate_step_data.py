@@ -1,7 +1,7 @@
 """Regenerate data/step_response.csv (SYNTHETIC) and its checksum file.
 
 The "true" motor and noise are cdpr.identification.synthetic's defaults (Table 3 of the paper
-plus documented assumptions); the seed is cdpr.make_step_data's default. Run from the
+plus documented assumptions); the seed is cdpr.identification.make_step_data's default. Run from the
 repository root:  python scripts/generate_step_data.py
 """
 
@@ -12,9 +12,9 @@ from cdpr._data import data_path
 
 
 def main() -> None:
-    path = data_path(cdpr.STEP_DATA_FILE)
-    data = cdpr.make_step_data()
-    digest = cdpr.save_step_data(data, path)
+    path = data_path(cdpr.identification.STEP_DATA_FILE)
+    data = cdpr.identification.make_step_data()
+    digest = cdpr.identification.save_step_data(data, path)
     print(f"wrote {path} ({path.stat().st_size} bytes), seed {data.metadata['seed']}")
     print(f"sha256 {digest}")
 

@@ -17,7 +17,8 @@ from cdpr.explorers._layout import NumberInput
 PARAMETERS = ("payload", "mass", "gap", "duration", "start", "end", "diameter", "reading", "x", "y")
 #: Names a message must not cite: the package's public names with an underscore, and parameter names the
 #: package's own messages used to cite.
-_KNOWN = {n for n in cdpr.__all__ if "_" in n} | {
+_KNOWN = {n for sub in (cdpr.model, cdpr.sizing, cdpr.identification, cdpr.control, cdpr.motion, cdpr.report)
+          for n in sub.__all__ if "_" in n} | {
     "dt", "settling_time_target", "fastest_controller", "pi_settling_bound", "tune_controller", "pid_tf",
     "velocity_tf", "num", "den", "output_kind", "encoder_ppr", "forward_euler", "backward_euler"}
 _QUOTED = re.compile(r"'[^']*'|`[^`]*`|\"[^\"]*\"|“[^”]*”")  # the user's own names, examples of what to write

@@ -149,7 +149,7 @@ def simulate_linear(controller, plant, t, reference) -> np.ndarray:
     """Position at ``t`` of ``feedback(ss(C) · c2d(ss(G), dt, "zoh"), 1)`` driven by ``reference``.
 
     Both factors as state space: a transfer-function product loses ~1e-9 to rounding on 10 s loops.
-    ``plant`` is a continuous transfer function (or anything with ``position_tf``, e.g. ``cdpr.Motor``).
+    ``plant`` is a continuous transfer function (or anything with ``position_tf``, e.g. ``cdpr.identification.Motor``).
     """
     dt = float(controller.dt)
     plant = getattr(plant, "position_tf", plant)
@@ -241,14 +241,14 @@ def quasi_static_end_percent(move, backdrive_factor=1.0, arrival="lifting", mass
     robot = cdpr.table1_robot()
     l_start = np.array(cdpr.inverse_kinematics(robot, *move.start))
     l_end = np.array(cdpr.inverse_kinematics(robot, *move.end))
-    tau_start = np.array(cdpr.drum_load_torques(robot, *move.start, mass))
+    tau_start = np.array(cdpr.model.drum_load_torques(robot, *move.start, mass))
     lowers = l_end > l_start
     edge = np.where(lowers, backdrive_factor, 1.0)
     start = {"lifting": np.ones(2), "lowering": np.full(2, backdrive_factor), "continuing": edge,
              "reversing": np.where(lowers, 1.0, backdrive_factor)}[arrival]
 
     def residual(pose):
-        tau = np.array(cdpr.drum_load_torques(robot, *pose, mass))
+        tau = np.array(cdpr.model.drum_load_torques(robot, *pose, mass))
         extra = np.radians(100 * (edge * tau - start * tau_start) / (stall * p))
         return np.array(cdpr.inverse_kinematics(robot, *pose)) - l_end - robot.pulley_radius * extra
 

@@ -78,7 +78,7 @@ def test_torque_and_power_proportional_to_payload(payload):
     assert res.speed == pytest.approx(base.speed, rel=1e-12)
 
 
-@pytest.mark.parametrize("law", cdpr.TIME_LAWS)
+@pytest.mark.parametrize("law", cdpr.model.TIME_LAWS)
 @pytest.mark.parametrize("radius", [0.01, 0.03, 0.1])
 def test_speed_inversely_proportional_to_pulley_radius(law, radius):
     base = cdpr.size_actuators(time_law=law)
@@ -87,7 +87,7 @@ def test_speed_inversely_proportional_to_pulley_radius(law, radius):
     assert res.torque / radius == pytest.approx(base.torque / DEFAULT.pulley_radius, rel=1e-9)
 
 
-@pytest.mark.parametrize("law", cdpr.TIME_LAWS)
+@pytest.mark.parametrize("law", cdpr.model.TIME_LAWS)
 @pytest.mark.parametrize("move_time", [0.25, 2.0, 7.0])
 def test_speed_inversely_proportional_to_move_time(law, move_time):
     base = cdpr.size_actuators(time_law=law)

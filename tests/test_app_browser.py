@@ -107,7 +107,7 @@ def test_workspace_area_follows_t_min(pages):
     p = pages["workspace"]
     p.type_value("t-min", 5)
     rob = cdpr.table1_robot()
-    expected = cdpr.feasible_workspace(rob, cdpr.payload_mass(), t_min=5.0, t_max=30.0, n=(160, 80)).area
+    expected = cdpr.feasible_workspace(rob, cdpr.model.payload_mass(), t_min=5.0, t_max=30.0, n=(160, 80)).area
     assert p.settled("area", expected) == pytest.approx(expected, rel=1e-12)
     p.check_clean()
 
@@ -146,7 +146,7 @@ def test_tuning_pd_preset_and_out_of_range_gain(pages):
     p = pages["tuning"]
     p.page.locator(".cdpr-structure button", has_text="PD").click()
     p.page.locator(".cdpr-preset").click()
-    ref = cdpr.loop_metrics(cdpr.paper_controllers()["PD"], cdpr.paper_motor().position_tf, horizon=6.0)
+    ref = cdpr.control.loop_metrics(cdpr.paper_controllers()["PD"], cdpr.paper_motor().position_tf, horizon=6.0)
     assert p.settled("settling-time", ref.settling_time) == ref.settling_time
     p.page.wait_for_function("g => document.querySelector('.cdpr-output').textContent.includes('P = ' + g)",
                              arg=f"{cdpr.paper_gains()['PD'].P:.4g}")
@@ -162,7 +162,7 @@ def test_moves_payload_changes_the_deviation(pages):
     p.type_value("payload", 0.5)
     rob = cdpr.table1_robot()
     m = cdpr.paper_moves(rob)["horizontal"]
-    ref = cdpr.simulate_move(rob, m.start, m.end, cdpr.MOVE_DURATION, mass=0.5)
+    ref = cdpr.simulate_move(rob, m.start, m.end, cdpr.motion.MOVE_DURATION, mass=0.5)
     assert p.settled("max-deviation", 1e3 * ref.max_deviation) == pytest.approx(1e3 * ref.max_deviation, rel=1e-9)
     p.check_clean()
 
@@ -231,7 +231,7 @@ def test_a_click_on_the_workspace_map_picks_the_point(pages):
                              arg=before)
     x, y = (float(p.page.input_value(f".cdpr-{n} .cdpr-value input")) for n in ("x", "y"))
     rob = cdpr.table1_robot()
-    tl = float(cdpr.cable_tensions(rob, x, y, cdpr.payload_mass())[0])
+    tl = float(cdpr.cable_tensions(rob, x, y, cdpr.model.payload_mass())[0])
     assert p.settled("t-left", tl) == pytest.approx(tl, rel=1e-9)
     shot = p.page.locator(".cdpr-figure").screenshot()
     from PIL import Image

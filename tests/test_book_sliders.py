@@ -63,14 +63,15 @@ def _sizing(payload: float, factor: float) -> dict:
 
 
 def _workspace(factor: float) -> dict:
-    rob, mass = cdpr.table1_robot(), cdpr.payload_mass()
-    ws = cdpr.feasible_workspace(rob, mass, t_min=factor * mass * cdpr.GRAVITY, t_max=30.0, n=(160, 80))
+    rob, mass = cdpr.table1_robot(), cdpr.model.payload_mass()
+    ws = cdpr.feasible_workspace(rob, mass, t_min=factor * mass * cdpr.model.GRAVITY, t_max=30.0, n=(160, 80))
     t_left, t_right = cdpr.cable_tensions(rob, rob.frame_width / 2, rob.frame_height / 2, mass)
     return {"area": ws.area, "t-left": float(t_left), "t-right": float(t_right)}
 
 
-_FITS = {"first order": cdpr.identify_first_order, "first order with dead time": cdpr.identify_first_order_dead_time,
-         "second order": cdpr.identify_second_order}
+_FITS = {"first order": cdpr.identify_first_order,
+         "first order with dead time": cdpr.identification.identify_first_order_dead_time,
+         "second order": cdpr.identification.identify_second_order}
 
 
 def _identification(measurement: str, model: str) -> dict:
@@ -83,17 +84,17 @@ def _identification(measurement: str, model: str) -> dict:
 
 def _tuning(p: float) -> dict:
     paper = cdpr.paper_gains()["PID"]
-    controller = cdpr.pid_tf(cdpr.PIDGains(P=p, I=paper.I, D=paper.D, N=paper.N), cdpr.units.PAPER_DT,
+    controller = cdpr.control.pid_tf(cdpr.PIDGains(P=p, I=paper.I, D=paper.D, N=paper.N), cdpr.units.PAPER_DT,
                              "backward_euler")
-    metrics = cdpr.loop_metrics(controller, cdpr.paper_motor().position_tf, horizon=6.0)
-    radius = float(np.max(np.abs(ct.poles(cdpr.closed_loop(controller, cdpr.paper_motor().position_tf)))))
+    metrics = cdpr.control.loop_metrics(controller, cdpr.paper_motor().position_tf, horizon=6.0)
+    radius = float(np.max(np.abs(ct.poles(cdpr.control.closed_loop(controller, cdpr.paper_motor().position_tf)))))
     return {"settling-time": metrics.settling_time, "overshoot": metrics.overshoot, "pole-radius": radius}
 
 
 def _moves(gap: float, payload: float) -> dict:
     rob = cdpr.table1_robot()
     move = cdpr.paper_moves(rob)["horizontal"]
-    res = cdpr.simulate_move(rob, move.start, move.end, cdpr.MOVE_DURATION, gap=gap, mass=payload, load=True,
+    res = cdpr.simulate_move(rob, move.start, move.end, cdpr.motion.MOVE_DURATION, gap=gap, mass=payload, load=True,
                              time_law="quintic")
     return {"max-deviation": 1e3 * res.max_deviation, "final-error": 1e3 * res.final_error,
             "peak-load-torque": float(np.abs(res.load_torque).max())}

@@ -31,4 +31,4 @@ def test_effects_list():
     assert effects["gravity"].name.startswith("gravity") and "m·a" in effects["effector_inertia"].name
     # m a / m g: the quintic's peak acceleration 10/√3 · L / T² against g
     peak = 10 / math.sqrt(3) * 0.2 / 4
-    assert effects["effector_inertia"].sizes["horizontal"] == pytest.approx(100 * peak / cdpr.GRAVITY)
+    assert effects["effector_inertia"].sizes["horizontal"] == pytest.approx(100 * peak / cdpr.model.GRAVITY)

@@ -29,7 +29,7 @@ def test_table1_defaults_match_the_api(capsys):
     assert out["speed_rpm"] == res.speed_rpm
     assert out["power_W"] == res.power
     assert out["power_hp"] == res.power_hp
-    assert out["motor_path_ok"] is cdpr.path_check(res.input, cdpr.MotorSpec.from_paper(), res.time_law,
+    assert out["motor_path_ok"] is cdpr.sizing.path_check(res.input, cdpr.MotorSpec.from_paper(), res.time_law,
                                                          "forward").ok
 
 
@@ -60,7 +60,7 @@ def test_motor_options(capsys):
     out = _json(capsys, "--stall-torque", "10", "--free-speed-rpm", "300")
     motor = cdpr.MotorSpec(10.0, 300 * cdpr.units.RAD_PER_S_PER_RPM)
     assert out["motor_corner_load"] == pytest.approx(cdpr.size_actuators().corner_check(motor, "motoring").load)
-    assert out["motor_path_load"] == pytest.approx(cdpr.path_check(None, motor, "constant", "forward").load)
+    assert out["motor_path_load"] == pytest.approx(cdpr.sizing.path_check(None, motor, "constant", "forward").load)
     assert out["motor_path_ok"] and out["motor_corner_ok"] and out["motor_rest_load"] == pytest.approx(
         cdpr.size_actuators().torque / 10.0)
 
@@ -71,7 +71,7 @@ def test_motor_verdict_leads_along_the_path(capsys):
     (peak torque with peak speed, lifting) bounds the lift from above."""
     out = _json(capsys)
     motor = cdpr.MotorSpec.from_paper()
-    prof = cdpr.move_profile(cdpr.SizingInput(), "constant")
+    prof = cdpr.sizing.move_profile(cdpr.SizingInput(), "constant")
     tau, om = abs(prof.torque) / motor.stall_torque, abs(prof.speed) / motor.free_speed
     assert prof.torque.min() > 0 and prof.speed.min() >= 0  # pulls in throughout, pays out throughout: a drop
     assert out["motor_path_load"] == pytest.approx((tau - om).max(), rel=1e-12)

@@ -55,7 +55,7 @@ NOTEBOOK_CHAPTERS = {path.stem: _title_chapters(nbformat.read(path, as_version=4
 
 
 @pytest.fixture(scope="module")
-def rows() -> dict[str, cdpr.ComparisonTable]:
+def rows() -> dict[str, cdpr.report.ComparisonTable]:
     return {name: comparisons.chapter(name) for name in comparisons.CHAPTERS}
 
 
@@ -85,7 +85,7 @@ def test_every_chapter_makes_rows_of_its_own(rows):
     assert isinstance(comparisons.CHAPTERS, MappingProxyType)
     for name, table in rows.items():
         assert len(table) > 0, name
-        assert all(isinstance(c, cdpr.Comparison) and c.chapter == name and math.isfinite(c.ours) for c in table)
+        assert all(isinstance(c, cdpr.paper.Comparison) and c.chapter == name and math.isfinite(c.ours) for c in table)
 
 
 def test_labels_are_unique(rows):
@@ -99,7 +99,7 @@ def test_summary_is_the_chapters_concatenated_with_repeats_labelled(rows):
     repeats the first, any other is labelled as compared in 2.3 too; every other row is the chapter's own."""
     concatenated = [c for table in rows.values() for c in table]
     summary = comparisons.summary()
-    assert isinstance(summary, cdpr.ComparisonTable) and cdpr.summary is comparisons.summary
+    assert isinstance(summary, cdpr.report.ComparisonTable) and cdpr.summary is comparisons.summary
     derived, printed = rows["2.3"]
     by_hand = {peak_speed_rpm(h / 2, printed=False): derived.quantity, peak_speed_rpm(h / 2, printed=True):
                printed.quantity}
@@ -157,7 +157,7 @@ def test_a_failing_chapter_names_its_function(monkeypatch):
 
 def test_label_repeats():
     def row(q, paper, ours, chapter, source="Table 2"):
-        return cdpr.Comparison(q, paper, ours, "rpm", source, chapter)
+        return cdpr.paper.Comparison(q, paper, ours, "rpm", source, chapter)
 
     rows = [row("a", 16.7, 17.8, "2.3"), row("b", 16.7, 15.7, "2.3"), row("c", 16.7, 17.8, "3.1"),
             row("d", 16.7, 20.0, "3.1"), row("e", 1.0, 1.0, "3.3.2", "x"), row("f", 1.0, 1.0, "3.3.2", "x")]
@@ -232,7 +232,7 @@ def test_chapter_3_3_1_rows_are_all_calibrations(rows):
     assert enc_pole / inst_pole == pytest.approx(1 + 1.933 * 0.01 / 2, rel=1e-3)
     # every row comes from a stand-in made to land on the paper: all are labelled, none is a result
     assert all(r.calibrated for r in table)
-    assert str(table).count(cdpr.CALIBRATED_LABEL) == 8 and "88.61" in str(table)
+    assert str(table).count(cdpr.report.CALIBRATED_LABEL) == 8 and "88.61" in str(table)
 
 
 def test_chapter_3_3_2_settling_times_are_python_controls(rows):
@@ -249,7 +249,7 @@ def test_chapter_3_3_3_is_table5_simulated(rows):
     """Each loop on the pattern by an explicit saturated, quantised loop (references.saturated_drive), then eq. 13
     (∫ t |e| dt, trapezoids) and eq. 14 (100/N Σ |e / r| over the samples with |r| above 1 % of its largest) by
     hand."""
-    sig = cdpr.pattern_signal(0.01)
+    sig = cdpr.control.pattern_signal(0.01)
     itae, rel = {}, {}
     for name, c in cdpr.paper_controllers().items():
         e = saturated_drive(c, cdpr.paper_motor().position_tf, sig.t, sig.r) - sig.r
@@ -268,7 +268,7 @@ def test_chapter_3_3_3_is_table5_simulated(rows):
 def test_chapter_3_3_4_is_the_step_gap(rows):
     (c,) = rows["3.3.4"]
     # the motors' linear loops by python-control; quantisation and saturation add a creep of a few samples
-    linear = python_control_gap(*cdpr.motor_pair().motors)
+    linear = python_control_gap(*cdpr.control.motor_pair().motors)
     assert linear <= c.ours <= linear + 0.03 and c.paper == cdpr.PAPER.value("synchronisation.max_step_gap")
     assert c.calibrated and c.paper_printed == "0.2"  # the spread is an assumption picked to give a gap this size
     assert sum("gap of two motors" in s.quantity for s in comparisons.summary()) == 1
@@ -285,7 +285,7 @@ def _linear_deviation_percent(robot, move):
     pd, plant = cdpr.paper_controllers()["PD"], cdpr.paper_motor().position_tf
     q_sim = np.stack([simulate_linear(pd, plant, t, np.degrees(qi)) for qi in q])
     xs, ys = cdpr.forward_kinematics(robot, *(l0 + robot.pulley_radius * np.radians(q_sim)))
-    return 100 * cdpr.path_distance(xs, ys, move.start, move.end).max() / move.length
+    return 100 * cdpr.motion.path_distance(xs, ys, move.start, move.end).max() / move.length
 
 
 def test_chapter_4_is_the_horizontal_moves_deviation_under_five_assumptions(rows, robot, moves):
@@ -306,14 +306,14 @@ def test_chapter_4_stretch_row_names_the_diagonal_contradiction(rows, robot, mov
     label = rows["4"][3].quantity
     d = moves["diagonal"]
     res = cdpr.simulate_move(robot, d.start, d.end, load=False)
-    pct = 100 * cdpr.stretch_share(robot, res).combined / res.length
+    pct = 100 * cdpr.motion.stretch_share(robot, res).combined / res.length
     assert f"diagonal move at {pct:.1f} %" in label
     assert pct > cdpr.PAPER.value("trajectories.max_deviation_percent")
     assert "contradicts the paper" in label
 
 
 def test_chapter_4_only_the_motor_pair_row_is_calibrated(rows):
-    """The pair's spread is calibrated to §3.3.4's 0.2 s gap (cdpr.motor_pair), so that row says so."""
+    """The pair's spread is calibrated to §3.3.4's 0.2 s gap (cdpr.control.motor_pair), so that row says so."""
     comps = rows["4"]
     assert [c.calibrated for c in comps] == [False, False, True, False, False, False]
     assert "calibrated" in comps[2].quantity
@@ -353,14 +353,14 @@ def test_chapter_5_is_our_optimisation_beside_the_papers_k(rows):
 
 
 def test_only_the_paper_reading_gets_all_three_outputs_within_1_5_percent():
-    rows = cdpr.reading_comparisons()
+    rows = cdpr.report.reading_comparisons()
     close = {name for (name, _), c in rows.items()
              if all(abs(rows[name, o].ours / rows[name, o].paper - 1) < 0.015 for o in ("torque", "speed", "power"))}
     assert close == {"paper"}
 
 
 def test_reading_comparisons_cover_every_reading_and_output():
-    rows = cdpr.reading_comparisons()
+    rows = cdpr.report.reading_comparisons()
     names = [r.name for r in cdpr.table2_readings()]
     assert list(rows) == [(n, o) for n in names for o in ("torque", "speed", "power")]
     assert rows["paper", "torque"].ours == pytest.approx(PAPER_TAU, rel=1e-9)
@@ -376,10 +376,10 @@ def test_pi_settling_row_is_marked_inferred():
     assert "settling times 1.5 and 4 seconds" in cdpr.PAPER["controllers.settling_times"].source
     rows = [c for c in comparisons.chapter("3.3.2") if "settling time" in c.quantity]
     flagged = {c.quantity.split()[0] for c in rows if c.paper_inferred}
-    assert flagged == {"PI"} == set(cdpr.PAPER_SETTLING_INFERRED)
+    assert flagged == {"PI"} == set(cdpr.control.PAPER_SETTLING_INFERRED)
     pi = next(c for c in rows if c.paper_inferred)
     assert pi.paper == 4.0
-    cells = cdpr.ComparisonTable(rows).rows()
+    cells = cdpr.report.ComparisonTable(rows).rows()
     assert [cell[1].endswith("(inferred)") for cell in cells] == [c.paper_inferred for c in rows]
 
 

@@ -42,7 +42,7 @@ def test_optimum_matches_brute_force(grid, payload, f, limit, binding):
     assert opt.torque <= opt.torque_limit * (1 + 1e-9)
 
 
-@pytest.mark.parametrize("reading", cdpr.SIZING_READINGS)
+@pytest.mark.parametrize("reading", cdpr.sizing.SIZING_READINGS)
 def test_corner_limit_is_the_motor_line_at_the_peak_speed(reading):
     """Brute force over k: the corner point's motoring load τ/τ_s + ω/ω_0 (Table 3: 1.42 N·m, 150 rpm) ≤ 1.
 

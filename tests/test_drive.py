@@ -59,7 +59,7 @@ def test_anti_windup_reduces_pid_overshoot_under_saturation():
     t = np.arange(0, 20.0, 0.01)
     r = np.full_like(t, 30.0)
     g = cdpr.PIDGains(P=0.3, I=0.3, D=0.1, N=100.0)
-    c = cdpr.pid_tf(g, 0.01)
+    c = cdpr.control.pid_tf(g, 0.01)
     wind = cdpr.simulate_drive(c, PLANT, t, r, cdpr.DriveParams(u_limit=5.0))
     aw = cdpr.simulate_drive(c, PLANT, t, r, cdpr.DriveParams(u_limit=5.0, anti_windup=True))
     assert np.max(aw.y) < np.max(wind.y)
@@ -85,9 +85,9 @@ def test_bad_simulation_inputs():
     with pytest.raises(ValueError, match="plant must"):
         cdpr.simulate_drive(CTRLS["PD"], CTRLS["PI"], t, np.ones(t.size))
     with pytest.raises(ValueError, match="gain must"):
-        cdpr.Motor(-1.0, 1.0)
+        cdpr.identification.Motor(-1.0, 1.0)
     with pytest.raises(ValueError, match="pole must"):
-        cdpr.Motor(1.0, 0.0)
+        cdpr.identification.Motor(1.0, 0.0)
 
 
 def test_higher_order_plant_takes_the_general_path_exactly():
@@ -103,7 +103,7 @@ def test_higher_order_plant_takes_the_general_path_exactly():
 @pytest.mark.parametrize("name", ["PID", "PI", "PD"])
 def test_saturated_quantised_drive_agrees_with_an_explicit_loop(name):
     """The default drive (100 % saturation, 4480-ppr encoder) on the pattern, against references.saturated_drive."""
-    sig = cdpr.pattern_signal(0.01)
+    sig = cdpr.control.pattern_signal(0.01)
     res = cdpr.simulate_drive(CTRLS[name], PLANT, sig.t, sig.r)
     assert bool(np.abs(res.u_command).max() > 100.0) is (name != "PI")  # the pattern saturates the PID's and PD's input
     np.testing.assert_allclose(res.y, saturated_drive(CTRLS[name], PLANT, sig.t, sig.r), atol=1e-8)

@@ -15,7 +15,7 @@ from references import CORRECTED, DEFAULT, H, W, h, r, w, worst_drop_load
 def test_profile_rates_match_finite_differences_of_the_kinematics():
     """Corrected reading (derived eq. 8): the drum speeds are the time derivative of the cable lengths / r."""
     inp = replace(CORRECTED, x_final=0.2)
-    prof = cdpr.move_profile(inp, n=4001)
+    prof = cdpr.sizing.move_profile(inp, n=4001)
     rob = inp.robot()
     q1, q2 = cdpr.joint_angles(rob, prof.x, prof.y, prof.x[0], prof.y[0])
     for i, q in enumerate((q1, q2)):
@@ -30,7 +30,7 @@ def test_paper_reading_profile_goes_through_the_printed_eq8(law):
     """Paper reading: q̇ = 1/(r L1) [[x - w, y + h - H], [x + w - W, y + h - H]] [ẋ, ẏ] (eq. 8 as printed, by hand),
     L1 = sqrt((x - w/2)² + (H - y - h/2)²); q̈ is its time derivative (finite differences)."""
     inp = replace(DEFAULT, x_final=0.2)
-    prof = cdpr.move_profile(inp, law, n=4001)
+    prof = cdpr.sizing.move_profile(inp, law, n=4001)
     vx, vy = np.gradient(prof.x, prof.t), np.gradient(prof.y, prof.t)
     l1 = np.hypot(prof.x - w / 2, H - prof.y - h / 2) * r
     qd = np.stack([((prof.x - w) * vx + (prof.y + h - H) * vy) / l1,
@@ -45,11 +45,11 @@ def test_paper_reading_profile_goes_through_the_printed_eq8(law):
                          ids=["paper", "corrected"])
 def test_along_path_load_against_the_closed_form(inp, y0, printed):
     motor = cdpr.MotorSpec.from_paper()
-    lift, drop = (cdpr.path_check(inp, motor, direction=d) for d in ("reverse", "forward"))
+    lift, drop = (cdpr.sizing.path_check(inp, motor, direction=d) for d in ("reverse", "forward"))
     assert lift.quadrant == "motoring" and drop.quadrant == "braking"
     assert lift.load == pytest.approx(worst_drop_load(y0, printed, which=0), rel=1e-5)
     assert drop.load == pytest.approx(worst_drop_load(y0, printed, which=1), rel=1e-5)
-    assert cdpr.path_check(inp, motor).load == lift.load  # "both": the worse of the two
+    assert cdpr.sizing.path_check(inp, motor).load == lift.load  # "both": the worse of the two
     # The corner (workspace peak torque with the move's peak speed) bounds the lift from above.
     assert cdpr.size_actuators(inp).corner_check(motor, "motoring").load > lift.load
 
@@ -58,19 +58,19 @@ def test_along_path_referee_values():
     """The referee's numbers at k = 1.42 (paper placement): 0.996 with the printed eq. 8 (the paper reading)."""
     assert worst_drop_load(0.0, True) == pytest.approx(0.996, abs=5e-4)
     assert worst_drop_load(0.0, False) == pytest.approx(1.005, abs=5e-4)
-    assert cdpr.path_check().load == pytest.approx(0.996, abs=5e-4)
+    assert cdpr.sizing.path_check().load == pytest.approx(0.996, abs=5e-4)
 
 
 def test_along_path_direction_is_validated():
     with pytest.raises(ValueError, match="direction"):
-        cdpr.path_check(direction="sideways")
+        cdpr.sizing.path_check(direction="sideways")
 
 
 def test_dynamic_tension_is_newton():
     inp = replace(DEFAULT, x_final=0.1, y_final=0.25, move_time=0.6)
-    prof = cdpr.move_profile(inp, "quintic", n=301)
+    prof = cdpr.sizing.move_profile(inp, "quintic", n=301)
     rob = inp.robot()
-    a, b, d = cdpr.cable_geometry(rob, prof.x, prof.y)
+    a, b, d = cdpr.model.cable_geometry(rob, prof.x, prof.y)
     ul = np.stack([-a, d]) / np.hypot(a, d)
     ur = np.stack([b, d]) / np.hypot(b, d)
     force = ul * prof.tension[:, 0] + ur * prof.tension[:, 1] - [[0.0], [inp.payload * 9.81]]
@@ -81,48 +81,48 @@ def test_dynamic_tension_is_newton():
 
 
 def test_rotor_inertia_adds_minus_j_qddot():
-    p0 = cdpr.move_profile(rotor_inertia=0.0)
-    p1 = cdpr.move_profile(rotor_inertia=0.01)
+    p0 = cdpr.sizing.move_profile(rotor_inertia=0.0)
+    p1 = cdpr.sizing.move_profile(rotor_inertia=0.01)
     np.testing.assert_allclose(p1.torque, p0.torque - 0.01 * p0.acceleration)
 
 
 def test_long_moves_converge_to_static_and_short_ones_slacken():
-    slow = cdpr.dynamic_sizing(move_time=50.0)
+    slow = cdpr.sizing.dynamic_sizing(move_time=50.0)
     assert slow.dynamic_torque == pytest.approx(slow.move_static_torque, rel=1e-3)
     assert slow.static_enough
-    fast = cdpr.dynamic_sizing(move_time=0.2)
+    fast = cdpr.sizing.dynamic_sizing(move_time=0.2)
     assert fast.min_tension < fast.min_tension_required and not fast.static_enough
 
 
 def test_static_sizing_limit_is_the_slack_time_of_the_vertical_drop():
-    t_ok = cdpr.static_sizing_limit()
+    t_ok = cdpr.sizing.static_sizing_limit()
     # Quintic drop of 0.2 m: the peak downward acceleration 10/sqrt(3)·0.2/T² must leave f·g of the weight.
     assert 0.3 < t_ok < 0.4
-    assert cdpr.dynamic_sizing(move_time=t_ok * 1.01).static_enough
-    assert not cdpr.dynamic_sizing(move_time=t_ok * 0.99).static_enough
+    assert cdpr.sizing.dynamic_sizing(move_time=t_ok * 1.01).static_enough
+    assert not cdpr.sizing.dynamic_sizing(move_time=t_ok * 0.99).static_enough
 
 
 def test_horizontal_move_at_the_top_needs_more_than_static_when_fast():
     top = replace(DEFAULT, x_initial=0.35, x_final=0.55, y_initial=0.3, y_final=0.3)
-    fast = cdpr.dynamic_sizing(top, move_time=0.5)
+    fast = cdpr.sizing.dynamic_sizing(top, move_time=0.5)
     assert fast.dynamic_torque > fast.static_torque
-    t_ok = cdpr.static_sizing_limit(top)
-    assert cdpr.dynamic_sizing(top, move_time=t_ok * 1.01).static_enough
+    t_ok = cdpr.sizing.static_sizing_limit(top)
+    assert cdpr.sizing.dynamic_sizing(top, move_time=t_ok * 1.01).static_enough
 
 
 def test_invalid_rotor_inertia():
     with pytest.raises(ValueError, match="rotor_inertia"):
-        cdpr.move_profile(rotor_inertia=-1.0)
+        cdpr.sizing.move_profile(rotor_inertia=-1.0)
 
 
 def test_dynamic_sweep_collects_dynamic_sizing_and_the_limit():
     inp = cdpr.SizingInput()
-    sweep = cdpr.dynamic_sweep(inp, [0.5, 2.0], 1e-3)
+    sweep = cdpr.sizing.dynamic_sweep(inp, [0.5, 2.0], 1e-3)
     for k, tm in enumerate((0.5, 2.0)):
-        ds = cdpr.dynamic_sizing(inp, tm, 1e-3)
+        ds = cdpr.sizing.dynamic_sizing(inp, tm, 1e-3)
         assert sweep.dynamic_torque[k] == ds.dynamic_torque and sweep.move_static_torque[k] == ds.move_static_torque
     assert sweep.static_torque == cdpr.size_actuators(inp).torque
-    assert sweep.limit == cdpr.static_sizing_limit(inp, 1e-3)
+    assert sweep.limit == cdpr.sizing.static_sizing_limit(inp, 1e-3)
 
 
 def test_table3_verdicts_along_the_path_and_at_the_corner():
@@ -132,8 +132,8 @@ def test_table3_verdicts_along_the_path_and_at_the_corner():
     motor = cdpr.MotorSpec.from_paper()
     for law in ("constant", "quintic"):
         for direction in ("forward", "reverse"):
-            assert cdpr.path_check(DEFAULT, motor, law, direction).ok
-            assert not cdpr.path_check(CORRECTED, motor, law, direction).ok
+            assert cdpr.sizing.path_check(DEFAULT, motor, law, direction).ok
+            assert not cdpr.sizing.path_check(CORRECTED, motor, law, direction).ok
     assert not cdpr.size_actuators(DEFAULT).corner_check(motor, "motoring").ok
     assert 1.3741 / 1.42 + 16.7119 / 150 > 1 > 1.3741 / 1.42 - 16.7119 / 150
 
@@ -144,10 +144,10 @@ def test_motor_checks_gathers_the_four_conventions_by_hand():
     motor = cdpr.MotorSpec.from_paper()
     res = cdpr.size_actuators()
     chk = cdpr.motor_checks(res, motor)
-    prof = cdpr.move_profile(res.input, "constant")
+    prof = cdpr.sizing.move_profile(res.input, "constant")
     tau, om = abs(prof.torque) / motor.stall_torque, abs(prof.speed) / motor.free_speed
     assert (chk.path.load, chk.reverse.load) == (pytest.approx((tau - om).max()), pytest.approx((tau + om).max()))
     assert chk.path.quadrant == "braking" and chk.reverse.quadrant == "motoring"
     assert chk.corner.load == pytest.approx(res.torque / motor.stall_torque + res.speed / motor.free_speed)
     assert chk.rest == pytest.approx(res.torque / motor.stall_torque) and chk.rest_ok is (chk.rest <= 1.0)
-    assert set(cdpr.MotorChecks.LABELS) == {"path", "reverse", "corner", "rest"}
+    assert set(cdpr.sizing.MotorChecks.LABELS) == {"path", "reverse", "corner", "rest"}

@@ -51,7 +51,7 @@ def test_mismatched_lengths_raise():
 
 
 def test_pattern_signal_segments():
-    p = cdpr.pattern_signal(0.01, amplitude=30.0)
+    p = cdpr.control.pattern_signal(0.01, amplitude=30.0)
     assert p.t[-1] == pytest.approx(30.0) and np.allclose(np.diff(p.t), 0.01)
     at = {tt: p.r[int(round(tt / 0.01))] for tt in (1.0, 4.5, 14.5, 19.5, 24.0, 28.0)}
     assert at[1.0] == 0.0
@@ -60,16 +60,16 @@ def test_pattern_signal_segments():
     assert at[24.0] == 30.0 and at[28.0] == 0.0
     assert [s[:3] for s in p.step_times()] == [(22.0, 0.0, 30.0), (26.0, 30.0, 0.0)]
     with pytest.raises(ValueError, match="amplitude"):
-        cdpr.pattern_signal(amplitude=-1)
+        cdpr.control.pattern_signal(amplitude=-1)
     with pytest.raises(ValueError, match="dt"):
-        cdpr.pattern_signal(dt=0)
+        cdpr.control.pattern_signal(dt=0)
 
 
 def test_simulated_table5_ranks_pd_first():
     perf = cdpr.evaluate_controllers(cdpr.paper_controllers(), cdpr.paper_motor().position_tf)
-    assert cdpr.ranking(perf)[0] == "PD"
-    assert cdpr.ranking(perf, "relative_error")[0] == "PD"
+    assert cdpr.control.ranking(perf)[0] == "PD"
+    assert cdpr.control.ranking(perf, "relative_error")[0] == "PD"
     with pytest.raises(ValueError, match="metric"):
-        cdpr.ranking(perf, "ise")
+        cdpr.control.ranking(perf, "ise")
 
 

@@ -29,8 +29,8 @@ def test_identification_numbers_equal_the_api_for_each_model(estimation):
     app = IdentificationApp()
     d = estimation
     for model, fn in (("first order", cdpr.identify_first_order),
-                      ("first order with dead time", cdpr.identify_first_order_dead_time),
-                      ("second order", cdpr.identify_second_order)):
+                      ("first order with dead time", cdpr.identification.identify_first_order_dead_time),
+                      ("second order", cdpr.identification.identify_second_order)):
         for measurement in ("encoder", "instantaneous"):
             app.model.value, app.measurement.value = model, measurement
             ref = fn(d.time, d.pwm_percent, d.speed_deg_s, measurement=measurement)
@@ -122,7 +122,7 @@ def test_model_json_feeds_the_tuner(estimation):
     tuner.use_model(text)
     assert tuner.plant_choice.value == "identified model"
     gains = cdpr.paper_gains()["PID"]
-    ref = cdpr.loop_metrics(cdpr.pid_tf(gains), expected, horizon=tuner.horizon.value)
+    ref = cdpr.control.loop_metrics(cdpr.control.pid_tf(gains), expected, horizon=tuner.horizon.value)
     assert tuner.numbers["settling_time"] == ref.settling_time
     assert tuner.numbers["overshoot"] == ref.overshoot
     with pytest.raises(ValueError, match="not a model"):
@@ -192,11 +192,12 @@ def test_a_fit_run_to_its_bound_is_flagged():
     t = np.arange(300) * 0.01
     u = np.where(t < 0.5, 0.0, 60.0)
     y = ct.forced_response(ct.c2d(ct.tf([25.0], [1.0, 3.0]), 0.01), t, u).outputs
-    m = cdpr.identify_second_order(t, u, y, measurement="instantaneous")
+    m = cdpr.identification.identify_second_order(t, u, y, measurement="instantaneous")
     p = m.parameters()["second_pole"]
     assert not p.determined
     assert p.at_limit or p.standard_error > p.value
-    assert cdpr.fit_warnings(m) == ("the data do not determine the fast pole: the first-order model is enough",)
+    assert cdpr.identification.fit_warnings(m) == (
+        "the data do not determine the fast pole: the first-order model is enough",)
     assert math.isclose(m.pole, 3.0, rel_tol=1e-3)
 
 

@@ -19,12 +19,12 @@ from explorer_checks import (
 )
 
 import cdpr
-from cdpr.explorers import SizingApp, sizing_app
+from cdpr.explorers import SizingApp
 
 
 @pytest.fixture(scope="module")
 def app():
-    return sizing_app()
+    return SizingApp()
 
 
 def _shown(app, css):
@@ -37,7 +37,7 @@ def test_a_control_for_every_table1_input(app):
     assert isinstance(app, SizingApp)
     assert SizingApp is cdpr.explorers.SizingApp
     assert set(app.controls) | {"reading"} == {f.name for f in fields(cdpr.SizingInput)}
-    assert app.reading.options == cdpr.SIZING_READINGS and app.reading.value == cdpr.SizingInput().reading
+    assert app.reading.options == cdpr.sizing.SIZING_READINGS and app.reading.value == cdpr.SizingInput().reading
     for name, w in app.controls.items():
         assert w.value == pytest.approx(getattr(cdpr.SizingInput(), name))
         assert f"cdpr-{name.replace('_', '-')}" in w._dom_classes
@@ -58,7 +58,7 @@ def test_table1_numbers_equal_the_api(app):
 
 
 def test_reading_switch_gives_the_api_numbers_of_that_reading():
-    app = sizing_app()
+    app = SizingApp()
     app.reading.value = "corrected"
     res = cdpr.size_actuators(cdpr.SizingInput(reading="corrected"))
     assert _shown(app, "cdpr-torque")[0] == res.torque
@@ -67,7 +67,7 @@ def test_reading_switch_gives_the_api_numbers_of_that_reading():
 
 
 def test_typed_value_box_follows_the_slider_and_rejects_out_of_range():
-    app = sizing_app()
+    app = SizingApp()
     box = app.controls["payload"]
     box.text.value = 2.5  # typed in range: taken
     assert box.value == box.slider.value == 2.5
@@ -90,10 +90,10 @@ def test_changing_payload_time_law_and_motor_updates(app):
     assert _shown(app, "cdpr-speed")[0] == res.speed
     motor = cdpr.MotorSpec(5.0, app.free_speed_rpm.value * cdpr.units.RAD_PER_S_PER_RPM)
     assert _shown(app, "cdpr-corner-load")[0] == pytest.approx(res.corner_check(motor, "motoring").load)
-    path = cdpr.path_check(inp, motor, "quintic", "forward")
+    path = cdpr.sizing.path_check(inp, motor, "quintic", "forward")
     assert _shown(app, "cdpr-path-load")[0] == pytest.approx(path.load)
     app.rotor_inertia.value = 0.01
-    prof = cdpr.move_profile(inp, "quintic", 0.01, n=161)
+    prof = cdpr.sizing.move_profile(inp, "quintic", 0.01, n=161)
     assert _shown(app, "cdpr-dynamic-torque")[0] == pytest.approx(abs(prof.torque).max())
 
 
@@ -103,7 +103,7 @@ def test_changing_payload_time_law_and_motor_updates(app):
     ("dimension_factor", 1.05, "'Dimension factor' must be > "),
 ])
 def test_infeasible_input_shows_a_message_then_recovers(name, value, needle):
-    app = sizing_app()
+    app = SizingApp()
     good = app.output.value
     app.controls[name].value = value
     assert app.result is None and needle in app.error and name not in app.error  # the label, not the parameter
@@ -117,11 +117,11 @@ def test_verdict_leads_along_the_path_and_names_each_convention():
     """The profile's torque pulls cable in and its speed counts paying out: the drop lowers the payload, so along
     the path the motor brakes (|τ|/τ_s - |ω|/ω_0, by hand here) and run backwards it motors (|τ|/τ_s + |ω|/ω_0);
     the corner (peak torque with peak speed) is shown as the lifting bound, named, after the along-path verdict."""
-    app = sizing_app()
+    app = SizingApp()
     m = re.search(r"class='cdpr-path-quadrant'>(\w+)<", app.output.value)
     assert m and m.group(1) == "braking"
     motor = cdpr.MotorSpec.from_paper()
-    prof = cdpr.move_profile(cdpr.SizingInput(), app.time_law.value)
+    prof = cdpr.sizing.move_profile(cdpr.SizingInput(), app.time_law.value)
     tau, om = abs(prof.torque) / motor.stall_torque, abs(prof.speed) / motor.free_speed
     assert _shown(app, "cdpr-path-load")[0] == pytest.approx((tau - om).max(), rel=1e-12)
     assert _shown(app, "cdpr-reverse-load")[0] == pytest.approx((tau + om).max(), rel=1e-12)
@@ -134,7 +134,7 @@ def test_verdict_leads_along_the_path_and_names_each_convention():
 
 
 def test_every_refusal_names_the_fields_in_the_users_words():
-    app = sizing_app()
+    app = SizingApp()
     refused = walk_bounds(app)
     assert {name for name, _, _ in refused} >= {"x_final", "y_final", "dimension_factor", "min_tension_factor"}
     for name, value, msg in refused:
@@ -144,7 +144,7 @@ def test_every_refusal_names_the_fields_in_the_users_words():
 
 
 def test_an_error_greys_the_last_result_until_the_inputs_are_fixed():
-    app = sizing_app()
+    app = SizingApp()
     png = app.image.value
     app.controls["x_final"].value = 2.5  # beyond the 0.9 m desired workspace
     assert_stale(app, "'X final (m)' must be", "Workspace length (m)")

@@ -34,13 +34,13 @@ def test_each_state_shows_the_package_numbers(view):
     paper = cdpr.paper_gains()["PID"]
     for p in (0.2, 40.0):
         for dt in (0.01, 0.02):
-            controller = cdpr.pid_tf(cdpr.PIDGains(P=p, I=paper.I, D=paper.D, N=paper.N), dt, "backward_euler")
-            loop = cdpr.closed_loop(controller, cdpr.paper_motor().position_tf)
+            controller = cdpr.control.pid_tf(cdpr.PIDGains(P=p, I=paper.I, D=paper.D, N=paper.N), dt, "backward_euler")
+            loop = cdpr.control.closed_loop(controller, cdpr.paper_motor().position_tf)
             poles = np.roots(np.asarray(loop.den[0][0], float))
             state = view.state(p, dt)
             assert state.numbers["pole_radius"] == pytest.approx(float(np.max(np.abs(poles))), rel=1e-9)
             if np.max(np.abs(poles)) < 1:
-                metrics = cdpr.loop_metrics(controller, cdpr.paper_motor().position_tf, horizon=6.0)
+                metrics = cdpr.control.loop_metrics(controller, cdpr.paper_motor().position_tf, horizon=6.0)
                 assert state.numbers["settling_time"] == pytest.approx(metrics.settling_time, rel=1e-12)
             else:
                 assert "settling_time" not in state.numbers

@@ -20,7 +20,7 @@ from references import assert_no_traceback
 
 def _step(controller, plant, horizon):
     t = np.arange(0.0, horizon, controller.dt)
-    return t, ct.step_response(cdpr.closed_loop(controller, plant), T=t).outputs
+    return t, ct.step_response(cdpr.control.closed_loop(controller, plant), T=t).outputs
 
 
 @pytest.mark.parametrize("structure", ["PID", "PI", "PD"])
@@ -29,8 +29,8 @@ def test_tuning_table4_preset_equals_the_api(structure):
     app.structure.value = structure
     app.preset.click()
     gains = cdpr.paper_gains()[structure]
-    ctrl = cdpr.pid_tf(gains)
-    ref = cdpr.loop_metrics(ctrl, cdpr.paper_motor().position_tf, horizon=app.horizon.value)
+    ctrl = cdpr.control.pid_tf(gains)
+    ref = cdpr.control.loop_metrics(ctrl, cdpr.paper_motor().position_tf, horizon=app.horizon.value)
     for name in ("settling_time", "overshoot", "rise_time", "damping"):
         assert app.numbers[name] == getattr(ref, name)
     t, y = _step(ctrl, cdpr.paper_motor().position_tf, app.horizon.value)  # python-control's own step response
@@ -43,8 +43,8 @@ def test_tuning_table4_preset_equals_the_api(structure):
 def test_tuning_method_and_sample_time_change_the_loop():
     app = TuningApp()
     app.method.value, app.dt.value = "tustin", 0.02
-    ref = cdpr.loop_metrics(cdpr.pid_tf(cdpr.paper_gains()["PID"], 0.02, "tustin"), cdpr.paper_motor().position_tf,
-                            horizon=app.horizon.value)
+    ref = cdpr.control.loop_metrics(cdpr.control.pid_tf(cdpr.paper_gains()["PID"], 0.02, "tustin"),
+                                    cdpr.paper_motor().position_tf, horizon=app.horizon.value)
     assert app.numbers["settling_time"] == ref.settling_time and app.numbers["damping"] == ref.damping
 
 
@@ -81,7 +81,7 @@ def test_unstable_loop_warns_and_bad_discretisation_is_said_in_the_inputs_words(
     app.gains["P"].value = 3.0
     assert app.result is not None and not app.result.stable
     assert "Unstable" in app.output.value and "settling_time" not in app.numbers
-    loop = cdpr.closed_loop(cdpr.pid_tf(app.controller_gains(), 0.1), cdpr.paper_motor().position_tf)
+    loop = cdpr.control.closed_loop(cdpr.control.pid_tf(app.controller_gains(), 0.1), cdpr.paper_motor().position_tf)
     assert app.numbers["pole_radius"] == pytest.approx(np.max(np.abs(ct.poles(loop))), rel=1e-12)
     assert app.numbers["pole_radius"] > 1
     assert_no_traceback(app)
@@ -89,7 +89,7 @@ def test_unstable_loop_warns_and_bad_discretisation_is_said_in_the_inputs_words(
     # Table 4's N = 285 rad/s: N dt = 2.85, and forward Euler's filter pole 1 - N dt = -1.85 lies outside |z| = 1
     assert app.result is None and "2.85" in app.error and "below 200 rad/s" in app.error
     with pytest.raises(ValueError, match="derivative filter unstable"):  # the package agrees
-        cdpr.pid_tf(app.controller_gains(), 0.01, "forward_euler")
+        cdpr.control.pid_tf(app.controller_gains(), 0.01, "forward_euler")
     assert_user_words(app.output.value, "N, filter")
     assert_user_words(app.output.value, "Discretisation")
     assert_stale(app, "Cannot build this loop", "N, filter")  # the last figure, its "stable" title, greyed
@@ -225,9 +225,9 @@ def test_the_exported_controller_loads_back_and_its_difference_equation_runs():
 
 def test_difference_equation_by_hand():
     """Backward Euler PI, P + I dt z/(z - 1): u[k] = u[k-1] + (P + I dt) e[k] - P e[k-1]."""
-    assert cdpr.difference_equation(cdpr.pid_tf(cdpr.PIDGains(P=0.5, I=4.0), 0.05)) == \
+    assert cdpr.control.difference_equation(cdpr.control.pid_tf(cdpr.PIDGains(P=0.5, I=4.0), 0.05)) == \
         "u[k] = u[k-1] + 0.7 e[k] - 0.5 e[k-1]"
-    assert cdpr.difference_equation(cdpr.pid_tf(cdpr.PIDGains(P=0.3), 0.01)) == "u[k] = 0.3 e[k]"
+    assert cdpr.control.difference_equation(cdpr.control.pid_tf(cdpr.PIDGains(P=0.3), 0.01)) == "u[k] = 0.3 e[k]"
 
 
 def _messages(app):

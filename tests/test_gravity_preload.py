@@ -22,8 +22,8 @@ def _hand_load_range(move, mass=1.0, n=201):
     y = move.start[1] + s * (move.end[1] - move.start[1])
     w, h, big_w, big_h = ROBOT.effector_width, ROBOT.effector_height, ROBOT.frame_width, ROBOT.frame_height
     a, b, d = x - w / 2, big_w - x - w / 2, big_h - y - h / 2
-    left = mass * cdpr.GRAVITY * b * np.hypot(a, d) / (d * (big_w - w))
-    right = mass * cdpr.GRAVITY * a * np.hypot(b, d) / (d * (big_w - w))
+    left = mass * cdpr.model.GRAVITY * b * np.hypot(a, d) / (d * (big_w - w))
+    right = mass * cdpr.model.GRAVITY * a * np.hypot(b, d) / (d * (big_w - w))
     tau = ROBOT.pulley_radius * np.concatenate([left, right])
     return tau.min(), tau.max()
 
@@ -55,7 +55,7 @@ def test_the_gravity_preload_never_reverses_along_the_loaded_moves():
 def test_holding_current_and_heat_by_hand():
     """Table 3: k_t = 1.42 N·m / 5 A = 0.284 N·m/A, R = 12 V / 5 A = 2.4 Ω; holding 1.0725 N·m takes
     1.0725 / 0.284 = 3.776 A and 2.4 × 3.776² = 34.2 W."""
-    motor = cdpr.MotorParams.from_datasheet()
+    motor = cdpr.identification.MotorParams.from_datasheet()
     assert motor.holding_current(1.0725) == pytest.approx(1.0725 / 0.284, rel=1e-12)
     assert motor.holding_current(-1.0725) == pytest.approx(3.7764, abs=1e-4)
     assert motor.holding_power(1.0725) == pytest.approx(2.4 * (1.0725 / 0.284) ** 2, rel=1e-12)
@@ -73,7 +73,7 @@ def test_the_vertical_stretch_row_both_is_below_drive_alone_because_the_sag_is_a
     x, y = res.simulated
     beyond = np.maximum(y - move.end[1], 0.0)
     hand = np.hypot(x - move.end[0], beyond).max()
-    share = cdpr.stretch_share(ROBOT, res)
+    share = cdpr.motion.stretch_share(ROBOT, res)
     assert share.drive == pytest.approx(max(hand, np.abs(x - move.end[0]).max()), rel=1e-6)
     assert share.combined < 1e-9 < share.drive
     assert share.displacement > 0.01
@@ -83,8 +83,8 @@ def test_braking_past_stall_needs_more_than_the_stall_current():
     """Chapter 3.1's caveat: on the braking side the line allows τ_s (1 + |ω|/ω_0) (closed form), and with torque
     = k i through the stall point (5 A at 1.42 N·m) that takes 5 (1 + |ω|/ω_0) A > 5 A; the corrected reading's
     hand static torque (references.CORR_TAU, above the stall torque) needs more than 5 A just to hold."""
-    motor, datasheet = cdpr.MotorSpec.from_paper(), cdpr.MotorParams.from_datasheet()
-    drop = cdpr.path_check(cdpr.SizingInput(), motor, "constant", "forward")
+    motor, datasheet = cdpr.MotorSpec.from_paper(), cdpr.identification.MotorParams.from_datasheet()
+    drop = cdpr.sizing.path_check(cdpr.SizingInput(), motor, "constant", "forward")
     assert drop.quadrant == "braking"
     omega_0 = 150 * 2 * math.pi / 60
     assert drop.torque_available == pytest.approx(1.42 * (1 + abs(drop.speed) / omega_0), rel=1e-9)

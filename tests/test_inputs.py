@@ -14,7 +14,7 @@ from references import CORRECTED, DEFAULT, W, h
 
 
 def test_reading_is_validated_and_one_argument_away():
-    assert cdpr.SIZING_READINGS == ("paper", "corrected")
+    assert cdpr.sizing.SIZING_READINGS == ("paper", "corrected")
     assert replace(DEFAULT, reading="corrected") == cdpr.SizingInput(reading="corrected")
     with pytest.raises(ValueError, match=r"reading must be one of 'paper', 'corrected', got 'ours'"):
         cdpr.SizingInput(reading="ours")

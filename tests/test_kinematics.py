@@ -91,7 +91,7 @@ def test_forward_kinematics_raises_for_unreachable_scalar_lengths(lengths):
 
 
 def test_quintic_straight_path_rests_at_both_ends():
-    (x, y), (vx, vy), _ = cdpr.straight_path((0.0, 0.0), (0.3, 0.1), 2.0, np.array([0.0, 1.0, 2.0]), "quintic")
+    (x, y), (vx, vy), _ = cdpr.model.straight_path((0.0, 0.0), (0.3, 0.1), 2.0, np.array([0.0, 1.0, 2.0]), "quintic")
     np.testing.assert_allclose([x[-1], y[-1]], [0.3, 0.1])
     np.testing.assert_allclose([vx[0], vx[-1], vy[0], vy[-1]], 0.0)
     assert vx[1] == pytest.approx(0.3 / 2.0 * 30 / 16)
@@ -99,17 +99,17 @@ def test_quintic_straight_path_rests_at_both_ends():
 
 def test_straight_path_rejects_an_unknown_time_law():
     with pytest.raises(ValueError, match="time_law must be one of 'constant', 'quintic'"):
-        cdpr.straight_path((0, 0), (1, 1), 1.0, 0.5, "cubic")
+        cdpr.model.straight_path((0, 0), (1, 1), 1.0, 0.5, "cubic")
 
 
 def test_straight_path_rejects_a_non_positive_duration():
     with pytest.raises(ValueError, match=r"duration must be a finite number > 0 \(s\)"):
-        cdpr.straight_path((0, 0), (1, 1), 0.0, 0.5)
+        cdpr.model.straight_path((0, 0), (1, 1), 0.0, 0.5)
 
 
 def test_printed_eq8_by_hand_at_a_pose():
     robot = cdpr.Robot(2.0, 1.0, 0.2, 0.1, 0.05)
-    jp = cdpr.printed_inverse_jacobian(robot, 0.7, 0.45)  # L1 = hypot(0.6, 0.5), y + h - H = -0.45
+    jp = cdpr.model.printed_inverse_jacobian(robot, 0.7, 0.45)  # L1 = hypot(0.6, 0.5), y + h - H = -0.45
     l1r = math.hypot(0.6, 0.5) * 0.05
     np.testing.assert_allclose(jp, [[0.5 / l1r, -0.45 / l1r], [-1.1 / l1r, -0.45 / l1r]], rtol=1e-12)
 

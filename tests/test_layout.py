@@ -34,10 +34,15 @@ def _imports(path):
                 yield package, target, alias.name
 
 
-def test_every_subpackage_exists_and_feeds_the_top_level():
+def test_every_subpackage_exists_and_the_top_level_is_drawn_from_them():
+    """The top level holds the subpackages and a few of their names (the paper's entry points), nothing of its own."""
+    names = set()
     for sub in SUBPACKAGES:
         module = importlib.import_module(f"cdpr.{sub}")
-        assert set(module.__all__) <= set(cdpr.__all__), sub
+        assert sub in cdpr.__all__ and module.__all__, sub
+        names |= set(module.__all__)
+    own = {n for n in cdpr.__all__ if not inspect.ismodule(getattr(cdpr, n))}
+    assert own <= names | set(cdpr.paper.__all__), sorted(own - names - set(cdpr.paper.__all__))
 
 
 @pytest.mark.parametrize("path", MODULES, ids=_dotted)

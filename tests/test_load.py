@@ -35,13 +35,13 @@ def test_drum_load_at_the_axis_of_symmetry_by_hand():
     d = ROBOT.frame_height - (y + 0.5 * ROBOT.effector_height)
     length = math.hypot(0.5 * s, d)
     tension = m * 9.81 * length / (2 * d)
-    np.testing.assert_allclose(cdpr.drum_load_torques(ROBOT, x, y, m), [tension * 0.05] * 2, rtol=1e-12)
+    np.testing.assert_allclose(cdpr.model.drum_load_torques(ROBOT, x, y, m), [tension * 0.05] * 2, rtol=1e-12)
     ax = 0.4
-    tl, tr = cdpr.drum_load_torques(ROBOT, x, y, m, ax=ax)
+    tl, tr = cdpr.model.drum_load_torques(ROBOT, x, y, m, ax=ax)
     assert (tr - tl) / 0.05 * (0.5 * s) / length == pytest.approx(m * ax, rel=1e-12)
     assert (tl + tr) / 0.05 * d / length == pytest.approx(m * 9.81, rel=1e-12)
     # an upward acceleration scales the weight: m (g + ay)
-    np.testing.assert_allclose(cdpr.drum_load_torques(ROBOT, x, y, m, ay=0.19),
+    np.testing.assert_allclose(cdpr.model.drum_load_torques(ROBOT, x, y, m, ay=0.19),
                                [tension * 0.05 * (9.81 + 0.19) / 9.81] * 2, rtol=1e-12)
 
 
@@ -49,7 +49,7 @@ def test_the_papers_moves_load_the_drums_as_the_issue_states():
     """Issue 12: 0.49–1.07 N·m per drum along the three moves at their desired poses (1 kg, Table 1 robot)."""
     moves = cdpr.paper_moves(ROBOT)
     s = np.linspace(0.0, 1.0, 201)
-    tau = np.concatenate([np.ravel(cdpr.drum_load_torques(ROBOT, m.start[0] + s * (m.end[0] - m.start[0]),
+    tau = np.concatenate([np.ravel(cdpr.model.drum_load_torques(ROBOT, m.start[0] + s * (m.end[0] - m.start[0]),
                                                           m.start[1] + s * (m.end[1] - m.start[1]), 1.0))
                           for m in moves.values()])
     assert tau.min() == pytest.approx(0.49, abs=0.005) and tau.max() == pytest.approx(1.07, abs=0.005)
@@ -76,13 +76,13 @@ def test_the_float_load_of_the_inner_loop_is_the_hand_statics():
     ll, lr = cdpr.inverse_kinematics(ROBOT, x, y)
     got = np.array([load_torques_at_lengths(ROBOT, a, b, 0.3, 9.81 - 0.2) for a, b in zip(ll, lr, strict=True)])
     np.testing.assert_allclose(got, ref, rtol=1e-9)
-    np.testing.assert_allclose(np.transpose(cdpr.drum_load_torques(ROBOT, x, y, 1.0, 0.3, -0.2)), ref, rtol=1e-10)
+    np.testing.assert_allclose(np.transpose(cdpr.model.drum_load_torques(ROBOT, x, y, 1.0, 0.3, -0.2)), ref, rtol=1e-10)
     with pytest.raises(ValueError, match="close no pose"):
         load_torques_at_lengths(ROBOT, 0.01, 1.2, 0.0, 9.81)
 
 
 def test_sizing_load_is_the_hand_statics_of_its_path():
-    prof = cdpr.move_profile(cdpr.SizingInput(), "quintic", n=51)
+    prof = cdpr.sizing.move_profile(cdpr.SizingInput(), "quintic", n=51)
     acc = np.gradient(np.gradient(np.stack([prof.x, prof.y]), prof.t, axis=1), prof.t, axis=1)
     tau = np.array([_hand_drum_torques(x, y, 1.0, ax, ay)
                     for x, y, ax, ay in zip(prof.x, prof.y, *acc, strict=True)])
@@ -92,11 +92,11 @@ def test_sizing_load_is_the_hand_statics_of_its_path():
 
 def test_load_input_and_model_inertia_by_hand():
     """100 % PWM holds the stall torque; J = τ_stall / (100 K) with K in rad/s² per % (17.18 °/s²)."""
-    assert float(cdpr.load_input(TAU_STALL)) == pytest.approx(100.0)
-    assert float(cdpr.load_input(0.71)) == pytest.approx(50.0)
-    assert cdpr.model_inertia() == pytest.approx(TAU_STALL / (100 * K * math.pi / 180), rel=1e-12)
+    assert float(cdpr.identification.load_input(TAU_STALL)) == pytest.approx(100.0)
+    assert float(cdpr.identification.load_input(0.71)) == pytest.approx(50.0)
+    assert cdpr.identification.model_inertia() == pytest.approx(TAU_STALL / (100 * K * math.pi / 180), rel=1e-12)
     with pytest.raises(ValueError, match="stall_torque"):
-        cdpr.load_input(1.0, stall_torque=0.0)
+        cdpr.identification.load_input(1.0, stall_torque=0.0)
 
 
 def test_load_line_is_the_torque_speed_line():
@@ -107,7 +107,7 @@ def test_load_line_is_the_torque_speed_line():
     """
     t = np.arange(0.0, 8.0, 0.01)
     for u, tau in ((100.0, 0.0), (100.0, 0.71), (60.0, 0.3)):
-        y = ct.forced_response(ct.ss(cdpr.paper_motor().tf), t, u - cdpr.load_input(tau)).outputs
+        y = ct.forced_response(ct.ss(cdpr.paper_motor().tf), t, u - cdpr.identification.load_input(tau)).outputs
         line = 900.0 * (u / 100 - tau / TAU_STALL)
         assert y[-1] == pytest.approx(line, rel=0.013)
         assert y[-1] == pytest.approx(K / POLE * (u - 100 * tau / TAU_STALL), rel=1e-5)
@@ -215,7 +215,7 @@ def test_loaded_vertical_move_against_one_drive_with_the_vectorised_load(moves):
     res = cdpr.simulate_move(ROBOT, m.start, m.end)
     deg = 180 / math.pi
     l0 = cdpr.inverse_kinematics(ROBOT, *m.start)
-    _, _, ay = cdpr.quintic(m.start[1], m.end[1], cdpr.MOVE_DURATION, res.t)
+    _, _, ay = cdpr.quintic(m.start[1], m.end[1], cdpr.motion.MOVE_DURATION, res.t)
     ay_at = dict(zip(res.t.tolist(), ay.tolist(), strict=True))
     y_start = []
 
@@ -223,9 +223,9 @@ def test_loaded_vertical_move_against_one_drive_with_the_vectorised_load(moves):
         y_start.append(y) if not y_start else None
         q = (y - y_start[0]) / deg
         x, yy = cdpr.forward_kinematics(ROBOT, l0[0] + 0.05 * q, l0[1] + 0.05 * q)
-        return -cdpr.load_input(cdpr.drum_load_torques(ROBOT, x, yy, 1.0, 0.0, ay_at[tk])[0])
+        return -cdpr.identification.load_input(cdpr.model.drum_load_torques(ROBOT, x, yy, 1.0, 0.0, ay_at[tk])[0])
 
-    hold = -float(cdpr.load_input(cdpr.drum_load_torques(ROBOT, *m.start, 1.0)[0]))
+    hold = -float(cdpr.identification.load_input(cdpr.model.drum_load_torques(ROBOT, *m.start, 1.0)[0]))
     run = cdpr.simulate_drive(CTRLS["PD"], PLANT, res.t, res.q_reference[0] * deg, load=load, initial_load=hold)
     np.testing.assert_allclose(res.q_motor[0], (run.y - run.y[0]) / deg, atol=1e-10)
     np.testing.assert_allclose(res.load_torque[0], -run.load / 100 * TAU_STALL, rtol=1e-10)
@@ -237,7 +237,7 @@ def _static_sag_pose(end_lengths, hold_offset, p_guess, gain):
     e(p) = 100 τ(p) / (τ_stall P) degrees of drum (closed form of the PD at rest), solved with scipy.
     """
     def residual(p):
-        tau = np.array(cdpr.drum_load_torques(ROBOT, p[0], p[1], 1.0))
+        tau = np.array(cdpr.model.drum_load_torques(ROBOT, p[0], p[1], 1.0))
         e = np.radians(100 * tau / (TAU_STALL * gain)) - hold_offset
         return np.array(cdpr.inverse_kinematics(ROBOT, *p)) - (end_lengths + 0.05 * e)
     return fsolve(residual, p_guess, xtol=1e-13)
@@ -247,7 +247,7 @@ def _static_sag_pose(end_lengths, hold_offset, p_guess, gain):
 def test_loaded_move_ends_at_the_closed_form_pd_sag(moves, name):
     m = moves[name]
     res = cdpr.simulate_move(ROBOT, m.start, m.end, drive=cdpr.DriveParams.linear(), settle=12.0)
-    tau0 = np.array(cdpr.drum_load_torques(ROBOT, *m.start, 1.0))
+    tau0 = np.array(cdpr.model.drum_load_torques(ROBOT, *m.start, 1.0))
     e0 = np.radians(100 * tau0 / (TAU_STALL * 0.2964))
     pose = _static_sag_pose(np.array(cdpr.inverse_kinematics(ROBOT, *m.end)), e0, np.array(m.end), 0.2964)
     np.testing.assert_allclose(res.simulated[:, -1], pose, atol=1e-7)

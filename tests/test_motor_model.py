@@ -10,9 +10,10 @@ from references import CTRLS
 
 def test_free_speed_input():
     m = cdpr.paper_motor()
-    assert cdpr.free_speed_input() * m.steady_speed_rpm_per_input == pytest.approx(150.0)
+    assert cdpr.identification.free_speed_input() * m.steady_speed_rpm_per_input == pytest.approx(150.0)
     assert m.steady_speed_rpm_per_input == pytest.approx(m.dc_gain / 6)
-    assert cdpr.free_speed_input() == pytest.approx(101.3, abs=0.1)  # degree reading: full PWM ≈ free speed
+    # degree reading: full PWM ≈ free speed
+    assert cdpr.identification.free_speed_input() == pytest.approx(101.3, abs=0.1)
     assert cdpr.DriveParams().quantum == pytest.approx(360 / 4480)
 
 
@@ -27,13 +28,14 @@ def test_the_drive_takes_any_model_with_gain_and_pole():
     a = cdpr.simulate_drive(CTRLS["PD"], fitted, t, r)
     b = cdpr.simulate_drive(CTRLS["PD"], m, t, r)
     np.testing.assert_array_equal(a.y, b.y)
-    assert cdpr.as_motor(fitted) == m and cdpr.as_motor(m) is m
+    assert cdpr.identification.as_motor(fitted) == m and cdpr.identification.as_motor(m) is m
     with pytest.raises(TypeError, match="model must"):
-        cdpr.as_motor(object())
+        cdpr.identification.as_motor(object())
 
 
 def test_one_motor_model_for_eq_11_and_12():
-    """Eq. 12 is eq. 11 times an integrator (python-control's own product), (:attr:`cdpr.Motor.position_tf`)."""
+    """Eq. 12 is eq. 11 times an integrator (python-control's own product),
+    (:attr:`cdpr.identification.Motor.position_tf`)."""
     import control as ct
 
     m = cdpr.paper_motor()

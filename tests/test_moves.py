@@ -18,7 +18,7 @@ def test_paper_moves_have_the_papers_lengths_and_stay_feasible(robot, moves):
         assert move.end[0] - move.start[0] == pytest.approx(geom["dx"])
         assert move.end[1] - move.start[1] == pytest.approx(geom["dy"])
     x_lo, x_hi, y_lo, y_hi = robot.desired_workspace(0.9, 0.3)
-    centre = cdpr.workspace_centre(robot)
+    centre = cdpr.motion.workspace_centre(robot)
     assert centre == pytest.approx((0.5 * robot.frame_width, 0.5 * (y_lo + y_hi)))
     for move in moves.values():
         for x, y in (move.start, move.end):
@@ -27,9 +27,9 @@ def test_paper_moves_have_the_papers_lengths_and_stay_feasible(robot, moves):
 
 
 def test_describe_move(moves):
-    assert cdpr.describe_move(moves["horizontal"]) == "Horizontal move of 200 mm"
-    assert cdpr.describe_move(moves["diagonal"]) == "Diagonal move of 100 mm + 100 mm"
-    assert cdpr.describe_move(cdpr.Move("still", (0.5, 0.1), (0.5, 0.1))) == "Still move of 0 mm"
+    assert cdpr.motion.describe_move(moves["horizontal"]) == "Horizontal move of 200 mm"
+    assert cdpr.motion.describe_move(moves["diagonal"]) == "Diagonal move of 100 mm + 100 mm"
+    assert cdpr.motion.describe_move(cdpr.motion.Move("still", (0.5, 0.1), (0.5, 0.1))) == "Still move of 0 mm"
 
 
 def test_paper_moves_refuse_an_infeasible_robot():
@@ -39,5 +39,5 @@ def test_paper_moves_refuse_an_infeasible_robot():
 
 
 def test_path_distance_of_known_points():
-    d = cdpr.path_distance([0.5, 0.5, -1.0, 3.0], [1.0, 0.0, 0.0, 4.0], (0.0, 0.0), (1.0, 0.0))
+    d = cdpr.motion.path_distance([0.5, 0.5, -1.0, 3.0], [1.0, 0.0, 0.0, 4.0], (0.0, 0.0), (1.0, 0.0))
     np.testing.assert_allclose(d, [1.0, 0.0, 1.0, math.hypot(2.0, 4.0)])

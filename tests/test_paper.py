@@ -56,14 +56,14 @@ def test_comparison_difference():
     c = cdpr.compare("sizing_output.torque", 1.5, chapter="3.1")
     assert c.difference == pytest.approx(1.5 - 1.3741)
     assert c.difference_percent == pytest.approx(100 * (1.5 - 1.3741) / 1.3741)
-    table = cdpr.ComparisonTable([c])
+    table = cdpr.report.ComparisonTable([c])
     assert "1.374" in table._repr_markdown_() and "3.1" in str(table)
 
 
 def test_comparison_table_html_escapes_and_lists_every_row():
     rows = [cdpr.compare("sizing_output.torque", 1.5, "torque <max>", chapter="3.1"),
             cdpr.compare("performance.PD", 9.0, field="ITAE", chapter="3.3.3")]
-    out = cdpr.ComparisonTable(rows)._repr_html_()
+    out = cdpr.report.ComparisonTable(rows)._repr_html_()
     assert out.count("<tr>") == 3
     assert "torque &lt;max&gt;" in out and "<max>" not in out
     assert "+9.2" in out  # (1.5 - 1.3741) / 1.3741
@@ -76,7 +76,7 @@ def test_paper_values_are_shown_with_the_digits_the_paper_prints():
     assert cdpr.PAPER["performance.PID"].text("relative_error") == "32.8871"
     rows = [cdpr.compare(k, v) for k, v in (("sizing_output.speed_rpm", 16.68), ("sizing_output.torque", 1.36),
                                             ("sizing_output.power_hp", 0.003191))]
-    cells = [r[1] for r in cdpr.ComparisonTable(rows).rows()]
+    cells = [r[1] for r in cdpr.report.ComparisonTable(rows).rows()]
     assert cells == ["16.7119", "1.3741", "0.003224"]
 
 
@@ -84,9 +84,11 @@ def test_calibrated_rows_are_labelled():
     rows = [cdpr.compare("identification.fit_percent", 88.76, "fit", calibrated=True),
             cdpr.compare("sizing_output.torque", 1.36, "torque")]
     assert rows[0].calibrated and not rows[1].calibrated
-    cells = [r[cdpr.ComparisonTable.columns.index("Ours is")] for r in cdpr.ComparisonTable(rows).rows()]
-    assert cells == [cdpr.CALIBRATED_LABEL, cdpr.COMPUTED_LABEL] == ["calibrated to the paper", "computed"]
-    assert "calibrated to the paper" in cdpr.ComparisonTable(rows)._repr_html_()
+    table = cdpr.report.ComparisonTable(rows)
+    cells = [r[table.columns.index("Ours is")] for r in table.rows()]
+    labels = [cdpr.report.CALIBRATED_LABEL, cdpr.report.COMPUTED_LABEL]
+    assert cells == labels == ["calibrated to the paper", "computed"]
+    assert "calibrated to the paper" in table._repr_html_()
 
 
 def test_paper_table2_itself_obeys_power_is_torque_times_speed():

@@ -49,7 +49,7 @@ def test_a_phone_video_measured_as_a_person_does(tmp_path, robot, simulated_move
     quality = np.array(tracked.quality)
     hidden = video.hidden > 0.5
     assert hidden.sum() == 4 and (quality[hidden] == "lost").all()  # every hidden frame lost
-    pixel = video.calibration.pixel_size(*cdpr.workspace_centre(robot))
+    pixel = video.calibration.pixel_size(*cdpr.motion.workspace_centre(robot))
     err = np.hypot(tracked.x - video.x, tracked.y - video.y)
     assert not ((quality == "ok") & (err > FALSE_OK_PX * pixel)).any()  # no false "ok"
     seen = video.visible & tracked.found

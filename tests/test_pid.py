@@ -25,7 +25,7 @@ def _python_control_loop(name, dt=0.01):
 @pytest.mark.parametrize("name", ["PID", "PI", "PD"])
 def test_paper_loops_against_python_control_and_the_paper(name):
     info = control.step_info(_python_control_loop(name), T=np.arange(0, 60, 0.01), SettlingTimeThreshold=0.02)
-    m = cdpr.loop_metrics(cdpr.paper_controllers()[name], PLANT)
+    m = cdpr.control.loop_metrics(cdpr.paper_controllers()[name], PLANT)
     assert m.stable and np.all(np.abs(m.poles) < 1)
     assert m.settling_time == pytest.approx(info["SettlingTime"], abs=1e-9)
     assert m.overshoot == pytest.approx(info["Overshoot"], abs=1e-4)
@@ -78,13 +78,13 @@ def test_stable_discretisations_give_the_same_settling(method):
         loop = control.feedback(_python_control_discretised(name, method) * plant, 1)
         assert np.all(np.abs(control.poles(loop)) < 1), name
         info = control.step_info(loop, T=t, SettlingTimeThreshold=0.02)
-        m = cdpr.loop_metrics(c, PLANT)
+        m = cdpr.control.loop_metrics(c, PLANT)
         assert m.stable and m.settling_time == pytest.approx(info["SettlingTime"], abs=0.011), name
         assert info["SettlingTime"] == pytest.approx(INDEPENDENT[name][0], abs=0.03), name
 
 
 def test_backward_euler_reproduces_critically_damped_1p5_s():
-    m = {k: cdpr.loop_metrics(c, PLANT) for k, c in cdpr.paper_controllers().items()}
+    m = {k: cdpr.control.loop_metrics(c, PLANT) for k, c in cdpr.paper_controllers().items()}
     for name in ("PID", "PD"):
         assert m[name].settling_time == pytest.approx(1.5, abs=0.03)
         assert m[name].damping == pytest.approx(1.0, abs=1e-6)
@@ -96,16 +96,16 @@ def test_forward_euler_unstable_for_paper_N():
     with pytest.raises(ValueError, match="N\\*dt"):
         cdpr.paper_controllers(method="forward_euler")
     g = cdpr.paper_gains()["PD"]
-    c = cdpr.pid_tf(g, 0.01, "forward_euler", allow_unstable=True)
+    c = cdpr.control.pid_tf(g, 0.01, "forward_euler", allow_unstable=True)
     assert np.max(np.abs(c.poles())) > 1
-    assert cdpr.filter_pole(g.N, 0.01, "forward_euler") == pytest.approx(1 - g.N * 0.01)
-    assert cdpr.pid_tf(g, 0.001, "forward_euler") is not None  # N dt < 2 is fine
+    assert cdpr.control.filter_pole(g.N, 0.01, "forward_euler") == pytest.approx(1 - g.N * 0.01)
+    assert cdpr.control.pid_tf(g, 0.001, "forward_euler") is not None  # N dt < 2 is fine
 
 
 def test_pid_tf_low_frequency_matches_continuous():
     g = cdpr.PIDGains(P=0.3, I=0.1, D=0.15, N=300.0)
-    for m in cdpr.PID_METHODS:
-        c = cdpr.pid_tf(g, 0.001, m)
+    for m in cdpr.control.PID_METHODS:
+        c = cdpr.control.pid_tf(g, 0.001, m)
         w = 0.5
         z = np.exp(1j * w * 0.001)
         s = 1j * w
@@ -135,18 +135,18 @@ def test_bad_method():
 
 
 def test_settling_factor_and_settling_time():
-    x = cdpr.critically_damped_settling_factor()
+    x = cdpr.control.critically_damped_settling_factor()
     assert (1 + x) * math.exp(-x) == pytest.approx(0.02)
     t = np.linspace(0, 10, 10001)
     y = 1 - np.exp(-t)
-    assert cdpr.settling_time(t, y) == pytest.approx(math.log(50), abs=2e-3)
-    assert cdpr.settling_time(t[:100], y[:100]) == math.inf
+    assert cdpr.control.settling_time(t, y) == pytest.approx(math.log(50), abs=2e-3)
+    assert cdpr.control.settling_time(t[:100], y[:100]) == math.inf
 
 
 @pytest.mark.parametrize("name", ["PID", "PI", "PD"])
 def test_loop_metrics_carry_the_step_python_control_gives(name):
     """LoopResult.t and .y are the unit step of the loop built from python-control alone."""
-    m = cdpr.loop_metrics(cdpr.paper_controllers()[name], PLANT, horizon=8.0)
+    m = cdpr.control.loop_metrics(cdpr.paper_controllers()[name], PLANT, horizon=8.0)
     t = np.arange(0.0, 8.0, 0.01)
     np.testing.assert_allclose(m.t, t, rtol=0, atol=1e-12)
     np.testing.assert_allclose(m.y, control.step_response(_python_control_loop(name), T=t).outputs, atol=1e-9)
@@ -155,5 +155,5 @@ def test_loop_metrics_carry_the_step_python_control_gives(name):
 
 
 def test_paper_settling_targets_are_section_3_3_2s():
-    assert cdpr.paper_settling_targets() == {"PID": 1.5, "PI": 4.0, "PD": 1.5}  # §3.3.2, read by hand
-    assert "inference" in cdpr.paper_settling_targets.__doc__ and cdpr.PAPER_SETTLING_INFERRED == {"PI"}
+    assert cdpr.control.paper_settling_targets() == {"PID": 1.5, "PI": 4.0, "PD": 1.5}  # §3.3.2, read by hand
+    assert "inference" in cdpr.control.paper_settling_targets.__doc__ and cdpr.control.PAPER_SETTLING_INFERRED == {"PI"}

@@ -13,7 +13,7 @@ pytestmark = pytest.mark.usefixtures("close_figures")
 
 
 def test_plot_loop_steps_draws_python_controls_unit_steps():
-    metrics = {name: cdpr.loop_metrics(c, PLANT, horizon=2.0) for name, c in CTRLS.items()}
+    metrics = {name: cdpr.control.loop_metrics(c, PLANT, horizon=2.0) for name, c in CTRLS.items()}
     ax = plots.plot_loop_steps(metrics, t_max=1.5)
     assert ax.get_xlim() == (0.0, 1.5)
     assert_units(ax.get_xlabel(), "s")
@@ -26,7 +26,7 @@ def test_plot_loop_steps_draws_python_controls_unit_steps():
 
 
 def test_plot_filter_methods_draws_each_discretisations_command():
-    steps = cdpr.method_steps(cdpr.paper_gains()["PD"], PLANT)
+    steps = cdpr.control.method_steps(cdpr.paper_gains()["PD"], PLANT)
     axs = plots.plot_filter_methods(steps)
     ax_u, ax_y = axs.flat
     assert_units(ax_u.get_xlabel(), "s")
@@ -46,7 +46,7 @@ def test_plot_filter_methods_draws_each_discretisations_command():
 
 
 def test_plot_pattern_tracking_draws_the_reference_and_each_output():
-    signal = cdpr.pattern_signal(0.01, duration_scale=0.2)
+    signal = cdpr.control.pattern_signal(0.01, duration_scale=0.2)
     results = {"PI": cdpr.simulate_drive(CTRLS["PI"], PLANT, signal.t, signal.r)}
     ax = plots.plot_pattern_tracking(signal, results)
     assert_units(ax.get_xlabel(), "s")
@@ -70,14 +70,14 @@ def test_plot_synchronisation_draws_both_motors_and_names_the_gap():
 
 
 def test_plot_spread_sweep_draws_the_gaps_against_the_scale():
-    sweep = cdpr.spread_sweep([0.0, 1.0])
+    sweep = cdpr.control.spread_sweep([0.0, 1.0])
     ax = plots.plot_spread_sweep(sweep, paper_gap=0.2)
     assert_units(ax.get_ylabel(), "s")
     line = ax.lines[0]
     np.testing.assert_allclose(line.get_xdata(), [0.0, 1.0])
     assert line.get_ydata()[0] == 0.0  # identical motors: no gap
     # the spread of 1 is motor_pair's: between python-control's linear gap and a creep of a few samples
-    linear = python_control_gap(*cdpr.motor_pair().motors)
+    linear = python_control_gap(*cdpr.control.motor_pair().motors)
     assert linear <= line.get_ydata()[1] <= linear + 0.03
 
 

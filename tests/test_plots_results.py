@@ -86,7 +86,7 @@ def test_plot_simulated_move_draws_the_paths_the_deviation_and_the_lag(simulated
 
 def test_plot_gap_sweep_draws_each_moves_deviation_against_the_gap(robot, moves):
     move = moves["horizontal"]
-    sweep = cdpr.gap_sweep(robot, gaps=[0.0, 0.2], moves={"horizontal": move})
+    sweep = cdpr.motion.gap_sweep(robot, gaps=[0.0, 0.2], moves={"horizontal": move})
     ax = plots.plot_gap_sweep(sweep, paper_percent=1.5)
     assert_units(ax.get_xlabel(), "s")
     assert_units(ax.get_ylabel(), "% of move length")
@@ -98,7 +98,7 @@ def test_plot_gap_sweep_draws_each_moves_deviation_against_the_gap(robot, moves)
 
 
 def test_plot_stretch_map_draws_the_magnitude_and_the_arrows(robot, moves):
-    smap = cdpr.stretch_map(robot, 1.0, robot.desired_workspace(0.9, 0.3), n=11)
+    smap = cdpr.model.stretch_map(robot, 1.0, robot.desired_workspace(0.9, 0.3), n=11)
     ax = plots.plot_stretch_map(smap, moves={"horizontal": moves["horizontal"]})
     _assert_mm(ax)
     colourbar = ax.figure.axes[1]
@@ -114,10 +114,10 @@ def test_plot_stretch_map_draws_the_magnitude_and_the_arrows(robot, moves):
 
 
 def test_plot_design_study_draws_the_torque_and_the_feasible_share():
-    sweep = cdpr.design_sweep(dimension_factors=[1.2, 1.42, 2.0], min_tension_factors=[0.0, 0.1, 0.3], n=11)
-    optimum = cdpr.optimal_dimension_factor(torque_limit=1.42)
+    sweep = cdpr.sizing.design_sweep(dimension_factors=[1.2, 1.42, 2.0], min_tension_factors=[0.0, 0.1, 0.3], n=11)
+    optimum = cdpr.sizing.optimal_dimension_factor(torque_limit=1.42)
     fs = np.array([0.1, 0.2])
-    boundary = fs, np.array([cdpr.feasibility_boundary(replace(DEFAULT, min_tension_factor=f)) for f in fs])
+    boundary = fs, np.array([cdpr.sizing.feasibility_boundary(replace(DEFAULT, min_tension_factor=f)) for f in fs])
     axs = plots.plot_design_study(sweep, [optimum], torque_limit=1.42, paper_factor=1.42, boundary=boundary)
     fig = axs.flat[0].figure
     ax_t, ax_s = axs.flat

@@ -24,7 +24,7 @@ def _tension_map(result):
 
 
 def test_sizing_plot_draws_the_frame_the_map_and_the_corner():
-    result, motor, profile = cdpr.size_actuators(), cdpr.MotorSpec.from_paper(), cdpr.move_profile()
+    result, motor, profile = cdpr.size_actuators(), cdpr.MotorSpec.from_paper(), cdpr.sizing.move_profile()
     ws_map = _tension_map(result)
     p = plots.SizingPlot().update(result, ws_map, motor, profile)
     for ax, unit in ((p.ax_frame, "m"), (p.ax_motor, "rad/s")):
@@ -70,7 +70,7 @@ def test_sizing_figure_is_a_sizing_plots_figure():
 
 
 def test_plot_static_vs_dynamic_draws_the_sweep_and_the_static_sizing():
-    sweep = cdpr.dynamic_sweep(None, [0.2, 1.0, 2.0])
+    sweep = cdpr.sizing.dynamic_sweep(None, [0.2, 1.0, 2.0])
     ax = plots.plot_static_vs_dynamic({"drop": sweep})
     assert_units(ax.get_xlabel(), "s")
     assert_units(ax.get_ylabel(), "N m")
@@ -88,7 +88,7 @@ def test_plot_static_vs_dynamic_draws_the_sweep_and_the_static_sizing():
 
 def test_plot_motor_check_draws_the_extended_line_the_points_and_the_paths():
     motor, result = cdpr.MotorSpec.from_paper(), cdpr.size_actuators()
-    profile = cdpr.move_profile()
+    profile = cdpr.sizing.move_profile()
     ax = plots.plot_motor_check(motor, {"corner": (result.torque, result.speed)}, {"drop": profile})
     assert_units(ax.get_xlabel(), "rad/s")
     assert_units(ax.get_ylabel(), "N m")

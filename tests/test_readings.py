@@ -56,7 +56,7 @@ def test_residual_closers_against_the_proportionalities():
     expected = {("effector mass added to the payload", "torque"): m * (ratio_t - 1),
                 ("gravity g", "torque"): g * ratio_t, ("pulley radius", "torque"): r * ratio_t,
                 ("pulley radius", "speed"): r * ratio_w, ("move time", "speed"): 1.0 * ratio_w}
-    closers = cdpr.table2_residual_closers()
+    closers = cdpr.sizing.table2_residual_closers()
     assert {(c.name, c.closes): c.value for c in closers} == pytest.approx(expected, rel=1e-7)
     assert 0.008 < expected["effector mass added to the payload", "torque"] < 0.010  # about 9 g
     for c in closers:

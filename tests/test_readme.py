@@ -31,13 +31,13 @@ def test_readme_counts_and_percentages_are_the_packages():
     n = int(re.search(r"the (\d+) readings tried", block).group(1))
     assert n == len(cdpr.table2_readings())
     mass_g = float(re.search(r"an effector mass of ([\d.]+) g", block).group(1))
-    closer = next(c for c in cdpr.table2_residual_closers() if c.name.startswith("effector mass"))
+    closer = next(c for c in cdpr.sizing.table2_residual_closers() if c.name.startswith("effector mass"))
     assert mass_g == round(1e3 * closer.value, 1)
     pct = float(re.search(r"about (\d+) % more torque than Table 2", block).group(1))
-    corrected = cdpr.reading_comparisons()["corrected", "torque"].difference_percent
+    corrected = cdpr.report.reading_comparisons()["corrected", "torque"].difference_percent
     assert pct == round(corrected)
     within = float(re.search(r"within (\d+) % of Table 2's torque and speed", block).group(1))
-    rows = cdpr.reading_comparisons()
+    rows = cdpr.report.reading_comparisons()
     close = {name for (name, out), c in rows.items() if out != "power"
              and all(abs(rows[name, o].difference_percent) < within for o in ("torque", "speed"))}
     assert close == {"paper"}

@@ -118,12 +118,12 @@ def test_floor_line_placement_puts_the_lowest_centres_at_y_zero():
 def test_desired_workspace_lies_inside_the_frame_and_below_the_pulleys(length, height, fw, fh, excess):
     """For every k above min_dimension_factor the whole effector stays in the frame and below the pulleys."""
     w, h = fw * length, fh * height
-    k = cdpr.min_dimension_factor(length, height, w, h) * (1 + excess)
+    k = cdpr.model.min_dimension_factor(length, height, w, h) * (1 + excess)
     robot = cdpr.Robot.from_workspace(length, height, w, h, k, 0.05)
     x0, x1, y0, y1 = robot.desired_workspace(length, height)
     bx0, bx1, by0, by1 = robot.centre_bounds
     assert y0 == by0 and bx0 < x0 and x1 < bx1 and y1 < by1
-    a, b, d = cdpr.cable_geometry(robot, np.array([x0, x1]), y1)
+    a, b, d = cdpr.model.cable_geometry(robot, np.array([x0, x1]), y1)
     assert (a > 0).all() and (b > 0).all() and d > 0
 
 

@@ -80,4 +80,4 @@ def test_sag_study_consistent_counts_mix():
 def test_sag_readings_are_control_unit_readings_per_revolution():
     """rpm·s = 6°: 360/6 = 60 a revolution; degrees 360; encoder counts the paper's 4480 (eq. 10)."""
     assert [sag._plant_units_per_rev(r) for r in sag.SAG_READINGS] == [60.0, 360.0, 4480.0]
-    assert set(sag.SAG_READINGS.values()) <= set(cdpr.UNIT_READINGS)
+    assert set(sag.SAG_READINGS.values()) <= set(cdpr.control.UNIT_READINGS)

@@ -30,7 +30,7 @@ def test_placement_end_errors_match_the_quasi_static_sag():
 def test_parameter_sweep_scales_the_sag_as_p():
     """Doubling P halves the steady error: the quasi-static end error at P and 2 P, by hand."""
     sens = sensitivity.parameter_sensitivity("P", [1.0, 2.0], ROBOT, directions=("up",))
-    up = sensitivity.move_through(cdpr.workspace_centre(ROBOT), "up")
+    up = sensitivity.move_through(cdpr.motion.workspace_centre(ROBOT), "up")
     for k, f in enumerate((1.0, 2.0)):
         assert sens.end[0, k] == pytest.approx(quasi_static_end_percent(up, p=f * 0.2964), abs=0.2)
     with pytest.raises(ValueError, match="parameter must be one of"):
@@ -66,7 +66,7 @@ def test_horizontal_above_leaves_out_moves_that_could_not_start():
 
 
 def test_transmission_study_lossless_and_spur_ends_match_the_quasi_static_sag():
-    gears = {"lossless": cdpr.Transmission(), "spur": cdpr.Transmission(0.4, 0.4)}
+    gears = {"lossless": cdpr.control.Transmission(), "spur": cdpr.control.Transmission(0.4, 0.4)}
     lossless, spur = backdriving.transmission_study(ROBOT, gears)
     moves = backdriving.reversed_moves(ROBOT)
     assert set(lossless.errors) == {"horizontal", "diagonal", "vertical", "horizontal back", "diagonal back",

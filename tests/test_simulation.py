@@ -107,13 +107,13 @@ def test_point_outside_the_frame_raises(robot):
 
 def test_stretch_share(robot, moves):
     res = cdpr.simulate_move(robot, *(moves["horizontal"].start, moves["horizontal"].end))
-    share = cdpr.stretch_share(robot, res)
+    share = cdpr.motion.stretch_share(robot, res)
     assert share.drive == pytest.approx(res.max_deviation)
     assert share.stretch > 0 and 0 < share.share < 1
     assert share.displacement >= share.stretch
     vertical = cdpr.simulate_move(robot, moves["vertical"].start, moves["vertical"].end, ideal=True)
     # along the axis of symmetry the sag stays on the path
-    assert cdpr.stretch_share(robot, vertical).stretch < 1e-12
+    assert cdpr.motion.stretch_share(robot, vertical).stretch < 1e-12
 
 
 def test_move_result_percentages_and_drum_travel(robot, moves):

@@ -12,15 +12,15 @@ from references import quasi_static_end_percent
 ROBOT = cdpr.table1_robot()
 PLANT = cdpr.paper_motor().position_tf
 P_SLOW = 0.04  # overdamped P loop on eq. 12 (K P < p² / 4): it approaches its rest monotonically
-SPUR = cdpr.Transmission(0.4, 0.4)  # λ = 0.16
+SPUR = cdpr.control.Transmission(0.4, 0.4)  # λ = 0.16
 PAPER_PCT = cdpr.PAPER.value("trajectories.max_deviation_percent")
 HISTORIES = ("lifting", "lowering")
 
 
 @pytest.fixture(scope="module")
 def study():
-    """The transmission study of chapter 4 under each start history of cdpr.MOVE_ARRIVALS."""
-    return {a: backdriving.transmission_study(ROBOT, arrival=a) for a in cdpr.MOVE_ARRIVALS}
+    """The transmission study of chapter 4 under each start history of cdpr.motion.MOVE_ARRIVALS."""
+    return {a: backdriving.transmission_study(ROBOT, arrival=a) for a in cdpr.motion.MOVE_ARRIVALS}
 
 
 def _p_run(r, arrival, gear=SPUR, load=-10.0):
@@ -46,7 +46,7 @@ def test_the_move_after_either_start_ends_on_its_own_edge():
     r[0] = 0.0
     for arrival in HISTORIES:
         assert _p_run(r, arrival).error[-1] == pytest.approx(-10.0 / P_SLOW, abs=1e-6)
-    lossless = [_p_run(r, a, cdpr.Transmission()).y for a in HISTORIES]
+    lossless = [_p_run(r, a, cdpr.control.Transmission()).y for a in HISTORIES]
     assert np.array_equal(*lossless)
     with pytest.raises(ValueError, match="arrival must be one of"):
         _p_run(r, "sideways")

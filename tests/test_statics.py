@@ -30,7 +30,7 @@ def test_tensions_satisfy_force_equilibrium(case, mass):
     robot, x, y = case
     tl, tr = cdpr.cable_tensions(robot, x, y, mass)
     ul, ur = _unit_vectors(robot, x, y)
-    residual = tl * ul + tr * ur + np.array([0.0, -mass * cdpr.GRAVITY])
+    residual = tl * ul + tr * ur + np.array([0.0, -mass * cdpr.model.GRAVITY])
     assert np.abs(residual).max() <= 1e-9
 
 
@@ -40,8 +40,8 @@ def test_a_point_is_in_the_positive_tension_workspace_exactly_when_both_tensions
         robot, fx, fy, mass):
     x, y = fx * robot.frame_width, fy * robot.frame_height
     tl, tr = cdpr.cable_tensions(robot, x, y, mass)
-    a, b, d = cdpr.cable_geometry(robot, x, y)
-    inside = bool(cdpr.is_feasible(robot, x, y, mass))
+    a, b, d = cdpr.model.cable_geometry(robot, x, y)
+    inside = bool(cdpr.model.is_feasible(robot, x, y, mass))
     assert inside == bool(tl > 0 and tr > 0 and math.isfinite(tl) and math.isfinite(tr))
     assert inside == bool(a > 0 and b > 0 and d > 0)
 
@@ -49,7 +49,7 @@ def test_a_point_is_in_the_positive_tension_workspace_exactly_when_both_tensions
 @settings(max_examples=40, deadline=None)
 @given(robots(), st.floats(0.1, 20.0), st.floats(0.0, 2.0), st.floats(2.5, 20.0))
 def test_workspace_mask_is_both_tensions_within_the_limits(robot, mass, k_lo, k_hi):
-    t_min, t_max = k_lo * mass * cdpr.GRAVITY, k_hi * mass * cdpr.GRAVITY
+    t_min, t_max = k_lo * mass * cdpr.model.GRAVITY, k_hi * mass * cdpr.model.GRAVITY
     ws = cdpr.feasible_workspace(robot, mass, t_min, t_max, n=(23, 17))
     expected = (ws.t_left > t_min) & (ws.t_right > t_min) & (ws.t_left <= t_max) & (ws.t_right <= t_max)
     np.testing.assert_array_equal(ws.mask, expected)
@@ -61,7 +61,7 @@ def test_tensions_match_a_linear_solve_of_eq_5_6():
     robot = cdpr.table1_robot()
     x, y, mass = 0.4, 0.2, 1.0
     ul, ur = _unit_vectors(robot, x, y)
-    expected = np.linalg.solve(np.column_stack([ul, ur]), [0.0, mass * cdpr.GRAVITY])
+    expected = np.linalg.solve(np.column_stack([ul, ur]), [0.0, mass * cdpr.model.GRAVITY])
     np.testing.assert_allclose(cdpr.cable_tensions(robot, x, y, mass), expected, rtol=1e-12)
 
 
@@ -105,7 +105,7 @@ def test_the_pulley_line_is_never_feasible():
     robot = cdpr.Robot(2.0, 1.0, 0.25, 0.5, 0.05)  # binary-exact: d = 0 at y = 0.75
     tl, tr = cdpr.cable_tensions(robot, 1.0, 0.75, 1.0)
     assert math.isinf(tl) and math.isinf(tr)
-    assert not cdpr.is_feasible(robot, 1.0, 0.75, 1.0)
+    assert not cdpr.model.is_feasible(robot, 1.0, 0.75, 1.0)
 
 
 @pytest.mark.parametrize("robot", [cdpr.table1_robot(), cdpr.Robot(1.3, 0.7, 0.3, 0.1, 0.02)],
@@ -115,17 +115,17 @@ def test_the_four_edges_of_the_centre_bounds(robot):
     holds m g alone, the other 0, not feasible (t > 0 fails). Bottom: finite and feasible."""
     x_lo, x_hi, y_lo, y_hi = robot.centre_bounds
     xm, ym = 0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi)
-    a, b, d = cdpr.cable_geometry(robot, np.array([x_lo, x_hi]), y_hi)
+    a, b, d = cdpr.model.cable_geometry(robot, np.array([x_lo, x_hi]), y_hi)
     assert d == 0.0 and a[0] == 0.0 and b[1] == 0.0  # exact, no rounding residue
     tl, tr = cdpr.cable_tensions(robot, xm, y_hi, 1.0)
     assert tl == math.inf and tr == math.inf
-    assert not cdpr.is_feasible(robot, xm, y_hi, 1.0)
+    assert not cdpr.model.is_feasible(robot, xm, y_hi, 1.0)
     for x, vertical in ((x_lo, 0), (x_hi, 1)):
         t = cdpr.cable_tensions(robot, x, ym, 1.0)
-        assert t[vertical] == pytest.approx(cdpr.GRAVITY, rel=1e-12) and t[1 - vertical] == 0.0
-        assert not cdpr.is_feasible(robot, x, ym, 1.0)
+        assert t[vertical] == pytest.approx(cdpr.model.GRAVITY, rel=1e-12) and t[1 - vertical] == 0.0
+        assert not cdpr.model.is_feasible(robot, x, ym, 1.0)
     assert np.all(np.isfinite(cdpr.cable_tensions(robot, xm, y_lo, 1.0)))
-    assert cdpr.is_feasible(robot, xm, y_lo, 1.0)
+    assert cdpr.model.is_feasible(robot, xm, y_lo, 1.0)
 
 
 def test_extent_bounds_the_cells():
@@ -197,8 +197,8 @@ def test_areas_rejects_a_t_max_not_above_t_min():
 def test_wrench_tensions_balance_any_force(fx, fy):
     robot = cdpr.table1_robot()
     x, y = np.meshgrid(np.linspace(0.2, 1.0, 7), np.linspace(0.05, 0.3, 5))
-    tl, tr = cdpr.wrench_tensions(robot, x, y, fx, fy)
-    a, b, d = cdpr.cable_geometry(robot, x, y)
+    tl, tr = cdpr.model.wrench_tensions(robot, x, y, fx, fy)
+    a, b, d = cdpr.model.cable_geometry(robot, x, y)
     l1, l3 = np.hypot(a, d), np.hypot(b, d)
     np.testing.assert_allclose(tl * (-a / l1) + tr * (b / l3), fx, atol=1e-9)
     np.testing.assert_allclose(tl * (d / l1) + tr * (d / l3), fy, atol=1e-9)

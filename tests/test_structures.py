@@ -11,21 +11,21 @@ import cdpr
 from references import T, known_first_order, scipy_samples
 
 
-@pytest.mark.parametrize("measurement", cdpr.MEASUREMENTS)
+@pytest.mark.parametrize("measurement", cdpr.identification.MEASUREMENTS)
 @pytest.mark.parametrize("p2", [60.0, 2.0 + 1e-9, 3.0, 1e6])
 def test_second_order_model_simulates_as_scipy(staircase, measurement, p2):
     """The partial-fraction response (and its near-double-pole fallback) against scipy's lsim."""
     t, u = staircase
-    m = cdpr.SecondOrderModel(8.9, 2.0, p2, 0.0, 0.0, 0.0, 0.0, T, measurement)
+    m = cdpr.identification.SecondOrderModel(8.9, 2.0, p2, 0.0, 0.0, 0.0, 0.0, T, measurement)
     ref = scipy_samples([8.9 * 2.0 * p2], [1.0, 2.0 + p2, 2.0 * p2], t, u, measurement)
     np.testing.assert_allclose(m.simulate(u), ref, atol=1e-7 * np.abs(ref).max())
 
 
-@pytest.mark.parametrize("measurement", cdpr.MEASUREMENTS)
+@pytest.mark.parametrize("measurement", cdpr.identification.MEASUREMENTS)
 def test_noise_free_second_order_is_recovered(staircase, measurement):
     t, u = staircase
     y = scipy_samples([7.0 * 2.0 * 25.0], [1.0, 27.0, 50.0], t, u, measurement)
-    m = cdpr.identify_second_order(t, u, y, measurement=measurement)
+    m = cdpr.identification.identify_second_order(t, u, y, measurement=measurement)
     assert (m.dc_gain, m.pole, m.second_pole) == pytest.approx((7.0, 2.0, 25.0), rel=1e-5)
     assert m.fit_percent == pytest.approx(100.0, abs=1e-4)
 
@@ -33,8 +33,8 @@ def test_noise_free_second_order_is_recovered(staircase, measurement):
 def test_richer_models_fit_at_least_as_well(shipped, shipped_fit):
     est = shipped.estimation()
     args = (est.time, est.pwm_percent, est.speed_deg_s)
-    dead = cdpr.identify_first_order_dead_time(*args)
-    second = cdpr.identify_second_order(*args)
+    dead = cdpr.identification.identify_first_order_dead_time(*args)
+    second = cdpr.identification.identify_second_order(*args)
     assert dead.fit_percent >= shipped_fit.fit_percent - 1e-6
     assert second.fit_percent >= shipped_fit.fit_percent - 1e-6
     assert 0.0 <= dead.delay < 0.05
@@ -43,8 +43,8 @@ def test_richer_models_fit_at_least_as_well(shipped, shipped_fit):
 
 
 def test_dead_time_parameters_include_the_delay():
-    m = cdpr.identify_first_order_dead_time(*known_first_order(5), measurement="instantaneous")
-    assert isinstance(m, cdpr.FirstOrderModel) and m.delay_fitted
+    m = cdpr.identification.identify_first_order_dead_time(*known_first_order(5), measurement="instantaneous")
+    assert isinstance(m, cdpr.identification.FirstOrderModel) and m.delay_fitted
     assert list(cdpr.identify_first_order(*known_first_order(5)).parameters()) == ["gain", "pole"]
     p = m.parameters()
     assert list(p) == ["gain", "pole", "delay"] and p["delay"].unit == "s"
@@ -59,7 +59,7 @@ def test_second_order_parameters_are_the_fitted_poles_and_gain():
     u = np.where(t < 2.0, 50.0, 20.0)
     known = control.tf([2.0 * 3.0 * 40.0], [1.0, 43.0, 120.0])  # steady gain 2, poles 3 and 40 1/s
     y = control.forced_response(control.c2d(known, 0.01), t, u).outputs
-    m = cdpr.identify_second_order(t, u, y, measurement="instantaneous")
+    m = cdpr.identification.identify_second_order(t, u, y, measurement="instantaneous")
     p = m.parameters()
     assert list(p) == ["dc_gain", "pole", "second_pole"]
     assert [p[k].value for k in p] == pytest.approx([2.0, 3.0, 40.0], rel=1e-4)

@@ -11,24 +11,24 @@ import cdpr
 
 @pytest.mark.parametrize("name", ["horizontal", "diagonal", "vertical"])
 def test_deviation_grows_with_the_gap(robot, moves, name):
-    sweep = cdpr.gap_sweep(robot, [0.0, 0.05, 0.1, 0.15, 0.2], {name: moves[name]}, load=False)
+    sweep = cdpr.motion.gap_sweep(robot, [0.0, 0.05, 0.1, 0.15, 0.2], {name: moves[name]}, load=False)
     dev = sweep.of(name)
     assert np.all(np.diff(dev) > 0), dev
     assert dev[-1] > 3 * dev[0]
 
 
 def test_horizontal_errs_more_than_vertical_with_a_gap(robot):
-    sweep = cdpr.gap_sweep(robot, [0.2], load=False)
+    sweep = cdpr.motion.gap_sweep(robot, [0.2], load=False)
     pct = dict(zip(sweep.names, sweep.max_deviation_percent[:, 0], strict=True))
     assert pct["horizontal"] > pct["vertical"]
 
 
 def test_gap_for_deviation_inverts_the_sweep(robot, moves):
-    gap = cdpr.gap_for_deviation(3.0)
+    gap = cdpr.motion.gap_for_deviation(3.0)
     m = moves["horizontal"]
     assert cdpr.simulate_move(robot, m.start, m.end, gap=gap).max_deviation_percent == pytest.approx(3.0, abs=0.02)
     with pytest.raises(ValueError, match="percent"):
-        cdpr.gap_for_deviation(1e6)
+        cdpr.motion.gap_for_deviation(1e6)
 
 
 def test_gap_sweep_straight_line_against_scipy():
@@ -37,18 +37,18 @@ def test_gap_sweep_straight_line_against_scipy():
 
     gaps = np.array([0.0, 0.1, 0.2, 0.3])
     dev = np.array([[0.001, 0.003, 0.0052, 0.0069], [0.0, 0.0, 0.0, 0.0]])
-    sweep = cdpr.GapSweep(gaps, ("a", "b"), np.array([0.2, 0.2]), dev)
+    sweep = cdpr.motion.GapSweep(gaps, ("a", "b"), np.array([0.2, 0.2]), dev)
     ref = linregress(gaps, dev[0])
     np.testing.assert_allclose(sweep.slopes, [ref.slope, 0.0], atol=1e-12)
     resid = np.abs(dev[0] - (ref.intercept + ref.slope * gaps)).max()
     np.testing.assert_allclose(sweep.linear_residual, [resid, 0.0], atol=1e-12)
     with pytest.raises(ValueError, match="at least 2 gaps"):
-        _ = cdpr.GapSweep(gaps[:1], ("a",), np.array([0.2]), dev[:1, :1]).slopes
+        _ = cdpr.motion.GapSweep(gaps[:1], ("a",), np.array([0.2]), dev[:1, :1]).slopes
 
 
 def test_stretch_share_percentages(robot, moves):
     m = moves["horizontal"]
-    s = cdpr.stretch_share(robot, cdpr.simulate_move(robot, m.start, m.end, load=False))
+    s = cdpr.motion.stretch_share(robot, cdpr.simulate_move(robot, m.start, m.end, load=False))
     assert s.length == pytest.approx(0.2)
     assert s.combined_percent == pytest.approx(100 * s.combined / 0.2)
     assert s.share_percent == pytest.approx(100 * s.stretch / (s.stretch + s.drive))
@@ -59,10 +59,10 @@ def test_stretched_path_on_the_centreline_moves_only_vertically(robot):
     (encoders zeroed at the first point) not at all there; without a mass the path stays as it is."""
     x = robot.frame_width / 2
     path = np.array([[x, x], [0.15, 0.05]])
-    np.testing.assert_allclose(cdpr.stretched_path(robot, path, mass=0.0), path, atol=1e-15)
-    moved = cdpr.stretched_path(robot, path, mass=100.0) - path
+    np.testing.assert_allclose(cdpr.motion.stretched_path(robot, path, mass=0.0), path, atol=1e-15)
+    moved = cdpr.motion.stretched_path(robot, path, mass=100.0) - path
     np.testing.assert_allclose(moved[:, 0], 0.0, atol=1e-15)
     assert abs(moved[1, 0]) < 1e-12 and abs(moved[1, 1]) > 1e-4
-    s = cdpr.stretch_share(robot, cdpr.simulate_move(robot, (x, 0.15), (x, 0.05), load=False))
+    s = cdpr.motion.stretch_share(robot, cdpr.simulate_move(robot, (x, 0.15), (x, 0.05), load=False))
     assert s.combined == pytest.approx(
-        float(cdpr.path_distance(*s.stretched, (x, 0.15), (x, 0.05)).max()))
+        float(cdpr.motion.path_distance(*s.stretched, (x, 0.15), (x, 0.05)).max()))

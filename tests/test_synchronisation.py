@@ -13,9 +13,9 @@ from references import python_control_gap
 
 def test_crossing_times_of_a_ramp():
     t = np.linspace(0, 10, 101)
-    c = cdpr.crossing_times(t, 2 * t, [1.0, 5.0, 30.0])
+    c = cdpr.control.crossing_times(t, 2 * t, [1.0, 5.0, 30.0])
     assert c[0] == pytest.approx(0.5) and c[1] == pytest.approx(2.5) and c[2] == math.inf
-    assert cdpr.crossing_times(t, -t, [-2.0], rising=False)[0] == pytest.approx(2.0)
+    assert cdpr.control.crossing_times(t, -t, [-2.0], rising=False)[0] == pytest.approx(2.0)
 
 
 def test_mismatch_of_shifted_responses_is_the_shift():
@@ -28,65 +28,65 @@ def test_mismatch_of_shifted_responses_is_the_shift():
 
 
 def test_identical_motors_have_no_mismatch_and_spread_gives_one():
-    same = cdpr.synchronisation_study(pair=cdpr.motor_pair(1.0, 1.0, (0.3, 0.3)))
+    same = cdpr.synchronisation_study(pair=cdpr.control.motor_pair(1.0, 1.0, (0.3, 0.3)))
     assert same.step_gap == 0.0 and same.max_position_gap == 0.0
     spread = cdpr.synchronisation_study()
     assert len(spread.pattern_step_gaps) == 2
     # saturation (same for both), quantisation and the 0.3/0.6 % dead bands act at the start and in the last
     # percent of the step; the largest gap (at 90 %) is the linear loops' gap plus a creep of a few samples
-    linear = python_control_gap(*cdpr.motor_pair().motors)
+    linear = python_control_gap(*cdpr.control.motor_pair().motors)
     assert linear <= spread.step_gap <= linear + 0.03
 
 
 def test_linear_step_gap_matches_python_control():
-    motors = cdpr.motor_pair().motors
+    motors = cdpr.control.motor_pair().motors
     linear = (cdpr.DriveParams.linear(), cdpr.DriveParams.linear())
-    gap = cdpr.pair_step_gap(None, cdpr.DrivePairParams(motors, linear))
+    gap = cdpr.control.pair_step_gap(None, cdpr.control.DrivePairParams(motors, linear))
     assert gap == pytest.approx(python_control_gap(*motors), abs=1e-9)
     assert 0.15 < gap < 0.3  # python-control's own number is 0.214 s
 
 
 def test_bad_pair():
     with pytest.raises(ValueError, match="gain_ratio"):
-        cdpr.motor_pair(gain_ratio=0)
+        cdpr.control.motor_pair(gain_ratio=0)
 
 
 def test_spread_sweep_grows_from_zero_and_spread_for_gap_hits_target():
-    sw = cdpr.spread_sweep([0.0, 0.5, 1.0, 2.0])
+    sw = cdpr.control.spread_sweep([0.0, 0.5, 1.0, 2.0])
     gaps = sw.gaps[0]
     assert gaps[0] == 0.0 and np.all(np.diff(gaps) > 0)
     # the sweep's own spread of 1 is motor_pair's default, whose linear part python-control gives
-    linear = python_control_gap(*cdpr.motor_pair().motors)
+    linear = python_control_gap(*cdpr.control.motor_pair().motors)
     assert linear <= gaps[2] <= linear + 0.03
-    s = cdpr.spread_for_gap(0.2)
+    s = cdpr.control.spread_for_gap(0.2)
     assert gaps[1] < 0.2 < gaps[2] and 0.5 < s < 1.0  # the gap grows with the scale, so the root is between
-    assert cdpr.pair_step_gap(None, cdpr.scaled_pair(s)) == pytest.approx(0.2, abs=0.005)
+    assert cdpr.control.pair_step_gap(None, cdpr.control.scaled_pair(s)) == pytest.approx(0.2, abs=0.005)
     with pytest.raises(ValueError, match="target"):
-        cdpr.spread_for_gap(50.0, max_scale=1.0)
+        cdpr.control.spread_for_gap(50.0, max_scale=1.0)
 
 
 def test_scaled_pair_is_the_default_at_one():
-    scaled, default = cdpr.scaled_pair(1.0), cdpr.motor_pair()
+    scaled, default = cdpr.control.scaled_pair(1.0), cdpr.control.motor_pair()
     (_, a2), (d1, d2) = scaled.motors, scaled.drives
     (_, b2), (e1, e2) = default.motors, default.drives
     assert a2.gain == pytest.approx(b2.gain) and a2.pole == pytest.approx(b2.pole)
     assert (d1.dead_band, d2.dead_band) == pytest.approx((e1.dead_band, e2.dead_band))
     with pytest.raises(ValueError, match="scale"):
-        cdpr.scaled_pair(-0.1)
+        cdpr.control.scaled_pair(-0.1)
     with pytest.raises(ValueError, match="dead_bands"):
-        cdpr.motor_pair(dead_bands=(0.3, -1.0))
+        cdpr.control.motor_pair(dead_bands=(0.3, -1.0))
 
 
 def test_pair_spread_by_hand():
     # gain 0.8 of the first's is 20 % below; pole 1.25 of it is 25 % above; dead bands 0.2 and 0.5: ratio 2.5
-    pair = cdpr.motor_pair(gain_ratio=0.8, pole_ratio=1.25, dead_bands=(0.2, 0.5))
+    pair = cdpr.control.motor_pair(gain_ratio=0.8, pole_ratio=1.25, dead_bands=(0.2, 0.5))
     assert pair.gain_spread_percent == pytest.approx(20.0)
     assert pair.pole_spread_percent == pytest.approx(25.0)
     assert pair.dead_band_ratio == pytest.approx(2.5)
 
 
 def test_motor_pair_is_a_record_of_two_motors_and_two_drives():
-    pair = cdpr.motor_pair(0.5, 2.0, (0.1, 0.2))
+    pair = cdpr.control.motor_pair(0.5, 2.0, (0.1, 0.2))
     paper = cdpr.PAPER.value("identification.velocity_tf_gain"), cdpr.PAPER.value("identification.velocity_tf_pole")
     assert (pair.motors[0].gain, pair.motors[0].pole) == paper
     assert (pair.motors[1].gain, pair.motors[1].pole) == pytest.approx((0.5 * paper[0], 2.0 * paper[1]))
@@ -94,4 +94,4 @@ def test_motor_pair_is_a_record_of_two_motors_and_two_drives():
     with pytest.raises(dataclasses.FrozenInstanceError):
         pair.motors = ()
     with pytest.raises(ValueError, match="one dt"):
-        cdpr.DrivePairParams(pair.motors, (cdpr.DriveParams(dt=0.01), cdpr.DriveParams(dt=0.02)))
+        cdpr.control.DrivePairParams(pair.motors, (cdpr.DriveParams(dt=0.01), cdpr.DriveParams(dt=0.02)))

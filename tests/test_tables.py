@@ -29,29 +29,29 @@ def test_right_aligns_text_columns_on_request():
 
 
 def test_study_tables_say_unstable_or_not_settled_instead_of_inf():
-    cells = [cdpr.loop_cells(r)[0] for r in (*cdpr.unit_reading_study(), *cdpr.method_study())]
+    cells = [cdpr.report.loop_cells(r)[0] for r in (*cdpr.control.unit_reading_study(), *cdpr.control.method_study())]
     assert not any(isinstance(c, float) and not math.isfinite(c) for c in cells)
     assert "unstable" in cells  # forward Euler
-    assert cdpr.settling_cell(math.inf) == "not settled within 60 s"
-    assert cdpr.settling_cell(1.5) == 1.5 and cdpr.settling_cell(1.5, stable=False) == "unstable"
-    assert cdpr.overshoot_cell(6e-12) == 0.0 and cdpr.overshoot_cell(1.2) == 1.2
-    overshoots = [cdpr.loop_cells(r)[1] for r in cdpr.unit_reading_study()]
+    assert cdpr.report.settling_cell(math.inf) == "not settled within 60 s"
+    assert cdpr.report.settling_cell(1.5) == 1.5 and cdpr.report.settling_cell(1.5, stable=False) == "unstable"
+    assert cdpr.report.overshoot_cell(6e-12) == 0.0 and cdpr.report.overshoot_cell(1.2) == 1.2
+    overshoots = [cdpr.report.loop_cells(r)[1] for r in cdpr.control.unit_reading_study()]
     assert all(c == 0.0 or c == "–" or c > 1e-6 for c in overshoots)
 
 
 def test_loop_cells_of_an_unstable_loop_are_dashes():
-    unstable = cdpr.LoopStudy("PID", False, math.inf, None, None, method="forward_euler", filter_pole=-2.0)
-    assert cdpr.loop_cells(unstable, overshoot=False) == ("unstable", "–")
-    assert cdpr.loop_cells(unstable) == ("unstable", "–", "–")
+    unstable = cdpr.control.LoopStudy("PID", False, math.inf, None, None, method="forward_euler", filter_pole=-2.0)
+    assert cdpr.report.loop_cells(unstable, overshoot=False) == ("unstable", "–")
+    assert cdpr.report.loop_cells(unstable) == ("unstable", "–", "–")
     with pytest.raises(TypeError, match="loop must be"):
-        cdpr.loop_cells(1.5)
+        cdpr.report.loop_cells(1.5)
 
 
 def test_relative_error_cell():
-    assert cdpr.relative_error_cell(12.5) == 12.5
-    assert cdpr.relative_error_cell(8.3e13).startswith("diverges")
+    assert cdpr.report.relative_error_cell(12.5) == 12.5
+    assert cdpr.report.relative_error_cell(8.3e13).startswith("diverges")
     with pytest.raises(ValueError, match="limit"):
-        cdpr.relative_error_cell(1.0, limit=0.0)
+        cdpr.report.relative_error_cell(1.0, limit=0.0)
 
 
 def test_a_difference_that_rounds_to_zero_shows_without_a_sign():

@@ -21,26 +21,26 @@ def test_paper_motor_from_table3():
 
 def test_motor_line_margins_motoring():
     m = cdpr.MotorSpec(2.0, 10.0)
-    chk = cdpr.motor_check(m, 1.0, 2.0)  # τ·ω > 0: 1/2 + 2/10 = 0.7
+    chk = cdpr.sizing.motor_check(m, 1.0, 2.0)  # τ·ω > 0: 1/2 + 2/10 = 0.7
     assert chk.quadrant == "motoring" and chk.ok and chk.load == pytest.approx(0.7)
     assert chk.torque_available == pytest.approx(1.6) and chk.torque_margin == pytest.approx(0.6)
     assert chk.speed_available == pytest.approx(5.0) and chk.speed_margin == pytest.approx(1.5)
-    over = cdpr.motor_check(m, [0.5, 1.9], [1.0, 1.0])
+    over = cdpr.sizing.motor_check(m, [0.5, 1.9], [1.0, 1.0])
     assert not over.ok and over.torque == 1.9 and over.torque_margin < 0
-    assert cdpr.motor_check(m, -1.0, -2.0).load == pytest.approx(0.7)  # the other motoring quadrant
+    assert cdpr.sizing.motor_check(m, -1.0, -2.0).load == pytest.approx(0.7)  # the other motoring quadrant
 
 
 def test_motor_line_margins_braking():
     m = cdpr.MotorSpec(2.0, 10.0)
-    chk = cdpr.motor_check(m, 1.0, -2.0)  # τ·ω < 0: 1/2 - 2/10 = 0.3, available 2 (1 + 2/10) = 2.4
+    chk = cdpr.sizing.motor_check(m, 1.0, -2.0)  # τ·ω < 0: 1/2 - 2/10 = 0.3, available 2 (1 + 2/10) = 2.4
     assert chk.quadrant == "braking" and chk.ok and chk.load == pytest.approx(0.3)
     assert chk.torque_available == pytest.approx(2.4) and chk.torque_margin == pytest.approx(1.4)
     assert chk.speed_available == math.inf
     # Above stall: held while braking fast enough, not at rest nor while motoring.
-    assert cdpr.motor_check(m, 2.3, -2.0).ok  # 1.15 - 0.2 = 0.95
-    assert not cdpr.motor_check(m, 2.3, -1.0).ok  # 1.15 - 0.1 = 1.05
-    assert not cdpr.motor_check(m, 2.3, 0.0).ok and cdpr.motor_check(m, 2.3, 0.0).quadrant == "motoring"
-    worst = cdpr.motor_check(m, [1.0, 1.0], [-2.0, 2.0])
+    assert cdpr.sizing.motor_check(m, 2.3, -2.0).ok  # 1.15 - 0.2 = 0.95
+    assert not cdpr.sizing.motor_check(m, 2.3, -1.0).ok  # 1.15 - 0.1 = 1.05
+    assert not cdpr.sizing.motor_check(m, 2.3, 0.0).ok and cdpr.sizing.motor_check(m, 2.3, 0.0).quadrant == "motoring"
+    worst = cdpr.sizing.motor_check(m, [1.0, 1.0], [-2.0, 2.0])
     assert worst.quadrant == "motoring" and worst.speed == 2.0
 
 
@@ -73,9 +73,9 @@ def test_table3_verdicts_under_both_readings():
 
 def test_paper_motor_along_the_move():
     m = cdpr.MotorSpec.from_paper()
-    prof = cdpr.move_profile(CORRECTED, time_law="quintic")
+    prof = cdpr.sizing.move_profile(CORRECTED, time_law="quintic")
     # Drum torque pulls in, speed counts paying out: pass -speed for one common sense of rotation.
-    path = cdpr.motor_check(m, prof.torque, -prof.speed)
+    path = cdpr.sizing.motor_check(m, prof.torque, -prof.speed)
     np.testing.assert_array_equal(prof.winding_speed, -prof.speed)  # + reels in: the sense the torque pulls
     assert not path.ok and path.speed == 0.0  # at rest at the start of the drop, at the top: 1.669 > 1.42
     # At rest at (W/2, h/2 + 0.3) the quintic has no acceleration: static, each side m g sqrt(a² + d²) / (2 d) · r
@@ -95,14 +95,14 @@ def test_invalid_motor(kwargs, name):
 
 def test_motor_check_rejects_nan():
     with pytest.raises(ValueError, match="finite"):
-        cdpr.motor_check(cdpr.MotorSpec(1.0, 1.0), math.nan, 0.0)
+        cdpr.sizing.motor_check(cdpr.MotorSpec(1.0, 1.0), math.nan, 0.0)
 
 
 def test_stall_share_and_dynamic_excess_by_hand():
     motor = cdpr.MotorSpec(2.0, 10.0)
     assert motor.stall_share(-0.5) == 0.25
     np.testing.assert_allclose(motor.stall_share([1.0, 3.0]), [0.5, 1.5])
-    ds = cdpr.DynamicSizing(1.0, 2.0, 1.5, 2.5, 3.0, 1.0, 0.0)
+    ds = cdpr.sizing.DynamicSizing(1.0, 2.0, 1.5, 2.5, 3.0, 1.0, 0.0)
     assert ds.dynamic_excess == pytest.approx(0.25)
 
 

@@ -16,7 +16,7 @@ def test_boundary_conditions_and_peaks(q0, dq, T):
     pos, vel, acc = cdpr.quintic(q0, q0 + dq, T, np.array([0.0, T]))
     assert pos[0] == pytest.approx(q0) and pos[1] == pytest.approx(q0 + dq)
     assert np.all(vel == 0) and np.all(acc == 0)
-    v, a = cdpr.quintic_peaks(dq, T)
+    v, a = cdpr.model.quintic_peaks(dq, T)
     assert v == pytest.approx(1.875 * abs(dq) / T)
     assert a == pytest.approx(10 * np.sqrt(3) / 3 * abs(dq) / T**2)
     t = np.linspace(0, T, 2001)
@@ -36,10 +36,10 @@ def test_bad_duration():
         cdpr.quintic(0, 1, 0.0, [0.0])
 
 
-@pytest.mark.parametrize("law", cdpr.TIME_LAWS)
+@pytest.mark.parametrize("law", cdpr.model.TIME_LAWS)
 def test_path_parameter_goes_from_rest_at_0_to_1_and_holds(law):
     t = np.linspace(-0.5, 2.5, 301)
-    s, ds, dds = cdpr.path_parameter(2.0, t, law)
+    s, ds, dds = cdpr.model.path_parameter(2.0, t, law)
     assert s[0] == 0.0 and s[-1] == 1.0 and np.all(np.diff(s) >= 0)
     assert ds[0] == ds[-1] == 0.0 and dds[-1] == 0.0
     inside = (t > 0.1) & (t < 1.9)
@@ -48,7 +48,7 @@ def test_path_parameter_goes_from_rest_at_0_to_1_and_holds(law):
 
 def test_path_parameter_rejects_an_unknown_law():
     with pytest.raises(ValueError, match="time_law must be one of 'constant', 'quintic'"):
-        cdpr.path_parameter(1.0, 0.5, "linear")
+        cdpr.model.path_parameter(1.0, 0.5, "linear")
 
 
 def test_quintic_profile_samples_the_move_and_its_rates_integrate_to_it():
@@ -68,11 +68,11 @@ def test_straight_path_is_the_line_under_the_time_law():
     """Constant law: p = p0 + (p1 - p0) t/T, v = (p1 - p0)/T, a = 0; quintic, s = t/T, the rest-to-rest
     polynomial p0 + Δ (10 s³ - 15 s⁴ + 6 s⁵), v = Δ/T (30 s² - 60 s³ + 30 s⁴), a = Δ/T² (60 s - 180 s² + 120 s³)."""
     t = np.array([0.0, 0.5, 2.0])
-    pos, vel, acc = cdpr.straight_path((0.1, 0.3), (0.5, 0.1), 2.0, t)
+    pos, vel, acc = cdpr.model.straight_path((0.1, 0.3), (0.5, 0.1), 2.0, t)
     np.testing.assert_allclose(pos, [[0.1, 0.2, 0.5], [0.3, 0.25, 0.1]], rtol=1e-12)
     np.testing.assert_allclose(vel, [[0.2] * 3, [-0.1] * 3], rtol=1e-12)
     assert not acc.any()
-    pos, vel, acc = cdpr.straight_path((0.1, 0.3), (0.5, 0.1), 2.0, t, "quintic")
+    pos, vel, acc = cdpr.model.straight_path((0.1, 0.3), (0.5, 0.1), 2.0, t, "quintic")
     s = t / 2.0
     for row, (q0, q1) in enumerate(((0.1, 0.5), (0.3, 0.1))):
         dq = q1 - q0
@@ -85,4 +85,4 @@ def test_straight_path_is_the_line_under_the_time_law():
 
 def test_straight_path_rejects_a_point_that_is_not_2d():
     with pytest.raises(ValueError, match="start and end"):
-        cdpr.straight_path((0.0, 0.0, 0.0), (1.0, 1.0), 1.0, 0.5)
+        cdpr.model.straight_path((0.0, 0.0, 0.0), (1.0, 1.0), 1.0, 0.5)

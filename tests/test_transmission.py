@@ -88,7 +88,7 @@ def test_transmission_checks():
         Transmission(0.0, 0.5)
     with pytest.raises(ValueError, match="backdriving_efficiency must be a finite number <= 1"):
         Transmission(0.5, 1.5)
-    with pytest.raises(TypeError, match="transmission must be a cdpr.Transmission"):
+    with pytest.raises(TypeError, match="transmission must be a cdpr.control.Transmission"):
         cdpr.DriveParams(transmission=0.5)
     degree_one = ct.tf([1.0, 1.0], [1.0, 3.0, 0.0])  # its velocity jumps with the input: not a state
     t = 0.01 * np.arange(10)
@@ -138,7 +138,7 @@ def test_datasheet_efficiency_by_hand():
     k_e = (12 - 2.4 * 0.3) / (150 * 2 * math.pi / 60)
     assert datasheet_efficiency() == pytest.approx(0.284 / k_e, rel=1e-12)
     assert datasheet_efficiency(subtract_free_current=True) == pytest.approx(1.42 / 4.7 / k_e, rel=1e-12)
-    m = cdpr.MotorParams.from_datasheet()
+    m = cdpr.identification.MotorParams.from_datasheet()
     assert datasheet_efficiency() == pytest.approx(m.torque_constant / m.back_emf_constant, rel=1e-12)
 
 

@@ -56,7 +56,7 @@ def _grid_fastest(ps, is_, zeta):
 def _fastest(zeta):
     """The tuner's fastest PI and the brute-force grid's (P from 0.01 to 0.3, I from 1e-6 to 1e-2)."""
     grid = _grid_fastest(np.geomspace(0.01, 0.3, 45), np.geomspace(1e-6, 1e-2, 45), zeta)
-    return zeta, cdpr.fastest_controller(PLANT, "PI", damping=zeta, dt=DT), grid
+    return zeta, cdpr.control.fastest_controller(PLANT, "PI", damping=zeta, dt=DT), grid
 
 
 @pytest.fixture(params=[1.0, 0.7], ids=["critically damped", "damping 0.7"])
@@ -137,25 +137,25 @@ def test_tuner_reaches_pi_targets_only_the_global_search_finds(target, zeta):
 
 def test_fastest_controller_bad_arguments():
     with pytest.raises(ValueError, match="structure"):
-        cdpr.fastest_controller(PLANT, "PDD")
+        cdpr.control.fastest_controller(PLANT, "PDD")
     with pytest.raises(ValueError, match="damping"):
-        cdpr.fastest_controller(PLANT, "PI", damping=1.5)
+        cdpr.control.fastest_controller(PLANT, "PI", damping=1.5)
     with pytest.raises(ValueError, match="dt must"):
-        cdpr.fastest_controller(PLANT, "PI", dt=0.0)
+        cdpr.control.fastest_controller(PLANT, "PI", dt=0.0)
 
 
 def test_critically_damped_pi_bound():
     # with C = P + I/s on K/(s^2 + a s) the poles sum to -a; the best no-overshoot real-pole loop is a double pole
     # at -a/2 (third pole cancelled by the zero), whose 2 % settling is x/(a/2), (1 + x) e^{-x} = 0.02, x = 5.834
     a = 1.933
-    assert cdpr.critically_damped_settling_factor() == pytest.approx(5.8339, abs=1e-4)
-    assert cdpr.critically_damped_settling_factor() / (a / 2) == pytest.approx(6.036, abs=1e-3)
-    assert cdpr.pi_settling_bound(a) == pytest.approx(6.036, abs=1e-3)
+    assert cdpr.control.critically_damped_settling_factor() == pytest.approx(5.8339, abs=1e-4)
+    assert cdpr.control.critically_damped_settling_factor() / (a / 2) == pytest.approx(6.036, abs=1e-3)
+    assert cdpr.control.pi_settling_bound(a) == pytest.approx(6.036, abs=1e-3)
     # python-control: the P-only loop with that double pole (K P = a²/4) settles in the bound
     double = control.step_info(control.feedback(control.tf([a * a / 4], [1, a, 0]), 1), T=np.arange(0, 20, 1e-3))
     assert double["SettlingTime"] == pytest.approx(6.036, abs=2e-3)
     with pytest.raises(ValueError, match="pole"):
-        cdpr.pi_settling_bound(0.0)
+        cdpr.control.pi_settling_bound(0.0)
     # Table 4's PI is 0.4 s slower than that bound; a real-pole PI that overshoots inside the band is faster still
     fast = control.step_info(control.feedback(
         (0.0545 + 0.00055 * 0.01 * control.tf([1, 0], [1, -1], 0.01))
@@ -205,11 +205,11 @@ def test_critically_damped_derivative_against_python_control():
     pole at -√(K P), damping 1. 81.4 × Table 4's P with Table 4's D kept instead gives ζ = (a + K D)/(2√(K P))
     = (1.933 + 17.18 · 0.155)/(2√(17.18 · 24.13)) = 0.113."""
     p = 81.42 * 0.2964
-    d = cdpr.critically_damped_derivative(p, 17.18, 1.933)
+    d = cdpr.control.critically_damped_derivative(p, 17.18, 1.933)
     loop = control.feedback(control.tf([d, p], [1]) * control.tf([17.18], [1, 1.933, 0]), 1)
     wn, zeta, poles = control.damp(loop, doprint=False)
     assert zeta == pytest.approx([1.0, 1.0], abs=1e-6) and wn == pytest.approx([math.sqrt(17.18 * p)] * 2, rel=1e-6)
     kept = control.feedback(control.tf([0.155, p], [1]) * control.tf([17.18], [1, 1.933, 0]), 1)
     assert control.damp(kept, doprint=False)[1].min() == pytest.approx(0.113, abs=1e-3)
     with pytest.raises(ValueError, match="proportional"):
-        cdpr.critically_damped_derivative(0.01, 17.18, 1.933)
+        cdpr.control.critically_damped_derivative(0.01, 17.18, 1.933)

@@ -1,7 +1,7 @@
 """The one argument validator, ``cdpr._validate``, and every public constructor and function that takes numbers.
 
 The first part checks the validator on hand-written cases. The second is in the spirit of python-control's
-``control/tests/kwargs_test.py``: it discovers every class and function of ``cdpr.__all__`` with a numeric
+``control/tests/kwargs_test.py``: it discovers every class and function of the subpackages' ``__all__`` with a numeric
 parameter (annotated ``float`` or ``int``, optionally ``| None``, or unannotated with a real default) and feeds
 each such parameter ``True``, ``"a"``, ``None``, NaN, inf, an out-of-range value and numpy scalars of a valid
 value. A wrong type must raise ``TypeError``, a wrong value ``ValueError``, both naming the parameter; numpy
@@ -188,7 +188,7 @@ VALID = {
     "StepData": lambda: {"experiment": np.array([1]), "time": np.zeros(1), "pwm_percent": np.zeros(1),
                          "counts": np.zeros(1, dtype=np.int64), "encoder_ppr": 4480, "dt": 0.01,
                          "validation_experiment": 1},
-    "step_series": lambda: {"table": cdpr.read_step_csv(_CSV), "time": "time_s", "pwm": "pwm_percent",
+    "step_series": lambda: {"table": cdpr.identification.read_step_csv(_CSV), "time": "time_s", "pwm": "pwm_percent",
                             "output": "encoder_counts"},
     "identify_first_order_dead_time": lambda: {**_step(), "max_delay": 0.05},
     "free_speed_input": lambda: {"free_speed_rpm": 150.0},
@@ -201,7 +201,7 @@ VALID = {
     "PIDGains": lambda: {"P": 0.05, "N": 50.0},
     "pid_tf": lambda: {"gains": cdpr.PIDGains(0.05, 0.001)},
     "filter_pole": lambda: {"N": 50.0, "dt": 0.01},
-    "loop_metrics": lambda: {"controller": cdpr.pid_tf(cdpr.PIDGains(0.05)), "plant": _PLANT,
+    "loop_metrics": lambda: {"controller": cdpr.control.pid_tf(cdpr.PIDGains(0.05)), "plant": _PLANT,
                              "horizon": 5.0},
     "settling_time": lambda: {"t": [0.0, 1.0, 2.0], "y": [0.0, 1.0, 1.0]},
     "settling_cell": lambda: {"settling_time": 1.5},
@@ -214,7 +214,7 @@ VALID = {
     "reflected_dynamics": lambda: {"stall_torque": 1.42, "free_speed_rpm": 150.0, "gear_ratio": 70.0,
                                    "motor_mass": 0.22, "motor_diameter": 0.037, "driving_efficiency": 0.4},
     "staged_backdriving_efficiency": lambda: {"driving_efficiency": 0.4, "stages": 4},
-    "simulate_drive": lambda: {"controller": cdpr.pid_tf(cdpr.PIDGains(0.05)), "plant": _PLANT,
+    "simulate_drive": lambda: {"controller": cdpr.control.pid_tf(cdpr.PIDGains(0.05)), "plant": _PLANT,
                                "t": _t(), "reference": np.zeros(5), "initial_load": 10.0},
     "pattern_signal": lambda: {"duration_scale": 0.1},
     "relative_error": lambda: {"y": [1.1, 2.2], "r": [1.0, 2.0]},
@@ -278,11 +278,15 @@ def _kind(p: inspect.Parameter) -> str | None:
     return "real" if isinstance(d, numbers.Real) and not isinstance(d, bool) else None
 
 
+#: Every public name of the model subpackages (``cdpr.model``, ``cdpr.sizing``, …), by name (each is one thing).
+PUBLIC = {name: getattr(module, name) for module in (cdpr.model, cdpr.sizing, cdpr.identification, cdpr.control,
+                                                     cdpr.motion, cdpr.report, cdpr.paper) for name in module.__all__}
+
+
 def _numeric_public():
-    """``{name: {parameter: kind}}`` for every public class and function of ``cdpr`` with numeric parameters."""
+    """``{name: {parameter: kind}}`` for every public class and function of the subpackages with numeric parameters."""
     out = {}
-    for name in cdpr.__all__:
-        obj = getattr(cdpr, name)
+    for name, obj in PUBLIC.items():
         if not (inspect.isclass(obj) or inspect.isfunction(obj)):
             continue
         params = {p.name: _kind(p) for p in inspect.signature(obj).parameters.values()}
@@ -300,7 +304,7 @@ def test_every_numeric_public_name_is_covered():
     """A new public class or function with numeric parameters must be listed here (valid arguments or record)."""
     missing = []
     for name, params in CHECKED.items():
-        sig = inspect.signature(getattr(cdpr, name))
+        sig = inspect.signature(PUBLIC[name])
         given = VALID.get(name, dict)()
         required = [p.name for p in sig.parameters.values() if p.default is inspect.Parameter.empty
                     and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
@@ -318,7 +322,7 @@ def test_every_numeric_public_name_is_covered():
 def _cases():
     for name, params in CHECKED.items():
         for param, kind in params.items():
-            p = inspect.signature(getattr(cdpr, name)).parameters[param]
+            p = inspect.signature(PUBLIC[name]).parameters[param]
             bad = {"True": True, "str": "a", "complex": 1j}
             if p.default is not None and "None" not in str(p.annotation):  # else None is a valid choice
                 bad["None"] = None
@@ -346,13 +350,13 @@ def _arguments(name: str, param: str, value) -> dict:
 @pytest.mark.parametrize("name, param, value, error", list(_cases()))
 def test_a_wrong_argument_is_refused_naming_the_parameter(name, param, value, error):
     with pytest.raises(error) as err:
-        getattr(cdpr, name)(**_arguments(name, param, value))
+        PUBLIC[name](**_arguments(name, param, value))
     assert param in str(err.value)
 
 
 def _valid_value(name: str, param: str):
     given = VALID.get(name, dict)()
-    return given[param] if param in given else inspect.signature(getattr(cdpr, name)).parameters[param].default
+    return given[param] if param in given else inspect.signature(PUBLIC[name]).parameters[param].default
 
 
 def _scalar_cases():
@@ -371,16 +375,16 @@ def _scalar_cases():
 
 @pytest.mark.parametrize("name, param, value", list(_scalar_cases()))
 def test_a_numpy_scalar_of_a_valid_value_is_accepted(name, param, value):
-    getattr(cdpr, name)(**_arguments(name, param, value))
+    PUBLIC[name](**_arguments(name, param, value))
 
 
 def test_the_issues_cases():
     """The inconsistencies the single validator removes (issue 17, item 4)."""
     with pytest.raises(TypeError, match="gain"):
-        cdpr.Motor(True, 1)
+        cdpr.identification.Motor(True, 1)
     with pytest.raises(TypeError, match="gain"):
-        cdpr.Motor("a", 1)
+        cdpr.identification.Motor("a", 1)
     with pytest.raises(TypeError, match="frame_width"):
         cdpr.Robot(True, 1.0, 0.2, 0.2, 0.05)
-    assert cdpr.pid_tf(cdpr.PIDGains(0.05), dt=np.float32(0.01)).dt == pytest.approx(0.01)
-    assert cdpr.NoiseParams(encoder_ppr=np.int64(64)).encoder_ppr == 64
+    assert cdpr.control.pid_tf(cdpr.PIDGains(0.05), dt=np.float32(0.01)).dt == pytest.approx(0.01)
+    assert cdpr.identification.NoiseParams(encoder_ppr=np.int64(64)).encoder_ppr == 64

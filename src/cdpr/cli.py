@@ -3,9 +3,9 @@
 ``size [--payload 2 --pulley-radius 0.03 ...] [--reading corrected] [--json]``
 prints the actuator sizing of :func:`cdpr.size_actuators` (paper §3.1) under
 the chosen reading of the paper's program (``--reading``, default
-``paper``; :data:`cdpr.SIZING_READINGS`) and its check against a motor's
+``paper``; :data:`cdpr.sizing.SIZING_READINGS`) and its check against a motor's
 torque–speed line (default: the paper's Table 3 motor): first along the
-path (:func:`cdpr.motor_checks`, :func:`cdpr.path_check`: each instant's torque with its speed,
+path (:func:`cdpr.motor_checks`, :func:`cdpr.sizing.path_check`: each instant's torque with its speed,
 the move as set and run backwards), then the corner, peak torque with peak
 speed while lifting, a conservative bound, and holding the peak torque at
 rest, the bound while braking. Every motor line names its convention.

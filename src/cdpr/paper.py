@@ -4,7 +4,7 @@ Every number the book compares with the paper is computed by the package;
 the paper's own values live only in ``data/paper.json`` and are read here,
 to be shown *beside* ours (see :func:`compare`). The comparisons the book
 makes are listed in :mod:`cdpr.report.comparisons`, and shown by
-:class:`cdpr.ComparisonTable` (:mod:`cdpr.report.tables`).
+:class:`cdpr.report.ComparisonTable` (:mod:`cdpr.report.tables`).
 """
 
 from __future__ import annotations

@@ -14,12 +14,12 @@ input in the plant's input unit (PWM percent).
 
 Load
 ----
-A load torque enters as the input :func:`cdpr.load_input` gives it (Table 3's
+A load torque enters as the input :func:`cdpr.identification.load_input` gives it (Table 3's
 PWM-to-torque relation, derived in :mod:`cdpr.identification.motor_model`), and
-reaches the motor through the drive's :class:`cdpr.Transmission`: undiminished
+reaches the motor through the drive's :class:`cdpr.control.Transmission`: undiminished
 while the motor turns the gear against it, times the back-driving factor
 ``λ = η_d η_b`` while the load turns the gear, held by the gear between those
-two edges (:meth:`cdpr.Transmission.net_input`). The default transmission is
+two edges (:meth:`cdpr.control.Transmission.net_input`). The default transmission is
 lossless both ways (``λ = 1``): the plant is driven by ``u - load``, which
 assumes that the gear passes the load back to the motor as well as it passes
 the motor's torque forward — with Table 3's stall torque net of the gear's
@@ -96,7 +96,7 @@ class DriveParams:
         *saturated* past outputs (the anti-windup of Åström & Wittenmark
         with a dead-beat observer), so an integrator cannot wind up.
     transmission : Transmission
-        How the load reaches the motor (:class:`cdpr.Transmission`); default lossless both ways, the
+        How the load reaches the motor (:class:`cdpr.control.Transmission`); default lossless both ways, the
         plant driven by ``u - load``.
     """
 
@@ -118,7 +118,7 @@ class DriveParams:
         for name, value in checked.items():
             object.__setattr__(self, name, value)
         if not isinstance(self.transmission, Transmission):
-            raise TypeError(f"transmission must be a cdpr.Transmission, got {type(self.transmission).__name__}")
+            raise TypeError(f"transmission must be a cdpr.control.Transmission, got {type(self.transmission).__name__}")
 
     @classmethod
     def linear(cls, dt: float = PAPER_DT) -> DriveParams:
@@ -251,8 +251,8 @@ def simulate_drive(controller: ct.TransferFunction, plant: ct.LTI | Motor, t: Ar
         Discrete SISO controller, error → input, with ``dt == drive.dt``.
     plant : Motor or control.TransferFunction or control.StateSpace
         Continuous, strictly proper SISO plant, input → position; a
-        :class:`cdpr.Motor` or any model with ``gain`` and ``pole`` (e.g. a
-        fitted :class:`cdpr.FirstOrderModel`) stands for its eq. 12.
+        :class:`cdpr.identification.Motor` or any model with ``gain`` and ``pole`` (e.g. a
+        fitted :class:`cdpr.identification.FirstOrderModel`) stands for its eq. 12.
     t : array_like
         Sample times, s, uniformly spaced at ``drive.dt``.
     reference : array_like
@@ -545,7 +545,7 @@ def _recursion(r: Sequence[float], loop: DriveLoop, start: tuple[list[float], fl
     (lossless gear, the plant driven by ``u - load``) or :meth:`DriveLoop.gear`'s ``(λ, velocity weights, rest
     direction)``. Then the load the motor feels follows the gear's regime at the start of each sample: the whole
     load while the drum turns against it, ``λ`` times it while the drum turns with it, and at rest the band of
-    :meth:`cdpr.Transmission.net_input` (the gear holds inside it). A step that would reverse the drum's motion
+    :meth:`cdpr.control.Transmission.net_input` (the gear holds inside it). A step that would reverse the drum's motion
     stops it at rest instead (the gear's friction cannot push it back).
     """
     drive = loop.drive

@@ -253,7 +253,7 @@ def evaluate_controllers(controllers: dict[str, ct.TransferFunction], plant: ct.
     ----------
     controllers : dict of str → control.TransferFunction
         Discrete controllers (e.g. :func:`cdpr.paper_controllers`).
-    plant : control.TransferFunction or cdpr.Motor
+    plant : control.TransferFunction or cdpr.identification.Motor
         Continuous position plant.
     signal : PatternSignal, optional
         Defaults to :func:`pattern_signal` at the controllers' dt.

@@ -23,8 +23,8 @@ position in **degrees** of the output shaft (eq. 11 read in °/s per PWM %, as
 in chapter 3.3.1); Table 4's gains are then in PWM % per degree. A loop's
 settling time only fixes the ratio between the unit in which the controller
 reads the position and eq. 12's output unit (it must be 1:
-:func:`cdpr.unit_reading_study`); which unit that is comes from the free-speed
-check of chapter 3.3.1 (:func:`cdpr.unit_system_checks`). The tuner is in
+:func:`cdpr.control.unit_reading_study`); which unit that is comes from the free-speed
+check of chapter 3.3.1 (:func:`cdpr.control.unit_system_checks`). The tuner is in
 :mod:`cdpr.control.tuning`, the studies of the readings in :mod:`cdpr.control.unit_readings`.
 """
 
@@ -65,6 +65,7 @@ LOOP_HORIZON = 60.0
 """Length of the simulated step of :func:`loop_metrics`, s (a loop not settled by then shows as such)."""
 
 PID_METHODS = ("forward_euler", "backward_euler", "tustin", "matched")
+"""The discretisations of the derivative filter that :func:`pid_tf` takes."""
 
 
 @dataclass(frozen=True)
@@ -242,7 +243,7 @@ def paper_settling_targets() -> dict[str, float]:
     loops, without saying which is whose. We read the first for the PID and the PD (Table 4's loops settle in
     it) and the second for the PI (:data:`PAPER_SETTLING_INFERRED`): the paper never assigns 4 s to the PI,
     and Table 4's PI does not settle in it. Comparisons against these targets are marked inferred
-    (:attr:`cdpr.Comparison.paper_inferred`).
+    (:attr:`cdpr.paper.Comparison.paper_inferred`).
     """
     fast, slow = PAPER.value("controllers.settling_times")
     return {"PID": float(fast), "PI": float(slow), "PD": float(fast)}

@@ -21,8 +21,8 @@ def discrete_response(system: ct.TransferFunction, u: ArrayLike) -> NDArray[np.f
     Parameters
     ----------
     system : control.TransferFunction
-        Discrete and causal, e.g. a controller from :func:`cdpr.pid_tf` (error in °, output in PWM %) or a
-        closed loop from :func:`cdpr.closed_loop`.
+        Discrete and causal, e.g. a controller from :func:`cdpr.control.pid_tf` (error in °, output in PWM %) or a
+        closed loop from :func:`cdpr.control.closed_loop`.
     u : array_like
         Input samples, one per sample time ``system.dt``.
 

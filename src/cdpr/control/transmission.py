@@ -21,7 +21,7 @@ directions, but not equally:
   ``η_b τ_L``, so ``τ_g = η_b τ_L`` holds it and, on the same scale,
   ``J ω̇ = τ_m - η_d η_b τ_L``.
 
-In the drive's input unit (PWM %, ``d = 100 τ_L / τ_stall``, :func:`cdpr.load_input`)
+In the drive's input unit (PWM %, ``d = 100 τ_L / τ_stall``, :func:`cdpr.identification.load_input`)
 the motor feels the load ``d`` while it lifts and ``λ d`` while it lowers,
 with the *back-driving factor* ``λ = η_d η_b``. At standstill every input
 between ``λ d`` and ``d`` is held by the gear's friction. :meth:`Transmission.net_input`
@@ -201,7 +201,8 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
     """Eq. 11's ``K / (s + p)`` as ``J ω̇ = τ_m - b ω`` through the gear (degree reading, Table 3's motor).
 
     With ``τ_m = τ_stall u / 100`` (:mod:`cdpr.identification.motor_model`), eq. 11 is
-    ``J ω̇ = (τ_stall / 100) u - p J ω``: ``J = τ_stall / (100 K)`` (:func:`cdpr.model_inertia`) and ``b = p J``.
+    ``J ω̇ = (τ_stall / 100) u - p J ω``: ``J = τ_stall / (100 K)``
+    (:func:`cdpr.identification.model_inertia`) and ``b = p J``.
     A DC motor's own damping at the drum is its torque–speed slope ``τ_stall / ω_free``; the rotor inertia
     seen at the drum is ``N² J_rotor`` through a lossless gear and ``η_d N² J_rotor`` through one of driving
     efficiency η_d: the rotor's torque less what accelerates it, ``τ_e - J_rotor N ω̇``, reaches the drum
@@ -241,7 +242,7 @@ def datasheet_efficiency(subtract_free_current: bool = False) -> float:
     """η_d of Table 3's gear motor from its datasheet: ``k_t / k_e`` at the output shaft (chapter 3.3.1).
 
     ``k_t = τ_stall / I_stall`` and ``k_e = (V - R I_free) / ω_free`` with ``R = V / I_stall``
-    (:meth:`cdpr.MotorParams.from_datasheet`). The ratio holds every loss between the windings and the
+    (:meth:`cdpr.identification.MotorParams.from_datasheet`). The ratio holds every loss between the windings and the
     output shaft, the motor's own friction as well as the gear's; charging the free-running current to the
     motor's friction (``k_t = τ_stall / (I_stall - I_free)``) leaves a little more to the gear.
 

@@ -11,7 +11,7 @@ assume it:
   position in each unit of :data:`UNIT_READINGS` (chapter 3.3.2);
 * :func:`unit_system_checks`: the literal reading and ours against both checks;
 * :func:`method_study`: Table 4's PID and PD under each discretisation of
-  :data:`cdpr.PID_METHODS` (chapter 3.3.2);
+  :data:`cdpr.control.PID_METHODS` (chapter 3.3.2);
 * :func:`method_steps`: the command and position after a unit step under each
   discretisation (the chapter's figure).
 
@@ -148,10 +148,10 @@ class LoopStudy:
     factor : float or None
         With ``reading``: controller position units per eq. 12 unit (its value there).
     method : str or None
-        :func:`method_study`'s row: the discretisation of ``1/s``, one of :data:`cdpr.PID_METHODS`; None in
+        :func:`method_study`'s row: the discretisation of ``1/s``, one of :data:`cdpr.control.PID_METHODS`; None in
         :func:`unit_reading_study`'s rows.
     filter_pole : float or None
-        With ``method``: z-plane pole of the derivative filter (:func:`cdpr.filter_pole`).
+        With ``method``: z-plane pole of the derivative filter (:func:`cdpr.control.filter_pole`).
     """
 
     controller: str
@@ -175,7 +175,7 @@ def unit_reading_study(method: str = "backward_euler") -> list[LoopStudy]:
     Parameters
     ----------
     method : str
-        Discretisation of the controllers, one of :data:`cdpr.PID_METHODS`.
+        Discretisation of the controllers, one of :data:`cdpr.control.PID_METHODS`.
 
     Returns
     -------
@@ -224,7 +224,7 @@ def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemStudy,
     Parameters
     ----------
     method : str
-        Discretisation of the controllers, one of :data:`cdpr.PID_METHODS`.
+        Discretisation of the controllers, one of :data:`cdpr.control.PID_METHODS`.
 
     Returns
     -------
@@ -252,7 +252,7 @@ def method_study(dt: float = PAPER_DT) -> list[LoopStudy]:
     Returns
     -------
     list of LoopStudy
-        PID then PD, each in the order of :data:`cdpr.PID_METHODS`.
+        PID then PD, each in the order of :data:`cdpr.control.PID_METHODS`.
     """
     dt = positive("dt", dt, "s")
     rows = []
@@ -274,7 +274,7 @@ class MethodStepsResult:
     t : ndarray
         Sample times, s.
     commands : dict of str → ndarray
-        Per method of :data:`cdpr.PID_METHODS`: the command u (PWM % per degree of step).
+        Per method of :data:`cdpr.control.PID_METHODS`: the command u (PWM % per degree of step).
     positions : dict of str → ndarray
         Per method: the position y (degree per degree of step).
     stable : dict of str → bool

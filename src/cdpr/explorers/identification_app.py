@@ -5,8 +5,8 @@ an uploaded CSV with a time column (s), a PWM column (%) and either encoder
 counts per sample or a speed (°/s or rpm); which column is which is chosen
 in the app. Counts become °/s through eq. 10 (:func:`cdpr.units.counts_to_rpm`)
 times 6, the unit in which the book reads eq. 11. Models:
-:func:`cdpr.identify_first_order`, :func:`cdpr.identify_first_order_dead_time`
-and :func:`cdpr.identify_second_order`, with the measurement model "encoder"
+:func:`cdpr.identify_first_order`, :func:`cdpr.identification.identify_first_order_dead_time`
+and :func:`cdpr.identification.identify_second_order`, with the measurement model "encoder"
 (each sample the mean speed over its period) or "instantaneous". Shown: the
 fit over the data, the fit %, each parameter with its standard error (from
 the package's least-squares Jacobian), the residuals, and the model as JSON
@@ -55,7 +55,6 @@ __all__ = [
     "IdentificationApp",
     "IdentificationView",
     "MODELS",
-    "identification_app",
 ]
 
 #: Model name → the package's identification function.
@@ -79,7 +78,7 @@ class IdentificationView:
         A key of :data:`MODELS`.
     measurement : str
         'encoder' or 'instantaneous'.
-    model : cdpr.FirstOrderModel or cdpr.SecondOrderModel
+    model : cdpr.identification.FirstOrderModel or cdpr.identification.SecondOrderModel
         The fit; its ``parameters()`` and ``str()`` are what the explorer shows.
     simulated : ndarray
         The model's speed for the data's PWM (°/s).
@@ -144,7 +143,8 @@ class IdentificationApp(Explorer):
         self.encoder_ppr = NumberInput("Encoder (counts/rev)", 1.0, 20000.0, 1.0, float(PAPER_ENCODER_PPR),
                                        "encoder_ppr")
         self.model = choice(widgets.Dropdown, tuple(MODELS), "first order", "Model", "model")
-        self.measurement = choice(widgets.ToggleButtons, cdpr.MEASUREMENTS, "encoder", "Measurement", "measurement")
+        self.measurement = choice(widgets.ToggleButtons, cdpr.identification.MEASUREMENTS, "encoder", "Measurement",
+                                  "measurement")
         view = FigureView((6.0, 5.2), dpi)
         self._init_plot(view.fig)
         self._columns = (self.time_column, self.pwm_column, self.output_column, self.output_kind, self.encoder_ppr)
@@ -279,13 +279,3 @@ class IdentificationApp(Explorer):
         self._ax_res.set_ylabel("residual (°/s)")
         self._ax_res.set_xlabel("time (s)")
 
-
-def identification_app(**kwargs: Any) -> IdentificationApp:
-    """The identification explorer (see :class:`IdentificationApp`).
-
-    Parameters
-    ----------
-    **kwargs
-        Passed on to :class:`IdentificationApp` (``dpi``).
-    """
-    return IdentificationApp(**kwargs)

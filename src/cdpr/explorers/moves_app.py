@@ -1,9 +1,9 @@
 """The moves explorer (chapter 4): a straight move of the Table 1 robot through the two motor drives.
 
 Start and end points, duration and time law (the fifth-order law of §3.3.5
-or constant speed, :data:`cdpr.TIME_LAWS`), the motors' time gap, payload and
+or constant speed, :data:`cdpr.model.TIME_LAWS`), the motors' time gap, payload and
 whether its weight loads the drums go to :func:`cdpr.simulate_move`; the cable
-stiffness to :func:`cdpr.stretch_along_path` and :func:`cdpr.stretch_share`.
+stiffness to :func:`cdpr.model.stretch_along_path` and :func:`cdpr.motion.stretch_share`.
 Shown: the desired against the simulated path (with and without the
 cables' stretch), the deviation from the path over time, and each drum's
 commanded and actual angle.
@@ -16,7 +16,7 @@ import io
 import math
 import re
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import ClassVar
 
 import ipywidgets as widgets
 import numpy as np
@@ -28,9 +28,9 @@ from cdpr.units import m_to_mm
 from ._layout import Explorer, FigureView, InputError, NumberInput, choice, steady_autoscale
 from .where import where_line
 
-__all__ = ["MovesApp", "MoveView", "moves_app"]
+__all__ = ["MovesApp", "MoveView"]
 
-#: Time law (:data:`cdpr.TIME_LAWS`, the paper's first) → how the notes name it.
+#: Time law (:data:`cdpr.model.TIME_LAWS`, the paper's first) → how the notes name it.
 _LAW_TEXT = {"quintic": "fifth-order time law", "constant": "constant speed"}
 
 _KEY = ("Top: the effector centre's path in the frame (mm), desired (black dashes), simulated through the drives "
@@ -48,23 +48,23 @@ class MoveView:
     robot : cdpr.Robot
     mass : float
         Payload (kg).
-    move : cdpr.MoveResult
+    move : cdpr.motion.MoveResult
         The simulated move (rigid cables).
-    cable : cdpr.CableStiffness or None
+    cable : cdpr.model.CableStiffness or None
         None for rigid cables.
     stretched : ndarray, shape (2, n) or None
         The simulated path displaced by the cables' stretch (m).
-    share : cdpr.StretchShare or None
+    share : cdpr.motion.StretchShare or None
     feasible : (bool, bool)
-        Whether the start and the end keep both tensions > 0 (:func:`cdpr.is_feasible`).
+        Whether the start and the end keep both tensions > 0 (:func:`cdpr.model.is_feasible`).
     """
 
     robot: cdpr.Robot
     mass: float
-    move: cdpr.MoveResult
-    cable: cdpr.CableStiffness | None
+    move: cdpr.motion.MoveResult
+    cable: cdpr.model.CableStiffness | None
     stretched: np.ndarray | None
-    share: cdpr.StretchShare | None
+    share: cdpr.motion.StretchShare | None
     feasible: tuple[bool, ...]
 
     @property
@@ -72,7 +72,7 @@ class MoveView:
         """Per-sample distance of :attr:`stretched` from the desired path (m)."""
         if self.stretched is None:
             return None
-        return cdpr.path_distance(self.stretched[0], self.stretched[1], self.move.start, self.move.end)
+        return cdpr.motion.path_distance(self.stretched[0], self.stretched[1], self.move.start, self.move.end)
 
 
 class MovesApp(Explorer):
@@ -113,18 +113,18 @@ class MovesApp(Explorer):
         step = 0.001
         x_lo, x_hi, y_lo, y_hi = self.robot.centre_bounds
         x_lo, x_hi, y_hi = x_lo + step, x_hi - step, y_hi - step  # strictly inside: corners below the pulleys
-        line = cdpr.NYLON_LINE
+        line = cdpr.model.NYLON_LINE
         groups = {
             "Move (effector centre)": {
                 "x_start": ("Start x (m)", x_lo, x_hi, step, move.start[0]),
                 "y_start": ("Start y (m)", y_lo, y_hi, step, move.start[1]),
                 "x_end": ("End x (m)", x_lo, x_hi, step, move.end[0]),
                 "y_end": ("End y (m)", y_lo, y_hi, step, move.end[1]),
-                "duration": ("Duration (s)", 0.2, 10.0, 0.05, cdpr.MOVE_DURATION)},
+                "duration": ("Duration (s)", 0.2, 10.0, 0.05, cdpr.motion.MOVE_DURATION)},
             "Motors": {"gap": ("Right motor late by (s)", -1.0, 1.0, 0.005, 0.0)},
             "Cables": {"youngs_modulus": ("Young's modulus (GPa)", 0.1, 10.0, 0.05, line.youngs_modulus / 1e9),
                        "diameter": ("Diameter (mm)", 0.1, 3.0, 0.05, m_to_mm(line.diameter))},
-            "Payload": {"payload": ("Payload (kg)", 0.0, 5.0, 0.05, cdpr.payload_mass())},
+            "Payload": {"payload": ("Payload (kg)", 0.0, 5.0, 0.05, cdpr.model.payload_mass())},
         }
         self.controls = {name: NumberInput(*spec, name) for g in groups.values() for name, spec in g.items()}
         self.time_law = choice(widgets.ToggleButtons, tuple(_LAW_TEXT), "quintic", "Time law", "time_law")
@@ -155,11 +155,11 @@ class MovesApp(Explorer):
         """
         return float(self.controls[name].value)
 
-    def cable(self) -> cdpr.CableStiffness | None:
+    def cable(self) -> cdpr.model.CableStiffness | None:
         """The cable the controls describe; None for rigid cables."""
         if not self.elastic.value:
             return None
-        return cdpr.CableStiffness(self.value("youngs_modulus") * 1e9, self.value("diameter") * 1e-3)
+        return cdpr.model.CableStiffness(self.value("youngs_modulus") * 1e9, self.value("diameter") * 1e-3)
 
     def compute(self) -> MoveView:
         """Simulate the move and the cables' stretch (raises ValueError for invalid inputs)."""
@@ -172,11 +172,11 @@ class MovesApp(Explorer):
             self._check_hold(start, mass)
         res = cdpr.simulate_move(rob, start, end, v("duration"), gap=v("gap"), mass=mass,
                                  load=bool(self.load.value), time_law=self.time_law.value)
-        feasible = tuple(bool(cdpr.is_feasible(rob, *p, mass)) for p in (start, end))
+        feasible = tuple(bool(cdpr.model.is_feasible(rob, *p, mass)) for p in (start, end))
         cable = self.cable()
         if cable is None:
             return MoveView(rob, mass, res, None, None, None, feasible)
-        share = cdpr.stretch_share(rob, res, mass, cable)
+        share = cdpr.motion.stretch_share(rob, res, mass, cable)
         return MoveView(rob, mass, res, cable, share.stretched, share, feasible)
 
     def _check_hold(self, start: tuple[float, float], mass: float) -> None:
@@ -185,9 +185,10 @@ class MovesApp(Explorer):
         if limit is None:
             return
         lengths = cdpr.inverse_kinematics(self.robot, *start)
-        torques = cdpr.load_torques_at_lengths(self.robot, float(lengths[0]), float(lengths[1]), 0.0,
-                                               mass * cdpr.GRAVITY)
-        pwm = [abs(float(cdpr.load_input(tq))) for tq in torques]  # PWM % that holds each drum's load torque
+        torques = cdpr.model.load_torques_at_lengths(self.robot, float(lengths[0]), float(lengths[1]), 0.0,
+                                               mass * cdpr.model.GRAVITY)
+        # PWM % that holds each drum's load torque
+        pwm = [abs(float(cdpr.identification.load_input(tq))) for tq in torques]
         for side, need in zip(("left", "right"), pwm, strict=True):
             if need > limit:
                 raise InputError(
@@ -317,13 +318,3 @@ class MovesApp(Explorer):
         for ax in (self._ax_path, self._ax_dev, self._ax_drum):
             steady_autoscale(ax, headroom=0.2 if self.figure.full_draws else 0.0)  # the first fits its data
 
-
-def moves_app(**kwargs: Any) -> MovesApp:
-    """The moves explorer (see :class:`MovesApp`).
-
-    Parameters
-    ----------
-    **kwargs
-        Passed on to :class:`MovesApp` (``dpi``).
-    """
-    return MovesApp(**kwargs)

@@ -1,7 +1,7 @@
 """The sizing explorer: the paper's §3.1 program (Fig. 7) as an ipywidgets app, also served by Voilà.
 
 A slider and a typed-in box for every Table 1 input, the reading of the
-paper (:data:`cdpr.SIZING_READINGS`), the time law, the motor to check
+paper (:data:`cdpr.sizing.SIZING_READINGS`), the time law, the motor to check
 against (Table 3 by default) and an optional drum inertia; the outputs
 (torque, speed, power, margins) and the figure update live. Invalid or
 infeasible inputs show a readable message, never a traceback.
@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import ClassVar
 
 import ipywidgets as widgets
 
@@ -21,7 +21,7 @@ from cdpr.plots import SizingPlot
 from ._layout import Explorer, FigureView, NumberInput, choice, keep_steady, steady_limits
 from .where import where_line
 
-__all__ = ["SizingApp", "SizingComputation", "sizing_app"]
+__all__ = ["SizingApp", "SizingComputation"]
 
 # SizingInput field -> (label, min, max, step), grouped as the app shows them
 _GROUPS = {
@@ -60,23 +60,23 @@ class SizingComputation:
 
     Attributes
     ----------
-    sizing : cdpr.SizingResult
-    workspace : cdpr.Workspace
+    sizing : cdpr.sizing.SizingResult
+    workspace : cdpr.model.Workspace
         The tensions over the frame against the sizing's minimum tension (the figure's map).
     motor : cdpr.MotorSpec
-    profile : cdpr.MoveProfile
+    profile : cdpr.sizing.MoveProfile
         Torque and speed of each drum along the move, with the drum inertia.
-    checks : cdpr.MotorChecks
+    checks : cdpr.sizing.MotorChecks
         The motor checks (:func:`cdpr.motor_checks`), the along-path convention the verdict leads with.
     """
 
-    sizing: cdpr.SizingResult
-    workspace: cdpr.Workspace
+    sizing: cdpr.sizing.SizingResult
+    workspace: cdpr.model.Workspace
     motor: cdpr.MotorSpec
-    profile: cdpr.MoveProfile
-    checks: cdpr.MotorChecks
+    profile: cdpr.sizing.MoveProfile
+    checks: cdpr.sizing.MotorChecks
 
-    def __iter__(self) -> Iterator[cdpr.SizingResult | cdpr.MotorSpec | cdpr.MoveProfile]:
+    def __iter__(self) -> Iterator[cdpr.sizing.SizingResult | cdpr.MotorSpec | cdpr.sizing.MoveProfile]:
         return iter((self.sizing, self.motor, self.profile))
 
 
@@ -133,9 +133,9 @@ class SizingApp(Explorer):
         defaults, motor = cdpr.SizingInput(), cdpr.MotorSpec.from_paper()
         self.controls = {name: NumberInput(*spec, getattr(defaults, name), name)
                          for group in _GROUPS.values() for name, spec in group.items()}
-        self.reading = choice(widgets.ToggleButtons, cdpr.SIZING_READINGS, defaults.reading, "Reading",
+        self.reading = choice(widgets.ToggleButtons, cdpr.sizing.SIZING_READINGS, defaults.reading, "Reading",
                               "reading")
-        self.time_law = choice(widgets.ToggleButtons, cdpr.TIME_LAWS, "constant", "Time law", "time_law")
+        self.time_law = choice(widgets.ToggleButtons, cdpr.model.TIME_LAWS, "constant", "Time law", "time_law")
         self.stall_torque = NumberInput("Stall torque (N m)", 0.05, 20.0, 0.01, motor.stall_torque,
                                         "stall_torque")
         self.free_speed_rpm = NumberInput("Free speed (rpm)", 5.0, 2000.0, 1.0,
@@ -156,7 +156,7 @@ class SizingApp(Explorer):
         self.update()
 
     @property
-    def sizing(self) -> cdpr.SizingResult | None:
+    def sizing(self) -> cdpr.sizing.SizingResult | None:
         """The last successful sizing (None while the inputs are infeasible)."""
         return None if self.result is None else self.result.sizing
 
@@ -176,11 +176,11 @@ class SizingApp(Explorer):
         res = cdpr.size_actuators(inp, self.time_law.value)
         ws = cdpr.feasible_workspace(res.robot, inp.payload, t_min=res.min_tension_required, n=self.grid)
         law, inertia, motor = self.time_law.value, float(self.rotor_inertia.value), self.motor()
-        prof = cdpr.move_profile(inp, law, inertia, n=161)
+        prof = cdpr.sizing.move_profile(inp, law, inertia, n=161)
         return SizingComputation(res, ws, motor, prof, cdpr.motor_checks(res, motor, inertia))
 
     def rows(self, result: SizingComputation) -> list[tuple[str, float, str, str]]:
-        res, prof, chk, label = result.sizing, result.profile, result.checks, cdpr.MotorChecks.LABELS
+        res, prof, chk, label = result.sizing, result.profile, result.checks, cdpr.sizing.MotorChecks.LABELS
         return [
             ("Minimum torque required", res.torque, "N·m", "torque"),
             ("Maximum velocity", res.speed, "rad/s", "speed"),
@@ -219,13 +219,3 @@ class SizingApp(Explorer):
                 steady_limits(ax, old)
             self.plot.image.set_clim(*keep_steady(clim, self.plot.image.get_clim()))
 
-
-def sizing_app(**kwargs: Any) -> SizingApp:
-    """The sizing explorer (see :class:`SizingApp`); display it in a notebook or serve it with Voilà.
-
-    Parameters
-    ----------
-    **kwargs
-        Passed on to :class:`SizingApp` (``grid``, ``dpi``).
-    """
-    return SizingApp(**kwargs)

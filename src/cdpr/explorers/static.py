@@ -398,8 +398,8 @@ def _sizing() -> StaticView:
 
 def _workspace() -> StaticView:
     from .workspace_app import WorkspaceApp
-    mass = cdpr.payload_mass()
-    weight = mass * cdpr.GRAVITY
+    mass = cdpr.model.payload_mass()
+    weight = mass * cdpr.model.GRAVITY
 
     def apply(explorer: Explorer, k: Any) -> None:
         explorer.controls["t_min"].value = k * weight
@@ -413,7 +413,8 @@ def _workspace() -> StaticView:
 
 def _identification() -> StaticView:
     from .identification_app import MODELS, IdentificationApp
-    knobs = (Knob("measurement", "Measurement model", tuple(cdpr.MEASUREMENTS), _set_attr("measurement")),
+    knobs = (Knob("measurement", "Measurement model", tuple(cdpr.identification.MEASUREMENTS),
+                  _set_attr("measurement")),
              Knob("model", "Model structure", tuple(MODELS), _set_attr("model")))
     return static_view(IdentificationApp, knobs, ("encoder", "first order"),
                        "On the shipped synthetic step data.")
@@ -434,10 +435,10 @@ def _tuning() -> StaticView:
 
 def _moves() -> StaticView:
     from .moves_app import MovesApp
-    payload = cdpr.payload_mass()
+    payload = cdpr.model.payload_mass()
     knobs = (Knob("gap", "Right motor late by (s)", _grid(-0.28, 0.28, 15, 0.0), _set("gap")),
              Knob("payload", "Payload (kg)", _grid(0.25, 2.0, 15, payload), _set("payload")))
-    fixed = (f"Table 1's horizontal move in {cdpr.MOVE_DURATION:g} s under the fifth-order law, elastic nylon "
+    fixed = (f"Table 1's horizontal move in {cdpr.motion.MOVE_DURATION:g} s under the fifth-order law, elastic nylon "
              "cables, the payload's weight on the drums.")
     return static_view(MovesApp, knobs, (0.0, payload), fixed, dpi=_MOVES_DPI)
 

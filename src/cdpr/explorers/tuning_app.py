@@ -3,15 +3,15 @@
 Gains come from sliders, from Table 4 (:func:`cdpr.paper_gains`), from a
 settling-time and damping specification through :func:`cdpr.tune_controller`, or
 from a controller saved here (``controller_json``); the controller is
-discretised by :func:`cdpr.pid_tf` and closed around the plant (eq. 12,
+discretised by :func:`cdpr.control.pid_tf` and closed around the plant (eq. 12,
 ``cdpr.paper_motor().position_tf``, or a model identified in the
-identification explorer) by :func:`cdpr.closed_loop`. Shown: the step
+identification explorer) by :func:`cdpr.control.closed_loop`. Shown: the step
 response and the control effort (PWM %) it takes, settling time and overshoot
-(:func:`cdpr.loop_metrics`), ITAE and ê of the step (:func:`cdpr.itae`,
+(:func:`cdpr.control.loop_metrics`), ITAE and ê of the step (:func:`cdpr.itae`,
 :func:`cdpr.relative_error`), the open loop's Bode plot with its gain and phase
 margins (``control.frequency_response``; the margins as ``control.stability_margins`` gives them), the
 closed-loop poles, a warning when the loop is unstable, and the controller to
-download (JSON) with its difference equation (:func:`cdpr.difference_equation`).
+download (JSON) with its difference equation (:func:`cdpr.control.difference_equation`).
 Everything is computed in :meth:`TuningApp.compute`; the figure only draws it.
 """
 
@@ -37,7 +37,7 @@ from ..identification.datafile import plant_from_json
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box, keep_steady
 from .where import where_line
 
-__all__ = ["TuningApp", "LoopView", "controller_json", "controller_from_json", "tuning_app"]
+__all__ = ["TuningApp", "LoopView", "controller_json", "controller_from_json"]
 
 _PAPER_PLANT = "eq. 12 (paper)"
 _IDENTIFIED = "identified model"
@@ -52,7 +52,7 @@ _GAINS = {"P": ("P (PWM % per °)", 0.0, 3.0, 0.0005),
           "I": ("I (PWM % per ° s)", 0.0, 0.1, 0.00001),
           "D": ("D (PWM % s per °)", 0.0, 1.0, 0.0005),
           "N": ("N, filter (rad/s)", 1.0, 1000.0, 0.1)}
-#: The Discretisation menu: label → the method of :func:`cdpr.pid_tf`.
+#: The Discretisation menu: label → the method of :func:`cdpr.control.pid_tf`.
 _METHODS = (("backward Euler", "backward_euler"), ("forward Euler", "forward_euler"), ("Tustin", "tustin"),
             ("matched", "matched"))
 _METHOD_LABEL = {v: k for k, v in _METHODS}
@@ -78,7 +78,7 @@ class LoopView:
         The controller's output during that step (PWM % per degree of step).
     poles : ndarray
         Closed-loop z-plane poles.
-    metrics : cdpr.LoopResult or None
+    metrics : cdpr.control.LoopResult or None
         None when the loop is unstable.
     itae : float
         ITAE of the step response (eq. 13, position unit · s²); NaN when unstable.
@@ -101,7 +101,7 @@ class LoopView:
     y: np.ndarray
     effort: np.ndarray
     poles: np.ndarray
-    metrics: cdpr.LoopResult | None
+    metrics: cdpr.control.LoopResult | None
     itae: float
     relative_error: float
     omega: np.ndarray
@@ -126,9 +126,9 @@ def controller_json(gains: cdpr.PIDGains, controller: ct.TransferFunction, metho
     ----------
     gains : cdpr.PIDGains
     controller : control.TransferFunction
-        Its discretisation (:func:`cdpr.pid_tf`), whose ``dt`` is the sample time.
+        Its discretisation (:func:`cdpr.control.pid_tf`), whose ``dt`` is the sample time.
     method : str
-        The discretisation method, one of :data:`cdpr.PID_METHODS`.
+        The discretisation method, one of :data:`cdpr.control.PID_METHODS`.
     """
     doc = {"kind": _CONTROLLER_KIND, "structure": gains.structure,
            "gains": {"P": gains.P, "I": gains.I, "D": gains.D, "N": gains.N},
@@ -137,7 +137,7 @@ def controller_json(gains: cdpr.PIDGains, controller: ct.TransferFunction, metho
            "discrete_tf": {"num": [float(c) for c in np.ravel(controller.num[0][0])],
                            "den": [float(c) for c in np.ravel(controller.den[0][0])],
                            "input": "error e = reference - position (°)", "output": "u, PWM %"},
-           "difference_equation": cdpr.difference_equation(controller)}
+           "difference_equation": cdpr.control.difference_equation(controller)}
     return json.dumps(doc, indent=1, ensure_ascii=False)
 
 
@@ -158,7 +158,7 @@ def controller_from_json(text: str) -> tuple[cdpr.PIDGains, str, float]:
     except (json.JSONDecodeError, KeyError, TypeError, ValueError) as err:
         raise ValueError(f"not a controller saved by the tuner (gains P, I, D, N, method and sample time "
                          f"expected): {err}") from None
-    if doc.get("kind") != _CONTROLLER_KIND or method not in cdpr.PID_METHODS or not dt > 0:
+    if doc.get("kind") != _CONTROLLER_KIND or method not in cdpr.control.PID_METHODS or not dt > 0:
         raise ValueError("not a controller saved by the tuner (its kind, method or sample time is wrong)")
     return gains, method, dt
 
@@ -182,7 +182,7 @@ class TuningApp(Explorer):
         Sample time (s), length of the simulated step (s), the step's size for the PWM plot (°), the
         specification's settling time (s) and damping ratio ζ (1: critically damped, the paper's).
     method : ipywidgets.Dropdown
-        Discretisation (its values are :data:`cdpr.PID_METHODS`).
+        Discretisation (its values are :data:`cdpr.control.PID_METHODS`).
     plant_choice : ipywidgets.ToggleButtons
         Eq. 12 or the identified model (once one is loaded: :meth:`use_model` or the JSON upload).
     preset, tune : ipywidgets.Button
@@ -306,7 +306,7 @@ class TuningApp(Explorer):
             self._check_spec()
             tuned = cdpr.tune_controller(self.plant(), structure, float(self.settling_target.value),
                                          self.method.value, damping=damping, dt=float(self.dt.value))
-        except cdpr.OutOfReach as err:
+        except cdpr.control.OutOfReach as err:
             self._say(error_box("Cannot tune", ValueError(_out_of_reach_text(err))))
             return
         except (ValueError, TypeError) as err:
@@ -374,15 +374,15 @@ class TuningApp(Explorer):
         """Discrete loop, its step response and PWM, metrics, poles, Bode plot and margins (ValueError for invalid
         inputs).
 
-        A stable loop's step is the one :func:`cdpr.loop_metrics` measured (its ``t`` and ``y``); an unstable
+        A stable loop's step is the one :func:`cdpr.control.loop_metrics` measured (its ``t`` and ``y``); an unstable
         loop has no metrics, so its step is simulated here, only until it diverges.
         """
         gains, dt = self.controller_gains(), float(self.dt.value)
         self._check_filter(gains, dt)
-        controller = cdpr.pid_tf(gains, dt, self.method.value)
+        controller = cdpr.control.pid_tf(gains, dt, self.method.value)
         plant = self.plant()
         open_loop = controller * ct.c2d(plant, dt, method="zoh")
-        loop = ct.feedback(open_loop, 1)  # = cdpr.closed_loop(controller, plant)
+        loop = ct.feedback(open_loop, 1)  # = cdpr.control.closed_loop(controller, plant)
         poles = ct.poles(loop)
         radius = float(np.max(np.abs(poles)))
         metrics = None
@@ -390,11 +390,11 @@ class TuningApp(Explorer):
             t, y = _diverging_step(loop, float(self.horizon.value), radius)
             itae = rel = math.nan
         else:
-            metrics = cdpr.loop_metrics(controller, plant, horizon=float(self.horizon.value))
+            metrics = cdpr.control.loop_metrics(controller, plant, horizon=float(self.horizon.value))
             t, y = metrics.t, metrics.y
             ones = np.ones_like(t)
             itae, rel = cdpr.itae(t, y, ones), cdpr.relative_error(y, ones)
-        effort = cdpr.discrete_response(controller, 1.0 - y)  # the controller's output for the step's error
+        effort = cdpr.control.discrete_response(controller, 1.0 - y)  # the controller's output for the step's error
         omega = np.geomspace(1e-2, 0.999 * math.pi / dt, _BODE_POINTS)  # at π/dt itself the phase is ±180°
         response = ct.frequency_response(open_loop, omega)
         phase = np.degrees(np.unwrap(np.asarray(response.phase, float)))
@@ -436,7 +436,7 @@ class TuningApp(Explorer):
                      "smaller step or lower the gains.</p>")
         doc = controller_json(result.gains, result.controller, self.method.value)
         payload = base64.b64encode(doc.encode("utf-8")).decode("ascii")
-        equation = html.escape(cdpr.difference_equation(result.controller))
+        equation = html.escape(cdpr.control.difference_equation(result.controller))
         return (f"{warn}{settled}{saturates}<p>{result.gains.structure} gains P = {result.gains.P:.4g}, "
                 f"I = {result.gains.I:.4g}, D = {result.gains.D:.4g}, N = {result.gains.N or 0:.4g}; closed-loop "
                 f"poles (z): <span class='cdpr-poles'>{poles}</span></p>"
@@ -573,8 +573,8 @@ def _sign_changes(x: np.ndarray) -> np.ndarray:
     return np.flatnonzero(np.sign(x[:-1]) * np.sign(x[1:]) < 0)
 
 
-def _out_of_reach_text(err: cdpr.OutOfReach) -> str:
-    """A :class:`cdpr.OutOfReach` in the explorer's words: the field, the value, what exists and what to do."""
+def _out_of_reach_text(err: cdpr.control.OutOfReach) -> str:
+    """A :class:`cdpr.control.OutOfReach` in the explorer's words: the field, the value, what exists and what to do."""
     kind = "critically damped" if err.damping == 1.0 else f"damping {err.damping:g}"
     if err.fastest is not None:
         text = (f"Settling time (s) {err.target:g} s is out of reach of a {kind} {err.structure} on this plant: "
@@ -595,15 +595,5 @@ def _diverging_step(loop: ct.TransferFunction, horizon: float, radius: float) ->
     """Unit step of an unstable discrete ``loop`` (largest pole ``radius`` >= 1) until it diverges or ``horizon`` s."""
     dt = float(loop.dt)
     n = min(int(round(horizon / dt)), max(2, int(math.log(_DIVERGED) / max(math.log(radius), 1e-6))))
-    return dt * np.arange(n), cdpr.discrete_response(loop, np.ones(n))
+    return dt * np.arange(n), cdpr.control.discrete_response(loop, np.ones(n))
 
-
-def tuning_app(**kwargs: Any) -> TuningApp:
-    """The tuning explorer (see :class:`TuningApp`).
-
-    Parameters
-    ----------
-    **kwargs
-        Passed on to :class:`TuningApp` (``dpi``).
-    """
-    return TuningApp(**kwargs)

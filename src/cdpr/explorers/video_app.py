@@ -74,7 +74,7 @@ from cdpr.video import (
 from ._layout import Explorer, FigureView, css_class, error_box, number_row
 from .where import where_line
 
-__all__ = ["VideoApp", "VideoView", "video_app"]
+__all__ = ["VideoApp", "VideoView"]
 
 _CORNERS = ("Bottom-left", "Bottom-right", "Right pulley", "Left pulley")
 _VIDEO_TYPES = (".mp4", ".avi", ".mov", ".m4v", ".mkv")
@@ -912,13 +912,3 @@ class VideoApp(Explorer):
             ax.relim()
             ax.autoscale_view()
 
-
-def video_app(**kwargs: Any) -> VideoApp:
-    """The video explorer (see :class:`VideoApp`).
-
-    Parameters
-    ----------
-    **kwargs
-        Passed on to :class:`VideoApp` (``dpi``).
-    """
-    return VideoApp(**kwargs)

@@ -4,7 +4,7 @@ Frame and effector dimensions, payload and the tension limits ``t_min`` and
 ``t_max`` give :func:`cdpr.feasible_workspace`'s map and area; a picked
 point (two sliders) gives the per-side tensions there
 (:func:`cdpr.cable_tensions`) and whether it is feasible
-(:func:`cdpr.is_feasible`).
+(:func:`cdpr.model.is_feasible`).
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ import cdpr
 from ._layout import Explorer, FigureView, NumberInput, keep_steady
 from .where import where_line
 
-__all__ = ["WorkspaceApp", "WorkspaceView", "workspace_app"]
+__all__ = ["WorkspaceApp", "WorkspaceView"]
 
 _GRID = (160, 80)
 _KEY = ("Each panel: one side's tension (colour) over the effector centres that keep the effector inside the frame; "
@@ -42,7 +42,7 @@ class WorkspaceView:
     robot : cdpr.Robot
     mass : float
         Effector plus payload (kg).
-    workspace : cdpr.Workspace
+    workspace : cdpr.model.Workspace
         The feasible-workspace map.
     point : (float, float)
         The picked effector centre (m).
@@ -53,7 +53,7 @@ class WorkspaceView:
 
     robot: cdpr.Robot
     mass: float
-    workspace: cdpr.Workspace
+    workspace: cdpr.model.Workspace
     point: tuple[float, float]
     point_tensions: tuple[float, float]
     point_feasible: bool
@@ -99,7 +99,7 @@ class WorkspaceApp(Explorer):
 
     def __init__(self, dpi: int = 100):
         rob = cdpr.table1_robot()
-        payload = cdpr.payload_mass()
+        payload = cdpr.model.payload_mass()
         self.pulley_radius = rob.pulley_radius
         groups = {
             "Frame": {"frame_width": ("Frame width W (m)", 0.2, 3.0, 0.002, rob.frame_width),
@@ -169,7 +169,8 @@ class WorkspaceApp(Explorer):
         if not rob.contains(x, y):
             return WorkspaceView(rob, mass, ws, (x, y), (math.nan, math.nan), False)
         tl, tr = (float(t) for t in cdpr.cable_tensions(rob, x, y, mass))
-        return WorkspaceView(rob, mass, ws, (x, y), (tl, tr), bool(cdpr.is_feasible(rob, x, y, mass, t_min, t_max)))
+        feasible = bool(cdpr.model.is_feasible(rob, x, y, mass, t_min, t_max))
+        return WorkspaceView(rob, mass, ws, (x, y), (tl, tr), feasible)
 
     def rows(self, result: WorkspaceView) -> list[tuple[str, float, str, str]]:
         tl, tr = result.point_tensions
@@ -247,13 +248,3 @@ class WorkspaceApp(Explorer):
             ax.set_xlim(-0.03 * W, 1.03 * W)
             ax.set_ylim(-0.05 * H, 1.08 * H)
 
-
-def workspace_app(**kwargs: Any) -> WorkspaceApp:
-    """The workspace explorer (see :class:`WorkspaceApp`).
-
-    Parameters
-    ----------
-    **kwargs
-        Passed on to :class:`WorkspaceApp` (``dpi``).
-    """
-    return WorkspaceApp(**kwargs)

@@ -142,7 +142,7 @@ _GAIN_UNIT, _DC_GAIN_UNIT = "°/s per PWM % per s", "°/s per PWM %"
 
 @dataclass(frozen=True)
 class Parameter:
-    """One identified parameter, as :meth:`FirstOrderModel.parameters` and :meth:`cdpr.SecondOrderModel.parameters`
+    """One identified parameter, as :meth:`FirstOrderModel.parameters` and :meth:`SecondOrderModel.parameters`
     give it.
 
     Attributes
@@ -191,7 +191,7 @@ class _FitsData:
 class FirstOrderModel(_FitsData, Motor):
     """gain·e^{-delay s}/(s + pole), identified from sampled step data.
 
-    A :class:`cdpr.Motor` (eq. 11, with its ``tf``, eq. 12's ``position_tf``,
+    A :class:`cdpr.identification.Motor` (eq. 11, with its ``tf``, eq. 12's ``position_tf``,
     ``dc_gain``, ``time_constant``, ``full_pwm_speed_rpm``) that also records
     the fit; the drive (:func:`cdpr.simulate_drive`) takes it as a plant.
 
@@ -216,7 +216,7 @@ class FirstOrderModel(_FitsData, Motor):
     at_bounds : tuple of str
         Names (of :meth:`parameters`) of the parameters the fit left on a bound of its search.
     delay_fitted : bool
-        Whether the dead time was fitted (:func:`cdpr.identify_first_order_dead_time`); then :meth:`parameters`
+        Whether the dead time was fitted (:func:`identify_first_order_dead_time`); then :meth:`parameters`
         includes it.
 
     Examples
@@ -271,7 +271,7 @@ class FirstOrderModel(_FitsData, Motor):
 
 
 def _refuse_falling_gain(gain: float) -> None:
-    """A motor model's gain is > 0 (:class:`cdpr.Motor`); say what a negative fit means instead of failing there."""
+    """A motor model's gain is > 0 (:class:`Motor`); say what a negative fit means instead of failing there."""
     if not gain > 0:
         raise ValueError(f"the fitted gain is {gain:.4g} (it must be > 0): the output falls when the input rises; "
                          "check the encoder's counting direction or the sign of y, or of u")

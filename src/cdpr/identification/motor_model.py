@@ -2,7 +2,7 @@
 
 One class, :class:`Motor`, holds eq. 11's first-order velocity model
 ``gain / (s + pole)`` and builds eq. 12's position model ``gain / (s² + pole s)``
-from it; the identification's fits (:class:`cdpr.FirstOrderModel`) and the
+from it; the identification's fits (:class:`cdpr.identification.FirstOrderModel`) and the
 drive (:func:`cdpr.simulate_drive`, which takes anything with ``gain`` and
 ``pole``) use it.
 
@@ -38,7 +38,7 @@ again because ``100 K/p`` (889 °/s in our reading) is the free speed (900 °/s,
 1.2 % apart). At rest, 100 % PWM balances ``τ_stall`` = 1.42 N·m under any
 reading of the units. The same relation gives the inertia the identified
 model implies, ``J = τ_stall / (100 K)`` (:func:`model_inertia`). How the load
-reaches the motor through the gear is :class:`cdpr.Transmission`'s.
+reaches the motor through the gear is :class:`cdpr.control.Transmission`'s.
 """
 
 from __future__ import annotations
@@ -81,7 +81,7 @@ class Motor:
     148.1 rpm (÷ 6); eq. 12 is the same over ``s (s + pole)``:
 
     >>> import cdpr
-    >>> m = cdpr.Motor(17.18, 1.933)
+    >>> m = cdpr.identification.Motor(17.18, 1.933)
     >>> den = m.position_tf.den[0][0].tolist()
     >>> round(m.dc_gain, 3), round(m.full_pwm_speed_rpm, 1), den
     (8.888, 148.1, [1.0, 1.933, 0.0])
@@ -141,7 +141,7 @@ def as_motor(model: object) -> Motor:
     Parameters
     ----------
     model : Motor or object with ``gain`` and ``pole``
-        E.g. a fitted :class:`cdpr.FirstOrderModel` (its delay, if any, is dropped).
+        E.g. a fitted :class:`cdpr.identification.FirstOrderModel` (its delay, if any, is dropped).
     """
     if isinstance(model, Motor):
         return model
@@ -193,7 +193,7 @@ def load_input(torque: ArrayLike, stall_torque: float | None = None) -> NDArray[
     Half of Table 3's 1.42 N·m stall torque takes half the PWM's full scale:
 
     >>> import cdpr
-    >>> float(cdpr.load_input(0.71))
+    >>> float(cdpr.identification.load_input(0.71))
     50.0
     """
     tau_s = PAPER.value("motor.stall_torque") if stall_torque is None else stall_torque
@@ -220,7 +220,7 @@ def model_inertia(motor: Motor | None = None, stall_torque: float | None = None)
     J = 1 / (100 · 5/9) = 0.018 kg·m²:
 
     >>> import math, cdpr
-    >>> cdpr.model_inertia(cdpr.Motor(100 / math.pi, 1.0), stall_torque=1.0)
+    >>> cdpr.identification.model_inertia(cdpr.identification.Motor(100 / math.pi, 1.0), stall_torque=1.0)
     0.018
     """
     motor = paper_motor() if motor is None else as_motor(motor)

@@ -294,7 +294,7 @@ def make_step_data(seed: int = _SEED, motor: MotorParams | None = None,
     meta = {"synthetic": "true", "seed": str(seed), "ppr": str(noise.encoder_ppr), "sample_time_s": str(PAPER_DT),
             "validation_experiment": "2"}
     return StepData(exp.astype(int), t, u, counts, noise.encoder_ppr, PAPER_DT, 2,
-                    f"cdpr.make_step_data(seed={seed})", meta)
+                    f"cdpr.identification.make_step_data(seed={seed})", meta)
 
 
 def save_step_data(data: StepData, path: str | Path) -> str:

@@ -1,23 +1,108 @@
 """The robot's model (paper §2): its geometry, kinematics, statics and workspace, trajectories and cable stretch.
 
 ``cdpr.model.symbolic`` (sympy) loads on first use.
+
+The robot (Fig. 1, Table 1)
+---------------------------
+Robot                     A suspended planar CDPR with two motors and four cables.
+min_dimension_factor      Smallest dimension factor k (exclusive) for which Robot.from_workspace can place the…
+PLACEMENTS                Where a desired workspace of effector centres sits vertically in its frame…
+payload_mass              Effector plus payload (kg).
+
+Kinematics (eqs. 1–2, 4, 7–8)
+-----------------------------
+cable_geometry            Horizontal and vertical legs of the cables at effector centre (x, y).
+cable_angles              Angles of the left and right cables from the horizontal (eq. 4), in rad.
+inverse_kinematics        Cable lengths for an effector centre (x, y) (eq. 1).
+forward_kinematics        Effector centre from the two cable lengths (closed form).
+joint_angles              Motor angles that take the effector from (x0, y0) to (x, y) (eq. 2).
+inverse_jacobian          Inverse Jacobian J⁻¹ mapping [ẋ, ẏ] (m/s) to [q̇1, q̇2] (rad/s) (eq. 7–8).
+printed_inverse_jacobian  The paper's eq. 8 *as printed*, in rad/m (the ``"paper"`` sizing reading).
+joint_speeds              Motor speeds for an effector moving at (vx, vy) through (x, y) (eq. 7).
+
+Statics and workspace (eqs. 3, 5–6)
+-----------------------------------
+GRAVITY                   Standard gravity (m/s²).
+cable_tensions            Per-side cable tensions holding the effector still at (x, y) (eq. 4–6).
+wrench_tensions           Per-side tensions whose pull on the effector at (x, y) is the force (fx, fy).
+drum_load_torques         Torque each side's cables apply to their drum with the effector at (x, y) (N·m): ``T r``.
+is_feasible               Whether the effector can hang still at (x, y).
+Workspace                 A feasible-workspace map over a grid of effector centres.
+feasible_workspace        The effector centres where both tensions lie in ``(t_min, t_max]`` (eq. 3).
+load_torques_at_lengths   drum_load_torques for one pose given by its cable lengths, on plain floats (N·m).
+
+Trajectories (§3.3.5)
+---------------------
+TIME_LAWS                 The time laws of a straight move.
+quintic                   Rest-to-rest fifth-order polynomial from ``q0`` to ``qf``.
+quintic_peaks             Peak |velocity| and |acceleration| of quintic over a move ``dq``.
+QuinticProfile            A rest-to-rest quintic sampled over its move (quintic_profile).
+quintic_profile           quintic from 0 to ``dq`` sampled at ``n`` evenly spaced times over ``[0, duration]``.
+path_parameter            Fraction ``s`` of a straight move done at ``t``, with its rates, under a time law.
+straight_path             Position, velocity and acceleration along a straight move from ``start`` to ``end`` (the…
+
+Cable stretch (§4, ours)
+------------------------
+CableStiffness            Axial stiffness of one cable.
+NYLON_66_MODULUS_RANGE    Tensile modulus of nylon 6,6 (Pa), lowest and highest.
+NYLON_LINE                Nylon monofilament, E = 2.5 GPa (inside NYLON_66_MODULUS_RANGE), 0.5 mm (assumed).
+stretch_error             Static displacement of the effector caused by the cables' stretch.
+StretchMap                The stretch error over a grid of effector centres.
+stretch_map               stretch_error on an ``n × n`` grid over ``bounds = (x_min, x_max, y_min, y_max)`` (m).
+stretch_along_path        Stretch displacement along a path, relative to its first point (m).
 """
 
 import importlib as _importlib
 import types as _types
-import typing as _typing
 
-from . import elasticity, kinematics, robot, statics, trajectory
-from .elasticity import *  # noqa: F403
-from .kinematics import *  # noqa: F403
-from .robot import *  # noqa: F403
-from .statics import *  # noqa: F403
-from .trajectory import *  # noqa: F403
+from .elasticity import (
+    NYLON_66_MODULUS_RANGE,
+    NYLON_LINE,
+    CableStiffness,
+    StretchMap,
+    stretch_along_path,
+    stretch_error,
+    stretch_map,
+)
+from .kinematics import (
+    cable_angles,
+    cable_geometry,
+    forward_kinematics,
+    inverse_jacobian,
+    inverse_kinematics,
+    joint_angles,
+    joint_speeds,
+    printed_inverse_jacobian,
+)
+from .robot import PLACEMENTS, Robot, min_dimension_factor, payload_mass
+from .statics import (
+    GRAVITY,
+    Workspace,
+    cable_tensions,
+    drum_load_torques,
+    feasible_workspace,
+    is_feasible,
+    load_torques_at_lengths,
+    wrench_tensions,
+)
+from .trajectory import (
+    TIME_LAWS,
+    QuinticProfile,
+    path_parameter,
+    quintic,
+    quintic_peaks,
+    quintic_profile,
+    straight_path,
+)
 
-# mypy reads an __all__ of literal strings only, so it is hidden from it: mypy then takes every public name
-# of the star imports above (each module's own __all__), the same names this list holds at run time.
-if not _typing.TYPE_CHECKING:
-    __all__ = [*robot.__all__, *kinematics.__all__, *statics.__all__, *trajectory.__all__, *elasticity.__all__]
+__all__ = [
+    "Robot", "min_dimension_factor", "PLACEMENTS", "payload_mass", "cable_geometry", "cable_angles",
+    "inverse_kinematics", "forward_kinematics", "joint_angles", "inverse_jacobian", "printed_inverse_jacobian",
+    "joint_speeds", "GRAVITY", "cable_tensions", "wrench_tensions", "drum_load_torques", "is_feasible", "Workspace",
+    "feasible_workspace", "load_torques_at_lengths", "TIME_LAWS", "quintic", "quintic_peaks", "QuinticProfile",
+    "quintic_profile", "path_parameter", "straight_path", "CableStiffness", "NYLON_66_MODULUS_RANGE", "NYLON_LINE",
+    "stretch_error", "StretchMap", "stretch_map", "stretch_along_path",
+]
 
 
 def __getattr__(name: str) -> _types.ModuleType:

@@ -61,7 +61,7 @@ def cable_geometry(robot: Robot, x: ArrayLike,
 
     >>> import cdpr
     >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
-    >>> [float(v) for v in cdpr.cable_geometry(robot, 0.7, 0.1)]
+    >>> [float(v) for v in cdpr.model.cable_geometry(robot, 0.7, 0.1)]
     [0.6, 0.6, 0.8]
     """
     x = np.asarray(x, dtype=float)
@@ -212,7 +212,7 @@ def joint_angles(robot: Robot, x: ArrayLike, y: ArrayLike, x0: ArrayLike,
     one convention: ``q̇ = J⁻¹ [ẋ, ẏ]`` (eq. 7) is the time derivative of this
     ``q`` (the paper's sign would make eq. 7 carry a minus), and positive
     drum speeds pay cable out throughout (:func:`joint_speeds`,
-    :class:`cdpr.MoveProfile`). The paper's angle is ``-q``.
+    :class:`cdpr.sizing.MoveProfile`). The paper's angle is ``-q``.
 
     Parameters
     ----------

@@ -116,7 +116,7 @@ def wrench_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, fx: ArrayLike,
 
     >>> import cdpr
     >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
-    >>> [float(v) for v in cdpr.wrench_tensions(robot, 0.7, 0.1, 6.0, 0.0)]
+    >>> [float(v) for v in cdpr.model.wrench_tensions(robot, 0.7, 0.1, 6.0, 0.0)]
     [-5.0, 5.0]
     """
     a, b, d = cable_geometry(robot, x, y)
@@ -138,7 +138,7 @@ def drum_load_torques(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
     """Torque each side's cables apply to their drum with the effector at (x, y) (N·m): ``T r``.
 
     The one load model of the package: chapter 3.1's dynamic sizing
-    (:func:`cdpr.move_profile`) and chapter 4's moves (:func:`cdpr.simulate_move`)
+    (:func:`cdpr.sizing.move_profile`) and chapter 4's moves (:func:`cdpr.simulate_move`)
     both take the drums' load from here. The tensions are those of
     :func:`wrench_tensions` for the force ``m (a + g ŷ)`` — the statics of
     eq. 4–6 when the acceleration ``(ax, ay)`` is zero, plus the effector's
@@ -170,7 +170,7 @@ def drum_load_torques(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
 
     >>> import cdpr
     >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
-    >>> [float(v) for v in cdpr.drum_load_torques(robot, 0.7, 0.1, 1.0, g=10.0)]
+    >>> [float(v) for v in cdpr.model.drum_load_torques(robot, 0.7, 0.1, 1.0, g=10.0)]
     [0.3125, 0.3125]
     """
     m, g = real_array("mass", mass, lo=0.0, unit="kg"), positive("g", g, "m/s²")
@@ -263,9 +263,9 @@ def is_feasible(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike, t_min
 
     >>> import cdpr
     >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
-    >>> bool(cdpr.is_feasible(robot, 0.7, 0.1, 1.0, t_min=5.0, t_max=10.0, g=10.0))
+    >>> bool(cdpr.model.is_feasible(robot, 0.7, 0.1, 1.0, t_min=5.0, t_max=10.0, g=10.0))
     True
-    >>> bool(cdpr.is_feasible(robot, 0.7, 0.1, 1.0, t_min=5.0, t_max=6.0, g=10.0))
+    >>> bool(cdpr.model.is_feasible(robot, 0.7, 0.1, 1.0, t_min=5.0, t_max=6.0, g=10.0))
     False
     """
     lo, hi = _limits(t_min, t_max)

@@ -82,7 +82,7 @@ def quintic_peaks(dq: ArrayLike, duration: float) -> tuple[float, float]:
     For Δq = 1 over T = 2 s: 15/8 · 1/2 = 0.9375 unit/s and 10√3/3 · 1/4 = 1.4434 unit/s²:
 
     >>> import cdpr
-    >>> [round(v, 4) for v in cdpr.quintic_peaks(1.0, 2.0)]
+    >>> [round(v, 4) for v in cdpr.model.quintic_peaks(1.0, 2.0)]
     [0.9375, 1.4434]
     """
     duration = positive("duration", duration, "s")
@@ -183,7 +183,7 @@ def straight_path(start: ArrayLike, end: ArrayLike, duration: float, t: ArrayLik
     Half-way through a 2 s fifth-order move from (0, 0) to (0.4, -0.2), at 15/8 of the mean speed:
 
     >>> import cdpr
-    >>> pos, vel, acc = cdpr.straight_path((0.0, 0.0), (0.4, -0.2), 2.0, 1.0,
+    >>> pos, vel, acc = cdpr.model.straight_path((0.0, 0.0), (0.4, -0.2), 2.0, 1.0,
     ...                                    "quintic")
     >>> [float(v) for v in pos], [float(v) for v in vel], [float(v) for v in acc]
     ([0.2, -0.1], [0.375, -0.1875], [0.0, 0.0])

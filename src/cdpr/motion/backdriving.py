@@ -1,5 +1,5 @@
 """Back-driving: the paper's moves lifting and lowering the payload through gears that back-drive well, poorly or
-not at all (:class:`cdpr.Transmission`, ch. 4–5).
+not at all (:class:`cdpr.control.Transmission`, ch. 4–5).
 
 - :func:`reversed_moves`: the three moves and the same run backwards;
 - :func:`transmission_gears`: the gears studied;
@@ -37,7 +37,7 @@ def reversed_moves(robot: Robot | None = None) -> dict[str, Move]:
     -------
     dict
         ``"horizontal"``, ``"diagonal"``, ``"vertical"`` (as :func:`cdpr.paper_moves`) and the same names with
-        ``" back"`` → :class:`cdpr.Move`.
+        ``" back"`` → :class:`cdpr.motion.Move`.
     """
     moves = paper_moves(robot)
     return {**moves, **{f"{n} back": Move(f"{n} back", m.end, m.start) for n, m in moves.items()}}
@@ -47,7 +47,7 @@ def transmission_gears() -> dict[str, Transmission]:
     """The gears of :func:`transmission_study`, by name.
 
     η_d is chapter 3.3.1's efficiency ``k_t / k_e`` of the datasheet motor
-    (:meth:`cdpr.MotorParams.from_datasheet`); the back-driving efficiencies are
+    (:meth:`cdpr.identification.MotorParams.from_datasheet`); the back-driving efficiencies are
     assumptions: as efficient as driving, at the self-locking limit, and self-locking.
     """
     m = MotorParams.from_datasheet()
@@ -66,14 +66,14 @@ def transmission_study(robot: Robot | None = None, transmissions: dict[str, Tran
     ``arrival``.
 
     A lossy gear holds the start anywhere in its band, so the result depends on the drums' last motion before
-    each move (``arrival``, :data:`cdpr.MOVE_ARRIVALS`); the lossless gear's does not.
+    each move (``arrival``, :data:`cdpr.motion.MOVE_ARRIVALS`); the lossless gear's does not.
 
     Parameters
     ----------
     robot : Robot, optional
         Defaults to :func:`cdpr.table1_robot`.
     transmissions : dict, optional
-        Name → :class:`cdpr.Transmission`; default :func:`transmission_gears`.
+        Name → :class:`cdpr.control.Transmission`; default :func:`transmission_gears`.
     arrival : str
         The start history of every move: "lifting" (default: both drums arrived against the load, at the
         gear's driving edge), "lowering", "continuing" or "reversing" (:func:`cdpr.simulate_move`).

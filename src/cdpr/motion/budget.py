@@ -1,7 +1,7 @@
 """What the payload does to the paper's moves: every effect on the drums sized, and the error budget (ch. 4–5).
 
 The payload's weight reaches each motor as its side's tension times the drum
-radius (:func:`cdpr.drum_load_torques`). This module computes, for chapters 4 and 5:
+radius (:func:`cdpr.model.drum_load_torques`). This module computes, for chapters 4 and 5:
 
 - :func:`load_effects`: every force and effect on the drums and the
   effector, sized on the paper's three moves;
@@ -59,9 +59,9 @@ class MoveError:
     Attributes
     ----------
     deviation : float
-        Largest distance from the desired path (:attr:`cdpr.MoveResult.max_deviation_percent`).
+        Largest distance from the desired path (:attr:`cdpr.motion.MoveResult.max_deviation_percent`).
     end : float
-        Distance from the end point at the last sample (:attr:`cdpr.MoveResult.final_error`).
+        Distance from the end point at the last sample (:attr:`cdpr.motion.MoveResult.final_error`).
     """
 
     deviation: float
@@ -73,7 +73,7 @@ class MoveError:
 
         Parameters
         ----------
-        result : cdpr.MoveResult
+        result : cdpr.motion.MoveResult
             The move.
         """
         return cls(result.max_deviation_percent, result.final_error_percent)
@@ -224,7 +224,8 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
         "cable_stretch": Effect("cable stretch (assumed nylon line)", "change of sag across the path, mm",
                                 {n: round(m_to_mm(stretch_share(robot, res, mass, NYLON_LINE).stretch), 9)
                                  for n, res in free.items()},
-                                "separately (cdpr.stretch_share), rigid cables in the drives", "§4 (elongation)"),
+                                "separately (cdpr.motion.stretch_share), rigid cables in the drives",
+                                "§4 (elongation)"),
         "friction": Effect("gear losses, friction, dead band", "unknown", {},
                            "no (lossless gear, zero dead band); see the mechanism study",
                            "no friction; §3.3.3 gear backlash, §5 drum-thread backlash"),
@@ -254,8 +255,8 @@ class MoveCase:
     controller : str
         The Table 4 controller ("PD", "PI" or "PID") of a sag case; "" otherwise.
     arrival : str
-        The drums' start history of a gear's case (:data:`cdpr.MOVE_ARRIVALS`); "" otherwise.
-    transmission : cdpr.Transmission or None
+        The drums' start history of a gear's case (:data:`cdpr.motion.MOVE_ARRIVALS`); "" otherwise.
+    transmission : cdpr.control.Transmission or None
         The gear of a gear's case; None otherwise.
     """
 

@@ -80,7 +80,7 @@ def paper_hypotheses(robot: Robot | None = None, mechanisms: Mechanisms | None =
     the payload (or, equivalently, a motor that many times stronger: the load enters as ``m / τ_stall``),
     scanned from Table 1's down to a thousandth; Table 4's P (D and N kept), from 1 to 1000 times; a gear's
     back-driving factor λ, chapter 3.3.1's η_d, 0 and -1 (self-locking), each under the start history
-    (:data:`cdpr.MOVE_ARRIVALS`) most favourable to it; an integrator added to the PD
+    (:data:`cdpr.motion.MOVE_ARRIVALS`) most favourable to it; an integrator added to the PD
     (:func:`cdpr.motion.holding.mechanism_study`'s scan); and what the paper's 3 % measures (the path deviation alone).
 
     Parameters

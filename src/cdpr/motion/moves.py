@@ -163,7 +163,7 @@ def path_distance(x: ArrayLike, y: ArrayLike, start: ArrayLike, end: ArrayLike) 
     From the segment (0, 0)–(1, 0): a point above its middle, one beyond its end (3-4-5):
 
     >>> import cdpr
-    >>> cdpr.path_distance([0.5, 4.0], [0.2, 4.0], (0.0, 0.0), (1.0, 0.0)).tolist()
+    >>> cdpr.motion.path_distance([0.5, 4.0], [0.2, 4.0], (0.0, 0.0), (1.0, 0.0)).tolist()
     [0.2, 5.0]
     """
     p = np.stack([np.asarray(x, dtype=float), np.asarray(y, dtype=float)], axis=-1)

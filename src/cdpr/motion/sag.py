@@ -1,12 +1,12 @@
 """The payload's sag: a PD's steady error ``load / P`` as a test of the unit reading of eqs. 11–12 (ch. 4–5).
 
 A PD holds a load only with the steady error ``load / P``, so the load on the
-drums (:func:`cdpr.drum_load_torques`) turns into a test of the paper's unit
+drums (:func:`cdpr.model.drum_load_torques`) turns into a test of the paper's unit
 reading of eqs. 11–12 (which fixes the unit of Table 4's P):
 
 - :func:`pd_offsets`: the closed-form offset ``load / P`` along each move;
 - :func:`sag_study`: the three moves with the load under each reading of
-  eqs. 11–12 (:data:`SAG_READINGS`, units from :data:`cdpr.UNIT_READINGS`)
+  eqs. 11–12 (:data:`SAG_READINGS`, units from :data:`cdpr.control.UNIT_READINGS`)
   and each Table 4 controller.
 
 What could hold the load instead is in :mod:`cdpr.motion.holding`, the gears
@@ -41,7 +41,7 @@ __all__ = [
 EFFECTOR_ALONE = (0.04, 0.08)
 
 #: Readings of eqs. 11–12 with plant and controller in one position unit, by name → the key of
-#: :data:`cdpr.UNIT_READINGS` that gives that unit per degree: "rpm" (eq. 11 in rpm, eq. 12 in rpm·s, 6°),
+#: :data:`cdpr.control.UNIT_READINGS` that gives that unit per degree: "rpm" (eq. 11 in rpm, eq. 12 in rpm·s, 6°),
 #: "degrees" (°/s and degrees, the book's reading), "encoder counts" (counts/s and counts).
 SAG_READINGS = {"rpm": "rpm·s = 6°, plant in degrees (mixed: controller literal, plant ours)",
                 "degrees": "degree (eq. 12's own unit in our reading)",
@@ -55,7 +55,7 @@ COUNTS_ON_DEGREES = "degrees, Table 4's gains per encoder count"
 def _plant_units_per_rev(reading: str) -> float:
     """The plant's position units per drum revolution under a reading of :data:`SAG_READINGS`.
 
-    ``360 ×`` :data:`cdpr.UNIT_READINGS`' units per degree: 60 (rpm·s), 360 (degrees), 4480 (encoder counts).
+    ``360 ×`` :data:`cdpr.control.UNIT_READINGS`' units per degree: 60 (rpm·s), 360 (degrees), 4480 (encoder counts).
 
     Parameters
     ----------

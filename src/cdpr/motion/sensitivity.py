@@ -168,7 +168,7 @@ def placement_sensitivity(robot: Robot | None = None, nx: int = 5, ny: int = 3,
     """Every direction with its midpoint on an ``nx`` × ``ny`` grid over the desired workspace, loaded.
 
     The grid keeps every move inside the desired workspace (Table 1's 0.9 m × 0.3 m, placed as
-    :func:`cdpr.workspace_centre` places it): midpoints 0.1 m in from each edge.
+    :func:`cdpr.motion.workspace_centre` places it): midpoints 0.1 m in from each edge.
 
     Parameters
     ----------

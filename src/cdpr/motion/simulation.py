@@ -11,9 +11,9 @@ forward kinematics → the simulated effector path.
 Payload
 -------
 The drums carry the payload: each side's tension times the drum radius
-(:func:`cdpr.drum_load_torques`, the statics of eq. 4–6 plus ``m a``) loads
+(:func:`cdpr.model.drum_load_torques`, the statics of eq. 4–6 plus ``m a``) loads
 its motor, entering each drive through Table 3's PWM-to-torque relation
-(:func:`cdpr.load_input`; see :mod:`cdpr.control.drive`). The move starts from
+(:func:`cdpr.identification.load_input`; see :mod:`cdpr.control.drive`). The move starts from
 rest with the drives holding the start against its load — a PD with the
 steady error ``load / P`` of drum angle, a controller with an integrator
 with none — and the encoders, hence eq. 2's cable lengths, are zeroed
@@ -31,7 +31,7 @@ floats). ``load=False`` drops the load and gives
 exactly the load-free drives.
 
 Through a lossy gear the rest at the start depends on each drum's last motion
-before the move (:data:`cdpr.ARRIVALS`, the *Start history* of
+before the move (:data:`cdpr.control.ARRIVALS`, the *Start history* of
 :mod:`cdpr.control.drive`); ``arrival`` names it for both drums
 (:data:`MOVE_ARRIVALS`): "lifting" or "lowering" for both, "continuing" (each
 drum arrived turning the way it moves next, as after a longer move in the same
@@ -47,7 +47,7 @@ its reference ``gap`` seconds late (``gap < 0``: the left motor does). With
 
 Deviation and tracking error
 ----------------------------
-The *deviation* is the distance from the desired path (:func:`cdpr.path_distance`;
+The *deviation* is the distance from the desired path (:func:`cdpr.motion.path_distance`;
 the definition is ours, see :mod:`cdpr.motion.moves`, which also places the paper's
 three moves). The *tracking error* is the distance to the desired point at
 the same instant; with a PD on a type-1 plant it is dominated by the loop's
@@ -85,7 +85,7 @@ __all__ = [
 ]
 
 #: The start histories :func:`simulate_move` names (its ``arrival``; see the module's docstring): both drums
-#: "lifting" or "lowering" (:data:`cdpr.ARRIVALS`), or each as its move continues or reverses its last motion.
+#: "lifting" or "lowering" (:data:`cdpr.control.ARRIVALS`), or each as its move continues or reverses its last motion.
 MOVE_ARRIVALS = (*ARRIVALS, "continuing", "reversing")
 
 @dataclass(frozen=True)
@@ -117,7 +117,7 @@ class MoveResult:
         The drive(s) simulated; None for ideal motors.
     load_torque : ndarray, shape (2, n)
         Load torque applied to the (left, right) drums (N·m,
-        :func:`cdpr.drum_load_torques` at the effector's true pose, positive
+        :func:`cdpr.model.drum_load_torques` at the effector's true pose, positive
         pulling cable off); zeros when the load is switched off.
     mass : float
         Effector plus payload (kg) the load was computed for (0 without load).
@@ -236,7 +236,7 @@ def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.float
     """Both drives stepped together, each sample's drum loads taken at the true pose of that sample.
 
     Each drive starts holding its first reference against the load at ``start``, from the start history
-    ``arrival`` (:data:`MOVE_ARRIVALS`); returns the two :class:`cdpr.DriveResult` and the load torques (N·m,
+    ``arrival`` (:data:`MOVE_ARRIVALS`); returns the two :class:`cdpr.control.DriveResult` and the load torques (N·m,
     shape (2, n)).
     """
     per_torque = float(load_input(1.0, stall_torque))  # PWM % per N·m
@@ -326,8 +326,8 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
     stall_torque : float, optional
         τ_stall of the PWM-to-torque relation (N·m); Table 3's by default.
     time_law : {"quintic", "constant"}
-        How the effector moves along the straight line (:data:`cdpr.TIME_LAWS`,
-        :func:`cdpr.path_parameter`): ``"quintic"`` (default, the paper's fifth-order law, at rest at both
+        How the effector moves along the straight line (:data:`cdpr.model.TIME_LAWS`,
+        :func:`cdpr.model.path_parameter`): ``"quintic"`` (default, the paper's fifth-order law, at rest at both
         ends) or ``"constant"`` (constant speed, the speed jumping at both ends).
     arrival : str or (str, str)
         The drums' start history with the load (:data:`MOVE_ARRIVALS`, see the module's docstring): "lifting"

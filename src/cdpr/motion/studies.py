@@ -212,16 +212,16 @@ def stretched_path(robot: Robot, path: ArrayLike, mass: float | None = None,
     ----------
     robot : Robot
     path : array_like, shape (2, n)
-        Effector centres (x, y) (m), e.g. a simulated move's :attr:`cdpr.MoveResult.simulated`.
+        Effector centres (x, y) (m), e.g. a simulated move's :attr:`cdpr.motion.MoveResult.simulated`.
     mass : float, optional
         Effector plus payload (kg); defaults to Table 1's payload.
     cable : CableStiffness
-        The line; default the assumed nylon line :data:`cdpr.NYLON_LINE`.
+        The line; default the assumed nylon line :data:`cdpr.model.NYLON_LINE`.
 
     Returns
     -------
     ndarray, shape (2, n)
-        ``path`` plus :func:`cdpr.stretch_along_path` there (m).
+        ``path`` plus :func:`cdpr.model.stretch_along_path` there (m).
     """
     p = np.asarray(path, dtype=float)
     return p + np.stack(stretch_along_path(robot, p[0], p[1], payload_mass(mass), cable))
@@ -240,7 +240,7 @@ def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
     mass : float, optional
         Effector plus payload (kg); defaults to Table 1's payload.
     cable : CableStiffness
-        The line; default the assumed nylon line :data:`cdpr.NYLON_LINE`.
+        The line; default the assumed nylon line :data:`cdpr.model.NYLON_LINE`.
 
     Returns
     -------

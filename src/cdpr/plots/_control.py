@@ -24,12 +24,12 @@ __all__ = ["plot_loop_steps", "plot_filter_methods", "plot_pattern_tracking", "p
 
 
 def plot_loop_steps(metrics: Mapping[str, LoopResult], t_max: float | None = None, ax: Axes | None = None) -> Axes:
-    """The unit steps the loop figures were read from (:attr:`cdpr.LoopResult.t`, ``y``); position (degrees) vs s.
+    """The unit steps the loop figures were read from (:attr:`cdpr.control.LoopResult.t`, ``y``); degrees vs s.
 
     Parameters
     ----------
-    metrics : dict of str → cdpr.LoopResult
-        What :func:`cdpr.loop_metrics` returned for each loop, by label.
+    metrics : dict of str → cdpr.control.LoopResult
+        What :func:`cdpr.control.loop_metrics` returned for each loop, by label.
     t_max : float, optional
         Last time shown, s; the whole of the simulated steps if None.
     ax : matplotlib.axes.Axes, optional
@@ -52,15 +52,16 @@ def plot_loop_steps(metrics: Mapping[str, LoopResult], t_max: float | None = Non
 
 
 def plot_filter_methods(steps: MethodStepsResult, axs: Sequence[Axes] | None = None) -> NDArray[Any]:
-    """Controller output after a unit step of the reference for each discretisation (a :class:`cdpr.MethodStepsResult`).
+    """Controller output after a unit step of the reference for each discretisation
+    (a :class:`cdpr.control.MethodStepsResult`).
 
     Draws the command u (PWM % per degree of step) of the stable forms and, beside, the position of the unstable
     ones (forward Euler when N dt > 2) on a log scale.
 
     Parameters
     ----------
-    steps : cdpr.MethodStepsResult
-        From :func:`cdpr.method_steps`.
+    steps : cdpr.control.MethodStepsResult
+        From :func:`cdpr.control.method_steps`.
     axs : pair of matplotlib.axes.Axes, optional
         Where to draw (command, position); a new figure if None.
 
@@ -89,9 +90,9 @@ def plot_pattern_tracking(signal: PatternSignal, results: Mapping[str, DriveResu
 
     Parameters
     ----------
-    signal : cdpr.PatternSignal
+    signal : cdpr.control.PatternSignal
         The pattern.
-    results : dict of str → cdpr.DriveResult
+    results : dict of str → cdpr.control.DriveResult
         Simulated runs, by label.
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure if None.
@@ -119,7 +120,7 @@ def plot_synchronisation(sync: SyncResult, ax: Axes | None = None) -> Axes:
 
     Parameters
     ----------
-    sync : cdpr.SyncResult
+    sync : cdpr.control.SyncResult
         As :func:`cdpr.synchronisation_study` returns.
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure if None.
@@ -141,14 +142,14 @@ def plot_synchronisation(sync: SyncResult, ax: Axes | None = None) -> Axes:
 
 def plot_spread_sweep(sweep: SpreadSweepResult, paper_gap: float | None = None, assumed_scale: float = 1.0,
                       ax: Axes | None = None) -> Axes:
-    """Step time gap (s) against the spread scale, one line per step height (``cdpr.spread_sweep``).
+    """Step time gap (s) against the spread scale, one line per step height (``cdpr.control.spread_sweep``).
 
     Non-finite gaps (a motor that never reaches a fraction of the step) are left out.
 
     Parameters
     ----------
-    sweep : cdpr.SpreadSweepResult
-        As :func:`cdpr.spread_sweep` returns.
+    sweep : cdpr.control.SpreadSweepResult
+        As :func:`cdpr.control.spread_sweep` returns.
     paper_gap : float, optional
         The paper's gap (s), drawn as a dotted horizontal line.
     assumed_scale : float
@@ -179,7 +180,7 @@ def plot_quintic(profile: QuinticProfile, axs: Sequence[Axes] | None = None) -> 
 
     Parameters
     ----------
-    profile : cdpr.QuinticProfile
+    profile : cdpr.model.QuinticProfile
         From :func:`cdpr.quintic_profile`.
     axs : three matplotlib.axes.Axes, optional
         Where to draw (position, velocity, acceleration); a new figure if None.

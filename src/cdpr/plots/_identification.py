@@ -28,7 +28,7 @@ def plot_step_data(data: StepData, title: str = "Synthetic step experiment",
 
     Parameters
     ----------
-    data : cdpr.StepData
+    data : cdpr.identification.StepData
         One experiment.
     title : str
         Title of the top axes; "(SYNTHETIC data, not measured)" is appended.
@@ -62,7 +62,7 @@ def plot_model_fit(data: StepData, responses: Mapping[str, ArrayLike], title: st
 
     Parameters
     ----------
-    data : cdpr.StepData
+    data : cdpr.identification.StepData
         One experiment.
     responses : dict
         Label -> a model's simulated speed (°/s) at ``data.time`` for ``data.pwm_percent``, e.g.

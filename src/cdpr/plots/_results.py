@@ -43,7 +43,7 @@ def plot_desired_moves(results: Mapping[str, MoveResult], bounds: tuple[float, f
 
     Parameters
     ----------
-    results : dict of str to cdpr.MoveResult
+    results : dict of str to cdpr.motion.MoveResult
         One colour per move; dots on each path mark every 0.1 s of the move.
     bounds : (x_min, x_max, y_min, y_max), optional
         The desired workspace (m), drawn dashed as the paths' context.
@@ -100,7 +100,7 @@ def plot_simulated_move(result: MoveResult, paper_percent: float | None = None, 
 
     Parameters
     ----------
-    result : cdpr.MoveResult
+    result : cdpr.motion.MoveResult
         The simulated move.
     paper_percent : float, optional
         The paper's largest deviation (%), drawn on the deviation axes as that
@@ -148,8 +148,8 @@ def plot_gap_sweep(sweep: GapSweep, paper_percent: float | None = None, ax: Axes
 
     Parameters
     ----------
-    sweep : cdpr.GapSweep
-        From :func:`cdpr.gap_sweep`.
+    sweep : cdpr.motion.GapSweep
+        From :func:`cdpr.motion.gap_sweep`.
     paper_percent : float, optional
         The paper's largest deviation (%), drawn as a level.
     ax : matplotlib.axes.Axes, optional
@@ -175,9 +175,9 @@ def plot_stretch_map(smap: StretchMap, moves: Mapping[str, Move] | None = None, 
 
     Parameters
     ----------
-    smap : cdpr.StretchMap
-        From :func:`cdpr.stretch_map`.
-    moves : dict of str to cdpr.Move, optional
+    smap : cdpr.model.StretchMap
+        From :func:`cdpr.model.stretch_map`.
+    moves : dict of str to cdpr.motion.Move, optional
         Drawn on top.
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure if None.
@@ -213,7 +213,7 @@ def plot_design_study(sweep: DesignSweep, optima: Sequence[DesignOptimum] = (), 
     Parameters
     ----------
     sweep : cdpr.sizing.design.DesignSweep
-        From :func:`cdpr.design_sweep`.
+        From :func:`cdpr.sizing.design_sweep`.
     optima : sequence of cdpr.sizing.design.DesignOptimum
         Marked on the torque curves.
     torque_limit : float, optional
@@ -273,7 +273,7 @@ def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveR
 
     Parameters
     ----------
-    free, loaded : dict of str to cdpr.MoveResult
+    free, loaded : dict of str to cdpr.motion.MoveResult
         The same moves simulated without and with the payload's load on the drums.
     title : str
         Figure title ("" for none).

@@ -98,13 +98,14 @@ class SizingPlot:
 
     def update(self, result: SizingResult, workspace: Workspace, motor: MotorSpec | None = None,
                profile: MoveProfile | None = None) -> SizingPlot:
-        """Redraw for a :class:`cdpr.SizingResult`, its tension map, a motor and a :class:`cdpr.MoveProfile`.
+        """Redraw for a :class:`cdpr.sizing.SizingResult`, its tension map, a motor and a
+        :class:`cdpr.sizing.MoveProfile`.
 
         Parameters
         ----------
         result : SizingResult
             The sizing drawn.
-        workspace : cdpr.Workspace
+        workspace : cdpr.model.Workspace
             The tensions over the frame, ``cdpr.feasible_workspace(result.robot, payload,
             t_min=result.min_tension_required)``: the map shows the larger side where it is feasible.
         motor : MotorSpec, optional
@@ -161,7 +162,7 @@ def sizing_figure(result: SizingResult, workspace: Workspace, motor: MotorSpec |
     ----------
     result : SizingResult
         The sizing drawn.
-    workspace : cdpr.Workspace
+    workspace : cdpr.model.Workspace
         The tensions over the frame (as :meth:`SizingPlot.update` takes them).
     motor : MotorSpec, optional
         Its torque–speed line is drawn.
@@ -184,7 +185,8 @@ def plot_static_vs_dynamic(sweeps: Mapping[str, DynamicSweep], ax: Axes | None =
     Parameters
     ----------
     sweeps : dict
-        Label → :class:`cdpr.DynamicSweep` (:func:`cdpr.dynamic_sweep` of a move), all of one desired workspace.
+        Label → :class:`cdpr.sizing.DynamicSweep` (:func:`cdpr.sizing.dynamic_sweep` of a move), all of one
+        desired workspace.
     ax : matplotlib.axes.Axes, optional
         Drawn on; new axes when None.
 
@@ -231,9 +233,9 @@ def plot_motor_check(motor: MotorSpec, points: Mapping[str, tuple[float, float]]
     motor : MotorSpec
     points : dict
         Label → (torque N·m, speed rad/s), signed in one common sense of
-        rotation (as :func:`cdpr.motor_check` takes them).
+        rotation (as :func:`cdpr.sizing.motor_check` takes them).
     paths : dict, optional
-        Label → :class:`cdpr.MoveProfile`; both drums drawn (its torque pulls
+        Label → :class:`cdpr.sizing.MoveProfile`; both drums drawn (its torque pulls
         cable in, its speed counts paying out).
     ax : matplotlib.axes.Axes, optional
         Drawn on; new axes when None.

@@ -26,7 +26,7 @@ def plot_video_moves(free: Mapping[str, MoveResult], measured: Mapping[str, Vide
 
     Parameters
     ----------
-    free : dict of str to cdpr.MoveResult
+    free : dict of str to cdpr.motion.MoveResult
         The moves simulated without the payload's load on the drums (``simulated``: the encoders through the
         direct kinematics).
     measured : dict of str to cdpr.video.VideoMeasurement

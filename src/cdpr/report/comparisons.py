@@ -6,7 +6,7 @@ chapter. :data:`CHAPTERS` maps a chapter of the book to the functions that
 make its rows, in the order the chapter shows them; :func:`chapter` gives one
 chapter's table and :func:`summary` the book's summary (chapter 5): every
 chapter's rows in this order, a paper value compared in several chapters
-labelled (:func:`label_repeats`). :class:`cdpr.ComparisonTable` formats them.
+labelled (:func:`label_repeats`). :class:`cdpr.report.ComparisonTable` formats them.
 
 §2.1–2.2 of the paper report figures (Figs 4–6) but no numbers, so the
 registry starts at chapter 2.3. A row whose value of ours comes from a
@@ -150,7 +150,7 @@ def _identification() -> list[Comparison]:
     150 rpm free speed, which sets the steady gain (so the gain, pole × steady
     gain, and the speed at 100 % PWM return inputs). None is evidence about the
     paper's motor or about the units of eq. 11 (that check is
-    :func:`cdpr.full_pwm_speed_readings`, the paper's eq. 11 against its own
+    :func:`cdpr.control.full_pwm_speed_readings`, the paper's eq. 11 against its own
     Table 3). Eq. 12's coefficients are eq. 11's gain and pole, so they are not
     compared a second time.
     """
@@ -184,7 +184,7 @@ def _loops() -> list[Comparison]:
     """Settling time and smallest damping ratio of Table 4's loops with eq. 12, against §3.3.2.
 
     §3.3.2 prints two settling times for three loops and does not say which is whose: the PI's 4 s is our
-    reading (:func:`cdpr.paper_settling_targets`), so its row is marked inferred; the PID's and PD's 1.5 s
+    reading (:func:`cdpr.control.paper_settling_targets`), so its row is marked inferred; the PID's and PD's 1.5 s
     also are pairings of ours, but the only ones under which those loops meet a target.
     """
     plant = paper_motor().position_tf
@@ -220,9 +220,9 @@ def _table5() -> list[Comparison]:
 
 # --------------------------------------------------------------------------- chapter 3.3.4
 def _step_gap() -> list[Comparison]:
-    """The largest step gap of two motors (:func:`cdpr.pair_step_gap`).
+    """The largest step gap of two motors (:func:`cdpr.control.pair_step_gap`).
 
-    The motors' spread (:func:`cdpr.motor_pair`) is an assumption picked to
+    The motors' spread (:func:`cdpr.control.motor_pair`) is an assumption picked to
     give a gap of the paper's size, so the row is labelled calibrated: it
     shows the mechanism, not the paper's motors.
     """
@@ -240,13 +240,13 @@ def _moves() -> list[Comparison]:
     the robot not assembled, without load, and it gives no number for them.
     The load-free rows are the red paths' counterparts, the loaded row the
     violet paths'. Load-free drives: matched motors; motors 0.2 s apart (§3.3.4's step gap as a
-    time gap); chapter 3.3.4's two different motors (:func:`cdpr.motor_pair`,
+    time gap); chapter 3.3.4's two different motors (:func:`cdpr.control.motor_pair`,
     whose spread is calibrated to §3.3.4's 0.2 s step gap: that row is
     labelled calibrated); matched motors on the stretchy nylon line of
-    :data:`cdpr.NYLON_LINE`, whose label gives what the same line does to the
+    :data:`cdpr.model.NYLON_LINE`, whose label gives what the same line does to the
     diagonal move (several times the paper's largest deviation, which the
     paper's measurements rule out). Then matched motors carrying the payload
-    (:func:`cdpr.drum_load_torques`) through the lossless gear (λ = 1), with the diagonal move's deviation in
+    (:func:`cdpr.model.drum_load_torques`) through the lossless gear (λ = 1), with the diagonal move's deviation in
     the label; last, beside it, the worst loaded error over the three moves (deviation or end point, the
     move and the measure in the label): the paper's 3 % bounds every move, so this row shows the
     contradiction that the horizontal row's agreement hides.

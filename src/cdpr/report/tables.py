@@ -1,6 +1,6 @@
 """Small tables that render in notebooks and the book (HTML), in markdown and as plain text, and their cells.
 
-:class:`Table` formats any cells; :class:`ComparisonTable` formats rows of :class:`cdpr.Comparison`
+:class:`Table` formats any cells; :class:`ComparisonTable` formats rows of :class:`cdpr.paper.Comparison`
 (ours beside the paper's, :mod:`cdpr.report.comparisons`). :func:`settling_cell`, :func:`overshoot_cell`,
 :func:`relative_error_cell` and :func:`loop_cells` turn the control chapter's figures into what a table shows
 (a number, "unstable", "not settled within 60 s", "–" for a figure an unstable loop does not have).
@@ -129,18 +129,18 @@ def signed_percent(value: float) -> str:
 
 #: What the "Ours is" column of a :class:`ComparisonTable` says of a calibrated row, and of any other.
 CALIBRATED_LABEL, COMPUTED_LABEL = "calibrated to the paper", "computed"
-#: What follows the paper's value of a row paired with it by our reading (:attr:`cdpr.Comparison.paper_inferred`).
+#: What follows the paper's value of a row paired with it by our reading (:attr:`cdpr.paper.Comparison.paper_inferred`).
 INFERRED_LABEL = " (inferred)"
 
 
 class ComparisonTable(tuple):
-    """A tuple of :class:`cdpr.Comparison` that renders as a :class:`Table` in notebooks.
+    """A tuple of :class:`cdpr.paper.Comparison` that renders as a :class:`Table` in notebooks.
 
     The paper's value is shown with the digits the paper prints; ours and the
     difference to ``digits`` significant figures. The "Ours is" column says
-    "calibrated to the paper" for calibrated rows (:attr:`cdpr.Comparison.calibrated`)
+    "calibrated to the paper" for calibrated rows (:attr:`cdpr.paper.Comparison.calibrated`)
     and "computed" for the others; the paper's value of a row paired with it by our reading of its text
-    (:attr:`cdpr.Comparison.paper_inferred`) is followed by "(inferred)".
+    (:attr:`cdpr.paper.Comparison.paper_inferred`) is followed by "(inferred)".
     """
 
     columns = ("Quantity", "Paper", "Ours", "Unit", "Difference", "Difference (%)", "Ours is", "Paper source",
@@ -237,7 +237,7 @@ def loop_cells(loop: LoopStudy, overshoot: bool = True) -> tuple:
     Parameters
     ----------
     loop : LoopStudy
-        A row of :func:`cdpr.unit_reading_study` or :func:`cdpr.method_study`.
+        A row of :func:`cdpr.control.unit_reading_study` or :func:`cdpr.control.method_study`.
     overshoot : bool
         Whether the cells include the overshoot (chapter 3.3.2's unit-reading table does, its discretisation
         table does not).

@@ -10,7 +10,7 @@ two named readings (:data:`SIZING_READINGS`, the field
 
 - ``"paper"`` (the default): the desired workspace on the frame's floor
   line, its lowest effector centres at y = 0, and eq. 8 *as printed*
-  (:func:`cdpr.printed_inverse_jacobian`). It gives all three Table 2
+  (:func:`cdpr.model.printed_inverse_jacobian`). It gives all three Table 2
   outputs within about 1 %, which no other reading does, so it is taken as
   the likely reconstruction of the authors' program.
 - ``"corrected"``: the desired workspace inside the frame, its lowest
@@ -193,7 +193,7 @@ class SizingResult:
         The two need not happen together (on Table 1's drop the torque peaks
         at the top, the speed at the bottom), so in the motoring quadrant the
         corner's load ``τ/τ_s + ω/ω_0`` is a conservative bound of the load
-        the move meets (:func:`cdpr.path_check`, the along-path
+        the move meets (:func:`cdpr.sizing.path_check`, the along-path
         convention). In the braking quadrant, where speed *relieves* the
         motor (``τ/τ_s - ω/ω_0``), the corner is no bound: the peak torque at
         rest, :meth:`MotorSpec.stall_share`, is.
@@ -260,8 +260,8 @@ def _drum_speeds_on_move(robot: Robot, p0: ArrayLike, p1: ArrayLike, duration: f
                          jacobian: Callable[[Robot, ArrayLike, ArrayLike], NDArray[np.float64]] = inverse_jacobian,
                          ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Positions (2, n) (m) and drum speeds (n, 2) (rad/s, + pays out) along a straight move sampled densely
-    (:func:`cdpr.straight_path`, :func:`cdpr.joint_speeds` through ``jacobian``: :func:`cdpr.inverse_jacobian`
-    or :func:`cdpr.printed_inverse_jacobian`)."""
+    (:func:`cdpr.model.straight_path`, :func:`cdpr.joint_speeds` through ``jacobian``: :func:`cdpr.inverse_jacobian`
+    or :func:`cdpr.model.printed_inverse_jacobian`)."""
     t = np.linspace(0.0, duration, _N_MOVE)
     pos, vel, _ = straight_path(p0, p1, duration, t, time_law)
     return pos, np.stack(joint_speeds(robot, pos[0], pos[1], vel[0], vel[1], jacobian=jacobian), axis=-1)

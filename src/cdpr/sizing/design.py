@@ -26,7 +26,7 @@ is ours, set beside the paper's chosen k = 1.42 for orientation only.
 By default the torque limit is the motor's torque–speed line along the
 move, in the *along-path* convention (:data:`MOTOR_CONVENTIONS`): at every
 instant of Table 1's move, run both ways, the torque and speed of that
-instant must satisfy ``τ/τ_s ± ω/ω_0 ≤ 1`` (:func:`cdpr.path_check`),
+instant must satisfy ``τ/τ_s ± ω/ω_0 ≤ 1`` (:func:`cdpr.sizing.path_check`),
 and the torque boundary is where the worst instant's load reaches 1. The
 ``"corner"`` convention pairs the workspace's peak torque with the move's
 peak speed, ``τ ≤ τ_s (1 - ω(k)/ω_0)``: a conservative bound (the two peaks
@@ -36,7 +36,7 @@ allows more): the robot must also lift the payload back, the same move
 reversed. The stall torque alone is not usable torque (it is reached only at
 standstill). Table 3's other figure, 5 A, is the *stall* current, not a
 continuous rating, so it gives no other limit. Every function follows
-``inp.reading`` (default the paper's, :data:`cdpr.SIZING_READINGS`),
+``inp.reading`` (default the paper's, :data:`cdpr.sizing.SIZING_READINGS`),
 including the eq. 8 the speeds go through.
 """
 

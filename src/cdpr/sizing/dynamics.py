@@ -3,13 +3,13 @@
 The paper sizes the motors statically (§5: torque over the workspace, no
 inertia). :func:`move_profile` follows the effector along the move with its
 accelerations, taking the per-side tensions from
-:func:`cdpr.drum_load_torques` (the package's one load model, the one the
+:func:`cdpr.model.drum_load_torques` (the package's one load model, the one the
 move simulation uses); :func:`dynamic_sizing` sets the peak beside the
 static sizing and :func:`static_sizing_limit` finds the shortest move time
 the static sizing covers. :func:`path_check` sets the move's own
 torques and speeds, instant by instant, against a motor's torque–speed line
 (the *along-path* convention, beside the *corner* of
-:meth:`cdpr.SizingResult.corner_check`).
+:meth:`cdpr.sizing.SizingResult.corner_check`).
 
 Sign conventions: drum speeds and accelerations are positive when the drum
 pays cable out (as :func:`cdpr.joint_speeds`); drum torques are positive
@@ -109,7 +109,7 @@ class MoveProfile:
     @property
     def winding_speed(self) -> np.ndarray:
         """Drum speed in the torque's sense (rad/s), shape (n, 2): positive reels cable in, the way the tension's
-        torque acts, so ``(torque, winding_speed)`` is an operating point for :func:`cdpr.motor_check`
+        torque acts, so ``(torque, winding_speed)`` is an operating point for :func:`cdpr.sizing.motor_check`
         (``-speed``)."""
         return -self.speed
 
@@ -206,7 +206,7 @@ class MotorChecks:
     path, reverse : MotorCheck
         Along the path (:func:`path_check`), the move as set and run backwards.
     corner : MotorCheck
-        The corner while lifting (:meth:`cdpr.SizingResult.corner_check` ``(motor, "motoring")``): peak torque
+        The corner while lifting (:meth:`cdpr.sizing.SizingResult.corner_check` ``(motor, "motoring")``): peak torque
         with peak speed, a conservative bound.
     rest : float
         Holding the peak torque at rest (:meth:`MotorSpec.stall_share`): the bound while braking (1 = the limit).

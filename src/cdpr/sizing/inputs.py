@@ -22,7 +22,7 @@ __all__ = ["SIZING_READINGS", "SizingInput", "table1_robot", "table1_move"]
 
 #: The named readings of the paper's sizing program (:attr:`SizingInput.reading`), the paper's first.
 SIZING_READINGS = ("paper", "corrected")
-# Per reading: placement of the desired workspace (cdpr.PLACEMENTS) and the J⁻¹ of eq. 8.
+# Per reading: placement of the desired workspace (cdpr.model.PLACEMENTS) and the J⁻¹ of eq. 8.
 _READING_MODEL = {"paper": ("floor-line", printed_inverse_jacobian), "corrected": ("inside", inverse_jacobian)}
 
 
@@ -125,7 +125,7 @@ class SizingInput:
 
     @property
     def placement(self) -> str:
-        """Where the desired workspace sits under :attr:`reading` (:data:`cdpr.PLACEMENTS`)."""
+        """Where the desired workspace sits under :attr:`reading` (:data:`cdpr.model.PLACEMENTS`)."""
         return _READING_MODEL[self.reading][0]
 
     def speed_jacobian(self, robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
@@ -160,7 +160,7 @@ class SizingInput:
         robot : Robot, optional
             The frame; default :meth:`robot`.
         placement : {"inside", "floor-line"}, optional
-            Where the desired workspace sits (:data:`cdpr.PLACEMENTS`); default the reading's
+            Where the desired workspace sits (:data:`cdpr.model.PLACEMENTS`); default the reading's
             (:attr:`placement`): "floor-line" under ``"paper"``, h/2 lower than "inside".
         """
         robot = robot or self.robot()
@@ -205,7 +205,7 @@ def table1_move(robot: Robot, t: ArrayLike, placement: str, time_law: str = "con
     t : array_like
         Times (s).
     placement : {"inside", "floor-line"}
-        Where the desired workspace sits (:data:`cdpr.PLACEMENTS`): "inside" (its lowest centres at y = h/2,
+        Where the desired workspace sits (:data:`cdpr.model.PLACEMENTS`): "inside" (its lowest centres at y = h/2,
         the corrected reading's) or "floor-line" (at y = 0, the paper reading's); named in every call.
     time_law : {"constant", "quintic"}
         See :func:`cdpr.model.trajectory.path_parameter`.

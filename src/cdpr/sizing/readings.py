@@ -1,8 +1,8 @@
 """The candidate readings of how the paper's program gets Table 2 (paper §3.1), side by side.
 
 :func:`cdpr.size_actuators` offers two named readings
-(:data:`cdpr.SIZING_READINGS`); :func:`table2_readings` computes those and
-the variants between and around them in full; :func:`cdpr.reading_comparisons`
+(:data:`cdpr.sizing.SIZING_READINGS`); :func:`table2_readings` computes those and
+the variants between and around them in full; :func:`cdpr.report.reading_comparisons`
 sets each beside Table 2 (:mod:`cdpr.report.comparisons`).
 :func:`table2_residual_closers` asks what single change of an input the
 default reading would need to land exactly on one of Table 2's outputs (an

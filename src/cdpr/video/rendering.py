@@ -1,6 +1,6 @@
 """Synthetic camera videos of a simulated move, with the truth they were rendered from (labelled synthetic).
 
-:func:`render_move` films a :class:`cdpr.MoveResult` the way a phone on a
+:func:`render_move` films a :class:`cdpr.motion.MoveResult` the way a phone on a
 tripod would (the paper's set-up, Fig. 21: 1080p at 60 fps): the robot's
 plane seen by a pinhole camera that looks at the frame's centre from
 :attr:`Camera.distance`, tilted and panned about it (perspective), through
