@@ -19,8 +19,9 @@ def test_the_index_lists_every_app_notebook_once():
 def test_each_entry_names_its_explorers_title_and_an_existing_chapter():
     for e in EXPLORERS:
         app = json.loads((ROOT / "app" / e.notebook).read_text())
-        module = re.search(r"from cdpr\.explorers import (\w+)_app", "".join(app["cells"][0]["source"])).group(1)
-        source = (ROOT / "src" / "cdpr" / "explorers" / f"{module}_app.py").read_text()  # the app function's module
+        cls = re.search(r"from cdpr\.explorers import (\w+)App", "".join(app["cells"][0]["source"])).group(1)
+        module = re.sub(r"(?<!^)(?=[A-Z])", "_", cls).lower()  # IdentificationApp -> identification_app.py
+        source = (ROOT / "src" / "cdpr" / "explorers" / f"{module}_app.py").read_text()  # the explorer's module
         assert f'"{e.title}"' in source, f"{e.notebook}: the explorer's title is not {e.title!r}"
         notebook = ROOT / e.page.replace(".html", ".ipynb")
         assert notebook.is_file(), e.page

@@ -224,7 +224,7 @@ class IdentificationApp(Explorer):
     def compute(self) -> IdentificationView:
         """Fit the chosen model to the data (raises ValueError)."""
         s = self.series()
-        fit = getattr(cdpr, MODELS[self.model.value])
+        fit = getattr(cdpr.identification, MODELS[self.model.value])
         model = fit(s.t, s.u, s.y, measurement=self.measurement.value)
         return IdentificationView(s, self.model.value, self.measurement.value, model, model.simulate(s.u))
 
