@@ -70,8 +70,9 @@ def test_every_top_level_name_is_also_in_its_subpackage():
     """One path per thing: a top-level entry point is its subpackage's name, re-exported."""
     import cdpr
 
-    owners = {n: sub for sub in SUBPACKAGES + ("paper", "units") for n in importlib.import_module(f"cdpr.{sub}").__all__}
-    loose = [n for n in cdpr.__all__ if n not in owners and n not in SUBPACKAGES + ("paper", "units", "cli")]
+    modules = SUBPACKAGES + ("paper", "units")
+    owners = {n for sub in modules for n in importlib.import_module(f"cdpr.{sub}").__all__}
+    loose = [n for n in cdpr.__all__ if n not in owners and n not in modules]
     assert not loose, f"top-level names that no subpackage lists: {loose}"
 
 
