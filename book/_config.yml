@@ -9,7 +9,8 @@
 # - Equations: a display block labelled like the paper's numbering, unique across the book,
 #     $$ L = \sqrt{a^2 + d^2} $$ (eq-2-1)
 #   is numbered "(N)" book-wide (math_numfig); refer to it with {eq}`eq-2-1` (renders "Eq. N").
-# - Numbers in prose: glue("name", value, display=False) in a code cell, {glue:text}`name:.3f` in markdown.
+# - Numbers in prose: a visible code cell gathers them, `quoted = {"name": value, ...}`, and ends with
+#   `cdpr.report.glue_table(quoted, glue)` (glues each and shows them as a table); {glue:text}`name:.3f` in markdown.
 # - Citations: {cite}`castrillon2020` (keys in book/references.bib); book/bibliography.md lists them.
 #
 # Offline assets: MathJax and the ipywidgets embed scripts are served from book/_static/vendor/
