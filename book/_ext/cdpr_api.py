@@ -179,6 +179,16 @@ def _resolve_top_level(app, env, node, contnode):
     # ``cdpr.video.rendering.SyntheticVideo.pixels``), when one module documents it
     inserted = [k for k in py.objects if _one_module_more(k.split("."), target.split("."))]
     candidates += inserted if len(inserted) == 1 else []
+    # or a name relative to a page's ``cdpr`` (an autosummary line, a top-level entry's docstring) that its
+    # subpackage documents: the one entry ending in the target, else the one under the referring module's package
+    if not target.startswith("cdpr."):
+        ending = [k for k in py.objects if k.endswith(f".{target}")]
+        package = ".".join((node.get("py:module") or "cdpr").split(".")[:2])
+        page = node.get("refdoc", "")
+        if package == "cdpr" and page.startswith("book/api/"):  # an API page: its subpackage (book/api/video)
+            package = f"cdpr.{page.rsplit('/', 1)[-1]}"
+        near = [k for k in ending if k.startswith(f"{package}.")]
+        candidates += ending if len(ending) == 1 else near if len(near) == 1 else []
     for candidate in candidates:
         if candidate in py.objects:
             return py.resolve_xref(env, node["refdoc"], app.builder, node["reftype"], candidate, node, contnode)
