@@ -146,5 +146,5 @@ def test_the_paper_to_code_map_has_a_row_for_each_part_of_the_paper(item):
 def test_each_map_row_names_code_and_a_chapter():
     text = (ROOT / "book" / "intro.md").read_text().split("(paper-to-code)=", 1)[1]
     rows = [line for line in text.splitlines() if line.startswith("| ")][1:]
-    bad = [r for r in rows if "notebooks/" not in r or not re.search(r"\{(func|class|meth|attr|data|mod)\}`cdpr", r)]
+    bad = [r for r in rows if "notebooks/" not in r or not re.search(r"\{(func|class|meth|attr|data|mod)\}`~?cdpr", r)]
     assert not bad, f"map rows without a chapter link or a cdpr name: {bad}"

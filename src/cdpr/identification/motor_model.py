@@ -219,8 +219,9 @@ def model_inertia(motor: Motor | None = None, stall_torque: float | None = None)
     A gain of 100/π °/s² per PWM % is 100/π · π/180 = 5/9 rad/s² per %, so a 1 N·m stall torque gives
     J = 1 / (100 · 5/9) = 0.018 kg·m²:
 
-    >>> import math, cdpr
-    >>> cdpr.identification.model_inertia(cdpr.identification.Motor(100 / math.pi, 1.0), stall_torque=1.0)
+    >>> import math
+    >>> from cdpr.identification import Motor, model_inertia
+    >>> model_inertia(Motor(100 / math.pi, 1.0), stall_torque=1.0)
     0.018
     """
     motor = paper_motor() if motor is None else as_motor(motor)

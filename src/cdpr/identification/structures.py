@@ -194,7 +194,8 @@ def fit_warnings(model: FirstOrderModel | SecondOrderModel) -> tuple[str, ...]:
     --------
     A dead time of 1e-15 s ± 1e-3 s is not determined:
 
-    >>> m = FirstOrderModel(12.0, 3.0, 1e-15, 99.0, 0.1, 0.01, 1e-3, 0.01, delay_fitted=True)
+    >>> m = FirstOrderModel(12.0, 3.0, 1e-15, 99.0, 0.1, 0.01, 1e-3, 0.01,
+    ...                     delay_fitted=True)
     >>> fit_warnings(m)
     ('the data do not determine the dead time: the first-order model is enough',)
     """

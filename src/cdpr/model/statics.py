@@ -170,7 +170,8 @@ def drum_load_torques(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
 
     >>> import cdpr
     >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
-    >>> [float(v) for v in cdpr.model.drum_load_torques(robot, 0.7, 0.1, 1.0, g=10.0)]
+    >>> from cdpr.model import drum_load_torques
+    >>> [float(v) for v in drum_load_torques(robot, 0.7, 0.1, 1.0, g=10.0)]
     [0.3125, 0.3125]
     """
     m, g = real_array("mass", mass, lo=0.0, unit="kg"), positive("g", g, "m/s²")
@@ -263,9 +264,10 @@ def is_feasible(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike, t_min
 
     >>> import cdpr
     >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
-    >>> bool(cdpr.model.is_feasible(robot, 0.7, 0.1, 1.0, t_min=5.0, t_max=10.0, g=10.0))
+    >>> from cdpr.model import is_feasible
+    >>> bool(is_feasible(robot, 0.7, 0.1, 1.0, t_min=5.0, t_max=10.0, g=10.0))
     True
-    >>> bool(cdpr.model.is_feasible(robot, 0.7, 0.1, 1.0, t_min=5.0, t_max=6.0, g=10.0))
+    >>> bool(is_feasible(robot, 0.7, 0.1, 1.0, t_min=5.0, t_max=6.0, g=10.0))
     False
     """
     lo, hi = _limits(t_min, t_max)

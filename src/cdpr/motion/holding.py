@@ -72,7 +72,8 @@ def thread_friction_needed(drum_radius: float, thread_radius: float,
 
     >>> from cdpr.motion.holding import thread_friction_needed
     >>> nominal = thread_friction_needed(0.02, 0.02)
-    >>> round(thread_friction_needed(0.02, 0.02, math.pi / 2), 12), round(nominal, 3)
+    >>> plain = thread_friction_needed(0.02, 0.02, math.pi / 2)
+    >>> round(plain, 12), round(nominal, 3)
     (1.0, 0.5)
     """
     drum_radius = positive("drum_radius", drum_radius, "m")

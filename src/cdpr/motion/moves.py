@@ -163,7 +163,8 @@ def path_distance(x: ArrayLike, y: ArrayLike, start: ArrayLike, end: ArrayLike) 
     From the segment (0, 0)–(1, 0): a point above its middle, one beyond its end (3-4-5):
 
     >>> import cdpr
-    >>> cdpr.motion.path_distance([0.5, 4.0], [0.2, 4.0], (0.0, 0.0), (1.0, 0.0)).tolist()
+    >>> from cdpr.motion import path_distance
+    >>> path_distance([0.5, 4.0], [0.2, 4.0], (0.0, 0.0), (1.0, 0.0)).tolist()
     [0.2, 5.0]
     """
     p = np.stack([np.asarray(x, dtype=float), np.asarray(y, dtype=float)], axis=-1)
@@ -185,7 +186,9 @@ def percent_of_length(distance: ArrayLike, length: ArrayLike) -> float | NDArray
 
     Examples
     --------
-    >>> percent_of_length(0.006, 0.2)  # the paper's 3 % of its 200 mm horizontal move
+    The paper's 3 % of its 200 mm horizontal move:
+
+    >>> percent_of_length(0.006, 0.2)
     3.0
     """
     share = 100.0 * np.asarray(distance, dtype=float) / real_array("length", length, lo=0.0, lo_open=True, unit="m")
