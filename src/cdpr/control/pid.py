@@ -42,6 +42,7 @@ from scipy import optimize
 from .._validate import non_negative, one_of, positive, real, real_array
 from ..paper import PAPER
 from ..units import PAPER_DT
+from .response import discrete_response
 
 __all__ = [
     "PID_METHODS",
@@ -422,7 +423,7 @@ def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
         raise ValueError(f"the closed loop is unstable: largest |pole| = {np.max(np.abs(poles)):.4g}")
     dt = float(controller.dt)
     t = np.arange(0.0, horizon, dt)
-    y = ct.step_response(loop, T=t).outputs
+    y = discrete_response(loop, np.ones_like(t))  # the loop's difference equation (dlsim's 500× cost)
     y_final = float(np.real(ct.dcgain(loop)))
     if np.max(y) < 0.9 * y_final:  # step_info fails before the 90 % rise; nothing has settled
         info = {"SettlingTime": math.inf, "RiseTime": math.inf, "Overshoot": 0.0}
