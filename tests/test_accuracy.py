@@ -155,10 +155,13 @@ def budget(tmp_path_factory, robot, simulated_moves):
 
 def test_budget_rows_against_the_truth(budget, robot, simulated_moves):
     from cdpr.video import TypedPoints, filmed_error
-    from cdpr.video.accuracy import _BUDGET_CALIBRATIONS, _CODEC_CALIBRATIONS
 
     m, b = budget
-    assert list(zip(b.corners, b.lens, strict=True)) == [*_BUDGET_CALIBRATIONS, *_CODEC_CALIBRATIONS]
+    # the rows the docstring promises, written out here: five calibrations on the mp4v video, then the
+    # compression's own floor and a person's calibration on the H.264 one
+    rows = [("exact", "true"), ("typed", "true"), ("typed, snapped", "true"), ("typed, snapped", "none"),
+            ("typed, snapped", "estimated"), ("exact", "true"), ("typed, snapped", "estimated")]
+    assert list(zip(b.corners, b.lens, strict=True)) == rows
     assert b.codecs == ("mp4v", "H.264 crf 23") and b.draws == 3 and b.pixel_error == 1.0
     # row (a), by hand: the renderer's exact corners and lens are what measure_move tracked with
     floor = b.index("exact", "true")
