@@ -62,3 +62,13 @@ def column_grid(n: int) -> tuple[int, int]:
         raise ValueError(f"n (panels) must be at least 1, got {n}")
     cols = 1 if n == 1 else 2
     return -(-n // cols), cols
+
+
+def _panels(axs: Any, n: int, row_height: float, extra_height: float) -> tuple[NDArray[Any], NDArray[Any]]:
+    """The :func:`column_grid` axes of ``n`` panels (``axs``, or a new figure ``COLUMN_WIDTH`` wide and
+    ``row_height`` inches per row plus ``extra_height``), and the first ``n`` of them; a spare one is hidden."""
+    rows, cols = column_grid(n)
+    grid = _axes(axs, (rows, cols), (COLUMN_WIDTH, row_height * rows + extra_height))
+    for ax in grid.flat[n:]:
+        ax.set_visible(False)
+    return grid, grid.flat[:n]

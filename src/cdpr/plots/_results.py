@@ -15,7 +15,7 @@ from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator
 from numpy.typing import ArrayLike, NDArray
 
 from ..units import MM_PER_M
-from ._common import COLUMN_WIDTH, _axes, column_grid
+from ._common import COLUMN_WIDTH, _axes, _panels
 
 if TYPE_CHECKING:
     from ..model.elasticity import StretchMap
@@ -286,11 +286,7 @@ def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveR
     ndarray of matplotlib.axes.Axes, shape ``column_grid(len(free))``
         The axes drawn on.
     """
-    rows, cols = column_grid(len(free))
-    grid = _axes(axs, (rows, cols), (COLUMN_WIDTH, 3.4 * rows + 0.6))
-    for ax in grid.flat[len(free):]:
-        ax.set_visible(False)
-    axes = grid.flat[:len(free)]
+    grid, axes = _panels(axs, len(free), 3.4, 0.6)
     for ax, (name, res) in zip(axes, free.items(), strict=True):
         x, y = res.desired * MM_PER_M
         paths = np.hstack([res.desired, res.simulated, loaded[name].simulated]) * MM_PER_M

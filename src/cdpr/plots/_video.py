@@ -9,7 +9,7 @@ from matplotlib.axes import Axes
 from numpy.typing import NDArray
 
 from ..units import MM_PER_M
-from ._common import COLUMN_WIDTH, _axes, column_grid
+from ._common import _panels
 
 if TYPE_CHECKING:
     from ..motion.simulation import MoveResult
@@ -42,11 +42,7 @@ def plot_video_moves(free: Mapping[str, MoveResult], measured: Mapping[str, Vide
     ndarray of matplotlib.axes.Axes, shape ``column_grid(len(free))``
         The axes drawn on.
     """
-    rows, cols = column_grid(len(free))
-    grid = _axes(axs, (rows, cols), (COLUMN_WIDTH, 3.2 * rows + 0.8))
-    for ax in grid.flat[len(free):]:
-        ax.set_visible(False)
-    axes = grid.flat[:len(free)]
+    grid, axes = _panels(axs, len(free), 3.2, 0.8)
     for ax, (name, res) in zip(axes, free.items(), strict=True):
         tracked = measured[name].tracked
         ok = tracked.found
