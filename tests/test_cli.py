@@ -10,7 +10,7 @@ import sys
 import pytest
 
 import cdpr
-from cdpr.cli import build_parser, main
+from cdpr.cli import _build_parser, main
 from cdpr.video import calibrate, frame_corners, track
 from conftest import timeout_s
 from references import CORR_RPM, CORR_TAU, PAPER_RPM, PAPER_TAU
@@ -117,7 +117,7 @@ def test_bad_arguments_one_line_exit_2(capsys, args, needle):
     assert err.count("\n") == 1 and needle in err
 
 
-@pytest.mark.parametrize("flag", [a.option_strings[0] for a in build_parser()._subparsers._group_actions[0]
+@pytest.mark.parametrize("flag", [a.option_strings[0] for a in _build_parser()._subparsers._group_actions[0]
                                   .choices["size"]._actions if a.type is float])
 def test_a_bad_size_number_is_named_by_its_flag(capsys, flag):
     """Every number flag of ``cdpr size`` given a value out of its range: the one-line message names the flag,

@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.explorers import BOOK_VIEWS, Knob, SizingApp, TuningApp, book_view, static_view
+from cdpr.explorers import SizingApp, TuningApp, book_view
+from cdpr.explorers.static import _BOOK_VIEWS, _Knob, _static_view
 
 
 def _set_p(explorer, p):
@@ -26,8 +27,8 @@ def _set_dt(explorer, dt):
 @pytest.fixture(scope="module")
 def view():
     """A small view of the tuning explorer: P (two values, one unstable) × the sample time (two values)."""
-    knobs = (Knob("gain_P", "P", (0.2, 40.0), _set_p), Knob("dt", "Sample time (s)", (0.01, 0.02), _set_dt))
-    return static_view(TuningApp, knobs, (0.2, 0.01), "Table 4's PID otherwise.", dpi=40)
+    knobs = (_Knob("gain_P", "P", (0.2, 40.0), _set_p), _Knob("dt", "Sample time (s)", (0.01, 0.02), _set_dt))
+    return _static_view(TuningApp, knobs, (0.2, 0.01), "Table 4's PID otherwise.", dpi=40)
 
 
 def test_each_state_shows_the_package_numbers(view):
@@ -37,20 +38,20 @@ def test_each_state_shows_the_package_numbers(view):
             controller = cdpr.control.pid_tf(cdpr.PIDGains(P=p, I=paper.I, D=paper.D, N=paper.N), dt, "backward_euler")
             loop = cdpr.control.closed_loop(controller, cdpr.paper_motor().position_tf)
             poles = np.roots(np.asarray(loop.den[0][0], float))
-            state = view.state(p, dt)
-            assert state.numbers["pole_radius"] == pytest.approx(float(np.max(np.abs(poles))), rel=1e-9)
+            i = view.state(p, dt)
+            assert view.numbers[i]["pole_radius"] == pytest.approx(float(np.max(np.abs(poles))), rel=1e-9)
             if np.max(np.abs(poles)) < 1:
                 metrics = cdpr.control.loop_metrics(controller, cdpr.paper_motor().position_tf, horizon=6.0)
-                assert state.numbers["settling_time"] == pytest.approx(metrics.settling_time, rel=1e-12)
+                assert view.numbers[i]["settling_time"] == pytest.approx(metrics.settling_time, rel=1e-12)
             else:
-                assert "settling_time" not in state.numbers
-                assert "Unstable" in state.table
+                assert "settling_time" not in view.numbers[i]
+                assert "Unstable" in view.tables[i]
 
 
 def test_the_states_are_ordered_last_knob_fastest(view):
-    assert [s.values for s in view.states] == [(0.2, 0.01), (0.2, 0.02), (40.0, 0.01), (40.0, 0.02)]
+    assert list(view.values) == [(0.2, 0.01), (0.2, 0.02), (40.0, 0.01), (40.0, 0.02)]
     assert view.start == (0, 0)
-    assert len({s.image for s in view.states}) == 4 and all(s.image is not None for s in view.states)
+    assert len(set(view.image_index)) == 4 and all(i is not None for i in view.image_index)
 
 
 def test_the_block_needs_nothing_from_outside(view):
@@ -64,17 +65,17 @@ def test_a_rejected_state_shows_the_message_and_no_figure():
     def set_factor(explorer, factor):
         explorer.controls["dimension_factor"].value = factor
 
-    v = static_view(SizingApp, (Knob("dimension_factor", "Dimension factor", (1.42, 1.12), set_factor),), (1.42,),
+    v = _static_view(SizingApp, (_Knob("dimension_factor", "Dimension factor", (1.42, 1.12), set_factor),), (1.42,),
                     dpi=40)
     with pytest.raises(ValueError, match=r"dimension_factor must be > 1.13333 ") as err:
         cdpr.size_actuators(cdpr.SizingInput(dimension_factor=1.12), "constant")
     bad, good = v.state(1.12), v.state(1.42)
     # the package's message with the field's label for its parameter's name
-    assert bad.error.startswith(str(err.value).replace("dimension_factor", "'Dimension factor'"))
-    assert bad.image is None and not bad.numbers and "cdpr-error" in bad.table
-    assert "cdpr-torque" not in bad.table  # the state computed before it (1.42) is not shown greyed in the book
-    assert good.numbers["torque"] == cdpr.size_actuators(cdpr.SizingInput(dimension_factor=1.42), "constant").torque
-    assert good.image is not None
+    assert v.errors[bad].startswith(str(err.value).replace("dimension_factor", "'Dimension factor'"))
+    assert v.image_index[bad] is None and not v.numbers[bad] and "cdpr-error" in v.tables[bad]
+    assert "cdpr-torque" not in v.tables[bad]  # the state computed before it (1.42) is not shown greyed in the book
+    assert v.numbers[good]["torque"] == cdpr.size_actuators(cdpr.SizingInput(dimension_factor=1.42), "constant").torque
+    assert v.image_index[good] is not None
 
 
 def test_arguments_are_checked(view):
@@ -83,12 +84,12 @@ def test_arguments_are_checked(view):
     with pytest.raises(TypeError, match="one value per knob"):
         view.state(0.2)
     with pytest.raises(ValueError, match="at least one knob"):
-        static_view(TuningApp, (), ())
+        _static_view(TuningApp, (), ())
     with pytest.raises(ValueError, match="name must be one of"):
         book_view("nope")
     with pytest.raises(TypeError, match="name must be a str"):
         book_view(3)
-    assert sorted(BOOK_VIEWS) == ["identification", "moves", "sizing", "tuning", "workspace"]
+    assert sorted(_BOOK_VIEWS) == ["identification", "moves", "sizing", "tuning", "workspace"]
 
 
 def test_building_a_view_opens_no_widget_comm():

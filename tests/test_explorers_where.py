@@ -7,17 +7,17 @@ import re
 
 import pytest
 
-from cdpr.explorers.where import APP_ENV, EXPLORERS, in_app, index_html, where_line
+from cdpr.explorers.where import _APP_ENV, _EXPLORERS, _in_app, _where_line, index_html
 from conftest import ROOT
 
 
 def test_the_index_lists_every_app_notebook_once():
     served = {p.name for p in (ROOT / "app").glob("*.ipynb")} - {"index.ipynb"}
-    assert sorted(e.notebook for e in EXPLORERS) == sorted(served)
+    assert sorted(e.notebook for e in _EXPLORERS) == sorted(served)
 
 
 def test_each_entry_names_its_explorers_title_and_an_existing_chapter():
-    for e in EXPLORERS:
+    for e in _EXPLORERS:
         app = json.loads((ROOT / "app" / e.notebook).read_text())
         cls = re.search(r"from cdpr\.explorers import (\w+)App", "".join(app["cells"][0]["source"])).group(1)
         module = re.sub(r"(?<!^)(?=[A-Z])", "_", cls).lower()  # IdentificationApp -> identification_app.py
@@ -31,29 +31,29 @@ def test_each_entry_names_its_explorers_title_and_an_existing_chapter():
 
 @pytest.mark.parametrize("value,expected", [("", False), ("0", False), ("1", True), ("yes", True)])
 def test_in_app_reads_the_variable(monkeypatch, value, expected):
-    monkeypatch.setenv(APP_ENV, value)
-    assert in_app() is expected
+    monkeypatch.setenv(_APP_ENV, value)
+    assert _in_app() is expected
 
 
 def test_outside_the_app_the_key_says_how_to_run_it_live(monkeypatch):
-    monkeypatch.delenv(APP_ENV, raising=False)
-    assert "make app" in where_line("sizing_app.ipynb") and "href" not in where_line("sizing_app.ipynb")
+    monkeypatch.delenv(_APP_ENV, raising=False)
+    assert "make app" in _where_line("sizing_app.ipynb") and "href" not in _where_line("sizing_app.ipynb")
 
 
 def test_inside_the_app_the_key_links_to_the_index_and_the_chapter(monkeypatch):
-    monkeypatch.setenv(APP_ENV, "1")
-    line = where_line("tuning.ipynb")
+    monkeypatch.setenv(_APP_ENV, "1")
+    line = _where_line("tuning.ipynb")
     assert "make app" not in line
     assert "href='index.ipynb'" in line and "href='../static/book/notebooks/06_controllers.html'" in line
 
 
 def test_unknown_notebook_is_refused():
     with pytest.raises(ValueError, match="notebook must be one of"):
-        where_line("nope.ipynb")
+        _where_line("nope.ipynb")
 
 
 def test_index_html_has_each_title_purpose_and_chapter():
     page = index_html()
-    for e in EXPLORERS:
+    for e in _EXPLORERS:
         assert f"href='{e.notebook}'" in page and e.purpose.replace("'", "&#x27;") in page
         assert f"../static/book/{e.page}" in page

@@ -62,7 +62,7 @@ from .video.lens import calibrate_on_frame
 from .video.overlay import write_first_frame, write_overlay
 from .video.tracking import TrackedPath, VideoReader, track, write_csv
 
-__all__ = ["main", "build_parser", "format_result"]
+__all__ = ["main"]
 
 # Flags and their units; a ratio has none (its help and metavar say "ratio", never "1").
 _UNITS = {"payload": "kg", "dimension_factor": "", "min_tension_factor": "", "move_time": "s"}
@@ -78,7 +78,7 @@ class _OneLineParser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
-def build_parser() -> argparse.ArgumentParser:
+def _build_parser() -> argparse.ArgumentParser:
     """The ``cdpr`` argument parser (sub-commands ``size`` and ``track``)."""
     parser = _OneLineParser(prog="cdpr", description="Models of the paper's parametric planar cable robot.")
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
@@ -136,7 +136,7 @@ def _track_parser(sub: argparse._SubParsersAction[_OneLineParser]) -> None:
                      help="also write the video with the detected marker circled on every frame")
 
 
-def format_result(res: SizingResult, motor: MotorSpec) -> str:
+def _format_result(res: SizingResult, motor: MotorSpec) -> str:
     """The result and the motor checks as an aligned text table, the along-path check first.
 
     Parameters
@@ -196,7 +196,7 @@ def main(argv: list[str] | None = None) -> int:
     argv : list of str, optional
         Arguments after the program name; default ``sys.argv[1:]``.
     """
-    parser = build_parser()
+    parser = _build_parser()
     argv = sys.argv[1:] if argv is None else argv
     if not argv:
         parser.print_help()
@@ -231,7 +231,7 @@ def _size(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({**res.as_dict(), **_json_checks(res, motor)}, indent=2))
     else:
-        print(format_result(res, motor))
+        print(_format_result(res, motor))
     return 0
 
 

@@ -34,23 +34,18 @@ VideoApp           The video explorer.
 
 The book's views
 ----------------
-Knob               One control made live in the book, over a fixed list of values.
-StaticState        One precomputed state of a view.
-StaticView         An explorer's live knobs with every state precomputed; displays as a self-contained HTML block.
-static_view        Precompute an explorer's states over the knobs' values.
-BOOK_VIEWS         The book's views by explorer name → the function that precomputes it.
-book_view          The view a chapter shows.
+book_view          The view a chapter shows: an explorer's live knobs with every state precomputed, as one
+                   self-contained HTML block.
 """
 
 from .identification_app import IdentificationApp
 from .moves_app import MovesApp
 from .sizing_app import SizingApp
-from .static import BOOK_VIEWS, Knob, StaticState, StaticView, book_view, static_view
+from .static import book_view
 from .tuning_app import TuningApp
 from .video_app import VideoApp
 from .workspace_app import WorkspaceApp
 
 __all__ = [
-    "SizingApp", "WorkspaceApp", "IdentificationApp", "TuningApp", "MovesApp", "VideoApp", "Knob", "StaticState",
-    "StaticView", "static_view", "BOOK_VIEWS", "book_view",
+    "SizingApp", "WorkspaceApp", "IdentificationApp", "TuningApp", "MovesApp", "VideoApp", "book_view",
 ]

@@ -49,7 +49,7 @@ from ..identification.datafile import (
 from ..identification.fitting import FirstOrderModel
 from ..identification.structures import SecondOrderModel, fit_warnings
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box, steady_autoscale
-from .where import where_line
+from .where import _where_line
 
 __all__ = [
     "IdentificationApp",
@@ -152,7 +152,7 @@ class IdentificationApp(Explorer):
                   ("Columns of the uploaded file", list(self._columns)),
                   ("Model", [self.model, self.measurement])]
         self._build("Identification of the drive motor from a PWM step", groups, view,
-                    _KEY + where_line("identification.ipynb"))
+                    _KEY + _where_line("identification.ipynb"))
         self.watch(self.source, *self._columns, self.model, self.measurement)
         self.upload.observe(self._on_upload, names="value")
         self.update()

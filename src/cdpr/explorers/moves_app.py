@@ -26,7 +26,7 @@ import cdpr
 from cdpr.units import m_to_mm
 
 from ._layout import Explorer, FigureView, InputError, NumberInput, choice, steady_autoscale
-from .where import where_line
+from .where import _where_line
 
 __all__ = ["MovesApp", "MoveView"]
 
@@ -140,7 +140,7 @@ class MovesApp(Explorer):
         layout[0][1].append(self.time_law)
         layout[2][1].insert(0, self.elastic)
         layout[3][1].append(self.load)
-        self._build("A straight move of the Table 1 robot", layout, view, _KEY + where_line("moves.ipynb"),
+        self._build("A straight move of the Table 1 robot", layout, view, _KEY + _where_line("moves.ipynb"),
                     (self.download,))
         self.watch(*self.controls.values(), self.time_law, self.elastic, self.load)
         self.update()

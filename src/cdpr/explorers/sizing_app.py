@@ -19,7 +19,7 @@ import cdpr
 from cdpr.plots import SizingPlot
 
 from ._layout import Explorer, FigureView, NumberInput, choice, keep_steady, steady_limits
-from .where import where_line
+from .where import _where_line
 
 __all__ = ["SizingApp", "SizingComputation"]
 
@@ -150,7 +150,7 @@ class SizingApp(Explorer):
         groups[2][1].append(self.time_law)
         groups.append(("Motor to check", [self.stall_torque, self.free_speed_rpm, self.rotor_inertia]))
         self._build("Actuator sizing of a suspended planar cable robot", groups, view,
-                    _KEY + where_line("sizing_app.ipynb"))
+                    _KEY + _where_line("sizing_app.ipynb"))
         self.watch(*self.controls.values(), self.reading, self.time_law, self.stall_torque, self.free_speed_rpm,
                    self.rotor_inertia)
         self.update()

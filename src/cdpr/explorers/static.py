@@ -41,7 +41,7 @@ import cdpr
 
 from ._layout import _CSS, Explorer, colorbar_axes, colorbar_mappables
 
-__all__ = ["Knob", "StaticState", "StaticView", "static_view", "BOOK_VIEWS", "book_view"]
+__all__ = ["book_view"]
 
 _WEBP_QUALITY = 70
 _DPI = 80
@@ -49,7 +49,7 @@ _MOVES_DPI = 68  # the tallest figure: three panels
 
 
 @dataclass(frozen=True)
-class Knob:
+class _Knob:
     """One control made live in the book, over a fixed list of values.
 
     Parameters
@@ -85,41 +85,24 @@ class Knob:
         return f"{value:.4g}" if self.continuous else str(value)
 
 
-@dataclass(frozen=True)
-class StaticState:
-    """One precomputed state of a view.
-
-    Attributes
-    ----------
-    values : tuple
-        Each knob's value.
-    numbers : dict
-        The explorer's ``numbers`` for those values (empty on an error).
-    error : str
-        The explorer's message when the package rejected the values ('' otherwise).
-    table : str
-        The results table and notes (HTML), as the explorer shows them.
-    image : int or None
-        Index of the state's figure in the view's ``images`` (None on an error).
-    """
-
-    values: tuple
-    numbers: dict
-    error: str
-    table: str
-    image: int | None
-
-
 @dataclass(frozen=True, repr=False)
-class StaticView:
+class _StaticView:
     """An explorer's live knobs with every state precomputed; displays as a self-contained HTML block.
 
     Attributes
     ----------
     title : str
-    knobs : tuple of Knob
-    states : tuple of StaticState
-        One per combination of the knobs' values, the last knob varying fastest.
+    knobs : tuple of _Knob
+    values : tuple of tuple
+        Each state's knobs' values: one state per combination of the knobs' values, the last knob varying fastest.
+    numbers : tuple of dict
+        Each state's explorer ``numbers`` (empty on an error).
+    errors : tuple of str
+        Each state's message when the package rejected its values ('' otherwise).
+    tables : tuple of str
+        Each state's results table and notes (HTML), as the explorer shows them.
+    image_index : tuple of (int or None)
+        Each state's figure, an index in ``images`` (None on an error).
     images : tuple of bytes
         The distinct figures (WebP).
     start : tuple of int
@@ -134,15 +117,20 @@ class StaticView:
 
     title: str
     knobs: tuple
-    states: tuple
+    values: tuple
+    numbers: tuple
+    errors: tuple
+    tables: tuple
+    image_index: tuple
     images: tuple
     start: tuple
     key: str
     fixed: str
     seconds: float
 
-    def state(self, *values: object) -> StaticState:
-        """The state of the knobs' ``values`` (each one of its knob's values).
+    def state(self, *values: object) -> int:
+        """The index (in ``values``, ``numbers``, ...) of the state of the knobs' ``values`` (each one of its
+        knob's values).
 
         Parameters
         ----------
@@ -152,7 +140,7 @@ class StaticView:
         if len(values) != len(self.knobs):
             raise TypeError(f"state() takes one value per knob ({len(self.knobs)}), got {len(values)}")
         index = [_index(k, v) for k, v in zip(self.knobs, values, strict=True)]
-        return self.states[_flat(index, self.knobs)]
+        return _flat(index, self.knobs)
 
     @property
     def nbytes(self) -> int:
@@ -162,24 +150,25 @@ class StaticView:
     def html(self) -> str:
         """The block: knobs, results, figure, the states as JSON and the script that swaps them."""
         uid = f"cdpr-static-{uuid.uuid4().hex[:12]}"
-        first = self.states[_flat(self.start, self.knobs)]
+        first = _flat(self.start, self.knobs)
         knobs = "".join(_knob_html(k, i) for k, i in zip(self.knobs, self.start, strict=True))
         live = ", ".join(html.escape(k.label) for k in self.knobs)
         images = ["data:image/webp;base64," + base64.b64encode(b).decode("ascii") for b in self.images]
         tables = json.dumps({"knobs": [[k.text(v) for v in k.values] for k in self.knobs],
                              "values": [list(k.values) for k in self.knobs],
-                             "states": [[s.table, s.image] for s in self.states]},
+                             "states": [list(s) for s in zip(self.tables, self.image_index, strict=True)]},
                             ensure_ascii=False, separators=(",", ":"))
         packed = base64.b64encode(gzip.compress(tables.encode("utf-8"), mtime=0)).decode("ascii")
-        src = "" if first.image is None else f" src='{images[first.image]}'"
+        image = self.image_index[first]
+        src = "" if image is None else f" src='{images[image]}'"
         return (f"{_CSS}{_STATIC_CSS}<div id='{uid}' class='cdpr-explorer cdpr-static' "
-                f"data-seconds='{self.seconds:.2f}' data-states='{len(self.states)}'>"
+                f"data-seconds='{self.seconds:.2f}' data-states='{len(self.values)}'>"
                 f"<h3>{html.escape(self.title)}</h3>"
-                f"<p class='cdpr-static-note'><b>Live on this page: {live}</b> ({len(self.states)} states "
+                f"<p class='cdpr-static-note'><b>Live on this page: {live}</b> ({len(self.values)} states "
                 f"computed by the package when the book was built). {self.fixed} <code>make app</code> serves "
                 "this explorer with all its inputs.</p>"
                 f"<div class='cdpr-static-columns'><div class='cdpr-static-knobs'>{knobs}</div>"
-                f"<div class='cdpr-static-results cdpr-output'>{first.table}</div>"
+                f"<div class='cdpr-static-results cdpr-output'>{self.tables[first]}</div>"
                 f"<div class='cdpr-static-figure'><img class='cdpr-figure' alt='figure of the state shown'{src}>"
                 f"<p class='cdpr-key'>{self.key}</p></div></div>"
                 f"<script type='application/json' class='cdpr-static-images'>{json.dumps(images)}</script>"
@@ -191,7 +180,7 @@ class StaticView:
 
     def __repr__(self) -> str:
         knobs = ", ".join(f"{k.name} ({len(k.values)} values)" for k in self.knobs)
-        return (f"<StaticView {self.title!r}: {knobs}; {len(self.states)} states, {len(self.images)} figures, "
+        return (f"<StaticView {self.title!r}: {knobs}; {len(self.values)} states, {len(self.images)} figures, "
                 f"precomputed in {self.seconds:.1f} s>")
 
 
@@ -243,7 +232,7 @@ _SCRIPT = """(function () {
 })();"""
 
 
-def _knob_html(knob: Knob, start: int) -> str:
+def _knob_html(knob: _Knob, start: int) -> str:
     label = html.escape(knob.label)
     if knob.continuous:
         control = (f"<input type='range' data-knob='{knob.name}' min='0' max='{len(knob.values) - 1}' step='1' "
@@ -257,14 +246,14 @@ def _knob_html(knob: Knob, start: int) -> str:
             f"{html.escape(knob.text(knob.values[start]))}</output></label>")
 
 
-def _index(knob: Knob, value: object) -> int:
+def _index(knob: _Knob, value: object) -> int:
     for i, v in enumerate(knob.values):
         if v == value:
             return i
     raise ValueError(f"{knob.name} must be one of {list(knob.values)}, got {value!r}")
 
 
-def _flat(index: Sequence[int], knobs: Sequence[Knob]) -> int:
+def _flat(index: Sequence[int], knobs: Sequence[_Knob]) -> int:
     flat = 0
     for i, k in zip(index, knobs, strict=True):
         flat = flat * len(k.values) + i
@@ -309,15 +298,15 @@ def _frame(explorer: Explorer, result: Any, limits: list[tuple[Callable[..., Any
     return buf.getvalue()
 
 
-def static_view(make: Callable[..., Explorer], knobs: Sequence[Knob], start: Sequence, fixed: str = "",
-                dpi: int = _DPI) -> StaticView:
+def _static_view(make: Callable[..., Explorer], knobs: Sequence[_Knob], start: Sequence, fixed: str = "",
+                dpi: int = _DPI) -> _StaticView:
     """Precompute an explorer's states over the knobs' values.
 
     Parameters
     ----------
     make : callable
         Builds the explorer: ``make(dpi=dpi)`` (e.g. :class:`cdpr.explorers.SizingApp`).
-    knobs : sequence of Knob
+    knobs : sequence of _Knob
         One or two; the view has one state per combination of their values.
     start : sequence
         Each knob's value shown first (one of its values).
@@ -328,11 +317,11 @@ def static_view(make: Callable[..., Explorer], knobs: Sequence[Knob], start: Seq
 
     Returns
     -------
-    StaticView
+    _StaticView
     """
     knobs = tuple(knobs)
     if not knobs:
-        raise ValueError("static_view needs at least one knob, got none")
+        raise ValueError("_static_view needs at least one knob, got none")
     began = time.perf_counter()
     with _no_frontend():
         explorer = make(dpi=dpi)
@@ -353,18 +342,20 @@ def static_view(make: Callable[..., Explorer], knobs: Sequence[Knob], start: Seq
         explorer.figure.freeze_layout()  # solved for these limits' tick labels
     images: list[bytes] = []
     seen: dict[bytes, int] = {}
-    states = []
-    for values, result, numbers, error, table in computed:
+    image_index: list[int | None] = []
+    for _, result, *_ in computed:
         index = None
         if result is not None:
             webp = _frame(explorer, result, limits)
             index = seen.setdefault(webp, len(images))
             if index == len(images):
                 images.append(webp)
-        states.append(StaticState(tuple(values), numbers, error, table, index))
-    return StaticView(explorer.title, knobs, tuple(states), tuple(images),
-                      tuple(_index(k, v) for k, v in zip(knobs, start, strict=True)), explorer.key, fixed,
-                      time.perf_counter() - began)
+        image_index.append(index)
+    values, _, numbers, errors, tables = (tuple(column) for column in zip(*computed, strict=True))
+    return _StaticView(explorer.title, knobs, tuple(map(tuple, values)), numbers, errors, tables,
+                       tuple(image_index), tuple(images),
+                       tuple(_index(k, v) for k, v in zip(knobs, start, strict=True)), explorer.key, fixed,
+                       time.perf_counter() - began)
 
 
 # ------------------------------------------------------------- the book's five views
@@ -385,18 +376,18 @@ def _grid(lo: float, hi: float, n: int, *extra: float) -> tuple:
     return tuple(sorted({round(float(v), 6) for v in (*np.linspace(lo, hi, n), *extra)}))
 
 
-def _sizing() -> StaticView:
+def _sizing() -> _StaticView:
     from .sizing_app import SizingApp
     d = cdpr.SizingInput()
-    knobs = (Knob("payload", "Payload (kg)", _grid(0.5, 4.0, 15, d.payload), _set("payload")),
-             Knob("dimension_factor", "Dimension factor", _grid(1.12, 2.52, 15, d.dimension_factor),
+    knobs = (_Knob("payload", "Payload (kg)", _grid(0.5, 4.0, 15, d.payload), _set("payload")),
+             _Knob("dimension_factor", "Dimension factor", _grid(1.12, 2.52, 15, d.dimension_factor),
                   _set("dimension_factor")))
-    return static_view(SizingApp, knobs, (d.payload, d.dimension_factor),
+    return _static_view(SizingApp, knobs, (d.payload, d.dimension_factor),
                        "The other inputs hold Table 1's values and Table 3's motor, with the paper's reading and "
                        "a constant-speed move.")
 
 
-def _workspace() -> StaticView:
+def _workspace() -> _StaticView:
     from .workspace_app import WorkspaceApp
     mass = cdpr.model.payload_mass()
     weight = mass * cdpr.model.GRAVITY
@@ -405,60 +396,60 @@ def _workspace() -> StaticView:
         explorer.controls["t_min"].value = k * weight
 
     factors = _grid(0.0, 0.7, 15, cdpr.SizingInput().min_tension_factor)
-    knobs = (Knob("min_tension_factor", "Min. tension factor (t_min = factor · m g)", factors, apply),)
-    return static_view(WorkspaceApp, knobs, (cdpr.SizingInput().min_tension_factor,),
+    knobs = (_Knob("min_tension_factor", "Min. tension factor (t_min = factor · m g)", factors, apply),)
+    return _static_view(WorkspaceApp, knobs, (cdpr.SizingInput().min_tension_factor,),
                        f"Table 1's frame and effector, {mass:g} kg, t_max = 30 N, the picked point at the frame's "
                        "centre.")
 
 
-def _identification() -> StaticView:
+def _identification() -> _StaticView:
     from .identification_app import MODELS, IdentificationApp
-    knobs = (Knob("measurement", "Measurement model", tuple(cdpr.identification.MEASUREMENTS),
+    knobs = (_Knob("measurement", "Measurement model", tuple(cdpr.identification.MEASUREMENTS),
                   _set_attr("measurement")),
-             Knob("model", "Model structure", tuple(MODELS), _set_attr("model")))
-    return static_view(IdentificationApp, knobs, ("encoder", "first order"),
+             _Knob("model", "Model structure", tuple(MODELS), _set_attr("model")))
+    return _static_view(IdentificationApp, knobs, ("encoder", "first order"),
                        "On the shipped synthetic step data.")
 
 
-def _tuning() -> StaticView:
+def _tuning() -> _StaticView:
     from .tuning_app import TuningApp
     paper = cdpr.paper_gains()["PID"]
 
     def apply(explorer: Explorer, p: Any) -> None:
         explorer.gains["P"].value = p
 
-    knobs = (Knob("gain_P", "P (PWM % per °)", _grid(0.05, 1.0, 20, paper.P), apply),)
-    return static_view(TuningApp, knobs, (paper.P,),
+    knobs = (_Knob("gain_P", "P (PWM % per °)", _grid(0.05, 1.0, 20, paper.P), apply),)
+    return _static_view(TuningApp, knobs, (paper.P,),
                        f"Table 4's PID otherwise (I = {paper.I:g}, D = {paper.D:g}, N = {paper.N:g}), backward "
                        "Euler at the paper's sample time, on eq. 12.")
 
 
-def _moves() -> StaticView:
+def _moves() -> _StaticView:
     from .moves_app import MovesApp
     payload = cdpr.model.payload_mass()
-    knobs = (Knob("gap", "Right motor late by (s)", _grid(-0.28, 0.28, 15, 0.0), _set("gap")),
-             Knob("payload", "Payload (kg)", _grid(0.25, 2.0, 15, payload), _set("payload")))
+    knobs = (_Knob("gap", "Right motor late by (s)", _grid(-0.28, 0.28, 15, 0.0), _set("gap")),
+             _Knob("payload", "Payload (kg)", _grid(0.25, 2.0, 15, payload), _set("payload")))
     fixed = (f"Table 1's horizontal move in {cdpr.motion.MOVE_DURATION:g} s under the fifth-order law, elastic nylon "
              "cables, the payload's weight on the drums.")
-    return static_view(MovesApp, knobs, (0.0, payload), fixed, dpi=_MOVES_DPI)
+    return _static_view(MovesApp, knobs, (0.0, payload), fixed, dpi=_MOVES_DPI)
 
 
 #: The book's views by explorer name → the function that precomputes it.
-BOOK_VIEWS: dict[str, Callable[[], StaticView]] = {
+_BOOK_VIEWS: dict[str, Callable[[], _StaticView]] = {
     "sizing": _sizing, "workspace": _workspace, "identification": _identification, "tuning": _tuning,
     "moves": _moves}
 
 
-def book_view(name: str) -> StaticView:
+def book_view(name: str) -> _StaticView:
     """The view a chapter shows: ``"sizing"``, ``"workspace"``, ``"identification"``, ``"tuning"`` or ``"moves"``.
 
     Parameters
     ----------
     name : str
-        A key of :data:`BOOK_VIEWS`.
+        A key of ``_BOOK_VIEWS``.
     """
     if not isinstance(name, str):
         raise TypeError(f"name must be a str, got {type(name).__name__}")
-    if name not in BOOK_VIEWS:
-        raise ValueError(f"name must be one of {sorted(BOOK_VIEWS)}, got {name!r}")
-    return BOOK_VIEWS[name]()
+    if name not in _BOOK_VIEWS:
+        raise ValueError(f"name must be one of {sorted(_BOOK_VIEWS)}, got {name!r}")
+    return _BOOK_VIEWS[name]()

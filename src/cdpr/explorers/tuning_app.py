@@ -35,7 +35,7 @@ from cdpr.units import PAPER_DT
 
 from ..identification.datafile import plant_from_json
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box, keep_steady
-from .where import where_line
+from .where import _where_line
 
 __all__ = ["TuningApp", "LoopView", "controller_json", "controller_from_json"]
 
@@ -230,7 +230,7 @@ class TuningApp(Explorer):
                                               self.tune_message]),
                   ("Discretisation and plant", [self.method, self.dt, self.horizon, self.step_size,
                                                 self.plant_choice, self.model_upload, self.model_message])]
-        self._build("Position controller of one drum", groups, view, _KEY + where_line("tuning.ipynb"))
+        self._build("Position controller of one drum", groups, view, _KEY + _where_line("tuning.ipynb"))
         self.watch(*self.gains.values(), self.method, self.dt, self.horizon, self.step_size, self.plant_choice)
         self.transient(self.tune_message)
         self.settling_target.observe(self._spec_changed, names="value")

@@ -72,7 +72,7 @@ from cdpr.video import (
 )
 
 from ._layout import Explorer, FigureView, css_class, error_box, number_row
-from .where import where_line
+from .where import _where_line
 
 __all__ = ["VideoApp", "VideoView"]
 
@@ -278,7 +278,7 @@ class VideoApp(Explorer):
                                         self.frame_slider, self.frame_info,
                                         widgets.HBox([self.track_button, self.overlay_button]),
                                         self.progress, self.overlay_link])]
-        self._build("The effector's path from a video", groups, view, _KEY + where_line("video.ipynb"),
+        self._build("The effector's path from a video", groups, view, _KEY + _where_line("video.ipynb"),
                     above_output=[self.calibration_view],
                     above_figure=[self.frame_image])
         self._open(sample.path, "synthetic horizontal move", synthetic=True)

@@ -22,7 +22,7 @@ from matplotlib.patches import Rectangle
 import cdpr
 
 from ._layout import Explorer, FigureView, NumberInput, keep_steady
-from .where import where_line
+from .where import _where_line
 
 __all__ = ["WorkspaceApp", "WorkspaceView"]
 
@@ -121,7 +121,7 @@ class WorkspaceApp(Explorer):
         self._init_plot(view.fig)
         layout = [(title, [self.controls[n] for n in names]) for title, names in groups.items()]
         layout[2][1].insert(0, self.limit_t_max)
-        self._build("Feasible workspace and cable tensions", layout, view, _KEY + where_line("workspace.ipynb"))
+        self._build("Feasible workspace and cable tensions", layout, view, _KEY + _where_line("workspace.ipynb"))
         self.watch(*self.controls.values(), self.limit_t_max)
         view.on_click(self.pick)
         self.update()
