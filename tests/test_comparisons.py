@@ -56,7 +56,7 @@ NOTEBOOK_CHAPTERS = {path.stem: _title_chapters(nbformat.read(path, as_version=4
 
 @pytest.fixture(scope="module")
 def rows() -> dict[str, cdpr.report.ComparisonTable]:
-    return {name: comparisons.chapter(name) for name in comparisons.CHAPTERS}
+    return {name: comparisons.chapter(name) for name in comparisons._CHAPTERS}
 
 
 # --- the registry ----------------------------------------------------------------------------------------------
@@ -64,7 +64,7 @@ def rows() -> dict[str, cdpr.report.ComparisonTable]:
 def test_registry_follows_the_chapters_of_the_notebooks():
     book_order = [c for chapters in NOTEBOOK_CHAPTERS.values() for c in chapters]
     assert book_order[:3] == ["2.1", "2.2", "2.3"]  # the titles are read
-    assert [c for c in book_order if c in comparisons.CHAPTERS] == list(comparisons.CHAPTERS)
+    assert [c for c in book_order if c in comparisons._CHAPTERS] == list(comparisons._CHAPTERS)
 
 
 def test_each_notebook_shows_the_registry_rows_of_its_own_chapters():
@@ -78,11 +78,11 @@ def test_each_notebook_shows_the_registry_rows_of_its_own_chapters():
             shown |= set(names)
         if "comparisons.summary()" in code:
             shown |= set(NOTEBOOK_CHAPTERS[path.stem])
-    assert shown == set(comparisons.CHAPTERS)
+    assert shown == set(comparisons._CHAPTERS)
 
 
 def test_every_chapter_makes_rows_of_its_own(rows):
-    assert isinstance(comparisons.CHAPTERS, MappingProxyType)
+    assert isinstance(comparisons._CHAPTERS, MappingProxyType)
     for name, table in rows.items():
         assert len(table) > 0, name
         assert all(isinstance(c, cdpr.paper.Comparison) and c.chapter == name and math.isfinite(c.ours) for c in table)
@@ -150,7 +150,7 @@ def test_a_failing_chapter_names_its_function(monkeypatch):
     def boom():
         raise ValueError("no data")
 
-    monkeypatch.setattr(comparisons, "CHAPTERS", MappingProxyType({"4": (boom,)}))
+    monkeypatch.setattr(comparisons, "_CHAPTERS", MappingProxyType({"4": (boom,)}))
     with pytest.raises(RuntimeError, match=r"chapter 4: cdpr\.report\.comparisons\.boom\(\) failed: no data"):
         comparisons.summary()
 
@@ -161,7 +161,7 @@ def test_label_repeats():
 
     rows = [row("a", 16.7, 17.8, "2.3"), row("b", 16.7, 15.7, "2.3"), row("c", 16.7, 17.8, "3.1"),
             row("d", 16.7, 20.0, "3.1"), row("e", 1.0, 1.0, "3.3.2", "x"), row("f", 1.0, 1.0, "3.3.2", "x")]
-    q = [c.quantity for c in comparisons.label_repeats(rows)]
+    q = [c.quantity for c in comparisons._label_repeats(rows)]
     assert q[0] == "a [paper value also compared in ch. 3.1]"
     assert q[1] == "b [paper value also compared in ch. 3.1]"
     assert q[2] == "c [repeats ch. 2.3: a]"
@@ -212,7 +212,7 @@ def test_chapter_3_1_is_table2_against_the_paper_reading_closed_form(rows):
 
 def test_table2_readings_leave_out_what_repeats_ours():
     ours = cdpr.size_actuators()
-    others = comparisons.table2_reading_comparisons()
+    others = list(comparisons.reading_comparisons(changed_only=True).values())
     assert others
     for c in others:
         assert c.chapter == "3.1" and "other reading" in c.quantity
@@ -232,7 +232,7 @@ def test_chapter_3_3_1_rows_are_all_calibrations(rows):
     assert enc_pole / inst_pole == pytest.approx(1 + 1.933 * 0.01 / 2, rel=1e-3)
     # every row comes from a stand-in made to land on the paper: all are labelled, none is a result
     assert all(r.calibrated for r in table)
-    assert str(table).count(cdpr.report.CALIBRATED_LABEL) == 8 and "88.61" in str(table)
+    assert str(table).count(cdpr.report.tables._CALIBRATED_LABEL) == 8 and "88.61" in str(table)
 
 
 def test_chapter_3_3_2_settling_times_are_python_controls(rows):

@@ -86,7 +86,7 @@ def test_calibrated_rows_are_labelled():
     assert rows[0].calibrated and not rows[1].calibrated
     table = cdpr.report.ComparisonTable(rows)
     cells = [r[table.columns.index("Ours is")] for r in table.rows()]
-    labels = [cdpr.report.CALIBRATED_LABEL, cdpr.report.COMPUTED_LABEL]
+    labels = [cdpr.report.tables._CALIBRATED_LABEL, cdpr.report.tables._COMPUTED_LABEL]
     assert cells == labels == ["calibrated to the paper", "computed"]
     assert "calibrated to the paper" in table._repr_html_()
 

@@ -22,7 +22,7 @@ FUNCTIONS = [name for name in plots.__all__ if inspect.isfunction(getattr(plots,
 
 
 def test_there_are_the_chapters_plot_functions():
-    assert len(FUNCTIONS) >= 28
+    assert len(FUNCTIONS) >= 21
 
 
 @pytest.mark.parametrize("name", FUNCTIONS)

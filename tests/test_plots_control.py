@@ -12,9 +12,9 @@ from references import CTRLS, PLANT, assert_units, python_control_gap, simulate_
 pytestmark = pytest.mark.usefixtures("close_figures")
 
 
-def test_plot_loop_steps_draws_python_controls_unit_steps():
+def test_plot_responses_draws_python_controls_unit_steps():
     metrics = {name: cdpr.control.loop_metrics(c, PLANT, horizon=2.0) for name, c in CTRLS.items()}
-    ax = plots.plot_loop_steps(metrics, t_max=1.5)
+    ax = plots.plot_responses(metrics, t_max=1.5)
     assert ax.get_xlim() == (0.0, 1.5)
     assert_units(ax.get_xlabel(), "s")
     assert_units(ax.get_ylabel(), "° per ° of step")
@@ -45,10 +45,10 @@ def test_plot_filter_methods_draws_each_discretisations_command():
     np.testing.assert_allclose(unstable.get_ydata(), np.abs(steps.positions["forward_euler"]))
 
 
-def test_plot_pattern_tracking_draws_the_reference_and_each_output():
+def test_plot_responses_draws_the_pattern_reference_and_each_output():
     signal = cdpr.control.pattern_signal(0.01, duration_scale=0.2)
     results = {"PI": cdpr.simulate_drive(CTRLS["PI"], PLANT, signal.t, signal.r)}
-    ax = plots.plot_pattern_tracking(signal, results)
+    ax = plots.plot_responses(results, signal)
     assert_units(ax.get_xlabel(), "s")
     assert_units(ax.get_ylabel(), "°")
     reference, pi = ax.lines[:2]

@@ -40,9 +40,9 @@ def test_plot_step_data_draws_the_input_and_eq_10s_speed(estimation):
     np.testing.assert_allclose(rpm.get_ylim(), np.array(bottom.get_ylim()) / 6)  # 1 rpm = 6 °/s
 
 
-def test_plot_model_fit_draws_each_response_and_its_residual(estimation, shipped_fit):
+def test_plot_step_data_draws_each_response_and_its_residual(estimation, shipped_fit):
     d = estimation
-    axs = plots.plot_model_fit(d, {"one pole": shipped_fit.simulate(d.pwm_percent)})
+    axs = plots.plot_step_data(d, {"one pole": shipped_fit.simulate(d.pwm_percent)})
     top, bottom = axs.flat
     for ax, unit in ((top, "°/s"), (bottom, "°/s")):
         assert_units(ax.get_ylabel(), unit)

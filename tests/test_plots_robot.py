@@ -7,6 +7,7 @@ import pytest
 
 import cdpr
 from cdpr import plots
+from cdpr.plots._robot import _draw_frame
 from references import assert_units
 
 pytestmark = pytest.mark.usefixtures("close_figures")
@@ -14,7 +15,7 @@ pytestmark = pytest.mark.usefixtures("close_figures")
 
 def test_draw_frame_is_the_frame_and_the_desired_workspace(robot):
     desired = robot.desired_workspace(0.9, 0.3)
-    ax = plots.draw_frame(robot, desired=desired)
+    ax = _draw_frame(robot, desired=desired)
     assert_units(ax.get_xlabel(), "m")
     assert_units(ax.get_ylabel(), "m")
     frame, dashed = (p for p in ax.patches if p.get_label() in ("frame", "desired workspace (centres)"))
@@ -43,13 +44,13 @@ def test_draw_robot_without_lengths_names_the_cables_only(robot):
         "cables 1, 2", "cables 3, 4"]
 
 
-def test_plot_joint_path_draws_the_lengths_and_angles_given(robot):
+def test_plot_joints_draws_the_lengths_and_angles_given(robot):
     t = np.linspace(0.0, 1.0, 21)
     x, _, _ = cdpr.quintic(0.4, 0.8, 1.0, t)
     y = np.full_like(t, 0.2)
     l1, l3 = cdpr.inverse_kinematics(robot, x, y)
     q1, q2 = cdpr.joint_angles(robot, x, y, x[0], y[0])
-    axs = plots.plot_joint_path(t, (l1, l3), (q1, q2))
+    axs = plots.plot_joints(t, (l1, l3), (q1, q2))
     ax_l, ax_q = axs.flat
     for ax, unit in ((ax_l, "m"), (ax_q, "rad")):
         assert_units(ax.get_xlabel(), "s")
@@ -59,13 +60,20 @@ def test_plot_joint_path_draws_the_lengths_and_angles_given(robot):
         np.testing.assert_allclose(line.get_ydata(), expected)
 
 
-def test_plot_joint_speeds_draws_each_case_in_rad_per_s_with_an_rpm_axis(robot):
+def test_plot_joints_draws_each_speed_case_in_rad_per_s_with_an_rpm_axis(robot):
     t = np.linspace(0.0, 1.0, 11)
     qd = cdpr.joint_speeds(robot, np.full_like(t, 0.6), np.full_like(t, 0.2), np.zeros_like(t), np.full_like(t, -0.2))
-    ax = plots.plot_joint_speeds(t, {"drop": qd})
+    (ax,) = plots.plot_joints(t, speeds={"drop": qd}).flat
     assert_units(ax.get_xlabel(), "s")
     assert_units(ax.get_ylabel(), "rad/s")
     for line, expected in zip(ax.lines, qd, strict=True):
         np.testing.assert_allclose(line.get_ydata(), expected)
     (secondary,) = ax.child_axes
     assert_units(secondary.get_ylabel(), "rpm")
+
+
+def test_plot_joints_draws_a_panel_per_quantity_given():
+    t = np.linspace(0.0, 1.0, 5)
+    assert plots.plot_joints(t, (t, t), (t, t), {"a": (t, t)}).shape == (1, 3)
+    with pytest.raises(ValueError, match="lengths, angles or speeds"):
+        plots.plot_joints(t)

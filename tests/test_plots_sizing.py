@@ -60,9 +60,9 @@ def test_sizing_plot_redraws_in_place():
     assert len(p.motor_line.get_xdata()) == 0  # no motor given: no line
 
 
-def test_sizing_figure_is_a_sizing_plots_figure():
+def test_a_stacked_sizing_plot_is_the_books_figure():
     result = cdpr.size_actuators()
-    axs = plots.sizing_figure(result, _tension_map(result))
+    axs = plots.SizingPlot(stacked=True).update(result, _tension_map(result)).axs
     assert axs.shape == (2, 1)  # stacked
     ax_frame, ax_motor = axs.flat
     assert_units(ax_motor.get_xlabel(), "rad/s")

@@ -16,12 +16,12 @@ pytestmark = pytest.mark.usefixtures("close_figures")
 MM = 1e3
 
 
-def test_plot_video_moves_draws_the_desired_the_free_and_the_measured_path(small_video, simulated_moves):
+def test_plot_loaded_moves_draws_the_desired_the_free_and_the_filmed_path(small_video, simulated_moves):
     loaded = simulated_moves["horizontal"]
     free = cdpr.simulate_move(small_video.robot, loaded.start, loaded.end, load=False)
     tracked = track(small_video.path, small_video.calibration, small_video.marker_color)
     measured = VideoMeasurement.of(small_video, tracked)
-    axs = plots.plot_video_moves({"horizontal": free}, {"horizontal": measured}, title="video")
+    axs = plots.plot_loaded_moves({"horizontal": free}, {"horizontal": measured}, title="video")
     fig = axs.flat[0].figure
     ax = axs[0, 0]
     assert_units(ax.get_xlabel(), "mm")

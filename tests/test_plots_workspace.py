@@ -33,9 +33,9 @@ def test_plot_workspace_fills_the_mask_and_states_the_area(ws, robot):
     assert f"feasible centres, {area:.4f} m²" in [t.get_text() for t in ax.get_legend().get_texts()]
 
 
-def test_plot_workspace_family_names_every_area(ws, robot):
+def test_plot_workspace_of_several_names_every_area(ws, robot):
     wider = cdpr.feasible_workspace(robot, 1.0, t_min=0.0, n=41)
-    ax = plots.plot_workspace_family({"a": ws, "b": wider}, robot)
+    ax = plots.plot_workspace({"a": ws, "b": wider}, robot)
     texts = [t.get_text() for t in ax.get_legend().get_texts()]
     assert f"a: {ws.area:.4f} m²" in texts and f"b: {wider.area:.4f} m²" in texts
     assert len(_filled(ax)) == 2

@@ -32,9 +32,10 @@ def test_study_tables_say_unstable_or_not_settled_instead_of_inf():
     cells = [cdpr.report.loop_cells(r)[0] for r in (*cdpr.control.unit_reading_study(), *cdpr.control.method_study())]
     assert not any(isinstance(c, float) and not math.isfinite(c) for c in cells)
     assert "unstable" in cells  # forward Euler
-    assert cdpr.report.settling_cell(math.inf) == "not settled within 60 s"
-    assert cdpr.report.settling_cell(1.5) == 1.5 and cdpr.report.settling_cell(1.5, stable=False) == "unstable"
-    assert cdpr.report.overshoot_cell(6e-12) == 0.0 and cdpr.report.overshoot_cell(1.2) == 1.2
+    cell = cdpr.report.table_cell
+    assert cell(math.inf, "settling time") == "not settled within 60 s"
+    assert cell(1.5, "settling time") == 1.5 and cell(1.5, "settling time", stable=False) == "unstable"
+    assert cell(6e-12, "overshoot") == 0.0 and cell(1.2, "overshoot") == 1.2
     overshoots = [cdpr.report.loop_cells(r)[1] for r in cdpr.control.unit_reading_study()]
     assert all(c == 0.0 or c == "–" or c > 1e-6 for c in overshoots)
 
@@ -48,17 +49,18 @@ def test_loop_cells_of_an_unstable_loop_are_dashes():
 
 
 def test_relative_error_cell():
-    assert cdpr.report.relative_error_cell(12.5) == 12.5
-    assert cdpr.report.relative_error_cell(8.3e13).startswith("diverges")
-    with pytest.raises(ValueError, match="limit"):
-        cdpr.report.relative_error_cell(1.0, limit=0.0)
+    assert cdpr.report.table_cell(12.5, "relative error") == 12.5
+    assert cdpr.report.table_cell(1000.0, "relative error") == 1000.0  # the limit itself is still a number
+    assert cdpr.report.table_cell(8.3e13, "relative error").startswith("diverges")
+    with pytest.raises(ValueError, match="kind must be one of"):
+        cdpr.report.table_cell(1.0, "ise")
 
 
 def test_a_difference_that_rounds_to_zero_shows_without_a_sign():
     """Hand values: -0.04 % rounds to 0.0 (not -0.0), -0.05 rounds half-even to 0.0 only if the float is below it
     (-0.05 is -0.05000000000000000277, so it shows -0.1), 0.25 → +0.2 (0.25 is exact, half-even)."""
-    from cdpr.report.tables import signed_percent
+    from cdpr.report.tables import _signed_percent
 
-    assert [signed_percent(v) for v in (-0.04, -0.05, 0.0, 0.25, 12.34)] == ["0.0", "-0.1", "0.0", "+0.2", "+12.3"]
+    assert [_signed_percent(v) for v in (-0.04, -0.05, 0.0, 0.25, 12.34)] == ["0.0", "-0.1", "0.0", "+0.2", "+12.3"]
     rows = cdpr.report.comparisons.chapter("3.3.1").rows()
     assert all(r[5] != "-0.0" and r[5] != "+0.0" for r in rows)

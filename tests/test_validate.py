@@ -204,8 +204,7 @@ VALID = {
     "loop_metrics": lambda: {"controller": cdpr.control.pid_tf(cdpr.PIDGains(0.05)), "plant": _PLANT,
                              "horizon": 5.0},
     "settling_time": lambda: {"t": [0.0, 1.0, 2.0], "y": [0.0, 1.0, 1.0]},
-    "settling_cell": lambda: {"settling_time": 1.5},
-    "overshoot_cell": lambda: {"overshoot": 2.0},
+    "table_cell": lambda: {"value": 1.5, "kind": "settling time"},
     "tune_controller": lambda: {"plant": _PLANT, "structure": "PD", "settling_time_target": 1.5},
     "fastest_controller": lambda: {"plant": _PLANT, "structure": "PI"},
     "pi_settling_bound": lambda: {"pole": 1.933},
@@ -218,8 +217,6 @@ VALID = {
                                "t": _t(), "reference": np.zeros(5), "initial_load": 10.0},
     "pattern_signal": lambda: {"duration_scale": 0.1},
     "relative_error": lambda: {"y": [1.1, 2.2], "r": [1.0, 2.0]},
-    "relative_error_cell": lambda: {"value": 5.0},
-    "signed_percent": lambda: {"value": 1.0},
     "crossing_times": lambda: {"t": [0.0, 1.0, 2.0], "y": [0.0, 1.0, 2.0], "levels": [0.5]},
     "synchronisation_study": lambda: {"step_duration": 1.5},
     "scaled_pair": lambda: {"scale": 1.0},
@@ -252,18 +249,17 @@ OUT_OF_RANGE = {
     ("quintic_profile", "dq"): None,
     ("SizingInput", "x_initial"): 1.0, ("SizingInput", "x_final"): 1.0,  # beyond workspace_length = 0.9 m
     ("StepData", "validation_experiment"): None,
-    ("settling_time", "y_final"): None, ("overshoot_cell", "overshoot"): None,
+    ("settling_time", "y_final"): None,
     ("tune_controller", "damping"): 1.5,
     ("fastest_controller", "damping"): 1.5,
     ("simulate_drive", "initial_load"): 1000.0,  # beyond the 100 % saturation
     ("Transmission", "backdriving_efficiency"): 1.5,  # at most 1; <= 0 is a self-locking gear
     ("crossing_times", "start"): None,
     ("compare", "ours"): None,
-    ("signed_percent", "value"): None,
 }
 
 #: Parameters whose infinity means something (a loop "not settled", an error that diverges).
-INF_ALLOWED = {("settling_cell", "settling_time"), ("relative_error_cell", "value")}
+INF_ALLOWED = {("table_cell", "value")}
 
 
 def _kind(p: inspect.Parameter) -> str | None:

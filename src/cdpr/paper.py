@@ -18,7 +18,7 @@ from typing import Any
 from ._data import data_path
 from ._validate import real
 
-__all__ = ["PAPER", "Reported", "PaperValues", "Comparison", "compare"]
+__all__ = ["PAPER", "Reported", "Comparison", "compare"]
 
 
 @dataclass(frozen=True)
@@ -59,7 +59,7 @@ class Reported:
         return printed if isinstance(printed, str) else str(printed)
 
 
-class PaperValues(Mapping):
+class _PaperValues(Mapping):
     """Read-only mapping from dotted keys to :class:`Reported` values.
 
     ``PAPER["identification.fit_percent"].value`` is 88.61; iterating gives
@@ -198,4 +198,6 @@ def compare(
     return Comparison(label, float(paper), ours, rep.unit, rep.source, chapter, calibrated, rep.text(field))
 
 
-PAPER = PaperValues(data_path("paper.json"))
+#: The paper's values: a read-only mapping from dotted keys of ``data/paper.json`` to :class:`Reported` values, in
+#: the file's order; ``PAPER.value(key)`` is the bare value (``PAPER.value("identification.encoder_ppr")`` is 4480).
+PAPER = _PaperValues(data_path("paper.json"))

@@ -10,12 +10,10 @@ import numpy as np
 from matplotlib.axes import Axes
 from numpy.typing import NDArray
 
-__all__ = ["COLUMN_WIDTH", "column_grid"]
-
 #: Width (inches) of a figure drawn for the book's column (about 690 px at the inline backend's 100 dpi, shown at
 #: nearly its drawn size in the 1280 px page's 672 px column, so that 10 pt text stays above 9 px on screen);
 #: multi-panel figures stack their panels within it instead of spreading them across a wider figure.
-COLUMN_WIDTH = 6.8
+_COLUMN_WIDTH = 6.8
 
 
 def _axes(axs: Any, shape: tuple[int, int] = (1, 1), figsize: tuple[float, float] = (6.4, 4.0),
@@ -50,7 +48,7 @@ def _axes(axs: Any, shape: tuple[int, int] = (1, 1), figsize: tuple[float, float
     return grid.reshape(shape)
 
 
-def column_grid(n: int) -> tuple[int, int]:
+def _column_grid(n: int) -> tuple[int, int]:
     """(rows, columns) of ``n`` panels in the book's column: one column for one panel, else two per row.
 
     Parameters
@@ -65,10 +63,10 @@ def column_grid(n: int) -> tuple[int, int]:
 
 
 def _panels(axs: Any, n: int, row_height: float, extra_height: float) -> tuple[NDArray[Any], NDArray[Any]]:
-    """The :func:`column_grid` axes of ``n`` panels (``axs``, or a new figure ``COLUMN_WIDTH`` wide and
+    """The :func:`_column_grid` axes of ``n`` panels (``axs``, or a new figure ``_COLUMN_WIDTH`` wide and
     ``row_height`` inches per row plus ``extra_height``), and the first ``n`` of them; a spare one is hidden."""
-    rows, cols = column_grid(n)
-    grid = _axes(axs, (rows, cols), (COLUMN_WIDTH, row_height * rows + extra_height))
+    rows, cols = _column_grid(n)
+    grid = _axes(axs, (rows, cols), (_COLUMN_WIDTH, row_height * rows + extra_height))
     for ax in grid.flat[n:]:
         ax.set_visible(False)
     return grid, grid.flat[:n]

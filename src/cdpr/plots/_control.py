@@ -19,19 +19,26 @@ if TYPE_CHECKING:
 
 from ._common import _axes
 
-__all__ = ["plot_loop_steps", "plot_filter_methods", "plot_pattern_tracking", "plot_synchronisation",
-           "plot_spread_sweep", "plot_quintic"]
+__all__ = ["plot_responses", "plot_filter_methods", "plot_synchronisation", "plot_spread_sweep", "plot_quintic"]
 
 
-def plot_loop_steps(metrics: Mapping[str, LoopResult], t_max: float | None = None, ax: Axes | None = None) -> Axes:
-    """The unit steps the loop figures were read from (:attr:`cdpr.control.LoopResult.t`, ``y``); degrees vs s.
+def plot_responses(results: Mapping[str, LoopResult | DriveResult], pattern: PatternSignal | None = None,
+                   t_max: float | None = None, ax: Axes | None = None) -> Axes:
+    """Simulated positions against time, one line per label: unit steps, or a pattern's tracking (degrees vs s).
+
+    Without ``pattern``: the unit steps the loop figures were read from (:attr:`cdpr.control.LoopResult.t`,
+    ``y``), with the ±2 % band. With it: the pattern reference (counterpart of Fig. 14), its segments named, and
+    each controller's simulated position.
 
     Parameters
     ----------
-    metrics : dict of str → cdpr.control.LoopResult
-        What :func:`cdpr.control.loop_metrics` returned for each loop, by label.
+    results : dict of str → cdpr.control.LoopResult or cdpr.control.DriveResult
+        Anything with times ``t`` (s) and positions ``y``, by label: what :func:`cdpr.control.loop_metrics`
+        returned for each loop, or simulated runs.
+    pattern : cdpr.control.PatternSignal, optional
+        The pattern the runs track.
     t_max : float, optional
-        Last time shown, s; the whole of the simulated steps if None.
+        Last time shown, s; the whole of the runs if None.
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure if None.
 
@@ -40,14 +47,24 @@ def plot_loop_steps(metrics: Mapping[str, LoopResult], t_max: float | None = Non
     matplotlib.axes.Axes
         The axes drawn on.
     """
-    ax = _axes(ax)[0, 0]
-    for name, m in metrics.items():
-        ax.plot(m.t, m.y, label=name)
+    ax = _axes(ax, figsize=(6.4, 4.0) if pattern is None else (8.0, 4.0))[0, 0]
+    if pattern is not None:
+        ax.plot(pattern.t, pattern.r, "k", lw=2.5, alpha=0.35, label="reference (pattern)")
+    for name, res in results.items():
+        ax.plot(res.t, res.y, label=name, lw=None if pattern is None else 1.2)
     if t_max is not None:
         ax.set_xlim(0.0, t_max)
-    ax.axhspan(0.98, 1.02, color="0.9", label="±2 % band")
-    ax.set(xlabel="time t (s)", ylabel="position y (° per ° of step)")
-    ax.legend()
+    if pattern is None:
+        ax.axhspan(0.98, 1.02, color="0.9", label="±2 % band")
+        ax.set(xlabel="time t (s)", ylabel="position y (° per ° of step)")
+        ax.legend()
+        return ax
+    for kind, t0, _ in pattern.segments:
+        ax.axvline(t0, color="0.8", lw=0.8)
+        ax.text(t0 + 0.2, 1.12 * pattern.amplitude, kind, fontsize=8)
+    ax.set(xlabel="time t (s)", ylabel="output-shaft position (°)",
+           ylim=(-1.3 * pattern.amplitude, 1.3 * pattern.amplitude))
+    ax.legend(loc="lower left", fontsize=8)
     return ax
 
 
@@ -83,36 +100,6 @@ def plot_filter_methods(steps: MethodStepsResult, axs: Sequence[Axes] | None = N
              title=f"unstable discretisations, N·dt = {steps.filter_product:.2f}")
     ax_y.legend()
     return grid
-
-
-def plot_pattern_tracking(signal: PatternSignal, results: Mapping[str, DriveResult], ax: Axes | None = None) -> Axes:
-    """The pattern reference (counterpart of Fig. 14) and each controller's simulated position, degrees vs s.
-
-    Parameters
-    ----------
-    signal : cdpr.control.PatternSignal
-        The pattern.
-    results : dict of str → cdpr.control.DriveResult
-        Simulated runs, by label.
-    ax : matplotlib.axes.Axes, optional
-        Where to draw; a new figure if None.
-
-    Returns
-    -------
-    matplotlib.axes.Axes
-        The axes drawn on.
-    """
-    ax = _axes(ax, figsize=(8.0, 4.0))[0, 0]
-    ax.plot(signal.t, signal.r, "k", lw=2.5, alpha=0.35, label="reference (pattern)")
-    for name, res in results.items():
-        ax.plot(res.t, res.y, lw=1.2, label=name)
-    for kind, t0, _ in signal.segments:
-        ax.axvline(t0, color="0.8", lw=0.8)
-        ax.text(t0 + 0.2, 1.12 * signal.amplitude, kind, fontsize=8)
-    ax.set(xlabel="time t (s)", ylabel="output-shaft position (°)", ylim=(-1.3 * signal.amplitude,
-                                                                          1.3 * signal.amplitude))
-    ax.legend(loc="lower left", fontsize=8)
-    return ax
 
 
 def plot_synchronisation(sync: SyncResult, ax: Axes | None = None) -> Axes:

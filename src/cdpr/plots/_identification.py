@@ -19,66 +19,58 @@ if TYPE_CHECKING:
 from ..units import deg_s_to_rpm, rpm_to_deg_s
 from ._common import _axes
 
-__all__ = ["plot_step_data", "plot_model_fit", "plot_fit_sensitivity"]
+__all__ = ["plot_step_data", "plot_fit_sensitivity"]
 
 
-def plot_step_data(data: StepData, title: str = "Synthetic step experiment",
-                   axs: Sequence[Axes] | None = None) -> NDArray[Any]:
-    """PWM input (top) and eq. 10 speed (bottom, °/s and rpm) of one experiment.
+def plot_step_data(data: StepData, responses: Mapping[str, ArrayLike] | None = None,
+                   title: str = "Synthetic step experiment", axs: Sequence[Axes] | None = None) -> NDArray[Any]:
+    """One experiment: its PWM input and eq. 10 speed, or its speed beside each model's with the residuals.
+
+    Without ``responses``: the PWM input (top) and the eq. 10 speed (bottom, °/s and rpm). With them: the
+    measured speed with each model's simulated speed (top) and the residuals (bottom).
 
     Parameters
     ----------
     data : cdpr.identification.StepData
         One experiment.
+    responses : dict, optional
+        Label -> a model's simulated speed (°/s) at ``data.time`` for ``data.pwm_percent``, e.g.
+        ``model.simulate(data.pwm_percent)`` of an identified model.
     title : str
         Title of the top axes; "(SYNTHETIC data, not measured)" is appended.
     axs : two matplotlib.axes.Axes, optional
-        Where to draw (input, speed); a new figure if None.
+        Where to draw (top, bottom); a new figure if None.
 
     Returns
     -------
     ndarray of matplotlib.axes.Axes, shape (2, 1)
         The axes drawn on.
     """
-    grid = _axes(axs, (2, 1), (7.0, 4.8), sharex=True)
+    ratios = [1, 1] if responses is None else [2, 1]
+    grid = _axes(axs, (2, 1), (7.0, 4.8), sharex=True, gridspec_kw={"height_ratios": ratios})
     top, bottom = grid.flat
-    top.step(data.time, data.pwm_percent, where="post", color="C0")
-    top.set_ylabel("PWM (%)")
+    if responses is None:
+        _input_and_speed(top, bottom, data)
+    else:
+        _fits(top, bottom, data, responses)
     top.set_title(f"{title} (SYNTHETIC data, not measured)")
-    bottom.plot(data.time, data.speed_deg_s, lw=0.8, color="C1", label="from encoder counts (eq. 10)")
-    bottom.set_ylabel("speed (°/s)")
     bottom.set_xlabel("time (s)")
-    rpm = bottom.secondary_yaxis("right", functions=(deg_s_to_rpm, rpm_to_deg_s))
-    rpm.set_ylabel("speed (rpm)")
-    bottom.legend(loc="lower left")
     for ax in (top, bottom):
         ax.grid(alpha=0.3)
     return grid
 
 
-def plot_model_fit(data: StepData, responses: Mapping[str, ArrayLike], title: str = "Synthetic data",
-                   axs: Sequence[Axes] | None = None) -> NDArray[Any]:
-    """Measured speed with each model's simulated speed (top) and the residuals (bottom).
+def _input_and_speed(top: Axes, bottom: Axes, data: StepData) -> None:
+    top.step(data.time, data.pwm_percent, where="post", color="C0")
+    top.set_ylabel("PWM (%)")
+    bottom.plot(data.time, data.speed_deg_s, lw=0.8, color="C1", label="from encoder counts (eq. 10)")
+    bottom.set_ylabel("speed (°/s)")
+    rpm = bottom.secondary_yaxis("right", functions=(deg_s_to_rpm, rpm_to_deg_s))
+    rpm.set_ylabel("speed (rpm)")
+    bottom.legend(loc="lower left")
 
-    Parameters
-    ----------
-    data : cdpr.identification.StepData
-        One experiment.
-    responses : dict
-        Label -> a model's simulated speed (°/s) at ``data.time`` for ``data.pwm_percent``, e.g.
-        ``model.simulate(data.pwm_percent)`` of an identified model.
-    title : str
-        Title of the top axes; "(SYNTHETIC data)" is appended.
-    axs : two matplotlib.axes.Axes, optional
-        Where to draw (speeds, residuals); a new figure if None.
 
-    Returns
-    -------
-    ndarray of matplotlib.axes.Axes, shape (2, 1)
-        The axes drawn on.
-    """
-    grid = _axes(axs, (2, 1), (7.0, 4.8), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
-    top, bottom = grid.flat
+def _fits(top: Axes, bottom: Axes, data: StepData, responses: Mapping[str, ArrayLike]) -> None:
     y = data.speed_deg_s
     top.plot(data.time, y, lw=0.8, color="0.6", label="measured (synthetic)")
     for i, (label, response) in enumerate(responses.items()):
@@ -86,13 +78,8 @@ def plot_model_fit(data: StepData, responses: Mapping[str, ArrayLike], title: st
         top.plot(data.time, y_hat, lw=1.2, color=f"C{i}", ls=("-", "--", ":")[i % 3], label=label)
         bottom.plot(data.time, y - y_hat, lw=0.6, color=f"C{i}", alpha=0.8)
     top.set_ylabel("speed (°/s)")
-    top.set_title(f"{title} (SYNTHETIC data)")
     top.legend(loc="lower left", fontsize="small")
     bottom.set_ylabel("residual (°/s)")
-    bottom.set_xlabel("time (s)")
-    for ax in (top, bottom):
-        ax.grid(alpha=0.3)
-    return grid
 
 
 def plot_fit_sensitivity(encoder_ppr_values: Sequence[int], encoder_ppr_models: Sequence[FirstOrderModel],

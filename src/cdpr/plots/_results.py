@@ -14,8 +14,8 @@ from matplotlib.axes import Axes
 from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator
 from numpy.typing import ArrayLike, NDArray
 
-from ..units import MM_PER_M
-from ._common import COLUMN_WIDTH, _axes, _panels
+from ..units import m_to_mm
+from ._common import _COLUMN_WIDTH, _axes, _panels
 
 if TYPE_CHECKING:
     from ..model.elasticity import StretchMap
@@ -23,6 +23,8 @@ if TYPE_CHECKING:
     from ..motion.simulation import MoveResult
     from ..motion.studies import GapSweep
     from ..sizing.design import DesignOptimum, DesignSweep
+    from ..video.accuracy import VideoMeasurement
+    from ..video.tracking import TrackedPath
 
 __all__ = ["plot_desired_moves", "plot_simulated_move", "plot_gap_sweep", "plot_stretch_map",
            "plot_design_study", "plot_loaded_moves"]
@@ -57,13 +59,13 @@ def plot_desired_moves(results: Mapping[str, MoveResult], bounds: tuple[float, f
     ndarray of matplotlib.axes.Axes, shape (2, 1)
         The axes drawn on.
     """
-    grid = _axes(axs, (2, 1), (COLUMN_WIDTH, 7.6), gridspec_kw={"height_ratios": [1.4, 1.0]})
+    grid = _axes(axs, (2, 1), (_COLUMN_WIDTH, 7.6), gridspec_kw={"height_ratios": [1.4, 1.0]})
     ax_p, ax_t = grid.flat
     if bounds is not None:
-        x0, x1, y0, y1 = (v * MM_PER_M for v in bounds)
+        x0, x1, y0, y1 = (m_to_mm(v) for v in bounds)
         ax_p.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], "--", color="0.5", label="desired workspace")
     for i, (name, res) in enumerate(results.items()):
-        x, y = res.desired * MM_PER_M
+        x, y = m_to_mm(res.desired)
         step = max(1, int(round(0.1 / (res.t[1] - res.t[0]))))
         moving = res.t <= res.duration
         ax_p.plot(x, y, color=f"C{i}", label=name)
@@ -115,25 +117,25 @@ def plot_simulated_move(result: MoveResult, paper_percent: float | None = None, 
     ndarray of matplotlib.axes.Axes, shape (3, 1)
         The axes drawn on.
     """
-    grid = _axes(axs, (3, 1), (COLUMN_WIDTH, 9.6))
+    grid = _axes(axs, (3, 1), (_COLUMN_WIDTH, 9.6))
     ax_p, ax_d, ax_l = grid.flat
-    ax_p.plot(*(result.desired * MM_PER_M), color="C0", lw=2.5, label="desired")
-    ax_p.plot(*(result.simulated * MM_PER_M), color="C3", lw=1.2, label="simulated (encoders + FK)")
-    both = np.concatenate([result.desired, result.simulated], axis=1) * MM_PER_M
+    ax_p.plot(*m_to_mm(result.desired), color="C0", lw=2.5, label="desired")
+    ax_p.plot(*m_to_mm(result.simulated), color="C3", lw=1.2, label="simulated (encoders + FK)")
+    both = m_to_mm(np.concatenate([result.desired, result.simulated], axis=1))
     _min_span(ax_p, both[0], both[1], 20.0)
     ax_p.set(xlabel="x (mm)", ylabel="y (mm)", title="paths")
     ax_p.legend(fontsize="small", loc="best")
-    ax_d.plot(result.t, result.deviation * MM_PER_M, color="C3", label="distance from desired path")
+    ax_d.plot(result.t, m_to_mm(result.deviation), color="C3", label="distance from desired path")
     i = int(np.argmax(result.deviation))
-    ax_d.plot(result.t[i], result.deviation[i] * MM_PER_M, "o", color="C3", ms=5,
-              label=f"largest: {result.max_deviation * MM_PER_M:.2f} mm = {result.max_deviation_percent:.2f} %")
+    ax_d.plot(result.t[i], m_to_mm(result.deviation[i]), "o", color="C3", ms=5,
+              label=f"largest: {m_to_mm(result.max_deviation):.2f} mm = {result.max_deviation_percent:.2f} %")
     if paper_percent is not None:
-        ax_d.axhline(paper_percent / 100 * result.length * MM_PER_M, color="C4", ls="--",
-                     label=f"paper's largest, {paper_percent:g} % of {result.length * MM_PER_M:.0f} mm")
+        ax_d.axhline(m_to_mm(paper_percent / 100 * result.length), color="C4", ls="--",
+                     label=f"paper's largest, {paper_percent:g} % of {m_to_mm(result.length):.0f} mm")
     ax_d.set(xlabel="time (s)", ylabel="distance from the path (mm)", title="deviation")
     ax_d.set_ylim(bottom=0)
     ax_d.legend(fontsize="small", loc="best")
-    ax_l.plot(result.t, result.tracking_error * MM_PER_M, color="0.3", ls=":",
+    ax_l.plot(result.t, m_to_mm(result.tracking_error), color="0.3", ls=":",
               label="distance from desired point (same time)")
     ax_l.set(xlabel="time (s)", ylabel="distance from the point (mm)", title="lag along the path")
     ax_l.set_ylim(bottom=0)
@@ -188,16 +190,16 @@ def plot_stretch_map(smap: StretchMap, moves: Mapping[str, Move] | None = None, 
         The axes drawn on.
     """
     ax = _axes(ax, figsize=(7.0, 3.4))[0, 0]
-    cs = ax.contourf(smap.x * MM_PER_M, smap.y * MM_PER_M, smap.magnitude * MM_PER_M, levels=15, cmap="viridis")
+    cs = ax.contourf(m_to_mm(smap.x), m_to_mm(smap.y), m_to_mm(smap.magnitude), levels=15, cmap="viridis")
     ax.figure.colorbar(cs, ax=ax, label="static position error (mm)")
     k = max(1, smap.x.shape[1] // 10)
-    xs, ys = smap.x[::k, ::k] * MM_PER_M, smap.y[::k, ::k] * MM_PER_M
+    xs, ys = m_to_mm(smap.x[::k, ::k]), m_to_mm(smap.y[::k, ::k])
     spacing = min(np.diff(xs[0]).min(), np.diff(ys[:, 0]).min())
     scale = smap.magnitude.max() / (0.9 * spacing) if smap.magnitude.max() > 0 else 1.0
     ax.quiver(xs, ys, smap.dx[::k, ::k], smap.dy[::k, ::k], color="w", angles="xy", scale_units="xy",
               scale=scale, pivot="tail", width=0.003)
     for name, m in (moves or {}).items():
-        ax.plot(*(np.array([m.start, m.end]).T * MM_PER_M), lw=2, label=name)
+        ax.plot(*m_to_mm(np.array([m.start, m.end]).T), lw=2, label=name)
     ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
     if moves:
         ax.legend(fontsize="small", loc="lower right")
@@ -230,7 +232,7 @@ def plot_design_study(sweep: DesignSweep, optima: Sequence[DesignOptimum] = (), 
     ndarray of matplotlib.axes.Axes, shape (2, 1)
         The axes drawn on.
     """
-    grid = _axes(axs, (2, 1), (COLUMN_WIDTH, 8.0))
+    grid = _axes(axs, (2, 1), (_COLUMN_WIDTH, 8.0))
     ax_t, ax_s = grid.flat
     ks = sweep.dimension_factors
     for m, tq in zip(sweep.payloads, sweep.torque, strict=True):
@@ -264,46 +266,69 @@ def plot_design_study(sweep: DesignSweep, optima: Sequence[DesignOptimum] = (), 
     return grid
 
 
-def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveResult], title: str = "",
-                      axs: Sequence[Axes] | None = None) -> NDArray[Any]:
-    """Each move's desired path, its load-free and its loaded simulated path (one square axis per move, mm).
+def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveResult | VideoMeasurement],
+                      title: str = "", axs: Sequence[Axes] | None = None) -> NDArray[Any]:
+    """Each move's desired path, its load-free simulated path and its loaded path, simulated or filmed (mm).
 
-    Every axis spans the same length on x and y (the larger of the move's extents plus a margin), so that a
-    horizontal move's panel is as tall as it is wide.
+    One axis per move. A loaded path that is a :class:`cdpr.motion.MoveResult` (the payload's load on the drums,
+    simulated) is drawn with its end point on square axes: every axis spans the same length on x and y (the larger
+    of the move's extents plus a margin), so that a horizontal move's panel is as tall as it is wide. One that is a
+    :class:`cdpr.video.VideoMeasurement` (the loaded move rendered to a synthetic video and tracked) is drawn with
+    the load-free drives' path through the direct kinematics, on axes not to scale.
 
     Parameters
     ----------
-    free, loaded : dict of str to cdpr.motion.MoveResult
-        The same moves simulated without and with the payload's load on the drums.
+    free : dict of str to cdpr.motion.MoveResult
+        The moves simulated without the payload's load on the drums (``simulated``: the encoders through the
+        direct kinematics).
+    loaded : dict of str to cdpr.motion.MoveResult or cdpr.video.VideoMeasurement
+        The same moves with the load: simulated, or measured from their video.
     title : str
         Figure title ("" for none).
     axs : matplotlib.axes.Axes, optional
-        Where to draw: :func:`cdpr.plots.column_grid` ``(len(free))`` axes (one per move, two per row; a spare one is
-        hidden); a new figure if None.
+        Where to draw: one axis per move, two per row (a spare one is hidden); a new figure if None.
 
     Returns
     -------
-    ndarray of matplotlib.axes.Axes, shape ``column_grid(len(free))``
+    ndarray of matplotlib.axes.Axes, shape (rows, 1 or 2)
         The axes drawn on.
     """
-    grid, axes = _panels(axs, len(free), 3.4, 0.6)
+    filmed = any(hasattr(m, "tracked") for m in loaded.values())
+    grid, axes = _panels(axs, len(free), 3.2 if filmed else 3.4, 0.8 if filmed else 0.6)
     for ax, (name, res) in zip(axes, free.items(), strict=True):
-        x, y = res.desired * MM_PER_M
-        paths = np.hstack([res.desired, res.simulated, loaded[name].simulated]) * MM_PER_M
-        ax.plot(x, y, color="C0", label="desired")
-        ax.plot(*(res.simulated * MM_PER_M), color="C1", ls="--", label="simulated, load-free drives")
-        ax.plot(*(loaded[name].simulated * MM_PER_M), color="C3", label="simulated, payload on the drums")
-        ax.plot(*(loaded[name].simulated[:, -1] * MM_PER_M), "o", color="C3", ms=4, label="loaded end point")
-        half = 0.575 * float(np.ptp(paths, axis=1).max())
-        for centre, setter in zip(0.5 * (paths.min(axis=1) + paths.max(axis=1)), (ax.set_xlim, ax.set_ylim),
-                                  strict=True):
-            setter(centre - half, centre + half)
-        ax.set(title=name, xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
-        ax.xaxis.set_major_locator(MaxNLocator(4))
-        ax.yaxis.set_major_locator(MaxNLocator(5))
+        if filmed:
+            _filmed_panel(ax, res, loaded[name].tracked)  # type: ignore[union-attr]
+        else:
+            _loaded_panel(ax, res, loaded[name])  # type: ignore[arg-type]
+        ax.set(title=name, xlabel="x (mm)", ylabel="y (mm)")
     handles, labels = axes[0].get_legend_handles_labels()
     fig = axes[0].figure
-    fig.legend(handles, labels, loc="outside lower center", ncols=2, fontsize="small")
+    fig.legend(handles, labels, loc="outside lower center", ncols=1 if filmed else 2, fontsize="small")
     if title:
         fig.suptitle(title)
     return grid
+
+
+def _loaded_panel(ax: Axes, res: MoveResult, loaded: MoveResult) -> None:
+    x, y = m_to_mm(res.desired)
+    paths = m_to_mm(np.hstack([res.desired, res.simulated, loaded.simulated]))
+    ax.plot(x, y, color="C0", label="desired")
+    ax.plot(*m_to_mm(res.simulated), color="C1", ls="--", label="simulated, load-free drives")
+    ax.plot(*m_to_mm(loaded.simulated), color="C3", label="simulated, payload on the drums")
+    ax.plot(*m_to_mm(loaded.simulated[:, -1]), "o", color="C3", ms=4, label="loaded end point")
+    half = 0.575 * float(np.ptp(paths, axis=1).max())
+    cx, cy = 0.5 * (paths.min(axis=1) + paths.max(axis=1))
+    ax.set_xlim(cx - half, cx + half)
+    ax.set_ylim(cy - half, cy + half)
+    ax.set(aspect="equal")
+    ax.xaxis.set_major_locator(MaxNLocator(4))
+    ax.yaxis.set_major_locator(MaxNLocator(5))
+
+
+def _filmed_panel(ax: Axes, res: MoveResult, tracked: TrackedPath) -> None:
+    ok = tracked.found
+    ax.plot(*m_to_mm(res.desired), color="black", lw=1.0, label="desired")
+    ax.plot(*m_to_mm(res.simulated), color="tab:red", lw=1.4, label="load-free drives, direct kinematics")
+    ax.plot(m_to_mm(tracked.x[ok]), m_to_mm(tracked.y[ok]), ".-", color="darkviolet", lw=0.8, ms=2.5,
+            label="loaded, measured from its synthetic video")
+    ax.margins(0.1)

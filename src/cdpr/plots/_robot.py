@@ -16,12 +16,12 @@ from ._common import _axes
 if TYPE_CHECKING:
     from ..model.robot import Robot
 
-__all__ = ["draw_frame", "draw_robot", "plot_joint_path", "plot_joint_speeds"]
+__all__ = ["draw_robot", "plot_joints"]
 
 _LEFT, _RIGHT = "tab:blue", "tab:orange"
 
 
-def draw_frame(robot: Robot, ax: Axes | None = None, desired: tuple[float, float, float, float] | None = None) -> Axes:
+def _draw_frame(robot: Robot, ax: Axes | None = None, desired: tuple[float, float, float, float] | None = None) -> Axes:
     """Draw the frame (W × H) and its two top pulleys (radius r), optionally a desired workspace.
 
     Parameters
@@ -88,7 +88,7 @@ def draw_robot(robot: Robot, x: float, y: float, ax: Axes | None = None,
     matplotlib.axes.Axes
         The axes drawn on.
     """
-    ax = draw_frame(robot, ax, desired)
+    ax = _draw_frame(robot, ax, desired)
     W, H = robot.frame_width, robot.frame_height
     w, h = robot.effector_width, robot.effector_height
     gap = 0.5 * h if pair_gap is None else pair_gap
@@ -106,70 +106,74 @@ def draw_robot(robot: Robot, x: float, y: float, ax: Axes | None = None,
     return ax
 
 
-def plot_joint_path(t: ArrayLike, lengths: tuple[ArrayLike, ArrayLike], angles: tuple[ArrayLike, ArrayLike],
-                    axs: Sequence[Axes] | None = None) -> NDArray[Any]:
-    """Cable lengths and motor angles (from the first pose) along a path of effector centres.
+def plot_joints(t: ArrayLike, lengths: tuple[ArrayLike, ArrayLike] | None = None,
+                angles: tuple[ArrayLike, ArrayLike] | None = None,
+                speeds: Mapping[str, tuple[ArrayLike, ArrayLike]] | None = None,
+                axs: Sequence[Axes] | None = None) -> NDArray[Any]:
+    """Joint space along a path of effector centres: cable lengths, motor angles and motor speeds over time.
+
+    One panel, side by side, for each of ``lengths``, ``angles`` and ``speeds`` given (in that order).
 
     Parameters
     ----------
     t : array_like
         Times (s).
-    lengths : (array_like, array_like)
+    lengths : (array_like, array_like), optional
         L1 = L2 and L3 = L4 (m) at ``t``, as :func:`cdpr.inverse_kinematics` gives them.
-    angles : (array_like, array_like)
+    angles : (array_like, array_like), optional
         q1 and q2 (rad) at ``t``, from the first pose, as :func:`cdpr.joint_angles` gives them (eq. 2).
-    axs : two matplotlib.axes.Axes, optional
-        Where to draw (lengths, angles); a new figure if None.
+    speeds : dict, optional
+        ``{label: (qd1, qd2)}``, speeds of motors 1 and 2 (rad/s) for one or more cases; each case
+        gets a line style, motor 1 blue and motor 2 orange; a secondary y axis shows rpm.
+    axs : matplotlib.axes.Axes, optional
+        Where to draw, one per panel; a new figure if None.
 
     Returns
     -------
-    ndarray of matplotlib.axes.Axes, shape (1, 2)
+    ndarray of matplotlib.axes.Axes, shape (1, number of panels)
         The axes drawn on.
+
+    Raises
+    ------
+    ValueError
+        If none of ``lengths``, ``angles`` and ``speeds`` is given.
     """
-    grid = _axes(axs, (1, 2), (9.0, 3.4))
-    ax_l, ax_q = grid.flat
-    (l1, l3), (q1, q2) = lengths, angles
-    ax_l.plot(t, l1, color=_LEFT, label="left, L1 = L2")
-    ax_l.plot(t, l3, color=_RIGHT, label="right, L3 = L4")
-    ax_l.set_ylabel("cable length (m)")
-    ax_q.plot(t, q1, color=_LEFT, label="motor 1, q1")
-    ax_q.plot(t, q2, color=_RIGHT, label="motor 2, q2")
-    ax_q.set_ylabel("motor angle from start (rad)")
-    for ax in (ax_l, ax_q):
+    panels = [(draw, data) for draw, data in ((_lengths, lengths), (_angles, angles), (_speeds, speeds))
+              if data is not None]
+    if not panels:
+        raise ValueError("plot_joints needs lengths, angles or speeds; got none of them")
+    grid = _axes(axs, (1, len(panels)), (6.4, 4.0) if len(panels) == 1 else (4.5 * len(panels), 3.4))
+    for ax, (draw, data) in zip(grid.flat, panels, strict=True):
+        draw(ax, t, data)
         ax.set_xlabel("time (s)")
         ax.grid(alpha=0.3)
-        ax.legend()
     return grid
 
 
-def plot_joint_speeds(t: ArrayLike, speeds: Mapping[str, tuple[ArrayLike, ArrayLike]], ax: Axes | None = None) -> Axes:
-    """Motor speeds over time for one or more cases.
+def _lengths(ax: Axes, t: ArrayLike, lengths: Any) -> None:
+    l1, l3 = lengths
+    ax.plot(t, l1, color=_LEFT, label="left, L1 = L2")
+    ax.plot(t, l3, color=_RIGHT, label="right, L3 = L4")
+    ax.set_ylabel("cable length (m)")
+    ax.legend()
 
-    Parameters
-    ----------
-    t : array_like
-        Times (s).
-    speeds : dict
-        ``{label: (qd1, qd2)}``, speeds of motors 1 and 2 (rad/s); each case
-        gets a line style, motor 1 blue and motor 2 orange.
-    ax : matplotlib Axes, optional
 
-    Returns
-    -------
-    matplotlib.axes.Axes
-        The axes drawn on, with a secondary y axis in rpm.
-    """
-    ax = _axes(ax)[0, 0]
+def _angles(ax: Axes, t: ArrayLike, angles: Any) -> None:
+    q1, q2 = angles
+    ax.plot(t, q1, color=_LEFT, label="motor 1, q1")
+    ax.plot(t, q2, color=_RIGHT, label="motor 2, q2")
+    ax.set_ylabel("motor angle from start (rad)")
+    ax.legend()
+
+
+def _speeds(ax: Axes, t: ArrayLike, speeds: Any) -> None:
     styles = ["-", "--", ":", "-."]
     for k, (label, (qd1, qd2)) in enumerate(speeds.items()):
         ls = styles[k % len(styles)]
         ax.plot(t, np.broadcast_to(qd1, np.shape(t)), color=_LEFT, ls=ls, label=f"motor 1, {label}")
         ax.plot(t, np.broadcast_to(qd2, np.shape(t)), color=_RIGHT, ls=ls, lw=2.5, alpha=0.5,
                 label=f"motor 2, {label}")
-    ax.set_xlabel("time (s)")
     ax.set_ylabel("motor speed (rad/s)")
     sec = ax.secondary_yaxis("right", functions=(rad_s_to_rpm, rpm_to_rad_s))
     sec.set_ylabel("motor speed (rpm)")
-    ax.grid(alpha=0.3)
     ax.legend(fontsize="small")
-    return ax

@@ -13,40 +13,67 @@ from matplotlib.axes import Axes
 from numpy.typing import ArrayLike, NDArray
 
 from ..units import m_to_mm
-from ._common import COLUMN_WIDTH, _axes
+from ._common import _COLUMN_WIDTH, _axes
 
 if TYPE_CHECKING:
     from ..motion.sensitivity import Sensitivity
 
-__all__ = ["plot_placement_sensitivity", "plot_parameter_sensitivity"]
+__all__ = ["plot_sensitivity"]
 
 _MEASURES = (("deviation", "largest deviation (%)"), ("end", "end-point error (%)"))
 
 
-def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitivity, title: str = "",
-                               axs: Sequence[Axes] | None = None) -> NDArray[Any]:
-    """One map per direction and measure: the loaded error against the move's midpoint (mm).
+def plot_sensitivity(sensitivity: Sensitivity | Mapping[str, tuple[ArrayLike, Sensitivity]],
+                     x: ArrayLike | None = None, y: ArrayLike | None = None, title: str = "",
+                     axs: Sequence[Axes] | None = None) -> NDArray[Any]:
+    """The loaded errors: maps over the moves' midpoints, or lines against each parameter swept.
+
+    A :class:`cdpr.motion.sensitivity.Sensitivity` over midpoints (with ``x`` and ``y``) gives one map per
+    direction and measure: the loaded error against the move's midpoint (mm), one row per direction, one column
+    per measure (largest deviation, end-point error), NaN (a move the motors cannot start) drawn blank. A mapping
+    of parameter sweeps gives two rows (largest deviation, end-point error), one column per parameter, one line
+    per direction.
 
     Parameters
     ----------
-    x, y : array_like
-        Midpoints' coordinates (m), as :func:`cdpr.motion.sensitivity.placement_sensitivity` returns them.
-    sensitivity : cdpr.motion.sensitivity.Sensitivity
-        Errors of shape (n_directions, len(y), len(x)); NaN (a move the motors cannot start) drawn blank.
+    sensitivity : Sensitivity or dict
+        Errors of shape (n_directions, len(y), len(x)), as
+        :func:`cdpr.motion.sensitivity.placement_sensitivity` returns them; or parameter label (with its unit) →
+        ``(values, Sensitivity)`` of shape (n_directions, len(values)), as
+        :func:`cdpr.motion.sensitivity.parameter_sensitivity` returns it.
+    x, y : array_like, optional
+        Midpoints' coordinates (m) of a map, as :func:`cdpr.motion.sensitivity.placement_sensitivity` returns
+        them.
     title : str
         Figure title ("" for none).
     axs : matplotlib.axes.Axes, optional
-        Where to draw: one row per direction, one column per measure (largest deviation, end-point error); a
-        new figure if None.
+        Where to draw, in the panels' rows and columns; a new figure if None.
 
     Returns
     -------
-    ndarray of matplotlib.axes.Axes, shape (n_directions, 2)
+    ndarray of matplotlib.axes.Axes, shape (n_directions, 2) or (2, len(sweeps))
         The axes drawn on.
+
+    Raises
+    ------
+    ValueError
+        If a map lacks ``x`` or ``y``.
     """
+    if isinstance(sensitivity, Mapping):
+        axes = _sweeps(sensitivity, axs)
+    else:
+        if x is None or y is None:
+            raise ValueError("plot_sensitivity needs the midpoints' x and y (m) to map a Sensitivity; got None")
+        axes = _maps(x, y, sensitivity, axs)
+    if title:
+        axes[0, 0].figure.suptitle(title)
+    return axes
+
+
+def _maps(x: ArrayLike, y: ArrayLike, sensitivity: Sensitivity, axs: Sequence[Axes] | None) -> NDArray[Any]:
     n = len(sensitivity.directions)
-    # One row per direction, one column per measure: drawn for the book's column (COLUMN_WIDTH), not spread wide.
-    axes = _axes(axs, (n, 2), (COLUMN_WIDTH, 1.35 * n + 1.4), sharex=True, sharey=True)
+    # One row per direction, one column per measure: drawn for the book's column (_COLUMN_WIDTH), not spread wide.
+    axes = _axes(axs, (n, 2), (_COLUMN_WIDTH, 1.35 * n + 1.4), sharex=True, sharey=True)
     fig = axes[0, 0].figure
     x_mm, y_mm = m_to_mm(x), m_to_mm(y)
     for col, (field, label) in zip(axes.T, _MEASURES, strict=True):
@@ -59,33 +86,11 @@ def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitiv
         col[-1].set_xlabel("midpoint x (mm)")
     for ax in axes[:, 0]:
         ax.set_ylabel("y (mm)")
-    if title:
-        fig.suptitle(title)
     return axes
 
 
-def plot_parameter_sensitivity(sweeps: Mapping[str, tuple[ArrayLike, Sensitivity]], title: str = "",
-                               axs: Sequence[Axes] | None = None) -> NDArray[Any]:
-    """The loaded errors of every direction against each parameter (one column per parameter).
-
-    Parameters
-    ----------
-    sweeps : dict
-        Parameter label (with its unit) → ``(values, Sensitivity)`` of shape (n_directions, len(values)),
-        as :func:`cdpr.motion.sensitivity.parameter_sensitivity` returns it.
-    title : str
-        Figure title ("" for none).
-    axs : matplotlib.axes.Axes, optional
-        Where to draw: two rows (largest deviation, end-point error), one column per parameter; a new figure
-        if None.
-
-    Returns
-    -------
-    ndarray of matplotlib.axes.Axes, shape (2, len(sweeps))
-        The axes drawn on.
-    """
+def _sweeps(sweeps: Mapping[str, tuple[ArrayLike, Sensitivity]], axs: Sequence[Axes] | None) -> NDArray[Any]:
     axes = _axes(axs, (2, len(sweeps)), (3.3 * len(sweeps), 5.2))
-    fig = axes[0, 0].figure
     for col, (label, (values, sens)) in enumerate(sweeps.items()):
         for row, (field, measure) in enumerate(_MEASURES):
             ax = axes[row, col]
@@ -94,7 +99,5 @@ def plot_parameter_sensitivity(sweeps: Mapping[str, tuple[ArrayLike, Sensitivity
                         ls="-" if name in ("right", "left", "up", "down") else "--", label=name)
             ax.set(xlabel=label, ylabel=measure)
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncols=len(labels), fontsize="small")
-    if title:
-        fig.suptitle(title)
+    axes[0, 0].figure.legend(handles, labels, loc="outside lower center", ncols=len(labels), fontsize="small")
     return axes

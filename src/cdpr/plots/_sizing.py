@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.patches import Rectangle
 from matplotlib.ticker import MaxNLocator, NullFormatter, ScalarFormatter
-from numpy.typing import NDArray
 
 from ._common import _axes
 
@@ -19,7 +18,7 @@ if TYPE_CHECKING:
     from ..sizing.dynamics import DynamicSweep, MoveProfile
     from ..sizing.torque_speed import MotorSpec
 
-__all__ = ["SizingPlot", "sizing_figure", "plot_static_vs_dynamic", "plot_motor_check"]
+__all__ = ["SizingPlot", "plot_static_vs_dynamic", "plot_motor_check"]
 
 
 class SizingPlot:
@@ -152,31 +151,6 @@ class SizingPlot:
         self.ax_motor.set_xlim(0, 1.05 * om_hi)
         self.ax_motor.set_ylim(0, 1.15 * tau_hi)
         self.headings[1].set_text(f"{result.time_law} time law")
-
-
-def sizing_figure(result: SizingResult, workspace: Workspace, motor: MotorSpec | None = None,
-                  profile: MoveProfile | None = None, axs: Sequence[Axes] | None = None) -> NDArray[Any]:
-    """A :class:`SizingPlot` of ``result``, its panels stacked (a page's width each).
-
-    Parameters
-    ----------
-    result : SizingResult
-        The sizing drawn.
-    workspace : cdpr.model.Workspace
-        The tensions over the frame (as :meth:`SizingPlot.update` takes them).
-    motor : MotorSpec, optional
-        Its torque–speed line is drawn.
-    profile : MoveProfile, optional
-        The drums' paths along the move.
-    axs : two matplotlib.axes.Axes, optional
-        Where to draw (frame above motor); a new figure if None.
-
-    Returns
-    -------
-    ndarray of matplotlib.axes.Axes, shape (2, 1)
-        The axes drawn on.
-    """
-    return SizingPlot(axs, stacked=True).update(result, workspace, motor, profile).axs
 
 
 def plot_static_vs_dynamic(sweeps: Mapping[str, DynamicSweep], ax: Axes | None = None) -> Axes:

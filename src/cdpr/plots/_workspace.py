@@ -13,13 +13,13 @@ from matplotlib.patches import Patch
 from numpy.typing import ArrayLike, NDArray
 
 from ._common import _axes
-from ._robot import draw_frame
+from ._robot import _draw_frame
 
 if TYPE_CHECKING:
     from ..model.robot import Robot
     from ..model.statics import Workspace
 
-__all__ = ["plot_workspace", "plot_workspace_family", "plot_tension_maps", "plot_area_curves"]
+__all__ = ["plot_workspace", "plot_tension_maps", "plot_area_curves"]
 
 
 def _fill(ax: Axes, ws: Workspace, color: str, alpha: float = 1.0) -> None:
@@ -27,70 +27,49 @@ def _fill(ax: Axes, ws: Workspace, color: str, alpha: float = 1.0) -> None:
         ax.contourf(ws.x, ws.y, ws.mask.astype(float), levels=[0.5, 1.5], colors=[color], alpha=alpha)
 
 
-def plot_workspace(ws: Workspace, robot: Robot, ax: Axes | None = None,
+def plot_workspace(ws: Workspace | Mapping[str, Workspace], robot: Robot, ax: Axes | None = None,
                    desired: tuple[float, float, float, float] | None = None, color: str = "tab:blue",
-                   label: str | None = None) -> Axes:
-    """The feasible workspace of ``ws`` (effector centres, filled) inside the robot's frame.
+                   label: str | None = None, cmap: str = "viridis") -> Axes:
+    """The feasible workspace of ``ws`` (effector centres, filled) inside the robot's frame, or several nested.
+
+    Several workspaces (a family of tension limits, Figs 5 and 6) are drawn largest area first, so that every
+    region stays visible, one colour of ``cmap`` each.
 
     Parameters
     ----------
-    ws : Workspace
+    ws : Workspace or dict of str to Workspace
+        One workspace, or ``{label: Workspace}``.
     robot : Robot
         For the frame and pulleys.
     ax : matplotlib Axes, optional
     desired : (x_min, x_max, y_min, y_max), optional
         Desired workspace bounds (m), drawn dashed.
     color : color
-        Fill colour of the feasible centres (matplotlib's ``color``).
+        Fill colour of the feasible centres of one workspace (matplotlib's ``color``).
     label : str, optional
-        Legend label; default states the area.
-
-    Returns
-    -------
-    matplotlib.axes.Axes
-        The axes drawn on.
-    """
-    ax = draw_frame(robot, ax, desired)
-    _fill(ax, ws, color)
-    handles, _ = ax.get_legend_handles_labels()
-    label = label or f"feasible centres, {ws.area:.4f} m²"
-    ax.legend(handles=[Patch(color=color, label=label), *handles], loc="lower center",
-              bbox_to_anchor=(0.5, 1.0), ncol=3, fontsize="small", frameon=False)
-    return ax
-
-
-def plot_workspace_family(workspaces: Mapping[str, Workspace], robot: Robot, ax: Axes | None = None,
-                          desired: tuple[float, float, float, float] | None = None, cmap: str = "viridis") -> Axes:
-    """Nested feasible workspaces, e.g. for a family of tension limits (Figs 5 and 6).
-
-    Parameters
-    ----------
-    workspaces : dict
-        ``{label: Workspace}``; drawn largest area first so that every
-        region stays visible.
-    robot : Robot
-    ax : matplotlib Axes, optional
-    desired : (x_min, x_max, y_min, y_max), optional
-        Desired workspace bounds (m), drawn dashed.
+        Legend label of one workspace; default states the area.
     cmap : str
-        Colormap giving one colour per workspace.
+        Colormap giving one colour per workspace of several.
 
     Returns
     -------
     matplotlib.axes.Axes
         The axes drawn on.
     """
-    ax = draw_frame(robot, ax, desired)
-    colors = plt.get_cmap(cmap)(np.linspace(0.15, 0.9, len(workspaces)))
-    handles = []
-    for (label, ws), color in zip(workspaces.items(), colors, strict=True):
-        handles.append(Patch(color=color, label=f"{label}: {ws.area:.4f} m²"))
-    order = sorted(range(len(workspaces)), key=lambda k: -list(workspaces.values())[k].area)
-    for k in order:
-        _fill(ax, list(workspaces.values())[k], colors[k])
+    ax = _draw_frame(robot, ax, desired)
+    if isinstance(ws, Mapping):
+        family = dict(ws)
+        colors = list(plt.get_cmap(cmap)(np.linspace(0.15, 0.9, len(family))))
+        labels = [f"{name}: {w.area:.4f} m²" for name, w in family.items()]
+    else:
+        family, colors, labels = {"": ws}, [color], [label or f"feasible centres, {ws.area:.4f} m²"]
+    areas = [w.area for w in family.values()]
+    for k in sorted(range(len(family)), key=lambda k: -areas[k]):
+        _fill(ax, list(family.values())[k], colors[k])
+    handles = [Patch(color=c, label=text) for c, text in zip(colors, labels, strict=True)]
     extra, _ = ax.get_legend_handles_labels()
-    ax.legend(handles=handles + extra, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2,
-              fontsize="small", frameon=False)
+    ax.legend(handles=handles + extra, loc="lower center", bbox_to_anchor=(0.5, 1.0),
+              ncol=3 if len(family) == 1 else 2, fontsize="small", frameon=False)
     return ax
 
 
@@ -128,7 +107,7 @@ def plot_tension_maps(ws: Workspace, robot: Robot, levels: ArrayLike | None = No
     norm = LogNorm(vmin=vmin, vmax=vmax)
     for ax, tension, name in ((axes[0], ws.t_left, "left side, cables 1 + 2"),
                               (axes[1], ws.t_right, "right side, cables 3 + 4")):
-        draw_frame(robot, ax)
+        _draw_frame(robot, ax)
         data = np.ma.masked_where(~(np.isfinite(tension) & (tension > 0)), tension)
         mesh = ax.pcolormesh(ws.x, ws.y, np.ma.clip(data, vmin, vmax), norm=norm, cmap="magma_r",
                              shading="nearest")

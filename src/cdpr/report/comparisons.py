@@ -2,11 +2,11 @@
 
 The models hold their topic only; this module calls them and sets each
 result beside the value the paper prints (:func:`cdpr.compare`), chapter by
-chapter. :data:`CHAPTERS` maps a chapter of the book to the functions that
+chapter. ``_CHAPTERS`` maps a chapter of the book to the functions that
 make its rows, in the order the chapter shows them; :func:`chapter` gives one
 chapter's table and :func:`summary` the book's summary (chapter 5): every
 chapter's rows in this order, a paper value compared in several chapters
-labelled (:func:`label_repeats`). :class:`cdpr.report.ComparisonTable` formats them.
+labelled (``_label_repeats``). :class:`cdpr.report.ComparisonTable` formats them.
 
 §2.1–2.2 of the paper report figures (Figs 4–6) but no numbers, so the
 registry starts at chapter 2.3. A row whose value of ours comes from a
@@ -42,14 +42,7 @@ from ..sizing.readings import table2_readings
 from ..units import m_to_mm, rad_s_to_rpm
 from .tables import ComparisonTable
 
-__all__ = [
-    "CHAPTERS",
-    "chapter",
-    "summary",
-    "label_repeats",
-    "reading_comparisons",
-    "table2_reading_comparisons",
-]
+__all__ = ["chapter", "summary", "reading_comparisons"]
 
 
 # --------------------------------------------------------------------------- chapter 2.3
@@ -93,13 +86,18 @@ _TABLE2_OUTPUTS = (("sizing_output.torque", "torque", "torque"), ("sizing_output
                    ("sizing_output.power_hp", "power_hp", "power"))
 
 
-def reading_comparisons(inp: SizingInput | None = None) -> dict[tuple[str, str], Comparison]:
+def reading_comparisons(inp: SizingInput | None = None,
+                        changed_only: bool = False) -> dict[tuple[str, str], Comparison]:
     """Table 2 under every reading of :func:`cdpr.table2_readings`, beside the paper's values.
 
     Parameters
     ----------
     inp : SizingInput, optional
-        Table 1 by default.
+        The desired workspace, effector, payload and move (Table 1 by default).
+    changed_only : bool
+        Only what chapter 3.1's table of the other readings shows: for each reading but the default
+        (``"paper"``), the outputs it changes; an output equal to the default reading's is left out, being
+        chapter 3.1's main comparison over again.
 
     Returns
     -------
@@ -108,31 +106,21 @@ def reading_comparisons(inp: SizingInput | None = None) -> dict[tuple[str, str],
         (N·m), ``"speed"`` (rpm) or ``"power"`` (HP), in the readings' order.
     """
     out = {}
+    main = SizingInput().reading
     for r in table2_readings(inp):
-        kind = "default" if r.name == SizingInput().reading else "other"
+        kind = "default" if r.name == main else "other"
         for key, attr, name in _TABLE2_OUTPUTS:
             label = f"Table 2 {name}, {kind} reading '{r.name}' ({r.description})"
             out[r.name, name] = compare(key, getattr(r, attr), label, chapter="3.1")
+    if changed_only:
+        return {(name, output): c for (name, output), c in out.items()
+                if name != main and not math.isclose(c.ours, out[main, output].ours, rel_tol=1e-12)}
     return out
 
 
-def table2_reading_comparisons(inp: SizingInput | None = None) -> list[Comparison]:
-    """Chapter 3.1's other readings of the paper's sizing program, beside Table 2.
-
-    For each reading of :func:`cdpr.table2_readings` except the default
-    (``"paper"``), the Table 2 outputs (torque, speed, power) it changes
-    (:func:`reading_comparisons`); an output equal to the default
-    reading's is left out, being chapter 3.1's main comparison over again.
-
-    Parameters
-    ----------
-    inp : SizingInput, optional
-        The desired workspace, effector, payload and move (Table 1 by default).
-    """
-    rows = reading_comparisons(inp)
-    main = SizingInput().reading
-    return [c for (name, output), c in rows.items()
-            if name != main and not math.isclose(c.ours, rows[main, output].ours, rel_tol=1e-12)]
+def _other_readings() -> list[Comparison]:
+    """Chapter 3.1's other readings of the paper's sizing program, beside Table 2 (the outputs they change)."""
+    return list(reading_comparisons(changed_only=True).values())
 
 
 # --------------------------------------------------------------------------- chapter 3.3.1
@@ -307,9 +295,9 @@ def _design() -> list[Comparison]:
 
 #: The book's chapters that compare numbers with the paper, in the book's order, each with the functions making
 #: its rows (in the order the chapter shows them).
-CHAPTERS: MappingProxyType[str, tuple[Callable[[], list[Comparison]], ...]] = MappingProxyType({
+_CHAPTERS: MappingProxyType[str, tuple[Callable[[], list[Comparison]], ...]] = MappingProxyType({
     "2.3": (_velocity_analysis,),
-    "3.1": (_table2, table2_reading_comparisons),
+    "3.1": (_table2, _other_readings),
     "3.3.1": (_identification,),
     "3.3.2": (_loops,),
     "3.3.3": (_table5,),
@@ -320,11 +308,11 @@ CHAPTERS: MappingProxyType[str, tuple[Callable[[], list[Comparison]], ...]] = Ma
 
 
 def _rows(name: str) -> list[Comparison]:
-    if name not in CHAPTERS:
-        raise ValueError(f"chapter must be one of {', '.join(CHAPTERS)} (the chapters that compare with the "
+    if name not in _CHAPTERS:
+        raise ValueError(f"chapter must be one of {', '.join(_CHAPTERS)} (the chapters that compare with the "
                          f"paper); got {name!r}")
     out = []
-    for fn in CHAPTERS[name]:
+    for fn in _CHAPTERS[name]:
         try:
             out += fn()
         except Exception as err:
@@ -338,7 +326,8 @@ def chapter(*names: str) -> ComparisonTable:
     Parameters
     ----------
     *names : str
-        Chapters, keys of :data:`CHAPTERS` (``"3.1"``, ``"3.3.2"``, ...); a
+        Chapters of the book that compare with the paper (``"2.3"``, ``"3.1"``, ``"3.3.1"`` to ``"3.3.4"``,
+        ``"4"``, ``"5"``); a
         table of several chapters lists them in the order given.
 
     Returns
@@ -360,23 +349,23 @@ def chapter(*names: str) -> ComparisonTable:
     ['largest step time gap of two motors (assumed spread, 180° step)']
     """
     if not names:
-        raise ValueError(f"chapter needs at least one of {', '.join(CHAPTERS)}")
+        raise ValueError(f"chapter needs at least one of {', '.join(_CHAPTERS)}")
     return ComparisonTable(c for name in names for c in _rows(name))
 
 
 def summary() -> ComparisonTable:
-    """Every comparison with the paper the book makes: the chapters of :data:`CHAPTERS` in order, repeats labelled.
+    """Every comparison with the paper the book makes: the chapters in the book's order, repeats labelled.
 
     Each chapter's rows as :func:`chapter` gives them, concatenated in the
     book's order, a paper value compared in several chapters marked in the
-    quantity (:func:`label_repeats`).
+    quantity (``_label_repeats``).
 
     Raises
     ------
     RuntimeError
         Naming the chapter and function whose comparisons failed.
     """
-    return ComparisonTable(label_repeats(chapter(*CHAPTERS)))
+    return ComparisonTable(_label_repeats(chapter(*_CHAPTERS)))
 
 
 
@@ -389,7 +378,7 @@ def _same(a: float, b: float) -> bool:
     return math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12)
 
 
-def label_repeats(comparisons: Sequence[Comparison]) -> list[Comparison]:
+def _label_repeats(comparisons: Sequence[Comparison]) -> list[Comparison]:
     """Mark, in their ``quantity``, the rows whose paper value another chapter compares too.
 
     Rows of *different* chapters with the same paper value and source are

@@ -1,9 +1,9 @@
 """Small tables that render in notebooks and the book (HTML), in markdown and as plain text, and their cells.
 
 :class:`Table` formats any cells; :class:`ComparisonTable` formats rows of :class:`cdpr.paper.Comparison`
-(ours beside the paper's, :mod:`cdpr.report.comparisons`). :func:`settling_cell`, :func:`overshoot_cell`,
-:func:`relative_error_cell` and :func:`loop_cells` turn the control chapter's figures into what a table shows
-(a number, "unstable", "not settled within 60 s", "–" for a figure an unstable loop does not have).
+(ours beside the paper's, :mod:`cdpr.report.comparisons`). :func:`table_cell` and :func:`loop_cells` turn the
+control chapter's figures into what a table shows (a number, "unstable", "not settled within 60 s", "–" for a
+figure an unstable loop does not have).
 """
 
 from __future__ import annotations
@@ -14,21 +14,11 @@ from collections.abc import Iterable
 
 import numpy as np
 
-from .._validate import integer, non_negative, positive, real
+from .._validate import integer, positive, real
 from ..control.pid import LOOP_HORIZON
 from ..control.unit_readings import LoopStudy
 
-__all__ = [
-    "Table",
-    "ComparisonTable",
-    "CALIBRATED_LABEL",
-    "COMPUTED_LABEL",
-    "signed_percent",
-    "settling_cell",
-    "overshoot_cell",
-    "relative_error_cell",
-    "loop_cells",
-]
+__all__ = ["Table", "ComparisonTable", "table_cell", "loop_cells"]
 
 _UNSTABLE = "–"  # what a table shows for a figure an unstable loop does not have
 
@@ -109,7 +99,7 @@ class Table:
         return "\n".join("  ".join(v.ljust(w) for v, w in zip(r, widths, strict=True)).rstrip() for r in cells)
 
 
-def signed_percent(value: float) -> str:
+def _signed_percent(value: float) -> str:
     """``value`` (%) with its sign to one decimal, a value that rounds to zero as ``0.0`` (never ``-0.0``).
 
     Parameters
@@ -119,8 +109,8 @@ def signed_percent(value: float) -> str:
 
     Examples
     --------
-    >>> from cdpr.report.tables import signed_percent
-    >>> signed_percent(-0.04), signed_percent(2.36), signed_percent(-1.0)
+    >>> from cdpr.report.tables import _signed_percent
+    >>> _signed_percent(-0.04), _signed_percent(2.36), _signed_percent(-1.0)
     ('0.0', '+2.4', '-1.0')
     """
     text = f"{real('value', value, unit='%'):+.1f}"
@@ -128,9 +118,9 @@ def signed_percent(value: float) -> str:
 
 
 #: What the "Ours is" column of a :class:`ComparisonTable` says of a calibrated row, and of any other.
-CALIBRATED_LABEL, COMPUTED_LABEL = "calibrated to the paper", "computed"
+_CALIBRATED_LABEL, _COMPUTED_LABEL = "calibrated to the paper", "computed"
 #: What follows the paper's value of a row paired with it by our reading (:attr:`cdpr.paper.Comparison.paper_inferred`).
-INFERRED_LABEL = " (inferred)"
+_INFERRED_LABEL = " (inferred)"
 
 
 class ComparisonTable(tuple):
@@ -158,9 +148,9 @@ class ComparisonTable(tuple):
             return f"{v:.{digits}g}"
 
         return [
-            (c.quantity, (c.paper_printed or fmt(c.paper)) + (INFERRED_LABEL if c.paper_inferred else ""), fmt(c.ours),
-             c.unit, fmt(c.difference), signed_percent(c.difference_percent),
-             CALIBRATED_LABEL if c.calibrated else COMPUTED_LABEL, c.source, c.chapter)
+            (c.quantity, (c.paper_printed or fmt(c.paper)) + (_INFERRED_LABEL if c.paper_inferred else ""), fmt(c.ours),
+             c.unit, fmt(c.difference), _signed_percent(c.difference_percent),
+             _CALIBRATED_LABEL if c.calibrated else _COMPUTED_LABEL, c.source, c.chapter)
             for c in self
         ]
 
@@ -178,55 +168,49 @@ class ComparisonTable(tuple):
         return str(self.table())
 
 
-def settling_cell(settling_time: float, stable: bool = True, horizon: float = LOOP_HORIZON) -> float | str:
-    """A settling time (s) as a table shows it: the number, "unstable", or "not settled within ``horizon`` s".
-
-    Parameters
-    ----------
-    settling_time : float
-        Settling time, s (``inf``: not settled).
-    stable : bool
-        Whether the loop is stable.
-    horizon : float
-        Simulated length, s, quoted for a loop not settled.
-    """
-    settling_time = real("settling_time", settling_time, lo=0.0, unit="s", allow_inf=True)
-    horizon = positive("horizon", horizon, "s")
-    if not stable:
-        return "unstable"
-    return settling_time if math.isfinite(settling_time) else f"not settled within {horizon:g} s"
+_OVERSHOOT_RESOLUTION = 1e-6  # %: smaller overshoots are the round-off of a monotone step, shown as 0
+_RELATIVE_ERROR_LIMIT = 1000.0  # %: past it eq. 14's mean is set by a few samples whose reference is ≈ 0
+_CELL_KINDS = ("settling time", "overshoot", "relative error")
 
 
-def overshoot_cell(overshoot: float, resolution: float = 1e-6) -> float:
-    """An overshoot (%) for a table: values below ``resolution`` % (round-off of a monotone step) shown as 0.
+def table_cell(value: float, kind: str, stable: bool = True, horizon: float = LOOP_HORIZON) -> float | str:
+    """A control figure as a table shows it: a number, or the words for a figure a number would misstate.
 
-    Parameters
-    ----------
-    overshoot : float
-        Percent overshoot, %.
-    resolution : float
-        Smallest overshoot shown, %.
-    """
-    overshoot, resolution = real("overshoot", overshoot, unit="%"), non_negative("resolution", resolution, "%")
-    return 0.0 if abs(overshoot) < resolution else overshoot
-
-
-def relative_error_cell(value: float, limit: float = 1000.0) -> float | str:
-    """A relative error (%) for a table: the number, or "diverges (samples with r ≈ 0)" above ``limit`` %.
-
-    Past ``limit`` the mean of eq. 14 is set by a few samples whose reference
-    is a rounding error away from zero, not by the tracking.
+    - ``"settling time"`` (s): the number, "unstable" (``stable`` False), or "not settled within ``horizon`` s"
+      (``inf``);
+    - ``"overshoot"`` (%): the number, below 1e-6 % (the round-off of a monotone step) shown as 0;
+    - ``"relative error"`` (%): the number, or "diverges (samples with r ≈ 0)" above 1000 %, where the mean of
+      eq. 14 is set by a few samples whose reference is a rounding error away from zero, not by the tracking.
 
     Parameters
     ----------
     value : float
-        Relative error, %.
-    limit : float
-        Largest value shown as a number, %, > 0.
+        The figure, in the unit of its ``kind`` (``inf`` allowed for a settling time and a relative error).
+    kind : str
+        ``"settling time"``, ``"overshoot"`` or ``"relative error"``.
+    stable : bool
+        Whether the loop is stable (a settling time only).
+    horizon : float
+        Simulated length, s, quoted for a loop not settled.
+
+    Examples
+    --------
+    >>> from cdpr.report import table_cell
+    >>> table_cell(float("inf"), "settling time"), table_cell(6e-12, "overshoot"), table_cell(12.5, "relative error")
+    ('not settled within 60 s', 0.0, 12.5)
     """
-    value = real("value", value, lo=0.0, unit="%", allow_inf=True)
-    limit = positive("limit", limit, "%")
-    return value if value <= limit else "diverges (samples with r ≈ 0)"
+    if kind not in _CELL_KINDS:
+        raise ValueError(f"kind must be one of {', '.join(map(repr, _CELL_KINDS))}, got {kind!r}")
+    horizon = positive("horizon", horizon, "s")
+    if kind == "overshoot":
+        value = real("value", value, unit="%")
+        return 0.0 if abs(value) < _OVERSHOOT_RESOLUTION else value
+    value = real("value", value, lo=0.0, unit="s" if kind == "settling time" else "%", allow_inf=True)
+    if kind == "relative error":
+        return value if value <= _RELATIVE_ERROR_LIMIT else "diverges (samples with r ≈ 0)"
+    if not stable:
+        return "unstable"
+    return value if math.isfinite(value) else f"not settled within {horizon:g} s"
 
 
 def loop_cells(loop: LoopStudy, overshoot: bool = True) -> tuple:
@@ -245,7 +229,7 @@ def loop_cells(loop: LoopStudy, overshoot: bool = True) -> tuple:
     if not isinstance(loop, LoopStudy):
         raise TypeError(f"loop must be a LoopStudy, got {type(loop).__name__}")
     if not loop.stable or loop.overshoot is None:  # a stable loop has an overshoot
-        return (settling_cell(math.inf, stable=False), *([_UNSTABLE] * (2 if overshoot else 1)))
+        return (table_cell(math.inf, "settling time", stable=False), *([_UNSTABLE] * (2 if overshoot else 1)))
     if overshoot:
-        return settling_cell(loop.settling_time), overshoot_cell(loop.overshoot), loop.damping
-    return settling_cell(loop.settling_time), loop.damping
+        return table_cell(loop.settling_time, "settling time"), table_cell(loop.overshoot, "overshoot"), loop.damping
+    return table_cell(loop.settling_time, "settling time"), loop.damping
