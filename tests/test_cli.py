@@ -58,7 +58,7 @@ def test_reading_flag(capsys):
 
 def test_motor_options(capsys):
     out = _json(capsys, "--stall-torque", "10", "--free-speed-rpm", "300")
-    motor = cdpr.MotorSpec(10.0, 300 * cdpr.units.RAD_PER_S_PER_RPM)
+    motor = cdpr.MotorSpec(10.0, cdpr.units.rpm_to_rad_s(300))
     assert out["motor_corner_load"] == pytest.approx(cdpr.size_actuators().corner_check(motor, "motoring").load)
     assert out["motor_path_load"] == pytest.approx(cdpr.sizing.path_check(None, motor, "constant", "forward").load)
     assert out["motor_path_ok"] and out["motor_corner_ok"] and out["motor_rest_load"] == pytest.approx(

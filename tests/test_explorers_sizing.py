@@ -88,7 +88,7 @@ def test_changing_payload_time_law_and_motor_updates(app):
     res = cdpr.size_actuators(inp, "quintic")
     assert _shown(app, "cdpr-torque")[0] == res.torque
     assert _shown(app, "cdpr-speed")[0] == res.speed
-    motor = cdpr.MotorSpec(5.0, app.free_speed_rpm.value * cdpr.units.RAD_PER_S_PER_RPM)
+    motor = cdpr.MotorSpec(5.0, cdpr.units.rpm_to_rad_s(app.free_speed_rpm.value))
     assert _shown(app, "cdpr-corner-load")[0] == pytest.approx(res.corner_check(motor, "motoring").load)
     path = cdpr.sizing.path_check(inp, motor, "quintic", "forward")
     assert _shown(app, "cdpr-path-load")[0] == pytest.approx(path.load)

@@ -93,5 +93,5 @@ def test_calibrated_rows_are_labelled():
 
 def test_paper_table2_itself_obeys_power_is_torque_times_speed():
     tau = cdpr.PAPER.value("sizing_output.torque")
-    om = cdpr.PAPER.value("sizing_output.speed_rpm") * cdpr.units.RAD_PER_S_PER_RPM
-    assert tau * om / cdpr.units.W_PER_HP == pytest.approx(cdpr.PAPER.value("sizing_output.power_hp"), rel=1e-3)
+    om = cdpr.units.rpm_to_rad_s(cdpr.PAPER.value("sizing_output.speed_rpm"))
+    assert cdpr.units.w_to_hp(tau * om) == pytest.approx(cdpr.PAPER.value("sizing_output.power_hp"), rel=1e-3)

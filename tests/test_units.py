@@ -19,10 +19,10 @@ POUND_FORCE = 4.4482216152605  # N, exact (standard gravity times the avoirdupoi
 
 
 def test_factors_against_their_definitions():
-    assert units.RAD_PER_DEGREE == math.radians(1.0)
-    assert units.RAD_PER_S_PER_RPM == pytest.approx(2 * math.pi / 60, rel=1e-15)
-    assert units.DEG_PER_S_PER_RPM == 6.0  # 360° per revolution, 60 s per minute
-    assert units.W_PER_HP == pytest.approx(550 * FOOT * POUND_FORCE, rel=1e-12)  # mechanical HP: 550 ft·lbf/s
+    assert units.rpm_to_rad_s(1.0) == pytest.approx(2 * math.pi / 60, rel=1e-15)
+    assert units.rpm_to_deg_s(1.0) == 6.0  # 360° per revolution, 60 s per minute
+    assert 1.0 / units.w_to_hp(1.0) == pytest.approx(550 * FOOT * POUND_FORCE, rel=1e-12)  # mechanical HP: 550 ft·lbf/s
+    assert units.m_to_mm(1.0) == 1000.0
 
 
 finite = st.floats(-1e6, 1e6, allow_nan=False)
@@ -30,7 +30,6 @@ finite = st.floats(-1e6, 1e6, allow_nan=False)
 
 @given(finite)
 def test_conversions_match_math_and_invert(x):
-    assert units.rad_to_deg(x) == pytest.approx(math.degrees(x), rel=1e-14, abs=1e-300)
     # each forward conversion against its definition, then the inverse undoes it
     assert units.rpm_to_rad_s(x) == pytest.approx(x * 2 * math.pi / 60, rel=1e-14, abs=1e-300)
     assert units.rpm_to_deg_s(x) == pytest.approx(x * 360 / 60, rel=1e-14, abs=1e-300)
@@ -38,7 +37,6 @@ def test_conversions_match_math_and_invert(x):
     assert units.counts_to_rad(x, 4480) == pytest.approx(x * 2 * math.pi / 4480, rel=1e-14, abs=1e-300)
     assert units.rad_s_to_rpm(units.rpm_to_rad_s(x)) == pytest.approx(x, rel=1e-14, abs=1e-9)
     assert units.deg_s_to_rpm(units.rpm_to_deg_s(x)) == pytest.approx(x, rel=1e-14, abs=1e-9)
-    assert units.rad_to_counts(units.counts_to_rad(x, 4480), 4480) == pytest.approx(x, rel=1e-14, abs=1e-9)
 
 
 def test_arrays_in_arrays_out_scalars_in_floats_out():
@@ -49,7 +47,7 @@ def test_arrays_in_arrays_out_scalars_in_floats_out():
 
 def test_one_revolution_of_the_paper_encoder_is_two_pi():
     assert units.counts_to_rad(4480) == pytest.approx(2 * math.pi)
-    assert units.rad_to_counts(math.radians(360 / 4480)) == pytest.approx(1.0)  # one count is 0.080°
+    assert units.counts_to_rad(1) == pytest.approx(math.radians(360 / 4480))  # one count is 0.080°
 
 
 @pytest.mark.parametrize("bad", [0, -1, math.nan])
@@ -62,7 +60,6 @@ def test_the_paper_constants_are_paper_json_read_once():
     raw = json.loads(data_path("paper.json").read_text(encoding="utf-8"))
     assert units.PAPER_DT == raw["identification"]["sample_time"]["value"] == 0.01
     assert units.PAPER_ENCODER_PPR == raw["identification"]["encoder_ppr"]["value"] == 4480
-    assert units.PAPER_GEAR_RATIO == raw["motor"]["gear_ratio"]["value"] == 70
 
 
 def test_the_paper_constants_are_the_defaults():

@@ -51,7 +51,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._validate import integer, non_negative, one_of, positive, real, real_array
 from ..identification.motor_model import Motor, as_motor
-from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR
+from ..units import PAPER_DT, PAPER_ENCODER_PPR
 from .transmission import Transmission, _net_input
 
 __all__ = [
@@ -83,8 +83,7 @@ class DriveParams:
         position is ``floor(y / q) q`` with ``q = units_per_rev / ppr``, the
         count of a quadrature counter (0.080° at 4480). None: exact measurement.
     units_per_rev : float
-        Plant output units per output-shaft revolution: 360 for degrees
-        (:data:`cdpr.units.DEGREES_PER_REV`); 60 would be the literal rpm·s reading.
+        Plant output units per output-shaft revolution: 360 for degrees; 60 would be the literal rpm·s reading.
     dead_band : float
         Net inputs (the held input less the load the transmission passes on, see :func:`simulate_drive`)
         with ``|u| <= dead_band`` do not move the motor, larger ones are
@@ -103,7 +102,7 @@ class DriveParams:
     dt: float = PAPER_DT
     u_limit: float | None = 100.0
     encoder_ppr: int | None = PAPER_ENCODER_PPR
-    units_per_rev: float = DEGREES_PER_REV
+    units_per_rev: float = 360.0
     dead_band: float = 0.0
     anti_windup: bool = False
     transmission: Transmission = Transmission()

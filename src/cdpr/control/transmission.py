@@ -47,7 +47,7 @@ from numpy.typing import ArrayLike, NDArray
 from .._validate import integer, positive, real
 from ..identification.motor_model import Motor, model_inertia, paper_motor
 from ..paper import PAPER
-from ..units import RAD_PER_S_PER_RPM
+from ..units import rpm_to_rad_s
 
 __all__ = [
     "Transmission",
@@ -234,7 +234,7 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
     tau_s, n = values["stall_torque"], values["gear_ratio"]
     inertia = model_inertia(motor, tau_s)
     return ReflectedDynamics(1.0 / motor.pole, inertia, motor.pole * inertia,
-                             tau_s / (values["free_speed_rpm"] * RAD_PER_S_PER_RPM), float(n), inertia / n ** 2,
+                             tau_s / rpm_to_rad_s(values["free_speed_rpm"]), float(n), inertia / n ** 2,
                              values["motor_mass"] * values["motor_diameter"] ** 2 / 8.0, eta)
 
 
@@ -260,7 +260,7 @@ def datasheet_efficiency(subtract_free_current: bool = False) -> float:
     """
     v = PAPER.value
     volts, i_stall, i_free = v("motor.voltage"), v("motor.stall_current"), v("motor.free_current")
-    k_e = (volts - volts / i_stall * i_free) / (v("motor.free_speed_rpm") * RAD_PER_S_PER_RPM)
+    k_e = (volts - volts / i_stall * i_free) / rpm_to_rad_s(v("motor.free_speed_rpm"))
     return v("motor.stall_torque") / (i_stall - (i_free if subtract_free_current else 0.0)) / k_e
 
 

@@ -30,16 +30,7 @@ import numpy as np
 from .._validate import positive
 from ..identification.motor_model import paper_motor
 from ..paper import PAPER
-from ..units import (
-    DEG_PER_S_PER_RPM,
-    DEGREES_PER_REV,
-    PAPER_DT,
-    PAPER_ENCODER_PPR,
-    PAPER_GEAR_RATIO,
-    RAD_PER_DEGREE,
-    deg_s_to_rpm,
-    rad_s_to_rpm,
-)
+from ..units import PAPER_DT, PAPER_ENCODER_PPR, deg_s_to_rpm, rad_s_to_rpm
 from .pid import (
     PID_METHODS,
     PIDGains,
@@ -95,21 +86,22 @@ def full_pwm_speed_readings(gain: float, pole: float) -> dict[str, float]:
     888.8
     """
     full = 100.0 * positive("gain", gain) / positive("pole", pole, "1/s")
+    ratio = PAPER.value("motor.gear_ratio")  # Table 3's gearbox, motor turns per output turn
     return {
         "rpm per PWM % (eq. 10 literally)": full,
         "°/s per PWM % (our reading)": deg_s_to_rpm(full),
         "rpm per PWM fraction (0-1)": full / 100.0,
         "rad/s per PWM %": rad_s_to_rpm(full),
-        f"motor-side rpm per PWM % (before the {PAPER_GEAR_RATIO}:1 gearbox)": full / PAPER_GEAR_RATIO,
+        f"motor-side rpm per PWM % (before the {ratio}:1 gearbox)": full / ratio,
     }
 
 
 UNIT_READINGS = {
     "degree (eq. 12's own unit in our reading)": 1.0,
-    "rpm·s = 6°, plant in degrees (mixed: controller literal, plant ours)": 1.0 / DEG_PER_S_PER_RPM,
-    "rad": RAD_PER_DEGREE,
-    "rev": 1.0 / DEGREES_PER_REV,
-    f"encoder count ({PAPER_ENCODER_PPR} ppr)": PAPER_ENCODER_PPR / DEGREES_PER_REV,
+    "rpm·s = 6°, plant in degrees (mixed: controller literal, plant ours)": deg_s_to_rpm(1.0),
+    "rad": math.radians(1.0),
+    "rev": 1.0 / 360.0,
+    f"encoder count ({PAPER_ENCODER_PPR} ppr)": PAPER_ENCODER_PPR / 360.0,
 }
 """Units in which Table 4's controllers might read the position: the number of
 that unit in one unit of eq. 12's output (a degree in our reading)."""

@@ -250,7 +250,7 @@ class MovesApp(Explorer):
 
     def rows(self, result: MoveView) -> list[tuple[str, float, str, str]]:
         m = result.move
-        peak = cdpr.units.rad_to_deg(np.abs(m.q_reference).max(axis=1))
+        peak = np.rad2deg(np.abs(m.q_reference).max(axis=1))
         rows = [("Largest deviation from the path", m_to_mm(m.max_deviation), "mm", "max_deviation"),
                 ("… in % of the move's length", m.max_deviation_percent, "%", "max_deviation_percent"),
                 ("End-point error", m_to_mm(m.final_error), "mm", "final_error"),
@@ -313,8 +313,8 @@ class MovesApp(Explorer):
             self._stretched.set_data(*m_to_mm(result.stretched))
             self._dev_stretch.set_data(m.t, m_to_mm(deviation))
         for (ref, act), q_ref, q in zip(self._drums, m.q_reference, m.q_motor, strict=True):
-            ref.set_data(m.t, cdpr.units.rad_to_deg(q_ref))
-            act.set_data(m.t, cdpr.units.rad_to_deg(q))
+            ref.set_data(m.t, np.rad2deg(q_ref))
+            act.set_data(m.t, np.rad2deg(q))
         for ax in (self._ax_path, self._ax_dev, self._ax_drum):
             steady_autoscale(ax, headroom=0.2 if self.figure.full_draws else 0.0)  # the first fits its data
 

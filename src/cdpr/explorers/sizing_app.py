@@ -139,7 +139,7 @@ class SizingApp(Explorer):
         self.stall_torque = NumberInput("Stall torque (N m)", 0.05, 20.0, 0.01, motor.stall_torque,
                                         "stall_torque")
         self.free_speed_rpm = NumberInput("Free speed (rpm)", 5.0, 2000.0, 1.0,
-                                          motor.free_speed / cdpr.units.RAD_PER_S_PER_RPM, "free_speed")
+                                          cdpr.units.rad_s_to_rpm(motor.free_speed), "free_speed")
         self.rotor_inertia = NumberInput("Drum inertia (kg m²)", 0.0, 0.05, 0.0005, 0.0, "rotor_inertia")
         self.grid = grid
         view = FigureView((6.4, 3.0), dpi)

@@ -15,10 +15,10 @@ only reading under which the linear model's speed at 100 % PWM (889 °/s =
 148 rpm) matches the motor's 150 rpm free speed (Table 3); Table 4's
 controllers then read the error in degrees too, which gives the paper's
 1.5 s loops (settling times depend only on the controller reading position
-in eq. 12's own unit; see :mod:`cdpr.control.pid`). :data:`RAD_PER_DEGREE`
-converts to SI at the edges; :data:`RAD_PER_S_PER_RPM` is the position unit of
+in eq. 12's own unit; see :mod:`cdpr.control.pid`). ``math.radians``
+converts to SI at the edges; 2π/60 rad (:func:`cdpr.units.rpm_to_rad_s` of 1) is the position unit of
 the literal reading (eq. 11 in rpm, eq. 12 in rpm·s), which chapter 3.3.2
-shows to be six times off. Both come from :mod:`cdpr.units`.
+shows to be six times off.
 
 Load torque
 -----------
@@ -43,6 +43,7 @@ reaches the motor through the gear is :class:`cdpr.control.Transmission`'s.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import control as ct
@@ -51,7 +52,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._validate import positive, real_array
 from ..paper import PAPER
-from ..units import RAD_PER_DEGREE, deg_s_to_rpm
+from ..units import deg_s_to_rpm
 
 __all__ = [
     "Motor",
@@ -225,4 +226,4 @@ def model_inertia(motor: Motor | None = None, stall_torque: float | None = None)
     0.018
     """
     motor = paper_motor() if motor is None else as_motor(motor)
-    return 1.0 / (float(load_input(1.0, stall_torque)) * motor.gain * RAD_PER_DEGREE)
+    return 1.0 / math.radians(float(load_input(1.0, stall_torque)) * motor.gain)

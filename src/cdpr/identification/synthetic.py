@@ -41,7 +41,7 @@ from scipy.signal import lfilter
 
 from .._validate import integer, non_negative, positive, real
 from ..paper import PAPER
-from ..units import PAPER_DT, PAPER_ENCODER_PPR, rad_to_counts, rpm_to_rad_s
+from ..units import PAPER_DT, PAPER_ENCODER_PPR, rpm_to_rad_s
 
 __all__ = [
     "MotorParams",
@@ -396,5 +396,5 @@ def _encoder_counts(angle_rad: ArrayLike, encoder_ppr: int = PAPER_ENCODER_PPR,
     """
     integer("encoder_ppr", encoder_ppr, lo=1)
     real("phase", phase, lo=0.0, hi=1.0, hi_open=True, unit="counts")
-    total = np.floor(rad_to_counts(angle_rad, encoder_ppr) + phase).astype(np.int64)
+    total = np.floor(np.asarray(angle_rad, dtype=float) * (encoder_ppr / math.tau) + phase).astype(np.int64)
     return np.diff(total, prepend=total[0])

@@ -18,6 +18,8 @@ would have had to differ in in :mod:`cdpr.motion.hypotheses`.
 
 from __future__ import annotations
 
+import math
+
 from .._validate import one_of
 from ..control.drive import DriveParams
 from ..control.pid import PIDGains, paper_controllers, paper_gains, pid_tf
@@ -25,7 +27,7 @@ from ..control.unit_readings import UNIT_READINGS
 from ..identification.motor_model import load_input
 from ..model.robot import Robot, payload_mass
 from ..sizing.inputs import table1_robot
-from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR, RAD_PER_REV
+from ..units import PAPER_DT, PAPER_ENCODER_PPR
 from .budget import MoveCase, _load_range, move_errors
 
 __all__ = [
@@ -64,7 +66,7 @@ def _plant_units_per_rev(reading: str) -> float:
 
     """
     one_of("reading", reading, tuple(SAG_READINGS))
-    return DEGREES_PER_REV * UNIT_READINGS[SAG_READINGS[reading]]
+    return 360.0 * UNIT_READINGS[SAG_READINGS[reading]]
 
 
 def pd_offsets(robot: Robot | None = None, mass: float | None = None, reading: str = "degrees",
@@ -90,7 +92,7 @@ def pd_offsets(robot: Robot | None = None, mass: float | None = None, reading: s
     """
     robot = robot or table1_robot()
     mass = payload_mass(mass)
-    per_unit = RAD_PER_REV / _plant_units_per_rev(reading) * (robot.pulley_radius if cable else 1.0)
+    per_unit = math.tau / _plant_units_per_rev(reading) * (robot.pulley_radius if cable else 1.0)
     p = paper_gains()["PD"].P
     return {n: (float(load_input(lo)) / p * per_unit, float(load_input(hi)) / p * per_unit)
             for n, (lo, hi) in _load_range(robot, mass).items()}

@@ -74,7 +74,6 @@ from ..model.robot import Robot, payload_mass
 from ..model.statics import GRAVITY, load_torques_at_lengths
 from ..model.trajectory import TIME_LAWS, straight_path
 from ..sizing.inputs import table1_robot
-from ..units import RAD_PER_REV
 from .moves import MOVE_DURATION, SETTLE_TIME, paper_moves, path_distance, percent_of_length
 
 __all__ = [
@@ -371,7 +370,7 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
         controller = paper_controllers(dt)["PD"] if controller is None else controller
         plants = (paper_motor().position_tf,) * 2 if plants is None else plants
         preps = [DriveLoop.of(controller, plant, d) for plant, d in zip(plants, drives, strict=True)]
-        per_rad = [d.units_per_rev / RAD_PER_REV for d in drives]  # plant units per rad
+        per_rad = [d.units_per_rev / math.tau for d in drives]  # plant units per rad
         refs = [q * u for q, u in zip(q_ref, per_rad, strict=True)]
         if load:
             runs, tau = _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, GRAVITY, stall_torque, arrival)

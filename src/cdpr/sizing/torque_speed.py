@@ -19,7 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._validate import one_of, real, real_array
 from ..paper import PAPER
-from ..units import RAD_PER_S_PER_RPM
+from ..units import rpm_to_rad_s
 
 __all__ = ["QUADRANTS", "MotorSpec", "MotorCheck", "motor_check"]
 
@@ -68,7 +68,7 @@ class MotorSpec:
     def from_paper(cls) -> MotorSpec:
         """The prototype's 70:1 gearmotor at 12 V (the paper's Table 3)."""
         return cls(float(PAPER.value("motor.stall_torque")),
-                   float(PAPER.value("motor.free_speed_rpm")) * RAD_PER_S_PER_RPM,
+                   rpm_to_rad_s(float(PAPER.value("motor.free_speed_rpm"))),
                    f"{PAPER.value('motor.gear_ratio')}:1 gearmotor at {PAPER.value('motor.voltage'):g} V "
                    "(Table 3)")
 
