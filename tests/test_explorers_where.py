@@ -7,22 +7,21 @@ import re
 
 import pytest
 
-from cdpr.explorers.where import _APP_ENV, _EXPLORERS, _in_app, _where_line, index_html
+from cdpr.explorers.where import _APP_ENV, _explorers, _in_app, _where_line, index_html
 from conftest import ROOT
 
 
 def test_the_index_lists_every_app_notebook_once():
     served = {p.name for p in (ROOT / "app").glob("*.ipynb")} - {"index.ipynb"}
-    assert sorted(e.notebook for e in _EXPLORERS) == sorted(served)
+    assert sorted(e.notebook for e in _explorers()) == sorted(served)
 
 
-def test_each_entry_names_its_explorers_title_and_an_existing_chapter():
-    for e in _EXPLORERS:
+def test_each_explorer_is_its_notebooks_and_names_an_existing_chapter():
+    for e in _explorers():
         app = json.loads((ROOT / "app" / e.notebook).read_text())
-        cls = re.search(r"from cdpr\.explorers import (\w+)App", "".join(app["cells"][0]["source"])).group(1)
-        module = re.sub(r"(?<!^)(?=[A-Z])", "_", cls).lower()  # IdentificationApp -> identification_app.py
-        source = (ROOT / "src" / "cdpr" / "explorers" / f"{module}_app.py").read_text()  # the explorer's module
-        assert f'"{e.title}"' in source, f"{e.notebook}: the explorer's title is not {e.title!r}"
+        cls = re.search(r"from cdpr\.explorers import (\w+App)", "".join(app["cells"][0]["source"])).group(1)
+        assert cls == e.__name__, f"{e.notebook} serves {cls}, not {e.__name__}"
+        assert e.title and e.purpose, e.__name__
         notebook = ROOT / e.page.replace(".html", ".ipynb")
         assert notebook.is_file(), e.page
         heading = json.loads(notebook.read_text())["cells"][0]["source"][0]
@@ -54,6 +53,6 @@ def test_unknown_notebook_is_refused():
 
 def test_index_html_has_each_title_purpose_and_chapter():
     page = index_html()
-    for e in _EXPLORERS:
+    for e in _explorers():
         assert f"href='{e.notebook}'" in page and e.purpose.replace("'", "&#x27;") in page
         assert f"../static/book/{e.page}" in page

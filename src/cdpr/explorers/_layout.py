@@ -442,10 +442,21 @@ class Explorer(widgets.VBox):
     explorer recomputes once, for the latest values, however many changes
     queued while it was busy.
 
-    Attributes
-    ----------
+    Class attributes (each subclass sets them; the app's index, ``cdpr.explorers.where.index_html``, lists them)
+    ------------------------------------------------------------------------------------------------------------
     title : str
         The explorer's heading.
+    notebook : str
+        Its notebook in ``app/`` (served at ``/voila/render/<notebook>``).
+    purpose : str
+        What it is for, one line.
+    chapter : str
+        The chapter's number and title in the book.
+    page : str
+        The chapter's page in the built book, relative to its root.
+
+    Attributes
+    ----------
     key : str
         The figure's legend (HTML).
     output : ipywidgets.HTML
@@ -462,13 +473,18 @@ class Explorer(widgets.VBox):
         Name → the number shown in the table (its CSS class is ``cdpr-<name>``).
     """
 
+    title: ClassVar[str] = ""
+    notebook: ClassVar[str] = ""
+    purpose: ClassVar[str] = ""
+    chapter: ClassVar[str] = ""
+    page: ClassVar[str] = ""
     what_fails = "Cannot compute this"
     #: Parameter name → a phrase for it, where it is no single field's label (e.g. a point of two fields).
     phrases: ClassVar[dict[str, str]] = {}
     #: Parameter name → what to do, added to a message that starts with that parameter.
     hints: ClassVar[dict[str, str]] = {}
 
-    def _build(self, title: str, groups: list, figure: FigureView, key: str,
+    def _build(self, groups: list, figure: FigureView, key: str,
                extras: tuple[widgets.Widget, ...] = (), *, above_output: Sequence[widgets.Widget] = (),
                above_figure: Sequence[widgets.Widget] = ()) -> None:
         """Lay out the title, the input ``groups`` ([(heading, [widgets])]), the results and the figure.
@@ -476,7 +492,7 @@ class Explorer(widgets.VBox):
         ``extras`` go under the results (e.g. a download link); they are greyed with the result when it is stale.
         ``above_output`` and ``above_figure``: widgets shown at the top of those two columns.
         """
-        self.title, self.key = title, key
+        self.key = key
         self.figure = figure
         self.output = widgets.HTML()
         self.output.add_class("cdpr-output")
@@ -502,7 +518,7 @@ class Explorer(widgets.VBox):
             widgets.VBox([*above_figure, figure.image, widgets.HTML(f"<p class='cdpr-key'>{key}</p>")],
                          layout=_FIGURE_COLUMN),
         ], layout={"flex_flow": "row wrap", "align_items": "flex-start"})
-        super().__init__([widgets.HTML(f"{_CSS}<h3>{html.escape(title)}</h3>"), columns])
+        super().__init__([widgets.HTML(f"{_CSS}<h3>{html.escape(self.title)}</h3>"), columns])
         self.add_class("cdpr-explorer")
 
     def watch(self, *controls: widgets.Widget) -> None:

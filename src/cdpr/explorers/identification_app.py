@@ -122,6 +122,12 @@ class IdentificationApp(Explorer):
         ``fit`` (%), ``rms_residual`` (°/s), and each parameter with ``<name>_std``.
     """
 
+    title = "Identification of the drive motor from a PWM step"
+    notebook = "identification.ipynb"
+    purpose = "A first- or second-order motor model fitted to the shipped step data or to your own CSV."
+    chapter = "3.3.1 System identification"
+    page = "notebooks/05_system_identification.html"
+
     what_fails = "Cannot identify a model"
 
     def __init__(self, dpi: int = 100):
@@ -151,8 +157,8 @@ class IdentificationApp(Explorer):
         groups = [("Data", [self.source, self.upload, self.upload_message]),
                   ("Columns of the uploaded file", list(self._columns)),
                   ("Model", [self.model, self.measurement])]
-        self._build("Identification of the drive motor from a PWM step", groups, view,
-                    _KEY + _where_line("identification.ipynb"))
+        self._build(groups, view,
+                    _KEY + _where_line(self.notebook))
         self.watch(self.source, *self._columns, self.model, self.measurement)
         self.upload.observe(self._on_upload, names="value")
         self.update()

@@ -98,6 +98,12 @@ class MovesApp(Explorer):
         ``stretch_deviation`` and ``combined_deviation`` (mm).
     """
 
+    title = "A straight move of the Table 1 robot"
+    notebook = "moves.ipynb"
+    purpose = "A straight move through both drives: the desired and the simulated path, and the error."
+    chapter = "4 Results"
+    page = "notebooks/08_results.html"
+
     what_fails = "Cannot simulate this move"
     phrases: ClassVar[dict[str, str]] = {
         "mass": "'Payload (kg)'", "start": "the start point ('Start x (m)', 'Start y (m)')",
@@ -140,7 +146,7 @@ class MovesApp(Explorer):
         layout[0][1].append(self.time_law)
         layout[2][1].insert(0, self.elastic)
         layout[3][1].append(self.load)
-        self._build("A straight move of the Table 1 robot", layout, view, _KEY + _where_line("moves.ipynb"),
+        self._build(layout, view, _KEY + _where_line(self.notebook),
                     (self.download,))
         self.watch(*self.controls.values(), self.time_law, self.elastic, self.load)
         self.update()

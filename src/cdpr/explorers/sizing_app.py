@@ -123,6 +123,12 @@ class SizingApp(Explorer):
         The last message ('' when the inputs are fine).
     """
 
+    title = "Actuator sizing of a suspended planar cable robot"
+    notebook = "sizing_app.ipynb"
+    purpose = "The torque, speed and power a move asks of the motors, checked against the paper's motor."
+    chapter = "3.1 Parametric design"
+    page = "notebooks/04_parametric_design.html"
+
     what_fails = "Cannot size this robot"
     hints: ClassVar[dict[str, str]] = {
         **{f"{axis}_{end}": _INSIDE.format("length (m)" if axis == "x" else "height (m)")
@@ -149,8 +155,8 @@ class SizingApp(Explorer):
         groups[0][1].append(self.reading)
         groups[2][1].append(self.time_law)
         groups.append(("Motor to check", [self.stall_torque, self.free_speed_rpm, self.rotor_inertia]))
-        self._build("Actuator sizing of a suspended planar cable robot", groups, view,
-                    _KEY + _where_line("sizing_app.ipynb"))
+        self._build(groups, view,
+                    _KEY + _where_line(self.notebook))
         self.watch(*self.controls.values(), self.reading, self.time_law, self.stall_torque, self.free_speed_rpm,
                    self.rotor_inertia)
         self.update()

@@ -193,6 +193,12 @@ class TuningApp(Explorer):
         ``phase_margin`` (°) when they exist.
     """
 
+    title = "Position controller of one drum"
+    notebook = "tuning.ipynb"
+    purpose = "PID, PI or PD gains on the identified motor, and the discrete closed loop's step response."
+    chapter = "3.3.2 Controller design"
+    page = "notebooks/06_controllers.html"
+
     what_fails = "Cannot build this loop"
 
     def __init__(self, dpi: int = 100):
@@ -230,7 +236,7 @@ class TuningApp(Explorer):
                                               self.tune_message]),
                   ("Discretisation and plant", [self.method, self.dt, self.horizon, self.step_size,
                                                 self.plant_choice, self.model_upload, self.model_message])]
-        self._build("Position controller of one drum", groups, view, _KEY + _where_line("tuning.ipynb"))
+        self._build(groups, view, _KEY + _where_line(self.notebook))
         self.watch(*self.gains.values(), self.method, self.dt, self.horizon, self.step_size, self.plant_choice)
         self.transient(self.tune_message)
         self.settling_target.observe(self._spec_changed, names="value")

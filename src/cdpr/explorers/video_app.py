@@ -229,6 +229,12 @@ class VideoApp(Explorer):
         ``deviation_sigma`` (mm), ``max_deviation_percent`` (%).
     """
 
+    title = "The effector's path from a video"
+    notebook = "video.ipynb"
+    purpose = "Your own video of the robot: calibrate four corners, track the marker, compare with the desired path."
+    chapter = "4 Results"
+    page = "notebooks/08_results.html"
+
     what_fails = "Cannot measure this video"
 
     def __init__(self, dpi: int = 100):
@@ -278,7 +284,7 @@ class VideoApp(Explorer):
                                         self.frame_slider, self.frame_info,
                                         widgets.HBox([self.track_button, self.overlay_button]),
                                         self.progress, self.overlay_link])]
-        self._build("The effector's path from a video", groups, view, _KEY + _where_line("video.ipynb"),
+        self._build(groups, view, _KEY + _where_line(self.notebook),
                     above_output=[self.calibration_view],
                     above_figure=[self.frame_image])
         self._open(sample.path, "synthetic horizontal move", synthetic=True)

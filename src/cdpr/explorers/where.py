@@ -9,7 +9,10 @@ from __future__ import annotations
 
 import html
 import os
-from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from ._layout import Explorer
 
 __all__ = ["index_html"]
 
@@ -21,52 +24,15 @@ _RUN_LIVE = " Run it live with <code>make app</code> (Voilà) or <code>make lab<
 _INDEX_HREF, _BOOK_HREF = "index.ipynb", "../static/book/"
 
 
-@dataclass(frozen=True)
-class _Entry:
-    """One explorer of ``make app``: its notebook, title, purpose in one line and the chapter that explains it.
-
-    Attributes
-    ----------
-    notebook : str
-        Its notebook in ``app/`` (served at ``/voila/render/<notebook>``).
-    title : str
-        Its title, as the explorer shows it.
-    purpose : str
-        What it is for, one line.
-    chapter : str
-        The chapter's number and title in the book.
-    page : str
-        The chapter's page in the built book, relative to its root.
-    """
-
-    notebook: str
-    title: str
-    purpose: str
-    chapter: str
-    page: str
-
-
-#: The explorers in the order of the book.
-_EXPLORERS = (
-    _Entry("workspace.ipynb", "Feasible workspace and cable tensions",
-             "Where the effector can hang with both cables taut, and each side's tension there.",
-             "2.2 Statics and feasible workspace", "notebooks/02_statics_workspace.html"),
-    _Entry("sizing_app.ipynb", "Actuator sizing of a suspended planar cable robot",
-             "The torque, speed and power a move asks of the motors, checked against the paper's motor.",
-             "3.1 Parametric design", "notebooks/04_parametric_design.html"),
-    _Entry("identification.ipynb", "Identification of the drive motor from a PWM step",
-             "A first- or second-order motor model fitted to the shipped step data or to your own CSV.",
-             "3.3.1 System identification", "notebooks/05_system_identification.html"),
-    _Entry("tuning.ipynb", "Position controller of one drum",
-             "PID, PI or PD gains on the identified motor, and the discrete closed loop's step response.",
-             "3.3.2 Controller design", "notebooks/06_controllers.html"),
-    _Entry("moves.ipynb", "A straight move of the Table 1 robot",
-             "A straight move through both drives: the desired and the simulated path, and the error.",
-             "4 Results", "notebooks/08_results.html"),
-    _Entry("video.ipynb", "The effector's path from a video",
-             "Your own video of the robot: calibrate four corners, track the marker, compare with the desired path.",
-             "4 Results", "notebooks/08_results.html"),
-)
+def _explorers() -> tuple[type[Explorer], ...]:
+    """The explorers in the order of the book; each class names its notebook, title, purpose and chapter."""
+    from .identification_app import IdentificationApp
+    from .moves_app import MovesApp
+    from .sizing_app import SizingApp
+    from .tuning_app import TuningApp
+    from .video_app import VideoApp
+    from .workspace_app import WorkspaceApp
+    return WorkspaceApp, SizingApp, IdentificationApp, TuningApp, MovesApp, VideoApp
 
 
 def _in_app() -> bool:
@@ -80,16 +46,16 @@ def _where_line(notebook: str) -> str:
     Parameters
     ----------
     notebook : str
-        The explorer's notebook in ``app/`` (``_Entry.notebook``), e.g. ``"sizing_app.ipynb"``.
+        The explorer's notebook in ``app/`` (its class's ``notebook``), e.g. ``"sizing_app.ipynb"``.
 
     Raises
     ------
     ValueError
-        If ``notebook`` is none of ``_EXPLORERS``.
+        If ``notebook`` is no explorer's.
     """
-    found = [e for e in _EXPLORERS if e.notebook == notebook]
+    found = [e for e in _explorers() if e.notebook == notebook]
     if not found:
-        raise ValueError(f"notebook must be one of {[e.notebook for e in _EXPLORERS]}, got {notebook!r}")
+        raise ValueError(f"notebook must be one of {[e.notebook for e in _explorers()]}, got {notebook!r}")
     if not _in_app():
         return _RUN_LIVE
     e = found[0]
@@ -103,7 +69,7 @@ def index_html() -> str:
         f"<li style='margin:0 0 0.9em 0'><a href='{e.notebook}' style='font-weight:bold'>{html.escape(e.title)}</a>"
         f"<br>{html.escape(e.purpose)}<br><small>Explained in chapter <a href='{_BOOK_HREF}{e.page}' "
         f"target='_blank'>{html.escape(e.chapter)}</a> of the book.</small></li>"
-        for e in _EXPLORERS)
+        for e in _explorers())
     return ("<div style='max-width:46em;margin:auto;font-size:1.05em;line-height:1.45'>"
             "<h1>The cdpr explorers</h1><p>Each explorer runs the package's models on your inputs; the chapter "
             "beside it explains them (the book's links need <code>make book</code> first).</p>"

@@ -89,6 +89,12 @@ class WorkspaceApp(Explorer):
         frame).
     """
 
+    title = "Feasible workspace and cable tensions"
+    notebook = "workspace.ipynb"
+    purpose = "Where the effector can hang with both cables taut, and each side's tension there."
+    chapter = "2.2 Statics and feasible workspace"
+    page = "notebooks/02_statics_workspace.html"
+
     what_fails = "Cannot map this workspace"
     phrases: ClassVar[dict[str, str]] = {"mass": "'Payload (kg)'"}
     hints: ClassVar[dict[str, str]] = {
@@ -121,7 +127,7 @@ class WorkspaceApp(Explorer):
         self._init_plot(view.fig)
         layout = [(title, [self.controls[n] for n in names]) for title, names in groups.items()]
         layout[2][1].insert(0, self.limit_t_max)
-        self._build("Feasible workspace and cable tensions", layout, view, _KEY + _where_line("workspace.ipynb"))
+        self._build(layout, view, _KEY + _where_line(self.notebook))
         self.watch(*self.controls.values(), self.limit_t_max)
         view.on_click(self.pick)
         self.update()
