@@ -442,21 +442,12 @@ class Explorer(widgets.VBox):
     explorer recomputes once, for the latest values, however many changes
     queued while it was busy.
 
-    Class attributes (each subclass sets them; the app's index, ``cdpr.explorers.where.index_html``, lists them)
-    ------------------------------------------------------------------------------------------------------------
-    title : str
-        The explorer's heading.
-    notebook : str
-        Its notebook in ``app/`` (served at ``/voila/render/<notebook>``).
-    purpose : str
-        What it is for, one line.
-    chapter : str
-        The chapter's number and title in the book.
-    page : str
-        The chapter's page in the built book, relative to its root.
-
     Attributes
     ----------
+    title, notebook, purpose, chapter, page : str
+        Set by each subclass (the app's index, ``cdpr.explorers.where.index_html``, lists them): the explorer's
+        heading; its notebook in ``app/`` (served at ``/voila/render/<notebook>``); what it is for, one line;
+        the chapter's number and title in the book; the chapter's page in the built book, relative to its root.
     key : str
         The figure's legend (HTML).
     output : ipywidgets.HTML
