@@ -5,7 +5,7 @@ prints the actuator sizing of :func:`cdpr.size_actuators` (paper §3.1) under
 the chosen reading of the paper's program (``--reading``, default
 ``paper``; :data:`cdpr.sizing.SIZING_READINGS`) and its check against a motor's
 torque–speed line (default: the paper's Table 3 motor): first along the
-path (:func:`cdpr.motor_checks`, :func:`cdpr.sizing.path_check`: each instant's torque with its speed,
+path (:func:`cdpr.motor_checks`: each instant's torque with its speed,
 the move as set and run backwards), then the corner, peak torque with peak
 speed while lifting, a conservative bound, and holding the peak torque at
 rest, the bound while braking. Every motor line names its convention.
@@ -52,7 +52,7 @@ from . import __version__
 from ._validate import positive
 from .model.trajectory import TIME_LAWS
 from .sizing.actuators import SizingResult, size_actuators
-from .sizing.dynamics import MotorChecks, motor_checks
+from .sizing.dynamics import motor_checks
 from .sizing.inputs import SIZING_READINGS, SizingInput, table1_robot
 from .sizing.torque_speed import MotorSpec
 from .units import m_to_mm, rad_s_to_rpm, rpm_to_rad_s
@@ -147,7 +147,7 @@ def format_result(res: SizingResult, motor: MotorSpec) -> str:
         The motor it is checked against.
     """
     chk = motor_checks(res, motor)
-    path, reverse, corner, label = chk.path, chk.reverse, chk.corner, MotorChecks.LABELS
+    path, reverse, corner, rest = chk["path"], chk["reverse"], chk["corner"], chk["rest"]
 
     def verdict(load: float) -> str:
         return "OK" if load <= 1.0 else "OVER"
@@ -161,13 +161,13 @@ def format_result(res: SizingResult, motor: MotorSpec) -> str:
         ("Frame (W x H)", f"{res.robot.frame_width:.6g} x {res.robot.frame_height:.6g}", "m"),
         ("Torque peaks at", f"({res.peak_location[0]:.4g}, {res.peak_location[1]:.4g}), {res.peak_side}", "m"),
         ("Lowest tension / required", f"{res.min_tension:.4g} / {res.min_tension_required:.4g}", "N"),
-        (label["path"], f"{path.load:.4g} ({verdict(path.load)}, {path.quadrant})", _OF_LIMIT),
-        (label["reverse"], f"{reverse.load:.4g} ({verdict(reverse.load)}, {reverse.quadrant})", _OF_LIMIT),
+        (path.label, f"{path.load:.4g} ({verdict(path.load)}, {path.quadrant})", _OF_LIMIT),
+        (reverse.label, f"{reverse.load:.4g} ({verdict(reverse.load)}, {reverse.quadrant})", _OF_LIMIT),
         ("Motor torque margin along the path", f"{100 * path.torque_margin:+.2f}", "%"),
         ("Motor speed margin along the path", *((f"{100 * path.speed_margin:+.2f}", "%")
                                                 if path.quadrant == "motoring" else ("unbounded", "(braking)"))),
-        (label["corner"], f"{corner.load:.4g} ({verdict(corner.load)})", _OF_LIMIT),
-        (label["rest"], f"{chk.rest:.4g} ({verdict(chk.rest)})", _OF_LIMIT),
+        (corner.label, f"{corner.load:.4g} ({verdict(corner.load)})", _OF_LIMIT),
+        (rest.label, f"{rest.load:.4g} ({verdict(rest.load)})", _OF_LIMIT),
     ]
     width = max(len(r[0]) for r in rows)
     vwidth = max(len(r[1]) for r in rows)
@@ -180,12 +180,13 @@ def _json_checks(res: SizingResult, motor: MotorSpec) -> dict:
     """The motor checks for ``--json``, each key naming its convention (``path``, ``reverse``, ``corner``, ``rest``)."""
     chk = motor_checks(res, motor)
     out: dict[str, object] = {}
-    for name, c in (("path", chk.path), ("reverse", chk.reverse)):
+    for name in ("path", "reverse"):
+        c = chk[name]
         out |= {f"motor_{name}_load": c.load, f"motor_{name}_ok": c.ok, f"motor_{name}_quadrant": c.quadrant,
                 f"motor_{name}_torque_margin": c.torque_margin,
                 f"motor_{name}_speed_margin": c.speed_margin if math.isfinite(c.speed_margin) else None}
-    return {**out, "motor_corner_load": chk.corner.load, "motor_corner_ok": chk.corner.ok,
-            "motor_rest_load": chk.rest, "motor_rest_ok": chk.rest_ok}
+    return {**out, "motor_corner_load": chk["corner"].load, "motor_corner_ok": chk["corner"].ok,
+            "motor_rest_load": chk["rest"].load, "motor_rest_ok": chk["rest"].ok}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -66,7 +66,7 @@ class SizingComputation:
     motor : cdpr.MotorSpec
     profile : cdpr.sizing.MoveProfile
         Torque and speed of each drum along the move, with the drum inertia.
-    checks : cdpr.sizing.MotorChecks
+    checks : dict of str to cdpr.sizing.MotorCheck
         The motor checks (:func:`cdpr.motor_checks`), the along-path convention the verdict leads with.
     """
 
@@ -74,7 +74,7 @@ class SizingComputation:
     workspace: cdpr.model.Workspace
     motor: cdpr.MotorSpec
     profile: cdpr.sizing.MoveProfile
-    checks: cdpr.sizing.MotorChecks
+    checks: dict[str, cdpr.sizing.MotorCheck]
 
     def __iter__(self) -> Iterator[cdpr.sizing.SizingResult | cdpr.MotorSpec | cdpr.sizing.MoveProfile]:
         return iter((self.sizing, self.motor, self.profile))
@@ -82,14 +82,14 @@ class SizingComputation:
 
 def _verdict(result: SizingComputation) -> str:
     """The along-path verdict (the move as set), then the corner bound (lifting) and the holding bound, each named."""
-    path, corner = result.checks.path, result.checks.corner
+    path, corner = result.checks["path"], result.checks["corner"]
     state = (("<span style='color:#070'>Along the path the motor carries the move</span>", "≤") if path.ok else
              ("<span class='cdpr-warning'>Along the path the motor is short</span>", ">"))
     bound = "within the line" if corner.ok else "over the line, as a bound that pairs two peaks may be"
     return (f"{state[0]} (move as set, worst instant "
             f"<span class='cdpr-path-quadrant'>{path.quadrant}</span>: load {path.load:.3f} {state[1]} 1). Corner "
             f"bound, peak torque with peak speed while lifting: {corner.load:.3f}, {bound}; holding the peak "
-            f"torque at rest, the bound while braking: {result.checks.rest:.3f} of the stall torque")
+            f"torque at rest, the bound while braking: {result.checks['rest'].load:.3f} of the stall torque")
 
 
 class SizingApp(Explorer):
@@ -180,7 +180,7 @@ class SizingApp(Explorer):
         return SizingComputation(res, ws, motor, prof, cdpr.motor_checks(res, motor, inertia))
 
     def rows(self, result: SizingComputation) -> list[tuple[str, float, str, str]]:
-        res, prof, chk, label = result.sizing, result.profile, result.checks, cdpr.sizing.MotorChecks.LABELS
+        res, prof, chk = result.sizing, result.profile, result.checks
         return [
             ("Minimum torque required", res.torque, "N·m", "torque"),
             ("Maximum velocity", res.speed, "rad/s", "speed"),
@@ -189,11 +189,11 @@ class SizingApp(Explorer):
             ("Power", res.power_hp, "HP", "power_hp"),
             ("Peak torque on the move, with inertia", float(abs(prof.torque).max()), "N·m", "dynamic_torque"),
             ("Lowest tension", res.min_tension, f"N (required {res.min_tension_required:.4g})", "min_tension"),
-            (label["path"], chk.path.load, f"({chk.path.quadrant})", "path_load"),
-            ("Motor torque margin along the path", 100 * chk.path.torque_margin, "%", "path_torque_margin"),
-            (label["reverse"], chk.reverse.load, f"({chk.reverse.quadrant})", "reverse_load"),
-            (label["corner"], chk.corner.load, "", "corner_load"),
-            (label["rest"], chk.rest, "", "rest_load"),
+            (chk["path"].label, chk["path"].load, f"({chk['path'].quadrant})", "path_load"),
+            ("Motor torque margin along the path", 100 * chk["path"].torque_margin, "%", "path_torque_margin"),
+            (chk["reverse"].label, chk["reverse"].load, f"({chk['reverse'].quadrant})", "reverse_load"),
+            (chk["corner"].label, chk["corner"].load, "", "corner_load"),
+            (chk["rest"].label, chk["rest"].load, "", "rest_load"),
         ]
 
     def notes(self, result: SizingComputation) -> str:

@@ -22,7 +22,7 @@ if TYPE_CHECKING:
     from ..motion.moves import Move
     from ..motion.simulation import MoveResult
     from ..motion.studies import GapSweep
-    from ..sizing.design import DesignOptimum, DesignSweep
+    from ..sizing.design import DesignOptimum, DesignStudy
 
 __all__ = ["plot_desired_moves", "plot_simulated_move", "plot_gap_sweep", "plot_stretch_map",
            "plot_design_study", "plot_loaded_moves"]
@@ -204,7 +204,7 @@ def plot_stretch_map(smap: StretchMap, moves: Mapping[str, Move] | None = None, 
     return ax
 
 
-def plot_design_study(sweep: DesignSweep, optima: Sequence[DesignOptimum] = (), torque_limit: float | None = None,
+def plot_design_study(sweep: DesignStudy, optima: Sequence[DesignOptimum] = (), torque_limit: float | None = None,
                       paper_factor: float | None = None,
                       boundary: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None,
                       axs: Sequence[Axes] | None = None) -> NDArray[Any]:
@@ -212,9 +212,9 @@ def plot_design_study(sweep: DesignSweep, optima: Sequence[DesignOptimum] = (), 
 
     Parameters
     ----------
-    sweep : cdpr.sizing.design.DesignSweep
-        From :func:`cdpr.sizing.design_sweep`.
-    optima : sequence of cdpr.sizing.design.DesignOptimum
+    sweep : cdpr.sizing.DesignStudy
+        From :func:`cdpr.sizing.design_study`.
+    optima : sequence of cdpr.sizing.DesignOptimum
         Marked on the torque curves.
     torque_limit : float, optional
         Motor torque (N·m), drawn as a level.

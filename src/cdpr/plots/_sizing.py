@@ -16,7 +16,7 @@ from ._common import _axes
 if TYPE_CHECKING:
     from ..model.statics import Workspace
     from ..sizing.actuators import SizingResult
-    from ..sizing.dynamics import DynamicSweep, MoveProfile
+    from ..sizing.dynamics import DynamicSizingStudy, MoveProfile
     from ..sizing.torque_speed import MotorSpec
 
 __all__ = ["SizingPlot", "sizing_figure", "plot_static_vs_dynamic", "plot_motor_check"]
@@ -125,12 +125,12 @@ class SizingPlot:
         self.image.set_extent(ws.extent)
         self.image.set_clim(0.0, 1.5 * result.peak_tension)
         self.frame_line.set_data([0, 0, W, W], [0, H, H, 0])
-        x0, x1, y0, y1 = inp.bounds(rob)
+        x0, x1, y0, y1 = result.bounds
         self.workspace.set_bounds(x0, y0, x1 - x0, y1 - y0)
         px, py = result.peak_location
         self.effector.set_bounds(px - w / 2, py - h / 2, w, h)
         self.cables.set_data([0, px - w / 2, np.nan, W, px + w / 2], [H, py + h / 2, np.nan, H, py + h / 2])
-        p0, p1 = inp.move(rob)
+        p0, p1 = result.move
         self.move_line.set_data([p0[0], p1[0]], [p0[1], p1[1]])
         self.ax_frame.set_xlim(-0.03 * W, 1.03 * W)
         self.ax_frame.set_ylim(-0.05 * H, 1.08 * H)
@@ -179,13 +179,13 @@ def sizing_figure(result: SizingResult, workspace: Workspace, motor: MotorSpec |
     return SizingPlot(axs, stacked=True).update(result, workspace, motor, profile).axs
 
 
-def plot_static_vs_dynamic(sweeps: Mapping[str, DynamicSweep], ax: Axes | None = None) -> Axes:
+def plot_static_vs_dynamic(sweeps: Mapping[str, DynamicSizingStudy], ax: Axes | None = None) -> Axes:
     """Peak dynamic torque of fifth-order moves against move time, with the static sizing.
 
     Parameters
     ----------
     sweeps : dict
-        Label → :class:`cdpr.sizing.DynamicSweep` (:func:`cdpr.sizing.dynamic_sweep` of a move), all of one
+        Label → :class:`cdpr.sizing.DynamicSizingStudy` (:func:`cdpr.sizing.dynamic_sizing` of a move), all of one
         desired workspace.
     ax : matplotlib.axes.Axes, optional
         Drawn on; new axes when None.
@@ -251,7 +251,8 @@ def plot_motor_check(motor: MotorSpec, points: Mapping[str, tuple[float, float]]
               for label, prof in (paths or {}).items()}
     om_lo = min([0.0] + [om for _, om in pts.values()] + [float(np.min(c[1])) for c in curves.values()])
     om_line = np.array([1.1 * om_lo - 0.05 * motor.free_speed, motor.free_speed])
-    tau_line = motor.torque_at(om_line)
+    # the straight line through the record's intercepts (0, stall torque) and (free speed, 0), drawn to the left edge
+    tau_line = np.array([motor.stall_torque * (1.0 - om_line[0] / motor.free_speed), 0.0])
     ax.plot(om_line, tau_line, color="k", label=(motor.name or "motor line") + ", extended into braking")
     ax.fill_between(om_line, tau_line, color="0.9")
     ax.axvline(0.0, color="0.5", lw=0.8)

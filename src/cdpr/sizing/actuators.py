@@ -77,7 +77,7 @@ from ..model.statics import GRAVITY, cable_tensions
 from ..model.trajectory import TIME_LAWS, straight_path
 from ..units import rad_s_to_rpm, w_to_hp
 from .inputs import _READING_MODEL, SizingInput
-from .torque_speed import QUADRANTS, MotorCheck, MotorSpec, motor_check
+from .torque_speed import _QUADRANTS, MotorCheck, MotorSpec, motor_check
 
 __all__ = [
     "SizingResult",
@@ -151,6 +151,12 @@ class SizingResult:
         Where it occurs (m).
     min_tension_required : float
         ``f·m·g`` (N).
+    bounds : tuple of float
+        The desired workspace ``(x_min, x_max, y_min, y_max)`` in frame coordinates (m), placed as the reading
+        says (:meth:`SizingInput.bounds`).
+    move : tuple of ndarray
+        The move's start and end points ``(p0, p1)`` in frame coordinates (m), shape (2,) each
+        (:meth:`SizingInput.move`).
     """
 
     input: SizingInput
@@ -166,6 +172,8 @@ class SizingResult:
     min_tension: float
     min_tension_location: tuple[float, float]
     min_tension_required: float
+    bounds: tuple[float, float, float, float]
+    move: tuple[np.ndarray, np.ndarray]
 
     @property
     def power(self) -> float:
@@ -193,7 +201,7 @@ class SizingResult:
         The two need not happen together (on Table 1's drop the torque peaks
         at the top, the speed at the bottom), so in the motoring quadrant the
         corner's load ``τ/τ_s + ω/ω_0`` is a conservative bound of the load
-        the move meets (:func:`cdpr.sizing.path_check`, the along-path
+        the move meets (:func:`cdpr.motor_checks` "path", the along-path
         convention). In the braking quadrant, where speed *relieves* the
         motor (``τ/τ_s - ω/ω_0``), the corner is no bound: the peak torque at
         rest, :meth:`MotorSpec.stall_share`, is.
@@ -207,7 +215,7 @@ class SizingResult:
             holding torque pulls in while the drum turns out), else
             ``"motoring"``. ``"motoring"`` also covers the reverse move.
         """
-        quadrant = str(one_of("quadrant", quadrant or ("braking" if self.pays_out else "motoring"), QUADRANTS))
+        quadrant = str(one_of("quadrant", quadrant or ("braking" if self.pays_out else "motoring"), _QUADRANTS))
         return motor_check(motor, self.torque, -self.speed if quadrant == "braking" else self.speed)
 
     def as_dict(self) -> dict:
@@ -269,7 +277,8 @@ def _drum_speeds_on_move(robot: Robot, p0: ArrayLike, p1: ArrayLike, duration: f
 
 def _size_on(inp: SizingInput, robot: Robot, time_law: str, g: float) -> SizingResult:
     """:func:`size_actuators` for ``inp`` in a given frame ``robot``."""
-    x_lo, x_hi, y_lo, y_hi = inp.bounds(robot)
+    bounds = inp.bounds(robot)
+    x_lo, x_hi, y_lo, y_hi = bounds
     t_peak, loc_peak, side = _edge_extreme(robot, x_lo, x_hi, y_hi, inp.payload, g, largest=True)
     t_low, loc_low, _ = _edge_extreme(robot, x_lo, x_hi, y_lo, inp.payload, g, largest=False)
     required = inp.min_tension_factor * inp.payload * g
@@ -280,11 +289,12 @@ def _size_on(inp: SizingInput, robot: Robot, time_law: str, g: float) -> SizingR
             f"({100 * (1 - t_low / required):.3g} %) below the required {required:.4g} N; lower "
             f"min_tension_factor below {t_low / (inp.payload * g):.4g} or change dimension_factor"
         )
-    pos, qd = _drum_speeds_on_move(robot, *inp.move(robot), inp.move_time, time_law, _READING_MODEL[inp.reading][1])
+    move = inp.move(robot)
+    pos, qd = _drum_speeds_on_move(robot, *move, inp.move_time, time_law, _READING_MODEL[inp.reading][1])
     k, i = np.unravel_index(int(np.argmax(np.abs(qd))), qd.shape)
     return SizingResult(
         input=inp, robot=robot, time_law=time_law, torque=t_peak * robot.pulley_radius,
         speed=float(abs(qd[k, i])), peak_tension=t_peak, peak_location=loc_peak, peak_side=side,
         speed_location=(float(pos[0, k]), float(pos[1, k])), pays_out=bool(qd[k, i] > 0), min_tension=t_low,
-        min_tension_location=loc_low, min_tension_required=required,
+        min_tension_location=loc_low, min_tension_required=required, bounds=bounds, move=move,
     )

@@ -12,9 +12,9 @@ sizing of :func:`cdpr.size_actuators`:
   since every tension scales with ``m``.
 
 The torque falls monotonically as the frame grows, towards a floor
-(:func:`torque_floor`), so minimising the torque alone has no interior
+(:attr:`DesignStudy.torque_floor`), so minimising the torque alone has no interior
 optimum: over ``k ∈ [k_f, k_max]`` it is the largest frame allowed
-(:func:`torque_minimising_dimension_factor` shows it numerically). The
+(:attr:`DesignStudy.torque_minimising_dimension_factor` shows it numerically). The
 design question that has an answer is the *most compact frame* that keeps
 the whole desired workspace feasible and needs no more torque than a given
 motor delivers (:func:`optimal_dimension_factor`): ``k* = max(k_f, k_τ)``
@@ -24,9 +24,9 @@ with ``k_f`` the feasibility boundary (smallest tension = ``f·m·g``) and
 is ours, set beside the paper's chosen k = 1.42 for orientation only.
 
 By default the torque limit is the motor's torque–speed line along the
-move, in the *along-path* convention (:data:`MOTOR_CONVENTIONS`): at every
+move, in the *along-path* convention (the conventions ``"along-path"`` and ``"corner"``): at every
 instant of Table 1's move, run both ways, the torque and speed of that
-instant must satisfy ``τ/τ_s ± ω/ω_0 ≤ 1`` (:func:`cdpr.sizing.path_check`),
+instant must satisfy ``τ/τ_s ± ω/ω_0 ≤ 1`` (:func:`cdpr.motor_checks`' ``"path"`` and ``"reverse"``),
 and the torque boundary is where the worst instant's load reaches 1. The
 ``"corner"`` convention pairs the workspace's peak torque with the move's
 peak speed, ``τ ≤ τ_s (1 - ω(k)/ω_0)``: a conservative bound (the two peaks
@@ -53,30 +53,15 @@ from scipy.optimize import brentq, minimize_scalar
 from .._validate import integer, one_of, positive, real, real_array
 from ..model.statics import GRAVITY, cable_tensions
 from .actuators import size_actuators
-from .dynamics import path_check
+from .dynamics import _path_check
 from .inputs import SizingInput
 from .torque_speed import MotorSpec
 
-__all__ = [
-    "MOTOR_CONVENTIONS",
-    "DesignSweep",
-    "DesignOptimum",
-    "required_torque",
-    "torque_floor",
-    "floor_cable_angle",
-    "vertical_cable_torque",
-    "min_side_tension",
-    "feasible_share",
-    "design_sweep",
-    "feasibility_boundary",
-    "torque_boundary",
-    "optimal_dimension_factor",
-    "torque_minimising_dimension_factor",
-]
+__all__ = ["DesignStudy", "design_study", "DesignOptimum", "optimal_dimension_factor"]
 
 _K_MAX = 5.0  # upper end of the dimension factors searched
-#: How a motor's line limits the torque (:func:`torque_boundary`): the move's own instants, or the corner bound.
-MOTOR_CONVENTIONS = ("along-path", "corner")
+# How a motor's line limits the torque (_torque_boundary): the move's own instants, or the corner bound.
+_MOTOR_CONVENTIONS = ("along-path", "corner")
 
 
 def _at(inp: SizingInput, k: float) -> SizingInput:
@@ -84,7 +69,7 @@ def _at(inp: SizingInput, k: float) -> SizingInput:
     return replace(inp, dimension_factor=real("dimension_factor", k), min_tension_factor=0.0)
 
 
-def required_torque(inp: SizingInput, dimension_factor: float) -> float:
+def _required_torque(inp: SizingInput, dimension_factor: float) -> float:
     """Static drum torque for the desired workspace of ``inp`` at ``dimension_factor`` (N·m).
 
     :func:`cdpr.size_actuators`'s torque, which does not depend on the
@@ -100,8 +85,8 @@ def required_torque(inp: SizingInput, dimension_factor: float) -> float:
     return size_actuators(_at(inp, dimension_factor)).torque
 
 
-def torque_floor(inp: SizingInput) -> float:
-    """Limit of :func:`required_torque` as the dimension factor grows without bound (N·m).
+def _torque_floor(inp: SizingInput) -> float:
+    """Limit of :func:`_required_torque` as the dimension factor grows without bound (N·m).
 
     Frame and desired workspace scale together (``W = k·length``,
     ``H = k·height``), so relative to the frame the desired workspace shrinks
@@ -115,15 +100,15 @@ def torque_floor(inp: SizingInput) -> float:
     inp : SizingInput
         The desired workspace, effector, payload and move.
     """
-    return vertical_cable_torque(inp) / math.sin(floor_cable_angle(inp))
+    return _vertical_cable_torque(inp) / math.sin(_floor_cable_angle(inp))
 
 
-def floor_cable_angle(inp: SizingInput) -> float:
+def _floor_cable_angle(inp: SizingInput) -> float:
     """Slope of the cables as the dimension factor grows without bound (rad above the horizontal).
 
     The desired workspace shrinks towards the middle of the floor relative to the frame, so each cable tends to
     the line from a pulley to that point: ``θ = atan(H / (W/2)) = atan(2·height / length)``
-    (:func:`torque_floor`).
+    (:func:`_torque_floor`).
 
     Parameters
     ----------
@@ -133,7 +118,7 @@ def floor_cable_angle(inp: SizingInput) -> float:
     return math.atan2(2.0 * inp.workspace_height, inp.workspace_length)
 
 
-def vertical_cable_torque(inp: SizingInput) -> float:
+def _vertical_cable_torque(inp: SizingInput) -> float:
     """Drum torque with vertical cables, ``m g r / 2`` (N·m): each side holds half the weight.
 
     Parameters
@@ -144,7 +129,7 @@ def vertical_cable_torque(inp: SizingInput) -> float:
     return inp.payload * GRAVITY * inp.pulley_radius / 2.0
 
 
-def min_side_tension(inp: SizingInput, dimension_factor: float) -> float:
+def _min_side_tension(inp: SizingInput, dimension_factor: float) -> float:
     """Smallest per-side tension over the desired workspace at ``dimension_factor``, in units of ``m g``.
 
     Parameters
@@ -158,7 +143,7 @@ def min_side_tension(inp: SizingInput, dimension_factor: float) -> float:
     return res.min_tension / (inp.payload * GRAVITY)
 
 
-def feasible_share(inp: SizingInput, dimension_factor: float, min_tension_factor: ArrayLike,
+def _feasible_share(inp: SizingInput, dimension_factor: float, min_tension_factor: ArrayLike,
                    n: int = 41) -> NDArray[np.float64]:
     """Fraction of the desired workspace where both sides keep at least ``f·m·g``.
 
@@ -190,58 +175,6 @@ def feasible_share(inp: SizingInput, dimension_factor: float, min_tension_factor
     return np.mean(t_low[:, None] >= f.ravel()[None, :], axis=0).reshape(f.shape)
 
 
-@dataclass(frozen=True)
-class DesignSweep:
-    """Required torque and feasible share over dimension and minimum-tension factors.
-
-    Attributes
-    ----------
-    dimension_factors : ndarray, shape (nk,)
-    min_tension_factors : ndarray, shape (nf,)
-    payloads : ndarray, shape (np,)
-        kg.
-    torque : ndarray, shape (np, nk)
-        Required torque (N·m); the same for every f.
-    feasible_share : ndarray, shape (nf, nk)
-        Fraction of the desired workspace feasible (0–1); the same for every payload.
-    """
-
-    dimension_factors: np.ndarray
-    min_tension_factors: np.ndarray
-    payloads: np.ndarray
-    torque: np.ndarray
-    feasible_share: np.ndarray
-
-
-def design_sweep(inp: SizingInput | None = None, dimension_factors: ArrayLike | None = None,
-                 min_tension_factors: ArrayLike | None = None, payloads: ArrayLike | None = None,
-                 n: int = 41) -> DesignSweep:
-    """Brute-force sweep of the design space.
-
-    Defaults: Table 1 (``inp``), 60 dimension factors from just above the
-    geometric minimum to 3, f in {0, 0.05, …, 0.5}, payloads Table 1's and
-    twice it.
-
-    Parameters
-    ----------
-    inp : SizingInput, optional
-        The desired workspace, effector, payload and move (Table 1 by default).
-    dimension_factors, min_tension_factors, payloads : array_like, optional
-        k values, f values and payloads (kg) swept (defaults above).
-    n : int
-        Grid points per side of the desired workspace for :func:`feasible_share`.
-    """
-    inp = inp or SizingInput()
-    n = integer("n", n, lo=2)
-    ks = (np.linspace(inp.min_dimension_factor + 0.01, 3.0, 60) if dimension_factors is None
-          else np.asarray(dimension_factors, dtype=float))
-    fs = np.linspace(0.0, 0.5, 11) if min_tension_factors is None else np.asarray(min_tension_factors, dtype=float)
-    ms = np.array([inp.payload, 2 * inp.payload]) if payloads is None else np.asarray(payloads, dtype=float)
-    torque_per_kg = np.array([required_torque(inp, k) for k in ks]) / inp.payload
-    share = np.stack([feasible_share(inp, k, fs, n) for k in ks], axis=-1)
-    return DesignSweep(ks, fs, ms, ms[:, None] * torque_per_kg[None, :], share)
-
-
 def _root(fun: Callable[[float], float], lo: float, hi: float, what: str) -> float:
     f_lo, f_hi = fun(lo), fun(hi)
     if f_lo >= 0:
@@ -251,7 +184,7 @@ def _root(fun: Callable[[float], float], lo: float, hi: float, what: str) -> flo
     return float(brentq(fun, lo, hi, xtol=1e-8))
 
 
-def feasibility_boundary(inp: SizingInput | None = None, k_max: float = _K_MAX) -> float:
+def _feasibility_boundary(inp: SizingInput | None = None, k_max: float = _K_MAX) -> float:
     """Smallest k at which the whole desired workspace keeps ``f·m·g`` on both sides.
 
     Root of ``min tension(k)/(m g) - f`` (brentq); the geometric minimum
@@ -267,7 +200,7 @@ def feasibility_boundary(inp: SizingInput | None = None, k_max: float = _K_MAX) 
     inp = inp or SizingInput()
     lo = inp.min_dimension_factor * (1 + 1e-9)
     k_max = real("k_max", k_max, lo=1.0, lo_open=True)
-    return _root(lambda k: min_side_tension(inp, k) - inp.min_tension_factor, lo, k_max,
+    return _root(lambda k: _min_side_tension(inp, k) - inp.min_tension_factor, lo, k_max,
                  f"min_tension_factor = {inp.min_tension_factor}")
 
 
@@ -282,22 +215,22 @@ def _torque_excess(inp: SizingInput, torque_limit: float | None, motor: MotorSpe
     """
     if torque_limit is not None:
         torque_limit = positive("torque_limit", torque_limit, "N·m")
-        return (lambda k: torque_limit - required_torque(inp, k)), f"torque <= {torque_limit} N·m"
-    one_of("convention", convention, MOTOR_CONVENTIONS)
+        return (lambda k: torque_limit - _required_torque(inp, k)), f"torque <= {torque_limit} N·m"
+    one_of("convention", convention, _MOTOR_CONVENTIONS)
     motor = motor or MotorSpec.from_paper()
 
     def along_path(k: float) -> float:
-        return motor.stall_torque * (1.0 - path_check(_at(inp, k), motor).load)
+        return motor.stall_torque * (1.0 - _path_check(_at(inp, k), motor).load)
 
     def corner(k: float) -> float:
         res = size_actuators(_at(inp, k))
-        return float(motor.torque_at(res.speed)) - res.torque
+        return float(motor.available_torque(res.speed)) - res.torque
 
     fun = along_path if convention == "along-path" else corner
     return fun, f"the {convention} load on {motor.name or 'the motor'}'s line <= 1"
 
 
-def torque_boundary(inp: SizingInput | None = None, torque_limit: float | None = None,
+def _torque_boundary(inp: SizingInput | None = None, torque_limit: float | None = None,
                     k_max: float = _K_MAX, motor: MotorSpec | None = None, convention: str = "along-path") -> float:
     """Smallest k whose required torque is within the limit.
 
@@ -316,7 +249,7 @@ def torque_boundary(inp: SizingInput | None = None, torque_limit: float | None =
         Default Table 3's motor (:meth:`cdpr.MotorSpec.from_paper`).
     convention : {"along-path", "corner"}
         How the motor's line limits the torque when ``torque_limit`` is not
-        given (:data:`MOTOR_CONVENTIONS`).
+        given (module docstring).
     """
     inp = inp or SizingInput()
     excess, what = _torque_excess(inp, torque_limit, motor, convention)
@@ -347,7 +280,10 @@ class DesignOptimum:
     payload : float
         kg.
     convention : str
-        ``"fixed"`` (a given torque limit), ``"along-path"`` or ``"corner"`` (:data:`MOTOR_CONVENTIONS`).
+        ``"fixed"`` (a given torque limit), ``"along-path"`` or ``"corner"`` (module docstring).
+    torque_boundary_tension : float
+        The smallest per-side tension over the desired workspace at the torque boundary, in units of ``m g``: the
+        minimum-tension factor f from which the feasibility boundary overtakes the torque boundary.
     """
 
     dimension_factor: float
@@ -358,6 +294,7 @@ class DesignOptimum:
     binding: str
     payload: float
     convention: str
+    torque_boundary_tension: float
 
 
 def optimal_dimension_factor(inp: SizingInput | None = None, torque_limit: float | None = None,
@@ -378,7 +315,7 @@ def optimal_dimension_factor(inp: SizingInput | None = None, torque_limit: float
         Default Table 3's motor (:meth:`cdpr.MotorSpec.from_paper`).
     convention : {"along-path", "corner"}
         How the motor's line limits the torque when ``torque_limit`` is not
-        given (:data:`MOTOR_CONVENTIONS`).
+        given (module docstring).
 
     Raises
     ------
@@ -388,22 +325,22 @@ def optimal_dimension_factor(inp: SizingInput | None = None, torque_limit: float
     inp = inp or SizingInput()
     if torque_limit is not None:
         positive("torque_limit", torque_limit, "N·m")
-    k_f = feasibility_boundary(inp, k_max)
-    k_t = torque_boundary(inp, torque_limit, k_max, motor, convention)
+    k_f = _feasibility_boundary(inp, k_max)
+    k_t = _torque_boundary(inp, torque_limit, k_max, motor, convention)
     k = max(k_f, k_t)
     res = size_actuators(_at(inp, k))
     motor = motor or MotorSpec.from_paper()
     if torque_limit is not None:
         limit, convention = float(torque_limit), "fixed"
     elif convention == "along-path":
-        limit = path_check(_at(inp, k), motor).torque_available
+        limit = _path_check(_at(inp, k), motor).torque_available
     else:
-        limit = float(motor.torque_at(res.speed))
+        limit = float(motor.available_torque(res.speed))
     return DesignOptimum(k, res.torque, k_f, k_t, limit, "torque" if k_t >= k_f else "min_tension",
-                         float(inp.payload), convention)
+                         float(inp.payload), convention, _min_side_tension(inp, k_t))
 
 
-def torque_minimising_dimension_factor(inp: SizingInput | None = None, k_max: float = 3.0) -> float:
+def _torque_minimising_dimension_factor(inp: SizingInput | None = None, k_max: float = 3.0) -> float:
     """k minimising the required torque over ``[feasibility boundary, k_max]`` (bounded Brent search).
 
     The torque falls monotonically with k, so this returns ``k_max`` (to the
@@ -418,7 +355,98 @@ def torque_minimising_dimension_factor(inp: SizingInput | None = None, k_max: fl
     """
     inp = inp or SizingInput()
     k_max = real("k_max", k_max, lo=1.0, lo_open=True)
-    k_f = feasibility_boundary(inp, k_max)
-    res = minimize_scalar(lambda k: required_torque(inp, k), bounds=(k_f, k_max), method="bounded",
+    k_f = _feasibility_boundary(inp, k_max)
+    res = minimize_scalar(lambda k: _required_torque(inp, k), bounds=(k_f, k_max), method="bounded",
                           options={"xatol": 1e-6})
     return float(res.x)
+
+
+@dataclass(frozen=True)
+class DesignStudy:
+    """The design study of §5: required torque and feasible share over dimension and minimum-tension factors, the
+    feasibility boundary, the torque's floor and the most compact frame per payload.
+
+    Attributes
+    ----------
+    dimension_factors : ndarray, shape (nk,)
+        The k swept.
+    min_tension_factors : ndarray, shape (nf,)
+        The f swept.
+    payloads : ndarray, shape (np,)
+        kg.
+    torque : ndarray, shape (np, nk)
+        Required torque (N·m): the static drum torque of :func:`cdpr.size_actuators` at each k, which does not
+        depend on f.
+    feasible_share : ndarray, shape (nf, nk)
+        Fraction of the desired workspace where both sides keep at least ``f·m·g`` (0–1), counted on an
+        ``n × n`` grid of it (edges included); the same for every payload (tensions scale with it).
+    feasibility_boundary : ndarray, shape (nf,)
+        Smallest k at which the whole desired workspace keeps ``f·m·g`` on both sides, per f: the root of
+        ``min tension(k)/(m g) - f`` (brentq), the geometric minimum ``inp.min_dimension_factor`` if the
+        constraint is slack there.
+    optima : tuple of DesignOptimum
+        :func:`optimal_dimension_factor` per payload (Table 3's motor, along the path).
+    torque_floor : float
+        Limit of the required torque as k grows without bound (N·m), for ``inp``'s payload: frame and desired
+        workspace scale together, so relative to the frame the desired workspace shrinks towards the middle of
+        the floor and every cable tends to :attr:`floor_cable_angle`; each side then holds ``m g / (2 sin θ)``,
+        not the ``m g / 2`` of vertical cables: the floor is ``m g r / (2 sin θ)``.
+    floor_cable_angle : float
+        That slope of the cables, ``θ = atan(H / (W/2)) = atan(2·height / length)`` (rad above the horizontal).
+    vertical_cable_torque : float
+        Drum torque with vertical cables, ``m g r / 2`` (N·m): each side holds half the weight.
+    torque_minimising_dimension_factor : float
+        The k minimising the required torque over ``[feasibility boundary, dimension_factors[-1]]`` (bounded
+        Brent search): the torque falls monotonically with k, so this is the upper end (to the search's
+        tolerance): the torque alone does not pick a frame.
+    """
+
+    dimension_factors: np.ndarray
+    min_tension_factors: np.ndarray
+    payloads: np.ndarray
+    torque: np.ndarray
+    feasible_share: np.ndarray
+    feasibility_boundary: np.ndarray
+    optima: tuple[DesignOptimum, ...]
+    torque_floor: float
+    floor_cable_angle: float
+    vertical_cable_torque: float
+    torque_minimising_dimension_factor: float
+
+
+def design_study(inp: SizingInput | None = None, dimension_factors: ArrayLike | None = None,
+                 min_tension_factors: ArrayLike | None = None, payloads: ArrayLike | None = None,
+                 n: int = 41) -> DesignStudy:
+    """The design study of §5: a brute-force sweep of the design space, its boundaries and optima.
+
+    Defaults: Table 1 (``inp``), 60 dimension factors from just above the
+    geometric minimum to 3, f in {0, 0.05, …, 0.5}, payloads Table 1's and
+    twice it.
+
+    Parameters
+    ----------
+    inp : SizingInput, optional
+        The desired workspace, effector, payload and move (Table 1 by default).
+    dimension_factors, min_tension_factors, payloads : array_like, optional
+        k values, f values and payloads (kg) swept (defaults above).
+    n : int
+        Grid points per side of the desired workspace for the feasible share.
+
+    Raises
+    ------
+    ValueError
+        If some f swept, or the optimum of some payload, needs a k beyond 5.
+    """
+    inp = inp or SizingInput()
+    n = integer("n", n, lo=2)
+    ks = (np.linspace(inp.min_dimension_factor + 0.01, 3.0, 60) if dimension_factors is None
+          else np.asarray(dimension_factors, dtype=float))
+    fs = np.linspace(0.0, 0.5, 11) if min_tension_factors is None else np.asarray(min_tension_factors, dtype=float)
+    ms = np.array([inp.payload, 2 * inp.payload]) if payloads is None else np.asarray(payloads, dtype=float)
+    torque_per_kg = np.array([_required_torque(inp, k) for k in ks]) / inp.payload
+    share = np.stack([_feasible_share(inp, k, fs, n) for k in ks], axis=-1)
+    boundary = np.array([_feasibility_boundary(replace(inp, min_tension_factor=f)) for f in fs])
+    optima = tuple(optimal_dimension_factor(replace(inp, payload=float(m))) for m in ms)
+    return DesignStudy(ks, fs, ms, ms[:, None] * torque_per_kg[None, :], share, boundary, optima,
+                       _torque_floor(inp), _floor_cable_angle(inp), _vertical_cable_torque(inp),
+                       _torque_minimising_dimension_factor(inp, k_max=float(ks[-1])))

@@ -5,11 +5,10 @@ inertia). :func:`move_profile` follows the effector along the move with its
 accelerations, taking the per-side tensions from
 :func:`cdpr.model.drum_load_torques` (the package's one load model, the one the
 move simulation uses); :func:`dynamic_sizing` sets the peak beside the
-static sizing and :func:`static_sizing_limit` finds the shortest move time
-the static sizing covers. :func:`path_check` sets the move's own
-torques and speeds, instant by instant, against a motor's torque–speed line
-(the *along-path* convention, beside the *corner* of
-:meth:`cdpr.sizing.SizingResult.corner_check`).
+static sizing at each move time and finds the shortest move time the static
+sizing covers. :func:`motor_checks` sets the move's own torques and speeds,
+instant by instant, against a motor's torque–speed line (the *along-path*
+convention, beside the *corner* of :meth:`cdpr.sizing.SizingResult.corner_check`).
 
 Sign conventions: drum speeds and accelerations are positive when the drum
 pays cable out (as :func:`cdpr.joint_speeds`); drum torques are positive
@@ -20,13 +19,12 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, replace
-from typing import ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
-from .._validate import integer, non_negative, one_of, positive, real, real_array
+from .._validate import integer, non_negative, one_of, real_array
 from ..model.kinematics import joint_speeds
 from ..model.robot import Robot
 from ..model.statics import GRAVITY, cable_tensions, drum_load_torques
@@ -35,24 +33,12 @@ from .actuators import _N_MOVE, SizingResult, size_actuators
 from .inputs import SizingInput
 from .torque_speed import MotorCheck, MotorSpec, motor_check
 
-__all__ = [
-    "MoveProfile",
-    "move_profile",
-    "PATH_CHECK_RUNS",
-    "path_check",
-    "MotorChecks",
-    "motor_checks",
-    "DynamicSizing",
-    "dynamic_sizing",
-    "static_sizing_limit",
-    "DynamicSweep",
-    "dynamic_sweep",
-]
+__all__ = ["MoveProfile", "move_profile", "motor_checks", "DynamicSizingStudy", "dynamic_sizing"]
 
 
 _DT = 1e-6  # s of travel for the derivative of J⁻¹ along the path (central difference)
-#: How :func:`path_check` runs a move: as given, backwards (the same points, speeds reversed), or both.
-PATH_CHECK_RUNS = ("forward", "reverse", "both")
+# How _path_check runs a move: as given, backwards (the same points, speeds reversed), or both.
+_PATH_CHECK_RUNS = ("forward", "reverse", "both")
 
 
 def _drum_rates(robot: Robot, pos: NDArray[np.float64], vel: NDArray[np.float64], acc: NDArray[np.float64],
@@ -153,21 +139,10 @@ def move_profile(inp: SizingInput | None = None, time_law: str = "quintic", roto
     return MoveProfile(t, pos[0], pos[1], qd, qdd, static, tension, torque)
 
 
-def path_check(inp: SizingInput | None = None, motor: MotorSpec | None = None, time_law: str = "constant",
+def _path_check(inp: SizingInput | None = None, motor: MotorSpec | None = None, time_law: str = "constant",
                      direction: str = "both", rotor_inertia: float = 0.0) -> MotorCheck:
-    """The motor's load along the move itself: each instant's torque with the same instant's speed.
-
-    The *along-path* convention: :func:`motor_check` over the drums' (torque,
-    speed) pairs of :func:`move_profile`, both drums, the worst instant
-    reported. It is what the motor meets on the move. The *corner*
-    (:meth:`SizingResult.corner_check`: the workspace's peak torque with the
-    move's peak speed, which need not occur together) bounds it from above in
-    the motoring quadrant.
-
-    Run backwards, a move passes the same points with the same accelerations
-    and opposite velocities, so its tensions and torques are the same and
-    every drum speed changes sign: a drop (braking: the drums pay out under
-    the holding torque) becomes a lift (motoring).
+    """The motor's load along the move itself: each instant's torque with the same instant's speed
+    (:func:`motor_checks`' ``"path"`` and ``"reverse"``; ``direction="both"``: the worse of the two).
 
     Parameters
     ----------
@@ -188,7 +163,7 @@ def path_check(inp: SizingInput | None = None, motor: MotorSpec | None = None, t
         At the worst instant; its torque is signed to pull cable in and its
         speed to wind cable in in the direction run (τ·ω < 0: braking).
     """
-    one_of("direction", direction, PATH_CHECK_RUNS)
+    one_of("direction", direction, _PATH_CHECK_RUNS)
     prof = move_profile(inp, time_law, rotor_inertia)
     senses = {"forward": (-1.0,), "reverse": (1.0,), "both": (-1.0, 1.0)}[direction]
     # The profile's torque pulls cable in and its speed counts paying out: -speed winds in on the move as run.
@@ -196,160 +171,73 @@ def path_check(inp: SizingInput | None = None, motor: MotorSpec | None = None, t
                        np.concatenate([s * prof.speed for s in senses]))
 
 
-@dataclass(frozen=True)
-class MotorChecks:
-    """A sizing's motor checked in every convention the book reports, the along-path one first.
-
-    Attributes
-    ----------
-    motor : MotorSpec
-    path, reverse : MotorCheck
-        Along the path (:func:`path_check`), the move as set and run backwards.
-    corner : MotorCheck
-        The corner while lifting (:meth:`cdpr.sizing.SizingResult.corner_check` ``(motor, "motoring")``): peak torque
-        with peak speed, a conservative bound.
-    rest : float
-        Holding the peak torque at rest (:meth:`MotorSpec.stall_share`): the bound while braking (1 = the limit).
-    """
-
-    #: How the command line and the sizing explorer name each check (the attribute's name → its label).
-    LABELS: ClassVar[dict[str, str]] = {
-        "path": "Motor load along the path, as set", "reverse": "Motor load along the path, run backwards",
-        "corner": "Corner bound, lifting (peak torque, peak speed)",
-        "rest": "Holding bound, at rest (peak torque / stall)"}
-
-    motor: MotorSpec
-    path: MotorCheck
-    reverse: MotorCheck
-    corner: MotorCheck
-    rest: float
-
-    @property
-    def rest_ok(self) -> bool:
-        """Whether the motor holds the peak torque at rest (:attr:`rest` ≤ 1)."""
-        return self.rest <= 1.0
+#: How the command line and the sizing explorer name each check of :func:`motor_checks` (its key → its label).
+_CHECK_LABELS = {
+    "path": "Motor load along the path, as set", "reverse": "Motor load along the path, run backwards",
+    "corner": "Corner bound, lifting (peak torque, peak speed)", "rest": "Holding bound, at rest (peak torque / stall)"}
 
 
-def motor_checks(sizing: SizingResult, motor: MotorSpec | None = None, rotor_inertia: float = 0.0) -> MotorChecks:
-    """:class:`MotorChecks` of ``sizing`` (its input and time law) against ``motor``.
+def motor_checks(sizing: SizingResult, motor: MotorSpec | None = None,
+                 rotor_inertia: float = 0.0) -> dict[str, MotorCheck]:
+    """A sizing's motor checked in every convention the book reports, the along-path ones first.
 
     Parameters
     ----------
     sizing : SizingResult
-        :func:`cdpr.size_actuators`'s result.
+        :func:`cdpr.size_actuators`'s result (its input and time law).
     motor : MotorSpec, optional
         Default Table 3's (:meth:`cdpr.MotorSpec.from_paper`).
     rotor_inertia : float
         J ≥ 0 (kg·m²) per drum in the along-path checks, see :func:`move_profile`.
+
+    Returns
+    -------
+    dict of str to MotorCheck
+        Each with its :attr:`~cdpr.sizing.MotorCheck.label`:
+
+        - ``"path"``, ``"reverse"``: the motor's load along the move itself, each instant's torque with the same
+          instant's speed (the *along-path* convention: :func:`cdpr.sizing.motor_check` over the drums' (torque,
+          speed) pairs of :func:`move_profile`, both drums, the worst instant), the move as set and run
+          backwards. Run backwards, a move passes the same points with the same accelerations and opposite
+          velocities, so its tensions and torques are the same and every drum speed changes sign: a drop
+          (braking: the drums pay out under the holding torque) becomes a lift (motoring). Each torque is signed
+          to pull cable in and each speed to wind cable in in the direction run (τ·ω < 0: braking).
+        - ``"corner"``: the corner while lifting (:meth:`cdpr.sizing.SizingResult.corner_check`
+          ``(motor, "motoring")``): peak torque with peak speed, a conservative bound of the load the move meets.
+        - ``"rest"``: holding the peak torque at rest (speed 0, load :meth:`MotorSpec.stall_share`): the bound
+          while braking (1 = the limit).
     """
     motor = motor or MotorSpec.from_paper()
-    path, reverse = (path_check(sizing.input, motor, sizing.time_law, way, rotor_inertia)
+    path, reverse = (_path_check(sizing.input, motor, sizing.time_law, way, rotor_inertia)
                      for way in ("forward", "reverse"))
-    return MotorChecks(motor, path, reverse, sizing.corner_check(motor, "motoring"),
-                       float(motor.stall_share(sizing.torque)))
+    checks = {"path": path, "reverse": reverse, "corner": sizing.corner_check(motor, "motoring"),
+              "rest": motor_check(motor, sizing.torque, 0.0)}
+    return {key: replace(check, label=_CHECK_LABELS[key]) for key, check in checks.items()}
 
 
-@dataclass(frozen=True)
-class DynamicSizing:
-    """Static against dynamic torque for the fifth-order move.
-
-    Attributes
-    ----------
-    move_time : float
-        (s).
-    static_torque : float
-        The static sizing over the whole desired workspace (N·m), as
-        :attr:`SizingResult.torque`.
-    move_static_torque : float
-        Peak static torque along the move only (N·m).
-    dynamic_torque : float
-        Peak ``|motor torque|`` along the fifth-order move, inertia included (N·m).
-    min_tension : float
-        Smallest per-side tension along the move, inertia included (N).
-    min_tension_required : float
-        ``f·m·g`` (N).
-    rotor_inertia : float
-        (kg·m²).
-    """
-
-    move_time: float
-    static_torque: float
-    move_static_torque: float
-    dynamic_torque: float
-    min_tension: float
-    min_tension_required: float
-    rotor_inertia: float
-
-    @property
-    def dynamic_excess(self) -> float:
-        """``dynamic_torque / static_torque - 1``: how much more the move needs than the static sizing (< 0: less)."""
-        return self.dynamic_torque / self.static_torque - 1.0
-
-    @property
-    def static_enough(self) -> bool:
-        """True when the static sizing covers the move: the dynamic peak does
-        not exceed the static torque and no cable falls below ``f·m·g``."""
-        return self.dynamic_torque <= self.static_torque and self.min_tension >= self.min_tension_required
-
-
-def dynamic_sizing(inp: SizingInput | None = None, move_time: float | None = None,
-                   rotor_inertia: float = 0.0, g: float = GRAVITY) -> DynamicSizing:
-    """Compare the static sizing with the torque the fifth-order move really needs.
-
-    Parameters
-    ----------
-    inp : SizingInput, optional
-    move_time : float, optional
-        Overrides ``inp.move_time`` (s).
-    rotor_inertia : float
-        Per-drum inertia (kg·m²), see :func:`move_profile`.
-    g : float
-        Gravity (m/s²).
-    """
-    inp = inp or SizingInput()
-    rotor_inertia = non_negative("rotor_inertia", rotor_inertia, "kg m^2")
-    if move_time is not None:
-        inp = replace(inp, move_time=move_time)
+def _dynamic_peaks(inp: SizingInput, rotor_inertia: float, g: float = GRAVITY) -> tuple[float, float, float, float]:
+    """For the fifth-order move of ``inp``: the static sizing's torque, the peak static torque along the move,
+    the peak |motor torque| with inertia (N·m) and the smallest per-side tension with inertia (N)."""
     res = size_actuators(inp, "quintic", g)
     prof = move_profile(inp, "quintic", rotor_inertia, g=g)
     r = res.robot.pulley_radius
-    return DynamicSizing(inp.move_time, res.torque, float(prof.static_tension.max() * r),
-                         float(np.abs(prof.torque).max()), float(prof.tension.min()),
-                         res.min_tension_required, rotor_inertia)
+    return (res.torque, float(prof.static_tension.max() * r), float(np.abs(prof.torque).max()),
+            float(prof.tension.min()))
 
 
-def static_sizing_limit(inp: SizingInput | None = None, rotor_inertia: float = 0.0,
-                        t_lo: float = 0.02, t_hi: float = 100.0) -> float:
-    """Shortest fifth-order move time (s) from which the static sizing is enough.
+def _static_sizing_limit(inp: SizingInput, rotor_inertia: float = 0.0, t_lo: float = 0.02,
+                         t_hi: float = 100.0) -> float:
+    """Shortest fifth-order move time (s) from which the static sizing is enough (:attr:`DynamicSizingStudy.limit`).
 
-    The root of ``max(dynamic - static torque (N·m), f·m·g - min tension (N)·r)``
-    in move time, found from a geometric scan of ``[t_lo, t_hi]`` and refined
-    with :func:`scipy.optimize.brentq`. Returns ``t_lo`` if the static sizing
-    is enough over the whole range.
-
-
-    Parameters
-    ----------
-    inp : SizingInput, optional
-        Table 1 by default.
-    rotor_inertia : float
-        Per-drum inertia (kg·m²), see :func:`move_profile`.
-    t_lo, t_hi : float
-        Range of move times searched (s).
-    Raises
-    ------
-    ValueError
-        If the static sizing is not enough even for a move of ``t_hi``.
+    The root of ``max(dynamic - static torque (N·m), f·m·g - min tension (N)·r)`` in move time, found from a
+    geometric scan of ``[t_lo, t_hi]`` (s) and refined with :func:`scipy.optimize.brentq`; ``t_lo`` if the static
+    sizing is enough over the whole range. Raises ValueError if it is not enough even for a move of ``t_hi``.
     """
-    inp = inp or SizingInput()
-    rotor_inertia = non_negative("rotor_inertia", rotor_inertia, "kg m^2")
-    t_lo = positive("t_lo", t_lo, "s")
-    t_hi = real("t_hi", t_hi, lo=t_lo, lo_open=True, unit="s")
+    required = inp.min_tension_factor * inp.payload * GRAVITY
 
     def excess(tm: float) -> float:
-        ds = dynamic_sizing(inp, tm, rotor_inertia)
-        r = inp.pulley_radius
-        return max(ds.dynamic_torque - ds.static_torque, (ds.min_tension_required - ds.min_tension) * r)
+        static, _, dynamic, low = _dynamic_peaks(replace(inp, move_time=tm), rotor_inertia)
+        return max(dynamic - static, (required - low) * inp.pulley_radius)
 
     times = np.geomspace(t_lo, t_hi, 25)
     bad = [tm for tm in times if excess(tm) > 0]
@@ -363,47 +251,76 @@ def static_sizing_limit(inp: SizingInput | None = None, rotor_inertia: float = 0
 
 
 @dataclass(frozen=True)
-class DynamicSweep:
-    """:func:`dynamic_sizing` over a range of move times, with the static sizing's limit.
+class DynamicSizingStudy:
+    """Static against dynamic torque of fifth-order moves over a range of move times, with the static sizing's limit.
 
     Attributes
     ----------
     move_times : ndarray, shape (n,)
         Fifth-order move durations (s).
-    dynamic_torque, move_static_torque : ndarray, shape (n,)
-        :attr:`DynamicSizing.dynamic_torque` and :attr:`DynamicSizing.move_static_torque` at each (N·m).
     static_torque : float
-        The static sizing over the whole desired workspace (N·m).
+        The static sizing over the whole desired workspace (N·m), as :attr:`SizingResult.torque`.
+    move_static_torque : ndarray, shape (n,)
+        Peak static torque along the move only (N·m).
+    dynamic_torque : ndarray, shape (n,)
+        Peak ``|motor torque|`` along the fifth-order move, inertia included (N·m).
+    min_tension : ndarray, shape (n,)
+        Smallest per-side tension along the move, inertia included (N).
+    min_tension_required : float
+        ``f·m·g`` (N).
     limit : float
-        :func:`static_sizing_limit`: the shortest move time the static sizing covers (s).
+        The shortest move time the static sizing covers (s): the root of ``max(dynamic - static torque,
+        (f·m·g - min tension)·r)`` in move time, found from a geometric scan of 0.02 to 100 s and refined with
+        :func:`scipy.optimize.brentq` (0.02 s if the static sizing covers the whole range).
     rotor_inertia : float
         (kg·m²).
     """
 
     move_times: np.ndarray
-    dynamic_torque: np.ndarray
-    move_static_torque: np.ndarray
     static_torque: float
+    move_static_torque: np.ndarray
+    dynamic_torque: np.ndarray
+    min_tension: np.ndarray
+    min_tension_required: float
     limit: float
     rotor_inertia: float
 
+    @property
+    def dynamic_excess(self) -> np.ndarray:
+        """``dynamic_torque / static_torque - 1`` at each move time: how much more the move needs than the static
+        sizing (< 0: less)."""
+        return self.dynamic_torque / self.static_torque - 1.0
 
-def dynamic_sweep(inp: SizingInput | None, move_times: ArrayLike, rotor_inertia: float = 0.0) -> DynamicSweep:
-    """Static against dynamic torque of the move of ``inp`` for each of ``move_times``.
+    @property
+    def static_enough(self) -> np.ndarray:
+        """At each move time, whether the static sizing covers the move: the dynamic peak does not exceed the static
+        torque and no cable falls below ``f·m·g``."""
+        return (self.dynamic_torque <= self.static_torque) & (self.min_tension >= self.min_tension_required)
+
+
+def dynamic_sizing(inp: SizingInput | None = None, move_times: ArrayLike | None = None,
+                   rotor_inertia: float = 0.0) -> DynamicSizingStudy:
+    """Compare the static sizing with the torque the fifth-order move of ``inp`` really needs at each move time.
 
     Parameters
     ----------
-    inp : SizingInput or None
-        The move and workspace (None: Table 1).
-    move_times : array_like
-        Move durations (s), each > 0.
+    inp : SizingInput, optional
+        The move and workspace (Table 1 by default).
+    move_times : array_like, optional
+        Move durations (s), each > 0; default ``[inp.move_time]``.
     rotor_inertia : float
         Per-drum inertia (kg·m²), see :func:`move_profile`.
+
+    Raises
+    ------
+    ValueError
+        If the static sizing is not enough even for a move of 100 s (no :attr:`~DynamicSizingStudy.limit`).
     """
     inp = inp or SizingInput()
-    times = real_array("move_times", move_times, lo=0.0, lo_open=True, unit="s").ravel()
+    times = real_array("move_times", [inp.move_time] if move_times is None else move_times, lo=0.0, lo_open=True,
+                       unit="s").ravel()
     rotor_inertia = non_negative("rotor_inertia", rotor_inertia, "kg m^2")
-    sizings = [dynamic_sizing(inp, float(tm), rotor_inertia) for tm in times]
-    return DynamicSweep(times, np.array([s.dynamic_torque for s in sizings]),
-                        np.array([s.move_static_torque for s in sizings]), size_actuators(inp, "quintic").torque,
-                        static_sizing_limit(inp, rotor_inertia), rotor_inertia)
+    peaks = np.array([_dynamic_peaks(replace(inp, move_time=float(tm)), rotor_inertia) for tm in times])
+    return DynamicSizingStudy(times, size_actuators(inp, "quintic").torque, peaks[:, 1], peaks[:, 2], peaks[:, 3],
+                              inp.min_tension_factor * inp.payload * GRAVITY,
+                              _static_sizing_limit(inp, rotor_inertia), rotor_inertia)

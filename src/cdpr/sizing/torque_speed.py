@@ -4,7 +4,7 @@ The paper picks its motor (Table 3) by setting Table 2's requirement beside
 the gearmotor's rated figures. :class:`MotorSpec` is the gearmotor's linear
 torque–speed line at its output shaft, :func:`motor_check` places signed
 operating points (torque, speed) on it, quadrant by quadrant
-(:data:`QUADRANTS`): a drum paying cable out under the hanging payload is
+(motoring and braking): a drum paying cable out under the hanging payload is
 *braking*, and the line extended into that quadrant allows more than the
 stall torque.
 """
@@ -21,10 +21,10 @@ from .._validate import one_of, real, real_array
 from ..paper import PAPER
 from ..units import RAD_PER_S_PER_RPM
 
-__all__ = ["QUADRANTS", "MotorSpec", "MotorCheck", "motor_check"]
+__all__ = ["MotorSpec", "MotorCheck", "motor_check"]
 
-#: The quadrants of the torque–speed plane :func:`motor_check` tells apart.
-QUADRANTS = ("motoring", "braking")
+# The quadrants of the torque–speed plane motor_check tells apart.
+_QUADRANTS = ("motoring", "braking")
 
 
 @dataclass(frozen=True)
@@ -72,16 +72,6 @@ class MotorSpec:
                    f"{PAPER.value('motor.gear_ratio')}:1 gearmotor at {PAPER.value('motor.voltage'):g} V "
                    "(Table 3)")
 
-    def torque_at(self, speed: ArrayLike) -> NDArray[np.float64]:
-        """Torque available at ``speed`` (rad/s) when motoring: ``τ_s (1 - ω/ω_0)`` (N·m).
-
-        Parameters
-        ----------
-        speed : array_like
-            Speed (rad/s).
-        """
-        return self.stall_torque * (1.0 - np.asarray(speed, dtype=float) / self.free_speed)
-
     def speed_at(self, torque: ArrayLike) -> NDArray[np.float64]:
         """Speed reached under ``torque`` (N·m) when motoring: ``ω_0 (1 - τ/τ_s)`` (rad/s).
 
@@ -103,9 +93,9 @@ class MotorSpec:
         speed : array_like
             Speed (rad/s); its magnitude is used.
         quadrant : {"motoring", "braking"}
-            See :data:`QUADRANTS`.
+            ``"motoring"`` (τ·ω > 0) or ``"braking"`` (τ·ω < 0).
         """
-        one_of("quadrant", quadrant, QUADRANTS)
+        one_of("quadrant", quadrant, _QUADRANTS)
         sign = 1.0 if quadrant == "braking" else -1.0
         return np.maximum(self.stall_torque * (1.0 + sign * np.abs(np.asarray(speed, float)) / self.free_speed),
                           0.0)
@@ -160,6 +150,9 @@ class MotorCheck:
         Motoring: the speed reached under |torque|, ``ω_0 (1 - |τ|/τ_s)``
         (rad/s). Braking: ``inf``, the extended line sets no upper speed
         (the torque it allows grows with speed).
+    label : str
+        What was checked, as the command line and the sizing explorer name it (:func:`cdpr.motor_checks`); ""
+        for a bare :func:`motor_check`.
     """
 
     motor: MotorSpec
@@ -169,6 +162,7 @@ class MotorCheck:
     load: float
     torque_available: float
     speed_available: float
+    label: str = ""
 
     @property
     def ok(self) -> bool:
@@ -186,7 +180,7 @@ class MotorCheck:
         return self.speed_available / abs(self.speed) - 1.0 if self.speed != 0 else math.inf
 
 
-def motor_check(motor: MotorSpec, torque: ArrayLike, speed: ArrayLike) -> MotorCheck:
+def motor_check(motor: MotorSpec, torque: ArrayLike, speed: ArrayLike, label: str = "") -> MotorCheck:
     """Check operating points against ``motor``'s linear torque–speed line, quadrant by quadrant.
 
     Parameters
@@ -200,6 +194,8 @@ def motor_check(motor: MotorSpec, torque: ArrayLike, speed: ArrayLike) -> MotorC
         speed is counted paying out (:class:`MoveProfile`), pass
         ``(torque, -speed)``: lowering the payload is then braking. The point
         with the largest load is reported.
+    label : str
+        What is checked (:attr:`MotorCheck.label`).
 
     Returns
     -------
@@ -213,7 +209,7 @@ def motor_check(motor: MotorSpec, torque: ArrayLike, speed: ArrayLike) -> MotorC
     load = np.abs(tau) / motor.stall_torque + np.where(braking, -1.0, 1.0) * np.abs(om) / motor.free_speed
     k = np.unravel_index(np.argmax(load), load.shape)
     t_k, w_k = float(tau[k]), float(om[k])
-    quadrant = QUADRANTS[int(braking[k])]
+    quadrant = _QUADRANTS[int(braking[k])]
     w_avail = math.inf if quadrant == "braking" else float(motor.speed_at(abs(t_k)))
     return MotorCheck(motor, t_k, w_k, quadrant, float(load[k]), float(motor.available_torque(w_k, quadrant)),
-                      w_avail)
+                      w_avail, label)
