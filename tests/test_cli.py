@@ -11,6 +11,7 @@ import pytest
 
 import cdpr
 from cdpr.cli import build_parser, main
+from cdpr.sizing.dynamics import _path_check
 from cdpr.video import calibrate, frame_corners, track
 from conftest import timeout_s
 from references import CORR_RPM, CORR_TAU, PAPER_RPM, PAPER_TAU
@@ -29,7 +30,7 @@ def test_table1_defaults_match_the_api(capsys):
     assert out["speed_rpm"] == res.speed_rpm
     assert out["power_W"] == res.power
     assert out["power_hp"] == res.power_hp
-    assert out["motor_path_ok"] is cdpr.sizing.path_check(res.input, cdpr.MotorSpec.from_paper(), res.time_law,
+    assert out["motor_path_ok"] is _path_check(res.input, cdpr.MotorSpec.from_paper(), res.time_law,
                                                          "forward").ok
 
 
@@ -60,7 +61,7 @@ def test_motor_options(capsys):
     out = _json(capsys, "--stall-torque", "10", "--free-speed-rpm", "300")
     motor = cdpr.MotorSpec(10.0, 300 * cdpr.units.RAD_PER_S_PER_RPM)
     assert out["motor_corner_load"] == pytest.approx(cdpr.size_actuators().corner_check(motor, "motoring").load)
-    assert out["motor_path_load"] == pytest.approx(cdpr.sizing.path_check(None, motor, "constant", "forward").load)
+    assert out["motor_path_load"] == pytest.approx(_path_check(None, motor, "constant", "forward").load)
     assert out["motor_path_ok"] and out["motor_corner_ok"] and out["motor_rest_load"] == pytest.approx(
         cdpr.size_actuators().torque / 10.0)
 

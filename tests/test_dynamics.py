@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import cdpr
+from cdpr.sizing.dynamics import _path_check, _static_sizing_limit
 from references import CORRECTED, DEFAULT, H, W, h, r, w, worst_drop_load
 
 
@@ -45,11 +46,11 @@ def test_paper_reading_profile_goes_through_the_printed_eq8(law):
                          ids=["paper", "corrected"])
 def test_along_path_load_against_the_closed_form(inp, y0, printed):
     motor = cdpr.MotorSpec.from_paper()
-    lift, drop = (cdpr.sizing.path_check(inp, motor, direction=d) for d in ("reverse", "forward"))
+    lift, drop = (_path_check(inp, motor, direction=d) for d in ("reverse", "forward"))
     assert lift.quadrant == "motoring" and drop.quadrant == "braking"
     assert lift.load == pytest.approx(worst_drop_load(y0, printed, which=0), rel=1e-5)
     assert drop.load == pytest.approx(worst_drop_load(y0, printed, which=1), rel=1e-5)
-    assert cdpr.sizing.path_check(inp, motor).load == lift.load  # "both": the worse of the two
+    assert _path_check(inp, motor).load == lift.load  # "both": the worse of the two
     # The corner (workspace peak torque with the move's peak speed) bounds the lift from above.
     assert cdpr.size_actuators(inp).corner_check(motor, "motoring").load > lift.load
 
@@ -58,12 +59,12 @@ def test_along_path_referee_values():
     """The referee's numbers at k = 1.42 (paper placement): 0.996 with the printed eq. 8 (the paper reading)."""
     assert worst_drop_load(0.0, True) == pytest.approx(0.996, abs=5e-4)
     assert worst_drop_load(0.0, False) == pytest.approx(1.005, abs=5e-4)
-    assert cdpr.sizing.path_check().load == pytest.approx(0.996, abs=5e-4)
+    assert _path_check().load == pytest.approx(0.996, abs=5e-4)
 
 
 def test_along_path_direction_is_validated():
     with pytest.raises(ValueError, match="direction"):
-        cdpr.sizing.path_check(direction="sideways")
+        _path_check(direction="sideways")
 
 
 def test_dynamic_tension_is_newton():
@@ -87,27 +88,24 @@ def test_rotor_inertia_adds_minus_j_qddot():
 
 
 def test_long_moves_converge_to_static_and_short_ones_slacken():
-    slow = cdpr.sizing.dynamic_sizing(move_time=50.0)
-    assert slow.dynamic_torque == pytest.approx(slow.move_static_torque, rel=1e-3)
-    assert slow.static_enough
-    fast = cdpr.sizing.dynamic_sizing(move_time=0.2)
-    assert fast.min_tension < fast.min_tension_required and not fast.static_enough
+    study = cdpr.sizing.dynamic_sizing(move_times=[50.0, 0.2])
+    assert study.dynamic_torque[0] == pytest.approx(study.move_static_torque[0], rel=1e-3)
+    assert study.min_tension[1] < study.min_tension_required
+    assert study.static_enough.tolist() == [True, False]
 
 
 def test_static_sizing_limit_is_the_slack_time_of_the_vertical_drop():
-    t_ok = cdpr.sizing.static_sizing_limit()
+    t_ok = cdpr.sizing.dynamic_sizing().limit
     # Quintic drop of 0.2 m: the peak downward acceleration 10/sqrt(3)·0.2/T² must leave f·g of the weight.
     assert 0.3 < t_ok < 0.4
-    assert cdpr.sizing.dynamic_sizing(move_time=t_ok * 1.01).static_enough
-    assert not cdpr.sizing.dynamic_sizing(move_time=t_ok * 0.99).static_enough
+    assert cdpr.sizing.dynamic_sizing(move_times=[t_ok * 1.01, t_ok * 0.99]).static_enough.tolist() == [True, False]
 
 
 def test_horizontal_move_at_the_top_needs_more_than_static_when_fast():
     top = replace(DEFAULT, x_initial=0.35, x_final=0.55, y_initial=0.3, y_final=0.3)
-    fast = cdpr.sizing.dynamic_sizing(top, move_time=0.5)
-    assert fast.dynamic_torque > fast.static_torque
-    t_ok = cdpr.sizing.static_sizing_limit(top)
-    assert cdpr.sizing.dynamic_sizing(top, move_time=t_ok * 1.01).static_enough
+    fast = cdpr.sizing.dynamic_sizing(top, [0.5])
+    assert fast.dynamic_torque[0] > fast.static_torque and fast.dynamic_excess[0] > 0
+    assert cdpr.sizing.dynamic_sizing(top, [fast.limit * 1.01]).static_enough.all()
 
 
 def test_invalid_rotor_inertia():
@@ -115,14 +113,21 @@ def test_invalid_rotor_inertia():
         cdpr.sizing.move_profile(rotor_inertia=-1.0)
 
 
-def test_dynamic_sweep_collects_dynamic_sizing_and_the_limit():
+def test_dynamic_sizing_collects_the_peaks_of_each_move_time_and_the_limit():
     inp = cdpr.SizingInput()
-    sweep = cdpr.sizing.dynamic_sweep(inp, [0.5, 2.0], 1e-3)
+    study = cdpr.sizing.dynamic_sizing(inp, [0.5, 2.0], 1e-3)
     for k, tm in enumerate((0.5, 2.0)):
-        ds = cdpr.sizing.dynamic_sizing(inp, tm, 1e-3)
-        assert sweep.dynamic_torque[k] == ds.dynamic_torque and sweep.move_static_torque[k] == ds.move_static_torque
-    assert sweep.static_torque == cdpr.size_actuators(inp).torque
-    assert sweep.limit == cdpr.sizing.static_sizing_limit(inp, 1e-3)
+        prof = cdpr.sizing.move_profile(replace(inp, move_time=tm), "quintic", 1e-3)
+        assert study.dynamic_torque[k] == np.abs(prof.torque).max()
+        assert study.move_static_torque[k] == prof.static_tension.max() * inp.pulley_radius
+    assert study.static_torque == cdpr.size_actuators(inp).torque
+    assert study.limit == _static_sizing_limit(inp, 1e-3)
+    assert study.min_tension_required == pytest.approx(inp.min_tension_factor * inp.payload * 9.81)
+
+
+def test_static_sizing_limit_raises_when_even_the_longest_move_is_too_fast():
+    with pytest.raises(ValueError, match="t_hi"):
+        _static_sizing_limit(cdpr.SizingInput(), t_lo=0.01, t_hi=0.05)
 
 
 def test_table3_verdicts_along_the_path_and_at_the_corner():
@@ -132,8 +137,8 @@ def test_table3_verdicts_along_the_path_and_at_the_corner():
     motor = cdpr.MotorSpec.from_paper()
     for law in ("constant", "quintic"):
         for direction in ("forward", "reverse"):
-            assert cdpr.sizing.path_check(DEFAULT, motor, law, direction).ok
-            assert not cdpr.sizing.path_check(CORRECTED, motor, law, direction).ok
+            assert _path_check(DEFAULT, motor, law, direction).ok
+            assert not _path_check(CORRECTED, motor, law, direction).ok
     assert not cdpr.size_actuators(DEFAULT).corner_check(motor, "motoring").ok
     assert 1.3741 / 1.42 + 16.7119 / 150 > 1 > 1.3741 / 1.42 - 16.7119 / 150
 
@@ -146,8 +151,10 @@ def test_motor_checks_gathers_the_four_conventions_by_hand():
     chk = cdpr.motor_checks(res, motor)
     prof = cdpr.sizing.move_profile(res.input, "constant")
     tau, om = abs(prof.torque) / motor.stall_torque, abs(prof.speed) / motor.free_speed
-    assert (chk.path.load, chk.reverse.load) == (pytest.approx((tau - om).max()), pytest.approx((tau + om).max()))
-    assert chk.path.quadrant == "braking" and chk.reverse.quadrant == "motoring"
-    assert chk.corner.load == pytest.approx(res.torque / motor.stall_torque + res.speed / motor.free_speed)
-    assert chk.rest == pytest.approx(res.torque / motor.stall_torque) and chk.rest_ok is (chk.rest <= 1.0)
-    assert set(cdpr.sizing.MotorChecks.LABELS) == {"path", "reverse", "corner", "rest"}
+    assert (chk["path"].load, chk["reverse"].load) == (pytest.approx((tau - om).max()),
+                                                       pytest.approx((tau + om).max()))
+    assert chk["path"].quadrant == "braking" and chk["reverse"].quadrant == "motoring"
+    assert chk["corner"].load == pytest.approx(res.torque / motor.stall_torque + res.speed / motor.free_speed)
+    assert chk["rest"].load == pytest.approx(res.torque / motor.stall_torque) and chk["rest"].speed == 0.0
+    assert list(chk) == ["path", "reverse", "corner", "rest"]
+    assert all(c.label for c in chk.values()) and len({c.label for c in chk.values()}) == 4

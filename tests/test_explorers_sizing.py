@@ -20,6 +20,7 @@ from explorer_checks import (
 
 import cdpr
 from cdpr.explorers import SizingApp
+from cdpr.sizing.dynamics import _path_check
 
 
 @pytest.fixture(scope="module")
@@ -90,7 +91,7 @@ def test_changing_payload_time_law_and_motor_updates(app):
     assert _shown(app, "cdpr-speed")[0] == res.speed
     motor = cdpr.MotorSpec(5.0, app.free_speed_rpm.value * cdpr.units.RAD_PER_S_PER_RPM)
     assert _shown(app, "cdpr-corner-load")[0] == pytest.approx(res.corner_check(motor, "motoring").load)
-    path = cdpr.sizing.path_check(inp, motor, "quintic", "forward")
+    path = _path_check(inp, motor, "quintic", "forward")
     assert _shown(app, "cdpr-path-load")[0] == pytest.approx(path.load)
     app.rotor_inertia.value = 0.01
     prof = cdpr.sizing.move_profile(inp, "quintic", 0.01, n=161)

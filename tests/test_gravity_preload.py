@@ -8,6 +8,7 @@ import pytest
 
 import cdpr
 from cdpr.motion import budget
+from cdpr.sizing.dynamics import _path_check
 from references import CORR_TAU
 
 ROBOT = cdpr.table1_robot()
@@ -84,7 +85,7 @@ def test_braking_past_stall_needs_more_than_the_stall_current():
     = k i through the stall point (5 A at 1.42 N·m) that takes 5 (1 + |ω|/ω_0) A > 5 A; the corrected reading's
     hand static torque (references.CORR_TAU, above the stall torque) needs more than 5 A just to hold."""
     motor, datasheet = cdpr.MotorSpec.from_paper(), cdpr.identification.MotorParams.from_datasheet()
-    drop = cdpr.sizing.path_check(cdpr.SizingInput(), motor, "constant", "forward")
+    drop = _path_check(cdpr.SizingInput(), motor, "constant", "forward")
     assert drop.quadrant == "braking"
     omega_0 = 150 * 2 * math.pi / 60
     assert drop.torque_available == pytest.approx(1.42 * (1 + abs(drop.speed) / omega_0), rel=1e-9)

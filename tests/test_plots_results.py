@@ -5,14 +5,13 @@ from it, both by hand."""
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 
 import numpy as np
 import pytest
 
 import cdpr
 from cdpr import plots
-from references import DEFAULT, PAPER_TAU, assert_units
+from references import PAPER_TAU, assert_units
 
 pytestmark = pytest.mark.usefixtures("close_figures")
 
@@ -114,10 +113,10 @@ def test_plot_stretch_map_draws_the_magnitude_and_the_arrows(robot, moves):
 
 
 def test_plot_design_study_draws_the_torque_and_the_feasible_share():
-    sweep = cdpr.sizing.design_sweep(dimension_factors=[1.2, 1.42, 2.0], min_tension_factors=[0.0, 0.1, 0.3], n=11)
+    sweep = cdpr.sizing.design_study(dimension_factors=[1.2, 1.42, 2.0], min_tension_factors=[0.0, 0.1, 0.3], n=11)
     optimum = cdpr.sizing.optimal_dimension_factor(torque_limit=1.42)
-    fs = np.array([0.1, 0.2])
-    boundary = fs, np.array([cdpr.sizing.feasibility_boundary(replace(DEFAULT, min_tension_factor=f)) for f in fs])
+    fs = sweep.min_tension_factors
+    boundary = fs, sweep.feasibility_boundary
     axs = plots.plot_design_study(sweep, [optimum], torque_limit=1.42, paper_factor=1.42, boundary=boundary)
     fig = axs.flat[0].figure
     ax_t, ax_s = axs.flat

@@ -70,7 +70,7 @@ def test_sizing_figure_is_a_sizing_plots_figure():
 
 
 def test_plot_static_vs_dynamic_draws_the_sweep_and_the_static_sizing():
-    sweep = cdpr.sizing.dynamic_sweep(None, [0.2, 1.0, 2.0])
+    sweep = cdpr.sizing.dynamic_sizing(None, [0.2, 1.0, 2.0])
     ax = plots.plot_static_vs_dynamic({"drop": sweep})
     assert_units(ax.get_xlabel(), "s")
     assert_units(ax.get_ylabel(), "N m")

@@ -102,8 +102,10 @@ def test_stall_share_and_dynamic_excess_by_hand():
     motor = cdpr.MotorSpec(2.0, 10.0)
     assert motor.stall_share(-0.5) == 0.25
     np.testing.assert_allclose(motor.stall_share([1.0, 3.0]), [0.5, 1.5])
-    ds = cdpr.sizing.DynamicSizing(1.0, 2.0, 1.5, 2.5, 3.0, 1.0, 0.0)
-    assert ds.dynamic_excess == pytest.approx(0.25)
+    ds = cdpr.sizing.DynamicSizingStudy(np.array([1.0, 2.0]), 2.0, np.array([1.5, 1.5]), np.array([2.5, 1.8]),
+                                        np.array([3.0, 0.5]), 1.0, 0.3, 0.0)
+    np.testing.assert_allclose(ds.dynamic_excess, [0.25, -0.1])
+    assert ds.static_enough.tolist() == [False, False]
 
 
 def test_stall_shortfall_percent_by_hand():

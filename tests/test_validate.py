@@ -110,7 +110,7 @@ def test_real_array_checks_every_element():
 #: Records the package builds from its own computations (results, not inputs): their fields are not checked
 #: (some hold ``inf`` on purpose, e.g. a settling time "not settled").
 RECORDS = {
-    "Workspace", "StretchMap", "SizingResult", "MotorCheck", "MotorChecks", "DynamicSizing", "DynamicSweep", "Reading",
+    "Workspace", "StretchMap", "SizingResult", "MotorCheck", "DynamicSizingStudy", "Reading", "DesignStudy",
     "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult", "TuningResult",
     "PatternSignal", "PatternStudy", "SyncResult", "LoopStudy", "UnitSystemStudy",
     "MethodStepsResult", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
@@ -176,14 +176,8 @@ VALID = {
     "SizingInput": lambda: {"y_initial": 0.25},  # Table 1's 0.3 is the bound: np.float32(0.3) lies above it
     "MotorSpec": lambda: {"stall_torque": 1.42, "free_speed": 15.7},
     "move_profile": lambda: {"n": 5},
-    "dynamic_sizing": lambda: {"move_time": 1.0},
-    "dynamic_sweep": lambda: {"inp": None, "move_times": [1.0]},
-    "required_torque": lambda: {"inp": cdpr.SizingInput(), "dimension_factor": 1.42},
-    "min_side_tension": lambda: {"inp": cdpr.SizingInput(), "dimension_factor": 1.42},
-    "feasible_share": lambda: {"inp": cdpr.SizingInput(), "dimension_factor": 1.42, "min_tension_factor": 0.1,
-                               "n": 3},
-    "design_sweep": lambda: {"dimension_factors": [1.5], "min_tension_factors": [0.1], "payloads": [1.0], "n": 3},
-    "torque_boundary": lambda: {"torque_limit": 1.0},
+    "dynamic_sizing": lambda: {"move_times": [1.0]},
+    "design_study": lambda: {"dimension_factors": [1.5], "min_tension_factors": [0.1], "payloads": [1.0], "n": 3},
     "optimal_dimension_factor": lambda: {"torque_limit": 1.0},
     "StepData": lambda: {"experiment": np.array([1]), "time": np.zeros(1), "pwm_percent": np.zeros(1),
                          "counts": np.zeros(1, dtype=np.int64), "encoder_ppr": 4480, "dt": 0.01,
