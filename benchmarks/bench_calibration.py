@@ -117,12 +117,12 @@ def _calibration(robot: cdpr.Robot, camera: Camera, video: cdpr.video.SyntheticV
         for pix in typed:
             rows["typed, no lens"].append(_error(calibrate(pix, corners, (1920, 1080)), grid, truth))
             rows["typed, true lens"].append(_error(calibrate(pix, corners, (1920, 1080), true_lens), grid, truth))
-            rows["snapped, no lens"].append(_error(calibrate_on_frame(image, pix, corners, "none").calibration, grid,
+            rows["snapped, no lens"].append(_error(calibrate_on_frame(image, pix, corners, "none"), grid,
                                                    truth))
             fc = calibrate_on_frame(image, pix, corners)
-            rows["snapped, --lens auto"].append(_error(fc.calibration, grid, truth))
-            snap_px.append(np.hypot(*(fc.calibration.pixels - video.pixels).T))
-            lens_k1.append(fc.calibration.lens.k1 if fc.calibration.lens is not None else math.nan)
+            rows["snapped, --lens auto"].append(_error(fc, grid, truth))
+            snap_px.append(np.hypot(*(fc.pixels - video.pixels).T))
+            lens_k1.append(fc.lens.k1 if fc.lens is not None else math.nan)
         print(f"   {name}:")
         for label, errs in rows.items():
             e = np.array(errs)
@@ -153,7 +153,7 @@ def _tracked(robot: cdpr.Robot, camera: Camera, move: cdpr.motion.MoveResult, fo
         with cdpr.video.VideoReader(path) as reader:
             first = reader.first_frame
         fc = calibrate_on_frame(first, typed, frame_corners(robot))
-        tracked = track(path, fc.calibration, video.marker_color)
+        tracked = track(path, fc, video.marker_color)
         err = VideoMeasurement.of(video, tracked)
         good = err.rms <= RMS_TARGET and err.worst <= WORST_TARGET
         ok_all &= good
@@ -161,7 +161,7 @@ def _tracked(robot: cdpr.Robot, camera: Camera, move: cdpr.motion.MoveResult, fo
               f"{int(tracked.found.sum())} frames ({tracked.n_lost} lost): {'ok' if good else 'MISSED'}; "
               f"{fc.lens_message}")
         for px in (1.0, 0.2):
-            print(f"     ±{px:g} px on each point: {deviation_uncertainty(tracked, fc.calibration, px)}")
+            print(f"     ±{px:g} px on each point: {deviation_uncertainty(tracked, fc, px)}")
     return ok_all
 
 

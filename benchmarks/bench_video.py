@@ -129,7 +129,7 @@ def _phone(tmp: Path, robot, loaded) -> None:
             first = reader.first_frame
         made = calibrate_on_frame(first, typed_corners(video.pixels), frame_corners(robot), lens="auto", snap=True)
         t0 = time.perf_counter()
-        tracked = track(video.path, made.calibration, video.marker_color)
+        tracked = track(video.path, made, video.marker_color)
         print("phone, " + _verdict(f"{name}, typed ±1.5 px, auto", video, tracked,
                                    video.t.size / (time.perf_counter() - t0)) + f"; {made.lens_message}")
 

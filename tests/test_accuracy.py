@@ -35,9 +35,11 @@ def test_tracked_paper_moves_within_half_a_millimetre(tmp_path, robot, simulated
 
 def test_error_study_grows_as_the_resolution_drops(robot, simulated_moves):
     study = error_study("height", [270, 1080], robot, simulated_moves["horizontal"], Camera(fps=5), duration=1.5)
-    assert study.unit == "px" and study.values.tolist() == [270, 1080]
+    assert list(study.settings) == ["height"] and study.settings["height"] == (270.0, 1080.0)
     assert study.pixel[0] == pytest.approx(4 * study.pixel[1], rel=0.01)  # a pixel 4 × wider at a 4 × lower height
     assert study.rms[0] > study.rms[1]
+    assert study.draws == 1 and study.pixel_error == 0.0 and np.all(study.deviation_sd == 0.0)
+    assert study.deviation.shape == study.end.shape == (2,) and np.all(study.deviation >= 0)
     with pytest.raises(ValueError, match="parameter must be one of"):
         error_study("zoom", [1], robot, simulated_moves["horizontal"])
 
@@ -102,7 +104,7 @@ def test_deviation_uncertainty_refusals(robot):
 
 
 def test_filmed_error_against_a_hand_computed_path(simulated_moves):
-    from cdpr.video import filmed_error
+    from cdpr.video.accuracy import _filmed_error as filmed_error
 
     move = simulated_moves["vertical"]  # straight up, from start to end (x constant)
     (x0, y0), (_, y1) = move.start, move.end
@@ -154,22 +156,23 @@ def budget(tmp_path_factory, robot, simulated_moves):
 
 
 def test_budget_rows_against_the_truth(budget, robot, simulated_moves):
-    from cdpr.video import TypedPoints, filmed_error
+    from cdpr.video import TypedPoints
 
     m, b = budget
     # the rows the docstring promises, written out here: five calibrations on the mp4v video, then the
     # compression's own floor and a person's calibration on the H.264 one
     rows = [("exact", "true"), ("typed", "true"), ("typed, snapped", "true"), ("typed, snapped", "none"),
             ("typed, snapped", "estimated"), ("exact", "true"), ("typed, snapped", "estimated")]
-    assert list(zip(b.corners, b.lens, strict=True)) == rows
-    assert b.codecs == ("mp4v", "H.264 crf 23") and b.draws == 3 and b.pixel_error == 1.0
+    assert list(b.settings) == ["corners", "lens", "codec"]
+    assert list(zip(b.settings["corners"], b.settings["lens"], strict=True)) == rows
+    assert b.settings["codec"] == ("mp4v",) * 5 + ("H.264 crf 23",) * 2 and b.draws == 3 and b.pixel_error == 1.0
     # row (a), by hand: the renderer's exact corners and lens are what measure_move tracked with
-    floor = b.index("exact", "true")
+    floor = b.index(corners="exact", lens="true", codec="mp4v")
     assert b.deviation_sd[floor] == 0.0
     assert (b.rms[floor], b.worst[floor]) == pytest.approx((m.rms, m.worst), rel=1e-9)
-    assert b.deviation[floor] == pytest.approx(filmed_error(m.tracked.x, m.tracked.y, simulated_moves["vertical"])
-                                               .deviation, rel=1e-9)
-    assert b.truth == filmed_error(m.video.x, m.video.y, simulated_moves["vertical"])
+    assert b.deviation[floor] == pytest.approx(m.filmed_error.deviation, rel=1e-9)
+    assert b.end[floor] == pytest.approx(m.filmed_error.end, rel=1e-9)
+    assert b.truth == m.true_error
     # row (b), from the renderer's truth by OpenCV alone: the same three draws of typed corners, the true lens
     found = m.tracked.found
     errors = []
@@ -178,25 +181,29 @@ def test_budget_rows_against_the_truth(budget, robot, simulated_moves):
         xy = _opencv_frame_points(m.tracked.u[found], m.tracked.v[found], typed, frame_corners(robot),
                                   m.video.camera.lens(robot))
         errors.append(np.hypot(xy[:, 0] - m.video.x[found], xy[:, 1] - m.video.y[found]))
-    typed_row = b.index("typed", "true")
+    typed_row = b.index(corners="typed", lens="true")
     assert b.rms[typed_row] == pytest.approx(np.sqrt(np.mean(np.concatenate(errors) ** 2)), rel=1e-4)
     assert b.worst[typed_row] == pytest.approx(max(e.max() for e in errors), rel=1e-4)
 
 
 def test_budget_snapping_and_the_lens(budget):
     _, b = budget
-    pixel = b.pixel  # about 1.65 mm at 960 × 540
-    typed, snapped = b.index("typed", "true"), b.index("typed, snapped", "true")
+    pixel = b.pixel[0]  # about 1.65 mm at 960 × 540
+    assert np.all(b.pixel == pixel)  # one camera for every row
+    typed, snapped = b.index(corners="typed", lens="true"), b.index(corners="typed, snapped", lens="true")
     # whole pixels up to 1.5 px off cost about a pixel; snapped, the corners land on their marks' sub-pixel centres,
     # the same whichever whole pixel was typed, and the error is the tracking's own (within a third of a pixel)
     assert b.rms[typed] > 0.5 * pixel and b.deviation_sd[typed] > 0
     assert b.deviation_sd[snapped] == pytest.approx(0.0, abs=1e-9)
-    floor = b.index("exact", "true")
-    for row in (snapped, b.index("typed, snapped", "estimated"), b.index("exact", "true", "H.264 crf 23"),
-                b.index("typed, snapped", "estimated", "H.264 crf 23")):
+    floor = b.index(corners="exact", lens="true", codec="mp4v")
+    for row in (snapped, b.index(corners="typed, snapped", lens="estimated"),
+                b.index(corners="exact", lens="true", codec="H.264 crf 23"),
+                b.index(corners="typed, snapped", lens="estimated", codec="H.264 crf 23")):
         assert b.rms[row] <= b.rms[floor] + pixel / 3 and b.worst[row] <= b.worst[floor] + pixel / 3, row
-    with pytest.raises(ValueError, match="no row with corners 'typed', lens 'estimated' and codec 'mp4v'"):
-        b.index("typed", "estimated")
+    with pytest.raises(ValueError, match="no row with {'corners': 'typed', 'lens': 'estimated'}"):
+        b.index(corners="typed", lens="estimated")
+    with pytest.raises(ValueError, match="the settings are"):
+        b.index(zoom=2)
 
 
 def test_calibration_study_refusals(budget, simulated_moves):

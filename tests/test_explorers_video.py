@@ -1,6 +1,6 @@
 """Tests of ``cdpr.explorers.video_app``, driving the widgets directly (a click is the ipyevents event dict the page
 sends): an opened video shows its own first frame and is not tracked until asked; clicks place, re-place and drag
-the points, which snap as :func:`cdpr.video.snap_points` does; "Track" gives :func:`cdpr.video.track`'s path for
+the points, which snap as :func:`cdpr.video.calibrate_on_frame` does; "Track" gives :func:`cdpr.video.track`'s path for
 the same calibration; an error clears the numbers and greys the figure until it is fixed."""
 
 from __future__ import annotations
@@ -67,7 +67,7 @@ def _placed(app: VideoApp, video) -> np.ndarray:
 def _reference(video, clicked: np.ndarray, colour: str):
     """The package's path for the explorer's calibration: the clicks snapped, the lens estimated (as the CLI)."""
     done = calibrate_on_frame(_first(video), clicked, frame_corners(video.robot), "auto")
-    return np.array([s.position for s in done.snapped]), track(video.path, done.calibration, colour)
+    return np.array([s.position for s in done.snapped]), track(video.path, done, colour)
 
 
 def test_sample_is_tracked_and_labelled(app):

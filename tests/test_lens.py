@@ -16,16 +16,8 @@ import numpy as np
 import pytest
 from video_frames import CORNER_K1, corner_k1, first_frame, h264
 
-from cdpr.video import (
-    Lens,
-    calibrate,
-    frame_corners,
-    lens_from_checkerboard,
-    read_lens,
-    resolve_lens,
-    write_lens,
-)
-from cdpr.video.lens import _default_lens, _estimate_lens, _LensEstimate
+from cdpr.video import Lens, calibrate, frame_corners
+from cdpr.video.lens import _default_lens, _estimate_lens, _LensEstimate, _resolve_lens
 
 K1_TOLERANCE = 0.005  # the estimated distortion at the image's corners, as a fraction of the radius (0.5 %)
 
@@ -71,7 +63,7 @@ def test_no_straight_edges_means_no_lens_and_a_line_saying_so(frames):
     blank = np.full((540, 960, 3), 128, np.uint8)
     est = _estimate_lens(blank, video.pixels)
     assert est.lens is None and "straight edges were not found" in est.message and "\n" not in est.message
-    lens, line = resolve_lens("auto", blank, video.pixels)
+    lens, line = _resolve_lens("auto", blank, video.pixels)
     assert lens is None and line == est.message
 
 
@@ -102,7 +94,7 @@ def _board_clip(path, lens, size=(640, 480), poses=((18, 0), (-18, 8), (0, -20),
 
 def test_checkerboard_clip_recovers_the_lens(tmp_path):
     true = Lens(600.0, (320.0, 240.0), CORNER_K1 / (400.0 / 600.0) ** 2)  # 6 % at the corners (half diagonal 400)
-    lens = lens_from_checkerboard(_board_clip(tmp_path / "board.avi", true))
+    lens = Lens.from_checkerboard(_board_clip(tmp_path / "board.avi", true))
     assert lens.centre == (320.0, 240.0)
     assert lens.k1 * (400.0 / lens.focal) ** 2 == pytest.approx(CORNER_K1, abs=K1_TOLERANCE)
     assert lens.focal == pytest.approx(600.0, rel=0.05)
@@ -111,39 +103,39 @@ def test_checkerboard_clip_recovers_the_lens(tmp_path):
 def test_a_clip_without_a_checkerboard_is_refused(tmp_path, small_video):
     with pytest.raises(ValueError, match=r"^no checkerboard of 9 × 6 inner corners found in small.mp4 \(16 frames "
                                          r"read\); film one, or use --lens auto$"):
-        lens_from_checkerboard(small_video.path)
+        Lens.from_checkerboard(small_video.path)
 
 
 def test_camera_json_round_trip_and_opencv_form(tmp_path):
     lens = Lens(1234.5, (960.5, 539.0), -0.071)
-    assert read_lens(write_lens(lens, tmp_path / "camera.json")) == lens
+    assert Lens.read(lens.write(tmp_path / "camera.json")) == lens
     cv_form = {"camera_matrix": [[1000.0, 0, 640], [0, 1002.0, 360], [0, 0, 1]], "dist_coeffs": [-0.2, 0.05, 0, 0, 0]}
     (tmp_path / "opencv.json").write_text(json.dumps(cv_form))
-    assert read_lens(tmp_path / "opencv.json") == Lens(1001.0, (640.0, 360.0), -0.2)
+    assert Lens.read(tmp_path / "opencv.json") == Lens(1001.0, (640.0, 360.0), -0.2)
     (tmp_path / "bad.json").write_text("{focal: 3")
     with pytest.raises(ValueError, match=r"bad.json is not JSON"):
-        read_lens(tmp_path / "bad.json")
+        Lens.read(tmp_path / "bad.json")
     (tmp_path / "other.json").write_text('{"f": 3}')
     with pytest.raises(ValueError, match=r"no 'focal' nor 'camera_matrix' key"):
-        read_lens(tmp_path / "other.json")
+        Lens.read(tmp_path / "other.json")
     with pytest.raises(ValueError, match=r"missing.json: no such file"):
-        read_lens(tmp_path / "missing.json")
+        Lens.read(tmp_path / "missing.json")
 
 
 def test_lens_specs(tmp_path):
     image = np.zeros((540, 960, 3), np.uint8)
     corners = [[100, 400], [800, 400], [800, 100], [100, 100]]
-    assert resolve_lens("none", image, corners) == (None, "lens: none (no distortion correction)")
-    lens, line = resolve_lens("-0.06", image, corners)
+    assert _resolve_lens("none", image, corners) == (None, "lens: none (no distortion correction)")
+    lens, line = _resolve_lens("-0.06", image, corners)
     assert lens == _default_lens((960, 540), -0.06)
     assert line == "lens: k1 = -0.060 typed (the distortion at the image's corners)"
-    path = write_lens(Lens(900.0, (480.0, 270.0), -0.1), tmp_path / "camera.json")
-    lens, line = resolve_lens(str(path), image, corners)
+    path = Lens(900.0, (480.0, 270.0), -0.1).write(tmp_path / "camera.json")
+    lens, line = _resolve_lens(str(path), image, corners)
     assert lens == Lens(900.0, (480.0, 270.0), -0.1) and line.endswith("from camera.json")
     with pytest.raises(ValueError, match=r"^--lens must be auto, none, a number K1 .* got 'fisheye'$"):
-        resolve_lens("fisheye", image, corners)
+        _resolve_lens("fisheye", image, corners)
     with pytest.raises(ValueError, match=r"^--lens K1 must be a number in \[-0.5, 0.5\]"):
-        resolve_lens("0.9", image, corners)
+        _resolve_lens("0.9", image, corners)
 
 
 def test_calibrate_on_frame_from_whole_pixels_a_pixel_and_a_half_off(frames, robot):
@@ -153,13 +145,13 @@ def test_calibrate_on_frame_from_whole_pixels_a_pixel_and_a_half_off(frames, rob
     typed = np.round(video.pixels + np.random.default_rng(4).uniform(-1.5, 1.5, (4, 2)))
     fc = calibrate_on_frame(images["h264"], typed, frame_corners(robot))
     assert [p.kind for p in fc.snapped] == ["corner", "corner", "disc", "disc"]
-    assert fc.calibration.lens is not None and fc.lens_message.startswith("lens: k1 = ")
-    assert np.hypot(*(fc.calibration.pixels - video.pixels).T).max() <= 0.4  # as tests/test_marks.py
+    assert fc.lens is not None and fc.lens_message.startswith("lens: k1 = ")
+    assert np.hypot(*(fc.pixels - video.pixels).T).max() <= 0.4  # as tests/test_marks.py
     plain = calibrate_on_frame(images["h264"], typed, frame_corners(robot), "none", snap=False)
-    assert plain.calibration.lens is None and plain.calibration.pixels.tolist() == typed.tolist()
+    assert plain.lens is None and plain.pixels.tolist() == typed.tolist()
     assert all(p.kind == "none" and p.message == "" for p in plain.snapped)
     # a lens known otherwise (a synthetic video's own) is used as given, not resolved
     given = Lens(1200.0, (480.0, 270.0), -0.04)
     known = calibrate_on_frame(images["h264"], typed, frame_corners(robot), given, snap=False)
-    assert known.calibration.lens is given and known.lens_message.startswith("lens: k1 = -0.040, focal 1200 px")
-    assert np.allclose(known.calibration.matrix, calibrate(typed, frame_corners(robot), (960, 540), given).matrix)
+    assert known.lens is given and known.lens_message.startswith("lens: k1 = -0.040, focal 1200 px")
+    assert np.allclose(known.matrix, calibrate(typed, frame_corners(robot), (960, 540), given).matrix)

@@ -12,9 +12,10 @@ import numpy as np
 import pytest
 from video_frames import first_frame, h264, supersampled
 
-from cdpr.video import calibrate, frame_corners, snap_points
+from cdpr.video import calibrate, frame_corners
 from cdpr.video.lens import _estimate_lens
 from cdpr.video.marks import _SNAP_RADIUS, _recentre_discs, _snap_point
+from cdpr.video.marks import _snap_points as snap_points
 
 CLICKS = 3  # per mark and frame, each up to 3 px off
 CORNER_TOLERANCE = 0.4  # px, for the frame's corners in a compressed 960 × 540 frame

@@ -42,9 +42,9 @@ def test_a_phone_video_measured_as_a_person_does(tmp_path, robot, simulated_move
     with VideoReader(video.path) as reader:
         first = reader.first_frame
     made = calibrate_on_frame(first, typed, frame_corners(robot), lens="auto", snap=True)
-    lens = made.calibration.lens
+    lens = made.lens
     assert lens is not None and lens.k1 == pytest.approx(CORNER_K1, abs=0.005), made.lens_message
-    tracked = track(video.path, made.calibration, video.marker_color)
+    tracked = track(video.path, made, video.marker_color)
 
     quality = np.array(tracked.quality)
     hidden = video.hidden > 0.5

@@ -23,7 +23,6 @@ from cdpr.video import (
     marker_color_at,
     render_move,
     track,
-    write_csv,
 )
 from references import VIDEO_RMS_MAX, VIDEO_WORST_MAX
 
@@ -156,17 +155,18 @@ def test_csv_is_written_whole_or_not_at_all(tmp_path, small_video, monkeypatch):
 
     monkeypatch.setattr("cdpr.video.tracking.os.replace", fail)
     with pytest.raises(OSError, match="disk full"):
-        write_csv(tracked, out)
+        tracked.csv(out)
     assert out.read_text() == "old\n" and sorted(p.name for p in tmp_path.iterdir()) == ["path.csv"]
     monkeypatch.undo()
-    write_csv(tracked, out)
+    text = tracked.csv(out)
     lines = out.read_text().splitlines()
+    assert text == out.read_text() == tracked.csv()
     notes, rows = [ln for ln in lines if ln.startswith("#")], [ln for ln in lines if not ln.startswith("#")]
     assert lines[:len(notes)] == notes and len(notes) == 5  # the four calibration points and the lens, first
     assert rows[0] == "time_s,x_m,y_m,u_px,v_px,quality,reason" and len(rows) == 1 + tracked.n_frames
     assert float(rows[3].split(",")[1]) == pytest.approx(tracked.x[2], abs=1e-6)
     with pytest.raises(ValueError, match="out: the folder .* does not exist"):
-        write_csv(tracked, tmp_path / "nowhere" / "path.csv")
+        tracked.csv(tmp_path / "nowhere" / "path.csv")
 
 
 # --- the test scenes of the gates (no false locks): labelled synthetic videos with their truth -----------------------

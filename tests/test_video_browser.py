@@ -158,7 +158,7 @@ def test_video_click_calibrate_track(page, tmp_path):
     np.testing.assert_allclose(snapped, [s.position for s in done.snapped], atol=1e-9)
     with VideoReader(video.path) as reader:
         assert colour == marker_color_at(reader.first_frame, round(mu), round(mv))
-    ref = track(video.path, done.calibration, colour)
+    ref = track(video.path, done, colour)
     pg.locator(".cdpr-track").click()
     expected = 1e3 * ref.max_deviation
     assert page.settled("max-deviation", expected) == pytest.approx(expected, rel=1e-9)

@@ -19,9 +19,9 @@ then the right and the left pulley (:func:`cdpr.video.frame_corners`; the
 frame is the Table 1 robot's unless ``--frame-size`` says otherwise); each
 ``--extra-point`` adds a point of known frame coordinates (m), and more than
 four points are solved in the least-squares sense. Every point is snapped to
-the sub-pixel centre of the mark under it (:func:`cdpr.video.snap_points`)
-unless ``--no-snap``; the lens is estimated from the frame's straight
-profiles (``--lens auto``, the default; :func:`cdpr.video.resolve_lens`).
+the sub-pixel centre of the mark under it unless ``--no-snap``; the lens
+is estimated from the frame's straight profiles (``--lens auto``, the
+default; :func:`cdpr.video.calibrate_on_frame`).
 ``track VIDEO --first-frame frame.png`` writes the first frame with a pixel
 grid (to read the points off) and exits. It writes the CSV atomically (the
 calibration's points and residuals in its ``#`` header lines), prints
@@ -60,7 +60,7 @@ from .video.accuracy import deviation_uncertainty
 from .video.calibration import PlaneCalibration
 from .video.lens import calibrate_on_frame
 from .video.overlay import write_first_frame, write_overlay
-from .video.tracking import TrackedPath, VideoReader, track, write_csv
+from .video.tracking import TrackedPath, VideoReader, track
 
 __all__ = ["main", "build_parser", "format_result"]
 
@@ -268,7 +268,7 @@ def _calibration(args: argparse.Namespace) -> PlaneCalibration:
         elif s.message:
             print(f"cdpr track: {s.message}", file=sys.stderr)
     print(f"cdpr track: {done.lens_message}", file=sys.stderr)
-    cal = done.calibration
+    cal = done
     for k, (r_px, r_m) in enumerate(zip(cal.residuals_px, cal.residuals_m, strict=True), start=1):
         print(f"cdpr track: point {k} residual {r_px:.2f} px, {m_to_mm(r_m):.2f} mm", file=sys.stderr)
     return cal
@@ -290,7 +290,7 @@ def _track(args: argparse.Namespace) -> int:
             raise ValueError(f"--out: the folder of {args.out!r} does not exist; create it or give another path")
         cal = _calibration(args)
         path = track(args.video, cal, args.marker_color, progress=_progress())
-        write_csv(path, args.out)
+        path.csv(args.out)
         if args.overlay is not None:
             write_overlay(args.video, path, args.overlay)
     except ValueError as err:

@@ -61,7 +61,6 @@ from cdpr.video import (
     TrackedPath,
     VideoReader,
     calibrate_on_frame,
-    csv_text,
     detect_marker,
     deviation_uncertainty,
     marker_color_at,
@@ -680,7 +679,7 @@ class VideoApp(Explorer):
             raise ValueError(f"the calibration points do not give a calibration: {err}") from None
         self._snapped = done.snapped
         self._lens_line = done.lens_message if self.lens_switch.value else "lens: not corrected (switched off)"
-        return done.calibration
+        return done
 
     def _calibration_changed(self) -> None:
         try:
@@ -780,7 +779,7 @@ class VideoApp(Explorer):
         label = ("<p class='cdpr-warning'>SYNTHETIC video (rendered by cdpr from a simulated move).</p>"
                  if result.synthetic else "")
         flagged = sum(q == "partial" for q in p.quality)
-        payload = base64.b64encode(csv_text(p).encode("utf-8")).decode("ascii")
+        payload = base64.b64encode(p.csv().encode("utf-8")).decode("ascii")
         stem = Path(result.name).stem.replace(" ", "_") or "video"
         spread = ("" if result.uncertainty is None else
                   f"<p class='cdpr-uncertainty'>{html.escape(str(result.uncertainty))} (± one standard deviation "

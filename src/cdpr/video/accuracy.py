@@ -2,8 +2,8 @@
 
 :meth:`VideoMeasurement.of` compares a :class:`cdpr.video.TrackedPath` with the true
 positions its video was rendered from (never with another tracking), frame
-by frame; :func:`filmed_error` gives a filmed path's deviation and end-point
-error as chapter 4 gives a simulated move's (:class:`cdpr.motion.budget.MoveError`);
+by frame, and gives the filmed path's deviation and end-point error as chapter 4
+gives a simulated move's (:class:`cdpr.motion.budget.MoveError`);
 :func:`measure_move` renders a simulated move
 (:func:`cdpr.video.render_move`), tracks it (:func:`cdpr.video.track`) and
 compares, calibrated with the renderer's exact corners and lens or, as a
@@ -41,12 +41,12 @@ from ..model.robot import Robot
 from ..motion.budget import MoveError
 from ..motion.simulation import MoveResult
 from .calibration import Lens, PlaneCalibration, calibrate, frame_corners
-from .lens import FrameCalibration, calibrate_on_frame
+from .lens import calibrate_on_frame
 from .rendering import Camera, SyntheticVideo, render_move
 from .tracking import TrackedPath, VideoReader, track
 
-__all__ = ["VideoMeasurement", "ErrorStudy", "DeviationUncertainty", "TypedPoints", "CalibrationStudy",
-           "filmed_error", "measure_move", "error_study", "deviation_uncertainty", "calibration_study"]
+__all__ = ["VideoMeasurement", "VideoErrorStudy", "DeviationUncertainty", "TypedPoints", "measure_move", "error_study",
+           "deviation_uncertainty", "calibration_study"]
 
 #: The settings :func:`error_study` varies, with their unit.
 _STUDY_PARAMETERS = {"marker_diameter": "m", "height": "px", "fps": "1/s", "exposure": "s", "tilt": "degrees"}
@@ -66,20 +66,22 @@ class VideoMeasurement:
         What the tracker measured on it (its ``n_lost`` frames are not compared).
     rms, worst : float
         Root-mean-square and largest distance between tracked and true position (m).
-    frame_calibration : FrameCalibration or None
-        How the calibration was made from typed points (:class:`TypedPoints`); None when ``tracked`` used the
-        renderer's exact corners and lens (:attr:`cdpr.video.SyntheticVideo.calibration`).
+    filmed_error, true_error : MoveError or None
+        The deviation and end-point error of the tracked path and of the true path against the move's desired
+        path, in % of its length, exactly as chapter 4 gives a simulated move's two errors
+        (:meth:`cdpr.motion.budget.MoveError.of` with the filmed path in place of the simulated one; lost frames
+        left out, the end-point error that of the last position kept); None when made without the move.
     """
 
     video: SyntheticVideo
     tracked: TrackedPath
     rms: float
     worst: float
-    frame_calibration: FrameCalibration | None = None
+    filmed_error: MoveError | None = None
+    true_error: MoveError | None = None
 
     @classmethod
-    def of(cls, video: SyntheticVideo, tracked: TrackedPath,
-           frame_calibration: FrameCalibration | None = None) -> VideoMeasurement:
+    def of(cls, video: SyntheticVideo, tracked: TrackedPath, move: MoveResult | None = None) -> VideoMeasurement:
         """``tracked`` against ``video``'s true positions at the same frame times.
 
         Parameters
@@ -88,8 +90,8 @@ class VideoMeasurement:
             The video tracked (its frame times ``t`` and true positions ``x``, ``y``).
         tracked : TrackedPath
             The measurement.
-        frame_calibration : FrameCalibration, optional
-            How ``tracked``'s calibration was made from typed points, if it was.
+        move : MoveResult, optional
+            The move filmed: its desired path for :attr:`filmed_error` and :attr:`true_error`.
 
         Raises
         ------
@@ -102,54 +104,15 @@ class VideoMeasurement:
         if not ok.any():
             raise ValueError(f"tracked has no frame with the marker found ({tracked.source})")
         d = np.hypot(tracked.x[ok] - video.x[ok], tracked.y[ok] - video.y[ok])
-        return cls(video, tracked, float(np.sqrt(np.mean(d * d))), float(d.max()), frame_calibration)
+        errors = (None, None) if move is None else (_filmed_error(tracked.x, tracked.y, move),
+                                                    _filmed_error(video.x, video.y, move))
+        return cls(video, tracked, float(np.sqrt(np.mean(d * d))), float(d.max()), *errors)
 
 
-@dataclass(frozen=True)
-class ErrorStudy:
-    """The tracking error as one setting changes.
-
-    Attributes
-    ----------
-    parameter : str
-        The setting varied: "marker_diameter", "height", "fps", "exposure" or "tilt".
-    unit : str
-        Its unit.
-    values : ndarray
-        Its values.
-    rms, worst : ndarray
-        The error at each value (m).
-    pixel : ndarray
-        The side of one pixel at the move's middle at each value (m).
-    """
-
-    parameter: str
-    unit: str
-    values: np.ndarray
-    rms: np.ndarray
-    worst: np.ndarray
-    pixel: np.ndarray
-
-
-def filmed_error(x: ArrayLike, y: ArrayLike, move: MoveResult) -> MoveError:
-    """The deviation and end-point error of a filmed path (x, y) against ``move``'s desired path, in % of its
-    length: :meth:`cdpr.motion.budget.MoveError.of` with (x, y) in place of the simulated path, so exactly as
-    chapter 4 gives a simulated move's two errors.
-
-    Positions that are NaN (frames lost) are left out; the end-point error is that of the last position kept.
-
-    Parameters
-    ----------
-    x, y : array_like, shape (n,)
-        The path (m), e.g. a :class:`cdpr.video.TrackedPath`'s ``x`` and ``y`` or a video's truth.
-    move : MoveResult
-        The move filmed (its start, end and length are read).
-
-    Raises
-    ------
-    ValueError
-        If x and y differ in length or hold no finite position.
-    """
+def _filmed_error(x: ArrayLike, y: ArrayLike, move: MoveResult) -> MoveError:
+    """The deviation and end-point error of a filmed path (x, y) (m) against ``move``'s desired path, in % of its
+    length (:attr:`VideoMeasurement.filmed_error`); NaN positions (frames lost) left out. ValueError if x and y
+    differ in length or hold no finite position."""
     x, y = (np.asarray(a, float).ravel() for a in (x, y))
     if x.shape != y.shape:
         raise ValueError(f"x and y must be the same length, got {x.size} and {y.size} positions")
@@ -175,7 +138,7 @@ class TypedPoints:
     seed : int
         Of the draw, >= 0.
     snap : bool
-        Snap the points to their marks (:func:`cdpr.video.snap_points`).
+        Snap the points to their marks (:func:`cdpr.video.calibrate_on_frame`).
     lens : str or Lens
         As :func:`cdpr.video.calibrate_on_frame`: "auto" (estimated from the frame's edges), "none", a number k1,
         a camera.json path, or a :class:`cdpr.video.Lens`.
@@ -202,7 +165,7 @@ class TypedPoints:
         rng = np.random.default_rng(self.seed)
         return np.round(true + rng.uniform(-self.pixel_error, self.pixel_error, true.shape))
 
-    def calibrate(self, video: SyntheticVideo, image: np.ndarray | None = None) -> FrameCalibration:
+    def calibrate(self, video: SyntheticVideo, image: np.ndarray | None = None) -> PlaneCalibration:
         """Calibrate ``video``'s camera from its calibration points as typed (:func:`cdpr.video.calibrate_on_frame`).
 
         Parameters
@@ -240,9 +203,8 @@ def measure_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, c
         Passed to :func:`render_move` (``seed``, ``marker_color``, ``marker_diameter``, ``duration``, ``disturbances``).
     """
     video = render_move(path, robot, move, camera, **kwargs)
-    made = points.calibrate(video) if points is not None else None
-    tracked = track(video.path, made.calibration if made is not None else video.calibration, video.marker_color)
-    return VideoMeasurement.of(video, tracked, made)
+    calibration = points.calibrate(video) if points is not None else video.calibration
+    return VideoMeasurement.of(video, track(video.path, calibration, video.marker_color), move)
 
 
 def _setting(camera: Camera, parameter: str, value: float) -> tuple[Camera, dict]:
@@ -260,8 +222,9 @@ def _setting(camera: Camera, parameter: str, value: float) -> tuple[Camera, dict
 
 def error_study(parameter: str, values: ArrayLike, robot: Robot, move: MoveResult, camera: Camera | None = None, *,
                 duration: float | None = None, seed: int = 0,
-                workdir: str | os.PathLike[str] | None = None) -> ErrorStudy:
-    """The tracking error of ``move``'s synthetic video as ``parameter`` takes each of ``values``.
+                workdir: str | os.PathLike[str] | None = None) -> VideoErrorStudy:
+    """The tracking error of ``move``'s synthetic video as ``parameter`` takes each of ``values``, calibrated with
+    the renderer's exact corners and lens.
 
     Parameters
     ----------
@@ -283,23 +246,31 @@ def error_study(parameter: str, values: ArrayLike, robot: Robot, move: MoveResul
         Of the noise (the same for every value).
     workdir : str or os.PathLike, optional
         Where the videos are written (a temporary folder, removed after, by default).
+
+    Returns
+    -------
+    VideoErrorStudy
+        One row per value; ``settings`` is ``{parameter: values}``.
     """
     one_of("parameter", parameter, tuple(_STUDY_PARAMETERS))
     camera = camera or Camera()
     values = np.atleast_1d(np.asarray(values, float))
     mid = 0.5 * (np.asarray(move.start) + np.asarray(move.end))
-    rms, worst, pixel = [], [], []
+    measured = []
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(workdir) if workdir is not None else Path(tmp)
         for k, value in enumerate(values):
             cam, extra = _setting(camera, parameter, value)
-            m = measure_move(folder / f"study_{parameter}_{k}.mp4", robot, move, cam, seed=seed,
-                             duration=duration, **extra)
-            rms.append(m.rms)
-            worst.append(m.worst)
-            pixel.append(m.video.calibration.pixel_size(*mid))
-    return ErrorStudy(parameter, _STUDY_PARAMETERS[parameter], values, np.array(rms), np.array(worst),
-                      np.array(pixel))
+            measured.append(measure_move(folder / f"study_{parameter}_{k}.mp4", robot, move, cam, seed=seed,
+                                         duration=duration, **extra))
+    filmed = [m.filmed_error for m in measured if m.filmed_error is not None]
+    truth = measured[0].true_error
+    assert truth is not None and len(filmed) == len(measured)  # measure_move compares with the move
+    return VideoErrorStudy({parameter: tuple(float(v) for v in values)}, np.array([m.rms for m in measured]),
+                           np.array([m.worst for m in measured]),
+                           np.array([m.video.calibration.pixel_size(*mid) for m in measured]),
+                           np.array([f.deviation for f in filmed]), np.zeros(len(filmed)),
+                           np.array([f.end for f in filmed]), truth, 0.0, 1)
 
 
 @dataclass(frozen=True)
@@ -397,83 +368,73 @@ _CODEC_CALIBRATIONS = (_BUDGET_CALIBRATIONS[0], _BUDGET_CALIBRATIONS[-1])
 
 
 @dataclass(frozen=True)
-class CalibrationStudy:
-    """What the calibration, the lens and the compression add to the error of one filmed move: one row per
-    condition (corners, lens, codec), the columns below in that order.
-
-    The rows are the five calibrations ``(corners, lens)`` ``("exact", "true")``, ``("typed", "true")``,
-    ``("typed, snapped", "true")``, ``("typed, snapped", "none")`` and ``("typed, snapped", "estimated")`` on the
-    measured video, then ``("exact", "true")`` and ``("typed, snapped", "estimated")`` on each re-rendered codec.
+class VideoErrorStudy:
+    """The video measurement's error over a table of conditions, one row per condition (:func:`error_study`: one
+    camera or marker setting at each value; :func:`calibration_study`: the calibration, the lens and the codec).
 
     Attributes
     ----------
-    corners : tuple of str
-        How the calibration points were given: "exact" (the renderer's sub-pixel corners, one calibration),
-        "typed" (whole pixels, :class:`TypedPoints`, ``draws`` calibrations) or "typed, snapped" (then snapped to
-        their marks).
-    lens : tuple of str
-        "true" (the renderer's lens), "none" (ignored) or "estimated" (from the frame's edges, ``--lens auto``).
-    codec : tuple of str
-        "mp4v" or "H.264 crf N".
+    settings : dict of str to tuple
+        The conditions, one tuple per setting varied, one entry per row. :func:`error_study`: the setting varied
+        (``"marker_diameter"`` (m), ``"height"`` (px), ``"fps"`` (1/s), ``"exposure"`` (s) or ``"tilt"``
+        (degrees)) → its values. :func:`calibration_study`: ``"corners"``, how the calibration points were given
+        ("exact": the renderer's sub-pixel corners, one calibration; "typed": whole pixels, :class:`TypedPoints`,
+        ``draws`` calibrations; "typed, snapped": then snapped to their marks), ``"lens"`` ("true": the renderer's
+        lens, "none": ignored, "estimated": from the frame's edges, ``--lens auto``) and ``"codec"`` ("mp4v" or
+        "H.264 crf N").
     rms, worst : ndarray
         The tracked path against the truth over the frames found (m): RMS over every draw's frames, largest over
         every draw.
+    pixel : ndarray
+        The side of one pixel at the move's middle (m).
     deviation : ndarray
         The filmed path's largest deviation from the desired path (% of the move's length,
-        :func:`filmed_error`), the mean over the draws.
+        :attr:`VideoMeasurement.filmed_error`), the mean over the draws.
     deviation_sd : ndarray
         Its standard deviation over the draws (%); 0 for exact corners.
     end : ndarray
-        The filmed path's end-point error (% of the move's length, :func:`filmed_error`), the mean over the draws.
+        The filmed path's end-point error (% of the move's length), the mean over the draws.
     truth : MoveError
-        The true path's deviation and end-point error (% of the move's length), the floor of what a filmed path
-        can show.
+        The true path's deviation and end-point error (% of the move's length) on the first row's video, the
+        floor of what a filmed path can show.
     pixel_error : float
-        Of :class:`TypedPoints` (px): each coordinate up to pixel_error + 0.5 px off.
+        Of :class:`TypedPoints` (px): each coordinate up to pixel_error + 0.5 px off; 0 when every row uses the
+        renderer's exact corners.
     draws : int
-        Seeded draws of the typed points (seeds ``seed`` to ``seed + draws - 1``).
-    pixel : float
-        The side of one pixel at the move's middle (m).
+        Seeded draws of the typed points (seeds ``seed`` to ``seed + draws - 1``); 1 for exact corners only.
     """
 
-    corners: tuple[str, ...]
-    lens: tuple[str, ...]
-    codec: tuple[str, ...]
+    settings: dict[str, tuple]
     rms: np.ndarray
     worst: np.ndarray
+    pixel: np.ndarray
     deviation: np.ndarray
     deviation_sd: np.ndarray
     end: np.ndarray
     truth: MoveError
     pixel_error: float
     draws: int
-    pixel: float
 
-    @property
-    def codecs(self) -> tuple[str, ...]:
-        """The codecs compared, in order."""
-        return tuple(dict.fromkeys(self.codec))
-
-    def index(self, corners: str, lens: str, codec: str = "mp4v") -> int:
-        """The row of one condition.
+    def index(self, **settings: Any) -> int:
+        """The row of one condition, e.g. ``index(corners="exact", lens="true", codec="mp4v")``.
 
         Parameters
         ----------
-        corners, lens : str
-            One of the calibrations compared (see the class's description).
-        codec : str
-            One of :attr:`codecs`.
+        **settings
+            A value of each setting named (:attr:`settings`).
 
         Raises
         ------
         ValueError
             If there is no such row.
         """
-        for k, row in enumerate(zip(self.corners, self.lens, self.codec, strict=True)):
-            if row == (corners, lens, codec):
+        unknown = set(settings) - set(self.settings)
+        rows = zip(*self.settings.values(), strict=True)
+        for k, row in enumerate(dict(zip(self.settings, r, strict=True)) for r in rows):
+            if not unknown and all(row[name] == value for name, value in settings.items()):
                 return k
-        raise ValueError(f"no row with corners {corners!r}, lens {lens!r} and codec {codec!r}: corners and lens are "
-                         f"one of {list(_BUDGET_CALIBRATIONS)}, codec one of {list(self.codecs)}")
+        choices = {name: list(dict.fromkeys(values)) for name, values in self.settings.items()}
+        raise ValueError(f"no row with {settings}: the settings are {choices}")
 
 
 def _codec(video: SyntheticVideo) -> str:
@@ -490,7 +451,7 @@ def _calibrations(video: SyntheticVideo, corners: str, lens: str, seeds: range,
         image = reader.first_frame
     spec: str | Lens = {"true": video.calibration.lens or "none", "none": "none", "estimated": "auto"}[lens]
     snap = corners == "typed, snapped"
-    return [TypedPoints(pixel_error, s, snap, spec).calibrate(video, image).calibration for s in seeds]
+    return [TypedPoints(pixel_error, s, snap, spec).calibrate(video, image) for s in seeds]
 
 
 def _budget_row(m: VideoMeasurement, move: MoveResult, corners: str, lens: str, seeds: range,
@@ -501,7 +462,7 @@ def _budget_row(m: VideoMeasurement, move: MoveResult, corners: str, lens: str, 
     for cal in _calibrations(m.video, corners, lens, seeds, pixel_error):
         path = _remapped(m.tracked, cal)
         errors.append(VideoMeasurement.of(m.video, path))
-        filmed.append(filmed_error(path.x, path.y, move))
+        filmed.append(_filmed_error(path.x, path.y, move))
     dev = np.array([f.deviation for f in filmed])
     return (corners, lens, _codec(m.video), float(np.sqrt(np.mean([e.rms ** 2 for e in errors]))),
             max(e.worst for e in errors), float(dev.mean()), float(dev.std(ddof=1)) if dev.size > 1 else 0.0,
@@ -521,10 +482,14 @@ def _rendered_again(m: VideoMeasurement, move: MoveResult, crf: int, path: Path)
 
 def calibration_study(measurement: VideoMeasurement, move: MoveResult, *, draws: int = 10,
                       pixel_error: float = 1.0, seed: int = 0, crfs: tuple[int, ...] = (23, 28),
-                      workdir: str | os.PathLike[str] | None = None) -> CalibrationStudy:
+                      workdir: str | os.PathLike[str] | None = None) -> VideoErrorStudy:
     """What the calibration, the lens and the compression add to the error of ``measurement``'s filmed move.
 
-    For each of the five calibrations of :class:`CalibrationStudy` the path tracked once (in pixels, which do not
+    The rows are the five calibrations ``(corners, lens)`` ``("exact", "true")``, ``("typed", "true")``,
+    ``("typed, snapped", "true")``, ``("typed, snapped", "none")`` and ``("typed, snapped", "estimated")`` on the
+    measured video, then ``("exact", "true")`` and ``("typed, snapped", "estimated")`` on each re-rendered codec
+    (:attr:`VideoErrorStudy.settings` ``"corners"``, ``"lens"`` and ``"codec"``).
+    For each of the five calibrations the path tracked once (in pixels, which do not
     depend on the calibration) is mapped to the frame again (:meth:`cdpr.video.PlaneCalibration.to_frame`) and
     compared with the video's truth; typed corners are ``draws`` seeded draws of :class:`TypedPoints`, the same
     draws for every row. The video is then rendered again as H.264 at each of ``crfs`` (the same scene and seed),
@@ -550,7 +515,7 @@ def calibration_study(measurement: VideoMeasurement, move: MoveResult, *, draws:
 
     Returns
     -------
-    CalibrationStudy
+    VideoErrorStudy
 
     Raises
     ------
@@ -570,6 +535,6 @@ def calibration_study(measurement: VideoMeasurement, move: MoveResult, *, draws:
     v = measurement.video
     mid = 0.5 * (np.asarray(move.start) + np.asarray(move.end))
     corners, lens, codec, rms, worst, deviation, sd, end = zip(*rows, strict=True)
-    return CalibrationStudy(corners, lens, codec, np.array(rms), np.array(worst), np.array(deviation), np.array(sd),
-                            np.array(end), filmed_error(v.x, v.y, move), pixel_error, draws,
-                            v.calibration.pixel_size(*mid))
+    return VideoErrorStudy({"corners": corners, "lens": lens, "codec": codec}, np.array(rms), np.array(worst),
+                           np.full(len(rows), v.calibration.pixel_size(*mid)), np.array(deviation), np.array(sd),
+                           np.array(end), _filmed_error(v.x, v.y, move), pixel_error, draws)

@@ -22,7 +22,10 @@ is fitted to undistorted pixels.
 from __future__ import annotations
 
 import itertools
+import os
 from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 import cv2
 import numpy as np
@@ -30,6 +33,9 @@ from numpy.typing import ArrayLike
 
 from .._validate import positive, real, real_array
 from ..model.robot import Robot
+
+if TYPE_CHECKING:
+    from .marks import SnappedPoint
 
 __all__ = ["Lens", "PlaneCalibration", "calibrate", "frame_corners"]
 
@@ -104,6 +110,66 @@ class Lens:
         out = cv2.undistortPointsIter(pts, self.matrix, self.coefficients, None, self.matrix,  # type: ignore[call-overload]
                                       (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 50, 1e-12))
         return out[:, 0, 0].reshape(u.shape), out[:, 0, 1].reshape(u.shape)
+
+    @classmethod
+    def read(cls, path: str | os.PathLike[str]) -> Lens:
+        """A lens from a camera.json: ``{"focal": f, "centre": [u, v], "k1": k1}`` (what :meth:`write` writes) or
+        OpenCV's ``{"camera_matrix": 3 × 3, "dist_coeffs": [k1, k2, p1, p2, k3]}`` (k1 is kept; the mean of fx and
+        fy is the focal length).
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The .json file.
+
+        Raises
+        ------
+        ValueError
+            If the file is missing, is not JSON, or holds neither form.
+        """
+        from .lens import _read_lens
+
+        return _read_lens(path)
+
+    def write(self, path: str | os.PathLike[str]) -> Path:
+        """Write the lens as a camera.json (both :meth:`read` forms: focal, centre, k1 and OpenCV's); returns
+        ``path``.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The .json file to write.
+        """
+        from .lens import _write_lens
+
+        return _write_lens(self, path)
+
+    @classmethod
+    def from_checkerboard(cls, video: str | os.PathLike[str], pattern: tuple[int, int] = (9, 6), *,
+                          max_frames: int = 120, max_views: int = 12) -> Lens:
+        """The lens measured on a clip of a checkerboard (``cv2.findChessboardCorners``, ``cv2.cornerSubPix``,
+        ``cv2.calibrateCamera``; k1 only, the centre at the image's centre, square pixels): its focal length (px),
+        the image's centre and k1.
+
+        Parameters
+        ----------
+        video : str or os.PathLike
+            The clip (mp4 or avi) showing the board, best at a few different angles.
+        pattern : (int, int)
+            Inner corners per row and per column of the board.
+        max_frames : int
+            Frames read at most.
+        max_views : int
+            Frames with the board found used at most (spread over those read).
+
+        Raises
+        ------
+        ValueError
+            If the clip cannot be read (:class:`cdpr.video.VideoReader`) or no frame shows the board.
+        """
+        from .lens import _lens_from_checkerboard
+
+        return _lens_from_checkerboard(video, pattern, max_frames=max_frames, max_views=max_views)
 
 
 def _points(name: str, value: ArrayLike, n: int | None = None) -> np.ndarray:
@@ -198,6 +264,11 @@ class PlaneCalibration:
         The image points it was calibrated from (px, as seen in the image, before undistortion).
     points : ndarray, shape (n, 2), optional
         Their frame coordinates (m).
+    snapped : tuple of SnappedPoint
+        Made on a first frame from typed points (:func:`cdpr.video.calibrate_on_frame`): each typed point and
+        where it snapped (the typed position, kind "none", when snapping was off); () otherwise.
+    lens_message : str
+        Made on a first frame: the lens's line for the user (how the lens was resolved); "" otherwise.
     """
 
     matrix: np.ndarray
@@ -205,6 +276,8 @@ class PlaneCalibration:
     lens: Lens | None = None
     pixels: np.ndarray | None = None
     points: np.ndarray | None = None
+    snapped: tuple[SnappedPoint, ...] = ()
+    lens_message: str = ""
 
     def _kept(self) -> tuple[np.ndarray, np.ndarray]:
         """The calibration points (pixels, frame points); ValueError for a calibration made without them."""

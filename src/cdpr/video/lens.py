@@ -4,20 +4,21 @@ A phone's or a webcam's wide lens bends straight lines (barrel distortion, sever
 image's corners), which a plane-to-plane homography cannot undo: millimetres on the robot's plane. Three sources
 of the one-coefficient model :class:`cdpr.video.Lens`:
 
-* estimated (``--lens auto``, :func:`resolve_lens`), the **plumb-line method** on the first frame itself: the inner
-  edges of the frame's profile run straight between the four calibration points in the world, so their curvature in
-  the image is the lens's. Sub-pixel points of each edge are found on lines across it (the gradient's maximum, a
-  parabola through its three top samples), then :math:`k_1` is the value (``scipy.optimize.minimize_scalar``) that
-  makes each edge's undistorted points collinear (least squares on their distances from each edge's own best line).
-* :func:`lens_from_checkerboard`: a clip of a printed checkerboard (``cv2.findChessboardCorners``,
+* estimated (``--lens auto``, :func:`calibrate_on_frame`), the **plumb-line method** on the first frame itself: the
+  inner edges of the frame's profile run straight between the four calibration points in the world, so their
+  curvature in the image is the lens's. Sub-pixel points of each edge are found on lines across it (the gradient's
+  maximum, a parabola through its three top samples), then :math:`k_1` is the value
+  (``scipy.optimize.minimize_scalar``) that makes each edge's undistorted points collinear (least squares on their
+  distances from each edge's own best line).
+* :meth:`cdpr.video.Lens.from_checkerboard`: a clip of a printed checkerboard (``cv2.findChessboardCorners``,
   ``cv2.cornerSubPix``, ``cv2.calibrateCamera`` with the principal point at the image's centre, square pixels,
   no tangential distortion and :math:`k_1` only).
-* typed: a number (the distortion at the image's corners), or a camera.json (:func:`read_lens`, also OpenCV's
-  ``camera_matrix`` / ``dist_coeffs``).
+* typed: a number (the distortion at the image's corners), or a camera.json (:meth:`cdpr.video.Lens.read`, also
+  OpenCV's ``camera_matrix`` / ``dist_coeffs``; :meth:`cdpr.video.Lens.write` writes one).
 
 :func:`calibrate_on_frame` is the whole calibration from a first frame and typed points: snapped
-(:func:`cdpr.video.snap_points`), the lens resolved, calibrated, the discs re-centred on the plane
-(each disc's rim undistorted, its centre fitted again), the lens estimated again and calibrated again.
+(each point to the sub-pixel centre of the mark under it), the lens resolved, calibrated, the discs re-centred on
+the plane (each disc's rim undistorted, its centre fitted again), the lens estimated again and calibrated again.
 
 Convention for a lens without a known focal length (estimated or typed): the centre is the image's centre and the
 focal length half the image's diagonal (px), so :math:`k_1` is the radial distortion at the image's corners as a
@@ -30,7 +31,7 @@ from __future__ import annotations
 import json
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import replace
 from pathlib import Path
 from typing import NamedTuple
 
@@ -41,11 +42,10 @@ from scipy.optimize import minimize_scalar
 
 from .._validate import real, real_array
 from .calibration import Lens, PlaneCalibration, calibrate
-from .marks import _SNAP_RADIUS, SnappedPoint, _grey, _recentre_discs, snap_points
+from .marks import _SNAP_RADIUS, SnappedPoint, _grey, _recentre_discs, _snap_points
 from .tracking import VideoReader
 
-__all__ = ["FrameCalibration", "lens_from_checkerboard", "read_lens", "write_lens", "resolve_lens",
-           "calibrate_on_frame"]
+__all__ = ["calibrate_on_frame"]
 
 _K1_BOUND = 0.3  # the plumb-line fit searches k1 (_default_lens convention) in [-0.3, 0.3]
 _STEP = 2.0  # px between the lines across an edge
@@ -159,7 +159,7 @@ def _estimate_lens(image: np.ndarray, corners: ArrayLike) -> _LensEstimate:
         The first frame (BGR or grey, uint8).
     corners : array_like, shape (4, 2)
         The frame's corners as seen (px): bottom-left, bottom-right, then the right and the left pulley (the
-        calibration points, best snapped: :func:`cdpr.video.snap_points`). Each consecutive pair lies on one
+        calibration points, best snapped). Each consecutive pair lies on one
         straight inner edge of the profile.
 
     Returns
@@ -193,8 +193,8 @@ def _estimate_lens(image: np.ndarray, corners: ArrayLike) -> _LensEstimate:
                         f"{residual:.2f} px RMS)")
 
 
-def lens_from_checkerboard(video: str | os.PathLike[str], pattern: tuple[int, int] = (9, 6), *,
-                           max_frames: int = 120, max_views: int = 12) -> Lens:
+def _lens_from_checkerboard(video: str | os.PathLike[str], pattern: tuple[int, int] = (9, 6), *,
+                            max_frames: int = 120, max_views: int = 12) -> Lens:
     """The lens measured on a clip of a checkerboard (``cv2.calibrateCamera``; k1 only, centre at the image's
     centre, square pixels).
 
@@ -248,8 +248,8 @@ def lens_from_checkerboard(video: str | os.PathLike[str], pattern: tuple[int, in
     return Lens(float(k[0, 0]), (float(k[0, 2]), float(k[1, 2])), float(dist.ravel()[0]))
 
 
-def read_lens(path: str | os.PathLike[str]) -> Lens:
-    """A lens from a camera.json: ``{"focal": f, "centre": [u, v], "k1": k1}`` (what :func:`write_lens` writes)
+def _read_lens(path: str | os.PathLike[str]) -> Lens:
+    """A lens from a camera.json: ``{"focal": f, "centre": [u, v], "k1": k1}`` (what :meth:`Lens.write` writes)
     or OpenCV's ``{"camera_matrix": 3 × 3, "dist_coeffs": [k1, k2, p1, p2, k3]}`` (k1 is kept; the mean of fx
     and fy is the focal length).
 
@@ -284,8 +284,8 @@ def read_lens(path: str | os.PathLike[str]) -> Lens:
     raise ValueError(f"{path}: no 'focal' nor 'camera_matrix' key; give focal (px), centre [u, v] (px) and k1")
 
 
-def write_lens(lens: Lens, path: str | os.PathLike[str]) -> Path:
-    """Write ``lens`` as a camera.json (both :func:`read_lens` forms: focal, centre, k1 and OpenCV's).
+def _write_lens(lens: Lens, path: str | os.PathLike[str]) -> Path:
+    """Write ``lens`` as a camera.json (both :meth:`Lens.read` forms: focal, centre, k1 and OpenCV's).
 
     Parameters
     ----------
@@ -306,7 +306,7 @@ def write_lens(lens: Lens, path: str | os.PathLike[str]) -> Path:
     return path
 
 
-def resolve_lens(spec: str, image: np.ndarray, corners: ArrayLike) -> tuple[Lens | None, str]:
+def _resolve_lens(spec: str, image: np.ndarray, corners: ArrayLike) -> tuple[Lens | None, str]:
     """The lens the command line's ``--lens`` names, and one line for the user.
 
     Parameters
@@ -314,7 +314,7 @@ def resolve_lens(spec: str, image: np.ndarray, corners: ArrayLike) -> tuple[Lens
     spec : str
         ``"auto"`` (estimated from the frame's edges, the plumb-line method; no lens, with a line saying so, when
         the frame's edges are not found), ``"none"``, a number (k1, the distortion at the image's corners, with
-        the convention above) or a .json file (:func:`read_lens`).
+        the convention above) or a .json file (:meth:`Lens.read`).
     image : ndarray
         The first frame (BGR or grey, uint8).
     corners : array_like, shape (4, 2)
@@ -333,7 +333,7 @@ def resolve_lens(spec: str, image: np.ndarray, corners: ArrayLike) -> tuple[Lens
     if text == "none":
         return None, "lens: none (no distortion correction)"
     if text.lower().endswith(".json"):
-        lens = read_lens(text)
+        lens = _read_lens(text)
         return lens, f"lens: k1 = {lens.k1:.3f}, focal {lens.focal:.0f} px, from {Path(text).name}"
     try:
         k1 = float(text)
@@ -346,27 +346,8 @@ def resolve_lens(spec: str, image: np.ndarray, corners: ArrayLike) -> tuple[Lens
     return _default_lens(size, k1), f"lens: k1 = {k1:.3f} typed (the distortion at the image's corners)"
 
 
-@dataclass(frozen=True)
-class FrameCalibration:
-    """The camera calibrated on a first frame from typed points: what :func:`calibrate_on_frame` did.
-
-    Attributes
-    ----------
-    calibration : PlaneCalibration
-        The calibration (its ``pixels`` are the snapped positions, its ``lens`` the one resolved).
-    snapped : tuple of SnappedPoint
-        Each typed point and where it snapped (the typed position, kind "none", when snapping was off).
-    lens_message : str
-        The lens's line for the user (:func:`resolve_lens`).
-    """
-
-    calibration: PlaneCalibration
-    snapped: tuple[SnappedPoint, ...]
-    lens_message: str
-
-
 def calibrate_on_frame(image: np.ndarray, pixels: ArrayLike, points: ArrayLike, lens: str | Lens = "auto", *,
-                       snap: bool = True, radius: float = _SNAP_RADIUS) -> FrameCalibration:
+                       snap: bool = True, radius: float = _SNAP_RADIUS) -> PlaneCalibration:
     """Calibrate the camera on ``image`` from typed points: snap them, resolve the lens, calibrate, re-centre the
     discs on the plane, and calibrate again.
 
@@ -380,39 +361,46 @@ def calibrate_on_frame(image: np.ndarray, pixels: ArrayLike, points: ArrayLike, 
     points : array_like, shape (n, 2)
         Their frame coordinates (m).
     lens : str or Lens
-        As :func:`resolve_lens`: "auto", "none", a number k1 or a camera.json path; or the lens itself (one known
-        otherwise, e.g. a synthetic video's own).
+        ``"auto"`` (estimated from the frame's edges, the plumb-line method; no lens, with a line saying so, when
+        the frame's edges are not found), ``"none"``, a number (k1, the distortion at the image's corners, with
+        the module's convention), a camera.json path (:meth:`cdpr.video.Lens.read`); or the lens itself (one
+        known otherwise, e.g. a synthetic video's own). The command line's ``--lens``.
     snap : bool
-        Snap the points to their marks (:func:`cdpr.video.snap_points`); off: use them as typed.
+        Snap each point to the sub-pixel centre of the mark under it (a disc or a corner, within ``radius``);
+        off: use them as typed.
     radius : float
         How far from each point a mark is searched (px).
 
     Returns
     -------
-    FrameCalibration
+    PlaneCalibration
+        Its ``pixels`` are the snapped positions, its ``lens`` the one resolved, its ``snapped`` each typed point
+        and where it snapped (the typed position, kind "none", when snapping was off) and its ``lens_message``
+        the lens's line for the user.
 
     Raises
     ------
     ValueError
-        As :func:`cdpr.video.snap_points`, :func:`resolve_lens` and :func:`cdpr.video.calibrate` do.
+        For a bad ``lens`` (any other text, a number outside [-0.5, 0.5], an unreadable .json), or as snapping
+        and :func:`cdpr.video.calibrate` do.
     """
     typed = real_array("pixels", pixels)
     if typed.ndim != 2 or typed.shape[1] != 2 or len(typed) < 4:
         raise ValueError(f"pixels must be at least 4 points (an array of shape (n, 2)), got shape {typed.shape}")
     size = (int(image.shape[1]), int(image.shape[0]))
-    snapped = snap_points(image, typed, radius) if snap else tuple(
+    snapped = _snap_points(image, typed, radius) if snap else tuple(
         SnappedPoint((float(u), float(v)), (float(u), float(v)), "none", "") for u, v in typed)
     pos = np.array([p.position for p in snapped])
     resolved: Lens | None
     if isinstance(lens, Lens):
         resolved, line = lens, f"lens: k1 = {lens.k1:.3f}, focal {lens.focal:.0f} px, given"
     else:
-        resolved, line = resolve_lens(lens, image, pos[:4])
+        resolved, line = _resolve_lens(lens, image, pos[:4])
     cal = calibrate(pos, points, size, resolved)
     if any(p.kind == "disc" for p in snapped):
         snapped = _recentre_discs(snapped, cal)
         pos = np.array([p.position for p in snapped])
         if isinstance(lens, str) and lens.strip() == "auto":
-            resolved, line = resolve_lens(lens, image, pos[:4])
+            resolved, line = _resolve_lens(lens, image, pos[:4])
         cal = calibrate(pos, points, size, resolved)
-    return FrameCalibration(cal, snapped, line)
+    return replace(cal, snapped=snapped, lens_message=line)

@@ -1,7 +1,7 @@
 """Calibration points snapped to the mark under them: a clicked or typed pixel refined to a sub-pixel centre.
 
 A person clicking on a frame is a pixel or two off; a 1 px error on each of the four corners costs millimetres on
-the robot's plane. :func:`snap_points` looks within 6 px of each typed point for one of the marks a
+the robot's plane. :func:`cdpr.video.calibrate_on_frame` looks within 6 px of each typed point for one of the marks a
 calibration uses and returns its sub-pixel centre:
 
 * **a disc**, dark (the pulleys, the frame's top corners) or bright (a sticker): the disc is segmented (Otsu's
@@ -39,7 +39,7 @@ from numpy.typing import ArrayLike
 from .._validate import positive, real_array
 from .calibration import PlaneCalibration
 
-__all__ = ["SnappedPoint", "snap_points"]
+__all__ = ["SnappedPoint"]
 
 #: px: a mark is searched within this distance of the typed point.
 _SNAP_RADIUS = 6.0
@@ -383,7 +383,7 @@ def _snap_point(image: np.ndarray, u: float, v: float, radius: float = _SNAP_RAD
     return SnappedPoint(typed, typed, "none", f"no mark found within {radius:g} px of {label}; using your click")
 
 
-def snap_points(image: np.ndarray, pixels: ArrayLike, radius: float = _SNAP_RADIUS) -> tuple[SnappedPoint, ...]:
+def _snap_points(image: np.ndarray, pixels: ArrayLike, radius: float = _SNAP_RADIUS) -> tuple[SnappedPoint, ...]:
     """Snap each of ``pixels`` to the mark under it, labelled "point 1", "point 2", ... in messages.
 
     Parameters
@@ -425,7 +425,7 @@ def _recentre_discs(snapped: tuple[SnappedPoint, ...], calibration: PlaneCalibra
     Parameters
     ----------
     snapped : tuple of SnappedPoint
-        From :func:`snap_points`.
+        From :func:`cdpr.video.calibrate_on_frame`.
     calibration : PlaneCalibration
         The camera calibrated from their positions (with the lens, if any).
 

@@ -120,6 +120,13 @@ class Camera:
         object.__setattr__(self, "blur_samples", integer("blur_samples", self.blur_samples, lo=1))
         object.__setattr__(self, "fill", real("fill", self.fill, lo=0.0, hi=1.0, lo_open=True))
 
+    @classmethod
+    def book(cls) -> Camera:
+        """The book's camera, chapters 4 and 5's videos: 960 × 540 px at 20 fps, the rest :class:`Camera`'s
+        defaults (the paper's 1080p60 costs four times the pixels and three times the frames to render and
+        track)."""
+        return cls(width=960, height=540, fps=20.0)
+
     def plane_homography(self, robot: Robot) -> tuple[np.ndarray, float]:
         """The pinhole camera on ``robot``'s plane: the homography frame metres → ideal pixels, and the focal
         length (px) that makes the frame fill :attr:`fill` of the image.

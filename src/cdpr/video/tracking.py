@@ -109,8 +109,7 @@ from ..motion.moves import path_distance
 from .calibration import PlaneCalibration
 from .rendering import _hex_to_bgr
 
-__all__ = ["VideoReader", "TrackedPath", "Detection", "track", "detect_marker", "marker_color_at", "csv_text",
-           "write_csv"]
+__all__ = ["VideoReader", "TrackedPath", "Detection", "track", "detect_marker", "marker_color_at"]
 
 #: Lowest colour score (1 on the marker's colour, 0 on grey) a pixel of the marker must reach.
 _MIN_SCORE = 0.25
@@ -362,6 +361,31 @@ class TrackedPath:
     def max_deviation_percent(self) -> float:
         """:attr:`max_deviation` in % of :attr:`length` (NaN for a path that does not move)."""
         return 100.0 * self.max_deviation / self.length if self.length > 0 else math.nan
+
+    def csv(self, out: str | os.PathLike[str] | None = None) -> str:
+        """The path as CSV text: the calibration in ``#`` lines (each point's pixel, frame coordinates and residual
+        in px and mm; the lens), a header, then one row a frame (time, x, y, u, v, quality, reason; lost frames
+        with empty positions); written to ``out`` too when given, atomically (to a temporary file beside it, then
+        renamed, so that ``out`` is either the old file or the whole new one).
+
+        Parameters
+        ----------
+        out : str or os.PathLike, optional
+            The CSV file to write.
+
+        Raises
+        ------
+        ValueError
+            If ``out``'s folder does not exist.
+        """
+        text = _csv_text(self)
+        if out is not None:
+            out = Path(out)
+            if not out.parent.is_dir():
+                raise ValueError(f"out: the folder {str(out.parent)!r} does not exist; create it or give another "
+                                 "path")
+            _write_atomically(out, text.encode("utf-8"))
+        return text
 
 
 def _chroma(marker_color: str) -> np.ndarray:
@@ -773,16 +797,8 @@ def track(path: str | os.PathLike[str], calibration: PlaneCalibration, marker_co
                        reader.fps, reader.path.name, calibration=calibration)
 
 
-def csv_text(path: TrackedPath) -> str:
-    """``path`` as CSV text: the calibration in ``#`` lines (each point's pixel, frame coordinates and residual in
-    px and mm; the lens), a header, then one row a frame (time, x, y, u, v, quality, reason; lost frames with
-    empty positions).
-
-    Parameters
-    ----------
-    path : TrackedPath
-        The tracked path.
-    """
+def _csv_text(path: TrackedPath) -> str:
+    """:meth:`TrackedPath.csv`'s text."""
     buf = io.StringIO()
     buf.writelines(f"# {line}\n" for line in _calibration_lines(path.calibration))
     out = csv.writer(buf, lineterminator="\n")
@@ -795,7 +811,7 @@ def csv_text(path: TrackedPath) -> str:
 
 
 def _calibration_lines(cal: PlaneCalibration | None) -> list[str]:
-    """What :func:`csv_text` says of the calibration: one line per point, then the lens."""
+    """What :meth:`TrackedPath.csv` says of the calibration: one line per point, then the lens."""
     if cal is None or cal.pixels is None or cal.points is None:
         return []
     lines = [f"calibration point {k}: pixel ({u:.3f}, {v:.3f}) px = frame ({x:.6f}, {y:.6f}) m; residual "
@@ -807,33 +823,6 @@ def _calibration_lines(cal: PlaneCalibration | None) -> list[str]:
                  f"lens: k1 = {lens.k1:.6g}, focal {lens.focal:.1f} px, centre ({lens.centre[0]:.1f}, "
                  f"{lens.centre[1]:.1f}) px (OpenCV's radial model)")
     return lines
-
-
-def write_csv(path: TrackedPath, out: str | os.PathLike[str]) -> Path:
-    """Write ``path`` as CSV (one row a frame; lost frames with empty positions) atomically: to a temporary
-    file beside ``out``, then renamed, so that ``out`` is either the old file or the whole new one.
-
-    Parameters
-    ----------
-    path : TrackedPath
-        The tracked path.
-    out : str or os.PathLike
-        The CSV file to write.
-
-    Returns
-    -------
-    pathlib.Path
-        ``out``.
-
-    Raises
-    ------
-    ValueError
-        If ``out``'s folder does not exist.
-    """
-    out = Path(out)
-    if not out.parent.is_dir():
-        raise ValueError(f"out: the folder {str(out.parent)!r} does not exist; create it or give another path")
-    return _write_atomically(out, csv_text(path).encode("utf-8"))
 
 
 def _write_atomically(out: Path, data: bytes) -> Path:
