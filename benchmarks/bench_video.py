@@ -42,7 +42,6 @@ import numpy as np
 import cdpr
 from cdpr.video import (
     Camera,
-    Disturbances,
     VideoReader,
     calibrate_on_frame,
     frame_corners,
@@ -59,13 +58,13 @@ TRACK_TARGET_FPS = 60.0
 RMS_TARGET, WORST_TARGET = 0.5e-3, 1.5e-3  # m
 MEMORY_TARGET_MB = 500.0
 FALSE_OK_M = 3e-3  # an "ok" frame farther than this from the truth is a false lock
-SCENES = {  # 2 s at 60 fps: 121 frames
-    "hand": Disturbances(hand=(40, 64)),
-    "second object": Disturbances(decoy=True),
-    "leaves the picture": Disturbances(framing=(0.0, 0.0, 0.55, 1.0)),
-    "flicker ±10 %": Disturbances(flicker=0.1),
-    "H.264 crf 28": Disturbances(crf=28),
-    "phone (crf 23, flicker, hand)": Disturbances(crf=23, flicker=0.1, hand=(40, 64)),
+SCENES = {  # what each scene adds to the camera's picture; 2 s at 60 fps: 121 frames
+    "hand": dict(hand=(40, 64)),
+    "second object": dict(decoy=True),
+    "leaves the picture": dict(framing=(0.0, 0.0, 0.55, 1.0)),
+    "flicker ±10 %": dict(flicker=0.1),
+    "H.264 crf 28": dict(crf=28),
+    "phone (crf 23, flicker, hand)": dict(crf=23, flicker=0.1, hand=(40, 64)),
 }
 
 _CHILD = """
@@ -111,10 +110,10 @@ def _verdict(label: str, video, tracked, fps: float) -> str:
 
 
 def _scenes(tmp: Path, robot, move) -> None:
-    for name, dist in SCENES.items():
-        m, duration = (_there_and_back(move), None) if dist.framing else (move, 2.0)
-        video = render_move(tmp / "scene.mp4", robot, m, Camera(), marker_color="#ff7f0e", duration=duration,
-                            disturbances=dist)
+    for name, additions in SCENES.items():
+        m, duration = (_there_and_back(move), None) if "framing" in additions else (move, 2.0)
+        video = render_move(tmp / "scene.mp4", robot, m, Camera(**additions), marker_color="#ff7f0e",
+                            duration=duration)
         t0 = time.perf_counter()
         tracked = track(video.path, video.calibration, video.marker_color)
         print("scene " + _verdict(name, video, tracked, video.t.size / (time.perf_counter() - t0)))
@@ -123,8 +122,8 @@ def _scenes(tmp: Path, robot, move) -> None:
 def _phone(tmp: Path, robot, loaded) -> None:
     """The headline: a phone's video (6 % barrel lens, H.264 crf 23, flicker, a hand), calibrated as a person does."""
     for name, res in loaded.items():
-        video = render_move(tmp / "phone.mp4", robot, res, corner_camera(1920, 1080), marker_color="#ff7f0e",
-                            duration=2.0, seed=1, disturbances=SCENES["phone (crf 23, flicker, hand)"])
+        phone = dataclasses.replace(corner_camera(1920, 1080), **SCENES["phone (crf 23, flicker, hand)"])
+        video = render_move(tmp / "phone.mp4", robot, res, phone, marker_color="#ff7f0e", duration=2.0, seed=1)
         with VideoReader(video.path) as reader:
             first = reader.first_frame
         made = calibrate_on_frame(first, typed_corners(video.pixels), frame_corners(robot), lens="auto", snap=True)

@@ -19,14 +19,16 @@ to a fraction of this larger pixel. Over 6 seeds of the noise and the three move
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 from video_frames import CORNER_K1, corner_camera, corner_k1, typed_corners
 
 import cdpr
-from cdpr.video import Disturbances, VideoReader, calibrate_on_frame, frame_corners, render_move, track
+from cdpr.video import VideoReader, calibrate_on_frame, frame_corners, render_move, track
 
-PHONE = Disturbances(crf=23, flicker=0.1, hand=(10, 16))
+PHONE = dict(crf=23, flicker=0.1, hand=(10, 16))  # what a phone's video adds to the picture
 ORANGE = "#ff7f0e"  # the hue of skin
 RMS_PX, WORST_PX = 0.35, 1.25  # of the frame at the workspace's centre, over the visible frames
 FALSE_OK_PX = 2.0  # an "ok" frame farther than this from the truth is a false lock
@@ -34,8 +36,9 @@ FALSE_OK_PX = 2.0  # an "ok" frame farther than this from the truth is a false l
 
 @pytest.mark.parametrize("name", ["horizontal", "diagonal", "vertical"])
 def test_a_phone_video_measured_as_a_person_does(tmp_path, robot, simulated_moves, name):
-    video = render_move(tmp_path / f"{name}.mp4", robot, simulated_moves[name], corner_camera(960, 540, fps=10),
-                        marker_color=ORANGE, duration=2.5, seed=1, disturbances=PHONE)
+    video = render_move(tmp_path / f"{name}.mp4", robot, simulated_moves[name],
+                        dataclasses.replace(corner_camera(960, 540, fps=10), **PHONE), marker_color=ORANGE,
+                        duration=2.5, seed=1)
     assert corner_k1(video) == pytest.approx(CORNER_K1)
     typed = typed_corners(video.pixels)
     assert np.abs(typed - video.pixels).min() >= 1.0 and np.abs(typed - video.pixels).max() <= 1.5

@@ -7,7 +7,7 @@ import cv2
 import numpy as np
 import pytest
 
-from cdpr.video import Camera, Disturbances, VideoReader, render_move
+from cdpr.video import Camera, VideoReader, render_move
 
 
 def test_rendering_is_seeded(tmp_path, robot, simulated_moves, small_video):
@@ -22,8 +22,8 @@ SMALL = dict(width=480, height=270, fps=10)
 
 
 def test_a_hand_hides_the_marker_in_the_middle_of_its_frames(tmp_path, robot, simulated_moves):
-    video = render_move(tmp_path / "hand.mp4", robot, simulated_moves["horizontal"], Camera(**SMALL), duration=1.5,
-                        marker_color="#ff7f0e", disturbances=Disturbances(hand=(4, 12)))
+    video = render_move(tmp_path / "hand.mp4", robot, simulated_moves["horizontal"], Camera(**SMALL, hand=(4, 12)),
+                        duration=1.5, marker_color="#ff7f0e")
     assert video.visible.tolist() == (video.hidden == 0).tolist()
     assert (video.hidden[:4] == 0).all() and (video.hidden[12:] == 0).all() and (video.hidden[6:10] == 1).all()
     with VideoReader(video.path) as reader:
@@ -37,8 +37,7 @@ def test_a_hand_hides_the_marker_in_the_middle_of_its_frames(tmp_path, robot, si
 
 def test_a_second_object_of_the_marker_colour(tmp_path, robot, simulated_moves):
     video = render_move(tmp_path / "decoy.mp4", robot, simulated_moves["horizontal"],
-                        Camera(width=960, height=540, fps=10), duration=0.0,
-                        disturbances=Disturbances(decoy=True, decoy_area=9.0))
+                        Camera(width=960, height=540, fps=10, decoy=True, decoy_area=9.0), duration=0.0)
     with VideoReader(video.path) as reader:
         hsv = cv2.cvtColor(reader.first_frame, cv2.COLOR_BGR2HSV)
     n, _, stats, centroids = cv2.connectedComponentsWithStats(cv2.inRange(hsv, (40, 170, 60), (80, 255, 255)))
@@ -55,10 +54,9 @@ def test_a_second_object_of_the_marker_colour(tmp_path, robot, simulated_moves):
 
 
 def test_a_tighter_framing_cuts_the_picture_and_the_marker_leaves_it(tmp_path, robot, simulated_moves):
-    d = Disturbances(framing=(0.0, 0.1, 0.5, 0.9))
-    video = render_move(tmp_path / "framed.mp4", robot, simulated_moves["horizontal"], Camera(**SMALL), duration=3.0,
-                        disturbances=d)
-    assert video.image_size == (240, 216) and d.crop(video.camera) == (0, 27, 240, 243)
+    camera = Camera(**SMALL, framing=(0.0, 0.1, 0.5, 0.9))
+    video = render_move(tmp_path / "framed.mp4", robot, simulated_moves["horizontal"], camera, duration=3.0)
+    assert video.image_size == (240, 216) and camera.crop == (0, 27, 240, 243)
     with VideoReader(video.path) as reader:
         assert reader.size == (240, 216)
     # where the truth shows through the video's own calibration (four plane points inside the picture)
@@ -77,18 +75,16 @@ def _wall(path):
 
 
 def test_flicker_and_h264(tmp_path, robot, simulated_moves):
-    kw = dict(camera=Camera(**SMALL, noise=0), duration=1.0)
-    a = render_move(tmp_path / "a.mp4", robot, simulated_moves["vertical"], **kw,
-                    disturbances=Disturbances(flicker=0.1, crf=28))
-    b = render_move(tmp_path / "b.mp4", robot, simulated_moves["vertical"], **kw,
-                    disturbances=Disturbances(flicker=0.1, crf=28))
-    steady = render_move(tmp_path / "c.mp4", robot, simulated_moves["vertical"], **kw,
-                         disturbances=Disturbances(crf=28))
+    flicker = Camera(**SMALL, noise=0, flicker=0.1, crf=28)
+    a = render_move(tmp_path / "a.mp4", robot, simulated_moves["vertical"], flicker, duration=1.0)
+    b = render_move(tmp_path / "b.mp4", robot, simulated_moves["vertical"], flicker, duration=1.0)
+    steady = render_move(tmp_path / "c.mp4", robot, simulated_moves["vertical"], Camera(**SMALL, noise=0, crf=28),
+                         duration=1.0)
     assert a.path.read_bytes() == b.path.read_bytes()  # seeded
     (codec, wall), (_, still) = _wall(a.path), _wall(steady.path)
     gain = wall / still
     assert codec == "h264" and np.abs(gain - 1).max() <= 0.105 and np.std(gain) > 0.03  # ±10 %, frame to frame
     with pytest.raises(ValueError, match="flicker must be"):
-        Disturbances(flicker=0.8)
+        Camera(flicker=0.8)
     with pytest.raises(ValueError, match="hand must be frames"):
-        Disturbances(hand=(5, 5))
+        Camera(hand=(5, 5))

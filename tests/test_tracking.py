@@ -14,7 +14,6 @@ import pytest
 
 from cdpr.video import (
     Camera,
-    Disturbances,
     VideoMeasurement,
     VideoReader,
     calibrate,
@@ -186,23 +185,23 @@ def _there_and_back(move):
 
 
 SCENES = {
-    "hand": (Disturbances(hand=(4, 12)), 6),
-    "decoy": (Disturbances(decoy=True), 0),
-    "hand-and-decoy": (Disturbances(hand=(4, 12), decoy=True), 6),
-    "leaves-the-picture": (Disturbances(framing=(0.0, 0.0, 0.55, 1.0)), 59),
-    "flicker": (Disturbances(flicker=0.1), 0),
-    "h264-crf28": (Disturbances(crf=28), 0),
+    "hand": (dict(hand=(4, 12)), 6),
+    "decoy": (dict(decoy=True), 0),
+    "hand-and-decoy": (dict(hand=(4, 12), decoy=True), 6),
+    "leaves-the-picture": (dict(framing=(0.0, 0.0, 0.55, 1.0)), 59),
+    "flicker": (dict(flicker=0.1), 0),
+    "h264-crf28": (dict(crf=28), 0),
 }
 
 
 @pytest.mark.parametrize("scene", list(SCENES))
 def test_no_false_locks_in_the_test_scenes(tmp_path, robot, simulated_moves, scene):
-    disturbances, n_hidden = SCENES[scene]
+    additions, n_hidden = SCENES[scene]  # what the scene adds to the camera's picture
     move, duration = simulated_moves["horizontal"], 2.5
-    if disturbances.framing is not None:
+    if "framing" in additions:
         move, duration = _there_and_back(move), None
-    video = render_move(tmp_path / f"{scene}.mp4", robot, move, Camera(**SCENE_CAMERA), marker_color=ORANGE,
-                        duration=duration, disturbances=disturbances)
+    video = render_move(tmp_path / f"{scene}.mp4", robot, move, Camera(**SCENE_CAMERA, **additions),
+                        marker_color=ORANGE, duration=duration)
     tracked = track(video.path, video.calibration, video.marker_color)
     quality = np.array(tracked.quality)
     hidden = video.hidden > 0.5
@@ -217,15 +216,15 @@ def test_no_false_locks_in_the_test_scenes(tmp_path, robot, simulated_moves, sce
 
 
 def test_lost_frames_say_why(tmp_path, robot, simulated_moves):
-    video = render_move(tmp_path / "why.mp4", robot, simulated_moves["horizontal"], Camera(**SCENE_CAMERA),
-                        marker_color=ORANGE, duration=1.5, disturbances=Disturbances(hand=(4, 12), decoy=True))
+    video = render_move(tmp_path / "why.mp4", robot, simulated_moves["horizontal"],
+                        Camera(**SCENE_CAMERA, hand=(4, 12), decoy=True), marker_color=ORANGE, duration=1.5)
     reasons = track(video.path, video.calibration, video.marker_color).reasons
     covered = [r for r, h in zip(reasons, video.hidden, strict=True) if h == 1.0]
     assert covered and all(r.startswith("marker hidden") for r in covered)
     # the decoy, a rectangle of the marker's colour 9 × its area (8 × as seen), is named and refused
     assert any(re.search(r"is an object of the marker's colour, [789]× its area", r) for r in covered), covered
-    hand = render_move(tmp_path / "hand.mp4", robot, simulated_moves["horizontal"], Camera(**SCENE_CAMERA),
-                       marker_color=ORANGE, duration=1.5, disturbances=Disturbances(hand=(4, 12)))
+    hand = render_move(tmp_path / "hand.mp4", robot, simulated_moves["horizontal"],
+                       Camera(**SCENE_CAMERA, hand=(4, 12)), marker_color=ORANGE, duration=1.5)
     reasons = track(hand.path, hand.calibration, hand.marker_color).reasons
     # the hand has the orange marker's hue but a third of its colour score: refused by its colour
     assert any("an object of another colour where it should be" in r and "0.3× the marker's" in r for r in reasons)

@@ -14,8 +14,7 @@ calibrate_on_frame      Calibrate the camera on ``image`` from typed points: sna
 
 Synthetic videos
 ----------------
-Camera                  The synthetic camera: image, timing, pose, lens, lighting and noise.
-Disturbances            What a real scene adds to the synthetic picture, each off by default (render_move).
+Camera                  The synthetic camera: image, timing, pose, lens, lighting, noise and the scene's additions.
 SyntheticVideo          A rendered synthetic video and the truth it was rendered from.
 render_move             Render ``move`` to an mp4 video as Camera films it, and return the truth (labelled…
 
@@ -63,13 +62,13 @@ from .calibration import Lens, PlaneCalibration, calibrate, frame_corners
 from .lens import calibrate_on_frame
 from .marks import SnappedPoint
 from .overlay import write_first_frame, write_overlay
-from .rendering import Camera, Disturbances, SyntheticVideo, render_move
+from .rendering import Camera, SyntheticVideo, render_move
 from .tracker_data import read_tracker
 from .tracking import Detection, TrackedPath, VideoReader, detect_marker, marker_color_at, track
 
 __all__ = [
     "Lens", "PlaneCalibration", "calibrate", "frame_corners", "SnappedPoint", "calibrate_on_frame", "Camera",
-    "Disturbances", "SyntheticVideo", "render_move", "VideoReader", "TrackedPath", "Detection", "track",
+    "SyntheticVideo", "render_move", "VideoReader", "TrackedPath", "Detection", "track",
     "detect_marker", "marker_color_at", "read_tracker", "write_first_frame", "write_overlay", "VideoMeasurement",
     "VideoErrorStudy", "DeviationUncertainty", "TypedPoints", "measure_move", "error_study", "deviation_uncertainty",
     "calibration_study",

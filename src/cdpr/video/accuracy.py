@@ -200,7 +200,7 @@ def measure_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, c
         Calibrate from the corners as a person gives them (typed, snapped, the lens resolved on the first frame);
         by default the video's own calibration, the renderer's exact corners and lens.
     **kwargs
-        Passed to :func:`render_move` (``seed``, ``marker_color``, ``marker_diameter``, ``duration``, ``disturbances``).
+        Passed to :func:`render_move` (``seed``, ``marker_color``, ``marker_diameter``, ``duration``).
     """
     video = render_move(path, robot, move, camera, **kwargs)
     calibration = points.calibrate(video) if points is not None else video.calibration
@@ -438,7 +438,7 @@ class VideoErrorStudy:
 
 
 def _codec(video: SyntheticVideo) -> str:
-    crf = video.disturbances.crf
+    crf = video.camera.crf
     return "mp4v" if crf is None else f"H.264 crf {crf}"
 
 
@@ -473,9 +473,8 @@ def _rendered_again(m: VideoMeasurement, move: MoveResult, crf: int, path: Path)
     """``m``'s video rendered again as H.264 at ``crf`` (the same scene, seed and length), tracked with its exact
     calibration."""
     v = m.video
-    again = render_move(path, v.robot, move, v.camera, seed=v.seed, marker_color=v.marker_color,
-                        marker_diameter=v.marker_diameter, duration=float(v.t[-1]),
-                        disturbances=dataclasses.replace(v.disturbances, crf=crf))
+    again = render_move(path, v.robot, move, dataclasses.replace(v.camera, crf=crf), seed=v.seed,
+                        marker_color=v.marker_color, marker_diameter=v.marker_diameter, duration=float(v.t[-1]))
     tracked = track(again.path, again.calibration, again.marker_color)
     return VideoMeasurement.of(again, tracked)
 
@@ -529,7 +528,7 @@ def calibration_study(measurement: VideoMeasurement, move: MoveResult, *, draws:
     rows = [_budget_row(measurement, move, c, lens, seeds, pixel_error) for c, lens in _BUDGET_CALIBRATIONS]
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(workdir) if workdir is not None else Path(tmp)
-        for crf in (c for c in crfs if c != measurement.video.disturbances.crf):
+        for crf in (c for c in crfs if c != measurement.video.camera.crf):
             again = _rendered_again(measurement, move, crf, folder / f"budget_crf{crf}.mp4")
             rows += [_budget_row(again, move, c, lens, seeds, pixel_error) for c, lens in _CODEC_CALIBRATIONS]
     v = measurement.video

@@ -41,7 +41,7 @@ from ..model.robot import Robot
 from ..motion.simulation import MoveResult
 from .calibration import Lens, PlaneCalibration, calibrate, frame_corners
 
-__all__ = ["Camera", "Disturbances", "SyntheticVideo", "render_move"]
+__all__ = ["Camera", "SyntheticVideo", "render_move"]
 
 #: The hand's colour, "#rrggbb": a light skin tone, the hue of an orange marker ("#ff7f0e") at a third of its
 #: saturation.
@@ -64,7 +64,8 @@ _AA_GROWTH = 0.68  # px: OpenCV's anti-aliased fillPoly paints this far beyond a
 
 @dataclass(frozen=True)
 class Camera:
-    """The synthetic camera: image, timing, pose, lens, lighting and noise.
+    """The synthetic camera: image, timing, pose, lens, lighting and noise, and what a real scene adds to the
+    picture, each off by default: the test scenes of the tracker's gates.
 
     Parameters
     ----------
@@ -90,6 +91,30 @@ class Camera:
         Poses averaged over the exposure (motion blur), ≥ 1.
     fill : float
         Share of the image's width or height (whichever binds) the frame's bars span, in (0, 1].
+    hand : (int, int) or None
+        Frames ``first`` to ``last - 1`` during which a hand crosses the marker from left to right, in front
+        of it: a rounded polygon (a capsule) of skin colour ("#e1b496", the hue of an orange marker, a
+        third of its saturation), :attr:`hand_width` marker diameters wide; it comes in touching the marker,
+        covers it wholly in the middle frames and leaves on the other side.
+    hand_width : float
+        The hand's width in marker diameters (1), in [1.5, 20].
+    decoy : bool
+        A second object of the marker's colour elsewhere in the picture: a rectangle (2 : 1) of
+        :attr:`decoy_area` times the marker's area on the wall, inside the frame where it is farthest from
+        the move and its cables.
+    decoy_area : float
+        Its area over the marker's (1), > 0.
+    framing : (float, float, float, float) or None
+        The part of the camera's picture the video keeps, (left, top, right, bottom) as shares of its width
+        and height: a tighter framing that cuts off part of the frame and of the move (the marker leaves the
+        picture and, if the move comes back, returns). The calibration points are then four points of the
+        plane inside the picture (:attr:`SyntheticVideo.points`).
+    flicker : float
+        The light's change from frame to frame: each frame's brightness times 1 + a uniform draw in
+        [-flicker, flicker] (1), in [0, 0.5] (0.1: ±10 %).
+    crf : int or None
+        Encode H.264 (libx264, yuv420p, through imageio-ffmpeg's ffmpeg) at this constant rate factor, in
+        [0, 51] (ffmpeg's default 23; higher compresses more); None: mp4v (OpenCV's writer).
     """
 
     width: int = 1920
@@ -104,6 +129,13 @@ class Camera:
     lighting: float = 0.35
     blur_samples: int = 5
     fill: float = 0.92
+    hand: tuple[int, int] | None = None
+    hand_width: float = 4.0
+    decoy: bool = False
+    decoy_area: float = 9.0
+    framing: tuple[float, float, float, float] | None = None
+    flicker: float = 0.0
+    crf: int | None = None
 
     def __post_init__(self) -> None:
         for name in ("width", "height"):
@@ -119,6 +151,37 @@ class Camera:
         object.__setattr__(self, "lighting", real("lighting", self.lighting, lo=0.0, hi=0.8))
         object.__setattr__(self, "blur_samples", integer("blur_samples", self.blur_samples, lo=1))
         object.__setattr__(self, "fill", real("fill", self.fill, lo=0.0, hi=1.0, lo_open=True))
+        self._check_scene()
+
+    def _check_scene(self) -> None:
+        """Validate (and normalise) the scene's additions: hand, decoy, framing, flicker, crf."""
+        if self.hand is not None:
+            first, last = (integer("hand", f, lo=0) for f in self.hand)
+            if last <= first:
+                raise ValueError(f"hand must be frames (first, last) with last > first, got {self.hand!r}")
+            object.__setattr__(self, "hand", (first, last))
+        object.__setattr__(self, "hand_width", real("hand_width", self.hand_width, lo=1.5, hi=20.0))
+        object.__setattr__(self, "decoy_area", positive("decoy_area", self.decoy_area))
+        if self.framing is not None:
+            box = real_array("framing", self.framing, lo=0.0, hi=1.0).reshape(-1)
+            if box.shape != (4,) or box[2] - box[0] < 0.1 or box[3] - box[1] < 0.1:
+                raise ValueError("framing must be (left, top, right, bottom) as shares of the picture, in [0, 1], "
+                                 f"at least 0.1 wide and high, got {self.framing!r}")
+            object.__setattr__(self, "framing", tuple(float(b) for b in box))
+        object.__setattr__(self, "flicker", real("flicker", self.flicker, lo=0.0, hi=0.5))
+        if self.crf is not None:
+            object.__setattr__(self, "crf", integer("crf", self.crf, lo=0, hi=51))
+
+    @property
+    def crop(self) -> tuple[int, int, int, int]:
+        """The picture kept, (u0, v0, u1, v1) px of the camera's image (even width and height): the whole image,
+        or its :attr:`framing`."""
+        if self.framing is None:
+            return 0, 0, self.width, self.height
+        left, top, right, bottom = self.framing
+        u0, v0 = int(round(left * self.width)), int(round(top * self.height))
+        u1, v1 = int(round(right * self.width)), int(round(bottom * self.height))
+        return u0, v0, u0 + 2 * ((u1 - u0) // 2), v0 + 2 * ((v1 - v0) // 2)
 
     @classmethod
     def book(cls) -> Camera:
@@ -162,81 +225,6 @@ class Camera:
 
 
 @dataclass(frozen=True)
-class Disturbances:
-    """What a real scene adds to the synthetic picture, each off by default (:func:`render_move`): the test
-    scenes of the tracker's gates.
-
-    Parameters
-    ----------
-    hand : (int, int) or None
-        Frames ``first`` to ``last - 1`` during which a hand crosses the marker from left to right, in front
-        of it: a rounded polygon (a capsule) of skin colour ("#e1b496", the hue of an orange marker, a
-        third of its saturation), :attr:`hand_width` marker diameters wide; it comes in touching the marker,
-        covers it wholly in the middle frames and leaves on the other side.
-    hand_width : float
-        The hand's width in marker diameters (1), in [1.5, 20].
-    decoy : bool
-        A second object of the marker's colour elsewhere in the picture: a rectangle (2 : 1) of
-        :attr:`decoy_area` times the marker's area on the wall, inside the frame where it is farthest from
-        the move and its cables.
-    decoy_area : float
-        Its area over the marker's (1), > 0.
-    framing : (float, float, float, float) or None
-        The part of the camera's picture the video keeps, (left, top, right, bottom) as shares of its width
-        and height: a tighter framing that cuts off part of the frame and of the move (the marker leaves the
-        picture and, if the move comes back, returns). The calibration points are then four points of the
-        plane inside the picture (:attr:`SyntheticVideo.points`).
-    flicker : float
-        The light's change from frame to frame: each frame's brightness times 1 + a uniform draw in
-        [-flicker, flicker] (1), in [0, 0.5] (0.1: ±10 %).
-    crf : int or None
-        Encode H.264 (libx264, yuv420p, through imageio-ffmpeg's ffmpeg) at this constant rate factor, in
-        [0, 51] (ffmpeg's default 23; higher compresses more); None: mp4v (OpenCV's writer).
-    """
-
-    hand: tuple[int, int] | None = None
-    hand_width: float = 4.0
-    decoy: bool = False
-    decoy_area: float = 9.0
-    framing: tuple[float, float, float, float] | None = None
-    flicker: float = 0.0
-    crf: int | None = None
-
-    def __post_init__(self) -> None:
-        if self.hand is not None:
-            first, last = (integer("hand", f, lo=0) for f in self.hand)
-            if last <= first:
-                raise ValueError(f"hand must be frames (first, last) with last > first, got {self.hand!r}")
-            object.__setattr__(self, "hand", (first, last))
-        object.__setattr__(self, "hand_width", real("hand_width", self.hand_width, lo=1.5, hi=20.0))
-        object.__setattr__(self, "decoy_area", positive("decoy_area", self.decoy_area))
-        if self.framing is not None:
-            box = real_array("framing", self.framing, lo=0.0, hi=1.0).reshape(-1)
-            if box.shape != (4,) or box[2] - box[0] < 0.1 or box[3] - box[1] < 0.1:
-                raise ValueError("framing must be (left, top, right, bottom) as shares of the picture, in [0, 1], "
-                                 f"at least 0.1 wide and high, got {self.framing!r}")
-            object.__setattr__(self, "framing", tuple(float(b) for b in box))
-        object.__setattr__(self, "flicker", real("flicker", self.flicker, lo=0.0, hi=0.5))
-        if self.crf is not None:
-            object.__setattr__(self, "crf", integer("crf", self.crf, lo=0, hi=51))
-
-    def crop(self, camera: Camera) -> tuple[int, int, int, int]:
-        """The picture kept, (u0, v0, u1, v1) px of the camera's image (even width and height).
-
-        Parameters
-        ----------
-        camera : Camera
-            The camera filming.
-        """
-        if self.framing is None:
-            return 0, 0, camera.width, camera.height
-        left, top, right, bottom = self.framing
-        u0, v0 = int(round(left * camera.width)), int(round(top * camera.height))
-        u1, v1 = int(round(right * camera.width)), int(round(bottom * camera.height))
-        return u0, v0, u0 + 2 * ((u1 - u0) // 2), v0 + 2 * ((v1 - v0) // 2)
-
-
-@dataclass(frozen=True)
 class SyntheticVideo:
     """A rendered synthetic video and the truth it was rendered from.
 
@@ -260,8 +248,6 @@ class SyntheticVideo:
         Of the noise and the crossing lines.
     label : str
         The text on every frame (it says the video is synthetic).
-    disturbances : Disturbances
-        What the scene added (none by default).
     visible : ndarray of bool, shape (n,)
         Per frame, whether the marker is wholly in the picture and nothing hides any of it: the frames where
         a tracker must find it; where it is not, a tracker must not report it "ok" with a wrong centre.
@@ -283,7 +269,6 @@ class SyntheticVideo:
     marker_diameter: float
     seed: int
     label: str = field(default="SYNTHETIC")
-    disturbances: Disturbances = field(default_factory=Disturbances)
     visible: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))
     hidden: np.ndarray = field(default_factory=lambda: np.zeros(0))
     points: np.ndarray | None = None
@@ -291,14 +276,14 @@ class SyntheticVideo:
     @property
     def image_size(self) -> tuple[int, int]:
         """Width and height of the video's picture (px): the camera's, or its framing's."""
-        u0, v0, u1, v1 = self.disturbances.crop(self.camera)
+        u0, v0, u1, v1 = self.camera.crop
         return u1 - u0, v1 - v0
 
     @property
     def calibration(self) -> PlaneCalibration:
         """The camera calibrated from :attr:`pixels` and :attr:`points` with the lens it was rendered through."""
         lens = self.camera.lens(self.robot)
-        u0, v0, _, _ = self.disturbances.crop(self.camera)
+        u0, v0, _, _ = self.camera.crop
         if (u0, v0) != (0, 0):
             lens = Lens(lens.focal, (lens.centre[0] - u0, lens.centre[1] - v0), lens.k1)
         points = frame_corners(self.robot) if self.points is None else self.points
@@ -482,7 +467,7 @@ def _frame_times(camera: Camera, duration: float) -> np.ndarray:
 
 def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, camera: Camera | None = None, *,
                 seed: int = 0, marker_color: str = "#1ec83c", marker_diameter: float = 0.03,
-                duration: float | None = None, disturbances: Disturbances | None = None) -> SyntheticVideo:
+                duration: float | None = None) -> SyntheticVideo:
     """Render ``move`` to an mp4 video as :class:`Camera` films it, and return the truth (labelled synthetic).
 
     Parameters
@@ -494,7 +479,9 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
     move : MoveResult
         The simulated move (:func:`cdpr.simulate_move`).
     camera : Camera, optional
-        The camera; :class:`Camera`'s defaults (1920 × 1080 at 60 fps, tilted and panned) if not given.
+        The camera and the scene's additions (a hand, a second object of the marker's colour, a tighter
+        framing, flicker, H.264); :class:`Camera`'s defaults (1920 × 1080 at 60 fps, tilted and panned, none of
+        those) if not given.
     seed : int
         Seed of the noise, of the lines crossing the marker and of the light's flicker, ≥ 0.
     marker_color : str
@@ -503,8 +490,6 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
         Of the marker disc (m), > 0 and at most the effector's height.
     duration : float, optional
         Length of the video (s), ≥ 0; the whole simulation (``move.t[-1]``) by default.
-    disturbances : Disturbances, optional
-        A hand, a second object of the marker's colour, a tighter framing, flicker, H.264 (none by default).
 
     Returns
     -------
@@ -521,7 +506,7 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
     marker_diameter = real("marker_diameter", marker_diameter, lo=0.0, hi=robot.effector_height, lo_open=True,
                            unit="m")
     duration = float(move.t[-1]) if duration is None else non_negative("duration", duration, "s")
-    dist = disturbances or Disturbances()
+    dist = camera
     path = Path(path)
     if path.suffix.lower() != ".mp4":
         raise ValueError(f"path must end in .mp4 (an mp4v video), got {str(path)!r}")
@@ -541,7 +526,7 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
     noise = _noise_bank(camera, rng)
     light = 1.0 + np.random.default_rng([seed, 1]).uniform(-dist.flicker, dist.flicker, times.size)
     scene = _Scene(robot, proj, albedo, background, gain, marker_diameter / 2, bgr,
-                   f"SYNTHETIC video (cdpr, seed {seed})", noise, dist.crop(camera))
+                   f"SYNTHETIC video (cdpr, seed {seed})", noise, camera.crop)
     hands = [_hand(dist, i, proj, x[i], y[i], scene.marker_radius) for i in range(times.size)]
     partial = path.with_name(f".{path.stem}.partial.mp4")
     writer = _Writer(partial, path, camera.fps, scene.crop, dist.crf)
@@ -561,7 +546,7 @@ def render_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, ca
     hidden = np.array([_hidden(proj, x[i], y[i], scene.marker_radius, hands[i], scene.crop) for i in
                        range(times.size)])
     return SyntheticVideo(path, times, x, y, camera, robot, pixels, marker_color, marker_diameter, seed, scene.label,
-                          dist, hidden == 0.0, hidden, None if dist.framing is None else points)
+                          hidden == 0.0, hidden, None if dist.framing is None else points)
 
 
 class _Scene(NamedTuple):
@@ -630,11 +615,11 @@ def _pixel_radius(proj: _Projector, x: float, y: float, radius: float) -> float:
     return float(np.hypot(*(e - c)))
 
 
-def _hand(dist: Disturbances, i: int, proj: _Projector, x: float, y: float, radius: float) -> np.ndarray | None:
+def _hand(dist: Camera, i: int, proj: _Projector, x: float, y: float, radius: float) -> np.ndarray | None:
     """The hand's outline in frame ``i`` (px of the camera's image, shape (n, 2)), or None when it is not there.
 
     A capsule (a rectangle with half-disc ends), tilted 20° from the vertical and three times as long as wide,
-    moving from left to right across the marker's centre over the frames of :attr:`Disturbances.hand`."""
+    moving from left to right across the marker's centre over the frames of :attr:`Camera.hand`."""
     if dist.hand is None or not dist.hand[0] <= i < dist.hand[1]:
         return None
     first, last = dist.hand
