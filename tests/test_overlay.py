@@ -8,7 +8,7 @@ import cv2
 import numpy as np
 import pytest
 
-from cdpr.video import VideoReader, track, write_first_frame, write_overlay
+from cdpr.video import VideoReader, track, write_overlay
 from cdpr.video.overlay import _GRID_COLOUR, _QUALITY_COLOURS, _draw_track, _grid_image, _grid_step
 
 
@@ -71,10 +71,12 @@ def test_lost_frames_are_marked_and_files_written_whole(tmp_path, small_video):
     with pytest.raises(ValueError, match="tracked has 5 frames but small.mp4 has more"):
         write_overlay(small_video.path, short, tmp_path / "short.mp4")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["o.mp4"]
-    png = write_first_frame(small_video.path, tmp_path / "first.png", small_video.pixels)
+    png = write_overlay(small_video.path, None, tmp_path / "first.png", points=small_video.pixels)
     img = cv2.imread(str(png))
     assert img.shape == (270, 480, 3) and np.all(img[:, 100] == _GRID_COLOUR, axis=-1).mean() > 0.7
-    with pytest.raises(ValueError, match="out_png must end in .png"):
-        write_first_frame(small_video.path, tmp_path / "first.jpg")
-    with pytest.raises(ValueError, match="out_mp4: the folder .* does not exist"):
+    with pytest.raises(ValueError, match="out must end in .png"):
+        write_overlay(small_video.path, None, tmp_path / "first.jpg")
+    with pytest.raises(ValueError, match="out must end in .mp4"):
+        write_overlay(small_video.path, tracked, tmp_path / "first.png")
+    with pytest.raises(ValueError, match="out: the folder .* does not exist"):
         write_overlay(small_video.path, tracked, tmp_path / "nowhere" / "o.mp4")

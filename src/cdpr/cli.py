@@ -59,7 +59,7 @@ from .units import m_to_mm, rad_s_to_rpm, rpm_to_rad_s
 from .video.accuracy import deviation_uncertainty
 from .video.calibration import PlaneCalibration
 from .video.lens import calibrate_on_frame
-from .video.overlay import write_first_frame, write_overlay
+from .video.overlay import write_overlay
 from .video.tracking import TrackedPath, VideoReader, track
 
 __all__ = ["main", "build_parser", "format_result"]
@@ -279,7 +279,7 @@ def _track(args: argparse.Namespace) -> int:
     stderr."""
     try:
         if args.first_frame is not None:
-            out = write_first_frame(args.video, args.first_frame)
+            out = write_overlay(args.video, None, args.first_frame)
             print(f"{out}: the first frame of {Path(args.video).name} with a pixel grid; read the corners' u v "
                   "off it for --points")
             return 0

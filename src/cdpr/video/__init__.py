@@ -33,8 +33,7 @@ read_tracker            The paths in a text file exported from Tracker's data ta
 
 Seeing that it tracked
 ----------------------
-write_first_frame       Write the video's first frame with a labelled pixel grid to a PNG file, atomically.
-write_overlay           Write ``video`` again with the detected marker circled on every frame ("ok" magenta,…
+write_overlay           The tracked path drawn on every frame (an mp4), or the first frame with a pixel grid (a PNG).
 
 Accuracy and the error budget (§4, ours)
 ----------------------------------------
@@ -61,7 +60,7 @@ from .accuracy import (
 from .calibration import Lens, PlaneCalibration, calibrate, frame_corners
 from .lens import calibrate_on_frame
 from .marks import SnappedPoint
-from .overlay import write_first_frame, write_overlay
+from .overlay import write_overlay
 from .rendering import Camera, SyntheticVideo, render_move
 from .tracker_data import read_tracker
 from .tracking import Detection, TrackedPath, VideoReader, detect_marker, marker_color_at, track
@@ -69,7 +68,7 @@ from .tracking import Detection, TrackedPath, VideoReader, detect_marker, marker
 __all__ = [
     "Lens", "PlaneCalibration", "calibrate", "frame_corners", "SnappedPoint", "calibrate_on_frame", "Camera",
     "SyntheticVideo", "render_move", "VideoReader", "TrackedPath", "Detection", "track",
-    "detect_marker", "marker_color_at", "read_tracker", "write_first_frame", "write_overlay", "VideoMeasurement",
+    "detect_marker", "marker_color_at", "read_tracker", "write_overlay", "VideoMeasurement",
     "VideoErrorStudy", "DeviationUncertainty", "TypedPoints", "measure_move", "error_study", "deviation_uncertainty",
     "calibration_study",
 ]

@@ -1,11 +1,11 @@
 """What a Tracker user checks by eye: the first frame with a pixel grid, the tracked centres drawn on it, and the
 video with the detected marker circled on every frame (OpenCV's drawing).
 
-:func:`write_first_frame` draws a labelled grid in pixels on a frame, so that the
-calibration points' pixels can be read off it (the CLI's ``--first-frame``
-writes it); :func:`write_overlay` writes the
-whole video again with each detected centre circled ("ok" magenta, "partial"
-cyan) and each lost frame marked in red with its reason.
+:func:`write_overlay` draws a labelled grid in pixels on the first frame, so
+that the calibration points' pixels can be read off it (the CLI's
+``--first-frame`` writes it), or writes the whole video again with each
+detected centre circled ("ok" magenta, "partial" cyan) and each lost frame
+marked in red with its reason.
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ from numpy.typing import ArrayLike
 from .._validate import integer
 from .tracking import TrackedPath, VideoReader, _write_atomically
 
-__all__ = ["write_first_frame", "write_overlay"]
+__all__ = ["write_overlay"]
 
 #: The grid's lines (BGR): yellow.
 _GRID_COLOUR = (0, 255, 255)
@@ -122,30 +122,10 @@ def _out(out: str | os.PathLike[str], suffix: str, name: str) -> Path:
     return path
 
 
-def write_first_frame(video: str | os.PathLike[str], out_png: str | os.PathLike[str],
-                      points: ArrayLike | None = None) -> Path:
-    """Write the video's first frame with a labelled pixel grid to a PNG file, atomically.
-
-    Parameters
-    ----------
-    video : str or os.PathLike
-        The video file.
-    out_png : str or os.PathLike
-        The .png file to write.
-    points : array_like, shape (n, 2), optional
-        Points (u, v) (px) to mark and number.
-
-    Returns
-    -------
-    pathlib.Path
-        ``out_png``.
-
-    Raises
-    ------
-    ValueError
-        If :class:`VideoReader` refuses the video, or ``out_png`` is not a .png in an existing folder.
-    """
-    out = _out(out_png, ".png", "out_png")
+def _write_first_frame(video: str | os.PathLike[str], out_png: str | os.PathLike[str],
+                       points: ArrayLike | None = None) -> Path:
+    """:func:`write_overlay` without a tracked path: the first frame with a labelled pixel grid, a PNG."""
+    out = _out(out_png, ".png", "out")
     with VideoReader(video) as reader:
         img = _grid_image(reader.first_frame, points)
     ok, data = cv2.imencode(".png", img)
@@ -217,37 +197,44 @@ def _marked(frame: np.ndarray, k: int, tracked: TrackedPath, radius: int) -> np.
     return img
 
 
-def write_overlay(video: str | os.PathLike[str], tracked: TrackedPath, out_mp4: str | os.PathLike[str], *,
-                  progress: Callable[[int, int], None] | None = None, radius: int | None = None) -> Path:
-    """Write ``video`` again with the detected marker circled on every frame ("ok" magenta, "partial" cyan) and
-    each lost frame framed in red with its reason (mp4v; to a temporary file beside ``out_mp4``, then renamed:
-    ``out_mp4`` is the old file or the whole new one).
+def write_overlay(video: str | os.PathLike[str], tracked: TrackedPath | None, out: str | os.PathLike[str], *,
+                  points: ArrayLike | None = None, progress: Callable[[int, int], None] | None = None,
+                  radius: int | None = None) -> Path:
+    """Write what a Tracker user checks by eye, atomically (to a temporary file beside ``out``, then renamed:
+    ``out`` is the old file or the whole new one): with ``tracked``, ``video`` again with the detected marker
+    circled on every frame ("ok" magenta, "partial" cyan) and each lost frame framed in red with its reason
+    (mp4v); without, the video's first frame with a labelled pixel grid (a PNG), to read the calibration points'
+    pixels off.
 
     Parameters
     ----------
     video : str or os.PathLike
-        The video tracked.
-    tracked : TrackedPath
-        Its tracked path (:func:`cdpr.video.track`), one entry a frame.
-    out_mp4 : str or os.PathLike
-        The .mp4 file to write.
+        The video (tracked).
+    tracked : TrackedPath or None
+        Its tracked path (:func:`cdpr.video.track`), one entry a frame; None for the first frame with a grid.
+    out : str or os.PathLike
+        The .mp4 file to write (with ``tracked``), or the .png (without).
+    points : array_like, shape (n, 2), optional
+        Without ``tracked``: points (u, v) (px) to mark and number on the first frame.
     progress : callable, optional
-        Called as ``progress(frames_done, frames_announced)`` every 30 frames and at the end.
+        With ``tracked``: called as ``progress(frames_done, frames_announced)`` every 30 frames and at the end.
     radius : int, optional
-        Of the circle (px), ≥ 2; 2 % of the image's height (at least 8 px) by default.
+        With ``tracked``: of the circle (px), ≥ 2; 2 % of the image's height (at least 8 px) by default.
 
     Returns
     -------
     pathlib.Path
-        ``out_mp4``.
+        ``out``.
 
     Raises
     ------
     ValueError
-        If :class:`VideoReader` refuses the video, ``tracked`` has another number of frames than it, or
-        ``out_mp4`` is not an .mp4 in an existing folder.
+        If :class:`VideoReader` refuses the video, ``tracked`` has another number of frames than it, or ``out`` is
+        not an .mp4 (a .png without ``tracked``) in an existing folder.
     """
-    out = _out(out_mp4, ".mp4", "out_mp4")
+    if tracked is None:
+        return _write_first_frame(video, out, points)
+    out = _out(out, ".mp4", "out")
     fd, tmp_name = tempfile.mkstemp(prefix=f".{out.stem}.", suffix=".partial.mp4", dir=out.parent)
     os.close(fd)
     tmp = Path(tmp_name)
