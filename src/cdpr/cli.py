@@ -5,7 +5,7 @@ prints the actuator sizing of :func:`cdpr.size_actuators` (paper §3.1) under
 the chosen reading of the paper's program (``--reading``, default
 ``paper``; :data:`cdpr.sizing.SIZING_READINGS`) and its check against a motor's
 torque–speed line (default: the paper's Table 3 motor): first along the
-path (:func:`cdpr.motor_checks`, :func:`cdpr.sizing.path_check`: each instant's torque with its speed,
+path (:func:`cdpr.motor_checks`: each instant's torque with its speed,
 the move as set and run backwards), then the corner, peak torque with peak
 speed while lifting, a conservative bound, and holding the peak torque at
 rest, the bound while braking. Every motor line names its convention.
@@ -19,9 +19,9 @@ then the right and the left pulley (:func:`cdpr.video.frame_corners`; the
 frame is the Table 1 robot's unless ``--frame-size`` says otherwise); each
 ``--extra-point`` adds a point of known frame coordinates (m), and more than
 four points are solved in the least-squares sense. Every point is snapped to
-the sub-pixel centre of the mark under it (:func:`cdpr.video.snap_points`)
-unless ``--no-snap``; the lens is estimated from the frame's straight
-profiles (``--lens auto``, the default; :func:`cdpr.video.resolve_lens`).
+the sub-pixel centre of the mark under it unless ``--no-snap``; the lens
+is estimated from the frame's straight profiles (``--lens auto``, the
+default; :func:`cdpr.video.calibrate_on_frame`).
 ``track VIDEO --first-frame frame.png`` writes the first frame with a pixel
 grid (to read the points off) and exits. It writes the CSV atomically (the
 calibration's points and residuals in its ``#`` header lines), prints
@@ -52,15 +52,15 @@ from . import __version__
 from ._validate import positive
 from .model.trajectory import TIME_LAWS
 from .sizing.actuators import SizingResult, size_actuators
-from .sizing.dynamics import MotorChecks, motor_checks
+from .sizing.dynamics import motor_checks
 from .sizing.inputs import SIZING_READINGS, SizingInput, table1_robot
 from .sizing.torque_speed import MotorSpec
 from .units import m_to_mm, rad_s_to_rpm, rpm_to_rad_s
 from .video.accuracy import deviation_uncertainty
 from .video.calibration import PlaneCalibration
 from .video.lens import calibrate_on_frame
-from .video.overlay import write_first_frame, write_overlay
-from .video.tracking import TrackedPath, VideoReader, track, write_csv
+from .video.overlay import write_overlay
+from .video.tracking import TrackedPath, VideoReader, track
 
 __all__ = ["main"]
 
@@ -147,7 +147,7 @@ def _format_result(res: SizingResult, motor: MotorSpec) -> str:
         The motor it is checked against.
     """
     chk = motor_checks(res, motor)
-    path, reverse, corner, label = chk.path, chk.reverse, chk.corner, MotorChecks.LABELS
+    path, reverse, corner, rest = chk["path"], chk["reverse"], chk["corner"], chk["rest"]
 
     def verdict(load: float) -> str:
         return "OK" if load <= 1.0 else "OVER"
@@ -161,13 +161,13 @@ def _format_result(res: SizingResult, motor: MotorSpec) -> str:
         ("Frame (W x H)", f"{res.robot.frame_width:.6g} x {res.robot.frame_height:.6g}", "m"),
         ("Torque peaks at", f"({res.peak_location[0]:.4g}, {res.peak_location[1]:.4g}), {res.peak_side}", "m"),
         ("Lowest tension / required", f"{res.min_tension:.4g} / {res.min_tension_required:.4g}", "N"),
-        (label["path"], f"{path.load:.4g} ({verdict(path.load)}, {path.quadrant})", _OF_LIMIT),
-        (label["reverse"], f"{reverse.load:.4g} ({verdict(reverse.load)}, {reverse.quadrant})", _OF_LIMIT),
+        (path.label, f"{path.load:.4g} ({verdict(path.load)}, {path.quadrant})", _OF_LIMIT),
+        (reverse.label, f"{reverse.load:.4g} ({verdict(reverse.load)}, {reverse.quadrant})", _OF_LIMIT),
         ("Motor torque margin along the path", f"{100 * path.torque_margin:+.2f}", "%"),
         ("Motor speed margin along the path", *((f"{100 * path.speed_margin:+.2f}", "%")
                                                 if path.quadrant == "motoring" else ("unbounded", "(braking)"))),
-        (label["corner"], f"{corner.load:.4g} ({verdict(corner.load)})", _OF_LIMIT),
-        (label["rest"], f"{chk.rest:.4g} ({verdict(chk.rest)})", _OF_LIMIT),
+        (corner.label, f"{corner.load:.4g} ({verdict(corner.load)})", _OF_LIMIT),
+        (rest.label, f"{rest.load:.4g} ({verdict(rest.load)})", _OF_LIMIT),
     ]
     width = max(len(r[0]) for r in rows)
     vwidth = max(len(r[1]) for r in rows)
@@ -180,12 +180,13 @@ def _json_checks(res: SizingResult, motor: MotorSpec) -> dict:
     """The motor checks for ``--json``, each key naming its convention (``path``, ``reverse``, ``corner``, ``rest``)."""
     chk = motor_checks(res, motor)
     out: dict[str, object] = {}
-    for name, c in (("path", chk.path), ("reverse", chk.reverse)):
+    for name in ("path", "reverse"):
+        c = chk[name]
         out |= {f"motor_{name}_load": c.load, f"motor_{name}_ok": c.ok, f"motor_{name}_quadrant": c.quadrant,
                 f"motor_{name}_torque_margin": c.torque_margin,
                 f"motor_{name}_speed_margin": c.speed_margin if math.isfinite(c.speed_margin) else None}
-    return {**out, "motor_corner_load": chk.corner.load, "motor_corner_ok": chk.corner.ok,
-            "motor_rest_load": chk.rest, "motor_rest_ok": chk.rest_ok}
+    return {**out, "motor_corner_load": chk["corner"].load, "motor_corner_ok": chk["corner"].ok,
+            "motor_rest_load": chk["rest"].load, "motor_rest_ok": chk["rest"].ok}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -267,7 +268,7 @@ def _calibration(args: argparse.Namespace) -> PlaneCalibration:
         elif s.message:
             print(f"cdpr track: {s.message}", file=sys.stderr)
     print(f"cdpr track: {done.lens_message}", file=sys.stderr)
-    cal = done.calibration
+    cal = done
     for k, (r_px, r_m) in enumerate(zip(cal.residuals_px, cal.residuals_m, strict=True), start=1):
         print(f"cdpr track: point {k} residual {r_px:.2f} px, {m_to_mm(r_m):.2f} mm", file=sys.stderr)
     return cal
@@ -278,7 +279,7 @@ def _track(args: argparse.Namespace) -> int:
     stderr."""
     try:
         if args.first_frame is not None:
-            out = write_first_frame(args.video, args.first_frame)
+            out = write_overlay(args.video, None, args.first_frame)
             print(f"{out}: the first frame of {Path(args.video).name} with a pixel grid; read the corners' u v "
                   "off it for --points")
             return 0
@@ -289,7 +290,7 @@ def _track(args: argparse.Namespace) -> int:
             raise ValueError(f"--out: the folder of {args.out!r} does not exist; create it or give another path")
         cal = _calibration(args)
         path = track(args.video, cal, args.marker_color, progress=_progress())
-        write_csv(path, args.out)
+        path.csv(args.out)
         if args.overlay is not None:
             write_overlay(args.video, path, args.overlay)
     except ValueError as err:
