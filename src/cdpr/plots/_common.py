@@ -10,6 +10,8 @@ import numpy as np
 from matplotlib.axes import Axes
 from numpy.typing import NDArray
 
+__all__: list[str] = []  # helpers for the plot modules only
+
 #: Width (inches) of a figure drawn for the book's column (about 690 px at the inline backend's 100 dpi, shown at
 #: nearly its drawn size in the 1280 px page's 672 px column, so that 10 pt text stays above 9 px on screen);
 #: multi-panel figures stack their panels within it instead of spreading them across a wider figure.
