@@ -376,7 +376,7 @@ def test_pi_settling_row_is_marked_inferred():
     assert "settling times 1.5 and 4 seconds" in cdpr.PAPER["controllers.settling_times"].source
     rows = [c for c in comparisons.chapter("3.3.2") if "settling time" in c.quantity]
     flagged = {c.quantity.split()[0] for c in rows if c.paper_inferred}
-    assert flagged == {"PI"} == set(cdpr.control.PAPER_SETTLING_INFERRED)
+    assert flagged == {"PI"} == set(cdpr.control.pid._PAPER_SETTLING_INFERRED)
     pi = next(c for c in rows if c.paper_inferred)
     assert pi.paper == 4.0
     cells = cdpr.report.ComparisonTable(rows).rows()

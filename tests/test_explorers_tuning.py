@@ -55,7 +55,7 @@ def test_tuning_by_specification_uses_the_tuner():
     app.tune.click()
     tuned = cdpr.tune_controller(cdpr.paper_motor().position_tf, "PD", 1.5, dt=0.01)
     assert app.gains["P"].value == pytest.approx(tuned.gains.P, rel=1e-12)
-    assert app.numbers["settling_time"] == pytest.approx(tuned.metrics.settling_time, abs=0.011)
+    assert app.numbers["settling_time"] == pytest.approx(tuned.settling_time, abs=0.011)
     app.structure.value = "PI"  # a PI on this plant cannot settle in 1.5 s: a message, gains unchanged
     before = app.gains["P"].value
     app.tune.click()

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import cdpr
+from cdpr.control.pid import _filter_pole
 from references import INDEPENDENT, PLANT
 
 
@@ -98,7 +99,7 @@ def test_forward_euler_unstable_for_paper_N():
     g = cdpr.paper_gains()["PD"]
     c = cdpr.control.pid_tf(g, 0.01, "forward_euler", allow_unstable=True)
     assert np.max(np.abs(c.poles())) > 1
-    assert cdpr.control.filter_pole(g.N, 0.01, "forward_euler") == pytest.approx(1 - g.N * 0.01)
+    assert _filter_pole(g.N, 0.01, "forward_euler") == pytest.approx(1 - g.N * 0.01)
     assert cdpr.control.pid_tf(g, 0.001, "forward_euler") is not None  # N dt < 2 is fine
 
 
@@ -156,4 +157,5 @@ def test_loop_metrics_carry_the_step_python_control_gives(name):
 
 def test_paper_settling_targets_are_section_3_3_2s():
     assert cdpr.control.paper_settling_targets() == {"PID": 1.5, "PI": 4.0, "PD": 1.5}  # §3.3.2, read by hand
-    assert "inference" in cdpr.control.paper_settling_targets.__doc__ and cdpr.control.PAPER_SETTLING_INFERRED == {"PI"}
+    assert "inference" in cdpr.control.paper_settling_targets.__doc__
+    assert cdpr.control.pid._PAPER_SETTLING_INFERRED == {"PI"}

@@ -36,7 +36,7 @@ def test_every_plot_function_takes_ax_or_axs_and_says_what_it_returns(name):
 
 
 def test_a_plot_draws_on_the_axes_given_and_returns_them():
-    sweep = cdpr.control.spread_sweep(scales=[0.5, 1.0], amplitudes=(30.0,))
+    sweep = cdpr.control.spread_study(scales=[0.5, 1.0], amplitudes=(30.0,))
     fig, ax = plt.subplots()
     assert plots.plot_spread_sweep(sweep, ax=ax) is ax and ax.lines
     fig, axs = plt.subplots(3, 1)

@@ -26,23 +26,23 @@ def test_plot_loop_steps_draws_python_controls_unit_steps():
 
 
 def test_plot_filter_methods_draws_each_discretisations_command():
-    steps = cdpr.control.method_steps(cdpr.paper_gains()["PD"], PLANT)
-    axs = plots.plot_filter_methods(steps)
+    rows = [r for r in cdpr.control.method_study() if r.controller == "PD"]
+    axs = plots.plot_filter_methods(rows)
     ax_u, ax_y = axs.flat
     assert_units(ax_u.get_xlabel(), "s")
     assert_units(ax_u.get_ylabel(), "PWM % per ° of step")
-    stable = [m for m, ok in steps.stable.items() if ok]
-    assert [line.get_label() for line in ax_u.lines] == stable
-    for line, m in zip(ax_u.lines, stable, strict=True):
+    stable = [r for r in rows if r.stable]
+    assert [line.get_label() for line in ax_u.lines] == [r.method for r in stable]
+    for line, r in zip(ax_u.lines, stable, strict=True):
         # the first command is C(z → ∞): P + D N / (1 + N dt) backward Euler, P + 2 D N / (2 + N dt) Tustin
-        np.testing.assert_allclose(line.get_ydata(), steps.commands[m])
+        np.testing.assert_allclose(line.get_ydata(), r.command)
     g = cdpr.paper_gains()["PD"]
     first = {"backward_euler": g.P + g.D * g.N / (1 + g.N * 0.01), "tustin": g.P + 2 * g.D * g.N / (2 + g.N * 0.01)}
     for line in ax_u.lines:
         if line.get_label() in first:
             assert line.get_ydata()[0] == pytest.approx(first[line.get_label()])
     (unstable,) = ax_y.lines
-    np.testing.assert_allclose(unstable.get_ydata(), np.abs(steps.positions["forward_euler"]))
+    np.testing.assert_allclose(unstable.get_ydata(), np.abs(next(r.position for r in rows if not r.stable)))
 
 
 def test_plot_pattern_tracking_draws_the_reference_and_each_output():
@@ -70,7 +70,7 @@ def test_plot_synchronisation_draws_both_motors_and_names_the_gap():
 
 
 def test_plot_spread_sweep_draws_the_gaps_against_the_scale():
-    sweep = cdpr.control.spread_sweep([0.0, 1.0])
+    sweep = cdpr.control.spread_study([0.0, 1.0])
     ax = plots.plot_spread_sweep(sweep, paper_gap=0.2)
     assert_units(ax.get_ylabel(), "s")
     line = ax.lines[0]

@@ -7,15 +7,15 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.control.synchronisation import _time_gap
+from cdpr.control.synchronisation import _crossing_times, _scaled_pair, _time_gap
 from references import python_control_gap
 
 
 def test_crossing_times_of_a_ramp():
     t = np.linspace(0, 10, 101)
-    c = cdpr.control.crossing_times(t, 2 * t, [1.0, 5.0, 30.0])
+    c = _crossing_times(t, 2 * t, [1.0, 5.0, 30.0])
     assert c[0] == pytest.approx(0.5) and c[1] == pytest.approx(2.5) and c[2] == math.inf
-    assert cdpr.control.crossing_times(t, -t, [-2.0], rising=False)[0] == pytest.approx(2.0)
+    assert _crossing_times(t, -t, [-2.0], rising=False)[0] == pytest.approx(2.0)
 
 
 def test_mismatch_of_shifted_responses_is_the_shift():
@@ -36,12 +36,18 @@ def test_identical_motors_have_no_mismatch_and_spread_gives_one():
     # percent of the step; the largest gap (at 90 %) is the linear loops' gap plus a creep of a few samples
     linear = python_control_gap(*cdpr.control.motor_pair().motors)
     assert linear <= spread.step_gap <= linear + 0.03
+    # the gap is the largest difference of the crossing times of the record's fractions 0.1 ... 0.9
+    np.testing.assert_allclose(spread.fractions, np.arange(1, 10) / 10)
+    assert spread.step_crossings.shape == (2, 9)
+    assert np.max(np.abs(np.diff(spread.step_crossings, axis=0))) == pytest.approx(spread.step_gap, abs=1e-12)
+    alone = cdpr.synchronisation_study(pattern=False)
+    assert alone.step_gap == spread.step_gap and alone.pattern is None and alone.max_position_gap is None
 
 
 def test_linear_step_gap_matches_python_control():
     motors = cdpr.control.motor_pair().motors
     linear = (cdpr.DriveParams.linear(), cdpr.DriveParams.linear())
-    gap = cdpr.control.pair_step_gap(None, cdpr.control.DrivePairParams(motors, linear))
+    gap = cdpr.synchronisation_study(pair=cdpr.control.DrivePairParams(motors, linear), pattern=False).step_gap
     assert gap == pytest.approx(python_control_gap(*motors), abs=1e-9)
     assert 0.15 < gap < 0.3  # python-control's own number is 0.214 s
 
@@ -51,28 +57,29 @@ def test_bad_pair():
         cdpr.control.motor_pair(gain_ratio=0)
 
 
-def test_spread_sweep_grows_from_zero_and_spread_for_gap_hits_target():
-    sw = cdpr.control.spread_sweep([0.0, 0.5, 1.0, 2.0])
+def test_spread_study_grows_from_zero_and_its_target_scale_hits_the_target():
+    sw = cdpr.control.spread_study([0.0, 0.5, 1.0, 2.0], target=0.2)
     gaps = sw.gaps[0]
     assert gaps[0] == 0.0 and np.all(np.diff(gaps) > 0)
     # the sweep's own spread of 1 is motor_pair's default, whose linear part python-control gives
     linear = python_control_gap(*cdpr.control.motor_pair().motors)
     assert linear <= gaps[2] <= linear + 0.03
-    s = cdpr.control.spread_for_gap(0.2)
+    s = sw.target_scale
     assert gaps[1] < 0.2 < gaps[2] and 0.5 < s < 1.0  # the gap grows with the scale, so the root is between
-    assert cdpr.control.pair_step_gap(None, cdpr.control.scaled_pair(s)) == pytest.approx(0.2, abs=0.005)
+    gap = cdpr.synchronisation_study(pair=_scaled_pair(s), pattern=False).step_gap
+    assert gap == pytest.approx(0.2, abs=0.005)
     with pytest.raises(ValueError, match="target"):
-        cdpr.control.spread_for_gap(50.0, max_scale=1.0)
+        cdpr.control.spread_study([0.0], target=50.0, max_scale=1.0)
 
 
 def test_scaled_pair_is_the_default_at_one():
-    scaled, default = cdpr.control.scaled_pair(1.0), cdpr.control.motor_pair()
+    scaled, default = _scaled_pair(1.0), cdpr.control.motor_pair()
     (_, a2), (d1, d2) = scaled.motors, scaled.drives
     (_, b2), (e1, e2) = default.motors, default.drives
     assert a2.gain == pytest.approx(b2.gain) and a2.pole == pytest.approx(b2.pole)
     assert (d1.dead_band, d2.dead_band) == pytest.approx((e1.dead_band, e2.dead_band))
     with pytest.raises(ValueError, match="scale"):
-        cdpr.control.scaled_pair(-0.1)
+        _scaled_pair(-0.1)
     with pytest.raises(ValueError, match="dead_bands"):
         cdpr.control.motor_pair(dead_bands=(0.3, -1.0))
 

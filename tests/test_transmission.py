@@ -9,9 +9,9 @@ import pytest
 import cdpr
 from cdpr.control.transmission import (
     Transmission,
-    datasheet_efficiency,
+    _datasheet_efficiency,
+    _staged_backdriving_efficiency,
     reflected_dynamics,
-    staged_backdriving_efficiency,
 )
 
 P_SLOW = 0.04  # a P loop on eq. 12 with K P < p² / 4: overdamped, the position approaches its rest monotonically
@@ -136,22 +136,35 @@ def test_datasheet_efficiency_by_hand():
     """k_t / k_e from Table 3 (12 V, 5 A stall, 0.3 A free, 1.42 N·m, 150 rpm): 0.284 / 0.7181 = 0.3955; with the
     free current charged to the motor's friction, k_t = 1.42 / 4.7 = 0.3021 and η_d = 0.4207."""
     k_e = (12 - 2.4 * 0.3) / (150 * 2 * math.pi / 60)
-    assert datasheet_efficiency() == pytest.approx(0.284 / k_e, rel=1e-12)
-    assert datasheet_efficiency(subtract_free_current=True) == pytest.approx(1.42 / 4.7 / k_e, rel=1e-12)
+    assert _datasheet_efficiency() == pytest.approx(0.284 / k_e, rel=1e-12)
+    assert _datasheet_efficiency(subtract_free_current=True) == pytest.approx(1.42 / 4.7 / k_e, rel=1e-12)
     m = cdpr.identification.MotorParams.from_datasheet()
-    assert datasheet_efficiency() == pytest.approx(m.torque_constant / m.back_emf_constant, rel=1e-12)
+    assert _datasheet_efficiency() == pytest.approx(m.torque_constant / m.back_emf_constant, rel=1e-12)
 
 
 def test_staged_backdriving_efficiency_by_hand():
     """Load-proportional losses: a stage loses (1 - η_s)/η_s of its output-side power either way, so it passes
     2 - 1/η_s back. η_d = 0.40 in 4 stages: η_s = 0.4^(1/4) = 0.79527, 2 - 1/η_s = 0.74258, train 0.74258⁴ = 0.3041;
     a single stage at 0.40 gives 2 - 2.5 = -0.5 (self-locking); a lossless train stays lossless."""
-    assert staged_backdriving_efficiency(0.4, 4) == pytest.approx(0.74258 ** 4, rel=1e-4)
-    assert staged_backdriving_efficiency(0.4, 1) == pytest.approx(-0.5)
-    assert staged_backdriving_efficiency(1.0, 3) == 1.0
-    assert staged_backdriving_efficiency(0.81, 2) == pytest.approx((2 - 1 / 0.9) ** 2)
+    assert _staged_backdriving_efficiency(0.4, 4) == pytest.approx(0.74258 ** 4, rel=1e-4)
+    assert _staged_backdriving_efficiency(0.4, 1) == pytest.approx(-0.5)
+    assert _staged_backdriving_efficiency(1.0, 3) == 1.0
+    assert _staged_backdriving_efficiency(0.81, 2) == pytest.approx((2 - 1 / 0.9) ** 2)
     with pytest.raises(ValueError, match="stages"):
-        staged_backdriving_efficiency(0.4, 0)
+        _staged_backdriving_efficiency(0.4, 0)
+
+
+def test_the_datasheet_transmission_is_both_halves():
+    """Transmission.from_datasheet: η_d of the datasheet, η_b of n equal stages of it (the two hand values above)."""
+    for n in (1, 4):
+        gear = Transmission.from_datasheet(n)
+        assert gear.driving_efficiency == _datasheet_efficiency()
+        assert gear.backdriving_efficiency == _staged_backdriving_efficiency(_datasheet_efficiency(), n)
+    assert Transmission.from_datasheet(1).self_locking and not Transmission.from_datasheet().self_locking
+    free = Transmission.from_datasheet(subtract_free_current=True)
+    assert free.driving_efficiency == _datasheet_efficiency(subtract_free_current=True)
+    with pytest.raises(ValueError, match="stages"):
+        Transmission.from_datasheet(0)
 
 
 def test_reflected_dynamics_time_constant_by_python_control():

@@ -56,7 +56,7 @@ def _grid_fastest(ps, is_, zeta):
 def _fastest(zeta):
     """The tuner's fastest PI and the brute-force grid's (P from 0.01 to 0.3, I from 1e-6 to 1e-2)."""
     grid = _grid_fastest(np.geomspace(0.01, 0.3, 45), np.geomspace(1e-6, 1e-2, 45), zeta)
-    return zeta, cdpr.control.fastest_controller(PLANT, "PI", damping=zeta, dt=DT), grid
+    return zeta, cdpr.tune_controller(PLANT, "PI", damping=zeta, dt=DT), grid
 
 
 @pytest.fixture(params=[1.0, 0.7], ids=["critically damped", "damping 0.7"])
@@ -67,8 +67,8 @@ def fastest(request):
 def test_fastest_pi_is_at_least_as_fast_as_a_brute_force_grid(fastest):
     _, fast, (grid_ts, _, _) = fastest
     assert math.isfinite(grid_ts)
-    assert fast.metrics.settling_time <= grid_ts + DT
-    assert fast.target == fast.metrics.settling_time and fast.gains.structure == "PI"
+    assert fast.settling_time <= grid_ts + DT
+    assert fast.target == fast.settling_time and fast.gains.structure == "PI"
 
 
 def test_fastest_pi_is_a_minimum_of_a_fine_grid_around_it(fastest):
@@ -76,7 +76,7 @@ def test_fastest_pi_is_a_minimum_of_a_fine_grid_around_it(fastest):
     zeta, fast, _ = fastest
     g = fast.gains
     local = _grid_fastest(g.P * np.linspace(0.9, 1.1, 21), g.I * np.linspace(0.9, 1.1, 21), zeta)
-    assert local[0] >= fast.metrics.settling_time - DT - 1e-9
+    assert local[0] >= fast.settling_time - DT - 1e-9
 
 
 def test_fastest_pi_against_python_control(fastest):
@@ -85,7 +85,7 @@ def test_fastest_pi_against_python_control(fastest):
     c = fast.gains.P + fast.gains.I * DT * control.tf([1, 0], [1, -1], DT)
     loop = control.feedback(c * control.c2d(control.tf([17.18], [1, 1.933, 0]), DT, "zoh"), 1)
     info = control.step_info(loop, T=np.arange(0, 30, DT), SettlingTimeThreshold=0.02)
-    assert info["SettlingTime"] == pytest.approx(fast.metrics.settling_time, abs=DT + 1e-9)
+    assert info["SettlingTime"] == pytest.approx(fast.settling_time, abs=DT + 1e-9)
     assert info["Overshoot"] <= 2.0 + 1e-6  # overshoot inside the band is what beats the no-overshoot bound
     _, damping, _ = control.damp(loop, doprint=False)
     assert damping.min() >= 0.99 * zeta - 1e-9
@@ -100,16 +100,16 @@ def test_fastest_critically_damped_pi_between_the_known_loops(fastest):
     (not the 27 % of the old ζ >= 0.99 loop, 5.08 s, which has a complex pair)."""
     zeta, fast, _ = fastest
     if zeta == 1.0:
-        assert 4.0 * 1.05 < fast.metrics.settling_time <= 5.25
-        assert fast.metrics.settling_time < 5.834 / (1.933 / 2)
+        assert 4.0 * 1.05 < fast.settling_time <= 5.25
+        assert fast.settling_time < 5.834 / (1.933 / 2)
         table4 = cdpr.paper_gains()["PI"]
         c = table4.P + table4.I * DT * control.tf([1, 0], [1, -1], DT)
         loop = control.feedback(c * control.c2d(control.tf([17.18], [1, 1.933, 0]), DT, "zoh"), 1)
         slow = control.step_info(loop, T=np.arange(0, 30, DT), SettlingTimeThreshold=0.02)["SettlingTime"]
         assert slow == pytest.approx(6.44, abs=DT)
-        assert round(100 * (slow / fast.metrics.settling_time - 1)) in (23, 24)
+        assert round(100 * (slow / fast.settling_time - 1)) in (23, 24)
     else:  # an oscillatory pair at ζ >= 0.69 settles a PI in under 4 s
-        assert fast.metrics.settling_time < 4.0
+        assert fast.settling_time < 4.0
 
 
 def test_unreachable_pi_says_the_closest_and_why():
@@ -118,7 +118,7 @@ def test_unreachable_pi_says_the_closest_and_why():
         cdpr.tune_controller(PLANT, "PI", 4.0, dt=DT)
     message = str(err.value)
     closest = float(re.search(r"fastest such loop settles in ([0-9.]+) s", message).group(1))
-    assert closest == pytest.approx(fast.metrics.settling_time, abs=0.006)
+    assert closest == pytest.approx(fast.settling_time, abs=0.006)
     assert closest <= grid_ts + DT  # not the 40.1 s the old local search reported
     assert "-1.933" in message and "6.04 s" in message and "pi_settling_bound" in message
 
@@ -135,13 +135,13 @@ def test_tuner_reaches_pi_targets_only_the_global_search_finds(target, zeta):
         assert damping == pytest.approx(0.88, abs=0.01)
 
 
-def test_fastest_controller_bad_arguments():
+def test_tuner_without_a_target_bad_arguments():
     with pytest.raises(ValueError, match="structure"):
-        cdpr.control.fastest_controller(PLANT, "PDD")
+        cdpr.tune_controller(PLANT, "PDD")
     with pytest.raises(ValueError, match="damping"):
-        cdpr.control.fastest_controller(PLANT, "PI", damping=1.5)
+        cdpr.tune_controller(PLANT, "PI", damping=1.5)
     with pytest.raises(ValueError, match="dt must"):
-        cdpr.control.fastest_controller(PLANT, "PI", dt=0.0)
+        cdpr.tune_controller(PLANT, "PI", dt=0.0)
 
 
 def test_critically_damped_pi_bound():
@@ -166,7 +166,7 @@ def test_critically_damped_pi_bound():
 @pytest.mark.parametrize("structure,target", [("PD", 1.5), ("PID", 1.5), ("PI", 8.0)])
 def test_tuner_meets_target_critically_damped(structure, target):
     res = cdpr.tune_controller(PLANT, structure, target, dt=0.01)
-    assert abs(res.metrics.settling_time / target - 1) <= 0.05
+    assert abs(res.settling_time / target - 1) <= 0.05
     loop = control.feedback(res.controller * control.c2d(PLANT, 0.01, "zoh"), 1)
     assert not np.any(control.poles(loop).imag)  # critically damped: every pole real (python-control)
     assert res.gains.structure == structure

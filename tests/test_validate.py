@@ -111,16 +111,16 @@ def test_real_array_checks_every_element():
 #: (some hold ``inf`` on purpose, e.g. a settling time "not settled").
 RECORDS = {
     "Workspace", "StretchMap", "SizingResult", "MotorCheck", "MotorChecks", "DynamicSizing", "DynamicSweep", "Reading",
-    "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult", "TuningResult",
-    "PatternSignal", "PatternStudy", "SyncResult", "LoopStudy", "UnitSystemStudy",
-    "MethodStepsResult", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
+    "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult",
+    "PatternSignal", "PatternStudy", "SyncResult", "SpreadStudy", "LoopStudy", "MoveResult", "StretchShare",
+    "MoveError", "Mechanisms", "Comparison",
     "ReflectedDynamics", "PrototypeHypothesis", "Parameter", "OutOfReach",
 }
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate
 #: before computing); their callees' acceptance of numpy scalars is checked here.
-SLOW = {"tune_controller", "fastest_controller",
-        "method_study", "load_effects", "mechanism_study", "gap_for_deviation", "spread_for_gap"}
+SLOW = {"tune_controller",
+        "method_study", "load_effects", "mechanism_study", "gap_for_deviation", "spread_study"}
 
 _CSV = "time_s,pwm_percent,encoder_counts\n" + "".join(f"{0.01 * k:.2f},{50 if k else 0},{2 * k}\n"
                                                         for k in range(12))
@@ -200,33 +200,26 @@ VALID = {
     "Motor": lambda: {"gain": 17.18, "pole": 1.933},
     "PIDGains": lambda: {"P": 0.05, "N": 50.0},
     "pid_tf": lambda: {"gains": cdpr.PIDGains(0.05, 0.001)},
-    "filter_pole": lambda: {"N": 50.0, "dt": 0.01},
     "loop_metrics": lambda: {"controller": cdpr.control.pid_tf(cdpr.PIDGains(0.05)), "plant": _PLANT,
                              "horizon": 5.0},
     "settling_time": lambda: {"t": [0.0, 1.0, 2.0], "y": [0.0, 1.0, 1.0]},
     "settling_cell": lambda: {"settling_time": 1.5},
     "overshoot_cell": lambda: {"overshoot": 2.0},
     "tune_controller": lambda: {"plant": _PLANT, "structure": "PD", "settling_time_target": 1.5},
-    "fastest_controller": lambda: {"plant": _PLANT, "structure": "PI"},
     "pi_settling_bound": lambda: {"pole": 1.933},
     "critically_damped_derivative": lambda: {"proportional": 24.0, "gain": 17.18, "pole": 1.933},
     "DriveParams": lambda: {},
     "reflected_dynamics": lambda: {"stall_torque": 1.42, "free_speed_rpm": 150.0, "gear_ratio": 70.0,
                                    "motor_mass": 0.22, "motor_diameter": 0.037, "driving_efficiency": 0.4},
-    "staged_backdriving_efficiency": lambda: {"driving_efficiency": 0.4, "stages": 4},
     "simulate_drive": lambda: {"controller": cdpr.control.pid_tf(cdpr.PIDGains(0.05)), "plant": _PLANT,
                                "t": _t(), "reference": np.zeros(5), "initial_load": 10.0},
     "pattern_signal": lambda: {"duration_scale": 0.1},
     "relative_error": lambda: {"y": [1.1, 2.2], "r": [1.0, 2.0]},
     "relative_error_cell": lambda: {"value": 5.0},
     "signed_percent": lambda: {"value": 1.0},
-    "crossing_times": lambda: {"t": [0.0, 1.0, 2.0], "y": [0.0, 1.0, 2.0], "levels": [0.5]},
     "synchronisation_study": lambda: {"step_duration": 1.5},
-    "scaled_pair": lambda: {"scale": 1.0},
-    "pair_step_gap": lambda: {"step_duration": 1.5},
-    "spread_for_gap": lambda: {"target": 0.01, "max_scale": 1.0},
+    "spread_study": lambda: {"scales": [0.0], "target": 0.01, "max_scale": 1.0},
     "full_pwm_speed_readings": lambda: {"gain": 17.18, "pole": 1.933},
-    "method_steps": lambda: {"gains": cdpr.paper_gains()["PID"], "plant": _PLANT, "horizon": 0.05},
     "paper_moves": lambda: {"mass": 1.0, "min_tension_factor": 0.1},
     "simulate_move": lambda: {"robot": cdpr.table1_robot(), "start": (0.539, 0.17), "end": (0.739, 0.17),
                               "duration": 0.2, "settle": 0.0, "mass": 1.0, "stall_torque": 1.42},
@@ -254,10 +247,8 @@ OUT_OF_RANGE = {
     ("StepData", "validation_experiment"): None,
     ("settling_time", "y_final"): None, ("overshoot_cell", "overshoot"): None,
     ("tune_controller", "damping"): 1.5,
-    ("fastest_controller", "damping"): 1.5,
     ("simulate_drive", "initial_load"): 1000.0,  # beyond the 100 % saturation
     ("Transmission", "backdriving_efficiency"): 1.5,  # at most 1; <= 0 is a self-locking gear
-    ("crossing_times", "start"): None,
     ("compare", "ours"): None,
     ("signed_percent", "value"): None,
 }

@@ -30,7 +30,7 @@ Start history
 -------------
 A drive that starts at rest against a load (``initial_load``) holds it with any
 input inside the gear's band, so its start state depends on how it got there:
-on the drum's last motion before the run (``arrival``, one of :data:`ARRIVALS`).
+on the drum's last motion before the run (``arrival``, "lifting" or "lowering").
 A drum that arrived *lifting* (turning against the load) stopped with its input
 at the driving edge ``d``; one that arrived *lowering* (turning with the load) at
 the back-driving edge ``λ d``. The two differ by ``(1 - λ) d``, of input and so of
@@ -58,14 +58,14 @@ __all__ = [
     "DriveParams",
     "DriveResult",
     "simulate_drive",
-    "DriveLoop",
-    "ARRIVALS",
+    "_DriveLoop",
+    "_ARRIVALS",
 ]
 
 #: The start histories of a drive held at rest against a load (:func:`simulate_drive`'s ``arrival``): the drum's
 #: last motion before the run was against the load ("lifting": the input at the gear's driving edge ``d``) or with
 #: it ("lowering": at the back-driving edge ``λ d``).
-ARRIVALS = ("lifting", "lowering")
+_ARRIVALS = ("lifting", "lowering")
 
 @dataclass(frozen=True)
 class DriveParams:
@@ -180,14 +180,14 @@ class DriveResult:
         return self.reference - self.y
 
 
-#: The records of a run of the loop (:meth:`DriveLoop.steps`): plant states, commanded and applied inputs, loads
+#: The records of a run of the loop (``_DriveLoop.steps``): plant states, commanded and applied inputs, loads
 #: and net inputs.
 _Records = tuple[Sequence[Sequence[float]], list[float], list[float], list[float], list[float]]
 #: The loop as a generator: yields the true position, receives the sample's load, returns the records.
 _Loop = Generator[float, float, _Records]
 #: A load input per sample (PWM %), or a function of the time (s) and the true position (plant units).
 _Load = NDArray[np.float64] | Callable[[float, float], float] | None
-#: :meth:`DriveLoop.gear`: the backdrive factor λ, the velocity weights and the rest direction.
+#: ``_DriveLoop.gear``: the backdrive factor λ, the velocity weights and the rest direction.
 _Gear = tuple[float, tuple[float, ...], tuple[float, ...]]
 
 
@@ -276,7 +276,7 @@ def simulate_drive(controller: ct.TransferFunction, plant: ct.LTI | Motor, t: Ar
         Needs a plant with an integrator (a type-1 plant such as eq. 12).
         None: at rest at position 0, controller at zero.
     arrival : {"lifting", "lowering"}
-        The start history under ``initial_load`` (:data:`ARRIVALS`, the module's *Start history*): the drum's
+        The start history under ``initial_load`` ("lifting" or "lowering", the module's *Start history*): the drum's
         last motion before the run, against the load (the gear's driving edge, the default) or with it (its
         back-driving edge). The same for the lossless gear.
 
@@ -285,18 +285,18 @@ def simulate_drive(controller: ct.TransferFunction, plant: ct.LTI | Motor, t: Ar
     DriveResult
     """
     drive = DriveParams() if drive is None else drive
-    one_of("arrival", arrival, ARRIVALS)
+    one_of("arrival", arrival, _ARRIVALS)
     t, r = _times(t, reference, drive.dt)
     if load is not None and not callable(load):
         load = real_array("load", load, unit="PWM %")
         if load.shape != t.shape:
             raise ValueError(f"load must be None, a callable or finite values of the shape of t {t.shape}, "
                              f"got shape {load.shape}")
-    return DriveLoop.of(controller, plant, drive).run(t, r, load, initial_load, arrival)
+    return _DriveLoop.of(controller, plant, drive).run(t, r, load, initial_load, arrival)
 
 
 @dataclass(frozen=True)
-class DriveLoop:
+class _DriveLoop:
     """A controller and a plant discretised for one drive, ready to run many references.
 
     :func:`simulate_drive` builds one per call; a simulation that couples several drives sample by sample
@@ -324,7 +324,7 @@ class DriveLoop:
     drive: DriveParams
 
     @classmethod
-    def of(cls, controller: ct.TransferFunction, plant: ct.LTI | Motor, drive: DriveParams) -> DriveLoop:
+    def of(cls, controller: ct.TransferFunction, plant: ct.LTI | Motor, drive: DriveParams) -> _DriveLoop:
         """The loop of ``controller`` and ``plant`` discretised for ``drive``.
 
         Parameters
@@ -338,7 +338,7 @@ class DriveLoop:
 
         Returns
         -------
-        DriveLoop
+        _DriveLoop
         """
         b, a = _controller_coefficients(controller, drive.dt)
         sys, ad, bd, cd = _plant_matrices(plant, drive.dt)
@@ -354,7 +354,7 @@ class DriveLoop:
         load : float
             Load input held (PWM %).
         arrival : {"lifting", "lowering"}
-            The drum's last motion (:data:`ARRIVALS`): the input held is ``load`` (the gear's driving edge)
+            The drum's last motion (``_ARRIVALS``): the input held is ``load`` (the gear's driving edge)
             or ``λ load`` (its back-driving edge).
 
         Returns
@@ -364,7 +364,7 @@ class DriveLoop:
         """
         lim = math.inf if self.drive.u_limit is None else self.drive.u_limit
         load = real("initial_load", load, lo=-lim, hi=lim, unit="PWM %, within the saturation")
-        if one_of("arrival", arrival, ARRIVALS) == "lowering":
+        if one_of("arrival", arrival, _ARRIVALS) == "lowering":
             load *= self.drive.transmission.backdrive_factor
         den = 1.0 + sum(self.a)
         e0 = 0.0 if abs(den) < 1e-12 else load * den / sum(self.b)
@@ -537,12 +537,12 @@ def _zoh_step(ad: Sequence[Sequence[float]], bd: Sequence[float]) -> Callable[[S
     return lambda x, u: tuple(row(x) + bi * u for row, bi in rows)
 
 
-def _recursion(r: Sequence[float], loop: DriveLoop, start: tuple[list[float], float, float] | None = None,
+def _recursion(r: Sequence[float], loop: _DriveLoop, start: tuple[list[float], float, float] | None = None,
                gear: _Gear | None = None) -> _Loop:
-    """The sample-by-sample recursion on plain floats, any plant and controller order (see :meth:`DriveLoop.steps`).
+    """The sample-by-sample recursion on plain floats, any plant and controller order (see ``_DriveLoop.steps``).
 
     ``start``: None (rest at 0) or ``(plant state, error, input)`` held before the first sample. ``gear``: None
-    (lossless gear, the plant driven by ``u - load``) or :meth:`DriveLoop.gear`'s ``(λ, velocity weights, rest
+    (lossless gear, the plant driven by ``u - load``) or ``_DriveLoop.gear``'s ``(λ, velocity weights, rest
     direction)``. Then the load the motor feels follows the gear's regime at the start of each sample: the whole
     load while the drum turns against it, ``λ`` times it while the drum turns with it, and at rest the band of
     :meth:`cdpr.control.Transmission.net_input` (the gear holds inside it). A step that would reverse the drum's motion

@@ -46,11 +46,11 @@ __all__ = [
     "relative_error",
     "evaluate_controllers",
     "ranking",
-    "PATTERN_SEGMENTS",
-    "PATTERN_AMPLITUDE",
+    "_PATTERN_SEGMENTS",
+    "_PATTERN_AMPLITUDE",
 ]
 
-PATTERN_SEGMENTS = (
+_PATTERN_SEGMENTS = (
     ("rest", 0.0, 2.0),
     ("sine", 2.0, 12.0),
     ("ramp up", 12.0, 17.0),
@@ -97,12 +97,12 @@ _END_LEVEL = {"rest": 0.0, "sine": 0.0, "ramp up": 1.0, "ramp down": 0.0, "step 
 
 
 #: Default amplitude of the pattern and of the synchronisation step: half a revolution, degrees.
-PATTERN_AMPLITUDE = 180.0
+_PATTERN_AMPLITUDE = 180.0
 
 
-def pattern_signal(dt: float = PAPER_DT, amplitude: float = PATTERN_AMPLITUDE,
+def pattern_signal(dt: float = PAPER_DT, amplitude: float = _PATTERN_AMPLITUDE,
                    duration_scale: float = 1.0) -> PatternSignal:
-    """The sine / ramp / step pattern of :data:`PATTERN_SEGMENTS` (counterpart of the paper's Fig. 14).
+    """The sine / ramp / step pattern of the module's table, counterpart of the paper's Fig. 14.
 
     Parameters
     ----------
@@ -115,7 +115,7 @@ def pattern_signal(dt: float = PAPER_DT, amplitude: float = PATTERN_AMPLITUDE,
     """
     dt, amplitude = positive("dt", dt, "s"), positive("amplitude", amplitude, "degrees")
     duration_scale = positive("duration_scale", duration_scale)
-    segs = tuple((k, a * duration_scale, b * duration_scale) for k, a, b in PATTERN_SEGMENTS)
+    segs = tuple((k, a * duration_scale, b * duration_scale) for k, a, b in _PATTERN_SEGMENTS)
     end = segs[-1][2]
     t = np.arange(int(round(end / dt)) + 1) * dt
     r = np.zeros_like(t)

@@ -24,14 +24,14 @@ in chapter 3.3.1); Table 4's gains are then in PWM % per degree. A loop's
 settling time only fixes the ratio between the unit in which the controller
 reads the position and eq. 12's output unit (it must be 1:
 :func:`cdpr.control.unit_reading_study`); which unit that is comes from the free-speed
-check of chapter 3.3.1 (:func:`cdpr.control.unit_system_checks`). The tuner is in
+check of chapter 3.3.1 (:func:`cdpr.control.full_pwm_speed_readings`). The tuner is in
 :mod:`cdpr.control.tuning`, the studies of the readings in :mod:`cdpr.control.unit_readings`.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import control as ct
@@ -49,20 +49,19 @@ __all__ = [
     "PIDGains",
     "LoopResult",
     "pid_tf",
-    "filter_pole",
     "paper_gains",
     "paper_controllers",
     "paper_settling_targets",
-    "PAPER_SETTLING_INFERRED",
+    "_PAPER_SETTLING_INFERRED",
     "closed_loop",
     "difference_equation",
     "loop_metrics",
     "settling_time",
     "critically_damped_settling_factor",
-    "LOOP_HORIZON",
+    "_LOOP_HORIZON",
 ]
 
-LOOP_HORIZON = 60.0
+_LOOP_HORIZON = 60.0
 """Length of the simulated step of :func:`loop_metrics`, s (a loop not settled by then shows as such)."""
 
 PID_METHODS = ("forward_euler", "backward_euler", "tustin", "matched")
@@ -104,7 +103,7 @@ class PIDGains:
         return "P" + ("I" if self.I > 0 else "") + ("D" if self.D > 0 else "")
 
 
-def filter_pole(N: float, dt: float, method: str = "backward_euler") -> float:
+def _filter_pole(N: float, dt: float, method: str = "backward_euler") -> float:
     """The z-plane pole of the discretised derivative filter ``D N / (1 + N/s)``.
 
     Parameters
@@ -201,11 +200,11 @@ def pid_tf(gains: PIDGains, dt: float = PAPER_DT, method: str = "backward_euler"
         (forward Euler with ``N dt >= 2``).
     """
     dt, method = _dt(dt), _method(method)
-    if gains.D > 0 and not allow_unstable and abs(filter_pole(_filter_coefficient(gains), dt, method)) >= 1:
+    if gains.D > 0 and not allow_unstable and abs(_filter_pole(_filter_coefficient(gains), dt, method)) >= 1:
         n = _filter_coefficient(gains)
         raise ValueError(
             f"N*dt = {n * dt:.3g} makes the {method} derivative filter unstable "
-            f"(pole {filter_pole(n, dt, method):.3g}); N*dt must be < 2 for {method}, "
+            f"(pole {_filter_pole(n, dt, method):.3g}); N*dt must be < 2 for {method}, "
             "or use backward_euler, tustin or matched")
     num, den = _pid_polys(gains, dt, method)
     return ct.tf(num, den, dt)
@@ -234,7 +233,7 @@ def paper_controllers(dt: float = PAPER_DT, method: str = "backward_euler") -> d
 
 
 #: The loops whose target :func:`paper_settling_targets` infers rather than reads: the PI's 4 s.
-PAPER_SETTLING_INFERRED = frozenset({"PI"})
+_PAPER_SETTLING_INFERRED = frozenset({"PI"})
 
 
 def paper_settling_targets() -> dict[str, float]:
@@ -242,7 +241,7 @@ def paper_settling_targets() -> dict[str, float]:
 
     The paper gives two, "settling times 1.5 and 4 seconds" (``controllers.settling_times``), for three
     loops, without saying which is whose. We read the first for the PID and the PD (Table 4's loops settle in
-    it) and the second for the PI (:data:`PAPER_SETTLING_INFERRED`): the paper never assigns 4 s to the PI,
+    it) and the second for the PI (``_PAPER_SETTLING_INFERRED``): the paper never assigns 4 s to the PI,
     and Table 4's PI does not settle in it. Comparisons against these targets are marked inferred
     (:attr:`cdpr.paper.Comparison.paper_inferred`).
     """
@@ -354,7 +353,8 @@ def settling_time(t: ArrayLike, y: ArrayLike, y_final: float = 1.0, threshold: f
 
 @dataclass(frozen=True)
 class LoopResult:
-    """Step-response figures of a sampled unity-feedback loop.
+    """Step-response figures of a sampled unity-feedback loop (:func:`loop_metrics`), and of a tuned one
+    (:func:`cdpr.tune_controller`: with its gains and targets).
 
     Attributes
     ----------
@@ -378,6 +378,15 @@ class LoopResult:
         Times of the simulated unit step, s (0 to the horizon, at the controller's dt).
     y : ndarray
         The loop's output at ``t`` (plant output units per unit of step), the step the figures are read from.
+    controller : control.TransferFunction
+        The discrete controller of the loop.
+    gains : PIDGains or None
+        A tuned loop's gains (``controller`` is their discretisation); None from :func:`loop_metrics`.
+    target : float or None
+        A tuned loop's requested 2 % settling time, s (without a target: the one
+        found); its ``settling_time`` is within 5 % of it. None from :func:`loop_metrics`.
+    damping_target : float or None
+        A tuned loop's requested damping ratio ζ (1: critically damped); None from :func:`loop_metrics`.
     """
 
     settling_time: float
@@ -389,6 +398,10 @@ class LoopResult:
     stable: bool
     t: np.ndarray
     y: np.ndarray
+    controller: ct.TransferFunction = field(repr=False)
+    gains: PIDGains | None = None
+    target: float | None = None
+    damping_target: float | None = None
 
 
 def _damping(poles_z: ArrayLike, dt: float) -> tuple[float, float]:
@@ -398,7 +411,7 @@ def _damping(poles_z: ArrayLike, dt: float) -> tuple[float, float]:
 
 
 def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
-                 horizon: float = LOOP_HORIZON) -> LoopResult:
+                 horizon: float = _LOOP_HORIZON) -> LoopResult:
     """Settling time, overshoot and damping of ``closed_loop(controller, plant)``, with the step they come from.
 
     Parameters
@@ -432,7 +445,8 @@ def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
     zmin, zdom = _damping(poles, dt)
     ts = float(info["SettlingTime"])
     ts = ts if math.isfinite(ts) and ts < t[-1] else math.inf  # not settled within the horizon
-    return LoopResult(ts, float(info["RiseTime"]), float(info["Overshoot"]), zmin, zdom, poles, stable, t, y)
+    return LoopResult(ts, float(info["RiseTime"]), float(info["Overshoot"]), zmin, zdom, poles, stable, t, y,
+                      controller)
 
 
 

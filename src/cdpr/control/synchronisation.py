@@ -6,9 +6,9 @@ so we *assume* a spread (:func:`motor_pair`): the second motor has a 10 %
 lower gain, a 10 % faster pole and twice the dead band of the first
 (0.3 % and 0.6 % PWM), picked to give a gap of the paper's size: the
 comparison is labelled "calibrated to the paper" and says nothing about the
-paper's motors. :func:`spread_sweep` scales that spread to show how the
-gap depends on it, and :func:`spread_for_gap` finds the scale that
-gives a chosen gap (e.g. the paper's 0.2 s).
+paper's motors. :func:`spread_study` scales that spread to show how the
+gap depends on it, and finds the scale that gives a chosen gap (e.g. the
+paper's 0.2 s).
 
 Time gap (our definition)
 -------------------------
@@ -32,24 +32,19 @@ from scipy.optimize import brentq
 from .._validate import positive, real, real_array
 from ..identification.motor_model import Motor, paper_motor
 from .drive import DriveParams, simulate_drive
-from .evaluation import PATTERN_AMPLITUDE, PatternSignal, pattern_signal
+from .evaluation import _PATTERN_AMPLITUDE, PatternSignal, pattern_signal
 from .pid import paper_controllers
 
 __all__ = [
-    "GAP_FRACTIONS",
     "SyncResult",
     "DrivePairParams",
     "motor_pair",
-    "crossing_times",
     "synchronisation_study",
-    "scaled_pair",
-    "pair_step_gap",
-    "SpreadSweepResult",
-    "spread_sweep",
-    "spread_for_gap",
+    "SpreadStudy",
+    "spread_study",
 ]
 
-GAP_FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
+_GAP_FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
 """Fractions of a step at which the two motors' crossing times are compared."""
 
 
@@ -118,7 +113,7 @@ def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1,
     return DrivePairParams((m1, m2), (d1, d2))
 
 
-def scaled_pair(scale: float) -> DrivePairParams:
+def _scaled_pair(scale: float) -> DrivePairParams:
     """:func:`motor_pair` with the default spread times ``scale`` (>= 0; 0: identical motors).
 
     Second motor's gain ``1 - 0.1 scale`` and pole ``1 + 0.1 scale`` times
@@ -133,7 +128,7 @@ def scaled_pair(scale: float) -> DrivePairParams:
     return motor_pair(1 - 0.1 * scale, 1 + 0.1 * scale, (0.3, 0.3 * (1 + scale)))
 
 
-def crossing_times(t: ArrayLike, y: ArrayLike, levels: ArrayLike, start: float = 0.0,
+def _crossing_times(t: ArrayLike, y: ArrayLike, levels: ArrayLike, start: float = 0.0,
                    rising: bool = True) -> NDArray[np.float64]:
     """First time after ``start`` at which ``y`` reaches each of ``levels`` (linear interpolation), s.
 
@@ -173,8 +168,22 @@ def crossing_times(t: ArrayLike, y: ArrayLike, levels: ArrayLike, start: float =
     return np.asarray(out)
 
 
+def _step_crossings(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before: float, after: float,
+                    fractions: Sequence[float] = _GAP_FRACTIONS) -> NDArray[np.float64]:
+    """When each of two responses first reaches each of ``fractions`` of a step, s: shape (2, len(fractions)).
+
+    Arguments as in :func:`_time_gap`; ``inf`` for a fraction never reached.
+    """
+    t_step, before, after = real("t_step", t_step, unit="s"), real("before", before), real("after", after)
+    if after == before:
+        raise ValueError("after must differ from before (a step needs a height)")
+    levels = before + np.asarray(fractions, dtype=float) * (after - before)
+    rising = after > before
+    return np.stack([_crossing_times(t, y, levels, t_step, rising) for y in (y1, y2)])
+
+
 def _time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before: float, after: float,
-                  fractions: Sequence[float] = GAP_FRACTIONS) -> float:
+                  fractions: Sequence[float] = _GAP_FRACTIONS) -> float:
     """Largest gap, s, between two responses reaching the same fractions of a step (module docstring).
 
     ``inf`` if one of them never reaches a fraction the other reaches.
@@ -190,7 +199,7 @@ def _time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before:
     before, after : float
         Levels before and after the step (different).
     fractions : sequence of float
-        Fractions of the step compared; :data:`GAP_FRACTIONS` by default.
+        Fractions of the step compared; ``_GAP_FRACTIONS`` by default.
 
     Examples
     --------
@@ -201,13 +210,7 @@ def _time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before:
     >>> round(_time_gap(t, early, late, 0.0, 0.0, 1.0), 6)
     0.3
     """
-    t_step, before, after = real("t_step", t_step, unit="s"), real("before", before), real("after", after)
-    if after == before:
-        raise ValueError("after must differ from before (a step needs a height)")
-    levels = before + np.asarray(fractions, dtype=float) * (after - before)
-    rising = after > before
-    c1 = crossing_times(t, y1, levels, t_step, rising)
-    c2 = crossing_times(t, y2, levels, t_step, rising)
+    c1, c2 = _step_crossings(t, y1, y2, t_step, before, after, fractions)
     both = np.isfinite(c1) & np.isfinite(c2)
     if np.any(np.isfinite(c1) != np.isfinite(c2)):
         return math.inf
@@ -218,21 +221,26 @@ def _time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before:
 
 @dataclass(frozen=True)
 class SyncResult:
-    """Both motors on a step and on the pattern.
+    """Both motors on a step and, unless left out, on the pattern (:func:`synchronisation_study`).
 
     Attributes
     ----------
     step_t, step_reference, step_y1, step_y2 : ndarray
         The step experiment: s, degrees, degrees, degrees.
     step_gap : float
-        Time gap on that step, s.
-    pattern : PatternSignal
-        The pattern used.
-    pattern_y1, pattern_y2 : ndarray
+        Time gap on that step, s (the module's *Time gap*).
+    fractions : ndarray
+        The fractions of the step at which the motors are compared: 0.1, 0.2, ..., 0.9.
+    step_crossings : ndarray, shape (2, len(fractions))
+        When motor 1 (row 0) and motor 2 (row 1) first reach each fraction of the step, s (``inf``: never);
+        ``step_gap`` is the largest difference of the two rows.
+    pattern : PatternSignal or None
+        The pattern used; None for a study without it (``pattern=False``), as are the pattern fields below.
+    pattern_y1, pattern_y2 : ndarray or None
         Both positions on the pattern, degrees.
-    pattern_step_gaps : tuple of float
+    pattern_step_gaps : tuple of float or None
         Time gap on each step of the pattern, s.
-    max_position_gap : float
+    max_position_gap : float or None
         Largest ``|y1 - y2|`` over the pattern, degrees.
     """
 
@@ -241,18 +249,13 @@ class SyncResult:
     step_y1: np.ndarray
     step_y2: np.ndarray
     step_gap: float
-    pattern: PatternSignal
-    pattern_y1: np.ndarray
-    pattern_y2: np.ndarray
-    pattern_step_gaps: tuple
-    max_position_gap: float
-
-
-def _experiment(controller: ct.TransferFunction | None, pair: DrivePairParams | None,
-                ) -> tuple[ct.TransferFunction, DrivePairParams]:
-    """``(controller, pair)`` with Table 4's PD and :func:`motor_pair` for those not given."""
-    controller = paper_controllers()["PD"] if controller is None else controller
-    return controller, motor_pair() if pair is None else pair
+    fractions: np.ndarray
+    step_crossings: np.ndarray
+    pattern: PatternSignal | None = None
+    pattern_y1: np.ndarray | None = None
+    pattern_y2: np.ndarray | None = None
+    pattern_step_gaps: tuple | None = None
+    max_position_gap: float | None = None
 
 
 def _pair_step(controller: ct.TransferFunction, pair: DrivePairParams, amplitude: float,
@@ -267,9 +270,10 @@ def _pair_step(controller: ct.TransferFunction, pair: DrivePairParams, amplitude
     return t, r, y1, y2
 
 
-def pair_step_gap(controller: ct.TransferFunction | None = None, pair: DrivePairParams | None = None,
-                  amplitude: float = PATTERN_AMPLITUDE, step_duration: float = 5.0) -> float:
-    """The time gap (s, the module's *Time gap*) between the two drives of ``pair`` after a step at 0.5 s.
+def synchronisation_study(controller: ct.TransferFunction | None = None, pair: DrivePairParams | None = None,
+                          amplitude: float = _PATTERN_AMPLITUDE, step_duration: float = 5.0,
+                          pattern: bool = True) -> SyncResult:
+    """Run the same controller on two drives for a step at 0.5 s and (``pattern``) for the pattern.
 
     Parameters
     ----------
@@ -278,48 +282,41 @@ def pair_step_gap(controller: ct.TransferFunction | None = None, pair: DrivePair
     pair : DrivePairParams, optional
         The two drives; defaults to :func:`motor_pair`'s.
     amplitude : float
-        Step height, degrees, > 0.
+        Step height and pattern amplitude, degrees, > 0 (half a revolution by default).
     step_duration : float
-        Length of the experiment, s, > 1 (the step is at 0.5 s).
+        Length of the step experiment, s, > 1 (the step is at 0.5 s).
+    pattern : bool
+        Also run the pattern (:func:`cdpr.control.pattern_signal`); False: the step alone, its gap the
+        paper's §3.3.4 figure (the pattern fields are then None).
 
     Returns
     -------
-    float
-        The gap, s (:attr:`SyncResult.step_gap` of :func:`synchronisation_study` without the pattern).
+    SyncResult
     """
-    controller, pair = _experiment(controller, pair)
-    t, _, y1, y2 = _pair_step(controller, pair, amplitude, step_duration)
-    return _time_gap(t, y1, y2, 0.5, 0.0, amplitude)
-
-
-def synchronisation_study(controller: ct.TransferFunction | None = None, pair: DrivePairParams | None = None,
-                          amplitude: float = PATTERN_AMPLITUDE,
-                          step_duration: float = 5.0) -> SyncResult:
-    """Run the same controller on two drives for a step and for the pattern.
-
-    Parameters
-    ----------
-    controller : control.TransferFunction, optional
-        Discrete controller; defaults to Table 4's PD (backward Euler, 0.01 s).
-    pair : DrivePairParams, optional
-        The two drives; defaults to :func:`motor_pair`'s.
-    amplitude : float
-        Step height and pattern amplitude, degrees, > 0.
-    step_duration : float
-        Length of the step experiment, s, > 1 (the step is at 0.5 s).
-    """
-    controller, pair = _experiment(controller, pair)
+    controller = paper_controllers()["PD"] if controller is None else controller
+    pair = motor_pair() if pair is None else pair
     t, r, y1, y2 = _pair_step(controller, pair, amplitude, step_duration)
+    crossings = _step_crossings(t, y1, y2, 0.5, 0.0, amplitude)
+    step = (t, r, y1, y2, _time_gap(t, y1, y2, 0.5, 0.0, amplitude), np.asarray(_GAP_FRACTIONS), crossings)
+    if not pattern:
+        return SyncResult(*step)
     pat = pattern_signal(pair.drives[0].dt, amplitude)
     ps = [simulate_drive(controller, m, pat.t, pat.r, d).y for m, d in zip(pair.motors, pair.drives, strict=True)]
     gaps = tuple(_time_gap(pat.t, ps[0], ps[1], t0, a, b) for t0, a, b, _ in pat.step_times())
-    return SyncResult(t, r, y1, y2, _time_gap(t, y1, y2, 0.5, 0.0, amplitude), pat, ps[0], ps[1], gaps,
-                      float(np.max(np.abs(ps[0] - ps[1]))))
+    return SyncResult(*step, pat, ps[0], ps[1], gaps, float(np.max(np.abs(ps[0] - ps[1]))))
+
+
+def _step_gap(controller: ct.TransferFunction | None, scale: float, amplitude: float) -> float:
+    """The step gap (s) of :func:`_scaled_pair` at ``scale`` under ``controller`` for a step of ``amplitude``."""
+    return synchronisation_study(controller, _scaled_pair(scale), amplitude, pattern=False).step_gap
 
 
 @dataclass(frozen=True)
-class SpreadSweepResult:
-    """Step time gap against the scale of the motors' spread (:func:`scaled_pair`).
+class SpreadStudy:
+    """Step time gap against the scale of the motors' spread (:func:`spread_study`).
+
+    Scale 1 is :func:`motor_pair`'s default; at ``scale`` the second motor's gain is ``1 - 0.1 scale`` and its
+    pole ``1 + 0.1 scale`` times the first's, the dead bands 0.3 % and ``0.3 (1 + scale)`` % PWM.
 
     Attributes
     ----------
@@ -329,16 +326,29 @@ class SpreadSweepResult:
         Step heights, degrees.
     gaps : ndarray, shape (m, k)
         Time gap, s.
+    target : float or None
+        The gap asked for, s (None: none asked).
+    target_scale : float or None
+        The spread scale at which a step of ``target_amplitude`` has the gap ``target``.
+    target_amplitude : float
+        The step height (degrees) at which ``target_scale`` is sought.
     """
 
     scales: np.ndarray
     amplitudes: np.ndarray
     gaps: np.ndarray
+    target: float | None = None
+    target_scale: float | None = None
+    target_amplitude: float = _PATTERN_AMPLITUDE
 
 
-def spread_sweep(scales: ArrayLike | None = None, amplitudes: Sequence[float] = (PATTERN_AMPLITUDE,),
-                 controller: ct.TransferFunction | None = None) -> SpreadSweepResult:
-    """:func:`pair_step_gap` of Table 4's PD (or ``controller``) for each spread scale and step height.
+def spread_study(scales: ArrayLike | None = None, amplitudes: Sequence[float] = (_PATTERN_AMPLITUDE,),
+                 controller: ct.TransferFunction | None = None, target: float | None = None,
+                 target_amplitude: float = _PATTERN_AMPLITUDE, max_scale: float = 5.0) -> SpreadStudy:
+    """The step gap of Table 4's PD (or ``controller``) for each spread scale and step height, and the scale
+    that gives the gap ``target``.
+
+    The scale for the target is the root of ``gap(scale) - target`` on [0, ``max_scale``] by Brent's method.
 
     Parameters
     ----------
@@ -348,42 +358,31 @@ def spread_sweep(scales: ArrayLike | None = None, amplitudes: Sequence[float] = 
         Step heights, degrees, > 0.
     controller : control.TransferFunction, optional
         Defaults to Table 4's PD.
-    """
-    scales = np.linspace(0.0, 3.0, 13) if scales is None else real_array("scales", scales, lo=0.0)
-    amps = real_array("amplitudes", amplitudes, lo=0.0, lo_open=True, unit="degrees")
-    gaps = np.array([[pair_step_gap(controller, scaled_pair(float(s)), amplitude=float(a)) for s in scales]
-                     for a in amps])
-    return SpreadSweepResult(scales, amps, gaps)
-
-
-def spread_for_gap(target: float, amplitude: float = PATTERN_AMPLITUDE, controller: ct.TransferFunction | None = None,
-                   max_scale: float = 5.0) -> float:
-    """Spread scale (:func:`scaled_pair`) at which the step gap equals ``target`` s.
-
-    Root of ``pair_step_gap(scale) - target`` on [0, ``max_scale``] by Brent's method.
-
-    Parameters
-    ----------
-    target : float
-        Gap to reach, s, > 0.
-    amplitude : float
-        Step height, degrees.
-    controller : control.TransferFunction, optional
-        Defaults to Table 4's PD.
+    target : float, optional
+        A gap to reach, s, > 0 (e.g. the paper's 0.2 s); None: no search.
+    target_amplitude : float
+        Step height (degrees, > 0) at which the target is sought.
     max_scale : float
-        Largest scale searched, < 10.
+        Largest scale searched for the target, in (0, 10).
 
     Raises
     ------
     ValueError
-        If ``target`` is not > 0 or is not reached within ``max_scale`` (< 10).
+        For bad arguments, or if ``target`` is not reached within ``max_scale``.
     """
-    target, amplitude = positive("target", target, "s"), positive("amplitude", amplitude, "degrees")
+    scales = np.linspace(0.0, 3.0, 13) if scales is None else real_array("scales", scales, lo=0.0)
+    amps = real_array("amplitudes", amplitudes, lo=0.0, lo_open=True, unit="degrees")
+    target_amplitude = positive("target_amplitude", target_amplitude, "degrees")
     max_scale = real("max_scale", max_scale, lo=0.0, hi=10.0, lo_open=True, hi_open=True)
+    found = None
+    if target is not None:
+        target = positive("target", target, "s")
 
-    def excess(s: float) -> float:
-        return pair_step_gap(controller, scaled_pair(s), amplitude=amplitude) - target
+        def excess(s: float) -> float:
+            return _step_gap(controller, s, target_amplitude) - target
 
-    if not excess(max_scale) > 0:
-        raise ValueError(f"target = {target} s is not reached with a spread scale up to max_scale = {max_scale}")
-    return float(brentq(excess, 0.0, max_scale, xtol=1e-3))
+        if not excess(max_scale) > 0:
+            raise ValueError(f"target = {target} s is not reached with a spread scale up to max_scale = {max_scale}")
+        found = float(brentq(excess, 0.0, max_scale, xtol=1e-3))
+    gaps = np.array([[_step_gap(controller, float(s), float(a)) for s in scales] for a in amps])
+    return SpreadStudy(scales, amps, gaps, target, found, target_amplitude)

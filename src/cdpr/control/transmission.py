@@ -53,8 +53,6 @@ __all__ = [
     "Transmission",
     "ReflectedDynamics",
     "reflected_dynamics",
-    "datasheet_efficiency",
-    "staged_backdriving_efficiency",
 ]
 
 
@@ -89,6 +87,39 @@ class Transmission:
                            real("driving_efficiency", self.driving_efficiency, lo=0.0, lo_open=True, hi=1.0))
         eta_b = real("backdriving_efficiency", self.backdriving_efficiency, hi=1.0, unit="<= 0: self-locking")
         object.__setattr__(self, "backdriving_efficiency", eta_b)
+
+    @classmethod
+    def from_datasheet(cls, stages: int = 4, subtract_free_current: bool = False) -> Transmission:
+        """Table 3's gear motor: η_d from its datasheet, η_b of ``stages`` equal stages of that η_d.
+
+        η_d is ``k_t / k_e`` at the output shaft (chapter 3.3.1): ``k_t = τ_stall / I_stall`` and
+        ``k_e = (V - R I_free) / ω_free`` with ``R = V / I_stall``
+        (:meth:`cdpr.identification.MotorParams.from_datasheet`). The ratio holds every loss between the windings
+        and the output shaft, the motor's own friction as well as the gear's; charging the free-running current to
+        the motor's friction (``k_t = τ_stall / (I_stall - I_free)``) leaves a little more to the gear. With losses
+        proportional to the tooth load, a stage that passes ``η_s`` of the power forwards passes ``2 - 1/η_s``
+        backwards, ``η_s = η_d^(1/n)``: η_b = ``(2 - 1/η_s)^n``; a stage with ``η_s <= 1/2`` self-locks, and η_b is
+        then at most 0 (the first such stage already holds).
+
+        Parameters
+        ----------
+        stages : int
+            n, the number of equal stages, >= 1 (4 by default: the book's assumption for a 70:1 spur gear).
+        subtract_free_current : bool
+            Use ``I_stall - I_free`` in ``k_t`` (False by default: the book's η_d).
+
+        Examples
+        --------
+        η_d = 0.395; in four stages each passes 0.793 forwards and 0.739 backwards, 0.30 for the train:
+
+        >>> gear = Transmission.from_datasheet()
+        >>> round(gear.driving_efficiency, 3), round(gear.backdriving_efficiency, 3)
+        (0.395, 0.298)
+        >>> round(Transmission.from_datasheet(subtract_free_current=True).driving_efficiency, 3)
+        0.421
+        """
+        eta = _datasheet_efficiency(subtract_free_current)
+        return cls(eta, _staged_backdriving_efficiency(eta, stages))
 
     @property
     def backdrive_factor(self) -> float:
@@ -215,7 +246,7 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
     stall_torque, free_speed_rpm, gear_ratio, motor_mass, motor_diameter : float, optional
         Table 3's 1.42 N·m, 150 rpm, 70, 0.22 kg and 0.037 m by default; each > 0.
     driving_efficiency : float, optional
-        η_d, in (0, 1]; by default the datasheet's :func:`datasheet_efficiency` (0.40).
+        η_d, in (0, 1]; by default the datasheet's (:meth:`Transmission.from_datasheet`, 0.40).
 
     Returns
     -------
@@ -229,7 +260,7 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
               "motor_mass": v("motor.mass") if motor_mass is None else motor_mass,
               "motor_diameter": v("motor.diameter") if motor_diameter is None else motor_diameter}
     values = {name: positive(name, value) for name, value in values.items()}
-    eta = datasheet_efficiency() if driving_efficiency is None else driving_efficiency
+    eta = _datasheet_efficiency() if driving_efficiency is None else driving_efficiency
     eta = real("driving_efficiency", eta, lo=0.0, lo_open=True, hi=1.0)
     tau_s, n = values["stall_torque"], values["gear_ratio"]
     inertia = model_inertia(motor, tau_s)
@@ -238,7 +269,7 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
                              values["motor_mass"] * values["motor_diameter"] ** 2 / 8.0, eta)
 
 
-def datasheet_efficiency(subtract_free_current: bool = False) -> float:
+def _datasheet_efficiency(subtract_free_current: bool = False) -> float:
     """η_d of Table 3's gear motor from its datasheet: ``k_t / k_e`` at the output shaft (chapter 3.3.1).
 
     ``k_t = τ_stall / I_stall`` and ``k_e = (V - R I_free) / ω_free`` with ``R = V / I_stall``
@@ -253,9 +284,9 @@ def datasheet_efficiency(subtract_free_current: bool = False) -> float:
 
     Examples
     --------
-    >>> round(datasheet_efficiency(), 3)
+    >>> round(_datasheet_efficiency(), 3)
     0.395
-    >>> round(datasheet_efficiency(subtract_free_current=True), 3)
+    >>> round(_datasheet_efficiency(subtract_free_current=True), 3)
     0.421
     """
     v = PAPER.value
@@ -264,7 +295,7 @@ def datasheet_efficiency(subtract_free_current: bool = False) -> float:
     return v("motor.stall_torque") / (i_stall - (i_free if subtract_free_current else 0.0)) / k_e
 
 
-def staged_backdriving_efficiency(driving_efficiency: float, stages: int) -> float:
+def _staged_backdriving_efficiency(driving_efficiency: float, stages: int) -> float:
     """Back-driving efficiency of ``stages`` equal stages of total driving efficiency η_d: ``(2 - 1/η_s)^n``.
 
     With losses proportional to the tooth load, a stage that passes ``η_s`` of the power forwards passes
@@ -284,9 +315,9 @@ def staged_backdriving_efficiency(driving_efficiency: float, stages: int) -> flo
     Table 3's 0.40 in four stages: each 0.795 forwards, 0.743 backwards, 0.30 for the train; in one stage it
     self-locks (2 - 1/0.40 = -0.5):
 
-    >>> round(staged_backdriving_efficiency(0.4, 4), 3)
+    >>> round(_staged_backdriving_efficiency(0.4, 4), 3)
     0.304
-    >>> staged_backdriving_efficiency(0.4, 1)
+    >>> _staged_backdriving_efficiency(0.4, 1)
     -0.5
     """
     eta = real("driving_efficiency", driving_efficiency, lo=0.0, lo_open=True, hi=1.0)

@@ -5,7 +5,7 @@ settling in 1.5 s (PID, PD) and 4 s (PI). :func:`tune_controller` does the
 same job with scipy: it fits the sampled loop's step response to a critically
 damped second-order one and rescales its speed until the 2 % settling time is
 the requested one; where no such fit exists, a global search finds any loop that settles
-in time, and :func:`fastest_controller` the fastest there is (a critically damped PI on
+in time, and without a target it finds the fastest there is (a critically damped PI on
 eq. 12 cannot settle in 4 s: :func:`pi_settling_bound`). Units as in :mod:`cdpr.control.pid` (plant input PWM %,
 position degrees, gains PWM % per degree).
 """
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import replace
 from typing import Any
 
 import control as ct
@@ -37,38 +37,13 @@ from .pid import (
     settling_time,
 )
 
-__all__ = ["TuningResult", "OutOfReach", "tune_controller", "fastest_controller", "pi_settling_bound",
+__all__ = ["OutOfReach", "tune_controller", "pi_settling_bound",
            "critically_damped_derivative"]
-
-
-@dataclass(frozen=True)
-class TuningResult:
-    """Result of :func:`tune_controller`.
-
-    Attributes
-    ----------
-    gains : PIDGains
-        The tuned gains.
-    controller : control.TransferFunction
-        Their discretisation.
-    target : float
-        Requested 2 % settling time, s (from :func:`fastest_controller`: the one found).
-    metrics : LoopResult
-        The achieved loop (its ``settling_time`` is within 5 % of ``target``).
-    damping_target : float
-        Requested damping ratio ζ (1: critically damped).
-    """
-
-    gains: PIDGains
-    controller: ct.TransferFunction
-    target: float
-    metrics: LoopResult
-    damping_target: float = 1.0
 
 
 class OutOfReach(ValueError):
     """No loop of the structure and damping settles in the time asked: what :func:`tune_controller` and
-    :func:`fastest_controller` raise then, with the numbers a message in other words needs.
+    raises then, with the numbers a message in other words needs.
 
     Parameters
     ----------
@@ -79,7 +54,7 @@ class OutOfReach(ValueError):
     damping : float
         The damping ratio ζ asked for (1: critically damped).
     target : float
-        The settling time asked for, s (inf: any, for :func:`fastest_controller`).
+        The settling time asked for, s (inf: any, for :func:`tune_controller` without a target).
     closest : float
         The settling time of the closest admissible loop found, s (inf: none settles).
     fastest : float or None
@@ -112,7 +87,7 @@ def _shortfall(poles_z: ArrayLike, dt: float, damping: float) -> float:
     """How far the z-plane ``poles_z`` of a loop sampled at ``dt`` (s) are from admissible at ``damping`` (0: it is).
 
     Below ζ = 1: ``0.99 ζ`` less the smallest damping ratio (s = ln z / dt). At ζ = 1 (critically damped) every
-    pole must be real and positive in z (real in s), two of them at least :data:`_SPLIT` apart: the shortfall is
+    pole must be real and positive in z (real in s), two of them at least ``_SPLIT`` apart: the shortfall is
     the largest ``|Im s| / |s|`` (the sine of a pole's angle off the real axis), or what the closest pair lacks."""
     z = np.asarray(poles_z, dtype=complex)
     if damping < 1.0:
@@ -209,7 +184,7 @@ def _penalised_settling(theta: NDArray[np.float64], loop: _Loop, damping: float,
     return ts if target is None else abs(ts / target - 1)
 
 
-_SCAN_HORIZON = 60.0  # s, the slowest settling time fastest_controller's scan looks for
+_SCAN_HORIZON = 60.0  # s, the slowest settling time _fastest's scan looks for
 _SPAN = math.log(1e3)  # the global search spans three decades of every gain either side of its start
 
 
@@ -231,9 +206,10 @@ def _checked(structure: object, damping: object, dt: object, method: object) -> 
     return _dt(dt), _method(method), real("damping", damping, lo=0.2, hi=1.0)
 
 
-def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_target: float,
-                    method: str = "backward_euler", damping: float = 1.0, *, dt: float = PAPER_DT) -> TuningResult:
-    """Gains of ``structure`` whose loop with ``plant`` settles in a given time at a given damping.
+def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_target: float | None = None,
+                    method: str = "backward_euler", damping: float = 1.0, *, dt: float = PAPER_DT) -> LoopResult:
+    """Gains of ``structure`` whose loop with ``plant`` settles in a given time at a given damping, or (no time
+    given) as fast as any admissible loop.
 
     The step response of the sampled loop is fitted (least squares over
     three settling times) to that of a second-order system ω²/(s² + 2ζω s + ω²)
@@ -250,9 +226,18 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
     0.88).
 
     When no fit lands within 5 % (a structure that cannot take that shape at that speed, as a PI on eq. 12),
-    :func:`fastest_controller` bounds what exists, and for a reachable target a global search
+    the fastest admissible loop (below) bounds what exists, and for a reachable target a global search
     (differential evolution over three decades of every gain either side of the fit's starting gains, then
     Nelder-Mead) looks for any admissible loop settling in ``T_s``.
+
+    Without a target (``settling_time_target=None``) it returns the admissible loop that settles soonest, what
+    bounds the targets: admissible means every closed-loop pole at a damping ratio >= 0.99 ζ (for ζ = 1: every
+    pole real, two real poles at least 1e-5 apart in z so that rounding cannot pair them; overshoot inside the
+    2 % band is allowed). That search is a bracketed scan then a refinement: the tuner's starting gains for 40
+    crossover frequencies from 0.01 rad/s to a tenth of the Nyquist frequency ``π / dt`` (log-spaced) bracket
+    the fastest loop; differential evolution over three decades of every gain either side of the best of them,
+    then Nelder-Mead, minimise the settling time (interpolated between samples, so that it varies continuously
+    with the gains).
 
     Parameters
     ----------
@@ -260,8 +245,8 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
         Continuous SISO plant (e.g. ``cdpr.paper_motor().position_tf``, eq. 12).
     structure : {'PI', 'PD', 'PID'}
         Controller terms.
-    settling_time_target : float
-        2 % settling time, s, > 5 dt.
+    settling_time_target : float or None
+        2 % settling time, s, > 5 dt; None (default): the fastest admissible loop.
     method : str
         Discretisation of ``1/s`` (:data:`PID_METHODS`).
     damping : float
@@ -270,16 +255,35 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
     dt : float
         Sample time, s, > 0 (keyword only); the paper's 0.01 s (:data:`cdpr.units.PAPER_DT`) by default.
 
+    Returns
+    -------
+    cdpr.control.LoopResult
+        The tuned loop's figures, with its ``gains``, ``controller``, ``target`` (without a target: the settling
+        time found, s) and ``damping_target``.
+
     Raises
     ------
     ValueError
         For bad arguments; :class:`OutOfReach` if no loop of that structure and damping settles within 5 % of
-        the target. The
-        message gives the closest settling time that exists (for a target faster than every such loop,
-        :func:`fastest_controller`'s) and, for a PI on ``K/(s (s + a))``, why: its poles sum to ``-a``
-        (:func:`pi_settling_bound`).
+        the target (without one: within 60 s). The message gives the closest settling time that exists (for a
+        target faster than every such loop, the fastest loop's) and, for a PI on ``K/(s (s + a))``, why: its
+        poles sum to ``-a`` (:func:`pi_settling_bound`).
+
+    Examples
+    --------
+    A PI on eq. 12 with every pole real beats the no-overshoot bound of :func:`pi_settling_bound` (6.04 s)
+    by overshooting inside the band:
+
+    >>> from cdpr import paper_motor
+    >>> fast = tune_controller(paper_motor().position_tf, "PI")
+    >>> bool(fast.settling_time < pi_settling_bound(1.933)), bool(fast.overshoot <= 2.0)
+    (True, True)
+    >>> bool(fast.poles.imag.any())  # every closed-loop pole real
+    False
     """
     dt, method, damping = _checked(structure, damping, dt, method)
+    if settling_time_target is None:
+        return _fastest(plant, structure, method, damping, dt)
     settling_time_target = real("settling_time_target", settling_time_target, lo=5 * dt, lo_open=True, unit="s")
     gd_num, gd_den = _sampled_plant(plant, dt)
     names = _PARAMS[structure]
@@ -322,13 +326,13 @@ def tune_controller(plant: ct.TransferFunction, structure: str, settling_time_ta
         raise OutOfReach(f"settling_time_target = {settling_time_target} s was not reached by a {kind} "
                          f"{structure} on this plant (closest found: {closest:.3g} s)", structure, damping,
                          settling_time_target, closest)
-    return TuningResult(gains, ctrl, float(settling_time_target), metrics, float(damping))
+    return replace(metrics, gains=gains, target=float(settling_time_target), damping_target=float(damping))
 
 
 def _search_target(plant: ct.TransferFunction, structure: str, target: float, method: str, damping: float,
                    dt: float, theta0: NDArray[np.float64]) -> PIDGains:
     """Gains of the global search for ``target``; ValueError (the fastest loop that exists, and why) if too fast."""
-    fastest = fastest_controller(plant, structure, method, damping, dt=dt).metrics.settling_time
+    fastest = _fastest(plant, structure, method, damping, dt).settling_time
     if target < (1 - 0.05) * fastest:
         a = _integrator_pole(plant)
         bound = pi_settling_bound(a) if structure == "PI" and a is not None else None
@@ -344,7 +348,7 @@ def _too_fast(plant: ct.TransferFunction, structure: str, target: float, damping
     """The message for a target faster than every admissible loop: the fastest one, and for a PI why."""
     kind = "critically damped" if damping == 1.0 else f"damping {damping:g}"
     text = (f"settling_time_target = {target} s is out of reach of a {kind} {structure} on this plant: "
-            f"the fastest such loop settles in {fastest:.3g} s (fastest_controller)")
+            f"the fastest such loop settles in {fastest:.3g} s (tune_controller without a target)")
     a = _integrator_pole(plant)
     if structure == "PI" and a is not None:
         text += (f"; a PI's three closed-loop poles on K/(s (s + a)) sum to -a = {-a:.4g} 1/s whatever its gains, "
@@ -362,56 +366,9 @@ def _integrator_pole(plant: ct.TransferFunction) -> float | None:
     return float(den[1] / den[0])
 
 
-def fastest_controller(plant: ct.TransferFunction, structure: str, method: str = "backward_euler",
-                       damping: float = 1.0, *, dt: float = PAPER_DT) -> TuningResult:
-    """The admissible loop of ``structure`` on ``plant`` that settles soonest: what bounds :func:`tune_controller`.
-
-    Admissible means every closed-loop pole at a damping ratio >= 0.99 ζ, as in :func:`tune_controller`
-    (for ζ = 1: every pole real, two real poles at least 1e-5 apart in z so that rounding cannot pair them;
-    overshoot inside the 2 % band is allowed). The search is a bracketed scan then a
-    refinement: the tuner's starting gains for 40 crossover frequencies from 0.01 rad/s to a tenth of the
-    Nyquist frequency ``π / dt`` (log-spaced) bracket the fastest loop; differential evolution over three
-    decades of every gain either side of the best of them, then Nelder-Mead, minimise the settling time
-    (interpolated between samples, so that it varies continuously with the gains).
-
-    Parameters
-    ----------
-    plant : control.TransferFunction
-        Continuous SISO plant (e.g. ``cdpr.paper_motor().position_tf``, eq. 12).
-    structure : {'PI', 'PD', 'PID'}
-        Controller terms.
-    method : str
-        Discretisation of ``1/s`` (:data:`PID_METHODS`).
-    damping : float
-        Smallest damping ratio ζ allowed (with the tuner's 1 % slack below 1), 0.2 <= ζ <= 1; 1 (default):
-        critically damped, every pole real.
-    dt : float
-        Sample time, s, > 0 (keyword only); the paper's 0.01 s by default.
-
-    Returns
-    -------
-    TuningResult
-        Its ``target`` is the settling time found (s), its ``metrics`` those of its loop.
-
-    Raises
-    ------
-    ValueError
-        For bad arguments; :class:`OutOfReach` if no admissible loop of the scan settles within 60 s.
-
-    Examples
-    --------
-    A PI on eq. 12 with every pole real beats the no-overshoot bound of :func:`pi_settling_bound` (6.04 s)
-    by overshooting inside the band:
-
-    >>> from cdpr import paper_motor
-    >>> fast = fastest_controller(paper_motor().position_tf, "PI")
-    >>> m = fast.metrics
-    >>> bool(m.settling_time < pi_settling_bound(1.933)), bool(m.overshoot <= 2.0)
-    (True, True)
-    >>> bool(m.poles.imag.any())  # every closed-loop pole real
-    False
-    """
-    dt, method, damping = _checked(structure, damping, dt, method)
+def _fastest(plant: ct.TransferFunction, structure: str, method: str, damping: float, dt: float) -> LoopResult:
+    """The admissible loop of ``structure`` on ``plant`` that settles soonest (:func:`tune_controller` without a
+    target; arguments checked there)."""
     gd_num, gd_den = _sampled_plant(plant, dt)
     names = _PARAMS[structure]
     scan = (names, gd_num, gd_den, dt, method, int(round(_SCAN_HORIZON / dt)))
@@ -426,7 +383,7 @@ def fastest_controller(plant: ct.TransferFunction, structure: str, method: str =
     gains = _gains_from(names, theta, dt)
     ctrl = pid_tf(gains, dt, method)
     metrics = loop_metrics(ctrl, plant, horizon=horizon)
-    return TuningResult(gains, ctrl, metrics.settling_time, metrics, float(damping))
+    return replace(metrics, gains=gains, target=metrics.settling_time, damping_target=float(damping))
 
 
 def pi_settling_bound(pole: float, threshold: float = 0.02) -> float:
@@ -437,8 +394,8 @@ def pi_settling_bound(pole: float, threshold: float = 0.02) -> float:
     root at ``-pole/2`` and cancels the third with the controller's zero: a critically damped pair of natural
     frequency ``pole/2``, which settles in ``x / (pole/2)`` with ``(1 + x) e^{-x} = threshold``
     (:func:`critically_damped_settling_factor`). The plant's gain does not enter. A loop that may overshoot
-    inside the band is faster still (:func:`fastest_controller` finds the fastest), and one with oscillatory
-    poles faster again.
+    inside the band is faster still (:func:`tune_controller` without a target finds the fastest), and one with
+    oscillatory poles faster again.
 
     Parameters
     ----------

@@ -9,27 +9,24 @@ assume it:
   under each unit reading, against Table 3's free speed (chapter 3.3.1);
 * :func:`unit_reading_study`: Table 4's loops when the controller reads the
   position in each unit of :data:`UNIT_READINGS` (chapter 3.3.2);
-* :func:`unit_system_checks`: the literal reading and ours against both checks;
 * :func:`method_study`: Table 4's PID and PD under each discretisation of
-  :data:`cdpr.control.PID_METHODS` (chapter 3.3.2);
-* :func:`method_steps`: the command and position after a unit step under each
-  discretisation (the chapter's figure).
+  :data:`cdpr.control.PID_METHODS` (chapter 3.3.2), with the command and position after a unit step (the
+  chapter's figure).
 
-Each study returns frozen records with named fields;
+Each study returns a list of :class:`LoopStudy` rows;
 :func:`cdpr.report.tables.loop_cells` gives the cells a table shows of them.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import control as ct
 import numpy as np
 
 from .._validate import positive
 from ..identification.motor_model import paper_motor
-from ..paper import PAPER
 from ..units import (
     DEG_PER_S_PER_RPM,
     DEGREES_PER_REV,
@@ -42,10 +39,9 @@ from ..units import (
 )
 from .pid import (
     PID_METHODS,
-    PIDGains,
     _filter_coefficient,
+    _filter_pole,
     closed_loop,
-    filter_pole,
     loop_metrics,
     paper_controllers,
     paper_gains,
@@ -57,11 +53,7 @@ __all__ = [
     "UNIT_READINGS",
     "LoopStudy",
     "unit_reading_study",
-    "UnitSystemStudy",
-    "unit_system_checks",
     "method_study",
-    "MethodStepsResult",
-    "method_steps",
 ]
 
 
@@ -151,7 +143,14 @@ class LoopStudy:
         :func:`method_study`'s row: the discretisation of ``1/s``, one of :data:`cdpr.control.PID_METHODS`; None in
         :func:`unit_reading_study`'s rows.
     filter_pole : float or None
-        With ``method``: z-plane pole of the derivative filter (:func:`cdpr.control.filter_pole`).
+        With ``method``: z-plane pole of the derivative filter (the table of :mod:`cdpr.control.pid`).
+    t : ndarray or None
+        With ``method``: sample times of the loop's unit step of the reference, s (:func:`method_study`'s
+        ``horizon``).
+    command : ndarray or None
+        With ``method``: the controller's output u at ``t`` (PWM % per degree of step).
+    position : ndarray or None
+        With ``method``: the position y at ``t`` (degree per degree of step); it diverges for an unstable loop.
     """
 
     controller: str
@@ -163,6 +162,9 @@ class LoopStudy:
     factor: float | None = None
     method: str | None = None
     filter_pole: float | None = None
+    t: np.ndarray | None = field(default=None, repr=False)
+    command: np.ndarray | None = field(default=None, repr=False)
+    position: np.ndarray | None = field(default=None, repr=False)
 
 
 def unit_reading_study(method: str = "backward_euler") -> list[LoopStudy]:
@@ -192,130 +194,33 @@ def unit_reading_study(method: str = "backward_euler") -> list[LoopStudy]:
     return rows
 
 
-@dataclass(frozen=True)
-class UnitSystemStudy:
-    """One consistent reading of eq. 11-12 and Table 4, against both checks the paper allows.
-
-    Attributes
-    ----------
-    reading : str
-        Speed unit of eq. 11 / position unit of eq. 12 and of Table 4's error.
-    full_pwm_rpm : float
-        Output-shaft speed of the linear model at 100 % PWM, rpm.
-    free_speed_ratio : float
-        ``full_pwm_rpm`` over Table 3's free speed (1 is consistent).
-    settling_times : dict of str → float
-        2 % settling time of each Table 4 loop, s (the paper: 1.5 s).
-    """
-
-    reading: str
-    full_pwm_rpm: float
-    free_speed_ratio: float
-    settling_times: dict
-
-
-def unit_system_checks(method: str = "backward_euler") -> tuple[UnitSystemStudy, UnitSystemStudy]:
-    """The literal reading (rpm, rpm·s) and ours (°/s, degrees) against Table 3 and Table 4.
-
-    In both the controller reads position in eq. 12's own unit, so the loops
-    are the same numbers and settle identically; only the free speed tells
-    the readings apart (chapter 3.3.1's check).
-
-    Parameters
-    ----------
-    method : str
-        Discretisation of the controllers, one of :data:`cdpr.control.PID_METHODS`.
-
-    Returns
-    -------
-    (UnitSystemStudy, UnitSystemStudy)
-        The literal reading, then ours.
-    """
-    motor = paper_motor()
-    free = PAPER.value("motor.free_speed_rpm")
-    plant = motor.position_tf
-    settling = {k: loop_metrics(c, plant).settling_time for k, c in paper_controllers(method=method).items()}
-    speeds = full_pwm_speed_readings(motor.gain, motor.pole)
-    literal, ours = speeds["rpm per PWM % (eq. 10 literally)"], speeds["°/s per PWM % (our reading)"]
-    return (UnitSystemStudy("rpm per PWM % → rpm·s (literal)", literal, literal / free, dict(settling)),
-            UnitSystemStudy("°/s per PWM % → degrees (ours)", ours, ours / free, dict(settling)))
-
-
-def method_study(dt: float = PAPER_DT) -> list[LoopStudy]:
-    """Each discretisation of Table 4's PID and PD, with the loop it gives on eq. 12.
+def method_study(dt: float = PAPER_DT, horizon: float = 0.3) -> list[LoopStudy]:
+    """Each discretisation of Table 4's PID and PD, with the loop it gives on eq. 12 and its unit step.
 
     Parameters
     ----------
     dt : float
         Sample time, s, > 0; the paper's 0.01 (:data:`cdpr.units.PAPER_DT`).
+    horizon : float
+        Length of each row's unit step of the reference (``t``, ``command``, ``position``), s, > 0.
 
     Returns
     -------
     list of LoopStudy
         PID then PD, each in the order of :data:`cdpr.control.PID_METHODS`.
     """
-    dt = positive("dt", dt, "s")
-    rows = []
+    dt, horizon = positive("dt", dt, "s"), positive("horizon", horizon, "s")
+    t = np.arange(0.0, horizon, dt)
     plant = paper_motor().position_tf
+    held = ct.c2d(plant, dt, method="zoh")
+    rows = []
     for name in ("PID", "PD"):
         g = paper_gains()[name]
         for m in PID_METHODS:
-            rows.append(LoopStudy(name, *_loop_figures(pid_tf(g, dt, m, allow_unstable=True), plant), method=m,
-                                  filter_pole=filter_pole(_filter_coefficient(g), dt, m)))
+            c = pid_tf(g, dt, m, allow_unstable=True)
+            position = ct.step_response(closed_loop(c, plant), T=t).outputs
+            command = ct.step_response(ct.feedback(c, held), T=t).outputs
+            rows.append(LoopStudy(name, *_loop_figures(c, plant), method=m,
+                                  filter_pole=_filter_pole(_filter_coefficient(g), dt, m), t=t, command=command,
+                                  position=position))
     return rows
-
-
-@dataclass(frozen=True)
-class MethodStepsResult:
-    """A controller's unit-step responses under each discretisation of ``1/s`` (:func:`method_steps`).
-
-    Attributes
-    ----------
-    t : ndarray
-        Sample times, s.
-    commands : dict of str → ndarray
-        Per method of :data:`cdpr.control.PID_METHODS`: the command u (PWM % per degree of step).
-    positions : dict of str → ndarray
-        Per method: the position y (degree per degree of step).
-    stable : dict of str → bool
-        Per method: whether the loop is stable (every closed-loop pole inside the unit circle).
-    filter_product : float
-        ``N·dt`` of the derivative filter (forward Euler is unstable beyond 2).
-    """
-
-    t: np.ndarray
-    commands: dict
-    positions: dict
-    stable: dict
-    filter_product: float
-
-
-def method_steps(gains: PIDGains, plant: ct.TransferFunction, dt: float = PAPER_DT,
-                 horizon: float = 0.3) -> MethodStepsResult:
-    """Command and position after a unit step of the reference, for each discretisation of ``gains``.
-
-    Parameters
-    ----------
-    gains : cdpr.PIDGains
-        The controller.
-    plant : control.TransferFunction
-        Continuous plant (held by a ZOH at ``dt``).
-    dt : float
-        Sample time, s; the paper's 0.01 (:data:`cdpr.units.PAPER_DT`).
-    horizon : float
-        Length of the step, s.
-
-    Returns
-    -------
-    MethodStepsResult
-    """
-    dt, horizon = positive("dt", dt, "s"), positive("horizon", horizon, "s")
-    t = np.arange(0.0, horizon, dt)
-    commands, positions, stable = {}, {}, {}
-    for m in PID_METHODS:
-        c = pid_tf(gains, dt, m, allow_unstable=True)
-        loop = closed_loop(c, plant)
-        positions[m] = ct.step_response(loop, T=t).outputs
-        commands[m] = ct.step_response(ct.feedback(c, ct.c2d(plant, dt, method="zoh")), T=t).outputs
-        stable[m] = bool(np.all(np.abs(loop.poles()) < 1.0))
-    return MethodStepsResult(t, commands, positions, stable, _filter_coefficient(gains) * dt)

@@ -315,9 +315,10 @@ class TuningApp(Explorer):
                 f"Sample time (s) or Discretisation")
             self._say(error_box("Cannot tune", ValueError(text)))
             return
+        assert tuned.gains is not None  # a tuned loop has its gains
         self.set_gains(tuned.gains)
-        self._say(f"<span style='font-size:small'>tuned: settles in {tuned.metrics.settling_time:.3g} s, damping "
-                  f"{tuned.metrics.damping:.3g}</span>")
+        self._say(f"<span style='font-size:small'>tuned: settles in {tuned.settling_time:.3g} s, damping "
+                  f"{tuned.damping:.3g}</span>")
 
     def use_model(self, model_json: str) -> None:
         """Take an identified model (the identification explorer's JSON) as the plant (ValueError if unreadable).

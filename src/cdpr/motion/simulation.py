@@ -31,7 +31,7 @@ floats). ``load=False`` drops the load and gives
 exactly the load-free drives.
 
 Through a lossy gear the rest at the start depends on each drum's last motion
-before the move (:data:`cdpr.control.ARRIVALS`, the *Start history* of
+before the move (``"lifting"`` or ``"lowering"``, the *Start history* of
 :mod:`cdpr.control.drive`); ``arrival`` names it for both drums
 (:data:`MOVE_ARRIVALS`): "lifting" or "lowering" for both, "continuing" (each
 drum arrived turning the way it moves next, as after a longer move in the same
@@ -66,7 +66,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._validate import non_negative, one_of, positive, real, real_array
-from ..control.drive import ARRIVALS, DriveLoop, DriveParams, DriveResult
+from ..control.drive import _ARRIVALS, DriveParams, DriveResult, _DriveLoop
 from ..control.pid import paper_controllers
 from ..identification.motor_model import Motor, load_input, paper_motor
 from ..model.kinematics import forward_kinematics, inverse_kinematics, joint_angles
@@ -85,8 +85,8 @@ __all__ = [
 ]
 
 #: The start histories :func:`simulate_move` names (its ``arrival``; see the module's docstring): both drums
-#: "lifting" or "lowering" (:data:`cdpr.control.ARRIVALS`), or each as its move continues or reverses its last motion.
-MOVE_ARRIVALS = (*ARRIVALS, "continuing", "reversing")
+#: "lifting" or "lowering" (the drive's start histories), or each as its move continues or reverses its last motion.
+MOVE_ARRIVALS = (*_ARRIVALS, "continuing", "reversing")
 
 @dataclass(frozen=True)
 class MoveResult:
@@ -229,7 +229,7 @@ def _drum_angles(runs: Sequence[DriveResult], per_rad: Sequence[float], measured
 
 
 def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.floating[Any]],
-                   refs: Sequence[NDArray[np.float64]], preps: Sequence[DriveLoop], per_rad: Sequence[float],
+                   refs: Sequence[NDArray[np.float64]], preps: Sequence[_DriveLoop], per_rad: Sequence[float],
                    mass: float, acc: NDArray[np.float64], g: float,
                    stall_torque: float | None,
                    arrival: str | tuple[str, str] = "lifting") -> tuple[list[DriveResult], NDArray[np.float64]]:
@@ -271,11 +271,11 @@ def _arrivals(arrival: str | tuple[str, str], refs: Sequence[NDArray[np.float64]
     if not isinstance(arrival, str):
         pair = tuple(arrival)
         if len(pair) != 2:
-            raise ValueError(f"arrival must be one of {MOVE_ARRIVALS} or a (left, right) pair of {ARRIVALS}, "
+            raise ValueError(f"arrival must be one of {MOVE_ARRIVALS} or a (left, right) pair of {_ARRIVALS}, "
                              f"got {arrival!r}")
-        return one_of("arrival", pair[0], ARRIVALS), one_of("arrival", pair[1], ARRIVALS)  # type: ignore[return-value]
+        return one_of("arrival", pair[0], _ARRIVALS), one_of("arrival", pair[1], _ARRIVALS)  # type: ignore[return-value]
     one_of("arrival", arrival, MOVE_ARRIVALS)
-    if arrival in ARRIVALS:
+    if arrival in _ARRIVALS:
         return arrival, arrival
     lifts = [(float(r[-1]) - float(r[0])) * h >= 0 for r, h in zip(refs, holds, strict=True)]
     same = arrival == "continuing"
@@ -370,7 +370,7 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
     else:
         controller = paper_controllers(dt)["PD"] if controller is None else controller
         plants = (paper_motor().position_tf,) * 2 if plants is None else plants
-        preps = [DriveLoop.of(controller, plant, d) for plant, d in zip(plants, drives, strict=True)]
+        preps = [_DriveLoop.of(controller, plant, d) for plant, d in zip(plants, drives, strict=True)]
         per_rad = [d.units_per_rev / RAD_PER_REV for d in drives]  # plant units per rad
         refs = [q * u for q, u in zip(q_ref, per_rad, strict=True)]
         if load:

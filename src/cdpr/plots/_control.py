@@ -13,8 +13,8 @@ if TYPE_CHECKING:
     from ..control.drive import DriveResult
     from ..control.evaluation import PatternSignal
     from ..control.pid import LoopResult
-    from ..control.synchronisation import SpreadSweepResult, SyncResult
-    from ..control.unit_readings import MethodStepsResult
+    from ..control.synchronisation import SpreadStudy, SyncResult
+    from ..control.unit_readings import LoopStudy
     from ..model.trajectory import QuinticProfile
 
 from ._common import _axes
@@ -51,17 +51,16 @@ def plot_loop_steps(metrics: Mapping[str, LoopResult], t_max: float | None = Non
     return ax
 
 
-def plot_filter_methods(steps: MethodStepsResult, axs: Sequence[Axes] | None = None) -> NDArray[Any]:
-    """Controller output after a unit step of the reference for each discretisation
-    (a :class:`cdpr.control.MethodStepsResult`).
+def plot_filter_methods(rows: Sequence[LoopStudy], axs: Sequence[Axes] | None = None) -> NDArray[Any]:
+    """Controller output after a unit step of the reference for each discretisation of one controller.
 
     Draws the command u (PWM % per degree of step) of the stable forms and, beside, the position of the unstable
     ones (forward Euler when N dt > 2) on a log scale.
 
     Parameters
     ----------
-    steps : cdpr.control.MethodStepsResult
-        From :func:`cdpr.control.method_steps`.
+    rows : sequence of cdpr.control.LoopStudy
+        The rows of :func:`cdpr.control.method_study` of one controller (their ``t``, ``command``, ``position``).
     axs : pair of matplotlib.axes.Axes, optional
         Where to draw (command, position); a new figure if None.
 
@@ -72,15 +71,20 @@ def plot_filter_methods(steps: MethodStepsResult, axs: Sequence[Axes] | None = N
     """
     grid = _axes(axs, (1, 2), (9.6, 3.8))
     ax_u, ax_y = grid.flat
-    for m, stable in steps.stable.items():
-        if stable:
-            ax_u.step(steps.t, steps.commands[m], where="post", label=m)
+    n_dt = None
+    for row in rows:
+        if row.t is None or row.command is None or row.position is None or row.filter_pole is None:
+            raise ValueError("rows must be rows of cdpr.control.method_study (with t, command and position)")
+        if row.stable:
+            ax_u.step(row.t, row.command, where="post", label=row.method)
         else:
-            ax_y.semilogy(steps.t, np.abs(steps.positions[m]), "C3.-", label=m)
+            ax_y.semilogy(row.t, np.abs(row.position), "C3.-", label=row.method)
+        if row.method == "forward_euler":
+            n_dt = 1 - row.filter_pole  # forward Euler's filter pole is 1 - N dt
     ax_u.set(xlabel="time t (s)", ylabel="command u (PWM % per ° of step)", title="stable discretisations")
     ax_u.legend()
     ax_y.set(xlabel="time t (s)", ylabel="|position y| (° per ° of step)",
-             title=f"unstable discretisations, N·dt = {steps.filter_product:.2f}")
+             title="unstable discretisations" + ("" if n_dt is None else f", N·dt = {n_dt:.2f}"))
     ax_y.legend()
     return grid
 
@@ -140,16 +144,16 @@ def plot_synchronisation(sync: SyncResult, ax: Axes | None = None) -> Axes:
     return ax
 
 
-def plot_spread_sweep(sweep: SpreadSweepResult, paper_gap: float | None = None, assumed_scale: float = 1.0,
+def plot_spread_sweep(sweep: SpreadStudy, paper_gap: float | None = None, assumed_scale: float = 1.0,
                       ax: Axes | None = None) -> Axes:
-    """Step time gap (s) against the spread scale, one line per step height (``cdpr.control.spread_sweep``).
+    """Step time gap (s) against the spread scale, one line per step height (``cdpr.control.spread_study``).
 
     Non-finite gaps (a motor that never reaches a fraction of the step) are left out.
 
     Parameters
     ----------
-    sweep : cdpr.control.SpreadSweepResult
-        As :func:`cdpr.control.spread_sweep` returns.
+    sweep : cdpr.control.SpreadStudy
+        As :func:`cdpr.control.spread_study` returns.
     paper_gap : float, optional
         The paper's gap (s), drawn as a dotted horizontal line.
     assumed_scale : float

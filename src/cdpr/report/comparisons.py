@@ -24,8 +24,8 @@ from types import MappingProxyType
 import numpy as np
 
 from ..control.evaluation import evaluate_controllers
-from ..control.pid import PAPER_SETTLING_INFERRED, loop_metrics, paper_controllers, paper_settling_targets
-from ..control.synchronisation import motor_pair, pair_step_gap
+from ..control.pid import _PAPER_SETTLING_INFERRED, loop_metrics, paper_controllers, paper_settling_targets
+from ..control.synchronisation import motor_pair, synchronisation_study
 from ..identification.fitting import identify_first_order
 from ..identification.motor_model import paper_motor
 from ..identification.stepdata import load_step_data
@@ -194,7 +194,7 @@ def _loops() -> list[Comparison]:
     for name, c in paper_controllers().items():
         m = loop_metrics(c, plant)
         i = rep.value.index(targets[name])
-        inferred = name in PAPER_SETTLING_INFERRED
+        inferred = name in _PAPER_SETTLING_INFERRED
         label = f"{name} loop: 2 % settling time" + (" (which target is the PI's: our reading)" if inferred else "")
         out.append(Comparison(label, float(rep.value[i]), float(m.settling_time), "s",
                               rep.source, "3.3.2", paper_printed=rep.printed[i], paper_inferred=inferred))
@@ -220,13 +220,13 @@ def _table5() -> list[Comparison]:
 
 # --------------------------------------------------------------------------- chapter 3.3.4
 def _step_gap() -> list[Comparison]:
-    """The largest step gap of two motors (:func:`cdpr.control.pair_step_gap`).
+    """The largest step gap of two motors (:func:`cdpr.synchronisation_study` without the pattern).
 
     The motors' spread (:func:`cdpr.control.motor_pair`) is an assumption picked to
     give a gap of the paper's size, so the row is labelled calibrated: it
     shows the mechanism, not the paper's motors.
     """
-    return [compare("synchronisation.max_step_gap", pair_step_gap(),
+    return [compare("synchronisation.max_step_gap", synchronisation_study(pattern=False).step_gap,
                     "largest step time gap of two motors (assumed spread, 180° step)", chapter="3.3.4",
                     calibrated=True)]
 

@@ -15,7 +15,7 @@ from collections.abc import Iterable
 import numpy as np
 
 from .._validate import integer, non_negative, positive, real
-from ..control.pid import LOOP_HORIZON
+from ..control.pid import _LOOP_HORIZON
 from ..control.unit_readings import LoopStudy
 
 __all__ = [
@@ -178,7 +178,7 @@ class ComparisonTable(tuple):
         return str(self.table())
 
 
-def settling_cell(settling_time: float, stable: bool = True, horizon: float = LOOP_HORIZON) -> float | str:
+def settling_cell(settling_time: float, stable: bool = True, horizon: float = _LOOP_HORIZON) -> float | str:
     """A settling time (s) as a table shows it: the number, "unstable", or "not settled within ``horizon`` s".
 
     Parameters
