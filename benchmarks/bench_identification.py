@@ -13,7 +13,7 @@ def main() -> None:
         "load_step_data (checksum + parse)": cdpr.load_step_data,
         "make_step_data (simulate both experiments)": cdpr.identification.make_step_data,
         "identify_first_order (target <= 1 s)": lambda: cdpr.identify_first_order(*args),
-        "identify_first_order_dead_time": lambda: cdpr.identification.identify_first_order_dead_time(*args),
+        "identify_first_order with a dead time": lambda: cdpr.identify_first_order(*args, max_delay=0.5),
         "identify_second_order": lambda: cdpr.identification.identify_second_order(*args),
         "chapter 3.3.1 comparisons": lambda: cdpr.report.comparisons.chapter("3.3.1"),
     }

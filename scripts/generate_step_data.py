@@ -14,7 +14,7 @@ from cdpr._data import data_path
 def main() -> None:
     path = data_path(cdpr.identification.STEP_DATA_FILE)
     data = cdpr.identification.make_step_data()
-    digest = cdpr.identification.save_step_data(data, path)
+    digest = data.save(path)
     print(f"wrote {path} ({path.stat().st_size} bytes), seed {data.metadata['seed']}")
     print(f"sha256 {digest}")
 

@@ -8,6 +8,7 @@ builds the book first; these tests fail if it is missing.
 
 from __future__ import annotations
 
+import functools
 import math
 from pathlib import Path
 
@@ -17,7 +18,6 @@ import pytest
 from playwright.sync_api import sync_playwright
 
 import cdpr
-from cdpr.identification.datafile import shipped_series
 from conftest import ROOT
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(300)]
@@ -70,12 +70,12 @@ def _workspace(factor: float) -> dict:
 
 
 _FITS = {"first order": cdpr.identify_first_order,
-         "first order with dead time": cdpr.identification.identify_first_order_dead_time,
+         "first order with dead time": functools.partial(cdpr.identify_first_order, max_delay=0.5),
          "second order": cdpr.identification.identify_second_order}
 
 
 def _identification(measurement: str, model: str) -> dict:
-    s = shipped_series()
+    s = cdpr.identification.read_step_file()
     m = _FITS[model](s.t, s.u, s.y, measurement=measurement)
     out = {"fit": m.fit_percent, "pole": m.pole}
     out.update({"dc-gain": m.dc_gain, "second-pole": m.second_pole} if model == "second order" else {"gain": m.gain})

@@ -11,12 +11,11 @@ import pytest
 from cdpr.identification import FirstOrderModel
 from cdpr.identification.datafile import (
     ACCEPTED_FORMATS,
-    decode_csv,
-    guess_columns,
-    model_to_json,
+    _decode,
+    _guess_columns,
+    _read_table,
     plant_from_json,
-    read_step_csv,
-    step_series,
+    read_step_file,
 )
 
 # 12 samples at 0.01 s, a PWM step from 0 to 50 % at row 3, the encoder counting 0, then 7 per sample.
@@ -32,10 +31,14 @@ def _with_row(text: str, row: int, replacement: str) -> str:
 
 
 def test_good_file_reads_and_converts_counts_by_eq_10():
-    table = read_step_csv(GOOD)
-    assert table.names == ("time", "pwm", "counts") and table.rows == 12
-    assert table.lines[0] == 4  # comment and blank line skipped; header on line 3
-    s = step_series(table, "time", "pwm", "counts", "encoder counts per sample", encoder_ppr=4480)
+    columns, lines = _read_table(GOOD)
+    assert tuple(columns) == ("time", "pwm", "counts") and lines.size == 12
+    assert lines[0] == 4  # comment and blank line skipped; header on line 3
+    s = read_step_file(GOOD, "time", "pwm", "counts", "encoder counts per sample", encoder_ppr=4480)
+    assert s.columns == ("time", "pwm", "counts") and s.picked == ("time", "pwm", "counts", "encoder counts per sample")
+    guessed = read_step_file(GOOD.encode("cp1252"), encoder_ppr=4480)  # bytes, and the columns guessed by name
+    assert guessed.picked == s.picked
+    np.testing.assert_array_equal(guessed.y, s.y)
     assert s.dt == pytest.approx(0.01)
     # 7 counts in 0.01 s with 4480 counts per rev: 7/4480 rev / 0.01 s = 0.15625 rev/s = 9.375 rpm = 56.25 °/s
     np.testing.assert_allclose(s.y[3:], 56.25, rtol=1e-12)
@@ -43,9 +46,10 @@ def test_good_file_reads_and_converts_counts_by_eq_10():
 
 
 def test_speed_columns_in_rpm_and_deg_per_s():
-    table = read_step_csv(GOOD.replace("counts", "speed_rpm"))
-    rpm = step_series(table, "time", "pwm", "speed_rpm", "speed (rpm)")
-    deg = step_series(table, "time", "pwm", "speed_rpm", "speed (°/s)")
+    text = GOOD.replace("counts", "speed_rpm")
+    rpm = read_step_file(text, "time", "pwm", "speed_rpm", "speed (rpm)")
+    deg = read_step_file(text, "time", "pwm", "speed_rpm", "speed (°/s)")
+    assert read_step_file(text).picked[3] == "speed (rpm)"  # the kind guessed from the name
     np.testing.assert_allclose(rpm.y, 6 * deg.y)  # 1 rpm = 360°/60 s = 6 °/s
 
 
@@ -62,7 +66,7 @@ def test_speed_columns_in_rpm_and_deg_per_s():
 ])
 def test_broken_files_are_named_precisely(text, needle):
     with pytest.raises(ValueError) as err:
-        read_step_csv(text)
+        read_step_file(text)
     assert needle in str(err.value)
 
 
@@ -76,24 +80,23 @@ def test_broken_files_are_named_precisely(text, needle):
      "no step: the PWM column 'pwm' is 0 % on every row"),
 ])
 def test_step_series_rejects_what_is_not_a_step_experiment(edit, columns, needle):
-    table = read_step_csv(edit(GOOD))
     with pytest.raises(ValueError) as err:
-        step_series(table, *columns)
+        read_step_file(edit(GOOD), *columns, output_kind="encoder counts per sample")
     assert needle in str(err.value)
 
 
 def test_unknown_output_kind_is_refused():
     with pytest.raises(ValueError, match="output_kind must be one of"):
-        step_series(read_step_csv(GOOD), "time", "pwm", "counts", "volts")
+        read_step_file(GOOD, "time", "pwm", "counts", "volts")
 
 
 def test_guess_columns_by_name_or_order():
-    assert guess_columns(["experiment", "time_s", "pwm_percent", "encoder_counts"]) == (
+    assert _guess_columns(["experiment", "time_s", "pwm_percent", "encoder_counts"]) == (
         "time_s", "pwm_percent", "encoder_counts", "encoder counts per sample")
-    assert guess_columns(["a", "b", "speed_rpm"]) == ("a", "b", "speed_rpm", "speed (rpm)")
-    assert guess_columns(["x", "y", "z"]) == ("x", "y", "z", "speed (°/s)")
+    assert _guess_columns(["a", "b", "speed_rpm"]) == ("a", "b", "speed_rpm", "speed (rpm)")
+    assert _guess_columns(["x", "y", "z"]) == ("x", "y", "z", "speed (°/s)")
     with pytest.raises(ValueError, match="missing column: the file has the columns"):
-        guess_columns(["time", "pwm"])
+        _guess_columns(["time", "pwm"])
 
 
 # --- Files as Excel writes them ------------------------------------------------------------------------------------
@@ -121,34 +124,35 @@ def _excel(sep: str, decimal: str, encoding: str, header: str) -> bytes:
 ])
 def test_files_as_excel_writes_them(sep, decimal, encoding, header):
     data = _excel(sep, decimal, encoding, header)
-    table = read_step_csv(decode_csv(data))
-    assert table.names == tuple(h.strip() for h in header.split(sep)) and table.rows == 12
-    values = list(table.columns.values())
+    columns, lines = _read_table(_decode(data))
+    assert tuple(columns) == tuple(h.strip() for h in header.split(sep)) and lines.size == 12
+    values = list(columns.values())
     np.testing.assert_allclose(values[0], _TIMES)
     np.testing.assert_allclose(values[1], _PWM)
     np.testing.assert_allclose(values[2], _SPEED)
-    assert table.lines[0] == 2
+    assert lines[0] == 2
+    np.testing.assert_allclose(read_step_file(data, *columns, output_kind="speed (°/s)").y, _SPEED)
 
 
-def test_decode_csv_reads_utf8_with_a_bom_and_cp1252():
-    assert decode_csv("\ufeffvelocidad (°/s)".encode()) == "velocidad (°/s)"
-    assert decode_csv("velocidad (°/s)".encode("cp1252")) == "velocidad (°/s)"
-    assert decode_csv(b"\x81\x8d") == "\x81\x8d"  # bytes cp1252 leaves undefined: Latin-1
+def test_decode_reads_utf8_with_a_bom_and_cp1252():
+    assert _decode("\ufeffvelocidad (°/s)".encode()) == "velocidad (°/s)"
+    assert _decode("velocidad (°/s)".encode("cp1252")) == "velocidad (°/s)"
+    assert _decode(b"\x81\x8d") == "\x81\x8d"  # bytes cp1252 leaves undefined: Latin-1
 
 
 def test_a_file_without_a_header_is_refused():
     headerless = "\n".join(GOOD.splitlines()[3:])
     with pytest.raises(ValueError) as err:
-        read_step_csv(headerless)
+        read_step_file(headerless)
     assert "the first line looks like numbers" in str(err.value)
     assert "add a header line such as `time_s,pwm_percent,speed_deg_s`" in str(err.value)
     with pytest.raises(ValueError, match="looks like numbers"):
-        read_step_csv(_excel(";", ",", "cp1252", "0;0;0").decode("cp1252"))
+        read_step_file(_excel(";", ",", "cp1252", "0;0;0").decode("cp1252"))
 
 
 def test_a_wrong_field_count_names_the_separator():
     with pytest.raises(ValueError, match=r"has 2 fields, the header has 3 \(separated by semicolons\)"):
-        read_step_csv(_with_row(GOOD.replace(",", ";"), 5, "0.05;50"))
+        read_step_file(_with_row(GOOD.replace(",", ";"), 5, "0.05;50"))
 
 
 def test_the_accepted_formats_name_separators_decimal_commas_and_encodings():
@@ -160,7 +164,7 @@ def test_model_json_round_trip_is_eq_12_by_hand():
     """Eq. 11 as printed, 17.18/(s + 1.933), written and read back: eq. 12 is 17.18 / (s² + 1.933 s), PWM % → °."""
     model = FirstOrderModel(gain=17.18, pole=1.933, delay=0.0, fit_percent=88.61, gain_std=0.1, pole_std=0.01,
                             delay_std=0.0, dt=0.01)
-    text = model_to_json(model, "first order", "paper")
+    text = model.to_json("first order", "paper")
     doc = json.loads(text)
     assert doc["velocity_tf"]["num"] == [17.18] and doc["velocity_tf"]["den"] == [1.0, 1.933]
     assert doc["parameters"]["pole"] == {"value": 1.933, "standard_error": 0.01, "unit": "1/s"}

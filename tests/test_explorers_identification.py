@@ -4,6 +4,7 @@ shipped data or to your own CSV."""
 from __future__ import annotations
 
 import base64
+import functools
 import html
 import json
 import math
@@ -29,7 +30,7 @@ def test_identification_numbers_equal_the_api_for_each_model(estimation):
     app = IdentificationApp()
     d = estimation
     for model, fn in (("first order", cdpr.identify_first_order),
-                      ("first order with dead time", cdpr.identification.identify_first_order_dead_time),
+                      ("first order with dead time", functools.partial(cdpr.identify_first_order, max_delay=0.5)),
                       ("second order", cdpr.identification.identify_second_order)):
         for measurement in ("encoder", "instantaneous"):
             app.model.value, app.measurement.value = model, measurement
@@ -196,7 +197,7 @@ def test_a_fit_run_to_its_bound_is_flagged():
     p = m.parameters()["second_pole"]
     assert not p.determined
     assert p.at_limit or p.standard_error > p.value
-    assert cdpr.identification.fit_warnings(m) == (
+    assert m.warnings() == (
         "the data do not determine the fast pole: the first-order model is enough",)
     assert math.isclose(m.pole, 3.0, rel_tol=1e-3)
 

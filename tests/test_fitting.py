@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import control
 import numpy as np
 import pytest
@@ -59,7 +61,7 @@ def test_step_at_sample_0_is_a_step_from_rest():
     t = np.arange(300) * T
     u = np.full(t.size, 40.0)  # constant from the first sample: a step from the rest before it
     y = scipy_samples([12.0], [1.0, 3.0], t, u, "encoder")
-    for fit in (cdpr.identify_first_order, cdpr.identification.identify_first_order_dead_time):
+    for fit in (cdpr.identify_first_order, functools.partial(cdpr.identify_first_order, max_delay=0.5)):
         m = fit(t, u, y)
         assert (m.gain, m.pole) == pytest.approx((12.0, 3.0), rel=1e-5)
 
@@ -84,7 +86,7 @@ def test_held_out_experiment_validates(shipped, shipped_fit):
 @pytest.mark.parametrize("gain,pole,seed", [(5.0, 10.0, 1), (50.0, 0.5, 2), (20.0, 5.0, 3), (8.0, 1.0, 4),
                                             (35.0, 3.0, 5)])
 def test_other_plants_recovered_within_3_percent(gain, pole, seed):
-    m = cdpr.identification.identify_synthetic(motor=MotorParams.first_order(gain, pole), seed=seed)
+    m = cdpr.identification.make_step_data(seed, MotorParams.first_order(gain, pole)).identify()
     assert m.gain == pytest.approx(gain, rel=0.03)
     assert m.pole == pytest.approx(pole, rel=0.03)
 
@@ -125,7 +127,7 @@ def test_position_tf_is_velocity_times_integrator(shipped_fit):
     np.testing.assert_allclose(pos.den[0][0], ref.den[0][0])
 
 
-@pytest.mark.parametrize("fit", [cdpr.identify_first_order, cdpr.identification.identify_first_order_dead_time,
+@pytest.mark.parametrize("fit", [cdpr.identify_first_order, functools.partial(cdpr.identify_first_order, max_delay=0.5),
                                  cdpr.identification.identify_second_order])
 def test_measurement_must_be_named(fit):
     t = np.arange(50) * T

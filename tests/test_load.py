@@ -94,7 +94,7 @@ def test_load_input_and_model_inertia_by_hand():
     """100 % PWM holds the stall torque; J = τ_stall / (100 K) with K in rad/s² per % (17.18 °/s²)."""
     assert float(cdpr.identification.load_input(TAU_STALL)) == pytest.approx(100.0)
     assert float(cdpr.identification.load_input(0.71)) == pytest.approx(50.0)
-    assert cdpr.identification.model_inertia() == pytest.approx(TAU_STALL / (100 * K * math.pi / 180), rel=1e-12)
+    assert cdpr.paper_motor().inertia() == pytest.approx(TAU_STALL / (100 * K * math.pi / 180), rel=1e-12)
     with pytest.raises(ValueError, match="stall_torque"):
         cdpr.identification.load_input(1.0, stall_torque=0.0)
 

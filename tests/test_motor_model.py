@@ -5,15 +5,16 @@ import numpy as np
 import pytest
 
 import cdpr
+from cdpr.identification.motor_model import _as_motor
 from references import CTRLS
 
 
 def test_free_speed_input():
     m = cdpr.paper_motor()
-    assert cdpr.identification.free_speed_input() * m.steady_speed_rpm_per_input == pytest.approx(150.0)
+    assert m.free_speed_input() * m.steady_speed_rpm_per_input == pytest.approx(150.0)
     assert m.steady_speed_rpm_per_input == pytest.approx(m.dc_gain / 6)
     # degree reading: full PWM ≈ free speed
-    assert cdpr.identification.free_speed_input() == pytest.approx(101.3, abs=0.1)
+    assert cdpr.paper_motor().free_speed_input() == pytest.approx(101.3, abs=0.1)
     assert cdpr.DriveParams().quantum == pytest.approx(360 / 4480)
 
 
@@ -28,9 +29,9 @@ def test_the_drive_takes_any_model_with_gain_and_pole():
     a = cdpr.simulate_drive(CTRLS["PD"], fitted, t, r)
     b = cdpr.simulate_drive(CTRLS["PD"], m, t, r)
     np.testing.assert_array_equal(a.y, b.y)
-    assert cdpr.identification.as_motor(fitted) == m and cdpr.identification.as_motor(m) is m
+    assert _as_motor(fitted) == m and _as_motor(m) is m
     with pytest.raises(TypeError, match="model must"):
-        cdpr.identification.as_motor(object())
+        _as_motor(object())
 
 
 def test_one_motor_model_for_eq_11_and_12():

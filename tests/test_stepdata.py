@@ -34,7 +34,7 @@ def test_eq_10_rejects_bad_encoder(kw):
 
 
 def test_shipped_file_is_reproduced_by_its_seed(tmp_path, shipped):
-    digest = cdpr.identification.save_step_data(cdpr.identification.make_step_data(_SEED), tmp_path / "s.csv")
+    digest = cdpr.identification.make_step_data(_SEED).save(tmp_path / "s.csv")
     assert digest == (DATA_DIR / "step_response.csv.sha256").read_text().split()[0]
 
 

@@ -33,7 +33,7 @@ def test_noise_free_second_order_is_recovered(staircase, measurement):
 def test_richer_models_fit_at_least_as_well(shipped, shipped_fit):
     est = shipped.estimation()
     args = (est.time, est.pwm_percent, est.speed_deg_s)
-    dead = cdpr.identification.identify_first_order_dead_time(*args)
+    dead = cdpr.identify_first_order(*args, max_delay=0.5)
     second = cdpr.identification.identify_second_order(*args)
     assert dead.fit_percent >= shipped_fit.fit_percent - 1e-6
     assert second.fit_percent >= shipped_fit.fit_percent - 1e-6
@@ -43,7 +43,7 @@ def test_richer_models_fit_at_least_as_well(shipped, shipped_fit):
 
 
 def test_dead_time_parameters_include_the_delay():
-    m = cdpr.identification.identify_first_order_dead_time(*known_first_order(5), measurement="instantaneous")
+    m = cdpr.identify_first_order(*known_first_order(5), measurement="instantaneous", max_delay=0.5)
     assert isinstance(m, cdpr.identification.FirstOrderModel) and m.delay_fitted
     assert list(cdpr.identify_first_order(*known_first_order(5)).parameters()) == ["gain", "pole"]
     p = m.parameters()

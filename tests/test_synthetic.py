@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -11,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import cdpr
-from cdpr.identification.synthetic import MotorParams, NoiseParams, _encoder_counts, _step_schedule
+from cdpr.identification.synthetic import MotorParams, _encoder_counts, _step_schedule
 
 
 def test_datasheet_motor_matches_table_3():
@@ -40,7 +41,7 @@ def test_motor_rejects_bad_parameters(kw):
 
 def test_noise_model_rejects_bad_ppr():
     with pytest.raises(ValueError, match="encoder_ppr"):
-        NoiseParams(encoder_ppr=0)
+        dataclasses.replace(MotorParams.from_datasheet(), encoder_ppr=0)
 
 
 @settings(max_examples=30, deadline=None)
@@ -54,5 +55,6 @@ def test_encoder_counts_sum_to_the_total_angle(steps, ppr, phase):
 def test_stiction_holds_the_motor_inside_the_dead_band():
     m = MotorParams.from_datasheet()
     t, u = _step_schedule((0.0, 0.5 * m.dead_band_percent), hold_time=1.0)
-    angle, _ = cdpr.identification.synthetic._simulate_motor(m, t, u, NoiseParams(disturbance_percent=0.0))
+    quiet = dataclasses.replace(m, disturbance_percent=0.0)
+    angle, _ = cdpr.identification.synthetic._simulate_motor(quiet, t, u)
     assert np.all(angle == 0.0)

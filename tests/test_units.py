@@ -68,7 +68,7 @@ def test_the_paper_constants_are_paper_json_read_once():
 def test_the_paper_constants_are_the_defaults():
     # eq. 10 by hand: one count in 10 ms at 4480 counts/rev is 60 / (4480 * 0.01) rpm
     assert float(cdpr.units.counts_to_rpm(1)) == pytest.approx(60 / (4480 * 0.01))
-    assert cdpr.identification.NoiseParams().encoder_ppr == 4480
+    assert cdpr.identification.MotorParams.from_datasheet().encoder_ppr == 4480
     assert cdpr.identification.make_step_data().dt == 0.01
     assert float(cdpr.paper_controllers()["PD"].dt) == 0.01
     assert cdpr.control.pattern_signal().t[1] == pytest.approx(0.01)

@@ -188,12 +188,9 @@ VALID = {
     "StepData": lambda: {"experiment": np.array([1]), "time": np.zeros(1), "pwm_percent": np.zeros(1),
                          "counts": np.zeros(1, dtype=np.int64), "encoder_ppr": 4480, "dt": 0.01,
                          "validation_experiment": 1},
-    "step_series": lambda: {"table": cdpr.identification.read_step_csv(_CSV), "time": "time_s", "pwm": "pwm_percent",
-                            "output": "encoder_counts"},
-    "identify_first_order_dead_time": lambda: {**_step(), "max_delay": 0.05},
-    "free_speed_input": lambda: {"free_speed_rpm": 150.0},
+    "read_step_file": lambda: {"data": _CSV},
+    "identify_first_order": lambda: {**_step(), "max_delay": 0.05},
     "load_input": lambda: {"torque": 0.71, "stall_torque": 1.42},
-    "model_inertia": lambda: {"stall_torque": 1.42},
     "MotorParams": lambda: {"supply_voltage": 12.0, "resistance": 2.0, "inductance": 1e-3,
                                 "torque_constant": 0.5, "back_emf_constant": 0.6, "coulomb_torque": 0.01,
                                 "viscous_friction": 0.001, "inertia": 0.05},
@@ -378,4 +375,6 @@ def test_the_issues_cases():
     with pytest.raises(TypeError, match="frame_width"):
         cdpr.Robot(True, 1.0, 0.2, 0.2, 0.05)
     assert cdpr.control.pid_tf(cdpr.PIDGains(0.05), dt=np.float32(0.01)).dt == pytest.approx(0.01)
-    assert cdpr.identification.NoiseParams(encoder_ppr=np.int64(64)).encoder_ppr == 64
+    assert cdpr.identification.MotorParams.from_datasheet().encoder_ppr == 4480
+    motor = cdpr.identification.MotorParams(12.0, 2.0, 1e-3, 0.5, 0.6, 0.01, 0.001, 0.05, encoder_ppr=np.int64(64))
+    assert motor.encoder_ppr == 64

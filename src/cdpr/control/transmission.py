@@ -45,7 +45,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import integer, positive, real
-from ..identification.motor_model import Motor, model_inertia, paper_motor
+from ..identification.motor_model import Motor, paper_motor
 from ..paper import PAPER
 from ..units import RAD_PER_S_PER_RPM
 
@@ -233,7 +233,7 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
 
     With ``τ_m = τ_stall u / 100`` (:mod:`cdpr.identification.motor_model`), eq. 11 is
     ``J ω̇ = (τ_stall / 100) u - p J ω``: ``J = τ_stall / (100 K)``
-    (:func:`cdpr.identification.model_inertia`) and ``b = p J``.
+    (:meth:`cdpr.identification.Motor.inertia`) and ``b = p J``.
     A DC motor's own damping at the drum is its torque–speed slope ``τ_stall / ω_free``; the rotor inertia
     seen at the drum is ``N² J_rotor`` through a lossless gear and ``η_d N² J_rotor`` through one of driving
     efficiency η_d: the rotor's torque less what accelerates it, ``τ_e - J_rotor N ω̇``, reaches the drum
@@ -263,7 +263,7 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
     eta = _datasheet_efficiency() if driving_efficiency is None else driving_efficiency
     eta = real("driving_efficiency", eta, lo=0.0, lo_open=True, hi=1.0)
     tau_s, n = values["stall_torque"], values["gear_ratio"]
-    inertia = model_inertia(motor, tau_s)
+    inertia = motor.inertia(tau_s)
     return ReflectedDynamics(1.0 / motor.pole, inertia, motor.pole * inertia,
                              tau_s / (values["free_speed_rpm"] * RAD_PER_S_PER_RPM), float(n), inertia / n ** 2,
                              values["motor_mass"] * values["motor_diameter"] ** 2 / 8.0, eta)

@@ -5,25 +5,27 @@ an uploaded CSV with a time column (s), a PWM column (%) and either encoder
 counts per sample or a speed (°/s or rpm); which column is which is chosen
 in the app. Counts become °/s through eq. 10 (:func:`cdpr.units.counts_to_rpm`)
 times 6, the unit in which the book reads eq. 11. Models:
-:func:`cdpr.identify_first_order`, :func:`cdpr.identification.identify_first_order_dead_time`
+:func:`cdpr.identify_first_order` (without and with a dead time)
 and :func:`cdpr.identification.identify_second_order`, with the measurement model "encoder"
 (each sample the mean speed over its period) or "instantaneous". Shown: the
 fit over the data, the fit %, each parameter with its standard error (from
 the package's least-squares Jacobian), the residuals, and the model as JSON
-to download (:func:`cdpr.identification.datafile.model_to_json`);
+to download (the model's ``to_json``);
 :class:`cdpr.explorers.TuningApp` takes that JSON as its plant
 (:func:`cdpr.identification.datafile.plant_from_json`).
 
 A broken file (missing column, a non-number, NaN, non-uniform or decreasing
 time, no step in the PWM) is rejected with a message naming the problem
 and the row; the data in use do not change. The reading and checking are
-plain functions in :mod:`cdpr.identification.datafile`.
+:func:`cdpr.identification.read_step_file`'s.
 """
 
 from __future__ import annotations
 
 import base64
+import functools
 import html
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -34,20 +36,9 @@ from matplotlib.figure import Figure
 import cdpr
 from cdpr.units import PAPER_ENCODER_PPR
 
-from ..identification.datafile import (
-    ACCEPTED_FORMATS,
-    OUTPUT_KINDS,
-    StepSeries,
-    StepTable,
-    decode_csv,
-    guess_columns,
-    model_to_json,
-    read_step_csv,
-    shipped_series,
-    step_series,
-)
-from ..identification.fitting import FirstOrderModel
-from ..identification.structures import SecondOrderModel, fit_warnings
+from ..identification.datafile import ACCEPTED_FORMATS, OUTPUT_KINDS, StepSeries, read_step_file
+from ..identification.fitting import FirstOrderModel, identify_first_order
+from ..identification.structures import SecondOrderModel, identify_second_order
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box, steady_autoscale
 from .where import where_line
 
@@ -57,9 +48,10 @@ __all__ = [
     "MODELS",
 ]
 
-#: Model name → the package's identification function.
-MODELS = {"first order": "identify_first_order", "first order with dead time": "identify_first_order_dead_time",
-          "second order": "identify_second_order"}
+#: Model name → the package's identification function (the dead time searched up to 0.5 s).
+MODELS: dict[str, Callable[..., FirstOrderModel | SecondOrderModel]] = {"first order": identify_first_order,
+          "first order with dead time": functools.partial(identify_first_order, max_delay=0.5),
+          "second order": identify_second_order}
 _SHIPPED = "shipped synthetic data"
 _UPLOADED = "uploaded file"
 _KEY = ("Top: the measured speed (grey) and the identified model's simulated speed (blue) for the same PWM "
@@ -109,7 +101,7 @@ class IdentificationApp(Explorer):
     source : ipywidgets.ToggleButtons
         The shipped data or the uploaded file (once one is loaded).
     upload : ipywidgets.FileUpload
-        A CSV (checked by :func:`cdpr.identification.datafile.read_step_csv`); :meth:`load_csv` does the same
+        A CSV (checked by :func:`cdpr.identification.read_step_file`); :meth:`load_csv` does the same
         from text.
     time_column, pwm_column, output_column, output_kind : ipywidgets.Dropdown
     encoder_ppr : NumberInput
@@ -125,8 +117,8 @@ class IdentificationApp(Explorer):
     what_fails = "Cannot identify a model"
 
     def __init__(self, dpi: int = 100):
-        self.shipped = shipped_series()
-        self.table: StepTable | None = None
+        self.shipped = read_step_file()
+        self.text: str | bytes | None = None  # the uploaded file's content
         self.table_name = ""
         self.source = choice(widgets.ToggleButtons, (_SHIPPED,), _SHIPPED, "Source", "source")
         self.upload = widgets.FileUpload(accept=".csv", multiple=False, description="Upload CSV",
@@ -169,12 +161,12 @@ class IdentificationApp(Explorer):
         super().update(draw)
 
     # ---------------------------------------------------------- the data
-    def load_csv(self, text: str, name: str = "uploaded file") -> bool:
+    def load_csv(self, text: str | bytes, name: str = "uploaded file") -> bool:
         """Take a CSV's text as the data; a broken file leaves everything as it was and says why.
 
         Parameters
         ----------
-        text : str
+        text : str or bytes
             The file's content: a header line, then one row per sample (time in s, PWM in %, counts per
             sample or a speed in °/s or rpm).
         name : str
@@ -186,24 +178,22 @@ class IdentificationApp(Explorer):
             Whether the file was taken.
         """
         try:
-            table = read_step_csv(text)
-            columns = guess_columns(table.names)
-            series = step_series(table, *columns, encoder_ppr=float(self.encoder_ppr.value), source=name)
+            series = read_step_file(text, encoder_ppr=float(self.encoder_ppr.value), source=name)
         except (ValueError, TypeError) as err:
             self.upload_message.value = error_box(f"{name} was not loaded", err)
             kept = f"; the data in use are still {self.result.series.source}" if self.result is not None else ""
             self.mark_stale(f"{name} was not loaded ({self.say(err)}){kept}", "upload")
             return False
         with self.hold_updates():
-            self.table, self.table_name = table, name
-            for w, value in zip(self._columns[:3], columns[:3], strict=True):
-                w.options = table.names
+            self.text, self.table_name = text, name
+            for w, value in zip(self._columns[:3], series.picked[:3], strict=True):
+                w.options = series.columns
                 w.value = value
-            self.output_kind.value = columns[3]
+            self.output_kind.value = series.picked[3]
             self.source.options = (_SHIPPED, _UPLOADED)
             self.source.value = _UPLOADED
         self.upload_message.value = (f"<span class='cdpr-upload-ok' style='font-size:small'>{html.escape(name)}: "
-                                     f"{table.rows} rows at {series.dt:g} s taken.</span>")
+                                     f"{series.t.size} rows at {series.dt:g} s taken.</span>")
         self.update()
         return True
 
@@ -211,21 +201,20 @@ class IdentificationApp(Explorer):
         if not change["new"]:
             return
         item = change["new"][0]
-        self.load_csv(decode_csv(bytes(item["content"])), item["name"])
+        self.load_csv(bytes(item["content"]), item["name"])
 
     def series(self) -> StepSeries:
         """The data in use (raises ValueError when the chosen columns do not form a step experiment)."""
-        if self.source.value == _SHIPPED or self.table is None:
+        if self.source.value == _SHIPPED or self.text is None:
             return self.shipped
-        return step_series(self.table, self.time_column.value, self.pwm_column.value, self.output_column.value,
-                           self.output_kind.value, float(self.encoder_ppr.value), self.table_name)
+        return read_step_file(self.text, self.time_column.value, self.pwm_column.value, self.output_column.value,
+                              self.output_kind.value, float(self.encoder_ppr.value), self.table_name)
 
     # ----------------------------------------------------------- numbers
     def compute(self) -> IdentificationView:
         """Fit the chosen model to the data (raises ValueError)."""
         s = self.series()
-        fit = getattr(cdpr.identification, MODELS[self.model.value])
-        model = fit(s.t, s.u, s.y, measurement=self.measurement.value)
+        model = MODELS[self.model.value](s.t, s.u, s.y, measurement=self.measurement.value)
         return IdentificationView(s, self.model.value, self.measurement.value, model, model.simulate(s.u))
 
     def rows(self, result: IdentificationView) -> list[tuple[str, float, str, str]]:
@@ -238,10 +227,10 @@ class IdentificationApp(Explorer):
 
     def notes(self, result: IdentificationView) -> str:
         s = result.series
-        doc = model_to_json(result.model, result.model_name, s.source)
+        doc = result.model.to_json(result.model_name, s.source)
         payload = base64.b64encode(doc.encode("utf-8")).decode("ascii")
         warnings = "".join(f"<p class='cdpr-warning cdpr-fit-warning'>{html.escape(w.capitalize())}.</p>"
-                           for w in fit_warnings(result.model))
+                           for w in result.model.warnings())
         model = f"{html.escape(result.model_name)}: {html.escape(str(result.model))}"
         return (f"{warnings}<p class='cdpr-model'>{model}</p>"
                 f"<p>{html.escape(s.source)}: {s.t.size} samples at {s.dt:g} s. "

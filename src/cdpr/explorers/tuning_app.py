@@ -327,7 +327,7 @@ class TuningApp(Explorer):
         ----------
         model_json : str
             The JSON document the identification explorer offers for download
-            (:func:`cdpr.identification.datafile.model_to_json`).
+            (an identified model's ``to_json``).
         """
         self.identified, description = plant_from_json(model_json)
         self.model_message.value = f"<span style='font-size:small'>{html.escape(description)}</span>"

@@ -1,16 +1,13 @@
 """The identification explorer's files (chapter 3.3.1): step experiments from a CSV file in, the model as JSON out.
 
-:func:`decode_csv` turns a file's bytes into text, :func:`read_step_csv` reads the
-numeric table (the separator and a decimal comma sniffed; naming the row and
-line of a bad value), :func:`step_series` picks the time (s), PWM (%) and output
-columns and checks they form a step experiment (uniform sampling, a step in
-the PWM), turning encoder counts per sample into °/s by eq. 10
-(:func:`cdpr.units.counts_to_rpm`, :func:`cdpr.units.rpm_to_deg_s`), the unit in which the book reads eq. 11;
-:func:`guess_columns` proposes the columns by name, :func:`shipped_series`
-gives the shipped synthetic data in the same form. Each raises ValueError
-with a message naming the problem. :func:`model_to_json` writes an identified
-model as the JSON document the explorer offers for download, and
-:func:`plant_from_json` reads one back as eq. 12's position plant, the tuner's.
+:func:`read_step_file` takes a file's bytes (UTF-8 or Windows-1252) or text, reads the numeric table (the
+separator and a decimal comma sniffed; naming the row and line of a bad value), picks the time (s), PWM (%) and
+output columns (those named, else guessed by name) and checks they form a step experiment (uniform sampling, a
+step in the PWM), turning encoder counts per sample into °/s by eq. 10 (:func:`cdpr.units.counts_to_rpm`,
+:func:`cdpr.units.rpm_to_deg_s`), the unit in which the book reads eq. 11; without a file it gives the shipped
+synthetic data in the same form. It raises ValueError with a message naming the problem. An identified model's
+``to_json`` writes the JSON document the explorer offers for download, and :func:`plant_from_json` reads one back
+as eq. 12's position plant, the tuner's.
 """
 
 from __future__ import annotations
@@ -28,45 +25,21 @@ from numpy.typing import NDArray
 
 from .._validate import one_of, positive
 from ..units import PAPER_ENCODER_PPR, counts_to_rpm, rpm_to_deg_s
-from .fitting import FirstOrderModel
+from .fitting import _MODEL_KIND
 from .stepdata import load_step_data
-from .structures import SecondOrderModel
 
-__all__ = ["StepTable", "StepSeries", "OUTPUT_KINDS", "ACCEPTED_FORMATS", "decode_csv", "read_step_csv",
-           "step_series", "guess_columns", "shipped_series", "model_to_json", "plant_from_json"]
+__all__ = ["StepSeries", "OUTPUT_KINDS", "ACCEPTED_FORMATS", "read_step_file", "plant_from_json"]
 
 #: What the output column holds → its unit as shown.
 OUTPUT_KINDS = {"encoder counts per sample": "counts", "speed (°/s)": "°/s", "speed (rpm)": "rpm"}
 _MIN_ROWS = 10
 
 
-@dataclass(frozen=True)
-class StepTable:
-    """The numeric columns of a CSV file.
-
-    Attributes
-    ----------
-    columns : dict
-        Header name → column (ndarray of float), in the file's order.
-    lines : ndarray of int
-        File line number (1-based) of each row.
-    """
-
-    columns: dict
-    lines: np.ndarray
-
-    @property
-    def names(self) -> tuple[str, ...]:
-        """The column names, in the file's order."""
-        return tuple(self.columns)
-
-    @property
-    def rows(self) -> int:
-        """Number of data rows."""
-        return int(self.lines.size)
+#: A file's numeric columns (header name → column, in the file's order) and each row's line number (1-based).
+_Table = tuple[dict[str, NDArray[np.float64]], NDArray[np.int64]]
 
 
-#: What :func:`read_step_csv` takes, in words (the upload's help shows it).
+#: What :func:`read_step_file` takes, in words (the upload's help shows it).
 ACCEPTED_FORMATS = ("a header line naming the columns (e.g. time_s,pwm_percent,speed_deg_s), then one row per "
                     "sample; separated by commas, semicolons or tabs; a decimal point or a decimal comma (as Excel "
                     "writes in a Spanish or German locale); UTF-8 (with or without a BOM) or Windows-1252 text; "
@@ -77,7 +50,7 @@ _SEPARATOR_NAMES = {",": "commas", ";": "semicolons", "\t": "tabs"}
 _DECIMAL_COMMA = re.compile(r"^\s*[-+]?\d*,\d+(?:[eE][-+]?\d+)?\s*$")
 
 
-def decode_csv(data: bytes) -> str:
+def _decode(data: bytes) -> str:
     """A file's bytes as text: UTF-8 (a byte-order mark dropped), else Windows-1252 (Excel's "CSV" in Western
     locales), else Latin-1.
 
@@ -126,7 +99,7 @@ def _dialect(lines: list[str]) -> tuple[str, bool]:
     return sep, decimal_comma
 
 
-def read_step_csv(text: str) -> StepTable:
+def _read_table(text: str) -> _Table:
     """Read a table: optional ``#`` comment lines, a header line, then numeric rows (:data:`ACCEPTED_FORMATS`).
 
     The separator (comma, semicolon or tab) is found by ``csv.Sniffer``; with a semicolon or tab separator a
@@ -135,11 +108,14 @@ def read_step_csv(text: str) -> StepTable:
     Parameters
     ----------
     text : str
-        The file's contents (:func:`decode_csv` turns a file's bytes into it).
+        The file's contents (:func:`_decode` turns a file's bytes into it).
 
     Returns
     -------
-    StepTable
+    columns : dict of str → ndarray
+        Header name → column, in the file's order.
+    lines : ndarray of int
+        The file's line number (1-based) of each row.
 
     Raises
     ------
@@ -173,7 +149,7 @@ def read_step_csv(text: str) -> StepTable:
     if len(rows) < _MIN_ROWS:
         raise ValueError(f"the file has {len(rows)} data rows; a step experiment needs at least {_MIN_ROWS}")
     data = np.array(rows, dtype=float)
-    return StepTable({name: data[:, i] for i, name in enumerate(header)}, np.array(lines))
+    return {name: data[:, i] for i, name in enumerate(header)}, np.array(lines)
 
 
 @dataclass(frozen=True)
@@ -188,6 +164,11 @@ class StepSeries:
         Sample period (s).
     source : str
         Where the data come from.
+    columns : tuple of str
+        The file's column names, in its order (empty for the shipped data).
+    picked : tuple of str
+        The time, PWM and output columns and the output's kind (one of :data:`OUTPUT_KINDS`) the series was read
+        from (empty for the shipped data).
     """
 
     t: np.ndarray
@@ -195,21 +176,25 @@ class StepSeries:
     y: np.ndarray
     dt: float
     source: str
+    columns: tuple[str, ...] = ()
+    picked: tuple[str, ...] = ()
 
 
-def _column(table: StepTable, name: str, role: str) -> np.ndarray:
-    if name not in table.columns:
-        raise ValueError(f"missing column '{name}' ({role}): the file has the columns {list(table.names)}")
-    return table.columns[name]
+def _column(columns: dict[str, NDArray[np.float64]], name: str, role: str) -> NDArray[np.float64]:
+    if name not in columns:
+        raise ValueError(f"missing column '{name}' ({role}): the file has the columns {list(columns)}")
+    return columns[name]
 
 
-def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind: str = "encoder counts per sample",
-                encoder_ppr: float = PAPER_ENCODER_PPR, source: str = "uploaded file") -> StepSeries:
-    """Pick the time, PWM and output columns of ``table`` and check they form a step experiment.
+def _step_series(columns: dict[str, NDArray[np.float64]], time: str, pwm: str, output: str,
+                 output_kind: str = "encoder counts per sample", encoder_ppr: float = PAPER_ENCODER_PPR,
+                 source: str = "uploaded file") -> StepSeries:
+    """Pick the time, PWM and output columns of a table and check they form a step experiment.
 
     Parameters
     ----------
-    table : StepTable
+    columns : dict of str → ndarray
+        The file's columns (:func:`_read_table`).
     time, pwm, output : str
         Column names: time (s), PWM (%), and the output, read as ``output_kind``.
     output_kind : str
@@ -230,8 +215,8 @@ def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind:
     """
     one_of("output_kind", output_kind, tuple(OUTPUT_KINDS))
     positive("encoder_ppr", encoder_ppr, "counts per revolution")
-    t, u = _column(table, time, "time, s"), _column(table, pwm, "PWM, %")
-    y: float | NDArray[np.float64] = _column(table, output, output_kind)
+    t, u = _column(columns, time, "time, s"), _column(columns, pwm, "PWM, %")
+    y: float | NDArray[np.float64] = _column(columns, output, output_kind)
     dt = np.diff(t)
     if not dt[0] > 0:
         raise ValueError(f"the time column '{time}' must increase, but row 2 ({t[1]:g} s) is not after row 1 "
@@ -247,10 +232,11 @@ def step_series(table: StepTable, time: str, pwm: str, output: str, output_kind:
         y = rpm_to_deg_s(counts_to_rpm(y, encoder_ppr, float(dt[0])))
     elif output_kind == "speed (rpm)":
         y = rpm_to_deg_s(y)
-    return StepSeries(t, u, np.asarray(y, dtype=float), float(dt[0]), source)
+    return StepSeries(t, u, np.asarray(y, dtype=float), float(dt[0]), source, tuple(columns),
+                      (time, pwm, output, output_kind))
 
 
-def guess_columns(names: Iterable[str]) -> tuple[str, str, str, str]:
+def _guess_columns(names: Iterable[str]) -> tuple[str, str, str, str]:
     """Likely (time, PWM, output, output kind) columns, by name, else the first unused columns in order.
 
     Parameters
@@ -281,49 +267,60 @@ def guess_columns(names: Iterable[str]) -> tuple[str, str, str, str]:
     return chosen[0], chosen[1], chosen[2], kind
 
 
-def shipped_series() -> StepSeries:
-    """The shipped synthetic estimation experiment (:func:`cdpr.load_step_data`), speed in °/s."""
-    est = load_step_data().estimation()
-    return StepSeries(est.time, est.pwm_percent, est.speed_deg_s, est.dt,
-                      "shipped synthetic data (data/step_response.csv, estimation experiment; not measured)")
+def read_step_file(data: bytes | str | None = None, time: str | None = None, pwm: str | None = None,
+                   output: str | None = None, output_kind: str | None = None, encoder_ppr: float = PAPER_ENCODER_PPR,
+                   source: str = "uploaded file") -> StepSeries:
+    """One step experiment from a CSV file (:data:`ACCEPTED_FORMATS`): time (s), PWM (%) and speed (°/s).
 
-
-#: The ``kind`` of a :func:`model_to_json` document.
-_MODEL_KIND = "cdpr identified motor model"
-
-
-def model_to_json(model: FirstOrderModel | SecondOrderModel, name: str, source: str) -> str:
-    """An identified model as JSON: velocity transfer function (°/s per PWM %), parameters, fit and provenance.
+    The bytes are read as UTF-8 (a byte-order mark dropped), else Windows-1252 (Excel's "CSV" in Western
+    locales), else Latin-1. The separator (comma, semicolon or tab) is found by ``csv.Sniffer``; with a semicolon
+    or tab separator a decimal comma ("0,25") is read as a decimal point. A column not named is guessed: by its
+    name (time: "time", "t_s"; PWM: "pwm", "duty", "input"; output: "count", "speed", "rpm", "deg", "omega"),
+    else the first unused column in order; the output's kind from its name ("count": encoder counts, "rpm",
+    else °/s).
 
     Parameters
     ----------
-    model : FirstOrderModel or SecondOrderModel
-        The fit (its ``tf``, ``parameters()``, ``fit_percent``, ``measurement`` and ``dt`` are written).
-        Its transfer function leaves a dead time out; the parameters keep it.
-    name : str
-        The model structure's name as the explorer lists it ("first order", ...).
+    data : bytes or str, optional
+        The file's content; None: the shipped synthetic estimation experiment (:func:`cdpr.load_step_data`,
+        speed in °/s), the other arguments unused.
+    time, pwm, output : str, optional
+        Column names: time (s), PWM (%), and the output, read as ``output_kind``; guessed when None.
+    output_kind : str, optional
+        One of :data:`OUTPUT_KINDS`: encoder counts per sample (turned into °/s by eq. 10 at the file's sample
+        time and ``encoder_ppr``), a speed in °/s or in rpm; guessed from the output's name when None.
+    encoder_ppr : float
+        Encoder counts per output revolution, > 0 (the paper's 4480, :data:`cdpr.units.PAPER_ENCODER_PPR`).
     source : str
-        Where the data came from (a file name, "shipped synthetic data").
+        A name for the data (e.g. the file's name).
 
     Returns
     -------
-    str
-        The document :func:`plant_from_json` reads.
+    StepSeries
+        With the file's ``columns`` and the ``picked`` ones.
+
+    Raises
+    ------
+    ValueError
+        Naming the problem and where: no header (or a first line of numbers: a header line is needed), an empty
+        or repeated column name, a row with the wrong number of fields, a value that is not a number, NaN or
+        infinite (row number counted from the first data row, and the file's line), fewer than 10 rows, fewer
+        than three columns, a missing column, time that does not increase uniformly (naming the row), a PWM with
+        no step, or an unknown ``output_kind``.
     """
-    tf = model.tf
-    params = {key: {"value": float(p.value), "standard_error": float(p.standard_error), "unit": p.unit}
-              for key, p in model.parameters().items()}
-    doc = {"kind": _MODEL_KIND, "model": name, "description": str(model), "measurement": model.measurement,
-           "velocity_tf": {"num": [float(c) for c in np.ravel(tf.num[0][0])],
-                           "den": [float(c) for c in np.ravel(tf.den[0][0])],
-                           "input": "PWM %", "output": "speed (°/s)"},
-           "parameters": params, "fit_percent": float(model.fit_percent), "sample_time_s": float(model.dt),
-           "data": source}
-    return json.dumps(doc, indent=1, ensure_ascii=False)
+    if data is None:
+        est = load_step_data().estimation()
+        return StepSeries(est.time, est.pwm_percent, est.speed_deg_s, est.dt,
+                          "shipped synthetic data (data/step_response.csv, estimation experiment; not measured)")
+    columns, _ = _read_table(_decode(data) if isinstance(data, bytes) else data)
+    guessed = _guess_columns(columns) if None in (time, pwm, output, output_kind) else ("",) * 4
+    t_col, pwm_col, out_col, kind = (g if c is None else c
+                                     for c, g in zip((time, pwm, output, output_kind), guessed, strict=True))
+    return _step_series(columns, t_col, pwm_col, out_col, kind, encoder_ppr, source)
 
 
 def plant_from_json(text: str) -> tuple[ct.TransferFunction, str]:
-    """The position plant (eq. 12's form: the velocity model times an integrator) of a :func:`model_to_json` document.
+    """The position plant of a model's ``to_json`` document: its velocity model times an integrator (eq. 12's form).
 
     Parameters
     ----------

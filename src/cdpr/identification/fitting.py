@@ -32,26 +32,25 @@ Each fitting function takes ``measurement``, one of :data:`MEASUREMENTS`
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol, cast
 
+import control
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import least_squares
 
-from .._validate import real_array
+from .._validate import positive, real_array
 from .measurement import _first_order_response, _is_encoder
 from .motor_model import Motor
-from .stepdata import make_step_data
-from .synthetic import _SEED, MotorParams, NoiseParams
 
 __all__ = [
     "fit_percent",
     "Parameter",
     "FirstOrderModel",
     "identify_first_order",
-    "identify_synthetic",
 ]
 
 
@@ -134,8 +133,24 @@ def _fit(residual: Callable[[NDArray[np.float64]], NDArray[np.float64]], x0: Seq
     return sol.x, np.sqrt(np.diag(cov)), np.asarray(sol.active_mask) != 0
 
 
-class _Simulates(Protocol):
+class _Fitted(Protocol):
+    """What an identified model has (FirstOrderModel, SecondOrderModel)."""
+
+    @property
+    def fit_percent(self) -> float: ...
+
+    @property
+    def measurement(self) -> str: ...
+
+    @property
+    def dt(self) -> float: ...
+
+    @property
+    def tf(self) -> control.TransferFunction: ...
+
     def simulate(self, u: ArrayLike) -> NDArray[np.float64]: ...
+
+    def parameters(self) -> dict[str, Parameter]: ...
 #: Units of the identified parameters when ``y`` is a speed in °/s and ``u`` a PWM in %, as in the whole book.
 _GAIN_UNIT, _DC_GAIN_UNIT = "°/s per PWM % per s", "°/s per PWM %"
 
@@ -173,10 +188,17 @@ class Parameter:
         return not self.at_limit and self.standard_error < abs(self.value)
 
 
-class _FitsData:
-    """What every identified model offers beside its ``simulate(u)``: its fit on other data."""
+#: The ``kind`` of a model's ``to_json`` document.
+_MODEL_KIND = "cdpr identified motor model"
+#: The parameters a simpler model leaves out → that model.
+_SIMPLER = {"second_pole": "first-order", "delay": "first-order"}
 
-    def fit_on(self: _Simulates, u: ArrayLike, y: ArrayLike) -> float:
+
+class _FitsData:
+    """What every identified model offers beside its ``simulate(u)``: its fit on other data, the parameters the
+    data do not determine, and the model as JSON."""
+
+    def fit_on(self: _Fitted, u: ArrayLike, y: ArrayLike) -> float:
         """Fit (%) of this model on other data, e.g. the validation experiment.
 
         Parameters
@@ -185,6 +207,62 @@ class _FitsData:
             Input and measured output samples of that data, at :attr:`dt`.
         """
         return float(fit_percent(y, self.simulate(u)))
+
+    def warnings(self: _Fitted) -> tuple[str, ...]:
+        """One sentence for each parameter the data do not determine (:attr:`Parameter.determined`), recommending
+        the simpler model where there is one.
+
+        Returns
+        -------
+        tuple of str
+            Empty when every parameter is determined, e.g. "the data do not determine the fast pole: the
+            first-order model is enough".
+
+        Examples
+        --------
+        A dead time of 1e-15 s ± 1e-3 s is not determined:
+
+        >>> m = FirstOrderModel(12.0, 3.0, 1e-15, 99.0, 0.1, 0.01, 1e-3, 0.01,
+        ...                     delay_fitted=True)
+        >>> m.warnings()
+        ('the data do not determine the dead time: the first-order model is enough',)
+        """
+        out = []
+        for name, p in self.parameters().items():
+            if p.determined:
+                continue
+            advice = (f"the {_SIMPLER[name]} model is enough" if name in _SIMPLER else
+                      "record a longer step or one with less noise")
+            out.append(f"the data do not determine the {p.label.lower()}: {advice}")
+        return tuple(out)
+
+    def to_json(self: _Fitted, name: str, source: str) -> str:
+        """The model as JSON: velocity transfer function (°/s per PWM %), parameters, fit and provenance.
+
+        Its transfer function leaves a dead time out; the parameters keep it.
+
+        Parameters
+        ----------
+        name : str
+            The model structure's name as the explorer lists it ("first order", ...).
+        source : str
+            Where the data came from (a file name, "shipped synthetic data").
+
+        Returns
+        -------
+        str
+            The document :func:`cdpr.identification.plant_from_json` reads.
+        """
+        tf = self.tf
+        params = {key: {"value": float(p.value), "standard_error": float(p.standard_error), "unit": p.unit}
+                  for key, p in self.parameters().items()}
+        doc = {"kind": _MODEL_KIND, "model": name, "description": str(self), "measurement": self.measurement,
+               "velocity_tf": {"num": [float(c) for c in np.ravel(tf.num[0][0])],
+                               "den": [float(c) for c in np.ravel(tf.den[0][0])],
+                               "input": "PWM %", "output": "speed (°/s)"},
+               "parameters": params, "fit_percent": float(self.fit_percent), "sample_time_s": float(self.dt),
+               "data": source}
+        return json.dumps(doc, indent=1, ensure_ascii=False)
 
 
 @dataclass(frozen=True)
@@ -202,7 +280,7 @@ class FirstOrderModel(_FitsData, Motor):
     pole : float
         Pole (1/s).
     delay : float
-        Dead time (s); 0 for :func:`identify_first_order`.
+        Dead time (s); 0 for :func:`identify_first_order` without a ``max_delay``.
     fit_percent : float
         MATLAB-style fit on the data it was identified from (%).
     gain_std, pole_std, delay_std : float
@@ -216,8 +294,8 @@ class FirstOrderModel(_FitsData, Motor):
     at_bounds : tuple of str
         Names (of :meth:`parameters`) of the parameters the fit left on a bound of its search.
     delay_fitted : bool
-        Whether the dead time was fitted (:func:`identify_first_order_dead_time`); then :meth:`parameters`
-        includes it.
+        Whether the dead time was fitted (:func:`identify_first_order` with a ``max_delay``); then
+        :meth:`parameters` includes it.
 
     Examples
     --------
@@ -277,8 +355,9 @@ def _refuse_falling_gain(gain: float) -> None:
                          "check the encoder's counting direction or the sign of y, or of u")
 
 
-def identify_first_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str = "encoder") -> FirstOrderModel:
-    """Fit gain/(s + pole) to a step experiment, as the paper's eq. 11.
+def identify_first_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str = "encoder",
+                         max_delay: float | None = None) -> FirstOrderModel:
+    """Fit gain/(s + pole) to a step experiment, as the paper's eq. 11 (or, with ``max_delay``, with a dead time).
 
     Each candidate is simulated from rest with the input held between samples
     inside ``scipy.optimize.least_squares``, starting from the steady gain and
@@ -301,11 +380,15 @@ def identify_first_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: 
         ending at it, as eq. 10 gives from counted pulses; ``"instantaneous"``:
         the value at that instant, as a general-purpose tool assumes. Fitting
         with the wrong one biases the pole by about pole·T/2.
+    max_delay : float, optional
+        None (default): no dead time, the paper's structure. A number, s, > 0: also fit a dead time,
+        gain·e^{-delay s}/(s + pole), bounded by it (chapter 3.3.1's richer structures), starting from the fit
+        without one.
 
     Returns
     -------
     FirstOrderModel
-        The fitted gain and pole (``delay`` 0), their standard errors and the fit.
+        The fitted gain and pole (``delay`` 0 without ``max_delay``), their standard errors and the fit.
 
     Raises
     ------
@@ -327,6 +410,8 @@ def identify_first_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: 
     >>> round(m.gain, 6), round(m.pole, 6), round(m.fit_percent, 3)
     (12.0, 3.0, 100.0)
     """
+    if max_delay is not None:
+        return _with_dead_time(t, u, y, measurement, positive("max_delay", max_delay, "s"))
     mean = _is_encoder(measurement)
     T, u, y = _series(t, u, y)
     x0 = _initial_guess(np.asarray(t, float), u, y)
@@ -341,25 +426,24 @@ def identify_first_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: 
                            _names_at(("gain", "pole"), bound))
 
 
+def _with_dead_time(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str, max_delay: float) -> FirstOrderModel:
+    """Fit gain·e^{-delay s}/(s + pole), the dead time bounded by ``max_delay`` (s), from the fit without one."""
+    base = identify_first_order(t, u, y, measurement)
+    T, u, y = _series(t, u, y)
+    mean = _is_encoder(measurement)
+
+    def simulate(x: Sequence[float] | NDArray[np.float64]) -> NDArray[np.float64]:
+        return _first_order_response(x[0], x[1], x[2], u, T, mean)
+
+    x, std, bound = _fit(lambda x: simulate(x) - y, [base.gain, base.pole, 0.25 * T],
+                         [-np.inf, 1e-6, 0.0], [np.inf, 10.0 / T, max_delay], y)
+    _refuse_falling_gain(x[0])
+    fit = float(fit_percent(y, simulate(x)))
+    x, std = x.tolist(), std.tolist()
+    return FirstOrderModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement,
+                           _names_at(("gain", "pole", "delay"), bound), delay_fitted=True)
+
+
 def _names_at(names: Sequence[str], at_bound: NDArray[np.bool_]) -> tuple[str, ...]:
     """The ``names`` whose ``at_bound`` is set."""
     return tuple(n for n, b in zip(names, at_bound, strict=True) if b)
-
-
-def identify_synthetic(noise: NoiseParams | None = None, seed: int = _SEED,
-                       motor: MotorParams | None = None) -> FirstOrderModel:
-    """Regenerate the estimation experiment with ``noise`` and fit one pole to it (°/s per %).
-
-    For studies of how the fit depends on the encoder and the noise.
-
-    Parameters
-    ----------
-    noise : NoiseParams, optional
-        Disturbance, jitter and encoder; defaults to ``NoiseParams()``.
-    seed : int
-        Seed of every random draw.
-    motor : MotorParams, optional
-        The "true" motor; defaults to ``MotorParams.from_datasheet()``.
-    """
-    est = make_step_data(seed, motor, noise).estimation()
-    return identify_first_order(est.time, est.pwm_percent, est.speed_deg_s)

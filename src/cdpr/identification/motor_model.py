@@ -37,7 +37,7 @@ steady state ``ω = (K/p)(u - 100 τ_L/τ_stall)`` is the torque–speed line
 again because ``100 K/p`` (889 °/s in our reading) is the free speed (900 °/s,
 1.2 % apart). At rest, 100 % PWM balances ``τ_stall`` = 1.42 N·m under any
 reading of the units. The same relation gives the inertia the identified
-model implies, ``J = τ_stall / (100 K)`` (:func:`model_inertia`). How the load
+model implies, ``J = τ_stall / (100 K)`` (:meth:`Motor.inertia`). How the load
 reaches the motor through the gear is :class:`cdpr.control.Transmission`'s.
 """
 
@@ -56,10 +56,7 @@ from ..units import RAD_PER_DEGREE, deg_s_to_rpm
 __all__ = [
     "Motor",
     "paper_motor",
-    "as_motor",
-    "free_speed_input",
     "load_input",
-    "model_inertia",
 ]
 
 
@@ -129,13 +126,53 @@ class Motor:
         """Steady-state output-shaft speed per unit input, rpm per PWM % (``gain / pole / 6``)."""
         return deg_s_to_rpm(self.dc_gain)
 
+    def free_speed_input(self, free_speed_rpm: float | None = None) -> float:
+        """PWM (%) at which the linear model reaches the free speed: ``free_speed · pole / gain``.
+
+        With the paper's numbers (150 rpm = 900 °/s, Table 3) this is ≈ 101 %:
+        under the degree reading the linear model and the datasheet agree that
+        full PWM is (almost exactly) free speed. (Read literally in rpm, the
+        model would reach the free speed at ≈ 17 % and spin at 889 rpm at 100 %.)
+
+        Parameters
+        ----------
+        free_speed_rpm : float, optional
+            Defaults to the paper's free speed (Table 3), rpm, > 0.
+        """
+        w = PAPER.value("motor.free_speed_rpm") if free_speed_rpm is None else free_speed_rpm
+        return positive("free_speed_rpm", w, "rpm") / self.steady_speed_rpm_per_input
+
+    def inertia(self, stall_torque: float | None = None) -> float:
+        """Inertia at the output shaft (kg·m²) that eq. 11 implies with Table 3's stall torque: ``τ_stall / (100 K)``.
+
+        ``K`` is the gain converted to rad/s² per PWM % (our degree
+        reading): 0.047 kg·m² for the paper's motor, everything the identified
+        motor accelerated (rotor through the 70:1 gearbox, gears, drum).
+
+        Parameters
+        ----------
+        stall_torque : float, optional
+            τ_stall (N·m), > 0; defaults to Table 3's.
+
+        Examples
+        --------
+        A gain of 100/π °/s² per PWM % is 100/π · π/180 = 5/9 rad/s² per %, so a 1 N·m stall torque gives
+        J = 1 / (100 · 5/9) = 0.018 kg·m²:
+
+        >>> import math
+        >>> from cdpr.identification import Motor
+        >>> Motor(100 / math.pi, 1.0).inertia(stall_torque=1.0)
+        0.018
+        """
+        return 1.0 / (float(load_input(1.0, stall_torque)) * self.gain * RAD_PER_DEGREE)
+
 
 def paper_motor() -> Motor:
     """The motor identified in the paper (eq. 11): 17.18 / (s + 1.933), from ``data/paper.json``."""
     return Motor(PAPER.value("identification.velocity_tf_gain"), PAPER.value("identification.velocity_tf_pole"))
 
 
-def as_motor(model: object) -> Motor:
+def _as_motor(model: object) -> Motor:
     """``model`` as a :class:`Motor`: itself if it is one, else ``Motor(model.gain, model.pole)``.
 
     Parameters
@@ -148,26 +185,6 @@ def as_motor(model: object) -> Motor:
     if not (hasattr(model, "gain") and hasattr(model, "pole")):
         raise TypeError(f"model must be a Motor or have a gain and a pole (eq. 11), got {model!r}")
     return Motor(model.gain, model.pole)
-
-
-def free_speed_input(motor: Motor | None = None, free_speed_rpm: float | None = None) -> float:
-    """PWM (%) at which the linear ``motor`` reaches the free speed: ``free_speed · pole / gain``.
-
-    With the paper's numbers (150 rpm = 900 °/s, Table 3) this is ≈ 101 %:
-    under the degree reading the linear model and the datasheet agree that
-    full PWM is (almost exactly) free speed. (Read literally in rpm, the
-    model would reach the free speed at ≈ 17 % and spin at 889 rpm at 100 %.)
-
-    Parameters
-    ----------
-    motor : Motor, optional
-        Defaults to :func:`paper_motor`.
-    free_speed_rpm : float, optional
-        Defaults to the paper's free speed (Table 3), rpm.
-    """
-    motor = paper_motor() if motor is None else as_motor(motor)
-    w = PAPER.value("motor.free_speed_rpm") if free_speed_rpm is None else free_speed_rpm
-    return positive("free_speed_rpm", w, "rpm") / motor.steady_speed_rpm_per_input
 
 
 def load_input(torque: ArrayLike, stall_torque: float | None = None) -> NDArray[np.float64]:
@@ -198,31 +215,3 @@ def load_input(torque: ArrayLike, stall_torque: float | None = None) -> NDArray[
     """
     tau_s = PAPER.value("motor.stall_torque") if stall_torque is None else stall_torque
     return 100.0 * real_array("torque", torque, unit="N·m") / positive("stall_torque", tau_s, "N·m")
-
-
-def model_inertia(motor: Motor | None = None, stall_torque: float | None = None) -> float:
-    """Inertia at the output shaft (kg·m²) that eq. 11 implies with Table 3's stall torque: ``τ_stall / (100 K)``.
-
-    ``K`` is the motor's gain converted to rad/s² per PWM % (our degree
-    reading): 0.047 kg·m² for the paper's motor, everything the identified
-    motor accelerated (rotor through the 70:1 gearbox, gears, drum).
-
-    Parameters
-    ----------
-    motor : Motor, optional
-        Defaults to :func:`paper_motor`.
-    stall_torque : float, optional
-        τ_stall (N·m), > 0; defaults to Table 3's.
-
-    Examples
-    --------
-    A gain of 100/π °/s² per PWM % is 100/π · π/180 = 5/9 rad/s² per %, so a 1 N·m stall torque gives
-    J = 1 / (100 · 5/9) = 0.018 kg·m²:
-
-    >>> import math
-    >>> from cdpr.identification import Motor, model_inertia
-    >>> model_inertia(Motor(100 / math.pi, 1.0), stall_torque=1.0)
-    0.018
-    """
-    motor = paper_motor() if motor is None else as_motor(motor)
-    return 1.0 / (float(load_input(1.0, stall_torque)) * motor.gain * RAD_PER_DEGREE)

@@ -32,12 +32,12 @@ from numpy.typing import ArrayLike
 from .._data import data_path
 from .._validate import integer, positive, real_array
 from ..units import PAPER_DT, counts_to_rpm, rpm_to_deg_s
+from .fitting import FirstOrderModel, identify_first_order
 from .synthetic import (
     _ESTIMATION_LEVELS,
     _SEED,
     _VALIDATION_LEVELS,
     MotorParams,
-    NoiseParams,
     _step_schedule,
     _synthetic_counts,
 )
@@ -47,7 +47,6 @@ __all__ = [
     "StepData",
     "load_step_data",
     "make_step_data",
-    "save_step_data",
 ]
 
 #: Name of the shipped step-response file in ``data/``.
@@ -140,6 +139,52 @@ class StepData:
     def validation(self) -> StepData:
         """The held-out experiment."""
         return self.select(self.validation_experiment)
+
+    def identify(self, measurement: str = "encoder", max_delay: float | None = None) -> FirstOrderModel:
+        """Fit eq. 11 to the estimation experiment (:meth:`estimation`), its speed in °/s against the PWM in %.
+
+        What :func:`cdpr.identify_first_order` gives on its time, PWM and speed; on synthetic data made with
+        another encoder or noise (:func:`make_step_data`), how the fit depends on them.
+
+        Parameters
+        ----------
+        measurement, max_delay
+            As in :func:`cdpr.identify_first_order`.
+
+        Returns
+        -------
+        cdpr.identification.FirstOrderModel
+        """
+        est = self.estimation()
+        return identify_first_order(est.time, est.pwm_percent, est.speed_deg_s, measurement, max_delay)
+
+    def save(self, path: str | Path) -> str:
+        """Write the data as CSV plus its ``.sha256`` file (what :func:`load_step_data` reads); return the SHA-256.
+
+        Parameters
+        ----------
+        path : str or Path
+            The CSV file to write; the checksum goes to ``<path>.sha256``. The ``metadata`` becomes the
+            ``# key: value`` preamble.
+
+        Returns
+        -------
+        str
+            The file's SHA-256, hex.
+        """
+        path = Path(path)
+        preamble = [
+            "# SYNTHETIC DATA - PWM step experiments of a simulated DC gear-motor standing in for the paper's",
+            "# unpublished Fig. 13 data; not measured on hardware. Made by scripts/generate_step_data.py.",
+            *(f"# {k}: {v}" for k, v in self.metadata.items()),
+            ",".join(_STEP_DATA_COLUMNS),
+        ]
+        rows = [f"{e},{t:.2f},{u:g},{c}" for e, t, u, c in
+                zip(self.experiment, self.time, self.pwm_percent, self.counts, strict=True)]
+        path.write_text("\n".join(preamble + rows) + "\n", encoding="utf-8")
+        digest = _sha256(path)
+        _sidecar(path).write_text(f"{digest}  {path.name}\n", encoding="utf-8")
+        return digest
 
 
 def _sidecar(path: Path) -> Path:
@@ -269,8 +314,7 @@ def load_step_data(path: str | Path | None = None) -> StepData:
                     encoder_ppr, dt, validation, str(path), meta)
 
 
-def make_step_data(seed: int = _SEED, motor: MotorParams | None = None,
-                   noise: NoiseParams | None = None) -> StepData:
+def make_step_data(seed: int = _SEED, motor: MotorParams | None = None) -> StepData:
     """Generate the synthetic step experiments (estimation, then validation), sampled at :data:`~cdpr.units.PAPER_DT`.
 
     Parameters
@@ -278,46 +322,17 @@ def make_step_data(seed: int = _SEED, motor: MotorParams | None = None,
     seed : int
         Seed of every random draw (331, the default, for the shipped file).
     motor : MotorParams, optional
-        The "true" motor; defaults to ``MotorParams.from_datasheet()``.
-    noise : NoiseParams, optional
-        Disturbance, jitter and encoder; defaults to ``NoiseParams()``.
+        The "true" motor, its disturbance, jitter and encoder; defaults to ``MotorParams.from_datasheet()``.
     """
     seed = integer("seed", seed, lo=0)
     motor = MotorParams.from_datasheet() if motor is None else motor
-    noise = NoiseParams() if noise is None else noise
     parts = []
     for number, levels in enumerate((_ESTIMATION_LEVELS, _VALIDATION_LEVELS), start=1):
         t, u = _step_schedule(levels, dt=PAPER_DT)
-        counts = _synthetic_counts(motor, t, u, noise, seed=seed * 10 + number)
+        counts = _synthetic_counts(motor, t, u, seed=seed * 10 + number)
         parts.append((np.full(t.size, number), t, u, counts))
     exp, t, u, counts = (np.concatenate(c) for c in zip(*parts, strict=True))
-    meta = {"synthetic": "true", "seed": str(seed), "ppr": str(noise.encoder_ppr), "sample_time_s": str(PAPER_DT),
+    meta = {"synthetic": "true", "seed": str(seed), "ppr": str(motor.encoder_ppr), "sample_time_s": str(PAPER_DT),
             "validation_experiment": "2"}
-    return StepData(exp.astype(int), t, u, counts, noise.encoder_ppr, PAPER_DT, 2,
+    return StepData(exp.astype(int), t, u, counts, motor.encoder_ppr, PAPER_DT, 2,
                     f"cdpr.identification.make_step_data(seed={seed})", meta)
-
-
-def save_step_data(data: StepData, path: str | Path) -> str:
-    """Write ``data`` as CSV plus its ``.sha256`` file; return the SHA-256 (hex).
-
-    Parameters
-    ----------
-    data : StepData
-        The experiments; its ``metadata`` becomes the ``# key: value`` preamble.
-    path : str or Path
-        The CSV file to write; the checksum goes to ``<path>.sha256``.
-    """
-    path = Path(path)
-    preamble = [
-        "# SYNTHETIC DATA - PWM step experiments of a simulated DC gear-motor standing in for the paper's",
-        "# unpublished Fig. 13 data; not measured on hardware. Made by scripts/generate_step_data.py.",
-        *(f"# {k}: {v}" for k, v in data.metadata.items()),
-        ",".join(_STEP_DATA_COLUMNS),
-    ]
-    rows = [f"{e},{t:.2f},{u:g},{c}" for e, t, u, c in
-            zip(data.experiment, data.time, data.pwm_percent, data.counts, strict=True)]
-    path.write_text("\n".join(preamble + rows) + "\n", encoding="utf-8")
-    digest = _sha256(path)
-    _sidecar(path).write_text(f"{digest}  {path.name}\n", encoding="utf-8")
-    return digest
-

@@ -1,8 +1,8 @@
 """Model structures beyond the paper's one pole and no zero (chapter 3.3.1's "What does one pole cost?").
 
 The paper fits one pole, no zero (eq. 11). To see what that choice costs, the same data are fitted with a dead
-time added (gain·e^{-delay s}/(s + pole)) and with two real poles, by the same least squares and the same
-measurement models as :func:`cdpr.identify_first_order` (:mod:`cdpr.identification`).
+time added (gain·e^{-delay s}/(s + pole), :func:`cdpr.identify_first_order` with a ``max_delay``) and with two
+real poles, by the same least squares and the same measurement models (:mod:`cdpr.identification`).
 """
 
 from __future__ import annotations
@@ -14,23 +14,19 @@ import control
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validate import positive
 from .fitting import (
     _DC_GAIN_UNIT,
-    FirstOrderModel,
     Parameter,
     _fit,
     _FitsData,
     _names_at,
-    _refuse_falling_gain,
     _series,
     fit_percent,
     identify_first_order,
 )
 from .measurement import _first_order_response, _is_encoder, _simulate_zoh
 
-__all__ = ["SecondOrderModel", "identify_first_order_dead_time", "identify_second_order",
-           "fit_warnings"]
+__all__ = ["SecondOrderModel", "identify_second_order"]
 
 
 @dataclass(frozen=True)
@@ -114,36 +110,6 @@ def _two_pole_response(dc_gain: float, pole: float, second_pole: float, u: NDArr
     return _first_order_response(c, p1, 0.0, u, dt, mean) - _first_order_response(c, p2, 0.0, u, dt, mean)
 
 
-def identify_first_order_dead_time(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str = "encoder",
-                                   max_delay: float = 0.5) -> FirstOrderModel:
-    """Fit gain·e^{-delay s}/(s + pole), the dead time bounded by ``max_delay`` (s).
-
-    Errors are those of :func:`identify_first_order`.
-
-    Parameters
-    ----------
-    t, u, y, measurement
-        As in :func:`identify_first_order`.
-    max_delay : float
-        Largest dead time searched, s.
-    """
-    max_delay = positive("max_delay", max_delay, "s")
-    base = identify_first_order(t, u, y, measurement)
-    T, u, y = _series(t, u, y)
-    mean = _is_encoder(measurement)
-
-    def simulate(x: Sequence[float] | NDArray[np.float64]) -> NDArray[np.float64]:
-        return _first_order_response(x[0], x[1], x[2], u, T, mean)
-
-    x, std, bound = _fit(lambda x: simulate(x) - y, [base.gain, base.pole, 0.25 * T],
-                         [-np.inf, 1e-6, 0.0], [np.inf, 10.0 / T, max_delay], y)
-    _refuse_falling_gain(x[0])
-    fit = float(fit_percent(y, simulate(x)))
-    x, std = x.tolist(), std.tolist()
-    return FirstOrderModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement,
-                           _names_at(("gain", "pole", "delay"), bound), delay_fitted=True)
-
-
 def identify_second_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str = "encoder") -> SecondOrderModel:
     """Fit two real poles and no zero (the paper's procedure with 2 poles instead of 1).
 
@@ -168,42 +134,3 @@ def identify_second_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement:
     fit = float(fit_percent(y, simulate(x)))
     return SecondOrderModel(k, p1, 1.0 / tau2, fit, float(std[0]), float(std[1]), float(std[2]) / tau2**2, T,
                             measurement, _names_at(("dc_gain", "pole", "second_pole"), bound))
-
-
-#: The parameters a simpler model leaves out → that model.
-_SIMPLER = {"second_pole": "first-order", "delay": "first-order"}
-
-
-def fit_warnings(model: FirstOrderModel | SecondOrderModel) -> tuple[str, ...]:
-    """One sentence for each parameter of ``model`` the data do not determine (:attr:`Parameter.determined`),
-    recommending the simpler model where there is one.
-
-    Parameters
-    ----------
-    model : FirstOrderModel or SecondOrderModel
-        A fit of :func:`identify_first_order`, :func:`identify_first_order_dead_time` or
-        :func:`identify_second_order`.
-
-    Returns
-    -------
-    tuple of str
-        Empty when every parameter is determined, e.g. "the data do not determine the fast pole: the
-        first-order model is enough".
-
-    Examples
-    --------
-    A dead time of 1e-15 s ± 1e-3 s is not determined:
-
-    >>> m = FirstOrderModel(12.0, 3.0, 1e-15, 99.0, 0.1, 0.01, 1e-3, 0.01,
-    ...                     delay_fitted=True)
-    >>> fit_warnings(m)
-    ('the data do not determine the dead time: the first-order model is enough',)
-    """
-    out = []
-    for name, p in model.parameters().items():
-        if p.determined:
-            continue
-        advice = (f"the {_SIMPLER[name]} model is enough" if name in _SIMPLER else
-                  "record a longer step or one with less noise")
-        out.append(f"the data do not determine the {p.label.lower()}: {advice}")
-    return tuple(out)

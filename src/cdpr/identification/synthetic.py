@@ -45,7 +45,6 @@ from ..units import PAPER_DT, PAPER_ENCODER_PPR, rad_to_counts, rpm_to_rad_s
 
 __all__ = [
     "MotorParams",
-    "NoiseParams",
 ]
 
 #: PWM levels (percent) of the estimation experiment, each held ``hold_time``.
@@ -60,7 +59,8 @@ _SEED = 331
 
 @dataclass(frozen=True)
 class MotorParams:
-    """A brushed DC gear-motor, referred to the output shaft.
+    """A brushed DC gear-motor, referred to the output shaft, with the disturbance and the encoder of its
+    synthetic experiments.
 
     Parameters
     ----------
@@ -80,6 +80,17 @@ class MotorParams:
         b, viscous friction at the output (N·m·s/rad), >= 0.
     inertia : float
         J, inertia at the output shaft (kg·m²), > 0.
+    disturbance_percent : float
+        Standard deviation of the load disturbance, as the PWM percentage
+        that gives the same torque at stall, >= 0.
+    disturbance_time : float
+        Its correlation time (s), > 0.
+    timing_jitter : float
+        Standard deviation (s) of the instants at which the acquisition loop
+        reads the counter around the nominal ones, >= 0; eq. 10 divides by
+        the nominal sample time regardless.
+    encoder_ppr : int
+        Encoder counts per output revolution, >= 1 (the paper's 4480, :data:`cdpr.units.PAPER_ENCODER_PPR`).
     """
 
     supply_voltage: float
@@ -90,12 +101,20 @@ class MotorParams:
     coulomb_torque: float
     viscous_friction: float
     inertia: float
+    disturbance_percent: float = 0.5
+    disturbance_time: float = 0.2
+    timing_jitter: float = 0.75e-3
+    encoder_ppr: int = PAPER_ENCODER_PPR
 
     def __post_init__(self) -> None:
         for name in ("supply_voltage", "resistance", "torque_constant", "back_emf_constant", "inertia"):
             positive(name, getattr(self, name))
         for name in ("inductance", "coulomb_torque", "viscous_friction"):
             non_negative(name, getattr(self, name))
+        non_negative("disturbance_percent", self.disturbance_percent, "PWM %")
+        positive("disturbance_time", self.disturbance_time, "s")
+        non_negative("timing_jitter", self.timing_jitter, "s")
+        integer("encoder_ppr", self.encoder_ppr, lo=1)
 
     @classmethod
     def from_datasheet(cls, mechanical_time_constant: float = 0.53, coulomb_share: float = 0.2,
@@ -196,37 +215,6 @@ class MotorParams:
                                                + self.resistance * self.viscous_friction / self.torque_constant))
 
 
-@dataclass(frozen=True)
-class NoiseParams:
-    """The disturbance and the encoder shared by every synthetic experiment.
-
-    Parameters
-    ----------
-    disturbance_percent : float
-        Standard deviation of the load disturbance, as the PWM percentage
-        that gives the same torque at stall, >= 0.
-    disturbance_time : float
-        Its correlation time (s), > 0.
-    timing_jitter : float
-        Standard deviation (s) of the instants at which the acquisition loop
-        reads the counter around the nominal ones, >= 0; eq. 10 divides by
-        the nominal sample time regardless.
-    encoder_ppr : int
-        Encoder counts per output revolution, >= 1 (the paper's 4480, :data:`cdpr.units.PAPER_ENCODER_PPR`).
-    """
-
-    disturbance_percent: float = 0.5
-    disturbance_time: float = 0.2
-    timing_jitter: float = 0.75e-3
-    encoder_ppr: int = PAPER_ENCODER_PPR
-
-    def __post_init__(self) -> None:
-        non_negative("disturbance_percent", self.disturbance_percent, "PWM %")
-        positive("disturbance_time", self.disturbance_time, "s")
-        non_negative("timing_jitter", self.timing_jitter, "s")
-        integer("encoder_ppr", self.encoder_ppr, lo=1)
-
-
 def _step_schedule(levels: ArrayLike, hold_time: float = 3.0,
                   dt: float = PAPER_DT) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """A staircase of PWM steps sampled every ``dt``.
@@ -253,10 +241,10 @@ def _step_schedule(levels: ArrayLike, hold_time: float = 3.0,
     return np.arange(pwm.size, dtype=float) * dt, pwm
 
 
-def _disturbance(n: int, noise: NoiseParams, step: float, rng: np.random.Generator) -> NDArray[np.float64]:
-    phi = math.exp(-step / noise.disturbance_time)
-    white = rng.standard_normal(n) * noise.disturbance_percent * math.sqrt(1 - phi**2)
-    white[0] = rng.standard_normal() * noise.disturbance_percent
+def _disturbance(n: int, motor: MotorParams, step: float, rng: np.random.Generator) -> NDArray[np.float64]:
+    phi = math.exp(-step / motor.disturbance_time)
+    white = rng.standard_normal(n) * motor.disturbance_percent * math.sqrt(1 - phi**2)
+    white[0] = rng.standard_normal() * motor.disturbance_percent
     return lfilter([1.0], [1.0, -phi], white)
 
 
@@ -276,8 +264,8 @@ def _moving_update(m: MotorParams, step: float) -> np.ndarray:
     return expm(big * step)[:n]
 
 
-def _simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseParams | None = None,
-                   seed: int = 0) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+def _simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike,
+                    seed: int = 0) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Output-shaft angle (rad) and speed (rad/s) at each sample of a PWM experiment.
 
     The PWM is held between samples; each sample period is integrated in
@@ -287,14 +275,11 @@ def _simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, no
     Parameters
     ----------
     motor : MotorParams
-        The plant.
+        The plant and its load disturbance (its encoder fields are not used here).
     t : array_like
         Uniform sample times (s), from the start of the experiment (motor at rest).
     pwm_percent : array_like
         PWM command (percent) held from each sample to the next; clipped to ±100.
-    noise : NoiseParams, optional
-        The load disturbance (defaults to ``NoiseParams()``); its encoder
-        fields are not used here.
     seed : int
         Seed of the disturbance.
 
@@ -305,12 +290,11 @@ def _simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, no
     speed : ndarray
         The true angular speed (rad/s) at each time in ``t``.
     """
-    noise = NoiseParams() if noise is None else noise
     t, u = np.asarray(t, float), np.clip(np.asarray(pwm_percent, float), -100.0, 100.0)
     step = (t[1] - t[0]) / _SUBSTEPS
     volts = np.repeat(u[:-1], _SUBSTEPS) * motor.supply_voltage / 100.0
     rng = np.random.default_rng(integer("seed", seed, lo=0))
-    dist = _disturbance(volts.size, noise, step, rng) * (motor.torque_constant * motor.supply_voltage
+    dist = _disturbance(volts.size, motor, step, rng) * (motor.torque_constant * motor.supply_voltage
                                                          / (100.0 * motor.resistance))
     phi = _moving_update(motor, step).tolist()
     stuck_decay = math.exp(-step * motor.resistance / motor.inductance) if motor.inductance > 0 else 0.0
@@ -344,22 +328,19 @@ def _simulate_motor(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, no
     return angle, speed
 
 
-def _synthetic_counts(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, noise: NoiseParams | None = None,
-                     seed: int = 0) -> NDArray[np.int64]:
+def _synthetic_counts(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, seed: int = 0) -> NDArray[np.int64]:
     """Encoder counts per sample, as the acquisition board would log them.
 
     Simulates ``motor`` (:func:`_simulate_motor`), reads the angle at
-    instants jittered by ``noise.timing_jitter`` and quantises it with a
-    ``noise.encoder_ppr`` encoder of random phase (:func:`_encoder_counts`).
+    instants jittered by ``motor.timing_jitter`` and quantises it with a
+    ``motor.encoder_ppr`` encoder of random phase (:func:`_encoder_counts`).
 
     Parameters
     ----------
     motor : MotorParams
-        The plant.
+        The plant, its disturbance, jitter and encoder.
     t, pwm_percent : array_like
         Uniform sample times (s) and the PWM (percent) held from each.
-    noise : NoiseParams, optional
-        Disturbance, jitter and encoder (defaults to ``NoiseParams()``).
     seed : int
         Seed of every random draw.
 
@@ -368,12 +349,11 @@ def _synthetic_counts(motor: MotorParams, t: ArrayLike, pwm_percent: ArrayLike, 
     ndarray of int
         Counts per sample (0 for the first).
     """
-    noise = NoiseParams() if noise is None else noise
-    angle, speed = _simulate_motor(motor, t, pwm_percent, noise, seed)
+    angle, speed = _simulate_motor(motor, t, pwm_percent, seed)
     rng = np.random.default_rng([seed, 1])
-    read = angle + speed * rng.normal(0.0, noise.timing_jitter, angle.size)
+    read = angle + speed * rng.normal(0.0, motor.timing_jitter, angle.size)
     read[0] = 0.0
-    return _encoder_counts(read, noise.encoder_ppr, float(rng.uniform()))
+    return _encoder_counts(read, motor.encoder_ppr, float(rng.uniform()))
 
 
 def _encoder_counts(angle_rad: ArrayLike, encoder_ppr: int = PAPER_ENCODER_PPR,

@@ -30,7 +30,7 @@ from numpy.typing import NDArray
 from ..control.drive import DriveParams
 from ..control.pid import paper_controllers
 from ..control.transmission import Transmission
-from ..identification.motor_model import model_inertia
+from ..identification.motor_model import paper_motor
 from ..model.elasticity import NYLON_LINE
 from ..model.robot import Robot, payload_mass
 from ..model.statics import GRAVITY, drum_load_torques
@@ -199,7 +199,7 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
     mass = payload_mass(mass)
     moves = paper_moves(robot)
     load = _load_range(robot, mass)
-    j = model_inertia()
+    j = paper_motor().inertia()
     r = robot.pulley_radius
     accel = {n: quintic_peaks(m.length, MOVE_DURATION)[1] for n, m in moves.items()}
     free = {n: simulate_move(robot, m.start, m.end, load=False) for n, m in moves.items()}
