@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import cdpr
 from cdpr._data import data_path
+from cdpr.identification.stepdata import _STEP_DATA_FILE
 
 
 def main() -> None:
-    path = data_path(cdpr.identification.STEP_DATA_FILE)
+    path = data_path(_STEP_DATA_FILE)
     data = cdpr.identification.make_step_data()
     digest = data.save(path)
     print(f"wrote {path} ({path.stat().st_size} bytes), seed {data.metadata['seed']}")

@@ -10,7 +10,7 @@ import pytest
 
 from cdpr.identification import FirstOrderModel
 from cdpr.identification.datafile import (
-    ACCEPTED_FORMATS,
+    _ACCEPTED_FORMATS,
     _decode,
     _guess_columns,
     _read_table,
@@ -157,7 +157,7 @@ def test_a_wrong_field_count_names_the_separator():
 
 def test_the_accepted_formats_name_separators_decimal_commas_and_encodings():
     for word in ("header", "commas", "semicolons", "tabs", "decimal comma", "UTF-8", "Windows-1252"):
-        assert word in ACCEPTED_FORMATS
+        assert word in _ACCEPTED_FORMATS
 
 
 def test_model_json_round_trip_is_eq_12_by_hand():

@@ -17,10 +17,6 @@ loop_metrics                       Settling time, overshoot and damping of ``clo
 settling_time                      First time after which ``|y - y_final| <= threshold |y_final|`` for good, s.
 critically_damped_settling_factor  ``ω_n T_s`` of a critically damped 2nd-order step.
 
-A discrete system's response to samples (ours)
-----------------------------------------------
-discrete_response                  Output of a discrete SISO ``system`` for the input samples ``u``, from rest…
-
 Tuning (§3.3.2, Table 4)
 ------------------------
 OutOfReach                         No loop of the structure and damping settles in the time asked.
@@ -84,7 +80,6 @@ from .pid import (
     pid_tf,
     settling_time,
 )
-from .response import discrete_response
 from .synchronisation import DrivePairParams, SpreadStudy, SyncResult, motor_pair, spread_study, synchronisation_study
 from .transmission import ReflectedDynamics, Transmission, reflected_dynamics
 from .tuning import OutOfReach, critically_damped_derivative, pi_settling_bound, tune_controller
@@ -93,9 +88,9 @@ from .unit_readings import UNIT_READINGS, LoopStudy, full_pwm_speed_readings, me
 __all__ = [
     "PID_METHODS", "PIDGains", "LoopResult", "pid_tf", "paper_gains", "paper_controllers", "paper_settling_targets",
     "closed_loop", "difference_equation", "loop_metrics", "settling_time", "critically_damped_settling_factor",
-    "discrete_response", "OutOfReach", "tune_controller", "pi_settling_bound", "critically_damped_derivative",
-    "DriveParams", "DriveResult", "simulate_drive", "Transmission", "ReflectedDynamics", "reflected_dynamics",
-    "PatternSignal", "PatternStudy", "pattern_signal", "itae", "relative_error", "evaluate_controllers", "ranking",
-    "SyncResult", "DrivePairParams", "motor_pair", "synchronisation_study", "SpreadStudy", "spread_study",
+    "OutOfReach", "tune_controller", "pi_settling_bound", "critically_damped_derivative", "DriveParams",
+    "DriveResult", "simulate_drive", "Transmission", "ReflectedDynamics", "reflected_dynamics", "PatternSignal",
+    "PatternStudy", "pattern_signal", "itae", "relative_error", "evaluate_controllers", "ranking", "SyncResult",
+    "DrivePairParams", "motor_pair", "synchronisation_study", "SpreadStudy", "spread_study",
     "full_pwm_speed_readings", "UNIT_READINGS", "LoopStudy", "unit_reading_study", "method_study",
 ]

@@ -38,11 +38,11 @@ import control as ct
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import optimize
+from scipy.signal import lfilter
 
 from .._validate import non_negative, one_of, positive, real, real_array
 from ..paper import PAPER
 from ..units import PAPER_DT
-from .response import discrete_response
 
 __all__ = [
     "PID_METHODS",
@@ -351,6 +351,43 @@ def settling_time(t: ArrayLike, y: ArrayLike, y_final: float = 1.0, threshold: f
     return float(t[outside[-1] + 1])
 
 
+def _discrete_response(system: ct.TransferFunction, u: ArrayLike) -> NDArray[np.float64]:
+    """Output of a discrete SISO ``system`` for the input samples ``u``, from rest (its difference equation).
+
+    Parameters
+    ----------
+    system : control.TransferFunction
+        Discrete and causal, e.g. a controller from :func:`cdpr.control.pid_tf` (error in °, output in PWM %) or a
+        closed loop from :func:`cdpr.control.closed_loop`.
+    u : array_like
+        Input samples, one per sample time ``system.dt``.
+
+    Returns
+    -------
+    ndarray
+        One output sample per input sample, in the system's output unit.
+
+    Raises
+    ------
+    ValueError
+        If ``system`` is not a discrete, causal SISO transfer function.
+
+    Examples
+    --------
+    A P controller of gain 2 outputs twice its error:
+
+    >>> import control as ct
+    >>> _discrete_response(ct.tf([2.0], [1.0], 0.01), [1.0, 0.5]).tolist()
+    [2.0, 1.0]
+    """
+    if not isinstance(system, ct.TransferFunction) or not system.issiso() or not ct.isdtime(system, strict=True):
+        raise ValueError(f"system must be a discrete SISO control.TransferFunction, got {system!r}")
+    num, den = np.atleast_1d(np.asarray(system.num[0][0], float)), np.atleast_1d(np.asarray(system.den[0][0], float))
+    if num.size > den.size:
+        raise ValueError("system must be causal (numerator degree <= denominator degree)")
+    return np.asarray(lfilter(np.r_[np.zeros(den.size - num.size), num], den, np.asarray(u, dtype=float)), float)
+
+
 @dataclass(frozen=True)
 class LoopResult:
     """Step-response figures of a sampled unity-feedback loop (:func:`loop_metrics`), and of a tuned one
@@ -436,7 +473,7 @@ def loop_metrics(controller: ct.TransferFunction, plant: ct.TransferFunction,
         raise ValueError(f"the closed loop is unstable: largest |pole| = {np.max(np.abs(poles)):.4g}")
     dt = float(controller.dt)
     t = np.arange(0.0, horizon, dt)
-    y = discrete_response(loop, np.ones_like(t))  # the loop's difference equation (dlsim's 500× cost)
+    y = _discrete_response(loop, np.ones_like(t))  # the loop's difference equation (dlsim's 500× cost)
     y_final = float(np.real(ct.dcgain(loop)))
     if np.max(y) < 0.9 * y_final:  # step_info fails before the 90 % rise; nothing has settled
         info = {"SettlingTime": math.inf, "RiseTime": math.inf, "Overshoot": 0.0}

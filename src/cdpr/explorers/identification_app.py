@@ -36,7 +36,7 @@ from matplotlib.figure import Figure
 import cdpr
 from cdpr.units import PAPER_ENCODER_PPR
 
-from ..identification.datafile import ACCEPTED_FORMATS, OUTPUT_KINDS, StepSeries, read_step_file
+from ..identification.datafile import _ACCEPTED_FORMATS, _OUTPUT_KINDS, StepSeries, read_step_file
 from ..identification.fitting import FirstOrderModel, identify_first_order
 from ..identification.structures import SecondOrderModel, identify_second_order
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box, steady_autoscale
@@ -125,12 +125,12 @@ class IdentificationApp(Explorer):
                                          layout={"width": "auto"})
         self.upload.add_class("cdpr-upload")
         self.upload_message = widgets.HTML(f"<span style='font-size:small'>A CSV with time (s), PWM (%) and encoder "
-                                           f"counts per sample or a speed: {html.escape(ACCEPTED_FORMATS)}.</span>")
+                                           f"counts per sample or a speed: {html.escape(_ACCEPTED_FORMATS)}.</span>")
         self.upload_message.add_class("cdpr-upload-message")
         self.time_column = choice(widgets.Dropdown, ("—",), "—", "Time column (s)", "time_column")
         self.pwm_column = choice(widgets.Dropdown, ("—",), "—", "PWM column (%)", "pwm_column")
         self.output_column = choice(widgets.Dropdown, ("—",), "—", "Output column", "output_column")
-        self.output_kind = choice(widgets.Dropdown, tuple(OUTPUT_KINDS), "encoder counts per sample",
+        self.output_kind = choice(widgets.Dropdown, tuple(_OUTPUT_KINDS), "encoder counts per sample",
                                   "Output is", "output_kind")
         self.encoder_ppr = NumberInput("Encoder (counts/rev)", 1.0, 20000.0, 1.0, float(PAPER_ENCODER_PPR),
                                        "encoder_ppr")

@@ -33,6 +33,7 @@ from scipy.optimize import brentq
 import cdpr
 from cdpr.units import PAPER_DT
 
+from ..control.pid import _discrete_response
 from ..identification.datafile import plant_from_json
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box, keep_steady
 from .where import where_line
@@ -395,7 +396,7 @@ class TuningApp(Explorer):
             t, y = metrics.t, metrics.y
             ones = np.ones_like(t)
             itae, rel = cdpr.itae(t, y, ones), cdpr.relative_error(y, ones)
-        effort = cdpr.control.discrete_response(controller, 1.0 - y)  # the controller's output for the step's error
+        effort = _discrete_response(controller, 1.0 - y)  # the controller's output for the step's error
         omega = np.geomspace(1e-2, 0.999 * math.pi / dt, _BODE_POINTS)  # at π/dt itself the phase is ±180°
         response = ct.frequency_response(open_loop, omega)
         phase = np.degrees(np.unwrap(np.asarray(response.phase, float)))
@@ -596,5 +597,5 @@ def _diverging_step(loop: ct.TransferFunction, horizon: float, radius: float) ->
     """Unit step of an unstable discrete ``loop`` (largest pole ``radius`` >= 1) until it diverges or ``horizon`` s."""
     dt = float(loop.dt)
     n = min(int(round(horizon / dt)), max(2, int(math.log(_DIVERGED) / max(math.log(radius), 1e-6))))
-    return dt * np.arange(n), cdpr.control.discrete_response(loop, np.ones(n))
+    return dt * np.arange(n), _discrete_response(loop, np.ones(n))
 

@@ -3,7 +3,6 @@ motor of eqs. 11–12 and the synthetic motor that stands in for the hardware.
 
 Step data (§3.3.1)
 ------------------
-STEP_DATA_FILE         Name of the shipped step-response file in ``data/``.
 StepData               PWM step experiments with raw encoder counts (one row per sample).
 load_step_data         Read a step-response CSV, verifying its checksum and contents.
 make_step_data         Generate the synthetic step experiments (estimation, then validation), sampled at…
@@ -11,9 +10,7 @@ make_step_data         Generate the synthetic step experiments (estimation, then
 Step files (CSV) (§3.3.1)
 -------------------------
 StepSeries             One step experiment ready to fit: time (s), PWM (%) and speed (°/s).
-OUTPUT_KINDS           What the output column holds → its unit as shown.
-ACCEPTED_FORMATS       What read_step_file takes, in words (the upload's help shows it).
-read_step_file         One step experiment from a CSV file (ACCEPTED_FORMATS): time (s), PWM (%) and speed (°/s).
+read_step_file         One step experiment from a CSV file: time (s), PWM (%) and speed (°/s).
 plant_from_json        The position plant of a model's ``to_json`` document.
 
 Measurement (eq. 10)
@@ -43,17 +40,16 @@ Synthetic experiments (ours)
 MotorParams            A brushed DC gear-motor, referred to the output shaft, with the disturbance and the encoder…
 """
 
-from .datafile import ACCEPTED_FORMATS, OUTPUT_KINDS, StepSeries, plant_from_json, read_step_file
+from .datafile import StepSeries, plant_from_json, read_step_file
 from .fitting import FirstOrderModel, Parameter, fit_percent, identify_first_order
 from .measurement import MEASUREMENTS
 from .motor_model import Motor, load_input, paper_motor
-from .stepdata import STEP_DATA_FILE, StepData, load_step_data, make_step_data
+from .stepdata import StepData, load_step_data, make_step_data
 from .structures import SecondOrderModel, identify_second_order
 from .synthetic import MotorParams
 
 __all__ = [
-    "STEP_DATA_FILE", "StepData", "load_step_data", "make_step_data", "StepSeries", "OUTPUT_KINDS",
-    "ACCEPTED_FORMATS", "read_step_file", "plant_from_json", "MEASUREMENTS", "fit_percent", "Parameter",
-    "FirstOrderModel", "identify_first_order", "SecondOrderModel", "identify_second_order", "Motor", "paper_motor",
-    "load_input", "MotorParams",
+    "StepData", "load_step_data", "make_step_data", "StepSeries", "read_step_file", "plant_from_json",
+    "MEASUREMENTS", "fit_percent", "Parameter", "FirstOrderModel", "identify_first_order", "SecondOrderModel",
+    "identify_second_order", "Motor", "paper_motor", "load_input", "MotorParams",
 ]

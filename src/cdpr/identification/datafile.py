@@ -28,10 +28,10 @@ from ..units import PAPER_ENCODER_PPR, counts_to_rpm, rpm_to_deg_s
 from .fitting import _MODEL_KIND
 from .stepdata import load_step_data
 
-__all__ = ["StepSeries", "OUTPUT_KINDS", "ACCEPTED_FORMATS", "read_step_file", "plant_from_json"]
+__all__ = ["StepSeries", "read_step_file", "plant_from_json"]
 
 #: What the output column holds → its unit as shown.
-OUTPUT_KINDS = {"encoder counts per sample": "counts", "speed (°/s)": "°/s", "speed (rpm)": "rpm"}
+_OUTPUT_KINDS = {"encoder counts per sample": "counts", "speed (°/s)": "°/s", "speed (rpm)": "rpm"}
 _MIN_ROWS = 10
 
 
@@ -40,7 +40,7 @@ _Table = tuple[dict[str, NDArray[np.float64]], NDArray[np.int64]]
 
 
 #: What :func:`read_step_file` takes, in words (the upload's help shows it).
-ACCEPTED_FORMATS = ("a header line naming the columns (e.g. time_s,pwm_percent,speed_deg_s), then one row per "
+_ACCEPTED_FORMATS = ("a header line naming the columns (e.g. time_s,pwm_percent,speed_deg_s), then one row per "
                     "sample; separated by commas, semicolons or tabs; a decimal point or a decimal comma (as Excel "
                     "writes in a Spanish or German locale); UTF-8 (with or without a BOM) or Windows-1252 text; "
                     "lines starting with # are comments")
@@ -100,7 +100,7 @@ def _dialect(lines: list[str]) -> tuple[str, bool]:
 
 
 def _read_table(text: str) -> _Table:
-    """Read a table: optional ``#`` comment lines, a header line, then numeric rows (:data:`ACCEPTED_FORMATS`).
+    """Read a table: optional ``#`` comment lines, a header line, then numeric rows (``_ACCEPTED_FORMATS``).
 
     The separator (comma, semicolon or tab) is found by ``csv.Sniffer``; with a semicolon or tab separator a
     decimal comma ("0,25") is read as a decimal point. A leading byte-order mark is dropped.
@@ -167,8 +167,8 @@ class StepSeries:
     columns : tuple of str
         The file's column names, in its order (empty for the shipped data).
     picked : tuple of str
-        The time, PWM and output columns and the output's kind (one of :data:`OUTPUT_KINDS`) the series was read
-        from (empty for the shipped data).
+        The time, PWM and output columns and the output's kind ("encoder counts per sample", "speed (°/s)" or
+        "speed (rpm)") the series was read from (empty for the shipped data).
     """
 
     t: np.ndarray
@@ -198,7 +198,7 @@ def _step_series(columns: dict[str, NDArray[np.float64]], time: str, pwm: str, o
     time, pwm, output : str
         Column names: time (s), PWM (%), and the output, read as ``output_kind``.
     output_kind : str
-        One of :data:`OUTPUT_KINDS`: encoder counts per sample (turned into
+        One of ``_OUTPUT_KINDS``: encoder counts per sample (turned into
         °/s by eq. 10 at the file's sample time and ``encoder_ppr``), a speed in
         °/s or in rpm.
     encoder_ppr : float
@@ -213,7 +213,7 @@ def _step_series(columns: dict[str, NDArray[np.float64]], time: str, pwm: str, o
         (non-uniform sampling, naming the row), a PWM with no step, or an
         unknown ``output_kind``.
     """
-    one_of("output_kind", output_kind, tuple(OUTPUT_KINDS))
+    one_of("output_kind", output_kind, tuple(_OUTPUT_KINDS))
     positive("encoder_ppr", encoder_ppr, "counts per revolution")
     t, u = _column(columns, time, "time, s"), _column(columns, pwm, "PWM, %")
     y: float | NDArray[np.float64] = _column(columns, output, output_kind)
@@ -247,7 +247,7 @@ def _guess_columns(names: Iterable[str]) -> tuple[str, str, str, str]:
     Returns
     -------
     tuple of str
-        The time, PWM and output columns, and the output's kind (one of :data:`OUTPUT_KINDS`).
+        The time, PWM and output columns, and the output's kind (one of ``_OUTPUT_KINDS``).
 
     Raises
     ------
@@ -270,14 +270,15 @@ def _guess_columns(names: Iterable[str]) -> tuple[str, str, str, str]:
 def read_step_file(data: bytes | str | None = None, time: str | None = None, pwm: str | None = None,
                    output: str | None = None, output_kind: str | None = None, encoder_ppr: float = PAPER_ENCODER_PPR,
                    source: str = "uploaded file") -> StepSeries:
-    """One step experiment from a CSV file (:data:`ACCEPTED_FORMATS`): time (s), PWM (%) and speed (°/s).
+    """One step experiment from a CSV file: time (s), PWM (%) and speed (°/s).
 
-    The bytes are read as UTF-8 (a byte-order mark dropped), else Windows-1252 (Excel's "CSV" in Western
-    locales), else Latin-1. The separator (comma, semicolon or tab) is found by ``csv.Sniffer``; with a semicolon
-    or tab separator a decimal comma ("0,25") is read as a decimal point. A column not named is guessed: by its
-    name (time: "time", "t_s"; PWM: "pwm", "duty", "input"; output: "count", "speed", "rpm", "deg", "omega"),
-    else the first unused column in order; the output's kind from its name ("count": encoder counts, "rpm",
-    else °/s).
+    The file holds optional ``#`` comment lines, a header line naming the columns (e.g.
+    ``time_s,pwm_percent,speed_deg_s``), then one row per sample. The bytes are read as UTF-8 (a byte-order mark
+    dropped), else Windows-1252 (Excel's "CSV" in Western locales), else Latin-1. The separator (comma, semicolon
+    or tab) is found by ``csv.Sniffer``; with a semicolon or tab separator a decimal comma ("0,25") is read as a
+    decimal point. A column not named is guessed: by its name (time: "time", "t_s"; PWM: "pwm", "duty",
+    "input"; output: "count", "speed", "rpm", "deg", "omega"), else the first unused column in order; the
+    output's kind from its name ("count": encoder counts, "rpm", else °/s).
 
     Parameters
     ----------
@@ -287,8 +288,8 @@ def read_step_file(data: bytes | str | None = None, time: str | None = None, pwm
     time, pwm, output : str, optional
         Column names: time (s), PWM (%), and the output, read as ``output_kind``; guessed when None.
     output_kind : str, optional
-        One of :data:`OUTPUT_KINDS`: encoder counts per sample (turned into °/s by eq. 10 at the file's sample
-        time and ``encoder_ppr``), a speed in °/s or in rpm; guessed from the output's name when None.
+        "encoder counts per sample" (turned into °/s by eq. 10 at the file's sample time and ``encoder_ppr``),
+        "speed (°/s)" or "speed (rpm)"; guessed from the output's name when None.
     encoder_ppr : float
         Encoder counts per output revolution, > 0 (the paper's 4480, :data:`cdpr.units.PAPER_ENCODER_PPR`).
     source : str

@@ -43,14 +43,13 @@ from .synthetic import (
 )
 
 __all__ = [
-    "STEP_DATA_FILE",
     "StepData",
     "load_step_data",
     "make_step_data",
 ]
 
 #: Name of the shipped step-response file in ``data/``.
-STEP_DATA_FILE = "step_response.csv"
+_STEP_DATA_FILE = "step_response.csv"
 #: Its columns, units in the names.
 _STEP_DATA_COLUMNS = ("experiment", "time_s", "pwm_percent", "encoder_counts")
 _REQUIRED_META = ("ppr", "sample_time_s", "validation_experiment")
@@ -291,7 +290,7 @@ def load_step_data(path: str | Path | None = None) -> StepData:
         a wrong or missing checksum, a missing column, a non-number, NaN,
         non-increasing or non-uniform time.
     """
-    path = Path(path) if path is not None else data_path(STEP_DATA_FILE)
+    path = Path(path) if path is not None else data_path(_STEP_DATA_FILE)
     if not path.is_file():
         raise ValueError(f"{path}: no such file")
     if path.stat().st_size == 0:
