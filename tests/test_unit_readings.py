@@ -15,7 +15,7 @@ def test_unit_checks_only_the_degree_reading_passes_both():
     same = {r.controller: r for r in cdpr.control.unit_reading_study() if r.factor == 1.0}
     assert same["PD"].settling_time == pytest.approx(1.5, abs=0.03)
     # ... the free speed does: 889 rpm (5.9x Table 3) against 148 rpm
-    speeds = cdpr.control.full_pwm_speed_readings(17.18, 1.933)
+    speeds = cdpr.identification.Motor(17.18, 1.933).full_pwm_speed_readings()
     free = cdpr.PAPER.value("motor.free_speed_rpm")
     assert speeds["rpm per PWM % (eq. 10 literally)"] / free == pytest.approx(5.93, abs=0.01)
     assert speeds["°/s per PWM % (our reading)"] / free == pytest.approx(1.0, abs=0.02)
@@ -45,8 +45,7 @@ def test_method_study_first_command_is_the_controllers_feedthrough():
 
 
 def test_degree_reading_is_the_one_consistent_with_table_3():
-    readings = cdpr.control.full_pwm_speed_readings(cdpr.PAPER.value("identification.velocity_tf_gain"),
-                                            cdpr.PAPER.value("identification.velocity_tf_pole"))
+    readings = cdpr.paper_motor().full_pwm_speed_readings()
     free = cdpr.PAPER.value("motor.free_speed_rpm")
     close = [k for k, v in readings.items() if abs(v / free - 1) < 0.05]
     assert close == ["°/s per PWM % (our reading)"]

@@ -216,7 +216,6 @@ VALID = {
     "signed_percent": lambda: {"value": 1.0},
     "synchronisation_study": lambda: {"step_duration": 1.5},
     "spread_study": lambda: {"scales": [0.0], "target": 0.01, "max_scale": 1.0},
-    "full_pwm_speed_readings": lambda: {"gain": 17.18, "pole": 1.933},
     "paper_moves": lambda: {"mass": 1.0, "min_tension_factor": 0.1},
     "simulate_move": lambda: {"robot": cdpr.table1_robot(), "start": (0.539, 0.17), "end": (0.739, 0.17),
                               "duration": 0.2, "settle": 0.0, "mass": 1.0, "stall_torque": 1.42},

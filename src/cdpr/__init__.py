@@ -50,7 +50,7 @@ control chain, which keeps the units the paper's models were made in:
 * :mod:`cdpr.identification`: PWM in percent of the supply, speeds in rpm
   (eq. 10) and °/s; eq. 11 is fitted in °/s per PWM %, the reading under
   which it agrees with Table 3's free speed (chapter 3.3.1;
-  :func:`cdpr.control.full_pwm_speed_readings`); the synthetic motor is SI inside,
+  :meth:`cdpr.identification.Motor.full_pwm_speed_readings`); the synthetic motor is SI inside,
   its PWM input in percent.
 * :mod:`cdpr.control`: plant input in PWM %, output-shaft position in
   degrees (eq. 12 in that reading), because Table 4's gains only make the

@@ -57,7 +57,6 @@ spread_study                       The step gap of Table 4's PD (or ``controller
 
 Unit readings (eq. 12)
 ----------------------
-full_pwm_speed_readings            Output-shaft speed (rpm) at 100 % PWM that eq. 11 implies under each unit…
 UNIT_READINGS                      Units in which Table 4's controllers might read the position.
 LoopStudy                          One row of a study of Table 4's loops.
 unit_reading_study                 Table 4's loops when the controller reads the position in each unit of…
@@ -83,7 +82,7 @@ from .pid import (
 from .synchronisation import DrivePairParams, SpreadStudy, SyncResult, motor_pair, spread_study, synchronisation_study
 from .transmission import ReflectedDynamics, Transmission, reflected_dynamics
 from .tuning import OutOfReach, critically_damped_derivative, pi_settling_bound, tune_controller
-from .unit_readings import UNIT_READINGS, LoopStudy, full_pwm_speed_readings, method_study, unit_reading_study
+from .unit_readings import UNIT_READINGS, LoopStudy, method_study, unit_reading_study
 
 __all__ = [
     "PID_METHODS", "PIDGains", "LoopResult", "pid_tf", "paper_gains", "paper_controllers", "paper_settling_targets",
@@ -91,6 +90,6 @@ __all__ = [
     "OutOfReach", "tune_controller", "pi_settling_bound", "critically_damped_derivative", "DriveParams",
     "DriveResult", "simulate_drive", "Transmission", "ReflectedDynamics", "reflected_dynamics", "PatternSignal",
     "PatternStudy", "pattern_signal", "itae", "relative_error", "evaluate_controllers", "ranking", "SyncResult",
-    "DrivePairParams", "motor_pair", "synchronisation_study", "SpreadStudy", "spread_study",
-    "full_pwm_speed_readings", "UNIT_READINGS", "LoopStudy", "unit_reading_study", "method_study",
+    "DrivePairParams", "motor_pair", "synchronisation_study", "SpreadStudy", "spread_study", "UNIT_READINGS",
+    "LoopStudy", "unit_reading_study", "method_study",
 ]

@@ -24,7 +24,7 @@ in chapter 3.3.1); Table 4's gains are then in PWM % per degree. A loop's
 settling time only fixes the ratio between the unit in which the controller
 reads the position and eq. 12's output unit (it must be 1:
 :func:`cdpr.control.unit_reading_study`); which unit that is comes from the free-speed
-check of chapter 3.3.1 (:func:`cdpr.control.full_pwm_speed_readings`). The tuner is in
+check of chapter 3.3.1 (:meth:`cdpr.identification.Motor.full_pwm_speed_readings`). The tuner is in
 :mod:`cdpr.control.tuning`, the studies of the readings in :mod:`cdpr.control.unit_readings`.
 """
 

@@ -3,10 +3,9 @@
 The paper gives eq. 11 and Table 4 no units and does not say how its
 controllers were discretised. This module holds the studies that decide
 between the readings, so that the chapters show the evidence rather than
-assume it:
+assume it (the speed at 100 % PWM that eq. 11 implies under each unit reading, against Table 3's free speed,
+is :meth:`cdpr.identification.Motor.full_pwm_speed_readings`, chapter 3.3.1):
 
-* :func:`full_pwm_speed_readings`: the speed at 100 % PWM that eq. 11 implies
-  under each unit reading, against Table 3's free speed (chapter 3.3.1);
 * :func:`unit_reading_study`: Table 4's loops when the controller reads the
   position in each unit of :data:`UNIT_READINGS` (chapter 3.3.2);
 * :func:`method_study`: Table 4's PID and PD under each discretisation of
@@ -32,10 +31,7 @@ from ..units import (
     DEGREES_PER_REV,
     PAPER_DT,
     PAPER_ENCODER_PPR,
-    PAPER_GEAR_RATIO,
     RAD_PER_DEGREE,
-    deg_s_to_rpm,
-    rad_s_to_rpm,
 )
 from .pid import (
     PID_METHODS,
@@ -49,51 +45,12 @@ from .pid import (
 )
 
 __all__ = [
-    "full_pwm_speed_readings",
     "UNIT_READINGS",
     "LoopStudy",
     "unit_reading_study",
     "method_study",
 ]
 
-
-
-def full_pwm_speed_readings(gain: float, pole: float) -> dict[str, float]:
-    """Output-shaft speed (rpm) at 100 % PWM that eq. 11 implies under each unit reading.
-
-    Compare with the free speed of Table 3 (150 rpm at 12 V).
-
-    Parameters
-    ----------
-    gain : float
-        Numerator of eq. 11 (the paper's 17.18), in the unit each reading gives it.
-    pole : float
-        Pole of eq. 11, 1/s (the paper's 1.933).
-
-    Returns
-    -------
-    dict of str → float
-        Reading → speed at 100 % PWM, rpm.
-
-    Examples
-    --------
-    Eq. 11's steady gain is 17.18 / 1.933 = 8.888 per PWM %; at 100 % that is
-    888.8, which is 148.1 rpm if it is °/s (÷ 6) and 888.8 rpm if it is rpm:
-
-    >>> speeds = full_pwm_speed_readings(17.18, 1.933)
-    >>> round(speeds["°/s per PWM % (our reading)"], 1)
-    148.1
-    >>> round(speeds["rpm per PWM % (eq. 10 literally)"], 1)
-    888.8
-    """
-    full = 100.0 * positive("gain", gain) / positive("pole", pole, "1/s")
-    return {
-        "rpm per PWM % (eq. 10 literally)": full,
-        "°/s per PWM % (our reading)": deg_s_to_rpm(full),
-        "rpm per PWM fraction (0-1)": full / 100.0,
-        "rad/s per PWM %": rad_s_to_rpm(full),
-        f"motor-side rpm per PWM % (before the {PAPER_GEAR_RATIO}:1 gearbox)": full / PAPER_GEAR_RATIO,
-    }
 
 
 UNIT_READINGS = {

@@ -16,7 +16,7 @@ motor to 889 rpm at 100 % PWM, six times its 150 rpm free speed (Table 3).
 Read as **degrees per second per PWM percent**, 100 % PWM gives 889 °/s =
 148 rpm, 1 % under the free speed. Other readings (PWM as a 0-1 fraction,
 rad/s, the motor side of the gearbox) miss by a factor 8 to 17
-(:func:`cdpr.control.unit_readings.full_pwm_speed_readings`). We therefore fit the speed in °/s
+(:meth:`cdpr.identification.Motor.full_pwm_speed_readings`). We therefore fit the speed in °/s
 (eq. 10's rpm times 6) against PWM in percent, and say so wherever the
 numbers are shown; it is a reading, not something the paper states.
 

@@ -51,7 +51,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._validate import positive, real_array
 from ..paper import PAPER
-from ..units import RAD_PER_DEGREE, deg_s_to_rpm
+from ..units import PAPER_GEAR_RATIO, RAD_PER_DEGREE, deg_s_to_rpm, rad_s_to_rpm
 
 __all__ = [
     "Motor",
@@ -120,6 +120,36 @@ class Motor:
     def full_pwm_speed_rpm(self) -> float:
         """Steady output speed at 100 % PWM (rpm), the model read in °/s per PWM % (chapter 3.3.1's reading)."""
         return deg_s_to_rpm(self.full_pwm_speed)
+
+    def full_pwm_speed_readings(self) -> dict[str, float]:
+        """Output-shaft speed (rpm) at 100 % PWM that the model implies under each reading of its units.
+
+        Compare with the free speed of Table 3 (150 rpm at 12 V): only the degree reading matches it.
+
+        Returns
+        -------
+        dict of str → float
+            Reading → speed at 100 % PWM, rpm.
+
+        Examples
+        --------
+        Eq. 11's steady gain is 17.18 / 1.933 = 8.888 per PWM %; at 100 % that is
+        888.8, which is 148.1 rpm if it is °/s (÷ 6) and 888.8 rpm if it is rpm:
+
+        >>> speeds = Motor(17.18, 1.933).full_pwm_speed_readings()
+        >>> round(speeds["°/s per PWM % (our reading)"], 1)
+        148.1
+        >>> round(speeds["rpm per PWM % (eq. 10 literally)"], 1)
+        888.8
+        """
+        full = 100.0 * self.gain / self.pole  # 100 % PWM, plant output units per s
+        return {
+            "rpm per PWM % (eq. 10 literally)": full,
+            "°/s per PWM % (our reading)": deg_s_to_rpm(full),
+            "rpm per PWM fraction (0-1)": full / 100.0,
+            "rad/s per PWM %": rad_s_to_rpm(full),
+            f"motor-side rpm per PWM % (before the {PAPER_GEAR_RATIO}:1 gearbox)": full / PAPER_GEAR_RATIO,
+        }
 
     @property
     def steady_speed_rpm_per_input(self) -> float:

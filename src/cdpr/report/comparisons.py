@@ -150,7 +150,7 @@ def _identification() -> list[Comparison]:
     150 rpm free speed, which sets the steady gain (so the gain, pole × steady
     gain, and the speed at 100 % PWM return inputs). None is evidence about the
     paper's motor or about the units of eq. 11 (that check is
-    :func:`cdpr.control.full_pwm_speed_readings`, the paper's eq. 11 against its own
+    :meth:`cdpr.identification.Motor.full_pwm_speed_readings`, the paper's eq. 11 against its own
     Table 3). Eq. 12's coefficients are eq. 11's gain and pole, so they are not
     compared a second time.
     """
