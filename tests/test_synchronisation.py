@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.control.synchronisation import _crossing_times, _scaled_pair, _time_gap
+from cdpr.control.synchronisation import _crossing_times, _DrivePairParams, _scaled_pair, _time_gap
 from references import python_control_gap
 
 
@@ -47,7 +47,7 @@ def test_identical_motors_have_no_mismatch_and_spread_gives_one():
 def test_linear_step_gap_matches_python_control():
     motors = cdpr.control.motor_pair().motors
     linear = (cdpr.DriveParams.linear(), cdpr.DriveParams.linear())
-    gap = cdpr.synchronisation_study(pair=cdpr.control.DrivePairParams(motors, linear), pattern=False).step_gap
+    gap = cdpr.synchronisation_study(pair=_DrivePairParams(motors, linear), pattern=False).step_gap
     assert gap == pytest.approx(python_control_gap(*motors), abs=1e-9)
     assert 0.15 < gap < 0.3  # python-control's own number is 0.214 s
 
@@ -101,4 +101,4 @@ def test_motor_pair_is_a_record_of_two_motors_and_two_drives():
     with pytest.raises(dataclasses.FrozenInstanceError):
         pair.motors = ()
     with pytest.raises(ValueError, match="one dt"):
-        cdpr.control.DrivePairParams(pair.motors, (cdpr.DriveParams(dt=0.01), cdpr.DriveParams(dt=0.02)))
+        _DrivePairParams(pair.motors, (cdpr.DriveParams(dt=0.01), cdpr.DriveParams(dt=0.02)))

@@ -114,7 +114,7 @@ RECORDS = {
     "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult",
     "PatternSignal", "PatternStudy", "SyncResult", "SpreadStudy", "LoopStudy", "MoveResult", "StretchShare",
     "MoveError", "Mechanisms", "Comparison",
-    "ReflectedDynamics", "PrototypeHypothesis", "Parameter", "OutOfReach",
+    "PrototypeHypothesis", "Parameter", "OutOfReach",
 }
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate

@@ -33,7 +33,6 @@ simulate_drive                     Simulate a discrete ``controller`` driving a 
 Transmission (ours)
 -------------------
 Transmission                       A gear with a driving and a separate back-driving efficiency (see the module's…
-ReflectedDynamics                  Eq. 11's first-order dynamics read as an inertia and a damping, at the drum and…
 reflected_dynamics                 Eq. 11's ``K / (s + p)`` as ``J ω̇ = τ_m - b ω`` through the gear (degree…
 
 Evaluation on the test pattern (eqs. 13–14, Table 5)
@@ -49,7 +48,6 @@ ranking                            Controller names from best (smallest ``metric
 Synchronisation (§3.3.4)
 ------------------------
 SyncResult                         Both motors on a step and, unless left out, on the pattern…
-DrivePairParams                    The two drives of the synchronisation experiment.
 motor_pair                         The two drives of the experiment.
 synchronisation_study              Run the same controller on two drives for a step at 0.5 s and (``pattern``) for…
 SpreadStudy                        Step time gap against the scale of the motors' spread (spread_study).
@@ -79,8 +77,8 @@ from .pid import (
     pid_tf,
     settling_time,
 )
-from .synchronisation import DrivePairParams, SpreadStudy, SyncResult, motor_pair, spread_study, synchronisation_study
-from .transmission import ReflectedDynamics, Transmission, reflected_dynamics
+from .synchronisation import SpreadStudy, SyncResult, motor_pair, spread_study, synchronisation_study
+from .transmission import Transmission, reflected_dynamics
 from .tuning import OutOfReach, critically_damped_derivative, pi_settling_bound, tune_controller
 from .unit_readings import UNIT_READINGS, LoopStudy, method_study, unit_reading_study
 
@@ -88,8 +86,8 @@ __all__ = [
     "PID_METHODS", "PIDGains", "LoopResult", "pid_tf", "paper_gains", "paper_controllers", "paper_settling_targets",
     "closed_loop", "difference_equation", "loop_metrics", "settling_time", "critically_damped_settling_factor",
     "OutOfReach", "tune_controller", "pi_settling_bound", "critically_damped_derivative", "DriveParams",
-    "DriveResult", "simulate_drive", "Transmission", "ReflectedDynamics", "reflected_dynamics", "PatternSignal",
-    "PatternStudy", "pattern_signal", "itae", "relative_error", "evaluate_controllers", "ranking", "SyncResult",
-    "DrivePairParams", "motor_pair", "synchronisation_study", "SpreadStudy", "spread_study", "UNIT_READINGS",
-    "LoopStudy", "unit_reading_study", "method_study",
+    "DriveResult", "simulate_drive", "Transmission", "reflected_dynamics", "PatternSignal", "PatternStudy",
+    "pattern_signal", "itae", "relative_error", "evaluate_controllers", "ranking", "SyncResult", "motor_pair",
+    "synchronisation_study", "SpreadStudy", "spread_study", "UNIT_READINGS", "LoopStudy", "unit_reading_study",
+    "method_study",
 ]

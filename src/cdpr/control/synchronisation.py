@@ -37,7 +37,6 @@ from .pid import paper_controllers
 
 __all__ = [
     "SyncResult",
-    "DrivePairParams",
     "motor_pair",
     "synchronisation_study",
     "SpreadStudy",
@@ -49,7 +48,7 @@ _GAP_FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
 
 
 @dataclass(frozen=True)
-class DrivePairParams:
+class _DrivePairParams:
     """The two drives of the synchronisation experiment: motor 1 (left drum) and motor 2 (right drum).
 
     Attributes
@@ -65,7 +64,7 @@ class DrivePairParams:
 
     def __post_init__(self) -> None:
         if len(self.motors) != 2 or len(self.drives) != 2:
-            raise ValueError(f"a DrivePairParams has two motors and two drives, got {len(self.motors)} and "
+            raise ValueError(f"a pair has two motors and two drives, got {len(self.motors)} and "
                              f"{len(self.drives)}")
         if self.drives[0].dt != self.drives[1].dt:
             raise ValueError(f"both drives must sample at one dt, got {self.drives[0].dt} and {self.drives[1].dt} s")
@@ -87,7 +86,7 @@ class DrivePairParams:
 
 
 def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1,
-               dead_bands: Sequence[float] = (0.3, 0.6)) -> DrivePairParams:
+               dead_bands: Sequence[float] = (0.3, 0.6)) -> _DrivePairParams:
     """The two drives of the experiment: the paper's motor and a second one off by the given ratios.
 
     Parameters
@@ -99,9 +98,10 @@ def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1,
 
     Returns
     -------
-    DrivePairParams
-        The paper's motor and the second; ``DriveParams``' defaults (the paper's 0.01 s and 4480-ppr encoder,
-        100 % saturation) with the given dead bands.
+    pair
+        ``motors``, the paper's motor and the second, and ``drives``, ``DriveParams``' defaults (the paper's
+        0.01 s and 4480-ppr encoder, 100 % saturation) with the given dead bands; the spread as
+        ``gain_spread_percent``, ``pole_spread_percent`` and ``dead_band_ratio``.
     """
     gain_ratio, pole_ratio = positive("gain_ratio", gain_ratio), positive("pole_ratio", pole_ratio)
     bands = real_array("dead_bands", dead_bands, lo=0.0, unit="PWM %")
@@ -110,10 +110,10 @@ def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1,
     m1 = paper_motor()
     m2 = Motor(m1.gain * gain_ratio, m1.pole * pole_ratio)
     d1, d2 = (DriveParams(dead_band=float(d)) for d in bands)
-    return DrivePairParams((m1, m2), (d1, d2))
+    return _DrivePairParams((m1, m2), (d1, d2))
 
 
-def _scaled_pair(scale: float) -> DrivePairParams:
+def _scaled_pair(scale: float) -> _DrivePairParams:
     """:func:`motor_pair` with the default spread times ``scale`` (>= 0; 0: identical motors).
 
     Second motor's gain ``1 - 0.1 scale`` and pole ``1 + 0.1 scale`` times
@@ -258,7 +258,7 @@ class SyncResult:
     max_position_gap: float | None = None
 
 
-def _pair_step(controller: ct.TransferFunction, pair: DrivePairParams, amplitude: float,
+def _pair_step(controller: ct.TransferFunction, pair: _DrivePairParams, amplitude: float,
                step_duration: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Times (s), the step at 0.5 s (degrees) and both positions (degrees) of ``pair`` under ``controller``."""
     amplitude = positive("amplitude", amplitude, "degrees")
@@ -270,7 +270,7 @@ def _pair_step(controller: ct.TransferFunction, pair: DrivePairParams, amplitude
     return t, r, y1, y2
 
 
-def synchronisation_study(controller: ct.TransferFunction | None = None, pair: DrivePairParams | None = None,
+def synchronisation_study(controller: ct.TransferFunction | None = None, pair: _DrivePairParams | None = None,
                           amplitude: float = _PATTERN_AMPLITUDE, step_duration: float = 5.0,
                           pattern: bool = True) -> SyncResult:
     """Run the same controller on two drives for a step at 0.5 s and (``pattern``) for the pattern.
@@ -279,8 +279,8 @@ def synchronisation_study(controller: ct.TransferFunction | None = None, pair: D
     ----------
     controller : control.TransferFunction, optional
         Discrete controller; defaults to Table 4's PD (backward Euler, 0.01 s).
-    pair : DrivePairParams, optional
-        The two drives; defaults to :func:`motor_pair`'s.
+    pair : motor_pair's record, optional
+        The two motors and their drives, as :func:`motor_pair` returns them; :func:`motor_pair`'s by default.
     amplitude : float
         Step height and pattern amplitude, degrees, > 0 (half a revolution by default).
     step_duration : float

@@ -51,7 +51,6 @@ from ..units import RAD_PER_S_PER_RPM
 
 __all__ = [
     "Transmission",
-    "ReflectedDynamics",
     "reflected_dynamics",
 ]
 
@@ -165,7 +164,7 @@ def _net_input(u: float, d: float, factor: float) -> float:
 
 
 @dataclass(frozen=True)
-class ReflectedDynamics:
+class _ReflectedDynamics:
     """Eq. 11's first-order dynamics read as an inertia and a damping, at the drum and at the rotor.
 
     Attributes
@@ -228,7 +227,7 @@ class ReflectedDynamics:
 def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = None,
                        free_speed_rpm: float | None = None, gear_ratio: float | None = None,
                        motor_mass: float | None = None, motor_diameter: float | None = None,
-                       driving_efficiency: float | None = None) -> ReflectedDynamics:
+                       driving_efficiency: float | None = None) -> _ReflectedDynamics:
     """Eq. 11's ``K / (s + p)`` as ``J ω̇ = τ_m - b ω`` through the gear (degree reading, Table 3's motor).
 
     With ``τ_m = τ_stall u / 100`` (:mod:`cdpr.identification.motor_model`), eq. 11 is
@@ -250,7 +249,11 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
 
     Returns
     -------
-    ReflectedDynamics
+    record
+        ``time_constant`` (s), ``inertia`` J and ``damping`` b at the drum (kg·m², N·m·s/rad), the back-EMF's
+        ``electrical_damping``, ``gear_ratio``, the ``rotor_inertia`` J / N² and the ``solid_motor_inertia`` bound
+        (kg·m²), ``driving_efficiency``, and from them ``rotor_share``, ``lossy_rotor_inertia``,
+        ``lossy_rotor_share``, ``bound_time_constant`` and ``lossy_bound_time_constant``.
     """
     motor = paper_motor() if motor is None else motor
     v = PAPER.value
@@ -264,7 +267,7 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
     eta = real("driving_efficiency", eta, lo=0.0, lo_open=True, hi=1.0)
     tau_s, n = values["stall_torque"], values["gear_ratio"]
     inertia = motor.inertia(tau_s)
-    return ReflectedDynamics(1.0 / motor.pole, inertia, motor.pole * inertia,
+    return _ReflectedDynamics(1.0 / motor.pole, inertia, motor.pole * inertia,
                              tau_s / (values["free_speed_rpm"] * RAD_PER_S_PER_RPM), float(n), inertia / n ** 2,
                              values["motor_mass"] * values["motor_diameter"] ** 2 / 8.0, eta)
 
