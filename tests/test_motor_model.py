@@ -5,7 +5,6 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.identification.motor_model import _as_motor
 from references import CTRLS
 
 
@@ -29,9 +28,6 @@ def test_the_drive_takes_any_model_with_gain_and_pole():
     a = cdpr.simulate_drive(CTRLS["PD"], fitted, t, r)
     b = cdpr.simulate_drive(CTRLS["PD"], m, t, r)
     np.testing.assert_array_equal(a.y, b.y)
-    assert _as_motor(fitted) == m and _as_motor(m) is m
-    with pytest.raises(TypeError, match="model must"):
-        _as_motor(object())
 
 
 def test_one_motor_model_for_eq_11_and_12():

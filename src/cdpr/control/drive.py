@@ -50,7 +50,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import integer, non_negative, one_of, positive, real, real_array
-from ..identification.motor_model import Motor, _as_motor
+from ..identification.motor_model import Motor
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR
 from .transmission import Transmission, _net_input
 
@@ -221,7 +221,7 @@ def _controller_coefficients(controller: ct.TransferFunction, dt: float) -> tupl
 def _plant_matrices(plant: ct.LTI | Motor,
                     dt: float) -> tuple[ct.StateSpace, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     if not isinstance(plant, ct.LTI) and hasattr(plant, "gain") and hasattr(plant, "pole"):
-        plant = _as_motor(plant).position_tf  # a Motor or a fitted model: eq. 12 from its gain and pole
+        plant = Motor(plant.gain, plant.pole).position_tf  # a Motor or a fitted model: eq. 12 from its gain and pole
     if not isinstance(plant, ct.LTI) or plant.ninputs != 1 or plant.noutputs != 1 or not ct.isctime(plant):
         raise ValueError("plant must be a Motor (or a model with gain and pole) or a continuous SISO "
                          "control.TransferFunction/StateSpace")

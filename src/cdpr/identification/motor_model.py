@@ -202,21 +202,6 @@ def paper_motor() -> Motor:
     return Motor(PAPER.value("identification.velocity_tf_gain"), PAPER.value("identification.velocity_tf_pole"))
 
 
-def _as_motor(model: object) -> Motor:
-    """``model`` as a :class:`Motor`: itself if it is one, else ``Motor(model.gain, model.pole)``.
-
-    Parameters
-    ----------
-    model : Motor or object with ``gain`` and ``pole``
-        E.g. a fitted :class:`cdpr.identification.FirstOrderModel` (its delay, if any, is dropped).
-    """
-    if isinstance(model, Motor):
-        return model
-    if not (hasattr(model, "gain") and hasattr(model, "pole")):
-        raise TypeError(f"model must be a Motor or have a gain and a pole (eq. 11), got {model!r}")
-    return Motor(model.gain, model.pole)
-
-
 def load_input(torque: ArrayLike, stall_torque: float | None = None) -> NDArray[np.float64]:
     """A load torque at the output shaft as plant input, PWM %: ``100 τ / τ_stall``.
 
