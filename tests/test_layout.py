@@ -59,13 +59,17 @@ def test_every_module_has_an_all_of_its_own_names(path):
 
 @pytest.mark.parametrize("path", MODULES, ids=_dotted)
 def test_no_private_name_crosses_a_subpackage(path):
+    """A private name crosses into another subpackage only from the module that defines it (issue 26: a sibling
+    subpackage's module may lend a helper, ``from ..control.drive import _DriveLoop``), never through a
+    subpackage's ``__init__`` and never into a top-level module."""
     if path.name == "__init__.py":
         return
     crossing = []
     for package, target, name in _imports(path):
         own = package[0] if package else None
         other = target[0] if len(target) > 1 else None  # a top-level module (cdpr._validate, cdpr.units) is nobody's
-        if name.startswith("_") and not name.startswith("__") and (other != own or not package):
+        from_module = len(target) > 1 and (SRC / target[0]).is_dir()  # cdpr.<subpackage>.<module>
+        if name.startswith("_") and not name.startswith("__") and (not package or (other != own and not from_module)):
             crossing.append(f"{name} from cdpr.{'.'.join(target)}")
     assert not crossing, f"{_dotted(path)} imports private names across subpackages: {crossing}"
 
