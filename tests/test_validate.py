@@ -111,16 +111,15 @@ def test_real_array_checks_every_element():
 #: (some hold ``inf`` on purpose, e.g. a settling time "not settled").
 RECORDS = {
     "Workspace", "StretchMap", "SizingResult", "MotorCheck", "DynamicSizingStudy", "Reading", "DesignStudy",
-    "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult", "TuningResult",
-    "PatternSignal", "PatternStudy", "SyncResult", "LoopStudy", "UnitSystemStudy",
-    "MethodStepsResult", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
-    "ReflectedDynamics", "PrototypeHypothesis", "Parameter", "OutOfReach",
+    "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult",
+    "PatternSignal", "PatternStudy", "SyncResult", "SpreadStudy", "LoopStudy", "MoveResult", "StretchShare",
+    "MoveError", "Mechanisms", "Comparison", "PrototypeHypothesis", "Parameter", "OutOfReach",
 }
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate
 #: before computing); their callees' acceptance of numpy scalars is checked here.
-SLOW = {"tune_controller", "fastest_controller",
-        "method_study", "load_effects", "mechanism_study", "gap_for_deviation", "spread_for_gap"}
+SLOW = {"tune_controller",
+        "method_study", "load_effects", "mechanism_study", "gap_for_deviation", "spread_study"}
 
 _CSV = "time_s,pwm_percent,encoder_counts\n" + "".join(f"{0.01 * k:.2f},{50 if k else 0},{2 * k}\n"
                                                         for k in range(12))
@@ -182,42 +181,31 @@ VALID = {
     "StepData": lambda: {"experiment": np.array([1]), "time": np.zeros(1), "pwm_percent": np.zeros(1),
                          "counts": np.zeros(1, dtype=np.int64), "encoder_ppr": 4480, "dt": 0.01,
                          "validation_experiment": 1},
-    "step_series": lambda: {"table": cdpr.identification.read_step_csv(_CSV), "time": "time_s", "pwm": "pwm_percent",
-                            "output": "encoder_counts"},
-    "identify_first_order_dead_time": lambda: {**_step(), "max_delay": 0.05},
-    "free_speed_input": lambda: {"free_speed_rpm": 150.0},
+    "read_step_file": lambda: {"data": _CSV},
+    "identify_first_order": lambda: {**_step(), "max_delay": 0.05},
     "load_input": lambda: {"torque": 0.71, "stall_torque": 1.42},
-    "model_inertia": lambda: {"stall_torque": 1.42},
     "MotorParams": lambda: {"supply_voltage": 12.0, "resistance": 2.0, "inductance": 1e-3,
                                 "torque_constant": 0.5, "back_emf_constant": 0.6, "coulomb_torque": 0.01,
                                 "viscous_friction": 0.001, "inertia": 0.05},
     "Motor": lambda: {"gain": 17.18, "pole": 1.933},
     "PIDGains": lambda: {"P": 0.05, "N": 50.0},
     "pid_tf": lambda: {"gains": cdpr.PIDGains(0.05, 0.001)},
-    "filter_pole": lambda: {"N": 50.0, "dt": 0.01},
     "loop_metrics": lambda: {"controller": cdpr.control.pid_tf(cdpr.PIDGains(0.05)), "plant": _PLANT,
                              "horizon": 5.0},
     "settling_time": lambda: {"t": [0.0, 1.0, 2.0], "y": [0.0, 1.0, 1.0]},
     "table_cell": lambda: {"value": 1.5, "kind": "settling time"},
     "tune_controller": lambda: {"plant": _PLANT, "structure": "PD", "settling_time_target": 1.5},
-    "fastest_controller": lambda: {"plant": _PLANT, "structure": "PI"},
     "pi_settling_bound": lambda: {"pole": 1.933},
     "critically_damped_derivative": lambda: {"proportional": 24.0, "gain": 17.18, "pole": 1.933},
     "DriveParams": lambda: {},
     "reflected_dynamics": lambda: {"stall_torque": 1.42, "free_speed_rpm": 150.0, "gear_ratio": 70.0,
                                    "motor_mass": 0.22, "motor_diameter": 0.037, "driving_efficiency": 0.4},
-    "staged_backdriving_efficiency": lambda: {"driving_efficiency": 0.4, "stages": 4},
     "simulate_drive": lambda: {"controller": cdpr.control.pid_tf(cdpr.PIDGains(0.05)), "plant": _PLANT,
                                "t": _t(), "reference": np.zeros(5), "initial_load": 10.0},
     "pattern_signal": lambda: {"duration_scale": 0.1},
     "relative_error": lambda: {"y": [1.1, 2.2], "r": [1.0, 2.0]},
-    "crossing_times": lambda: {"t": [0.0, 1.0, 2.0], "y": [0.0, 1.0, 2.0], "levels": [0.5]},
     "synchronisation_study": lambda: {"step_duration": 1.5},
-    "scaled_pair": lambda: {"scale": 1.0},
-    "pair_step_gap": lambda: {"step_duration": 1.5},
-    "spread_for_gap": lambda: {"target": 0.01, "max_scale": 1.0},
-    "full_pwm_speed_readings": lambda: {"gain": 17.18, "pole": 1.933},
-    "method_steps": lambda: {"gains": cdpr.paper_gains()["PID"], "plant": _PLANT, "horizon": 0.05},
+    "spread_study": lambda: {"scales": [0.0], "target": 0.01, "max_scale": 1.0},
     "paper_moves": lambda: {"mass": 1.0, "min_tension_factor": 0.1},
     "simulate_move": lambda: {"robot": cdpr.table1_robot(), "start": (0.539, 0.17), "end": (0.739, 0.17),
                               "duration": 0.2, "settle": 0.0, "mass": 1.0, "stall_torque": 1.42},
@@ -245,10 +233,8 @@ OUT_OF_RANGE = {
     ("StepData", "validation_experiment"): None,
     ("settling_time", "y_final"): None,
     ("tune_controller", "damping"): 1.5,
-    ("fastest_controller", "damping"): 1.5,
     ("simulate_drive", "initial_load"): 1000.0,  # beyond the 100 % saturation
     ("Transmission", "backdriving_efficiency"): 1.5,  # at most 1; <= 0 is a self-locking gear
-    ("crossing_times", "start"): None,
     ("compare", "ours"): None,
 }
 
@@ -377,4 +363,6 @@ def test_the_issues_cases():
     with pytest.raises(TypeError, match="frame_width"):
         cdpr.Robot(True, 1.0, 0.2, 0.2, 0.05)
     assert cdpr.control.pid_tf(cdpr.PIDGains(0.05), dt=np.float32(0.01)).dt == pytest.approx(0.01)
-    assert cdpr.identification.NoiseParams(encoder_ppr=np.int64(64)).encoder_ppr == 64
+    assert cdpr.identification.MotorParams.from_datasheet().encoder_ppr == 4480
+    motor = cdpr.identification.MotorParams(12.0, 2.0, 1e-3, 0.5, 0.6, 0.01, 0.001, 0.05, encoder_ppr=np.int64(64))
+    assert motor.encoder_ppr == 64

@@ -33,6 +33,7 @@ from scipy.optimize import brentq
 import cdpr
 from cdpr.units import PAPER_DT
 
+from ..control.pid import _discrete_response
 from ..identification.datafile import plant_from_json
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box, keep_steady
 from .where import _where_line
@@ -321,9 +322,10 @@ class TuningApp(Explorer):
                 f"Sample time (s) or Discretisation")
             self._say(error_box("Cannot tune", ValueError(text)))
             return
+        assert tuned.gains is not None  # a tuned loop has its gains
         self.set_gains(tuned.gains)
-        self._say(f"<span style='font-size:small'>tuned: settles in {tuned.metrics.settling_time:.3g} s, damping "
-                  f"{tuned.metrics.damping:.3g}</span>")
+        self._say(f"<span style='font-size:small'>tuned: settles in {tuned.settling_time:.3g} s, damping "
+                  f"{tuned.damping:.3g}</span>")
 
     def use_model(self, model_json: str) -> None:
         """Take an identified model (the identification explorer's JSON) as the plant (ValueError if unreadable).
@@ -332,7 +334,7 @@ class TuningApp(Explorer):
         ----------
         model_json : str
             The JSON document the identification explorer offers for download
-            (:func:`cdpr.identification.datafile.model_to_json`).
+            (an identified model's ``to_json``).
         """
         self.identified, description = plant_from_json(model_json)
         self.model_message.value = f"<span style='font-size:small'>{html.escape(description)}</span>"
@@ -400,7 +402,7 @@ class TuningApp(Explorer):
             t, y = metrics.t, metrics.y
             ones = np.ones_like(t)
             itae, rel = cdpr.itae(t, y, ones), cdpr.relative_error(y, ones)
-        effort = cdpr.control.discrete_response(controller, 1.0 - y)  # the controller's output for the step's error
+        effort = _discrete_response(controller, 1.0 - y)  # the controller's output for the step's error
         omega = np.geomspace(1e-2, 0.999 * math.pi / dt, _BODE_POINTS)  # at π/dt itself the phase is ±180°
         response = ct.frequency_response(open_loop, omega)
         phase = np.degrees(np.unwrap(np.asarray(response.phase, float)))
@@ -601,5 +603,5 @@ def _diverging_step(loop: ct.TransferFunction, horizon: float, radius: float) ->
     """Unit step of an unstable discrete ``loop`` (largest pole ``radius`` >= 1) until it diverges or ``horizon`` s."""
     dt = float(loop.dt)
     n = min(int(round(horizon / dt)), max(2, int(math.log(_DIVERGED) / max(math.log(radius), 1e-6))))
-    return dt * np.arange(n), cdpr.control.discrete_response(loop, np.ones(n))
+    return dt * np.arange(n), _discrete_response(loop, np.ones(n))
 

@@ -15,7 +15,7 @@ from collections.abc import Iterable
 import numpy as np
 
 from .._validate import integer, positive, real
-from ..control.pid import LOOP_HORIZON
+from ..control.pid import _LOOP_HORIZON
 from ..control.unit_readings import LoopStudy
 
 __all__ = ["Table", "ComparisonTable", "table_cell", "loop_cells"]
@@ -173,7 +173,7 @@ _RELATIVE_ERROR_LIMIT = 1000.0  # %: past it eq. 14's mean is set by a few sampl
 _CELL_KINDS = ("settling time", "overshoot", "relative error")
 
 
-def table_cell(value: float, kind: str, stable: bool = True, horizon: float = LOOP_HORIZON) -> float | str:
+def table_cell(value: float, kind: str, stable: bool = True, horizon: float = _LOOP_HORIZON) -> float | str:
     """A control figure as a table shows it: a number, or the words for a figure a number would misstate.
 
     - ``"settling time"`` (s): the number, "unstable" (``stable`` False), or "not settled within ``horizon`` s"
