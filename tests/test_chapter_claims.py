@@ -37,9 +37,9 @@ def test_inferences_and_assumptions_are_labelled():
 
 
 def test_both_chapters_count_horizontal_against_vertical_one_way():
-    """One convention (Sensitivity.horizontal_above, blank moves left out), every measure, in both chapters."""
+    """One convention (SensitivityStudy.horizontal_above, blank moves left out), every measure, in both chapters."""
     for text in (CH4, CH5):
-        assert "horizontal_above(m)" in text and "sensitivity.MEASURES" in text
+        assert "horizontal_above(m)" in text and "SensitivityStudy.MEASURES" in text
         assert "nanmin([s.of(" not in text
         for m in ("deviation", "end", "both"):
             assert f"sens_h_above_{m}:d" in text

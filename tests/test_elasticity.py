@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import cdpr
+from cdpr.motion.studies import _stretch_from_start
 from cdpr.model import elasticity as el
 
 
@@ -15,16 +16,17 @@ def robot():
 
 
 def test_nylon_line_stiffness():
-    assert el.NYLON_LINE.axial_stiffness == pytest.approx(2.5e9 * np.pi * 0.25e-3**2)
-    lo, hi = el.NYLON_66_MODULUS_RANGE
+    line = el.CableParams()
+    assert line.axial_stiffness == pytest.approx(2.5e9 * np.pi * 0.25e-3**2)
+    lo, hi = el.CableParams.NYLON_66_MODULUS_RANGE
     assert (lo, hi) == (1.59e9, 3.79e9)  # Callister & Rethwisch, Table B.2, nylon 6,6
-    assert lo <= el.NYLON_LINE.youngs_modulus <= hi
+    assert lo <= line.youngs_modulus <= hi
 
 
 @pytest.mark.parametrize("stiffer", [100.0, 1000.0])
 def test_jacobian_matches_the_exact_equilibrium_for_a_stiff_line(robot, stiffer):
     """The first order's relative error falls like the compliance."""
-    stiff = el.CableStiffness(2.5e9 * stiffer, 0.5e-3)
+    stiff = el.CableParams(2.5e9 * stiffer, 0.5e-3)
     x, y = np.meshgrid(np.linspace(0.2, 1.0, 9), np.linspace(0.0, 0.3, 7))
     exact = np.hypot(*el.stretch_error(robot, x, y, 1.0, stiff))
     lin = np.hypot(*el.stretch_error(robot, x, y, 1.0, stiff, method="jacobian"))
@@ -38,13 +40,13 @@ def test_exact_solution_is_an_equilibrium(robot):
     tl, tr = el.cable_tensions(robot, px, py, 1.0)
     ll, lr = el.inverse_kinematics(robot, px, py)
     l0l, l0r = el.inverse_kinematics(robot, x, y)
-    ea, extra = el.NYLON_LINE.axial_stiffness, robot.frame_height
+    ea, extra = el.CableParams().axial_stiffness, robot.frame_height
     assert ll - l0l == pytest.approx(0.5 * tl * (ll + extra) / ea, rel=1e-8)
     assert lr - l0r == pytest.approx(0.5 * tr * (lr + extra) / ea, rel=1e-8)
 
 
 def test_first_order_error_scales_with_compliance(robot):
-    soft = el.CableStiffness(1.25e9, 0.5e-3)
+    soft = el.CableParams(1.25e9, 0.5e-3)
     a = np.hypot(*el.stretch_error(robot, 0.5, 0.1, 1.0, method="jacobian"))
     b = np.hypot(*el.stretch_error(robot, 0.5, 0.1, 1.0, soft, method="jacobian"))
     assert b == pytest.approx(2 * a)
@@ -65,14 +67,14 @@ def test_no_mass_no_stretch(robot):
 
 def test_along_path_is_relative_to_the_start(robot):
     x = np.linspace(0.5, 0.7, 11)
-    dx, dy = el.stretch_along_path(robot, x, np.full_like(x, 0.15), 1.0)
+    dx, dy = _stretch_from_start(robot, np.stack([x, np.full_like(x, 0.15)]), 1.0, el.CableParams())
     assert dx[0] == 0 and dy[0] == 0 and np.hypot(dx, dy).max() > 0
 
 
 @pytest.mark.parametrize("kwargs, match", [
     ({"extra_length": -1.0}, "extra_length"),
     ({"method": "guess"}, "method"),
-    ({"cable": el.CableStiffness(1e5, 0.1e-3)}, "converge"),
+    ({"cable": el.CableParams(1e5, 0.1e-3)}, "converge"),
 ])
 def test_bad_input_raises(robot, kwargs, match):
     with pytest.raises(ValueError, match=match):
@@ -82,7 +84,7 @@ def test_bad_input_raises(robot, kwargs, match):
 @pytest.mark.parametrize("args", [(-1.0, 1e-3), (2e9, 0.0), (np.nan, 1e-3)])
 def test_bad_stiffness_raises(args):
     with pytest.raises(ValueError):
-        el.CableStiffness(*args)
+        el.CableParams(*args)
 
 
 def test_map_bounds_checked(robot):

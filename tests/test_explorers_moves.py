@@ -33,7 +33,7 @@ def test_moves_numbers_equal_the_api(moves):
         assert moves.numbers["final_error"] == 1e3 * ref.final_error
         assert moves.numbers["max_deviation_percent"] == ref.max_deviation_percent
         assert moves.numbers["peak_command_left"] == pytest.approx(np.degrees(abs(ref.q_reference[0]).max()))
-        cable = cdpr.model.CableStiffness(c["youngs_modulus"].value * 1e9, c["diameter"].value * 1e-3)
+        cable = cdpr.model.CableParams(c["youngs_modulus"].value * 1e9, c["diameter"].value * 1e-3)
         share = cdpr.motion.stretch_share(rob, ref, 0.8, cable)
         assert moves.numbers["combined_deviation"] == 1e3 * share.combined
         assert moves.numbers["stretch_deviation"] == 1e3 * share.stretch

@@ -31,7 +31,7 @@ def _hand_load_range(move, mass=1.0, n=201):
 def test_drum_load_range_is_the_closed_form_and_gravity_changes_the_vertical_load_most():
     """The horizontal load changes least along its move, the vertical one most (more than doubling): the ranking
     chapter 4 states, from (2.2a) by hand."""
-    ranges = budget.drum_load_range(ROBOT)
+    ranges = budget._load_range(ROBOT, 1.0)
     change = {}
     for name, move in MOVES.items():
         lo, hi = _hand_load_range(move)
@@ -59,7 +59,7 @@ def test_holding_current_and_heat_by_hand():
     assert motor.holding_current(1.0725) == pytest.approx(1.0725 / 0.284, rel=1e-12)
     assert motor.holding_current(-1.0725) == pytest.approx(3.7764, abs=1e-4)
     assert motor.holding_power(1.0725) == pytest.approx(2.4 * (1.0725 / 0.284) ** 2, rel=1e-12)
-    assert motor.holding_power(budget.drum_load_range(ROBOT)["vertical"][1]) == pytest.approx(34.2, abs=0.1)
+    assert motor.holding_power(budget._load_range(ROBOT, 1.0)["vertical"][1]) == pytest.approx(34.2, abs=0.1)
     with pytest.raises(ValueError, match="torque"):
         motor.holding_current(math.nan)
 

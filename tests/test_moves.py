@@ -27,9 +27,9 @@ def test_paper_moves_have_the_papers_lengths_and_stay_feasible(robot, moves):
 
 
 def test_describe_move(moves):
-    assert cdpr.motion.describe_move(moves["horizontal"]) == "Horizontal move of 200 mm"
-    assert cdpr.motion.describe_move(moves["diagonal"]) == "Diagonal move of 100 mm + 100 mm"
-    assert cdpr.motion.describe_move(cdpr.motion.Move("still", (0.5, 0.1), (0.5, 0.1))) == "Still move of 0 mm"
+    assert moves["horizontal"].title == "Horizontal move of 200 mm"
+    assert moves["diagonal"].title == "Diagonal move of 100 mm + 100 mm"
+    assert cdpr.motion.Move("still", (0.5, 0.1), (0.5, 0.1)).title == "Still move of 0 mm"
 
 
 def test_paper_moves_refuse_an_infeasible_robot():

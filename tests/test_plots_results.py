@@ -86,7 +86,7 @@ def test_plot_simulated_move_draws_the_paths_the_deviation_and_the_lag(simulated
 
 def test_plot_gap_sweep_draws_each_moves_deviation_against_the_gap(robot, moves):
     move = moves["horizontal"]
-    sweep = cdpr.motion.gap_sweep(robot, gaps=[0.0, 0.2], moves={"horizontal": move})
+    sweep = cdpr.motion.gap_study(robot, gaps=[0.0, 0.2], moves={"horizontal": move})
     ax = plots.plot_gap_sweep(sweep, paper_percent=1.5)
     assert_units(ax.get_xlabel(), "s")
     assert_units(ax.get_ylabel(), "% of move length")

@@ -14,7 +14,8 @@ pytestmark = pytest.mark.usefixtures("close_figures")
 
 
 def test_plot_placement_sensitivity_maps_each_direction_and_measure(robot):
-    xs, ys, sens = sensitivity.placement_sensitivity(robot, nx=2, ny=2, directions=("up", "left"))
+    sens = sensitivity._placement_sensitivity(robot, nx=2, ny=2, directions=("up", "left"))
+    xs, ys = sens.x, sens.y
     axs = plots.plot_placement_sensitivity(xs, ys, sens, title="placements")
     fig = axs.flat[0].figure
     maps, colourbars = fig.axes[:4], fig.axes[4:]
@@ -37,7 +38,7 @@ def test_plot_placement_sensitivity_maps_each_direction_and_measure(robot):
 
 
 def test_plot_parameter_sensitivity_draws_each_direction_against_the_value(robot):
-    sens = sensitivity.parameter_sensitivity("mass", [0.5, 1.0], robot, directions=("right", "up-right"))
+    sens = sensitivity._parameter_sensitivity("mass", [0.5, 1.0], robot, directions=("right", "up-right"))
     axs = plots.plot_parameter_sensitivity({"mass (kg)": ([0.5, 1.0], sens)})
     deviation_ax, end_ax = axs.flat
     for ax, field in ((deviation_ax, "deviation"), (end_ax, "end")):

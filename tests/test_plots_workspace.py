@@ -55,9 +55,10 @@ def test_plot_tension_maps_colours_the_statics_tensions(ws, robot):
     assert_units(fig.axes[-1].get_ylabel(), "N")  # the colour bar
 
 
-def test_plot_area_curves_draws_the_areas_against_each_limit(ws):
+def test_plot_area_curves_draws_the_areas_against_each_limit(robot):
     t_min, t_max = np.linspace(0.0, 8.0, 5), np.linspace(10.0, 40.0, 4)
-    axs = plots.plot_area_curves(ws, t_min, t_max)
+    ws = cdpr.feasible_workspace(robot, 1.0, t_min=1.0, t_max=30.0, n=41, area_limits=(t_min, [*t_max, np.inf]))
+    axs = plots.plot_area_curves(ws)
     ax_lo, ax_hi = axs.flat
     assert_units(ax_lo.get_xlabel(), "N")
     assert_units(ax_hi.get_xlabel(), "N")

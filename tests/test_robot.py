@@ -118,7 +118,7 @@ def test_floor_line_placement_puts_the_lowest_centres_at_y_zero():
 def test_desired_workspace_lies_inside_the_frame_and_below_the_pulleys(length, height, fw, fh, excess):
     """For every k above min_dimension_factor the whole effector stays in the frame and below the pulleys."""
     w, h = fw * length, fh * height
-    k = cdpr.model.min_dimension_factor(length, height, w, h) * (1 + excess)
+    k = cdpr.Robot.min_dimension_factor(length, height, w, h) * (1 + excess)
     robot = cdpr.Robot.from_workspace(length, height, w, h, k, 0.05)
     x0, x1, y0, y1 = robot.desired_workspace(length, height)
     bx0, bx1, by0, by1 = robot.centre_bounds

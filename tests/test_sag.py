@@ -20,14 +20,14 @@ def test_thread_friction_by_hand():
     μ >= r / r_t in a plain bore (β = 90°, N = T)."""
     r = 0.05
     for beta in (math.radians(30), math.radians(14.5), math.pi / 2):
-        assert holding.thread_friction_needed(r, r, beta) == pytest.approx(math.sin(beta), rel=1e-12)
-    assert holding.thread_friction_needed(r, r) == pytest.approx(0.5, rel=1e-12)
-    assert holding.thread_friction_needed(0.05, 0.003) == pytest.approx(0.5 * 50 / 3)
-    assert holding.thread_friction_needed(0.05, 0.05, math.pi / 2) == pytest.approx(1.0)
+        assert holding._thread_friction_needed(r, r, beta) == pytest.approx(math.sin(beta), rel=1e-12)
+    assert holding._thread_friction_needed(r, r) == pytest.approx(0.5, rel=1e-12)
+    assert holding._thread_friction_needed(0.05, 0.003) == pytest.approx(0.5 * 50 / 3)
+    assert holding._thread_friction_needed(0.05, 0.05, math.pi / 2) == pytest.approx(1.0)
     with pytest.raises(ValueError, match="thread_radius"):
-        holding.thread_friction_needed(0.05, 0.0)
+        holding._thread_friction_needed(0.05, 0.0)
     with pytest.raises(ValueError, match="flank_half_angle"):
-        holding.thread_friction_needed(0.05, 0.05, 0.0)
+        holding._thread_friction_needed(0.05, 0.05, 0.0)
 
 
 def test_pd_offsets_are_load_over_p_in_each_unit():

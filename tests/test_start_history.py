@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import cdpr
+from cdpr.motion.simulation import _MOVE_ARRIVALS
 from cdpr.motion import backdriving, holding, hypotheses, sag
 from references import quasi_static_end_percent
 
@@ -19,8 +20,8 @@ HISTORIES = ("lifting", "lowering")
 
 @pytest.fixture(scope="module")
 def study():
-    """The transmission study of chapter 4 under each start history of cdpr.motion.MOVE_ARRIVALS."""
-    return {a: backdriving.transmission_study(ROBOT, arrival=a) for a in cdpr.motion.MOVE_ARRIVALS}
+    """The transmission study of chapter 4 under each start history that cdpr.simulate_move names."""
+    return {a: backdriving.transmission_study(ROBOT, arrival=a) for a in _MOVE_ARRIVALS}
 
 
 def _p_run(r, arrival, gear=SPUR, load=-10.0):
@@ -73,7 +74,7 @@ def test_continuing_and_reversing_name_each_drums_edge():
 def test_horizontal_ends_match_the_quasi_static_sag_under_each_history(study, arrival):
     """One drum lifts, one lowers; each stops on its regime's edge from its start edge (hand fsolve model; the
     gears with λ >= 0, the self-locking one's drum pushed down stops short of its balance)."""
-    moves = backdriving.reversed_moves(ROBOT)
+    moves = backdriving._reversed_moves(ROBOT)
     for case in study[arrival][:3]:
         lam = case.transmission.backdrive_factor
         hand = quasi_static_end_percent(moves["horizontal"], lam, arrival)
@@ -94,7 +95,7 @@ def test_the_horizontal_move_errs_more_through_every_lossy_gear(study, arrival):
     """Chapter 4: from either single-edge history one horizontal drum starts on the wrong edge, so every lossy gear
     makes the horizontal move worse than the lossless one — in the simulation and in the hand model."""
     lossless, *lossy = study[arrival]
-    h = backdriving.reversed_moves(ROBOT)["horizontal"]
+    h = backdriving._reversed_moves(ROBOT)["horizontal"]
     for c in lossy:
         assert c.errors["horizontal"].worst > lossless.errors["horizontal"].worst
         assert quasi_static_end_percent(h, c.transmission.backdrive_factor, arrival) > quasi_static_end_percent(h)
@@ -104,7 +105,7 @@ def test_the_history_sets_the_sign_of_the_spur_gears_effect_lowering(study):
     """Chapter 4: the vertical move down through the spur gear errs more than through the lossless gear after
     arriving lifting and less after arriving lowering; the hand model gives the same signs, and its value
     lowering (the drum starts and ends on the back-driving edge)."""
-    v = backdriving.reversed_moves(ROBOT)["vertical back"]
+    v = backdriving._reversed_moves(ROBOT)["vertical back"]
     lossless = study["lifting"][0].errors["vertical back"].end
     lam = study["lifting"][1].transmission.backdrive_factor
     down = {a: study[a][1].errors["vertical back"].end for a in HISTORIES}
@@ -117,7 +118,7 @@ def test_the_history_sets_the_sign_of_the_spur_gears_effect_lowering(study):
 def test_the_history_sets_the_sign_lifting_too(study):
     """Chapter 4: up, arrived lifting, the lossy gears keep the loop's overshoot past the static balance (below the
     lossless gear's end, which is the hand model's); arrived lowering they err more (the hand model agrees)."""
-    v = backdriving.reversed_moves(ROBOT)["vertical"]
+    v = backdriving._reversed_moves(ROBOT)["vertical"]
     lossless = study["lifting"][0].errors["vertical"].end
     assert lossless == pytest.approx(quasi_static_end_percent(v), abs=1.0)
     for lift, low in zip(study["lifting"][1:], study["lowering"][1:], strict=True):

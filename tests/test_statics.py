@@ -10,6 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import cdpr
+from cdpr.model.statics import _wrench_tensions
 from references import robots, robots_and_poses
 
 SETTINGS = settings(max_examples=150, deadline=None)
@@ -50,11 +51,11 @@ def test_a_point_is_in_the_positive_tension_workspace_exactly_when_both_tensions
 @given(robots(), st.floats(0.1, 20.0), st.floats(0.0, 2.0), st.floats(2.5, 20.0))
 def test_workspace_mask_is_both_tensions_within_the_limits(robot, mass, k_lo, k_hi):
     t_min, t_max = k_lo * mass * cdpr.model.GRAVITY, k_hi * mass * cdpr.model.GRAVITY
-    ws = cdpr.feasible_workspace(robot, mass, t_min, t_max, n=(23, 17))
+    ws = cdpr.feasible_workspace(robot, mass, t_min, t_max, n=(23, 17), area_limits=([t_min], [t_max]))
     expected = (ws.t_left > t_min) & (ws.t_right > t_min) & (ws.t_left <= t_max) & (ws.t_right <= t_max)
     np.testing.assert_array_equal(ws.mask, expected)
     assert ws.area == pytest.approx(expected.sum() * ws.cell_area)
-    assert ws.areas(t_min, t_max) == pytest.approx(ws.area)
+    assert ws.areas[0, 0] == pytest.approx(ws.area)
 
 
 def test_tensions_match_a_linear_solve_of_eq_5_6():
@@ -89,16 +90,18 @@ def test_raising_t_min_or_lowering_t_max_shrinks_the_workspace():
     assert highs == sorted(highs, reverse=True) and highs[0] > highs[-1]
 
 
-def test_areas_broadcasts_and_agrees_with_limited():
-    ws = cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=60)
-    t_min = np.array([0.0, 0.5, 1.0])[:, None]
-    t_max = np.array([12.0, 20.0, np.inf])[None, :]
-    areas = ws.areas(t_min, t_max)
-    assert areas.shape == (3, 3)
-    for i in range(3):
-        for j in range(3):
-            cap = None if np.isinf(t_max[0, j]) else t_max[0, j]
-            assert areas[i, j] == pytest.approx(ws.limited(t_min[i, 0], cap).area)
+def test_areas_cover_every_pair_and_agree_with_limited():
+    t_min, t_max = np.array([0.0, 0.5, 1.0, 15.0]), np.array([0.5, 12.0, 20.0, np.inf])
+    ws = cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=60, area_limits=(t_min, t_max))
+    assert ws.areas.shape == (4, 4)
+    for i in range(4):
+        for j in range(4):
+            if t_max[j] <= t_min[i]:
+                assert np.isnan(ws.areas[i, j])
+                continue
+            cap = None if np.isinf(t_max[j]) else t_max[j]
+            assert ws.areas[i, j] == pytest.approx(ws.limited(t_min[i], cap).area)
+            assert ws.limited(t_min[i], cap).areas is ws.areas
 
 
 def test_the_pulley_line_is_never_feasible():
@@ -181,23 +184,21 @@ def test_feasible_workspace_rejects_a_float_grid_size():
         cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=2.5)
 
 
-def test_areas_rejects_a_negative_t_min():
-    ws = cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=10)
-    with pytest.raises(ValueError, match=r"t_min must be finite numbers >= 0 \(N\)"):
-        ws.areas([-1.0, 0.0])
+def test_area_limits_reject_a_negative_t_min():
+    with pytest.raises(ValueError, match=r"area_limits\[0\] \(minimum tensions\) must be finite numbers >= 0"):
+        cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=10, area_limits=([-1.0, 0.0], [np.inf]))
 
 
-def test_areas_rejects_a_t_max_not_above_t_min():
-    ws = cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=10)
-    with pytest.raises(ValueError, match=r"t_max must be > t_min"):
-        ws.areas(2.0, [3.0, 1.0])
+def test_area_limits_must_ascend():
+    with pytest.raises(ValueError, match=r"area_limits\[1\] must be a 1-D ascending array"):
+        cdpr.feasible_workspace(cdpr.table1_robot(), 1.0, n=10, area_limits=([2.0], [3.0, 1.0]))
 
 
 @pytest.mark.parametrize("fx,fy", [(0.0, 9.81), (1.5, 9.81), (-2.0, 12.0), (0.3, 4.0)])
 def test_wrench_tensions_balance_any_force(fx, fy):
     robot = cdpr.table1_robot()
     x, y = np.meshgrid(np.linspace(0.2, 1.0, 7), np.linspace(0.05, 0.3, 5))
-    tl, tr = cdpr.model.wrench_tensions(robot, x, y, fx, fy)
+    tl, tr = _wrench_tensions(robot, x, y, fx, fy)
     a, b, d = cdpr.model.cable_geometry(robot, x, y)
     l1, l3 = np.hypot(a, d), np.hypot(b, d)
     np.testing.assert_allclose(tl * (-a / l1) + tr * (b / l3), fx, atol=1e-9)

@@ -7,18 +7,19 @@ import numpy as np
 import pytest
 
 import cdpr
+from cdpr.motion.studies import _stretch_from_start
 
 
 @pytest.mark.parametrize("name", ["horizontal", "diagonal", "vertical"])
 def test_deviation_grows_with_the_gap(robot, moves, name):
-    sweep = cdpr.motion.gap_sweep(robot, [0.0, 0.05, 0.1, 0.15, 0.2], {name: moves[name]}, load=False)
+    sweep = cdpr.motion.gap_study(robot, [0.0, 0.05, 0.1, 0.15, 0.2], {name: moves[name]}, load=False)
     dev = sweep.of(name)
     assert np.all(np.diff(dev) > 0), dev
     assert dev[-1] > 3 * dev[0]
 
 
 def test_horizontal_errs_more_than_vertical_with_a_gap(robot):
-    sweep = cdpr.motion.gap_sweep(robot, [0.2], load=False)
+    sweep = cdpr.motion.gap_study(robot, [0.2], load=False)
     pct = dict(zip(sweep.names, sweep.max_deviation_percent[:, 0], strict=True))
     assert pct["horizontal"] > pct["vertical"]
 
@@ -37,13 +38,13 @@ def test_gap_sweep_straight_line_against_scipy():
 
     gaps = np.array([0.0, 0.1, 0.2, 0.3])
     dev = np.array([[0.001, 0.003, 0.0052, 0.0069], [0.0, 0.0, 0.0, 0.0]])
-    sweep = cdpr.motion.GapSweep(gaps, ("a", "b"), np.array([0.2, 0.2]), dev)
+    sweep = cdpr.motion.GapStudy(gaps, ("a", "b"), np.array([0.2, 0.2]), dev)
     ref = linregress(gaps, dev[0])
     np.testing.assert_allclose(sweep.slopes, [ref.slope, 0.0], atol=1e-12)
     resid = np.abs(dev[0] - (ref.intercept + ref.slope * gaps)).max()
     np.testing.assert_allclose(sweep.linear_residual, [resid, 0.0], atol=1e-12)
     with pytest.raises(ValueError, match="at least 2 gaps"):
-        _ = cdpr.motion.GapSweep(gaps[:1], ("a",), np.array([0.2]), dev[:1, :1]).slopes
+        _ = cdpr.motion.GapStudy(gaps[:1], ("a",), np.array([0.2]), dev[:1, :1]).slopes
 
 
 def test_stretch_share_percentages(robot, moves):
@@ -54,15 +55,17 @@ def test_stretch_share_percentages(robot, moves):
     assert s.share_percent == pytest.approx(100 * s.stretch / (s.stretch + s.drive))
 
 
-def test_stretched_path_on_the_centreline_moves_only_vertically(robot):
+def test_stretch_on_the_centreline_moves_only_vertically(robot):
     """On the centreline x = W/2 the two sides pull alike, so the stretch moves the effector only vertically, and
     (encoders zeroed at the first point) not at all there; without a mass the path stays as it is."""
     x = robot.frame_width / 2
     path = np.array([[x, x], [0.15, 0.05]])
-    np.testing.assert_allclose(cdpr.motion.stretched_path(robot, path, mass=0.0), path, atol=1e-15)
-    moved = cdpr.motion.stretched_path(robot, path, mass=100.0) - path
+    line = cdpr.model.CableParams()
+    np.testing.assert_allclose(_stretch_from_start(robot, path, 0.0, line), 0.0, atol=1e-15)
+    moved = _stretch_from_start(robot, path, 100.0, line)
     np.testing.assert_allclose(moved[:, 0], 0.0, atol=1e-15)
     assert abs(moved[1, 0]) < 1e-12 and abs(moved[1, 1]) > 1e-4
     s = cdpr.motion.stretch_share(robot, cdpr.simulate_move(robot, (x, 0.15), (x, 0.05), load=False))
     assert s.combined == pytest.approx(
         float(cdpr.motion.path_distance(*s.stretched, (x, 0.15), (x, 0.05)).max()))
+    np.testing.assert_array_equal(s.stretched_deviation, cdpr.motion.path_distance(*s.stretched, (x, 0.15), (x, 0.05)))

@@ -42,23 +42,23 @@ def test_symbolic_jacobian_broadcasts_like_the_numeric_one():
 
 def test_time_derivative_and_matrix_jacobian_agree_identically():
     """The derivation through d/dt of eq. 2 against sympy's Matrix.jacobian of eq. 1 typed here, over r."""
-    diff = S.inverse_jacobian_by_differentiation() - JACOBIAN
+    diff = S._inverse_jacobian_by_differentiation() - JACOBIAN
     assert diff.applyfunc(sp.simplify) == sp.zeros(2, 2)
 
 
 def test_eq8_as_printed_differs_in_every_term_and_the_named_substitutions_fix_it():
-    rows = S.eq8_comparison()
-    assert [c.term for c in rows] == ["J^{-1}_{11}", "J^{-1}_{12}", "J^{-1}_{21}", "J^{-1}_{22}"]
-    assert not any(c.printed_equal for c in rows)
-    assert all(c.corrected_equal for c in rows)
-    assert [c.corrections for c in rows] == [{w: w / 2}, {h: h / 2}, {w: w / 2, L2: L3}, {h: h / 2, L2: L3}]
+    study = S.equation_study("eq. 8")
+    assert study.terms == ("J^{-1}_{11}", "J^{-1}_{12}", "J^{-1}_{21}", "J^{-1}_{22}")
+    assert not any(study.printed_equal)
+    assert all(study.corrected_equal)
+    assert study.corrections == ({w: w / 2}, {h: h / 2}, {w: w / 2, L2: L3}, {h: h / 2, L2: L3})
 
 
 def test_eq8_second_row_needs_both_substitutions():
     """The L2 → L3 fix alone, or the w, h fix alone, leaves the second row wrong; both together fix it.
 
     Printed eq. 8 and the Jacobian of eq. 1 are typed in this file (PRINTED_EQ8, JACOBIAN)."""
-    assert S.paper_eq8() == PRINTED_EQ8  # the package's transcription is the paper's print
+    assert S._paper_eq8() == PRINTED_EQ8  # the package's transcription is the paper's print
     l1, l3 = LENGTHS
     pose = {X: 0.37, Y: 0.11, W: 1.3, H: 0.45, w: 0.12, h: 0.04, r: 0.05}
     for j, half in ((0, {w: w / 2}), (1, {h: h / 2})):
@@ -72,10 +72,10 @@ def test_eq8_second_row_needs_both_substitutions():
 
 
 def test_eq4_as_printed_is_wrong_and_w_over_2_fixes_angles_and_tensions():
-    rows = S.eq4_comparison()
-    assert [c.term for c in rows][-2:] == ["Tt_i", "Tt_d"]
-    assert not any(c.printed_equal for c in rows)
-    assert all(c.corrected_equal for c in rows)
+    study = S.equation_study("eq. 4")
+    assert study.terms[-2:] == ("Tt_i", "Tt_d")
+    assert not any(study.printed_equal)
+    assert all(study.corrected_equal)
 
 
 def test_symbolic_tensions_match_the_package():
@@ -106,9 +106,9 @@ def test_latex_outputs_are_strings_naming_the_steps():
 
 
 def test_comparison_markdown_is_a_four_column_table_with_one_row_per_term():
-    rows = S.eq8_comparison()
-    table = S.comparison_markdown(rows).splitlines()
-    assert len(table) == 2 + len(rows) and all(line.count("|") == 5 for line in table)
+    study = S.equation_study("eq. 8")
+    table = study.markdown().splitlines()
+    assert len(table) == 2 + len(study.terms) and all(line.count("|") == 5 for line in table)
     assert "L_{2} \\to L_{3}" in table[-1] and "equal after" in table[-1]
 
 

@@ -8,6 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import cdpr
+from cdpr.model.trajectory import _path_parameter
 
 
 @settings(max_examples=30, deadline=None)
@@ -16,7 +17,8 @@ def test_boundary_conditions_and_peaks(q0, dq, T):
     pos, vel, acc = cdpr.quintic(q0, q0 + dq, T, np.array([0.0, T]))
     assert pos[0] == pytest.approx(q0) and pos[1] == pytest.approx(q0 + dq)
     assert np.all(vel == 0) and np.all(acc == 0)
-    v, a = cdpr.model.quintic_peaks(dq, T)
+    profile = cdpr.quintic_profile(dq, T)
+    v, a = profile.peak_velocity, profile.peak_acceleration
     assert v == pytest.approx(1.875 * abs(dq) / T)
     assert a == pytest.approx(10 * np.sqrt(3) / 3 * abs(dq) / T**2)
     t = np.linspace(0, T, 2001)
@@ -39,7 +41,7 @@ def test_bad_duration():
 @pytest.mark.parametrize("law", cdpr.model.TIME_LAWS)
 def test_path_parameter_goes_from_rest_at_0_to_1_and_holds(law):
     t = np.linspace(-0.5, 2.5, 301)
-    s, ds, dds = cdpr.model.path_parameter(2.0, t, law)
+    s, ds, dds = _path_parameter(2.0, t, law)
     assert s[0] == 0.0 and s[-1] == 1.0 and np.all(np.diff(s) >= 0)
     assert ds[0] == ds[-1] == 0.0 and dds[-1] == 0.0
     inside = (t > 0.1) & (t < 1.9)
@@ -48,7 +50,7 @@ def test_path_parameter_goes_from_rest_at_0_to_1_and_holds(law):
 
 def test_path_parameter_rejects_an_unknown_law():
     with pytest.raises(ValueError, match="time_law must be one of 'constant', 'quintic'"):
-        cdpr.model.path_parameter(1.0, 0.5, "linear")
+        _path_parameter(1.0, 0.5, "linear")
 
 
 def test_quintic_profile_samples_the_move_and_its_rates_integrate_to_it():

@@ -110,8 +110,8 @@ def test_real_array_checks_every_element():
 #: Records the package builds from its own computations (results, not inputs): their fields are not checked
 #: (some hold ``inf`` on purpose, e.g. a settling time "not settled").
 RECORDS = {
-    "Workspace", "StretchMap", "SizingResult", "MotorCheck", "MotorChecks", "DynamicSizing", "DynamicSweep", "Reading",
-    "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult", "TuningResult",
+    "WorkspaceResult", "StretchResult", "QuinticResult", "SizingResult", "MotorCheck", "MotorChecks",
+    "DynamicSizing", "DynamicSweep", "Reading", "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult", "TuningResult",
     "PatternSignal", "PatternStudy", "SyncResult", "LoopStudy", "UnitSystemStudy",
     "MethodStepsResult", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
     "ReflectedDynamics", "PrototypeHypothesis", "Parameter", "OutOfReach",
@@ -120,7 +120,7 @@ RECORDS = {
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate
 #: before computing); their callees' acceptance of numpy scalars is checked here.
 SLOW = {"tune_controller", "fastest_controller",
-        "method_study", "load_effects", "mechanism_study", "gap_for_deviation", "spread_for_gap"}
+        "method_study", "load_effects", "mechanism_study", "gap_for_deviation", "spread_for_gap", "sensitivity_study"}
 
 _CSV = "time_s,pwm_percent,encoder_counts\n" + "".join(f"{0.01 * k:.2f},{50 if k else 0},{2 * k}\n"
                                                         for k in range(12))
@@ -156,23 +156,17 @@ VALID = {
     "glue_table": lambda: {"numbers": {"x": 1.0}, "glue": lambda *args, **kwargs: None},
     "Robot": lambda: {"frame_width": 1.4, "frame_height": 1.0, "effector_width": 0.2, "effector_height": 0.2,
                       "pulley_radius": 0.05},
-    "min_dimension_factor": lambda: {"length": 0.9, "height": 0.3, "effector_width": 0.12, "effector_height": 0.04},
     "cable_tensions": lambda: {"robot": _robot(), "x": 0.7, "y": 0.5, "mass": 1.0},
     "drum_load_torques": lambda: {"robot": _robot(), "x": 0.7, "y": 0.5, "mass": 1.0},
     "is_feasible": lambda: {"robot": _robot(), "x": 0.7, "y": 0.5, "mass": 1.0, "t_max": 100.0},
     "feasible_workspace": lambda: {"robot": _robot(), "mass": 1.0, "t_max": 100.0, "n": 4},
-    "load_torques_at_lengths": lambda: {"robot": _robot(), "l_left": 0.7, "l_right": 0.7, "fx": 0.0, "fy": 9.81},
     "quintic": lambda: {"q0": 0.0, "qf": 1.0, "duration": 2.0, "t": [0.0, 1.0]},
-    "quintic_peaks": lambda: {"dq": 1.0, "duration": 2.0},
     "quintic_profile": lambda: {"dq": 1.0, "duration": 2.0, "n": 5},
-    "path_parameter": lambda: {"duration": 2.0, "t": [0.0, 1.0]},
     "straight_path": lambda: {"start": (0.5, 0.5), "end": (0.9, 0.5), "duration": 2.0, "t": [0.0, 1.0]},
-    "CableStiffness": lambda: {"youngs_modulus": 2.5e9, "diameter": 5e-4},
+    "CableParams": lambda: {"youngs_modulus": 2.5e9, "diameter": 5e-4},
     "stretch_error": lambda: {"robot": _robot(), "x": 0.7, "y": 0.5, "mass": 1.0, "extra_length": 0.5},
     "stretch_map": lambda: {"robot": _robot(), "mass": 1.0, "bounds": (0.5, 0.9, 0.3, 0.6), "n": 3,
                             "extra_length": 0.5},
-    "stretch_along_path": lambda: {"robot": _robot(), "x": [0.6, 0.7], "y": [0.5, 0.5], "mass": 1.0,
-                                   "extra_length": 0.5},
     "SizingInput": lambda: {"y_initial": 0.25},  # Table 1's 0.3 is the bound: np.float32(0.3) lies above it
     "MotorSpec": lambda: {"stall_torque": 1.42, "free_speed": 15.7},
     "move_profile": lambda: {"n": 5},
@@ -233,13 +227,9 @@ VALID = {
     "gap_for_deviation": lambda: {"percent": 5.0},
     "stretch_share": lambda: {"robot": cdpr.table1_robot(), "result": _move_result(), "mass": 1.0},
     "load_effects": lambda: {"mass": 1.0},
-    "drum_load_range": lambda: {"mass": 1.0},
     "pd_offsets": lambda: {"mass": 1.0},
     "payload_mass": lambda: {"mass": 1.0},
     "motor_checks": lambda: {"sizing": cdpr.size_actuators()},
-    "stretched_path": lambda: {"robot": cdpr.table1_robot(), "path": [[0.6, 0.64], [0.2, 0.2]], "mass": 1.0},
-    "placement_sensitivity": lambda: {"nx": 1, "ny": 1, "directions": ("right",)},
-    "thread_friction_needed": lambda: {"drum_radius": 0.02, "thread_radius": 0.01},
     "mechanism_study": lambda: {"n": 2},
     "Table": lambda: {"columns": ["a"], "rows": [[1.0]]},
     "compare": lambda: {"key": "motor.stall_torque", "ours": 1.4},
@@ -248,7 +238,6 @@ VALID = {
 #: A value outside the allowed range, where -1 is not one (None: every finite value is allowed).
 OUT_OF_RANGE = {
     ("drum_load_torques", "ax"): None, ("drum_load_torques", "ay"): None,
-    ("load_torques_at_lengths", "fx"): None, ("load_torques_at_lengths", "fy"): None,
     ("quintic_profile", "dq"): None,
     ("SizingInput", "x_initial"): 1.0, ("SizingInput", "x_final"): 1.0,  # beyond workspace_length = 0.9 m
     ("StepData", "validation_experiment"): None,

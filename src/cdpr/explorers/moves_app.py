@@ -3,7 +3,7 @@
 Start and end points, duration and time law (the fifth-order law of §3.3.5
 or constant speed, :data:`cdpr.model.TIME_LAWS`), the motors' time gap, payload and
 whether its weight loads the drums go to :func:`cdpr.simulate_move`; the cable
-stiffness to :func:`cdpr.model.stretch_along_path` and :func:`cdpr.motion.stretch_share`.
+stiffness to :func:`cdpr.motion.stretch_share`.
 Shown: the desired against the simulated path (with and without the
 cables' stretch), the deviation from the path over time, and each drum's
 commanded and actual angle.
@@ -50,7 +50,7 @@ class MoveView:
         Payload (kg).
     move : cdpr.motion.MoveResult
         The simulated move (rigid cables).
-    cable : cdpr.model.CableStiffness or None
+    cable : cdpr.model.CableParams or None
         None for rigid cables.
     stretched : ndarray, shape (2, n) or None
         The simulated path displaced by the cables' stretch (m).
@@ -62,17 +62,11 @@ class MoveView:
     robot: cdpr.Robot
     mass: float
     move: cdpr.motion.MoveResult
-    cable: cdpr.model.CableStiffness | None
+    cable: cdpr.model.CableParams | None
     stretched: np.ndarray | None
     share: cdpr.motion.StretchShare | None
     feasible: tuple[bool, ...]
 
-    @property
-    def stretched_deviation(self) -> np.ndarray | None:
-        """Per-sample distance of :attr:`stretched` from the desired path (m)."""
-        if self.stretched is None:
-            return None
-        return cdpr.motion.path_distance(self.stretched[0], self.stretched[1], self.move.start, self.move.end)
 
 
 class MovesApp(Explorer):
@@ -113,7 +107,7 @@ class MovesApp(Explorer):
         step = 0.001
         x_lo, x_hi, y_lo, y_hi = self.robot.centre_bounds
         x_lo, x_hi, y_hi = x_lo + step, x_hi - step, y_hi - step  # strictly inside: corners below the pulleys
-        line = cdpr.model.NYLON_LINE
+        line = cdpr.model.CableParams()
         groups = {
             "Move (effector centre)": {
                 "x_start": ("Start x (m)", x_lo, x_hi, step, move.start[0]),
@@ -155,11 +149,11 @@ class MovesApp(Explorer):
         """
         return float(self.controls[name].value)
 
-    def cable(self) -> cdpr.model.CableStiffness | None:
+    def cable(self) -> cdpr.model.CableParams | None:
         """The cable the controls describe; None for rigid cables."""
         if not self.elastic.value:
             return None
-        return cdpr.model.CableStiffness(self.value("youngs_modulus") * 1e9, self.value("diameter") * 1e-3)
+        return cdpr.model.CableParams(self.value("youngs_modulus") * 1e9, self.value("diameter") * 1e-3)
 
     def compute(self) -> MoveView:
         """Simulate the move and the cables' stretch (raises ValueError for invalid inputs)."""
@@ -184,9 +178,7 @@ class MovesApp(Explorer):
         limit = cdpr.DriveParams().u_limit
         if limit is None:
             return
-        lengths = cdpr.inverse_kinematics(self.robot, *start)
-        torques = cdpr.model.load_torques_at_lengths(self.robot, float(lengths[0]), float(lengths[1]), 0.0,
-                                               mass * cdpr.model.GRAVITY)
+        torques = cdpr.model.drum_load_torques(self.robot, *start, mass)
         # PWM % that holds each drum's load torque
         pwm = [abs(float(cdpr.identification.load_input(tq))) for tq in torques]
         for side, need in zip(("left", "right"), pwm, strict=True):
@@ -305,13 +297,12 @@ class MovesApp(Explorer):
         self._desired.set_data(*m_to_mm(m.desired))
         self._simulated.set_data(*m_to_mm(m.simulated))
         self._dev.set_data(m.t, m_to_mm(m.deviation))
-        deviation = result.stretched_deviation
-        if result.stretched is None or deviation is None:
+        if result.share is None:
             self._stretched.set_data([], [])
             self._dev_stretch.set_data([], [])
         else:
-            self._stretched.set_data(*m_to_mm(result.stretched))
-            self._dev_stretch.set_data(m.t, m_to_mm(deviation))
+            self._stretched.set_data(*m_to_mm(result.share.stretched))
+            self._dev_stretch.set_data(m.t, m_to_mm(result.share.stretched_deviation))
         for (ref, act), q_ref, q in zip(self._drums, m.q_reference, m.q_motor, strict=True):
             ref.set_data(m.t, cdpr.units.rad_to_deg(q_ref))
             act.set_data(m.t, cdpr.units.rad_to_deg(q))

@@ -61,7 +61,7 @@ class SizingComputation:
     Attributes
     ----------
     sizing : cdpr.sizing.SizingResult
-    workspace : cdpr.model.Workspace
+    workspace : cdpr.model.WorkspaceResult
         The tensions over the frame against the sizing's minimum tension (the figure's map).
     motor : cdpr.MotorSpec
     profile : cdpr.sizing.MoveProfile
@@ -71,7 +71,7 @@ class SizingComputation:
     """
 
     sizing: cdpr.sizing.SizingResult
-    workspace: cdpr.model.Workspace
+    workspace: cdpr.model.WorkspaceResult
     motor: cdpr.MotorSpec
     profile: cdpr.sizing.MoveProfile
     checks: cdpr.sizing.MotorChecks

@@ -42,7 +42,7 @@ class WorkspaceView:
     robot : cdpr.Robot
     mass : float
         Effector plus payload (kg).
-    workspace : cdpr.model.Workspace
+    workspace : cdpr.model.WorkspaceResult
         The feasible-workspace map.
     point : (float, float)
         The picked effector centre (m).
@@ -53,7 +53,7 @@ class WorkspaceView:
 
     robot: cdpr.Robot
     mass: float
-    workspace: cdpr.model.Workspace
+    workspace: cdpr.model.WorkspaceResult
     point: tuple[float, float]
     point_tensions: tuple[float, float]
     point_feasible: bool

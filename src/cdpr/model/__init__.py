@@ -5,8 +5,6 @@
 The robot (Fig. 1, Table 1)
 ---------------------------
 Robot                     A suspended planar CDPR with two motors and four cables.
-min_dimension_factor      Smallest dimension factor k (exclusive) for which Robot.from_workspace can place the…
-PLACEMENTS                Where a desired workspace of effector centres sits vertically in its frame…
 payload_mass              Effector plus payload (kg).
 
 Kinematics (eqs. 1–2, 4, 7–8)
@@ -24,46 +22,31 @@ Statics and workspace (eqs. 3, 5–6)
 -----------------------------------
 GRAVITY                   Standard gravity (m/s²).
 cable_tensions            Per-side cable tensions holding the effector still at (x, y) (eq. 4–6).
-wrench_tensions           Per-side tensions whose pull on the effector at (x, y) is the force (fx, fy).
 drum_load_torques         Torque each side's cables apply to their drum with the effector at (x, y) (N·m): ``T r``.
 is_feasible               Whether the effector can hang still at (x, y).
-Workspace                 A feasible-workspace map over a grid of effector centres.
+WorkspaceResult           A feasible-workspace map over a grid of effector centres, with its areas under other limits.
 feasible_workspace        The effector centres where both tensions lie in ``(t_min, t_max]`` (eq. 3).
-load_torques_at_lengths   drum_load_torques for one pose given by its cable lengths, on plain floats (N·m).
 
 Trajectories (§3.3.5)
 ---------------------
 TIME_LAWS                 The time laws of a straight move.
 quintic                   Rest-to-rest fifth-order polynomial from ``q0`` to ``qf``.
-quintic_peaks             Peak |velocity| and |acceleration| of quintic over a move ``dq``.
-QuinticProfile            A rest-to-rest quintic sampled over its move (quintic_profile).
+QuinticResult             A rest-to-rest quintic sampled over its move, with its peaks (quintic_profile).
 quintic_profile           quintic from 0 to ``dq`` sampled at ``n`` evenly spaced times over ``[0, duration]``.
-path_parameter            Fraction ``s`` of a straight move done at ``t``, with its rates, under a time law.
-straight_path             Position, velocity and acceleration along a straight move from ``start`` to ``end`` (the…
+straight_path             Position, velocity and acceleration along a straight move from ``start`` to ``end``.
 
 Cable stretch (§4, ours)
 ------------------------
-CableStiffness            Axial stiffness of one cable.
-NYLON_66_MODULUS_RANGE    Tensile modulus of nylon 6,6 (Pa), lowest and highest.
-NYLON_LINE                Nylon monofilament, E = 2.5 GPa (inside NYLON_66_MODULUS_RANGE), 0.5 mm (assumed).
+CableParams               One cable's line (by default the assumed 0.5 mm nylon line), for its axial stiffness.
 stretch_error             Static displacement of the effector caused by the cables' stretch.
-StretchMap                The stretch error over a grid of effector centres.
+StretchResult             The stretch error over a grid of effector centres (stretch_map).
 stretch_map               stretch_error on an ``n × n`` grid over ``bounds = (x_min, x_max, y_min, y_max)`` (m).
-stretch_along_path        Stretch displacement along a path, relative to its first point (m).
 """
 
 import importlib as _importlib
 import types as _types
 
-from .elasticity import (
-    NYLON_66_MODULUS_RANGE,
-    NYLON_LINE,
-    CableStiffness,
-    StretchMap,
-    stretch_along_path,
-    stretch_error,
-    stretch_map,
-)
+from .elasticity import CableParams, StretchResult, stretch_error, stretch_map
 from .kinematics import (
     cable_angles,
     cable_geometry,
@@ -74,34 +57,16 @@ from .kinematics import (
     joint_speeds,
     printed_inverse_jacobian,
 )
-from .robot import PLACEMENTS, Robot, min_dimension_factor, payload_mass
-from .statics import (
-    GRAVITY,
-    Workspace,
-    cable_tensions,
-    drum_load_torques,
-    feasible_workspace,
-    is_feasible,
-    load_torques_at_lengths,
-    wrench_tensions,
-)
-from .trajectory import (
-    TIME_LAWS,
-    QuinticProfile,
-    path_parameter,
-    quintic,
-    quintic_peaks,
-    quintic_profile,
-    straight_path,
-)
+from .robot import Robot, payload_mass
+from .statics import GRAVITY, WorkspaceResult, cable_tensions, drum_load_torques, feasible_workspace, is_feasible
+from .trajectory import TIME_LAWS, QuinticResult, quintic, quintic_profile, straight_path
 
 __all__ = [
-    "Robot", "min_dimension_factor", "PLACEMENTS", "payload_mass", "cable_geometry", "cable_angles",
-    "inverse_kinematics", "forward_kinematics", "joint_angles", "inverse_jacobian", "printed_inverse_jacobian",
-    "joint_speeds", "GRAVITY", "cable_tensions", "wrench_tensions", "drum_load_torques", "is_feasible", "Workspace",
-    "feasible_workspace", "load_torques_at_lengths", "TIME_LAWS", "quintic", "quintic_peaks", "QuinticProfile",
-    "quintic_profile", "path_parameter", "straight_path", "CableStiffness", "NYLON_66_MODULUS_RANGE", "NYLON_LINE",
-    "stretch_error", "StretchMap", "stretch_map", "stretch_along_path",
+    "Robot", "payload_mass", "cable_geometry", "cable_angles", "inverse_kinematics", "forward_kinematics",
+    "joint_angles", "inverse_jacobian", "printed_inverse_jacobian", "joint_speeds", "GRAVITY", "cable_tensions",
+    "drum_load_torques", "is_feasible", "WorkspaceResult", "feasible_workspace", "TIME_LAWS", "quintic",
+    "QuinticResult", "quintic_profile", "straight_path", "CableParams", "stretch_error", "StretchResult",
+    "stretch_map",
 ]
 
 

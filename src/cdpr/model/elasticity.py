@@ -8,7 +8,7 @@ put it.
 
 Stiffness used
 --------------
-``E = 2.5 GPa`` and a ``0.5 mm`` line, so ``EA ≈ 491 N`` (:data:`NYLON_LINE`).
+``E = 2.5 GPa`` and a ``0.5 mm`` line, so ``EA ≈ 491 N`` (``CableParams()``, the defaults).
 Nylon 6,6's tensile modulus is listed as 1.59–3.79 GPa in Callister &
 Rethwisch, *Materials Science and Engineering: An Introduction*, Appendix B,
 Table B.2; 2.5 GPa is inside that range and is typical of drawn nylon
@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -53,13 +54,13 @@ from .kinematics import forward_kinematics, inverse_jacobian, inverse_kinematics
 from .robot import Robot
 from .statics import GRAVITY, cable_tensions
 
-__all__ = ["CableStiffness", "NYLON_66_MODULUS_RANGE", "NYLON_LINE", "stretch_error", "StretchMap", "stretch_map",
-           "stretch_along_path"]
+__all__ = ["CableParams", "stretch_error", "StretchResult", "stretch_map"]
 
 
 @dataclass(frozen=True)
-class CableStiffness:
-    """Axial stiffness of one cable.
+class CableParams:
+    """One cable's line, for its axial stiffness; by default nylon monofilament, E = 2.5 GPa (inside
+    :attr:`NYLON_66_MODULUS_RANGE`), 0.5 mm (assumed).
 
     Attributes
     ----------
@@ -67,10 +68,15 @@ class CableStiffness:
         E (Pa), > 0.
     diameter : float
         Line diameter (m), > 0.
+    NYLON_66_MODULUS_RANGE : (float, float)
+        Tensile modulus of nylon 6,6 (Pa), lowest and highest: Callister & Rethwisch, *Materials Science and
+        Engineering: An Introduction*, Appendix B, Table B.2.
     """
 
-    youngs_modulus: float
-    diameter: float
+    NYLON_66_MODULUS_RANGE: ClassVar[tuple[float, float]] = (1.59e9, 3.79e9)
+
+    youngs_modulus: float = 2.5e9
+    diameter: float = 0.5e-3
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "youngs_modulus", positive("youngs_modulus", self.youngs_modulus, "Pa"))
@@ -87,12 +93,7 @@ class CableStiffness:
         return self.youngs_modulus * self.area
 
 
-#: Tensile modulus of nylon 6,6 (Pa), lowest and highest: Callister & Rethwisch, *Materials Science and
-#: Engineering: An Introduction*, Appendix B, Table B.2.
-NYLON_66_MODULUS_RANGE = (1.59e9, 3.79e9)
-
-#: Nylon monofilament, E = 2.5 GPa (inside :data:`NYLON_66_MODULUS_RANGE`), 0.5 mm (assumed).
-NYLON_LINE = CableStiffness(youngs_modulus=2.5e9, diameter=0.5e-3)
+_NYLON = CableParams()
 
 
 def _stretch(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, ea: float, extra: float,
@@ -103,7 +104,7 @@ def _stretch(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, ea: float, e
     return 0.5 * t_left * (l_left + extra) / ea, 0.5 * t_right * (l_right + extra) / ea
 
 
-def stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: CableStiffness = NYLON_LINE,
+def stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: CableParams = _NYLON,
                   extra_length: float | None = None, g: float = GRAVITY, method: str = "exact",
                   tol: float = 1e-10, max_iter: int = 200) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Static displacement of the effector caused by the cables' stretch.
@@ -116,8 +117,8 @@ def stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: 
         Commanded effector centre (m); broadcast.
     mass : float
         Effector plus payload (kg), ≥ 0.
-    cable : CableStiffness
-        The line (default :data:`NYLON_LINE`).
+    cable : CableParams
+        The line (default ``CableParams()``, the assumed nylon line).
     extra_length : float, optional
         Loaded cable between the top pulley and the drum (m), ≥ 0; default
         ``robot.frame_height`` (drums at floor level).
@@ -169,8 +170,8 @@ def stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: 
 
 
 @dataclass(frozen=True)
-class StretchMap:
-    """The stretch error over a grid of effector centres.
+class StretchResult:
+    """The stretch error over a grid of effector centres (:func:`stretch_map`).
 
     Attributes
     ----------
@@ -180,7 +181,7 @@ class StretchMap:
         Displacement (m).
     magnitude : ndarray, shape (ny, nx)
         ``hypot(dx, dy)`` (m).
-    cable : CableStiffness
+    cable : CableParams
     mass : float
         kg.
     method : str
@@ -192,14 +193,14 @@ class StretchMap:
     dx: np.ndarray
     dy: np.ndarray
     magnitude: np.ndarray
-    cable: CableStiffness
+    cable: CableParams
     mass: float
     method: str
 
 
 def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, float], n: int = 61,
-                cable: CableStiffness = NYLON_LINE, extra_length: float | None = None,
-                method: str = "exact") -> StretchMap:
+                cable: CableParams = _NYLON, extra_length: float | None = None,
+                method: str = "exact") -> StretchResult:
     """:func:`stretch_error` on an ``n × n`` grid over ``bounds = (x_min, x_max, y_min, y_max)`` (m).
 
     Use the desired workspace, e.g. ``robot.desired_workspace(0.9, 0.3)``;
@@ -220,7 +221,7 @@ def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, fl
 
     Returns
     -------
-    StretchMap
+    StretchResult
     """
     x_min, x_max, y_min, y_max = bounds
     w2, h2 = 0.5 * robot.effector_width, 0.5 * robot.effector_height
@@ -230,34 +231,4 @@ def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, fl
     n = integer("n", n, lo=2)
     x, y = np.meshgrid(np.linspace(x_min, x_max, n), np.linspace(y_min, y_max, n))
     dx, dy = stretch_error(robot, x, y, mass, cable, extra_length, method=method)
-    return StretchMap(x, y, dx, dy, np.hypot(dx, dy), cable, float(mass), method)
-
-
-def stretch_along_path(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: CableStiffness = NYLON_LINE,
-                       extra_length: float | None = None,
-                       method: str = "exact") -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Stretch displacement along a path, relative to its first point (m).
-
-    The encoders are zeroed with the effector at rest at the path's start, so
-    only the *change* of the sag along the path shows as an error:
-    ``δp(x_k, y_k) - δp(x_0, y_0)``.
-
-    Parameters
-    ----------
-    robot : Robot
-        The robot's geometry.
-    x, y : array_like, shape (n,)
-        Effector centres along the path (m), the first one where the encoders were zeroed.
-    mass : float
-        Effector plus payload (kg), ≥ 0.
-    cable, extra_length, method
-        As in :func:`stretch_error`.
-
-    Returns
-    -------
-    dx, dy : ndarray
-        Shape of ``x`` (1-D), metres.
-    """
-    dx, dy = stretch_error(robot, np.asarray(x, dtype=float), np.asarray(y, dtype=float), mass, cable,
-                           extra_length, method=method)
-    return dx - dx[0], dy - dy[0]
+    return StretchResult(x, y, dx, dy, np.hypot(dx, dy), cable, float(mass), method)

@@ -80,7 +80,7 @@ def cable_angles(robot: Robot, x: ArrayLike, y: ArrayLike) -> tuple[NDArray[np.f
     ``θ3 = atan2(d, b)`` (the right pair, towards (W, H)), with a, b, d the
     legs of :func:`cable_geometry`. Between and below the pulleys
     (a, b, d > 0) that is eq. 4 with its ``W/2`` read as ``w/2``:
-    ``θ1 = π - atan(d/a)``, ``θ3 = atan(d/b)`` (:func:`cdpr.model.symbolic.eq4_comparison`).
+    ``θ1 = π - atan(d/a)``, ``θ3 = atan(d/b)`` (:func:`cdpr.model.symbolic.equation_study`).
     The cables' unit vectors are ``(cos θ, sin θ)``, those of eq. 5.
 
     Parameters

@@ -10,6 +10,7 @@ metres. The equations on a robot (eqs. 1–2, 4, 7–8) are in
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
+from typing import ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -17,14 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 from .._validate import non_negative, one_of, positive, real
 from ..paper import PAPER
 
-__all__ = ["Robot", "min_dimension_factor", "PLACEMENTS", "payload_mass"]
-
-
-#: Where a desired workspace of effector centres sits vertically in its frame
-#: (:meth:`Robot.desired_workspace`): ``"inside"``, lowest centres at y = h/2
-#: (the effector's bottom edge on the floor y = 0); ``"floor-line"``, lowest
-#: centres at y = 0 (Table 1's Y read in the paper's Fig. 1 coordinates).
-PLACEMENTS = ("inside", "floor-line")
+__all__ = ["Robot", "payload_mass"]
 
 
 @dataclass(frozen=True)
@@ -44,6 +38,13 @@ class Robot:
     pulley_radius : float
         r, radius of the drum that winds each cable pair (m), > 0.
 
+    Attributes
+    ----------
+    PLACEMENTS : tuple of str
+        Where a desired workspace of effector centres sits vertically in its frame (:meth:`desired_workspace`):
+        ``"inside"``, lowest centres at y = h/2 (the effector's bottom edge on the floor y = 0); ``"floor-line"``,
+        lowest centres at y = 0 (Table 1's Y read in the paper's Fig. 1 coordinates).
+
     Raises
     ------
     TypeError
@@ -52,6 +53,8 @@ class Robot:
         If a dimension is not a finite positive number, or the effector does
         not fit inside the frame.
     """
+
+    PLACEMENTS: ClassVar[tuple[str, ...]] = ("inside", "floor-line")
 
     frame_width: float
     frame_height: float
@@ -111,7 +114,7 @@ class Robot:
         effector_width, effector_height : float
             The effector (m), > 0.
         dimension_factor : float
-            k > :func:`min_dimension_factor` (> 1), how much larger the frame
+            k > :meth:`min_dimension_factor` (> 1), how much larger the frame
             is than the desired workspace.
         pulley_radius : float
             Drum radius (m), > 0.
@@ -130,7 +133,7 @@ class Robot:
         dimension_factor = real("dimension_factor", dimension_factor, lo=1.0, lo_open=True)
         robot = cls(dimension_factor * length, dimension_factor * height, effector_width,
                     effector_height, pulley_radius)
-        k_min = min_dimension_factor(length, height, robot.effector_width, robot.effector_height)
+        k_min = cls.min_dimension_factor(length, height, robot.effector_width, robot.effector_height)
         if dimension_factor <= k_min:
             raise ValueError(
                 f"dimension_factor must be > {k_min:.6g} for this effector and workspace (the effector's "
@@ -188,9 +191,9 @@ class Robot:
             (``"floor-line"``: Table 1's Y read as the paper's Fig. 1
             ordinate, whose origin is the frame's bottom-left corner; y = 0 is
             an origin, not a wall, so the lowest effectors reach h/2 below it).
-            See :data:`PLACEMENTS`.
+            See :attr:`PLACEMENTS`.
         """
-        one_of("placement", placement, PLACEMENTS)
+        one_of("placement", placement, self.PLACEMENTS)
         x0 = 0.5 * (self.frame_width - length)
         y0 = 0.5 * self.effector_height if placement == "inside" else 0.0
         return x0, x0 + length, y0, y0 + height
@@ -226,30 +229,30 @@ class Robot:
         effector's width is taken out; appears in every closed form."""
         return self.frame_width - self.effector_width
 
+    @staticmethod
+    def min_dimension_factor(length: float, height: float, effector_width: float, effector_height: float) -> float:
+        """Smallest dimension factor k (exclusive) for which :meth:`from_workspace` can place
+        the desired workspace: its effector's corners strictly between and below the pulleys.
 
-def min_dimension_factor(length: float, height: float, effector_width: float, effector_height: float) -> float:
-    """Smallest dimension factor k (exclusive) for which :meth:`Robot.from_workspace` can place
-    the desired workspace: its effector's corners strictly between and below the pulleys.
+        With the workspace centred horizontally and its bottom at y = h/2, the corners stay
+        inside when ``k > 1 + w/length`` (sides: x - w/2 > 0) and ``k > 1 + h/height``
+        (top: y + h/2 < H at y = h/2 + height).
 
-    With the workspace centred horizontally and its bottom at y = h/2, the corners stay
-    inside when ``k > 1 + w/length`` (sides: x - w/2 > 0) and ``k > 1 + h/height``
-    (top: y + h/2 < H at y = h/2 + height).
+        Parameters
+        ----------
+        length, height : float
+            Desired workspace (m), > 0.
+        effector_width, effector_height : float
+            The effector (m).
 
-    Parameters
-    ----------
-    length, height : float
-        Desired workspace (m), > 0.
-    effector_width, effector_height : float
-        The effector (m).
-
-    Returns
-    -------
-    float
-    """
-    length, height = positive("length", length, "m"), positive("height", height, "m")
-    effector_width = positive("effector_width", effector_width, "m")
-    effector_height = positive("effector_height", effector_height, "m")
-    return max(1.0 + effector_width / length, 1.0 + effector_height / height)
+        Returns
+        -------
+        float
+        """
+        length, height = positive("length", length, "m"), positive("height", height, "m")
+        effector_width = positive("effector_width", effector_width, "m")
+        effector_height = positive("effector_height", effector_height, "m")
+        return max(1.0 + effector_width / length, 1.0 + effector_height / height)
 
 
 def payload_mass(mass: float | None = None) -> float:

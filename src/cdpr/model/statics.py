@@ -7,7 +7,7 @@ Tensions are per side, as in eq. 6: ``t_left`` is the sum over cables 1 and
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from typing import TypeVar, cast
 
 import numpy as np
@@ -17,16 +17,7 @@ from .._validate import integer, non_negative, positive, real, real_array
 from .kinematics import cable_geometry
 from .robot import Robot
 
-__all__ = [
-    "GRAVITY",
-    "cable_tensions",
-    "wrench_tensions",
-    "drum_load_torques",
-    "is_feasible",
-    "Workspace",
-    "feasible_workspace",
-    "load_torques_at_lengths",
-]
+__all__ = ["GRAVITY", "cable_tensions", "drum_load_torques", "is_feasible", "WorkspaceResult", "feasible_workspace"]
 
 #: Standard gravity (m/s²).
 GRAVITY = 9.81
@@ -79,10 +70,10 @@ def cable_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
     >>> [float(v) for v in cdpr.cable_tensions(robot, 0.7, 0.1, 1.0, g=10.0)]
     [6.25, 6.25]
     """
-    return wrench_tensions(robot, x, y, 0.0, real_array("mass", mass, lo=0.0, unit="kg") * positive("g", g, "m/s²"))
+    return _wrench_tensions(robot, x, y, 0.0, real_array("mass", mass, lo=0.0, unit="kg") * positive("g", g, "m/s²"))
 
 
-def wrench_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, fx: ArrayLike,
+def _wrench_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, fx: ArrayLike,
                     fy: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Per-side tensions whose pull on the effector at (x, y) is the force (fx, fy).
 
@@ -116,7 +107,8 @@ def wrench_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, fx: ArrayLike,
 
     >>> import cdpr
     >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
-    >>> [float(v) for v in cdpr.model.wrench_tensions(robot, 0.7, 0.1, 6.0, 0.0)]
+    >>> from cdpr.model.statics import _wrench_tensions
+    >>> [float(v) for v in _wrench_tensions(robot, 0.7, 0.1, 6.0, 0.0)]
     [-5.0, 5.0]
     """
     a, b, d = cable_geometry(robot, x, y)
@@ -128,7 +120,7 @@ def wrench_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, fx: ArrayLike,
 
 def _side_tensions(s: float, a: _Real, b: _Real, d: _Real, l_left: _Real, l_right: _Real, fx: _Real | float,
                    fy: _Real | float) -> tuple[_Real, _Real]:
-    """The closed form of :func:`wrench_tensions` from the cable legs and lengths (floats or arrays)."""
+    """The closed form of :func:`_wrench_tensions` from the cable legs and lengths (floats or arrays)."""
     fyd = fy / d
     return l_left * (b * fyd - fx) / s, l_right * (a * fyd + fx) / s
 
@@ -140,7 +132,7 @@ def drum_load_torques(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
     The one load model of the package: chapter 3.1's dynamic sizing
     (:func:`cdpr.sizing.move_profile`) and chapter 4's moves (:func:`cdpr.simulate_move`)
     both take the drums' load from here. The tensions are those of
-    :func:`wrench_tensions` for the force ``m (a + g ŷ)`` — the statics of
+    :func:`_wrench_tensions` for the force ``m (a + g ŷ)`` — the statics of
     eq. 4–6 when the acceleration ``(ax, ay)`` is zero, plus the effector's
     inertia ``m a`` otherwise — and each acts on its drum at the pulley
     radius ``r``. A positive torque pulls cable off the drum (the direction
@@ -175,13 +167,13 @@ def drum_load_torques(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
     [0.3125, 0.3125]
     """
     m, g = real_array("mass", mass, lo=0.0, unit="kg"), positive("g", g, "m/s²")
-    t_left, t_right = wrench_tensions(robot, x, y, m * real_array("ax", ax, unit="m/s²"),
+    t_left, t_right = _wrench_tensions(robot, x, y, m * real_array("ax", ax, unit="m/s²"),
                                       m * (real_array("ay", ay, unit="m/s²") + g))
     r = robot.pulley_radius
     return t_left * r, t_right * r
 
 
-def load_torques_at_lengths(robot: Robot, l_left: float, l_right: float, fx: float,
+def _load_torques_at_lengths(robot: Robot, l_left: float, l_right: float, fx: float,
                             fy: float) -> tuple[float, float]:
     """:func:`drum_load_torques` for one pose given by its cable lengths, on plain floats (N·m).
 
@@ -189,7 +181,7 @@ def load_torques_at_lengths(robot: Robot, l_left: float, l_right: float, fx: flo
     triangle of :func:`cdpr.forward_kinematics` (legs ``a = (l_left² -
     l_right² + s²)/(2 s)``, ``d = √(l_left² - a²)``, ``b = s - a``), the
     force ``(fx, fy)`` (N) is what the cables exert on the effector
-    (``m (a + g ŷ)``) and the tensions those of :func:`wrench_tensions`.
+    (``m (a + g ŷ)``) and the tensions those of :func:`_wrench_tensions`.
 
     Parameters
     ----------
@@ -275,8 +267,8 @@ def is_feasible(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike, t_min
 
 
 @dataclass(frozen=True)
-class Workspace:
-    """A feasible-workspace map over a grid of effector centres.
+class WorkspaceResult:
+    """A feasible-workspace map over a grid of effector centres (:func:`cdpr.feasible_workspace`).
 
     Attributes
     ----------
@@ -291,6 +283,12 @@ class Workspace:
         Feasible area (m²): cell area times the number of feasible cells.
     t_min, t_max : float
         The limits used (N); ``t_max`` is ``inf`` when not given.
+    area_t_min, area_t_max : ndarray, shape (k,), (l,)
+        The limits of :attr:`areas` (N): its rows' minimum and its columns' maximum tensions (``inf``: no limit);
+        empty unless ``feasible_workspace`` was given ``area_limits``.
+    areas : ndarray, shape (k, l)
+        Feasible area (m²) under every pair of those limits, ``t_min = area_t_min[i] < T <= t_max =
+        area_t_max[j]``; NaN where ``t_max <= t_min``.
     """
 
     x: np.ndarray
@@ -301,6 +299,9 @@ class Workspace:
     area: float
     t_min: float
     t_max: float
+    area_t_min: np.ndarray = field(default_factory=lambda: np.empty(0))
+    area_t_max: np.ndarray = field(default_factory=lambda: np.empty(0))
+    areas: np.ndarray = field(default_factory=lambda: np.empty((0, 0)))
 
     @property
     def cell_area(self) -> float:
@@ -323,8 +324,8 @@ class Workspace:
         i = np.unravel_index(int(np.argmin(peaks)), peaks.shape)
         return float(peaks[i]), (float(self.x[i]), float(self.y[i]))
 
-    def limited(self, t_min: float = 0.0, t_max: float | None = None) -> Workspace:
-        """The same grid and tensions with other tension limits (N).
+    def limited(self, t_min: float = 0.0, t_max: float | None = None) -> WorkspaceResult:
+        """The same grid, tensions and :attr:`areas` with other tension limits (N).
 
         Parameters
         ----------
@@ -335,44 +336,26 @@ class Workspace:
         """
         lo, hi = _limits(t_min, t_max)
         mask = _mask(self.t_left, self.t_right, lo, hi)
-        return Workspace(self.x, self.y, mask, self.t_left, self.t_right,
-                         float(mask.sum()) * self.cell_area, lo, hi)
+        return replace(self, mask=mask, area=float(mask.sum()) * self.cell_area, t_min=lo, t_max=hi)
 
-    def areas(self, t_min: ArrayLike, t_max: ArrayLike | None = None) -> NDArray[np.float64]:
-        """Feasible area (m²) for every pair of limits, broadcast over arrays.
 
-        Parameters
-        ----------
-        t_min : array_like
-            Minimum tensions (N), ≥ 0.
-        t_max : array_like, optional
-            Maximum tensions (N), > t_min; ``inf`` or None for no limit.
+def _areas(t_left: NDArray[np.float64], t_right: NDArray[np.float64], cell_area: float, t_min: NDArray[np.float64],
+           t_max: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Feasible area (m²) for every pair ``(t_min[i], t_max[j])`` (N, each sorted ascending), shape (k, l).
 
-        Returns
-        -------
-        ndarray
-            Shape of ``t_min`` and ``t_max`` broadcast together.
-        """
-        t_min = real_array("t_min", t_min, lo=0.0, unit="N")
-        t_max = np.asarray(np.inf if t_max is None else t_max, dtype=float)
-        if not np.all(t_max > t_min):
-            raise ValueError("t_max must be > t_min (N) for every pair of limits")
-        lo = np.minimum(self.t_left, self.t_right).ravel()
-        hi = np.maximum(self.t_left, self.t_right).ravel()
-        keep = np.isfinite(hi) & (lo > 0)
-        lo, hi = lo[keep], hi[keep]
-        # Count points with lo > t_min and hi <= t_max: sort by lo, then for
-        # each distinct t_min count the his of the points above it.
-        order = np.argsort(lo)
-        lo, hi = lo[order], hi[order]
-        t_min_b, t_max_b = np.broadcast_arrays(t_min, t_max)
-        out = np.empty(t_min_b.shape)
-        for tm in np.unique(t_min_b):
-            start = np.searchsorted(lo, tm, side="right")
-            his = np.sort(hi[start:])
-            sel = t_min_b == tm
-            out[sel] = np.searchsorted(his, t_max_b[sel], side="right")
-        return out * self.cell_area
+    Each cell with finite tensions counts where ``t_min[i] < min(T) and max(T) <= t_max[j]``: a cell whose smaller
+    tension exceeds the first ``i_c`` minimum limits and whose larger is within every maximum limit from ``j_c`` on
+    adds one to the block ``[:i_c, j_c:]``, so a 2-D histogram of ``(i_c, j_c)`` summed from the far row and the
+    first column gives every count at once.
+    """
+    lo, hi = np.minimum(t_left, t_right).ravel(), np.maximum(t_left, t_right).ravel()
+    keep = np.isfinite(hi) & (lo > 0)
+    rows = np.searchsorted(t_min, lo[keep], side="left")  # t_min[:rows] < lo
+    cols = np.searchsorted(t_max, hi[keep], side="left")  # hi <= t_max[cols:]
+    counts = np.zeros((t_min.size + 1, t_max.size + 1))
+    np.add.at(counts, (rows, cols), 1.0)
+    within = np.cumsum(np.cumsum(counts[::-1], axis=0)[::-1], axis=1)[1:, :-1]
+    return np.where(t_max[None, :] > t_min[:, None], within * cell_area, np.nan)
 
 
 def feasible_workspace(
@@ -382,7 +365,8 @@ def feasible_workspace(
     t_max: float | None = None,
     n: int | tuple[int, int] = 201,
     g: float = GRAVITY,
-) -> Workspace:
+    area_limits: tuple[ArrayLike, ArrayLike] | None = None,
+) -> WorkspaceResult:
     """The effector centres where both tensions lie in ``(t_min, t_max]`` (eq. 3).
 
     The grid covers every centre that keeps the effector inside the frame,
@@ -406,10 +390,13 @@ def feasible_workspace(
         Grid cells per axis, ≥ 2.
     g : float
         Gravity (m/s²).
+    area_limits : (array_like, array_like), optional
+        Minimum and maximum tensions (N), each ascending (``inf`` in the second: no limit): the result's
+        :attr:`~WorkspaceResult.areas` then holds the feasible area under every pair of them, computed here once.
 
     Returns
     -------
-    Workspace
+    WorkspaceResult
     """
     real_array("mass", mass, lo=0.0, unit="kg")
     lo, hi = _limits(t_min, t_max)
@@ -421,4 +408,13 @@ def feasible_workspace(
     tl, tr = cable_tensions(robot, xs[np.newaxis, :], ys[:, np.newaxis], mass, g)
     mask = _mask(tl, tr, lo, hi)
     x, y = np.meshgrid(xs, ys, copy=False)
-    return Workspace(x, y, mask, tl, tr, float(mask.sum()) * dx * dy, lo, hi)
+    ws = WorkspaceResult(x, y, mask, tl, tr, float(mask.sum()) * dx * dy, lo, hi)
+    if area_limits is None:
+        return ws
+    mins = np.atleast_1d(real_array("area_limits[0] (minimum tensions)", area_limits[0], lo=0.0, unit="N"))
+    maxs = np.atleast_1d(np.asarray(area_limits[1], dtype=float))
+    real_array("area_limits[1] (maximum tensions)", maxs[~np.isposinf(maxs)], lo=0.0, lo_open=True, unit="N")
+    for name, limits in (("area_limits[0]", mins), ("area_limits[1]", maxs)):
+        if limits.ndim != 1 or np.any(np.diff(limits) < 0):
+            raise ValueError(f"{name} must be a 1-D ascending array of tensions (N), got {limits!r}")
+    return replace(ws, area_t_min=mins, area_t_max=maxs, areas=_areas(tl, tr, dx * dy, mins, maxs))

@@ -3,9 +3,9 @@
 The inverse kinematics (eq. 1–2) is written once, symbolically; the inverse
 Jacobian (eq. 7–8) follows by differentiating it in time, as the paper
 describes, and is lambdified to numpy (:func:`inverse_jacobian_symbolic`).
-:func:`eq8_comparison` and :func:`eq4_comparison` set the paper's eq. 8 and
-eq. 4 *as printed* beside the derivation, term by term, and find which
-symbol substitutions turn the printed terms into the derived ones.
+:func:`equation_study` sets the paper's eq. 8 or eq. 4 *as printed* beside the
+derivation, term by term (an :class:`EquationStudy`), and finds which symbol
+substitutions turn the printed terms into the derived ones.
 
 Symbols (all real; the dimensions positive): ``x, y`` effector centre (m),
 ``W, H`` frame, ``w, h`` effector, ``r`` drum radius (m), ``m`` mass (kg),
@@ -25,18 +25,10 @@ import numpy as np
 import sympy as sp
 from numpy.typing import ArrayLike, NDArray
 
+from .._validate import one_of
 from .robot import Robot
 
-__all__ = [
-    "TermComparison",
-    "inverse_jacobian_by_differentiation",
-    "inverse_jacobian_symbolic",
-    "paper_eq8",
-    "eq8_comparison",
-    "eq4_comparison",
-    "derivation_latex",
-    "comparison_markdown",
-]
+__all__ = ["inverse_jacobian_symbolic", "derivation_latex", "EquationStudy", "equation_study"]
 
 x, y, t = sp.symbols("x y t", real=True)
 W, H, w, h, r, m, g = sp.symbols("W H w h r m g", positive=True)
@@ -63,7 +55,7 @@ def _lengths_substituted(expr: sp.Expr) -> sp.Expr:
     return expr.subs({L1: l1, L2: l1, L3: l3})
 
 
-def inverse_jacobian_by_differentiation() -> sp.Matrix:
+def _inverse_jacobian_by_differentiation() -> sp.Matrix:
     """Eq. 7–8 derived as the paper says: eq. 1–2 differentiated in time.
 
     With x(t), y(t): q_i = (L_i(t) - L_i(0)) / r, so q̇_i = L̇_i / r, a linear
@@ -82,7 +74,7 @@ def inverse_jacobian_by_differentiation() -> sp.Matrix:
 
 @functools.cache
 def _jinv_numpy() -> Callable[..., Any]:
-    return sp.lambdify(_ARGS, inverse_jacobian_by_differentiation(), modules="numpy")
+    return sp.lambdify(_ARGS, _inverse_jacobian_by_differentiation(), modules="numpy")
 
 
 def inverse_jacobian_symbolic(robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
@@ -106,7 +98,7 @@ def inverse_jacobian_symbolic(robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArr
     return np.stack([np.stack([np.broadcast_to(e, x.shape) for e in row], axis=-1) for row in rows], axis=-2)
 
 
-def paper_eq8() -> sp.Matrix:
+def _paper_eq8() -> sp.Matrix:
     """The paper's eq. 8 exactly as printed, in x, y, W, H, w, h, r, L1, L2 (rad/m)."""
     return sp.Matrix([[(x - w) / (L1 * r), (y + h - H) / (L1 * r)],
                       [(x + w - W) / (L2 * r), (y + h - H) / (L2 * r)]])
@@ -126,46 +118,62 @@ def _tensions_expr(theta1: sp.Expr | None = None, theta3: sp.Expr | None = None)
     return tl, tr
 
 
+_Term = tuple[str, sp.Expr, sp.Expr, sp.Expr, dict, bool, bool, str]
+
+
 @dataclass(frozen=True)
-class TermComparison:
-    """One term of a paper's equation set beside its derivation.
+class EquationStudy:
+    """A paper's equation set beside its derivation, term by term (:func:`equation_study`): one entry per term in
+    each field.
 
     Attributes
     ----------
     equation : str
-        The paper's equation, e.g. ``"eq. 8"``.
-    term : str
-        LaTeX name of the term, e.g. ``"J^{-1}_{11}"``.
-    printed : sympy.Expr
-        The term as the paper prints it (sympy may reorder it, e.g.
-        ``W - (x + W/2)`` shows as ``W/2 - x``).
-    corrected : sympy.Expr
-        The printed term with ``corrections`` applied where the paper has
-        the typo.
-    derived : sympy.Expr
+        The paper's equation, ``"eq. 4"`` or ``"eq. 8"``.
+    terms : tuple of str
+        LaTeX name of each term, e.g. ``"J^{-1}_{11}"``.
+    printed : tuple of sympy.Expr
+        Each term as the paper prints it (sympy may reorder it, e.g. ``W - (x + W/2)`` shows as ``W/2 - x``).
+    corrected : tuple of sympy.Expr
+        The printed term with its ``corrections`` applied where the paper has the typo.
+    derived : tuple of sympy.Expr
         The term derived here.
-    corrections : dict
-        Substitutions that turn ``printed`` into ``corrected`` (e.g.
-        ``{w: w/2}``), for display.
-    printed_equal : bool
-        Whether the printed term equals the derived one (checked at a
-        generic numeric pose).
-    corrected_equal : bool
-        Whether ``printed.subs(corrections)`` equals the derived term
-        identically (sympy ``simplify`` of the difference is 0).
-    explanation : str
-        What the corrections mean, in words.
+    corrections : tuple of dict
+        Substitutions that turn ``printed`` into ``corrected`` (e.g. ``{w: w/2}``), for display.
+    printed_equal : tuple of bool
+        Whether the printed term equals the derived one (checked at a generic numeric pose).
+    corrected_equal : tuple of bool
+        Whether the corrected term equals the derived one identically (sympy ``simplify`` of the difference is 0).
+    explanations : tuple of str
+        What each term's corrections mean, in words.
     """
 
     equation: str
-    term: str
-    printed: sp.Expr
-    corrected: sp.Expr
-    derived: sp.Expr
-    corrections: dict
-    printed_equal: bool
-    corrected_equal: bool
-    explanation: str
+    terms: tuple[str, ...]
+    printed: tuple[sp.Expr, ...]
+    corrected: tuple[sp.Expr, ...]
+    derived: tuple[sp.Expr, ...]
+    corrections: tuple[dict, ...]
+    printed_equal: tuple[bool, ...]
+    corrected_equal: tuple[bool, ...]
+    explanations: tuple[str, ...]
+
+    def markdown(self) -> str:
+        """A narrow markdown table of the terms: term, as printed, derived, verdict.
+
+        The verdict says whether the printed term equals the derived one and, if not, which substitution makes it
+        equal. Formulas are inline math with the cable lengths written as L1, L3; those too long for a table
+        column are replaced by '(long expression)'.
+        """
+        lines = ["| Term | As printed | Derived | Verdict |", "|:--|:--|:--|:--|"]
+        for k, term in enumerate(self.terms):
+            fix = ", ".join(rf"${sp.latex(a)} \to {sp.latex(b)}$" for a, b in self.corrections[k].items())
+            verdict = ("equal as printed" if self.printed_equal[k] else
+                       f"differs; equal after {fix}" if self.corrected_equal[k] else
+                       "differs, and no substitution tried fixes it")
+            lines.append(f"| ${term}$ | {_short_latex(self.printed[k])} | {_short_latex(self.derived[k])} "
+                         f"| {verdict} |")
+        return "\n".join(lines)
 
 
 #: A generic pose and robot (no symmetry, effector below and between the
@@ -189,15 +197,15 @@ _EQ8_WHY = {
 }
 
 
-def eq8_comparison() -> list[TermComparison]:
+def _eq8_terms() -> list[_Term]:
     """The paper's eq. 8, term by term, against the derived J⁻¹ (rad/m).
 
     For each term, the smallest set among the substitutions w → w/2,
     h → h/2 and L2 → L3 that makes the printed term identical to the derived
     one is found by trying every subset, smallest first.
     """
-    derived = inverse_jacobian_by_differentiation()
-    printed = paper_eq8()
+    derived = _inverse_jacobian_by_differentiation()
+    printed = _paper_eq8()
     names = [["J^{-1}_{11}", "J^{-1}_{12}"], ["J^{-1}_{21}", "J^{-1}_{22}"]]
     candidates = {w: w / 2, h: h / 2, L2: L3}
     rows = []
@@ -214,12 +222,11 @@ def eq8_comparison() -> list[TermComparison]:
                     break
             printed_equal = _same(p, dv, _lengths_substituted)[0]
             why = "; ".join(_EQ8_WHY[s] for s in corr) or "as printed"
-            rows.append(TermComparison("eq. 8", names[i][j], p, fixed, _with_length_symbols(dv), corr,
-                                       printed_equal, exact, why))
+            rows.append((names[i][j], p, fixed, _with_length_symbols(dv), corr, printed_equal, exact, why))
     return rows
 
 
-def eq4_comparison() -> list[TermComparison]:
+def _eq4_terms() -> list[_Term]:
     """The paper's eq. 4 (cable angles) and the tensions it implies, against the derivation.
 
     Eq. 4 prints ``x - W/2`` and ``W - (x + W/2)`` in the arctangents'
@@ -249,8 +256,33 @@ def eq4_comparison() -> list[TermComparison]:
     for name, printed, fixed, dv in zip(names, terms(W / 2), terms(w / 2), derived, strict=True):
         printed_equal = _same(printed, dv, lambda e: e)[0]
         exact = sp.simplify(fixed.subs(to_legs) - dv.subs(to_legs)) == 0
-        rows.append(TermComparison("eq. 4", name, printed, fixed, dv, {W / 2: w / 2}, printed_equal, exact, why))
+        rows.append((name, printed, fixed, dv, {W / 2: w / 2}, printed_equal, exact, why))
     return rows
+
+
+def equation_study(equation: str) -> EquationStudy:
+    """The paper's eq. 4 (cable angles and the tensions they imply) or eq. 8 (J⁻¹) as printed, term by term,
+    against the derivation.
+
+    Eq. 8: for each term, the smallest set among the substitutions w → w/2, h → h/2 and L2 → L3 that makes the
+    printed term identical to the derived one, found by trying every subset, smallest first. Eq. 4 prints
+    ``x - W/2`` and ``W - (x + W/2)`` in the arctangents' denominators where the cable legs of eq. 1 are
+    ``x - w/2`` and ``W - (x + w/2)``: compared are cos θ and sin θ of each cable and the per-side tensions of
+    eq. 6 built on them, proved for an effector between and below the pulleys (x - w/2 > 0, W - x - w/2 > 0,
+    H - y - h/2 > 0), where eq. 4's ``atan`` is the geometric angle.
+
+    Parameters
+    ----------
+    equation : {"eq. 4", "eq. 8"}
+        The paper's equation.
+
+    Returns
+    -------
+    EquationStudy
+    """
+    one_of("equation", equation, ("eq. 4", "eq. 8"))
+    rows = _eq4_terms() if equation == "eq. 4" else _eq8_terms()
+    return EquationStudy(equation, *(tuple(column) for column in zip(*rows, strict=True)))
 
 
 def derivation_latex() -> list[tuple[str, str]]:
@@ -260,7 +292,7 @@ def derivation_latex() -> list[tuple[str, str]]:
     resulting J⁻¹ with L1 and L3 written as symbols, and eq. 8 as printed.
     """
     l1, l3 = _cable_lengths()
-    jinv = inverse_jacobian_by_differentiation().applyfunc(_with_length_symbols)
+    jinv = _inverse_jacobian_by_differentiation().applyfunc(_with_length_symbols)
     xd, yd = sp.symbols(r"\dot{x} \dot{y}")
     rates = []
     for i, length in ((0, L1), (1, L3)):
@@ -272,7 +304,7 @@ def derivation_latex() -> list[tuple[str, str]]:
         ("Eq. 2, motor angles", r"q_i(t) = \frac{L_i(x(t), y(t)) - L_i(x(0), y(0))}{r}"),
         ("Time derivative of eq. 2 (chain rule, by sympy)", _aligned(rates)),
         ("Inverse Jacobian, derived", rf"\mathbf{{J}}^{{-1}} = {sp.latex(jinv)}"),
-        ("Eq. 8 as printed", rf"\mathbf{{J}}^{{-1}}_\text{{paper}} = {sp.latex(paper_eq8())}"),
+        ("Eq. 8 as printed", rf"\mathbf{{J}}^{{-1}}_\text{{paper}} = {sp.latex(_paper_eq8())}"),
     ]
 
 
@@ -285,30 +317,3 @@ def _short_latex(expr: sp.Expr, max_ops: int = 30) -> str:
     """Inline LaTeX of ``expr`` with cable lengths as L1/L3 symbols, or '(long)' when too long to show."""
     expr = _with_length_symbols(expr)
     return f"${sp.latex(expr)}$" if sp.count_ops(expr) < max_ops else "(long expression)"
-
-
-def comparison_markdown(rows: list[TermComparison]) -> str:
-    """A narrow markdown table of term comparisons: term, as printed, derived, verdict.
-
-    The verdict says whether the printed term equals the derived one and,
-    if not, which substitution makes it equal. Formulas are inline math with
-    the cable lengths written as L1, L3; those too long for a table column
-    are replaced by '(long expression)'.
-
-    Parameters
-    ----------
-    rows : list of TermComparison
-        From :func:`eq8_comparison` or :func:`eq4_comparison`.
-    """
-    def verdict(c: TermComparison) -> str:
-        fix = ", ".join(rf"${sp.latex(k)} \to {sp.latex(v)}$" for k, v in c.corrections.items())
-        if c.printed_equal:
-            return "equal as printed"
-        if not c.corrected_equal:
-            return "differs, and no substitution tried fixes it"
-        return f"differs; equal after {fix}"
-
-    lines = ["| Term | As printed | Derived | Verdict |", "|:--|:--|:--|:--|"]
-    lines += [f"| ${c.term}$ | {_short_latex(c.printed)} | {_short_latex(c.derived)} | {verdict(c)} |"
-              for c in rows]
-    return "\n".join(lines)

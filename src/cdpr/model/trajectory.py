@@ -10,8 +10,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._validate import integer, one_of, positive, real
 
-__all__ = ["TIME_LAWS", "quintic", "quintic_peaks", "QuinticProfile", "quintic_profile", "path_parameter",
-           "straight_path"]
+__all__ = ["TIME_LAWS", "quintic", "QuinticResult", "quintic_profile", "straight_path"]
 
 #: The time laws of a straight move: constant speed (the paper's "20 cm/s") or fifth order (§3.3.5).
 TIME_LAWS = ("constant", "quintic")
@@ -59,42 +58,9 @@ def quintic(q0: ArrayLike, qf: ArrayLike, duration: float,
     return pos, vel, acc
 
 
-def quintic_peaks(dq: ArrayLike, duration: float) -> tuple[float, float]:
-    """Peak |velocity| and |acceleration| of :func:`quintic` over a move ``dq``.
-
-    Found from the polynomial's own extrema: velocity at s = 1/2,
-    acceleration at s = 1/2 ± √3/6.
-
-    Parameters
-    ----------
-    dq : array_like
-        The move, q_f - q_0 (any unit).
-    duration : float
-        T (s), > 0.
-
-    Returns
-    -------
-    v_peak, a_peak : float
-        In unit/s and unit/s².
-
-    Examples
-    --------
-    For Δq = 1 over T = 2 s: 15/8 · 1/2 = 0.9375 unit/s and 10√3/3 · 1/4 = 1.4434 unit/s²:
-
-    >>> import cdpr
-    >>> [round(v, 4) for v in cdpr.model.quintic_peaks(1.0, 2.0)]
-    [0.9375, 1.4434]
-    """
-    duration = positive("duration", duration, "s")
-    s_acc = 0.5 - math.sqrt(3) / 6
-    _, v, _ = quintic(0.0, dq, duration, 0.5 * duration)
-    _, _, a = quintic(0.0, dq, duration, s_acc * duration)
-    return float(abs(v)), float(abs(a))
-
-
 @dataclass(frozen=True)
-class QuinticProfile:
-    """A rest-to-rest quintic sampled over its move (:func:`quintic_profile`).
+class QuinticResult:
+    """A rest-to-rest quintic sampled over its move, with its peaks (:func:`quintic_profile`).
 
     Attributes
     ----------
@@ -102,16 +68,21 @@ class QuinticProfile:
         Times (s).
     position, velocity, acceleration : ndarray
         q (unit of the move), q̇ (unit/s), q̈ (unit/s²) at ``t``.
+    peak_velocity, peak_acceleration : float
+        Peak |q̇| (unit/s) and |q̈| (unit/s²) over the move, from the polynomial's own extrema (velocity at
+        s = 1/2, acceleration at s = 1/2 ± √3/6), not from the samples.
     """
 
     t: np.ndarray
     position: np.ndarray
     velocity: np.ndarray
     acceleration: np.ndarray
+    peak_velocity: float
+    peak_acceleration: float
 
 
-def quintic_profile(dq: float, duration: float, n: int = 201) -> QuinticProfile:
-    """:func:`quintic` from 0 to ``dq`` sampled at ``n`` evenly spaced times over ``[0, duration]``.
+def quintic_profile(dq: float, duration: float, n: int = 201) -> QuinticResult:
+    """:func:`quintic` from 0 to ``dq`` sampled at ``n`` evenly spaced times over ``[0, duration]``, with its peaks.
 
     Parameters
     ----------
@@ -121,13 +92,24 @@ def quintic_profile(dq: float, duration: float, n: int = 201) -> QuinticProfile:
         T (s), > 0.
     n : int
         Number of samples, ≥ 2.
+
+    Examples
+    --------
+    For Δq = 1 over T = 2 s the peaks are 15/8 · 1/2 = 0.9375 unit/s and 10√3/3 · 1/4 = 1.4434 unit/s²:
+
+    >>> import cdpr
+    >>> profile = cdpr.quintic_profile(1.0, 2.0)
+    >>> round(profile.peak_velocity, 4), round(profile.peak_acceleration, 4)
+    (0.9375, 1.4434)
     """
     dq, duration, n = real("dq", dq), positive("duration", duration, "s"), integer("n", n, lo=2)
     t = np.linspace(0.0, duration, n)
-    return QuinticProfile(t, *quintic(0.0, dq, duration, t))
+    _, v, _ = quintic(0.0, dq, duration, 0.5 * duration)
+    _, _, a = quintic(0.0, dq, duration, (0.5 - math.sqrt(3) / 6) * duration)
+    return QuinticResult(t, *quintic(0.0, dq, duration, t), float(abs(v)), float(abs(a)))
 
 
-def path_parameter(duration: float, t: ArrayLike,
+def _path_parameter(duration: float, t: ArrayLike,
                    time_law: str = "quintic") -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """Fraction ``s`` of a straight move done at ``t``, with its rates, under a time law.
 
@@ -160,7 +142,7 @@ def straight_path(start: ArrayLike, end: ArrayLike, duration: float, t: ArrayLik
     """Position, velocity and acceleration along a straight move from ``start`` to ``end`` (the package's one
     straight-move sampler: :func:`cdpr.table1_move`, the sizing and its move profile use it).
 
-    ``p(t) = start + (end - start) s(t)`` with ``s`` the :func:`path_parameter` of ``time_law``.
+    ``p(t) = start + (end - start) s(t)`` with ``s`` the fraction of the move done under ``time_law``.
 
     Parameters
     ----------
@@ -171,7 +153,7 @@ def straight_path(start: ArrayLike, end: ArrayLike, duration: float, t: ArrayLik
     t : array_like
         Times (s); outside [0, T] the move rests at an end.
     time_law : {"constant", "quintic"}
-        See :func:`path_parameter`.
+        ``"constant"``: ``s = t/T``; ``"quintic"``: :func:`quintic` from 0 to 1.
 
     Returns
     -------
@@ -191,7 +173,7 @@ def straight_path(start: ArrayLike, end: ArrayLike, duration: float, t: ArrayLik
     p0, p1 = (np.asarray(p, dtype=float) for p in (start, end))
     if p0.shape != (2,) or p1.shape != (2,):
         raise ValueError(f"start and end must be points (x, y) in m, got {start!r} and {end!r}")
-    s, ds, dds = path_parameter(duration, t, time_law)
+    s, ds, dds = _path_parameter(duration, t, time_law)
     shape = (2,) + (1,) * np.ndim(s)
     dp = (p1 - p0).reshape(shape)
     return p0.reshape(shape) + dp * s, dp * ds, dp * dds

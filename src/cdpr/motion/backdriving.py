@@ -1,9 +1,8 @@
 """Back-driving: the paper's moves lifting and lowering the payload through gears that back-drive well, poorly or
 not at all (:class:`cdpr.control.Transmission`, ch. 4–5).
 
-- :func:`reversed_moves`: the three moves and the same run backwards;
-- :func:`transmission_gears`: the gears studied;
-- :func:`transmission_study`: every move loaded through each gear, from one start history of the drums.
+:func:`transmission_study` runs the three moves and the same run backwards, loaded, through each of four gears,
+from one start history of the drums.
 """
 
 from __future__ import annotations
@@ -16,16 +15,12 @@ from ..model.robot import Robot
 from ..sizing.inputs import table1_robot
 from .budget import MoveCase, MoveError
 from .moves import Move, paper_moves
-from .simulation import MOVE_ARRIVALS, simulate_move
+from .simulation import _MOVE_ARRIVALS, simulate_move
 
-__all__ = [
-    "reversed_moves",
-    "transmission_gears",
-    "transmission_study",
-]
+__all__ = ["transmission_study"]
 
 
-def reversed_moves(robot: Robot | None = None) -> dict[str, Move]:
+def _reversed_moves(robot: Robot | None = None) -> dict[str, Move]:
     """The paper's three moves (lifting or level) and the same three run backwards (lowering or level).
 
     Parameters
@@ -43,7 +38,7 @@ def reversed_moves(robot: Robot | None = None) -> dict[str, Move]:
     return {**moves, **{f"{n} back": Move(f"{n} back", m.end, m.start) for n, m in moves.items()}}
 
 
-def transmission_gears() -> dict[str, Transmission]:
+def _transmission_gears() -> dict[str, Transmission]:
     """The gears of :func:`transmission_study`, by name.
 
     η_d is chapter 3.3.1's efficiency ``k_t / k_e`` of the datasheet motor
@@ -60,28 +55,31 @@ def transmission_gears() -> dict[str, Transmission]:
 
 def transmission_study(robot: Robot | None = None, transmissions: dict[str, Transmission] | None = None,
                        arrival: str = "lifting") -> list[MoveCase]:
-    """Every move of :func:`reversed_moves` loaded through each gear (Table 4's PD, degree reading).
+    """The paper's three moves (lifting or level) and the same three run backwards (lowering or level, named
+    ``"<move> back"``), each loaded through each gear (Table 4's PD, degree reading).
 
     Each gear's case is a :class:`cdpr.motion.budget.MoveCase` named by the gear, with its ``transmission`` and
     ``arrival``.
 
     A lossy gear holds the start anywhere in its band, so the result depends on the drums' last motion before
-    each move (``arrival``, :data:`cdpr.motion.MOVE_ARRIVALS`); the lossless gear's does not.
+    each move (``arrival``, as :func:`cdpr.simulate_move` names it); the lossless gear's does not.
 
     Parameters
     ----------
     robot : Robot, optional
         Defaults to :func:`cdpr.table1_robot`.
     transmissions : dict, optional
-        Name → :class:`cdpr.control.Transmission`; default :func:`transmission_gears`.
+        Name → :class:`cdpr.control.Transmission`; default four gears: lossless, a spur gear as efficient both
+        ways as chapter 3.3.1's η_d = k_t / k_e, at the self-locking limit (η_b = 0), and self-locking
+        (η_b = -0.5).
     arrival : str
         The start history of every move: "lifting" (default: both drums arrived against the load, at the
         gear's driving edge), "lowering", "continuing" or "reversing" (:func:`cdpr.simulate_move`).
     """
     robot = robot or table1_robot()
-    transmissions = transmission_gears() if transmissions is None else transmissions
-    one_of("arrival", arrival, MOVE_ARRIVALS)
-    moves = reversed_moves(robot)
+    transmissions = _transmission_gears() if transmissions is None else transmissions
+    one_of("arrival", arrival, _MOVE_ARRIVALS)
+    moves = _reversed_moves(robot)
     return [MoveCase(name, {n: MoveError.of(simulate_move(robot, m.start, m.end, arrival=arrival,
                                                           drive=DriveParams(transmission=gear)))
                             for n, m in moves.items()}, arrival=arrival, transmission=gear)

@@ -31,10 +31,9 @@ from ..control.drive import DriveParams
 from ..control.pid import paper_controllers
 from ..control.transmission import Transmission
 from ..identification.motor_model import model_inertia
-from ..model.elasticity import NYLON_LINE
 from ..model.robot import Robot, payload_mass
 from ..model.statics import GRAVITY, drum_load_torques
-from ..model.trajectory import quintic_peaks, straight_path
+from ..model.trajectory import quintic_profile, straight_path
 from ..paper import PAPER
 from ..sizing.inputs import table1_robot
 from ..units import m_to_mm
@@ -47,7 +46,6 @@ __all__ = [
     "move_errors",
     "Effect",
     "load_effects",
-    "drum_load_range",
     "MoveCase",
     "error_budget",
 ]
@@ -104,28 +102,9 @@ def _path(move: Move, n: int = 201) -> NDArray[np.float64]:
     return straight_path(move.start, move.end, 1.0, np.linspace(0.0, 1.0, n))[0]
 
 
-def drum_load_range(robot: Robot | None = None, mass: float | None = None) -> dict[str, tuple[float, float]]:
-    """Smallest and largest static drum load (tension × radius, both drums) along each of :func:`cdpr.paper_moves`'
-    desired paths (N·m).
-
-    Parameters
-    ----------
-    robot : Robot, optional
-        Defaults to :func:`cdpr.table1_robot`.
-    mass : float, optional
-        Effector plus payload (kg), ≥ 0; defaults to Table 1's payload.
-
-    Returns
-    -------
-    dict
-        Move name → ``(smallest, largest)`` (N·m).
-    """
-    robot = robot or table1_robot()
-    return _load_range(robot, payload_mass(mass))
-
-
 def _load_range(robot: Robot, mass: float) -> dict[str, tuple[float, float]]:
-    """Smallest and largest static drum load along each move's desired path (N·m)."""
+    """Smallest and largest static drum load (tension × radius, both drums) along each of the paper's moves'
+    desired paths (N·m): move name → ``(smallest, largest)``."""
     out = {}
     for name, m in paper_moves(robot).items():
         x, y = _path(m)
@@ -201,7 +180,7 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
     load = _load_range(robot, mass)
     j = model_inertia()
     r = robot.pulley_radius
-    accel = {n: quintic_peaks(m.length, MOVE_DURATION)[1] for n, m in moves.items()}
+    accel = {n: quintic_profile(m.length, MOVE_DURATION).peak_acceleration for n, m in moves.items()}
     free = {n: simulate_move(robot, m.start, m.end, load=False) for n, m in moves.items()}
     exact = move_errors(robot, load=False, drive=DriveParams(encoder_ppr=None))
     fine = move_errors(robot, load=False, drive=DriveParams.linear(0.001), controller=paper_controllers(0.001)["PD"])
@@ -222,7 +201,7 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
                                          {n: 100 * mass * r * r / j for n in moves}, "yes: through the load's m a",
                                          "no"),
         "cable_stretch": Effect("cable stretch (assumed nylon line)", "change of sag across the path, mm",
-                                {n: round(m_to_mm(stretch_share(robot, res, mass, NYLON_LINE).stretch), 9)
+                                {n: round(m_to_mm(stretch_share(robot, res, mass).stretch), 9)
                                  for n, res in free.items()},
                                 "separately (cdpr.motion.stretch_share), rigid cables in the drives",
                                 "§4 (elongation)"),
@@ -255,7 +234,7 @@ class MoveCase:
     controller : str
         The Table 4 controller ("PD", "PI" or "PID") of a sag case; "" otherwise.
     arrival : str
-        The drums' start history of a gear's case (:data:`cdpr.motion.MOVE_ARRIVALS`); "" otherwise.
+        The drums' start history of a gear's case (those of :func:`cdpr.simulate_move`); "" otherwise.
     transmission : cdpr.control.Transmission or None
         The gear of a gear's case; None otherwise.
     """
@@ -282,7 +261,7 @@ def _stretched(robot: Robot, result: MoveResult | None, move: Move) -> MoveError
     """Errors of ``result``'s simulated path (the desired path if None) displaced by the line's stretch."""
     if result is None:
         result = simulate_move(robot, move.start, move.end, ideal=True, settle=0.0)
-    share = stretch_share(robot, result, cable=NYLON_LINE)
+    share = stretch_share(robot, result)
     return MoveError(share.combined_percent,
                      float(percent_of_length(math.dist(share.stretched[:, -1], move.end), move.length)))
 

@@ -2,7 +2,7 @@
 
 :func:`mechanism_study` scans what each mechanism would need to keep the paper's moves within its 3 % under the
 load (Table 4's PD, degree reading): load-independent friction at the drum (a dead band), the threaded drum on
-its fixed threaded shaft (:func:`thread_friction_needed`), an integrator added to the PD.
+its fixed threaded shaft (its friction coefficient ``sin β · r / r_t``), an integrator added to the PD.
 
 The paper names backlash between the threaded shaft and the drum (§5) and
 gear backlash (§3.3.3), not friction; the frictions here are ours.
@@ -26,11 +26,7 @@ from ..sizing.inputs import table1_robot
 from ..units import PAPER_DT
 from .budget import _load_range, move_errors
 
-__all__ = [
-    "thread_friction_needed",
-    "Mechanisms",
-    "mechanism_study",
-]
+__all__ = ["Mechanisms", "mechanism_study"]
 
 
 def _percent() -> float:
@@ -43,7 +39,7 @@ def _worst(robot: Robot, **kwargs: Any) -> float:
     return max(e.worst for e in move_errors(robot, **kwargs).values())
 
 
-def thread_friction_needed(drum_radius: float, thread_radius: float,
+def _thread_friction_needed(drum_radius: float, thread_radius: float,
                            flank_half_angle: float = math.radians(30)) -> float:
     """Friction coefficient that makes a drum self-holding on a fixed threaded shaft: ``sin β · r / r_t``.
 
@@ -70,7 +66,7 @@ def thread_friction_needed(drum_radius: float, thread_radius: float,
     --------
     A thread as large as the drum in a plain bore needs μ = 1; with 30° flanks the wedge halves it, sin 30° = 0.5:
 
-    >>> from cdpr.motion.holding import thread_friction_needed
+    >>> from cdpr.motion.holding import _thread_friction_needed as thread_friction_needed
     >>> nominal = thread_friction_needed(0.02, 0.02)
     >>> plain = thread_friction_needed(0.02, 0.02, math.pi / 2)
     >>> round(plain, 12), round(nominal, 3)
@@ -162,5 +158,5 @@ def mechanism_study(robot: Robot | None = None, n: int = 9) -> Mechanisms:
     shaft_radius = 0.5 * PAPER.value("motor.shaft_diameter")
     table4 = paper_gains()
     return Mechanisms(peak, PAPER.value("motor.stall_torque"), friction, np.array(f_worst), gains,
-                      np.array(i_worst), thread_friction_needed(robot.pulley_radius, robot.pulley_radius),
-                      thread_friction_needed(robot.pulley_radius, shaft_radius), (table4["PI"].I, table4["PID"].I))
+                      np.array(i_worst), _thread_friction_needed(robot.pulley_radius, robot.pulley_radius),
+                      _thread_friction_needed(robot.pulley_radius, shaft_radius), (table4["PI"].I, table4["PID"].I))

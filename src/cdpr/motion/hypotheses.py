@@ -25,7 +25,7 @@ from ..sizing.inputs import table1_robot
 from ..units import PAPER_DT
 from .budget import move_errors
 from .holding import Mechanisms, _percent, _worst, mechanism_study
-from .simulation import MOVE_ARRIVALS
+from .simulation import _MOVE_ARRIVALS
 
 __all__ = [
     "PrototypeHypothesis",
@@ -80,7 +80,7 @@ def paper_hypotheses(robot: Robot | None = None, mechanisms: Mechanisms | None =
     the payload (or, equivalently, a motor that many times stronger: the load enters as ``m / τ_stall``),
     scanned from Table 1's down to a thousandth; Table 4's P (D and N kept), from 1 to 1000 times; a gear's
     back-driving factor λ, chapter 3.3.1's η_d, 0 and -1 (self-locking), each under the start history
-    (:data:`cdpr.motion.MOVE_ARRIVALS`) most favourable to it; an integrator added to the PD
+    (those of :func:`cdpr.simulate_move`) most favourable to it; an integrator added to the PD
     (:func:`cdpr.motion.holding.mechanism_study`'s scan); and what the paper's 3 % measures (the path deviation alone).
 
     Parameters
@@ -101,7 +101,7 @@ def paper_hypotheses(robot: Robot | None = None, mechanisms: Mechanisms | None =
     motor = MotorParams.from_datasheet()
     eta = motor.torque_constant / motor.back_emf_constant
     lam_needed, lam_best = _threshold(lambda lam: min(_worst(robot, arrival=a, drive=DriveParams(
-        transmission=Transmission(eta, lam / eta))) for a in MOVE_ARRIVALS), np.array([eta, 0.0, -1.0]))
+        transmission=Transmission(eta, lam / eta))) for a in _MOVE_ARRIVALS), np.array([eta, 0.0, -1.0]))
     deviation = max(e.deviation for e in move_errors(robot).values())
     i_best = float(mechanisms.integral_worst.min())
     h = PrototypeHypothesis

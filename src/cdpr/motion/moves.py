@@ -9,7 +9,7 @@ x = W/2 (:func:`paper_moves`): the horizontal move at the workspace's mid
 height from x = W/2 - 0.1 m to W/2 + 0.1 m, the diagonal one up and to the
 right through the centre, the vertical one upwards through it. Each takes
 :data:`MOVE_DURATION` = 2 s (peak speed 0.19 m/s, close to the paper's
-20 cm/s design speed, §3.1) and is followed by :data:`SETTLE_TIME`.
+20 cm/s design speed, §3.1) and is followed by 3 s of settling (:attr:`cdpr.motion.MoveResult.settle`).
 
 Deviation
 ---------
@@ -37,21 +37,12 @@ from ..paper import PAPER
 from ..sizing.inputs import table1_robot
 from ..units import m_to_mm
 
-__all__ = [
-    "MOVE_DURATION",
-    "SETTLE_TIME",
-    "Move",
-    "workspace_centre",
-    "paper_moves",
-    "describe_move",
-    "path_distance",
-    "percent_of_length",
-]
+__all__ = ["MOVE_DURATION", "Move", "workspace_centre", "paper_moves", "path_distance", "percent_of_length"]
 
 #: Duration of each of the paper's moves (s): our choice, the paper gives none.
 MOVE_DURATION = 2.0
-#: Time simulated after the move ends (s), for the motors to settle.
-SETTLE_TIME = 3.0
+#: Time simulated after the move ends (s), for the motors to settle: :func:`cdpr.simulate_move`'s default.
+_SETTLE_TIME = 3.0
 
 
 @dataclass(frozen=True)
@@ -74,6 +65,13 @@ class Move:
     def length(self) -> float:
         """Distance from start to end (m)."""
         return math.dist(self.start, self.end)
+
+    @property
+    def title(self) -> str:
+        """Its name and its x and y travel in mm, e.g. "Diagonal move of 100 mm + 100 mm"."""
+        travel = [f"{round(m_to_mm(abs(e - s)))} mm" for s, e in zip(self.start, self.end, strict=True)
+                  if round(m_to_mm(abs(e - s)))]
+        return f"{self.name.capitalize()} move of {' + '.join(travel) or '0 mm'}"
 
 
 def workspace_centre(robot: Robot) -> tuple[float, float]:
@@ -128,19 +126,6 @@ def paper_moves(robot: Robot | None = None, mass: float | None = None,
                              f"{t_min:.4g} N < f·m·g = {f * mass * GRAVITY:.4g} N")
         moves[name] = move
     return moves
-
-
-def describe_move(move: Move) -> str:
-    """A title for ``move``: its name and its x and y travel in mm, e.g. "Diagonal move of 100 mm + 100 mm".
-
-    Parameters
-    ----------
-    move : Move
-        The move (or anything with ``name``, ``start`` and ``end``).
-    """
-    travel = [f"{round(m_to_mm(abs(e - s)))} mm" for s, e in zip(move.start, move.end, strict=True)
-              if round(m_to_mm(abs(e - s)))]
-    return f"{move.name.capitalize()} move of {' + '.join(travel) or '0 mm'}"
 
 
 def path_distance(x: ArrayLike, y: ArrayLike, start: ArrayLike, end: ArrayLike) -> NDArray[np.float64]:

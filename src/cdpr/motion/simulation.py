@@ -26,14 +26,14 @@ acceleration for the ``m a`` term (3 % of the weight on a 2 s move), and
 held over the sample like the input. The two drives are coupled through
 that pose, which is known at the start of each sample (the load is
 causal), so :func:`simulate_move` steps them together (the loads by
-:func:`cdpr.model.statics.load_torques_at_lengths`, the same tensions on plain
+:func:`cdpr.model.statics._load_torques_at_lengths`, the same tensions on plain
 floats). ``load=False`` drops the load and gives
 exactly the load-free drives.
 
 Through a lossy gear the rest at the start depends on each drum's last motion
 before the move (:data:`cdpr.control.ARRIVALS`, the *Start history* of
 :mod:`cdpr.control.drive`); ``arrival`` names it for both drums
-(:data:`MOVE_ARRIVALS`): "lifting" or "lowering" for both, "continuing" (each
+: "lifting" or "lowering" for both, "continuing" (each
 drum arrived turning the way it moves next, as after a longer move in the same
 direction), "reversing" (each arrived turning the other way, as after the move
 back), or a pair of "lifting"/"lowering", (left, right).
@@ -71,22 +71,17 @@ from ..control.pid import paper_controllers
 from ..identification.motor_model import Motor, load_input, paper_motor
 from ..model.kinematics import forward_kinematics, inverse_kinematics, joint_angles
 from ..model.robot import Robot, payload_mass
-from ..model.statics import GRAVITY, load_torques_at_lengths
+from ..model.statics import GRAVITY, _load_torques_at_lengths
 from ..model.trajectory import TIME_LAWS, straight_path
 from ..sizing.inputs import table1_robot
 from ..units import RAD_PER_REV
-from .moves import MOVE_DURATION, SETTLE_TIME, paper_moves, path_distance, percent_of_length
+from .moves import _SETTLE_TIME, MOVE_DURATION, paper_moves, path_distance, percent_of_length
 
-__all__ = [
-    "MoveResult",
-    "simulate_move",
-    "simulate_paper_moves",
-    "MOVE_ARRIVALS",
-]
+__all__ = ["MoveResult", "simulate_move", "simulate_paper_moves"]
 
 #: The start histories :func:`simulate_move` names (its ``arrival``; see the module's docstring): both drums
 #: "lifting" or "lowering" (:data:`cdpr.control.ARRIVALS`), or each as its move continues or reverses its last motion.
-MOVE_ARRIVALS = (*ARRIVALS, "continuing", "reversing")
+_MOVE_ARRIVALS = (*ARRIVALS, "continuing", "reversing")
 
 @dataclass(frozen=True)
 class MoveResult:
@@ -111,6 +106,8 @@ class MoveResult:
         The move (m).
     duration : float
         Of the move (s).
+    settle : float
+        Time simulated after the move (plus the gap) ended (s).
     gap : float
         Time gap of the right motor behind the left (s).
     drive : DriveParams or pair or None
@@ -132,6 +129,7 @@ class MoveResult:
     start: tuple[float, float]
     end: tuple[float, float]
     duration: float
+    settle: float
     gap: float
     drive: DriveParams | tuple[DriveParams, ...] | None = field(default=None, repr=False)
     load_torque: np.ndarray | None = field(default=None, repr=False)
@@ -236,13 +234,13 @@ def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.float
     """Both drives stepped together, each sample's drum loads taken at the true pose of that sample.
 
     Each drive starts holding its first reference against the load at ``start``, from the start history
-    ``arrival`` (:data:`MOVE_ARRIVALS`); returns the two :class:`cdpr.control.DriveResult` and the load torques (N·m,
+    ``arrival`` ("lifting", "lowering", "continuing" or "reversing"); returns the two :class:`cdpr.control.DriveResult` and the load torques (N·m,
     shape (2, n)).
     """
     per_torque = float(load_input(1.0, stall_torque))  # PWM % per N·m
     l0 = [float(v) for v in inverse_kinematics(robot, *start)]
     fx, fy = (mass * acc[0]).tolist(), (mass * (acc[1] + g)).tolist()
-    holds = [-per_torque * tq for tq in load_torques_at_lengths(robot, l0[0], l0[1], fx[0], fy[0])]
+    holds = [-per_torque * tq for tq in _load_torques_at_lengths(robot, l0[0], l0[1], fx[0], fy[0])]
     edges = _arrivals(arrival, refs, holds)
     gens = [p.steps(ref.tolist(), h, a) for p, ref, h, a in zip(preps, refs, holds, edges, strict=True)]
     gl, gr = gens
@@ -250,7 +248,7 @@ def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.float
     y0_left, y0_right = y_left, y_right
     k_left, k_right = (robot.pulley_radius / u for u in per_rad)  # m of cable per plant unit
     for fxk, fyk in zip(fx, fy, strict=True):
-        tl, tr = load_torques_at_lengths(robot, l0[0] + k_left * (y_left - y0_left),
+        tl, tr = _load_torques_at_lengths(robot, l0[0] + k_left * (y_left - y0_left),
                                          l0[1] + k_right * (y_right - y0_right), fxk, fyk)
         y_left, y_right = gl.send(-per_torque * tl), gr.send(-per_torque * tr)
     runs = []
@@ -264,17 +262,17 @@ def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.float
 
 def _arrivals(arrival: str | tuple[str, str], refs: Sequence[NDArray[np.float64]],
               holds: Sequence[float]) -> tuple[str, str]:
-    """Each drum's start edge ("lifting" or "lowering") from ``arrival`` (:data:`MOVE_ARRIVALS` or a pair).
+    """Each drum's start edge ("lifting" or "lowering") from ``arrival`` ("lifting", "lowering", "continuing" or "reversing" or a pair).
 
     A drum lifts when its reference moves against its load (the load input opposes positive motion).
     """
     if not isinstance(arrival, str):
         pair = tuple(arrival)
         if len(pair) != 2:
-            raise ValueError(f"arrival must be one of {MOVE_ARRIVALS} or a (left, right) pair of {ARRIVALS}, "
+            raise ValueError(f"arrival must be one of {_MOVE_ARRIVALS} or a (left, right) pair of {ARRIVALS}, "
                              f"got {arrival!r}")
         return one_of("arrival", pair[0], ARRIVALS), one_of("arrival", pair[1], ARRIVALS)  # type: ignore[return-value]
-    one_of("arrival", arrival, MOVE_ARRIVALS)
+    one_of("arrival", arrival, _MOVE_ARRIVALS)
     if arrival in ARRIVALS:
         return arrival, arrival
     lifts = [(float(r[-1]) - float(r[0])) * h >= 0 for r, h in zip(refs, holds, strict=True)]
@@ -284,7 +282,7 @@ def _arrivals(arrival: str | tuple[str, str], refs: Sequence[NDArray[np.float64]
 
 def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], duration: float = MOVE_DURATION, *,
                   gap: float = 0.0, drive: DriveParams | tuple[DriveParams, ...] | None = None, ideal: bool = False,
-                  settle: float = SETTLE_TIME, controller: ct.TransferFunction | None = None,
+                  settle: float = _SETTLE_TIME, controller: ct.TransferFunction | None = None,
                   plants: Sequence[ct.LTI | Motor] | None = None, mass: float | None = None,
                   load: bool = True, stall_torque: float | None = None, time_law: str = "quintic",
                   arrival: str | tuple[str, str] = "lifting") -> MoveResult:
@@ -327,10 +325,10 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
         τ_stall of the PWM-to-torque relation (N·m); Table 3's by default.
     time_law : {"quintic", "constant"}
         How the effector moves along the straight line (:data:`cdpr.model.TIME_LAWS`,
-        :func:`cdpr.model.path_parameter`): ``"quintic"`` (default, the paper's fifth-order law, at rest at both
+        :func:`cdpr.model.straight_path`): ``"quintic"`` (default, the paper's fifth-order law, at rest at both
         ends) or ``"constant"`` (constant speed, the speed jumping at both ends).
     arrival : str or (str, str)
-        The drums' start history with the load (:data:`MOVE_ARRIVALS`, see the module's docstring): "lifting"
+        The drums' start history with the load ("lifting", "lowering", "continuing" or "reversing", see the module's docstring): "lifting"
         (default: both at the gear's driving edge), "lowering", "continuing", "reversing", or a (left, right)
         pair of "lifting"/"lowering". It matters only through a lossy gear.
 
@@ -352,7 +350,7 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
     start, end = _point("start", start, robot), _point("end", end, robot)
     one_of("time_law", time_law, TIME_LAWS)
     if isinstance(arrival, str):
-        one_of("arrival", arrival, MOVE_ARRIVALS)
+        one_of("arrival", arrival, _MOVE_ARRIVALS)
     drive = DriveParams() if drive is None else drive
     drives = (drive, drive) if isinstance(drive, DriveParams) else tuple(drive)
     if len(drives) != 2 or drives[0].dt != drives[1].dt:
@@ -380,7 +378,7 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
         q_motor, q_meas = _drum_angles(runs, per_rad), _drum_angles(runs, per_rad, measured=True)
     simulated = _pose(robot, start, q_meas)
     return MoveResult(t, desired, simulated, q_ref, q_motor, q_meas, start, end,
-                      float(duration), float(gap), None if ideal else drive, tau,
+                      float(duration), float(settle), float(gap), None if ideal else drive, tau,
                       float(mass) if load and not ideal else 0.0)
 
 

@@ -1,6 +1,6 @@
 """Studies on the simulated moves: the motors' time gap and the cables' stretch (paper §4).
 
-:func:`gap_sweep` simulates every move at a range of time gaps between the
+:func:`gap_study` simulates every move at a range of time gaps between the
 two motors (§3.3.4's step gap as a time gap, see :mod:`cdpr.motion.simulation`),
 :func:`gap_for_deviation` finds the gap that gives a deviation, and
 :func:`stretch_share` sets the deviation the cables' stretch adds beside the
@@ -17,25 +17,18 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 from .._validate import positive
-from ..model.elasticity import NYLON_LINE, CableStiffness, stretch_along_path
+from ..model.elasticity import CableParams, stretch_error
 from ..model.robot import Robot, payload_mass
 from ..paper import PAPER
 from ..sizing.inputs import table1_robot
 from .moves import MOVE_DURATION, Move, paper_moves, path_distance, percent_of_length
 from .simulation import MoveResult, simulate_move
 
-__all__ = [
-    "GapSweep",
-    "gap_sweep",
-    "gap_for_deviation",
-    "stretched_path",
-    "StretchShare",
-    "stretch_share",
-]
+__all__ = ["GapStudy", "gap_study", "gap_for_deviation", "StretchShare", "stretch_share"]
 
 
 @dataclass(frozen=True)
-class GapSweep:
+class GapStudy:
     """Largest deviation of each move against the motors' time gap.
 
     Attributes
@@ -88,8 +81,8 @@ class GapSweep:
         return np.abs(self.max_deviation - (slope[:, None] * self.gaps + intercept[:, None])).max(axis=1)
 
 
-def gap_sweep(robot: Robot | None = None, gaps: ArrayLike | None = None, moves: dict[str, Move] | None = None,
-              **kwargs: Any) -> GapSweep:
+def gap_study(robot: Robot | None = None, gaps: ArrayLike | None = None, moves: dict[str, Move] | None = None,
+              **kwargs: Any) -> GapStudy:
     """Simulate every move at every time gap between the motors.
 
     Parameters
@@ -105,7 +98,7 @@ def gap_sweep(robot: Robot | None = None, gaps: ArrayLike | None = None, moves: 
 
     Returns
     -------
-    GapSweep
+    GapStudy
     """
     robot = robot or table1_robot()
     gaps = np.linspace(0.0, PAPER.value("synchronisation.max_step_gap"), 11) if gaps is None else gaps
@@ -113,7 +106,7 @@ def gap_sweep(robot: Robot | None = None, gaps: ArrayLike | None = None, moves: 
     moves = paper_moves(robot) if moves is None else moves
     dev = np.array([[simulate_move(robot, m.start, m.end, gap=g, **kwargs).max_deviation for g in gaps]
                     for m in moves.values()])
-    return GapSweep(gaps, tuple(moves), np.array([m.length for m in moves.values()]), dev)
+    return GapStudy(gaps, tuple(moves), np.array([m.length for m in moves.values()]), dev)
 
 
 def gap_for_deviation(percent: float, move: Move | None = None, robot: Robot | None = None,
@@ -173,8 +166,9 @@ class StretchShare:
     length : float
         The move's length (m).
     stretched : ndarray, shape (2, n)
-        The simulated path displaced by the stretch (m, :func:`stretched_path`), whose deviation is
-        :attr:`combined`.
+        The simulated path displaced by the stretch (m; encoders zeroed at its first point).
+    stretched_deviation : ndarray, shape (n,)
+        Per-sample distance of :attr:`stretched` from the desired path (m), whose largest is :attr:`combined`.
     """
 
     drive: float
@@ -183,6 +177,7 @@ class StretchShare:
     displacement: float
     length: float
     stretched: np.ndarray
+    stretched_deviation: np.ndarray
 
     @property
     def share(self) -> float:
@@ -204,31 +199,16 @@ class StretchShare:
         return float(percent_of_length(self.combined, self.length))
 
 
-def stretched_path(robot: Robot, path: ArrayLike, mass: float | None = None,
-                   cable: CableStiffness = NYLON_LINE) -> NDArray[np.float64]:
-    """``path`` displaced by the cables' stretch under ``mass`` (encoders zeroed at its first point), (x, y) (m).
-
-    Parameters
-    ----------
-    robot : Robot
-    path : array_like, shape (2, n)
-        Effector centres (x, y) (m), e.g. a simulated move's :attr:`cdpr.motion.MoveResult.simulated`.
-    mass : float, optional
-        Effector plus payload (kg); defaults to Table 1's payload.
-    cable : CableStiffness
-        The line; default the assumed nylon line :data:`cdpr.model.NYLON_LINE`.
-
-    Returns
-    -------
-    ndarray, shape (2, n)
-        ``path`` plus :func:`cdpr.model.stretch_along_path` there (m).
-    """
-    p = np.asarray(path, dtype=float)
-    return p + np.stack(stretch_along_path(robot, p[0], p[1], payload_mass(mass), cable))
+def _stretch_from_start(robot: Robot, path: NDArray[np.float64], mass: float,
+                        cable: CableParams) -> NDArray[np.float64]:
+    """The cables' stretch displacement along ``path`` (m, shape (2, n)), relative to its first point: the
+    encoders are zeroed with the effector at rest there, so only the change of the sag shows."""
+    dx, dy = stretch_error(robot, path[0], path[1], mass, cable)
+    return np.stack([dx - dx[0], dy - dy[0]])
 
 
 def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
-                  cable: CableStiffness = NYLON_LINE) -> StretchShare:
+                  cable: CableParams | None = None) -> StretchShare:
     """Deviation from the cables' stretch along ``result``'s move (encoders zeroed at its start).
 
     Parameters
@@ -239,19 +219,20 @@ def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
         A simulated move (:func:`cdpr.simulate_move`).
     mass : float, optional
         Effector plus payload (kg); defaults to Table 1's payload.
-    cable : CableStiffness
-        The line; default the assumed nylon line :data:`cdpr.model.NYLON_LINE`.
+    cable : CableParams, optional
+        The line; default ``cdpr.model.CableParams()``, the assumed nylon line.
 
     Returns
     -------
     StretchShare
     """
-    mass = payload_mass(mass)
+    mass, cable = payload_mass(mass), CableParams() if cable is None else cable
 
-    def dev(p: NDArray[np.float64]) -> float:
-        return float(path_distance(p[0], p[1], result.start, result.end).max())
+    def dev(p: NDArray[np.float64]) -> NDArray[np.float64]:
+        return path_distance(p[0], p[1], result.start, result.end)
 
-    sag = np.stack(stretch_along_path(robot, result.desired[0], result.desired[1], mass, cable))
-    combined = stretched_path(robot, result.simulated, mass, cable)
-    return StretchShare(result.max_deviation, dev(result.desired + sag), dev(combined),
-                        float(np.hypot(*sag).max()), result.length, combined)
+    sag = _stretch_from_start(robot, result.desired, mass, cable)
+    combined = result.simulated + _stretch_from_start(robot, result.simulated, mass, cable)
+    deviation = dev(combined)
+    return StretchShare(result.max_deviation, float(dev(result.desired + sag).max()), float(deviation.max()),
+                        float(np.hypot(*sag).max()), result.length, combined, deviation)

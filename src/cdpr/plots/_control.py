@@ -15,7 +15,7 @@ if TYPE_CHECKING:
     from ..control.pid import LoopResult
     from ..control.synchronisation import SpreadSweepResult, SyncResult
     from ..control.unit_readings import MethodStepsResult
-    from ..model.trajectory import QuinticProfile
+    from ..model.trajectory import QuinticResult
 
 from ._common import _axes
 
@@ -175,12 +175,12 @@ def plot_spread_sweep(sweep: SpreadSweepResult, paper_gap: float | None = None, 
     return ax
 
 
-def plot_quintic(profile: QuinticProfile, axs: Sequence[Axes] | None = None) -> NDArray[Any]:
+def plot_quintic(profile: QuinticResult, axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Position, velocity and acceleration of a rest-to-rest quintic (counterpart of Fig. 16).
 
     Parameters
     ----------
-    profile : cdpr.model.QuinticProfile
+    profile : cdpr.model.QuinticResult
         From :func:`cdpr.quintic_profile`.
     axs : three matplotlib.axes.Axes, optional
         Where to draw (position, velocity, acceleration); a new figure if None.

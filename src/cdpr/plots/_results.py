@@ -18,10 +18,10 @@ from ..units import MM_PER_M
 from ._common import COLUMN_WIDTH, _axes, _panels
 
 if TYPE_CHECKING:
-    from ..model.elasticity import StretchMap
+    from ..model.elasticity import StretchResult
     from ..motion.moves import Move
     from ..motion.simulation import MoveResult
-    from ..motion.studies import GapSweep
+    from ..motion.studies import GapStudy
     from ..sizing.design import DesignOptimum, DesignSweep
 
 __all__ = ["plot_desired_moves", "plot_simulated_move", "plot_gap_sweep", "plot_stretch_map",
@@ -143,13 +143,13 @@ def plot_simulated_move(result: MoveResult, paper_percent: float | None = None, 
     return grid
 
 
-def plot_gap_sweep(sweep: GapSweep, paper_percent: float | None = None, ax: Axes | None = None) -> Axes:
+def plot_gap_sweep(sweep: GapStudy, paper_percent: float | None = None, ax: Axes | None = None) -> Axes:
     """Largest deviation (% of the move) against the motors' time gap, one line per move.
 
     Parameters
     ----------
-    sweep : cdpr.motion.GapSweep
-        From :func:`cdpr.motion.gap_sweep`.
+    sweep : cdpr.motion.GapStudy
+        From :func:`cdpr.motion.gap_study`.
     paper_percent : float, optional
         The paper's largest deviation (%), drawn as a level.
     ax : matplotlib.axes.Axes, optional
@@ -170,12 +170,12 @@ def plot_gap_sweep(sweep: GapSweep, paper_percent: float | None = None, ax: Axes
     return ax
 
 
-def plot_stretch_map(smap: StretchMap, moves: Mapping[str, Move] | None = None, ax: Axes | None = None) -> Axes:
+def plot_stretch_map(smap: StretchResult, moves: Mapping[str, Move] | None = None, ax: Axes | None = None) -> Axes:
     """Magnitude of the stretch error over the workspace (colour, mm) and its direction (arrows).
 
     Parameters
     ----------
-    smap : cdpr.model.StretchMap
+    smap : cdpr.model.StretchResult
         From :func:`cdpr.model.stretch_map`.
     moves : dict of str to cdpr.motion.Move, optional
         Drawn on top.

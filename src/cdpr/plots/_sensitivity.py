@@ -1,6 +1,6 @@
 """Figures of chapter 4's sensitivity study: the loaded errors over the workspace and against one parameter.
 
-Errors are in % of each move's length (:class:`cdpr.motion.sensitivity.Sensitivity`).
+Errors are in % of each move's length (:class:`cdpr.motion.SensitivityStudy`).
 """
 
 from __future__ import annotations
@@ -16,22 +16,22 @@ from ..units import m_to_mm
 from ._common import COLUMN_WIDTH, _axes
 
 if TYPE_CHECKING:
-    from ..motion.sensitivity import Sensitivity
+    from ..motion.sensitivity import SensitivityStudy
 
 __all__ = ["plot_placement_sensitivity", "plot_parameter_sensitivity"]
 
 _MEASURES = (("deviation", "largest deviation (%)"), ("end", "end-point error (%)"))
 
 
-def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitivity, title: str = "",
+def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: SensitivityStudy, title: str = "",
                                axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """One map per direction and measure: the loaded error against the move's midpoint (mm).
 
     Parameters
     ----------
     x, y : array_like
-        Midpoints' coordinates (m), as :func:`cdpr.motion.sensitivity.placement_sensitivity` returns them.
-    sensitivity : cdpr.motion.sensitivity.Sensitivity
+        Midpoints' coordinates (m): the placements' ``x`` and ``y`` (:func:`cdpr.motion.sensitivity_study`).
+    sensitivity : cdpr.motion.SensitivityStudy
         Errors of shape (n_directions, len(y), len(x)); NaN (a move the motors cannot start) drawn blank.
     title : str
         Figure title ("" for none).
@@ -64,15 +64,15 @@ def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitiv
     return axes
 
 
-def plot_parameter_sensitivity(sweeps: Mapping[str, tuple[ArrayLike, Sensitivity]], title: str = "",
+def plot_parameter_sensitivity(sweeps: Mapping[str, tuple[ArrayLike, SensitivityStudy]], title: str = "",
                                axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """The loaded errors of every direction against each parameter (one column per parameter).
 
     Parameters
     ----------
     sweeps : dict
-        Parameter label (with its unit) → ``(values, Sensitivity)`` of shape (n_directions, len(values)),
-        as :func:`cdpr.motion.sensitivity.parameter_sensitivity` returns it.
+        Parameter label (with its unit) → ``(values, SensitivityStudy)`` of shape (n_directions, len(values)),
+        as :func:`cdpr.motion.sensitivity_study` gives them.
     title : str
         Figure title ("" for none).
     axs : matplotlib.axes.Axes, optional

@@ -14,7 +14,7 @@ from numpy.typing import NDArray
 from ._common import _axes
 
 if TYPE_CHECKING:
-    from ..model.statics import Workspace
+    from ..model.statics import WorkspaceResult
     from ..sizing.actuators import SizingResult
     from ..sizing.dynamics import DynamicSweep, MoveProfile
     from ..sizing.torque_speed import MotorSpec
@@ -96,7 +96,7 @@ class SizingPlot:
             a.xaxis.set_major_locator(MaxNLocator(5))
             a.yaxis.set_major_locator(MaxNLocator(5))
 
-    def update(self, result: SizingResult, workspace: Workspace, motor: MotorSpec | None = None,
+    def update(self, result: SizingResult, workspace: WorkspaceResult, motor: MotorSpec | None = None,
                profile: MoveProfile | None = None) -> SizingPlot:
         """Redraw for a :class:`cdpr.sizing.SizingResult`, its tension map, a motor and a
         :class:`cdpr.sizing.MoveProfile`.
@@ -105,7 +105,7 @@ class SizingPlot:
         ----------
         result : SizingResult
             The sizing drawn.
-        workspace : cdpr.model.Workspace
+        workspace : cdpr.model.WorkspaceResult
             The tensions over the frame, ``cdpr.feasible_workspace(result.robot, payload,
             t_min=result.min_tension_required)``: the map shows the larger side where it is feasible.
         motor : MotorSpec, optional
@@ -154,7 +154,7 @@ class SizingPlot:
         self.headings[1].set_text(f"{result.time_law} time law")
 
 
-def sizing_figure(result: SizingResult, workspace: Workspace, motor: MotorSpec | None = None,
+def sizing_figure(result: SizingResult, workspace: WorkspaceResult, motor: MotorSpec | None = None,
                   profile: MoveProfile | None = None, axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """A :class:`SizingPlot` of ``result``, its panels stacked (a page's width each).
 
@@ -162,7 +162,7 @@ def sizing_figure(result: SizingResult, workspace: Workspace, motor: MotorSpec |
     ----------
     result : SizingResult
         The sizing drawn.
-    workspace : cdpr.model.Workspace
+    workspace : cdpr.model.WorkspaceResult
         The tensions over the frame (as :meth:`SizingPlot.update` takes them).
     motor : MotorSpec, optional
         Its torque–speed line is drawn.

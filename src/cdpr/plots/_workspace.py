@@ -17,24 +17,24 @@ from ._robot import draw_frame
 
 if TYPE_CHECKING:
     from ..model.robot import Robot
-    from ..model.statics import Workspace
+    from ..model.statics import WorkspaceResult
 
 __all__ = ["plot_workspace", "plot_workspace_family", "plot_tension_maps", "plot_area_curves"]
 
 
-def _fill(ax: Axes, ws: Workspace, color: str, alpha: float = 1.0) -> None:
+def _fill(ax: Axes, ws: WorkspaceResult, color: str, alpha: float = 1.0) -> None:
     if ws.mask.any():
         ax.contourf(ws.x, ws.y, ws.mask.astype(float), levels=[0.5, 1.5], colors=[color], alpha=alpha)
 
 
-def plot_workspace(ws: Workspace, robot: Robot, ax: Axes | None = None,
+def plot_workspace(ws: WorkspaceResult, robot: Robot, ax: Axes | None = None,
                    desired: tuple[float, float, float, float] | None = None, color: str = "tab:blue",
                    label: str | None = None) -> Axes:
     """The feasible workspace of ``ws`` (effector centres, filled) inside the robot's frame.
 
     Parameters
     ----------
-    ws : Workspace
+    ws : WorkspaceResult
     robot : Robot
         For the frame and pulleys.
     ax : matplotlib Axes, optional
@@ -59,14 +59,14 @@ def plot_workspace(ws: Workspace, robot: Robot, ax: Axes | None = None,
     return ax
 
 
-def plot_workspace_family(workspaces: Mapping[str, Workspace], robot: Robot, ax: Axes | None = None,
+def plot_workspace_family(workspaces: Mapping[str, WorkspaceResult], robot: Robot, ax: Axes | None = None,
                           desired: tuple[float, float, float, float] | None = None, cmap: str = "viridis") -> Axes:
     """Nested feasible workspaces, e.g. for a family of tension limits (Figs 5 and 6).
 
     Parameters
     ----------
     workspaces : dict
-        ``{label: Workspace}``; drawn largest area first so that every
+        ``{label: WorkspaceResult}``; drawn largest area first so that every
         region stays visible.
     robot : Robot
     ax : matplotlib Axes, optional
@@ -94,13 +94,13 @@ def plot_workspace_family(workspaces: Mapping[str, Workspace], robot: Robot, ax:
     return ax
 
 
-def plot_tension_maps(ws: Workspace, robot: Robot, levels: ArrayLike | None = None, vmax: float | None = None,
+def plot_tension_maps(ws: WorkspaceResult, robot: Robot, levels: ArrayLike | None = None, vmax: float | None = None,
                       axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Left and right per-side tensions over the grid, log colour scale with labelled contours.
 
     Parameters
     ----------
-    ws : Workspace
+    ws : WorkspaceResult
     robot : Robot
     levels : array_like, optional
         Contour levels (N); default 1-2-5 steps across the data.
@@ -140,23 +140,21 @@ def plot_tension_maps(ws: Workspace, robot: Robot, levels: ArrayLike | None = No
     return grid
 
 
-def plot_area_curves(ws: Workspace, t_min: ArrayLike, t_max: ArrayLike, t_max_cases: Sequence[float | None] = (None,),
+def plot_area_curves(ws: WorkspaceResult, t_max_cases: Sequence[float | None] = (None,),
                      t_min_cases: Sequence[float] = (0.0,), weight: float | None = None,
                      axs: Sequence[Axes] | None = None) -> NDArray[Any]:
-    """Feasible area against the minimum and the maximum tension.
+    """Feasible area against the minimum and the maximum tension (the workspace's ``areas``).
 
     Parameters
     ----------
-    ws : Workspace
-        Tensions on a grid (its own limits are ignored).
-    t_min : array_like
-        Minimum tensions for the left panel (N).
-    t_max : array_like
-        Maximum tensions for the right panel (N).
+    ws : WorkspaceResult
+        Computed with ``area_limits`` (:func:`cdpr.feasible_workspace`): the left panel runs over its minimum
+        tensions, the right one over its finite maximum tensions.
     t_max_cases : sequence
-        One left-panel curve per maximum tension (N; None: no limit).
+        One left-panel curve per maximum tension (N; None: no limit), each drawn at the nearest of the
+        workspace's maximum tensions.
     t_min_cases : sequence
-        One right-panel curve per minimum tension (N).
+        One right-panel curve per minimum tension (N), each at the nearest of its minimum tensions.
     weight : float, optional
         The payload's weight m g (N). When given, the legends name each case
         as a multiple of m g, as the workspace-family figures do.
@@ -171,17 +169,20 @@ def plot_area_curves(ws: Workspace, t_min: ArrayLike, t_max: ArrayLike, t_max_ca
     def name(kind: str, value: float) -> str:
         return f"{kind} = {value / weight:.3g} m g" if weight else f"{kind} = {value:.3g} N"
 
+    if ws.areas.size == 0:
+        raise ValueError("ws has no areas: compute it with cdpr.feasible_workspace(..., area_limits=(t_min, t_max))")
     grid = _axes(axs, (1, 2), (9.0, 3.6), sharey=True)
     ax_lo, ax_hi = grid.flat
-    t_min = np.asarray(t_min, dtype=float)
-    t_max = np.asarray(t_max, dtype=float)
+    t_min, t_max = ws.area_t_min, ws.area_t_max
+    finite = np.isfinite(t_max)
     for cap in t_max_cases:
-        cap_v = np.inf if cap is None else cap
-        ok = t_min < cap_v
-        ax_lo.plot(t_min[ok], ws.areas(t_min[ok], cap_v), label="no t_max" if cap is None else name("t_max", cap))
+        j = int(np.argmax(t_max)) if cap is None else int(np.argmin(np.abs(t_max - cap)))
+        ok = t_min < t_max[j]
+        ax_lo.plot(t_min[ok], ws.areas[ok, j], label="no t_max" if cap is None else name("t_max", cap))
     for low in t_min_cases:
-        ok = t_max > low
-        ax_hi.plot(t_max[ok], ws.areas(low, t_max[ok]), label=name("t_min", low))
+        i = int(np.argmin(np.abs(t_min - low)))
+        ok = finite & (t_max > t_min[i])
+        ax_hi.plot(t_max[ok], ws.areas[i, ok], label=name("t_min", low))
     ax_lo.set_xlabel("minimum tension t_min (N)")
     ax_hi.set_xlabel("maximum tension t_max (N)")
     ax_lo.set_ylabel("feasible area (m²)")

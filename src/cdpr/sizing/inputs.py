@@ -14,7 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._validate import one_of, real
 from ..model.kinematics import inverse_jacobian, printed_inverse_jacobian
-from ..model.robot import PLACEMENTS, Robot, min_dimension_factor
+from ..model.robot import Robot
 from ..model.trajectory import straight_path
 from ..paper import PAPER
 
@@ -22,7 +22,7 @@ __all__ = ["SIZING_READINGS", "SizingInput", "table1_robot", "table1_move"]
 
 #: The named readings of the paper's sizing program (:attr:`SizingInput.reading`), the paper's first.
 SIZING_READINGS = ("paper", "corrected")
-# Per reading: placement of the desired workspace (cdpr.model.PLACEMENTS) and the J⁻¹ of eq. 8.
+# Per reading: placement of the desired workspace (cdpr.Robot.PLACEMENTS) and the J⁻¹ of eq. 8.
 _READING_MODEL = {"paper": ("floor-line", printed_inverse_jacobian), "corrected": ("inside", inverse_jacobian)}
 
 
@@ -106,10 +106,10 @@ class SizingInput:
         """Smallest k (exclusive) that keeps the effector's corners strictly
         between and below the pulleys over the whole desired workspace:
         ``k > 1 + w/length`` and ``k > 1 + h/height``
-        (:func:`cdpr.model.kinematics.min_dimension_factor`). The frame is the same
+        (:meth:`cdpr.Robot.min_dimension_factor`). The frame is the same
         under both readings, so is this bound (for the ``"paper"`` placement
         it is a little stricter than the geometry needs)."""
-        return min_dimension_factor(self.workspace_length, self.workspace_height, self.effector_width,
+        return Robot.min_dimension_factor(self.workspace_length, self.workspace_height, self.effector_width,
                                     self.effector_height)
 
     @property
@@ -125,7 +125,7 @@ class SizingInput:
 
     @property
     def placement(self) -> str:
-        """Where the desired workspace sits under :attr:`reading` (:data:`cdpr.model.PLACEMENTS`)."""
+        """Where the desired workspace sits under :attr:`reading` (:attr:`cdpr.Robot.PLACEMENTS`)."""
         return _READING_MODEL[self.reading][0]
 
     def speed_jacobian(self, robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
@@ -160,11 +160,11 @@ class SizingInput:
         robot : Robot, optional
             The frame; default :meth:`robot`.
         placement : {"inside", "floor-line"}, optional
-            Where the desired workspace sits (:data:`cdpr.model.PLACEMENTS`); default the reading's
+            Where the desired workspace sits (:attr:`cdpr.Robot.PLACEMENTS`); default the reading's
             (:attr:`placement`): "floor-line" under ``"paper"``, h/2 lower than "inside".
         """
         robot = robot or self.robot()
-        placement = self.placement if placement is None else str(one_of("placement", placement, PLACEMENTS))
+        placement = self.placement if placement is None else str(one_of("placement", placement, Robot.PLACEMENTS))
         size = self.workspace_length, self.workspace_height, placement
         return (np.array(robot.desired_to_frame(self.x_initial, self.y_initial, *size)),
                 np.array(robot.desired_to_frame(self.x_final, self.y_final, *size)))
@@ -205,10 +205,10 @@ def table1_move(robot: Robot, t: ArrayLike, placement: str, time_law: str = "con
     t : array_like
         Times (s).
     placement : {"inside", "floor-line"}
-        Where the desired workspace sits (:data:`cdpr.model.PLACEMENTS`): "inside" (its lowest centres at y = h/2,
+        Where the desired workspace sits (:attr:`cdpr.Robot.PLACEMENTS`): "inside" (its lowest centres at y = h/2,
         the corrected reading's) or "floor-line" (at y = 0, the paper reading's); named in every call.
     time_law : {"constant", "quintic"}
-        See :func:`cdpr.model.trajectory.path_parameter`.
+        See :func:`cdpr.model.straight_path`.
 
     Returns
     -------
