@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.motion.studies import _stretch_from_start
 from cdpr.model import elasticity as el
+from cdpr.motion.studies import _stretch_from_start
 
 
 @pytest.fixture(scope="module")

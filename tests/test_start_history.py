@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.motion.simulation import _MOVE_ARRIVALS
 from cdpr.motion import backdriving, holding, hypotheses, sag
+from cdpr.motion.simulation import _MOVE_ARRIVALS
 from references import quasi_static_end_percent
 
 ROBOT = cdpr.table1_robot()

@@ -111,7 +111,8 @@ def test_real_array_checks_every_element():
 #: (some hold ``inf`` on purpose, e.g. a settling time "not settled").
 RECORDS = {
     "WorkspaceResult", "StretchResult", "QuinticResult", "SizingResult", "MotorCheck", "MotorChecks",
-    "DynamicSizing", "DynamicSweep", "Reading", "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult", "TuningResult",
+    "DynamicSizing", "DynamicSweep", "Reading", "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel",
+    "LoopResult", "TuningResult",
     "PatternSignal", "PatternStudy", "SyncResult", "LoopStudy", "UnitSystemStudy",
     "MethodStepsResult", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
     "ReflectedDynamics", "PrototypeHypothesis", "Parameter", "OutOfReach",

@@ -234,7 +234,7 @@ def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.float
     """Both drives stepped together, each sample's drum loads taken at the true pose of that sample.
 
     Each drive starts holding its first reference against the load at ``start``, from the start history
-    ``arrival`` ("lifting", "lowering", "continuing" or "reversing"); returns the two :class:`cdpr.control.DriveResult` and the load torques (N·m,
+    ``arrival`` (:func:`simulate_move`); returns the two :class:`cdpr.control.DriveResult` and the load torques (N·m,
     shape (2, n)).
     """
     per_torque = float(load_input(1.0, stall_torque))  # PWM % per N·m
@@ -262,7 +262,7 @@ def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.float
 
 def _arrivals(arrival: str | tuple[str, str], refs: Sequence[NDArray[np.float64]],
               holds: Sequence[float]) -> tuple[str, str]:
-    """Each drum's start edge ("lifting" or "lowering") from ``arrival`` ("lifting", "lowering", "continuing" or "reversing" or a pair).
+    """Each drum's start edge ("lifting" or "lowering") from ``arrival`` (as :func:`simulate_move` takes it).
 
     A drum lifts when its reference moves against its load (the load input opposes positive motion).
     """
@@ -328,7 +328,7 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
         :func:`cdpr.model.straight_path`): ``"quintic"`` (default, the paper's fifth-order law, at rest at both
         ends) or ``"constant"`` (constant speed, the speed jumping at both ends).
     arrival : str or (str, str)
-        The drums' start history with the load ("lifting", "lowering", "continuing" or "reversing", see the module's docstring): "lifting"
+        The drums' start history with the load (see the module's docstring): "lifting"
         (default: both at the gear's driving edge), "lowering", "continuing", "reversing", or a (left, right)
         pair of "lifting"/"lowering". It matters only through a lossy gear.
 
