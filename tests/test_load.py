@@ -15,7 +15,7 @@ import pytest
 from scipy.optimize import fsolve
 
 import cdpr
-from cdpr.model.statics import _load_torques_at_lengths as load_torques_at_lengths
+from cdpr.model.statics import load_torques_at_lengths
 from references import simulate_linear
 
 ROBOT = cdpr.table1_robot()

@@ -162,6 +162,7 @@ VALID = {
     "is_feasible": lambda: {"robot": _robot(), "x": 0.7, "y": 0.5, "mass": 1.0, "t_max": 100.0},
     "feasible_workspace": lambda: {"robot": _robot(), "mass": 1.0, "t_max": 100.0, "n": 4},
     "quintic": lambda: {"q0": 0.0, "qf": 1.0, "duration": 2.0, "t": [0.0, 1.0]},
+    "load_torques_at_lengths": lambda: {"robot": _robot(), "l_left": 0.7, "l_right": 0.7, "fx": 0.0, "fy": 9.81},
     "quintic_profile": lambda: {"dq": 1.0, "duration": 2.0, "n": 5},
     "straight_path": lambda: {"start": (0.5, 0.5), "end": (0.9, 0.5), "duration": 2.0, "t": [0.0, 1.0]},
     "CableParams": lambda: {"youngs_modulus": 2.5e9, "diameter": 5e-4},
@@ -239,6 +240,7 @@ VALID = {
 #: A value outside the allowed range, where -1 is not one (None: every finite value is allowed).
 OUT_OF_RANGE = {
     ("drum_load_torques", "ax"): None, ("drum_load_torques", "ay"): None,
+    ("load_torques_at_lengths", "fx"): None, ("load_torques_at_lengths", "fy"): None,
     ("quintic_profile", "dq"): None,
     ("SizingInput", "x_initial"): 1.0, ("SizingInput", "x_final"): 1.0,  # beyond workspace_length = 0.9 m
     ("StepData", "validation_experiment"): None,

@@ -31,7 +31,7 @@ __all__ = ["real", "positive", "non_negative", "integer", "one_of", "real_array"
 
 
 def _is_real(value: object) -> TypeGuard[numbers.Real]:
-    # The exact-type test first: it is ten times faster than the ABC check, and _load_torques_at_lengths
+    # The exact-type test first: it is ten times faster than the ABC check, and load_torques_at_lengths
     # runs in a simulation's inner loop.
     return type(value) in (float, int) or (isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)))
 

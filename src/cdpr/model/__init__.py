@@ -23,6 +23,7 @@ Statics and workspace (eqs. 3, 5–6)
 GRAVITY                   Standard gravity (m/s²).
 cable_tensions            Per-side cable tensions holding the effector still at (x, y) (eq. 4–6).
 drum_load_torques         Torque each side's cables apply to their drum with the effector at (x, y) (N·m): ``T r``.
+load_torques_at_lengths   drum_load_torques for one pose given by its cable lengths, on plain floats (N·m).
 is_feasible               Whether the effector can hang still at (x, y).
 WorkspaceResult           A feasible-workspace map over a grid of effector centres, with its areas under other limits.
 feasible_workspace        The effector centres where both tensions lie in ``(t_min, t_max]`` (eq. 3).
@@ -58,15 +59,23 @@ from .kinematics import (
     printed_inverse_jacobian,
 )
 from .robot import Robot, payload_mass
-from .statics import GRAVITY, WorkspaceResult, cable_tensions, drum_load_torques, feasible_workspace, is_feasible
+from .statics import (
+    GRAVITY,
+    WorkspaceResult,
+    cable_tensions,
+    drum_load_torques,
+    feasible_workspace,
+    is_feasible,
+    load_torques_at_lengths,
+)
 from .trajectory import TIME_LAWS, QuinticResult, quintic, quintic_profile, straight_path
 
 __all__ = [
     "Robot", "payload_mass", "cable_geometry", "cable_angles", "inverse_kinematics", "forward_kinematics",
     "joint_angles", "inverse_jacobian", "printed_inverse_jacobian", "joint_speeds", "GRAVITY", "cable_tensions",
-    "drum_load_torques", "is_feasible", "WorkspaceResult", "feasible_workspace", "TIME_LAWS", "quintic",
-    "QuinticResult", "quintic_profile", "straight_path", "CableParams", "stretch_error", "StretchResult",
-    "stretch_map",
+    "drum_load_torques", "load_torques_at_lengths", "is_feasible", "WorkspaceResult", "feasible_workspace",
+    "TIME_LAWS", "quintic", "QuinticResult", "quintic_profile", "straight_path", "CableParams", "stretch_error",
+    "StretchResult", "stretch_map",
 ]
 
 

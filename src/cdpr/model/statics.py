@@ -17,7 +17,8 @@ from .._validate import integer, non_negative, positive, real, real_array
 from .kinematics import cable_geometry
 from .robot import Robot
 
-__all__ = ["GRAVITY", "cable_tensions", "drum_load_torques", "is_feasible", "WorkspaceResult", "feasible_workspace"]
+__all__ = ["GRAVITY", "cable_tensions", "drum_load_torques", "load_torques_at_lengths", "is_feasible",
+           "WorkspaceResult", "feasible_workspace"]
 
 #: Standard gravity (m/s²).
 GRAVITY = 9.81
@@ -173,7 +174,7 @@ def drum_load_torques(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
     return t_left * r, t_right * r
 
 
-def _load_torques_at_lengths(robot: Robot, l_left: float, l_right: float, fx: float,
+def load_torques_at_lengths(robot: Robot, l_left: float, l_right: float, fx: float,
                             fy: float) -> tuple[float, float]:
     """:func:`drum_load_torques` for one pose given by its cable lengths, on plain floats (N·m).
 

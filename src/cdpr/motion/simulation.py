@@ -26,7 +26,7 @@ acceleration for the ``m a`` term (3 % of the weight on a 2 s move), and
 held over the sample like the input. The two drives are coupled through
 that pose, which is known at the start of each sample (the load is
 causal), so :func:`simulate_move` steps them together (the loads by
-:func:`cdpr.model.statics._load_torques_at_lengths`, the same tensions on plain
+:func:`cdpr.model.statics.load_torques_at_lengths`, the same tensions on plain
 floats). ``load=False`` drops the load and gives
 exactly the load-free drives.
 
@@ -71,7 +71,7 @@ from ..control.pid import paper_controllers
 from ..identification.motor_model import Motor, load_input, paper_motor
 from ..model.kinematics import forward_kinematics, inverse_kinematics, joint_angles
 from ..model.robot import Robot, payload_mass
-from ..model.statics import GRAVITY, _load_torques_at_lengths
+from ..model.statics import GRAVITY, load_torques_at_lengths
 from ..model.trajectory import TIME_LAWS, straight_path
 from ..sizing.inputs import table1_robot
 from ..units import RAD_PER_REV
@@ -240,7 +240,7 @@ def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.float
     per_torque = float(load_input(1.0, stall_torque))  # PWM % per N·m
     l0 = [float(v) for v in inverse_kinematics(robot, *start)]
     fx, fy = (mass * acc[0]).tolist(), (mass * (acc[1] + g)).tolist()
-    holds = [-per_torque * tq for tq in _load_torques_at_lengths(robot, l0[0], l0[1], fx[0], fy[0])]
+    holds = [-per_torque * tq for tq in load_torques_at_lengths(robot, l0[0], l0[1], fx[0], fy[0])]
     edges = _arrivals(arrival, refs, holds)
     gens = [p.steps(ref.tolist(), h, a) for p, ref, h, a in zip(preps, refs, holds, edges, strict=True)]
     gl, gr = gens
@@ -248,7 +248,7 @@ def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.float
     y0_left, y0_right = y_left, y_right
     k_left, k_right = (robot.pulley_radius / u for u in per_rad)  # m of cable per plant unit
     for fxk, fyk in zip(fx, fy, strict=True):
-        tl, tr = _load_torques_at_lengths(robot, l0[0] + k_left * (y_left - y0_left),
+        tl, tr = load_torques_at_lengths(robot, l0[0] + k_left * (y_left - y0_left),
                                          l0[1] + k_right * (y_right - y0_right), fxk, fyk)
         y_left, y_right = gl.send(-per_torque * tl), gr.send(-per_torque * tr)
     runs = []
