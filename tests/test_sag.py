@@ -45,14 +45,18 @@ def test_pd_offsets_are_load_over_p_in_each_unit():
         assert (a, b) == pytest.approx((r * deg[name][0], r * deg[name][1]))
 
 
-def test_mechanisms():
-    mech = holding.mechanism_study(n=3)
+def test_holding_study():
+    """The mechanisms by hand; the back-driving hypothesis's best is the smallest worst error over λ and every start
+    history, the vertical move up, lifting, sets it (≥ the 43 % of chapter 4), far above 3 %."""
+    mech = holding.holding_study(n=3)
     assert mech.peak_load == pytest.approx(1.0725, abs=1e-3)
     assert mech.peak_load_percent == pytest.approx(100 * 1.0725 / 1.42, abs=0.1)  # Table 3's 1.42 N·m stall torque
     assert mech.thread_mu_largest_thread == pytest.approx(math.sin(math.pi / 6))  # 0.5: see the hand test above
     assert mech.thread_mu_shaft == pytest.approx(0.5 * cdpr.table1_robot().pulley_radius / 0.003)
     assert mech.friction.shape == mech.friction_worst.shape == (3,)
     assert mech.table4_integral_gains == (0.00034, 0.00598)
+    assert mech.needed["back-driving"] is None and mech.best["back-driving"] > 10 * 3.0  # the paper's 3 %
+    assert set(mech.hypotheses) == set(mech.needed) == set(mech.best) == set(mech.units) == set(mech.model_values)
 
 
 def test_sag_study_consistent_counts_mix():

@@ -1,11 +1,11 @@
-"""The sensitivity of the loaded errors (cdpr.motion.sensitivity) and the transmission study and hypotheses
-(cdpr.motion.sag) against a quasi-static hand model of the PD's sag, solved with scipy."""
+"""The sensitivity of the loaded errors (cdpr.motion.sensitivity) and the transmission study (cdpr.motion.backdriving)
+and the hypotheses' threshold (cdpr.motion.holding) against a quasi-static hand model of the PD's sag, solved with scipy."""
 
 import numpy as np
 import pytest
 
 import cdpr
-from cdpr.motion import backdriving, hypotheses, sensitivity
+from cdpr.motion import backdriving, holding, sensitivity
 from references import quasi_static_end_percent
 
 ROBOT = cdpr.table1_robot()
@@ -83,6 +83,6 @@ def test_transmission_study_lossless_and_spur_ends_match_the_quasi_static_sag():
 
 def test_threshold_finds_a_hand_root():
     """worst(v) = 10 v falls to 3 % at v = 0.3, scanning down from 1."""
-    needed, best = hypotheses._threshold(lambda v: 10 * v, np.array([1.0, 0.5, 0.1]))
+    needed, best = holding._threshold(lambda v: 10 * v, np.array([1.0, 0.5, 0.1]))
     assert needed == pytest.approx(0.3, rel=1e-3) and best == pytest.approx(1.0)
-    assert hypotheses._threshold(lambda v: 10 + v, np.array([1.0, 0.0])) == (None, 10.0)
+    assert holding._threshold(lambda v: 10 + v, np.array([1.0, 0.0])) == (None, 10.0)

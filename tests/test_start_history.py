@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import cdpr
-from cdpr.motion import backdriving, holding, hypotheses, sag
+from cdpr.motion import backdriving, sag
 from cdpr.motion.simulation import _MOVE_ARRIVALS
 from references import quasi_static_end_percent
 
@@ -137,11 +137,3 @@ def test_the_effector_alone_still_contradicts_the_paper(mass):
         end = cdpr.simulate_move(ROBOT, move.start, move.end, mass=mass).final_error_percent
         assert end == pytest.approx(quasi_static_end_percent(move, mass=mass), abs=0.5)
         assert end > PAPER_PCT
-
-
-def test_the_lambda_hypothesis_takes_the_most_favourable_history():
-    """The back-driving hypothesis's best is the smallest worst error over λ and every history; the vertical move
-    up, lifting, sets it (≥ the 43 % of chapter 4), far above 3 %."""
-    hyp = {h.name.split(":")[0]: h for h in hypotheses.paper_hypotheses(ROBOT, holding.mechanism_study(ROBOT, n=2))}
-    lam = hyp["a gear that back-drives less"]
-    assert lam.needed is None and lam.best > 10 * PAPER_PCT

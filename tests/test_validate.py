@@ -114,14 +114,14 @@ RECORDS = {
     "DynamicSizing", "DynamicSweep", "Reading", "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel",
     "LoopResult", "TuningResult",
     "PatternSignal", "PatternStudy", "SyncResult", "LoopStudy", "UnitSystemStudy",
-    "MethodStepsResult", "MoveResult", "StretchShare", "MoveError", "Mechanisms", "Comparison",
-    "ReflectedDynamics", "PrototypeHypothesis", "Parameter", "OutOfReach",
+    "MethodStepsResult", "MoveResult", "StretchShare", "MoveError", "HoldingStudy", "Comparison",
+    "ReflectedDynamics", "Parameter", "OutOfReach",
 }
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate
 #: before computing); their callees' acceptance of numpy scalars is checked here.
 SLOW = {"tune_controller", "fastest_controller",
-        "method_study", "load_effects", "mechanism_study", "gap_for_deviation", "spread_for_gap", "sensitivity_study"}
+        "method_study", "load_effects", "holding_study", "gap_for_deviation", "spread_for_gap", "sensitivity_study"}
 
 _CSV = "time_s,pwm_percent,encoder_counts\n" + "".join(f"{0.01 * k:.2f},{50 if k else 0},{2 * k}\n"
                                                         for k in range(12))
@@ -232,7 +232,7 @@ VALID = {
     "pd_offsets": lambda: {"mass": 1.0},
     "payload_mass": lambda: {"mass": 1.0},
     "motor_checks": lambda: {"sizing": cdpr.size_actuators()},
-    "mechanism_study": lambda: {"n": 2},
+    "holding_study": lambda: {"n": 2},
     "Table": lambda: {"columns": ["a"], "rows": [[1.0]]},
     "compare": lambda: {"key": "motor.stall_torque", "ours": 1.4},
 }

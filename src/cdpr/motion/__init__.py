@@ -1,6 +1,6 @@
 """Cartesian moves (paper §4): the test moves, their simulation through the drives, studies of the time gap
 and stretch, the payload's effects, the error budget, the sag, what could hold the load, back-driving gears,
-the prototype's hypotheses and the sensitivity of the loaded errors.
+what the prototype would have needed and the sensitivity of the loaded errors.
 
 The test moves (§4, Figs 18–20)
 -------------------------------
@@ -42,19 +42,14 @@ COUNTS_ON_DEGREES       sag_study's consistent mix.
 pd_offsets              Closed-form PD offset ``load / P`` along each move's desired path.
 sag_study               Every reading of SAG_READINGS × every Table 4 controller, the moves loaded, then the mix…
 
-What could hold the load (§4, ours)
------------------------------------
-Mechanisms              What each mechanism would need to keep the loaded moves within the paper's 3 % (PD, degree…
-mechanism_study         Mechanisms for the Table 1 robot, its payload, Table 4's PD and the degree reading.
+What could hold the load, what the prototype would have needed (§4–5, ours)
+---------------------------------------------------------------------------
+HoldingStudy            What each mechanism would need to keep the loaded moves within the paper's 3 %, then what the…
+holding_study           What could hold the load (Table 1 robot, payload, Table 4's PD, degree reading), then what the…
 
 Back-driving gears (§4, ours)
 -----------------------------
 transmission_study      The paper's three moves and the same run backwards, loaded through each gear (Table 4's PD).
-
-What the prototype would have needed (§4–5)
--------------------------------------------
-PrototypeHypothesis     One way the prototype could have differed from the loaded model, and what it needs for the…
-paper_hypotheses        What the prototype would have had to differ in for the three loaded moves to stay within 3…
 
 Sensitivity of the loaded errors (§4, ours)
 -------------------------------------------
@@ -64,8 +59,7 @@ sensitivity_study       Chapter 4's sensitivity cases: placements, then the dura
 
 from .backdriving import transmission_study
 from .budget import Effect, MoveCase, MoveError, error_budget, load_effects, move_errors
-from .holding import Mechanisms, mechanism_study
-from .hypotheses import PrototypeHypothesis, paper_hypotheses
+from .holding import HoldingStudy, holding_study
 from .moves import MOVE_DURATION, Move, paper_moves, path_distance, percent_of_length, workspace_centre
 from .sag import COUNTS_ON_DEGREES, EFFECTOR_ALONE, SAG_READINGS, pd_offsets, sag_study
 from .sensitivity import SensitivityStudy, sensitivity_study
@@ -76,7 +70,7 @@ __all__ = [
     "MOVE_DURATION", "Move", "workspace_centre", "paper_moves", "path_distance", "percent_of_length", "MoveResult",
     "simulate_move", "simulate_paper_moves", "GapStudy", "gap_study", "gap_for_deviation", "StretchShare",
     "stretch_share", "MoveError", "move_errors", "Effect", "load_effects", "MoveCase", "error_budget",
-    "SAG_READINGS", "EFFECTOR_ALONE", "COUNTS_ON_DEGREES", "pd_offsets", "sag_study", "Mechanisms",
-    "mechanism_study", "transmission_study", "PrototypeHypothesis", "paper_hypotheses", "SensitivityStudy",
+    "SAG_READINGS", "EFFECTOR_ALONE", "COUNTS_ON_DEGREES", "pd_offsets", "sag_study", "HoldingStudy",
+    "holding_study", "transmission_study", "SensitivityStudy",
     "sensitivity_study",
 ]

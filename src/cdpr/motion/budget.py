@@ -8,8 +8,8 @@ radius (:func:`cdpr.model.drum_load_torques`). This module computes, for chapter
 - :func:`error_budget`: every error term we model, each on each move;
 - :func:`move_errors`: the two errors (:class:`MoveError`) of each move, which
   both use, and so do :mod:`cdpr.motion.sag` (the load under each unit reading and
-  controller), :mod:`cdpr.motion.holding` (what could hold it), :mod:`cdpr.motion.backdriving`
-  and :mod:`cdpr.motion.hypotheses`;
+  controller), :mod:`cdpr.motion.holding` (what could hold it, what the prototype would have
+  needed) and :mod:`cdpr.motion.backdriving`;
 - :class:`MoveCase`: one case of such a study, a row of its table.
 
 "Within 3 %" is our reading of the paper's percentage (which it does not

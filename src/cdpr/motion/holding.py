@@ -1,8 +1,10 @@
-"""What could hold the payload where a PD sags: friction at the drum, a self-holding threaded drum, an integrator.
+"""What could hold the payload where a PD sags, and what the prototype would have had to differ in (ch. 4–5).
 
-:func:`mechanism_study` scans what each mechanism would need to keep the paper's moves within its 3 % under the
-load (Table 4's PD, degree reading): load-independent friction at the drum (a dead band), the threaded drum on
-its fixed threaded shaft (its friction coefficient ``sin β · r / r_t``), an integrator added to the PD.
+:func:`holding_study` first scans what each mechanism would need to keep the paper's moves within its 3 % under
+the load (Table 4's PD, degree reading): load-independent friction at the drum (a dead band), the threaded drum on
+its fixed threaded shaft (its friction coefficient ``sin β · r / r_t``), an integrator added to the PD. Then it
+changes one thing of the loaded model at a time (the payload, Table 4's P, a gear's back-driving, an integrator,
+what the 3 % measures) and finds the value each needs: one :class:`HoldingStudy`.
 
 The paper names backlash between the threaded shaft and the drum (§5) and
 gear backlash (§3.3.3), not friction; the frictions here are ours.
@@ -11,22 +13,28 @@ gear backlash (§3.3.3), not friction; the frictions here are ours.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
+from scipy.optimize import brentq
 
 from .._validate import integer, positive, real
 from ..control.drive import DriveParams
 from ..control.pid import PIDGains, paper_gains, pid_tf
+from ..control.transmission import Transmission
 from ..identification.motor_model import load_input
+from ..identification.synthetic import MotorParams
 from ..model.robot import Robot, payload_mass
 from ..paper import PAPER
 from ..sizing.inputs import table1_robot
 from ..units import PAPER_DT
 from .budget import _load_range, move_errors
+from .simulation import _MOVE_ARRIVALS
 
-__all__ = ["Mechanisms", "mechanism_study"]
+__all__ = ["HoldingStudy", "holding_study"]
 
 
 def _percent() -> float:
@@ -79,8 +87,9 @@ def _thread_friction_needed(drum_radius: float, thread_radius: float,
 
 
 @dataclass(frozen=True)
-class Mechanisms:
-    """What each mechanism would need to keep the loaded moves within the paper's 3 % (PD, degree reading).
+class HoldingStudy:
+    """What each mechanism would need to keep the loaded moves within the paper's 3 % (PD, degree reading), then
+    what the prototype would have had to differ in (:func:`holding_study`).
 
     Attributes
     ----------
@@ -103,6 +112,18 @@ class Mechanisms:
         The same on a thread the size of the 6 mm motor shaft (Table 3).
     table4_integral_gains : tuple of float
         Table 4's I of the PI and the PID.
+    hypotheses : dict of str → str
+        Each way the prototype could have differed from the loaded model, by key (``"payload"``, ``"P"``,
+        ``"back-driving"``, ``"integrator"``, ``"deviation only"``) → its description; the rows of its table.
+    needed : dict of str → float or None
+        Key → the value the model needs for every move within the paper's 3 % (deviation and end point); None if
+        no value in the range tried does it.
+    units : dict of str → str
+        Key → the unit of :attr:`needed` and :attr:`model_values`.
+    model_values : dict of str → float
+        Key → the model's value (the paper's or ours).
+    best : dict of str → float
+        Key → the smallest worst error (%) over the range tried.
     """
 
     peak_load: float
@@ -114,6 +135,11 @@ class Mechanisms:
     thread_mu_largest_thread: float
     thread_mu_shaft: float
     table4_integral_gains: tuple[float, float]
+    hypotheses: dict[str, str]
+    needed: dict[str, float | None]
+    units: dict[str, str]
+    model_values: dict[str, float]
+    best: dict[str, float]
 
     @property
     def peak_load_percent(self) -> float:
@@ -132,19 +158,70 @@ class Mechanisms:
         return bool(np.any(self.friction_worst <= pct) or np.any(self.integral_worst <= pct))
 
 
-def mechanism_study(robot: Robot | None = None, n: int = 9) -> Mechanisms:
-    """:class:`Mechanisms` for the Table 1 robot, its payload, Table 4's PD and the degree reading.
+def _threshold(worst: Callable[[float], float], values: NDArray[np.float64]) -> tuple[float | None, float]:
+    """Where ``worst`` first falls to the paper's 3 % along ``values`` (scanned in that order, then brentq).
 
-    Scans ``n`` friction torques from 0 to the largest load and ``n``
-    integral gains from 1e-3 to 3 PWM %/(°·s) (logarithmic), each on the
-    three loaded moves.
+    Returns the value at the boundary (None if no value is within, the first value if it already is) and the
+    smallest worst error of the scan (%).
+    """
+    pct = _percent()
+    errors = np.array([worst(v) for v in values])
+    within = np.flatnonzero(errors <= pct)
+    if within.size == 0 or within[0] == 0:
+        return (None if within.size == 0 else float(values[0])), float(errors.min())
+    a, b = sorted((float(values[within[0] - 1]), float(values[within[0]])))
+    return float(brentq(lambda v: worst(v) - pct, a, b, xtol=1e-3 * max(abs(a), abs(b)))), float(errors.min())
+
+
+def _hypotheses(robot: Robot, best_integral_gain: float, integral_best: float) -> dict[str, tuple]:
+    """Each hypothesis's key → (description, needed, unit, the model's value, best worst error %)."""
+    pct = _percent()
+    mass = payload_mass()
+    pd = paper_gains()["PD"]
+    m_needed, m_best = _threshold(lambda m: _worst(robot, mass=m), np.geomspace(mass, 1e-3 * mass, 4))
+    p_needed, p_best = _threshold(lambda f: _worst(robot, controller=pid_tf(
+        PIDGains(P=f * pd.P, I=0.0, D=pd.D, N=pd.N), PAPER_DT)), np.geomspace(1.0, 1e3, 4))
+    motor = MotorParams.from_datasheet()
+    eta = motor.torque_constant / motor.back_emf_constant
+    lam_needed, lam_best = _threshold(lambda lam: min(_worst(robot, arrival=a, drive=DriveParams(
+        transmission=Transmission(eta, lam / eta))) for a in _MOVE_ARRIVALS), np.array([eta, 0.0, -1.0]))
+    deviation = max(e.deviation for e in move_errors(robot).values())
+    return {
+        "payload": ("a lighter payload (or a motor 1/m times stronger)", m_needed, "kg", mass, m_best),
+        "P": ("a stiffer PD: P times Table 4's", p_needed, "× Table 4's P", 1.0, p_best),
+        "back-driving": ("a gear that back-drives less: back-driving factor λ, from the start history most "
+                         "favourable to it", lam_needed, "λ", 1.0, lam_best),
+        "integrator": ("an integrator added to Table 4's PD", best_integral_gain if integral_best <= pct else None,
+                       "PWM %/(°·s)", 0.0, integral_best),
+        "deviation only": ("the paper's 3 % as path deviation only", None if deviation > pct else deviation, "%",
+                           deviation, deviation),
+    }
+
+
+def holding_study(robot: Robot | None = None, n: int = 9) -> HoldingStudy:
+    """What could hold the load for the Table 1 robot, its payload, Table 4's PD and the degree reading, then what
+    the prototype would have had to differ in for the three loaded moves to stay within 3 %.
+
+    The mechanisms: ``n`` friction torques from 0 to the largest load and ``n`` integral gains from 1e-3 to
+    3 PWM %/(°·s) (logarithmic), each on the three loaded moves; the threaded drum's friction coefficient.
+
+    The hypotheses each change one thing of the loaded model (Table 4's PD, degree reading, Table 3's motor):
+    the payload (or, equivalently, a motor that many times stronger: the load enters as ``m / τ_stall``),
+    scanned from Table 1's down to a thousandth; Table 4's P (D and N kept), from 1 to 1000 times; a gear's
+    back-driving factor λ, chapter 3.3.1's η_d, 0 and -1 (self-locking), each under the start history
+    (those of :func:`cdpr.simulate_move`) most favourable to it; an integrator added to the PD (the scan above);
+    and what the paper's 3 % measures (the path deviation alone).
 
     Parameters
     ----------
     robot : Robot, optional
         Defaults to :func:`cdpr.table1_robot`.
     n : int
-        Friction torques and integral gains scanned, each.
+        Friction torques and integral gains scanned, each, >= 2.
+
+    Returns
+    -------
+    HoldingStudy
     """
     n = integer("n", n, lo=2)
     robot = robot or table1_robot()
@@ -153,10 +230,14 @@ def mechanism_study(robot: Robot | None = None, n: int = 9) -> Mechanisms:
     friction = np.linspace(0.0, peak, n)
     pd = paper_gains()["PD"]
     gains = np.geomspace(1e-3, 3.0, n)
-    f_worst = [_worst(robot, drive=DriveParams(dead_band=per_torque * f)) for f in friction]
-    i_worst = [_worst(robot, controller=pid_tf(PIDGains(P=pd.P, I=gain, D=pd.D, N=pd.N), PAPER_DT)) for gain in gains]
+    f_worst = np.array([_worst(robot, drive=DriveParams(dead_band=per_torque * f)) for f in friction])
+    i_worst = np.array([_worst(robot, controller=pid_tf(PIDGains(P=pd.P, I=gain, D=pd.D, N=pd.N), PAPER_DT))
+                        for gain in gains])
     shaft_radius = 0.5 * PAPER.value("motor.shaft_diameter")
     table4 = paper_gains()
-    return Mechanisms(peak, PAPER.value("motor.stall_torque"), friction, np.array(f_worst), gains,
-                      np.array(i_worst), _thread_friction_needed(robot.pulley_radius, robot.pulley_radius),
-                      _thread_friction_needed(robot.pulley_radius, shaft_radius), (table4["PI"].I, table4["PID"].I))
+    hyp = _hypotheses(robot, float(gains[np.argmin(i_worst)]), float(i_worst.min()))
+    described, needed, units, model, best = ({k: row[col] for k, row in hyp.items()} for col in range(5))
+    return HoldingStudy(peak, PAPER.value("motor.stall_torque"), friction, f_worst, gains, i_worst,
+                        _thread_friction_needed(robot.pulley_radius, robot.pulley_radius),
+                        _thread_friction_needed(robot.pulley_radius, shaft_radius), (table4["PI"].I, table4["PID"].I),
+                        described, needed, units, model, best)

@@ -9,9 +9,9 @@ reading of eqs. 11–12 (which fixes the unit of Table 4's P):
   eqs. 11–12 (:data:`SAG_READINGS`, units from :data:`cdpr.control.UNIT_READINGS`)
   and each Table 4 controller.
 
-What could hold the load instead is in :mod:`cdpr.motion.holding`, the gears
-that back-drive poorly in :mod:`cdpr.motion.backdriving`, and what the prototype
-would have had to differ in in :mod:`cdpr.motion.hypotheses`.
+What could hold the load instead, and what the prototype would have had to
+differ in, is in :mod:`cdpr.motion.holding`; the gears that back-drive poorly
+in :mod:`cdpr.motion.backdriving`.
 
 "Within 3 %" is our reading of the paper's percentage, as in :mod:`cdpr.motion.budget`.
 """
