@@ -1,5 +1,6 @@
 """The sensitivity of the loaded errors (cdpr.motion.sensitivity) and the transmission study (cdpr.motion.backdriving)
-and the hypotheses' threshold (cdpr.motion.holding) against a quasi-static hand model of the PD's sag, solved with scipy."""
+and the hypotheses' threshold (cdpr.motion.holding) against a quasi-static hand model of the PD's sag, solved
+with scipy."""
 
 import numpy as np
 import pytest
