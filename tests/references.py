@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from types import SimpleNamespace
 
 import control as ct
 import numpy as np
@@ -254,3 +255,12 @@ def quasi_static_end_percent(move, backdrive_factor=1.0, arrival="lifting", mass
 
     pose = fsolve(residual, np.array(move.end), xtol=1e-12)
     return 100 * np.hypot(*(pose - np.array(move.end))) / move.length
+
+
+def study_rows(study: cdpr.motion.MoveStudy) -> list[SimpleNamespace]:
+    """A named :class:`cdpr.motion.MoveStudy`'s cases one by one, for assertions that read a case at a time: each
+    with its ``name``, ``errors`` (move → MoveError), ``worst``, ``within`` and its columns where the study has them."""
+    columns = {c: getattr(study, c) for c in ("paper", "controller", "arrival", "transmission") if getattr(study, c)}
+    return [SimpleNamespace(name=name, errors=study.errors(k), worst=float(study.worst[k]),
+                            within=bool(study.within[k]), **{c: v[k] for c, v in columns.items()})
+            for k, name in enumerate(study.cases)]

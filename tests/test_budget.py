@@ -9,10 +9,11 @@ import pytest
 
 import cdpr
 from cdpr.motion import budget
+from references import study_rows
 
 
 def test_budget_terms():
-    terms = {b.name: b for b in budget.error_budget()}
+    terms = {b.name: b for b in study_rows(budget.error_budget())}
     assert len(terms) == 8
     stretch = terms["cable stretch (assumed 0.5 mm nylon line)"]
     # on the axis of symmetry the sag stays on the path: no deviation, only an end-point error

@@ -33,13 +33,14 @@ def test_inferences_and_assumptions_are_labelled():
     assert "we assume that each filmed path starts wherever the loaded robot stood" in _flat(CH4)
     assert "carrying — we infer — the same payload" in _flat(CH4)
     assert "is our inference" in _flat(CH5)
-    assert "sag.EFFECTOR_ALONE" in CH4 and "sag.EFFECTOR_ALONE" in CH5
+    alone = 'sags["effector alone"]  # assumed masses (kg)'
+    assert alone in CH4 and alone in CH5
 
 
 def test_both_chapters_count_horizontal_against_vertical_one_way():
-    """One convention (SensitivityStudy.horizontal_above, blank moves left out), every measure, in both chapters."""
+    """One convention (MoveStudy.horizontal_above, blank moves left out), every measure, in both chapters."""
     for text in (CH4, CH5):
-        assert "horizontal_above(m)" in text and "SensitivityStudy.MEASURES" in text
+        assert "horizontal_above(m)" in text and "MoveStudy.MEASURES" in text
         assert "nanmin([s.of(" not in text
         for m in ("deviation", "end", "both"):
             assert f"sens_h_above_{m}:d" in text

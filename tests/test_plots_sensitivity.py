@@ -20,7 +20,7 @@ def test_plot_placement_sensitivity_maps_each_direction_and_measure(robot):
     fig = axs.flat[0].figure
     maps, colourbars = fig.axes[:4], fig.axes[4:]
     for k, field in enumerate(("deviation", "end")):  # one row per direction, one column per measure
-        for j, name in enumerate(sens.directions):
+        for j, name in enumerate(sens.moves):
             ax = maps[2 * j + k]
             assert ax.get_title() == name
             np.testing.assert_allclose(np.ravel(ax.collections[0].get_array()), np.ravel(getattr(sens, field)[j]))
@@ -44,7 +44,7 @@ def test_plot_parameter_sensitivity_draws_each_direction_against_the_value(robot
     for ax, field in ((deviation_ax, "deviation"), (end_ax, "end")):
         assert_units(ax.get_xlabel(), "kg")
         assert_units(ax.get_ylabel(), "%")
-        for k, (line, name) in enumerate(zip(ax.lines, sens.directions, strict=True)):
+        for k, (line, name) in enumerate(zip(ax.lines, sens.moves, strict=True)):
             assert line.get_label() == name
             np.testing.assert_array_equal(line.get_xdata(), [0.5, 1.0])
             np.testing.assert_array_equal(line.get_ydata(), getattr(sens, field)[k])

@@ -11,6 +11,7 @@ import pytest
 
 import cdpr
 from cdpr.motion import holding, sag
+from references import study_rows
 
 
 def test_thread_friction_by_hand():
@@ -73,8 +74,8 @@ def test_sag_study_consistent_counts_mix():
     c = f * pd.P + f * pd.D * pd.N * (z - 1) / ((1 + pd.N * dt) * z - 1)
     loop = control.feedback(c * control.c2d(control.tf([17.18], [1, 1.933, 0]), dt, "zoh"), 1)
     assert control.damp(loop, doprint=False)[1].min() == pytest.approx(0.77, abs=0.01)
-    cases = {(k.name, k.controller): k.errors for k in sag.sag_study()}
-    mix = cases[sag.COUNTS_ON_DEGREES, "PD"]
+    cases = {(k.name, k.controller): k.errors for k in study_rows(sag.sag_study()["readings"])}
+    mix = cases[sag._COUNTS_ON_DEGREES, "PD"]
     referee = {"horizontal": (0.26, 0.29), "diagonal": (5.5, 7.6), "vertical": (0.0, 13.7)}
     for name, (dev, end) in referee.items():
         assert mix[name].deviation == pytest.approx(dev, abs=0.1) and mix[name].end == pytest.approx(end, abs=0.1)
@@ -83,5 +84,5 @@ def test_sag_study_consistent_counts_mix():
 
 def test_sag_readings_are_control_unit_readings_per_revolution():
     """rpm·s = 6°: 360/6 = 60 a revolution; degrees 360; encoder counts the paper's 4480 (eq. 10)."""
-    assert [sag._plant_units_per_rev(r) for r in sag.SAG_READINGS] == [60.0, 360.0, 4480.0]
-    assert set(sag.SAG_READINGS.values()) <= set(cdpr.control.UNIT_READINGS)
+    assert [sag._plant_units_per_rev(r) for r in sag._READINGS] == [60.0, 360.0, 4480.0]
+    assert set(sag._READINGS.values()) <= set(cdpr.control.UNIT_READINGS)

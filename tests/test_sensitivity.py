@@ -7,7 +7,7 @@ import pytest
 
 import cdpr
 from cdpr.motion import backdriving, holding, sensitivity
-from references import quasi_static_end_percent
+from references import quasi_static_end_percent, study_rows
 
 ROBOT = cdpr.table1_robot()
 
@@ -23,7 +23,7 @@ def test_placement_end_errors_match_the_quasi_static_sag():
     sens = sensitivity._placement_sensitivity(ROBOT, nx=2, ny=1, directions=("up", "left", "down-left"))
     xs, ys = sens.x, sens.y
     assert xs == pytest.approx([0.289, 0.989]) and ys == pytest.approx([0.17])
-    for k, d in enumerate(sens.directions):
+    for k, d in enumerate(sens.moves):
         for j, x in enumerate(xs):
             hand = quasi_static_end_percent(sensitivity._move_through((x, ys[0]), d))
             assert sens.end[k, 0, j] == pytest.approx(hand, abs=0.2)
@@ -45,7 +45,7 @@ def test_horizontal_above_vertical_by_hand():
     dirs = ("right", "left", "up", "down")
     dev = np.array([[5.0, 5.0], [4.0, 5.0], [1.0, 6.0], [2.0, 1.0]])
     end = np.array([[3.0, 3.0], [3.0, 3.0], [1.0, 1.0], [2.0, 1.0]])
-    sens = sensitivity.SensitivityStudy(dirs, dev, end)
+    sens = cdpr.motion.MoveStudy(dirs, dev, end)
     assert sens.horizontal_above_vertical.tolist() == [True, False]  # case 2: "up" strays 6 % > "left"'s 5 %
     assert sens.worst.tolist() == [5.0, 6.0]
 
@@ -57,7 +57,7 @@ def test_horizontal_above_leaves_out_moves_that_could_not_start():
     nan = np.nan
     dev = np.array([[5.0, 5.0, 5.0], [4.0, 5.0, 5.0], [1.0, 6.0, nan], [nan, 1.0, nan]])
     end = np.array([[3.0, 1.0, 3.0], [3.0, 1.0, 3.0], [1.0, 2.0, nan], [2.0, 1.0, nan]])
-    sens = sensitivity.SensitivityStudy(dirs, dev, end)
+    sens = cdpr.motion.MoveStudy(dirs, dev, end)
     # case 1: down blank, up's 1 % below both horizontals on both; case 2: up strays 6 % > 5 %, ends 2 % > 1 %
     assert sens.horizontal_above("deviation").tolist() == [True, False, False]
     assert sens.horizontal_above("end").tolist() == [True, False, False]
@@ -69,7 +69,7 @@ def test_horizontal_above_leaves_out_moves_that_could_not_start():
 
 def test_transmission_study_lossless_and_spur_ends_match_the_quasi_static_sag():
     gears = {"lossless": cdpr.control.Transmission(), "spur": cdpr.control.Transmission(0.4, 0.4)}
-    lossless, spur = backdriving.transmission_study(ROBOT, gears)
+    lossless, spur = study_rows(backdriving.transmission_study(ROBOT, gears))
     moves = backdriving._reversed_moves(ROBOT)
     assert set(lossless.errors) == {"horizontal", "diagonal", "vertical", "horizontal back", "diagonal back",
                                     "vertical back"}

@@ -8,7 +8,7 @@ import pytest
 import cdpr
 from cdpr.motion import backdriving, sag
 from cdpr.motion.simulation import _MOVE_ARRIVALS
-from references import quasi_static_end_percent
+from references import quasi_static_end_percent, study_rows
 
 ROBOT = cdpr.table1_robot()
 PLANT = cdpr.paper_motor().position_tf
@@ -21,7 +21,7 @@ HISTORIES = ("lifting", "lowering")
 @pytest.fixture(scope="module")
 def study():
     """The transmission study of chapter 4 under each start history that cdpr.simulate_move names."""
-    return {a: backdriving.transmission_study(ROBOT, arrival=a) for a in _MOVE_ARRIVALS}
+    return {a: study_rows(backdriving.transmission_study(ROBOT, arrival=a)) for a in _MOVE_ARRIVALS}
 
 
 def _p_run(r, arrival, gear=SPUR, load=-10.0):
@@ -127,7 +127,7 @@ def test_the_history_sets_the_sign_lifting_too(study):
         assert quasi_static_end_percent(v, lam, "lowering") > quasi_static_end_percent(v)
 
 
-@pytest.mark.parametrize("mass", sag.EFFECTOR_ALONE)
+@pytest.mark.parametrize("mass", sag._EFFECTOR_ALONE)
 def test_the_effector_alone_still_contradicts_the_paper(mass):
     """Chapters 4–5: with the effector alone (assumed masses) the vertical and diagonal ends stay above 3 %,
     within 0.5 % of the move of the hand quasi-static sag."""

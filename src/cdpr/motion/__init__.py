@@ -31,16 +31,13 @@ MoveError               One move's two errors, in % of its length.
 move_errors             MoveError of each of cdpr.paper_moves.
 Effect                  One force or effect on the drums or the effector, sized on each move.
 load_effects            Every force and effect on the drums and the effector, sized on the paper's three moves (2…
-MoveCase                One case of a study on the paper's moves, a row of its table: the moves' errors under it.
+MoveStudy               A table of cases on a set of moves: each move's two errors (% of its length) under each case.
 error_budget            Every error term we model, each alone on each move, then all together.
 
 The payload's sag under each unit reading (§4, ours)
 ----------------------------------------------------
-SAG_READINGS            Readings of eqs. 11–12 with plant and controller in one position unit, by name → the key…
-EFFECTOR_ALONE          Assumed masses of the effector alone, without the payload (kg), for the case that the…
-COUNTS_ON_DEGREES       sag_study's consistent mix.
 pd_offsets              Closed-form PD offset ``load / P`` along each move's desired path.
-sag_study               Every reading of SAG_READINGS × every Table 4 controller, the moves loaded, then the mix…
+sag_study               The loaded moves under every reading of eqs. 11–12 × every Table 4 controller, then the mix…
 
 What could hold the load, what the prototype would have needed (§4–5, ours)
 ---------------------------------------------------------------------------
@@ -53,24 +50,22 @@ transmission_study      The paper's three moves and the same run backwards, load
 
 Sensitivity of the loaded errors (§4, ours)
 -------------------------------------------
-SensitivityStudy        Loaded errors of every direction over a set of cases: placements or the values of one parameter.
 sensitivity_study       Chapter 4's sensitivity cases: placements, then the duration, the mass and Table 4's P varied.
 """
 
 from .backdriving import transmission_study
-from .budget import Effect, MoveCase, MoveError, error_budget, load_effects, move_errors
+from .budget import Effect, MoveError, MoveStudy, error_budget, load_effects, move_errors
 from .holding import HoldingStudy, holding_study
 from .moves import MOVE_DURATION, Move, paper_moves, path_distance, percent_of_length, workspace_centre
-from .sag import COUNTS_ON_DEGREES, EFFECTOR_ALONE, SAG_READINGS, pd_offsets, sag_study
-from .sensitivity import SensitivityStudy, sensitivity_study
+from .sag import pd_offsets, sag_study
+from .sensitivity import sensitivity_study
 from .simulation import MoveResult, simulate_move, simulate_paper_moves
 from .studies import GapStudy, StretchShare, gap_for_deviation, gap_study, stretch_share
 
 __all__ = [
     "MOVE_DURATION", "Move", "workspace_centre", "paper_moves", "path_distance", "percent_of_length", "MoveResult",
     "simulate_move", "simulate_paper_moves", "GapStudy", "gap_study", "gap_for_deviation", "StretchShare",
-    "stretch_share", "MoveError", "move_errors", "Effect", "load_effects", "MoveCase", "error_budget",
-    "SAG_READINGS", "EFFECTOR_ALONE", "COUNTS_ON_DEGREES", "pd_offsets", "sag_study", "HoldingStudy",
-    "holding_study", "transmission_study", "SensitivityStudy",
-    "sensitivity_study",
+    "stretch_share", "MoveError", "move_errors", "Effect", "load_effects", "MoveStudy", "error_budget",
+    "pd_offsets", "sag_study", "HoldingStudy",
+    "holding_study", "transmission_study", "sensitivity_study",
 ]

@@ -13,7 +13,7 @@ from ..control.transmission import Transmission
 from ..identification.synthetic import MotorParams
 from ..model.robot import Robot
 from ..sizing.inputs import table1_robot
-from .budget import MoveCase, MoveError
+from .budget import MoveError, MoveStudy
 from .moves import Move, paper_moves
 from .simulation import _MOVE_ARRIVALS, simulate_move
 
@@ -54,11 +54,11 @@ def _transmission_gears() -> dict[str, Transmission]:
 
 
 def transmission_study(robot: Robot | None = None, transmissions: dict[str, Transmission] | None = None,
-                       arrival: str = "lifting") -> list[MoveCase]:
+                       arrival: str = "lifting") -> MoveStudy:
     """The paper's three moves (lifting or level) and the same three run backwards (lowering or level, named
     ``"<move> back"``), each loaded through each gear (Table 4's PD, degree reading).
 
-    Each gear's case is a :class:`cdpr.motion.budget.MoveCase` named by the gear, with its ``transmission`` and
+    One :class:`cdpr.motion.MoveStudy`, its cases named by the gear, with each case's ``transmission`` and
     ``arrival``.
 
     A lossy gear holds the start anywhere in its band, so the result depends on the drums' last motion before
@@ -80,7 +80,8 @@ def transmission_study(robot: Robot | None = None, transmissions: dict[str, Tran
     transmissions = _transmission_gears() if transmissions is None else transmissions
     one_of("arrival", arrival, _MOVE_ARRIVALS)
     moves = _reversed_moves(robot)
-    return [MoveCase(name, {n: MoveError.of(simulate_move(robot, m.start, m.end, arrival=arrival,
-                                                          drive=DriveParams(transmission=gear)))
-                            for n, m in moves.items()}, arrival=arrival, transmission=gear)
-            for name, gear in transmissions.items()]
+    rows = [{n: MoveError.of(simulate_move(robot, m.start, m.end, arrival=arrival,
+                                           drive=DriveParams(transmission=gear)))
+             for n, m in moves.items()} for gear in transmissions.values()]
+    return MoveStudy.of_errors(rows, cases=tuple(transmissions), arrival=(arrival,) * len(rows),
+                               transmission=tuple(transmissions.values()))

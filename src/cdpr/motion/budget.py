@@ -10,7 +10,7 @@ radius (:func:`cdpr.model.drum_load_torques`). This module computes, for chapter
   both use, and so do :mod:`cdpr.motion.sag` (the load under each unit reading and
   controller), :mod:`cdpr.motion.holding` (what could hold it, what the prototype would have
   needed) and :mod:`cdpr.motion.backdriving`;
-- :class:`MoveCase`: one case of such a study, a row of its table.
+- :class:`MoveStudy`: a table of cases on the moves, each move's errors under each case.
 
 "Within 3 %" is our reading of the paper's percentage (which it does not
 define): the path deviation *and* the end-point error of each move at most
@@ -21,12 +21,14 @@ quantified hypothesis about the prototype, not a measurement of it.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Any
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any, ClassVar
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
+from .._validate import one_of
 from ..control.drive import DriveParams
 from ..control.pid import paper_controllers
 from ..control.transmission import Transmission
@@ -46,7 +48,7 @@ __all__ = [
     "move_errors",
     "Effect",
     "load_effects",
-    "MoveCase",
+    "MoveStudy",
     "error_budget",
 ]
 
@@ -78,8 +80,8 @@ class MoveError:
 
     @property
     def worst(self) -> float:
-        """The larger of the two (%)."""
-        return max(self.deviation, self.end)
+        """The larger of the two (%); per case where the errors are arrays over a study's cases."""
+        return np.maximum(self.deviation, self.end)
 
 
 def move_errors(robot: Robot | None = None, **kwargs: Any) -> dict[str, MoveError]:
@@ -217,44 +219,163 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
 
 
 @dataclass(frozen=True)
-class MoveCase:
-    """One case of a study on the paper's moves, a row of its table: the moves' errors under it.
+class MoveStudy:
+    """A table of cases on a set of moves: each move's two errors (% of its length) under each case.
 
-    The error budget (:func:`error_budget`), the sag under each reading (:func:`cdpr.motion.sag.sag_study`) and
-    the gears (:func:`cdpr.motion.backdriving.transmission_study`) each give a list of them.
+    The error budget (:func:`error_budget`), the sag under each reading (:func:`cdpr.motion.sag.sag_study`), the
+    gears (:func:`cdpr.motion.backdriving.transmission_study`) and the sensitivity cases
+    (:func:`cdpr.motion.sensitivity_study`) each give one (or one per table).
 
     Attributes
     ----------
-    name : str
-        The case as its table names it: the error term, the reading of eqs. 11–12, or the gear.
-    errors : dict
-        Move name → :class:`MoveError` (% of length) under the case.
-    paper : str
-        Where the paper names the case ("no" if nowhere, "—" for a combination); "" if its study does not say.
-    controller : str
-        The Table 4 controller ("PD", "PI" or "PID") of a sag case; "" otherwise.
-    arrival : str
-        The drums' start history of a gear's case (those of :func:`cdpr.simulate_move`); "" otherwise.
-    transmission : cdpr.control.Transmission or None
-        The gear of a gear's case; None otherwise.
+    moves : tuple of str
+        The moves, axis 0 of the errors: the paper's (``"horizontal"``, …), those run backwards (``"… back"``), or
+        the sensitivity study's directions ("right", "left", "up", "down" (200 mm), "up-right", "down-left",
+        "up-left", "down-right" (100 mm + 100 mm)).
+    deviation, end : ndarray, shape (n_moves, n_cases) or (n_moves, ny, nx)
+        :class:`MoveError`'s two errors (% of the move's length) per move and case; NaN where the load at the start
+        exceeds what the motor holds at full PWM (Table 3's stall torque).
+    cases : tuple of str
+        The cases as the table names them: the error term, the reading of eqs. 11–12, the gear; empty where the
+        cases are a parameter's values.
+    paper : tuple of str
+        Where the paper names each case ("no" if nowhere, "—" for a combination); empty if the study does not say.
+    controller : tuple of str
+        The Table 4 controller ("PD", "PI" or "PID") of each case of the sag study; empty otherwise.
+    arrival : tuple of str
+        The drums' start history of each gear's case (those of :func:`cdpr.simulate_move`); empty otherwise.
+    transmission : tuple of cdpr.control.Transmission
+        The gear of each gear's case; empty otherwise.
+    parameter : str
+        What the cases vary: ``"placement"``, ``"duration"`` (s), ``"mass"`` (kg, effector and payload), ``"P"``
+        (× Table 4's P) or ``"units per degree"`` (the plant's position unit, sag study); "" for named cases only.
+    values : ndarray, shape (n_cases,)
+        The parameter's value in each case; empty for placements and named cases.
+    x, y : ndarray, shape (nx,), (ny,)
+        The placements' midpoint coordinates (m; errors of shape (n_moves, ny, nx)); empty otherwise.
+    MEASURES : tuple of str
+        The measures :meth:`horizontal_above` compares: path deviation, end-point error, or both.
     """
 
-    name: str
-    errors: dict
-    paper: str = ""
-    controller: str = ""
-    arrival: str = ""
-    transmission: Transmission | None = None
+    MEASURES: ClassVar[tuple[str, ...]] = ("deviation", "end", "both")
+
+    moves: tuple[str, ...]
+    deviation: np.ndarray
+    end: np.ndarray
+    cases: tuple[str, ...] = ()
+    paper: tuple[str, ...] = ()
+    controller: tuple[str, ...] = ()
+    arrival: tuple[str, ...] = ()
+    transmission: tuple[Transmission, ...] = ()
+    parameter: str = ""
+    values: np.ndarray = field(default_factory=lambda: np.empty(0))
+    x: np.ndarray = field(default_factory=lambda: np.empty(0))
+    y: np.ndarray = field(default_factory=lambda: np.empty(0))
+
+    @classmethod
+    def of_errors(cls, rows: Sequence[dict[str, MoveError]], **columns: Any) -> MoveStudy:
+        """The study of one :class:`MoveError` per move and case.
+
+        Parameters
+        ----------
+        rows : sequence of dict
+            Per case, move name → its errors (every case with the same moves, in the same order).
+        **columns
+            The other fields (``cases``, ``paper``, …).
+        """
+        moves = tuple(rows[0])
+        return cls(moves, np.array([[r[n].deviation for r in rows] for n in moves]),
+                   np.array([[r[n].end for r in rows] for n in moves]), **columns)
+
+    def of(self, move: str) -> MoveError:
+        """The two errors (arrays over the cases) of one move.
+
+        Parameters
+        ----------
+        move : str
+            One of :attr:`moves`.
+        """
+        k = self.moves.index(move)
+        return MoveError(self.deviation[k], self.end[k])
+
+    def errors(self, case: int) -> dict[str, MoveError]:
+        """The errors of the case at position ``case``: move name → :class:`MoveError`.
+
+        Parameters
+        ----------
+        case : int
+            Its position among the cases (a study of shape (n_moves, n_cases)).
+        """
+        return {n: MoveError(float(self.deviation[k, case]), float(self.end[k, case]))
+                for k, n in enumerate(self.moves)}
+
+    def take(self, index: ArrayLike) -> MoveStudy:
+        """The cases at ``index`` (integer positions or a mask over the cases), with their columns.
+
+        Parameters
+        ----------
+        index : array_like of int or bool
+            Over the cases (a study of shape (n_moves, n_cases)).
+        """
+        k = np.arange(self.deviation.shape[1])[np.asarray(index)]
+
+        def pick(column: tuple) -> tuple:
+            return tuple(column[i] for i in k) if column else ()
+
+        return replace(self, deviation=self.deviation[:, k], end=self.end[:, k], cases=pick(self.cases),
+                       paper=pick(self.paper), controller=pick(self.controller), arrival=pick(self.arrival),
+                       transmission=pick(self.transmission), values=self.values[k] if self.values.size else self.values)
 
     @property
-    def worst(self) -> float:
-        """The largest error over the moves (%)."""
-        return max(e.worst for e in self.errors.values())
+    def worst(self) -> np.ndarray:
+        """Per case: the largest error of any move and either measure (%), NaN where a move could not start."""
+        return np.maximum(self.deviation, self.end).max(axis=0)
 
     @property
-    def within(self) -> bool:
-        """Whether every move stays within the paper's 3 % (deviation and end point)."""
+    def within(self) -> np.ndarray:
+        """Per case: whether every move stays within the paper's 3 % (deviation and end point)."""
         return self.worst <= PAPER.value("trajectories.max_deviation_percent")
+
+    def _extreme(self, names: Iterable[str], largest: bool) -> list[NDArray[np.float64]]:
+        """Deviation and end error of the group ``names``, per case: the largest (or smallest) of its moves that
+        started, NaN where none did."""
+        rows = [self.moves.index(n) for n in names]
+        out = []
+        for a in (self.deviation[rows], self.end[rows]):
+            blank = np.isnan(a)
+            filled = np.where(blank, -np.inf if largest else np.inf, a)
+            out.append(np.where(blank.all(axis=0), np.nan, filled.max(axis=0) if largest else filled.min(axis=0)))
+        return out
+
+    def horizontal_above(self, measure: str = "both") -> np.ndarray:
+        """Per case: every horizontal move ("right", "left") errs more than every vertical one ("up", "down") on
+        ``measure``.
+
+        One counting convention for every measure: a move that could not start (NaN, a blank in the maps)
+        is left out of its group; a case with no horizontal or no vertical move that started counts as not
+        above.
+
+        Parameters
+        ----------
+        measure : {"deviation", "end", "both"}
+            The path deviation, the end-point error, or both of them (:attr:`MEASURES`).
+
+        Returns
+        -------
+        ndarray of bool
+            One per case.
+        """
+        one_of("measure", measure, self.MEASURES)
+        h_dev, h_end = self._extreme(("right", "left"), largest=False)
+        v_dev, v_end = self._extreme(("up", "down"), largest=True)
+        dev, end = h_dev > v_dev, h_end > v_end
+        return {"deviation": dev, "end": end, "both": dev & end}[measure]
+
+    @property
+    def horizontal_above_vertical(self) -> np.ndarray:
+        """Per case: both horizontal moves err more than both vertical ones, in deviation *and* end error
+        (:meth:`horizontal_above` ``("both")``, its convention for moves that could not start)."""
+        return self.horizontal_above("both")
 
 
 def _stretched(robot: Robot, result: MoveResult | None, move: Move) -> MoveError:
@@ -266,7 +387,7 @@ def _stretched(robot: Robot, result: MoveResult | None, move: Move) -> MoveError
                      float(percent_of_length(math.dist(share.stretched[:, -1], move.end), move.length)))
 
 
-def error_budget(robot: Robot | None = None) -> list[MoveCase]:
+def error_budget(robot: Robot | None = None) -> MoveStudy:
     """Every error term we model, each alone on each move, then all together.
 
     Terms alone: matched load-free drives (loop lag and the curved drum
@@ -291,21 +412,23 @@ def error_budget(robot: Robot | None = None) -> list[MoveCase]:
     loaded = {n: simulate_move(robot, m.start, m.end) for n, m in moves.items()}
     together = {n: _stretched(robot, simulate_move(robot, m.start, m.end, gap=gap), m)
                 for n, m in moves.items()}
-    return [
-        MoveCase("matched load-free drives (loop lag on curved drum paths)",
-                 {n: MoveError.of(r) for n, r in free.items()}, "no"),
-        MoveCase("payload load on the drums (Table 4's PD, degree reading)",
-                 {n: MoveError.of(r) for n, r in loaded.items()},
-                 "its torque in Table 2, not its effect on tracking"),
-        MoveCase(f"motor time gap of {gap:g} s", move_errors(robot, load=False, gap=gap), "§3.3.4, §4"),
-        MoveCase("cable stretch (assumed 0.5 mm nylon line)",
-                 {n: _stretched(robot, None, m) for n, m in moves.items()}, "§4 (elongation)"),
-        MoveCase("discretisation (encoder counts, 10 ms sampling)",
-                 {n: MoveError(abs(free[n].max_deviation_percent - fine[n].deviation),
-                               abs(free[n].final_error_percent - fine[n].end)) for n in moves},
-                 "§3.3.3 (encoder resolution)"),
-        MoveCase(f"load and the {gap:g} s gap", move_errors(robot, gap=gap), "—"),
-        MoveCase("load and the stretch (along the loaded path)",
-                 {n: _stretched(robot, loaded[n], m) for n, m in moves.items()}, "—"),
-        MoveCase(f"all together (load, {gap:g} s gap, stretch, discretisation)", together, "—"),
+    terms = [
+        ("matched load-free drives (loop lag on curved drum paths)",
+         {n: MoveError.of(r) for n, r in free.items()}, "no"),
+        ("payload load on the drums (Table 4's PD, degree reading)",
+         {n: MoveError.of(r) for n, r in loaded.items()},
+         "its torque in Table 2, not its effect on tracking"),
+        (f"motor time gap of {gap:g} s", move_errors(robot, load=False, gap=gap), "§3.3.4, §4"),
+        ("cable stretch (assumed 0.5 mm nylon line)",
+         {n: _stretched(robot, None, m) for n, m in moves.items()}, "§4 (elongation)"),
+        ("discretisation (encoder counts, 10 ms sampling)",
+         {n: MoveError(abs(free[n].max_deviation_percent - fine[n].deviation),
+                       abs(free[n].final_error_percent - fine[n].end)) for n in moves},
+         "§3.3.3 (encoder resolution)"),
+        (f"load and the {gap:g} s gap", move_errors(robot, gap=gap), "—"),
+        ("load and the stretch (along the loaded path)",
+         {n: _stretched(robot, loaded[n], m) for n, m in moves.items()}, "—"),
+        (f"all together (load, {gap:g} s gap, stretch, discretisation)", together, "—"),
     ]
+    return MoveStudy.of_errors([errors for _, errors, _ in terms], cases=tuple(name for name, _, _ in terms),
+                               paper=tuple(paper for _, _, paper in terms))

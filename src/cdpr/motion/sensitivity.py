@@ -8,7 +8,7 @@ with one parameter changed (the duration, the payload or Table 4's P):
 :func:`sensitivity_study`. Every move is loaded (Table 4's PD, degree reading)
 and measured as in :class:`cdpr.motion.budget.MoveError`.
 
-:meth:`SensitivityStudy.horizontal_above` answers, case by case, whether
+:meth:`cdpr.motion.MoveStudy.horizontal_above` answers, case by case, whether
 the paper's "horizontal movements present more errors than vertical" holds
 on the path deviation, on the end-point error or on both (both horizontal
 moves above both vertical ones; a move that could not start is left out).
@@ -18,11 +18,10 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
-from typing import Any, ClassVar
+from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from .._validate import integer, one_of, real_array
 from ..control.pid import PIDGains, paper_gains, pid_tf
@@ -30,18 +29,16 @@ from ..model.robot import Robot
 from ..paper import PAPER
 from ..sizing.inputs import table1_robot
 from ..units import PAPER_DT
-from .budget import MoveError
+from .budget import MoveError, MoveStudy
 from .moves import Move, workspace_centre
 from .simulation import simulate_move
 
-__all__ = ["SensitivityStudy", "sensitivity_study"]
+__all__ = ["sensitivity_study"]
 
 #: Direction name → (dx, dy) travel (m): the paper's 200 mm horizontal and vertical moves and its
 #: 100 mm + 100 mm diagonal, each way.
 _MOVE_TRAVELS = {"right": (0.2, 0.0), "left": (-0.2, 0.0), "up": (0.0, 0.2), "down": (0.0, -0.2),
               "up-right": (0.1, 0.1), "down-left": (-0.1, -0.1), "up-left": (-0.1, 0.1), "down-right": (0.1, -0.1)}
-
-_HORIZONTAL, _VERTICAL = ("right", "left"), ("up", "down")
 
 def _move_through(midpoint: Sequence[float], direction: str) -> Move:
     """The move of the directions ``direction`` whose midpoint is ``midpoint``.
@@ -56,96 +53,6 @@ def _move_through(midpoint: Sequence[float], direction: str) -> Move:
     one_of("direction", direction, tuple(_MOVE_TRAVELS))
     (x, y), (dx, dy) = midpoint, _MOVE_TRAVELS[direction]
     return Move(direction, (x - 0.5 * dx, y - 0.5 * dy), (x + 0.5 * dx, y + 0.5 * dy))
-
-
-@dataclass(frozen=True)
-class SensitivityStudy:
-    """Loaded errors of every direction over a set of cases: placements or the values of one parameter.
-
-    Attributes
-    ----------
-    directions : tuple of str
-        The moves' directions: "right", "left", "up", "down" (200 mm), "up-right", "down-left", "up-left",
-        "down-right" (100 mm + 100 mm).
-    deviation, end : ndarray, shape (n_directions, ...)
-        :class:`cdpr.motion.budget.MoveError`'s two errors (% of the move's length) per direction and case;
-        NaN where the load at the start exceeds what the motor holds at full PWM (Table 3's stall torque).
-    parameter : str
-        What the cases vary: ``"placement"``, or ``"duration"`` (s), ``"mass"`` (kg, effector and payload) or
-        ``"P"`` (× Table 4's P).
-    values : ndarray, shape (n_values,)
-        The parameter's values (errors of shape (n_directions, n_values)); empty for placements.
-    x, y : ndarray, shape (nx,), (ny,)
-        The placements' midpoint coordinates (m; errors of shape (n_directions, ny, nx)); empty for a parameter.
-    MEASURES : tuple of str
-        The measures :meth:`horizontal_above` compares: path deviation, end-point error, or both.
-    """
-
-    MEASURES: ClassVar[tuple[str, ...]] = ("deviation", "end", "both")
-
-    directions: tuple[str, ...]
-    deviation: np.ndarray
-    end: np.ndarray
-    parameter: str = "placement"
-    values: np.ndarray = field(default_factory=lambda: np.empty(0))
-    x: np.ndarray = field(default_factory=lambda: np.empty(0))
-    y: np.ndarray = field(default_factory=lambda: np.empty(0))
-
-    def of(self, direction: str) -> MoveError:
-        """The two errors (arrays over the cases) of one direction.
-
-        Parameters
-        ----------
-        direction : str
-            One of :attr:`directions`.
-        """
-        k = self.directions.index(direction)
-        return MoveError(self.deviation[k], self.end[k])
-
-    def _extreme(self, names: Iterable[str], largest: bool) -> list[NDArray[np.float64]]:
-        """Deviation and end error of the group ``names``, per case: the largest (or smallest) of its moves that
-        started, NaN where none did."""
-        rows = [self.directions.index(n) for n in names]
-        out = []
-        for a in (self.deviation[rows], self.end[rows]):
-            blank = np.isnan(a)
-            filled = np.where(blank, -np.inf if largest else np.inf, a)
-            out.append(np.where(blank.all(axis=0), np.nan, filled.max(axis=0) if largest else filled.min(axis=0)))
-        return out
-
-    def horizontal_above(self, measure: str = "both") -> np.ndarray:
-        """Per case: every horizontal move errs more than every vertical one on ``measure``.
-
-        One counting convention for every measure: a move that could not start (NaN, a blank in the maps)
-        is left out of its group; a case with no horizontal or no vertical move that started counts as not
-        above.
-
-        Parameters
-        ----------
-        measure : {"deviation", "end", "both"}
-            The path deviation, the end-point error, or both of them (:attr:`MEASURES`).
-
-        Returns
-        -------
-        ndarray of bool
-            One per case.
-        """
-        one_of("measure", measure, self.MEASURES)
-        h_dev, h_end = self._extreme(_HORIZONTAL, largest=False)
-        v_dev, v_end = self._extreme(_VERTICAL, largest=True)
-        dev, end = h_dev > v_dev, h_end > v_end
-        return {"deviation": dev, "end": end, "both": dev & end}[measure]
-
-    @property
-    def horizontal_above_vertical(self) -> np.ndarray:
-        """Per case: both horizontal moves err more than both vertical ones, in deviation *and* end error
-        (:meth:`horizontal_above` ``("both")``, its convention for moves that could not start)."""
-        return self.horizontal_above("both")
-
-    @property
-    def worst(self) -> np.ndarray:
-        """Per case: the largest error of any direction and either measure (%), NaN where a move could not start."""
-        return np.maximum(self.deviation, self.end).max(axis=0)
 
 
 def _errors(robot: Robot, moves: Iterable[Move], **kwargs: Any) -> tuple[list[float], list[float]]:
@@ -164,7 +71,7 @@ def _errors(robot: Robot, moves: Iterable[Move], **kwargs: Any) -> tuple[list[fl
 
 
 def _placement_sensitivity(robot: Robot, nx: int = 5, ny: int = 3,
-                           directions: Sequence[str] = tuple(_MOVE_TRAVELS)) -> SensitivityStudy:
+                           directions: Sequence[str] = tuple(_MOVE_TRAVELS)) -> MoveStudy:
     """Every direction with its midpoint on an ``nx`` × ``ny`` grid over the desired workspace, loaded.
 
     The grid keeps every move inside the desired workspace (Table 1's 0.9 m × 0.3 m, placed as
@@ -189,7 +96,7 @@ def _placement_sensitivity(robot: Robot, nx: int = 5, ny: int = 3,
     for i, y in enumerate(ys):
         for j, x in enumerate(xs):
             dev[:, i, j], end[:, i, j] = _errors(robot, [_move_through((x, y), d) for d in directions])
-    return SensitivityStudy(tuple(directions), dev, end, x=xs, y=ys)
+    return MoveStudy(tuple(directions), dev, end, parameter="placement", x=xs, y=ys)
 
 
 #: Parameters :func:`_parameter_sensitivity` varies: name → unit.
@@ -200,7 +107,7 @@ _VALUES = {"duration": (1.0, 2.0, 4.0, 8.0), "mass": (0.25, 0.5, 1.0, 1.25), "P"
 
 
 def sensitivity_study(robot: Robot | None = None, nx: int = 5, ny: int = 3,
-                      directions: Sequence[str] = tuple(_MOVE_TRAVELS)) -> dict[str, SensitivityStudy]:
+                      directions: Sequence[str] = tuple(_MOVE_TRAVELS)) -> dict[str, MoveStudy]:
     """Chapter 4's sensitivity cases, every direction loaded: ``"placements"``, the midpoints on an ``nx`` × ``ny``
     grid over the desired workspace, then the moves through its centre with the ``"duration"`` at 1, 2, 4 and 8 s,
     the ``"mass"`` (effector and payload) at 0.25, 0.5, 1 and 1.25 kg, and Table 4's ``"P"`` at 0.5, 1, 2, 4 and
@@ -216,12 +123,12 @@ def sensitivity_study(robot: Robot | None = None, nx: int = 5, ny: int = 3,
     nx, ny : int
         Grid points across and up, each >= 1 (1: the centre line).
     directions : tuple of str
-        Of :attr:`SensitivityStudy.directions`.
+        Of :attr:`cdpr.motion.MoveStudy.moves`.
 
     Returns
     -------
     dict
-        ``"placements"`` and each parameter's name → :class:`SensitivityStudy`.
+        ``"placements"`` and each parameter's name → :class:`cdpr.motion.MoveStudy`.
     """
     robot = robot or table1_robot()
     return {"placements": _placement_sensitivity(robot, nx, ny, directions),
@@ -229,7 +136,7 @@ def sensitivity_study(robot: Robot | None = None, nx: int = 5, ny: int = 3,
 
 
 def _parameter_sensitivity(parameter: str, values: ArrayLike, robot: Robot | None = None,
-                           directions: Sequence[str] = tuple(_MOVE_TRAVELS)) -> SensitivityStudy:
+                           directions: Sequence[str] = tuple(_MOVE_TRAVELS)) -> MoveStudy:
     """Every direction through the desired workspace's centre, loaded, with one parameter at each value.
 
     Parameters
@@ -246,7 +153,7 @@ def _parameter_sensitivity(parameter: str, values: ArrayLike, robot: Robot | Non
 
     Returns
     -------
-    SensitivityStudy
+    MoveStudy
         Errors of shape (n_directions, n_values).
     """
     one_of("parameter", parameter, tuple(_PARAMETERS))
@@ -256,7 +163,7 @@ def _parameter_sensitivity(parameter: str, values: ArrayLike, robot: Robot | Non
     dev, end = np.empty((len(directions), values.size)), np.empty((len(directions), values.size))
     for k, v in enumerate(values.tolist()):
         dev[:, k], end[:, k] = _errors(robot, moves, **_setting(parameter, v))
-    return SensitivityStudy(tuple(directions), dev, end, parameter, values)
+    return MoveStudy(tuple(directions), dev, end, parameter=parameter, values=values)
 
 
 def _setting(parameter: str, value: float) -> dict:

@@ -1,6 +1,6 @@
 """Figures of chapter 4's sensitivity study: the loaded errors over the workspace and against one parameter.
 
-Errors are in % of each move's length (:class:`cdpr.motion.SensitivityStudy`).
+Errors are in % of each move's length (:class:`cdpr.motion.MoveStudy`).
 """
 
 from __future__ import annotations
@@ -16,14 +16,14 @@ from ..units import m_to_mm
 from ._common import COLUMN_WIDTH, _axes
 
 if TYPE_CHECKING:
-    from ..motion.sensitivity import SensitivityStudy
+    from ..motion.budget import MoveStudy
 
 __all__ = ["plot_placement_sensitivity", "plot_parameter_sensitivity"]
 
 _MEASURES = (("deviation", "largest deviation (%)"), ("end", "end-point error (%)"))
 
 
-def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: SensitivityStudy, title: str = "",
+def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: MoveStudy, title: str = "",
                                axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """One map per direction and measure: the loaded error against the move's midpoint (mm).
 
@@ -31,7 +31,7 @@ def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitiv
     ----------
     x, y : array_like
         Midpoints' coordinates (m): the placements' ``x`` and ``y`` (:func:`cdpr.motion.sensitivity_study`).
-    sensitivity : cdpr.motion.SensitivityStudy
+    sensitivity : cdpr.motion.MoveStudy
         Errors of shape (n_directions, len(y), len(x)); NaN (a move the motors cannot start) drawn blank.
     title : str
         Figure title ("" for none).
@@ -44,7 +44,7 @@ def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitiv
     ndarray of matplotlib.axes.Axes, shape (n_directions, 2)
         The axes drawn on.
     """
-    n = len(sensitivity.directions)
+    n = len(sensitivity.moves)
     # One row per direction, one column per measure: drawn for the book's column (COLUMN_WIDTH), not spread wide.
     axes = _axes(axs, (n, 2), (COLUMN_WIDTH, 1.35 * n + 1.4), sharex=True, sharey=True)
     fig = axes[0, 0].figure
@@ -52,7 +52,7 @@ def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitiv
     for col, (field, label) in zip(axes.T, _MEASURES, strict=True):
         data = getattr(sensitivity, field)
         vmax = float(np.nanmax(data))
-        for ax, name, values in zip(col, sensitivity.directions, data, strict=True):
+        for ax, name, values in zip(col, sensitivity.moves, data, strict=True):
             image = ax.pcolormesh(x_mm, y_mm, values, vmin=0.0, vmax=vmax, cmap="viridis", shading="nearest")
             ax.set_title(name, fontsize="small")
         fig.colorbar(image, ax=col, label=label, location="bottom", shrink=0.9, aspect=25)
@@ -64,14 +64,14 @@ def plot_placement_sensitivity(x: ArrayLike, y: ArrayLike, sensitivity: Sensitiv
     return axes
 
 
-def plot_parameter_sensitivity(sweeps: Mapping[str, tuple[ArrayLike, SensitivityStudy]], title: str = "",
+def plot_parameter_sensitivity(sweeps: Mapping[str, tuple[ArrayLike, MoveStudy]], title: str = "",
                                axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """The loaded errors of every direction against each parameter (one column per parameter).
 
     Parameters
     ----------
     sweeps : dict
-        Parameter label (with its unit) → ``(values, SensitivityStudy)`` of shape (n_directions, len(values)),
+        Parameter label (with its unit) → ``(values, MoveStudy)`` of shape (n_directions, len(values)),
         as :func:`cdpr.motion.sensitivity_study` gives them.
     title : str
         Figure title ("" for none).
@@ -89,7 +89,7 @@ def plot_parameter_sensitivity(sweeps: Mapping[str, tuple[ArrayLike, Sensitivity
     for col, (label, (values, sens)) in enumerate(sweeps.items()):
         for row, (field, measure) in enumerate(_MEASURES):
             ax = axes[row, col]
-            for k, name in enumerate(sens.directions):
+            for k, name in enumerate(sens.moves):
                 ax.plot(values, getattr(sens, field)[k], marker="o", ms=3, color=f"C{k}",
                         ls="-" if name in ("right", "left", "up", "down") else "--", label=name)
             ax.set(xlabel=label, ylabel=measure)
