@@ -117,7 +117,7 @@ def payload_jobs(app: str, sessions: int) -> list[Job]:
             jobs.append(Job(app, "payload", payload, "torque",
                             cdpr.size_actuators(cdpr.SizingInput(payload=payload)).torque))
         else:
-            move = cdpr.simulate_move(rob, m.start, m.end, cdpr.motion.MOVE_DURATION, mass=payload)
+            move = cdpr.simulate_move(rob, m.start, m.end, cdpr.motion.Move.DURATION, mass=payload)
             jobs.append(Job(app, "payload", payload, "max-deviation", 1e3 * move.max_deviation))
     return jobs
 

@@ -162,7 +162,7 @@ def test_moves_payload_changes_the_deviation(pages):
     p.type_value("payload", 0.5)
     rob = cdpr.table1_robot()
     m = cdpr.paper_moves(rob)["horizontal"]
-    ref = cdpr.simulate_move(rob, m.start, m.end, cdpr.motion.MOVE_DURATION, mass=0.5)
+    ref = cdpr.simulate_move(rob, m.start, m.end, cdpr.motion.Move.DURATION, mass=0.5)
     assert p.settled("max-deviation", 1e3 * ref.max_deviation) == pytest.approx(1e3 * ref.max_deviation, rel=1e-9)
     p.check_clean()
 

@@ -94,7 +94,7 @@ def _tuning(p: float) -> dict:
 def _moves(gap: float, payload: float) -> dict:
     rob = cdpr.table1_robot()
     move = cdpr.paper_moves(rob)["horizontal"]
-    res = cdpr.simulate_move(rob, move.start, move.end, cdpr.motion.MOVE_DURATION, gap=gap, mass=payload, load=True,
+    res = cdpr.simulate_move(rob, move.start, move.end, cdpr.motion.Move.DURATION, gap=gap, mass=payload, load=True,
                              time_law="quintic")
     return {"max-deviation": 1e3 * res.max_deviation, "final-error": 1e3 * res.final_error,
             "peak-load-torque": float(np.abs(res.load_torque).max())}

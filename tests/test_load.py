@@ -215,7 +215,7 @@ def test_loaded_vertical_move_against_one_drive_with_the_vectorised_load(moves):
     res = cdpr.simulate_move(ROBOT, m.start, m.end)
     deg = 180 / math.pi
     l0 = cdpr.inverse_kinematics(ROBOT, *m.start)
-    _, _, ay = cdpr.quintic(m.start[1], m.end[1], cdpr.motion.MOVE_DURATION, res.t)
+    _, _, ay = cdpr.quintic(m.start[1], m.end[1], cdpr.motion.Move.DURATION, res.t)
     ay_at = dict(zip(res.t.tolist(), ay.tolist(), strict=True))
     y_start = []
 

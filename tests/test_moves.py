@@ -18,7 +18,7 @@ def test_paper_moves_have_the_papers_lengths_and_stay_feasible(robot, moves):
         assert move.end[0] - move.start[0] == pytest.approx(geom["dx"])
         assert move.end[1] - move.start[1] == pytest.approx(geom["dy"])
     x_lo, x_hi, y_lo, y_hi = robot.desired_workspace(0.9, 0.3)
-    centre = cdpr.motion.workspace_centre(robot)
+    centre = robot.desired_centre(0.9, 0.3)
     assert centre == pytest.approx((0.5 * robot.frame_width, 0.5 * (y_lo + y_hi)))
     for move in moves.values():
         for x, y in (move.start, move.end):

@@ -23,7 +23,6 @@ import numpy as np
 import pytest
 from video_frames import CORNER_K1, corner_camera, corner_k1, typed_corners
 
-import cdpr
 from cdpr.video import Disturbances, VideoReader, calibrate_on_frame, frame_corners, render_move, track
 
 PHONE = Disturbances(crf=23, flicker=0.1, hand=(10, 16))
@@ -49,7 +48,7 @@ def test_a_phone_video_measured_as_a_person_does(tmp_path, robot, simulated_move
     quality = np.array(tracked.quality)
     hidden = video.hidden > 0.5
     assert hidden.sum() == 4 and (quality[hidden] == "lost").all()  # every hidden frame lost
-    pixel = video.calibration.pixel_size(*cdpr.motion.workspace_centre(robot))
+    pixel = video.calibration.pixel_size(*robot.desired_centre(0.9, 0.3))
     err = np.hypot(tracked.x - video.x, tracked.y - video.y)
     assert not ((quality == "ok") & (err > FALSE_OK_PX * pixel)).any()  # no false "ok"
     seen = video.visible & tracked.found

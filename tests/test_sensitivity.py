@@ -32,7 +32,7 @@ def test_placement_end_errors_match_the_quasi_static_sag():
 def test_parameter_sweep_scales_the_sag_as_p():
     """Doubling P halves the steady error: the quasi-static end error at P and 2 P, by hand."""
     sens = sensitivity._parameter_sensitivity("P", [1.0, 2.0], ROBOT, directions=("up",))
-    up = sensitivity._move_through(cdpr.motion.workspace_centre(ROBOT), "up")
+    up = sensitivity._move_through(ROBOT.desired_centre(0.9, 0.3), "up")
     for k, f in enumerate((1.0, 2.0)):
         assert sens.end[0, k] == pytest.approx(quasi_static_end_percent(up, p=f * 0.2964), abs=0.2)
     with pytest.raises(ValueError, match="parameter must be one of"):

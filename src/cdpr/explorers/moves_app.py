@@ -114,7 +114,7 @@ class MovesApp(Explorer):
                 "y_start": ("Start y (m)", y_lo, y_hi, step, move.start[1]),
                 "x_end": ("End x (m)", x_lo, x_hi, step, move.end[0]),
                 "y_end": ("End y (m)", y_lo, y_hi, step, move.end[1]),
-                "duration": ("Duration (s)", 0.2, 10.0, 0.05, cdpr.motion.MOVE_DURATION)},
+                "duration": ("Duration (s)", 0.2, 10.0, 0.05, cdpr.motion.Move.DURATION)},
             "Motors": {"gap": ("Right motor late by (s)", -1.0, 1.0, 0.005, 0.0)},
             "Cables": {"youngs_modulus": ("Young's modulus (GPa)", 0.1, 10.0, 0.05, line.youngs_modulus / 1e9),
                        "diameter": ("Diameter (mm)", 0.1, 3.0, 0.05, m_to_mm(line.diameter))},

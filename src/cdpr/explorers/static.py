@@ -438,7 +438,7 @@ def _moves() -> StaticView:
     payload = cdpr.model.payload_mass()
     knobs = (Knob("gap", "Right motor late by (s)", _grid(-0.28, 0.28, 15, 0.0), _set("gap")),
              Knob("payload", "Payload (kg)", _grid(0.25, 2.0, 15, payload), _set("payload")))
-    fixed = (f"Table 1's horizontal move in {cdpr.motion.MOVE_DURATION:g} s under the fifth-order law, elastic nylon "
+    fixed = (f"Table 1's horizontal move in {cdpr.motion.Move.DURATION:g} s under the fifth-order law, elastic nylon "
              "cables, the payload's weight on the drums.")
     return static_view(MovesApp, knobs, (0.0, payload), fixed, dpi=_MOVES_DPI)
 

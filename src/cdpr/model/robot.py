@@ -198,6 +198,19 @@ class Robot:
         y0 = 0.5 * self.effector_height if placement == "inside" else 0.0
         return x0, x0 + length, y0, y0 + height
 
+    def desired_centre(self, length: float, height: float, placement: str = "inside") -> tuple[float, float]:
+        """Centre (x, y) (m) of :meth:`desired_workspace` ``(length, height, placement)``.
+
+        Parameters
+        ----------
+        length, height : float
+            Desired workspace (m).
+        placement : {"inside", "floor-line"}
+            As in :meth:`desired_workspace`.
+        """
+        x_lo, x_hi, y_lo, y_hi = self.desired_workspace(length, height, placement)
+        return 0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi)
+
     def desired_to_frame(self, x: ArrayLike, y: ArrayLike, length: float, height: float,
                          placement: str = "inside") -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Robot-frame coordinates (m) of a point (x, y) given in the frame

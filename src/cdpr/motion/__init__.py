@@ -4,12 +4,9 @@ what the prototype would have needed and the sensitivity of the loaded errors.
 
 The test moves (§4, Figs 18–20)
 -------------------------------
-MOVE_DURATION           Duration of each of the paper's moves (s): our choice, the paper gives none.
 Move                    A straight Cartesian move of the effector centre.
-workspace_centre        Centre (x, y) (m) of ``robot``'s desired workspace of Table 1's size (0.9 m × 0.3 m), the…
 paper_moves             The paper's three test moves placed in ``robot``'s frame (see the module's docstring).
 path_distance           Distance (m) of points (x, y) from the segment ``start``–``end``.
-percent_of_length       A distance (m) in % of a move's length (m).
 
 Moves simulated (§4, Figs 22–24)
 --------------------------------
@@ -56,14 +53,14 @@ sensitivity_study       Chapter 4's sensitivity cases: placements, then the dura
 from .backdriving import transmission_study
 from .budget import Effect, MoveError, MoveStudy, error_budget, load_effects, move_errors
 from .holding import HoldingStudy, holding_study
-from .moves import MOVE_DURATION, Move, paper_moves, path_distance, percent_of_length, workspace_centre
+from .moves import Move, paper_moves, path_distance
 from .sag import pd_offsets, sag_study
 from .sensitivity import sensitivity_study
 from .simulation import MoveResult, simulate_move, simulate_paper_moves
 from .studies import GapStudy, StretchShare, gap_for_deviation, gap_study, stretch_share
 
 __all__ = [
-    "MOVE_DURATION", "Move", "workspace_centre", "paper_moves", "path_distance", "percent_of_length", "MoveResult",
+    "Move", "paper_moves", "path_distance", "MoveResult",
     "simulate_move", "simulate_paper_moves", "GapStudy", "gap_study", "gap_for_deviation", "StretchShare",
     "stretch_share", "MoveError", "move_errors", "Effect", "load_effects", "MoveStudy", "error_budget",
     "pd_offsets", "sag_study", "HoldingStudy",

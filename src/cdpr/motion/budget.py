@@ -39,7 +39,7 @@ from ..model.trajectory import quintic_profile, straight_path
 from ..paper import PAPER
 from ..sizing.inputs import table1_robot
 from ..units import m_to_mm
-from .moves import MOVE_DURATION, Move, paper_moves, percent_of_length
+from .moves import Move, _percent_of_length, paper_moves
 from .simulation import MoveResult, simulate_move
 from .studies import stretch_share
 
@@ -182,7 +182,7 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
     load = _load_range(robot, mass)
     j = model_inertia()
     r = robot.pulley_radius
-    accel = {n: quintic_profile(m.length, MOVE_DURATION).peak_acceleration for n, m in moves.items()}
+    accel = {n: quintic_profile(m.length, Move.DURATION).peak_acceleration for n, m in moves.items()}
     free = {n: simulate_move(robot, m.start, m.end, load=False) for n, m in moves.items()}
     exact = move_errors(robot, load=False, drive=DriveParams(encoder_ppr=None))
     fine = move_errors(robot, load=False, drive=DriveParams.linear(0.001), controller=paper_controllers(0.001)["PD"])
@@ -384,7 +384,7 @@ def _stretched(robot: Robot, result: MoveResult | None, move: Move) -> MoveError
         result = simulate_move(robot, move.start, move.end, ideal=True, settle=0.0)
     share = stretch_share(robot, result)
     return MoveError(share.combined_percent,
-                     float(percent_of_length(math.dist(share.stretched[:, -1], move.end), move.length)))
+                     float(_percent_of_length(math.dist(share.stretched[:, -1], move.end), move.length)))
 
 
 def error_budget(robot: Robot | None = None) -> MoveStudy:

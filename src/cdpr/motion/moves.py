@@ -8,7 +8,7 @@ desired workspace (Table 1's 0.9 m × 0.3 m of effector centres,
 x = W/2 (:func:`paper_moves`): the horizontal move at the workspace's mid
 height from x = W/2 - 0.1 m to W/2 + 0.1 m, the diagonal one up and to the
 right through the centre, the vertical one upwards through it. Each takes
-:data:`MOVE_DURATION` = 2 s (peak speed 0.19 m/s, close to the paper's
+:attr:`Move.DURATION` = 2 s (peak speed 0.19 m/s, close to the paper's
 20 cm/s design speed, §3.1) and is followed by 3 s of settling (:attr:`cdpr.motion.MoveResult.settle`).
 
 Deviation
@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -37,10 +38,8 @@ from ..paper import PAPER
 from ..sizing.inputs import table1_robot
 from ..units import m_to_mm
 
-__all__ = ["MOVE_DURATION", "Move", "workspace_centre", "paper_moves", "path_distance", "percent_of_length"]
+__all__ = ["Move", "paper_moves", "path_distance"]
 
-#: Duration of each of the paper's moves (s): our choice, the paper gives none.
-MOVE_DURATION = 2.0
 #: Time simulated after the move ends (s), for the motors to settle: :func:`cdpr.simulate_move`'s default.
 _SETTLE_TIME = 3.0
 
@@ -55,7 +54,11 @@ class Move:
         Its name ("horizontal", ...).
     start, end : tuple of float
         (x, y) in frame coordinates (m).
+    DURATION : float
+        Duration of each of the paper's moves (s): our choice, the paper gives none.
     """
+
+    DURATION: ClassVar[float] = 2.0
 
     name: str
     start: tuple[float, float]
@@ -73,18 +76,28 @@ class Move:
                   if round(m_to_mm(abs(e - s)))]
         return f"{self.name.capitalize()} move of {' + '.join(travel) or '0 mm'}"
 
+    def percent(self, distance: ArrayLike) -> float | NDArray[np.float64]:
+        """A distance (m) in % of the move's length: how the paper's 3 % and every deviation of the book are given.
 
-def workspace_centre(robot: Robot) -> tuple[float, float]:
-    """Centre (x, y) (m) of ``robot``'s desired workspace of Table 1's size (0.9 m × 0.3 m), the moves' midpoint.
+        Parameters
+        ----------
+        distance : array_like
+            Distances (m), e.g. a largest deviation (:func:`path_distance`) or an end-point error.
 
-    Parameters
-    ----------
-    robot : Robot
-        The frame the desired workspace is placed in.
-    """
-    x_lo, x_hi, y_lo, y_hi = robot.desired_workspace(PAPER.value("sizing_input.workspace_length"),
-                                                     PAPER.value("sizing_input.workspace_height"))
-    return 0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi)
+        Examples
+        --------
+        The paper's 3 % of its 200 mm horizontal move:
+
+        >>> Move("horizontal", (0.6, 0.3), (0.8, 0.3)).percent(0.006)
+        3.0
+        """
+        return _percent_of_length(distance, self.length)
+
+
+def _workspace_centre(robot: Robot) -> tuple[float, float]:
+    """Centre (x, y) (m) of ``robot``'s desired workspace of Table 1's size (0.9 m × 0.3 m), the moves' midpoint."""
+    return robot.desired_centre(PAPER.value("sizing_input.workspace_length"),
+                                PAPER.value("sizing_input.workspace_height"))
 
 
 def paper_moves(robot: Robot | None = None, mass: float | None = None,
@@ -113,7 +126,7 @@ def paper_moves(robot: Robot | None = None, mass: float | None = None,
     mass = payload_mass(mass)
     f = non_negative("min_tension_factor", PAPER.value("sizing_input.min_tension_factor")
                      if min_tension_factor is None else min_tension_factor)
-    cx, cy = workspace_centre(robot)
+    cx, cy = _workspace_centre(robot)
     moves = {}
     for name in ("horizontal", "diagonal", "vertical"):
         geom = PAPER.value(f"trajectories.{name}")
@@ -159,22 +172,7 @@ def path_distance(x: ArrayLike, y: ArrayLike, start: ArrayLike, end: ArrayLike) 
     return np.linalg.norm(p - (a + s[..., None] * ab), axis=-1)
 
 
-def percent_of_length(distance: ArrayLike, length: ArrayLike) -> float | NDArray[np.float64]:
-    """A distance (m) in % of a move's length (m): how the paper's 3 % and every deviation of the book are given.
-
-    Parameters
-    ----------
-    distance : array_like
-        Distances (m), e.g. a largest deviation (:func:`path_distance`) or an end-point error.
-    length : array_like
-        The move's length (m), > 0; broadcast with ``distance``.
-
-    Examples
-    --------
-    The paper's 3 % of its 200 mm horizontal move:
-
-    >>> percent_of_length(0.006, 0.2)
-    3.0
-    """
+def _percent_of_length(distance: ArrayLike, length: ArrayLike) -> float | NDArray[np.float64]:
+    """A distance (m) in % of a move's length (m, > 0; broadcast): :meth:`Move.percent` for any lengths."""
     share = 100.0 * np.asarray(distance, dtype=float) / real_array("length", length, lo=0.0, lo_open=True, unit="m")
     return float(share) if share.ndim == 0 else share

@@ -30,7 +30,7 @@ from ..paper import PAPER
 from ..sizing.inputs import table1_robot
 from ..units import PAPER_DT
 from .budget import MoveError, MoveStudy
-from .moves import Move, workspace_centre
+from .moves import Move, _workspace_centre
 from .simulation import simulate_move
 
 __all__ = ["sensitivity_study"]
@@ -75,7 +75,7 @@ def _placement_sensitivity(robot: Robot, nx: int = 5, ny: int = 3,
     """Every direction with its midpoint on an ``nx`` × ``ny`` grid over the desired workspace, loaded.
 
     The grid keeps every move inside the desired workspace (Table 1's 0.9 m × 0.3 m, placed as
-    :func:`cdpr.motion.workspace_centre` places it): midpoints 0.1 m in from each edge.
+    :meth:`cdpr.Robot.desired_centre` places it): midpoints 0.1 m in from each edge.
 
     Parameters
     ----------
@@ -88,7 +88,7 @@ def _placement_sensitivity(robot: Robot, nx: int = 5, ny: int = 3,
     nx, ny = integer("nx", nx, lo=1), integer("ny", ny, lo=1)
     x0, x1, y0, y1 = robot.desired_workspace(PAPER.value("sizing_input.workspace_length"),
                                              PAPER.value("sizing_input.workspace_height"))
-    cx, cy = workspace_centre(robot)
+    cx, cy = _workspace_centre(robot)
     margin = max(max(abs(dx), abs(dy)) for dx, dy in _MOVE_TRAVELS.values()) / 2
     xs = np.linspace(x0 + margin, x1 - margin, nx) if nx > 1 else np.array([cx])
     ys = np.linspace(y0 + margin, y1 - margin, ny) if ny > 1 else np.array([cy])
@@ -114,7 +114,7 @@ def sensitivity_study(robot: Robot | None = None, nx: int = 5, ny: int = 3,
     8 times (D and N kept).
 
     The grid keeps every move inside the desired workspace (Table 1's 0.9 m × 0.3 m, placed as
-    :func:`cdpr.motion.workspace_centre` places it): midpoints 0.1 m in from each edge.
+    :meth:`cdpr.Robot.desired_centre` places it): midpoints 0.1 m in from each edge.
 
     Parameters
     ----------
@@ -159,7 +159,7 @@ def _parameter_sensitivity(parameter: str, values: ArrayLike, robot: Robot | Non
     one_of("parameter", parameter, tuple(_PARAMETERS))
     values = np.atleast_1d(real_array("values", values, lo=0.0, lo_open=True))
     robot = robot or table1_robot()
-    moves = [_move_through(workspace_centre(robot), d) for d in directions]
+    moves = [_move_through(_workspace_centre(robot), d) for d in directions]
     dev, end = np.empty((len(directions), values.size)), np.empty((len(directions), values.size))
     for k, v in enumerate(values.tolist()):
         dev[:, k], end[:, k] = _errors(robot, moves, **_setting(parameter, v))

@@ -75,7 +75,7 @@ from ..model.statics import GRAVITY, load_torques_at_lengths
 from ..model.trajectory import TIME_LAWS, straight_path
 from ..sizing.inputs import table1_robot
 from ..units import RAD_PER_REV
-from .moves import _SETTLE_TIME, MOVE_DURATION, paper_moves, path_distance, percent_of_length
+from .moves import _SETTLE_TIME, Move, _percent_of_length, paper_moves, path_distance
 
 __all__ = ["MoveResult", "simulate_move", "simulate_paper_moves"]
 
@@ -158,7 +158,7 @@ class MoveResult:
     @property
     def max_deviation_percent(self) -> float:
         """:attr:`max_deviation` in % of the move's length."""
-        return float(percent_of_length(self.max_deviation, self.length))
+        return float(_percent_of_length(self.max_deviation, self.length))
 
     @property
     def cross_track(self) -> np.ndarray:
@@ -186,7 +186,7 @@ class MoveResult:
     @property
     def final_error_percent(self) -> float:
         """:attr:`final_error` in % of the move's length."""
-        return float(percent_of_length(self.final_error, self.length))
+        return float(_percent_of_length(self.final_error, self.length))
 
     @property
     def drum_travel(self) -> np.ndarray:
@@ -280,7 +280,7 @@ def _arrivals(arrival: str | tuple[str, str], refs: Sequence[NDArray[np.float64]
     return tuple("lifting" if lift == same else "lowering" for lift in lifts)  # type: ignore[return-value]
 
 
-def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], duration: float = MOVE_DURATION, *,
+def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], duration: float = Move.DURATION, *,
                   gap: float = 0.0, drive: DriveParams | tuple[DriveParams, ...] | None = None, ideal: bool = False,
                   settle: float = _SETTLE_TIME, controller: ct.TransferFunction | None = None,
                   plants: Sequence[ct.LTI | Motor] | None = None, mass: float | None = None,

@@ -21,7 +21,7 @@ from ..model.elasticity import CableParams, stretch_error
 from ..model.robot import Robot, payload_mass
 from ..paper import PAPER
 from ..sizing.inputs import table1_robot
-from .moves import MOVE_DURATION, Move, paper_moves, path_distance, percent_of_length
+from .moves import Move, _percent_of_length, paper_moves, path_distance
 from .simulation import MoveResult, simulate_move
 
 __all__ = ["GapStudy", "gap_study", "gap_for_deviation", "StretchShare", "stretch_share"]
@@ -51,7 +51,7 @@ class GapStudy:
     @property
     def max_deviation_percent(self) -> np.ndarray:
         """In % of each move's length, shape (m, k)."""
-        return np.asarray(percent_of_length(self.max_deviation, self.lengths[:, None]))
+        return np.asarray(_percent_of_length(self.max_deviation, self.lengths[:, None]))
 
     def of(self, name: str) -> np.ndarray:
         """Row of ``max_deviation`` (m) for one move.
@@ -134,7 +134,7 @@ def gap_for_deviation(percent: float, move: Move | None = None, robot: Robot | N
     percent = positive("percent", percent, "%")
     robot = robot or table1_robot()
     move = move or paper_moves(robot)["horizontal"]
-    duration = kwargs.pop("duration", MOVE_DURATION)
+    duration = kwargs.pop("duration", Move.DURATION)
 
     def excess(gap: float) -> float:
         res = simulate_move(robot, move.start, move.end, duration, gap=gap, **kwargs)
@@ -196,7 +196,7 @@ class StretchShare:
     @property
     def combined_percent(self) -> float:
         """:attr:`combined` in % of the move's length."""
-        return float(percent_of_length(self.combined, self.length))
+        return float(_percent_of_length(self.combined, self.length))
 
 
 def _stretch_from_start(robot: Robot, path: NDArray[np.float64], mass: float,
