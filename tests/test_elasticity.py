@@ -28,14 +28,14 @@ def test_jacobian_matches_the_exact_equilibrium_for_a_stiff_line(robot, stiffer)
     """The first order's relative error falls like the compliance."""
     stiff = el.CableParams(2.5e9 * stiffer, 0.5e-3)
     x, y = np.meshgrid(np.linspace(0.2, 1.0, 9), np.linspace(0.0, 0.3, 7))
-    exact = np.hypot(*el.stretch_error(robot, x, y, 1.0, stiff))
-    lin = np.hypot(*el.stretch_error(robot, x, y, 1.0, stiff, method="jacobian"))
+    exact = np.hypot(*el._stretch_error(robot, x, y, 1.0, stiff))
+    lin = np.hypot(*el._stretch_error(robot, x, y, 1.0, stiff, method="jacobian"))
     np.testing.assert_allclose(lin, exact, rtol=3.0 / stiffer)
 
 
 def test_exact_solution_is_an_equilibrium(robot):
     x, y = 0.4, 0.2
-    dx, dy = el.stretch_error(robot, x, y, 1.0)
+    dx, dy = el._stretch_error(robot, x, y, 1.0)
     px, py = x + float(dx), y + float(dy)
     tl, tr = el.cable_tensions(robot, px, py, 1.0)
     ll, lr = el.inverse_kinematics(robot, px, py)
@@ -47,8 +47,8 @@ def test_exact_solution_is_an_equilibrium(robot):
 
 def test_first_order_error_scales_with_compliance(robot):
     soft = el.CableParams(1.25e9, 0.5e-3)
-    a = np.hypot(*el.stretch_error(robot, 0.5, 0.1, 1.0, method="jacobian"))
-    b = np.hypot(*el.stretch_error(robot, 0.5, 0.1, 1.0, soft, method="jacobian"))
+    a = np.hypot(*el._stretch_error(robot, 0.5, 0.1, 1.0, method="jacobian"))
+    b = np.hypot(*el._stretch_error(robot, 0.5, 0.1, 1.0, soft, method="jacobian"))
     assert b == pytest.approx(2 * a)
 
 
@@ -59,10 +59,13 @@ def test_map_sags_and_is_mirror_symmetric(robot):
     np.testing.assert_allclose(m.magnitude, np.hypot(m.dx, m.dy))
     # the sag grows towards the pulley line, where cables are shallow
     assert m.magnitude[-1].min() > m.magnitude[0].max()
+    # at given centres: the grid's own values (the same equilibrium, point by point)
+    at = el.stretch_map(robot, 1.0, x=m.x[[0, -1], [3, 7]], y=m.y[[0, -1], [3, 7]])
+    np.testing.assert_allclose(at.dy, m.dy[[0, -1], [3, 7]], rtol=1e-9, atol=1e-12)
 
 
 def test_no_mass_no_stretch(robot):
-    np.testing.assert_allclose(np.stack(el.stretch_error(robot, 0.6, 0.1, 0.0)), 0.0, atol=1e-12)
+    np.testing.assert_allclose(np.stack(el._stretch_error(robot, 0.6, 0.1, 0.0)), 0.0, atol=1e-12)
 
 
 def test_along_path_is_relative_to_the_start(robot):
@@ -78,7 +81,7 @@ def test_along_path_is_relative_to_the_start(robot):
 ])
 def test_bad_input_raises(robot, kwargs, match):
     with pytest.raises(ValueError, match=match):
-        el.stretch_error(robot, np.array([0.6]), np.array([0.25]), 1.0, **kwargs)
+        el._stretch_error(robot, np.array([0.6]), np.array([0.25]), 1.0, **kwargs)
 
 
 @pytest.mark.parametrize("args", [(-1.0, 1e-3), (2e9, 0.0), (np.nan, 1e-3)])
@@ -90,3 +93,6 @@ def test_bad_stiffness_raises(args):
 def test_map_bounds_checked(robot):
     with pytest.raises(ValueError, match="bounds"):
         el.stretch_map(robot, 1.0, (0.0, 1.0, 0.0, 0.3))
+    for given in ({}, {"bounds": (0.3, 1.1, 0.1, 0.4), "x": 0.7, "y": 0.2}):
+        with pytest.raises(ValueError, match="either bounds"):
+            el.stretch_map(robot, 1.0, **given)

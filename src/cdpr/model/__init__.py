@@ -39,15 +39,14 @@ straight_path             Position, velocity and acceleration along a straight m
 Cable stretch (§4, ours)
 ------------------------
 CableParams               One cable's line (by default the assumed 0.5 mm nylon line), for its axial stiffness.
-stretch_error             Static displacement of the effector caused by the cables' stretch.
-StretchResult             The stretch error over a grid of effector centres (stretch_map).
-stretch_map               stretch_error on an ``n × n`` grid over ``bounds = (x_min, x_max, y_min, y_max)`` (m).
+StretchResult             The stretch error over a grid of effector centres, or at given ones (stretch_map).
+stretch_map               Static displacement of the effector caused by the cables' stretch, on a grid or at given…
 """
 
 import importlib as _importlib
 import types as _types
 
-from .elasticity import CableParams, StretchResult, stretch_error, stretch_map
+from .elasticity import CableParams, StretchResult, stretch_map
 from .kinematics import (
     cable_angles,
     cable_geometry,
@@ -74,7 +73,7 @@ __all__ = [
     "Robot", "payload_mass", "cable_geometry", "cable_angles", "inverse_kinematics", "forward_kinematics",
     "joint_angles", "inverse_jacobian", "printed_inverse_jacobian", "joint_speeds", "GRAVITY", "cable_tensions",
     "drum_load_torques", "load_torques_at_lengths", "is_feasible", "WorkspaceResult", "feasible_workspace",
-    "TIME_LAWS", "quintic", "QuinticResult", "quintic_profile", "straight_path", "CableParams", "stretch_error",
+    "TIME_LAWS", "quintic", "QuinticResult", "quintic_profile", "straight_path", "CableParams",
     "StretchResult", "stretch_map",
 ]
 

@@ -54,7 +54,7 @@ from .kinematics import forward_kinematics, inverse_jacobian, inverse_kinematics
 from .robot import Robot
 from .statics import GRAVITY, cable_tensions
 
-__all__ = ["CableParams", "stretch_error", "StretchResult", "stretch_map"]
+__all__ = ["CableParams", "StretchResult", "stretch_map"]
 
 
 @dataclass(frozen=True)
@@ -104,7 +104,7 @@ def _stretch(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, ea: float, e
     return 0.5 * t_left * (l_left + extra) / ea, 0.5 * t_right * (l_right + extra) / ea
 
 
-def stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: CableParams = _NYLON,
+def _stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: CableParams = _NYLON,
                   extra_length: float | None = None, g: float = GRAVITY, method: str = "exact",
                   tol: float = 1e-10, max_iter: int = 200) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Static displacement of the effector caused by the cables' stretch.
@@ -171,21 +171,21 @@ def stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: 
 
 @dataclass(frozen=True)
 class StretchResult:
-    """The stretch error over a grid of effector centres (:func:`stretch_map`).
+    """The stretch error over a grid of effector centres, or at given ones (:func:`stretch_map`).
 
     Attributes
     ----------
-    x, y : ndarray, shape (ny, nx)
-        Grid (m), ``numpy.meshgrid`` order.
-    dx, dy : ndarray, shape (ny, nx)
-        Displacement (m).
-    magnitude : ndarray, shape (ny, nx)
+    x, y : ndarray, shape (ny, nx) or that of the points given
+        Commanded effector centres (m): the grid in ``numpy.meshgrid`` order, or the points.
+    dx, dy : ndarray, same shape
+        Displacement of the effector from the commanded point (m); ``dy < 0`` is a sag.
+    magnitude : ndarray, same shape
         ``hypot(dx, dy)`` (m).
     cable : CableParams
     mass : float
         kg.
     method : str
-        ``"exact"`` or ``"jacobian"`` (see :func:`stretch_error`).
+        ``"exact"`` or ``"jacobian"`` (see :func:`stretch_map`).
     """
 
     x: np.ndarray
@@ -198,13 +198,14 @@ class StretchResult:
     method: str
 
 
-def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, float], n: int = 61,
-                cable: CableParams = _NYLON, extra_length: float | None = None,
-                method: str = "exact") -> StretchResult:
-    """:func:`stretch_error` on an ``n × n`` grid over ``bounds = (x_min, x_max, y_min, y_max)`` (m).
+def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, float] | None = None, n: int = 61,
+                cable: CableParams = _NYLON, extra_length: float | None = None, method: str = "exact",
+                x: ArrayLike | None = None, y: ArrayLike | None = None) -> StretchResult:
+    """Static displacement of the effector caused by the cables' stretch, on an ``n × n`` grid over
+    ``bounds = (x_min, x_max, y_min, y_max)`` (m), or at the effector centres (``x``, ``y``).
 
-    Use the desired workspace, e.g. ``robot.desired_workspace(0.9, 0.3)``;
-    the bounds must keep the effector's corners between and below the pulleys.
+    For a grid use the desired workspace, e.g. ``robot.desired_workspace(0.9, 0.3)``; the bounds must keep the
+    effector's corners between and below the pulleys.
 
     Parameters
     ----------
@@ -212,23 +213,45 @@ def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, fl
         The robot's geometry.
     mass : float
         Effector plus payload (kg), ≥ 0.
-    bounds : (float, float, float, float)
-        ``(x_min, x_max, y_min, y_max)`` of the grid of effector centres (m).
+    bounds : (float, float, float, float), optional
+        ``(x_min, x_max, y_min, y_max)`` of the grid of effector centres (m); give it or ``x`` and ``y``.
     n : int
         Grid points per axis, ≥ 2.
-    cable, extra_length, method
-        As in :func:`stretch_error`.
+    cable : CableParams
+        The line (default ``CableParams()``, the assumed nylon line).
+    extra_length : float, optional
+        Loaded cable between the top pulley and the drum (m), ≥ 0; default ``robot.frame_height`` (drums at
+        floor level).
+    method : {"exact", "jacobian"}
+        Elastostatic equilibrium, or its first-order (Jacobian) estimate.
+    x, y : array_like, optional
+        Commanded effector centres (m), broadcast, in place of the grid.
 
     Returns
     -------
     StretchResult
+
+    Raises
+    ------
+    TypeError
+        For an argument of the wrong type.
+    ValueError
+        For bad bounds, ``extra_length`` or ``method``, for both or neither of ``bounds`` and (``x``, ``y``), or
+        if the exact iteration does not converge (a line so soft that the effector would fall out of the
+        workspace).
     """
+    if (bounds is None) == (x is None or y is None):
+        raise ValueError("give either bounds (a grid) or both x and y (the effector centres), not both or neither")
+    if bounds is None:
+        px, py = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+        dx, dy = _stretch_error(robot, px, py, mass, cable, extra_length, method=method)
+        return StretchResult(px, py, dx, dy, np.hypot(dx, dy), cable, float(mass), method)
     x_min, x_max, y_min, y_max = bounds
     w2, h2 = 0.5 * robot.effector_width, 0.5 * robot.effector_height
     if not (w2 < x_min < x_max < robot.frame_width - w2 and y_min < y_max < robot.frame_height - h2):
         raise ValueError(f"bounds must satisfy {w2} < x_min < x_max < {robot.frame_width - w2} and "
                          f"y_min < y_max < {robot.frame_height - h2} (m), got {bounds!r}")
     n = integer("n", n, lo=2)
-    x, y = np.meshgrid(np.linspace(x_min, x_max, n), np.linspace(y_min, y_max, n))
-    dx, dy = stretch_error(robot, x, y, mass, cable, extra_length, method=method)
-    return StretchResult(x, y, dx, dy, np.hypot(dx, dy), cable, float(mass), method)
+    gx, gy = np.meshgrid(np.linspace(x_min, x_max, n), np.linspace(y_min, y_max, n))
+    dx, dy = _stretch_error(robot, gx, gy, mass, cable, extra_length, method=method)
+    return StretchResult(gx, gy, dx, dy, np.hypot(dx, dy), cable, float(mass), method)

@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 from .._validate import positive
-from ..model.elasticity import CableParams, stretch_error
+from ..model.elasticity import CableParams, stretch_map
 from ..model.robot import Robot, payload_mass
 from ..paper import PAPER
 from ..sizing.inputs import table1_robot
@@ -203,8 +203,8 @@ def _stretch_from_start(robot: Robot, path: NDArray[np.float64], mass: float,
                         cable: CableParams) -> NDArray[np.float64]:
     """The cables' stretch displacement along ``path`` (m, shape (2, n)), relative to its first point: the
     encoders are zeroed with the effector at rest there, so only the change of the sag shows."""
-    dx, dy = stretch_error(robot, path[0], path[1], mass, cable)
-    return np.stack([dx - dx[0], dy - dy[0]])
+    s = stretch_map(robot, mass, cable=cable, x=path[0], y=path[1])
+    return np.stack([s.dx - s.dx[0], s.dy - s.dy[0]])
 
 
 def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
