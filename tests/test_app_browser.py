@@ -107,7 +107,7 @@ def test_workspace_area_follows_t_min(pages):
     p = pages["workspace"]
     p.type_value("t-min", 5)
     rob = cdpr.table1_robot()
-    expected = cdpr.feasible_workspace(rob, cdpr.model.payload_mass(), t_min=5.0, t_max=30.0, n=(160, 80)).area
+    expected = cdpr.feasible_workspace(rob, cdpr.Robot.payload_mass(), t_min=5.0, t_max=30.0, n=(160, 80)).area
     assert p.settled("area", expected) == pytest.approx(expected, rel=1e-12)
     p.check_clean()
 
@@ -231,7 +231,7 @@ def test_a_click_on_the_workspace_map_picks_the_point(pages):
                              arg=before)
     x, y = (float(p.page.input_value(f".cdpr-{n} .cdpr-value input")) for n in ("x", "y"))
     rob = cdpr.table1_robot()
-    tl = float(cdpr.cable_tensions(rob, x, y, cdpr.model.payload_mass())[0])
+    tl = float(cdpr.cable_tensions(rob, x, y, cdpr.Robot.payload_mass())[0])
     assert p.settled("t-left", tl) == pytest.approx(tl, rel=1e-9)
     shot = p.page.locator(".cdpr-figure").screenshot()
     from PIL import Image

@@ -63,7 +63,7 @@ def _sizing(payload: float, factor: float) -> dict:
 
 
 def _workspace(factor: float) -> dict:
-    rob, mass = cdpr.table1_robot(), cdpr.model.payload_mass()
+    rob, mass = cdpr.table1_robot(), cdpr.Robot.payload_mass()
     ws = cdpr.feasible_workspace(rob, mass, t_min=factor * mass * cdpr.model.GRAVITY, t_max=30.0, n=(160, 80))
     t_left, t_right = cdpr.cable_tensions(rob, rob.frame_width / 2, rob.frame_height / 2, mass)
     return {"area": ws.area, "t-left": float(t_left), "t-right": float(t_right)}

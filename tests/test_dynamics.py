@@ -70,7 +70,7 @@ def test_dynamic_tension_is_newton():
     inp = replace(DEFAULT, x_final=0.1, y_final=0.25, move_time=0.6)
     prof = cdpr.sizing.move_profile(inp, "quintic", n=301)
     rob = inp.robot()
-    a, b, d = cdpr.model.cable_geometry(rob, prof.x, prof.y)
+    a, b, d = rob.cable_geometry(prof.x, prof.y)
     ul = np.stack([-a, d]) / np.hypot(a, d)
     ur = np.stack([b, d]) / np.hypot(b, d)
     force = ul * prof.tension[:, 0] + ur * prof.tension[:, 1] - [[0.0], [inp.payload * 9.81]]

@@ -50,7 +50,7 @@ def test_workspace_tensions_at_the_centre_line_match_the_closed_form():
     # 2 T d / L = m g gives T = m g L / (2 d), with d = H - y - h/2 and L = sqrt(a² + d²).
     app = WorkspaceApp()
     rob = cdpr.table1_robot()
-    x, y, m = rob.frame_width / 2, 0.15, cdpr.model.payload_mass()
+    x, y, m = rob.frame_width / 2, 0.15, cdpr.Robot.payload_mass()
     app.controls["x"].value, app.controls["y"].value = x, y
     a, d = (rob.frame_width - rob.effector_width) / 2, rob.frame_height - y - rob.effector_height / 2
     expected = m * 9.81 * math.hypot(a, d) / (2 * d)

@@ -123,7 +123,7 @@ def test_desired_workspace_lies_inside_the_frame_and_below_the_pulleys(length, h
     x0, x1, y0, y1 = robot.desired_workspace(length, height)
     bx0, bx1, by0, by1 = robot.centre_bounds
     assert y0 == by0 and bx0 < x0 and x1 < bx1 and y1 < by1
-    a, b, d = cdpr.model.cable_geometry(robot, np.array([x0, x1]), y1)
+    a, b, d = robot.cable_geometry(np.array([x0, x1]), y1)
     assert (a > 0).all() and (b > 0).all() and d > 0
 
 

@@ -41,7 +41,7 @@ def test_a_point_is_in_the_positive_tension_workspace_exactly_when_both_tensions
         robot, fx, fy, mass):
     x, y = fx * robot.frame_width, fy * robot.frame_height
     tl, tr = cdpr.cable_tensions(robot, x, y, mass)
-    a, b, d = cdpr.model.cable_geometry(robot, x, y)
+    a, b, d = robot.cable_geometry(x, y)
     inside = bool(cdpr.model.is_feasible(robot, x, y, mass))
     assert inside == bool(tl > 0 and tr > 0 and math.isfinite(tl) and math.isfinite(tr))
     assert inside == bool(a > 0 and b > 0 and d > 0)
@@ -118,7 +118,7 @@ def test_the_four_edges_of_the_centre_bounds(robot):
     holds m g alone, the other 0, not feasible (t > 0 fails). Bottom: finite and feasible."""
     x_lo, x_hi, y_lo, y_hi = robot.centre_bounds
     xm, ym = 0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi)
-    a, b, d = cdpr.model.cable_geometry(robot, np.array([x_lo, x_hi]), y_hi)
+    a, b, d = robot.cable_geometry(np.array([x_lo, x_hi]), y_hi)
     assert d == 0.0 and a[0] == 0.0 and b[1] == 0.0  # exact, no rounding residue
     tl, tr = cdpr.cable_tensions(robot, xm, y_hi, 1.0)
     assert tl == math.inf and tr == math.inf
@@ -199,7 +199,7 @@ def test_wrench_tensions_balance_any_force(fx, fy):
     robot = cdpr.table1_robot()
     x, y = np.meshgrid(np.linspace(0.2, 1.0, 7), np.linspace(0.05, 0.3, 5))
     tl, tr = _wrench_tensions(robot, x, y, fx, fy)
-    a, b, d = cdpr.model.cable_geometry(robot, x, y)
+    a, b, d = robot.cable_geometry(x, y)
     l1, l3 = np.hypot(a, d), np.hypot(b, d)
     np.testing.assert_allclose(tl * (-a / l1) + tr * (b / l3), fx, atol=1e-9)
     np.testing.assert_allclose(tl * (d / l1) + tr * (d / l3), fy, atol=1e-9)

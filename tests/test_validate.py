@@ -229,7 +229,6 @@ VALID = {
     "stretch_share": lambda: {"robot": cdpr.table1_robot(), "result": _move_result(), "mass": 1.0},
     "load_effects": lambda: {"mass": 1.0},
     "pd_offsets": lambda: {"mass": 1.0},
-    "payload_mass": lambda: {"mass": 1.0},
     "motor_checks": lambda: {"sizing": cdpr.size_actuators()},
     "holding_study": lambda: {"n": 2},
     "Table": lambda: {"columns": ["a"], "rows": [[1.0]]},

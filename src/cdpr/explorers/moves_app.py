@@ -118,7 +118,7 @@ class MovesApp(Explorer):
             "Motors": {"gap": ("Right motor late by (s)", -1.0, 1.0, 0.005, 0.0)},
             "Cables": {"youngs_modulus": ("Young's modulus (GPa)", 0.1, 10.0, 0.05, line.youngs_modulus / 1e9),
                        "diameter": ("Diameter (mm)", 0.1, 3.0, 0.05, m_to_mm(line.diameter))},
-            "Payload": {"payload": ("Payload (kg)", 0.0, 5.0, 0.05, cdpr.model.payload_mass())},
+            "Payload": {"payload": ("Payload (kg)", 0.0, 5.0, 0.05, cdpr.Robot.payload_mass())},
         }
         self.controls = {name: NumberInput(*spec, name) for g in groups.values() for name, spec in g.items()}
         self.time_law = choice(widgets.ToggleButtons, tuple(_LAW_TEXT), "quintic", "Time law", "time_law")

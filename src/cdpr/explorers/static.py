@@ -398,7 +398,7 @@ def _sizing() -> StaticView:
 
 def _workspace() -> StaticView:
     from .workspace_app import WorkspaceApp
-    mass = cdpr.model.payload_mass()
+    mass = cdpr.Robot.payload_mass()
     weight = mass * cdpr.model.GRAVITY
 
     def apply(explorer: Explorer, k: Any) -> None:
@@ -435,7 +435,7 @@ def _tuning() -> StaticView:
 
 def _moves() -> StaticView:
     from .moves_app import MovesApp
-    payload = cdpr.model.payload_mass()
+    payload = cdpr.Robot.payload_mass()
     knobs = (Knob("gap", "Right motor late by (s)", _grid(-0.28, 0.28, 15, 0.0), _set("gap")),
              Knob("payload", "Payload (kg)", _grid(0.25, 2.0, 15, payload), _set("payload")))
     fixed = (f"Table 1's horizontal move in {cdpr.motion.Move.DURATION:g} s under the fifth-order law, elastic nylon "

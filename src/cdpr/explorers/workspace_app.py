@@ -99,7 +99,7 @@ class WorkspaceApp(Explorer):
 
     def __init__(self, dpi: int = 100):
         rob = cdpr.table1_robot()
-        payload = cdpr.model.payload_mass()
+        payload = cdpr.Robot.payload_mass()
         self.pulley_radius = rob.pulley_radius
         groups = {
             "Frame": {"frame_width": ("Frame width W (m)", 0.2, 3.0, 0.002, rob.frame_width),

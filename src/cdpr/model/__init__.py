@@ -5,11 +5,9 @@
 The robot (Fig. 1, Table 1)
 ---------------------------
 Robot                     A suspended planar CDPR with two motors and four cables.
-payload_mass              Effector plus payload (kg).
 
 Kinematics (eqs. 1–2, 4, 7–8)
 -----------------------------
-cable_geometry            Horizontal and vertical legs of the cables at effector centre (x, y).
 cable_angles              Angles of the left and right cables from the horizontal (eq. 4), in rad.
 inverse_kinematics        Cable lengths for an effector centre (x, y) (eq. 1).
 forward_kinematics        Effector centre from the two cable lengths (closed form).
@@ -49,7 +47,6 @@ import types as _types
 from .elasticity import CableParams, StretchResult, stretch_map
 from .kinematics import (
     cable_angles,
-    cable_geometry,
     forward_kinematics,
     inverse_jacobian,
     inverse_kinematics,
@@ -57,7 +54,7 @@ from .kinematics import (
     joint_speeds,
     printed_inverse_jacobian,
 )
-from .robot import Robot, payload_mass
+from .robot import Robot
 from .statics import (
     GRAVITY,
     WorkspaceResult,
@@ -70,7 +67,7 @@ from .statics import (
 from .trajectory import TIME_LAWS, QuinticResult, quintic, quintic_profile, straight_path
 
 __all__ = [
-    "Robot", "payload_mass", "cable_geometry", "cable_angles", "inverse_kinematics", "forward_kinematics",
+    "Robot", "cable_angles", "inverse_kinematics", "forward_kinematics",
     "joint_angles", "inverse_jacobian", "printed_inverse_jacobian", "joint_speeds", "GRAVITY", "cable_tensions",
     "drum_load_torques", "load_torques_at_lengths", "is_feasible", "WorkspaceResult", "feasible_workspace",
     "TIME_LAWS", "quintic", "QuinticResult", "quintic_profile", "straight_path", "CableParams",

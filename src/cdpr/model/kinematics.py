@@ -19,7 +19,6 @@ from numpy.typing import ArrayLike, NDArray
 from .robot import Robot
 
 __all__ = [
-    "cable_geometry",
     "cable_angles",
     "inverse_kinematics",
     "forward_kinematics",
@@ -30,55 +29,13 @@ __all__ = [
 ]
 
 
-def cable_geometry(robot: Robot, x: ArrayLike,
-                   y: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """Horizontal and vertical legs of the cables at effector centre (x, y).
-
-    Parameters
-    ----------
-    robot : Robot
-    x, y : array_like
-        Effector centre (m); broadcast.
-
-    Returns
-    -------
-    a : ndarray
-        Horizontal leg of the left cables, x - w/2 (m) (eq. 1, L1x).
-    b : ndarray
-        Horizontal leg of the right cables, W - (x + w/2) (m) (eq. 1, L3x).
-    d : ndarray
-        Vertical leg of all cables, H - (y + h/2) (m) (eq. 1, L1y = L3y).
-
-    The three broadcast like ``x`` and ``y`` would but are not broadcast
-    against each other: ``a`` and ``b`` have x's shape, ``d`` y's. ``b`` and
-    ``d`` subtract the corner's coordinate in one step so that they are
-    exactly 0 on the edges of :attr:`Robot.centre_bounds` (``W - x - w/2``
-    would leave a rounding residue there).
-
-    Examples
-    --------
-    At (0.7, 0.1): a = 0.7 - 0.1, b = 1.4 - 0.8 and d = 1 - 0.1 - 0.1 (m):
-
-    >>> import cdpr
-    >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
-    >>> [float(v) for v in cdpr.model.cable_geometry(robot, 0.7, 0.1)]
-    [0.6, 0.6, 0.8]
-    """
-    x = np.asarray(x, dtype=float)
-    y = np.asarray(y, dtype=float)
-    a = x - 0.5 * robot.effector_width
-    b = robot.frame_width - (x + 0.5 * robot.effector_width)
-    d = robot.frame_height - (y + 0.5 * robot.effector_height)
-    return a, b, d
-
-
 def cable_angles(robot: Robot, x: ArrayLike, y: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Angles of the left and right cables from the horizontal (eq. 4), in rad.
 
     Measured at the effector's corner, anticlockwise from the +x axis, to the
     cable's pulley: ``θ1 = atan2(d, -a)`` (the left pair, towards (0, H)) and
     ``θ3 = atan2(d, b)`` (the right pair, towards (W, H)), with a, b, d the
-    legs of :func:`cable_geometry`. Between and below the pulleys
+    legs of :meth:`Robot.cable_geometry`. Between and below the pulleys
     (a, b, d > 0) that is eq. 4 with its ``W/2`` read as ``w/2``:
     ``θ1 = π - atan(d/a)``, ``θ3 = atan(d/b)`` (:func:`cdpr.model.symbolic.equation_study`).
     The cables' unit vectors are ``(cos θ, sin θ)``, those of eq. 5.
@@ -105,7 +62,7 @@ def cable_angles(robot: Robot, x: ArrayLike, y: ArrayLike) -> tuple[NDArray[np.f
     >>> [round(float(v), 4) for v in cdpr.cable_angles(robot, 0.7, 0.1)]
     [2.2143, 0.9273]
     """
-    a, b, d = cable_geometry(robot, x, y)
+    a, b, d = robot.cable_geometry(x, y)
     return np.arctan2(d, -a), np.arctan2(d, b)
 
 
@@ -134,7 +91,7 @@ def inverse_kinematics(robot: Robot, x: ArrayLike, y: ArrayLike) -> tuple[NDArra
     >>> [float(v) for v in cdpr.inverse_kinematics(robot, 0.7, 0.65)]
     [0.65, 0.65]
     """
-    a, b, d = cable_geometry(robot, x, y)
+    a, b, d = robot.cable_geometry(x, y)
     return np.hypot(a, d), np.hypot(b, d)
 
 
@@ -247,7 +204,7 @@ def inverse_jacobian(robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.flo
     """Inverse Jacobian J⁻¹ mapping [ẋ, ẏ] (m/s) to [q̇1, q̇2] (rad/s) (eq. 7–8).
 
     ``J⁻¹ = 1/r [[a/L1, -d/L1], [-b/L3, -d/L3]]`` with a, b, d the cable legs
-    of :func:`cable_geometry`: the paper's eq. 8 with its w and h read as
+    of :meth:`Robot.cable_geometry`: the paper's eq. 8 with its w and h read as
     w/2 and h/2 and its second-row L2 read as L3 (the right cable); see
     :mod:`cdpr.model.symbolic` for the derivation.
 
@@ -272,7 +229,7 @@ def inverse_jacobian(robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.flo
     array([[ 12., -16.],
            [-12., -16.]])
     """
-    a, b, d = np.broadcast_arrays(*cable_geometry(robot, x, y))
+    a, b, d = np.broadcast_arrays(*robot.cable_geometry(x, y))
     l1 = np.hypot(a, d) * robot.pulley_radius
     l3 = np.hypot(b, d) * robot.pulley_radius
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -308,7 +265,7 @@ def printed_inverse_jacobian(robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArra
         In rad/m; NaN where the left cable has zero length.
     """
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-    a, _, d = cable_geometry(robot, x, y)
+    a, _, d = robot.cable_geometry(x, y)
     l1 = np.hypot(a, d) * robot.pulley_radius
     dy = y + robot.effector_height - robot.frame_height
     with np.errstate(divide="ignore", invalid="ignore"):

@@ -18,7 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 from .._validate import non_negative, one_of, positive, real
 from ..paper import PAPER
 
-__all__ = ["Robot", "payload_mass"]
+__all__ = ["Robot"]
 
 
 @dataclass(frozen=True)
@@ -229,6 +229,46 @@ class Robot:
         x_min, _, y_min, _ = self.desired_workspace(length, height, placement)
         return np.asarray(x, dtype=float) + x_min, np.asarray(y, dtype=float) + y_min
 
+    def cable_geometry(self, x: ArrayLike,
+                       y: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """Horizontal and vertical legs of the cables at effector centre (x, y).
+
+        Parameters
+        ----------
+        x, y : array_like
+            Effector centre (m); broadcast.
+
+        Returns
+        -------
+        a : ndarray
+            Horizontal leg of the left cables, x - w/2 (m) (eq. 1, L1x).
+        b : ndarray
+            Horizontal leg of the right cables, W - (x + w/2) (m) (eq. 1, L3x).
+        d : ndarray
+            Vertical leg of all cables, H - (y + h/2) (m) (eq. 1, L1y = L3y).
+
+        The three broadcast like ``x`` and ``y`` would but are not broadcast
+        against each other: ``a`` and ``b`` have x's shape, ``d`` y's. ``b`` and
+        ``d`` subtract the corner's coordinate in one step so that they are
+        exactly 0 on the edges of :attr:`centre_bounds` (``W - x - w/2``
+        would leave a rounding residue there).
+
+        Examples
+        --------
+        At (0.7, 0.1): a = 0.7 - 0.1, b = 1.4 - 0.8 and d = 1 - 0.1 - 0.1 (m):
+
+        >>> import cdpr
+        >>> robot = cdpr.Robot(1.4, 1.0, 0.2, 0.2, 0.05)  # W, H, w, h, r (m)
+        >>> [float(v) for v in robot.cable_geometry(0.7, 0.1)]
+        [0.6, 0.6, 0.8]
+        """
+        x = np.asarray(x, dtype=float)
+        y = np.asarray(y, dtype=float)
+        a = x - 0.5 * self.effector_width
+        b = self.frame_width - (x + 0.5 * self.effector_width)
+        d = self.frame_height - (y + 0.5 * self.effector_height)
+        return a, b, d
+
     @property
     def centre_area(self) -> float:
         """Area of :attr:`centre_bounds`, ``(W - w)(H - h)`` (m²): every centre that keeps the effector inside the
@@ -241,6 +281,23 @@ class Robot:
         """W - w (m): horizontal distance between the pulleys left once the
         effector's width is taken out; appears in every closed form."""
         return self.frame_width - self.effector_width
+
+    @staticmethod
+    def payload_mass(mass: float | None = None) -> float:
+        """Effector plus payload (kg): ``mass`` checked to be ≥ 0, or Table 1's payload (``sizing_input.payload``)
+        if None; the default of every function that loads the cables.
+
+        Parameters
+        ----------
+        mass : float, optional
+            Mass (kg), ≥ 0.
+
+        Examples
+        --------
+        >>> Robot.payload_mass(), Robot.payload_mass(0.5)
+        (1.0, 0.5)
+        """
+        return non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")
 
     @staticmethod
     def min_dimension_factor(length: float, height: float, effector_width: float, effector_height: float) -> float:
@@ -266,20 +323,3 @@ class Robot:
         effector_width = positive("effector_width", effector_width, "m")
         effector_height = positive("effector_height", effector_height, "m")
         return max(1.0 + effector_width / length, 1.0 + effector_height / height)
-
-
-def payload_mass(mass: float | None = None) -> float:
-    """Effector plus payload (kg): ``mass`` checked to be ≥ 0, or Table 1's payload (``sizing_input.payload``) if
-    None; the default of every function that loads the cables.
-
-    Parameters
-    ----------
-    mass : float, optional
-        Mass (kg), ≥ 0.
-
-    Examples
-    --------
-    >>> payload_mass(), payload_mass(0.5)
-    (1.0, 0.5)
-    """
-    return non_negative("mass", PAPER.value("sizing_input.payload") if mass is None else mass, "kg")

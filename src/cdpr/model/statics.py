@@ -14,7 +14,6 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import integer, non_negative, positive, real, real_array
-from .kinematics import cable_geometry
 from .robot import Robot
 
 __all__ = ["GRAVITY", "cable_tensions", "drum_load_torques", "load_torques_at_lengths", "is_feasible",
@@ -37,7 +36,7 @@ def cable_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
 
     Solves ``A T = [0, m g]`` (eq. 5–6) with A's columns the unit vectors
     from the effector's corners to the pulleys. In closed form, with a, b, d
-    the cable legs of :func:`cdpr.model.kinematics.cable_geometry`::
+    the cable legs of :meth:`cdpr.Robot.cable_geometry`::
 
         t_left  = m g b L1 / (d (W - w))
         t_right = m g a L3 / (d (W - w))
@@ -112,7 +111,7 @@ def _wrench_tensions(robot: Robot, x: ArrayLike, y: ArrayLike, fx: ArrayLike,
     >>> [float(v) for v in _wrench_tensions(robot, 0.7, 0.1, 6.0, 0.0)]
     [-5.0, 5.0]
     """
-    a, b, d = cable_geometry(robot, x, y)
+    a, b, d = robot.cable_geometry(x, y)
     d2 = d * d
     with np.errstate(divide="ignore", invalid="ignore"):
         return _side_tensions(robot.span, a, b, d, np.sqrt(a * a + d2), np.sqrt(b * b + d2),

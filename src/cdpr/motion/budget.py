@@ -33,7 +33,7 @@ from ..control.drive import DriveParams
 from ..control.pid import paper_controllers
 from ..control.transmission import Transmission
 from ..identification.motor_model import model_inertia
-from ..model.robot import Robot, payload_mass
+from ..model.robot import Robot
 from ..model.statics import GRAVITY, drum_load_torques
 from ..model.trajectory import quintic_profile, straight_path
 from ..paper import PAPER
@@ -177,7 +177,7 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
         ``"sampling"``.
     """
     robot = robot or table1_robot()
-    mass = payload_mass(mass)
+    mass = Robot.payload_mass(mass)
     moves = paper_moves(robot)
     load = _load_range(robot, mass)
     j = model_inertia()

@@ -27,7 +27,7 @@ from ..control.pid import PIDGains, paper_gains, pid_tf
 from ..control.transmission import Transmission
 from ..identification.motor_model import load_input
 from ..identification.synthetic import MotorParams
-from ..model.robot import Robot, payload_mass
+from ..model.robot import Robot
 from ..paper import PAPER
 from ..sizing.inputs import table1_robot
 from ..units import PAPER_DT
@@ -176,7 +176,7 @@ def _threshold(worst: Callable[[float], float], values: NDArray[np.float64]) -> 
 def _hypotheses(robot: Robot, best_integral_gain: float, integral_best: float) -> dict[str, tuple]:
     """Each hypothesis's key → (description, needed, unit, the model's value, best worst error %)."""
     pct = _percent()
-    mass = payload_mass()
+    mass = Robot.payload_mass()
     pd = paper_gains()["PD"]
     m_needed, m_best = _threshold(lambda m: _worst(robot, mass=m), np.geomspace(mass, 1e-3 * mass, 4))
     p_needed, p_best = _threshold(lambda f: _worst(robot, controller=pid_tf(
@@ -225,7 +225,7 @@ def holding_study(robot: Robot | None = None, n: int = 9) -> HoldingStudy:
     """
     n = integer("n", n, lo=2)
     robot = robot or table1_robot()
-    peak = max(hi for _, hi in _load_range(robot, payload_mass()).values())
+    peak = max(hi for _, hi in _load_range(robot, Robot.payload_mass()).values())
     per_torque = float(load_input(1.0))
     friction = np.linspace(0.0, peak, n)
     pd = paper_gains()["PD"]

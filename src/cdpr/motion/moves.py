@@ -31,7 +31,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import non_negative, real_array
-from ..model.robot import Robot, payload_mass
+from ..model.robot import Robot
 from ..model.statics import GRAVITY, cable_tensions
 from ..model.trajectory import straight_path
 from ..paper import PAPER
@@ -123,7 +123,7 @@ def paper_moves(robot: Robot | None = None, mass: float | None = None,
         If a move leaves the feasible workspace of ``robot``.
     """
     robot = robot or table1_robot()
-    mass = payload_mass(mass)
+    mass = Robot.payload_mass(mass)
     f = non_negative("min_tension_factor", PAPER.value("sizing_input.min_tension_factor")
                      if min_tension_factor is None else min_tension_factor)
     cx, cy = _workspace_centre(robot)

@@ -25,7 +25,7 @@ from ..control.drive import DriveParams
 from ..control.pid import PIDGains, paper_controllers, paper_gains, pid_tf
 from ..control.unit_readings import UNIT_READINGS
 from ..identification.motor_model import load_input
-from ..model.robot import Robot, payload_mass
+from ..model.robot import Robot
 from ..sizing.inputs import table1_robot
 from ..units import DEGREES_PER_REV, PAPER_DT, PAPER_ENCODER_PPR, RAD_PER_REV
 from .budget import MoveStudy, _load_range, move_errors
@@ -84,7 +84,7 @@ def pd_offsets(robot: Robot | None = None, mass: float | None = None, reading: s
         desired poses: drum angle (rad), or cable (m) if ``cable``.
     """
     robot = robot or table1_robot()
-    mass = payload_mass(mass)
+    mass = Robot.payload_mass(mass)
     per_unit = RAD_PER_REV / _plant_units_per_rev(reading) * (robot.pulley_radius if cable else 1.0)
     p = paper_gains()["PD"].P
     return {n: (float(load_input(lo)) / p * per_unit, float(load_input(hi)) / p * per_unit)

@@ -70,7 +70,7 @@ from ..control.drive import ARRIVALS, DriveLoop, DriveParams, DriveResult
 from ..control.pid import paper_controllers
 from ..identification.motor_model import Motor, load_input, paper_motor
 from ..model.kinematics import forward_kinematics, inverse_kinematics, joint_angles
-from ..model.robot import Robot, payload_mass
+from ..model.robot import Robot
 from ..model.statics import GRAVITY, load_torques_at_lengths
 from ..model.trajectory import TIME_LAWS, straight_path
 from ..sizing.inputs import table1_robot
@@ -344,7 +344,7 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
     """
     duration, settle = positive("duration", duration, "s"), non_negative("settle", settle, "s")
     gap = real("gap", gap, lo=-duration, hi=duration, unit="s, within ±duration")
-    mass = payload_mass(mass)
+    mass = Robot.payload_mass(mass)
     if stall_torque is not None:
         positive("stall_torque", stall_torque, "N·m")
     start, end = _point("start", start, robot), _point("end", end, robot)

@@ -18,7 +18,7 @@ from scipy.optimize import brentq
 
 from .._validate import positive
 from ..model.elasticity import CableParams, stretch_map
-from ..model.robot import Robot, payload_mass
+from ..model.robot import Robot
 from ..paper import PAPER
 from ..sizing.inputs import table1_robot
 from .moves import Move, _percent_of_length, paper_moves, path_distance
@@ -226,7 +226,7 @@ def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
     -------
     StretchShare
     """
-    mass, cable = payload_mass(mass), CableParams() if cable is None else cable
+    mass, cable = Robot.payload_mass(mass), CableParams() if cable is None else cable
 
     def dev(p: NDArray[np.float64]) -> NDArray[np.float64]:
         return path_distance(p[0], p[1], result.start, result.end)
