@@ -109,7 +109,7 @@ def test_straight_path_rejects_a_non_positive_duration():
 
 def test_printed_eq8_by_hand_at_a_pose():
     robot = cdpr.Robot(2.0, 1.0, 0.2, 0.1, 0.05)
-    jp = cdpr.model.printed_inverse_jacobian(robot, 0.7, 0.45)  # L1 = hypot(0.6, 0.5), y + h - H = -0.45
+    jp = cdpr.inverse_jacobian(robot, 0.7, 0.45, printed=True)  # L1 = hypot(0.6, 0.5), y + h - H = -0.45
     l1r = math.hypot(0.6, 0.5) * 0.05
     np.testing.assert_allclose(jp, [[0.5 / l1r, -0.45 / l1r], [-1.1 / l1r, -0.45 / l1r]], rtol=1e-12)
 

@@ -90,14 +90,14 @@ def test_symbolic_tensions_match_the_package():
 @settings(max_examples=100, deadline=None)
 @given(robots_and_poses())
 def test_numeric_printed_eq8_equals_the_sympy_printed_eq8(case):
-    """cdpr.model.printed_inverse_jacobian (numpy, the 'paper' sizing reading) against eq. 8 as printed, typed in this
-    file, with L1 = L2 the left cable's length of eq. 1."""
+    """cdpr.inverse_jacobian(..., printed=True) (numpy, the 'paper' sizing reading) against eq. 8 as printed, typed in
+    this file, with L1 = L2 the left cable's length of eq. 1."""
     robot, x, y = case
     vals = {X: x, Y: y, W: robot.frame_width, H: robot.frame_height, w: robot.effector_width,
             h: robot.effector_height, r: robot.pulley_radius}
     left = LENGTHS[0].subs(vals)
     want = np.array(PRINTED_EQ8.subs({L1: left, L2: left}).subs(vals).evalf(), dtype=float)
-    np.testing.assert_allclose(cdpr.model.printed_inverse_jacobian(robot, x, y), want, rtol=1e-10, atol=1e-12)
+    np.testing.assert_allclose(cdpr.inverse_jacobian(robot, x, y, printed=True), want, rtol=1e-10, atol=1e-12)
 
 
 def test_latex_outputs_are_strings_naming_the_steps():

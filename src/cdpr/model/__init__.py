@@ -12,8 +12,7 @@ cable_angles              Angles of the left and right cables from the horizonta
 inverse_kinematics        Cable lengths for an effector centre (x, y) (eq. 1).
 forward_kinematics        Effector centre from the two cable lengths (closed form).
 joint_angles              Motor angles that take the effector from (x0, y0) to (x, y) (eq. 2).
-inverse_jacobian          Inverse Jacobian J⁻¹ mapping [ẋ, ẏ] (m/s) to [q̇1, q̇2] (rad/s) (eq. 7–8).
-printed_inverse_jacobian  The paper's eq. 8 *as printed*, in rad/m (the ``"paper"`` sizing reading).
+inverse_jacobian          Inverse Jacobian J⁻¹ mapping [ẋ, ẏ] (m/s) to [q̇1, q̇2] (rad/s) (eq. 7–8), or as printed.
 joint_speeds              Motor speeds for an effector moving at (vx, vy) through (x, y) (eq. 7).
 
 Statics and workspace (eqs. 3, 5–6)
@@ -52,7 +51,6 @@ from .kinematics import (
     inverse_kinematics,
     joint_angles,
     joint_speeds,
-    printed_inverse_jacobian,
 )
 from .robot import Robot
 from .statics import (
@@ -68,7 +66,7 @@ from .trajectory import TIME_LAWS, QuinticResult, quintic, quintic_profile, stra
 
 __all__ = [
     "Robot", "cable_angles", "inverse_kinematics", "forward_kinematics",
-    "joint_angles", "inverse_jacobian", "printed_inverse_jacobian", "joint_speeds", "GRAVITY", "cable_tensions",
+    "joint_angles", "inverse_jacobian", "joint_speeds", "GRAVITY", "cable_tensions",
     "drum_load_torques", "load_torques_at_lengths", "is_feasible", "WorkspaceResult", "feasible_workspace",
     "TIME_LAWS", "quintic", "QuinticResult", "quintic_profile", "straight_path", "CableParams",
     "StretchResult", "stretch_map",

@@ -24,7 +24,6 @@ __all__ = [
     "forward_kinematics",
     "joint_angles",
     "inverse_jacobian",
-    "printed_inverse_jacobian",
     "joint_speeds",
 ]
 
@@ -200,24 +199,33 @@ def joint_angles(robot: Robot, x: ArrayLike, y: ArrayLike, x0: ArrayLike,
     return (l1 - l10) / r, (l3 - l30) / r
 
 
-def inverse_jacobian(robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
-    """Inverse Jacobian J⁻¹ mapping [ẋ, ẏ] (m/s) to [q̇1, q̇2] (rad/s) (eq. 7–8).
+def inverse_jacobian(robot: Robot, x: ArrayLike, y: ArrayLike, printed: bool = False) -> NDArray[np.float64]:
+    """Inverse Jacobian J⁻¹ mapping [ẋ, ẏ] (m/s) to [q̇1, q̇2] (rad/s) (eq. 7–8), or as printed.
 
     ``J⁻¹ = 1/r [[a/L1, -d/L1], [-b/L3, -d/L3]]`` with a, b, d the cable legs
     of :meth:`Robot.cable_geometry`: the paper's eq. 8 with its w and h read as
     w/2 and h/2 and its second-row L2 read as L3 (the right cable); see
     :mod:`cdpr.model.symbolic` for the derivation.
 
+    With ``printed=True``, eq. 8 *as printed* (the ``"paper"`` sizing reading):
+    ``1/r [[(x - w)/L1, (y + h - H)/L1], [(x + w - W)/L2, (y + h - H)/L2]]``
+    with L1 = L2 the left cable's length (eq. 1). It differs from the derived
+    J⁻¹ by reading w and h where the corner's offsets w/2 and h/2 belong, and
+    L2 where L3 belongs; on the centreline x = W/2 of a vertical move only the
+    h → h/2 difference is left.
+
     Parameters
     ----------
     robot : Robot
     x, y : array_like
         Effector centre (m); broadcast.
+    printed : bool
+        Eq. 8 as the paper prints it in place of the derived J⁻¹.
 
     Returns
     -------
     ndarray, shape (..., 2, 2)
-        In rad/m. NaN where a cable has zero length.
+        In rad/m. NaN where a cable (the left one if ``printed``) has zero length.
 
     Examples
     --------
@@ -229,6 +237,8 @@ def inverse_jacobian(robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.flo
     array([[ 12., -16.],
            [-12., -16.]])
     """
+    if printed:
+        return _printed_inverse_jacobian(robot, x, y)
     a, b, d = np.broadcast_arrays(*robot.cable_geometry(x, y))
     l1 = np.hypot(a, d) * robot.pulley_radius
     l3 = np.hypot(b, d) * robot.pulley_radius
@@ -243,27 +253,9 @@ def _matrices(m00: NDArray[np.float64], m01: NDArray[np.float64], m10: NDArray[n
     return np.stack([np.stack([m00, m01], axis=-1), np.stack([m10, m11], axis=-1)], axis=-2)
 
 
-def printed_inverse_jacobian(robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
-    """The paper's eq. 8 *as printed*, in rad/m (the ``"paper"`` sizing reading).
-
-    ``1/r [[(x - w)/L1, (y + h - H)/L1], [(x + w - W)/L2, (y + h - H)/L2]]``
-    with L1 = L2 the left cable's length (eq. 1). It differs from the
-    derived :func:`inverse_jacobian` by reading w and h where the corner's
-    offsets w/2 and h/2 belong, and L2 where L3 belongs; on the centreline
-    x = W/2 of a vertical move only the h → h/2 difference is left. The
-    sympy form is :func:`cdpr.model.symbolic.paper_eq8`.
-
-    Parameters
-    ----------
-    robot : Robot
-    x, y : array_like
-        Effector centre (m); broadcast.
-
-    Returns
-    -------
-    ndarray, shape (..., 2, 2)
-        In rad/m; NaN where the left cable has zero length.
-    """
+def _printed_inverse_jacobian(robot: Robot, x: ArrayLike, y: ArrayLike) -> NDArray[np.float64]:
+    """The paper's eq. 8 *as printed* (rad/m): :func:`inverse_jacobian` with ``printed=True``; its sympy form is
+    ``cdpr.model.symbolic``'s."""
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
     a, _, d = robot.cable_geometry(x, y)
     l1 = np.hypot(a, d) * robot.pulley_radius
@@ -287,7 +279,8 @@ def joint_speeds(robot: Robot, x: ArrayLike, y: ArrayLike, vx: ArrayLike, vy: Ar
         Effector velocity (m/s); all four broadcast together.
     jacobian : callable, optional
         ``jacobian(robot, x, y)`` giving J⁻¹ (rad/m, shape (..., 2, 2)): :func:`inverse_jacobian` (the default,
-        eq. 8 derived) or :func:`printed_inverse_jacobian` (eq. 8 as printed, the ``"paper"`` sizing reading).
+        eq. 8 derived) or ``functools.partial(inverse_jacobian, printed=True)`` (eq. 8 as printed, the ``"paper"``
+        sizing reading).
 
     Returns
     -------

@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import replace
+from functools import partial
 from types import MappingProxyType
 
 import numpy as np
@@ -29,7 +30,7 @@ from ..control.synchronisation import motor_pair, pair_step_gap
 from ..identification.fitting import identify_first_order
 from ..identification.motor_model import paper_motor
 from ..identification.stepdata import load_step_data
-from ..model.kinematics import joint_speeds, printed_inverse_jacobian
+from ..model.kinematics import inverse_jacobian, joint_speeds
 from ..motion.budget import move_errors
 from ..motion.moves import paper_moves
 from ..motion.simulation import simulate_move
@@ -63,7 +64,8 @@ def _velocity_analysis() -> list[Comparison]:
     robot = table1_robot()
     x, y, vx, vy = table1_move(robot, np.linspace(0.0, PAPER.value("sizing_input.move_time"), 201), "inside")
     out = []
-    for label, jacobian in (("derived J⁻¹ (eq. 8 corrected)", None), ("eq. 8 as printed", printed_inverse_jacobian)):
+    printed = partial(inverse_jacobian, printed=True)
+    for label, jacobian in (("derived J⁻¹ (eq. 8 corrected)", None), ("eq. 8 as printed", printed)):
         peak = float(np.max(np.abs(joint_speeds(robot, x, y, vx, vy, jacobian))))
         out.append(compare("sizing_output.speed_rpm", rad_s_to_rpm(peak),
                            f"Peak motor speed of the Table 1 move at constant speed, {label}", chapter="2.3"))

@@ -10,7 +10,7 @@ two named readings (:data:`SIZING_READINGS`, the field
 
 - ``"paper"`` (the default): the desired workspace on the frame's floor
   line, its lowest effector centres at y = 0, and eq. 8 *as printed*
-  (:func:`cdpr.model.printed_inverse_jacobian`). It gives all three Table 2
+  (:func:`cdpr.inverse_jacobian`, ``printed=True``). It gives all three Table 2
   outputs within about 1 %, which no other reading does, so it is taken as
   the likely reconstruction of the authors' program.
 - ``"corrected"``: the desired workspace inside the frame, its lowest
@@ -261,7 +261,7 @@ def _drum_speeds_on_move(robot: Robot, p0: ArrayLike, p1: ArrayLike, duration: f
                          ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Positions (2, n) (m) and drum speeds (n, 2) (rad/s, + pays out) along a straight move sampled densely
     (:func:`cdpr.model.straight_path`, :func:`cdpr.joint_speeds` through ``jacobian``: :func:`cdpr.inverse_jacobian`
-    or :func:`cdpr.model.printed_inverse_jacobian`)."""
+    or :func:`cdpr.inverse_jacobian` with ``printed=True``)."""
     t = np.linspace(0.0, duration, _N_MOVE)
     pos, vel, _ = straight_path(p0, p1, duration, t, time_law)
     return pos, np.stack(joint_speeds(robot, pos[0], pos[1], vel[0], vel[1], jacobian=jacobian), axis=-1)

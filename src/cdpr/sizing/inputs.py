@@ -7,13 +7,15 @@ docstring describes the two named readings, :data:`SIZING_READINGS`, of the pape
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._validate import one_of, real
-from ..model.kinematics import inverse_jacobian, printed_inverse_jacobian
+from ..model.kinematics import inverse_jacobian
 from ..model.robot import Robot
 from ..model.trajectory import straight_path
 from ..paper import PAPER
@@ -23,7 +25,8 @@ __all__ = ["SIZING_READINGS", "SizingInput", "table1_robot", "table1_move"]
 #: The named readings of the paper's sizing program (:attr:`SizingInput.reading`), the paper's first.
 SIZING_READINGS = ("paper", "corrected")
 # Per reading: placement of the desired workspace (cdpr.Robot.PLACEMENTS) and the J⁻¹ of eq. 8.
-_READING_MODEL = {"paper": ("floor-line", printed_inverse_jacobian), "corrected": ("inside", inverse_jacobian)}
+_READING_MODEL: dict[str, tuple[str, Callable[[Robot, ArrayLike, ArrayLike], NDArray[np.float64]]]] = {
+    "paper": ("floor-line", partial(inverse_jacobian, printed=True)), "corrected": ("inside", inverse_jacobian)}
 
 
 def _table1(name: str) -> float:

@@ -14,12 +14,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from functools import partial
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
-from ..model.kinematics import inverse_jacobian, printed_inverse_jacobian
+from ..model.kinematics import inverse_jacobian
 from ..model.robot import Robot
 from ..model.statics import GRAVITY, cable_tensions
 from ..paper import PAPER
@@ -116,7 +117,7 @@ def table2_readings(inp: SizingInput | None = None) -> list[Reading]:
         Reading("floor-line", "as paper, but eq. 8 derived", paper.torque,
                 speed(*replace(inp, reading="paper").move(robot), inverse_jacobian)),
         Reading("printed-inside", "as corrected, but eq. 8 as printed", corr.torque,
-                speed(p0, p1, printed_inverse_jacobian)),
+                speed(p0, p1, partial(inverse_jacobian, printed=True))),
         Reading("frame-xy", "as corrected, but Table 1's X, Y in frame coordinates", corr.torque,
                 speed(raw[0], raw[1], inverse_jacobian)),
         Reading("tension-plus-min", "as corrected, with f·m·g added to the peak tension",
