@@ -11,6 +11,7 @@ import pytest
 
 import cdpr
 from cdpr.motion import holding, sag
+from references import study_rows
 
 
 def test_thread_friction_by_hand():
@@ -20,14 +21,14 @@ def test_thread_friction_by_hand():
     μ >= r / r_t in a plain bore (β = 90°, N = T)."""
     r = 0.05
     for beta in (math.radians(30), math.radians(14.5), math.pi / 2):
-        assert holding.thread_friction_needed(r, r, beta) == pytest.approx(math.sin(beta), rel=1e-12)
-    assert holding.thread_friction_needed(r, r) == pytest.approx(0.5, rel=1e-12)
-    assert holding.thread_friction_needed(0.05, 0.003) == pytest.approx(0.5 * 50 / 3)
-    assert holding.thread_friction_needed(0.05, 0.05, math.pi / 2) == pytest.approx(1.0)
+        assert holding._thread_friction_needed(r, r, beta) == pytest.approx(math.sin(beta), rel=1e-12)
+    assert holding._thread_friction_needed(r, r) == pytest.approx(0.5, rel=1e-12)
+    assert holding._thread_friction_needed(0.05, 0.003) == pytest.approx(0.5 * 50 / 3)
+    assert holding._thread_friction_needed(0.05, 0.05, math.pi / 2) == pytest.approx(1.0)
     with pytest.raises(ValueError, match="thread_radius"):
-        holding.thread_friction_needed(0.05, 0.0)
+        holding._thread_friction_needed(0.05, 0.0)
     with pytest.raises(ValueError, match="flank_half_angle"):
-        holding.thread_friction_needed(0.05, 0.05, 0.0)
+        holding._thread_friction_needed(0.05, 0.05, 0.0)
 
 
 def test_pd_offsets_are_load_over_p_in_each_unit():
@@ -45,14 +46,18 @@ def test_pd_offsets_are_load_over_p_in_each_unit():
         assert (a, b) == pytest.approx((r * deg[name][0], r * deg[name][1]))
 
 
-def test_mechanisms():
-    mech = holding.mechanism_study(n=3)
+def test_holding_study():
+    """The mechanisms by hand; the back-driving hypothesis's best is the smallest worst error over λ and every start
+    history, the vertical move up, lifting, sets it (≥ the 43 % of chapter 4), far above 3 %."""
+    mech = holding.holding_study(n=3)
     assert mech.peak_load == pytest.approx(1.0725, abs=1e-3)
     assert mech.peak_load_percent == pytest.approx(100 * 1.0725 / 1.42, abs=0.1)  # Table 3's 1.42 N·m stall torque
     assert mech.thread_mu_largest_thread == pytest.approx(math.sin(math.pi / 6))  # 0.5: see the hand test above
     assert mech.thread_mu_shaft == pytest.approx(0.5 * cdpr.table1_robot().pulley_radius / 0.003)
     assert mech.friction.shape == mech.friction_worst.shape == (3,)
     assert mech.table4_integral_gains == (0.00034, 0.00598)
+    assert mech.needed["back-driving"] is None and mech.best["back-driving"] > 10 * 3.0  # the paper's 3 %
+    assert set(mech.hypotheses) == set(mech.needed) == set(mech.best) == set(mech.units) == set(mech.model_values)
 
 
 def test_sag_study_consistent_counts_mix():
@@ -69,8 +74,8 @@ def test_sag_study_consistent_counts_mix():
     c = f * pd.P + f * pd.D * pd.N * (z - 1) / ((1 + pd.N * dt) * z - 1)
     loop = control.feedback(c * control.c2d(control.tf([17.18], [1, 1.933, 0]), dt, "zoh"), 1)
     assert control.damp(loop, doprint=False)[1].min() == pytest.approx(0.77, abs=0.01)
-    cases = {(k.name, k.controller): k.errors for k in sag.sag_study()}
-    mix = cases[sag.COUNTS_ON_DEGREES, "PD"]
+    cases = {(k.name, k.controller): k.errors for k in study_rows(sag.sag_study()["readings"])}
+    mix = cases[sag._COUNTS_ON_DEGREES, "PD"]
     referee = {"horizontal": (0.26, 0.29), "diagonal": (5.5, 7.6), "vertical": (0.0, 13.7)}
     for name, (dev, end) in referee.items():
         assert mix[name].deviation == pytest.approx(dev, abs=0.1) and mix[name].end == pytest.approx(end, abs=0.1)
@@ -79,5 +84,5 @@ def test_sag_study_consistent_counts_mix():
 
 def test_sag_readings_are_control_unit_readings_per_revolution():
     """rpm·s = 6°: 360/6 = 60 a revolution; degrees 360; encoder counts the paper's 4480 (eq. 10)."""
-    assert [sag._plant_units_per_rev(r) for r in sag.SAG_READINGS] == [60.0, 360.0, 4480.0]
-    assert set(sag.SAG_READINGS.values()) <= set(cdpr.control.UNIT_READINGS)
+    assert [sag._plant_units_per_rev(r) for r in sag._READINGS] == [60.0, 360.0, 4480.0]
+    assert set(sag._READINGS.values()) <= set(cdpr.control.UNIT_READINGS)

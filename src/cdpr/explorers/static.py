@@ -389,7 +389,7 @@ def _sizing() -> _StaticView:
 
 def _workspace() -> _StaticView:
     from .workspace_app import WorkspaceApp
-    mass = cdpr.model.payload_mass()
+    mass = cdpr.Robot.payload_mass()
     weight = mass * cdpr.model.GRAVITY
 
     def apply(explorer: Explorer, k: Any) -> None:
@@ -426,10 +426,10 @@ def _tuning() -> _StaticView:
 
 def _moves() -> _StaticView:
     from .moves_app import MovesApp
-    payload = cdpr.model.payload_mass()
+    payload = cdpr.Robot.payload_mass()
     knobs = (_Knob("gap", "Right motor late by (s)", _grid(-0.28, 0.28, 15, 0.0), _set("gap")),
              _Knob("payload", "Payload (kg)", _grid(0.25, 2.0, 15, payload), _set("payload")))
-    fixed = (f"Table 1's horizontal move in {cdpr.motion.MOVE_DURATION:g} s under the fifth-order law, elastic nylon "
+    fixed = (f"Table 1's horizontal move in {cdpr.motion.Move.DURATION:g} s under the fifth-order law, elastic nylon "
              "cables, the payload's weight on the drums.")
     return _static_view(MovesApp, knobs, (0.0, payload), fixed, dpi=_MOVES_DPI)
 

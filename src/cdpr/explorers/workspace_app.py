@@ -42,7 +42,7 @@ class WorkspaceView:
     robot : cdpr.Robot
     mass : float
         Effector plus payload (kg).
-    workspace : cdpr.model.Workspace
+    workspace : cdpr.model.WorkspaceResult
         The feasible-workspace map.
     point : (float, float)
         The picked effector centre (m).
@@ -53,7 +53,7 @@ class WorkspaceView:
 
     robot: cdpr.Robot
     mass: float
-    workspace: cdpr.model.Workspace
+    workspace: cdpr.model.WorkspaceResult
     point: tuple[float, float]
     point_tensions: tuple[float, float]
     point_feasible: bool
@@ -105,7 +105,7 @@ class WorkspaceApp(Explorer):
 
     def __init__(self, dpi: int = 100):
         rob = cdpr.table1_robot()
-        payload = cdpr.model.payload_mass()
+        payload = cdpr.Robot.payload_mass()
         self.pulley_radius = rob.pulley_radius
         groups = {
             "Frame": {"frame_width": ("Frame width W (m)", 0.2, 3.0, 0.002, rob.frame_width),

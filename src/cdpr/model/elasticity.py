@@ -8,7 +8,7 @@ put it.
 
 Stiffness used
 --------------
-``E = 2.5 GPa`` and a ``0.5 mm`` line, so ``EA ≈ 491 N`` (:data:`NYLON_LINE`).
+``E = 2.5 GPa`` and a ``0.5 mm`` line, so ``EA ≈ 491 N`` (``CableParams()``, the defaults).
 Nylon 6,6's tensile modulus is listed as 1.59–3.79 GPa in Callister &
 Rethwisch, *Materials Science and Engineering: An Introduction*, Appendix B,
 Table B.2; 2.5 GPa is inside that range and is typical of drawn nylon
@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -53,13 +54,13 @@ from .kinematics import forward_kinematics, inverse_jacobian, inverse_kinematics
 from .robot import Robot
 from .statics import GRAVITY, cable_tensions
 
-__all__ = ["CableStiffness", "NYLON_66_MODULUS_RANGE", "NYLON_LINE", "stretch_error", "StretchMap", "stretch_map",
-           "stretch_along_path"]
+__all__ = ["CableParams", "StretchResult", "stretch_map"]
 
 
 @dataclass(frozen=True)
-class CableStiffness:
-    """Axial stiffness of one cable.
+class CableParams:
+    """One cable's line, for its axial stiffness; by default nylon monofilament, E = 2.5 GPa (inside
+    :attr:`NYLON_66_MODULUS_RANGE`), 0.5 mm (assumed).
 
     Attributes
     ----------
@@ -67,10 +68,15 @@ class CableStiffness:
         E (Pa), > 0.
     diameter : float
         Line diameter (m), > 0.
+    NYLON_66_MODULUS_RANGE : (float, float)
+        Tensile modulus of nylon 6,6 (Pa), lowest and highest: Callister & Rethwisch, *Materials Science and
+        Engineering: An Introduction*, Appendix B, Table B.2.
     """
 
-    youngs_modulus: float
-    diameter: float
+    NYLON_66_MODULUS_RANGE: ClassVar[tuple[float, float]] = (1.59e9, 3.79e9)
+
+    youngs_modulus: float = 2.5e9
+    diameter: float = 0.5e-3
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "youngs_modulus", positive("youngs_modulus", self.youngs_modulus, "Pa"))
@@ -87,12 +93,7 @@ class CableStiffness:
         return self.youngs_modulus * self.area
 
 
-#: Tensile modulus of nylon 6,6 (Pa), lowest and highest: Callister & Rethwisch, *Materials Science and
-#: Engineering: An Introduction*, Appendix B, Table B.2.
-NYLON_66_MODULUS_RANGE = (1.59e9, 3.79e9)
-
-#: Nylon monofilament, E = 2.5 GPa (inside :data:`NYLON_66_MODULUS_RANGE`), 0.5 mm (assumed).
-NYLON_LINE = CableStiffness(youngs_modulus=2.5e9, diameter=0.5e-3)
+_NYLON = CableParams()
 
 
 def _stretch(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, ea: float, extra: float,
@@ -103,7 +104,7 @@ def _stretch(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, ea: float, e
     return 0.5 * t_left * (l_left + extra) / ea, 0.5 * t_right * (l_right + extra) / ea
 
 
-def stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: CableStiffness = NYLON_LINE,
+def _stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: CableParams = _NYLON,
                   extra_length: float | None = None, g: float = GRAVITY, method: str = "exact",
                   tol: float = 1e-10, max_iter: int = 200) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Static displacement of the effector caused by the cables' stretch.
@@ -116,8 +117,8 @@ def stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: 
         Commanded effector centre (m); broadcast.
     mass : float
         Effector plus payload (kg), ≥ 0.
-    cable : CableStiffness
-        The line (default :data:`NYLON_LINE`).
+    cable : CableParams
+        The line (default ``CableParams()``, the assumed nylon line).
     extra_length : float, optional
         Loaded cable between the top pulley and the drum (m), ≥ 0; default
         ``robot.frame_height`` (drums at floor level).
@@ -169,22 +170,22 @@ def stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: 
 
 
 @dataclass(frozen=True)
-class StretchMap:
-    """The stretch error over a grid of effector centres.
+class StretchResult:
+    """The stretch error over a grid of effector centres, or at given ones (:func:`stretch_map`).
 
     Attributes
     ----------
-    x, y : ndarray, shape (ny, nx)
-        Grid (m), ``numpy.meshgrid`` order.
-    dx, dy : ndarray, shape (ny, nx)
-        Displacement (m).
-    magnitude : ndarray, shape (ny, nx)
+    x, y : ndarray, shape (ny, nx) or that of the points given
+        Commanded effector centres (m): the grid in ``numpy.meshgrid`` order, or the points.
+    dx, dy : ndarray, same shape
+        Displacement of the effector from the commanded point (m); ``dy < 0`` is a sag.
+    magnitude : ndarray, same shape
         ``hypot(dx, dy)`` (m).
-    cable : CableStiffness
+    cable : CableParams
     mass : float
         kg.
     method : str
-        ``"exact"`` or ``"jacobian"`` (see :func:`stretch_error`).
+        ``"exact"`` or ``"jacobian"`` (see :func:`stretch_map`).
     """
 
     x: np.ndarray
@@ -192,18 +193,19 @@ class StretchMap:
     dx: np.ndarray
     dy: np.ndarray
     magnitude: np.ndarray
-    cable: CableStiffness
+    cable: CableParams
     mass: float
     method: str
 
 
-def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, float], n: int = 61,
-                cable: CableStiffness = NYLON_LINE, extra_length: float | None = None,
-                method: str = "exact") -> StretchMap:
-    """:func:`stretch_error` on an ``n × n`` grid over ``bounds = (x_min, x_max, y_min, y_max)`` (m).
+def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, float] | None = None, n: int = 61,
+                cable: CableParams = _NYLON, extra_length: float | None = None, method: str = "exact",
+                x: ArrayLike | None = None, y: ArrayLike | None = None) -> StretchResult:
+    """Static displacement of the effector caused by the cables' stretch, on an ``n × n`` grid over
+    ``bounds = (x_min, x_max, y_min, y_max)`` (m), or at the effector centres (``x``, ``y``).
 
-    Use the desired workspace, e.g. ``robot.desired_workspace(0.9, 0.3)``;
-    the bounds must keep the effector's corners between and below the pulleys.
+    For a grid use the desired workspace, e.g. ``robot.desired_workspace(0.9, 0.3)``; the bounds must keep the
+    effector's corners between and below the pulleys.
 
     Parameters
     ----------
@@ -211,53 +213,45 @@ def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, fl
         The robot's geometry.
     mass : float
         Effector plus payload (kg), ≥ 0.
-    bounds : (float, float, float, float)
-        ``(x_min, x_max, y_min, y_max)`` of the grid of effector centres (m).
+    bounds : (float, float, float, float), optional
+        ``(x_min, x_max, y_min, y_max)`` of the grid of effector centres (m); give it or ``x`` and ``y``.
     n : int
         Grid points per axis, ≥ 2.
-    cable, extra_length, method
-        As in :func:`stretch_error`.
+    cable : CableParams
+        The line (default ``CableParams()``, the assumed nylon line).
+    extra_length : float, optional
+        Loaded cable between the top pulley and the drum (m), ≥ 0; default ``robot.frame_height`` (drums at
+        floor level).
+    method : {"exact", "jacobian"}
+        Elastostatic equilibrium, or its first-order (Jacobian) estimate.
+    x, y : array_like, optional
+        Commanded effector centres (m), broadcast, in place of the grid.
 
     Returns
     -------
-    StretchMap
+    StretchResult
+
+    Raises
+    ------
+    TypeError
+        For an argument of the wrong type.
+    ValueError
+        For bad bounds, ``extra_length`` or ``method``, for both or neither of ``bounds`` and (``x``, ``y``), or
+        if the exact iteration does not converge (a line so soft that the effector would fall out of the
+        workspace).
     """
+    if (bounds is None) == (x is None or y is None):
+        raise ValueError("give either bounds (a grid) or both x and y (the effector centres), not both or neither")
+    if bounds is None:
+        px, py = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+        dx, dy = _stretch_error(robot, px, py, mass, cable, extra_length, method=method)
+        return StretchResult(px, py, dx, dy, np.hypot(dx, dy), cable, float(mass), method)
     x_min, x_max, y_min, y_max = bounds
     w2, h2 = 0.5 * robot.effector_width, 0.5 * robot.effector_height
     if not (w2 < x_min < x_max < robot.frame_width - w2 and y_min < y_max < robot.frame_height - h2):
         raise ValueError(f"bounds must satisfy {w2} < x_min < x_max < {robot.frame_width - w2} and "
                          f"y_min < y_max < {robot.frame_height - h2} (m), got {bounds!r}")
     n = integer("n", n, lo=2)
-    x, y = np.meshgrid(np.linspace(x_min, x_max, n), np.linspace(y_min, y_max, n))
-    dx, dy = stretch_error(robot, x, y, mass, cable, extra_length, method=method)
-    return StretchMap(x, y, dx, dy, np.hypot(dx, dy), cable, float(mass), method)
-
-
-def stretch_along_path(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: CableStiffness = NYLON_LINE,
-                       extra_length: float | None = None,
-                       method: str = "exact") -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Stretch displacement along a path, relative to its first point (m).
-
-    The encoders are zeroed with the effector at rest at the path's start, so
-    only the *change* of the sag along the path shows as an error:
-    ``δp(x_k, y_k) - δp(x_0, y_0)``.
-
-    Parameters
-    ----------
-    robot : Robot
-        The robot's geometry.
-    x, y : array_like, shape (n,)
-        Effector centres along the path (m), the first one where the encoders were zeroed.
-    mass : float
-        Effector plus payload (kg), ≥ 0.
-    cable, extra_length, method
-        As in :func:`stretch_error`.
-
-    Returns
-    -------
-    dx, dy : ndarray
-        Shape of ``x`` (1-D), metres.
-    """
-    dx, dy = stretch_error(robot, np.asarray(x, dtype=float), np.asarray(y, dtype=float), mass, cable,
-                           extra_length, method=method)
-    return dx - dx[0], dy - dy[0]
+    gx, gy = np.meshgrid(np.linspace(x_min, x_max, n), np.linspace(y_min, y_max, n))
+    dx, dy = _stretch_error(robot, gx, gy, mass, cable, extra_length, method=method)
+    return StretchResult(gx, gy, dx, dy, np.hypot(dx, dy), cable, float(mass), method)

@@ -13,7 +13,7 @@ from matplotlib.ticker import MaxNLocator, NullFormatter, ScalarFormatter
 from ._common import _axes
 
 if TYPE_CHECKING:
-    from ..model.statics import Workspace
+    from ..model.statics import WorkspaceResult
     from ..sizing.actuators import SizingResult
     from ..sizing.dynamics import DynamicSizingStudy, MoveProfile
     from ..sizing.torque_speed import MotorSpec
@@ -95,7 +95,7 @@ class SizingPlot:
             a.xaxis.set_major_locator(MaxNLocator(5))
             a.yaxis.set_major_locator(MaxNLocator(5))
 
-    def update(self, result: SizingResult, workspace: Workspace, motor: MotorSpec | None = None,
+    def update(self, result: SizingResult, workspace: WorkspaceResult, motor: MotorSpec | None = None,
                profile: MoveProfile | None = None) -> SizingPlot:
         """Redraw for a :class:`cdpr.sizing.SizingResult`, its tension map, a motor and a
         :class:`cdpr.sizing.MoveProfile`.
@@ -104,7 +104,7 @@ class SizingPlot:
         ----------
         result : SizingResult
             The sizing drawn.
-        workspace : cdpr.model.Workspace
+        workspace : cdpr.model.WorkspaceResult
             The tensions over the frame, ``cdpr.feasible_workspace(result.robot, payload,
             t_min=result.min_tension_required)``: the map shows the larger side where it is feasible.
         motor : MotorSpec, optional

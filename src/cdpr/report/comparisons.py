@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import replace
+from functools import partial
 from types import MappingProxyType
 
 import numpy as np
@@ -29,7 +30,7 @@ from ..control.synchronisation import motor_pair, synchronisation_study
 from ..identification.fitting import identify_first_order
 from ..identification.motor_model import paper_motor
 from ..identification.stepdata import load_step_data
-from ..model.kinematics import joint_speeds, printed_inverse_jacobian
+from ..model.kinematics import inverse_jacobian, joint_speeds
 from ..motion.budget import move_errors
 from ..motion.moves import paper_moves
 from ..motion.simulation import simulate_move
@@ -56,7 +57,8 @@ def _velocity_analysis() -> list[Comparison]:
     robot = table1_robot()
     x, y, vx, vy = table1_move(robot, np.linspace(0.0, PAPER.value("sizing_input.move_time"), 201), "inside")
     out = []
-    for label, jacobian in (("derived J⁻¹ (eq. 8 corrected)", None), ("eq. 8 as printed", printed_inverse_jacobian)):
+    printed = partial(inverse_jacobian, printed=True)
+    for label, jacobian in (("derived J⁻¹ (eq. 8 corrected)", None), ("eq. 8 as printed", printed)):
         peak = float(np.max(np.abs(joint_speeds(robot, x, y, vx, vy, jacobian))))
         out.append(compare("sizing_output.speed_rpm", rad_s_to_rpm(peak),
                            f"Peak motor speed of the Table 1 move at constant speed, {label}", chapter="2.3"))
@@ -231,7 +233,7 @@ def _moves() -> list[Comparison]:
     time gap); chapter 3.3.4's two different motors (:func:`cdpr.control.motor_pair`,
     whose spread is calibrated to §3.3.4's 0.2 s step gap: that row is
     labelled calibrated); matched motors on the stretchy nylon line of
-    :data:`cdpr.model.NYLON_LINE`, whose label gives what the same line does to the
+    ``cdpr.model.CableParams()``, whose label gives what the same line does to the
     diagonal move (several times the paper's largest deviation, which the
     paper's measurements rule out). Then matched motors carrying the payload
     (:func:`cdpr.model.drum_load_torques`) through the lossless gear (λ = 1), with the diagonal move's deviation in
