@@ -18,6 +18,7 @@ import pytest
 from scipy.optimize import brentq, minimize_scalar
 
 import cdpr
+from cdpr.control.synchronisation import _motor_pair
 from cdpr.report import comparisons
 from conftest import NOTEBOOKS, ROOT
 from references import (
@@ -268,7 +269,7 @@ def test_chapter_3_3_3_is_table5_simulated(rows):
 def test_chapter_3_3_4_is_the_step_gap(rows):
     (c,) = rows["3.3.4"]
     # the motors' linear loops by python-control; quantisation and saturation add a creep of a few samples
-    linear = python_control_gap(*cdpr.control.motor_pair().motors)
+    linear = python_control_gap(*_motor_pair()[0])
     assert linear <= c.ours <= linear + 0.03 and c.paper == cdpr.PAPER.value("synchronisation.max_step_gap")
     assert c.calibrated and c.paper_printed == "0.2"  # the spread is an assumption picked to give a gap this size
     assert sum("gap of two motors" in s.quantity for s in comparisons.summary()) == 1
@@ -313,7 +314,7 @@ def test_chapter_4_stretch_row_names_the_diagonal_contradiction(rows, robot, mov
 
 
 def test_chapter_4_only_the_motor_pair_row_is_calibrated(rows):
-    """The pair's spread is calibrated to §3.3.4's 0.2 s gap (cdpr.control.motor_pair), so that row says so."""
+    """The pair's spread is calibrated to §3.3.4's 0.2 s gap (synchronisation_study's defaults), so that row says so."""
     comps = rows["4"]
     assert [c.calibrated for c in comps] == [False, False, True, False, False, False]
     assert "calibrated" in comps[2].quantity

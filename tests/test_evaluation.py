@@ -67,6 +67,8 @@ def test_pattern_signal_segments():
 
 def test_simulated_table5_ranks_pd_first():
     perf = cdpr.evaluate_controllers(cdpr.paper_controllers(), cdpr.paper_motor().position_tf)
+    assert list(perf.itae) == list(perf.relative_error) == ["PID", "PI", "PD"]
+    assert perf.t.size == perf.r.size == 3001 and perf.amplitude == 180.0
     assert cdpr.control.ranking(perf)[0] == "PD"
     assert cdpr.control.ranking(perf, "relative_error")[0] == "PD"
     with pytest.raises(ValueError, match="metric"):

@@ -7,6 +7,7 @@ import pytest
 
 import cdpr
 from cdpr import plots
+from cdpr.control.synchronisation import _motor_pair
 from references import CTRLS, PLANT, assert_units, python_control_gap, simulate_linear
 
 pytestmark = pytest.mark.usefixtures("close_figures")
@@ -76,8 +77,8 @@ def test_plot_spread_sweep_draws_the_gaps_against_the_scale():
     line = ax.lines[0]
     np.testing.assert_allclose(line.get_xdata(), [0.0, 1.0])
     assert line.get_ydata()[0] == 0.0  # identical motors: no gap
-    # the spread of 1 is motor_pair's: between python-control's linear gap and a creep of a few samples
-    linear = python_control_gap(*cdpr.control.motor_pair().motors)
+    # the default spread (scale 1): between python-control's linear gap and a creep of a few samples
+    linear = python_control_gap(*_motor_pair()[0])
     assert linear <= line.get_ydata()[1] <= linear + 0.03
 
 

@@ -37,8 +37,7 @@ reflected_dynamics                 Eq. 11's ``K / (s + p)`` as ``J ω̇ = τ_m -
 
 Evaluation on the test pattern (eqs. 13–14, Table 5)
 ----------------------------------------------------
-PatternSignal                      A sampled pattern reference.
-PatternStudy                       Eq. 13 and eq. 14 for one controller on the pattern.
+PatternStudy                       The pattern and, once controllers have run on it, eq. 13 and eq. 14 for each…
 pattern_signal                     The sine / ramp / step pattern of the module's table, counterpart of the…
 itae                               Integral of time-weighted absolute error, eq. 13: ``∫ t |y - r| dt``.
 relative_error                     Mean relative error of eq. 14 as we read it, percent: ``100/N Σ |(y - r) / r|``.
@@ -48,9 +47,7 @@ ranking                            Controller names from best (smallest ``metric
 Synchronisation (§3.3.4)
 ------------------------
 SyncResult                         Both motors on a step and, unless left out, on the pattern…
-motor_pair                         The two drives of the experiment.
 synchronisation_study              Run the same controller on two drives for a step at 0.5 s and (``pattern``) for…
-SpreadStudy                        Step time gap against the scale of the motors' spread (spread_study).
 spread_study                       The step gap of Table 4's PD (or ``controller``) for each spread scale and step…
 
 Unit readings (eq. 12)
@@ -62,7 +59,7 @@ method_study                       Each discretisation of Table 4's PID and PD, 
 """
 
 from .drive import DriveParams, DriveResult, simulate_drive
-from .evaluation import PatternSignal, PatternStudy, evaluate_controllers, itae, pattern_signal, ranking, relative_error
+from .evaluation import PatternStudy, evaluate_controllers, itae, pattern_signal, ranking, relative_error
 from .pid import (
     PID_METHODS,
     LoopResult,
@@ -77,7 +74,7 @@ from .pid import (
     pid_tf,
     settling_time,
 )
-from .synchronisation import SpreadStudy, SyncResult, motor_pair, spread_study, synchronisation_study
+from .synchronisation import SyncResult, spread_study, synchronisation_study
 from .transmission import Transmission, reflected_dynamics
 from .tuning import OutOfReach, critically_damped_derivative, pi_settling_bound, tune_controller
 from .unit_readings import UNIT_READINGS, LoopStudy, method_study, unit_reading_study
@@ -86,8 +83,8 @@ __all__ = [
     "PID_METHODS", "PIDGains", "LoopResult", "pid_tf", "paper_gains", "paper_controllers", "paper_settling_targets",
     "closed_loop", "difference_equation", "loop_metrics", "settling_time", "critically_damped_settling_factor",
     "OutOfReach", "tune_controller", "pi_settling_bound", "critically_damped_derivative", "DriveParams",
-    "DriveResult", "simulate_drive", "Transmission", "reflected_dynamics", "PatternSignal", "PatternStudy",
-    "pattern_signal", "itae", "relative_error", "evaluate_controllers", "ranking", "SyncResult", "motor_pair",
-    "synchronisation_study", "SpreadStudy", "spread_study", "UNIT_READINGS", "LoopStudy", "unit_reading_study",
+    "DriveResult", "simulate_drive", "Transmission", "reflected_dynamics", "PatternStudy",
+    "pattern_signal", "itae", "relative_error", "evaluate_controllers", "ranking", "SyncResult",
+    "synchronisation_study", "spread_study", "UNIT_READINGS", "LoopStudy", "unit_reading_study",
     "method_study",
 ]

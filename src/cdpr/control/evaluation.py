@@ -22,7 +22,7 @@ from    to            segment
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -39,7 +39,6 @@ if TYPE_CHECKING:  # drive imports this module
     from .drive import DriveParams
 
 __all__ = [
-    "PatternSignal",
     "PatternStudy",
     "pattern_signal",
     "itae",
@@ -62,25 +61,34 @@ _PATTERN_SEGMENTS = (
 
 
 @dataclass(frozen=True)
-class PatternSignal:
-    """A sampled pattern reference.
+class PatternStudy:
+    """The pattern and, once controllers have run on it, eq. 13 and eq. 14 for each (Table 5's counterpart).
+
+    :func:`pattern_signal` fills the pattern, :func:`evaluate_controllers` the pattern and the figures;
+    :func:`cdpr.report.paper_table5` the figures alone (the paper's pattern has no numbers).
 
     Attributes
     ----------
     t : ndarray
-        Times, s, from 0 in steps of ``dt``.
+        Times, s, from 0 in steps of ``dt`` (empty without the pattern).
     r : ndarray
         Reference, plant position units (degrees).
     segments : tuple of (str, float, float)
         (kind, start s, end s) of each segment.
     amplitude : float
-        A, plant position units.
+        A, plant position units (0 without the pattern).
+    itae : dict of str → float
+        Controller → ITAE, eq. 13, in the plant's position unit times s² (degree·s²); empty before any run.
+    relative_error : dict of str → float
+        Controller → relative error ê, eq. 14 (:func:`relative_error`), %.
     """
 
-    t: np.ndarray
-    r: np.ndarray
-    segments: tuple
-    amplitude: float
+    t: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    r: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    segments: tuple = ()
+    amplitude: float = 0.0
+    itae: dict[str, float] = field(default_factory=dict)
+    relative_error: dict[str, float] = field(default_factory=dict)
 
     def step_times(self) -> tuple[tuple[float, float, float, float], ...]:
         """(time s, level before, level after, end of segment s) of every step."""
@@ -101,7 +109,7 @@ _PATTERN_AMPLITUDE = 180.0
 
 
 def pattern_signal(dt: float = PAPER_DT, amplitude: float = _PATTERN_AMPLITUDE,
-                   duration_scale: float = 1.0) -> PatternSignal:
+                   duration_scale: float = 1.0) -> PatternStudy:
     """The sine / ramp / step pattern of the module's table, counterpart of the paper's Fig. 14.
 
     Parameters
@@ -112,6 +120,11 @@ def pattern_signal(dt: float = PAPER_DT, amplitude: float = _PATTERN_AMPLITUDE,
         A, plant position units (degrees), > 0.
     duration_scale : float
         Stretches every segment by this factor (> 0); 1 gives 30 s.
+
+    Returns
+    -------
+    PatternStudy
+        ``t``, ``r``, ``segments`` and ``amplitude``; no controller's figures yet.
     """
     dt, amplitude = positive("dt", dt, "s"), positive("amplitude", amplitude, "degrees")
     duration_scale = positive("duration_scale", duration_scale)
@@ -125,7 +138,7 @@ def pattern_signal(dt: float = PAPER_DT, amplitude: float = _PATTERN_AMPLITUDE,
         r[m] = {"rest": 0.0 * s, "sine": np.sin(2 * np.pi * s), "ramp up": s, "ramp down": 1 - s,
                 "step up": 1.0 + 0 * s, "step down": 0.0 * s}[kind]
     r[-1] = r[-2]
-    return PatternSignal(t, amplitude * r, segs, float(amplitude))
+    return PatternStudy(t, amplitude * r, segs, float(amplitude))
 
 
 #: What eq. 14's error may be divided by (:func:`relative_error`): our reading first, the paper's printed form second.
@@ -228,25 +241,8 @@ def relative_error(y: ArrayLike, r: ArrayLike, floor: float = 0.01, divide_by: s
     return float(100.0 * np.mean(np.abs((y[keep] - r[keep]) / d[keep])))
 
 
-@dataclass(frozen=True)
-class PatternStudy:
-    """Eq. 13 and eq. 14 for one controller on the pattern.
-
-    Attributes
-    ----------
-    itae : float
-        ITAE, eq. 13, in the plant's position unit times s² (degree·s²).
-    relative_error : float
-        Relative error ê, eq. 14 (:func:`relative_error`), %.
-    """
-
-    itae: float
-    relative_error: float
-
-
 def evaluate_controllers(controllers: dict[str, ct.TransferFunction], plant: ct.LTI | Motor,
-                         signal: PatternSignal | None = None,
-                         drive: DriveParams | None = None) -> dict[str, PatternStudy]:
+                         signal: PatternStudy | None = None, drive: DriveParams | None = None) -> PatternStudy:
     """Table 5's counterpart: each controller through the drive model on the pattern.
 
     Parameters
@@ -255,30 +251,34 @@ def evaluate_controllers(controllers: dict[str, ct.TransferFunction], plant: ct.
         Discrete controllers (e.g. :func:`cdpr.paper_controllers`).
     plant : control.TransferFunction or cdpr.identification.Motor
         Continuous position plant.
-    signal : PatternSignal, optional
-        Defaults to :func:`pattern_signal` at the controllers' dt.
+    signal : PatternStudy, optional
+        The pattern (:func:`pattern_signal`); :func:`pattern_signal` at the controllers' dt by default.
     drive : cdpr.DriveParams, optional
         Defaults to ``DriveParams(dt)``: 100 % PWM saturation, the paper's 4480-ppr encoder.
+
+    Returns
+    -------
+    PatternStudy
+        The pattern with each controller's ``itae`` and ``relative_error``.
     """
     dt = float(next(iter(controllers.values())).dt)
     signal = pattern_signal(dt) if signal is None else signal
     drive = DriveParams(dt=dt) if drive is None else drive
-    out = {}
-    for name, c in controllers.items():
-        res = simulate_drive(c, plant, signal.t, signal.r, drive)
-        out[name] = PatternStudy(itae(res.t, res.y, res.reference), relative_error(res.y, res.reference))
-    return out
+    runs = {name: simulate_drive(c, plant, signal.t, signal.r, drive) for name, c in controllers.items()}
+    return replace(signal, itae={k: itae(res.t, res.y, res.reference) for k, res in runs.items()},
+                   relative_error={k: relative_error(res.y, res.reference) for k, res in runs.items()})
 
 
-def ranking(performance: dict[str, PatternStudy], metric: str = "itae") -> list[str]:
+def ranking(performance: PatternStudy, metric: str = "itae") -> list[str]:
     """Controller names from best (smallest ``metric``) to worst.
 
     Parameters
     ----------
-    performance : dict of str → PatternStudy
+    performance : PatternStudy
         As :func:`evaluate_controllers` returns.
     metric : {"itae", "relative_error"}
         The figure to rank by.
     """
     one_of("metric", metric, ("itae", "relative_error"))
-    return sorted(performance, key=lambda k: getattr(performance[k], metric))
+    figures: dict[str, float] = getattr(performance, metric)
+    return sorted(figures, key=figures.__getitem__)

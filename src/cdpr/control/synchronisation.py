@@ -2,7 +2,7 @@
 
 The paper runs its PD on both drives and reports the largest time gap
 on steps, 0.2 s. Two real motors differ; the paper does not say by how much,
-so we *assume* a spread (:func:`motor_pair`): the second motor has a 10 %
+so we *assume* a spread (:func:`synchronisation_study`'s defaults): the second motor has a 10 %
 lower gain, a 10 % faster pole and twice the dead band of the first
 (0.3 % and 0.6 % PWM), picked to give a gap of the paper's size: the
 comparison is labelled "calibrated to the paper" and says nothing about the
@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 
 import control as ct
 import numpy as np
@@ -32,14 +32,12 @@ from scipy.optimize import brentq
 from .._validate import positive, real, real_array
 from ..identification.motor_model import Motor, paper_motor
 from .drive import DriveParams, simulate_drive
-from .evaluation import _PATTERN_AMPLITUDE, PatternSignal, pattern_signal
+from .evaluation import _PATTERN_AMPLITUDE, PatternStudy, pattern_signal
 from .pid import paper_controllers
 
 __all__ = [
     "SyncResult",
-    "motor_pair",
     "synchronisation_study",
-    "SpreadStudy",
     "spread_study",
 ]
 
@@ -47,47 +45,9 @@ _GAP_FRACTIONS = tuple(np.round(np.arange(0.1, 0.95, 0.1), 10))
 """Fractions of a step at which the two motors' crossing times are compared."""
 
 
-@dataclass(frozen=True)
-class _DrivePairParams:
-    """The two drives of the synchronisation experiment: motor 1 (left drum) and motor 2 (right drum).
-
-    Attributes
-    ----------
-    motors : (Motor, Motor)
-        The two eq. 11 motors.
-    drives : (DriveParams, DriveParams)
-        Their drives (sampling, saturation, encoder, dead band), at one sample time.
-    """
-
-    motors: tuple[Motor, Motor]
-    drives: tuple[DriveParams, DriveParams]
-
-    def __post_init__(self) -> None:
-        if len(self.motors) != 2 or len(self.drives) != 2:
-            raise ValueError(f"a pair has two motors and two drives, got {len(self.motors)} and "
-                             f"{len(self.drives)}")
-        if self.drives[0].dt != self.drives[1].dt:
-            raise ValueError(f"both drives must sample at one dt, got {self.drives[0].dt} and {self.drives[1].dt} s")
-
-    @property
-    def gain_spread_percent(self) -> float:
-        """Second motor's velocity gain below the first's, % of the first's."""
-        return 100.0 * (1.0 - self.motors[1].gain / self.motors[0].gain)
-
-    @property
-    def pole_spread_percent(self) -> float:
-        """Second motor's pole above the first's, % of the first's."""
-        return 100.0 * (self.motors[1].pole / self.motors[0].pole - 1.0)
-
-    @property
-    def dead_band_ratio(self) -> float:
-        """Second drive's dead band over the first's (the first's > 0)."""
-        return self.drives[1].dead_band / self.drives[0].dead_band
-
-
-def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1,
-               dead_bands: Sequence[float] = (0.3, 0.6)) -> _DrivePairParams:
-    """The two drives of the experiment: the paper's motor and a second one off by the given ratios.
+def _motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1, dead_bands: Sequence[float] = (0.3, 0.6),
+                drive: DriveParams | None = None) -> tuple[tuple[Motor, Motor], tuple[DriveParams, DriveParams]]:
+    """The two motors and drives of the experiment: the paper's motor and a second one off by the given ratios.
 
     Parameters
     ----------
@@ -95,26 +55,28 @@ def motor_pair(gain_ratio: float = 0.9, pole_ratio: float = 1.1,
         Second motor's velocity gain and pole over the paper's (eq. 11), > 0.
     dead_bands : (float, float)
         Dead band of each drive, PWM %, ≥ 0.
+    drive : DriveParams, optional
+        Both drives but their dead bands; ``DriveParams()`` by default (the paper's 0.01 s and 4480-ppr encoder,
+        100 % saturation).
 
     Returns
     -------
-    pair
-        ``motors``, the paper's motor and the second, and ``drives``, ``DriveParams``' defaults (the paper's
-        0.01 s and 4480-ppr encoder, 100 % saturation) with the given dead bands; the spread as
-        ``gain_spread_percent``, ``pole_spread_percent`` and ``dead_band_ratio``.
+    tuple
+        ``(motors, drives)``, each a pair.
     """
     gain_ratio, pole_ratio = positive("gain_ratio", gain_ratio), positive("pole_ratio", pole_ratio)
     bands = real_array("dead_bands", dead_bands, lo=0.0, unit="PWM %")
     if bands.shape != (2,):
         raise ValueError(f"dead_bands must be two finite numbers >= 0 (PWM %), got {dead_bands!r}")
+    drive = DriveParams() if drive is None else drive
     m1 = paper_motor()
     m2 = Motor(m1.gain * gain_ratio, m1.pole * pole_ratio)
-    d1, d2 = (DriveParams(dead_band=float(d)) for d in bands)
-    return _DrivePairParams((m1, m2), (d1, d2))
+    d1, d2 = (replace(drive, dead_band=float(d)) for d in bands)
+    return (m1, m2), (d1, d2)
 
 
-def _scaled_pair(scale: float) -> _DrivePairParams:
-    """:func:`motor_pair` with the default spread times ``scale`` (>= 0; 0: identical motors).
+def _scaled_spread(scale: float) -> tuple[float, float, tuple[float, float]]:
+    """:func:`synchronisation_study`'s default spread times ``scale`` (>= 0; 0: identical motors).
 
     Second motor's gain ``1 - 0.1 scale`` and pole ``1 + 0.1 scale`` times
     the first's; dead bands 0.3 % and ``0.3 (1 + scale)`` % PWM.
@@ -123,9 +85,14 @@ def _scaled_pair(scale: float) -> _DrivePairParams:
     ----------
     scale : float
         Spread scale in [0, 10) (below 10 the second gain stays positive).
+
+    Returns
+    -------
+    tuple
+        ``(gain_ratio, pole_ratio, dead_bands)``.
     """
     scale = real("scale", scale, lo=0.0, hi=10.0, hi_open=True)
-    return motor_pair(1 - 0.1 * scale, 1 + 0.1 * scale, (0.3, 0.3 * (1 + scale)))
+    return 1 - 0.1 * scale, 1 + 0.1 * scale, (0.3, 0.3 * (1 + scale))
 
 
 def _crossing_times(t: ArrayLike, y: ArrayLike, levels: ArrayLike, start: float = 0.0,
@@ -221,10 +188,15 @@ def _time_gap(t: ArrayLike, y1: ArrayLike, y2: ArrayLike, t_step: float, before:
 
 @dataclass(frozen=True)
 class SyncResult:
-    """Both motors on a step and, unless left out, on the pattern (:func:`synchronisation_study`).
+    """Two drives under one controller on a step and, unless left out, on the pattern
+    (:func:`synchronisation_study`); with :func:`spread_study`, the step gap against the scale of their spread.
 
     Attributes
     ----------
+    motors : (Motor, Motor)
+        The two eq. 11 motors: the paper's (motor 1, left drum) and the second (right drum).
+    drives : (DriveParams, DriveParams)
+        Their drives (sampling, saturation, encoder, dead band), at one sample time.
     step_t, step_reference, step_y1, step_y2 : ndarray
         The step experiment: s, degrees, degrees, degrees.
     step_gap : float
@@ -234,7 +206,7 @@ class SyncResult:
     step_crossings : ndarray, shape (2, len(fractions))
         When motor 1 (row 0) and motor 2 (row 1) first reach each fraction of the step, s (``inf``: never);
         ``step_gap`` is the largest difference of the two rows.
-    pattern : PatternSignal or None
+    pattern : PatternStudy or None
         The pattern used; None for a study without it (``pattern=False``), as are the pattern fields below.
     pattern_y1, pattern_y2 : ndarray or None
         Both positions on the pattern, degrees.
@@ -242,8 +214,20 @@ class SyncResult:
         Time gap on each step of the pattern, s.
     max_position_gap : float or None
         Largest ``|y1 - y2|`` over the pattern, degrees.
+    scales : ndarray, shape (k,)
+        :func:`spread_study`'s spread scales (1: the default spread); empty from :func:`synchronisation_study`.
+    amplitudes : ndarray, shape (m,)
+        :func:`spread_study`'s step heights, degrees.
+    gaps : ndarray, shape (m, k)
+        :func:`spread_study`'s time gaps, s.
+    target : float or None
+        The gap asked of :func:`spread_study`, s (None: none asked).
+    target_scale : float or None
+        The spread scale at which a step of the study's step height has the gap ``target``.
     """
 
+    motors: tuple[Motor, Motor]
+    drives: tuple[DriveParams, DriveParams]
     step_t: np.ndarray
     step_reference: np.ndarray
     step_y1: np.ndarray
@@ -251,36 +235,65 @@ class SyncResult:
     step_gap: float
     fractions: np.ndarray
     step_crossings: np.ndarray
-    pattern: PatternSignal | None = None
+    pattern: PatternStudy | None = None
     pattern_y1: np.ndarray | None = None
     pattern_y2: np.ndarray | None = None
     pattern_step_gaps: tuple | None = None
     max_position_gap: float | None = None
+    scales: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    amplitudes: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    gaps: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    target: float | None = None
+    target_scale: float | None = None
+
+    @property
+    def gain_spread_percent(self) -> float:
+        """Second motor's velocity gain below the first's, % of the first's."""
+        return 100.0 * (1.0 - self.motors[1].gain / self.motors[0].gain)
+
+    @property
+    def pole_spread_percent(self) -> float:
+        """Second motor's pole above the first's, % of the first's."""
+        return 100.0 * (self.motors[1].pole / self.motors[0].pole - 1.0)
+
+    @property
+    def dead_band_ratio(self) -> float:
+        """Second drive's dead band over the first's (the first's > 0)."""
+        return self.drives[1].dead_band / self.drives[0].dead_band
 
 
-def _pair_step(controller: ct.TransferFunction, pair: _DrivePairParams, amplitude: float,
-               step_duration: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Times (s), the step at 0.5 s (degrees) and both positions (degrees) of ``pair`` under ``controller``."""
+def _pair_step(controller: ct.TransferFunction, motors: tuple[Motor, Motor], drives: tuple[DriveParams, DriveParams],
+               amplitude: float, step_duration: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Times (s), the step at 0.5 s (degrees) and both positions (degrees) of the pair under ``controller``."""
     amplitude = positive("amplitude", amplitude, "degrees")
     step_duration = real("step_duration", step_duration, lo=1.0, lo_open=True, unit="s")
-    dt = pair.drives[0].dt
+    dt = drives[0].dt
     t = np.arange(int(round(step_duration / dt)) + 1) * dt
     r = np.where(t >= 0.5 - 1e-9, amplitude, 0.0)
-    y1, y2 = (simulate_drive(controller, m, t, r, d).y for m, d in zip(pair.motors, pair.drives, strict=True))
+    y1, y2 = (simulate_drive(controller, m, t, r, d).y for m, d in zip(motors, drives, strict=True))
     return t, r, y1, y2
 
 
-def synchronisation_study(controller: ct.TransferFunction | None = None, pair: _DrivePairParams | None = None,
-                          amplitude: float = _PATTERN_AMPLITUDE, step_duration: float = 5.0,
-                          pattern: bool = True) -> SyncResult:
+def synchronisation_study(controller: ct.TransferFunction | None = None, gain_ratio: float = 0.9,
+                          pole_ratio: float = 1.1, dead_bands: Sequence[float] = (0.3, 0.6),
+                          drive: DriveParams | None = None, amplitude: float = _PATTERN_AMPLITUDE,
+                          step_duration: float = 5.0, pattern: bool = True) -> SyncResult:
     """Run the same controller on two drives for a step at 0.5 s and (``pattern``) for the pattern.
+
+    The second motor's gain and pole are the paper's (eq. 11) times ``gain_ratio`` and ``pole_ratio``, its dead band
+    ``dead_bands[1]`` (the module's assumed spread by default).
 
     Parameters
     ----------
     controller : control.TransferFunction, optional
         Discrete controller; defaults to Table 4's PD (backward Euler, 0.01 s).
-    pair : motor_pair's record, optional
-        The two motors and their drives, as :func:`motor_pair` returns them; :func:`motor_pair`'s by default.
+    gain_ratio, pole_ratio : float
+        Second motor's velocity gain and pole over the paper's, > 0.
+    dead_bands : (float, float)
+        Dead band of each drive, PWM %, ≥ 0.
+    drive : DriveParams, optional
+        Both drives but their dead bands; ``DriveParams()`` by default (the paper's 0.01 s and 4480-ppr encoder,
+        100 % saturation).
     amplitude : float
         Step height and pattern amplitude, degrees, > 0 (half a revolution by default).
     step_duration : float
@@ -294,61 +307,34 @@ def synchronisation_study(controller: ct.TransferFunction | None = None, pair: _
     SyncResult
     """
     controller = paper_controllers()["PD"] if controller is None else controller
-    pair = motor_pair() if pair is None else pair
-    t, r, y1, y2 = _pair_step(controller, pair, amplitude, step_duration)
+    motors, drives = _motor_pair(gain_ratio, pole_ratio, dead_bands, drive)
+    t, r, y1, y2 = _pair_step(controller, motors, drives, amplitude, step_duration)
     crossings = _step_crossings(t, y1, y2, 0.5, 0.0, amplitude)
-    step = (t, r, y1, y2, _time_gap(t, y1, y2, 0.5, 0.0, amplitude), np.asarray(_GAP_FRACTIONS), crossings)
+    step = (motors, drives, t, r, y1, y2, _time_gap(t, y1, y2, 0.5, 0.0, amplitude), np.asarray(_GAP_FRACTIONS),
+            crossings)
     if not pattern:
         return SyncResult(*step)
-    pat = pattern_signal(pair.drives[0].dt, amplitude)
-    ps = [simulate_drive(controller, m, pat.t, pat.r, d).y for m, d in zip(pair.motors, pair.drives, strict=True)]
+    pat = pattern_signal(drives[0].dt, amplitude)
+    ps = [simulate_drive(controller, m, pat.t, pat.r, d).y for m, d in zip(motors, drives, strict=True)]
     gaps = tuple(_time_gap(pat.t, ps[0], ps[1], t0, a, b) for t0, a, b, _ in pat.step_times())
     return SyncResult(*step, pat, ps[0], ps[1], gaps, float(np.max(np.abs(ps[0] - ps[1]))))
 
 
 def _step_gap(controller: ct.TransferFunction | None, scale: float, amplitude: float) -> float:
-    """The step gap (s) of :func:`_scaled_pair` at ``scale`` under ``controller`` for a step of ``amplitude``."""
-    return synchronisation_study(controller, _scaled_pair(scale), amplitude, pattern=False).step_gap
-
-
-@dataclass(frozen=True)
-class SpreadStudy:
-    """Step time gap against the scale of the motors' spread (:func:`spread_study`).
-
-    Scale 1 is :func:`motor_pair`'s default; at ``scale`` the second motor's gain is ``1 - 0.1 scale`` and its
-    pole ``1 + 0.1 scale`` times the first's, the dead bands 0.3 % and ``0.3 (1 + scale)`` % PWM.
-
-    Attributes
-    ----------
-    scales : ndarray, shape (k,)
-        Spread scales (1: the default assumption of :func:`motor_pair`).
-    amplitudes : ndarray, shape (m,)
-        Step heights, degrees.
-    gaps : ndarray, shape (m, k)
-        Time gap, s.
-    target : float or None
-        The gap asked for, s (None: none asked).
-    target_scale : float or None
-        The spread scale at which a step of ``target_amplitude`` has the gap ``target``.
-    target_amplitude : float
-        The step height (degrees) at which ``target_scale`` is sought.
-    """
-
-    scales: np.ndarray
-    amplitudes: np.ndarray
-    gaps: np.ndarray
-    target: float | None = None
-    target_scale: float | None = None
-    target_amplitude: float = _PATTERN_AMPLITUDE
+    """The step gap (s) of :func:`_scaled_spread` at ``scale`` under ``controller`` for a step of ``amplitude``."""
+    return synchronisation_study(controller, *_scaled_spread(scale), amplitude=amplitude, pattern=False).step_gap
 
 
 def spread_study(scales: ArrayLike | None = None, amplitudes: Sequence[float] = (_PATTERN_AMPLITUDE,),
                  controller: ct.TransferFunction | None = None, target: float | None = None,
-                 target_amplitude: float = _PATTERN_AMPLITUDE, max_scale: float = 5.0) -> SpreadStudy:
+                 target_amplitude: float = _PATTERN_AMPLITUDE, max_scale: float = 5.0) -> SyncResult:
     """The step gap of Table 4's PD (or ``controller``) for each spread scale and step height, and the scale
     that gives the gap ``target``.
 
-    The scale for the target is the root of ``gap(scale) - target`` on [0, ``max_scale``] by Brent's method.
+    Scale 1 is :func:`synchronisation_study`'s default spread; at ``scale`` the second motor's gain is
+    ``1 - 0.1 scale`` and its pole ``1 + 0.1 scale`` times the first's, the dead bands 0.3 % and
+    ``0.3 (1 + scale)`` % PWM. The scale for the target is the root of ``gap(scale) - target`` on
+    [0, ``max_scale``] by Brent's method.
 
     Parameters
     ----------
@@ -364,6 +350,12 @@ def spread_study(scales: ArrayLike | None = None, amplitudes: Sequence[float] = 
         Step height (degrees, > 0) at which the target is sought.
     max_scale : float
         Largest scale searched for the target, in (0, 10).
+
+    Returns
+    -------
+    SyncResult
+        The default pair's step of ``target_amplitude`` (no pattern), with ``scales``, ``amplitudes``, ``gaps``,
+        ``target`` and ``target_scale``.
 
     Raises
     ------
@@ -385,4 +377,5 @@ def spread_study(scales: ArrayLike | None = None, amplitudes: Sequence[float] = 
             raise ValueError(f"target = {target} s is not reached with a spread scale up to max_scale = {max_scale}")
         found = float(brentq(excess, 0.0, max_scale, xtol=1e-3))
     gaps = np.array([[_step_gap(controller, float(s), float(a)) for s in scales] for a in amps])
-    return SpreadStudy(scales, amps, gaps, target, found, target_amplitude)
+    base = synchronisation_study(controller, amplitude=target_amplitude, pattern=False)
+    return replace(base, scales=scales, amplitudes=amps, gaps=gaps, target=target, target_scale=found)

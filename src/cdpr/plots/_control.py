@@ -11,9 +11,9 @@ from numpy.typing import NDArray
 
 if TYPE_CHECKING:
     from ..control.drive import DriveResult
-    from ..control.evaluation import PatternSignal
+    from ..control.evaluation import PatternStudy
     from ..control.pid import LoopResult
-    from ..control.synchronisation import SpreadStudy, SyncResult
+    from ..control.synchronisation import SyncResult
     from ..control.unit_readings import LoopStudy
     from ..model.trajectory import QuinticResult
 
@@ -22,7 +22,7 @@ from ._common import _axes
 __all__ = ["plot_responses", "plot_filter_methods", "plot_synchronisation", "plot_spread_sweep", "plot_quintic"]
 
 
-def plot_responses(results: Mapping[str, LoopResult | DriveResult], pattern: PatternSignal | None = None,
+def plot_responses(results: Mapping[str, LoopResult | DriveResult], pattern: PatternStudy | None = None,
                    t_max: float | None = None, ax: Axes | None = None) -> Axes:
     """Simulated positions against time, one line per label: unit steps, or a pattern's tracking (degrees vs s).
 
@@ -35,8 +35,8 @@ def plot_responses(results: Mapping[str, LoopResult | DriveResult], pattern: Pat
     results : dict of str → cdpr.control.LoopResult or cdpr.control.DriveResult
         Anything with times ``t`` (s) and positions ``y``, by label: what :func:`cdpr.control.loop_metrics`
         returned for each loop, or simulated runs.
-    pattern : cdpr.control.PatternSignal, optional
-        The pattern the runs track.
+    pattern : cdpr.control.PatternStudy, optional
+        The pattern the runs track (:func:`cdpr.control.pattern_signal`).
     t_max : float, optional
         Last time shown, s; the whole of the runs if None.
     ax : matplotlib.axes.Axes, optional
@@ -131,7 +131,7 @@ def plot_synchronisation(sync: SyncResult, ax: Axes | None = None) -> Axes:
     return ax
 
 
-def plot_spread_sweep(sweep: SpreadStudy, paper_gap: float | None = None, assumed_scale: float = 1.0,
+def plot_spread_sweep(sweep: SyncResult, paper_gap: float | None = None, assumed_scale: float = 1.0,
                       ax: Axes | None = None) -> Axes:
     """Step time gap (s) against the spread scale, one line per step height (``cdpr.control.spread_study``).
 
@@ -139,7 +139,7 @@ def plot_spread_sweep(sweep: SpreadStudy, paper_gap: float | None = None, assume
 
     Parameters
     ----------
-    sweep : cdpr.control.SpreadStudy
+    sweep : cdpr.control.SyncResult
         As :func:`cdpr.control.spread_study` returns.
     paper_gap : float, optional
         The paper's gap (s), drawn as a dotted horizontal line.

@@ -58,34 +58,35 @@ def glue_table(numbers: Mapping[str, object], glue: Callable[..., object], digit
     return Table(["Quoted in the text as", "Value"], numbers.items(), digits=digits)
 
 
-def paper_table5() -> dict[str, PatternStudy]:
+def paper_table5() -> PatternStudy:
     """The paper's Table 5: ITAE and relative error of each controller on its hardware.
 
     Returns
     -------
-    dict of str → PatternStudy
-        ``{"PD", "PI", "PID"}`` in the paper's row order; ITAE in the paper's unstated unit,
-        the relative error ê in % (read from ``cdpr.PAPER["performance.<name>"]``).
+    PatternStudy
+        ``itae`` and ``relative_error`` of ``"PD", "PI", "PID"`` in the paper's row order (no pattern: the paper
+        gives none); ITAE in the paper's unstated unit, the relative error ê in % (read from
+        ``cdpr.PAPER["performance.<name>"]``).
     """
     names = [k.removeprefix("performance.") for k in PAPER if k.startswith("performance.") and k != "performance.best"]
-    return {k: PatternStudy(PAPER.value(f"performance.{k}")["ITAE"], PAPER.value(f"performance.{k}")["relative_error"])
-            for k in names}
+    return PatternStudy(itae={k: PAPER.value(f"performance.{k}")["ITAE"] for k in names},
+                        relative_error={k: PAPER.value(f"performance.{k}")["relative_error"] for k in names})
 
 
-def table5_ranking(performance: Mapping[str, Mapping[str, PatternStudy]], reference: str = "PD",
-                   paper: Mapping[str, PatternStudy] | None = None) -> Table:
+def table5_ranking(performance: Mapping[str, PatternStudy], reference: str = "PD",
+                   paper: PatternStudy | None = None) -> Table:
     """Simulated Table 5s beside the paper's: ITAE, its ratio to one controller's, the ranks, ê.
 
     ITAE ranks the controllers (best, the smallest ITAE, is rank 1), in the paper and in each simulation.
 
     Parameters
     ----------
-    performance : mapping of str → (mapping of str → PatternStudy)
-        Per drive model (its label), each controller's figures, as
+    performance : mapping of str → PatternStudy
+        Per drive model (its label), the controllers' figures, as
         :func:`cdpr.evaluate_controllers` returns them.
     reference : str
         The controller whose ITAE the ratios divide by (the paper's best, the PD).
-    paper : mapping of str → PatternStudy, optional
+    paper : PatternStudy, optional
         The paper's figures; :func:`paper_table5` by default.
 
     Returns
@@ -99,13 +100,13 @@ def table5_ranking(performance: Mapping[str, Mapping[str, PatternStudy]], refere
         If ``reference`` is not one of the controllers.
     """
     hw = paper_table5() if paper is None else paper
-    if any(reference not in p for p in [hw, *performance.values()]):
-        raise ValueError(f"reference must be one of the controllers ({', '.join(hw)}); got {reference!r}")
-    paper_rank = ranking(dict(hw))
+    if any(reference not in p.itae for p in [hw, *performance.values()]):
+        raise ValueError(f"reference must be one of the controllers ({', '.join(hw.itae)}); got {reference!r}")
+    paper_rank, h = ranking(hw), hw.itae
     rows = []
     for label, p in performance.items():
-        rank = ranking(dict(p))
-        rows += [(label, k, hw[k].itae, p[k].itae, hw[k].itae / hw[reference].itae, p[k].itae / p[reference].itae,
-                  paper_rank.index(k) + 1, rank.index(k) + 1, hw[k].relative_error, p[k].relative_error)
-                 for k in p]
+        rank, ours = ranking(p), p.itae
+        rows += [(label, k, h[k], ours[k], h[k] / h[reference], ours[k] / ours[reference],
+                  paper_rank.index(k) + 1, rank.index(k) + 1, hw.relative_error[k], p.relative_error[k])
+                 for k in ours]
     return Table([c.format(ref=reference) for c in _TABLE5_COLUMNS], rows)

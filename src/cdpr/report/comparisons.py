@@ -26,7 +26,7 @@ import numpy as np
 
 from ..control.evaluation import evaluate_controllers
 from ..control.pid import _PAPER_SETTLING_INFERRED, loop_metrics, paper_controllers, paper_settling_targets
-from ..control.synchronisation import motor_pair, synchronisation_study
+from ..control.synchronisation import synchronisation_study
 from ..identification.fitting import identify_first_order
 from ..identification.motor_model import paper_motor
 from ..identification.stepdata import load_step_data
@@ -197,14 +197,14 @@ def _loops() -> list[Comparison]:
 def _table5() -> list[Comparison]:
     """The simulated Table 5: ITAE as a ratio to the PD's (the paper's ITAE has no stated unit), ê in %."""
     perf = evaluate_controllers(paper_controllers(), paper_motor().position_tf)
-    itae = {k: PAPER.value(f"performance.{k}")["ITAE"] for k in perf}
+    itae = {k: PAPER.value(f"performance.{k}")["ITAE"] for k in perf.itae}
     out = [Comparison(f"{name}: ITAE / PD's ITAE (simulated drive)", itae[name] / itae["PD"],
-                      perf[name].itae / perf["PD"].itae, "1 (ratio; ITAE's unit cancels)",
+                      perf.itae[name] / perf.itae["PD"], "1 (ratio; ITAE's unit cancels)",
                       f"{PAPER['performance.PD'].source} (ratio of two entries)", "3.3.3")
            for name in ("PID", "PI")]
-    out += [replace(compare(f"performance.{name}", p.relative_error, f"{name}: relative error ê, eq. 14 (simulated "
+    out += [replace(compare(f"performance.{name}", e, f"{name}: relative error ê, eq. 14 (simulated "
                             "drive)", field="relative_error", chapter="3.3.3"), unit="%")
-            for name, p in perf.items()]
+            for name, e in perf.relative_error.items()]
     return out
 
 
@@ -212,7 +212,7 @@ def _table5() -> list[Comparison]:
 def _step_gap() -> list[Comparison]:
     """The largest step gap of two motors (:func:`cdpr.synchronisation_study` without the pattern).
 
-    The motors' spread (:func:`cdpr.control.motor_pair`) is an assumption picked to
+    The motors' spread (:func:`cdpr.synchronisation_study`'s defaults) is an assumption picked to
     give a gap of the paper's size, so the row is labelled calibrated: it
     shows the mechanism, not the paper's motors.
     """
@@ -230,7 +230,7 @@ def _moves() -> list[Comparison]:
     the robot not assembled, without load, and it gives no number for them.
     The load-free rows are the red paths' counterparts, the loaded row the
     violet paths'. Load-free drives: matched motors; motors 0.2 s apart (§3.3.4's step gap as a
-    time gap); chapter 3.3.4's two different motors (:func:`cdpr.control.motor_pair`,
+    time gap); chapter 3.3.4's two different motors (:func:`cdpr.synchronisation_study`'s defaults,
     whose spread is calibrated to §3.3.4's 0.2 s step gap: that row is
     labelled calibrated); matched motors on the stretchy nylon line of
     ``cdpr.model.CableParams()``, whose label gives what the same line does to the
@@ -246,7 +246,7 @@ def _moves() -> list[Comparison]:
     move, diagonal = moves["horizontal"], moves["diagonal"]
     gap = PAPER.value("synchronisation.max_step_gap")
     key = "trajectories.max_deviation_percent"
-    two = motor_pair()
+    two = synchronisation_study(pattern=False)
     matched = simulate_move(robot, move.start, move.end, load=False)
     on_diagonal = stretch_share(robot, simulate_move(robot, diagonal.start, diagonal.end, load=False))
     ratio = on_diagonal.combined_percent / PAPER.value(key)
