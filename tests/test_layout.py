@@ -60,7 +60,7 @@ def test_every_module_has_an_all_of_its_own_names(path):
 @pytest.mark.parametrize("path", MODULES, ids=_dotted)
 def test_no_private_name_crosses_a_subpackage(path):
     """A private name crosses into another subpackage only from the module that defines it (issue 26: a sibling
-    subpackage's module may lend a helper, ``from ..control.drive import _DriveLoop``), never through a
+    subpackage's module may lend a helper, ``from ..control.drive import _drive_steps``), never through a
     subpackage's ``__init__`` and never into a top-level module."""
     if path.name == "__init__.py":
         return

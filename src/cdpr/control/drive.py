@@ -58,7 +58,7 @@ __all__ = [
     "DriveParams",
     "DriveResult",
     "simulate_drive",
-    "_DriveLoop",
+    "_drive_steps",
     "_ARRIVALS",
 ]
 
@@ -179,14 +179,15 @@ class DriveResult:
         return self.reference - self.y
 
 
-#: The records of a run of the loop (``_DriveLoop.steps``): plant states, commanded and applied inputs, loads
+#: The records of a run of the recursion (:func:`_recursion`): plant states, commanded and applied inputs, loads
 #: and net inputs.
 _Records = tuple[Sequence[Sequence[float]], list[float], list[float], list[float], list[float]]
-#: The loop as a generator: yields the true position, receives the sample's load, returns the records.
-_Loop = Generator[float, float, _Records]
+#: The drive as a generator (:func:`_drive_steps`): yields the true position, receives the sample's load, returns
+#: the run.
+_Loop = Generator[float, float, DriveResult]
 #: A load input per sample (PWM %), or a function of the time (s) and the true position (plant units).
 _Load = NDArray[np.float64] | Callable[[float, float], float] | None
-#: ``_DriveLoop.gear``: the backdrive factor λ, the velocity weights and the rest direction.
+#: :func:`_gear`: the backdrive factor λ, the velocity weights and the rest direction.
 _Gear = tuple[float, tuple[float, ...], tuple[float, ...]]
 
 
@@ -291,194 +292,126 @@ def simulate_drive(controller: ct.TransferFunction, plant: ct.LTI | Motor, t: Ar
         if load.shape != t.shape:
             raise ValueError(f"load must be None, a callable or finite values of the shape of t {t.shape}, "
                              f"got shape {load.shape}")
-    return _DriveLoop.of(controller, plant, drive).run(t, r, load, initial_load, arrival)
+    return _run(_drive_steps(controller, plant, drive, t, r, initial_load, arrival), t, load)
 
 
-@dataclass(frozen=True)
-class _DriveLoop:
-    """A controller and a plant discretised for one drive, ready to run many references.
+def _drive_steps(controller: ct.TransferFunction, plant: ct.LTI | Motor, drive: DriveParams,
+                 t: NDArray[np.floating[Any]], r: NDArray[np.floating[Any]], initial_load: float | None = None,
+                 arrival: str = "lifting") -> _Loop:
+    """The drive as a generator: yields the true position at each sample, receives that sample's load.
 
-    :func:`simulate_drive` builds one per call; a simulation that couples several drives sample by sample
-    (:func:`cdpr.simulate_move` with the payload) builds one per drive with :meth:`of` and steps them together
-    through :meth:`steps`.
+    :func:`simulate_drive` runs one; a simulation that couples several drives sample by sample
+    (:func:`cdpr.simulate_move` with the payload) steps one per drive together. The controller and the plant are
+    discretised for ``drive`` once, at the first ``next``. Yields ``len(r) + 1`` positions (the last after the final
+    step) and returns the :class:`DriveResult`.
 
-    Attributes
+    Parameters
     ----------
-    b, a : list of float
-        The controller's difference equation: numerator and denominator coefficients after the leading 1.
-    ad, bd, cd : list
-        The plant's zero-order-hold state-space matrices at the drive's dt, as nested lists (plain floats).
-    sys : control.StateSpace
-        The continuous plant.
+    controller : control.TransferFunction
+        Discrete controller (its dt is the drive's).
+    plant : control.TransferFunction or Motor
+        Continuous plant (PWM % → degrees for eq. 12).
     drive : DriveParams
         What the drive adds to the linear plant.
+    t, r : numpy.ndarray
+        Checked sample times (s), uniform at the drive's dt, and the reference at each (plant units).
+    initial_load : float, optional
+        Load held before the first sample (see :func:`_hold`); None: at rest at 0.
+    arrival : {"lifting", "lowering"}
+        The start history under ``initial_load`` (:func:`_hold`).
+
+    Returns
+    -------
+    generator
     """
+    b, a = _controller_coefficients(controller, drive.dt)
+    sys, ad, bd, cd = _plant_matrices(plant, drive.dt)
+    start = None if initial_load is None else _hold(sys, b, a, drive, float(r[0]), initial_load, arrival)
+    gear = None if drive.transmission.backdrive_factor == 1.0 else _gear(sys, drive.transmission.backdrive_factor)
+    coefficients = (b, a, ad.tolist(), bd.tolist(), cd.tolist())
+    x_hist, u_cmd, u_out, d_out, net_out = yield from _recursion(r.tolist(), coefficients, drive, start, gear)
+    x, u_plant = np.asarray(x_hist), np.asarray(net_out)
+    y = x @ cd
+    q = drive.quantum
+    y_meas = np.floor(y / q) * q if q else y.copy()
+    c = np.asarray(sys.C)[0]
+    vel = x @ (c @ np.asarray(sys.A)) + (c @ np.asarray(sys.B)[:, 0]) * u_plant
+    return DriveResult(t, r, y, y_meas, vel, np.asarray(u_cmd), np.asarray(u_out), drive, np.asarray(d_out))
 
-    b: list
-    a: list
-    ad: list
-    bd: list
-    cd: list
-    sys: ct.StateSpace
-    drive: DriveParams
 
-    @classmethod
-    def of(cls, controller: ct.TransferFunction, plant: ct.LTI | Motor, drive: DriveParams) -> _DriveLoop:
-        """The loop of ``controller`` and ``plant`` discretised for ``drive``.
+def _hold(sys: ct.StateSpace, b: Sequence[float], a: Sequence[float], drive: DriveParams, reference: float,
+          load: float, arrival: str = "lifting") -> tuple[list, float, float]:
+    """Steady state holding ``reference`` against ``load``: plant state, error and input.
 
-        Parameters
-        ----------
-        controller : control.TransferFunction
-            Discrete controller (its dt is the drive's).
-        plant : control.TransferFunction
-            Continuous plant (PWM % → degrees for eq. 12).
-        drive : DriveParams
-            What the drive adds to the linear plant.
+    Parameters
+    ----------
+    sys : control.StateSpace
+        The continuous plant.
+    b, a : sequence of float
+        The controller's difference equation: numerator and denominator coefficients after the leading 1.
+    drive : DriveParams
+        The drive (its saturation and transmission).
+    reference : float
+        Position held (plant units).
+    load : float
+        Load input held (PWM %).
+    arrival : {"lifting", "lowering"}
+        The drum's last motion (``_ARRIVALS``): the input held is ``load`` (the gear's driving edge)
+        or ``λ load`` (its back-driving edge).
 
-        Returns
-        -------
-        _DriveLoop
-        """
-        b, a = _controller_coefficients(controller, drive.dt)
-        sys, ad, bd, cd = _plant_matrices(plant, drive.dt)
-        return cls(b, a, ad.tolist(), bd.tolist(), cd.tolist(), sys, drive)
+    Returns
+    -------
+    tuple
+        The plant state (list), the error and the controller output.
+    """
+    lim = math.inf if drive.u_limit is None else drive.u_limit
+    load = real("initial_load", load, lo=-lim, hi=lim, unit="PWM %, within the saturation")
+    if one_of("arrival", arrival, _ARRIVALS) == "lowering":
+        load *= drive.transmission.backdrive_factor
+    den = 1.0 + sum(a)
+    e0 = 0.0 if abs(den) < 1e-12 else load * den / sum(b)
+    a_c, c_c = np.asarray(sys.A), np.asarray(sys.C)[0]
+    _, sv, vt = np.linalg.svd(a_c)
+    v = vt[-1]
+    if sv[-1] > 1e-9 * max(sv[0], 1.0) or abs(c_c @ v) < 1e-12:
+        raise ValueError("initial_load needs a plant with an integrator (it must rest with zero input)")
+    return (v * (reference - e0) / (c_c @ v)).tolist(), e0, load
 
-    def hold(self, reference: float, load: float, arrival: str = "lifting") -> tuple[list, float, float]:
-        """Steady state holding ``reference`` against ``load``: plant state, error and input.
 
-        Parameters
-        ----------
-        reference : float
-            Position held (plant units).
-        load : float
-            Load input held (PWM %).
-        arrival : {"lifting", "lowering"}
-            The drum's last motion (``_ARRIVALS``): the input held is ``load`` (the gear's driving edge)
-            or ``λ load`` (its back-driving edge).
+def _gear(sys: ct.StateSpace, backdrive_factor: float) -> _Gear:
+    """What the loop needs to follow the gear's regime: ``(λ, velocity weights, rest direction)``.
 
-        Returns
-        -------
-        tuple
-            The plant state (list), the error and the controller output.
-        """
-        lim = math.inf if self.drive.u_limit is None else self.drive.u_limit
-        load = real("initial_load", load, lo=-lim, hi=lim, unit="PWM %, within the saturation")
-        if one_of("arrival", arrival, _ARRIVALS) == "lowering":
-            load *= self.drive.transmission.backdrive_factor
-        den = 1.0 + sum(self.a)
-        e0 = 0.0 if abs(den) < 1e-12 else load * den / sum(self.b)
-        a_c, c_c = np.asarray(self.sys.A), np.asarray(self.sys.C)[0]
-        _, sv, vt = np.linalg.svd(a_c)
-        v = vt[-1]
-        if sv[-1] > 1e-9 * max(sv[0], 1.0) or abs(c_c @ v) < 1e-12:
-            raise ValueError("initial_load needs a plant with an integrator (it must rest with zero input)")
-        return (v * (reference - e0) / (c_c @ v)).tolist(), e0, load
+    The velocity is ``C A x`` (a plant of relative degree 2 or more, such as eq. 12); the state at rest at
+    position ``y`` is ``y`` times the rest direction ``v``: ``C v = 1`` and ``C A^k v = 0`` (k = 1 … n-1), the
+    first column of the inverse observability matrix, which is the plant's integrator mode (``A v = 0``).
+    """
+    a_c, b_c, c_c = (np.asarray(m) for m in (sys.A, sys.B[:, 0], sys.C[0]))
+    if abs(c_c @ b_c) > 1e-12 * max(1.0, float(np.abs(c_c).max() * np.abs(b_c).max())):
+        raise ValueError("a transmission other than the lossless one needs a plant whose velocity is a state "
+                         "(relative degree 2 or more), such as eq. 12")
+    rows = [c_c]
+    while len(rows) < a_c.shape[0]:
+        rows.append(rows[-1] @ a_c)
+    rest = np.linalg.inv(np.stack(rows))[:, 0]
+    if np.abs(a_c @ rest).max() > 1e-9 * max(1.0, float(np.abs(a_c).max() * np.abs(rest).max())):
+        raise ValueError("a lossy transmission needs a plant with an integrator (it must rest with zero input)")
+    return backdrive_factor, tuple(rows[1].tolist()), tuple(rest.tolist())
 
-    def steps(self, r: list[float], initial_load: float | None = None, arrival: str = "lifting") -> _Loop:
-        """The loop as a generator: yields the true position at each sample, receives that sample's load.
 
-        Yields ``len(r) + 1`` positions (the last after the final step) and
-        returns the records ``(states, u_command, u, loads, net inputs)``.
-
-        Parameters
-        ----------
-        r : list of float
-            Reference at each sample (plant units).
-        initial_load : float, optional
-            Load held before the first sample (see :meth:`hold`); None: at rest at 0.
-        arrival : {"lifting", "lowering"}
-            The start history under ``initial_load`` (:meth:`hold`).
-
-        Returns
-        -------
-        generator
-        """
-        start = None if initial_load is None else self.hold(float(r[0]), initial_load, arrival)
-        gear = None if self.drive.transmission.backdrive_factor == 1.0 else self.gear()
-        return _recursion(r, self, start, gear)
-
-    def gear(self) -> _Gear:
-        """What the loop needs to follow the gear's regime: ``(λ, velocity weights, rest direction)``.
-
-        The velocity is ``C A x`` (a plant of relative degree 2 or more, such as eq. 12); the state at rest at
-        position ``y`` is ``y`` times the rest direction ``v``: ``C v = 1`` and ``C A^k v = 0`` (k = 1 … n-1), the
-        first column of the inverse observability matrix, which is the plant's integrator mode (``A v = 0``).
-        """
-        a_c, b_c, c_c = (np.asarray(m) for m in (self.sys.A, self.sys.B[:, 0], self.sys.C[0]))
-        if abs(c_c @ b_c) > 1e-12 * max(1.0, float(np.abs(c_c).max() * np.abs(b_c).max())):
-            raise ValueError("a transmission other than the lossless one needs a plant whose velocity is a state "
-                             "(relative degree 2 or more), such as eq. 12")
-        rows = [c_c]
-        while len(rows) < a_c.shape[0]:
-            rows.append(rows[-1] @ a_c)
-        rest = np.linalg.inv(np.stack(rows))[:, 0]
-        if np.abs(a_c @ rest).max() > 1e-9 * max(1.0, float(np.abs(a_c).max() * np.abs(rest).max())):
-            raise ValueError("a lossy transmission needs a plant with an integrator (it must rest with zero input)")
-        return self.drive.transmission.backdrive_factor, tuple(rows[1].tolist()), tuple(rest.tolist())
-
-    def run(self, t: NDArray[np.floating[Any]], r: NDArray[np.floating[Any]], load: _Load = None,
-            initial_load: float | None = None, arrival: str = "lifting") -> DriveResult:
-        """The loop on checked ``t``, ``r``; ``load`` None, an array of the shape of t, or ``f(t_k, y_k)``.
-
-        Parameters
-        ----------
-        t : numpy.ndarray
-            Sample times (s), uniform at the drive's dt.
-        r : numpy.ndarray
-            Reference at each sample (plant units).
-        load : None, numpy.ndarray or callable
-            Load input (PWM %) per sample, or a function of the time and the true position.
-        initial_load : float, optional
-            Load held before the first sample.
-        arrival : {"lifting", "lowering"}
-            The start history under ``initial_load`` (:meth:`hold`).
-
-        Returns
-        -------
-        DriveResult
-        """
-        gen = self.steps(r.tolist(), initial_load, arrival)
-        y = next(gen)
-        try:
-            if callable(load):
-                for tk in t.tolist():
-                    y = gen.send(float(load(tk, y)))
-            else:
-                for dk in ([0.0] * t.size if load is None else load.tolist()):
-                    y = gen.send(dk)
-            next(gen)
-        except StopIteration as stop:
-            return self.result(t, r, *stop.value)
-        raise AssertionError("the drive loop ran past its samples")  # pragma: no cover
-
-    def result(self, t: NDArray[np.floating[Any]], r: NDArray[np.floating[Any]], x_hist: Sequence[Sequence[float]],
-               u_cmd: Sequence[float], u_out: Sequence[float], d_out: Sequence[float],
-               net_out: Sequence[float]) -> DriveResult:
-        """A :class:`DriveResult` from the loop's records.
-
-        Parameters
-        ----------
-        t, r : numpy.ndarray
-            Sample times (s) and reference.
-        x_hist, u_cmd, u_out, d_out, net_out : list
-            The records :meth:`steps` returns: plant states, commanded and applied inputs, loads, and the net
-            inputs that drove the plant (after the transmission and the dead band).
-
-        Returns
-        -------
-        DriveResult
-        """
-        drive = self.drive
-        x = np.asarray(x_hist)
-        u = np.asarray(u_out)
-        d = np.asarray(d_out)
-        y = x @ np.asarray(self.cd)
-        q = drive.quantum
-        y_meas = np.floor(y / q) * q if q else y.copy()
-        u_plant = np.asarray(net_out)
-        c = np.asarray(self.sys.C)[0]
-        vel = x @ (c @ np.asarray(self.sys.A)) + (c @ np.asarray(self.sys.B)[:, 0]) * u_plant
-        return DriveResult(t, r, y, y_meas, vel, np.asarray(u_cmd), u, drive, d)
+def _run(gen: _Loop, t: NDArray[np.floating[Any]], load: _Load = None) -> DriveResult:
+    """Run the drive generator ``gen`` on ``load``: None, an array of the shape of t, or ``f(t_k, y_k)``."""
+    y = next(gen)
+    try:
+        if callable(load):
+            for tk in t.tolist():
+                y = gen.send(float(load(tk, y)))
+        else:
+            for dk in ([0.0] * t.size if load is None else load.tolist()):
+                y = gen.send(dk)
+        next(gen)
+    except StopIteration as stop:
+        return stop.value
+    raise AssertionError("the drive loop ran past its samples")  # pragma: no cover
 
 
 def _form(c: Sequence[float]) -> Callable[[Sequence[float]], float]:
@@ -536,25 +469,27 @@ def _zoh_step(ad: Sequence[Sequence[float]], bd: Sequence[float]) -> Callable[[S
     return lambda x, u: tuple(row(x) + bi * u for row, bi in rows)
 
 
-def _recursion(r: Sequence[float], loop: _DriveLoop, start: tuple[list[float], float, float] | None = None,
-               gear: _Gear | None = None) -> _Loop:
-    """The sample-by-sample recursion on plain floats, any plant and controller order (see ``_DriveLoop.steps``).
+def _recursion(r: Sequence[float], coefficients: tuple[list, list, list, list, list], drive: DriveParams,
+               start: tuple[list[float], float, float] | None = None,
+               gear: _Gear | None = None) -> Generator[float, float, _Records]:
+    """The sample-by-sample recursion on plain floats, any plant and controller order (see :func:`_drive_steps`).
 
-    ``start``: None (rest at 0) or ``(plant state, error, input)`` held before the first sample. ``gear``: None
-    (lossless gear, the plant driven by ``u - load``) or ``_DriveLoop.gear``'s ``(λ, velocity weights, rest
+    ``coefficients``: the controller's ``b``, ``a`` (after the leading 1) and the plant's ZOH ``A_d``, ``B_d``,
+    ``C_d`` as nested lists. ``start``: None (rest at 0) or ``(plant state, error, input)`` held before the first
+    sample. ``gear``: None (lossless gear, the plant driven by ``u - load``) or :func:`_gear`'s ``(λ, velocity weights, rest
     direction)``. Then the load the motor feels follows the gear's regime at the start of each sample: the whole
     load while the drum turns against it, ``λ`` times it while the drum turns with it, and at rest the band of
     :meth:`cdpr.control.Transmission.net_input` (the gear holds inside it). A step that would reverse the drum's motion
     stops it at rest instead (the gear's friction cannot push it back).
     """
-    drive = loop.drive
-    output, advance = _form(loop.cd), _zoh_step(loop.ad, loop.bd)
+    b, a, ad, bd, cd = coefficients
+    output, advance = _form(cd), _zoh_step(ad, bd)
     lam, velocity, rest = (1.0, output, ()) if gear is None else (gear[0], _form(gear[1]), gear[2])
-    m = len(loop.a)
-    controller, shift = _difference_equation(loop.b, loop.a), _shift(m)
+    m = len(a)
+    controller, shift = _difference_equation(b, a), _shift(m)
     lim = math.inf if drive.u_limit is None else drive.u_limit
     q, db, aw = drive.quantum, drive.dead_band, drive.anti_windup
-    x0, e0, u0 = ([0.0] * len(loop.bd), 0.0, 0.0) if start is None else start
+    x0, e0, u0 = ([0.0] * len(bd), 0.0, 0.0) if start is None else start
     x: tuple[float, ...] = tuple(x0)
     w = velocity(x)  # the velocity at the sample's start (gear only)
     z = (e0,) * m + (u0,) * m  # the controller's past: e_{k-1}, ..., e_{k-m}, then the outputs fed back

@@ -66,7 +66,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._validate import non_negative, one_of, positive, real, real_array
-from ..control.drive import _ARRIVALS, DriveParams, DriveResult, _DriveLoop
+from ..control.drive import _ARRIVALS, DriveParams, DriveResult, _drive_steps, simulate_drive
 from ..control.pid import paper_controllers
 from ..identification.motor_model import Motor, load_input, paper_motor
 from ..model.kinematics import forward_kinematics, inverse_kinematics, joint_angles
@@ -226,7 +226,8 @@ def _drum_angles(runs: Sequence[DriveResult], per_rad: Sequence[float], measured
 
 
 def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.floating[Any]],
-                   refs: Sequence[NDArray[np.float64]], preps: Sequence[_DriveLoop], per_rad: Sequence[float],
+                   refs: Sequence[NDArray[np.float64]], loops: Sequence[tuple[ct.TransferFunction, ct.LTI | Motor, DriveParams]],
+                   per_rad: Sequence[float],
                    mass: float, acc: NDArray[np.float64], g: float,
                    stall_torque: float | None,
                    arrival: str | tuple[str, str] = "lifting") -> tuple[list[DriveResult], NDArray[np.float64]]:
@@ -241,7 +242,7 @@ def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.float
     fx, fy = (mass * acc[0]).tolist(), (mass * (acc[1] + g)).tolist()
     holds = [-per_torque * tq for tq in load_torques_at_lengths(robot, l0[0], l0[1], fx[0], fy[0])]
     edges = _arrivals(arrival, refs, holds)
-    gens = [p.steps(ref.tolist(), h, a) for p, ref, h, a in zip(preps, refs, holds, edges, strict=True)]
+    gens = [_drive_steps(*loop, t, ref, h, a) for loop, ref, h, a in zip(loops, refs, holds, edges, strict=True)]
     gl, gr = gens
     y_left, y_right = next(gl), next(gr)
     y0_left, y0_right = y_left, y_right
@@ -251,11 +252,11 @@ def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.float
                                          l0[1] + k_right * (y_right - y0_right), fxk, fyk)
         y_left, y_right = gl.send(-per_torque * tl), gr.send(-per_torque * tr)
     runs = []
-    for p, gen, ref in zip(preps, gens, refs, strict=True):
+    for gen in gens:
         try:
             next(gen)
         except StopIteration as stop:
-            runs.append(p.result(t, ref, *stop.value))
+            runs.append(stop.value)
     return runs, -np.stack([np.asarray(run.load) for run in runs]) / per_torque
 
 
@@ -367,13 +368,13 @@ def simulate_move(robot: Robot, start: Iterable[float], end: Iterable[float], du
     else:
         controller = paper_controllers(dt)["PD"] if controller is None else controller
         plants = (paper_motor().position_tf,) * 2 if plants is None else plants
-        preps = [_DriveLoop.of(controller, plant, d) for plant, d in zip(plants, drives, strict=True)]
+        loops = [(controller, plant, d) for plant, d in zip(plants, drives, strict=True)]
         per_rad = [d.units_per_rev / math.tau for d in drives]  # plant units per rad
         refs = [q * u for q, u in zip(q_ref, per_rad, strict=True)]
         if load:
-            runs, tau = _loaded_drives(robot, start, t, refs, preps, per_rad, mass, acc, GRAVITY, stall_torque, arrival)
+            runs, tau = _loaded_drives(robot, start, t, refs, loops, per_rad, mass, acc, GRAVITY, stall_torque, arrival)
         else:
-            runs = [p.run(t, r) for p, r in zip(preps, refs, strict=True)]
+            runs = [simulate_drive(c, p, t, r, d) for (c, p, d), r in zip(loops, refs, strict=True)]
         q_motor, q_meas = _drum_angles(runs, per_rad), _drum_angles(runs, per_rad, measured=True)
     simulated = _pose(robot, start, q_meas)
     return MoveResult(t, desired, simulated, q_ref, q_motor, q_meas, start, end,
