@@ -101,16 +101,17 @@ def test_transmission_checks():
 
 
 def test_reflected_dynamics_hand_values():
-    dyn = reflected_dynamics()
+    dyn = reflected_dynamics().reflected
     j = 1.42 / (100 * 17.18 * math.pi / 180)  # τ_stall / (100 K), K in rad/s² per PWM %
-    assert dyn.time_constant == pytest.approx(1 / 1.933)
-    assert dyn.inertia == pytest.approx(j)
-    assert dyn.damping == pytest.approx(1.933 * j)
-    assert dyn.electrical_damping == pytest.approx(1.42 / (150 * 2 * math.pi / 60))
-    assert dyn.rotor_inertia == pytest.approx(j / 70 ** 2)
-    assert dyn.solid_motor_inertia == pytest.approx(0.5 * 0.22 * 0.0185 ** 2)
-    assert dyn.rotor_share == pytest.approx(j / 4900 / (0.5 * 0.22 * 0.0185 ** 2))
-    assert dyn.bound_time_constant == pytest.approx(0.5 * 0.22 * 0.0185 ** 2 * 4900 / dyn.electrical_damping)
+    assert dyn["time_constant"] == pytest.approx(1 / 1.933)
+    assert dyn["inertia"] == pytest.approx(j)
+    assert dyn["damping"] == pytest.approx(1.933 * j)
+    assert dyn["electrical_damping"] == pytest.approx(1.42 / (150 * 2 * math.pi / 60))
+    assert dyn["rotor_inertia"] == pytest.approx(j / 70 ** 2)
+    assert dyn["solid_motor_inertia"] == pytest.approx(0.5 * 0.22 * 0.0185 ** 2)
+    assert dyn["rotor_share"] == pytest.approx(j / 4900 / (0.5 * 0.22 * 0.0185 ** 2))
+    bound = 0.5 * 0.22 * 0.0185 ** 2 * 4900 / dyn["electrical_damping"]
+    assert dyn["bound_time_constant"] == pytest.approx(bound)
 
 
 def test_reflected_rotor_inertia_through_the_gears_efficiency():
@@ -120,14 +121,16 @@ def test_reflected_rotor_inertia_through_the_gears_efficiency():
     the bound 0.22 · 0.037² / 8 = 376.5 g·cm² (through a lossless gear 96.6 g·cm², 26 %)."""
     j = 1.42 / (100 * 17.18 * math.pi / 180)
     eta = (1.42 / 5) / ((12 - 12 / 5 * 0.3) / (150 * 2 * math.pi / 60))
-    dyn = reflected_dynamics()
-    assert dyn.driving_efficiency == pytest.approx(eta, rel=1e-12) == pytest.approx(0.3955, abs=1e-4)
-    assert 1e7 * dyn.lossy_rotor_inertia == pytest.approx(1e7 * j / (eta * 70 ** 2), rel=1e-9)
-    assert 1e7 * dyn.lossy_rotor_inertia == pytest.approx(244.4, abs=0.1)
-    assert 1e7 * dyn.rotor_inertia == pytest.approx(96.6, abs=0.1)
-    assert round(100 * dyn.lossy_rotor_share) == 65 and round(100 * dyn.rotor_share) == 26
-    assert dyn.lossy_bound_time_constant == pytest.approx(eta * dyn.bound_time_constant)
-    assert reflected_dynamics(driving_efficiency=1.0).lossy_rotor_inertia == pytest.approx(j / 4900)
+    dyn = reflected_dynamics().reflected
+    gear = reflected_dynamics()
+    assert gear.driving_efficiency == pytest.approx(eta, rel=1e-12) == pytest.approx(0.3955, abs=1e-4)
+    assert gear == Transmission.from_datasheet()  # and it back-drives as the datasheet's four stages
+    assert 1e7 * dyn["lossy_rotor_inertia"] == pytest.approx(1e7 * j / (eta * 70 ** 2), rel=1e-9)
+    assert 1e7 * dyn["lossy_rotor_inertia"] == pytest.approx(244.4, abs=0.1)
+    assert 1e7 * dyn["rotor_inertia"] == pytest.approx(96.6, abs=0.1)
+    assert round(100 * dyn["lossy_rotor_share"]) == 65 and round(100 * dyn["rotor_share"]) == 26
+    assert dyn["lossy_bound_time_constant"] == pytest.approx(eta * dyn["bound_time_constant"])
+    assert reflected_dynamics(driving_efficiency=1.0).reflected["lossy_rotor_inertia"] == pytest.approx(j / 4900)
     with pytest.raises(ValueError, match="driving_efficiency"):
         reflected_dynamics(driving_efficiency=0.0)
 
@@ -169,9 +172,9 @@ def test_the_datasheet_transmission_is_both_halves():
 
 def test_reflected_dynamics_time_constant_by_python_control():
     """J ω̇ = τ - b ω with the J and b found reaches 1 - 1/e of its final speed at t = 1/pole."""
-    dyn = reflected_dynamics()
-    plant = ct.tf([1 / dyn.inertia], [1, dyn.damping / dyn.inertia])
-    t = np.linspace(0, 5 * dyn.time_constant, 5001)
+    dyn = reflected_dynamics().reflected
+    plant = ct.tf([1 / dyn["inertia"]], [1, dyn["damping"] / dyn["inertia"]])
+    t = np.linspace(0, 5 * dyn["time_constant"], 5001)
     _, w = ct.step_response(plant, t)
     assert np.interp(1 - math.exp(-1), w / ct.dcgain(plant), t) == pytest.approx(1 / 1.933, rel=2e-3)
 

@@ -39,7 +39,7 @@ is; ``λ`` of any real gear is ``η_d η_b < η_d``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -66,6 +66,17 @@ class Transmission:
     backdriving_efficiency : float
         η_b, at most 1: the share of the load's power that reaches the motor when the load lowers;
         ``<= 0``: the gear is self-locking.
+    reflected : dict of str → float
+        What eq. 11 implies through the gear (:func:`reflected_dynamics`; empty otherwise, and left out of
+        comparisons): ``time_constant`` (s); ``inertia`` J and ``damping`` b at the drum (kg·m², N·m·s/rad), ``pole · J``
+        the slope of the model's torque–speed line; the back-EMF's ``electrical_damping`` ``τ_stall / ω_free``
+        (N·m·s/rad); ``gear_ratio`` N; ``rotor_inertia`` ``J / N²``, the rotor inertia J needs through a lossless
+        gear, and ``lossy_rotor_inertia`` ``J / (η_d N²)`` through this one (kg·m²); ``solid_motor_inertia``
+        ``m D² / 8`` (kg·m²), Table 3's whole motor mass as a solid cylinder of its diameter spinning with the rotor,
+        a bound no rotor reaches; ``rotor_share`` and ``lossy_rotor_share``, the two rotor inertias over that bound
+        (0–1 for a physical rotor); ``bound_time_constant``, the time constant (s) with the bound's inertia at the
+        rotor, a lossless gear and the electrical damping, and ``lossy_bound_time_constant``, the same through this
+        gear (``η_d N² J_bound / b``).
 
     Examples
     --------
@@ -80,6 +91,7 @@ class Transmission:
 
     driving_efficiency: float = 1.0
     backdriving_efficiency: float = 1.0
+    reflected: dict[str, float] = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "driving_efficiency",
@@ -163,71 +175,10 @@ def _net_input(u: float, d: float, factor: float) -> float:
     return 0.0
 
 
-@dataclass(frozen=True)
-class _ReflectedDynamics:
-    """Eq. 11's first-order dynamics read as an inertia and a damping, at the drum and at the rotor.
-
-    Attributes
-    ----------
-    time_constant : float
-        1 / pole (s).
-    inertia : float
-        J at the drum (kg·m²): ``τ_stall / (100 K)``, K the gain in rad/s² per PWM %.
-    damping : float
-        b at the drum (N·m·s/rad): ``pole · J``, the slope of the model's torque–speed line.
-    electrical_damping : float
-        ``τ_stall / ω_free`` from Table 3 (N·m·s/rad): the damping a DC motor's back-EMF gives at the drum.
-    gear_ratio : float
-        N (70).
-    rotor_inertia : float
-        ``J / N²`` (kg·m²): the rotor inertia J needs through a lossless gear.
-    solid_motor_inertia : float
-        ``m D² / 8`` (kg·m²): Table 3's whole motor mass as a solid cylinder of its diameter spinning with
-        the rotor, a bound no rotor reaches.
-    driving_efficiency : float
-        η_d of the gear (1: lossless). Under the module's convention (the drum gets ``η_d N`` times the torque
-        the rotor passes on) the rotor's inertia appears at the drum as ``η_d N² J_rotor``.
-    """
-
-    time_constant: float
-    inertia: float
-    damping: float
-    electrical_damping: float
-    gear_ratio: float
-    rotor_inertia: float
-    solid_motor_inertia: float
-    driving_efficiency: float = 1.0
-
-    @property
-    def rotor_share(self) -> float:
-        """:attr:`rotor_inertia` / :attr:`solid_motor_inertia` (0–1 for a physical rotor; lossless gear)."""
-        return self.rotor_inertia / self.solid_motor_inertia
-
-    @property
-    def lossy_rotor_inertia(self) -> float:
-        """``J / (η_d N²)`` (kg·m²): the rotor inertia J needs through the gear's driving efficiency."""
-        return self.rotor_inertia / self.driving_efficiency
-
-    @property
-    def lossy_rotor_share(self) -> float:
-        """:attr:`lossy_rotor_inertia` / :attr:`solid_motor_inertia` (0–1 for a physical rotor)."""
-        return self.lossy_rotor_inertia / self.solid_motor_inertia
-
-    @property
-    def bound_time_constant(self) -> float:
-        """The time constant (s) with the bound's inertia at the rotor, a lossless gear and the electrical damping."""
-        return self.solid_motor_inertia * self.gear_ratio ** 2 / self.electrical_damping
-
-    @property
-    def lossy_bound_time_constant(self) -> float:
-        """:attr:`bound_time_constant` through the gear's driving efficiency (``η_d N² J_bound / b``), s."""
-        return self.driving_efficiency * self.bound_time_constant
-
-
 def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = None,
                        free_speed_rpm: float | None = None, gear_ratio: float | None = None,
                        motor_mass: float | None = None, motor_diameter: float | None = None,
-                       driving_efficiency: float | None = None) -> _ReflectedDynamics:
+                       driving_efficiency: float | None = None) -> Transmission:
     """Eq. 11's ``K / (s + p)`` as ``J ω̇ = τ_m - b ω`` through the gear (degree reading, Table 3's motor).
 
     With ``τ_m = τ_stall u / 100`` (:mod:`cdpr.identification.motor_model`), eq. 11 is
@@ -237,6 +188,7 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
     seen at the drum is ``N² J_rotor`` through a lossless gear and ``η_d N² J_rotor`` through one of driving
     efficiency η_d: the rotor's torque less what accelerates it, ``τ_e - J_rotor N ω̇``, reaches the drum
     multiplied by ``η_d N`` (the module's convention), so ``J = η_d N² J_rotor`` when the rotor carries it all.
+    The gear back-drives as four equal stages of η_d (:meth:`Transmission.from_datasheet`).
 
     Parameters
     ----------
@@ -249,11 +201,8 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
 
     Returns
     -------
-    record
-        ``time_constant`` (s), ``inertia`` J and ``damping`` b at the drum (kg·m², N·m·s/rad), the back-EMF's
-        ``electrical_damping``, ``gear_ratio``, the ``rotor_inertia`` J / N² and the ``solid_motor_inertia`` bound
-        (kg·m²), ``driving_efficiency``, and from them ``rotor_share``, ``lossy_rotor_inertia``,
-        ``lossy_rotor_share``, ``bound_time_constant`` and ``lossy_bound_time_constant``.
+    Transmission
+        The gear of efficiency η_d with its ``reflected`` values filled.
     """
     motor = paper_motor() if motor is None else motor
     v = PAPER.value
@@ -267,9 +216,14 @@ def reflected_dynamics(motor: Motor | None = None, stall_torque: float | None = 
     eta = real("driving_efficiency", eta, lo=0.0, lo_open=True, hi=1.0)
     tau_s, n = values["stall_torque"], values["gear_ratio"]
     inertia = motor.inertia(tau_s)
-    return _ReflectedDynamics(1.0 / motor.pole, inertia, motor.pole * inertia,
-                             tau_s / rpm_to_rad_s(values["free_speed_rpm"]), float(n), inertia / n ** 2,
-                             values["motor_mass"] * values["motor_diameter"] ** 2 / 8.0, eta)
+    rotor, bound = inertia / n ** 2, values["motor_mass"] * values["motor_diameter"] ** 2 / 8.0
+    electrical = tau_s / rpm_to_rad_s(values["free_speed_rpm"])
+    reflected = {"time_constant": 1.0 / motor.pole, "inertia": inertia, "damping": motor.pole * inertia,
+                 "electrical_damping": electrical, "gear_ratio": float(n), "rotor_inertia": rotor,
+                 "lossy_rotor_inertia": rotor / eta, "solid_motor_inertia": bound, "rotor_share": rotor / bound,
+                 "lossy_rotor_share": rotor / eta / bound, "bound_time_constant": bound * n ** 2 / electrical,
+                 "lossy_bound_time_constant": eta * (bound * n ** 2 / electrical)}
+    return Transmission(eta, _staged_backdriving_efficiency(eta, 4), reflected)
 
 
 def _datasheet_efficiency(subtract_free_current: bool = False) -> float:
