@@ -178,14 +178,15 @@ def test_a_parameter_the_data_do_not_determine_is_flagged_with_the_simpler_model
     app.measurement.value = "instantaneous"
     assert "cdpr-fit-warning" not in app.output.value  # one pole: every parameter determined
     app.model.value = "second order"
-    p = app.result.model.parameters()["second_pole"]
-    assert not p.determined and (p.at_limit or p.standard_error > p.value)
+    m = app.result.model
+    assert not m.determined["second_pole"]
+    assert "second_pole" in m.at_bounds or m.second_pole * m.dt > 1 or m.second_pole_std > m.second_pole
     text = visible_text(app.output.value)
     assert "The data do not determine the fast pole: the first-order model is enough." in text
     assert "Fast pole (not determined)" in text and "Slow pole (not determined)" not in text
     app.model.value = "first order with dead time"
     assert "do not determine the dead time: the first-order model is enough" in visible_text(app.output.value)
-    assert not app.result.model.parameters()["delay"].determined
+    assert not app.result.model.determined["delay"]
 
 
 def test_a_fit_run_to_its_bound_is_flagged():
@@ -194,9 +195,8 @@ def test_a_fit_run_to_its_bound_is_flagged():
     u = np.where(t < 0.5, 0.0, 60.0)
     y = ct.forced_response(ct.c2d(ct.tf([25.0], [1.0, 3.0]), 0.01), t, u).outputs
     m = cdpr.identification.identify_second_order(t, u, y, measurement="instantaneous")
-    p = m.parameters()["second_pole"]
-    assert not p.determined
-    assert p.at_limit or p.standard_error > p.value
+    assert not m.determined["second_pole"]
+    assert "second_pole" in m.at_bounds or m.second_pole * m.dt > 1 or m.second_pole_std > m.second_pole
     assert m.warnings() == (
         "the data do not determine the fast pole: the first-order model is enough",)
     assert math.isclose(m.pole, 3.0, rel_tol=1e-3)

@@ -146,9 +146,9 @@ def test_a_falling_response_is_refused_with_its_meaning():
 
 def test_first_order_parameters_are_the_fitted_gain_and_pole():
     m = cdpr.identify_first_order(*known_first_order(), measurement="instantaneous")
-    p = m.parameters()
-    assert list(p) == ["gain", "pole"]
-    assert p["gain"].value == pytest.approx(12.0, rel=1e-6) and p["pole"].value == pytest.approx(3.0, rel=1e-6)
-    assert (p["gain"].standard_error, p["pole"].standard_error) == (m.gain_std, m.pole_std)
-    assert p["pole"].unit == "1/s" and "PWM %" in p["gain"].unit
+    p = m.values
+    assert list(p) == list(m.labels) == list(m.units) == list(m.determined) == ["gain", "pole"]
+    assert p["gain"] == pytest.approx(12.0, rel=1e-6) and p["pole"] == pytest.approx(3.0, rel=1e-6)
+    assert m.standard_errors == {"gain": m.gain_std, "pole": m.pole_std}
+    assert m.units["pole"] == "1/s" and "PWM %" in m.units["gain"] and m.labels["pole"] == "Pole"
     assert str(m) == "K = 12.00, p = 3.000 1/s"

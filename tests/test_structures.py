@@ -45,11 +45,11 @@ def test_richer_models_fit_at_least_as_well(shipped, shipped_fit):
 def test_dead_time_parameters_include_the_delay():
     m = cdpr.identify_first_order(*known_first_order(5), measurement="instantaneous", max_delay=0.5)
     assert isinstance(m, cdpr.identification.FirstOrderModel) and m.delay_fitted
-    assert list(cdpr.identify_first_order(*known_first_order(5)).parameters()) == ["gain", "pole"]
-    p = m.parameters()
-    assert list(p) == ["gain", "pole", "delay"] and p["delay"].unit == "s"
-    assert p["delay"].value == pytest.approx(0.05, abs=1e-4)  # five samples of 0.01 s
-    assert p["gain"].value == pytest.approx(12.0, rel=1e-3) and p["pole"].value == pytest.approx(3.0, rel=1e-3)
+    assert list(cdpr.identify_first_order(*known_first_order(5)).values) == ["gain", "pole"]
+    p = m.values
+    assert list(p) == ["gain", "pole", "delay"] and m.units["delay"] == "s" and m.labels["delay"] == "Dead time"
+    assert p["delay"] == pytest.approx(0.05, abs=1e-4)  # five samples of 0.01 s
+    assert p["gain"] == pytest.approx(12.0, rel=1e-3) and p["pole"] == pytest.approx(3.0, rel=1e-3)
     assert str(m) == f"K = {m.gain:.2f}, p = {m.pole:.3f} 1/s, delay {m.delay * 1e3:.1f} ms"
     assert str(m).endswith("delay 50.0 ms")
 
@@ -60,7 +60,7 @@ def test_second_order_parameters_are_the_fitted_poles_and_gain():
     known = control.tf([2.0 * 3.0 * 40.0], [1.0, 43.0, 120.0])  # steady gain 2, poles 3 and 40 1/s
     y = control.forced_response(control.c2d(known, 0.01), t, u).outputs
     m = cdpr.identification.identify_second_order(t, u, y, measurement="instantaneous")
-    p = m.parameters()
+    p = m.values
     assert list(p) == ["dc_gain", "pole", "second_pole"]
-    assert [p[k].value for k in p] == pytest.approx([2.0, 3.0, 40.0], rel=1e-4)
+    assert [p[k] for k in p] == pytest.approx([2.0, 3.0, 40.0], rel=1e-4)
     assert str(m) == "poles 3.000 and 40 1/s, steady gain 2.000"

@@ -113,7 +113,7 @@ RECORDS = {
     "WorkspaceResult", "StretchResult", "QuinticResult", "SizingResult", "MotorCheck", "DynamicSizingStudy",
     "Reading", "DesignStudy", "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult",
     "PatternStudy", "SyncResult", "LoopStudy", "MoveResult", "StretchShare",
-    "MoveError", "HoldingStudy", "Comparison", "Parameter", "OutOfReach",
+    "MoveError", "HoldingStudy", "Comparison", "OutOfReach",
 }
 
 #: Too slow to run once per numeric parameter (seconds each): only their refusals are checked (they validate

@@ -71,7 +71,7 @@ class IdentificationView:
     measurement : str
         'encoder' or 'instantaneous'.
     model : cdpr.identification.FirstOrderModel or cdpr.identification.SecondOrderModel
-        The fit; its ``parameters()`` and ``str()`` are what the explorer shows.
+        The fit; its parameters (``values``, ``standard_errors``, ...) and ``str()`` are what the explorer shows.
     simulated : ndarray
         The model's speed for the data's PWM (°/s).
     """
@@ -225,9 +225,10 @@ class IdentificationApp(Explorer):
 
     def rows(self, result: IdentificationView) -> list[tuple[str, float, str, str]]:
         rows = [("Fit (MATLAB compare)", result.model.fit_percent, "%", "fit")]
-        for name, p in result.model.parameters().items():
-            label = p.label if p.determined else f"{p.label} (not determined)"
-            rows += [(label, p.value, p.unit, name), ("± standard error", p.standard_error, p.unit, f"{name}_std")]
+        m = result.model
+        for name, value in m.values.items():
+            label, unit = m.labels[name] + ("" if m.determined[name] else " (not determined)"), m.units[name]
+            rows += [(label, value, unit, name), ("± standard error", m.standard_errors[name], unit, f"{name}_std")]
         rms = float(np.sqrt(np.mean(result.residuals ** 2)))
         return rows + [("RMS residual", rms, "°/s", "rms_residual")]
 

@@ -20,7 +20,6 @@ MEASUREMENTS           The measurement models the fitting functions accept (see 
 Fitting (eq. 11)
 ----------------
 fit_percent            MATLAB ``compare``'s fit: 100 (1 - ‖y - ŷ‖ / ‖y - mean(y)‖), over the last axis.
-Parameter              One identified parameter, as FirstOrderModel.parameters and SecondOrderModel.parameters…
 FirstOrderModel        gain·e^{-delay s}/(s + pole), identified from sampled step data.
 identify_first_order   Fit gain/(s + pole) to a step experiment, as the paper's eq. 11 (or, with ``max_delay``,…
 
@@ -41,7 +40,7 @@ MotorParams            A brushed DC gear-motor, referred to the output shaft, wi
 """
 
 from .datafile import StepSeries, plant_from_json, read_step_file
-from .fitting import FirstOrderModel, Parameter, fit_percent, identify_first_order
+from .fitting import FirstOrderModel, fit_percent, identify_first_order
 from .measurement import MEASUREMENTS
 from .motor_model import Motor, load_input, paper_motor
 from .stepdata import StepData, load_step_data, make_step_data
@@ -50,6 +49,6 @@ from .synthetic import MotorParams
 
 __all__ = [
     "StepData", "load_step_data", "make_step_data", "StepSeries", "read_step_file", "plant_from_json",
-    "MEASUREMENTS", "fit_percent", "Parameter", "FirstOrderModel", "identify_first_order", "SecondOrderModel",
+    "MEASUREMENTS", "fit_percent", "FirstOrderModel", "identify_first_order", "SecondOrderModel",
     "identify_second_order", "Motor", "paper_motor", "load_input", "MotorParams",
 ]

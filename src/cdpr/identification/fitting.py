@@ -48,7 +48,6 @@ from .motor_model import Motor
 
 __all__ = [
     "fit_percent",
-    "Parameter",
     "FirstOrderModel",
     "identify_first_order",
 ]
@@ -150,42 +149,21 @@ class _Fitted(Protocol):
 
     def simulate(self, u: ArrayLike) -> NDArray[np.float64]: ...
 
-    def parameters(self) -> dict[str, Parameter]: ...
+    def _rows(self) -> dict[str, _Row]: ...
+
+
+#: One identified parameter, as a model's ``_rows`` gives it: label, value, standard error (in its unit), unit, and
+#: whether the fit left it at a limit (a bound of its search, or a pole faster than 1/T the samples cannot resolve).
+_Row = tuple[str, float, float, str, bool]
+
+
+def _determined(row: _Row) -> bool:
+    """Whether the data determine the parameter of ``row``: not at a limit, and a standard error below its size."""
+    _, value, std, _, at_limit = row
+    return not at_limit and std < abs(value)
+
 #: Units of the identified parameters when ``y`` is a speed in °/s and ``u`` a PWM in %, as in the whole book.
 _GAIN_UNIT, _DC_GAIN_UNIT = "°/s per PWM % per s", "°/s per PWM %"
-
-
-@dataclass(frozen=True)
-class Parameter:
-    """One identified parameter, as :meth:`FirstOrderModel.parameters` and :meth:`SecondOrderModel.parameters`
-    give it.
-
-    Attributes
-    ----------
-    label : str
-        What it is, for a table ("Pole", "Dead time", ...).
-    value : float
-        The fitted value, in ``unit``.
-    standard_error : float
-        Its standard error from the Jacobian at the optimum, in ``unit``.
-    unit : str
-        Its unit when the model was fitted to a speed in °/s against a PWM in % (the book's data); "1/s" and "s"
-        whatever the data.
-    at_limit : bool
-        The fit ran to a bound of its search (e.g. a dead time of 0, a fast pole at 10⁴/T), or a pole beyond
-        what the samples resolve (faster than 1/T: a time constant shorter than the sample period).
-    """
-
-    label: str
-    value: float
-    standard_error: float
-    unit: str
-    at_limit: bool = False
-
-    @property
-    def determined(self) -> bool:
-        """Whether the data determine it: not at a limit (:attr:`at_limit`), and a standard error below its size."""
-        return not self.at_limit and self.standard_error < abs(self.value)
 
 
 #: The ``kind`` of a model's ``to_json`` document.
@@ -195,8 +173,37 @@ _SIMPLER = {"second_pole": "first-order", "delay": "first-order"}
 
 
 class _FitsData:
-    """What every identified model offers beside its ``simulate(u)``: its fit on other data, the parameters the
-    data do not determine, and the model as JSON."""
+    """What every identified model offers beside its ``simulate(u)``: its parameters by name (label, value, standard
+    error, unit, whether the data determine it), its fit on other data, the parameters the data do not determine,
+    and the model as JSON."""
+
+    @property
+    def labels(self: _Fitted) -> dict[str, str]:
+        """Parameter name → what it is, for a table ("Pole", "Dead time", ...); the names in the model's order."""
+        return {name: row[0] for name, row in self._rows().items()}
+
+    @property
+    def values(self: _Fitted) -> dict[str, float]:
+        """Parameter name → its fitted value, in its unit (:attr:`units`)."""
+        return {name: row[1] for name, row in self._rows().items()}
+
+    @property
+    def standard_errors(self: _Fitted) -> dict[str, float]:
+        """Parameter name → its standard error from the Jacobian at the optimum, in its unit."""
+        return {name: row[2] for name, row in self._rows().items()}
+
+    @property
+    def units(self: _Fitted) -> dict[str, str]:
+        """Parameter name → its unit when the model was fitted to a speed in °/s against a PWM in % (the book's
+        data); "1/s" and "s" whatever the data."""
+        return {name: row[3] for name, row in self._rows().items()}
+
+    @property
+    def determined(self: _Fitted) -> dict[str, bool]:
+        """Parameter name → whether the data determine it: the fit did not run to a bound of its search (e.g. a
+        dead time of 0, a fast pole at 10⁴/T), it is no pole beyond what the samples resolve (faster than 1/T), and
+        its standard error is below its size."""
+        return {name: _determined(row) for name, row in self._rows().items()}
 
     def fit_on(self: _Fitted, u: ArrayLike, y: ArrayLike) -> float:
         """Fit (%) of this model on other data, e.g. the validation experiment.
@@ -209,7 +216,7 @@ class _FitsData:
         return float(fit_percent(y, self.simulate(u)))
 
     def warnings(self: _Fitted) -> tuple[str, ...]:
-        """One sentence for each parameter the data do not determine (:attr:`Parameter.determined`), recommending
+        """One sentence for each parameter the data do not determine (:attr:`determined`), recommending
         the simpler model where there is one.
 
         Returns
@@ -228,12 +235,12 @@ class _FitsData:
         ('the data do not determine the dead time: the first-order model is enough',)
         """
         out = []
-        for name, p in self.parameters().items():
-            if p.determined:
+        for name, row in self._rows().items():
+            if _determined(row):
                 continue
             advice = (f"the {_SIMPLER[name]} model is enough" if name in _SIMPLER else
                       "record a longer step or one with less noise")
-            out.append(f"the data do not determine the {p.label.lower()}: {advice}")
+            out.append(f"the data do not determine the {row[0].lower()}: {advice}")
         return tuple(out)
 
     def to_json(self: _Fitted, name: str, source: str) -> str:
@@ -254,8 +261,8 @@ class _FitsData:
             The document :func:`cdpr.identification.plant_from_json` reads.
         """
         tf = self.tf
-        params = {key: {"value": float(p.value), "standard_error": float(p.standard_error), "unit": p.unit}
-                  for key, p in self.parameters().items()}
+        params = {key: {"value": float(value), "standard_error": float(std), "unit": unit}
+                  for key, (_, value, std, unit, _) in self._rows().items()}
         doc = {"kind": _MODEL_KIND, "model": name, "description": str(self), "measurement": self.measurement,
                "velocity_tf": {"num": [float(c) for c in np.ravel(tf.num[0][0])],
                                "den": [float(c) for c in np.ravel(tf.den[0][0])],
@@ -292,10 +299,10 @@ class FirstOrderModel(_FitsData, Motor):
         The measurement model it was fitted with, one of :data:`MEASUREMENTS`
         (``"encoder"``: each sample the mean over its period).
     at_bounds : tuple of str
-        Names (of :meth:`parameters`) of the parameters the fit left on a bound of its search.
+        Names (of :attr:`values`) of the parameters the fit left on a bound of its search.
     delay_fitted : bool
         Whether the dead time was fitted (:func:`identify_first_order` with a ``max_delay``); then
-        :meth:`parameters` includes it.
+        :attr:`values` includes it.
 
     Examples
     --------
@@ -319,15 +326,13 @@ class FirstOrderModel(_FitsData, Motor):
     at_bounds: tuple[str, ...] = ()
     delay_fitted: bool = False
 
-    def parameters(self) -> dict[str, Parameter]:
+    def _rows(self) -> dict[str, _Row]:
         """The identified parameters by name: ``"gain"`` (eq. 11's numerator K) and ``"pole"`` (p, 1/s), and
         ``"delay"`` (s) when it was fitted (:attr:`delay_fitted`)."""
-        out = {"gain": Parameter("Gain (eq. 11 numerator)", self.gain, self.gain_std, _GAIN_UNIT,
-                                 "gain" in self.at_bounds),
-               "pole": Parameter("Pole", self.pole, self.pole_std, "1/s",
-                                 "pole" in self.at_bounds or self.pole * self.dt > 1)}
+        out = {"gain": ("Gain (eq. 11 numerator)", self.gain, self.gain_std, _GAIN_UNIT, "gain" in self.at_bounds),
+               "pole": ("Pole", self.pole, self.pole_std, "1/s", "pole" in self.at_bounds or self.pole * self.dt > 1)}
         if self.delay_fitted:
-            out["delay"] = Parameter("Dead time", self.delay, self.delay_std, "s", "delay" in self.at_bounds)
+            out["delay"] = ("Dead time", self.delay, self.delay_std, "s", "delay" in self.at_bounds)
         return out
 
     def __str__(self) -> str:

@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .fitting import (
     _DC_GAIN_UNIT,
-    Parameter,
+    _Row,
     _fit,
     _FitsData,
     _names_at,
@@ -48,7 +48,7 @@ class SecondOrderModel(_FitsData):
     measurement : str
         As in :class:`FirstOrderModel`.
     at_bounds : tuple of str
-        Names (of :meth:`parameters`) of the parameters the fit left on a bound of its search.
+        Names (of :attr:`values`) of the parameters the fit left on a bound of its search.
     """
 
     dc_gain: float
@@ -68,14 +68,13 @@ class SecondOrderModel(_FitsData):
         p1, p2 = self.pole, self.second_pole
         return control.tf([self.dc_gain * p1 * p2], [1.0, p1 + p2, p1 * p2])
 
-    def parameters(self) -> dict[str, Parameter]:
+    def _rows(self) -> dict[str, _Row]:
         """The identified parameters by name: ``"dc_gain"``, ``"pole"`` (slow, 1/s), ``"second_pole"`` (fast, 1/s)."""
         bound = self.at_bounds
-        return {"dc_gain": Parameter("Steady gain", self.dc_gain, self.dc_gain_std, _DC_GAIN_UNIT, "dc_gain" in bound),
-                "pole": Parameter("Slow pole", self.pole, self.pole_std, "1/s",
-                                  "pole" in bound or self.pole * self.dt > 1),
-                "second_pole": Parameter("Fast pole", self.second_pole, self.second_pole_std, "1/s",
-                                         "second_pole" in bound or self.second_pole * self.dt > 1)}
+        return {"dc_gain": ("Steady gain", self.dc_gain, self.dc_gain_std, _DC_GAIN_UNIT, "dc_gain" in bound),
+                "pole": ("Slow pole", self.pole, self.pole_std, "1/s", "pole" in bound or self.pole * self.dt > 1),
+                "second_pole": ("Fast pole", self.second_pole, self.second_pole_std, "1/s",
+                                "second_pole" in bound or self.second_pole * self.dt > 1)}
 
     def __str__(self) -> str:
         """The model in one line: its poles (1/s) and steady gain."""
