@@ -16,10 +16,10 @@ from numpy.typing import ArrayLike, NDArray
 
 from .fitting import (
     _DC_GAIN_UNIT,
-    _Row,
     _fit,
     _FitsData,
     _names_at,
+    _Row,
     _series,
     fit_percent,
     identify_first_order,

@@ -226,8 +226,8 @@ def _drum_angles(runs: Sequence[DriveResult], per_rad: Sequence[float], measured
 
 
 def _loaded_drives(robot: Robot, start: tuple[float, float], t: NDArray[np.floating[Any]],
-                   refs: Sequence[NDArray[np.float64]], loops: Sequence[tuple[ct.TransferFunction, ct.LTI | Motor, DriveParams]],
-                   per_rad: Sequence[float],
+                   refs: Sequence[NDArray[np.float64]],
+                   loops: Sequence[tuple[ct.TransferFunction, ct.LTI | Motor, DriveParams]], per_rad: Sequence[float],
                    mass: float, acc: NDArray[np.float64], g: float,
                    stall_torque: float | None,
                    arrival: str | tuple[str, str] = "lifting") -> tuple[list[DriveResult], NDArray[np.float64]]:
