@@ -474,11 +474,11 @@ def _recursion(r: Sequence[float], coefficients: tuple[list, list, list, list, l
                gear: _Gear | None = None) -> Generator[float, float, _Records]:
     """The sample-by-sample recursion on plain floats, any plant and controller order (see :func:`_drive_steps`).
 
-    ``coefficients``: the controller's ``b``, ``a`` (after the leading 1) and the plant's ZOH ``A_d``, ``B_d``,
-    ``C_d`` as nested lists. ``start``: None (rest at 0) or ``(plant state, error, input)`` held before the first
-    sample. ``gear``: None (lossless gear, the plant driven by ``u - load``) or :func:`_gear`'s ``(λ, velocity
-    weights, rest direction)``. Then the load the motor feels follows the gear's regime at the start of each sample: the whole
-    load while the drum turns against it, ``λ`` times it while the drum turns with it, and at rest the band of
+    ``coefficients``: the controller's ``b``, ``a`` (after the leading 1) and the plant's ZOH ``A_d``, ``B_d``, ``C_d``
+    as nested lists. ``start``: None (rest at 0) or ``(plant state, error, input)`` held before the first sample.
+    ``gear``: None (lossless gear, the plant driven by ``u - load``) or :func:`_gear`'s ``(λ, velocity weights, rest
+    direction)``. Then the load the motor feels follows the gear's regime at the start of each sample: the whole load
+    while the drum turns against it, ``λ`` times it while the drum turns with it, and at rest the band of
     :meth:`cdpr.control.Transmission.net_input` (the gear holds inside it). A step that would reverse the drum's motion
     stops it at rest instead (the gear's friction cannot push it back).
     """

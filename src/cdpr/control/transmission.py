@@ -67,16 +67,16 @@ class Transmission:
         η_b, at most 1: the share of the load's power that reaches the motor when the load lowers;
         ``<= 0``: the gear is self-locking.
     reflected : dict of str → float
-        What eq. 11 implies through the gear (:func:`reflected_dynamics`; empty otherwise, and left out of
-        comparisons): ``time_constant`` (s); ``inertia`` J and ``damping`` b at the drum (kg·m², N·m·s/rad),
-        ``pole · J`` the slope of the model's torque–speed line; the back-EMF's ``electrical_damping`` ``τ_stall / ω_free``
-        (N·m·s/rad); ``gear_ratio`` N; ``rotor_inertia`` ``J / N²``, the rotor inertia J needs through a lossless
-        gear, and ``lossy_rotor_inertia`` ``J / (η_d N²)`` through this one (kg·m²); ``solid_motor_inertia``
-        ``m D² / 8`` (kg·m²), Table 3's whole motor mass as a solid cylinder of its diameter spinning with the rotor,
-        a bound no rotor reaches; ``rotor_share`` and ``lossy_rotor_share``, the two rotor inertias over that bound
-        (0–1 for a physical rotor); ``bound_time_constant``, the time constant (s) with the bound's inertia at the
-        rotor, a lossless gear and the electrical damping, and ``lossy_bound_time_constant``, the same through this
-        gear (``η_d N² J_bound / b``).
+        What eq. 11 implies through the gear (:func:`reflected_dynamics`; empty otherwise, and left out of comparisons):
+        ``time_constant`` (s); ``inertia`` J and ``damping`` b at the drum (kg·m², N·m·s/rad), ``pole · J`` the slope of
+        the model's torque–speed line; the back-EMF's ``electrical_damping`` ``τ_stall / ω_free`` (N·m·s/rad);
+        ``gear_ratio`` N; ``rotor_inertia`` ``J / N²``, the rotor inertia J needs through a lossless gear, and
+        ``lossy_rotor_inertia`` ``J / (η_d N²)`` through this one (kg·m²); ``solid_motor_inertia`` ``m D² / 8`` (kg·m²),
+        Table 3's whole motor mass as a solid cylinder of its diameter spinning with the rotor, a bound no rotor
+        reaches; ``rotor_share`` and ``lossy_rotor_share``, the two rotor inertias over that bound (0–1 for a physical
+        rotor); ``bound_time_constant``, the time constant (s) with the bound's inertia at the rotor, a lossless gear
+        and the electrical damping, and ``lossy_bound_time_constant``, the same through this gear (``η_d N² J_bound /
+        b``).
 
     Examples
     --------
