@@ -8,7 +8,7 @@ import json
 import numpy as np
 import pytest
 
-from cdpr.identification import FirstOrderModel
+from cdpr.identification import FitResult
 from cdpr.identification.datafile import (
     _ACCEPTED_FORMATS,
     _decode,
@@ -162,8 +162,7 @@ def test_the_accepted_formats_name_separators_decimal_commas_and_encodings():
 
 def test_model_json_round_trip_is_eq_12_by_hand():
     """Eq. 11 as printed, 17.18/(s + 1.933), written and read back: eq. 12 is 17.18 / (s² + 1.933 s), PWM % → °."""
-    model = FirstOrderModel(gain=17.18, pole=1.933, delay=0.0, fit_percent=88.61, gain_std=0.1, pole_std=0.01,
-                            delay_std=0.0, dt=0.01)
+    model = FitResult(gain=17.18, pole=1.933, fit_percent=88.61, standard_errors={"gain": 0.1, "pole": 0.01}, dt=0.01)
     text = model.to_json("first order", "paper")
     doc = json.loads(text)
     assert doc["velocity_tf"]["num"] == [17.18] and doc["velocity_tf"]["den"] == [1.0, 1.933]

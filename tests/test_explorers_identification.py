@@ -37,9 +37,9 @@ def test_identification_numbers_equal_the_api_for_each_model(estimation):
             ref = fn(d.time, d.pwm_percent, d.speed_deg_s, measurement=measurement)
             assert app.numbers["fit"] == ref.fit_percent
             if model == "second order":
-                assert app.numbers["dc_gain"] == ref.dc_gain and app.numbers["pole_std"] == ref.pole_std
+                assert app.numbers["dc_gain"] == ref.dc_gain and app.numbers["pole_std"] == ref.standard_errors["pole"]
             else:
-                assert app.numbers["gain"] == ref.gain and app.numbers["gain_std"] == ref.gain_std
+                assert app.numbers["gain"] == ref.gain and app.numbers["gain_std"] == ref.standard_errors["gain"]
                 assert app.numbers["pole"] == ref.pole
             residual = d.speed_deg_s - ref.simulate(d.pwm_percent)
             assert app.numbers["rms_residual"] == pytest.approx(np.sqrt(np.mean(residual ** 2)), rel=1e-12)
@@ -180,7 +180,7 @@ def test_a_parameter_the_data_do_not_determine_is_flagged_with_the_simpler_model
     app.model.value = "second order"
     m = app.result.model
     assert not m.determined["second_pole"]
-    assert "second_pole" in m.at_bounds or m.second_pole * m.dt > 1 or m.second_pole_std > m.second_pole
+    assert "second_pole" in m.at_bounds or m.second_pole * m.dt > 1 or m.standard_errors["second_pole"] > m.second_pole
     text = visible_text(app.output.value)
     assert "The data do not determine the fast pole: the first-order model is enough." in text
     assert "Fast pole (not determined)" in text and "Slow pole (not determined)" not in text
@@ -196,7 +196,7 @@ def test_a_fit_run_to_its_bound_is_flagged():
     y = ct.forced_response(ct.c2d(ct.tf([25.0], [1.0, 3.0]), 0.01), t, u).outputs
     m = cdpr.identification.identify_second_order(t, u, y, measurement="instantaneous")
     assert not m.determined["second_pole"]
-    assert "second_pole" in m.at_bounds or m.second_pole * m.dt > 1 or m.second_pole_std > m.second_pole
+    assert "second_pole" in m.at_bounds or m.second_pole * m.dt > 1 or m.standard_errors["second_pole"] > m.second_pole
     assert m.warnings() == (
         "the data do not determine the fast pole: the first-order model is enough",)
     assert math.isclose(m.pole, 3.0, rel_tol=1e-3)

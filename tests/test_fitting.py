@@ -70,8 +70,8 @@ def test_shipped_data_gives_the_papers_model_within_2_percent(shipped_fit):
     assert shipped_fit.gain == pytest.approx(cdpr.PAPER.value("identification.velocity_tf_gain"), rel=0.02)
     assert shipped_fit.pole == pytest.approx(cdpr.PAPER.value("identification.velocity_tf_pole"), rel=0.02)
     assert 85.0 < shipped_fit.fit_percent < 92.0
-    assert 0 < shipped_fit.gain_std < 0.05 * shipped_fit.gain
-    assert 0 < shipped_fit.pole_std < 0.05 * shipped_fit.pole
+    assert 0 < shipped_fit.standard_errors["gain"] < 0.05 * shipped_fit.gain
+    assert 0 < shipped_fit.standard_errors["pole"] < 0.05 * shipped_fit.pole
     tf = shipped_fit.tf
     assert tf.num[0][0][-1] == pytest.approx(shipped_fit.gain)
     assert tf.den[0][0].tolist() == pytest.approx([1.0, shipped_fit.pole])
@@ -149,6 +149,6 @@ def test_first_order_parameters_are_the_fitted_gain_and_pole():
     p = m.values
     assert list(p) == list(m.labels) == list(m.units) == list(m.determined) == ["gain", "pole"]
     assert p["gain"] == pytest.approx(12.0, rel=1e-6) and p["pole"] == pytest.approx(3.0, rel=1e-6)
-    assert m.standard_errors == {"gain": m.gain_std, "pole": m.pole_std}
+    assert list(m.standard_errors) == ["gain", "pole"] and m.order == 1 and m.delay is None
     assert m.units["pole"] == "1/s" and "PWM %" in m.units["gain"] and m.labels["pole"] == "Pole"
     assert str(m) == "K = 12.00, p = 3.000 1/s"

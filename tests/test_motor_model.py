@@ -1,6 +1,7 @@
 """Tests of ``cdpr.identification.motor_model``: eq. 11–12: the identified motor as a model, and the load torque as its
 input (paper §3.3.1)."""
 
+import control as ct
 import numpy as np
 import pytest
 
@@ -17,17 +18,21 @@ def test_free_speed_input():
     assert cdpr.DriveParams().quantum == pytest.approx(360 / 4480)
 
 
-def test_the_drive_takes_any_model_with_gain_and_pole():
-    """A fitted model (anything with gain and pole) stands for its eq. 12, exactly as the Motor does."""
-    from types import SimpleNamespace
-
+def test_the_drive_takes_a_fitted_model_as_its_eq_12():
+    """A fitted model stands for its eq. 12, exactly as the Motor does; a second-order one for its two poles times
+    an integrator (python-control's transfer function by hand: 17.18·40 / (s (s + 1.933)(s + 40)))."""
     t = np.arange(0, 3.0, 0.01)
     r = np.full_like(t, 20.0)
     m = cdpr.paper_motor()
-    fitted = SimpleNamespace(gain=m.gain, pole=m.pole, delay=0.0)
+    fitted = cdpr.identification.FitResult(m.gain, m.pole, 90.0, {}, 0.01, delay=0.0)
     a = cdpr.simulate_drive(CTRLS["PD"], fitted, t, r)
     b = cdpr.simulate_drive(CTRLS["PD"], m, t, r)
     np.testing.assert_array_equal(a.y, b.y)
+    second = cdpr.identification.FitResult(m.gain, m.pole, 90.0, {}, 0.01, second_pole=40.0)
+    by_hand = ct.tf([m.gain * 40.0], [1.0, m.pole + 40.0, 40.0 * m.pole, 0.0])
+    c = cdpr.simulate_drive(CTRLS["PD"], second, t, r)
+    np.testing.assert_allclose(c.y, cdpr.simulate_drive(CTRLS["PD"], by_hand, t, r).y, rtol=1e-9, atol=1e-9)
+    assert np.max(np.abs(c.y - b.y)) > 0.01  # the fast pole is not dropped
 
 
 def test_one_motor_model_for_eq_11_and_12():

@@ -16,7 +16,8 @@ from references import T, known_first_order, scipy_samples
 def test_second_order_model_simulates_as_scipy(staircase, measurement, p2):
     """The partial-fraction response (and its near-double-pole fallback) against scipy's lsim."""
     t, u = staircase
-    m = cdpr.identification.SecondOrderModel(8.9, 2.0, p2, 0.0, 0.0, 0.0, 0.0, T, measurement)
+    m = cdpr.identification.FitResult(8.9 * 2.0, 2.0, 0.0, {}, T, measurement, second_pole=p2)
+    assert m.order == 2 and m.dc_gain == 8.9
     ref = scipy_samples([8.9 * 2.0 * p2], [1.0, 2.0 + p2, 2.0 * p2], t, u, measurement)
     np.testing.assert_allclose(m.simulate(u), ref, atol=1e-7 * np.abs(ref).max())
 
@@ -44,7 +45,7 @@ def test_richer_models_fit_at_least_as_well(shipped, shipped_fit):
 
 def test_dead_time_parameters_include_the_delay():
     m = cdpr.identify_first_order(*known_first_order(5), measurement="instantaneous", max_delay=0.5)
-    assert isinstance(m, cdpr.identification.FirstOrderModel) and m.delay_fitted
+    assert isinstance(m, cdpr.identification.FitResult) and m.delay is not None and m.order == 1
     assert list(cdpr.identify_first_order(*known_first_order(5)).values) == ["gain", "pole"]
     p = m.values
     assert list(p) == ["gain", "pole", "delay"] and m.units["delay"] == "s" and m.labels["delay"] == "Dead time"

@@ -111,7 +111,7 @@ def test_real_array_checks_every_element():
 #: (some hold ``inf`` on purpose, e.g. a settling time "not settled").
 RECORDS = {
     "WorkspaceResult", "StretchResult", "QuinticResult", "SizingResult", "MotorCheck", "DynamicSizingStudy",
-    "Reading", "DesignStudy", "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult",
+    "Reading", "DesignStudy", "DesignOptimum", "StepSeries", "FitResult", "LoopResult",
     "PatternStudy", "SyncResult", "LoopStudy", "MoveResult", "StretchShare",
     "MoveError", "HoldingStudy", "Comparison", "OutOfReach",
 }

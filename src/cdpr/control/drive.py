@@ -220,10 +220,10 @@ def _controller_coefficients(controller: ct.TransferFunction, dt: float) -> tupl
 
 def _plant_matrices(plant: ct.LTI | Motor,
                     dt: float) -> tuple[ct.StateSpace, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    if not isinstance(plant, ct.LTI) and hasattr(plant, "gain") and hasattr(plant, "pole"):
-        plant = Motor(plant.gain, plant.pole).position_tf  # a Motor or a fitted model: eq. 12 from its gain and pole
+    if isinstance(plant, Motor):
+        plant = plant.position_tf  # a Motor or a fitted model (FitResult): its eq. 12
     if not isinstance(plant, ct.LTI) or plant.ninputs != 1 or plant.noutputs != 1 or not ct.isctime(plant):
-        raise ValueError("plant must be a Motor (or a model with gain and pole) or a continuous SISO "
+        raise ValueError("plant must be a Motor (or a fitted FitResult) or a continuous SISO "
                          "control.TransferFunction/StateSpace")
     sys = ct.ss(plant)
     if np.any(sys.D != 0):
@@ -251,8 +251,8 @@ def simulate_drive(controller: ct.TransferFunction, plant: ct.LTI | Motor, t: Ar
         Discrete SISO controller, error → input, with ``dt == drive.dt``.
     plant : Motor or control.TransferFunction or control.StateSpace
         Continuous, strictly proper SISO plant, input → position; a
-        :class:`cdpr.identification.Motor` or any model with ``gain`` and ``pole`` (e.g. a
-        fitted :class:`cdpr.identification.FirstOrderModel`) stands for its eq. 12.
+        :class:`cdpr.identification.Motor` (e.g. a fitted :class:`cdpr.identification.FitResult`, of either
+        order) stands for its ``position_tf``, eq. 12's form (a dead time left out).
     t : array_like
         Sample times, s, uniformly spaced at ``drive.dt``.
     reference : array_like

@@ -37,8 +37,8 @@ import cdpr
 from cdpr.units import PAPER_ENCODER_PPR
 
 from ..identification.datafile import _ACCEPTED_FORMATS, _OUTPUT_KINDS, StepSeries, read_step_file
-from ..identification.fitting import FirstOrderModel, identify_first_order
-from ..identification.structures import SecondOrderModel, identify_second_order
+from ..identification.fitting import FitResult, identify_first_order
+from ..identification.structures import identify_second_order
 from ._layout import Explorer, FigureView, NumberInput, choice, error_box, steady_autoscale
 from .where import _where_line
 
@@ -49,7 +49,7 @@ __all__ = [
 ]
 
 #: Model name → the package's identification function (the dead time searched up to 0.5 s).
-MODELS: dict[str, Callable[..., FirstOrderModel | SecondOrderModel]] = {"first order": identify_first_order,
+MODELS: dict[str, Callable[..., FitResult]] = {"first order": identify_first_order,
           "first order with dead time": functools.partial(identify_first_order, max_delay=0.5),
           "second order": identify_second_order}
 _SHIPPED = "shipped synthetic data"
@@ -70,7 +70,7 @@ class IdentificationView:
         A key of :data:`MODELS`.
     measurement : str
         'encoder' or 'instantaneous'.
-    model : cdpr.identification.FirstOrderModel or cdpr.identification.SecondOrderModel
+    model : cdpr.identification.FitResult
         The fit; its parameters (``values``, ``standard_errors``, ...) and ``str()`` are what the explorer shows.
     simulated : ndarray
         The model's speed for the data's PWM (°/s).
@@ -79,7 +79,7 @@ class IdentificationView:
     series: StepSeries
     model_name: str
     measurement: str
-    model: FirstOrderModel | SecondOrderModel
+    model: FitResult
     simulated: np.ndarray
 
     @property

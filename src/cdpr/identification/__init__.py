@@ -20,12 +20,11 @@ MEASUREMENTS           The measurement models the fitting functions accept (see 
 Fitting (eq. 11)
 ----------------
 fit_percent            MATLAB ``compare``'s fit: 100 (1 - ‖y - ŷ‖ / ‖y - mean(y)‖), over the last axis.
-FirstOrderModel        gain·e^{-delay s}/(s + pole), identified from sampled step data.
+FitResult              A model identified from sampled step data: eq. 11's ``gain·e^{-delay s}/(s + pole)`` (order 1…
 identify_first_order   Fit gain/(s + pole) to a step experiment, as the paper's eq. 11 (or, with ``max_delay``,…
 
 Richer model structures (§3.3.1, ours)
 --------------------------------------
-SecondOrderModel       dc_gain·p1·p2/((s + p1)(s + p2)): two real poles, no zero.
 identify_second_order  Fit two real poles and no zero (the paper's procedure with 2 poles instead of 1).
 
 The motor model (eqs. 11–12)
@@ -40,15 +39,15 @@ MotorParams            A brushed DC gear-motor, referred to the output shaft, wi
 """
 
 from .datafile import StepSeries, plant_from_json, read_step_file
-from .fitting import FirstOrderModel, fit_percent, identify_first_order
+from .fitting import FitResult, fit_percent, identify_first_order
 from .measurement import MEASUREMENTS
 from .motor_model import Motor, load_input, paper_motor
 from .stepdata import StepData, load_step_data, make_step_data
-from .structures import SecondOrderModel, identify_second_order
+from .structures import identify_second_order
 from .synthetic import MotorParams
 
 __all__ = [
     "StepData", "load_step_data", "make_step_data", "StepSeries", "read_step_file", "plant_from_json",
-    "MEASUREMENTS", "fit_percent", "FirstOrderModel", "identify_first_order", "SecondOrderModel",
+    "MEASUREMENTS", "fit_percent", "FitResult", "identify_first_order",
     "identify_second_order", "Motor", "paper_motor", "load_input", "MotorParams",
 ]

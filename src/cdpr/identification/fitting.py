@@ -35,7 +35,7 @@ from __future__ import annotations
 import json
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Protocol, cast
+from typing import cast
 
 import control
 import numpy as np
@@ -43,12 +43,12 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import least_squares
 
 from .._validate import positive, real_array
-from .measurement import _first_order_response, _is_encoder
+from .measurement import _first_order_response, _is_encoder, _two_pole_response
 from .motor_model import Motor
 
 __all__ = [
     "fit_percent",
-    "FirstOrderModel",
+    "FitResult",
     "identify_first_order",
 ]
 
@@ -132,26 +132,6 @@ def _fit(residual: Callable[[NDArray[np.float64]], NDArray[np.float64]], x0: Seq
     return sol.x, np.sqrt(np.diag(cov)), np.asarray(sol.active_mask) != 0
 
 
-class _Fitted(Protocol):
-    """What an identified model has (FirstOrderModel, SecondOrderModel)."""
-
-    @property
-    def fit_percent(self) -> float: ...
-
-    @property
-    def measurement(self) -> str: ...
-
-    @property
-    def dt(self) -> float: ...
-
-    @property
-    def tf(self) -> control.TransferFunction: ...
-
-    def simulate(self, u: ArrayLike) -> NDArray[np.float64]: ...
-
-    def _rows(self) -> dict[str, _Row]: ...
-
-
 #: One identified parameter, as a model's ``_rows`` gives it: label, value, standard error (in its unit), unit, and
 #: whether the fit left it at a limit (a bound of its search, or a pole faster than 1/T the samples cannot resolve).
 _Row = tuple[str, float, float, str, bool]
@@ -161,6 +141,7 @@ def _determined(row: _Row) -> bool:
     """Whether the data determine the parameter of ``row``: not at a limit, and a standard error below its size."""
     _, value, std, _, at_limit = row
     return not at_limit and std < abs(value)
+
 
 #: Units of the identified parameters when ``y`` is a speed in °/s and ``u`` a PWM in %, as in the whole book.
 _GAIN_UNIT, _DC_GAIN_UNIT = "°/s per PWM % per s", "°/s per PWM %"
@@ -172,40 +153,147 @@ _MODEL_KIND = "cdpr identified motor model"
 _SIMPLER = {"second_pole": "first-order", "delay": "first-order"}
 
 
-class _FitsData:
-    """What every identified model offers beside its ``simulate(u)``: its parameters by name (label, value, standard
-    error, unit, whether the data determine it), its fit on other data, the parameters the data do not determine,
-    and the model as JSON."""
+@dataclass(frozen=True)
+class FitResult(Motor):
+    """A model identified from sampled step data: eq. 11's ``gain·e^{-delay s}/(s + pole)`` (order 1, the dead time
+    optional) or that times a fast pole, ``gain/(s + pole) · second_pole/(s + second_pole)`` (order 2: two real poles,
+    no zero, steady gain ``dc_gain = gain / pole``).
+
+    A :class:`cdpr.identification.Motor` (eq. 11, with its ``tf``, eq. 12's ``position_tf``,
+    ``dc_gain``, ``time_constant``, ``full_pwm_speed_rpm``) that also records
+    the fit; the drive (:func:`cdpr.simulate_drive`) takes it as a plant (its ``position_tf``, a dead time left out).
+    Its parameters by name (:attr:`values`, :attr:`standard_errors`, :attr:`labels`, :attr:`units`,
+    :attr:`determined`) are ``"gain"``, ``"pole"`` and, when fitted, ``"delay"`` for order 1; ``"dc_gain"``,
+    ``"pole"`` and ``"second_pole"`` for order 2.
+
+    Attributes
+    ----------
+    gain : float
+        Numerator of the slow pole (unit of y per unit of u per second).
+    pole : float
+        The (slow, mechanical) pole (1/s).
+    fit_percent : float
+        MATLAB-style fit on the data it was identified from (%).
+    standard_errors : dict of str → float
+        Parameter name → its standard error from the Jacobian at the optimum, in its unit; optimistic when the
+        residuals are correlated (they are, with a load disturbance).
+    dt : float
+        Sample period of the data (s).
+    measurement : str
+        The measurement model it was fitted with, one of :data:`MEASUREMENTS`
+        (``"encoder"``: each sample the mean over its period).
+    at_bounds : tuple of str
+        Names (of :attr:`values`) of the parameters the fit left on a bound of its search.
+    delay : float or None
+        Dead time (s) when it was fitted (:func:`identify_first_order` with a ``max_delay``); None otherwise.
+    second_pole : float or None
+        The fast pole (1/s) of order 2 (:func:`identify_second_order`); None for order 1.
+
+    Examples
+    --------
+    Eq. 11 as printed, 17.18/(s + 1.933): steady gain 17.18 / 1.933 = 8.888,
+    so 100 % PWM gives 888.8 °/s = 148.1 rpm in our reading (÷ 6):
+
+    >>> m = FitResult(gain=17.18, pole=1.933, fit_percent=88.61, standard_errors={"gain": 0.0, "pole": 0.0},
+    ...               dt=0.01)
+    >>> rpm = m.full_pwm_speed_rpm
+    >>> m.order, round(m.dc_gain, 3), round(m.time_constant, 3), round(rpm, 1)
+    (1, 8.888, 0.517, 148.1)
+    """
+
+    fit_percent: float
+    standard_errors: dict[str, float]
+    dt: float
+    measurement: str = "encoder"
+    at_bounds: tuple[str, ...] = ()
+    delay: float | None = None
+    second_pole: float | None = None
 
     @property
-    def labels(self: _Fitted) -> dict[str, str]:
+    def order(self) -> int:
+        """1 (one pole, eq. 11's structure) or 2 (two real poles)."""
+        return 1 if self.second_pole is None else 2
+
+    @property
+    def tf(self) -> control.TransferFunction:
+        """Speed (°/s) per input (PWM %): ``gain / (s + pole)`` (eq. 11), times ``p2 / (s + p2)`` for order 2; a
+        dead time left out."""
+        p2 = self.second_pole
+        if p2 is None:
+            return super().tf
+        return control.tf([self.gain * p2], [1.0, self.pole + p2, self.pole * p2], inputs="PWM %",
+                          outputs="speed (°/s)")
+
+    @property
+    def position_tf(self) -> control.TransferFunction:
+        """Position (degrees) per input (PWM %): :attr:`tf` times an integrator (eq. 12's form)."""
+        if self.second_pole is None:
+            return super().position_tf
+        tf = self.tf
+        return control.tf(tf.num[0][0], [*tf.den[0][0], 0.0], inputs="PWM %", outputs="angle (°)")
+
+    def _rows(self) -> dict[str, _Row]:
+        """The identified parameters by name (see the class docstring) as (label, value, standard error, unit, at
+        a limit)."""
+        e, bound, p2 = self.standard_errors, self.at_bounds, self.second_pole
+        pole_at = "pole" in bound or self.pole * self.dt > 1
+        if p2 is not None:
+            return {"dc_gain": ("Steady gain", self.dc_gain, e["dc_gain"], _DC_GAIN_UNIT, "dc_gain" in bound),
+                    "pole": ("Slow pole", self.pole, e["pole"], "1/s", pole_at),
+                    "second_pole": ("Fast pole", p2, e["second_pole"], "1/s",
+                                    "second_pole" in bound or p2 * self.dt > 1)}
+        out = {"gain": ("Gain (eq. 11 numerator)", self.gain, e["gain"], _GAIN_UNIT, "gain" in bound),
+               "pole": ("Pole", self.pole, e["pole"], "1/s", pole_at)}
+        if self.delay is not None:
+            out["delay"] = ("Dead time", self.delay, e["delay"], "s", "delay" in bound)
+        return out
+
+    @property
+    def labels(self) -> dict[str, str]:
         """Parameter name → what it is, for a table ("Pole", "Dead time", ...); the names in the model's order."""
         return {name: row[0] for name, row in self._rows().items()}
 
     @property
-    def values(self: _Fitted) -> dict[str, float]:
+    def values(self) -> dict[str, float]:
         """Parameter name → its fitted value, in its unit (:attr:`units`)."""
         return {name: row[1] for name, row in self._rows().items()}
 
     @property
-    def standard_errors(self: _Fitted) -> dict[str, float]:
-        """Parameter name → its standard error from the Jacobian at the optimum, in its unit."""
-        return {name: row[2] for name, row in self._rows().items()}
-
-    @property
-    def units(self: _Fitted) -> dict[str, str]:
+    def units(self) -> dict[str, str]:
         """Parameter name → its unit when the model was fitted to a speed in °/s against a PWM in % (the book's
         data); "1/s" and "s" whatever the data."""
         return {name: row[3] for name, row in self._rows().items()}
 
     @property
-    def determined(self: _Fitted) -> dict[str, bool]:
+    def determined(self) -> dict[str, bool]:
         """Parameter name → whether the data determine it: the fit did not run to a bound of its search (e.g. a
         dead time of 0, a fast pole at 10⁴/T), it is no pole beyond what the samples resolve (faster than 1/T), and
         its standard error is below its size."""
         return {name: _determined(row) for name, row in self._rows().items()}
 
-    def fit_on(self: _Fitted, u: ArrayLike, y: ArrayLike) -> float:
+    def __str__(self) -> str:
+        """The model in one line: ``K = 17.18, p = 1.933 1/s`` (and the dead time, if any, in ms), or its poles
+        (1/s) and steady gain."""
+        if self.second_pole is not None:
+            return f"poles {self.pole:.3f} and {self.second_pole:.0f} 1/s, steady gain {self.dc_gain:.3f}"
+        text = f"K = {self.gain:.2f}, p = {self.pole:.3f} 1/s"
+        return text + (f", delay {self.delay * 1e3:.1f} ms" if self.delay else "")
+
+    def simulate(self, u: ArrayLike) -> NDArray[np.float64]:
+        """Sampled response to the held input samples ``u``, from rest.
+
+        Parameters
+        ----------
+        u : array_like
+            Input samples (unit of the data it was fitted on, e.g. PWM %), each held for :attr:`dt`.
+        """
+        u = np.asarray(u, float)
+        if self.second_pole is not None:
+            return _two_pole_response(self.dc_gain, self.pole, self.second_pole, u, self.dt, self.measurement)
+        return _first_order_response(self.gain, self.pole, self.delay or 0.0, u, self.dt,
+                                     _is_encoder(self.measurement))
+
+    def fit_on(self, u: ArrayLike, y: ArrayLike) -> float:
         """Fit (%) of this model on other data, e.g. the validation experiment.
 
         Parameters
@@ -215,7 +303,7 @@ class _FitsData:
         """
         return float(fit_percent(y, self.simulate(u)))
 
-    def warnings(self: _Fitted) -> tuple[str, ...]:
+    def warnings(self) -> tuple[str, ...]:
         """One sentence for each parameter the data do not determine (:attr:`determined`), recommending
         the simpler model where there is one.
 
@@ -229,8 +317,7 @@ class _FitsData:
         --------
         A dead time of 1e-15 s ± 1e-3 s is not determined:
 
-        >>> m = FirstOrderModel(12.0, 3.0, 1e-15, 99.0, 0.1, 0.01, 1e-3, 0.01,
-        ...                     delay_fitted=True)
+        >>> m = FitResult(12.0, 3.0, 99.0, {"gain": 0.1, "pole": 0.01, "delay": 1e-3}, 0.01, delay=1e-15)
         >>> m.warnings()
         ('the data do not determine the dead time: the first-order model is enough',)
         """
@@ -243,7 +330,7 @@ class _FitsData:
             out.append(f"the data do not determine the {row[0].lower()}: {advice}")
         return tuple(out)
 
-    def to_json(self: _Fitted, name: str, source: str) -> str:
+    def to_json(self, name: str, source: str) -> str:
         """The model as JSON: velocity transfer function (°/s per PWM %), parameters, fit and provenance.
 
         Its transfer function leaves a dead time out; the parameters keep it.
@@ -272,87 +359,6 @@ class _FitsData:
         return json.dumps(doc, indent=1, ensure_ascii=False)
 
 
-@dataclass(frozen=True)
-class FirstOrderModel(_FitsData, Motor):
-    """gain·e^{-delay s}/(s + pole), identified from sampled step data.
-
-    A :class:`cdpr.identification.Motor` (eq. 11, with its ``tf``, eq. 12's ``position_tf``,
-    ``dc_gain``, ``time_constant``, ``full_pwm_speed_rpm``) that also records
-    the fit; the drive (:func:`cdpr.simulate_drive`) takes it as a plant.
-
-    Attributes
-    ----------
-    gain : float
-        Numerator (unit of y per unit of u per second).
-    pole : float
-        Pole (1/s).
-    delay : float
-        Dead time (s); 0 for :func:`identify_first_order` without a ``max_delay``.
-    fit_percent : float
-        MATLAB-style fit on the data it was identified from (%).
-    gain_std, pole_std, delay_std : float
-        Standard errors from the Jacobian at the optimum; optimistic when the
-        residuals are correlated (they are, with a load disturbance).
-    dt : float
-        Sample period of the data (s).
-    measurement : str
-        The measurement model it was fitted with, one of :data:`MEASUREMENTS`
-        (``"encoder"``: each sample the mean over its period).
-    at_bounds : tuple of str
-        Names (of :attr:`values`) of the parameters the fit left on a bound of its search.
-    delay_fitted : bool
-        Whether the dead time was fitted (:func:`identify_first_order` with a ``max_delay``); then
-        :attr:`values` includes it.
-
-    Examples
-    --------
-    Eq. 11 as printed, 17.18/(s + 1.933): steady gain 17.18 / 1.933 = 8.888,
-    so 100 % PWM gives 888.8 °/s = 148.1 rpm in our reading (÷ 6):
-
-    >>> m = FirstOrderModel(gain=17.18, pole=1.933, delay=0.0, fit_percent=88.61,
-    ...                     gain_std=0.0, pole_std=0.0, delay_std=0.0, dt=0.01)
-    >>> rpm = m.full_pwm_speed_rpm
-    >>> round(m.dc_gain, 3), round(m.time_constant, 3), round(rpm, 1)
-    (8.888, 0.517, 148.1)
-    """
-
-    delay: float
-    fit_percent: float
-    gain_std: float
-    pole_std: float
-    delay_std: float
-    dt: float
-    measurement: str = "encoder"
-    at_bounds: tuple[str, ...] = ()
-    delay_fitted: bool = False
-
-    def _rows(self) -> dict[str, _Row]:
-        """The identified parameters by name: ``"gain"`` (eq. 11's numerator K) and ``"pole"`` (p, 1/s), and
-        ``"delay"`` (s) when it was fitted (:attr:`delay_fitted`)."""
-        out = {"gain": ("Gain (eq. 11 numerator)", self.gain, self.gain_std, _GAIN_UNIT, "gain" in self.at_bounds),
-               "pole": ("Pole", self.pole, self.pole_std, "1/s", "pole" in self.at_bounds or self.pole * self.dt > 1)}
-        if self.delay_fitted:
-            out["delay"] = ("Dead time", self.delay, self.delay_std, "s", "delay" in self.at_bounds)
-        return out
-
-    def __str__(self) -> str:
-        """The model in one line: ``K = 17.18, p = 1.933 1/s`` (and the dead time, if any, in ms)."""
-        text = f"K = {self.gain:.2f}, p = {self.pole:.3f} 1/s"
-        return text + (f", delay {self.delay * 1e3:.1f} ms" if self.delay else "")
-
-    def simulate(self, u: ArrayLike) -> NDArray[np.float64]:
-        """Sampled response to the held input samples ``u``, from rest.
-
-        Parameters
-        ----------
-        u : array_like
-            Input samples (unit of the data it was fitted on, e.g. PWM %), each held for :attr:`dt`.
-        """
-        return _first_order_response(self.gain, self.pole, self.delay, np.asarray(u, float), self.dt,
-                                     _is_encoder(self.measurement))
-
-
-
 def _refuse_falling_gain(gain: float) -> None:
     """A motor model's gain is > 0 (:class:`Motor`); say what a negative fit means instead of failing there."""
     if not gain > 0:
@@ -361,7 +367,7 @@ def _refuse_falling_gain(gain: float) -> None:
 
 
 def identify_first_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str = "encoder",
-                         max_delay: float | None = None) -> FirstOrderModel:
+                         max_delay: float | None = None) -> FitResult:
     """Fit gain/(s + pole) to a step experiment, as the paper's eq. 11 (or, with ``max_delay``, with a dead time).
 
     Each candidate is simulated from rest with the input held between samples
@@ -392,8 +398,9 @@ def identify_first_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: 
 
     Returns
     -------
-    FirstOrderModel
-        The fitted gain and pole (``delay`` 0 without ``max_delay``), their standard errors and the fit.
+    FitResult
+        Order 1: the fitted gain and pole (and ``delay`` with ``max_delay``, else None), their standard errors and the
+        fit.
 
     Raises
     ------
@@ -427,11 +434,11 @@ def identify_first_order(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: 
     (gain, pole), std, bound = _fit(lambda x: simulate(x) - y, x0, [-np.inf, 1e-6], [np.inf, 10.0 / T], y)
     _refuse_falling_gain(gain)
     fit = float(fit_percent(y, simulate([gain, pole])))
-    return FirstOrderModel(float(gain), float(pole), 0.0, fit, float(std[0]), float(std[1]), 0.0, T, measurement,
-                           _names_at(("gain", "pole"), bound))
+    return FitResult(float(gain), float(pole), fit, {"gain": float(std[0]), "pole": float(std[1])}, T, measurement,
+                     _names_at(("gain", "pole"), bound))
 
 
-def _with_dead_time(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str, max_delay: float) -> FirstOrderModel:
+def _with_dead_time(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str, max_delay: float) -> FitResult:
     """Fit gain·e^{-delay s}/(s + pole), the dead time bounded by ``max_delay`` (s), from the fit without one."""
     base = identify_first_order(t, u, y, measurement)
     T, u, y = _series(t, u, y)
@@ -445,8 +452,8 @@ def _with_dead_time(t: ArrayLike, u: ArrayLike, y: ArrayLike, measurement: str, 
     _refuse_falling_gain(x[0])
     fit = float(fit_percent(y, simulate(x)))
     x, std = x.tolist(), std.tolist()
-    return FirstOrderModel(x[0], x[1], x[2], fit, std[0], std[1], std[2], T, measurement,
-                           _names_at(("gain", "pole", "delay"), bound), delay_fitted=True)
+    return FitResult(x[0], x[1], fit, {"gain": std[0], "pole": std[1], "delay": std[2]}, T, measurement,
+                     _names_at(("gain", "pole", "delay"), bound), delay=x[2])
 
 
 def _names_at(names: Sequence[str], at_bound: NDArray[np.bool_]) -> tuple[str, ...]:

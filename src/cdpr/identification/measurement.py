@@ -116,3 +116,19 @@ def _first_order_response(gain: float, pole: float, delay: float, u: NDArray[np.
     area = (dc * old * frac * T + (start - dc * old) * (1.0 - early) / pole
             + dc * new * (1.0 - frac) * T + (mid - dc * new) * (1.0 - late) / pole)
     return np.concatenate([[0.0], area[:-1] / T])
+
+
+def _two_pole_response(dc_gain: float, pole: float, second_pole: float, u: NDArray[np.float64], dt: float,
+                       measurement: str) -> NDArray[np.float64]:
+    """Exact sampled response of dc_gain·p1·p2/((s + p1)(s + p2)) to a held input, from rest.
+
+    By partial fractions, c/(s + p1) - c/(s + p2) with c = dc_gain·p1·p2/(p2 - p1): two exact first-order
+    responses (a few array operations, no ``c2d``). Poles closer than 10⁻⁶ relative (where the difference
+    would cancel) go through :func:`_simulate_zoh`.
+    """
+    mean = _is_encoder(measurement)
+    p1, p2 = pole, second_pole
+    if abs(p2 - p1) <= 1e-6 * max(p1, p2):
+        return _simulate_zoh(control.tf([dc_gain * p1 * p2], [1.0, p1 + p2, p1 * p2]), u, dt, measurement)
+    c = dc_gain * p1 * p2 / (p2 - p1)
+    return _first_order_response(c, p1, 0.0, u, dt, mean) - _first_order_response(c, p2, 0.0, u, dt, mean)

@@ -2,7 +2,7 @@
 
 One class, :class:`Motor`, holds eq. 11's first-order velocity model
 ``gain / (s + pole)`` and builds eq. 12's position model ``gain / (s² + pole s)``
-from it; the identification's fits (:class:`cdpr.identification.FirstOrderModel`) and the
+from it; the identification's fits (:class:`cdpr.identification.FitResult`) and the
 drive (:func:`cdpr.simulate_drive`, which takes anything with ``gain`` and
 ``pole``) use it.
 

@@ -32,7 +32,7 @@ from numpy.typing import ArrayLike
 from .._data import data_path
 from .._validate import integer, positive, real_array
 from ..units import PAPER_DT, counts_to_rpm, rpm_to_deg_s
-from .fitting import FirstOrderModel, identify_first_order
+from .fitting import FitResult, identify_first_order
 from .synthetic import (
     _ESTIMATION_LEVELS,
     _SEED,
@@ -139,7 +139,7 @@ class StepData:
         """The held-out experiment."""
         return self.select(self.validation_experiment)
 
-    def identify(self, measurement: str = "encoder", max_delay: float | None = None) -> FirstOrderModel:
+    def identify(self, measurement: str = "encoder", max_delay: float | None = None) -> FitResult:
         """Fit eq. 11 to the estimation experiment (:meth:`estimation`), its speed in °/s against the PWM in %.
 
         What :func:`cdpr.identify_first_order` gives on its time, PWM and speed; on synthetic data made with
@@ -152,7 +152,7 @@ class StepData:
 
         Returns
         -------
-        cdpr.identification.FirstOrderModel
+        cdpr.identification.FitResult
         """
         est = self.estimation()
         return identify_first_order(est.time, est.pwm_percent, est.speed_deg_s, measurement, max_delay)

@@ -13,7 +13,7 @@ from matplotlib.axes import Axes
 from numpy.typing import ArrayLike, NDArray
 
 if TYPE_CHECKING:
-    from ..identification.fitting import FirstOrderModel
+    from ..identification.fitting import FitResult
     from ..identification.stepdata import StepData
 
 from ..units import deg_s_to_rpm, rpm_to_deg_s
@@ -82,8 +82,8 @@ def _fits(top: Axes, bottom: Axes, data: StepData, responses: Mapping[str, Array
     bottom.set_ylabel("residual (°/s)")
 
 
-def plot_fit_sensitivity(encoder_ppr_values: Sequence[int], encoder_ppr_models: Sequence[FirstOrderModel],
-                         jitter_s: Sequence[float], jitter_models: Sequence[FirstOrderModel],
+def plot_fit_sensitivity(encoder_ppr_values: Sequence[int], encoder_ppr_models: Sequence[FitResult],
+                         jitter_s: Sequence[float], jitter_models: Sequence[FitResult],
                          paper_fit: float | None = None, axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Fit (%) of the one-pole model against encoder resolution (left) and timing jitter (right).
 
@@ -91,11 +91,11 @@ def plot_fit_sensitivity(encoder_ppr_values: Sequence[int], encoder_ppr_models: 
     ----------
     encoder_ppr_values : sequence of int
         Encoder resolutions, counts per revolution.
-    encoder_ppr_models : sequence of FirstOrderModel
+    encoder_ppr_models : sequence of FitResult
         The model identified at each resolution.
     jitter_s : sequence of float
         Sampling-time jitters (standard deviation), s.
-    jitter_models : sequence of FirstOrderModel
+    jitter_models : sequence of FitResult
         The model identified at each jitter.
     paper_fit : float, optional
         The paper's fit (%), drawn as a dotted line.
