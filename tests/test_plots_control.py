@@ -27,7 +27,7 @@ def test_plot_responses_draws_python_controls_unit_steps():
 
 
 def test_plot_filter_methods_draws_each_discretisations_command():
-    rows = [r for r in cdpr.control.method_study() if r.controller == "PD"]
+    rows = [r for r in cdpr.control.method_study() if r.gains.structure == "PD"]
     axs = plots.plot_filter_methods(rows)
     ax_u, ax_y = axs.flat
     assert_units(ax_u.get_xlabel(), "s")
@@ -43,7 +43,7 @@ def test_plot_filter_methods_draws_each_discretisations_command():
         if line.get_label() in first:
             assert line.get_ydata()[0] == pytest.approx(first[line.get_label()])
     (unstable,) = ax_y.lines
-    np.testing.assert_allclose(unstable.get_ydata(), np.abs(next(r.position for r in rows if not r.stable)))
+    np.testing.assert_allclose(unstable.get_ydata(), np.abs(next(r.y for r in rows if not r.stable)))
 
 
 def test_plot_responses_draws_the_pattern_reference_and_each_output():

@@ -41,7 +41,8 @@ def test_study_tables_say_unstable_or_not_settled_instead_of_inf():
 
 
 def test_loop_cells_of_an_unstable_loop_are_dashes():
-    unstable = cdpr.control.LoopStudy("PID", False, math.inf, None, None, method="forward_euler", filter_pole=-2.0)
+    unstable = next(r for r in cdpr.control.method_study() if r.method == "forward_euler")
+    assert not unstable.stable and unstable.settling_time == unstable.overshoot == math.inf and unstable.damping < 0
     assert cdpr.report.loop_cells(unstable, overshoot=False) == ("unstable", "–")
     assert cdpr.report.loop_cells(unstable) == ("unstable", "–", "–")
     with pytest.raises(TypeError, match="loop must be"):

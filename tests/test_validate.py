@@ -112,7 +112,7 @@ def test_real_array_checks_every_element():
 RECORDS = {
     "WorkspaceResult", "StretchResult", "QuinticResult", "SizingResult", "MotorCheck", "DynamicSizingStudy",
     "Reading", "DesignStudy", "DesignOptimum", "StepSeries", "FitResult", "LoopResult",
-    "PatternStudy", "SyncResult", "LoopStudy", "MoveResult", "StretchShare",
+    "PatternStudy", "SyncResult", "MoveResult", "StretchShare",
     "MoveError", "HoldingStudy", "Comparison", "OutOfReach",
 }
 

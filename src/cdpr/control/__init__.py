@@ -53,7 +53,6 @@ spread_study                       The step gap of Table 4's PD (or ``controller
 Unit readings (eq. 12)
 ----------------------
 UNIT_READINGS                      Units in which Table 4's controllers might read the position.
-LoopStudy                          One row of a study of Table 4's loops.
 unit_reading_study                 Table 4's loops when the controller reads the position in each unit of…
 method_study                       Each discretisation of Table 4's PID and PD, with the loop it gives on eq. 12…
 """
@@ -77,7 +76,7 @@ from .pid import (
 from .synchronisation import SyncResult, spread_study, synchronisation_study
 from .transmission import Transmission, reflected_dynamics
 from .tuning import OutOfReach, critically_damped_derivative, pi_settling_bound, tune_controller
-from .unit_readings import UNIT_READINGS, LoopStudy, method_study, unit_reading_study
+from .unit_readings import UNIT_READINGS, method_study, unit_reading_study
 
 __all__ = [
     "PID_METHODS", "PIDGains", "LoopResult", "pid_tf", "paper_gains", "paper_controllers", "paper_settling_targets",
@@ -85,6 +84,6 @@ __all__ = [
     "OutOfReach", "tune_controller", "pi_settling_bound", "critically_damped_derivative", "DriveParams",
     "DriveResult", "simulate_drive", "Transmission", "reflected_dynamics", "PatternStudy",
     "pattern_signal", "itae", "relative_error", "evaluate_controllers", "ranking", "SyncResult",
-    "synchronisation_study", "spread_study", "UNIT_READINGS", "LoopStudy", "unit_reading_study",
+    "synchronisation_study", "spread_study", "UNIT_READINGS", "unit_reading_study",
     "method_study",
 ]

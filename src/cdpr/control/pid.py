@@ -390,21 +390,23 @@ def _discrete_response(system: ct.TransferFunction, u: ArrayLike) -> NDArray[np.
 
 @dataclass(frozen=True)
 class LoopResult:
-    """Step-response figures of a sampled unity-feedback loop (:func:`loop_metrics`), and of a tuned one
-    (:func:`cdpr.tune_controller`: with its gains and targets).
+    """Step-response figures of a sampled unity-feedback loop (:func:`loop_metrics`), of a tuned one
+    (:func:`cdpr.tune_controller`: with its gains and targets), and of one row of a study of Table 4's loops
+    (:func:`cdpr.control.unit_reading_study`, :func:`cdpr.control.method_study`: with its gains and the reading or
+    discretisation; such a row may be unstable).
 
     Attributes
     ----------
     settling_time : float
         2 % settling time (python-control ``step_info``), s; ``inf`` if not
-        settled within the simulated horizon.
+        settled within the simulated horizon, or unstable.
     rise_time : float
-        10–90 % rise time, s.
+        10–90 % rise time, s; ``inf`` if unstable.
     overshoot : float
-        Percent overshoot, %.
+        Percent overshoot, %; ``inf`` if unstable (the step grows without bound).
     damping : float
         Smallest damping ratio of the closed-loop poles mapped to the s-plane
-        (``s = ln z / dt``); 1 for real poles.
+        (``s = ln z / dt``); 1 for real poles, < 0 for an unstable loop.
     dominant_damping : float
         Damping ratio of the slowest pole.
     poles : ndarray
@@ -412,9 +414,11 @@ class LoopResult:
     stable : bool
         All poles strictly inside the unit circle.
     t : ndarray
-        Times of the simulated unit step, s (0 to the horizon, at the controller's dt).
+        Times of the simulated unit step, s (0 to the horizon, at the controller's dt); in a study's rows
+        :func:`cdpr.control.method_study`'s ``horizon``, empty in :func:`cdpr.control.unit_reading_study`'s.
     y : ndarray
-        The loop's output at ``t`` (plant output units per unit of step), the step the figures are read from.
+        The loop's output at ``t`` (plant output units per unit of step): the step the figures are read from, or
+        in :func:`cdpr.control.method_study`'s rows its short step (it diverges for an unstable loop).
     controller : control.TransferFunction
         The discrete controller of the loop.
     gains : PIDGains or None
@@ -424,6 +428,17 @@ class LoopResult:
         found); its ``settling_time`` is within 5 % of it. None from :func:`loop_metrics`.
     damping_target : float or None
         A tuned loop's requested damping ratio ζ (1: critically damped); None from :func:`loop_metrics`.
+    reading : str or None
+        :func:`cdpr.control.unit_reading_study`'s rows: the unit the controller reads the position in, a key of
+        :data:`cdpr.control.UNIT_READINGS`.
+    factor : float or None
+        With ``reading``: controller position units per eq. 12 unit (its value there).
+    method : str or None
+        :func:`cdpr.control.method_study`'s rows: the discretisation of ``1/s``, one of :data:`PID_METHODS`.
+    filter_pole : float or None
+        With ``method``: z-plane pole of the derivative filter (the table of the module's docstring).
+    command : ndarray or None
+        With ``method``: the controller's output u at ``t`` (PWM % per degree of step).
     """
 
     settling_time: float
@@ -439,6 +454,11 @@ class LoopResult:
     gains: PIDGains | None = None
     target: float | None = None
     damping_target: float | None = None
+    reading: str | None = None
+    factor: float | None = None
+    method: str | None = None
+    filter_pole: float | None = None
+    command: np.ndarray | None = field(default=None, repr=False)
 
 
 def _damping(poles_z: ArrayLike, dt: float) -> tuple[float, float]:

@@ -12,14 +12,16 @@ is :meth:`cdpr.identification.Motor.full_pwm_speed_readings`, chapter 3.3.1):
   :data:`cdpr.control.PID_METHODS` (chapter 3.3.2), with the command and position after a unit step (the
   chapter's figure).
 
-Each study returns a list of :class:`LoopStudy` rows;
+Each study returns a list of :class:`cdpr.control.LoopResult` rows (the controller's name is
+``row.gains.structure``);
 :func:`cdpr.report.tables.loop_cells` gives the cells a table shows of them.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import replace
+from typing import Any
 
 import control as ct
 import numpy as np
@@ -29,6 +31,9 @@ from ..identification.motor_model import paper_motor
 from ..units import PAPER_DT, PAPER_ENCODER_PPR, deg_s_to_rpm
 from .pid import (
     PID_METHODS,
+    LoopResult,
+    PIDGains,
+    _damping,
     _filter_coefficient,
     _filter_pole,
     closed_loop,
@@ -40,7 +45,6 @@ from .pid import (
 
 __all__ = [
     "UNIT_READINGS",
-    "LoopStudy",
     "unit_reading_study",
     "method_study",
 ]
@@ -58,67 +62,23 @@ UNIT_READINGS = {
 that unit in one unit of eq. 12's output (a degree in our reading)."""
 
 
-def _loop_figures(controller: ct.TransferFunction,
-                  plant: ct.TransferFunction) -> tuple[bool, float, float | None, float | None]:
-    """(stable, settling time s, overshoot %, smallest damping) of one loop; inf, None, None if unstable."""
+def _row(controller: ct.TransferFunction, plant: ct.TransferFunction, gains: PIDGains,
+         **labels: Any) -> LoopResult:
+    """The loop of ``controller`` and ``plant`` as a study's row: :func:`loop_metrics` with ``gains`` and
+    ``labels`` (the row's reading or discretisation), or, for an unstable loop, its poles and damping with infinite
+    step figures and no step."""
     try:
-        m = loop_metrics(controller, plant)
+        return replace(loop_metrics(controller, plant), gains=gains, **labels)
     except ValueError:
-        return False, math.inf, None, None
-    return True, m.settling_time, m.overshoot, m.damping
+        poles = ct.poles(closed_loop(controller, plant))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            zmin, zdom = _damping(poles, float(controller.dt))
+        empty = np.zeros(0)
+        unstable = LoopResult(math.inf, math.inf, math.inf, zmin, zdom, poles, False, empty, empty, controller, gains)
+        return replace(unstable, **labels)
 
 
-@dataclass(frozen=True)
-class LoopStudy:
-    """One row of a study of Table 4's loops: a controller under one unit reading (:func:`unit_reading_study`)
-    or one discretisation (:func:`method_study`), and the loop it gives on eq. 12.
-
-    Attributes
-    ----------
-    controller : str
-        "PID", "PI" or "PD".
-    stable : bool
-        Whether the loop is stable.
-    settling_time : float
-        2 % settling time, s; ``inf`` if unstable or not settled within 60 s.
-    overshoot : float or None
-        Percent overshoot, %; None if unstable.
-    damping : float or None
-        Smallest damping ratio of the closed-loop poles; None if unstable.
-    reading : str or None
-        :func:`unit_reading_study`'s row: the unit the controller reads the position in, a key of
-        :data:`UNIT_READINGS`; None in :func:`method_study`'s rows.
-    factor : float or None
-        With ``reading``: controller position units per eq. 12 unit (its value there).
-    method : str or None
-        :func:`method_study`'s row: the discretisation of ``1/s``, one of :data:`cdpr.control.PID_METHODS`; None in
-        :func:`unit_reading_study`'s rows.
-    filter_pole : float or None
-        With ``method``: z-plane pole of the derivative filter (the table of :mod:`cdpr.control.pid`).
-    t : ndarray or None
-        With ``method``: sample times of the loop's unit step of the reference, s (:func:`method_study`'s
-        ``horizon``).
-    command : ndarray or None
-        With ``method``: the controller's output u at ``t`` (PWM % per degree of step).
-    position : ndarray or None
-        With ``method``: the position y at ``t`` (degree per degree of step); it diverges for an unstable loop.
-    """
-
-    controller: str
-    stable: bool
-    settling_time: float
-    overshoot: float | None
-    damping: float | None
-    reading: str | None = None
-    factor: float | None = None
-    method: str | None = None
-    filter_pole: float | None = None
-    t: np.ndarray | None = field(default=None, repr=False)
-    command: np.ndarray | None = field(default=None, repr=False)
-    position: np.ndarray | None = field(default=None, repr=False)
-
-
-def unit_reading_study(method: str = "backward_euler") -> list[LoopStudy]:
+def unit_reading_study(method: str = "backward_euler") -> list[LoopResult]:
     """Table 4's loops when the controller reads the position in each unit of :data:`UNIT_READINGS`.
 
     The plant seen by the controller is eq. 12 times the factor (controller
@@ -132,7 +92,7 @@ def unit_reading_study(method: str = "backward_euler") -> list[LoopStudy]:
 
     Returns
     -------
-    list of LoopStudy
+    list of LoopResult
         One per reading and controller, readings in the order of :data:`UNIT_READINGS`.
     """
     motor = paper_motor()
@@ -141,11 +101,11 @@ def unit_reading_study(method: str = "backward_euler") -> list[LoopStudy]:
     for reading, factor in UNIT_READINGS.items():
         plant = ct.tf([motor.gain * factor], [1.0, motor.pole, 0.0])
         for name, c in controllers.items():
-            rows.append(LoopStudy(name, *_loop_figures(c, plant), reading=reading, factor=factor))
+            rows.append(_row(c, plant, paper_gains()[name], reading=reading, factor=factor))
     return rows
 
 
-def method_study(dt: float = PAPER_DT, horizon: float = 0.3) -> list[LoopStudy]:
+def method_study(dt: float = PAPER_DT, horizon: float = 0.3) -> list[LoopResult]:
     """Each discretisation of Table 4's PID and PD, with the loop it gives on eq. 12 and its unit step.
 
     Parameters
@@ -153,11 +113,11 @@ def method_study(dt: float = PAPER_DT, horizon: float = 0.3) -> list[LoopStudy]:
     dt : float
         Sample time, s, > 0; the paper's 0.01 (:data:`cdpr.units.PAPER_DT`).
     horizon : float
-        Length of each row's unit step of the reference (``t``, ``command``, ``position``), s, > 0.
+        Length of each row's unit step of the reference (``t``, ``command``, ``y``), s, > 0.
 
     Returns
     -------
-    list of LoopStudy
+    list of LoopResult
         PID then PD, each in the order of :data:`cdpr.control.PID_METHODS`.
     """
     dt, horizon = positive("dt", dt, "s"), positive("horizon", horizon, "s")
@@ -171,7 +131,6 @@ def method_study(dt: float = PAPER_DT, horizon: float = 0.3) -> list[LoopStudy]:
             c = pid_tf(g, dt, m, allow_unstable=True)
             position = ct.step_response(closed_loop(c, plant), T=t).outputs
             command = ct.step_response(ct.feedback(c, held), T=t).outputs
-            rows.append(LoopStudy(name, *_loop_figures(c, plant), method=m,
-                                  filter_pole=_filter_pole(_filter_coefficient(g), dt, m), t=t, command=command,
-                                  position=position))
+            rows.append(_row(c, plant, g, method=m, filter_pole=_filter_pole(_filter_coefficient(g), dt, m), t=t,
+                             y=position, command=command))
     return rows

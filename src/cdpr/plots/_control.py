@@ -14,7 +14,6 @@ if TYPE_CHECKING:
     from ..control.evaluation import PatternStudy
     from ..control.pid import LoopResult
     from ..control.synchronisation import SyncResult
-    from ..control.unit_readings import LoopStudy
     from ..model.trajectory import QuinticResult
 
 from ._common import _axes
@@ -68,7 +67,7 @@ def plot_responses(results: Mapping[str, LoopResult | DriveResult], pattern: Pat
     return ax
 
 
-def plot_filter_methods(rows: Sequence[LoopStudy], axs: Sequence[Axes] | None = None) -> NDArray[Any]:
+def plot_filter_methods(rows: Sequence[LoopResult], axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Controller output after a unit step of the reference for each discretisation of one controller.
 
     Draws the command u (PWM % per degree of step) of the stable forms and, beside, the position of the unstable
@@ -76,8 +75,8 @@ def plot_filter_methods(rows: Sequence[LoopStudy], axs: Sequence[Axes] | None = 
 
     Parameters
     ----------
-    rows : sequence of cdpr.control.LoopStudy
-        The rows of :func:`cdpr.control.method_study` of one controller (their ``t``, ``command``, ``position``).
+    rows : sequence of cdpr.control.LoopResult
+        The rows of :func:`cdpr.control.method_study` of one controller (their ``t``, ``command`` and ``y``).
     axs : pair of matplotlib.axes.Axes, optional
         Where to draw (command, position); a new figure if None.
 
@@ -90,12 +89,12 @@ def plot_filter_methods(rows: Sequence[LoopStudy], axs: Sequence[Axes] | None = 
     ax_u, ax_y = grid.flat
     n_dt = None
     for row in rows:
-        if row.t is None or row.command is None or row.position is None or row.filter_pole is None:
-            raise ValueError("rows must be rows of cdpr.control.method_study (with t, command and position)")
+        if row.command is None or row.filter_pole is None:
+            raise ValueError("rows must be rows of cdpr.control.method_study (with t, command and y)")
         if row.stable:
             ax_u.step(row.t, row.command, where="post", label=row.method)
         else:
-            ax_y.semilogy(row.t, np.abs(row.position), "C3.-", label=row.method)
+            ax_y.semilogy(row.t, np.abs(row.y), "C3.-", label=row.method)
         if row.method == "forward_euler":
             n_dt = 1 - row.filter_pole  # forward Euler's filter pole is 1 - N dt
     ax_u.set(xlabel="time t (s)", ylabel="command u (PWM % per ° of step)", title="stable discretisations")

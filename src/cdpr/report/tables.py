@@ -15,8 +15,7 @@ from collections.abc import Iterable
 import numpy as np
 
 from .._validate import integer, positive, real
-from ..control.pid import _LOOP_HORIZON
-from ..control.unit_readings import LoopStudy
+from ..control.pid import _LOOP_HORIZON, LoopResult
 
 __all__ = ["Table", "ComparisonTable", "table_cell", "loop_cells"]
 
@@ -213,22 +212,22 @@ def table_cell(value: float, kind: str, stable: bool = True, horizon: float = _L
     return value if math.isfinite(value) else f"not settled within {horizon:g} s"
 
 
-def loop_cells(loop: LoopStudy, overshoot: bool = True) -> tuple:
+def loop_cells(loop: LoopResult, overshoot: bool = True) -> tuple:
     """A study's loop as a table shows it: (settling time, overshoot, damping), or (settling time, damping).
 
     An unstable loop shows "unstable" and "–" for the figures it does not have.
 
     Parameters
     ----------
-    loop : LoopStudy
+    loop : cdpr.control.LoopResult
         A row of :func:`cdpr.control.unit_reading_study` or :func:`cdpr.control.method_study`.
     overshoot : bool
         Whether the cells include the overshoot (chapter 3.3.2's unit-reading table does, its discretisation
         table does not).
     """
-    if not isinstance(loop, LoopStudy):
-        raise TypeError(f"loop must be a LoopStudy, got {type(loop).__name__}")
-    if not loop.stable or loop.overshoot is None:  # a stable loop has an overshoot
+    if not isinstance(loop, LoopResult):
+        raise TypeError(f"loop must be a cdpr.control.LoopResult, got {type(loop).__name__}")
+    if not loop.stable:
         return (table_cell(math.inf, "settling time", stable=False), *([_UNSTABLE] * (2 if overshoot else 1)))
     if overshoot:
         return table_cell(loop.settling_time, "settling time"), table_cell(loop.overshoot, "overshoot"), loop.damping
