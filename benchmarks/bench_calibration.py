@@ -37,10 +37,8 @@ import numpy as np
 import cdpr
 from cdpr.video import (
     Camera,
-    VideoMeasurement,
     calibrate,
     calibrate_on_frame,
-    deviation_uncertainty,
     frame_corners,
     render_move,
     track,
@@ -154,14 +152,14 @@ def _tracked(robot: cdpr.Robot, camera: Camera, move: cdpr.motion.MoveResult, fo
             first = reader.first_frame
         fc = calibrate_on_frame(first, typed, frame_corners(robot))
         tracked = track(path, fc, video.marker_color)
-        err = VideoMeasurement.of(video, tracked)
+        err = video.measured(tracked)
         good = err.rms <= RMS_TARGET and err.worst <= WORST_TARGET
         ok_all &= good
         print(f"   {name}: {1e3 * err.rms:.3f} mm RMS, {1e3 * err.worst:.3f} mm worst over "
               f"{int(tracked.found.sum())} frames ({tracked.n_lost} lost): {'ok' if good else 'MISSED'}; "
               f"{fc.lens_message}")
         for px in (1.0, 0.2):
-            print(f"     ±{px:g} px on each point: {deviation_uncertainty(tracked, fc, px)}")
+            print(f"     ±{px:g} px on each point: {tracked.with_uncertainty(px).deviation_line}")
     return ok_all
 
 

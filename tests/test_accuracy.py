@@ -24,11 +24,11 @@ from references import VIDEO_RMS_MAX, VIDEO_WORST_MAX
 @pytest.mark.parametrize("name", ["horizontal", "diagonal", "vertical"])
 def test_tracked_paper_moves_within_half_a_millimetre(tmp_path, robot, simulated_moves, name):
     m = measure_move(tmp_path / f"{name}.mp4", robot, simulated_moves[name], Camera(fps=8), duration=2.5, seed=1)
-    assert m.video.t.size == 21 and m.tracked.n_lost == 0
+    assert m.t.size == 21 and m.tracked.n_lost == 0
     # the truth is the simulation's true pose (not the encoders' path): the start point, within its motion over
     # the first exposure
-    assert (m.video.x[0], m.video.y[0]) == pytest.approx(simulated_moves[name].start, abs=1e-6)
-    err = np.hypot(m.tracked.x - m.video.x, m.tracked.y - m.video.y)
+    assert (m.x[0], m.y[0]) == pytest.approx(simulated_moves[name].start, abs=1e-6)
+    err = np.hypot(m.tracked.x - m.x, m.tracked.y - m.y)
     assert np.sqrt(np.mean(err ** 2)) <= VIDEO_RMS_MAX and err.max() <= VIDEO_WORST_MAX, err
     assert m.rms == pytest.approx(np.sqrt(np.mean(err ** 2)))
 
@@ -53,17 +53,17 @@ def _bulged_path(robot, cal, n=41):
     x = 0.3 + 0.65 * s - 0.01 * np.sin(np.pi * s) * 0.1 / np.hypot(0.65, 0.1)
     y = 0.15 + 0.1 * s + 0.01 * np.sin(np.pi * s) * 0.65 / np.hypot(0.65, 0.1)
     u, v = cal.to_pixels(x, y)
-    return TrackedPath(s, x, y, u, v, ("ok",) * n, ("",) * n, 10.0, "synthetic")
+    return TrackedPath(s, x, y, u, v, ("ok",) * n, ("",) * n, 10.0, "synthetic", cal)
 
 
 def test_deviation_uncertainty_matches_the_linearised_propagation(robot):
-    from cdpr.video import calibrate, deviation_uncertainty, frame_corners
+    from cdpr.video import calibrate, frame_corners
 
     pixels = np.array([[93.9, 408.4], [837.1, 377.1], [851.1, 137.0], [76.4, 148.9]])  # a 960 × 540 view
     cal = calibrate(pixels, frame_corners(robot), (960, 540))
     tracked = _bulged_path(robot, cal)
-    result = deviation_uncertainty(tracked, cal, 1.0, samples=400, seed=2)
-    assert result.max_deviation == pytest.approx(tracked.max_deviation, rel=1e-9)
+    result = tracked.with_uncertainty(1.0, samples=400, seed=2)
+    assert (result.pixel_error, result.samples) == (1.0, 400) and tracked.deviation_sd is None
     assert result.max_deviation == pytest.approx(0.01, rel=1e-3)  # the bulge, by construction
 
     # the reference: the gradient of the largest deviation with respect to the 8 pixel coordinates by central
@@ -79,24 +79,29 @@ def test_deviation_uncertainty_matches_the_linearised_propagation(robot):
         step[k] = 1e-3
         grad[k] = (max_dev(pixels + step.reshape(4, 2)) - max_dev(pixels - step.reshape(4, 2))) / 2e-3
     sigma = np.sqrt(np.sum(grad ** 2) / 3.0)
-    assert result.sigma == pytest.approx(sigma, rel=0.15)
+    assert result.deviation_sd == pytest.approx(sigma, rel=0.15)
     # a homography keeps lines straight: the calibration's error barely moves a deviation (0.02 mm here, shown
     # to its first digit)
-    assert str(result) == f"largest deviation {1e3 * result.max_deviation:.2f} ± {1e3 * result.sigma:.2f} mm"
-    assert str(dataclasses.replace(result, max_deviation=0.0139, sigma=0.00042)) == "largest deviation 13.9 ± 0.4 mm"
-    again = deviation_uncertainty(tracked, cal, 1.0, samples=400, seed=2)
-    assert again == result  # seeded
+    assert result.deviation_line == (f"largest deviation {1e3 * result.max_deviation:.2f} ± "
+                                     f"{1e3 * result.deviation_sd:.2f} mm")
+    wider = dataclasses.replace(result, deviation_sd=0.00042)
+    assert wider.deviation_line.endswith(f"{1e3 * result.max_deviation:.1f} ± 0.4 mm")
+    assert tracked.deviation_line == f"largest deviation {1e3 * tracked.max_deviation:.1f} mm"
+    again = tracked.with_uncertainty(1.0, samples=400, seed=2)
+    assert again.deviation_sd == result.deviation_sd  # seeded
 
 
 def test_deviation_uncertainty_refusals(robot):
-    from cdpr.video import PlaneCalibration, calibrate, deviation_uncertainty, frame_corners
+    from cdpr.video import PlaneCalibration, calibrate, frame_corners
 
     cal = calibrate([[100.0, 400], [540, 420], [560, 80], [80, 60]], frame_corners(robot), (640, 480))
     tracked = _bulged_path(robot, cal)
     with pytest.raises(ValueError, match="pixel_error must be"):
-        deviation_uncertainty(tracked, cal, -1.0)
+        tracked.with_uncertainty(-1.0)
     with pytest.raises(ValueError, match="keeps no points"):
-        deviation_uncertainty(tracked, PlaneCalibration(cal.matrix, (640, 480)))
+        dataclasses.replace(tracked, calibration=PlaneCalibration(cal.matrix, (640, 480))).with_uncertainty()
+    with pytest.raises(ValueError, match="has no calibration"):
+        dataclasses.replace(tracked, calibration=None).with_uncertainty()
 
 
 # --- the calibration's part of the error budget ---------------------------------------------------------------------
@@ -177,10 +182,10 @@ def test_budget_rows_against_the_truth(budget, robot, simulated_moves):
     found = m.tracked.found
     errors = []
     for seed in range(3):
-        typed = TypedPoints(1.0, seed).typed(m.video.pixels)
+        typed = TypedPoints(1.0, seed).typed(m.pixels)
         xy = _opencv_frame_points(m.tracked.u[found], m.tracked.v[found], typed, frame_corners(robot),
-                                  m.video.camera.lens(robot))
-        errors.append(np.hypot(xy[:, 0] - m.video.x[found], xy[:, 1] - m.video.y[found]))
+                                  m.camera.lens(robot))
+        errors.append(np.hypot(xy[:, 0] - m.x[found], xy[:, 1] - m.y[found]))
     typed_row = b.index(corners="typed", lens="true")
     assert b.rms[typed_row] == pytest.approx(np.sqrt(np.mean(np.concatenate(errors) ** 2)), rel=1e-4)
     assert b.worst[typed_row] == pytest.approx(max(e.max() for e in errors), rel=1e-4)

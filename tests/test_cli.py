@@ -151,7 +151,7 @@ def test_cli_track_writes_the_csv_and_reports_progress(tmp_path, small_video, ca
     assert "cdpr track: 16/16 frames" in captured.err
     cal = calibrate(small_video.pixels.round(4), frame_corners(small_video.robot), (480, 270))
     ref = track(small_video.path, cal)
-    assert str(cdpr.video.deviation_uncertainty(ref, cal, 1.0)) in captured.out
+    assert ref.with_uncertainty(1.0).deviation_line in captured.out
     lines = out.read_text().splitlines()
     notes = [ln for ln in lines if ln.startswith("# calibration point")]
     assert len(notes) == 4 and len(lines) == 4 + 1 + 1 + 16  # points, the lens, the header, a row a frame

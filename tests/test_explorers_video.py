@@ -17,7 +17,6 @@ from cdpr.video import (
     VideoReader,
     calibrate,
     calibrate_on_frame,
-    deviation_uncertainty,
     frame_corners,
     marker_color_at,
     track,
@@ -67,7 +66,7 @@ def _placed(app: VideoApp, video) -> np.ndarray:
 def _reference(video, clicked: np.ndarray, colour: str):
     """The package's path for the explorer's calibration: the clicks snapped, the lens estimated (as the CLI)."""
     done = calibrate_on_frame(_first(video), clicked, frame_corners(video.robot), "auto")
-    return np.array([s.position for s in done.snapped]), track(video.path, done, colour)
+    return done.pixels, track(video.path, done, colour)
 
 
 def test_sample_is_tracked_and_labelled(app):
@@ -88,7 +87,7 @@ def test_an_upload_shows_its_first_frame_untracked_then_clicks_and_track(app, sm
     np.testing.assert_allclose(clicked, np.round(small_video.pixels + OFF, 1), atol=1e-9)  # to 0.1 px
     assert app.click_mode.value == 0  # back to point 1 after the fourth
     pts, ref = _reference(small_video, clicked, app.marker_color.value)
-    snapped = np.array([s.position for s in app._snapped])
+    snapped = app._snapped.pixels
     np.testing.assert_allclose(snapped, pts, atol=1e-12)
     assert np.abs(snapped - small_video.pixels).max() <= 0.2  # px from the true marks
     assert app.result is None  # nothing tracked until asked
@@ -96,7 +95,7 @@ def test_an_upload_shows_its_first_frame_untracked_then_clicks_and_track(app, sm
     assert app.error == "" and app.numbers["max_deviation"] == pytest.approx(1e3 * ref.max_deviation, rel=1e-12)
     assert app.numbers["frames"] == ref.n_frames and "SYNTHETIC" not in app.output.value
     assert "mine_path.csv" in app.output.value and "upload_" not in app.output.value
-    assert str(deviation_uncertainty(ref, ref.calibration)) in app.output.value  # "largest deviation 1.7 ± 0.02 mm"
+    assert ref.with_uncertainty().deviation_line in app.output.value  # "largest deviation 1.7 ± 0.02 mm"
 
 
 def test_clicks_re_place_and_drag_points_and_pick_the_colour(app, small_video):
@@ -161,7 +160,7 @@ def test_extra_point_lens_switch_and_residuals(small_video):
     app.extra_points[0][0].value = w / 2
     app.lens_switch.value = False
     assert "switched off" in app.calibration_view.value and app.result is None
-    pixels = np.array([s.position for s in app._snapped])
+    pixels = app._snapped.pixels
     points = np.vstack([frame_corners(small_video.robot), [[w / 2, 0.0]]])
     ref = calibrate(pixels, points, (480, 270))  # the package's least squares over the five points
     for name, expected in (("px", ref.residuals_px), ("mm", 1e3 * ref.residuals_m)):

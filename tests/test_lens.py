@@ -144,12 +144,13 @@ def test_calibrate_on_frame_from_whole_pixels_a_pixel_and_a_half_off(frames, rob
     video, images = frames
     typed = np.round(video.pixels + np.random.default_rng(4).uniform(-1.5, 1.5, (4, 2)))
     fc = calibrate_on_frame(images["h264"], typed, frame_corners(robot))
-    assert [p.kind for p in fc.snapped] == ["corner", "corner", "disc", "disc"]
+    assert list(fc.snap_kinds) == ["corner", "corner", "disc", "disc"]
     assert fc.lens is not None and fc.lens_message.startswith("lens: k1 = ")
     assert np.hypot(*(fc.pixels - video.pixels).T).max() <= 0.4  # as tests/test_marks.py
     plain = calibrate_on_frame(images["h264"], typed, frame_corners(robot), "none", snap=False)
     assert plain.lens is None and plain.pixels.tolist() == typed.tolist()
-    assert all(p.kind == "none" and p.message == "" for p in plain.snapped)
+    assert plain.snap_kinds == ("none",) * 4 and plain.snap_messages == ("",) * 4
+    assert plain.typed.tolist() == typed.tolist() and fc.typed.tolist() == typed.tolist()
     # a lens known otherwise (a synthetic video's own) is used as given, not resolved
     given = Lens(1200.0, (480.0, 270.0), -0.04)
     known = calibrate_on_frame(images["h264"], typed, frame_corners(robot), given, snap=False)

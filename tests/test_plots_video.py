@@ -8,7 +8,7 @@ import pytest
 
 import cdpr
 from cdpr import plots
-from cdpr.video import VideoMeasurement, track
+from cdpr.video import track
 from references import assert_units
 
 pytestmark = pytest.mark.usefixtures("close_figures")
@@ -20,7 +20,7 @@ def test_plot_loaded_moves_draws_the_desired_the_free_and_the_filmed_path(small_
     loaded = simulated_moves["horizontal"]
     free = cdpr.simulate_move(small_video.robot, loaded.start, loaded.end, load=False)
     tracked = track(small_video.path, small_video.calibration, small_video.marker_color)
-    measured = VideoMeasurement.of(small_video, tracked)
+    measured = small_video.measured(tracked)
     axs = plots.plot_loaded_moves({"horizontal": free}, {"horizontal": measured}, title="video")
     fig = axs.flat[0].figure
     ax = axs[0, 0]

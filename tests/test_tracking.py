@@ -14,7 +14,6 @@ import pytest
 
 from cdpr.video import (
     Camera,
-    VideoMeasurement,
     VideoReader,
     calibrate,
     detect_marker,
@@ -104,7 +103,7 @@ def test_reader_decodes_an_h264_mp4(tmp_path, small_video):
         assert reader.codec == "h264" and reader.size == (480, 270) and reader.fps == pytest.approx(10.0)
         assert sum(1 for _ in reader) == small_video.t.size
     tracked = track(out, small_video.calibration, small_video.marker_color)
-    err = VideoMeasurement.of(small_video, tracked)
+    err = small_video.measured(tracked)
     assert tracked.n_lost == 0 and err.rms <= 4 * VIDEO_RMS_MAX  # 480 × 270: a pixel is 2.7 mm here
 
 
@@ -234,9 +233,9 @@ def test_detect_marker_and_its_colour_from_a_click(tmp_path):
     img = np.full((120, 160, 3), 128, np.uint8)
     cv2.rectangle(img, (10, 10), (50, 30), (14, 127, 255), -1)  # an orange rectangle 41 × 21 px: not round
     cv2.circle(img, (100 * 16, 70 * 16), 8 * 16, (14, 127, 255), -1, cv2.LINE_AA, 4)  # the marker, radius 8 px
-    found = detect_marker(img, "#ff7f0e")
-    assert (found.u, found.v) == pytest.approx((100.0, 70.0), abs=0.05)
-    assert found.area == pytest.approx(np.pi * 8 ** 2, rel=0.1) and found.roundness > 0.8
+    u, v, area = detect_marker(img, "#ff7f0e")
+    assert (u, v) == pytest.approx((100.0, 70.0), abs=0.05)
+    assert area == pytest.approx(np.pi * 8 ** 2, rel=0.1)
     assert detect_marker(img, "#1ec83c") is None
     assert marker_color_at(img, 100, 70) == "#ff7f0e" and marker_color_at(img, 0, 0, radius=0) == "#808080"
     with pytest.raises(ValueError, match=r"the click \(200, 70\) px lies outside the 160 × 120 px image"):

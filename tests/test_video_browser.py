@@ -155,7 +155,7 @@ def test_video_click_calibrate_track(page, tmp_path):
     with VideoReader(video.path) as reader:
         first = reader.first_frame
     done = calibrate_on_frame(first, clicked, frame_corners(rob), "auto")  # as `python -m cdpr track` does
-    np.testing.assert_allclose(snapped, [s.position for s in done.snapped], atol=1e-9)
+    np.testing.assert_allclose(snapped, done.pixels, atol=1e-9)
     with VideoReader(video.path) as reader:
         assert colour == marker_color_at(reader.first_frame, round(mu), round(mv))
     ref = track(video.path, done, colour)

@@ -27,7 +27,7 @@ grid (to read the points off) and exits. It writes the CSV atomically (the
 calibration's points and residuals in its ``#`` header lines), prints
 progress on stderr and a summary on stdout, the largest deviation with its
 uncertainty from ±1 px on every calibration point
-(:func:`cdpr.video.deviation_uncertainty`). Bad arguments or input print
+(:meth:`cdpr.video.TrackedPath.with_uncertainty`). Bad arguments or input print
 one line to stderr and exit with code 2.
 
 ``python -m cdpr`` alone lists the commands; ``--version`` prints the
@@ -56,7 +56,6 @@ from .sizing.dynamics import motor_checks
 from .sizing.inputs import SIZING_READINGS, SizingInput, table1_robot
 from .sizing.torque_speed import MotorSpec
 from .units import m_to_mm, rad_s_to_rpm, rpm_to_rad_s
-from .video.accuracy import deviation_uncertainty
 from .video.calibration import PlaneCalibration
 from .video.lens import calibrate_on_frame
 from .video.overlay import write_overlay
@@ -260,13 +259,14 @@ def _calibration(args: argparse.Namespace) -> PlaneCalibration:
     except ValueError as err:
         raise ValueError(f"--lens {args.lens}: {err}" if "lens" in str(err) and "--lens" not in str(err)
                          else str(err)) from None
-    for k, s in enumerate(done.snapped, start=1):
-        (u0, v0), (u1, v1) = s.typed, s.position
-        if s.snapped:
-            print(f"cdpr track: point {k}: ({u0:g}, {v0:g}) snapped to ({u1:.2f}, {v1:.2f}) px ({s.kind})",
+    assert done.pixels is not None  # calibrate_on_frame keeps its points
+    for k, ((u0, v0), (u1, v1), kind, message) in enumerate(zip(done.typed, done.pixels, done.snap_kinds,
+                                                                  done.snap_messages, strict=True), start=1):
+        if kind != "none":
+            print(f"cdpr track: point {k}: ({u0:g}, {v0:g}) snapped to ({u1:.2f}, {v1:.2f}) px ({kind})",
                   file=sys.stderr)
-        elif s.message:
-            print(f"cdpr track: {s.message}", file=sys.stderr)
+        elif message:
+            print(f"cdpr track: {message}", file=sys.stderr)
     print(f"cdpr track: {done.lens_message}", file=sys.stderr)
     cal = done
     for k, (r_px, r_m) in enumerate(zip(cal.residuals_px, cal.residuals_m, strict=True), start=1):
@@ -296,14 +296,15 @@ def _track(args: argparse.Namespace) -> int:
     except ValueError as err:
         print(f"cdpr track: error: {err}", file=sys.stderr)
         return 2
-    print(_summary(path, cal, args))
+    print(_summary(path, args))
     return 0
 
 
-def _summary(path: TrackedPath, cal: PlaneCalibration, args: argparse.Namespace) -> str:
-    """The line ``cdpr track`` ends with: frames, the largest deviation with its uncertainty, the files."""
-    spread = deviation_uncertainty(path, cal, 1.0)
+def _summary(path: TrackedPath, args: argparse.Namespace) -> str:
+    """The line ``cdpr track`` ends with: frames, the largest deviation with its uncertainty (the path's own
+    calibration, 1 px on each point), the files."""
     files = args.out + (f" and {args.overlay}" if args.overlay is not None else "")
+    spread = path.with_uncertainty(1.0).deviation_line
     return (f"{path.source}: {path.n_frames} frames at {path.fps:g} fps, {path.n_lost} lost; {spread} "
             f"(±1 px on every calibration point) from the straight line between its ends, "
             f"{path.max_deviation_percent:.3g} % of {m_to_mm(path.length):.1f} mm; written to {files}")

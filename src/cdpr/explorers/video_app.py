@@ -12,7 +12,7 @@ calibration's residual per point (px and mm) are shown, with the lens's estimate
 through the video with the marker drawn (detected in that frame, or the tracked centre once tracked). "Track"
 measures the marker's path with :func:`cdpr.video.track` in the paper's Fig. 1 coordinates; the explorer shows
 it, its largest deviation from the straight line between its ends with that number's uncertainty from a 1 px
-error on each point (:func:`cdpr.video.deviation_uncertainty`), a CSV and, on request, the video with the
+error on each point (:meth:`cdpr.video.TrackedPath.with_uncertainty`), a CSV and, on request, the video with the
 tracked marker drawn on every frame (:func:`cdpr.video.write_overlay`). "Tracker data" takes a path exported
 from Tracker's data table instead (:func:`cdpr.video.read_tracker`; a "Track" list when the file holds several)
 and shows it with the same deviation measure.
@@ -54,15 +54,11 @@ import cdpr
 from cdpr.units import m_to_mm
 from cdpr.video import (
     Camera,
-    Detection,
-    DeviationUncertainty,
     PlaneCalibration,
-    SnappedPoint,
     TrackedPath,
     VideoReader,
     calibrate_on_frame,
     detect_marker,
-    deviation_uncertainty,
     marker_color_at,
     read_tracker,
     render_move,
@@ -149,12 +145,10 @@ class VideoView:
     name : str
         The video's name (the user's own file name).
     tracked : cdpr.video.TrackedPath
-        The measured path.
+        The measured path; with its largest deviation's standard deviation from a 1 px error on each calibration
+        point (:attr:`cdpr.video.TrackedPath.deviation_sd`) unless measured with Tracker.
     calibration : cdpr.video.PlaneCalibration or None
         The calibration it was measured with; None for a path measured with Tracker (its own calibration).
-    uncertainty : cdpr.video.DeviationUncertainty or None
-        The largest deviation's standard deviation from a 1 px error on each calibration point; None for a
-        path measured with Tracker.
     lens : str
         One line on the lens used (or on where the path comes from).
     synthetic : bool
@@ -164,7 +158,6 @@ class VideoView:
     name: str
     tracked: TrackedPath
     calibration: PlaneCalibration | None
-    uncertainty: DeviationUncertainty | None
     lens: str
     synthetic: bool
 
@@ -245,7 +238,7 @@ class VideoApp(Explorer):
                              duration=3.0)
         self._down: tuple[int | None, float, float] | None = None
         self._calibration: PlaneCalibration | None = None
-        self._snapped: tuple[SnappedPoint, ...] = ()
+        self._snapped: PlaneCalibration | None = None  # the last calibration made, with its snapped points
         self._lens_line = ""
         self._build_video_inputs()
         self._build_point_inputs(sample.pixels)
@@ -549,7 +542,7 @@ class VideoApp(Explorer):
         path = self._tracker_paths.get(self.tracker_track.value or "")
         if path is None:
             return
-        view: Any = VideoView(self._tracker_name, path, None, None, "measured with Tracker, in its own calibration",
+        view: Any = VideoView(self._tracker_name, path, None, "measured with Tracker, in its own calibration",
                               False)
         self.result, self.error = view, ""
         self.overlay_button.disabled, self.overlay_link.value = True, ""  # no video frames to draw it on
@@ -674,7 +667,7 @@ class VideoApp(Explorer):
         """The calibration from the points (snapped when :attr:`snap` is on) and the lens (estimated when
         :attr:`lens_switch` is on) by :func:`cdpr.video.calibrate_on_frame`, as ``python -m cdpr track`` does
         (raises ValueError naming the field as labelled, its value and what to do)."""
-        self._snapped = ()
+        self._snapped = None
         pixels = self.typed_points()
         self._check_pixels(pixels)
         points = self.frame_points()
@@ -683,7 +676,7 @@ class VideoApp(Explorer):
             done = calibrate_on_frame(self._first, pixels, points, lens, snap=self.snap.value)
         except ValueError as err:
             raise ValueError(f"the calibration points do not give a calibration: {err}") from None
-        self._snapped = done.snapped
+        self._snapped = done
         self._lens_line = done.lens_message if self.lens_switch.value else "lens: not corrected (switched off)"
         return done
 
@@ -701,14 +694,16 @@ class VideoApp(Explorer):
 
     def _calibration_table(self, cal: PlaneCalibration) -> str:
         rows = []
-        for k, (s, rp, rm) in enumerate(zip(self._snapped, cal.residuals_px, cal.residuals_m, strict=True)):
-            (u, v), (su, sv), kind = s.typed, s.position, s.kind if self.snap.value else "not snapped"
+        assert cal.pixels is not None  # calibrate_on_frame keeps its points
+        kinds = cal.snap_kinds if self.snap.value else ("not snapped",) * len(cal.typed)
+        for k, ((u, v), (su, sv), kind, rp, rm) in enumerate(zip(cal.typed, cal.pixels, kinds, cal.residuals_px,
+                                                                 cal.residuals_m, strict=True)):
             rows.append(f"<tr><td>{k + 1}</td><td>{u:.1f}, {v:.1f}</td><td><span class='cdpr-snapped-{k + 1}' "
                         f"data-u='{float(su)!r}' data-v='{float(sv)!r}' title='{kind}'>{su:.2f}, {sv:.2f}</span></td>"
                         f"<td><span class='cdpr-residual-px-{k + 1}' data-value='{float(rp)!r}'>{rp:.2f}</span>"
                         f"</td><td><span class='cdpr-residual-mm-{k + 1}' data-value='{m_to_mm(float(rm))!r}'>"
                         f"{m_to_mm(rm):.2f}</span></td></tr>")
-        notes = [s.message for s in self._snapped if s.message]
+        notes = [m for m in cal.snap_messages if m]
         return ("<table class='cdpr-results' style='font-size:11px; white-space:nowrap'><tr><td>#</td>"
                 "<td>clicked (px)</td><td>snapped (px)</td><td colspan='2'>residual px, mm</td></tr>"
                 + "".join(rows) + "</table>"
@@ -765,7 +760,7 @@ class VideoApp(Explorer):
             tracked = track(self.video_path, cal, self.marker_color.value, progress=self._progress)
         except ValueError as err:
             raise ValueError(str(err).replace(str(self.video_path), self.video_name)) from None
-        return VideoView(self.video_name, tracked, cal, deviation_uncertainty(tracked, cal), self._lens_line,
+        return VideoView(self.video_name, tracked.with_uncertainty(), cal, self._lens_line,
                          self.synthetic)
 
     def rows(self, result: VideoView) -> list[tuple[str, float, str, str]]:
@@ -775,8 +770,8 @@ class VideoApp(Explorer):
                 ("Frame rate", p.fps, "1/s", "fps"),
                 ("Distance between the ends", m_to_mm(p.length), "mm", "length"),
                 ("Largest deviation from that line", m_to_mm(p.max_deviation), "mm", "max_deviation"),
-                *([("… its uncertainty (1 px a point)", m_to_mm(result.uncertainty.sigma), "mm", "deviation_sigma")]
-                  if result.uncertainty is not None else []),
+                *([("… its uncertainty (1 px a point)", m_to_mm(p.deviation_sd), "mm", "deviation_sigma")]
+                  if p.deviation_sd is not None else []),
                 ("… in % of the distance", p.max_deviation_percent if p.length > 0 else 0.0, "%",
                  "max_deviation_percent")]
 
@@ -787,9 +782,9 @@ class VideoApp(Explorer):
         flagged = sum(q == "partial" for q in p.quality)
         payload = base64.b64encode(p.csv().encode("utf-8")).decode("ascii")
         stem = Path(result.name).stem.replace(" ", "_") or "video"
-        spread = ("" if result.uncertainty is None else
-                  f"<p class='cdpr-uncertainty'>{html.escape(str(result.uncertainty))} (± one standard deviation "
-                  f"from a {result.uncertainty.pixel_error:g} px error on each point)</p>")
+        spread = ("" if p.deviation_sd is None else
+                  f"<p class='cdpr-uncertainty'>{html.escape(p.deviation_line)} (± one standard deviation "
+                  f"from a {p.pixel_error:g} px error on each point)</p>")
         return (f"{label}{spread}"
                 f"<p>{html.escape(result.name)}: {p.n_frames} frames, {flagged} partly hidden, {p.n_lost} lost; "
                 f"{html.escape(result.lens)}.</p><p><a download='{html.escape(stem)}_path.csv' "
@@ -835,11 +830,11 @@ class VideoApp(Explorer):
                     f"{m_to_mm(p.y[index]):.1f}) mm"
             return (float(p.u[index]), float(p.v[index]), 10.0), where + (
                 f"; {p.quality[index]}: {p.reasons[index]}" if p.quality[index] != "ok" else "")
-        found: Detection | None = detect_marker(img, self.marker_color.value)
+        found = detect_marker(img, self.marker_color.value)
         if found is None:
             return None, f"no marker of colour {self.marker_color.value} detected"
-        return (found.u, found.v, math.sqrt(found.area / math.pi) + 3.0), \
-            f"marker detected at ({found.u:.1f}, {found.v:.1f}) px (not tracked yet)"
+        u, v, area = found
+        return (u, v, math.sqrt(area / math.pi) + 3.0), f"marker detected at ({u:.1f}, {v:.1f}) px (not tracked yet)"
 
     def _tracked_here(self) -> bool:
         """Whether the result shown was tracked on this video (not read from a Tracker file)."""
@@ -865,7 +860,8 @@ class VideoApp(Explorer):
         if marker is not None:
             cv2.circle(img, _fixed(marker[0], marker[1]), int(round(16 * marker[2])), (230, 0, 230), thick,
                        cv2.LINE_AA, shift=4)
-        snapped = [sp.position for sp in self._snapped] if self.snap.value else []
+        done = self._snapped
+        snapped = list(done.pixels) if self.snap.value and done is not None and done.pixels is not None else []
         for k, (bu, bv) in enumerate(self.points):
             if not self._placed[k]:
                 continue

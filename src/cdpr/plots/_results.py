@@ -23,7 +23,7 @@ if TYPE_CHECKING:
     from ..motion.simulation import MoveResult
     from ..motion.studies import GapSweep
     from ..sizing.design import DesignOptimum, DesignStudy
-    from ..video.accuracy import VideoMeasurement
+    from ..video.rendering import SyntheticVideo
     from ..video.tracking import TrackedPath
 
 __all__ = ["plot_desired_moves", "plot_simulated_move", "plot_gap_sweep", "plot_stretch_map",
@@ -266,14 +266,14 @@ def plot_design_study(sweep: DesignStudy, optima: Sequence[DesignOptimum] = (), 
     return grid
 
 
-def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveResult | VideoMeasurement],
+def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveResult | SyntheticVideo],
                       title: str = "", axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Each move's desired path, its load-free simulated path and its loaded path, simulated or filmed (mm).
 
     One axis per move. A loaded path that is a :class:`cdpr.motion.MoveResult` (the payload's load on the drums,
     simulated) is drawn with its end point on square axes: every axis spans the same length on x and y (the larger
     of the move's extents plus a margin), so that a horizontal move's panel is as tall as it is wide. One that is a
-    :class:`cdpr.video.VideoMeasurement` (the loaded move rendered to a synthetic video and tracked) is drawn with
+    :class:`cdpr.video.SyntheticVideo` (the loaded move rendered to a synthetic video and tracked) is drawn with
     the load-free drives' path through the direct kinematics, on axes not to scale.
 
     Parameters
@@ -281,7 +281,7 @@ def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveR
     free : dict of str to cdpr.motion.MoveResult
         The moves simulated without the payload's load on the drums (``simulated``: the encoders through the
         direct kinematics).
-    loaded : dict of str to cdpr.motion.MoveResult or cdpr.video.VideoMeasurement
+    loaded : dict of str to cdpr.motion.MoveResult or cdpr.video.SyntheticVideo
         The same moves with the load: simulated, or measured from their video.
     title : str
         Figure title ("" for none).
@@ -297,7 +297,7 @@ def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveR
     grid, axes = _panels(axs, len(free), 3.2 if filmed else 3.4, 0.8 if filmed else 0.6)
     for ax, (name, res) in zip(axes, free.items(), strict=True):
         if filmed:
-            _filmed_panel(ax, res, loaded[name].tracked)  # type: ignore[union-attr]
+            _filmed_panel(ax, res, loaded[name].tracked)  # type: ignore[union-attr,arg-type]
         else:
             _loaded_panel(ax, res, loaded[name])  # type: ignore[arg-type]
         ax.set(title=name, xlabel="x (mm)", ylabel="y (mm)")

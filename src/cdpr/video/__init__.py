@@ -9,20 +9,18 @@ frame_corners           The frame's four corners (m), the natural calibration po
 
 Calibration on the first frame: marks and the lens
 --------------------------------------------------
-SnappedPoint            A typed point and the mark it snapped to.
 calibrate_on_frame      Calibrate the camera on ``image`` from typed points: snap them, resolve the lens, calibrate…
 
 Synthetic videos
 ----------------
 Camera                  The synthetic camera: image, timing, pose, lens, lighting, noise and the scene's additions.
-SyntheticVideo          A rendered synthetic video and the truth it was rendered from.
+SyntheticVideo          A rendered synthetic video, its truth and, once tracked, the measurement against it.
 render_move             Render ``move`` to an mp4 video as Camera films it, and return the truth (labelled…
 
 Tracking (§4)
 -------------
 VideoReader             A video file read one frame at a time (a context manager and an iterable of BGR frames).
-TrackedPath             The marker's path measured from a video (and written as CSV).
-Detection               The marker found in one frame on its own (no history): detect_marker.
+TrackedPath             The marker's path measured from a video (its deviation's uncertainty; written as CSV).
 track                   Track the marker of ``marker_color`` through the video at ``path`` (streamed.
 detect_marker           The marker in one frame on its own (the whole image, no history).
 marker_color_at         The marker's colour from a click on it.
@@ -37,38 +35,30 @@ write_overlay           The tracked path drawn on every frame (an mp4), or the f
 
 Accuracy and the error budget (§4, ours)
 ----------------------------------------
-VideoMeasurement        A synthetic video tracked and compared with its truth and with the move's desired path.
 VideoErrorStudy         The video measurement's error over a table of conditions (error_study, calibration_study).
-DeviationUncertainty    A tracked path's largest deviation and its uncertainty from the calibration points' pixel…
 TypedPoints             Calibration points given as a person gives them, and the calibration made from them on the…
 measure_move            Render ``move`` to ``path``, calibrate, track it, and compare with its truth.
 error_study             The tracking error of ``move``'s synthetic video as ``parameter`` takes each of ``values``.
-deviation_uncertainty   The largest deviation of ``tracked`` and its standard deviation from a ±``pixel_error``…
 calibration_study       What the calibration, the lens and the compression add to the error of ``measurement``'s…
 """
 
 from .accuracy import (
-    DeviationUncertainty,
     TypedPoints,
     VideoErrorStudy,
-    VideoMeasurement,
     calibration_study,
-    deviation_uncertainty,
     error_study,
     measure_move,
 )
 from .calibration import Lens, PlaneCalibration, calibrate, frame_corners
 from .lens import calibrate_on_frame
-from .marks import SnappedPoint
 from .overlay import write_overlay
 from .rendering import Camera, SyntheticVideo, render_move
 from .tracker_data import read_tracker
-from .tracking import Detection, TrackedPath, VideoReader, detect_marker, marker_color_at, track
+from .tracking import TrackedPath, VideoReader, detect_marker, marker_color_at, track
 
 __all__ = [
-    "Lens", "PlaneCalibration", "calibrate", "frame_corners", "SnappedPoint", "calibrate_on_frame", "Camera",
-    "SyntheticVideo", "render_move", "VideoReader", "TrackedPath", "Detection", "track",
-    "detect_marker", "marker_color_at", "read_tracker", "write_overlay", "VideoMeasurement",
-    "VideoErrorStudy", "DeviationUncertainty", "TypedPoints", "measure_move", "error_study", "deviation_uncertainty",
+    "Lens", "PlaneCalibration", "calibrate", "frame_corners", "calibrate_on_frame", "Camera",
+    "SyntheticVideo", "render_move", "VideoReader", "TrackedPath", "track", "detect_marker", "marker_color_at",
+    "read_tracker", "write_overlay", "VideoErrorStudy", "TypedPoints", "measure_move", "error_study",
     "calibration_study",
 ]

@@ -1,6 +1,6 @@
 """How accurate the video measurement is: tracked paths against the truth of synthetic videos, and its budget.
 
-:meth:`VideoMeasurement.of` compares a :class:`cdpr.video.TrackedPath` with the true
+:meth:`cdpr.video.SyntheticVideo.measured` compares a :class:`cdpr.video.TrackedPath` with the true
 positions its video was rendered from (never with another tracking), frame
 by frame, and gives the filmed path's deviation and end-point error as chapter 4
 gives a simulated move's (:class:`cdpr.motion.budget.MoveError`);
@@ -9,7 +9,7 @@ gives a simulated move's (:class:`cdpr.motion.budget.MoveError`);
 compares, calibrated with the renderer's exact corners and lens or, as a
 person does it, from :class:`TypedPoints` (whole pixels a pixel off, snapped,
 the lens estimated from the frame: :func:`cdpr.video.calibrate_on_frame`).
-:func:`deviation_uncertainty` is what the calibration's own
+:meth:`cdpr.video.TrackedPath.with_uncertainty` is what the calibration's own
 error does to a tracked path's largest deviation. The method's own error budget has two parts:
 :func:`calibration_study`, what the calibration (typed corners, with and without snapping), the lens (ignored,
 estimated or true) and the compression (mp4v, H.264) add to the error of one tracked path; and :func:`error_study`,
@@ -26,7 +26,6 @@ only another codec needs another render.
 from __future__ import annotations
 
 import dataclasses
-import math
 import os
 import tempfile
 from dataclasses import dataclass
@@ -40,86 +39,16 @@ from .._validate import integer, non_negative, one_of
 from ..model.robot import Robot
 from ..motion.budget import MoveError
 from ..motion.simulation import MoveResult
-from .calibration import Lens, PlaneCalibration, calibrate, frame_corners
+from .calibration import Lens, PlaneCalibration, frame_corners
 from .lens import calibrate_on_frame
-from .rendering import Camera, SyntheticVideo, render_move
-from .tracking import TrackedPath, VideoReader, track
+from .rendering import Camera, SyntheticVideo, _filmed_error, _rms_worst, render_move
+from .tracking import TrackedPath, VideoReader, _remapped, track
 
-__all__ = ["VideoMeasurement", "VideoErrorStudy", "DeviationUncertainty", "TypedPoints", "measure_move", "error_study",
-           "deviation_uncertainty", "calibration_study"]
+__all__ = ["VideoErrorStudy", "TypedPoints", "measure_move", "error_study",
+           "calibration_study"]
 
 #: The settings :func:`error_study` varies, with their unit.
 _STUDY_PARAMETERS = {"marker_diameter": "m", "height": "px", "fps": "1/s", "exposure": "s", "tilt": "degrees"}
-
-
-@dataclass(frozen=True)
-class VideoMeasurement:
-    """A synthetic video tracked and compared with its truth, over the frames where the marker was found.
-
-    Made by :meth:`of` (never from another tracking: the truth is the positions the video was rendered from).
-
-    Attributes
-    ----------
-    video : SyntheticVideo
-        The rendered video and its truth.
-    tracked : TrackedPath
-        What the tracker measured on it (its ``n_lost`` frames are not compared).
-    rms, worst : float
-        Root-mean-square and largest distance between tracked and true position (m).
-    filmed_error, true_error : MoveError or None
-        The deviation and end-point error of the tracked path and of the true path against the move's desired
-        path, in % of its length, exactly as chapter 4 gives a simulated move's two errors
-        (:meth:`cdpr.motion.budget.MoveError.of` with the filmed path in place of the simulated one; lost frames
-        left out, the end-point error that of the last position kept); None when made without the move.
-    """
-
-    video: SyntheticVideo
-    tracked: TrackedPath
-    rms: float
-    worst: float
-    filmed_error: MoveError | None = None
-    true_error: MoveError | None = None
-
-    @classmethod
-    def of(cls, video: SyntheticVideo, tracked: TrackedPath, move: MoveResult | None = None) -> VideoMeasurement:
-        """``tracked`` against ``video``'s true positions at the same frame times.
-
-        Parameters
-        ----------
-        video : SyntheticVideo
-            The video tracked (its frame times ``t`` and true positions ``x``, ``y``).
-        tracked : TrackedPath
-            The measurement.
-        move : MoveResult, optional
-            The move filmed: its desired path for :attr:`filmed_error` and :attr:`true_error`.
-
-        Raises
-        ------
-        ValueError
-            If ``tracked`` does not have one frame per frame of ``video``, at the same times, or no frame was found.
-        """
-        if video.t.shape != tracked.t.shape or not np.allclose(video.t, tracked.t, atol=1e-6):
-            raise ValueError(f"tracked must have the video's {video.t.size} frame times, got {tracked.n_frames}")
-        ok = tracked.found
-        if not ok.any():
-            raise ValueError(f"tracked has no frame with the marker found ({tracked.source})")
-        d = np.hypot(tracked.x[ok] - video.x[ok], tracked.y[ok] - video.y[ok])
-        errors = (None, None) if move is None else (_filmed_error(tracked.x, tracked.y, move),
-                                                    _filmed_error(video.x, video.y, move))
-        return cls(video, tracked, float(np.sqrt(np.mean(d * d))), float(d.max()), *errors)
-
-
-def _filmed_error(x: ArrayLike, y: ArrayLike, move: MoveResult) -> MoveError:
-    """The deviation and end-point error of a filmed path (x, y) (m) against ``move``'s desired path, in % of its
-    length (:attr:`VideoMeasurement.filmed_error`); NaN positions (frames lost) left out. ValueError if x and y
-    differ in length or hold no finite position."""
-    x, y = (np.asarray(a, float).ravel() for a in (x, y))
-    if x.shape != y.shape:
-        raise ValueError(f"x and y must be the same length, got {x.size} and {y.size} positions")
-    kept = np.isfinite(x) & np.isfinite(y)
-    if not kept.any():
-        raise ValueError("x, y hold no finite position (every frame lost): nothing to compare with the move")
-    return MoveError.of(dataclasses.replace(move, simulated=np.array([x[kept], y[kept]])))
 
 
 @dataclass(frozen=True)
@@ -183,7 +112,7 @@ class TypedPoints:
 
 
 def measure_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, camera: Camera | None = None, *,
-                 points: TypedPoints | None = None, **kwargs: Any) -> VideoMeasurement:
+                 points: TypedPoints | None = None, **kwargs: Any) -> SyntheticVideo:
     """Render ``move`` to ``path``, calibrate, track it, and compare with its truth.
 
     Parameters
@@ -204,7 +133,7 @@ def measure_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, c
     """
     video = render_move(path, robot, move, camera, **kwargs)
     calibration = points.calibrate(video) if points is not None else video.calibration
-    return VideoMeasurement.of(video, track(video.path, calibration, video.marker_color), move)
+    return video.measured(track(video.path, calibration, video.marker_color), move)
 
 
 def _setting(camera: Camera, parameter: str, value: float) -> tuple[Camera, dict]:
@@ -268,93 +197,9 @@ def error_study(parameter: str, values: ArrayLike, robot: Robot, move: MoveResul
     assert truth is not None and len(filmed) == len(measured)  # measure_move compares with the move
     return VideoErrorStudy({parameter: tuple(float(v) for v in values)}, np.array([m.rms for m in measured]),
                            np.array([m.worst for m in measured]),
-                           np.array([m.video.calibration.pixel_size(*mid) for m in measured]),
+                           np.array([m.calibration.pixel_size(*mid) for m in measured]),
                            np.array([f.deviation for f in filmed]), np.zeros(len(filmed)),
                            np.array([f.end for f in filmed]), truth, 0.0, 1)
-
-
-@dataclass(frozen=True)
-class DeviationUncertainty:
-    """A tracked path's largest deviation and its uncertainty from the calibration points' pixel error.
-
-    Attributes
-    ----------
-    max_deviation : float
-        The largest deviation from the straight line between the path's ends, with the calibration as given (m).
-    sigma : float
-        Its standard deviation when every calibration point moves by up to ``pixel_error`` (m).
-    pixel_error : float
-        The error on each coordinate of each calibration point (px).
-    samples : int
-        Monte Carlo draws.
-    """
-
-    max_deviation: float
-    sigma: float
-    pixel_error: float
-    samples: int = 200
-
-    def __str__(self) -> str:
-        """"largest deviation 13.9 ± 0.4 mm": in mm, to the decimal that shows the uncertainty's first digit
-        (one to three decimals)."""
-        sigma_mm = 1e3 * self.sigma
-        digits = 1 if sigma_mm <= 0 else int(min(3, max(1, -math.floor(math.log10(sigma_mm)))))
-        return f"largest deviation {1e3 * self.max_deviation:.{digits}f} ± {sigma_mm:.{digits}f} mm"
-
-
-def _remapped(tracked: TrackedPath, calibration: PlaneCalibration) -> TrackedPath:
-    """``tracked`` with its pixels (u, v) mapped to the frame through ``calibration`` (lost frames stay NaN)."""
-    x, y = calibration.to_frame(tracked.u, tracked.v)
-    return dataclasses.replace(tracked, x=x, y=y, calibration=calibration)
-
-
-def _max_deviation(tracked: TrackedPath, calibration: PlaneCalibration) -> float:
-    return _remapped(tracked, calibration).max_deviation
-
-
-def deviation_uncertainty(tracked: TrackedPath, calibration: PlaneCalibration, pixel_error: float = 1.0, *,
-                          samples: int = 200, seed: int = 0) -> DeviationUncertainty:
-    """The largest deviation of ``tracked`` and its standard deviation from a ±``pixel_error`` error on each
-    calibration point (Monte Carlo, seeded).
-
-    Each draw moves every coordinate of every calibration point (``calibration.pixels``) by an independent
-    uniform error in [-pixel_error, pixel_error] px (what "a pixel off" means for a clicked point), calibrates
-    again with the same frame points and lens, maps the tracked pixels (u, v) to the frame and takes the largest
-    deviation; ``sigma`` is the standard deviation of those.
-
-    Parameters
-    ----------
-    tracked : TrackedPath
-        The tracked path (its pixels u, v are re-mapped).
-    calibration : PlaneCalibration
-        The calibration it was tracked with, made by :func:`cdpr.video.calibrate` (it keeps its points).
-    pixel_error : float
-        Half-width of the uniform error on each coordinate (px), >= 0.
-    samples : int
-        Monte Carlo draws, >= 2.
-    seed : int
-        Of the draws, >= 0.
-
-    Returns
-    -------
-    DeviationUncertainty
-
-    Raises
-    ------
-    ValueError
-        If the calibration keeps no points, or an argument is out of range.
-    """
-    pixel_error = non_negative("pixel_error", pixel_error, "px")
-    samples = integer("samples", samples, lo=2)
-    seed = integer("seed", seed, lo=0)
-    pixels, points = calibration._kept()
-    rng = np.random.default_rng(seed)
-    dev = np.empty(samples)
-    for k in range(samples):
-        moved = pixels + rng.uniform(-pixel_error, pixel_error, pixels.shape)
-        dev[k] = _max_deviation(tracked, calibrate(moved, points, calibration.image_size, calibration.lens))
-    return DeviationUncertainty(_max_deviation(tracked, calibration), float(np.std(dev, ddof=1)), pixel_error,
-                                samples)
 
 
 #: The calibrations :func:`calibration_study` compares, as (corners, lens): the renderer's exact corners and lens
@@ -389,7 +234,7 @@ class VideoErrorStudy:
         The side of one pixel at the move's middle (m).
     deviation : ndarray
         The filmed path's largest deviation from the desired path (% of the move's length,
-        :attr:`VideoMeasurement.filmed_error`), the mean over the draws.
+        :attr:`SyntheticVideo.filmed_error`), the mean over the draws.
     deviation_sd : ndarray
         Its standard deviation over the draws (%); 0 for exact corners.
     end : ndarray
@@ -454,32 +299,30 @@ def _calibrations(video: SyntheticVideo, corners: str, lens: str, seeds: range,
     return [TypedPoints(pixel_error, s, snap, spec).calibrate(video, image) for s in seeds]
 
 
-def _budget_row(m: VideoMeasurement, move: MoveResult, corners: str, lens: str, seeds: range,
+def _budget_row(m: SyntheticVideo, tracked: TrackedPath, move: MoveResult, corners: str, lens: str, seeds: range,
                 pixel_error: float) -> tuple[str, str, str, float, float, float, float, float]:
-    """One row of :func:`calibration_study` (its columns in order): ``m``'s tracked pixels mapped through each
-    calibration."""
+    """One row of :func:`calibration_study` (its columns in order): ``tracked``'s pixels on ``m`` mapped through
+    each calibration."""
     errors, filmed = [], []
-    for cal in _calibrations(m.video, corners, lens, seeds, pixel_error):
-        path = _remapped(m.tracked, cal)
-        errors.append(VideoMeasurement.of(m.video, path))
+    for cal in _calibrations(m, corners, lens, seeds, pixel_error):
+        path = _remapped(tracked, cal)
+        errors.append(_rms_worst(m, path))
         filmed.append(_filmed_error(path.x, path.y, move))
     dev = np.array([f.deviation for f in filmed])
-    return (corners, lens, _codec(m.video), float(np.sqrt(np.mean([e.rms ** 2 for e in errors]))),
-            max(e.worst for e in errors), float(dev.mean()), float(dev.std(ddof=1)) if dev.size > 1 else 0.0,
+    return (corners, lens, _codec(m), float(np.sqrt(np.mean([rms ** 2 for rms, _ in errors]))),
+            max(worst for _, worst in errors), float(dev.mean()), float(dev.std(ddof=1)) if dev.size > 1 else 0.0,
             float(np.mean([f.end for f in filmed])))
 
 
-def _rendered_again(m: VideoMeasurement, move: MoveResult, crf: int, path: Path) -> VideoMeasurement:
-    """``m``'s video rendered again as H.264 at ``crf`` (the same scene, seed and length), tracked with its exact
+def _rendered_again(v: SyntheticVideo, move: MoveResult, crf: int, path: Path) -> tuple[SyntheticVideo, TrackedPath]:
+    """``v`` rendered again as H.264 at ``crf`` (the same scene, seed and length), tracked with its exact
     calibration."""
-    v = m.video
     again = render_move(path, v.robot, move, dataclasses.replace(v.camera, crf=crf), seed=v.seed,
                         marker_color=v.marker_color, marker_diameter=v.marker_diameter, duration=float(v.t[-1]))
-    tracked = track(again.path, again.calibration, again.marker_color)
-    return VideoMeasurement.of(again, tracked)
+    return again, track(again.path, again.calibration, again.marker_color)
 
 
-def calibration_study(measurement: VideoMeasurement, move: MoveResult, *, draws: int = 10,
+def calibration_study(measurement: SyntheticVideo, move: MoveResult, *, draws: int = 10,
                       pixel_error: float = 1.0, seed: int = 0, crfs: tuple[int, ...] = (23, 28),
                       workdir: str | os.PathLike[str] | None = None) -> VideoErrorStudy:
     """What the calibration, the lens and the compression add to the error of ``measurement``'s filmed move.
@@ -497,8 +340,8 @@ def calibration_study(measurement: VideoMeasurement, move: MoveResult, *, draws:
 
     Parameters
     ----------
-    measurement : VideoMeasurement
-        A synthetic video and its tracked path (:func:`measure_move`, with any calibration).
+    measurement : SyntheticVideo
+        A synthetic video with its tracked path (:func:`measure_move`, with any calibration).
     move : MoveResult
         The move filmed (its desired path for the deviation; rendered again for each codec).
     draws : int
@@ -519,19 +362,23 @@ def calibration_study(measurement: VideoMeasurement, move: MoveResult, *, draws:
     Raises
     ------
     ValueError
-        If an argument is out of range, or a typed point falls outside the picture.
+        If an argument is out of range, ``measurement`` was not tracked, or a typed point falls outside the
+        picture.
     """
+    if measurement.tracked is None:
+        raise ValueError("measurement must be a tracked video (cdpr.video.measure_move), got one not tracked")
     draws = integer("draws", draws, lo=2)
     pixel_error = non_negative("pixel_error", pixel_error, "px")
     seeds = range(integer("seed", seed, lo=0), seed + draws)
     crfs = tuple(integer("crfs", c, lo=0, hi=51) for c in crfs)
-    rows = [_budget_row(measurement, move, c, lens, seeds, pixel_error) for c, lens in _BUDGET_CALIBRATIONS]
+    rows = [_budget_row(measurement, measurement.tracked, move, c, lens, seeds, pixel_error)
+            for c, lens in _BUDGET_CALIBRATIONS]
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(workdir) if workdir is not None else Path(tmp)
-        for crf in (c for c in crfs if c != measurement.video.camera.crf):
-            again = _rendered_again(measurement, move, crf, folder / f"budget_crf{crf}.mp4")
-            rows += [_budget_row(again, move, c, lens, seeds, pixel_error) for c, lens in _CODEC_CALIBRATIONS]
-    v = measurement.video
+        for crf in (c for c in crfs if c != measurement.camera.crf):
+            again, tracked = _rendered_again(measurement, move, crf, folder / f"budget_crf{crf}.mp4")
+            rows += [_budget_row(again, tracked, move, c, lens, seeds, pixel_error) for c, lens in _CODEC_CALIBRATIONS]
+    v = measurement
     mid = 0.5 * (np.asarray(move.start) + np.asarray(move.end))
     corners, lens, codec, rms, worst, deviation, sd, end = zip(*rows, strict=True)
     return VideoErrorStudy({"corners": corners, "lens": lens, "codec": codec}, np.array(rms), np.array(worst),

@@ -23,9 +23,8 @@ from __future__ import annotations
 
 import itertools
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import cv2
 import numpy as np
@@ -33,9 +32,6 @@ from numpy.typing import ArrayLike
 
 from .._validate import positive, real, real_array
 from ..model.robot import Robot
-
-if TYPE_CHECKING:
-    from .marks import SnappedPoint
 
 __all__ = ["Lens", "PlaneCalibration", "calibrate", "frame_corners"]
 
@@ -264,9 +260,16 @@ class PlaneCalibration:
         The image points it was calibrated from (px, as seen in the image, before undistortion).
     points : ndarray, shape (n, 2), optional
         Their frame coordinates (m).
-    snapped : tuple of SnappedPoint
-        Made on a first frame from typed points (:func:`cdpr.video.calibrate_on_frame`): each typed point and
-        where it snapped (the typed position, kind "none", when snapping was off); () otherwise.
+    typed : ndarray, shape (n, 2)
+        Made on a first frame from typed points (:func:`cdpr.video.calibrate_on_frame`): the points as typed (px),
+        each snapped to :attr:`pixels` (the typed position when snapping was off); shape (0, 2) otherwise.
+    snap_kinds : tuple of str
+        Per typed point, the mark it snapped to: ``"disc"`` (a dark or bright disc: the centre of the ellipse fitted
+        to its rim, re-centred on the plane), ``"corner"`` (a corner of the frame's profile or a checkerboard
+        corner: ``cv2.cornerSubPix``) or ``"none"`` (no mark found, or snapping off); () when not made on a frame.
+    snap_messages : tuple of str
+        Per typed point, '' when snapped (or snapping off), else why not (e.g. "no mark found within 6 px of point
+        3; using your click").
     lens_message : str
         Made on a first frame: the lens's line for the user (how the lens was resolved); "" otherwise.
     """
@@ -276,7 +279,9 @@ class PlaneCalibration:
     lens: Lens | None = None
     pixels: np.ndarray | None = None
     points: np.ndarray | None = None
-    snapped: tuple[SnappedPoint, ...] = ()
+    typed: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    snap_kinds: tuple[str, ...] = ()
+    snap_messages: tuple[str, ...] = ()
     lens_message: str = ""
 
     def _kept(self) -> tuple[np.ndarray, np.ndarray]:

@@ -42,7 +42,7 @@ from scipy.optimize import minimize_scalar
 
 from .._validate import real, real_array
 from .calibration import Lens, PlaneCalibration, calibrate
-from .marks import _SNAP_RADIUS, SnappedPoint, _grey, _recentre_discs, _snap_points
+from .marks import _SNAP_RADIUS, _grey, _recentre_discs, _Snap, _snap_points
 from .tracking import VideoReader
 
 __all__ = ["calibrate_on_frame"]
@@ -374,9 +374,9 @@ def calibrate_on_frame(image: np.ndarray, pixels: ArrayLike, points: ArrayLike, 
     Returns
     -------
     PlaneCalibration
-        Its ``pixels`` are the snapped positions, its ``lens`` the one resolved, its ``snapped`` each typed point
-        and where it snapped (the typed position, kind "none", when snapping was off) and its ``lens_message``
-        the lens's line for the user.
+        Its ``pixels`` are the snapped positions, its ``lens`` the one resolved, its ``typed``, ``snap_kinds``
+        and ``snap_messages`` each typed point and the mark it snapped to (kind "none" when snapping was off)
+        and its ``lens_message`` the lens's line for the user.
 
     Raises
     ------
@@ -389,7 +389,7 @@ def calibrate_on_frame(image: np.ndarray, pixels: ArrayLike, points: ArrayLike, 
         raise ValueError(f"pixels must be at least 4 points (an array of shape (n, 2)), got shape {typed.shape}")
     size = (int(image.shape[1]), int(image.shape[0]))
     snapped = _snap_points(image, typed, radius) if snap else tuple(
-        SnappedPoint((float(u), float(v)), (float(u), float(v)), "none", "") for u, v in typed)
+        _Snap((float(u), float(v)), (float(u), float(v)), "none", "") for u, v in typed)
     pos = np.array([p.position for p in snapped])
     resolved: Lens | None
     if isinstance(lens, Lens):
@@ -403,4 +403,5 @@ def calibrate_on_frame(image: np.ndarray, pixels: ArrayLike, points: ArrayLike, 
         if isinstance(lens, str) and lens.strip() == "auto":
             resolved, line = _resolve_lens(lens, image, pos[:4])
         cal = calibrate(pos, points, size, resolved)
-    return replace(cal, snapped=snapped, lens_message=line)
+    return replace(cal, typed=typed, snap_kinds=tuple(p.kind for p in snapped),
+                   snap_messages=tuple(p.message for p in snapped), lens_message=line)

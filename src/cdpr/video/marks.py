@@ -30,7 +30,7 @@ A point with no mark near it (plain wall, a straight edge) keeps its typed posit
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from typing import NamedTuple
 
 import cv2
 import numpy as np
@@ -39,7 +39,7 @@ from numpy.typing import ArrayLike
 from .._validate import positive, real_array
 from .calibration import PlaneCalibration
 
-__all__ = ["SnappedPoint"]
+__all__: list[str] = []
 
 #: px: a mark is searched within this distance of the typed point.
 _SNAP_RADIUS = 6.0
@@ -57,9 +57,9 @@ _EDGE_FROM = 3.0  # px from the corner: the first line across an edge
 _EDGE_SPAN = 1.5  # px each side of an edge over which its profile is integrated (its levels: 3 to 4 px out)
 
 
-@dataclass(frozen=True)
-class SnappedPoint:
-    """A typed point and the mark it snapped to.
+class _Snap(NamedTuple):
+    """A typed point and the mark it snapped to (inside :func:`cdpr.video.calibrate_on_frame`, which keeps them as
+    :class:`cdpr.video.PlaneCalibration`'s ``typed``, ``pixels``, ``snap_kinds`` and ``snap_messages``).
 
     Attributes
     ----------
@@ -81,7 +81,7 @@ class SnappedPoint:
     position: tuple[float, float]
     kind: str
     message: str
-    rim: np.ndarray | None = field(default=None, repr=False, compare=False)
+    rim: np.ndarray | None = None
 
     @property
     def snapped(self) -> bool:
@@ -340,7 +340,7 @@ def _edge_points(grey: np.ndarray, c: np.ndarray, theta: float, reach: float) ->
 
 
 def _snap_point(image: np.ndarray, u: float, v: float, radius: float = _SNAP_RADIUS, *,
-               label: str = "point 1") -> SnappedPoint:
+               label: str = "point 1") -> _Snap:
     """Snap the typed pixel (u, v) to the sub-pixel centre of the calibration mark within ``radius`` of it.
 
     Parameters
@@ -356,7 +356,7 @@ def _snap_point(image: np.ndarray, u: float, v: float, radius: float = _SNAP_RAD
 
     Returns
     -------
-    SnappedPoint
+    _Snap
         The mark's centre (a disc's or a corner's), or the typed point with a message when no mark is near.
 
     Raises
@@ -376,14 +376,14 @@ def _snap_point(image: np.ndarray, u: float, v: float, radius: float = _SNAP_RAD
     blob = _disc_blob(grey, u, v, radius)
     disc = None if blob is None else _disc_centre(grey, *blob)
     if disc is not None and math.dist(disc[0], typed) <= radius:
-        return SnappedPoint(typed, disc[0], "disc", "", disc[1])
+        return _Snap(typed, disc[0], "disc", "", disc[1])
     corner = _corner(grey, u, v, radius)
     if corner is not None:
-        return SnappedPoint(typed, corner, "corner", "")
-    return SnappedPoint(typed, typed, "none", f"no mark found within {radius:g} px of {label}; using your click")
+        return _Snap(typed, corner, "corner", "")
+    return _Snap(typed, typed, "none", f"no mark found within {radius:g} px of {label}; using your click")
 
 
-def _snap_points(image: np.ndarray, pixels: ArrayLike, radius: float = _SNAP_RADIUS) -> tuple[SnappedPoint, ...]:
+def _snap_points(image: np.ndarray, pixels: ArrayLike, radius: float = _SNAP_RADIUS) -> tuple[_Snap, ...]:
     """Snap each of ``pixels`` to the mark under it, labelled "point 1", "point 2", ... in messages.
 
     Parameters
@@ -397,7 +397,7 @@ def _snap_points(image: np.ndarray, pixels: ArrayLike, radius: float = _SNAP_RAD
 
     Returns
     -------
-    tuple of SnappedPoint
+    tuple of _Snap
         One per point, in order.
 
     Raises
@@ -412,7 +412,7 @@ def _snap_points(image: np.ndarray, pixels: ArrayLike, radius: float = _SNAP_RAD
                  for k, (pu, pv) in enumerate(pts))
 
 
-def _recentre_discs(snapped: tuple[SnappedPoint, ...], calibration: PlaneCalibration) -> tuple[SnappedPoint, ...]:
+def _recentre_discs(snapped: tuple[_Snap, ...], calibration: PlaneCalibration) -> tuple[_Snap, ...]:
     """The discs among ``snapped`` re-centred on the robot's plane: their rims mapped to the plane through
     ``calibration``, a circle fitted there (least squares), its centre mapped back to the image.
 
@@ -424,14 +424,14 @@ def _recentre_discs(snapped: tuple[SnappedPoint, ...], calibration: PlaneCalibra
 
     Parameters
     ----------
-    snapped : tuple of SnappedPoint
+    snapped : tuple of _Snap
         From :func:`cdpr.video.calibrate_on_frame`.
     calibration : PlaneCalibration
         The camera calibrated from their positions (with the lens, if any).
 
     Returns
     -------
-    tuple of SnappedPoint
+    tuple of _Snap
         The same points, each disc's ``position`` moved to its re-centred pixel.
     """
     out = []
@@ -443,5 +443,5 @@ def _recentre_discs(snapped: tuple[SnappedPoint, ...], calibration: PlaneCalibra
         a = np.c_[x, y, np.ones_like(x)]
         d, e, _ = np.linalg.lstsq(a, x * x + y * y, rcond=None)[0]  # x² + y² = d x + e y + f
         u, v = calibration.to_pixels(0.5 * d, 0.5 * e)
-        out.append(replace(p, position=(float(u), float(v))))
+        out.append(p._replace(position=(float(u), float(v))))
     return tuple(out)

@@ -24,11 +24,12 @@ a "SYNTHETIC" label.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import cv2
 import imageio_ffmpeg
@@ -38,8 +39,12 @@ from numpy.typing import ArrayLike
 from .._validate import integer, non_negative, positive, real, real_array
 from ..model.kinematics import forward_kinematics, inverse_kinematics
 from ..model.robot import Robot
+from ..motion.budget import MoveError
 from ..motion.simulation import MoveResult
 from .calibration import Lens, PlaneCalibration, calibrate, frame_corners
+
+if TYPE_CHECKING:
+    from .tracking import TrackedPath
 
 __all__ = ["Camera", "SyntheticVideo", "render_move"]
 
@@ -226,7 +231,9 @@ class Camera:
 
 @dataclass(frozen=True)
 class SyntheticVideo:
-    """A rendered synthetic video and the truth it was rendered from.
+    """A rendered synthetic video, the truth it was rendered from and, once tracked, the measurement against that
+    truth over the frames where the marker was found (:meth:`measured`, :func:`cdpr.video.measure_move`; never
+    compared with another tracking).
 
     Attributes
     ----------
@@ -256,6 +263,15 @@ class SyntheticVideo:
     points : ndarray, shape (4, 2) or None
         The calibration points on the frame (m): :func:`cdpr.video.frame_corners` (None), or, with a framing
         that cuts them off, four points of the plane inside the picture.
+    tracked : TrackedPath or None
+        What the tracker measured on it (its ``n_lost`` frames are not compared); None until :meth:`measured`.
+    rms, worst : float or None
+        Root-mean-square and largest distance between tracked and true position (m); None until measured.
+    filmed_error, true_error : MoveError or None
+        The deviation and end-point error of the tracked path and of the true path against the move's desired
+        path, in % of its length, exactly as chapter 4 gives a simulated move's two errors
+        (:meth:`cdpr.motion.budget.MoveError.of` with the filmed path in place of the simulated one; lost frames
+        left out, the end-point error that of the last position kept); None when measured without the move.
     """
 
     path: Path
@@ -272,6 +288,11 @@ class SyntheticVideo:
     visible: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))
     hidden: np.ndarray = field(default_factory=lambda: np.zeros(0))
     points: np.ndarray | None = None
+    tracked: TrackedPath | None = None
+    rms: float | None = None
+    worst: float | None = None
+    filmed_error: MoveError | None = None
+    true_error: MoveError | None = None
 
     @property
     def image_size(self) -> tuple[int, int]:
@@ -288,6 +309,50 @@ class SyntheticVideo:
             lens = Lens(lens.focal, (lens.centre[0] - u0, lens.centre[1] - v0), lens.k1)
         points = frame_corners(self.robot) if self.points is None else self.points
         return calibrate(self.pixels, points, self.image_size, lens)
+
+    def measured(self, tracked: TrackedPath, move: MoveResult | None = None) -> SyntheticVideo:
+        """The video with ``tracked`` compared with its true positions at the same frame times.
+
+        Parameters
+        ----------
+        tracked : TrackedPath
+            The measurement.
+        move : MoveResult, optional
+            The move filmed: its desired path for :attr:`filmed_error` and :attr:`true_error`.
+
+        Raises
+        ------
+        ValueError
+            If ``tracked`` does not have one frame per frame of the video, at the same times, or no frame was found.
+        """
+        rms, worst = _rms_worst(self, tracked)
+        filmed, true = (None, None) if move is None else (_filmed_error(tracked.x, tracked.y, move),
+                                                          _filmed_error(self.x, self.y, move))
+        return dataclasses.replace(self, tracked=tracked, rms=rms, worst=worst, filmed_error=filmed, true_error=true)
+
+
+def _rms_worst(video: SyntheticVideo, tracked: TrackedPath) -> tuple[float, float]:
+    """:attr:`SyntheticVideo.rms` and :attr:`~SyntheticVideo.worst` of ``tracked`` on ``video`` (m)."""
+    if video.t.shape != tracked.t.shape or not np.allclose(video.t, tracked.t, atol=1e-6):
+        raise ValueError(f"tracked must have the video's {video.t.size} frame times, got {tracked.n_frames}")
+    ok = tracked.found
+    if not ok.any():
+        raise ValueError(f"tracked has no frame with the marker found ({tracked.source})")
+    d = np.hypot(tracked.x[ok] - video.x[ok], tracked.y[ok] - video.y[ok])
+    return float(np.sqrt(np.mean(d * d))), float(d.max())
+
+
+def _filmed_error(x: ArrayLike, y: ArrayLike, move: MoveResult) -> MoveError:
+    """The deviation and end-point error of a filmed path (x, y) (m) against ``move``'s desired path, in % of its
+    length (:attr:`SyntheticVideo.filmed_error`); NaN positions (frames lost) left out. ValueError if x and y
+    differ in length or hold no finite position."""
+    x, y = (np.asarray(a, float).ravel() for a in (x, y))
+    if x.shape != y.shape:
+        raise ValueError(f"x and y must be the same length, got {x.size} and {y.size} positions")
+    kept = np.isfinite(x) & np.isfinite(y)
+    if not kept.any():
+        raise ValueError("x, y hold no finite position (every frame lost): nothing to compare with the move")
+    return MoveError.of(dataclasses.replace(move, simulated=np.array([x[kept], y[kept]])))
 
 
 def _hex_to_bgr(color: str, name: str = "color") -> tuple[int, int, int]:

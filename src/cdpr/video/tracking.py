@@ -83,6 +83,7 @@ marker's)" for a hand over it). Pixels become frame metres
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import math
 import numbers
@@ -104,12 +105,12 @@ import numpy as np
 # Read once, when OpenCV first opens a file through FFmpeg, hence set here, before any capture.
 os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")
 
-from .._validate import integer
+from .._validate import integer, non_negative
 from ..motion.moves import path_distance
-from .calibration import PlaneCalibration
+from .calibration import PlaneCalibration, calibrate
 from .rendering import _hex_to_bgr
 
-__all__ = ["VideoReader", "TrackedPath", "Detection", "track", "detect_marker", "marker_color_at"]
+__all__ = ["VideoReader", "TrackedPath", "track", "detect_marker", "marker_color_at"]
 
 #: Lowest colour score (1 on the marker's colour, 0 on grey) a pixel of the marker must reach.
 _MIN_SCORE = 0.25
@@ -306,6 +307,14 @@ class TrackedPath:
     calibration : PlaneCalibration or None
         The calibration the positions were computed with (from u, v), so that they can be computed again
         (e.g. with each calibration point moved, for the deviation's uncertainty); None when unknown.
+    deviation_sd : float or None
+        The standard deviation of :attr:`max_deviation` when every calibration point moves by up to
+        :attr:`pixel_error` (m), Monte Carlo over :attr:`samples` draws (:meth:`with_uncertainty`); None until
+        computed.
+    pixel_error : float
+        The error on each coordinate of each calibration point behind :attr:`deviation_sd` (px).
+    samples : int
+        Monte Carlo draws behind :attr:`deviation_sd` (0 until computed).
     """
 
     t: np.ndarray
@@ -318,6 +327,9 @@ class TrackedPath:
     fps: float
     source: str
     calibration: PlaneCalibration | None = None
+    deviation_sd: float | None = None
+    pixel_error: float = 0.0
+    samples: int = 0
 
     @property
     def n_frames(self) -> int:
@@ -362,6 +374,57 @@ class TrackedPath:
         """:attr:`max_deviation` in % of :attr:`length` (NaN for a path that does not move)."""
         return 100.0 * self.max_deviation / self.length if self.length > 0 else math.nan
 
+    def with_uncertainty(self, pixel_error: float = 1.0, *, samples: int = 200, seed: int = 0) -> TrackedPath:
+        """The path with :attr:`deviation_sd`: the standard deviation of its largest deviation from a
+        ±``pixel_error`` error on each calibration point (Monte Carlo, seeded).
+
+        Each draw moves every coordinate of every calibration point (``calibration.pixels``) by an independent
+        uniform error in [-pixel_error, pixel_error] px (what "a pixel off" means for a clicked point), calibrates
+        again with the same frame points and lens, maps the tracked pixels (u, v) to the frame and takes the
+        largest deviation; :attr:`deviation_sd` is the standard deviation of those.
+
+        Parameters
+        ----------
+        pixel_error : float
+            Half-width of the uniform error on each coordinate (px), >= 0.
+        samples : int
+            Monte Carlo draws, >= 2.
+        seed : int
+            Of the draws, >= 0.
+
+        Raises
+        ------
+        ValueError
+            If the path has no calibration, the calibration keeps no points (made by :func:`cdpr.video.calibrate`
+            it does), or an argument is out of range.
+        """
+        pixel_error = non_negative("pixel_error", pixel_error, "px")
+        samples = integer("samples", samples, lo=2)
+        seed = integer("seed", seed, lo=0)
+        cal = self.calibration
+        if cal is None:
+            raise ValueError(f"{self.source}: the path has no calibration (read from Tracker?): its deviation's "
+                             "uncertainty needs the calibration points; track the video with cdpr")
+        pixels, points = cal._kept()
+        rng = np.random.default_rng(seed)
+        dev = np.empty(samples)
+        for k in range(samples):
+            moved = pixels + rng.uniform(-pixel_error, pixel_error, pixels.shape)
+            dev[k] = _remapped(self, calibrate(moved, points, cal.image_size, cal.lens)).max_deviation
+        return dataclasses.replace(self, deviation_sd=float(np.std(dev, ddof=1)), pixel_error=pixel_error,
+                                   samples=samples)
+
+    @property
+    def deviation_line(self) -> str:
+        """"largest deviation 13.9 ± 0.4 mm": :attr:`max_deviation` and :attr:`deviation_sd` in mm, to the decimal
+        that shows the uncertainty's first digit (one to three decimals); without "± …" before
+        :meth:`with_uncertainty`."""
+        if self.deviation_sd is None:
+            return f"largest deviation {1e3 * self.max_deviation:.1f} mm"
+        sigma_mm = 1e3 * self.deviation_sd
+        digits = 1 if sigma_mm <= 0 else int(min(3, max(1, -math.floor(math.log10(sigma_mm)))))
+        return f"largest deviation {1e3 * self.max_deviation:.{digits}f} ± {sigma_mm:.{digits}f} mm"
+
     def csv(self, out: str | os.PathLike[str] | None = None) -> str:
         """The path as CSV text: the calibration in ``#`` lines (each point's pixel, frame coordinates and residual
         in px and mm; the lens), a header, then one row a frame (time, x, y, u, v, quality, reason; lost frames
@@ -388,6 +451,13 @@ class TrackedPath:
         return text
 
 
+def _remapped(tracked: TrackedPath, calibration: PlaneCalibration) -> TrackedPath:
+    """``tracked`` with its pixels (u, v) mapped to the frame through ``calibration`` (lost frames stay NaN)."""
+    x, y = calibration.to_frame(tracked.u, tracked.v)
+    return dataclasses.replace(tracked, x=x, y=y, calibration=calibration, deviation_sd=None, pixel_error=0.0,
+                               samples=0)
+
+
 def _chroma(marker_color: str) -> np.ndarray:
     """The marker's chroma: its BGR colour minus its grey level (DN)."""
     c = np.asarray(_hex_to_bgr(marker_color, "marker_color"), np.float64)
@@ -402,27 +472,6 @@ def _score_weights(marker_color: str) -> np.ndarray:
         raise ValueError(f"marker_color must be a saturated colour (the marker must not be grey), "
                          f"got {marker_color!r}")
     return (chroma / norm)[None, :].astype(np.float32)
-
-
-@dataclass(frozen=True)
-class Detection:
-    """The marker found in one frame on its own (no history): :func:`detect_marker`.
-
-    Attributes
-    ----------
-    u, v : float
-        Its centre in the image (px): the colour-score-weighted centroid.
-    area : float
-        Its pixels (px²).
-    roundness : float
-        Its area over that of its smallest enclosing circle (1): about 1 for a disc, 2/π for a square,
-        1/2 for a half disc.
-    """
-
-    u: float
-    v: float
-    area: float
-    roundness: float
 
 
 class _Candidate(NamedTuple):
@@ -528,7 +577,7 @@ def _first_pick(found: list[_Candidate]) -> _Candidate | None:
     return max(round_, key=lambda c: c.area) if round_ else None
 
 
-def detect_marker(frame: np.ndarray, marker_color: str) -> Detection | None:
+def detect_marker(frame: np.ndarray, marker_color: str) -> tuple[float, float, float] | None:
     """The marker in one frame on its own (the whole image, no history): the largest blob of the marker's colour
     that is round (a roundness of at least 0.7) and of its hue (within 30°), as :func:`track` picks it
     in its first frame.
@@ -542,7 +591,8 @@ def detect_marker(frame: np.ndarray, marker_color: str) -> Detection | None:
 
     Returns
     -------
-    Detection or None
+    tuple of float or None
+        ``(u, v, area)``: its centre in the image (px, the colour-score-weighted centroid) and its pixels (px²);
         None when no such blob is in the picture.
 
     Raises
@@ -555,7 +605,7 @@ def detect_marker(frame: np.ndarray, marker_color: str) -> Detection | None:
         raise ValueError(f"frame must be a BGR image of shape (h, w, 3), got shape {frame.shape}")
     size = (frame.shape[1], frame.shape[0])
     pick = _first_pick(_candidates(frame, _score_weights(marker_color), _chroma(marker_color), (0, 0), size))
-    return None if pick is None else Detection(pick.u, pick.v, pick.area, pick.roundness)
+    return None if pick is None else (pick.u, pick.v, pick.area)
 
 
 def marker_color_at(image: np.ndarray, u: float, v: float, radius: int = 3) -> str:
