@@ -72,9 +72,9 @@ def test_motor_verdict_leads_along_the_path(capsys):
     (peak torque with peak speed, lifting) bounds the lift from above."""
     out = _json(capsys)
     motor = cdpr.MotorSpec.from_paper()
-    prof = cdpr.sizing.move_profile(cdpr.SizingInput(), "constant")
-    tau, om = abs(prof.torque) / motor.stall_torque, abs(prof.speed) / motor.free_speed
-    assert prof.torque.min() > 0 and prof.speed.min() >= 0  # pulls in throughout, pays out throughout: a drop
+    prof = cdpr.size_actuators(cdpr.SizingInput(), "constant")
+    tau, om = abs(prof.drum_torque) / motor.stall_torque, abs(prof.drum_speed) / motor.free_speed
+    assert prof.drum_torque.min() > 0 and prof.drum_speed.min() >= 0  # pulls in throughout, pays out throughout: a drop
     assert out["motor_path_load"] == pytest.approx((tau - om).max(), rel=1e-12)
     assert out["motor_reverse_load"] == pytest.approx((tau + om).max(), rel=1e-12)
     res = cdpr.size_actuators()

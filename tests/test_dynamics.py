@@ -16,14 +16,14 @@ from references import CORRECTED, DEFAULT, H, W, h, r, w, worst_drop_load
 def test_profile_rates_match_finite_differences_of_the_kinematics():
     """Corrected reading (derived eq. 8): the drum speeds are the time derivative of the cable lengths / r."""
     inp = replace(CORRECTED, x_final=0.2)
-    prof = cdpr.sizing.move_profile(inp, n=4001)
+    prof = cdpr.size_actuators(inp, "quintic", n=4001)
     rob = inp.robot()
     q1, q2 = cdpr.joint_angles(rob, prof.x, prof.y, prof.x[0], prof.y[0])
     for i, q in enumerate((q1, q2)):
         qd = np.gradient(q, prof.t)
-        assert np.abs(qd - prof.speed[:, i]).max() < 1e-4 * np.abs(prof.speed).max()
-        qdd = np.gradient(prof.speed[:, i], prof.t)
-        assert np.abs(qdd[3:-3] - prof.acceleration[3:-3, i]).max() < 1e-3 * np.abs(prof.acceleration).max()
+        assert np.abs(qd - prof.drum_speed[:, i]).max() < 1e-4 * np.abs(prof.drum_speed).max()
+        qdd = np.gradient(prof.drum_speed[:, i], prof.t)
+        assert np.abs(qdd[3:-3] - prof.drum_acceleration[3:-3, i]).max() < 1e-3 * np.abs(prof.drum_acceleration).max()
 
 
 @pytest.mark.parametrize("law", ["constant", "quintic"])
@@ -31,15 +31,15 @@ def test_paper_reading_profile_goes_through_the_printed_eq8(law):
     """Paper reading: q̇ = 1/(r L1) [[x - w, y + h - H], [x + w - W, y + h - H]] [ẋ, ẏ] (eq. 8 as printed, by hand),
     L1 = sqrt((x - w/2)² + (H - y - h/2)²); q̈ is its time derivative (finite differences)."""
     inp = replace(DEFAULT, x_final=0.2)
-    prof = cdpr.sizing.move_profile(inp, law, n=4001)
+    prof = cdpr.size_actuators(inp, law, n=4001)
     vx, vy = np.gradient(prof.x, prof.t), np.gradient(prof.y, prof.t)
     l1 = np.hypot(prof.x - w / 2, H - prof.y - h / 2) * r
     qd = np.stack([((prof.x - w) * vx + (prof.y + h - H) * vy) / l1,
                    ((prof.x + w - W) * vx + (prof.y + h - H) * vy) / l1], axis=-1)
-    assert np.abs(qd - prof.speed)[2:-2].max() < 1e-5 * np.abs(prof.speed).max()
-    qdd = np.gradient(prof.speed, prof.t, axis=0)
-    assert np.abs(qdd - prof.acceleration)[3:-3].max() < 1e-3 * np.abs(prof.acceleration).max()
-    assert np.abs(prof.speed).max() == pytest.approx(cdpr.size_actuators(inp, law).speed, rel=1e-3)
+    assert np.abs(qd - prof.drum_speed)[2:-2].max() < 1e-5 * np.abs(prof.drum_speed).max()
+    qdd = np.gradient(prof.drum_speed, prof.t, axis=0)
+    assert np.abs(qdd - prof.drum_acceleration)[3:-3].max() < 1e-3 * np.abs(prof.drum_acceleration).max()
+    assert np.abs(prof.drum_speed).max() == pytest.approx(cdpr.size_actuators(inp, law).speed, rel=1e-3)
 
 
 @pytest.mark.parametrize("inp, y0, printed", [(DEFAULT, 0.0, True), (CORRECTED, h / 2, False)],
@@ -69,7 +69,7 @@ def test_along_path_direction_is_validated():
 
 def test_dynamic_tension_is_newton():
     inp = replace(DEFAULT, x_final=0.1, y_final=0.25, move_time=0.6)
-    prof = cdpr.sizing.move_profile(inp, "quintic", n=301)
+    prof = cdpr.size_actuators(inp, "quintic", n=301)
     rob = inp.robot()
     a, b, d = cdpr.model.cable_geometry(rob, prof.x, prof.y)
     ul = np.stack([-a, d]) / np.hypot(a, d)
@@ -82,9 +82,9 @@ def test_dynamic_tension_is_newton():
 
 
 def test_rotor_inertia_adds_minus_j_qddot():
-    p0 = cdpr.sizing.move_profile(rotor_inertia=0.0)
-    p1 = cdpr.sizing.move_profile(rotor_inertia=0.01)
-    np.testing.assert_allclose(p1.torque, p0.torque - 0.01 * p0.acceleration)
+    p0 = cdpr.size_actuators(time_law="quintic", rotor_inertia=0.0)
+    p1 = cdpr.size_actuators(time_law="quintic", rotor_inertia=0.01)
+    np.testing.assert_allclose(p1.drum_torque, p0.drum_torque - 0.01 * p0.drum_acceleration)
 
 
 def test_long_moves_converge_to_static_and_short_ones_slacken():
@@ -110,15 +110,15 @@ def test_horizontal_move_at_the_top_needs_more_than_static_when_fast():
 
 def test_invalid_rotor_inertia():
     with pytest.raises(ValueError, match="rotor_inertia"):
-        cdpr.sizing.move_profile(rotor_inertia=-1.0)
+        cdpr.size_actuators(rotor_inertia=-1.0)
 
 
 def test_dynamic_sizing_collects_the_peaks_of_each_move_time_and_the_limit():
     inp = cdpr.SizingInput()
     study = cdpr.sizing.dynamic_sizing(inp, [0.5, 2.0], 1e-3)
     for k, tm in enumerate((0.5, 2.0)):
-        prof = cdpr.sizing.move_profile(replace(inp, move_time=tm), "quintic", 1e-3)
-        assert study.dynamic_torque[k] == np.abs(prof.torque).max()
+        prof = cdpr.size_actuators(replace(inp, move_time=tm), "quintic", rotor_inertia=1e-3)
+        assert study.dynamic_torque[k] == np.abs(prof.drum_torque).max()
         assert study.move_static_torque[k] == prof.static_tension.max() * inp.pulley_radius
     assert study.static_torque == cdpr.size_actuators(inp).torque
     assert study.limit == _static_sizing_limit(inp, 1e-3)
@@ -149,8 +149,8 @@ def test_motor_checks_gathers_the_four_conventions_by_hand():
     motor = cdpr.MotorSpec.from_paper()
     res = cdpr.size_actuators()
     chk = cdpr.motor_checks(res, motor)
-    prof = cdpr.sizing.move_profile(res.input, "constant")
-    tau, om = abs(prof.torque) / motor.stall_torque, abs(prof.speed) / motor.free_speed
+    prof = cdpr.size_actuators(res.input, "constant")
+    tau, om = abs(prof.drum_torque) / motor.stall_torque, abs(prof.drum_speed) / motor.free_speed
     assert (chk["path"].load, chk["reverse"].load) == (pytest.approx((tau - om).max()),
                                                        pytest.approx((tau + om).max()))
     assert chk["path"].quadrant == "braking" and chk["reverse"].quadrant == "motoring"

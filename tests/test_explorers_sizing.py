@@ -94,8 +94,8 @@ def test_changing_payload_time_law_and_motor_updates(app):
     path = _path_check(inp, motor, "quintic", "forward")
     assert _shown(app, "cdpr-path-load")[0] == pytest.approx(path.load)
     app.rotor_inertia.value = 0.01
-    prof = cdpr.sizing.move_profile(inp, "quintic", 0.01, n=161)
-    assert _shown(app, "cdpr-dynamic-torque")[0] == pytest.approx(abs(prof.torque).max())
+    prof = cdpr.size_actuators(inp, "quintic", rotor_inertia=0.01)
+    assert _shown(app, "cdpr-dynamic-torque")[0] == pytest.approx(abs(prof.drum_torque).max())
 
 
 @pytest.mark.parametrize("name,value,needle", [
@@ -122,8 +122,8 @@ def test_verdict_leads_along_the_path_and_names_each_convention():
     m = re.search(r"class='cdpr-path-quadrant'>(\w+)<", app.output.value)
     assert m and m.group(1) == "braking"
     motor = cdpr.MotorSpec.from_paper()
-    prof = cdpr.sizing.move_profile(cdpr.SizingInput(), app.time_law.value)
-    tau, om = abs(prof.torque) / motor.stall_torque, abs(prof.speed) / motor.free_speed
+    prof = cdpr.size_actuators(cdpr.SizingInput(), app.time_law.value)
+    tau, om = abs(prof.drum_torque) / motor.stall_torque, abs(prof.drum_speed) / motor.free_speed
     assert _shown(app, "cdpr-path-load")[0] == pytest.approx((tau - om).max(), rel=1e-12)
     assert _shown(app, "cdpr-reverse-load")[0] == pytest.approx((tau + om).max(), rel=1e-12)
     note = app.output.value[app.output.value.index("<p>"):]

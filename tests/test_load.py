@@ -82,11 +82,11 @@ def test_the_float_load_of_the_inner_loop_is_the_hand_statics():
 
 
 def test_sizing_load_is_the_hand_statics_of_its_path():
-    prof = cdpr.sizing.move_profile(cdpr.SizingInput(), "quintic", n=51)
+    prof = cdpr.size_actuators(cdpr.SizingInput(), "quintic", n=51)
     acc = np.gradient(np.gradient(np.stack([prof.x, prof.y]), prof.t, axis=1), prof.t, axis=1)
     tau = np.array([_hand_drum_torques(x, y, 1.0, ax, ay)
                     for x, y, ax, ay in zip(prof.x, prof.y, *acc, strict=True)])
-    # move_profile's tension is the exact quintic acceleration; the finite differences are close to it
+    # size_actuators' tension along the move is the exact quintic acceleration; the finite differences are close to it
     np.testing.assert_allclose((prof.tension * ROBOT.pulley_radius)[2:-2], tau[2:-2], rtol=2e-3)
 
 

@@ -24,7 +24,7 @@ def _tension_map(result):
 
 
 def test_sizing_plot_draws_the_frame_the_map_and_the_corner():
-    result, motor, profile = cdpr.size_actuators(), cdpr.MotorSpec.from_paper(), cdpr.sizing.move_profile()
+    result, motor, profile = cdpr.size_actuators(), cdpr.MotorSpec.from_paper(), cdpr.size_actuators(time_law="quintic")
     ws_map = _tension_map(result)
     p = plots.SizingPlot().update(result, ws_map, motor, profile)
     for ax, unit in ((p.ax_frame, "m"), (p.ax_motor, "rad/s")):
@@ -40,8 +40,8 @@ def test_sizing_plot_draws_the_frame_the_map_and_the_corner():
     np.testing.assert_allclose(p.motor_line.get_xdata(), [0.0, TABLE3_FREE_SPEED])
     np.testing.assert_allclose(p.motor_line.get_ydata(), [1.42, 0.0])
     for line, k in ((p.path_left, 0), (p.path_right, 1)):
-        np.testing.assert_array_equal(line.get_xdata(), np.abs(profile.speed[:, k]))
-        np.testing.assert_array_equal(line.get_ydata(), np.abs(profile.torque[:, k]))
+        np.testing.assert_array_equal(line.get_xdata(), np.abs(profile.drum_speed[:, k]))
+        np.testing.assert_array_equal(line.get_ydata(), np.abs(profile.drum_torque[:, k]))
     expected = np.where(ws_map.mask, np.maximum(ws_map.t_left, ws_map.t_right), np.nan)
     drawn = p.image.get_array()
     np.testing.assert_array_equal(drawn.mask, np.isnan(expected))
@@ -88,7 +88,7 @@ def test_plot_static_vs_dynamic_draws_the_sweep_and_the_static_sizing():
 
 def test_plot_motor_check_draws_the_extended_line_the_points_and_the_paths():
     motor, result = cdpr.MotorSpec.from_paper(), cdpr.size_actuators()
-    profile = cdpr.sizing.move_profile()
+    profile = cdpr.size_actuators(time_law="quintic")
     ax = plots.plot_motor_check(motor, {"corner": (result.torque, result.speed)}, {"drop": profile})
     assert_units(ax.get_xlabel(), "rad/s")
     assert_units(ax.get_ylabel(), "N m")
@@ -96,9 +96,9 @@ def test_plot_motor_check_draws_the_extended_line_the_points_and_the_paths():
     om = line.get_xdata()
     np.testing.assert_allclose(line.get_ydata(), 1.42 * (1 - om / TABLE3_FREE_SPEED))  # τ_s (1 - ω/ω_0), Table 3
     assert om[0] < 0 and om[-1] == pytest.approx(TABLE3_FREE_SPEED)  # extended into braking
-    speed = profile.winding_speed * np.sign(profile.torque)
+    speed = profile.winding_speed * np.sign(profile.drum_torque)
     gap = [np.nan]
     np.testing.assert_allclose(path.get_xdata(), np.r_[speed[:, 0], gap, speed[:, 1], gap])
-    np.testing.assert_allclose(path.get_ydata(), np.r_[np.abs(profile.torque[:, 0]), gap,
-                                                       np.abs(profile.torque[:, 1]), gap])
+    np.testing.assert_allclose(path.get_ydata(), np.r_[np.abs(profile.drum_torque[:, 0]), gap,
+                                                       np.abs(profile.drum_torque[:, 1]), gap])
     assert (corner.get_xdata()[0], corner.get_ydata()[0]) == pytest.approx((PAPER_RPM * math.pi / 30, PAPER_TAU))

@@ -73,16 +73,16 @@ def test_table3_verdicts_under_both_readings():
 
 def test_paper_motor_along_the_move():
     m = cdpr.MotorSpec.from_paper()
-    prof = cdpr.sizing.move_profile(CORRECTED, time_law="quintic")
+    prof = cdpr.size_actuators(CORRECTED, time_law="quintic")
     # Drum torque pulls in, speed counts paying out: pass -speed for one common sense of rotation.
-    path = cdpr.sizing.motor_check(m, prof.torque, -prof.speed)
-    np.testing.assert_array_equal(prof.winding_speed, -prof.speed)  # + reels in: the sense the torque pulls
+    path = cdpr.sizing.motor_check(m, prof.drum_torque, -prof.drum_speed)
+    np.testing.assert_array_equal(prof.winding_speed, -prof.drum_speed)  # + reels in: the sense the torque pulls
     assert not path.ok and path.speed == 0.0  # at rest at the start of the drop, at the top: 1.669 > 1.42
     # At rest at (W/2, h/2 + 0.3) the quintic has no acceleration: static, each side m g sqrt(a² + d²) / (2 d) · r
     # with a = (W - w)/2, d = H - 0.32 - h/2 (the symmetric case of peak_torque's balance).
     a, d = (W - w) / 2, H - 0.32 - h / 2
     at_rest = 1.0 * g * math.hypot(a, d) / (2 * d) * r  # 1 kg
-    np.testing.assert_allclose(prof.torque[0], at_rest, rtol=1e-9)
+    np.testing.assert_allclose(prof.drum_torque[0], at_rest, rtol=1e-9)
     assert path.load == pytest.approx(at_rest / 1.42, rel=1e-9)
 
 

@@ -175,7 +175,7 @@ VALID = {
                                    "extra_length": 0.5},
     "SizingInput": lambda: {"y_initial": 0.25},  # Table 1's 0.3 is the bound: np.float32(0.3) lies above it
     "MotorSpec": lambda: {"stall_torque": 1.42, "free_speed": 15.7},
-    "move_profile": lambda: {"n": 5},
+    "size_actuators": lambda: {"n": 5},
     "dynamic_sizing": lambda: {"move_times": [1.0]},
     "design_study": lambda: {"dimension_factors": [1.5], "min_tension_factors": [0.1], "payloads": [1.0], "n": 3},
     "optimal_dimension_factor": lambda: {"torque_limit": 1.0},

@@ -55,17 +55,16 @@ _INSIDE = "the move's ends must lie in the desired workspace: move the point or 
 
 @dataclass(frozen=True)
 class SizingComputation:
-    """What the sizing explorer shows: the sizing, its tension map, the motor checked, the move's profile and the
-    motor checks.
+    """What the sizing explorer shows: the sizing (with the move's arrays), its tension map, the motor checked and
+    the motor checks.
 
     Attributes
     ----------
     sizing : cdpr.sizing.SizingResult
+        With the torque and speed of each drum along the move, the drum inertia included.
     workspace : cdpr.model.Workspace
         The tensions over the frame against the sizing's minimum tension (the figure's map).
     motor : cdpr.MotorSpec
-    profile : cdpr.sizing.MoveProfile
-        Torque and speed of each drum along the move, with the drum inertia.
     checks : dict of str to cdpr.sizing.MotorCheck
         The motor checks (:func:`cdpr.motor_checks`), the along-path convention the verdict leads with.
     """
@@ -73,11 +72,10 @@ class SizingComputation:
     sizing: cdpr.sizing.SizingResult
     workspace: cdpr.model.Workspace
     motor: cdpr.MotorSpec
-    profile: cdpr.sizing.MoveProfile
     checks: dict[str, cdpr.sizing.MotorCheck]
 
-    def __iter__(self) -> Iterator[cdpr.sizing.SizingResult | cdpr.MotorSpec | cdpr.sizing.MoveProfile]:
-        return iter((self.sizing, self.motor, self.profile))
+    def __iter__(self) -> Iterator[cdpr.sizing.SizingResult | cdpr.MotorSpec]:
+        return iter((self.sizing, self.motor))
 
 
 def _verdict(result: SizingComputation) -> str:
@@ -179,21 +177,20 @@ class SizingApp(Explorer):
     def compute(self) -> SizingComputation:
         """Sizing, tension map, motor and move profile for the current controls (raises ValueError)."""
         inp = self.inputs()
-        res = cdpr.size_actuators(inp, self.time_law.value)
+        inertia, motor = float(self.rotor_inertia.value), self.motor()
+        res = cdpr.size_actuators(inp, self.time_law.value, rotor_inertia=inertia)
         ws = cdpr.feasible_workspace(res.robot, inp.payload, t_min=res.min_tension_required, n=self.grid)
-        law, inertia, motor = self.time_law.value, float(self.rotor_inertia.value), self.motor()
-        prof = cdpr.sizing.move_profile(inp, law, inertia, n=161)
-        return SizingComputation(res, ws, motor, prof, cdpr.motor_checks(res, motor, inertia))
+        return SizingComputation(res, ws, motor, cdpr.motor_checks(res, motor, inertia))
 
     def rows(self, result: SizingComputation) -> list[tuple[str, float, str, str]]:
-        res, prof, chk = result.sizing, result.profile, result.checks
+        res, chk = result.sizing, result.checks
         return [
             ("Minimum torque required", res.torque, "N·m", "torque"),
             ("Maximum velocity", res.speed, "rad/s", "speed"),
             ("Maximum velocity", res.speed_rpm, "rpm", "speed_rpm"),
             ("Power", res.power, "W", "power"),
             ("Power", res.power_hp, "HP", "power_hp"),
-            ("Peak torque on the move, with inertia", float(abs(prof.torque).max()), "N·m", "dynamic_torque"),
+            ("Peak torque on the move, with inertia", float(abs(res.drum_torque).max()), "N·m", "dynamic_torque"),
             ("Lowest tension", res.min_tension, f"N (required {res.min_tension_required:.4g})", "min_tension"),
             (chk["path"].label, chk["path"].load, f"({chk['path'].quadrant})", "path_load"),
             ("Motor torque margin along the path", 100 * chk["path"].torque_margin, "%", "path_torque_margin"),
@@ -219,7 +216,7 @@ class SizingApp(Explorer):
         axes = (self.plot.ax_frame, self.plot.ax_motor)
         before = [(ax.get_xlim(), ax.get_ylim()) for ax in axes]
         clim = self.plot.image.get_clim()
-        self.plot.update(result.sizing, result.workspace, result.motor, result.profile)
+        self.plot.update(result.sizing, result.workspace, result.motor, result.sizing)
         if self.figure.full_draws:  # after the first draw, the limits and the colour scale stay while they fit
             for ax, old in zip(axes, before, strict=True):
                 steady_limits(ax, old)

@@ -138,7 +138,7 @@ def drum_load_torques(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
     """Torque each side's cables apply to their drum with the effector at (x, y) (N·m): ``T r``.
 
     The one load model of the package: chapter 3.1's dynamic sizing
-    (:func:`cdpr.sizing.move_profile`) and chapter 4's moves (:func:`cdpr.simulate_move`)
+    (:func:`cdpr.size_actuators` along the move) and chapter 4's moves (:func:`cdpr.simulate_move`)
     both take the drums' load from here. The tensions are those of
     :func:`wrench_tensions` for the force ``m (a + g ŷ)`` — the statics of
     eq. 4–6 when the acceleration ``(ax, ay)`` is zero, plus the effector's

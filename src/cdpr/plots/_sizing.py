@@ -15,7 +15,7 @@ from ._common import _axes
 if TYPE_CHECKING:
     from ..model.statics import Workspace
     from ..sizing.actuators import SizingResult
-    from ..sizing.dynamics import DynamicSizingStudy, MoveProfile
+    from ..sizing.dynamics import DynamicSizingStudy
     from ..sizing.torque_speed import MotorSpec
 
 __all__ = ["SizingPlot", "plot_static_vs_dynamic", "plot_motor_check"]
@@ -96,9 +96,9 @@ class SizingPlot:
             a.yaxis.set_major_locator(MaxNLocator(5))
 
     def update(self, result: SizingResult, workspace: Workspace, motor: MotorSpec | None = None,
-               profile: MoveProfile | None = None) -> SizingPlot:
-        """Redraw for a :class:`cdpr.sizing.SizingResult`, its tension map, a motor and a
-        :class:`cdpr.sizing.MoveProfile`.
+               profile: SizingResult | None = None) -> SizingPlot:
+        """Redraw for a :class:`cdpr.sizing.SizingResult`, its tension map, a motor and the drums' paths along
+        a sizing's move.
 
         Parameters
         ----------
@@ -109,8 +109,10 @@ class SizingPlot:
             t_min=result.min_tension_required)``: the map shows the larger side where it is feasible.
         motor : MotorSpec, optional
             Its torque–speed line is drawn.
-        profile : MoveProfile, optional
-            The drums' (|speed|, |torque|) paths along the move.
+        profile : SizingResult, optional
+            The sizing whose drums' (|speed|, |torque|) paths along the move are drawn (its
+            :attr:`~cdpr.sizing.SizingResult.drum_speed` and :attr:`~cdpr.sizing.SizingResult.drum_torque`;
+            usually ``result``).
 
         Returns
         -------
@@ -137,16 +139,16 @@ class SizingPlot:
         self._update_motor(result, motor, profile)
         return self
 
-    def _update_motor(self, result: SizingResult, motor: MotorSpec | None, profile: MoveProfile | None) -> None:
+    def _update_motor(self, result: SizingResult, motor: MotorSpec | None, profile: SizingResult | None) -> None:
         tau_hi, om_hi = result.torque, result.speed
         if motor is not None:
             self.motor_line.set_data([0, motor.free_speed], [motor.stall_torque, 0])
             tau_hi, om_hi = max(tau_hi, motor.stall_torque), max(om_hi, motor.free_speed)
         if profile is not None:
-            self.path_left.set_data(np.abs(profile.speed[:, 0]), np.abs(profile.torque[:, 0]))
-            self.path_right.set_data(np.abs(profile.speed[:, 1]), np.abs(profile.torque[:, 1]))
-            tau_hi = max(tau_hi, float(np.abs(profile.torque).max()))
-            om_hi = max(om_hi, float(np.abs(profile.speed).max()))
+            self.path_left.set_data(np.abs(profile.drum_speed[:, 0]), np.abs(profile.drum_torque[:, 0]))
+            self.path_right.set_data(np.abs(profile.drum_speed[:, 1]), np.abs(profile.drum_torque[:, 1]))
+            tau_hi = max(tau_hi, float(np.abs(profile.drum_torque).max()))
+            om_hi = max(om_hi, float(np.abs(profile.drum_speed).max()))
         self.corner.set_data([result.speed], [result.torque])
         self.ax_motor.set_xlim(0, 1.05 * om_hi)
         self.ax_motor.set_ylim(0, 1.15 * tau_hi)
@@ -194,7 +196,7 @@ def plot_static_vs_dynamic(sweeps: Mapping[str, DynamicSizingStudy], ax: Axes | 
 
 
 def plot_motor_check(motor: MotorSpec, points: Mapping[str, tuple[float, float]],
-                     paths: Mapping[str, MoveProfile] | None = None, ax: Axes | None = None) -> Axes:
+                     paths: Mapping[str, SizingResult] | None = None, ax: Axes | None = None) -> Axes:
     """A motor's torque–speed line in both quadrants, with required operating points and move paths.
 
     The horizontal axis is the speed counted in the torque's sense: > 0
@@ -209,8 +211,9 @@ def plot_motor_check(motor: MotorSpec, points: Mapping[str, tuple[float, float]]
         Label → (torque N·m, speed rad/s), signed in one common sense of
         rotation (as :func:`cdpr.sizing.motor_check` takes them).
     paths : dict, optional
-        Label → :class:`cdpr.sizing.MoveProfile`; both drums drawn (its torque pulls
-        cable in, its speed counts paying out).
+        Label → :class:`cdpr.sizing.SizingResult`; both drums drawn along its move (its
+        :attr:`~cdpr.sizing.SizingResult.drum_torque` pulls cable in, its
+        :attr:`~cdpr.sizing.SizingResult.drum_speed` counts paying out).
     ax : matplotlib.axes.Axes, optional
         Drawn on; new axes when None.
 
@@ -221,7 +224,7 @@ def plot_motor_check(motor: MotorSpec, points: Mapping[str, tuple[float, float]]
     """
     ax = _axes(ax)[0, 0]
     pts = {label: (abs(tau), om * np.sign(tau) if tau else om) for label, (tau, om) in points.items()}
-    curves = {label: (np.abs(prof.torque), prof.winding_speed * np.sign(prof.torque))
+    curves = {label: (np.abs(prof.drum_torque), prof.winding_speed * np.sign(prof.drum_torque))
               for label, prof in (paths or {}).items()}
     om_lo = min([0.0] + [om for _, om in pts.values()] + [float(np.min(c[1])) for c in curves.values()])
     om_line = np.array([1.1 * om_lo - 0.05 * motor.free_speed, motor.free_speed])

@@ -10,7 +10,7 @@ table1_move                The paper's Table 1 move (X 0.45 → 0.45 m, Y 0.3 �
 
 Actuator sizing (§3.1, Table 2)
 -------------------------------
-SizingResult               The actuator requirement for one SizingInput (Table 2 and more).
+SizingResult               The actuator requirement for one SizingInput (Table 2 and more), and the move's arrays.
 size_actuators             Size the two motors for a desired workspace and a move (paper §3.1).
 
 The motor's torque–speed line (§3.2, Table 3)
@@ -22,8 +22,6 @@ motor_checks               A sizing's motor checked in every convention the book
 
 Dynamics of the move (§3.1, ours)
 ---------------------------------
-MoveProfile                Drum speeds, tensions and torques along the move, per motor (left, right).
-move_profile               Speeds, tensions and torques along the move of ``inp`` (beyond the paper's static sizing).
 DynamicSizingStudy         Static against dynamic torque of fifth-order moves over a range of move times, with…
 dynamic_sizing             Compare the static sizing with the torque the fifth-order move really needs at each…
 
@@ -43,14 +41,14 @@ optimal_dimension_factor   The smallest dimension factor with the desired worksp
 
 from .actuators import SizingResult, size_actuators
 from .design import DesignOptimum, DesignStudy, design_study, optimal_dimension_factor
-from .dynamics import DynamicSizingStudy, MoveProfile, dynamic_sizing, motor_checks, move_profile
+from .dynamics import DynamicSizingStudy, dynamic_sizing, motor_checks
 from .inputs import SIZING_READINGS, SizingInput, table1_move, table1_robot
 from .readings import Reading, table2_readings, table2_residual_closers
 from .torque_speed import MotorCheck, MotorSpec, motor_check
 
 __all__ = [
     "SIZING_READINGS", "SizingInput", "table1_robot", "table1_move", "SizingResult", "size_actuators", "MotorSpec",
-    "MotorCheck", "motor_check", "motor_checks", "MoveProfile", "move_profile", "DynamicSizingStudy",
+    "MotorCheck", "motor_check", "motor_checks", "DynamicSizingStudy",
     "dynamic_sizing", "Reading", "table2_readings", "table2_residual_closers", "DesignStudy", "design_study",
     "DesignOptimum", "optimal_dimension_factor",
 ]

@@ -70,13 +70,13 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._validate import one_of, positive
+from .._validate import integer, non_negative, one_of, positive
 from ..model.kinematics import inverse_jacobian, joint_speeds
 from ..model.robot import Robot
-from ..model.statics import GRAVITY, cable_tensions
+from ..model.statics import GRAVITY, cable_tensions, drum_load_torques
 from ..model.trajectory import TIME_LAWS, straight_path
 from ..units import rad_s_to_rpm, w_to_hp
-from .inputs import _READING_MODEL, SizingInput
+from .inputs import SizingInput
 from .torque_speed import _QUADRANTS, MotorCheck, MotorSpec, motor_check
 
 __all__ = [
@@ -85,6 +85,9 @@ __all__ = [
 ]
 
 _N_MOVE = 401  # samples along a move
+_DT = 1e-6  # s of travel for the derivative of J⁻¹ along the path (central difference)
+
+
 def _edge_tensions(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float,
                    g: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Per-side tensions at the candidate extremes of a horizontal edge.
@@ -120,7 +123,7 @@ def _edge_extreme(robot: Robot, x_lo: float, x_hi: float, y: float, mass: float,
 
 @dataclass(frozen=True)
 class SizingResult:
-    """The actuator requirement for one :class:`SizingInput` (Table 2 and more).
+    """The actuator requirement for one :class:`SizingInput` (Table 2 and more), and the move's arrays.
 
     Attributes
     ----------
@@ -157,6 +160,23 @@ class SizingResult:
     move : tuple of ndarray
         The move's start and end points ``(p0, p1)`` in frame coordinates (m), shape (2,) each
         (:meth:`SizingInput.move`).
+    rotor_inertia : float
+        J ≥ 0 (kg·m²) per drum: drum plus the motor's rotor reflected through the gearbox, in :attr:`drum_torque`.
+    t : ndarray, shape (n,)
+        Along the move (beyond the paper's static sizing): time (s), ``n`` samples timed by :attr:`time_law`.
+    x, y : ndarray, shape (n,)
+        Effector centre along the move (m), frame coordinates.
+    drum_speed, drum_acceleration : ndarray, shape (n, 2)
+        Drum speed (rad/s) and acceleration (rad/s²) per motor (left, right) through the reading's eq. 8
+        (:meth:`SizingInput.speed_jacobian`); positive pays cable out. :attr:`speed` is the largest
+        ``|drum_speed|``.
+    static_tension, tension : ndarray, shape (n, 2)
+        Per-side tension holding the effector still there, and the one that also accelerates it (N): the
+        effector (mass = payload) a point mass pulled by the two tensions and gravity
+        (:func:`cdpr.model.drum_load_torques`). With the constant-speed law the start and stop are velocity
+        steps whose impulses are not represented: only the geometric accelerations in between are.
+    drum_torque : ndarray, shape (n, 2)
+        Motor torque at the drum (N·m): ``tension·r - J q̈``.
     """
 
     input: SizingInput
@@ -174,6 +194,22 @@ class SizingResult:
     min_tension_required: float
     bounds: tuple[float, float, float, float]
     move: tuple[np.ndarray, np.ndarray]
+    rotor_inertia: float
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    drum_speed: np.ndarray
+    drum_acceleration: np.ndarray
+    static_tension: np.ndarray
+    tension: np.ndarray
+    drum_torque: np.ndarray
+
+    @property
+    def winding_speed(self) -> np.ndarray:
+        """Drum speed in the torque's sense along the move (rad/s), shape (n, 2): positive reels cable in, the way
+        the tension's torque acts, so ``(drum_torque, winding_speed)`` is an operating point for
+        :func:`cdpr.sizing.motor_check` (``-drum_speed``)."""
+        return -self.drum_speed
 
     @property
     def power(self) -> float:
@@ -232,7 +268,8 @@ class SizingResult:
         }
 
 
-def size_actuators(inp: SizingInput | None = None, time_law: str = "constant", g: float = GRAVITY) -> SizingResult:
+def size_actuators(inp: SizingInput | None = None, time_law: str = "constant", g: float = GRAVITY, *,
+                   rotor_inertia: float = 0.0, n: int = _N_MOVE) -> SizingResult:
     """Size the two motors for a desired workspace and a move (paper §3.1).
 
     The reading of the paper's program is ``inp.reading`` (module docstring,
@@ -248,6 +285,10 @@ def size_actuators(inp: SizingInput | None = None, time_law: str = "constant", g
         fifth-order law (§3.3.5), whose peak speed is 15/8 of the mean.
     g : float
         Gravity (m/s²).
+    rotor_inertia : float
+        J ≥ 0 (kg·m²) at each drum shaft, in the torque along the move (:attr:`SizingResult.drum_torque`).
+    n : int
+        Samples along the move, ≥ 2 (the peak speed is the largest of them).
 
     Returns
     -------
@@ -261,7 +302,8 @@ def size_actuators(inp: SizingInput | None = None, time_law: str = "constant", g
     """
     inp = inp or SizingInput()
     one_of("time_law", time_law, TIME_LAWS)
-    return _size_on(inp, inp.robot(), time_law, positive("g", g, "m/s²"))
+    return _size_on(inp, inp.robot(), time_law, positive("g", g, "m/s²"),
+                    non_negative("rotor_inertia", rotor_inertia, "kg m^2"), integer("n", n, lo=2))
 
 
 def _drum_speeds_on_move(robot: Robot, p0: ArrayLike, p1: ArrayLike, duration: float, time_law: str,
@@ -275,7 +317,47 @@ def _drum_speeds_on_move(robot: Robot, p0: ArrayLike, p1: ArrayLike, duration: f
     return pos, np.stack(joint_speeds(robot, pos[0], pos[1], vel[0], vel[1], jacobian=jacobian), axis=-1)
 
 
-def _size_on(inp: SizingInput, robot: Robot, time_law: str, g: float) -> SizingResult:
+def _drum_rates(robot: Robot, pos: NDArray[np.float64], vel: NDArray[np.float64], acc: NDArray[np.float64],
+                jacobian: Callable[[Robot, ArrayLike, ArrayLike], NDArray[np.float64]],
+                ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Drum speeds (eq. 7–8 through ``jacobian``, :func:`cdpr.joint_speeds`) and accelerations (rad/s, rad/s²).
+
+    ``q̇ = J⁻¹(p) ṗ``, so ``q̈ = J⁻¹(p) p̈ + (dJ⁻¹/dt) ṗ`` with ``dJ⁻¹/dt`` the derivative of J⁻¹ along ``ṗ``,
+    taken by a central difference over ±``_DT`` s of travel: the time derivative of the very speeds the reading
+    gives, for the derived eq. 8 or the printed one alike.
+    """
+    qd = np.stack(joint_speeds(robot, pos[0], pos[1], vel[0], vel[1], jacobian=jacobian), axis=-1)
+    ahead, behind = (jacobian(robot, pos[0] + s * _DT * vel[0], pos[1] + s * _DT * vel[1]) for s in (1.0, -1.0))
+    jinv_dot = (ahead - behind) / (2.0 * _DT)
+    qdd = np.einsum("...ij,j...->...i", jacobian(robot, pos[0], pos[1]), acc)
+    return qd, qdd + np.einsum("...ij,j...->...i", jinv_dot, vel)
+
+
+def _dynamic_tensions(robot: Robot, pos: NDArray[np.float64], acc: NDArray[np.float64], mass: float,
+                      g: float = GRAVITY) -> NDArray[np.float64]:
+    """Per-side tensions that give the effector acceleration ``acc`` (N), shape (n, 2): the drum load
+    torques of :func:`cdpr.model.statics.drum_load_torques` (the package's one load model) over the drum radius."""
+    load = drum_load_torques(robot, pos[0], pos[1], mass, acc[0], acc[1], g)
+    return np.stack(load, axis=-1) / robot.pulley_radius
+
+
+
+
+def _move_arrays(inp: SizingInput, robot: Robot, move: tuple[NDArray[np.float64], NDArray[np.float64]],
+                 time_law: str, rotor_inertia: float, n: int, g: float) -> tuple[NDArray[np.float64], ...]:
+    """Along ``move`` (``inp.move(robot)``) in ``robot``: t, position (2, n), drum speed, acceleration, static
+    tension, tension and torque (n, 2) (:class:`SizingResult`'s fields of the same names)."""
+    p0, p1 = move
+    t = np.linspace(0.0, inp.move_time, n)
+    pos, vel, acc = straight_path(p0, p1, inp.move_time, t, time_law)
+    qd, qdd = _drum_rates(robot, pos, vel, acc, inp.speed_jacobian)
+    static = np.stack(cable_tensions(robot, pos[0], pos[1], inp.payload, g), axis=-1)
+    tension = _dynamic_tensions(robot, pos, acc, inp.payload, g)
+    return t, pos, qd, qdd, static, tension, tension * robot.pulley_radius - rotor_inertia * qdd
+
+
+def _size_on(inp: SizingInput, robot: Robot, time_law: str, g: float, rotor_inertia: float = 0.0,
+             n: int = _N_MOVE) -> SizingResult:
     """:func:`size_actuators` for ``inp`` in a given frame ``robot``."""
     bounds = inp.bounds(robot)
     x_lo, x_hi, y_lo, y_hi = bounds
@@ -290,11 +372,13 @@ def _size_on(inp: SizingInput, robot: Robot, time_law: str, g: float) -> SizingR
             f"min_tension_factor below {t_low / (inp.payload * g):.4g} or change dimension_factor"
         )
     move = inp.move(robot)
-    pos, qd = _drum_speeds_on_move(robot, *move, inp.move_time, time_law, _READING_MODEL[inp.reading][1])
+    t, pos, qd, qdd, static, tension, torque = _move_arrays(inp, robot, move, time_law, rotor_inertia, n, g)
     k, i = np.unravel_index(int(np.argmax(np.abs(qd))), qd.shape)
     return SizingResult(
         input=inp, robot=robot, time_law=time_law, torque=t_peak * robot.pulley_radius,
         speed=float(abs(qd[k, i])), peak_tension=t_peak, peak_location=loc_peak, peak_side=side,
         speed_location=(float(pos[0, k]), float(pos[1, k])), pays_out=bool(qd[k, i] > 0), min_tension=t_low,
         min_tension_location=loc_low, min_tension_required=required, bounds=bounds, move=move,
+        rotor_inertia=rotor_inertia, t=t, x=pos[0], y=pos[1], drum_speed=qd, drum_acceleration=qdd,
+        static_tension=static, tension=tension, drum_torque=torque,
     )

@@ -1,8 +1,8 @@
 """The move's torques with the payload's inertia: is the paper's static sizing enough? (beyond §3.1)
 
 The paper sizes the motors statically (§5: torque over the workspace, no
-inertia). :func:`move_profile` follows the effector along the move with its
-accelerations, taking the per-side tensions from
+inertia). :func:`cdpr.size_actuators` also follows the effector along the move with its
+accelerations (:class:`cdpr.sizing.SizingResult`'s arrays along the move), taking the per-side tensions from
 :func:`cdpr.model.drum_load_torques` (the package's one load model, the one the
 move simulation uses); :func:`dynamic_sizing` sets the peak beside the
 static sizing at each move time and finds the shortest move time the static
@@ -17,126 +17,23 @@ when they pull cable in (what holds the payload up).
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 from scipy.optimize import brentq
 
-from .._validate import integer, non_negative, one_of, real_array
-from ..model.kinematics import joint_speeds
-from ..model.robot import Robot
-from ..model.statics import GRAVITY, cable_tensions, drum_load_torques
-from ..model.trajectory import straight_path
-from .actuators import _N_MOVE, SizingResult, size_actuators
+from .._validate import non_negative, one_of, real_array
+from ..model.statics import GRAVITY
+from .actuators import _N_MOVE, SizingResult, _move_arrays, size_actuators
 from .inputs import SizingInput
 from .torque_speed import MotorCheck, MotorSpec, motor_check
 
-__all__ = ["MoveProfile", "move_profile", "motor_checks", "DynamicSizingStudy", "dynamic_sizing"]
+__all__ = ["motor_checks", "DynamicSizingStudy", "dynamic_sizing"]
 
 
-_DT = 1e-6  # s of travel for the derivative of J⁻¹ along the path (central difference)
 # How _path_check runs a move: as given, backwards (the same points, speeds reversed), or both.
 _PATH_CHECK_RUNS = ("forward", "reverse", "both")
-
-
-def _drum_rates(robot: Robot, pos: NDArray[np.float64], vel: NDArray[np.float64], acc: NDArray[np.float64],
-                jacobian: Callable[[Robot, ArrayLike, ArrayLike], NDArray[np.float64]],
-                ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Drum speeds (eq. 7–8 through ``jacobian``, :func:`cdpr.joint_speeds`) and accelerations (rad/s, rad/s²).
-
-    ``q̇ = J⁻¹(p) ṗ``, so ``q̈ = J⁻¹(p) p̈ + (dJ⁻¹/dt) ṗ`` with ``dJ⁻¹/dt`` the derivative of J⁻¹ along ``ṗ``,
-    taken by a central difference over ±``_DT`` s of travel: the time derivative of the very speeds the reading
-    gives, for the derived eq. 8 or the printed one alike.
-    """
-    qd = np.stack(joint_speeds(robot, pos[0], pos[1], vel[0], vel[1], jacobian=jacobian), axis=-1)
-    ahead, behind = (jacobian(robot, pos[0] + s * _DT * vel[0], pos[1] + s * _DT * vel[1]) for s in (1.0, -1.0))
-    jinv_dot = (ahead - behind) / (2.0 * _DT)
-    qdd = np.einsum("...ij,j...->...i", jacobian(robot, pos[0], pos[1]), acc)
-    return qd, qdd + np.einsum("...ij,j...->...i", jinv_dot, vel)
-
-def _dynamic_tensions(robot: Robot, pos: NDArray[np.float64], acc: NDArray[np.float64], mass: float,
-                      g: float = GRAVITY) -> NDArray[np.float64]:
-    """Per-side tensions that give the effector acceleration ``acc`` (N), shape (n, 2): the drum load
-    torques of :func:`cdpr.model.statics.drum_load_torques` (the package's one load model) over the drum radius."""
-    load = drum_load_torques(robot, pos[0], pos[1], mass, acc[0], acc[1], g)
-    return np.stack(load, axis=-1) / robot.pulley_radius
-
-
-@dataclass(frozen=True)
-class MoveProfile:
-    """Drum speeds, tensions and torques along the move, per motor (left, right).
-
-    Attributes
-    ----------
-    t : ndarray, shape (n,)
-        Time (s).
-    x, y : ndarray, shape (n,)
-        Effector centre (m), frame coordinates.
-    speed, acceleration : ndarray, shape (n, 2)
-        Drum speed (rad/s) and acceleration (rad/s²); positive pays cable out.
-    static_tension, tension : ndarray, shape (n, 2)
-        Per-side tension holding the effector still there, and the one that
-        also accelerates it (N).
-    torque : ndarray, shape (n, 2)
-        Motor torque at the drum (N·m): ``tension·r - J q̈``.
-    """
-
-    t: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    speed: np.ndarray
-    acceleration: np.ndarray
-    static_tension: np.ndarray
-    tension: np.ndarray
-    torque: np.ndarray
-
-    @property
-    def winding_speed(self) -> np.ndarray:
-        """Drum speed in the torque's sense (rad/s), shape (n, 2): positive reels cable in, the way the tension's
-        torque acts, so ``(torque, winding_speed)`` is an operating point for :func:`cdpr.sizing.motor_check`
-        (``-speed``)."""
-        return -self.speed
-
-
-def move_profile(inp: SizingInput | None = None, time_law: str = "quintic", rotor_inertia: float = 0.0,
-                 n: int = _N_MOVE, g: float = GRAVITY) -> MoveProfile:
-    """Speeds, tensions and torques along the move of ``inp`` (beyond the paper's static sizing).
-
-    The effector (mass = payload) is a point mass pulled by the two sides'
-    tensions and gravity; each drum adds its inertia ``rotor_inertia``
-    (drum plus the motor's rotor reflected through the gearbox, kg·m²):
-    the motor torque is ``T·r - J q̈`` (q positive pays cable out). Drum
-    speeds go through the reading's eq. 8 (:meth:`SizingInput.speed_jacobian`:
-    printed under ``"paper"``, derived under ``"corrected"``), the one
-    :func:`cdpr.size_actuators` takes its peak speed from. With the
-    constant-speed law the start and stop are velocity steps whose impulses
-    are not represented: only the geometric accelerations in between are.
-
-    Parameters
-    ----------
-    inp : SizingInput, optional
-    time_law : {"constant", "quintic"}
-    rotor_inertia : float
-        J ≥ 0 (kg·m²) at the drum shaft.
-    n : int
-        Samples along the move, ≥ 2.
-    g : float
-        Gravity (m/s²).
-    """
-    inp = inp or SizingInput()
-    rotor_inertia = non_negative("rotor_inertia", rotor_inertia, "kg m^2")
-    n = integer("n", n, lo=2)
-    robot = inp.robot()
-    p0, p1 = inp.move(robot)
-    t = np.linspace(0.0, inp.move_time, n)
-    pos, vel, acc = straight_path(p0, p1, inp.move_time, t, time_law)
-    qd, qdd = _drum_rates(robot, pos, vel, acc, inp.speed_jacobian)
-    static = np.stack(cable_tensions(robot, pos[0], pos[1], inp.payload, g), axis=-1)
-    tension = _dynamic_tensions(robot, pos, acc, inp.payload, g)
-    torque = tension * robot.pulley_radius - rotor_inertia * qdd
-    return MoveProfile(t, pos[0], pos[1], qd, qdd, static, tension, torque)
 
 
 def _path_check(inp: SizingInput | None = None, motor: MotorSpec | None = None, time_law: str = "constant",
@@ -155,7 +52,7 @@ def _path_check(inp: SizingInput | None = None, motor: MotorSpec | None = None, 
     direction : {"forward", "reverse", "both"}
         The move as given, run backwards, or the worse of the two.
     rotor_inertia : float
-        J ≥ 0 (kg·m²) per drum, see :func:`move_profile`.
+        J ≥ 0 (kg·m²) per drum, see :func:`cdpr.size_actuators`.
 
     Returns
     -------
@@ -164,11 +61,15 @@ def _path_check(inp: SizingInput | None = None, motor: MotorSpec | None = None, 
         speed to wind cable in in the direction run (τ·ω < 0: braking).
     """
     one_of("direction", direction, _PATH_CHECK_RUNS)
-    prof = move_profile(inp, time_law, rotor_inertia)
+    inp = inp or SizingInput()
+    robot = inp.robot()
+    _, _, speed, _, _, _, torque = _move_arrays(inp, robot, inp.move(robot), time_law,
+                                                non_negative("rotor_inertia", rotor_inertia, "kg m^2"), _N_MOVE,
+                                                GRAVITY)
     senses = {"forward": (-1.0,), "reverse": (1.0,), "both": (-1.0, 1.0)}[direction]
     # The profile's torque pulls cable in and its speed counts paying out: -speed winds in on the move as run.
-    return motor_check(motor or MotorSpec.from_paper(), np.concatenate([prof.torque] * len(senses)),
-                       np.concatenate([s * prof.speed for s in senses]))
+    return motor_check(motor or MotorSpec.from_paper(), np.concatenate([torque] * len(senses)),
+                       np.concatenate([s * speed for s in senses]))
 
 
 #: How the command line and the sizing explorer name each check of :func:`motor_checks` (its key → its label).
@@ -188,7 +89,7 @@ def motor_checks(sizing: SizingResult, motor: MotorSpec | None = None,
     motor : MotorSpec, optional
         Default Table 3's (:meth:`cdpr.MotorSpec.from_paper`).
     rotor_inertia : float
-        J ≥ 0 (kg·m²) per drum in the along-path checks, see :func:`move_profile`.
+        J ≥ 0 (kg·m²) per drum in the along-path checks, see :func:`cdpr.size_actuators`.
 
     Returns
     -------
@@ -197,9 +98,10 @@ def motor_checks(sizing: SizingResult, motor: MotorSpec | None = None,
 
         - ``"path"``, ``"reverse"``: the motor's load along the move itself, each instant's torque with the same
           instant's speed (the *along-path* convention: :func:`cdpr.sizing.motor_check` over the drums' (torque,
-          speed) pairs of :func:`move_profile`, both drums, the worst instant), the move as set and run
-          backwards. Run backwards, a move passes the same points with the same accelerations and opposite
-          velocities, so its tensions and torques are the same and every drum speed changes sign: a drop
+          speed) pairs along the move (:attr:`cdpr.sizing.SizingResult.drum_torque`), both drums, the worst
+          instant), the move as set and run backwards. Run backwards, a move passes the same points with the
+          same accelerations and opposite velocities, so its tensions and torques are the same and every drum
+          speed changes sign: a drop
           (braking: the drums pay out under the holding torque) becomes a lift (motoring). Each torque is signed
           to pull cable in and each speed to wind cable in in the direction run (τ·ω < 0: braking).
         - ``"corner"``: the corner while lifting (:meth:`cdpr.sizing.SizingResult.corner_check`
@@ -218,11 +120,10 @@ def motor_checks(sizing: SizingResult, motor: MotorSpec | None = None,
 def _dynamic_peaks(inp: SizingInput, rotor_inertia: float, g: float = GRAVITY) -> tuple[float, float, float, float]:
     """For the fifth-order move of ``inp``: the static sizing's torque, the peak static torque along the move,
     the peak |motor torque| with inertia (N·m) and the smallest per-side tension with inertia (N)."""
-    res = size_actuators(inp, "quintic", g)
-    prof = move_profile(inp, "quintic", rotor_inertia, g=g)
+    res = size_actuators(inp, "quintic", g, rotor_inertia=rotor_inertia)
     r = res.robot.pulley_radius
-    return (res.torque, float(prof.static_tension.max() * r), float(np.abs(prof.torque).max()),
-            float(prof.tension.min()))
+    return (res.torque, float(res.static_tension.max() * r), float(np.abs(res.drum_torque).max()),
+            float(res.tension.min()))
 
 
 def _static_sizing_limit(inp: SizingInput, rotor_inertia: float = 0.0, t_lo: float = 0.02,
@@ -309,7 +210,7 @@ def dynamic_sizing(inp: SizingInput | None = None, move_times: ArrayLike | None 
     move_times : array_like, optional
         Move durations (s), each > 0; default ``[inp.move_time]``.
     rotor_inertia : float
-        Per-drum inertia (kg·m²), see :func:`move_profile`.
+        Per-drum inertia (kg·m²), see :func:`cdpr.size_actuators`.
 
     Raises
     ------
