@@ -109,7 +109,7 @@ def test_deviation_uncertainty_refusals(robot):
 
 
 def test_filmed_error_against_a_hand_computed_path(simulated_moves):
-    from cdpr.video.accuracy import _filmed_error as filmed_error
+    from cdpr.video.rendering import _filmed_error as filmed_error
 
     move = simulated_moves["vertical"]  # straight up, from start to end (x constant)
     (x0, y0), (_, y1) = move.start, move.end
@@ -125,16 +125,16 @@ def test_filmed_error_against_a_hand_computed_path(simulated_moves):
 
 
 def test_typed_points_are_whole_pixels_at_most_half_a_pixel_beyond_the_error():
-    from cdpr.video import TypedPoints
+    from cdpr.video.accuracy import _typed
 
     true = np.array([[93.37, 408.52], [837.08, 377.11], [851.5, 137.0], [76.4, 148.94]])
     for seed in range(20):
-        typed = TypedPoints(1.0, seed).typed(true)
+        typed = _typed(true, 1.0, seed)
         assert np.array_equal(typed, np.round(typed)) and np.abs(typed - true).max() <= 1.5
-    assert np.array_equal(TypedPoints(1.0, 3).typed(true), TypedPoints(1.0, 3).typed(true))  # seeded
-    assert np.array_equal(TypedPoints(0.0, 3).typed(true), np.round(true))
-    with pytest.raises(ValueError, match="pixel_error must be"):
-        TypedPoints(-1.0)
+    assert np.array_equal(_typed(true, 1.0, 3), _typed(true, 1.0, 3))  # seeded
+    assert np.array_equal(_typed(true, 0.0, 3), np.round(true))
+    with pytest.raises(ValueError, match="typed_error must be"):
+        measure_move("unused.mp4", None, None, typed_error=-1.0)
 
 
 def _opencv_frame_points(u, v, typed, points, lens):
@@ -161,7 +161,7 @@ def budget(tmp_path_factory, robot, simulated_moves):
 
 
 def test_budget_rows_against_the_truth(budget, robot, simulated_moves):
-    from cdpr.video import TypedPoints
+    from cdpr.video.accuracy import _typed
 
     m, b = budget
     # the rows the docstring promises, written out here: five calibrations on the mp4v video, then the
@@ -182,7 +182,7 @@ def test_budget_rows_against_the_truth(budget, robot, simulated_moves):
     found = m.tracked.found
     errors = []
     for seed in range(3):
-        typed = TypedPoints(1.0, seed).typed(m.pixels)
+        typed = _typed(m.pixels, 1.0, seed)
         xy = _opencv_frame_points(m.tracked.u[found], m.tracked.v[found], typed, frame_corners(robot),
                                   m.camera.lens(robot))
         errors.append(np.hypot(xy[:, 0] - m.x[found], xy[:, 1] - m.y[found]))

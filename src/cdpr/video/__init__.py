@@ -36,14 +36,12 @@ write_overlay           The tracked path drawn on every frame (an mp4), or the f
 Accuracy and the error budget (§4, ours)
 ----------------------------------------
 VideoErrorStudy         The video measurement's error over a table of conditions (error_study, calibration_study).
-TypedPoints             Calibration points given as a person gives them, and the calibration made from them on the…
 measure_move            Render ``move`` to ``path``, calibrate, track it, and compare with its truth.
 error_study             The tracking error of ``move``'s synthetic video as ``parameter`` takes each of ``values``.
 calibration_study       What the calibration, the lens and the compression add to the error of ``measurement``'s…
 """
 
 from .accuracy import (
-    TypedPoints,
     VideoErrorStudy,
     calibration_study,
     error_study,
@@ -59,6 +57,6 @@ from .tracking import TrackedPath, VideoReader, detect_marker, marker_color_at, 
 __all__ = [
     "Lens", "PlaneCalibration", "calibrate", "frame_corners", "calibrate_on_frame", "Camera",
     "SyntheticVideo", "render_move", "VideoReader", "TrackedPath", "track", "detect_marker", "marker_color_at",
-    "read_tracker", "write_overlay", "VideoErrorStudy", "TypedPoints", "measure_move", "error_study",
+    "read_tracker", "write_overlay", "VideoErrorStudy", "measure_move", "error_study",
     "calibration_study",
 ]

@@ -7,7 +7,7 @@ gives a simulated move's (:class:`cdpr.motion.budget.MoveError`);
 :func:`measure_move` renders a simulated move
 (:func:`cdpr.video.render_move`), tracks it (:func:`cdpr.video.track`) and
 compares, calibrated with the renderer's exact corners and lens or, as a
-person does it, from :class:`TypedPoints` (whole pixels a pixel off, snapped,
+person does it, from typed corners (``measure_move(..., typed_error=1.0)``: whole pixels a pixel off, snapped,
 the lens estimated from the frame: :func:`cdpr.video.calibrate_on_frame`).
 :meth:`cdpr.video.TrackedPath.with_uncertainty` is what the calibration's own
 error does to a tracked path's largest deviation. The method's own error budget has two parts:
@@ -44,75 +44,36 @@ from .lens import calibrate_on_frame
 from .rendering import Camera, SyntheticVideo, _filmed_error, _rms_worst, render_move
 from .tracking import TrackedPath, VideoReader, _remapped, track
 
-__all__ = ["VideoErrorStudy", "TypedPoints", "measure_move", "error_study",
+__all__ = ["VideoErrorStudy", "measure_move", "error_study",
            "calibration_study"]
 
 #: The settings :func:`error_study` varies, with their unit.
 _STUDY_PARAMETERS = {"marker_diameter": "m", "height": "px", "fps": "1/s", "exposure": "s", "tilt": "degrees"}
 
 
-@dataclass(frozen=True)
-class TypedPoints:
-    """Calibration points given as a person gives them, and the calibration made from them on the first frame.
+def _typed(pixels: ArrayLike, pixel_error: float, seed: int) -> np.ndarray:
+    """Calibration points as a person types them from a first frame shown with a pixel grid: each coordinate of
+    ``pixels`` (px, shape (n, 2)) moved by a seeded uniform draw in [-pixel_error, pixel_error] px and rounded to a
+    whole pixel (so up to pixel_error + 0.5 px off)."""
+    true = np.asarray(pixels, float)
+    rng = np.random.default_rng(seed)
+    return np.round(true + rng.uniform(-pixel_error, pixel_error, true.shape))
 
-    Each coordinate of each true calibration point (:attr:`cdpr.video.SyntheticVideo.pixels`) is moved by a seeded
-    uniform draw in [-pixel_error, pixel_error] px and rounded to a whole pixel, as typed from a first frame
-    shown with a pixel grid (so up to pixel_error + 0.5 px off per coordinate); then
-    :func:`cdpr.video.calibrate_on_frame` snaps them (or not) and resolves the lens.
 
-    Parameters
-    ----------
-    pixel_error : float
-        Half-width of the error drawn on each coordinate before rounding (px), >= 0.
-    seed : int
-        Of the draw, >= 0.
-    snap : bool
-        Snap the points to their marks (:func:`cdpr.video.calibrate_on_frame`).
-    lens : str or Lens
-        As :func:`cdpr.video.calibrate_on_frame`: "auto" (estimated from the frame's edges), "none", a number k1,
-        a camera.json path, or a :class:`cdpr.video.Lens`.
-    """
-
-    pixel_error: float = 1.0
-    seed: int = 0
-    snap: bool = True
-    lens: str | Lens = "auto"
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "pixel_error", non_negative("pixel_error", self.pixel_error, "px"))
-        object.__setattr__(self, "seed", integer("seed", self.seed, lo=0))
-
-    def typed(self, pixels: ArrayLike) -> np.ndarray:
-        """The points as typed: ``pixels`` (px, shape (n, 2)) each coordinate off by the seeded draw, rounded.
-
-        Parameters
-        ----------
-        pixels : array_like, shape (n, 2)
-            The true points (px).
-        """
-        true = np.asarray(pixels, float)
-        rng = np.random.default_rng(self.seed)
-        return np.round(true + rng.uniform(-self.pixel_error, self.pixel_error, true.shape))
-
-    def calibrate(self, video: SyntheticVideo, image: np.ndarray | None = None) -> PlaneCalibration:
-        """Calibrate ``video``'s camera from its calibration points as typed (:func:`cdpr.video.calibrate_on_frame`).
-
-        Parameters
-        ----------
-        video : SyntheticVideo
-            The video (its true calibration pixels and frame points).
-        image : ndarray, optional
-            Its first frame (BGR, uint8); read from ``video.path`` if not given.
-        """
-        if image is None:
-            with VideoReader(video.path) as reader:
-                image = reader.first_frame
-        points = frame_corners(video.robot) if video.points is None else video.points
-        return calibrate_on_frame(image, self.typed(video.pixels), points, self.lens, snap=self.snap)
+def _typed_calibration(video: SyntheticVideo, pixel_error: float, seed: int, snap: bool, lens: str | Lens,
+                       image: np.ndarray | None = None) -> PlaneCalibration:
+    """``video``'s camera calibrated from its calibration points as typed (:func:`_typed`), snapped or not and the
+    lens resolved by :func:`cdpr.video.calibrate_on_frame` on ``image`` (its first frame, read if not given)."""
+    if image is None:
+        with VideoReader(video.path) as reader:
+            image = reader.first_frame
+    points = frame_corners(video.robot) if video.points is None else video.points
+    return calibrate_on_frame(image, _typed(video.pixels, pixel_error, seed), points, lens, snap=snap)
 
 
 def measure_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, camera: Camera | None = None, *,
-                 points: TypedPoints | None = None, **kwargs: Any) -> SyntheticVideo:
+                 typed_error: float | None = None, typed_seed: int = 0, snap: bool = True, lens: str | Lens = "auto",
+                 **kwargs: Any) -> SyntheticVideo:
     """Render ``move`` to ``path``, calibrate, track it, and compare with its truth.
 
     Parameters
@@ -125,14 +86,28 @@ def measure_move(path: str | os.PathLike[str], robot: Robot, move: MoveResult, c
         The simulated move.
     camera : Camera, optional
         The camera (:class:`Camera`'s defaults if not given).
-    points : TypedPoints, optional
-        Calibrate from the corners as a person gives them (typed, snapped, the lens resolved on the first frame);
-        by default the video's own calibration, the renderer's exact corners and lens.
+    typed_error : float, optional
+        Calibrate from the corners as a person gives them: each coordinate of each true calibration point
+        (:attr:`SyntheticVideo.pixels`) moved by a seeded uniform draw in [-typed_error, typed_error] px and
+        rounded to a whole pixel, as typed from a first frame shown with a pixel grid (so up to typed_error + 0.5
+        px off per coordinate), >= 0; then :func:`cdpr.video.calibrate_on_frame` snaps them (or not) and resolves
+        the lens. By default (None) the video's own calibration, the renderer's exact corners and lens.
+    typed_seed : int
+        Of that draw, >= 0.
+    snap : bool
+        Snap the typed points to their marks.
+    lens : str or Lens
+        For typed points, as :func:`cdpr.video.calibrate_on_frame`: "auto" (estimated from the frame's edges),
+        "none", a number k1, a camera.json path, or a :class:`cdpr.video.Lens`.
     **kwargs
         Passed to :func:`render_move` (``seed``, ``marker_color``, ``marker_diameter``, ``duration``).
     """
+    if typed_error is not None:
+        typed_error = non_negative("typed_error", typed_error, "px")
+        typed_seed = integer("typed_seed", typed_seed, lo=0)
     video = render_move(path, robot, move, camera, **kwargs)
-    calibration = points.calibrate(video) if points is not None else video.calibration
+    calibration = (video.calibration if typed_error is None
+                   else _typed_calibration(video, typed_error, typed_seed, snap, lens))
     return video.measured(track(video.path, calibration, video.marker_color), move)
 
 
@@ -223,10 +198,10 @@ class VideoErrorStudy:
         The conditions, one tuple per setting varied, one entry per row. :func:`error_study`: the setting varied
         (``"marker_diameter"`` (m), ``"height"`` (px), ``"fps"`` (1/s), ``"exposure"`` (s) or ``"tilt"``
         (degrees)) → its values. :func:`calibration_study`: ``"corners"``, how the calibration points were given
-        ("exact": the renderer's sub-pixel corners, one calibration; "typed": whole pixels, :class:`TypedPoints`,
-        ``draws`` calibrations; "typed, snapped": then snapped to their marks), ``"lens"`` ("true": the renderer's
-        lens, "none": ignored, "estimated": from the frame's edges, ``--lens auto``) and ``"codec"`` ("mp4v" or
-        "H.264 crf N").
+        ("exact": the renderer's sub-pixel corners, one calibration; "typed": whole pixels, as
+        :func:`measure_move`'s ``typed_error``, ``draws`` calibrations; "typed, snapped": then snapped to their
+        marks), ``"lens"`` ("true": the renderer's lens, "none": ignored, "estimated": from the frame's edges,
+        ``--lens auto``) and ``"codec"`` ("mp4v" or "H.264 crf N").
     rms, worst : ndarray
         The tracked path against the truth over the frames found (m): RMS over every draw's frames, largest over
         every draw.
@@ -243,8 +218,8 @@ class VideoErrorStudy:
         The true path's deviation and end-point error (% of the move's length) on the first row's video, the
         floor of what a filmed path can show.
     pixel_error : float
-        Of :class:`TypedPoints` (px): each coordinate up to pixel_error + 0.5 px off; 0 when every row uses the
-        renderer's exact corners.
+        Of the typed points (px, as :func:`measure_move`'s ``typed_error``): each coordinate up to pixel_error +
+        0.5 px off; 0 when every row uses the renderer's exact corners.
     draws : int
         Seeded draws of the typed points (seeds ``seed`` to ``seed + draws - 1``); 1 for exact corners only.
     """
@@ -296,7 +271,7 @@ def _calibrations(video: SyntheticVideo, corners: str, lens: str, seeds: range,
         image = reader.first_frame
     spec: str | Lens = {"true": video.calibration.lens or "none", "none": "none", "estimated": "auto"}[lens]
     snap = corners == "typed, snapped"
-    return [TypedPoints(pixel_error, s, snap, spec).calibrate(video, image) for s in seeds]
+    return [_typed_calibration(video, pixel_error, s, snap, spec, image) for s in seeds]
 
 
 def _budget_row(m: SyntheticVideo, tracked: TrackedPath, move: MoveResult, corners: str, lens: str, seeds: range,
@@ -333,10 +308,11 @@ def calibration_study(measurement: SyntheticVideo, move: MoveResult, *, draws: i
     (:attr:`VideoErrorStudy.settings` ``"corners"``, ``"lens"`` and ``"codec"``).
     For each of the five calibrations the path tracked once (in pixels, which do not
     depend on the calibration) is mapped to the frame again (:meth:`cdpr.video.PlaneCalibration.to_frame`) and
-    compared with the video's truth; typed corners are ``draws`` seeded draws of :class:`TypedPoints`, the same
-    draws for every row. The video is then rendered again as H.264 at each of ``crfs`` (the same scene and seed),
-    tracked once and compared the same way with exact corners and with typed, snapped corners and the lens
-    estimated, each calibration made on that video's own first frame.
+    compared with the video's truth; typed corners are ``draws`` seeded draws of typed points (as
+    :func:`measure_move`'s ``typed_error``), the same draws for every row. The video is then rendered again as
+    H.264 at each of ``crfs`` (the same scene and seed), tracked once and compared the same way with exact corners
+    and with typed, snapped corners and the lens estimated, each calibration made on that video's own first
+    frame.
 
     Parameters
     ----------
@@ -347,7 +323,7 @@ def calibration_study(measurement: SyntheticVideo, move: MoveResult, *, draws: i
     draws : int
         Seeded draws of the typed corners, >= 2.
     pixel_error : float
-        Of :class:`TypedPoints` (px), >= 0.
+        Of the typed points (px, as :func:`measure_move`'s ``typed_error``), >= 0.
     seed : int
         Of the first draw, >= 0 (the draws are seeds ``seed`` to ``seed + draws - 1``).
     crfs : tuple of int
