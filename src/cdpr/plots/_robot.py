@@ -150,20 +150,18 @@ def plot_joints(t: ArrayLike, lengths: tuple[ArrayLike, ArrayLike] | None = None
     return grid
 
 
-def _lengths(ax: Axes, t: ArrayLike, lengths: Any) -> None:
-    l1, l3 = lengths
-    ax.plot(t, l1, color=_LEFT, label="left, L1 = L2")
-    ax.plot(t, l3, color=_RIGHT, label="right, L3 = L4")
-    ax.set_ylabel("cable length (m)")
-    ax.legend()
+def _pair(labels: tuple[str, str], ylabel: str) -> Any:
+    """A panel drawing a (left, right) pair of series against time, labelled ``labels``."""
+    def draw(ax: Axes, t: ArrayLike, pair: Any) -> None:
+        for series, color, label in zip(pair, (_LEFT, _RIGHT), labels, strict=True):
+            ax.plot(t, series, color=color, label=label)
+        ax.set_ylabel(ylabel)
+        ax.legend()
+    return draw
 
 
-def _angles(ax: Axes, t: ArrayLike, angles: Any) -> None:
-    q1, q2 = angles
-    ax.plot(t, q1, color=_LEFT, label="motor 1, q1")
-    ax.plot(t, q2, color=_RIGHT, label="motor 2, q2")
-    ax.set_ylabel("motor angle from start (rad)")
-    ax.legend()
+_lengths = _pair(("left, L1 = L2", "right, L3 = L4"), "cable length (m)")
+_angles = _pair(("motor 1, q1", "motor 2, q2"), "motor angle from start (rad)")
 
 
 def _speeds(ax: Axes, t: ArrayLike, speeds: Any) -> None:

@@ -195,30 +195,7 @@ def _estimate_lens(image: np.ndarray, corners: ArrayLike) -> _LensEstimate:
 
 def _lens_from_checkerboard(video: str | os.PathLike[str], pattern: tuple[int, int] = (9, 6), *,
                             max_frames: int = 120, max_views: int = 12) -> Lens:
-    """The lens measured on a clip of a checkerboard (``cv2.calibrateCamera``; k1 only, centre at the image's
-    centre, square pixels).
-
-    Parameters
-    ----------
-    video : str or os.PathLike
-        The clip (mp4 or avi) showing the board, best at a few different angles.
-    pattern : (int, int)
-        Inner corners per row and per column of the board.
-    max_frames : int
-        Frames read at most.
-    max_views : int
-        Frames with the board found used at most (spread over those read).
-
-    Returns
-    -------
-    Lens
-        The measured focal length (px), the image's centre and k1.
-
-    Raises
-    ------
-    ValueError
-        If the clip cannot be read (:class:`cdpr.video.VideoReader`) or no frame shows the board.
-    """
+    """:meth:`Lens.from_checkerboard` (its parameters and errors are documented there)."""
     cols, rows = (int(p) for p in pattern)
     grid = np.zeros((cols * rows, 3), np.float32)
     grid[:, :2] = np.mgrid[0:cols, 0:rows].T.reshape(-1, 2)
