@@ -27,9 +27,14 @@ def test_budget_terms():
 
 def test_effects_list():
     effects = budget.load_effects()
-    assert list(effects) == ["gravity", "effector_inertia", "drive_inertia", "effector_mass_at_drums",
-                             "cable_stretch", "friction", "encoder_quantisation", "sampling"]
-    assert effects["gravity"].name.startswith("gravity") and "m·a" in effects["effector_inertia"].name
+    assert list(effects.sizes) == ["gravity", "effector_inertia", "drive_inertia", "effector_mass_at_drums",
+                                   "cable_stretch", "friction", "encoder_quantisation", "sampling"]
+    assert len(effects.cases) == len(effects.measure) == len(effects.modelled) == len(effects.paper) == 8
+    assert effects.cases[0].startswith("gravity") and "m·a" in effects.cases[1]
+    assert effects.moves == ("horizontal", "diagonal", "vertical") and effects.deviation.size == 0
     # m a / m g: the quintic's peak acceleration 10/√3 · L / T² against g
     peak = 10 / math.sqrt(3) * 0.2 / 4
-    assert effects["effector_inertia"].sizes["horizontal"] == pytest.approx(100 * peak / cdpr.model.GRAVITY)
+    assert effects.sizes["effector_inertia"]["horizontal"] == pytest.approx(100 * peak / cdpr.model.GRAVITY)
+    lo, hi = effects.sizes["gravity"]["horizontal"]
+    assert effects.cell(0, "horizontal") == f"{lo:.2f}–{hi:.2f}"
+    assert effects.cell(5, "horizontal") == "—"  # friction: unknown

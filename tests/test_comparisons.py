@@ -306,7 +306,7 @@ def test_chapter_4_stretch_row_names_the_diagonal_contradiction(rows, robot, mov
     label = rows["4"][3].quantity
     d = moves["diagonal"]
     res = cdpr.simulate_move(robot, d.start, d.end, load=False)
-    pct = 100 * cdpr.motion.stretch_share(robot, res).combined / res.length
+    pct = 100 * cdpr.motion.stretch_share(robot, res).max_stretched_deviation / res.length
     assert f"diagonal move at {pct:.1f} %" in label
     assert pct > cdpr.PAPER.value("trajectories.max_deviation_percent")
     assert "contradicts the paper" in label

@@ -35,8 +35,8 @@ def test_moves_numbers_equal_the_api(moves):
         assert moves.numbers["peak_command_left"] == pytest.approx(np.degrees(abs(ref.q_reference[0]).max()))
         cable = cdpr.model.CableParams(c["youngs_modulus"].value * 1e9, c["diameter"].value * 1e-3)
         share = cdpr.motion.stretch_share(rob, ref, 0.8, cable)
-        assert moves.numbers["combined_deviation"] == 1e3 * share.combined
-        assert moves.numbers["stretch_deviation"] == 1e3 * share.stretch
+        assert moves.numbers["combined_deviation"] == 1e3 * share.max_stretched_deviation
+        assert moves.numbers["stretch_deviation"] == 1e3 * share.stretch_alone
     moves.elastic.value = False
     assert "combined_deviation" not in moves.numbers and moves.result.stretched is None
 

@@ -75,9 +75,9 @@ def test_the_vertical_stretch_row_both_is_below_drive_alone_because_the_sag_is_a
     beyond = np.maximum(y - move.end[1], 0.0)
     hand = np.hypot(x - move.end[0], beyond).max()
     share = cdpr.motion.stretch_share(ROBOT, res)
-    assert share.drive == pytest.approx(max(hand, np.abs(x - move.end[0]).max()), rel=1e-6)
-    assert share.combined < 1e-9 < share.drive
-    assert share.displacement > 0.01
+    assert share.max_deviation == pytest.approx(max(hand, np.abs(x - move.end[0]).max()), rel=1e-6)
+    assert share.max_stretched_deviation < 1e-9 < share.max_deviation
+    assert share.stretch_displacement > 0.01
 
 
 def test_braking_past_stall_needs_more_than_the_stall_current():

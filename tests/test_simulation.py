@@ -108,12 +108,15 @@ def test_point_outside_the_frame_raises(robot):
 def test_stretch_share(robot, moves):
     res = cdpr.simulate_move(robot, *(moves["horizontal"].start, moves["horizontal"].end))
     share = cdpr.motion.stretch_share(robot, res)
-    assert share.drive == pytest.approx(res.max_deviation)
-    assert share.stretch > 0 and 0 < share.share < 1
-    assert share.displacement >= share.stretch
+    assert share.max_deviation == res.max_deviation
+    np.testing.assert_array_equal(share.simulated, res.simulated)
+    assert share.stretch_alone > 0 and 0 < share.stretch_share < 1
+    assert share.stretch_displacement >= share.stretch_alone
     vertical = cdpr.simulate_move(robot, moves["vertical"].start, moves["vertical"].end, ideal=True)
     # along the axis of symmetry the sag stays on the path
-    assert cdpr.motion.stretch_share(robot, vertical).stretch < 1e-12
+    assert cdpr.motion.stretch_share(robot, vertical).stretch_alone < 1e-12
+    with pytest.raises(ValueError, match="stretch_share"):
+        _ = res.max_stretched_deviation
 
 
 def test_move_result_percentages_and_drum_travel(robot, moves):

@@ -112,7 +112,7 @@ def test_real_array_checks_every_element():
 RECORDS = {
     "WorkspaceResult", "StretchResult", "QuinticResult", "SizingResult", "MotorCheck", "DynamicSizingStudy",
     "Reading", "DesignStudy", "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult",
-    "PatternSignal", "PatternStudy", "SyncResult", "SpreadStudy", "LoopStudy", "MoveResult", "StretchShare",
+    "PatternSignal", "PatternStudy", "SyncResult", "SpreadStudy", "LoopStudy", "MoveResult",
     "MoveError", "HoldingStudy", "Comparison", "Parameter", "OutOfReach",
 }
 

@@ -54,7 +54,8 @@ class MoveView:
         None for rigid cables.
     stretched : ndarray, shape (2, n) or None
         The simulated path displaced by the cables' stretch (m).
-    share : cdpr.motion.StretchShare or None
+    share : cdpr.motion.MoveResult or None
+        ``move`` with its stretch (:func:`cdpr.motion.stretch_share`).
     feasible : (bool, bool)
         Whether the start and the end keep both tensions > 0 (:func:`cdpr.model.is_feasible`).
     """
@@ -64,7 +65,7 @@ class MoveView:
     move: cdpr.motion.MoveResult
     cable: cdpr.model.CableParams | None
     stretched: np.ndarray | None
-    share: cdpr.motion.StretchShare | None
+    share: cdpr.motion.MoveResult | None
     feasible: tuple[bool, ...]
 
 
@@ -258,8 +259,10 @@ class MovesApp(Explorer):
                 ("Peak load torque on a drum", 0.0 if m.load_torque is None else float(np.abs(m.load_torque).max()),
                  "N·m", "peak_load_torque")]
         if result.share is not None:
-            rows += [("Deviation from the stretch alone", m_to_mm(result.share.stretch), "mm", "stretch_deviation"),
-                     ("Deviation, drives + stretch", m_to_mm(result.share.combined), "mm", "combined_deviation")]
+            share = result.share
+            rows += [("Deviation from the stretch alone", m_to_mm(share.stretch_alone), "mm", "stretch_deviation"),
+                     ("Deviation, drives + stretch", m_to_mm(share.max_stretched_deviation), "mm",
+                      "combined_deviation")]
         return rows
 
     def notes(self, result: MoveView) -> str:

@@ -1,5 +1,5 @@
-"""Cartesian moves (paper §4): the test moves, their simulation through the drives, studies of the time gap
-and stretch, the payload's effects, the error budget, the sag, what could hold the load, back-driving gears,
+"""Cartesian moves (paper §4): the test moves, their simulation through the drives and the cables' stretch,
+studies of the time gap, the payload's effects, the error budget, the sag, what could hold the load, back-driving gears,
 what the prototype would have needed and the sensitivity of the loaded errors.
 
 The test moves (§4, Figs 18–20)
@@ -13,22 +13,19 @@ Moves simulated (§4, Figs 22–24)
 MoveResult              One simulated move, sampled at the drive's instants.
 simulate_move           Simulate a straight move of the effector (fifth-order time law by default) through the two…
 simulate_paper_moves    simulate_move for each of cdpr.paper_moves.
+stretch_share           ``result`` with the deviation the cables' stretch adds along its move (encoders zeroed at i…
 
 Studies on the moves (§4)
 -------------------------
-GapStudy                Largest deviation of each move against the motors' time gap.
 gap_study               Simulate every move at every time gap between the motors.
 gap_for_deviation       The motors' time gap (s) at which ``move`` deviates by ``percent`` % of its length.
-StretchShare            How much of a move's deviation the cables' stretch adds.
-stretch_share           Deviation from the cables' stretch along ``result``'s move (encoders zeroed at its start).
 
 The payload's effects and the error budget (§4, ours)
 -----------------------------------------------------
 MoveError               One move's two errors, in % of its length.
 move_errors             MoveError of each of cdpr.paper_moves.
-Effect                  One force or effect on the drums or the effector, sized on each move.
 load_effects            Every force and effect on the drums and the effector, sized on the paper's three moves (2…
-MoveStudy               A table of cases on a set of moves: each move's two errors (% of its length) under each case.
+MoveStudy               A table of cases on a set of moves: each move's two errors (% of its length) under each cas…
 error_budget            Every error term we model, each alone on each move, then all together.
 
 The payload's sag under each unit reading (§4, ours)
@@ -51,18 +48,18 @@ sensitivity_study       Chapter 4's sensitivity cases: placements, then the dura
 """
 
 from .backdriving import transmission_study
-from .budget import Effect, MoveError, MoveStudy, error_budget, load_effects, move_errors
+from .budget import MoveError, MoveStudy, error_budget, load_effects, move_errors
 from .holding import HoldingStudy, holding_study
 from .moves import Move, paper_moves, path_distance
 from .sag import pd_offsets, sag_study
 from .sensitivity import sensitivity_study
-from .simulation import MoveResult, simulate_move, simulate_paper_moves
-from .studies import GapStudy, StretchShare, gap_for_deviation, gap_study, stretch_share
+from .simulation import MoveResult, simulate_move, simulate_paper_moves, stretch_share
+from .studies import gap_for_deviation, gap_study
 
 __all__ = [
     "Move", "paper_moves", "path_distance", "MoveResult",
-    "simulate_move", "simulate_paper_moves", "GapStudy", "gap_study", "gap_for_deviation", "StretchShare",
-    "stretch_share", "MoveError", "move_errors", "Effect", "load_effects", "MoveStudy", "error_budget",
+    "simulate_move", "simulate_paper_moves", "stretch_share", "gap_study", "gap_for_deviation",
+    "MoveError", "move_errors", "load_effects", "MoveStudy", "error_budget",
     "pd_offsets", "sag_study", "HoldingStudy",
     "holding_study", "transmission_study", "sensitivity_study",
 ]

@@ -40,13 +40,11 @@ from ..paper import PAPER
 from ..sizing.inputs import table1_robot
 from ..units import m_to_mm
 from .moves import Move, _percent_of_length, paper_moves
-from .simulation import MoveResult, simulate_move
-from .studies import stretch_share
+from .simulation import MoveResult, simulate_move, stretch_share
 
 __all__ = [
     "MoveError",
     "move_errors",
-    "Effect",
     "load_effects",
     "MoveStudy",
     "error_budget",
@@ -115,45 +113,7 @@ def _load_range(robot: Robot, mass: float) -> dict[str, tuple[float, float]]:
     return out
 
 
-@dataclass(frozen=True)
-class Effect:
-    """One force or effect on the drums or the effector, sized on each move.
-
-    Attributes
-    ----------
-    name : str
-    measure : str
-        What the sizes are, with their unit.
-    sizes : dict
-        Move name → size (a number, or the ``(smallest, largest)`` pair of a range); empty if unknown.
-    modelled : str
-        How (or whether) chapter 4's simulation includes it.
-    paper : str
-        Where the paper names it ("no" if nowhere).
-    """
-
-    name: str
-    measure: str
-    sizes: dict
-    modelled: str
-    paper: str
-
-    def cell(self, move: str) -> float | str:
-        """The size on ``move`` as a table cell: the number, a range as "smallest–largest" (2 decimals), or "—"
-        if unknown.
-
-        Parameters
-        ----------
-        move : str
-            A move's name.
-        """
-        size = self.sizes.get(move)
-        if size is None:
-            return "—"
-        return f"{size[0]:.2f}–{size[1]:.2f}" if isinstance(size, tuple) else size
-
-
-def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[str, Effect]:
+def load_effects(robot: Robot | None = None, mass: float | None = None) -> MoveStudy:
     """Every force and effect on the drums and the effector, sized on the paper's three moves (2 s, quintic).
 
     Sizes: the drum load from gravity (tension × radius, smallest and largest, N·m);
@@ -171,10 +131,11 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
 
     Returns
     -------
-    dict of str → Effect
-        In table order, by key: ``"gravity"``, ``"effector_inertia"`` (m a), ``"drive_inertia"`` (J q̈),
+    MoveStudy
+        One case per effect (``cases`` its name, ``measure``, ``modelled``, ``paper``), its sizes in ``sizes``, in
+        table order, by key: ``"gravity"``, ``"effector_inertia"`` (m a), ``"drive_inertia"`` (J q̈),
         ``"effector_mass_at_drums"`` (m r²), ``"cable_stretch"``, ``"friction"``, ``"encoder_quantisation"``,
-        ``"sampling"``.
+        ``"sampling"``; no errors.
     """
     robot = robot or table1_robot()
     mass = Robot.payload_mass(mass)
@@ -188,43 +149,44 @@ def load_effects(robot: Robot | None = None, mass: float | None = None) -> dict[
     fine = move_errors(robot, load=False, drive=DriveParams.linear(0.001), controller=paper_controllers(0.001)["PD"])
     sampled = move_errors(robot, load=False, drive=DriveParams.linear())
     peak_qdd = {n: float(np.abs(np.diff(res.q_reference, 2, axis=1)).max()) / res.t[1] ** 2 for n, res in free.items()}
-    return {
-        "gravity": Effect("gravity: tension × drum radius", "drum load, smallest–largest, N·m", load,
-                          "yes: the load of cdpr.simulate_move", "Table 2's 1.3741 N·m is this torque (for the "
-                          "sizing); its effect on tracking is not discussed"),
-        "effector_inertia": Effect("effector inertia m·a", "peak m a / m g, %",
-                                   {n: 100 * a / GRAVITY for n, a in accel.items()},
-                                   "yes: m a of the desired path in the load", "§5 (dynamic effects, for the sizing)"),
-        "drive_inertia": Effect("drive inertia J q̈ (rotor, gears, drum)",
-                                f"peak J q̈, N·m (J = {j:.3f} kg·m² from eq. 11)",
-                                {n: j * q for n, q in peak_qdd.items()}, "yes: inside eq. 11's identified dynamics",
-                                "no"),
-        "effector_mass_at_drums": Effect("effector mass at the drums m r²", "m r² / J, %",
-                                         {n: 100 * mass * r * r / j for n in moves}, "yes: through the load's m a",
-                                         "no"),
-        "cable_stretch": Effect("cable stretch (assumed nylon line)", "change of sag across the path, mm",
-                                {n: round(m_to_mm(stretch_share(robot, res, mass).stretch), 9)
-                                 for n, res in free.items()},
-                                "separately (cdpr.motion.stretch_share), rigid cables in the drives",
-                                "§4 (elongation)"),
-        "friction": Effect("gear losses, friction, dead band", "unknown", {},
-                           "no (lossless gear, zero dead band); see the mechanism study",
-                           "no friction; §3.3.3 gear backlash, §5 drum-thread backlash"),
-        "encoder_quantisation": Effect("encoder quantisation (0.080°)", "deviation change, % of length",
-                                       {n: free[n].max_deviation_percent - exact[n].deviation for n in moves},
-                                       "yes", "§3.3.3"),
-        "sampling": Effect("sampling and hold (10 ms)", "deviation change, % of length",
-                           {n: sampled[n].deviation - fine[n].deviation for n in moves}, "yes", "no"),
+    rows: dict[str, tuple[str, str, dict[str, Any], str, str]] = {  # key: (name, measure, sizes, modelled, paper)
+        "gravity": ("gravity: tension × drum radius", "drum load, smallest–largest, N·m", load,
+                    "yes: the load of cdpr.simulate_move", "Table 2's 1.3741 N·m is this torque (for the sizing); "
+                    "its effect on tracking is not discussed"),
+        "effector_inertia": ("effector inertia m·a", "peak m a / m g, %",
+                             {n: 100 * a / GRAVITY for n, a in accel.items()},
+                             "yes: m a of the desired path in the load", "§5 (dynamic effects, for the sizing)"),
+        "drive_inertia": ("drive inertia J q̈ (rotor, gears, drum)", f"peak J q̈, N·m (J = {j:.3f} kg·m² from eq. 11)",
+                          {n: j * q for n, q in peak_qdd.items()}, "yes: inside eq. 11's identified dynamics", "no"),
+        "effector_mass_at_drums": ("effector mass at the drums m r²", "m r² / J, %",
+                                   {n: 100 * mass * r * r / j for n in moves}, "yes: through the load's m a", "no"),
+        "cable_stretch": ("cable stretch (assumed nylon line)", "change of sag across the path, mm",
+                          {n: round(m_to_mm(stretch_share(robot, res, mass).stretch_alone), 9)
+                           for n, res in free.items()},
+                          "separately (cdpr.motion.stretch_share), rigid cables in the drives", "§4 (elongation)"),
+        "friction": ("gear losses, friction, dead band", "unknown", {},
+                     "no (lossless gear, zero dead band); see the mechanism study",
+                     "no friction; §3.3.3 gear backlash, §5 drum-thread backlash"),
+        "encoder_quantisation": ("encoder quantisation (0.080°)", "deviation change, % of length",
+                                 {n: free[n].max_deviation_percent - exact[n].deviation for n in moves}, "yes",
+                                 "§3.3.3"),
+        "sampling": ("sampling and hold (10 ms)", "deviation change, % of length",
+                     {n: sampled[n].deviation - fine[n].deviation for n in moves}, "yes", "no"),
     }
+    names, measures, _, modelled, papers = (tuple(column) for column in zip(*rows.values(), strict=True))
+    return MoveStudy(tuple(moves), cases=names, measure=measures, sizes={key: row[2] for key, row in rows.items()},
+                     modelled=modelled, paper=papers)
 
 
 @dataclass(frozen=True)
 class MoveStudy:
-    """A table of cases on a set of moves: each move's two errors (% of its length) under each case.
+    """A table of cases on a set of moves: each move's two errors (% of its length) under each case, or each
+    effect's size on each move.
 
-    The error budget (:func:`error_budget`), the sag under each reading (:func:`cdpr.motion.sag.sag_study`), the
-    gears (:func:`cdpr.motion.backdriving.transmission_study`) and the sensitivity cases
-    (:func:`cdpr.motion.sensitivity_study`) each give one (or one per table).
+    The error budget (:func:`error_budget`), the time gaps (:func:`cdpr.motion.gap_study`), the sag under each
+    reading (:func:`cdpr.motion.sag.sag_study`), the gears (:func:`cdpr.motion.backdriving.transmission_study`), the
+    sensitivity cases (:func:`cdpr.motion.sensitivity_study`) and the payload's effects (:func:`load_effects`, sizes
+    only) each give one (or one per table).
 
     Attributes
     ----------
@@ -234,7 +196,7 @@ class MoveStudy:
         "up-left", "down-right" (100 mm + 100 mm)).
     deviation, end : ndarray, shape (n_moves, n_cases) or (n_moves, ny, nx)
         :class:`MoveError`'s two errors (% of the move's length) per move and case; NaN where the load at the start
-        exceeds what the motor holds at full PWM (Table 3's stall torque).
+        exceeds what the motor holds at full PWM (Table 3's stall torque); empty for the effects (:attr:`sizes`).
     cases : tuple of str
         The cases as the table names them: the error term, the reading of eqs. 11–12, the gear; empty where the
         cases are a parameter's values.
@@ -248,11 +210,21 @@ class MoveStudy:
         The gear of each gear's case; empty otherwise.
     parameter : str
         What the cases vary: ``"placement"``, ``"duration"`` (s), ``"mass"`` (kg, effector and payload), ``"P"``
-        (× Table 4's P) or ``"units per degree"`` (the plant's position unit, sag study); "" for named cases only.
+        (× Table 4's P), ``"gap"`` (s, the right motor behind the left) or ``"units per degree"`` (the plant's
+        position unit, sag study); "" for named cases only.
     values : ndarray, shape (n_cases,)
         The parameter's value in each case; empty for placements and named cases.
     x, y : ndarray, shape (nx,), (ny,)
         The placements' midpoint coordinates (m; errors of shape (n_moves, ny, nx)); empty otherwise.
+    lengths : ndarray, shape (n_moves,)
+        The moves' lengths (m), where the study fits the deviations in metres (:meth:`slopes`); empty otherwise.
+    measure : tuple of str
+        What each effect's sizes are, with their unit (:func:`load_effects`); empty otherwise.
+    sizes : dict
+        Effect key → (move name → size: a number, or the ``(smallest, largest)`` pair of a range; empty if
+        unknown), in the order of the cases (:func:`load_effects`); empty otherwise.
+    modelled : tuple of str
+        How (or whether) chapter 4's simulation includes each effect (:func:`load_effects`); empty otherwise.
     MEASURES : tuple of str
         The measures :meth:`horizontal_above` compares: path deviation, end-point error, or both.
     """
@@ -260,8 +232,8 @@ class MoveStudy:
     MEASURES: ClassVar[tuple[str, ...]] = ("deviation", "end", "both")
 
     moves: tuple[str, ...]
-    deviation: np.ndarray
-    end: np.ndarray
+    deviation: np.ndarray = field(default_factory=lambda: np.empty((0, 0)))
+    end: np.ndarray = field(default_factory=lambda: np.empty((0, 0)))
     cases: tuple[str, ...] = ()
     paper: tuple[str, ...] = ()
     controller: tuple[str, ...] = ()
@@ -271,6 +243,10 @@ class MoveStudy:
     values: np.ndarray = field(default_factory=lambda: np.empty(0))
     x: np.ndarray = field(default_factory=lambda: np.empty(0))
     y: np.ndarray = field(default_factory=lambda: np.empty(0))
+    lengths: np.ndarray = field(default_factory=lambda: np.empty(0))
+    measure: tuple[str, ...] = ()
+    sizes: dict[str, dict[str, Any]] = field(default_factory=dict)
+    modelled: tuple[str, ...] = ()
 
     @classmethod
     def of_errors(cls, rows: Sequence[dict[str, MoveError]], **columns: Any) -> MoveStudy:
@@ -286,6 +262,19 @@ class MoveStudy:
         moves = tuple(rows[0])
         return cls(moves, np.array([[r[n].deviation for r in rows] for n in moves]),
                    np.array([[r[n].end for r in rows] for n in moves]), **columns)
+
+    @classmethod
+    def of_results(cls, rows: Sequence[dict[str, MoveResult]], **columns: Any) -> MoveStudy:
+        """The study of one simulated move per move and case (:meth:`MoveError.of` of each).
+
+        Parameters
+        ----------
+        rows : sequence of dict
+            Per case, move name → its simulated move (every case with the same moves, in the same order).
+        **columns
+            The other fields (``cases``, ``parameter``, ``values``, …).
+        """
+        return cls.of_errors([{n: MoveError.of(r) for n, r in row.items()} for row in rows], **columns)
 
     def of(self, move: str) -> MoveError:
         """The two errors (arrays over the cases) of one move.
@@ -325,6 +314,43 @@ class MoveStudy:
         return replace(self, deviation=self.deviation[:, k], end=self.end[:, k], cases=pick(self.cases),
                        paper=pick(self.paper), controller=pick(self.controller), arrival=pick(self.arrival),
                        transmission=pick(self.transmission), values=self.values[k] if self.values.size else self.values)
+
+    def _line(self) -> np.ndarray:
+        """Least-squares straight line through each move's deviations (m) against :attr:`values`: (slope, intercept)
+        × move, shape (2, n_moves)."""
+        if self.values.size < 2:
+            raise ValueError(f"a straight line needs at least 2 values of {self.parameter or 'the parameter'}, the "
+                             f"study has {self.values.size}")
+        return np.polyfit(self.values, (self.deviation * self.lengths[:, None] / 100.0).T, 1)
+
+    @property
+    def slopes(self) -> np.ndarray:
+        """Slope of the least-squares straight line through each move's deviations in metres, m per unit of
+        :attr:`parameter` (m per s of gap for :func:`cdpr.motion.gap_study`), shape (n_moves,)."""
+        return self._line()[0]
+
+    @property
+    def linear_residual(self) -> np.ndarray:
+        """Largest distance of each move's deviations (m) from that straight line (m), shape (n_moves,)."""
+        slope, intercept = self._line()
+        dev = self.deviation * self.lengths[:, None] / 100.0
+        return np.abs(dev - (slope[:, None] * self.values + intercept[:, None])).max(axis=1)
+
+    def cell(self, case: int, move: str) -> float | str:
+        """An effect's size on ``move`` as a table cell: the number, a range as "smallest–largest" (2 decimals),
+        or "—" if unknown (:func:`load_effects`).
+
+        Parameters
+        ----------
+        case : int
+            The effect's position among the cases.
+        move : str
+            One of :attr:`moves`.
+        """
+        size = list(self.sizes.values())[case].get(move)
+        if size is None:
+            return "—"
+        return f"{size[0]:.2f}–{size[1]:.2f}" if isinstance(size, tuple) else size
 
     @property
     def worst(self) -> np.ndarray:
@@ -383,7 +409,7 @@ def _stretched(robot: Robot, result: MoveResult | None, move: Move) -> MoveError
     if result is None:
         result = simulate_move(robot, move.start, move.end, ideal=True, settle=0.0)
     share = stretch_share(robot, result)
-    return MoveError(share.combined_percent,
+    return MoveError(share.max_stretched_deviation_percent,
                      float(_percent_of_length(math.dist(share.stretched[:, -1], move.end), move.length)))
 
 

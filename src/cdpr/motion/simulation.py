@@ -58,7 +58,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import control as ct
@@ -69,6 +69,7 @@ from .._validate import non_negative, one_of, positive, real, real_array
 from ..control.drive import _ARRIVALS, DriveParams, DriveResult, _DriveLoop
 from ..control.pid import paper_controllers
 from ..identification.motor_model import Motor, load_input, paper_motor
+from ..model.elasticity import CableParams, stretch_map
 from ..model.kinematics import forward_kinematics, inverse_kinematics, joint_angles
 from ..model.robot import Robot
 from ..model.statics import GRAVITY, load_torques_at_lengths
@@ -76,7 +77,7 @@ from ..model.trajectory import TIME_LAWS, straight_path
 from ..sizing.inputs import table1_robot
 from .moves import _SETTLE_TIME, Move, _percent_of_length, paper_moves, path_distance
 
-__all__ = ["MoveResult", "simulate_move", "simulate_paper_moves"]
+__all__ = ["MoveResult", "simulate_move", "simulate_paper_moves", "stretch_share"]
 
 #: The start histories :func:`simulate_move` names (its ``arrival``; see the module's docstring): both drums
 #: "lifting" or "lowering" (the drive's start histories), or each as its move continues or reverses its last motion.
@@ -117,6 +118,15 @@ class MoveResult:
         pulling cable off); zeros when the load is switched off.
     mass : float
         Effector plus payload (kg) the load was computed for (0 without load).
+    stretched : ndarray, shape (2, n)
+        The simulated path displaced by the cables' stretch (m; encoders zeroed at its first point): set by
+        :func:`stretch_share`, empty otherwise (the two arrays; the two floats NaN).
+    stretched_deviation : ndarray, shape (n,)
+        Per-sample distance of :attr:`stretched` from the desired path (m).
+    stretch_alone : float
+        Largest deviation of the desired path displaced by the stretch alone (m).
+    stretch_displacement : float
+        Largest stretch displacement along the desired path, in any direction, along the path included (m).
     """
 
     t: np.ndarray
@@ -133,6 +143,10 @@ class MoveResult:
     drive: DriveParams | tuple[DriveParams, ...] | None = field(default=None, repr=False)
     load_torque: np.ndarray | None = field(default=None, repr=False)
     mass: float = 0.0
+    stretched: np.ndarray = field(default_factory=lambda: np.empty((2, 0)), repr=False)
+    stretched_deviation: np.ndarray = field(default_factory=lambda: np.empty(0), repr=False)
+    stretch_alone: float = math.nan
+    stretch_displacement: float = math.nan
 
     @property
     def length(self) -> float:
@@ -191,6 +205,39 @@ class MoveResult:
     def drum_travel(self) -> np.ndarray:
         """How far each drum's reference turns over the move, (left, right) (rad, ≥ 0)."""
         return np.ptp(self.q_reference, axis=1)
+
+    def _with_stretch(self) -> tuple[np.ndarray, float]:
+        """:attr:`stretched_deviation` and :attr:`stretch_alone`, or a ValueError without them."""
+        if not self.stretched_deviation.size:
+            raise ValueError("this move carries no stretch: pass it through cdpr.motion.stretch_share first")
+        return self.stretched_deviation, self.stretch_alone
+
+    @property
+    def max_stretched_deviation(self) -> float:
+        """Largest deviation of the simulated path displaced by the stretch (m): the drives and the stretch
+        together (:func:`stretch_share`)."""
+        return float(self._with_stretch()[0].max())
+
+    @property
+    def max_stretched_deviation_percent(self) -> float:
+        """:attr:`max_stretched_deviation` in % of the move's length."""
+        return float(_percent_of_length(self.max_stretched_deviation, self.length))
+
+    @property
+    def stretch_share(self) -> float:
+        """``stretch_alone / (stretch_alone + max_deviation)``: the stretch's part of the two error sources (0–1)
+        (:func:`stretch_share`).
+
+        0 when both are below 1 nm (round-off: nothing to share).
+        """
+        alone = self._with_stretch()[1]
+        total = alone + self.max_deviation
+        return 0.0 if total < 1e-9 else alone / total
+
+    @property
+    def stretch_share_percent(self) -> float:
+        """:attr:`stretch_share` in %."""
+        return 100.0 * self.stretch_share
 
 
 def _point(name: str, p: Iterable[float], robot: Robot) -> tuple[float, float]:
@@ -398,3 +445,44 @@ def simulate_paper_moves(robot: Robot | None = None, **kwargs: Any) -> dict[str,
     """
     robot = robot or table1_robot()
     return {name: simulate_move(robot, m.start, m.end, **kwargs) for name, m in paper_moves(robot).items()}
+
+
+def _stretch_from_start(robot: Robot, path: NDArray[np.float64], mass: float,
+                        cable: CableParams) -> NDArray[np.float64]:
+    """The cables' stretch displacement along ``path`` (m, shape (2, n)), relative to its first point: the
+    encoders are zeroed with the effector at rest there, so only the change of the sag shows."""
+    s = stretch_map(robot, mass, cable=cable, x=path[0], y=path[1])
+    return np.stack([s.dx - s.dx[0], s.dy - s.dy[0]])
+
+
+def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
+                  cable: CableParams | None = None) -> MoveResult:
+    """``result`` with the deviation the cables' stretch adds along its move (encoders zeroed at its start).
+
+    Parameters
+    ----------
+    robot : Robot
+        The robot ``result`` was simulated on.
+    result : MoveResult
+        A simulated move (:func:`cdpr.simulate_move`).
+    mass : float, optional
+        Effector plus payload (kg); defaults to Table 1's payload.
+    cable : CableParams, optional
+        The line; default ``cdpr.model.CableParams()``, the assumed nylon line.
+
+    Returns
+    -------
+    MoveResult
+        ``result`` with :attr:`~MoveResult.stretched`, :attr:`~MoveResult.stretched_deviation`,
+        :attr:`~MoveResult.stretch_alone` and :attr:`~MoveResult.stretch_displacement` set.
+    """
+    mass, cable = Robot.payload_mass(mass), CableParams() if cable is None else cable
+
+    def dev(p: NDArray[np.float64]) -> NDArray[np.float64]:
+        return path_distance(p[0], p[1], result.start, result.end)
+
+    sag = _stretch_from_start(robot, result.desired, mass, cable)
+    stretched = result.simulated + _stretch_from_start(robot, result.simulated, mass, cable)
+    return replace(result, stretched=stretched, stretched_deviation=dev(stretched),
+                   stretch_alone=float(dev(result.desired + sag).max()),
+                   stretch_displacement=float(np.hypot(*sag).max()))

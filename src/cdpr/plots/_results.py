@@ -19,9 +19,9 @@ from ._common import _COLUMN_WIDTH, _axes, _panels
 
 if TYPE_CHECKING:
     from ..model.elasticity import StretchResult
+    from ..motion.budget import MoveStudy
     from ..motion.moves import Move
     from ..motion.simulation import MoveResult
-    from ..motion.studies import GapStudy
     from ..sizing.design import DesignOptimum, DesignStudy
     from ..video.accuracy import VideoMeasurement
     from ..video.tracking import TrackedPath
@@ -145,12 +145,12 @@ def plot_simulated_move(result: MoveResult, paper_percent: float | None = None, 
     return grid
 
 
-def plot_gap_sweep(sweep: GapStudy, paper_percent: float | None = None, ax: Axes | None = None) -> Axes:
+def plot_gap_sweep(sweep: MoveStudy, paper_percent: float | None = None, ax: Axes | None = None) -> Axes:
     """Largest deviation (% of the move) against the motors' time gap, one line per move.
 
     Parameters
     ----------
-    sweep : cdpr.motion.GapStudy
+    sweep : cdpr.motion.MoveStudy
         From :func:`cdpr.motion.gap_study`.
     paper_percent : float, optional
         The paper's largest deviation (%), drawn as a level.
@@ -163,8 +163,8 @@ def plot_gap_sweep(sweep: GapStudy, paper_percent: float | None = None, ax: Axes
         The axes drawn on.
     """
     ax = _axes(ax)[0, 0]
-    for name, pct in zip(sweep.names, sweep.max_deviation_percent, strict=True):
-        ax.plot(sweep.gaps, pct, "o-", ms=3, label=name)
+    for name, pct in zip(sweep.moves, sweep.deviation, strict=True):
+        ax.plot(sweep.values, pct, "o-", ms=3, label=name)
     if paper_percent is not None:
         ax.axhline(paper_percent, color="C4", ls="--", label=f"paper: {paper_percent:g} % (prototype)")
     ax.set(xlabel="time gap between the motors (s)", ylabel="largest deviation (% of move length)")

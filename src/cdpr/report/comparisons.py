@@ -33,8 +33,7 @@ from ..identification.stepdata import load_step_data
 from ..model.kinematics import inverse_jacobian, joint_speeds
 from ..motion.budget import move_errors
 from ..motion.moves import paper_moves
-from ..motion.simulation import simulate_move
-from ..motion.studies import stretch_share
+from ..motion.simulation import simulate_move, stretch_share
 from ..paper import PAPER, Comparison, compare
 from ..sizing.actuators import size_actuators
 from ..sizing.design import optimal_dimension_factor
@@ -249,7 +248,8 @@ def _moves() -> list[Comparison]:
     two = motor_pair()
     matched = simulate_move(robot, move.start, move.end, load=False)
     on_diagonal = stretch_share(robot, simulate_move(robot, diagonal.start, diagonal.end, load=False))
-    ratio = on_diagonal.combined_percent / PAPER.value(key)
+    diagonal_pct = on_diagonal.max_stretched_deviation_percent
+    ratio = diagonal_pct / PAPER.value(key)
     loaded = move_errors(robot)
     worst_move = max(loaded, key=lambda n: loaded[n].worst)
     worst = loaded[worst_move]
@@ -265,8 +265,8 @@ def _moves() -> list[Comparison]:
                        load=False).max_deviation_percent,
          True),
         (f"matched load-free motors, stretch of the assumed nylon line (which puts the diagonal move at "
-         f"{on_diagonal.combined_percent:.1f} %, {ratio:.1f} × the paper's largest: this line contradicts the paper)",
-         stretch_share(robot, matched).combined_percent, False),
+         f"{diagonal_pct:.1f} %, {ratio:.1f} × the paper's largest: this line contradicts the paper)",
+         stretch_share(robot, matched).max_stretched_deviation_percent, False),
         (f"matched motors carrying the payload on their drums, the filmed (violet) paths' counterpart (Table 4's "
          f"PD, lossless gear λ = 1; the diagonal move: {loaded['diagonal'].deviation:.1f} %)",
          loaded["horizontal"].deviation, False),
