@@ -7,7 +7,7 @@ import pytest
 
 import cdpr
 from cdpr.model import elasticity as el
-from cdpr.motion.studies import _stretch_from_start
+from cdpr.motion.simulation import _stretch_from_start
 
 
 @pytest.fixture(scope="module")

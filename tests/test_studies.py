@@ -35,21 +35,21 @@ def test_gap_for_deviation_inverts_the_sweep(robot, moves):
 
 def test_gap_sweep_straight_line_against_scipy():
     """Slope and residual of the least-squares line (in metres), against scipy.stats.linregress on hand-made
-    deviations (given in % of 0.2 m and 0.4 m moves)."""
+    deviations (in m, and in % of 0.2 m and 0.4 m moves)."""
     from scipy.stats import linregress
 
     gaps = np.array([0.0, 0.1, 0.2, 0.3])
     dev = np.array([[0.001, 0.003, 0.0052, 0.0069], [0.0, 0.0, 0.0, 0.0]])
     lengths = np.array([0.2, 0.4])
     sweep = cdpr.motion.MoveStudy(("a", "b"), 100 * dev / lengths[:, None], np.zeros_like(dev), parameter="gap",
-                                  values=gaps, lengths=lengths)
+                                  values=gaps, max_deviation=dev)
     ref = linregress(gaps, dev[0])
     np.testing.assert_allclose(sweep.slopes, [ref.slope, 0.0], atol=1e-12)
     resid = np.abs(dev[0] - (ref.intercept + ref.slope * gaps)).max()
     np.testing.assert_allclose(sweep.linear_residual, [resid, 0.0], atol=1e-12)
     with pytest.raises(ValueError, match="at least 2 values of gap"):
         _ = cdpr.motion.MoveStudy(("a",), dev[:1, :1], dev[:1, :1], parameter="gap", values=gaps[:1],
-                                  lengths=lengths[:1]).slopes
+                                  max_deviation=dev[:1, :1]).slopes
 
 
 def test_stretch_share_percentages(robot, moves):

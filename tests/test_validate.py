@@ -110,7 +110,7 @@ def test_real_array_checks_every_element():
 #: Records the package builds from its own computations (results, not inputs): their fields are not checked
 #: (some hold ``inf`` on purpose, e.g. a settling time "not settled").
 RECORDS = {
-    "WorkspaceResult", "StretchResult", "QuinticResult", "SizingResult", "MotorCheck", "DynamicSizingStudy",
+    "WorkspaceResult", "QuinticResult", "SizingResult", "MotorCheck", "DynamicSizingStudy",
     "Reading", "DesignStudy", "DesignOptimum", "StepSeries", "FirstOrderModel", "SecondOrderModel", "LoopResult",
     "PatternSignal", "PatternStudy", "SyncResult", "SpreadStudy", "LoopStudy", "MoveResult",
     "MoveError", "HoldingStudy", "Comparison", "Parameter", "OutOfReach",

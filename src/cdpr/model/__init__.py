@@ -22,7 +22,7 @@ cable_tensions            Per-side cable tensions holding the effector still at 
 drum_load_torques         Torque each side's cables apply to their drum with the effector at (x, y) (N·m): ``T r``.
 load_torques_at_lengths   drum_load_torques for one pose given by its cable lengths, on plain floats (N·m).
 is_feasible               Whether the effector can hang still at (x, y).
-WorkspaceResult           A feasible-workspace map over a grid of effector centres, with its areas under other limits.
+WorkspaceResult           A map over effector centres: where the tensions are feasible, how far the stretch moves it.
 feasible_workspace        The effector centres where both tensions lie in ``(t_min, t_max]`` (eq. 3).
 
 Trajectories (§3.3.5)
@@ -36,14 +36,13 @@ straight_path             Position, velocity and acceleration along a straight m
 Cable stretch (§4, ours)
 ------------------------
 CableParams               One cable's line (by default the assumed 0.5 mm nylon line), for its axial stiffness.
-StretchResult             The stretch error over a grid of effector centres, or at given ones (stretch_map).
 stretch_map               Static displacement of the effector caused by the cables' stretch, on a grid or at given…
 """
 
 import importlib as _importlib
 import types as _types
 
-from .elasticity import CableParams, StretchResult, stretch_map
+from .elasticity import CableParams, stretch_map
 from .kinematics import (
     cable_angles,
     forward_kinematics,
@@ -69,7 +68,7 @@ __all__ = [
     "joint_angles", "inverse_jacobian", "joint_speeds", "GRAVITY", "cable_tensions",
     "drum_load_torques", "load_torques_at_lengths", "is_feasible", "WorkspaceResult", "feasible_workspace",
     "TIME_LAWS", "quintic", "QuinticResult", "quintic_profile", "straight_path", "CableParams",
-    "StretchResult", "stretch_map",
+    "stretch_map",
 ]
 
 

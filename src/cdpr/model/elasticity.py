@@ -52,9 +52,9 @@ from numpy.typing import ArrayLike, NDArray
 from .._validate import integer, non_negative, one_of, positive
 from .kinematics import forward_kinematics, inverse_jacobian, inverse_kinematics
 from .robot import Robot
-from .statics import GRAVITY, cable_tensions
+from .statics import GRAVITY, WorkspaceResult, _mask, cable_tensions
 
-__all__ = ["CableParams", "StretchResult", "stretch_map"]
+__all__ = ["CableParams", "stretch_map"]
 
 
 @dataclass(frozen=True)
@@ -169,38 +169,9 @@ def _stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable:
                      f"(EA = {ea:.4g} N) is too soft for mass = {mass} kg here; use a stiffer cable")
 
 
-@dataclass(frozen=True)
-class StretchResult:
-    """The stretch error over a grid of effector centres, or at given ones (:func:`stretch_map`).
-
-    Attributes
-    ----------
-    x, y : ndarray, shape (ny, nx) or that of the points given
-        Commanded effector centres (m): the grid in ``numpy.meshgrid`` order, or the points.
-    dx, dy : ndarray, same shape
-        Displacement of the effector from the commanded point (m); ``dy < 0`` is a sag.
-    magnitude : ndarray, same shape
-        ``hypot(dx, dy)`` (m).
-    cable : CableParams
-    mass : float
-        kg.
-    method : str
-        ``"exact"`` or ``"jacobian"`` (see :func:`stretch_map`).
-    """
-
-    x: np.ndarray
-    y: np.ndarray
-    dx: np.ndarray
-    dy: np.ndarray
-    magnitude: np.ndarray
-    cable: CableParams
-    mass: float
-    method: str
-
-
 def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, float] | None = None, n: int = 61,
                 cable: CableParams = _NYLON, extra_length: float | None = None, method: str = "exact",
-                x: ArrayLike | None = None, y: ArrayLike | None = None) -> StretchResult:
+                x: ArrayLike | None = None, y: ArrayLike | None = None) -> WorkspaceResult:
     """Static displacement of the effector caused by the cables' stretch, on an ``n × n`` grid over
     ``bounds = (x_min, x_max, y_min, y_max)`` (m), or at the effector centres (``x``, ``y``).
 
@@ -229,7 +200,10 @@ def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, fl
 
     Returns
     -------
-    StretchResult
+    WorkspaceResult
+        The centres (``x``, ``y``: the grid in ``numpy.meshgrid`` order, or the points), their tensions and where
+        both are positive (``mask``, ``area``: over the grid; NaN at given points), and the stretch: ``dx``, ``dy``,
+        ``magnitude``.
 
     Raises
     ------
@@ -244,8 +218,8 @@ def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, fl
         raise ValueError("give either bounds (a grid) or both x and y (the effector centres), not both or neither")
     if bounds is None:
         px, py = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
-        dx, dy = _stretch_error(robot, px, py, mass, cable, extra_length, method=method)
-        return StretchResult(px, py, dx, dy, np.hypot(dx, dy), cable, float(mass), method)
+        return _stretch_result(robot, px, py, mass, _stretch_error(robot, px, py, mass, cable, extra_length,
+                                                                    method=method), math.nan)
     x_min, x_max, y_min, y_max = bounds
     w2, h2 = 0.5 * robot.effector_width, 0.5 * robot.effector_height
     if not (w2 < x_min < x_max < robot.frame_width - w2 and y_min < y_max < robot.frame_height - h2):
@@ -253,5 +227,16 @@ def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, fl
                          f"y_min < y_max < {robot.frame_height - h2} (m), got {bounds!r}")
     n = integer("n", n, lo=2)
     gx, gy = np.meshgrid(np.linspace(x_min, x_max, n), np.linspace(y_min, y_max, n))
-    dx, dy = _stretch_error(robot, gx, gy, mass, cable, extra_length, method=method)
-    return StretchResult(gx, gy, dx, dy, np.hypot(dx, dy), cable, float(mass), method)
+    cell = (gx[0, 1] - gx[0, 0]) * (gy[1, 0] - gy[0, 0])
+    return _stretch_result(robot, gx, gy, mass, _stretch_error(robot, gx, gy, mass, cable, extra_length,
+                                                                method=method), cell)
+
+
+def _stretch_result(robot: Robot, x: NDArray[np.float64], y: NDArray[np.float64], mass: float,
+                    d: tuple[NDArray[np.float64], NDArray[np.float64]], cell_area: float) -> WorkspaceResult:
+    """The stretch map's record: the tensions at the centres (x, y) (m), where both are positive (the area over
+    cells of ``cell_area`` m², NaN for given points) and the displacement ``d = (dx, dy)`` (m)."""
+    t_left, t_right = cable_tensions(robot, x, y, mass)
+    mask = _mask(t_left, t_right, 0.0, math.inf)
+    return WorkspaceResult(x, y, mask, t_left, t_right, float(mask.sum()) * cell_area, 0.0, math.inf,
+                           mass=float(mass), dx=d[0], dy=d[1])

@@ -268,19 +268,20 @@ def is_feasible(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike, t_min
 
 @dataclass(frozen=True)
 class WorkspaceResult:
-    """A feasible-workspace map over a grid of effector centres (:func:`cdpr.feasible_workspace`).
+    """A map over a grid of effector centres: where the tensions are feasible (:func:`cdpr.feasible_workspace`), and
+    how far the cables' stretch moves the effector (:func:`cdpr.model.stretch_map`, also at given centres).
 
     Attributes
     ----------
     x, y : ndarray, shape (ny, nx)
         Grid of effector centres (m), ``numpy.meshgrid`` order (read-only
-        broadcast views).
+        broadcast views); for :func:`cdpr.model.stretch_map` at given centres, those (their shape).
     mask : ndarray of bool, shape (ny, nx)
         True where ``t_min < t_left, t_right <= t_max``.
     t_left, t_right : ndarray, shape (ny, nx)
         Per-side tensions (N).
     area : float
-        Feasible area (m²): cell area times the number of feasible cells.
+        Feasible area (m²): cell area times the number of feasible cells; NaN for a stretch map at given centres.
     t_min, t_max : float
         The limits used (N); ``t_max`` is ``inf`` when not given.
     area_t_min, area_t_max : ndarray, shape (k,), (l,)
@@ -289,6 +290,11 @@ class WorkspaceResult:
     areas : ndarray, shape (k, l)
         Feasible area (m²) under every pair of those limits, ``t_min = area_t_min[i] < T <= t_max =
         area_t_max[j]``; NaN where ``t_max <= t_min``.
+    mass : float
+        Effector plus payload (kg) the tensions are for.
+    dx, dy : ndarray, shape of ``x``
+        Displacement of the effector from the commanded centre by the cables' stretch (m; ``dy < 0`` is a sag):
+        set by :func:`cdpr.model.stretch_map`, empty otherwise.
     """
 
     x: np.ndarray
@@ -302,6 +308,14 @@ class WorkspaceResult:
     area_t_min: np.ndarray = field(default_factory=lambda: np.empty(0))
     area_t_max: np.ndarray = field(default_factory=lambda: np.empty(0))
     areas: np.ndarray = field(default_factory=lambda: np.empty((0, 0)))
+    mass: float = math.nan
+    dx: np.ndarray = field(default_factory=lambda: np.empty(0))
+    dy: np.ndarray = field(default_factory=lambda: np.empty(0))
+
+    @property
+    def magnitude(self) -> np.ndarray:
+        """``hypot(dx, dy)``: how far the stretch moves the effector (m) (:func:`cdpr.model.stretch_map`)."""
+        return np.hypot(self.dx, self.dy)
 
     @property
     def cell_area(self) -> float:
@@ -408,7 +422,7 @@ def feasible_workspace(
     tl, tr = cable_tensions(robot, xs[np.newaxis, :], ys[:, np.newaxis], mass, g)
     mask = _mask(tl, tr, lo, hi)
     x, y = np.meshgrid(xs, ys, copy=False)
-    ws = WorkspaceResult(x, y, mask, tl, tr, float(mask.sum()) * dx * dy, lo, hi)
+    ws = WorkspaceResult(x, y, mask, tl, tr, float(mask.sum()) * dx * dy, lo, hi, mass=float(mass))
     if area_limits is None:
         return ws
     mins = np.atleast_1d(real_array("area_limits[0] (minimum tensions)", area_limits[0], lo=0.0, unit="N"))

@@ -216,8 +216,9 @@ class MoveStudy:
         The parameter's value in each case; empty for placements and named cases.
     x, y : ndarray, shape (nx,), (ny,)
         The placements' midpoint coordinates (m; errors of shape (n_moves, ny, nx)); empty otherwise.
-    lengths : ndarray, shape (n_moves,)
-        The moves' lengths (m), where the study fits the deviations in metres (:meth:`slopes`); empty otherwise.
+    max_deviation : ndarray, shape (n_moves, n_cases)
+        :attr:`deviation` in metres, where the study fits it with a straight line (:meth:`slopes`,
+        :func:`cdpr.motion.gap_study`); empty otherwise.
     measure : tuple of str
         What each effect's sizes are, with their unit (:func:`load_effects`); empty otherwise.
     sizes : dict
@@ -243,7 +244,7 @@ class MoveStudy:
     values: np.ndarray = field(default_factory=lambda: np.empty(0))
     x: np.ndarray = field(default_factory=lambda: np.empty(0))
     y: np.ndarray = field(default_factory=lambda: np.empty(0))
-    lengths: np.ndarray = field(default_factory=lambda: np.empty(0))
+    max_deviation: np.ndarray = field(default_factory=lambda: np.empty((0, 0)))
     measure: tuple[str, ...] = ()
     sizes: dict[str, dict[str, Any]] = field(default_factory=dict)
     modelled: tuple[str, ...] = ()
@@ -316,12 +317,12 @@ class MoveStudy:
                        transmission=pick(self.transmission), values=self.values[k] if self.values.size else self.values)
 
     def _line(self) -> np.ndarray:
-        """Least-squares straight line through each move's deviations (m) against :attr:`values`: (slope, intercept)
-        × move, shape (2, n_moves)."""
+        """Least-squares straight line through each move's :attr:`max_deviation` (m) against :attr:`values`:
+        (slope, intercept) × move, shape (2, n_moves)."""
         if self.values.size < 2:
             raise ValueError(f"a straight line needs at least 2 values of {self.parameter or 'the parameter'}, the "
                              f"study has {self.values.size}")
-        return np.polyfit(self.values, (self.deviation * self.lengths[:, None] / 100.0).T, 1)
+        return np.polyfit(self.values, self.max_deviation.T, 1)
 
     @property
     def slopes(self) -> np.ndarray:
@@ -333,8 +334,7 @@ class MoveStudy:
     def linear_residual(self) -> np.ndarray:
         """Largest distance of each move's deviations (m) from that straight line (m), shape (n_moves,)."""
         slope, intercept = self._line()
-        dev = self.deviation * self.lengths[:, None] / 100.0
-        return np.abs(dev - (slope[:, None] * self.values + intercept[:, None])).max(axis=1)
+        return np.abs(self.max_deviation - (slope[:, None] * self.values + intercept[:, None])).max(axis=1)
 
     def cell(self, case: int, move: str) -> float | str:
         """An effect's size on ``move`` as a table cell: the number, a range as "smallest–largest" (2 decimals),

@@ -43,9 +43,9 @@ def gap_study(robot: Robot | None = None, gaps: ArrayLike | None = None, moves: 
     Returns
     -------
     MoveStudy
-        ``parameter`` ``"gap"``, ``values`` the gaps (s), ``lengths`` the moves' (m): each move's largest deviation
-        and end-point error (%) at each gap; :meth:`~MoveStudy.slopes` and :meth:`~MoveStudy.linear_residual` fit
-        the deviations with a straight line.
+        ``parameter`` ``"gap"``, ``values`` the gaps (s): each move's largest deviation and end-point error (%) at
+        each gap, the deviation in metres too (``max_deviation``), which :meth:`~MoveStudy.slopes` and
+        :meth:`~MoveStudy.linear_residual` fit with a straight line.
     """
     robot = robot or table1_robot()
     gaps = np.linspace(0.0, PAPER.value("synchronisation.max_step_gap"), 11) if gaps is None else gaps
@@ -53,7 +53,7 @@ def gap_study(robot: Robot | None = None, gaps: ArrayLike | None = None, moves: 
     moves = paper_moves(robot) if moves is None else moves
     rows = [{n: simulate_move(robot, m.start, m.end, gap=g, **kwargs) for n, m in moves.items()} for g in gaps]
     return MoveStudy.of_results(rows, parameter="gap", values=gaps,
-                                lengths=np.array([m.length for m in moves.values()]))
+                                max_deviation=np.array([[row[n].max_deviation for row in rows] for n in moves]))
 
 
 def gap_for_deviation(percent: float, move: Move | None = None, robot: Robot | None = None,

@@ -18,7 +18,7 @@ from ..units import m_to_mm
 from ._common import _COLUMN_WIDTH, _axes, _panels
 
 if TYPE_CHECKING:
-    from ..model.elasticity import StretchResult
+    from ..model.statics import WorkspaceResult
     from ..motion.budget import MoveStudy
     from ..motion.moves import Move
     from ..motion.simulation import MoveResult
@@ -172,13 +172,13 @@ def plot_gap_sweep(sweep: MoveStudy, paper_percent: float | None = None, ax: Axe
     return ax
 
 
-def plot_stretch_map(smap: StretchResult, moves: Mapping[str, Move] | None = None, ax: Axes | None = None) -> Axes:
+def plot_stretch_map(smap: WorkspaceResult, moves: Mapping[str, Move] | None = None, ax: Axes | None = None) -> Axes:
     """Magnitude of the stretch error over the workspace (colour, mm) and its direction (arrows).
 
     Parameters
     ----------
-    smap : cdpr.model.StretchResult
-        From :func:`cdpr.model.stretch_map`.
+    smap : cdpr.model.WorkspaceResult
+        From :func:`cdpr.model.stretch_map` (a grid).
     moves : dict of str to cdpr.motion.Move, optional
         Drawn on top.
     ax : matplotlib.axes.Axes, optional
