@@ -6,6 +6,7 @@ from __future__ import annotations
 import base64
 import io
 import re
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -33,8 +34,8 @@ def test_moves_numbers_equal_the_api(moves):
         assert moves.numbers["final_error"] == 1e3 * ref.final_error
         assert moves.numbers["max_deviation_percent"] == ref.max_deviation_percent
         assert moves.numbers["peak_command_left"] == pytest.approx(np.degrees(abs(ref.q_reference[0]).max()))
-        cable = cdpr.model.CableParams(c["youngs_modulus"].value * 1e9, c["diameter"].value * 1e-3)
-        share = cdpr.motion.stretch_share(rob, ref, 0.8, cable)
+        line = replace(rob, cable_modulus=c["youngs_modulus"].value * 1e9, cable_diameter=c["diameter"].value * 1e-3)
+        share = cdpr.motion.stretch_share(line, ref, 0.8)
         assert moves.numbers["combined_deviation"] == 1e3 * share.max_stretched_deviation
         assert moves.numbers["stretch_deviation"] == 1e3 * share.stretch_alone
     moves.elastic.value = False

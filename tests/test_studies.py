@@ -65,9 +65,8 @@ def test_stretch_on_the_centreline_moves_only_vertically(robot):
     (encoders zeroed at the first point) not at all there; without a mass the path stays as it is."""
     x = robot.frame_width / 2
     path = np.array([[x, x], [0.15, 0.05]])
-    line = cdpr.model.CableParams()
-    np.testing.assert_allclose(_stretch_from_start(robot, path, 0.0, line), 0.0, atol=1e-15)
-    moved = _stretch_from_start(robot, path, 100.0, line)
+    np.testing.assert_allclose(_stretch_from_start(robot, path, 0.0), 0.0, atol=1e-15)
+    moved = _stretch_from_start(robot, path, 100.0)
     np.testing.assert_allclose(moved[:, 0], 0.0, atol=1e-15)
     assert abs(moved[1, 0]) < 1e-12 and abs(moved[1, 1]) > 1e-4
     s = cdpr.motion.stretch_share(robot, cdpr.simulate_move(robot, (x, 0.15), (x, 0.05), load=False))

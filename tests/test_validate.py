@@ -163,7 +163,6 @@ VALID = {
     "load_torques_at_lengths": lambda: {"robot": _robot(), "l_left": 0.7, "l_right": 0.7, "fx": 0.0, "fy": 9.81},
     "quintic_profile": lambda: {"dq": 1.0, "duration": 2.0, "n": 5},
     "straight_path": lambda: {"start": (0.5, 0.5), "end": (0.9, 0.5), "duration": 2.0, "t": [0.0, 1.0]},
-    "CableParams": lambda: {"youngs_modulus": 2.5e9, "diameter": 5e-4},
     "stretch_map": lambda: {"robot": _robot(), "mass": 1.0, "bounds": (0.5, 0.9, 0.3, 0.6), "n": 3,
                             "extra_length": 0.5},
     "SizingInput": lambda: {"y_initial": 0.25},  # Table 1's 0.3 is the bound: np.float32(0.3) lies above it

@@ -15,7 +15,7 @@ import base64
 import io
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import ClassVar
 
 import ipywidgets as widgets
@@ -50,8 +50,9 @@ class MoveView:
         Payload (kg).
     move : cdpr.motion.MoveResult
         The simulated move (rigid cables).
-    cable : cdpr.model.CableParams or None
-        None for rigid cables.
+    cable : cdpr.Robot or None
+        The robot with the cables' line the controls describe (its ``cable_modulus``, ``cable_diameter``); None
+        for rigid cables.
     stretched : ndarray, shape (2, n) or None
         The simulated path displaced by the cables' stretch (m).
     share : cdpr.motion.MoveResult or None
@@ -63,7 +64,7 @@ class MoveView:
     robot: cdpr.Robot
     mass: float
     move: cdpr.motion.MoveResult
-    cable: cdpr.model.CableParams | None
+    cable: cdpr.Robot | None
     stretched: np.ndarray | None
     share: cdpr.motion.MoveResult | None
     feasible: tuple[bool, ...]
@@ -114,7 +115,7 @@ class MovesApp(Explorer):
         step = 0.001
         x_lo, x_hi, y_lo, y_hi = self.robot.centre_bounds
         x_lo, x_hi, y_hi = x_lo + step, x_hi - step, y_hi - step  # strictly inside: corners below the pulleys
-        line = cdpr.model.CableParams()
+        line = self.robot  # its cables' line: the assumed nylon
         groups = {
             "Move (effector centre)": {
                 "x_start": ("Start x (m)", x_lo, x_hi, step, move.start[0]),
@@ -123,8 +124,8 @@ class MovesApp(Explorer):
                 "y_end": ("End y (m)", y_lo, y_hi, step, move.end[1]),
                 "duration": ("Duration (s)", 0.2, 10.0, 0.05, cdpr.motion.Move.DURATION)},
             "Motors": {"gap": ("Right motor late by (s)", -1.0, 1.0, 0.005, 0.0)},
-            "Cables": {"youngs_modulus": ("Young's modulus (GPa)", 0.1, 10.0, 0.05, line.youngs_modulus / 1e9),
-                       "diameter": ("Diameter (mm)", 0.1, 3.0, 0.05, m_to_mm(line.diameter))},
+            "Cables": {"youngs_modulus": ("Young's modulus (GPa)", 0.1, 10.0, 0.05, line.cable_modulus / 1e9),
+                       "diameter": ("Diameter (mm)", 0.1, 3.0, 0.05, m_to_mm(line.cable_diameter))},
             "Payload": {"payload": ("Payload (kg)", 0.0, 5.0, 0.05, cdpr.Robot.payload_mass())},
         }
         self.controls = {name: NumberInput(*spec, name) for g in groups.values() for name, spec in g.items()}
@@ -156,11 +157,12 @@ class MovesApp(Explorer):
         """
         return float(self.controls[name].value)
 
-    def cable(self) -> cdpr.model.CableParams | None:
-        """The cable the controls describe; None for rigid cables."""
+    def cable(self) -> cdpr.Robot | None:
+        """The robot with the cables' line the controls describe; None for rigid cables."""
         if not self.elastic.value:
             return None
-        return cdpr.model.CableParams(self.value("youngs_modulus") * 1e9, self.value("diameter") * 1e-3)
+        return replace(self.robot, cable_modulus=self.value("youngs_modulus") * 1e9,
+                       cable_diameter=self.value("diameter") * 1e-3)
 
     def compute(self) -> MoveView:
         """Simulate the move and the cables' stretch (raises ValueError for invalid inputs)."""
@@ -177,7 +179,7 @@ class MovesApp(Explorer):
         cable = self.cable()
         if cable is None:
             return MoveView(rob, mass, res, None, None, None, feasible)
-        share = cdpr.motion.stretch_share(rob, res, mass, cable)
+        share = cdpr.motion.stretch_share(cable, res, mass)
         return MoveView(rob, mass, res, cable, share.stretched, share, feasible)
 
     def _check_hold(self, start: tuple[float, float], mass: float) -> None:

@@ -4,7 +4,7 @@
 
 The robot (Fig. 1, Table 1)
 ---------------------------
-Robot                     A suspended planar CDPR with two motors and four cables.
+Robot                     A suspended planar CDPR with two motors and four cables (and their line's stiffness).
 
 Kinematics (eqs. 1–2, 4, 7–8)
 -----------------------------
@@ -35,14 +35,13 @@ straight_path             Position, velocity and acceleration along a straight m
 
 Cable stretch (§4, ours)
 ------------------------
-CableParams               One cable's line (by default the assumed 0.5 mm nylon line), for its axial stiffness.
 stretch_map               Static displacement of the effector caused by the cables' stretch, on a grid or at given…
 """
 
 import importlib as _importlib
 import types as _types
 
-from .elasticity import CableParams, stretch_map
+from .elasticity import stretch_map
 from .kinematics import (
     cable_angles,
     forward_kinematics,
@@ -67,7 +66,7 @@ __all__ = [
     "Robot", "cable_angles", "inverse_kinematics", "forward_kinematics",
     "joint_angles", "inverse_jacobian", "joint_speeds", "GRAVITY", "cable_tensions",
     "drum_load_torques", "load_torques_at_lengths", "is_feasible", "WorkspaceResult", "feasible_workspace",
-    "TIME_LAWS", "quintic", "QuinticResult", "quintic_profile", "straight_path", "CableParams",
+    "TIME_LAWS", "quintic", "QuinticResult", "quintic_profile", "straight_path",
     "stretch_map",
 ]
 

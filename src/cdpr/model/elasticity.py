@@ -8,7 +8,8 @@ put it.
 
 Stiffness used
 --------------
-``E = 2.5 GPa`` and a ``0.5 mm`` line, so ``EA ≈ 491 N`` (``CableParams()``, the defaults).
+``E = 2.5 GPa`` and a ``0.5 mm`` line, so ``EA ≈ 491 N`` (:class:`cdpr.Robot`'s ``cable_modulus`` and
+``cable_diameter`` defaults, its ``cable_stiffness``).
 Nylon 6,6's tensile modulus is listed as 1.59–3.79 GPa in Callister &
 Rethwisch, *Materials Science and Engineering: An Introduction*, Appendix B,
 Table B.2; 2.5 GPa is inside that range and is typical of drawn nylon
@@ -43,8 +44,6 @@ small-stretch check. The effector is a point mass (no tilt).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -54,46 +53,7 @@ from .kinematics import forward_kinematics, inverse_jacobian, inverse_kinematics
 from .robot import Robot
 from .statics import GRAVITY, WorkspaceResult, _mask, cable_tensions
 
-__all__ = ["CableParams", "stretch_map"]
-
-
-@dataclass(frozen=True)
-class CableParams:
-    """One cable's line, for its axial stiffness; by default nylon monofilament, E = 2.5 GPa (inside
-    :attr:`NYLON_66_MODULUS_RANGE`), 0.5 mm (assumed).
-
-    Attributes
-    ----------
-    youngs_modulus : float
-        E (Pa), > 0.
-    diameter : float
-        Line diameter (m), > 0.
-    NYLON_66_MODULUS_RANGE : (float, float)
-        Tensile modulus of nylon 6,6 (Pa), lowest and highest: Callister & Rethwisch, *Materials Science and
-        Engineering: An Introduction*, Appendix B, Table B.2.
-    """
-
-    NYLON_66_MODULUS_RANGE: ClassVar[tuple[float, float]] = (1.59e9, 3.79e9)
-
-    youngs_modulus: float = 2.5e9
-    diameter: float = 0.5e-3
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "youngs_modulus", positive("youngs_modulus", self.youngs_modulus, "Pa"))
-        object.__setattr__(self, "diameter", positive("diameter", self.diameter, "m"))
-
-    @property
-    def area(self) -> float:
-        """Cross-section π d²/4 (m²)."""
-        return 0.25 * math.pi * self.diameter**2
-
-    @property
-    def axial_stiffness(self) -> float:
-        """EA (N): the force that would double a line's length."""
-        return self.youngs_modulus * self.area
-
-
-_NYLON = CableParams()
+__all__ = ["stretch_map"]
 
 
 def _stretch(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, ea: float, extra: float,
@@ -104,21 +64,19 @@ def _stretch(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, ea: float, e
     return 0.5 * t_left * (l_left + extra) / ea, 0.5 * t_right * (l_right + extra) / ea
 
 
-def _stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable: CableParams = _NYLON,
-                  extra_length: float | None = None, g: float = GRAVITY, method: str = "exact",
-                  tol: float = 1e-10, max_iter: int = 200) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+def _stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, extra_length: float | None = None,
+                   g: float = GRAVITY, method: str = "exact",
+                   tol: float = 1e-10, max_iter: int = 200) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Static displacement of the effector caused by the cables' stretch.
 
     Parameters
     ----------
     robot : Robot
-        The robot's geometry.
+        The robot's geometry and its cables' line (``cable_stiffness``).
     x, y : array_like
         Commanded effector centre (m); broadcast.
     mass : float
         Effector plus payload (kg), ≥ 0.
-    cable : CableParams
-        The line (default ``CableParams()``, the assumed nylon line).
     extra_length : float, optional
         Loaded cable between the top pulley and the drum (m), ≥ 0; default
         ``robot.frame_height`` (drums at floor level).
@@ -150,7 +108,7 @@ def _stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable:
     one_of("method", method, ("exact", "jacobian"))
     tol, max_iter = positive("tol", tol, "m"), integer("max_iter", max_iter, lo=1)
     x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
-    ea = cable.axial_stiffness
+    ea = robot.cable_stiffness
     if method == "jacobian":
         dq = np.stack(_stretch(robot, x, y, mass, ea, extra, g), axis=-1) / robot.pulley_radius
         dp = np.einsum("...ij,...j->...i", np.linalg.inv(inverse_jacobian(robot, x, y)), dq)
@@ -170,7 +128,7 @@ def _stretch_error(robot: Robot, x: ArrayLike, y: ArrayLike, mass: float, cable:
 
 
 def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, float] | None = None, n: int = 61,
-                cable: CableParams = _NYLON, extra_length: float | None = None, method: str = "exact",
+                extra_length: float | None = None, method: str = "exact",
                 x: ArrayLike | None = None, y: ArrayLike | None = None) -> WorkspaceResult:
     """Static displacement of the effector caused by the cables' stretch, on an ``n × n`` grid over
     ``bounds = (x_min, x_max, y_min, y_max)`` (m), or at the effector centres (``x``, ``y``).
@@ -181,15 +139,13 @@ def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, fl
     Parameters
     ----------
     robot : Robot
-        The robot's geometry.
+        The robot's geometry and its cables' line (``cable_modulus``, ``cable_diameter``).
     mass : float
         Effector plus payload (kg), ≥ 0.
     bounds : (float, float, float, float), optional
         ``(x_min, x_max, y_min, y_max)`` of the grid of effector centres (m); give it or ``x`` and ``y``.
     n : int
         Grid points per axis, ≥ 2.
-    cable : CableParams
-        The line (default ``CableParams()``, the assumed nylon line).
     extra_length : float, optional
         Loaded cable between the top pulley and the drum (m), ≥ 0; default ``robot.frame_height`` (drums at
         floor level).
@@ -218,7 +174,7 @@ def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, fl
         raise ValueError("give either bounds (a grid) or both x and y (the effector centres), not both or neither")
     if bounds is None:
         px, py = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
-        return _stretch_result(robot, px, py, mass, _stretch_error(robot, px, py, mass, cable, extra_length,
+        return _stretch_result(robot, px, py, mass, _stretch_error(robot, px, py, mass, extra_length,
                                                                     method=method), math.nan)
     x_min, x_max, y_min, y_max = bounds
     w2, h2 = 0.5 * robot.effector_width, 0.5 * robot.effector_height
@@ -228,7 +184,7 @@ def stretch_map(robot: Robot, mass: float, bounds: tuple[float, float, float, fl
     n = integer("n", n, lo=2)
     gx, gy = np.meshgrid(np.linspace(x_min, x_max, n), np.linspace(y_min, y_max, n))
     cell = (gx[0, 1] - gx[0, 0]) * (gy[1, 0] - gy[0, 0])
-    return _stretch_result(robot, gx, gy, mass, _stretch_error(robot, gx, gy, mass, cable, extra_length,
+    return _stretch_result(robot, gx, gy, mass, _stretch_error(robot, gx, gy, mass, extra_length,
                                                                 method=method), cell)
 
 

@@ -9,6 +9,7 @@ metres. The equations on a robot (eqs. 1–2, 4, 7–8) are in
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields
 from typing import ClassVar
 
@@ -37,9 +38,17 @@ class Robot:
         h, height of the effector (m), 0 < h < H.
     pulley_radius : float
         r, radius of the drum that winds each cable pair (m), > 0.
+    cable_modulus : float
+        E, Young's modulus of the cables' line (Pa), > 0: by default 2.5 GPa, nylon monofilament (inside
+        :attr:`NYLON_66_MODULUS_RANGE`); only the cables' stretch (:func:`cdpr.model.stretch_map`) uses it.
+    cable_diameter : float
+        The line's diameter (m), > 0: by default 0.5 mm (assumed; the paper says only "a nylon cable", §3.2).
 
     Attributes
     ----------
+    NYLON_66_MODULUS_RANGE : (float, float)
+        Tensile modulus of nylon 6,6 (Pa), lowest and highest: Callister & Rethwisch, *Materials Science and
+        Engineering: An Introduction*, Appendix B, Table B.2.
     PLACEMENTS : tuple of str
         Where a desired workspace of effector centres sits vertically in its frame (:meth:`desired_workspace`):
         ``"inside"``, lowest centres at y = h/2 (the effector's bottom edge on the floor y = 0); ``"floor-line"``,
@@ -55,16 +64,20 @@ class Robot:
     """
 
     PLACEMENTS: ClassVar[tuple[str, ...]] = ("inside", "floor-line")
+    NYLON_66_MODULUS_RANGE: ClassVar[tuple[float, float]] = (1.59e9, 3.79e9)
 
     frame_width: float
     frame_height: float
     effector_width: float
     effector_height: float
     pulley_radius: float
+    cable_modulus: float = 2.5e9
+    cable_diameter: float = 0.5e-3
 
     def __post_init__(self) -> None:
         for f in fields(self):
-            object.__setattr__(self, f.name, positive(f.name, getattr(self, f.name), "m"))
+            unit = "Pa" if f.name == "cable_modulus" else "m"
+            object.__setattr__(self, f.name, positive(f.name, getattr(self, f.name), unit))
         if self.effector_width >= self.frame_width:
             raise ValueError(
                 f"effector_width must be in (0, frame_width) = (0, {self.frame_width}) m, "
@@ -268,6 +281,16 @@ class Robot:
         b = self.frame_width - (x + 0.5 * self.effector_width)
         d = self.frame_height - (y + 0.5 * self.effector_height)
         return a, b, d
+
+    @property
+    def cable_area(self) -> float:
+        """Cross-section π d²/4 of the cables' line (m²)."""
+        return 0.25 * math.pi * self.cable_diameter**2
+
+    @property
+    def cable_stiffness(self) -> float:
+        """EA of the cables' line (N): the force that would double a line's length."""
+        return self.cable_modulus * self.cable_area
 
     @property
     def centre_area(self) -> float:

@@ -69,7 +69,7 @@ from .._validate import non_negative, one_of, positive, real, real_array
 from ..control.drive import _ARRIVALS, DriveParams, DriveResult, _DriveLoop
 from ..control.pid import paper_controllers
 from ..identification.motor_model import Motor, load_input, paper_motor
-from ..model.elasticity import CableParams, stretch_map
+from ..model.elasticity import stretch_map
 from ..model.kinematics import forward_kinematics, inverse_kinematics, joint_angles
 from ..model.robot import Robot
 from ..model.statics import GRAVITY, load_torques_at_lengths
@@ -447,28 +447,25 @@ def simulate_paper_moves(robot: Robot | None = None, **kwargs: Any) -> dict[str,
     return {name: simulate_move(robot, m.start, m.end, **kwargs) for name, m in paper_moves(robot).items()}
 
 
-def _stretch_from_start(robot: Robot, path: NDArray[np.float64], mass: float,
-                        cable: CableParams) -> NDArray[np.float64]:
+def _stretch_from_start(robot: Robot, path: NDArray[np.float64], mass: float) -> NDArray[np.float64]:
     """The cables' stretch displacement along ``path`` (m, shape (2, n)), relative to its first point: the
     encoders are zeroed with the effector at rest there, so only the change of the sag shows."""
-    s = stretch_map(robot, mass, cable=cable, x=path[0], y=path[1])
+    s = stretch_map(robot, mass, x=path[0], y=path[1])
     return np.stack([s.dx - s.dx[0], s.dy - s.dy[0]])
 
 
-def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
-                  cable: CableParams | None = None) -> MoveResult:
+def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None) -> MoveResult:
     """``result`` with the deviation the cables' stretch adds along its move (encoders zeroed at its start).
 
     Parameters
     ----------
     robot : Robot
-        The robot ``result`` was simulated on.
+        The robot ``result`` was simulated on, with its cables' line (``cable_modulus``, ``cable_diameter``; by
+        default the assumed nylon line).
     result : MoveResult
         A simulated move (:func:`cdpr.simulate_move`).
     mass : float, optional
         Effector plus payload (kg); defaults to Table 1's payload.
-    cable : CableParams, optional
-        The line; default ``cdpr.model.CableParams()``, the assumed nylon line.
 
     Returns
     -------
@@ -476,13 +473,13 @@ def stretch_share(robot: Robot, result: MoveResult, mass: float | None = None,
         ``result`` with :attr:`~MoveResult.stretched`, :attr:`~MoveResult.stretched_deviation`,
         :attr:`~MoveResult.stretch_alone` and :attr:`~MoveResult.stretch_displacement` set.
     """
-    mass, cable = Robot.payload_mass(mass), CableParams() if cable is None else cable
+    mass = Robot.payload_mass(mass)
 
     def dev(p: NDArray[np.float64]) -> NDArray[np.float64]:
         return path_distance(p[0], p[1], result.start, result.end)
 
-    sag = _stretch_from_start(robot, result.desired, mass, cable)
-    stretched = result.simulated + _stretch_from_start(robot, result.simulated, mass, cable)
+    sag = _stretch_from_start(robot, result.desired, mass)
+    stretched = result.simulated + _stretch_from_start(robot, result.simulated, mass)
     return replace(result, stretched=stretched, stretched_deviation=dev(stretched),
                    stretch_alone=float(dev(result.desired + sag).max()),
                    stretch_displacement=float(np.hypot(*sag).max()))

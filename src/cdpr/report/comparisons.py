@@ -231,8 +231,8 @@ def _moves() -> list[Comparison]:
     violet paths'. Load-free drives: matched motors; motors 0.2 s apart (§3.3.4's step gap as a
     time gap); chapter 3.3.4's two different motors (:func:`cdpr.control.motor_pair`,
     whose spread is calibrated to §3.3.4's 0.2 s step gap: that row is
-    labelled calibrated); matched motors on the stretchy nylon line of
-    ``cdpr.model.CableParams()``, whose label gives what the same line does to the
+    labelled calibrated); matched motors on the stretchy nylon line of the robot's default line
+    (``cdpr.Robot``'s ``cable_modulus``, ``cable_diameter``), whose label gives what the same line does to the
     diagonal move (several times the paper's largest deviation, which the
     paper's measurements rule out). Then matched motors carrying the payload
     (:func:`cdpr.model.drum_load_torques`) through the lossless gear (λ = 1), with the diagonal move's deviation in
