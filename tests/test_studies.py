@@ -47,6 +47,7 @@ def test_gap_sweep_straight_line_against_scipy():
     np.testing.assert_allclose(sweep.slopes, [ref.slope, 0.0], atol=1e-12)
     resid = np.abs(dev[0] - (ref.intercept + ref.slope * gaps)).max()
     np.testing.assert_allclose(sweep.linear_residual, [resid, 0.0], atol=1e-12)
+    np.testing.assert_array_equal(sweep.take([0, 1, 3]).max_deviation, dev[:, [0, 1, 3]])
     with pytest.raises(ValueError, match="at least 2 values of gap"):
         _ = cdpr.motion.MoveStudy(("a",), dev[:1, :1], dev[:1, :1], parameter="gap", values=gaps[:1],
                                   max_deviation=dev[:1, :1]).slopes

@@ -314,7 +314,8 @@ class MoveStudy:
 
         return replace(self, deviation=self.deviation[:, k], end=self.end[:, k], cases=pick(self.cases),
                        paper=pick(self.paper), controller=pick(self.controller), arrival=pick(self.arrival),
-                       transmission=pick(self.transmission), values=self.values[k] if self.values.size else self.values)
+                       transmission=pick(self.transmission), values=self.values[k] if self.values.size else self.values,
+                       max_deviation=self.max_deviation[:, k] if self.max_deviation.size else self.max_deviation)
 
     def _line(self) -> np.ndarray:
         """Least-squares straight line through each move's :attr:`max_deviation` (m) against :attr:`values`:
