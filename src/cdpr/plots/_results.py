@@ -18,10 +18,10 @@ from ..units import m_to_mm
 from ._common import _COLUMN_WIDTH, _axes, _panels
 
 if TYPE_CHECKING:
-    from ..model.elasticity import StretchResult
+    from ..model.statics import WorkspaceResult
+    from ..motion.budget import MoveStudy
     from ..motion.moves import Move
     from ..motion.simulation import MoveResult
-    from ..motion.studies import GapStudy
     from ..sizing.design import DesignOptimum, DesignStudy
     from ..video.rendering import SyntheticVideo
     from ..video.tracking import TrackedPath
@@ -145,12 +145,12 @@ def plot_simulated_move(result: MoveResult, paper_percent: float | None = None, 
     return grid
 
 
-def plot_gap_sweep(sweep: GapStudy, paper_percent: float | None = None, ax: Axes | None = None) -> Axes:
+def plot_gap_sweep(sweep: MoveStudy, paper_percent: float | None = None, ax: Axes | None = None) -> Axes:
     """Largest deviation (% of the move) against the motors' time gap, one line per move.
 
     Parameters
     ----------
-    sweep : cdpr.motion.GapStudy
+    sweep : cdpr.motion.MoveStudy
         From :func:`cdpr.motion.gap_study`.
     paper_percent : float, optional
         The paper's largest deviation (%), drawn as a level.
@@ -163,8 +163,8 @@ def plot_gap_sweep(sweep: GapStudy, paper_percent: float | None = None, ax: Axes
         The axes drawn on.
     """
     ax = _axes(ax)[0, 0]
-    for name, pct in zip(sweep.names, sweep.max_deviation_percent, strict=True):
-        ax.plot(sweep.gaps, pct, "o-", ms=3, label=name)
+    for name, pct in zip(sweep.moves, sweep.deviation, strict=True):
+        ax.plot(sweep.values, pct, "o-", ms=3, label=name)
     if paper_percent is not None:
         ax.axhline(paper_percent, color="C4", ls="--", label=f"paper: {paper_percent:g} % (prototype)")
     ax.set(xlabel="time gap between the motors (s)", ylabel="largest deviation (% of move length)")
@@ -172,13 +172,13 @@ def plot_gap_sweep(sweep: GapStudy, paper_percent: float | None = None, ax: Axes
     return ax
 
 
-def plot_stretch_map(smap: StretchResult, moves: Mapping[str, Move] | None = None, ax: Axes | None = None) -> Axes:
+def plot_stretch_map(smap: WorkspaceResult, moves: Mapping[str, Move] | None = None, ax: Axes | None = None) -> Axes:
     """Magnitude of the stretch error over the workspace (colour, mm) and its direction (arrows).
 
     Parameters
     ----------
-    smap : cdpr.model.StretchResult
-        From :func:`cdpr.model.stretch_map`.
+    smap : cdpr.model.WorkspaceResult
+        From :func:`cdpr.model.stretch_map` (a grid).
     moves : dict of str to cdpr.motion.Move, optional
         Drawn on top.
     ax : matplotlib.axes.Axes, optional
