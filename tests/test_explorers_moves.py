@@ -38,7 +38,7 @@ def test_moves_numbers_equal_the_api(moves):
         assert moves.numbers["combined_deviation"] == 1e3 * share.combined
         assert moves.numbers["stretch_deviation"] == 1e3 * share.stretch
     moves.elastic.value = False
-    assert "combined_deviation" not in moves.numbers and moves.result.stretched is None
+    assert "combined_deviation" not in moves.numbers and moves.result.stretch is None
 
 
 def test_moves_time_law_is_the_packages(moves):

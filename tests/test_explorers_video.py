@@ -190,7 +190,7 @@ def test_open_by_path_and_overlay(app, small_video):
     app.overlay_button.click()
     assert "data:video/mp4;base64," in app.overlay_link.value and "small_overlay.mp4" in app.overlay_link.value
     app.frame_slider.value = 5
-    p = app.result.tracked
+    p = app.result
     assert f"tracked at ({p.u[5]:.1f}, {p.v[5]:.1f}) px" in app.frame_info.value
     assert _shown(app).shape[1] == 480 + app.frame_margin
 

@@ -15,7 +15,7 @@ import base64
 import io
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import replace
 from typing import ClassVar
 
 import ipywidgets as widgets
@@ -28,7 +28,7 @@ from cdpr.units import m_to_mm
 from ._layout import Explorer, FigureView, InputError, NumberInput, choice, steady_autoscale
 from .where import _where_line
 
-__all__ = ["MovesApp", "MoveView"]
+__all__ = ["MovesApp"]
 
 #: Time law (:data:`cdpr.model.TIME_LAWS`, the paper's first) → how the notes name it.
 _LAW_TEXT = {"quintic": "fifth-order time law", "constant": "constant speed"}
@@ -37,36 +37,6 @@ _KEY = ("Top: the effector centre's path in the frame (mm), desired (black dashe
         "(blue) and that path displaced by the cables' stretch (orange; axes not to scale, so the deviation shows). "
         "Middle: distance from the desired path over time. Bottom: each drum's commanded angle (thin) and actual "
         "angle (thick).")
-
-
-@dataclass(frozen=True)
-class MoveView:
-    """What the moves explorer shows.
-
-    Attributes
-    ----------
-    robot : cdpr.Robot
-    mass : float
-        Payload (kg).
-    move : cdpr.motion.MoveResult
-        The simulated move (rigid cables).
-    cable : cdpr.model.CableParams or None
-        None for rigid cables.
-    stretched : ndarray, shape (2, n) or None
-        The simulated path displaced by the cables' stretch (m).
-    share : cdpr.motion.StretchShare or None
-    feasible : (bool, bool)
-        Whether the start and the end keep both tensions > 0 (:func:`cdpr.model.is_feasible`).
-    """
-
-    robot: cdpr.Robot
-    mass: float
-    move: cdpr.motion.MoveResult
-    cable: cdpr.model.CableParams | None
-    stretched: np.ndarray | None
-    share: cdpr.motion.StretchShare | None
-    feasible: tuple[bool, ...]
-
 
 
 class MovesApp(Explorer):
@@ -86,6 +56,10 @@ class MovesApp(Explorer):
         ``"quintic"`` (the paper's) or ``"constant"`` (speed).
     elastic, load : ipywidgets.Checkbox
         Stretchy cables; the payload's weight loads the drums.
+    feasible : tuple of bool
+        Whether the start and the end of the last move computed keep both tensions > 0
+        (:func:`cdpr.model.is_feasible`); the result itself is the :class:`cdpr.motion.MoveResult`, with its
+        ``stretch`` for elastic cables.
     numbers : dict
         ``max_deviation`` (mm), ``max_deviation_percent`` (%), ``final_error`` (mm), ``max_tracking_error`` (mm),
         ``peak_command_left``, ``peak_command_right`` (°), ``peak_load_torque`` (N·m) and, with elastic cables,
@@ -143,6 +117,7 @@ class MovesApp(Explorer):
         self._build(layout, view, _KEY + _where_line(self.notebook),
                     (self.download,))
         self.watch(*self.controls.values(), self.time_law, self.elastic, self.load)
+        self.feasible: tuple[bool, ...] = (True, True)
         self.update()
 
     def value(self, name: str) -> float:
@@ -161,8 +136,9 @@ class MovesApp(Explorer):
             return None
         return cdpr.model.CableParams(self.value("youngs_modulus") * 1e9, self.value("diameter") * 1e-3)
 
-    def compute(self) -> MoveView:
-        """Simulate the move and the cables' stretch (raises ValueError for invalid inputs)."""
+    def compute(self) -> cdpr.motion.MoveResult:
+        """Simulate the move and the cables' stretch (in the result's ``stretch``; raises ValueError for invalid
+        inputs); whether its ends are feasible goes to :attr:`feasible`."""
         v, rob, mass = self.value, self.robot, self.value("payload")
         start, end = (v("x_start"), v("y_start")), (v("x_end"), v("y_end"))
         if math.dist(start, end) == 0:
@@ -172,12 +148,11 @@ class MovesApp(Explorer):
             self._check_hold(start, mass)
         res = cdpr.simulate_move(rob, start, end, v("duration"), gap=v("gap"), mass=mass,
                                  load=bool(self.load.value), time_law=self.time_law.value)
-        feasible = tuple(bool(cdpr.model.is_feasible(rob, *p, mass)) for p in (start, end))
         cable = self.cable()
-        if cable is None:
-            return MoveView(rob, mass, res, None, None, None, feasible)
-        share = cdpr.motion.stretch_share(rob, res, mass, cable)
-        return MoveView(rob, mass, res, cable, share.stretched, share, feasible)
+        if cable is not None:
+            res = replace(res, stretch=cdpr.motion.stretch_share(rob, res, mass, cable))
+        self.feasible = tuple(bool(cdpr.model.is_feasible(rob, *p, mass)) for p in (start, end))
+        return res
 
     def _check_hold(self, start: tuple[float, float], mass: float) -> None:
         """Refuse, in the user's words, a payload a motor cannot hold at the start within its PWM limit."""
@@ -209,12 +184,12 @@ class MovesApp(Explorer):
                     "smaller or the move longer")
         return super().say(err)
 
-    def csv(self, result: MoveView) -> str:
+    def csv(self, result: cdpr.motion.MoveResult) -> str:
         """The desired and simulated paths of ``result`` as CSV text (SI units, one row per sample).
 
         Parameters
         ----------
-        result : MoveView
+        result : cdpr.motion.MoveResult
             What :meth:`compute` returned.
 
         Returns
@@ -223,22 +198,22 @@ class MovesApp(Explorer):
             Columns ``time_s``, ``desired_x_m``, ``desired_y_m``, ``simulated_x_m``, ``simulated_y_m``,
             ``deviation_m`` and, with elastic cables, ``stretched_x_m``, ``stretched_y_m``.
         """
-        m = result.move
+        m = result
         columns = {"time_s": m.t, "desired_x_m": m.desired[0], "desired_y_m": m.desired[1],
                    "simulated_x_m": m.simulated[0], "simulated_y_m": m.simulated[1], "deviation_m": m.deviation}
-        if result.stretched is not None:
-            columns |= {"stretched_x_m": result.stretched[0], "stretched_y_m": result.stretched[1]}
+        if m.stretch is not None:
+            columns |= {"stretched_x_m": m.stretch.stretched[0], "stretched_y_m": m.stretch.stretched[1]}
         buf = io.StringIO()
         np.savetxt(buf, np.column_stack(list(columns.values())), fmt="%.9g", delimiter=",",
                    header=",".join(columns), comments="")
         return buf.getvalue()
 
-    def shown(self, result: MoveView) -> None:
+    def shown(self, result: cdpr.motion.MoveResult) -> None:
         """Offer the paths shown as a CSV download (:meth:`csv`).
 
         Parameters
         ----------
-        result : MoveView
+        result : cdpr.motion.MoveResult
             What :meth:`compute` returned.
         """
         payload = base64.b64encode(self.csv(result).encode("ascii")).decode("ascii")
@@ -246,8 +221,8 @@ class MovesApp(Explorer):
                                f"href='data:text/csv;base64,{payload}'>Download the desired and simulated paths "
                                "(CSV)</a></p>")
 
-    def rows(self, result: MoveView) -> list[tuple[str, float, str, str]]:
-        m = result.move
+    def rows(self, result: cdpr.motion.MoveResult) -> list[tuple[str, float, str, str]]:
+        m = result
         peak = np.rad2deg(np.abs(m.q_reference).max(axis=1))
         rows = [("Largest deviation from the path", m_to_mm(m.max_deviation), "mm", "max_deviation"),
                 ("… in % of the move's length", m.max_deviation_percent, "%", "max_deviation_percent"),
@@ -257,16 +232,16 @@ class MovesApp(Explorer):
                 ("Peak command, right drum", peak[1], "°", "peak_command_right"),
                 ("Peak load torque on a drum", 0.0 if m.load_torque is None else float(np.abs(m.load_torque).max()),
                  "N·m", "peak_load_torque")]
-        if result.share is not None:
-            rows += [("Deviation from the stretch alone", m_to_mm(result.share.stretch), "mm", "stretch_deviation"),
-                     ("Deviation, drives + stretch", m_to_mm(result.share.combined), "mm", "combined_deviation")]
+        if m.stretch is not None:
+            rows += [("Deviation from the stretch alone", m_to_mm(m.stretch.stretch), "mm", "stretch_deviation"),
+                     ("Deviation, drives + stretch", m_to_mm(m.stretch.combined), "mm", "combined_deviation")]
         return rows
 
-    def notes(self, result: MoveView) -> str:
-        m = result.move
-        bad = [name for name, ok in zip(("start", "end"), result.feasible, strict=True) if not ok]
+    def notes(self, result: cdpr.motion.MoveResult) -> str:
+        m = result
+        bad = [name for name, ok in zip(("start", "end"), self.feasible, strict=True) if not ok]
         warn = (f"<p class='cdpr-warning'>The {' and '.join(bad)} point is outside the feasible workspace "
-                f"(a cable would go slack with {result.mass:g} kg).</p>" if bad else "")
+                f"(a cable would go slack with {self.value('payload'):g} kg).</p>" if bad else "")
         return (f"{warn}<p>{m_to_mm(m.length):.4g} mm from ({m.start[0]:.3f}, "
                 f"{m.start[1]:.3f}) m to ({m.end[0]:.3f}, {m.end[1]:.3f}) m in {m.duration:g} s, "
                 f"{_LAW_TEXT[self.time_law.value]}, Table 4's PD on eq. 12 for each drum.</p>")
@@ -291,24 +266,24 @@ class MovesApp(Explorer):
         self._ax_drum.set_ylabel("drum angle (°)\nblue left, green right")
         self._ax_drum.set_xlabel("time (s)")
 
-    def redraw(self, result: MoveView) -> None:
+    def redraw(self, result: cdpr.motion.MoveResult) -> None:
         """Update the path, deviation and drum plots for ``result`` (rendered by :meth:`update`).
 
         Parameters
         ----------
-        result : MoveView
+        result : cdpr.motion.MoveResult
             What :meth:`compute` returned.
         """
-        m = result.move
+        m = result
         self._desired.set_data(*m_to_mm(m.desired))
         self._simulated.set_data(*m_to_mm(m.simulated))
         self._dev.set_data(m.t, m_to_mm(m.deviation))
-        if result.share is None:
+        if m.stretch is None:
             self._stretched.set_data([], [])
             self._dev_stretch.set_data([], [])
         else:
-            self._stretched.set_data(*m_to_mm(result.share.stretched))
-            self._dev_stretch.set_data(m.t, m_to_mm(result.share.stretched_deviation))
+            self._stretched.set_data(*m_to_mm(m.stretch.stretched))
+            self._dev_stretch.set_data(m.t, m_to_mm(m.stretch.stretched_deviation))
         for (ref, act), q_ref, q in zip(self._drums, m.q_reference, m.q_motor, strict=True):
             ref.set_data(m.t, np.rad2deg(q_ref))
             act.set_data(m.t, np.rad2deg(q))

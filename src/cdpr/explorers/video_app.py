@@ -38,7 +38,6 @@ import html
 import json
 import math
 import tempfile
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -69,7 +68,7 @@ from cdpr.video import (
 from ._layout import Explorer, FigureView, css_class, error_box, number_row
 from .where import _where_line
 
-__all__ = ["VideoApp", "VideoView"]
+__all__ = ["VideoApp"]
 
 _CORNERS = ("Bottom-left", "Bottom-right", "Right pulley", "Left pulley")
 _VIDEO_TYPES = (".mp4", ".avi", ".mov", ".m4v", ".mkv")
@@ -134,32 +133,6 @@ def _with_pixel_axes(img: np.ndarray) -> tuple[np.ndarray, int]:
 def _fixed(u: float, v: float) -> tuple[int, int]:
     """A point in cv2's fixed-point form (4 fractional bits, ``shift=4``)."""
     return int(round(16 * u)), int(round(16 * v))
-
-
-@dataclass(frozen=True)
-class VideoView:
-    """What the video explorer shows once a video is tracked.
-
-    Attributes
-    ----------
-    name : str
-        The video's name (the user's own file name).
-    tracked : cdpr.video.TrackedPath
-        The measured path; with its largest deviation's standard deviation from a 1 px error on each calibration
-        point (:attr:`cdpr.video.TrackedPath.deviation_sd`) unless measured with Tracker.
-    calibration : cdpr.video.PlaneCalibration or None
-        The calibration it was measured with; None for a path measured with Tracker (its own calibration).
-    lens : str
-        One line on the lens used (or on where the path comes from).
-    synthetic : bool
-        Whether it is the explorer's own synthetic sample.
-    """
-
-    name: str
-    tracked: TrackedPath
-    calibration: PlaneCalibration | None
-    lens: str
-    synthetic: bool
 
 
 class VideoApp(Explorer):
@@ -542,8 +515,7 @@ class VideoApp(Explorer):
         path = self._tracker_paths.get(self.tracker_track.value or "")
         if path is None:
             return
-        view: Any = VideoView(self._tracker_name, path, None, "measured with Tracker, in its own calibration",
-                              False)
+        view: Any = path
         self.result, self.error = view, ""
         self.overlay_button.disabled, self.overlay_link.value = True, ""  # no video frames to draw it on
         rows = self.rows(view)
@@ -753,18 +725,26 @@ class VideoApp(Explorer):
         self.progress.value = f"<small>tracking: frame {done} of {total or '?'}</small>"
 
     # ----------------------------------------------------------- numbers
-    def compute(self) -> VideoView:
-        """Track the current video with the calibration (raises ValueError naming the field to fix)."""
+    def compute(self) -> TrackedPath:
+        """Track the current video with the calibration (raises ValueError naming the field to fix): the path, with
+        its largest deviation's standard deviation from a 1 px error on each calibration point
+        (:meth:`cdpr.video.TrackedPath.with_uncertainty`)."""
         cal = self.calibration()
         try:
             tracked = track(self.video_path, cal, self.marker_color.value, progress=self._progress)
         except ValueError as err:
             raise ValueError(str(err).replace(str(self.video_path), self.video_name)) from None
-        return VideoView(self.video_name, tracked.with_uncertainty(), cal, self._lens_line,
-                         self.synthetic)
+        return tracked.with_uncertainty()
 
-    def rows(self, result: VideoView) -> list[tuple[str, float, str, str]]:
-        p = result.tracked
+    def _about(self, result: TrackedPath) -> tuple[str, str, bool]:
+        """The name, the lens line and whether it is the synthetic sample, of the path shown: one tracked here (it
+        has a calibration) or one read from a Tracker file (none)."""
+        if result.calibration is None:
+            return self._tracker_name, "measured with Tracker, in its own calibration", False
+        return self.video_name, self._lens_line, self.synthetic
+
+    def rows(self, result: TrackedPath) -> list[tuple[str, float, str, str]]:
+        p = result
         return [("Frames", p.n_frames, "", "frames"),
                 ("… lost (not interpolated)", p.n_lost, "", "lost"),
                 ("Frame rate", p.fps, "1/s", "fps"),
@@ -775,19 +755,19 @@ class VideoApp(Explorer):
                 ("… in % of the distance", p.max_deviation_percent if p.length > 0 else 0.0, "%",
                  "max_deviation_percent")]
 
-    def notes(self, result: VideoView) -> str:
-        p = result.tracked
+    def notes(self, result: TrackedPath) -> str:
+        p, (name, lens, synthetic) = result, self._about(result)
         label = ("<p class='cdpr-warning'>SYNTHETIC video (rendered by cdpr from a simulated move).</p>"
-                 if result.synthetic else "")
+                 if synthetic else "")
         flagged = sum(q == "partial" for q in p.quality)
         payload = base64.b64encode(p.csv().encode("utf-8")).decode("ascii")
-        stem = Path(result.name).stem.replace(" ", "_") or "video"
+        stem = Path(name).stem.replace(" ", "_") or "video"
         spread = ("" if p.deviation_sd is None else
                   f"<p class='cdpr-uncertainty'>{html.escape(p.deviation_line)} (± one standard deviation "
                   f"from a {p.pixel_error:g} px error on each point)</p>")
         return (f"{label}{spread}"
-                f"<p>{html.escape(result.name)}: {p.n_frames} frames, {flagged} partly hidden, {p.n_lost} lost; "
-                f"{html.escape(result.lens)}.</p><p><a download='{html.escape(stem)}_path.csv' "
+                f"<p>{html.escape(name)}: {p.n_frames} frames, {flagged} partly hidden, {p.n_lost} lost; "
+                f"{html.escape(lens)}.</p><p><a download='{html.escape(stem)}_path.csv' "
                 f"class='cdpr-download' href='data:text/csv;base64,{payload}'>Download the path (CSV)</a></p>")
 
     def make_overlay(self) -> None:
@@ -798,7 +778,7 @@ class VideoApp(Explorer):
         out = Path(tempfile.mkdtemp(dir=self._tmp.name)) / f"{stem}_overlay.mp4"
         self.overlay_button.disabled = True
         try:
-            write_overlay(self.video_path, self.result.tracked, out, progress=self._progress)
+            write_overlay(self.video_path, self.result, out, progress=self._progress)
         except ValueError as err:
             self.overlay_link.value = error_box("Cannot write the overlay video", err)
             return
@@ -822,8 +802,8 @@ class VideoApp(Explorer):
     def _marker(self, index: int, img: np.ndarray) -> tuple[tuple[float, float, float] | None, str]:
         """(u, v, radius) px of the marker in frame ``index`` (tracked once tracked, else detected; None when
         there is none) and a line on it."""
-        if self._tracked_here() and self.result is not None and index < self.result.tracked.n_frames:
-            p = self.result.tracked
+        if self._tracked_here() and self.result is not None and index < self.result.n_frames:
+            p = self.result
             if not np.isfinite(p.u[index]):
                 return None, f"{p.quality[index]}: {p.reasons[index]}"
             where = f"tracked at ({p.u[index]:.1f}, {p.v[index]:.1f}) px, ({m_to_mm(p.x[index]):.1f}, " \
@@ -850,7 +830,7 @@ class VideoApp(Explorer):
         s = max(img.shape[1] / 640, 0.5)
         thick = max(1, int(round(s)))
         if self._tracked_here() and self.result is not None:
-            p = self.result.tracked
+            p = self.result
             ok = np.isfinite(p.u)
             pts = np.round(16 * np.stack([p.u[ok], p.v[ok]], axis=-1)).astype(np.int32)
             cv2.polylines(img, [pts], False, (40, 40, 230), thick, cv2.LINE_AA, shift=4)
@@ -895,15 +875,15 @@ class VideoApp(Explorer):
             line.set_data([], [])
         self.figure.render()
 
-    def redraw(self, result: VideoView) -> None:
+    def redraw(self, result: TrackedPath) -> None:
         """Update the path and the deviation for ``result`` (rendered by :meth:`update`).
 
         Parameters
         ----------
-        result : VideoView
-            What :meth:`compute` returned.
+        result : cdpr.video.TrackedPath
+            What :meth:`compute` returned, or the Tracker path shown.
         """
-        p = result.tracked
+        p = result
         ok = p.found
         (x0, y0), (x1, y1) = p.ends
         self._line.set_data([m_to_mm(x0), m_to_mm(x1)], [m_to_mm(y0), m_to_mm(y1)])

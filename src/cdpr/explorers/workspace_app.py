@@ -10,7 +10,6 @@ point (two sliders) gives the per-side tensions there
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import ipywidgets as widgets
@@ -24,49 +23,13 @@ import cdpr
 from ._layout import Explorer, FigureView, NumberInput, keep_steady
 from .where import _where_line
 
-__all__ = ["WorkspaceApp", "WorkspaceView"]
+__all__ = ["WorkspaceApp"]
 
 _GRID = (160, 80)
 _KEY = ("Each panel: one side's tension (colour) over the effector centres that keep the effector inside the frame; "
         "grey where the effector cannot hang with both tensions above the minimum and at most the maximum, so the "
         "coloured region is the feasible workspace. Black: the frame and its top pulleys; red cross: the picked point "
         "(click a map to pick one).")
-
-
-@dataclass(frozen=True)
-class WorkspaceView:
-    """What the workspace explorer shows.
-
-    Attributes
-    ----------
-    robot : cdpr.Robot
-    mass : float
-        Effector plus payload (kg).
-    workspace : cdpr.model.WorkspaceResult
-        The feasible-workspace map.
-    point : (float, float)
-        The picked effector centre (m).
-    point_tensions : (float, float)
-        Left and right tension there (N); NaN when the point is outside the frame.
-    point_feasible : bool
-    """
-
-    robot: cdpr.Robot
-    mass: float
-    workspace: cdpr.model.WorkspaceResult
-    point: tuple[float, float]
-    point_tensions: tuple[float, float]
-    point_feasible: bool
-
-    @property
-    def inside(self) -> bool:
-        """Whether the picked point keeps the effector inside the frame (:meth:`cdpr.Robot.contains`)."""
-        return bool(self.robot.contains(*self.point))
-
-    @property
-    def area_share(self) -> float:
-        """Feasible area over the area of all centres inside the frame, (W - w)(H - h), in %."""
-        return 100.0 * self.workspace.area / self.robot.centre_area
 
 
 class WorkspaceApp(Explorer):
@@ -84,6 +47,14 @@ class WorkspaceApp(Explorer):
         ``effector_height``, ``payload``, ``t_min``, ``t_max``, ``x``, ``y``.
     limit_t_max : ipywidgets.Checkbox
         Whether ``t_max`` applies (no upper limit otherwise).
+    frame : cdpr.Robot
+        The robot of the last map computed; the result itself is its :class:`cdpr.model.WorkspaceResult`.
+    point : (float, float)
+        The picked effector centre of that map (m).
+    point_tensions : (float, float) or None
+        Left and right tension there (N, :func:`cdpr.cable_tensions`); None when the point is outside the frame.
+    point_feasible : bool
+        Whether the point is feasible (:func:`cdpr.model.is_feasible`; False outside the frame).
     numbers : dict
         ``area`` (m²), ``area_share`` (%), ``t_left``, ``t_right`` (N, at the point; absent when it is outside the
         frame).
@@ -107,6 +78,9 @@ class WorkspaceApp(Explorer):
         rob = cdpr.table1_robot()
         payload = cdpr.Robot.payload_mass()
         self.pulley_radius = rob.pulley_radius
+        self.frame, self.point = rob, (0.5 * rob.frame_width, 0.5 * rob.frame_height)
+        self.point_tensions: tuple[float, float] | None = None
+        self.point_feasible = False
         groups = {
             "Frame": {"frame_width": ("Frame width W (m)", 0.2, 3.0, 0.002, rob.frame_width),
                       "frame_height": ("Frame height H (m)", 0.1, 2.0, 0.002, rob.frame_height)},
@@ -166,41 +140,44 @@ class WorkspaceApp(Explorer):
         return cdpr.Robot(v("frame_width"), v("frame_height"), v("effector_width"), v("effector_height"),
                           self.pulley_radius)
 
-    def compute(self) -> WorkspaceView:
-        """Map, area and the picked point's tensions (raises ValueError for invalid inputs)."""
+    def compute(self) -> cdpr.model.WorkspaceResult:
+        """Map and area (raises ValueError for invalid inputs); the picked point's tensions and feasibility go to
+        :attr:`point_tensions` and :attr:`point_feasible`."""
         rob, mass = self.robot(), self.value("payload")
         t_min, t_max = self.value("t_min"), (self.value("t_max") if self.limit_t_max.value else None)
         ws = cdpr.feasible_workspace(rob, mass, t_min=t_min, t_max=t_max, n=_GRID)
         x, y = self.value("x"), self.value("y")
-        if not rob.contains(x, y):
-            return WorkspaceView(rob, mass, ws, (x, y), (math.nan, math.nan), False)
-        tl, tr = (float(t) for t in cdpr.cable_tensions(rob, x, y, mass))
-        feasible = bool(cdpr.model.is_feasible(rob, x, y, mass, t_min, t_max))
-        return WorkspaceView(rob, mass, ws, (x, y), (tl, tr), feasible)
+        inside = bool(rob.contains(x, y))
+        tensions = cdpr.cable_tensions(rob, x, y, mass) if inside else None
+        self.frame, self.point = rob, (x, y)
+        self.point_tensions = None if tensions is None else (float(tensions[0]), float(tensions[1]))
+        self.point_feasible = inside and bool(cdpr.model.is_feasible(rob, x, y, mass, t_min, t_max))
+        return ws
 
-    def rows(self, result: WorkspaceView) -> list[tuple[str, float, str, str]]:
-        tl, tr = result.point_tensions
-        rows = [("Feasible area", result.workspace.area, "m²", "area"),
-                ("Share of the frame's centres", result.area_share, "%", "area_share")]
-        if result.inside:  # outside the frame there are no tensions: the notes say why
+    def rows(self, result: cdpr.model.WorkspaceResult) -> list[tuple[str, float, str, str]]:
+        # the share of the centres inside the frame, (W - w)(H - h), in %
+        rows = [("Feasible area", result.area, "m²", "area"),
+                ("Share of the frame's centres", 100.0 * result.area / self.frame.centre_area, "%", "area_share")]
+        if self.point_tensions is not None:  # outside the frame there are no tensions: the notes say why
+            tl, tr = self.point_tensions
             rows += [("Tension at the point, left (cables 1 + 2)", tl, "N", "t_left"),
                      ("Tension at the point, right (cables 3 + 4)", tr, "N", "t_right")]
         return rows
 
-    def notes(self, result: WorkspaceView) -> str:
-        x, y = result.point
-        if not result.inside:
-            x0, x1, y0, y1 = result.robot.centre_bounds
+    def notes(self, result: cdpr.model.WorkspaceResult) -> str:
+        x, y = self.point
+        if self.point_tensions is None:
+            x0, x1, y0, y1 = self.frame.centre_bounds
             text = ("<span class='cdpr-warning'>the picked point is outside the frame, so no tension is shown: the "
                     f"effector's centre must stay within x ∈ [{x0:.3g}, {x1:.3g}] m, y ∈ [{y0:.3g}, {y1:.3g}] m; "
                     "click a map or set 'x (m)' and 'y (m)' inside</span>")
-        elif result.point_feasible:
+        elif self.point_feasible:
             text = "<span style='color:#070'>the picked point is feasible</span>"
         else:
             text = "<span class='cdpr-warning'>the picked point is not feasible</span>"
-        rob = result.robot
+        rob = self.frame
         return (f"<p class='cdpr-point-verdict'>({x:.3g}, {y:.3g}) m: {text}. Frame "
-                f"{rob.frame_width:.4g} m × {rob.frame_height:.4g} m, {result.mass:.3g} kg.</p>")
+                f"{rob.frame_width:.4g} m × {rob.frame_height:.4g} m, {self.value('payload'):.3g} kg.</p>")
 
     # ----------------------------------------------------------- figure
     def _init_plot(self, fig: Figure) -> None:
@@ -222,15 +199,16 @@ class WorkspaceApp(Explorer):
         fig.colorbar(self._images[0], ax=self._axes, label="tension per side (N, log scale)", shrink=0.8,
                      location="bottom")
 
-    def redraw(self, result: WorkspaceView) -> None:
-        """Update the two tension maps for ``result`` (rendered by :meth:`update`).
+    def redraw(self, result: cdpr.model.WorkspaceResult) -> None:
+        """Update the two tension maps for ``result``, the frame and the point of :attr:`frame` and :attr:`point`
+        (rendered by :meth:`update`).
 
         Parameters
         ----------
-        result : WorkspaceView
+        result : cdpr.model.WorkspaceResult
             What :meth:`compute` returned.
         """
-        ws, rob = result.workspace, result.robot
+        ws, rob = result, self.frame
         W, H = rob.frame_width, rob.frame_height
         maps = [np.ma.masked_where(~ws.mask, t) for t in (ws.t_left, ws.t_right)]
         # The colour scale spans the tensions over the whole frame, up to t_max when it applies: the limits only
@@ -250,7 +228,7 @@ class WorkspaceApp(Explorer):
             img.set_clim(*clim)
             frame.set_bounds(0, 0, W, H)
             pulleys.set_data([0, W], [H, H])
-            point.set_data([result.point[0]], [result.point[1]])
+            point.set_data([self.point[0]], [self.point[1]])
             ax.set_xlim(-0.03 * W, 1.03 * W)
             ax.set_ylim(-0.05 * H, 1.08 * H)
 

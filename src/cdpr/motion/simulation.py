@@ -59,7 +59,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import control as ct
 import numpy as np
@@ -75,6 +75,9 @@ from ..model.statics import GRAVITY, load_torques_at_lengths
 from ..model.trajectory import TIME_LAWS, straight_path
 from ..sizing.inputs import table1_robot
 from .moves import _SETTLE_TIME, Move, _percent_of_length, paper_moves, path_distance
+
+if TYPE_CHECKING:
+    from .studies import StretchShare
 
 __all__ = ["MoveResult", "simulate_move", "simulate_paper_moves"]
 
@@ -117,6 +120,9 @@ class MoveResult:
         pulling cable off); zeros when the load is switched off.
     mass : float
         Effector plus payload (kg) the load was computed for (0 without load).
+    stretch : StretchShare or None
+        What elastic cables add to this move (:func:`cdpr.motion.stretch_share`), when the caller attached it
+        (``dataclasses.replace(result, stretch=...)``, as the moves explorer does); None for rigid cables.
     """
 
     t: np.ndarray
@@ -133,6 +139,7 @@ class MoveResult:
     drive: DriveParams | tuple[DriveParams, ...] | None = field(default=None, repr=False)
     load_torque: np.ndarray | None = field(default=None, repr=False)
     mass: float = 0.0
+    stretch: StretchShare | None = field(default=None, repr=False)
 
     @property
     def length(self) -> float:
