@@ -134,8 +134,8 @@ def test_model_json_feeds_the_tuner(estimation):
 
 def test_identification_shows_the_models_own_description():
     app = IdentificationApp()
-    assert html.escape(str(app.result.model)) in app.output.value
-    assert json.loads(_downloaded_model(app))["description"] == str(app.result.model)
+    assert html.escape(str(app.result)) in app.output.value
+    assert json.loads(_downloaded_model(app))["description"] == str(app.result)
 
 
 def _upload(app, name, data: bytes):
@@ -178,14 +178,14 @@ def test_a_parameter_the_data_do_not_determine_is_flagged_with_the_simpler_model
     app.measurement.value = "instantaneous"
     assert "cdpr-fit-warning" not in app.output.value  # one pole: every parameter determined
     app.model.value = "second order"
-    p = app.result.model.parameters()["second_pole"]
+    p = app.result.parameters()["second_pole"]
     assert not p.determined and (p.at_limit or p.standard_error > p.value)
     text = visible_text(app.output.value)
     assert "The data do not determine the fast pole: the first-order model is enough." in text
     assert "Fast pole (not determined)" in text and "Slow pole (not determined)" not in text
     app.model.value = "first order with dead time"
     assert "do not determine the dead time: the first-order model is enough" in visible_text(app.output.value)
-    assert not app.result.model.parameters()["delay"].determined
+    assert not app.result.parameters()["delay"].determined
 
 
 def test_a_fit_run_to_its_bound_is_flagged():

@@ -26,7 +26,7 @@ import base64
 import functools
 import html
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import replace
 from typing import Any
 
 import ipywidgets as widgets
@@ -44,7 +44,6 @@ from .where import _where_line
 
 __all__ = [
     "IdentificationApp",
-    "IdentificationView",
     "MODELS",
 ]
 
@@ -59,33 +58,11 @@ _KEY = ("Top: the measured speed (grey) and the identified model's simulated spe
 
 
 # ------------------------------------------------------------- the model
-@dataclass(frozen=True)
-class IdentificationView:
-    """What the identification explorer shows.
-
-    Attributes
-    ----------
-    series : StepSeries
-    model_name : str
-        A key of :data:`MODELS`.
-    measurement : str
-        'encoder' or 'instantaneous'.
-    model : cdpr.identification.FirstOrderModel or cdpr.identification.SecondOrderModel
-        The fit; its ``parameters()`` and ``str()`` are what the explorer shows.
-    simulated : ndarray
-        The model's speed for the data's PWM (°/s).
-    """
-
-    series: StepSeries
-    model_name: str
-    measurement: str
-    model: FirstOrderModel | SecondOrderModel
-    simulated: np.ndarray
-
-    @property
-    def residuals(self) -> np.ndarray:
-        """Measured minus simulated speed (°/s)."""
-        return self.series.y - self.simulated
+def _model_name(model: FirstOrderModel | SecondOrderModel) -> str:
+    """The key of :data:`MODELS` that fits ``model``."""
+    if isinstance(model, SecondOrderModel):
+        return "second order"
+    return "first order with dead time" if model.delay_fitted else "first order"
 
 
 class IdentificationApp(Explorer):
@@ -110,6 +87,8 @@ class IdentificationApp(Explorer):
         'first order', 'first order with dead time' or 'second order'; 'encoder' or 'instantaneous'.
     upload_message : ipywidgets.HTML
         What happened to the last upload (``cdpr-error`` when it was rejected).
+    data : cdpr.identification.StepSeries
+        The data of the last fit; the result itself is the fitted model, with its ``simulated`` speed.
     numbers : dict
         ``fit`` (%), ``rms_residual`` (°/s), and each parameter with ``<name>_std``.
     """
@@ -124,6 +103,7 @@ class IdentificationApp(Explorer):
 
     def __init__(self, dpi: int = 100):
         self.shipped = read_step_file()
+        self.data = self.shipped
         self.text: str | bytes | None = None  # the uploaded file's content
         self.table_name = ""
         self.source = choice(widgets.ToggleButtons, (_SHIPPED,), _SHIPPED, "Source", "source")
@@ -187,7 +167,7 @@ class IdentificationApp(Explorer):
             series = read_step_file(text, encoder_ppr=float(self.encoder_ppr.value), source=name)
         except (ValueError, TypeError) as err:
             self.upload_message.value = error_box(f"{name} was not loaded", err)
-            kept = f"; the data in use are still {self.result.series.source}" if self.result is not None else ""
+            kept = f"; the data in use are still {self.data.source}" if self.result is not None else ""
             self.mark_stale(f"{name} was not loaded ({self.say(err)}){kept}", "upload")
             return False
         with self.hold_updates():
@@ -217,49 +197,56 @@ class IdentificationApp(Explorer):
                               self.output_kind.value, float(self.encoder_ppr.value), self.table_name)
 
     # ----------------------------------------------------------- numbers
-    def compute(self) -> IdentificationView:
-        """Fit the chosen model to the data (raises ValueError)."""
+    def compute(self) -> FirstOrderModel | SecondOrderModel:
+        """Fit the chosen model to the data (raises ValueError): the fitted model, with its ``simulated`` speed for
+        the data's PWM (°/s); the data go to :attr:`data`."""
         s = self.series()
         model = MODELS[self.model.value](s.t, s.u, s.y, measurement=self.measurement.value)
-        return IdentificationView(s, self.model.value, self.measurement.value, model, model.simulate(s.u))
+        fitted = replace(model, simulated=model.simulate(s.u))
+        self.data = s
+        return fitted
 
-    def rows(self, result: IdentificationView) -> list[tuple[str, float, str, str]]:
-        rows = [("Fit (MATLAB compare)", result.model.fit_percent, "%", "fit")]
-        for name, p in result.model.parameters().items():
+    def _residuals(self, result: FirstOrderModel | SecondOrderModel) -> np.ndarray:
+        """Measured minus simulated speed (°/s)."""
+        return self.data.y - np.asarray(result.simulated)
+
+    def rows(self, result: FirstOrderModel | SecondOrderModel) -> list[tuple[str, float, str, str]]:
+        rows = [("Fit (MATLAB compare)", result.fit_percent, "%", "fit")]
+        for name, p in result.parameters().items():
             label = p.label if p.determined else f"{p.label} (not determined)"
             rows += [(label, p.value, p.unit, name), ("± standard error", p.standard_error, p.unit, f"{name}_std")]
-        rms = float(np.sqrt(np.mean(result.residuals ** 2)))
+        rms = float(np.sqrt(np.mean(self._residuals(result) ** 2)))
         return rows + [("RMS residual", rms, "°/s", "rms_residual")]
 
-    def notes(self, result: IdentificationView) -> str:
-        s = result.series
-        doc = result.model.to_json(result.model_name, s.source)
+    def notes(self, result: FirstOrderModel | SecondOrderModel) -> str:
+        s, name = self.data, _model_name(result)
+        doc = result.to_json(name, s.source)
         payload = base64.b64encode(doc.encode("utf-8")).decode("ascii")
         warnings = "".join(f"<p class='cdpr-warning cdpr-fit-warning'>{html.escape(w.capitalize())}.</p>"
-                           for w in result.model.warnings())
-        model = f"{html.escape(result.model_name)}: {html.escape(str(result.model))}"
+                           for w in result.warnings())
+        model = f"{html.escape(name)}: {html.escape(str(result))}"
         return (f"{warnings}<p class='cdpr-model'>{model}</p>"
                 f"<p>{html.escape(s.source)}: {s.t.size} samples at {s.dt:g} s. "
                 "Standard errors from the least-squares Jacobian (optimistic when the residuals are "
                 "correlated).</p><p><a download='cdpr_motor_model.json' class='cdpr-download' "
                 f"href='data:application/json;base64,{payload}'>Download the model (JSON) for the tuner</a></p>")
 
-    def redraw(self, result: IdentificationView) -> None:
-        """Update the fit and residual plots (rendered by :meth:`update`).
+    def redraw(self, result: FirstOrderModel | SecondOrderModel) -> None:
+        """Update the fit and residual plots over :attr:`data` (rendered by :meth:`update`).
 
         Parameters
         ----------
-        result : IdentificationView
+        result : cdpr.identification.FirstOrderModel or cdpr.identification.SecondOrderModel
             What :meth:`compute` returned.
         """
-        s = result.series
+        s = self.data
         self._measured.set_data(s.t, s.y)
         self._fitted.set_data(s.t, result.simulated)
-        self._residual.set_data(s.t, result.residuals)
+        self._residual.set_data(s.t, self._residuals(result))
         for ax in (self._ax_fit, self._ax_res):
             steady_autoscale(ax)
         self._ax_fit.set_xlim(float(s.t[0]), float(s.t[-1]))  # the record's span (shared by the residuals)
-        self._heading.set_text(f"{result.model_name}, {result.measurement}: fit {result.model.fit_percent:.2f} %")
+        self._heading.set_text(f"{_model_name(result)}, {result.measurement}: fit {result.fit_percent:.2f} %")
 
     def _init_plot(self, fig: Figure) -> None:
         self._ax_fit, self._ax_res = fig.subplots(2, 1, sharex=True, height_ratios=[1.6, 1.0])

@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Protocol, cast
 
 import control
@@ -296,6 +296,9 @@ class FirstOrderModel(_FitsData, Motor):
     delay_fitted : bool
         Whether the dead time was fitted (:func:`identify_first_order` with a ``max_delay``); then
         :meth:`parameters` includes it.
+    simulated : ndarray or None
+        The model's output (:meth:`simulate`) for an input it was shown with, when the caller attached it
+        (``dataclasses.replace(model, simulated=model.simulate(u))``, as the identification explorer does).
 
     Examples
     --------
@@ -318,6 +321,7 @@ class FirstOrderModel(_FitsData, Motor):
     measurement: str = "encoder"
     at_bounds: tuple[str, ...] = ()
     delay_fitted: bool = False
+    simulated: np.ndarray | None = field(default=None, compare=False, repr=False)
 
     def parameters(self) -> dict[str, Parameter]:
         """The identified parameters by name: ``"gain"`` (eq. 11's numerator K) and ``"pole"`` (p, 1/s), and

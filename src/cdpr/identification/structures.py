@@ -8,7 +8,7 @@ real poles, by the same least squares and the same measurement models (:mod:`cdp
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import control
 import numpy as np
@@ -49,6 +49,9 @@ class SecondOrderModel(_FitsData):
         As in :class:`FirstOrderModel`.
     at_bounds : tuple of str
         Names (of :meth:`parameters`) of the parameters the fit left on a bound of its search.
+    simulated : ndarray or None
+        The model's output (:meth:`simulate`) for an input it was shown with, when the caller attached it
+        (``dataclasses.replace(model, simulated=model.simulate(u))``, as the identification explorer does).
     """
 
     dc_gain: float
@@ -61,6 +64,7 @@ class SecondOrderModel(_FitsData):
     dt: float
     measurement: str = "encoder"
     at_bounds: tuple[str, ...] = ()
+    simulated: np.ndarray | None = field(default=None, compare=False, repr=False)
 
     @property
     def tf(self) -> control.TransferFunction:
