@@ -9,8 +9,7 @@ infeasible inputs show a readable message, never a traceback.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import replace
 from typing import ClassVar
 
 import ipywidgets as widgets
@@ -21,7 +20,7 @@ from cdpr.plots import SizingPlot
 from ._layout import Explorer, FigureView, NumberInput, choice, keep_steady, steady_limits
 from .where import _where_line
 
-__all__ = ["SizingApp", "SizingComputation"]
+__all__ = ["SizingApp"]
 
 # SizingInput field -> (label, min, max, step), grouped as the app shows them
 _GROUPS = {
@@ -53,41 +52,16 @@ _KEY = ("Left: the frame (grey, pulleys as dots), the larger per-side static ten
 _INSIDE = "the move's ends must lie in the desired workspace: move the point or enlarge the workspace ('Workspace {}')"
 
 
-@dataclass(frozen=True)
-class SizingComputation:
-    """What the sizing explorer shows: the sizing (with the move's arrays), its tension map, the motor checked and
-    the motor checks.
-
-    Attributes
-    ----------
-    sizing : cdpr.sizing.SizingResult
-        With the torque and speed of each drum along the move, the drum inertia included.
-    workspace : cdpr.model.WorkspaceResult
-        The tensions over the frame against the sizing's minimum tension (the figure's map).
-    motor : cdpr.MotorSpec
-    checks : dict of str to cdpr.sizing.MotorCheck
-        The motor checks (:func:`cdpr.motor_checks`), the along-path convention the verdict leads with.
-    """
-
-    sizing: cdpr.sizing.SizingResult
-    workspace: cdpr.model.WorkspaceResult
-    motor: cdpr.MotorSpec
-    checks: dict[str, cdpr.sizing.MotorCheck]
-
-    def __iter__(self) -> Iterator[cdpr.sizing.SizingResult | cdpr.MotorSpec]:
-        return iter((self.sizing, self.motor))
-
-
-def _verdict(result: SizingComputation) -> str:
+def _verdict(checks: dict[str, cdpr.sizing.MotorCheck]) -> str:
     """The along-path verdict (the move as set), then the corner bound (lifting) and the holding bound, each named."""
-    path, corner = result.checks["path"], result.checks["corner"]
+    path, corner = checks["path"], checks["corner"]
     state = (("<span style='color:#070'>Along the path the motor carries the move</span>", "≤") if path.ok else
              ("<span class='cdpr-warning'>Along the path the motor is short</span>", ">"))
     bound = "within the line" if corner.ok else "over the line, as a bound that pairs two peaks may be"
     return (f"{state[0]} (move as set, worst instant "
             f"<span class='cdpr-path-quadrant'>{path.quadrant}</span>: load {path.load:.3f} {state[1]} 1). Corner "
             f"bound, peak torque with peak speed while lifting: {corner.load:.3f}, {bound}; holding the peak "
-            f"torque at rest, the bound while braking: {result.checks['rest'].load:.3f} of the stall torque")
+            f"torque at rest, the bound while braking: {checks['rest'].load:.3f} of the stall torque")
 
 
 class SizingApp(Explorer):
@@ -115,8 +89,10 @@ class SizingApp(Explorer):
         message.
     image : ipywidgets.Image
         The figure as PNG.
-    result : SizingComputation or None
-        The last successful computation; None while the inputs are infeasible.
+    result : cdpr.sizing.SizingResult or None
+        The last successful sizing, with its tension map (``workspace``); None while the inputs are infeasible.
+    checks : dict of str to cdpr.sizing.MotorCheck
+        That sizing's motor checks (:func:`cdpr.motor_checks`), the along-path convention the verdict leads with.
     error : str
         The last message ('' when the inputs are fine).
     """
@@ -157,12 +133,8 @@ class SizingApp(Explorer):
                     _KEY + _where_line(self.notebook))
         self.watch(*self.controls.values(), self.reading, self.time_law, self.stall_torque, self.free_speed_rpm,
                    self.rotor_inertia)
+        self.checks: dict[str, cdpr.sizing.MotorCheck] = {}
         self.update()
-
-    @property
-    def sizing(self) -> cdpr.sizing.SizingResult | None:
-        """The last successful sizing (None while the inputs are infeasible)."""
-        return None if self.result is None else self.result.sizing
 
     def inputs(self) -> cdpr.SizingInput:
         """The SizingInput the controls hold (raises ValueError if invalid)."""
@@ -174,16 +146,18 @@ class SizingApp(Explorer):
         return cdpr.MotorSpec(float(self.stall_torque.value), cdpr.units.rpm_to_rad_s(float(self.free_speed_rpm.value)),
                               "chosen motor")
 
-    def compute(self) -> SizingComputation:
-        """Sizing, tension map, motor and move profile for the current controls (raises ValueError)."""
+    def compute(self) -> cdpr.sizing.SizingResult:
+        """Sizing with the move's arrays and its tension map (``workspace``) for the current controls (raises
+        ValueError); the motor checks go to :attr:`checks`."""
         inp = self.inputs()
         inertia, motor = float(self.rotor_inertia.value), self.motor()
         res = cdpr.size_actuators(inp, self.time_law.value, rotor_inertia=inertia)
         ws = cdpr.feasible_workspace(res.robot, inp.payload, t_min=res.min_tension_required, n=self.grid)
-        return SizingComputation(res, ws, motor, cdpr.motor_checks(res, motor, inertia))
+        self.checks = cdpr.motor_checks(res, motor, inertia)
+        return replace(res, workspace=ws)
 
-    def rows(self, result: SizingComputation) -> list[tuple[str, float, str, str]]:
-        res, chk = result.sizing, result.checks
+    def rows(self, result: cdpr.sizing.SizingResult) -> list[tuple[str, float, str, str]]:
+        res, chk = result, self.checks
         return [
             ("Minimum torque required", res.torque, "N·m", "torque"),
             ("Maximum velocity", res.speed, "rad/s", "speed"),
@@ -199,24 +173,25 @@ class SizingApp(Explorer):
             (chk["rest"].label, chk["rest"].load, "", "rest_load"),
         ]
 
-    def notes(self, result: SizingComputation) -> str:
-        res = result.sizing
-        return (f"<p>{_verdict(result)}. Frame {res.robot.frame_width:.4g} m × "
+    def notes(self, result: cdpr.sizing.SizingResult) -> str:
+        res = result
+        return (f"<p>{_verdict(self.checks)}. Frame {res.robot.frame_width:.4g} m × "
                 f"{res.robot.frame_height:.4g} m; torque peaks on the {res.peak_side} drum at "
                 f"({res.peak_location[0]:.3g}, {res.peak_location[1]:.3g}) m.</p>")
 
-    def redraw(self, result: SizingComputation) -> None:
-        """Update the figure's artists for ``result`` (rendered by :meth:`update`).
+    def redraw(self, result: cdpr.sizing.SizingResult) -> None:
+        """Update the figure's artists for ``result`` and the motor of the inputs (rendered by :meth:`update`).
 
         Parameters
         ----------
-        result : SizingComputation
-            What :meth:`compute` returned.
+        result : cdpr.sizing.SizingResult
+            What :meth:`compute` returned, with its ``workspace``.
         """
         axes = (self.plot.ax_frame, self.plot.ax_motor)
         before = [(ax.get_xlim(), ax.get_ylim()) for ax in axes]
         clim = self.plot.image.get_clim()
-        self.plot.update(result.sizing, result.workspace, result.motor, result.sizing)
+        assert result.workspace is not None  # compute() attaches it
+        self.plot.update(result, result.workspace, self.motor(), result)
         if self.figure.full_draws:  # after the first draw, the limits and the colour scale stay while they fit
             for ax, old in zip(axes, before, strict=True):
                 steady_limits(ax, old)

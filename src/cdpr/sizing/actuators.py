@@ -65,7 +65,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -73,7 +73,7 @@ from numpy.typing import ArrayLike, NDArray
 from .._validate import integer, non_negative, one_of, positive
 from ..model.kinematics import inverse_jacobian, joint_speeds
 from ..model.robot import Robot
-from ..model.statics import GRAVITY, cable_tensions, drum_load_torques
+from ..model.statics import GRAVITY, WorkspaceResult, cable_tensions, drum_load_torques
 from ..model.trajectory import TIME_LAWS, straight_path
 from ..units import rad_s_to_rpm, w_to_hp
 from .inputs import SizingInput
@@ -177,6 +177,10 @@ class SizingResult:
         steps whose impulses are not represented: only the geometric accelerations in between are.
     drum_torque : ndarray, shape (n, 2)
         Motor torque at the drum (N·m): ``tension·r - J q̈``.
+    workspace : cdpr.model.WorkspaceResult or None
+        The tensions over the frame against :attr:`min_tension_required`, when the caller attached them
+        (``dataclasses.replace(result, workspace=cdpr.feasible_workspace(result.robot, payload,
+        t_min=result.min_tension_required))``, as the sizing explorer does); None otherwise.
     """
 
     input: SizingInput
@@ -203,6 +207,7 @@ class SizingResult:
     static_tension: np.ndarray
     tension: np.ndarray
     drum_torque: np.ndarray
+    workspace: WorkspaceResult | None = field(default=None, compare=False, repr=False)
 
     @property
     def winding_speed(self) -> np.ndarray:
