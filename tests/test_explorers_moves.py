@@ -39,7 +39,7 @@ def test_moves_numbers_equal_the_api(moves):
         assert moves.numbers["combined_deviation"] == 1e3 * share.max_stretched_deviation
         assert moves.numbers["stretch_deviation"] == 1e3 * share.stretch_alone
     moves.elastic.value = False
-    assert "combined_deviation" not in moves.numbers and moves.result.stretched is None
+    assert "combined_deviation" not in moves.numbers and moves.result.stretched.size == 0
 
 
 def test_moves_time_law_is_the_packages(moves):
