@@ -134,8 +134,8 @@ def test_model_json_feeds_the_tuner(estimation):
 
 def test_identification_shows_the_models_own_description():
     app = IdentificationApp()
-    assert html.escape(str(app.result.model)) in app.output.value
-    assert json.loads(_downloaded_model(app))["description"] == str(app.result.model)
+    assert html.escape(str(app.result)) in app.output.value
+    assert json.loads(_downloaded_model(app))["description"] == str(app.result)
 
 
 def _upload(app, name, data: bytes):
@@ -178,7 +178,7 @@ def test_a_parameter_the_data_do_not_determine_is_flagged_with_the_simpler_model
     app.measurement.value = "instantaneous"
     assert "cdpr-fit-warning" not in app.output.value  # one pole: every parameter determined
     app.model.value = "second order"
-    m = app.result.model
+    m = app.result
     assert not m.determined["second_pole"]
     assert "second_pole" in m.at_bounds or m.second_pole * m.dt > 1 or m.standard_errors["second_pole"] > m.second_pole
     text = visible_text(app.output.value)
@@ -186,7 +186,7 @@ def test_a_parameter_the_data_do_not_determine_is_flagged_with_the_simpler_model
     assert "Fast pole (not determined)" in text and "Slow pole (not determined)" not in text
     app.model.value = "first order with dead time"
     assert "do not determine the dead time: the first-order model is enough" in visible_text(app.output.value)
-    assert not app.result.model.determined["delay"]
+    assert not app.result.determined["delay"]
 
 
 def test_a_fit_run_to_its_bound_is_flagged():

@@ -12,7 +12,7 @@ calibration's residual per point (px and mm) are shown, with the lens's estimate
 through the video with the marker drawn (detected in that frame, or the tracked centre once tracked). "Track"
 measures the marker's path with :func:`cdpr.video.track` in the paper's Fig. 1 coordinates; the explorer shows
 it, its largest deviation from the straight line between its ends with that number's uncertainty from a 1 px
-error on each point (:func:`cdpr.video.deviation_uncertainty`), a CSV and, on request, the video with the
+error on each point (:meth:`cdpr.video.TrackedPath.with_uncertainty`), a CSV and, on request, the video with the
 tracked marker drawn on every frame (:func:`cdpr.video.write_overlay`). "Tracker data" takes a path exported
 from Tracker's data table instead (:func:`cdpr.video.read_tracker`; a "Track" list when the file holds several)
 and shows it with the same deviation measure.
@@ -38,7 +38,6 @@ import html
 import json
 import math
 import tempfile
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -54,15 +53,11 @@ import cdpr
 from cdpr.units import m_to_mm
 from cdpr.video import (
     Camera,
-    Detection,
-    DeviationUncertainty,
     PlaneCalibration,
-    SnappedPoint,
     TrackedPath,
     VideoReader,
     calibrate_on_frame,
     detect_marker,
-    deviation_uncertainty,
     marker_color_at,
     read_tracker,
     render_move,
@@ -73,7 +68,7 @@ from cdpr.video import (
 from ._layout import Explorer, FigureView, css_class, error_box, number_row
 from .where import _where_line
 
-__all__ = ["VideoApp", "VideoView"]
+__all__ = ["VideoApp"]
 
 _CORNERS = ("Bottom-left", "Bottom-right", "Right pulley", "Left pulley")
 _VIDEO_TYPES = (".mp4", ".avi", ".mov", ".m4v", ".mkv")
@@ -138,35 +133,6 @@ def _with_pixel_axes(img: np.ndarray) -> tuple[np.ndarray, int]:
 def _fixed(u: float, v: float) -> tuple[int, int]:
     """A point in cv2's fixed-point form (4 fractional bits, ``shift=4``)."""
     return int(round(16 * u)), int(round(16 * v))
-
-
-@dataclass(frozen=True)
-class VideoView:
-    """What the video explorer shows once a video is tracked.
-
-    Attributes
-    ----------
-    name : str
-        The video's name (the user's own file name).
-    tracked : cdpr.video.TrackedPath
-        The measured path.
-    calibration : cdpr.video.PlaneCalibration or None
-        The calibration it was measured with; None for a path measured with Tracker (its own calibration).
-    uncertainty : cdpr.video.DeviationUncertainty or None
-        The largest deviation's standard deviation from a 1 px error on each calibration point; None for a
-        path measured with Tracker.
-    lens : str
-        One line on the lens used (or on where the path comes from).
-    synthetic : bool
-        Whether it is the explorer's own synthetic sample.
-    """
-
-    name: str
-    tracked: TrackedPath
-    calibration: PlaneCalibration | None
-    uncertainty: DeviationUncertainty | None
-    lens: str
-    synthetic: bool
 
 
 class VideoApp(Explorer):
@@ -245,7 +211,7 @@ class VideoApp(Explorer):
                              duration=3.0)
         self._down: tuple[int | None, float, float] | None = None
         self._calibration: PlaneCalibration | None = None
-        self._snapped: tuple[SnappedPoint, ...] = ()
+        self._snapped: PlaneCalibration | None = None  # the last calibration made, with its snapped points
         self._lens_line = ""
         self._build_video_inputs()
         self._build_point_inputs(sample.pixels)
@@ -549,8 +515,7 @@ class VideoApp(Explorer):
         path = self._tracker_paths.get(self.tracker_track.value or "")
         if path is None:
             return
-        view: Any = VideoView(self._tracker_name, path, None, None, "measured with Tracker, in its own calibration",
-                              False)
+        view: Any = path
         self.result, self.error = view, ""
         self.overlay_button.disabled, self.overlay_link.value = True, ""  # no video frames to draw it on
         rows = self.rows(view)
@@ -674,7 +639,7 @@ class VideoApp(Explorer):
         """The calibration from the points (snapped when :attr:`snap` is on) and the lens (estimated when
         :attr:`lens_switch` is on) by :func:`cdpr.video.calibrate_on_frame`, as ``python -m cdpr track`` does
         (raises ValueError naming the field as labelled, its value and what to do)."""
-        self._snapped = ()
+        self._snapped = None
         pixels = self.typed_points()
         self._check_pixels(pixels)
         points = self.frame_points()
@@ -683,7 +648,7 @@ class VideoApp(Explorer):
             done = calibrate_on_frame(self._first, pixels, points, lens, snap=self.snap.value)
         except ValueError as err:
             raise ValueError(f"the calibration points do not give a calibration: {err}") from None
-        self._snapped = done.snapped
+        self._snapped = done
         self._lens_line = done.lens_message if self.lens_switch.value else "lens: not corrected (switched off)"
         return done
 
@@ -701,14 +666,16 @@ class VideoApp(Explorer):
 
     def _calibration_table(self, cal: PlaneCalibration) -> str:
         rows = []
-        for k, (s, rp, rm) in enumerate(zip(self._snapped, cal.residuals_px, cal.residuals_m, strict=True)):
-            (u, v), (su, sv), kind = s.typed, s.position, s.kind if self.snap.value else "not snapped"
+        assert cal.pixels is not None  # calibrate_on_frame keeps its points
+        kinds = cal.snap_kinds if self.snap.value else ("not snapped",) * len(cal.typed)
+        for k, ((u, v), (su, sv), kind, rp, rm) in enumerate(zip(cal.typed, cal.pixels, kinds, cal.residuals_px,
+                                                                 cal.residuals_m, strict=True)):
             rows.append(f"<tr><td>{k + 1}</td><td>{u:.1f}, {v:.1f}</td><td><span class='cdpr-snapped-{k + 1}' "
                         f"data-u='{float(su)!r}' data-v='{float(sv)!r}' title='{kind}'>{su:.2f}, {sv:.2f}</span></td>"
                         f"<td><span class='cdpr-residual-px-{k + 1}' data-value='{float(rp)!r}'>{rp:.2f}</span>"
                         f"</td><td><span class='cdpr-residual-mm-{k + 1}' data-value='{m_to_mm(float(rm))!r}'>"
                         f"{m_to_mm(rm):.2f}</span></td></tr>")
-        notes = [s.message for s in self._snapped if s.message]
+        notes = [m for m in cal.snap_messages if m]
         return ("<table class='cdpr-results' style='font-size:11px; white-space:nowrap'><tr><td>#</td>"
                 "<td>clicked (px)</td><td>snapped (px)</td><td colspan='2'>residual px, mm</td></tr>"
                 + "".join(rows) + "</table>"
@@ -758,41 +725,49 @@ class VideoApp(Explorer):
         self.progress.value = f"<small>tracking: frame {done} of {total or '?'}</small>"
 
     # ----------------------------------------------------------- numbers
-    def compute(self) -> VideoView:
-        """Track the current video with the calibration (raises ValueError naming the field to fix)."""
+    def compute(self) -> TrackedPath:
+        """Track the current video with the calibration (raises ValueError naming the field to fix): the path, with
+        its largest deviation's standard deviation from a 1 px error on each calibration point
+        (:meth:`cdpr.video.TrackedPath.with_uncertainty`)."""
         cal = self.calibration()
         try:
             tracked = track(self.video_path, cal, self.marker_color.value, progress=self._progress)
         except ValueError as err:
             raise ValueError(str(err).replace(str(self.video_path), self.video_name)) from None
-        return VideoView(self.video_name, tracked, cal, deviation_uncertainty(tracked, cal), self._lens_line,
-                         self.synthetic)
+        return tracked.with_uncertainty()
 
-    def rows(self, result: VideoView) -> list[tuple[str, float, str, str]]:
-        p = result.tracked
+    def _about(self, result: TrackedPath) -> tuple[str, str, bool]:
+        """The name, the lens line and whether it is the synthetic sample, of the path shown: one tracked here (it
+        has a calibration) or one read from a Tracker file (none)."""
+        if result.calibration is None:
+            return self._tracker_name, "measured with Tracker, in its own calibration", False
+        return self.video_name, self._lens_line, self.synthetic
+
+    def rows(self, result: TrackedPath) -> list[tuple[str, float, str, str]]:
+        p = result
         return [("Frames", p.n_frames, "", "frames"),
                 ("… lost (not interpolated)", p.n_lost, "", "lost"),
                 ("Frame rate", p.fps, "1/s", "fps"),
                 ("Distance between the ends", m_to_mm(p.length), "mm", "length"),
                 ("Largest deviation from that line", m_to_mm(p.max_deviation), "mm", "max_deviation"),
-                *([("… its uncertainty (1 px a point)", m_to_mm(result.uncertainty.sigma), "mm", "deviation_sigma")]
-                  if result.uncertainty is not None else []),
+                *([("… its uncertainty (1 px a point)", m_to_mm(p.deviation_sd), "mm", "deviation_sigma")]
+                  if p.deviation_sd is not None else []),
                 ("… in % of the distance", p.max_deviation_percent if p.length > 0 else 0.0, "%",
                  "max_deviation_percent")]
 
-    def notes(self, result: VideoView) -> str:
-        p = result.tracked
+    def notes(self, result: TrackedPath) -> str:
+        p, (name, lens, synthetic) = result, self._about(result)
         label = ("<p class='cdpr-warning'>SYNTHETIC video (rendered by cdpr from a simulated move).</p>"
-                 if result.synthetic else "")
+                 if synthetic else "")
         flagged = sum(q == "partial" for q in p.quality)
         payload = base64.b64encode(p.csv().encode("utf-8")).decode("ascii")
-        stem = Path(result.name).stem.replace(" ", "_") or "video"
-        spread = ("" if result.uncertainty is None else
-                  f"<p class='cdpr-uncertainty'>{html.escape(str(result.uncertainty))} (± one standard deviation "
-                  f"from a {result.uncertainty.pixel_error:g} px error on each point)</p>")
+        stem = Path(name).stem.replace(" ", "_") or "video"
+        spread = ("" if p.deviation_sd is None else
+                  f"<p class='cdpr-uncertainty'>{html.escape(p.deviation_line)} (± one standard deviation "
+                  f"from a {p.pixel_error:g} px error on each point)</p>")
         return (f"{label}{spread}"
-                f"<p>{html.escape(result.name)}: {p.n_frames} frames, {flagged} partly hidden, {p.n_lost} lost; "
-                f"{html.escape(result.lens)}.</p><p><a download='{html.escape(stem)}_path.csv' "
+                f"<p>{html.escape(name)}: {p.n_frames} frames, {flagged} partly hidden, {p.n_lost} lost; "
+                f"{html.escape(lens)}.</p><p><a download='{html.escape(stem)}_path.csv' "
                 f"class='cdpr-download' href='data:text/csv;base64,{payload}'>Download the path (CSV)</a></p>")
 
     def make_overlay(self) -> None:
@@ -803,7 +778,7 @@ class VideoApp(Explorer):
         out = Path(tempfile.mkdtemp(dir=self._tmp.name)) / f"{stem}_overlay.mp4"
         self.overlay_button.disabled = True
         try:
-            write_overlay(self.video_path, self.result.tracked, out, progress=self._progress)
+            write_overlay(self.video_path, self.result, out, progress=self._progress)
         except ValueError as err:
             self.overlay_link.value = error_box("Cannot write the overlay video", err)
             return
@@ -827,19 +802,19 @@ class VideoApp(Explorer):
     def _marker(self, index: int, img: np.ndarray) -> tuple[tuple[float, float, float] | None, str]:
         """(u, v, radius) px of the marker in frame ``index`` (tracked once tracked, else detected; None when
         there is none) and a line on it."""
-        if self._tracked_here() and self.result is not None and index < self.result.tracked.n_frames:
-            p = self.result.tracked
+        if self._tracked_here() and self.result is not None and index < self.result.n_frames:
+            p = self.result
             if not np.isfinite(p.u[index]):
                 return None, f"{p.quality[index]}: {p.reasons[index]}"
             where = f"tracked at ({p.u[index]:.1f}, {p.v[index]:.1f}) px, ({m_to_mm(p.x[index]):.1f}, " \
                     f"{m_to_mm(p.y[index]):.1f}) mm"
             return (float(p.u[index]), float(p.v[index]), 10.0), where + (
                 f"; {p.quality[index]}: {p.reasons[index]}" if p.quality[index] != "ok" else "")
-        found: Detection | None = detect_marker(img, self.marker_color.value)
+        found = detect_marker(img, self.marker_color.value)
         if found is None:
             return None, f"no marker of colour {self.marker_color.value} detected"
-        return (found.u, found.v, math.sqrt(found.area / math.pi) + 3.0), \
-            f"marker detected at ({found.u:.1f}, {found.v:.1f}) px (not tracked yet)"
+        u, v, area = found
+        return (u, v, math.sqrt(area / math.pi) + 3.0), f"marker detected at ({u:.1f}, {v:.1f}) px (not tracked yet)"
 
     def _tracked_here(self) -> bool:
         """Whether the result shown was tracked on this video (not read from a Tracker file)."""
@@ -855,7 +830,7 @@ class VideoApp(Explorer):
         s = max(img.shape[1] / 640, 0.5)
         thick = max(1, int(round(s)))
         if self._tracked_here() and self.result is not None:
-            p = self.result.tracked
+            p = self.result
             ok = np.isfinite(p.u)
             pts = np.round(16 * np.stack([p.u[ok], p.v[ok]], axis=-1)).astype(np.int32)
             cv2.polylines(img, [pts], False, (40, 40, 230), thick, cv2.LINE_AA, shift=4)
@@ -865,7 +840,8 @@ class VideoApp(Explorer):
         if marker is not None:
             cv2.circle(img, _fixed(marker[0], marker[1]), int(round(16 * marker[2])), (230, 0, 230), thick,
                        cv2.LINE_AA, shift=4)
-        snapped = [sp.position for sp in self._snapped] if self.snap.value else []
+        done = self._snapped
+        snapped = list(done.pixels) if self.snap.value and done is not None and done.pixels is not None else []
         for k, (bu, bv) in enumerate(self.points):
             if not self._placed[k]:
                 continue
@@ -899,15 +875,15 @@ class VideoApp(Explorer):
             line.set_data([], [])
         self.figure.render()
 
-    def redraw(self, result: VideoView) -> None:
+    def redraw(self, result: TrackedPath) -> None:
         """Update the path and the deviation for ``result`` (rendered by :meth:`update`).
 
         Parameters
         ----------
-        result : VideoView
-            What :meth:`compute` returned.
+        result : cdpr.video.TrackedPath
+            What :meth:`compute` returned, or the Tracker path shown.
         """
-        p = result.tracked
+        p = result
         ok = p.found
         (x0, y0), (x1, y1) = p.ends
         self._line.set_data([m_to_mm(x0), m_to_mm(x1)], [m_to_mm(y0), m_to_mm(y1)])

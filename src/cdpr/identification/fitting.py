@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import cast
 
 import control
@@ -188,6 +188,9 @@ class FitResult(Motor):
         Dead time (s) when it was fitted (:func:`identify_first_order` with a ``max_delay``); None otherwise.
     second_pole : float or None
         The fast pole (1/s) of order 2 (:func:`identify_second_order`); None for order 1.
+    simulated : ndarray or None
+        The model's output (:meth:`simulate`) for an input it was shown with, when the caller attached it
+        (``dataclasses.replace(model, simulated=model.simulate(u))``, as the identification explorer does).
 
     Examples
     --------
@@ -208,6 +211,7 @@ class FitResult(Motor):
     at_bounds: tuple[str, ...] = ()
     delay: float | None = None
     second_pole: float | None = None
+    simulated: np.ndarray | None = field(default=None, compare=False, repr=False)
 
     @property
     def order(self) -> int:

@@ -18,12 +18,12 @@ from ..units import m_to_mm
 from ._common import _COLUMN_WIDTH, _axes, _panels
 
 if TYPE_CHECKING:
-    from ..model.elasticity import StretchResult
+    from ..model.statics import WorkspaceResult
+    from ..motion.budget import MoveStudy
     from ..motion.moves import Move
     from ..motion.simulation import MoveResult
-    from ..motion.studies import GapStudy
     from ..sizing.design import DesignOptimum, DesignStudy
-    from ..video.accuracy import VideoMeasurement
+    from ..video.rendering import SyntheticVideo
     from ..video.tracking import TrackedPath
 
 __all__ = ["plot_desired_moves", "plot_simulated_move", "plot_gap_sweep", "plot_stretch_map",
@@ -145,12 +145,12 @@ def plot_simulated_move(result: MoveResult, paper_percent: float | None = None, 
     return grid
 
 
-def plot_gap_sweep(sweep: GapStudy, paper_percent: float | None = None, ax: Axes | None = None) -> Axes:
+def plot_gap_sweep(sweep: MoveStudy, paper_percent: float | None = None, ax: Axes | None = None) -> Axes:
     """Largest deviation (% of the move) against the motors' time gap, one line per move.
 
     Parameters
     ----------
-    sweep : cdpr.motion.GapStudy
+    sweep : cdpr.motion.MoveStudy
         From :func:`cdpr.motion.gap_study`.
     paper_percent : float, optional
         The paper's largest deviation (%), drawn as a level.
@@ -163,8 +163,8 @@ def plot_gap_sweep(sweep: GapStudy, paper_percent: float | None = None, ax: Axes
         The axes drawn on.
     """
     ax = _axes(ax)[0, 0]
-    for name, pct in zip(sweep.names, sweep.max_deviation_percent, strict=True):
-        ax.plot(sweep.gaps, pct, "o-", ms=3, label=name)
+    for name, pct in zip(sweep.moves, sweep.deviation, strict=True):
+        ax.plot(sweep.values, pct, "o-", ms=3, label=name)
     if paper_percent is not None:
         ax.axhline(paper_percent, color="C4", ls="--", label=f"paper: {paper_percent:g} % (prototype)")
     ax.set(xlabel="time gap between the motors (s)", ylabel="largest deviation (% of move length)")
@@ -172,13 +172,13 @@ def plot_gap_sweep(sweep: GapStudy, paper_percent: float | None = None, ax: Axes
     return ax
 
 
-def plot_stretch_map(smap: StretchResult, moves: Mapping[str, Move] | None = None, ax: Axes | None = None) -> Axes:
+def plot_stretch_map(smap: WorkspaceResult, moves: Mapping[str, Move] | None = None, ax: Axes | None = None) -> Axes:
     """Magnitude of the stretch error over the workspace (colour, mm) and its direction (arrows).
 
     Parameters
     ----------
-    smap : cdpr.model.StretchResult
-        From :func:`cdpr.model.stretch_map`.
+    smap : cdpr.model.WorkspaceResult
+        From :func:`cdpr.model.stretch_map` (a grid).
     moves : dict of str to cdpr.motion.Move, optional
         Drawn on top.
     ax : matplotlib.axes.Axes, optional
@@ -266,14 +266,14 @@ def plot_design_study(sweep: DesignStudy, optima: Sequence[DesignOptimum] = (), 
     return grid
 
 
-def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveResult | VideoMeasurement],
+def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveResult | SyntheticVideo],
                       title: str = "", axs: Sequence[Axes] | None = None) -> NDArray[Any]:
     """Each move's desired path, its load-free simulated path and its loaded path, simulated or filmed (mm).
 
     One axis per move. A loaded path that is a :class:`cdpr.motion.MoveResult` (the payload's load on the drums,
     simulated) is drawn with its end point on square axes: every axis spans the same length on x and y (the larger
     of the move's extents plus a margin), so that a horizontal move's panel is as tall as it is wide. One that is a
-    :class:`cdpr.video.VideoMeasurement` (the loaded move rendered to a synthetic video and tracked) is drawn with
+    :class:`cdpr.video.SyntheticVideo` (the loaded move rendered to a synthetic video and tracked) is drawn with
     the load-free drives' path through the direct kinematics, on axes not to scale.
 
     Parameters
@@ -281,7 +281,7 @@ def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveR
     free : dict of str to cdpr.motion.MoveResult
         The moves simulated without the payload's load on the drums (``simulated``: the encoders through the
         direct kinematics).
-    loaded : dict of str to cdpr.motion.MoveResult or cdpr.video.VideoMeasurement
+    loaded : dict of str to cdpr.motion.MoveResult or cdpr.video.SyntheticVideo
         The same moves with the load: simulated, or measured from their video.
     title : str
         Figure title ("" for none).
@@ -297,7 +297,7 @@ def plot_loaded_moves(free: Mapping[str, MoveResult], loaded: Mapping[str, MoveR
     grid, axes = _panels(axs, len(free), 3.2 if filmed else 3.4, 0.8 if filmed else 0.6)
     for ax, (name, res) in zip(axes, free.items(), strict=True):
         if filmed:
-            _filmed_panel(ax, res, loaded[name].tracked)  # type: ignore[union-attr]
+            _filmed_panel(ax, res, loaded[name].tracked)  # type: ignore[union-attr,arg-type]
         else:
             _loaded_panel(ax, res, loaded[name])  # type: ignore[arg-type]
         ax.set(title=name, xlabel="x (mm)", ylabel="y (mm)")

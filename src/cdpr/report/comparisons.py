@@ -33,8 +33,7 @@ from ..identification.stepdata import load_step_data
 from ..model.kinematics import inverse_jacobian, joint_speeds
 from ..motion.budget import move_errors
 from ..motion.moves import paper_moves
-from ..motion.simulation import simulate_move
-from ..motion.studies import stretch_share
+from ..motion.simulation import simulate_move, stretch_share
 from ..paper import PAPER, Comparison, compare
 from ..sizing.actuators import size_actuators
 from ..sizing.design import optimal_dimension_factor
@@ -232,8 +231,8 @@ def _moves() -> list[Comparison]:
     violet paths'. Load-free drives: matched motors; motors 0.2 s apart (§3.3.4's step gap as a
     time gap); chapter 3.3.4's two different motors (:func:`cdpr.synchronisation_study`'s defaults,
     whose spread is calibrated to §3.3.4's 0.2 s step gap: that row is
-    labelled calibrated); matched motors on the stretchy nylon line of
-    ``cdpr.model.CableParams()``, whose label gives what the same line does to the
+    labelled calibrated); matched motors on the stretchy nylon line of the robot's default line
+    (``cdpr.Robot``'s ``cable_modulus``, ``cable_diameter``), whose label gives what the same line does to the
     diagonal move (several times the paper's largest deviation, which the
     paper's measurements rule out). Then matched motors carrying the payload
     (:func:`cdpr.model.drum_load_torques`) through the lossless gear (λ = 1), with the diagonal move's deviation in
@@ -249,7 +248,8 @@ def _moves() -> list[Comparison]:
     two = synchronisation_study(pattern=False)
     matched = simulate_move(robot, move.start, move.end, load=False)
     on_diagonal = stretch_share(robot, simulate_move(robot, diagonal.start, diagonal.end, load=False))
-    ratio = on_diagonal.combined_percent / PAPER.value(key)
+    diagonal_pct = on_diagonal.max_stretched_deviation_percent
+    ratio = diagonal_pct / PAPER.value(key)
     loaded = move_errors(robot)
     worst_move = max(loaded, key=lambda n: loaded[n].worst)
     worst = loaded[worst_move]
@@ -265,8 +265,8 @@ def _moves() -> list[Comparison]:
                        load=False).max_deviation_percent,
          True),
         (f"matched load-free motors, stretch of the assumed nylon line (which puts the diagonal move at "
-         f"{on_diagonal.combined_percent:.1f} %, {ratio:.1f} × the paper's largest: this line contradicts the paper)",
-         stretch_share(robot, matched).combined_percent, False),
+         f"{diagonal_pct:.1f} %, {ratio:.1f} × the paper's largest: this line contradicts the paper)",
+         stretch_share(robot, matched).max_stretched_deviation_percent, False),
         (f"matched motors carrying the payload on their drums, the filmed (violet) paths' counterpart (Table 4's "
          f"PD, lossless gear λ = 1; the diagonal move: {loaded['diagonal'].deviation:.1f} %)",
          loaded["horizontal"].deviation, False),
