@@ -168,7 +168,7 @@ def joint_angles(robot: Robot, x: ArrayLike, y: ArrayLike, x0: ArrayLike,
     one convention: ``q̇ = J⁻¹ [ẋ, ẏ]`` (eq. 7) is the time derivative of this
     ``q`` (the paper's sign would make eq. 7 carry a minus), and positive
     drum speeds pay cable out throughout (:func:`joint_speeds`,
-    :attr:`cdpr.sizing.SizingResult.drum_speed`). The paper's angle is ``-q``.
+    the ``drum_speed`` of :class:`cdpr.sizing.SizingResult`). The paper's angle is ``-q``.
 
     Parameters
     ----------

@@ -132,7 +132,7 @@ def drum_load_torques(robot: Robot, x: ArrayLike, y: ArrayLike, mass: ArrayLike,
     The one load model of the package: chapter 3.1's dynamic sizing
     (:func:`cdpr.size_actuators` along the move) and chapter 4's moves (:func:`cdpr.simulate_move`)
     both take the drums' load from here. The tensions are those of
-    :func:`_wrench_tensions` for the force ``m (a + g ŷ)`` — the statics of
+    the wrench balance (eq. 4, as :func:`cdpr.cable_tensions`) for the force ``m (a + g ŷ)`` — the statics of
     eq. 4–6 when the acceleration ``(ax, ay)`` is zero, plus the effector's
     inertia ``m a`` otherwise — and each acts on its drum at the pulley
     radius ``r``. A positive torque pulls cable off the drum (the direction
@@ -181,7 +181,7 @@ def load_torques_at_lengths(robot: Robot, l_left: float, l_right: float, fx: flo
     triangle of :func:`cdpr.forward_kinematics` (legs ``a = (l_left² -
     l_right² + s²)/(2 s)``, ``d = √(l_left² - a²)``, ``b = s - a``), the
     force ``(fx, fy)`` (N) is what the cables exert on the effector
-    (``m (a + g ŷ)``) and the tensions those of :func:`_wrench_tensions`.
+    (``m (a + g ŷ)``) and the tensions those of the wrench balance (eq. 4).
 
     Parameters
     ----------

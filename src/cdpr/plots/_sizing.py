@@ -111,7 +111,7 @@ class SizingPlot:
             Its torque–speed line is drawn.
         profile : SizingResult, optional
             The sizing whose drums' (|speed|, |torque|) paths along the move are drawn (its
-            :attr:`~cdpr.sizing.SizingResult.drum_speed` and :attr:`~cdpr.sizing.SizingResult.drum_torque`;
+            ``drum_speed`` and ``drum_torque``;
             usually ``result``).
 
         Returns
@@ -213,7 +213,7 @@ def plot_motor_check(motor: MotorSpec, points: Mapping[str, tuple[float, float]]
     paths : dict, optional
         Label → :class:`cdpr.sizing.SizingResult`; both drums drawn along its move (its
         :attr:`~cdpr.sizing.SizingResult.drum_torque` pulls cable in, its
-        :attr:`~cdpr.sizing.SizingResult.drum_speed` counts paying out).
+        ``drum_speed`` counts paying out).
     ax : matplotlib.axes.Axes, optional
         Drawn on; new axes when None.
 

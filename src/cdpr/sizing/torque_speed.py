@@ -191,7 +191,7 @@ def motor_check(motor: MotorSpec, torque: ArrayLike, speed: ArrayLike, label: st
         of rotation* (either, as long as both use it), broadcast. τ·ω > 0 is
         motoring, τ·ω < 0 braking; τ·ω = 0 is checked as motoring (the
         stricter line). E.g. for a drum whose torque pulls cable in and whose
-        speed is counted paying out (:attr:`cdpr.sizing.SizingResult.drum_speed`), pass
+        speed is counted paying out (``drum_speed`` of :class:`cdpr.sizing.SizingResult`), pass
         ``(torque, -speed)``: lowering the payload is then braking. The point
         with the largest load is reported.
     label : str
