@@ -4,7 +4,7 @@ The top level holds the paper's entry points and the subpackages (``cdpr.__all__
 names); every other name is reached through its subpackage by one path. Each ``__all__`` is a literal list, so
 that mypy and a reader see the same names as ``import *``; each subpackage's docstring is its catalogue, keyed by
 the paper: every name of its ``__all__`` appears there once, at the start of a line. The counts of public names
-and of dataclasses may not grow past what they are (public names at most 200, the aim of the issue that cut them).
+and of dataclasses may not grow past what they are: at most 200 and 40, the aims of the issue that cut them.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ TOP_LEVEL_MAX = 60
 SUBPACKAGES = ("model", "sizing", "identification", "control", "motion", "report", "video", "plots", "explorers")
 #: Ratchets: the counts today; lower them as names and records merge.
 PUBLIC_NAMES_MAX = 200
-DATACLASSES_MAX = 58
+DATACLASSES_MAX = 40
 
 
 def _literal_all(path) -> list[str]:
