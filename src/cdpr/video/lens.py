@@ -226,20 +226,7 @@ def _lens_from_checkerboard(video: str | os.PathLike[str], pattern: tuple[int, i
 
 
 def _read_lens(path: str | os.PathLike[str]) -> Lens:
-    """A lens from a camera.json: ``{"focal": f, "centre": [u, v], "k1": k1}`` (what :meth:`Lens.write` writes)
-    or OpenCV's ``{"camera_matrix": 3 × 3, "dist_coeffs": [k1, k2, p1, p2, k3]}`` (k1 is kept; the mean of fx
-    and fy is the focal length).
-
-    Parameters
-    ----------
-    path : str or os.PathLike
-        The .json file.
-
-    Raises
-    ------
-    ValueError
-        If the file is missing, is not JSON, or holds neither form.
-    """
+    """:meth:`Lens.read` (the two forms and the errors are documented there)."""
     path = Path(path)
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
