@@ -6,7 +6,7 @@ A name is documented by the shortest path a user reaches it by: ``cdpr.<name>`` 
 ``cdpr.cli``). The directive writes an autosummary table, then an autodoc entry per name (numpydoc sections
 rendered by ``sphinx.ext.napoleon``). A module constant is shown with its value and its ``#:`` comment.
 
-Cross-references written with a module path (``cdpr.model.kinematics.cable_geometry``) or relative to a module
+Cross-references written with a module path (``cdpr.model.statics.drum_load_torques``) or relative to a module
 (``:func:`tune_controller``` in a submodule's docstring) are resolved to the documented path when the written one
 is not documented. Numpydoc writes absolute values as ``|x|``, which reStructuredText would read as a
 substitution: outside inline literals and roles they are rendered as they are written.
@@ -147,7 +147,7 @@ def _escape_bars(app, what, name, obj, options, lines) -> None:
 
 def _candidates(target: str, module: str | None) -> list[str]:
     """Shorter spellings of a Python cross-reference target: module paths left out, or relative to ``module``
-    and its packages (``cdpr.model.kinematics.cable_geometry`` may be ``cdpr.model.cable_geometry``)."""
+    and its packages (``cdpr.model.statics.drum_load_torques`` may be ``cdpr.model.drum_load_torques``)."""
     parts = target.split(".")
     if parts[0] == "cdpr":
         return [".".join(parts[:i] + parts[j:]) for i in range(len(parts) - 2, 0, -1) for j in range(i + 1, len(parts))]
