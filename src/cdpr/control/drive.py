@@ -58,8 +58,6 @@ __all__ = [
     "DriveParams",
     "DriveResult",
     "simulate_drive",
-    "_drive_steps",
-    "_ARRIVALS",
 ]
 
 #: The start histories of a drive held at rest against a load (:func:`simulate_drive`'s ``arrival``): the drum's
@@ -316,9 +314,9 @@ def _drive_steps(controller: ct.TransferFunction, plant: ct.LTI | Motor, drive: 
     t, r : numpy.ndarray
         Checked sample times (s), uniform at the drive's dt, and the reference at each (plant units).
     initial_load : float, optional
-        Load held before the first sample (see :func:`_hold`); None: at rest at 0.
+        Load held before the first sample (see ``_hold``); None: at rest at 0.
     arrival : {"lifting", "lowering"}
-        The start history under ``initial_load`` (:func:`_hold`).
+        The start history under ``initial_load`` (``_hold``).
 
     Returns
     -------
