@@ -126,7 +126,8 @@ class Transmission:
         >>> gear = Transmission.from_datasheet()
         >>> round(gear.driving_efficiency, 3), round(gear.backdriving_efficiency, 3)
         (0.395, 0.298)
-        >>> round(Transmission.from_datasheet(subtract_free_current=True).driving_efficiency, 3)
+        >>> lossless = Transmission.from_datasheet(subtract_free_current=True)
+        >>> round(lossless.driving_efficiency, 3)
         0.421
         """
         eta = _datasheet_efficiency(subtract_free_current)

@@ -197,8 +197,9 @@ class FitResult(Motor):
     Eq. 11 as printed, 17.18/(s + 1.933): steady gain 17.18 / 1.933 = 8.888,
     so 100 % PWM gives 888.8 °/s = 148.1 rpm in our reading (÷ 6):
 
-    >>> m = FitResult(gain=17.18, pole=1.933, fit_percent=88.61, standard_errors={"gain": 0.0, "pole": 0.0},
-    ...               dt=0.01)
+    >>> errors = {"gain": 0.0, "pole": 0.0}
+    >>> m = FitResult(gain=17.18, pole=1.933, fit_percent=88.61,
+    ...               standard_errors=errors, dt=0.01)
     >>> rpm = m.full_pwm_speed_rpm
     >>> m.order, round(m.dc_gain, 3), round(m.time_constant, 3), round(rpm, 1)
     (1, 8.888, 0.517, 148.1)
@@ -321,7 +322,8 @@ class FitResult(Motor):
         --------
         A dead time of 1e-15 s ± 1e-3 s is not determined:
 
-        >>> m = FitResult(12.0, 3.0, 99.0, {"gain": 0.1, "pole": 0.01, "delay": 1e-3}, 0.01, delay=1e-15)
+        >>> errors = {"gain": 0.1, "pole": 0.01, "delay": 1e-3}
+        >>> m = FitResult(12.0, 3.0, 99.0, errors, 0.01, delay=1e-15)
         >>> m.warnings()
         ('the data do not determine the dead time: the first-order model is enough',)
         """

@@ -195,8 +195,10 @@ def table_cell(value: float, kind: str, stable: bool = True, horizon: float = _L
     Examples
     --------
     >>> from cdpr.report import table_cell
-    >>> table_cell(float("inf"), "settling time"), table_cell(6e-12, "overshoot"), table_cell(12.5, "relative error")
-    ('not settled within 60 s', 0.0, 12.5)
+    >>> table_cell(float("inf"), "settling time")
+    'not settled within 60 s'
+    >>> table_cell(6e-12, "overshoot"), table_cell(12.5, "relative error")
+    (0.0, 12.5)
     """
     if kind not in _CELL_KINDS:
         raise ValueError(f"kind must be one of {', '.join(map(repr, _CELL_KINDS))}, got {kind!r}")
