@@ -131,9 +131,15 @@ def test_study_shapes_scalings_boundaries_and_optima():
 
 
 def test_torque_boundary_tension_is_the_smallest_tension_there():
+    """Against eq. 4 itself: both sides' tensions (cdpr.cable_tensions) on a grid of the desired workspace, edges
+    and corners included, at the frame of the torque boundary, in units of m g."""
     opt = cdpr.sizing.optimal_dimension_factor()
-    assert opt.torque_boundary_tension == pytest.approx(design._min_side_tension(cdpr.SizingInput(),
-                                                                                 opt.torque_boundary))
+    at = replace(cdpr.SizingInput(), dimension_factor=opt.torque_boundary)
+    x_lo, x_hi, y_lo, y_hi = at.bounds()
+    x, y = np.meshgrid(np.linspace(x_lo, x_hi, 61), np.linspace(y_lo, y_hi, 61))
+    smallest = min(t.min() for t in cdpr.cable_tensions(at.robot(), x, y, at.payload)) / (at.payload * 9.81)
+    assert opt.torque_boundary_tension == pytest.approx(smallest, rel=1e-9)
+    assert opt.torque_boundary_tension > cdpr.SizingInput().min_tension_factor  # f does not bind (chapter 5)
     assert opt.torque_boundary_tension > cdpr.SizingInput().min_tension_factor  # f does not bind (chapter 5)
 
 
