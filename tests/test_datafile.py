@@ -95,6 +95,9 @@ def test_guess_columns_by_name_or_order():
         "time_s", "pwm_percent", "encoder_counts", "encoder counts per sample")
     assert _guess_columns(["a", "b", "speed_rpm"]) == ("a", "b", "speed_rpm", "speed (rpm)")
     assert _guess_columns(["x", "y", "z"]) == ("x", "y", "z", "speed (°/s)")
+    # an encoder's counts as other programs and languages name them (German Excel: "Impulse")
+    for name in ("Impulse", "pulsos", "ticks", "enc"):
+        assert _guess_columns(["Zeit (s)", "PWM (%)", name])[2:] == (name, "encoder counts per sample")
     with pytest.raises(ValueError, match="missing column: the file has the columns"):
         _guess_columns(["time", "pwm"])
 

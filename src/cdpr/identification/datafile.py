@@ -236,6 +236,11 @@ def _step_series(columns: dict[str, NDArray[np.float64]], time: str, pwm: str, o
                       (time, pwm, output, output_kind))
 
 
+#: Words that name an encoder's counts in a column's name: "counts", "ticks", "pulses", "encoder", and the German
+#: "Impulse" or the Spanish "pulsos" (which "puls" matches).
+_COUNT_WORDS = ("count", "tick", "puls", "enc")
+
+
 def _guess_columns(names: Iterable[str]) -> tuple[str, str, str, str]:
     """Likely (time, PWM, output, output kind) columns, by name, else the first unused columns in order.
 
@@ -259,11 +264,12 @@ def _guess_columns(names: Iterable[str]) -> tuple[str, str, str, str]:
         raise ValueError(f"missing column: the file has the columns {names}; a step experiment needs three, "
                          "time (s), PWM (%) and encoder counts per sample or speed")
     chosen: list[str] = []
-    for keys in (("time", "t_s"), ("pwm", "duty", "input"), ("count", "speed", "rpm", "deg", "omega")):
+    for keys in (("time", "t_s"), ("pwm", "duty", "input"), (*_COUNT_WORDS, "speed", "rpm", "deg", "omega")):
         free = [n for n in names if n not in chosen]
         chosen.append(next((n for n in free if any(k in n.lower() for k in keys)), free[0]))
     low = chosen[2].lower()
-    kind = "encoder counts per sample" if "count" in low else "speed (rpm)" if "rpm" in low else "speed (°/s)"
+    counts = any(k in low for k in _COUNT_WORDS)
+    kind = "encoder counts per sample" if counts else "speed (rpm)" if "rpm" in low else "speed (°/s)"
     return chosen[0], chosen[1], chosen[2], kind
 
 
@@ -277,8 +283,9 @@ def read_step_file(data: bytes | str | None = None, time: str | None = None, pwm
     dropped), else Windows-1252 (Excel's "CSV" in Western locales), else Latin-1. The separator (comma, semicolon
     or tab) is found by ``csv.Sniffer``; with a semicolon or tab separator a decimal comma ("0,25") is read as a
     decimal point. A column not named is guessed: by its name (time: "time", "t_s"; PWM: "pwm", "duty",
-    "input"; output: "count", "speed", "rpm", "deg", "omega"), else the first unused column in order; the
-    output's kind from its name ("count": encoder counts, "rpm", else °/s).
+    "input"; output: "count", "tick", "puls", "enc", "speed", "rpm", "deg", "omega"), else the first unused
+    column in order; the output's kind from its name (counts, ticks, pulses (Impulse), encoder: encoder counts;
+    "rpm"; else °/s).
 
     Parameters
     ----------
