@@ -77,11 +77,11 @@ def _shows_first_frame(pg, video_path) -> None:
 
 def _screen(pg, u: float, v: float, width: int) -> tuple[float, float]:
     """Where the frame image shows pixel (u, v) of a video ``width`` px wide (its axis is left of it)."""
-    pg.wait_for_function("() => { const i = document.querySelector('.cdpr-frame');"
-                         " return i.complete && i.naturalWidth > 0; }")  # not while a redrawn frame loads
+    # the frame's size read in the same step that finds it loaded (not while a redrawn frame loads: its size is 0)
+    natural_w, natural_h = pg.wait_for_function(
+        "() => { const i = document.querySelector('.cdpr-frame');"
+        " return i.complete && i.naturalWidth > 0 ? [i.naturalWidth, i.naturalHeight] : null; }").json_value()
     box = pg.locator(".cdpr-frame").bounding_box()
-    natural_w, natural_h = pg.evaluate(
-        "() => { const i = document.querySelector('.cdpr-frame'); return [i.naturalWidth, i.naturalHeight]; }")
     margin = natural_w - width
     return (box["x"] + (u + margin + 0.5) * box["width"] / natural_w,
             box["y"] + (v + 0.5) * box["height"] / natural_h)
